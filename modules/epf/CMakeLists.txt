@@ -1,0 +1,16 @@
+# cv::epf - the Edge-Preserving Filter (thesis 2.2.2).
+if(COMMAND ocv_define_module)
+  # Inside an OpenCV source tree (OPENCV_EXTRA_MODULES_PATH=<repo>/modules/epf): OpenCV's own machinery
+  # globs include/, src/, test/, perf/ and builds opencv_epf, opencv_test_epf and opencv_perf_epf.
+  set(the_description "Edge-preserving filter for data of any dimension")
+  ocv_define_module(epf opencv_core opencv_imgproc WRAP python)
+  return()
+endif()
+
+rv_define_module(epf DEPS opencv_core opencv_imgproc TEST_DEPS opencv_imgcodecs)
+if(BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
+if(BUILD_SAMPLES AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/samples/CMakeLists.txt)
+  add_subdirectory(samples)
+endif()

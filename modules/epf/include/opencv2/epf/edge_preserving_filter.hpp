@@ -1,0 +1,106 @@
+#ifndef OPENCV_EPF_EDGE_PRESERVING_FILTER_HPP
+#define OPENCV_EPF_EDGE_PRESERVING_FILTER_HPP
+
+#include <opencv2/core.hpp>
+#include <vector>
+
+namespace cv {
+namespace epf {
+
+//! @addtogroup epf
+//! @{
+
+/** Which equations the filter implements. */
+enum EpfMode {
+    /** Our improved filter (see @ref epf and README): outliers found by rank statistics of the immediate
+        neighbourhood and replaced by its median, then each element is moved towards the means of the
+        windows covering it, each window weighted by how far its spread stays below \f$\tau\f$. */
+    EPF_MODE_DEFAULT = 0,
+    /** Thesis Eq. 2.4-2.10 exactly: for every element a centred subwindow \f$\Psi\f$ of the pre-smoothed
+        data, its mean \f$\psi_m\f$ (2.5), distances \f$\delta_{r,s}=|\psi_{r,s}-\psi_m|\f$ (2.6) and mean
+        distance \f$\delta_m\f$ (2.7). If \f$\delta_m>\tau\f$ the window holds an edge and changes nothing;
+        otherwise every element with \f$\delta_{r,s}>\tau\f$ that is not on the window border is noise and
+        receives \f$\Theta\mathrel{+}=(\tau-\delta_{r,s})^2\psi_m\f$, \f$\Omega\mathrel{+}=(\tau-\delta_{r,s})^2\f$
+        (2.9, 2.10); "neither" elements receive nothing. \f$\Omega\f$ starts at one and \f$\Theta\f$ at the
+        input, so the result \f$\Theta/\Omega\f$ keeps every element that no window judged noise. */
+    EPF_MODE_THESIS = 1
+};
+
+/** Shape of the subwindow (thesis 2.2.2: rectangular, disc-shaped and Gaussian-shaped were tried). */
+enum EpfWindowShape {
+    EPF_WINDOW_RECT = 0,      //!< all elements of the k x l (x ...) box, equal weight
+    EPF_WINDOW_DISC = 1,      //!< elements inside the ellipsoid inscribed in the box, equal weight
+    EPF_WINDOW_GAUSSIAN = 2   //!< the box, weighted by a Gaussian with sigma = size / 4 per axis
+};
+
+/** All parameters of the filter. Defaults follow the thesis where it gives one. */
+struct CV_EXPORTS_W_SIMPLE EdgePreservingParams {
+    /** EPF_MODE_DEFAULT or EPF_MODE_THESIS. */
+    CV_PROP_RW int mode = EPF_MODE_DEFAULT;
+    /** Subwindow size per dimension of the data (outermost first, e.g. {rows, cols} for an image, {n} for
+        a 1-D signal of n samples stored as 1 x n or n x 1), or one value used for every dimension.
+        Sizes must be odd (centred windows), at least 1, and not larger than the data along that axis. */
+    CV_PROP_RW std::vector<int> windowSize = std::vector<int>(1, 9);
+    /** Threshold \f$\tau\f$ between noise and a colour edge, in the units of the data (e.g. 0..255 for
+        CV_8U), applied to Euclidean distances over all channels of an element. Must be finite and >= 0. */
+    CV_PROP_RW double threshold = 20.0;
+    /** Gaussian pre-smoothing of the data the window statistics are computed on (thesis 2.2.2, step b):
+        kernel size (odd, 1 = off) and sigma. Thesis heuristic: 5 and 0.3. */
+    CV_PROP_RW int smoothingKernel = 5;
+    CV_PROP_RW double smoothingSigma = 0.3;
+    /** Border handling: BORDER_REFLECT_101 (default, thesis Fig. 2.5 mirrored borders), BORDER_REFLECT,
+        BORDER_REPLICATE or BORDER_WRAP (periodic). */
+    CV_PROP_RW int borderType = BORDER_REFLECT_101;
+    /** EpfWindowShape. */
+    CV_PROP_RW int windowShape = EPF_WINDOW_RECT;
+    /** Distance between elements: NORM_L2 (Euclidean over channels, default), NORM_L1 or NORM_INF.
+        EPF_MODE_DEFAULT measures window spread as a variance and supports NORM_L2 only. */
+    CV_PROP_RW int distanceNorm = NORM_L2;
+};
+
+/** @brief Edge-preserving filter with the signature of cv::ximgproc::edgePreservingFilter.
+
+@param src input of any dimension (see @ref epf), depth CV_8U, CV_16U, CV_16S, CV_32F or CV_64F, any
+number of channels; may be a ROI; may be the same Mat as dst (in-place).
+@param dst output of the size and type of src.
+@param d window diameter, odd, >= 1 (used along every dimension).
+@param threshold \f$\tau\f$ in data units, >= 0.
+
+Uses EPF_MODE_DEFAULT and the other defaults of EdgePreservingParams. Float input must be finite:
+NaN or Inf raise cv::Exception (StsBadArg) naming `src`.
+*/
+CV_EXPORTS_W void edgePreservingFilter(InputArray src, OutputArray dst, int d, double threshold);
+
+/** @overload Full parameter set. */
+CV_EXPORTS void edgePreservingFilter(InputArray src, OutputArray dst, const EdgePreservingParams& params);
+
+/** @overload 1-D signal as std::vector<float> or std::vector<double> (or a 1 x n / n x 1 Mat). */
+CV_EXPORTS void edgePreservingFilter1D(InputArray src, OutputArray dst, int d, double threshold);
+
+/** @brief The filter as a cv::Algorithm that keeps its work buffers between calls (video streams).
+
+@code
+Ptr<epf::EdgePreservingFilter> f = epf::createEdgePreservingFilter(params);
+for (;;) { cap >> frame; f->apply(frame, out); }
+@endcode
+*/
+class CV_EXPORTS_W EdgePreservingFilter : public Algorithm {
+public:
+    /** Filters src into dst (see edgePreservingFilter). */
+    CV_WRAP virtual void apply(InputArray src, OutputArray dst) = 0;
+    virtual void setParams(const EdgePreservingParams& params) = 0;
+    virtual EdgePreservingParams getParams() const = 0;
+    /** Bytes of work memory held between calls. */
+    virtual size_t bufferBytes() const = 0;
+};
+
+/** Creates the filter; parameters are validated here and again against each input in apply(). */
+CV_EXPORTS_W Ptr<EdgePreservingFilter> createEdgePreservingFilter(
+        const EdgePreservingParams& params = EdgePreservingParams());
+
+//! @}
+
+}  // namespace epf
+}  // namespace cv
+
+#endif

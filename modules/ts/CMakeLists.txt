@@ -1,0 +1,6 @@
+# opencv_ts (standalone): the small OpenCV-ts compatibility layer our tests compile against.
+# Inside an OpenCV source tree this folder is not used: OpenCV's own opencv_ts provides the same names.
+add_library(opencv_ts STATIC src/ts.cpp src/ts_perf.cpp)
+target_include_directories(opencv_ts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(opencv_ts PUBLIC ${OpenCV_LIBS} GTest::gtest benchmark::benchmark)
+target_compile_definitions(opencv_ts PRIVATE RV_TEST_DATA_DIR="${RV_TEST_DATA_DIR}")
