@@ -1,0 +1,35 @@
+# Benchmark programs that print the Markdown tables of doc/benchmarks.md. Not part of CTest except a
+# --quick smoke run of each (they are slow in full).
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs photo ximgproc)
+
+add_library(epf_bench_util STATIC bench_util.cpp)
+target_link_libraries(epf_bench_util PUBLIC opencv_core)
+target_include_directories(epf_bench_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+    ${CMAKE_CURRENT_SOURCE_DIR}/../samples)  # epf_noise_protocol.hpp, shared with the samples
+
+function(epf_bench name)
+  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
+    return()
+  endif()
+  add_executable(${name} ${name}.cpp ${ARGN})
+  target_link_libraries(${name} PRIVATE epf_bench_util opencv_epf opencv_core opencv_imgproc opencv_imgcodecs
+      opencv_photo opencv_ximgproc)
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+endfunction()
+
+epf_bench(epf_quality_2d)
+epf_bench(epf_quality_1d)
+epf_bench(epf_speed heap_counter.cpp)
+epf_bench(epf_plot_1d)
+
+if(BUILD_TESTS)
+  set(smoke_dir ${CMAKE_CURRENT_BINARY_DIR}/smoke)
+  add_test(NAME epf_bench_quality_2d_quick COMMAND epf_quality_2d --quick --no-table2
+      --data ${RV_TEST_DATA_DIR}/epf/images --images fruits --out ${smoke_dir}/q2d)
+  add_test(NAME epf_bench_quality_1d_quick COMMAND epf_quality_1d --quick)
+  add_test(NAME epf_bench_speed_quick COMMAND epf_speed --quick)
+  add_test(NAME epf_bench_plot_1d COMMAND epf_plot_1d --out ${smoke_dir}/plot_1d.png)
+  set_tests_properties(epf_bench_quality_2d_quick epf_bench_quality_1d_quick epf_bench_speed_quick
+      epf_bench_plot_1d PROPERTIES LABELS "bench;epf" TIMEOUT 60)
+endif()

@@ -1,0 +1,147 @@
+#include "bench_util.hpp"
+
+#include <opencv2/core.hpp>
+#include <opencv2/core/utility.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+namespace epf_bench {
+
+static bool contains(const std::vector<std::string>& keys, const std::string& key) {
+    return std::find(keys.begin(), keys.end(), key) != keys.end();
+}
+
+Options::Options(int argc, char** argv, const std::vector<std::string>& valueKeys,
+                 const std::vector<std::string>& flagKeys) {
+    for (int i = 0; i < argc; ++i) command_ += (i ? " " : "") + std::string(argv[i]);
+    for (int i = 1; i < argc; ++i) {
+        const std::string key = argv[i];
+        if (contains(flagKeys, key)) {
+            flags_[key] = true;
+        } else if (contains(valueKeys, key)) {
+            if (i + 1 >= argc) throw UsageError{"option " + key + " needs a value"};
+            values_[key] = argv[++i];
+        } else {
+            throw UsageError{"unknown option '" + key + "' (see the header of " + argv[0] + "'s source)"};
+        }
+    }
+}
+
+bool Options::flag(const std::string& key) const { return flags_.count(key) > 0; }
+bool Options::has(const std::string& key) const { return values_.count(key) > 0; }
+
+std::string Options::str(const std::string& key, const std::string& fallback) const {
+    auto it = values_.find(key);
+    return it == values_.end() ? fallback : it->second;
+}
+
+static double parseReal(const std::string& key, const std::string& text) {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(v))
+        throw UsageError{"option " + key + ": '" + text + "' is not a finite number"};
+    return v;
+}
+
+static int parseInt(const std::string& key, const std::string& text) {
+    char* end = nullptr;
+    const long v = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || v < -1000000000L || v > 1000000000L)
+        throw UsageError{"option " + key + ": '" + text + "' is not an integer"};
+    return int(v);
+}
+
+int Options::integer(const std::string& key, int fallback) const {
+    return has(key) ? parseInt(key, str(key, "")) : fallback;
+}
+
+double Options::real(const std::string& key, double fallback) const {
+    return has(key) ? parseReal(key, str(key, "")) : fallback;
+}
+
+static std::vector<std::string> splitCommas(const std::string& text) {
+    std::vector<std::string> parts;
+    std::stringstream ss(text);
+    std::string part;
+    while (std::getline(ss, part, ',')) parts.push_back(part);
+    return parts;
+}
+
+std::vector<int> Options::intList(const std::string& key, const std::vector<int>& fallback) const {
+    if (!has(key)) return fallback;
+    std::vector<int> out;
+    for (const std::string& p : splitCommas(str(key, ""))) out.push_back(parseInt(key, p));
+    if (out.empty()) throw UsageError{"option " + key + " needs at least one value"};
+    return out;
+}
+
+std::vector<double> Options::realList(const std::string& key, const std::vector<double>& fallback) const {
+    if (!has(key)) return fallback;
+    std::vector<double> out;
+    for (const std::string& p : splitCommas(str(key, ""))) out.push_back(parseReal(key, p));
+    if (out.empty()) throw UsageError{"option " + key + " needs at least one value"};
+    return out;
+}
+
+void Table::print(std::ostream& out) const {
+    auto line = [&out](const std::vector<std::string>& cells) {
+        out << "|";
+        for (const std::string& c : cells) out << " " << c << " |";
+        out << "\n";
+    };
+    line(header_);
+    out << "|";
+    for (size_t i = 0; i < header_.size(); ++i) out << (i ? "---:|" : "---|");
+    out << "\n";
+    for (const auto& r : rows_) line(r);
+}
+
+std::string fmt(double value, int decimals) {
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(decimals) << value;
+    return s.str();
+}
+
+static std::string cpuModel() {
+    std::ifstream in("/proc/cpuinfo");
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.rfind("model name", 0) == 0) {
+            const size_t colon = line.find(':');
+            if (colon != std::string::npos) return line.substr(colon + 2);
+        }
+    }
+    return "unknown";
+}
+
+std::string machineLine() {
+    std::ostringstream s;
+    s << "Machine: nproc " << std::thread::hardware_concurrency() << ", CPU " << cpuModel()
+      << ", OpenCV " << cv::getVersionString() << ", " << cv::getNumThreads() << " OpenCV threads";
+    return s.str();
+}
+
+void printPreamble(std::ostream& out, const Options& options) {
+    out << machineLine() << "\n\nCommand: `" << options.command() << "`\n\n";
+}
+
+double medianMs(const std::function<void()>& fn, int runs) {
+    fn();
+    std::vector<double> ms;
+    for (int i = 0; i < runs; ++i) {
+        const int64 t0 = cv::getTickCount();
+        fn();
+        ms.push_back(double(cv::getTickCount() - t0) * 1000.0 / cv::getTickFrequency());
+    }
+    std::sort(ms.begin(), ms.end());
+    const size_t n = ms.size();
+    return n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
+}
+
+}  // namespace epf_bench

@@ -1,0 +1,86 @@
+// Public entry points of cv::epf: argument checks, in-place handling, mode dispatch, the Algorithm.
+#include "filter_stages.hpp"
+
+namespace cv {
+namespace epf {
+
+namespace {
+
+void checkFinite(const Mat& src) {
+    if (src.depth() != CV_32F && src.depth() != CV_64F) return;
+    Mat flat = src.isContinuous() ? src.reshape(1, 1) : src;
+    if (!checkRange(flat, true))
+        CV_Error(Error::StsBadArg, "src contains NaN or Inf: the filter needs finite values "
+                                   "(replace them first, e.g. with cv::patchNaNs)");
+}
+
+bool overlaps(const Mat& a, const Mat& b) {
+    return a.datastart < b.dataend && b.datastart < a.dataend;
+}
+
+void run(InputArray _src, OutputArray _dst, const EdgePreservingParams& params, std::vector<detail::Workspace>& pool) {
+    if (_src.empty()) CV_Error(Error::StsBadArg, "src is empty");
+    Mat src = _src.getMat();
+    const detail::FilterPlan plan = detail::makeFilterPlan(src, params);
+    checkFinite(src);
+    _dst.create(src.dims, src.size.p, src.type());
+    Mat dst = _dst.getMat();
+    if (overlaps(src, dst)) src = src.clone();  // in-place: every output reads a neighbourhood of inputs
+    if (plan.mode == EPF_MODE_THESIS) detail::filterThesis(src, dst, plan, pool);
+    else detail::filterDefault(src, dst, plan, pool);
+}
+
+EdgePreservingParams paramsFor(int d, double threshold) {
+    EdgePreservingParams p;
+    p.windowSize.assign(1, d);
+    p.threshold = threshold;
+    return p;
+}
+
+class EdgePreservingFilterImpl CV_FINAL : public EdgePreservingFilter {
+public:
+    explicit EdgePreservingFilterImpl(const EdgePreservingParams& p) { setParams(p); }
+    void apply(InputArray src, OutputArray dst) CV_OVERRIDE { run(src, dst, params_, pool_); }
+    void setParams(const EdgePreservingParams& p) CV_OVERRIDE {
+        detail::checkParams(p);
+        params_ = p;
+    }
+    EdgePreservingParams getParams() const CV_OVERRIDE { return params_; }
+    size_t bufferBytes() const CV_OVERRIDE {
+        size_t n = 0;
+        for (const detail::Workspace& w : pool_) n += w.bytes();
+        return n;
+    }
+    String getDefaultName() const CV_OVERRIDE { return "epf.EdgePreservingFilter"; }
+
+private:
+    EdgePreservingParams params_;
+    std::vector<detail::Workspace> pool_;
+};
+
+}  // namespace
+
+void edgePreservingFilter(InputArray src, OutputArray dst, const EdgePreservingParams& params) {
+    std::vector<detail::Workspace> pool;
+    run(src, dst, params, pool);
+}
+
+void edgePreservingFilter(InputArray src, OutputArray dst, int d, double threshold) {
+    edgePreservingFilter(src, dst, paramsFor(d, threshold));
+}
+
+void edgePreservingFilter1D(InputArray src, OutputArray dst, int d, double threshold) {
+    if (src.empty()) CV_Error(Error::StsBadArg, "src is empty");
+    const Mat s = src.getMat();
+    if (s.dims > 2 || (s.rows != 1 && s.cols != 1))
+        CV_Error_(Error::StsBadArg, ("src must be a 1-D signal (1 x n or n x 1, or a std::vector), got %d dims of %d x %d",
+                                     s.dims, s.rows, s.cols));
+    edgePreservingFilter(src, dst, paramsFor(d, threshold));
+}
+
+Ptr<EdgePreservingFilter> createEdgePreservingFilter(const EdgePreservingParams& params) {
+    return makePtr<EdgePreservingFilterImpl>(params);
+}
+
+}  // namespace epf
+}  // namespace cv

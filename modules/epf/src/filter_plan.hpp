@@ -1,0 +1,56 @@
+// The validated, resolved description of one filter call: which axes the data has, window radii and
+// weights per axis, pre-smoothing taps, border rule. Built once per call (or per size change in the
+// Algorithm) by makeFilterPlan(), which is also where every parameter is checked.
+#ifndef OPENCV_EPF_FILTER_PLAN_HPP
+#define OPENCV_EPF_FILTER_PLAN_HPP
+
+#include "precomp.hpp"
+
+namespace cv {
+namespace epf {
+namespace detail {
+
+/** One offset of a non-separable window mask (disc), in window coordinates centred at 0. */
+struct MaskTap {
+    std::vector<int> offset;
+    double weight;
+    bool onBorder;  //!< element of the window border (thesis: never smoothed when judged noise)
+};
+
+struct FilterPlan {
+    int mode = EPF_MODE_DEFAULT;
+    int depth = CV_8U;
+    int cn = 1;
+    int borderType = BORDER_REFLECT_101;
+    int windowShape = EPF_WINDOW_RECT;
+    int distanceNorm = NORM_L2;
+    double threshold = 0;
+
+    // Effective axes: the axes of the Mat with more than one element (at least one axis is kept).
+    std::vector<int> size;          //!< extent per effective axis, outermost first
+    std::vector<int> matAxis;       //!< which Mat axis each effective axis is
+    std::vector<int> windowRadius;  //!< (window size - 1) / 2 per effective axis
+    std::vector<int> impulseRadius; //!< radius of the outlier neighbourhood per axis (default mode)
+    std::vector<int> smoothRadius;  //!< radius of the Gaussian pre-smoothing per axis (0 = none)
+
+    std::vector<double> smoothTaps;               //!< 1-D Gaussian taps (2*r+1), shared by all axes
+    std::vector<std::vector<double>> windowTaps;  //!< separable window weights per axis (rect, gaussian)
+    std::vector<MaskTap> mask;                    //!< all window taps (every shape), for non-separable use
+    bool separable = true;
+
+    int dims() const { return (int)size.size(); }
+    /** Halo each stage chain needs around the output along axis a. */
+    int halo(int a) const;
+};
+
+/** Validates params against src and resolves them. Throws cv::Exception naming the bad parameter. */
+FilterPlan makeFilterPlan(const Mat& src, const EdgePreservingParams& params);
+
+/** Validates params that do not depend on the data (used by createEdgePreservingFilter). */
+void checkParams(const EdgePreservingParams& params);
+
+}  // namespace detail
+}  // namespace epf
+}  // namespace cv
+
+#endif

@@ -1,0 +1,137 @@
+// Cuts the data into slabs along its outermost axis and runs one slab function per slab on a fixed
+// set of workers (cv::parallel_for_), each with its own grow-only work buffers.
+// Slab boundaries depend only on the data shape, and every stage computes each output value with the
+// same fixed-order sum, so the result is bit-identical for any number of threads.
+#ifndef OPENCV_EPF_SLAB_DRIVER_HPP
+#define OPENCV_EPF_SLAB_DRIVER_HPP
+
+#include "block.hpp"
+#include "filter_plan.hpp"
+
+namespace cv {
+namespace epf {
+namespace detail {
+
+/** Work buffers of one worker, in the work type of the call. */
+template <typename WT>
+struct WorkBuffers {
+    Buffer<WT> raw, x, p, q, f, t;
+    size_t bytes() const { return raw.bytes() + x.bytes() + p.bytes() + q.bytes() + f.bytes() + t.bytes(); }
+};
+
+struct Workspace {
+    WorkBuffers<float> f32;
+    WorkBuffers<double> f64;
+    template <typename WT> WorkBuffers<WT>& get();
+    size_t bytes() const { return f32.bytes() + f64.bytes(); }
+};
+template <> inline WorkBuffers<float>& Workspace::get<float>() { return f32; }
+template <> inline WorkBuffers<double>& Workspace::get<double>() { return f64; }
+
+/** Where one slab sits: output rows [r0, r1) of effective axis 0, all of the other axes. */
+struct Slab {
+    int r0, r1;
+};
+
+/** Source of the border rule: maps[a][i + halo[a]] is the data index read for index i of axis a. */
+struct BorderMaps {
+    std::vector<std::vector<int>> maps;
+    std::vector<int> halo;
+    BorderMaps(const FilterPlan& plan, const std::vector<int>& haloPerAxis) : halo(haloPerAxis) {
+        for (int a = 0; a < plan.dims(); ++a) {
+            std::vector<int> m;
+            for (int i = -halo[a]; i < plan.size[a] + halo[a]; ++i)
+                m.push_back(plan.size[a] == 1 ? 0 : borderInterpolate(i, plan.size[a], plan.borderType));
+            maps.push_back(m);
+        }
+    }
+};
+
+/** Copies the slab plus its halo from src into `raw` (work type, border rule applied). */
+template <typename T, typename WT>
+void loadSlab(const Mat& src, const FilterPlan& plan, const BorderMaps& bm, const Slab& slab, Block<WT>& raw) {
+    const int n = plan.dims(), cn = plan.cn;
+    std::vector<int> idx(n, 0);
+    const int last = n - 1;
+    const size_t lastStep = src.step[plan.matAxis[last]];
+    const std::vector<int>& lastMap = bm.maps[last];
+    const int lastExt = raw.ext[last];
+    WT* out = raw.data;
+    for (;;) {
+        const uchar* row = src.data;
+        for (int a = 0; a < last; ++a) {
+            const int i = idx[a] + (a == 0 ? slab.r0 : 0);
+            row += (size_t)bm.maps[a][i] * src.step[plan.matAxis[a]];
+        }
+        const int shift0 = last == 0 ? slab.r0 : 0;
+        for (int j = 0; j < lastExt; ++j) {
+            const T* e = reinterpret_cast<const T*>(row + (size_t)lastMap[j + shift0] * lastStep);
+            for (int c = 0; c < cn; ++c) *out++ = (WT)e[c];
+        }
+        int a = last - 1;
+        while (a >= 0 && ++idx[a] == raw.ext[a]) idx[a] = 0, --a;
+        if (a < 0) break;
+    }
+}
+
+/** First element of row r (all axes but the last, row-major) of the slab's output region in dst. */
+template <typename T>
+T* dstRow(Mat& dst, const FilterPlan& plan, const Slab& slab, size_t r) {
+    const int last = plan.dims() - 1;
+    uchar* p = dst.data;
+    if (last == 0) return reinterpret_cast<T*>(p + (size_t)slab.r0 * dst.step[plan.matAxis[0]]);
+    for (int a = last - 1; a >= 0; --a) {
+        const int ext = a == 0 ? slab.r1 - slab.r0 : plan.size[a];
+        const int i = (int)(r % (size_t)ext);
+        r /= (size_t)ext;
+        p += (size_t)(i + (a == 0 ? slab.r0 : 0)) * dst.step[plan.matAxis[a]];
+    }
+    return reinterpret_cast<T*>(p);
+}
+
+/** Distance in T between consecutive elements of a dst row. */
+template <typename T>
+ptrdiff_t dstElementStep(const Mat& dst, const FilterPlan& plan) {
+    return (ptrdiff_t)(dst.step[plan.matAxis[plan.dims() - 1]] / sizeof(T));
+}
+
+/** Rows per slab: enough elements per slab that the halo recomputation stays small, few enough that
+    the work buffers stay small (they are what the memory budget is spent on). Shape-only. */
+inline int slabRows(const FilterPlan& plan) {
+    size_t slice = 1;
+    for (int a = 1; a < plan.dims(); ++a) slice *= (size_t)plan.size[a];
+    const size_t target = 20000;
+    const int rows = (int)std::max<size_t>(32, (target + slice - 1) / slice);
+    return std::min(rows, plan.size[0]);
+}
+
+/** Runs slabFn(slab, workspace) over all slabs with the workers' own workspaces. */
+template <typename SlabFn>
+void runSlabs(const FilterPlan& plan, std::vector<Workspace>& pool, SlabFn&& slabFn) {
+    const int rows = slabRows(plan);
+    const int nSlabs = (plan.size[0] + rows - 1) / rows;
+    const int nWorkers = std::max(1, std::min(getNumThreads(), nSlabs));
+    if ((int)pool.size() < nWorkers) pool.resize(nWorkers);
+    auto work = [&](const Range& range) {
+        for (int w = range.start; w < range.end; ++w) {
+            const int s0 = (int)((int64)nSlabs * w / nWorkers), s1 = (int)((int64)nSlabs * (w + 1) / nWorkers);
+            for (int s = s0; s < s1; ++s) slabFn(Slab{s * rows, std::min(plan.size[0], (s + 1) * rows)}, pool[w]);
+        }
+    };
+    if (nWorkers == 1) work(Range(0, 1));
+    else parallel_for_(Range(0, nWorkers), work, nWorkers);
+}
+
+/** Block shape of the slab's output region grown by `margin` per axis. */
+inline std::vector<int> slabShape(const FilterPlan& plan, const Slab& slab, const std::vector<int>& margin) {
+    std::vector<int> ext(plan.size);
+    ext[0] = slab.r1 - slab.r0;
+    for (int a = 0; a < plan.dims(); ++a) ext[a] += 2 * margin[a];
+    return ext;
+}
+
+}  // namespace detail
+}  // namespace epf
+}  // namespace cv
+
+#endif
