@@ -8,7 +8,8 @@ namespace {
 
 void checkFinite(const Mat& src) {
     if (src.depth() != CV_32F && src.depth() != CV_64F) return;
-    Mat flat = src.isContinuous() ? src.reshape(1, 1) : src;
+    const Mat dense = src.isContinuous() ? src : src.clone();
+    const Mat flat(1, (int)(dense.total() * dense.channels()), dense.depth(), dense.data);
     if (!checkRange(flat, true))
         CV_Error(Error::StsBadArg, "src contains NaN or Inf: the filter needs finite values "
                                    "(replace them first, e.g. with cv::patchNaNs)");

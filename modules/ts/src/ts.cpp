@@ -32,20 +32,24 @@ std::string findDataFile(const std::string& relative_path, bool required) {
     return std::string();
 }
 
+namespace {
+/** All values of any array (n-D, multi-channel, ROI) as one continuous 1 x N row of doubles. */
+cv::Mat asDoubleRow(const cv::Mat& m) {
+    cv::Mat d;
+    m.convertTo(d, CV_64F);  // convertTo output is continuous
+    return cv::Mat(1, (int)(d.total() * d.channels()), CV_64F, d.data).clone();
+}
+}  // namespace
+
 double norm(cv::InputArray src1, cv::InputArray src2, int normType) {
     cv::Mat a = src1.getMat(), b = src2.getMat();
     CV_Assert(a.dims == b.dims && a.channels() == b.channels() && a.total() == b.total());
     for (int i = 0; i < a.dims; ++i) CV_Assert(a.size[i] == b.size[i]);
-    cv::Mat ad, bd;
-    a.convertTo(ad, CV_64F);
-    b.convertTo(bd, CV_64F);
-    return cv::norm(ad.reshape(1, 1), bd.reshape(1, 1), normType);
+    return cv::norm(asDoubleRow(a), asDoubleRow(b), normType);
 }
 
 double norm(cv::InputArray src, int normType) {
-    cv::Mat ad;
-    src.getMat().convertTo(ad, CV_64F);
-    return cv::norm(ad.reshape(1, 1), normType);
+    return cv::norm(asDoubleRow(src.getMat()), normType);
 }
 
 void parseCustomOptions(int argc, char** argv) {

@@ -1,0 +1,314 @@
+// Plain, obviously-correct reference implementations of both filter modes, written straight from the
+// equations (thesis Eq. 2.4-2.10; README "How the default mode works") with multi-index loops, double
+// precision and no optimisation. The optimised library is checked against these.
+//
+// Both work on the data extended by the border rule ("padded"), then run every stage on the
+// extended data, exactly as the filter is specified.
+#ifndef OPENCV_EPF_TEST_REFERENCE_HPP
+#define OPENCV_EPF_TEST_REFERENCE_HPP
+
+#include "test_precomp.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+namespace opencv_test {
+namespace epf_reference {
+
+/** Values on the index box [lo, hi) per axis (coordinates of the original data), cn values each. */
+struct Field {
+    std::vector<int> lo, hi;
+    int cn = 1;
+    std::vector<double> v;
+
+    Field(const std::vector<int>& lo_, const std::vector<int>& hi_, int cn_) : lo(lo_), hi(hi_), cn(cn_) {
+        size_t n = 1;
+        for (size_t a = 0; a < lo.size(); ++a) n *= (size_t)(hi[a] - lo[a]);
+        v.assign(n * cn, 0.0);
+    }
+    size_t index(const std::vector<int>& p) const {
+        size_t k = 0;
+        for (size_t a = 0; a < lo.size(); ++a) {
+            CV_Assert(p[a] >= lo[a] && p[a] < hi[a]);
+            k = k * (size_t)(hi[a] - lo[a]) + (size_t)(p[a] - lo[a]);
+        }
+        return k * cn;
+    }
+    double* at(const std::vector<int>& p) { return &v[index(p)]; }
+    const double* at(const std::vector<int>& p) const { return &v[index(p)]; }
+};
+
+/** Calls f(p) for every p in the box [lo, hi). */
+inline void forBox(const std::vector<int>& lo, const std::vector<int>& hi, const std::function<void(const std::vector<int>&)>& f) {
+    std::vector<int> p(lo);
+    for (;;) {
+        f(p);
+        int a = (int)p.size() - 1;
+        while (a >= 0 && ++p[a] == hi[a]) p[a] = lo[a], --a;
+        if (a < 0) return;
+    }
+}
+
+inline std::vector<int> add(const std::vector<int>& a, const std::vector<int>& b, int k = 1) {
+    std::vector<int> r(a);
+    for (size_t i = 0; i < a.size(); ++i) r[i] += k * b[i];
+    return r;
+}
+
+struct Setup {
+    std::vector<int> matAxis, size;  // axes of the Mat with more than one element
+    std::vector<int> wr;             // window radius per such axis
+    int cn;
+    cv::epf::EdgePreservingParams p;
+
+    Setup(const Mat& src, const cv::epf::EdgePreservingParams& params) : cn(src.channels()), p(params) {
+        for (int k = 0; k < src.dims; ++k)
+            if (src.size[k] > 1) matAxis.push_back(k), size.push_back(src.size[k]);
+        if (size.empty()) matAxis.push_back(src.dims - 1), size.push_back(1);
+        std::vector<int> ws;
+        if (params.windowSize.size() == 1) ws.assign(size.size(), params.windowSize[0]);
+        else if (params.windowSize.size() == size.size()) ws = params.windowSize;
+        else for (int k : matAxis) ws.push_back(params.windowSize[k]);
+        for (int w : ws) wr.push_back(w / 2);
+    }
+    int dims() const { return (int)size.size(); }
+    std::vector<int> zeros() const { return std::vector<int>(dims(), 0); }
+};
+
+/** The source extended by the border rule to [-halo, size + halo). */
+inline Field padded(const Mat& src, const Setup& s, int halo) {
+    const int n = s.dims();
+    std::vector<int> lo(n, -halo), hi(s.size);
+    for (int a = 0; a < n; ++a) hi[a] += halo;
+    Field f(lo, hi, s.cn);
+    Mat d;
+    src.convertTo(d, CV_64F);
+    forBox(lo, hi, [&](const std::vector<int>& p) {
+        std::vector<int> idx(src.dims, 0);
+        for (int a = 0; a < n; ++a)
+            idx[s.matAxis[a]] = s.size[a] == 1 ? 0 : cv::borderInterpolate(p[a], s.size[a], s.p.borderType);
+        const double* e = d.ptr<double>(idx.data());
+        std::copy(e, e + s.cn, f.at(p));
+    });
+    return f;
+}
+
+/** Window mask: offset, weight, on-border flag. */
+struct MaskEntry {
+    std::vector<int> o;
+    double w;
+    bool border;
+};
+
+inline std::vector<MaskEntry> windowMask(const Setup& s) {
+    const int n = s.dims();
+    auto inside = [&](const std::vector<int>& o) {
+        for (int a = 0; a < n; ++a)
+            if (std::abs(o[a]) > s.wr[a]) return false;
+        if (s.p.windowShape != cv::epf::EPF_WINDOW_DISC) return true;
+        double q = 0;
+        for (int a = 0; a < n; ++a) q += std::pow(o[a] / (s.wr[a] + 0.5), 2);
+        return q <= 1.0;
+    };
+    std::vector<MaskEntry> mask;
+    std::vector<int> lo(n), hi(n);
+    for (int a = 0; a < n; ++a) lo[a] = -s.wr[a], hi[a] = s.wr[a] + 1;
+    forBox(lo, hi, [&](const std::vector<int>& o) {
+        if (!inside(o)) return;
+        double w = 1;
+        if (s.p.windowShape == cv::epf::EPF_WINDOW_GAUSSIAN)
+            for (int a = 0; a < n; ++a) {
+                if (s.wr[a] == 0) continue;
+                const double sigma = (2 * s.wr[a] + 1) / 4.0;
+                double norm = 0;
+                for (int k = -s.wr[a]; k <= s.wr[a]; ++k) norm += std::exp(-0.5 * k * k / (sigma * sigma));
+                w *= std::exp(-0.5 * o[a] * o[a] / (sigma * sigma)) / norm;
+            }
+        bool border = false;
+        for (int a = 0; a < n; ++a) {
+            if (s.wr[a] == 0) continue;
+            std::vector<int> up(o), down(o);
+            up[a] += 1, down[a] -= 1;
+            border = border || !inside(up) || !inside(down);
+        }
+        mask.push_back({o, w, border});
+    });
+    return mask;
+}
+
+/** Gaussian pre-smoothing (separable, full kernel) of f onto the box shrunk by the kernel radius. */
+inline Field smooth(const Field& f, const Setup& s) {
+    const int k = s.p.smoothingKernel, r = k / 2;
+    std::vector<double> g(k, 1.0);
+    if (k > 1) {
+        double sum = 0;
+        for (int i = 0; i < k; ++i) sum += g[i] = std::exp(-0.5 * (i - r) * (i - r) / (s.p.smoothingSigma * s.p.smoothingSigma));
+        for (double& x : g) x /= sum;
+    }
+    Field cur = f;
+    for (int a = 0; a < s.dims(); ++a) {
+        std::vector<int> lo(cur.lo), hi(cur.hi);
+        lo[a] += r, hi[a] -= r;
+        Field next(lo, hi, s.cn);
+        forBox(lo, hi, [&](const std::vector<int>& p) {
+            for (int t = -r; t <= r; ++t) {
+                std::vector<int> q(p);
+                q[a] += t;
+                for (int c = 0; c < s.cn; ++c) next.at(p)[c] += g[t + r] * cur.at(q)[c];
+            }
+        });
+        cur = next;
+    }
+    return cur;
+}
+
+inline double dist(const double* a, const double* b, int cn, int norm) {
+    double d = 0;
+    for (int c = 0; c < cn; ++c) {
+        const double x = std::abs(a[c] - b[c]);
+        if (norm == NORM_L2) d += x * x;
+        else if (norm == NORM_L1) d += x;
+        else d = std::max(d, x);
+    }
+    return norm == NORM_L2 ? std::sqrt(d) : d;
+}
+
+inline Mat toMat(const Field& out, const Mat& like, const Setup& s) {
+    Mat d(like.dims, like.size.p, CV_MAKETYPE(CV_64F, s.cn));
+    forBox(s.zeros(), s.size, [&](const std::vector<int>& p) {
+        std::vector<int> idx(like.dims, 0);
+        for (int a = 0; a < s.dims(); ++a) idx[s.matAxis[a]] = p[a];
+        std::copy(out.at(p), out.at(p) + s.cn, d.ptr<double>(idx.data()));
+    });
+    Mat res;
+    d.convertTo(res, like.type());
+    return res;
+}
+
+/** Thesis mode, scatter form: every window distributes its mean to the noise pixels it contains. */
+inline Mat thesis(const Mat& src, const cv::epf::EdgePreservingParams& params) {
+    const Setup s(src, params);
+    const int n = s.dims(), cn = s.cn, sr = params.smoothingKernel / 2;
+    int maxWr = 0;
+    for (int r : s.wr) maxWr = std::max(maxWr, r);
+    const int halo = sr + 2 * maxWr;
+    const Field raw = padded(src, s, halo);
+    const Field psi = smooth(raw, s);  // box [-2 maxWr, size + 2 maxWr)
+    const std::vector<MaskEntry> mask = windowMask(s);
+    double wsum = 0;
+    for (const MaskEntry& m : mask) wsum += m.w;
+    const double tau = params.threshold;
+
+    Field theta(s.zeros(), s.size, cn), omega(s.zeros(), s.size, 1);
+    forBox(s.zeros(), s.size, [&](const std::vector<int>& p) {
+        std::copy(raw.at(p), raw.at(p) + cn, theta.at(p));
+        *omega.at(p) = 1.0;
+    });
+    std::vector<int> lo(n), hi(n);
+    for (int a = 0; a < n; ++a) lo[a] = -s.wr[a], hi[a] = s.size[a] + s.wr[a];
+    forBox(lo, hi, [&](const std::vector<int>& c) {
+        std::vector<double> m(cn, 0.0);
+        for (const MaskEntry& e : mask)
+            for (int k = 0; k < cn; ++k) m[k] += e.w * psi.at(add(c, e.o))[k] / wsum;
+        double dm = 0;
+        for (const MaskEntry& e : mask) dm += e.w * dist(psi.at(add(c, e.o)), m.data(), cn, params.distanceNorm) / wsum;
+        if (dm > tau) return;  // colour edge
+        for (const MaskEntry& e : mask) {
+            if (e.border) continue;
+            const std::vector<int> q = add(c, e.o);
+            bool inside = true;
+            for (int a = 0; a < n; ++a) inside = inside && q[a] >= 0 && q[a] < s.size[a];
+            if (!inside) continue;
+            const double delta = dist(psi.at(q), m.data(), cn, params.distanceNorm);
+            if (!(delta > tau)) continue;  // neither
+            const double w = e.w * (tau - delta) * (tau - delta);
+            for (int k = 0; k < cn; ++k) theta.at(q)[k] += w * m[k];
+            *omega.at(q) += w;
+        }
+    });
+    Field out(s.zeros(), s.size, cn);
+    forBox(s.zeros(), s.size, [&](const std::vector<int>& p) {
+        for (int k = 0; k < cn; ++k) out.at(p)[k] = theta.at(p)[k] / *omega.at(p);
+    });
+    return toMat(out, src, s);
+}
+
+/** Default mode, straight from its definition. */
+inline Mat defaultMode(const Mat& src, const cv::epf::EdgePreservingParams& params) {
+    const Setup s(src, params);
+    const int n = s.dims(), cn = s.cn, sr = params.smoothingKernel / 2;
+    int maxWr = 0;
+    for (int r : s.wr) maxWr = std::max(maxWr, r);
+    const int ir = n == 1 ? 3 : 1;
+    const double tau = params.threshold;
+    const int halo = ir + sr + 2 * maxWr;
+    const Field raw = padded(src, s, halo);
+
+    // 1. impulses: compare with the 2nd largest / 2nd smallest neighbour of the same channel
+    std::vector<int> lo(raw.lo), hi(raw.hi);
+    for (int a = 0; a < n; ++a) lo[a] += ir, hi[a] -= ir;
+    Field x(lo, hi, cn);
+    std::vector<int> rlo(n), rhi(n);
+    for (int a = 0; a < n; ++a) {
+        const int r = std::min(ir, std::max(0, s.size[a] - 1));
+        rlo[a] = -r, rhi[a] = r + 1;
+    }
+    forBox(lo, hi, [&](const std::vector<int>& p) {
+        for (int c = 0; c < cn; ++c) {
+            std::vector<double> nb;
+            forBox(rlo, rhi, [&](const std::vector<int>& o) {
+                if (std::any_of(o.begin(), o.end(), [](int v) { return v != 0; })) nb.push_back(raw.at(add(p, o))[c]);
+            });
+            const double v = raw.at(p)[c];
+            double out = v;
+            if (tau > 0 && !nb.empty()) {
+                std::sort(nb.begin(), nb.end());
+                const size_t k = nb.size();
+                const double hi2 = nb[k >= 2 ? k - 2 : 0], lo2 = nb[k >= 2 ? 1 : 0];
+                if (v - hi2 > tau || lo2 - v > tau) out = k % 2 ? nb[k / 2] : (nb[k / 2 - 1] + nb[k / 2]) / 2;
+            }
+            x.at(p)[c] = out;
+        }
+    });
+    // 2. pre-smoothing
+    const Field psi = smooth(x, s);
+    // 3. window statistics for every window centre that covers an output element
+    const std::vector<MaskEntry> mask = windowMask(s);
+    double wsum = 0;
+    for (const MaskEntry& m : mask) wsum += m.w;
+    std::vector<int> clo(n), chi(n);
+    for (int a = 0; a < n; ++a) clo[a] = -s.wr[a], chi[a] = s.size[a] + s.wr[a];
+    Field mean(clo, chi, cn), aw(clo, chi, 2);  // aw = (a, w)
+    forBox(clo, chi, [&](const std::vector<int>& c) {
+        double* m = mean.at(c);
+        for (const MaskEntry& e : mask)
+            for (int k = 0; k < cn; ++k) m[k] += e.w * psi.at(add(c, e.o))[k] / wsum;
+        double var = 0;
+        for (const MaskEntry& e : mask)
+            for (int k = 0; k < cn; ++k) var += e.w * std::pow(psi.at(add(c, e.o))[k] - m[k], 2) / wsum;
+        const double den = var + tau * tau;
+        const double a = den > 0 ? var / den : 1.0;
+        aw.at(c)[0] = a;
+        aw.at(c)[1] = 1.0 - a;
+    });
+    // 4. every element gathers the windows covering it
+    Field out(s.zeros(), s.size, cn);
+    forBox(s.zeros(), s.size, [&](const std::vector<int>& q) {
+        std::vector<double> num(cn, 0.0);
+        double W = 0;
+        for (const MaskEntry& e : mask) {
+            const std::vector<int> c = add(q, e.o, -1);
+            const double a = aw.at(c)[0], w = e.w * aw.at(c)[1];
+            for (int k = 0; k < cn; ++k) num[k] += w * (a * x.at(q)[k] + (1 - a) * mean.at(c)[k]);
+            W += w;
+        }
+        for (int k = 0; k < cn; ++k) out.at(q)[k] = W > 0 ? num[k] / W : x.at(q)[k];
+    });
+    return toMat(out, src, s);
+}
+
+}  // namespace epf_reference
+}  // namespace opencv_test
+
+#endif

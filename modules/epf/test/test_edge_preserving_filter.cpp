@@ -1,0 +1,322 @@
+// Accuracy tests of cv::epf::edgePreservingFilter: the optimised kernels against the plain reference
+// (epf_reference.hpp) for every depth, channel count and dimensionality; thesis Fig. 2.6 cases; thread
+// reproducibility; in-place, ROI and 1-D layouts; every bad-input case.
+#include "test_precomp.hpp"
+#include "epf_reference.hpp"
+
+namespace opencv_test {
+namespace {
+
+using cv::epf::EdgePreservingParams;
+
+/** Piecewise-constant regions + Gaussian noise + impulses (fraction of values): edges, noise, outliers. */
+Mat structuredRandom(const std::vector<int>& size, int type, uint64 seed, double impulses = 0.03) {
+    RNG rng(seed);
+    const int depth = CV_MAT_DEPTH(type), cn = CV_MAT_CN(type);
+    double lo = 0, hi = 255;
+    if (depth == CV_16U) hi = 4000;
+    if (depth == CV_16S) lo = -2000, hi = 2000;
+    if (depth == CV_32F || depth == CV_64F) lo = -1, hi = 1;
+    const double sigma = (hi - lo) * 0.02;
+    Mat d((int)size.size(), size.data(), CV_MAKETYPE(CV_64F, cn));
+    std::vector<double> levels(cn * 2);
+    for (double& l : levels) l = rng.uniform(lo + 0.2 * (hi - lo), hi - 0.2 * (hi - lo));
+    const int split = size.back() / 2;
+    std::vector<int> idx(size.size(), 0);
+    const size_t n = d.total();
+    for (size_t k = 0; k < n; ++k) {
+        size_t r = k;
+        for (int a = (int)size.size() - 1; a >= 0; --a) idx[a] = (int)(r % size[a]), r /= size[a];
+        double* e = d.ptr<double>(idx.data());
+        const int region = idx.back() < split ? 0 : 1;
+        for (int c = 0; c < cn; ++c) {
+            e[c] = levels[region * cn + c] + rng.gaussian(sigma);
+            if (rng.uniform(0.0, 1.0) < impulses) e[c] = rng.uniform(0, 2) ? hi : lo;
+        }
+    }
+    Mat out;
+    d.convertTo(out, type);
+    return out;
+}
+
+double impulsesFor(int mode) {
+    return mode == cv::epf::EPF_MODE_THESIS ? 0.01 : 0.03;
+}
+
+double tolerance(int depth) {
+    return depth == CV_32F || depth == CV_64F ? 1e-4 : 1.0;  // integer outputs: one rounding step
+}
+
+/** The thesis mode's data get fewer impulses (impulsesFor): with many, its mean distance exceeds tau
+    in most windows and it would (correctly) leave the data alone, which tests nothing. */
+EdgePreservingParams params(int mode, int d, double tau) {
+    EdgePreservingParams p;
+    p.mode = mode;
+    p.windowSize = {d};
+    p.threshold = tau;
+    p.smoothingKernel = 5;
+    p.smoothingSigma = 0.8;  // wider than the thesis 0.3, so the smoothing taps really matter here
+    return p;
+}
+
+double tauFor(int depth) {
+    if (depth == CV_16U) return 300;
+    if (depth == CV_16S) return 300;
+    if (depth == CV_32F || depth == CV_64F) return 0.16;
+    return 20;
+}
+
+/** expectChange: the data must be altered (guards against comparing two identities). Off only for a
+    few thesis-mode cases where one impulse in a short window legitimately makes every window an "edge". */
+void expectMatchesReference(const Mat& src, const EdgePreservingParams& p, bool expectChange = true) {
+    Mat ours;
+    cv::epf::edgePreservingFilter(src, ours, p);
+    ASSERT_EQ(ours.type(), src.type());
+    ASSERT_EQ(ours.size, src.size);
+    const Mat ref = p.mode == cv::epf::EPF_MODE_THESIS ? epf_reference::thesis(src, p) : epf_reference::defaultMode(src, p);
+    EXPECT_MAT_NEAR(ours, ref, tolerance(src.depth())) << "type " << typeToString(src.type()) << " dims " << src.dims
+                                                         << " mode " << p.mode << " shape " << p.windowShape;
+    if (expectChange) EXPECT_GT(cvtest::norm(ours, src, NORM_INF), 0.0) << "filter left the data unchanged";
+}
+
+typedef testing::TestWithParam<tuple<int, int, int>> Epf_Reference;  // mode, depth, cn
+
+TEST_P(Epf_Reference, image_2d) {
+    const int mode = get<0>(GetParam()), depth = get<1>(GetParam()), cn = get<2>(GetParam());
+    const Mat src = structuredRandom({23, 31}, CV_MAKETYPE(depth, cn), 1000 + depth * 10 + cn, impulsesFor(mode));
+    expectMatchesReference(src, params(mode, 5, tauFor(depth)));
+}
+
+TEST_P(Epf_Reference, signal_1d) {
+    const int mode = get<0>(GetParam()), depth = get<1>(GetParam()), cn = get<2>(GetParam());
+    const Mat src = structuredRandom({1, 157}, CV_MAKETYPE(depth, cn), 2000 + depth * 10 + cn, impulsesFor(mode));
+    const bool change = mode == cv::epf::EPF_MODE_DEFAULT;
+    expectMatchesReference(src, params(mode, 7, tauFor(depth)), change);
+    expectMatchesReference(src.reshape(cn, 157), params(mode, 7, tauFor(depth)), change);  // n x 1 layout
+}
+
+TEST_P(Epf_Reference, volume_3d) {
+    const int mode = get<0>(GetParam()), depth = get<1>(GetParam()), cn = get<2>(GetParam());
+    const Mat src = structuredRandom({7, 9, 11}, CV_MAKETYPE(depth, cn), 3000 + depth * 10 + cn, impulsesFor(mode));
+    // the thesis mode never smooths window borders: a 3x3x3 window could only touch its centre
+    expectMatchesReference(src, params(mode, mode == cv::epf::EPF_MODE_THESIS ? 5 : 3, tauFor(depth)));
+}
+
+INSTANTIATE_TEST_CASE_P(All, Epf_Reference,
+                        Combine(Values((int)cv::epf::EPF_MODE_DEFAULT, (int)cv::epf::EPF_MODE_THESIS),
+                                Values(CV_8U, CV_16U, CV_16S, CV_32F, CV_64F), Values(1, 3, 4)));
+
+TEST(Epf_Reference, four_dims_two_channels) {
+    for (int mode : {0, 1})
+        expectMatchesReference(structuredRandom({5, 5, 6, 7}, CV_8UC2, 77, impulsesFor(mode)), params(mode, mode ? 5 : 3, 20));
+}
+
+TEST(Epf_Reference, many_channels_up_to_cn_max) {
+    for (int cn : {2, 7, CV_CN_MAX}) {
+        for (int mode : {0, 1})
+            expectMatchesReference(structuredRandom({6, 9}, CV_MAKETYPE(CV_32F, cn), 88 + cn, impulsesFor(mode)),
+                                   params(mode, mode ? 5 : 3, 0.16 * std::sqrt((double)cn)), mode == 0);
+    }
+}
+
+TEST(Epf_Reference, window_shapes_norms_borders) {
+    const Mat src = structuredRandom({19, 24}, CV_8UC3, 99);
+    for (int shape : {cv::epf::EPF_WINDOW_RECT, cv::epf::EPF_WINDOW_DISC, cv::epf::EPF_WINDOW_GAUSSIAN})
+        for (int border : {BORDER_REFLECT_101, BORDER_REFLECT, BORDER_REPLICATE, BORDER_WRAP}) {
+            EdgePreservingParams p = params(cv::epf::EPF_MODE_DEFAULT, 7, 20);
+            p.windowShape = shape;
+            p.borderType = border;
+            expectMatchesReference(src, p);
+            p.mode = cv::epf::EPF_MODE_THESIS;
+            for (int norm : {NORM_L2, NORM_L1, NORM_INF}) {
+                p.distanceNorm = norm;
+                expectMatchesReference(src, p);
+            }
+        }
+}
+
+TEST(Epf_Reference, anisotropic_window_and_thesis_smoothing) {
+    const Mat src = structuredRandom({21, 26}, CV_8UC3, 5);
+    for (int mode : {0, 1}) {
+        EdgePreservingParams p = params(mode, 1, 20);
+        p.windowSize = {3, 7};
+        p.smoothingSigma = 0.3;  // thesis heuristic: outer taps are dropped by the optimised code
+        expectMatchesReference(src, p);
+    }
+}
+
+TEST(Epf_Reference, large_image_many_slabs) {
+    // taller than several slabs, so slab seams are inside the compared area
+    const Mat src = structuredRandom({150, 40}, CV_8UC3, 6);
+    for (int mode : {0, 1}) expectMatchesReference(src, params(mode, 9, 20));
+}
+
+// Thesis Fig. 2.6: 100 samples with low noise, an outlier at 10 and a colour edge at 50.
+Mat fig26Signal(uint64 seed) {
+    RNG rng(seed);
+    Mat s(1, 100, CV_32F);
+    for (int i = 0; i < 100; ++i) s.at<float>(i) = (i < 50 ? 50.f : 150.f) + (float)rng.gaussian(1.0);
+    s.at<float>(10) += 60.f;
+    return s;
+}
+
+TEST(Epf_Fig26, outlier_removed_and_edge_kept) {
+    const Mat s = fig26Signal(26);
+    for (int mode : {0, 1}) {
+        EdgePreservingParams p;
+        p.mode = mode;
+        p.windowSize = {9};
+        p.threshold = 20;
+        Mat out;
+        cv::epf::edgePreservingFilter(s, out, p);
+        SCOPED_TRACE(mode);
+        // The thesis mode moves the outlier to the window mean, which the outlier itself pollutes by
+        // 60 / 9 (the weakness the default mode fixes); the default mode removes it.
+        const float outlierTolerance = mode == cv::epf::EPF_MODE_THESIS ? 60.f / 9 + 3 : 3.f;
+        EXPECT_NEAR(out.at<float>(10), 50.f, outlierTolerance) << "outlier at 10 not removed";
+        EXPECT_LT(out.at<float>(10), 50.f + outlierTolerance);
+        // The edge stays a step: the two samples at the step keep most of their contrast, the rest of
+        // the neighbourhood is as flat as the clean signal.
+        const float stepTolerance = mode == cv::epf::EPF_MODE_THESIS ? 4.f : 10.f;
+        for (int i = 47; i < 53; ++i)
+            EXPECT_NEAR(out.at<float>(i), i < 50 ? 50.f : 150.f, stepTolerance) << "sample " << i;
+        for (int i = 30; i < 70; ++i)
+            if (i < 47 || i >= 53) EXPECT_NEAR(out.at<float>(i), i < 50 ? 50.f : 150.f, 3.f) << "sample " << i;
+    }
+}
+
+TEST(Epf_Fig26, default_mode_reduces_noise_but_threshold_zero_keeps_signal) {
+    const Mat s = fig26Signal(7);
+    Mat clean(1, 100, CV_32F);
+    for (int i = 0; i < 100; ++i) clean.at<float>(i) = i < 50 ? 50.f : 150.f;
+    Mat out, out0;
+    cv::epf::edgePreservingFilter(s, out, 9, 20);
+    EXPECT_LT(cvtest::norm(out, clean, NORM_L2), 0.5 * cvtest::norm(s, clean, NORM_L2));
+    cv::epf::edgePreservingFilter(s, out0, 9, 0);
+    EXPECT_LE(cvtest::norm(out0, s, NORM_INF), 1e-4) << "tau = 0: every difference is an edge";
+}
+
+TEST(Epf_Threads, bit_identical_for_any_thread_count) {
+    const Mat src = structuredRandom({480, 640}, CV_8UC3, 11);
+    const int saved = getNumThreads();
+    for (int mode : {0, 1}) {
+        EdgePreservingParams p = params(mode, 9, 20);
+        Mat ref;
+        setNumThreads(1);
+        cv::epf::edgePreservingFilter(src, ref, p);
+        for (int threads : {2, 3, 8}) {
+            setNumThreads(threads);
+            Mat out;
+            cv::epf::edgePreservingFilter(src, out, p);
+            EXPECT_EQ(0.0, cvtest::norm(out, ref, NORM_INF)) << threads << " threads, mode " << mode;
+        }
+    }
+    setNumThreads(saved);
+}
+
+TEST(Epf_Layout, in_place_roi_vector_and_algorithm) {
+    const Mat big = structuredRandom({60, 80}, CV_8UC3, 12);
+    const Rect roi(7, 5, 50, 40);
+    Mat expected;
+    cv::epf::edgePreservingFilter(big(roi).clone(), expected, 9, 20);
+
+    Mat out;
+    cv::epf::edgePreservingFilter(big(roi), out, 9, 20);  // non-continuous input
+    EXPECT_EQ(0.0, cvtest::norm(out, expected, NORM_INF));
+
+    Mat work = big.clone();
+    Mat view = work(roi);
+    cv::epf::edgePreservingFilter(view, view, 9, 20);  // in place on a ROI
+    EXPECT_EQ(0.0, cvtest::norm(work(roi), expected, NORM_INF));
+    EXPECT_EQ(0.0, cvtest::norm(work(Rect(0, 0, 80, 5)), big(Rect(0, 0, 80, 5)), NORM_INF)) << "outside ROI touched";
+
+    Ptr<cv::epf::EdgePreservingFilter> f = cv::epf::createEdgePreservingFilter();
+    for (int k = 0; k < 3; ++k) {  // reuse buffers across calls and sizes
+        f->apply(big(roi), out);
+        EXPECT_EQ(0.0, cvtest::norm(out, expected, NORM_INF));
+        Mat other;
+        f->apply(big, other);
+        EXPECT_EQ(other.size(), big.size());
+    }
+    EXPECT_GT(f->bufferBytes(), 0u);
+
+    std::vector<float> v(200), w;
+    for (int i = 0; i < 200; ++i) v[i] = (i < 100 ? 10.f : 90.f) + (i == 37 ? 70.f : 0.f);
+    cv::epf::edgePreservingFilter1D(v, w, 9, 20);
+    ASSERT_EQ(w.size(), v.size());
+    EXPECT_NEAR(w[37], 10.f, 1e-3);
+    EXPECT_NEAR(w[150], 90.f, 1e-3);
+    std::vector<double> vd(v.begin(), v.end()), wd;
+    cv::epf::edgePreservingFilter1D(vd, wd, 9, 20);
+    ASSERT_EQ(wd.size(), vd.size());
+    EXPECT_NEAR(wd[37], 10.0, 1e-6);
+}
+
+/** Expects a cv::Exception whose message names `what`. */
+template <typename F>
+void expectErrorNaming(F&& f, const std::string& what) {
+    try {
+        f();
+        ADD_FAILURE() << "no exception; expected one naming '" << what << "'";
+    } catch (const cv::Exception& e) {
+        EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+}
+
+TEST(Epf_BadInput, every_case_names_the_parameter) {
+    const Mat img = structuredRandom({20, 20}, CV_8UC3, 1);
+    Mat out;
+    auto withParams = [&](const Mat& src, std::function<void(EdgePreservingParams&)> edit) {
+        return [&src, edit, &out]() {
+            EdgePreservingParams p;
+            edit(p);
+            cv::epf::edgePreservingFilter(src, out, p);
+        };
+    };
+    expectErrorNaming([&] { cv::epf::edgePreservingFilter(Mat(), out, 9, 20); }, "src is empty");
+    expectErrorNaming([&] { cv::epf::edgePreservingFilter(Mat(10, 10, CV_8SC1, Scalar(1)), out, 3, 20); }, "src depth");
+    expectErrorNaming([&] { cv::epf::edgePreservingFilter(Mat(10, 10, CV_32SC1, Scalar(1)), out, 3, 20); }, "src depth");
+    expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 0, 20); }, "windowSize");
+    expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, -3, 20); }, "windowSize");
+    expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 4, 20); }, "must be odd");
+    expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 21, 20); }, "exceeds the data size");
+    expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 9, -1); }, "threshold");
+    expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 9, std::nan("")); }, "threshold");
+    expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 9, INFINITY); }, "threshold");
+    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.windowSize = {}; }), "windowSize is empty");
+    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.windowSize = {3, 3, 3, 3}; }), "windowSize has 4");
+    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.mode = 7; }), "mode=7");
+    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.borderType = BORDER_CONSTANT; }), "borderType");
+    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.windowShape = 9; }), "windowShape");
+    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.distanceNorm = NORM_HAMMING; }), "distanceNorm");
+    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.distanceNorm = NORM_L1; }), "distanceNorm");
+    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.smoothingKernel = 4; }), "smoothingKernel");
+    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.smoothingKernel = 0; }), "smoothingKernel");
+    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.smoothingSigma = 0; }), "smoothingSigma");
+    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.smoothingSigma = std::nan(""); }), "smoothingSigma");
+
+    for (float bad : {std::nanf(""), INFINITY, -INFINITY}) {
+        Mat f(8, 8, CV_32FC1, Scalar(1));
+        f.at<float>(3, 4) = bad;
+        expectErrorNaming([&] { cv::epf::edgePreservingFilter(f, out, 3, 0.5); }, "src contains NaN or Inf");
+        Mat d;
+        f.convertTo(d, CV_64F);
+        expectErrorNaming([&] { cv::epf::edgePreservingFilter(d, out, 3, 0.5); }, "src contains NaN or Inf");
+    }
+    expectErrorNaming([&] { cv::epf::edgePreservingFilter1D(img, out, 3, 20); }, "1-D signal");
+    expectErrorNaming(
+        [&] {
+            EdgePreservingParams p;
+            p.threshold = -2;
+            cv::epf::createEdgePreservingFilter(p);
+        },
+        "threshold");
+
+    // a failed call leaves the output untouched
+    Mat keep(5, 5, CV_8UC1, Scalar(42));
+    EXPECT_THROW(cv::epf::edgePreservingFilter(img, keep, 4, 20), cv::Exception);
+    EXPECT_EQ(0.0, cvtest::norm(keep, Mat(5, 5, CV_8UC1, Scalar(42)), NORM_INF));
+}
+
+}  // namespace
+}  // namespace opencv_test

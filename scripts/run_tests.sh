@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Second set-up command of the README: installs the dependencies, builds everything once (ccache) and
+# runs the whole test suite (accuracy tests, perf smoke runs, bench/sample smoke runs, install test).
+#   BUILD_DIR (default build/)   JOBS (default nproc)
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+BUILD_DIR="${BUILD_DIR:-$ROOT/build}"
+JOBS="${JOBS:-$(nproc)}"
+"$ROOT/scripts/install_deps.sh"
+export CCACHE_DIR="${CCACHE_DIR:-$HOME/.ccache}"
+cmake -S "$ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release
+cmake --build "$BUILD_DIR" -j "$JOBS"
+ctest --test-dir "$BUILD_DIR" -j "$JOBS" --output-on-failure --timeout 600

@@ -1,0 +1,7 @@
+# Cross-module and packaging tests.
+# install_package: installs this build into a scratch prefix, then configures and builds a tiny
+# external project (install_consumer/) against it with find_package(RoboVision) and runs it.
+add_test(NAME install_package
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
+            -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+set_tests_properties(install_package PROPERTIES LABELS "install" TIMEOUT 300)
