@@ -7,6 +7,8 @@
 
 #include "precomp.hpp"
 
+#include <opencv2/core/hal/intrin.hpp>
+
 namespace cv {
 namespace epf {
 namespace detail {
@@ -106,30 +108,88 @@ struct Tap {
     WT weight;
 };
 
+/** Universal-intrinsic register of the work type. */
+template <typename WT> struct SimdOf;
+template <> struct SimdOf<float> {
+    typedef v_float32x4 V;
+    static V all(float x) { return v_setall_f32(x); }
+};
+template <> struct SimdOf<double> {
+    typedef v_float64x2 V;
+    static V all(double x) { return v_setall_f64(x); }
+};
+
 /** out[q] = sum_t w_t * in[q + o_t] for every value of out; in = out plus margin r per axis, same cn.
     The sum runs in tap order for every value, so results do not depend on how the data was cut into
-    slabs or threads. Rows are processed in chunks that stay in L1 and the inner loop vectorises. */
+    slabs or threads. Accumulates in registers, several vectors at a time; unit weights (box windows)
+    skip the multiplication. */
 template <typename WT>
 void applyTaps(const Block<WT>& in, Block<WT>& out, const std::vector<int>& r, const std::vector<Tap<WT>>& taps) {
     CV_DbgAssert(in.cn == out.cn && !taps.empty());
+    typedef SimdOf<WT> S;
+    typedef typename S::V V;
+    const int lanes = (int)V::nlanes;
     const size_t run = (size_t)out.ext.back() * (size_t)out.cn;
-    enum { CHUNK = 1024 };
+    const bool unit = std::all_of(taps.begin(), taps.end(), [](const Tap<WT>& t) { return t.weight == WT(1); });
+    std::vector<V> w;
+    for (const Tap<WT>& t : taps) w.push_back(S::all(t.weight));
     forEachRow(out.ext, out.cn, in.ext, in.cn, r, [&](size_t o, size_t i) {
         WT* dst = out.data + o;
         const WT* src = in.data + i;
-        for (size_t j0 = 0; j0 < run; j0 += CHUNK) {
-            const size_t len = std::min<size_t>(CHUNK, run - j0);
-            WT* d = dst + j0;
-            const WT* s0 = src + j0 + taps[0].offset;
-            const WT w0 = taps[0].weight;
-            for (size_t j = 0; j < len; ++j) d[j] = w0 * s0[j];
-            for (size_t t = 1; t < taps.size(); ++t) {
-                const WT* s = src + j0 + taps[t].offset;
-                const WT w = taps[t].weight;
-                for (size_t j = 0; j < len; ++j) d[j] += w * s[j];
+        size_t j = 0;
+        for (; j + 2 * lanes <= run; j += 2 * lanes) {
+            const WT* s = src + j;
+            V a0 = v_load(s + taps[0].offset), a1 = v_load(s + taps[0].offset + lanes);
+            if (unit) {
+                for (size_t t = 1; t < taps.size(); ++t) {
+                    a0 += v_load(s + taps[t].offset);
+                    a1 += v_load(s + taps[t].offset + lanes);
+                }
+            } else {
+                a0 *= w[0], a1 *= w[0];
+                for (size_t t = 1; t < taps.size(); ++t) {
+                    a0 += w[t] * v_load(s + taps[t].offset);
+                    a1 += w[t] * v_load(s + taps[t].offset + lanes);
+                }
             }
+            v_store(dst + j, a0);
+            v_store(dst + j + lanes, a1);
+        }
+        for (; j < run; ++j) {
+            const WT* s = src + j;
+            WT a = unit ? s[taps[0].offset] : taps[0].weight * s[taps[0].offset];
+            for (size_t t = 1; t < taps.size(); ++t) a += unit ? s[taps[t].offset] : taps[t].weight * s[taps[t].offset];
+            dst[j] = a;
         }
     });
+}
+
+/** Box sum of 2r+1 along axis a by a running sum (add the entering slice, subtract the leaving one):
+    two operations per value whatever the window size. Used where the values along a are far apart
+    (outer axes), so every step is a long contiguous vector operation. Each running sum restarts at the
+    start of the block, and blocks are laid out by shape only, so results stay thread-independent. */
+template <typename WT>
+void boxRunning(const Block<WT>& in, Block<WT>& out, int a, int r) {
+    size_t outer = 1;
+    for (int k = 0; k < a; ++k) outer *= (size_t)in.ext[k];
+    const size_t inner = in.stride(a);
+    const int len = out.ext[a], inLen = in.ext[a];
+    for (size_t o = 0; o < outer; ++o) {
+        const WT* src = in.data + o * inLen * inner;
+        WT* dst = out.data + o * len * inner;
+        std::copy(src, src + inner, dst);
+        for (int k = 1; k <= 2 * r; ++k) {
+            const WT* s = src + k * inner;
+            for (size_t j = 0; j < inner; ++j) dst[j] += s[j];
+        }
+        for (int i = 1; i < len; ++i) {
+            const WT* prev = dst + (i - 1) * inner;
+            const WT* enter = src + (i + 2 * r) * inner;
+            const WT* leave = src + (i - 1) * inner;
+            WT* d = dst + i * inner;
+            for (size_t j = 0; j < inner; ++j) d[j] = (prev[j] + enter[j]) - leave[j];
+        }
+    }
 }
 
 /** Taps of a 1-D kernel along axis a of block `in`. */
@@ -156,7 +216,9 @@ Block<WT> separableFilter(const Block<WT>& in, const std::vector<std::vector<dou
         margin[ax] = r;
         Block<WT> next = makeBlock(*target, shrink(cur.ext, margin), cur.cn);
         CV_Assert(next.data != cur.data);
-        applyTaps(cur, next, margin, axisTaps(cur, ax, kernels[ax]));
+        const bool box = std::all_of(kernels[ax].begin(), kernels[ax].end(), [](double w) { return w == 1.0; });
+        if (box && r > 1 && cur.stride(ax) >= 64) boxRunning(cur, next, ax, r);
+        else applyTaps(cur, next, margin, axisTaps(cur, ax, kernels[ax]));
         cur = next;
         target = (target == &a) ? &b : &a;
     }

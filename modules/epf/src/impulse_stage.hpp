@@ -39,56 +39,73 @@ WT medianOf(WT* v, int n) {
     return (WT)((lo + hi) / 2);
 }
 
+/** Second largest (hi2) and second smallest (lo2) neighbour of `lanes` consecutive values at s. */
+template <typename WT>
+inline void secondExtremes(const WT* s, const std::vector<ptrdiff_t>& offs, typename SimdOf<WT>::V& hi2,
+                           typename SimdOf<WT>::V& lo2) {
+    typedef SimdOf<WT> S;
+    typename S::V hi1 = S::all(-std::numeric_limits<WT>::max()), lo1 = S::all(std::numeric_limits<WT>::max());
+    hi2 = hi1, lo2 = lo1;
+    for (ptrdiff_t off : offs) {
+        const typename S::V x = v_load(s + off);
+        hi2 = v_max(hi2, v_min(hi1, x));
+        hi1 = v_max(hi1, x);
+        lo2 = v_min(lo2, v_max(lo1, x));
+        lo1 = v_min(lo1, x);
+    }
+}
+
+/** The same for one value (row tails). */
+template <typename WT>
+inline void secondExtremes(const WT* s, const std::vector<ptrdiff_t>& offs, WT& hi2, WT& lo2) {
+    WT hi1 = -std::numeric_limits<WT>::max(), lo1 = std::numeric_limits<WT>::max();
+    hi2 = hi1, lo2 = lo1;
+    for (ptrdiff_t off : offs) {
+        const WT x = s[off];
+        hi2 = std::max(hi2, std::min(hi1, x));
+        hi1 = std::max(hi1, x);
+        lo2 = std::min(lo2, std::max(lo1, x));
+        lo1 = std::min(lo1, x);
+    }
+}
+
 /** out = in with outliers replaced; in = out plus `radius` per axis. tau <= 0 disables the stage
     (every difference is then an edge). */
 template <typename WT>
 void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>& radius, double tau) {
+    typedef SimdOf<WT> S;
+    const int lanes = (int)S::V::nlanes;
     const std::vector<ptrdiff_t> offs = neighbourOffsets(in, radius);
     const size_t run = (size_t)out.ext.back() * (size_t)out.cn;
     const WT t = (WT)tau;
+    const typename S::V vt = S::all(t);
     const bool enabled = tau > 0 && !offs.empty();
-    enum { CHUNK = 512 };
+    std::vector<WT> scratch(offs.size());
+    auto replace = [&](const WT* s, WT* d) {  // rare: the median of the neighbours
+        for (size_t k = 0; k < offs.size(); ++k) scratch[k] = s[offs[k]];
+        *d = medianOf(scratch.data(), (int)offs.size());
+    };
     forEachRow(out.ext, out.cn, in.ext, in.cn, radius, [&](size_t o, size_t i) {
         WT* dst = out.data + o;
         const WT* src = in.data + i;
-        if (!enabled) {
-            std::copy(src, src + run, dst);
-            return;
+        std::copy(src, src + run, dst);
+        if (!enabled) return;
+        size_t j = 0;
+        for (; j + lanes <= run; j += lanes) {
+            typename S::V hi2, lo2;
+            secondExtremes(src + j, offs, hi2, lo2);
+            const typename S::V x = v_load(src + j);
+            if (!v_check_any((x - hi2 > vt) | (lo2 - x > vt))) continue;
+            for (int l = 0; l < lanes; ++l) {
+                WT h, lo;
+                secondExtremes(src + j + l, offs, h, lo);
+                if (src[j + l] - h > t || lo - src[j + l] > t) replace(src + j + l, dst + j + l);
+            }
         }
-        WT hi1[CHUNK], hi2[CHUNK], lo1[CHUNK], lo2[CHUNK];
-        WT nb[64];
-        std::vector<WT> nbBig;
-        WT* scratch = offs.size() <= 64 ? nb : (nbBig.resize(offs.size()), nbBig.data());
-        for (size_t j0 = 0; j0 < run; j0 += CHUNK) {
-            const size_t len = std::min<size_t>(CHUNK, run - j0);
-            const WT* s = src + j0;
-            for (size_t j = 0; j < len; ++j) hi1[j] = hi2[j] = -std::numeric_limits<WT>::max();
-            for (size_t j = 0; j < len; ++j) lo1[j] = lo2[j] = std::numeric_limits<WT>::max();
-            for (ptrdiff_t off : offs) {
-                const WT* v = s + off;
-                for (size_t j = 0; j < len; ++j) {
-                    const WT x = v[j];
-                    const WT h = hi1[j] < x ? hi1[j] : x;   // min(hi1, x)
-                    hi2[j] = hi2[j] < h ? h : hi2[j];
-                    hi1[j] = hi1[j] < x ? x : hi1[j];
-                    const WT l = lo1[j] > x ? lo1[j] : x;   // max(lo1, x)
-                    lo2[j] = lo2[j] > l ? l : lo2[j];
-                    lo1[j] = lo1[j] > x ? x : lo1[j];
-                }
-            }
-            int anyOutlier = 0;
-            for (size_t j = 0; j < len; ++j) {
-                const WT x = s[j];
-                dst[j0 + j] = x;
-                anyOutlier |= (int)(x - hi2[j] > t) | (int)(lo2[j] - x > t);
-            }
-            if (!anyOutlier) continue;
-            for (size_t j = 0; j < len; ++j) {
-                const WT x = s[j];
-                if (!(x - hi2[j] > t) && !(lo2[j] - x > t)) continue;
-                for (size_t k = 0; k < offs.size(); ++k) scratch[k] = s[j + offs[k]];
-                dst[j0 + j] = medianOf(scratch, (int)offs.size());
-            }
+        for (; j < run; ++j) {
+            WT h, lo;
+            secondExtremes(src + j, offs, h, lo);
+            if (src[j] - h > t || lo - src[j] > t) replace(src + j, dst + j);
         }
     });
 }
