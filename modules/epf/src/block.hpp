@@ -182,12 +182,21 @@ void boxRunning(const Block<WT>& in, Block<WT>& out, int a, int r) {
             const WT* s = src + k * inner;
             for (size_t j = 0; j < inner; ++j) dst[j] += s[j];
         }
-        for (int i = 1; i < len; ++i) {
-            const WT* prev = dst + (i - 1) * inner;
-            const WT* enter = src + (i + 2 * r) * inner;
-            const WT* leave = src + (i - 1) * inner;
-            WT* d = dst + i * inner;
-            for (size_t j = 0; j < inner; ++j) d[j] = (prev[j] + enter[j]) - leave[j];
+        if (inner >= 64) {
+            for (int i = 1; i < len; ++i) {
+                const WT* prev = dst + (i - 1) * inner;
+                const WT* enter = src + (i + 2 * r) * inner;
+                const WT* leave = src + (i - 1) * inner;
+                WT* d = dst + i * inner;
+                for (size_t j = 0; j < inner; ++j) d[j] = (prev[j] + enter[j]) - leave[j];  // vectorised
+            }
+        } else {
+            // Innermost axis: the running sum of each channel is a recurrence at distance `inner` along
+            // the row; inner is a multiple of the vector width here, so whole vectors step at once.
+            typedef typename SimdOf<WT>::V V;
+            const size_t n = (size_t)len * inner, enter = (size_t)(2 * r + 1) * inner;
+            for (size_t j = inner; j < n; j += V::nlanes)
+                v_store(dst + j, (v_load(dst + j - inner) + v_load(src + j - inner + enter)) - v_load(src + j - inner));
         }
     }
 }
@@ -217,7 +226,8 @@ Block<WT> separableFilter(const Block<WT>& in, const std::vector<std::vector<dou
         Block<WT> next = makeBlock(*target, shrink(cur.ext, margin), cur.cn);
         CV_Assert(next.data != cur.data);
         const bool box = std::all_of(kernels[ax].begin(), kernels[ax].end(), [](double w) { return w == 1.0; });
-        if (box && r > 1 && cur.stride(ax) >= 64) boxRunning(cur, next, ax, r);
+        const size_t stride = cur.stride(ax);
+        if (box && r > 1 && (stride >= 64 || stride % SimdOf<WT>::V::nlanes == 0)) boxRunning(cur, next, ax, r);
         else applyTaps(cur, next, margin, axisTaps(cur, ax, kernels[ax]));
         cur = next;
         target = (target == &a) ? &b : &a;

@@ -56,6 +56,7 @@ void loadSlab(const Mat& src, const FilterPlan& plan, const BorderMaps& bm, cons
     const size_t lastStep = src.step[plan.matAxis[last]];
     const std::vector<int>& lastMap = bm.maps[last];
     const int lastExt = raw.ext[last];
+    const bool dense = lastStep == (size_t)cn * sizeof(T);  // elements of a row are adjacent in memory
     WT* out = raw.data;
     for (;;) {
         const uchar* row = src.data;
@@ -64,9 +65,17 @@ void loadSlab(const Mat& src, const FilterPlan& plan, const BorderMaps& bm, cons
             row += (size_t)bm.maps[a][i] * src.step[plan.matAxis[a]];
         }
         const int shift0 = last == 0 ? slab.r0 : 0;
-        for (int j = 0; j < lastExt; ++j) {
-            const T* e = reinterpret_cast<const T*>(row + (size_t)lastMap[j + shift0] * lastStep);
-            for (int c = 0; c < cn; ++c) *out++ = (WT)e[c];
+        int j = 0;
+        while (j < lastExt) {
+            const int first = lastMap[j + shift0];
+            int k = j + 1;  // [j, k): consecutive source elements (the interior of a row)
+            if (dense)
+                while (k < lastExt && lastMap[k + shift0] == first + (k - j)) ++k;
+            const T* e = reinterpret_cast<const T*>(row + (size_t)first * lastStep);
+            const int n = (k - j) * cn;
+            for (int v = 0; v < n; ++v) out[v] = (WT)e[v];  // vectorised conversion
+            out += n;
+            j = k;
         }
         int a = last - 1;
         while (a >= 0 && ++idx[a] == raw.ext[a]) idx[a] = 0, --a;
