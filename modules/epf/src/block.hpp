@@ -212,10 +212,11 @@ std::vector<Tap<WT>> axisTaps(const Block<WT>& in, int a, const std::vector<doub
 }
 
 /** Separable filter: one applyTaps pass per axis (kernels[axis]), ping-ponging between two buffers.
-    The result always lives in `a` or `b` (a copy when no axis needs a pass); `in` must not. */
+    The result always lives in `a` or `b` (a copy when no axis needs a pass, unless mayReturnInput);
+    `in` must not. */
 template <typename WT>
 Block<WT> separableFilter(const Block<WT>& in, const std::vector<std::vector<double>>& kernels,
-                          Buffer<WT>& a, Buffer<WT>& b) {
+                          Buffer<WT>& a, Buffer<WT>& b, bool mayReturnInput = false) {
     Block<WT> cur = in;
     Buffer<WT>* target = &a;
     for (int ax = 0; ax < in.dims(); ++ax) {
@@ -232,7 +233,7 @@ Block<WT> separableFilter(const Block<WT>& in, const std::vector<std::vector<dou
         cur = next;
         target = (target == &a) ? &b : &a;
     }
-    if (cur.data == in.data) {
+    if (cur.data == in.data && !mayReturnInput) {
         Block<WT> copy = makeBlock(a, in.ext, in.cn);
         std::copy(in.data, in.data + in.values(), copy.data);
         return copy;

@@ -98,6 +98,53 @@ void combineInto(const Block<WT>& gathered, const Block<WT>& x, const std::vecto
     });
 }
 
+/** The last window pass can be fused with the combination when the window is a box along the innermost
+    axis and the terms fill whole vectors. */
+template <typename WT>
+bool fusedGatherApplies(const FilterPlan& plan, const Block<WT>& terms) {
+    const std::vector<double>& k = plan.windowTaps.back();
+    return plan.separable && k.size() > 1 && std::all_of(k.begin(), k.end(), [](double w) { return w == 1.0; }) &&
+           terms.cn % SimdOf<WT>::V::nlanes == 0 && terms.cn <= 8 * SimdOf<WT>::V::nlanes;
+}
+
+/** Box sum of the terms along the innermost axis as a running sum in registers, combined on the fly:
+    saves writing and re-reading the gathered block. Same sums in the same order for every row. */
+template <int CN, typename T, typename WT>
+void gatherLastAxisAndCombine(const Block<WT>& partial, int r, const Block<WT>& x, const std::vector<int>& xMargin,
+                              Mat& dst, const FilterPlan& plan, const Slab& slab) {
+    typedef typename SimdOf<WT>::V V;
+    const int lanes = (int)V::nlanes, cn = CN > 0 ? CN : plan.cn, cnF = partial.cn, nv = cnF / lanes;
+    const int len = partial.ext.back() - 2 * r;
+    const ptrdiff_t step = dstElementStep<T>(dst, plan);
+    std::vector<int> outExt(partial.ext), pMargin(partial.dims(), 0);
+    outExt.back() = len;
+    const std::vector<size_t> xRows = rowOffsets(outExt, x.ext, cn, xMargin);
+    const std::vector<size_t> pRows = rowOffsets(outExt, partial.ext, cnF, pMargin);
+    for (size_t row = 0; row < pRows.size(); ++row) {
+        const WT* p = partial.data + pRows[row];
+        const WT* xv = x.data + xRows[row];
+        T* d = dstRow<T>(dst, plan, slab, row);
+        V acc[8];
+        for (int v = 0; v < nv; ++v) {
+            acc[v] = v_load(p + v * lanes);
+            for (int k = 1; k <= 2 * r; ++k) acc[v] += v_load(p + k * cnF + v * lanes);
+        }
+        WT g[32];
+        for (int j = 0; j < len; ++j, xv += cn, d += step) {
+            for (int v = 0; v < nv; ++v) v_store(g + v * lanes, acc[v]);
+            const WT W = g[0];
+            if (W > 0) {
+                const WT inv = 1 / W, A = g[1] * inv;
+                for (int c = 0; c < cn; ++c) d[c] = saturate_cast<T>(A * xv[c] + g[2 + c] * inv);
+            } else
+                for (int c = 0; c < cn; ++c) d[c] = saturate_cast<T>(xv[c]);
+            if (j + 1 < len)
+                for (int v = 0; v < nv; ++v)
+                    acc[v] = (acc[v] + v_load(p + (j + 2 * r + 1) * cnF + v * lanes)) - v_load(p + j * cnF + v * lanes);
+        }
+    }
+}
+
 template <int CN, typename T, typename WT>
 void defaultSlab(const Mat& src, Mat& dst, const FilterPlan& plan, const BorderMaps& bm, const Slab& slab,
                  WorkBuffers<WT>& wb) {
@@ -112,6 +159,13 @@ void defaultSlab(const Mat& src, Mat& dst, const FilterPlan& plan, const BorderM
     const Block<WT> g = withSquaredNorm<CN>(psi, wb.raw);                       // raw is free now
     const Block<WT> sums = windowSums(g, plan, wb.p, wb.q);                 // margin wr
     const Block<WT> terms = windowTerms<CN>(sums, windowWeightSum(plan), plan.threshold, wb.raw);
+    if (fusedGatherApplies(plan, terms)) {
+        std::vector<std::vector<double>> outer = plan.windowTaps;
+        outer.back().assign(1, 1.0);
+        const Block<WT> partial = separableFilter(terms, outer, wb.p, wb.q, true);  // margin wr on the last axis
+        gatherLastAxisAndCombine<CN, T>(partial, plan.windowRadius.back(), x, xMargin, dst, plan, slab);
+        return;
+    }
     const Block<WT> gathered = windowSums(terms, plan, wb.p, wb.q);         // margin 0
     combineInto<CN, T>(gathered, x, xMargin, dst, plan, slab);
 }
