@@ -3,6 +3,8 @@
 // the second-smallest) value of the same channel among its neighbours: a lone spike has no
 // neighbour near it, whereas an edge or a one-element-wide line always has at least two. Outliers
 // are replaced by the median of the neighbours; everything else is copied unchanged.
+// "x - hi2 > tau" is tested as "fewer than two neighbours reach x - tau" (and likewise below), which
+// needs one comparison and one add per neighbour instead of a running top-2.
 #ifndef OPENCV_EPF_IMPULSE_STAGE_HPP
 #define OPENCV_EPF_IMPULSE_STAGE_HPP
 
@@ -39,34 +41,30 @@ WT medianOf(WT* v, int n) {
     return (WT)((lo + hi) / 2);
 }
 
-/** Second largest (hi2) and second smallest (lo2) neighbour of `lanes` consecutive values at s. */
-template <typename WT>
-inline void secondExtremes(const WT* s, const std::vector<ptrdiff_t>& offs, typename SimdOf<WT>::V& hi2,
-                           typename SimdOf<WT>::V& lo2) {
+/** Outlier test of `lanes` consecutive values at s: true if in any lane fewer than two neighbours reach
+    x - tau, or fewer than two reach down to x + tau. */
+template <int N, typename WT>
+inline bool anyOutlier(const WT* s, const std::vector<ptrdiff_t>& offsList, const typename SimdOf<WT>::V& vt) {
     typedef SimdOf<WT> S;
-    typename S::V hi1 = S::all(-std::numeric_limits<WT>::max()), lo1 = S::all(std::numeric_limits<WT>::max());
-    hi2 = hi1, lo2 = lo1;
-    for (ptrdiff_t off : offs) {
-        const typename S::V x = v_load(s + off);
-        hi2 = v_max(hi2, v_min(hi1, x));
-        hi1 = v_max(hi1, x);
-        lo2 = v_min(lo2, v_max(lo1, x));
-        lo1 = v_min(lo1, x);
+    const typename S::V x = v_load(s), up = x - vt, down = x + vt, one = S::all(1), two = S::all(2);
+    typename S::V above = S::all(0), below = above;  // neighbour counts (a true mask AND 1.0 is 1.0)
+    const ptrdiff_t* offs = offsList.data();
+    const int count = N > 0 ? N : (int)offsList.size();  // N: neighbour count known at compile time
+    for (int k = 0; k < count; ++k) {
+        const typename S::V n = v_load(s + offs[k]);
+        above += (n >= up) & one;
+        below += (n <= down) & one;
     }
+    return v_check_any((above < two) | (below < two));
 }
 
-/** The same for one value (row tails). */
+/** The same test for one value. */
 template <typename WT>
-inline void secondExtremes(const WT* s, const std::vector<ptrdiff_t>& offs, WT& hi2, WT& lo2) {
-    WT hi1 = -std::numeric_limits<WT>::max(), lo1 = std::numeric_limits<WT>::max();
-    hi2 = hi1, lo2 = lo1;
-    for (ptrdiff_t off : offs) {
-        const WT x = s[off];
-        hi2 = std::max(hi2, std::min(hi1, x));
-        hi1 = std::max(hi1, x);
-        lo2 = std::min(lo2, std::max(lo1, x));
-        lo1 = std::min(lo1, x);
-    }
+inline bool isOutlier(const WT* s, const std::vector<ptrdiff_t>& offs, WT t) {
+    const WT up = s[0] - t, down = s[0] + t;
+    int above = 0, below = 0;
+    for (ptrdiff_t off : offs) above += s[off] >= up, below += s[off] <= down;
+    return above < 2 || below < 2;
 }
 
 /** out = in with outliers replaced; in = out plus `radius` per axis. tau <= 0 disables the stage
@@ -85,6 +83,7 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
         for (size_t k = 0; k < offs.size(); ++k) scratch[k] = s[offs[k]];
         *d = medianOf(scratch.data(), (int)offs.size());
     };
+    const bool eight = offs.size() == 8;  // every 2-D image: the unrolled test
     forEachRow(out.ext, out.cn, in.ext, in.cn, radius, [&](size_t o, size_t i) {
         WT* dst = out.data + o;
         const WT* src = in.data + i;
@@ -92,21 +91,12 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
         if (!enabled) return;
         size_t j = 0;
         for (; j + lanes <= run; j += lanes) {
-            typename S::V hi2, lo2;
-            secondExtremes(src + j, offs, hi2, lo2);
-            const typename S::V x = v_load(src + j);
-            if (!v_check_any((x - hi2 > vt) | (lo2 - x > vt))) continue;
-            for (int l = 0; l < lanes; ++l) {
-                WT h, lo;
-                secondExtremes(src + j + l, offs, h, lo);
-                if (src[j + l] - h > t || lo - src[j + l] > t) replace(src + j + l, dst + j + l);
-            }
+            if (!(eight ? anyOutlier<8>(src + j, offs, vt) : anyOutlier<0>(src + j, offs, vt))) continue;
+            for (int l = 0; l < lanes; ++l)
+                if (isOutlier(src + j + l, offs, t)) replace(src + j + l, dst + j + l);
         }
-        for (; j < run; ++j) {
-            WT h, lo;
-            secondExtremes(src + j, offs, h, lo);
-            if (src[j] - h > t || lo - src[j] > t) replace(src + j, dst + j);
-        }
+        for (; j < run; ++j)
+            if (isOutlier(src + j, offs, t)) replace(src + j, dst + j);
     });
 }
 
