@@ -45,6 +45,32 @@ int termChannels(int cn) {
     return (cn + 2 + lanes - 1) / lanes * lanes;
 }
 
+/** windowTerms for three channels and 4-lane vectors, four windows at a time (the colour-image case);
+    the same operations in the same order as the scalar loop. Returns how many elements were done. */
+inline size_t windowTermsRgb(const float* sums, float* out, size_t n, float inv, float tau2) {
+    const v_float32x4 vinv = v_setall_f32(inv), vtau2 = v_setall_f32(tau2), zero = v_setzero_f32(),
+                      one = v_setall_f32(1.f);
+    size_t e = 0;
+    for (; e + 4 <= n; e += 4) {
+        v_float32x4 s0, s1, s2, sq;
+        v_load_deinterleave(sums + e * 4, s0, s1, s2, sq);
+        const v_float32x4 m0 = s0 * vinv, m1 = s1 * vinv, m2 = s2 * vinv;
+        const v_float32x4 mm = ((zero + m0 * m0) + m1 * m1) + m2 * m2;
+        const v_float32x4 var = v_max(zero, sq * vinv - mm);
+        const v_float32x4 den = var + vtau2;
+        const v_float32x4 a = v_select(den > zero, var / den, one);
+        const v_float32x4 w = one - a, wm = w * (one - a);
+        v_float32x4 t0, t1, t2, t3, u0, u1, u2, u3;
+        v_transpose4x4(w, w * a, m0 * wm, m1 * wm, t0, t1, t2, t3);
+        v_transpose4x4(m2 * wm, zero, zero, zero, u0, u1, u2, u3);
+        float* o = out + e * 8;
+        v_store(o, t0), v_store(o + 4, u0), v_store(o + 8, t1), v_store(o + 12, u1);
+        v_store(o + 16, t2), v_store(o + 20, u2), v_store(o + 24, t3), v_store(o + 28, u3);
+    }
+    return e;
+}
+inline size_t windowTermsRgb(const double*, double*, size_t, double, double) { return 0; }
+
 /** From window sums [sum psi, sum |psi|^2] to the per-window terms [w, w a, w (1 - a) m, 0...]. */
 template <int CN, typename WT>
 Block<WT> windowTerms(const Block<WT>& sums, double weightSum, double tau, Buffer<WT>& buf) {
@@ -53,7 +79,9 @@ Block<WT> windowTerms(const Block<WT>& sums, double weightSum, double tau, Buffe
     Block<WT> f = makeBlock(buf, sums.ext, cnF);
     const WT inv = (WT)(1.0 / weightSum), tau2 = (WT)(tau * tau);
     const size_t n = sums.elements();
-    for (size_t e = 0; e < n; ++e) {
+    size_t e = 0;
+    if (CN == 3 && cnF == 8) e = windowTermsRgb(sums.data, f.data, n, inv, tau2);
+    for (; e < n; ++e) {
         const WT* s = sums.data + e * (cn + 1);
         WT* o = f.data + e * cnF;
         for (int c = cn + 2; c < cnF; ++c) o[c] = 0;

@@ -17,8 +17,8 @@ Two modes are provided:
   colour, pixelwise and mean distances, edge / noise / neither classification, weight \f$(\tau-\delta)^2\f$).
 - cv::epf::EPF_MODE_DEFAULT is our improved filter: robust rank statistics reject outliers before any mean
   is taken, then window statistics shrink each element towards the window means with a weight that
-  separates noise from edges by the same threshold \f$\tau\f$. It is O(1) per element in the number of
-  channels times window diameter, multi-threaded and bit-identical for any thread count.
+  separates noise from edges by the same threshold \f$\tau\f$. Rectangular windows cost the same per element
+  whatever their size (running sums); the filter is multi-threaded and bit-identical for any thread count.
 
 The simplest overload has the signature of cv::ximgproc::edgePreservingFilter, so callers switch by
 changing the namespace.
