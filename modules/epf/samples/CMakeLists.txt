@@ -1,0 +1,26 @@
+# Samples of cv::epf (issue #2, section 5): small command-line programs over folders and CSV files.
+# Added by modules/epf/CMakeLists.txt (standalone build, BUILD_SAMPLES=ON).
+function(epf_sample name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE opencv_epf opencv_core opencv_imgproc opencv_imgcodecs)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+  install(TARGETS ${name} RUNTIME DESTINATION bin)
+endfunction()
+
+epf_sample(epf_denoise_folder)
+epf_sample(epf_denoise_csv)
+
+if(BUILD_TESTS)
+  # Command-line tests: test_samples.cmake writes its own tiny data (ASCII PPM/PGM images, CSV files) into
+  # the build tree, runs the samples and checks exit codes, messages and outputs.
+  foreach(tool folder csv)
+    add_test(NAME epf_sample_denoise_${tool}
+             COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:epf_denoise_${tool}> -DCASES=${tool}
+                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/sample_test_${tool}
+                     -DEXAMPLE_CSV=${RV_TEST_DATA_DIR}/epf/signals/range_sensors.csv
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/test_samples.cmake)
+    set_tests_properties(epf_sample_denoise_${tool} PROPERTIES LABELS "samples;epf" TIMEOUT 60)
+  endforeach()
+endif()

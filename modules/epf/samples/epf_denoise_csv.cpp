@@ -1,0 +1,151 @@
+// Sample: denoise a CSV of sensor readings with the edge-preserving filter (thesis 2.3.4, 1-D data).
+//
+//   epf_denoise_csv --in FILE.csv --out FILE.csv [--d 9] [--threshold 20] [--mode default|thesis]
+//                   [--header] [--force]
+//
+// One column per channel, one row per sample, comma-separated numbers. All columns together form ONE
+// 1-D signal with C channels: the filter measures distances over all channels of a sample (Euclidean), so
+// an edge in one channel protects that sample in every channel. Put channels of similar units and scale
+// together (the threshold is in data units). With --header the first line is a header, copied unchanged.
+// Blank lines are skipped. Values are written with 8 significant digits. Ragged rows, empty fields and non-numbers (also NaN/Inf) are rejected with
+// file:line. The output never replaces the input, and an existing output needs --force.
+// Exit codes: 0 written, 2 bad command line or bad input (one line on stderr).
+#include "sample_cli.hpp"
+
+#include <opencv2/epf/edge_preserving_filter.hpp>
+
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+using namespace epf_sample;
+
+namespace {
+
+const char* kUsage =
+    "usage: epf_denoise_csv --in FILE.csv --out FILE.csv [--d 9] [--threshold 20] [--mode default|thesis] "
+    "[--header] [--force]";
+
+/** The parsed file: optional header line and rows x channels values. */
+struct CsvSignal {
+    std::string header;
+    int channels = 0;
+    std::vector<double> values;  // row-major, rows() x channels
+    size_t rows() const { return channels ? values.size() / size_t(channels) : 0; }
+};
+
+std::string trimmed(const std::string& s) {
+    const size_t a = s.find_first_not_of(" \t\r");
+    if (a == std::string::npos) return "";
+    const size_t b = s.find_last_not_of(" \t\r");
+    return s.substr(a, b - a + 1);
+}
+
+std::vector<std::string> splitFields(const std::string& line) {
+    std::vector<std::string> fields;
+    std::stringstream ss(line);
+    std::string f;
+    while (std::getline(ss, f, ',')) fields.push_back(trimmed(f));
+    if (!line.empty() && line.back() == ',') fields.push_back("");  // "1,2," has an empty third field
+    return fields;
+}
+
+double parseField(const std::string& field, const std::string& where, size_t column) {
+    const std::string at = where + ": column " + std::to_string(column + 1);
+    if (field.empty()) throw BadInput{at + ": empty value"};
+    char* end = nullptr;
+    const double v = std::strtod(field.c_str(), &end);
+    if (*end != '\0') throw BadInput{at + ": '" + field + "' is not a number"};
+    if (!std::isfinite(v)) throw BadInput{at + ": '" + field + "' is not finite"};
+    return v;
+}
+
+/** The one CSV reader of this sample: header (optional), then rows of equally many numbers. */
+CsvSignal readCsv(const std::string& path, bool hasHeader) {
+    std::ifstream in(path);
+    if (!in) throw BadInput{"cannot open --in file '" + path + "'"};
+    CsvSignal csv;
+    std::string line;
+    size_t lineNo = 0;
+    bool headerPending = hasHeader;
+    while (std::getline(in, line)) {
+        ++lineNo;
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (trimmed(line).empty()) continue;
+        if (headerPending) {
+            csv.header = line;
+            headerPending = false;
+            continue;
+        }
+        const std::string where = path + ":" + std::to_string(lineNo);
+        const std::vector<std::string> fields = splitFields(line);
+        if (csv.channels == 0) csv.channels = int(fields.size());
+        if (int(fields.size()) != csv.channels)
+            throw BadInput{where + ": " + std::to_string(fields.size()) + " values, expected " +
+                           std::to_string(csv.channels) + " like the first data row (ragged row)"};
+        for (size_t c = 0; c < fields.size(); ++c) csv.values.push_back(parseField(fields[c], where, c));
+    }
+    if (in.bad()) throw BadInput{"error reading --in file '" + path + "'"};
+    if (csv.rows() == 0) throw BadInput{path + ": no data rows"};
+    if (csv.channels > CV_CN_MAX)
+        throw BadInput{path + ": " + std::to_string(csv.channels) + " columns, at most " + std::to_string(CV_CN_MAX)};
+    return csv;
+}
+
+void writeCsv(const std::string& path, const CsvSignal& csv, const cv::Mat& filtered) {
+    std::ofstream out(path);
+    if (!out) throw BadInput{"cannot write --out file '" + path + "'"};
+    out << std::setprecision(8);  // 8 significant digits: more than the filter's float-level accuracy
+    if (!csv.header.empty()) out << csv.header << "\n";
+    const double* v = filtered.ptr<double>();
+    for (size_t r = 0; r < csv.rows(); ++r) {
+        for (int c = 0; c < csv.channels; ++c) out << (c ? "," : "") << v[r * size_t(csv.channels) + size_t(c)];
+        out << "\n";
+    }
+    if (!out) throw BadInput{"error writing --out file '" + path + "'"};
+}
+
+int parseMode(const Args& args) {
+    const std::string m = args.str("--mode", "default");
+    if (m == "default") return cv::epf::EPF_MODE_DEFAULT;
+    if (m == "thesis") return cv::epf::EPF_MODE_THESIS;
+    throw BadInput{"option --mode: expected default or thesis, got '" + m + "'"};
+}
+
+int run(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i)
+        if (std::string(argv[i]) == "--help") return std::cout << kUsage << "\n", 0;
+    const Args args(argc, argv, {"--in", "--out", "--d", "--threshold", "--mode"}, {"--header", "--force"});
+    const std::string inPath = args.required("--in"), outPath = args.required("--out");
+    cv::epf::EdgePreservingParams params;
+    params.mode = parseMode(args);
+    params.windowSize = {checkedWindow(args, 9)};
+    params.threshold = checkedThreshold(args, 20.0);
+
+    if (!fs::is_regular_file(inPath)) throw BadInput{"--in '" + inPath + "' is not a readable file"};
+    if (sameFile(inPath, outPath) || normalised(inPath) == normalised(outPath))
+        throw BadInput{"--out '" + outPath + "' is the input file; refusing to overwrite it"};
+    if (fs::exists(outPath) && !args.flag("--force"))
+        throw BadInput{"--out '" + outPath + "' exists; pass --force to replace it"};
+
+    const CsvSignal csv = readCsv(inPath, args.flag("--header"));
+    if (size_t(params.windowSize[0]) > csv.rows())
+        throw BadInput{"option --d: window " + std::to_string(params.windowSize[0]) + " is longer than the " +
+                       std::to_string(csv.rows()) + " samples of " + inPath};
+
+    // rows x channels values = a 1 x rows signal with `channels` channels.
+    const cv::Mat signal(1, int(csv.rows()), CV_MAKETYPE(CV_64F, csv.channels), const_cast<double*>(csv.values.data()));
+    cv::Mat filtered;
+    cv::epf::edgePreservingFilter(signal, filtered, params);
+    writeCsv(outPath, csv, filtered);
+    std::cout << "epf_denoise_csv: " << csv.rows() << " samples x " << csv.channels << " channels, d "
+              << params.windowSize[0] << ", threshold " << params.threshold << ", mode " << args.str("--mode", "default")
+              << " -> " << outPath << "\n";
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    return runMain("epf_denoise_csv", [&] { return run(argc, argv); });
+}
