@@ -2,7 +2,7 @@
 // median filters. Prints Markdown tables (see doc/benchmarks.md).
 //
 // Signals (thesis 2.3.4, 1000 samples, x = 0..999). The thesis gives the shapes but not the amplitudes;
-// all three are scaled to the range [0, 100] here (the thesis' "No denoising" s&p RMSEs, 15.2 / 14.1 /
+// all three are scaled to the range [0, A], A = --amplitude (default 100) (the thesis' "No denoising" s&p RMSEs, 15.2 / 14.1 /
 // 12.9, are what salt-and-pepper to the signal's min/max gives for a range of about 100):
 //   1) alternating line: f = 0 on [0,100), 100 on [100,200), ... (switches every 100 samples)
 //   2) sawtooth:         f = x - 100 floor(x / 100)               (0 .. 99)
@@ -17,10 +17,12 @@
 // Tuning (fair to every filter): for each cell (signal x noise) every filter picks the setting of its grid
 // with the lowest mean RMSE over --tune-trials separate tuning trials (other seeds), and is then measured
 // on --trials test trials. Grids (full run):
-//   epf default / epf thesis: d in {5,7,9,11,15,21,31} x tau in {5,10,15,20,30,40,60}
-//   Gaussian:  k in {3,5,7,9,11,15,21} x sigma in {1,2,3,5,8}
-//   bilateral: d in {5,9,15,25} x sigma_colour in {10,20,30,50,100,200} x sigma_space in {2,5,10}
-//   median:    k in {3,5,7,9,11,15,21} (plain 1-D running median, reflect-101 border)
+//   epf default / epf thesis: d in {3,5,7,9,11,15,21,31,41} x tau in {5,10,15,20,30,40,60,90}
+//   Gaussian:  k in {3,5,7,9,11,15,21,31,41} x sigma in {1,2,3,5,8,12}
+//   bilateral: d in {5,9,15,25,41} x sigma_colour in {10,20,30,50,100,200,400} x sigma_space in {2,5,10,20}
+//   median:    k in {3,5,7,9,11,15,21,31} (plain 1-D running median, reflect-101 border)
+// (an earlier, smaller grid chose settings on its edges, so each range was widened until, for most cells,
+// the choice lies inside it; the chosen setting is printed next to every number)
 // A second table runs the fixed settings of thesis 2.3.4 (EPF N=11 tau=30, Gaussian 7 / sigma 3,
 // bilateral sigma 30 / 30, median 9) on the same test trials.
 //
@@ -29,6 +31,7 @@
 //   --tune-trials N    tuning trials per cell (default 100)
 //   --seed N           base seed (default 20234)
 //   --sigma S --gauss-mean M --sp P   noise (default 10, 1, 0.05)
+//   --amplitude A      signal range [0, A] (default 100)
 //   --no-fixed         skip the table of the thesis' fixed settings
 //   --quick            20 trials, 5 tuning trials, tiny grids (smoke test)
 #include "bench_util.hpp"
@@ -87,11 +90,11 @@ Signal makeSignal(const std::string& name, const std::function<double(int)>& f) 
     return s;
 }
 
-std::vector<Signal> thesisSignals() {
+std::vector<Signal> thesisSignals(double a) {
     return {
-        makeSignal("1) alternating line", [](int x) { return (x / 100) % 2 ? 100.0 : 0.0; }),
-        makeSignal("2) sawtooth", [](int x) { return x - 100.0 * std::floor(x / 100.0); }),
-        makeSignal("3) sinusoid", [](int x) { return 50.0 + 50.0 * std::sin(2.0 * CV_PI * x / 250.0); }),
+        makeSignal("1) alternating line", [a](int x) { return (x / 100) % 2 ? a : 0.0; }),
+        makeSignal("2) sawtooth", [a](int x) { return a / 100.0 * (x - 100.0 * std::floor(x / 100.0)); }),
+        makeSignal("3) sinusoid", [a](int x) { return a / 2 * (1.0 + std::sin(2.0 * CV_PI * x / 250.0)); }),
     };
 }
 
@@ -169,14 +172,14 @@ std::vector<Setting> grid2(const std::vector<A>& as, const std::vector<B>& bs, M
 std::vector<Method> tunedMethods(bool quick) {
     using IV = std::vector<int>;
     using DV = std::vector<double>;
-    const IV epfD = quick ? IV{9, 11} : IV{5, 7, 9, 11, 15, 21, 31};
-    const DV epfT = quick ? DV{20, 30} : DV{5, 10, 15, 20, 30, 40, 60};
-    const IV gaussK = quick ? IV{7} : IV{3, 5, 7, 9, 11, 15, 21};
-    const DV gaussS = quick ? DV{3} : DV{1, 2, 3, 5, 8};
-    const IV bilD = quick ? IV{9} : IV{5, 9, 15, 25};
-    const DV bilC = quick ? DV{30} : DV{10, 20, 30, 50, 100, 200};
-    const DV bilS = quick ? DV{5} : DV{2, 5, 10};
-    const IV medK = quick ? IV{9} : IV{3, 5, 7, 9, 11, 15, 21};
+    const IV epfD = quick ? IV{9, 11} : IV{3, 5, 7, 9, 11, 15, 21, 31, 41};
+    const DV epfT = quick ? DV{20, 30} : DV{5, 10, 15, 20, 30, 40, 60, 90};
+    const IV gaussK = quick ? IV{7} : IV{3, 5, 7, 9, 11, 15, 21, 31, 41};
+    const DV gaussS = quick ? DV{3} : DV{1, 2, 3, 5, 8, 12};
+    const IV bilD = quick ? IV{9} : IV{5, 9, 15, 25, 41};
+    const DV bilC = quick ? DV{30} : DV{10, 20, 30, 50, 100, 200, 400};
+    const DV bilS = quick ? DV{5} : DV{2, 5, 10, 20};
+    const IV medK = quick ? IV{9} : IV{3, 5, 7, 9, 11, 15, 21, 31};
 
     std::vector<Setting> bilateral;
     for (int d : bilD)
@@ -337,7 +340,7 @@ std::vector<std::vector<CellResult>> runAll(const std::vector<Method>& methods, 
 }
 
 int run(int argc, char** argv) {
-    const Options o(argc, argv, {"--trials", "--tune-trials", "--seed", "--sigma", "--gauss-mean", "--sp"},
+    const Options o(argc, argv, {"--trials", "--tune-trials", "--seed", "--sigma", "--gauss-mean", "--sp", "--amplitude"},
                     {"--quick", "--no-fixed"});
     const bool quick = o.flag("--quick");
     RunConfig c;
@@ -351,9 +354,12 @@ int run(int argc, char** argv) {
     if (c.levels.spFraction < 0 || c.levels.spFraction > 1)
         throw UsageError{"option --sp: must be in [0, 1], got " + fmt(c.levels.spFraction, 3)};
 
+    const double amplitude = o.real("--amplitude", 100.0);
+    if (amplitude <= 0) throw UsageError{"option --amplitude: must be > 0, got " + fmt(amplitude, 3)};
+
     printPreamble(std::cout, o);
-    const std::vector<Signal> signals = thesisSignals();
-    std::cout << "Signals of " << kSamples << " samples in [0, 100]; Gaussian noise mean " << fmt(c.levels.mean, 1)
+    const std::vector<Signal> signals = thesisSignals(amplitude);
+    std::cout << "Signals of " << kSamples << " samples in [0, " << fmt(amplitude, 1) << "]; Gaussian noise mean " << fmt(c.levels.mean, 1)
               << " sigma " << fmt(c.levels.sigma, 1) << ", s&p on " << fmt(100 * c.levels.spFraction, 1)
               << " % of samples (to the signal's min/max); " << c.testTrials << " test trials and "
               << c.tuneTrials << " tuning trials per cell, seed " << c.seed << ".\n\n";
