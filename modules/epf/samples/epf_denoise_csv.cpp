@@ -1,12 +1,13 @@
 // Sample: denoise a CSV of sensor readings with the edge-preserving filter (thesis 2.3.4, 1-D data).
 //
 //   epf_denoise_csv --in FILE.csv --out FILE.csv [--d 9] [--threshold 20] [--mode default|thesis]
-//                   [--header] [--force]
+//                   [--header] [--keep-columns K] [--force]
 //
 // One column per channel, one row per sample, comma-separated numbers. All columns together form ONE
 // 1-D signal with C channels: the filter measures distances over all channels of a sample (Euclidean), so
 // an edge in one channel protects that sample in every channel. Put channels of similar units and scale
-// together (the threshold is in data units). With --header the first line is a header, copied unchanged.
+// together (the threshold is in data units). --keep-columns K copies the first K columns unchanged and
+// filters only the others (e.g. a timestamp column as in EuRoC's imu0/data.csv). With --header the first line is a header, copied unchanged.
 // Blank lines are skipped. Values are written with 8 significant digits. Ragged rows, empty fields and non-numbers (also NaN/Inf) are rejected with
 // file:line. The output never replaces the input, and an existing output needs --force.
 // Exit codes: 0 written, 2 bad command line or bad input (one line on stderr).
@@ -24,13 +25,14 @@ namespace {
 
 const char* kUsage =
     "usage: epf_denoise_csv --in FILE.csv --out FILE.csv [--d 9] [--threshold 20] [--mode default|thesis] "
-    "[--header] [--force]";
+    "[--header] [--keep-columns K] [--force]";
 
 /** The parsed file: optional header line and rows x channels values. */
 struct CsvSignal {
     std::string header;
     int channels = 0;
-    std::vector<double> values;  // row-major, rows() x channels
+    std::vector<double> values;      // row-major, rows() x channels
+    std::vector<std::string> text;   // the same fields as written in the file (kept columns are copied)
     size_t rows() const { return channels ? values.size() / size_t(channels) : 0; }
 };
 
@@ -84,6 +86,7 @@ CsvSignal readCsv(const std::string& path, bool hasHeader) {
             throw BadInput{where + ": " + std::to_string(fields.size()) + " values, expected " +
                            std::to_string(csv.channels) + " like the first data row (ragged row)"};
         for (size_t c = 0; c < fields.size(); ++c) csv.values.push_back(parseField(fields[c], where, c));
+        csv.text.insert(csv.text.end(), fields.begin(), fields.end());
     }
     if (in.bad()) throw BadInput{"error reading --in file '" + path + "'"};
     if (csv.rows() == 0) throw BadInput{path + ": no data rows"};
@@ -92,14 +95,30 @@ CsvSignal readCsv(const std::string& path, bool hasHeader) {
     return csv;
 }
 
-void writeCsv(const std::string& path, const CsvSignal& csv, const cv::Mat& filtered) {
+/** Columns [first, channels) of the file as one 1 x rows signal with that many channels. */
+cv::Mat channelsFrom(const CsvSignal& csv, int first) {
+    const int cn = csv.channels - first;
+    cv::Mat signal(1, int(csv.rows()), CV_MAKETYPE(CV_64F, cn));
+    double* s = signal.ptr<double>();
+    for (size_t r = 0; r < csv.rows(); ++r)
+        for (int c = 0; c < cn; ++c) s[r * size_t(cn) + size_t(c)] = csv.values[r * size_t(csv.channels) + size_t(first + c)];
+    return signal;
+}
+
+/** Writes the kept columns [0, first) from the input and the filtered ones after them. */
+void writeCsv(const std::string& path, const CsvSignal& csv, int first, const cv::Mat& filtered) {
     std::ofstream out(path);
     if (!out) throw BadInput{"cannot write --out file '" + path + "'"};
     out << std::setprecision(8);  // 8 significant digits: more than the filter's float-level accuracy
     if (!csv.header.empty()) out << csv.header << "\n";
     const double* v = filtered.ptr<double>();
+    const size_t cn = size_t(csv.channels - first);
     for (size_t r = 0; r < csv.rows(); ++r) {
-        for (int c = 0; c < csv.channels; ++c) out << (c ? "," : "") << v[r * size_t(csv.channels) + size_t(c)];
+        for (int c = 0; c < csv.channels; ++c) {
+            out << (c ? "," : "");
+            if (c < first) out << csv.text[r * size_t(csv.channels) + size_t(c)];
+            else out << v[r * cn + size_t(c - first)];
+        }
         out << "\n";
     }
     if (!out) throw BadInput{"error writing --out file '" + path + "'"};
@@ -115,12 +134,15 @@ int parseMode(const Args& args) {
 int run(int argc, char** argv) {
     for (int i = 1; i < argc; ++i)
         if (std::string(argv[i]) == "--help") return std::cout << kUsage << "\n", 0;
-    const Args args(argc, argv, {"--in", "--out", "--d", "--threshold", "--mode"}, {"--header", "--force"});
+    const Args args(argc, argv, {"--in", "--out", "--d", "--threshold", "--mode", "--keep-columns"},
+                    {"--header", "--force"});
     const std::string inPath = args.required("--in"), outPath = args.required("--out");
     cv::epf::EdgePreservingParams params;
     params.mode = parseMode(args);
     params.windowSize = {checkedWindow(args, 9)};
     params.threshold = checkedThreshold(args, 20.0);
+    const int keep = args.integer("--keep-columns", 0);
+    if (keep < 0) throw BadInput{"option --keep-columns: must be >= 0, got " + std::to_string(keep)};
 
     if (!fs::is_regular_file(inPath)) throw BadInput{"--in '" + inPath + "' is not a readable file"};
     if (sameFile(inPath, outPath) || normalised(inPath) == normalised(outPath))
@@ -133,12 +155,14 @@ int run(int argc, char** argv) {
         throw BadInput{"option --d: window " + std::to_string(params.windowSize[0]) + " is longer than the " +
                        std::to_string(csv.rows()) + " samples of " + inPath};
 
-    // rows x channels values = a 1 x rows signal with `channels` channels.
-    const cv::Mat signal(1, int(csv.rows()), CV_MAKETYPE(CV_64F, csv.channels), const_cast<double*>(csv.values.data()));
+    if (keep >= csv.channels)
+        throw BadInput{"option --keep-columns: " + std::to_string(keep) + " leaves none of the " +
+                       std::to_string(csv.channels) + " columns of " + inPath + " to filter"};
+
     cv::Mat filtered;
-    cv::epf::edgePreservingFilter(signal, filtered, params);
-    writeCsv(outPath, csv, filtered);
-    std::cout << "epf_denoise_csv: " << csv.rows() << " samples x " << csv.channels << " channels, d "
+    cv::epf::edgePreservingFilter(channelsFrom(csv, keep), filtered, params);
+    writeCsv(outPath, csv, keep, filtered);
+    std::cout << "epf_denoise_csv: " << csv.rows() << " samples x " << csv.channels - keep << " channels, d "
               << params.windowSize[0] << ", threshold " << params.threshold << ", mode " << args.str("--mode", "default")
               << " -> " << outPath << "\n";
     return 0;

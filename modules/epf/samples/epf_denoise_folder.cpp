@@ -198,7 +198,11 @@ int run(int argc, char** argv) {
             ++skipped;
             continue;
         }
-        if (s.addNoise) cv::imwrite((s.out / (outName.stem().string() + "_noisy.png")).string(), input);
+        if (s.addNoise) {
+            const std::string noisyName = outName.stem().string() + "_noisy";
+            used.insert(noisyName);  // a later input of that stem gets <file name>.png instead
+            cv::imwrite((s.out / (noisyName + ".png")).string(), input);
+        }
         if (!cv::imwrite((s.out / outName).string(), result)) {
             std::cerr << progress << name << ": cannot write " << (s.out / outName).string() << "\n";
             ++skipped;
