@@ -17,12 +17,14 @@
 // Tuning (fair to every filter): for each cell (signal x noise) every filter picks the setting of its grid
 // with the lowest mean RMSE over --tune-trials separate tuning trials (other seeds), and is then measured
 // on --trials test trials. Grids (full run):
-//   epf default / epf thesis: d in {3,5,7,9,11,15,21,31,41} x tau in {5,10,15,20,30,40,60,90}
-//   Gaussian:  k in {3,5,7,9,11,15,21,31,41} x sigma in {1,2,3,5,8,12}
-//   bilateral: d in {5,9,15,25,41} x sigma_colour in {10,20,30,50,100,200,400} x sigma_space in {2,5,10,20}
-//   median:    k in {3,5,7,9,11,15,21,31} (plain 1-D running median, reflect-101 border)
-// (an earlier, smaller grid chose settings on its edges, so each range was widened until, for most cells,
-// the choice lies inside it; the chosen setting is printed next to every number)
+//   epf default / epf thesis: d in {3,5,7,9,11,15,21,31,41,61} x tau in {5,10,15,20,30,40,60,90,130}
+//   Gaussian:  k in {3,5,7,9,11,15,21,31,41,61} x sigma in {1,2,3,5,8,12,20}
+//   bilateral: d in {5,9,15,25,41,61} x sigma_colour in {10,20,30,50,100,200,400} x sigma_space in {2,5,10,20,40}
+//              (cv::bilateralFilter on a 1 x n Mat: its disc of radius d/2 reflects the single row, so the
+//              spatial weight of offset dx sums over the disc's rows - still a symmetric 1-D kernel)
+//   median:    k in {3,5,7,9,11,15,21,31,41} (plain 1-D running median, reflect-101 border)
+// Smaller grids chose settings on their ends, so the ranges were widened; a chosen setting that still lies
+// on an end of its grid is marked "(grid end)" in the table - there the optimum may lie outside.
 // A second table runs the fixed settings of thesis 2.3.4 (EPF N=11 tau=30, Gaussian 7 / sigma 3,
 // bilateral sigma 30 / 30, median 9) on the same test trials.
 //
@@ -59,7 +61,14 @@ using Filter1D = std::function<void(const cv::Mat&, cv::Mat&)>;
 struct Setting {
     std::string label;
     Filter1D run;
+    bool onGridEdge = false;  // a parameter sits at the end of its grid range (the optimum may lie beyond)
 };
+
+/** True if v is the first or last value of a grid axis with more than one value. */
+template <typename T>
+bool atEnd(const std::vector<T>& axis, T v) {
+    return axis.size() > 1 && (v == axis.front() || v == axis.back());
+}
 
 /** A filter of the comparison with its tuning grid. */
 struct Method {
@@ -165,28 +174,37 @@ template <typename A, typename B, typename Make>
 std::vector<Setting> grid2(const std::vector<A>& as, const std::vector<B>& bs, Make make) {
     std::vector<Setting> grid;
     for (const A& a : as)
-        for (const B& b : bs) grid.push_back(make(a, b));
+        for (const B& b : bs) {
+            grid.push_back(make(a, b));
+            grid.back().onGridEdge = atEnd(as, a) || atEnd(bs, b);
+        }
     return grid;
 }
 
 std::vector<Method> tunedMethods(bool quick) {
     using IV = std::vector<int>;
     using DV = std::vector<double>;
-    const IV epfD = quick ? IV{9, 11} : IV{3, 5, 7, 9, 11, 15, 21, 31, 41};
-    const DV epfT = quick ? DV{20, 30} : DV{5, 10, 15, 20, 30, 40, 60, 90};
-    const IV gaussK = quick ? IV{7} : IV{3, 5, 7, 9, 11, 15, 21, 31, 41};
-    const DV gaussS = quick ? DV{3} : DV{1, 2, 3, 5, 8, 12};
-    const IV bilD = quick ? IV{9} : IV{5, 9, 15, 25, 41};
+    const IV epfD = quick ? IV{9, 11} : IV{3, 5, 7, 9, 11, 15, 21, 31, 41, 61};
+    const DV epfT = quick ? DV{20, 30} : DV{5, 10, 15, 20, 30, 40, 60, 90, 130};
+    const IV gaussK = quick ? IV{7} : IV{3, 5, 7, 9, 11, 15, 21, 31, 41, 61};
+    const DV gaussS = quick ? DV{3} : DV{1, 2, 3, 5, 8, 12, 20};
+    const IV bilD = quick ? IV{9} : IV{5, 9, 15, 25, 41, 61};
     const DV bilC = quick ? DV{30} : DV{10, 20, 30, 50, 100, 200, 400};
-    const DV bilS = quick ? DV{5} : DV{2, 5, 10, 20};
-    const IV medK = quick ? IV{9} : IV{3, 5, 7, 9, 11, 15, 21, 31};
+    const DV bilS = quick ? DV{5} : DV{2, 5, 10, 20, 40};
+    const IV medK = quick ? IV{9} : IV{3, 5, 7, 9, 11, 15, 21, 31, 41};
 
     std::vector<Setting> bilateral;
     for (int d : bilD)
         for (double c : bilC)
-            for (double s : bilS) bilateral.push_back(bilateralSetting(d, c, s));
+            for (double s : bilS) {
+                bilateral.push_back(bilateralSetting(d, c, s));
+                bilateral.back().onGridEdge = atEnd(bilD, d) || atEnd(bilC, c) || atEnd(bilS, s);
+            }
     std::vector<Setting> median;
-    for (int k : medK) median.push_back(medianSetting(k));
+    for (int k : medK) {
+        median.push_back(medianSetting(k));
+        median.back().onGridEdge = atEnd(medK, k);
+    }
     return {
         {"No denoising", {{"", [](const cv::Mat& in, cv::Mat& out) { in.copyTo(out); }}}},
         {"**EPF default**", grid2(epfD, epfT, [](int d, double t) { return epfSetting(cv::epf::EPF_MODE_DEFAULT, d, t); })},
@@ -262,6 +280,7 @@ std::vector<cv::Mat> trials(const Signal& s, const NoiseModel& noise, const Nois
 struct CellResult {
     std::vector<Score> scores;         // per method
     std::vector<std::string> settings;  // chosen setting per method
+    std::vector<bool> onGridEdge;       // chosen setting at an end of its grid
 };
 
 struct RunConfig {
@@ -283,6 +302,7 @@ CellResult runCell(const std::vector<Method>& methods, const Signal& s, size_t s
         const Setting& chosen = tune(m, s, tuning);
         r.scores.push_back(evaluate(chosen, s, test));
         r.settings.push_back(chosen.label);
+        r.onGridEdge.push_back(chosen.onGridEdge);
     }
     return r;
 }
@@ -319,7 +339,8 @@ int printRmseTable(const std::vector<Method>& methods, const std::vector<Signal>
                 if (m > 0 && bestMethod(cell) == m) v = "**" + v + "**";
                 const int tr = thesisRowOf(m);
                 v += tr >= 0 ? " (" + fmt(kThesisRmse[si][tr][ni], 1) + ")" : "";
-                if (withSettings && !cell.settings[m].empty()) v += " " + cell.settings[m];
+                if (withSettings && !cell.settings[m].empty())
+                    v += " " + cell.settings[m] + (cell.onGridEdge[m] ? " (grid end)" : "");
                 row.push_back(v);
             }
             for (size_t ni = 0; ni < kNoises.size(); ++ni) row.push_back(fmt(cells[si][ni].scores[m].psnr, 1));
