@@ -119,48 +119,52 @@ template <> struct SimdOf<double> {
     static V all(double x) { return v_setall_f64(x); }
 };
 
+/** One row of applyTaps: NT > 0 fixes the tap count at compile time (unrolled), NT = 0 reads it. */
+template <int NT, bool UNIT, typename WT>
+inline void tapRow(const WT* src, WT* dst, size_t run, const Tap<WT>* taps, int ntaps,
+                   const typename SimdOf<WT>::V* w) {
+    typedef typename SimdOf<WT>::V V;
+    const int lanes = (int)V::nlanes, n = NT > 0 ? NT : ntaps;
+    size_t j = 0;
+    for (; j + 2 * lanes <= run; j += 2 * lanes) {
+        const WT* s = src + j;
+        V a0 = v_load(s + taps[0].offset), a1 = v_load(s + taps[0].offset + lanes);
+        if (!UNIT) a0 *= w[0], a1 *= w[0];
+        for (int t = 1; t < n; ++t) {
+            const V b0 = v_load(s + taps[t].offset), b1 = v_load(s + taps[t].offset + lanes);
+            if (UNIT) a0 += b0, a1 += b1;
+            else a0 += w[t] * b0, a1 += w[t] * b1;
+        }
+        v_store(dst + j, a0);
+        v_store(dst + j + lanes, a1);
+    }
+    for (; j < run; ++j) {
+        const WT* s = src + j;
+        WT a = UNIT ? s[taps[0].offset] : taps[0].weight * s[taps[0].offset];
+        for (int t = 1; t < n; ++t) a += UNIT ? s[taps[t].offset] : taps[t].weight * s[taps[t].offset];
+        dst[j] = a;
+    }
+}
+
 /** out[q] = sum_t w_t * in[q + o_t] for every value of out; in = out plus margin r per axis, same cn.
     The sum runs in tap order for every value, so results do not depend on how the data was cut into
-    slabs or threads. Accumulates in registers, several vectors at a time; unit weights (box windows)
-    skip the multiplication. */
+    slabs or threads. Accumulates in registers, two vectors at a time; unit weights (box windows)
+    skip the multiplication; three taps (the thesis pre-smoothing) are unrolled. */
 template <typename WT>
 void applyTaps(const Block<WT>& in, Block<WT>& out, const std::vector<int>& r, const std::vector<Tap<WT>>& taps) {
     CV_DbgAssert(in.cn == out.cn && !taps.empty());
     typedef SimdOf<WT> S;
-    typedef typename S::V V;
-    const int lanes = (int)V::nlanes;
     const size_t run = (size_t)out.ext.back() * (size_t)out.cn;
     const bool unit = std::all_of(taps.begin(), taps.end(), [](const Tap<WT>& t) { return t.weight == WT(1); });
-    std::vector<V> w;
+    std::vector<typename S::V> w;
     for (const Tap<WT>& t : taps) w.push_back(S::all(t.weight));
+    const int n = (int)taps.size();
     forEachRow(out.ext, out.cn, in.ext, in.cn, r, [&](size_t o, size_t i) {
         WT* dst = out.data + o;
         const WT* src = in.data + i;
-        size_t j = 0;
-        for (; j + 2 * lanes <= run; j += 2 * lanes) {
-            const WT* s = src + j;
-            V a0 = v_load(s + taps[0].offset), a1 = v_load(s + taps[0].offset + lanes);
-            if (unit) {
-                for (size_t t = 1; t < taps.size(); ++t) {
-                    a0 += v_load(s + taps[t].offset);
-                    a1 += v_load(s + taps[t].offset + lanes);
-                }
-            } else {
-                a0 *= w[0], a1 *= w[0];
-                for (size_t t = 1; t < taps.size(); ++t) {
-                    a0 += w[t] * v_load(s + taps[t].offset);
-                    a1 += w[t] * v_load(s + taps[t].offset + lanes);
-                }
-            }
-            v_store(dst + j, a0);
-            v_store(dst + j + lanes, a1);
-        }
-        for (; j < run; ++j) {
-            const WT* s = src + j;
-            WT a = unit ? s[taps[0].offset] : taps[0].weight * s[taps[0].offset];
-            for (size_t t = 1; t < taps.size(); ++t) a += unit ? s[taps[t].offset] : taps[t].weight * s[taps[t].offset];
-            dst[j] = a;
-        }
+        if (unit) tapRow<0, true>(src, dst, run, taps.data(), n, w.data());
+        else if (n == 3) tapRow<3, false>(src, dst, run, taps.data(), n, w.data());
+        else tapRow<0, false>(src, dst, run, taps.data(), n, w.data());
     });
 }
 

@@ -58,6 +58,22 @@ inline bool anyOutlier(const WT* s, const std::vector<ptrdiff_t>& offsList, cons
     return v_check_any((above < two) | (below < two));
 }
 
+/** Float version: comparison masks (-1 as integers) summed directly, one operation less per neighbour. */
+template <int N>
+inline bool anyOutlier(const float* s, const std::vector<ptrdiff_t>& offsList, const v_float32x4& vt) {
+    const v_float32x4 x = v_load(s), up = x - vt, down = x + vt;
+    v_int32x4 above = v_setzero_s32(), below = above;  // minus the neighbour counts
+    const ptrdiff_t* offs = offsList.data();
+    const int count = N > 0 ? N : (int)offsList.size();
+    for (int k = 0; k < count; ++k) {
+        const v_float32x4 n = v_load(s + offs[k]);
+        above += v_reinterpret_as_s32(n >= up);
+        below += v_reinterpret_as_s32(n <= down);
+    }
+    const v_int32x4 minusTwo = v_setall_s32(-2);
+    return v_check_any((above > minusTwo) | (below > minusTwo));
+}
+
 /** The same test for one value. */
 template <typename WT>
 inline bool isOutlier(const WT* s, const std::vector<ptrdiff_t>& offs, WT t) {
