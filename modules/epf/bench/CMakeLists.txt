@@ -1,4 +1,4 @@
-# Benchmark programs that print the Markdown tables of doc/benchmarks.md. Not part of CTest except a
+# Benchmark programs that print the Markdown tables quoted in the module README. Not part of CTest except a
 # --quick smoke run of each (they are slow in full).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs photo ximgproc)
 
@@ -8,9 +8,6 @@ target_include_directories(epf_bench_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
     ${CMAKE_CURRENT_SOURCE_DIR}/../samples)  # epf_noise_protocol.hpp, shared with the samples
 
 function(epf_bench name)
-  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
-    return()
-  endif()
   add_executable(${name} ${name}.cpp ${ARGN})
   target_link_libraries(${name} PRIVATE epf_bench_util opencv_epf opencv_core opencv_imgproc opencv_imgcodecs
       opencv_photo opencv_ximgproc)
