@@ -1,0 +1,80 @@
+// The SEC planner: tree search over simulated SEMs (thesis 3.2.6, Fig. 3.12).
+#ifndef OPENCV_SEC_PLANNER_HPP
+#define OPENCV_SEC_PLANNER_HPP
+
+#include "opencv2/sec/simulator.hpp"
+
+namespace cv {
+namespace sec {
+
+//! @addtogroup sec
+//! @{
+
+/** The goal given to the planner: an action with its objects (Fig. 3.12 b). */
+struct CV_EXPORTS Goal {
+    int action = -1;    //!< index in Ontology::actions()
+    RoleBinding roles;  //!< main (required), secondary / primary as the action needs
+};
+
+/** Parses "<action> <main> [<secondary>]" (names as in the scene / ontology). CV_Error(StsBadArg) naming
+the goal text and the offending word on an unknown action or object, a missing main or secondary, or
+extra words. */
+CV_EXPORTS Goal parseGoal(const std::string& text, const Scene& scene, const Ontology& ontology);
+/** "action main [secondary]" with names, the inverse of parseGoal(). */
+CV_EXPORTS std::string formatGoal(const Goal& goal, const Scene& scene, const Ontology& ontology);
+
+/** Planner options. */
+struct CV_EXPORTS PlannerOptions {
+    int maxLength = 5;           //!< maximum number of actions in a plan, the goal action included
+    bool listAll = false;        //!< list all loop-free solutions up to maxLength, not only the best
+    size_t maxNodes = 2000000;   //!< expansion budget: bounds time and memory on huge trees
+};
+
+/** A plan: preparation steps followed by the goal action. */
+struct CV_EXPORTS Plan {
+    std::vector<PlanStep> steps;  //!< in execution order, the last one is the goal action
+    int relationChanges = 0;      //!< total relation changes of all steps (the "length of the SEC")
+};
+
+/** Result of planning. */
+struct CV_EXPORTS PlanResult {
+    std::vector<Plan> plans;       //!< best first: fewer actions, then fewer relation changes, then ids
+    size_t expandedNodes = 0;      //!< tree nodes whose children were generated
+    double timeMs = 0;             //!< wall time of the search
+    bool budgetExhausted = false;  //!< true if maxNodes stopped the search before it was complete
+    /** True if at least one plan was found. */
+    bool found() const { return !plans.empty(); }
+};
+
+/** Plans @p goal from @p scene (thesis 3.2.6, Fig. 3.12).
+
+The tree: the root is the current scene; a node is a solution if the goal action's preconditions hold
+(evaluateAffordance() allowed); otherwise every allowed binding of every structure-changing action is
+appended as a child, simulated with simulateAction(). A child whose SEM already appears on its branch
+(loop) or whose branch would exceed maxLength is cut. Plans are ranked by number of actions, then by
+total relation changes, then by the object ids of the steps (so the lower id is moved first), then by
+action priority.
+
+With listAll the whole tree is enumerated depth-first (exactly the thesis tree; exponential). Otherwise
+the same tree is searched best-first on (actions + lower bound, relation changes, ids) and a node whose
+SEM was already reached by a better-ranked branch is not expanded again: this returns the best plan of
+the ranking above (the first entry listAll would give) without enumerating the tree. The lower bound
+counts the objects piled on the goal's main / secondary, each of which must be moved by its own action
+when the ontology lets no action lift a main with something on top.
+
+CV_Error(StsBadArg) if the goal's ids or action are out of range or maxLength < 1. */
+CV_EXPORTS PlanResult planSec(const Scene& scene, const Ontology& ontology, const Goal& goal,
+                              const PlannerOptions& options = PlannerOptions());
+
+/** Replays @p plan from @p scene: the scene after each step (size = plan.steps.size()). */
+CV_EXPORTS std::vector<Scene> predictScenes(const Scene& scene, const Ontology& ontology, const Plan& plan);
+
+/** "pick_and_place red_apple table" etc., one step. */
+CV_EXPORTS std::string formatStep(const PlanStep& step, const Scene& scene, const Ontology& ontology);
+
+//! @}
+
+}  // namespace sec
+}  // namespace cv
+
+#endif

@@ -1,0 +1,145 @@
+// Symbolic layer above the SEC planner (thesis 3.4.3, Fig. 3.22): rules over object properties expand a
+// user goal into SEC-level goals.
+#include "precomp.hpp"
+
+namespace cv {
+namespace sec {
+
+namespace {
+
+std::string field(const cv::FileNode& node, const std::string& key, const std::string& where, bool required)
+{
+    cv::FileNode f = node[key];
+    if (f.empty() || f.isNone()) {
+        if (required)
+            CV_Error(cv::Error::StsBadArg, where + " field '" + key + "': missing");
+        return "";
+    }
+    if (!f.isString())
+        CV_Error(cv::Error::StsBadArg, where + " field '" + key + "': expected a word");
+    return (std::string)f;
+}
+
+int roleObject(const Goal& goal, const std::string& role)
+{
+    return role == "main" ? goal.roles.main : goal.roles.secondary;
+}
+
+}  // namespace
+
+SymbolicRules SymbolicRules::parse(const std::string& yamlText, const std::string& source)
+{
+    cv::FileStorage fs = detail::openYaml(yamlText, source);
+    cv::FileNode list = fs["rules"];
+    if (!list.isSeq())
+        CV_Error(cv::Error::StsBadArg, source + ": key 'rules': missing or not a list");
+    SymbolicRules rules;
+    int entry = 0;
+    for (cv::FileNodeIterator it = list.begin(); it != list.end(); ++it, ++entry) {
+        std::string where = cv::format("%s: key 'rules' entry %d", source.c_str(), entry);
+        if (!(*it).isMap())
+            CV_Error(cv::Error::StsBadArg, where + ": expected a map");
+        SymbolicRule r;
+        r.action = field(*it, "action", where, true);
+        r.role = field(*it, "role", where, true);
+        if (r.role != "main" && r.role != "secondary")
+            CV_Error(cv::Error::StsBadArg, where + " field 'role': '" + r.role + "' is not main or secondary");
+        std::string on = field(*it, "on", where, false), is = field(*it, "is", where, false);
+        if (on.empty() == is.empty())
+            CV_Error(cv::Error::StsBadArg, where + ": give exactly one of 'on' and 'is'");
+        r.kind = on.empty() ? SymbolicRule::IS : SymbolicRule::ON;
+        r.property = on.empty() ? is : on;
+        std::string via = field(*it, "via", where, false);
+        if (!via.empty())
+            r.via = via;
+        rules.rules_.push_back(r);
+    }
+    return rules;
+}
+
+SymbolicRules SymbolicRules::load(const std::string& filename)
+{
+    return parse(detail::readTextFile(filename, "rules"), filename);
+}
+
+bool SymbolicRules::expand(const Scene& scene, const Ontology& ontology, const Goal& goal, std::vector<Goal>& goals,
+                           std::string& failure) const
+{
+    goals.clear();
+    failure.clear();
+    const std::string& action = ontology.actions().at(goal.action).name;
+    std::vector<int> levels = objectLevels(scene);
+    for (const SymbolicRule& r : rules_) {
+        if (r.action != action)
+            continue;
+        int object = roleObject(goal, r.role);
+        if (object < 0) {
+            failure = "rule for '" + action + "' needs a " + r.role + " object";
+            return false;
+        }
+        if (r.kind == SymbolicRule::IS) {
+            if (!scene.objects[object].hasProperty(r.property)) {
+                failure = "'" + action + "' needs the " + r.role + " to be " + r.property + ", '" + scene.name(object) +
+                          "' is not";
+                return false;
+            }
+            continue;
+        }
+        // ON: is the object already lying on something with the property?
+        bool satisfied = false;
+        int target = -1;
+        for (int j = 0; j < scene.size(); ++j) {
+            if (j == object || !scene.objects[j].hasProperty(r.property))
+                continue;
+            if (target < 0)
+                target = j;
+            satisfied = satisfied || (scene.sem.at(object, j) == REL_TOUCHING && levels[j] < levels[object]);
+        }
+        if (satisfied)
+            continue;
+        if (target < 0) {
+            failure = "'" + action + "' must happen on a " + r.property + ", the scene has none";
+            return false;
+        }
+        int via = ontology.find(r.via);
+        if (via < 0) {
+            failure = "rule for '" + action + "' uses the unknown action '" + r.via + "'";
+            return false;
+        }
+        Goal sub;
+        sub.action = via;
+        sub.roles.main = object;
+        sub.roles.secondary = target;
+        goals.push_back(sub);
+    }
+    goals.push_back(goal);
+    return true;
+}
+
+PlanResult planSequence(const Scene& scene, const Ontology& ontology, const std::vector<Goal>& goals,
+                        const PlannerOptions& options)
+{
+    PlanResult total;
+    Plan plan;
+    Scene current = scene;
+    PlannerOptions single = options;
+    single.listAll = false;
+    for (const Goal& g : goals) {
+        PlanResult r = planSec(current, ontology, g, single);
+        total.expandedNodes += r.expandedNodes;
+        total.timeMs += r.timeMs;
+        total.budgetExhausted = total.budgetExhausted || r.budgetExhausted;
+        if (!r.found())
+            return total;
+        const Plan& best = r.plans.front();
+        std::vector<Scene> predicted = predictScenes(current, ontology, best);
+        plan.steps.insert(plan.steps.end(), best.steps.begin(), best.steps.end());
+        plan.relationChanges += best.relationChanges;
+        current = predicted.back();
+    }
+    total.plans.push_back(plan);
+    return total;
+}
+
+}  // namespace sec
+}  // namespace cv

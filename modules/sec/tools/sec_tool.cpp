@@ -1,0 +1,437 @@
+// `sec`: command-line front end of cv::sec (issue 3). Subcommands show / afford / plan / pddl / table38.
+// Exit codes: 0 success, 1 ran but no plan, 2 bad input (one line on stderr).
+#include "json_writer.hpp"
+#include <opencv2/sec.hpp>
+
+#include <sys/stat.h>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+
+using namespace cv::sec;
+using sectool::JsonWriter;
+
+namespace {
+
+const char* kUsage =
+    "usage: sec show    --scene FILE [--main A] [--json]\n"
+    "       sec afford  --scene FILE --main A [--primary B] [--secondary C] [--json]\n"
+    "       sec plan    --scene FILE --goal \"<action> <main> [<secondary>]\" [--max-length N] [--all]\n"
+    "                   [--symbolic] [--rules FILE] [--max-nodes N] [--json]\n"
+    "       sec pddl    --scene FILE --goal \"...\" --out DIR [--force]\n"
+    "       sec table38 [--table FILE]\n"
+    "common: --ontology FILE (default <data>/ontology.yml); <data> is $SEC_DATA_DIR or the installed data/sec\n";
+
+struct BadInput {
+    std::string message;
+};
+
+struct Args {
+    std::string command;
+    std::map<std::string, std::string> values;
+    std::set<std::string> flags;
+
+    bool has(const std::string& k) const { return values.count(k) > 0; }
+    bool flag(const std::string& k) const { return flags.count(k) > 0; }
+    std::string get(const std::string& k, const std::string& fallback = "") const
+    {
+        auto it = values.find(k);
+        return it == values.end() ? fallback : it->second;
+    }
+    std::string require(const std::string& k) const
+    {
+        if (!has(k))
+            throw BadInput{command + " needs --" + k};
+        return get(k);
+    }
+};
+
+Args parseArgs(int argc, char** argv)
+{
+    static const std::set<std::string> flagNames{"json", "all", "symbolic", "force"};
+    static const std::set<std::string> valueNames{"scene", "main", "primary", "secondary", "goal", "max-length",
+                                                  "rules", "ontology", "out", "max-nodes", "table"};
+    static const std::set<std::string> commands{"show", "afford", "plan", "pddl", "table38"};
+    Args a;
+    if (argc < 2)
+        throw BadInput{"missing subcommand (show, afford, plan, pddl, table38); run 'sec --help'"};
+    a.command = argv[1];
+    if (!commands.count(a.command))
+        throw BadInput{"unknown subcommand '" + a.command + "'"};
+    for (int i = 2; i < argc; ++i) {
+        std::string arg = argv[i];
+        if (arg.compare(0, 2, "--") != 0)
+            throw BadInput{"unexpected argument '" + arg + "'"};
+        std::string name = arg.substr(2);
+        if (flagNames.count(name)) {
+            a.flags.insert(name);
+        } else if (valueNames.count(name)) {
+            if (i + 1 >= argc)
+                throw BadInput{"--" + name + " needs a value"};
+            a.values[name] = argv[++i];
+        } else {
+            throw BadInput{"unknown option '" + arg + "'"};
+        }
+    }
+    return a;
+}
+
+bool isFile(const std::string& path)
+{
+    struct stat st;
+    return stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+std::string dataDir()
+{
+    if (const char* env = std::getenv("SEC_DATA_DIR"))
+        return env;
+    if (isFile(std::string(SEC_DEFAULT_DATA_DIR) + "/ontology.yml"))
+        return SEC_DEFAULT_DATA_DIR;
+    return SEC_INSTALL_DATA_DIR;
+}
+
+int parseCount(const Args& a, const std::string& key, int fallback, int minimum)
+{
+    if (!a.has(key))
+        return fallback;
+    std::string text = a.get(key);
+    char* end = nullptr;
+    long v = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || v < minimum || v > 1000000000L)
+        throw BadInput{"--" + key + " must be an integer >= " + std::to_string(minimum) + ", got '" + text + "'"};
+    return (int)v;
+}
+
+Ontology loadOntology(const Args& a)
+{
+    return Ontology::load(a.get("ontology", dataDir() + "/ontology.yml"));
+}
+
+int optionalObject(const Scene& scene, const Args& a, const std::string& key)
+{
+    return a.has(key) ? scene.require(a.get(key), "--" + key) : -1;
+}
+
+std::string subgraphLine(const Scene& scene, const Subgraph& g)
+{
+    std::string line = std::string(structureName(g.type)) + " (Fig. 3.9" + char('a' + (int)g.type) + "): main " +
+                       scene.name(g.main);
+    if (g.primary >= 0)
+        line += ", primary " + scene.name(g.primary);
+    line += ", supports";
+    for (int s : g.supports)
+        line += " " + scene.name(s);
+    return line;
+}
+
+int cmdShow(const Args& a)
+{
+    Scene scene = readScene(a.require("scene"));
+    int main = optionalObject(scene, a, "main");
+    std::vector<Subgraph> subgraphs;
+    if (main >= 0)
+        subgraphs = decomposeAround(scene, main);
+    if (a.flag("json")) {
+        JsonWriter j;
+        j.beginObject().key("objects").beginArray();
+        for (const Object& o : scene.objects)
+            j.value(o.name);
+        j.endArray().key("supports").beginArray();
+        for (int s : scene.supports)
+            j.value(scene.name(s));
+        j.endArray().key("sem").beginArray();
+        for (const std::string& row : scene.sem.rows())
+            j.value(row);
+        j.endArray();
+        if (main >= 0) {
+            j.key("subgraphs").beginArray();
+            for (const Subgraph& g : subgraphs) {
+                j.beginObject().key("type").value(structureName(g.type)).key("main").value(scene.name(g.main));
+                j.key("primary").value(g.primary >= 0 ? scene.name(g.primary) : std::string());
+                j.key("supports").beginArray();
+                for (int s : g.supports)
+                    j.value(scene.name(s));
+                j.endArray().endObject();
+            }
+            j.endArray();
+        }
+        j.endObject();
+        std::cout << j.str() << "\n";
+        return 0;
+    }
+    std::cout << "objects:";
+    for (const Object& o : scene.objects)
+        std::cout << " " << o.id << "=" << o.name;
+    std::cout << "\nsupports:";
+    for (int s : scene.supports)
+        std::cout << " " << scene.name(s);
+    std::cout << "\nSEM:\n";
+    for (const std::string& row : scene.sem.rows())
+        std::cout << "  " << row << "\n";
+    if (main >= 0) {
+        std::cout << "subgraphs around " << scene.name(main) << ":\n";
+        if (subgraphs.empty())
+            std::cout << "  none (a support, absent or not standing on a support)\n";
+        for (const Subgraph& g : subgraphs)
+            std::cout << "  " << subgraphLine(scene, g) << "\n";
+    }
+    return 0;
+}
+
+int cmdAfford(const Args& a)
+{
+    Scene scene = readScene(a.require("scene"));
+    Ontology ontology = loadOntology(a);
+    RoleBinding roles;
+    roles.main = scene.require(a.require("main"), "--main");
+    roles.primary = optionalObject(scene, a, "primary");
+    roles.secondary = optionalObject(scene, a, "secondary");
+    std::vector<Affordance> result = affordAll(scene, ontology, roles);
+    if (a.flag("json")) {
+        JsonWriter j;
+        j.beginObject().key("actions").beginObject();
+        for (size_t i = 0; i < result.size(); ++i)
+            j.key(ontology.actions()[i].name).beginObject().key("status").value(affordanceName(result[i].status))
+                .key("reason").value(result[i].reason).endObject();
+        j.endObject().endObject();
+        std::cout << j.str() << "\n";
+        return 0;
+    }
+    for (size_t i = 0; i < result.size(); ++i)
+        std::cout << ontology.actions()[i].name << ": " << affordanceName(result[i].status) << " - "
+                  << result[i].reason << "\n";
+    return 0;
+}
+
+void writePlanJson(const Scene& scene, const Ontology& ontology, const PlanResult& r)
+{
+    JsonWriter j;
+    j.beginObject().key("status").value(r.found() ? "ok" : "no_plan").key("plans").beginArray();
+    for (const Plan& p : r.plans) {
+        std::vector<Scene> before{scene};
+        std::vector<Scene> after = predictScenes(scene, ontology, p);
+        before.insert(before.end(), after.begin(), after.end() - 1);
+        j.beginObject().key("steps").beginArray();
+        for (size_t k = 0; k < p.steps.size(); ++k) {
+            const PlanStep& s = p.steps[k];
+            const ActionDefinition& def = ontology.actions()[s.action];
+            j.beginObject().key("action").value(def.name).key("main").value(before[k].name(s.roles.main));
+            if (def.needsPrimary && s.roles.primary >= 0)
+                j.key("primary").value(before[k].name(s.roles.primary));
+            j.key("secondary").value(s.roles.secondary >= 0 ? before[k].name(s.roles.secondary) : std::string());
+            j.endObject();
+        }
+        j.endArray().key("actions").value(p.steps.size()).key("relation_changes").value(p.relationChanges).endObject();
+    }
+    j.endArray().key("expanded_nodes").value(r.expandedNodes).key("time_ms").value(r.timeMs).endObject();
+    std::cout << j.str() << "\n";
+}
+
+void writePlanText(const Scene& scene, const Ontology& ontology, const PlanResult& r, const std::string& why)
+{
+    std::cout << "status: " << (r.found() ? "ok" : "no_plan") << "\n";
+    if (!why.empty())
+        std::cout << "reason: " << why << "\n";
+    for (size_t i = 0; i < r.plans.size(); ++i) {
+        const Plan& p = r.plans[i];
+        std::cout << "plan " << i + 1 << ": " << p.steps.size() << " actions, " << p.relationChanges
+                  << " relation changes\n";
+        Scene current = scene;
+        for (size_t k = 0; k < p.steps.size(); ++k) {
+            std::cout << "  " << k + 1 << ". " << formatStep(p.steps[k], current, ontology) << "\n";
+            current = simulateAction(current, ontology.actions()[p.steps[k].action], p.steps[k].roles);
+        }
+    }
+    std::cout << "expanded nodes: " << r.expandedNodes << ", time: " << r.timeMs << " ms"
+              << (r.budgetExhausted ? " (node budget exhausted)" : "") << "\n";
+}
+
+int cmdPlan(const Args& a)
+{
+    Scene scene = readScene(a.require("scene"));
+    Ontology ontology = loadOntology(a);
+    Goal goal = parseGoal(a.require("goal"), scene, ontology);
+    PlannerOptions options;
+    options.maxLength = parseCount(a, "max-length", options.maxLength, 1);
+    options.maxNodes = (size_t)parseCount(a, "max-nodes", (int)options.maxNodes, 1);
+    options.listAll = a.flag("all");
+    if (a.flag("symbolic") && a.has("rules"))
+        throw BadInput{"give either --symbolic (shipped rules) or --rules FILE"};
+    PlanResult r;
+    std::string why;
+    if (a.flag("symbolic") || a.has("rules")) {
+        if (options.listAll)
+            throw BadInput{"--all is not available with the symbolic layer (one plan per SEC-level goal)"};
+        SymbolicRules rules = SymbolicRules::load(a.get("rules", dataDir() + "/rules.yml"));
+        std::vector<Goal> goals;
+        if (rules.expand(scene, ontology, goal, goals, why))
+            r = planSequence(scene, ontology, goals, options);
+    } else {
+        r = planSec(scene, ontology, goal, options);
+    }
+    if (!r.found() && why.empty())
+        why = r.budgetExhausted ? "node budget exhausted" : "no plan within the maximum length";
+    if (a.flag("json"))
+        writePlanJson(scene, ontology, r);
+    else
+        writePlanText(scene, ontology, r, r.found() ? std::string() : why);
+    if (!r.found())
+        std::cerr << "sec: no plan: " << why << "\n";
+    return r.found() ? 0 : 1;
+}
+
+bool dirIsEmptyOrMissing(const std::string& dir, bool& exists)
+{
+    struct stat st;
+    exists = stat(dir.c_str(), &st) == 0;
+    if (!exists)
+        return true;
+    if (!S_ISDIR(st.st_mode))
+        throw BadInput{"--out '" + dir + "' is not a folder"};
+    return !isFile(dir + "/domain.pddl") && !isFile(dir + "/problem.pddl") &&
+           cv::utils::fs::exists(dir) && [&] {
+               std::vector<cv::String> entries;
+               cv::glob(dir + "/*", entries, false);
+               return entries.empty();
+           }();
+}
+
+int cmdPddl(const Args& a)
+{
+    std::string scenePath = a.require("scene");
+    Scene scene = readScene(scenePath);
+    Ontology ontology = loadOntology(a);
+    Goal goal = parseGoal(a.require("goal"), scene, ontology);
+    std::string out = a.require("out");
+    bool exists = false;
+    if (!dirIsEmptyOrMissing(out, exists) && !a.flag("force"))
+        throw BadInput{"--out '" + out + "' is not empty (use --force)"};
+    if (!exists && mkdir(out.c_str(), 0777) != 0)
+        throw BadInput{"cannot create --out folder '" + out + "'"};
+    std::string domain, problem;
+    writePddl(scene, ontology, goal, domain, problem);
+    for (const auto& file : {std::make_pair(out + "/domain.pddl", domain), std::make_pair(out + "/problem.pddl", problem)}) {
+        if (file.first == scenePath)
+            throw BadInput{"refusing to overwrite the input '" + scenePath + "'"};
+        std::ofstream f(file.first);
+        f << file.second;
+        if (!f)
+            throw BadInput{"cannot write '" + file.first + "'"};
+    }
+    std::cout << "wrote " << out << "/domain.pddl and " << out << "/problem.pddl\n";
+    return 0;
+}
+
+char cell(AffordanceStatus s)
+{
+    return s == AFFORD_ALLOWED ? 'y' : s == AFFORD_UNDECIDABLE ? 'n' : '-';
+}
+
+int cmdTable38(const Args& a)
+{
+    std::string tablePath = a.get("table", dataDir() + "/table_3_8.yml");
+    Ontology ontology = loadOntology(a);
+    cv::FileStorage fs(tablePath, cv::FileStorage::READ);
+    if (!fs.isOpened())
+        throw BadInput{"table file '" + tablePath + "' cannot be read"};
+    std::string dir = tablePath.substr(0, tablePath.find_last_of('/') + 1);
+    struct Column {
+        Scene scene;
+        RoleBinding roles;
+        std::string title;
+    };
+    std::vector<Column> columns;
+    cv::FileNode sc = fs["scenarios"];
+    for (cv::FileNodeIterator it = sc.begin(); it != sc.end(); ++it) {
+        Column c;
+        c.scene = readScene(dir + (std::string)(*it)["scene"]);
+        c.roles.main = c.scene.require((std::string)(*it)["main"], tablePath + " main");
+        c.roles.primary = c.scene.require((std::string)(*it)["primary"], tablePath + " primary");
+        c.roles.secondary = c.scene.require((std::string)(*it)["secondary"], tablePath + " secondary");
+        c.title = (std::string)(*it)["main"] + "/" + (std::string)(*it)["primary"] + "/" + (std::string)(*it)["secondary"];
+        columns.push_back(c);
+    }
+    std::cout << "| row | thesis action | ours (action) |";
+    for (const Column& c : columns)
+        std::cout << " " << c.title << " |";
+    std::cout << "\n|---|---|---|" << std::string(columns.size() * 4, '-') << "\n";
+    std::vector<std::string> diffs;
+    int cells = 0, same = 0;
+    cv::FileNode rows = fs["rows"];
+    for (cv::FileNodeIterator it = rows.begin(); it != rows.end(); ++it) {
+        std::string action = (std::string)(*it)["action"];
+        const ActionDefinition& def = ontology.get(action);
+        std::vector<std::string> thesis = detail_split((std::string)(*it)["cells"]);
+        if (thesis.size() != columns.size())
+            throw BadInput{tablePath + ": row " + std::to_string((int)(*it)["row"]) + " has the wrong number of cells"};
+        std::cout << "| " << (int)(*it)["row"] << " | " << (std::string)(*it)["thesis"] << " | " << action << " |";
+        for (size_t c = 0; c < columns.size(); ++c) {
+            Affordance af = evaluateAffordance(columns[c].scene, def, columns[c].roles);
+            char ours = cell(af.status);
+            ++cells;
+            bool agree = thesis[c].size() == 1 && thesis[c][0] == ours;
+            same += agree;
+            std::cout << " " << ours << (agree ? "" : std::string(" (thesis ") + thesis[c] + ")") << " |";
+            if (!agree)
+                diffs.push_back("row " + std::to_string((int)(*it)["row"]) + " " + action + ", " + columns[c].title +
+                                ": ours " + ours + ", thesis " + thesis[c] + " - " + af.reason);
+        }
+        std::cout << "\n";
+    }
+    std::cout << "\n" << same << " of " << cells << " cells agree; differing cells:\n";
+    for (const std::string& d : diffs)
+        std::cout << "- " << d << "\n";
+    return 0;
+}
+
+}  // namespace
+
+std::vector<std::string> detail_split(const std::string& text);
+
+int main(int argc, char** argv)
+{
+    if (argc >= 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+        std::cout << kUsage;
+        return 0;
+    }
+    try {
+        Args a = parseArgs(argc, argv);
+        if (a.command == "show")
+            return cmdShow(a);
+        if (a.command == "afford")
+            return cmdAfford(a);
+        if (a.command == "plan")
+            return cmdPlan(a);
+        if (a.command == "pddl")
+            return cmdPddl(a);
+        return cmdTable38(a);
+    } catch (const BadInput& e) {
+        std::cerr << "sec: " << e.message << "\n";
+    } catch (const cv::Exception& e) {
+        std::cerr << "sec: " << e.err << "\n";
+    } catch (const std::exception& e) {
+        std::cerr << "sec: " << e.what() << "\n";
+    }
+    return 2;
+}
+
+std::vector<std::string> detail_split(const std::string& text)
+{
+    std::vector<std::string> out;
+    std::string w;
+    for (char c : text) {
+        if (c == ' ') {
+            if (!w.empty())
+                out.push_back(w);
+            w.clear();
+        } else {
+            w += c;
+        }
+    }
+    if (!w.empty())
+        out.push_back(w);
+    return out;
+}
