@@ -9,8 +9,8 @@ objects:
 supports:
    - table
 touching:
-   - "table cup"
-   - "table box"
-   - "table red_pedestal"
-   - "cup box"
-   - "red_pedestal apple"
+   - table cup
+   - table box
+   - table red_pedestal
+   - cup box
+   - red_pedestal apple

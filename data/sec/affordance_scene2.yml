@@ -11,10 +11,10 @@ objects:
 supports:
    - table
 touching:
-   - "table cutting_board"
-   - "table green_plate"
-   - "cutting_board blue_plate"
-   - "green_plate apple"
-   - "green_plate yellow_pedestal"
-   - "apple yellow_pedestal"
-   - "yellow_pedestal jar"
+   - table cutting_board
+   - table green_plate
+   - cutting_board blue_plate
+   - green_plate apple
+   - green_plate yellow_pedestal
+   - apple yellow_pedestal
+   - yellow_pedestal jar

@@ -15,14 +15,14 @@ objects:
 supports:
    - table
 touching:
-   - "table apple"
-   - "table cup"
-   - "table spoon_holder"
-   - "table board"
-   - "table knife_holder"
-   - "table red_pedestal"
-   - "apple cup"
-   - "spoon_holder spoon_1"
-   - "spoon_holder spoon_2"
-   - "board orange"
-   - "knife_holder knife"
+   - table apple
+   - table cup
+   - table spoon_holder
+   - table board
+   - table knife_holder
+   - table red_pedestal
+   - apple cup
+   - spoon_holder spoon_1
+   - spoon_holder spoon_2
+   - board orange
+   - knife_holder knife

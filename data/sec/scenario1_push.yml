@@ -8,7 +8,7 @@ objects:
 supports:
    - table
 touching:
-   - "table red_apple"
-   - "table yellow_pedestal"
-   - "table green_apple"
-   - "yellow_pedestal green_apple"
+   - table red_apple
+   - table yellow_pedestal
+   - table green_apple
+   - yellow_pedestal green_apple

@@ -10,7 +10,7 @@ supports:
    - table
 sem:
    - "0 N N T T"
-   - "N 1 N T N"
-   - "N N 2 T N"
-   - "T T T 3 N"
-   - "T N N N 4"
+   - N 1 N T N
+   - N N 2 T N
+   - T T T 3 N
+   - T N N N 4

@@ -10,10 +10,10 @@ supports:
    - table
 sem:
    - "0 T N T A"
-   - "T 1 T N A"
-   - "N T 2 N A"
-   - "T N N 3 A"
-   - "A A A A 4"
+   - T 1 T N A
+   - N T 2 N A
+   - T N N 3 A
+   - A A A A 4
 properties:
    bowl:
       - container

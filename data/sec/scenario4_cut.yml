@@ -11,11 +11,11 @@ supports:
    - table
 sem:
    - "0 T N T T N"
-   - "T 1 N N N N"
-   - "N N 2 T N N"
-   - "T N T 3 N N"
-   - "T N N N 4 T"
-   - "N N N N T 5"
+   - T 1 N N N N
+   - N N 2 T N N
+   - T N T 3 N N
+   - T N N N 4 T
+   - N N N N T 5
 properties:
    cucumber:
       - food

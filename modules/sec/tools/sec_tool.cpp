@@ -3,6 +3,7 @@
 #include "json_writer.hpp"
 #include <opencv2/sec.hpp>
 
+#include <dirent.h>
 #include <sys/stat.h>
 #include <cstdlib>
 #include <fstream>
@@ -12,6 +13,8 @@
 
 using namespace cv::sec;
 using sectool::JsonWriter;
+
+std::vector<std::string> detail_split(const std::string& text);
 
 namespace {
 
@@ -283,6 +286,7 @@ int cmdPlan(const Args& a)
     return r.found() ? 0 : 1;
 }
 
+// Tools refuse non-empty output folders unless --force (house rules).
 bool dirIsEmptyOrMissing(const std::string& dir, bool& exists)
 {
     struct stat st;
@@ -291,12 +295,17 @@ bool dirIsEmptyOrMissing(const std::string& dir, bool& exists)
         return true;
     if (!S_ISDIR(st.st_mode))
         throw BadInput{"--out '" + dir + "' is not a folder"};
-    return !isFile(dir + "/domain.pddl") && !isFile(dir + "/problem.pddl") &&
-           cv::utils::fs::exists(dir) && [&] {
-               std::vector<cv::String> entries;
-               cv::glob(dir + "/*", entries, false);
-               return entries.empty();
-           }();
+    DIR* d = opendir(dir.c_str());
+    if (!d)
+        throw BadInput{"--out '" + dir + "' cannot be read"};
+    bool empty = true;
+    while (dirent* e = readdir(d)) {
+        std::string name = e->d_name;
+        if (name != "." && name != "..")
+            empty = false;
+    }
+    closedir(d);
+    return empty;
 }
 
 int cmdPddl(const Args& a)
@@ -388,8 +397,6 @@ int cmdTable38(const Args& a)
 }
 
 }  // namespace
-
-std::vector<std::string> detail_split(const std::string& text);
 
 int main(int argc, char** argv)
 {
