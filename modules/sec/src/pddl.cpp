@@ -47,7 +47,7 @@ std::string precondition(const ActionDefinition& a)
         if (a.sameSupport)
             pre += " (exists (?x - object) (and (on ?m ?x) (on ?s ?x)))";
     }
-    return pre;
+    return pre + ")";
 }
 
 std::string effect(const ActionDefinition& a)

@@ -1,0 +1,150 @@
+// The `sec` tool: exit codes 0 / 1 / 2, JSON shapes, refusing non-empty output folders.
+#include "test_precomp.hpp"
+#include <cstdlib>
+#include <fstream>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace opencv_test {
+namespace {
+
+struct ToolRun {
+    int code;
+    std::string out;
+    std::string err;
+};
+
+std::string slurp(const std::string& path)
+{
+    std::ifstream in(path);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+ToolRun runTool(const std::string& args)
+{
+    static int counter = 0;
+    std::string base = cv::tempfile("sec_tool") + std::to_string(counter++);
+    std::string cmd = std::string("\"") + SEC_TOOL_PATH + "\" " + args + " --ontology \"" +
+                      cvtest::findDataFile("sec/ontology.yml") + "\" >" + base + ".out 2>" + base + ".err";
+    int status = std::system(cmd.c_str());
+    ToolRun r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(base + ".out"), slurp(base + ".err")};
+    std::remove((base + ".out").c_str());
+    std::remove((base + ".err").c_str());
+    return r;
+}
+
+std::string scene(const std::string& name)
+{
+    return "--scene \"" + cvtest::findDataFile("sec/" + name) + "\"";
+}
+
+int lineCount(const std::string& s)
+{
+    return (int)std::count(s.begin(), s.end(), '\n');
+}
+
+TEST(Sec_Tool, plan_json_ok)
+{
+    ToolRun r = runTool("plan " + scene("scenario2_pick_and_place.yml") + " --goal \"pick_and_place cutting_board plate\" --json");
+    ASSERT_EQ(0, r.code) << r.err;
+    EXPECT_EQ(0u, r.out.find("{\"status\": \"ok\", \"plans\": [{\"steps\": [{\"action\": \"pick_and_place\", "
+                             "\"main\": \"red_apple\", \"secondary\": \"table\"}, "))
+        << r.out;
+    EXPECT_NE(std::string::npos, r.out.find("\"actions\": 3, \"relation_changes\": 6}]"));
+    EXPECT_NE(std::string::npos, r.out.find("\"expanded_nodes\": "));
+    EXPECT_NE(std::string::npos, r.out.find("\"time_ms\": "));
+}
+
+TEST(Sec_Tool, plan_symbolic_and_all)
+{
+    ToolRun r = runTool("plan " + scene("scenario4_cut.yml") + " --goal \"cut cucumber knife\" --symbolic --rules x.yml");
+    EXPECT_EQ(2, r.code);
+    r = runTool("plan " + scene("scenario4_cut.yml") + " --goal \"cut cucumber knife\" --rules \"" +
+                cvtest::findDataFile("sec/rules.yml") + "\"");
+    ASSERT_EQ(0, r.code) << r.err;
+    EXPECT_NE(std::string::npos, r.out.find("2. pick_and_place cucumber cutting_board")) << r.out;
+    r = runTool("plan " + scene("scenario2_pick_and_place.yml") + " --goal \"pick_and_place cutting_board plate\" "
+                "--all --max-length 4 --json");
+    ASSERT_EQ(0, r.code) << r.err;
+    EXPECT_GT(std::count(r.out.begin(), r.out.end(), '{'), 20);
+}
+
+TEST(Sec_Tool, no_plan_exits_1)
+{
+    ToolRun r = runTool("plan " + scene("scenario2_pick_and_place.yml") + " --goal \"pick_and_place cutting_board plate\" "
+                    "--max-length 2 --json");
+    EXPECT_EQ(1, r.code);
+    EXPECT_EQ(0u, r.out.find("{\"status\": \"no_plan\", \"plans\": [], \"expanded_nodes\": ")) << r.out;
+}
+
+TEST(Sec_Tool, bad_input_exits_2_with_one_line)
+{
+    const char* cases[] = {
+        "plan --goal \"pick_and_place cutting_board plate\"",  // no scene
+        "plan --scene /nonexistent.yml --goal \"push red_apple\"",
+        "fly",
+        "",
+        "plan --scene SCENE --goal \"pick_and_place pear plate\"",
+        "plan --scene SCENE --goal \"pick_and_place cutting_board plate\" --max-length x",
+        "plan --scene SCENE --goal \"pick_and_place cutting_board plate\" --max-length 0",
+        "afford --scene SCENE",
+        "afford --scene SCENE --main red_apple --wobble",
+        "show --scene SCENE --main pear",
+        "pddl --scene SCENE --goal \"pick_and_place cutting_board plate\"",
+    };
+    for (const char* c : cases) {
+        std::string args = c;
+        size_t at = args.find("SCENE");
+        if (at != std::string::npos)
+            args.replace(at, 5, "\"" + cvtest::findDataFile("sec/scenario2_pick_and_place.yml") + "\"");
+        ToolRun r = runTool(args);
+        EXPECT_EQ(2, r.code) << c;
+        EXPECT_EQ(1, lineCount(r.err)) << c << ": " << r.err;
+        EXPECT_EQ(0u, r.err.find("sec: ")) << r.err;
+    }
+    // A broken scene file: the message names the file and the key.
+    std::string bad = cv::tempfile(".yml");
+    std::ofstream(bad) << "objects: [t, x]\nsupports: [t]\nsem: [\"0 T\", \"N 1\"]\n";
+    ToolRun r = runTool("show --scene " + bad);
+    EXPECT_EQ(2, r.code);
+    EXPECT_NE(std::string::npos, r.err.find(bad));
+    EXPECT_NE(std::string::npos, r.err.find("'sem'"));
+    std::remove(bad.c_str());
+}
+
+TEST(Sec_Tool, afford_and_show_json)
+{
+    ToolRun r = runTool("afford " + scene("affordance_scene1.yml") + " --main apple --primary red_pedestal --secondary box --json");
+    ASSERT_EQ(0, r.code) << r.err;
+    EXPECT_EQ(0u, r.out.find("{\"actions\": {\"punch\": {\"status\": \"allowed\", \"reason\": ")) << r.out;
+    EXPECT_NE(std::string::npos, r.out.find("\"stir\": {\"status\": \"undecidable\""));
+    EXPECT_NE(std::string::npos, r.out.find("\"push_apart\": {\"status\": \"denied\""));
+    r = runTool("show " + scene("scenario2_pick_and_place.yml") + " --main cutting_board --json");
+    ASSERT_EQ(0, r.code) << r.err;
+    EXPECT_NE(std::string::npos, r.out.find("\"sem\": [\"0 N N T T\", \"N 1 N T N\""));
+    EXPECT_NE(std::string::npos, r.out.find("{\"type\": \"tower\", \"main\": \"cutting_board\", \"primary\": \"red_apple\""));
+}
+
+TEST(Sec_Tool, pddl_refuses_non_empty_folder)
+{
+    std::string dir = cv::tempfile("_pddl");
+    ToolRun r = runTool("pddl " + scene("scenario2_pick_and_place.yml") + " --goal \"pick_and_place cutting_board plate\" --out " + dir);
+    ASSERT_EQ(0, r.code) << r.err;
+    EXPECT_NE(std::string::npos, slurp(dir + "/domain.pddl").find("(define (domain sec)"));
+    EXPECT_NE(std::string::npos, slurp(dir + "/problem.pddl").find("(:goal (goal-reached))"));
+    r = runTool("pddl " + scene("scenario2_pick_and_place.yml") + " --goal \"pick_and_place cutting_board plate\" --out " + dir);
+    EXPECT_EQ(2, r.code);
+    EXPECT_NE(std::string::npos, r.err.find("--force"));
+    r = runTool("pddl " + scene("scenario2_pick_and_place.yml") + " --goal \"pick_and_place cutting_board plate\" --out " +
+                dir + " --force");
+    EXPECT_EQ(0, r.code) << r.err;
+    std::remove((dir + "/domain.pddl").c_str());
+    std::remove((dir + "/problem.pddl").c_str());
+    rmdir(dir.c_str());
+}
+
+}  // namespace
+}  // namespace opencv_test
