@@ -74,10 +74,10 @@ actions:
    - { name: take_down, number: 17, type: 2, goal: "t", category: without_main_support,
        roles: [ main, secondary ], pre_main: [ alone, side ], pre_secondary: n, post_main: [ alone, side ],
        changes_structure: true, priority: 20, effect: { detach: all, attach: secondary, piece: false, load: false } }
-   # push down / push apart a block of a group
-   - { name: push_down, number: 18, type: 2, goal: "t", category: with_main_support,
-       roles: [ main, primary ], pre_main: [ alone, side ], pre_secondary: n, post_main: [ alone, side ],
-       changes_structure: true, priority: 30, effect: { detach: primary, attach: none, piece: false, load: false } }
+   # push down / push apart one block of a group or a pile by pushing; secondary: where main lands
+   - { name: push_down, number: 18, type: 2, goal: "t", category: without_main_support,
+       roles: [ main, secondary ], pre_main: [ alone, side ], pre_secondary: n, post_main: [ alone, side ],
+       changes_structure: true, priority: 30, effect: { detach: all, attach: secondary, piece: false, load: false } }
    # effect (piece leaves with the hand) not simulated
    - { name: rip_off, number: 19, type: 2, goal: "b", category: without_main_support,
        roles: [ main ], pre_main: [ alone ], pre_secondary: n, post_main: [ alone ],

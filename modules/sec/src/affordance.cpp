@@ -98,6 +98,11 @@ Affordance evaluateAffordance(const Scene& scene, const ActionDefinition& action
         if (roles.primary == m || scene.sem.at(m, roles.primary) != REL_TOUCHING)
             return result(AFFORD_DENIED, "primary '" + scene.name(roles.primary) + "' does not touch main '" +
                                              scene.name(m) + "' (3.2.1)");
+        // Pushing main away from primary keeps main on its support (actions with main support, Table 3.2):
+        // the primary it separates from is beside it, not below it.
+        if (action.effect.detach == ActionEffect::DETACH_PRIMARY && levels[roles.primary] < levels[m])
+            return result(AFFORD_DENIED, "primary '" + scene.name(roles.primary) + "' is the support of main '" +
+                                             scene.name(m) + "'; main keeps its support (Table 3.2)");
     }
     const int s = roles.secondary;
     if (action.needsSecondary) {

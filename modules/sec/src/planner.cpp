@@ -71,6 +71,8 @@ public:
                 expandable_.push_back((int)a);  // 3.2.6: only structure-changing actions expand the tree
         }
         towerBound_ = towerBoundIsValid();
+        minLeaveChanges_ = minLeaveChanges();
+        goalMinChanges_ = goalMinChanges();
     }
 
     PlanResult run()
@@ -120,6 +122,8 @@ private:
                 return false;
             if (def.effect.attachSecondary && def.effect.detach != ActionEffect::DETACH_ALL && !def.sameSupport)
                 return false;
+            // (detach-primary actions never separate main from what it lies on: evaluateAffordance() asks the
+            // primary to be beside main, so only a detach-all action with main X takes X off a pile.)
         }
         return true;
     }
@@ -134,8 +138,29 @@ private:
             }
     }
 
-    int lowerBound() const
+    // Fewest relation changes of an action that lifts an object off a pile: detach all (>= 1, it touches what
+    // it lies on) plus the attach to the secondary, if the action attaches.
+    int minLeaveChanges() const
     {
+        int best = 1 << 20;
+        for (int a : expandable_) {
+            const ActionEffect& e = ontology_.actions()[a].effect;
+            if (e.detach == ActionEffect::DETACH_ALL)
+                best = std::min(best, 1 + (e.attachSecondary ? 1 : 0));
+        }
+        return best == (1 << 20) ? 1 : best;
+    }
+
+    // Fewest relation changes of the goal action itself.
+    int goalMinChanges() const
+    {
+        const ActionEffect& e = ontology_.actions()[goal_.action].effect;
+        return (e.detach != ActionEffect::DETACH_NONE ? 1 : 0) + (e.attachSecondary ? 1 : 0);
+    }
+
+    int lowerBound(int& changes) const
+    {
+        changes = 1;
         if (!towerBound_)
             return 1;
         const ActionDefinition& g = ontology_.actions()[goal_.action];
@@ -149,6 +174,7 @@ private:
         int count = 0;
         for (char c : mark)
             count += c;
+        changes = std::max(1, count * minLeaveChanges_);
         return std::max(1, count);
     }
 
@@ -380,15 +406,17 @@ private:
         solutions_.assign(1, keep);
     }
 
-    // Needs the node loaded: bound = (actions + h + goal, changes + h, key); every remaining preparation
-    // action changes at least one relation.
+    // Needs the node loaded: bound = (actions + h + goal, changes + hc + goal's minimum, key). Every
+    // remaining preparation action changes at least one relation; each piled object is lifted by its own
+    // action costing at least minLeaveChanges.
     void setBound(int i)
     {
-        int h = lowerBound();
+        int hc = 1;
+        int h = lowerBound(hc);
         Node& n = nodes_[i];
         n.bound = n.cost;
         n.bound.actions += h + 1;
-        n.bound.changes += h;
+        n.bound.changes += hc + goalMinChanges_;
     }
 
     Plan toPlan(const Solution& s) const
@@ -409,6 +437,8 @@ private:
     std::vector<int> levels_;
     std::vector<int> expandable_;
     bool towerBound_ = false;
+    int minLeaveChanges_ = 1;
+    int goalMinChanges_ = 0;
     std::vector<Node> nodes_;
     std::vector<Solution> solutions_;
     size_t expanded_ = 0;

@@ -35,5 +35,6 @@ segmentation, later issue) can fill a cv::sec::Scene directly.
 #include "opencv2/sec/symbolic.hpp"
 #include "opencv2/sec/monitor.hpp"
 #include "opencv2/sec/pddl.hpp"
+#include "opencv2/sec/scene_generator.hpp"
 
 #endif
