@@ -87,6 +87,7 @@ public:
         else
             bestFirst(result);
         result.expandedNodes = expanded_;
+        result.storedNodes = nodes_.size();
         result.budgetExhausted = budgetExhausted_;
         std::sort(solutions_.begin(), solutions_.end(),
                   [](const Solution& a, const Solution& b) { return a.cost < b.cost; });
@@ -303,7 +304,7 @@ private:
 
     bool spendBudget()
     {
-        if (expanded_ >= options_.maxNodes) {
+        if (nodes_.size() >= options_.maxNodes) {
             budgetExhausted_ = true;
             return false;
         }

@@ -127,6 +127,7 @@ PlanResult planSequence(const Scene& scene, const Ontology& ontology, const std:
     for (const Goal& g : goals) {
         PlanResult r = planSec(current, ontology, g, single);
         total.expandedNodes += r.expandedNodes;
+        total.storedNodes += r.storedNodes;
         total.timeMs += r.timeMs;
         total.budgetExhausted = total.budgetExhausted || r.budgetExhausted;
         if (!r.found())

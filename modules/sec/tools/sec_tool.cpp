@@ -366,7 +366,10 @@ int cmdTable38(const Args& a)
     std::cout << "| row | thesis action | ours (action) |";
     for (const Column& c : columns)
         std::cout << " " << c.title << " |";
-    std::cout << "\n|---|---|---|" << std::string(columns.size() * 4, '-') << "\n";
+    std::cout << "\n|---|---|---|";
+    for (size_t c = 0; c < columns.size(); ++c)
+        std::cout << "---|";
+    std::cout << "\n";
     std::vector<std::string> diffs;
     int cells = 0, same = 0;
     cv::FileNode rows = fs["rows"];

@@ -27,7 +27,9 @@ CV_EXPORTS std::string formatGoal(const Goal& goal, const Scene& scene, const On
 struct CV_EXPORTS PlannerOptions {
     int maxLength = 5;           //!< maximum number of actions in a plan, the goal action included
     bool listAll = false;        //!< list all loop-free solutions up to maxLength, not only the best
-    size_t maxNodes = 2000000;   //!< expansion budget: bounds time and memory on huge trees
+    /** Budget of tree nodes kept in memory (one SEM each): no node is expanded once the tree holds this
+        many, which bounds memory and time on huge trees (PlanResult::budgetExhausted tells). */
+    size_t maxNodes = 200000;
 };
 
 /** A plan: preparation steps followed by the goal action. */
@@ -40,6 +42,7 @@ struct CV_EXPORTS Plan {
 struct CV_EXPORTS PlanResult {
     std::vector<Plan> plans;       //!< best first: fewer actions, then fewer relation changes, then ids
     size_t expandedNodes = 0;      //!< tree nodes whose children were generated
+    size_t storedNodes = 0;        //!< tree nodes kept in memory (one SEM each): the memory bound
     double timeMs = 0;             //!< wall time of the search
     bool budgetExhausted = false;  //!< true if maxNodes stopped the search before it was complete
     /** True if at least one plan was found. */
