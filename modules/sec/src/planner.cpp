@@ -47,6 +47,7 @@ struct Child {
     PlanStep step;
     SemanticEventMatrix sem;
     int changes;
+    std::vector<int> levels;  // objectLevels() of the child, computed once for the hanging check
 };
 
 struct Solution {
@@ -99,7 +100,7 @@ public:
 
 private:
     // The planner's scene: base objects plus placeholders for pieces created on a branch.
-    void load(const SemanticEventMatrix& sem)
+    void load(const SemanticEventMatrix& sem, const std::vector<int>* levels = nullptr)
     {
         work_.sem = sem;
         while (work_.size() < sem.size()) {
@@ -109,7 +110,7 @@ private:
             work_.objects.push_back(o);
         }
         work_.objects.resize(sem.size());
-        levels_ = objectLevels(work_);
+        levels_ = levels ? *levels : objectLevels(work_);
     }
 
     // The lower bound (see planSec()) holds only if no expandable action can lift a main with something
@@ -253,7 +254,8 @@ private:
         SemanticEventMatrix next = detail::applyEffect(work_.sem, levels_, def.effect, step.roles);
         if (next == work_.sem)
             return;  // no relation changes: the SEM would repeat (a loop of length one)
-        if (leavesHanging(next))
+        std::vector<int> after;
+        if (leavesHanging(next, after))
             return;  // an object would float: not a scene the SEC level describes (3.2.4)
         std::string key = semKey(next);
         auto it = seen.find(key);
@@ -263,16 +265,16 @@ private:
             return;
         }
         seen[key] = out.size();
-        out.push_back(Child{step, next, relationChanges(work_.sem, next)});
+        out.push_back(Child{step, next, relationChanges(work_.sem, next), after});
     }
 
-    bool leavesHanging(const SemanticEventMatrix& next) const
+    bool leavesHanging(const SemanticEventMatrix& next, std::vector<int>& after) const
     {
         Scene probe;
         probe.supports = work_.supports;
         probe.sem = next;
         probe.objects.resize(next.size());
-        std::vector<int> after = objectLevels(probe);
+        after = objectLevels(probe);
         for (int i = 0; i < work_.size(); ++i)
             if (levels_[i] >= 0 && after[i] < 0)
                 return true;
@@ -387,7 +389,7 @@ private:
                 nodes_.push_back(child);
                 int c = (int)nodes_.size() - 1;
                 bestAt[key] = c;
-                load(child.sem);
+                load(child.sem, &kid.levels);
                 recordIfGoal(c, isGoal);
                 if (isGoal) {
                     keepBestSolution();
