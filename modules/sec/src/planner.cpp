@@ -306,7 +306,8 @@ private:
 
     bool spendBudget()
     {
-        if (nodes_.size() >= options_.maxNodes) {
+        size_t semBytes = (size_t)work_.size() * work_.size();
+        if (nodes_.size() >= options_.maxNodes || nodes_.size() * semBytes >= options_.maxMemoryBytes) {
             budgetExhausted_ = true;
             return false;
         }
@@ -472,6 +473,9 @@ PlanResult planSec(const Scene& scene, const Ontology& ontology, const Goal& goa
         CV_Error(cv::Error::StsBadArg, cv::format("planSec: maxLength must be >= 1, got %d", options.maxLength));
     if (options.maxNodes < 1)
         CV_Error(cv::Error::StsBadArg, "planSec: maxNodes must be >= 1");
+    if (scene.size() > kMaxPlannerObjects)
+        CV_Error(cv::Error::StsBadArg, cv::format("planSec: the scene has %d objects, the planner handles at most %d",
+                                                  scene.size(), kMaxPlannerObjects));
     Search search(scene, ontology, goal, options);
     return search.run();
 }

@@ -301,3 +301,35 @@ TEST(Sec_Pddl, exports_domain_and_problem)
 
 }  // namespace
 }  // namespace opencv_test
+
+namespace opencv_test {
+namespace {
+
+using namespace cv::sec;
+
+TEST(Sec_Planner, budget_and_size_limits)
+{
+    Ontology o = loadTestOntology();
+    Scene s = makeClutteredScene(12, 3);
+    Goal goal = parseGoal("pick_and_place board plate", s, o);
+    PlannerOptions opt;
+    opt.listAll = true;
+    opt.maxNodes = 50;
+    PlanResult r = planSec(s, o, goal, opt);
+    EXPECT_TRUE(r.budgetExhausted);
+    EXPECT_LE(r.storedNodes, 50u + 400u);  // the last expansion may add its children
+    opt.listAll = false;
+    opt.maxNodes = 200000;
+    r = planSec(s, o, goal, opt);
+    ASSERT_TRUE(r.found());
+    EXPECT_FALSE(r.budgetExhausted);
+    EXPECT_EQ(4u, r.plans.front().steps.size());  // three piled objects, then the board
+    EXPECT_EQ(3u, r.expandedNodes);
+    Scene big = makeClutteredScene(kMaxPlannerObjects + 1, 1);
+    std::string msg = errorOf([&] { planSec(big, o, parseGoal("pick_and_place board plate", big, o)); });
+    EXPECT_NE(std::string::npos, msg.find("at most")) << msg;
+    EXPECT_THROW(makeClutteredScene(3, 1), cv::Exception);
+}
+
+}  // namespace
+}  // namespace opencv_test

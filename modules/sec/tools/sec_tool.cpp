@@ -14,8 +14,6 @@
 using namespace cv::sec;
 using sectool::JsonWriter;
 
-std::vector<std::string> detail_split(const std::string& text);
-
 namespace {
 
 const char* kUsage =
@@ -334,6 +332,24 @@ int cmdPddl(const Args& a)
     return 0;
 }
 
+std::vector<std::string> splitCells(const std::string& text)
+{
+    std::vector<std::string> out;
+    std::string w;
+    for (char c : text) {
+        if (c == ' ') {
+            if (!w.empty())
+                out.push_back(w);
+            w.clear();
+        } else {
+            w += c;
+        }
+    }
+    if (!w.empty())
+        out.push_back(w);
+    return out;
+}
+
 char cell(AffordanceStatus s)
 {
     return s == AFFORD_ALLOWED ? 'y' : s == AFFORD_UNDECIDABLE ? 'n' : '-';
@@ -376,7 +392,7 @@ int cmdTable38(const Args& a)
     for (cv::FileNodeIterator it = rows.begin(); it != rows.end(); ++it) {
         std::string action = (std::string)(*it)["action"];
         const ActionDefinition& def = ontology.get(action);
-        std::vector<std::string> thesis = detail_split((std::string)(*it)["cells"]);
+        std::vector<std::string> thesis = splitCells((std::string)(*it)["cells"]);
         if (thesis.size() != columns.size())
             throw BadInput{tablePath + ": row " + std::to_string((int)(*it)["row"]) + " has the wrong number of cells"};
         std::cout << "| " << (int)(*it)["row"] << " | " << (std::string)(*it)["thesis"] << " | " << action << " |";
@@ -428,20 +444,3 @@ int main(int argc, char** argv)
     return 2;
 }
 
-std::vector<std::string> detail_split(const std::string& text)
-{
-    std::vector<std::string> out;
-    std::string w;
-    for (char c : text) {
-        if (c == ' ') {
-            if (!w.empty())
-                out.push_back(w);
-            w.clear();
-        } else {
-            w += c;
-        }
-    }
-    if (!w.empty())
-        out.push_back(w);
-    return out;
-}

@@ -16,6 +16,9 @@ struct CV_EXPORTS Goal {
     RoleBinding roles;  //!< main (required), secondary / primary as the action needs
 };
 
+/** Largest scene planSec() accepts. */
+const int kMaxPlannerObjects = 100;
+
 /** Parses "<action> <main> [<secondary>]" (names as in the scene / ontology). CV_Error(StsBadArg) naming
 the goal text and the offending word on an unknown action or object, a missing main or secondary, or
 extra words. */
@@ -30,6 +33,8 @@ struct CV_EXPORTS PlannerOptions {
     /** Budget of tree nodes kept in memory (one SEM each): no node is expanded once the tree holds this
         many, which bounds memory and time on huge trees (PlanResult::budgetExhausted tells). */
     size_t maxNodes = 200000;
+    /** Budget of bytes of stored SEMs (n * n per node): together with maxNodes it bounds the memory. */
+    size_t maxMemoryBytes = size_t(256) << 20;
 };
 
 /** A plan: preparation steps followed by the goal action. */
@@ -65,7 +70,8 @@ the ranking above (the first entry listAll would give) without enumerating the t
 counts the objects piled on the goal's main / secondary, each of which must be moved by its own action
 when the ontology lets no action lift a main with something on top.
 
-CV_Error(StsBadArg) if the goal's ids or action are out of range or maxLength < 1. */
+CV_Error(StsBadArg) if the goal's ids or action are out of range, maxLength < 1, or the scene has more than
+kMaxPlannerObjects objects (one expansion stores up to n^2 distinct children of n^2 bytes each). */
 CV_EXPORTS PlanResult planSec(const Scene& scene, const Ontology& ontology, const Goal& goal,
                               const PlannerOptions& options = PlannerOptions());
 
