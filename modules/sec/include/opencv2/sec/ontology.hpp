@@ -22,8 +22,12 @@ forward the planner needs the relation changes, given here in terms of the objec
 struct CV_EXPORTS ActionEffect {
     /** Which touching relations of main become N: none, all (main is lifted, e.g. pick and place) or
         only the one with primary (main is separated from primary, e.g. push apart). */
-    enum Detach { DETACH_NONE = 0, DETACH_ALL = 1, DETACH_PRIMARY = 2 };
-    Detach detach = DETACH_NONE;
+    enum Detach {
+        DETACH_NONE = 0,    //!< main keeps all its relations
+        DETACH_ALL = 1,     //!< main is lifted: all its T relations become N
+        DETACH_PRIMARY = 2  //!< main is pushed away from primary (which must be beside it)
+    };
+    Detach detach = DETACH_NONE;  //!< which relations of main end
     bool attachSecondary = false;  //!< main ends touching secondary (main joins secondary)
     bool createPiece = false;      //!< a new object "<main>_piece" appears touching main and its supports
     bool loadToSecondary = false;  //!< the load (lowest-id absent object) appears touching secondary (pour)

@@ -56,7 +56,9 @@ public:
     std::vector<std::string> rows() const;
     /** Raw bytes (row major, diagonal 0), for hashing. */
     const std::vector<uint8_t>& data() const { return data_; }
+    /** Same size and same relations. */
     bool operator==(const SemanticEventMatrix& o) const { return n_ == o.n_ && data_ == o.data_; }
+    /** Not operator==. */
     bool operator!=(const SemanticEventMatrix& o) const { return !(*this == o); }
 
 private:
