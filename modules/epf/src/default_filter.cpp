@@ -45,6 +45,32 @@ int termChannels(int cn) {
     return (cn + 2 + lanes - 1) / lanes * lanes;
 }
 
+/** windowTerms for three channels and 4-lane vectors, four windows at a time (the colour-image case);
+    the same operations in the same order as the scalar loop. Returns how many elements were done. */
+inline size_t windowTermsRgb(const float* sums, float* out, size_t n, float inv, float tau2) {
+    const v_float32x4 vinv = v_setall_f32(inv), vtau2 = v_setall_f32(tau2), zero = v_setzero_f32(),
+                      one = v_setall_f32(1.f);
+    size_t e = 0;
+    for (; e + 4 <= n; e += 4) {
+        v_float32x4 s0, s1, s2, sq;
+        v_load_deinterleave(sums + e * 4, s0, s1, s2, sq);
+        const v_float32x4 m0 = s0 * vinv, m1 = s1 * vinv, m2 = s2 * vinv;
+        const v_float32x4 mm = ((zero + m0 * m0) + m1 * m1) + m2 * m2;
+        const v_float32x4 var = v_max(zero, sq * vinv - mm);
+        const v_float32x4 den = var + vtau2;
+        const v_float32x4 a = v_select(den > zero, var / den, one);
+        const v_float32x4 w = one - a, wm = w * (one - a);
+        v_float32x4 t0, t1, t2, t3, u0, u1, u2, u3;
+        v_transpose4x4(w, w * a, m0 * wm, m1 * wm, t0, t1, t2, t3);
+        v_transpose4x4(m2 * wm, zero, zero, zero, u0, u1, u2, u3);
+        float* o = out + e * 8;
+        v_store(o, t0), v_store(o + 4, u0), v_store(o + 8, t1), v_store(o + 12, u1);
+        v_store(o + 16, t2), v_store(o + 20, u2), v_store(o + 24, t3), v_store(o + 28, u3);
+    }
+    return e;
+}
+inline size_t windowTermsRgb(const double*, double*, size_t, double, double) { return 0; }
+
 /** From window sums [sum psi, sum |psi|^2] to the per-window terms [w, w a, w (1 - a) m, 0...]. */
 template <int CN, typename WT>
 Block<WT> windowTerms(const Block<WT>& sums, double weightSum, double tau, Buffer<WT>& buf) {
@@ -53,7 +79,9 @@ Block<WT> windowTerms(const Block<WT>& sums, double weightSum, double tau, Buffe
     Block<WT> f = makeBlock(buf, sums.ext, cnF);
     const WT inv = (WT)(1.0 / weightSum), tau2 = (WT)(tau * tau);
     const size_t n = sums.elements();
-    for (size_t e = 0; e < n; ++e) {
+    size_t e = 0;
+    if (CN == 3 && cnF == 8) e = windowTermsRgb(sums.data, f.data, n, inv, tau2);
+    for (; e < n; ++e) {
         const WT* s = sums.data + e * (cn + 1);
         WT* o = f.data + e * cnF;
         for (int c = cn + 2; c < cnF; ++c) o[c] = 0;
@@ -98,6 +126,53 @@ void combineInto(const Block<WT>& gathered, const Block<WT>& x, const std::vecto
     });
 }
 
+/** The last window pass can be fused with the combination when the window is a box along the innermost
+    axis and the terms fill whole vectors. */
+template <typename WT>
+bool fusedGatherApplies(const FilterPlan& plan, const Block<WT>& terms) {
+    const std::vector<double>& k = plan.windowTaps.back();
+    return plan.separable && k.size() > 1 && std::all_of(k.begin(), k.end(), [](double w) { return w == 1.0; }) &&
+           terms.cn % SimdOf<WT>::V::nlanes == 0 && terms.cn <= 8 * SimdOf<WT>::V::nlanes;
+}
+
+/** Box sum of the terms along the innermost axis as a running sum in registers, combined on the fly:
+    saves writing and re-reading the gathered block. Same sums in the same order for every row. */
+template <int CN, typename T, typename WT>
+void gatherLastAxisAndCombine(const Block<WT>& partial, int r, const Block<WT>& x, const std::vector<int>& xMargin,
+                              Mat& dst, const FilterPlan& plan, const Slab& slab) {
+    typedef typename SimdOf<WT>::V V;
+    const int lanes = (int)V::nlanes, cn = CN > 0 ? CN : plan.cn, cnF = partial.cn, nv = cnF / lanes;
+    const int len = partial.ext.back() - 2 * r;
+    const ptrdiff_t step = dstElementStep<T>(dst, plan);
+    std::vector<int> outExt(partial.ext), pMargin(partial.dims(), 0);
+    outExt.back() = len;
+    const std::vector<size_t> xRows = rowOffsets(outExt, x.ext, cn, xMargin);
+    const std::vector<size_t> pRows = rowOffsets(outExt, partial.ext, cnF, pMargin);
+    for (size_t row = 0; row < pRows.size(); ++row) {
+        const WT* p = partial.data + pRows[row];
+        const WT* xv = x.data + xRows[row];
+        T* d = dstRow<T>(dst, plan, slab, row);
+        V acc[8];
+        for (int v = 0; v < nv; ++v) {
+            acc[v] = v_load(p + v * lanes);
+            for (int k = 1; k <= 2 * r; ++k) acc[v] += v_load(p + k * cnF + v * lanes);
+        }
+        WT g[32];
+        for (int j = 0; j < len; ++j, xv += cn, d += step) {
+            for (int v = 0; v < nv; ++v) v_store(g + v * lanes, acc[v]);
+            const WT W = g[0];
+            if (W > 0) {
+                const WT inv = 1 / W, A = g[1] * inv;
+                for (int c = 0; c < cn; ++c) d[c] = saturate_cast<T>(A * xv[c] + g[2 + c] * inv);
+            } else
+                for (int c = 0; c < cn; ++c) d[c] = saturate_cast<T>(xv[c]);
+            if (j + 1 < len)
+                for (int v = 0; v < nv; ++v)
+                    acc[v] = (acc[v] + v_load(p + (j + 2 * r + 1) * cnF + v * lanes)) - v_load(p + j * cnF + v * lanes);
+        }
+    }
+}
+
 template <int CN, typename T, typename WT>
 void defaultSlab(const Mat& src, Mat& dst, const FilterPlan& plan, const BorderMaps& bm, const Slab& slab,
                  WorkBuffers<WT>& wb) {
@@ -112,6 +187,13 @@ void defaultSlab(const Mat& src, Mat& dst, const FilterPlan& plan, const BorderM
     const Block<WT> g = withSquaredNorm<CN>(psi, wb.raw);                       // raw is free now
     const Block<WT> sums = windowSums(g, plan, wb.p, wb.q);                 // margin wr
     const Block<WT> terms = windowTerms<CN>(sums, windowWeightSum(plan), plan.threshold, wb.raw);
+    if (fusedGatherApplies(plan, terms)) {
+        std::vector<std::vector<double>> outer = plan.windowTaps;
+        outer.back().assign(1, 1.0);
+        const Block<WT> partial = separableFilter(terms, outer, wb.p, wb.q, true);  // margin wr on the last axis
+        gatherLastAxisAndCombine<CN, T>(partial, plan.windowRadius.back(), x, xMargin, dst, plan, slab);
+        return;
+    }
     const Block<WT> gathered = windowSums(terms, plan, wb.p, wb.q);         // margin 0
     combineInto<CN, T>(gathered, x, xMargin, dst, plan, slab);
 }
