@@ -95,5 +95,37 @@ const EnrichedRelation& EnrichedSemanticEventMatrix::at(int i, int j) const
     return entries_[(size_t)i * n + j];
 }
 
+EnrichedSemanticEventChain::EnrichedSemanticEventChain(const std::vector<std::string>& objectNames)
+    : names_(objectNames)
+{
+}
+
+void EnrichedSemanticEventChain::append(const EnrichedSemanticEventMatrix& k, int keyframe)
+{
+    if (k.size() != (int)names_.size())
+        CV_Error(cv::Error::StsBadArg, cv::format("EnrichedSemanticEventChain::append: matrix of size %d for %d objects",
+                                                  k.size(), (int)names_.size()));
+    if (!keyframes_.empty() && keyframe <= keyframes_.back())
+        CV_Error(cv::Error::StsBadArg, cv::format("EnrichedSemanticEventChain::append: keyframe %d not after keyframe %d",
+                                                  keyframe, keyframes_.back()));
+    matrices_.push_back(k);
+    keyframes_.push_back(keyframe);
+}
+
+const EnrichedSemanticEventMatrix& EnrichedSemanticEventChain::matrix(int k) const
+{
+    CV_CheckGE(k, 0, "EnrichedSemanticEventChain::matrix: k out of range");
+    CV_CheckLT(k, length(), "EnrichedSemanticEventChain::matrix: k out of range");
+    return matrices_[k];
+}
+
+SemanticEventChain EnrichedSemanticEventChain::plain() const
+{
+    SemanticEventChain chain(names_);
+    for (int k = 0; k < length(); ++k)
+        chain.append(matrices_[k].sem(), keyframes_[k]);
+    return chain;
+}
+
 }  // namespace sec
 }  // namespace cv

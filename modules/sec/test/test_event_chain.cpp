@@ -57,5 +57,21 @@ TEST(Sec_EnrichedSEC, rejects_non_unit_and_too_many_vectors)
     EXPECT_THROW(k.set(0, 0, REL_TOUCHING), cv::Exception);
 }
 
+TEST(Sec_EnrichedSEC, chain_gives_the_plain_short_form)
+{
+    EnrichedSemanticEventChain chain({"support", "main", "hand"});
+    EnrichedSemanticEventMatrix k1(3), k2(3);
+    k1.set(0, 1, REL_TOUCHING, {cv::Vec3d(0, 0, 1)});
+    k2.set(0, 1, REL_TOUCHING, {cv::Vec3d(0, 0, 1)});
+    k2.set(1, 2, REL_TOUCHING, {cv::Vec3d(1, 0, 0)});
+    chain.append(k1, 0);
+    chain.append(k2, 4);
+    chain.append(k1, 9);
+    EXPECT_EQ(std::vector<std::string>{"main - hand: N T N"}, chain.plain().shortForm());
+    EXPECT_EQ(cv::Vec3d(-1, 0, 0), chain.matrix(1).at(2, 1).directions[0]);
+    EXPECT_THROW(chain.append(k1, 9), cv::Exception);
+    EXPECT_THROW(chain.append(EnrichedSemanticEventMatrix(2), 12), cv::Exception);
+}
+
 }  // namespace
 }  // namespace opencv_test

@@ -68,6 +68,27 @@ private:
     std::vector<EnrichedRelation> entries_;
 };
 
+/** Enriched Semantic Event Chain (3.2.3): the keyframe matrices K of Eq. 3.3 with their keyframe indices. */
+class CV_EXPORTS EnrichedSemanticEventChain {
+public:
+    /** Chain over the given object names. */
+    explicit EnrichedSemanticEventChain(const std::vector<std::string>& objectNames = {});
+    /** Appends a keyframe matrix; CV_Error(StsBadArg) on a size mismatch or a keyframe index that does not
+        increase. */
+    void append(const EnrichedSemanticEventMatrix& k, int keyframe);
+    /** Number of keyframes. */
+    int length() const { return (int)matrices_.size(); }
+    /** Keyframe matrix number @p k. */
+    const EnrichedSemanticEventMatrix& matrix(int k) const;
+    /** The plain SEC (relations only, same keyframes), e.g. for shortForm(). */
+    SemanticEventChain plain() const;
+
+private:
+    std::vector<std::string> names_;
+    std::vector<EnrichedSemanticEventMatrix> matrices_;
+    std::vector<int> keyframes_;
+};
+
 //! @}
 
 }  // namespace sec
