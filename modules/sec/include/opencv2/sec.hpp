@@ -10,7 +10,8 @@ chapter 3:
 
 - scene graphs of touching relations, the Semantic Event Matrix (SEM), the Semantic Event Chain (SEC)
   and the Enriched SEC with unit pose vectors (thesis 3.2.2, 3.2.3, Eq. 3.2-3.5): cv::sec::Scene,
-  cv::sec::SemanticEventMatrix, cv::sec::SemanticEventChain, cv::sec::EnrichedSemanticEventMatrix;
+  cv::sec::SemanticEventMatrix, cv::sec::SemanticEventChain, cv::sec::EnrichedSemanticEventMatrix,
+  cv::sec::EnrichedSemanticEventChain;
 - decomposition of a scene around a *main* object into the three subgraph types of Fig. 3.9
   (thesis 3.2.4): cv::sec::decomposeAround;
 - the action ontology as data (Tables 3.1-3.4, 3.2.1, 3.2.6): cv::sec::Ontology;
@@ -19,7 +20,8 @@ chapter 3:
 - the tree-search planner of 3.2.6 / Fig. 3.12 with loop cutting, maximum length and ranking:
   cv::sec::planSec, the symbolic layer above it (Fig. 3.22): cv::sec::SymbolicRules, and execution
   monitoring with replanning (Fig. 3.11): cv::sec::ExecutionMonitor;
-- export of the same task as PDDL: cv::sec::writePddl.
+- export of the same task as PDDL: cv::sec::writePddl;
+- generated cluttered scenes for benchmarks: cv::sec::makeClutteredScene.
 
 The types are plain (names, ids, small matrices) so that a perception front end (point-cloud
 segmentation, later issue) can fill a cv::sec::Scene directly.
