@@ -23,7 +23,8 @@ void ExecutionMonitor::replan()
 {
     failure_.clear();
     failed_ = false;
-    PlanResult r = planSequence(scene_, ontology_, goals_, options_);
+    // goalStepCount_: how many steps belong to each goal, so that confirmed goal actions can be dropped.
+    PlanResult r = planSequence(scene_, ontology_, goals_, options_, &goalStepCount_);
     if (!r.found()) {
         failed_ = true;
         plan_ = Plan();
@@ -31,16 +32,6 @@ void ExecutionMonitor::replan()
         return;
     }
     plan_ = r.plans.front();
-    // Remember how many steps belong to each goal so that confirmed goal actions can be dropped.
-    goalStepCount_.clear();
-    Scene current = scene_;
-    PlannerOptions single = options_;
-    single.listAll = false;
-    for (const Goal& g : goals_) {
-        PlanResult one = planSec(current, ontology_, g, single);
-        goalStepCount_.push_back((int)one.plans.front().steps.size());
-        current = predictScenes(current, ontology_, one.plans.front()).back();
-    }
 }
 
 const PlanStep& ExecutionMonitor::nextStep() const

@@ -117,8 +117,10 @@ bool SymbolicRules::expand(const Scene& scene, const Ontology& ontology, const G
 }
 
 PlanResult planSequence(const Scene& scene, const Ontology& ontology, const std::vector<Goal>& goals,
-                        const PlannerOptions& options)
+                        const PlannerOptions& options, std::vector<int>* stepsPerGoal)
 {
+    if (stepsPerGoal)
+        stepsPerGoal->clear();
     PlanResult total;
     Plan plan;
     Scene current = scene;
@@ -136,6 +138,8 @@ PlanResult planSequence(const Scene& scene, const Ontology& ontology, const std:
         std::vector<Scene> predicted = predictScenes(current, ontology, best);
         plan.steps.insert(plan.steps.end(), best.steps.begin(), best.steps.end());
         plan.relationChanges += best.relationChanges;
+        if (stepsPerGoal)
+            stepsPerGoal->push_back((int)best.steps.size());
         current = predicted.back();
     }
     total.plans.push_back(plan);

@@ -43,9 +43,11 @@ private:
 
 /** Plans a list of SEC-level goals one after the other from @p scene: the plan of each goal starts in
 the scene the previous plan predicts. Returns one concatenated plan (best of each goal), or no plan if one
-goal has none. expandedNodes and timeMs are summed. */
+goal has none. expandedNodes and timeMs are summed. If @p stepsPerGoal is given it receives the number of
+steps each goal contributes (its preparation steps plus its goal action). */
 CV_EXPORTS PlanResult planSequence(const Scene& scene, const Ontology& ontology, const std::vector<Goal>& goals,
-                                   const PlannerOptions& options = PlannerOptions());
+                                   const PlannerOptions& options = PlannerOptions(),
+                                   std::vector<int>* stepsPerGoal = nullptr);
 
 //! @}
 
