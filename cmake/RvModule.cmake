@@ -30,13 +30,15 @@ function(rv_define_module name)
   install(DIRECTORY ${dir}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   set_property(GLOBAL APPEND PROPERTY RV_MODULES ${name})
 
+  set_property(DIRECTORY APPEND PROPERTY LABELS ${name})  # every test of the module: ctest -L <name>
   file(GLOB test_srcs CONFIGURE_DEPENDS "${dir}/test/*.cpp")
   if(BUILD_TESTS AND test_srcs)
     add_executable(opencv_test_${name} ${test_srcs})
     target_link_libraries(opencv_test_${name} PRIVATE ${the_module} opencv_ts ${RV_TEST_DEPS})
     target_include_directories(opencv_test_${name} PRIVATE ${dir}/test ${dir}/src)
+    # gtest_discover_tests cannot take a label list; the module label comes from the directory (below).
     gtest_discover_tests(opencv_test_${name} DISCOVERY_MODE PRE_TEST
-        PROPERTIES ENVIRONMENT "OPENCV_TEST_DATA_PATH=${RV_TEST_DATA_DIR}" LABELS "accuracy;${name}")
+        PROPERTIES ENVIRONMENT "OPENCV_TEST_DATA_PATH=${RV_TEST_DATA_DIR}" LABELS accuracy)
   endif()
   file(GLOB perf_srcs CONFIGURE_DEPENDS "${dir}/perf/*.cpp")
   if(BUILD_PERF_TESTS AND perf_srcs)

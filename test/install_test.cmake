@@ -5,7 +5,7 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefi
 if(rc)
   message(FATAL_ERROR "cmake --install failed: ${rc}")
 endif()
-foreach(f include/opencv2/epf.hpp include/opencv2/epf/edge_preserving_filter.hpp)
+foreach(f lib/cmake/RoboVision/RoboVisionConfig.cmake include/opencv2/epf.hpp include/opencv2/epf/edge_preserving_filter.hpp)
   if(NOT EXISTS ${prefix}/${f})
     message(FATAL_ERROR "not installed: ${f}")
   endif()
