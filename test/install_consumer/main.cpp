@@ -5,7 +5,7 @@
 int main() {
     cv::Mat s(1, 64, CV_32F);
     for (int i = 0; i < 64; ++i) s.at<float>(i) = i < 32 ? 10.f : 90.f;
-    s.at<float>(10) = 70.f;
+    s.at<float>(10) = 90.f;  // 80 above its neighbours: an impulse for tau = 20
     cv::Mat out;
     cv::epf::edgePreservingFilter(s, out, 9, 20);
     const bool ok = std::abs(out.at<float>(10) - 10.f) < 1.f && std::abs(out.at<float>(40) - 90.f) < 1.f;

@@ -1,5 +1,6 @@
 // EPF_MODE_DEFAULT: our improved filter (README, "How the default mode works").
-//   1. impulse removal by neighbourhood rank statistics (impulse_stage.hpp)          -> x
+//   1. impulse removal by neighbourhood rank statistics (impulse_stage.hpp),
+//      threshold impulseFactor * tau                                                  -> x
 //   2. Gaussian pre-smoothing, thesis 2.2.2 step b                                     -> psi
 //   3. per window c: mean m_c and total variance s_c of psi over the subwindow;
 //      a_c = s_c / (s_c + tau^2) says how much of the window is structure rather than noise,
@@ -181,7 +182,7 @@ void defaultSlab(const Mat& src, Mat& dst, const FilterPlan& plan, const BorderM
     Block<WT> raw = makeBlock(wb.raw, slabShape(plan, slab, margins(xMargin, 1, plan.impulseRadius, 1)), plan.cn);
     loadSlab<T>(src, plan, bm, slab, raw);
     Block<WT> x = makeBlock(wb.x, slabShape(plan, slab, xMargin), plan.cn);
-    removeImpulses(raw, x, plan.impulseRadius, plan.threshold);
+    removeImpulses(raw, x, plan.impulseRadius, plan.impulseThreshold);
 
     const Block<WT> psi = presmooth(x, plan, wb.p, wb.q);                  // margin 2 wr
     const Block<WT> g = withSquaredNorm<CN>(psi, wb.raw);                       // raw is free now

@@ -118,6 +118,8 @@ void checkParams(const EdgePreservingParams& params) {
     }
     if (!std::isfinite(params.threshold) || params.threshold < 0)
         CV_Error_(Error::StsBadArg, ("threshold=%g must be finite and >= 0", params.threshold));
+    if (!std::isfinite(params.impulseFactor) || params.impulseFactor < 0)
+        CV_Error_(Error::StsBadArg, ("impulseFactor=%g must be finite and >= 0 (0 = no impulse stage)", params.impulseFactor));
     if (params.smoothingKernel < 1 || params.smoothingKernel % 2 == 0)
         CV_Error_(Error::StsBadArg, ("smoothingKernel=%d must be odd and >= 1 (1 = no pre-smoothing)", params.smoothingKernel));
     if (params.smoothingKernel > 1 && !(std::isfinite(params.smoothingSigma) && params.smoothingSigma > 0))
@@ -151,6 +153,7 @@ FilterPlan makeFilterPlan(const Mat& src, const EdgePreservingParams& params) {
     p.windowShape = params.windowShape;
     p.distanceNorm = params.distanceNorm;
     p.threshold = params.threshold;
+    p.impulseThreshold = params.impulseFactor * params.threshold;
     for (int k = 0; k < src.dims; ++k)
         if (src.size[k] > 1) p.matAxis.push_back(k), p.size.push_back(src.size[k]);
     if (p.size.empty()) p.matAxis.push_back(src.dims - 1), p.size.push_back(1);

@@ -25,6 +25,7 @@ struct FilterPlan {
     int windowShape = EPF_WINDOW_RECT;
     int distanceNorm = NORM_L2;
     double threshold = 0;
+    double impulseThreshold = 0;    //!< impulseFactor * threshold (default mode; 0 = no impulse stage)
 
     // Effective axes: the axes of the Mat with more than one element (at least one axis is kept).
     std::vector<int> size;          //!< extent per effective axis, outermost first

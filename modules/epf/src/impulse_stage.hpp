@@ -1,9 +1,9 @@
 // Default mode, stage 1: impulse (salt-and-pepper) removal by rank statistics of the immediate
-// neighbourhood. A value is an outlier when it lies more than tau above the second-largest (or below
-// the second-smallest) value of the same channel among its neighbours: a lone spike has no
+// neighbourhood. A value is an outlier when it lies more than t = impulseFactor * tau above the
+// second-largest (or below the second-smallest) value of the same channel among its neighbours: a lone spike has no
 // neighbour near it, whereas an edge or a one-element-wide line always has at least two. Outliers
 // are replaced by the median of the neighbours; everything else is copied unchanged.
-// "x - hi2 > tau" is tested as "fewer than two neighbours reach x - tau" (and likewise below), which
+// "x - hi2 > t" is tested as "fewer than two neighbours reach x - t" (and likewise below), which
 // needs one comparison and one add per neighbour instead of a running top-2.
 #ifndef OPENCV_EPF_IMPULSE_STAGE_HPP
 #define OPENCV_EPF_IMPULSE_STAGE_HPP

@@ -241,7 +241,7 @@ inline Mat defaultMode(const Mat& src, const cv::epf::EdgePreservingParams& para
     int maxWr = 0;
     for (int r : s.wr) maxWr = std::max(maxWr, r);
     const int ir = n == 1 ? 3 : 1;
-    const double tau = params.threshold;
+    const double tau = params.threshold, impulseTau = params.impulseFactor * params.threshold;
     const int halo = ir + sr + 2 * maxWr;
     const Field raw = padded(src, s, halo);
 
@@ -262,11 +262,11 @@ inline Mat defaultMode(const Mat& src, const cv::epf::EdgePreservingParams& para
             });
             const double v = raw.at(p)[c];
             double out = v;
-            if (tau > 0 && !nb.empty()) {
+            if (impulseTau > 0 && !nb.empty()) {
                 std::sort(nb.begin(), nb.end());
                 const size_t k = nb.size();
                 const double hi2 = nb[k >= 2 ? k - 2 : 0], lo2 = nb[k >= 2 ? 1 : 0];
-                if (v - hi2 > tau || lo2 - v > tau) out = k % 2 ? nb[k / 2] : (nb[k / 2 - 1] + nb[k / 2]) / 2;
+                if (v - hi2 > impulseTau || lo2 - v > impulseTau) out = k % 2 ? nb[k / 2] : (nb[k / 2 - 1] + nb[k / 2]) / 2;
             }
             x.at(p)[c] = out;
         }

@@ -156,7 +156,7 @@ Mat fig26Signal(uint64 seed) {
     RNG rng(seed);
     Mat s(1, 100, CV_32F);
     for (int i = 0; i < 100; ++i) s.at<float>(i) = (i < 50 ? 50.f : 150.f) + (float)rng.gaussian(1.0);
-    s.at<float>(10) += 60.f;
+    s.at<float>(10) += 90.f;  // well beyond impulseFactor * tau = 60
     return s;
 }
 
@@ -171,8 +171,8 @@ TEST(Epf_Fig26, outlier_removed_and_edge_kept) {
         cv::epf::edgePreservingFilter(s, out, p);
         SCOPED_TRACE(mode);
         // The thesis mode moves the outlier to the window mean, which the outlier itself pollutes by
-        // 60 / 9 (the weakness the default mode fixes); the default mode removes it.
-        const float outlierTolerance = mode == cv::epf::EPF_MODE_THESIS ? 60.f / 9 + 3 : 3.f;
+        // 90 / 9 (the weakness the default mode fixes); the default mode removes it.
+        const float outlierTolerance = mode == cv::epf::EPF_MODE_THESIS ? 90.f / 9 + 3 : 3.f;
         EXPECT_NEAR(out.at<float>(10), 50.f, outlierTolerance) << "outlier at 10 not removed";
         EXPECT_LT(out.at<float>(10), 50.f + outlierTolerance);
         // The edge stays a step: the two samples at the step keep most of their contrast, the rest of
@@ -241,7 +241,7 @@ TEST(Epf_Layout, in_place_roi_vector_and_algorithm) {
     EXPECT_GT(f->bufferBytes(), 0u);
 
     std::vector<float> v(200), w;
-    for (int i = 0; i < 200; ++i) v[i] = (i < 100 ? 10.f : 90.f) + (i == 37 ? 70.f : 0.f);
+    for (int i = 0; i < 200; ++i) v[i] = (i < 100 ? 10.f : 90.f) + (i == 37 ? 75.f : 0.f);
     cv::epf::edgePreservingFilter1D(v, w, 9, 20);
     ASSERT_EQ(w.size(), v.size());
     EXPECT_NEAR(w[37], 10.f, 1e-3);
@@ -291,6 +291,8 @@ TEST(Epf_BadInput, every_case_names_the_parameter) {
     expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.distanceNorm = NORM_HAMMING; }), "distanceNorm");
     expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.distanceNorm = NORM_L1; }), "distanceNorm");
     expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.smoothingKernel = 4; }), "smoothingKernel");
+    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.impulseFactor = -1; }), "impulseFactor");
+    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.impulseFactor = std::nan(""); }), "impulseFactor");
     expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.smoothingKernel = 0; }), "smoothingKernel");
     expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.smoothingSigma = 0; }), "smoothingSigma");
     expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.smoothingSigma = std::nan(""); }), "smoothingSigma");

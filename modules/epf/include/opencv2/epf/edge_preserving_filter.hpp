@@ -13,8 +13,9 @@ namespace epf {
 /** Which equations the filter implements. */
 enum EpfMode {
     /** Our improved filter (see @ref epf and README): outliers found by rank statistics of the immediate
-        neighbourhood and replaced by its median, then each element is moved towards the means of the
-        windows covering it, each window weighted by how far its spread stays below \f$\tau\f$. */
+        neighbourhood (EdgePreservingParams::impulseFactor) and replaced by its median, then each element
+        is moved towards the means of the windows covering it, each window weighted by how far its spread
+        stays below \f$\tau\f$. */
     EPF_MODE_DEFAULT = 0,
     /** Thesis Eq. 2.4-2.10 exactly: for every element a centred subwindow \f$\Psi\f$ of the pre-smoothed
         data, its mean \f$\psi_m\f$ (2.5), distances \f$\delta_{r,s}=|\psi_{r,s}-\psi_m|\f$ (2.6) and mean
@@ -53,6 +54,11 @@ struct CV_EXPORTS_W_SIMPLE EdgePreservingParams {
     CV_PROP_RW int borderType = BORDER_REFLECT_101;
     /** EpfWindowShape. */
     CV_PROP_RW int windowShape = EPF_WINDOW_RECT;
+    /** EPF_MODE_DEFAULT only: a value is an impulse (salt-and-pepper outlier) when it lies more than
+        impulseFactor * threshold above the second-largest (or below the second-smallest) value of its
+        neighbours in the same channel. Impulses are far outside the noise that threshold describes, and
+        a factor of 3 keeps fine texture peaks (measured: README). 0 disables the impulse stage. */
+    CV_PROP_RW double impulseFactor = 3.0;
     /** Distance between elements: NORM_L2 (Euclidean over channels, default), NORM_L1 or NORM_INF.
         EPF_MODE_DEFAULT measures window spread as a variance and supports NORM_L2 only. */
     CV_PROP_RW int distanceNorm = NORM_L2;
