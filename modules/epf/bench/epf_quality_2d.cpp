@@ -12,7 +12,7 @@
 //   --default-d N --default-t T   our default mode (default 9, 20)
 //   --thesis-d N  --thesis-t T    thesis mode (default 11, 10: thesis "size/150 but >= 10", made odd)
 //   --smooth-k N --smooth-sigma S pre-smoothing of both modes (default 5, 0.3)
-//   --grid-d a,b,.. --grid-t a,b,..  grid of our modes for table 2 and --grid (default 5,7,9,11,15 / 10,20,30,50,80)
+//   --grid-d a,b,.. --grid-t a,b,..  grid of our modes for table 2 and --grid (default 3,5,7,9,11,15 / 10,20,30,50,80,120)
 //   --grid              also print the mean PSNR of both modes over the grid on the table-1 protocol
 //   --no-table2         skip table 2
 //   --out DIR           write before/after PNG crops there
@@ -101,6 +101,8 @@ std::vector<Method> table1Methods(const Options& o) {
         {"ximgproc(9,20)",
          [](const cv::Mat& in, cv::Mat& out) { cv::ximgproc::edgePreservingFilter(in, out, 9, 20); }},
         epfMethod(o, cv::epf::EPF_MODE_THESIS, o.integer("--thesis-d", 11), o.real("--thesis-t", 10)),
+        epfMethod(o, cv::epf::EPF_MODE_THESIS, 5, 50),  // best thesis-mode setting of the --grid table
+        epfMethod(o, cv::epf::EPF_MODE_DEFAULT, 5, 20),
         epfMethod(o, cv::epf::EPF_MODE_DEFAULT, o.integer("--default-d", 9), o.real("--default-t", 20)),
     };
 }
@@ -135,23 +137,25 @@ void printTable1(const Options& o, const std::vector<Image>& images, uint64_t se
     for (const Method& m : methods) header.push_back(m.name);
     Table table(header);
     std::vector<double> sums(methods.size(), 0.0);
-    int defaultBest = 0;
+    auto isOurs = [&](size_t m) { return methods[m].name.rfind("epf default", 0) == 0; };
+    std::vector<int> best(methods.size(), 0);  // images where our row beats every filter that is not ours
     const std::string out = o.str("--out", "");
     for (size_t i = 0; i < images.size(); ++i) {
         const cv::Mat noisy = epf_protocol::addThesisNoise(images[i].clean, seed + i);
         std::vector<std::string> row = {images[i].name + " " + std::to_string(images[i].clean.cols) + "x" +
                                         std::to_string(images[i].clean.rows)};
         std::vector<cv::Mat> results(methods.size());
-        double bestOther = -1e9, ours = 0;
+        std::vector<double> p(methods.size());
+        double bestOther = -1e9;
         for (size_t m = 0; m < methods.size(); ++m) {
             methods[m].run(noisy, results[m]);
-            const double p = epf_protocol::psnr(images[i].clean, results[m]);
-            sums[m] += p;
-            row.push_back(fmt(p, 2));
-            if (m + 1 == methods.size()) ours = p;
-            else bestOther = std::max(bestOther, p);
+            p[m] = epf_protocol::psnr(images[i].clean, results[m]);
+            sums[m] += p[m];
+            row.push_back(fmt(p[m], 2));
+            if (!isOurs(m)) bestOther = std::max(bestOther, p[m]);
         }
-        if (ours > bestOther) ++defaultBest;
+        for (size_t m = 0; m < methods.size(); ++m)
+            if (isOurs(m) && p[m] > bestOther) ++best[m];
         table.add(row);
         if (!out.empty()) saveCrops(fs::path(out) / (images[i].name + "_crops.png"), images[i].clean, results, methods);
     }
@@ -160,8 +164,12 @@ void printTable1(const Options& o, const std::vector<Image>& images, uint64_t se
     table.add(mean);
     std::cout << "### Thesis 2.3.3 protocol (Gaussian sigma 5 + s&p on one channel of 4 % of pixels), PSNR [dB]\n\n";
     table.print(std::cout);
-    std::cout << "\nepf default best (strictly highest PSNR) on " << defaultBest << " of " << images.size()
-              << " images.\n\n";
+    std::cout << "\n";
+    for (size_t m = 0; m < methods.size(); ++m)
+        if (isOurs(m))
+            std::cout << methods[m].name << " beats every other filter (strictly higher PSNR) on " << best[m] << " of "
+                      << images.size() << " images.\n";
+    std::cout << "\n";
 }
 
 /** Mean PSNR over images of every setting of a parameter grid; the images are corrupted once. */
@@ -188,8 +196,8 @@ GridResult bestOf(const std::vector<Method>& settings, const std::vector<Image>&
 std::vector<Method> epfGrid(const Options& o, int mode) {
     std::vector<Method> grid;
     const bool quick = o.flag("--quick");
-    for (int d : o.intList("--grid-d", quick ? std::vector<int>{9} : std::vector<int>{5, 7, 9, 11, 15}))
-        for (double t : o.realList("--grid-t", quick ? std::vector<double>{20} : std::vector<double>{10, 20, 30, 50, 80}))
+    for (int d : o.intList("--grid-d", quick ? std::vector<int>{9} : std::vector<int>{3, 5, 7, 9, 11, 15}))
+        for (double t : o.realList("--grid-t", quick ? std::vector<double>{20} : std::vector<double>{10, 20, 30, 50, 80, 120}))
             grid.push_back(epfMethod(o, mode, d, t));
     return grid;
 }
@@ -240,8 +248,8 @@ void printTable2(const Options& o, const std::vector<Image>& images, uint64_t se
 void printGrid(const Options& o, const std::vector<Image>& images, uint64_t seed) {
     std::vector<cv::Mat> noisy;
     for (size_t i = 0; i < images.size(); ++i) noisy.push_back(epf_protocol::addThesisNoise(images[i].clean, seed + i));
-    const std::vector<int> ds = o.intList("--grid-d", {5, 7, 9, 11, 15});
-    const std::vector<double> ts = o.realList("--grid-t", {10, 20, 30, 50, 80});
+    const std::vector<int> ds = o.intList("--grid-d", {3, 5, 7, 9, 11, 15});
+    const std::vector<double> ts = o.realList("--grid-t", {10, 20, 30, 50, 80, 120});
     for (int mode : {cv::epf::EPF_MODE_THESIS, cv::epf::EPF_MODE_DEFAULT}) {
         std::vector<std::string> header = {mode == cv::epf::EPF_MODE_THESIS ? "thesis d \\ t" : "default d \\ t"};
         for (double t : ts) header.push_back(fmt(t, 0));

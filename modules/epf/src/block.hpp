@@ -44,8 +44,13 @@ struct Block {
 template <typename WT>
 struct Buffer {
     std::vector<WT> v;
+    /** At least n values. The old contents are dead whenever a new block is placed here, so growth frees
+        first and allocates exactly n (no doubling: the buffers are the filter's whole memory cost). */
     WT* reserve(size_t n) {
-        if (v.size() < n) v.resize(n);
+        if (v.size() < n) {
+            std::vector<WT>().swap(v);
+            v.resize(n);
+        }
         return v.data();
     }
     size_t bytes() const { return v.capacity() * sizeof(WT); }
