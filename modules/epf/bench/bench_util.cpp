@@ -144,4 +144,16 @@ double medianMs(const std::function<void()>& fn, int runs) {
     return n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
 }
 
+int runMain(const char* program, int argc, char** argv, int (*run)(int, char**)) {
+    try {
+        return run(argc, argv);
+    } catch (const UsageError& e) {
+        std::cerr << program << ": " << e.message << "\n";
+        return 2;
+    } catch (const cv::Exception& e) {
+        std::cerr << program << ": OpenCV error: " << e.what() << "\n";
+        return 1;
+    }
+}
+
 }  // namespace epf_bench

@@ -59,6 +59,10 @@ std::string machineLine();
 /** Prints the machine line and the exact command as a Markdown preamble. */
 void printPreamble(std::ostream& out, const Options& options);
 
+/** main() of a bench program: runs run(argc, argv); a UsageError is one line on stderr and exit 2, an
+    OpenCV error exit 1. */
+int runMain(const char* program, int argc, char** argv, int (*run)(int, char**));
+
 /** Median wall-clock milliseconds of `runs` calls of fn (after one warm-up call). */
 double medianMs(const std::function<void()>& fn, int runs);
 

@@ -230,16 +230,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    try {
-        return run(argc, argv);
-    } catch (const UsageError& e) {
-        std::cerr << "epf_plot_1d: " << e.message << "\n";
-        return 2;
-    } catch (const cv::Exception& e) {
-        std::cerr << "epf_plot_1d: OpenCV error: " << e.err << "\n";
-        return 1;
-    } catch (const std::exception& e) {
-        std::cerr << "epf_plot_1d: " << e.what() << "\n";
-        return 1;
-    }
+    return runMain("epf_plot_1d", argc, argv, run);
 }

@@ -294,13 +294,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    try {
-        return run(argc, argv);
-    } catch (const UsageError& e) {
-        std::cerr << "epf_quality_2d: " << e.message << "\n";
-        return 2;
-    } catch (const cv::Exception& e) {
-        std::cerr << "epf_quality_2d: OpenCV error: " << e.what() << "\n";
-        return 1;
-    }
+    return runMain("epf_quality_2d", argc, argv, run);
 }

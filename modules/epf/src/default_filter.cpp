@@ -103,8 +103,20 @@ Block<WT> windowTerms(const Block<WT>& sums, double weightSum, double tau, Buffe
     return f;
 }
 
-/** out_q = (A x_q + B_q) / W from the gathered terms [W, A, B], written straight into dst;
-    x_q itself where no window trusts its mean (W = 0, e.g. tau = 0). */
+/** out_q = (A x_q + B_q) / W from the gathered terms g = [W, A, B], x_q itself where no window trusts
+    its mean (W = 0, e.g. tau = 0). */
+template <int CN, typename T, typename WT>
+inline void combinePixel(const WT* g, const WT* x, T* d, int cnRuntime) {
+    const int cn = CN > 0 ? CN : cnRuntime;
+    const WT W = g[0];
+    if (W > 0) {
+        const WT inv = 1 / W, A = g[1] * inv;
+        for (int c = 0; c < cn; ++c) d[c] = saturate_cast<T>(A * x[c] + g[2 + c] * inv);
+    } else
+        for (int c = 0; c < cn; ++c) d[c] = saturate_cast<T>(x[c]);
+}
+
+/** combinePixel for every element of the slab, written straight into dst. */
 template <int CN, typename T, typename WT>
 void combineInto(const Block<WT>& gathered, const Block<WT>& x, const std::vector<int>& xMargin, Mat& dst,
                  const FilterPlan& plan, const Slab& slab) {
@@ -116,14 +128,7 @@ void combineInto(const Block<WT>& gathered, const Block<WT>& x, const std::vecto
         const WT* g = gathered.data + o;
         const WT* xv = x.data + i;
         T* d = dstRow<T>(dst, plan, slab, r++);
-        for (int j = 0; j < len; ++j, g += cnF, xv += cn, d += step) {
-            const WT W = g[0];
-            if (W > 0) {
-                const WT inv = 1 / W, A = g[1] * inv;
-                for (int c = 0; c < cn; ++c) d[c] = saturate_cast<T>(A * xv[c] + g[2 + c] * inv);
-            } else
-                for (int c = 0; c < cn; ++c) d[c] = saturate_cast<T>(xv[c]);
-        }
+        for (int j = 0; j < len; ++j, g += cnF, xv += cn, d += step) combinePixel<CN>(g, xv, d, cn);
     });
 }
 
@@ -161,12 +166,7 @@ void gatherLastAxisAndCombine(const Block<WT>& partial, int r, const Block<WT>& 
         WT g[32];
         for (int j = 0; j < len; ++j, xv += cn, d += step) {
             for (int v = 0; v < nv; ++v) v_store(g + v * lanes, acc[v]);
-            const WT W = g[0];
-            if (W > 0) {
-                const WT inv = 1 / W, A = g[1] * inv;
-                for (int c = 0; c < cn; ++c) d[c] = saturate_cast<T>(A * xv[c] + g[2 + c] * inv);
-            } else
-                for (int c = 0; c < cn; ++c) d[c] = saturate_cast<T>(xv[c]);
+            combinePixel<CN>(g, xv, d, cn);
             if (j + 1 < len)
                 for (int v = 0; v < nv; ++v)
                     acc[v] = (acc[v] + v_load(p + (j + 2 * r + 1) * cnF + v * lanes)) - v_load(p + j * cnF + v * lanes);
@@ -216,14 +216,10 @@ void runDefault(const Mat& src, Mat& dst, const FilterPlan& plan, std::vector<Wo
 }  // namespace
 
 void filterDefault(const Mat& src, Mat& dst, const FilterPlan& plan, std::vector<Workspace>& pool) {
-    switch (plan.depth) {
-    case CV_8U: runDefault<uchar, float>(src, dst, plan, pool); break;
-    case CV_16U: runDefault<ushort, double>(src, dst, plan, pool); break;
-    case CV_16S: runDefault<short, double>(src, dst, plan, pool); break;
-    case CV_32F: runDefault<float, double>(src, dst, plan, pool); break;
-    case CV_64F: runDefault<double, double>(src, dst, plan, pool); break;
-    default: CV_Error(Error::StsUnsupportedFormat, "src depth");
-    }
+    dispatchDepth(plan.depth, [&](auto types) {
+        typedef decltype(types) D;
+        runDefault<typename D::T, typename D::WT>(src, dst, plan, pool);
+    });
 }
 
 }  // namespace detail

@@ -131,6 +131,26 @@ void runSlabs(const FilterPlan& plan, std::vector<Workspace>& pool, SlabFn&& sla
     else parallel_for_(Range(0, nWorkers), work, nWorkers);
 }
 
+/** Data type T and work type WT of one depth (work in float for 8-bit data, in double otherwise). */
+template <typename T_, typename WT_>
+struct DepthTypes {
+    typedef T_ T;
+    typedef WT_ WT;
+};
+
+/** Calls fn(DepthTypes<T, WT>()) for the data depth. */
+template <typename Fn>
+void dispatchDepth(int depth, Fn&& fn) {
+    switch (depth) {
+    case CV_8U: fn(DepthTypes<uchar, float>()); break;
+    case CV_16U: fn(DepthTypes<ushort, double>()); break;
+    case CV_16S: fn(DepthTypes<short, double>()); break;
+    case CV_32F: fn(DepthTypes<float, double>()); break;
+    case CV_64F: fn(DepthTypes<double, double>()); break;
+    default: CV_Error_(Error::StsUnsupportedFormat, ("src depth %d is not supported", depth));
+    }
+}
+
 /** Block shape of the slab's output region grown by `margin` per axis. */
 inline std::vector<int> slabShape(const FilterPlan& plan, const Slab& slab, const std::vector<int>& margin) {
     std::vector<int> ext(plan.size);

@@ -115,14 +115,10 @@ void runThesis(const Mat& src, Mat& dst, const FilterPlan& plan, std::vector<Wor
 }  // namespace
 
 void filterThesis(const Mat& src, Mat& dst, const FilterPlan& plan, std::vector<Workspace>& pool) {
-    switch (plan.depth) {
-    case CV_8U: runThesis<uchar, float>(src, dst, plan, pool); break;
-    case CV_16U: runThesis<ushort, double>(src, dst, plan, pool); break;
-    case CV_16S: runThesis<short, double>(src, dst, plan, pool); break;
-    case CV_32F: runThesis<float, double>(src, dst, plan, pool); break;
-    case CV_64F: runThesis<double, double>(src, dst, plan, pool); break;
-    default: CV_Error(Error::StsUnsupportedFormat, "src depth");
-    }
+    dispatchDepth(plan.depth, [&](auto types) {
+        typedef decltype(types) D;
+        runThesis<typename D::T, typename D::WT>(src, dst, plan, pool);
+    });
 }
 
 }  // namespace detail
