@@ -107,10 +107,11 @@ std::vector<Method> table1Methods(const Options& o) {
     };
 }
 
-/** Side-by-side crops (clean | noisy | median | bilateral | epf default) with labels. */
+/** Side-by-side crops (clean | noisy | median | bilateral | epf thesis at the thesis setting | epf default
+    rows) with labels, 2x enlarged. */
 void saveCrops(const fs::path& file, const cv::Mat& clean, const std::vector<cv::Mat>& results,
                const std::vector<Method>& methods) {
-    const int side = std::min({160, clean.rows, clean.cols});
+    const int side = std::min({128, clean.rows, clean.cols});
     const cv::Rect roi((clean.cols - side) / 2, (clean.rows - side) / 2, side, side);
     std::vector<cv::Mat> tiles;
     auto addTile = [&](const cv::Mat& img, const std::string& label) {
@@ -123,7 +124,9 @@ void saveCrops(const fs::path& file, const cv::Mat& clean, const std::vector<cv:
     addTile(clean, "clean");
     for (size_t m = 0; m < methods.size(); ++m) {
         const std::string& n = methods[m].name;
-        if (n == "noisy" || n.rfind("median", 0) == 0 || n.rfind("bilateral", 0) == 0 || n.rfind("epf", 0) == 0)
+        const bool shown = n == "noisy" || n.rfind("median", 0) == 0 || n.rfind("bilateral", 0) == 0 ||
+                           n.rfind("epf default", 0) == 0 || n.rfind("epf thesis (11", 0) == 0;
+        if (shown)
             addTile(results[m], n + " " + fmt(epf_protocol::psnr(clean, results[m]), 2) + " dB");
     }
     cv::Mat strip;
