@@ -22,13 +22,28 @@ namespace {
 // The per-element steps below take the channel count as a template parameter CN for the common counts
 // (1, 3, 4: unrolled channel loops) and CN = 0 for any other count (read at run time).
 
+/** withSquaredNorm for three float channels, four elements at a time, same operation order as the
+    scalar loop. Returns how many elements were done. */
+inline size_t squaredNormRgb(const float* psi, float* g, size_t n) {
+    const v_float32x4 zero = v_setzero_f32();
+    size_t e = 0;
+    for (; e + 4 <= n; e += 4) {
+        v_float32x4 a, b, c;
+        v_load_deinterleave(psi + e * 3, a, b, c);
+        v_store_interleave(g + e * 4, a, b, c, ((zero + a * a) + b * b) + c * c);
+    }
+    return e;
+}
+inline size_t squaredNormRgb(const double*, double*, size_t) { return 0; }
+
 /** Appends |psi|^2 to every element: the window sums of this block give mean and variance at once. */
 template <int CN, typename WT>
 Block<WT> withSquaredNorm(const Block<WT>& psi, Buffer<WT>& buf) {
     Block<WT> g = makeBlock(buf, psi.ext, psi.cn + 1);
     const int cn = CN > 0 ? CN : psi.cn;
     const size_t n = psi.elements();
-    for (size_t e = 0; e < n; ++e) {
+    size_t e = CN == 3 ? squaredNormRgb(psi.data, g.data, n) : 0;
+    for (; e < n; ++e) {
         const WT* p = psi.data + e * cn;
         WT* q = g.data + e * (cn + 1);
         WT sq = 0;
