@@ -1,0 +1,32 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+#ifndef OPENCV_OMNIVO_HPP
+#define OPENCV_OMNIVO_HPP
+
+/**
+@defgroup omnivo Omnidirectional cameras, synthetic omni sequences and trajectory evaluation
+
+The building blocks of the omnidirectional visual odometry of thesis 2.2.3:
+
+- camera models behind one interface (cv::omnivo::CameraModel): Scaramuzza's polynomial model
+  (thesis Eq. 2.11, OCamCalib files), the exact hyperbolic mirror (thesis Eq. 2.12-2.13), Mei's unified
+  model (conversion to and from cv::omnidir) and a pinhole model; all project, unproject to unit bearings
+  (also for rays more than 90 degrees off the optical axis) and give analytic Jacobians;
+- smooth quadrotor flights for three synthetic scenes with IMU synthesis, a CPU ray caster rendering them
+  through the exact mirror, and the Multi-FoV sequence layout (writer and reader);
+- trajectory evaluation: rpg-style files, Umeyama alignment, ATE, relative errors, scale error, the
+  thesis "final displacement", and plots like thesis Fig. 2.17-2.19.
+*/
+
+#include "opencv2/omnivo/camera_model.hpp"
+#include "opencv2/omnivo/pinhole_camera.hpp"
+#include "opencv2/omnivo/polynomial_camera.hpp"
+#include "opencv2/omnivo/hyperbolic_camera.hpp"
+#include "opencv2/omnivo/unified_camera.hpp"
+//T #include "opencv2/omnivo/trajectory.hpp"
+//T #include "opencv2/omnivo/trajectory_eval.hpp"
+//T #include "opencv2/omnivo/flight.hpp"
+//T #include "opencv2/omnivo/imu.hpp"
+//T #include "opencv2/omnivo/sequence.hpp"
+//T #include "opencv2/omnivo/renderer.hpp"
+
+#endif

@@ -1,0 +1,207 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// Scaramuzza's polynomial model, thesis Eq. 2.11, and the OCamCalib calib_results.txt format.
+#include "precomp.hpp"
+
+namespace cv {
+namespace omnivo {
+
+PolynomialCamera::PolynomialCamera(const std::vector<double>& pol, const std::vector<double>& invpol,
+                                   Point2d center, Vec3d affine, Size size, Vec2d validRadius)
+    : pol_(pol), invpol_(invpol), center_(center), affine_(affine), size_(size), validRadius_(validRadius) {
+    if (pol.size() < 2 || pol[0] == 0)
+        CV_Error_(Error::StsBadArg, ("PolynomialCamera: pol needs >= 2 coefficients and a0 != 0, got %d "
+                                     "coefficients, a0=%g", (int)pol.size(), pol.empty() ? 0.0 : pol[0]));
+    if (size.width <= 0 || size.height <= 0)
+        CV_Error_(Error::StsBadArg, ("PolynomialCamera: size must be positive, got %dx%d", size.width, size.height));
+    const double det = affine[0] - affine[1] * affine[2];
+    if (std::abs(det) < 1e-12)
+        CV_Error_(Error::StsBadArg, ("PolynomialCamera: affine (c, d, e)=(%g, %g, %g) is singular (c - d e = 0)",
+                                     affine[0], affine[1], affine[2]));
+    if (validRadius_[1] <= 0)
+        validRadius_[1] = std::min(std::min(center.x, center.y),
+                                   std::min(size.width - 1 - center.x, size.height - 1 - center.y));
+    if (!(validRadius_[0] >= 0 && validRadius_[0] < validRadius_[1]))
+        CV_Error_(Error::StsBadArg, ("PolynomialCamera: validRadius [%g, %g] must satisfy 0 <= min < max",
+                                     validRadius_[0], validRadius_[1]));
+}
+
+// OCamCalib's affine part maps the un-skewed (row, column) offsets to the image: [v; u] = A [v'; u'].
+void PolynomialCamera::toCentred(const Point2d& pixel, double& up, double& vp) const {
+    const double c = affine_[0], d = affine_[1], e = affine_[2];
+    const double dv = pixel.y - center_.y, du = pixel.x - center_.x;
+    const double inv = 1.0 / (c - d * e);
+    vp = inv * (dv - d * du);
+    up = inv * (-e * dv + c * du);
+}
+
+bool PolynomialCamera::isValidPixel(const Point2d& pixel) const {
+    if (!(pixel.x >= -0.5 && pixel.y >= -0.5 && pixel.x <= size_.width - 0.5 && pixel.y <= size_.height - 0.5))
+        return false;
+    double up, vp;
+    toCentred(pixel, up, vp);
+    const double rho = std::hypot(up, vp);
+    return rho >= validRadius_[0] && rho <= validRadius_[1];
+}
+
+bool PolynomialCamera::unproject(const Point2d& pixel, Vec3d& bearing, Matx32d* J) const {
+    double up, vp;
+    toCentred(pixel, up, vp);
+    const double rho = std::hypot(up, vp);
+    double slope = 0;
+    const Vec3d ray(up, vp, detail::polyval(pol_, rho, &slope));
+    bearing = ray / norm(ray);
+    if (J) {
+        const double c = affine_[0], d = affine_[1], e = affine_[2], inv = 1.0 / (c - d * e);
+        // d(u', v') / d(u, v) from toCentred().
+        const Matx22d dCentred(inv * c, -inv * e, -inv * d, inv);
+        const double gu = rho > 1e-12 ? slope * up / rho : 0, gv = rho > 1e-12 ? slope * vp / rho : 0;
+        const Matx32d dRay(1, 0, 0, 1, gu, gv);
+        *J = detail::normalizationJacobian(ray) * dRay * dCentred;
+    }
+    return rho <= validRadius_[1] && rho >= validRadius_[0];
+}
+
+bool PolynomialCamera::project(const Vec3d& p, Point2d& pixel, Matx23d* J) const {
+    CV_Assert(!invpol_.empty() && "PolynomialCamera::project needs an inverse polynomial (fitInversePolynomial)");
+    const double r2 = p[0] * p[0] + p[1] * p[1], r = std::sqrt(r2);
+    const double c = affine_[0], d = affine_[1], e = affine_[2];
+    if (r < 1e-12 * std::abs(p[2]) || r == 0) {
+        pixel = center_;
+        if (J) *J = Matx23d::zeros();
+        return p[2] != 0 && validRadius_[0] == 0;
+    }
+    const double theta = std::atan2(p[2], r);
+    double drho = 0;
+    const double rho = detail::polyval(invpol_, theta, &drho);
+    const double nx = p[0] / r, ny = p[1] / r;
+    const double up = rho * nx, vp = rho * ny;
+    pixel = Point2d(up + e * vp + center_.x, d * up + c * vp + center_.y);
+    if (J) {
+        const double s = r2 + p[2] * p[2];
+        const Matx13d dTheta(-p[2] * p[0] / (r * s), -p[2] * p[1] / (r * s), r / s);
+        const double r3 = r2 * r;
+        const Matx23d dN(p[1] * p[1] / r3, -p[0] * p[1] / r3, 0,
+                         -p[0] * p[1] / r3, p[0] * p[0] / r3, 0);
+        const Matx23d dCentred = Matx21d(nx, ny) * (drho * dTheta) + rho * dN;
+        *J = Matx22d(1, e, d, c) * dCentred;
+    }
+    return rho >= validRadius_[0] && rho <= validRadius_[1];
+}
+
+Ptr<CameraModel> PolynomialCamera::clone() const { return makePtr<PolynomialCamera>(*this); }
+
+double PolynomialCamera::fitInversePolynomial(int degree) {
+    if (degree < 1 || degree > 20)
+        CV_Error_(Error::StsBadArg, ("fitInversePolynomial: degree must be in [1, 20], got %d", degree));
+    // Radii sampled every 0.25 px over the valid annulus; elevation of each radius from Eq. 2.11.
+    const int n = std::max(4 * degree, (int)std::ceil(4 * (validRadius_[1] - validRadius_[0])) + 1);
+    std::vector<double> rho(n), theta(n);
+    for (int i = 0; i < n; ++i) {
+        rho[i] = validRadius_[0] + (validRadius_[1] - validRadius_[0]) * i / (n - 1);
+        theta[i] = std::atan2(detail::polyval(pol_, rho[i]), rho[i]);
+    }
+    Mat A(n, degree + 1, CV_64F), bvec(n, 1, CV_64F, rho.data()), x;
+    for (int i = 0; i < n; ++i) {
+        double t = 1;
+        for (int j = 0; j <= degree; ++j, t *= theta[i]) A.at<double>(i, j) = t;
+    }
+    solve(A, bvec, x, DECOMP_SVD);
+    invpol_.assign(x.begin<double>(), x.end<double>());
+    double worst = 0;
+    for (int i = 0; i < n; ++i) worst = std::max(worst, std::abs(detail::polyval(invpol_, theta[i]) - rho[i]));
+    return worst;
+}
+
+double PolynomialCamera::fitInversePolynomialAuto(double maxErrorPx) {
+    if (!(maxErrorPx > 0))
+        CV_Error_(Error::StsBadArg, ("fitInversePolynomialAuto: maxErrorPx must be > 0, got %g", maxErrorPx));
+    double err = 0;
+    for (int degree = 1; degree <= 20; ++degree)
+        if ((err = fitInversePolynomial(degree)) < maxErrorPx) break;
+    return err;
+}
+
+namespace {
+
+/** Numbers of the next data line (comments '#' and blank lines skipped); throws naming file and line. */
+std::vector<double> readDataLine(std::ifstream& in, const std::string& path, int& lineNo, const char* what) {
+    std::string line;
+    while (std::getline(in, line)) {
+        ++lineNo;
+        const size_t first = line.find_first_not_of(" \t\r");
+        if (first == std::string::npos || line[first] == '#') continue;
+        std::istringstream ss(line);
+        std::vector<double> values;
+        std::string token;
+        while (ss >> token) {
+            char* end = nullptr;
+            const double v = std::strtod(token.c_str(), &end);
+            if (end == token.c_str() || *end != '\0' || !std::isfinite(v))
+                CV_Error_(Error::StsParseError, ("%s:%d: %s: '%s' is not a number", path.c_str(), lineNo, what,
+                                                 token.c_str()));
+            values.push_back(v);
+        }
+        return values;
+    }
+    CV_Error_(Error::StsParseError, ("%s: missing %s after line %d", path.c_str(), what, lineNo));
+}
+
+std::vector<double> readCountedCoefficients(std::ifstream& in, const std::string& path, int& lineNo,
+                                            const char* what) {
+    std::vector<double> v = readDataLine(in, path, lineNo, what);
+    if (v.empty() || v[0] != std::floor(v[0]) || v[0] < 1 || (size_t)v[0] != v.size() - 1)
+        CV_Error_(Error::StsParseError, ("%s:%d: %s: first entry must be the count of the %d coefficients that "
+                                         "follow, got %s", path.c_str(), lineNo, what, (int)v.size() - 1,
+                                         v.empty() ? "nothing" : format("%g", v[0]).c_str()));
+    return std::vector<double>(v.begin() + 1, v.end());
+}
+
+std::vector<double> readFixed(std::ifstream& in, const std::string& path, int& lineNo, const char* what, size_t n) {
+    std::vector<double> v = readDataLine(in, path, lineNo, what);
+    if (v.size() != n)
+        CV_Error_(Error::StsParseError, ("%s:%d: %s: expected %d numbers, got %d", path.c_str(), lineNo, what,
+                                         (int)n, (int)v.size()));
+    return v;
+}
+
+}  // namespace
+
+PolynomialCamera PolynomialCamera::readOCamCalib(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) CV_Error_(Error::StsBadArg, ("readOCamCalib: cannot open '%s'", path.c_str()));
+    int lineNo = 0;
+    const std::vector<double> pol = readCountedCoefficients(in, path, lineNo, "polynomial (ss)");
+    const std::vector<double> invpol = readCountedCoefficients(in, path, lineNo, "inverse polynomial (invpol)");
+    const std::vector<double> center = readFixed(in, path, lineNo, "centre (row column)", 2);
+    const std::vector<double> affine = readFixed(in, path, lineNo, "affine (c d e)", 3);
+    const std::vector<double> size = readFixed(in, path, lineNo, "image size (height width)", 2);
+    if (size[0] < 1 || size[1] < 1 || size[0] != std::floor(size[0]) || size[1] != std::floor(size[1]))
+        CV_Error_(Error::StsParseError, ("%s:%d: image size (height width): expected positive integers, got %g %g",
+                                         path.c_str(), lineNo, size[0], size[1]));
+    try {
+        return PolynomialCamera(pol, invpol, Point2d(center[1], center[0]), Vec3d(affine[0], affine[1], affine[2]),
+                                Size((int)size[1], (int)size[0]));
+    } catch (const cv::Exception& e) {
+        CV_Error_(Error::StsParseError, ("%s: invalid model: %s", path.c_str(), e.err.c_str()));
+    }
+}
+
+void PolynomialCamera::writeOCamCalib(const std::string& path) const {
+    std::ofstream out(path);
+    if (!out) CV_Error_(Error::StsError, ("writeOCamCalib: cannot write '%s'", path.c_str()));
+    out.precision(17);
+    out << "#polynomial coefficients for the DIRECT mapping function (ocam_model.ss in MATLAB). These are used by cam2world\n\n"
+        << pol_.size();
+    for (double a : pol_) out << ' ' << a;
+    out << "\n\n#polynomial coefficients for the inverse mapping function (ocam_model.invpol in MATLAB). These are used by world2cam\n\n"
+        << invpol_.size();
+    for (double b : invpol_) out << ' ' << b;
+    out << "\n\n#center: \"row\" and \"column\", starting from 0 (C convention)\n\n"
+        << center_.y << ' ' << center_.x
+        << "\n\n#affine parameters \"c\", \"d\", \"e\"\n\n" << affine_[0] << ' ' << affine_[1] << ' ' << affine_[2]
+        << "\n\n#image size: \"height\" and \"width\"\n\n" << size_.height << ' ' << size_.width << "\n";
+    if (!out) CV_Error_(Error::StsError, ("writeOCamCalib: write to '%s' failed", path.c_str()));
+}
+
+}  // namespace omnivo
+}  // namespace cv
