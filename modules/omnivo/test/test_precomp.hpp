@@ -4,5 +4,6 @@
 
 #include "opencv2/ts.hpp"
 #include "opencv2/omnivo.hpp"
+#include <opencv2/calib3d.hpp>
 
 #endif

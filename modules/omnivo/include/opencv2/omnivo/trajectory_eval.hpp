@@ -1,0 +1,92 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+#ifndef OPENCV_OMNIVO_TRAJECTORY_EVAL_HPP
+#define OPENCV_OMNIVO_TRAJECTORY_EVAL_HPP
+
+#include "opencv2/omnivo/trajectory.hpp"
+
+namespace cv {
+namespace omnivo {
+
+//! @addtogroup omnivo
+//! @{
+
+/** @brief How an estimate is aligned to ground truth before errors are computed (as rpg_trajectory_evaluation). */
+enum class Alignment {
+    SIM3,    //!< similarity (scale, rotation, translation), Umeyama 1991 - for monocular vision
+    SE3,     //!< rigid (rotation, translation)
+    POSYAW,  //!< translation and rotation about the gravity (z) axis - for visual-inertial estimates
+    NONE     //!< no alignment
+};
+
+/** @brief Parses "sim3", "se3", "posyaw" or "none"; throws StsBadArg naming the value otherwise. */
+CV_EXPORTS Alignment parseAlignment(const std::string& name);
+/** @brief The name parseAlignment() reads. */
+CV_EXPORTS std::string alignmentName(Alignment alignment);
+
+/** @brief A similarity x -> scale R x + t. */
+struct CV_EXPORTS Similarity {
+    double scale = 1;                 //!< scale factor
+    Matx33d R = Matx33d::eye();       //!< rotation
+    Vec3d t;                          //!< translation
+    /** @brief Applies the transform to a point. */
+    Vec3d apply(const Vec3d& x) const { return scale * (R * x) + t; }
+};
+
+/** @brief Least-squares alignment gt ~ S(est) of corresponding points (Umeyama's closed form for SIM3 and
+SE3; closed-form yaw for POSYAW; identity for NONE). Throws StsBadArg for different sizes or fewer than
+3 points (2 for POSYAW, 0 for NONE). */
+CV_EXPORTS Similarity alignPositions(const std::vector<Vec3d>& est, const std::vector<Vec3d>& gt,
+                                     Alignment alignment);
+
+/** @brief Relative error over sub-trajectories of one length (rpg_trajectory_evaluation style). */
+struct CV_EXPORTS RelativeError {
+    double fraction = 0;        //!< sub-trajectory length as a fraction of the path length
+    double length_m = 0;        //!< sub-trajectory length (metres)
+    int pairs = 0;              //!< number of sub-trajectories
+    double trans_rmse_m = 0;    //!< RMSE of the relative translation error (metres)
+    double trans_mean_m = 0;    //!< mean relative translation error (metres)
+    double trans_mean_pct = 0;  //!< mean relative translation error in percent of length_m
+    double rot_rmse_deg = 0;    //!< RMSE of the relative rotation error (degrees)
+};
+
+/** @brief All errors of one estimate against ground truth. */
+struct CV_EXPORTS TrajectoryErrors {
+    Alignment alignment = Alignment::SIM3;  //!< alignment used
+    Similarity transform;                   //!< estimate-to-ground-truth alignment
+    int matched = 0;                        //!< associated poses
+    double ate_rmse_m = 0;                  //!< absolute translation error, RMSE (metres)
+    double ate_rot_rmse_deg = 0;            //!< absolute rotation error, RMSE (degrees)
+    double final_displacement_m = 0;        //!< thesis "final displacement" (see evaluateTrajectory)
+    double path_length_m = 0;               //!< ground-truth path length over the matched poses
+    double scale_error = 0;                 //!< 1/s - 1 with s the sim3 scale: +0.02 = estimate 2 % too large
+    std::vector<RelativeError> rpe;         //!< relative errors for 10, 20, 30, 40, 50 % of the path
+    std::vector<double> times;              //!< matched timestamps
+    std::vector<Vec3d> gtPositions;         //!< matched ground-truth positions
+    std::vector<Vec3d> estAligned;          //!< matched estimated positions after alignment
+};
+
+/** @brief Evaluates an estimate against ground truth.
+
+Associates by timestamp (maxDt), aligns, then computes ATE, relative errors over sub-trajectories of 10-50 %
+of the path (estimate scaled by the alignment scale), the scale error from a sim3 alignment, and the final
+displacement: the distance between the ground-truth end and the estimated end after aligning the estimate
+on the first pose (rotation and translation of the first pose; scale of the chosen alignment, 1 unless
+SIM3). Throws StsBadArg if fewer than 3 poses match. */
+CV_EXPORTS TrajectoryErrors evaluateTrajectory(const Trajectory& gt, const Trajectory& est,
+                                               Alignment alignment = Alignment::SIM3, double maxDt = 0.02);
+
+/** @brief JSON object with the keys ate_rmse_m, final_displacement_m, path_length_m, scale_error, rpe (and
+align, matched_poses, ate_rot_rmse_deg, alignment_scale, final_displacement_pct). */
+CV_EXPORTS std::string toJson(const TrajectoryErrors& errors, int indent = 0);
+
+/** @brief Plot like thesis Fig. 2.17-2.19: x-y trajectories of ground truth and every estimate (left) and the
+x, y, z errors of every estimate over time (right). Labels name the estimates (same size as results). */
+CV_EXPORTS Mat plotTrajectories(const std::vector<TrajectoryErrors>& results, const std::vector<std::string>& labels,
+                                Size size = Size(1200, 600));
+
+//! @}
+
+}  // namespace omnivo
+}  // namespace cv
+
+#endif

@@ -1,0 +1,107 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// rpg_trajectory_evaluation trajectory files ("t tx ty tz qx qy qz qw") and timestamp association.
+#include "precomp.hpp"
+#include <iomanip>
+
+namespace cv {
+namespace omnivo {
+
+Matx33d StampedPose::rotation() const { return orientation.toRotMat3x3(); }
+
+StampedPose StampedPose::fromRotation(double t, const Vec3d& position, const Matx33d& R) {
+    // Project onto SO(3) first so slightly non-orthonormal input gives the nearest rotation.
+    SVD svd(Mat(R), SVD::FULL_UV);
+    Mat Rn = svd.u * svd.vt;
+    if (determinant(Rn) < 0) Rn = -Rn;
+    StampedPose p;
+    p.t = t;
+    p.position = position;
+    p.orientation = Quatd::createFromRotMat(Rn).normalize();
+    return p;
+}
+
+Trajectory readTrajectory(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) CV_Error_(Error::StsBadArg, ("readTrajectory: cannot open '%s'", path.c_str()));
+    Trajectory traj;
+    std::string line;
+    int lineNo = 0;
+    while (std::getline(in, line)) {
+        ++lineNo;
+        const size_t first = line.find_first_not_of(" \t\r");
+        if (first == std::string::npos || line[first] == '#') continue;
+        std::replace(line.begin(), line.end(), ',', ' ');
+        std::istringstream ss(line);
+        std::vector<double> v;
+        std::string token;
+        while (ss >> token) {
+            char* end = nullptr;
+            const double x = std::strtod(token.c_str(), &end);
+            if (end == token.c_str() || *end != '\0' || !std::isfinite(x))
+                CV_Error_(Error::StsParseError, ("%s:%d: entry %d '%s' is not a finite number", path.c_str(), lineNo,
+                                                 (int)v.size() + 1, token.c_str()));
+            v.push_back(x);
+        }
+        if (v.size() != 8)
+            CV_Error_(Error::StsParseError, ("%s:%d: expected 8 columns 't tx ty tz qx qy qz qw', got %d", path.c_str(),
+                                             lineNo, (int)v.size()));
+        StampedPose p;
+        p.t = v[0];
+        p.position = Vec3d(v[1], v[2], v[3]);
+        const Quatd q(v[7], v[4], v[5], v[6]);
+        if (q.norm() < 1e-9)
+            CV_Error_(Error::StsParseError, ("%s:%d: quaternion (qx qy qz qw) is zero", path.c_str(), lineNo));
+        p.orientation = q.normalize();
+        if (!traj.empty() && !(p.t > traj.back().t))
+            CV_Error_(Error::StsParseError, ("%s:%d: timestamp %.9f does not increase (previous %.9f)", path.c_str(),
+                                             lineNo, p.t, traj.back().t));
+        traj.push_back(p);
+    }
+    if (traj.empty()) CV_Error_(Error::StsParseError, ("%s: no poses found", path.c_str()));
+    return traj;
+}
+
+void writeTrajectory(const std::string& path, const Trajectory& traj, const std::string& header) {
+    std::ofstream out(path);
+    if (!out) CV_Error_(Error::StsError, ("writeTrajectory: cannot write '%s'", path.c_str()));
+    std::istringstream hs(header);
+    std::string h;
+    while (std::getline(hs, h)) out << "# " << h << "\n";
+    out << "# timestamp tx ty tz qx qy qz qw\n" << std::setprecision(12);
+    for (const StampedPose& p : traj) {
+        const Quatd& q = p.orientation;
+        out << std::fixed << std::setprecision(6) << p.t << std::defaultfloat << std::setprecision(12) << ' '
+            << p.position[0] << ' ' << p.position[1] << ' ' << p.position[2] << ' ' << q.x << ' ' << q.y << ' '
+            << q.z << ' ' << q.w << "\n";
+    }
+    if (!out) CV_Error_(Error::StsError, ("writeTrajectory: write to '%s' failed", path.c_str()));
+}
+
+double pathLength(const Trajectory& traj) {
+    double length = 0;
+    for (size_t i = 1; i < traj.size(); ++i) length += norm(traj[i].position - traj[i - 1].position);
+    return length;
+}
+
+void associate(const Trajectory& gt, const Trajectory& est, double maxDt, Trajectory& gtMatched,
+               Trajectory& estMatched) {
+    if (!(maxDt > 0)) CV_Error_(Error::StsBadArg, ("associate: maxDt must be > 0, got %g", maxDt));
+    gtMatched.clear();
+    estMatched.clear();
+    size_t last = SIZE_MAX;
+    for (const StampedPose& e : est) {
+        const auto it = std::lower_bound(gt.begin(), gt.end(), e.t,
+                                         [](const StampedPose& p, double t) { return p.t < t; });
+        size_t best = SIZE_MAX;
+        double bestDt = maxDt;
+        if (it != gt.end() && std::abs(it->t - e.t) <= bestDt) { best = it - gt.begin(); bestDt = std::abs(it->t - e.t); }
+        if (it != gt.begin() && std::abs((it - 1)->t - e.t) <= bestDt) best = (it - 1) - gt.begin();
+        if (best == SIZE_MAX || best == last) continue;  // each ground-truth pose is used once
+        last = best;
+        gtMatched.push_back(gt[best]);
+        estMatched.push_back(e);
+    }
+}
+
+}  // namespace omnivo
+}  // namespace cv
