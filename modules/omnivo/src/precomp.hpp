@@ -5,6 +5,7 @@
 #include "opencv2/omnivo.hpp"
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
+#include <opencv2/calib3d.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -33,6 +34,15 @@ inline double polyval(const std::vector<double>& c, double x, double* derivative
     }
     if (derivative) *derivative = slope;
     return value;
+}
+
+/** Rotation vector of R (log map). cv::Rodrigues returns zero below 1e-5 rad, too coarse for rates. */
+inline Vec3d logSO3(const Matx33d& R) {
+    const Vec3d v(0.5 * (R(2, 1) - R(1, 2)), 0.5 * (R(0, 2) - R(2, 0)), 0.5 * (R(1, 0) - R(0, 1)));
+    const double s = norm(v), c = 0.5 * (R(0, 0) + R(1, 1) + R(2, 2) - 1);
+    const double theta = std::atan2(s, c);
+    if (s < 1e-12) return v;  // theta ~ s; (theta near pi does not occur for the small steps used here)
+    return v * (theta / s);
 }
 
 }  // namespace detail

@@ -24,8 +24,8 @@ The building blocks of the omnidirectional visual odometry of thesis 2.2.3:
 #include "opencv2/omnivo/unified_camera.hpp"
 #include "opencv2/omnivo/trajectory.hpp"
 #include "opencv2/omnivo/trajectory_eval.hpp"
-//T #include "opencv2/omnivo/flight.hpp"
-//T #include "opencv2/omnivo/imu.hpp"
+#include "opencv2/omnivo/flight.hpp"
+#include "opencv2/omnivo/imu.hpp"
 //T #include "opencv2/omnivo/sequence.hpp"
 //T #include "opencv2/omnivo/renderer.hpp"
 

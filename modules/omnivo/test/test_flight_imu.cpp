@@ -1,0 +1,166 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// Flights (lengths, smoothness, quadrotor attitude) and IMU synthesis (integrates back, noise densities).
+#include "test_precomp.hpp"
+#include <cstdio>
+#include <fstream>
+
+namespace opencv_test {
+namespace {
+
+using namespace cv::omnivo;
+
+// Log map written out (cv::Rodrigues returns zero for rotations below 1e-5 rad).
+Vec3d logSO3(const Matx33d& R) {
+    const Vec3d v(0.5 * (R(2, 1) - R(1, 2)), 0.5 * (R(0, 2) - R(2, 0)), 0.5 * (R(1, 0) - R(0, 1)));
+    const double s = norm(v), theta = std::atan2(s, 0.5 * (trace(R) - 1));
+    return s < 1e-15 ? v : v * (theta / s);
+}
+
+Matx33d expSO3(const Vec3d& w) {
+    Matx33d R;
+    Rodrigues(w, R);
+    return R;
+}
+
+TEST(Omnivo_Flight, lengthsDurationsAndEndpointsOfTheThreeScenes) {
+    const Flight urban(SceneType::URBAN_CANYON), indoor(SceneType::INDOOR), office(SceneType::OFFICE_EIGHT);
+    EXPECT_NEAR(urban.pathLength(), 400.0, 0.01);
+    EXPECT_NEAR(indoor.pathLength(), 3 * CV_PI * 3.0, 0.01);  // three circles of 3 m diameter
+    EXPECT_NEAR(office.pathLength(), 19.4, 0.01);
+    EXPECT_DOUBLE_EQ(office.duration(), 38.4);
+    // The sampled trajectory has the same length (30 Hz chords).
+    EXPECT_NEAR(pathLength(office.sample(30)), 19.4, 0.02);
+    for (const Flight* f : {&urban, &indoor, &office}) {
+        const FlightState a = f->state(0), b = f->state(f->duration());
+        EXPECT_LT(norm(a.velocity), 1e-12);  // starts and ends at rest
+        EXPECT_LT(norm(b.velocity), 1e-12);
+        EXPECT_LT(norm(a.acceleration), 1e-9);
+    }
+    // Office figure-of-eight and indoor circles land where they started (thesis Fig. 2.21).
+    EXPECT_LT(norm(office.state(0).position - office.state(office.duration()).position), 1e-9);
+    EXPECT_LT(norm(indoor.state(0).position - indoor.state(indoor.duration()).position), 1e-9);
+    EXPECT_THROW(urban.state(-1), cv::Exception);
+    EXPECT_THROW(urban.state(1000), cv::Exception);
+    EXPECT_THROW(parseScene("moon"), cv::Exception);
+    EXPECT_EQ(parseScene(sceneName(SceneType::INDOOR)), SceneType::INDOOR);
+}
+
+TEST(Omnivo_Flight, derivativesAreConsistentAndContinuous) {
+    const Flight f(SceneType::OFFICE_EIGHT);
+    const double h = 1e-5;
+    for (double t : {0.5, 2.9999, 3.0, 3.0001, 10.0, 20.0, 35.4, 38.0}) {
+        const FlightState s = f.state(t), p = f.state(t + h), m = f.state(t - h);
+        EXPECT_LT(norm((p.position - m.position) / (2 * h) - s.velocity), 1e-6) << t;
+        EXPECT_LT(norm((p.velocity - m.velocity) / (2 * h) - s.acceleration), 1e-4) << t;
+        // Acceleration (hence attitude) is continuous: no jump across the end of the speed ramp.
+        EXPECT_LT(norm(p.acceleration - m.acceleration), 1e-3) << t;
+        // omega integrates the attitude: R(t + h) ~ R(t) exp(omega h).
+        const Matx33d predicted = s.R * expSO3(s.omegaBody * h);
+        EXPECT_LT(cv::norm(predicted - p.R, NORM_INF), 1e-9) << t;
+    }
+    // Quadrotor-like: thrust axis along a + g, heading along the path.
+    const FlightState s = f.state(15.0);
+    Vec3d thrust = s.acceleration + Vec3d(0, 0, 9.81);
+    thrust /= norm(thrust);
+    EXPECT_LT(norm(Vec3d(s.R(0, 2), s.R(1, 2), s.R(2, 2)) - thrust), 1e-12);
+    const Vec3d xb(s.R(0, 0), s.R(1, 0), 0), v(s.velocity[0], s.velocity[1], 0);
+    EXPECT_GT(xb.dot(v) / (norm(xb) * norm(v)), 0.999);
+}
+
+// Strapdown integration (reference implementation for the test): attitude by the midpoint rate, velocity
+// and position with the trapezoidal world acceleration.
+void integrate(const std::vector<ImuSample>& imu, const FlightState& start, Vec3d& p, Vec3d& v, Matx33d& R,
+               double tEnd) {
+    p = start.position;
+    v = start.velocity;
+    R = start.R;
+    const Vec3d g(0, 0, -9.81);
+    for (size_t i = 0; i + 1 < imu.size() && imu[i + 1].t <= tEnd + 1e-9; ++i) {
+        const double dt = imu[i + 1].t - imu[i].t;
+        const Matx33d R1 = R * expSO3(0.5 * (imu[i].gyro + imu[i + 1].gyro) * dt);
+        const Vec3d a0 = R * imu[i].acc + g, a1 = R1 * imu[i + 1].acc + g;
+        p += v * dt + (a0 * (1.0 / 3) + a1 * (1.0 / 6)) * dt * dt;
+        v += 0.5 * (a0 + a1) * dt;
+        R = R1;
+    }
+}
+
+TEST(Omnivo_Imu, idealImuIntegratesBackToTheTrajectory) {
+    for (SceneType scene : {SceneType::INDOOR, SceneType::OFFICE_EIGHT}) {
+        const Flight f(scene);
+        const std::vector<ImuSample> imu = synthesizeImu(f, 200, ImuNoise::preset("ideal"));
+        ASSERT_EQ(imu.size(), (size_t)std::floor(f.duration() * 200 + 1e-9) + 1);
+        Vec3d p, v;
+        Matx33d R;
+        const double tEnd = 20.0;
+        integrate(imu, f.state(0), p, v, R, tEnd);
+        const FlightState truth = f.state(tEnd);
+        // Dead reckoning over 20 s drifts only by the integration error of 200 Hz samples.
+        EXPECT_LT(norm(p - truth.position), 0.05) << sceneName(scene);
+        EXPECT_LT(norm(v - truth.velocity), 0.01) << sceneName(scene);
+        EXPECT_LT(norm(logSO3(R.t() * truth.R)), 1e-3) << sceneName(scene);
+    }
+}
+
+TEST(Omnivo_Imu, noiseAndBiasFollowTheDensities) {
+    const Flight f(SceneType::INDOOR);
+    ImuNoise noise = ImuNoise::preset("good");
+    const std::vector<ImuSample> ideal = synthesizeImu(f, 200, ImuNoise::preset("ideal"));
+    noise.gyroBiasWalk = noise.accBiasWalk = 0;  // white noise only: the sample std is sigma sqrt(rate)
+    const std::vector<ImuSample> noisy = synthesizeImu(f, 200, noise, 42, 0.005);
+    ASSERT_EQ(ideal.size(), noisy.size());
+    double sg = 0, sa = 0;
+    for (size_t i = 0; i < ideal.size(); ++i) {
+        EXPECT_NEAR(noisy[i].t - ideal[i].t, 0.005, 1e-12);  // time offset
+        const Vec3d dg = noisy[i].gyro - ideal[i].gyro, da = noisy[i].acc - ideal[i].acc;
+        sg += dg.dot(dg);
+        sa += da.dot(da);
+    }
+    const double n = 3.0 * ideal.size();
+    EXPECT_NEAR(std::sqrt(sg / n), noise.gyroNoise * std::sqrt(200.0), 0.03 * noise.gyroNoise * std::sqrt(200.0));
+    EXPECT_NEAR(std::sqrt(sa / n), noise.accNoise * std::sqrt(200.0), 0.03 * noise.accNoise * std::sqrt(200.0));
+    // Bias random walk: after T seconds the bias spread is sigma_b sqrt(T); check over many seeds.
+    ImuNoise walk;
+    walk.gyroBiasWalk = 1e-3;
+    double spread = 0;
+    const int seeds = 40;
+    for (int s = 0; s < seeds; ++s) {
+        const std::vector<ImuSample> w = synthesizeImu(f, 200, walk, 100 + s);
+        const Vec3d d = w.back().gyro - ideal.back().gyro;
+        spread += d.dot(d);
+    }
+    EXPECT_NEAR(std::sqrt(spread / (3 * seeds)), 1e-3 * std::sqrt(f.duration()), 0.3e-3 * std::sqrt(f.duration()));
+    EXPECT_THROW(ImuNoise::preset("perfect"), cv::Exception);
+    EXPECT_THROW(synthesizeImu(f, 0, noise), cv::Exception);
+}
+
+TEST(Omnivo_Imu, csvRoundTripAndBadFiles) {
+    const Flight f(SceneType::OFFICE_EIGHT);
+    std::vector<ImuSample> imu = synthesizeImu(f, 200, ImuNoise::preset("cheap"), 3);
+    imu.resize(100);
+    const std::string path = cv::tempfile("_imu.csv");
+    writeImuCsv(path, imu);
+    const std::vector<ImuSample> back = readImuCsv(path);
+    ASSERT_EQ(back.size(), imu.size());
+    for (size_t i = 0; i < imu.size(); ++i) {
+        EXPECT_NEAR(back[i].t, imu[i].t, 1e-9);
+        EXPECT_LT(norm(back[i].gyro - imu[i].gyro), 1e-9);
+        EXPECT_LT(norm(back[i].acc - imu[i].acc), 1e-9);
+    }
+    std::remove(path.c_str());
+    EXPECT_THROW(readImuCsv("/nonexistent/imu.csv"), cv::Exception);
+    for (const char* text : {"1000,1,2,3,4,5\n", "1000,1,2,3,4,5,6\n900,1,2,3,4,5,6\n", "1000,1,2,x,4,5,6\n", "#\n"}) {
+        const std::string bad = cv::tempfile("_bad_imu.csv");
+        std::ofstream(bad) << text;
+        try {
+            readImuCsv(bad);
+            ADD_FAILURE() << "accepted: " << text;
+        } catch (const cv::Exception& e) {
+            EXPECT_NE(e.err.find(bad), std::string::npos) << e.err;
+        }
+        std::remove(bad.c_str());
+    }
+}
+
+}  // namespace
+}  // namespace opencv_test
