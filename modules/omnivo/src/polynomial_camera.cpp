@@ -121,6 +121,41 @@ double PolynomialCamera::fitInversePolynomialAuto(double maxErrorPx) {
     return err;
 }
 
+PolynomialCamera PolynomialCamera::fitToModel(const CameraModel& model, Point2d center, Vec2d validRadius, int degree) {
+    if (degree < 2 || degree > 12)
+        CV_Error_(Error::StsBadArg, ("fitToModel: degree must be in [2, 12], got %d", degree));
+    if (!(validRadius[0] >= 0 && validRadius[0] < validRadius[1]))
+        CV_Error_(Error::StsBadArg, ("fitToModel: validRadius [%g, %g] must satisfy 0 <= min < max", validRadius[0],
+                                     validRadius[1]));
+    std::vector<double> rows;
+    std::vector<double> rhs;
+    const int radii = 200, azimuths = 16;
+    for (int a = 0; a < azimuths; ++a) {
+        const double phi = 2 * CV_PI * a / azimuths;
+        for (int i = 0; i < radii; ++i) {
+            const double rho = validRadius[0] + (validRadius[1] - validRadius[0]) * (i + 0.5) / radii;
+            Vec3d b;
+            if (!model.unproject(center + Point2d(rho * std::cos(phi), rho * std::sin(phi)), b))
+                CV_Error_(Error::StsBadArg, ("fitToModel: pixel at radius %g, azimuth %g has no ray", rho, phi));
+            rhs.push_back(rho * b[2] / std::hypot(b[0], b[1]));
+            rows.push_back(1.0);  // a0
+            for (int j = 2; j <= degree; ++j) rows.push_back(std::pow(rho, j));
+        }
+    }
+    // Columns scaled by powers of the largest radius so the normal equations stay well conditioned.
+    const int cols = degree;
+    Mat A((int)rhs.size(), cols, CV_64F, rows.data()), b((int)rhs.size(), 1, CV_64F, rhs.data()), x;
+    Mat As = A.clone();
+    for (int j = 1; j < cols; ++j) As.col(j) /= std::pow(validRadius[1], j + 1);
+    solve(As, b, x, DECOMP_SVD);
+    std::vector<double> pol(degree + 1, 0.0);
+    pol[0] = x.at<double>(0);
+    for (int j = 1; j < cols; ++j) pol[j + 1] = x.at<double>(j) / std::pow(validRadius[1], j + 1);
+    PolynomialCamera cam(pol, {}, center, Vec3d(1, 0, 0), model.imageSize(), validRadius);
+    cam.fitInversePolynomialAuto(0.04);
+    return cam;
+}
+
 namespace {
 
 /** Numbers of the next data line (comments '#' and blank lines skipped); throws naming file and line. */

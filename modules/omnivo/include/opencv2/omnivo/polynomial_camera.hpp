@@ -51,6 +51,12 @@ public:
     below maxErrorPx, like OCamCalib's findinvpoly; returns the error reached. */
     double fitInversePolynomialAuto(double maxErrorPx = 0.04);
 
+    /** @brief Fits the model to another camera model (e.g. the exact mirror) by least squares on Eq. 2.11:
+    for pixels on 16 rays from center, f(p) = p b_z / |(b_x, b_y)| of the other model's bearing b; a1 = 0 as
+    in OCamCalib; then the inverse polynomial to 0.04 px. This is the fit to a known geometry, not a
+    calibration from images. Throws StsBadArg for degree < 2 or > 12, or if a sampled pixel has no ray. */
+    static PolynomialCamera fitToModel(const CameraModel& model, Point2d center, Vec2d validRadius, int degree = 4);
+
     /** @brief Reads an OCamCalib calib_results.txt (centre stored as row, column; image size as height,
     width). The Multi-FoV data set's omni info/intrinsics.txt is read with the same parser. Throws with the
     file, line and entry on a malformed file. */

@@ -1,0 +1,75 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+#ifndef OPENCV_OMNIVO_SEQUENCE_HPP
+#define OPENCV_OMNIVO_SEQUENCE_HPP
+
+#include "opencv2/omnivo/polynomial_camera.hpp"
+#include "opencv2/omnivo/trajectory.hpp"
+
+namespace cv {
+namespace omnivo {
+
+//! @addtogroup omnivo
+//! @{
+
+/** @brief One frame of a sequence in the Multi-FoV layout. */
+struct CV_EXPORTS SequenceFrame {
+    int id = 0;              //!< frame id (img%04d_0.png)
+    double t = 0;            //!< timestamp (s)
+    std::string image;       //!< image path, absolute or relative to the sequence folder ("" if not rendered)
+    bool hasPose = false;    //!< whether info/groundtruth.txt has this id
+    StampedPose pose;        //!< camera-to-world ground truth (if hasPose)
+};
+
+/** @brief A sequence folder in the Multi-FoV layout (Zhang et al., ICRA 2016), ours or a real download:
+
+    data/img/img%04d_0.png        images
+    data/depth/img%04d_0.depth    optional ray-distance depth maps (text, one value per pixel, row-major)
+    info/images.txt               "id timestamp img/img%04d_0.png" (path relative to data/)
+    info/groundtruth.txt          "id tx ty tz qx qy qz qw", camera to world
+    info/intrinsics.txt           the camera (OCamCalib calib_results.txt layout)
+    info/mask.png                 optional valid-pixel mask (255 = mirror area)
+    stamped_groundtruth.txt       rpg-style "t tx ty tz qx qy qz qw" (ours)
+    imu0/data.csv                 EuRoC-style IMU (ours)
+*/
+class CV_EXPORTS OmniSequence {
+public:
+    /** @brief Reads a sequence folder. Needs info/images.txt or info/groundtruth.txt; the other files are
+    optional. Throws StsBadArg for a missing folder and StsParseError naming file, line and entry for
+    malformed files (wrong column count, non-numbers, duplicate ids, decreasing timestamps). */
+    static OmniSequence open(const std::string& folder);
+
+    std::string folder;                  //!< sequence root
+    std::vector<SequenceFrame> frames;   //!< frames in file order (images.txt, else groundtruth ids)
+    Ptr<PolynomialCamera> camera;        //!< info/intrinsics.txt, empty if absent
+    Mat mask;                            //!< info/mask.png, empty if absent
+    std::string imuCsv;                  //!< path of imu0/data.csv, "" if absent
+
+    /** @brief Loads a frame image (throws StsBadArg naming the file if unreadable). */
+    Mat image(size_t index, int flags = 0) const;
+    /** @brief Ground-truth poses of the frames that have one, with timestamps. */
+    Trajectory groundTruth() const;
+};
+
+/** @brief Writes a sequence folder in the same layout; frames are added one by one, the index files at the end. */
+class CV_EXPORTS SequenceWriter {
+public:
+    /** @brief Prepares folder (must exist) and its data/img, info sub-folders. */
+    explicit SequenceWriter(const std::string& folder);
+    /** @brief Adds a frame. image may be empty (ground truth only); depth (CV_32F ray distances) optional. */
+    void addFrame(int id, double t, const StampedPose& cameraToWorld, const Mat& image = Mat(), const Mat& depth = Mat());
+    /** @brief Writes info/images.txt (if images were added), info/groundtruth.txt and stamped_groundtruth.txt. */
+    void finish();
+    /** @brief Path below the sequence folder. */
+    std::string path(const std::string& relative) const;
+
+private:
+    std::string folder_;
+    std::vector<SequenceFrame> frames_;
+};
+
+//! @}
+
+}  // namespace omnivo
+}  // namespace cv
+
+#endif

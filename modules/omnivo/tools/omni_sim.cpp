@@ -1,0 +1,194 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// omni_sim: renders a synthetic omnidirectional sequence with ground truth and IMU (Multi-FoV layout).
+//   omni_sim --scene urban_canyon|indoor|office_eight --out DIR [--frames N] [--seed K] [--trajectory-only]
+//            [--imu-preset ideal|good|cheap] [--time-offset S] [--drop-rate P] [--size PX] [--supersample K]
+//            [--depth] [--threads N] [--force]
+// Exit codes: 0 success, 2 bad input.
+#include "opencv2/omnivo.hpp"
+#include "tool_common.hpp"
+#include <opencv2/core/utils/filesystem.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <chrono>
+#include <fstream>
+#include <iostream>
+
+using namespace cv;
+using namespace cv::omnivo;
+using namespace omnivo_tool;
+
+namespace {
+
+const char* kUsage =
+    "usage: omni_sim --scene urban_canyon|indoor|office_eight --out DIR [--frames N] [--seed K] [--trajectory-only]\n"
+    "                [--imu-preset ideal|good|cheap] [--time-offset S] [--drop-rate P] [--size PX]\n"
+    "                [--supersample K] [--depth] [--threads N] [--force]";
+
+const double kCameraRate = 30.0, kImuRate = 200.0;
+
+struct Options {
+    SceneType scene = SceneType::INDOOR;
+    std::string sceneArg, out, imuPreset = "good";
+    long frames = -1, seed = 0, size = 480, supersample = 2, threads = 2;
+    double timeOffset = 0, dropRate = 0;
+    bool trajectoryOnly = false, depth = false, force = false;
+};
+
+Options parse(int argc, char** argv) {
+    Options o;
+    Args a(argc, argv);
+    while (!a.done()) {
+        const std::string f = a.next();
+        if (f == "--scene") o.sceneArg = a.value(f);
+        else if (f == "--out") o.out = a.value(f);
+        else if (f == "--frames") o.frames = a.integer(f);
+        else if (f == "--seed") o.seed = a.integer(f);
+        else if (f == "--trajectory-only") o.trajectoryOnly = true;
+        else if (f == "--imu-preset") o.imuPreset = a.value(f);
+        else if (f == "--time-offset") o.timeOffset = a.number(f);
+        else if (f == "--drop-rate") o.dropRate = a.number(f);
+        else if (f == "--size") o.size = a.integer(f);
+        else if (f == "--supersample") o.supersample = a.integer(f);
+        else if (f == "--depth") o.depth = true;
+        else if (f == "--threads") o.threads = a.integer(f);
+        else if (f == "--force") o.force = true;
+        else if (f == "--help" || f == "-h") { std::cout << kUsage << "\n"; std::exit(kOk); }
+        else throw UsageError{"unknown argument '" + f + "'"};
+    }
+    if (o.sceneArg.empty()) throw UsageError{"--scene is required"};
+    if (o.out.empty()) throw UsageError{"--out is required"};
+    try { o.scene = parseScene(o.sceneArg); ImuNoise::preset(o.imuPreset); }
+    catch (const cv::Exception& e) { throw UsageError{e.err}; }
+    if (o.frames == 0 || o.frames < -1) throw UsageError{"--frames must be >= 1"};
+    if (o.seed < 0) throw UsageError{"--seed must be >= 0"};
+    if (o.size < 64 || o.size > 4096) throw UsageError{"--size must be in [64, 4096]"};
+    if (o.supersample < 1 || o.supersample > 4) throw UsageError{"--supersample must be in [1, 4]"};
+    if (o.threads < 1 || o.threads > 64) throw UsageError{"--threads must be in [1, 64]"};
+    if (!(o.dropRate >= 0 && o.dropRate < 1)) throw UsageError{"--drop-rate must be in [0, 1)"};
+    if (!(std::abs(o.timeOffset) <= 1)) throw UsageError{"--time-offset must be within [-1, 1] s"};
+    return o;
+}
+
+/** The standard mirror scaled to an image of size px (same field of view). */
+HyperbolicMirrorParams mirrorForSize(int size) {
+    HyperbolicMirrorParams p = HyperbolicMirrorParams::standard();
+    const double k = size / 480.0;
+    p.focal *= k;
+    p.selfRadius *= k;
+    p.center = Point2d((size - 1) / 2.0, (size - 1) / 2.0);
+    p.size = Size(size, size);
+    return p;
+}
+
+void writeCameraYaml(const std::string& path, const HyperbolicCamera& cam, const Options& o) {
+    FileStorage fs(path, FileStorage::WRITE);
+    if (!fs.isOpened()) throw UsageError{"cannot write '" + path + "'"};
+    const HyperbolicMirrorParams& p = cam.params();
+    fs << "model" << "hyperbolic_mirror" << "a" << p.a << "b" << p.b << "focal" << p.focal << "cx" << p.center.x
+       << "cy" << p.center.y << "width" << p.size.width << "height" << p.size.height << "rim_radius" << p.rimRadius
+       << "self_radius_px" << p.selfRadius;
+    Matx33d R_BC;
+    Vec3d t_BC;
+    Flight::cameraToBody(R_BC, t_BC);
+    fs << "R_body_camera" << Mat(R_BC) << "t_body_camera" << Mat(t_BC);
+    fs << "camera_rate_hz" << kCameraRate << "imu_rate_hz" << kImuRate << "imu_preset" << o.imuPreset
+       << "imu_time_offset_s" << o.timeOffset;
+    const ImuNoise n = ImuNoise::preset(o.imuPreset);
+    fs << "gyroscope_noise_density" << n.gyroNoise << "gyroscope_random_walk" << n.gyroBiasWalk
+       << "accelerometer_noise_density" << n.accNoise << "accelerometer_random_walk" << n.accBiasWalk;
+}
+
+StampedPose cameraPose(const FlightState& st) {
+    Matx33d R_BC;
+    Vec3d t_BC;
+    Flight::cameraToBody(R_BC, t_BC);
+    return StampedPose::fromRotation(st.t, st.position + st.R * t_BC, st.R * R_BC);
+}
+
+int run(const Options& o) {
+    setNumThreads((int)o.threads);
+    const Flight flight(o.scene);
+    const long available = (long)std::floor(flight.duration() * kCameraRate + 1e-9) + 1;
+    if (o.frames > available)
+        throw UsageError{format("--frames %ld exceeds the %ld frames of the %s flight", o.frames, available,
+                                o.sceneArg.c_str())};
+    const long frames = o.frames > 0 ? o.frames : available;
+    prepareOutputDir(o.out, o.force);
+    SequenceWriter writer(o.out);
+    const HyperbolicCamera camera(mirrorForSize((int)o.size));
+    const double rim = camera.rimImageRadius();
+    const PolynomialCamera calib = PolynomialCamera::fitToModel(
+        camera, camera.params().center, Vec2d(camera.params().selfRadius + 1, rim - 1), 4);
+    calib.writeOCamCalib(writer.path("info/intrinsics.txt"));
+    calib.writeOCamCalib(writer.path("calib_results.txt"));
+    writeCameraYaml(writer.path("info/camera.yml"), camera, o);
+
+    Ptr<OmniRenderer> renderer;
+    SyntheticScene scene;
+    if (!o.trajectoryOnly) {
+        RenderOptions ro;
+        ro.supersample = (int)o.supersample;
+        renderer = makePtr<OmniRenderer>(camera, ro);
+        scene = SyntheticScene::create(o.scene, (uint64)o.seed);
+        imwrite(writer.path("info/mask.png"), renderer->mask());
+    }
+    RNG dropRng((uint64)o.seed * 7 + 3);
+    int written = 0, dropped = 0;
+    double lastTime = 0;
+    const auto start = std::chrono::steady_clock::now();
+    for (long i = 0; i < frames; ++i) {
+        const double t = i / kCameraRate;
+        lastTime = t;
+        if (i > 0 && o.dropRate > 0 && dropRng.uniform(0.0, 1.0) < o.dropRate) { ++dropped; continue; }
+        const StampedPose pose = cameraPose(flight.state(t));
+        Mat image, depth;
+        if (renderer) renderer->render(scene, pose, image, o.depth ? &depth : nullptr, (uint64)(o.seed * 100003 + i));
+        writer.addFrame((int)i, t, pose, image, depth);
+        ++written;
+        if (renderer && (i % 50 == 0 || i + 1 == frames)) {
+            const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            std::fprintf(stderr, "\romni_sim: %s frame %ld/%ld (%.3f s/frame)", o.sceneArg.c_str(), i + 1, frames,
+                         s / (written ? written : 1));
+        }
+    }
+    if (renderer) std::fprintf(stderr, "\n");
+    writer.finish();
+
+    // IMU over the rendered time span (plus the whole flight when all frames are requested).
+    std::vector<ImuSample> imu = synthesizeImu(flight, kImuRate, ImuNoise::preset(o.imuPreset), (uint64)o.seed + 1,
+                                               o.timeOffset);
+    while (!imu.empty() && imu.back().t > lastTime + o.timeOffset + 1e-9) imu.pop_back();
+    utils::fs::createDirectories(writer.path("imu0"));
+    writeImuCsv(writer.path("imu0/data.csv"), imu);
+
+    Trajectory body;
+    for (long i = 0; i < frames; ++i) {
+        const FlightState st = flight.state(i / kCameraRate);
+        body.push_back(StampedPose::fromRotation(st.t, st.position, st.R));
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::ofstream js(writer.path("summary.json"));
+    js << "{\n  \"scene\": \"" << o.sceneArg << "\",\n  \"seed\": " << o.seed << ",\n  \"frames\": " << written
+       << ",\n  \"dropped_frames\": " << dropped << ",\n  \"rendered\": " << (renderer ? "true" : "false")
+       << ",\n  \"image_size\": [" << o.size << ", " << o.size << "],\n  \"camera_rate_hz\": " << kCameraRate
+       << ",\n  \"imu_rate_hz\": " << kImuRate << ",\n  \"imu_samples\": " << imu.size() << ",\n  \"imu_preset\": \""
+       << o.imuPreset << "\",\n  \"imu_time_offset_s\": " << o.timeOffset << ",\n  \"duration_s\": " << lastTime
+       << ",\n  \"path_length_m\": " << pathLength(body) << ",\n  \"flight_path_length_m\": " << flight.pathLength()
+       << ",\n  \"flight_duration_s\": " << flight.duration() << ",\n  \"wall_time_s\": " << seconds << "\n}\n";
+    if (!js) throw UsageError{"cannot write summary.json"};
+    std::printf("omni_sim: wrote %d frames (%d dropped) of %s to %s\n", written, dropped, o.sceneArg.c_str(), o.out.c_str());
+    return kOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        return run(parse(argc, argv));
+    } catch (const UsageError& e) {
+        printError("omni_sim", e.message + " (see --help)");
+        return kBadInput;
+    } catch (const cv::Exception& e) {
+        printError("omni_sim", e.err);
+        return kBadInput;
+    }
+}
