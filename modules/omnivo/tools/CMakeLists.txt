@@ -6,3 +6,33 @@ foreach(tool omni_sim traj_eval)
     install(TARGETS ${tool} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   endif()
 endforeach()
+
+# Tool tests: exit codes on bad input (one stderr line) and a small end-to-end run.
+if(BUILD_TESTS AND TARGET omni_sim AND TARGET traj_eval)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/tooltest)
+  set(data ${RV_TEST_DATA_DIR}/omnivo)
+  function(omnivo_tool_test name expected)
+    string(REPLACE ";" "|" cmd "${ARGN}")
+    add_test(NAME omnivo_tool_${name}
+             COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" -DEXPECTED=${expected} -DSTDERR_LINES=${RV_LINES}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+    set_tests_properties(omnivo_tool_${name} PROPERTIES LABELS "accuracy;omnivo")
+  endfunction()
+  set(RV_LINES 1)
+  omnivo_tool_test(sim_no_scene 2 $<TARGET_FILE:omni_sim> --out ${out}/x)
+  omnivo_tool_test(sim_bad_scene 2 $<TARGET_FILE:omni_sim> --scene mars --out ${out}/x)
+  omnivo_tool_test(sim_bad_frames 2 $<TARGET_FILE:omni_sim> --scene indoor --out ${out}/x --frames 0)
+  omnivo_tool_test(sim_too_many_frames 2 $<TARGET_FILE:omni_sim> --scene indoor --out ${out}/x --frames 100000)
+  omnivo_tool_test(sim_non_empty_out 2 $<TARGET_FILE:omni_sim> --scene indoor --out ${CMAKE_CURRENT_SOURCE_DIR} --trajectory-only)
+  omnivo_tool_test(eval_missing_gt 2 $<TARGET_FILE:traj_eval> --gt ${out}/none.txt --est ${out}/none.txt)
+  omnivo_tool_test(eval_bad_columns 2 $<TARGET_FILE:traj_eval> --gt ${data}/traj_bad_columns.txt --est ${data}/traj_gt_office.txt)
+  omnivo_tool_test(eval_unsorted 2 $<TARGET_FILE:traj_eval> --gt ${data}/traj_gt_office.txt --est ${data}/traj_unsorted.txt)
+  omnivo_tool_test(eval_bad_align 2 $<TARGET_FILE:traj_eval> --gt ${data}/traj_gt_office.txt --est ${data}/traj_gt_office.txt --align sim4)
+  omnivo_tool_test(eval_no_overlap 1 $<TARGET_FILE:traj_eval> --gt ${data}/traj_gt_office.txt --est ${data}/traj_late.txt)
+  unset(RV_LINES)
+  omnivo_tool_test(eval_ok 0 $<TARGET_FILE:traj_eval> --gt ${data}/traj_gt_office.txt --est ${data}/traj_est_office.txt
+                   --align se3 --json)
+  omnivo_tool_test(sim_trajectory_only 0 $<TARGET_FILE:omni_sim> --scene office_eight --out ${out}/office --trajectory-only --force)
+  omnivo_tool_test(sim_render_tiny 0 $<TARGET_FILE:omni_sim> --scene urban_canyon --out ${out}/urban --frames 3 --size 96
+                   --supersample 1 --drop-rate 0.3 --time-offset 0.01 --force)
+endif()

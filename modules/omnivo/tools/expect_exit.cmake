@@ -1,0 +1,13 @@
+# Runs CMD (arguments separated by |) and fails unless its exit code is EXPECTED; used by the tool tests in CTest.
+string(REPLACE "|" ";" CMD "${CMD}")
+execute_process(COMMAND ${CMD} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT "${rc}" STREQUAL "${EXPECTED}")
+  message(FATAL_ERROR "exit code ${rc}, expected ${EXPECTED}\nstdout: ${out}\nstderr: ${err}")
+endif()
+if(NOT "${STDERR_LINES}" STREQUAL "")
+  string(REGEX MATCHALL "\n" newlines "${err}")
+  list(LENGTH newlines n)
+  if(NOT n EQUAL STDERR_LINES)
+    message(FATAL_ERROR "stderr has ${n} lines, expected ${STDERR_LINES}: ${err}")
+  endif()
+endif()
