@@ -43,8 +43,8 @@ void OmniRenderer::render(const SyntheticScene& scene, const StampedPose& pose, 
     const int ss = options_.supersample, n = ss * ss;
     const Matx33d R = pose.rotation();
     const Vec3d origin = pose.position;
-    const std::vector<int> near = scene.boxesNear(origin, options_.maxDistance);
-    if (near.empty() && !scene.hasSky) CV_Error(Error::StsBadArg, "OmniRenderer::render: the scene has no boxes");
+    const BoxCandidates near = scene.boxesNear(origin, options_.maxDistance);
+    if (near.index.empty() && !scene.hasSky) CV_Error(Error::StsBadArg, "OmniRenderer::render: the scene has no boxes");
     Mat radiance(size, CV_32F, Scalar(0));
     if (depth) depth->create(size, CV_32F);
     parallel_for_(Range(0, size.height), [&](const Range& rows) {

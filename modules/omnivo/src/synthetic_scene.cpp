@@ -16,12 +16,18 @@ inline float hash2(int x, int y, unsigned seed) {
     return (h & 0xffffff) / 16777216.0f;
 }
 
+// floor() without the libm call (no SSE4.1 round instruction in the default x86-64 target).
+inline int ifloor(double x) {
+    const int i = (int)x;
+    return x < i ? i - 1 : i;
+}
+
 inline double fade(double t) { return t * t * t * (t * (t * 6 - 15) + 10); }
 
 // Smooth value noise in [0, 1).
 double valueNoise(double u, double v, unsigned seed) {
-    const double fu = std::floor(u), fv = std::floor(v);
-    const int iu = (int)fu, iv = (int)fv;
+    const int iu = ifloor(u), iv = ifloor(v);
+    const double fu = iu, fv = iv;
     const double a = fade(u - fu), b = fade(v - fv);
     const double n00 = hash2(iu, iv, seed), n10 = hash2(iu + 1, iv, seed);
     const double n01 = hash2(iu, iv + 1, seed), n11 = hash2(iu + 1, iv + 1, seed);
@@ -46,10 +52,10 @@ double fbm(double u, double v, double frequency, int octaves, unsigned seed) {
 
 double bricks(double u, double v, unsigned seed) {
     const double h = 0.08, w = 0.25, mortar = 0.012;
-    const int row = (int)std::floor(v / h);
+    const int row = ifloor(v / h);
     const double offset = (row & 1) * 0.5 * w + 0.03 * hash2(row, 7, seed);
     const double bu = u + offset;
-    const int col = (int)std::floor(bu / w);
+    const int col = ifloor(bu / w);
     const double fu = bu - col * w, fv = v - row * h;
     if (fu < mortar || fv < mortar) return 0.75 + 0.1 * fbm(u, v, 8, 2, seed);
     return 0.2 + 0.6 * hash2(col, row, seed) + 0.25 * fbm(u, v, 6, 3, seed + 5);
@@ -58,7 +64,7 @@ double bricks(double u, double v, unsigned seed) {
 double facade(double u, double v, unsigned seed) {
     // Window grid with per-building jittered size; every window its own shade (reflections, blinds).
     const double cellW = 2.6 + 0.8 * hash2(1, 2, seed), cellH = 3.0 + 0.4 * hash2(3, 4, seed);
-    const int cx = (int)std::floor(u / cellW), cy = (int)std::floor(v / cellH);
+    const int cx = ifloor(u / cellW), cy = ifloor(v / cellH);
     const double fu = u / cellW - cx, fv = v / cellH - cy;
     const double wall = 0.55 + 0.35 * fbm(u, v, 1.5, 5, seed);
     const double w0 = 0.2 + 0.1 * hash2(5, 6, seed), w1 = 0.8 - 0.1 * hash2(7, 8, seed);
@@ -71,9 +77,9 @@ double facade(double u, double v, unsigned seed) {
 
 double wood(double u, double v, unsigned seed) {
     const double width = 0.15;
-    const int plank = (int)std::floor(v / width);
+    const int plank = ifloor(v / width);
     const double along = u + 1.7 * hash2(plank, 3, seed);
-    const int piece = (int)std::floor(along / 1.2);
+    const int piece = ifloor(along / 1.2);
     if (v - plank * width < 0.006 || along - piece * 1.2 < 0.006) return 0.1;
     return 0.3 + 0.4 * hash2(plank, piece, seed) + 0.3 * fbm(u * 0.2, v * 3, 5, 3, seed + 11);
 }
@@ -111,8 +117,8 @@ float SyntheticScene::surface(const SceneBox& b, int axis, const Vec3d& p) const
     return (float)std::max(0.0, std::min(1.0, value));
 }
 
-std::vector<int> SyntheticScene::boxesNear(const Vec3d& p, double range) const {
-    std::vector<int> idx;
+BoxCandidates SyntheticScene::boxesNear(const Vec3d& p, double range) const {
+    std::vector<std::pair<double, int> > near;
     for (size_t i = 0; i < boxes_.size(); ++i) {
         const SceneBox& b = boxes_[i];
         double d2 = 0;
@@ -120,18 +126,25 @@ std::vector<int> SyntheticScene::boxesNear(const Vec3d& p, double range) const {
             const double d = std::max(0.0, std::max(b.lo[k] - p[k], p[k] - b.hi[k]));
             d2 += d * d;
         }
-        if (b.inside || d2 <= range * range) idx.push_back((int)i);
+        if (b.inside) near.push_back(std::make_pair(0.0, (int)i));
+        else if (d2 <= range * range) near.push_back(std::make_pair(std::sqrt(d2), (int)i));
     }
-    return idx;
+    std::sort(near.begin(), near.end());
+    BoxCandidates c;
+    for (const auto& n : near) {
+        c.distance.push_back(n.first);
+        c.index.push_back(n.second);
+    }
+    return c;
 }
 
-float SyntheticScene::trace(const Vec3d& o, const Vec3d& d, const std::vector<int>& candidates, double& distance) const {
+float SyntheticScene::trace(const Vec3d& o, const Vec3d& d, const BoxCandidates& candidates, double& distance) const {
     double best = std::numeric_limits<double>::infinity();
     int bestBox = -1, bestAxis = 0, bestSign = 1;
     const Vec3d inv(1.0 / d[0], 1.0 / d[1], 1.0 / d[2]);
-    const size_t n = candidates.empty() ? boxes_.size() : candidates.size();
-    for (size_t c = 0; c < n; ++c) {
-        const int i = candidates.empty() ? (int)c : candidates[c];
+    for (size_t c = 0; c < candidates.index.size(); ++c) {
+        if (candidates.distance[c] >= best) break;  // sorted: no farther box can be nearer than this hit
+        const int i = candidates.index[c];
         const SceneBox& b = boxes_[i];
         // Slab test; remember which axis bounds the entry (outside) or exit (room) distance.
         double tmin = -std::numeric_limits<double>::infinity(), tmax = std::numeric_limits<double>::infinity();

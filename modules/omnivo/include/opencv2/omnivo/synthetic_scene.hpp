@@ -30,6 +30,12 @@ struct CV_EXPORTS SceneBox {
     bool inside = false;                //!< room: rays start inside and hit the far walls
 };
 
+/** @brief Boxes to trace for one viewpoint, nearest first, with their distances from it. */
+struct CV_EXPORTS BoxCandidates {
+    std::vector<int> index;        //!< box indices sorted by distance
+    std::vector<double> distance;  //!< distance from the viewpoint to each box (0 inside it)
+};
+
 /** @brief A scene of textured boxes (and a sky for outdoor scenes) that rays can be traced against. */
 class CV_EXPORTS SyntheticScene {
 public:
@@ -48,13 +54,14 @@ public:
     /** @brief Traces a ray: nearest hit distance and surface brightness in [0, 1] (sky if nothing hit).
     @param origin ray origin (world).
     @param dir unit direction (world).
-    @param candidates indices of the boxes to test (all if empty), e.g. from boxesNear().
+    @param candidates boxes to test, from boxesNear(origin, ...); the search stops at the first box farther
+           than the nearest hit so far.
     @param distance output hit distance (infinity for the sky).
     @return brightness of the hit surface. */
-    float trace(const Vec3d& origin, const Vec3d& dir, const std::vector<int>& candidates, double& distance) const;
+    float trace(const Vec3d& origin, const Vec3d& dir, const BoxCandidates& candidates, double& distance) const;
 
-    /** @brief Indices of the boxes within range metres of a point (rooms always). */
-    std::vector<int> boxesNear(const Vec3d& point, double range) const;
+    /** @brief The boxes within range metres of a point (rooms always), nearest first. */
+    BoxCandidates boxesNear(const Vec3d& point, double range) const;
 
     /** @brief Brightness of the surface through a 3-D point (face of a box within 1e-6 m), without shading
     by the face orientation; throws StsBadArg if the point is on no face. For tests of rendered frames. */
