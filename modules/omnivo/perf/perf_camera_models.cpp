@@ -1,0 +1,62 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// Speed of project/unproject of the omni models (10^4 points per cycle) and of rendering a small frame.
+#include "perf_precomp.hpp"
+
+namespace opencv_test {
+namespace {
+
+using namespace cv::omnivo;
+
+typedef perf::TestBaseWithParam<std::string> CameraName;
+
+Ptr<CameraModel> makeCamera(const std::string& name) {
+    const HyperbolicCamera mirror;
+    if (name == "hyperbolic") return mirror.clone();
+    if (name == "unified") return makePtr<UnifiedCamera>(1.1, 300.0, 300.0, 239.5, 239.5, Size(480, 480));
+    const double rim = mirror.rimImageRadius();
+    return makePtr<PolynomialCamera>(PolynomialCamera::fitToModel(mirror, mirror.params().center,
+                                                                   Vec2d(mirror.params().selfRadius + 1, rim - 1)));
+}
+
+PERF_TEST_P(CameraName, unprojectProject, testing::Values("hyperbolic", "polynomial", "unified")) {
+    const Ptr<CameraModel> cam = makeCamera(GetParam());
+    std::vector<Point2d> pixels;
+    RNG rng(1);
+    while (pixels.size() < 10000) {
+        const Point2d p(rng.uniform(0.0, 479.0), rng.uniform(0.0, 479.0));
+        if (cam->isValidPixel(p)) pixels.push_back(p);
+    }
+    double checksum = 0;
+    TEST_CYCLE() {
+        for (const Point2d& p : pixels) {
+            Vec3d b;
+            Point2d q;
+            cam->unproject(p, b);
+            cam->project(b, q);
+            checksum += q.x;
+        }
+    }
+    EXPECT_GT(checksum, 0);
+    SANITY_CHECK_NOTHING();
+}
+
+typedef perf::TestBaseWithParam<int> ImageSide;
+
+PERF_TEST_P(ImageSide, renderIndoorFrame, testing::Values(160)) {
+    HyperbolicMirrorParams p = HyperbolicMirrorParams::standard();
+    const int side = GetParam();
+    p.focal *= side / 480.0;
+    p.selfRadius *= side / 480.0;
+    p.center = Point2d((side - 1) / 2.0, (side - 1) / 2.0);
+    p.size = Size(side, side);
+    const OmniRenderer renderer{HyperbolicCamera(p)};
+    const SyntheticScene scene = SyntheticScene::create(SceneType::INDOOR, 0);
+    const FlightState st = Flight(SceneType::INDOOR).state(10.0);
+    Mat image;
+    declare.out(image);
+    TEST_CYCLE() renderer.render(scene, StampedPose::fromRotation(10.0, st.position, st.R), image);
+    SANITY_CHECK_NOTHING();
+}
+
+}  // namespace
+}  // namespace opencv_test
