@@ -219,6 +219,34 @@ TEST(Omnivo_PolynomialCamera, inverseDegreeEightKeepsErrorSmall) {
     EXPECT_THROW(PolynomialCamera({-1.0, 1.0}, {}, Point2d(1, 1), Vec3d(0, 1, 0), Size(4, 4)), cv::Exception);
 }
 
+TEST(Omnivo_PolynomialCamera, fitToTheExactMirrorReprojectsItsRays) {
+    // The odometry sees a fitted Eq. 2.11 model, not the mirror: degree 4 must follow the exact geometry.
+    const HyperbolicCamera mirror;
+    const Vec2d range(mirror.params().selfRadius + 1, mirror.rimImageRadius() - 1);
+    const PolynomialCamera fitted = PolynomialCamera::fitToModel(mirror, mirror.params().center, range, 4);
+    EXPECT_LT(fitted.polynomial()[0], 0);  // image centre sees the camera (z < 0)
+    EXPECT_EQ(fitted.polynomial()[1], 0);  // a1 = 0 as in OCamCalib
+    auto worstError = [&mirror](const PolynomialCamera& fitted) {
+        double worst = 0;
+        for (int y = 0; y < 480; y += 4)
+            for (int x = 0; x < 480; x += 4) {
+                const Point2d px(x, y);
+                if (!fitted.isValidPixel(px)) continue;
+                Vec3d b;
+                if (!mirror.unproject(px, b)) continue;
+                Point2d q;
+                fitted.project(b, q);
+                worst = std::max(worst, norm(q - px));
+            }
+        return worst;
+    };
+    EXPECT_LT(worstError(fitted), 0.05);  // measured 0.027 px
+    // Too low a degree is visibly off (measured 0.88 px for degree 2).
+    EXPECT_GT(worstError(PolynomialCamera::fitToModel(mirror, mirror.params().center, range, 2)), 0.3);
+    EXPECT_THROW(PolynomialCamera::fitToModel(mirror, mirror.params().center, range, 1), cv::Exception);
+    EXPECT_THROW(PolynomialCamera::fitToModel(mirror, mirror.params().center, Vec2d(0, 100), 4), cv::Exception);
+}
+
 std::string writeTemp(const std::string& name, const std::string& text) {
     const std::string path = cv::tempfile(name.c_str());
     std::ofstream(path) << text;

@@ -96,8 +96,8 @@ TEST(Omnivo_Imu, idealImuIntegratesBackToTheTrajectory) {
         integrate(imu, f.state(0), p, v, R, tEnd);
         const FlightState truth = f.state(tEnd);
         // Dead reckoning over 20 s drifts only by the integration error of 200 Hz samples.
-        EXPECT_LT(norm(p - truth.position), 0.05) << sceneName(scene);
-        EXPECT_LT(norm(v - truth.velocity), 0.01) << sceneName(scene);
+        EXPECT_LT(norm(p - truth.position), 0.01) << sceneName(scene);  // measured 2.1 mm (indoor)
+        EXPECT_LT(norm(v - truth.velocity), 0.002) << sceneName(scene);
         EXPECT_LT(norm(logSO3(R.t() * truth.R)), 1e-3) << sceneName(scene);
     }
 }

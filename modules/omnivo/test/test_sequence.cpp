@@ -52,6 +52,34 @@ TEST(Omnivo_Sequence, writerAndReaderAgree) {
     fs::remove_all(dir);
 }
 
+TEST(Omnivo_Sequence, bundledRenderedSequenceMatchesItsFlight) {
+    // data/omnivo/office_eight_tiny: omni_sim --scene office_eight --frames 12 --size 240 --seed 1
+    const std::string images = cvtest::findDataFile("omnivo/office_eight_tiny/info/images.txt");
+    const OmniSequence seq = OmniSequence::open(images.substr(0, images.size() - std::string("/info/images.txt").size()));
+    ASSERT_EQ(seq.frames.size(), 12u);
+    ASSERT_FALSE(seq.camera.empty());
+    ASSERT_FALSE(seq.mask.empty());
+    EXPECT_FALSE(seq.imuCsv.empty());
+    EXPECT_EQ(seq.camera->imageSize(), Size(240, 240));
+    const Flight flight(SceneType::OFFICE_EIGHT);
+    Matx33d R_BC;
+    Vec3d t_BC;
+    Flight::cameraToBody(R_BC, t_BC);
+    for (size_t i = 0; i < seq.frames.size(); ++i) {
+        const SequenceFrame& f = seq.frames[i];
+        EXPECT_NEAR(f.t, i / 30.0, 1e-6);
+        const FlightState st = flight.state(f.t);
+        EXPECT_LT(norm(f.pose.position - (st.position + st.R * t_BC)), 1e-7);  // 12 digits in the file
+        const Mat img = seq.image(i);
+        ASSERT_EQ(img.size(), Size(240, 240));
+        Scalar mean, stddev;
+        meanStdDev(img, mean, stddev, seq.mask);
+        EXPECT_GT(stddev[0], 10.0);
+    }
+    const std::vector<ImuSample> imu = readImuCsv(seq.imuCsv);
+    EXPECT_NEAR(imu.back().t, seq.frames.back().t, 1.0 / 200 + 1e-9);
+}
+
 void expectOpenFails(const std::string& dir, const std::string& file, const std::string& text, const std::string& needle) {
     std::ofstream(fs::join(dir, file)) << text;
     try {
