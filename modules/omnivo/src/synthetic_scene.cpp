@@ -84,6 +84,17 @@ double wood(double u, double v, unsigned seed) {
     return 0.3 + 0.4 * hash2(plank, piece, seed) + 0.3 * fbm(u * 0.2, v * 3, 5, 3, seed + 11);
 }
 
+// Checkerboard on the face, squares counted from the box corner lo; the outermost ring of squares is white.
+double checker(const SceneBox& b, int axis, double u, double v) {
+    const double u0 = axis == 0 ? b.lo[1] : b.lo[0], v0 = axis == 2 ? b.lo[1] : b.lo[2];
+    const double u1 = axis == 0 ? b.hi[1] : b.hi[0], v1 = axis == 2 ? b.hi[1] : b.hi[2];
+    const double s = b.checkerSize;
+    const int i = ifloor((u - u0) / s), j = ifloor((v - v0) / s);
+    const int ni = (int)std::floor((u1 - u0) / s + 1e-9), nj = (int)std::floor((v1 - v0) / s + 1e-9);
+    if (i <= 0 || j <= 0 || i >= ni - 1 || j >= nj - 1) return 1.0;
+    return ((i + j) & 1) ? 1.0 : 0.0;
+}
+
 }  // namespace
 
 float SyntheticScene::faceShade(int axis, int sign) {
@@ -112,6 +123,7 @@ float SyntheticScene::surface(const SceneBox& b, int axis, const Vec3d& p) const
     case Texture::ASPHALT: t = 0.5 + 0.6 * fbm(u, v, 0.7, 4, b.seed) + 0.35 * fbm(u, v, 11, 3, b.seed + 1); break;
     case Texture::WOOD: t = wood(u, v, b.seed + axis); break;
     case Texture::CONSTANT: t = 0.5; break;
+    case Texture::CHECKER: t = checker(b, axis, u, v); break;
     }
     const double value = b.brightness + b.contrast * 2 * (t - 0.5);
     return (float)std::max(0.0, std::min(1.0, value));

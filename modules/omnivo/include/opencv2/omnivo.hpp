@@ -22,6 +22,7 @@ The building blocks of the omnidirectional visual odometry of thesis 2.2.3:
 #include "opencv2/omnivo/polynomial_camera.hpp"
 #include "opencv2/omnivo/hyperbolic_camera.hpp"
 #include "opencv2/omnivo/unified_camera.hpp"
+#include "opencv2/omnivo/calibration.hpp"
 #include "opencv2/omnivo/trajectory.hpp"
 #include "opencv2/omnivo/trajectory_eval.hpp"
 #include "opencv2/omnivo/flight.hpp"

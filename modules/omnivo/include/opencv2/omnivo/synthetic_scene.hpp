@@ -17,7 +17,8 @@ enum class Texture {
     FACADE,    //!< building facade: plaster with windows of random shade on a jittered grid
     ASPHALT,   //!< street: coarse and fine noise
     WOOD,      //!< floor planks of random shade with grain
-    CONSTANT   //!< uniform brightness (for tests)
+    CONSTANT,  //!< uniform brightness (for tests)
+    CHECKER    //!< calibration target: checkerboard of SceneBox::checkerSize squares with a one-square white border
 };
 
 /** @brief An axis-aligned textured box; inside = true makes it a room seen from within. */
@@ -28,6 +29,7 @@ struct CV_EXPORTS SceneBox {
     float contrast = 0.4f;              //!< texture contrast
     unsigned seed = 0;                    //!< texture seed
     bool inside = false;                //!< room: rays start inside and hit the far walls
+    double checkerSize = 0.05;          //!< square size of Texture::CHECKER (metres), squares start at lo
 };
 
 /** @brief Boxes to trace for one viewpoint, nearest first, with their distances from it. */
