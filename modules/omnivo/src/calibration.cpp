@@ -255,6 +255,7 @@ PolynomialCalibration calibratePolynomialCamera(const std::vector<std::vector<Po
         }
     }
     result.rmsPx = std::sqrt(sum2 / n);
+    result.views = (int)views.size();
     return result;
 }
 

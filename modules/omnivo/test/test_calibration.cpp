@@ -102,30 +102,21 @@ TEST(Omnivo_Calibration, exactCorrespondencesRecoverTheMirror) {
 
 TEST(Omnivo_Calibration, renderedTargetViewsCalibrateTheMirror) {
     const HyperbolicCamera mirror;
-    const OmniRenderer renderer(mirror);
-    const SyntheticScene scene = targetScene();
-    std::vector<std::vector<Point3f> > obj;
-    std::vector<std::vector<Point2f> > img;
-    for (int k = 0; k < 9; ++k) {
-        Mat image;
-        renderer.render(scene, viewPose(k), image, nullptr, k);
-        std::vector<Point2f> corners;
-        if (!findChessboardCornersSB(image, kCorners, corners, CALIB_CB_EXHAUSTIVE | CALIB_CB_ACCURACY)) continue;
-        cornerSubPix(image, corners, Size(3, 3), Size(-1, -1), TermCriteria(TermCriteria::EPS + TermCriteria::COUNT, 50, 1e-4));
-        obj.push_back(boardPoints());
-        img.push_back(corners);
-    }
-    ASSERT_GE(obj.size(), 6u);
-    const Vec2d range(mirror.params().selfRadius + 1, mirror.rimImageRadius() - 1);
-    const PolynomialCalibration c = calibratePolynomialCamera(obj, img, Size(480, 480), Point2d(240, 240), 4, range);
+    TargetCalibrationOptions o;
+    o.views = 9;
+    const PolynomialCalibration c = calibrateFromRenderedTarget(mirror, o);
+    EXPECT_GE(c.views, 6);
     EXPECT_LT(c.rmsPx, 0.3);
     double worst, mean;
     compareWithMirror(*c.camera, mirror, worst, mean);
-    // Corner detection on the distorted image is biased by ~0.1 px; the radial function amplifies it.
+    // Corner detection on the distorted image is biased by ~0.1 px; the radial function amplifies it
+    // (measured: 8 views, rms 0.107 px, mean 0.73 px and max 1.31 px against the exact mirror).
     EXPECT_LT(mean, 1.0);
     EXPECT_LT(worst, 2.5);
-    std::cout << "rendered-view calibration: " << obj.size() << " views, rms " << c.rmsPx << " px, vs exact mirror mean "
+    std::cout << "rendered-view calibration: " << c.views << " views, rms " << c.rmsPx << " px, vs exact mirror mean "
               << mean << " px, max " << worst << " px, centre " << c.camera->center() << std::endl;
+    o.views = 1;
+    EXPECT_THROW(calibrateFromRenderedTarget(mirror, o), cv::Exception);
 }
 
 TEST(Omnivo_Calibration, badInputIsRejected) {

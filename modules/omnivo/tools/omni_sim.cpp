@@ -2,8 +2,8 @@
 // omni_sim: renders a synthetic omnidirectional sequence with ground truth and IMU (Multi-FoV layout).
 //   omni_sim --scene urban_canyon|indoor|office_eight --out DIR [--frames N] [--seed K] [--trajectory-only]
 //            [--imu-preset ideal|good|cheap] [--time-offset S] [--drop-rate P] [--size PX] [--supersample K]
-//            [--depth] [--threads N] [--force]
-// Exit codes: 0 success, 2 bad input.
+//            [--depth] [--threads N] [--calibration fit|target] [--force]
+// Exit codes: 0 success, 1 target calibration found too few boards, 2 bad input.
 #include "opencv2/omnivo.hpp"
 #include "tool_common.hpp"
 #include <opencv2/core/utils/filesystem.hpp>
@@ -21,13 +21,13 @@ namespace {
 const char* kUsage =
     "usage: omni_sim --scene urban_canyon|indoor|office_eight --out DIR [--frames N] [--seed K] [--trajectory-only]\n"
     "                [--imu-preset ideal|good|cheap] [--time-offset S] [--drop-rate P] [--size PX]\n"
-    "                [--supersample K] [--depth] [--threads N] [--force]";
+    "                [--supersample K] [--depth] [--threads N] [--calibration fit|target] [--force]";
 
 const double kCameraRate = 30.0, kImuRate = 200.0;
 
 struct Options {
     SceneType scene = SceneType::INDOOR;
-    std::string sceneArg, out, imuPreset = "good";
+    std::string sceneArg, out, imuPreset = "good", calibration = "fit";
     long frames = -1, seed = 0, size = 480, supersample = 2, threads = 2;
     double timeOffset = 0, dropRate = 0;
     bool trajectoryOnly = false, depth = false, force = false;
@@ -50,6 +50,7 @@ Options parse(int argc, char** argv) {
         else if (f == "--supersample") o.supersample = a.integer(f);
         else if (f == "--depth") o.depth = true;
         else if (f == "--threads") o.threads = a.integer(f);
+        else if (f == "--calibration") o.calibration = a.value(f);
         else if (f == "--force") o.force = true;
         else if (f == "--help" || f == "-h") { std::cout << kUsage << "\n"; std::exit(kOk); }
         else throw UsageError{"unknown argument '" + f + "'"};
@@ -60,6 +61,8 @@ Options parse(int argc, char** argv) {
     catch (const cv::Exception& e) { throw UsageError{e.err}; }
     if (o.frames == 0 || o.frames < -1) throw UsageError{"--frames must be >= 1"};
     if (o.seed < 0) throw UsageError{"--seed must be >= 0"};
+    if (o.calibration != "fit" && o.calibration != "target")
+        throw UsageError{"--calibration must be fit or target, got '" + o.calibration + "'"};
     if (o.size < 64 || o.size > 4096) throw UsageError{"--size must be in [64, 4096]"};
     if (o.supersample < 1 || o.supersample > 4) throw UsageError{"--supersample must be in [1, 4]"};
     if (o.threads < 1 || o.threads > 64) throw UsageError{"--threads must be in [1, 64]"};
@@ -116,8 +119,25 @@ int run(const Options& o) {
     SequenceWriter writer(o.out);
     const HyperbolicCamera camera(mirrorForSize((int)o.size));
     const double rim = camera.rimImageRadius();
-    const PolynomialCamera calib = PolynomialCamera::fitToModel(
-        camera, camera.params().center, Vec2d(camera.params().selfRadius + 1, rim - 1), 4);
+    // The calibration file: Eq. 2.11 fitted to the mirror geometry, or calibrated from rendered board views.
+    Ptr<PolynomialCamera> calibPtr;
+    double calibRms = 0;
+    if (o.calibration == "target") {
+        try {
+            const PolynomialCalibration c = calibrateFromRenderedTarget(camera);
+            calibPtr = c.camera;
+            calibRms = c.rmsPx;
+            std::fprintf(stderr, "omni_sim: calibrated from %d rendered board views, rms %.3f px\n", c.views, c.rmsPx);
+        } catch (const cv::Exception& e) {
+            if (e.code != Error::StsError) throw;
+            printError("omni_sim", e.err);
+            return kNoResult;
+        }
+    } else {
+        calibPtr = makePtr<PolynomialCamera>(PolynomialCamera::fitToModel(
+            camera, camera.params().center, Vec2d(camera.params().selfRadius + 1, rim - 1), 4));
+    }
+    const PolynomialCamera& calib = *calibPtr;
     calib.writeOCamCalib(writer.path("info/intrinsics.txt"));
     calib.writeOCamCalib(writer.path("calib_results.txt"));
     writeCameraYaml(writer.path("info/camera.yml"), camera, o);
@@ -173,7 +193,8 @@ int run(const Options& o) {
        << ",\n  \"imu_rate_hz\": " << kImuRate << ",\n  \"imu_samples\": " << imu.size() << ",\n  \"imu_preset\": \""
        << o.imuPreset << "\",\n  \"imu_time_offset_s\": " << o.timeOffset << ",\n  \"duration_s\": " << lastTime
        << ",\n  \"path_length_m\": " << pathLength(body) << ",\n  \"flight_path_length_m\": " << flight.pathLength()
-       << ",\n  \"flight_duration_s\": " << flight.duration() << ",\n  \"wall_time_s\": " << seconds << "\n}\n";
+       << ",\n  \"flight_duration_s\": " << flight.duration() << ",\n  \"calibration\": \"" << o.calibration
+       << "\",\n  \"calibration_rms_px\": " << calibRms << ",\n  \"wall_time_s\": " << seconds << "\n}\n";
     if (!js) throw UsageError{"cannot write summary.json"};
     std::printf("omni_sim: wrote %d frames (%d dropped) of %s to %s\n", written, dropped, o.sceneArg.c_str(), o.out.c_str());
     return kOk;

@@ -2,6 +2,7 @@
 #ifndef OPENCV_OMNIVO_CALIBRATION_HPP
 #define OPENCV_OMNIVO_CALIBRATION_HPP
 
+#include "opencv2/omnivo/hyperbolic_camera.hpp"
 #include "opencv2/omnivo/polynomial_camera.hpp"
 #include <vector>
 
@@ -18,6 +19,7 @@ struct CV_EXPORTS PolynomialCalibration {
     std::vector<Vec3d> t;          //!< target-to-camera translation of every view
     double rmsPx = 0;              //!< RMS reprojection error over all corners (pixels)
     double maxPx = 0;              //!< largest reprojection error (pixels)
+    int views = 0;                 //!< views used
 };
 
 /** @brief Calibrates Scaramuzza's polynomial model (thesis Eq. 2.11) from views of a planar target, the way
@@ -40,6 +42,23 @@ CV_EXPORTS PolynomialCalibration calibratePolynomialCamera(const std::vector<std
                                                            const std::vector<std::vector<Point2f> >& imagePoints,
                                                            Size imageSize, Point2d centerGuess, int degree = 4,
                                                            Vec2d validRadius = Vec2d(0, 0), bool fixCenter = false);
+
+/** @brief Options of calibrateFromRenderedTarget(). */
+struct CV_EXPORTS TargetCalibrationOptions {
+    int views = 12;              //!< rendered views (camera turned around and tilted in front of the board)
+    double squareSize = 0.06;    //!< checkerboard square (metres)
+    Size corners = Size(6, 4);   //!< inner corners (a white ring of squares surrounds the board)
+    int degree = 4;              //!< polynomial degree
+    int minViews = 6;            //!< fewer detected views is an error
+};
+
+/** @brief Calibrates the polynomial model the way a real OCamCalib calibration would, on images: a
+checkerboard 0.5 m from the viewpoint, below the horizon, is rendered through the exact mirror from several
+camera orientations (OmniRenderer, default image formation), corners are detected in the images
+(findChessboardCornersSB, then cornerSubPix) and calibratePolynomialCamera() runs from the image centre.
+Throws StsBadArg for bad options and StsError if fewer than minViews boards are detected. */
+CV_EXPORTS PolynomialCalibration calibrateFromRenderedTarget(const HyperbolicCamera& mirror,
+                                                             const TargetCalibrationOptions& options = TargetCalibrationOptions());
 
 //! @}
 
