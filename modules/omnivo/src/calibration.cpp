@@ -245,14 +245,17 @@ PolynomialCalibration calibratePolynomialCamera(const std::vector<std::vector<Po
         const Vec3d t(q[3], q[4], q[5]);
         result.R.push_back(R);
         result.t.push_back(t);
+        double view2 = 0;
         for (size_t i = 0; i < views[k].xy.size(); ++i) {
             Point2d px;
             result.camera->project(R * Vec3d(views[k].xy[i].x, views[k].xy[i].y, 0) + t, px);
             const double e = norm(px - views[k].px[i]);
             sum2 += e * e;
+            view2 += e * e;
             result.maxPx = std::max(result.maxPx, e);
             ++n;
         }
+        result.viewRmsPx.push_back(std::sqrt(view2 / views[k].xy.size()));
     }
     result.rmsPx = std::sqrt(sum2 / n);
     result.views = (int)views.size();

@@ -103,14 +103,14 @@ TEST(Omnivo_Calibration, exactCorrespondencesRecoverTheMirror) {
 TEST(Omnivo_Calibration, renderedTargetViewsCalibrateTheMirror) {
     const HyperbolicCamera mirror;
     TargetCalibrationOptions o;
-    o.views = 9;
     const PolynomialCalibration c = calibrateFromRenderedTarget(mirror, o);
-    EXPECT_GE(c.views, 6);
+    EXPECT_GE(c.views, 10);
+    ASSERT_EQ(c.viewRmsPx.size(), (size_t)c.views);
     EXPECT_LT(c.rmsPx, 0.3);
     double worst, mean;
     compareWithMirror(*c.camera, mirror, worst, mean);
     // Corner detection on the distorted image is biased by ~0.1 px; the radial function amplifies it
-    // (measured: 8 views, rms 0.107 px, mean 0.73 px and max 1.31 px against the exact mirror).
+    // (measured: 15 of 16 boards found, rms 0.097 px, mean 0.67 px and max 1.27 px against the exact mirror).
     EXPECT_LT(mean, 1.0);
     EXPECT_LT(worst, 2.5);
     std::cout << "rendered-view calibration: " << c.views << " views, rms " << c.rmsPx << " px, vs exact mirror mean "

@@ -20,6 +20,7 @@ struct CV_EXPORTS PolynomialCalibration {
     double rmsPx = 0;              //!< RMS reprojection error over all corners (pixels)
     double maxPx = 0;              //!< largest reprojection error (pixels)
     int views = 0;                 //!< views used
+    std::vector<double> viewRmsPx; //!< RMS reprojection error of every view (pixels)
 };
 
 /** @brief Calibrates Scaramuzza's polynomial model (thesis Eq. 2.11) from views of a planar target, the way
@@ -45,17 +46,21 @@ CV_EXPORTS PolynomialCalibration calibratePolynomialCamera(const std::vector<std
 
 /** @brief Options of calibrateFromRenderedTarget(). */
 struct CV_EXPORTS TargetCalibrationOptions {
-    int views = 12;              //!< rendered views (camera turned around and tilted in front of the board)
+    int views = 16;              //!< rendered views (camera turned around and tilted in front of the board)
     double squareSize = 0.06;    //!< checkerboard square (metres)
     Size corners = Size(6, 4);   //!< inner corners (a white ring of squares surrounds the board)
     int degree = 4;              //!< polynomial degree
     int minViews = 6;            //!< fewer detected views is an error
+    int refinements = 2;         //!< rounds of corner refinement in locally rectified views, then recalibration
 };
 
 /** @brief Calibrates the polynomial model the way a real OCamCalib calibration would, on images: a
 checkerboard 0.5 m from the viewpoint, below the horizon, is rendered through the exact mirror from several
 camera orientations (OmniRenderer, default image formation), corners are detected in the images
 (findChessboardCornersSB, then cornerSubPix) and calibratePolynomialCamera() runs from the image centre.
+Then, refinements times, every corner is refined with cornerSubPix in a small perspective view rectified
+around its ray with the current model (where the board's lines are straight again) and the model is
+recalibrated. Views whose RMS exceeds max(0.5 px, 3 x the median) are dropped once (false detections).
 Throws StsBadArg for bad options and StsError if fewer than minViews boards are detected. */
 CV_EXPORTS PolynomialCalibration calibrateFromRenderedTarget(const HyperbolicCamera& mirror,
                                                              const TargetCalibrationOptions& options = TargetCalibrationOptions());
