@@ -1,0 +1,123 @@
+// Default mode, stage 1: impulse (salt-and-pepper) removal by rank statistics of the immediate
+// neighbourhood. A value is an outlier when it lies more than tau above the second-largest (or below
+// the second-smallest) value of the same channel among its neighbours: a lone spike has no
+// neighbour near it, whereas an edge or a one-element-wide line always has at least two. Outliers
+// are replaced by the median of the neighbours; everything else is copied unchanged.
+// "x - hi2 > tau" is tested as "fewer than two neighbours reach x - tau" (and likewise below), which
+// needs one comparison and one add per neighbour instead of a running top-2.
+#ifndef OPENCV_EPF_IMPULSE_STAGE_HPP
+#define OPENCV_EPF_IMPULSE_STAGE_HPP
+
+#include "block.hpp"
+
+namespace cv {
+namespace epf {
+namespace detail {
+
+/** Flat offsets of all neighbours of an element in `in` within `radius` (the element itself excluded). */
+template <typename WT>
+std::vector<ptrdiff_t> neighbourOffsets(const Block<WT>& in, const std::vector<int>& radius) {
+    const int n = in.dims();
+    std::vector<ptrdiff_t> offs;
+    std::vector<int> o(n);
+    for (int a = 0; a < n; ++a) o[a] = -radius[a];
+    for (;;) {
+        bool centre = true;
+        for (int a = 0; a < n; ++a) centre = centre && o[a] == 0;
+        if (!centre) offs.push_back(in.offset(o));
+        int a = n - 1;
+        while (a >= 0 && ++o[a] > radius[a]) o[a] = -radius[a], --a;
+        if (a < 0) break;
+    }
+    return offs;
+}
+
+template <typename WT>
+WT medianOf(WT* v, int n) {
+    std::nth_element(v, v + n / 2, v + n);
+    const WT hi = v[n / 2];
+    if (n % 2) return hi;
+    const WT lo = *std::max_element(v, v + n / 2);
+    return (WT)((lo + hi) / 2);
+}
+
+/** Outlier test of `lanes` consecutive values at s: true if in any lane fewer than two neighbours reach
+    x - tau, or fewer than two reach down to x + tau. */
+template <int N, typename WT>
+inline bool anyOutlier(const WT* s, const std::vector<ptrdiff_t>& offsList, const typename SimdOf<WT>::V& vt) {
+    typedef SimdOf<WT> S;
+    const typename S::V x = v_load(s), up = x - vt, down = x + vt, one = S::all(1), two = S::all(2);
+    typename S::V above = S::all(0), below = above;  // neighbour counts (a true mask AND 1.0 is 1.0)
+    const ptrdiff_t* offs = offsList.data();
+    const int count = N > 0 ? N : (int)offsList.size();  // N: neighbour count known at compile time
+    for (int k = 0; k < count; ++k) {
+        const typename S::V n = v_load(s + offs[k]);
+        above += (n >= up) & one;
+        below += (n <= down) & one;
+    }
+    return v_check_any((above < two) | (below < two));
+}
+
+/** Float version: comparison masks (-1 as integers) summed directly, one operation less per neighbour. */
+template <int N>
+inline bool anyOutlier(const float* s, const std::vector<ptrdiff_t>& offsList, const v_float32x4& vt) {
+    const v_float32x4 x = v_load(s), up = x - vt, down = x + vt;
+    v_int32x4 above = v_setzero_s32(), below = above;  // minus the neighbour counts
+    const ptrdiff_t* offs = offsList.data();
+    const int count = N > 0 ? N : (int)offsList.size();
+    for (int k = 0; k < count; ++k) {
+        const v_float32x4 n = v_load(s + offs[k]);
+        above += v_reinterpret_as_s32(n >= up);
+        below += v_reinterpret_as_s32(n <= down);
+    }
+    const v_int32x4 minusTwo = v_setall_s32(-2);
+    return v_check_any((above > minusTwo) | (below > minusTwo));
+}
+
+/** The same test for one value. */
+template <typename WT>
+inline bool isOutlier(const WT* s, const std::vector<ptrdiff_t>& offs, WT t) {
+    const WT up = s[0] - t, down = s[0] + t;
+    int above = 0, below = 0;
+    for (ptrdiff_t off : offs) above += s[off] >= up, below += s[off] <= down;
+    return above < 2 || below < 2;
+}
+
+/** out = in with outliers replaced; in = out plus `radius` per axis. tau <= 0 disables the stage
+    (every difference is then an edge). */
+template <typename WT>
+void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>& radius, double tau) {
+    typedef SimdOf<WT> S;
+    const int lanes = (int)S::V::nlanes;
+    const std::vector<ptrdiff_t> offs = neighbourOffsets(in, radius);
+    const size_t run = (size_t)out.ext.back() * (size_t)out.cn;
+    const WT t = (WT)tau;
+    const typename S::V vt = S::all(t);
+    const bool enabled = tau > 0 && !offs.empty();
+    std::vector<WT> scratch(offs.size());
+    auto replace = [&](const WT* s, WT* d) {  // rare: the median of the neighbours
+        for (size_t k = 0; k < offs.size(); ++k) scratch[k] = s[offs[k]];
+        *d = medianOf(scratch.data(), (int)offs.size());
+    };
+    const bool eight = offs.size() == 8;  // every 2-D image: the unrolled test
+    forEachRow(out.ext, out.cn, in.ext, in.cn, radius, [&](size_t o, size_t i) {
+        WT* dst = out.data + o;
+        const WT* src = in.data + i;
+        std::copy(src, src + run, dst);
+        if (!enabled) return;
+        size_t j = 0;
+        for (; j + lanes <= run; j += lanes) {
+            if (!(eight ? anyOutlier<8>(src + j, offs, vt) : anyOutlier<0>(src + j, offs, vt))) continue;
+            for (int l = 0; l < lanes; ++l)
+                if (isOutlier(src + j + l, offs, t)) replace(src + j + l, dst + j + l);
+        }
+        for (; j < run; ++j)
+            if (isOutlier(src + j, offs, t)) replace(src + j, dst + j);
+    });
+}
+
+}  // namespace detail
+}  // namespace epf
+}  // namespace cv
+
+#endif
