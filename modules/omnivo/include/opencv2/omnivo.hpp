@@ -11,6 +11,7 @@ The building blocks of the omnidirectional visual odometry of thesis 2.2.3:
   (thesis Eq. 2.11, OCamCalib files), the exact hyperbolic mirror (thesis Eq. 2.12-2.13), Mei's unified
   model (conversion to and from cv::omnidir) and a pinhole model; all project, unproject to unit bearings
   (also for rays more than 90 degrees off the optical axis) and give analytic Jacobians;
+- OCamCalib-style calibration of the polynomial model from planar target views (also rendered ones);
 - smooth quadrotor flights for three synthetic scenes with IMU synthesis, a CPU ray caster rendering them
   through the exact mirror, and the Multi-FoV sequence layout (writer and reader);
 - trajectory evaluation: rpg-style files, Umeyama alignment, ATE, relative errors, scale error, the
