@@ -64,6 +64,7 @@ void writeImuCsv(const std::string& path, const std::vector<ImuSample>& samples)
 }
 
 std::vector<ImuSample> readImuCsv(const std::string& path) {
+    detail::rejectFolder(path, "readImuCsv");
     std::ifstream in(path);
     if (!in) CV_Error_(Error::StsBadArg, ("readImuCsv: cannot open '%s'", path.c_str()));
     std::vector<ImuSample> out;

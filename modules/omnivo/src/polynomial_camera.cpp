@@ -202,6 +202,7 @@ std::vector<double> readFixed(std::ifstream& in, const std::string& path, int& l
 }  // namespace
 
 PolynomialCamera PolynomialCamera::readOCamCalib(const std::string& path) {
+    detail::rejectFolder(path, "readOCamCalib");
     std::ifstream in(path);
     if (!in) CV_Error_(Error::StsBadArg, ("readOCamCalib: cannot open '%s'", path.c_str()));
     int lineNo = 0;

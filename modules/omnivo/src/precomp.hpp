@@ -6,6 +6,7 @@
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/calib3d.hpp>
+#include <opencv2/core/utils/filesystem.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -17,6 +18,12 @@
 namespace cv {
 namespace omnivo {
 namespace detail {
+
+/** Throws StsBadArg naming the caller and path if path is a folder (an ifstream would open it and read nothing). */
+inline void rejectFolder(const std::string& path, const char* caller) {
+    if (cv::utils::fs::isDirectory(path))
+        CV_Error_(Error::StsBadArg, ("%s: '%s' is a folder, not a file", caller, path.c_str()));
+}
 
 /** Jacobian of v / |v| with respect to v. */
 inline Matx33d normalizationJacobian(const Vec3d& v) {

@@ -21,6 +21,7 @@ StampedPose StampedPose::fromRotation(double t, const Vec3d& position, const Mat
 }
 
 Trajectory readTrajectory(const std::string& path) {
+    detail::rejectFolder(path, "readTrajectory");
     std::ifstream in(path);
     if (!in) CV_Error_(Error::StsBadArg, ("readTrajectory: cannot open '%s'", path.c_str()));
     Trajectory traj;

@@ -149,6 +149,7 @@ TEST(Omnivo_Imu, csvRoundTripAndBadFiles) {
     }
     std::remove(path.c_str());
     EXPECT_THROW(readImuCsv("/nonexistent/imu.csv"), cv::Exception);
+    EXPECT_THROW(readImuCsv("/"), cv::Exception);
     for (const char* text : {"1000,1,2,3,4,5\n", "1000,1,2,3,4,5,6\n900,1,2,3,4,5,6\n", "1000,1,2,x,4,5,6\n", "#\n"}) {
         const std::string bad = cv::tempfile("_bad_imu.csv");
         std::ofstream(bad) << text;

@@ -170,6 +170,7 @@ TEST(Omnivo_TrajectoryEval, fileRoundTrip) {
 
 TEST(Omnivo_TrajectoryEval, badInputGivesClearErrors) {
     EXPECT_THROW(readTrajectory("/nonexistent/traj.txt"), cv::Exception);
+    EXPECT_THROW(readTrajectory("/"), cv::Exception);  // a folder
     const char* bad[] = {"0 1 2 3 0 0 0 1\n1 1 2 3 0 0 1\n",         // 7 columns
                          "0 1 2 3 0 0 0 1\n0.5 1 2 3 0 0 0 1 9\n",   // 9 columns
                          "1 1 2 3 0 0 0 1\n0.5 1 2 3 0 0 0 1\n",     // unsorted timestamps
