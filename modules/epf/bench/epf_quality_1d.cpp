@@ -1,5 +1,5 @@
 // Denoising quality on 1-D signals: thesis 2.3.4 / Table 2.2, our filter next to Gaussian, bilateral and
-// median filters. Prints Markdown tables (see doc/benchmarks.md).
+// median filters. Prints Markdown tables (quoted in the module README).
 //
 // Signals (thesis 2.3.4, 1000 samples, x = 0..999). The thesis gives the shapes but not the amplitudes;
 // all three are scaled to the range [0, A], A = --amplitude (default 100) (the thesis' "No denoising" s&p RMSEs, 15.2 / 14.1 /
@@ -18,6 +18,7 @@
 // with the lowest mean RMSE over --tune-trials separate tuning trials (other seeds), and is then measured
 // on --trials test trials. Grids (full run):
 //   epf default / epf thesis: d in {3,5,7,9,11,15,21,31,41,61} x tau in {5,10,15,20,30,40,60,90,130}
+//              (epf default also impulseFactor k in {1,2,3})
 //   Gaussian:  k in {3,5,7,9,11,15,21,31,41,61} x sigma in {1,2,3,5,8,12,20}
 //   bilateral: d in {5,9,15,25,41,61} x sigma_colour in {10,20,30,50,100,200,400} x sigma_space in {2,5,10,20,40}
 //              (cv::bilateralFilter on a 1 x n Mat: its disc of radius d/2 reflects the single row, so the
@@ -144,12 +145,14 @@ void median1D(const cv::Mat& in, cv::Mat& out, int k) {
     }
 }
 
-Setting epfSetting(int mode, int d, double tau) {
+Setting epfSetting(int mode, int d, double tau, double impulseFactor = 3.0) {
     cv::epf::EdgePreservingParams p;
     p.mode = mode;
     p.windowSize = {d};
     p.threshold = tau;
-    return {"d=" + std::to_string(d) + " t=" + fmt(tau, 0),
+    p.impulseFactor = impulseFactor;
+    const std::string k = mode == cv::epf::EPF_MODE_DEFAULT ? " k=" + fmt(impulseFactor, 0) : "";
+    return {"d=" + std::to_string(d) + " t=" + fmt(tau, 0) + k,
             [p](const cv::Mat& in, cv::Mat& out) { cv::epf::edgePreservingFilter(in, out, p); }};
 }
 
@@ -200,6 +203,12 @@ std::vector<Method> tunedMethods(bool quick) {
                 bilateral.push_back(bilateralSetting(d, c, s));
                 bilateral.back().onGridEdge = atEnd(bilD, d) || atEnd(bilC, c) || atEnd(bilS, s);
             }
+    // Our default mode also tunes impulseFactor (its third parameter).
+    const DV epfK = quick ? DV{3} : DV{1, 2, 3};
+    std::vector<Setting> epfDefaultGrid;
+    for (double k : epfK)
+        for (const Setting& st : grid2(epfD, epfT, [k](int d, double t) { return epfSetting(cv::epf::EPF_MODE_DEFAULT, d, t, k); }))
+            epfDefaultGrid.push_back(st);
     std::vector<Setting> median;
     for (int k : medK) {
         median.push_back(medianSetting(k));
@@ -207,7 +216,7 @@ std::vector<Method> tunedMethods(bool quick) {
     }
     return {
         {"No denoising", {{"", [](const cv::Mat& in, cv::Mat& out) { in.copyTo(out); }}}},
-        {"**EPF default**", grid2(epfD, epfT, [](int d, double t) { return epfSetting(cv::epf::EPF_MODE_DEFAULT, d, t); })},
+        {"**EPF default**", epfDefaultGrid},
         {"EPF thesis mode", grid2(epfD, epfT, [](int d, double t) { return epfSetting(cv::epf::EPF_MODE_THESIS, d, t); })},
         {"Bilateral", bilateral},
         {"Gaussian", grid2(gaussK, gaussS, gaussianSetting)},
