@@ -3,7 +3,8 @@
 //   Table A: thesis Table 2.3 sizes, 8UC3, d = 9, 1 and 2 threads.
 //   Table B: window sizes 3..15 at 640x480 8UC3.
 //   Table C: other data: 1-D signal of 10^6 samples, 128^3 float volume.
-//   Memory: peak extra heap of one call (dst preallocated) and the Algorithm's kept buffers, per pixel.
+//   Memory: peak extra heap of a filter object's first and later frames (dst preallocated) and its kept
+//   buffers, per pixel (the free function keeps one such set between calls as well).
 //   Bit identity: the outputs of 1, 2 and 3 threads compared.
 // Input: a natural photo (bundled fruits.jpg, resized) with Gaussian noise sigma 5.
 // Options: --runs N (default 15), --ximgproc-runs N (default 3), --data DIR (default bundled images),
@@ -119,24 +120,25 @@ void memoryAndIdentity(const std::string& dir, bool quick) {
     for (int threads : {1, 2}) {
         cv::setNumThreads(threads);
         cv::Mat dst(src.size(), src.type());
-        cv::epf::edgePreservingFilter(src, dst, 9, 20);  // warm up thread pool
+        cv::epf::edgePreservingFilter(src, dst, 9, 20);  // warm up the thread pool
+        // A fresh filter object allocates its work buffers in the first frame and reuses them after.
+        cv::Ptr<cv::epf::EdgePreservingFilter> f = cv::epf::createEdgePreservingFilter();
         size_t before = heap_counter::current();
         heap_counter::resetPeak();
-        cv::epf::edgePreservingFilter(src, dst, 9, 20);
-        t.add({"edgePreservingFilter(src, dst, 9, 20)", std::to_string(threads),
-               fmt((heap_counter::peak() - before) / px, 1), "0"});
-        cv::Ptr<cv::epf::EdgePreservingFilter> f = cv::epf::createEdgePreservingFilter();
         f->apply(src, dst);
-        before = heap_counter::current();
-        heap_counter::resetPeak();
-        f->apply(src, dst);
-        t.add({"EdgePreservingFilter::apply (2nd frame)", std::to_string(threads),
+        t.add({"EdgePreservingFilter::apply, first frame", std::to_string(threads),
                fmt((heap_counter::peak() - before) / px, 1), fmt(f->bufferBytes() / px, 1)});
         before = heap_counter::current();
         heap_counter::resetPeak();
-        cv::ximgproc::edgePreservingFilter(src, dst, 9, 20);
-        if (threads == 1)
+        f->apply(src, dst);
+        t.add({"EdgePreservingFilter::apply, next frames", std::to_string(threads),
+               fmt((heap_counter::peak() - before) / px, 1), fmt(f->bufferBytes() / px, 1)});
+        if (threads == 1) {
+            before = heap_counter::current();
+            heap_counter::resetPeak();
+            cv::ximgproc::edgePreservingFilter(src, dst, 9, 20);
             t.add({"ximgproc::edgePreservingFilter(src, dst, 9, 20)", "1", fmt((heap_counter::peak() - before) / px, 1), "-"});
+        }
     }
     std::cout << "### D. Memory (" << src.cols << "x" << src.rows << " 8UC3, d = 9; dst preallocated)\n\n";
     t.print(std::cout);

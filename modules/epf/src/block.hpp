@@ -9,6 +9,8 @@
 
 #include <opencv2/core/hal/intrin.hpp>
 
+#include <memory>
+
 namespace cv {
 namespace epf {
 namespace detail {
@@ -40,20 +42,23 @@ struct Block {
     }
 };
 
-/** Grows-only storage for blocks (kept between calls by the Algorithm). */
+/** Grows-only storage for blocks (kept by the Algorithm between calls). */
 template <typename WT>
 struct Buffer {
-    std::vector<WT> v;
-    /** At least n values. The old contents are dead whenever a new block is placed here, so growth frees
-        first and allocates exactly n (no doubling: the buffers are the filter's whole memory cost). */
+    std::unique_ptr<WT[]> data;
+    size_t size = 0;
+    /** At least n values, uninitialised (every stage writes its whole block before reading it). The old
+        contents are dead whenever a new block is placed here, so growth frees first and allocates exactly
+        n (no doubling: the buffers are the filter's whole memory cost). */
     WT* reserve(size_t n) {
-        if (v.size() < n) {
-            std::vector<WT>().swap(v);
-            v.resize(n);
+        if (size < n) {
+            data.reset();
+            data.reset(new WT[n]);
+            size = n;
         }
-        return v.data();
+        return data.get();
     }
-    size_t bytes() const { return v.capacity() * sizeof(WT); }
+    size_t bytes() const { return size * sizeof(WT); }
 };
 
 /** Makes a block of the given shape on top of a buffer. */

@@ -1,6 +1,8 @@
 // Public entry points of cv::epf: argument checks, in-place handling, mode dispatch, the Algorithm.
 #include "filter_stages.hpp"
 
+#include <mutex>
+
 namespace cv {
 namespace epf {
 
@@ -62,8 +64,27 @@ private:
 }  // namespace
 
 void edgePreservingFilter(InputArray src, OutputArray dst, const EdgePreservingParams& params) {
-    std::vector<detail::Workspace> pool;
-    run(src, dst, params, pool);
+    // Fresh work buffers on every call cost more than the filtering for small images (page faults on
+    // first touch), so the free function keeps one set for the next call; a concurrent call (another
+    // user thread) gets its own. Sets above kMaxCachedBytes are released after the call.
+    static std::mutex cacheMutex;
+    static std::vector<detail::Workspace> cache;
+    const size_t kMaxCachedBytes = size_t(64) << 20;
+    std::unique_lock<std::mutex> lock(cacheMutex, std::try_to_lock);
+    if (!lock.owns_lock()) {
+        std::vector<detail::Workspace> pool;
+        run(src, dst, params, pool);
+        return;
+    }
+    try {
+        run(src, dst, params, cache);
+    } catch (...) {
+        cache.clear();
+        throw;
+    }
+    size_t bytes = 0;
+    for (const detail::Workspace& w : cache) bytes += w.bytes();
+    if (bytes > kMaxCachedBytes) cache.clear();
 }
 
 void edgePreservingFilter(InputArray src, OutputArray dst, int d, double threshold) {
