@@ -131,6 +131,40 @@ inline void combinePixel(const WT* g, const WT* x, T* d, int cnRuntime) {
         for (int c = 0; c < cn; ++c) d[c] = saturate_cast<T>(x[c]);
 }
 
+/** combineRow for colour data in float, four elements at a time: the same operations in the same order
+    as combinePixel. Returns how many elements were done. */
+template <typename T>
+inline int combineRowRgb(const float* g, const float* x, T* d, ptrdiff_t step, int len) {
+    const v_float32x4 zero = v_setzero_f32(), one = v_setall_f32(1.f);
+    float res[12];
+    int j = 0;
+    for (; j + 4 <= len; j += 4, g += 32, x += 12) {
+        v_float32x4 W, A, B0, B1, B2, u1, u2, u3;
+        v_transpose4x4(v_load(g), v_load(g + 8), v_load(g + 16), v_load(g + 24), W, A, B0, B1);
+        v_transpose4x4(v_load(g + 4), v_load(g + 12), v_load(g + 20), v_load(g + 28), B2, u1, u2, u3);
+        const v_float32x4 trusted = W > zero;
+        const v_float32x4 inv = one / v_select(trusted, W, one), a = A * inv;
+        v_float32x4 x0, x1, x2;
+        v_load_deinterleave(x, x0, x1, x2);
+        v_store_interleave(res, v_select(trusted, a * x0 + B0 * inv, x0), v_select(trusted, a * x1 + B1 * inv, x1),
+                           v_select(trusted, a * x2 + B2 * inv, x2));
+        for (int k = 0; k < 4; ++k)
+            for (int c = 0; c < 3; ++c) d[(j + k) * step + c] = saturate_cast<T>(res[k * 3 + c]);
+    }
+    return j;
+}
+template <typename T>
+inline int combineRowRgb(const double*, const double*, T*, ptrdiff_t, int) { return 0; }
+
+/** combinePixel along a row: g holds the gathered terms of `len` elements (cnF values each). */
+template <int CN, typename T, typename WT>
+inline void combineRow(const WT* g, int cnF, const WT* x, T* d, ptrdiff_t step, int len, int cn) {
+    int j = 0;
+    if (CN == 3 && cnF == 8) j = combineRowRgb(g, x, d, step, len);
+    for (; j < len; ++j) combinePixel<CN>(g + (size_t)j * cnF, x + (size_t)j * cn, d + j * step, cn);
+}
+
+
 /** combinePixel for every element of the slab, written straight into dst. */
 template <int CN, typename T, typename WT>
 void combineInto(const Block<WT>& gathered, const Block<WT>& x, const std::vector<int>& xMargin, Mat& dst,
@@ -169,6 +203,7 @@ void gatherLastAxisAndCombine(const Block<WT>& partial, int r, const Block<WT>& 
     outExt.back() = len;
     const std::vector<size_t> xRows = rowOffsets(outExt, x.ext, cn, xMargin);
     const std::vector<size_t> pRows = rowOffsets(outExt, partial.ext, cnF, pMargin);
+    std::vector<WT> rowSums((size_t)len * cnF);  // the gathered terms of one row
     for (size_t row = 0; row < pRows.size(); ++row) {
         const WT* p = partial.data + pRows[row];
         const WT* xv = x.data + xRows[row];
@@ -178,14 +213,14 @@ void gatherLastAxisAndCombine(const Block<WT>& partial, int r, const Block<WT>& 
             acc[v] = v_load(p + v * lanes);
             for (int k = 1; k <= 2 * r; ++k) acc[v] += v_load(p + k * cnF + v * lanes);
         }
-        WT g[32];
-        for (int j = 0; j < len; ++j, xv += cn, d += step) {
+        WT* g = rowSums.data();
+        for (int j = 0; j < len; ++j, g += cnF) {
             for (int v = 0; v < nv; ++v) v_store(g + v * lanes, acc[v]);
-            combinePixel<CN>(g, xv, d, cn);
             if (j + 1 < len)
                 for (int v = 0; v < nv; ++v)
                     acc[v] = (acc[v] + v_load(p + (j + 2 * r + 1) * cnF + v * lanes)) - v_load(p + j * cnF + v * lanes);
         }
+        combineRow<CN>(rowSums.data(), cnF, xv, d, step, len, cn);
     }
 }
 

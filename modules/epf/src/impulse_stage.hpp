@@ -115,16 +115,21 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
     forEachRow(out.ext, out.cn, in.ext, in.cn, radius, [&](size_t o, size_t i) {
         WT* dst = out.data + o;
         const WT* src = in.data + i;
-        std::copy(src, src + run, dst);
-        if (!enabled) return;
+        if (!enabled) {
+            std::copy(src, src + run, dst);
+            return;
+        }
         size_t j = 0;
         for (; j + lanes <= run; j += lanes) {
+            v_store(dst + j, v_load(src + j));  // copied while it is in registers anyway
             if (!(eight ? anyOutlier<8>(src + j, offs, vt) : anyOutlier<0>(src + j, offs, vt))) continue;
             for (int l = 0; l < lanes; ++l)
                 if (isOutlier(src + j + l, offs, t)) replace(src + j + l, dst + j + l);
         }
-        for (; j < run; ++j)
+        for (; j < run; ++j) {
+            dst[j] = src[j];
             if (isOutlier(src + j, offs, t)) replace(src + j, dst + j);
+        }
     });
 }
 

@@ -47,6 +47,28 @@ struct BorderMaps {
     }
 };
 
+/** out[v] = (WT)in[v]; 8-bit data to float with universal intrinsics, everything else by the compiler. */
+template <typename T, typename WT>
+inline void convertRun(const T* in, WT* out, int n) {
+    for (int v = 0; v < n; ++v) out[v] = (WT)in[v];
+}
+template <>
+inline void convertRun<uchar, float>(const uchar* in, float* out, int n) {
+    int v = 0;
+    for (; v + 16 <= n; v += 16) {
+        v_uint16x8 lo, hi;
+        v_expand(v_load(in + v), lo, hi);
+        v_uint32x4 a, b, c, d;
+        v_expand(lo, a, b);
+        v_expand(hi, c, d);
+        v_store(out + v, v_cvt_f32(v_reinterpret_as_s32(a)));
+        v_store(out + v + 4, v_cvt_f32(v_reinterpret_as_s32(b)));
+        v_store(out + v + 8, v_cvt_f32(v_reinterpret_as_s32(c)));
+        v_store(out + v + 12, v_cvt_f32(v_reinterpret_as_s32(d)));
+    }
+    for (; v < n; ++v) out[v] = (float)in[v];
+}
+
 /** Copies the slab plus its halo from src into `raw` (work type, border rule applied). */
 template <typename T, typename WT>
 void loadSlab(const Mat& src, const FilterPlan& plan, const BorderMaps& bm, const Slab& slab, Block<WT>& raw) {
@@ -57,6 +79,19 @@ void loadSlab(const Mat& src, const FilterPlan& plan, const BorderMaps& bm, cons
     const std::vector<int>& lastMap = bm.maps[last];
     const int lastExt = raw.ext[last];
     const bool dense = lastStep == (size_t)cn * sizeof(T);  // elements of a row are adjacent in memory
+    // Runs of consecutive source elements along the last axis (the interior of a row, and the mirrored
+    // border elements one by one); the same for every row of the slab.
+    const int shift0 = last == 0 ? slab.r0 : 0;
+    struct Run { int first, length; };
+    std::vector<Run> runs;
+    for (int j = 0; j < lastExt;) {
+        const int first = lastMap[j + shift0];
+        int k = j + 1;
+        if (dense)
+            while (k < lastExt && lastMap[k + shift0] == first + (k - j)) ++k;
+        runs.push_back({first, k - j});
+        j = k;
+    }
     WT* out = raw.data;
     for (;;) {
         const uchar* row = src.data;
@@ -64,18 +99,10 @@ void loadSlab(const Mat& src, const FilterPlan& plan, const BorderMaps& bm, cons
             const int i = idx[a] + (a == 0 ? slab.r0 : 0);
             row += (size_t)bm.maps[a][i] * src.step[plan.matAxis[a]];
         }
-        const int shift0 = last == 0 ? slab.r0 : 0;
-        int j = 0;
-        while (j < lastExt) {
-            const int first = lastMap[j + shift0];
-            int k = j + 1;  // [j, k): consecutive source elements (the interior of a row)
-            if (dense)
-                while (k < lastExt && lastMap[k + shift0] == first + (k - j)) ++k;
-            const T* e = reinterpret_cast<const T*>(row + (size_t)first * lastStep);
-            const int n = (k - j) * cn;
-            for (int v = 0; v < n; ++v) out[v] = (WT)e[v];  // vectorised conversion
-            out += n;
-            j = k;
+        for (const Run& r : runs) {
+            const T* e = reinterpret_cast<const T*>(row + (size_t)r.first * lastStep);
+            convertRun(e, out, r.length * cn);
+            out += r.length * cn;
         }
         int a = last - 1;
         while (a >= 0 && ++idx[a] == raw.ext[a]) idx[a] = 0, --a;
