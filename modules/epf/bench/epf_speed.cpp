@@ -94,8 +94,17 @@ void otherDataTable(int runs, bool quick) {
     const int n1 = quick ? 10000 : 1000000;
     cv::Mat sig(1, n1, CV_32F), sigOut;
     for (int i = 0; i < n1; ++i) sig.at<float>(i) = (float)(std::sin(i * 0.01) + rng.gaussian(0.05));
-    const double s1 = timed(1, runs, [&] { cv::epf::edgePreservingFilter(sig, sigOut, 9, 0.2); });
-    const double s2 = timed(2, runs, [&] { cv::epf::edgePreservingFilter(sig, sigOut, 9, 0.2); });
+    // Filter objects keep their buffers: the free function releases sets above 64 MB after each call
+    // (the volume needs 62 MB per worker in double precision) and would time allocation and page faults.
+    auto filterWith = [](int d, double tau) {
+        cv::epf::EdgePreservingParams p;
+        p.windowSize = {d};
+        p.threshold = tau;
+        return cv::epf::createEdgePreservingFilter(p);
+    };
+    cv::Ptr<cv::epf::EdgePreservingFilter> f1 = filterWith(9, 0.2), f2 = filterWith(9, 0.2);
+    const double s1 = timed(1, runs, [&] { f1->apply(sig, sigOut); });
+    const double s2 = timed(2, runs, [&] { f2->apply(sig, sigOut); });
     t.add({"1-D CV_32F, d = 9", std::to_string(n1), fmt(s1, 2), fmt(s2, 2), fmt(s1 * 1e6 / n1, 1)});
     const int n = quick ? 32 : 128;
     const int sz[] = {n, n, n};
@@ -103,12 +112,13 @@ void otherDataTable(int runs, bool quick) {
     rng.fill(vol, cv::RNG::NORMAL, 0, 1);
     for (int d : {3, 5}) {
         const int r = std::max(2, runs / 3);
-        const double v1 = timed(1, r, [&] { cv::epf::edgePreservingFilter(vol, volOut, d, 0.5); });
-        const double v2 = timed(2, r, [&] { cv::epf::edgePreservingFilter(vol, volOut, d, 0.5); });
+        cv::Ptr<cv::epf::EdgePreservingFilter> g1 = filterWith(d, 0.5), g2 = filterWith(d, 0.5);
+        const double v1 = timed(1, r, [&] { g1->apply(vol, volOut); });
+        const double v2 = timed(2, r, [&] { g2->apply(vol, volOut); });
         t.add({std::to_string(n) + "^3 CV_32F, d = " + std::to_string(d), std::to_string(n * n * n), fmt(v1, 1),
                fmt(v2, 1), fmt(v1 * 1e6 / (double(n) * n * n), 1)});
     }
-    std::cout << "### C. Other data\n\n";
+    std::cout << "### C. Other data (EdgePreservingFilter objects, buffers kept between calls)\n\n";
     t.print(std::cout);
     std::cout << "\n";
 }
