@@ -181,6 +181,34 @@ void combineInto(const Block<WT>& gathered, const Block<WT>& x, const std::vecto
     });
 }
 
+/** Running box sums along a row of terms, nv vectors per element, written to out (len elements). */
+template <typename V, typename WT>
+inline void runningRow(V* acc, int nv, const WT* p, WT* out, int len, int r, int cnF) {
+    const int lanes = (int)V::nlanes;
+    for (int j = 0; j < len; ++j, out += cnF) {
+        for (int v = 0; v < nv; ++v) v_store(out + v * lanes, acc[v]);
+        if (j + 1 < len)
+            for (int v = 0; v < nv; ++v)
+                acc[v] = (acc[v] + v_load(p + (j + 2 * r + 1) * cnF + v * lanes)) - v_load(p + j * cnF + v * lanes);
+    }
+}
+
+/** runningRow for two vectors per element, in registers (a runtime vector count made the compiler turn
+    the stores into a memcpy call per element). Same operations in the same order. */
+template <typename V, typename WT>
+inline void runningRow2(V a0, V a1, const WT* p, WT* out, int len, int r, int cnF) {
+    const int lanes = (int)V::nlanes;
+    const WT* enter = p + (2 * r + 1) * cnF;
+    for (int j = 0; j < len; ++j, out += cnF, p += cnF, enter += cnF) {
+        v_store(out, a0);
+        v_store(out + lanes, a1);
+        if (j + 1 < len) {
+            a0 = (a0 + v_load(enter)) - v_load(p);
+            a1 = (a1 + v_load(enter + lanes)) - v_load(p + lanes);
+        }
+    }
+}
+
 /** The last window pass can be fused with the combination when the window is a box along the innermost
     axis and the terms fill whole vectors. */
 template <typename WT>
@@ -213,13 +241,8 @@ void gatherLastAxisAndCombine(const Block<WT>& partial, int r, const Block<WT>& 
             acc[v] = v_load(p + v * lanes);
             for (int k = 1; k <= 2 * r; ++k) acc[v] += v_load(p + k * cnF + v * lanes);
         }
-        WT* g = rowSums.data();
-        for (int j = 0; j < len; ++j, g += cnF) {
-            for (int v = 0; v < nv; ++v) v_store(g + v * lanes, acc[v]);
-            if (j + 1 < len)
-                for (int v = 0; v < nv; ++v)
-                    acc[v] = (acc[v] + v_load(p + (j + 2 * r + 1) * cnF + v * lanes)) - v_load(p + j * cnF + v * lanes);
-        }
+        if (nv == 2) runningRow2(acc[0], acc[1], p, rowSums.data(), len, r, cnF);  // colour data
+        else runningRow(acc, nv, p, rowSums.data(), len, r, cnF);
         combineRow<CN>(rowSums.data(), cnF, xv, d, step, len, cn);
     }
 }
