@@ -207,10 +207,18 @@ void boxRunning(const Block<WT>& in, Block<WT>& out, int a, int r) {
         } else {
             // Innermost axis: the running sum of each channel is a recurrence at distance `inner` along
             // the row; inner is a multiple of the vector width here, so whole vectors step at once.
+            // Each vector-wide group of channels is its own chain, kept in a register (reloading the value
+            // just stored would add a store-to-load forwarding delay to every step).
             typedef typename SimdOf<WT>::V V;
-            const size_t n = (size_t)len * inner, enter = (size_t)(2 * r + 1) * inner;
-            for (size_t j = inner; j < n; j += V::nlanes)
-                v_store(dst + j, (v_load(dst + j - inner) + v_load(src + j - inner + enter)) - v_load(src + j - inner));
+            const size_t enter = (size_t)(2 * r + 1) * inner;
+            for (size_t c = 0; c < inner; c += V::nlanes) {
+                V acc = v_load(dst + c);
+                for (int i = 1; i < len; ++i) {
+                    const size_t j = (size_t)i * inner + c;
+                    acc = (acc + v_load(src + j - inner + enter)) - v_load(src + j - inner);
+                    v_store(dst + j, acc);
+                }
+            }
         }
     }
 }
