@@ -17,10 +17,10 @@
 // Tuning (fair to every filter): for each cell (signal x noise) every filter picks the setting of its grid
 // with the lowest mean RMSE over --tune-trials separate tuning trials (other seeds), and is then measured
 // on --trials test trials. Grids (full run):
-//   epf default / epf thesis: d in {3,5,7,9,11,15,21,31,41,61} x tau in {5,10,15,20,30,40,60,90,130}
-//              (epf default also impulseFactor k in {1,2,3})
-//   Gaussian:  k in {3,5,7,9,11,15,21,31,41,61} x sigma in {1,2,3,5,8,12,20}
-//   bilateral: d in {5,9,15,25,41,61} x sigma_colour in {10,20,30,50,100,200,400} x sigma_space in {2,5,10,20,40}
+//   epf default / epf thesis: d in {3,5,7,9,11,15,21,31,41,61} x tau in {2,3,5,10,15,20,30,40,60,90,130,200}
+//              (epf default also impulseFactor k in {0.5,1,2,3})
+//   Gaussian:  k in {3,5,7,9,11,15,21,31,41,61} x sigma in {0.5,1,2,3,5,8,12,20}
+//   bilateral: d in {5,9,15,25,41,61,81} x sigma_colour in {10,20,30,50,100,200,400} x sigma_space in {2,5,10,20,40,60}
 //              (cv::bilateralFilter on a 1 x n Mat: its disc of radius d/2 reflects the single row, so the
 //              spatial weight of offset dx sums over the disc's rows - still a symmetric 1-D kernel)
 //   median:    k in {3,5,7,9,11,15,21,31,41} (plain 1-D running median, reflect-101 border)
@@ -151,13 +151,13 @@ Setting epfSetting(int mode, int d, double tau, double impulseFactor = 3.0) {
     p.windowSize = {d};
     p.threshold = tau;
     p.impulseFactor = impulseFactor;
-    const std::string k = mode == cv::epf::EPF_MODE_DEFAULT ? " k=" + fmt(impulseFactor, 0) : "";
+    const std::string k = mode == cv::epf::EPF_MODE_DEFAULT ? " k=" + fmt(impulseFactor, impulseFactor < 1 ? 1 : 0) : "";
     return {"d=" + std::to_string(d) + " t=" + fmt(tau, 0) + k,
             [p](const cv::Mat& in, cv::Mat& out) { cv::epf::edgePreservingFilter(in, out, p); }};
 }
 
 Setting gaussianSetting(int k, double sigma) {
-    return {"k=" + std::to_string(k) + " s=" + fmt(sigma, 0), [k, sigma](const cv::Mat& in, cv::Mat& out) {
+    return {"k=" + std::to_string(k) + " s=" + fmt(sigma, sigma < 1 ? 1 : 0), [k, sigma](const cv::Mat& in, cv::Mat& out) {
                 cv::GaussianBlur(in, out, cv::Size(k, 1), sigma, 0, cv::BORDER_REFLECT_101);
             }};
 }
@@ -188,12 +188,12 @@ std::vector<Method> tunedMethods(bool quick) {
     using IV = std::vector<int>;
     using DV = std::vector<double>;
     const IV epfD = quick ? IV{9, 11} : IV{3, 5, 7, 9, 11, 15, 21, 31, 41, 61};
-    const DV epfT = quick ? DV{20, 30} : DV{5, 10, 15, 20, 30, 40, 60, 90, 130};
+    const DV epfT = quick ? DV{20, 30} : DV{2, 3, 5, 10, 15, 20, 30, 40, 60, 90, 130, 200};
     const IV gaussK = quick ? IV{7} : IV{3, 5, 7, 9, 11, 15, 21, 31, 41, 61};
-    const DV gaussS = quick ? DV{3} : DV{1, 2, 3, 5, 8, 12, 20};
-    const IV bilD = quick ? IV{9} : IV{5, 9, 15, 25, 41, 61};
+    const DV gaussS = quick ? DV{3} : DV{0.5, 1, 2, 3, 5, 8, 12, 20};
+    const IV bilD = quick ? IV{9} : IV{5, 9, 15, 25, 41, 61, 81};
     const DV bilC = quick ? DV{30} : DV{10, 20, 30, 50, 100, 200, 400};
-    const DV bilS = quick ? DV{5} : DV{2, 5, 10, 20, 40};
+    const DV bilS = quick ? DV{5} : DV{2, 5, 10, 20, 40, 60};
     const IV medK = quick ? IV{9} : IV{3, 5, 7, 9, 11, 15, 21, 31, 41};
 
     std::vector<Setting> bilateral;
@@ -204,7 +204,7 @@ std::vector<Method> tunedMethods(bool quick) {
                 bilateral.back().onGridEdge = atEnd(bilD, d) || atEnd(bilC, c) || atEnd(bilS, s);
             }
     // Our default mode also tunes impulseFactor (its third parameter).
-    const DV epfK = quick ? DV{3} : DV{1, 2, 3};
+    const DV epfK = quick ? DV{3} : DV{0.5, 1, 2, 3};
     std::vector<Setting> epfDefaultGrid;
     for (double k : epfK)
         for (const Setting& st : grid2(epfD, epfT, [k](int d, double t) { return epfSetting(cv::epf::EPF_MODE_DEFAULT, d, t, k); }))
