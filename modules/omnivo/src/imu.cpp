@@ -64,28 +64,12 @@ void writeImuCsv(const std::string& path, const std::vector<ImuSample>& samples)
 }
 
 std::vector<ImuSample> readImuCsv(const std::string& path) {
-    detail::rejectFolder(path, "readImuCsv");
-    std::ifstream in(path);
-    if (!in) CV_Error_(Error::StsBadArg, ("readImuCsv: cannot open '%s'", path.c_str()));
     std::vector<ImuSample> out;
-    std::string line;
-    int lineNo = 0;
-    while (std::getline(in, line)) {
-        ++lineNo;
-        const size_t first = line.find_first_not_of(" \t\r");
-        if (first == std::string::npos || line[first] == '#') continue;
+    detail::forEachDataLine(path, "readImuCsv", [&](int lineNo, const std::string& line) {
         std::vector<double> v;
         std::stringstream ss(line);
         std::string cell;
-        while (std::getline(ss, cell, ',')) {
-            char* end = nullptr;
-            const double x = std::strtod(cell.c_str(), &end);
-            while (end && (*end == ' ' || *end == '\r')) ++end;
-            if (end == cell.c_str() || *end != '\0' || !std::isfinite(x))
-                CV_Error_(Error::StsParseError, ("%s:%d: column %d '%s' is not a number", path.c_str(), lineNo,
-                                                 (int)v.size() + 1, cell.c_str()));
-            v.push_back(x);
-        }
+        while (std::getline(ss, cell, ',')) v.push_back(detail::parseNumber(cell, path, lineNo, (int)v.size() + 1));
         if (v.size() != 7)
             CV_Error_(Error::StsParseError, ("%s:%d: expected 7 columns (timestamp, gyro xyz, acc xyz), got %d",
                                              path.c_str(), lineNo, (int)v.size()));
@@ -96,7 +80,7 @@ std::vector<ImuSample> readImuCsv(const std::string& path) {
         if (!out.empty() && !(s.t > out.back().t))
             CV_Error_(Error::StsParseError, ("%s:%d: timestamp %.0f ns does not increase", path.c_str(), lineNo, v[0]));
         out.push_back(s);
-    }
+    });
     if (out.empty()) CV_Error_(Error::StsParseError, ("%s: no IMU samples found", path.c_str()));
     return out;
 }

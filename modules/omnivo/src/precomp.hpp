@@ -25,6 +25,35 @@ inline void rejectFolder(const std::string& path, const char* caller) {
         CV_Error_(Error::StsBadArg, ("%s: '%s' is a folder, not a file", caller, path.c_str()));
 }
 
+/** Calls fn(lineNumber, line) for every line of a text file that is not blank and not a '#' comment.
+    Errors name the caller and the path. */
+template <typename Fn>
+void forEachDataLine(const std::string& path, const char* caller, Fn&& fn) {
+    rejectFolder(path, caller);
+    std::ifstream in(path);
+    if (!in) CV_Error_(Error::StsBadArg, ("%s: cannot open '%s'", caller, path.c_str()));
+    std::string line;
+    int lineNo = 0;
+    while (std::getline(in, line)) {
+        ++lineNo;
+        const size_t first = line.find_first_not_of(" \t\r");
+        if (first == std::string::npos || line[first] == '#') continue;
+        fn(lineNo, line);
+    }
+}
+
+/** The finite number a whole token spells (trailing blanks allowed); otherwise a parse error naming the
+    file, line, column and token. */
+inline double parseNumber(const std::string& token, const std::string& path, int lineNo, int column) {
+    char* end = nullptr;
+    const double x = std::strtod(token.c_str(), &end);
+    while (end && (*end == ' ' || *end == '\r')) ++end;
+    if (end == token.c_str() || *end != '\0' || !std::isfinite(x))
+        CV_Error_(Error::StsParseError, ("%s:%d: column %d '%s' is not a finite number", path.c_str(), lineNo, column,
+                                         token.c_str()));
+    return x;
+}
+
 /** Jacobian of v / |v| with respect to v. */
 inline Matx33d normalizationJacobian(const Vec3d& v) {
     const double n = norm(v);

@@ -21,15 +21,8 @@ struct TextRow {
 };
 
 std::vector<TextRow> readRows(const std::string& path, size_t numbers, bool withTail) {
-    std::ifstream in(path);
-    if (!in) CV_Error_(Error::StsBadArg, ("cannot open '%s'", path.c_str()));
     std::vector<TextRow> rows;
-    std::string line;
-    int lineNo = 0;
-    while (std::getline(in, line)) {
-        ++lineNo;
-        const size_t first = line.find_first_not_of(" \t\r");
-        if (first == std::string::npos || line[first] == '#') continue;
+    detail::forEachDataLine(path, "OmniSequence", [&](int lineNo, const std::string& line) {
         std::istringstream ss(line);
         std::vector<std::string> tokens;
         std::string tok;
@@ -39,19 +32,12 @@ std::vector<TextRow> readRows(const std::string& path, size_t numbers, bool with
             CV_Error_(Error::StsParseError, ("%s:%d: expected %d columns, got %d", path.c_str(), lineNo, (int)expected,
                                              (int)tokens.size()));
         TextRow row{lineNo, {}, withTail ? tokens.back() : std::string()};
-        for (size_t i = 0; i < numbers; ++i) {
-            char* end = nullptr;
-            const double v = std::strtod(tokens[i].c_str(), &end);
-            if (end == tokens[i].c_str() || *end != '\0' || !std::isfinite(v))
-                CV_Error_(Error::StsParseError, ("%s:%d: column %d '%s' is not a number", path.c_str(), lineNo,
-                                                 (int)i + 1, tokens[i].c_str()));
-            row.numbers.push_back(v);
-        }
+        for (size_t i = 0; i < numbers; ++i) row.numbers.push_back(detail::parseNumber(tokens[i], path, lineNo, (int)i + 1));
         if (row.numbers[0] != std::floor(row.numbers[0]) || row.numbers[0] < 0)
             CV_Error_(Error::StsParseError, ("%s:%d: id '%s' is not a non-negative integer", path.c_str(), lineNo,
                                              tokens[0].c_str()));
         rows.push_back(row);
-    }
+    });
     return rows;
 }
 

@@ -21,28 +21,13 @@ StampedPose StampedPose::fromRotation(double t, const Vec3d& position, const Mat
 }
 
 Trajectory readTrajectory(const std::string& path) {
-    detail::rejectFolder(path, "readTrajectory");
-    std::ifstream in(path);
-    if (!in) CV_Error_(Error::StsBadArg, ("readTrajectory: cannot open '%s'", path.c_str()));
     Trajectory traj;
-    std::string line;
-    int lineNo = 0;
-    while (std::getline(in, line)) {
-        ++lineNo;
-        const size_t first = line.find_first_not_of(" \t\r");
-        if (first == std::string::npos || line[first] == '#') continue;
+    detail::forEachDataLine(path, "readTrajectory", [&](int lineNo, std::string line) {
         std::replace(line.begin(), line.end(), ',', ' ');
         std::istringstream ss(line);
         std::vector<double> v;
         std::string token;
-        while (ss >> token) {
-            char* end = nullptr;
-            const double x = std::strtod(token.c_str(), &end);
-            if (end == token.c_str() || *end != '\0' || !std::isfinite(x))
-                CV_Error_(Error::StsParseError, ("%s:%d: entry %d '%s' is not a finite number", path.c_str(), lineNo,
-                                                 (int)v.size() + 1, token.c_str()));
-            v.push_back(x);
-        }
+        while (ss >> token) v.push_back(detail::parseNumber(token, path, lineNo, (int)v.size() + 1));
         if (v.size() != 8)
             CV_Error_(Error::StsParseError, ("%s:%d: expected 8 columns 't tx ty tz qx qy qz qw', got %d", path.c_str(),
                                              lineNo, (int)v.size()));
@@ -57,7 +42,7 @@ Trajectory readTrajectory(const std::string& path) {
             CV_Error_(Error::StsParseError, ("%s:%d: timestamp %.9f does not increase (previous %.9f)", path.c_str(),
                                              lineNo, p.t, traj.back().t));
         traj.push_back(p);
-    }
+    });
     if (traj.empty()) CV_Error_(Error::StsParseError, ("%s: no poses found", path.c_str()));
     return traj;
 }
