@@ -39,12 +39,7 @@ int main(int argc, char** argv) {
         else { std::fprintf(stderr, "omnivo_render_bench: unknown argument %s\n", a.c_str()); return 2; }
     }
     setNumThreads(threads);
-    HyperbolicMirrorParams p = HyperbolicMirrorParams::standard();
-    const double k = size / 480.0;
-    p.focal *= k;
-    p.selfRadius *= k;
-    p.center = Point2d((size - 1) / 2.0, (size - 1) / 2.0);
-    p.size = Size(size, size);
+    const HyperbolicMirrorParams p = HyperbolicMirrorParams::standardForSize(size);
     RenderOptions ro;
     ro.supersample = ss;
     const OmniRenderer renderer(HyperbolicCamera(p), ro);

@@ -20,6 +20,17 @@ HyperbolicMirrorParams HyperbolicMirrorParams::standard() {
     return p;
 }
 
+HyperbolicMirrorParams HyperbolicMirrorParams::standardForSize(int size) {
+    if (size <= 0) CV_Error_(Error::StsBadArg, ("HyperbolicMirrorParams::standardForSize: size=%d must be > 0", size));
+    HyperbolicMirrorParams p = standard();
+    const double k = size / 480.0;
+    p.focal *= k;
+    p.selfRadius *= k;
+    p.center = Point2d((size - 1) / 2.0, (size - 1) / 2.0);
+    p.size = Size(size, size);
+    return p;
+}
+
 HyperbolicCamera::HyperbolicCamera(const HyperbolicMirrorParams& p) : params_(p) {
     if (!(p.a > 0) || !(p.b > 0))
         CV_Error_(Error::StsBadArg, ("HyperbolicCamera: mirror axes must be > 0, got a=%g b=%g", p.a, p.b));

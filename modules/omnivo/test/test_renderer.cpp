@@ -8,13 +8,7 @@ namespace {
 using namespace cv::omnivo;
 
 HyperbolicMirrorParams smallMirror(int size) {
-    HyperbolicMirrorParams p = HyperbolicMirrorParams::standard();
-    const double k = size / 480.0;
-    p.focal *= k;
-    p.selfRadius *= k;
-    p.center = Point2d((size - 1) / 2.0, (size - 1) / 2.0);
-    p.size = Size(size, size);
-    return p;
+    return HyperbolicMirrorParams::standardForSize(size);
 }
 
 RenderOptions exactOptions(int supersample) {

@@ -73,13 +73,7 @@ Options parse(int argc, char** argv) {
 
 /** The standard mirror scaled to an image of size px (same field of view). */
 HyperbolicMirrorParams mirrorForSize(int size) {
-    HyperbolicMirrorParams p = HyperbolicMirrorParams::standard();
-    const double k = size / 480.0;
-    p.focal *= k;
-    p.selfRadius *= k;
-    p.center = Point2d((size - 1) / 2.0, (size - 1) / 2.0);
-    p.size = Size(size, size);
-    return p;
+    return HyperbolicMirrorParams::standardForSize(size);
 }
 
 void writeCameraYaml(const std::string& path, const HyperbolicCamera& cam, const Options& o) {

@@ -27,6 +27,9 @@ struct CV_EXPORTS HyperbolicMirrorParams {
 
     /** @brief The mirror used throughout this module: 480x480, horizon on radius ~220 px (see README). */
     static HyperbolicMirrorParams standard();
+    /** @brief standard() for a square image of `size` pixels: focal length and self-reflection scaled, so
+        the field of view stays the same (small images for tests and quick renders). size must be > 0. */
+    static HyperbolicMirrorParams standardForSize(int size);
 };
 
 /** @brief The exact hyperbolic catadioptric camera of thesis Eq. 2.12-2.13 (no polynomial approximation).
