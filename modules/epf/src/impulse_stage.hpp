@@ -41,22 +41,21 @@ WT medianOf(WT* v, int n) {
     return (WT)((lo + hi) / 2);
 }
 
-/** Outlier test of `lanes` consecutive values at s: true if in any lane fewer than two neighbours reach
-    x - tau, or fewer than two reach down to x + tau. */
 /** Quick exit of the outlier test: two neighbours within [x - t, x + t] settle "no outlier" exactly
     (they count on both sides); almost every value outside texture and edges passes here. */
 template <typename V>
-inline bool surelyInlier(const V& x, const V& up, const V& down, const V& n0, const V& n1) {
-    (void)x;
+inline bool surelyInlier(const V& up, const V& down, const V& n0, const V& n1) {
     return v_check_all(((n0 >= up) & (n0 <= down)) & ((n1 >= up) & (n1 <= down)));
 }
 
+/** Outlier test of `lanes` consecutive values at s: true if in any lane fewer than two neighbours reach
+    x - t, or fewer than two reach down to x + t (t = vt). */
 template <int N, typename WT>
 inline bool anyOutlier(const WT* s, const std::vector<ptrdiff_t>& offsList, const typename SimdOf<WT>::V& vt) {
     typedef SimdOf<WT> S;
     const typename S::V x = v_load(s), up = x - vt, down = x + vt, one = S::all(1), two = S::all(2);
     const size_t mid = offsList.size() / 2;  // the two neighbours next to the centre in offset order
-    if (surelyInlier(x, up, down, v_load(s + offsList[mid - 1]), v_load(s + offsList[mid]))) return false;
+    if (surelyInlier(up, down, v_load(s + offsList[mid - 1]), v_load(s + offsList[mid]))) return false;
     typename S::V above = S::all(0), below = above;  // neighbour counts (a true mask AND 1.0 is 1.0)
     const ptrdiff_t* offs = offsList.data();
     const int count = N > 0 ? N : (int)offsList.size();  // N: neighbour count known at compile time
@@ -73,7 +72,7 @@ template <int N>
 inline bool anyOutlier(const float* s, const std::vector<ptrdiff_t>& offsList, const v_float32x4& vt) {
     const v_float32x4 x = v_load(s), up = x - vt, down = x + vt;
     const size_t mid = offsList.size() / 2;
-    if (surelyInlier(x, up, down, v_load(s + offsList[mid - 1]), v_load(s + offsList[mid]))) return false;
+    if (surelyInlier(up, down, v_load(s + offsList[mid - 1]), v_load(s + offsList[mid]))) return false;
     v_int32x4 above = v_setzero_s32(), below = above;  // minus the neighbour counts
     const ptrdiff_t* offs = offsList.data();
     const int count = N > 0 ? N : (int)offsList.size();

@@ -15,8 +15,8 @@ namespace detail {
 /** Work buffers of one worker, in the work type of the call. */
 template <typename WT>
 struct WorkBuffers {
-    Buffer<WT> raw, x, p, q, f, t;
-    size_t bytes() const { return raw.bytes() + x.bytes() + p.bytes() + q.bytes() + f.bytes() + t.bytes(); }
+    Buffer<WT> raw, x, p, q, f;  // f: the thesis mode's mean distances
+    size_t bytes() const { return raw.bytes() + x.bytes() + p.bytes() + q.bytes() + f.bytes(); }
 };
 
 struct Workspace {
