@@ -32,8 +32,24 @@ std::vector<ptrdiff_t> neighbourOffsets(const Block<WT>& in, const std::vector<i
     return offs;
 }
 
+/** Median of 8 values (the 2-D neighbourhood) by Batcher's sorting network: 19 branch-free
+    compare-exchanges instead of nth_element, which matters on noise-like data where many values are
+    judged outliers. */
+template <typename WT>
+WT medianOf8(WT* v) {
+    static const int pairs[19][2] = {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3}, {4, 6}, {5, 7}, {1, 2}, {5, 6},
+                                     {0, 4}, {1, 5}, {2, 6}, {3, 7}, {2, 4}, {3, 5}, {1, 2}, {3, 4}, {5, 6}};
+    for (const auto& p : pairs) {
+        const WT a = v[p[0]], b = v[p[1]];
+        v[p[0]] = std::min(a, b);
+        v[p[1]] = std::max(a, b);
+    }
+    return (WT)((v[3] + v[4]) / 2);
+}
+
 template <typename WT>
 WT medianOf(WT* v, int n) {
+    if (n == 8) return medianOf8(v);
     std::nth_element(v, v + n / 2, v + n);
     const WT hi = v[n / 2];
     if (n % 2) return hi;

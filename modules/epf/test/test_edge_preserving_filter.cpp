@@ -3,6 +3,7 @@
 // reproducibility; in-place, ROI and 1-D layouts; every bad-input case.
 #include "test_precomp.hpp"
 #include "epf_reference.hpp"
+#include "impulse_stage.hpp"
 
 namespace opencv_test {
 namespace {
@@ -194,6 +195,16 @@ TEST(Epf_Fig26, default_mode_reduces_noise_but_threshold_zero_keeps_signal) {
     EXPECT_LT(cvtest::norm(out, clean, NORM_L2), 0.5 * cvtest::norm(s, clean, NORM_L2));
     cv::epf::edgePreservingFilter(s, out0, 9, 0);
     EXPECT_LE(cvtest::norm(out0, s, NORM_INF), 1e-4) << "tau = 0: every difference is an edge";
+}
+
+TEST(Epf_Impulse, median_of_eight_network_matches_sorting) {
+    RNG rng(8);
+    for (int trial = 0; trial < 20000; ++trial) {
+        float v[8], sorted[8];
+        for (int k = 0; k < 8; ++k) sorted[k] = v[k] = (float)rng.uniform(0, trial % 3 == 0 ? 4 : 1000);  // ties too
+        std::sort(sorted, sorted + 8);
+        ASSERT_EQ((sorted[3] + sorted[4]) / 2, cv::epf::detail::medianOf8(v)) << "trial " << trial;
+    }
 }
 
 TEST(Epf_Threads, bit_identical_for_any_thread_count) {
