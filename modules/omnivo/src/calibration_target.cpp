@@ -9,23 +9,11 @@ namespace {
 
 SyntheticScene targetScene(const TargetCalibrationOptions& o) {
     SyntheticScene s;
-    SceneBox room;  // plain grey room: the board is the only texture
-    room.lo = Vec3d(-3, -3, -3);
-    room.hi = Vec3d(3, 3, 3);
-    room.inside = true;
-    room.texture = Texture::CONSTANT;
-    room.brightness = 0.35f;
-    room.contrast = 0;
-    s.addBox(room);
+    s.addBox(SceneBox::make(Vec3d(-3, -3, -3), Vec3d(3, 3, 3), Texture::CONSTANT, 0.35f, 0, 0, true));  // plain grey room
     // Vertical board 0.5 m ahead with its centre 0.27 m below the viewpoint (the mirror sees up to +4 deg).
     const double w = 0.5 * (o.corners.width + 3) * o.squareSize, h = 0.5 * (o.corners.height + 3) * o.squareSize;
-    SceneBox board;
-    board.lo = Vec3d(0.5, -w, -0.27 - h);
-    board.hi = Vec3d(0.51, w, -0.27 + h);
-    board.texture = Texture::CHECKER;
+    SceneBox board = SceneBox::make(Vec3d(0.5, -w, -0.27 - h), Vec3d(0.51, w, -0.27 + h), Texture::CHECKER, 0.5f, 0.5f);
     board.checkerSize = o.squareSize;
-    board.brightness = 0.5f;
-    board.contrast = 0.5f;
     s.addBox(board);
     return s;
 }

@@ -205,18 +205,23 @@ float SyntheticScene::textureAt(const Vec3d& p) const {
     CV_Error_(Error::StsBadArg, ("textureAt: point (%g, %g, %g) is on no box face", p[0], p[1], p[2]));
 }
 
-namespace {
-
-SceneBox box(Vec3d lo, Vec3d hi, Texture t, float brightness, float contrast, unsigned seed, bool inside = false) {
+SceneBox SceneBox::make(const Vec3d& lo, const Vec3d& hi, Texture texture, float brightness, float contrast,
+                        unsigned seed, bool inside) {
     SceneBox b;
     b.lo = lo;
     b.hi = hi;
-    b.texture = t;
+    b.texture = texture;
     b.brightness = brightness;
     b.contrast = contrast;
     b.seed = seed;
     b.inside = inside;
     return b;
+}
+
+namespace {
+
+SceneBox box(Vec3d lo, Vec3d hi, Texture t, float brightness, float contrast, unsigned seed, bool inside = false) {
+    return SceneBox::make(lo, hi, t, brightness, contrast, seed, inside);
 }
 
 void buildUrbanCanyon(SyntheticScene& s, RNG& rng) {

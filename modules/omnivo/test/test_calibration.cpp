@@ -14,21 +14,11 @@ const Size kCorners(6, 4);  // inner corners of a 9 x 7 square board with a whit
 
 SyntheticScene targetScene() {
     SyntheticScene s;
-    SceneBox room;
-    room.lo = Vec3d(-3, -3, -3);
-    room.hi = Vec3d(3, 3, 3);
-    room.inside = true;
-    room.texture = Texture::CONSTANT;
-    room.brightness = 0.35f;
-    room.contrast = 0;
-    s.addBox(room);
-    SceneBox target;  // vertical board 0.5 m ahead, below the horizon (the mirror sees up to +4 degrees)
-    target.lo = Vec3d(0.5, -4.5 * kSquare, -0.27 - 3.5 * kSquare);
-    target.hi = Vec3d(0.51, 4.5 * kSquare, -0.27 + 3.5 * kSquare);
-    target.texture = Texture::CHECKER;
+    s.addBox(SceneBox::make(Vec3d(-3, -3, -3), Vec3d(3, 3, 3), Texture::CONSTANT, 0.35f, 0, 0, true));
+    // vertical board 0.5 m ahead, below the horizon (the mirror sees up to +4 degrees)
+    SceneBox target = SceneBox::make(Vec3d(0.5, -4.5 * kSquare, -0.27 - 3.5 * kSquare),
+                                     Vec3d(0.51, 4.5 * kSquare, -0.27 + 3.5 * kSquare), Texture::CHECKER, 0.5f, 0.5f);
     target.checkerSize = kSquare;
-    target.brightness = 0.5f;
-    target.contrast = 0.5f;
     s.addBox(target);
     return s;
 }

@@ -21,15 +21,7 @@ RenderOptions exactOptions(int supersample) {
 }
 
 SceneBox makeBox(Vec3d lo, Vec3d hi, Texture t, float brightness, float contrast, bool inside) {
-    SceneBox b;
-    b.lo = lo;
-    b.hi = hi;
-    b.texture = t;
-    b.brightness = brightness;
-    b.contrast = contrast;
-    b.inside = inside;
-    b.seed = 3;
-    return b;
+    return SceneBox::make(lo, hi, t, brightness, contrast, 3, inside);
 }
 
 TEST(Omnivo_Renderer, smallCubeAppearsWhereTheModelProjectsIt) {

@@ -30,6 +30,10 @@ struct CV_EXPORTS SceneBox {
     unsigned seed = 0;                    //!< texture seed
     bool inside = false;                //!< room: rays start inside and hit the far walls
     double checkerSize = 0.05;          //!< square size of Texture::CHECKER (metres), squares start at lo
+
+    /** @brief A box with the given corners and texture (checkerSize keeps its default). */
+    static SceneBox make(const Vec3d& lo, const Vec3d& hi, Texture texture, float brightness, float contrast,
+                         unsigned seed = 0, bool inside = false);
 };
 
 /** @brief Boxes to trace for one viewpoint, nearest first, with their distances from it. */
