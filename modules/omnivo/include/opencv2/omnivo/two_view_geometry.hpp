@@ -1,0 +1,50 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+#ifndef OPENCV_OMNIVO_TWO_VIEW_GEOMETRY_HPP
+#define OPENCV_OMNIVO_TWO_VIEW_GEOMETRY_HPP
+
+#include <opencv2/core.hpp>
+#include <vector>
+
+namespace cv {
+namespace omnivo {
+
+//! @addtogroup omnivo
+//! @{
+
+/** @brief Result of estimateRelativePose(). */
+struct CV_EXPORTS RelativePose {
+    Matx33d R_12 = Matx33d::eye();  //!< rotation of camera 2 into camera 1 (x1 = R_12 x2 + t_12)
+    Vec3d t_12;                     //!< position of camera 2 in camera 1, unit length
+    std::vector<uchar> inliers;     //!< one flag per correspondence
+    int inlierCount = 0;            //!< number of inliers
+};
+
+/** @brief Relative pose of two central cameras from corresponding unit bearing vectors, robust to outliers.
+
+Bearings (not x/z-normalised points) keep omnidirectional rays beyond 90 degrees valid. RANSAC over the
+5-point solver of Stewenius (OpenGV), deterministic seed, then a non-linear refinement on all inliers. An
+inlier's error is 1 - cos of the angle between the bearing and the epipolar-consistent ray.
+@param bearings1 unit bearings in camera 1.
+@param bearings2 corresponding unit bearings in camera 2 (same size, >= 8).
+@param thresholdRad angular inlier threshold (radians, > 0).
+@param maxIterations RANSAC iterations (>= 1).
+@param result output.
+@return false if fewer than 8 inliers were found (result then holds the best attempt).
+Throws StsBadArg for size mismatch, fewer than 8 correspondences, non-unit or non-finite bearings, bad threshold. */
+CV_EXPORTS bool estimateRelativePose(const std::vector<Vec3d>& bearings1, const std::vector<Vec3d>& bearings2,
+                                     double thresholdRad, int maxIterations, RelativePose& result);
+
+/** @brief Triangulates one point seen along bearing b1 from camera 1 (at the origin, identity) and along b2 from
+camera 2 (x1 = R_12 x2 + t_12) by the midpoint of the closest points of the two rays.
+@param depth1 output distance of the point from camera 1 along b1.
+@param parallaxRad output angle between the two rays at the point.
+@return false if the rays are (nearly) parallel or the point lies behind either camera. */
+CV_EXPORTS bool triangulateMidpoint(const Vec3d& b1, const Vec3d& b2, const Matx33d& R_12, const Vec3d& t_12,
+                                    double& depth1, double& parallaxRad);
+
+//! @}
+
+}  // namespace omnivo
+}  // namespace cv
+
+#endif

@@ -1,0 +1,268 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// Joint motion and depth estimation over the last L frames (thesis 2.2.3, the N + 6 problem) with Ceres.
+#include "precomp.hpp"
+#include "opencv2/omnivo/window_estimator.hpp"
+#include "window_residuals.hpp"
+
+#include <Eigen/Cholesky>
+
+namespace cv {
+namespace omnivo {
+
+MotionMethod parseMotionMethod(const std::string& name) {
+    if (name == "inverse") return MotionMethod::INVERSE;
+    if (name == "forward") return MotionMethod::FORWARD;
+    CV_Error_(Error::StsBadArg, ("method must be inverse or forward, got '%s'", name.c_str()));
+}
+
+std::string motionMethodName(MotionMethod method) {
+    return method == MotionMethod::INVERSE ? "inverse" : "forward";
+}
+
+void WindowEstimatorOptions::validate() const {
+    if (method != MotionMethod::INVERSE && method != MotionMethod::FORWARD)
+        CV_Error(Error::StsBadArg, "WindowEstimatorOptions: method is not INVERSE or FORWARD");
+    if (windowLength < 2 || windowLength > kMaxWindow)
+        CV_Error_(Error::StsBadArg, ("WindowEstimatorOptions: windowLength must be in [2, %d], got %d", kMaxWindow,
+                                     windowLength));
+    if (minObservations < 2 || minObservations > windowLength)
+        CV_Error_(Error::StsBadArg, ("WindowEstimatorOptions: minObservations must be in [2, windowLength], got %d",
+                                     minObservations));
+    if (!(pixelSigma > 0) || !std::isfinite(pixelSigma))
+        CV_Error_(Error::StsBadArg, ("WindowEstimatorOptions: pixelSigma must be > 0, got %g", pixelSigma));
+    if (!(huberPx > 0) || !std::isfinite(huberPx))
+        CV_Error_(Error::StsBadArg, ("WindowEstimatorOptions: huberPx must be > 0, got %g", huberPx));
+    if (!(outlierPx > 0) || !std::isfinite(outlierPx))
+        CV_Error_(Error::StsBadArg, ("WindowEstimatorOptions: outlierPx must be > 0, got %g", outlierPx));
+    if (maxIterations < 1 || maxIterations > 100)
+        CV_Error_(Error::StsBadArg, ("WindowEstimatorOptions: maxIterations must be in [1, 100], got %d",
+                                     maxIterations));
+}
+
+/** Cost-function pools and parameter storage, kept between frames so a solve does not allocate per feature. */
+struct WindowEstimator::Impl {
+    explicit Impl(const CameraModel& camera) : camera(camera) {}
+    const CameraModel& camera;
+    detail::PoseManifold manifold;
+    std::vector<std::unique_ptr<detail::ReprojectionResidual>> reprojection;
+    std::vector<std::unique_ptr<detail::BearingResidual>> bearing;
+    std::vector<double> poses;   // 7 per frame
+    std::vector<double> rho;     // one per feature (a copy the solver may change)
+    std::vector<int> used;       // feature indices in the problem
+
+    ceres::CostFunction* cost(MotionMethod method, size_t k) {
+        if (method == MotionMethod::INVERSE) {
+            while (reprojection.size() <= k) reprojection.emplace_back(new detail::ReprojectionResidual(camera));
+            return reprojection[k].get();
+        }
+        while (bearing.size() <= k) bearing.emplace_back(new detail::BearingResidual());
+        return bearing[k].get();
+    }
+};
+
+WindowEstimator::WindowEstimator(const CameraModel& camera, const WindowEstimatorOptions& options)
+    : camera_(camera), options_(options), impl_(new Impl(camera)) {
+    options_.validate();
+    // Angle between neighbouring pixels half-way between the centre and the border of the image.
+    const Size s = camera.imageSize();
+    Point2d a(0.5 * s.width, 0.25 * s.height), b(a.x + 1, a.y);
+    Vec3d ba, bb;
+    if (camera.unproject(a, ba) && camera.unproject(b, bb)) radPerPx_ = std::acos(std::min(1.0, ba.dot(bb)));
+    if (!(radPerPx_ > 0)) radPerPx_ = 1.0 / std::max(1, s.width);
+}
+
+WindowEstimator::~WindowEstimator() = default;
+
+WindowSolution WindowEstimator::solve(std::vector<WindowFrame>& frames, std::vector<WindowFeature>& features) {
+    return run(frames, features, true);
+}
+
+WindowSolution WindowEstimator::solvePose(std::vector<WindowFrame>& frames, std::vector<WindowFeature>& features) {
+    return run(frames, features, false);
+}
+
+namespace {
+
+void checkWindow(const std::vector<WindowFrame>& frames, const std::vector<WindowFeature>& features, int maxLength) {
+    if (frames.size() < 2 || (int)frames.size() > maxLength)
+        CV_Error_(Error::StsBadArg, ("WindowEstimator: frames.size() must be in [2, windowLength=%d], got %zu",
+                                     maxLength, frames.size()));
+    for (const WindowFeature& f : features) {
+        if (f.count < 0 || f.count > kMaxWindow)
+            CV_Error_(Error::StsBadArg, ("WindowEstimator: feature %lld has count %d", (long long)f.id, f.count));
+        for (int k = 0; k < f.count; ++k)
+            if (f.obs[k].frame < 0 || f.obs[k].frame >= (int)frames.size() || (k > 0 && f.obs[k].frame <= f.obs[k - 1].frame))
+                CV_Error_(Error::StsBadArg, ("WindowEstimator: feature %lld observation %d has frame index %d "
+                                             "(must increase and be < %zu)", (long long)f.id, k, f.obs[k].frame,
+                                             frames.size()));
+    }
+}
+
+/** Whether a feature takes part: triangulated, seen often enough, seen in the last frame. */
+bool usable(const WindowFeature& f, int last, int minObservations) {
+    return !f.outlier && f.inverseDepth > 0 && f.count >= minObservations && f.obs[f.count - 1].frame == last &&
+           f.obs[0].frame < last;
+}
+
+}  // namespace
+
+double WindowEstimator::pixelError(const std::vector<WindowFrame>& frames, const WindowFeature& f, int k) const {
+    CV_Assert(k >= 0 && k < f.count && f.obs[k].frame < (int)frames.size() && f.obs[0].frame < (int)frames.size());
+    double anchor[7], obs[7];
+    const WindowFrame& fa = frames[f.obs[0].frame];
+    const WindowFrame& fo = frames[f.obs[k].frame];
+    detail::packPose(fa.R, fa.c, anchor);
+    detail::packPose(fo.R, fo.c, obs);
+    detail::ScaledPoint sp;
+    const Vec3d& b = f.obs[0].bearing;
+    sp.compute(anchor, obs, f.inverseDepth, Eigen::Vector3d(b[0], b[1], b[2]));
+    Point2d uv;
+    if (!camera_.project(Vec3d(sp.p.x(), sp.p.y(), sp.p.z()), uv)) return std::numeric_limits<double>::infinity();
+    const double dx = uv.x - f.obs[k].pixel.x, dy = uv.y - f.obs[k].pixel.y;
+    return std::sqrt(dx * dx + dy * dy);
+}
+
+WindowSolution WindowEstimator::run(std::vector<WindowFrame>& frames, std::vector<WindowFeature>& features,
+                                    bool freeDepths) {
+    checkWindow(frames, features, options_.windowLength);
+    Impl& m = *impl_;
+    const int last = (int)frames.size() - 1;
+    m.poses.resize(7 * frames.size());
+    for (size_t i = 0; i < frames.size(); ++i) detail::packPose(frames[i].R, frames[i].c, &m.poses[7 * i]);
+    m.rho.resize(features.size());
+    m.used.clear();
+
+    ceres::Problem::Options po;
+    po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    po.enable_fast_removal = false;
+    ceres::Problem problem(po);
+    const bool inverse = options_.method == MotionMethod::INVERSE;
+    const double sigma = inverse ? options_.pixelSigma : options_.pixelSigma * radPerPx_;
+    ceres::HuberLoss loss(options_.huberPx / options_.pixelSigma);  // residuals are already divided by sigma
+
+    WindowSolution sol;
+    size_t costIndex = 0;
+    double sumSq0 = 0;
+    for (size_t j = 0; j < features.size(); ++j) {
+        WindowFeature& f = features[j];
+        if (!usable(f, last, options_.minObservations)) continue;
+        m.rho[j] = f.inverseDepth;
+        // Skip a feature whose current prediction does not project (behind the mirror): the solver could not start.
+        bool projects = true;
+        double featureSq = 0;
+        for (int k = 1; k < f.count && projects; ++k) {
+            const double e = pixelError(frames, f, k);
+            projects = std::isfinite(e);
+            featureSq += e * e;
+        }
+        if (!projects) continue;
+        sumSq0 += featureSq;
+        double* anchor = &m.poses[7 * f.obs[0].frame];
+        for (int k = 1; k < f.count; ++k) {
+            double* obs = &m.poses[7 * f.obs[k].frame];
+            ceres::CostFunction* cf = m.cost(options_.method, costIndex++);
+            if (inverse)
+                static_cast<detail::ReprojectionResidual*>(cf)->set(f.obs[0].bearing, f.obs[k].pixel, sigma);
+            else
+                static_cast<detail::BearingResidual*>(cf)->set(f.obs[0].bearing, f.obs[k].bearing, sigma);
+            problem.AddResidualBlock(cf, &loss, anchor, obs, &m.rho[j]);
+        }
+        problem.SetParameterLowerBound(&m.rho[j], 0, 1e-6);
+        if (!freeDepths) problem.SetParameterBlockConstant(&m.rho[j]);
+        m.used.push_back((int)j);
+    }
+    sol.features = (int)m.used.size();
+    sol.residuals = (int)costIndex;
+    if (sol.features < 6) return sol;  // fewer constraints than a pose needs, with margin
+
+    for (int i = 0; i <= last; ++i) {
+        double* x = &m.poses[7 * i];
+        if (!problem.HasParameterBlock(x)) continue;
+        problem.SetManifold(x, &m.manifold);
+        if (i != last) problem.SetParameterBlockConstant(x);
+    }
+    if (!problem.HasParameterBlock(&m.poses[7 * last])) return sol;
+
+    ceres::Solver::Options so;
+    so.linear_solver_type = freeDepths ? ceres::DENSE_SCHUR : ceres::DENSE_QR;
+    so.max_num_iterations = options_.maxIterations;
+    so.num_threads = 1;
+    so.logging_type = ceres::SILENT;
+    so.minimizer_progress_to_stdout = false;
+    so.function_tolerance = 1e-5;
+    so.gradient_tolerance = 1e-8;
+    so.parameter_tolerance = 1e-7;
+    if (freeDepths) {
+        // Eliminate the depths first (Schur complement onto the 6-DoF pose).
+        auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
+        for (int j : m.used) ordering->AddElementToGroup(&m.rho[j], 0);
+        ordering->AddElementToGroup(&m.poses[7 * last], 1);
+        so.linear_solver_ordering = ordering;
+    }
+    ceres::Solver::Summary summary;
+    ceres::Solve(so, &problem, &summary);
+    sol.iterations = (int)summary.iterations.size();
+    if (summary.termination_type == ceres::FAILURE || !std::isfinite(summary.final_cost)) return sol;
+
+    detail::unpackPose(&m.poses[7 * last], frames[last].R, frames[last].c);
+    for (int j : m.used) features[j].inverseDepth = m.rho[j];
+
+    // Outlier test, RMS and covariance (Gauss-Newton information of the inliers, depths eliminated).
+    Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
+    double sumSq = 0;
+    int inlierObs = 0;
+    for (int j : m.used) {
+        WindowFeature& f = features[j];
+        double worst = 0, featureSq = 0;
+        for (int k = 1; k < f.count; ++k) {
+            const double e = pixelError(frames, f, k);
+            worst = std::max(worst, e);
+            featureSq += e * e;
+        }
+        sumSq += featureSq;
+        if (!(worst <= options_.outlierPx)) {
+            f.outlier = true;
+            ++sol.outliers;
+            continue;
+        }
+        Eigen::Matrix<double, 6, 1> hpj = Eigen::Matrix<double, 6, 1>::Zero();
+        double hjj = 0;
+        const double* anchor = &m.poses[7 * f.obs[0].frame];
+        for (int k = 1; k < f.count; ++k) {
+            if (f.obs[k].frame != last && !freeDepths) continue;
+            const double* params[3] = {anchor, &m.poses[7 * f.obs[k].frame], &m.rho[j]};
+            double r[3], Jpose[3 * 7], Jrho[3];
+            double* J[3] = {nullptr, f.obs[k].frame == last ? Jpose : nullptr, Jrho};
+            ceres::CostFunction* cf = m.cost(options_.method, 0);
+            if (inverse)
+                static_cast<detail::ReprojectionResidual*>(cf)->set(f.obs[0].bearing, f.obs[k].pixel, sigma);
+            else
+                static_cast<detail::BearingResidual*>(cf)->set(f.obs[0].bearing, f.obs[k].bearing, sigma);
+            if (!cf->Evaluate(params, r, J)) continue;
+            const int rows = inverse ? 2 : 3;
+            ++inlierObs;
+            for (int a = 0; a < rows; ++a) {
+                hjj += Jrho[a] * Jrho[a];
+                if (!J[1]) continue;
+                Eigen::Map<const Eigen::Matrix<double, 1, 7>> row(Jpose + 7 * a);
+                H += row.leftCols<6>().transpose() * row.leftCols<6>();
+                hpj += row.leftCols<6>().transpose() * Jrho[a];
+            }
+        }
+        if (freeDepths && hjj > 1e-12) H -= hpj * hpj.transpose() / hjj;
+    }
+    sol.initialRmsPx = std::sqrt(sumSq0 / std::max(1, sol.residuals));
+    sol.finalRmsPx = std::sqrt(sumSq / std::max(1, sol.residuals));
+    Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(H);
+    if (inlierObs < 6 || ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 0)) return sol;
+    const Eigen::Matrix<double, 6, 6> cov = ldlt.solve(Eigen::Matrix<double, 6, 6>::Identity());
+    for (int a = 0; a < 6; ++a)
+        for (int b = 0; b < 6; ++b) sol.covariance(a, b) = cov(a, b);
+    sol.success = true;
+    return sol;
+}
+
+}  // namespace omnivo
+}  // namespace cv

@@ -1,0 +1,192 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// Ceres residuals of the window estimator (thesis 2.2.3) with analytic Jacobians. Internal header, also
+// compiled into the tests that check the Jacobians against numeric derivatives.
+#ifndef OPENCV_OMNIVO_WINDOW_RESIDUALS_HPP
+#define OPENCV_OMNIVO_WINDOW_RESIDUALS_HPP
+
+#include "opencv2/omnivo/camera_model.hpp"
+#include <ceres/ceres.h>
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace cv {
+namespace omnivo {
+namespace detail {
+
+/** Pose parameter block: [qx qy qz qw cx cy cz], camera-to-world rotation and camera centre. */
+typedef Eigen::Map<const Eigen::Quaterniond> ConstQuatMap;
+typedef Eigen::Map<const Eigen::Vector3d> ConstVecMap;
+
+inline Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+    Eigen::Matrix3d S;
+    S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+    return S;
+}
+
+/** Exp map of SO(3) as a quaternion. */
+inline Eigen::Quaterniond expQuat(const Eigen::Vector3d& w) {
+    const double theta = w.norm();
+    if (theta < 1e-12) return Eigen::Quaterniond(1, 0.5 * w.x(), 0.5 * w.y(), 0.5 * w.z()).normalized();
+    const Eigen::Vector3d axis = w / theta;
+    return Eigen::Quaterniond(Eigen::AngleAxisd(theta, axis));
+}
+
+/** Right-perturbed pose manifold: q <- q Exp(dtheta), c <- c + dc. The residuals return their Jacobians on the
+    tangent directly in the first six ambient columns (the seventh is zero), so PlusJacobian is [I6; 0]. */
+class PoseManifold : public ceres::Manifold {
+public:
+    int AmbientSize() const override { return 7; }
+    int TangentSize() const override { return 6; }
+    bool Plus(const double* x, const double* delta, double* out) const override {
+        Eigen::Map<Eigen::Quaterniond> q(out);
+        q = (ConstQuatMap(x) * expQuat(ConstVecMap(delta))).normalized();
+        for (int i = 0; i < 3; ++i) out[4 + i] = x[4 + i] + delta[3 + i];
+        return true;
+    }
+    bool PlusJacobian(const double*, double* J) const override {
+        Eigen::Map<Eigen::Matrix<double, 7, 6, Eigen::RowMajor>> M(J);
+        M.setZero();
+        M.topRows<6>().setIdentity();
+        return true;
+    }
+    bool Minus(const double* y, const double* x, double* delta) const override {
+        const Eigen::Quaterniond dq = ConstQuatMap(x).conjugate() * ConstQuatMap(y);
+        const Eigen::AngleAxisd aa(dq.normalized());
+        Eigen::Map<Eigen::Vector3d> dtheta(delta);
+        dtheta = aa.angle() * aa.axis();
+        for (int i = 0; i < 3; ++i) delta[3 + i] = y[4 + i] - x[4 + i];
+        return true;
+    }
+    bool MinusJacobian(const double*, double* J) const override {
+        Eigen::Map<Eigen::Matrix<double, 6, 7, Eigen::RowMajor>> M(J);
+        M.setZero();
+        M.leftCols<6>().setIdentity();
+        return true;
+    }
+};
+
+/** The point of a feature in the observing camera, scaled by its inverse depth rho:
+    p = R_o^T (rho (c_a - c_o) + R_a b_a). Projection and normalisation are invariant to the positive scale,
+    so points at infinity (rho -> 0) stay well defined. Jacobians on the right-perturbed tangents. */
+struct ScaledPoint {
+    Eigen::Vector3d p;
+    Eigen::Matrix3d dAnchorRot, dAnchorPos, dObsRot, dObsPos;
+    Eigen::Vector3d dRho;
+
+    void compute(const double* anchor, const double* obs, double rho, const Eigen::Vector3d& anchorBearing) {
+        const Eigen::Matrix3d Ra = ConstQuatMap(anchor).toRotationMatrix();
+        const Eigen::Matrix3d RoT = ConstQuatMap(obs).toRotationMatrix().transpose();
+        const Eigen::Vector3d dc = ConstVecMap(anchor + 4) - ConstVecMap(obs + 4);
+        p = RoT * (rho * dc + Ra * anchorBearing);
+        dRho = RoT * dc;
+        dObsRot = skew(p);
+        dObsPos = -rho * RoT;
+        dAnchorRot = -RoT * Ra * skew(anchorBearing);
+        dAnchorPos = rho * RoT;
+    }
+};
+
+/** Writes d(residual)/d(pose) (rows x 7, the seventh column zero) from d(residual)/d(point) and the point's
+    tangent Jacobians. */
+template <int Rows>
+void fillPoseJacobian(const Eigen::Matrix<double, Rows, 3>& dr_dp, const Eigen::Matrix3d& dRot,
+                      const Eigen::Matrix3d& dPos, double* out) {
+    Eigen::Map<Eigen::Matrix<double, Rows, 7, Eigen::RowMajor>> J(out);
+    J.template leftCols<3>() = dr_dp * dRot;
+    J.template middleCols<3>(3) = dr_dp * dPos;
+    J.col(6).setZero();
+}
+
+/** Inverse estimation (thesis 2.2.3): image-space error of the predicted pixel, (pi(p) - u) / sigma.
+    Blocks: anchor pose (7), observing pose (7), inverse depth (1). */
+class ReprojectionResidual : public ceres::SizedCostFunction<2, 7, 7, 1> {
+public:
+    explicit ReprojectionResidual(const CameraModel& camera) : camera_(camera) {}
+    void set(const Vec3d& anchorBearing, const Point2f& pixel, double sigmaPx) {
+        bearing_ = Eigen::Vector3d(anchorBearing[0], anchorBearing[1], anchorBearing[2]);
+        pixel_ = pixel;
+        inv_ = 1.0 / sigmaPx;
+    }
+    bool Evaluate(double const* const* x, double* r, double** J) const override {
+        ScaledPoint sp;
+        sp.compute(x[0], x[1], x[2][0], bearing_);
+        Point2d uv;
+        Matx23d Jp;
+        if (!camera_.project(Vec3d(sp.p.x(), sp.p.y(), sp.p.z()), uv, J ? &Jp : nullptr)) return false;
+        r[0] = (uv.x - pixel_.x) * inv_;
+        r[1] = (uv.y - pixel_.y) * inv_;
+        if (!J) return true;
+        Eigen::Matrix<double, 2, 3> dr;
+        dr << Jp(0, 0), Jp(0, 1), Jp(0, 2), Jp(1, 0), Jp(1, 1), Jp(1, 2);
+        dr *= inv_;
+        if (J[0]) fillPoseJacobian<2>(dr, sp.dAnchorRot, sp.dAnchorPos, J[0]);
+        if (J[1]) fillPoseJacobian<2>(dr, sp.dObsRot, sp.dObsPos, J[1]);
+        if (J[2]) {
+            Eigen::Map<Eigen::Vector2d> dRho(J[2]);
+            dRho = dr * sp.dRho;
+        }
+        return true;
+    }
+
+private:
+    const CameraModel& camera_;
+    Eigen::Vector3d bearing_;
+    Point2f pixel_;
+    double inv_ = 1;
+};
+
+/** Forward estimation (thesis 2.2.3): world-space error divided by the depth. With the depth of the prediction
+    d = |o - c| this is the difference of unit bearings, (p / |p| - b_o) / sigma (sigma in radians). */
+class BearingResidual : public ceres::SizedCostFunction<3, 7, 7, 1> {
+public:
+    void set(const Vec3d& anchorBearing, const Vec3d& observedBearing, double sigmaRad) {
+        bearing_ = Eigen::Vector3d(anchorBearing[0], anchorBearing[1], anchorBearing[2]);
+        observed_ = Eigen::Vector3d(observedBearing[0], observedBearing[1], observedBearing[2]);
+        inv_ = 1.0 / sigmaRad;
+    }
+    bool Evaluate(double const* const* x, double* r, double** J) const override {
+        ScaledPoint sp;
+        sp.compute(x[0], x[1], x[2][0], bearing_);
+        const double n = sp.p.norm();
+        if (!(n > 1e-12)) return false;
+        const Eigen::Vector3d u = sp.p / n;
+        Eigen::Map<Eigen::Vector3d> res(r);
+        res = (u - observed_) * inv_;
+        if (!J) return true;
+        const Eigen::Matrix3d dr = (Eigen::Matrix3d::Identity() - u * u.transpose()) * (inv_ / n);
+        if (J[0]) fillPoseJacobian<3>(dr, sp.dAnchorRot, sp.dAnchorPos, J[0]);
+        if (J[1]) fillPoseJacobian<3>(dr, sp.dObsRot, sp.dObsPos, J[1]);
+        if (J[2]) {
+            Eigen::Map<Eigen::Vector3d> dRho(J[2]);
+            dRho = dr * sp.dRho;
+        }
+        return true;
+    }
+
+private:
+    Eigen::Vector3d bearing_, observed_;
+    double inv_ = 1;
+};
+
+/** Pose block of a window frame. */
+inline void packPose(const Matx33d& R, const Vec3d& c, double* x) {
+    Eigen::Matrix3d M;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) M(i, j) = R(i, j);
+    Eigen::Map<Eigen::Quaterniond> q(x);
+    q = Eigen::Quaterniond(M).normalized();
+    for (int i = 0; i < 3; ++i) x[4 + i] = c[i];
+}
+
+inline void unpackPose(const double* x, Matx33d& R, Vec3d& c) {
+    const Eigen::Matrix3d M = ConstQuatMap(x).normalized().toRotationMatrix();
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) R(i, j) = M(i, j);
+    c = Vec3d(x[4], x[5], x[6]);
+}
+
+}  // namespace detail
+}  // namespace omnivo
+}  // namespace cv
+
+#endif

@@ -1,0 +1,285 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// Window estimator (thesis 2.2.3): residual Jacobians against numeric derivatives, recovery of a known motion
+// and depths, covariance consistency, outliers, bad input; two-view relative pose and triangulation.
+#include "test_precomp.hpp"
+#include "../src/precomp.hpp"
+#include "../src/window_residuals.hpp"
+#include "opencv2/omnivo/two_view_geometry.hpp"
+#include "opencv2/omnivo/window_estimator.hpp"
+
+namespace opencv_test {
+namespace {
+
+using namespace cv::omnivo;
+
+Matx33d rotationOf(const Vec3d& w) {
+    Matx33d R;
+    Rodrigues(w, R);
+    return R;
+}
+
+/** A scene of random points 2-12 m around a camera path and their observations through the mirror. */
+struct WindowScene {
+    HyperbolicCamera camera;
+    std::vector<Vec3d> points;
+    std::vector<WindowFrame> frames;
+    std::vector<WindowFeature> features;
+
+    WindowScene(int nFrames, int nPoints, double pixelNoise, uint64 seed, bool noisyAnchor = true) {
+        RNG rng(seed);
+        for (int i = 0; i < nFrames; ++i) {
+            WindowFrame f;
+            f.t = 0.033 * i;
+            f.c = Vec3d(0.12 * i, 0.03 * i * i, 0.01 * i);
+            f.R = rotationOf(Vec3d(0.01 * i, -0.02 * i, 0.05 * i));
+            frames.push_back(f);
+        }
+        while ((int)features.size() < nPoints) {
+            const double az = rng.uniform(0.0, 2 * CV_PI), el = rng.uniform(-0.5, 0.3), d = rng.uniform(2.0, 12.0);
+            const Vec3d X = frames[0].c + d * Vec3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+            WindowFeature f;
+            f.id = (int64)features.size();
+            bool ok = true;
+            for (int i = 0; i < nFrames && ok; ++i) {
+                Point2d uv;
+                const Vec3d pc = frames[i].R.t() * (X - frames[i].c);
+                ok = camera.project(pc, uv) && camera.isValidPixel(uv);
+                const double noise = (i > 0 || noisyAnchor) ? pixelNoise : 0.0;
+                uv.x += rng.gaussian(noise);
+                uv.y += rng.gaussian(noise);
+                Vec3d b;
+                ok = ok && camera.unproject(uv, b);
+                f.obs[i].frame = i;
+                f.obs[i].pixel = Point2f((float)uv.x, (float)uv.y);
+                f.obs[i].bearing = b;
+            }
+            if (!ok) continue;
+            f.count = nFrames;
+            f.inverseDepth = 1.0 / norm(X - frames[0].c);
+            points.push_back(X);
+            features.push_back(f);
+        }
+    }
+};
+
+template <class Cost, int Rows>
+void expectJacobiansMatchNumeric(const Cost& cost) {
+    double anchor[7], obs[7], rho = 0.2;
+    cv::omnivo::detail::packPose(rotationOf(Vec3d(0.1, -0.2, 0.3)), Vec3d(0.5, -0.3, 0.2), anchor);
+    cv::omnivo::detail::packPose(rotationOf(Vec3d(-0.05, 0.15, 0.9)), Vec3d(1.1, 0.4, -0.1), obs);
+    const double* x[3] = {anchor, obs, &rho};
+    double r[Rows], J0[Rows * 7], J1[Rows * 7], J2[Rows];
+    double* J[3] = {J0, J1, J2};
+    ASSERT_TRUE(cost.Evaluate(x, r, J));
+    cv::omnivo::detail::PoseManifold manifold;
+    const double h = 1e-6;
+    for (int block = 0; block < 3; ++block) {
+        const int dims = block < 2 ? 6 : 1;
+        for (int d = 0; d < dims; ++d) {
+            double plus[7], minus[7], rp = rho + h, rm = rho - h;
+            double delta[6] = {0, 0, 0, 0, 0, 0};
+            const double* xp[3] = {anchor, obs, &rho};
+            const double* xm[3] = {anchor, obs, &rho};
+            if (block < 2) {
+                delta[d] = h;
+                manifold.Plus(block == 0 ? anchor : obs, delta, plus);
+                delta[d] = -h;
+                manifold.Plus(block == 0 ? anchor : obs, delta, minus);
+                xp[block] = plus;
+                xm[block] = minus;
+            } else {
+                xp[2] = &rp;
+                xm[2] = &rm;
+            }
+            double r1[Rows], r2[Rows];
+            ASSERT_TRUE(cost.Evaluate(xp, r1, nullptr));
+            ASSERT_TRUE(cost.Evaluate(xm, r2, nullptr));
+            for (int a = 0; a < Rows; ++a) {
+                const double numeric = (r1[a] - r2[a]) / (2 * h);
+                const double analytic = block < 2 ? J[block][a * 7 + d] : J2[a];
+                EXPECT_NEAR(analytic, numeric, 1e-4 * std::max(1.0, std::abs(numeric)))
+                    << "block " << block << " dim " << d << " row " << a;
+            }
+        }
+    }
+}
+
+TEST(Omnivo_WindowEstimator, reprojectionJacobiansMatchNumeric) {
+    HyperbolicCamera camera;
+    cv::omnivo::detail::ReprojectionResidual cost(camera);
+    cost.set(normalize(Vec3d(0.7, 0.2, -0.3)), Point2f(100, 200), 0.5);
+    expectJacobiansMatchNumeric<cv::omnivo::detail::ReprojectionResidual, 2>(cost);
+}
+
+TEST(Omnivo_WindowEstimator, bearingJacobiansMatchNumeric) {
+    cv::omnivo::detail::BearingResidual cost;
+    cost.set(normalize(Vec3d(0.7, 0.2, -0.3)), normalize(Vec3d(0.5, 0.5, -0.2)), 0.004);
+    expectJacobiansMatchNumeric<cv::omnivo::detail::BearingResidual, 3>(cost);
+}
+
+TEST(Omnivo_WindowEstimator, recoversMotionAndDepthsWithoutNoise) {
+    for (MotionMethod method : {MotionMethod::INVERSE, MotionMethod::FORWARD}) {
+        WindowScene s(5, 80, 0.0, 7);
+        const WindowFrame truth = s.frames.back();
+        std::vector<double> trueRho;
+        for (const WindowFeature& f : s.features) trueRho.push_back(f.inverseDepth);
+        // Perturb the current pose by 5 cm / 2 degrees and the depths by 20 %.
+        s.frames.back().c += Vec3d(0.05, -0.03, 0.02);
+        s.frames.back().R = s.frames.back().R * rotationOf(Vec3d(0.02, 0.03, -0.03));
+        for (WindowFeature& f : s.features) f.inverseDepth *= 1.2;
+        WindowEstimatorOptions o;
+        o.method = method;
+        o.maxIterations = 20;
+        WindowEstimator est(s.camera, o);
+        const WindowSolution sol = est.solve(s.frames, s.features);
+        ASSERT_TRUE(sol.success) << motionMethodName(method);
+        EXPECT_EQ(80, sol.features);
+        EXPECT_EQ(0, sol.outliers);
+        EXPECT_LT(norm(s.frames.back().c - truth.c), 1e-6);
+        EXPECT_LT(norm(cv::omnivo::detail::logSO3(truth.R.t() * s.frames.back().R)), 1e-6);
+        for (size_t j = 0; j < s.features.size(); ++j)
+            EXPECT_NEAR(trueRho[j], s.features[j].inverseDepth, 1e-6 + 1e-4 * trueRho[j]);
+        EXPECT_LT(sol.finalRmsPx, 1e-4);
+        EXPECT_GT(sol.initialRmsPx, 1.0);
+    }
+}
+
+TEST(Omnivo_WindowEstimator, covarianceMatchesTheErrorsOfNoisyTrials) {
+    // Normalised estimation error squared averaged over trials ~ 6 (the pose's dimension) if the covariance is right.
+    // The anchor rays are treated as exact (the N + 6 parameterisation has no residual for them), so the test
+    // puts the noise on the other observations only.
+    double nees = 0;
+    const int trials = 30;
+    for (int trial = 0; trial < trials; ++trial) {
+        WindowScene s(5, 60, 0.5, 100 + trial, /*noisyAnchor=*/false);
+        const WindowFrame truth = s.frames.back();
+        s.frames.back().c += Vec3d(0.02, 0.01, 0);
+        WindowEstimatorOptions o;
+        o.maxIterations = 20;
+        o.pixelSigma = 0.5;
+        o.huberPx = 100;  // plain least squares, so the covariance is exact to first order
+        WindowEstimator est(s.camera, o);
+        const WindowSolution sol = est.solve(s.frames, s.features);
+        ASSERT_TRUE(sol.success);
+        Vec6d e;
+        const Vec3d dtheta = cv::omnivo::detail::logSO3(truth.R.t() * s.frames.back().R), dc = s.frames.back().c - truth.c;
+        for (int i = 0; i < 3; ++i) { e[i] = dtheta[i]; e[3 + i] = dc[i]; }
+        nees += (e.t() * sol.covariance.inv(DECOMP_CHOLESKY) * e)(0) / trials;
+    }
+    EXPECT_GT(nees, 4.0);
+    EXPECT_LT(nees, 8.5);
+}
+
+TEST(Omnivo_WindowEstimator, marksGrossOutliers) {
+    WindowScene s(5, 60, 0.2, 3);
+    s.features[5].obs[4].pixel += Point2f(25, -20);
+    s.features[9].obs[4].pixel += Point2f(-30, 10);
+    WindowEstimator est(s.camera);
+    const WindowSolution sol = est.solve(s.frames, s.features);
+    ASSERT_TRUE(sol.success);
+    EXPECT_TRUE(s.features[5].outlier);
+    EXPECT_TRUE(s.features[9].outlier);
+    EXPECT_EQ(2, sol.outliers);
+}
+
+TEST(Omnivo_WindowEstimator, poseOnlyKeepsDepths) {
+    WindowScene s(4, 50, 0.0, 11);
+    const WindowFrame truth = s.frames.back();
+    s.frames.back().c += Vec3d(0.04, 0, 0);
+    std::vector<double> rho;
+    for (const WindowFeature& f : s.features) rho.push_back(f.inverseDepth);
+    WindowEstimator est(s.camera);
+    ASSERT_TRUE(est.solvePose(s.frames, s.features).success);
+    EXPECT_LT(norm(s.frames.back().c - truth.c), 1e-6);
+    for (size_t j = 0; j < rho.size(); ++j) EXPECT_EQ(rho[j], s.features[j].inverseDepth);
+}
+
+TEST(Omnivo_WindowEstimator, tooFewFeaturesIsNoSuccess) {
+    WindowScene s(3, 4, 0.0, 5);
+    WindowEstimator est(s.camera);
+    EXPECT_FALSE(est.solve(s.frames, s.features).success);
+}
+
+TEST(Omnivo_WindowEstimator, rejectsBadInput) {
+    HyperbolicCamera camera;
+    auto bad = [&](void (*edit)(WindowEstimatorOptions&)) {
+        WindowEstimatorOptions o;
+        edit(o);
+        EXPECT_THROW(WindowEstimator(camera, o), cv::Exception);
+    };
+    bad([](WindowEstimatorOptions& o) { o.windowLength = 1; });
+    bad([](WindowEstimatorOptions& o) { o.windowLength = kMaxWindow + 1; });
+    bad([](WindowEstimatorOptions& o) { o.minObservations = 1; });
+    bad([](WindowEstimatorOptions& o) { o.minObservations = 7; });
+    bad([](WindowEstimatorOptions& o) { o.pixelSigma = 0; });
+    bad([](WindowEstimatorOptions& o) { o.huberPx = std::nan(""); });
+    bad([](WindowEstimatorOptions& o) { o.outlierPx = -1; });
+    bad([](WindowEstimatorOptions& o) { o.maxIterations = 0; });
+    bad([](WindowEstimatorOptions& o) { o.method = (MotionMethod)7; });
+    EXPECT_THROW(parseMotionMethod("sideways"), cv::Exception);
+    EXPECT_EQ(MotionMethod::FORWARD, parseMotionMethod("forward"));
+
+    WindowScene s(4, 10, 0.0, 5);
+    WindowEstimator est(s.camera);
+    std::vector<WindowFrame> one(1);
+    EXPECT_THROW(est.solve(one, s.features), cv::Exception);
+    std::vector<WindowFrame> many(7);
+    EXPECT_THROW(est.solve(many, s.features), cv::Exception);
+    s.features[0].obs[2].frame = 9;
+    EXPECT_THROW(est.solve(s.frames, s.features), cv::Exception);
+    s.features[0].obs[2].frame = 0;  // not increasing
+    EXPECT_THROW(est.solve(s.frames, s.features), cv::Exception);
+}
+
+std::vector<Vec3d> randomBearings(RNG& rng, int n) {
+    std::vector<Vec3d> b;
+    for (int i = 0; i < n; ++i) b.push_back(normalize(Vec3d(rng.gaussian(1), rng.gaussian(1), rng.gaussian(0.4))));
+    return b;
+}
+
+TEST(Omnivo_TwoViewGeometry, relativePoseWithOutliers) {
+    RNG rng(42);
+    const Matx33d R_12 = rotationOf(Vec3d(0.05, -0.1, 0.4));
+    const Vec3d t_12 = normalize(Vec3d(0.3, -0.2, 0.05));
+    std::vector<Vec3d> b1 = randomBearings(rng, 200), b2;
+    for (size_t i = 0; i < b1.size(); ++i) {
+        const Vec3d X = rng.uniform(2.0, 10.0) * b1[i];
+        b2.push_back(normalize(R_12.t() * (X - t_12)));
+    }
+    for (int i = 0; i < 40; ++i) b2[i] = randomBearings(rng, 1)[0];  // 20 % outliers
+    RelativePose rp;
+    ASSERT_TRUE(estimateRelativePose(b1, b2, 0.002, 200, rp));
+    EXPECT_LT(norm(cv::omnivo::detail::logSO3(R_12.t() * rp.R_12)), 1e-6);
+    EXPECT_LT(norm(rp.t_12 - t_12), 1e-6);
+    EXPECT_GE(rp.inlierCount, 158);
+    EXPECT_LE(rp.inlierCount, 162);  // an outlier may happen to be consistent
+    for (int i = 40; i < 200; ++i) EXPECT_EQ(1, rp.inliers[i]) << i;
+
+    double depth = 0, parallax = 0;
+    const Vec3d X = 4.0 * b1[100];
+    b2[100] = normalize(R_12.t() * (X - t_12));
+    ASSERT_TRUE(triangulateMidpoint(b1[100], b2[100], R_12, t_12, depth, parallax));
+    EXPECT_NEAR(4.0, depth, 1e-9);
+    EXPECT_NEAR(std::acos(normalize(X).dot(normalize(X - t_12))), parallax, 1e-9);
+    // A point behind camera 2 and parallel rays are refused.
+    EXPECT_FALSE(triangulateMidpoint(b1[100], -b2[100], R_12, t_12, depth, parallax));
+    EXPECT_FALSE(triangulateMidpoint(Vec3d(1, 0, 0), Vec3d(1, 0, 0), Matx33d::eye(), Vec3d(0, 1, 0) * 1e-9, depth, parallax));
+}
+
+TEST(Omnivo_TwoViewGeometry, rejectsBadInput) {
+    RNG rng(1);
+    std::vector<Vec3d> b = randomBearings(rng, 10), few = randomBearings(rng, 5);
+    RelativePose rp;
+    EXPECT_THROW(estimateRelativePose(b, few, 0.01, 10, rp), cv::Exception);
+    EXPECT_THROW(estimateRelativePose(few, few, 0.01, 10, rp), cv::Exception);
+    EXPECT_THROW(estimateRelativePose(b, b, 0, 10, rp), cv::Exception);
+    EXPECT_THROW(estimateRelativePose(b, b, 0.01, 0, rp), cv::Exception);
+    std::vector<Vec3d> nonUnit = b;
+    nonUnit[3] *= 2;
+    EXPECT_THROW(estimateRelativePose(b, nonUnit, 0.01, 10, rp), cv::Exception);
+    nonUnit[3] = Vec3d(std::nan(""), 0, 0);
+    EXPECT_THROW(estimateRelativePose(nonUnit, b, 0.01, 10, rp), cv::Exception);
+}
+
+}  // namespace
+}  // namespace opencv_test
