@@ -1,5 +1,5 @@
 # Command-line tools of cv::omnivo (standalone build only).
-foreach(tool omni_sim traj_eval)
+foreach(tool omni_sim traj_eval omnivo_run)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${tool}.cpp)
     add_executable(${tool} ${tool}.cpp tool_common.hpp)
     target_link_libraries(${tool} PRIVATE opencv_omnivo)

@@ -1,0 +1,148 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+#ifndef OPENCV_OMNIVO_VISUAL_ODOMETRY_HPP
+#define OPENCV_OMNIVO_VISUAL_ODOMETRY_HPP
+
+#include "opencv2/omnivo/camera_model.hpp"
+#include "opencv2/omnivo/feature_tracker.hpp"
+#include "opencv2/omnivo/imu_ekf.hpp"
+#include "opencv2/omnivo/point_cloud.hpp"
+#include "opencv2/omnivo/window_estimator.hpp"
+#include <memory>
+
+namespace cv {
+namespace omnivo {
+
+//! @addtogroup omnivo
+//! @{
+
+/** @brief Tracking state of OmniVisualOdometry, reported per frame. */
+enum class VoState {
+    INITIALIZING,  //!< waiting for enough parallax to the reference frame (first start or after LOST)
+    TRACKING,      //!< every frame gets a full pose update
+    LOST           //!< this frame could not be tracked; the next frame starts a new initialisation
+};
+
+/** @brief "initializing", "tracking" or "lost". */
+CV_EXPORTS std::string voStateName(VoState state);
+
+/** @brief Motion estimators of OmniVisualOdometry. */
+enum class VoMethod {
+    WINDOW,         //!< joint motion and depth over the last L frames (thesis 2.2.3), WindowEstimatorOptions::method
+    FRAME_TO_FRAME  //!< plain baseline: two-view relative pose on bearings to the last keyframe + scale propagation
+};
+
+/** @brief Options of OmniVisualOdometry (validated by the constructor). */
+struct CV_EXPORTS OmniVoOptions {
+    FeatureTrackerOptions tracker;   //!< FAST + pyramidal Lucas-Kanade on the raw omni image
+    WindowEstimatorOptions window;   //!< the N + 6 problem (method INVERSE or FORWARD, window length L)
+    VoMethod method = VoMethod::WINDOW;  //!< WINDOW (thesis) or FRAME_TO_FRAME (baseline)
+
+    double keyframeParallaxDeg = 1.0;  //!< a frame stays in the window when the median rotation-compensated
+                                       //!< parallax to the newest kept frame exceeds this; else the next frame
+                                       //!< replaces it (every frame still gets its pose)
+    double triangulationParallaxDeg = 0.5;  //!< a feature gets its first depth once its rays differ this much
+    double initParallaxDeg = 2.0;      //!< initialisation waits for this median parallax to the reference frame
+    int initMinInliers = 40;           //!< relative-pose RANSAC inliers needed to initialise
+    double ransacThresholdPx = 1.0;    //!< RANSAC inlier threshold (pixels, converted to an angle)
+    int ransacIterations = 200;        //!< RANSAC iterations
+    int minTracks = 20;                //!< fewer features in the motion problem: the frame is LOST
+    double maxFrameGap = 0.5;          //!< seconds; a longer gap between frames restarts the initialisation
+    double darkFrameLevel = 10;        //!< frames with mean or standard deviation (grey levels) below are skipped
+
+    bool useImu = false;               //!< fuse the IMU (feedImu) with the error-state EKF: metric poses
+    ImuEkfOptions ekf;                 //!< EKF noise, camera-to-body transform, gates
+    double imuInitSeconds = 0.25;      //!< IMU samples at rest averaged for the static initialisation
+
+    int maxCloudPoints = 200000;       //!< capacity of the point cloud (a ring: the oldest points are replaced)
+    double cloudParallaxDeg = 3.0;     //!< a feature enters the cloud when it dies with at least this parallax
+    /** @brief Throws StsBadArg naming the first bad field (also validates the nested options). */
+    void validate() const;
+};
+
+/** @brief Per-frame wall time of the stages of thesis Table 2.6 (milliseconds). */
+struct CV_EXPORTS VoFrameTiming {
+    double featuresMs = 0;  //!< FAST detection and bucketing
+    double flowMs = 0;      //!< pyramid and forward-backward Lucas-Kanade
+    double motionMs = 0;    //!< motion (and joint depth) estimation, or the two-view RANSAC
+    double depthMs = 0;     //!< triangulation of new features, window and map bookkeeping, cloud
+    double fusionMs = 0;    //!< EKF propagation and update
+    double totalMs = 0;     //!< the whole feedImage() call
+};
+
+/** @brief What feedImage() did with a frame. */
+struct CV_EXPORTS VoFrameResult {
+    int64 frame = -1;                //!< running frame number (0 = first frame fed)
+    double t = 0;                    //!< timestamp
+    VoState state = VoState::INITIALIZING;  //!< state after this frame
+    bool poseValid = false;          //!< pose holds an estimate for this frame
+    StampedPose pose;                //!< camera-to-world (VO units without IMU, metres with IMU)
+    Matx66d covariance;              //!< rotation (camera frame, rad) then position; VO units or metres
+    int tracks = 0;                  //!< live feature tracks
+    int inWindow = 0;                //!< features in the motion problem
+    int outliers = 0;                //!< features removed as outliers in this frame
+    double rmsPx = 0;                //!< reprojection RMS after the solve
+    VoFrameTiming timing;            //!< stage timing
+    std::string event;               //!< "" or what happened: "initialized", "lost: ...", "dark frame skipped",
+                                     //!< "frame gap ...", "imu gap", "imu not at rest"
+    /** @brief Poses of earlier frames estimated only now (the frames between the reference frame and the frame
+    that completed the initialisation), to be inserted in a trajectory. Empty on most frames. */
+    std::vector<StampedPose> backfill;
+};
+
+/** @brief Visual odometry on raw omnidirectional images with optional IMU fusion (thesis 2.2.3, Fig. 2.7).
+
+Pipeline per frame: FAST corners bucketed over the valid mirror area and tracked with pyramidal Lucas-Kanade and a
+forward-backward check; bearings from the calibrated model; initialisation by 5-point RANSAC on bearings to a
+reference frame; then every frame the joint motion-and-depth problem over the last L frames (WindowEstimator,
+inverse or forward formulation) with outlier removal, triangulation of new features and a bounded point cloud.
+With useImu an error-state EKF (ImuEkf) propagates with the IMU and fuses each VO pose with its covariance, which
+makes the scale metric. A lost frame (too few features, failed solve, frame gap) restarts the initialisation; the
+trajectory continues from the last pose and speed. Memory is bounded (fixed-capacity tables, ring-buffer cloud).
+
+Usage, in the style of a VIO facade:
+@code
+    OmniVisualOdometry vo(camera, options, mask);
+    for (...) { vo.feedImu(t, gyro, acc); ... const VoFrameResult& r = vo.feedImage(t, image); }
+    vo.cloud().writePly("cloud.ply");
+@endcode
+*/
+class CV_EXPORTS OmniVisualOdometry {
+public:
+    /** @brief The camera is copied. mask: optional CV_8UC1 valid-pixel mask of the camera's image size. */
+    OmniVisualOdometry(const CameraModel& camera, const OmniVoOptions& options = OmniVoOptions(),
+                       const Mat& mask = Mat());
+    ~OmniVisualOdometry();
+
+    /** @brief Processes a frame. Timestamps must increase (StsBadArg otherwise); the image must be CV_8UC1/CV_8UC3
+    of the camera's size (StsBadSize / StsUnsupportedFormat). Dark or blank frames are skipped and reported. */
+    const VoFrameResult& feedImage(double t, const Mat& image);
+
+    /** @brief Adds an IMU sample (body frame; gyro rad/s, specific force m/s^2). Ignored unless useImu. Times must
+    increase (StsBadArg); non-finite values are rejected (StsBadArg). */
+    void feedImu(double t, const Vec3d& gyro, const Vec3d& acc);
+
+    /** @brief State after the last frame. */
+    VoState state() const;
+    /** @brief Result of the last frame. */
+    const VoFrameResult& lastResult() const;
+    /** @brief Current camera-to-world pose and its covariance (see VoFrameResult). */
+    StampedPose pose() const;
+    Matx66d poseCovariance() const;
+    /** @brief The EKF (only meaningful with useImu). */
+    const ImuEkf& ekf() const;
+    /** @brief Triangulated features in the world frame of pose(). */
+    const PointCloudBuffer& cloud() const;
+    /** @brief Options in use. */
+    const OmniVoOptions& options() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+//! @}
+
+}  // namespace omnivo
+}  // namespace cv
+
+#endif

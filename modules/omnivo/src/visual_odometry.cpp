@@ -1,0 +1,553 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// OmniVisualOdometry: tracking, initialisation, the window estimator, IMU fusion and the cloud (thesis 2.2.3).
+#include "precomp.hpp"
+#include "opencv2/omnivo/visual_odometry.hpp"
+#include "feature_window.hpp"
+#include "frame_to_frame_odometry.hpp"
+
+namespace cv {
+namespace omnivo {
+
+std::string voStateName(VoState state) {
+    switch (state) {
+        case VoState::INITIALIZING: return "initializing";
+        case VoState::TRACKING: return "tracking";
+        case VoState::LOST: return "lost";
+    }
+    return "unknown";
+}
+
+namespace {
+
+void requirePositive(double v, const char* name) {
+    if (!(v > 0) || !std::isfinite(v))
+        CV_Error_(Error::StsBadArg, ("OmniVoOptions: %s must be > 0, got %g", name, v));
+}
+
+double deg2rad(double d) { return d * CV_PI / 180.0; }
+
+double msSince(int64 tick) { return (double)(getTickCount() - tick) * 1000.0 / getTickFrequency(); }
+
+/** A similarity taking the coordinates of one VO segment (initialisation to loss) to the output frame. */
+struct SegmentTransform {
+    Matx33d R = Matx33d::eye();
+    Vec3d t;
+    double s = 1;
+    StampedPose apply(double time, const Matx33d& Rc, const Vec3d& c) const {
+        return StampedPose::fromRotation(time, s * (R * c) + t, R * Rc);
+    }
+};
+
+}  // namespace
+
+void OmniVoOptions::validate() const {
+    tracker.validate();
+    window.validate();
+    if (method != VoMethod::WINDOW && method != VoMethod::FRAME_TO_FRAME)
+        CV_Error(Error::StsBadArg, "OmniVoOptions: method is not WINDOW or FRAME_TO_FRAME");
+    requirePositive(keyframeParallaxDeg, "keyframeParallaxDeg");
+    requirePositive(triangulationParallaxDeg, "triangulationParallaxDeg");
+    requirePositive(initParallaxDeg, "initParallaxDeg");
+    requirePositive(ransacThresholdPx, "ransacThresholdPx");
+    requirePositive(maxFrameGap, "maxFrameGap");
+    requirePositive(imuInitSeconds, "imuInitSeconds");
+    requirePositive(cloudParallaxDeg, "cloudParallaxDeg");
+    if (initMinInliers < 8) CV_Error_(Error::StsBadArg, ("OmniVoOptions: initMinInliers must be >= 8, got %d", initMinInliers));
+    if (ransacIterations < 1)
+        CV_Error_(Error::StsBadArg, ("OmniVoOptions: ransacIterations must be >= 1, got %d", ransacIterations));
+    if (minTracks < 6) CV_Error_(Error::StsBadArg, ("OmniVoOptions: minTracks must be >= 6, got %d", minTracks));
+    if (!(darkFrameLevel >= 0 && darkFrameLevel < 255))
+        CV_Error_(Error::StsBadArg, ("OmniVoOptions: darkFrameLevel must be in [0, 255), got %g", darkFrameLevel));
+    if (maxCloudPoints < 1)
+        CV_Error_(Error::StsBadArg, ("OmniVoOptions: maxCloudPoints must be >= 1, got %d", maxCloudPoints));
+    if (useImu) ekf.validate();
+}
+
+struct OmniVisualOdometry::Impl {
+    Impl(const CameraModel& cam, const OmniVoOptions& o, const Mat& mask)
+        : camera(cam.clone()), options(o), tracker(o.tracker, mask), estimator(*camera, o.window), ekf(o.ekf),
+          cloud(o.maxCloudPoints) {
+        const int capacity = 2 * o.tracker.maxFeatures + 64;
+        window.reset(capacity, o.window.windowLength);
+        bearings.reserve(capacity);
+        outlierIds.reserve(capacity);
+        imuInit.reserve((size_t)(o.imuInitSeconds * 1000) + 16);
+        result.backfill.reserve(1);
+        f2f.configure(deg2rad(o.initParallaxDeg), o.ransacThresholdPx * estimator.radiansPerPixel(),
+                      o.ransacIterations, o.initMinInliers, capacity);
+    }
+
+    Ptr<CameraModel> camera;
+    OmniVoOptions options;
+    FeatureTracker tracker;
+    WindowEstimator estimator;
+    ImuEkf ekf;
+    PointCloudBuffer cloud;
+    detail::FeatureWindow window;
+    detail::FrameToFrameOdometry f2f;
+    std::vector<Vec3d> bearings;
+    std::vector<int64> outlierIds;
+    std::vector<ImuSample> imuInit;
+    VoFrameResult result;
+
+    VoState state = VoState::INITIALIZING;
+    int64 frameCount = 0;
+    double lastImageTime = -std::numeric_limits<double>::infinity(), lastImuTime = -std::numeric_limits<double>::infinity();
+    bool newestIsKeyframe = true;
+    SegmentTransform segment;          // segment -> output (VO only)
+    bool firstSegment = true;
+    // Output-frame motion of the last tracked frames, for the prediction and for continuing after a loss.
+    StampedPose lastOut, prevOut;
+    int goodOut = 0;
+    StampedPose refEkfCamera;    // EKF camera pose at the reference frame (IMU)
+    Matx66d lastCovariance;
+
+    // --- frame entry -----------------------------------------------------------------------------------
+    const VoFrameResult& feed(double t, const Mat& image) {
+        const int64 t0 = getTickCount();
+        checkImage(t, image);
+        result = VoFrameResult();
+        result.frame = frameCount++;
+        result.t = t;
+        const double gap = t - lastImageTime;
+        lastImageTime = t;
+        fuseImuTo(t);
+        if (isDark(image)) {
+            result.event = "dark frame skipped";
+            finishFrame(t, t0, false);
+            return result;
+        }
+        if (gap > options.maxFrameGap && state != VoState::INITIALIZING) {
+            result.event = format("frame gap %.3f s: restarting", gap);
+            lostThisFrame = true;
+            loseTracking(true);
+        }
+        const std::vector<TrackedFeature>& tracked = tracker.track(image);
+        const TrackerFrameStats& ts = tracker.lastStats();
+        result.timing.featuresMs = ts.detectMs;
+        result.timing.flowMs = ts.flowMs;
+        computeBearings(tracked);
+        bool posed = false;
+        if (options.method == VoMethod::FRAME_TO_FRAME) posed = frameToFrame(t, tracked);
+        else if (state == VoState::TRACKING) posed = trackWindow(t, tracked);
+        else posed = initialize(t, tracked);
+        finishFrame(t, t0, posed);
+        return result;
+    }
+
+    void checkImage(double t, const Mat& image) const {
+        if (!std::isfinite(t)) CV_Error(Error::StsBadArg, "OmniVisualOdometry::feedImage: t is not finite");
+        if (!(t > lastImageTime))
+            CV_Error_(Error::StsBadArg, ("OmniVisualOdometry::feedImage: t=%.9f does not increase (previous %.9f)", t,
+                                         lastImageTime));
+        if (image.empty()) CV_Error(Error::StsBadArg, "OmniVisualOdometry::feedImage: image is empty");
+        if (image.type() != CV_8UC1 && image.type() != CV_8UC3)
+            CV_Error_(Error::StsUnsupportedFormat, ("OmniVisualOdometry::feedImage: image type must be CV_8UC1 or "
+                                                    "CV_8UC3, got %s", typeToString(image.type()).c_str()));
+        if (image.size() != camera->imageSize())
+            CV_Error_(Error::StsBadSize, ("OmniVisualOdometry::feedImage: image is %dx%d, the camera %dx%d", image.cols,
+                                          image.rows, camera->imageSize().width, camera->imageSize().height));
+    }
+
+    bool isDark(const Mat& image) const {
+        Scalar mean, stddev;
+        meanStdDev(image, mean, stddev);
+        return mean[0] < options.darkFrameLevel || stddev[0] < options.darkFrameLevel;
+    }
+
+    void computeBearings(const std::vector<TrackedFeature>& tracked) {
+        bearings.resize(tracked.size());
+        for (size_t i = 0; i < tracked.size(); ++i) {
+            Vec3d b;
+            bearings[i] = camera->unproject(Point2d(tracked[i].pixel), b) ? b : Vec3d();
+        }
+    }
+
+    // --- initialisation -----------------------------------------------------------------------------
+    /** Reference frame = first frame of window.frames; the newest frame is replaced until the parallax suffices. */
+    bool initialize(double t, const std::vector<TrackedFeature>& tracked) {
+        if (options.useImu && !ekf.isInitialized()) {
+            if (result.event.empty()) result.event = "waiting for the IMU initialisation";
+            return false;
+        }
+        WindowFrame frame;
+        frame.t = t;
+        if (window.frames.size() == 2) window.popNewestFrame();
+        window.pushFrame(frame, tracked, bearings, [](const WindowFeature&) {});
+        if (window.frames.size() == 1) {
+            if (options.useImu) refEkfCamera = ekf.cameraPose();
+            return false;
+        }
+        // Correspondences reference <-> current.
+        std::vector<Vec3d>& b1 = scratch1;
+        std::vector<Vec3d>& b2 = scratch2;
+        b1.clear();
+        b2.clear();
+        scratchIdx.clear();
+        for (size_t j = 0; j < window.features.size(); ++j) {
+            const WindowFeature& f = window.features[j];
+            if (f.count == 2 && f.obs[0].frame == 0) {
+                b1.push_back(f.obs[0].bearing);
+                b2.push_back(f.obs[1].bearing);
+                scratchIdx.push_back((int)j);
+            }
+        }
+        if ((int)b1.size() < options.initMinInliers) {
+            if ((int)b1.size() < options.initMinInliers / 2) restartInitialization(t, tracked);
+            return false;
+        }
+        RelativePose rp;
+        const double threshold = options.ransacThresholdPx * estimator.radiansPerPixel();
+        if (!estimateRelativePose(b1, b2, threshold, options.ransacIterations, rp) ||
+            rp.inlierCount < options.initMinInliers)
+            return false;
+        std::vector<double>& angles = scratchAngles;
+        angles.clear();
+        for (size_t i = 0; i < b1.size(); ++i)
+            if (rp.inliers[i]) angles.push_back(std::acos(std::min(1.0, b1[i].dot(rp.R_12 * b2[i]))));
+        std::nth_element(angles.begin(), angles.begin() + angles.size() / 2, angles.end());
+        if (angles[angles.size() / 2] < deg2rad(options.initParallaxDeg)) return false;
+
+        // Segment frame = the current camera; the reference camera sits at x_ref = R_12 x_cur + t_12.
+        WindowFrame& ref = window.frames[0];
+        ref.R = rp.R_12.t();
+        ref.c = -(rp.R_12.t() * rp.t_12);
+        WindowFrame& cur = window.frames[1];
+        cur.R = Matx33d::eye();
+        cur.c = Vec3d();
+        int triangulated = 0;
+        for (size_t i = 0; i < scratchIdx.size(); ++i) {
+            WindowFeature& f = window.features[scratchIdx[i]];
+            if (!rp.inliers[i]) {
+                f.outlier = true;
+                continue;
+            }
+            double d = 0, parallax = 0;
+            if (triangulateMidpoint(b1[i], b2[i], rp.R_12, rp.t_12, d, parallax) &&
+                parallax > deg2rad(options.triangulationParallaxDeg)) {
+                f.inverseDepth = 1.0 / d;
+                ++triangulated;
+            }
+        }
+        if (triangulated < options.minTracks) return false;
+        window.removeOutliers(outlierIds);
+        tracker.remove(outlierIds);
+        result.outliers = (int)outlierIds.size();
+        startSegment(t, ref);
+        state = VoState::TRACKING;
+        newestIsKeyframe = true;
+        result.event = result.event.empty() ? "initialized" : result.event + "; initialized";
+        result.inWindow = triangulated;
+        lastCovariance = Matx66d::eye() * 1e-4;
+        return true;
+    }
+
+    /** Chooses the output similarity (VO) or the EKF vision frame (IMU) of a new segment. */
+    void startSegment(double t, const WindowFrame& ref) {
+        const double baseline = norm(ref.c);  // 1 by construction
+        if (options.useImu) {
+            const double metric = norm(ekf.cameraPose().position - refEkfCamera.position);
+            ekf.setVisionFrame(metric > 0.01 ? baseline / metric : 0.0);
+        } else if (firstSegment) {
+            segment = SegmentTransform();
+        } else {
+            // Continue from the last tracked pose with the last velocity: the reference camera is put where that
+            // motion predicts it, and the unit baseline gets the length the speed covers in the initialisation.
+            Vec3d velocity;
+            if (goodOut >= 2) velocity = (lastOut.position - prevOut.position) * (1.0 / std::max(1e-6, lastOut.t - prevOut.t));
+            const double speed = goodOut >= 2 ? norm(velocity) : 1.0;
+            segment.s = std::max(1e-6, speed * (t - ref.t)) / baseline;
+            segment.R = lastOut.rotation() * ref.R.t();
+            const Vec3d refOut = lastOut.position + velocity * (ref.t - lastOut.t);
+            segment.t = refOut - segment.s * (segment.R * ref.c);
+        }
+        firstSegment = false;
+        result.backfill.clear();
+        result.backfill.push_back(outputPose(ref.t, ref.R, ref.c));
+    }
+
+    void restartInitialization(double t, const std::vector<TrackedFeature>& tracked) {
+        window.reset(2 * options.tracker.maxFeatures + 64, options.window.windowLength);
+        WindowFrame frame;
+        frame.t = t;
+        window.pushFrame(frame, tracked, bearings, [](const WindowFeature&) {});
+        if (options.useImu) refEkfCamera = ekf.cameraPose();
+    }
+
+    bool lostThisFrame = false;
+    void loseTracking(bool resetTracker) {
+        state = VoState::INITIALIZING;
+        window.reset(2 * options.tracker.maxFeatures + 64, options.window.windowLength);
+        if (resetTracker) tracker.reset();
+        f2fStarted = false;
+    }
+
+    // --- tracking ----------------------------------------------------------------------------------------
+    bool trackWindow(double t, const std::vector<TrackedFeature>& tracked) {
+        int64 tick = getTickCount();
+        if (!newestIsKeyframe) window.popNewestFrame();
+        else if ((int)window.frames.size() == options.window.windowLength) window.dropOldestFrame();
+        WindowFrame frame = predict(t);
+        window.pushFrame(frame, tracked, bearings, [this](const WindowFeature& f) { retire(f); });
+        const double bookkeepingMs = msSince(tick);
+
+        tick = getTickCount();
+        WindowSolution sol = estimator.solve(window.frames, window.features);
+        result.timing.motionMs = msSince(tick);
+        tick = getTickCount();
+        result.inWindow = sol.features - sol.outliers;
+        result.outliers = sol.outliers;
+        result.rmsPx = sol.finalRmsPx;
+        if (!sol.success || result.inWindow < options.minTracks) {
+            result.event = format("lost: %d features in the motion problem", result.inWindow);
+            lostThisFrame = true;
+            loseTracking(false);
+            restartInitialization(t, tracked);  // this frame becomes the new reference
+            result.timing.depthMs = bookkeepingMs + msSince(tick);
+            return false;
+        }
+        lastCovariance = sol.covariance;
+        window.removeOutliers(outlierIds);
+        tracker.remove(outlierIds);
+        triangulateNewFeatures();
+        const int n = (int)window.frames.size();
+        newestIsKeyframe = n < 2 || window.medianParallax(n - 2, n - 1) > deg2rad(options.keyframeParallaxDeg);
+        result.timing.depthMs = bookkeepingMs + msSince(tick);
+        return true;
+    }
+
+    /** Initial guess of the new frame: constant velocity in the segment, rotation from the EKF when fused. */
+    WindowFrame predict(double t) const {
+        WindowFrame f;
+        f.t = t;
+        const int n = (int)window.frames.size();
+        const WindowFrame& a = window.frames[n - 1];
+        f.R = a.R;
+        f.c = a.c;
+        if (n >= 2) {
+            const WindowFrame& b = window.frames[n - 2];
+            const double k = (t - a.t) / std::max(1e-9, a.t - b.t);
+            f.c = a.c + k * (a.c - b.c);
+            const Vec3d w = detail::logSO3(b.R.t() * a.R);
+            Matx33d dR;
+            Rodrigues(Vec3d(w * k), dR);
+            f.R = a.R * dR;
+        }
+        if (options.useImu && ekf.hasVisionFrame()) {
+            const StampedPose V = ekf.visionFrame(), C = ekf.cameraPose();
+            f.R = V.rotation().t() * C.rotation();
+        }
+        return f;
+    }
+
+    void triangulateNewFeatures() {
+        const int last = (int)window.frames.size() - 1;
+        const double minParallax = deg2rad(options.triangulationParallaxDeg);
+        for (WindowFeature& f : window.features) {
+            if (f.inverseDepth > 0 || f.count < 2 || f.obs[f.count - 1].frame != last) continue;
+            const WindowFrame& a = window.frames[f.obs[0].frame];
+            const WindowFrame& b = window.frames[last];
+            const Matx33d R_ab = a.R.t() * b.R;
+            const Vec3d t_ab = a.R.t() * (b.c - a.c);
+            if (norm(t_ab) < 1e-9) continue;
+            double d = 0, parallax = 0;
+            if (triangulateMidpoint(f.obs[0].bearing, f.obs[f.count - 1].bearing, R_ab, t_ab, d, parallax) &&
+                parallax > minParallax)
+                f.inverseDepth = 1.0 / d;
+        }
+    }
+
+    /** A feature the tracker lost: into the cloud if it was well triangulated. */
+    void retire(const WindowFeature& f) {
+        if (f.inverseDepth <= 0 || f.count < 3 || f.outlier) return;
+        const WindowFrame& a = window.frames[f.obs[0].frame];
+        const WindowFrame& b = window.frames[f.obs[f.count - 1].frame];
+        const Vec3d X = window.point(f);
+        const double parallax = std::acos(std::min(1.0, normalize(X - a.c).dot(normalize(X - b.c))));
+        if (parallax < deg2rad(options.cloudParallaxDeg)) return;
+        const Vec3d w = outputPoint(X);
+        cloud.add(Point3f((float)w[0], (float)w[1], (float)w[2]));
+    }
+
+    // --- the baseline ----------------------------------------------------------------------------------
+    bool f2fStarted = false;
+    bool frameToFrame(double t, const std::vector<TrackedFeature>& tracked) {
+        if (options.useImu && !ekf.isInitialized()) {
+            result.event = "waiting for the IMU initialisation";
+            return false;
+        }
+        const int64 tick = getTickCount();
+        if (!f2fStarted) {
+            Matx33d R = Matx33d::eye();
+            Vec3d c;
+            double unit = 1;
+            if (goodOut >= 2) {  // continue after a loss
+                R = lastOut.rotation();
+                c = lastOut.position;
+                unit = norm(lastOut.position - prevOut.position);
+            }
+            f2f.start(tracked, bearings, R, c, std::max(unit, 1e-6));
+            f2fStarted = true;
+            state = VoState::INITIALIZING;
+            f2fPose = StampedPose::fromRotation(t, c, R);
+            return false;
+        }
+        Matx33d R;
+        Vec3d c;
+        int inliers = 0;
+        const bool ok = f2f.track(tracked, bearings, R, c, inliers, outlierIds);
+        result.timing.motionMs = msSince(tick);
+        result.inWindow = inliers;
+        result.outliers = (int)outlierIds.size();
+        tracker.remove(outlierIds);
+        if (!ok) {
+            if (state == VoState::TRACKING) {
+                result.event = format("lost: %d relative-pose inliers", inliers);
+                lostThisFrame = true;
+                loseTracking(false);
+            }
+            return false;
+        }
+        state = VoState::TRACKING;
+        f2fPose = StampedPose::fromRotation(t, c, R);
+        lastCovariance = Matx66d::eye() * 1e-4;  // the baseline has no covariance model
+        return true;
+    }
+    StampedPose f2fPose;
+
+    // --- output and fusion -----------------------------------------------------------------------------
+    StampedPose outputPose(double t, const Matx33d& R, const Vec3d& c) const {
+        if (options.useImu) {
+            const StampedPose V = ekf.visionFrame();
+            const double lambda = ekf.state().scale;
+            return StampedPose::fromRotation(t, V.position + V.rotation() * (c * (1.0 / lambda)), V.rotation() * R);
+        }
+        return segment.apply(t, R, c);
+    }
+
+    Vec3d outputPoint(const Vec3d& X) const {
+        if (options.useImu) {
+            const StampedPose V = ekf.visionFrame();
+            return V.position + V.rotation() * (X * (1.0 / ekf.state().scale));
+        }
+        return segment.s * (segment.R * X) + segment.t;
+    }
+
+    void fuseImuTo(double t) {
+        if (!options.useImu || !ekf.isInitialized()) return;
+        const int gaps = ekf.imuGaps();
+        if (t > ekf.state().t) ekf.propagateTo(t);
+        if (ekf.imuGaps() > gaps) result.event = "imu gap";
+    }
+
+    void finishFrame(double t, int64 t0, bool posed) {
+        const int64 tick = getTickCount();
+        result.state = lostThisFrame ? VoState::LOST : state;
+        lostThisFrame = false;
+        result.tracks = (int)tracker.features().size();
+        if (posed) {
+            const bool useWindow = options.method == VoMethod::WINDOW;
+            const Matx33d R = useWindow ? window.frames.back().R : f2fPose.rotation();
+            const Vec3d c = useWindow ? window.frames.back().c : f2fPose.position;
+            if (options.useImu && useWindow && ekf.hasVisionFrame()) {
+                Matx66d cov = lastCovariance;
+                const Quatd q = Quatd::createFromRotMat(R);
+                if (!ekf.updateVisionPose(c, q, cov)) result.event += (result.event.empty() ? "" : "; ") + std::string("vo update gated");
+            }
+            result.pose = options.useImu && ekf.hasVisionFrame() ? ekf.cameraPose() : (useWindow ? outputPose(t, R, c) : f2fPose);
+            result.pose.t = t;
+            result.covariance = options.useImu ? cameraCovariance() : outputCovariance(lastCovariance);
+            result.poseValid = true;
+            prevOut = lastOut;
+            lastOut = result.pose;
+            ++goodOut;
+        } else if (options.useImu && ekf.isInitialized()) {
+            result.pose = ekf.cameraPose();
+            result.pose.t = t;
+            result.covariance = cameraCovariance();
+            result.poseValid = true;
+        }
+        result.timing.fusionMs = options.useImu ? msSince(tick) : 0.0;
+        result.timing.totalMs = msSince(t0);
+    }
+
+    Matx66d outputCovariance(const Matx66d& c) const {
+        // Rotation stays in the camera frame; the position is rotated and scaled into the output frame.
+        Matx66d J = Matx66d::eye();
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) J(3 + i, 3 + j) = segment.s * segment.R(i, j);
+        return J * c * J.t();
+    }
+
+    Matx66d cameraCovariance() const {
+        // Body attitude error (body frame) -> camera frame; the position error of the body stands for the camera's.
+        const Matx<double, 16, 16> P = ekf.covariance();
+        const Matx33d& R_BC = options.ekf.R_BC;
+        Matx66d J = Matx66d::zeros(), Pb;
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) {
+                Pb(i, j) = P(6 + i, 6 + j);
+                Pb(i, 3 + j) = P(6 + i, j);
+                Pb(3 + i, j) = P(i, 6 + j);
+                Pb(3 + i, 3 + j) = P(i, j);
+                J(i, j) = R_BC(j, i);
+                J(3 + i, 3 + j) = i == j ? 1 : 0;
+            }
+        return J * Pb * J.t();
+    }
+
+    void feedImu(double t, const Vec3d& gyro, const Vec3d& acc) {
+        if (!options.useImu) return;
+        if (!std::isfinite(t) || !std::isfinite(norm(gyro)) || !std::isfinite(norm(acc)))
+            CV_Error(Error::StsBadArg, "OmniVisualOdometry::feedImu: t, gyro and acc must be finite");
+        if (!(t > lastImuTime))
+            CV_Error_(Error::StsBadArg, ("OmniVisualOdometry::feedImu: t=%.9f does not increase (previous %.9f)", t,
+                                         lastImuTime));
+        lastImuTime = t;
+        ImuSample s;
+        s.t = t;
+        s.gyro = gyro;
+        s.acc = acc;
+        if (ekf.isInitialized()) {
+            ekf.propagate(s);
+            return;
+        }
+        imuInit.push_back(s);
+        if (imuInit.back().t - imuInit.front().t < options.imuInitSeconds) return;
+        try {
+            ekf.initializeAtRest(imuInit);
+        } catch (const cv::Exception&) {
+            // Not at rest yet: slide the window by half.
+            imuInit.erase(imuInit.begin(), imuInit.begin() + imuInit.size() / 2);
+            imuNotAtRest = true;
+        }
+    }
+    bool imuNotAtRest = false;
+
+    std::vector<Vec3d> scratch1, scratch2;
+    std::vector<int> scratchIdx;
+    std::vector<double> scratchAngles;
+};
+
+OmniVisualOdometry::OmniVisualOdometry(const CameraModel& camera, const OmniVoOptions& options, const Mat& mask) {
+    options.validate();
+    if (!mask.empty() && mask.size() != camera.imageSize())
+        CV_Error_(Error::StsBadSize, ("OmniVisualOdometry: mask is %dx%d, the camera %dx%d", mask.cols, mask.rows,
+                                      camera.imageSize().width, camera.imageSize().height));
+    impl_.reset(new Impl(camera, options, mask.empty() ? camera.validMask() : mask));
+}
+
+OmniVisualOdometry::~OmniVisualOdometry() = default;
+
+const VoFrameResult& OmniVisualOdometry::feedImage(double t, const Mat& image) { return impl_->feed(t, image); }
+void OmniVisualOdometry::feedImu(double t, const Vec3d& gyro, const Vec3d& acc) { impl_->feedImu(t, gyro, acc); }
+VoState OmniVisualOdometry::state() const { return impl_->state; }
+const VoFrameResult& OmniVisualOdometry::lastResult() const { return impl_->result; }
+StampedPose OmniVisualOdometry::pose() const { return impl_->result.pose; }
+Matx66d OmniVisualOdometry::poseCovariance() const { return impl_->result.covariance; }
+const ImuEkf& OmniVisualOdometry::ekf() const { return impl_->ekf; }
+const PointCloudBuffer& OmniVisualOdometry::cloud() const { return impl_->cloud; }
+const OmniVoOptions& OmniVisualOdometry::options() const { return impl_->options; }
+
+}  // namespace omnivo
+}  // namespace cv

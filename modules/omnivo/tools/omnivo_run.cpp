@@ -1,0 +1,159 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// omnivo_run: visual odometry (optionally fused with the IMU) on a sequence in the Multi-FoV layout.
+//   omnivo_run --sequence DIR [--imu] [--method inverse|forward|frame-to-frame] [--out DIR] [--eval]
+//              [--align sim3|se3|posyaw|none] [--window L] [--features N] [--frames N] [--quiet] [--force]
+// Writes stamped_traj_estimate.txt (rpg format), timing.csv (stages of thesis Table 2.6), cloud.ply and, with
+// --eval, eval.json and trajectory.png against the sequence's ground truth.
+// Exit codes: 0 success, 1 the odometry never initialised (no estimate), 2 bad input.
+#include "opencv2/omnivo.hpp"
+#include "tool_common.hpp"
+#include <opencv2/core/utils/filesystem.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+
+using namespace cv;
+using namespace cv::omnivo;
+using namespace omnivo_tool;
+
+namespace {
+
+const char* kUsage =
+    "usage: omnivo_run --sequence DIR [--imu] [--method inverse|forward|frame-to-frame] [--out DIR] [--eval]\n"
+    "                  [--align sim3|se3|posyaw|none] [--window L] [--features N] [--frames N] [--quiet] [--force]";
+
+struct Options {
+    std::string sequence, out = "omnivo_out", method = "inverse", align;
+    bool imu = false, eval = false, quiet = false, force = false;
+    long window = -1, features = -1, frames = -1;
+};
+
+Options parse(int argc, char** argv) {
+    Options o;
+    Args a(argc, argv);
+    while (!a.done()) {
+        const std::string f = a.next();
+        if (f == "--sequence") o.sequence = a.value(f);
+        else if (f == "--imu") o.imu = true;
+        else if (f == "--method") o.method = a.value(f);
+        else if (f == "--out") o.out = a.value(f);
+        else if (f == "--eval") o.eval = true;
+        else if (f == "--align") o.align = a.value(f);
+        else if (f == "--window") o.window = a.integer(f);
+        else if (f == "--features") o.features = a.integer(f);
+        else if (f == "--frames") o.frames = a.integer(f);
+        else if (f == "--quiet") o.quiet = true;
+        else if (f == "--force") o.force = true;
+        else if (f == "--help" || f == "-h") { std::cout << kUsage << "\n"; std::exit(kOk); }
+        else throw UsageError{"unknown argument '" + f + "'"};
+    }
+    if (o.sequence.empty()) throw UsageError{"--sequence is required"};
+    if (o.method != "inverse" && o.method != "forward" && o.method != "frame-to-frame")
+        throw UsageError{"--method must be inverse, forward or frame-to-frame, got '" + o.method + "'"};
+    if (o.window != -1 && (o.window < 2 || o.window > kMaxWindow))
+        throw UsageError{format("--window must be in [2, %d]", kMaxWindow)};
+    if (o.features != -1 && (o.features < 10 || o.features > 5000)) throw UsageError{"--features must be in [10, 5000]"};
+    if (o.frames == 0 || o.frames < -1) throw UsageError{"--frames must be >= 1"};
+    if (o.align.empty()) o.align = o.imu ? "se3" : "sim3";
+    parseAlignment(o.align);  // throws a cv::Exception naming the value
+    return o;
+}
+
+OmniVoOptions voOptions(const Options& o) {
+    OmniVoOptions v;
+    if (o.method == "frame-to-frame") v.method = VoMethod::FRAME_TO_FRAME;
+    else v.window.method = parseMotionMethod(o.method);
+    if (o.window > 0) {
+        v.window.windowLength = (int)o.window;
+        v.window.minObservations = std::min(v.window.minObservations, v.window.windowLength);
+    }
+    if (o.features > 0) v.tracker.maxFeatures = (int)o.features;
+    v.useImu = o.imu;
+    // omni_sim's rig; a real sequence with an IMU needs its own camera-to-body transform here.
+    Flight::cameraToBody(v.ekf.R_BC, v.ekf.t_BC);
+    return v;
+}
+
+double percentile(std::vector<double> v, double p) {
+    if (v.empty()) return 0;
+    std::sort(v.begin(), v.end());
+    return v[std::min(v.size() - 1, (size_t)std::ceil(p / 100.0 * v.size()) - (p > 0 ? 1 : 0))];
+}
+
+int run(const Options& o) {
+    const OmniSequence seq = OmniSequence::open(o.sequence);
+    if (!seq.camera) throw UsageError{"sequence '" + o.sequence + "' has no info/intrinsics.txt (the calibration)"};
+    if (o.imu && seq.imuCsv.empty()) throw UsageError{"--imu: sequence '" + o.sequence + "' has no imu0/data.csv"};
+    if (seq.frames.empty() || seq.frames.front().image.empty())
+        throw UsageError{"sequence '" + o.sequence + "' lists no images (info/images.txt)"};
+    if (o.eval && seq.groundTruth().size() < 3) throw UsageError{"--eval: the sequence has no ground truth"};
+    const std::vector<ImuSample> imu = o.imu ? readImuCsv(seq.imuCsv) : std::vector<ImuSample>();
+    prepareOutputDir(o.out, o.force);
+
+    setNumThreads(1);  // the odometry is single-threaded by design (one core of the target)
+    OmniVisualOdometry vo(*seq.camera, voOptions(o), seq.mask);
+    const size_t n = o.frames > 0 ? std::min(seq.frames.size(), (size_t)o.frames) : seq.frames.size();
+    Trajectory estimate;
+    std::ofstream timing(utils::fs::join(o.out, "timing.csv"));
+    timing << "frame,t,state,tracks,in_window,outliers,rms_px,features_ms,flow_ms,motion_ms,depth_ms,fusion_ms,total_ms,event\n";
+    std::vector<double> totals;
+    size_t imuNext = 0, tracked = 0, lost = 0;
+    for (size_t i = 0; i < n; ++i) {
+        const double t = seq.frames[i].t;
+        for (; imuNext < imu.size() && imu[imuNext].t <= t; ++imuNext)
+            vo.feedImu(imu[imuNext].t, imu[imuNext].gyro, imu[imuNext].acc);
+        const Mat image = seq.image(i);
+        const VoFrameResult& r = vo.feedImage(t, image);
+        for (const StampedPose& p : r.backfill)
+            if (estimate.empty() || p.t > estimate.back().t) estimate.push_back(p);
+        if (r.poseValid && (estimate.empty() || r.pose.t > estimate.back().t)) estimate.push_back(r.pose);
+        tracked += r.state == VoState::TRACKING;
+        lost += r.state == VoState::LOST;
+        totals.push_back(r.timing.totalMs);
+        timing << format("%lld,%.6f,%s,%d,%d,%d,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,", (long long)r.frame, t,
+                         voStateName(r.state).c_str(), r.tracks, r.inWindow, r.outliers, r.rmsPx, r.timing.featuresMs,
+                         r.timing.flowMs, r.timing.motionMs, r.timing.depthMs, r.timing.fusionMs, r.timing.totalMs)
+               << r.event << "\n";
+        if (!o.quiet && (i % 50 == 0 || i + 1 == n))
+            std::fprintf(stderr, "\romnivo_run: frame %zu/%zu  %-12s tracks %3d  %.2f ms   ", i + 1, n,
+                         voStateName(r.state).c_str(), r.tracks, r.timing.totalMs);
+    }
+    if (!o.quiet) std::fprintf(stderr, "\n");
+    const std::string trajPath = utils::fs::join(o.out, "stamped_traj_estimate.txt");
+    vo.cloud().writePly(utils::fs::join(o.out, "cloud.ply"));
+    double mean = 0;
+    for (double x : totals) mean += x / totals.size();
+    std::printf("frames %zu, tracking %zu, lost %zu, poses %zu, cloud %d points\n", n, tracked, lost, estimate.size(),
+                vo.cloud().size());
+    std::printf("time per frame: mean %.2f ms, p99 %.2f ms, max %.2f ms\n", mean, percentile(totals, 99),
+                percentile(totals, 100));
+    if (estimate.empty()) {
+        printError("omnivo_run", "the odometry never initialised: no trajectory written");
+        return kNoResult;
+    }
+    writeTrajectory(trajPath, estimate, format("omnivo_run --method %s%s", o.method.c_str(), o.imu ? " --imu" : ""));
+    if (o.eval) {
+        const TrajectoryErrors e = evaluateTrajectory(seq.groundTruth(), estimate, parseAlignment(o.align));
+        std::ofstream(utils::fs::join(o.out, "eval.json")) << toJson(e, 2) << "\n";
+        imwrite(utils::fs::join(o.out, "trajectory.png"), plotTrajectories({e}, {o.method + (o.imu ? "+imu" : "")}));
+        std::printf("eval (%s): ATE %.4f m, final displacement %.4f m (%.3f %% of %.2f m), scale error %+.4f\n",
+                    o.align.c_str(), e.ate_rmse_m, e.final_displacement_m, 100 * e.final_displacement_m / e.path_length_m,
+                    e.path_length_m, e.scale_error);
+    }
+    return kOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        return run(parse(argc, argv));
+    } catch (const UsageError& e) {
+        printError("omnivo_run", e.message);
+        return kBadInput;
+    } catch (const cv::Exception& e) {
+        printError("omnivo_run", e.err);
+        return kBadInput;
+    }
+}
