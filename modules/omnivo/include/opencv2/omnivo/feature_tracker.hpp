@@ -1,0 +1,146 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+#ifndef OPENCV_OMNIVO_FEATURE_TRACKER_HPP
+#define OPENCV_OMNIVO_FEATURE_TRACKER_HPP
+
+#include <opencv2/core.hpp>
+#include <vector>
+
+namespace cv {
+namespace omnivo {
+
+//! @addtogroup omnivo
+//! @{
+
+/** @brief Options of FeatureTracker (thesis 2.2.3 "Feature Set": FAST corners, pyramidal Lucas-Kanade flow). */
+struct CV_EXPORTS FeatureTrackerOptions {
+    int maxFeatures = 160;        //!< target number of live tracks (> 0)
+    int gridCols = 8;             //!< bucket columns over the bounding box of the valid (eroded) mask (> 0)
+    int gridRows = 8;             //!< bucket rows over the bounding box of the valid (eroded) mask (> 0)
+    int fastThreshold = 12;       //!< FAST-9 threshold in [1, 255]; empty buckets retry once with half of it
+    int minDistance = 12;         //!< pixels; new corners at least this far from live tracks and each other (>= 0)
+    double replenishRatio = 0.7;  //!< detect again when live tracks < replenishRatio * maxFeatures; in (0, 1]
+    Size lkWindow = Size(21, 21); //!< Lucas-Kanade window (each side >= 3)
+    int pyramidLevels = 3;        //!< pyramid levels above full resolution (OpenCV's maxLevel), in [0, 8]
+    int lkMaxIterations = 20;     //!< Lucas-Kanade iterations per level (> 0)
+    double lkEpsilon = 0.01;      //!< Lucas-Kanade stop when the update is below this (pixels, > 0)
+    double maxForwardBackwardError = 0.5;  //!< pixels; tracks whose backward flow misses their start are dropped (> 0)
+    int borderMargin = 8;         //!< pixels kept from the mask border: the mask is eroded once by this (>= 0)
+
+    /** @brief Throws cv::Exception (StsBadArg) naming the first field with a bad value. */
+    void validate() const;
+};
+
+/** @brief One live track. */
+struct CV_EXPORTS TrackedFeature {
+    int64 id = -1;     //!< unique and increasing over the tracker's life; never reused (not even after reset())
+    Point2f pixel;     //!< position in the current frame (u, v) = (column, row)
+    int age = 0;       //!< number of frames the feature was observed in (1 = detected in this frame)
+};
+
+/** @brief What happened to the tracks in the last call of FeatureTracker::track(). */
+struct CV_EXPORTS TrackerFrameStats {
+    int tracked = 0;              //!< tracks carried over from the previous frame
+    int lostFlow = 0;             //!< tracks the forward or backward Lucas-Kanade flow failed on
+    int lostForwardBackward = 0;  //!< tracks whose backward flow missed the start by > maxForwardBackwardError
+    int lostMask = 0;             //!< tracks that left the (eroded) valid mask
+    int detected = 0;             //!< new corners added in this frame
+    double detectMs = 0;          //!< wall time of the detection (FAST, bucketing, distance checks)
+    double flowMs = 0;            //!< wall time of the pyramid, forward and backward flow and the checks
+};
+
+/** @brief FAST + pyramidal Lucas-Kanade tracker on the raw omnidirectional image (thesis 2.2.3, "Feature Set").
+
+The first frame (and any frame after reset() or after all tracks were lost with too few left) is searched
+for FAST-9 corners, bucketed over a gridCols x gridRows grid on the bounding box of the valid mask so the
+corners spread over the mirror area (about maxFeatures / valid cells per bucket; buckets left empty retry
+once with half the threshold; buckets with texture left over may fill the rest). New corners keep
+minDistance from live tracks and from each other and lie inside the mask eroded by borderMargin.
+
+Later frames track every feature with cv::calcOpticalFlowPyrLK from the previous frame and back again; a
+track is kept if both flows converge, the backward flow returns within maxForwardBackwardError of the start
+and the new position is inside the eroded mask. The pyramid (with derivatives) of each frame is built once
+with cv::buildOpticalFlowPyramid and kept as the previous pyramid of the next call. When fewer than
+replenishRatio * maxFeatures tracks are left, new corners fill up to maxFeatures.
+
+All buffers are members and reused, so memory stays flat over long runs. Not thread-safe.
+*/
+class CV_EXPORTS FeatureTracker {
+public:
+    /** @brief Creates a tracker.
+    @param options validated with FeatureTrackerOptions::validate().
+    @param mask optional CV_8UC1 valid-pixel mask (non-zero = valid, e.g. OmniRenderer::mask() or
+           CameraModel::validMask()); it fixes the image size. Empty: the whole image is valid (the image
+           border still counts as the mask border). Throws StsBadArg for another type or if nothing is
+           left after the erosion by borderMargin. */
+    explicit FeatureTracker(const FeatureTrackerOptions& options = FeatureTrackerOptions(), const Mat& mask = Mat());
+
+    /** @brief Tracks the features into a new frame and replenishes them when thin.
+    @param image CV_8UC1, or CV_8UC3 (BGR, converted to grey); the same size in every call and the size of
+           the mask. Throws StsBadArg for an empty image, StsUnsupportedFormat for another type and
+           StsBadSize for a size change or a size that does not match the mask.
+    @return the live features, sorted by increasing id (valid until the next non-const call). */
+    const std::vector<TrackedFeature>& track(const Mat& image);
+
+    /** @brief Drops the features with these ids (e.g. outliers found by the geometry); ids not live are ignored. */
+    void remove(const std::vector<int64>& ids);
+
+    /** @brief Forgets all tracks and the previous frame; the next track() detects afresh. Ids keep increasing
+    and the image size stays fixed. */
+    void reset();
+
+    /** @brief The live features, sorted by increasing id. */
+    const std::vector<TrackedFeature>& features() const { return features_; }
+    /** @brief Statistics of the last track() call (all zero before the first one). */
+    const TrackerFrameStats& lastStats() const { return stats_; }
+    /** @brief The options. */
+    const FeatureTrackerOptions& options() const { return options_; }
+    /** @brief The valid mask eroded by borderMargin (empty until the image size is known). */
+    const Mat& erodedMask() const { return eroded_; }
+    /** @brief The bucket grid area: bounding box of erodedMask() (empty until the image size is known). */
+    Rect bucketArea() const { return area_; }
+    /** @brief Bucket index (row * gridCols + column) of a pixel inside bucketArea(). */
+    int bucketOf(const Point2f& pixel) const;
+
+private:
+    void setMask(const Mat& mask);
+    void convertInput(const Mat& image);
+    void trackIntoCurrent();
+    void detect();
+    void indexLiveTracks();
+    void collectCorners(const Rect& roi, int threshold, std::vector<KeyPoint>& corners);
+    int acceptCorners(std::vector<KeyPoint>& corners, int need, bool useQuota, int onlyBucket);
+    bool farFromOthers(const Point2f& p) const;
+    void insertIntoDistanceGrid(const Point2f& p);
+
+    FeatureTrackerOptions options_;
+    Size size_;                      // image size, fixed by the mask or the first frame
+    Mat userMask_, eroded_;
+    Rect area_;                      // bounding box of eroded_
+    std::vector<uchar> bucketValid_; // bucket has eroded-mask pixels
+    int bucketQuota_ = 0;            // ceil(maxFeatures / valid buckets)
+    std::vector<int> bucketCount_;
+
+    Mat gray_;
+    std::vector<Mat> prevPyramid_, currPyramid_;
+    bool hasPrevious_ = false;
+    std::vector<TrackedFeature> features_;
+    int64 nextId_ = 0;
+    TrackerFrameStats stats_;
+
+    // reused per-frame buffers
+    std::vector<Point2f> prevPoints_, nextPoints_, backPoints_;
+    std::vector<uchar> status_, backStatus_;
+    std::vector<float> flowError_;
+    std::vector<KeyPoint> corners_, bucketCorners_;
+    int distanceCell_ = 1;
+    Size distanceGridSize_;
+    std::vector<int> cellHead_, pointNext_;
+    std::vector<Point2f> acceptedPoints_;
+};
+
+//! @}
+
+}  // namespace omnivo
+}  // namespace cv
+
+#endif

@@ -1,0 +1,288 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// FAST corners + pyramidal Lucas-Kanade tracks on the raw omni image (thesis 2.2.3, "Feature Set").
+#include "precomp.hpp"
+#include "opencv2/omnivo/feature_tracker.hpp"
+#include <opencv2/features2d.hpp>
+#include <opencv2/video/tracking.hpp>
+
+namespace cv {
+namespace omnivo {
+
+namespace {
+
+double millisecondsSince(int64 start) {
+    return 1000.0 * double(getTickCount() - start) / getTickFrequency();
+}
+
+bool insideMask(const Mat& mask, const Point2f& p) {
+    if (!(p.x >= 0 && p.y >= 0)) return false;  // also rejects NaN
+    const int x = cvRound(p.x), y = cvRound(p.y);
+    return x < mask.cols && y < mask.rows && mask.at<uchar>(y, x) != 0;
+}
+
+}  // namespace
+
+void FeatureTrackerOptions::validate() const {
+    CV_CheckGT(maxFeatures, 0, "FeatureTrackerOptions::maxFeatures must be positive");
+    CV_CheckGT(gridCols, 0, "FeatureTrackerOptions::gridCols must be positive");
+    CV_CheckGT(gridRows, 0, "FeatureTrackerOptions::gridRows must be positive");
+    CV_CheckGE(fastThreshold, 1, "FeatureTrackerOptions::fastThreshold must be in [1, 255]");
+    CV_CheckLE(fastThreshold, 255, "FeatureTrackerOptions::fastThreshold must be in [1, 255]");
+    CV_CheckGE(minDistance, 0, "FeatureTrackerOptions::minDistance must be >= 0");
+    if (!(replenishRatio > 0 && replenishRatio <= 1))
+        CV_Error_(Error::StsBadArg, ("FeatureTrackerOptions::replenishRatio = %g must be in (0, 1]", replenishRatio));
+    if (lkWindow.width < 3 || lkWindow.height < 3)
+        CV_Error_(Error::StsBadArg, ("FeatureTrackerOptions::lkWindow = %dx%d: both sides must be >= 3",
+                                     lkWindow.width, lkWindow.height));
+    CV_CheckGE(pyramidLevels, 0, "FeatureTrackerOptions::pyramidLevels must be in [0, 8]");
+    CV_CheckLE(pyramidLevels, 8, "FeatureTrackerOptions::pyramidLevels must be in [0, 8]");
+    CV_CheckGT(lkMaxIterations, 0, "FeatureTrackerOptions::lkMaxIterations must be positive");
+    if (!(lkEpsilon > 0 && std::isfinite(lkEpsilon)))
+        CV_Error_(Error::StsBadArg, ("FeatureTrackerOptions::lkEpsilon = %g must be finite and > 0", lkEpsilon));
+    if (!(maxForwardBackwardError > 0 && std::isfinite(maxForwardBackwardError)))
+        CV_Error_(Error::StsBadArg, ("FeatureTrackerOptions::maxForwardBackwardError = %g must be finite and > 0",
+                                     maxForwardBackwardError));
+    CV_CheckGE(borderMargin, 0, "FeatureTrackerOptions::borderMargin must be >= 0");
+}
+
+FeatureTracker::FeatureTracker(const FeatureTrackerOptions& options, const Mat& mask) : options_(options) {
+    options_.validate();
+    if (!mask.empty()) {
+        if (mask.type() != CV_8UC1)
+            CV_Error_(Error::StsBadArg, ("FeatureTracker: mask must be CV_8UC1, got type %d", mask.type()));
+        setMask(mask);
+    }
+    features_.reserve(options_.maxFeatures);
+    acceptedPoints_.reserve(options_.maxFeatures);
+    pointNext_.reserve(options_.maxFeatures);
+}
+
+void FeatureTracker::setMask(const Mat& mask) {
+    size_ = mask.size();
+    // The image border counts as mask border too (constant 0 outside), so corners keep borderMargin from it.
+    const int m = options_.borderMargin;
+    if (m > 0) {
+        const Mat disk = getStructuringElement(MORPH_ELLIPSE, Size(2 * m + 1, 2 * m + 1));
+        erode(mask != 0, eroded_, disk, Point(-1, -1), 1, BORDER_CONSTANT, Scalar(0));
+    } else {
+        eroded_ = mask != 0;
+    }
+    area_ = boundingRect(eroded_);
+    if (area_.empty())
+        CV_Error_(Error::StsBadArg, ("FeatureTracker: no valid mask pixel is left after eroding the %dx%d mask by "
+                                     "borderMargin = %d px", size_.width, size_.height, m));
+    const int buckets = options_.gridCols * options_.gridRows;
+    bucketValid_.assign(buckets, 0);
+    bucketCount_.assign(buckets, 0);
+    int valid = 0;
+    for (int r = 0; r < options_.gridRows; ++r)
+        for (int c = 0; c < options_.gridCols; ++c) {
+            const int x0 = area_.x + c * area_.width / options_.gridCols;
+            const int x1 = area_.x + (c + 1) * area_.width / options_.gridCols;
+            const int y0 = area_.y + r * area_.height / options_.gridRows;
+            const int y1 = area_.y + (r + 1) * area_.height / options_.gridRows;
+            if (x1 <= x0 || y1 <= y0) continue;
+            const bool has = countNonZero(eroded_(Rect(x0, y0, x1 - x0, y1 - y0))) > 0;
+            bucketValid_[r * options_.gridCols + c] = has;
+            valid += has;
+        }
+    bucketQuota_ = (options_.maxFeatures + std::max(valid, 1) - 1) / std::max(valid, 1);
+
+    distanceCell_ = std::max(options_.minDistance, 1);
+    distanceGridSize_ = Size((size_.width + distanceCell_ - 1) / distanceCell_,
+                             (size_.height + distanceCell_ - 1) / distanceCell_);
+    cellHead_.assign(size_t(distanceGridSize_.area()), -1);
+}
+
+int FeatureTracker::bucketOf(const Point2f& pixel) const {
+    CV_Assert(!area_.empty());
+    const int c = int((pixel.x - area_.x) * options_.gridCols / area_.width);
+    const int r = int((pixel.y - area_.y) * options_.gridRows / area_.height);
+    return std::min(std::max(r, 0), options_.gridRows - 1) * options_.gridCols +
+           std::min(std::max(c, 0), options_.gridCols - 1);
+}
+
+void FeatureTracker::convertInput(const Mat& image) {
+    if (image.empty()) CV_Error(Error::StsBadArg, "FeatureTracker::track: image is empty");
+    if (image.type() != CV_8UC1 && image.type() != CV_8UC3)
+        CV_Error_(Error::StsUnsupportedFormat,
+                  ("FeatureTracker::track: image must be CV_8UC1 or CV_8UC3, got type %d", image.type()));
+    if (size_.empty()) {
+        setMask(Mat(image.size(), CV_8UC1, Scalar(255)));
+    } else if (image.size() != size_) {
+        CV_Error_(Error::StsBadSize, ("FeatureTracker::track: image is %dx%d, expected %dx%d (mask or first frame)",
+                                      image.cols, image.rows, size_.width, size_.height));
+    }
+    if (image.type() == CV_8UC3)
+        cvtColor(image, gray_, COLOR_BGR2GRAY);
+    else
+        image.copyTo(gray_);  // own copy: the caller may reuse its buffer for the next frame
+}
+
+const std::vector<TrackedFeature>& FeatureTracker::track(const Mat& image) {
+    convertInput(image);
+    stats_ = TrackerFrameStats();
+    const int64 flowStart = getTickCount();
+    // Level 0 is copied (tryReuseInputImage = false) so the kept pyramid never aliases gray_ or the caller's image.
+    buildOpticalFlowPyramid(gray_, currPyramid_, options_.lkWindow, options_.pyramidLevels, true, BORDER_REFLECT_101,
+                            BORDER_CONSTANT, false);
+    if (hasPrevious_ && !features_.empty()) trackIntoCurrent();
+    stats_.flowMs = millisecondsSince(flowStart);
+
+    if (features_.size() < options_.replenishRatio * options_.maxFeatures) {
+        const int64 detectStart = getTickCount();
+        detect();
+        stats_.detectMs = millisecondsSince(detectStart);
+    }
+    std::swap(prevPyramid_, currPyramid_);  // the next build reuses the old previous buffers
+    hasPrevious_ = true;
+    return features_;
+}
+
+void FeatureTracker::trackIntoCurrent() {
+    const size_t n = features_.size();
+    prevPoints_.resize(n);
+    for (size_t i = 0; i < n; ++i) prevPoints_[i] = features_[i].pixel;
+    const TermCriteria criteria(TermCriteria::COUNT | TermCriteria::EPS, options_.lkMaxIterations, options_.lkEpsilon);
+    calcOpticalFlowPyrLK(prevPyramid_, currPyramid_, prevPoints_, nextPoints_, status_, flowError_, options_.lkWindow,
+                         options_.pyramidLevels, criteria);
+    backPoints_.assign(prevPoints_.begin(), prevPoints_.end());  // start of the backward search: the true origin
+    calcOpticalFlowPyrLK(currPyramid_, prevPyramid_, nextPoints_, backPoints_, backStatus_, flowError_,
+                         options_.lkWindow, options_.pyramidLevels, criteria, OPTFLOW_USE_INITIAL_FLOW);
+
+    const float maxFb2 = float(options_.maxForwardBackwardError * options_.maxForwardBackwardError);
+    size_t kept = 0;
+    for (size_t i = 0; i < n; ++i) {
+        const Point2f d = backPoints_[i] - prevPoints_[i];
+        if (!status_[i] || !backStatus_[i]) {
+            ++stats_.lostFlow;
+        } else if (!(d.dot(d) <= maxFb2)) {
+            ++stats_.lostForwardBackward;
+        } else if (!insideMask(eroded_, nextPoints_[i])) {
+            ++stats_.lostMask;
+        } else {
+            TrackedFeature& f = features_[kept++];
+            f = features_[i];
+            f.pixel = nextPoints_[i];
+            ++f.age;
+        }
+    }
+    features_.resize(kept);  // order (increasing id) is kept
+    stats_.tracked = int(kept);
+}
+
+void FeatureTracker::indexLiveTracks() {
+    std::fill(cellHead_.begin(), cellHead_.end(), -1);
+    std::fill(bucketCount_.begin(), bucketCount_.end(), 0);
+    acceptedPoints_.clear();
+    pointNext_.clear();
+    for (const TrackedFeature& f : features_) {
+        insertIntoDistanceGrid(f.pixel);
+        ++bucketCount_[bucketOf(f.pixel)];
+    }
+}
+
+void FeatureTracker::insertIntoDistanceGrid(const Point2f& p) {
+    const int cx = std::min(std::max(int(p.x) / distanceCell_, 0), distanceGridSize_.width - 1);
+    const int cy = std::min(std::max(int(p.y) / distanceCell_, 0), distanceGridSize_.height - 1);
+    int& head = cellHead_[cy * distanceGridSize_.width + cx];
+    pointNext_.push_back(head);
+    head = int(acceptedPoints_.size());
+    acceptedPoints_.push_back(p);
+}
+
+bool FeatureTracker::farFromOthers(const Point2f& p) const {
+    if (options_.minDistance == 0) return true;
+    const float min2 = float(options_.minDistance) * float(options_.minDistance);
+    const int cx = int(p.x) / distanceCell_, cy = int(p.y) / distanceCell_;
+    // Cells are minDistance wide, so every point closer than minDistance is in the 3x3 cells around p.
+    for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, distanceGridSize_.height - 1); ++y)
+        for (int x = std::max(cx - 1, 0); x <= std::min(cx + 1, distanceGridSize_.width - 1); ++x)
+            for (int k = cellHead_[y * distanceGridSize_.width + x]; k >= 0; k = pointNext_[k]) {
+                const Point2f d = acceptedPoints_[k] - p;
+                if (d.dot(d) < min2) return false;
+            }
+    return true;
+}
+
+void FeatureTracker::collectCorners(const Rect& roi, int threshold, std::vector<KeyPoint>& corners) {
+    // FAST skips 3 px at the border of its input: widen the region by 3 px so corners at its edge count.
+    const Rect wide = Rect(roi.x - 3, roi.y - 3, roi.width + 6, roi.height + 6) & Rect(Point(0, 0), size_);
+    FAST(gray_(wide), corners, threshold, true, FastFeatureDetector::TYPE_9_16);
+    size_t kept = 0;
+    for (const KeyPoint& k : corners) {
+        const Point2f p = k.pt + Point2f(float(wide.x), float(wide.y));
+        if (!roi.contains(Point(cvRound(p.x), cvRound(p.y))) || !insideMask(eroded_, p)) continue;
+        KeyPoint& out = corners[kept++];
+        out = k;
+        out.pt = p;
+    }
+    corners.resize(kept);
+    std::sort(corners.begin(), corners.end(),
+              [](const KeyPoint& a, const KeyPoint& b) { return a.response > b.response; });
+}
+
+int FeatureTracker::acceptCorners(std::vector<KeyPoint>& corners, int need, bool useQuota, int onlyBucket) {
+    int accepted = 0;
+    for (KeyPoint& k : corners) {
+        if (accepted == need) break;
+        if (k.class_id == -2) continue;  // taken in an earlier pass
+        const int b = bucketOf(k.pt);
+        if ((useQuota && bucketCount_[b] >= bucketQuota_) || (onlyBucket >= 0 && b != onlyBucket)) continue;
+        if (!farFromOthers(k.pt)) continue;
+        k.class_id = -2;
+        insertIntoDistanceGrid(k.pt);
+        ++bucketCount_[b];
+        TrackedFeature f;
+        f.id = nextId_++;
+        f.pixel = k.pt;
+        f.age = 1;
+        features_.push_back(f);
+        ++accepted;
+    }
+    return accepted;
+}
+
+void FeatureTracker::detect() {
+    const int before = int(features_.size());
+    indexLiveTracks();
+    int need = options_.maxFeatures - int(features_.size());
+    collectCorners(area_, options_.fastThreshold, corners_);
+    need -= acceptCorners(corners_, need, true, -1);
+
+    // Buckets that still have nothing (weak texture) try once more with half the threshold.
+    const int halfThreshold = std::max(options_.fastThreshold / 2, 1);
+    for (int r = 0; r < options_.gridRows && need > 0; ++r)
+        for (int c = 0; c < options_.gridCols && need > 0; ++c) {
+            const int b = r * options_.gridCols + c;
+            if (!bucketValid_[b] || bucketCount_[b] > 0) continue;
+            const int x0 = area_.x + c * area_.width / options_.gridCols;
+            const int x1 = area_.x + (c + 1) * area_.width / options_.gridCols;
+            const int y0 = area_.y + r * area_.height / options_.gridRows;
+            const int y1 = area_.y + (r + 1) * area_.height / options_.gridRows;
+            collectCorners(Rect(x0, y0, x1 - x0, y1 - y0), halfThreshold, bucketCorners_);
+            need -= acceptCorners(bucketCorners_, std::min(need, bucketQuota_), true, b);
+        }
+
+    // Textureless buckets leave places free: fill them from the strongest remaining corners anywhere.
+    if (need > 0) need -= acceptCorners(corners_, need, false, -1);
+    stats_.detected = int(features_.size()) - before;
+}
+
+void FeatureTracker::remove(const std::vector<int64>& ids) {
+    if (ids.empty() || features_.empty()) return;
+    size_t kept = 0;
+    for (size_t i = 0; i < features_.size(); ++i) {
+        if (std::find(ids.begin(), ids.end(), features_[i].id) != ids.end()) continue;
+        features_[kept++] = features_[i];
+    }
+    features_.resize(kept);
+}
+
+void FeatureTracker::reset() {
+    features_.clear();
+    hasPrevious_ = false;
+}
+
+}  // namespace omnivo
+}  // namespace cv
