@@ -20,29 +20,29 @@ bool insideMask(const Mat& mask, const Point2f& p) {
     return x < mask.cols && y < mask.rows && mask.at<uchar>(y, x) != 0;
 }
 
+// Throws StsBadArg naming the option, its value and the allowed range.
+void requireOption(bool ok, const char* field, double value, const char* range) {
+    if (!ok) CV_Error_(Error::StsBadArg, ("FeatureTrackerOptions::%s = %g must be %s", field, value, range));
+}
+
 }  // namespace
 
 void FeatureTrackerOptions::validate() const {
-    CV_CheckGT(maxFeatures, 0, "FeatureTrackerOptions::maxFeatures must be positive");
-    CV_CheckGT(gridCols, 0, "FeatureTrackerOptions::gridCols must be positive");
-    CV_CheckGT(gridRows, 0, "FeatureTrackerOptions::gridRows must be positive");
-    CV_CheckGE(fastThreshold, 1, "FeatureTrackerOptions::fastThreshold must be in [1, 255]");
-    CV_CheckLE(fastThreshold, 255, "FeatureTrackerOptions::fastThreshold must be in [1, 255]");
-    CV_CheckGE(minDistance, 0, "FeatureTrackerOptions::minDistance must be >= 0");
-    if (!(replenishRatio > 0 && replenishRatio <= 1))
-        CV_Error_(Error::StsBadArg, ("FeatureTrackerOptions::replenishRatio = %g must be in (0, 1]", replenishRatio));
-    if (lkWindow.width < 3 || lkWindow.height < 3)
-        CV_Error_(Error::StsBadArg, ("FeatureTrackerOptions::lkWindow = %dx%d: both sides must be >= 3",
-                                     lkWindow.width, lkWindow.height));
-    CV_CheckGE(pyramidLevels, 0, "FeatureTrackerOptions::pyramidLevels must be in [0, 8]");
-    CV_CheckLE(pyramidLevels, 8, "FeatureTrackerOptions::pyramidLevels must be in [0, 8]");
-    CV_CheckGT(lkMaxIterations, 0, "FeatureTrackerOptions::lkMaxIterations must be positive");
-    if (!(lkEpsilon > 0 && std::isfinite(lkEpsilon)))
-        CV_Error_(Error::StsBadArg, ("FeatureTrackerOptions::lkEpsilon = %g must be finite and > 0", lkEpsilon));
-    if (!(maxForwardBackwardError > 0 && std::isfinite(maxForwardBackwardError)))
-        CV_Error_(Error::StsBadArg, ("FeatureTrackerOptions::maxForwardBackwardError = %g must be finite and > 0",
-                                     maxForwardBackwardError));
-    CV_CheckGE(borderMargin, 0, "FeatureTrackerOptions::borderMargin must be >= 0");
+    requireOption(maxFeatures > 0, "maxFeatures", maxFeatures, "> 0");
+    requireOption(gridCols > 0, "gridCols", gridCols, "> 0");
+    requireOption(gridRows > 0, "gridRows", gridRows, "> 0");
+    requireOption(fastThreshold >= 1 && fastThreshold <= 255, "fastThreshold", fastThreshold, "in [1, 255]");
+    requireOption(minDistance >= 0, "minDistance", minDistance, ">= 0");
+    requireOption(replenishRatio > 0 && replenishRatio <= 1, "replenishRatio", replenishRatio, "in (0, 1]");
+    requireOption(lkWindow.width >= 3, "lkWindow.width", lkWindow.width, ">= 3");
+    requireOption(lkWindow.height >= 3, "lkWindow.height", lkWindow.height, ">= 3");
+    requireOption(pyramidLevels >= 0 && pyramidLevels <= 8, "pyramidLevels", pyramidLevels, "in [0, 8]");
+    requireOption(lkMaxIterations > 0, "lkMaxIterations", lkMaxIterations, "> 0");
+    requireOption(lkEpsilon > 0 && std::isfinite(lkEpsilon), "lkEpsilon", lkEpsilon, "finite and > 0");
+    requireOption(maxForwardBackwardError > 0 && std::isfinite(maxForwardBackwardError), "maxForwardBackwardError",
+                  maxForwardBackwardError, "finite and > 0");
+    requireOption(maxPatchError > 0 && !std::isnan(maxPatchError), "maxPatchError", maxPatchError, "> 0");
+    requireOption(borderMargin >= 0, "borderMargin", borderMargin, ">= 0");
 }
 
 FeatureTracker::FeatureTracker(const FeatureTrackerOptions& options, const Mat& mask) : options_(options) {
@@ -146,9 +146,10 @@ void FeatureTracker::trackIntoCurrent() {
     const TermCriteria criteria(TermCriteria::COUNT | TermCriteria::EPS, options_.lkMaxIterations, options_.lkEpsilon);
     calcOpticalFlowPyrLK(prevPyramid_, currPyramid_, prevPoints_, nextPoints_, status_, flowError_, options_.lkWindow,
                          options_.pyramidLevels, criteria);
-    backPoints_.assign(prevPoints_.begin(), prevPoints_.end());  // start of the backward search: the true origin
-    calcOpticalFlowPyrLK(currPyramid_, prevPyramid_, nextPoints_, backPoints_, backStatus_, flowError_,
-                         options_.lkWindow, options_.pyramidLevels, criteria, OPTFLOW_USE_INITIAL_FLOW);
+    // The backward search starts where the forward one ended (no initial flow): started at the true origin it
+    // would drift back to it by itself and pass wrong matches (Kalal et al., forward-backward error).
+    calcOpticalFlowPyrLK(currPyramid_, prevPyramid_, nextPoints_, backPoints_, backStatus_, backError_,
+                         options_.lkWindow, options_.pyramidLevels, criteria);
 
     const float maxFb2 = float(options_.maxForwardBackwardError * options_.maxForwardBackwardError);
     size_t kept = 0;
@@ -158,6 +159,8 @@ void FeatureTracker::trackIntoCurrent() {
             ++stats_.lostFlow;
         } else if (!(d.dot(d) <= maxFb2)) {
             ++stats_.lostForwardBackward;
+        } else if (!(flowError_[i] <= options_.maxPatchError)) {
+            ++stats_.lostPatchError;
         } else if (!insideMask(eroded_, nextPoints_[i])) {
             ++stats_.lostMask;
         } else {

@@ -24,6 +24,11 @@ struct CV_EXPORTS FeatureTrackerOptions {
     int lkMaxIterations = 20;     //!< Lucas-Kanade iterations per level (> 0)
     double lkEpsilon = 0.01;      //!< Lucas-Kanade stop when the update is below this (pixels, > 0)
     double maxForwardBackwardError = 0.5;  //!< pixels; tracks whose backward flow misses their start are dropped (> 0)
+    /** Mean absolute grey difference (per pixel, 0..255) between the Lucas-Kanade windows of the previous and
+    the current frame above which a track is dropped (> 0; a large value such as 256 disables the check).
+    Wrong but forward-backward consistent matches after a big jump have 20 or more on random texture,
+    correct ones about the noise level (< 3 on the tests' textures). */
+    double maxPatchError = 12;
     int borderMargin = 8;         //!< pixels kept from the mask border: the mask is eroded once by this (>= 0)
 
     /** @brief Throws cv::Exception (StsBadArg) naming the first field with a bad value. */
@@ -42,6 +47,7 @@ struct CV_EXPORTS TrackerFrameStats {
     int tracked = 0;              //!< tracks carried over from the previous frame
     int lostFlow = 0;             //!< tracks the forward or backward Lucas-Kanade flow failed on
     int lostForwardBackward = 0;  //!< tracks whose backward flow missed the start by > maxForwardBackwardError
+    int lostPatchError = 0;       //!< tracks whose windows differ by more than maxPatchError after the flow
     int lostMask = 0;             //!< tracks that left the (eroded) valid mask
     int detected = 0;             //!< new corners added in this frame
     double detectMs = 0;          //!< wall time of the detection (FAST, bucketing, distance checks)
@@ -58,7 +64,8 @@ minDistance from live tracks and from each other and lie inside the mask eroded 
 
 Later frames track every feature with cv::calcOpticalFlowPyrLK from the previous frame and back again; a
 track is kept if both flows converge, the backward flow returns within maxForwardBackwardError of the start
-and the new position is inside the eroded mask. The pyramid (with derivatives) of each frame is built once
+and the new position is inside the eroded mask; the windows must also look alike (maxPatchError), which
+catches the few consistent but wrong matches left after a big jump. The pyramid (with derivatives) of each frame is built once
 with cv::buildOpticalFlowPyramid and kept as the previous pyramid of the next call. When fewer than
 replenishRatio * maxFeatures tracks are left, new corners fill up to maxFeatures.
 
@@ -130,7 +137,7 @@ private:
     // reused per-frame buffers
     std::vector<Point2f> prevPoints_, nextPoints_, backPoints_;
     std::vector<uchar> status_, backStatus_;
-    std::vector<float> flowError_;
+    std::vector<float> flowError_, backError_;
     std::vector<KeyPoint> corners_, bucketCorners_;
     int distanceCell_ = 1;
     Size distanceGridSize_;

@@ -1,0 +1,350 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// FeatureTracker (thesis 2.2.3 "Feature Set") on synthetic textures with known motion.
+#include "test_precomp.hpp"
+#include "opencv2/omnivo/feature_tracker.hpp"
+#include <opencv2/imgproc.hpp>
+
+#include <map>
+
+namespace opencv_test {
+namespace {
+
+using namespace cv::omnivo;
+
+/** Blurred uniform noise stretched to [128 - 127 c, 128 + 127 c]: corners everywhere, smooth enough for LK. */
+Mat makeTexture(Size size, uint64 seed, double contrast = 1.0, double sigma = 1.5) {
+    Mat noise(size, CV_32F);
+    RNG rng(seed);
+    rng.fill(noise, RNG::UNIFORM, 0.0, 1.0);
+    GaussianBlur(noise, noise, Size(), sigma);
+    normalize(noise, noise, 128 - 127 * contrast, 128 + 127 * contrast, NORM_MINMAX);
+    Mat out;
+    noise.convertTo(out, CV_8U);
+    return out;
+}
+
+/** The image content moved by (dx, dy) pixels, out(x, y) = in(x - dx, y - dy), exactly for the band-limited
+texture: a phase ramp in the Fourier domain (periodic borders). cv::warpAffine would quantise the shift to
+1/32 px (INTER_TAB_SIZE), too coarse for a 0.05 px check. */
+Mat shiftImage(const Mat& in, double dx, double dy) {
+    Mat f, spectrum;
+    in.convertTo(f, CV_32F);
+    dft(f, spectrum, DFT_COMPLEX_OUTPUT);
+    const int w = in.cols, h = in.rows;
+    for (int v = 0; v < h; ++v)
+        for (int u = 0; u < w; ++u) {
+            const double fu = (u <= w / 2 ? u : u - w) / double(w), fv = (v <= h / 2 ? v : v - h) / double(h);
+            const double phase = -2 * CV_PI * (fu * dx + fv * dy);
+            const Vec2f z = spectrum.at<Vec2f>(v, u);
+            const double c = std::cos(phase), s = std::sin(phase);
+            spectrum.at<Vec2f>(v, u) = Vec2f(float(z[0] * c - z[1] * s), float(z[0] * s + z[1] * c));
+        }
+    Mat back, out;
+    idft(spectrum, back, DFT_REAL_OUTPUT | DFT_SCALE);
+    back.convertTo(out, CV_8U);
+    return out;
+}
+
+/** Mirror-like annulus mask (255 between the radii). */
+Mat annulusMask(Size size, double inner, double outer) {
+    Mat mask(size, CV_8U, Scalar(0));
+    const Point c(size.width / 2, size.height / 2);
+    circle(mask, c, cvRound(outer), Scalar(255), FILLED);
+    circle(mask, c, cvRound(inner), Scalar(0), FILLED);
+    return mask;
+}
+
+std::map<int64, TrackedFeature> byId(const std::vector<TrackedFeature>& features) {
+    std::map<int64, TrackedFeature> m;
+    for (const TrackedFeature& f : features) m[f.id] = f;
+    return m;
+}
+
+int64 maxId(const std::vector<TrackedFeature>& features) {
+    int64 m = -1;
+    for (const TrackedFeature& f : features) m = std::max(m, f.id);
+    return m;
+}
+
+template <typename Fn>
+void expectErrorCode(Fn&& fn, int code, const std::string& what) {
+    try {
+        fn();
+        ADD_FAILURE() << what << ": no exception";
+    } catch (const cv::Exception& e) {
+        EXPECT_EQ(code, e.code) << what << ": " << e.what();
+    }
+}
+
+TEST(Omnivo_FeatureTracker, subpixelShiftMovesEveryTrackByTheShift) {
+    const Mat base = makeTexture(Size(320, 320), 1);
+    FeatureTracker tracker;
+    const FeatureTrackerOptions& o = tracker.options();
+    std::vector<TrackedFeature> previous = tracker.track(base);
+    ASSERT_GE(previous.size(), size_t(0.9 * o.maxFeatures));
+    for (const TrackedFeature& f : previous) EXPECT_EQ(1, f.age);
+    for (size_t i = 1; i < previous.size(); ++i) EXPECT_LT(previous[i - 1].id, previous[i].id);
+
+    const Point2d step(0.37, -0.61);
+    for (int k = 1; k <= 3; ++k) {
+        const std::vector<TrackedFeature>& now = tracker.track(shiftImage(base, k * step.x, k * step.y));
+        ASSERT_LE(now.size(), size_t(o.maxFeatures));
+        const std::map<int64, TrackedFeature> before = byId(previous);
+        int survivors = 0;
+        double worst = 0;
+        for (const TrackedFeature& f : now) {
+            const auto it = before.find(f.id);
+            if (it == before.end()) {
+                EXPECT_EQ(1, f.age);  // a new corner
+                continue;
+            }
+            ++survivors;
+            EXPECT_EQ(it->second.age + 1, f.age) << "id " << f.id;
+            const Point2d expected = Point2d(it->second.pixel) + step;
+            const double err = norm(Point2d(f.pixel) - expected);
+            worst = std::max(worst, err);
+            EXPECT_LT(err, 0.05) << "id " << f.id << " frame " << k << " at " << f.pixel;
+        }
+        EXPECT_GE(survivors, int(0.95 * previous.size())) << "frame " << k;
+        EXPECT_EQ(survivors, tracker.lastStats().tracked);
+        EXPECT_EQ(int(previous.size()) - survivors, tracker.lastStats().lostFlow +
+                  tracker.lastStats().lostForwardBackward + tracker.lastStats().lostPatchError + tracker.lastStats().lostMask);
+        previous = now;
+    }
+}
+
+TEST(Omnivo_FeatureTracker, detectionsCoverTheBucketsInsideTheErodedMask) {
+    const Size size(480, 480);
+    const Mat mask = annulusMask(size, 60, 230);
+    // Strong texture on the left, weak (but detectable) on the right: without buckets the strongest corners
+    // would all be on the left.
+    Mat image = makeTexture(size, 2, 1.0);
+    makeTexture(size, 3, 0.3)(Rect(240, 0, 240, 480)).copyTo(image(Rect(240, 0, 240, 480)));
+    FeatureTrackerOptions o;
+    FeatureTracker tracker(o, mask);
+    const std::vector<TrackedFeature>& f = tracker.track(image);
+    ASSERT_EQ(size_t(o.maxFeatures), f.size());
+    EXPECT_EQ(o.maxFeatures, tracker.lastStats().detected);
+
+    // Inside the mask with borderMargin to spare (distance to the nearest invalid pixel of the raw mask).
+    Mat distance;
+    distanceTransform(mask, distance, DIST_L2, DIST_MASK_PRECISE);
+    for (const TrackedFeature& t : f)
+        EXPECT_GE(distance.at<float>(cvRound(t.pixel.y), cvRound(t.pixel.x)), o.borderMargin - 1.0f) << t.pixel;
+
+    // minDistance between all new corners.
+    for (size_t i = 0; i < f.size(); ++i)
+        for (size_t j = i + 1; j < f.size(); ++j)
+            EXPECT_GE(norm(f[i].pixel - f[j].pixel), o.minDistance) << f[i].pixel << " " << f[j].pixel;
+
+    // The bucket grid spans the eroded annulus: centre +- (230 - margin).
+    const Rect area = boundingRect(tracker.erodedMask());
+    EXPECT_NEAR(240 - 230 + o.borderMargin, area.x, 1.5);
+    EXPECT_NEAR(2 * (230 - o.borderMargin) + 1, area.width, 2.5);
+
+    // Cells at least a third inside the eroded mask get corners.
+    std::vector<int> perCell(o.gridCols * o.gridRows, 0);
+    for (const TrackedFeature& t : f) {
+        const int c = std::min(int((t.pixel.x - area.x) * o.gridCols / area.width), o.gridCols - 1);
+        const int r = std::min(int((t.pixel.y - area.y) * o.gridRows / area.height), o.gridRows - 1);
+        ++perCell[r * o.gridCols + c];
+    }
+    int textured = 0, covered = 0;
+    for (int r = 0; r < o.gridRows; ++r)
+        for (int c = 0; c < o.gridCols; ++c) {
+            const Rect cell(area.x + c * area.width / o.gridCols, area.y + r * area.height / o.gridRows,
+                            area.width / o.gridCols, area.height / o.gridRows);
+            if (countNonZero(tracker.erodedMask()(cell)) < cell.area() / 3) continue;
+            ++textured;
+            covered += perCell[r * o.gridCols + c] > 0;
+        }
+    EXPECT_GT(textured, 30);
+    EXPECT_GE(covered, int(0.9 * textured)) << covered << " of " << textured;
+    int right = 0;
+    for (const TrackedFeature& t : f) right += t.pixel.x > 240;
+    EXPECT_GE(right, int(0.35 * f.size()));
+}
+
+TEST(Omnivo_FeatureTracker, replenishesAfterMostTracksAreRemoved) {
+    const Mat base = makeTexture(Size(320, 320), 4);
+    FeatureTracker tracker;
+    const FeatureTrackerOptions& o = tracker.options();
+    const std::vector<TrackedFeature> first = tracker.track(base);
+    ASSERT_GE(first.size(), size_t(0.9 * o.maxFeatures));
+
+    tracker.remove({-7, 1000000});  // not live: ignored
+    EXPECT_EQ(first.size(), tracker.features().size());
+    std::vector<int64> drop;
+    std::vector<int64> keep;
+    for (size_t i = 0; i < first.size(); ++i) (i % 4 ? drop : keep).push_back(first[i].id);
+    tracker.remove(drop);
+    ASSERT_EQ(keep.size(), tracker.features().size());
+
+    const std::vector<TrackedFeature>& now = tracker.track(shiftImage(base, 0.5, 0.25));
+    EXPECT_GE(double(now.size()), o.replenishRatio * o.maxFeatures);
+    EXPECT_GT(tracker.lastStats().detected, 0);
+    const std::map<int64, TrackedFeature> m = byId(now);
+    int kept = 0;
+    for (int64 id : keep) kept += m.count(id) ? 1 : 0;
+    EXPECT_GE(kept, int(0.95 * keep.size()));
+    for (int64 id : drop) EXPECT_EQ(0u, m.count(id)) << "removed id " << id << " came back";
+    for (const TrackedFeature& f : now)
+        if (f.age == 1) EXPECT_GT(f.id, maxId(first));
+}
+
+TEST(Omnivo_FeatureTracker, noReplenishWhileTracksAreEnough) {
+    const Mat base = makeTexture(Size(320, 320), 5);
+    FeatureTracker tracker;
+    const std::vector<TrackedFeature> first = tracker.track(base);
+    std::vector<int64> drop;
+    for (size_t i = 0; i < first.size() / 5; ++i) drop.push_back(first[i].id);  // 80 % stay (> 70 %)
+    tracker.remove(drop);
+    tracker.track(shiftImage(base, 0.2, 0.2));
+    EXPECT_EQ(0, tracker.lastStats().detected);
+}
+
+TEST(Omnivo_FeatureTracker, unrelatedFrameOrFastFlipLosesTheTracks) {
+    const Size size(320, 320);
+    const Mat a = makeTexture(size, 6);
+    Mat flipped;
+    flip(a, flipped, -1);  // 180 degree turn of the view
+    const Mat jumps[] = {makeTexture(size, 7), flipped};
+    for (const Mat& jump : jumps) {
+        const char* what = &jump == &jumps[0] ? "unrelated texture" : "flip";
+        // The forward-backward check alone (patch check off) drops most tracks ...
+        FeatureTrackerOptions fbOnly;
+        fbOnly.maxPatchError = 256;
+        FeatureTracker tracker(fbOnly);
+        const int n = int(tracker.track(a).size());
+        ASSERT_GT(n, 100);
+        tracker.track(jump);
+        const TrackerFrameStats& s = tracker.lastStats();
+        EXPECT_LE(s.tracked, n * 15 / 100) << what;
+        EXPECT_GE(s.lostForwardBackward, n / 2) << what;
+        EXPECT_EQ(n, s.tracked + s.lostFlow + s.lostForwardBackward + s.lostPatchError + s.lostMask);
+        EXPECT_GT(s.detected, 0);  // replenished on the new view
+        // ... and with the default patch check (nearly) none survive.
+        FeatureTracker full;
+        full.track(a);
+        full.track(jump);
+        EXPECT_LE(full.lastStats().tracked, n / 20) << what;
+    }
+}
+
+TEST(Omnivo_FeatureTracker, blankFramesLoseEverythingAndTrackingRecovers) {
+    const Size size(240, 240);
+    const Mat textured = makeTexture(size, 8);
+    const Mat blanks[] = {Mat(size, CV_8U, Scalar(0)), Mat(size, CV_8U, Scalar(128))};
+    for (const Mat& blank : blanks) {
+        FeatureTracker tracker;
+        EXPECT_TRUE(tracker.track(blank).empty());  // blank first frame: nothing to detect
+        EXPECT_EQ(0, tracker.lastStats().detected);
+        const std::vector<TrackedFeature> before = tracker.track(textured);
+        const int n = int(before.size());
+        ASSERT_GT(n, 100);
+        EXPECT_TRUE(tracker.track(blank).empty());
+        const TrackerFrameStats& s = tracker.lastStats();
+        EXPECT_EQ(0, s.tracked);
+        EXPECT_EQ(0, s.detected);
+        EXPECT_EQ(n, s.lostFlow + s.lostForwardBackward + s.lostPatchError + s.lostMask);
+        const std::vector<TrackedFeature>& again = tracker.track(textured);
+        EXPECT_EQ(n, int(again.size()));
+        for (const TrackedFeature& f : again) {
+            EXPECT_EQ(1, f.age);
+            EXPECT_GT(f.id, maxId(before));
+        }
+    }
+}
+
+TEST(Omnivo_FeatureTracker, resetKeepsIdsIncreasing) {
+    const Mat base = makeTexture(Size(240, 240), 9);
+    FeatureTracker tracker;
+    const std::vector<TrackedFeature> first = tracker.track(base);
+    tracker.reset();
+    EXPECT_TRUE(tracker.features().empty());
+    const std::vector<TrackedFeature>& second = tracker.track(base);
+    ASSERT_EQ(first.size(), second.size());  // same image, same corners
+    for (size_t i = 0; i < first.size(); ++i) {
+        EXPECT_EQ(first[i].pixel, second[i].pixel);
+        EXPECT_GT(second[i].id, maxId(first));
+        EXPECT_EQ(1, second[i].age);
+    }
+}
+
+TEST(Omnivo_FeatureTracker, colourInputTracksLikeGrey) {
+    const Mat grey = makeTexture(Size(240, 240), 10);
+    Mat colour;
+    cvtColor(grey, colour, COLOR_GRAY2BGR);
+    FeatureTracker a, b;
+    const std::vector<TrackedFeature>& fa = a.track(grey);
+    const std::vector<TrackedFeature>& fb = b.track(colour);
+    ASSERT_EQ(fa.size(), fb.size());
+    for (size_t i = 0; i < fa.size(); ++i) EXPECT_EQ(fa[i].pixel, fb[i].pixel);
+}
+
+TEST(Omnivo_FeatureTracker, rejectsBadImages) {
+    const Mat good = makeTexture(Size(120, 120), 11);
+    FeatureTracker tracker;
+    expectErrorCode([&] { tracker.track(Mat()); }, Error::StsBadArg, "empty image");
+    expectErrorCode([&] { tracker.track(Mat(120, 120, CV_32FC1, Scalar(0.5))); }, Error::StsUnsupportedFormat, "CV_32FC1");
+    expectErrorCode([&] { tracker.track(Mat(120, 120, CV_16UC1, Scalar(5))); }, Error::StsUnsupportedFormat, "CV_16UC1");
+    expectErrorCode([&] { tracker.track(Mat(120, 120, CV_8UC4, Scalar(5))); }, Error::StsUnsupportedFormat, "CV_8UC4");
+    tracker.track(good);
+    expectErrorCode([&] { tracker.track(Mat(121, 120, CV_8UC1, Scalar(5))); }, Error::StsBadSize, "size change");
+    FeatureTracker masked(FeatureTrackerOptions(), annulusMask(Size(100, 100), 10, 45));
+    expectErrorCode([&] { masked.track(good); }, Error::StsBadSize, "image size != mask size");
+}
+
+TEST(Omnivo_FeatureTracker, rejectsBadMasks) {
+    const FeatureTrackerOptions o;
+    expectErrorCode([&] { FeatureTracker t(o, Mat(100, 100, CV_32FC1, Scalar(1))); }, Error::StsBadArg, "CV_32F mask");
+    expectErrorCode([&] { FeatureTracker t(o, Mat(100, 100, CV_8UC3, Scalar::all(255))); }, Error::StsBadArg, "3-channel mask");
+    expectErrorCode([&] { FeatureTracker t(o, Mat(100, 100, CV_8UC1, Scalar(0))); }, Error::StsBadArg, "all-zero mask");
+    expectErrorCode([&] { FeatureTracker t(o, Mat(15, 15, CV_8UC1, Scalar(255))); }, Error::StsBadArg,
+                    "mask smaller than twice the margin");
+    FeatureTracker small;
+    expectErrorCode([&] { small.track(Mat(15, 15, CV_8UC1, Scalar(9))); }, Error::StsBadArg,
+                    "image smaller than twice the margin");
+}
+
+TEST(Omnivo_FeatureTracker, rejectsBadOptions) {
+    typedef void (*Spoil)(FeatureTrackerOptions&);
+    const std::pair<const char*, Spoil> cases[] = {
+        {"maxFeatures", [](FeatureTrackerOptions& o) { o.maxFeatures = 0; }},
+        {"gridCols", [](FeatureTrackerOptions& o) { o.gridCols = 0; }},
+        {"gridRows", [](FeatureTrackerOptions& o) { o.gridRows = -1; }},
+        {"fastThreshold", [](FeatureTrackerOptions& o) { o.fastThreshold = 0; }},
+        {"fastThreshold", [](FeatureTrackerOptions& o) { o.fastThreshold = 256; }},
+        {"minDistance", [](FeatureTrackerOptions& o) { o.minDistance = -1; }},
+        {"replenishRatio", [](FeatureTrackerOptions& o) { o.replenishRatio = 0; }},
+        {"replenishRatio", [](FeatureTrackerOptions& o) { o.replenishRatio = 1.5; }},
+        {"replenishRatio", [](FeatureTrackerOptions& o) { o.replenishRatio = std::nan(""); }},
+        {"lkWindow.width", [](FeatureTrackerOptions& o) { o.lkWindow = Size(2, 21); }},
+        {"lkWindow.height", [](FeatureTrackerOptions& o) { o.lkWindow = Size(21, 0); }},
+        {"pyramidLevels", [](FeatureTrackerOptions& o) { o.pyramidLevels = -1; }},
+        {"pyramidLevels", [](FeatureTrackerOptions& o) { o.pyramidLevels = 9; }},
+        {"lkMaxIterations", [](FeatureTrackerOptions& o) { o.lkMaxIterations = 0; }},
+        {"lkEpsilon", [](FeatureTrackerOptions& o) { o.lkEpsilon = 0; }},
+        {"lkEpsilon", [](FeatureTrackerOptions& o) { o.lkEpsilon = std::numeric_limits<double>::infinity(); }},
+        {"maxForwardBackwardError", [](FeatureTrackerOptions& o) { o.maxForwardBackwardError = -0.5; }},
+        {"maxForwardBackwardError", [](FeatureTrackerOptions& o) { o.maxForwardBackwardError = std::nan(""); }},
+        {"maxPatchError", [](FeatureTrackerOptions& o) { o.maxPatchError = 0; }},
+        {"maxPatchError", [](FeatureTrackerOptions& o) { o.maxPatchError = std::nan(""); }},
+        {"borderMargin", [](FeatureTrackerOptions& o) { o.borderMargin = -2; }},
+    };
+    EXPECT_NO_THROW(FeatureTrackerOptions().validate());
+    for (const auto& c : cases) {
+        FeatureTrackerOptions o;
+        c.second(o);
+        try {
+            FeatureTracker t(o);
+            ADD_FAILURE() << c.first << ": accepted";
+        } catch (const cv::Exception& e) {
+            EXPECT_EQ(Error::StsBadArg, e.code) << c.first;
+            EXPECT_NE(std::string::npos, e.err.find(c.first)) << "message does not name " << c.first << ": " << e.err;
+        }
+    }
+}
+
+}  // namespace
+}  // namespace opencv_test
