@@ -1,0 +1,157 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+#ifndef OPENCV_OMNIVO_IMU_EKF_HPP
+#define OPENCV_OMNIVO_IMU_EKF_HPP
+
+#include "opencv2/omnivo/imu.hpp"
+#include "opencv2/omnivo/trajectory.hpp"
+#include <memory>
+
+namespace cv {
+namespace omnivo {
+
+//! @addtogroup omnivo
+//! @{
+
+/** @brief Options of ImuEkf. All sigmas are standard deviations; validate() names the first bad field. */
+struct CV_EXPORTS ImuEkfOptions {
+    ImuNoise noise = ImuNoise::preset("good");  //!< IMU noise densities used for the process noise Q
+    Matx33d R_BC = Matx33d::eye();  //!< camera-to-body rotation (omni_sim: Flight::cameraToBody)
+    Vec3d t_BC;                     //!< camera position in the body (IMU) frame (metres)
+    double gravity = 9.81;          //!< magnitude of gravity (m/s^2); world z points up
+    double scaleRandomWalk = 1e-3;  //!< random walk of log(lambda) per sqrt(s): the monocular scale may drift
+    double initialScaleSigma = 1.0;       //!< sigma of log(lambda) when a vision frame is (re)set
+    double initialPositionSigma = 0.0;    //!< sigma of the initial position (m); 0: the start defines the origin
+    double initialVelocitySigma = 0.05;   //!< sigma of the initial velocity (m/s)
+    double initialAttitudeSigma = 0.02;   //!< sigma of the initial roll and pitch (rad)
+    double initialYawSigma = 0.0;         //!< sigma of the initial yaw (rad); 0: the start defines the heading
+    double initialGyroBiasSigma = 0.01;   //!< sigma of the initial gyro bias (rad/s)
+    double initialAccBiasSigma = 0.1;     //!< sigma of the initial accelerometer bias (m/s^2)
+    double chi2Gate = 0.0;  //!< 0: off; else updates whose NIS exceeds it are rejected (22.46: 99.9 % for 6 dof)
+    double maxImuGap = 0.1; //!< IMU steps longer than this (s) are integrated but counted by ImuEkf::imuGaps()
+
+    /** @brief Throws StsBadArg naming the field and its value if an option is out of range. */
+    void validate() const;
+};
+
+/** @brief Nominal state of ImuEkf (body = IMU frame, world z up). */
+struct CV_EXPORTS ImuEkfState {
+    double t = 0;                    //!< filter time (s, IMU clock)
+    Vec3d p;                         //!< body position in the world (m)
+    Vec3d v;                         //!< body velocity in the world (m/s)
+    Quatd q = Quatd(1, 0, 0, 0);     //!< body-to-world rotation
+    Vec3d bg;                        //!< gyro bias (rad/s)
+    Vec3d ba;                        //!< accelerometer bias (m/s^2)
+    double scale = 1;                //!< visual scale lambda: vision units per metre (> 0)
+};
+
+/** @brief Error-state EKF fusing an IMU with 6-DoF visual odometry of unknown scale (thesis 2.2.3, Fig. 2.7 d;
+results 2.3.7), in the style of Weiss' single-sensor fusion and OpenVINS.
+
+**Models.** The IMU measures as synthesizeImu(): gyro = omega_B + b_g + n_g, acc = R_WB^T (a_W - g) + b_a + n_a
+with g = (0, 0, -gravity); biases are random walks. Propagation integrates the samples with the trapezoidal
+rule (exact rotation for the mean rate, trapezoidal world acceleration); the process noise of a step dt is
+sigma^2 dt for the white noises and the bias walks (a sample of density sigma has variance sigma^2 / dt).
+
+**Error state** (16 values, this order, used by update() and covariance()):
+- 0-2 dp: position error, world frame (p = p_est + dp);
+- 3-5 dv: velocity error, world frame;
+- 6-8 dtheta: attitude error in the body frame (R_WB = R_WB,est Exp(dtheta));
+- 9-11 dbg, 12-14 dba: gyro and accelerometer bias errors;
+- 15 dl: error of l = log(lambda) (lambda = exp(l) stays positive).
+
+Internally, once setVisionFrame() was called, the pose of the vision frame V in the world (rotation error
+in V, then position error) is appended as a stochastic clone, so the filter knows that V is only as certain as
+the estimate it was taken from (a VO restart does not make the world pose more certain).
+
+**Vision measurement** (camera pose in V, V units): p_VC = lambda R_VW (p_WB + R_WB t_BC - p_WV),
+R_VC = R_VW R_WB R_BC. Its 6x6 covariance is ordered rotation then position; the rotation noise is a camera
+frame (right) perturbation: R_VC,measured = R_VC,true Exp(n), as with a Ceres right-multiplying manifold.
+*/
+class CV_EXPORTS ImuEkf {
+public:
+    /** @brief Size of the error state (see the class description for the order). */
+    static constexpr int kErrorDim = 16;
+
+    /** @brief A filter with the given options (validated; throws StsBadArg naming a bad field). */
+    explicit ImuEkf(const ImuEkfOptions& options = ImuEkfOptions());
+    ~ImuEkf();
+    ImuEkf(const ImuEkf& other);             //!< deep copy
+    ImuEkf& operator=(const ImuEkf& other);  //!< deep copy
+
+    /** @brief Static initialisation from samples taken at rest: roll and pitch from the mean specific force,
+    yaw 0, position and velocity 0, gyro bias = mean gyro, accelerometer bias 0, scale 1, time = time of the
+    last sample (which is kept as the start of the next propagation step). Throws StsBadArg if samples is
+    empty, not finite, or clearly not at rest (mean specific force off gravity by more than 10 %, gyro or
+    accelerometer scatter above 0.1 rad/s or 1.5 m/s^2 RMS). */
+    void initializeAtRest(const std::vector<ImuSample>& samples);
+
+    /** @brief Initialisation from a known state; the covariance comes from the initial* options. Throws
+    StsBadArg for a non-finite field, a zero quaternion or a non-positive scale. */
+    void initialize(const ImuEkfState& state);
+
+    /** @brief True after initialize() or initializeAtRest(). */
+    bool isInitialized() const;
+
+    /** @brief Propagates to s.t with the IMU sample s. Times must increase strictly (the first sample after
+    initialisation may carry the filter time); otherwise, or for a non-finite sample, throws StsBadArg.
+    A step longer than maxImuGap is still integrated and counted by imuGaps(). */
+    void propagate(const ImuSample& s);
+
+    /** @brief Propagates to time t >= the filter time holding the last IMU sample (use it to reach a camera
+    frame between two IMU samples; the next propagate() interpolates from there). Needs one sample seen. */
+    void propagateTo(double t);
+
+    /** @brief Sets the vision frame V to the current camera pose estimate (call when the VO starts or
+    restarts); the scale keeps its value (or takes initialScale if > 0) and its covariance is reset to
+    initialScaleSigma without cross terms. */
+    void setVisionFrame(double initialScale = 0);
+
+    /** @brief True once setVisionFrame() was called. */
+    bool hasVisionFrame() const;
+
+    /** @brief VO update at the current filter time (propagate to the frame time first).
+    @param p_VC camera position in V (vision units).
+    @param q_VC camera-to-V rotation (normalised here; must not be zero).
+    @param covariance 6x6 covariance, rotation (rad^2) then position (vision units^2), symmetric positive
+    definite.
+    @return false if the chi-square gate rejected it (counted by rejectedUpdates()). */
+    bool updateVisionPose(const Vec3d& p_VC, const Quatd& q_VC, const Matx66d& covariance);
+
+    /** @brief Generic EKF update for other sensors (e.g. wheel odometry).
+    @param residual m x 1 (CV_64F) measurement minus prediction.
+    @param H m x 16 Jacobian of the measurement with respect to the error state (class description order).
+    @param R m x m measurement covariance, symmetric positive definite.
+    @return false if gated. */
+    bool update(const Mat& residual, const Mat& H, const Mat& R);
+
+    /** @brief Current nominal state. */
+    ImuEkfState state() const;
+    /** @brief 16x16 covariance of the error state (class description order). */
+    Matx<double, 16, 16> covariance() const;
+    /** @brief Body (IMU) pose in the world at the filter time. */
+    StampedPose bodyPose() const;
+    /** @brief Camera pose in the world at the filter time (body pose composed with R_BC, t_BC). */
+    StampedPose cameraPose() const;
+    /** @brief Pose of the vision frame V in the world (identity before setVisionFrame()). */
+    StampedPose visionFrame() const;
+
+    /** @brief Normalised innovation squared of the last update attempt (accepted or not); -1 before any. */
+    double lastNis() const;
+    /** @brief Number of updates rejected by the chi-square gate. */
+    int rejectedUpdates() const;
+    /** @brief Number of IMU steps longer than maxImuGap. */
+    int imuGaps() const;
+    /** @brief The options. */
+    const ImuEkfOptions& options() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+//! @}
+
+}  // namespace omnivo
+}  // namespace cv
+
+#endif

@@ -1,0 +1,519 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// Error-state EKF fusing an IMU with scale-free 6-DoF visual odometry (thesis 2.2.3, Fig. 2.7 d; 2.3.7).
+// Layout after Weiss' single-sensor fusion (scale in the state, vision frame as states) and OpenVINS
+// (stochastic cloning, discrete noise). Equations are given in the header and next to the code.
+#include "precomp.hpp"
+#include "opencv2/omnivo/imu_ekf.hpp"
+#include <Eigen/Dense>
+
+namespace cv {
+namespace omnivo {
+
+namespace {
+
+using Eigen::Matrix3d;
+using Eigen::MatrixXd;
+using Eigen::Quaterniond;
+using Eigen::Vector3d;
+using Eigen::VectorXd;
+
+// Error-state blocks (the header documents this order); the vision frame clone follows the core state.
+enum : int { kP = 0, kV = 3, kTheta = 6, kBg = 9, kBa = 12, kLogScale = 15, kCore = 16, kVTheta = 16, kVP = 19,
+             kWithVision = 22 };
+
+Matrix3d skew(const Vector3d& w) {
+    Matrix3d S;
+    S << 0, -w.z(), w.y(), w.z(), 0, -w.x(), -w.y(), w.x(), 0;
+    return S;
+}
+
+Matrix3d expSO3(const Vector3d& w) {
+    const double angle = w.norm();
+    if (angle < 1e-12) return Matrix3d::Identity() + skew(w);
+    return Eigen::AngleAxisd(angle, w / angle).toRotationMatrix();
+}
+
+Vector3d logSO3(const Matrix3d& R) {
+    const Eigen::AngleAxisd aa(R);
+    return aa.angle() * aa.axis();
+}
+
+// Right Jacobian of SO(3): Exp(w + dw) ~ Exp(w) Exp(Jr(w) dw).
+Matrix3d rightJacobian(const Vector3d& w) {
+    const double a = w.norm();
+    const Matrix3d W = skew(w);
+    if (a < 1e-6) return Matrix3d::Identity() - 0.5 * W;
+    return Matrix3d::Identity() - (1 - std::cos(a)) / (a * a) * W + (a - std::sin(a)) / (a * a * a) * W * W;
+}
+
+Vector3d toEigen(const Vec3d& v) { return Vector3d(v[0], v[1], v[2]); }
+Vec3d toCv(const Vector3d& v) { return Vec3d(v.x(), v.y(), v.z()); }
+Matrix3d toEigen(const Matx33d& m) {
+    Matrix3d e;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) e(r, c) = m(r, c);
+    return e;
+}
+Quatd toCv(const Quaterniond& q) { return Quatd(q.w(), q.x(), q.y(), q.z()); }
+
+bool finite3(const Vec3d& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+bool finiteQuat(const Quatd& q) {
+    return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
+}
+
+/** Unit Eigen quaternion of q; throws naming `what` for a non-finite or zero quaternion. */
+Quaterniond unitQuaternion(const Quatd& q, const char* what) {
+    const double n = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+    if (!finiteQuat(q) || !(n > 1e-9))
+        CV_Error_(Error::StsBadArg, ("%s must be a finite non-zero quaternion, got (%g, %g, %g, %g)", what, q.w, q.x,
+                                     q.y, q.z));
+    return Quaterniond(q.w / n, q.x / n, q.y / n, q.z / n);
+}
+
+void requireFinite3(const Vec3d& v, const char* what) {
+    if (!finite3(v)) CV_Error_(Error::StsBadArg, ("%s must be finite, got (%g, %g, %g)", what, v[0], v[1], v[2]));
+}
+
+/** Throws naming `what` unless M is finite, symmetric and positive definite. */
+void requireCovariance(const MatrixXd& M, const char* what) {
+    if (!M.allFinite()) CV_Error_(Error::StsBadArg, ("%s must be finite", what));
+    const double tol = 1e-9 * std::max(1.0, M.cwiseAbs().maxCoeff());
+    if ((M - M.transpose()).cwiseAbs().maxCoeff() > tol) CV_Error_(Error::StsBadArg, ("%s must be symmetric", what));
+    Eigen::LLT<MatrixXd> llt(M);
+    if (llt.info() != Eigen::Success)
+        CV_Error_(Error::StsBadArg, ("%s must be positive definite (Cholesky failed)", what));
+}
+
+void requireOption(bool ok, const char* field, double value, const char* rule) {
+    if (!ok) CV_Error_(Error::StsBadArg, ("ImuEkfOptions.%s must be %s, got %g", field, rule, value));
+}
+
+MatrixXd toEigen(const Mat& m, const char* what) {
+    if (m.empty() || m.channels() != 1 || (m.depth() != CV_64F && m.depth() != CV_32F))
+        CV_Error_(Error::StsBadArg, ("%s must be a non-empty single-channel CV_64F or CV_32F matrix", what));
+    Mat d;
+    m.convertTo(d, CV_64F);
+    MatrixXd e(d.rows, d.cols);
+    for (int r = 0; r < d.rows; ++r)
+        for (int c = 0; c < d.cols; ++c) e(r, c) = d.at<double>(r, c);
+    return e;
+}
+
+}  // namespace
+
+void ImuEkfOptions::validate() const {
+    requireOption(std::isfinite(noise.gyroNoise) && noise.gyroNoise >= 0, "noise.gyroNoise", noise.gyroNoise, ">= 0");
+    requireOption(std::isfinite(noise.gyroBiasWalk) && noise.gyroBiasWalk >= 0, "noise.gyroBiasWalk",
+                  noise.gyroBiasWalk, ">= 0");
+    requireOption(std::isfinite(noise.accNoise) && noise.accNoise >= 0, "noise.accNoise", noise.accNoise, ">= 0");
+    requireOption(std::isfinite(noise.accBiasWalk) && noise.accBiasWalk >= 0, "noise.accBiasWalk",
+                  noise.accBiasWalk, ">= 0");
+    const Matrix3d R = toEigen(R_BC);
+    const double orthoError = R.allFinite() ? (R.transpose() * R - Matrix3d::Identity()).cwiseAbs().maxCoeff() : 1e9;
+    requireOption(orthoError < 1e-6, "R_BC", orthoError, "a rotation matrix (R^T R = I); orthogonality error");
+    requireOption(R.determinant() > 0, "R_BC", R.determinant(), "a proper rotation; determinant");
+    requireOption(finite3(t_BC), "t_BC", norm(t_BC), "finite; norm");
+    requireOption(std::isfinite(gravity) && gravity > 0, "gravity", gravity, "> 0");
+    requireOption(std::isfinite(scaleRandomWalk) && scaleRandomWalk >= 0, "scaleRandomWalk", scaleRandomWalk, ">= 0");
+    requireOption(std::isfinite(initialScaleSigma) && initialScaleSigma > 0, "initialScaleSigma", initialScaleSigma,
+                  "> 0");
+    requireOption(std::isfinite(initialPositionSigma) && initialPositionSigma >= 0, "initialPositionSigma",
+                  initialPositionSigma, ">= 0");
+    requireOption(std::isfinite(initialVelocitySigma) && initialVelocitySigma >= 0, "initialVelocitySigma",
+                  initialVelocitySigma, ">= 0");
+    requireOption(std::isfinite(initialAttitudeSigma) && initialAttitudeSigma >= 0, "initialAttitudeSigma",
+                  initialAttitudeSigma, ">= 0");
+    requireOption(std::isfinite(initialYawSigma) && initialYawSigma >= 0, "initialYawSigma", initialYawSigma, ">= 0");
+    requireOption(std::isfinite(initialGyroBiasSigma) && initialGyroBiasSigma >= 0, "initialGyroBiasSigma",
+                  initialGyroBiasSigma, ">= 0");
+    requireOption(std::isfinite(initialAccBiasSigma) && initialAccBiasSigma >= 0, "initialAccBiasSigma",
+                  initialAccBiasSigma, ">= 0");
+    requireOption(std::isfinite(chi2Gate) && chi2Gate >= 0, "chi2Gate", chi2Gate, ">= 0 (0 = off)");
+    requireOption(std::isfinite(maxImuGap) && maxImuGap > 0, "maxImuGap", maxImuGap, "> 0");
+}
+
+struct ImuEkf::Impl {
+    ImuEkfOptions o;
+    Matrix3d R_BC = Matrix3d::Identity();
+    Vector3d t_BC = Vector3d::Zero();
+    Vector3d g = Vector3d::Zero();
+
+    bool initialized = false;
+    double t = 0;
+    Vector3d p = Vector3d::Zero(), v = Vector3d::Zero(), bg = Vector3d::Zero(), ba = Vector3d::Zero();
+    Quaterniond q = Quaterniond::Identity();
+    double logScale = 0;
+
+    bool hasVision = false;
+    Quaterniond q_WV = Quaterniond::Identity();
+    Vector3d p_WV = Vector3d::Zero();
+
+    MatrixXd P;  // kCore x kCore, or kWithVision x kWithVision once the vision frame is cloned
+
+    bool hasImu = false;
+    ImuSample last;
+
+    int rejected = 0, gaps = 0;
+    double lastNis = -1;
+
+    void requireInitialized(const char* caller) const {
+        if (!initialized)
+            CV_Error_(Error::StsError, ("ImuEkf::%s: the filter is not initialised (call initialize() or "
+                                        "initializeAtRest() first)", caller));
+    }
+
+    /** One integration step of length dt from measurements (w0, a0) at the filter time to (w1, a1) at t + dt. */
+    void step(double dt, const Vector3d& w0, const Vector3d& a0, const Vector3d& w1, const Vector3d& a1) {
+        if (dt <= 0) return;
+        const Matrix3d R0 = q.toRotationMatrix();
+        const Vector3d ab0 = a0 - ba, ab1 = a1 - ba;
+        const Vector3d wMean = 0.5 * (w0 + w1) - bg;
+        const Vector3d dTheta = wMean * dt;
+        const Matrix3d dR = expSO3(dTheta);
+        const Matrix3d R1 = R0 * dR;
+        const Vector3d aW = 0.5 * (R0 * ab0 + R1 * ab1) + g;  // trapezoidal world acceleration
+
+        // Error-state transition of this step (first order in dt for the couplings).
+        Eigen::Matrix<double, kCore, kCore> F = Eigen::Matrix<double, kCore, kCore>::Identity();
+        const Matrix3d Jr = rightJacobian(dTheta);
+        const Matrix3d dAdTheta = -0.5 * (R0 * skew(ab0) + R1 * skew(ab1) * dR.transpose());  // d aW / d dtheta
+        const Matrix3d dAdBg = 0.5 * R1 * skew(ab1) * Jr * dt;                                 // via R1
+        const Matrix3d dAdBa = -0.5 * (R0 + R1);
+        F.block<3, 3>(kP, kV) = Matrix3d::Identity() * dt;
+        F.block<3, 3>(kP, kTheta) = 0.5 * dt * dt * dAdTheta;
+        F.block<3, 3>(kP, kBg) = 0.5 * dt * dt * dAdBg;
+        F.block<3, 3>(kP, kBa) = 0.5 * dt * dt * dAdBa;
+        F.block<3, 3>(kV, kTheta) = dt * dAdTheta;
+        F.block<3, 3>(kV, kBg) = dt * dAdBg;
+        F.block<3, 3>(kV, kBa) = dt * dAdBa;
+        F.block<3, 3>(kTheta, kTheta) = dR.transpose();
+        F.block<3, 3>(kTheta, kBg) = -Jr * dt;
+
+        // Discrete noise: a white-noise sample of density sigma has variance sigma^2 / dt and acts over dt.
+        const double sa2 = o.noise.accNoise * o.noise.accNoise, sg2 = o.noise.gyroNoise * o.noise.gyroNoise;
+        Eigen::Matrix<double, kCore, kCore> Q = Eigen::Matrix<double, kCore, kCore>::Zero();
+        Q.block<3, 3>(kP, kP) = Matrix3d::Identity() * (0.25 * sa2 * dt * dt * dt);
+        Q.block<3, 3>(kP, kV) = Q.block<3, 3>(kV, kP) = Matrix3d::Identity() * (0.5 * sa2 * dt * dt);
+        Q.block<3, 3>(kV, kV) = Matrix3d::Identity() * (sa2 * dt);
+        Q.block<3, 3>(kTheta, kTheta) = Matrix3d::Identity() * (sg2 * dt);
+        Q.block<3, 3>(kBg, kBg) = Matrix3d::Identity() * (o.noise.gyroBiasWalk * o.noise.gyroBiasWalk * dt);
+        Q.block<3, 3>(kBa, kBa) = Matrix3d::Identity() * (o.noise.accBiasWalk * o.noise.accBiasWalk * dt);
+        Q(kLogScale, kLogScale) = o.scaleRandomWalk * o.scaleRandomWalk * dt;
+
+        // The vision clone does not move: only the core block and its cross terms change.
+        const int n = (int)P.rows();
+        P.topLeftCorner<kCore, kCore>() = F * P.topLeftCorner<kCore, kCore>() * F.transpose() + Q;
+        if (n > kCore) {
+            P.topRightCorner(kCore, n - kCore) = F * P.topRightCorner(kCore, n - kCore);
+            P.bottomLeftCorner(n - kCore, kCore) = P.topRightCorner(kCore, n - kCore).transpose();
+        }
+
+        p += v * dt + 0.5 * aW * dt * dt;
+        v += aW * dt;
+        q = Quaterniond(R1).normalized();
+        t += dt;
+    }
+
+    /** Adds the error-state correction dx to the nominal state (attitudes: right perturbations). */
+    void inject(const VectorXd& dx) {
+        p += dx.segment<3>(kP);
+        v += dx.segment<3>(kV);
+        q = (q * Quaterniond(expSO3(dx.segment<3>(kTheta)))).normalized();
+        bg += dx.segment<3>(kBg);
+        ba += dx.segment<3>(kBa);
+        logScale += dx(kLogScale);
+        if (hasVision) {
+            q_WV = (q_WV * Quaterniond(expSO3(dx.segment<3>(kVTheta)))).normalized();
+            p_WV += dx.segment<3>(kVP);
+        }
+    }
+
+    /** EKF update with residual r, Jacobian H (m x P.cols()) and noise Rm; Joseph form; chi-square gate. */
+    bool applyUpdate(const VectorXd& r, const MatrixXd& H, const MatrixXd& Rm) {
+        const MatrixXd PHt = P * H.transpose();
+        const MatrixXd S = H * PHt + Rm;
+        const Eigen::LDLT<MatrixXd> ldlt(S);
+        if (ldlt.info() != Eigen::Success)
+            CV_Error(Error::StsError, "ImuEkf: innovation covariance is not invertible");
+        lastNis = r.dot(ldlt.solve(r));
+        if (o.chi2Gate > 0 && !(lastNis <= o.chi2Gate)) {
+            ++rejected;
+            return false;
+        }
+        const MatrixXd K = ldlt.solve(PHt.transpose()).transpose();
+        const MatrixXd IKH = MatrixXd::Identity(P.rows(), P.cols()) - K * H;
+        P = IKH * P * IKH.transpose() + K * Rm * K.transpose();
+        P = 0.5 * (P + P.transpose());
+        inject(K * r);
+        return true;
+    }
+};
+
+ImuEkf::ImuEkf(const ImuEkfOptions& options) : impl_(new Impl) {
+    options.validate();
+    impl_->o = options;
+    impl_->R_BC = toEigen(options.R_BC);
+    impl_->t_BC = toEigen(options.t_BC);
+    impl_->g = Vector3d(0, 0, -options.gravity);
+}
+
+ImuEkf::~ImuEkf() = default;
+ImuEkf::ImuEkf(const ImuEkf& other) : impl_(new Impl(*other.impl_)) {}
+ImuEkf& ImuEkf::operator=(const ImuEkf& other) {
+    if (this != &other) *impl_ = *other.impl_;
+    return *this;
+}
+
+void ImuEkf::initialize(const ImuEkfState& s) {
+    Impl& m = *impl_;
+    if (!std::isfinite(s.t)) CV_Error_(Error::StsBadArg, ("ImuEkf::initialize: state.t must be finite, got %g", s.t));
+    requireFinite3(s.p, "ImuEkf::initialize: state.p");
+    requireFinite3(s.v, "ImuEkf::initialize: state.v");
+    requireFinite3(s.bg, "ImuEkf::initialize: state.bg");
+    requireFinite3(s.ba, "ImuEkf::initialize: state.ba");
+    const Quaterniond q = unitQuaternion(s.q, "ImuEkf::initialize: state.q");
+    if (!(std::isfinite(s.scale) && s.scale > 0))
+        CV_Error_(Error::StsBadArg, ("ImuEkf::initialize: state.scale must be > 0, got %g", s.scale));
+
+    m.t = s.t;
+    m.p = toEigen(s.p);
+    m.v = toEigen(s.v);
+    m.q = q;
+    m.bg = toEigen(s.bg);
+    m.ba = toEigen(s.ba);
+    m.logScale = std::log(s.scale);
+    m.hasVision = false;
+    m.hasImu = false;
+    m.rejected = m.gaps = 0;
+    m.lastNis = -1;
+
+    const ImuEkfOptions& o = m.o;
+    m.P = MatrixXd::Zero(kCore, kCore);
+    m.P.block<3, 3>(kP, kP) = Matrix3d::Identity() * (o.initialPositionSigma * o.initialPositionSigma);
+    m.P.block<3, 3>(kV, kV) = Matrix3d::Identity() * (o.initialVelocitySigma * o.initialVelocitySigma);
+    // Roll/pitch and yaw sigmas are world-frame; the attitude error lives in the body frame.
+    const Eigen::Vector3d attitudeVar(o.initialAttitudeSigma * o.initialAttitudeSigma,
+                                      o.initialAttitudeSigma * o.initialAttitudeSigma,
+                                      o.initialYawSigma * o.initialYawSigma);
+    const Matrix3d R = q.toRotationMatrix();
+    m.P.block<3, 3>(kTheta, kTheta) = R.transpose() * attitudeVar.asDiagonal() * R;
+    m.P.block<3, 3>(kBg, kBg) = Matrix3d::Identity() * (o.initialGyroBiasSigma * o.initialGyroBiasSigma);
+    m.P.block<3, 3>(kBa, kBa) = Matrix3d::Identity() * (o.initialAccBiasSigma * o.initialAccBiasSigma);
+    m.P(kLogScale, kLogScale) = o.initialScaleSigma * o.initialScaleSigma;
+    m.initialized = true;
+}
+
+void ImuEkf::initializeAtRest(const std::vector<ImuSample>& samples) {
+    if (samples.empty()) CV_Error(Error::StsBadArg, "ImuEkf::initializeAtRest: samples is empty");
+    Vector3d wMean = Vector3d::Zero(), aMean = Vector3d::Zero();
+    for (size_t i = 0; i < samples.size(); ++i) {
+        const ImuSample& s = samples[i];
+        if (!std::isfinite(s.t) || !finite3(s.gyro) || !finite3(s.acc))
+            CV_Error_(Error::StsBadArg, ("ImuEkf::initializeAtRest: samples[%d] is not finite", (int)i));
+        wMean += toEigen(s.gyro);
+        aMean += toEigen(s.acc);
+    }
+    const double n = (double)samples.size();
+    wMean /= n;
+    aMean /= n;
+    double wScatter = 0, aScatter = 0;
+    for (const ImuSample& s : samples) {
+        wScatter += (toEigen(s.gyro) - wMean).squaredNorm();
+        aScatter += (toEigen(s.acc) - aMean).squaredNorm();
+    }
+    wScatter = std::sqrt(wScatter / (3 * n));
+    aScatter = std::sqrt(aScatter / (3 * n));
+    const double gravity = impl_->o.gravity;
+    if (std::abs(aMean.norm() - gravity) > 0.1 * gravity || wScatter > 0.1 || aScatter > 1.5)
+        CV_Error_(Error::StsBadArg, ("ImuEkf::initializeAtRest: samples are not at rest (mean |acc| %g m/s^2 vs "
+                                     "gravity %g, gyro scatter %g rad/s, acc scatter %g m/s^2 RMS)",
+                                     aMean.norm(), gravity, wScatter, aScatter));
+    // At rest acc = R^T (0, 0, g): roll and pitch of R = Ry(pitch) Rx(roll) follow from its direction.
+    const double roll = std::atan2(aMean.y(), aMean.z());
+    const double pitch = std::atan2(-aMean.x(), std::hypot(aMean.y(), aMean.z()));
+    const Quaterniond q(Eigen::AngleAxisd(pitch, Vector3d::UnitY()) * Eigen::AngleAxisd(roll, Vector3d::UnitX()));
+    ImuEkfState s;
+    s.t = samples.back().t;
+    s.q = toCv(q);
+    s.bg = toCv(wMean);
+    initialize(s);
+    impl_->hasImu = true;
+    impl_->last = samples.back();
+}
+
+bool ImuEkf::isInitialized() const { return impl_->initialized; }
+
+void ImuEkf::propagate(const ImuSample& s) {
+    Impl& m = *impl_;
+    m.requireInitialized("propagate");
+    if (!std::isfinite(s.t) || !finite3(s.gyro) || !finite3(s.acc))
+        CV_Error_(Error::StsBadArg, ("ImuEkf::propagate: sample at t = %g is not finite", s.t));
+    if (s.t < m.t || (m.hasImu && !(s.t > m.last.t)))
+        CV_Error_(Error::StsBadArg, ("ImuEkf::propagate: sample time %.9f does not increase (filter time %.9f, last "
+                                     "sample %.9f)", s.t, m.t, m.hasImu ? m.last.t : m.t));
+    const Vector3d w1 = toEigen(s.gyro), a1 = toEigen(s.acc);
+    Vector3d w0 = w1, a0 = a1;  // first sample: held back to the filter time
+    if (m.hasImu) {
+        if (s.t - m.last.t > m.o.maxImuGap) ++m.gaps;
+        // Measurements at the filter time, interpolated if propagateTo() moved past the last sample.
+        const double alpha = (m.t - m.last.t) / (s.t - m.last.t);
+        w0 = (1 - alpha) * toEigen(m.last.gyro) + alpha * w1;
+        a0 = (1 - alpha) * toEigen(m.last.acc) + alpha * a1;
+    }
+    m.step(s.t - m.t, w0, a0, w1, a1);
+    m.t = s.t;  // exact, without the rounding of the sum
+    m.last = s;
+    m.hasImu = true;
+}
+
+void ImuEkf::propagateTo(double t) {
+    Impl& m = *impl_;
+    m.requireInitialized("propagateTo");
+    if (!m.hasImu) CV_Error(Error::StsError, "ImuEkf::propagateTo: no IMU sample yet (call propagate() first)");
+    if (!std::isfinite(t) || t < m.t)
+        CV_Error_(Error::StsBadArg, ("ImuEkf::propagateTo: t = %.9f must be finite and >= the filter time %.9f", t,
+                                     m.t));
+    const Vector3d w = toEigen(m.last.gyro), a = toEigen(m.last.acc);
+    m.step(t - m.t, w, a, w, a);
+    m.t = t;
+}
+
+void ImuEkf::setVisionFrame(double initialScale) {
+    Impl& m = *impl_;
+    m.requireInitialized("setVisionFrame");
+    if (!(std::isfinite(initialScale) && initialScale >= 0))
+        CV_Error_(Error::StsBadArg, ("ImuEkf::setVisionFrame: initialScale must be >= 0 (0 = keep), got %g",
+                                     initialScale));
+    if (initialScale > 0) m.logScale = std::log(initialScale);
+    // A new VO run has its own, unknown scale: forget the scale's correlations.
+    MatrixXd Pc = m.P.topLeftCorner<kCore, kCore>();
+    Pc.row(kLogScale).setZero();
+    Pc.col(kLogScale).setZero();
+    Pc(kLogScale, kLogScale) = m.o.initialScaleSigma * m.o.initialScaleSigma;
+
+    // V = current camera pose: R_WV = R_WB R_BC, p_WV = p_WB + R_WB t_BC. Its error is a function of the
+    // body error (dtheta_V = R_CB dtheta, dp_V = dp - R_WB [t_BC]x dtheta), so the clone is fully correlated.
+    const Matrix3d R = m.q.toRotationMatrix();
+    m.q_WV = Quaterniond(R * m.R_BC).normalized();
+    m.p_WV = m.p + R * m.t_BC;
+    Eigen::Matrix<double, 6, kCore> J = Eigen::Matrix<double, 6, kCore>::Zero();
+    J.block<3, 3>(0, kTheta) = m.R_BC.transpose();
+    J.block<3, 3>(3, kP) = Matrix3d::Identity();
+    J.block<3, 3>(3, kTheta) = -R * skew(m.t_BC);
+    m.P = MatrixXd::Zero(kWithVision, kWithVision);
+    m.P.topLeftCorner<kCore, kCore>() = Pc;
+    m.P.topRightCorner<kCore, 6>() = Pc * J.transpose();
+    m.P.bottomLeftCorner<6, kCore>() = J * Pc;
+    m.P.bottomRightCorner<6, 6>() = J * Pc * J.transpose();
+    m.hasVision = true;
+}
+
+bool ImuEkf::hasVisionFrame() const { return impl_->hasVision; }
+
+bool ImuEkf::updateVisionPose(const Vec3d& p_VC, const Quatd& q_VC, const Matx66d& covariance) {
+    Impl& m = *impl_;
+    m.requireInitialized("updateVisionPose");
+    if (!m.hasVision)
+        CV_Error(Error::StsError, "ImuEkf::updateVisionPose: no vision frame (call setVisionFrame() first)");
+    requireFinite3(p_VC, "ImuEkf::updateVisionPose: p_VC");
+    const Matrix3d Rmeas = unitQuaternion(q_VC, "ImuEkf::updateVisionPose: q_VC").toRotationMatrix();
+    MatrixXd Rm(6, 6);
+    for (int r = 0; r < 6; ++r)
+        for (int c = 0; c < 6; ++c) Rm(r, c) = covariance(r, c);
+    requireCovariance(Rm, "ImuEkf::updateVisionPose: covariance");
+
+    const double lambda = std::exp(m.logScale);
+    const Matrix3d R = m.q.toRotationMatrix(), R_VW = m.q_WV.toRotationMatrix().transpose();
+    const Vector3d hp = lambda * R_VW * (m.p + R * m.t_BC - m.p_WV);  // predicted camera position in V
+    const Matrix3d R_VC = R_VW * R * m.R_BC;                          // predicted camera rotation in V
+
+    VectorXd r(6);
+    r.head<3>() = logSO3(R_VC.transpose() * Rmeas);  // camera-frame rotation residual
+    r.tail<3>() = toEigen(p_VC) - hp;
+    MatrixXd H = MatrixXd::Zero(6, m.P.cols());
+    H.block<3, 3>(0, kTheta) = m.R_BC.transpose();
+    H.block<3, 3>(0, kVTheta) = -R_VC.transpose();
+    H.block<3, 3>(3, kP) = lambda * R_VW;
+    H.block<3, 3>(3, kTheta) = -lambda * R_VW * R * skew(m.t_BC);
+    H.block<3, 1>(3, kLogScale) = hp;  // d(lambda y)/d log(lambda)
+    H.block<3, 3>(3, kVTheta) = skew(hp);
+    H.block<3, 3>(3, kVP) = -lambda * R_VW;
+    return m.applyUpdate(r, H, Rm);
+}
+
+bool ImuEkf::update(const Mat& residual, const Mat& H, const Mat& R) {
+    Impl& m = *impl_;
+    m.requireInitialized("update");
+    const MatrixXd r = toEigen(residual, "ImuEkf::update: residual");
+    const MatrixXd h = toEigen(H, "ImuEkf::update: H");
+    const MatrixXd n = toEigen(R, "ImuEkf::update: R");
+    const int rows = (int)r.rows();
+    if (r.cols() != 1)
+        CV_Error_(Error::StsBadArg, ("ImuEkf::update: residual must be m x 1, got %d x %d", rows, (int)r.cols()));
+    if (h.rows() != rows || h.cols() != kCore)
+        CV_Error_(Error::StsBadArg, ("ImuEkf::update: H must be %d x %d, got %d x %d", rows, (int)kCore,
+                                     (int)h.rows(), (int)h.cols()));
+    if (n.rows() != rows || n.cols() != rows)
+        CV_Error_(Error::StsBadArg, ("ImuEkf::update: R must be %d x %d, got %d x %d", rows, rows, (int)n.rows(),
+                                     (int)n.cols()));
+    if (!r.allFinite()) CV_Error(Error::StsBadArg, "ImuEkf::update: residual must be finite");
+    if (!h.allFinite()) CV_Error(Error::StsBadArg, "ImuEkf::update: H must be finite");
+    requireCovariance(n, "ImuEkf::update: R");
+    MatrixXd hFull = MatrixXd::Zero(rows, m.P.cols());  // the vision clone is not measured by other sensors
+    hFull.leftCols(kCore) = h;
+    return m.applyUpdate(r.col(0), hFull, n);
+}
+
+ImuEkfState ImuEkf::state() const {
+    const Impl& m = *impl_;
+    ImuEkfState s;
+    s.t = m.t;
+    s.p = toCv(m.p);
+    s.v = toCv(m.v);
+    s.q = toCv(m.q);
+    s.bg = toCv(m.bg);
+    s.ba = toCv(m.ba);
+    s.scale = std::exp(m.logScale);
+    return s;
+}
+
+Matx<double, 16, 16> ImuEkf::covariance() const {
+    Matx<double, 16, 16> out;
+    if (!impl_->initialized) return out;
+    for (int r = 0; r < kCore; ++r)
+        for (int c = 0; c < kCore; ++c) out(r, c) = impl_->P(r, c);
+    return out;
+}
+
+StampedPose ImuEkf::bodyPose() const {
+    StampedPose pose;
+    pose.t = impl_->t;
+    pose.position = toCv(impl_->p);
+    pose.orientation = toCv(impl_->q);
+    return pose;
+}
+
+StampedPose ImuEkf::cameraPose() const {
+    const Impl& m = *impl_;
+    StampedPose pose;
+    pose.t = m.t;
+    pose.position = toCv(Vector3d(m.p + m.q * m.t_BC));
+    pose.orientation = toCv(Quaterniond(m.q.toRotationMatrix() * m.R_BC).normalized());
+    return pose;
+}
+
+StampedPose ImuEkf::visionFrame() const {
+    StampedPose pose;
+    pose.t = impl_->t;
+    pose.position = toCv(impl_->p_WV);
+    pose.orientation = toCv(impl_->q_WV);
+    return pose;
+}
+
+double ImuEkf::lastNis() const { return impl_->lastNis; }
+int ImuEkf::rejectedUpdates() const { return impl_->rejected; }
+int ImuEkf::imuGaps() const { return impl_->gaps; }
+const ImuEkfOptions& ImuEkf::options() const { return impl_->o; }
+
+}  // namespace omnivo
+}  // namespace cv
