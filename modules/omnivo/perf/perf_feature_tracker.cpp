@@ -49,25 +49,48 @@ FramePair makeFrames(const std::string& kind) {
 
 typedef perf::TestBaseWithParam<std::string> TrackerFrames;
 
-// Tracking only: the frames alternate, so every call moves all tracks and none needs replacing.
-PERF_TEST_P(TrackerFrames, trackFlowAndForwardBackward, testing::Values("texture", "rendered")) {
-    const FramePair frames = makeFrames(GetParam());
-    FeatureTracker tracker(FeatureTrackerOptions(), frames.mask);
-    tracker.track(frames.first);
-    const int detected = tracker.lastStats().detected;
-    int calls = 0, tracked = 0, redetections = 0;
+/** Tracking only: the frames alternate, so every step moves all tracks and none needs replacing. */
+struct TrackingRun {
+    std::string kind;
+    FeatureTrackerOptions options;
+    FramePair frames;
+    FeatureTracker tracker;
+    int detected = 0, calls = 0, tracked = 0, redetections = 0;
     double flowMs = 0;
-    TEST_CYCLE() {
+
+    TrackingRun(const std::string& k, const FeatureTrackerOptions& o)
+        : kind(k), options(o), frames(makeFrames(k)), tracker(o, frames.mask) {
+        tracker.track(frames.first);
+        detected = tracker.lastStats().detected;
+    }
+    void step() {
         tracker.track(calls % 2 ? frames.first : frames.second);
         ++calls;
         flowMs += tracker.lastStats().flowMs;
         tracked += tracker.lastStats().tracked;
         redetections += tracker.lastStats().detected > 0;
     }
-    std::printf("[ tracker  ] %s: %d corners detected; per tracking call: %.1f tracks kept, flow stage %.3f ms "
-                "(mean over %d calls, %d with re-detection)\n", GetParam().c_str(), detected,
-                double(tracked) / calls, flowMs / calls, calls, redetections);
-    EXPECT_GT(tracked, 0);
+    void report() const {
+        std::printf("[ tracker  ] %s, backwardLevels %d: %d corners detected; per tracking call: %.1f tracks kept, "
+                    "flow stage %.3f ms (mean over %d calls, %d with re-detection)\n", kind.c_str(),
+                    options.backwardLevels, detected, double(tracked) / calls, flowMs / calls, calls, redetections);
+        EXPECT_GT(tracked, 0);
+    }
+};
+
+PERF_TEST_P(TrackerFrames, trackFlowAndForwardBackward, testing::Values("texture", "rendered")) {
+    TrackingRun run(GetParam(), FeatureTrackerOptions());
+    TEST_CYCLE() run.step();
+    run.report();
+    SANITY_CHECK_NOTHING();
+}
+
+PERF_TEST_P(TrackerFrames, trackCheapBackward, testing::Values("texture", "rendered")) {
+    FeatureTrackerOptions o;
+    o.backwardLevels = 0;
+    TrackingRun run(GetParam(), o);
+    TEST_CYCLE() run.step();
+    run.report();
     SANITY_CHECK_NOTHING();
 }
 

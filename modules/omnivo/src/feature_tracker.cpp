@@ -37,6 +37,7 @@ void FeatureTrackerOptions::validate() const {
     requireOption(lkWindow.width >= 3, "lkWindow.width", lkWindow.width, ">= 3");
     requireOption(lkWindow.height >= 3, "lkWindow.height", lkWindow.height, ">= 3");
     requireOption(pyramidLevels >= 0 && pyramidLevels <= 8, "pyramidLevels", pyramidLevels, "in [0, 8]");
+    requireOption(backwardLevels >= -1 && backwardLevels <= 8, "backwardLevels", backwardLevels, "in [-1, 8]");
     requireOption(lkMaxIterations > 0, "lkMaxIterations", lkMaxIterations, "> 0");
     requireOption(lkEpsilon > 0 && std::isfinite(lkEpsilon), "lkEpsilon", lkEpsilon, "finite and > 0");
     requireOption(maxForwardBackwardError > 0 && std::isfinite(maxForwardBackwardError), "maxForwardBackwardError",
@@ -146,11 +147,18 @@ void FeatureTracker::trackIntoCurrent() {
     const TermCriteria criteria(TermCriteria::COUNT | TermCriteria::EPS, options_.lkMaxIterations, options_.lkEpsilon);
     calcOpticalFlowPyrLK(prevPyramid_, currPyramid_, prevPoints_, nextPoints_, status_, flowError_, options_.lkWindow,
                          options_.pyramidLevels, criteria);
-    // The backward search starts where the forward one ended (no initial flow): started at the true origin it
-    // would drift back to it by itself and pass wrong matches (Kalal et al., forward-backward error).
-    calcOpticalFlowPyrLK(currPyramid_, prevPyramid_, nextPoints_, backPoints_, backStatus_, backError_,
-                         options_.lkWindow, options_.pyramidLevels, criteria);
-
+    if (options_.backwardLevels < 0) {
+        // Full check: the backward search starts where the forward one ended (no initial flow). Started at the
+        // true origin it tends to settle back there and passes more wrong matches (Kalal et al., FB error).
+        calcOpticalFlowPyrLK(currPyramid_, prevPyramid_, nextPoints_, backPoints_, backStatus_, backError_,
+                             options_.lkWindow, options_.pyramidLevels, criteria);
+    } else {
+        // Cheap check: start at the origin, search only the finest backwardLevels levels.
+        backPoints_.assign(prevPoints_.begin(), prevPoints_.end());
+        calcOpticalFlowPyrLK(currPyramid_, prevPyramid_, nextPoints_, backPoints_, backStatus_, backError_,
+                             options_.lkWindow, std::min(options_.backwardLevels, options_.pyramidLevels), criteria,
+                             OPTFLOW_USE_INITIAL_FLOW);
+    }
     const float maxFb2 = float(options_.maxForwardBackwardError * options_.maxForwardBackwardError);
     size_t kept = 0;
     for (size_t i = 0; i < n; ++i) {

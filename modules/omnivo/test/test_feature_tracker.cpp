@@ -76,9 +76,9 @@ void expectErrorCode(Fn&& fn, int code, const std::string& what) {
     }
 }
 
-TEST(Omnivo_FeatureTracker, subpixelShiftMovesEveryTrackByTheShift) {
+void expectTracksFollowShift(const FeatureTrackerOptions& options) {
     const Mat base = makeTexture(Size(320, 320), 1);
-    FeatureTracker tracker;
+    FeatureTracker tracker(options);
     const FeatureTrackerOptions& o = tracker.options();
     std::vector<TrackedFeature> previous = tracker.track(base);
     ASSERT_GE(previous.size(), size_t(0.9 * o.maxFeatures));
@@ -91,7 +91,6 @@ TEST(Omnivo_FeatureTracker, subpixelShiftMovesEveryTrackByTheShift) {
         ASSERT_LE(now.size(), size_t(o.maxFeatures));
         const std::map<int64, TrackedFeature> before = byId(previous);
         int survivors = 0;
-        double worst = 0;
         for (const TrackedFeature& f : now) {
             const auto it = before.find(f.id);
             if (it == before.end()) {
@@ -102,7 +101,6 @@ TEST(Omnivo_FeatureTracker, subpixelShiftMovesEveryTrackByTheShift) {
             EXPECT_EQ(it->second.age + 1, f.age) << "id " << f.id;
             const Point2d expected = Point2d(it->second.pixel) + step;
             const double err = norm(Point2d(f.pixel) - expected);
-            worst = std::max(worst, err);
             EXPECT_LT(err, 0.05) << "id " << f.id << " frame " << k << " at " << f.pixel;
         }
         EXPECT_GE(survivors, int(0.95 * previous.size())) << "frame " << k;
@@ -111,6 +109,16 @@ TEST(Omnivo_FeatureTracker, subpixelShiftMovesEveryTrackByTheShift) {
                   tracker.lastStats().lostForwardBackward + tracker.lastStats().lostPatchError + tracker.lastStats().lostMask);
         previous = now;
     }
+}
+
+TEST(Omnivo_FeatureTracker, subpixelShiftMovesEveryTrackByTheShift) {
+    expectTracksFollowShift(FeatureTrackerOptions());
+}
+
+TEST(Omnivo_FeatureTracker, subpixelShiftWithTheCheapBackwardCheck) {
+    FeatureTrackerOptions o;
+    o.backwardLevels = 0;
+    expectTracksFollowShift(o);
 }
 
 TEST(Omnivo_FeatureTracker, detectionsCoverTheBucketsInsideTheErodedMask) {
@@ -228,6 +236,13 @@ TEST(Omnivo_FeatureTracker, unrelatedFrameOrFastFlipLosesTheTracks) {
         full.track(a);
         full.track(jump);
         EXPECT_LE(full.lastStats().tracked, n / 20) << what;
+        // The cheap backward flow (origin start, finest level) with the patch check still loses (nearly) all.
+        FeatureTrackerOptions cheap;
+        cheap.backwardLevels = 0;
+        FeatureTracker fast(cheap);
+        fast.track(a);
+        fast.track(jump);
+        EXPECT_LE(fast.lastStats().tracked, n / 20) << what;
     }
 }
 
@@ -323,6 +338,8 @@ TEST(Omnivo_FeatureTracker, rejectsBadOptions) {
         {"lkWindow.height", [](FeatureTrackerOptions& o) { o.lkWindow = Size(21, 0); }},
         {"pyramidLevels", [](FeatureTrackerOptions& o) { o.pyramidLevels = -1; }},
         {"pyramidLevels", [](FeatureTrackerOptions& o) { o.pyramidLevels = 9; }},
+        {"backwardLevels", [](FeatureTrackerOptions& o) { o.backwardLevels = -2; }},
+        {"backwardLevels", [](FeatureTrackerOptions& o) { o.backwardLevels = 9; }},
         {"lkMaxIterations", [](FeatureTrackerOptions& o) { o.lkMaxIterations = 0; }},
         {"lkEpsilon", [](FeatureTrackerOptions& o) { o.lkEpsilon = 0; }},
         {"lkEpsilon", [](FeatureTrackerOptions& o) { o.lkEpsilon = std::numeric_limits<double>::infinity(); }},

@@ -21,6 +21,11 @@ struct CV_EXPORTS FeatureTrackerOptions {
     double replenishRatio = 0.7;  //!< detect again when live tracks < replenishRatio * maxFeatures; in (0, 1]
     Size lkWindow = Size(21, 21); //!< Lucas-Kanade window (each side >= 3)
     int pyramidLevels = 3;        //!< pyramid levels above full resolution (OpenCV's maxLevel), in [0, 8]
+    /** Backward flow of the forward-backward check. -1 (default): full check, the same pyramid as the forward
+    flow and started at the forward result. 0..8: cheaper check (about half the flow time at the defaults),
+    started at the track's origin and searching only that many levels above full resolution; it lets more
+    wrong matches through after big jumps (the maxPatchError check then catches most of them). */
+    int backwardLevels = -1;
     int lkMaxIterations = 20;     //!< Lucas-Kanade iterations per level (> 0)
     double lkEpsilon = 0.01;      //!< Lucas-Kanade stop when the update is below this (pixels, > 0)
     double maxForwardBackwardError = 0.5;  //!< pixels; tracks whose backward flow misses their start are dropped (> 0)
