@@ -13,82 +13,88 @@ namespace {
 
 using namespace cv::omnivo;
 
-/** Two frames of one motion and the valid mask: "rendered" = the indoor flight through the exact mirror
-(1/30 s apart), "texture" = blurred noise in an annulus moved by (0.6, -0.4) px. */
-struct FramePair {
-    Mat first, second, mask;
+/** A short clip and its valid mask: "rendered" = the indoor flight through the exact mirror at 30 Hz,
+"texture" = blurred noise in an annulus moving by (0.6, -0.4) px per frame. */
+struct Clip {
+    std::vector<Mat> frames;
+    Mat mask;
 };
 
-FramePair makeFrames(const std::string& kind) {
-    FramePair p;
+const int kClipFrames = 16;
+
+Clip makeClip(const std::string& kind) {
+    Clip clip;
+    clip.frames.resize(kClipFrames);
     if (kind == "rendered") {
         const OmniRenderer renderer{HyperbolicCamera(HyperbolicMirrorParams::standard())};
         const SyntheticScene scene = SyntheticScene::create(SceneType::INDOOR, 0);
         const Flight flight(SceneType::INDOOR);
-        const double t[2] = {10.0, 10.0 + 1.0 / 30};
-        Mat* out[2] = {&p.first, &p.second};
-        for (int i = 0; i < 2; ++i) {
-            const FlightState st = flight.state(t[i]);
-            renderer.render(scene, StampedPose::fromRotation(t[i], st.position, st.R), *out[i], nullptr, uint64(i));
+        for (int i = 0; i < kClipFrames; ++i) {
+            const double t = 10.0 + i / 30.0;
+            const FlightState st = flight.state(t);
+            renderer.render(scene, StampedPose::fromRotation(t, st.position, st.R), clip.frames[i], nullptr, uint64(i));
         }
-        p.mask = renderer.mask().clone();
-        return p;
+        clip.mask = renderer.mask().clone();
+        return clip;
     }
-    Mat noise(480, 480, CV_32F);
+    Mat noise(480, 480, CV_32F), first;
     RNG rng(1);
     rng.fill(noise, RNG::UNIFORM, 0.0, 1.0);
     GaussianBlur(noise, noise, Size(), 1.5);
     normalize(noise, noise, 0, 255, NORM_MINMAX);
-    noise.convertTo(p.first, CV_8U);
-    warpAffine(p.first, p.second, Matx23d(1, 0, 0.6, 0, 1, -0.4), p.first.size(), INTER_LINEAR, BORDER_REFLECT_101);
-    p.mask = Mat::zeros(480, 480, CV_8U);
-    circle(p.mask, Point(240, 240), 230, Scalar(255), FILLED);
-    circle(p.mask, Point(240, 240), 60, Scalar(0), FILLED);
-    return p;
+    noise.convertTo(first, CV_8U);
+    for (int i = 0; i < kClipFrames; ++i)
+        warpAffine(first, clip.frames[i], Matx23d(1, 0, 0.6 * i, 0, 1, -0.4 * i), first.size(), INTER_LINEAR,
+                   BORDER_REFLECT_101);
+    clip.mask = Mat::zeros(480, 480, CV_8U);
+    circle(clip.mask, Point(240, 240), 230, Scalar(255), FILLED);
+    circle(clip.mask, Point(240, 240), 60, Scalar(0), FILLED);
+    return clip;
 }
 
 typedef perf::TestBaseWithParam<std::string> TrackerFrames;
 
-/** Tracking only: the frames alternate, so every step moves all tracks and none needs replacing. */
+/** Tracking along the clip, forth and back (0, 1, ..., 15, 14, ..., 1, 0, 1, ...) so motion stays smooth
+except at the two turns; all tracks stay inside the frames, so calls without re-detection dominate. */
 struct TrackingRun {
     std::string kind;
     FeatureTrackerOptions options;
-    FramePair frames;
+    Clip clip;
     FeatureTracker tracker;
     int detected = 0, calls = 0, tracked = 0, redetections = 0;
     double flowMs = 0;
 
     TrackingRun(const std::string& k, const FeatureTrackerOptions& o)
-        : kind(k), options(o), frames(makeFrames(k)), tracker(o, frames.mask) {
-        tracker.track(frames.first);
+        : kind(k), options(o), clip(makeClip(k)), tracker(o, clip.mask) {
+        tracker.track(clip.frames[0]);
         detected = tracker.lastStats().detected;
     }
     void step() {
-        tracker.track(calls % 2 ? frames.first : frames.second);
         ++calls;
+        const int period = 2 * (kClipFrames - 1), phase = calls % period;
+        tracker.track(clip.frames[phase < kClipFrames ? phase : period - phase]);
         flowMs += tracker.lastStats().flowMs;
         tracked += tracker.lastStats().tracked;
         redetections += tracker.lastStats().detected > 0;
     }
     void report() const {
-        std::printf("[ tracker  ] %s, backwardLevels %d: %d corners detected; per tracking call: %.1f tracks kept, "
-                    "flow stage %.3f ms (mean over %d calls, %d with re-detection)\n", kind.c_str(),
-                    options.backwardLevels, detected, double(tracked) / calls, flowMs / calls, calls, redetections);
+        std::printf("[ tracker  ] %s, predictionLevels %d, backwardLevels %d: %d corners detected; per call: %.1f "
+                    "tracks kept, flow stage %.3f ms (mean over %d calls, %d with re-detection)\n", kind.c_str(),
+                    options.predictionLevels, options.backwardLevels, detected, double(tracked) / calls,
+                    flowMs / calls, calls, redetections);
         EXPECT_GT(tracked, 0);
     }
 };
 
-PERF_TEST_P(TrackerFrames, trackFlowAndForwardBackward, testing::Values("texture", "rendered")) {
-    TrackingRun run(GetParam(), FeatureTrackerOptions());
-    TEST_CYCLE() run.step();
-    run.report();
-    SANITY_CHECK_NOTHING();
-}
+typedef perf::TestBaseWithParam<tuple<std::string, int, int>> TrackerClipMode;
 
-PERF_TEST_P(TrackerFrames, trackCheapBackward, testing::Values("texture", "rendered")) {
+// (clip, predictionLevels, backwardLevels): the defaults (-1, -1) and the cheap modes.
+PERF_TEST_P(TrackerClipMode, track, testing::Combine(testing::Values("texture", "rendered"), testing::Values(-1, 0),
+                                                      testing::Values(-1, 0))) {
     FeatureTrackerOptions o;
-    o.backwardLevels = 0;
-    TrackingRun run(GetParam(), o);
+    o.predictionLevels = get<1>(GetParam());
+    o.backwardLevels = get<2>(GetParam());
+    TrackingRun run(get<0>(GetParam()), o);
     TEST_CYCLE() run.step();
     run.report();
     SANITY_CHECK_NOTHING();
@@ -96,13 +102,13 @@ PERF_TEST_P(TrackerFrames, trackCheapBackward, testing::Values("texture", "rende
 
 // Detection only (after reset): pyramid + FAST + buckets + distance checks.
 PERF_TEST_P(TrackerFrames, detectAfterReset, testing::Values("texture", "rendered")) {
-    const FramePair frames = makeFrames(GetParam());
-    FeatureTracker tracker(FeatureTrackerOptions(), frames.mask);
+    const Clip clip = makeClip(GetParam());
+    FeatureTracker tracker(FeatureTrackerOptions(), clip.mask);
     int calls = 0, detected = 0;
     double detectMs = 0, pyramidMs = 0;
     TEST_CYCLE() {
         tracker.reset();
-        tracker.track(frames.first);
+        tracker.track(clip.frames[0]);
         ++calls;
         detectMs += tracker.lastStats().detectMs;
         pyramidMs += tracker.lastStats().flowMs;  // no tracks: the flow stage is the pyramid build alone

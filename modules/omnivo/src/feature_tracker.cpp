@@ -38,6 +38,7 @@ void FeatureTrackerOptions::validate() const {
     requireOption(lkWindow.height >= 3, "lkWindow.height", lkWindow.height, ">= 3");
     requireOption(pyramidLevels >= 0 && pyramidLevels <= 8, "pyramidLevels", pyramidLevels, "in [0, 8]");
     requireOption(backwardLevels >= -1 && backwardLevels <= 8, "backwardLevels", backwardLevels, "in [-1, 8]");
+    requireOption(predictionLevels >= -1 && predictionLevels <= 8, "predictionLevels", predictionLevels, "in [-1, 8]");
     requireOption(lkMaxIterations > 0, "lkMaxIterations", lkMaxIterations, "> 0");
     requireOption(lkEpsilon > 0 && std::isfinite(lkEpsilon), "lkEpsilon", lkEpsilon, "finite and > 0");
     requireOption(maxForwardBackwardError > 0 && std::isfinite(maxForwardBackwardError), "maxForwardBackwardError",
@@ -54,6 +55,8 @@ FeatureTracker::FeatureTracker(const FeatureTrackerOptions& options, const Mat& 
         setMask(mask);
     }
     features_.reserve(options_.maxFeatures);
+    velocity_.reserve(options_.maxFeatures);
+    passIndex_.reserve(options_.maxFeatures);
     acceptedPoints_.reserve(options_.maxFeatures);
     pointNext_.reserve(options_.maxFeatures);
 }
@@ -141,12 +144,53 @@ const std::vector<TrackedFeature>& FeatureTracker::track(const Mat& image) {
 }
 
 void FeatureTracker::trackIntoCurrent() {
-    const size_t n = features_.size();
-    prevPoints_.resize(n);
-    for (size_t i = 0; i < n; ++i) prevPoints_[i] = features_[i].pixel;
+    const int n = int(features_.size());
+    verdict_.assign(n, LOST_FLOW);
+    newPixel_.resize(n);
+    passIndex_.resize(n);
+    for (int i = 0; i < n; ++i) passIndex_[i] = i;
+    const bool predict = options_.predictionLevels >= 0;
+    flowPass(predict);
+    if (predict) {
+        // Tracks the short predicted search lost get the full search (a jerk, a dropped frame, a new track).
+        passIndex_.clear();
+        for (int i = 0; i < n; ++i)
+            if (verdict_[i] != TRACK_OK) passIndex_.push_back(i);
+        if (!passIndex_.empty()) flowPass(false);
+    }
+    int kept = 0;
+    for (int i = 0; i < n; ++i) {
+        switch (verdict_[i]) {
+        case LOST_FLOW: ++stats_.lostFlow; continue;
+        case LOST_FORWARD_BACKWARD: ++stats_.lostForwardBackward; continue;
+        case LOST_PATCH: ++stats_.lostPatchError; continue;
+        case LOST_MASK: ++stats_.lostMask; continue;
+        default: break;
+        }
+        velocity_[kept] = newPixel_[i] - features_[i].pixel;
+        TrackedFeature& f = features_[kept++];
+        f = features_[i];
+        f.pixel = newPixel_[i];
+        ++f.age;
+    }
+    features_.resize(kept);  // order (increasing id) is kept
+    velocity_.resize(kept);
+    stats_.tracked = kept;
+}
+
+void FeatureTracker::flowPass(bool predicted) {
+    const size_t m = passIndex_.size();
+    prevPoints_.resize(m);
+    nextPoints_.resize(m);
+    for (size_t j = 0; j < m; ++j) {
+        prevPoints_[j] = features_[passIndex_[j]].pixel;
+        nextPoints_[j] = prevPoints_[j] + velocity_[passIndex_[j]];  // initial guess, used if predicted
+    }
     const TermCriteria criteria(TermCriteria::COUNT | TermCriteria::EPS, options_.lkMaxIterations, options_.lkEpsilon);
+    const int forwardLevels = predicted ? std::min(options_.predictionLevels, options_.pyramidLevels)
+                                        : options_.pyramidLevels;
     calcOpticalFlowPyrLK(prevPyramid_, currPyramid_, prevPoints_, nextPoints_, status_, flowError_, options_.lkWindow,
-                         options_.pyramidLevels, criteria);
+                         forwardLevels, criteria, predicted ? OPTFLOW_USE_INITIAL_FLOW : 0);
     if (options_.backwardLevels < 0) {
         // Full check: the backward search starts where the forward one ended (no initial flow). Started at the
         // true origin it tends to settle back there and passes more wrong matches (Kalal et al., FB error).
@@ -160,26 +204,21 @@ void FeatureTracker::trackIntoCurrent() {
                              OPTFLOW_USE_INITIAL_FLOW);
     }
     const float maxFb2 = float(options_.maxForwardBackwardError * options_.maxForwardBackwardError);
-    size_t kept = 0;
-    for (size_t i = 0; i < n; ++i) {
-        const Point2f d = backPoints_[i] - prevPoints_[i];
-        if (!status_[i] || !backStatus_[i]) {
-            ++stats_.lostFlow;
-        } else if (!(d.dot(d) <= maxFb2)) {
-            ++stats_.lostForwardBackward;
-        } else if (!(flowError_[i] <= options_.maxPatchError)) {
-            ++stats_.lostPatchError;
-        } else if (!insideMask(eroded_, nextPoints_[i])) {
-            ++stats_.lostMask;
-        } else {
-            TrackedFeature& f = features_[kept++];
-            f = features_[i];
-            f.pixel = nextPoints_[i];
-            ++f.age;
-        }
+    for (size_t j = 0; j < m; ++j) {
+        const Point2f d = backPoints_[j] - prevPoints_[j];
+        uchar& verdict = verdict_[passIndex_[j]];
+        if (!status_[j] || !backStatus_[j])
+            verdict = LOST_FLOW;
+        else if (!(d.dot(d) <= maxFb2))
+            verdict = LOST_FORWARD_BACKWARD;
+        else if (!(flowError_[j] <= options_.maxPatchError))
+            verdict = LOST_PATCH;
+        else if (!insideMask(eroded_, nextPoints_[j]))
+            verdict = LOST_MASK;
+        else
+            verdict = TRACK_OK;
+        newPixel_[passIndex_[j]] = nextPoints_[j];
     }
-    features_.resize(kept);  // order (increasing id) is kept
-    stats_.tracked = int(kept);
 }
 
 void FeatureTracker::indexLiveTracks() {
@@ -249,6 +288,7 @@ int FeatureTracker::acceptCorners(std::vector<KeyPoint>& corners, int need, bool
         f.pixel = k.pt;
         f.age = 1;
         features_.push_back(f);
+        velocity_.push_back(Point2f(0, 0));
         ++accepted;
     }
     return accepted;
@@ -285,13 +325,16 @@ void FeatureTracker::remove(const std::vector<int64>& ids) {
     size_t kept = 0;
     for (size_t i = 0; i < features_.size(); ++i) {
         if (std::find(ids.begin(), ids.end(), features_[i].id) != ids.end()) continue;
+        velocity_[kept] = velocity_[i];
         features_[kept++] = features_[i];
     }
     features_.resize(kept);
+    velocity_.resize(kept);
 }
 
 void FeatureTracker::reset() {
     features_.clear();
+    velocity_.clear();
     hasPrevious_ = false;
 }
 

@@ -121,6 +121,37 @@ TEST(Omnivo_FeatureTracker, subpixelShiftWithTheCheapBackwardCheck) {
     expectTracksFollowShift(o);
 }
 
+TEST(Omnivo_FeatureTracker, subpixelShiftWithPredictionAndCheapBackward) {
+    FeatureTrackerOptions o;
+    o.predictionLevels = 0;
+    o.backwardLevels = 0;
+    expectTracksFollowShift(o);
+}
+
+TEST(Omnivo_FeatureTracker, predictionFallsBackToTheFullSearchAfterAJerk) {
+    // Smooth motion of 0.5 px per frame, then a jump of 12 px (e.g. dropped frames): the prediction (0.5 px,
+    // searched at full resolution only) misses, the full pyramid search of the second pass finds it.
+    const Mat base = makeTexture(Size(320, 320), 12);
+    FeatureTrackerOptions o;
+    o.predictionLevels = 0;
+    FeatureTracker tracker(o);
+    tracker.track(base);
+    tracker.track(shiftImage(base, 0.5, 0));
+    tracker.track(shiftImage(base, 1.0, 0));
+    const std::vector<TrackedFeature> before = tracker.features();
+    ASSERT_GT(before.size(), 100u);
+    const std::vector<TrackedFeature>& after = tracker.track(shiftImage(base, 13.0, 0));
+    const std::map<int64, TrackedFeature> m = byId(before);
+    int followed = 0;
+    for (const TrackedFeature& f : after) {
+        const auto it = m.find(f.id);
+        if (it == m.end()) continue;
+        EXPECT_LT(norm(Point2d(f.pixel) - Point2d(it->second.pixel) - Point2d(12, 0)), 0.1) << "id " << f.id;
+        ++followed;
+    }
+    EXPECT_GE(followed, int(0.8 * before.size()));  // some leave the image on the right
+}
+
 TEST(Omnivo_FeatureTracker, detectionsCoverTheBucketsInsideTheErodedMask) {
     const Size size(480, 480);
     const Mat mask = annulusMask(size, 60, 230);
@@ -236,9 +267,10 @@ TEST(Omnivo_FeatureTracker, unrelatedFrameOrFastFlipLosesTheTracks) {
         full.track(a);
         full.track(jump);
         EXPECT_LE(full.lastStats().tracked, n / 20) << what;
-        // The cheap backward flow (origin start, finest level) with the patch check still loses (nearly) all.
+        // The cheap modes (prediction, backward flow from the origin) with the patch check still lose (nearly) all.
         FeatureTrackerOptions cheap;
         cheap.backwardLevels = 0;
+        cheap.predictionLevels = 0;
         FeatureTracker fast(cheap);
         fast.track(a);
         fast.track(jump);
@@ -340,6 +372,8 @@ TEST(Omnivo_FeatureTracker, rejectsBadOptions) {
         {"pyramidLevels", [](FeatureTrackerOptions& o) { o.pyramidLevels = 9; }},
         {"backwardLevels", [](FeatureTrackerOptions& o) { o.backwardLevels = -2; }},
         {"backwardLevels", [](FeatureTrackerOptions& o) { o.backwardLevels = 9; }},
+        {"predictionLevels", [](FeatureTrackerOptions& o) { o.predictionLevels = -3; }},
+        {"predictionLevels", [](FeatureTrackerOptions& o) { o.predictionLevels = 9; }},
         {"lkMaxIterations", [](FeatureTrackerOptions& o) { o.lkMaxIterations = 0; }},
         {"lkEpsilon", [](FeatureTrackerOptions& o) { o.lkEpsilon = 0; }},
         {"lkEpsilon", [](FeatureTrackerOptions& o) { o.lkEpsilon = std::numeric_limits<double>::infinity(); }},

@@ -26,6 +26,11 @@ struct CV_EXPORTS FeatureTrackerOptions {
     started at the track's origin and searching only that many levels above full resolution; it lets more
     wrong matches through after big jumps (the maxPatchError check then catches most of them). */
     int backwardLevels = -1;
+    /** Forward flow. -1 (default): search the whole pyramid from the old position. 0..8: start at the position
+    predicted with the track's last flow (constant velocity) and search only that many levels above full
+    resolution; tracks that fail any check are searched again over the whole pyramid. Cheaper for smooth
+    motion. */
+    int predictionLevels = -1;
     int lkMaxIterations = 20;     //!< Lucas-Kanade iterations per level (> 0)
     double lkEpsilon = 0.01;      //!< Lucas-Kanade stop when the update is below this (pixels, > 0)
     double maxForwardBackwardError = 0.5;  //!< pixels; tracks whose backward flow misses their start are dropped (> 0)
@@ -117,6 +122,7 @@ private:
     void setMask(const Mat& mask);
     void convertInput(const Mat& image);
     void trackIntoCurrent();
+    void flowPass(bool predicted);
     void detect();
     void indexLiveTracks();
     void collectCorners(const Rect& roi, int threshold, std::vector<KeyPoint>& corners);
@@ -136,6 +142,7 @@ private:
     std::vector<Mat> prevPyramid_, currPyramid_;
     bool hasPrevious_ = false;
     std::vector<TrackedFeature> features_;
+    std::vector<Point2f> velocity_;  // last flow of each feature (zero when new), parallel to features_
     int64 nextId_ = 0;
     TrackerFrameStats stats_;
 
@@ -143,6 +150,10 @@ private:
     std::vector<Point2f> prevPoints_, nextPoints_, backPoints_;
     std::vector<uchar> status_, backStatus_;
     std::vector<float> flowError_, backError_;
+    enum Verdict : uchar { TRACK_OK, LOST_FLOW, LOST_FORWARD_BACKWARD, LOST_PATCH, LOST_MASK };
+    std::vector<uchar> verdict_;     // per feature, this frame
+    std::vector<Point2f> newPixel_;  // per feature, this frame
+    std::vector<int> passIndex_;     // features searched in the current flow pass
     std::vector<KeyPoint> corners_, bucketCorners_;
     int distanceCell_ = 1;
     Size distanceGridSize_;
