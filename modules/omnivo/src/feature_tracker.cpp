@@ -62,19 +62,22 @@ FeatureTracker::FeatureTracker(const FeatureTrackerOptions& options, const Mat& 
 }
 
 void FeatureTracker::setMask(const Mat& mask) {
-    size_ = mask.size();
     // The image border counts as mask border too (constant 0 outside), so corners keep borderMargin from it.
     const int m = options_.borderMargin;
+    Mat eroded;
     if (m > 0) {
         const Mat disk = getStructuringElement(MORPH_ELLIPSE, Size(2 * m + 1, 2 * m + 1));
-        erode(mask != 0, eroded_, disk, Point(-1, -1), 1, BORDER_CONSTANT, Scalar(0));
+        erode(mask != 0, eroded, disk, Point(-1, -1), 1, BORDER_CONSTANT, Scalar(0));
     } else {
-        eroded_ = mask != 0;
+        eroded = mask != 0;
     }
-    area_ = boundingRect(eroded_);
-    if (area_.empty())
+    const Rect area = boundingRect(eroded);
+    if (area.empty())
         CV_Error_(Error::StsBadArg, ("FeatureTracker: no valid mask pixel is left after eroding the %dx%d mask by "
-                                     "borderMargin = %d px", size_.width, size_.height, m));
+                                     "borderMargin = %d px", mask.cols, mask.rows, m));
+    size_ = mask.size();  // only now: a rejected mask or first frame leaves the tracker unconfigured
+    eroded_ = eroded;
+    area_ = area;
     const int buckets = options_.gridCols * options_.gridRows;
     bucketValid_.assign(buckets, 0);
     bucketCount_.assign(buckets, 0);
@@ -117,10 +120,12 @@ void FeatureTracker::convertInput(const Mat& image) {
         CV_Error_(Error::StsBadSize, ("FeatureTracker::track: image is %dx%d, expected %dx%d (mask or first frame)",
                                       image.cols, image.rows, size_.width, size_.height));
     }
-    if (image.type() == CV_8UC3)
-        cvtColor(image, gray_, COLOR_BGR2GRAY);
-    else
-        image.copyTo(gray_);  // own copy: the caller may reuse its buffer for the next frame
+    if (image.type() == CV_8UC3) {
+        cvtColor(image, converted_, COLOR_BGR2GRAY);
+        gray_ = converted_;
+    } else {
+        gray_ = image;  // no copy: used in this call only (the kept pyramid copies its level 0)
+    }
 }
 
 const std::vector<TrackedFeature>& FeatureTracker::track(const Mat& image) {
@@ -140,6 +145,7 @@ const std::vector<TrackedFeature>& FeatureTracker::track(const Mat& image) {
     }
     std::swap(prevPyramid_, currPyramid_);  // the next build reuses the old previous buffers
     hasPrevious_ = true;
+    gray_.release();  // drop the reference to the caller's image
     return features_;
 }
 

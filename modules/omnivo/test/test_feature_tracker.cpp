@@ -352,6 +352,7 @@ TEST(Omnivo_FeatureTracker, rejectsBadMasks) {
     FeatureTracker small;
     expectErrorCode([&] { small.track(Mat(15, 15, CV_8UC1, Scalar(9))); }, Error::StsBadArg,
                     "image smaller than twice the margin");
+    EXPECT_FALSE(small.track(makeTexture(Size(100, 100), 13)).empty());  // the rejected frame fixed no size
 }
 
 TEST(Omnivo_FeatureTracker, rejectsBadOptions) {

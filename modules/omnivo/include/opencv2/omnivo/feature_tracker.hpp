@@ -138,7 +138,8 @@ private:
     int bucketQuota_ = 0;            // ceil(maxFeatures / valid buckets)
     std::vector<int> bucketCount_;
 
-    Mat gray_;
+    Mat gray_;       // the current grey frame during track(): the caller's image or converted_
+    Mat converted_;  // grey conversion of a colour frame (own buffer, reused)
     std::vector<Mat> prevPyramid_, currPyramid_;
     bool hasPrevious_ = false;
     std::vector<TrackedFeature> features_;
