@@ -7,6 +7,7 @@
 #include "opencv2/omnivo/feature_tracker.hpp"
 #include <opencv2/imgproc.hpp>
 #include <cstdio>
+#include <map>
 
 namespace opencv_test {
 namespace {
@@ -52,6 +53,14 @@ Clip makeClip(const std::string& kind) {
     return clip;
 }
 
+/** The clip, made once per process (rendering 16 frames takes about a second). */
+const Clip& clipOf(const std::string& kind) {
+    static std::map<std::string, Clip> clips;
+    auto it = clips.find(kind);
+    if (it == clips.end()) it = clips.emplace(kind, makeClip(kind)).first;
+    return it->second;
+}
+
 typedef perf::TestBaseWithParam<std::string> TrackerFrames;
 
 /** Tracking along the clip, forth and back (0, 1, ..., 15, 14, ..., 1, 0, 1, ...) so motion stays smooth
@@ -59,13 +68,13 @@ except at the two turns; all tracks stay inside the frames, so calls without re-
 struct TrackingRun {
     std::string kind;
     FeatureTrackerOptions options;
-    Clip clip;
+    const Clip& clip;
     FeatureTracker tracker;
     int detected = 0, calls = 0, tracked = 0, redetections = 0;
     double flowMs = 0;
 
     TrackingRun(const std::string& k, const FeatureTrackerOptions& o)
-        : kind(k), options(o), clip(makeClip(k)), tracker(o, clip.mask) {
+        : kind(k), options(o), clip(clipOf(k)), tracker(o, clip.mask) {
         tracker.track(clip.frames[0]);
         detected = tracker.lastStats().detected;
     }
@@ -102,7 +111,7 @@ PERF_TEST_P(TrackerClipMode, track, testing::Combine(testing::Values("texture", 
 
 // Detection only (after reset): pyramid + FAST + buckets + distance checks.
 PERF_TEST_P(TrackerFrames, detectAfterReset, testing::Values("texture", "rendered")) {
-    const Clip clip = makeClip(GetParam());
+    const Clip& clip = clipOf(GetParam());
     FeatureTracker tracker(FeatureTrackerOptions(), clip.mask);
     int calls = 0, detected = 0;
     double detectMs = 0, pyramidMs = 0;
