@@ -71,6 +71,7 @@ struct TrackingRun {
     const Clip& clip;
     FeatureTracker tracker;
     int detected = 0, calls = 0, tracked = 0, redetections = 0;
+    int lost[4] = {0, 0, 0, 0};  // flow, forward-backward, patch, mask
     double flowMs = 0;
 
     TrackingRun(const std::string& k, const FeatureTrackerOptions& o)
@@ -85,12 +86,19 @@ struct TrackingRun {
         flowMs += tracker.lastStats().flowMs;
         tracked += tracker.lastStats().tracked;
         redetections += tracker.lastStats().detected > 0;
+        const TrackerFrameStats& st = tracker.lastStats();
+        lost[0] += st.lostFlow;
+        lost[1] += st.lostForwardBackward;
+        lost[2] += st.lostPatchError;
+        lost[3] += st.lostMask;
     }
     void report() const {
         std::printf("[ tracker  ] %s, predictionLevels %d, backwardLevels %d: %d corners detected; per call: %.1f "
                     "tracks kept, flow stage %.3f ms (mean over %d calls, %d with re-detection)\n", kind.c_str(),
                     options.predictionLevels, options.backwardLevels, detected, double(tracked) / calls,
                     flowMs / calls, calls, redetections);
+        std::printf("[ tracker  ]   lost per call: flow %.2f, forward-backward %.2f, patch %.2f, mask %.2f\n",
+                    double(lost[0]) / calls, double(lost[1]) / calls, double(lost[2]) / calls, double(lost[3]) / calls);
         EXPECT_GT(tracked, 0);
     }
 };
