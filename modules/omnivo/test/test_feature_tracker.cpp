@@ -329,6 +329,47 @@ TEST(Omnivo_FeatureTracker, colourInputTracksLikeGrey) {
     for (size_t i = 0; i < fa.size(); ++i) EXPECT_EQ(fa[i].pixel, fb[i].pixel);
 }
 
+TEST(Omnivo_FeatureTracker, tracksFollowTheRenderedIndoorFlight) {
+    // Ground truth from the renderer: a track's ray distance in frame k gives its 3-D point, which the exact
+    // mirror model projects into frame k + 1 (30 Hz). Corners often sit on depth edges, where the depth of
+    // the rounded pixel belongs to the wrong surface, so the check is on the bulk of the tracks (85 % pass when
+    // written). The tracks move 1.7 px per frame on average, so a tracker that stands still fails.
+    const HyperbolicCamera camera(HyperbolicMirrorParams::standardForSize(240));
+    const OmniRenderer renderer(camera);
+    const SyntheticScene scene = SyntheticScene::create(SceneType::INDOOR, 0);
+    const Flight flight(SceneType::INDOOR);
+    FeatureTrackerOptions o;
+    o.maxFeatures = 80;
+    FeatureTracker tracker(o, renderer.mask());
+    std::map<int64, Vec3d> world;  // 3-D points of the previous frame's tracks
+    int checked = 0, close = 0;
+    for (int k = 0; k < 5; ++k) {
+        const double t = 8.0 + k / 30.0;
+        const FlightState st = flight.state(t);
+        Mat image, depth;
+        renderer.render(scene, StampedPose::fromRotation(t, st.position, st.R), image, &depth, uint64(k));
+        const std::vector<TrackedFeature>& f = tracker.track(image);
+        EXPECT_GE(double(f.size()), o.replenishRatio * o.maxFeatures) << "frame " << k;
+        for (const TrackedFeature& tf : f) {
+            EXPECT_NE(0, tracker.erodedMask().at<uchar>(cvRound(tf.pixel.y), cvRound(tf.pixel.x))) << tf.pixel;
+            const auto it = world.find(tf.id);
+            if (it == world.end()) continue;
+            Point2d expected;
+            if (!camera.project(st.R.t() * (it->second - st.position), expected)) continue;
+            ++checked;
+            close += norm(Point2d(tf.pixel) - expected) < 0.5;
+        }
+        world.clear();
+        for (const TrackedFeature& tf : f) {
+            Vec3d ray;
+            const float d = depth.at<float>(cvRound(tf.pixel.y), cvRound(tf.pixel.x));
+            if (d > 0 && camera.unproject(Point2d(tf.pixel), ray)) world[tf.id] = st.position + st.R * (ray * double(d));
+        }
+    }
+    EXPECT_GT(checked, 4 * 40);
+    EXPECT_GE(close, int(0.7 * checked)) << close << " of " << checked << " within 0.5 px of the projection";
+}
+
 TEST(Omnivo_FeatureTracker, rejectsBadImages) {
     const Mat good = makeTexture(Size(120, 120), 11);
     FeatureTracker tracker;
