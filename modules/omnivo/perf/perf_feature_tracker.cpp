@@ -138,5 +138,28 @@ PERF_TEST_P(TrackerFrames, detectAfterReset, testing::Values("texture", "rendere
     SANITY_CHECK_NOTHING();
 }
 
+// Replenishing: half of the tracks removed (as if rejected by the geometry), the next frame refills them.
+PERF_TEST_P(TrackerFrames, replenishHalf, testing::Values("texture", "rendered")) {
+    const Clip& clip = clipOf(GetParam());
+    FeatureTracker tracker(FeatureTrackerOptions(), clip.mask);
+    tracker.track(clip.frames[0]);
+    std::vector<int64> drop;
+    int calls = 0, detected = 0;
+    double detectMs = 0;
+    TEST_CYCLE() {
+        drop.clear();
+        for (size_t i = 0; i < tracker.features().size(); i += 2) drop.push_back(tracker.features()[i].id);
+        tracker.remove(drop);
+        ++calls;
+        tracker.track(clip.frames[calls % 2]);
+        detectMs += tracker.lastStats().detectMs;
+        detected += tracker.lastStats().detected;
+    }
+    std::printf("[ tracker  ] %s: per replenishing call: %.1f corners added, detection %.3f ms (mean over %d calls)\n",
+                GetParam().c_str(), double(detected) / calls, detectMs / calls, calls);
+    EXPECT_GT(detected, 0);
+    SANITY_CHECK_NOTHING();
+}
+
 }  // namespace
 }  // namespace opencv_test

@@ -82,23 +82,27 @@ void FeatureTracker::setMask(const Mat& mask) {
     bucketValid_.assign(buckets, 0);
     bucketCount_.assign(buckets, 0);
     int valid = 0;
-    for (int r = 0; r < options_.gridRows; ++r)
-        for (int c = 0; c < options_.gridCols; ++c) {
-            const int x0 = area_.x + c * area_.width / options_.gridCols;
-            const int x1 = area_.x + (c + 1) * area_.width / options_.gridCols;
-            const int y0 = area_.y + r * area_.height / options_.gridRows;
-            const int y1 = area_.y + (r + 1) * area_.height / options_.gridRows;
-            if (x1 <= x0 || y1 <= y0) continue;
-            const bool has = countNonZero(eroded_(Rect(x0, y0, x1 - x0, y1 - y0))) > 0;
-            bucketValid_[r * options_.gridCols + c] = has;
-            valid += has;
-        }
+    for (int b = 0; b < buckets; ++b) {
+        const Rect cell = bucketRect(b);
+        const bool has = !cell.empty() && countNonZero(eroded_(cell)) > 0;
+        bucketValid_[b] = has;
+        valid += has;
+    }
     bucketQuota_ = (options_.maxFeatures + std::max(valid, 1) - 1) / std::max(valid, 1);
 
     distanceCell_ = std::max(options_.minDistance, 1);
     distanceGridSize_ = Size((size_.width + distanceCell_ - 1) / distanceCell_,
                              (size_.height + distanceCell_ - 1) / distanceCell_);
     cellHead_.assign(size_t(distanceGridSize_.area()), -1);
+}
+
+Rect FeatureTracker::bucketRect(int bucket) const {
+    const int r = bucket / options_.gridCols, c = bucket % options_.gridCols;
+    const int x0 = area_.x + c * area_.width / options_.gridCols;
+    const int x1 = area_.x + (c + 1) * area_.width / options_.gridCols;
+    const int y0 = area_.y + r * area_.height / options_.gridRows;
+    const int y1 = area_.y + (r + 1) * area_.height / options_.gridRows;
+    return Rect(x0, y0, x1 - x0, y1 - y0);
 }
 
 int FeatureTracker::bucketOf(const Point2f& pixel) const {
@@ -264,16 +268,16 @@ bool FeatureTracker::farFromOthers(const Point2f& p) const {
 void FeatureTracker::collectCorners(const Rect& roi, int threshold, std::vector<KeyPoint>& corners) {
     // FAST skips 3 px at the border of its input: widen the region by 3 px so corners at its edge count.
     const Rect wide = Rect(roi.x - 3, roi.y - 3, roi.width + 6, roi.height + 6) & Rect(Point(0, 0), size_);
-    FAST(gray_(wide), corners, threshold, true, FastFeatureDetector::TYPE_9_16);
-    size_t kept = 0;
-    for (const KeyPoint& k : corners) {
+    FAST(gray_(wide), fastScratch_, threshold, true, FastFeatureDetector::TYPE_9_16);
+    for (const KeyPoint& k : fastScratch_) {
         const Point2f p = k.pt + Point2f(float(wide.x), float(wide.y));
         if (!roi.contains(Point(cvRound(p.x), cvRound(p.y))) || !insideMask(eroded_, p)) continue;
-        KeyPoint& out = corners[kept++];
-        out = k;
-        out.pt = p;
+        corners.push_back(k);
+        corners.back().pt = p;
     }
-    corners.resize(kept);
+}
+
+void FeatureTracker::sortByResponse(std::vector<KeyPoint>& corners) {
     std::sort(corners.begin(), corners.end(),
               [](const KeyPoint& a, const KeyPoint& b) { return a.response > b.response; });
 }
@@ -304,22 +308,23 @@ void FeatureTracker::detect() {
     const int before = int(features_.size());
     indexLiveTracks();
     int need = options_.maxFeatures - int(features_.size());
+    const int buckets = options_.gridCols * options_.gridRows;
+    corners_.clear();
+    // One FAST call over the whole area, also when replenishing: searching only the buckets below quota was
+    // slower in the perf test (call overhead and the 3 px pads of ~50 small regions).
     collectCorners(area_, options_.fastThreshold, corners_);
+    sortByResponse(corners_);
     need -= acceptCorners(corners_, need, true, -1);
 
     // Buckets that still have nothing (weak texture) try once more with half the threshold.
     const int halfThreshold = std::max(options_.fastThreshold / 2, 1);
-    for (int r = 0; r < options_.gridRows && need > 0; ++r)
-        for (int c = 0; c < options_.gridCols && need > 0; ++c) {
-            const int b = r * options_.gridCols + c;
-            if (!bucketValid_[b] || bucketCount_[b] > 0) continue;
-            const int x0 = area_.x + c * area_.width / options_.gridCols;
-            const int x1 = area_.x + (c + 1) * area_.width / options_.gridCols;
-            const int y0 = area_.y + r * area_.height / options_.gridRows;
-            const int y1 = area_.y + (r + 1) * area_.height / options_.gridRows;
-            collectCorners(Rect(x0, y0, x1 - x0, y1 - y0), halfThreshold, bucketCorners_);
-            need -= acceptCorners(bucketCorners_, std::min(need, bucketQuota_), true, b);
-        }
+    for (int b = 0; b < buckets && need > 0; ++b) {
+        if (!bucketValid_[b] || bucketCount_[b] > 0) continue;
+        bucketCorners_.clear();
+        collectCorners(bucketRect(b), halfThreshold, bucketCorners_);
+        sortByResponse(bucketCorners_);
+        need -= acceptCorners(bucketCorners_, std::min(need, bucketQuota_), true, b);
+    }
 
     // Textureless buckets leave places free: fill them from the strongest remaining corners anywhere.
     if (need > 0) need -= acceptCorners(corners_, need, false, -1);

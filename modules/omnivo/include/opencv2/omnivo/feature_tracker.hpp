@@ -125,7 +125,9 @@ private:
     void flowPass(bool predicted);
     void detect();
     void indexLiveTracks();
+    Rect bucketRect(int bucket) const;
     void collectCorners(const Rect& roi, int threshold, std::vector<KeyPoint>& corners);
+    static void sortByResponse(std::vector<KeyPoint>& corners);
     int acceptCorners(std::vector<KeyPoint>& corners, int need, bool useQuota, int onlyBucket);
     bool farFromOthers(const Point2f& p) const;
     void insertIntoDistanceGrid(const Point2f& p);
@@ -155,7 +157,7 @@ private:
     std::vector<uchar> verdict_;     // per feature, this frame
     std::vector<Point2f> newPixel_;  // per feature, this frame
     std::vector<int> passIndex_;     // features searched in the current flow pass
-    std::vector<KeyPoint> corners_, bucketCorners_;
+    std::vector<KeyPoint> corners_, bucketCorners_, fastScratch_;
     int distanceCell_ = 1;
     Size distanceGridSize_;
     std::vector<int> cellHead_, pointNext_;
