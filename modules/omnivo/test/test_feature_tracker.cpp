@@ -3,6 +3,7 @@
 #include "test_precomp.hpp"
 #include "opencv2/omnivo/feature_tracker.hpp"
 #include <opencv2/imgproc.hpp>
+#include <opencv2/features2d.hpp>
 
 #include <map>
 
@@ -202,6 +203,25 @@ TEST(Omnivo_FeatureTracker, detectionsCoverTheBucketsInsideTheErodedMask) {
     int right = 0;
     for (const TrackedFeature& t : f) right += t.pixel.x > 240;
     EXPECT_GE(right, int(0.35 * f.size()));
+}
+
+TEST(Omnivo_FeatureTracker, weakBucketsRetryWithHalfTheThreshold) {
+    // The right half is so flat that FAST at the threshold finds (almost) nothing there, at half of it plenty.
+    const Size size(320, 320);
+    Mat image = makeTexture(size, 14, 1.0);
+    const Rect right(160, 0, 160, 320);
+    makeTexture(size, 15, 0.12)(right).copyTo(image(right));
+    const FeatureTrackerOptions o;
+    std::vector<KeyPoint> full, half;
+    FAST(image(right), full, o.fastThreshold, true);
+    FAST(image(right), half, o.fastThreshold / 2, true);
+    ASSERT_LT(full.size(), 5u) << "test texture too strong";
+    ASSERT_GT(half.size(), 100u) << "test texture too weak";
+
+    FeatureTracker tracker(o);
+    int inRight = 0;
+    for (const TrackedFeature& f : tracker.track(image)) inRight += f.pixel.x >= 163;
+    EXPECT_GE(inRight, 20);  // right-half buckets retried; without the retry at most full.size()
 }
 
 TEST(Omnivo_FeatureTracker, replenishesAfterMostTracksAreRemoved) {
