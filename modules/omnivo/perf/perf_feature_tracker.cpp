@@ -7,79 +7,125 @@
 #include "opencv2/omnivo/feature_tracker.hpp"
 #include <opencv2/imgproc.hpp>
 #include <cstdio>
+#include <map>
 
 namespace opencv_test {
 namespace {
 
 using namespace cv::omnivo;
 
-/** Two frames of one motion and the valid mask: "rendered" = the indoor flight through the exact mirror
-(1/30 s apart), "texture" = blurred noise in an annulus moved by (0.6, -0.4) px. */
-struct FramePair {
-    Mat first, second, mask;
+/** A short clip and its valid mask: "rendered" = the indoor flight through the exact mirror at 30 Hz,
+"texture" = blurred noise in an annulus moving by (0.6, -0.4) px per frame. */
+struct Clip {
+    std::vector<Mat> frames;
+    Mat mask;
 };
 
-FramePair makeFrames(const std::string& kind) {
-    FramePair p;
+const int kClipFrames = 16;
+
+Clip makeClip(const std::string& kind) {
+    Clip clip;
+    clip.frames.resize(kClipFrames);
     if (kind == "rendered") {
         const OmniRenderer renderer{HyperbolicCamera(HyperbolicMirrorParams::standard())};
         const SyntheticScene scene = SyntheticScene::create(SceneType::INDOOR, 0);
         const Flight flight(SceneType::INDOOR);
-        const double t[2] = {10.0, 10.0 + 1.0 / 30};
-        Mat* out[2] = {&p.first, &p.second};
-        for (int i = 0; i < 2; ++i) {
-            const FlightState st = flight.state(t[i]);
-            renderer.render(scene, StampedPose::fromRotation(t[i], st.position, st.R), *out[i], nullptr, uint64(i));
+        for (int i = 0; i < kClipFrames; ++i) {
+            const double t = 10.0 + i / 30.0;
+            const FlightState st = flight.state(t);
+            renderer.render(scene, StampedPose::fromRotation(t, st.position, st.R), clip.frames[i], nullptr, uint64(i));
         }
-        p.mask = renderer.mask().clone();
-        return p;
+        clip.mask = renderer.mask().clone();
+        return clip;
     }
-    Mat noise(480, 480, CV_32F);
+    Mat noise(480, 480, CV_32F), first;
     RNG rng(1);
     rng.fill(noise, RNG::UNIFORM, 0.0, 1.0);
     GaussianBlur(noise, noise, Size(), 1.5);
     normalize(noise, noise, 0, 255, NORM_MINMAX);
-    noise.convertTo(p.first, CV_8U);
-    warpAffine(p.first, p.second, Matx23d(1, 0, 0.6, 0, 1, -0.4), p.first.size(), INTER_LINEAR, BORDER_REFLECT_101);
-    p.mask = Mat::zeros(480, 480, CV_8U);
-    circle(p.mask, Point(240, 240), 230, Scalar(255), FILLED);
-    circle(p.mask, Point(240, 240), 60, Scalar(0), FILLED);
-    return p;
+    noise.convertTo(first, CV_8U);
+    for (int i = 0; i < kClipFrames; ++i)
+        warpAffine(first, clip.frames[i], Matx23d(1, 0, 0.6 * i, 0, 1, -0.4 * i), first.size(), INTER_LINEAR,
+                   BORDER_REFLECT_101);
+    clip.mask = Mat::zeros(480, 480, CV_8U);
+    circle(clip.mask, Point(240, 240), 230, Scalar(255), FILLED);
+    circle(clip.mask, Point(240, 240), 60, Scalar(0), FILLED);
+    return clip;
+}
+
+/** The clip, made once per process (rendering 16 frames takes about a second). */
+const Clip& clipOf(const std::string& kind) {
+    static std::map<std::string, Clip> clips;
+    auto it = clips.find(kind);
+    if (it == clips.end()) it = clips.emplace(kind, makeClip(kind)).first;
+    return it->second;
 }
 
 typedef perf::TestBaseWithParam<std::string> TrackerFrames;
 
-// Tracking only: the frames alternate, so every call moves all tracks and none needs replacing.
-PERF_TEST_P(TrackerFrames, trackFlowAndForwardBackward, testing::Values("texture", "rendered")) {
-    const FramePair frames = makeFrames(GetParam());
-    FeatureTracker tracker(FeatureTrackerOptions(), frames.mask);
-    tracker.track(frames.first);
-    const int detected = tracker.lastStats().detected;
-    int calls = 0, tracked = 0, redetections = 0;
+/** Tracking along the clip, forth and back (0, 1, ..., 15, 14, ..., 1, 0, 1, ...) so motion stays smooth
+except at the two turns; all tracks stay inside the frames, so calls without re-detection dominate. */
+struct TrackingRun {
+    std::string kind;
+    FeatureTrackerOptions options;
+    const Clip& clip;
+    FeatureTracker tracker;
+    int detected = 0, calls = 0, tracked = 0, redetections = 0;
+    int lost[4] = {0, 0, 0, 0};  // flow, forward-backward, patch, mask
     double flowMs = 0;
-    TEST_CYCLE() {
-        tracker.track(calls % 2 ? frames.first : frames.second);
+
+    TrackingRun(const std::string& k, const FeatureTrackerOptions& o)
+        : kind(k), options(o), clip(clipOf(k)), tracker(o, clip.mask) {
+        tracker.track(clip.frames[0]);
+        detected = tracker.lastStats().detected;
+    }
+    void step() {
         ++calls;
+        const int period = 2 * (kClipFrames - 1), phase = calls % period;
+        tracker.track(clip.frames[phase < kClipFrames ? phase : period - phase]);
         flowMs += tracker.lastStats().flowMs;
         tracked += tracker.lastStats().tracked;
         redetections += tracker.lastStats().detected > 0;
+        const TrackerFrameStats& st = tracker.lastStats();
+        lost[0] += st.lostFlow;
+        lost[1] += st.lostForwardBackward;
+        lost[2] += st.lostPatchError;
+        lost[3] += st.lostMask;
     }
-    std::printf("[ tracker  ] %s: %d corners detected; per tracking call: %.1f tracks kept, flow stage %.3f ms "
-                "(mean over %d calls, %d with re-detection)\n", GetParam().c_str(), detected,
-                double(tracked) / calls, flowMs / calls, calls, redetections);
-    EXPECT_GT(tracked, 0);
+    void report() const {
+        std::printf("[ tracker  ] %s, predictionLevels %d, backwardLevels %d: %d corners detected; per call: %.1f "
+                    "tracks kept, flow stage %.3f ms (mean over %d calls, %d with re-detection)\n", kind.c_str(),
+                    options.predictionLevels, options.backwardLevels, detected, double(tracked) / calls,
+                    flowMs / calls, calls, redetections);
+        std::printf("[ tracker  ]   lost per call: flow %.2f, forward-backward %.2f, patch %.2f, mask %.2f\n",
+                    double(lost[0]) / calls, double(lost[1]) / calls, double(lost[2]) / calls, double(lost[3]) / calls);
+        EXPECT_GT(tracked, 0);
+    }
+};
+
+typedef perf::TestBaseWithParam<tuple<std::string, int, int>> TrackerClipMode;
+
+// (clip, predictionLevels, backwardLevels): the defaults (-1, -1) and the cheap modes.
+PERF_TEST_P(TrackerClipMode, track, testing::Combine(testing::Values("texture", "rendered"), testing::Values(-1, 0),
+                                                      testing::Values(-1, 0))) {
+    FeatureTrackerOptions o;
+    o.predictionLevels = get<1>(GetParam());
+    o.backwardLevels = get<2>(GetParam());
+    TrackingRun run(get<0>(GetParam()), o);
+    TEST_CYCLE() run.step();
+    run.report();
     SANITY_CHECK_NOTHING();
 }
 
 // Detection only (after reset): pyramid + FAST + buckets + distance checks.
 PERF_TEST_P(TrackerFrames, detectAfterReset, testing::Values("texture", "rendered")) {
-    const FramePair frames = makeFrames(GetParam());
-    FeatureTracker tracker(FeatureTrackerOptions(), frames.mask);
+    const Clip& clip = clipOf(GetParam());
+    FeatureTracker tracker(FeatureTrackerOptions(), clip.mask);
     int calls = 0, detected = 0;
     double detectMs = 0, pyramidMs = 0;
     TEST_CYCLE() {
         tracker.reset();
-        tracker.track(frames.first);
+        tracker.track(clip.frames[0]);
         ++calls;
         detectMs += tracker.lastStats().detectMs;
         pyramidMs += tracker.lastStats().flowMs;  // no tracks: the flow stage is the pyramid build alone
@@ -88,6 +134,29 @@ PERF_TEST_P(TrackerFrames, detectAfterReset, testing::Values("texture", "rendere
     std::printf("[ tracker  ] %s: per detection call: %.1f corners, detection %.3f ms, pyramid %.3f ms "
                 "(mean over %d calls)\n", GetParam().c_str(), double(detected) / calls, detectMs / calls,
                 pyramidMs / calls, calls);
+    EXPECT_GT(detected, 0);
+    SANITY_CHECK_NOTHING();
+}
+
+// Replenishing: half of the tracks removed (as if rejected by the geometry), the next frame refills them.
+PERF_TEST_P(TrackerFrames, replenishHalf, testing::Values("texture", "rendered")) {
+    const Clip& clip = clipOf(GetParam());
+    FeatureTracker tracker(FeatureTrackerOptions(), clip.mask);
+    tracker.track(clip.frames[0]);
+    std::vector<int64> drop;
+    int calls = 0, detected = 0;
+    double detectMs = 0;
+    TEST_CYCLE() {
+        drop.clear();
+        for (size_t i = 0; i < tracker.features().size(); i += 2) drop.push_back(tracker.features()[i].id);
+        tracker.remove(drop);
+        ++calls;
+        tracker.track(clip.frames[calls % 2]);
+        detectMs += tracker.lastStats().detectMs;
+        detected += tracker.lastStats().detected;
+    }
+    std::printf("[ tracker  ] %s: per replenishing call: %.1f corners added, detection %.3f ms (mean over %d calls)\n",
+                GetParam().c_str(), double(detected) / calls, detectMs / calls, calls);
     EXPECT_GT(detected, 0);
     SANITY_CHECK_NOTHING();
 }

@@ -37,6 +37,8 @@ void FeatureTrackerOptions::validate() const {
     requireOption(lkWindow.width >= 3, "lkWindow.width", lkWindow.width, ">= 3");
     requireOption(lkWindow.height >= 3, "lkWindow.height", lkWindow.height, ">= 3");
     requireOption(pyramidLevels >= 0 && pyramidLevels <= 8, "pyramidLevels", pyramidLevels, "in [0, 8]");
+    requireOption(backwardLevels >= -1 && backwardLevels <= 8, "backwardLevels", backwardLevels, "in [-1, 8]");
+    requireOption(predictionLevels >= -1 && predictionLevels <= 8, "predictionLevels", predictionLevels, "in [-1, 8]");
     requireOption(lkMaxIterations > 0, "lkMaxIterations", lkMaxIterations, "> 0");
     requireOption(lkEpsilon > 0 && std::isfinite(lkEpsilon), "lkEpsilon", lkEpsilon, "finite and > 0");
     requireOption(maxForwardBackwardError > 0 && std::isfinite(maxForwardBackwardError), "maxForwardBackwardError",
@@ -53,45 +55,54 @@ FeatureTracker::FeatureTracker(const FeatureTrackerOptions& options, const Mat& 
         setMask(mask);
     }
     features_.reserve(options_.maxFeatures);
+    velocity_.reserve(options_.maxFeatures);
+    passIndex_.reserve(options_.maxFeatures);
     acceptedPoints_.reserve(options_.maxFeatures);
     pointNext_.reserve(options_.maxFeatures);
 }
 
 void FeatureTracker::setMask(const Mat& mask) {
-    size_ = mask.size();
     // The image border counts as mask border too (constant 0 outside), so corners keep borderMargin from it.
     const int m = options_.borderMargin;
+    Mat eroded;
     if (m > 0) {
         const Mat disk = getStructuringElement(MORPH_ELLIPSE, Size(2 * m + 1, 2 * m + 1));
-        erode(mask != 0, eroded_, disk, Point(-1, -1), 1, BORDER_CONSTANT, Scalar(0));
+        erode(mask != 0, eroded, disk, Point(-1, -1), 1, BORDER_CONSTANT, Scalar(0));
     } else {
-        eroded_ = mask != 0;
+        eroded = mask != 0;
     }
-    area_ = boundingRect(eroded_);
-    if (area_.empty())
+    const Rect area = boundingRect(eroded);
+    if (area.empty())
         CV_Error_(Error::StsBadArg, ("FeatureTracker: no valid mask pixel is left after eroding the %dx%d mask by "
-                                     "borderMargin = %d px", size_.width, size_.height, m));
+                                     "borderMargin = %d px", mask.cols, mask.rows, m));
+    size_ = mask.size();  // only now: a rejected mask or first frame leaves the tracker unconfigured
+    eroded_ = eroded;
+    area_ = area;
     const int buckets = options_.gridCols * options_.gridRows;
     bucketValid_.assign(buckets, 0);
     bucketCount_.assign(buckets, 0);
     int valid = 0;
-    for (int r = 0; r < options_.gridRows; ++r)
-        for (int c = 0; c < options_.gridCols; ++c) {
-            const int x0 = area_.x + c * area_.width / options_.gridCols;
-            const int x1 = area_.x + (c + 1) * area_.width / options_.gridCols;
-            const int y0 = area_.y + r * area_.height / options_.gridRows;
-            const int y1 = area_.y + (r + 1) * area_.height / options_.gridRows;
-            if (x1 <= x0 || y1 <= y0) continue;
-            const bool has = countNonZero(eroded_(Rect(x0, y0, x1 - x0, y1 - y0))) > 0;
-            bucketValid_[r * options_.gridCols + c] = has;
-            valid += has;
-        }
+    for (int b = 0; b < buckets; ++b) {
+        const Rect cell = bucketRect(b);
+        const bool has = !cell.empty() && countNonZero(eroded_(cell)) > 0;
+        bucketValid_[b] = has;
+        valid += has;
+    }
     bucketQuota_ = (options_.maxFeatures + std::max(valid, 1) - 1) / std::max(valid, 1);
 
     distanceCell_ = std::max(options_.minDistance, 1);
     distanceGridSize_ = Size((size_.width + distanceCell_ - 1) / distanceCell_,
                              (size_.height + distanceCell_ - 1) / distanceCell_);
     cellHead_.assign(size_t(distanceGridSize_.area()), -1);
+}
+
+Rect FeatureTracker::bucketRect(int bucket) const {
+    const int r = bucket / options_.gridCols, c = bucket % options_.gridCols;
+    const int x0 = area_.x + c * area_.width / options_.gridCols;
+    const int x1 = area_.x + (c + 1) * area_.width / options_.gridCols;
+    const int y0 = area_.y + r * area_.height / options_.gridRows;
+    const int y1 = area_.y + (r + 1) * area_.height / options_.gridRows;
+    return Rect(x0, y0, x1 - x0, y1 - y0);
 }
 
 int FeatureTracker::bucketOf(const Point2f& pixel) const {
@@ -113,10 +124,12 @@ void FeatureTracker::convertInput(const Mat& image) {
         CV_Error_(Error::StsBadSize, ("FeatureTracker::track: image is %dx%d, expected %dx%d (mask or first frame)",
                                       image.cols, image.rows, size_.width, size_.height));
     }
-    if (image.type() == CV_8UC3)
-        cvtColor(image, gray_, COLOR_BGR2GRAY);
-    else
-        image.copyTo(gray_);  // own copy: the caller may reuse its buffer for the next frame
+    if (image.type() == CV_8UC3) {
+        cvtColor(image, converted_, COLOR_BGR2GRAY);
+        gray_ = converted_;
+    } else {
+        gray_ = image;  // no copy: used in this call only (the kept pyramid copies its level 0)
+    }
 }
 
 const std::vector<TrackedFeature>& FeatureTracker::track(const Mat& image) {
@@ -136,42 +149,86 @@ const std::vector<TrackedFeature>& FeatureTracker::track(const Mat& image) {
     }
     std::swap(prevPyramid_, currPyramid_);  // the next build reuses the old previous buffers
     hasPrevious_ = true;
+    gray_.release();  // drop the reference to the caller's image
     return features_;
 }
 
 void FeatureTracker::trackIntoCurrent() {
-    const size_t n = features_.size();
-    prevPoints_.resize(n);
-    for (size_t i = 0; i < n; ++i) prevPoints_[i] = features_[i].pixel;
-    const TermCriteria criteria(TermCriteria::COUNT | TermCriteria::EPS, options_.lkMaxIterations, options_.lkEpsilon);
-    calcOpticalFlowPyrLK(prevPyramid_, currPyramid_, prevPoints_, nextPoints_, status_, flowError_, options_.lkWindow,
-                         options_.pyramidLevels, criteria);
-    // The backward search starts where the forward one ended (no initial flow): started at the true origin it
-    // would drift back to it by itself and pass wrong matches (Kalal et al., forward-backward error).
-    calcOpticalFlowPyrLK(currPyramid_, prevPyramid_, nextPoints_, backPoints_, backStatus_, backError_,
-                         options_.lkWindow, options_.pyramidLevels, criteria);
-
-    const float maxFb2 = float(options_.maxForwardBackwardError * options_.maxForwardBackwardError);
-    size_t kept = 0;
-    for (size_t i = 0; i < n; ++i) {
-        const Point2f d = backPoints_[i] - prevPoints_[i];
-        if (!status_[i] || !backStatus_[i]) {
-            ++stats_.lostFlow;
-        } else if (!(d.dot(d) <= maxFb2)) {
-            ++stats_.lostForwardBackward;
-        } else if (!(flowError_[i] <= options_.maxPatchError)) {
-            ++stats_.lostPatchError;
-        } else if (!insideMask(eroded_, nextPoints_[i])) {
-            ++stats_.lostMask;
-        } else {
-            TrackedFeature& f = features_[kept++];
-            f = features_[i];
-            f.pixel = nextPoints_[i];
-            ++f.age;
+    const int n = int(features_.size());
+    verdict_.assign(n, LOST_FLOW);
+    newPixel_.resize(n);
+    passIndex_.resize(n);
+    for (int i = 0; i < n; ++i) passIndex_[i] = i;
+    const bool predict = options_.predictionLevels >= 0;
+    flowPass(predict);
+    if (predict) {
+        // Tracks the short predicted search lost get the full search (a jerk, a dropped frame, a new track).
+        passIndex_.clear();
+        for (int i = 0; i < n; ++i)
+            if (verdict_[i] != TRACK_OK) passIndex_.push_back(i);
+        if (!passIndex_.empty()) flowPass(false);
+    }
+    int kept = 0;
+    for (int i = 0; i < n; ++i) {
+        switch (verdict_[i]) {
+        case LOST_FLOW: ++stats_.lostFlow; continue;
+        case LOST_FORWARD_BACKWARD: ++stats_.lostForwardBackward; continue;
+        case LOST_PATCH: ++stats_.lostPatchError; continue;
+        case LOST_MASK: ++stats_.lostMask; continue;
+        default: break;
         }
+        velocity_[kept] = newPixel_[i] - features_[i].pixel;
+        TrackedFeature& f = features_[kept++];
+        f = features_[i];
+        f.pixel = newPixel_[i];
+        ++f.age;
     }
     features_.resize(kept);  // order (increasing id) is kept
-    stats_.tracked = int(kept);
+    velocity_.resize(kept);
+    stats_.tracked = kept;
+}
+
+void FeatureTracker::flowPass(bool predicted) {
+    const size_t m = passIndex_.size();
+    prevPoints_.resize(m);
+    nextPoints_.resize(m);
+    for (size_t j = 0; j < m; ++j) {
+        prevPoints_[j] = features_[passIndex_[j]].pixel;
+        nextPoints_[j] = prevPoints_[j] + velocity_[passIndex_[j]];  // initial guess, used if predicted
+    }
+    const TermCriteria criteria(TermCriteria::COUNT | TermCriteria::EPS, options_.lkMaxIterations, options_.lkEpsilon);
+    const int forwardLevels = predicted ? std::min(options_.predictionLevels, options_.pyramidLevels)
+                                        : options_.pyramidLevels;
+    calcOpticalFlowPyrLK(prevPyramid_, currPyramid_, prevPoints_, nextPoints_, status_, flowError_, options_.lkWindow,
+                         forwardLevels, criteria, predicted ? OPTFLOW_USE_INITIAL_FLOW : 0);
+    if (options_.backwardLevels < 0) {
+        // Full check: the backward search starts where the forward one ended (no initial flow). Started at the
+        // true origin it tends to settle back there and passes more wrong matches (Kalal et al., FB error).
+        calcOpticalFlowPyrLK(currPyramid_, prevPyramid_, nextPoints_, backPoints_, backStatus_, backError_,
+                             options_.lkWindow, options_.pyramidLevels, criteria);
+    } else {
+        // Cheap check: start at the origin, search only the finest backwardLevels levels.
+        backPoints_.assign(prevPoints_.begin(), prevPoints_.end());
+        calcOpticalFlowPyrLK(currPyramid_, prevPyramid_, nextPoints_, backPoints_, backStatus_, backError_,
+                             options_.lkWindow, std::min(options_.backwardLevels, options_.pyramidLevels), criteria,
+                             OPTFLOW_USE_INITIAL_FLOW);
+    }
+    const float maxFb2 = float(options_.maxForwardBackwardError * options_.maxForwardBackwardError);
+    for (size_t j = 0; j < m; ++j) {
+        const Point2f d = backPoints_[j] - prevPoints_[j];
+        uchar& verdict = verdict_[passIndex_[j]];
+        if (!status_[j] || !backStatus_[j])
+            verdict = LOST_FLOW;
+        else if (!(d.dot(d) <= maxFb2))
+            verdict = LOST_FORWARD_BACKWARD;
+        else if (!(flowError_[j] <= options_.maxPatchError))
+            verdict = LOST_PATCH;
+        else if (!insideMask(eroded_, nextPoints_[j]))
+            verdict = LOST_MASK;
+        else
+            verdict = TRACK_OK;
+        newPixel_[passIndex_[j]] = nextPoints_[j];
+    }
 }
 
 void FeatureTracker::indexLiveTracks() {
@@ -211,16 +268,16 @@ bool FeatureTracker::farFromOthers(const Point2f& p) const {
 void FeatureTracker::collectCorners(const Rect& roi, int threshold, std::vector<KeyPoint>& corners) {
     // FAST skips 3 px at the border of its input: widen the region by 3 px so corners at its edge count.
     const Rect wide = Rect(roi.x - 3, roi.y - 3, roi.width + 6, roi.height + 6) & Rect(Point(0, 0), size_);
-    FAST(gray_(wide), corners, threshold, true, FastFeatureDetector::TYPE_9_16);
-    size_t kept = 0;
-    for (const KeyPoint& k : corners) {
+    FAST(gray_(wide), fastScratch_, threshold, true, FastFeatureDetector::TYPE_9_16);
+    for (const KeyPoint& k : fastScratch_) {
         const Point2f p = k.pt + Point2f(float(wide.x), float(wide.y));
         if (!roi.contains(Point(cvRound(p.x), cvRound(p.y))) || !insideMask(eroded_, p)) continue;
-        KeyPoint& out = corners[kept++];
-        out = k;
-        out.pt = p;
+        corners.push_back(k);
+        corners.back().pt = p;
     }
-    corners.resize(kept);
+}
+
+void FeatureTracker::sortByResponse(std::vector<KeyPoint>& corners) {
     std::sort(corners.begin(), corners.end(),
               [](const KeyPoint& a, const KeyPoint& b) { return a.response > b.response; });
 }
@@ -241,6 +298,7 @@ int FeatureTracker::acceptCorners(std::vector<KeyPoint>& corners, int need, bool
         f.pixel = k.pt;
         f.age = 1;
         features_.push_back(f);
+        velocity_.push_back(Point2f(0, 0));
         ++accepted;
     }
     return accepted;
@@ -250,22 +308,23 @@ void FeatureTracker::detect() {
     const int before = int(features_.size());
     indexLiveTracks();
     int need = options_.maxFeatures - int(features_.size());
+    const int buckets = options_.gridCols * options_.gridRows;
+    corners_.clear();
+    // One FAST call over the whole area, also when replenishing: searching only the buckets below quota was
+    // slower in the perf test (call overhead and the 3 px pads of ~50 small regions).
     collectCorners(area_, options_.fastThreshold, corners_);
+    sortByResponse(corners_);
     need -= acceptCorners(corners_, need, true, -1);
 
     // Buckets that still have nothing (weak texture) try once more with half the threshold.
     const int halfThreshold = std::max(options_.fastThreshold / 2, 1);
-    for (int r = 0; r < options_.gridRows && need > 0; ++r)
-        for (int c = 0; c < options_.gridCols && need > 0; ++c) {
-            const int b = r * options_.gridCols + c;
-            if (!bucketValid_[b] || bucketCount_[b] > 0) continue;
-            const int x0 = area_.x + c * area_.width / options_.gridCols;
-            const int x1 = area_.x + (c + 1) * area_.width / options_.gridCols;
-            const int y0 = area_.y + r * area_.height / options_.gridRows;
-            const int y1 = area_.y + (r + 1) * area_.height / options_.gridRows;
-            collectCorners(Rect(x0, y0, x1 - x0, y1 - y0), halfThreshold, bucketCorners_);
-            need -= acceptCorners(bucketCorners_, std::min(need, bucketQuota_), true, b);
-        }
+    for (int b = 0; b < buckets && need > 0; ++b) {
+        if (!bucketValid_[b] || bucketCount_[b] > 0) continue;
+        bucketCorners_.clear();
+        collectCorners(bucketRect(b), halfThreshold, bucketCorners_);
+        sortByResponse(bucketCorners_);
+        need -= acceptCorners(bucketCorners_, std::min(need, bucketQuota_), true, b);
+    }
 
     // Textureless buckets leave places free: fill them from the strongest remaining corners anywhere.
     if (need > 0) need -= acceptCorners(corners_, need, false, -1);
@@ -277,13 +336,16 @@ void FeatureTracker::remove(const std::vector<int64>& ids) {
     size_t kept = 0;
     for (size_t i = 0; i < features_.size(); ++i) {
         if (std::find(ids.begin(), ids.end(), features_[i].id) != ids.end()) continue;
+        velocity_[kept] = velocity_[i];
         features_[kept++] = features_[i];
     }
     features_.resize(kept);
+    velocity_.resize(kept);
 }
 
 void FeatureTracker::reset() {
     features_.clear();
+    velocity_.clear();
     hasPrevious_ = false;
 }
 

@@ -3,6 +3,7 @@
 #include "test_precomp.hpp"
 #include "opencv2/omnivo/feature_tracker.hpp"
 #include <opencv2/imgproc.hpp>
+#include <opencv2/features2d.hpp>
 
 #include <map>
 
@@ -76,9 +77,9 @@ void expectErrorCode(Fn&& fn, int code, const std::string& what) {
     }
 }
 
-TEST(Omnivo_FeatureTracker, subpixelShiftMovesEveryTrackByTheShift) {
+void expectTracksFollowShift(const FeatureTrackerOptions& options) {
     const Mat base = makeTexture(Size(320, 320), 1);
-    FeatureTracker tracker;
+    FeatureTracker tracker(options);
     const FeatureTrackerOptions& o = tracker.options();
     std::vector<TrackedFeature> previous = tracker.track(base);
     ASSERT_GE(previous.size(), size_t(0.9 * o.maxFeatures));
@@ -91,7 +92,6 @@ TEST(Omnivo_FeatureTracker, subpixelShiftMovesEveryTrackByTheShift) {
         ASSERT_LE(now.size(), size_t(o.maxFeatures));
         const std::map<int64, TrackedFeature> before = byId(previous);
         int survivors = 0;
-        double worst = 0;
         for (const TrackedFeature& f : now) {
             const auto it = before.find(f.id);
             if (it == before.end()) {
@@ -102,7 +102,6 @@ TEST(Omnivo_FeatureTracker, subpixelShiftMovesEveryTrackByTheShift) {
             EXPECT_EQ(it->second.age + 1, f.age) << "id " << f.id;
             const Point2d expected = Point2d(it->second.pixel) + step;
             const double err = norm(Point2d(f.pixel) - expected);
-            worst = std::max(worst, err);
             EXPECT_LT(err, 0.05) << "id " << f.id << " frame " << k << " at " << f.pixel;
         }
         EXPECT_GE(survivors, int(0.95 * previous.size())) << "frame " << k;
@@ -111,6 +110,47 @@ TEST(Omnivo_FeatureTracker, subpixelShiftMovesEveryTrackByTheShift) {
                   tracker.lastStats().lostForwardBackward + tracker.lastStats().lostPatchError + tracker.lastStats().lostMask);
         previous = now;
     }
+}
+
+TEST(Omnivo_FeatureTracker, subpixelShiftMovesEveryTrackByTheShift) {
+    expectTracksFollowShift(FeatureTrackerOptions());
+}
+
+TEST(Omnivo_FeatureTracker, subpixelShiftWithTheCheapBackwardCheck) {
+    FeatureTrackerOptions o;
+    o.backwardLevels = 0;
+    expectTracksFollowShift(o);
+}
+
+TEST(Omnivo_FeatureTracker, subpixelShiftWithPredictionAndCheapBackward) {
+    FeatureTrackerOptions o;
+    o.predictionLevels = 0;
+    o.backwardLevels = 0;
+    expectTracksFollowShift(o);
+}
+
+TEST(Omnivo_FeatureTracker, predictionFallsBackToTheFullSearchAfterAJerk) {
+    // Smooth motion of 0.5 px per frame, then a jump of 12 px (e.g. dropped frames): the prediction (0.5 px,
+    // searched at full resolution only) misses, the full pyramid search of the second pass finds it.
+    const Mat base = makeTexture(Size(320, 320), 12);
+    FeatureTrackerOptions o;
+    o.predictionLevels = 0;
+    FeatureTracker tracker(o);
+    tracker.track(base);
+    tracker.track(shiftImage(base, 0.5, 0));
+    tracker.track(shiftImage(base, 1.0, 0));
+    const std::vector<TrackedFeature> before = tracker.features();
+    ASSERT_GT(before.size(), 100u);
+    const std::vector<TrackedFeature>& after = tracker.track(shiftImage(base, 13.0, 0));
+    const std::map<int64, TrackedFeature> m = byId(before);
+    int followed = 0;
+    for (const TrackedFeature& f : after) {
+        const auto it = m.find(f.id);
+        if (it == m.end()) continue;
+        EXPECT_LT(norm(Point2d(f.pixel) - Point2d(it->second.pixel) - Point2d(12, 0)), 0.1) << "id " << f.id;
+        ++followed;
+    }
+    EXPECT_GE(followed, int(0.8 * before.size()));  // some leave the image on the right
 }
 
 TEST(Omnivo_FeatureTracker, detectionsCoverTheBucketsInsideTheErodedMask) {
@@ -163,6 +203,25 @@ TEST(Omnivo_FeatureTracker, detectionsCoverTheBucketsInsideTheErodedMask) {
     int right = 0;
     for (const TrackedFeature& t : f) right += t.pixel.x > 240;
     EXPECT_GE(right, int(0.35 * f.size()));
+}
+
+TEST(Omnivo_FeatureTracker, weakBucketsRetryWithHalfTheThreshold) {
+    // The right half is so flat that FAST at the threshold finds (almost) nothing there, at half of it plenty.
+    const Size size(320, 320);
+    Mat image = makeTexture(size, 14, 1.0);
+    const Rect right(160, 0, 160, 320);
+    makeTexture(size, 15, 0.12)(right).copyTo(image(right));
+    const FeatureTrackerOptions o;
+    std::vector<KeyPoint> full, half;
+    FAST(image(right), full, o.fastThreshold, true);
+    FAST(image(right), half, o.fastThreshold / 2, true);
+    ASSERT_LT(full.size(), 5u) << "test texture too strong";
+    ASSERT_GT(half.size(), 100u) << "test texture too weak";
+
+    FeatureTracker tracker(o);
+    int inRight = 0;
+    for (const TrackedFeature& f : tracker.track(image)) inRight += f.pixel.x >= 163;
+    EXPECT_GE(inRight, 20);  // right-half buckets retried; without the retry at most full.size()
 }
 
 TEST(Omnivo_FeatureTracker, replenishesAfterMostTracksAreRemoved) {
@@ -228,6 +287,14 @@ TEST(Omnivo_FeatureTracker, unrelatedFrameOrFastFlipLosesTheTracks) {
         full.track(a);
         full.track(jump);
         EXPECT_LE(full.lastStats().tracked, n / 20) << what;
+        // The cheap modes (prediction, backward flow from the origin) with the patch check still lose (nearly) all.
+        FeatureTrackerOptions cheap;
+        cheap.backwardLevels = 0;
+        cheap.predictionLevels = 0;
+        FeatureTracker fast(cheap);
+        fast.track(a);
+        fast.track(jump);
+        EXPECT_LE(fast.lastStats().tracked, n / 20) << what;
     }
 }
 
@@ -282,6 +349,47 @@ TEST(Omnivo_FeatureTracker, colourInputTracksLikeGrey) {
     for (size_t i = 0; i < fa.size(); ++i) EXPECT_EQ(fa[i].pixel, fb[i].pixel);
 }
 
+TEST(Omnivo_FeatureTracker, tracksFollowTheRenderedIndoorFlight) {
+    // Ground truth from the renderer: a track's ray distance in frame k gives its 3-D point, which the exact
+    // mirror model projects into frame k + 1 (30 Hz). Corners often sit on depth edges, where the depth of
+    // the rounded pixel belongs to the wrong surface, so the check is on the bulk of the tracks (85 % pass when
+    // written). The tracks move 1.7 px per frame on average, so a tracker that stands still fails.
+    const HyperbolicCamera camera(HyperbolicMirrorParams::standardForSize(240));
+    const OmniRenderer renderer(camera);
+    const SyntheticScene scene = SyntheticScene::create(SceneType::INDOOR, 0);
+    const Flight flight(SceneType::INDOOR);
+    FeatureTrackerOptions o;
+    o.maxFeatures = 80;
+    FeatureTracker tracker(o, renderer.mask());
+    std::map<int64, Vec3d> world;  // 3-D points of the previous frame's tracks
+    int checked = 0, close = 0;
+    for (int k = 0; k < 5; ++k) {
+        const double t = 8.0 + k / 30.0;
+        const FlightState st = flight.state(t);
+        Mat image, depth;
+        renderer.render(scene, StampedPose::fromRotation(t, st.position, st.R), image, &depth, uint64(k));
+        const std::vector<TrackedFeature>& f = tracker.track(image);
+        EXPECT_GE(double(f.size()), o.replenishRatio * o.maxFeatures) << "frame " << k;
+        for (const TrackedFeature& tf : f) {
+            EXPECT_NE(0, tracker.erodedMask().at<uchar>(cvRound(tf.pixel.y), cvRound(tf.pixel.x))) << tf.pixel;
+            const auto it = world.find(tf.id);
+            if (it == world.end()) continue;
+            Point2d expected;
+            if (!camera.project(st.R.t() * (it->second - st.position), expected)) continue;
+            ++checked;
+            close += norm(Point2d(tf.pixel) - expected) < 0.5;
+        }
+        world.clear();
+        for (const TrackedFeature& tf : f) {
+            Vec3d ray;
+            const float d = depth.at<float>(cvRound(tf.pixel.y), cvRound(tf.pixel.x));
+            if (d > 0 && camera.unproject(Point2d(tf.pixel), ray)) world[tf.id] = st.position + st.R * (ray * double(d));
+        }
+    }
+    EXPECT_GT(checked, 4 * 40);
+    EXPECT_GE(close, int(0.7 * checked)) << close << " of " << checked << " within 0.5 px of the projection";
+}
+
 TEST(Omnivo_FeatureTracker, rejectsBadImages) {
     const Mat good = makeTexture(Size(120, 120), 11);
     FeatureTracker tracker;
@@ -305,6 +413,7 @@ TEST(Omnivo_FeatureTracker, rejectsBadMasks) {
     FeatureTracker small;
     expectErrorCode([&] { small.track(Mat(15, 15, CV_8UC1, Scalar(9))); }, Error::StsBadArg,
                     "image smaller than twice the margin");
+    EXPECT_FALSE(small.track(makeTexture(Size(100, 100), 13)).empty());  // the rejected frame fixed no size
 }
 
 TEST(Omnivo_FeatureTracker, rejectsBadOptions) {
@@ -323,6 +432,10 @@ TEST(Omnivo_FeatureTracker, rejectsBadOptions) {
         {"lkWindow.height", [](FeatureTrackerOptions& o) { o.lkWindow = Size(21, 0); }},
         {"pyramidLevels", [](FeatureTrackerOptions& o) { o.pyramidLevels = -1; }},
         {"pyramidLevels", [](FeatureTrackerOptions& o) { o.pyramidLevels = 9; }},
+        {"backwardLevels", [](FeatureTrackerOptions& o) { o.backwardLevels = -2; }},
+        {"backwardLevels", [](FeatureTrackerOptions& o) { o.backwardLevels = 9; }},
+        {"predictionLevels", [](FeatureTrackerOptions& o) { o.predictionLevels = -3; }},
+        {"predictionLevels", [](FeatureTrackerOptions& o) { o.predictionLevels = 9; }},
         {"lkMaxIterations", [](FeatureTrackerOptions& o) { o.lkMaxIterations = 0; }},
         {"lkEpsilon", [](FeatureTrackerOptions& o) { o.lkEpsilon = 0; }},
         {"lkEpsilon", [](FeatureTrackerOptions& o) { o.lkEpsilon = std::numeric_limits<double>::infinity(); }},

@@ -21,6 +21,16 @@ struct CV_EXPORTS FeatureTrackerOptions {
     double replenishRatio = 0.7;  //!< detect again when live tracks < replenishRatio * maxFeatures; in (0, 1]
     Size lkWindow = Size(21, 21); //!< Lucas-Kanade window (each side >= 3)
     int pyramidLevels = 3;        //!< pyramid levels above full resolution (OpenCV's maxLevel), in [0, 8]
+    /** Backward flow of the forward-backward check. -1 (default): full check, the same pyramid as the forward
+    flow and started at the forward result. 0..8: cheaper check (about half the flow time at the defaults),
+    started at the track's origin and searching only that many levels above full resolution; it lets more
+    wrong matches through after big jumps (the maxPatchError check then catches most of them). */
+    int backwardLevels = -1;
+    /** Forward flow. -1 (default): search the whole pyramid from the old position. 0..8: start at the position
+    predicted with the track's last flow (constant velocity) and search only that many levels above full
+    resolution; tracks that fail any check are searched again over the whole pyramid. Cheaper for smooth
+    motion. */
+    int predictionLevels = -1;
     int lkMaxIterations = 20;     //!< Lucas-Kanade iterations per level (> 0)
     double lkEpsilon = 0.01;      //!< Lucas-Kanade stop when the update is below this (pixels, > 0)
     double maxForwardBackwardError = 0.5;  //!< pixels; tracks whose backward flow misses their start are dropped (> 0)
@@ -112,9 +122,12 @@ private:
     void setMask(const Mat& mask);
     void convertInput(const Mat& image);
     void trackIntoCurrent();
+    void flowPass(bool predicted);
     void detect();
     void indexLiveTracks();
+    Rect bucketRect(int bucket) const;
     void collectCorners(const Rect& roi, int threshold, std::vector<KeyPoint>& corners);
+    static void sortByResponse(std::vector<KeyPoint>& corners);
     int acceptCorners(std::vector<KeyPoint>& corners, int need, bool useQuota, int onlyBucket);
     bool farFromOthers(const Point2f& p) const;
     void insertIntoDistanceGrid(const Point2f& p);
@@ -127,10 +140,12 @@ private:
     int bucketQuota_ = 0;            // ceil(maxFeatures / valid buckets)
     std::vector<int> bucketCount_;
 
-    Mat gray_;
+    Mat gray_;       // the current grey frame during track(): the caller's image or converted_
+    Mat converted_;  // grey conversion of a colour frame (own buffer, reused)
     std::vector<Mat> prevPyramid_, currPyramid_;
     bool hasPrevious_ = false;
     std::vector<TrackedFeature> features_;
+    std::vector<Point2f> velocity_;  // last flow of each feature (zero when new), parallel to features_
     int64 nextId_ = 0;
     TrackerFrameStats stats_;
 
@@ -138,7 +153,11 @@ private:
     std::vector<Point2f> prevPoints_, nextPoints_, backPoints_;
     std::vector<uchar> status_, backStatus_;
     std::vector<float> flowError_, backError_;
-    std::vector<KeyPoint> corners_, bucketCorners_;
+    enum Verdict : uchar { TRACK_OK, LOST_FLOW, LOST_FORWARD_BACKWARD, LOST_PATCH, LOST_MASK };
+    std::vector<uchar> verdict_;     // per feature, this frame
+    std::vector<Point2f> newPixel_;  // per feature, this frame
+    std::vector<int> passIndex_;     // features searched in the current flow pass
+    std::vector<KeyPoint> corners_, bucketCorners_, fastScratch_;
     int distanceCell_ = 1;
     Size distanceGridSize_;
     std::vector<int> cellHead_, pointNext_;
