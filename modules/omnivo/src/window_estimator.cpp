@@ -49,6 +49,8 @@ struct WindowEstimator::Impl {
     std::vector<double> poses;   // 7 per frame
     std::vector<double> rho;     // one per feature (a copy the solver may change)
     std::vector<int> used;       // feature indices in the problem
+    Eigen::MatrixXd information; // of the free poses, depths eliminated
+    Eigen::VectorXd coupling;    // pose-depth block of one feature
 
     ceres::CostFunction* cost(MotionMethod method, size_t k) {
         if (method == MotionMethod::INVERSE) {
@@ -177,11 +179,13 @@ WindowSolution WindowEstimator::run(std::vector<WindowFrame>& frames, std::vecto
     sol.residuals = (int)costIndex;
     if (sol.features < 6) return sol;  // fewer constraints than a pose needs, with margin
 
+    // Free poses: the last one (thesis), or all but the two oldest (they fix position, rotation and scale).
+    const int firstFree = (options_.refineWindowPoses && freeDepths && last >= 2) ? 2 : last;
     for (int i = 0; i <= last; ++i) {
         double* x = &m.poses[7 * i];
         if (!problem.HasParameterBlock(x)) continue;
         problem.SetManifold(x, &m.manifold);
-        if (i != last) problem.SetParameterBlockConstant(x);
+        if (i < firstFree) problem.SetParameterBlockConstant(x);
     }
     if (!problem.HasParameterBlock(&m.poses[7 * last])) return sol;
 
@@ -198,7 +202,8 @@ WindowSolution WindowEstimator::run(std::vector<WindowFrame>& frames, std::vecto
         // Eliminate the depths first (Schur complement onto the 6-DoF pose).
         auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
         for (int j : m.used) ordering->AddElementToGroup(&m.rho[j], 0);
-        ordering->AddElementToGroup(&m.poses[7 * last], 1);
+        for (int i = firstFree; i <= last; ++i)
+            if (problem.HasParameterBlock(&m.poses[7 * i])) ordering->AddElementToGroup(&m.poses[7 * i], 1);
         so.linear_solver_ordering = ordering;
     }
     ceres::Solver::Summary summary;
@@ -206,11 +211,16 @@ WindowSolution WindowEstimator::run(std::vector<WindowFrame>& frames, std::vecto
     sol.iterations = (int)summary.iterations.size();
     if (summary.termination_type == ceres::FAILURE || !std::isfinite(summary.final_cost)) return sol;
 
-    detail::unpackPose(&m.poses[7 * last], frames[last].R, frames[last].c);
+    for (int i = firstFree; i <= last; ++i) detail::unpackPose(&m.poses[7 * i], frames[i].R, frames[i].c);
     for (int j : m.used) features[j].inverseDepth = m.rho[j];
 
-    // Outlier test, RMS and covariance (Gauss-Newton information of the inliers, depths eliminated).
-    Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
+    // Outlier test, RMS and covariance: Gauss-Newton information of the inliers over the free poses with the depths
+    // eliminated (Schur complement); the covariance of the current pose is the last 6x6 block of its inverse.
+    const int nFree = last - firstFree + 1;
+    Eigen::MatrixXd& H = m.information;
+    H.setZero(6 * nFree, 6 * nFree);
+    Eigen::VectorXd& hpj = m.coupling;
+    hpj.resize(6 * nFree);
     double sumSq = 0;
     int inlierObs = 0;
     for (int j : m.used) {
@@ -227,14 +237,14 @@ WindowSolution WindowEstimator::run(std::vector<WindowFrame>& frames, std::vecto
             ++sol.outliers;
             continue;
         }
-        Eigen::Matrix<double, 6, 1> hpj = Eigen::Matrix<double, 6, 1>::Zero();
+        hpj.setZero();
         double hjj = 0;
-        const double* anchor = &m.poses[7 * f.obs[0].frame];
+        const int anchorFree = f.obs[0].frame - firstFree;
         for (int k = 1; k < f.count; ++k) {
-            if (f.obs[k].frame != last && !freeDepths) continue;
-            const double* params[3] = {anchor, &m.poses[7 * f.obs[k].frame], &m.rho[j]};
-            double r[3], Jpose[3 * 7], Jrho[3];
-            double* J[3] = {nullptr, f.obs[k].frame == last ? Jpose : nullptr, Jrho};
+            const int obsFree = f.obs[k].frame - firstFree;
+            const double* params[3] = {&m.poses[7 * f.obs[0].frame], &m.poses[7 * f.obs[k].frame], &m.rho[j]};
+            double r[3], Janchor[3 * 7], Jobs[3 * 7], Jrho[3];
+            double* J[3] = {anchorFree >= 0 ? Janchor : nullptr, obsFree >= 0 ? Jobs : nullptr, Jrho};
             ceres::CostFunction* cf = m.cost(options_.method, 0);
             if (inverse)
                 static_cast<detail::ReprojectionResidual*>(cf)->set(f.obs[0].bearing, f.obs[k].pixel, sigma);
@@ -245,21 +255,35 @@ WindowSolution WindowEstimator::run(std::vector<WindowFrame>& frames, std::vecto
             ++inlierObs;
             for (int a = 0; a < rows; ++a) {
                 hjj += Jrho[a] * Jrho[a];
-                if (!J[1]) continue;
-                Eigen::Map<const Eigen::Matrix<double, 1, 7>> row(Jpose + 7 * a);
-                H += row.leftCols<6>().transpose() * row.leftCols<6>();
-                hpj += row.leftCols<6>().transpose() * Jrho[a];
+                Eigen::Matrix<double, 6, 1> ja = Eigen::Matrix<double, 6, 1>::Zero(), jo = ja;
+                if (J[0]) ja = Eigen::Map<const Eigen::Matrix<double, 1, 7>>(Janchor + 7 * a).leftCols<6>().transpose();
+                if (J[1]) jo = Eigen::Map<const Eigen::Matrix<double, 1, 7>>(Jobs + 7 * a).leftCols<6>().transpose();
+                if (J[0]) {
+                    H.block<6, 6>(6 * anchorFree, 6 * anchorFree) += ja * ja.transpose();
+                    hpj.segment<6>(6 * anchorFree) += ja * Jrho[a];
+                }
+                if (J[1]) {
+                    H.block<6, 6>(6 * obsFree, 6 * obsFree) += jo * jo.transpose();
+                    hpj.segment<6>(6 * obsFree) += jo * Jrho[a];
+                }
+                if (J[0] && J[1]) {
+                    H.block<6, 6>(6 * anchorFree, 6 * obsFree) += ja * jo.transpose();
+                    H.block<6, 6>(6 * obsFree, 6 * anchorFree) += jo * ja.transpose();
+                }
             }
         }
         if (freeDepths && hjj > 1e-12) H -= hpj * hpj.transpose() / hjj;
     }
     sol.initialRmsPx = std::sqrt(sumSq0 / std::max(1, sol.residuals));
     sol.finalRmsPx = std::sqrt(sumSq / std::max(1, sol.residuals));
-    Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(H);
+    for (int i = firstFree; i <= last; ++i)  // a free pose no residual touched is decoupled
+        if (!problem.HasParameterBlock(&m.poses[7 * i]))
+            H.block<6, 6>(6 * (i - firstFree), 6 * (i - firstFree)).setIdentity();
+    Eigen::LDLT<Eigen::MatrixXd> ldlt(H);
     if (inlierObs < 6 || ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 0)) return sol;
-    const Eigen::Matrix<double, 6, 6> cov = ldlt.solve(Eigen::Matrix<double, 6, 6>::Identity());
+    const Eigen::MatrixXd cov = ldlt.solve(Eigen::MatrixXd::Identity(6 * nFree, 6 * nFree));
     for (int a = 0; a < 6; ++a)
-        for (int b = 0; b < 6; ++b) sol.covariance(a, b) = cov(a, b);
+        for (int b = 0; b < 6; ++b) sol.covariance(a, b) = cov(6 * (nFree - 1) + a, 6 * (nFree - 1) + b);
     sol.success = true;
     return sol;
 }

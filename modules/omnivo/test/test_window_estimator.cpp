@@ -144,6 +144,27 @@ TEST(Omnivo_WindowEstimator, recoversMotionAndDepthsWithoutNoise) {
     }
 }
 
+TEST(Omnivo_WindowEstimator, refinesAllWindowPosesButTheGauge) {
+    WindowScene s(6, 80, 0.0, 17);
+    const std::vector<WindowFrame> truth = s.frames;
+    for (int i = 2; i < 6; ++i) {
+        s.frames[i].c += Vec3d(0.02 * i, -0.01, 0.015);
+        s.frames[i].R = s.frames[i].R * rotationOf(Vec3d(0.01, -0.01, 0.005 * i));
+    }
+    for (WindowFeature& f : s.features) f.inverseDepth *= 0.9;
+    WindowEstimatorOptions o;
+    o.refineWindowPoses = true;
+    o.maxIterations = 30;
+    WindowEstimator est(s.camera, o);
+    const WindowSolution sol = est.solve(s.frames, s.features);
+    ASSERT_TRUE(sol.success);
+    for (int i = 0; i < 6; ++i) {
+        EXPECT_LT(norm(s.frames[i].c - truth[i].c), 1e-6) << i;
+        EXPECT_LT(norm(cv::omnivo::detail::logSO3(truth[i].R.t() * s.frames[i].R)), 1e-6) << i;
+    }
+    EXPECT_LT(sol.finalRmsPx, 1e-4);
+}
+
 TEST(Omnivo_WindowEstimator, covarianceMatchesTheErrorsOfNoisyTrials) {
     // Normalised estimation error squared averaged over trials ~ 6 (the pose's dimension) if the covariance is right.
     // The anchor rays are treated as exact (the N + 6 parameterisation has no residual for them), so the test
@@ -210,7 +231,7 @@ TEST(Omnivo_WindowEstimator, rejectsBadInput) {
     bad([](WindowEstimatorOptions& o) { o.windowLength = 1; });
     bad([](WindowEstimatorOptions& o) { o.windowLength = kMaxWindow + 1; });
     bad([](WindowEstimatorOptions& o) { o.minObservations = 1; });
-    bad([](WindowEstimatorOptions& o) { o.minObservations = 7; });
+    bad([](WindowEstimatorOptions& o) { o.minObservations = o.windowLength + 1; });
     bad([](WindowEstimatorOptions& o) { o.pixelSigma = 0; });
     bad([](WindowEstimatorOptions& o) { o.huberPx = std::nan(""); });
     bad([](WindowEstimatorOptions& o) { o.outlierPx = -1; });
@@ -223,7 +244,7 @@ TEST(Omnivo_WindowEstimator, rejectsBadInput) {
     WindowEstimator est(s.camera);
     std::vector<WindowFrame> one(1);
     EXPECT_THROW(est.solve(one, s.features), cv::Exception);
-    std::vector<WindowFrame> many(7);
+    std::vector<WindowFrame> many(WindowEstimatorOptions().windowLength + 1);
     EXPECT_THROW(est.solve(many, s.features), cv::Exception);
     s.features[0].obs[2].frame = 9;
     EXPECT_THROW(est.solve(s.frames, s.features), cv::Exception);

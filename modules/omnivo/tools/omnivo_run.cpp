@@ -21,12 +21,14 @@ namespace {
 
 const char* kUsage =
     "usage: omnivo_run --sequence DIR [--imu] [--method inverse|forward|frame-to-frame] [--out DIR] [--eval]\n"
-    "                  [--align sim3|se3|posyaw|none] [--window L] [--features N] [--frames N] [--quiet] [--force]";
+    "                  [--align sim3|se3|posyaw|none] [--window L] [--features N] [--keyframe-parallax DEG] [--frames N]\n"
+    "                  [--quiet] [--force]";
 
 struct Options {
     std::string sequence, out = "omnivo_out", method = "inverse", align;
     bool imu = false, eval = false, quiet = false, force = false;
     long window = -1, features = -1, frames = -1;
+    double keyframeParallax = -1;
 };
 
 Options parse(int argc, char** argv) {
@@ -43,6 +45,7 @@ Options parse(int argc, char** argv) {
         else if (f == "--window") o.window = a.integer(f);
         else if (f == "--features") o.features = a.integer(f);
         else if (f == "--frames") o.frames = a.integer(f);
+        else if (f == "--keyframe-parallax") o.keyframeParallax = a.number(f);
         else if (f == "--quiet") o.quiet = true;
         else if (f == "--force") o.force = true;
         else if (f == "--help" || f == "-h") { std::cout << kUsage << "\n"; std::exit(kOk); }
@@ -55,6 +58,8 @@ Options parse(int argc, char** argv) {
         throw UsageError{format("--window must be in [2, %d]", kMaxWindow)};
     if (o.features != -1 && (o.features < 10 || o.features > 5000)) throw UsageError{"--features must be in [10, 5000]"};
     if (o.frames == 0 || o.frames < -1) throw UsageError{"--frames must be >= 1"};
+    if (o.keyframeParallax != -1 && !(o.keyframeParallax > 0 && o.keyframeParallax <= 30))
+        throw UsageError{"--keyframe-parallax must be in (0, 30] degrees"};
     if (o.align.empty()) o.align = o.imu ? "se3" : "sim3";
     parseAlignment(o.align);  // throws a cv::Exception naming the value
     return o;
@@ -69,6 +74,7 @@ OmniVoOptions voOptions(const Options& o) {
         v.window.minObservations = std::min(v.window.minObservations, v.window.windowLength);
     }
     if (o.features > 0) v.tracker.maxFeatures = (int)o.features;
+    if (o.keyframeParallax > 0) v.keyframeParallaxDeg = o.keyframeParallax;
     v.useImu = o.imu;
     // omni_sim's rig; a real sequence with an IMU needs its own camera-to-body transform here.
     Flight::cameraToBody(v.ekf.R_BC, v.ekf.t_BC);

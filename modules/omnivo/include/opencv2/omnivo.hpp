@@ -31,5 +31,11 @@ The building blocks of the omnidirectional visual odometry of thesis 2.2.3:
 #include "opencv2/omnivo/sequence.hpp"
 #include "opencv2/omnivo/synthetic_scene.hpp"
 #include "opencv2/omnivo/renderer.hpp"
+#include "opencv2/omnivo/feature_tracker.hpp"
+#include "opencv2/omnivo/two_view_geometry.hpp"
+#include "opencv2/omnivo/window_estimator.hpp"
+#include "opencv2/omnivo/imu_ekf.hpp"
+#include "opencv2/omnivo/point_cloud.hpp"
+#include "opencv2/omnivo/visual_odometry.hpp"
 
 #endif

@@ -37,7 +37,7 @@ struct CV_EXPORTS OmniVoOptions {
     WindowEstimatorOptions window;   //!< the N + 6 problem (method INVERSE or FORWARD, window length L)
     VoMethod method = VoMethod::WINDOW;  //!< WINDOW (thesis) or FRAME_TO_FRAME (baseline)
 
-    double keyframeParallaxDeg = 1.0;  //!< a frame stays in the window when the median rotation-compensated
+    double keyframeParallaxDeg = 2.0;  //!< a frame stays in the window when the median rotation-compensated
                                        //!< parallax to the newest kept frame exceeds this; else the next frame
                                        //!< replaces it (every frame still gets its pose)
     double triangulationParallaxDeg = 0.5;  //!< a feature gets its first depth once its rays differ this much

@@ -26,12 +26,16 @@ CV_EXPORTS std::string motionMethodName(MotionMethod method);
 /** @brief Options of WindowEstimator. */
 struct CV_EXPORTS WindowEstimatorOptions {
     MotionMethod method = MotionMethod::INVERSE;  //!< formulation
-    int windowLength = 6;        //!< L: frames in the window including the current one, [2, kMaxWindow]
+    int windowLength = 10;       //!< L: frames in the window including the current one, [2, kMaxWindow]
     int minObservations = 3;     //!< a feature enters the motion problem after this many frames (thesis: 3)
     double pixelSigma = 0.5;     //!< feature noise (px) used for weights and the covariance
     double huberPx = 1.5;        //!< Huber loss threshold (px; the forward method converts it to radians)
     double outlierPx = 3.0;      //!< observations with a larger error after the solve are marked outliers
     int maxIterations = 6;       //!< Levenberg-Marquardt iterations per frame
+    /** @brief false: the thesis' N + 6 problem, only the current pose and the depths are free. true: all poses of
+    the window but the two oldest (which fix the gauge, scale included) are refined too, a sliding-window bundle
+    adjustment with one depth per feature; it drifts less for a few times the cost. */
+    bool refineWindowPoses = false;
     /** @brief Throws StsBadArg naming the first bad field. */
     void validate() const;
 };
@@ -79,7 +83,8 @@ struct CV_EXPORTS WindowSolution {
 N + 6 problem of thesis 2.2.3), solved with Ceres (Schur complement on the depths, Huber loss).
 
 The poses of all window frames but the last are fixed (estimated before); the last pose (the current frame)
-and the inverse depth of every feature seen in >= minObservations frames are free. Rotations are perturbed on
+and the inverse depth of every feature seen in >= minObservations frames are free (with refineWindowPoses, all
+poses but the two oldest are free). Rotations are perturbed on
 the right, R <- R Exp(dtheta); centres additively. The covariance of the current pose is (J^T J)^-1 with the
 depths eliminated, J weighted by 1 / pixelSigma.
 */
