@@ -228,11 +228,11 @@ struct ImuEkf::Impl {
         }
     }
 
-    /** EKF update with residual r, Jacobian H (m x P.cols()) and noise Rm; Joseph form; chi-square gate. */
+    /** EKF update with residual r (measurement minus prediction), Jacobian H (m x P.cols()) and noise Rm:
+        Joseph form, chi-square gate on the normalised innovation squared. */
     bool applyUpdate(const VectorXd& r, const MatrixXd& H, const MatrixXd& Rm) {
         const MatrixXd PHt = P * H.transpose();
-        const MatrixXd S = H * PHt + Rm;
-        const Eigen::LDLT<MatrixXd> ldlt(S);
+        const Eigen::LDLT<MatrixXd> ldlt(H * PHt + Rm);
         if (ldlt.info() != Eigen::Success)
             CV_Error(Error::StsError, "ImuEkf: innovation covariance is not invertible");
         lastNis = r.dot(ldlt.solve(r));

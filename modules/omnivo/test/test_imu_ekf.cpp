@@ -28,6 +28,11 @@ double covarianceTrace(const ImuEkf& ekf) {
     return s;
 }
 
+Matx33d positionCovariance(const ImuEkf& ekf) {
+    const Matx<double, 16, 16> P = ekf.covariance();
+    return P.get_minor<3, 3>(0, 0);
+}
+
 ImuEkfState trueState(const Flight& flight, double t) {
     const FlightState f = flight.state(t);
     ImuEkfState s;
@@ -126,11 +131,25 @@ struct FusionRun {
     Vec3d truePosition;
     double meanNis = 0;
     int updates = 0, rejected = 0;
+    double positionVarianceAtRestart = -1, positionVarianceAfterRestart = -1;
 };
 
 const double kScale = 0.37, kRotSigma = 2e-3, kPosSigma = 0.01 * kScale;
 
-FusionRun runOfficeFusion(const std::string& preset, double duration, double chi2Gate = 0) {
+// With restartTime > 0 the VO restarts then: new vision frame (the camera at that time), new scale.
+// Covariance of the simulated VO: rotation, then position in vision units (1 cm at scale).
+Matx66d voCovariance(double scale) {
+    Matx66d cov = Matx66d::zeros();
+    const double posSigma = kPosSigma * scale / kScale;
+    for (int i = 0; i < 3; ++i) {
+        cov(i, i) = kRotSigma * kRotSigma;
+        cov(i + 3, i + 3) = posSigma * posSigma;
+    }
+    return cov;
+}
+
+FusionRun runOfficeFusion(const std::string& preset, double duration, double chi2Gate = 0,
+                          ImuEkf* out = nullptr, double restartTime = -1, double restartScale = 1) {
     const Flight flight(SceneType::OFFICE_EIGHT);
     const ImuNoise noise = ImuNoise::preset(preset);
     const std::vector<ImuSample> imu = synthesizeImu(flight, 200, noise, 7);
@@ -139,6 +158,7 @@ FusionRun runOfficeFusion(const std::string& preset, double duration, double chi
     o.initialGyroBiasSigma = 0.02;
     o.initialAccBiasSigma = 0.2;
     o.chi2Gate = chi2Gate;
+    o.scaleRandomWalk = 1e-4;  // the simulated VO keeps one scale
     Flight::cameraToBody(o.R_BC, o.t_BC);
     ImuEkf ekf(o);
     ekf.initialize(trueState(flight, 0));  // biases unknown to the filter (zero)
@@ -146,13 +166,9 @@ FusionRun runOfficeFusion(const std::string& preset, double duration, double chi
     ekf.setVisionFrame();
 
     const FlightState start = flight.state(0);
-    const Matx33d R_WV = start.R * o.R_BC;
-    const Vec3d p_WV = start.position + start.R * o.t_BC;
-    Matx66d cov = Matx66d::zeros();
-    for (int i = 0; i < 3; ++i) {
-        cov(i, i) = kRotSigma * kRotSigma;
-        cov(i + 3, i + 3) = kPosSigma * kPosSigma;
-    }
+    Matx33d R_WV = start.R * o.R_BC;
+    Vec3d p_WV = start.position + start.R * o.t_BC;
+    double scale = kScale;
     RNG rng(11);
     FusionRun run;
     double nisSum = 0;
@@ -161,17 +177,22 @@ FusionRun runOfficeFusion(const std::string& preset, double duration, double chi
         for (double tf = frame / 30.0; tf <= imu[i].t; tf = ++frame / 30.0) {
             ekf.propagateTo(tf);
             const FlightState st = flight.state(tf);
+            if (restartTime > 0 && tf >= restartTime && scale == kScale) {
+                ekf.setVisionFrame();
+                R_WV = st.R * o.R_BC;
+                p_WV = st.position + st.R * o.t_BC;
+                scale = restartScale;
+                run.positionVarianceAtRestart = trace(positionCovariance(ekf));
+            }
             const Matx33d R_WC = st.R * o.R_BC;
             const Vec3d p_WC = st.position + st.R * o.t_BC;
             const Vec3d pNoise(rng.gaussian(kPosSigma), rng.gaussian(kPosSigma), rng.gaussian(kPosSigma));
             const Vec3d rNoise(rng.gaussian(kRotSigma), rng.gaussian(kRotSigma), rng.gaussian(kRotSigma));
-            const Vec3d p_VC = kScale * (R_WV.t() * (p_WC - p_WV)) + pNoise;
+            const Vec3d p_VC = scale * (R_WV.t() * (p_WC - p_WV)) + (scale / kScale) * pNoise;
             const Matx33d R_VC = R_WV.t() * R_WC * expSO3(rNoise);
-            if (ekf.updateVisionPose(p_VC, Quatd::createFromRotMat(R_VC), cov)) ++run.updates;
-            if (getenv("EKF_DEBUG") && frame % 30 == 0)
-                printf("t %.2f scale %.5f sig %.5f perr %.4f bg %g %g %g\n", tf, ekf.state().scale,
-                       std::sqrt(ekf.covariance()(15, 15)), norm(ekf.state().p - st.position), ekf.state().bg[0],
-                       ekf.state().bg[1], ekf.state().bg[2]);
+            if (ekf.updateVisionPose(p_VC, Quatd::createFromRotMat(R_VC), voCovariance(scale))) ++run.updates;
+            if (restartTime > 0 && scale != kScale && run.positionVarianceAfterRestart < 0)
+                run.positionVarianceAfterRestart = trace(positionCovariance(ekf));
             if (tf > 5) {  // after the scale transient
                 nisSum += ekf.lastNis();
                 ++nisCount;
@@ -184,6 +205,7 @@ FusionRun runOfficeFusion(const std::string& preset, double duration, double chi
     run.truePosition = end.position;
     run.meanNis = nisCount ? nisSum / nisCount : -1;
     run.rejected = ekf.rejectedUpdates();
+    if (out) *out = ekf;
     return run;
 }
 
@@ -197,6 +219,223 @@ TEST(Omnivo_ImuEkf, fusionWithScaledVoRecoversTheMetricScale) {
     EXPECT_LT(run.meanNis, 6 * 1.3);
     std::cout << "scale " << run.final.scale << " final position error " << norm(run.final.p - run.truePosition)
               << " m, mean NIS " << run.meanNis << " over " << run.updates << " updates" << std::endl;
+}
+
+TEST(Omnivo_ImuEkf, fusionWithACheapImuEstimatesTheBiases) {
+    const Flight flight(SceneType::OFFICE_EIGHT);
+    const FusionRun run = runOfficeFusion("cheap", flight.duration());
+    const ImuNoise cheap = ImuNoise::preset("cheap");
+    // The bias walks of the cheap unit move the biases by about 1e-4 sqrt(38) = 6e-4 rad/s and 6e-3 m/s^2
+    // over the flight: well inside the tolerances around the initial biases.
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(run.final.bg[i], cheap.gyroBias0[i], 0.2 * std::abs(cheap.gyroBias0[i])) << i;
+        EXPECT_NEAR(run.final.ba[i], cheap.accBias0[i], 0.3 * std::abs(cheap.accBias0[i])) << i;
+    }
+    // No scale assertion here: with this accelerometer noise the scale estimate is biased low (0.305 for 0.37
+    // with this seed), the known bias of an EKF used as a parameter estimator; see the module report.
+    EXPECT_LT(norm(run.final.p - run.truePosition), 0.1);
+    std::cout << "cheap: bg " << run.final.bg << " ba " << run.final.ba << " scale " << run.final.scale
+              << " final position error " << norm(run.final.p - run.truePosition) << " m" << std::endl;
+}
+
+TEST(Omnivo_ImuEkf, voRestartWithANewFrameAndScale) {
+    const Flight flight(SceneType::OFFICE_EIGHT);
+    const FusionRun run = runOfficeFusion("good", flight.duration(), 0, nullptr, 19.0, 0.8);
+    // The first pose of the new VO run is the camera relative to itself: it says nothing about the world
+    // position, which the clone of the vision frame reproduces (a frame taken as exact would shrink the
+    // position variance, here by about 10 %, with every restart).
+    ASSERT_GT(run.positionVarianceAtRestart, 0);
+    EXPECT_NEAR(run.positionVarianceAfterRestart, run.positionVarianceAtRestart, 1e-3 * run.positionVarianceAtRestart);
+    EXPECT_NEAR(run.final.scale, 0.8, 0.02 * 0.8);
+    EXPECT_LT(norm(run.final.p - run.truePosition), 0.05);
+    std::cout << "restart: scale " << run.final.scale << " final position error "
+              << norm(run.final.p - run.truePosition) << " m, position variance " << run.positionVarianceAtRestart
+              << " -> " << run.positionVarianceAfterRestart << std::endl;
+}
+
+TEST(Omnivo_ImuEkf, chiSquareGateRejectsAGrossOutlier) {
+    ImuEkf ekf;
+    const FusionRun run = runOfficeFusion("good", 8, 22.46, &ekf);
+    EXPECT_LE(run.rejected, 3);  // 99.9 % gate: about one in a thousand consistent updates
+    const int before = ekf.rejectedUpdates();
+    const ImuEkfState s0 = ekf.state();
+    // The VO claims the camera is half a metre (in metres) off its true place with 1 cm confidence.
+    const ImuEkfOptions& o = ekf.options();
+    const StampedPose V = ekf.visionFrame(), cam = ekf.cameraPose();
+    const Matx33d R_VW = V.rotation().t();
+    const Vec3d p_VC = s0.scale * (R_VW * (cam.position - V.position)) + Vec3d(0.5 * s0.scale, 0, 0);
+    const Matx66d cov = voCovariance(kScale);
+    EXPECT_FALSE(ekf.updateVisionPose(p_VC, Quatd::createFromRotMat(R_VW * cam.rotation()), cov));
+    EXPECT_EQ(ekf.rejectedUpdates(), before + 1);
+    EXPECT_GT(ekf.lastNis(), 22.46);
+    EXPECT_EQ(norm(ekf.state().p - s0.p), 0.0);  // a rejected update leaves the state alone
+    // The same pose without the offset passes.
+    const Vec3d p_good = s0.scale * (R_VW * (cam.position - V.position));
+    EXPECT_TRUE(ekf.updateVisionPose(p_good, Quatd::createFromRotMat(R_VW * cam.rotation()), cov));
+    EXPECT_EQ(ekf.rejectedUpdates(), before + 1);
+    (void)o;
+}
+
+TEST(Omnivo_ImuEkf, genericUpdateIsTheKalmanFormula) {
+    // Position prior N(p0, I), measurement z = p + n with n ~ N(0, I): posterior mean (p0 + z) / 2, variance 1/2.
+    ImuEkfOptions o;
+    o.initialPositionSigma = 1;
+    ImuEkf ekf(o);
+    ImuEkfState s;
+    s.p = Vec3d(1, 2, 3);
+    ekf.initialize(s);
+    const Vec3d z(2, 0, 5);
+    Mat H = Mat::zeros(3, 16, CV_64F);
+    H(Rect(0, 0, 3, 3)) = Mat::eye(3, 3, CV_64F) * 1.0;
+    const Vec3d r = z - s.p;
+    EXPECT_TRUE(ekf.update(Mat(r), H, Mat::eye(3, 3, CV_64F)));
+    EXPECT_LT(norm(ekf.state().p - 0.5 * (s.p + z)), 1e-12);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(ekf.covariance()(i, i), 0.5, 1e-12);
+    EXPECT_NEAR(ekf.lastNis(), r.dot(r) / 2, 1e-12);  // S = P + R = 2 I
+    // Velocity is uncorrelated with position here and stays put.
+    EXPECT_EQ(norm(ekf.state().v), 0.0);
+}
+
+TEST(Omnivo_ImuEkf, initialisationAtRestFindsRollPitchAndGyroBias) {
+    const Matx33d R = expSO3(Vec3d(0, 0.1, 0)) * expSO3(Vec3d(-0.2, 0, 0));  // pitch 0.1, roll -0.2
+    const Vec3d bias(0.01, -0.02, 0.005);
+    std::vector<ImuSample> samples;
+    RNG rng(3);
+    for (int i = 0; i < 400; ++i) {
+        ImuSample s;
+        s.t = 0.005 * i;
+        s.gyro = bias + Vec3d(rng.gaussian(0.01), rng.gaussian(0.01), rng.gaussian(0.01));
+        s.acc = R.t() * Vec3d(0, 0, 9.81) + Vec3d(rng.gaussian(0.03), rng.gaussian(0.03), rng.gaussian(0.03));
+        samples.push_back(s);
+    }
+    ImuEkf ekf;
+    ekf.initializeAtRest(samples);
+    ASSERT_TRUE(ekf.isInitialized());
+    const ImuEkfState s = ekf.state();
+    EXPECT_EQ(s.t, samples.back().t);
+    EXPECT_LT(rotationAngle(s.q.toRotMat3x3(), R), 3e-3);  // noise 0.03 / 9.81 / sqrt(400)-ish, plus margin
+    EXPECT_LT(norm(s.bg - bias), 3e-3);
+    // Yaw 0 means the x axis of the body projects onto the world x axis.
+    const Vec3d xAxis = s.q.toRotMat3x3() * Vec3d(1, 0, 0);
+    EXPECT_NEAR(std::atan2(xAxis[1], xAxis[0]), 0.0, 1e-12);
+    // The last sample is the start of the next step: a sample at the same time is refused.
+    expectThrowNaming([&] { ekf.propagate(samples.back()); }, "does not increase");
+
+    std::vector<ImuSample> falling = samples, spinning = samples;
+    for (ImuSample& f : falling) f.acc *= 0.5;
+    for (size_t i = 0; i < spinning.size(); ++i) spinning[i].gyro[2] += (i % 2 ? 0.5 : -0.5);
+    expectThrowNaming([&] { ekf.initializeAtRest(falling); }, "not at rest");
+    expectThrowNaming([&] { ekf.initializeAtRest(spinning); }, "not at rest");
+    expectThrowNaming([&] { ekf.initializeAtRest(std::vector<ImuSample>()); }, "samples is empty");
+}
+
+TEST(Omnivo_ImuEkf, imuGapsAreIntegratedAndCounted) {
+    ImuEkf ekf;
+    ekf.initialize(ImuEkfState());
+    ImuSample s;
+    s.acc = Vec3d(0, 0, 9.81);
+    for (double t : {0.0, 0.005, 0.01, 0.3, 0.305}) {
+        s.t = t;
+        ekf.propagate(s);
+    }
+    EXPECT_EQ(ekf.imuGaps(), 1);
+    EXPECT_DOUBLE_EQ(ekf.state().t, 0.305);
+    EXPECT_LT(norm(ekf.state().p), 1e-12);  // still hovering
+}
+
+TEST(Omnivo_ImuEkf, badInputThrowsNamingTheParameter) {
+    using Mutator = std::function<void(ImuEkfOptions&)>;
+    const std::vector<std::pair<std::string, Mutator>> badOptions = {
+        {"noise.gyroNoise", [](ImuEkfOptions& o) { o.noise.gyroNoise = -1; }},
+        {"noise.gyroBiasWalk", [](ImuEkfOptions& o) { o.noise.gyroBiasWalk = NAN; }},
+        {"noise.accNoise", [](ImuEkfOptions& o) { o.noise.accNoise = -1e-3; }},
+        {"noise.accBiasWalk", [](ImuEkfOptions& o) { o.noise.accBiasWalk = INFINITY; }},
+        {"R_BC", [](ImuEkfOptions& o) { o.R_BC = Matx33d::eye() * 2.0; }},
+        {"R_BC", [](ImuEkfOptions& o) { o.R_BC = Matx33d(1, 0, 0, 0, 1, 0, 0, 0, -1); }},  // reflection
+        {"t_BC", [](ImuEkfOptions& o) { o.t_BC = Vec3d(0, NAN, 0); }},
+        {"gravity", [](ImuEkfOptions& o) { o.gravity = 0; }},
+        {"scaleRandomWalk", [](ImuEkfOptions& o) { o.scaleRandomWalk = -1; }},
+        {"initialScaleSigma", [](ImuEkfOptions& o) { o.initialScaleSigma = 0; }},
+        {"initialPositionSigma", [](ImuEkfOptions& o) { o.initialPositionSigma = -1; }},
+        {"initialVelocitySigma", [](ImuEkfOptions& o) { o.initialVelocitySigma = -1; }},
+        {"initialAttitudeSigma", [](ImuEkfOptions& o) { o.initialAttitudeSigma = NAN; }},
+        {"initialYawSigma", [](ImuEkfOptions& o) { o.initialYawSigma = -1; }},
+        {"initialGyroBiasSigma", [](ImuEkfOptions& o) { o.initialGyroBiasSigma = -1; }},
+        {"initialAccBiasSigma", [](ImuEkfOptions& o) { o.initialAccBiasSigma = -1; }},
+        {"chi2Gate", [](ImuEkfOptions& o) { o.chi2Gate = -5; }},
+        {"maxImuGap", [](ImuEkfOptions& o) { o.maxImuGap = 0; }},
+    };
+    for (const auto& bad : badOptions) {
+        ImuEkfOptions o;
+        bad.second(o);
+        expectThrowNaming([&] { o.validate(); }, "ImuEkfOptions." + bad.first);
+        expectThrowNaming([&] { ImuEkf ekf(o); }, bad.first);
+    }
+    ASSERT_NO_THROW(ImuEkfOptions().validate());
+
+    // Before initialisation.
+    ImuEkf ekf;
+    EXPECT_FALSE(ekf.isInitialized());
+    ImuSample s;
+    s.acc = Vec3d(0, 0, 9.81);
+    expectThrowNaming([&] { ekf.propagate(s); }, "not initialised");
+    expectThrowNaming([&] { ekf.setVisionFrame(); }, "not initialised");
+    expectThrowNaming([&] { ekf.updateVisionPose(Vec3d(), Quatd(1, 0, 0, 0), Matx66d::eye()); }, "not initialised");
+    expectThrowNaming([&] { ekf.update(Mat::zeros(1, 1, CV_64F), Mat::zeros(1, 16, CV_64F), Mat::eye(1, 1, CV_64F)); },
+                      "not initialised");
+
+    // Bad states.
+    ImuEkfState bad;
+    bad.scale = 0;
+    expectThrowNaming([&] { ekf.initialize(bad); }, "state.scale");
+    bad = ImuEkfState();
+    bad.q = Quatd(0, 0, 0, 0);
+    expectThrowNaming([&] { ekf.initialize(bad); }, "state.q");
+    bad = ImuEkfState();
+    bad.v = Vec3d(NAN, 0, 0);
+    expectThrowNaming([&] { ekf.initialize(bad); }, "state.v");
+
+    // Time order and samples.
+    ekf.initialize(ImuEkfState());
+    expectThrowNaming([&] { ekf.propagateTo(0.1); }, "no IMU sample");
+    s.t = 0.01;
+    ekf.propagate(s);
+    expectThrowNaming([&] { ekf.propagate(s); }, "does not increase");
+    s.t = 0.005;
+    expectThrowNaming([&] { ekf.propagate(s); }, "does not increase");
+    s.t = 0.02;
+    s.gyro = Vec3d(NAN, 0, 0);
+    expectThrowNaming([&] { ekf.propagate(s); }, "not finite");
+    expectThrowNaming([&] { ekf.propagateTo(0.0); }, "t = ");
+    EXPECT_DOUBLE_EQ(ekf.state().t, 0.01);  // nothing changed
+
+    // Vision updates.
+    expectThrowNaming([&] { ekf.updateVisionPose(Vec3d(), Quatd(1, 0, 0, 0), Matx66d::eye()); }, "setVisionFrame");
+    expectThrowNaming([&] { ekf.setVisionFrame(-1); }, "initialScale");
+    ekf.setVisionFrame();
+    expectThrowNaming([&] { ekf.updateVisionPose(Vec3d(NAN, 0, 0), Quatd(1, 0, 0, 0), Matx66d::eye()); }, "p_VC");
+    expectThrowNaming([&] { ekf.updateVisionPose(Vec3d(), Quatd(0, 0, 0, 0), Matx66d::eye()); }, "q_VC");
+    expectThrowNaming([&] { ekf.updateVisionPose(Vec3d(), Quatd(NAN, 0, 0, 0), Matx66d::eye()); }, "q_VC");
+    Matx66d notPd = Matx66d::eye();
+    notPd(2, 2) = -1;
+    expectThrowNaming([&] { ekf.updateVisionPose(Vec3d(), Quatd(1, 0, 0, 0), notPd); }, "positive definite");
+    Matx66d asym = Matx66d::eye();
+    asym(0, 1) = 0.5;
+    expectThrowNaming([&] { ekf.updateVisionPose(Vec3d(), Quatd(1, 0, 0, 0), asym); }, "symmetric");
+    Matx66d nanCov = Matx66d::eye();
+    nanCov(4, 4) = NAN;
+    expectThrowNaming([&] { ekf.updateVisionPose(Vec3d(), Quatd(1, 0, 0, 0), nanCov); }, "covariance");
+
+    // Generic update shapes and values.
+    const Mat r1 = Mat::zeros(1, 1, CV_64F), H1 = Mat::zeros(1, 16, CV_64F), R1 = Mat::eye(1, 1, CV_64F);
+    expectThrowNaming([&] { ekf.update(Mat(), H1, R1); }, "residual");
+    expectThrowNaming([&] { ekf.update(Mat::zeros(1, 2, CV_64F), H1, R1); }, "residual must be m x 1");
+    expectThrowNaming([&] { ekf.update(r1, Mat::zeros(1, 15, CV_64F), R1); }, "H must be 1 x 16");
+    expectThrowNaming([&] { ekf.update(r1, H1, Mat::eye(2, 2, CV_64F)); }, "R must be 1 x 1");
+    expectThrowNaming([&] { ekf.update(r1, H1, -R1); }, "positive definite");
+    expectThrowNaming([&] { ekf.update(Mat(1, 1, CV_64F, Scalar(NAN)), H1, R1); }, "residual must be finite");
+    expectThrowNaming([&] { ekf.update(r1, Mat(1, 16, CV_64F, Scalar(INFINITY)), R1); }, "H must be finite");
+    expectThrowNaming([&] { ekf.update(r1, Mat::zeros(1, 16, CV_8U), R1); }, "H must be");
 }
 
 }  // namespace
