@@ -18,7 +18,7 @@ using Eigen::Vector3d;
 using Eigen::VectorXd;
 
 // Error-state blocks (the header documents this order); the vision frame clone follows the core state.
-enum : int { kP = 0, kV = 3, kTheta = 6, kBg = 9, kBa = 12, kLogScale = 15, kCore = 16, kVTheta = 16, kVP = 19,
+enum : int { kP = 0, kV = 3, kTheta = 6, kBg = 9, kBa = 12, kScale = 15, kCore = 16, kVTheta = 16, kVP = 19,
              kWithVision = 22 };
 
 Matrix3d skew(const Vector3d& w) {
@@ -130,6 +130,8 @@ void ImuEkfOptions::validate() const {
                   initialAccBiasSigma, ">= 0");
     requireOption(std::isfinite(chi2Gate) && chi2Gate >= 0, "chi2Gate", chi2Gate, ">= 0 (0 = off)");
     requireOption(std::isfinite(maxImuGap) && maxImuGap > 0, "maxImuGap", maxImuGap, "> 0");
+    requireOption(std::isfinite(minVisionBaseline) && minVisionBaseline >= 0, "minVisionBaseline", minVisionBaseline,
+                  ">= 0");
 }
 
 struct ImuEkf::Impl {
@@ -140,11 +142,19 @@ struct ImuEkf::Impl {
 
     bool initialized = false;
     double t = 0;
-    Vector3d p = Vector3d::Zero(), v = Vector3d::Zero(), bg = Vector3d::Zero(), ba = Vector3d::Zero();
+    // Body position s and velocity u in the vision frame V, in vision units (s = lambda R_VW (p_WB - p_WV),
+    // u = lambda R_VW v_WB). Before the first setVisionFrame() V is the world and lambda is not used (1).
+    // Keeping the scale on the IMU side makes the VO position measurement linear in s; a measurement
+    // lambda R_VW (p_WB - p_WV) linearised at an estimate of p_WB that is itself mostly VO noise near the
+    // origin of V drags the scale estimate down (measured: 0.37 -> 0.15 in 0.3 s at rest), see the tests.
+    Vector3d s = Vector3d::Zero(), u = Vector3d::Zero(), bg = Vector3d::Zero(), ba = Vector3d::Zero();
     Quaterniond q = Quaterniond::Identity();
-    double logScale = 0;
+    // The visual scale lambda itself (not its log): u = lambda R_VW v, the IMU acceleration in V units and the
+    // lever arm are then linear in it, so a restart with a far-off scale does not overshoot through exp().
+    double lam = 1;
 
     bool hasVision = false;
+    bool visionMoved = false;  // the VO has left its origin by minVisionBaseline sigmas: positions are fused
     Quaterniond q_WV = Quaterniond::Identity();
     Vector3d p_WV = Vector3d::Zero();
 
@@ -162,6 +172,42 @@ struct ImuEkf::Impl {
                                         "initializeAtRest() first)", caller));
     }
 
+    /** Vision units per metre of the current frame (1 while V is the world). */
+    double frameScale() const { return hasVision ? lam : 1.0; }
+    Vector3d worldPosition() const { return p_WV + q_WV * s / frameScale(); }
+    Vector3d worldVelocity() const { return q_WV * u / frameScale(); }
+
+    /** Rows: world position error dp (0-2) and velocity error dv (3-5) as functions of the error state. */
+    MatrixXd worldJacobian() const {
+        const int n = (int)P.rows();
+        MatrixXd J = MatrixXd::Zero(6, n);
+        if (!hasVision) {
+            J.block<3, 3>(0, kP).setIdentity();
+            J.block<3, 3>(3, kV).setIdentity();
+            return J;
+        }
+        // p = p_WV + R_WV Exp(dtheta_V) (s + ds) exp(-(l + dl)), likewise v with u.
+        const double lambda = frameScale();
+        const Matrix3d R_WV = q_WV.toRotationMatrix();
+        J.block<3, 3>(0, kP) = R_WV / lambda;
+        J.block<3, 3>(0, kVTheta) = -R_WV * skew(s) / lambda;
+        J.block<3, 1>(0, kScale) = -R_WV * s / (lambda * lambda);
+        J.block<3, 3>(0, kVP).setIdentity();
+        J.block<3, 3>(3, kV) = R_WV / lambda;
+        J.block<3, 3>(3, kVTheta) = -R_WV * skew(u) / lambda;
+        J.block<3, 1>(3, kScale) = -R_WV * u / (lambda * lambda);
+        return J;
+    }
+
+    /** The public 16-D error state (world dp, dv; header order) as a function of the internal one. */
+    MatrixXd publicJacobian() const {
+        MatrixXd J = MatrixXd::Zero(kCore, P.rows());
+        J.topRows(6) = worldJacobian();
+        J.block(kTheta, kTheta, kCore - kTheta, kCore - kTheta).setIdentity();
+        J(kScale, kScale) = 1 / lam;  // public: error of log(lambda) = d lambda / lambda
+        return J;
+    }
+
     /** One integration step of length dt from measurements (w0, a0) at the filter time to (w1, a1) at t + dt. */
     void step(double dt, const Vector3d& w0, const Vector3d& a0, const Vector3d& w1, const Vector3d& a1) {
         if (dt <= 0) return;
@@ -172,13 +218,17 @@ struct ImuEkf::Impl {
         const Matrix3d dR = expSO3(dTheta);
         const Matrix3d R1 = R0 * dR;
         const Vector3d aW = 0.5 * (R0 * ab0 + R1 * ab1) + g;  // trapezoidal world acceleration
+        const double lambda = frameScale();
+        const Matrix3d toV = lambda * q_WV.toRotationMatrix().transpose();  // world metres -> V units
+        const Vector3d aV = toV * aW;
 
         // Error-state transition of this step (first order in dt for the couplings).
-        Eigen::Matrix<double, kCore, kCore> F = Eigen::Matrix<double, kCore, kCore>::Identity();
+        const int n = (int)P.rows();
+        MatrixXd F = MatrixXd::Identity(n, n);
         const Matrix3d Jr = rightJacobian(dTheta);
-        const Matrix3d dAdTheta = -0.5 * (R0 * skew(ab0) + R1 * skew(ab1) * dR.transpose());  // d aW / d dtheta
-        const Matrix3d dAdBg = 0.5 * R1 * skew(ab1) * Jr * dt;                                 // via R1
-        const Matrix3d dAdBa = -0.5 * (R0 + R1);
+        const Matrix3d dAdTheta = -0.5 * toV * (R0 * skew(ab0) + R1 * skew(ab1) * dR.transpose());  // d aV / d dtheta
+        const Matrix3d dAdBg = 0.5 * toV * R1 * skew(ab1) * Jr * dt;                                 // via R1
+        const Matrix3d dAdBa = -0.5 * toV * (R0 + R1);
         F.block<3, 3>(kP, kV) = Matrix3d::Identity() * dt;
         F.block<3, 3>(kP, kTheta) = 0.5 * dt * dt * dAdTheta;
         F.block<3, 3>(kP, kBg) = 0.5 * dt * dt * dAdBg;
@@ -188,40 +238,42 @@ struct ImuEkf::Impl {
         F.block<3, 3>(kV, kBa) = dt * dAdBa;
         F.block<3, 3>(kTheta, kTheta) = dR.transpose();
         F.block<3, 3>(kTheta, kBg) = -Jr * dt;
+        if (hasVision) {
+            // aV = lambda Exp(-dtheta_V) R_VW aW: the scale and the tilt of V act on the IMU side.
+            F.block<3, 1>(kP, kScale) = 0.5 * dt * dt * aV / lambda;
+            F.block<3, 1>(kV, kScale) = dt * aV / lambda;
+            F.block<3, 3>(kP, kVTheta) = 0.5 * dt * dt * skew(aV);
+            F.block<3, 3>(kV, kVTheta) = dt * skew(aV);
+        }
 
         // Discrete noise: a white-noise sample of density sigma has variance sigma^2 / dt and acts over dt.
-        const double sa2 = o.noise.accNoise * o.noise.accNoise, sg2 = o.noise.gyroNoise * o.noise.gyroNoise;
-        Eigen::Matrix<double, kCore, kCore> Q = Eigen::Matrix<double, kCore, kCore>::Zero();
+        const double sa2 = o.noise.accNoise * o.noise.accNoise * lambda * lambda;  // in V units
+        const double sg2 = o.noise.gyroNoise * o.noise.gyroNoise;
+        MatrixXd Q = MatrixXd::Zero(n, n);
         Q.block<3, 3>(kP, kP) = Matrix3d::Identity() * (0.25 * sa2 * dt * dt * dt);
         Q.block<3, 3>(kP, kV) = Q.block<3, 3>(kV, kP) = Matrix3d::Identity() * (0.5 * sa2 * dt * dt);
         Q.block<3, 3>(kV, kV) = Matrix3d::Identity() * (sa2 * dt);
         Q.block<3, 3>(kTheta, kTheta) = Matrix3d::Identity() * (sg2 * dt);
         Q.block<3, 3>(kBg, kBg) = Matrix3d::Identity() * (o.noise.gyroBiasWalk * o.noise.gyroBiasWalk * dt);
         Q.block<3, 3>(kBa, kBa) = Matrix3d::Identity() * (o.noise.accBiasWalk * o.noise.accBiasWalk * dt);
-        Q(kLogScale, kLogScale) = o.scaleRandomWalk * o.scaleRandomWalk * dt;
+        Q(kScale, kScale) = o.scaleRandomWalk * o.scaleRandomWalk * lam * lam * dt;  // walk of log(lambda)
+        P = F * P * F.transpose() + Q;
 
-        // The vision clone does not move: only the core block and its cross terms change.
-        const int n = (int)P.rows();
-        P.topLeftCorner<kCore, kCore>() = F * P.topLeftCorner<kCore, kCore>() * F.transpose() + Q;
-        if (n > kCore) {
-            P.topRightCorner(kCore, n - kCore) = F * P.topRightCorner(kCore, n - kCore);
-            P.bottomLeftCorner(n - kCore, kCore) = P.topRightCorner(kCore, n - kCore).transpose();
-        }
-
-        p += v * dt + 0.5 * aW * dt * dt;
-        v += aW * dt;
+        s += u * dt + 0.5 * aV * dt * dt;
+        u += aV * dt;
         q = Quaterniond(R1).normalized();
         t += dt;
     }
 
     /** Adds the error-state correction dx to the nominal state (attitudes: right perturbations). */
     void inject(const VectorXd& dx) {
-        p += dx.segment<3>(kP);
-        v += dx.segment<3>(kV);
+        s += dx.segment<3>(kP);
+        u += dx.segment<3>(kV);
         q = (q * Quaterniond(expSO3(dx.segment<3>(kTheta)))).normalized();
         bg += dx.segment<3>(kBg);
         ba += dx.segment<3>(kBa);
-        logScale += dx(kLogScale);
+        // A correction may not make the scale non-positive: at most a tenfold shrink per update.
+        lam = std::max(lam + dx(kScale), 0.1 * lam);
         if (hasVision) {
             q_WV = (q_WV * Quaterniond(expSO3(dx.segment<3>(kVTheta)))).normalized();
             p_WV += dx.segment<3>(kVP);
@@ -276,12 +328,14 @@ void ImuEkf::initialize(const ImuEkfState& s) {
         CV_Error_(Error::StsBadArg, ("ImuEkf::initialize: state.scale must be > 0, got %g", s.scale));
 
     m.t = s.t;
-    m.p = toEigen(s.p);
-    m.v = toEigen(s.v);
+    m.s = toEigen(s.p);  // V is the world until setVisionFrame()
+    m.u = toEigen(s.v);
+    m.q_WV = Quaterniond::Identity();
+    m.p_WV = Vector3d::Zero();
     m.q = q;
     m.bg = toEigen(s.bg);
     m.ba = toEigen(s.ba);
-    m.logScale = std::log(s.scale);
+    m.lam = s.scale;
     m.hasVision = false;
     m.hasImu = false;
     m.rejected = m.gaps = 0;
@@ -299,7 +353,7 @@ void ImuEkf::initialize(const ImuEkfState& s) {
     m.P.block<3, 3>(kTheta, kTheta) = R.transpose() * attitudeVar.asDiagonal() * R;
     m.P.block<3, 3>(kBg, kBg) = Matrix3d::Identity() * (o.initialGyroBiasSigma * o.initialGyroBiasSigma);
     m.P.block<3, 3>(kBa, kBa) = Matrix3d::Identity() * (o.initialAccBiasSigma * o.initialAccBiasSigma);
-    m.P(kLogScale, kLogScale) = o.initialScaleSigma * o.initialScaleSigma;
+    m.P(kScale, kScale) = std::pow(o.initialScaleSigma * s.scale, 2);  // sigma of log(lambda), times lambda
     m.initialized = true;
 }
 
@@ -384,28 +438,49 @@ void ImuEkf::setVisionFrame(double initialScale) {
     if (!(std::isfinite(initialScale) && initialScale >= 0))
         CV_Error_(Error::StsBadArg, ("ImuEkf::setVisionFrame: initialScale must be >= 0 (0 = keep), got %g",
                                      initialScale));
-    if (initialScale > 0) m.logScale = std::log(initialScale);
-    // A new VO run has its own, unknown scale: forget the scale's correlations.
-    MatrixXd Pc = m.P.topLeftCorner<kCore, kCore>();
-    Pc.row(kLogScale).setZero();
-    Pc.col(kLogScale).setZero();
-    Pc(kLogScale, kLogScale) = m.o.initialScaleSigma * m.o.initialScaleSigma;
-
-    // V = current camera pose: R_WV = R_WB R_BC, p_WV = p_WB + R_WB t_BC. Its error is a function of the
-    // body error (dtheta_V = R_CB dtheta, dp_V = dp - R_WB [t_BC]x dtheta), so the clone is fully correlated.
+    // The new frame V' is the current camera pose: R_WV' = R_WB R_BC, p_WV' = p_WB + R_WB t_BC, and the body
+    // in V' units is s' = lambda' R_V'W (p_WB - p_WV'), u' = lambda' R_V'W v_WB. The new error state is a
+    // linear function M of the old one and of the error of the new scale l' (independent, since a new VO run
+    // has its own scale): P' = M blkdiag(P, sigma_l^2) M^T keeps the clone fully correlated with the body.
+    const int nOld = (int)m.P.rows();
+    const MatrixXd Jw = m.worldJacobian();  // old dp, dv
+    const Vector3d p = m.worldPosition(), v = m.worldVelocity();
     const Matrix3d R = m.q.toRotationMatrix();
-    m.q_WV = Quaterniond(R * m.R_BC).normalized();
-    m.p_WV = m.p + R * m.t_BC;
-    Eigen::Matrix<double, 6, kCore> J = Eigen::Matrix<double, 6, kCore>::Zero();
-    J.block<3, 3>(0, kTheta) = m.R_BC.transpose();
-    J.block<3, 3>(3, kP) = Matrix3d::Identity();
-    J.block<3, 3>(3, kTheta) = -R * skew(m.t_BC);
-    m.P = MatrixXd::Zero(kWithVision, kWithVision);
-    m.P.topLeftCorner<kCore, kCore>() = Pc;
-    m.P.topRightCorner<kCore, 6>() = Pc * J.transpose();
-    m.P.bottomLeftCorner<6, kCore>() = J * Pc;
-    m.P.bottomRightCorner<6, 6>() = J * Pc * J.transpose();
+    const double lambda = initialScale > 0 ? initialScale : m.lam;
+    const Matrix3d R_WV = R * m.R_BC, R_VW = R_WV.transpose();
+    const Vector3d p_WV = p + R * m.t_BC;
+    const Vector3d s = lambda * R_VW * (p - p_WV), u = lambda * R_VW * v;
+
+    const int newScale = nOld;  // column of dl' in the augmented old error state
+    MatrixXd thetaOld = MatrixXd::Zero(3, nOld + 1);
+    thetaOld.middleCols(kTheta, 3).setIdentity();
+    const MatrixXd dTheta_V = m.R_BC.transpose() * thetaOld;
+    MatrixXd dp = MatrixXd::Zero(3, nOld + 1), dv = MatrixXd::Zero(3, nOld + 1);
+    dp.leftCols(nOld) = Jw.topRows(3);
+    dv.leftCols(nOld) = Jw.bottomRows(3);
+    const MatrixXd dp_V = dp - R * skew(m.t_BC) * thetaOld;
+    MatrixXd M = MatrixXd::Zero(kWithVision, nOld + 1);
+    M.middleRows(kP, 3) = lambda * R_VW * (dp - dp_V) + skew(s) * dTheta_V;
+    M.block<3, 1>(kP, newScale) += s / lambda;
+    M.middleRows(kV, 3) = lambda * R_VW * dv + skew(u) * dTheta_V;
+    M.block<3, 1>(kV, newScale) += u / lambda;
+    M.block(kTheta, kTheta, kScale - kTheta, kScale - kTheta).setIdentity();  // attitude and biases
+    M(kScale, newScale) = 1;
+    M.middleRows(kVTheta, 3) = dTheta_V;
+    M.middleRows(kVP, 3) = dp_V;
+    MatrixXd Paug = MatrixXd::Zero(nOld + 1, nOld + 1);
+    Paug.topLeftCorner(nOld, nOld) = m.P;
+    Paug(newScale, newScale) = std::pow(m.o.initialScaleSigma * lambda, 2);
+    m.P = M * Paug * M.transpose();
+    m.P = 0.5 * (m.P + m.P.transpose());
+
+    m.s = s;
+    m.u = u;
+    m.q_WV = Quaterniond(R_WV).normalized();
+    m.p_WV = p_WV;
+    m.lam = lambda;
     m.hasVision = true;
+    m.visionMoved = false;
 }
 
 bool ImuEkf::hasVisionFrame() const { return impl_->hasVision; }
@@ -422,10 +497,12 @@ bool ImuEkf::updateVisionPose(const Vec3d& p_VC, const Quatd& q_VC, const Matx66
         for (int c = 0; c < 6; ++c) Rm(r, c) = covariance(r, c);
     requireCovariance(Rm, "ImuEkf::updateVisionPose: covariance");
 
-    const double lambda = std::exp(m.logScale);
+    // p_VC = s + lambda R_VW R_WB t_BC (linear in s), R_VC = R_VW R_WB R_BC.
+    const double lambda = m.frameScale();
     const Matrix3d R = m.q.toRotationMatrix(), R_VW = m.q_WV.toRotationMatrix().transpose();
-    const Vector3d hp = lambda * R_VW * (m.p + R * m.t_BC - m.p_WV);  // predicted camera position in V
-    const Matrix3d R_VC = R_VW * R * m.R_BC;                          // predicted camera rotation in V
+    const Vector3d lever = lambda * R_VW * R * m.t_BC;
+    const Vector3d hp = m.s + lever;             // predicted camera position in V
+    const Matrix3d R_VC = R_VW * R * m.R_BC;     // predicted camera rotation in V
 
     VectorXd r(6);
     r.head<3>() = logSO3(R_VC.transpose() * Rmeas);  // camera-frame rotation residual
@@ -433,11 +510,18 @@ bool ImuEkf::updateVisionPose(const Vec3d& p_VC, const Quatd& q_VC, const Matx66
     MatrixXd H = MatrixXd::Zero(6, m.P.cols());
     H.block<3, 3>(0, kTheta) = m.R_BC.transpose();
     H.block<3, 3>(0, kVTheta) = -R_VC.transpose();
-    H.block<3, 3>(3, kP) = lambda * R_VW;
+    H.block<3, 3>(3, kP).setIdentity();
     H.block<3, 3>(3, kTheta) = -lambda * R_VW * R * skew(m.t_BC);
-    H.block<3, 1>(3, kLogScale) = hp;  // d(lambda y)/d log(lambda)
-    H.block<3, 3>(3, kVTheta) = skew(hp);
-    H.block<3, 3>(3, kVP) = -lambda * R_VW;
+    H.block<3, 1>(3, kScale) = lever / lambda;
+    H.block<3, 3>(3, kVTheta) = skew(lever);
+    // Near the origin of V the VO position carries no scale information, and an EKF fed with it from a
+    // far-off scale locks onto a wrong one (the accelerometer bias absorbs the difference). Until the VO has
+    // moved minVisionBaseline position sigmas, only the rotation is fused; the velocity the IMU built up by then
+    // makes the scale observable at once (like a VO restart in flight).
+    const double positionSigma = std::sqrt(Rm.bottomRightCorner<3, 3>().trace() / 3);
+    if (!m.visionMoved && toEigen(p_VC).norm() >= m.o.minVisionBaseline * positionSigma) m.visionMoved = true;
+    if (!m.visionMoved)
+        return m.applyUpdate(r.head<3>(), H.topRows(3), Rm.topLeftCorner<3, 3>());
     return m.applyUpdate(r, H, Rm);
 }
 
@@ -459,36 +543,37 @@ bool ImuEkf::update(const Mat& residual, const Mat& H, const Mat& R) {
     if (!r.allFinite()) CV_Error(Error::StsBadArg, "ImuEkf::update: residual must be finite");
     if (!h.allFinite()) CV_Error(Error::StsBadArg, "ImuEkf::update: H must be finite");
     requireCovariance(n, "ImuEkf::update: R");
-    MatrixXd hFull = MatrixXd::Zero(rows, m.P.cols());  // the vision clone is not measured by other sensors
-    hFull.leftCols(kCore) = h;
-    return m.applyUpdate(r.col(0), hFull, n);
+    // H is on the public error state (world dp, dv); the chain rule maps it onto the internal one.
+    return m.applyUpdate(r.col(0), h * m.publicJacobian(), n);
 }
 
 ImuEkfState ImuEkf::state() const {
     const Impl& m = *impl_;
     ImuEkfState s;
     s.t = m.t;
-    s.p = toCv(m.p);
-    s.v = toCv(m.v);
+    s.p = toCv(m.worldPosition());
+    s.v = toCv(m.worldVelocity());
     s.q = toCv(m.q);
     s.bg = toCv(m.bg);
     s.ba = toCv(m.ba);
-    s.scale = std::exp(m.logScale);
+    s.scale = m.lam;
     return s;
 }
 
 Matx<double, 16, 16> ImuEkf::covariance() const {
     Matx<double, 16, 16> out;
     if (!impl_->initialized) return out;
+    const MatrixXd J = impl_->publicJacobian();
+    const MatrixXd P = J * impl_->P * J.transpose();
     for (int r = 0; r < kCore; ++r)
-        for (int c = 0; c < kCore; ++c) out(r, c) = impl_->P(r, c);
+        for (int c = 0; c < kCore; ++c) out(r, c) = 0.5 * (P(r, c) + P(c, r));
     return out;
 }
 
 StampedPose ImuEkf::bodyPose() const {
     StampedPose pose;
     pose.t = impl_->t;
-    pose.position = toCv(impl_->p);
+    pose.position = toCv(impl_->worldPosition());
     pose.orientation = toCv(impl_->q);
     return pose;
 }
@@ -497,7 +582,7 @@ StampedPose ImuEkf::cameraPose() const {
     const Impl& m = *impl_;
     StampedPose pose;
     pose.t = m.t;
-    pose.position = toCv(Vector3d(m.p + m.q * m.t_BC));
+    pose.position = toCv(Vector3d(m.worldPosition() + m.q * m.t_BC));
     pose.orientation = toCv(Quaterniond(m.q.toRotationMatrix() * m.R_BC).normalized());
     return pose;
 }

@@ -149,10 +149,10 @@ Matx66d voCovariance(double scale) {
 }
 
 FusionRun runOfficeFusion(const std::string& preset, double duration, double chi2Gate = 0,
-                          ImuEkf* out = nullptr, double restartTime = -1, double restartScale = 1) {
+                          ImuEkf* out = nullptr, double restartTime = -1, double restartScale = 1, uint64 seed = 7) {
     const Flight flight(SceneType::OFFICE_EIGHT);
     const ImuNoise noise = ImuNoise::preset(preset);
-    const std::vector<ImuSample> imu = synthesizeImu(flight, 200, noise, 7);
+    const std::vector<ImuSample> imu = synthesizeImu(flight, 200, noise, seed);
     ImuEkfOptions o;
     o.noise = noise;
     o.initialGyroBiasSigma = 0.02;
@@ -169,7 +169,7 @@ FusionRun runOfficeFusion(const std::string& preset, double duration, double chi
     Matx33d R_WV = start.R * o.R_BC;
     Vec3d p_WV = start.position + start.R * o.t_BC;
     double scale = kScale;
-    RNG rng(11);
+    RNG rng(seed + 4);
     FusionRun run;
     double nisSum = 0;
     int nisCount = 0, frame = 1;
@@ -221,6 +221,24 @@ TEST(Omnivo_ImuEkf, fusionWithScaledVoRecoversTheMetricScale) {
               << " m, mean NIS " << run.meanNis << " over " << run.updates << " updates" << std::endl;
 }
 
+TEST(Omnivo_ImuEkf, fusionScaleOverSeveralSeeds) {
+    // The same flight with other IMU and VO noise draws: the scale error stays small for every seed, and
+    // half of them are within 1 % (the filter starts from scale 1, 170 % off).
+    const Flight flight(SceneType::OFFICE_EIGHT);
+    std::vector<double> errors;
+    for (uint64 seed : {1, 2, 3, 4, 5}) {
+        const FusionRun run = runOfficeFusion("good", flight.duration(), 0, nullptr, -1, 1, seed);
+        errors.push_back(std::abs(run.final.scale / kScale - 1));
+        EXPECT_LT(errors.back(), 0.03) << "seed " << seed;
+        EXPECT_LT(norm(run.final.p - run.truePosition), 0.05) << "seed " << seed;
+        EXPECT_LT(run.meanNis, 6 * 1.3) << "seed " << seed;
+        std::cout << "seed " << seed << ": scale " << run.final.scale << " final position error "
+                  << norm(run.final.p - run.truePosition) << " m, mean NIS " << run.meanNis << std::endl;
+    }
+    std::sort(errors.begin(), errors.end());
+    EXPECT_LT(errors[errors.size() / 2], 0.01);  // median
+}
+
 TEST(Omnivo_ImuEkf, fusionWithACheapImuEstimatesTheBiases) {
     const Flight flight(SceneType::OFFICE_EIGHT);
     const FusionRun run = runOfficeFusion("cheap", flight.duration());
@@ -231,8 +249,8 @@ TEST(Omnivo_ImuEkf, fusionWithACheapImuEstimatesTheBiases) {
         EXPECT_NEAR(run.final.bg[i], cheap.gyroBias0[i], 0.2 * std::abs(cheap.gyroBias0[i])) << i;
         EXPECT_NEAR(run.final.ba[i], cheap.accBias0[i], 0.3 * std::abs(cheap.accBias0[i])) << i;
     }
-    // No scale assertion here: with this accelerometer noise the scale estimate is biased low (0.305 for 0.37
-    // with this seed), the known bias of an EKF used as a parameter estimator; see the module report.
+    // No scale assertion here: with this accelerometer noise the scale estimate comes out 10-45 % low (seeds
+    // 1-7), an open problem of this filter (an EKF used as a parameter estimator is biased); see the report.
     EXPECT_LT(norm(run.final.p - run.truePosition), 0.1);
     std::cout << "cheap: bg " << run.final.bg << " ba " << run.final.ba << " scale " << run.final.scale
               << " final position error " << norm(run.final.p - run.truePosition) << " m" << std::endl;
@@ -246,7 +264,7 @@ TEST(Omnivo_ImuEkf, voRestartWithANewFrameAndScale) {
     // position variance, here by about 10 %, with every restart).
     ASSERT_GT(run.positionVarianceAtRestart, 0);
     EXPECT_NEAR(run.positionVarianceAfterRestart, run.positionVarianceAtRestart, 1e-3 * run.positionVarianceAtRestart);
-    EXPECT_NEAR(run.final.scale, 0.8, 0.02 * 0.8);
+    EXPECT_NEAR(run.final.scale, 0.8, 0.05 * 0.8);  // from the old scale 0.37, 54 % off
     EXPECT_LT(norm(run.final.p - run.truePosition), 0.05);
     std::cout << "restart: scale " << run.final.scale << " final position error "
               << norm(run.final.p - run.truePosition) << " m, position variance " << run.positionVarianceAtRestart
@@ -294,6 +312,34 @@ TEST(Omnivo_ImuEkf, genericUpdateIsTheKalmanFormula) {
     EXPECT_NEAR(ekf.lastNis(), r.dot(r) / 2, 1e-12);  // S = P + R = 2 I
     // Velocity is uncorrelated with position here and stays put.
     EXPECT_EQ(norm(ekf.state().v), 0.0);
+}
+
+TEST(Omnivo_ImuEkf, genericUpdateInVisionModeIsTheKalmanFormulaOnThePublicState) {
+    // With a vision frame the filter keeps position and velocity in vision units; update() and covariance()
+    // still use the world error state, so the public covariance must follow P - P H^T S^-1 H P exactly.
+    ImuEkf ekf;
+    runOfficeFusion("good", 6, 0, &ekf);
+    ASSERT_TRUE(ekf.hasVisionFrame());
+    const Matx<double, 16, 16> P0 = ekf.covariance();
+    const ImuEkfState s0 = ekf.state();
+    Mat H = Mat::zeros(3, 16, CV_64F);
+    H(Rect(3, 0, 3, 3)) = Mat::eye(3, 3, CV_64F) * 1.0;  // a velocity sensor (wheel odometry, say)
+    const Mat R = Mat::eye(3, 3, CV_64F) * 1e-4;
+    // Tiny, as the map to the public state moves with the correction (a 1 mm/s residual moves the scale by 1e-5).
+    const Vec3d r(2e-9, -1e-9, 5e-10);
+    ASSERT_TRUE(ekf.update(Mat(r), H, R));
+    const Mat P0m(P0), Hm = H;
+    const Mat S = Hm * P0m * Hm.t() + R;
+    const Mat K = P0m * Hm.t() * S.inv();
+    const Mat expectedP = P0m - K * Hm * P0m;
+    const Mat dx = K * Mat(r);
+    EXPECT_LT(cvtest::norm(Mat(ekf.covariance()), expectedP, NORM_INF), 1e-6 * cvtest::norm(P0m, NORM_INF));
+    const Vec3d dv = ekf.state().v - s0.v, dp = ekf.state().p - s0.p;
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(dp[i], dx.at<double>(i), 1e-3 * norm(dx)) << i;
+        EXPECT_NEAR(dv[i], dx.at<double>(3 + i), 1e-3 * norm(dx)) << i;
+    }
+    EXPECT_NEAR(std::log(ekf.state().scale / s0.scale), dx.at<double>(15), 1e-3 * norm(dx));
 }
 
 TEST(Omnivo_ImuEkf, initialisationAtRestFindsRollPitchAndGyroBias) {

@@ -28,6 +28,9 @@ struct CV_EXPORTS ImuEkfOptions {
     double initialAccBiasSigma = 0.1;     //!< sigma of the initial accelerometer bias (m/s^2)
     double chi2Gate = 0.0;  //!< 0: off; else updates whose NIS exceeds it are rejected (22.46: 99.9 % for 6 dof)
     double maxImuGap = 0.1; //!< IMU steps longer than this (s) are integrated but counted by ImuEkf::imuGaps()
+    //! VO positions are fused once the camera is this many position sigmas (of the VO covariance) away from
+    //! the origin of the vision frame; before, only VO rotations (no scale information near the origin)
+    double minVisionBaseline = 50;
 
     /** @brief Throws StsBadArg naming the field and its value if an option is out of range. */
     void validate() const;
