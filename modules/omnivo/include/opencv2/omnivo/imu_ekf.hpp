@@ -19,7 +19,7 @@ struct CV_EXPORTS ImuEkfOptions {
     Vec3d t_BC;                     //!< camera position in the body (IMU) frame (metres)
     double gravity = 9.81;          //!< magnitude of gravity (m/s^2); world z points up
     double scaleRandomWalk = 1e-3;  //!< random walk of log(lambda) per sqrt(s): the monocular scale may drift
-    double initialScaleSigma = 1.0;       //!< sigma of log(lambda) when a vision frame is (re)set
+    double initialScaleSigma = 1.0;       //!< relative sigma of lambda (sigma of log(lambda)) when V is (re)set
     double initialPositionSigma = 0.0;    //!< sigma of the initial position (m); 0: the start defines the origin
     double initialVelocitySigma = 0.05;   //!< sigma of the initial velocity (m/s)
     double initialAttitudeSigma = 0.02;   //!< sigma of the initial roll and pitch (rad)
@@ -55,20 +55,27 @@ with g = (0, 0, -gravity); biases are random walks. Propagation integrates the s
 rule (exact rotation for the mean rate, trapezoidal world acceleration); the process noise of a step dt is
 sigma^2 dt for the white noises and the bias walks (a sample of density sigma has variance sigma^2 / dt).
 
-**Error state** (16 values, this order, used by update() and covariance()):
+**Public error state** (16 values, this order, used by update() and covariance()):
 - 0-2 dp: position error, world frame (p = p_est + dp);
 - 3-5 dv: velocity error, world frame;
 - 6-8 dtheta: attitude error in the body frame (R_WB = R_WB,est Exp(dtheta));
 - 9-11 dbg, 12-14 dba: gyro and accelerometer bias errors;
-- 15 dl: error of l = log(lambda) (lambda = exp(l) stays positive).
+- 15 dl: error of l = log(lambda), i.e. d lambda / lambda.
 
-Internally, once setVisionFrame() was called, the pose of the vision frame V in the world (rotation error
-in V, then position error) is appended as a stochastic clone, so the filter knows that V is only as certain as
-the estimate it was taken from (a VO restart does not make the world pose more certain).
+**Internals.** Once setVisionFrame() was called, the filter keeps the body position and velocity in the vision
+frame V, in vision units (s = lambda R_VW (p_WB - p_WV), u = lambda R_VW v_WB), the scale lambda itself, and
+the pose of V in the world as a stochastic clone (so V is only as certain as the estimate it was taken from,
+and a VO restart does not make the world pose more certain). The VO position is then linear in the state and
+the scale acts on the IMU side (ds/dt = u, du/dt = lambda R_VW a_W). The usual world-frame form
+lambda R_VW (p_WB - p_WV), linearised at a position estimate that near the origin of V is mostly VO noise,
+drives the scale estimate away (it collapsed from the true 0.37 to 0.15 in 0.3 s in the tests), and a
+log(lambda) state overshot after VO restarts; update() and covariance() map to and from the public state.
 
 **Vision measurement** (camera pose in V, V units): p_VC = lambda R_VW (p_WB + R_WB t_BC - p_WV),
 R_VC = R_VW R_WB R_BC. Its 6x6 covariance is ordered rotation then position; the rotation noise is a camera
 frame (right) perturbation: R_VC,measured = R_VC,true Exp(n), as with a Ceres right-multiplying manifold.
+Positions are fused once the VO has moved ImuEkfOptions::minVisionBaseline position sigmas from the origin
+of V (before, only rotations): near the origin they carry no scale information.
 */
 class CV_EXPORTS ImuEkf {
 public:
