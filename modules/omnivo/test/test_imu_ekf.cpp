@@ -271,6 +271,27 @@ TEST(Omnivo_ImuEkf, voRestartWithANewFrameAndScale) {
               << " -> " << run.positionVarianceAfterRestart << std::endl;
 }
 
+TEST(Omnivo_ImuEkf, voPositionsNearTheOriginOfTheVisionFrameAreNotFused) {
+    ImuEkf ekf;  // minVisionBaseline 50: positions count from 50 sigmas = 0.5 vision units on
+    ekf.initialize(ImuEkfState());
+    ImuSample s;
+    s.acc = Vec3d(0, 0, 9.81);
+    ekf.propagate(s);
+    ekf.setVisionFrame();
+    ekf.propagateTo(2.0);  // hovering, but with the initial velocity sigma the body may have moved
+    Matx66d cov = Matx66d::eye() * 1e-4;  // position sigma 0.01
+    const ImuEkfState before = ekf.state();
+    EXPECT_TRUE(ekf.updateVisionPose(Vec3d(0.3, 0, 0), Quatd(1, 0, 0, 0), cov));
+    EXPECT_EQ(ekf.state().scale, before.scale);
+    EXPECT_EQ(norm(ekf.state().p - before.p), 0.0);
+    EXPECT_TRUE(ekf.updateVisionPose(Vec3d(0.6, 0, 0), Quatd(1, 0, 0, 0), cov));
+    EXPECT_GT(ekf.state().p[0], 0.01);  // now fused: the body moves towards the VO position
+    // And from then on for this vision frame, also close to its origin again.
+    const double x = ekf.state().p[0];
+    EXPECT_TRUE(ekf.updateVisionPose(Vec3d(0.0, 0, 0), Quatd(1, 0, 0, 0), cov));
+    EXPECT_LT(ekf.state().p[0], x);
+}
+
 TEST(Omnivo_ImuEkf, chiSquareGateRejectsAGrossOutlier) {
     ImuEkf ekf;
     const FusionRun run = runOfficeFusion("good", 8, 22.46, &ekf);
@@ -410,6 +431,7 @@ TEST(Omnivo_ImuEkf, badInputThrowsNamingTheParameter) {
         {"initialAccBiasSigma", [](ImuEkfOptions& o) { o.initialAccBiasSigma = -1; }},
         {"chi2Gate", [](ImuEkfOptions& o) { o.chi2Gate = -5; }},
         {"maxImuGap", [](ImuEkfOptions& o) { o.maxImuGap = 0; }},
+        {"minVisionBaseline", [](ImuEkfOptions& o) { o.minVisionBaseline = -1; }},
     };
     for (const auto& bad : badOptions) {
         ImuEkfOptions o;
