@@ -118,10 +118,12 @@ TEST(Omnivo_ImuEkf, idealImuOnTheOfficeFlightAndGrowingCovariance) {
     }
     const FlightState truth = flight.state(10);
     EXPECT_NEAR(ekf.state().t, 10.0, 1e-9);
-    EXPECT_LT(norm(ekf.state().p - truth.position), 0.03);
+    EXPECT_LT(norm(ekf.state().p - truth.position), 2e-3);  // measured 1e-4 m: trapezoidal rule, 200 Hz
     EXPECT_LT(norm(ekf.state().v - truth.velocity), 0.01);
     EXPECT_LT(rotationAngle(ekf.state().q.toRotMat3x3(), truth.R), 1e-3);
     EXPECT_EQ(ekf.imuGaps(), 0);
+    std::cout << "ideal IMU, 10 s: position error " << norm(ekf.state().p - truth.position) << " m, velocity error "
+              << norm(ekf.state().v - truth.velocity) << " m/s, covariance trace " << lastTrace << std::endl;
 }
 
 // Simulated scale-free VO of the office flight: the true camera poses in the vision frame V (the camera at
