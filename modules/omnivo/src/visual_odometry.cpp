@@ -51,6 +51,7 @@ void OmniVoOptions::validate() const {
     requirePositive(ransacThresholdPx, "ransacThresholdPx");
     requirePositive(maxFrameGap, "maxFrameGap");
     requirePositive(imuInitSeconds, "imuInitSeconds");
+    requirePositive(visionCovarianceScale, "visionCovarianceScale");
     requirePositive(cloudParallaxDeg, "cloudParallaxDeg");
     if (initMinInliers < 8) CV_Error_(Error::StsBadArg, ("OmniVoOptions: initMinInliers must be >= 8, got %d", initMinInliers));
     if (ransacIterations < 1)
@@ -450,7 +451,7 @@ struct OmniVisualOdometry::Impl {
             const Matx33d R = useWindow ? window.frames.back().R : f2fPose.rotation();
             const Vec3d c = useWindow ? window.frames.back().c : f2fPose.position;
             if (options.useImu && useWindow && ekf.hasVisionFrame()) {
-                Matx66d cov = lastCovariance;
+                const Matx66d cov = lastCovariance * options.visionCovarianceScale;
                 const Quatd q = Quatd::createFromRotMat(R);
                 if (!ekf.updateVisionPose(c, q, cov)) result.event += (result.event.empty() ? "" : "; ") + std::string("vo update gated");
             }
@@ -467,6 +468,7 @@ struct OmniVisualOdometry::Impl {
             result.covariance = cameraCovariance();
             result.poseValid = true;
         }
+        result.scale = options.useImu ? (ekf.hasVisionFrame() ? ekf.state().scale : 1.0) : 1.0 / segment.s;
         result.timing.fusionMs = options.useImu ? msSince(tick) : 0.0;
         result.timing.totalMs = msSince(t0);
     }

@@ -78,6 +78,8 @@ OmniVoOptions voOptions(const Options& o) {
     v.useImu = o.imu;
     // omni_sim's rig; a real sequence with an IMU needs its own camera-to-body transform here.
     Flight::cameraToBody(v.ekf.R_BC, v.ekf.t_BC);
+    if (const char* k = std::getenv("OMNIVO_VISION_COV_SCALE")) v.visionCovarianceScale = std::atof(k);  // experiments
+    if (const char* k = std::getenv("OMNIVO_IMU_INIT")) v.imuInitSeconds = std::atof(k);  // experiments
     return v;
 }
 
@@ -102,7 +104,7 @@ int run(const Options& o) {
     const size_t n = o.frames > 0 ? std::min(seq.frames.size(), (size_t)o.frames) : seq.frames.size();
     Trajectory estimate;
     std::ofstream timing(utils::fs::join(o.out, "timing.csv"));
-    timing << "frame,t,state,tracks,in_window,outliers,rms_px,features_ms,flow_ms,motion_ms,depth_ms,fusion_ms,total_ms,event\n";
+    timing << "frame,t,state,tracks,in_window,outliers,rms_px,scale,features_ms,flow_ms,motion_ms,depth_ms,fusion_ms,total_ms,event\n";
     std::vector<double> totals;
     size_t imuNext = 0, tracked = 0, lost = 0;
     for (size_t i = 0; i < n; ++i) {
@@ -117,8 +119,8 @@ int run(const Options& o) {
         tracked += r.state == VoState::TRACKING;
         lost += r.state == VoState::LOST;
         totals.push_back(r.timing.totalMs);
-        timing << format("%lld,%.6f,%s,%d,%d,%d,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,", (long long)r.frame, t,
-                         voStateName(r.state).c_str(), r.tracks, r.inWindow, r.outliers, r.rmsPx, r.timing.featuresMs,
+        timing << format("%lld,%.6f,%s,%d,%d,%d,%.3f,%.6g,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,", (long long)r.frame, t,
+                         voStateName(r.state).c_str(), r.tracks, r.inWindow, r.outliers, r.rmsPx, r.scale, r.timing.featuresMs,
                          r.timing.flowMs, r.timing.motionMs, r.timing.depthMs, r.timing.fusionMs, r.timing.totalMs)
                << r.event << "\n";
         if (!o.quiet && (i % 50 == 0 || i + 1 == n))

@@ -51,7 +51,10 @@ struct CV_EXPORTS OmniVoOptions {
 
     bool useImu = false;               //!< fuse the IMU (feedImu) with the error-state EKF: metric poses
     ImuEkfOptions ekf;                 //!< EKF noise, camera-to-body transform, gates
-    double imuInitSeconds = 0.25;      //!< IMU samples at rest averaged for the static initialisation
+    double imuInitSeconds = 0.05;      //!< IMU samples at rest averaged for the static initialisation (short:
+                                       //!< a quadrotor that starts moving tilts before the accelerometer shows it)
+    double visionCovarianceScale = 1;  //!< the window covariance is conditional on the fixed earlier poses and
+                                       //!< ignores the anchor-ray noise; the EKF gets it times this factor
 
     int maxCloudPoints = 200000;       //!< capacity of the point cloud (a ring: the oldest points are replaced)
     double cloudParallaxDeg = 3.0;     //!< a feature enters the cloud when it dies with at least this parallax
@@ -81,6 +84,7 @@ struct CV_EXPORTS VoFrameResult {
     int inWindow = 0;                //!< features in the motion problem
     int outliers = 0;                //!< features removed as outliers in this frame
     double rmsPx = 0;                //!< reprojection RMS after the solve
+    double scale = 1;                //!< VO units per output unit: the EKF's lambda with the IMU, else the segment's
     VoFrameTiming timing;            //!< stage timing
     std::string event;               //!< "" or what happened: "initialized", "lost: ...", "dark frame skipped",
                                      //!< "frame gap ...", "imu gap", "imu not at rest"
