@@ -26,6 +26,11 @@ void requirePositive(double v, const char* name) {
 
 double deg2rad(double d) { return d * CV_PI / 180.0; }
 
+ImuEkfOptions gatedEkfOptions(ImuEkfOptions o) {
+    if (o.chi2Gate == 0) o.chi2Gate = 22.46;  // 99.9 % for 6 degrees of freedom
+    return o;
+}
+
 double msSince(int64 tick) { return (double)(getTickCount() - tick) * 1000.0 / getTickFrequency(); }
 
 /** A similarity taking the coordinates of one VO segment (initialisation to loss) to the output frame. */
@@ -52,6 +57,8 @@ void OmniVoOptions::validate() const {
     requirePositive(maxFrameGap, "maxFrameGap");
     requirePositive(imuInitSeconds, "imuInitSeconds");
     requirePositive(visionCovarianceScale, "visionCovarianceScale");
+    if (!(visionDriftRate >= 0) || !(visionRotationDrift >= 0))
+        CV_Error(Error::StsBadArg, "OmniVoOptions: visionDriftRate and visionRotationDrift must be >= 0");
     requirePositive(cloudParallaxDeg, "cloudParallaxDeg");
     if (initMinInliers < 8) CV_Error_(Error::StsBadArg, ("OmniVoOptions: initMinInliers must be >= 8, got %d", initMinInliers));
     if (ransacIterations < 1)
@@ -59,6 +66,8 @@ void OmniVoOptions::validate() const {
     if (minTracks < 6) CV_Error_(Error::StsBadArg, ("OmniVoOptions: minTracks must be >= 6, got %d", minTracks));
     if (!(darkFrameLevel >= 0 && darkFrameLevel < 255))
         CV_Error_(Error::StsBadArg, ("OmniVoOptions: darkFrameLevel must be in [0, 255), got %g", darkFrameLevel));
+    if (maxGatedUpdates < 1)
+        CV_Error_(Error::StsBadArg, ("OmniVoOptions: maxGatedUpdates must be >= 1, got %d", maxGatedUpdates));
     if (maxCloudPoints < 1)
         CV_Error_(Error::StsBadArg, ("OmniVoOptions: maxCloudPoints must be >= 1, got %d", maxCloudPoints));
     if (useImu) ekf.validate();
@@ -66,7 +75,7 @@ void OmniVoOptions::validate() const {
 
 struct OmniVisualOdometry::Impl {
     Impl(const CameraModel& cam, const OmniVoOptions& o, const Mat& mask)
-        : camera(cam.clone()), options(o), tracker(o.tracker, mask), estimator(*camera, o.window), ekf(o.ekf),
+        : camera(cam.clone()), options(o), tracker(o.tracker, mask), estimator(*camera, o.window), ekf(gatedEkfOptions(o.ekf)),
           cloud(o.maxCloudPoints) {
         const int capacity = 2 * o.tracker.maxFeatures + 64;
         window.reset(capacity, o.window.windowLength);
@@ -246,9 +255,13 @@ struct OmniVisualOdometry::Impl {
     /** Chooses the output similarity (VO) or the EKF vision frame (IMU) of a new segment. */
     void startSegment(double t, const WindowFrame& ref) {
         const double baseline = norm(ref.c);  // 1 by construction
+        segmentPath = 0;
+        segmentFrames = 0;
+        lastSegmentPosition = Vec3d();
         if (options.useImu) {
             const double metric = norm(ekf.cameraPose().position - refEkfCamera.position);
             ekf.setVisionFrame(metric > 0.01 ? baseline / metric : 0.0);
+            segmentScale = ekf.state().scale;
         } else if (firstSegment) {
             segment = SegmentTransform();
         } else {
@@ -334,9 +347,10 @@ struct OmniVisualOdometry::Impl {
             Rodrigues(Vec3d(w * k), dR);
             f.R = a.R * dR;
         }
-        if (options.useImu && ekf.hasVisionFrame()) {
-            const StampedPose V = ekf.visionFrame(), C = ekf.cameraPose();
-            f.R = V.rotation().t() * C.rotation();
+        if (options.useImu && ekf.isInitialized() && haveEkfRotation) {
+            // The gyro's rotation since the last frame; the EKF's absolute attitude is not needed, so an EKF error
+            // cannot leak into the VO's initial guess.
+            f.R = a.R * (lastEkfRotation.t() * ekf.cameraPose().rotation());
         }
         return f;
     }
@@ -434,13 +448,22 @@ struct OmniVisualOdometry::Impl {
         return segment.s * (segment.R * X) + segment.t;
     }
 
+    bool pendingImuGap = false;  // an IMU gap seen by feedImu, reported with the next frame
     void fuseImuTo(double t) {
         if (!options.useImu || !ekf.isInitialized()) return;
         const int gaps = ekf.imuGaps();
         if (t > ekf.state().t) ekf.propagateTo(t);
-        if (ekf.imuGaps() > gaps) result.event = "imu gap";
+        if (ekf.imuGaps() > gaps || pendingImuGap) result.event = "imu gap";
+        pendingImuGap = false;
     }
 
+    int gatedInARow = 0;
+    double segmentScale = 1;  // EKF scale at the segment start
+    double segmentPath = 0;
+    int segmentFrames = 0;
+    Vec3d lastSegmentPosition;
+    bool haveEkfRotation = false;
+    Matx33d lastEkfRotation;
     void finishFrame(double t, int64 t0, bool posed) {
         const int64 tick = getTickCount();
         result.state = lostThisFrame ? VoState::LOST : state;
@@ -451,9 +474,38 @@ struct OmniVisualOdometry::Impl {
             const Matx33d R = useWindow ? window.frames.back().R : f2fPose.rotation();
             const Vec3d c = useWindow ? window.frames.back().c : f2fPose.position;
             if (options.useImu && useWindow && ekf.hasVisionFrame()) {
-                const Matx66d cov = lastCovariance * options.visionCovarianceScale;
+                Matx66d cov = lastCovariance * options.visionCovarianceScale;
+                segmentPath += norm(c - lastSegmentPosition);
+                lastSegmentPosition = c;
+                ++segmentFrames;
+                const double rotDrift = options.visionRotationDrift * options.visionRotationDrift * segmentFrames;
+                const double posDrift = std::pow(options.visionDriftRate * segmentPath, 2);
+                for (int i = 0; i < 3; ++i) {
+                    cov(i, i) += rotDrift;
+                    cov(3 + i, 3 + i) += posDrift;
+                }
                 const Quatd q = Quatd::createFromRotMat(R);
-                if (!ekf.updateVisionPose(c, q, cov)) result.event += (result.event.empty() ? "" : "; ") + std::string("vo update gated");
+                const bool accepted = ekf.updateVisionPose(c, q, cov);
+                const double lambda = ekf.state().scale;
+                if (!(lambda > segmentScale / 3 && lambda < segmentScale * 3) || !std::isfinite(norm(ekf.state().p))) {
+                    // The scale ran away from its initial value (the VO broke or the fusion diverged): restart.
+                    result.event += (result.event.empty() ? "" : "; ") + format("scale %.3g left [%.3g, %.3g]: restarting",
+                                                                                lambda, segmentScale / 3, segmentScale * 3);
+                    lostThisFrame = true;
+                    loseTracking(false);
+                    gatedInARow = 0;
+                } else if (accepted) {
+                    gatedInARow = 0;
+                } else {
+                    result.event += (result.event.empty() ? "" : "; ") + std::string("vo update gated");
+                    if (++gatedInARow >= options.maxGatedUpdates) {
+                        // VO and EKF disagree for too long: start a new VO segment (and vision frame) from here.
+                        result.event += "; vo and imu inconsistent: restarting";
+                        lostThisFrame = true;
+                        loseTracking(false);
+                        gatedInARow = 0;
+                    }
+                }
             }
             result.pose = options.useImu && ekf.hasVisionFrame() ? ekf.cameraPose() : (useWindow ? outputPose(t, R, c) : f2fPose);
             result.pose.t = t;
@@ -469,6 +521,10 @@ struct OmniVisualOdometry::Impl {
             result.poseValid = true;
         }
         result.scale = options.useImu ? (ekf.hasVisionFrame() ? ekf.state().scale : 1.0) : 1.0 / segment.s;
+        if (options.useImu && ekf.isInitialized()) {
+            lastEkfRotation = ekf.cameraPose().rotation();
+            haveEkfRotation = true;
+        }
         result.timing.fusionMs = options.useImu ? msSince(tick) : 0.0;
         result.timing.totalMs = msSince(t0);
     }
@@ -511,7 +567,9 @@ struct OmniVisualOdometry::Impl {
         s.gyro = gyro;
         s.acc = acc;
         if (ekf.isInitialized()) {
+            const int gaps = ekf.imuGaps();
             ekf.propagate(s);
+            pendingImuGap = pendingImuGap || ekf.imuGaps() > gaps;
             return;
         }
         imuInit.push_back(s);

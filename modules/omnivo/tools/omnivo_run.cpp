@@ -78,8 +78,6 @@ OmniVoOptions voOptions(const Options& o) {
     v.useImu = o.imu;
     // omni_sim's rig; a real sequence with an IMU needs its own camera-to-body transform here.
     Flight::cameraToBody(v.ekf.R_BC, v.ekf.t_BC);
-    if (const char* k = std::getenv("OMNIVO_VISION_COV_SCALE")) v.visionCovarianceScale = std::atof(k);  // experiments
-    if (const char* k = std::getenv("OMNIVO_IMU_INIT")) v.imuInitSeconds = std::atof(k);  // experiments
     return v;
 }
 

@@ -1,0 +1,257 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// OmniVisualOdometry end to end on short rendered flights (small images), with and without the IMU; robustness to
+// dark frames, a flip, dropped frames and IMU gaps; bounded memory; bad input; the point cloud and its PLY file.
+#include "test_precomp.hpp"
+#include <opencv2/core/utils/filesystem.hpp>
+#include <fstream>
+
+namespace opencv_test {
+namespace {
+
+using namespace cv::omnivo;
+
+/** A short rendered flight: frames at 30 Hz, the camera pose of each, and the 200 Hz IMU. */
+struct RenderedFlight {
+    HyperbolicCamera camera;
+    Mat mask;
+    std::vector<Mat> images;
+    Trajectory truth;
+    std::vector<ImuSample> imu;
+
+    RenderedFlight(SceneType sceneType, int frames, int size, const std::string& imuPreset = "good")
+        : camera(HyperbolicMirrorParams::standardForSize(size)) {
+        RenderOptions ro;
+        ro.supersample = 1;
+        const OmniRenderer renderer(camera, ro);
+        mask = renderer.mask();
+        const SyntheticScene scene = SyntheticScene::create(sceneType, 0);
+        const Flight flight(sceneType);
+        Matx33d R_BC;
+        Vec3d t_BC;
+        Flight::cameraToBody(R_BC, t_BC);
+        images.resize(frames);
+        truth.resize(frames);
+        parallel_for_(cv::Range(0, frames), [&](const cv::Range& r) {
+            for (int i = r.start; i < r.end; ++i) {
+                const FlightState st = flight.state(i / 30.0);
+                truth[i] = StampedPose::fromRotation(st.t, st.position + st.R * t_BC, st.R * R_BC);
+                renderer.render(scene, truth[i], images[i], nullptr, (uint64)i + 1);
+            }
+        });
+        for (const ImuSample& s : synthesizeImu(flight, 200, ImuNoise::preset(imuPreset), 3))
+            if (s.t <= truth.back().t + 1e-9) imu.push_back(s);
+    }
+};
+
+OmniVoOptions smallImageOptions(bool imu = false) {
+    OmniVoOptions o;
+    o.tracker.maxFeatures = 120;
+    o.tracker.minDistance = 8;
+    o.tracker.lkWindow = Size(15, 15);
+    o.tracker.borderMargin = 5;
+    o.useImu = imu;
+    Flight::cameraToBody(o.ekf.R_BC, o.ekf.t_BC);
+    return o;
+}
+
+/** Runs the VO over the flight (optionally modifying frames) and collects the estimated trajectory. */
+Trajectory run(OmniVisualOdometry& vo, const RenderedFlight& f, std::vector<VoFrameResult>* results = nullptr,
+               const std::function<Mat(int, const Mat&)>& edit = nullptr, const std::vector<int>& skip = {}) {
+    Trajectory est;
+    size_t k = 0;
+    for (int i = 0; i < (int)f.images.size(); ++i) {
+        for (; k < f.imu.size() && f.imu[k].t <= f.truth[i].t; ++k) vo.feedImu(f.imu[k].t, f.imu[k].gyro, f.imu[k].acc);
+        if (std::find(skip.begin(), skip.end(), i) != skip.end()) continue;
+        const VoFrameResult& r = vo.feedImage(f.truth[i].t, edit ? edit(i, f.images[i]) : f.images[i]);
+        for (const StampedPose& p : r.backfill)
+            if (est.empty() || p.t > est.back().t) est.push_back(p);
+        if (r.poseValid && (est.empty() || r.pose.t > est.back().t)) est.push_back(r.pose);
+        if (results) results->push_back(r);
+    }
+    return est;
+}
+
+const RenderedFlight& indoorFlight() {
+    static const RenderedFlight f(SceneType::INDOOR, 240, 320);  // 8 s, 7.0 m
+    return f;
+}
+
+const RenderedFlight& officeFlight() {
+    static const RenderedFlight f(SceneType::OFFICE_EIGHT, 300, 480);  // 10 s
+    return f;
+}
+
+TEST(Omnivo_VisualOdometry, indoorVisionOnlyFollowsTheFlight) {
+    const RenderedFlight& f = indoorFlight();
+    for (MotionMethod method : {MotionMethod::INVERSE, MotionMethod::FORWARD}) {
+        OmniVoOptions o = smallImageOptions();
+        o.window.method = method;
+        OmniVisualOdometry vo(f.camera, o, f.mask);
+        std::vector<VoFrameResult> results;
+        const Trajectory est = run(vo, f, &results);
+        int tracking = 0;
+        for (const VoFrameResult& r : results) tracking += r.state == VoState::TRACKING;
+        EXPECT_GT(tracking, 200) << motionMethodName(method);
+        ASSERT_GT(est.size(), 200u);
+        const TrajectoryErrors e = evaluateTrajectory(f.truth, est, Alignment::SIM3);
+        // Loose enough for the small images, tight enough to catch a broken estimator (a random walk or a wrong sign
+        // gives metres); the 480x480 figures are in the README. The final displacement is taken after aligning the
+        // first pose only, so it also carries the first pose's rotation error.
+        EXPECT_LT(e.ate_rmse_m, 0.015 * e.path_length_m) << motionMethodName(method);
+        EXPECT_LT(e.final_displacement_m, 0.12 * e.path_length_m) << motionMethodName(method);
+        EXPECT_GT(vo.cloud().size(), 20) << motionMethodName(method);
+    }
+}
+
+TEST(Omnivo_VisualOdometry, frameToFrameBaselineRuns) {
+    const RenderedFlight& f = indoorFlight();
+    OmniVoOptions o = smallImageOptions();
+    o.method = VoMethod::FRAME_TO_FRAME;
+    OmniVisualOdometry vo(f.camera, o, f.mask);
+    const Trajectory est = run(vo, f);
+    ASSERT_GT(est.size(), 200u);
+    const TrajectoryErrors e = evaluateTrajectory(f.truth, est, Alignment::SIM3);
+    EXPECT_LT(e.ate_rmse_m, 0.25 * e.path_length_m);  // the baseline is weak on small images; this checks it works
+}
+
+TEST(Omnivo_VisualOdometry, imuFusionGivesMetricScale) {
+    const RenderedFlight& f = officeFlight();
+    OmniVisualOdometry vo(f.camera, smallImageOptions(true), f.mask);
+    const Trajectory est = run(vo, f);
+    ASSERT_GT(est.size(), 250u);
+    const TrajectoryErrors se3 = evaluateTrajectory(f.truth, est, Alignment::SE3);
+    const TrajectoryErrors sim3 = evaluateTrajectory(f.truth, est, Alignment::SIM3);
+    EXPECT_LT(std::abs(sim3.scale_error), 0.10);        // metric within 10 % after 10 s on small images
+    EXPECT_LT(se3.final_displacement_m, 0.10 * se3.path_length_m);
+    EXPECT_LT(se3.ate_rmse_m, 0.05 * se3.path_length_m);
+    // The reported covariance is a real covariance.
+    const Matx66d P = vo.poseCovariance();
+    Mat eig;
+    eigen(Mat(P), eig);
+    EXPECT_GT(eig.at<double>(5), 0.0);
+}
+
+TEST(Omnivo_VisualOdometry, survivesDarkFramesFlipsAndDroppedFrames) {
+    const RenderedFlight& f = indoorFlight();
+    OmniVisualOdometry vo(f.camera, smallImageOptions(), f.mask);
+    std::vector<VoFrameResult> results;
+    auto edit = [](int i, const Mat& img) -> Mat {
+        if (i == 100 || i == 101) return Mat::zeros(img.size(), img.type());  // dark
+        if (i == 102) return Mat(img.size(), img.type(), Scalar(200));       // blank
+        if (i >= 150 && i < 152) {                                          // fast flip: 180 degrees
+            Mat r;
+            flip(img, r, -1);
+            return r;
+        }
+        return img;
+    };
+    const Trajectory est = run(vo, f, &results, edit, {60, 61, 62, 63});  // four dropped frames
+    int dark = 0, lost = 0, recovered = 0;
+    for (const VoFrameResult& r : results) {
+        dark += r.event == "dark frame skipped";
+        lost += r.state == VoState::LOST;
+        if (r.frame > 160 && r.state == VoState::TRACKING) ++recovered;
+    }
+    EXPECT_EQ(3, dark);
+    EXPECT_GE(lost, 1);          // the flip loses the tracks
+    EXPECT_GT(recovered, 50);    // and the odometry starts again
+    EXPECT_GT(est.size(), 150u);
+}
+
+TEST(Omnivo_VisualOdometry, imuGapAndMemoryBounds) {
+    const RenderedFlight& f = officeFlight();
+    OmniVoOptions o = smallImageOptions(true);
+    o.maxCloudPoints = 10;
+    OmniVisualOdometry vo(f.camera, o, f.mask);
+    // An IMU gap of 0.3 s from t = 5 s.
+    RenderedFlight copy = f;
+    copy.imu.erase(std::remove_if(copy.imu.begin(), copy.imu.end(), [](const ImuSample& s) { return s.t > 5.0 && s.t < 5.3; }),
+                   copy.imu.end());
+    std::vector<VoFrameResult> results;
+    run(vo, copy, &results);
+    int gaps = 0;
+    for (const VoFrameResult& r : results) gaps += r.event.find("imu gap") != std::string::npos;
+    EXPECT_GE(gaps, 1);
+    EXPECT_GE(vo.ekf().imuGaps(), 1);
+    EXPECT_LE(vo.cloud().size(), 10);  // the ring keeps its capacity
+    EXPECT_GT(vo.cloud().added(), 10);
+}
+
+TEST(Omnivo_VisualOdometry, rejectsBadInput) {
+    const HyperbolicCamera camera(HyperbolicMirrorParams::standardForSize(320));
+    auto bad = [&](void (*edit)(OmniVoOptions&)) {
+        OmniVoOptions o = smallImageOptions();
+        edit(o);
+        EXPECT_THROW(OmniVisualOdometry(camera, o), cv::Exception);
+    };
+    bad([](OmniVoOptions& o) { o.keyframeParallaxDeg = 0; });
+    bad([](OmniVoOptions& o) { o.initParallaxDeg = -1; });
+    bad([](OmniVoOptions& o) { o.triangulationParallaxDeg = std::nan(""); });
+    bad([](OmniVoOptions& o) { o.initMinInliers = 5; });
+    bad([](OmniVoOptions& o) { o.ransacIterations = 0; });
+    bad([](OmniVoOptions& o) { o.ransacThresholdPx = 0; });
+    bad([](OmniVoOptions& o) { o.minTracks = 2; });
+    bad([](OmniVoOptions& o) { o.maxFrameGap = 0; });
+    bad([](OmniVoOptions& o) { o.darkFrameLevel = 300; });
+    bad([](OmniVoOptions& o) { o.maxCloudPoints = 0; });
+    bad([](OmniVoOptions& o) { o.maxGatedUpdates = 0; });
+    bad([](OmniVoOptions& o) { o.cloudParallaxDeg = 0; });
+    bad([](OmniVoOptions& o) { o.visionCovarianceScale = 0; });
+    bad([](OmniVoOptions& o) { o.method = (VoMethod)9; });
+    bad([](OmniVoOptions& o) { o.window.windowLength = 1; });
+    bad([](OmniVoOptions& o) { o.tracker.maxFeatures = 0; });
+    bad([](OmniVoOptions& o) { o.useImu = true; o.ekf.gravity = -1; });
+    EXPECT_THROW(OmniVisualOdometry(camera, smallImageOptions(), Mat::zeros(100, 100, CV_8U)), cv::Exception);
+
+    OmniVisualOdometry vo(camera, smallImageOptions(true));
+    const Mat img = indoorFlight().images[0];
+    EXPECT_THROW(vo.feedImage(0.0, Mat()), cv::Exception);
+    EXPECT_THROW(vo.feedImage(0.0, Mat::zeros(100, 100, CV_8U)), cv::Exception);
+    EXPECT_THROW(vo.feedImage(0.0, Mat::zeros(img.size(), CV_32F)), cv::Exception);
+    EXPECT_THROW(vo.feedImage(std::nan(""), img), cv::Exception);
+    EXPECT_NO_THROW(vo.feedImage(1.0, img));
+    EXPECT_THROW(vo.feedImage(1.0, img), cv::Exception);  // time does not increase
+    EXPECT_THROW(vo.feedImage(0.5, img), cv::Exception);
+    EXPECT_NO_THROW(vo.feedImu(1.0, Vec3d(), Vec3d(0, 0, 9.81)));
+    EXPECT_THROW(vo.feedImu(1.0, Vec3d(), Vec3d(0, 0, 9.81)), cv::Exception);
+    EXPECT_THROW(vo.feedImu(2.0, Vec3d(std::nan(""), 0, 0), Vec3d(0, 0, 9.81)), cv::Exception);
+}
+
+TEST(Omnivo_PointCloud, ringBufferAndPlyRoundTrip) {
+    PointCloudBuffer cloud(3);
+    for (int i = 0; i < 5; ++i) cloud.add(Point3f((float)i, 2.f * i, -1.f));
+    cloud.add(Point3f(std::nanf(""), 0, 0));
+    EXPECT_EQ(3, cloud.size());
+    EXPECT_EQ(5, cloud.added());
+    EXPECT_EQ(1, cloud.rejected());
+    const std::vector<Point3f> pts = cloud.points();
+    ASSERT_EQ(3u, pts.size());
+    EXPECT_EQ(Point3f(2, 4, -1), pts[0]);  // oldest kept first
+    EXPECT_EQ(Point3f(4, 8, -1), pts[2]);
+    const std::string path = cv::tempfile(".ply");
+    cloud.writePly(path);
+    const std::vector<Point3f> back = readPly(path);
+    ASSERT_EQ(pts.size(), back.size());
+    for (size_t i = 0; i < pts.size(); ++i) EXPECT_EQ(pts[i], back[i]);
+    std::remove(path.c_str());
+
+    const std::string ascii = cv::tempfile(".ply");
+    std::ofstream(ascii) << "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\n"
+                            "property uchar red\nend_header\n1 2 3 255\n4 5 6 0\n";
+    const std::vector<Point3f> a = readPly(ascii);
+    ASSERT_EQ(2u, a.size());
+    EXPECT_EQ(Point3f(4, 5, 6), a[1]);
+    std::ofstream(ascii) << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nend_header\n1 2 3\n";
+    EXPECT_THROW(readPly(ascii), cv::Exception);  // fewer vertices than declared
+    std::ofstream(ascii) << "ply\nformat ascii 1.0\nelement vertex 1\nproperty double x\nproperty float y\nproperty float z\nend_header\n1 2 3\n";
+    EXPECT_THROW(readPly(ascii), cv::Exception);
+    std::ofstream(ascii) << "not a ply\n";
+    EXPECT_THROW(readPly(ascii), cv::Exception);
+    std::remove(ascii.c_str());
+    EXPECT_THROW(readPly("/nonexistent/cloud.ply"), cv::Exception);
+    EXPECT_THROW(PointCloudBuffer(0), cv::Exception);
+    EXPECT_THROW(cloud.writePly("/nonexistent/dir/cloud.ply"), cv::Exception);
+}
+
+}  // namespace
+}  // namespace opencv_test
