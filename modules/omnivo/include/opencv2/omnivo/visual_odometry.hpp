@@ -54,7 +54,7 @@ struct CV_EXPORTS OmniVoOptions {
                                        //!< 22.46 (99.9 % for 6 dof) if it is 0
     double visionDriftRate = 0.01;     //!< VO poses are absolute in the segment but drift: the EKF adds
                                        //!< (rate * path length since the segment start)^2 to the position variance
-    double visionRotationDrift = 3e-4; //!< ... and (this * sqrt(frames since the start))^2 rad^2 to the rotation's
+    double visionRotationDrift = 3e-3; //!< ... and (this * sqrt(frames since the start))^2 rad^2 to the rotation's
     int maxGatedUpdates = 15;          //!< this many VO updates in a row rejected by the EKF gate restart the VO
     double imuInitSeconds = 0.05;      //!< IMU samples at rest averaged for the static initialisation (short:
                                        //!< a quadrotor that starts moving tilts before the accelerometer shows it)
