@@ -34,6 +34,27 @@ if(BUILD_TESTS AND TARGET omni_sim AND TARGET traj_eval)
   omnivo_tool_test(eval_ok 0 $<TARGET_FILE:traj_eval> --gt ${data}/traj_gt_office.txt --est ${data}/traj_est_office.txt
                    --align se3 --json)
   omnivo_tool_test(sim_trajectory_only 0 $<TARGET_FILE:omni_sim> --scene office_eight --out ${out}/office --trajectory-only --force)
+  set(RV_LINES 1)
+  omnivo_tool_test(run_no_sequence 2 $<TARGET_FILE:omnivo_run> --out ${out}/vo)
+  omnivo_tool_test(run_missing_sequence 2 $<TARGET_FILE:omnivo_run> --sequence ${out}/does_not_exist --out ${out}/vo)
+  omnivo_tool_test(run_bad_method 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/office_eight_tiny --method sideways --out ${out}/vo)
+  omnivo_tool_test(run_bad_window 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/office_eight_tiny --window 1 --out ${out}/vo)
+  omnivo_tool_test(run_bad_align 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/office_eight_tiny --align sim4 --out ${out}/vo)
+  omnivo_tool_test(run_no_calibration 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/vo_no_calibration --out ${out}/vo)
+  omnivo_tool_test(run_non_empty_out 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/office_eight_tiny --out ${CMAKE_CURRENT_SOURCE_DIR})
+  unset(RV_LINES)
+  # 12 frames are too few to initialise: exit 1 (ran, no estimate).
+  omnivo_tool_test(run_too_short 1 $<TARGET_FILE:omnivo_run> --sequence ${data}/office_eight_tiny --out ${out}/vo_tiny --force --quiet)
+  # A 3 s indoor flight rendered by omni_sim, then the VO with evaluation, vision only and with the IMU.
+  omnivo_tool_test(sim_render_vo 0 $<TARGET_FILE:omni_sim> --scene indoor --out ${out}/vo_indoor --frames 90 --size 480
+                   --supersample 1 --force)
+  set_tests_properties(omnivo_tool_sim_render_vo PROPERTIES FIXTURES_SETUP vo_sequence)
+  omnivo_tool_test(run_eval 0 $<TARGET_FILE:omnivo_run> --sequence ${out}/vo_indoor --out ${out}/vo_run --eval --force --quiet)
+  omnivo_tool_test(run_eval_imu 0 $<TARGET_FILE:omnivo_run> --sequence ${out}/vo_indoor --out ${out}/vo_run_imu --imu --eval --force --quiet)
+  set_tests_properties(omnivo_tool_run_eval omnivo_tool_run_eval_imu PROPERTIES FIXTURES_REQUIRED vo_sequence)
+  set(RV_LINES 1)
+  omnivo_tool_test(run_imu_missing 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/vo_no_imu --imu --out ${out}/vo)
+  unset(RV_LINES)
   omnivo_tool_test(sim_render_tiny 0 $<TARGET_FILE:omni_sim> --scene urban_canyon --out ${out}/urban --frames 3 --size 96
                    --supersample 1 --drop-rate 0.3 --time-offset 0.01 --force)
 endif()
