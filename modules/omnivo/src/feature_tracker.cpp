@@ -2,6 +2,7 @@
 // FAST corners + pyramidal Lucas-Kanade tracks on the raw omni image (thesis 2.2.3, "Feature Set").
 #include "precomp.hpp"
 #include "opencv2/omnivo/feature_tracker.hpp"
+#include "affine_patch_refiner.hpp"
 #include <opencv2/features2d.hpp>
 #include <opencv2/video/tracking.hpp>
 
@@ -45,6 +46,15 @@ void FeatureTrackerOptions::validate() const {
                   maxForwardBackwardError, "finite and > 0");
     requireOption(maxPatchError > 0 && !std::isnan(maxPatchError), "maxPatchError", maxPatchError, "> 0");
     requireOption(borderMargin >= 0, "borderMargin", borderMargin, ">= 0");
+    requireOption(refineHalfWindow == 0 || (refineHalfWindow >= 2 && refineHalfWindow <= 20), "refineHalfWindow",
+                  refineHalfWindow, "0 (off) or in [2, 20]");
+    requireOption(refineMaxIterations > 0, "refineMaxIterations", refineMaxIterations, "> 0");
+    requireOption(refineMaxDeformation > 0 && std::isfinite(refineMaxDeformation), "refineMaxDeformation",
+                  refineMaxDeformation, "finite and > 0");
+    requireOption(refineMaxError > 0 && std::isfinite(refineMaxError), "refineMaxError", refineMaxError,
+                  "finite and > 0");
+    requireOption(refineMaxShift > 0 && std::isfinite(refineMaxShift), "refineMaxShift", refineMaxShift,
+                  "finite and > 0");
 }
 
 FeatureTracker::FeatureTracker(const FeatureTrackerOptions& options, const Mat& mask) : options_(options) {
@@ -59,6 +69,18 @@ FeatureTracker::FeatureTracker(const FeatureTrackerOptions& options, const Mat& 
     passIndex_.reserve(options_.maxFeatures);
     acceptedPoints_.reserve(options_.maxFeatures);
     pointNext_.reserve(options_.maxFeatures);
+    slot_.reserve(options_.maxFeatures);
+    if (options_.refineHalfWindow > 0) {
+        detail::AffinePatchRefiner::Params p;
+        p.halfWindow = options_.refineHalfWindow;
+        p.maxIterations = options_.refineMaxIterations;
+        p.maxDeformation = float(options_.refineMaxDeformation);
+        p.maxError = float(options_.refineMaxError);
+        p.maxShift = float(options_.refineMaxShift);
+        if (getenv("DAMP")) p.deformationDamping = atof(getenv("DAMP"));  // TEMP experiment
+        refiner_ = makePtr<detail::AffinePatchRefiner>();
+        refiner_->configure(p, options_.maxFeatures);
+    }
 }
 
 void FeatureTracker::setMask(const Mat& mask) {
@@ -77,6 +99,7 @@ void FeatureTracker::setMask(const Mat& mask) {
                                      "borderMargin = %d px", mask.cols, mask.rows, m));
     size_ = mask.size();  // only now: a rejected mask or first frame leaves the tracker unconfigured
     eroded_ = eroded;
+    validMask_ = mask != 0;
     area_ = area;
     const int buckets = options_.gridCols * options_.gridRows;
     bucketValid_.assign(buckets, 0);
@@ -170,6 +193,7 @@ void FeatureTracker::trackIntoCurrent() {
     }
     int kept = 0;
     for (int i = 0; i < n; ++i) {
+        if (verdict_[i] != TRACK_OK && refiner_) refiner_->release(slot_[i]);
         switch (verdict_[i]) {
         case LOST_FLOW: ++stats_.lostFlow; continue;
         case LOST_FORWARD_BACKWARD: ++stats_.lostForwardBackward; continue;
@@ -177,14 +201,19 @@ void FeatureTracker::trackIntoCurrent() {
         case LOST_MASK: ++stats_.lostMask; continue;
         default: break;
         }
-        velocity_[kept] = newPixel_[i] - features_[i].pixel;
-        TrackedFeature& f = features_[kept++];
-        f = features_[i];
-        f.pixel = newPixel_[i];
-        ++f.age;
+        const Point2f old = features_[i].pixel;
+        features_[kept] = features_[i];
+        slot_[kept] = slot_[i];
+        features_[kept].pixel = newPixel_[i];
+        ++features_[kept].age;
+        refineTrack(kept);
+        velocity_[kept] = features_[kept].pixel - old;
+        ++kept;
     }
+    for (int i = kept; i < n; ++i) slot_[i] = -1;  // moved or released above
     features_.resize(kept);  // order (increasing id) is kept
     velocity_.resize(kept);
+    slot_.resize(kept);
     stats_.tracked = kept;
 }
 
@@ -229,6 +258,34 @@ void FeatureTracker::flowPass(bool predicted) {
             verdict = TRACK_OK;
         newPixel_[passIndex_[j]] = nextPoints_[j];
     }
+}
+
+void FeatureTracker::refineTrack(int i) {
+    const int slot = slot_[i];
+    if (!refiner_ || slot < 0) return;
+    const int64 start = getTickCount();
+    Point2f p = features_[i].pixel;
+    const bool wasAnchored = refiner_->anchored(slot);
+    detail::AffinePatchRefiner::Outcome outcome = refiner_->refine(slot, gray_, p);
+    if (outcome != detail::AffinePatchRefiner::FAILED && !insideMask(eroded_, p))
+        outcome = detail::AffinePatchRefiner::FAILED;  // keep the flow's position, which passed the mask check
+    if (outcome != detail::AffinePatchRefiner::FAILED) {
+        features_[i].pixel = p;
+        ++stats_.refined;
+    }
+    if (outcome != detail::AffinePatchRefiner::REFINED) {
+        stats_.reanchored += wasAnchored;
+        refiner_->anchor(slot, gray_, validMask_, features_[i].pixel);
+    }
+    stats_.refineMs += millisecondsSince(start);
+}
+
+void FeatureTracker::anchorTrack(int i) {
+    if (!refiner_) return;
+    const int64 start = getTickCount();
+    slot_[i] = refiner_->acquire();
+    if (slot_[i] >= 0) refiner_->anchor(slot_[i], gray_, validMask_, features_[i].pixel);
+    stats_.refineMs += millisecondsSince(start);
 }
 
 void FeatureTracker::indexLiveTracks() {
@@ -299,6 +356,8 @@ int FeatureTracker::acceptCorners(std::vector<KeyPoint>& corners, int need, bool
         f.age = 1;
         features_.push_back(f);
         velocity_.push_back(Point2f(0, 0));
+        slot_.push_back(-1);
+        anchorTrack(int(features_.size()) - 1);
         ++accepted;
     }
     return accepted;
@@ -335,17 +394,24 @@ void FeatureTracker::remove(const std::vector<int64>& ids) {
     if (ids.empty() || features_.empty()) return;
     size_t kept = 0;
     for (size_t i = 0; i < features_.size(); ++i) {
-        if (std::find(ids.begin(), ids.end(), features_[i].id) != ids.end()) continue;
+        if (std::find(ids.begin(), ids.end(), features_[i].id) != ids.end()) {
+            if (refiner_) refiner_->release(slot_[i]);
+            continue;
+        }
         velocity_[kept] = velocity_[i];
+        slot_[kept] = slot_[i];
         features_[kept++] = features_[i];
     }
     features_.resize(kept);
     velocity_.resize(kept);
+    slot_.resize(kept);
 }
 
 void FeatureTracker::reset() {
     features_.clear();
     velocity_.clear();
+    slot_.clear();
+    if (refiner_) refiner_->releaseAll();
     hasPrevious_ = false;
 }
 

@@ -8,6 +8,10 @@
 namespace cv {
 namespace omnivo {
 
+namespace detail {
+class AffinePatchRefiner;
+}
+
 //! @addtogroup omnivo
 //! @{
 
@@ -40,6 +44,23 @@ struct CV_EXPORTS FeatureTrackerOptions {
     correct ones about the noise level (< 3 on the tests' textures). */
     double maxPatchError = 12;
     int borderMargin = 8;         //!< pixels kept from the mask border: the mask is eroded once by this (>= 0)
+    /** Affine refinement of every track at full resolution against a reference template (inverse-compositional
+    Lucas-Kanade with an affine warp and a brightness offset, Baker & Matthews 2004), started from the pyramidal
+    flow. The template is the (2 h + 1)^2 patch around the track in its anchor frame (the frame it was detected
+    in, or the last re-anchoring), so the position error no longer adds up frame by frame, and the affine warp
+    follows the rotation and scale of the omni image's flow that bias the translation-only flow. h = this value;
+    0 disables the refinement; otherwise in [2, 20]. */
+    int refineHalfWindow = 7;
+    int refineMaxIterations = 10;        //!< Gauss-Newton iterations of the refinement per frame (> 0)
+    /** Re-anchor the template (take it again from the current frame) when a singular value of the affine warp
+    leaves [1 / (1 + x), 1 + x]: the patch has been scaled or sheared too much (x > 0). */
+    double refineMaxDeformation = 0.2;
+    /** Mean absolute grey residual (0..255) of the aligned template above which the refinement is not trusted:
+    the track keeps the pyramidal flow's position and re-anchors there (> 0). */
+    double refineMaxError = 10;
+    /** Pixels; a refinement that moves the track farther than this from the pyramidal flow's position is not
+    trusted (the track keeps the flow's position and re-anchors there; > 0). */
+    double refineMaxShift = 1.0;
 
     /** @brief Throws cv::Exception (StsBadArg) naming the first field with a bad value. */
     void validate() const;
@@ -61,7 +82,10 @@ struct CV_EXPORTS TrackerFrameStats {
     int lostMask = 0;             //!< tracks that left the (eroded) valid mask
     int detected = 0;             //!< new corners added in this frame
     double detectMs = 0;          //!< wall time of the detection (FAST, bucketing, distance checks)
-    double flowMs = 0;            //!< wall time of the pyramid, forward and backward flow and the checks
+    double flowMs = 0;            //!< wall time of the pyramid, forward and backward flow, checks and refinement
+    int refined = 0;              //!< tracks whose position the affine refinement set
+    int reanchored = 0;           //!< tracks whose template was taken again (deformed warp or untrusted refinement)
+    double refineMs = 0;          //!< wall time of the affine refinement and anchoring (part of flowMs and detectMs)
 };
 
 /** @brief FAST + pyramidal Lucas-Kanade tracker on the raw omnidirectional image (thesis 2.2.3, "Feature Set").
@@ -130,11 +154,14 @@ private:
     static void sortByResponse(std::vector<KeyPoint>& corners);
     int acceptCorners(std::vector<KeyPoint>& corners, int need, bool useQuota, int onlyBucket);
     bool farFromOthers(const Point2f& p) const;
+    void refineTrack(int i);
+    void anchorTrack(int i);
     void insertIntoDistanceGrid(const Point2f& p);
 
     FeatureTrackerOptions options_;
     Size size_;                      // image size, fixed by the mask or the first frame
     Mat userMask_, eroded_;
+    Mat validMask_;                  // mask != 0 (pixels the refinement templates may use)
     Rect area_;                      // bounding box of eroded_
     std::vector<uchar> bucketValid_; // bucket has eroded-mask pixels
     int bucketQuota_ = 0;            // ceil(maxFeatures / valid buckets)
@@ -146,6 +173,8 @@ private:
     bool hasPrevious_ = false;
     std::vector<TrackedFeature> features_;
     std::vector<Point2f> velocity_;  // last flow of each feature (zero when new), parallel to features_
+    Ptr<detail::AffinePatchRefiner> refiner_;  // empty when refineHalfWindow == 0
+    std::vector<int> slot_;          // refiner slot of each feature (-1: none), parallel to features_
     int64 nextId_ = 0;
     TrackerFrameStats stats_;
 

@@ -1,0 +1,226 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// Inverse-compositional affine Lucas-Kanade refinement of tracks (internal to FeatureTracker).
+#include "precomp.hpp"
+#include "affine_patch_refiner.hpp"
+
+namespace cv {
+namespace omnivo {
+namespace detail {
+
+namespace {
+
+const int LANES = 8;  // template rows are padded to a multiple of this so the dot products vectorise
+
+// Sum of a[k] * b[k] over n (a multiple of LANES) with LANES partial sums: the compiler turns the inner loop into
+// SIMD without -ffast-math (no reassociation of one long sum).
+float dotPadded(const float* a, const float* b, int n) {
+    float acc[LANES] = {0, 0, 0, 0, 0, 0, 0, 0};
+    for (int k = 0; k < n; k += LANES)
+        for (int l = 0; l < LANES; ++l) acc[l] += a[k + l] * b[k + l];
+    float s = 0;
+    for (int l = 0; l < LANES; ++l) s += acc[l];
+    return s;
+}
+
+// Minimum mean squared gradient (grey levels^2 per pixel^2, smallest eigenvalue of the translation block of the
+// Hessian over the valid pixels) for a template to be worth anchoring; flat patches give ill-conditioned warps.
+const double MIN_TEXTURE = 1.0;
+
+}  // namespace
+
+void AffinePatchRefiner::configure(const Params& params, int maxSlots) {
+    params_ = params;
+    side_ = 2 * params.halfWindow + 1;
+    pixels_ = (side_ * side_ + LANES - 1) / LANES * LANES;
+    slots_.assign(size_t(maxSlots), Slot());
+    templates_.assign(size_t(maxSlots) * pixels_, 0.f);
+    steepest_.assign(size_t(maxSlots) * pixels_ * NPARAM, 0.f);
+    residual_.assign(size_t(pixels_), 0.f);
+    free_.clear();
+    free_.reserve(size_t(maxSlots));
+    for (int i = maxSlots - 1; i >= 0; --i) free_.push_back(i);
+}
+
+int AffinePatchRefiner::acquire() {
+    if (free_.empty()) return -1;
+    const int slot = free_.back();
+    free_.pop_back();
+    slots_[slot].used = true;
+    slots_[slot].anchored = false;
+    return slot;
+}
+
+void AffinePatchRefiner::release(int slot) {
+    if (slot < 0 || !slots_[slot].used) return;
+    slots_[slot].used = slots_[slot].anchored = false;
+    free_.push_back(slot);
+}
+
+void AffinePatchRefiner::releaseAll() {
+    for (int i = int(slots_.size()) - 1; i >= 0; --i) release(i);
+}
+
+bool AffinePatchRefiner::anchor(int slot, const Mat& image, const Mat& validMask, const Point2f& pixel) {
+    Slot& s = slots_[slot];
+    s.anchored = false;
+    const int h = params_.halfWindow, cx = cvRound(pixel.x), cy = cvRound(pixel.y);
+    if (!(cx - h - 1 >= 0 && cy - h - 1 >= 0 && cx + h + 1 < image.cols && cy + h + 1 < image.rows)) return false;
+    float* T = templ(slot);
+    float* sd = steepest(slot);
+    std::fill(T, T + pixels_, 0.f);
+    std::fill(sd, sd + size_t(pixels_) * NPARAM, 0.f);  // the padding stays zero
+    int k = 0, valid = 0;
+    for (int v = -h; v <= h; ++v) {
+        const uchar* up = image.ptr<uchar>(cy + v - 1);
+        const uchar* row = image.ptr<uchar>(cy + v);
+        const uchar* down = image.ptr<uchar>(cy + v + 1);
+        for (int u = -h; u <= h; ++u, ++k) {
+            const int x = cx + u;
+            // A pixel counts if it and its four neighbours (used by the gradient) are valid: the mirror border
+            // does not move with the scene and would pull the warp towards zero motion.
+            bool ok = true;
+            if (!validMask.empty())
+                ok = validMask.at<uchar>(cy + v, x) && validMask.at<uchar>(cy + v, x - 1) &&
+                     validMask.at<uchar>(cy + v, x + 1) && validMask.at<uchar>(cy + v - 1, x) &&
+                     validMask.at<uchar>(cy + v + 1, x);
+            if (!ok) continue;
+            ++valid;
+            const float gx = 0.5f * (float(row[x + 1]) - float(row[x - 1]));
+            const float gy = 0.5f * (float(down[x]) - float(up[x]));
+            T[k] = float(row[x]);
+            // Steepest-descent images of the warp x' = (1 + p0) u + p2 v + p4, y' = p1 u + (1 + p3) v + p5 and of
+            // the brightness offset p6 (Baker & Matthews 2004, eq. 36 with the offset appended).
+            const float su = float(u), sv = float(v);
+            sd[0 * pixels_ + k] = gx * su;
+            sd[1 * pixels_ + k] = gy * su;
+            sd[2 * pixels_ + k] = gx * sv;
+            sd[3 * pixels_ + k] = gy * sv;
+            sd[4 * pixels_ + k] = gx;
+            sd[5 * pixels_ + k] = gy;
+            sd[6 * pixels_ + k] = 1.f;  // also the pixel's weight (0 for masked pixels)
+        }
+    }
+    if (2 * valid < side_ * side_) return false;
+    Matx<double, NPARAM, NPARAM> H;
+    for (int i = 0; i < NPARAM; ++i)
+        for (int j = i; j < NPARAM; ++j)
+            H(i, j) = H(j, i) = dotPadded(sd + size_t(i) * pixels_, sd + size_t(j) * pixels_, pixels_);
+    const double txx = H(4, 4), txy = H(4, 5), tyy = H(5, 5);
+    const double minEig = 0.5 * (txx + tyy - std::sqrt((txx - tyy) * (txx - tyy) + 4 * txy * txy));
+    if (!(minEig >= MIN_TEXTURE * valid)) return false;
+    // Damping of the four deformation parameters (a prior pulling them towards the current warp at every
+    // iteration): on the common patches with one corner or edge (aperture problem) some of them are not observable
+    // and would wander off and drag the position with them. Scaled like the Hessian of a patch with the mean
+    // squared gradient of this one.
+    const double meanSquaredGradient = (txx + tyy) / (2 * valid);
+    double moment = 0;  // sum of u^2 over the valid pixels (the same for v on a symmetric patch)
+    for (int i = 0; i < pixels_; ++i) moment += double(sd[6 * pixels_ + i]) * double(i % side_ - h) * double(i % side_ - h);
+    for (int j = 0; j < 4; ++j) H(j, j) += params_.deformationDamping * meanSquaredGradient * moment;
+    bool inverted = false;
+    s.hessianInverse = H.inv(DECOMP_CHOLESKY, &inverted);
+    if (!inverted) return false;
+    s.a[0] = 1, s.a[1] = 0, s.a[2] = 0, s.a[3] = 1;
+    s.offset = pixel - Point2f(float(cx), float(cy));
+    s.bias = 0;
+    s.anchored = true;
+    return true;
+}
+
+bool AffinePatchRefiner::sampleResiduals(const Mat& image, const Slot& s, float tx, float ty, const float* T) {
+    const int h = params_.halfWindow;
+    const float* a = s.a;
+    // The warped square is a parallelogram: inside the image (with the bilinear neighbour) iff its corners are.
+    const float maxX = float(image.cols - 1) - 1e-3f, maxY = float(image.rows - 1) - 1e-3f;
+    for (int cu = -1; cu <= 1; cu += 2)
+        for (int cv_ = -1; cv_ <= 1; cv_ += 2) {
+            const float x = a[0] * cu * h + a[1] * cv_ * h + tx, y = a[2] * cu * h + a[3] * cv_ * h + ty;
+            if (!(x >= 0 && y >= 0 && x < maxX && y < maxY)) return false;  // also rejects NaN
+        }
+    const uchar* data = image.data;
+    const size_t step = image.step[0];
+    float* r = residual_.data();
+    int k = 0;
+    for (int v = -h; v <= h; ++v) {
+        float x = a[0] * float(-h) + a[1] * float(v) + tx;
+        float y = a[2] * float(-h) + a[3] * float(v) + ty;
+        for (int u = -h; u <= h; ++u, ++k, x += a[0], y += a[2]) {
+            const int x0 = int(x), y0 = int(y);  // floor: x, y >= 0
+            const float fx = x - float(x0), fy = y - float(y0);
+            const uchar* p = data + size_t(y0) * step + x0;
+            const float top = float(p[0]) + fx * (float(p[1]) - float(p[0]));
+            const float bottom = float(p[step]) + fx * (float(p[step + 1]) - float(p[step]));
+            r[k] = top + fy * (bottom - top) - T[k] - s.bias;
+        }
+    }
+    return true;
+}
+
+AffinePatchRefiner::Outcome AffinePatchRefiner::refine(int slot, const Mat& image, Point2f& pixel) {
+    Slot& s = slots_[slot];
+    if (!s.anchored) return FAILED;
+    const Slot saved = s;
+    const float* T = templ(slot);
+    const float* sd = steepest(slot);
+    // Start at the coarse position with the last warp: t such that a * offset + t = pixel.
+    float tx = pixel.x - (s.a[0] * s.offset.x + s.a[1] * s.offset.y);
+    float ty = pixel.y - (s.a[2] * s.offset.x + s.a[3] * s.offset.y);
+    bool sampled = false;
+    for (int it = 0; it < params_.maxIterations; ++it) {
+        if (!sampleResiduals(image, s, tx, ty, T)) {
+            s = saved;
+            return FAILED;
+        }
+        sampled = true;
+        Vec<double, NPARAM> b;
+        for (int j = 0; j < NPARAM; ++j) b[j] = dotPadded(sd + size_t(j) * pixels_, residual_.data(), pixels_);
+        const Vec<double, NPARAM> d = s.hessianInverse * b;
+        s.bias += float(d[6]);
+        // Inverse composition W <- W o W(d)^-1 (Baker & Matthews 2004, eq. 32).
+        const double b00 = 1 + d[0], b01 = d[2], b10 = d[1], b11 = 1 + d[3];
+        const double det = b00 * b11 - b01 * b10;
+        if (!(std::fabs(det) > 1e-6)) {
+            s = saved;
+            return FAILED;
+        }
+        const double i00 = b11 / det, i01 = -b01 / det, i10 = -b10 / det, i11 = b00 / det;
+        const double ctx = -(i00 * d[4] + i01 * d[5]), cty = -(i10 * d[4] + i11 * d[5]);
+        const double a0 = s.a[0], a1 = s.a[1], a2 = s.a[2], a3 = s.a[3];
+        s.a[0] = float(a0 * i00 + a1 * i10);
+        s.a[1] = float(a0 * i01 + a1 * i11);
+        s.a[2] = float(a2 * i00 + a3 * i10);
+        s.a[3] = float(a2 * i01 + a3 * i11);
+        const float ntx = float(a0 * ctx + a1 * cty + tx), nty = float(a2 * ctx + a3 * cty + ty);
+        // Movement of the feature point itself (not of the patch corners) decides convergence.
+        const float mx = (s.a[0] - float(a0)) * s.offset.x + (s.a[1] - float(a1)) * s.offset.y + ntx - tx;
+        const float my = (s.a[2] - float(a2)) * s.offset.x + (s.a[3] - float(a3)) * s.offset.y + nty - ty;
+        tx = ntx, ty = nty;
+        if (mx * mx + my * my < 1e-6f) break;
+    }
+    if (!sampled) return FAILED;
+    // Mean absolute residual over the valid template pixels (residuals of the last sampling, before its update).
+    const float* w = sd + size_t(6) * pixels_;
+    float absSum = 0, count = 0;
+    for (int k = 0; k < pixels_; ++k) {
+        absSum += w[k] * std::fabs(residual_[k]);
+        count += w[k];
+    }
+    const Point2f refined(s.a[0] * s.offset.x + s.a[1] * s.offset.y + tx, s.a[2] * s.offset.x + s.a[3] * s.offset.y + ty);
+    const Point2f moved = refined - pixel;
+    if (!(absSum <= params_.maxError * count) || !(moved.dot(moved) <= params_.maxShift * params_.maxShift)) {
+        s = saved;
+        return FAILED;
+    }
+    pixel = refined;
+    // Singular values of the 2x2 warp: rotation is harmless, scale and shear distort the template.
+    const Matx22f A(s.a[0], s.a[1], s.a[2], s.a[3]);
+    const float e = A(0, 0) * A(0, 0) + A(0, 1) * A(0, 1) + A(1, 0) * A(1, 0) + A(1, 1) * A(1, 1);
+    const float det = A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0);
+    const float root = std::sqrt(std::max(e * e - 4 * det * det, 0.f));
+    const float sMax = std::sqrt(0.5f * (e + root)), sMin = std::sqrt(std::max(0.5f * (e - root), 0.f));
+    const float limit = 1 + params_.maxDeformation;
+    return (sMax > limit || sMin * limit < 1) ? REFINED_REANCHOR : REFINED;
+}
+
+}  // namespace detail
+}  // namespace omnivo
+}  // namespace cv
