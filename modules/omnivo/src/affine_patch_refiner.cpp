@@ -26,12 +26,28 @@ float dotPadded(const float* a, const float* b, int n) {
 // Hessian over the valid pixels) for a template to be worth anchoring; flat patches give ill-conditioned warps.
 const double MIN_TEXTURE = 1.0;
 
+// Pixels; the iterations stop when the feature point moves less than this (a tenth of the accuracy sought;
+// 1e-3 px doubled the iterations on the rendered flights without a measurable gain).
+const float CONVERGED_SHIFT = 0.01f;
+
 }  // namespace
 
 void AffinePatchRefiner::configure(const Params& params, int maxSlots) {
     params_ = params;
-    side_ = 2 * params.halfWindow + 1;
-    pixels_ = (side_ * side_ + LANES - 1) / LANES * LANES;
+    const int h = params.halfWindow;
+    // Template pixel offsets as lists, so warping them vectorises. (Using only a checkerboard half of them, at half
+    // the cost, lost a third of the accuracy on the rendered flights: the sharp-edged textures alias.)
+    offsetU_.clear();
+    offsetV_.clear();
+    for (int v = -h; v <= h; ++v)
+        for (int u = -h; u <= h; ++u)
+            offsetU_.push_back(float(u)), offsetV_.push_back(float(v));
+    used_ = int(offsetU_.size());
+    pixels_ = (used_ + LANES - 1) / LANES * LANES;
+    offsetU_.resize(size_t(pixels_), 0.f);
+    offsetV_.resize(size_t(pixels_), 0.f);
+    sampleX_.assign(size_t(pixels_), 0.f);
+    sampleY_.assign(size_t(pixels_), 0.f);
     slots_.assign(size_t(maxSlots), Slot());
     templates_.assign(size_t(maxSlots) * pixels_, 0.f);
     steepest_.assign(size_t(maxSlots) * pixels_ * NPARAM, 0.f);
@@ -69,38 +85,31 @@ bool AffinePatchRefiner::anchor(int slot, const Mat& image, const Mat& validMask
     float* sd = steepest(slot);
     std::fill(T, T + pixels_, 0.f);
     std::fill(sd, sd + size_t(pixels_) * NPARAM, 0.f);  // the padding stays zero
-    int k = 0, valid = 0;
-    for (int v = -h; v <= h; ++v) {
-        const uchar* up = image.ptr<uchar>(cy + v - 1);
-        const uchar* row = image.ptr<uchar>(cy + v);
-        const uchar* down = image.ptr<uchar>(cy + v + 1);
-        for (int u = -h; u <= h; ++u, ++k) {
-            const int x = cx + u;
-            // A pixel counts if it and its four neighbours (used by the gradient) are valid: the mirror border
-            // does not move with the scene and would pull the warp towards zero motion.
-            bool ok = true;
-            if (!validMask.empty())
-                ok = validMask.at<uchar>(cy + v, x) && validMask.at<uchar>(cy + v, x - 1) &&
-                     validMask.at<uchar>(cy + v, x + 1) && validMask.at<uchar>(cy + v - 1, x) &&
-                     validMask.at<uchar>(cy + v + 1, x);
-            if (!ok) continue;
-            ++valid;
-            const float gx = 0.5f * (float(row[x + 1]) - float(row[x - 1]));
-            const float gy = 0.5f * (float(down[x]) - float(up[x]));
-            T[k] = float(row[x]);
-            // Steepest-descent images of the warp x' = (1 + p0) u + p2 v + p4, y' = p1 u + (1 + p3) v + p5 and of
-            // the brightness offset p6 (Baker & Matthews 2004, eq. 36 with the offset appended).
-            const float su = float(u), sv = float(v);
-            sd[0 * pixels_ + k] = gx * su;
-            sd[1 * pixels_ + k] = gy * su;
-            sd[2 * pixels_ + k] = gx * sv;
-            sd[3 * pixels_ + k] = gy * sv;
-            sd[4 * pixels_ + k] = gx;
-            sd[5 * pixels_ + k] = gy;
-            sd[6 * pixels_ + k] = 1.f;  // also the pixel's weight (0 for masked pixels)
-        }
+    int valid = 0;
+    for (int k = 0; k < used_; ++k) {
+        const int u = int(offsetU_[k]), v = int(offsetV_[k]), x = cx + u, y = cy + v;
+        // A pixel counts if it and its four neighbours (used by the gradient) are valid: the mirror border
+        // does not move with the scene and would pull the warp towards zero motion.
+        if (!validMask.empty() && !(validMask.at<uchar>(y, x) && validMask.at<uchar>(y, x - 1) &&
+                                    validMask.at<uchar>(y, x + 1) && validMask.at<uchar>(y - 1, x) &&
+                                    validMask.at<uchar>(y + 1, x)))
+            continue;
+        ++valid;
+        const uchar* row = image.ptr<uchar>(y);
+        const float gx = 0.5f * (float(row[x + 1]) - float(row[x - 1]));
+        const float gy = 0.5f * (float(image.at<uchar>(y + 1, x)) - float(image.at<uchar>(y - 1, x)));
+        T[k] = float(row[x]);
+        // Steepest-descent images of the warp x' = (1 + p0) u + p2 v + p4, y' = p1 u + (1 + p3) v + p5 and of the
+        // brightness offset p6 (Baker & Matthews 2004, eq. 36 with the offset appended).
+        sd[0 * pixels_ + k] = gx * float(u);
+        sd[1 * pixels_ + k] = gy * float(u);
+        sd[2 * pixels_ + k] = gx * float(v);
+        sd[3 * pixels_ + k] = gy * float(v);
+        sd[4 * pixels_ + k] = gx;
+        sd[5 * pixels_ + k] = gy;
+        sd[6 * pixels_ + k] = 1.f;  // also the pixel's weight (0 for masked pixels)
     }
-    if (2 * valid < side_ * side_) return false;
+    if (2 * valid < used_) return false;
     Matx<double, NPARAM, NPARAM> H;
     for (int i = 0; i < NPARAM; ++i)
         for (int j = i; j < NPARAM; ++j)
@@ -111,11 +120,12 @@ bool AffinePatchRefiner::anchor(int slot, const Mat& image, const Mat& validMask
     // Damping of the four deformation parameters (a prior pulling them towards the current warp at every
     // iteration): on the common patches with one corner or edge (aperture problem) some of them are not observable
     // and would wander off and drag the position with them. Scaled like the Hessian of a patch with the mean
-    // squared gradient of this one.
+    // squared gradient of this one. Measured (README): 0 gives the least rotation bias but noisier tracks on the
+    // flights; 2 holds the warp back so much that some of the rotation bias returns; 1 is the compromise.
     const double meanSquaredGradient = (txx + tyy) / (2 * valid);
     double moment = 0;  // sum of u^2 over the valid pixels (the same for v on a symmetric patch)
-    for (int i = 0; i < pixels_; ++i) moment += double(sd[6 * pixels_ + i]) * double(i % side_ - h) * double(i % side_ - h);
-    for (int j = 0; j < 4; ++j) H(j, j) += params_.deformationDamping * meanSquaredGradient * moment;
+    for (int k = 0; k < used_; ++k) moment += double(sd[6 * pixels_ + k]) * double(offsetU_[k]) * double(offsetU_[k]);
+    for (int j = 0; j < 4; ++j) H(j, j) += params_.deformationPrior * meanSquaredGradient * moment;
     bool inverted = false;
     s.hessianInverse = H.inv(DECOMP_CHOLESKY, &inverted);
     if (!inverted) return false;
@@ -136,26 +146,30 @@ bool AffinePatchRefiner::sampleResiduals(const Mat& image, const Slot& s, float 
             const float x = a[0] * cu * h + a[1] * cv_ * h + tx, y = a[2] * cu * h + a[3] * cv_ * h + ty;
             if (!(x >= 0 && y >= 0 && x < maxX && y < maxY)) return false;  // also rejects NaN
         }
+    // Warped positions first (vectorises), then the bilinear gathers.
+    float* X = sampleX_.data();
+    float* Y = sampleY_.data();
+    const float* U = offsetU_.data();
+    const float* V = offsetV_.data();
+    for (int k = 0; k < used_; ++k) {
+        X[k] = a[0] * U[k] + a[1] * V[k] + tx;
+        Y[k] = a[2] * U[k] + a[3] * V[k] + ty;
+    }
     const uchar* data = image.data;
     const size_t step = image.step[0];
     float* r = residual_.data();
-    int k = 0;
-    for (int v = -h; v <= h; ++v) {
-        float x = a[0] * float(-h) + a[1] * float(v) + tx;
-        float y = a[2] * float(-h) + a[3] * float(v) + ty;
-        for (int u = -h; u <= h; ++u, ++k, x += a[0], y += a[2]) {
-            const int x0 = int(x), y0 = int(y);  // floor: x, y >= 0
-            const float fx = x - float(x0), fy = y - float(y0);
-            const uchar* p = data + size_t(y0) * step + x0;
-            const float top = float(p[0]) + fx * (float(p[1]) - float(p[0]));
-            const float bottom = float(p[step]) + fx * (float(p[step + 1]) - float(p[step]));
-            r[k] = top + fy * (bottom - top) - T[k] - s.bias;
-        }
+    for (int k = 0; k < used_; ++k) {
+        const int x0 = int(X[k]), y0 = int(Y[k]);  // floor: inside the image, so >= 0
+        const float fx = X[k] - float(x0), fy = Y[k] - float(y0);
+        const uchar* p = data + size_t(y0) * step + x0;
+        const float top = float(p[0]) + fx * (float(p[1]) - float(p[0]));
+        const float bottom = float(p[step]) + fx * (float(p[step + 1]) - float(p[step]));
+        r[k] = top + fy * (bottom - top) - T[k] - s.bias;
     }
     return true;
 }
 
-AffinePatchRefiner::Outcome AffinePatchRefiner::refine(int slot, const Mat& image, Point2f& pixel) {
+AffinePatchRefiner::Outcome AffinePatchRefiner::refine(int slot, const Mat& image, Point2f& pixel, int& iterations) {
     Slot& s = slots_[slot];
     if (!s.anchored) return FAILED;
     const Slot saved = s;
@@ -166,6 +180,7 @@ AffinePatchRefiner::Outcome AffinePatchRefiner::refine(int slot, const Mat& imag
     float ty = pixel.y - (s.a[2] * s.offset.x + s.a[3] * s.offset.y);
     bool sampled = false;
     for (int it = 0; it < params_.maxIterations; ++it) {
+        ++iterations;
         if (!sampleResiduals(image, s, tx, ty, T)) {
             s = saved;
             return FAILED;
@@ -194,7 +209,7 @@ AffinePatchRefiner::Outcome AffinePatchRefiner::refine(int slot, const Mat& imag
         const float mx = (s.a[0] - float(a0)) * s.offset.x + (s.a[1] - float(a1)) * s.offset.y + ntx - tx;
         const float my = (s.a[2] - float(a2)) * s.offset.x + (s.a[3] - float(a3)) * s.offset.y + nty - ty;
         tx = ntx, ty = nty;
-        if (mx * mx + my * my < 1e-6f) break;
+        if (mx * mx + my * my < CONVERGED_SHIFT * CONVERGED_SHIFT) break;
     }
     if (!sampled) return FAILED;
     // Mean absolute residual over the valid template pixels (residuals of the last sampling, before its update).

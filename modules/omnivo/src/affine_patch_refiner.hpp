@@ -20,12 +20,12 @@ image's flow field that bias a translation-only window. All buffers are sized on
 class AffinePatchRefiner {
 public:
     struct Params {
-        int halfWindow = 7;           // template is (2 h + 1)^2 pixels
+        int halfWindow = 10;          // template is (2 h + 1)^2 pixels
         int maxIterations = 10;       // Gauss-Newton iterations per frame
-        float maxDeformation = 0.2f;  // re-anchor when a singular value of the warp leaves [1/(1+x), 1+x]
+        float maxDeformation = 0.4f;  // re-anchor when a singular value of the warp leaves [1/(1+x), 1+x]
         float maxError = 12.f;        // mean absolute grey residual above which the alignment is not trusted
         float maxShift = 1.f;         // pixels; larger moves away from the coarse estimate are not trusted
-        double deformationDamping = 0.5;  // prior weight of the deformation against a fully textured patch
+        double deformationPrior = 1;  // damping of the deformation, relative to a patch's own mean gradient energy
     };
     enum Outcome { REFINED, REFINED_REANCHOR, FAILED };
 
@@ -42,7 +42,7 @@ public:
     /** Aligns the slot's template with image, starting at the coarse position pixel and the last warp. On
         REFINED / REFINED_REANCHOR pixel is the refined position (REFINED_REANCHOR: the warp is too deformed, the
         caller should anchor again there); on FAILED pixel is unchanged. */
-    Outcome refine(int slot, const Mat& image, Point2f& pixel);
+    Outcome refine(int slot, const Mat& image, Point2f& pixel, int& iterations);
 
 private:
     enum { NPARAM = 7 };
@@ -58,11 +58,13 @@ private:
     bool sampleResiduals(const Mat& image, const Slot& s, float tx, float ty, const float* t);
 
     Params params_;
-    int side_ = 0, pixels_ = 0;
+    int used_ = 0, pixels_ = 0;  // template pixels, and that rounded up to a multiple of the SIMD lanes
+    std::vector<float> offsetU_, offsetV_;  // template pixel offsets from the anchor pixel
+    std::vector<float> sampleX_, sampleY_;  // their warped positions in the current frame
     std::vector<Slot> slots_;
     std::vector<int> free_;
     std::vector<float> templates_, steepest_;  // per slot: pixels_ values, NPARAM x pixels_ weighted SD images
-    std::vector<float> residual_, gradX_, gradY_, weight_;
+    std::vector<float> residual_;
 };
 
 }  // namespace detail

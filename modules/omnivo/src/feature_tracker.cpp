@@ -53,6 +53,8 @@ void FeatureTrackerOptions::validate() const {
                   refineMaxDeformation, "finite and > 0");
     requireOption(refineMaxError > 0 && std::isfinite(refineMaxError), "refineMaxError", refineMaxError,
                   "finite and > 0");
+    requireOption(refineDeformationPrior >= 0 && std::isfinite(refineDeformationPrior), "refineDeformationPrior",
+                  refineDeformationPrior, "finite and >= 0");
     requireOption(refineMaxShift > 0 && std::isfinite(refineMaxShift), "refineMaxShift", refineMaxShift,
                   "finite and > 0");
 }
@@ -77,7 +79,7 @@ FeatureTracker::FeatureTracker(const FeatureTrackerOptions& options, const Mat& 
         p.maxDeformation = float(options_.refineMaxDeformation);
         p.maxError = float(options_.refineMaxError);
         p.maxShift = float(options_.refineMaxShift);
-        if (getenv("DAMP")) p.deformationDamping = atof(getenv("DAMP"));  // TEMP experiment
+        p.deformationPrior = options_.refineDeformationPrior;
         refiner_ = makePtr<detail::AffinePatchRefiner>();
         refiner_->configure(p, options_.maxFeatures);
     }
@@ -266,7 +268,7 @@ void FeatureTracker::refineTrack(int i) {
     const int64 start = getTickCount();
     Point2f p = features_[i].pixel;
     const bool wasAnchored = refiner_->anchored(slot);
-    detail::AffinePatchRefiner::Outcome outcome = refiner_->refine(slot, gray_, p);
+    detail::AffinePatchRefiner::Outcome outcome = refiner_->refine(slot, gray_, p, stats_.refineIterations);
     if (outcome != detail::AffinePatchRefiner::FAILED && !insideMask(eroded_, p))
         outcome = detail::AffinePatchRefiner::FAILED;  // keep the flow's position, which passed the mask check
     if (outcome != detail::AffinePatchRefiner::FAILED) {

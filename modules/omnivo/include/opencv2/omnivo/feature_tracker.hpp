@@ -50,11 +50,15 @@ struct CV_EXPORTS FeatureTrackerOptions {
     in, or the last re-anchoring), so the position error no longer adds up frame by frame, and the affine warp
     follows the rotation and scale of the omni image's flow that bias the translation-only flow. h = this value;
     0 disables the refinement; otherwise in [2, 20]. */
-    int refineHalfWindow = 7;
+    int refineHalfWindow = 10;
     int refineMaxIterations = 10;        //!< Gauss-Newton iterations of the refinement per frame (> 0)
     /** Re-anchor the template (take it again from the current frame) when a singular value of the affine warp
     leaves [1 / (1 + x), 1 + x]: the patch has been scaled or sheared too much (x > 0). */
-    double refineMaxDeformation = 0.2;
+    double refineMaxDeformation = 0.4;
+    /** Damping of the four deformation parameters of the affine warp (>= 0), relative to the patch's own gradient
+    energy: patches with a single edge or corner cannot observe all of them, and undamped they wander and drag the
+    position along. 0 = plain Gauss-Newton. */
+    double refineDeformationPrior = 1.0;
     /** Mean absolute grey residual (0..255) of the aligned template above which the refinement is not trusted:
     the track keeps the pyramidal flow's position and re-anchors there (> 0). */
     double refineMaxError = 10;
@@ -85,6 +89,7 @@ struct CV_EXPORTS TrackerFrameStats {
     double flowMs = 0;            //!< wall time of the pyramid, forward and backward flow, checks and refinement
     int refined = 0;              //!< tracks whose position the affine refinement set
     int reanchored = 0;           //!< tracks whose template was taken again (deformed warp or untrusted refinement)
+    int refineIterations = 0;     //!< Gauss-Newton iterations of the affine refinement, summed over the tracks
     double refineMs = 0;          //!< wall time of the affine refinement and anchoring (part of flowMs and detectMs)
 };
 
