@@ -24,6 +24,27 @@ Mat makeTexture(Size size, uint64 seed, double contrast = 1.0, double sigma = 1.
     return out;
 }
 
+/** Like makeTexture, but blurred in the Fourier domain, so the texture is periodic: shiftImage() then moves it
+without ringing at the image border (a non-periodic texture wraps with a jump there, and the ringing of that jump
+reaches the templates of the tracks near the border). */
+Mat makePeriodicTexture(Size size, uint64 seed, double sigma = 1.5) {
+    Mat noise(size, CV_32F), spectrum;
+    RNG rng(seed);
+    rng.fill(noise, RNG::UNIFORM, 0.0, 1.0);
+    dft(noise, spectrum, DFT_COMPLEX_OUTPUT);
+    for (int v = 0; v < size.height; ++v)
+        for (int u = 0; u < size.width; ++u) {
+            const double fu = (u <= size.width / 2 ? u : u - size.width) / double(size.width);
+            const double fv = (v <= size.height / 2 ? v : v - size.height) / double(size.height);
+            spectrum.at<Vec2f>(v, u) *= float(std::exp(-2 * CV_PI * CV_PI * sigma * sigma * (fu * fu + fv * fv)));
+        }
+    idft(spectrum, noise, DFT_REAL_OUTPUT | DFT_SCALE);
+    normalize(noise, noise, 1, 255, NORM_MINMAX);
+    Mat out;
+    noise.convertTo(out, CV_8U);
+    return out;
+}
+
 /** The image content moved by (dx, dy) pixels, out(x, y) = in(x - dx, y - dy), exactly for the band-limited
 texture: a phase ramp in the Fourier domain (periodic borders). cv::warpAffine would quantise the shift to
 1/32 px (INTER_TAB_SIZE), too coarse for a 0.05 px check. */
@@ -77,8 +98,86 @@ void expectErrorCode(Fn&& fn, int code, const std::string& what) {
     }
 }
 
+/** Shear along x by the Fourier shift theorem: the content at (x, y) moves to (x + k (y - cy), y), exactly for
+band-limited rows (periodic borders). */
+void shearRows(Mat& f, double k, double cy) {
+    Mat spectrum;
+    dft(f, spectrum, DFT_ROWS | DFT_COMPLEX_OUTPUT);
+    const int w = f.cols;
+    for (int y = 0; y < f.rows; ++y) {
+        const double shift = k * (y - cy);
+        Vec2f* row = spectrum.ptr<Vec2f>(y);
+        for (int u = 0; u < w; ++u) {
+            const double phase = -2 * CV_PI * (u <= w / 2 ? u : u - w) / double(w) * shift;
+            const double c = std::cos(phase), s = std::sin(phase);
+            const Vec2f z = row[u];
+            row[u] = Vec2f(float(z[0] * c - z[1] * s), float(z[0] * s + z[1] * c));
+        }
+    }
+    idft(spectrum, f, DFT_ROWS | DFT_REAL_OUTPUT | DFT_SCALE);
+}
+
+/** The image rotated by theta about centre with three Fourier shears (x by -tan(theta/2), y by sin(theta), x
+again): no interpolation kernel, so no smoothing that a tracker could mistake for motion. */
+Mat rotateImage(const Mat& in, double theta, Point2d centre) {
+    Mat f, out;
+    in.convertTo(f, CV_32F);
+    const double a = -std::tan(theta / 2), b = std::sin(theta);
+    shearRows(f, a, centre.y);
+    Mat t = f.t();
+    shearRows(t, b, centre.x);
+    f = t.t();
+    shearRows(f, a, centre.y);
+    f.convertTo(out, CV_8U);
+    return out;
+}
+
+/** Where rotateImage() moves a point (the same three shears applied to the point). */
+Point2d rotatePoint(Point2d p, double theta, Point2d centre) {
+    const double a = -std::tan(theta / 2), b = std::sin(theta);
+    p.x += a * (p.y - centre.y);
+    p.y += b * (p.x - centre.x);
+    p.x += a * (p.y - centre.y);
+    return p;
+}
+
+double wrapAngle(double a) {
+    while (a > CV_PI) a -= 2 * CV_PI;
+    while (a < -CV_PI) a += 2 * CV_PI;
+    return a;
+}
+
+double median(std::vector<double> v) {
+    CV_Assert(!v.empty());
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+}
+
+/** Tracks first into second (rotateImage(first, theta, centre)); the median position error and the median
+relative error of the tracks' azimuth change about the centre (the yaw-rate bias). */
+void trackRotation(const FeatureTrackerOptions& o, const Mat& mask, const Mat& first, double theta, Point2d centre,
+                   double& medianError, double& azimuthBias) {
+    FeatureTracker tracker(o, mask);
+    const std::map<int64, TrackedFeature> before = byId(tracker.track(first));
+    const std::vector<TrackedFeature>& after = tracker.track(rotateImage(first, theta, centre));
+    std::vector<double> errors, ratios;
+    for (const TrackedFeature& f : after) {
+        const auto it = before.find(f.id);
+        if (it == before.end()) continue;
+        const Point2d p0(it->second.pixel), p1(f.pixel), expected = rotatePoint(p0, theta, centre);
+        errors.push_back(norm(p1 - expected));
+        const double a0 = std::atan2(p0.y - centre.y, p0.x - centre.x);
+        const double measured = wrapAngle(std::atan2(p1.y - centre.y, p1.x - centre.x) - a0);
+        const double truth = wrapAngle(std::atan2(expected.y - centre.y, expected.x - centre.x) - a0);
+        ratios.push_back(measured / truth);
+    }
+    ASSERT_GE(errors.size(), size_t(0.8 * o.maxFeatures));
+    medianError = median(errors);
+    azimuthBias = median(ratios) - 1;
+}
+
 void expectTracksFollowShift(const FeatureTrackerOptions& options) {
-    const Mat base = makeTexture(Size(320, 320), 1);
+    const Mat base = makePeriodicTexture(Size(320, 320), 1);
     FeatureTracker tracker(options);
     const FeatureTrackerOptions& o = tracker.options();
     std::vector<TrackedFeature> previous = tracker.track(base);
@@ -114,6 +213,12 @@ void expectTracksFollowShift(const FeatureTrackerOptions& options) {
 
 TEST(Omnivo_FeatureTracker, subpixelShiftMovesEveryTrackByTheShift) {
     expectTracksFollowShift(FeatureTrackerOptions());
+}
+
+TEST(Omnivo_FeatureTracker, subpixelShiftWithoutTheAffineRefinement) {
+    FeatureTrackerOptions o;
+    o.refineHalfWindow = 0;
+    expectTracksFollowShift(o);
 }
 
 TEST(Omnivo_FeatureTracker, subpixelShiftWithTheCheapBackwardCheck) {
@@ -390,6 +495,99 @@ TEST(Omnivo_FeatureTracker, tracksFollowTheRenderedIndoorFlight) {
     EXPECT_GE(close, int(0.7 * checked)) << close << " of " << checked << " within 0.5 px of the projection";
 }
 
+TEST(Omnivo_FeatureTracker, affineRefinementFollowsARotatedTexture) {
+    // Analytic case: a 3 degree rotation of a band-limited texture. The translation-only flow is biased by the
+    // rotation inside its window; the affine refinement against the first frame's template is not.
+    const Mat base = makeTexture(Size(320, 320), 21);
+    const Point2d centre(159.5, 159.5);
+    const double theta = 3 * CV_PI / 180;
+    FeatureTrackerOptions refined, plain;
+    refined.maxFeatures = plain.maxFeatures = 100;
+    plain.refineHalfWindow = 0;
+    double errRefined = 0, biasRefined = 0, errPlain = 0, biasPlain = 0;
+    trackRotation(refined, annulusMask(base.size(), 30, 150), base, theta, centre, errRefined, biasRefined);
+    trackRotation(plain, annulusMask(base.size(), 30, 150), base, theta, centre, errPlain, biasPlain);
+    EXPECT_LT(errRefined, 0.02) << "translation-only flow: " << errPlain;
+    EXPECT_LT(std::fabs(biasRefined), 0.002) << "translation-only flow: " << biasPlain;
+    EXPECT_GT(errPlain, 2 * errRefined);  // the case is hard enough for the plain flow to show its bias
+}
+
+TEST(Omnivo_FeatureTracker, affineRefinementRemovesTheRotationBiasOnTheOmniImage) {
+    // A rendered indoor frame (480 px, exact mirror), slightly blurred so that it is close to band-limited, rotated
+    // by 1.2 degrees about the image centre with Fourier shears: the tracks' azimuth change must be 1.2 degrees.
+    // When written: plain flow -0.83 %, refined -0.05 % (median position errors 0.073 / 0.028 px).
+    const HyperbolicCamera camera(HyperbolicMirrorParams::standardForSize(480));
+    const OmniRenderer renderer(camera);
+    const SyntheticScene scene = SyntheticScene::create(SceneType::INDOOR, 0);
+    const FlightState st = Flight(SceneType::INDOOR).state(10.0);
+    Mat frame;
+    renderer.render(scene, StampedPose::fromRotation(10.0, st.position, st.R), frame, nullptr, 1);
+    GaussianBlur(frame, frame, Size(), 0.7);
+    const double theta = 1.2 * CV_PI / 180;
+    FeatureTrackerOptions refined, plain;
+    plain.refineHalfWindow = 0;
+    double errRefined = 0, biasRefined = 0, errPlain = 0, biasPlain = 0;
+    trackRotation(refined, renderer.mask(), frame, theta, camera.params().center, errRefined, biasRefined);
+    trackRotation(plain, renderer.mask(), frame, theta, camera.params().center, errPlain, biasPlain);
+    EXPECT_LT(std::fabs(biasRefined), 0.003) << "plain flow: " << biasPlain;
+    EXPECT_LT(errRefined, 0.045) << "plain flow: " << errPlain;
+    EXPECT_GT(std::fabs(biasPlain), 0.004);  // the bias the refinement is there for
+}
+
+TEST(Omnivo_FeatureTracker, refinedTracksDoNotDriftOnTheRenderedFlight) {
+    // Ground truth: the first frame's corners back-projected with the rendered depth (corners whose 2x2 depth
+    // neighbourhood varies by > 1 % sit on a depth edge and are skipped), projected with the true pose of frame
+    // 10 (30 Hz) through the exact mirror. Chained flow accumulates its per-frame error; the refinement against
+    // the template does not. When written (median after 10 frames): plain 1.10 px, refined 0.20 px.
+    const HyperbolicCamera camera(HyperbolicMirrorParams::standardForSize(480));
+    const OmniRenderer renderer(camera);
+    const SyntheticScene scene = SyntheticScene::create(SceneType::INDOOR, 0);
+    const Flight flight(SceneType::INDOOR);
+    const int steps = 10;
+    std::vector<Mat> frames(steps + 1);
+    std::vector<StampedPose> poses(steps + 1);
+    Mat depth;
+    for (int k = 0; k <= steps; ++k) {
+        const double t = 10.0 + k / 30.0;
+        const FlightState st = flight.state(t);
+        poses[k] = StampedPose::fromRotation(t, st.position, st.R);
+        renderer.render(scene, poses[k], frames[k], k == 0 ? &depth : nullptr, uint64(k + 1));
+    }
+    auto medianDrift = [&](const FeatureTrackerOptions& o) {
+        FeatureTracker tracker(o, renderer.mask());
+        std::map<int64, Vec3d> world;
+        for (const TrackedFeature& f : tracker.track(frames[0])) {
+            const int x = int(f.pixel.x), y = int(f.pixel.y);
+            double lo = 1e30, hi = 0;
+            for (int dy = 0; dy <= 1; ++dy)
+                for (int dx = 0; dx <= 1; ++dx) {
+                    lo = std::min(lo, double(depth.at<float>(y + dy, x + dx)));
+                    hi = std::max(hi, double(depth.at<float>(y + dy, x + dx)));
+                }
+            Vec3d ray;
+            if (lo > 0 && hi - lo <= 0.01 * lo && camera.unproject(Point2d(f.pixel), ray))
+                world[f.id] = poses[0].position + poses[0].rotation() * (ray * double(depth.at<float>(cvRound(f.pixel.y), cvRound(f.pixel.x))));
+        }
+        for (int k = 1; k < steps; ++k) tracker.track(frames[k]);
+        std::vector<double> errors;
+        for (const TrackedFeature& f : tracker.track(frames[steps])) {
+            const auto it = world.find(f.id);
+            Point2d expected;
+            if (it == world.end() ||
+                !camera.project(poses[steps].rotation().t() * (it->second - poses[steps].position), expected))
+                continue;
+            errors.push_back(norm(Point2d(f.pixel) - expected));
+        }
+        EXPECT_GE(errors.size(), size_t(40));
+        return errors.empty() ? 1e9 : median(errors);
+    };
+    FeatureTrackerOptions plain;
+    plain.refineHalfWindow = 0;
+    const double refined = medianDrift(FeatureTrackerOptions()), chained = medianDrift(plain);
+    EXPECT_LT(refined, 0.3) << "chained flow: " << chained;
+    EXPECT_GT(chained, 2 * refined);
+}
+
 TEST(Omnivo_FeatureTracker, rejectsBadImages) {
     const Mat good = makeTexture(Size(120, 120), 11);
     FeatureTracker tracker;
@@ -444,6 +642,18 @@ TEST(Omnivo_FeatureTracker, rejectsBadOptions) {
         {"maxPatchError", [](FeatureTrackerOptions& o) { o.maxPatchError = 0; }},
         {"maxPatchError", [](FeatureTrackerOptions& o) { o.maxPatchError = std::nan(""); }},
         {"borderMargin", [](FeatureTrackerOptions& o) { o.borderMargin = -2; }},
+        {"refineHalfWindow", [](FeatureTrackerOptions& o) { o.refineHalfWindow = 1; }},
+        {"refineHalfWindow", [](FeatureTrackerOptions& o) { o.refineHalfWindow = 21; }},
+        {"refineHalfWindow", [](FeatureTrackerOptions& o) { o.refineHalfWindow = -1; }},
+        {"refineMaxIterations", [](FeatureTrackerOptions& o) { o.refineMaxIterations = 0; }},
+        {"refineMaxDeformation", [](FeatureTrackerOptions& o) { o.refineMaxDeformation = 0; }},
+        {"refineMaxDeformation", [](FeatureTrackerOptions& o) { o.refineMaxDeformation = std::nan(""); }},
+        {"refineDeformationPrior", [](FeatureTrackerOptions& o) { o.refineDeformationPrior = -0.1; }},
+        {"refineDeformationPrior", [](FeatureTrackerOptions& o) { o.refineDeformationPrior = std::numeric_limits<double>::infinity(); }},
+        {"refineMaxError", [](FeatureTrackerOptions& o) { o.refineMaxError = 0; }},
+        {"refineMaxError", [](FeatureTrackerOptions& o) { o.refineMaxError = std::nan(""); }},
+        {"refineMaxShift", [](FeatureTrackerOptions& o) { o.refineMaxShift = -1; }},
+        {"refineMaxShift", [](FeatureTrackerOptions& o) { o.refineMaxShift = std::numeric_limits<double>::infinity(); }},
     };
     EXPECT_NO_THROW(FeatureTrackerOptions().validate());
     for (const auto& c : cases) {
