@@ -72,7 +72,8 @@ struct TrackingRun {
     FeatureTracker tracker;
     int detected = 0, calls = 0, tracked = 0, redetections = 0;
     int lost[4] = {0, 0, 0, 0};  // flow, forward-backward, patch, mask
-    double flowMs = 0;
+    double flowMs = 0, refineMs = 0;
+    long refined = 0, reanchored = 0, iterations = 0;
 
     TrackingRun(const std::string& k, const FeatureTrackerOptions& o)
         : kind(k), options(o), clip(clipOf(k)), tracker(o, clip.mask) {
@@ -84,6 +85,10 @@ struct TrackingRun {
         const int period = 2 * (kClipFrames - 1), phase = calls % period;
         tracker.track(clip.frames[phase < kClipFrames ? phase : period - phase]);
         flowMs += tracker.lastStats().flowMs;
+        refineMs += tracker.lastStats().refineMs;
+        refined += tracker.lastStats().refined;
+        reanchored += tracker.lastStats().reanchored;
+        iterations += tracker.lastStats().refineIterations;
         tracked += tracker.lastStats().tracked;
         redetections += tracker.lastStats().detected > 0;
         const TrackerFrameStats& st = tracker.lastStats();
@@ -99,18 +104,24 @@ struct TrackingRun {
                     flowMs / calls, calls, redetections);
         std::printf("[ tracker  ]   lost per call: flow %.2f, forward-backward %.2f, patch %.2f, mask %.2f\n",
                     double(lost[0]) / calls, double(lost[1]) / calls, double(lost[2]) / calls, double(lost[3]) / calls);
+        std::printf("[ tracker  ]   refineHalfWindow %d: refinement %.3f ms per call (part of the flow stage), %.1f "
+                    "tracks refined, %.2f re-anchored, %.2f iterations per refined track\n", options.refineHalfWindow,
+                    refineMs / calls, double(refined) / calls, double(reanchored) / calls,
+                    double(iterations) / std::max(refined, 1L));
         EXPECT_GT(tracked, 0);
     }
 };
 
-typedef perf::TestBaseWithParam<tuple<std::string, int, int>> TrackerClipMode;
+typedef perf::TestBaseWithParam<tuple<std::string, int, int, int>> TrackerClipMode;
 
-// (clip, predictionLevels, backwardLevels): the defaults (-1, -1) and the cheap modes.
+// (clip, predictionLevels, backwardLevels, refineHalfWindow): the defaults (-1, -1, 10), the cheap modes and the
+// affine refinement off.
 PERF_TEST_P(TrackerClipMode, track, testing::Combine(testing::Values("texture", "rendered"), testing::Values(-1, 0),
-                                                      testing::Values(-1, 0))) {
+                                                      testing::Values(-1, 0), testing::Values(10, 0))) {
     FeatureTrackerOptions o;
     o.predictionLevels = get<1>(GetParam());
     o.backwardLevels = get<2>(GetParam());
+    o.refineHalfWindow = get<3>(GetParam());
     TrackingRun run(get<0>(GetParam()), o);
     TEST_CYCLE() run.step();
     run.report();
