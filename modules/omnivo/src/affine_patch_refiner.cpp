@@ -48,6 +48,8 @@ void AffinePatchRefiner::configure(const Params& params, int maxSlots) {
     offsetV_.resize(size_t(pixels_), 0.f);
     sampleX_.assign(size_t(pixels_), 0.f);
     sampleY_.assign(size_t(pixels_), 0.f);
+    sampleIndex_.assign(size_t(pixels_), 0);
+    for (std::vector<float>& c : corner_) c.assign(size_t(pixels_), 0.f);
     slots_.assign(size_t(maxSlots), Slot());
     templates_.assign(size_t(maxSlots) * pixels_, 0.f);
     steepest_.assign(size_t(maxSlots) * pixels_ * NPARAM, 0.f);
@@ -155,16 +157,33 @@ bool AffinePatchRefiner::sampleResiduals(const Mat& image, const Slot& s, float 
         X[k] = a[0] * U[k] + a[1] * V[k] + tx;
         Y[k] = a[2] * U[k] + a[3] * V[k] + ty;
     }
+    // Bilinear interpolation in three passes, so that only the gathers stay scalar: the integer positions and
+    // weights (vectorises), the four neighbours (gathers), the blend and the residual (vectorises).
     const uchar* data = image.data;
-    const size_t step = image.step[0];
-    float* r = residual_.data();
+    const int step = int(image.step[0]);
+    int* index = sampleIndex_.data();
+    float* FX = sampleX_.data();  // reused in place: the fractional parts
+    float* FY = sampleY_.data();
     for (int k = 0; k < used_; ++k) {
-        const int x0 = int(X[k]), y0 = int(Y[k]);  // floor: inside the image, so >= 0
-        const float fx = X[k] - float(x0), fy = Y[k] - float(y0);
-        const uchar* p = data + size_t(y0) * step + x0;
-        const float top = float(p[0]) + fx * (float(p[1]) - float(p[0]));
-        const float bottom = float(p[step]) + fx * (float(p[step + 1]) - float(p[step]));
-        r[k] = top + fy * (bottom - top) - T[k] - s.bias;
+        const int x0 = int(X[k]), y0 = int(Y[k]);  // truncation = floor: inside the image, so >= 0
+        FX[k] = X[k] - float(x0);
+        FY[k] = Y[k] - float(y0);
+        index[k] = y0 * step + x0;
+    }
+    float* p00 = corner_[0].data();
+    float* p01 = corner_[1].data();
+    float* p10 = corner_[2].data();
+    float* p11 = corner_[3].data();
+    for (int k = 0; k < used_; ++k) {
+        const uchar* p = data + index[k];
+        p00[k] = p[0], p01[k] = p[1], p10[k] = p[step], p11[k] = p[step + 1];
+    }
+    float* r = residual_.data();
+    const float bias = s.bias;
+    for (int k = 0; k < used_; ++k) {
+        const float top = p00[k] + FX[k] * (p01[k] - p00[k]);
+        const float bottom = p10[k] + FX[k] * (p11[k] - p10[k]);
+        r[k] = top + FY[k] * (bottom - top) - T[k] - bias;
     }
     return true;
 }

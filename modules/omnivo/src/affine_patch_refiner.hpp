@@ -21,7 +21,7 @@ class AffinePatchRefiner {
 public:
     struct Params {
         int halfWindow = 10;          // template is (2 h + 1)^2 pixels
-        int maxIterations = 10;       // Gauss-Newton iterations per frame
+        int maxIterations = 4;        // Gauss-Newton iterations per frame
         float maxDeformation = 0.4f;  // re-anchor when a singular value of the warp leaves [1/(1+x), 1+x]
         float maxError = 12.f;        // mean absolute grey residual above which the alignment is not trusted
         float maxShift = 1.f;         // pixels; larger moves away from the coarse estimate are not trusted
@@ -61,6 +61,8 @@ private:
     int used_ = 0, pixels_ = 0;  // template pixels, and that rounded up to a multiple of the SIMD lanes
     std::vector<float> offsetU_, offsetV_;  // template pixel offsets from the anchor pixel
     std::vector<float> sampleX_, sampleY_;  // their warped positions in the current frame
+    std::vector<int> sampleIndex_;          // byte offset of the top-left bilinear neighbour
+    std::vector<float> corner_[4];          // the four bilinear neighbours of each sample
     std::vector<Slot> slots_;
     std::vector<int> free_;
     std::vector<float> templates_, steepest_;  // per slot: pixels_ values, NPARAM x pixels_ weighted SD images

@@ -51,7 +51,10 @@ struct CV_EXPORTS FeatureTrackerOptions {
     follows the rotation and scale of the omni image's flow that bias the translation-only flow. h = this value;
     0 disables the refinement; otherwise in [2, 20]. */
     int refineHalfWindow = 10;
-    int refineMaxIterations = 10;        //!< Gauss-Newton iterations of the refinement per frame (> 0)
+    /** Gauss-Newton iterations of the refinement per frame (> 0). On the rendered flights the sharp-edged
+    textures make the last 0.01 px creep: 10 iterations (6.3 used on average indoors) were no more accurate than
+    4 and cost 1.7x the time. */
+    int refineMaxIterations = 4;
     /** Re-anchor the template (take it again from the current frame) when a singular value of the affine warp
     leaves [1 / (1 + x), 1 + x]: the patch has been scaled or sheared too much (x > 0). */
     double refineMaxDeformation = 0.4;
