@@ -221,16 +221,16 @@ TEST(Omnivo_FeatureTracker, subpixelShiftWithoutTheAffineRefinement) {
     expectTracksFollowShift(o);
 }
 
-TEST(Omnivo_FeatureTracker, subpixelShiftWithTheCheapBackwardCheck) {
+TEST(Omnivo_FeatureTracker, subpixelShiftWithTheFullBackwardCheck) {
     FeatureTrackerOptions o;
-    o.backwardLevels = 0;
+    o.backwardLevels = -1;
     expectTracksFollowShift(o);
 }
 
-TEST(Omnivo_FeatureTracker, subpixelShiftWithPredictionAndCheapBackward) {
+TEST(Omnivo_FeatureTracker, subpixelShiftWithTheFullSearches) {
     FeatureTrackerOptions o;
-    o.predictionLevels = 0;
-    o.backwardLevels = 0;
+    o.predictionLevels = -1;
+    o.backwardLevels = -1;
     expectTracksFollowShift(o);
 }
 
@@ -375,9 +375,10 @@ TEST(Omnivo_FeatureTracker, unrelatedFrameOrFastFlipLosesTheTracks) {
     const Mat jumps[] = {makeTexture(size, 7), flipped};
     for (const Mat& jump : jumps) {
         const char* what = &jump == &jumps[0] ? "unrelated texture" : "flip";
-        // The forward-backward check alone (patch check off) drops most tracks ...
+        // The full forward-backward check alone (patch check off) drops most tracks ...
         FeatureTrackerOptions fbOnly;
         fbOnly.maxPatchError = 256;
+        fbOnly.predictionLevels = fbOnly.backwardLevels = -1;
         FeatureTracker tracker(fbOnly);
         const int n = int(tracker.track(a).size());
         ASSERT_GT(n, 100);
@@ -388,15 +389,15 @@ TEST(Omnivo_FeatureTracker, unrelatedFrameOrFastFlipLosesTheTracks) {
         EXPECT_EQ(n, s.tracked + s.lostFlow + s.lostForwardBackward + s.lostPatchError + s.lostMask);
         EXPECT_GT(s.detected, 0);  // replenished on the new view
         // ... and with the default patch check (nearly) none survive.
-        FeatureTracker full;
+        FeatureTrackerOptions fullOptions;
+        fullOptions.predictionLevels = fullOptions.backwardLevels = -1;
+        FeatureTracker full(fullOptions);
         full.track(a);
         full.track(jump);
         EXPECT_LE(full.lastStats().tracked, n / 20) << what;
-        // The cheap modes (prediction, backward flow from the origin) with the patch check still lose (nearly) all.
-        FeatureTrackerOptions cheap;
-        cheap.backwardLevels = 0;
-        cheap.predictionLevels = 0;
-        FeatureTracker fast(cheap);
+        // The cheap modes (the defaults: prediction, backward flow from the origin) with the patch check still
+        // lose (nearly) all.
+        FeatureTracker fast;
         fast.track(a);
         fast.track(jump);
         EXPECT_LE(fast.lastStats().tracked, n / 20) << what;
