@@ -8,6 +8,10 @@
 namespace cv {
 namespace omnivo {
 
+namespace detail {
+class AffinePatchRefiner;
+}
+
 //! @addtogroup omnivo
 //! @{
 
@@ -21,16 +25,18 @@ struct CV_EXPORTS FeatureTrackerOptions {
     double replenishRatio = 0.7;  //!< detect again when live tracks < replenishRatio * maxFeatures; in (0, 1]
     Size lkWindow = Size(21, 21); //!< Lucas-Kanade window (each side >= 3)
     int pyramidLevels = 3;        //!< pyramid levels above full resolution (OpenCV's maxLevel), in [0, 8]
-    /** Backward flow of the forward-backward check. -1 (default): full check, the same pyramid as the forward
-    flow and started at the forward result. 0..8: cheaper check (about half the flow time at the defaults),
-    started at the track's origin and searching only that many levels above full resolution; it lets more
-    wrong matches through after big jumps (the maxPatchError check then catches most of them). */
-    int backwardLevels = -1;
-    /** Forward flow. -1 (default): search the whole pyramid from the old position. 0..8: start at the position
+    /** Backward flow of the forward-backward check. -1: full check, the same pyramid as the forward flow and
+    started at the forward result. 0..8 (default 0): cheaper check, started at the track's origin and searching
+    only that many levels above full resolution; it lets more wrong matches through after big jumps (the
+    maxPatchError check then catches most of them). Default 0 since the affine refinement: on the rendered
+    indoor clip (perf test) the flow stage takes 2.3 ms instead of 4.3 ms with prediction 0 as well, with the
+    same track accuracy (median error after 10 frames 0.22 vs 0.20 px indoor, 0.11 vs 0.11 px urban). */
+    int backwardLevels = 0;
+    /** Forward flow. -1: search the whole pyramid from the old position. 0..8 (default 0): start at the position
     predicted with the track's last flow (constant velocity) and search only that many levels above full
     resolution; tracks that fail any check are searched again over the whole pyramid. Cheaper for smooth
     motion. */
-    int predictionLevels = -1;
+    int predictionLevels = 0;
     int lkMaxIterations = 20;     //!< Lucas-Kanade iterations per level (> 0)
     double lkEpsilon = 0.01;      //!< Lucas-Kanade stop when the update is below this (pixels, > 0)
     double maxForwardBackwardError = 0.5;  //!< pixels; tracks whose backward flow misses their start are dropped (> 0)
@@ -40,6 +46,30 @@ struct CV_EXPORTS FeatureTrackerOptions {
     correct ones about the noise level (< 3 on the tests' textures). */
     double maxPatchError = 12;
     int borderMargin = 8;         //!< pixels kept from the mask border: the mask is eroded once by this (>= 0)
+    /** Affine refinement of every track at full resolution against a reference template (inverse-compositional
+    Lucas-Kanade with an affine warp and a brightness offset, Baker & Matthews 2004), started from the pyramidal
+    flow. The template is the (2 h + 1)^2 patch around the track in its anchor frame (the frame it was detected
+    in, or the last re-anchoring), so the position error no longer adds up frame by frame, and the affine warp
+    follows the rotation and scale of the omni image's flow that bias the translation-only flow. h = this value;
+    0 disables the refinement; otherwise in [2, 20]. */
+    int refineHalfWindow = 10;
+    /** Gauss-Newton iterations of the refinement per frame (> 0). On the rendered flights the sharp-edged
+    textures make the last 0.01 px creep: 10 iterations (6.3 used on average indoors) were no more accurate than
+    4 and cost 1.7x the time. */
+    int refineMaxIterations = 4;
+    /** Re-anchor the template (take it again from the current frame) when a singular value of the affine warp
+    leaves [1 / (1 + x), 1 + x]: the patch has been scaled or sheared too much (x > 0). */
+    double refineMaxDeformation = 0.4;
+    /** Damping of the four deformation parameters of the affine warp (>= 0), relative to the patch's own gradient
+    energy: patches with a single edge or corner cannot observe all of them, and undamped they wander and drag the
+    position along. 0 = plain Gauss-Newton. */
+    double refineDeformationPrior = 1.0;
+    /** Mean absolute grey residual (0..255) of the aligned template above which the refinement is not trusted:
+    the track keeps the pyramidal flow's position and re-anchors there (> 0). */
+    double refineMaxError = 10;
+    /** Pixels; a refinement that moves the track farther than this from the pyramidal flow's position is not
+    trusted (the track keeps the flow's position and re-anchors there; > 0). */
+    double refineMaxShift = 1.0;
 
     /** @brief Throws cv::Exception (StsBadArg) naming the first field with a bad value. */
     void validate() const;
@@ -61,7 +91,11 @@ struct CV_EXPORTS TrackerFrameStats {
     int lostMask = 0;             //!< tracks that left the (eroded) valid mask
     int detected = 0;             //!< new corners added in this frame
     double detectMs = 0;          //!< wall time of the detection (FAST, bucketing, distance checks)
-    double flowMs = 0;            //!< wall time of the pyramid, forward and backward flow and the checks
+    double flowMs = 0;            //!< wall time of the pyramid, forward and backward flow, checks and refinement
+    int refined = 0;              //!< tracks whose position the affine refinement set
+    int reanchored = 0;           //!< tracks whose template was taken again (deformed warp or untrusted refinement)
+    int refineIterations = 0;     //!< Gauss-Newton iterations of the affine refinement, summed over the tracks
+    double refineMs = 0;          //!< wall time of the affine refinement and anchoring (part of flowMs and detectMs)
 };
 
 /** @brief FAST + pyramidal Lucas-Kanade tracker on the raw omnidirectional image (thesis 2.2.3, "Feature Set").
@@ -78,6 +112,14 @@ and the new position is inside the eroded mask; the windows must also look alike
 catches the few consistent but wrong matches left after a big jump. The pyramid (with derivatives) of each frame is built once
 with cv::buildOpticalFlowPyramid and kept as the previous pyramid of the next call. When fewer than
 replenishRatio * maxFeatures tracks are left, new corners fill up to maxFeatures.
+
+Each kept track is then refined at full resolution (refineHalfWindow > 0, the default): an inverse-compositional
+affine Lucas-Kanade alignment (Baker & Matthews 2004) of the track's reference template, the patch around it in the
+frame it was detected in, started at the pyramidal flow's position. Measured on the rendered flights (median error
+against the renderer's depth ground truth after 10 frames): 1.10 -> 0.20 px indoor, 0.35 -> 0.11 px urban canyon;
+the azimuth bias on an exactly rotated omni frame falls from -0.83 % to -0.09 %. The template is taken again
+(re-anchored) when the warp's scale or shear passes refineMaxDeformation or the alignment is not trusted
+(refineMaxError, refineMaxShift); then the track keeps the pyramidal flow's position for that frame.
 
 All buffers are members and reused, so memory stays flat over long runs. Not thread-safe.
 */
@@ -130,11 +172,14 @@ private:
     static void sortByResponse(std::vector<KeyPoint>& corners);
     int acceptCorners(std::vector<KeyPoint>& corners, int need, bool useQuota, int onlyBucket);
     bool farFromOthers(const Point2f& p) const;
+    void refineTrack(int i);
+    void anchorTrack(int i);
     void insertIntoDistanceGrid(const Point2f& p);
 
     FeatureTrackerOptions options_;
     Size size_;                      // image size, fixed by the mask or the first frame
     Mat userMask_, eroded_;
+    Mat validMask_;                  // mask != 0 (pixels the refinement templates may use)
     Rect area_;                      // bounding box of eroded_
     std::vector<uchar> bucketValid_; // bucket has eroded-mask pixels
     int bucketQuota_ = 0;            // ceil(maxFeatures / valid buckets)
@@ -146,6 +191,8 @@ private:
     bool hasPrevious_ = false;
     std::vector<TrackedFeature> features_;
     std::vector<Point2f> velocity_;  // last flow of each feature (zero when new), parallel to features_
+    Ptr<detail::AffinePatchRefiner> refiner_;  // empty when refineHalfWindow == 0
+    std::vector<int> slot_;          // refiner slot of each feature (-1: none), parallel to features_
     int64 nextId_ = 0;
     TrackerFrameStats stats_;
 
