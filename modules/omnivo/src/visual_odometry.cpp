@@ -52,6 +52,8 @@ void OmniVoOptions::validate() const {
         CV_Error(Error::StsBadArg, "OmniVoOptions: method is not WINDOW or FRAME_TO_FRAME");
     requirePositive(keyframeParallaxDeg, "keyframeParallaxDeg");
     requirePositive(triangulationParallaxDeg, "triangulationParallaxDeg");
+    if (!(keyframeFeatureRatio >= 0 && keyframeFeatureRatio <= 1))
+        CV_Error_(Error::StsBadArg, ("OmniVoOptions: keyframeFeatureRatio must be in [0, 1], got %g", keyframeFeatureRatio));
     requirePositive(initParallaxDeg, "initParallaxDeg");
     requirePositive(ransacThresholdPx, "ransacThresholdPx");
     requirePositive(maxFrameGap, "maxFrameGap");
@@ -325,7 +327,8 @@ struct OmniVisualOdometry::Impl {
         tracker.remove(outlierIds);
         triangulateNewFeatures();
         const int n = (int)window.frames.size();
-        newestIsKeyframe = n < 2 || window.medianParallax(n - 2, n - 1) > deg2rad(options.keyframeParallaxDeg);
+        newestIsKeyframe = n < 2 || window.medianParallax(n - 2, n - 1) > deg2rad(options.keyframeParallaxDeg) ||
+                           result.inWindow < options.keyframeFeatureRatio * (double)tracked.size();
         result.timing.depthMs = bookkeepingMs + msSince(tick);
         return true;
     }

@@ -186,6 +186,7 @@ TEST(Omnivo_VisualOdometry, rejectsBadInput) {
     };
     bad([](OmniVoOptions& o) { o.keyframeParallaxDeg = 0; });
     bad([](OmniVoOptions& o) { o.initParallaxDeg = -1; });
+    bad([](OmniVoOptions& o) { o.keyframeFeatureRatio = 1.5; });
     bad([](OmniVoOptions& o) { o.triangulationParallaxDeg = std::nan(""); });
     bad([](OmniVoOptions& o) { o.initMinInliers = 5; });
     bad([](OmniVoOptions& o) { o.ransacIterations = 0; });

@@ -40,6 +40,8 @@ struct CV_EXPORTS OmniVoOptions {
     double keyframeParallaxDeg = 2.0;  //!< a frame stays in the window when the median rotation-compensated
                                        //!< parallax to the newest kept frame exceeds this; else the next frame
                                        //!< replaces it (every frame still gets its pose)
+    double keyframeFeatureRatio = 0.6; //!< ... or when fewer than this fraction of the live tracks are in the
+                                       //!< motion problem (new features need a kept frame to gather observations)
     double triangulationParallaxDeg = 0.5;  //!< a feature gets its first depth once its rays differ this much
     double initParallaxDeg = 2.0;      //!< initialisation waits for this median parallax to the reference frame
     int initMinInliers = 40;           //!< relative-pose RANSAC inliers needed to initialise
