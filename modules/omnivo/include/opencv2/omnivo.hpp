@@ -3,7 +3,7 @@
 #define OPENCV_OMNIVO_HPP
 
 /**
-@defgroup omnivo Omnidirectional cameras, synthetic omni sequences and trajectory evaluation
+@defgroup omnivo Omnidirectional cameras, synthetic omni sequences, trajectory evaluation and visual odometry
 
 The building blocks of the omnidirectional visual odometry of thesis 2.2.3:
 
@@ -15,7 +15,11 @@ The building blocks of the omnidirectional visual odometry of thesis 2.2.3:
 - smooth quadrotor flights for three synthetic scenes with IMU synthesis, a CPU ray caster rendering them
   through the exact mirror, and the Multi-FoV sequence layout (writer and reader);
 - trajectory evaluation: rpg-style files, Umeyama alignment, ATE, relative errors, scale error, the
-  thesis "final displacement", and plots like thesis Fig. 2.17-2.19.
+  thesis "final displacement", and plots like thesis Fig. 2.17-2.19;
+- the visual odometry itself (thesis 2.2.3, Fig. 2.7): cv::omnivo::FeatureTracker (FAST, pyramidal
+  Lucas-Kanade, affine refinement), two-view geometry on bearings, cv::omnivo::WindowEstimator (the N + 6
+  problem, inverse and forward formulations, Ceres), cv::omnivo::ImuEkf (IMU fusion with metric scale), and
+  the facade cv::omnivo::OmniVisualOdometry with its bounded point cloud.
 */
 
 #include "opencv2/omnivo/camera_model.hpp"
