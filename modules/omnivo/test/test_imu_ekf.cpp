@@ -10,12 +10,6 @@ namespace {
 
 using namespace cv::omnivo;
 
-Matx33d expSO3(const Vec3d& w) {
-    Matx33d R;
-    Rodrigues(w, R);
-    return R;
-}
-
 double rotationAngle(const Matx33d& A, const Matx33d& B) {
     const Matx33d D = A.t() * B;
     return std::acos(std::max(-1.0, std::min(1.0, 0.5 * (trace(D) - 1))));
@@ -64,12 +58,12 @@ TEST(Omnivo_ImuEkf, constantRateRotationIsIntegratedExactly) {
         ImuSample s;
         s.t = i / rate;
         s.gyro = w;
-        s.acc = expSO3(w * s.t).t() * Vec3d(0, 0, 9.81);
+        s.acc = rotationFromVector(w * s.t).t() * Vec3d(0, 0, 9.81);
         ekf.propagate(s);
     }
     const ImuEkfState s = ekf.state();
     EXPECT_DOUBLE_EQ(s.t, duration);
-    EXPECT_LT(rotationAngle(s.q.toRotMat3x3(), expSO3(w * duration)), 1e-9);
+    EXPECT_LT(rotationAngle(s.q.toRotMat3x3(), rotationFromVector(w * duration)), 1e-9);
     // The trapezoidal world acceleration of exact rotations and exact specific forces is exactly zero.
     EXPECT_LT(norm(s.p), 1e-9);
     EXPECT_LT(norm(s.v), 1e-9);
@@ -78,7 +72,7 @@ TEST(Omnivo_ImuEkf, constantRateRotationIsIntegratedExactly) {
 TEST(Omnivo_ImuEkf, constantAccelerationWithBiasesFollowsTheParabola) {
     // Level body (yaw 0.7 rad), constant world acceleration a, known biases in the state and the samples.
     const Vec3d a(1.0, -0.5, 0.2), bg(0.01, -0.02, 0.03), ba(0.1, 0.05, -0.08), p0(1, 2, 3), v0(0.5, 0, -0.1);
-    const Matx33d R = expSO3(Vec3d(0, 0, 0.7));
+    const Matx33d R = rotationFromVector(Vec3d(0, 0, 0.7));
     ImuEkfState s0;
     s0.p = p0;
     s0.v = v0;
@@ -191,7 +185,7 @@ FusionRun runOfficeFusion(const std::string& preset, double duration, double chi
             const Vec3d pNoise(rng.gaussian(kPosSigma), rng.gaussian(kPosSigma), rng.gaussian(kPosSigma));
             const Vec3d rNoise(rng.gaussian(kRotSigma), rng.gaussian(kRotSigma), rng.gaussian(kRotSigma));
             const Vec3d p_VC = scale * (R_WV.t() * (p_WC - p_WV)) + (scale / kScale) * pNoise;
-            const Matx33d R_VC = R_WV.t() * R_WC * expSO3(rNoise);
+            const Matx33d R_VC = R_WV.t() * R_WC * rotationFromVector(rNoise);
             if (ekf.updateVisionPose(p_VC, Quatd::createFromRotMat(R_VC), voCovariance(scale))) ++run.updates;
             if (restartTime > 0 && scale != kScale && run.positionVarianceAfterRestart < 0)
                 run.positionVarianceAfterRestart = trace(positionCovariance(ekf));
@@ -366,7 +360,7 @@ TEST(Omnivo_ImuEkf, genericUpdateInVisionModeIsTheKalmanFormulaOnThePublicState)
 }
 
 TEST(Omnivo_ImuEkf, initialisationAtRestFindsRollPitchAndGyroBias) {
-    const Matx33d R = expSO3(Vec3d(0, 0.1, 0)) * expSO3(Vec3d(-0.2, 0, 0));  // pitch 0.1, roll -0.2
+    const Matx33d R = rotationFromVector(Vec3d(0, 0.1, 0)) * rotationFromVector(Vec3d(-0.2, 0, 0));  // pitch 0.1, roll -0.2
     const Vec3d bias(0.01, -0.02, 0.005);
     std::vector<ImuSample> samples;
     RNG rng(3);

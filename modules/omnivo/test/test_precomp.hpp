@@ -6,4 +6,13 @@
 #include "opencv2/omnivo.hpp"
 #include <opencv2/calib3d.hpp>
 
+namespace opencv_test {
+/** Rotation matrix of a rotation vector (Rodrigues), shared by the estimator and EKF tests. */
+inline cv::Matx33d rotationFromVector(const cv::Vec3d& w) {
+    cv::Matx33d R;
+    cv::Rodrigues(w, R);
+    return R;
+}
+}  // namespace opencv_test
+
 #endif

@@ -12,12 +12,6 @@ namespace {
 
 using namespace cv::omnivo;
 
-Matx33d rotationOf(const Vec3d& w) {
-    Matx33d R;
-    Rodrigues(w, R);
-    return R;
-}
-
 /** A scene of random points 2-12 m around a camera path and their observations through the mirror. */
 struct WindowScene {
     HyperbolicCamera camera;
@@ -31,7 +25,7 @@ struct WindowScene {
             WindowFrame f;
             f.t = 0.033 * i;
             f.c = Vec3d(0.12 * i, 0.03 * i * i, 0.01 * i);
-            f.R = rotationOf(Vec3d(0.01 * i, -0.02 * i, 0.05 * i));
+            f.R = rotationFromVector(Vec3d(0.01 * i, -0.02 * i, 0.05 * i));
             frames.push_back(f);
         }
         while ((int)features.size() < nPoints) {
@@ -65,8 +59,8 @@ struct WindowScene {
 template <class Cost, int Rows>
 void expectJacobiansMatchNumeric(const Cost& cost) {
     double anchor[7], obs[7], rho = 0.2;
-    cv::omnivo::detail::packPose(rotationOf(Vec3d(0.1, -0.2, 0.3)), Vec3d(0.5, -0.3, 0.2), anchor);
-    cv::omnivo::detail::packPose(rotationOf(Vec3d(-0.05, 0.15, 0.9)), Vec3d(1.1, 0.4, -0.1), obs);
+    cv::omnivo::detail::packPose(rotationFromVector(Vec3d(0.1, -0.2, 0.3)), Vec3d(0.5, -0.3, 0.2), anchor);
+    cv::omnivo::detail::packPose(rotationFromVector(Vec3d(-0.05, 0.15, 0.9)), Vec3d(1.1, 0.4, -0.1), obs);
     const double* x[3] = {anchor, obs, &rho};
     double r[Rows], J0[Rows * 7], J1[Rows * 7], J2[Rows];
     double* J[3] = {J0, J1, J2};
@@ -125,7 +119,7 @@ TEST(Omnivo_WindowEstimator, recoversMotionAndDepthsWithoutNoise) {
         for (const WindowFeature& f : s.features) trueRho.push_back(f.inverseDepth);
         // Perturb the current pose by 5 cm / 2 degrees and the depths by 20 %.
         s.frames.back().c += Vec3d(0.05, -0.03, 0.02);
-        s.frames.back().R = s.frames.back().R * rotationOf(Vec3d(0.02, 0.03, -0.03));
+        s.frames.back().R = s.frames.back().R * rotationFromVector(Vec3d(0.02, 0.03, -0.03));
         for (WindowFeature& f : s.features) f.inverseDepth *= 1.2;
         WindowEstimatorOptions o;
         o.method = method;
@@ -149,7 +143,7 @@ TEST(Omnivo_WindowEstimator, refinesAllWindowPosesButTheGauge) {
     const std::vector<WindowFrame> truth = s.frames;
     for (int i = 2; i < 6; ++i) {
         s.frames[i].c += Vec3d(0.02 * i, -0.01, 0.015);
-        s.frames[i].R = s.frames[i].R * rotationOf(Vec3d(0.01, -0.01, 0.005 * i));
+        s.frames[i].R = s.frames[i].R * rotationFromVector(Vec3d(0.01, -0.01, 0.005 * i));
     }
     for (WindowFeature& f : s.features) f.inverseDepth *= 0.9;
     WindowEstimatorOptions o;
@@ -260,7 +254,7 @@ std::vector<Vec3d> randomBearings(RNG& rng, int n) {
 
 TEST(Omnivo_TwoViewGeometry, relativePoseWithOutliers) {
     RNG rng(42);
-    const Matx33d R_12 = rotationOf(Vec3d(0.05, -0.1, 0.4));
+    const Matx33d R_12 = rotationFromVector(Vec3d(0.05, -0.1, 0.4));
     const Vec3d t_12 = normalize(Vec3d(0.3, -0.2, 0.05));
     std::vector<Vec3d> b1 = randomBearings(rng, 200), b2;
     for (size_t i = 0; i < b1.size(); ++i) {
