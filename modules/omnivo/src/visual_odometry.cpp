@@ -179,7 +179,9 @@ struct OmniVisualOdometry::Impl {
     /** Reference frame = first frame of window.frames; the newest frame is replaced until the parallax suffices. */
     bool initialize(double t, const std::vector<TrackedFeature>& tracked) {
         if (options.useImu && !ekf.isInitialized()) {
-            if (result.event.empty()) result.event = "waiting for the IMU initialisation";
+            if (result.event.empty())
+                result.event = imuNotAtRest ? "imu not at rest: waiting for the IMU initialisation"
+                                            : "waiting for the IMU initialisation";
             return false;
         }
         WindowFrame frame;
@@ -391,7 +393,8 @@ struct OmniVisualOdometry::Impl {
     bool f2fStarted = false;
     bool frameToFrame(double t, const std::vector<TrackedFeature>& tracked) {
         if (options.useImu && !ekf.isInitialized()) {
-            result.event = "waiting for the IMU initialisation";
+            result.event = imuNotAtRest ? "imu not at rest: waiting for the IMU initialisation"
+                                        : "waiting for the IMU initialisation";
             return false;
         }
         const int64 tick = getTickCount();

@@ -218,6 +218,16 @@ TEST(Omnivo_VisualOdometry, rejectsBadInput) {
     EXPECT_THROW(vo.feedImu(2.0, Vec3d(std::nan(""), 0, 0), Vec3d(0, 0, 9.81)), cv::Exception);
 }
 
+TEST(Omnivo_VisualOdometry, reportsAnImuThatIsNotAtRest) {
+    const RenderedFlight& f = indoorFlight();
+    OmniVisualOdometry vo(f.camera, smallImageOptions(true), f.mask);
+    for (int i = 0; i < 40; ++i) vo.feedImu(0.005 * i, Vec3d(), Vec3d(0, 0, 15.0));  // 50 % off gravity
+    const VoFrameResult& r = vo.feedImage(0.2, f.images[0]);
+    EXPECT_NE(std::string::npos, r.event.find("imu not at rest")) << r.event;
+    EXPECT_FALSE(r.poseValid);
+    EXPECT_FALSE(vo.ekf().isInitialized());
+}
+
 TEST(Omnivo_PointCloud, ringBufferAndPlyRoundTrip) {
     PointCloudBuffer cloud(3);
     for (int i = 0; i < 5; ++i) cloud.add(Point3f((float)i, 2.f * i, -1.f));
