@@ -179,9 +179,7 @@ struct OmniVisualOdometry::Impl {
     /** Reference frame = first frame of window.frames; the newest frame is replaced until the parallax suffices. */
     bool initialize(double t, const std::vector<TrackedFeature>& tracked) {
         if (options.useImu && !ekf.isInitialized()) {
-            if (result.event.empty())
-                result.event = imuNotAtRest ? "imu not at rest: waiting for the IMU initialisation"
-                                            : "waiting for the IMU initialisation";
+            if (result.event.empty()) result.event = waitingForImuEvent();
             return false;
         }
         WindowFrame frame;
@@ -393,8 +391,7 @@ struct OmniVisualOdometry::Impl {
     bool f2fStarted = false;
     bool frameToFrame(double t, const std::vector<TrackedFeature>& tracked) {
         if (options.useImu && !ekf.isInitialized()) {
-            result.event = imuNotAtRest ? "imu not at rest: waiting for the IMU initialisation"
-                                        : "waiting for the IMU initialisation";
+            result.event = waitingForImuEvent();
             return false;
         }
         const int64 tick = getTickCount();
@@ -589,6 +586,9 @@ struct OmniVisualOdometry::Impl {
         }
     }
     bool imuNotAtRest = false;
+    const char* waitingForImuEvent() const {
+        return imuNotAtRest ? "imu not at rest: waiting for the IMU initialisation" : "waiting for the IMU initialisation";
+    }
 
     std::vector<Vec3d> scratch1, scratch2;
     std::vector<int> scratchIdx;

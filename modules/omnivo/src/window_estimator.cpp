@@ -52,6 +52,16 @@ struct WindowEstimator::Impl {
     Eigen::MatrixXd information; // of the free poses, depths eliminated
     Eigen::VectorXd coupling;    // pose-depth block of one feature
 
+    /** Cost function k of the pool, set up for observation `obs` of feature f (sigma in px or rad). */
+    ceres::CostFunction* observationCost(MotionMethod method, size_t k, const WindowFeature& f, int obs, double sigma) {
+        ceres::CostFunction* cf = cost(method, k);
+        if (method == MotionMethod::INVERSE)
+            static_cast<detail::ReprojectionResidual*>(cf)->set(f.obs[0].bearing, f.obs[obs].pixel, sigma);
+        else
+            static_cast<detail::BearingResidual*>(cf)->set(f.obs[0].bearing, f.obs[obs].bearing, sigma);
+        return cf;
+    }
+
     ceres::CostFunction* cost(MotionMethod method, size_t k) {
         if (method == MotionMethod::INVERSE) {
             while (reprojection.size() <= k) reprojection.emplace_back(new detail::ReprojectionResidual(camera));
@@ -164,11 +174,7 @@ WindowSolution WindowEstimator::run(std::vector<WindowFrame>& frames, std::vecto
         double* anchor = &m.poses[7 * f.obs[0].frame];
         for (int k = 1; k < f.count; ++k) {
             double* obs = &m.poses[7 * f.obs[k].frame];
-            ceres::CostFunction* cf = m.cost(options_.method, costIndex++);
-            if (inverse)
-                static_cast<detail::ReprojectionResidual*>(cf)->set(f.obs[0].bearing, f.obs[k].pixel, sigma);
-            else
-                static_cast<detail::BearingResidual*>(cf)->set(f.obs[0].bearing, f.obs[k].bearing, sigma);
+            ceres::CostFunction* cf = m.observationCost(options_.method, costIndex++, f, k, sigma);
             problem.AddResidualBlock(cf, &loss, anchor, obs, &m.rho[j]);
         }
         problem.SetParameterLowerBound(&m.rho[j], 0, 1e-6);
@@ -245,11 +251,7 @@ WindowSolution WindowEstimator::run(std::vector<WindowFrame>& frames, std::vecto
             const double* params[3] = {&m.poses[7 * f.obs[0].frame], &m.poses[7 * f.obs[k].frame], &m.rho[j]};
             double r[3], Janchor[3 * 7], Jobs[3 * 7], Jrho[3];
             double* J[3] = {anchorFree >= 0 ? Janchor : nullptr, obsFree >= 0 ? Jobs : nullptr, Jrho};
-            ceres::CostFunction* cf = m.cost(options_.method, 0);
-            if (inverse)
-                static_cast<detail::ReprojectionResidual*>(cf)->set(f.obs[0].bearing, f.obs[k].pixel, sigma);
-            else
-                static_cast<detail::BearingResidual*>(cf)->set(f.obs[0].bearing, f.obs[k].bearing, sigma);
+            ceres::CostFunction* cf = m.observationCost(options_.method, 0, f, k, sigma);
             if (!cf->Evaluate(params, r, J)) continue;
             const int rows = inverse ? 2 : 3;
             ++inlierObs;
