@@ -35,6 +35,8 @@ void FeatureTrackerOptions::validate() const {
     requireOption(fastThreshold >= 1 && fastThreshold <= 255, "fastThreshold", fastThreshold, "in [1, 255]");
     requireOption(minDistance >= 0, "minDistance", minDistance, ">= 0");
     requireOption(replenishRatio > 0 && replenishRatio <= 1, "replenishRatio", replenishRatio, "in (0, 1]");
+    requireOption(crowdDistance >= 0 && crowdDistance <= minDistance, "crowdDistance", crowdDistance,
+                  "in [0, minDistance]");
     requireOption(lkWindow.width >= 3, "lkWindow.width", lkWindow.width, ">= 3");
     requireOption(lkWindow.height >= 3, "lkWindow.height", lkWindow.height, ">= 3");
     requireOption(pyramidLevels >= 0 && pyramidLevels <= 8, "pyramidLevels", pyramidLevels, "in [0, 8]");
@@ -164,7 +166,10 @@ const std::vector<TrackedFeature>& FeatureTracker::track(const Mat& image) {
     // Level 0 is copied (tryReuseInputImage = false) so the kept pyramid never aliases gray_ or the caller's image.
     buildOpticalFlowPyramid(gray_, currPyramid_, options_.lkWindow, options_.pyramidLevels, true, BORDER_REFLECT_101,
                             BORDER_CONSTANT, false);
-    if (hasPrevious_ && !features_.empty()) trackIntoCurrent();
+    if (hasPrevious_ && !features_.empty()) {
+        trackIntoCurrent();
+        dropCrowdedTracks();
+    }
     stats_.flowMs = millisecondsSince(flowStart);
 
     if (features_.size() < options_.replenishRatio * options_.maxFeatures) {
@@ -290,11 +295,47 @@ void FeatureTracker::anchorTrack(int i) {
     stats_.refineMs += millisecondsSince(start);
 }
 
-void FeatureTracker::indexLiveTracks() {
+void FeatureTracker::clearDistanceGrid() {
     std::fill(cellHead_.begin(), cellHead_.end(), -1);
-    std::fill(bucketCount_.begin(), bucketCount_.end(), 0);
     acceptedPoints_.clear();
     pointNext_.clear();
+}
+
+void FeatureTracker::dropCrowdedTracks() {
+    const int n = int(features_.size());
+    if (options_.crowdDistance == 0 || n < 2) return;
+    // Longest tracks first (ties: older id): they carry the most parallax and the estimator's depths.
+    ageOrder_.resize(n);
+    for (int i = 0; i < n; ++i) ageOrder_[i] = i;
+    std::stable_sort(ageOrder_.begin(), ageOrder_.end(),
+                     [this](int a, int b) { return features_[a].age > features_[b].age; });
+    clearDistanceGrid();
+    verdict_.assign(n, LOST_CROWDED);
+    for (int i : ageOrder_) {
+        if (!farFromOthers(features_[i].pixel, options_.crowdDistance)) continue;
+        insertIntoDistanceGrid(features_[i].pixel);
+        verdict_[i] = TRACK_OK;
+    }
+    int kept = 0;
+    for (int i = 0; i < n; ++i) {
+        if (verdict_[i] != TRACK_OK) {
+            if (refiner_) refiner_->release(slot_[i]);
+            continue;
+        }
+        features_[kept] = features_[i];
+        velocity_[kept] = velocity_[i];
+        slot_[kept++] = slot_[i];
+    }
+    stats_.lostCrowded = n - kept;
+    stats_.tracked = kept;
+    features_.resize(kept);  // order (increasing id) is kept
+    velocity_.resize(kept);
+    slot_.resize(kept);
+}
+
+void FeatureTracker::indexLiveTracks() {
+    clearDistanceGrid();
+    std::fill(bucketCount_.begin(), bucketCount_.end(), 0);
     for (const TrackedFeature& f : features_) {
         insertIntoDistanceGrid(f.pixel);
         ++bucketCount_[bucketOf(f.pixel)];
@@ -310,11 +351,11 @@ void FeatureTracker::insertIntoDistanceGrid(const Point2f& p) {
     acceptedPoints_.push_back(p);
 }
 
-bool FeatureTracker::farFromOthers(const Point2f& p) const {
-    if (options_.minDistance == 0) return true;
-    const float min2 = float(options_.minDistance) * float(options_.minDistance);
+bool FeatureTracker::farFromOthers(const Point2f& p, int distance) const {
+    if (distance == 0) return true;
+    const float min2 = float(distance) * float(distance);
     const int cx = int(p.x) / distanceCell_, cy = int(p.y) / distanceCell_;
-    // Cells are minDistance wide, so every point closer than minDistance is in the 3x3 cells around p.
+    // Cells are minDistance >= distance wide, so every point closer than distance is in the 3x3 cells around p.
     for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, distanceGridSize_.height - 1); ++y)
         for (int x = std::max(cx - 1, 0); x <= std::min(cx + 1, distanceGridSize_.width - 1); ++x)
             for (int k = cellHead_[y * distanceGridSize_.width + x]; k >= 0; k = pointNext_[k]) {
@@ -348,7 +389,7 @@ int FeatureTracker::acceptCorners(std::vector<KeyPoint>& corners, int need, bool
         if (k.class_id == -2) continue;  // taken in an earlier pass
         const int b = bucketOf(k.pt);
         if ((useQuota && bucketCount_[b] >= bucketQuota_) || (onlyBucket >= 0 && b != onlyBucket)) continue;
-        if (!farFromOthers(k.pt)) continue;
+        if (!farFromOthers(k.pt, options_.minDistance)) continue;
         k.class_id = -2;
         insertIntoDistanceGrid(k.pt);
         ++bucketCount_[b];

@@ -367,6 +367,56 @@ TEST(Omnivo_FeatureTracker, noReplenishWhileTracksAreEnough) {
     EXPECT_EQ(0, tracker.lastStats().detected);
 }
 
+/** The texture zoomed out by `scale` about the image centre (tracks there converge, like points near a focus of
+contraction). */
+Mat zoomAboutCentre(const Mat& in, double scale) {
+    const Point2f c((in.cols - 1) * 0.5f, (in.rows - 1) * 0.5f);
+    Mat out;
+    warpAffine(in, out, getRotationMatrix2D(c, 0, scale), in.size(), INTER_LINEAR, BORDER_REFLECT_101);
+    return out;
+}
+
+/** Smallest distance between two live tracks. */
+double closestPair(const std::vector<TrackedFeature>& f) {
+    double best = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < f.size(); ++i)
+        for (size_t j = i + 1; j < f.size(); ++j) best = std::min(best, double(norm(f[i].pixel - f[j].pixel)));
+    return best;
+}
+
+/** Zooms out 4 % per frame for 12 frames; returns the closest pair of live tracks seen and the crowded drops. */
+std::pair<double, int> convergeTracks(int crowdDistance, std::vector<TrackedFeature>* last = nullptr) {
+    const Mat base = makeTexture(Size(320, 320), 21);
+    FeatureTrackerOptions o;
+    o.crowdDistance = crowdDistance;
+    FeatureTracker tracker(o);
+    tracker.track(base);
+    double closest = std::numeric_limits<double>::infinity();
+    int dropped = 0;
+    for (int k = 1; k <= 12; ++k) {
+        const std::vector<TrackedFeature>& f = tracker.track(zoomAboutCentre(base, std::pow(0.96, k)));
+        closest = std::min(closest, closestPair(f));
+        dropped += tracker.lastStats().lostCrowded;
+        if (last) *last = f;
+    }
+    return std::make_pair(closest, dropped);
+}
+
+TEST(Omnivo_FeatureTracker, convergingTracksAreThinnedToTheCrowdDistance) {
+    const FeatureTrackerOptions defaults;
+    ASSERT_GT(defaults.crowdDistance, 0);
+    // Without the check the zoom brings tracks closer than crowdDistance (so the check below can fail).
+    EXPECT_LT(convergeTracks(0).first, defaults.crowdDistance);
+    EXPECT_EQ(0, convergeTracks(0).second);
+    std::vector<TrackedFeature> last;
+    const std::pair<double, int> thinned = convergeTracks(defaults.crowdDistance, &last);
+    EXPECT_GE(thinned.first, defaults.crowdDistance);
+    EXPECT_GT(thinned.second, 0);
+    // The freed budget is spent on new corners: the tracker stays near its target.
+    EXPECT_GE(double(last.size()), defaults.replenishRatio * defaults.maxFeatures);
+    for (size_t i = 1; i < last.size(); ++i) EXPECT_LT(last[i - 1].id, last[i].id);
+}
+
 TEST(Omnivo_FeatureTracker, unrelatedFrameOrFastFlipLosesTheTracks) {
     const Size size(320, 320);
     const Mat a = makeTexture(size, 6);
@@ -627,6 +677,8 @@ TEST(Omnivo_FeatureTracker, rejectsBadOptions) {
         {"replenishRatio", [](FeatureTrackerOptions& o) { o.replenishRatio = 0; }},
         {"replenishRatio", [](FeatureTrackerOptions& o) { o.replenishRatio = 1.5; }},
         {"replenishRatio", [](FeatureTrackerOptions& o) { o.replenishRatio = std::nan(""); }},
+        {"crowdDistance", [](FeatureTrackerOptions& o) { o.crowdDistance = -1; }},
+        {"crowdDistance", [](FeatureTrackerOptions& o) { o.crowdDistance = o.minDistance + 1; }},
         {"lkWindow.width", [](FeatureTrackerOptions& o) { o.lkWindow = Size(2, 21); }},
         {"lkWindow.height", [](FeatureTrackerOptions& o) { o.lkWindow = Size(21, 0); }},
         {"pyramidLevels", [](FeatureTrackerOptions& o) { o.pyramidLevels = -1; }},

@@ -23,6 +23,13 @@ struct CV_EXPORTS FeatureTrackerOptions {
     int fastThreshold = 12;       //!< FAST-9 threshold in [1, 255]; empty buckets retry once with half of it
     int minDistance = 12;         //!< pixels; new corners at least this far from live tracks and each other (>= 0)
     double replenishRatio = 0.7;  //!< detect again when live tracks < replenishRatio * maxFeatures; in (0, 1]
+    /** Pixels, in [0, minDistance]; after the flow, a track closer than this to an older (longer) track is dropped,
+    0 disables. Why: tracks of points near the focus of expansion or contraction, or far away, hardly move, never
+    die and slowly gather there while the budget stays spent; on the rendered urban canyon flight all 112 live tracks
+    had converged into one 15 x 40 px spot at the canyon's end (50-200 m away) after 20 s, so no replenishment
+    happened and the translation lost its constraints. Dropping the crowded ones frees the budget for new corners
+    spread over the buckets. */
+    int crowdDistance = 8;
     Size lkWindow = Size(21, 21); //!< Lucas-Kanade window (each side >= 3)
     int pyramidLevels = 3;        //!< pyramid levels above full resolution (OpenCV's maxLevel), in [0, 8]
     /** Backward flow of the forward-backward check. -1: full check, the same pyramid as the forward flow and
@@ -89,6 +96,7 @@ struct CV_EXPORTS TrackerFrameStats {
     int lostForwardBackward = 0;  //!< tracks whose backward flow missed the start by > maxForwardBackwardError
     int lostPatchError = 0;       //!< tracks whose windows differ by more than maxPatchError after the flow
     int lostMask = 0;             //!< tracks that left the (eroded) valid mask
+    int lostCrowded = 0;          //!< tracks dropped closer than crowdDistance to an older track
     int detected = 0;             //!< new corners added in this frame
     double detectMs = 0;          //!< wall time of the detection (FAST, bucketing, distance checks)
     double flowMs = 0;            //!< wall time of the pyramid, forward and backward flow, checks and refinement
@@ -111,7 +119,8 @@ track is kept if both flows converge, the backward flow returns within maxForwar
 and the new position is inside the eroded mask; the windows must also look alike (maxPatchError), which
 catches the few consistent but wrong matches left after a big jump. The pyramid (with derivatives) of each frame is built once
 with cv::buildOpticalFlowPyramid and kept as the previous pyramid of the next call. When fewer than
-replenishRatio * maxFeatures tracks are left, new corners fill up to maxFeatures.
+replenishRatio * maxFeatures tracks are left, new corners fill up to maxFeatures. Tracks that converge (closer
+than crowdDistance to a longer track) are dropped every frame so the budget does not gather at one spot.
 
 Each kept track is then refined at full resolution (refineHalfWindow > 0, the default): an inverse-compositional
 affine Lucas-Kanade alignment (Baker & Matthews 2004) of the track's reference template, the patch around it in the
@@ -171,7 +180,9 @@ private:
     void collectCorners(const Rect& roi, int threshold, std::vector<KeyPoint>& corners);
     static void sortByResponse(std::vector<KeyPoint>& corners);
     int acceptCorners(std::vector<KeyPoint>& corners, int need, bool useQuota, int onlyBucket);
-    bool farFromOthers(const Point2f& p) const;
+    bool farFromOthers(const Point2f& p, int distance) const;
+    void dropCrowdedTracks();
+    void clearDistanceGrid();
     void refineTrack(int i);
     void anchorTrack(int i);
     void insertIntoDistanceGrid(const Point2f& p);
@@ -200,10 +211,11 @@ private:
     std::vector<Point2f> prevPoints_, nextPoints_, backPoints_;
     std::vector<uchar> status_, backStatus_;
     std::vector<float> flowError_, backError_;
-    enum Verdict : uchar { TRACK_OK, LOST_FLOW, LOST_FORWARD_BACKWARD, LOST_PATCH, LOST_MASK };
+    enum Verdict : uchar { TRACK_OK, LOST_FLOW, LOST_FORWARD_BACKWARD, LOST_PATCH, LOST_MASK, LOST_CROWDED };
     std::vector<uchar> verdict_;     // per feature, this frame
     std::vector<Point2f> newPixel_;  // per feature, this frame
     std::vector<int> passIndex_;     // features searched in the current flow pass
+    std::vector<int> ageOrder_;      // feature indices, longest track first (crowd check)
     std::vector<KeyPoint> corners_, bucketCorners_, fastScratch_;
     int distanceCell_ = 1;
     Size distanceGridSize_;
