@@ -5,6 +5,7 @@
 #include "window_residuals.hpp"
 
 #include <Eigen/Cholesky>
+#include <opencv2/core/eigen.hpp>
 
 namespace cv {
 namespace omnivo {
@@ -120,14 +121,15 @@ bool usable(const WindowFeature& f, int last, int minObservations) {
 
 double WindowEstimator::pixelError(const std::vector<WindowFrame>& frames, const WindowFeature& f, int k) const {
     CV_Assert(k >= 0 && k < f.count && f.obs[k].frame < (int)frames.size() && f.obs[0].frame < (int)frames.size());
-    double anchor[7], obs[7];
     const WindowFrame& fa = frames[f.obs[0].frame];
     const WindowFrame& fo = frames[f.obs[k].frame];
-    detail::packPose(fa.R, fa.c, anchor);
-    detail::packPose(fo.R, fo.c, obs);
+    Eigen::Matrix3d Ra, Ro;
+    cv2eigen(fa.R, Ra);
+    cv2eigen(fo.R, Ro);
     detail::ScaledPoint sp;
     const Vec3d& b = f.obs[0].bearing;
-    sp.compute(anchor, obs, f.inverseDepth, Eigen::Vector3d(b[0], b[1], b[2]));
+    sp.compute(Ra, Eigen::Vector3d(fa.c[0], fa.c[1], fa.c[2]), Ro, Eigen::Vector3d(fo.c[0], fo.c[1], fo.c[2]),
+               f.inverseDepth, Eigen::Vector3d(b[0], b[1], b[2]));
     Point2d uv;
     if (!camera_.project(Vec3d(sp.p.x(), sp.p.y(), sp.p.z()), uv)) return std::numeric_limits<double>::infinity();
     const double dx = uv.x - f.obs[k].pixel.x, dy = uv.y - f.obs[k].pixel.y;

@@ -67,30 +67,49 @@ public:
 
 /** The point of a feature in the observing camera, scaled by its inverse depth rho:
     p = R_o^T (rho (c_a - c_o) + R_a b_a). Projection and normalisation are invariant to the positive scale,
-    so points at infinity (rho -> 0) stay well defined. Jacobians on the right-perturbed tangents. */
+    so points at infinity (rho -> 0) stay well defined. Jacobians on the right-perturbed tangents, computed only
+    for the poses the solver frees (most observations in the window have both poses fixed). */
 struct ScaledPoint {
-    Eigen::Vector3d p;
-    Eigen::Matrix3d dAnchorRot, dAnchorPos, dObsRot, dObsPos;
-    Eigen::Vector3d dRho;
+    Eigen::Vector3d p, dRho;
 
-    void compute(const double* anchor, const double* obs, double rho, const Eigen::Vector3d& anchorBearing) {
-        const Eigen::Matrix3d Ra = ConstQuatMap(anchor).toRotationMatrix();
-        const Eigen::Matrix3d RoT = ConstQuatMap(obs).toRotationMatrix().transpose();
-        const Eigen::Vector3d dc = ConstVecMap(anchor + 4) - ConstVecMap(obs + 4);
-        p = RoT * (rho * dc + Ra * anchorBearing);
-        dRho = RoT * dc;
-        dObsRot = skew(p);
-        dObsPos = -rho * RoT;
-        dAnchorRot = -RoT * Ra * skew(anchorBearing);
-        dAnchorPos = rho * RoT;
+    void compute(const Eigen::Matrix3d& Ra, const Eigen::Vector3d& ca, const Eigen::Matrix3d& Ro,
+                 const Eigen::Vector3d& co, double inverseDepth, const Eigen::Vector3d& anchorBearing) {
+        RoT_ = Ro.transpose();
+        Ra_ = Ra;
+        rho_ = inverseDepth;
+        bearing_ = anchorBearing;
+        dRho = RoT_ * (ca - co);
+        p = rho_ * dRho + RoT_ * (Ra * anchorBearing);
     }
+    /** The same from two pose blocks (quaternion x, y, z, w and position). */
+    void compute(const double* anchor, const double* obs, double inverseDepth, const Eigen::Vector3d& anchorBearing) {
+        compute(ConstQuatMap(anchor).toRotationMatrix(), ConstVecMap(anchor + 4), ConstQuatMap(obs).toRotationMatrix(),
+                ConstVecMap(obs + 4), inverseDepth, anchorBearing);
+    }
+    void anchorJacobians(Eigen::Matrix3d& dRot, Eigen::Matrix3d& dPos) const {
+        dRot = -RoT_ * Ra_ * skew(bearing_);
+        dPos = rho_ * RoT_;
+    }
+    void observerJacobians(Eigen::Matrix3d& dRot, Eigen::Matrix3d& dPos) const {
+        dRot = skew(p);
+        dPos = -rho_ * RoT_;
+    }
+
+private:
+    Eigen::Matrix3d RoT_, Ra_;
+    Eigen::Vector3d bearing_;
+    double rho_ = 0;
 };
 
 /** Writes d(residual)/d(pose) (rows x 7, the seventh column zero) from d(residual)/d(point) and the point's
     tangent Jacobians. */
 template <int Rows>
-void fillPoseJacobian(const Eigen::Matrix<double, Rows, 3>& dr_dp, const Eigen::Matrix3d& dRot,
-                      const Eigen::Matrix3d& dPos, double* out) {
+void fillPoseJacobian(const Eigen::Matrix<double, Rows, 3>& dr_dp, const ScaledPoint& sp, bool anchor, double* out) {
+    Eigen::Matrix3d dRot, dPos;
+    if (anchor)
+        sp.anchorJacobians(dRot, dPos);
+    else
+        sp.observerJacobians(dRot, dPos);
     Eigen::Map<Eigen::Matrix<double, Rows, 7, Eigen::RowMajor>> J(out);
     J.template leftCols<3>() = dr_dp * dRot;
     J.template middleCols<3>(3) = dr_dp * dPos;
@@ -119,8 +138,8 @@ public:
         Eigen::Matrix<double, 2, 3> dr;
         dr << Jp(0, 0), Jp(0, 1), Jp(0, 2), Jp(1, 0), Jp(1, 1), Jp(1, 2);
         dr *= inv_;
-        if (J[0]) fillPoseJacobian<2>(dr, sp.dAnchorRot, sp.dAnchorPos, J[0]);
-        if (J[1]) fillPoseJacobian<2>(dr, sp.dObsRot, sp.dObsPos, J[1]);
+        if (J[0]) fillPoseJacobian<2>(dr, sp, true, J[0]);
+        if (J[1]) fillPoseJacobian<2>(dr, sp, false, J[1]);
         if (J[2]) {
             Eigen::Map<Eigen::Vector2d> dRho(J[2]);
             dRho = dr * sp.dRho;
@@ -154,8 +173,8 @@ public:
         res = (u - observed_) * inv_;
         if (!J) return true;
         const Eigen::Matrix3d dr = (Eigen::Matrix3d::Identity() - u * u.transpose()) * (inv_ / n);
-        if (J[0]) fillPoseJacobian<3>(dr, sp.dAnchorRot, sp.dAnchorPos, J[0]);
-        if (J[1]) fillPoseJacobian<3>(dr, sp.dObsRot, sp.dObsPos, J[1]);
+        if (J[0]) fillPoseJacobian<3>(dr, sp, true, J[0]);
+        if (J[1]) fillPoseJacobian<3>(dr, sp, false, J[1]);
         if (J[2]) {
             Eigen::Map<Eigen::Vector3d> dRho(J[2]);
             dRho = dr * sp.dRho;
