@@ -78,6 +78,15 @@ TEST(Omnivo_Sequence, bundledRenderedSequenceMatchesItsFlight) {
     }
     const std::vector<ImuSample> imu = readImuCsv(seq.imuCsv);
     EXPECT_NEAR(imu.back().t, seq.frames.back().t, 1.0 / 200 + 1e-9);
+    // The rig files: the "good" preset's densities at 200 Hz, and the camera where Flight puts it on the IMU.
+    ASSERT_FALSE(seq.imuYaml.empty());
+    ASSERT_FALSE(seq.cameraYaml.empty());
+    const SensorYaml imuYaml = readSensorYaml(seq.imuYaml), cam = readSensorYaml(seq.cameraYaml);
+    EXPECT_EQ(200.0, imuYaml.rateHz);
+    EXPECT_DOUBLE_EQ(ImuNoise::preset("good").accNoise, imuYaml.noise.accNoise);
+    EXPECT_LT(norm(cam.R_BS - R_BC, NORM_INF), 1e-12);
+    EXPECT_LT(norm(cam.t_BS - t_BC), 1e-12);
+    EXPECT_EQ(Size(240, 240), cam.resolution);
 }
 
 void expectOpenFails(const std::string& dir, const std::string& file, const std::string& text, const std::string& needle) {

@@ -54,6 +54,12 @@ if(BUILD_TESTS AND TARGET omni_sim AND TARGET traj_eval)
   set_tests_properties(omnivo_tool_run_eval omnivo_tool_run_eval_imu PROPERTIES FIXTURES_REQUIRED vo_sequence)
   set(RV_LINES 1)
   omnivo_tool_test(run_imu_missing 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/vo_no_imu --imu --out ${out}/vo)
+  omnivo_tool_test(run_bad_imu_noise 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/office_eight_tiny --imu
+                   --imu-noise ${data}/no_such_sensor.yaml --out ${out}/vo)
+  omnivo_tool_test(run_imu_noise_not_imu 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/office_eight_tiny --imu
+                   --imu-noise ${data}/cam0_sensor.yaml --out ${out}/vo)
+  omnivo_tool_test(run_bad_camera_imu 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/office_eight_tiny --imu
+                   --camera-imu ${data}/sensor_bad_rotation.yaml --out ${out}/vo)
   unset(RV_LINES)
   omnivo_tool_test(sim_render_tiny 0 $<TARGET_FILE:omni_sim> --scene urban_canyon --out ${out}/urban --frames 3 --size 96
                    --supersample 1 --drop-rate 0.3 --time-offset 0.01 --force)

@@ -94,6 +94,23 @@ void writeCameraYaml(const std::string& path, const HyperbolicCamera& cam, const
        << "accelerometer_noise_density" << n.accNoise << "accelerometer_random_walk" << n.accBiasWalk;
 }
 
+/** imu0/sensor.yaml (the preset's densities; the IMU is the body) and cam0/sensor.yaml (camera-to-IMU), EuRoC style,
+so omnivo_run --imu fuses with the noise and rig this sequence was made with. */
+void writeRigYaml(SequenceWriter& writer, const Options& o) {
+    SensorYaml imu;
+    imu.sensorType = "imu";
+    imu.rateHz = kImuRate;
+    imu.noise = ImuNoise::preset(o.imuPreset);
+    writeSensorYaml(writer.path("imu0/sensor.yaml"), imu);
+    SensorYaml cam;
+    cam.sensorType = "camera";
+    cam.rateHz = kCameraRate;
+    cam.resolution = Size(o.size, o.size);
+    Flight::cameraToBody(cam.R_BS, cam.t_BS);
+    utils::fs::createDirectories(writer.path("cam0"));
+    writeSensorYaml(writer.path("cam0/sensor.yaml"), cam);
+}
+
 StampedPose cameraPose(const FlightState& st) {
     Matx33d R_BC;
     Vec3d t_BC;
@@ -173,6 +190,7 @@ int run(const Options& o) {
     while (!imu.empty() && imu.back().t > lastTime + o.timeOffset + 1e-9) imu.pop_back();
     utils::fs::createDirectories(writer.path("imu0"));
     writeImuCsv(writer.path("imu0/data.csv"), imu);
+    writeRigYaml(writer, o);
 
     Trajectory body;
     for (long i = 0; i < frames; ++i) {

@@ -22,13 +22,18 @@ namespace {
 const char* kUsage =
     "usage: omnivo_run --sequence DIR [--imu] [--method inverse|forward|frame-to-frame] [--out DIR] [--eval]\n"
     "                  [--align sim3|se3|posyaw|none] [--window L] [--features N] [--keyframe-parallax DEG] [--frames N]\n"
-    "                  [--quiet] [--force]";
+    "                  [--imu-noise ideal|good|cheap|FILE] [--camera-imu FILE] [--quiet] [--force]\n"
+    "  --imu-noise   IMU noise densities for the EKF: a preset or a EuRoC sensor.yaml (default: the sequence's\n"
+    "                imu0/sensor.yaml, else the 'good' preset)\n"
+    "  --camera-imu  EuRoC sensor.yaml whose T_BS is the camera-to-IMU transform (default: the sequence's\n"
+    "                cam0/sensor.yaml, else omni_sim's rig)";
 
 struct Options {
     std::string sequence, out = "omnivo_out", method = "inverse", align;
     bool imu = false, eval = false, quiet = false, force = false;
     long window = -1, features = -1, frames = -1;
     double keyframeParallax = -1;
+    std::string imuNoise, cameraImu;
 };
 
 Options parse(int argc, char** argv) {
@@ -38,6 +43,8 @@ Options parse(int argc, char** argv) {
         const std::string f = a.next();
         if (f == "--sequence") o.sequence = a.value(f);
         else if (f == "--imu") o.imu = true;
+        else if (f == "--imu-noise") o.imuNoise = a.value(f);
+        else if (f == "--camera-imu") o.cameraImu = a.value(f);
         else if (f == "--method") o.method = a.value(f);
         else if (f == "--out") o.out = a.value(f);
         else if (f == "--eval") o.eval = true;
@@ -76,9 +83,38 @@ OmniVoOptions voOptions(const Options& o) {
     if (o.features > 0) v.tracker.maxFeatures = (int)o.features;
     if (o.keyframeParallax > 0) v.keyframeParallaxDeg = o.keyframeParallax;
     v.useImu = o.imu;
-    // omni_sim's rig; a real sequence with an IMU needs its own camera-to-body transform here.
-    Flight::cameraToBody(v.ekf.R_BC, v.ekf.t_BC);
     return v;
+}
+
+/** The EKF's IMU noise and camera-to-IMU transform: command line, else the sequence's sensor.yaml files, else
+omni_sim's defaults (said on stderr, since a real rig needs its own). */
+void setRig(const Options& o, const OmniSequence& seq, OmniVoOptions& v) {
+    const bool preset = o.imuNoise == "ideal" || o.imuNoise == "good" || o.imuNoise == "cheap";
+    const std::string noiseFile = preset ? "" : (o.imuNoise.empty() ? seq.imuYaml : o.imuNoise);
+    Matx33d R_BI = Matx33d::eye();  // IMU-to-body: identity unless the IMU's sensor.yaml says otherwise
+    Vec3d t_BI;
+    if (preset) {
+        v.ekf.noise = ImuNoise::preset(o.imuNoise);
+    } else if (!noiseFile.empty()) {
+        const SensorYaml imu = readSensorYaml(noiseFile);
+        if (imu.sensorType != "imu")
+            throw UsageError{"--imu-noise: '" + noiseFile + "' has sensor_type " + imu.sensorType + ", expected imu"};
+        v.ekf.noise = imu.noise;
+        R_BI = imu.R_BS;
+        t_BI = imu.t_BS;
+    } else if (o.imu) {
+        std::cerr << "omnivo_run: no imu0/sensor.yaml and no --imu-noise: using the 'good' IMU preset\n";
+    }
+    const std::string rigFile = o.cameraImu.empty() ? seq.cameraYaml : o.cameraImu;
+    if (!rigFile.empty()) {
+        const SensorYaml cam = readSensorYaml(rigFile);
+        // The EKF wants the camera in the IMU frame: T_IC = T_BI^-1 T_BC.
+        v.ekf.R_BC = R_BI.t() * cam.R_BS;
+        v.ekf.t_BC = R_BI.t() * (cam.t_BS - t_BI);
+    } else {
+        if (o.imu) std::cerr << "omnivo_run: no cam0/sensor.yaml and no --camera-imu: using omni_sim's camera rig\n";
+        Flight::cameraToBody(v.ekf.R_BC, v.ekf.t_BC);
+    }
 }
 
 double percentile(std::vector<double> v, double p) {
@@ -95,10 +131,12 @@ int run(const Options& o) {
         throw UsageError{"sequence '" + o.sequence + "' lists no images (info/images.txt)"};
     if (o.eval && seq.groundTruth().size() < 3) throw UsageError{"--eval: the sequence has no ground truth"};
     const std::vector<ImuSample> imu = o.imu ? readImuCsv(seq.imuCsv) : std::vector<ImuSample>();
+    OmniVoOptions vopt = voOptions(o);
+    setRig(o, seq, vopt);  // before the output folder: a bad rig file creates nothing
     prepareOutputDir(o.out, o.force);
 
     setNumThreads(1);  // the odometry is single-threaded by design (one core of the target)
-    OmniVisualOdometry vo(*seq.camera, voOptions(o), seq.mask);
+    OmniVisualOdometry vo(*seq.camera, vopt, seq.mask);
     const size_t n = o.frames > 0 ? std::min(seq.frames.size(), (size_t)o.frames) : seq.frames.size();
     Trajectory estimate;
     std::ofstream timing(utils::fs::join(o.out, "timing.csv"));

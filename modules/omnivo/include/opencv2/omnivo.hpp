@@ -32,6 +32,7 @@ The building blocks of the omnidirectional visual odometry of thesis 2.2.3:
 #include "opencv2/omnivo/trajectory_eval.hpp"
 #include "opencv2/omnivo/flight.hpp"
 #include "opencv2/omnivo/imu.hpp"
+#include "opencv2/omnivo/sensor_yaml.hpp"
 #include "opencv2/omnivo/sequence.hpp"
 #include "opencv2/omnivo/synthetic_scene.hpp"
 #include "opencv2/omnivo/renderer.hpp"

@@ -30,6 +30,8 @@ struct CV_EXPORTS SequenceFrame {
     info/mask.png                 optional valid-pixel mask (255 = mirror area)
     stamped_groundtruth.txt       rpg-style "t tx ty tz qx qy qz qw" (ours)
     imu0/data.csv                 EuRoC-style IMU (ours)
+    imu0/sensor.yaml              EuRoC-style IMU noise densities and rate (optional, readSensorYaml)
+    cam0/sensor.yaml              EuRoC-style camera-to-body (IMU) transform T_BS (optional, readSensorYaml)
 */
 class CV_EXPORTS OmniSequence {
 public:
@@ -43,6 +45,8 @@ public:
     Ptr<PolynomialCamera> camera;        //!< info/intrinsics.txt, empty if absent
     Mat mask;                            //!< info/mask.png, empty if absent
     std::string imuCsv;                  //!< path of imu0/data.csv, "" if absent
+    std::string imuYaml;                 //!< path of imu0/sensor.yaml, "" if absent
+    std::string cameraYaml;              //!< path of cam0/sensor.yaml, "" if absent
 
     /** @brief Loads a frame image (throws StsBadArg naming the file if unreadable). */
     Mat image(size_t index, int flags = 0) const;
