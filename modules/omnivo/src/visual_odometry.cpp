@@ -70,6 +70,9 @@ void OmniVoOptions::validate() const {
         CV_Error_(Error::StsBadArg, ("OmniVoOptions: darkFrameLevel must be in [0, 255), got %g", darkFrameLevel));
     if (maxGatedUpdates < 1)
         CV_Error_(Error::StsBadArg, ("OmniVoOptions: maxGatedUpdates must be >= 1, got %d", maxGatedUpdates));
+    if (maxFusionRestarts < 0)
+        CV_Error_(Error::StsBadArg, ("OmniVoOptions: maxFusionRestarts must be >= 0, got %d", maxFusionRestarts));
+    requirePositive(fusionRestartWindow, "fusionRestartWindow");
     if (maxCloudPoints < 1)
         CV_Error_(Error::StsBadArg, ("OmniVoOptions: maxCloudPoints must be >= 1, got %d", maxCloudPoints));
     if (useImu) ekf.validate();
@@ -467,6 +470,22 @@ struct OmniVisualOdometry::Impl {
     Vec3d lastSegmentPosition;
     bool haveEkfRotation = false;
     Matx33d lastEkfRotation;
+    int fusionRestarts = 0;        // in the current burst
+    double firstFusionRestart = 0;  // time of the burst's first restart
+    /** Counts a fusion restart; too many in fusionRestartWindow seconds end the fusion (see maxFusionRestarts). */
+    void noteFusionRestart(double t) {
+        if (fusionRestarts == 0 || t - firstFusionRestart > options.fusionRestartWindow) {
+            fusionRestarts = 0;
+            firstFusionRestart = t;
+        }
+        ++fusionRestarts;
+        if (options.maxFusionRestarts == 0 || fusionRestarts < options.maxFusionRestarts) return;
+        result.event += format("; imu fusion abandoned after %d restarts in %.1f s: vision only from here",
+                               fusionRestarts, t - firstFusionRestart);
+        options.useImu = false;  // the vision-only segment continues from the last output pose
+        goodOut = 0;  // ... but not with the fused velocity, which is what went wrong: the VO's own unit scale
+    }
+
     void finishFrame(double t, int64 t0, bool posed) {
         const int64 tick = getTickCount();
         result.state = lostThisFrame ? VoState::LOST : state;
@@ -497,6 +516,7 @@ struct OmniVisualOdometry::Impl {
                     lostThisFrame = true;
                     loseTracking(false);
                     gatedInARow = 0;
+                    noteFusionRestart(t);
                 } else if (accepted) {
                     gatedInARow = 0;
                 } else {
@@ -507,6 +527,7 @@ struct OmniVisualOdometry::Impl {
                         lostThisFrame = true;
                         loseTracking(false);
                         gatedInARow = 0;
+                        noteFusionRestart(t);
                     }
                 }
             }

@@ -131,6 +131,32 @@ TEST(Omnivo_VisualOdometry, imuFusionGivesMetricScale) {
     EXPECT_GT(eig.at<double>(5), 0.0);
 }
 
+TEST(Omnivo_VisualOdometry, abandonsTheFusionOfAnImuTheFilterIsWrongAbout) {
+    // The good IMU with an accelerometer bias of 0.5 m/s^2 per axis that the EKF does not expect (5 sigma).
+    RenderedFlight f = officeFlight();  // shallow copy of the images
+    f.imu.clear();
+    ImuNoise biased = ImuNoise::preset("good");
+    biased.accBias0 = Vec3d(0.5, -0.5, 0.5);
+    for (const ImuSample& s : synthesizeImu(Flight(SceneType::OFFICE_EIGHT), 200, biased, 3))
+        if (s.t <= f.truth.back().t + 1e-9) f.imu.push_back(s);
+    OmniVoOptions o = smallImageOptions(true);
+    ASSERT_EQ(o.ekf.noise.accNoise, ImuNoise::preset("good").accNoise);
+    OmniVisualOdometry vo(f.camera, o, f.mask);
+    std::vector<VoFrameResult> results;
+    const Trajectory est = run(vo, f, &results);
+    int abandoned = -1;
+    for (size_t i = 0; i < results.size(); ++i)
+        if (results[i].event.find("imu fusion abandoned") != std::string::npos) abandoned = (int)i;
+    ASSERT_GE(abandoned, 0) << "the fusion kept restarting without giving up";
+    EXPECT_FALSE(vo.options().useImu);
+    int trackingAfter = 0;
+    for (size_t i = abandoned + 1; i < results.size(); ++i) trackingAfter += results[i].state == VoState::TRACKING;
+    EXPECT_GT(trackingAfter, int(results.size() - abandoned) / 2);
+    // Without the fallback the dead-reckoned restarts drift by kilometres (README); vision-only stays bounded.
+    const TrajectoryErrors e = evaluateTrajectory(f.truth, est, Alignment::SIM3);
+    EXPECT_LT(e.ate_rmse_m, 0.5 * e.path_length_m);
+}
+
 TEST(Omnivo_VisualOdometry, survivesDarkFramesFlipsAndDroppedFrames) {
     const RenderedFlight& f = indoorFlight();
     OmniVisualOdometry vo(f.camera, smallImageOptions(), f.mask);
@@ -196,6 +222,8 @@ TEST(Omnivo_VisualOdometry, rejectsBadInput) {
     bad([](OmniVoOptions& o) { o.darkFrameLevel = 300; });
     bad([](OmniVoOptions& o) { o.maxCloudPoints = 0; });
     bad([](OmniVoOptions& o) { o.maxGatedUpdates = 0; });
+    bad([](OmniVoOptions& o) { o.maxFusionRestarts = -1; });
+    bad([](OmniVoOptions& o) { o.fusionRestartWindow = 0; });
     bad([](OmniVoOptions& o) { o.cloudParallaxDeg = 0; });
     bad([](OmniVoOptions& o) { o.visionCovarianceScale = 0; });
     bad([](OmniVoOptions& o) { o.method = (VoMethod)9; });

@@ -58,6 +58,14 @@ struct CV_EXPORTS OmniVoOptions {
                                        //!< (rate * path length since the segment start)^2 to the position variance
     double visionRotationDrift = 3e-3; //!< ... and (this * sqrt(frames since the start))^2 rad^2 to the rotation's
     int maxGatedUpdates = 15;          //!< this many VO updates in a row rejected by the EKF gate restart the VO
+    /** Fusion restarts (scale runaway or maxGatedUpdates gated VO updates) within fusionRestartWindow seconds
+    after which the IMU is no longer fused and the run goes on vision-only (poses in the VO's own scale,
+    continued from the last pose; options().useImu then reads false and the frame's event says so). Why: an
+    IMU the EKF is wrong about (noise densities far off, a large accelerometer bias the initialisation
+    cannot see) makes every restart dead-reckon with a wrong velocity, and the output drifts without bound.
+    0: never give up. */
+    int maxFusionRestarts = 3;
+    double fusionRestartWindow = 10;   //!< seconds (> 0), see maxFusionRestarts
     double imuInitSeconds = 0.05;      //!< IMU samples at rest averaged for the static initialisation (short:
                                        //!< a quadrotor that starts moving tilts before the accelerometer shows it)
     double visionCovarianceScale = 1;  //!< the window covariance is conditional on the fixed earlier poses and
