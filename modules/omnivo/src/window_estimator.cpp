@@ -47,30 +47,55 @@ struct WindowEstimator::Impl {
     detail::PoseManifold manifold;
     std::vector<std::unique_ptr<detail::ReprojectionResidual>> reprojection;
     std::vector<std::unique_ptr<detail::BearingResidual>> bearing;
+    std::vector<std::unique_ptr<detail::DepthReprojectionResidual>> depthReprojection;
+    std::vector<std::unique_ptr<detail::DepthBearingResidual>> depthBearing;
     std::vector<double> poses;   // 7 per frame
     std::vector<double> rho;     // one per feature (a copy the solver may change)
     std::vector<int> used;       // feature indices in the problem
     Eigen::MatrixXd information; // of the free poses, depths eliminated
     Eigen::VectorXd coupling;    // pose-depth block of one feature
 
-    /** Cost function k of the pool, set up for observation `obs` of feature f (sigma in px or rad). */
+    /** Cost function k of the pool (anchor pose, observing pose, inverse depth), set up for observation `obs` of
+        feature f (sigma in px or rad). */
     ceres::CostFunction* observationCost(MotionMethod method, size_t k, const WindowFeature& f, int obs, double sigma) {
-        ceres::CostFunction* cf = cost(method, k);
-        if (method == MotionMethod::INVERSE)
-            static_cast<detail::ReprojectionResidual*>(cf)->set(f.obs[0].bearing, f.obs[obs].pixel, sigma);
-        else
-            static_cast<detail::BearingResidual*>(cf)->set(f.obs[0].bearing, f.obs[obs].bearing, sigma);
-        return cf;
+        if (method == MotionMethod::INVERSE) {
+            detail::ReprojectionResidual& c = pooled(reprojection, k);
+            c.setBearing(f.obs[0].bearing);
+            c.set(f.obs[obs].pixel, sigma);
+            return &c;
+        }
+        detail::BearingResidual& c = pooled(bearing, k);
+        c.setBearing(f.obs[0].bearing);
+        c.set(f.obs[obs].bearing, sigma);
+        return &c;
     }
 
-    ceres::CostFunction* cost(MotionMethod method, size_t k) {
+    /** Cost function k of the depth-only pool for an observation whose anchor and observing poses stay fixed. */
+    ceres::CostFunction* depthOnlyCost(MotionMethod method, size_t k, const WindowFeature& f, int obs, double sigma,
+                                       const double* anchorPose, const double* obsPose) {
         if (method == MotionMethod::INVERSE) {
-            while (reprojection.size() <= k) reprojection.emplace_back(new detail::ReprojectionResidual(camera));
-            return reprojection[k].get();
+            detail::DepthReprojectionResidual& c = pooled(depthReprojection, k);
+            c.setPoses(anchorPose, obsPose, f.obs[0].bearing);
+            c.set(f.obs[obs].pixel, sigma);
+            return &c;
         }
-        while (bearing.size() <= k) bearing.emplace_back(new detail::BearingResidual());
-        return bearing[k].get();
+        detail::DepthBearingResidual& c = pooled(depthBearing, k);
+        c.setPoses(anchorPose, obsPose, f.obs[0].bearing);
+        c.set(f.obs[obs].bearing, sigma);
+        return &c;
     }
+
+    template <class Cost>
+    Cost& pooled(std::vector<std::unique_ptr<Cost>>& pool, size_t k) {
+        while (pool.size() <= k) pool.emplace_back(makeCost<Cost>());
+        return *pool[k];
+    }
+    template <class Cost>
+    Cost* makeCost() { return makeCostFor<Cost>(std::integral_constant<bool, Cost::kRows == 2>()); }
+    template <class Cost>
+    Cost* makeCostFor(std::true_type) { return new Cost(camera); }   // pixel residuals project through the camera
+    template <class Cost>
+    Cost* makeCostFor(std::false_type) { return new Cost(); }
 };
 
 WindowEstimator::WindowEstimator(const CameraModel& camera, const WindowEstimatorOptions& options)
@@ -156,8 +181,10 @@ WindowSolution WindowEstimator::run(std::vector<WindowFrame>& frames, std::vecto
     const double sigma = inverse ? options_.pixelSigma : options_.pixelSigma * radPerPx_;
     ceres::HuberLoss loss(options_.huberPx / options_.pixelSigma);  // residuals are already divided by sigma
 
+    // Free poses: the last one (thesis), or all but the two oldest (they fix position, rotation and scale).
+    const int firstFree = (options_.refineWindowPoses && freeDepths && last >= 2) ? 2 : last;
     WindowSolution sol;
-    size_t costIndex = 0;
+    size_t poseIndex = 0, depthIndex = 0;  // cost functions used from each pool
     double sumSq0 = 0;
     for (size_t j = 0; j < features.size(); ++j) {
         WindowFeature& f = features[j];
@@ -176,19 +203,22 @@ WindowSolution WindowEstimator::run(std::vector<WindowFrame>& frames, std::vecto
         double* anchor = &m.poses[7 * f.obs[0].frame];
         for (int k = 1; k < f.count; ++k) {
             double* obs = &m.poses[7 * f.obs[k].frame];
-            ceres::CostFunction* cf = m.observationCost(options_.method, costIndex++, f, k, sigma);
-            problem.AddResidualBlock(cf, &loss, anchor, obs, &m.rho[j]);
+            if (f.obs[0].frame < firstFree && f.obs[k].frame < firstFree) {
+                problem.AddResidualBlock(m.depthOnlyCost(options_.method, depthIndex++, f, k, sigma, anchor, obs), &loss,
+                                         &m.rho[j]);
+            } else {
+                problem.AddResidualBlock(m.observationCost(options_.method, poseIndex++, f, k, sigma), &loss, anchor,
+                                         obs, &m.rho[j]);
+            }
         }
         problem.SetParameterLowerBound(&m.rho[j], 0, 1e-6);
         if (!freeDepths) problem.SetParameterBlockConstant(&m.rho[j]);
         m.used.push_back((int)j);
     }
     sol.features = (int)m.used.size();
-    sol.residuals = (int)costIndex;
+    sol.residuals = (int)(poseIndex + depthIndex);
     if (sol.features < 6) return sol;  // fewer constraints than a pose needs, with margin
 
-    // Free poses: the last one (thesis), or all but the two oldest (they fix position, rotation and scale).
-    const int firstFree = (options_.refineWindowPoses && freeDepths && last >= 2) ? 2 : last;
     for (int i = 0; i <= last; ++i) {
         double* x = &m.poses[7 * i];
         if (!problem.HasParameterBlock(x)) continue;

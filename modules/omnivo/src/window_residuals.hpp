@@ -116,76 +116,118 @@ void fillPoseJacobian(const Eigen::Matrix<double, Rows, 3>& dr_dp, const ScaledP
     J.col(6).setZero();
 }
 
-/** Inverse estimation (thesis 2.2.3): image-space error of the predicted pixel, (pi(p) - u) / sigma.
-    Blocks: anchor pose (7), observing pose (7), inverse depth (1). */
-class ReprojectionResidual : public ceres::SizedCostFunction<2, 7, 7, 1> {
+/** Inverse estimation (thesis 2.2.3): image-space error of the predicted pixel, (pi(p) - u) / sigma. */
+class PixelMeasurement {
 public:
-    explicit ReprojectionResidual(const CameraModel& camera) : camera_(camera) {}
-    void set(const Vec3d& anchorBearing, const Point2f& pixel, double sigmaPx) {
-        bearing_ = Eigen::Vector3d(anchorBearing[0], anchorBearing[1], anchorBearing[2]);
+    static constexpr int kRows = 2;
+    explicit PixelMeasurement(const CameraModel& camera) : camera_(camera) {}
+    void set(const Point2f& pixel, double sigmaPx) {
         pixel_ = pixel;
         inv_ = 1.0 / sigmaPx;
     }
-    bool Evaluate(double const* const* x, double* r, double** J) const override {
-        ScaledPoint sp;
-        sp.compute(x[0], x[1], x[2][0], bearing_);
+    /** Residual of the point p in the observing camera and, if dr is given, its derivative by p. */
+    bool residual(const Eigen::Vector3d& p, double* r, Eigen::Matrix<double, 2, 3>* dr) const {
         Point2d uv;
         Matx23d Jp;
-        if (!camera_.project(Vec3d(sp.p.x(), sp.p.y(), sp.p.z()), uv, J ? &Jp : nullptr)) return false;
+        if (!camera_.project(Vec3d(p.x(), p.y(), p.z()), uv, dr ? &Jp : nullptr)) return false;
         r[0] = (uv.x - pixel_.x) * inv_;
         r[1] = (uv.y - pixel_.y) * inv_;
-        if (!J) return true;
-        Eigen::Matrix<double, 2, 3> dr;
-        dr << Jp(0, 0), Jp(0, 1), Jp(0, 2), Jp(1, 0), Jp(1, 1), Jp(1, 2);
-        dr *= inv_;
-        if (J[0]) fillPoseJacobian<2>(dr, sp, true, J[0]);
-        if (J[1]) fillPoseJacobian<2>(dr, sp, false, J[1]);
-        if (J[2]) {
-            Eigen::Map<Eigen::Vector2d> dRho(J[2]);
-            dRho = dr * sp.dRho;
-        }
+        if (dr) *dr << Jp(0, 0) * inv_, Jp(0, 1) * inv_, Jp(0, 2) * inv_, Jp(1, 0) * inv_, Jp(1, 1) * inv_, Jp(1, 2) * inv_;
         return true;
     }
 
 private:
     const CameraModel& camera_;
-    Eigen::Vector3d bearing_;
     Point2f pixel_;
     double inv_ = 1;
 };
 
 /** Forward estimation (thesis 2.2.3): world-space error divided by the depth. With the depth of the prediction
     d = |o - c| this is the difference of unit bearings, (p / |p| - b_o) / sigma (sigma in radians). */
-class BearingResidual : public ceres::SizedCostFunction<3, 7, 7, 1> {
+class BearingMeasurement {
 public:
-    void set(const Vec3d& anchorBearing, const Vec3d& observedBearing, double sigmaRad) {
-        bearing_ = Eigen::Vector3d(anchorBearing[0], anchorBearing[1], anchorBearing[2]);
+    static constexpr int kRows = 3;
+    void set(const Vec3d& observedBearing, double sigmaRad) {
         observed_ = Eigen::Vector3d(observedBearing[0], observedBearing[1], observedBearing[2]);
         inv_ = 1.0 / sigmaRad;
+    }
+    bool residual(const Eigen::Vector3d& p, double* r, Eigen::Matrix<double, 3, 3>* dr) const {
+        const double n = p.norm();
+        if (!(n > 1e-12)) return false;
+        const Eigen::Vector3d u = p / n;
+        Eigen::Map<Eigen::Vector3d> res(r);
+        res = (u - observed_) * inv_;
+        if (dr) *dr = (Eigen::Matrix3d::Identity() - u * u.transpose()) * (inv_ / n);
+        return true;
+    }
+
+private:
+    Eigen::Vector3d observed_;
+    double inv_ = 1;
+};
+
+/** An observation of a feature in the window: the measurement M of the point ScaledPoint predicts from the
+    anchor pose (7), the observing pose (7) and the inverse depth (1). */
+template <class Measurement>
+class ObservationResidual : public ceres::SizedCostFunction<Measurement::kRows, 7, 7, 1>, public Measurement {
+public:
+    static constexpr int kRows = Measurement::kRows;
+    using Measurement::Measurement;
+    void setBearing(const Vec3d& anchorBearing) {
+        bearing_ = Eigen::Vector3d(anchorBearing[0], anchorBearing[1], anchorBearing[2]);
     }
     bool Evaluate(double const* const* x, double* r, double** J) const override {
         ScaledPoint sp;
         sp.compute(x[0], x[1], x[2][0], bearing_);
-        const double n = sp.p.norm();
-        if (!(n > 1e-12)) return false;
-        const Eigen::Vector3d u = sp.p / n;
-        Eigen::Map<Eigen::Vector3d> res(r);
-        res = (u - observed_) * inv_;
+        Eigen::Matrix<double, kRows, 3> dr;
+        if (!this->residual(sp.p, r, J ? &dr : nullptr)) return false;
         if (!J) return true;
-        const Eigen::Matrix3d dr = (Eigen::Matrix3d::Identity() - u * u.transpose()) * (inv_ / n);
-        if (J[0]) fillPoseJacobian<3>(dr, sp, true, J[0]);
-        if (J[1]) fillPoseJacobian<3>(dr, sp, false, J[1]);
+        if (J[0]) fillPoseJacobian<kRows>(dr, sp, true, J[0]);
+        if (J[1]) fillPoseJacobian<kRows>(dr, sp, false, J[1]);
         if (J[2]) {
-            Eigen::Map<Eigen::Vector3d> dRho(J[2]);
+            Eigen::Map<Eigen::Matrix<double, kRows, 1>> dRho(J[2]);
             dRho = dr * sp.dRho;
         }
         return true;
     }
 
 private:
-    Eigen::Vector3d bearing_, observed_;
-    double inv_ = 1;
+    Eigen::Vector3d bearing_;
 };
+
+/** The same observation when the solver keeps both poses fixed (most of the window: only the current pose is
+    free in the thesis' N + 6 problem). The point is then affine in the inverse depth, p = rho a + b, with a and b
+    computed once from the fixed poses, so an evaluation is a projection instead of two quaternion-to-matrix
+    conversions and the pose algebra, and Ceres handles one parameter block instead of three. */
+template <class Measurement>
+class DepthOnlyResidual : public ceres::SizedCostFunction<Measurement::kRows, 1>, public Measurement {
+public:
+    static constexpr int kRows = Measurement::kRows;
+    using Measurement::Measurement;
+    void setPoses(const double* anchor, const double* obs, const Vec3d& anchorBearing) {
+        ScaledPoint sp;
+        sp.compute(anchor, obs, 0.0, Eigen::Vector3d(anchorBearing[0], anchorBearing[1], anchorBearing[2]));
+        a_ = sp.dRho;
+        b_ = sp.p;
+    }
+    bool Evaluate(double const* const* x, double* r, double** J) const override {
+        Eigen::Matrix<double, kRows, 3> dr;
+        if (!this->residual(x[0][0] * a_ + b_, r, J && J[0] ? &dr : nullptr)) return false;
+        if (J && J[0]) {
+            Eigen::Map<Eigen::Matrix<double, kRows, 1>> dRho(J[0]);
+            dRho = dr * a_;
+        }
+        return true;
+    }
+
+private:
+    Eigen::Vector3d a_, b_;
+};
+
+typedef ObservationResidual<PixelMeasurement> ReprojectionResidual;
+typedef ObservationResidual<BearingMeasurement> BearingResidual;
+typedef DepthOnlyResidual<PixelMeasurement> DepthReprojectionResidual;
+typedef DepthOnlyResidual<BearingMeasurement> DepthBearingResidual;
 
 /** Pose block of a window frame. */
 inline void packPose(const Matx33d& R, const Vec3d& c, double* x) {

@@ -101,14 +101,58 @@ void expectJacobiansMatchNumeric(const Cost& cost) {
 TEST(Omnivo_WindowEstimator, reprojectionJacobiansMatchNumeric) {
     HyperbolicCamera camera;
     cv::omnivo::detail::ReprojectionResidual cost(camera);
-    cost.set(normalize(Vec3d(0.7, 0.2, -0.3)), Point2f(100, 200), 0.5);
+    cost.setBearing(normalize(Vec3d(0.7, 0.2, -0.3)));
+    cost.set(Point2f(100, 200), 0.5);
     expectJacobiansMatchNumeric<cv::omnivo::detail::ReprojectionResidual, 2>(cost);
 }
 
 TEST(Omnivo_WindowEstimator, bearingJacobiansMatchNumeric) {
     cv::omnivo::detail::BearingResidual cost;
-    cost.set(normalize(Vec3d(0.7, 0.2, -0.3)), normalize(Vec3d(0.5, 0.5, -0.2)), 0.004);
+    cost.setBearing(normalize(Vec3d(0.7, 0.2, -0.3)));
+    cost.set(normalize(Vec3d(0.5, 0.5, -0.2)), 0.004);
     expectJacobiansMatchNumeric<cv::omnivo::detail::BearingResidual, 3>(cost);
+}
+
+/** The depth-only residual (both poses fixed) against the full one: same residual, same depth derivative. */
+template <class Full, class DepthOnly>
+void expectDepthOnlyMatchesFull(Full& full, DepthOnly& depthOnly, int rows) {
+    double anchor[7], obs[7];
+    cv::omnivo::detail::packPose(rotationFromVector(Vec3d(0.1, -0.2, 0.3)), Vec3d(0.5, -0.3, 0.2), anchor);
+    cv::omnivo::detail::packPose(rotationFromVector(Vec3d(-0.05, 0.15, 0.9)), Vec3d(1.1, 0.4, -0.1), obs);
+    const Vec3d bearing = normalize(Vec3d(0.7, 0.2, -0.3));
+    full.setBearing(bearing);
+    depthOnly.setPoses(anchor, obs, bearing);
+    int evaluated = 0;
+    for (double rho : {1e-4, 0.05, 0.2, 0.5, 1.5}) {
+        const double* x[3] = {anchor, obs, &rho};
+        const double* xd[1] = {&rho};
+        double r[3], rd[3], J2[3], Jd[3];
+        double* J[3] = {nullptr, nullptr, J2};
+        double* JD[1] = {Jd};
+        const bool ok = full.Evaluate(x, r, J);
+        ASSERT_EQ(ok, depthOnly.Evaluate(xd, rd, JD)) << "rho " << rho;  // both fail where the point does not project
+        if (!ok) continue;
+        ++evaluated;
+        for (int a = 0; a < rows; ++a) {
+            EXPECT_NEAR(r[a], rd[a], 1e-9 * std::max(1.0, std::abs(r[a]))) << "rho " << rho << " row " << a;
+            EXPECT_NEAR(J2[a], Jd[a], 1e-9 * std::max(1.0, std::abs(J2[a]))) << "rho " << rho << " row " << a;
+        }
+    }
+    EXPECT_GE(evaluated, 3);
+}
+
+TEST(Omnivo_WindowEstimator, depthOnlyResidualsMatchTheFullOnesForFixedPoses) {
+    HyperbolicCamera camera;
+    cv::omnivo::detail::ReprojectionResidual pixel(camera);
+    cv::omnivo::detail::DepthReprojectionResidual pixelDepth(camera);
+    pixel.set(Point2f(100, 200), 0.5);
+    pixelDepth.set(Point2f(100, 200), 0.5);
+    expectDepthOnlyMatchesFull(pixel, pixelDepth, 2);
+    cv::omnivo::detail::BearingResidual ray;
+    cv::omnivo::detail::DepthBearingResidual rayDepth;
+    ray.set(normalize(Vec3d(0.5, 0.5, -0.2)), 0.004);
+    rayDepth.set(normalize(Vec3d(0.5, 0.5, -0.2)), 0.004);
+    expectDepthOnlyMatchesFull(ray, rayDepth, 3);
 }
 
 TEST(Omnivo_WindowEstimator, recoversMotionAndDepthsWithoutNoise) {
