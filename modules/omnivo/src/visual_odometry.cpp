@@ -213,9 +213,10 @@ struct OmniVisualOdometry::Impl {
         }
         RelativePose rp;
         const double threshold = options.ransacThresholdPx * estimator.radiansPerPixel();
-        if (!estimateRelativePose(b1, b2, threshold, options.ransacIterations, rp) ||
-            rp.inlierCount < options.initMinInliers)
-            return false;
+        const int64 ransacStart = getTickCount();
+        const bool found = estimateRelativePose(b1, b2, threshold, options.ransacIterations, rp);
+        result.timing.motionMs = msSince(ransacStart);  // the two-view RANSAC is the motion stage here
+        if (!found || rp.inlierCount < options.initMinInliers) return false;
         std::vector<double>& angles = scratchAngles;
         angles.clear();
         for (size_t i = 0; i < b1.size(); ++i)
