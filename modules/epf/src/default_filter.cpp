@@ -1,14 +1,19 @@
-// EPF_MODE_DEFAULT: our improved filter (README, "How the default mode works").
+// EPF_MODE_DEFAULT: our improved filter (README, "The two modes").
 //   1. impulse removal by neighbourhood rank statistics (impulse_stage.hpp),
 //      threshold impulseFactor * tau                                                  -> x
 //   2. Gaussian pre-smoothing, thesis 2.2.2 step b                                     -> psi
-//   3. per window c: mean m_c and total variance s_c of psi over the subwindow;
-//      a_c = s_c / (s_c + tau^2) says how much of the window is structure rather than noise,
-//      w_c = 1 - a_c = tau^2 / (s_c + tau^2) trusts flat windows most
-//   4. every element q gathers the windows c that cover it:
-//      out_q = sum_c w_c (a_c x_q + (1 - a_c) m_c) / sum_c w_c
-// Step 3 is the thesis' edge/noise decision (delta_m against tau) made continuous; step 4 is its
-// weighted average Theta / Omega over all windows covering an element.
+//   3. y = R psi: for three channels R is the orthonormal opponent-colour basis (luminance and two
+//      colour-difference axes), otherwise the identity. R keeps Euclidean distances, so tau keeps its
+//      meaning; in this basis the channels of natural colour images are nearly uncorrelated.
+//   4. per window c: mean m_ck and variance v_ck of y per channel k, total variance s_c = sum_k v_ck;
+//      w_c = tau^2 / (s_c + tau^2) trusts flat windows most (the thesis' "delta_m > tau -> edge"
+//      decision made continuous); per channel the Wiener (LMMSE) gain a_ck = max(0, v_ck - tau^2/n) / v_ck
+//      (n channels, tau^2/n the noise variance per channel that tau admits) keeps the share of the
+//      window's spread that exceeds the noise
+//   5. every element q gathers the windows c covering it (the thesis' Theta / Omega):
+//      z_qk = sum_c w_c (a_ck (R x_q)_k + (1 - a_ck) m_ck) / sum_c w_c,  out_q = R^T z_q,
+//      computed as out_q = x_q + R^T (B_q - C_q (R x_q)) / W_q with W = sum w_c, C_k = sum w_c (1 - a_ck),
+//      B_k = sum w_c (1 - a_ck) m_ck, so out_q = x_q exactly where no window is trusted (W = 0, tau = 0).
 #include "filter_stages.hpp"
 #include "impulse_stage.hpp"
 #include "window_filter.hpp"
@@ -20,134 +25,205 @@ namespace detail {
 namespace {
 
 // The per-element steps below take the channel count as a template parameter CN for the common counts
-// (1, 3, 4: unrolled channel loops) and CN = 0 for any other count (read at run time).
+// (1, 3, 4: unrolled channel loops) and CN = 0 for any other count (read at run time). CN == 3 also
+// selects the opponent-colour basis (step 3).
 
-/** withSquaredNorm for three float channels, four elements at a time, same operation order as the
-    scalar loop. Returns how many elements were done. */
-inline size_t squaredNormRgb(const float* psi, float* g, size_t n) {
-    const v_float32x4 zero = v_setzero_f32();
+/** Step 3 for three channels: y = R p with the rows of R (1,1,1)/sqrt3, (1,0,-1)/sqrt2, (1,-2,1)/sqrt6. */
+template <typename WT>
+struct Opponent {
+    static WT k3() { return (WT)0.57735026918962576; }  // 1 / sqrt(3)
+    static WT k2() { return (WT)0.70710678118654752; }  // 1 / sqrt(2)
+    static WT k6() { return (WT)0.40824829046386302; }  // 1 / sqrt(6)
+    template <typename V>
+    static void forward(const V& p0, const V& p1, const V& p2, V& y0, V& y1, V& y2, const V& c3, const V& c2,
+                        const V& c6) {
+        y0 = ((p0 + p1) + p2) * c3;
+        y1 = (p0 - p2) * c2;
+        y2 = ((p0 + p2) - (p1 + p1)) * c6;
+    }
+    /** p = R^T y. */
+    template <typename V>
+    static void inverse(const V& y0, const V& y1, const V& y2, V& p0, V& p1, V& p2, const V& c3, const V& c2,
+                        const V& c6) {
+        const V l = y0 * c3, d = y1 * c2, e = y2 * c6;
+        p0 = (l + d) + e;
+        p1 = l - (e + e);
+        p2 = (l - d) + e;
+    }
+};
+
+/** Values per element of the window moments [y_k..., y_k^2..., 0...]: padded to whole vectors for more
+    than one channel, so their window sums along the innermost axis run as vector running sums. */
+template <typename WT>
+int momentChannels(int cn) {
+    const int lanes = (int)SimdOf<WT>::V::nlanes;
+    return cn == 1 ? 2 : (2 * cn + lanes - 1) / lanes * lanes;
+}
+
+/** Values per element of the per-window terms [w, w (1 - a_k)..., w (1 - a_k) m_k..., 0...], padded the
+    same way (always whole vectors: the last gather pass runs on them as vector running sums). */
+template <typename WT>
+int termChannels(int cn) {
+    const int lanes = (int)SimdOf<WT>::V::nlanes;
+    return (1 + 2 * cn + lanes - 1) / lanes * lanes;
+}
+
+/** windowMoments for three float channels, four elements at a time, same operations as the scalar loop.
+    Returns how many elements were done. */
+inline size_t windowMomentsRgb(const float* psi, float* g, size_t n) {
+    typedef Opponent<float> O;
+    const v_float32x4 zero = v_setzero_f32(), c3 = v_setall_f32(O::k3()), c2 = v_setall_f32(O::k2()),
+                      c6 = v_setall_f32(O::k6());
     size_t e = 0;
     for (; e + 4 <= n; e += 4) {
-        v_float32x4 a, b, c;
+        v_float32x4 a, b, c, y0, y1, y2, t0, t1, t2, t3, u0, u1, u2, u3;
         v_load_deinterleave(psi + e * 3, a, b, c);
-        v_store_interleave(g + e * 4, a, b, c, ((zero + a * a) + b * b) + c * c);
+        O::forward(a, b, c, y0, y1, y2, c3, c2, c6);
+        v_transpose4x4(y0, y1, y2, y0 * y0, t0, t1, t2, t3);
+        v_transpose4x4(y1 * y1, y2 * y2, zero, zero, u0, u1, u2, u3);
+        float* o = g + e * 8;
+        v_store(o, t0), v_store(o + 4, u0), v_store(o + 8, t1), v_store(o + 12, u1);
+        v_store(o + 16, t2), v_store(o + 20, u2), v_store(o + 24, t3), v_store(o + 28, u3);
     }
     return e;
 }
-inline size_t squaredNormRgb(const double*, double*, size_t) { return 0; }
+inline size_t windowMomentsRgb(const double*, double*, size_t) { return 0; }
 
-/** Appends |psi|^2 to every element: the window sums of this block give mean and variance at once. */
+/** Steps 3 and 4a: y (opponent basis for CN == 3) and y^2 per channel for every element; the window sums
+    of this block give the window means and variances at once. */
 template <int CN, typename WT>
-Block<WT> withSquaredNorm(const Block<WT>& psi, Buffer<WT>& buf) {
-    Block<WT> g = makeBlock(buf, psi.ext, psi.cn + 1);
-    const int cn = CN > 0 ? CN : psi.cn;
+Block<WT> windowMoments(const Block<WT>& psi, Buffer<WT>& buf) {
+    const int cn = CN > 0 ? CN : psi.cn, cnG = momentChannels<WT>(cn);
+    Block<WT> g = makeBlock(buf, psi.ext, cnG);
     const size_t n = psi.elements();
-    size_t e = CN == 3 ? squaredNormRgb(psi.data, g.data, n) : 0;
+    size_t e = CN == 3 && cnG == 8 ? windowMomentsRgb(psi.data, g.data, n) : 0;
+    typedef Opponent<WT> O;
     for (; e < n; ++e) {
         const WT* p = psi.data + e * cn;
-        WT* q = g.data + e * (cn + 1);
-        WT sq = 0;
-        for (int c = 0; c < cn; ++c) q[c] = p[c], sq += p[c] * p[c];
-        q[cn] = sq;
+        WT* q = g.data + e * cnG;
+        if (CN == 3) O::forward(p[0], p[1], p[2], q[0], q[1], q[2], O::k3(), O::k2(), O::k6());
+        else
+            for (int c = 0; c < cn; ++c) q[c] = p[c];
+        for (int c = 0; c < cn; ++c) q[cn + c] = q[c] * q[c];
+        for (int c = 2 * cn; c < cnG; ++c) q[c] = 0;
     }
     return g;
 }
 
-/** Values per element of the per-window terms: [w, w a, w (1 - a) m] padded with zeros to whole vectors,
-    so their window sums along the innermost axis can run as vector running sums (boxRunning). */
-template <typename WT>
-int termChannels(int cn) {
-    const int lanes = (int)SimdOf<WT>::V::nlanes;
-    return (cn + 2 + lanes - 1) / lanes * lanes;
-}
-
-/** windowTerms for three channels and 4-lane vectors, four windows at a time (the colour-image case);
-    the same operations in the same order as the scalar loop. Returns how many elements were done. */
-inline size_t windowTermsRgb(const float* sums, float* out, size_t n, float inv, float tau2) {
-    const v_float32x4 vinv = v_setall_f32(inv), vtau2 = v_setall_f32(tau2), zero = v_setzero_f32(),
-                      one = v_setall_f32(1.f);
+/** windowTerms for three float channels, four windows at a time (the colour-image case); the same
+    operations in the same order as the scalar loop. Returns how many elements were done. */
+inline size_t windowTermsRgb(const float* sums, float* out, size_t n, float inv, float nu, float noise) {
+    const v_float32x4 vinv = v_setall_f32(inv), vnu = v_setall_f32(nu), vnoise = v_setall_f32(noise),
+                      zero = v_setzero_f32(), one = v_setall_f32(1.f);
     size_t e = 0;
     for (; e + 4 <= n; e += 4) {
-        v_float32x4 s0, s1, s2, sq;
-        v_load_deinterleave(sums + e * 4, s0, s1, s2, sq);
+        const float* s = sums + e * 8;  // [y0 y1 y2 q0 | q1 q2 0 0] per element
+        v_float32x4 s0, s1, s2, q0, q1, q2, pad0, pad1, t0, t1, t2, t3, u0, u1, u2, u3;
+        v_transpose4x4(v_load(s), v_load(s + 8), v_load(s + 16), v_load(s + 24), s0, s1, s2, q0);
+        v_transpose4x4(v_load(s + 4), v_load(s + 12), v_load(s + 20), v_load(s + 28), q1, q2, pad0, pad1);
         const v_float32x4 m0 = s0 * vinv, m1 = s1 * vinv, m2 = s2 * vinv;
-        const v_float32x4 mm = ((zero + m0 * m0) + m1 * m1) + m2 * m2;
-        const v_float32x4 var = v_max(zero, sq * vinv - mm);
-        const v_float32x4 den = var + vtau2;
-        const v_float32x4 a = v_select(den > zero, var / den, one);
-        const v_float32x4 w = one - a, wm = w * (one - a);
-        v_float32x4 t0, t1, t2, t3, u0, u1, u2, u3;
-        v_transpose4x4(w, w * a, m0 * wm, m1 * wm, t0, t1, t2, t3);
-        v_transpose4x4(m2 * wm, zero, zero, zero, u0, u1, u2, u3);
+        const v_float32x4 v0 = v_max(zero, q0 * vinv - m0 * m0), v1 = v_max(zero, q1 * vinv - m1 * m1),
+                          v2 = v_max(zero, q2 * vinv - m2 * m2);
+        const v_float32x4 den = ((v0 + v1) + v2) + vnu;
+        const v_float32x4 w = v_select(den > zero, vnu / v_select(den > zero, den, one), zero);
+        const v_float32x4 c0 = w * v_select(v0 > vnoise, vnoise / v_select(v0 > vnoise, v0, one), one);
+        const v_float32x4 c1 = w * v_select(v1 > vnoise, vnoise / v_select(v1 > vnoise, v1, one), one);
+        const v_float32x4 c2 = w * v_select(v2 > vnoise, vnoise / v_select(v2 > vnoise, v2, one), one);
+        v_transpose4x4(w, c0, c1, c2, t0, t1, t2, t3);
+        v_transpose4x4(c0 * m0, c1 * m1, c2 * m2, zero, u0, u1, u2, u3);
         float* o = out + e * 8;
         v_store(o, t0), v_store(o + 4, u0), v_store(o + 8, t1), v_store(o + 12, u1);
         v_store(o + 16, t2), v_store(o + 20, u2), v_store(o + 24, t3), v_store(o + 28, u3);
     }
     return e;
 }
-inline size_t windowTermsRgb(const double*, double*, size_t, double, double) { return 0; }
+inline size_t windowTermsRgb(const double*, double*, size_t, double, double, double) { return 0; }
 
-/** From window sums [sum psi, sum |psi|^2] to the per-window terms [w, w a, w (1 - a) m, 0...]. */
+/** Step 4b: from window sums [sum y_k, sum y_k^2] to the per-window terms
+    [w, w (1 - a_k), w (1 - a_k) m_k, 0...], where w = nu / (total variance + nu), 1 - a_k = min(1, noise / v_k),
+    nu = tau^2 / 4 and noise = nu / cn. */
 template <int CN, typename WT>
-Block<WT> windowTerms(const Block<WT>& sums, double weightSum, double tau, Buffer<WT>& buf) {
-    const int cn = CN > 0 ? CN : sums.cn - 1;
-    const int cnF = termChannels<WT>(cn);
+Block<WT> windowTerms(const Block<WT>& sums, int cnRuntime, double weightSum, double tau, Buffer<WT>& buf) {
+    const int cn = CN > 0 ? CN : cnRuntime;
+    const int cnG = sums.cn, cnF = termChannels<WT>(cn);
+    CV_DbgAssert(cnG == momentChannels<WT>(cn));
     Block<WT> f = makeBlock(buf, sums.ext, cnF);
-    const WT inv = (WT)(1.0 / weightSum), tau2 = (WT)(tau * tau);
+    const double nu = tau * tau / 4;  // total noise variance admitted: sigma_tau = tau / 2
+    const WT inv = (WT)(1.0 / weightSum), vnu = (WT)nu, noise = (WT)(nu / cn);
     const size_t n = sums.elements();
     size_t e = 0;
-    if (CN == 3 && cnF == 8) e = windowTermsRgb(sums.data, f.data, n, inv, tau2);
+    if (CN == 3 && cnF == 8 && cnG == 8) e = windowTermsRgb(sums.data, f.data, n, inv, vnu, noise);
     for (; e < n; ++e) {
-        const WT* s = sums.data + e * (cn + 1);
+        const WT* s = sums.data + e * cnG;
         WT* o = f.data + e * cnF;
-        for (int c = cn + 2; c < cnF; ++c) o[c] = 0;
-        WT mm = 0;
+        for (int c = 1 + 2 * cn; c < cnF; ++c) o[c] = 0;
+        WT total = 0;
         for (int c = 0; c < cn; ++c) {
-            const WT m = s[c] * inv;
-            o[2 + c] = m;
-            mm += m * m;
+            const WT m = s[c] * inv, v = std::max<WT>(0, s[cn + c] * inv - m * m);
+            o[1 + cn + c] = m;
+            o[1 + c] = v;
+            total += v;
         }
-        const WT var = std::max<WT>(0, s[cn] * inv - mm);
-        const WT den = var + tau2;
-        const WT a = den > 0 ? var / den : WT(1);
-        const WT w = 1 - a, wm = w * (1 - a);
+        const WT den = total + vnu;
+        const WT w = den > 0 ? vnu / den : WT(0);
         o[0] = w;
-        o[1] = w * a;
-        for (int c = 0; c < cn; ++c) o[2 + c] *= wm;
+        for (int c = 0; c < cn; ++c) {
+            const WT v = o[1 + c], keep = v > noise ? noise / v : WT(1);  // 1 - a_k
+            o[1 + c] = w * keep;
+            o[1 + cn + c] *= o[1 + c];
+        }
     }
     return f;
 }
 
-/** out_q = (A x_q + B_q) / W from the gathered terms g = [W, A, B], x_q itself where no window trusts
-    its mean (W = 0, e.g. tau = 0). */
+/** Step 5 for one element from the gathered terms g = [W, C_k..., B_k...]:
+    out = x + R^T (B - C (R x)) / W, x itself where W = 0. */
 template <int CN, typename T, typename WT>
 inline void combinePixel(const WT* g, const WT* x, T* d, int cnRuntime) {
     const int cn = CN > 0 ? CN : cnRuntime;
     const WT W = g[0];
-    if (W > 0) {
-        const WT inv = 1 / W, A = g[1] * inv;
-        for (int c = 0; c < cn; ++c) d[c] = saturate_cast<T>(A * x[c] + g[2 + c] * inv);
-    } else
+    if (!(W > 0)) {
         for (int c = 0; c < cn; ++c) d[c] = saturate_cast<T>(x[c]);
+        return;
+    }
+    const WT inv = 1 / W;
+    const WT* C = g + 1;
+    const WT* B = g + 1 + cn;
+    if (CN == 3) {
+        typedef Opponent<WT> O;
+        WT y0, y1, y2, p0, p1, p2;
+        O::forward(x[0], x[1], x[2], y0, y1, y2, O::k3(), O::k2(), O::k6());
+        O::inverse((B[0] - C[0] * y0) * inv, (B[1] - C[1] * y1) * inv, (B[2] - C[2] * y2) * inv, p0, p1, p2,
+                   O::k3(), O::k2(), O::k6());
+        d[0] = saturate_cast<T>(x[0] + p0);
+        d[1] = saturate_cast<T>(x[1] + p1);
+        d[2] = saturate_cast<T>(x[2] + p2);
+        return;
+    }
+    for (int c = 0; c < cn; ++c) d[c] = saturate_cast<T>(x[c] + (B[c] - C[c] * x[c]) * inv);
 }
 
 /** combineRow for colour data in float, four elements at a time: the same operations in the same order
     as combinePixel. Returns how many elements were done. */
 template <typename T>
 inline int combineRowRgb(const float* g, const float* x, T* d, ptrdiff_t step, int len) {
-    const v_float32x4 zero = v_setzero_f32(), one = v_setall_f32(1.f);
+    typedef Opponent<float> O;
+    const v_float32x4 zero = v_setzero_f32(), one = v_setall_f32(1.f), c3 = v_setall_f32(O::k3()),
+                      c2 = v_setall_f32(O::k2()), c6 = v_setall_f32(O::k6());
     float res[12];
     int j = 0;
     for (; j + 4 <= len; j += 4, g += 32, x += 12) {
-        v_float32x4 W, A, B0, B1, B2, u1, u2, u3;
-        v_transpose4x4(v_load(g), v_load(g + 8), v_load(g + 16), v_load(g + 24), W, A, B0, B1);
-        v_transpose4x4(v_load(g + 4), v_load(g + 12), v_load(g + 20), v_load(g + 28), B2, u1, u2, u3);
+        v_float32x4 W, C0, C1, C2, B0, B1, B2, u3;
+        v_transpose4x4(v_load(g), v_load(g + 8), v_load(g + 16), v_load(g + 24), W, C0, C1, C2);
+        v_transpose4x4(v_load(g + 4), v_load(g + 12), v_load(g + 20), v_load(g + 28), B0, B1, B2, u3);
         const v_float32x4 trusted = W > zero;
-        const v_float32x4 inv = one / v_select(trusted, W, one), a = A * inv;
-        v_float32x4 x0, x1, x2;
+        const v_float32x4 inv = one / v_select(trusted, W, one);
+        v_float32x4 x0, x1, x2, y0, y1, y2, p0, p1, p2;
         v_load_deinterleave(x, x0, x1, x2);
-        v_store_interleave(res, v_select(trusted, a * x0 + B0 * inv, x0), v_select(trusted, a * x1 + B1 * inv, x1),
-                           v_select(trusted, a * x2 + B2 * inv, x2));
+        O::forward(x0, x1, x2, y0, y1, y2, c3, c2, c6);
+        O::inverse((B0 - C0 * y0) * inv, (B1 - C1 * y1) * inv, (B2 - C2 * y2) * inv, p0, p1, p2, c3, c2, c6);
+        v_store_interleave(res, v_select(trusted, x0 + p0, x0), v_select(trusted, x1 + p1, x1),
+                           v_select(trusted, x2 + p2, x2));
         for (int k = 0; k < 4; ++k)
             for (int c = 0; c < 3; ++c) d[(j + k) * step + c] = saturate_cast<T>(res[k * 3 + c]);
     }
@@ -174,10 +250,8 @@ void combineInto(const Block<WT>& gathered, const Block<WT>& x, const std::vecto
     size_t r = 0;
     const int cnF = gathered.cn;
     forEachRow(gathered.ext, cnF, x.ext, cn, xMargin, [&](size_t o, size_t i) {
-        const WT* g = gathered.data + o;
-        const WT* xv = x.data + i;
         T* d = dstRow<T>(dst, plan, slab, r++);
-        for (int j = 0; j < len; ++j, g += cnF, xv += cn, d += step) combinePixel<CN>(g, xv, d, cn);
+        combineRow<CN>(gathered.data + o, cnF, x.data + i, d, step, len, cn);
     });
 }
 
@@ -258,9 +332,9 @@ void defaultSlab(const Mat& src, Mat& dst, const FilterPlan& plan, const BorderM
     removeImpulses(raw, x, plan.impulseRadius, plan.impulseThreshold);
 
     const Block<WT> psi = presmooth(x, plan, wb.p, wb.q);                  // margin 2 wr
-    const Block<WT> g = withSquaredNorm<CN>(psi, wb.raw);                       // raw is free now
+    const Block<WT> g = windowMoments<CN>(psi, wb.raw);                         // raw is free now
     const Block<WT> sums = windowSums(g, plan, wb.p, wb.q);                 // margin wr
-    const Block<WT> terms = windowTerms<CN>(sums, windowWeightSum(plan), plan.threshold, wb.raw);
+    const Block<WT> terms = windowTerms<CN>(sums, plan.cn, windowWeightSum(plan), plan.threshold, wb.raw);
     if (fusedGatherApplies(plan, terms)) {
         std::vector<std::vector<double>> outer = plan.windowTaps;
         outer.back().assign(1, 1.0);

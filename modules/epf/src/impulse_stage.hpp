@@ -101,13 +101,28 @@ inline bool anyOutlier(const float* s, const std::vector<ptrdiff_t>& offsList, c
     return v_check_any((above > minusTwo) | (below > minusTwo));
 }
 
-/** The same test for one value. */
+/** The same test for one value, with its side: +1 above its neighbours (fewer than two reach x - t), -1
+    below them (fewer than two reach down to x + t), 0 no outlier. With at least four neighbours both
+    cannot hold at once. */
 template <typename WT>
-inline bool isOutlier(const WT* s, const std::vector<ptrdiff_t>& offs, WT t) {
+inline int outlierSide(const WT* s, const std::vector<ptrdiff_t>& offs, WT t) {
     const WT up = s[0] - t, down = s[0] + t;
     int above = 0, below = 0;
     for (ptrdiff_t off : offs) above += s[off] >= up, below += s[off] <= down;
-    return above < 2 || below < 2;
+    return above < 2 ? 1 : below < 2 ? -1 : 0;
+}
+
+/** Channel k of the element starting at e is an impulse: an outlier, and (for more than one channel) not
+    one of an element whose channels all stand out to the same side. A bright or dark speck of the scene
+    raises or lowers every channel together and is kept; salt-and-pepper on some channels of an element
+    (thesis 2.3.3: one channel) is not. */
+template <typename WT>
+inline bool isImpulse(const WT* e, int k, int cn, const std::vector<ptrdiff_t>& offs, WT t) {
+    const int side = outlierSide(e + k, offs, t);
+    if (side == 0 || cn == 1) return side != 0;
+    for (int c = 0; c < cn; ++c)
+        if (c != k && outlierSide(e + c, offs, t) != side) return true;
+    return false;
 }
 
 /** out = in with outliers replaced; in = out plus `radius` per axis. tau <= 0 disables the stage
@@ -126,6 +141,11 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
         for (size_t k = 0; k < offs.size(); ++k) scratch[k] = s[offs[k]];
         *d = medianOf(scratch.data(), (int)offs.size());
     };
+    const int cn = in.cn;
+    auto test = [&](const WT* src, WT* dst, size_t v) {  // value v of a row (rows start at an element)
+        const int k = (int)(v % (size_t)cn);
+        if (isImpulse(src + v - k, k, cn, offs, t)) replace(src + v, dst + v);
+    };
     const bool eight = offs.size() == 8;  // every 2-D image: the unrolled test
     forEachRow(out.ext, out.cn, in.ext, in.cn, radius, [&](size_t o, size_t i) {
         WT* dst = out.data + o;
@@ -138,12 +158,11 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
         for (; j + lanes <= run; j += lanes) {
             v_store(dst + j, v_load(src + j));  // copied while it is in registers anyway
             if (!(eight ? anyOutlier<8>(src + j, offs, vt) : anyOutlier<0>(src + j, offs, vt))) continue;
-            for (int l = 0; l < lanes; ++l)
-                if (isOutlier(src + j + l, offs, t)) replace(src + j + l, dst + j + l);
+            for (int l = 0; l < lanes; ++l) test(src, dst, j + l);
         }
         for (; j < run; ++j) {
             dst[j] = src[j];
-            if (isOutlier(src + j, offs, t)) replace(src + j, dst + j);
+            test(src, dst, j);
         }
     });
 }

@@ -273,37 +273,64 @@ inline Mat defaultMode(const Mat& src, const cv::epf::EdgePreservingParams& para
     });
     // 2. pre-smoothing
     const Field psi = smooth(x, s);
-    // 3. window statistics for every window centre that covers an output element
+    // 3. basis: the orthonormal opponent-colour matrix for three channels, the identity otherwise
+    std::vector<std::vector<double>> R(cn, std::vector<double>(cn, 0.0));
+    for (int k = 0; k < cn; ++k) R[k][k] = 1.0;
+    if (cn == 3) {
+        const double a = 1 / std::sqrt(3.0), b = 1 / std::sqrt(2.0), c = 1 / std::sqrt(6.0);
+        R = {{a, a, a}, {b, 0, -b}, {c, -2 * c, c}};
+    }
+    auto rotate = [&](const double* v, bool transposed) {
+        std::vector<double> y(cn, 0.0);
+        for (int i = 0; i < cn; ++i)
+            for (int j = 0; j < cn; ++j) y[i] += (transposed ? R[j][i] : R[i][j]) * v[j];
+        return y;
+    };
+    // 4. window statistics of y = R psi for every window centre that covers an output element:
+    //    mean, trust w = nu / (total variance + nu), Wiener gain per channel (nu = tau^2 / 4)
     const std::vector<MaskEntry> mask = windowMask(s);
     double wsum = 0;
     for (const MaskEntry& m : mask) wsum += m.w;
+    const double nu = tau * tau / 4, noise = nu / cn;  // sigma_tau = tau / 2
     std::vector<int> clo(n), chi(n);
     for (int a = 0; a < n; ++a) clo[a] = -s.wr[a], chi[a] = s.size[a] + s.wr[a];
-    Field mean(clo, chi, cn), aw(clo, chi, 2);  // aw = (a, w)
+    Field mean(clo, chi, cn), gain(clo, chi, cn), trust(clo, chi, 1);
     forBox(clo, chi, [&](const std::vector<int>& c) {
         double* m = mean.at(c);
-        for (const MaskEntry& e : mask)
-            for (int k = 0; k < cn; ++k) m[k] += e.w * psi.at(add(c, e.o))[k] / wsum;
-        double var = 0;
-        for (const MaskEntry& e : mask)
-            for (int k = 0; k < cn; ++k) var += e.w * std::pow(psi.at(add(c, e.o))[k] - m[k], 2) / wsum;
-        const double den = var + tau * tau;
-        const double a = den > 0 ? var / den : 1.0;
-        aw.at(c)[0] = a;
-        aw.at(c)[1] = 1.0 - a;
+        for (const MaskEntry& e : mask) {
+            const std::vector<double> y = rotate(psi.at(add(c, e.o)), false);
+            for (int k = 0; k < cn; ++k) m[k] += e.w * y[k] / wsum;
+        }
+        std::vector<double> var(cn, 0.0);
+        for (const MaskEntry& e : mask) {
+            const std::vector<double> y = rotate(psi.at(add(c, e.o)), false);
+            for (int k = 0; k < cn; ++k) var[k] += e.w * std::pow(y[k] - m[k], 2) / wsum;
+        }
+        double total = 0;
+        for (int k = 0; k < cn; ++k) {
+            total += var[k];
+            gain.at(c)[k] = var[k] > noise ? (var[k] - noise) / var[k] : 0.0;
+        }
+        *trust.at(c) = total + nu > 0 ? nu / (total + nu) : 0.0;
     });
-    // 4. every element gathers the windows covering it
+    // 5. every element gathers the windows covering it, in the basis R, and goes back with R^T
     Field out(s.zeros(), s.size, cn);
     forBox(s.zeros(), s.size, [&](const std::vector<int>& q) {
+        const std::vector<double> y = rotate(x.at(q), false);
         std::vector<double> num(cn, 0.0);
         double W = 0;
         for (const MaskEntry& e : mask) {
             const std::vector<int> c = add(q, e.o, -1);
-            const double a = aw.at(c)[0], w = e.w * aw.at(c)[1];
-            for (int k = 0; k < cn; ++k) num[k] += w * (a * x.at(q)[k] + (1 - a) * mean.at(c)[k]);
+            const double w = e.w * *trust.at(c);
+            for (int k = 0; k < cn; ++k) {
+                const double a = gain.at(c)[k];
+                num[k] += w * (a * y[k] + (1 - a) * mean.at(c)[k]);
+            }
             W += w;
         }
-        for (int k = 0; k < cn; ++k) out.at(q)[k] = W > 0 ? num[k] / W : x.at(q)[k];
+        for (int k = 0; k < cn; ++k) num[k] = W > 0 ? num[k] / W : y[k];
+        const std::vector<double> z = rotate(num.data(), true);
+        for (int k = 0; k < cn; ++k) out.at(q)[k] = W > 0 ? z[k] : x.at(q)[k];
     });
     return toMat(out, src, s);
 }
