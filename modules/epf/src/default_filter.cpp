@@ -139,23 +139,19 @@ inline size_t windowTermsRgb(const float* sums, float* out, size_t n, float inv,
 }
 inline size_t windowTermsRgb(const double*, double*, size_t, double, double, double) { return 0; }
 
-/** Step 4b: from window sums [sum y_k, sum y_k^2] to the per-window terms
-    [w, w (1 - a_k), w (1 - a_k) m_k, 0...], where w = nu / (total variance + nu), 1 - a_k = min(1, noise / v_k),
-    nu = tau^2 / 4 and noise = nu / cn. */
+/** Step 4b for n consecutive windows: from window sums [sum y_k, sum y_k^2] (cnG values each) to the
+    per-window terms [w, w (1 - a_k), w (1 - a_k) m_k, 0...] (cnF values each), where
+    w = nu / (total variance + nu), 1 - a_k = min(1, noise / v_k), nu = tau^2 / 4 and noise = nu / cn. */
 template <int CN, typename WT>
-Block<WT> windowTerms(const Block<WT>& sums, int cnRuntime, double weightSum, double tau, Buffer<WT>& buf) {
+void windowTermsRun(const WT* sums, int cnG, WT* out, int cnF, size_t n, int cnRuntime, double weightSum, double tau) {
     const int cn = CN > 0 ? CN : cnRuntime;
-    const int cnG = sums.cn, cnF = termChannels<WT>(cn);
-    CV_DbgAssert(cnG == momentChannels<WT>(cn));
-    Block<WT> f = makeBlock(buf, sums.ext, cnF);
     const double nu = tau * tau / 4;  // total noise variance admitted: sigma_tau = tau / 2
     const WT inv = (WT)(1.0 / weightSum), vnu = (WT)nu, noise = (WT)(nu / cn);
-    const size_t n = sums.elements();
     size_t e = 0;
-    if (CN == 3 && cnF == 8 && cnG == 8) e = windowTermsRgb(sums.data, f.data, n, inv, vnu, noise);
+    if (CN == 3 && cnF == 8 && cnG == 8) e = windowTermsRgb(sums, out, n, inv, vnu, noise);
     for (; e < n; ++e) {
-        const WT* s = sums.data + e * cnG;
-        WT* o = f.data + e * cnF;
+        const WT* s = sums + e * cnG;
+        WT* o = out + e * cnF;
         for (int c = 1 + 2 * cn; c < cnF; ++c) o[c] = 0;
         WT total = 0;
         for (int c = 0; c < cn; ++c) {
@@ -173,6 +169,13 @@ Block<WT> windowTerms(const Block<WT>& sums, int cnRuntime, double weightSum, do
             o[1 + cn + c] *= o[1 + c];
         }
     }
+}
+
+/** windowTermsRun over a whole block of window sums. */
+template <int CN, typename WT>
+Block<WT> windowTerms(const Block<WT>& sums, int cn, double weightSum, double tau, Buffer<WT>& buf) {
+    Block<WT> f = makeBlock(buf, sums.ext, termChannels<WT>(cn));
+    windowTermsRun<CN>(sums.data, sums.cn, f.data, f.cn, sums.elements(), cn, weightSum, tau);
     return f;
 }
 
@@ -283,42 +286,80 @@ inline void runningRow2(V a0, V a1, const WT* p, WT* out, int len, int r, int cn
     }
 }
 
-/** The last window pass can be fused with the combination when the window is a box along the innermost
-    axis and the terms fill whole vectors. */
+/** The last pass of a window sum can be fused with the step that follows when the window is a box along
+    the innermost axis and the values fill whole vectors. */
 template <typename WT>
-bool fusedGatherApplies(const FilterPlan& plan, const Block<WT>& terms) {
+bool fusedLastAxisApplies(const FilterPlan& plan, int valuesPerElement) {
     const std::vector<double>& k = plan.windowTaps.back();
+    const int lanes = (int)SimdOf<WT>::V::nlanes;
     return plan.separable && k.size() > 1 && std::all_of(k.begin(), k.end(), [](double w) { return w == 1.0; }) &&
-           terms.cn % SimdOf<WT>::V::nlanes == 0 && terms.cn <= 8 * SimdOf<WT>::V::nlanes;
+           valuesPerElement % lanes == 0 && valuesPerElement <= 8 * lanes;
+}
+
+/** Box sums of 2r + 1 elements along one row of p (len + 2r elements of cnF values) into out (len
+    elements), as running sums in registers. Same sums in the same order for every row. */
+template <typename WT>
+inline void boxRow(const WT* p, WT* out, int len, int r, int cnF) {
+    typedef typename SimdOf<WT>::V V;
+    const int lanes = (int)V::nlanes, nv = cnF / lanes;
+    V acc[8];
+    for (int v = 0; v < nv; ++v) {
+        acc[v] = v_load(p + v * lanes);
+        for (int k = 1; k <= 2 * r; ++k) acc[v] += v_load(p + k * cnF + v * lanes);
+    }
+    if (nv == 2) runningRow2(acc[0], acc[1], p, out, len, r, cnF);  // colour data
+    else runningRow(acc, nv, p, out, len, r, cnF);
+}
+
+/** Calls f(row, in row, ...) for every row of a block `in` whose last axis is to be shrunk by r, with a
+    scratch row of `len` elements of cnOut values. */
+template <typename WT, typename F>
+void forEachShrunkRow(const Block<WT>& in, int r, int cnOut, F&& f) {
+    const int len = in.ext.back() - 2 * r;
+    std::vector<int> outExt(in.ext);
+    outExt.back() = len;
+    const std::vector<size_t> rows = rowOffsets(outExt, in.ext, in.cn, std::vector<int>(in.dims(), 0));
+    std::vector<WT> scratch((size_t)len * cnOut);
+    for (size_t row = 0; row < rows.size(); ++row) f(row, in.data + rows[row], scratch.data(), len);
+}
+
+/** Step 4 with the innermost axis of the window sums fused: `partial` holds the moments summed over all
+    other axes; each row is box-summed in registers and turned into terms, never stored as sums. */
+template <int CN, typename WT>
+Block<WT> windowTermsLastAxis(const Block<WT>& partial, int r, int cn, double weightSum, double tau,
+                              Buffer<WT>& buf) {
+    std::vector<int> ext(partial.ext);
+    ext.back() -= 2 * r;
+    Block<WT> f = makeBlock(buf, ext, termChannels<WT>(cn));
+    const size_t run = (size_t)ext.back() * f.cn;
+    forEachShrunkRow(partial, r, partial.cn, [&](size_t row, const WT* p, WT* sums, int len) {
+        boxRow(p, sums, len, r, partial.cn);
+        windowTermsRun<CN>(sums, partial.cn, f.data + row * run, f.cn, (size_t)len, cn, weightSum, tau);
+    });
+    return f;
 }
 
 /** Box sum of the terms along the innermost axis as a running sum in registers, combined on the fly:
-    saves writing and re-reading the gathered block. Same sums in the same order for every row. */
+    saves writing and re-reading the gathered block. */
 template <int CN, typename T, typename WT>
 void gatherLastAxisAndCombine(const Block<WT>& partial, int r, const Block<WT>& x, const std::vector<int>& xMargin,
                               Mat& dst, const FilterPlan& plan, const Slab& slab) {
-    typedef typename SimdOf<WT>::V V;
-    const int lanes = (int)V::nlanes, cn = CN > 0 ? CN : plan.cn, cnF = partial.cn, nv = cnF / lanes;
-    const int len = partial.ext.back() - 2 * r;
+    const int cn = CN > 0 ? CN : plan.cn, cnF = partial.cn;
     const ptrdiff_t step = dstElementStep<T>(dst, plan);
-    std::vector<int> outExt(partial.ext), pMargin(partial.dims(), 0);
-    outExt.back() = len;
+    std::vector<int> outExt(partial.ext);
+    outExt.back() -= 2 * r;
     const std::vector<size_t> xRows = rowOffsets(outExt, x.ext, cn, xMargin);
-    const std::vector<size_t> pRows = rowOffsets(outExt, partial.ext, cnF, pMargin);
-    std::vector<WT> rowSums((size_t)len * cnF);  // the gathered terms of one row
-    for (size_t row = 0; row < pRows.size(); ++row) {
-        const WT* p = partial.data + pRows[row];
-        const WT* xv = x.data + xRows[row];
-        T* d = dstRow<T>(dst, plan, slab, row);
-        V acc[8];
-        for (int v = 0; v < nv; ++v) {
-            acc[v] = v_load(p + v * lanes);
-            for (int k = 1; k <= 2 * r; ++k) acc[v] += v_load(p + k * cnF + v * lanes);
-        }
-        if (nv == 2) runningRow2(acc[0], acc[1], p, rowSums.data(), len, r, cnF);  // colour data
-        else runningRow(acc, nv, p, rowSums.data(), len, r, cnF);
-        combineRow<CN>(rowSums.data(), cnF, xv, d, step, len, cn);
-    }
+    forEachShrunkRow(partial, r, cnF, [&](size_t row, const WT* p, WT* gathered, int len) {
+        boxRow(p, gathered, len, r, cnF);
+        combineRow<CN>(gathered, cnF, x.data + xRows[row], dstRow<T>(dst, plan, slab, row), step, len, cn);
+    });
+}
+
+/** The window passes over all axes but the innermost one (box along the innermost axis). */
+inline std::vector<std::vector<double>> outerWindowTaps(const FilterPlan& plan) {
+    std::vector<std::vector<double>> outer = plan.windowTaps;
+    outer.back().assign(1, 1.0);
+    return outer;
 }
 
 template <int CN, typename T, typename WT>
@@ -331,19 +372,24 @@ void defaultSlab(const Mat& src, Mat& dst, const FilterPlan& plan, const BorderM
     Block<WT> x = makeBlock(wb.x, slabShape(plan, slab, xMargin), plan.cn);
     removeImpulses(raw, x, plan.impulseRadius, plan.impulseThreshold);
 
-    const Block<WT> psi = presmooth(x, plan, wb.p, wb.q);                  // margin 2 wr
-    const Block<WT> g = windowMoments<CN>(psi, wb.raw);                         // raw is free now
-    const Block<WT> sums = windowSums(g, plan, wb.p, wb.q);                 // margin wr
-    const Block<WT> terms = windowTerms<CN>(sums, plan.cn, windowWeightSum(plan), plan.threshold, wb.raw);
-    if (fusedGatherApplies(plan, terms)) {
-        std::vector<std::vector<double>> outer = plan.windowTaps;
-        outer.back().assign(1, 1.0);
-        const Block<WT> partial = separableFilter(terms, outer, wb.p, wb.q, true);  // margin wr on the last axis
-        gatherLastAxisAndCombine<CN, T>(partial, plan.windowRadius.back(), x, xMargin, dst, plan, slab);
+    const Block<WT> psi = presmooth(x, plan, wb.p, wb.q);  // margin 2 wr
+    const Block<WT> g = windowMoments<CN>(psi, wb.raw);    // raw is free now
+    const double wsum = windowWeightSum(plan);
+    const int rLast = plan.windowRadius.back();
+    if (!fusedLastAxisApplies<WT>(plan, g.cn) || !fusedLastAxisApplies<WT>(plan, termChannels<WT>(plan.cn))) {
+        const Block<WT> sums = windowSums(g, plan, wb.p, wb.q);  // margin wr
+        const Block<WT> terms = windowTerms<CN>(sums, plan.cn, wsum, plan.threshold, wb.raw);
+        const Block<WT> gathered = windowSums(terms, plan, wb.p, wb.q);  // margin 0
+        combineInto<CN, T>(gathered, x, xMargin, dst, plan, slab);
         return;
     }
-    const Block<WT> gathered = windowSums(terms, plan, wb.p, wb.q);         // margin 0
-    combineInto<CN, T>(gathered, x, xMargin, dst, plan, slab);
+    const std::vector<std::vector<double>> outer = outerWindowTaps(plan);
+    const Block<WT> partialSums = separableFilter(g, outer, wb.p, wb.q, true);
+    // the terms go to raw unless the partial sums are g itself (no outer axis), which lives there
+    Buffer<WT>& termBuf = partialSums.data == g.data ? wb.p : wb.raw;
+    const Block<WT> terms = windowTermsLastAxis<CN>(partialSums, rLast, plan.cn, wsum, plan.threshold, termBuf);
+    const Block<WT> partial = separableFilter(terms, outer, wb.p, wb.q, true);  // margin wr on the last axis
+    gatherLastAxisAndCombine<CN, T>(partial, rLast, x, xMargin, dst, plan, slab);
 }
 
 template <typename T, typename WT>

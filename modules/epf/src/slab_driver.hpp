@@ -136,8 +136,8 @@ ptrdiff_t dstElementStep(const Mat& dst, const FilterPlan& plan) {
 inline int slabRows(const FilterPlan& plan) {
     size_t slice = 1;
     for (int a = 1; a < plan.dims(); ++a) slice *= (size_t)plan.size[a];
-    const size_t target = 20000;
-    const int rows = (int)std::max<size_t>(32, (target + slice - 1) / slice);
+    const size_t target = 15000;
+    const int rows = (int)std::max<size_t>(24, (target + slice - 1) / slice);
     return std::min(rows, plan.size[0]);
 }
 
