@@ -112,7 +112,7 @@ Block<WT> windowMoments(const Block<WT>& psi, Buffer<WT>& buf) {
 
 /** windowTerms for three float channels, four windows at a time (the colour-image case); the same
     operations in the same order as the scalar loop. Returns how many elements were done. */
-inline size_t windowTermsRgb(const float* sums, float* out, size_t n, float inv, float nu, float noise) {
+inline size_t windowTermsRgb(const float* sums, float* out, size_t n, float inv, float nu, float noise, int exponent) {
     const v_float32x4 vinv = v_setall_f32(inv), vnu = v_setall_f32(nu), vnoise = v_setall_f32(noise),
                       zero = v_setzero_f32(), one = v_setall_f32(1.f);
     size_t e = 0;
@@ -125,7 +125,9 @@ inline size_t windowTermsRgb(const float* sums, float* out, size_t n, float inv,
         const v_float32x4 v0 = v_max(zero, q0 * vinv - m0 * m0), v1 = v_max(zero, q1 * vinv - m1 * m1),
                           v2 = v_max(zero, q2 * vinv - m2 * m2);
         const v_float32x4 den = ((v0 + v1) + v2) + vnu;
-        const v_float32x4 w = v_select(den > zero, vnu / v_select(den > zero, den, one), zero);
+        v_float32x4 w = v_select(den > zero, vnu / v_select(den > zero, den, one), zero);
+        const v_float32x4 w1 = w;
+        for (int i = 1; i < exponent; ++i) w = w * w1;
         const v_float32x4 c0 = w * v_select(v0 > vnoise, vnoise / v_select(v0 > vnoise, v0, one), one);
         const v_float32x4 c1 = w * v_select(v1 > vnoise, vnoise / v_select(v1 > vnoise, v1, one), one);
         const v_float32x4 c2 = w * v_select(v2 > vnoise, vnoise / v_select(v2 > vnoise, v2, one), one);
@@ -137,18 +139,20 @@ inline size_t windowTermsRgb(const float* sums, float* out, size_t n, float inv,
     }
     return e;
 }
-inline size_t windowTermsRgb(const double*, double*, size_t, double, double, double) { return 0; }
+inline size_t windowTermsRgb(const double*, double*, size_t, double, double, double, int) { return 0; }
 
 /** Step 4b for n consecutive windows: from window sums [sum y_k, sum y_k^2] (cnG values each) to the
     per-window terms [w, w (1 - a_k), w (1 - a_k) m_k, 0...] (cnF values each), where
-    w = nu / (total variance + nu), 1 - a_k = min(1, noise / v_k), nu = tau^2 / 4 and noise = nu / cn. */
+    w = (nu / (total variance + nu))^exponent, 1 - a_k = min(1, noise / v_k), nu = tau^2 / 4 and
+    noise = nu / cn. */
 template <int CN, typename WT>
-void windowTermsRun(const WT* sums, int cnG, WT* out, int cnF, size_t n, int cnRuntime, double weightSum, double tau) {
+void windowTermsRun(const WT* sums, int cnG, WT* out, int cnF, size_t n, int cnRuntime, double weightSum, double tau,
+                    int exponent) {
     const int cn = CN > 0 ? CN : cnRuntime;
     const double nu = tau * tau / 4;  // total noise variance admitted: sigma_tau = tau / 2
     const WT inv = (WT)(1.0 / weightSum), vnu = (WT)nu, noise = (WT)(nu / cn);
     size_t e = 0;
-    if (CN == 3 && cnF == 8 && cnG == 8) e = windowTermsRgb(sums, out, n, inv, vnu, noise);
+    if (CN == 3 && cnF == 8 && cnG == 8) e = windowTermsRgb(sums, out, n, inv, vnu, noise, exponent);
     for (; e < n; ++e) {
         const WT* s = sums + e * cnG;
         WT* o = out + e * cnF;
@@ -161,7 +165,9 @@ void windowTermsRun(const WT* sums, int cnG, WT* out, int cnF, size_t n, int cnR
             total += v;
         }
         const WT den = total + vnu;
-        const WT w = den > 0 ? vnu / den : WT(0);
+        WT w = den > 0 ? vnu / den : WT(0);
+        const WT w1 = w;
+        for (int i = 1; i < exponent; ++i) w *= w1;
         o[0] = w;
         for (int c = 0; c < cn; ++c) {
             const WT v = o[1 + c], keep = v > noise ? noise / v : WT(1);  // 1 - a_k
@@ -173,9 +179,9 @@ void windowTermsRun(const WT* sums, int cnG, WT* out, int cnF, size_t n, int cnR
 
 /** windowTermsRun over a whole block of window sums. */
 template <int CN, typename WT>
-Block<WT> windowTerms(const Block<WT>& sums, int cn, double weightSum, double tau, Buffer<WT>& buf) {
+Block<WT> windowTerms(const Block<WT>& sums, int cn, double weightSum, double tau, int exponent, Buffer<WT>& buf) {
     Block<WT> f = makeBlock(buf, sums.ext, termChannels<WT>(cn));
-    windowTermsRun<CN>(sums.data, sums.cn, f.data, f.cn, sums.elements(), cn, weightSum, tau);
+    windowTermsRun<CN>(sums.data, sums.cn, f.data, f.cn, sums.elements(), cn, weightSum, tau, exponent);
     return f;
 }
 
@@ -326,7 +332,7 @@ void forEachShrunkRow(const Block<WT>& in, int r, int cnOut, F&& f) {
 /** Step 4 with the innermost axis of the window sums fused: `partial` holds the moments summed over all
     other axes; each row is box-summed in registers and turned into terms, never stored as sums. */
 template <int CN, typename WT>
-Block<WT> windowTermsLastAxis(const Block<WT>& partial, int r, int cn, double weightSum, double tau,
+Block<WT> windowTermsLastAxis(const Block<WT>& partial, int r, int cn, double weightSum, double tau, int exponent,
                               Buffer<WT>& buf) {
     std::vector<int> ext(partial.ext);
     ext.back() -= 2 * r;
@@ -334,7 +340,7 @@ Block<WT> windowTermsLastAxis(const Block<WT>& partial, int r, int cn, double we
     const size_t run = (size_t)ext.back() * f.cn;
     forEachShrunkRow(partial, r, partial.cn, [&](size_t row, const WT* p, WT* sums, int len) {
         boxRow(p, sums, len, r, partial.cn);
-        windowTermsRun<CN>(sums, partial.cn, f.data + row * run, f.cn, (size_t)len, cn, weightSum, tau);
+        windowTermsRun<CN>(sums, partial.cn, f.data + row * run, f.cn, (size_t)len, cn, weightSum, tau, exponent);
     });
     return f;
 }
@@ -367,10 +373,18 @@ void defaultSlab(const Mat& src, Mat& dst, const FilterPlan& plan, const BorderM
                  WorkBuffers<WT>& wb) {
     const std::vector<int>& wr = plan.windowRadius;
     const std::vector<int> xMargin = margins(plan.smoothRadius, 1, wr, 2);
-    Block<WT> raw = makeBlock(wb.raw, slabShape(plan, slab, margins(xMargin, 1, plan.impulseRadius, 1)), plan.cn);
+    const std::vector<int>& ir = plan.impulseRadius;
+    Block<WT> raw = makeBlock(wb.raw, slabShape(plan, slab, margins(xMargin, 1, ir, plan.impulsePasses)), plan.cn);
     loadSlab<T>(src, plan, bm, slab, raw);
     Block<WT> x = makeBlock(wb.x, slabShape(plan, slab, xMargin), plan.cn);
-    removeImpulses(raw, x, plan.impulseRadius, plan.impulseThreshold);
+    if (plan.impulsePasses == 2) {
+        // 1-D: the first pass (two close neighbours needed) removes single impulses and pairs, so that
+        // the second one (three needed) sees clean edges and removes clusters of three
+        Block<WT> once = makeBlock(wb.p, slabShape(plan, slab, margins(xMargin, 1, ir, 1)), plan.cn);
+        removeImpulses(raw, once, ir, plan.impulseThreshold, 2);
+        removeImpulses(once, x, ir, plan.impulseThreshold, 3);
+    } else
+        removeImpulses(raw, x, ir, plan.impulseThreshold, 2);
 
     const Block<WT> psi = presmooth(x, plan, wb.p, wb.q);  // margin 2 wr
     const Block<WT> g = windowMoments<CN>(psi, wb.raw);    // raw is free now
@@ -378,7 +392,7 @@ void defaultSlab(const Mat& src, Mat& dst, const FilterPlan& plan, const BorderM
     const int rLast = plan.windowRadius.back();
     if (!fusedLastAxisApplies<WT>(plan, g.cn) || !fusedLastAxisApplies<WT>(plan, termChannels<WT>(plan.cn))) {
         const Block<WT> sums = windowSums(g, plan, wb.p, wb.q);  // margin wr
-        const Block<WT> terms = windowTerms<CN>(sums, plan.cn, wsum, plan.threshold, wb.raw);
+        const Block<WT> terms = windowTerms<CN>(sums, plan.cn, wsum, plan.threshold, plan.trustExponent, wb.raw);
         const Block<WT> gathered = windowSums(terms, plan, wb.p, wb.q);  // margin 0
         combineInto<CN, T>(gathered, x, xMargin, dst, plan, slab);
         return;
@@ -387,14 +401,14 @@ void defaultSlab(const Mat& src, Mat& dst, const FilterPlan& plan, const BorderM
     const Block<WT> partialSums = separableFilter(g, outer, wb.p, wb.q, true);
     // the terms go to raw unless the partial sums are g itself (no outer axis), which lives there
     Buffer<WT>& termBuf = partialSums.data == g.data ? wb.p : wb.raw;
-    const Block<WT> terms = windowTermsLastAxis<CN>(partialSums, rLast, plan.cn, wsum, plan.threshold, termBuf);
+    const Block<WT> terms = windowTermsLastAxis<CN>(partialSums, rLast, plan.cn, wsum, plan.threshold, plan.trustExponent, termBuf);
     const Block<WT> partial = separableFilter(terms, outer, wb.p, wb.q, true);  // margin wr on the last axis
     gatherLastAxisAndCombine<CN, T>(partial, rLast, x, xMargin, dst, plan, slab);
 }
 
 template <typename T, typename WT>
 void runDefault(const Mat& src, Mat& dst, const FilterPlan& plan, std::vector<Workspace>& pool) {
-    const BorderMaps bm(plan, margins(plan.smoothRadius, 1, plan.windowRadius, 2, plan.impulseRadius, 1));
+    const BorderMaps bm(plan, margins(plan.smoothRadius, 1, plan.windowRadius, 2, plan.impulseRadius, plan.impulsePasses));
     runSlabs(plan, pool, [&](const Slab& slab, Workspace& ws) {
         WorkBuffers<WT>& wb = ws.get<WT>();
         switch (plan.cn) {

@@ -103,7 +103,7 @@ void buildWindow(FilterPlan& p) {
 
 int FilterPlan::halo(int a) const {
     const int stages = smoothRadius[a] + 2 * windowRadius[a];
-    return mode == EPF_MODE_DEFAULT ? stages + impulseRadius[a] : stages;
+    return mode == EPF_MODE_DEFAULT ? stages + impulsePasses * impulseRadius[a] : stages;
 }
 
 void checkParams(const EdgePreservingParams& params) {
@@ -120,6 +120,8 @@ void checkParams(const EdgePreservingParams& params) {
         CV_Error_(Error::StsBadArg, ("threshold=%g must be finite and >= 0", params.threshold));
     if (!std::isfinite(params.impulseFactor) || params.impulseFactor < 0)
         CV_Error_(Error::StsBadArg, ("impulseFactor=%g must be finite and >= 0 (0 = no impulse stage)", params.impulseFactor));
+    if (params.trustExponent < 1 || params.trustExponent > 8)
+        CV_Error_(Error::StsBadArg, ("trustExponent=%d must be an integer from 1 to 8", params.trustExponent));
     if (params.smoothingKernel < 1 || params.smoothingKernel % 2 == 0)
         CV_Error_(Error::StsBadArg, ("smoothingKernel=%d must be odd and >= 1 (1 = no pre-smoothing)", params.smoothingKernel));
     if (params.smoothingKernel > 1 && !(std::isfinite(params.smoothingSigma) && params.smoothingSigma > 0))
@@ -154,6 +156,7 @@ FilterPlan makeFilterPlan(const Mat& src, const EdgePreservingParams& params) {
     p.distanceNorm = params.distanceNorm;
     p.threshold = params.threshold;
     p.impulseThreshold = params.impulseFactor * params.threshold;
+    p.trustExponent = params.trustExponent;
     for (int k = 0; k < src.dims; ++k)
         if (src.size[k] > 1) p.matAxis.push_back(k), p.size.push_back(src.size[k]);
     if (p.size.empty()) p.matAxis.push_back(src.dims - 1), p.size.push_back(1);
@@ -170,6 +173,7 @@ FilterPlan makeFilterPlan(const Mat& src, const EdgePreservingParams& params) {
         const int ir = n == 1 ? 3 : 1;
         p.impulseRadius.push_back(std::min(ir, std::max(0, p.size[a] - 1)));
     }
+    p.impulsePasses = n == 1 ? 2 : 1;
     p.smoothTaps = params.smoothingKernel > 1 ? gaussianTaps(params.smoothingKernel, params.smoothingSigma)
                                               : std::vector<double>(1, 1.0);
     // Outer taps below 1e-9 of the centre change no result beyond rounding (the thesis default, 5 px with

@@ -26,12 +26,14 @@ struct FilterPlan {
     int distanceNorm = NORM_L2;
     double threshold = 0;
     double impulseThreshold = 0;    //!< impulseFactor * threshold (default mode; 0 = no impulse stage)
+    int trustExponent = 1;          //!< default mode: exponent of the window trust
 
     // Effective axes: the axes of the Mat with more than one element (at least one axis is kept).
     std::vector<int> size;          //!< extent per effective axis, outermost first
     std::vector<int> matAxis;       //!< which Mat axis each effective axis is
     std::vector<int> windowRadius;  //!< (window size - 1) / 2 per effective axis
     std::vector<int> impulseRadius; //!< radius of the outlier neighbourhood per axis (default mode)
+    int impulsePasses = 1;          //!< 2 for 1-D signals: a second pass removes clusters of three
     std::vector<int> smoothRadius;  //!< radius of the Gaussian pre-smoothing per axis (0 = none)
 
     std::vector<double> smoothTaps;               //!< 1-D Gaussian taps (2*r+1), shared by all axes

@@ -1,8 +1,9 @@
 // Default mode, stage 1: impulse (salt-and-pepper) removal by rank statistics of the immediate
 // neighbourhood. A value is an outlier when it lies more than t = impulseFactor * tau above the
-// second-largest (or below the second-smallest) value of the same channel among its neighbours: a lone spike has no
-// neighbour near it, whereas an edge or a one-element-wide line always has at least two. Outliers
-// are replaced by the median of the neighbours; everything else is copied unchanged.
+// second-largest (or below the second-smallest) value of the same channel among its neighbours (third-
+// largest / third-smallest for 1-D signals, see closeNeighboursNeeded): a lone spike has no neighbour
+// near it, whereas an edge or a one-element-wide line always has at least two. Outliers are replaced by
+// the median of the neighbours; everything else is copied unchanged.
 // "x - hi2 > t" is tested as "fewer than two neighbours reach x - t" (and likewise below), which
 // needs one comparison and one add per neighbour instead of a running top-2.
 #ifndef OPENCV_EPF_IMPULSE_STAGE_HPP
@@ -57,21 +58,27 @@ WT medianOf(WT* v, int n) {
     return (WT)((lo + hi) / 2);
 }
 
-/** Quick exit of the outlier test: two neighbours within [x - t, x + t] settle "no outlier" exactly
-    (they count on both sides); almost every value outside texture and edges passes here. */
-template <typename V>
-inline bool surelyInlier(const V& up, const V& down, const V& n0, const V& n1) {
-    return v_check_all(((n0 >= up) & (n0 <= down)) & ((n1 >= up) & (n1 <= down)));
+/** Quick exit of the outlier test: `need` neighbours within [x - t, x + t] settle "no outlier" exactly
+    (they count on both sides); almost every value outside texture and edges passes here. The neighbours
+    tried are the ones next to the centre in offset order. */
+template <typename V, typename WT>
+inline bool surelyInlier(const WT* s, const V& up, const V& down, const std::vector<ptrdiff_t>& offs, int need) {
+    const size_t mid = offs.size() / 2;
+    for (int k = 0; k < need; ++k) {
+        const V n = v_load(s + offs[mid - k]);
+        if (!v_check_all((n >= up) & (n <= down))) return false;
+    }
+    return true;
 }
 
-/** Outlier test of `lanes` consecutive values at s: true if in any lane fewer than two neighbours reach
-    x - t, or fewer than two reach down to x + t (t = vt). */
+/** Outlier test of `lanes` consecutive values at s: true if in any lane fewer than `need` neighbours
+    reach x - t, or fewer than `need` reach down to x + t (t = vt). */
 template <int N, typename WT>
-inline bool anyOutlier(const WT* s, const std::vector<ptrdiff_t>& offsList, const typename SimdOf<WT>::V& vt) {
+inline bool anyOutlier(const WT* s, const std::vector<ptrdiff_t>& offsList, const typename SimdOf<WT>::V& vt,
+                       int need) {
     typedef SimdOf<WT> S;
-    const typename S::V x = v_load(s), up = x - vt, down = x + vt, one = S::all(1), two = S::all(2);
-    const size_t mid = offsList.size() / 2;  // the two neighbours next to the centre in offset order
-    if (surelyInlier(up, down, v_load(s + offsList[mid - 1]), v_load(s + offsList[mid]))) return false;
+    const typename S::V x = v_load(s), up = x - vt, down = x + vt, one = S::all(1), two = S::all((WT)need);
+    if (surelyInlier(s, up, down, offsList, need)) return false;
     typename S::V above = S::all(0), below = above;  // neighbour counts (a true mask AND 1.0 is 1.0)
     const ptrdiff_t* offs = offsList.data();
     const int count = N > 0 ? N : (int)offsList.size();  // N: neighbour count known at compile time
@@ -85,10 +92,9 @@ inline bool anyOutlier(const WT* s, const std::vector<ptrdiff_t>& offsList, cons
 
 /** Float version: comparison masks (-1 as integers) summed directly, one operation less per neighbour. */
 template <int N>
-inline bool anyOutlier(const float* s, const std::vector<ptrdiff_t>& offsList, const v_float32x4& vt) {
+inline bool anyOutlier(const float* s, const std::vector<ptrdiff_t>& offsList, const v_float32x4& vt, int need) {
     const v_float32x4 x = v_load(s), up = x - vt, down = x + vt;
-    const size_t mid = offsList.size() / 2;
-    if (surelyInlier(up, down, v_load(s + offsList[mid - 1]), v_load(s + offsList[mid]))) return false;
+    if (surelyInlier(s, up, down, offsList, need)) return false;
     v_int32x4 above = v_setzero_s32(), below = above;  // minus the neighbour counts
     const ptrdiff_t* offs = offsList.data();
     const int count = N > 0 ? N : (int)offsList.size();
@@ -97,19 +103,19 @@ inline bool anyOutlier(const float* s, const std::vector<ptrdiff_t>& offsList, c
         above += v_reinterpret_as_s32(n >= up);
         below += v_reinterpret_as_s32(n <= down);
     }
-    const v_int32x4 minusTwo = v_setall_s32(-2);
+    const v_int32x4 minusTwo = v_setall_s32(-need);
     return v_check_any((above > minusTwo) | (below > minusTwo));
 }
 
-/** The same test for one value, with its side: +1 above its neighbours (fewer than two reach x - t), -1
-    below them (fewer than two reach down to x + t), 0 no outlier. With at least four neighbours both
-    cannot hold at once. */
+/** The same test for one value, with its side: +1 above its neighbours (fewer than `need` reach x - t),
+    -1 below them (fewer than `need` reach down to x + t), 0 no outlier. With at least 2 need neighbours
+    both cannot hold at once. */
 template <typename WT>
-inline int outlierSide(const WT* s, const std::vector<ptrdiff_t>& offs, WT t) {
+inline int outlierSide(const WT* s, const std::vector<ptrdiff_t>& offs, WT t, int need) {
     const WT up = s[0] - t, down = s[0] + t;
     int above = 0, below = 0;
     for (ptrdiff_t off : offs) above += s[off] >= up, below += s[off] <= down;
-    return above < 2 ? 1 : below < 2 ? -1 : 0;
+    return above < need ? 1 : below < need ? -1 : 0;
 }
 
 /** Channel k of the element starting at e is an impulse: an outlier, and (for more than one channel) not
@@ -117,18 +123,21 @@ inline int outlierSide(const WT* s, const std::vector<ptrdiff_t>& offs, WT t) {
     raises or lowers every channel together and is kept; salt-and-pepper on some channels of an element
     (thesis 2.3.3: one channel) is not. */
 template <typename WT>
-inline bool isImpulse(const WT* e, int k, int cn, const std::vector<ptrdiff_t>& offs, WT t) {
-    const int side = outlierSide(e + k, offs, t);
+inline bool isImpulse(const WT* e, int k, int cn, const std::vector<ptrdiff_t>& offs, WT t, int need) {
+    const int side = outlierSide(e + k, offs, t, need);
     if (side == 0 || cn == 1) return side != 0;
     for (int c = 0; c < cn; ++c)
-        if (c != k && outlierSide(e + c, offs, t) != side) return true;
+        if (c != k && outlierSide(e + c, offs, t, need) != side) return true;
     return false;
 }
 
-/** out = in with outliers replaced; in = out plus `radius` per axis. tau <= 0 disables the stage
-    (every difference is then an edge). */
+
+/** out = in with outliers replaced; in = out plus `radius` per axis. A value is kept when at least
+    `closeNeeded` neighbours come within tau of it on each side (at most half the neighbours, at least two).
+    tau <= 0 disables the stage (every difference is then an edge). */
 template <typename WT>
-void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>& radius, double tau) {
+void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>& radius, double tau,
+                    int closeNeeded = 2) {
     typedef SimdOf<WT> S;
     const int lanes = (int)S::V::nlanes;
     const std::vector<ptrdiff_t> offs = neighbourOffsets(in, radius);
@@ -142,9 +151,10 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
         *d = medianOf(scratch.data(), (int)offs.size());
     };
     const int cn = in.cn;
+    const int need = std::max(2, std::min(closeNeeded, (int)offs.size() / 2));
     auto test = [&](const WT* src, WT* dst, size_t v) {  // value v of a row (rows start at an element)
         const int k = (int)(v % (size_t)cn);
-        if (isImpulse(src + v - k, k, cn, offs, t)) replace(src + v, dst + v);
+        if (isImpulse(src + v - k, k, cn, offs, t, need)) replace(src + v, dst + v);
     };
     const bool eight = offs.size() == 8;  // every 2-D image: the unrolled test
     forEachRow(out.ext, out.cn, in.ext, in.cn, radius, [&](size_t o, size_t i) {
@@ -157,7 +167,7 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
         size_t j = 0;
         for (; j + lanes <= run; j += lanes) {
             v_store(dst + j, v_load(src + j));  // copied while it is in registers anyway
-            if (!(eight ? anyOutlier<8>(src + j, offs, vt) : anyOutlier<0>(src + j, offs, vt))) continue;
+            if (!(eight ? anyOutlier<8>(src + j, offs, vt, need) : anyOutlier<0>(src + j, offs, vt, need))) continue;
             for (int l = 0; l < lanes; ++l) test(src, dst, j + l);
         }
         for (; j < run; ++j) {

@@ -234,43 +234,62 @@ inline Mat thesis(const Mat& src, const cv::epf::EdgePreservingParams& params) {
     return toMat(out, src, s);
 }
 
+/** Default mode step 1 on `raw` (one neighbourhood radius ir smaller on every side): a value is an
+    impulse when fewer than `need` neighbours of the same channel come within impulseTau of it on one
+    side (need = min(closeNeeded, half the neighbours), at least 2), unless every channel of its element
+    stands out to the same side (a speck of the scene); impulses get the median of the neighbours. */
+inline Field removeImpulses(const Field& raw, int ir, const std::vector<int>& size, double impulseTau, int closeNeeded) {
+    const int n = (int)raw.lo.size(), cn = raw.cn;
+    std::vector<int> lo(raw.lo), hi(raw.hi);
+    for (int a = 0; a < n; ++a) lo[a] += ir, hi[a] -= ir;
+    Field x(lo, hi, cn);
+    std::vector<int> rlo(n), rhi(n);
+    for (int a = 0; a < n; ++a) {
+        const int r = std::min(ir, std::max(0, size[a] - 1));
+        rlo[a] = -r, rhi[a] = r + 1;
+    }
+    forBox(lo, hi, [&](const std::vector<int>& p) {
+        std::vector<std::vector<double>> nbs(cn);
+        std::vector<int> side(cn, 0);
+        for (int c = 0; c < cn; ++c) {
+            std::vector<double>& nb = nbs[c];
+            forBox(rlo, rhi, [&](const std::vector<int>& o) {
+                if (std::any_of(o.begin(), o.end(), [](int v) { return v != 0; })) nb.push_back(raw.at(add(p, o))[c]);
+            });
+            std::sort(nb.begin(), nb.end());
+            const size_t k = nb.size(), need = (size_t)std::max(2, std::min(closeNeeded, (int)k / 2));
+            const double v = raw.at(p)[c];
+            if (impulseTau > 0 && k >= need) {
+                if (v - nb[k - need] > impulseTau) side[c] = 1;
+                else if (nb[need - 1] - v > impulseTau) side[c] = -1;
+            }
+        }
+        for (int c = 0; c < cn; ++c) {
+            const std::vector<double>& nb = nbs[c];
+            const size_t k = nb.size();
+            bool speck = cn > 1;
+            for (int j = 0; j < cn; ++j) speck = speck && side[j] == side[c];
+            x.at(p)[c] = side[c] != 0 && !speck ? (k % 2 ? nb[k / 2] : (nb[k / 2 - 1] + nb[k / 2]) / 2) : raw.at(p)[c];
+        }
+    });
+    return x;
+}
+
 /** Default mode, straight from its definition. */
 inline Mat defaultMode(const Mat& src, const cv::epf::EdgePreservingParams& params) {
     const Setup s(src, params);
     const int n = s.dims(), cn = s.cn, sr = params.smoothingKernel / 2;
     int maxWr = 0;
     for (int r : s.wr) maxWr = std::max(maxWr, r);
-    const int ir = n == 1 ? 3 : 1;
+    const int ir = n == 1 ? 3 : 1, passes = n == 1 ? 2 : 1;
     const double tau = params.threshold, impulseTau = params.impulseFactor * params.threshold;
-    const int halo = ir + sr + 2 * maxWr;
+    const int halo = passes * ir + sr + 2 * maxWr;
     const Field raw = padded(src, s, halo);
 
-    // 1. impulses: compare with the 2nd largest / 2nd smallest neighbour of the same channel
-    std::vector<int> lo(raw.lo), hi(raw.hi);
-    for (int a = 0; a < n; ++a) lo[a] += ir, hi[a] -= ir;
-    Field x(lo, hi, cn);
-    std::vector<int> rlo(n), rhi(n);
-    for (int a = 0; a < n; ++a) {
-        const int r = std::min(ir, std::max(0, s.size[a] - 1));
-        rlo[a] = -r, rhi[a] = r + 1;
-    }
-    forBox(lo, hi, [&](const std::vector<int>& p) {
-        for (int c = 0; c < cn; ++c) {
-            std::vector<double> nb;
-            forBox(rlo, rhi, [&](const std::vector<int>& o) {
-                if (std::any_of(o.begin(), o.end(), [](int v) { return v != 0; })) nb.push_back(raw.at(add(p, o))[c]);
-            });
-            const double v = raw.at(p)[c];
-            double out = v;
-            if (impulseTau > 0 && !nb.empty()) {
-                std::sort(nb.begin(), nb.end());
-                const size_t k = nb.size();
-                const double hi2 = nb[k >= 2 ? k - 2 : 0], lo2 = nb[k >= 2 ? 1 : 0];
-                if (v - hi2 > impulseTau || lo2 - v > impulseTau) out = k % 2 ? nb[k / 2] : (nb[k / 2 - 1] + nb[k / 2]) / 2;
-            }
-            x.at(p)[c] = out;
-        }
-    });
+    // 1. impulses: two close neighbours needed; 1-D signals get a second pass that needs three (the
+    //    first removes single impulses and pairs, so the second sees clean edges)
+    const Field x = passes == 1 ? removeImpulses(raw, ir, s.size, impulseTau, 2)
+                                : removeImpulses(removeImpulses(raw, ir, s.size, impulseTau, 2), ir, s.size, impulseTau, 3);
     // 2. pre-smoothing
     const Field psi = smooth(x, s);
     // 3. basis: the orthonormal opponent-colour matrix for three channels, the identity otherwise
@@ -287,7 +306,7 @@ inline Mat defaultMode(const Mat& src, const cv::epf::EdgePreservingParams& para
         return y;
     };
     // 4. window statistics of y = R psi for every window centre that covers an output element:
-    //    mean, trust w = nu / (total variance + nu), Wiener gain per channel (nu = tau^2 / 4)
+    //    mean, trust w = (nu / (total variance + nu))^p, Wiener gain per channel (nu = tau^2 / 4)
     const std::vector<MaskEntry> mask = windowMask(s);
     double wsum = 0;
     for (const MaskEntry& m : mask) wsum += m.w;
@@ -311,7 +330,7 @@ inline Mat defaultMode(const Mat& src, const cv::epf::EdgePreservingParams& para
             total += var[k];
             gain.at(c)[k] = var[k] > noise ? (var[k] - noise) / var[k] : 0.0;
         }
-        *trust.at(c) = total + nu > 0 ? nu / (total + nu) : 0.0;
+        *trust.at(c) = total + nu > 0 ? std::pow(nu / (total + nu), params.trustExponent) : 0.0;
     });
     // 5. every element gathers the windows covering it, in the basis R, and goes back with R^T
     Field out(s.zeros(), s.size, cn);

@@ -136,6 +136,16 @@ TEST(Epf_Reference, window_shapes_norms_borders) {
         }
 }
 
+TEST(Epf_Reference, trust_exponent) {
+    for (int exponent : {2, 4}) {
+        EdgePreservingParams p = params(cv::epf::EPF_MODE_DEFAULT, 5, 20);
+        p.trustExponent = exponent;
+        expectMatchesReference(structuredRandom({19, 24}, CV_8UC3, 41), p);
+        expectMatchesReference(structuredRandom({1, 157}, CV_32FC1, 42), p);
+        expectMatchesReference(structuredRandom({7, 9, 11}, CV_16UC1, 43), p);
+    }
+}
+
 TEST(Epf_Reference, anisotropic_window_and_thesis_smoothing) {
     const Mat src = structuredRandom({21, 26}, CV_8UC3, 5);
     for (int mode : {0, 1}) {
@@ -195,6 +205,41 @@ TEST(Epf_Fig26, default_mode_reduces_noise_but_threshold_zero_keeps_signal) {
     EXPECT_LT(cvtest::norm(out, clean, NORM_L2), 0.5 * cvtest::norm(s, clean, NORM_L2));
     cv::epf::edgePreservingFilter(s, out0, 9, 0);
     EXPECT_LE(cvtest::norm(out0, s, NORM_INF), 1e-4) << "tau = 0: every difference is an edge";
+}
+
+TEST(Epf_Impulse, colour_speck_kept_single_channel_impulse_removed) {
+    // flat grey image; at (5,5) all three channels +120 (a bright speck of the scene), at (12,12) only
+    // channel 1 (salt-and-pepper on one channel, thesis 2.3.3)
+    Mat src(18, 18, CV_8UC3, Scalar::all(100));
+    src.at<Vec3b>(5, 5) = Vec3b(220, 220, 220);
+    src.at<Vec3b>(12, 12) = Vec3b(100, 220, 100);
+    EdgePreservingParams p = params(cv::epf::EPF_MODE_DEFAULT, 3, 20);
+    p.smoothingKernel = 1;
+    Mat out;
+    cv::epf::edgePreservingFilter(src, out, p);
+    const Vec3b speck = out.at<Vec3b>(5, 5), impulse = out.at<Vec3b>(12, 12);
+    for (int c = 0; c < 3; ++c) EXPECT_GT(speck[c], 150) << "channel " << c;
+    EXPECT_EQ(impulse, Vec3b(100, 100, 100));
+    expectMatchesReference(src, p);
+}
+
+TEST(Epf_Impulse, one_dimensional_triple_of_impulses_removed_step_kept) {
+    Mat s(1, 60, CV_32F, Scalar(10.f));
+    s.colRange(30, 60).setTo(90.f);  // step edge
+    // three adjacent impulses: each has two close neighbours, which keeps a value in 2-D but not in 1-D
+    s.at<float>(10) = s.at<float>(11) = s.at<float>(12) = 60.f;
+    s.at<float>(45) = 40.f;
+    EdgePreservingParams p = params(cv::epf::EPF_MODE_DEFAULT, 3, 10);
+    p.smoothingKernel = 1;
+    Mat out;
+    cv::epf::edgePreservingFilter(s, out, p);
+    EXPECT_NEAR(out.at<float>(10), 10.f, 1e-4);
+    EXPECT_NEAR(out.at<float>(11), 10.f, 1e-4);
+    EXPECT_NEAR(out.at<float>(12), 10.f, 1e-4);
+    EXPECT_NEAR(out.at<float>(45), 90.f, 1e-4);
+    EXPECT_NEAR(out.at<float>(29), 10.f, 0.5) << "the step is not an impulse (only softened by the smoothing)";
+    EXPECT_NEAR(out.at<float>(30), 90.f, 0.5) << "the step is not an impulse (only softened by the smoothing)";
+    expectMatchesReference(s, p);
 }
 
 TEST(Epf_Impulse, median_of_eight_network_matches_sorting) {
@@ -304,6 +349,8 @@ TEST(Epf_BadInput, every_case_names_the_parameter) {
     expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.smoothingKernel = 4; }), "smoothingKernel");
     expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.impulseFactor = -1; }), "impulseFactor");
     expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.impulseFactor = std::nan(""); }), "impulseFactor");
+    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.trustExponent = 0; }), "trustExponent");
+    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.trustExponent = 9; }), "trustExponent");
     expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.smoothingKernel = 0; }), "smoothingKernel");
     expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.smoothingSigma = 0; }), "smoothingSigma");
     expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.smoothingSigma = std::nan(""); }), "smoothingSigma");

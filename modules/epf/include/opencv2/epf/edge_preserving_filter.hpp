@@ -14,8 +14,9 @@ namespace epf {
 enum EpfMode {
     /** Our improved filter (see @ref epf and README): outliers found by rank statistics of the immediate
         neighbourhood (EdgePreservingParams::impulseFactor) and replaced by its median, then each element
-        is moved towards the means of the windows covering it, each window weighted by how far its spread
-        stays below \f$\tau\f$. */
+        is moved towards the means of the windows covering it by a Wiener (LMMSE) gain per channel, in an
+        opponent-colour basis for three channels, each window weighted by how far its spread stays below
+        the noise \f$\tau\f$ admits (\f$\sigma_\tau=\tau/2\f$). Equations: README, "The two modes". */
     EPF_MODE_DEFAULT = 0,
     /** Thesis Eq. 2.4-2.10 exactly: for every element a centred subwindow \f$\Psi\f$ of the pre-smoothed
         data, its mean \f$\psi_m\f$ (2.5), distances \f$\delta_{r,s}=|\psi_{r,s}-\psi_m|\f$ (2.6) and mean
@@ -59,6 +60,11 @@ struct CV_EXPORTS_W_SIMPLE EdgePreservingParams {
         neighbours in the same channel. Impulses are far outside the noise that threshold describes, and
         a factor of 3 keeps fine texture peaks (measured: README). 0 disables the impulse stage. */
     CV_PROP_RW double impulseFactor = 3.0;
+    /** EPF_MODE_DEFAULT only: exponent p of the trust in a window, \f$w_c = (\nu / (s_c + \nu))^p\f$ with
+        \f$s_c\f$ the window's total variance and \f$\nu = \tau^2/4\f$ (see @ref epf). Larger p lets the
+        flattest windows covering an element dominate, which suits piecewise-constant signals (1-D steps:
+        measured in the README); 1 is best on natural images. Integer from 1 to 8. */
+    CV_PROP_RW int trustExponent = 1;
     /** Distance between elements: NORM_L2 (Euclidean over channels, default), NORM_L1 or NORM_INF.
         EPF_MODE_DEFAULT measures window spread as a variance and supports NORM_L2 only. */
     CV_PROP_RW int distanceNorm = NORM_L2;
