@@ -17,8 +17,8 @@
 // Tuning (fair to every filter): for each cell (signal x noise) every filter picks the setting of its grid
 // with the lowest mean RMSE over --tune-trials separate tuning trials (other seeds), and is then measured
 // on --trials test trials. Grids (full run):
-//   epf default / epf thesis: d in {3,5,7,9,11,15,21,31,41,61} x tau in {2,3,5,10,15,20,30,40,60,90,130,200}
-//              (epf default also impulseFactor k in {0.5,1,2,3})
+//   epf default / epf thesis: d in {3,5,7,9,11,15,21,31,41,61,81} x tau in {2,3,5,10,15,20,30,40,60,90,130,200}
+//              (epf default also impulseFactor k in {0.5,1,2,3} and trustExponent p in {1,4})
 //   Gaussian:  k in {3,5,7,9,11,15,21,31,41,61} x sigma in {0.5,1,2,3,5,8,12,20}
 //   bilateral: d in {5,9,15,25,41,61,81} x sigma_colour in {10,20,30,50,100,200,400} x sigma_space in {2,5,10,20,40,60}
 //              (cv::bilateralFilter on a 1 x n Mat: its disc of radius d/2 reflects the single row, so the
@@ -145,13 +145,16 @@ void median1D(const cv::Mat& in, cv::Mat& out, int k) {
     }
 }
 
-Setting epfSetting(int mode, int d, double tau, double impulseFactor = 3.0) {
+Setting epfSetting(int mode, int d, double tau, double impulseFactor = 3.0, int trustExponent = 1) {
     cv::epf::EdgePreservingParams p;
     p.mode = mode;
     p.windowSize = {d};
     p.threshold = tau;
     p.impulseFactor = impulseFactor;
-    const std::string k = mode == cv::epf::EPF_MODE_DEFAULT ? " k=" + fmt(impulseFactor, impulseFactor < 1 ? 1 : 0) : "";
+    p.trustExponent = trustExponent;
+    const std::string k = mode == cv::epf::EPF_MODE_DEFAULT
+                                  ? " k=" + fmt(impulseFactor, impulseFactor < 1 ? 1 : 0) + " p=" + std::to_string(trustExponent)
+                                  : "";
     return {"d=" + std::to_string(d) + " t=" + fmt(tau, 0) + k,
             [p](const cv::Mat& in, cv::Mat& out) { cv::epf::edgePreservingFilter(in, out, p); }};
 }
@@ -187,7 +190,7 @@ std::vector<Setting> grid2(const std::vector<A>& as, const std::vector<B>& bs, M
 std::vector<Method> tunedMethods(bool quick) {
     using IV = std::vector<int>;
     using DV = std::vector<double>;
-    const IV epfD = quick ? IV{9, 11} : IV{3, 5, 7, 9, 11, 15, 21, 31, 41, 61};
+    const IV epfD = quick ? IV{9, 11} : IV{3, 5, 7, 9, 11, 15, 21, 31, 41, 61, 81};
     const DV epfT = quick ? DV{20, 30} : DV{2, 3, 5, 10, 15, 20, 30, 40, 60, 90, 130, 200};
     const IV gaussK = quick ? IV{7} : IV{3, 5, 7, 9, 11, 15, 21, 31, 41, 61};
     const DV gaussS = quick ? DV{3} : DV{0.5, 1, 2, 3, 5, 8, 12, 20};
@@ -203,12 +206,17 @@ std::vector<Method> tunedMethods(bool quick) {
                 bilateral.push_back(bilateralSetting(d, c, s));
                 bilateral.back().onGridEdge = atEnd(bilD, d) || atEnd(bilC, c) || atEnd(bilS, s);
             }
-    // Our default mode also tunes impulseFactor (its third parameter).
+    // Our default mode also tunes impulseFactor and trustExponent (its third and fourth parameters).
     const DV epfK = quick ? DV{3} : DV{0.5, 1, 2, 3};
+    const IV epfP = quick ? IV{1} : IV{1, 4};
     std::vector<Setting> epfDefaultGrid;
-    for (double k : epfK)
-        for (const Setting& st : grid2(epfD, epfT, [k](int d, double t) { return epfSetting(cv::epf::EPF_MODE_DEFAULT, d, t, k); }))
-            epfDefaultGrid.push_back(st);
+    for (int pe : epfP)
+        for (double k : epfK)
+            for (Setting st : grid2(epfD, epfT, [k, pe](int d, double t) { return epfSetting(cv::epf::EPF_MODE_DEFAULT, d, t, k, pe); })) {
+                // p = 1 is the lower bound of the parameter, not a grid end
+                st.onGridEdge = st.onGridEdge || atEnd(epfK, k) || (epfP.size() > 1 && pe == epfP.back());
+                epfDefaultGrid.push_back(st);
+            }
     std::vector<Setting> median;
     for (int k : medK) {
         median.push_back(medianSetting(k));

@@ -12,7 +12,9 @@
 //   --default-d N --default-t T   our default mode (default 9, 20)
 //   --thesis-d N  --thesis-t T    thesis mode (default 11, 10: thesis "size/150 but >= 10", made odd)
 //   --smooth-k N --smooth-sigma S pre-smoothing of both modes (default 5, 0.3)
-//   --grid-d a,b,.. --grid-t a,b,..  grid of our modes for table 2 and --grid (default 3,5,7,9,11,15 / 10,20,30,50,80,120)
+//   --grid-d a,b,.. --grid-t a,b,..  grid of our modes for table 2 and --grid (default 3,5,7,9,11,15 / 10,20,30,40,50,80,120,160)
+// Peer grids of table 2: median k in {3,5,7}; bilateral d in {5,9,13} x sigma_colour in {20,40,80,110,160} x
+// sigma_space in {2,3,5} (widened from {5,9} x {3,5} when the best settings sat on those ends).
 //   --grid              also print the mean PSNR of both modes over the grid on the table-1 protocol
 //   --no-table2         skip table 2
 //   --out DIR           write before/after PNG crops there
@@ -200,7 +202,7 @@ std::vector<Method> epfGrid(const Options& o, int mode) {
     std::vector<Method> grid;
     const bool quick = o.flag("--quick");
     for (int d : o.intList("--grid-d", quick ? std::vector<int>{9} : std::vector<int>{3, 5, 7, 9, 11, 15}))
-        for (double t : o.realList("--grid-t", quick ? std::vector<double>{20} : std::vector<double>{10, 20, 30, 50, 80, 120}))
+        for (double t : o.realList("--grid-t", quick ? std::vector<double>{20} : std::vector<double>{10, 20, 30, 40, 50, 80, 120, 160}))
             grid.push_back(epfMethod(o, mode, d, t));
     return grid;
 }
@@ -214,9 +216,9 @@ std::vector<Method> medianGrid(bool quick) {
 
 std::vector<Method> bilateralGrid(bool quick) {
     std::vector<Method> grid;
-    for (int d : quick ? std::vector<int>{9} : std::vector<int>{5, 9})
+    for (int d : quick ? std::vector<int>{9} : std::vector<int>{5, 9, 13})
         for (double sc : quick ? std::vector<double>{110} : std::vector<double>{20, 40, 80, 110, 160})
-            for (double ss : quick ? std::vector<double>{5} : std::vector<double>{3, 5})
+            for (double ss : quick ? std::vector<double>{5} : std::vector<double>{2, 3, 5})
                 grid.push_back({"d=" + std::to_string(d) + " sc=" + fmt(sc, 0) + " ss=" + fmt(ss, 0),
                                 [d, sc, ss](const cv::Mat& in, cv::Mat& out) { cv::bilateralFilter(in, out, d, sc, ss); }});
     return grid;
@@ -252,7 +254,7 @@ void printGrid(const Options& o, const std::vector<Image>& images, uint64_t seed
     std::vector<cv::Mat> noisy;
     for (size_t i = 0; i < images.size(); ++i) noisy.push_back(epf_protocol::addThesisNoise(images[i].clean, seed + i));
     const std::vector<int> ds = o.intList("--grid-d", {3, 5, 7, 9, 11, 15});
-    const std::vector<double> ts = o.realList("--grid-t", {10, 20, 30, 50, 80, 120});
+    const std::vector<double> ts = o.realList("--grid-t", {10, 20, 30, 40, 50, 80, 120, 160});
     for (int mode : {cv::epf::EPF_MODE_THESIS, cv::epf::EPF_MODE_DEFAULT}) {
         std::vector<std::string> header = {mode == cv::epf::EPF_MODE_THESIS ? "thesis d \\ t" : "default d \\ t"};
         for (double t : ts) header.push_back(fmt(t, 0));
