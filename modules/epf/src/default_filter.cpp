@@ -110,8 +110,9 @@ Block<WT> windowMoments(const Block<WT>& psi, Buffer<WT>& buf) {
     return g;
 }
 
-/** windowTerms for three float channels, four windows at a time (the colour-image case); the same
-    operations in the same order as the scalar loop. Returns how many elements were done. */
+/** windowTermsRun for three float channels, four windows at a time (the colour-image case, noise > 0):
+    the same terms as the scalar loop up to rounding, with one division instead of four. Returns how many
+    elements were done. */
 inline size_t windowTermsRgb(const float* sums, float* out, size_t n, float inv, float nu, float noise, int exponent) {
     const v_float32x4 vinv = v_setall_f32(inv), vnu = v_setall_f32(nu), vnoise = v_setall_f32(noise),
                       zero = v_setzero_f32(), one = v_setall_f32(1.f);
@@ -124,13 +125,17 @@ inline size_t windowTermsRgb(const float* sums, float* out, size_t n, float inv,
         const v_float32x4 m0 = s0 * vinv, m1 = s1 * vinv, m2 = s2 * vinv;
         const v_float32x4 v0 = v_max(zero, q0 * vinv - m0 * m0), v1 = v_max(zero, q1 * vinv - m1 * m1),
                           v2 = v_max(zero, q2 * vinv - m2 * m2);
+        // one division for the trust and the three gains: with vc_k = max(v_k, noise) (so that
+        // noise / vc_k is 1 - a_k) and r = 1 / (vc0 vc1 vc2 den), w = nu vc0 vc1 vc2 r and
+        // noise / vc0 = noise den vc1 vc2 r, and so on (noise > 0 here, so nothing is 0 / 0)
         const v_float32x4 den = ((v0 + v1) + v2) + vnu;
-        v_float32x4 w = v_select(den > zero, vnu / v_select(den > zero, den, one), zero);
+        const v_float32x4 vc0 = v_max(v0, vnoise), vc1 = v_max(v1, vnoise), vc2 = v_max(v2, vnoise);
+        const v_float32x4 p01 = vc0 * vc1, p02 = vc0 * vc2, p12 = vc1 * vc2, prod = p01 * vc2;
+        const v_float32x4 r = one / (prod * den), nr = vnoise * den * r;
+        v_float32x4 w = vnu * prod * r;
         const v_float32x4 w1 = w;
         for (int i = 1; i < exponent; ++i) w = w * w1;
-        const v_float32x4 c0 = w * v_select(v0 > vnoise, vnoise / v_select(v0 > vnoise, v0, one), one);
-        const v_float32x4 c1 = w * v_select(v1 > vnoise, vnoise / v_select(v1 > vnoise, v1, one), one);
-        const v_float32x4 c2 = w * v_select(v2 > vnoise, vnoise / v_select(v2 > vnoise, v2, one), one);
+        const v_float32x4 c0 = w * v_min(one, nr * p12), c1 = w * v_min(one, nr * p02), c2 = w * v_min(one, nr * p01);
         v_transpose4x4(w, c0, c1, c2, t0, t1, t2, t3);
         v_transpose4x4(c0 * m0, c1 * m1, c2 * m2, zero, u0, u1, u2, u3);
         float* o = out + e * 8;
@@ -152,7 +157,10 @@ void windowTermsRun(const WT* sums, int cnG, WT* out, int cnF, size_t n, int cnR
     const double nu = tau * tau / 4;  // total noise variance admitted: sigma_tau = tau / 2
     const WT inv = (WT)(1.0 / weightSum), vnu = (WT)nu, noise = (WT)(nu / cn);
     size_t e = 0;
-    if (CN == 3 && cnF == 8 && cnG == 8) e = windowTermsRgb(sums, out, n, inv, vnu, noise, exponent);
+    // the vector path multiplies three variances and a denominator: kept for tau in [0.02, 4096], where
+    // that product stays far inside the float range (8-bit data span 0..255)
+    const bool productSafe = nu >= 1e-4 && nu <= 4.2e6;
+    if (CN == 3 && cnF == 8 && cnG == 8 && productSafe) e = windowTermsRgb(sums, out, n, inv, vnu, noise, exponent);
     for (; e < n; ++e) {
         const WT* s = sums + e * cnG;
         WT* o = out + e * cnF;

@@ -136,7 +136,7 @@ ptrdiff_t dstElementStep(const Mat& dst, const FilterPlan& plan) {
 inline int slabRows(const FilterPlan& plan) {
     size_t slice = 1;
     for (int a = 1; a < plan.dims(); ++a) slice *= (size_t)plan.size[a];
-    const size_t target = 15000;
+    const size_t target = 17500;
     const int rows = (int)std::max<size_t>(24, (target + slice - 1) / slice);
     return std::min(rows, plan.size[0]);
 }

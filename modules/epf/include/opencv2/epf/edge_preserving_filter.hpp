@@ -44,7 +44,9 @@ struct CV_EXPORTS_W_SIMPLE EdgePreservingParams {
         Sizes must be odd (centred windows), at least 1, and not larger than the data along that axis. */
     CV_PROP_RW std::vector<int> windowSize = std::vector<int>(1, 9);
     /** Threshold \f$\tau\f$ between noise and a colour edge, in the units of the data (e.g. 0..255 for
-        CV_8U), applied to Euclidean distances over all channels of an element. Must be finite and >= 0. */
+        CV_8U), applied to Euclidean distances over all channels of an element. EPF_MODE_DEFAULT reads it
+        as the noise it admits: total noise variance \f$\nu=\tau^2/4\f$ over the channels (e.g. tau 20 for
+        Gaussian noise of sigma of about 6 per channel of a colour image). Must be finite and >= 0. */
     CV_PROP_RW double threshold = 20.0;
     /** Gaussian pre-smoothing of the data the window statistics are computed on (thesis 2.2.2, step b):
         kernel size (odd, 1 = off) and sigma. Thesis heuristic: 5 and 0.3. */
@@ -57,8 +59,10 @@ struct CV_EXPORTS_W_SIMPLE EdgePreservingParams {
     CV_PROP_RW int windowShape = EPF_WINDOW_RECT;
     /** EPF_MODE_DEFAULT only: a value is an impulse (salt-and-pepper outlier) when it lies more than
         impulseFactor * threshold above the second-largest (or below the second-smallest) value of its
-        neighbours in the same channel. Impulses are far outside the noise that threshold describes, and
-        a factor of 3 keeps fine texture peaks (measured: README). 0 disables the impulse stage. */
+        neighbours in the same channel (third-largest / third-smallest in a second pass over 1-D signals),
+        unless every channel of the element stands out to the same side (a speck of the scene, kept).
+        Impulses are far outside the noise that threshold describes, and a factor of 3 keeps fine
+        texture peaks. 0 disables the impulse stage. */
     CV_PROP_RW double impulseFactor = 3.0;
     /** EPF_MODE_DEFAULT only: exponent p of the trust in a window, \f$w_c = (\nu / (s_c + \nu))^p\f$ with
         \f$s_c\f$ the window's total variance and \f$\nu = \tau^2/4\f$ (see @ref epf). Larger p lets the
