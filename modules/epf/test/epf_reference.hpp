@@ -234,76 +234,122 @@ inline Mat thesis(const Mat& src, const cv::epf::EdgePreservingParams& params) {
     return toMat(out, src, s);
 }
 
+/** Default mode step 1 on `raw` (one neighbourhood radius ir smaller on every side): a value is an
+    impulse when fewer than `need` neighbours of the same channel come within impulseTau of it on one
+    side (need = min(closeNeeded, half the neighbours), at least 2), unless every channel of its element
+    stands out to the same side (a speck of the scene); impulses get the median of the neighbours. */
+inline Field removeImpulses(const Field& raw, int ir, const std::vector<int>& size, double impulseTau, int closeNeeded) {
+    const int n = (int)raw.lo.size(), cn = raw.cn;
+    std::vector<int> lo(raw.lo), hi(raw.hi);
+    for (int a = 0; a < n; ++a) lo[a] += ir, hi[a] -= ir;
+    Field x(lo, hi, cn);
+    std::vector<int> rlo(n), rhi(n);
+    for (int a = 0; a < n; ++a) {
+        const int r = std::min(ir, std::max(0, size[a] - 1));
+        rlo[a] = -r, rhi[a] = r + 1;
+    }
+    forBox(lo, hi, [&](const std::vector<int>& p) {
+        std::vector<std::vector<double>> nbs(cn);
+        std::vector<int> side(cn, 0);
+        for (int c = 0; c < cn; ++c) {
+            std::vector<double>& nb = nbs[c];
+            forBox(rlo, rhi, [&](const std::vector<int>& o) {
+                if (std::any_of(o.begin(), o.end(), [](int v) { return v != 0; })) nb.push_back(raw.at(add(p, o))[c]);
+            });
+            std::sort(nb.begin(), nb.end());
+            const size_t k = nb.size(), need = (size_t)std::max(2, std::min(closeNeeded, (int)k / 2));
+            const double v = raw.at(p)[c];
+            if (impulseTau > 0 && k >= need) {
+                if (v - nb[k - need] > impulseTau) side[c] = 1;
+                else if (nb[need - 1] - v > impulseTau) side[c] = -1;
+            }
+        }
+        for (int c = 0; c < cn; ++c) {
+            const std::vector<double>& nb = nbs[c];
+            const size_t k = nb.size();
+            bool speck = cn > 1;
+            for (int j = 0; j < cn; ++j) speck = speck && side[j] == side[c];
+            x.at(p)[c] = side[c] != 0 && !speck ? (k % 2 ? nb[k / 2] : (nb[k / 2 - 1] + nb[k / 2]) / 2) : raw.at(p)[c];
+        }
+    });
+    return x;
+}
+
 /** Default mode, straight from its definition. */
 inline Mat defaultMode(const Mat& src, const cv::epf::EdgePreservingParams& params) {
     const Setup s(src, params);
     const int n = s.dims(), cn = s.cn, sr = params.smoothingKernel / 2;
     int maxWr = 0;
     for (int r : s.wr) maxWr = std::max(maxWr, r);
-    const int ir = n == 1 ? 3 : 1;
+    const int ir = n == 1 ? 3 : 1, passes = n == 1 ? 2 : 1;
     const double tau = params.threshold, impulseTau = params.impulseFactor * params.threshold;
-    const int halo = ir + sr + 2 * maxWr;
+    const int halo = passes * ir + sr + 2 * maxWr;
     const Field raw = padded(src, s, halo);
 
-    // 1. impulses: compare with the 2nd largest / 2nd smallest neighbour of the same channel
-    std::vector<int> lo(raw.lo), hi(raw.hi);
-    for (int a = 0; a < n; ++a) lo[a] += ir, hi[a] -= ir;
-    Field x(lo, hi, cn);
-    std::vector<int> rlo(n), rhi(n);
-    for (int a = 0; a < n; ++a) {
-        const int r = std::min(ir, std::max(0, s.size[a] - 1));
-        rlo[a] = -r, rhi[a] = r + 1;
-    }
-    forBox(lo, hi, [&](const std::vector<int>& p) {
-        for (int c = 0; c < cn; ++c) {
-            std::vector<double> nb;
-            forBox(rlo, rhi, [&](const std::vector<int>& o) {
-                if (std::any_of(o.begin(), o.end(), [](int v) { return v != 0; })) nb.push_back(raw.at(add(p, o))[c]);
-            });
-            const double v = raw.at(p)[c];
-            double out = v;
-            if (impulseTau > 0 && !nb.empty()) {
-                std::sort(nb.begin(), nb.end());
-                const size_t k = nb.size();
-                const double hi2 = nb[k >= 2 ? k - 2 : 0], lo2 = nb[k >= 2 ? 1 : 0];
-                if (v - hi2 > impulseTau || lo2 - v > impulseTau) out = k % 2 ? nb[k / 2] : (nb[k / 2 - 1] + nb[k / 2]) / 2;
-            }
-            x.at(p)[c] = out;
-        }
-    });
+    // 1. impulses: two close neighbours needed; 1-D signals get a second pass that needs three (the
+    //    first removes single impulses and pairs, so the second sees clean edges)
+    const Field x = passes == 1 ? removeImpulses(raw, ir, s.size, impulseTau, 2)
+                                : removeImpulses(removeImpulses(raw, ir, s.size, impulseTau, 2), ir, s.size, impulseTau, 3);
     // 2. pre-smoothing
     const Field psi = smooth(x, s);
-    // 3. window statistics for every window centre that covers an output element
+    // 3. basis: the orthonormal opponent-colour matrix for three channels, the identity otherwise
+    std::vector<std::vector<double>> R(cn, std::vector<double>(cn, 0.0));
+    for (int k = 0; k < cn; ++k) R[k][k] = 1.0;
+    if (cn == 3) {
+        const double a = 1 / std::sqrt(3.0), b = 1 / std::sqrt(2.0), c = 1 / std::sqrt(6.0);
+        R = {{a, a, a}, {b, 0, -b}, {c, -2 * c, c}};
+    }
+    auto rotate = [&](const double* v, bool transposed) {
+        std::vector<double> y(cn, 0.0);
+        for (int i = 0; i < cn; ++i)
+            for (int j = 0; j < cn; ++j) y[i] += (transposed ? R[j][i] : R[i][j]) * v[j];
+        return y;
+    };
+    // 4. window statistics of y = R psi for every window centre that covers an output element:
+    //    mean, trust w = (nu / (total variance + nu))^p, Wiener gain per channel (nu = tau^2 / 4)
     const std::vector<MaskEntry> mask = windowMask(s);
     double wsum = 0;
     for (const MaskEntry& m : mask) wsum += m.w;
+    const double nu = tau * tau / 4, noise = nu / cn;  // sigma_tau = tau / 2
     std::vector<int> clo(n), chi(n);
     for (int a = 0; a < n; ++a) clo[a] = -s.wr[a], chi[a] = s.size[a] + s.wr[a];
-    Field mean(clo, chi, cn), aw(clo, chi, 2);  // aw = (a, w)
+    Field mean(clo, chi, cn), gain(clo, chi, cn), trust(clo, chi, 1);
     forBox(clo, chi, [&](const std::vector<int>& c) {
         double* m = mean.at(c);
-        for (const MaskEntry& e : mask)
-            for (int k = 0; k < cn; ++k) m[k] += e.w * psi.at(add(c, e.o))[k] / wsum;
-        double var = 0;
-        for (const MaskEntry& e : mask)
-            for (int k = 0; k < cn; ++k) var += e.w * std::pow(psi.at(add(c, e.o))[k] - m[k], 2) / wsum;
-        const double den = var + tau * tau;
-        const double a = den > 0 ? var / den : 1.0;
-        aw.at(c)[0] = a;
-        aw.at(c)[1] = 1.0 - a;
+        for (const MaskEntry& e : mask) {
+            const std::vector<double> y = rotate(psi.at(add(c, e.o)), false);
+            for (int k = 0; k < cn; ++k) m[k] += e.w * y[k] / wsum;
+        }
+        std::vector<double> var(cn, 0.0);
+        for (const MaskEntry& e : mask) {
+            const std::vector<double> y = rotate(psi.at(add(c, e.o)), false);
+            for (int k = 0; k < cn; ++k) var[k] += e.w * std::pow(y[k] - m[k], 2) / wsum;
+        }
+        double total = 0;
+        for (int k = 0; k < cn; ++k) {
+            total += var[k];
+            gain.at(c)[k] = var[k] > noise ? (var[k] - noise) / var[k] : 0.0;
+        }
+        *trust.at(c) = total + nu > 0 ? std::pow(nu / (total + nu), params.trustExponent) : 0.0;
     });
-    // 4. every element gathers the windows covering it
+    // 5. every element gathers the windows covering it, in the basis R, and goes back with R^T
     Field out(s.zeros(), s.size, cn);
     forBox(s.zeros(), s.size, [&](const std::vector<int>& q) {
+        const std::vector<double> y = rotate(x.at(q), false);
         std::vector<double> num(cn, 0.0);
         double W = 0;
         for (const MaskEntry& e : mask) {
             const std::vector<int> c = add(q, e.o, -1);
-            const double a = aw.at(c)[0], w = e.w * aw.at(c)[1];
-            for (int k = 0; k < cn; ++k) num[k] += w * (a * x.at(q)[k] + (1 - a) * mean.at(c)[k]);
+            const double w = e.w * *trust.at(c);
+            for (int k = 0; k < cn; ++k) {
+                const double a = gain.at(c)[k];
+                num[k] += w * (a * y[k] + (1 - a) * mean.at(c)[k]);
+            }
             W += w;
         }
-        for (int k = 0; k < cn; ++k) out.at(q)[k] = W > 0 ? num[k] / W : x.at(q)[k];
+        for (int k = 0; k < cn; ++k) num[k] = W > 0 ? num[k] / W : y[k];
+        const std::vector<double> z = rotate(num.data(), true);
+        for (int k = 0; k < cn; ++k) out.at(q)[k] = W > 0 ? z[k] : x.at(q)[k];
     });
     return toMat(out, src, s);
 }
