@@ -178,6 +178,23 @@ void applyTaps(const Block<WT>& in, Block<WT>& out, const std::vector<int>& r, c
     });
 }
 
+/** First box sum of a running sum along an axis: dst = the sum of the 2r + 1 slices of `inner` values
+    at src, added in order. */
+template <typename WT>
+inline void boxFirstSlice(const WT* src, size_t inner, int r, WT* dst) {
+    std::copy(src, src + inner, dst);
+    for (int k = 1; k <= 2 * r; ++k) {
+        const WT* s = src + k * inner;
+        for (size_t j = 0; j < inner; ++j) dst[j] += s[j];
+    }
+}
+
+/** Next box sum of a running sum: d = (prev + enter) - leave, value by value (d may be prev). */
+template <typename WT>
+inline void boxNextSlice(const WT* prev, const WT* enter, const WT* leave, WT* d, size_t n) {
+    for (size_t j = 0; j < n; ++j) d[j] = (prev[j] + enter[j]) - leave[j];  // vectorised
+}
+
 /** Box sum of 2r+1 along axis a by a running sum (add the entering slice, subtract the leaving one):
     two operations per value whatever the window size. Used where the values along a are far apart
     (outer axes), so every step is a long contiguous vector operation. Each running sum restarts at the
@@ -191,19 +208,11 @@ void boxRunning(const Block<WT>& in, Block<WT>& out, int a, int r) {
     for (size_t o = 0; o < outer; ++o) {
         const WT* src = in.data + o * inLen * inner;
         WT* dst = out.data + o * len * inner;
-        std::copy(src, src + inner, dst);
-        for (int k = 1; k <= 2 * r; ++k) {
-            const WT* s = src + k * inner;
-            for (size_t j = 0; j < inner; ++j) dst[j] += s[j];
-        }
+        boxFirstSlice(src, inner, r, dst);
         if (inner >= 64) {
-            for (int i = 1; i < len; ++i) {
-                const WT* prev = dst + (i - 1) * inner;
-                const WT* enter = src + (i + 2 * r) * inner;
-                const WT* leave = src + (i - 1) * inner;
-                WT* d = dst + i * inner;
-                for (size_t j = 0; j < inner; ++j) d[j] = (prev[j] + enter[j]) - leave[j];  // vectorised
-            }
+            for (int i = 1; i < len; ++i)
+                boxNextSlice(dst + (i - 1) * inner, src + (i + 2 * r) * inner, src + (i - 1) * inner, dst + i * inner,
+                             inner);
         } else {
             // Innermost axis: the running sum of each channel is a recurrence at distance `inner` along
             // the row; inner is a multiple of the vector width here, so whole vectors step at once.
@@ -233,6 +242,14 @@ std::vector<Tap<WT>> axisTaps(const Block<WT>& in, int a, const std::vector<doub
     return taps;
 }
 
+/** Whether separableFilter runs the kernel along an axis of this stride as boxRunning (a box of at least
+    5 taps whose slices fill whole vectors or are long) rather than as applyTaps. */
+template <typename WT>
+bool runsAsRunningBox(const std::vector<double>& kernel, size_t stride) {
+    const bool box = std::all_of(kernel.begin(), kernel.end(), [](double w) { return w == 1.0; });
+    return box && kernel.size() / 2 > 1 && (stride >= 64 || stride % SimdOf<WT>::V::nlanes == 0);
+}
+
 /** Separable filter: one applyTaps pass per axis (kernels[axis]), ping-ponging between two buffers.
     The result always lives in `a` or `b` (a copy when no axis needs a pass, unless mayReturnInput);
     `in` must not. */
@@ -248,9 +265,7 @@ Block<WT> separableFilter(const Block<WT>& in, const std::vector<std::vector<dou
         margin[ax] = r;
         Block<WT> next = makeBlock(*target, shrink(cur.ext, margin), cur.cn);
         CV_Assert(next.data != cur.data);
-        const bool box = std::all_of(kernels[ax].begin(), kernels[ax].end(), [](double w) { return w == 1.0; });
-        const size_t stride = cur.stride(ax);
-        if (box && r > 1 && (stride >= 64 || stride % SimdOf<WT>::V::nlanes == 0)) boxRunning(cur, next, ax, r);
+        if (runsAsRunningBox<WT>(kernels[ax], cur.stride(ax))) boxRunning(cur, next, ax, r);
         else applyTaps(cur, next, margin, axisTaps(cur, ax, kernels[ax]));
         cur = next;
         target = (target == &a) ? &b : &a;

@@ -89,24 +89,30 @@ inline size_t windowMomentsRgb(const float* psi, float* g, size_t n) {
 }
 inline size_t windowMomentsRgb(const double*, double*, size_t) { return 0; }
 
-/** Steps 3 and 4a: y (opponent basis for CN == 3) and y^2 per channel for every element; the window sums
-    of this block give the window means and variances at once. */
+/** Steps 3 and 4a for n consecutive elements of psi (cn values each): y (opponent basis for CN == 3) and
+    y^2 per channel, cnG values per element in g; the window sums of these give the window means and
+    variances at once. */
 template <int CN, typename WT>
-Block<WT> windowMoments(const Block<WT>& psi, Buffer<WT>& buf) {
-    const int cn = CN > 0 ? CN : psi.cn, cnG = momentChannels<WT>(cn);
-    Block<WT> g = makeBlock(buf, psi.ext, cnG);
-    const size_t n = psi.elements();
-    size_t e = CN == 3 && cnG == 8 ? windowMomentsRgb(psi.data, g.data, n) : 0;
+void windowMomentsRun(const WT* psi, int cnRuntime, WT* g, int cnG, size_t n) {
+    const int cn = CN > 0 ? CN : cnRuntime;
+    size_t e = CN == 3 && cnG == 8 ? windowMomentsRgb(psi, g, n) : 0;
     typedef Opponent<WT> O;
     for (; e < n; ++e) {
-        const WT* p = psi.data + e * cn;
-        WT* q = g.data + e * cnG;
+        const WT* p = psi + e * cn;
+        WT* q = g + e * cnG;
         if (CN == 3) O::forward(p[0], p[1], p[2], q[0], q[1], q[2], O::k3(), O::k2(), O::k6());
         else
             for (int c = 0; c < cn; ++c) q[c] = p[c];
         for (int c = 0; c < cn; ++c) q[cn + c] = q[c] * q[c];
         for (int c = 2 * cn; c < cnG; ++c) q[c] = 0;
     }
+}
+
+/** windowMomentsRun over a whole block. */
+template <int CN, typename WT>
+Block<WT> windowMoments(const Block<WT>& psi, Buffer<WT>& buf) {
+    Block<WT> g = makeBlock(buf, psi.ext, momentChannels<WT>(psi.cn));
+    windowMomentsRun<CN>(psi.data, psi.cn, g.data, g.cn, psi.elements());
     return g;
 }
 
@@ -220,6 +226,23 @@ inline void combinePixel(const WT* g, const WT* x, T* d, int cnRuntime) {
     for (int c = 0; c < cn; ++c) d[c] = saturate_cast<T>(x[c] + (B[c] - C[c] * x[c]) * inv);
 }
 
+/** Stores four elements of three channels (res: 12 interleaved values) with saturate_cast. */
+template <typename T>
+inline void storeRgb4(const float* res, T* d, ptrdiff_t step, bool) {
+    for (int k = 0; k < 4; ++k)
+        for (int c = 0; c < 3; ++c) d[k * step + c] = saturate_cast<T>(res[k * 3 + c]);
+}
+
+/** storeRgb4 for dense 8-bit rows: v_round and saturating packs give exactly saturate_cast<uchar> (the
+    same rounding instruction as cvRound, and int -> short -> uchar saturation is int -> uchar
+    saturation). Writes 16 bytes when `spare` (the 4 past the 12 belong to later elements of the row,
+    which are written afterwards). */
+inline void storeRgb4(const float* res, uchar* d, ptrdiff_t step, bool spare) {
+    if (step != 3 || !spare) return storeRgb4<uchar>(res, d, step, false);
+    const v_int32x4 c = v_round(v_load(res + 8));
+    v_store(d, v_pack_u(v_pack(v_round(v_load(res)), v_round(v_load(res + 4))), v_pack(c, c)));
+}
+
 /** combineRow for colour data in float, four elements at a time: the same operations in the same order
     as combinePixel. Returns how many elements were done. */
 template <typename T>
@@ -241,8 +264,7 @@ inline int combineRowRgb(const float* g, const float* x, T* d, ptrdiff_t step, i
         O::inverse((B0 - C0 * y0) * inv, (B1 - C1 * y1) * inv, (B2 - C2 * y2) * inv, p0, p1, p2, c3, c2, c6);
         v_store_interleave(res, v_select(trusted, x0 + p0, x0), v_select(trusted, x1 + p1, x1),
                            v_select(trusted, x2 + p2, x2));
-        for (int k = 0; k < 4; ++k)
-            for (int c = 0; c < 3; ++c) d[(j + k) * step + c] = saturate_cast<T>(res[k * 3 + c]);
+        storeRgb4(res, d + j * step, step, j + 6 <= len);
     }
     return j;
 }
@@ -325,47 +347,142 @@ inline void boxRow(const WT* p, WT* out, int len, int r, int cnF) {
     else runningRow(acc, nv, p, out, len, r, cnF);
 }
 
-/** Calls f(row, in row, ...) for every row of a block `in` whose last axis is to be shrunk by r, with a
-    scratch row of `len` elements of cnOut values. */
-template <typename WT, typename F>
-void forEachShrunkRow(const Block<WT>& in, int r, int cnOut, F&& f) {
-    const int len = in.ext.back() - 2 * r;
-    std::vector<int> outExt(in.ext);
-    outExt.back() = len;
-    const std::vector<size_t> rows = rowOffsets(outExt, in.ext, in.cn, std::vector<int>(in.dims(), 0));
-    std::vector<WT> scratch((size_t)len * cnOut);
-    for (size_t row = 0; row < rows.size(); ++row) f(row, in.data + rows[row], scratch.data(), len);
+/** The rows (all axes but the innermost) of a block of partial window sums, stored: the outer window
+    passes ran on the whole block. */
+template <typename WT>
+struct StoredRows {
+    Block<WT> sums;
+    const std::vector<int>& ext() const { return sums.ext; }
+    int cn() const { return sums.cn; }
+    /** f(row, values of the row) for every row in order. */
+    template <typename F>
+    void forEach(F&& f) const {
+        const size_t run = (size_t)sums.ext.back() * sums.cn, rows = sums.elements() / (size_t)sums.ext.back();
+        for (size_t row = 0; row < rows; ++row) f(row, (const WT*)(sums.data + row * run));
+    }
+};
+
+/** Step 4 for one row of window sums over the outer axes (len + 2r elements of cnG values): the box
+    sums along the row in registers (into `sums`, len elements), then the terms of its len windows. */
+template <int CN, typename WT>
+inline void windowTermsRow(const WT* partial, int cnG, WT* sums, WT* out, int cnF, int len, int r, int cn,
+                           double weightSum, double tau, int exponent) {
+    boxRow(partial, sums, len, r, cnG);
+    windowTermsRun<CN>(sums, cnG, out, cnF, (size_t)len, cn, weightSum, tau, exponent);
 }
 
-/** Step 4 with the innermost axis of the window sums fused: `partial` holds the moments summed over all
-    other axes; each row is box-summed in registers and turned into terms, never stored as sums. */
+/** Images (2-D blocks) run steps 3-5 as a pipeline of row sources, one row at a time, so that neither the
+    moments, nor their sums, nor the terms, nor their sums are stored as blocks: every row is made when the
+    next stage needs it and kept only while a running sum still has to subtract it. Each source gives
+    rows() rows of width() elements of cn() values, in order, by produce(out). */
+
+/** Rows of the window moments (windowMomentsRun) of a 2-D block psi. */
 template <int CN, typename WT>
-Block<WT> windowTermsLastAxis(const Block<WT>& partial, int r, int cn, double weightSum, double tau, int exponent,
+struct MomentRows {
+    const Block<WT>& psi;
+    int next = 0;
+    int rows() const { return psi.ext[0]; }
+    int width() const { return psi.ext[1]; }
+    int cn() const { return momentChannels<WT>(psi.cn); }
+    void produce(WT* out) {
+        windowMomentsRun<CN>(psi.data + (size_t)next++ * width() * psi.cn, psi.cn, out, cn(), (size_t)width());
+    }
+};
+
+/** Box sums of 2r + 1 consecutive rows of a source, by the running sums of boxRunning (the same
+    operations in the same order, so the same values): the rows entering the window go to a ring of 2r + 2
+    rows, so the one leaving it is still there. Rows come out one at a time in one accumulator row. */
+template <typename WT, typename Src>
+struct RunningBoxRows {
+    Src src;
+    int r;
+    WT* ring;  //!< scratchValues(): 2r + 2 source rows, then the accumulator
+    int done = 0;
+    static size_t scratchValues(const Src& s, int r) { return (size_t)(2 * r + 3) * s.width() * s.cn(); }
+    int rows() const { return src.rows() - 2 * r; }
+    int width() const { return src.width(); }
+    int cn() const { return src.cn(); }
+    std::vector<int> ext() const { return {rows(), width()}; }
+    size_t inner() const { return (size_t)width() * cn(); }
+    WT* slot(int row) { return ring + (size_t)(row % (2 * r + 2)) * inner(); }
+    /** The next row of box sums. */
+    const WT* next() {
+        WT* acc = ring + (size_t)(2 * r + 2) * inner();
+        if (done == 0) {
+            for (int k = 0; k <= 2 * r; ++k) src.produce(slot(k));
+            boxFirstSlice(slot(0), inner(), r, acc);  // slots 0..2r are consecutive
+        } else {
+            const int enter = done + 2 * r;
+            src.produce(slot(enter));
+            boxNextSlice(acc, slot(enter), slot(done - 1), acc, inner());
+        }
+        ++done;
+        return acc;
+    }
+    /** f(row, row values) for every row in order. */
+    template <typename F>
+    void forEach(F&& f) {
+        for (int row = 0; row < rows(); ++row) f((size_t)row, (const WT*)next());
+    }
+};
+
+/** Rows of the per-window terms (step 4b) from the rows of moment sums over the outer axis. */
+template <int CN, typename WT, typename Sums>
+struct TermRows {
+    Sums sums;
+    int r, cnData, exponent;
+    double weightSum, tau;
+    WT* scratch;  //!< scratchValues(): one row of sums
+    static size_t scratchValues(const Sums& s) { return (size_t)s.width() * s.cn(); }
+    int rows() const { return sums.rows(); }
+    int width() const { return sums.width() - 2 * r; }
+    int cn() const { return termChannels<WT>(cnData); }
+    void produce(WT* out) {
+        windowTermsRow<CN>(sums.next(), sums.cn(), scratch, out, cn(), width(), r, cnData, weightSum, tau, exponent);
+    }
+};
+
+/** Whether the outer window pass of a 2-D block of this extent, with cn values per element, runs as
+    boxRunning in separableFilter (so that RunningBoxRows gives the same values). */
+template <typename WT>
+bool outerRunsAsRows(const FilterPlan& plan, const std::vector<int>& ext, int cn) {
+    return plan.dims() == 2 && plan.separable && runsAsRunningBox<WT>(plan.windowTaps[0], (size_t)ext[1] * (size_t)cn);
+}
+
+/** Step 4 with the innermost axis of the window sums fused: `partial` gives the rows of the moments
+    summed over all other axes; each row is box-summed in registers and turned into terms, never stored as
+    sums. */
+template <int CN, typename WT, typename Rows>
+Block<WT> windowTermsLastAxis(const Rows& partial, int r, int cn, double weightSum, double tau, int exponent,
                               Buffer<WT>& buf) {
-    std::vector<int> ext(partial.ext);
+    std::vector<int> ext(partial.ext());
     ext.back() -= 2 * r;
     Block<WT> f = makeBlock(buf, ext, termChannels<WT>(cn));
-    const size_t run = (size_t)ext.back() * f.cn;
-    forEachShrunkRow(partial, r, partial.cn, [&](size_t row, const WT* p, WT* sums, int len) {
-        boxRow(p, sums, len, r, partial.cn);
-        windowTermsRun<CN>(sums, partial.cn, f.data + row * run, f.cn, (size_t)len, cn, weightSum, tau, exponent);
+    const int len = ext.back(), cnG = partial.cn();
+    const size_t run = (size_t)len * f.cn;
+    std::vector<WT> sums((size_t)len * cnG);
+    partial.forEach([&](size_t row, const WT* p) {
+        windowTermsRow<CN>(p, cnG, sums.data(), f.data + row * run, f.cn, len, r, cn, weightSum, tau, exponent);
     });
     return f;
 }
 
 /** Box sum of the terms along the innermost axis as a running sum in registers, combined on the fly:
-    saves writing and re-reading the gathered block. */
-template <int CN, typename T, typename WT>
-void gatherLastAxisAndCombine(const Block<WT>& partial, int r, const Block<WT>& x, const std::vector<int>& xMargin,
+    saves writing and re-reading the gathered block. `partial` gives the rows of the terms summed over all
+    other axes. */
+template <int CN, typename T, typename WT, typename Rows>
+void gatherLastAxisAndCombine(Rows&& partial, int r, const Block<WT>& x, const std::vector<int>& xMargin,
                               Mat& dst, const FilterPlan& plan, const Slab& slab) {
-    const int cn = CN > 0 ? CN : plan.cn, cnF = partial.cn;
+    const int cn = CN > 0 ? CN : plan.cn, cnF = partial.cn();
     const ptrdiff_t step = dstElementStep<T>(dst, plan);
-    std::vector<int> outExt(partial.ext);
+    std::vector<int> outExt(partial.ext());
     outExt.back() -= 2 * r;
+    const int len = outExt.back();
     const std::vector<size_t> xRows = rowOffsets(outExt, x.ext, cn, xMargin);
-    forEachShrunkRow(partial, r, cnF, [&](size_t row, const WT* p, WT* gathered, int len) {
-        boxRow(p, gathered, len, r, cnF);
-        combineRow<CN>(gathered, cnF, x.data + xRows[row], dstRow<T>(dst, plan, slab, row), step, len, cn);
+    std::vector<WT> gathered((size_t)len * cnF);
+    partial.forEach([&](size_t row, const WT* p) {
+        boxRow(p, gathered.data(), len, r, cnF);
+        combineRow<CN>(gathered.data(), cnF, x.data + xRows[row], dstRow<T>(dst, plan, slab, row), step, len, cn);
     });
 }
 
@@ -374,6 +491,28 @@ inline std::vector<std::vector<double>> outerWindowTaps(const FilterPlan& plan) 
     std::vector<std::vector<double>> outer = plan.windowTaps;
     outer.back().assign(1, 1.0);
     return outer;
+}
+
+/** Steps 3-5 of a 2-D slab as one pipeline of rows (see MomentRows): the work memory is a few rows in
+    `buf` instead of four blocks. */
+template <int CN, typename T, typename WT>
+void streamedWindowSteps(const Block<WT>& psi, const Block<WT>& x, const std::vector<int>& xMargin, Mat& dst,
+                         const FilterPlan& plan, const Slab& slab, Buffer<WT>& buf) {
+    typedef RunningBoxRows<WT, MomentRows<CN, WT>> MomentSums;
+    typedef TermRows<CN, WT, MomentSums> Terms;
+    typedef RunningBoxRows<WT, Terms> TermSums;
+    const int r0 = plan.windowRadius[0], r1 = plan.windowRadius[1];
+    const MomentRows<CN, WT> moments{psi, 0};
+    const MomentSums momentSums{moments, r0, nullptr, 0};
+    const Terms terms{momentSums, r1, plan.cn, plan.trustExponent, windowWeightSum(plan), plan.threshold, nullptr};
+    TermSums termSums{terms, r0, nullptr, 0};
+    const size_t a = MomentSums::scratchValues(moments, r0), b = Terms::scratchValues(momentSums),
+                 c = TermSums::scratchValues(terms, r0);
+    WT* scratch = buf.reserve(a + b + c);
+    termSums.src.sums.ring = scratch;
+    termSums.src.scratch = scratch + a;
+    termSums.ring = scratch + a + b;
+    gatherLastAxisAndCombine<CN, T>(termSums, r1, x, xMargin, dst, plan, slab);
 }
 
 template <int CN, typename T, typename WT>
@@ -395,23 +534,30 @@ void defaultSlab(const Mat& src, Mat& dst, const FilterPlan& plan, const BorderM
         removeImpulses(raw, x, ir, plan.impulseThreshold, 2);
 
     const Block<WT> psi = presmooth(x, plan, wb.p, wb.q);  // margin 2 wr
-    const Block<WT> g = windowMoments<CN>(psi, wb.raw);    // raw is free now
     const double wsum = windowWeightSum(plan);
     const int rLast = plan.windowRadius.back();
-    if (!fusedLastAxisApplies<WT>(plan, g.cn) || !fusedLastAxisApplies<WT>(plan, termChannels<WT>(plan.cn))) {
+    if (!fusedLastAxisApplies<WT>(plan, momentChannels<WT>(plan.cn)) || !fusedLastAxisApplies<WT>(plan, termChannels<WT>(plan.cn))) {
+        const Block<WT> g = windowMoments<CN>(psi, wb.raw);     // raw is free now
         const Block<WT> sums = windowSums(g, plan, wb.p, wb.q);  // margin wr
         const Block<WT> terms = windowTerms<CN>(sums, plan.cn, wsum, plan.threshold, plan.trustExponent, wb.raw);
         const Block<WT> gathered = windowSums(terms, plan, wb.p, wb.q);  // margin 0
         combineInto<CN, T>(gathered, x, xMargin, dst, plan, slab);
         return;
     }
+    if (outerRunsAsRows<WT>(plan, psi.ext, momentChannels<WT>(plan.cn)) &&
+        outerRunsAsRows<WT>(plan, shrink(psi.ext, wr), termChannels<WT>(plan.cn))) {
+        streamedWindowSteps<CN, T>(psi, x, xMargin, dst, plan, slab, wb.raw);  // raw is free now
+        return;
+    }
+    const Block<WT> g = windowMoments<CN>(psi, wb.raw);  // raw is free now
     const std::vector<std::vector<double>> outer = outerWindowTaps(plan);
     const Block<WT> partialSums = separableFilter(g, outer, wb.p, wb.q, true);
     // the terms go to raw unless the partial sums are g itself (no outer axis), which lives there
     Buffer<WT>& termBuf = partialSums.data == g.data ? wb.p : wb.raw;
-    const Block<WT> terms = windowTermsLastAxis<CN>(partialSums, rLast, plan.cn, wsum, plan.threshold, plan.trustExponent, termBuf);
+    const Block<WT> terms = windowTermsLastAxis<CN>(StoredRows<WT>{partialSums}, rLast, plan.cn, wsum, plan.threshold,
+                                                    plan.trustExponent, termBuf);
     const Block<WT> partial = separableFilter(terms, outer, wb.p, wb.q, true);  // margin wr on the last axis
-    gatherLastAxisAndCombine<CN, T>(partial, rLast, x, xMargin, dst, plan, slab);
+    gatherLastAxisAndCombine<CN, T>(StoredRows<WT>{partial}, rLast, x, xMargin, dst, plan, slab);
 }
 
 template <typename T, typename WT>
