@@ -71,6 +71,13 @@ inline bool surelyInlier(const WT* s, const V& up, const V& down, const std::vec
     return true;
 }
 
+/** surelyInlier for need = 2 with the two neighbours' offsets given: both within [x - t, x + t]. */
+template <typename V, typename WT>
+inline bool surelyInlier2(const WT* s, const V& x, const V& vt, ptrdiff_t n0, ptrdiff_t n1) {
+    const V up = x - vt, down = x + vt, a = v_load(s + n0), b = v_load(s + n1);
+    return v_check_all(((a >= up) & (a <= down)) & ((b >= up) & (b <= down)));
+}
+
 /** Outlier test of `lanes` consecutive values at s: true if in any lane fewer than `need` neighbours
     reach x - t, or fewer than `need` reach down to x + t (t = vt). */
 template <int N, typename WT>
@@ -157,6 +164,12 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
         if (isImpulse(src + v - k, k, cn, offs, t, need)) replace(src + v, dst + v);
     };
     const bool eight = offs.size() == 8;  // every 2-D image: the unrolled test
+    auto testVector = [&](const WT* src, WT* dst, size_t j) {
+        if (!(eight ? anyOutlier<8>(src + j, offs, vt, need) : anyOutlier<0>(src + j, offs, vt, need))) return;
+        for (int l = 0; l < lanes; ++l) test(src, dst, j + l);
+    };
+    // the quick exit of surelyInlier for two vectors at once, with its neighbours' offsets in registers
+    const ptrdiff_t* quick = offs.data() + offs.size() / 2 - (need - 1);
     forEachRow(out.ext, out.cn, in.ext, in.cn, radius, [&](size_t o, size_t i) {
         WT* dst = out.data + o;
         const WT* src = in.data + i;
@@ -165,10 +178,18 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
             return;
         }
         size_t j = 0;
+        if (need == 2)
+            for (const ptrdiff_t n0 = quick[0], n1 = quick[1]; j + 2 * lanes <= run; j += 2 * lanes) {
+                const typename S::V a = v_load(src + j), b = v_load(src + j + lanes);
+                v_store(dst + j, a);  // copied while they are in registers anyway
+                v_store(dst + j + lanes, b);
+                if (surelyInlier2(src + j, a, vt, n0, n1) && surelyInlier2(src + j + lanes, b, vt, n0, n1)) continue;
+                testVector(src, dst, j);
+                testVector(src, dst, j + lanes);
+            }
         for (; j + lanes <= run; j += lanes) {
             v_store(dst + j, v_load(src + j));  // copied while it is in registers anyway
-            if (!(eight ? anyOutlier<8>(src + j, offs, vt, need) : anyOutlier<0>(src + j, offs, vt, need))) continue;
-            for (int l = 0; l < lanes; ++l) test(src, dst, j + l);
+            testVector(src, dst, j);
         }
         for (; j < run; ++j) {
             dst[j] = src[j];
