@@ -156,6 +156,26 @@ inline void tapRow(const WT* src, WT* dst, size_t run, const Tap<WT>* taps, int 
     }
 }
 
+/** The taps of applyTaps with their weights in registers, applied one row at a time. */
+template <typename WT>
+struct TapKernel {
+    typedef SimdOf<WT> S;
+    std::vector<Tap<WT>> taps;
+    std::vector<typename S::V> w;
+    bool unit;
+    explicit TapKernel(const std::vector<Tap<WT>>& t) : taps(t) {
+        unit = std::all_of(taps.begin(), taps.end(), [](const Tap<WT>& x) { return x.weight == WT(1); });
+        for (const Tap<WT>& x : taps) w.push_back(S::all(x.weight));
+    }
+    /** dst[j] = sum_t w_t src[j + o_t] for j < run. */
+    void row(const WT* src, WT* dst, size_t run) const {
+        const int n = (int)taps.size();
+        if (unit) tapRow<0, true>(src, dst, run, taps.data(), n, w.data());
+        else if (n == 3) tapRow<3, false>(src, dst, run, taps.data(), n, w.data());
+        else tapRow<0, false>(src, dst, run, taps.data(), n, w.data());
+    }
+};
+
 /** out[q] = sum_t w_t * in[q + o_t] for every value of out; in = out plus margin r per axis, same cn.
     The sum runs in tap order for every value, so results do not depend on how the data was cut into
     slabs or threads. Accumulates in registers, two vectors at a time; unit weights (box windows)
@@ -163,19 +183,10 @@ inline void tapRow(const WT* src, WT* dst, size_t run, const Tap<WT>* taps, int 
 template <typename WT>
 void applyTaps(const Block<WT>& in, Block<WT>& out, const std::vector<int>& r, const std::vector<Tap<WT>>& taps) {
     CV_DbgAssert(in.cn == out.cn && !taps.empty());
-    typedef SimdOf<WT> S;
     const size_t run = (size_t)out.ext.back() * (size_t)out.cn;
-    const bool unit = std::all_of(taps.begin(), taps.end(), [](const Tap<WT>& t) { return t.weight == WT(1); });
-    std::vector<typename S::V> w;
-    for (const Tap<WT>& t : taps) w.push_back(S::all(t.weight));
-    const int n = (int)taps.size();
-    forEachRow(out.ext, out.cn, in.ext, in.cn, r, [&](size_t o, size_t i) {
-        WT* dst = out.data + o;
-        const WT* src = in.data + i;
-        if (unit) tapRow<0, true>(src, dst, run, taps.data(), n, w.data());
-        else if (n == 3) tapRow<3, false>(src, dst, run, taps.data(), n, w.data());
-        else tapRow<0, false>(src, dst, run, taps.data(), n, w.data());
-    });
+    const TapKernel<WT> kernel(taps);
+    forEachRow(out.ext, out.cn, in.ext, in.cn, r,
+               [&](size_t o, size_t i) { kernel.row(in.data + i, out.data + o, run); });
 }
 
 /** First box sum of a running sum along an axis: dst = the sum of the 2r + 1 slices of `inner` values

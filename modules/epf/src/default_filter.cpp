@@ -376,16 +376,40 @@ inline void windowTermsRow(const WT* partial, int cnG, WT* sums, WT* out, int cn
     next stage needs it and kept only while a running sum still has to subtract it. Each source gives
     rows() rows of width() elements of cn() values, in order, by produce(out). */
 
-/** Rows of the window moments (windowMomentsRun) of a 2-D block psi. */
-template <int CN, typename WT>
-struct MomentRows {
-    const Block<WT>& psi;
-    int next = 0;
-    int rows() const { return psi.ext[0]; }
-    int width() const { return psi.ext[1]; }
-    int cn() const { return momentChannels<WT>(psi.cn); }
+/** Rows of the pre-smoothed data psi (presmooth) of a 2-D block x: per row the same two tap passes as
+    separableFilter (applyTaps works row by row), through one scratch row. */
+template <typename WT>
+struct SmoothedRows {
+    const Block<WT>& x;
+    TapKernel<WT> down, along;  //!< taps along axis 0 in x, along axis 1 in the scratch row
+    int r0, r1;
+    WT* scratch;  //!< scratchValues(): one row of x
+    int next;
+    SmoothedRows(const Block<WT>& x_, const std::vector<double>& taps, int r0_, int r1_)
+        : x(x_), down(axisTaps(x_, 0, taps)), along(axisTaps(x_, 1, taps)), r0(r0_), r1(r1_), scratch(nullptr),
+          next(0) {}
+    size_t scratchValues() const { return (size_t)x.ext[1] * x.cn; }
+    int rows() const { return x.ext[0] - 2 * r0; }
+    int width() const { return x.ext[1] - 2 * r1; }
+    int cn() const { return x.cn; }
     void produce(WT* out) {
-        windowMomentsRun<CN>(psi.data + (size_t)next++ * width() * psi.cn, psi.cn, out, cn(), (size_t)width());
+        down.row(x.data + (size_t)(next++ + r0) * x.stride(0), scratch, scratchValues());
+        along.row(scratch + (size_t)r1 * x.cn, out, (size_t)width() * x.cn);
+    }
+};
+
+/** Rows of the window moments (windowMomentsRun) of the rows of psi. */
+template <int CN, typename WT, typename Psi>
+struct MomentRows {
+    Psi psi;
+    WT* scratch;  //!< scratchValues(): one row of psi
+    size_t scratchValues() const { return (size_t)psi.width() * psi.cn(); }
+    int rows() const { return psi.rows(); }
+    int width() const { return psi.width(); }
+    int cn() const { return momentChannels<WT>(psi.cn()); }
+    void produce(WT* out) {
+        psi.produce(scratch);
+        windowMomentsRun<CN>(scratch, psi.cn(), out, cn(), (size_t)width());
     }
 };
 
@@ -493,26 +517,40 @@ inline std::vector<std::vector<double>> outerWindowTaps(const FilterPlan& plan) 
     return outer;
 }
 
-/** Steps 3-5 of a 2-D slab as one pipeline of rows (see MomentRows): the work memory is a few rows in
-    `buf` instead of four blocks. */
+/** Whether the pre-smoothing of a 2-D block runs as applyTaps along both axes in separableFilter (so that
+    SmoothedRows gives the same values). */
+template <typename WT>
+bool smoothingRunsAsRows(const FilterPlan& plan, const std::vector<int>& xExt) {
+    const std::vector<double>& k = plan.smoothTaps;
+    const bool identity = k.size() == 1 && k[0] == 1.0;
+    return plan.dims() == 2 && !identity && !runsAsRunningBox<WT>(k, (size_t)xExt[1] * plan.cn) &&
+           !runsAsRunningBox<WT>(k, (size_t)plan.cn);
+}
+
+/** Steps 2-5 of a 2-D slab as one pipeline of rows (see SmoothedRows): the work memory is a few rows in
+    `buf` instead of six blocks. */
 template <int CN, typename T, typename WT>
-void streamedWindowSteps(const Block<WT>& psi, const Block<WT>& x, const std::vector<int>& xMargin, Mat& dst,
-                         const FilterPlan& plan, const Slab& slab, Buffer<WT>& buf) {
-    typedef RunningBoxRows<WT, MomentRows<CN, WT>> MomentSums;
+void streamedSteps(const Block<WT>& x, const std::vector<int>& xMargin, Mat& dst, const FilterPlan& plan,
+                   const Slab& slab, Buffer<WT>& buf) {
+    typedef MomentRows<CN, WT, SmoothedRows<WT>> Moments;
+    typedef RunningBoxRows<WT, Moments> MomentSums;
     typedef TermRows<CN, WT, MomentSums> Terms;
     typedef RunningBoxRows<WT, Terms> TermSums;
     const int r0 = plan.windowRadius[0], r1 = plan.windowRadius[1];
-    const MomentRows<CN, WT> moments{psi, 0};
+    const SmoothedRows<WT> psi(x, plan.smoothTaps, plan.smoothRadius[0], plan.smoothRadius[1]);
+    const Moments moments{psi, nullptr};
     const MomentSums momentSums{moments, r0, nullptr, 0};
     const Terms terms{momentSums, r1, plan.cn, plan.trustExponent, windowWeightSum(plan), plan.threshold, nullptr};
-    TermSums termSums{terms, r0, nullptr, 0};
-    const size_t a = MomentSums::scratchValues(moments, r0), b = Terms::scratchValues(momentSums),
-                 c = TermSums::scratchValues(terms, r0);
-    WT* scratch = buf.reserve(a + b + c);
-    termSums.src.sums.ring = scratch;
-    termSums.src.scratch = scratch + a;
-    termSums.ring = scratch + a + b;
-    gatherLastAxisAndCombine<CN, T>(termSums, r1, x, xMargin, dst, plan, slab);
+    TermSums s{terms, r0, nullptr, 0};
+    const size_t a = psi.scratchValues(), b = moments.scratchValues(), c = MomentSums::scratchValues(moments, r0),
+                 d = Terms::scratchValues(momentSums), e = TermSums::scratchValues(terms, r0);
+    WT* scratch = buf.reserve(a + b + c + d + e);
+    s.src.sums.src.psi.scratch = scratch;
+    s.src.sums.src.scratch = scratch + a;
+    s.src.sums.ring = scratch + a + b;
+    s.src.scratch = scratch + a + b + c;
+    s.ring = scratch + a + b + c + d;
+    gatherLastAxisAndCombine<CN, T>(s, r1, x, xMargin, dst, plan, slab);
 }
 
 template <int CN, typename T, typename WT>
@@ -533,20 +571,23 @@ void defaultSlab(const Mat& src, Mat& dst, const FilterPlan& plan, const BorderM
     } else
         removeImpulses(raw, x, ir, plan.impulseThreshold, 2);
 
-    const Block<WT> psi = presmooth(x, plan, wb.p, wb.q);  // margin 2 wr
     const double wsum = windowWeightSum(plan);
     const int rLast = plan.windowRadius.back();
-    if (!fusedLastAxisApplies<WT>(plan, momentChannels<WT>(plan.cn)) || !fusedLastAxisApplies<WT>(plan, termChannels<WT>(plan.cn))) {
+    const bool fused = fusedLastAxisApplies<WT>(plan, momentChannels<WT>(plan.cn)) &&
+                       fusedLastAxisApplies<WT>(plan, termChannels<WT>(plan.cn));
+    const std::vector<int> psiExt = shrink(x.ext, plan.smoothRadius);
+    if (fused && smoothingRunsAsRows<WT>(plan, x.ext) && outerRunsAsRows<WT>(plan, psiExt, momentChannels<WT>(plan.cn)) &&
+        outerRunsAsRows<WT>(plan, shrink(psiExt, wr), termChannels<WT>(plan.cn))) {
+        streamedSteps<CN, T>(x, xMargin, dst, plan, slab, wb.raw);  // raw is free now
+        return;
+    }
+    const Block<WT> psi = presmooth(x, plan, wb.p, wb.q);  // margin 2 wr
+    if (!fused) {
         const Block<WT> g = windowMoments<CN>(psi, wb.raw);     // raw is free now
         const Block<WT> sums = windowSums(g, plan, wb.p, wb.q);  // margin wr
         const Block<WT> terms = windowTerms<CN>(sums, plan.cn, wsum, plan.threshold, plan.trustExponent, wb.raw);
         const Block<WT> gathered = windowSums(terms, plan, wb.p, wb.q);  // margin 0
         combineInto<CN, T>(gathered, x, xMargin, dst, plan, slab);
-        return;
-    }
-    if (outerRunsAsRows<WT>(plan, psi.ext, momentChannels<WT>(plan.cn)) &&
-        outerRunsAsRows<WT>(plan, shrink(psi.ext, wr), termChannels<WT>(plan.cn))) {
-        streamedWindowSteps<CN, T>(psi, x, xMargin, dst, plan, slab, wb.raw);  // raw is free now
         return;
     }
     const Block<WT> g = windowMoments<CN>(psi, wb.raw);  // raw is free now
