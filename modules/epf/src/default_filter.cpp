@@ -246,7 +246,7 @@ inline void storeRgb4(const float* res, uchar* d, ptrdiff_t step, bool spare) {
 /** combineRow for colour data in float, four elements at a time: the same operations in the same order
     as combinePixel. Returns how many elements were done. */
 template <typename T>
-inline int combineRowRgb(const float* g, const float* x, T* d, ptrdiff_t step, int len) {
+inline int combineRowRgb(const float* g, const float* x, T* d, ptrdiff_t step, int len, int room) {
     typedef Opponent<float> O;
     const v_float32x4 zero = v_setzero_f32(), one = v_setall_f32(1.f), c3 = v_setall_f32(O::k3()),
                       c2 = v_setall_f32(O::k2()), c6 = v_setall_f32(O::k6());
@@ -264,18 +264,20 @@ inline int combineRowRgb(const float* g, const float* x, T* d, ptrdiff_t step, i
         O::inverse((B0 - C0 * y0) * inv, (B1 - C1 * y1) * inv, (B2 - C2 * y2) * inv, p0, p1, p2, c3, c2, c6);
         v_store_interleave(res, v_select(trusted, x0 + p0, x0), v_select(trusted, x1 + p1, x1),
                            v_select(trusted, x2 + p2, x2));
-        storeRgb4(res, d + j * step, step, j + 6 <= len);
+        storeRgb4(res, d + j * step, step, j + 6 <= room);
     }
     return j;
 }
 template <typename T>
-inline int combineRowRgb(const double*, const double*, T*, ptrdiff_t, int) { return 0; }
+inline int combineRowRgb(const double*, const double*, T*, ptrdiff_t, int, int) { return 0; }
 
-/** combinePixel along a row: g holds the gathered terms of `len` elements (cnF values each). */
+/** combinePixel along `len` elements: g holds their gathered terms (cnF values each); `room` elements of
+    the row start at d (at least len; the vector store may write into those after the len, which are
+    written later). */
 template <int CN, typename T, typename WT>
-inline void combineRow(const WT* g, int cnF, const WT* x, T* d, ptrdiff_t step, int len, int cn) {
+inline void combineRow(const WT* g, int cnF, const WT* x, T* d, ptrdiff_t step, int len, int cn, int room) {
     int j = 0;
-    if (CN == 3 && cnF == 8) j = combineRowRgb(g, x, d, step, len);
+    if (CN == 3 && cnF == 8) j = combineRowRgb(g, x, d, step, len, room);
     for (; j < len; ++j) combinePixel<CN>(g + (size_t)j * cnF, x + (size_t)j * cn, d + j * step, cn);
 }
 
@@ -290,15 +292,16 @@ void combineInto(const Block<WT>& gathered, const Block<WT>& x, const std::vecto
     const int cnF = gathered.cn;
     forEachRow(gathered.ext, cnF, x.ext, cn, xMargin, [&](size_t o, size_t i) {
         T* d = dstRow<T>(dst, plan, slab, r++);
-        combineRow<CN>(gathered.data + o, cnF, x.data + i, d, step, len, cn);
+        combineRow<CN>(gathered.data + o, cnF, x.data + i, d, step, len, cn, len);
     });
 }
 
-/** Running box sums along a row of terms, nv vectors per element, written to out (len elements). */
+/** Running box sums along a row of len elements, nv vectors per element: the sums of elements [j0, j1)
+    written to out. */
 template <typename V, typename WT>
-inline void runningRow(V* acc, int nv, const WT* p, WT* out, int len, int r, int cnF) {
+inline void runningRow(V* acc, int nv, const WT* p, WT* out, int j0, int j1, int len, int r, int cnF) {
     const int lanes = (int)V::nlanes;
-    for (int j = 0; j < len; ++j, out += cnF) {
+    for (int j = j0; j < j1; ++j, out += cnF) {
         for (int v = 0; v < nv; ++v) v_store(out + v * lanes, acc[v]);
         if (j + 1 < len)
             for (int v = 0; v < nv; ++v)
@@ -309,10 +312,12 @@ inline void runningRow(V* acc, int nv, const WT* p, WT* out, int len, int r, int
 /** runningRow for two vectors per element, in registers (a runtime vector count made the compiler turn
     the stores into a memcpy call per element). Same operations in the same order. */
 template <typename V, typename WT>
-inline void runningRow2(V a0, V a1, const WT* p, WT* out, int len, int r, int cnF) {
+inline void runningRow2(V& acc0, V& acc1, const WT* p, WT* out, int j0, int j1, int len, int r, int cnF) {
     const int lanes = (int)V::nlanes;
+    V a0 = acc0, a1 = acc1;
+    p += (size_t)j0 * cnF;
     const WT* enter = p + (2 * r + 1) * cnF;
-    for (int j = 0; j < len; ++j, out += cnF, p += cnF, enter += cnF) {
+    for (int j = j0; j < j1; ++j, out += cnF, p += cnF, enter += cnF) {
         v_store(out, a0);
         v_store(out + lanes, a1);
         if (j + 1 < len) {
@@ -320,6 +325,7 @@ inline void runningRow2(V a0, V a1, const WT* p, WT* out, int len, int r, int cn
             a1 = (a1 + v_load(enter + lanes)) - v_load(p + lanes);
         }
     }
+    acc0 = a0, acc1 = a1;
 }
 
 /** The last pass of a window sum can be fused with the step that follows when the window is a box along
@@ -332,20 +338,31 @@ bool fusedLastAxisApplies(const FilterPlan& plan, int valuesPerElement) {
            valuesPerElement % lanes == 0 && valuesPerElement <= 8 * lanes;
 }
 
-/** Box sums of 2r + 1 elements along one row of p (len + 2r elements of cnF values) into out (len
-    elements), as running sums in registers. Same sums in the same order for every row. */
+/** Box sums of 2r + 1 elements along one row of p (len + 2r elements of cnF values), as running sums in
+    registers, made a range of elements at a time: the step that uses them follows each range while it is
+    in the first-level cache, and its independent arithmetic overlaps the serial running sums. Same sums in
+    the same order for every row, whatever the ranges. */
 template <typename WT>
-inline void boxRow(const WT* p, WT* out, int len, int r, int cnF) {
+struct BoxRow {
     typedef typename SimdOf<WT>::V V;
-    const int lanes = (int)V::nlanes, nv = cnF / lanes;
+    /** Elements per range: a multiple of 4, so the four-at-a-time steps split a row as they would whole. */
+    static const int chunk = 16;
+    const WT* p;
+    int len, r, cnF, nv;
     V acc[8];
-    for (int v = 0; v < nv; ++v) {
-        acc[v] = v_load(p + v * lanes);
-        for (int k = 1; k <= 2 * r; ++k) acc[v] += v_load(p + k * cnF + v * lanes);
+    BoxRow(const WT* p_, int len_, int r_, int cnF_) : p(p_), len(len_), r(r_), cnF(cnF_), nv(cnF_ / (int)V::nlanes) {
+        const int lanes = (int)V::nlanes;
+        for (int v = 0; v < nv; ++v) {
+            acc[v] = v_load(p + v * lanes);
+            for (int k = 1; k <= 2 * r; ++k) acc[v] += v_load(p + k * cnF + v * lanes);
+        }
     }
-    if (nv == 2) runningRow2(acc[0], acc[1], p, out, len, r, cnF);  // colour data
-    else runningRow(acc, nv, p, out, len, r, cnF);
-}
+    /** The sums of elements [j0, j1) into out; ranges follow each other from element 0. */
+    void run(int j0, int j1, WT* out) {
+        if (nv == 2) runningRow2(acc[0], acc[1], p, out, j0, j1, len, r, cnF);  // colour data
+        else runningRow(acc, nv, p, out, j0, j1, len, r, cnF);
+    }
+};
 
 /** The rows (all axes but the innermost) of a block of partial window sums, stored: the outer window
     passes ran on the whole block. */
@@ -363,12 +380,17 @@ struct StoredRows {
 };
 
 /** Step 4 for one row of window sums over the outer axes (len + 2r elements of cnG values): the box
-    sums along the row in registers (into `sums`, len elements), then the terms of its len windows. */
+    sums along the row in registers (into `sums`, BoxRow::chunk elements at a time), then the terms of
+    those windows. */
 template <int CN, typename WT>
 inline void windowTermsRow(const WT* partial, int cnG, WT* sums, WT* out, int cnF, int len, int r, int cn,
                            double weightSum, double tau, int exponent) {
-    boxRow(partial, sums, len, r, cnG);
-    windowTermsRun<CN>(sums, cnG, out, cnF, (size_t)len, cn, weightSum, tau, exponent);
+    BoxRow<WT> box(partial, len, r, cnG);
+    for (int j = 0; j < len; j += BoxRow<WT>::chunk) {
+        const int m = std::min(BoxRow<WT>::chunk, len - j);
+        box.run(j, j + m, sums);
+        windowTermsRun<CN>(sums, cnG, out + (size_t)j * cnF, cnF, (size_t)m, cn, weightSum, tau, exponent);
+    }
 }
 
 /** Images (2-D blocks) run steps 3-5 as a pipeline of row sources, one row at a time, so that neither the
@@ -503,10 +525,16 @@ void gatherLastAxisAndCombine(Rows&& partial, int r, const Block<WT>& x, const s
     outExt.back() -= 2 * r;
     const int len = outExt.back();
     const std::vector<size_t> xRows = rowOffsets(outExt, x.ext, cn, xMargin);
-    std::vector<WT> gathered((size_t)len * cnF);
+    std::vector<WT> gathered((size_t)BoxRow<WT>::chunk * cnF);
     partial.forEach([&](size_t row, const WT* p) {
-        boxRow(p, gathered.data(), len, r, cnF);
-        combineRow<CN>(gathered.data(), cnF, x.data + xRows[row], dstRow<T>(dst, plan, slab, row), step, len, cn);
+        BoxRow<WT> box(p, len, r, cnF);
+        const WT* xr = x.data + xRows[row];
+        T* d = dstRow<T>(dst, plan, slab, row);
+        for (int j = 0; j < len; j += BoxRow<WT>::chunk) {
+            const int m = std::min(BoxRow<WT>::chunk, len - j);
+            box.run(j, j + m, gathered.data());
+            combineRow<CN>(gathered.data(), cnF, xr + (size_t)j * cn, d + j * step, step, m, cn, len - j);
+        }
     });
 }
 
