@@ -156,6 +156,26 @@ inline void tapRow(const WT* src, WT* dst, size_t run, const Tap<WT>* taps, int 
     }
 }
 
+/** The taps of applyTaps with their weights in registers, applied one row at a time. */
+template <typename WT>
+struct TapKernel {
+    typedef SimdOf<WT> S;
+    std::vector<Tap<WT>> taps;
+    std::vector<typename S::V> w;
+    bool unit;
+    explicit TapKernel(const std::vector<Tap<WT>>& t) : taps(t) {
+        unit = std::all_of(taps.begin(), taps.end(), [](const Tap<WT>& x) { return x.weight == WT(1); });
+        for (const Tap<WT>& x : taps) w.push_back(S::all(x.weight));
+    }
+    /** dst[j] = sum_t w_t src[j + o_t] for j < run. */
+    void row(const WT* src, WT* dst, size_t run) const {
+        const int n = (int)taps.size();
+        if (unit) tapRow<0, true>(src, dst, run, taps.data(), n, w.data());
+        else if (n == 3) tapRow<3, false>(src, dst, run, taps.data(), n, w.data());
+        else tapRow<0, false>(src, dst, run, taps.data(), n, w.data());
+    }
+};
+
 /** out[q] = sum_t w_t * in[q + o_t] for every value of out; in = out plus margin r per axis, same cn.
     The sum runs in tap order for every value, so results do not depend on how the data was cut into
     slabs or threads. Accumulates in registers, two vectors at a time; unit weights (box windows)
@@ -163,19 +183,27 @@ inline void tapRow(const WT* src, WT* dst, size_t run, const Tap<WT>* taps, int 
 template <typename WT>
 void applyTaps(const Block<WT>& in, Block<WT>& out, const std::vector<int>& r, const std::vector<Tap<WT>>& taps) {
     CV_DbgAssert(in.cn == out.cn && !taps.empty());
-    typedef SimdOf<WT> S;
     const size_t run = (size_t)out.ext.back() * (size_t)out.cn;
-    const bool unit = std::all_of(taps.begin(), taps.end(), [](const Tap<WT>& t) { return t.weight == WT(1); });
-    std::vector<typename S::V> w;
-    for (const Tap<WT>& t : taps) w.push_back(S::all(t.weight));
-    const int n = (int)taps.size();
-    forEachRow(out.ext, out.cn, in.ext, in.cn, r, [&](size_t o, size_t i) {
-        WT* dst = out.data + o;
-        const WT* src = in.data + i;
-        if (unit) tapRow<0, true>(src, dst, run, taps.data(), n, w.data());
-        else if (n == 3) tapRow<3, false>(src, dst, run, taps.data(), n, w.data());
-        else tapRow<0, false>(src, dst, run, taps.data(), n, w.data());
-    });
+    const TapKernel<WT> kernel(taps);
+    forEachRow(out.ext, out.cn, in.ext, in.cn, r,
+               [&](size_t o, size_t i) { kernel.row(in.data + i, out.data + o, run); });
+}
+
+/** First box sum of a running sum along an axis: dst = the sum of the 2r + 1 slices of `inner` values
+    at src, added in order. */
+template <typename WT>
+inline void boxFirstSlice(const WT* src, size_t inner, int r, WT* dst) {
+    std::copy(src, src + inner, dst);
+    for (int k = 1; k <= 2 * r; ++k) {
+        const WT* s = src + k * inner;
+        for (size_t j = 0; j < inner; ++j) dst[j] += s[j];
+    }
+}
+
+/** Next box sum of a running sum: d = (prev + enter) - leave, value by value (d may be prev). */
+template <typename WT>
+inline void boxNextSlice(const WT* prev, const WT* enter, const WT* leave, WT* d, size_t n) {
+    for (size_t j = 0; j < n; ++j) d[j] = (prev[j] + enter[j]) - leave[j];  // vectorised
 }
 
 /** Box sum of 2r+1 along axis a by a running sum (add the entering slice, subtract the leaving one):
@@ -191,19 +219,11 @@ void boxRunning(const Block<WT>& in, Block<WT>& out, int a, int r) {
     for (size_t o = 0; o < outer; ++o) {
         const WT* src = in.data + o * inLen * inner;
         WT* dst = out.data + o * len * inner;
-        std::copy(src, src + inner, dst);
-        for (int k = 1; k <= 2 * r; ++k) {
-            const WT* s = src + k * inner;
-            for (size_t j = 0; j < inner; ++j) dst[j] += s[j];
-        }
+        boxFirstSlice(src, inner, r, dst);
         if (inner >= 64) {
-            for (int i = 1; i < len; ++i) {
-                const WT* prev = dst + (i - 1) * inner;
-                const WT* enter = src + (i + 2 * r) * inner;
-                const WT* leave = src + (i - 1) * inner;
-                WT* d = dst + i * inner;
-                for (size_t j = 0; j < inner; ++j) d[j] = (prev[j] + enter[j]) - leave[j];  // vectorised
-            }
+            for (int i = 1; i < len; ++i)
+                boxNextSlice(dst + (i - 1) * inner, src + (i + 2 * r) * inner, src + (i - 1) * inner, dst + i * inner,
+                             inner);
         } else {
             // Innermost axis: the running sum of each channel is a recurrence at distance `inner` along
             // the row; inner is a multiple of the vector width here, so whole vectors step at once.
@@ -233,6 +253,14 @@ std::vector<Tap<WT>> axisTaps(const Block<WT>& in, int a, const std::vector<doub
     return taps;
 }
 
+/** Whether separableFilter runs the kernel along an axis of this stride as boxRunning (a box of at least
+    5 taps whose slices fill whole vectors or are long) rather than as applyTaps. */
+template <typename WT>
+bool runsAsRunningBox(const std::vector<double>& kernel, size_t stride) {
+    const bool box = std::all_of(kernel.begin(), kernel.end(), [](double w) { return w == 1.0; });
+    return box && kernel.size() / 2 > 1 && (stride >= 64 || stride % SimdOf<WT>::V::nlanes == 0);
+}
+
 /** Separable filter: one applyTaps pass per axis (kernels[axis]), ping-ponging between two buffers.
     The result always lives in `a` or `b` (a copy when no axis needs a pass, unless mayReturnInput);
     `in` must not. */
@@ -248,9 +276,7 @@ Block<WT> separableFilter(const Block<WT>& in, const std::vector<std::vector<dou
         margin[ax] = r;
         Block<WT> next = makeBlock(*target, shrink(cur.ext, margin), cur.cn);
         CV_Assert(next.data != cur.data);
-        const bool box = std::all_of(kernels[ax].begin(), kernels[ax].end(), [](double w) { return w == 1.0; });
-        const size_t stride = cur.stride(ax);
-        if (box && r > 1 && (stride >= 64 || stride % SimdOf<WT>::V::nlanes == 0)) boxRunning(cur, next, ax, r);
+        if (runsAsRunningBox<WT>(kernels[ax], cur.stride(ax))) boxRunning(cur, next, ax, r);
         else applyTaps(cur, next, margin, axisTaps(cur, ax, kernels[ax]));
         cur = next;
         target = (target == &a) ? &b : &a;

@@ -89,24 +89,30 @@ inline size_t windowMomentsRgb(const float* psi, float* g, size_t n) {
 }
 inline size_t windowMomentsRgb(const double*, double*, size_t) { return 0; }
 
-/** Steps 3 and 4a: y (opponent basis for CN == 3) and y^2 per channel for every element; the window sums
-    of this block give the window means and variances at once. */
+/** Steps 3 and 4a for n consecutive elements of psi (cn values each): y (opponent basis for CN == 3) and
+    y^2 per channel, cnG values per element in g; the window sums of these give the window means and
+    variances at once. */
 template <int CN, typename WT>
-Block<WT> windowMoments(const Block<WT>& psi, Buffer<WT>& buf) {
-    const int cn = CN > 0 ? CN : psi.cn, cnG = momentChannels<WT>(cn);
-    Block<WT> g = makeBlock(buf, psi.ext, cnG);
-    const size_t n = psi.elements();
-    size_t e = CN == 3 && cnG == 8 ? windowMomentsRgb(psi.data, g.data, n) : 0;
+void windowMomentsRun(const WT* psi, int cnRuntime, WT* g, int cnG, size_t n) {
+    const int cn = CN > 0 ? CN : cnRuntime;
+    size_t e = CN == 3 && cnG == 8 ? windowMomentsRgb(psi, g, n) : 0;
     typedef Opponent<WT> O;
     for (; e < n; ++e) {
-        const WT* p = psi.data + e * cn;
-        WT* q = g.data + e * cnG;
+        const WT* p = psi + e * cn;
+        WT* q = g + e * cnG;
         if (CN == 3) O::forward(p[0], p[1], p[2], q[0], q[1], q[2], O::k3(), O::k2(), O::k6());
         else
             for (int c = 0; c < cn; ++c) q[c] = p[c];
         for (int c = 0; c < cn; ++c) q[cn + c] = q[c] * q[c];
         for (int c = 2 * cn; c < cnG; ++c) q[c] = 0;
     }
+}
+
+/** windowMomentsRun over a whole block. */
+template <int CN, typename WT>
+Block<WT> windowMoments(const Block<WT>& psi, Buffer<WT>& buf) {
+    Block<WT> g = makeBlock(buf, psi.ext, momentChannels<WT>(psi.cn));
+    windowMomentsRun<CN>(psi.data, psi.cn, g.data, g.cn, psi.elements());
     return g;
 }
 
@@ -220,10 +226,27 @@ inline void combinePixel(const WT* g, const WT* x, T* d, int cnRuntime) {
     for (int c = 0; c < cn; ++c) d[c] = saturate_cast<T>(x[c] + (B[c] - C[c] * x[c]) * inv);
 }
 
+/** Stores four elements of three channels (res: 12 interleaved values) with saturate_cast. */
+template <typename T>
+inline void storeRgb4(const float* res, T* d, ptrdiff_t step, bool) {
+    for (int k = 0; k < 4; ++k)
+        for (int c = 0; c < 3; ++c) d[k * step + c] = saturate_cast<T>(res[k * 3 + c]);
+}
+
+/** storeRgb4 for dense 8-bit rows: v_round and saturating packs give exactly saturate_cast<uchar> (the
+    same rounding instruction as cvRound, and int -> short -> uchar saturation is int -> uchar
+    saturation). Writes 16 bytes when `spare` (the 4 past the 12 belong to later elements of the row,
+    which are written afterwards). */
+inline void storeRgb4(const float* res, uchar* d, ptrdiff_t step, bool spare) {
+    if (step != 3 || !spare) return storeRgb4<uchar>(res, d, step, false);
+    const v_int32x4 c = v_round(v_load(res + 8));
+    v_store(d, v_pack_u(v_pack(v_round(v_load(res)), v_round(v_load(res + 4))), v_pack(c, c)));
+}
+
 /** combineRow for colour data in float, four elements at a time: the same operations in the same order
     as combinePixel. Returns how many elements were done. */
 template <typename T>
-inline int combineRowRgb(const float* g, const float* x, T* d, ptrdiff_t step, int len) {
+inline int combineRowRgb(const float* g, const float* x, T* d, ptrdiff_t step, int len, int room) {
     typedef Opponent<float> O;
     const v_float32x4 zero = v_setzero_f32(), one = v_setall_f32(1.f), c3 = v_setall_f32(O::k3()),
                       c2 = v_setall_f32(O::k2()), c6 = v_setall_f32(O::k6());
@@ -241,19 +264,20 @@ inline int combineRowRgb(const float* g, const float* x, T* d, ptrdiff_t step, i
         O::inverse((B0 - C0 * y0) * inv, (B1 - C1 * y1) * inv, (B2 - C2 * y2) * inv, p0, p1, p2, c3, c2, c6);
         v_store_interleave(res, v_select(trusted, x0 + p0, x0), v_select(trusted, x1 + p1, x1),
                            v_select(trusted, x2 + p2, x2));
-        for (int k = 0; k < 4; ++k)
-            for (int c = 0; c < 3; ++c) d[(j + k) * step + c] = saturate_cast<T>(res[k * 3 + c]);
+        storeRgb4(res, d + j * step, step, j + 6 <= room);
     }
     return j;
 }
 template <typename T>
-inline int combineRowRgb(const double*, const double*, T*, ptrdiff_t, int) { return 0; }
+inline int combineRowRgb(const double*, const double*, T*, ptrdiff_t, int, int) { return 0; }
 
-/** combinePixel along a row: g holds the gathered terms of `len` elements (cnF values each). */
+/** combinePixel along `len` elements: g holds their gathered terms (cnF values each); `room` elements of
+    the row start at d (at least len; the vector store may write into those after the len, which are
+    written later). */
 template <int CN, typename T, typename WT>
-inline void combineRow(const WT* g, int cnF, const WT* x, T* d, ptrdiff_t step, int len, int cn) {
+inline void combineRow(const WT* g, int cnF, const WT* x, T* d, ptrdiff_t step, int len, int cn, int room) {
     int j = 0;
-    if (CN == 3 && cnF == 8) j = combineRowRgb(g, x, d, step, len);
+    if (CN == 3 && cnF == 8) j = combineRowRgb(g, x, d, step, len, room);
     for (; j < len; ++j) combinePixel<CN>(g + (size_t)j * cnF, x + (size_t)j * cn, d + j * step, cn);
 }
 
@@ -268,15 +292,16 @@ void combineInto(const Block<WT>& gathered, const Block<WT>& x, const std::vecto
     const int cnF = gathered.cn;
     forEachRow(gathered.ext, cnF, x.ext, cn, xMargin, [&](size_t o, size_t i) {
         T* d = dstRow<T>(dst, plan, slab, r++);
-        combineRow<CN>(gathered.data + o, cnF, x.data + i, d, step, len, cn);
+        combineRow<CN>(gathered.data + o, cnF, x.data + i, d, step, len, cn, len);
     });
 }
 
-/** Running box sums along a row of terms, nv vectors per element, written to out (len elements). */
+/** Running box sums along a row of len elements, nv vectors per element: the sums of elements [j0, j1)
+    written to out. */
 template <typename V, typename WT>
-inline void runningRow(V* acc, int nv, const WT* p, WT* out, int len, int r, int cnF) {
+inline void runningRow(V* acc, int nv, const WT* p, WT* out, int j0, int j1, int len, int r, int cnF) {
     const int lanes = (int)V::nlanes;
-    for (int j = 0; j < len; ++j, out += cnF) {
+    for (int j = j0; j < j1; ++j, out += cnF) {
         for (int v = 0; v < nv; ++v) v_store(out + v * lanes, acc[v]);
         if (j + 1 < len)
             for (int v = 0; v < nv; ++v)
@@ -287,10 +312,12 @@ inline void runningRow(V* acc, int nv, const WT* p, WT* out, int len, int r, int
 /** runningRow for two vectors per element, in registers (a runtime vector count made the compiler turn
     the stores into a memcpy call per element). Same operations in the same order. */
 template <typename V, typename WT>
-inline void runningRow2(V a0, V a1, const WT* p, WT* out, int len, int r, int cnF) {
+inline void runningRow2(V& acc0, V& acc1, const WT* p, WT* out, int j0, int j1, int len, int r, int cnF) {
     const int lanes = (int)V::nlanes;
+    V a0 = acc0, a1 = acc1;
+    p += (size_t)j0 * cnF;
     const WT* enter = p + (2 * r + 1) * cnF;
-    for (int j = 0; j < len; ++j, out += cnF, p += cnF, enter += cnF) {
+    for (int j = j0; j < j1; ++j, out += cnF, p += cnF, enter += cnF) {
         v_store(out, a0);
         v_store(out + lanes, a1);
         if (j + 1 < len) {
@@ -298,6 +325,7 @@ inline void runningRow2(V a0, V a1, const WT* p, WT* out, int len, int r, int cn
             a1 = (a1 + v_load(enter + lanes)) - v_load(p + lanes);
         }
     }
+    acc0 = a0, acc1 = a1;
 }
 
 /** The last pass of a window sum can be fused with the step that follows when the window is a box along
@@ -310,62 +338,203 @@ bool fusedLastAxisApplies(const FilterPlan& plan, int valuesPerElement) {
            valuesPerElement % lanes == 0 && valuesPerElement <= 8 * lanes;
 }
 
-/** Box sums of 2r + 1 elements along one row of p (len + 2r elements of cnF values) into out (len
-    elements), as running sums in registers. Same sums in the same order for every row. */
+/** Box sums of 2r + 1 elements along one row of p (len + 2r elements of cnF values), as running sums in
+    registers, made a range of elements at a time: the step that uses them follows each range while it is
+    in the first-level cache, and its independent arithmetic overlaps the serial running sums. Same sums in
+    the same order for every row, whatever the ranges. */
 template <typename WT>
-inline void boxRow(const WT* p, WT* out, int len, int r, int cnF) {
+struct BoxRow {
     typedef typename SimdOf<WT>::V V;
-    const int lanes = (int)V::nlanes, nv = cnF / lanes;
+    /** Elements per range: a multiple of 4, so the four-at-a-time steps split a row as they would whole. */
+    static const int chunk = 16;
+    const WT* p;
+    int len, r, cnF, nv;
     V acc[8];
-    for (int v = 0; v < nv; ++v) {
-        acc[v] = v_load(p + v * lanes);
-        for (int k = 1; k <= 2 * r; ++k) acc[v] += v_load(p + k * cnF + v * lanes);
+    BoxRow(const WT* p_, int len_, int r_, int cnF_) : p(p_), len(len_), r(r_), cnF(cnF_), nv(cnF_ / (int)V::nlanes) {
+        const int lanes = (int)V::nlanes;
+        for (int v = 0; v < nv; ++v) {
+            acc[v] = v_load(p + v * lanes);
+            for (int k = 1; k <= 2 * r; ++k) acc[v] += v_load(p + k * cnF + v * lanes);
+        }
     }
-    if (nv == 2) runningRow2(acc[0], acc[1], p, out, len, r, cnF);  // colour data
-    else runningRow(acc, nv, p, out, len, r, cnF);
-}
+    /** The sums of elements [j0, j1) into out; ranges follow each other from element 0. */
+    void run(int j0, int j1, WT* out) {
+        if (nv == 2) runningRow2(acc[0], acc[1], p, out, j0, j1, len, r, cnF);  // colour data
+        else runningRow(acc, nv, p, out, j0, j1, len, r, cnF);
+    }
+};
 
-/** Calls f(row, in row, ...) for every row of a block `in` whose last axis is to be shrunk by r, with a
-    scratch row of `len` elements of cnOut values. */
-template <typename WT, typename F>
-void forEachShrunkRow(const Block<WT>& in, int r, int cnOut, F&& f) {
-    const int len = in.ext.back() - 2 * r;
-    std::vector<int> outExt(in.ext);
-    outExt.back() = len;
-    const std::vector<size_t> rows = rowOffsets(outExt, in.ext, in.cn, std::vector<int>(in.dims(), 0));
-    std::vector<WT> scratch((size_t)len * cnOut);
-    for (size_t row = 0; row < rows.size(); ++row) f(row, in.data + rows[row], scratch.data(), len);
-}
+/** The rows (all axes but the innermost) of a block of partial window sums, stored: the outer window
+    passes ran on the whole block. */
+template <typename WT>
+struct StoredRows {
+    Block<WT> sums;
+    const std::vector<int>& ext() const { return sums.ext; }
+    int cn() const { return sums.cn; }
+    /** f(row, values of the row) for every row in order. */
+    template <typename F>
+    void forEach(F&& f) const {
+        const size_t run = (size_t)sums.ext.back() * sums.cn, rows = sums.elements() / (size_t)sums.ext.back();
+        for (size_t row = 0; row < rows; ++row) f(row, (const WT*)(sums.data + row * run));
+    }
+};
 
-/** Step 4 with the innermost axis of the window sums fused: `partial` holds the moments summed over all
-    other axes; each row is box-summed in registers and turned into terms, never stored as sums. */
+/** Step 4 for one row of window sums over the outer axes (len + 2r elements of cnG values): the box
+    sums along the row in registers (into `sums`, BoxRow::chunk elements at a time), then the terms of
+    those windows. */
 template <int CN, typename WT>
-Block<WT> windowTermsLastAxis(const Block<WT>& partial, int r, int cn, double weightSum, double tau, int exponent,
+inline void windowTermsRow(const WT* partial, int cnG, WT* sums, WT* out, int cnF, int len, int r, int cn,
+                           double weightSum, double tau, int exponent) {
+    BoxRow<WT> box(partial, len, r, cnG);
+    for (int j = 0; j < len; j += BoxRow<WT>::chunk) {
+        const int m = std::min(BoxRow<WT>::chunk, len - j);
+        box.run(j, j + m, sums);
+        windowTermsRun<CN>(sums, cnG, out + (size_t)j * cnF, cnF, (size_t)m, cn, weightSum, tau, exponent);
+    }
+}
+
+/** Images (2-D blocks) run steps 3-5 as a pipeline of row sources, one row at a time, so that neither the
+    moments, nor their sums, nor the terms, nor their sums are stored as blocks: every row is made when the
+    next stage needs it and kept only while a running sum still has to subtract it. Each source gives
+    rows() rows of width() elements of cn() values, in order, by produce(out). */
+
+/** Rows of the pre-smoothed data psi (presmooth) of a 2-D block x: per row the same two tap passes as
+    separableFilter (applyTaps works row by row), through one scratch row. */
+template <typename WT>
+struct SmoothedRows {
+    const Block<WT>& x;
+    TapKernel<WT> down, along;  //!< taps along axis 0 in x, along axis 1 in the scratch row
+    int r0, r1;
+    WT* scratch;  //!< scratchValues(): one row of x
+    int next;
+    SmoothedRows(const Block<WT>& x_, const std::vector<double>& taps, int r0_, int r1_)
+        : x(x_), down(axisTaps(x_, 0, taps)), along(axisTaps(x_, 1, taps)), r0(r0_), r1(r1_), scratch(nullptr),
+          next(0) {}
+    size_t scratchValues() const { return (size_t)x.ext[1] * x.cn; }
+    int rows() const { return x.ext[0] - 2 * r0; }
+    int width() const { return x.ext[1] - 2 * r1; }
+    int cn() const { return x.cn; }
+    void produce(WT* out) {
+        down.row(x.data + (size_t)(next++ + r0) * x.stride(0), scratch, scratchValues());
+        along.row(scratch + (size_t)r1 * x.cn, out, (size_t)width() * x.cn);
+    }
+};
+
+/** Rows of the window moments (windowMomentsRun) of the rows of psi. */
+template <int CN, typename WT, typename Psi>
+struct MomentRows {
+    Psi psi;
+    WT* scratch;  //!< scratchValues(): one row of psi
+    size_t scratchValues() const { return (size_t)psi.width() * psi.cn(); }
+    int rows() const { return psi.rows(); }
+    int width() const { return psi.width(); }
+    int cn() const { return momentChannels<WT>(psi.cn()); }
+    void produce(WT* out) {
+        psi.produce(scratch);
+        windowMomentsRun<CN>(scratch, psi.cn(), out, cn(), (size_t)width());
+    }
+};
+
+/** Box sums of 2r + 1 consecutive rows of a source, by the running sums of boxRunning (the same
+    operations in the same order, so the same values): the rows entering the window go to a ring of 2r + 2
+    rows, so the one leaving it is still there. Rows come out one at a time in one accumulator row. */
+template <typename WT, typename Src>
+struct RunningBoxRows {
+    Src src;
+    int r;
+    WT* ring;  //!< scratchValues(): 2r + 2 source rows, then the accumulator
+    int done = 0;
+    static size_t scratchValues(const Src& s, int r) { return (size_t)(2 * r + 3) * s.width() * s.cn(); }
+    int rows() const { return src.rows() - 2 * r; }
+    int width() const { return src.width(); }
+    int cn() const { return src.cn(); }
+    std::vector<int> ext() const { return {rows(), width()}; }
+    size_t inner() const { return (size_t)width() * cn(); }
+    WT* slot(int row) { return ring + (size_t)(row % (2 * r + 2)) * inner(); }
+    /** The next row of box sums. */
+    const WT* next() {
+        WT* acc = ring + (size_t)(2 * r + 2) * inner();
+        if (done == 0) {
+            for (int k = 0; k <= 2 * r; ++k) src.produce(slot(k));
+            boxFirstSlice(slot(0), inner(), r, acc);  // slots 0..2r are consecutive
+        } else {
+            const int enter = done + 2 * r;
+            src.produce(slot(enter));
+            boxNextSlice(acc, slot(enter), slot(done - 1), acc, inner());
+        }
+        ++done;
+        return acc;
+    }
+    /** f(row, row values) for every row in order. */
+    template <typename F>
+    void forEach(F&& f) {
+        for (int row = 0; row < rows(); ++row) f((size_t)row, (const WT*)next());
+    }
+};
+
+/** Rows of the per-window terms (step 4b) from the rows of moment sums over the outer axis. */
+template <int CN, typename WT, typename Sums>
+struct TermRows {
+    Sums sums;
+    int r, cnData, exponent;
+    double weightSum, tau;
+    WT* scratch;  //!< scratchValues(): one row of sums
+    static size_t scratchValues(const Sums& s) { return (size_t)s.width() * s.cn(); }
+    int rows() const { return sums.rows(); }
+    int width() const { return sums.width() - 2 * r; }
+    int cn() const { return termChannels<WT>(cnData); }
+    void produce(WT* out) {
+        windowTermsRow<CN>(sums.next(), sums.cn(), scratch, out, cn(), width(), r, cnData, weightSum, tau, exponent);
+    }
+};
+
+/** Whether the outer window pass of a 2-D block of this extent, with cn values per element, runs as
+    boxRunning in separableFilter (so that RunningBoxRows gives the same values). */
+template <typename WT>
+bool outerRunsAsRows(const FilterPlan& plan, const std::vector<int>& ext, int cn) {
+    return plan.dims() == 2 && plan.separable && runsAsRunningBox<WT>(plan.windowTaps[0], (size_t)ext[1] * (size_t)cn);
+}
+
+/** Step 4 with the innermost axis of the window sums fused: `partial` gives the rows of the moments
+    summed over all other axes; each row is box-summed in registers and turned into terms, never stored as
+    sums. */
+template <int CN, typename WT, typename Rows>
+Block<WT> windowTermsLastAxis(const Rows& partial, int r, int cn, double weightSum, double tau, int exponent,
                               Buffer<WT>& buf) {
-    std::vector<int> ext(partial.ext);
+    std::vector<int> ext(partial.ext());
     ext.back() -= 2 * r;
     Block<WT> f = makeBlock(buf, ext, termChannels<WT>(cn));
-    const size_t run = (size_t)ext.back() * f.cn;
-    forEachShrunkRow(partial, r, partial.cn, [&](size_t row, const WT* p, WT* sums, int len) {
-        boxRow(p, sums, len, r, partial.cn);
-        windowTermsRun<CN>(sums, partial.cn, f.data + row * run, f.cn, (size_t)len, cn, weightSum, tau, exponent);
+    const int len = ext.back(), cnG = partial.cn();
+    const size_t run = (size_t)len * f.cn;
+    std::vector<WT> sums((size_t)len * cnG);
+    partial.forEach([&](size_t row, const WT* p) {
+        windowTermsRow<CN>(p, cnG, sums.data(), f.data + row * run, f.cn, len, r, cn, weightSum, tau, exponent);
     });
     return f;
 }
 
 /** Box sum of the terms along the innermost axis as a running sum in registers, combined on the fly:
-    saves writing and re-reading the gathered block. */
-template <int CN, typename T, typename WT>
-void gatherLastAxisAndCombine(const Block<WT>& partial, int r, const Block<WT>& x, const std::vector<int>& xMargin,
+    saves writing and re-reading the gathered block. `partial` gives the rows of the terms summed over all
+    other axes. */
+template <int CN, typename T, typename WT, typename Rows>
+void gatherLastAxisAndCombine(Rows&& partial, int r, const Block<WT>& x, const std::vector<int>& xMargin,
                               Mat& dst, const FilterPlan& plan, const Slab& slab) {
-    const int cn = CN > 0 ? CN : plan.cn, cnF = partial.cn;
+    const int cn = CN > 0 ? CN : plan.cn, cnF = partial.cn();
     const ptrdiff_t step = dstElementStep<T>(dst, plan);
-    std::vector<int> outExt(partial.ext);
+    std::vector<int> outExt(partial.ext());
     outExt.back() -= 2 * r;
+    const int len = outExt.back();
     const std::vector<size_t> xRows = rowOffsets(outExt, x.ext, cn, xMargin);
-    forEachShrunkRow(partial, r, cnF, [&](size_t row, const WT* p, WT* gathered, int len) {
-        boxRow(p, gathered, len, r, cnF);
-        combineRow<CN>(gathered, cnF, x.data + xRows[row], dstRow<T>(dst, plan, slab, row), step, len, cn);
+    std::vector<WT> gathered((size_t)BoxRow<WT>::chunk * cnF);
+    partial.forEach([&](size_t row, const WT* p) {
+        BoxRow<WT> box(p, len, r, cnF);
+        const WT* xr = x.data + xRows[row];
+        T* d = dstRow<T>(dst, plan, slab, row);
+        for (int j = 0; j < len; j += BoxRow<WT>::chunk) {
+            const int m = std::min(BoxRow<WT>::chunk, len - j);
+            box.run(j, j + m, gathered.data());
+            combineRow<CN>(gathered.data(), cnF, xr + (size_t)j * cn, d + j * step, step, m, cn, len - j);
+        }
     });
 }
 
@@ -374,6 +543,42 @@ inline std::vector<std::vector<double>> outerWindowTaps(const FilterPlan& plan) 
     std::vector<std::vector<double>> outer = plan.windowTaps;
     outer.back().assign(1, 1.0);
     return outer;
+}
+
+/** Whether the pre-smoothing of a 2-D block runs as applyTaps along both axes in separableFilter (so that
+    SmoothedRows gives the same values). */
+template <typename WT>
+bool smoothingRunsAsRows(const FilterPlan& plan, const std::vector<int>& xExt) {
+    const std::vector<double>& k = plan.smoothTaps;
+    const bool identity = k.size() == 1 && k[0] == 1.0;
+    return plan.dims() == 2 && !identity && !runsAsRunningBox<WT>(k, (size_t)xExt[1] * plan.cn) &&
+           !runsAsRunningBox<WT>(k, (size_t)plan.cn);
+}
+
+/** Steps 2-5 of a 2-D slab as one pipeline of rows (see SmoothedRows): the work memory is a few rows in
+    `buf` instead of six blocks. */
+template <int CN, typename T, typename WT>
+void streamedSteps(const Block<WT>& x, const std::vector<int>& xMargin, Mat& dst, const FilterPlan& plan,
+                   const Slab& slab, Buffer<WT>& buf) {
+    typedef MomentRows<CN, WT, SmoothedRows<WT>> Moments;
+    typedef RunningBoxRows<WT, Moments> MomentSums;
+    typedef TermRows<CN, WT, MomentSums> Terms;
+    typedef RunningBoxRows<WT, Terms> TermSums;
+    const int r0 = plan.windowRadius[0], r1 = plan.windowRadius[1];
+    const SmoothedRows<WT> psi(x, plan.smoothTaps, plan.smoothRadius[0], plan.smoothRadius[1]);
+    const Moments moments{psi, nullptr};
+    const MomentSums momentSums{moments, r0, nullptr, 0};
+    const Terms terms{momentSums, r1, plan.cn, plan.trustExponent, windowWeightSum(plan), plan.threshold, nullptr};
+    TermSums s{terms, r0, nullptr, 0};
+    const size_t a = psi.scratchValues(), b = moments.scratchValues(), c = MomentSums::scratchValues(moments, r0),
+                 d = Terms::scratchValues(momentSums), e = TermSums::scratchValues(terms, r0);
+    WT* scratch = buf.reserve(a + b + c + d + e);
+    s.src.sums.src.psi.scratch = scratch;
+    s.src.sums.src.scratch = scratch + a;
+    s.src.sums.ring = scratch + a + b;
+    s.src.scratch = scratch + a + b + c;
+    s.ring = scratch + a + b + c + d;
+    gatherLastAxisAndCombine<CN, T>(s, r1, x, xMargin, dst, plan, slab);
 }
 
 template <int CN, typename T, typename WT>
@@ -394,24 +599,34 @@ void defaultSlab(const Mat& src, Mat& dst, const FilterPlan& plan, const BorderM
     } else
         removeImpulses(raw, x, ir, plan.impulseThreshold, 2);
 
-    const Block<WT> psi = presmooth(x, plan, wb.p, wb.q);  // margin 2 wr
-    const Block<WT> g = windowMoments<CN>(psi, wb.raw);    // raw is free now
     const double wsum = windowWeightSum(plan);
     const int rLast = plan.windowRadius.back();
-    if (!fusedLastAxisApplies<WT>(plan, g.cn) || !fusedLastAxisApplies<WT>(plan, termChannels<WT>(plan.cn))) {
+    const bool fused = fusedLastAxisApplies<WT>(plan, momentChannels<WT>(plan.cn)) &&
+                       fusedLastAxisApplies<WT>(plan, termChannels<WT>(plan.cn));
+    const std::vector<int> psiExt = shrink(x.ext, plan.smoothRadius);
+    if (fused && smoothingRunsAsRows<WT>(plan, x.ext) && outerRunsAsRows<WT>(plan, psiExt, momentChannels<WT>(plan.cn)) &&
+        outerRunsAsRows<WT>(plan, shrink(psiExt, wr), termChannels<WT>(plan.cn))) {
+        streamedSteps<CN, T>(x, xMargin, dst, plan, slab, wb.raw);  // raw is free now
+        return;
+    }
+    const Block<WT> psi = presmooth(x, plan, wb.p, wb.q);  // margin 2 wr
+    if (!fused) {
+        const Block<WT> g = windowMoments<CN>(psi, wb.raw);     // raw is free now
         const Block<WT> sums = windowSums(g, plan, wb.p, wb.q);  // margin wr
         const Block<WT> terms = windowTerms<CN>(sums, plan.cn, wsum, plan.threshold, plan.trustExponent, wb.raw);
         const Block<WT> gathered = windowSums(terms, plan, wb.p, wb.q);  // margin 0
         combineInto<CN, T>(gathered, x, xMargin, dst, plan, slab);
         return;
     }
+    const Block<WT> g = windowMoments<CN>(psi, wb.raw);  // raw is free now
     const std::vector<std::vector<double>> outer = outerWindowTaps(plan);
     const Block<WT> partialSums = separableFilter(g, outer, wb.p, wb.q, true);
     // the terms go to raw unless the partial sums are g itself (no outer axis), which lives there
     Buffer<WT>& termBuf = partialSums.data == g.data ? wb.p : wb.raw;
-    const Block<WT> terms = windowTermsLastAxis<CN>(partialSums, rLast, plan.cn, wsum, plan.threshold, plan.trustExponent, termBuf);
+    const Block<WT> terms = windowTermsLastAxis<CN>(StoredRows<WT>{partialSums}, rLast, plan.cn, wsum, plan.threshold,
+                                                    plan.trustExponent, termBuf);
     const Block<WT> partial = separableFilter(terms, outer, wb.p, wb.q, true);  // margin wr on the last axis
-    gatherLastAxisAndCombine<CN, T>(partial, rLast, x, xMargin, dst, plan, slab);
+    gatherLastAxisAndCombine<CN, T>(StoredRows<WT>{partial}, rLast, x, xMargin, dst, plan, slab);
 }
 
 template <typename T, typename WT>
