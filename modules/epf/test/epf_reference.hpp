@@ -186,12 +186,18 @@ inline Mat toMat(const Field& out, const Mat& like, const Setup& s) {
     return res;
 }
 
+/** Largest window radius over the axes. */
+inline int maxWindowRadius(const Setup& s) {
+    int maxWr = 0;
+    for (int r : s.wr) maxWr = std::max(maxWr, r);
+    return maxWr;
+}
+
 /** Thesis mode, scatter form: every window distributes its mean to the noise pixels it contains. */
 inline Mat thesis(const Mat& src, const cv::epf::EdgePreservingParams& params) {
     const Setup s(src, params);
     const int n = s.dims(), cn = s.cn, sr = params.smoothingKernel / 2;
-    int maxWr = 0;
-    for (int r : s.wr) maxWr = std::max(maxWr, r);
+    const int maxWr = maxWindowRadius(s);
     const int halo = sr + 2 * maxWr;
     const Field raw = padded(src, s, halo);
     const Field psi = smooth(raw, s);  // box [-2 maxWr, size + 2 maxWr)
@@ -279,8 +285,7 @@ inline Field removeImpulses(const Field& raw, int ir, const std::vector<int>& si
 inline Mat defaultMode(const Mat& src, const cv::epf::EdgePreservingParams& params) {
     const Setup s(src, params);
     const int n = s.dims(), cn = s.cn, sr = params.smoothingKernel / 2;
-    int maxWr = 0;
-    for (int r : s.wr) maxWr = std::max(maxWr, r);
+    const int maxWr = maxWindowRadius(s);
     const int ir = n == 1 ? 3 : 1, passes = n == 1 ? 2 : 1;
     const double tau = params.threshold, impulseTau = params.impulseFactor * params.threshold;
     const int halo = passes * ir + sr + 2 * maxWr;
