@@ -47,8 +47,8 @@ struct WindowEstimator::Impl {
     detail::PoseManifold manifold;
     std::vector<std::unique_ptr<detail::ReprojectionResidual>> reprojection;
     std::vector<std::unique_ptr<detail::BearingResidual>> bearing;
-    std::vector<std::unique_ptr<detail::DepthReprojectionResidual>> depthReprojection;
-    std::vector<std::unique_ptr<detail::DepthBearingResidual>> depthBearing;
+    std::vector<std::unique_ptr<detail::FixedPoseReprojectionResidual>> fixedReprojection;
+    std::vector<std::unique_ptr<detail::FixedPoseBearingResidual>> fixedBearing;
     std::vector<double> poses;   // 7 per frame
     std::vector<double> rho;     // one per feature (a copy the solver may change)
     std::vector<int> used;       // feature indices in the problem
@@ -70,19 +70,29 @@ struct WindowEstimator::Impl {
         return &c;
     }
 
-    /** Cost function k of the depth-only pool for an observation whose anchor and observing poses stay fixed. */
-    ceres::CostFunction* depthOnlyCost(MotionMethod method, size_t k, const WindowFeature& f, int obs, double sigma,
-                                       const double* anchorPose, const double* obsPose) {
-        if (method == MotionMethod::INVERSE) {
-            detail::DepthReprojectionResidual& c = pooled(depthReprojection, k);
-            c.setPoses(anchorPose, obsPose, f.obs[0].bearing);
-            c.set(f.obs[obs].pixel, sigma);
-            return &c;
+    /** Cost function k of the fixed-pose pool: the observations of feature f whose anchor and observing poses are
+        both fixed (frames before firstFree), as one block in its inverse depth; nullptr if it has none. */
+    ceres::CostFunction* fixedPoseCost(MotionMethod method, size_t k, const WindowFeature& f, int firstFree,
+                                       double sigma, double huber) {
+        if (method == MotionMethod::INVERSE)
+            return fillFixedPose(pooled(fixedReprojection, k), f, firstFree, huber,
+                                 [&](detail::DepthReprojectionResidual& t, int obs) { t.set(f.obs[obs].pixel, sigma); });
+        return fillFixedPose(pooled(fixedBearing, k), f, firstFree, huber,
+                             [&](detail::DepthBearingResidual& t, int obs) { t.set(f.obs[obs].bearing, sigma); });
+    }
+
+    template <class Fixed, class SetMeasurement>
+    ceres::CostFunction* fillFixedPose(Fixed& c, const WindowFeature& f, int firstFree, double huber,
+                                       SetMeasurement&& setMeasurement) {
+        c.reset(huber);
+        if (f.obs[0].frame >= firstFree) return nullptr;
+        const double* anchor = &poses[7 * f.obs[0].frame];
+        for (int k = 1; k < f.count && f.obs[k].frame < firstFree; ++k) {
+            typename Fixed::Term& t = c.add();
+            t.setPoses(anchor, &poses[7 * f.obs[k].frame], f.obs[0].bearing);
+            setMeasurement(t, k);
         }
-        detail::DepthBearingResidual& c = pooled(depthBearing, k);
-        c.setPoses(anchorPose, obsPose, f.obs[0].bearing);
-        c.set(f.obs[obs].bearing, sigma);
-        return &c;
+        return c.size() > 0 ? &c : nullptr;
     }
 
     template <class Cost>
@@ -93,9 +103,19 @@ struct WindowEstimator::Impl {
     template <class Cost>
     Cost* makeCost() { return makeCostFor<Cost>(std::integral_constant<bool, Cost::kRows == 2>()); }
     template <class Cost>
-    Cost* makeCostFor(std::true_type) { return new Cost(camera); }   // pixel residuals project through the camera
+    Cost* makeCostFor(std::true_type) { return makePixelCost((Cost*)nullptr); }  // pixel residuals need the camera
     template <class Cost>
-    Cost* makeCostFor(std::false_type) { return new Cost(); }
+    Cost* makeCostFor(std::false_type) { return makeBearingCost((Cost*)nullptr); }
+    template <class Cost>
+    Cost* makePixelCost(Cost*) { return new Cost(camera); }
+    detail::FixedPoseReprojectionResidual* makePixelCost(detail::FixedPoseReprojectionResidual*) {
+        return new detail::FixedPoseReprojectionResidual(kMaxWindow, camera);
+    }
+    template <class Cost>
+    Cost* makeBearingCost(Cost*) { return new Cost(); }
+    detail::FixedPoseBearingResidual* makeBearingCost(detail::FixedPoseBearingResidual*) {
+        return new detail::FixedPoseBearingResidual(kMaxWindow);
+    }
 };
 
 WindowEstimator::WindowEstimator(const CameraModel& camera, const WindowEstimatorOptions& options)
@@ -184,7 +204,9 @@ WindowSolution WindowEstimator::run(std::vector<WindowFrame>& frames, std::vecto
     // Free poses: the last one (thesis), or all but the two oldest (they fix position, rotation and scale).
     const int firstFree = (options_.refineWindowPoses && freeDepths && last >= 2) ? 2 : last;
     WindowSolution sol;
-    size_t poseIndex = 0, depthIndex = 0;  // cost functions used from each pool
+    size_t poseIndex = 0, fixedIndex = 0;  // cost functions used from each pool
+    int depthObservations = 0;             // observations in the fixed-pose blocks
+    const double huber = options_.huberPx / options_.pixelSigma;
     double sumSq0 = 0;
     for (size_t j = 0; j < features.size(); ++j) {
         WindowFeature& f = features[j];
@@ -201,22 +223,24 @@ WindowSolution WindowEstimator::run(std::vector<WindowFrame>& frames, std::vecto
         if (!projects) continue;
         sumSq0 += featureSq;
         double* anchor = &m.poses[7 * f.obs[0].frame];
+        ceres::CostFunction* fixed = m.fixedPoseCost(options_.method, fixedIndex, f, firstFree, sigma, huber);
+        if (fixed) {
+            problem.AddResidualBlock(fixed, nullptr, &m.rho[j]);  // the Huber loss is inside, per observation
+            ++fixedIndex;
+            depthObservations += fixed->num_residuals() / (inverse ? 2 : 3);
+        }
         for (int k = 1; k < f.count; ++k) {
             double* obs = &m.poses[7 * f.obs[k].frame];
-            if (f.obs[0].frame < firstFree && f.obs[k].frame < firstFree) {
-                problem.AddResidualBlock(m.depthOnlyCost(options_.method, depthIndex++, f, k, sigma, anchor, obs), &loss,
-                                         &m.rho[j]);
-            } else {
-                problem.AddResidualBlock(m.observationCost(options_.method, poseIndex++, f, k, sigma), &loss, anchor,
-                                         obs, &m.rho[j]);
-            }
+            if (f.obs[0].frame < firstFree && f.obs[k].frame < firstFree) continue;  // in the fixed-pose block
+            problem.AddResidualBlock(m.observationCost(options_.method, poseIndex++, f, k, sigma), &loss, anchor, obs,
+                                     &m.rho[j]);
         }
         problem.SetParameterLowerBound(&m.rho[j], 0, 1e-6);
         if (!freeDepths) problem.SetParameterBlockConstant(&m.rho[j]);
         m.used.push_back((int)j);
     }
     sol.features = (int)m.used.size();
-    sol.residuals = (int)(poseIndex + depthIndex);
+    sol.residuals = (int)poseIndex + depthObservations;
     if (sol.features < 6) return sol;  // fewer constraints than a pose needs, with margin
 
     for (int i = 0; i <= last; ++i) {

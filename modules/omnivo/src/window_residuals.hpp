@@ -8,6 +8,8 @@
 #include <ceres/ceres.h>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <memory>
+#include <vector>
 
 namespace cv {
 namespace omnivo {
@@ -224,10 +226,79 @@ private:
     Eigen::Vector3d a_, b_;
 };
 
+/** Ceres' HuberLoss folded into a residual, for blocks that hold several observations (Ceres applies a loss per
+    block, the estimator wants it per observation). With s = |r|^2 and the threshold a (in sigma units), the Huber
+    cost is rho(s) = s for s <= a^2 and 2 a sqrt(s) - a^2 beyond. Beyond a^2 the residual is scaled by
+    sqrt(rho(s) / s), so |r'|^2 = rho(s) (the same cost), and the Jacobian by rho'(s) / sqrt(rho(s) / s), so
+    J'^T r' = rho'(s) J^T r (the same gradient). Only the Gauss-Newton curvature of the observations beyond a^2
+    differs from Ceres' own correction (by a factor in (1/2, 1]); the minimum is the same. */
+inline void foldHuber(double a, int rows, double* r, double* J) {
+    double s = 0;
+    for (int i = 0; i < rows; ++i) s += r[i] * r[i];
+    if (!(s > a * a)) return;
+    const double root = std::sqrt(s), rhoValue = 2 * a * root - a * a, slope = a / root;
+    const double rScale = std::sqrt(rhoValue / s), jScale = slope / rScale;
+    for (int i = 0; i < rows; ++i) {
+        r[i] *= rScale;
+        if (J) J[i] *= jScale;
+    }
+}
+
+/** All observations of one feature whose anchor and observing poses stay fixed, as one Ceres block in its inverse
+    depth (the thesis' N + 6 problem: every observation but the current frame's). One block per feature instead
+    of one per observation cuts Ceres' per-block work (evaluation set-up, checks, loss correction, Jacobian
+    writes, problem construction) by the mean track length, and an evaluation reuses the point terms computed once
+    from the fixed poses. The Huber loss is applied per observation inside (foldHuber). */
+template <class Measurement>
+class FixedPoseFeatureResidual : public ceres::CostFunction {
+public:
+    static constexpr int kRows = Measurement::kRows;
+    typedef DepthOnlyResidual<Measurement> Term;
+    /** Args construct the measurement (the camera for pixel residuals); kMaxTerms terms are allocated once. */
+    template <class... Args>
+    explicit FixedPoseFeatureResidual(int maxTerms, Args&&... args) {
+        for (int k = 0; k < maxTerms; ++k) terms_.emplace_back(new Term(args...));
+        mutable_parameter_block_sizes()->assign(1, 1);
+        set_num_residuals(0);
+    }
+    /** Starts a new feature; huber is the loss threshold in sigma units (<= 0: no loss). */
+    void reset(double huber) {
+        used_ = 0;
+        huber_ = huber;
+        set_num_residuals(0);
+    }
+    /** Appends an observation; returns it so the caller sets its poses and measurement. */
+    Term& add() {
+        CV_Assert(used_ < (int)terms_.size());
+        set_num_residuals(kRows * (used_ + 1));
+        return *terms_[used_++];
+    }
+    int size() const { return used_; }
+    const Term& term(int k) const { return *terms_[k]; }
+
+    bool Evaluate(double const* const* x, double* r, double** J) const override {
+        double* Jrho = (J && J[0]) ? J[0] : nullptr;
+        for (int k = 0; k < used_; ++k) {
+            double* Jk = Jrho ? Jrho + kRows * k : nullptr;
+            double* JkArray[1] = {Jk};
+            if (!terms_[k]->Evaluate(x, r + kRows * k, Jk ? JkArray : nullptr)) return false;
+            if (huber_ > 0) foldHuber(huber_, kRows, r + kRows * k, Jk);
+        }
+        return true;
+    }
+
+private:
+    std::vector<std::unique_ptr<Term>> terms_;
+    int used_ = 0;
+    double huber_ = 0;
+};
+
 typedef ObservationResidual<PixelMeasurement> ReprojectionResidual;
 typedef ObservationResidual<BearingMeasurement> BearingResidual;
 typedef DepthOnlyResidual<PixelMeasurement> DepthReprojectionResidual;
 typedef DepthOnlyResidual<BearingMeasurement> DepthBearingResidual;
+typedef FixedPoseFeatureResidual<PixelMeasurement> FixedPoseReprojectionResidual;
+typedef FixedPoseFeatureResidual<BearingMeasurement> FixedPoseBearingResidual;
 
 /** Pose block of a window frame. */
 inline void packPose(const Matx33d& R, const Vec3d& c, double* x) {

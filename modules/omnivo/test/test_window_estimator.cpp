@@ -155,6 +155,99 @@ TEST(Omnivo_WindowEstimator, depthOnlyResidualsMatchTheFullOnesForFixedPoses) {
     expectDepthOnlyMatchesFull(ray, rayDepth, 3);
 }
 
+/** Cost and gradient of a problem in one inverse depth (Ceres' own evaluation). */
+void evaluateDepthProblem(ceres::Problem& problem, double& cost, double& gradient) {
+    std::vector<double> g;
+    ASSERT_TRUE(problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, &g, nullptr));
+    ASSERT_EQ(g.size(), 1u);
+    gradient = g[0];
+}
+
+/** The fixed-pose block of a feature (its observations between fixed poses in one Ceres block, the Huber loss
+    folded in) against one Ceres block per observation with ceres::HuberLoss: the same cost and the same gradient,
+    with observations inside and beyond the loss threshold. */
+template <class Fixed, class Single, class SetMeasurement>
+void expectFixedPoseBlockMatchesSingleBlocks(Fixed& fixed, std::vector<std::unique_ptr<Single>>& singles,
+                                             SetMeasurement&& setMeasurement) {
+    const double huber = 3;  // sigma units, as the estimator's 1.5 px / 0.5 px
+    std::vector<std::array<double, 7>> poses(4);
+    for (int i = 0; i < 4; ++i)
+        cv::omnivo::detail::packPose(rotationFromVector(Vec3d(0.1 * i, -0.2, 0.3 + 0.05 * i)),
+                                     Vec3d(0.5 + 0.3 * i, -0.3, 0.2 * i), poses[i].data());
+    const Vec3d bearing = normalize(Vec3d(0.7, 0.2, -0.3));
+    for (double rho : {0.2, 0.21}) {  // near the depth the measurements were made for (see the caller)
+        double rhoFixed = rho, rhoSingle = rho;
+        ceres::Problem::Options po;
+        po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+        ceres::Problem a(po), b(po);  // b owns the losses
+        fixed.reset(huber);
+        int beyond = 0;
+        for (int k = 1; k < 4; ++k) {
+            typename Fixed::Term& t = fixed.add();
+            t.setPoses(poses[0].data(), poses[k].data(), bearing);
+            setMeasurement(t, k);
+            Single& single = *singles[k - 1];
+            single.setPoses(poses[0].data(), poses[k].data(), bearing);
+            setMeasurement(single, k);
+            double r[3];
+            const double* x[1] = {&rho};
+            ASSERT_TRUE(single.Evaluate(x, r, nullptr));
+            double s = 0;
+            for (int i = 0; i < Single::kRows; ++i) s += r[i] * r[i];
+            beyond += s > huber * huber;
+            b.AddResidualBlock(&single, new ceres::HuberLoss(huber), &rhoSingle);
+        }
+        EXPECT_EQ(fixed.num_residuals(), 3 * Fixed::kRows);
+        a.AddResidualBlock(&fixed, nullptr, &rhoFixed);
+        double costA, costB, gradA, gradB;
+        evaluateDepthProblem(a, costA, gradA);
+        evaluateDepthProblem(b, costB, gradB);
+        EXPECT_NEAR(costA, costB, 1e-9 * std::max(1.0, costB)) << "rho " << rho;
+        EXPECT_NEAR(gradA, gradB, 1e-9 * std::max(1.0, std::abs(gradB))) << "rho " << rho;
+        EXPECT_GE(beyond, 1) << "rho " << rho << ": the case must exercise the robust part";
+        EXPECT_LE(beyond, 2) << "rho " << rho << ": and the quadratic part";
+    }
+}
+
+TEST(Omnivo_WindowEstimator, fixedPoseBlockHasTheCostAndGradientOfSingleHuberBlocks) {
+    HyperbolicCamera camera;
+    cv::omnivo::detail::FixedPoseReprojectionResidual pixels(kMaxWindow, camera);
+    std::vector<std::unique_ptr<cv::omnivo::detail::DepthReprojectionResidual>> pixelSingles;
+    for (int k = 0; k < 3; ++k) pixelSingles.emplace_back(new cv::omnivo::detail::DepthReprojectionResidual(camera));
+    // Measurements so that some observations are within 1.5 px of the prediction and some beyond (sigma 0.5 px).
+    std::vector<Point2f> measured;
+    {
+        double anchor[7], obs[7], rho = 0.2;
+        const Vec3d bearing = normalize(Vec3d(0.7, 0.2, -0.3));
+        cv::omnivo::detail::packPose(rotationFromVector(Vec3d(0, -0.2, 0.3)), Vec3d(0.5, -0.3, 0), anchor);
+        measured.push_back(Point2f());
+        for (int k = 1; k < 4; ++k) {
+            cv::omnivo::detail::packPose(rotationFromVector(Vec3d(0.1 * k, -0.2, 0.3 + 0.05 * k)),
+                                         Vec3d(0.5 + 0.3 * k, -0.3, 0.2 * k), obs);
+            cv::omnivo::detail::ScaledPoint sp;
+            sp.compute(anchor, obs, rho, Eigen::Vector3d(bearing[0], bearing[1], bearing[2]));
+            Point2d uv;
+            ASSERT_TRUE(camera.project(Vec3d(sp.p.x(), sp.p.y(), sp.p.z()), uv));
+            const double offset = k == 2 ? 4.0 : 0.3;  // px: one observation beyond the threshold
+            measured.push_back(Point2f(float(uv.x + offset), float(uv.y - 0.5 * offset)));
+        }
+    }
+    expectFixedPoseBlockMatchesSingleBlocks(pixels, pixelSingles, [&](cv::omnivo::detail::DepthReprojectionResidual& t,
+                                                                      int k) { t.set(measured[k], 0.5); });
+    cv::omnivo::detail::FixedPoseBearingResidual rays(kMaxWindow);
+    std::vector<std::unique_ptr<cv::omnivo::detail::DepthBearingResidual>> raySingles;
+    for (int k = 0; k < 3; ++k) raySingles.emplace_back(new cv::omnivo::detail::DepthBearingResidual());
+    std::vector<Vec3d> rays3;
+    for (const Point2f& p : measured) {
+        Vec3d b;
+        camera.unproject(p, b);
+        rays3.push_back(b);
+    }
+    expectFixedPoseBlockMatchesSingleBlocks(rays, raySingles, [&](cv::omnivo::detail::DepthBearingResidual& t, int k) {
+        t.set(rays3[k], 0.004);
+    });
+}
+
 TEST(Omnivo_WindowEstimator, recoversMotionAndDepthsWithoutNoise) {
     for (MotionMethod method : {MotionMethod::INVERSE, MotionMethod::FORWARD}) {
         WindowScene s(5, 80, 0.0, 7);
