@@ -2,6 +2,8 @@
 // Inverse-compositional affine Lucas-Kanade refinement of tracks (internal to FeatureTracker).
 #include "precomp.hpp"
 #include "affine_patch_refiner.hpp"
+#include <opencv2/core/hal/intrin.hpp>
+#include <cstring>
 
 namespace cv {
 namespace omnivo {
@@ -20,6 +22,33 @@ float dotPadded(const float* a, const float* b, int n) {
     float s = 0;
     for (int l = 0; l < LANES; ++l) s += acc[l];
     return s;
+}
+
+// out[j] = dotPadded(a + j * stride, b, n) for j < Count, with b read once: the same per-lane sums in the same
+// order (lanes 0-3 and 4-7 of dotPadded as two 4-lane vectors), so the results are bit-identical.
+template <int Count>
+void dotsPadded(const float* a, size_t stride, const float* b, int n, double* out) {
+#if CV_SIMD128
+    v_float32x4 lo[Count], hi[Count];
+    for (int j = 0; j < Count; ++j) lo[j] = hi[j] = v_setzero_f32();
+    for (int k = 0; k < n; k += LANES) {
+        const v_float32x4 b0 = v_load(b + k), b1 = v_load(b + k + 4);
+        for (int j = 0; j < Count; ++j) {
+            lo[j] += v_load(a + j * stride + k) * b0;
+            hi[j] += v_load(a + j * stride + k + 4) * b1;
+        }
+    }
+    for (int j = 0; j < Count; ++j) {
+        float acc[LANES];
+        v_store(acc, lo[j]);
+        v_store(acc + 4, hi[j]);
+        float s = 0;
+        for (int l = 0; l < LANES; ++l) s += acc[l];
+        out[j] = s;
+    }
+#else
+    for (int j = 0; j < Count; ++j) out[j] = dotPadded(a + j * stride, b, n);
+#endif
 }
 
 // Minimum mean squared gradient (grey levels^2 per pixel^2, smallest eigenvalue of the translation block of the
@@ -46,10 +75,6 @@ void AffinePatchRefiner::configure(const Params& params, int maxSlots) {
     pixels_ = (used_ + LANES - 1) / LANES * LANES;
     offsetU_.resize(size_t(pixels_), 0.f);
     offsetV_.resize(size_t(pixels_), 0.f);
-    sampleX_.assign(size_t(pixels_), 0.f);
-    sampleY_.assign(size_t(pixels_), 0.f);
-    sampleIndex_.assign(size_t(pixels_), 0);
-    for (std::vector<float>& c : corner_) c.assign(size_t(pixels_), 0.f);
     slots_.assign(size_t(maxSlots), Slot());
     templates_.assign(size_t(maxSlots) * pixels_, 0.f);
     steepest_.assign(size_t(maxSlots) * pixels_ * NPARAM, 0.f);
@@ -148,42 +173,51 @@ bool AffinePatchRefiner::sampleResiduals(const Mat& image, const Slot& s, float 
             const float x = a[0] * cu * h + a[1] * cv_ * h + tx, y = a[2] * cu * h + a[3] * cv_ * h + ty;
             if (!(x >= 0 && y >= 0 && x < maxX && y < maxY)) return false;  // also rejects NaN
         }
-    // Warped positions first (vectorises), then the bilinear gathers.
-    float* X = sampleX_.data();
-    float* Y = sampleY_.data();
-    const float* U = offsetU_.data();
-    const float* V = offsetV_.data();
-    for (int k = 0; k < used_; ++k) {
-        X[k] = a[0] * U[k] + a[1] * V[k] + tx;
-        Y[k] = a[2] * U[k] + a[3] * V[k] + ty;
-    }
-    // Bilinear interpolation in three passes, so that only the gathers stay scalar: the integer positions and
-    // weights (vectorises), the four neighbours (gathers), the blend and the residual (vectorises).
+    // Bilinear interpolation: the warped positions, their integer parts and weights, the blend and the residual in
+    // SIMD; only the gathers of the neighbours are scalar, two bytes (a pixel and its right neighbour) per load.
+    const int n = used_;  // a local: stores through the float buffers could alias the member
     const uchar* data = image.data;
     const int step = int(image.step[0]);
-    int* index = sampleIndex_.data();
-    float* FX = sampleX_.data();  // reused in place: the fractional parts
-    float* FY = sampleY_.data();
-    for (int k = 0; k < used_; ++k) {
-        const int x0 = int(X[k]), y0 = int(Y[k]);  // truncation = floor: inside the image, so >= 0
-        FX[k] = X[k] - float(x0);
-        FY[k] = Y[k] - float(y0);
-        index[k] = y0 * step + x0;
-    }
-    float* p00 = corner_[0].data();
-    float* p01 = corner_[1].data();
-    float* p10 = corner_[2].data();
-    float* p11 = corner_[3].data();
-    for (int k = 0; k < used_; ++k) {
-        const uchar* p = data + index[k];
-        p00[k] = p[0], p01[k] = p[1], p10[k] = p[step], p11[k] = p[step + 1];
-    }
+    const float* U = offsetU_.data();
+    const float* V = offsetV_.data();
     float* r = residual_.data();
-    const float bias = s.bias;
-    for (int k = 0; k < used_; ++k) {
-        const float top = p00[k] + FX[k] * (p01[k] - p00[k]);
-        const float bottom = p10[k] + FX[k] * (p11[k] - p10[k]);
-        r[k] = top + FY[k] * (bottom - top) - T[k] - bias;
+    const float a0 = a[0], a1 = a[1], a2 = a[2], a3 = a[3], bias = s.bias;
+    int k = 0;
+#if CV_SIMD128
+    const v_float32x4 va0 = v_setall_f32(a0), va1 = v_setall_f32(a1), va2 = v_setall_f32(a2), va3 = v_setall_f32(a3);
+    const v_float32x4 vtx = v_setall_f32(tx), vty = v_setall_f32(ty), vbias = v_setall_f32(bias);
+    const v_int32x4 vstep = v_setall_s32(step);
+    const v_uint16x8 lowByte = v_setall_u16(0xff);
+    int index[4];
+    for (; k + 4 <= n; k += 4) {
+        const v_float32x4 u = v_load(U + k), v = v_load(V + k);
+        const v_float32x4 x = va0 * u + va1 * v + vtx, y = va2 * u + va3 * v + vty;
+        const v_int32x4 x0 = v_trunc(x), y0 = v_trunc(y);  // truncation = floor: inside the image, so >= 0
+        const v_float32x4 fx = x - v_cvt_f32(x0), fy = y - v_cvt_f32(y0);
+        v_store(index, y0 * vstep + x0);
+        ushort pair[8];  // top pairs (pixel, right neighbour) of the four samples, then the bottom pairs
+        for (int l = 0; l < 4; ++l) {
+            std::memcpy(pair + l, data + index[l], 2);
+            std::memcpy(pair + 4 + l, data + index[l] + step, 2);
+        }
+        const v_uint16x8 pairs = v_load(pair);
+        v_uint32x4 p00, p10, p01, p11;
+        v_expand(pairs & lowByte, p00, p10);  // little endian: the low byte is the left pixel
+        v_expand(pairs >> 8, p01, p11);
+        const v_float32x4 f00 = v_cvt_f32(v_reinterpret_as_s32(p00)), f01 = v_cvt_f32(v_reinterpret_as_s32(p01));
+        const v_float32x4 f10 = v_cvt_f32(v_reinterpret_as_s32(p10)), f11 = v_cvt_f32(v_reinterpret_as_s32(p11));
+        const v_float32x4 top = f00 + fx * (f01 - f00), bottom = f10 + fx * (f11 - f10);
+        v_store(r + k, top + fy * (bottom - top) - v_load(T + k) - vbias);
+    }
+#endif
+    for (; k < n; ++k) {  // the same arithmetic, one sample at a time
+        const float x = a0 * U[k] + a1 * V[k] + tx, y = a2 * U[k] + a3 * V[k] + ty;
+        const int x0 = int(x), y0 = int(y);
+        const float fx = x - float(x0), fy = y - float(y0);
+        const uchar* p = data + y0 * step + x0;
+        const float top = float(p[0]) + fx * (float(p[1]) - float(p[0]));
+        const float bottom = float(p[step]) + fx * (float(p[step + 1]) - float(p[step]));
+        r[k] = top + fy * (bottom - top) - T[k] - bias;
     }
     return true;
 }
@@ -206,7 +240,7 @@ AffinePatchRefiner::Outcome AffinePatchRefiner::refine(int slot, const Mat& imag
         }
         sampled = true;
         Vec<double, NPARAM> b;
-        for (int j = 0; j < NPARAM; ++j) b[j] = dotPadded(sd + size_t(j) * pixels_, residual_.data(), pixels_);
+        dotsPadded<NPARAM>(sd, size_t(pixels_), residual_.data(), pixels_, b.val);
         const Vec<double, NPARAM> d = s.hessianInverse * b;
         s.bias += float(d[6]);
         // Inverse composition W <- W o W(d)^-1 (Baker & Matthews 2004, eq. 32).

@@ -60,9 +60,6 @@ private:
     Params params_;
     int used_ = 0, pixels_ = 0;  // template pixels, and that rounded up to a multiple of the SIMD lanes
     std::vector<float> offsetU_, offsetV_;  // template pixel offsets from the anchor pixel
-    std::vector<float> sampleX_, sampleY_;  // their warped positions in the current frame
-    std::vector<int> sampleIndex_;          // byte offset of the top-left bilinear neighbour
-    std::vector<float> corner_[4];          // the four bilinear neighbours of each sample
     std::vector<Slot> slots_;
     std::vector<int> free_;
     std::vector<float> templates_, steepest_;  // per slot: pixels_ values, NPARAM x pixels_ weighted SD images

@@ -14,11 +14,11 @@ namespace omnivo {
 
 namespace {
 
-void checkBearings(const std::vector<Vec3d>& b, const char* name) {
+void checkBearings(const std::vector<Vec3d>& b, const char* name, const char* caller) {
     for (size_t i = 0; i < b.size(); ++i) {
         const double n = norm(b[i]);
         if (!std::isfinite(n) || std::abs(n - 1) > 1e-6)
-            CV_Error_(Error::StsBadArg, ("estimateRelativePose: %s[%zu] is not a finite unit vector (norm %g)",
+            CV_Error_(Error::StsBadArg, ("%s: %s[%zu] is not a finite unit vector (norm %g)", caller,
                                          name, i, n));
     }
 }
@@ -31,41 +31,36 @@ opengv::bearingVectors_t toOpengv(const std::vector<Vec3d>& b) {
 
 }  // namespace
 
-bool estimateRelativePose(const std::vector<Vec3d>& bearings1, const std::vector<Vec3d>& bearings2,
-                          double thresholdRad, int maxIterations, RelativePose& result) {
+namespace {
+
+void checkCorrespondences(const std::vector<Vec3d>& bearings1, const std::vector<Vec3d>& bearings2,
+                          double thresholdRad, const char* caller) {
     if (bearings1.size() != bearings2.size())
-        CV_Error_(Error::StsBadArg, ("estimateRelativePose: bearings1 has %zu entries, bearings2 %zu",
-                                     bearings1.size(), bearings2.size()));
+        CV_Error_(Error::StsBadArg, ("%s: bearings1 has %zu entries, bearings2 %zu", caller, bearings1.size(),
+                                     bearings2.size()));
     if (bearings1.size() < 8)
-        CV_Error_(Error::StsBadArg, ("estimateRelativePose: needs >= 8 correspondences, got %zu", bearings1.size()));
+        CV_Error_(Error::StsBadArg, ("%s: needs >= 8 correspondences, got %zu", caller, bearings1.size()));
     if (!(thresholdRad > 0 && thresholdRad < CV_PI / 2))
-        CV_Error_(Error::StsBadArg, ("estimateRelativePose: thresholdRad must be in (0, pi/2), got %g", thresholdRad));
-    if (maxIterations < 1)
-        CV_Error_(Error::StsBadArg, ("estimateRelativePose: maxIterations must be >= 1, got %d", maxIterations));
-    checkBearings(bearings1, "bearings1");
-    checkBearings(bearings2, "bearings2");
+        CV_Error_(Error::StsBadArg, ("%s: thresholdRad must be in (0, pi/2), got %g", caller, thresholdRad));
+    checkBearings(bearings1, "bearings1", caller);
+    checkBearings(bearings2, "bearings2", caller);
+}
 
-    const opengv::bearingVectors_t b1 = toOpengv(bearings1), b2 = toOpengv(bearings2);
-    opengv::relative_pose::CentralRelativeAdapter adapter(b1, b2);
-    using Problem = opengv::sac_problems::relative_pose::CentralRelativePoseSacProblem;
-    opengv::sac::Ransac<Problem> ransac;
-    ransac.sac_model_ = std::make_shared<Problem>(adapter, Problem::STEWENIUS, /*randomSeed=*/false);
-    ransac.threshold_ = 1.0 - std::cos(thresholdRad);
-    ransac.max_iterations_ = maxIterations;
-    const bool found = ransac.computeModel();
+using SacProblem = opengv::sac_problems::relative_pose::CentralRelativePoseSacProblem;
 
-    result.inliers.assign(bearings1.size(), 0);
-    result.inlierCount = 0;
-    if (!found) return false;
-    opengv::transformation_t T = ransac.model_coefficients_;
-    if ((int)ransac.inliers_.size() >= 8) {
-        // Refine on the inliers (Levenberg-Marquardt on the epipolar errors), then re-classify.
+/** Refines the model T on the given inliers (if there are >= 8), re-classifies all correspondences and writes
+    the result. */
+bool refineAndClassify(opengv::relative_pose::CentralRelativeAdapter& adapter, SacProblem& problem,
+                       opengv::transformation_t T, const std::vector<int>& inliersIn, double threshold,
+                       size_t count, RelativePose& result) {
+    if ((int)inliersIn.size() >= 8) {
         adapter.sett12(T.col(3));
         adapter.setR12(T.block<3, 3>(0, 0));
-        T = opengv::relative_pose::optimize_nonlinear(adapter, ransac.inliers_);
+        T = opengv::relative_pose::optimize_nonlinear(adapter, inliersIn);
     }
     std::vector<int> inliers;
-    ransac.sac_model_->selectWithinDistance(T, ransac.threshold_, inliers);
+    problem.selectWithinDistance(T, threshold, inliers);
+    result.inliers.assign(count, 0);
     for (int i : inliers) result.inliers[i] = 1;
     result.inlierCount = (int)inliers.size();
     for (int r = 0; r < 3; ++r)
@@ -73,6 +68,51 @@ bool estimateRelativePose(const std::vector<Vec3d>& bearings1, const std::vector
     const Eigen::Vector3d t = T.col(3).normalized();
     result.t_12 = Vec3d(t[0], t[1], t[2]);
     return result.inlierCount >= 8;
+}
+
+}  // namespace
+
+bool estimateRelativePose(const std::vector<Vec3d>& bearings1, const std::vector<Vec3d>& bearings2,
+                          double thresholdRad, int maxIterations, RelativePose& result, bool refine) {
+    checkCorrespondences(bearings1, bearings2, thresholdRad, "estimateRelativePose");
+    if (maxIterations < 1)
+        CV_Error_(Error::StsBadArg, ("estimateRelativePose: maxIterations must be >= 1, got %d", maxIterations));
+
+    const opengv::bearingVectors_t b1 = toOpengv(bearings1), b2 = toOpengv(bearings2);
+    opengv::relative_pose::CentralRelativeAdapter adapter(b1, b2);
+    opengv::sac::Ransac<SacProblem> ransac;
+    ransac.sac_model_ = std::make_shared<SacProblem>(adapter, SacProblem::STEWENIUS, /*randomSeed=*/false);
+    ransac.threshold_ = 1.0 - std::cos(thresholdRad);
+    ransac.max_iterations_ = maxIterations;
+    const bool found = ransac.computeModel();
+
+    result.inliers.assign(bearings1.size(), 0);
+    result.inlierCount = 0;
+    if (!found) return false;
+    // Without the refinement: no inlier set is refined on (fewer than 8), the RANSAC model is re-classified as is.
+    const std::vector<int> none;
+    return refineAndClassify(adapter, *ransac.sac_model_, ransac.model_coefficients_, refine ? ransac.inliers_ : none,
+                             ransac.threshold_, bearings1.size(), result);
+}
+
+bool refineRelativePose(const std::vector<Vec3d>& bearings1, const std::vector<Vec3d>& bearings2,
+                        double thresholdRad, RelativePose& result) {
+    checkCorrespondences(bearings1, bearings2, thresholdRad, "refineRelativePose");
+    if (result.inliers.size() != bearings1.size())
+        CV_Error_(Error::StsBadArg, ("refineRelativePose: result.inliers has %zu flags for %zu correspondences",
+                                     result.inliers.size(), bearings1.size()));
+    const opengv::bearingVectors_t b1 = toOpengv(bearings1), b2 = toOpengv(bearings2);
+    opengv::relative_pose::CentralRelativeAdapter adapter(b1, b2);
+    SacProblem problem(adapter, SacProblem::STEWENIUS, /*randomSeed=*/false);
+    opengv::transformation_t T;
+    for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) T(r, c) = result.R_12(r, c);
+        T(r, 3) = result.t_12[r];
+    }
+    std::vector<int> inliers;
+    for (size_t i = 0; i < result.inliers.size(); ++i)
+        if (result.inliers[i]) inliers.push_back((int)i);
+    return refineAndClassify(adapter, problem, T, inliers, 1.0 - std::cos(thresholdRad), bearings1.size(), result);
 }
 
 bool triangulateMidpoint(const Vec3d& b1, const Vec3d& b2, const Matx33d& R_12, const Vec3d& t_12, double& depth1,

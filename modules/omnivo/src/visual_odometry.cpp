@@ -26,6 +26,10 @@ void requirePositive(double v, const char* name) {
 
 double deg2rad(double d) { return d * CV_PI / 180.0; }
 
+// The initialisation refines the two-view RANSAC model only when the model's median parallax reaches this share
+// of initParallaxDeg (the unrefined rotation is within a small fraction of the threshold of the refined one).
+const double kUnrefinedParallaxShare = 0.8;
+
 ImuEkfOptions gatedEkfOptions(ImuEkfOptions o) {
     if (o.chi2Gate == 0) o.chi2Gate = 22.46;  // 99.9 % for 6 degrees of freedom
     return o;
@@ -214,15 +218,16 @@ struct OmniVisualOdometry::Impl {
         RelativePose rp;
         const double threshold = options.ransacThresholdPx * estimator.radiansPerPixel();
         const int64 ransacStart = getTickCount();
-        const bool found = estimateRelativePose(b1, b2, threshold, options.ransacIterations, rp);
+        // The refinement costs several times the RANSAC, and most initialisation frames fail the parallax test:
+        // refine only when the RANSAC model's median parallax is near the threshold (its rotation is within a
+        // fraction of a degree of the refined one), then decide on the refined model.
+        bool found = estimateRelativePose(b1, b2, threshold, options.ransacIterations, rp, false) &&
+                     rp.inlierCount >= options.initMinInliers &&
+                     medianParallax(b1, b2, rp) >= kUnrefinedParallaxShare * deg2rad(options.initParallaxDeg);
+        found = found && refineRelativePose(b1, b2, threshold, rp);
         result.timing.motionMs = msSince(ransacStart);  // the two-view RANSAC is the motion stage here
         if (!found || rp.inlierCount < options.initMinInliers) return false;
-        std::vector<double>& angles = scratchAngles;
-        angles.clear();
-        for (size_t i = 0; i < b1.size(); ++i)
-            if (rp.inliers[i]) angles.push_back(std::acos(std::min(1.0, b1[i].dot(rp.R_12 * b2[i]))));
-        std::nth_element(angles.begin(), angles.begin() + angles.size() / 2, angles.end());
-        if (angles[angles.size() / 2] < deg2rad(options.initParallaxDeg)) return false;
+        if (medianParallax(b1, b2, rp) < deg2rad(options.initParallaxDeg)) return false;
 
         // Segment frame = the current camera; the reference camera sits at x_ref = R_12 x_cur + t_12.
         WindowFrame& ref = window.frames[0];
@@ -256,6 +261,17 @@ struct OmniVisualOdometry::Impl {
         result.inWindow = triangulated;
         lastCovariance = Matx66d::eye() * 1e-4;
         return true;
+    }
+
+    /** Median rotation-compensated angle between the inlier rays of a relative pose (radians). */
+    double medianParallax(const std::vector<Vec3d>& b1, const std::vector<Vec3d>& b2, const RelativePose& rp) {
+        std::vector<double>& angles = scratchAngles;
+        angles.clear();
+        for (size_t i = 0; i < b1.size(); ++i)
+            if (rp.inliers[i]) angles.push_back(std::acos(std::min(1.0, b1[i].dot(rp.R_12 * b2[i]))));
+        if (angles.empty()) return 0;
+        std::nth_element(angles.begin(), angles.begin() + angles.size() / 2, angles.end());
+        return angles[angles.size() / 2];
     }
 
     /** Chooses the output similarity (VO) or the EKF vision frame (IMU) of a new segment. */

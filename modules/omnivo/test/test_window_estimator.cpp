@@ -418,6 +418,37 @@ TEST(Omnivo_TwoViewGeometry, relativePoseWithOutliers) {
     EXPECT_FALSE(triangulateMidpoint(Vec3d(1, 0, 0), Vec3d(1, 0, 0), Matx33d::eye(), Vec3d(0, 1, 0) * 1e-9, depth, parallax));
 }
 
+TEST(Omnivo_TwoViewGeometry, refinementLaterGivesTheSamePose) {
+    RNG rng(7);
+    const Matx33d R_12 = rotationFromVector(Vec3d(-0.1, 0.05, 0.3));
+    const Vec3d t_12 = normalize(Vec3d(-0.2, 0.4, 0.1));
+    std::vector<Vec3d> b1 = randomBearings(rng, 150), b2;
+    for (size_t i = 0; i < b1.size(); ++i) {
+        const Vec3d X = rng.uniform(2.0, 10.0) * b1[i];
+        // Noisy rays (about 0.5 mrad): the RANSAC model is then measurably off, the refinement is not a no-op.
+        b2.push_back(normalize(R_12.t() * (X - t_12) + Vec3d(rng.gaussian(1), rng.gaussian(1), rng.gaussian(1)) *
+                               (5e-4 * norm(X - t_12))));
+    }
+    for (int i = 0; i < 20; ++i) b2[i] = randomBearings(rng, 1)[0];
+    RelativePose direct, ransacOnly;
+    ASSERT_TRUE(estimateRelativePose(b1, b2, 0.003, 200, direct));
+    ASSERT_TRUE(estimateRelativePose(b1, b2, 0.003, 200, ransacOnly, false));
+    RelativePose later = ransacOnly;
+    ASSERT_TRUE(refineRelativePose(b1, b2, 0.003, later));
+    // Started from the unit translation (the direct path starts from the RANSAC's own vector), the
+    // Levenberg-Marquardt iterations stop at their tolerance a little elsewhere: within 1e-6, far below the noise.
+    EXPECT_LT(norm(cv::omnivo::detail::logSO3(direct.R_12.t() * later.R_12)), 1e-6);
+    EXPECT_LT(norm(direct.t_12 - later.t_12), 1e-6);
+    EXPECT_EQ(direct.inlierCount, later.inlierCount);
+    EXPECT_EQ(direct.inliers, later.inliers);
+    // Both are close to the truth; the unrefined model is further off than the refined one.
+    const double refinedError = norm(cv::omnivo::detail::logSO3(R_12.t() * direct.R_12));
+    const double ransacError = norm(cv::omnivo::detail::logSO3(R_12.t() * ransacOnly.R_12));
+    EXPECT_LT(refinedError, 1e-3);
+    EXPECT_LT(ransacError, 1e-2);
+    EXPECT_NE(ransacError, refinedError);
+}
+
 TEST(Omnivo_TwoViewGeometry, rejectsBadInput) {
     RNG rng(1);
     std::vector<Vec3d> b = randomBearings(rng, 10), few = randomBearings(rng, 5);
@@ -431,6 +462,12 @@ TEST(Omnivo_TwoViewGeometry, rejectsBadInput) {
     EXPECT_THROW(estimateRelativePose(b, nonUnit, 0.01, 10, rp), cv::Exception);
     nonUnit[3] = Vec3d(std::nan(""), 0, 0);
     EXPECT_THROW(estimateRelativePose(nonUnit, b, 0.01, 10, rp), cv::Exception);
+    rp.inliers.assign(b.size(), 1);
+    EXPECT_THROW(refineRelativePose(nonUnit, b, 0.01, rp), cv::Exception);
+    EXPECT_THROW(refineRelativePose(b, few, 0.01, rp), cv::Exception);
+    EXPECT_THROW(refineRelativePose(b, b, 0, rp), cv::Exception);
+    rp.inliers.assign(b.size() - 1, 1);
+    EXPECT_THROW(refineRelativePose(b, b, 0.01, rp), cv::Exception);  // one flag per correspondence
 }
 
 }  // namespace

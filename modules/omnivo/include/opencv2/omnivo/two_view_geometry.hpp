@@ -29,10 +29,19 @@ inlier's error is 1 - cos of the angle between the bearing and the epipolar-cons
 @param thresholdRad angular inlier threshold (radians, > 0).
 @param maxIterations RANSAC iterations (>= 1).
 @param result output.
+@param refine false: the RANSAC model and its inliers without the refinement (which costs several times the
+RANSAC; refineRelativePose() adds it later, e.g. only once a cheap test on the RANSAC model has passed).
 @return false if fewer than 8 inliers were found (result then holds the best attempt).
 Throws StsBadArg for size mismatch, fewer than 8 correspondences, non-unit or non-finite bearings, bad threshold. */
 CV_EXPORTS bool estimateRelativePose(const std::vector<Vec3d>& bearings1, const std::vector<Vec3d>& bearings2,
-                                     double thresholdRad, int maxIterations, RelativePose& result);
+                                     double thresholdRad, int maxIterations, RelativePose& result, bool refine = true);
+
+/** @brief The non-linear refinement of estimateRelativePose() (Levenberg-Marquardt on the epipolar errors of
+result's inliers, OpenGV), started at result, then the inliers re-classified with thresholdRad.
+Same input checks as estimateRelativePose(); also StsBadArg if result.inliers does not have one flag per
+correspondence. @return false if fewer than 8 inliers remain. */
+CV_EXPORTS bool refineRelativePose(const std::vector<Vec3d>& bearings1, const std::vector<Vec3d>& bearings2,
+                                   double thresholdRad, RelativePose& result);
 
 /** @brief Triangulates one point seen along bearing b1 from camera 1 (at the origin, identity) and along b2 from
 camera 2 (x1 = R_12 x2 + t_12) by the midpoint of the closest points of the two rays.
