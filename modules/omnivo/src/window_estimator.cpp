@@ -52,6 +52,24 @@ struct WindowEstimator::Impl {
     std::vector<double> poses;   // 7 per frame
     std::vector<double> rho;     // one per feature (a copy the solver may change)
     std::vector<int> used;       // feature indices in the problem
+    /** The cost functions of a feature in the problem: its fixed-pose block (or nullptr) and its observations
+        with a free pose, poseCount entries of the pose pool from poseBegin (observation numbers in poseObs). */
+    struct FeatureCosts {
+        ceres::CostFunction* fixed = nullptr;
+        int fixedTerms = 0;
+        size_t poseBegin = 0;
+        int poseCount = 0;
+        int poseObs[kMaxWindow];
+    };
+    /** One observation evaluated at the current parameters: residual (sigma units) and Jacobians. */
+    struct Evaluated {
+        int obs = 0;
+        double r[3], Jrho[3], Janchor[3 * 7], Jobs[3 * 7];
+        bool anchorFree = false, obsFree = false;
+    };
+    std::vector<FeatureCosts> costs;  // per entry of used
+    Evaluated evaluated[kMaxWindow];
+    int evaluatedCount = 0;
     Eigen::MatrixXd information; // of the free poses, depths eliminated
     Eigen::VectorXd coupling;    // pose-depth block of one feature
 
@@ -93,6 +111,40 @@ struct WindowEstimator::Impl {
             setMeasurement(t, k);
         }
         return c.size() > 0 ? &c : nullptr;
+    }
+
+    /** Evaluates every observation of feature f (its costs c set up) at the current parameters into evaluated[],
+        with the Jacobians of the free poses and the depth if jacobians. False if one does not evaluate (the point
+        does not project). */
+    bool evaluateFeature(MotionMethod method, const FeatureCosts& c, const WindowFeature& f, const double* rho,
+                         int firstFree, bool jacobians) {
+        evaluatedCount = 0;
+        for (int t = 0; t < c.fixedTerms; ++t) {  // the fixed-pose terms are the observations 1..fixedTerms
+            Evaluated& e = evaluated[evaluatedCount++];
+            e.obs = 1 + t;
+            e.anchorFree = e.obsFree = false;
+            const double* x[1] = {rho};
+            double* J[1] = {e.Jrho};
+            const bool ok = method == MotionMethod::INVERSE
+                                ? static_cast<detail::FixedPoseReprojectionResidual*>(c.fixed)->term(t).Evaluate(
+                                      x, e.r, jacobians ? J : nullptr)
+                                : static_cast<detail::FixedPoseBearingResidual*>(c.fixed)->term(t).Evaluate(
+                                      x, e.r, jacobians ? J : nullptr);
+            if (!ok) return false;
+        }
+        for (int q = 0; q < c.poseCount; ++q) {
+            Evaluated& e = evaluated[evaluatedCount++];
+            e.obs = c.poseObs[q];
+            e.anchorFree = f.obs[0].frame >= firstFree;
+            e.obsFree = f.obs[e.obs].frame >= firstFree;
+            const double* x[3] = {&poses[7 * f.obs[0].frame], &poses[7 * f.obs[e.obs].frame], rho};
+            double* J[3] = {e.anchorFree ? e.Janchor : nullptr, e.obsFree ? e.Jobs : nullptr, e.Jrho};
+            ceres::CostFunction* cf = method == MotionMethod::INVERSE
+                                          ? static_cast<ceres::CostFunction*>(reprojection[c.poseBegin + q].get())
+                                          : static_cast<ceres::CostFunction*>(bearing[c.poseBegin + q].get());
+            if (!cf->Evaluate(x, e.r, jacobians ? J : nullptr)) return false;
+        }
+        return true;
     }
 
     template <class Cost>
@@ -207,37 +259,52 @@ WindowSolution WindowEstimator::run(std::vector<WindowFrame>& frames, std::vecto
     size_t poseIndex = 0, fixedIndex = 0;  // cost functions used from each pool
     int depthObservations = 0;             // observations in the fixed-pose blocks
     const double huber = options_.huberPx / options_.pixelSigma;
+    const int rows = inverse ? 2 : 3;  // residual rows per observation
+    // Pixel error of an evaluated observation. The inverse method's residual is the pixel error over sigma; the
+    // forward one's is a bearing error, so its outlier test and RMS take the projection (pixels, like the inverse).
+    auto observationError = [&](const WindowFeature& f, const Impl::Evaluated& e) {
+        return inverse ? sigma * std::sqrt(e.r[0] * e.r[0] + e.r[1] * e.r[1]) : pixelError(frames, f, e.obs);
+    };
     double sumSq0 = 0;
+    m.costs.clear();
     for (size_t j = 0; j < features.size(); ++j) {
         WindowFeature& f = features[j];
         if (!usable(f, last, options_.minObservations)) continue;
         m.rho[j] = f.inverseDepth;
+        Impl::FeatureCosts c;
+        c.fixed = m.fixedPoseCost(options_.method, fixedIndex, f, firstFree, sigma, huber);
+        c.fixedTerms = c.fixed ? c.fixed->num_residuals() / rows : 0;
+        c.poseBegin = poseIndex;
+        for (int k = 1 + c.fixedTerms; k < f.count; ++k) {  // the fixed-pose observations come first
+            m.observationCost(options_.method, poseIndex + c.poseCount, f, k, sigma);
+            c.poseObs[c.poseCount++] = k;
+        }
         // Skip a feature whose current prediction does not project (behind the mirror): the solver could not start.
-        bool projects = true;
+        if (!m.evaluateFeature(options_.method, c, f, &m.rho[j], firstFree, false)) continue;
         double featureSq = 0;
-        for (int k = 1; k < f.count && projects; ++k) {
-            const double e = pixelError(frames, f, k);
+        bool projects = true;
+        for (int q = 0; q < m.evaluatedCount && projects; ++q) {
+            const double e = observationError(f, m.evaluated[q]);
             projects = std::isfinite(e);
             featureSq += e * e;
         }
         if (!projects) continue;
         sumSq0 += featureSq;
-        double* anchor = &m.poses[7 * f.obs[0].frame];
-        ceres::CostFunction* fixed = m.fixedPoseCost(options_.method, fixedIndex, f, firstFree, sigma, huber);
-        if (fixed) {
-            problem.AddResidualBlock(fixed, nullptr, &m.rho[j]);  // the Huber loss is inside, per observation
+        if (c.fixed) {
+            problem.AddResidualBlock(c.fixed, nullptr, &m.rho[j]);  // the Huber loss is inside, per observation
             ++fixedIndex;
-            depthObservations += fixed->num_residuals() / (inverse ? 2 : 3);
         }
-        for (int k = 1; k < f.count; ++k) {
-            double* obs = &m.poses[7 * f.obs[k].frame];
-            if (f.obs[0].frame < firstFree && f.obs[k].frame < firstFree) continue;  // in the fixed-pose block
-            problem.AddResidualBlock(m.observationCost(options_.method, poseIndex++, f, k, sigma), &loss, anchor, obs,
-                                     &m.rho[j]);
-        }
+        double* anchor = &m.poses[7 * f.obs[0].frame];
+        for (int q = 0; q < c.poseCount; ++q)
+            problem.AddResidualBlock(inverse ? static_cast<ceres::CostFunction*>(m.reprojection[poseIndex + q].get())
+                                             : static_cast<ceres::CostFunction*>(m.bearing[poseIndex + q].get()),
+                                     &loss, anchor, &m.poses[7 * f.obs[c.poseObs[q]].frame], &m.rho[j]);
+        poseIndex += c.poseCount;
+        depthObservations += c.fixedTerms;
         problem.SetParameterLowerBound(&m.rho[j], 0, 1e-6);
         if (!freeDepths) problem.SetParameterBlockConstant(&m.rho[j]);
         m.used.push_back((int)j);
+        m.costs.push_back(c);
     }
     sol.features = (int)m.used.size();
     sol.residuals = (int)poseIndex + depthObservations;
@@ -285,13 +352,18 @@ WindowSolution WindowEstimator::run(std::vector<WindowFrame>& frames, std::vecto
     hpj.resize(6 * nFree);
     double sumSq = 0;
     int inlierObs = 0;
-    for (int j : m.used) {
+    for (size_t u = 0; u < m.used.size(); ++u) {
+        const int j = m.used[u];
         WindowFeature& f = features[j];
         double worst = 0, featureSq = 0;
-        for (int k = 1; k < f.count; ++k) {
-            const double e = pixelError(frames, f, k);
-            worst = std::max(worst, e);
-            featureSq += e * e;
+        if (!m.evaluateFeature(options_.method, m.costs[u], f, &m.rho[j], firstFree, true)) {
+            worst = std::numeric_limits<double>::infinity();
+        } else {
+            for (int q = 0; q < m.evaluatedCount; ++q) {
+                const double e = observationError(f, m.evaluated[q]);
+                worst = std::max(worst, e);
+                featureSq += e * e;
+            }
         }
         sumSq += featureSq;
         if (!(worst <= options_.outlierPx)) {
@@ -302,29 +374,24 @@ WindowSolution WindowEstimator::run(std::vector<WindowFrame>& frames, std::vecto
         hpj.setZero();
         double hjj = 0;
         const int anchorFree = f.obs[0].frame - firstFree;
-        for (int k = 1; k < f.count; ++k) {
-            const int obsFree = f.obs[k].frame - firstFree;
-            const double* params[3] = {&m.poses[7 * f.obs[0].frame], &m.poses[7 * f.obs[k].frame], &m.rho[j]};
-            double r[3], Janchor[3 * 7], Jobs[3 * 7], Jrho[3];
-            double* J[3] = {anchorFree >= 0 ? Janchor : nullptr, obsFree >= 0 ? Jobs : nullptr, Jrho};
-            ceres::CostFunction* cf = m.observationCost(options_.method, 0, f, k, sigma);
-            if (!cf->Evaluate(params, r, J)) continue;
-            const int rows = inverse ? 2 : 3;
+        for (int q = 0; q < m.evaluatedCount; ++q) {
+            const Impl::Evaluated& ev = m.evaluated[q];
+            const int obsFree = f.obs[ev.obs].frame - firstFree;
             ++inlierObs;
             for (int a = 0; a < rows; ++a) {
-                hjj += Jrho[a] * Jrho[a];
+                hjj += ev.Jrho[a] * ev.Jrho[a];
                 Eigen::Matrix<double, 6, 1> ja = Eigen::Matrix<double, 6, 1>::Zero(), jo = ja;
-                if (J[0]) ja = Eigen::Map<const Eigen::Matrix<double, 1, 7>>(Janchor + 7 * a).leftCols<6>().transpose();
-                if (J[1]) jo = Eigen::Map<const Eigen::Matrix<double, 1, 7>>(Jobs + 7 * a).leftCols<6>().transpose();
-                if (J[0]) {
+                if (ev.anchorFree) ja = Eigen::Map<const Eigen::Matrix<double, 1, 7>>(ev.Janchor + 7 * a).leftCols<6>().transpose();
+                if (ev.obsFree) jo = Eigen::Map<const Eigen::Matrix<double, 1, 7>>(ev.Jobs + 7 * a).leftCols<6>().transpose();
+                if (ev.anchorFree) {
                     H.block<6, 6>(6 * anchorFree, 6 * anchorFree) += ja * ja.transpose();
-                    hpj.segment<6>(6 * anchorFree) += ja * Jrho[a];
+                    hpj.segment<6>(6 * anchorFree) += ja * ev.Jrho[a];
                 }
-                if (J[1]) {
+                if (ev.obsFree) {
                     H.block<6, 6>(6 * obsFree, 6 * obsFree) += jo * jo.transpose();
-                    hpj.segment<6>(6 * obsFree) += jo * Jrho[a];
+                    hpj.segment<6>(6 * obsFree) += jo * ev.Jrho[a];
                 }
-                if (J[0] && J[1]) {
+                if (ev.anchorFree && ev.obsFree) {
                     H.block<6, 6>(6 * anchorFree, 6 * obsFree) += ja * jo.transpose();
                     H.block<6, 6>(6 * obsFree, 6 * anchorFree) += jo * ja.transpose();
                 }
