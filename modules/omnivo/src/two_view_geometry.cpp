@@ -115,6 +115,53 @@ bool refineRelativePose(const std::vector<Vec3d>& bearings1, const std::vector<V
     return refineAndClassify(adapter, problem, T, inliers, 1.0 - std::cos(thresholdRad), bearings1.size(), result);
 }
 
+namespace {
+
+/** Kabsch rotation over the pairs whose angle is at most maxAngle (all if maxAngle < 0). */
+Matx33d bestRotation(const std::vector<Vec3d>& b1, const std::vector<Vec3d>& b2, const std::vector<double>& angles,
+                     double maxAngle) {
+    Matx33d M = Matx33d::zeros();
+    for (size_t i = 0; i < b1.size(); ++i)
+        if (maxAngle < 0 || angles[i] <= maxAngle) M += b1[i] * b2[i].t();
+    Matx33d U, Vt;
+    Matx31d w;
+    SVD::compute(M, w, U, Vt);
+    Matx33d D = Matx33d::eye();
+    D(2, 2) = determinant(U * Vt) < 0 ? -1 : 1;
+    return U * D * Vt;
+}
+
+void anglesAfter(const Matx33d& R, const std::vector<Vec3d>& b1, const std::vector<Vec3d>& b2,
+                 std::vector<double>& angles) {
+    angles.resize(b1.size());
+    for (size_t i = 0; i < b1.size(); ++i) angles[i] = std::acos(std::min(1.0, std::max(-1.0, b1[i].dot(R * b2[i]))));
+}
+
+double median(std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+}
+
+}  // namespace
+
+double rotationOnlyResidual(const std::vector<Vec3d>& bearings1, const std::vector<Vec3d>& bearings2,
+                            Matx33d* rotation) {
+    if (bearings1.size() != bearings2.size())
+        CV_Error_(Error::StsBadArg, ("rotationOnlyResidual: bearings1 has %zu entries, bearings2 %zu",
+                                     bearings1.size(), bearings2.size()));
+    if (bearings1.size() < 3)
+        CV_Error_(Error::StsBadArg, ("rotationOnlyResidual: needs >= 3 pairs, got %zu", bearings1.size()));
+    checkBearings(bearings1, "bearings1", "rotationOnlyResidual");
+    checkBearings(bearings2, "bearings2", "rotationOnlyResidual");
+    std::vector<double> angles;
+    Matx33d R = bestRotation(bearings1, bearings2, angles, -1);
+    anglesAfter(R, bearings1, bearings2, angles);
+    R = bestRotation(bearings1, bearings2, angles, median(angles));
+    anglesAfter(R, bearings1, bearings2, angles);
+    if (rotation) *rotation = R;
+    return median(angles);
+}
+
 bool triangulateMidpoint(const Vec3d& b1, const Vec3d& b2, const Matx33d& R_12, const Vec3d& t_12, double& depth1,
                          double& parallaxRad) {
     // Rays x = s b1 and x = t_12 + u R_12 b2; least-squares s, u of their closest points.

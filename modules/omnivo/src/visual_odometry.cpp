@@ -29,6 +29,8 @@ double deg2rad(double d) { return d * CV_PI / 180.0; }
 // The initialisation refines the two-view RANSAC model only when the model's median parallax reaches this share
 // of initParallaxDeg (the unrefined rotation is within a small fraction of the threshold of the refined one).
 const double kUnrefinedParallaxShare = 0.8;
+// ... and runs the RANSAC only once the best pure rotation leaves a median ray angle of this share of it.
+const double kRotationOnlyShare = 0.25;
 
 ImuEkfOptions gatedEkfOptions(ImuEkfOptions o) {
     if (o.chi2Gate == 0) o.chi2Gate = 22.46;  // 99.9 % for 6 degrees of freedom
@@ -218,6 +220,14 @@ struct OmniVisualOdometry::Impl {
         RelativePose rp;
         const double threshold = options.ransacThresholdPx * estimator.radiansPerPixel();
         const int64 ransacStart = getTickCount();
+        // While the camera has barely moved, a rotation alone explains the rays, the RANSAC finds no consensus
+        // and runs all its iterations (3-8 ms on the indoor flight's first frames). Skip it while the residual of
+        // the best rotation is far below the parallax the test below needs: a translation that would reach it
+        // moves the omni rays in a pattern (expansion and contraction) a rotation cannot absorb.
+        if (rotationOnlyResidual(b1, b2) < kRotationOnlyShare * deg2rad(options.initParallaxDeg)) {
+            result.timing.motionMs = msSince(ransacStart);
+            return false;
+        }
         // The refinement costs several times the RANSAC, and most initialisation frames fail the parallax test:
         // refine only when the RANSAC model's median parallax is near the threshold (its rotation is within a
         // fraction of a degree of the refined one), then decide on the refined model.

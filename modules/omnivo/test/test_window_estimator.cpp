@@ -449,6 +449,31 @@ TEST(Omnivo_TwoViewGeometry, refinementLaterGivesTheSamePose) {
     EXPECT_NE(ransacError, refinedError);
 }
 
+TEST(Omnivo_TwoViewGeometry, rotationOnlyResidualSeparatesRotationFromTranslation) {
+    RNG rng(11);
+    const Matx33d R_12 = rotationFromVector(Vec3d(0.2, -0.1, 0.6));
+    std::vector<Vec3d> b1 = randomBearings(rng, 200), rotated, moved;
+    std::vector<double> parallax;
+    const Vec3d t_12(0.1, 0.05, 0);  // 11 cm, points 2-10 m away: parallax 0.6-3 degrees
+    for (const Vec3d& b : b1) {
+        rotated.push_back(normalize(R_12.t() * b));
+        const Vec3d X = rng.uniform(2.0, 10.0) * b;
+        moved.push_back(normalize(R_12.t() * (X - t_12)));
+        parallax.push_back(std::acos(std::min(1.0, b.dot(normalize(X - t_12)))));
+    }
+    for (int i = 0; i < 50; ++i) rotated[i] = moved[i] = randomBearings(rng, 1)[0];  // 25 % outliers
+    Matx33d R;
+    EXPECT_LT(rotationOnlyResidual(b1, rotated, &R), 1e-7);  // exact despite the outliers (acos resolves 1.5e-8)
+    EXPECT_LT(norm(cv::omnivo::detail::logSO3(R_12.t() * R)), 1e-9);
+    // With the translation, the best rotation leaves a good part of the true parallax (its median over the
+    // inliers, computed here from the points) unexplained.
+    std::vector<double> inlierParallax(parallax.begin() + 50, parallax.end());
+    std::nth_element(inlierParallax.begin(), inlierParallax.begin() + 75, inlierParallax.end());
+    const double residual = rotationOnlyResidual(b1, moved);
+    EXPECT_GT(residual, 0.25 * inlierParallax[75]);
+    EXPECT_LT(residual, 2.0 * inlierParallax[75]);
+}
+
 TEST(Omnivo_TwoViewGeometry, rejectsBadInput) {
     RNG rng(1);
     std::vector<Vec3d> b = randomBearings(rng, 10), few = randomBearings(rng, 5);
@@ -468,6 +493,10 @@ TEST(Omnivo_TwoViewGeometry, rejectsBadInput) {
     EXPECT_THROW(refineRelativePose(b, b, 0, rp), cv::Exception);
     rp.inliers.assign(b.size() - 1, 1);
     EXPECT_THROW(refineRelativePose(b, b, 0.01, rp), cv::Exception);  // one flag per correspondence
+    EXPECT_THROW(rotationOnlyResidual(b, few), cv::Exception);
+    EXPECT_THROW(rotationOnlyResidual(std::vector<Vec3d>(b.begin(), b.begin() + 2),
+                                      std::vector<Vec3d>(b.begin(), b.begin() + 2)), cv::Exception);
+    EXPECT_THROW(rotationOnlyResidual(nonUnit, b), cv::Exception);
 }
 
 }  // namespace

@@ -43,6 +43,17 @@ correspondence. @return false if fewer than 8 inliers remain. */
 CV_EXPORTS bool refineRelativePose(const std::vector<Vec3d>& bearings1, const std::vector<Vec3d>& bearings2,
                                    double thresholdRad, RelativePose& result);
 
+/** @brief How well a rotation alone explains corresponding bearings: the median angle between bearings1[i] and
+R bearings2[i] for the rotation R that best aligns them (Kabsch: R = U V^T from the SVD of sum b1 b2^T, refitted
+once on the half of the pairs it fits best, so outliers do not hold it off).
+Near zero while the camera has only rotated; a translation moves omni rays in an expansion-contraction pattern
+no rotation absorbs. The odometry's initialisation skips the relative-pose RANSAC while this is far below the
+parallax it waits for. Throws StsBadArg for a size mismatch, fewer than 3 pairs, or non-unit bearings.
+@param rotation if given, receives R (x1 = R x2).
+@return the median angle in radians. */
+CV_EXPORTS double rotationOnlyResidual(const std::vector<Vec3d>& bearings1, const std::vector<Vec3d>& bearings2,
+                                       Matx33d* rotation = nullptr);
+
 /** @brief Triangulates one point seen along bearing b1 from camera 1 (at the origin, identity) and along b2 from
 camera 2 (x1 = R_12 x2 + t_12) by the midpoint of the closest points of the two rays.
 @param depth1 output distance of the point from camera 1 along b1.
