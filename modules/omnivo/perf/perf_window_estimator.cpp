@@ -1,6 +1,8 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // Speed of one WindowEstimator solve (thesis 2.2.3, the N + 6 problem) at the VO defaults: L = 10 frames and
-// 160 features seen in all of them, 0.5 px noise, the current pose started 2 cm and 0.3 degrees off. Run e.g.
+// 160 features seen in all of them, 0.5 px noise, the current pose started 2 cm and 0.3 degrees off. Observations
+// come from the exact mirror, the estimator uses the polynomial model fitted to it (as omni_sim's calibration and
+// the odometry do; its projection is a large part of the solve). Run e.g.
 //   opencv_perf_omnivo --gtest_filter='*WindowSolve*' --perf_threads=1
 #include "perf_precomp.hpp"
 #include "opencv2/omnivo/window_estimator.hpp"
@@ -15,6 +17,7 @@ using namespace cv::omnivo;
 /** Random points 2-12 m around a short forward path, observed through the exact mirror in every frame. */
 struct SolveWindow {
     HyperbolicCamera camera;
+    PolynomialCamera calibrated = PolynomialCamera::fitToModel(camera, camera.params().center, Vec2d(31, 236.4), 4);
     std::vector<WindowFrame> frames;
     std::vector<WindowFeature> features;
 
@@ -62,7 +65,7 @@ PERF_TEST_P(WindowSolve, solve, testing::Values("inverse", "forward")) {
     const SolveWindow start(10, 160);
     WindowEstimatorOptions o;
     o.method = parseMotionMethod(GetParam());
-    WindowEstimator estimator(start.camera, o);
+    WindowEstimator estimator(start.calibrated, o);
     std::vector<WindowFrame> frames;
     std::vector<WindowFeature> features;
     WindowSolution sol;
