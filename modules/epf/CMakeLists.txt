@@ -8,6 +8,8 @@ if(COMMAND ocv_define_module)
 endif()
 
 rv_define_module(epf DEPS opencv_core opencv_imgproc TEST_DEPS opencv_imgcodecs)
+# The default mode's kernels also in an AVX2 build, chosen at run time (src/cpu_namespace.hpp).
+rv_add_cpu_variant(opencv_epf src/default_filter.cpp AVX2)
 if(BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()

@@ -7,13 +7,15 @@
 
 #include "precomp.hpp"
 
-#include <opencv2/core/hal/intrin.hpp>
+#include "cpu_namespace.hpp"
+#include "workspace.hpp"
 
-#include <memory>
+#include <opencv2/core/hal/intrin.hpp>
 
 namespace cv {
 namespace epf {
 namespace detail {
+inline namespace EPF_CPU_NS {
 
 template <typename WT>
 struct Block {
@@ -40,25 +42,6 @@ struct Block {
         for (int a = 0; a < dims(); ++a) o += (ptrdiff_t)idx[a] * (ptrdiff_t)stride(a);
         return o;
     }
-};
-
-/** Grows-only storage for blocks (kept by the Algorithm between calls). */
-template <typename WT>
-struct Buffer {
-    std::unique_ptr<WT[]> data;
-    size_t size = 0;
-    /** At least n values, uninitialised (every stage writes its whole block before reading it). The old
-        contents are dead whenever a new block is placed here, so growth frees first and allocates exactly
-        n (no doubling: the buffers are the filter's whole memory cost). */
-    WT* reserve(size_t n) {
-        if (size < n) {
-            data.reset();
-            data.reset(new WT[n]);
-            size = n;
-        }
-        return data.get();
-    }
-    size_t bytes() const { return size * sizeof(WT); }
 };
 
 /** Makes a block of the given shape on top of a buffer. */
@@ -289,6 +272,7 @@ Block<WT> separableFilter(const Block<WT>& in, const std::vector<std::vector<dou
     return cur;
 }
 
+}  // namespace EPF_CPU_NS
 }  // namespace detail
 }  // namespace epf
 }  // namespace cv

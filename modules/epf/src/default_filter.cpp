@@ -21,6 +21,7 @@
 namespace cv {
 namespace epf {
 namespace detail {
+inline namespace EPF_CPU_NS {
 
 namespace {
 
@@ -652,6 +653,7 @@ void filterDefault(const Mat& src, Mat& dst, const FilterPlan& plan, std::vector
     });
 }
 
+}  // namespace EPF_CPU_NS
 }  // namespace detail
 }  // namespace epf
 }  // namespace cv

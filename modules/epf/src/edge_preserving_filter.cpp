@@ -17,6 +17,14 @@ void checkFinite(const Mat& src) {
                                    "(replace them first, e.g. with cv::patchNaNs)");
 }
 
+/** The default mode in the best build of its kernels for this CPU (cpu_namespace.hpp). */
+void filterDefaultForCpu(const Mat& src, Mat& dst, const detail::FilterPlan& plan, std::vector<detail::Workspace>& pool) {
+#ifdef RV_HAVE_CPU_VARIANT_AVX2
+    if (checkHardwareSupport(CV_CPU_AVX2)) return detail::avx2::filterDefault(src, dst, plan, pool);
+#endif
+    detail::baseline::filterDefault(src, dst, plan, pool);
+}
+
 bool overlaps(const Mat& a, const Mat& b) {
     return a.datastart < b.dataend && b.datastart < a.dataend;
 }
@@ -30,7 +38,7 @@ void run(InputArray _src, OutputArray _dst, const EdgePreservingParams& params, 
     Mat dst = _dst.getMat();
     if (overlaps(src, dst)) src = src.clone();  // in-place: every output reads a neighbourhood of inputs
     if (plan.mode == EPF_MODE_THESIS) detail::filterThesis(src, dst, plan, pool);
-    else detail::filterDefault(src, dst, plan, pool);
+    else filterDefaultForCpu(src, dst, plan, pool);
 }
 
 EdgePreservingParams paramsFor(int d, double threshold) {

@@ -14,6 +14,7 @@
 namespace cv {
 namespace epf {
 namespace detail {
+inline namespace EPF_CPU_NS {
 
 /** Flat offsets of all neighbours of an element in `in` within `radius` (the element itself excluded). */
 template <typename WT>
@@ -198,6 +199,7 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
     });
 }
 
+}  // namespace EPF_CPU_NS
 }  // namespace detail
 }  // namespace epf
 }  // namespace cv

@@ -11,22 +11,7 @@
 namespace cv {
 namespace epf {
 namespace detail {
-
-/** Work buffers of one worker, in the work type of the call. */
-template <typename WT>
-struct WorkBuffers {
-    Buffer<WT> raw, x, p, q, f;  // f: the thesis mode's mean distances
-    size_t bytes() const { return raw.bytes() + x.bytes() + p.bytes() + q.bytes() + f.bytes(); }
-};
-
-struct Workspace {
-    WorkBuffers<float> f32;
-    WorkBuffers<double> f64;
-    template <typename WT> WorkBuffers<WT>& get();
-    size_t bytes() const { return f32.bytes() + f64.bytes(); }
-};
-template <> inline WorkBuffers<float>& Workspace::get<float>() { return f32; }
-template <> inline WorkBuffers<double>& Workspace::get<double>() { return f64; }
+inline namespace EPF_CPU_NS {
 
 /** Where one slab sits: output rows [r0, r1) of effective axis 0, all of the other axes. */
 struct Slab {
@@ -186,6 +171,7 @@ inline std::vector<int> slabShape(const FilterPlan& plan, const Slab& slab, cons
     return ext;
 }
 
+}  // namespace EPF_CPU_NS
 }  // namespace detail
 }  // namespace epf
 }  // namespace cv

@@ -12,6 +12,7 @@
 namespace cv {
 namespace epf {
 namespace detail {
+inline namespace EPF_CPU_NS {
 
 namespace {
 
@@ -121,6 +122,7 @@ void filterThesis(const Mat& src, Mat& dst, const FilterPlan& plan, std::vector<
     });
 }
 
+}  // namespace EPF_CPU_NS
 }  // namespace detail
 }  // namespace epf
 }  // namespace cv

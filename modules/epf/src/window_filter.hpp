@@ -8,6 +8,7 @@
 namespace cv {
 namespace epf {
 namespace detail {
+inline namespace EPF_CPU_NS {
 
 /** Taps of the whole window mask in block `in` (flat offsets), optionally without the border taps. */
 template <typename WT>
@@ -62,6 +63,7 @@ inline std::vector<int> margins(const std::vector<int>& a, int ka, const std::ve
     return m;
 }
 
+}  // namespace EPF_CPU_NS
 }  // namespace detail
 }  // namespace epf
 }  // namespace cv
