@@ -10,6 +10,8 @@ namespace {
 
 using cv::epf::EdgePreservingParams;
 
+#ifdef RV_HAVE_CPU_VARIANT_AVX2
+// (only in the standalone build: inside an OpenCV tree the internal entry points are not exported)
 Mat randomData(const std::vector<int>& size, int type, uint64 seed) {
     RNG rng(seed);
     Mat m((int)size.size(), size.data(), type);
@@ -33,13 +35,11 @@ Mat runBuild(bool avx2, const Mat& src, const EdgePreservingParams& p) {
     const cv::epf::detail::FilterPlan plan = cv::epf::detail::makeFilterPlan(src, p);
     std::vector<cv::epf::detail::Workspace> pool;
     Mat dst(src.dims, src.size.p, src.type());
-#ifdef RV_HAVE_CPU_VARIANT_AVX2
     if (avx2) cv::epf::detail::avx2::filterDefault(src, dst, plan, pool);
-    else
-#endif
-        cv::epf::detail::baseline::filterDefault(src, dst, plan, pool);
+    else cv::epf::detail::baseline::filterDefault(src, dst, plan, pool);
     return dst;
 }
+#endif
 
 TEST(Epf_CpuVariant, avx2_build_bit_identical_to_baseline) {
 #ifndef RV_HAVE_CPU_VARIANT_AVX2
