@@ -6,8 +6,9 @@ namespace cv {
 namespace omnivo {
 namespace detail {
 
-void FeatureWindow::reset(int maxFeatures, int windowLength) {
+void FeatureWindow::reset(int maxFeatures, int windowLength, bool keepAnchors) {
     capacity_ = maxFeatures;
+    keepAnchors_ = keepAnchors;
     frames.clear();
     frames.reserve(windowLength + 1);
     features.clear();
@@ -24,7 +25,7 @@ void FeatureWindow::popNewestFrame() {
     for (size_t i = 0; i < features.size(); ++i) {
         WindowFeature& f = features[i];
         if (f.count > 0 && f.obs[f.count - 1].frame == k) --f.count;
-        if (f.count == 0) continue;
+        if (f.count == 0 || (f.count == 1 && f.obs[0].frame == WindowFeature::kAnchorOutside)) continue;
         if (out != i) features[out] = f;
         ++out;
     }
@@ -37,6 +38,14 @@ void FeatureWindow::dropOldestFrame() {
     size_t out = 0;
     for (size_t i = 0; i < features.size(); ++i) {
         WindowFeature& f = features[i];
+        if (keepAnchors_ && f.obs[0].frame == 0) {
+            f.anchorFrame = frames[0];
+            f.obs[0].frame = WindowFeature::kAnchorOutside;
+        } else if (f.count > 1 && f.obs[0].frame == WindowFeature::kAnchorOutside && f.obs[1].frame == 0) {
+            for (int k = 2; k < f.count; ++k) f.obs[k - 1] = f.obs[k];
+            --f.count;
+        }
+        if (f.obs[0].frame == WindowFeature::kAnchorOutside && f.count < 2) continue;  // seen nowhere in the window
         if (f.obs[0].frame == 0) {
             if (f.count < 2) continue;
             if (f.inverseDepth > 0) {
@@ -49,7 +58,8 @@ void FeatureWindow::dropOldestFrame() {
             for (int k = 1; k < f.count; ++k) f.obs[k - 1] = f.obs[k];
             --f.count;
         }
-        for (int k = 0; k < f.count; ++k) --f.obs[k].frame;
+        for (int k = 0; k < f.count; ++k)
+            if (f.obs[k].frame != WindowFeature::kAnchorOutside) --f.obs[k].frame;
         if (out != i) features[out] = f;
         ++out;
     }

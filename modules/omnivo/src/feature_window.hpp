@@ -15,7 +15,7 @@ namespace detail {
 class FeatureWindow {
 public:
     /** maxFeatures bounds the live features (the tracker's maximum plus the replenished ones). */
-    void reset(int maxFeatures, int windowLength);
+    void reset(int maxFeatures, int windowLength, bool keepAnchors = false);
 
     std::vector<WindowFrame> frames;
     std::vector<WindowFeature> features;
@@ -31,8 +31,9 @@ public:
         anchored there are removed. */
     void popNewestFrame();
 
-    /** Removes the oldest frame; features anchored there are re-anchored at their next observation with the depth
-        of their current 3-D point along the new anchor ray (or lose their depth if it is behind). */
+    /** Removes the oldest frame. Features anchored there keep that frame's pose as their own anchor (keepAnchors),
+        or are re-anchored at their next observation with the depth of their current 3-D point along the new anchor
+        ray (or lose their depth if it is behind). */
     void dropOldestFrame();
 
     /** Removes the features marked as outliers, returning their ids. */
@@ -40,7 +41,7 @@ public:
 
     /** World point of a triangulated feature. */
     Vec3d point(const WindowFeature& f) const {
-        const WindowFrame& a = frames[f.obs[0].frame];
+        const WindowFrame& a = anchorFrameOf(frames, f);
         return a.c + (a.R * f.obs[0].bearing) * (1.0 / f.inverseDepth);
     }
 
@@ -51,6 +52,7 @@ private:
     std::vector<WindowFeature> next_;
     std::vector<double> angles_;
     int capacity_ = 0;
+    bool keepAnchors_ = false;
 };
 
 template <typename Dying>

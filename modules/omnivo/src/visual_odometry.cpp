@@ -83,7 +83,7 @@ struct OmniVisualOdometry::Impl {
         : camera(cam.clone()), options(o), tracker(o.tracker, mask), estimator(*camera, o.window), ekf(gatedEkfOptions(o.ekf)),
           cloud(o.maxCloudPoints) {
         const int capacity = 2 * o.tracker.maxFeatures + 64;
-        window.reset(capacity, o.window.windowLength);
+        window.reset(capacity, o.window.windowLength, options.keepAnchors);
         bearings.reserve(capacity);
         outlierIds.reserve(capacity);
         imuInit.reserve((size_t)(o.imuInitSeconds * 1000) + 16);
@@ -287,7 +287,7 @@ struct OmniVisualOdometry::Impl {
     }
 
     void restartInitialization(double t, const std::vector<TrackedFeature>& tracked) {
-        window.reset(2 * options.tracker.maxFeatures + 64, options.window.windowLength);
+        window.reset(2 * options.tracker.maxFeatures + 64, options.window.windowLength, options.keepAnchors);
         WindowFrame frame;
         frame.t = t;
         window.pushFrame(frame, tracked, bearings, [](const WindowFeature&) {});
@@ -297,7 +297,7 @@ struct OmniVisualOdometry::Impl {
     bool lostThisFrame = false;
     void loseTracking(bool resetTracker) {
         state = VoState::INITIALIZING;
-        window.reset(2 * options.tracker.maxFeatures + 64, options.window.windowLength);
+        window.reset(2 * options.tracker.maxFeatures + 64, options.window.windowLength, options.keepAnchors);
         if (resetTracker) tracker.reset();
         f2fStarted = false;
     }
@@ -367,7 +367,7 @@ struct OmniVisualOdometry::Impl {
         const double minParallax = deg2rad(options.triangulationParallaxDeg);
         for (WindowFeature& f : window.features) {
             if (f.inverseDepth > 0 || f.count < 2 || f.obs[f.count - 1].frame != last) continue;
-            const WindowFrame& a = window.frames[f.obs[0].frame];
+            const WindowFrame& a = anchorFrameOf(window.frames, f);
             const WindowFrame& b = window.frames[last];
             const Matx33d R_ab = a.R.t() * b.R;
             const Vec3d t_ab = a.R.t() * (b.c - a.c);
@@ -382,7 +382,7 @@ struct OmniVisualOdometry::Impl {
     /** A feature the tracker lost: into the cloud if it was well triangulated. */
     void retire(const WindowFeature& f) {
         if (f.inverseDepth <= 0 || f.count < 3 || f.outlier) return;
-        const WindowFrame& a = window.frames[f.obs[0].frame];
+        const WindowFrame& a = anchorFrameOf(window.frames, f);
         const WindowFrame& b = window.frames[f.obs[f.count - 1].frame];
         const Vec3d X = window.point(f);
         const double parallax = std::acos(std::min(1.0, normalize(X - a.c).dot(normalize(X - b.c))));

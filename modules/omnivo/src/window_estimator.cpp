@@ -50,6 +50,12 @@ struct WindowEstimator::Impl {
     std::vector<std::unique_ptr<detail::DepthReprojectionResidual>> depthReprojection;
     std::vector<std::unique_ptr<detail::DepthBearingResidual>> depthBearing;
     std::vector<double> poses;   // 7 per frame
+    std::vector<double> anchors; // 7 per feature: the pose of an anchor frame that has left the window
+    double* anchorPose(const WindowFeature& f, size_t j) {
+        if (f.obs[0].frame != WindowFeature::kAnchorOutside) return &poses[7 * f.obs[0].frame];
+        detail::packPose(f.anchorFrame.R, f.anchorFrame.c, &anchors[7 * j]);
+        return &anchors[7 * j];
+    }
     std::vector<double> rho;     // one per feature (a copy the solver may change)
     std::vector<int> used;       // feature indices in the problem
     Eigen::MatrixXd information; // of the free poses, depths eliminated
@@ -129,7 +135,8 @@ void checkWindow(const std::vector<WindowFrame>& frames, const std::vector<Windo
         if (f.count < 0 || f.count > kMaxWindow)
             CV_Error_(Error::StsBadArg, ("WindowEstimator: feature %lld has count %d", (long long)f.id, f.count));
         for (int k = 0; k < f.count; ++k)
-            if (f.obs[k].frame < 0 || f.obs[k].frame >= (int)frames.size() || (k > 0 && f.obs[k].frame <= f.obs[k - 1].frame))
+            if ((f.obs[k].frame < 0 && !(k == 0 && f.obs[0].frame == WindowFeature::kAnchorOutside)) ||
+                f.obs[k].frame >= (int)frames.size() || (k > 0 && f.obs[k].frame <= f.obs[k - 1].frame))
                 CV_Error_(Error::StsBadArg, ("WindowEstimator: feature %lld observation %d has frame index %d "
                                              "(must increase and be < %zu)", (long long)f.id, k, f.obs[k].frame,
                                              frames.size()));
@@ -146,7 +153,7 @@ bool usable(const WindowFeature& f, int last, int minObservations) {
 
 double WindowEstimator::pixelError(const std::vector<WindowFrame>& frames, const WindowFeature& f, int k) const {
     CV_Assert(k >= 0 && k < f.count && f.obs[k].frame < (int)frames.size() && f.obs[0].frame < (int)frames.size());
-    const WindowFrame& fa = frames[f.obs[0].frame];
+    const WindowFrame& fa = anchorFrameOf(frames, f);
     const WindowFrame& fo = frames[f.obs[k].frame];
     Eigen::Matrix3d Ra, Ro;
     cv2eigen(fa.R, Ra);
@@ -169,6 +176,7 @@ WindowSolution WindowEstimator::run(std::vector<WindowFrame>& frames, std::vecto
     m.poses.resize(7 * frames.size());
     for (size_t i = 0; i < frames.size(); ++i) detail::packPose(frames[i].R, frames[i].c, &m.poses[7 * i]);
     m.rho.resize(features.size());
+    m.anchors.resize(7 * features.size());
     m.used.clear();
 
     ceres::Problem::Options po;
@@ -200,7 +208,7 @@ WindowSolution WindowEstimator::run(std::vector<WindowFrame>& frames, std::vecto
         }
         if (!projects) continue;
         sumSq0 += featureSq;
-        double* anchor = &m.poses[7 * f.obs[0].frame];
+        double* anchor = m.anchorPose(f, j);
         for (int k = 1; k < f.count; ++k) {
             double* obs = &m.poses[7 * f.obs[k].frame];
             if (f.obs[0].frame < firstFree && f.obs[k].frame < firstFree) {
@@ -210,6 +218,10 @@ WindowSolution WindowEstimator::run(std::vector<WindowFrame>& frames, std::vecto
                 problem.AddResidualBlock(m.observationCost(options_.method, poseIndex++, f, k, sigma), &loss, anchor,
                                          obs, &m.rho[j]);
             }
+        }
+        if (f.obs[0].frame == WindowFeature::kAnchorOutside && problem.HasParameterBlock(anchor)) {
+            problem.SetManifold(anchor, &m.manifold);
+            problem.SetParameterBlockConstant(anchor);
         }
         problem.SetParameterLowerBound(&m.rho[j], 0, 1e-6);
         if (!freeDepths) problem.SetParameterBlockConstant(&m.rho[j]);
@@ -280,7 +292,7 @@ WindowSolution WindowEstimator::run(std::vector<WindowFrame>& frames, std::vecto
         const int anchorFree = f.obs[0].frame - firstFree;
         for (int k = 1; k < f.count; ++k) {
             const int obsFree = f.obs[k].frame - firstFree;
-            const double* params[3] = {&m.poses[7 * f.obs[0].frame], &m.poses[7 * f.obs[k].frame], &m.rho[j]};
+            const double* params[3] = {m.anchorPose(f, j), &m.poses[7 * f.obs[k].frame], &m.rho[j]};
             double r[3], Janchor[3 * 7], Jobs[3 * 7], Jrho[3];
             double* J[3] = {anchorFree >= 0 ? Janchor : nullptr, obsFree >= 0 ? Jobs : nullptr, Jrho};
             ceres::CostFunction* cf = m.observationCost(options_.method, 0, f, k, sigma);

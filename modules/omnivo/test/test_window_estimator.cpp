@@ -3,6 +3,7 @@
 // and depths, covariance consistency, outliers, bad input; two-view relative pose and triangulation.
 #include "test_precomp.hpp"
 #include "../src/precomp.hpp"
+#include "../src/feature_window.hpp"
 #include "../src/window_residuals.hpp"
 #include "opencv2/omnivo/two_view_geometry.hpp"
 #include "opencv2/omnivo/window_estimator.hpp"
@@ -203,6 +204,84 @@ TEST(Omnivo_WindowEstimator, refinesAllWindowPosesButTheGauge) {
     EXPECT_LT(sol.finalRmsPx, 1e-4);
 }
 
+/** The scene with its oldest frame taken out of the window: every feature keeps it as an outside anchor. */
+void moveOldestFrameOut(WindowScene& s) {
+    for (WindowFeature& f : s.features) {
+        f.anchorFrame = s.frames[0];
+        f.obs[0].frame = WindowFeature::kAnchorOutside;
+        for (int k = 1; k < f.count; ++k) --f.obs[k].frame;
+    }
+    s.frames.erase(s.frames.begin());
+}
+
+TEST(Omnivo_WindowEstimator, anchorOutsideTheWindowIsTheSameProblem) {
+    // The anchor frame is fixed either way, so keeping its pose in the feature instead of the window must give
+    // the same solution (same residuals, same order), for both formulations.
+    for (MotionMethod method : {MotionMethod::INVERSE, MotionMethod::FORWARD}) {
+        WindowScene inside(6, 60, 0.3, 23);
+        inside.frames.back().c += Vec3d(0.04, 0.02, -0.01);
+        inside.frames.back().R = inside.frames.back().R * rotationFromVector(Vec3d(0.01, -0.02, 0.01));
+        WindowScene outside = inside;
+        moveOldestFrameOut(outside);
+        WindowEstimatorOptions o;
+        o.method = method;
+        WindowEstimator a(inside.camera, o), b(outside.camera, o);
+        const WindowSolution sa = a.solve(inside.frames, inside.features), sb = b.solve(outside.frames, outside.features);
+        ASSERT_TRUE(sa.success && sb.success) << motionMethodName(method);
+        EXPECT_EQ(sa.residuals, sb.residuals);
+        EXPECT_LT(norm(inside.frames.back().c - outside.frames.back().c), 1e-9);
+        EXPECT_LT(norm(cv::omnivo::detail::logSO3(inside.frames.back().R.t() * outside.frames.back().R)), 1e-9);
+        for (size_t j = 0; j < inside.features.size(); ++j)
+            EXPECT_NEAR(inside.features[j].inverseDepth, outside.features[j].inverseDepth, 1e-9) << j;
+        for (int r = 0; r < 6; ++r)
+            for (int c = 0; c < 6; ++c) EXPECT_NEAR(sa.covariance(r, c), sb.covariance(r, c), 1e-9 + 1e-6 * std::abs(sa.covariance(r, c)));
+        EXPECT_NEAR(a.pixelError(inside.frames, inside.features[0], 2), b.pixelError(outside.frames, outside.features[0], 2), 1e-9);
+    }
+}
+
+TEST(Omnivo_FeatureWindow, keptAnchorKeepsThePointWhenTheOldestFrameLeaves) {
+    WindowScene s(5, 12, 0.2, 29);
+    for (bool keep : {true, false}) {
+        cv::omnivo::detail::FeatureWindow w;
+        w.reset(32, 10, keep);
+        w.frames = s.frames;
+        w.features = s.features;
+        w.features[1].count = 1;  // seen in the oldest frame only: it leaves with it
+        std::vector<Vec3d> before;
+        for (const WindowFeature& f : w.features) before.push_back(w.point(f));
+        w.dropOldestFrame();
+        ASSERT_EQ(4u, w.frames.size());
+        ASSERT_EQ(s.features.size() - 1, w.features.size()) << keep;
+        for (size_t j = 0; j < w.features.size(); ++j) {
+            const WindowFeature& f = w.features[j];
+            const size_t was = j == 0 ? 0 : j + 1;
+            EXPECT_EQ(s.features[was].id, f.id);
+            if (keep) {
+                // the first observation and its frame's pose stay, the point does not move at all
+                EXPECT_EQ(WindowFeature::kAnchorOutside, f.obs[0].frame);
+                EXPECT_EQ(5, f.count);
+                EXPECT_EQ(0.0, norm(f.anchorFrame.c - s.frames[0].c));
+                EXPECT_EQ(0.0, norm(w.point(f) - before[was]));
+                for (int k = 1; k < f.count; ++k) EXPECT_EQ(k - 1, f.obs[k].frame);
+            } else {
+                // re-anchored on the next ray: the point moves by the noise of that observation only
+                EXPECT_EQ(0, f.obs[0].frame);
+                EXPECT_EQ(4, f.count);
+                EXPECT_LT(norm(w.point(f) - before[was]), 0.05 * norm(before[was] - s.frames[1].c));
+            }
+        }
+        if (!keep) continue;
+        // the next drop removes only the oldest in-window observation; a feature left with its anchor alone goes
+        w.features[0].count = 2;
+        w.dropOldestFrame();
+        ASSERT_EQ(s.features.size() - 2, w.features.size());
+        EXPECT_EQ(s.features[2].id, w.features[0].id);
+        EXPECT_EQ(4, w.features[0].count);
+        EXPECT_EQ(WindowFeature::kAnchorOutside, w.features[0].obs[0].frame);
+        EXPECT_EQ(0, w.features[0].obs[1].frame);
+    }
+}
+
 TEST(Omnivo_WindowEstimator, covarianceMatchesTheErrorsOfNoisyTrials) {
     // Normalised estimation error squared averaged over trials ~ 6 (the pose's dimension) if the covariance is right.
     // The anchor rays are treated as exact (the N + 6 parameterisation has no residual for them), so the test
@@ -287,6 +366,8 @@ TEST(Omnivo_WindowEstimator, rejectsBadInput) {
     s.features[0].obs[2].frame = 9;
     EXPECT_THROW(est.solve(s.frames, s.features), cv::Exception);
     s.features[0].obs[2].frame = 0;  // not increasing
+    EXPECT_THROW(est.solve(s.frames, s.features), cv::Exception);
+    s.features[0].obs[2].frame = WindowFeature::kAnchorOutside;  // only the anchor may be outside
     EXPECT_THROW(est.solve(s.frames, s.features), cv::Exception);
 }
 

@@ -42,6 +42,11 @@ struct CV_EXPORTS OmniVoOptions {
                                        //!< replaces it (every frame still gets its pose)
     double keyframeFeatureRatio = 0.6; //!< ... or when fewer than this fraction of the live tracks are in the
                                        //!< motion problem (new features need a kept frame to gather observations)
+    /** @brief true: a feature whose first frame leaves the window keeps that frame's (fixed) pose as its anchor, so
+    its point stays where that frame put it while the track lives (a local map). false: it is handed on to its next
+    observation's ray, which passes each frame's rotation error on to the next (urban canyon, vision only: final
+    displacement 1.85 % of the path against 1.18 % with anchors kept; see the README). */
+    bool keepAnchors = true;
     double triangulationParallaxDeg = 0.5;  //!< a feature gets its first depth once its rays differ this much
     double initParallaxDeg = 2.0;      //!< initialisation waits for this median parallax to the reference frame
     int initMinInliers = 40;           //!< relative-pose RANSAC inliers needed to initialise

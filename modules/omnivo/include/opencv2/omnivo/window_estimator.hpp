@@ -65,7 +65,18 @@ struct CV_EXPORTS WindowFeature {
     int count = 0;                              //!< valid entries of obs; obs[0] is the anchor
     WindowObservation obs[kMaxWindow];          //!< observations in increasing frame order
     bool outlier = false;                       //!< set by solve() when the feature fails the outlier test
+    /** @brief Pose of the anchor frame once it has left the window (then obs[0].frame == kAnchorOutside): the
+    feature keeps its first observation and the (fixed) pose it was made in, so its point stays tied to that
+    old frame instead of being handed on from frame to frame. */
+    WindowFrame anchorFrame;
+    /** @brief obs[0].frame of a feature whose anchor frame has left the window. */
+    static constexpr int kAnchorOutside = -1;
 };
+
+/** @brief The anchor frame of a feature: a frame of the window or the one kept in the feature. */
+inline const WindowFrame& anchorFrameOf(const std::vector<WindowFrame>& frames, const WindowFeature& f) {
+    return f.obs[0].frame == WindowFeature::kAnchorOutside ? f.anchorFrame : frames[f.obs[0].frame];
+}
 
 /** @brief Result of one solve. */
 struct CV_EXPORTS WindowSolution {
