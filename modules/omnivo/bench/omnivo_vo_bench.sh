@@ -6,7 +6,8 @@
 #   BUILD_DIR  the CMake build folder (omni_sim, omnivo_run, traj_eval are found below it)
 #   WORK_DIR   where sequences and results go (default /tmp/omnivo_vo_bench); sequences are rendered once
 #   --quick    only the indoor flight and no sweep
-# Seeds: omni_sim --seed 0 (scene, sensor noise and the "good" IMU preset), fixed.
+# Seeds: omni_sim --seed 0 (scene, sensor noise and the "good" IMU preset), fixed; the seed check renders the
+# urban canyon and the office flight once more with --seed 1.
 set -euo pipefail
 
 die() { echo "omnivo_vo_bench: $*" >&2; exit 2; }
@@ -24,11 +25,12 @@ mkdir -p "$work"
 flights=(urban_canyon indoor office_eight)
 [[ $quick == 1 ]] && flights=(indoor)
 
-render() {  # render a flight once (480x480, 2x2 supersampling, IMU preset good, seed 0)
-  local f=$1
-  if [[ ! -f $work/$f/info/images.txt ]]; then
-    echo "rendering $f ..." >&2
-    "$sim" --scene "$f" --out "$work/$f" --seed 0 --force >/dev/null 2>"$work/$f.render.log"
+render() {  # render FLIGHT [SEED] once (480x480, 2x2 supersampling, IMU preset good; seed 0 unless given)
+  local f=$1 seed=${2:-0} dir=$1
+  [[ $seed != 0 ]] && dir=${f}_seed$seed
+  if [[ ! -f $work/$dir/info/images.txt ]]; then
+    echo "rendering $dir ..." >&2
+    "$sim" --scene "$f" --out "$work/$dir" --seed "$seed" --force >/dev/null 2>"$work/$dir.render.log"
   fi
 }
 
@@ -74,6 +76,7 @@ for f in "${flights[@]}"; do
   runone "$f" frame-to-frame sim3 --method frame-to-frame
   runone "$f" inverse+imu se3 --method inverse --imu
   runone "$f" forward+imu se3 --method forward --imu
+  runone "$f" inverse-hand-on sim3 --method inverse --hand-on-anchors
   "$evaltool" --gt "$work/$f/stamped_groundtruth.txt" \
       --est "$work/out_${f}_inverse/stamped_traj_estimate.txt" --label inverse \
       --est "$work/out_${f}_forward/stamped_traj_estimate.txt" --label forward \
@@ -107,6 +110,22 @@ done
 echo
 
 [[ $quick == 1 ]] && exit 0
+# The same defaults on a second rendering (seed 1: other textures, sensor noise and IMU noise): how much of the
+# seed-0 numbers is the configuration and how much the particular flight.
+results=()
+render urban_canyon 1
+render office_eight 1
+runone urban_canyon_seed1 inverse sim3 --method inverse
+runone urban_canyon_seed1 inverse-hand-on sim3 --method inverse --hand-on-anchors
+runone office_eight_seed1 inverse+imu se3 --method inverse --imu
+runone office_eight_seed1 inverse-hand-on+imu se3 --method inverse --imu --hand-on-anchors
+echo "### Seed check (omni_sim --seed 1, defaults)"
+echo
+echo "| flight | method | align | ATE RMSE (m) | ATE (% path) | final displ. (m) | final displ. (% path) | RPE 10 % (mean %) | scale error | ms/frame mean / p99 |"
+echo "|---|---|---|---|---|---|---|---|---|---|"
+printf '%s\n' "${results[@]}"
+echo
+
 echo "### Cost drivers: features x window length L (indoor, inverse, vision only)"
 echo
 echo "| max features | L | ms/frame mean | p99 | motion ms | ATE (% path) | final displ. (% path) |"
