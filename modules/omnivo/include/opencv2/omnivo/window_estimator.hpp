@@ -95,7 +95,9 @@ N + 6 problem of thesis 2.2.3), solved with Ceres (Schur complement on the depth
 
 The poses of all window frames but the last are fixed (estimated before); the last pose (the current frame)
 and the inverse depth of every feature seen in >= minObservations frames are free (with refineWindowPoses, all
-poses but the two oldest are free). Rotations are perturbed on
+poses but the two oldest are free). A feature may be anchored in a frame that has left the window
+(WindowFeature::anchorFrame, obs[0].frame == WindowFeature::kAnchorOutside): that pose is fixed like the other
+earlier ones. Rotations are perturbed on
 the right, R <- R Exp(dtheta); centres additively. The covariance of the current pose is (J^T J)^-1 with the
 depths eliminated, J weighted by 1 / pixelSigma.
 */
