@@ -50,11 +50,18 @@ struct WindowEstimator::Impl {
     std::vector<std::unique_ptr<detail::FixedPoseReprojectionResidual>> fixedReprojection;
     std::vector<std::unique_ptr<detail::FixedPoseBearingResidual>> fixedBearing;
     std::vector<double> poses;   // 7 per frame
+    std::vector<double> anchors; // 7 per feature: the pose of an anchor frame that has left the window
+    double* anchorPose(const WindowFeature& f, size_t j) {
+        if (f.obs[0].frame != WindowFeature::kAnchorOutside) return &poses[7 * f.obs[0].frame];
+        detail::packPose(f.anchorFrame.R, f.anchorFrame.c, &anchors[7 * j]);
+        return &anchors[7 * j];
+    }
     std::vector<double> rho;     // one per feature (a copy the solver may change)
     std::vector<int> used;       // feature indices in the problem
     /** The cost functions of a feature in the problem: its fixed-pose block (or nullptr) and its observations
         with a free pose, poseCount entries of the pose pool from poseBegin (observation numbers in poseObs). */
     struct FeatureCosts {
+        double* anchor = nullptr;  // the anchor's pose block (a window frame's or the feature's kept one)
         ceres::CostFunction* fixed = nullptr;
         int fixedTerms = 0;
         size_t poseBegin = 0;
@@ -90,21 +97,20 @@ struct WindowEstimator::Impl {
 
     /** Cost function k of the fixed-pose pool: the observations of feature f whose anchor and observing poses are
         both fixed (frames before firstFree), as one block in its inverse depth; nullptr if it has none. */
-    ceres::CostFunction* fixedPoseCost(MotionMethod method, size_t k, const WindowFeature& f, int firstFree,
-                                       double sigma, double huber) {
+    ceres::CostFunction* fixedPoseCost(MotionMethod method, size_t k, const WindowFeature& f, const double* anchor,
+                                       int firstFree, double sigma, double huber) {
         if (method == MotionMethod::INVERSE)
-            return fillFixedPose(pooled(fixedReprojection, k), f, firstFree, huber,
+            return fillFixedPose(pooled(fixedReprojection, k), f, anchor, firstFree, huber,
                                  [&](detail::DepthReprojectionResidual& t, int obs) { t.set(f.obs[obs].pixel, sigma); });
-        return fillFixedPose(pooled(fixedBearing, k), f, firstFree, huber,
+        return fillFixedPose(pooled(fixedBearing, k), f, anchor, firstFree, huber,
                              [&](detail::DepthBearingResidual& t, int obs) { t.set(f.obs[obs].bearing, sigma); });
     }
 
     template <class Fixed, class SetMeasurement>
-    ceres::CostFunction* fillFixedPose(Fixed& c, const WindowFeature& f, int firstFree, double huber,
-                                       SetMeasurement&& setMeasurement) {
+    ceres::CostFunction* fillFixedPose(Fixed& c, const WindowFeature& f, const double* anchor, int firstFree,
+                                       double huber, SetMeasurement&& setMeasurement) {
         c.reset(huber);
-        if (f.obs[0].frame >= firstFree) return nullptr;
-        const double* anchor = &poses[7 * f.obs[0].frame];
+        if (f.obs[0].frame >= firstFree) return nullptr;  // (an anchor outside the window is fixed: frame -1)
         for (int k = 1; k < f.count && f.obs[k].frame < firstFree; ++k) {
             typename Fixed::Term& t = c.add();
             t.setPoses(anchor, &poses[7 * f.obs[k].frame], f.obs[0].bearing);
@@ -137,7 +143,7 @@ struct WindowEstimator::Impl {
             e.obs = c.poseObs[q];
             e.anchorFree = f.obs[0].frame >= firstFree;
             e.obsFree = f.obs[e.obs].frame >= firstFree;
-            const double* x[3] = {&poses[7 * f.obs[0].frame], &poses[7 * f.obs[e.obs].frame], rho};
+            const double* x[3] = {c.anchor, &poses[7 * f.obs[e.obs].frame], rho};
             double* J[3] = {e.anchorFree ? e.Janchor : nullptr, e.obsFree ? e.Jobs : nullptr, e.Jrho};
             ceres::CostFunction* cf = method == MotionMethod::INVERSE
                                           ? static_cast<ceres::CostFunction*>(reprojection[c.poseBegin + q].get())
@@ -201,7 +207,8 @@ void checkWindow(const std::vector<WindowFrame>& frames, const std::vector<Windo
         if (f.count < 0 || f.count > kMaxWindow)
             CV_Error_(Error::StsBadArg, ("WindowEstimator: feature %lld has count %d", (long long)f.id, f.count));
         for (int k = 0; k < f.count; ++k)
-            if (f.obs[k].frame < 0 || f.obs[k].frame >= (int)frames.size() || (k > 0 && f.obs[k].frame <= f.obs[k - 1].frame))
+            if ((f.obs[k].frame < 0 && !(k == 0 && f.obs[0].frame == WindowFeature::kAnchorOutside)) ||
+                f.obs[k].frame >= (int)frames.size() || (k > 0 && f.obs[k].frame <= f.obs[k - 1].frame))
                 CV_Error_(Error::StsBadArg, ("WindowEstimator: feature %lld observation %d has frame index %d "
                                              "(must increase and be < %zu)", (long long)f.id, k, f.obs[k].frame,
                                              frames.size()));
@@ -218,7 +225,7 @@ bool usable(const WindowFeature& f, int last, int minObservations) {
 
 double WindowEstimator::pixelError(const std::vector<WindowFrame>& frames, const WindowFeature& f, int k) const {
     CV_Assert(k >= 0 && k < f.count && f.obs[k].frame < (int)frames.size() && f.obs[0].frame < (int)frames.size());
-    const WindowFrame& fa = frames[f.obs[0].frame];
+    const WindowFrame& fa = anchorFrameOf(frames, f);
     const WindowFrame& fo = frames[f.obs[k].frame];
     Eigen::Matrix3d Ra, Ro;
     cv2eigen(fa.R, Ra);
@@ -241,6 +248,7 @@ WindowSolution WindowEstimator::run(std::vector<WindowFrame>& frames, std::vecto
     m.poses.resize(7 * frames.size());
     for (size_t i = 0; i < frames.size(); ++i) detail::packPose(frames[i].R, frames[i].c, &m.poses[7 * i]);
     m.rho.resize(features.size());
+    m.anchors.resize(7 * features.size());
     m.used.clear();
 
     ceres::Problem::Options po;
@@ -272,7 +280,8 @@ WindowSolution WindowEstimator::run(std::vector<WindowFrame>& frames, std::vecto
         if (!usable(f, last, options_.minObservations)) continue;
         m.rho[j] = f.inverseDepth;
         Impl::FeatureCosts c;
-        c.fixed = m.fixedPoseCost(options_.method, fixedIndex, f, firstFree, sigma, huber);
+        c.anchor = m.anchorPose(f, j);
+        c.fixed = m.fixedPoseCost(options_.method, fixedIndex, f, c.anchor, firstFree, sigma, huber);
         c.fixedTerms = c.fixed ? c.fixed->num_residuals() / rows : 0;
         c.poseBegin = poseIndex;
         for (int k = 1 + c.fixedTerms; k < f.count; ++k) {  // the fixed-pose observations come first
@@ -294,13 +303,16 @@ WindowSolution WindowEstimator::run(std::vector<WindowFrame>& frames, std::vecto
             problem.AddResidualBlock(c.fixed, nullptr, &m.rho[j]);  // the Huber loss is inside, per observation
             ++fixedIndex;
         }
-        double* anchor = &m.poses[7 * f.obs[0].frame];
         for (int q = 0; q < c.poseCount; ++q)
             problem.AddResidualBlock(inverse ? static_cast<ceres::CostFunction*>(m.reprojection[poseIndex + q].get())
                                              : static_cast<ceres::CostFunction*>(m.bearing[poseIndex + q].get()),
-                                     &loss, anchor, &m.poses[7 * f.obs[c.poseObs[q]].frame], &m.rho[j]);
+                                     &loss, c.anchor, &m.poses[7 * f.obs[c.poseObs[q]].frame], &m.rho[j]);
         poseIndex += c.poseCount;
         depthObservations += c.fixedTerms;
+        if (f.obs[0].frame == WindowFeature::kAnchorOutside && problem.HasParameterBlock(c.anchor)) {
+            problem.SetManifold(c.anchor, &m.manifold);
+            problem.SetParameterBlockConstant(c.anchor);
+        }
         problem.SetParameterLowerBound(&m.rho[j], 0, 1e-6);
         if (!freeDepths) problem.SetParameterBlockConstant(&m.rho[j]);
         m.used.push_back((int)j);
