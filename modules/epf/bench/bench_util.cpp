@@ -2,8 +2,11 @@
 
 #include <opencv2/core.hpp>
 #include <opencv2/core/utility.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <filesystem>
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
@@ -154,6 +157,20 @@ int runMain(const char* program, int argc, char** argv, int (*run)(int, char**))
         std::cerr << program << ": OpenCV error: " << e.what() << "\n";
         return 1;
     }
+}
+
+cv::Mat noisySpeedInput(const std::string& dir, cv::Size size) {
+    const std::string path = (std::filesystem::path(dir) / "fruits.jpg").string();
+    const cv::Mat img = cv::imread(path, cv::IMREAD_COLOR);
+    if (img.empty()) throw UsageError{"cannot read " + path + " (pass --data DIR with fruits.jpg)"};
+    cv::Mat resized, noise(size, CV_16SC3), out;
+    cv::resize(img, resized, size, 0, 0, cv::INTER_AREA);
+    cv::RNG rng(5);
+    rng.fill(noise, cv::RNG::NORMAL, 0, 5);
+    resized.convertTo(out, CV_16SC3);
+    out += noise;
+    out.convertTo(out, CV_8UC3);
+    return out;
 }
 
 }  // namespace epf_bench

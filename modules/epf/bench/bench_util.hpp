@@ -6,6 +6,8 @@
 #include <map>
 #include <string>
 #include <vector>
+#include <opencv2/core.hpp>
+
 #include <functional>
 #include <iosfwd>
 
@@ -62,6 +64,10 @@ void printPreamble(std::ostream& out, const Options& options);
 /** main() of a bench program: runs run(argc, argv); a UsageError is one line on stderr and exit 2, an
     OpenCV error exit 1. */
 int runMain(const char* program, int argc, char** argv, int (*run)(int, char**));
+
+/** The speed benches' input: `dir`/fruits.jpg resized to `size` (area interpolation) with Gaussian noise of
+    sigma 5 (fixed seed), 8UC3. UsageError if the image cannot be read. */
+cv::Mat noisySpeedInput(const std::string& dir, cv::Size size);
 
 /** Median wall-clock milliseconds of `runs` calls of fn (after one warm-up call). */
 double medianMs(const std::function<void()>& fn, int runs);

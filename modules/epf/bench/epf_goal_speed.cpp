@@ -21,19 +21,6 @@ using namespace epf_bench;
 
 namespace {
 
-cv::Mat noisyPhoto(const std::string& dir, cv::Size size) {
-    const std::string path = (std::filesystem::path(dir) / "fruits.jpg").string();
-    const cv::Mat img = cv::imread(path, cv::IMREAD_COLOR);
-    if (img.empty()) throw UsageError{"cannot read " + path + " (pass --data DIR with fruits.jpg)"};
-    cv::Mat resized, noise(size, CV_16SC3), out;
-    cv::resize(img, resized, size, 0, 0, cv::INTER_AREA);
-    cv::RNG rng(5);
-    rng.fill(noise, cv::RNG::NORMAL, 0, 5);
-    resized.convertTo(out, CV_16SC3);
-    out += noise;
-    out.convertTo(out, CV_8UC3);
-    return out;
-}
 
 /** Best of `frames` calls of f on `threads` threads (ms). */
 double bestMs(int threads, int frames, const std::function<void()>& f) {
@@ -52,7 +39,7 @@ int run(int argc, char** argv) {
     const bool quick = o.flag("--quick");
     const int rounds = o.integer("--rounds", quick ? 1 : 3), frames = o.integer("--frames", quick ? 3 : 200);
     if (rounds < 1 || frames < 1) throw UsageError{"--rounds and --frames must be >= 1"};
-    const cv::Mat src = noisyPhoto(o.str("--data", EPF_BUNDLED_IMAGES), quick ? cv::Size(160, 120) : cv::Size(640, 480));
+    const cv::Mat src = noisySpeedInput(o.str("--data", EPF_BUNDLED_IMAGES), quick ? cv::Size(160, 120) : cv::Size(640, 480));
     printPreamble(std::cout, o);
     cv::Ptr<cv::epf::EdgePreservingFilter> filter = cv::epf::createEdgePreservingFilter();
     cv::Mat dst;

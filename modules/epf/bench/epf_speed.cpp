@@ -24,19 +24,6 @@ using namespace epf_bench;
 
 namespace {
 
-cv::Mat testImage(const std::string& dir, cv::Size size) {
-    const std::string path = (std::filesystem::path(dir) / "fruits.jpg").string();
-    const cv::Mat img = cv::imread(path, cv::IMREAD_COLOR);
-    if (img.empty()) throw UsageError{"cannot read " + path + " (pass --data DIR with fruits.jpg)"};
-    cv::Mat resized, noise(size, CV_16SC3), out;
-    cv::resize(img, resized, size, 0, 0, cv::INTER_AREA);
-    cv::RNG rng(5);
-    rng.fill(noise, cv::RNG::NORMAL, 0, 5);
-    resized.convertTo(out, CV_16SC3);
-    out += noise;
-    out.convertTo(out, CV_8UC3);
-    return out;
-}
 
 double timed(int threads, int runs, const std::function<void()>& fn) {
     cv::setNumThreads(threads);
@@ -55,7 +42,7 @@ void sizesTable(const std::string& dir, int runs, int xRuns, bool quick) {
     thesis.mode = cv::epf::EPF_MODE_THESIS;
     thesis.windowSize = {9};
     for (const cv::Size& s : sizes) {
-        const cv::Mat src = testImage(dir, s);
+        const cv::Mat src = noisySpeedInput(dir, s);
         cv::Mat dst(src.size(), src.type());
         const double e1 = timed(1, runs, [&] { cv::epf::edgePreservingFilter(src, dst, 9, 20); });
         const double e2 = timed(2, runs, [&] { cv::epf::edgePreservingFilter(src, dst, 9, 20); });
@@ -74,7 +61,7 @@ void sizesTable(const std::string& dir, int runs, int xRuns, bool quick) {
 }
 
 void windowsTable(const std::string& dir, int runs, bool quick) {
-    const cv::Mat src = testImage(dir, quick ? cv::Size(240, 180) : cv::Size(640, 480));
+    const cv::Mat src = noisySpeedInput(dir, quick ? cv::Size(240, 180) : cv::Size(640, 480));
     cv::Mat dst(src.size(), src.type());
     Table t({"d", "epf default 1 thr [ms]", "epf default 2 thr [ms]", "bilateral(d) 1 thr [ms]"});
     for (int d : {3, 5, 7, 9, 11, 13, 15}) {
@@ -124,7 +111,7 @@ void otherDataTable(int runs, bool quick) {
 }
 
 void memoryAndIdentity(const std::string& dir, bool quick) {
-    const cv::Mat src = testImage(dir, quick ? cv::Size(240, 180) : cv::Size(640, 480));
+    const cv::Mat src = noisySpeedInput(dir, quick ? cv::Size(240, 180) : cv::Size(640, 480));
     const double px = double(src.total());
     Table t({"call", "threads", "peak extra heap [B/px]", "kept buffers [B/px]"});
     for (int threads : {1, 2}) {

@@ -6,6 +6,7 @@
 //   opencv_perf_omnivo --gtest_filter='*WindowSolve*' --perf_threads=1
 #include "perf_precomp.hpp"
 #include "opencv2/omnivo/window_estimator.hpp"
+#include "../test/window_scene.hpp"
 #include <opencv2/calib3d.hpp>  // Rodrigues
 #include <cstdio>
 
@@ -14,7 +15,8 @@ namespace {
 
 using namespace cv::omnivo;
 
-/** Random points 2-12 m around a short forward path, observed through the exact mirror in every frame. */
+/** Random points 2-12 m around a short forward path, observed through the exact mirror in every frame
+    (window_scene.hpp). */
 struct SolveWindow {
     HyperbolicCamera camera;
     PolynomialCamera calibrated = PolynomialCamera::fitToModel(camera, camera.params().center, Vec2d(31, 236.4), 4);
@@ -31,27 +33,8 @@ struct SolveWindow {
             Rodrigues(w, f.R);
             frames.push_back(f);
         }
-        while ((int)features.size() < nPoints) {
-            const double az = rng.uniform(0.0, 2 * CV_PI), el = rng.uniform(-0.5, 0.3), d = rng.uniform(2.0, 12.0);
-            const Vec3d X = frames[0].c + d * Vec3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
-            WindowFeature f;
-            f.id = (int64)features.size();
-            bool ok = true;
-            for (int i = 0; i < nFrames && ok; ++i) {
-                Point2d uv;
-                ok = camera.project(frames[i].R.t() * (X - frames[i].c), uv) && camera.isValidPixel(uv);
-                uv += Point2d(rng.gaussian(0.5), rng.gaussian(0.5));
-                Vec3d b;
-                ok = ok && camera.unproject(uv, b);
-                f.obs[i].frame = i;
-                f.obs[i].pixel = Point2f((float)uv.x, (float)uv.y);
-                f.obs[i].bearing = b;
-            }
-            if (!ok) continue;
-            f.count = nFrames;
-            f.inverseDepth = 1.0 / (norm(X - frames[0].c) * rng.uniform(0.95, 1.05));
-            features.push_back(f);
-        }
+        features = omnivo_scene::observedPoints(camera, frames, nPoints, 0.5, rng);
+        for (WindowFeature& f : features) f.inverseDepth /= rng.uniform(0.95, 1.05);  // depths 5 % off
         Matx33d dR;
         Rodrigues(Vec3d(0.003, -0.002, 0.004), dR);
         frames.back().R = frames.back().R * dR;

@@ -5,6 +5,7 @@
 #include "../src/precomp.hpp"
 #include "../src/feature_window.hpp"
 #include "../src/window_residuals.hpp"
+#include "window_scene.hpp"
 #include "opencv2/omnivo/two_view_geometry.hpp"
 #include "opencv2/omnivo/window_estimator.hpp"
 
@@ -29,31 +30,7 @@ struct WindowScene {
             f.R = rotationFromVector(Vec3d(0.01 * i, -0.02 * i, 0.05 * i));
             frames.push_back(f);
         }
-        while ((int)features.size() < nPoints) {
-            const double az = rng.uniform(0.0, 2 * CV_PI), el = rng.uniform(-0.5, 0.3), d = rng.uniform(2.0, 12.0);
-            const Vec3d X = frames[0].c + d * Vec3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
-            WindowFeature f;
-            f.id = (int64)features.size();
-            bool ok = true;
-            for (int i = 0; i < nFrames && ok; ++i) {
-                Point2d uv;
-                const Vec3d pc = frames[i].R.t() * (X - frames[i].c);
-                ok = camera.project(pc, uv) && camera.isValidPixel(uv);
-                const double noise = (i > 0 || noisyAnchor) ? pixelNoise : 0.0;
-                uv.x += rng.gaussian(noise);
-                uv.y += rng.gaussian(noise);
-                Vec3d b;
-                ok = ok && camera.unproject(uv, b);
-                f.obs[i].frame = i;
-                f.obs[i].pixel = Point2f((float)uv.x, (float)uv.y);
-                f.obs[i].bearing = b;
-            }
-            if (!ok) continue;
-            f.count = nFrames;
-            f.inverseDepth = 1.0 / norm(X - frames[0].c);
-            points.push_back(X);
-            features.push_back(f);
-        }
+        features = omnivo_scene::observedPoints(camera, frames, nPoints, pixelNoise, rng, noisyAnchor, &points);
     }
 };
 
