@@ -1,0 +1,75 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// omnivo_vo_cpu: thread CPU time per frame of OmniVisualOdometry (vision only, one OpenCV thread), the figure
+// that stays comparable when other work shares the machine (wall clock does not). Decodes the sequence's images
+// first, then times every feedImage() with CLOCK_THREAD_CPUTIME_ID and prints one Markdown table row:
+// mean, 99th percentile and maximum over the frames.
+//   omnivo_vo_cpu --sequence DIR [--frames N] [--method inverse|forward] [--hand-on-anchors]
+#include "opencv2/omnivo.hpp"
+#include <algorithm>
+#include <cstdio>
+#include <ctime>
+#include <string>
+#include <vector>
+
+using namespace cv;
+using namespace cv::omnivo;
+
+namespace {
+
+double threadCpuMs() {
+    timespec t;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
+int usage(const std::string& msg) {
+    std::fprintf(stderr, "omnivo_vo_cpu: %s (usage: omnivo_vo_cpu --sequence DIR [--frames N] [--method inverse|forward]"
+                         " [--hand-on-anchors])\n", msg.c_str());
+    return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::string folder, method = "inverse";
+    long frames = -1;
+    bool handOn = false;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--sequence" && i + 1 < argc) folder = argv[++i];
+        else if (a == "--frames" && i + 1 < argc) frames = std::atol(argv[++i]);
+        else if (a == "--method" && i + 1 < argc) method = argv[++i];
+        else if (a == "--hand-on-anchors") handOn = true;
+        else return usage("unknown argument '" + a + "'");
+    }
+    if (folder.empty()) return usage("--sequence is required");
+    if (frames == 0 || frames < -1) return usage("--frames must be >= 1");
+    try {
+        OmniVoOptions o;
+        o.window.method = parseMotionMethod(method);
+        o.keepAnchors = !handOn;
+        const OmniSequence seq = OmniSequence::open(folder);
+        if (!seq.camera) return usage("the sequence has no calibration");
+        const size_t n = frames < 0 ? seq.frames.size() : std::min(seq.frames.size(), (size_t)frames);
+        if (n == 0) return usage("the sequence has no frames");
+        std::vector<Mat> images;
+        for (size_t i = 0; i < n; ++i) images.push_back(seq.image(i));
+        setNumThreads(1);
+        OmniVisualOdometry vo(*seq.camera, o, seq.mask);
+        std::vector<double> ms;
+        for (size_t i = 0; i < n; ++i) {
+            const double t0 = threadCpuMs();
+            vo.feedImage(seq.frames[i].t, images[i]);
+            ms.push_back(threadCpuMs() - t0);
+        }
+        double sum = 0;
+        for (double v : ms) sum += v;
+        std::sort(ms.begin(), ms.end());
+        const size_t p99 = std::min(ms.size() - 1, (size_t)(0.99 * (double)ms.size()));
+        std::printf("| %s | %s | %zu | %.2f | %.2f | %.2f |\n", folder.c_str(), method.c_str(), n, sum / (double)n,
+                    ms[p99], ms.back());
+    } catch (const cv::Exception& e) {
+        return usage(e.err);
+    }
+    return 0;
+}
