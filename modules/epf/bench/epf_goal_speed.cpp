@@ -8,11 +8,8 @@
 #include "bench_util.hpp"
 
 #include <opencv2/epf/edge_preserving_filter.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc/edgepreserving_filter.hpp>
 
-#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <limits>

@@ -13,11 +13,9 @@
 #include "heap_counter.hpp"
 
 #include <opencv2/epf/edge_preserving_filter.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc/edgepreserving_filter.hpp>
 
-#include <filesystem>
 #include <iostream>
 
 using namespace epf_bench;
