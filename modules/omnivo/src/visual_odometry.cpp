@@ -74,6 +74,9 @@ void OmniVoOptions::validate() const {
     if (minTracks < 6) CV_Error_(Error::StsBadArg, ("OmniVoOptions: minTracks must be >= 6, got %d", minTracks));
     if (!(darkFrameLevel >= 0 && darkFrameLevel < 255))
         CV_Error_(Error::StsBadArg, ("OmniVoOptions: darkFrameLevel must be in [0, 255), got %g", darkFrameLevel));
+    if (refineKeyframeInterval < 0 || refineKeyframeInterval > 1000)
+        CV_Error_(Error::StsBadArg, ("OmniVoOptions: refineKeyframeInterval must be in [0, 1000], got %d",
+                                     refineKeyframeInterval));
     if (maxGatedUpdates < 1)
         CV_Error_(Error::StsBadArg, ("OmniVoOptions: maxGatedUpdates must be >= 1, got %d", maxGatedUpdates));
     if (maxFusionRestarts < 0)
@@ -115,6 +118,7 @@ struct OmniVisualOdometry::Impl {
     int64 frameCount = 0;
     double lastImageTime = -std::numeric_limits<double>::infinity(), lastImuTime = -std::numeric_limits<double>::infinity();
     bool newestIsKeyframe = true;
+    int keyframesSinceRefine = 0;      // keyframes kept since the last window refinement (refineKeyframeInterval)
     SegmentTransform segment;          // segment -> output (VO only)
     bool firstSegment = true;
     // Output-frame motion of the last tracked frames, for the prediction and for continuing after a loss.
@@ -331,14 +335,22 @@ struct OmniVisualOdometry::Impl {
     // --- tracking ----------------------------------------------------------------------------------------
     bool trackWindow(double t, const std::vector<TrackedFeature>& tracked) {
         int64 tick = getTickCount();
-        if (!newestIsKeyframe) window.popNewestFrame();
-        else if ((int)window.frames.size() == options.window.windowLength) window.dropOldestFrame();
+        if (!newestIsKeyframe) {
+            window.popNewestFrame();
+        } else {
+            if ((int)window.frames.size() == options.window.windowLength) window.dropOldestFrame();
+            ++keyframesSinceRefine;
+        }
         WindowFrame frame = predict(t);
         window.pushFrame(frame, tracked, bearings, [this](const WindowFeature& f) { retire(f); });
         const double bookkeepingMs = msSince(tick);
 
         tick = getTickCount();
-        WindowSolution sol = estimator.solve(window.frames, window.features);
+        // The amortised bundle adjustment: after every k-th new keyframe this frame's solve frees the window poses.
+        const bool refineNow = options.refineKeyframeInterval > 0 && keyframesSinceRefine >= options.refineKeyframeInterval;
+        if (refineNow) keyframesSinceRefine = 0;
+        WindowSolution sol = refineNow ? estimator.refine(window.frames, window.features)
+                                       : estimator.solve(window.frames, window.features);
         result.timing.motionMs = msSince(tick);
         tick = getTickCount();
         result.inWindow = sol.features - sol.outliers;

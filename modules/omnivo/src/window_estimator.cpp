@@ -35,6 +35,15 @@ void WindowEstimatorOptions::validate() const {
         CV_Error_(Error::StsBadArg, ("WindowEstimatorOptions: huberPx must be > 0, got %g", huberPx));
     if (!(outlierPx > 0) || !std::isfinite(outlierPx))
         CV_Error_(Error::StsBadArg, ("WindowEstimatorOptions: outlierPx must be > 0, got %g", outlierPx));
+    if (anchorRay != AnchorRay::EXACT && anchorRay != AnchorRay::MEASURED_ON_REFINE && anchorRay != AnchorRay::MEASURED)
+        CV_Error_(Error::StsBadArg, ("WindowEstimatorOptions: anchorRay is not EXACT, MEASURED_ON_REFINE or MEASURED, "
+                                     "got %d", (int)anchorRay));
+    if (refineIterations < 0 || refineIterations > 100)
+        CV_Error_(Error::StsBadArg, ("WindowEstimatorOptions: refineIterations must be in [0, 100], got %d",
+                                     refineIterations));
+    if (pointIterations < 1 || pointIterations > 20)
+        CV_Error_(Error::StsBadArg, ("WindowEstimatorOptions: pointIterations must be in [1, 20], got %d",
+                                     pointIterations));
     if (maxIterations < 1 || maxIterations > 100)
         CV_Error_(Error::StsBadArg, ("WindowEstimatorOptions: maxIterations must be in [1, 100], got %d",
                                      maxIterations));
@@ -190,11 +199,15 @@ WindowEstimator::WindowEstimator(const CameraModel& camera, const WindowEstimato
 WindowEstimator::~WindowEstimator() = default;
 
 WindowSolution WindowEstimator::solve(std::vector<WindowFrame>& frames, std::vector<WindowFeature>& features) {
-    return run(frames, features, true);
+    return run(frames, features, true, options_.refineWindowPoses);
+}
+
+WindowSolution WindowEstimator::refine(std::vector<WindowFrame>& frames, std::vector<WindowFeature>& features) {
+    return run(frames, features, true, true);
 }
 
 WindowSolution WindowEstimator::solvePose(std::vector<WindowFrame>& frames, std::vector<WindowFeature>& features) {
-    return run(frames, features, false);
+    return run(frames, features, false, false);
 }
 
 namespace {
@@ -240,8 +253,63 @@ double WindowEstimator::pixelError(const std::vector<WindowFrame>& frames, const
     return std::sqrt(dx * dx + dy * dy);
 }
 
+namespace {
+
+/** Two unit vectors orthogonal to the unit vector b (a basis of its tangent plane). */
+void tangentBasis(const Vec3d& b, Vec3d& e1, Vec3d& e2) {
+    const Vec3d a = std::abs(b[0]) < 0.9 ? Vec3d(1, 0, 0) : Vec3d(0, 1, 0);
+    e1 = normalize(b.cross(a));
+    e2 = b.cross(e1);
+}
+
+}  // namespace
+
+void WindowEstimator::refineAnchoredPoint(const std::vector<WindowFrame>& frames, WindowFeature& f) const {
+    // Unknowns x = (d1, d2, drho): the anchor ray b <- normalize(b + d1 e1 + d2 e2), rho <- rho + drho. In observing
+    // camera o the point scaled by rho is p = rho R_o^T (c_a - c_o) + R_o^T R_a b (ScaledPoint), so
+    // dp/d(d1, d2) = R_o^T R_a [e1 e2], dp/drho = R_o^T (c_a - c_o); in the anchor camera p = b.
+    const WindowFrame& a = anchorFrameOf(frames, f);
+    const double huber = options_.huberPx;
+    for (int it = 0; it < options_.pointIterations; ++it) {
+        const Vec3d b = f.obs[0].bearing;
+        Vec3d e1, e2;
+        tangentBasis(b, e1, e2);
+        Matx33d H;
+        Vec3d g;
+        for (int k = 0; k < f.count; ++k) {
+            Vec3d p, dRho;
+            Matx33d M = Matx33d::eye();
+            if (k > 0) {
+                const WindowFrame& o = frames[f.obs[k].frame];
+                M = o.R.t() * a.R;
+                dRho = o.R.t() * (a.c - o.c);
+                p = f.inverseDepth * dRho + M * b;
+            } else {
+                p = b;
+            }
+            Point2d uv;
+            Matx23d Jp;
+            if (!camera_.project(p, uv, &Jp)) return;  // leave the feature as the N + 6 solve left it
+            const Vec2d r(uv.x - f.obs[k].pixel.x, uv.y - f.obs[k].pixel.y);
+            const Matx23d JM = Jp * M;
+            const Vec2d j1 = JM * e1, j2 = JM * e2, j3 = Jp * dRho;
+            const Matx<double, 2, 3> J(j1[0], j2[0], j3[0], j1[1], j2[1], j3[1]);
+            const double n = norm(r), w = n > huber ? huber / n : 1.0;
+            H += w * (J.t() * J);
+            g += w * (J.t() * r);
+        }
+        Vec3d x;
+        if (!cv::solve(H, -g, x, DECOMP_CHOLESKY)) return;
+        const double rho = f.inverseDepth + x[2];
+        if (!std::isfinite(rho) || !(norm(x) < 0.5)) return;  // a step beyond the linearisation: keep the old point
+        f.obs[0].bearing = normalize(b + x[0] * e1 + x[1] * e2);
+        f.inverseDepth = std::max(1e-6, rho);
+        if (norm(x) < 1e-9) break;
+    }
+}
+
 WindowSolution WindowEstimator::run(std::vector<WindowFrame>& frames, std::vector<WindowFeature>& features,
-                                    bool freeDepths) {
+                                    bool freeDepths, bool refinePoses) {
     checkWindow(frames, features, options_.windowLength);
     Impl& m = *impl_;
     const int last = (int)frames.size() - 1;
@@ -262,7 +330,7 @@ WindowSolution WindowEstimator::run(std::vector<WindowFrame>& frames, std::vecto
     ceres::HuberLoss loss(options_.huberPx / options_.pixelSigma);  // residuals are already divided by sigma
 
     // Free poses: the last one (thesis), or all but the two oldest (they fix position, rotation and scale).
-    const int firstFree = (options_.refineWindowPoses && freeDepths && last >= 2) ? 2 : last;
+    const int firstFree = (refinePoses && freeDepths && last >= 2) ? 2 : last;
     WindowSolution sol;
     size_t poseIndex = 0, fixedIndex = 0;  // cost functions used from each pool
     int depthObservations = 0;             // observations in the fixed-pose blocks
@@ -333,6 +401,7 @@ WindowSolution WindowEstimator::run(std::vector<WindowFrame>& frames, std::vecto
     ceres::Solver::Options so;
     so.linear_solver_type = freeDepths ? ceres::DENSE_SCHUR : ceres::DENSE_QR;
     so.max_num_iterations = options_.maxIterations;
+    if (firstFree < last && options_.refineIterations > 0) so.max_num_iterations = options_.refineIterations;
     so.num_threads = 1;
     so.logging_type = ceres::SILENT;
     so.minimizer_progress_to_stdout = false;
@@ -411,6 +480,12 @@ WindowSolution WindowEstimator::run(std::vector<WindowFrame>& frames, std::vecto
         }
         if (freeDepths && hjj > 1e-12) H -= hpj * hpj.transpose() / hjj;
     }
+    const bool pointStep = freeDepths && (options_.anchorRay == AnchorRay::MEASURED ||
+                                          (options_.anchorRay == AnchorRay::MEASURED_ON_REFINE && firstFree < last));
+    if (pointStep)
+        for (int j : m.used)
+            if (!features[j].outlier && features[j].obs[0].frame == WindowFeature::kAnchorOutside)
+                refineAnchoredPoint(frames, features[j]);
     sol.initialRmsPx = std::sqrt(sumSq0 / std::max(1, sol.residuals));
     sol.finalRmsPx = std::sqrt(sumSq / std::max(1, sol.residuals));
     for (int i = firstFree; i <= last; ++i)  // a free pose no residual touched is decoupled

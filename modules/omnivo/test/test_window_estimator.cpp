@@ -309,6 +309,107 @@ TEST(Omnivo_WindowEstimator, anchorOutsideTheWindowIsTheSameProblem) {
     }
 }
 
+TEST(Omnivo_WindowEstimator, refineIsTheSolveWithWindowPosesFree) {
+    // The amortised refinement (OmniVoOptions::refineKeyframeInterval) calls refine() on some frames: that must be
+    // exactly the refineWindowPoses solve, and the plain solve() must keep the earlier poses.
+    WindowScene a(6, 60, 0.3, 31);
+    for (int i = 2; i < 6; ++i) a.frames[i].c += Vec3d(0.01 * i, -0.005, 0.01);
+    WindowScene b = a, c = a;
+    const std::vector<WindowFrame> start = c.frames;
+    WindowEstimatorOptions on;
+    on.refineWindowPoses = true;
+    WindowEstimator refining(a.camera, on), plain(b.camera);
+    const WindowSolution sa = refining.solve(a.frames, a.features), sb = plain.refine(b.frames, b.features);
+    ASSERT_TRUE(sa.success && sb.success);
+    EXPECT_EQ(sa.residuals, sb.residuals);
+    EXPECT_EQ(sa.iterations, sb.iterations);
+    for (int i = 0; i < 6; ++i) {
+        EXPECT_EQ(0.0, norm(a.frames[i].c - b.frames[i].c)) << i;
+        EXPECT_EQ(0.0, cv::norm(a.frames[i].R - b.frames[i].R, NORM_INF)) << i;
+    }
+    for (size_t j = 0; j < a.features.size(); ++j) EXPECT_EQ(a.features[j].inverseDepth, b.features[j].inverseDepth);
+    for (int r = 0; r < 6; ++r)
+        for (int q = 0; q < 6; ++q) EXPECT_EQ(sa.covariance(r, q), sb.covariance(r, q));
+    ASSERT_TRUE(plain.solve(c.frames, c.features).success);
+    for (int i = 0; i < 5; ++i) EXPECT_EQ(0.0, norm(c.frames[i].c - start[i].c)) << "solve() moved frame " << i;
+    EXPECT_GT(norm(b.frames[3].c - c.frames[3].c), 1e-3);  // refine() did move it (towards the truth)
+}
+
+TEST(Omnivo_WindowEstimator, refineIterationsCapOnlyTheRefinement) {
+    WindowScene s(6, 60, 0.3, 37);
+    for (int i = 2; i < 6; ++i) s.frames[i].c += Vec3d(0.02 * i, -0.01, 0.015);
+    WindowScene t = s;
+    WindowEstimatorOptions o;
+    o.refineIterations = 1;
+    o.maxIterations = 20;
+    WindowEstimator est(s.camera, o);
+    const WindowSolution refined = est.refine(s.frames, s.features), solved = est.solve(t.frames, t.features);
+    EXPECT_LE(refined.iterations, 2);  // Ceres counts the initial state as iteration 0
+    EXPECT_GT(solved.iterations, 2);
+}
+
+/** A noise-free scene whose oldest frame has left the window, with the anchor rays (not the anchor pixels) turned
+    by about 0.01 rad: as if an earlier step had put the points off their rays. */
+WindowScene sceneWithWrongAnchorRays(uint64 seed, std::vector<Vec3d>& trueRays) {
+    WindowScene s(6, 60, 0.0, seed, /*noisyAnchor=*/false);
+    moveOldestFrameOut(s);
+    RNG rng(seed + 1);
+    trueRays.clear();
+    for (WindowFeature& f : s.features) {
+        trueRays.push_back(f.obs[0].bearing);
+        f.obs[0].bearing = normalize(f.obs[0].bearing + Vec3d(rng.gaussian(0.006), rng.gaussian(0.006), rng.gaussian(0.006)));
+    }
+    return s;
+}
+
+double worstRayError(const WindowScene& s, const std::vector<Vec3d>& trueRays) {
+    double worst = 0;
+    for (size_t j = 0; j < s.features.size(); ++j)
+        worst = std::max(worst, std::acos(std::min(1.0, s.features[j].obs[0].bearing.dot(trueRays[j]))));
+    return worst;
+}
+
+TEST(Omnivo_WindowEstimator, measuredAnchorRayReturnsToTheAnchorPixel) {
+    // Every pixel (the anchor's too) is exact and the poses are the truth: the anchor-ray step must put each ray
+    // back through its anchor pixel and the depth back to the truth, where the exact-ray N + 6 problem keeps them.
+    for (MotionMethod method : {MotionMethod::INVERSE, MotionMethod::FORWARD}) {
+        std::vector<Vec3d> trueRays;
+        WindowScene exact = sceneWithWrongAnchorRays(41, trueRays), measured = exact, onRefine = exact;
+        const std::vector<WindowFrame> truth = exact.frames;
+        std::vector<double> trueRho;
+        for (size_t j = 0; j < exact.points.size(); ++j) trueRho.push_back(1.0 / norm(exact.points[j] - exact.features[j].anchorFrame.c));
+        const double before = worstRayError(exact, trueRays);
+        ASSERT_GT(before, 0.005);
+        WindowEstimatorOptions o;
+        o.method = method;
+        o.huberPx = 100;
+        o.outlierPx = 1000;  // the wrong rays must not make outliers here
+        WindowEstimator plain(exact.camera, o);
+        o.anchorRay = AnchorRay::MEASURED;
+        WindowEstimator everySolve(exact.camera, o);
+        o.anchorRay = AnchorRay::MEASURED_ON_REFINE;
+        WindowEstimator withRefine(exact.camera, o);
+        for (int round = 0; round < 10; ++round) {  // the alternation of pose and point steps converges linearly
+            exact.frames.back() = measured.frames.back() = onRefine.frames.back() = truth.back();
+            ASSERT_TRUE(plain.solve(exact.frames, exact.features).success);
+            ASSERT_TRUE(everySolve.solve(measured.frames, measured.features).success);
+            ASSERT_TRUE(withRefine.solve(onRefine.frames, onRefine.features).success);
+        }
+        EXPECT_EQ(before, worstRayError(exact, trueRays)) << motionMethodName(method);
+        EXPECT_EQ(before, worstRayError(onRefine, trueRays)) << "solve() must not move the rays with MEASURED_ON_REFINE";
+        EXPECT_LT(worstRayError(measured, trueRays), 1e-6) << motionMethodName(method);
+        for (size_t j = 0; j < measured.features.size(); ++j)
+            EXPECT_NEAR(trueRho[j], measured.features[j].inverseDepth, 1e-5 * trueRho[j]) << j;
+        for (int round = 0; round < 10; ++round) {
+            onRefine.frames = truth;
+            ASSERT_TRUE(withRefine.refine(onRefine.frames, onRefine.features).success);
+        }
+        // (slower: the refinement frees the window poses too, which the wrong rays pull away from the truth first)
+        EXPECT_LT(worstRayError(onRefine, trueRays), 1e-5) << motionMethodName(method);
+        for (size_t j = 0; j < onRefine.features.size(); ++j) EXPECT_EQ(onRefine.features[j].obs[0].pixel, exact.features[j].obs[0].pixel);
+    }
+}
+
 TEST(Omnivo_FeatureWindow, keptAnchorKeepsThePointWhenTheOldestFrameLeaves) {
     WindowScene s(5, 12, 0.2, 29);
     for (bool keep : {true, false}) {
@@ -424,6 +525,34 @@ TEST(Omnivo_WindowEstimator, rejectsBadInput) {
     bad([](WindowEstimatorOptions& o) { o.outlierPx = -1; });
     bad([](WindowEstimatorOptions& o) { o.maxIterations = 0; });
     bad([](WindowEstimatorOptions& o) { o.method = (MotionMethod)7; });
+    auto badNamed = [&](const char* field, void (*edit)(WindowEstimatorOptions&)) {
+        WindowEstimatorOptions o;
+        edit(o);
+        try {
+            WindowEstimator e(camera, o);
+            ADD_FAILURE() << field << " accepted";
+        } catch (const cv::Exception& e) {
+            EXPECT_NE(std::string::npos, e.msg.find(field)) << e.msg;
+        }
+    };
+    badNamed("anchorRay", [](WindowEstimatorOptions& o) { o.anchorRay = (AnchorRay)3; });
+    badNamed("pointIterations", [](WindowEstimatorOptions& o) { o.pointIterations = 0; });
+    badNamed("pointIterations", [](WindowEstimatorOptions& o) { o.pointIterations = 21; });
+    badNamed("refineIterations", [](WindowEstimatorOptions& o) { o.refineIterations = -1; });
+    badNamed("refineIterations", [](WindowEstimatorOptions& o) { o.refineIterations = 101; });
+    for (int interval : {-1, 1001}) {
+        OmniVoOptions vo;
+        vo.refineKeyframeInterval = interval;
+        try {
+            vo.validate();
+            ADD_FAILURE() << "refineKeyframeInterval " << interval << " accepted";
+        } catch (const cv::Exception& e) {
+            EXPECT_NE(std::string::npos, e.msg.find("refineKeyframeInterval")) << e.msg;
+        }
+    }
+    OmniVoOptions vo;
+    vo.refineKeyframeInterval = 1;
+    EXPECT_NO_THROW(vo.validate());
     EXPECT_THROW(parseMotionMethod("sideways"), cv::Exception);
     EXPECT_EQ(MotionMethod::FORWARD, parseMotionMethod("forward"));
 

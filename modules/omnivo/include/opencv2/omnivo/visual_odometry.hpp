@@ -47,6 +47,11 @@ struct CV_EXPORTS OmniVoOptions {
     observation's ray, which passes each frame's rotation error on to the next (urban canyon, vision only: final
     displacement 1.85 % of the path against 1.18 % with anchors kept; see the README). */
     bool keepAnchors = true;
+    /** @brief Amortised window bundle adjustment: 0 (default) = never (unless window.refineWindowPoses, which
+    refines on every frame); k > 0 = on the frame after every k-th newly kept keyframe the solve frees all window
+    poses but the two oldest (WindowEstimator::refine), the other frames run the N + 6 problem. Every frame still
+    gets its full pose update. Must be in [0, 1000]. */
+    int refineKeyframeInterval = 0;
     double triangulationParallaxDeg = 0.5;  //!< a feature gets its first depth once its rays differ this much
     double initParallaxDeg = 2.0;      //!< initialisation waits for this median parallax to the reference frame
     int initMinInliers = 40;           //!< relative-pose RANSAC inliers needed to initialise

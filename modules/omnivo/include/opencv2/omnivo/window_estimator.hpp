@@ -23,6 +23,23 @@ CV_EXPORTS MotionMethod parseMotionMethod(const std::string& name);
 /** @brief The name parseMotionMethod() reads. */
 CV_EXPORTS std::string motionMethodName(MotionMethod method);
 
+/** @brief How WindowEstimator treats the anchor observation (WindowFeature::obs[0]) of a feature whose anchor frame
+has left the window (WindowFeature::kAnchorOutside; OmniVoOptions::keepAnchors). */
+enum class AnchorRay {
+    /** The thesis' N + 6 parameterisation: the anchor ray is exact, the point moves only along it (its inverse
+    depth). An error of the old anchor frame's pose or of the anchor pixel stays in the point for the track's life. */
+    EXACT,
+    /** The anchor ray as a measurement on the solves that free the window poses (refine(), or solve() with
+    refineWindowPoses): after such a solve the point of every inlier feature with an outside anchor is refined in
+    3-D over all its observations, the anchor pixel included, with the solved poses fixed (Gauss-Newton on a 2-D
+    perturbation of the anchor ray and the inverse depth, Huber weights, pointIterations steps). obs[0].bearing
+    and inverseDepth take the refined ray and depth; obs[0].pixel keeps the measurement. Together with the pose
+    refinement this is a block-coordinate step of the window's full bundle adjustment. */
+    MEASURED_ON_REFINE,
+    /** The same point step after every solve (also the N + 6 ones). */
+    MEASURED
+};
+
 /** @brief Options of WindowEstimator. */
 struct CV_EXPORTS WindowEstimatorOptions {
     MotionMethod method = MotionMethod::INVERSE;  //!< formulation
@@ -36,6 +53,15 @@ struct CV_EXPORTS WindowEstimatorOptions {
     the window but the two oldest (which fix the gauge, scale included) are refined too, a sliding-window bundle
     adjustment with one depth per feature; it drifts less for a few times the cost. */
     bool refineWindowPoses = false;
+    /** @brief How the anchor observation of a feature whose anchor frame has left the window is treated (see
+    AnchorRay). MEASURED_ON_REFINE with OmniVoOptions::refineKeyframeInterval = 1 brings the urban canyon's final
+    displacement under 1 % (README, "Visual odometry", urban canyon). */
+    AnchorRay anchorRay = AnchorRay::EXACT;
+    int pointIterations = 2;     //!< Gauss-Newton steps of the point refinement (AnchorRay::MEASURED*), [1, 20]
+    /** @brief Levenberg-Marquardt iterations of the solves that free the window poses (refine(), or solve() with
+    refineWindowPoses); 0 = maxIterations. Those solves start from poses the N + 6 solves already fitted, so
+    they converge in about two steps; a cap bounds their cost (the 99th percentile per frame). [0, 100]. */
+    int refineIterations = 0;
     /** @brief Throws StsBadArg naming the first bad field. */
     void validate() const;
 };
@@ -112,6 +138,11 @@ public:
     are left out. Throws StsBadArg for observation frame indices out of range or frames.size() > windowLength. */
     WindowSolution solve(std::vector<WindowFrame>& frames, std::vector<WindowFeature>& features);
 
+    /** @brief The same problem with all poses but the two oldest free (a sliding-window bundle adjustment),
+    whatever options().refineWindowPoses says: what solve() does with refineWindowPoses = true. For callers that
+    refine only on some frames (OmniVoOptions::refineKeyframeInterval) and run the N + 6 solve() on the others. */
+    WindowSolution refine(std::vector<WindowFrame>& frames, std::vector<WindowFeature>& features);
+
     /** @brief Same problem with the depths held fixed (resection of the last frame). */
     WindowSolution solvePose(std::vector<WindowFrame>& frames, std::vector<WindowFeature>& features);
 
@@ -129,7 +160,9 @@ private:
     WindowEstimatorOptions options_;
     double radPerPx_ = 0;
     std::unique_ptr<Impl> impl_;
-    WindowSolution run(std::vector<WindowFrame>& frames, std::vector<WindowFeature>& features, bool freeDepths);
+    WindowSolution run(std::vector<WindowFrame>& frames, std::vector<WindowFeature>& features, bool freeDepths,
+                       bool refinePoses);
+    void refineAnchoredPoint(const std::vector<WindowFrame>& frames, WindowFeature& feature) const;
 };
 
 //! @}
