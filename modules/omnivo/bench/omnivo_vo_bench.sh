@@ -7,7 +7,7 @@
 #   WORK_DIR   where sequences and results go (default /tmp/omnivo_vo_bench); sequences are rendered once
 #   --quick    only the indoor flight and no sweep
 # Seeds: omni_sim --seed 0 (scene, sensor noise and the "good" IMU preset), fixed; the seed check renders the
-# urban canyon and the office flight once more with --seed 1.
+# urban canyon and the office flight once more with --seed 1, and the office flight with --seed 2 and 3.
 set -euo pipefail
 
 die() { echo "omnivo_vo_bench: $*" >&2; exit 2; }
@@ -77,6 +77,7 @@ for f in "${flights[@]}"; do
   runone "$f" inverse+imu se3 --method inverse --imu
   runone "$f" forward+imu se3 --method forward --imu
   runone "$f" inverse-hand-on sim3 --method inverse --hand-on-anchors
+  runone "$f" inverse+imu-absolute se3 --method inverse --imu --absolute-vision-updates
   "$evaltool" --gt "$work/$f/stamped_groundtruth.txt" \
       --est "$work/out_${f}_inverse/stamped_traj_estimate.txt" --label inverse \
       --est "$work/out_${f}_forward/stamped_traj_estimate.txt" --label forward \
@@ -119,7 +120,15 @@ runone urban_canyon_seed1 inverse sim3 --method inverse
 runone urban_canyon_seed1 inverse-hand-on sim3 --method inverse --hand-on-anchors
 runone office_eight_seed1 inverse+imu se3 --method inverse --imu
 runone office_eight_seed1 inverse-hand-on+imu se3 --method inverse --imu --hand-on-anchors
-echo "### Seed check (omni_sim --seed 1, defaults)"
+runone office_eight_seed1 inverse+imu-absolute se3 --method inverse --imu --absolute-vision-updates
+runone urban_canyon_seed1 inverse+imu se3 --method inverse --imu
+# The IMU goal sits close to the spread between renderings: two more office flights.
+for seed in 2 3; do
+  render office_eight $seed
+  runone office_eight_seed$seed inverse+imu se3 --method inverse --imu
+  runone office_eight_seed$seed inverse+imu-absolute se3 --method inverse --imu --absolute-vision-updates
+done
+echo "### Seed check (omni_sim --seed 1, 2, 3; defaults)"
 echo
 echo "| flight | method | align | ATE RMSE (m) | ATE (% path) | final displ. (m) | final displ. (% path) | RPE 10 % (mean %) | scale error | ms/frame mean / p99 |"
 echo "|---|---|---|---|---|---|---|---|---|---|"

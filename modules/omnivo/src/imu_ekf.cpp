@@ -155,6 +155,9 @@ struct ImuEkf::Impl {
 
     bool hasVision = false;
     bool visionMoved = false;  // the VO has left its origin by minVisionBaseline sigmas: positions are fused
+    // Pose of the current V in the segment's first vision frame V0 (V units), moved by setVisionKeyframe().
+    Matrix3d R_V0V = Matrix3d::Identity();
+    Vector3d p_V0V = Vector3d::Zero();
     Quaterniond q_WV = Quaterniond::Identity();
     Vector3d p_WV = Vector3d::Zero();
 
@@ -278,6 +281,53 @@ struct ImuEkf::Impl {
             q_WV = (q_WV * Quaterniond(expSO3(dx.segment<3>(kVTheta)))).normalized();
             p_WV += dx.segment<3>(kVP);
         }
+    }
+
+    /** Moves the vision frame V onto the current camera pose estimate, as a stochastic clone:
+        R_WV' = R_WB R_BC, p_WV' = p_WB + R_WB t_BC, and the body in V' units s' = lambda' R_V'W (p_WB - p_WV'),
+        u' = lambda' R_V'W v_WB. The new error state is a linear function M of the old one (and, for a new VO run,
+        of the error of its own independent scale l'): P' = M P M^T keeps the clone fully correlated with the
+        body. With newScale false the scale and all its correlations are kept (the same VO run goes on from a
+        keyframe). */
+    void anchorVisionFrame(double lambda, bool newScale) {
+        const int nOld = (int)P.rows();
+        const MatrixXd Jw = worldJacobian();  // old dp, dv
+        const Vector3d p = worldPosition(), v = worldVelocity();
+        const Matrix3d R = q.toRotationMatrix();
+        const Matrix3d R_WVn = R * R_BC, R_VWn = R_WVn.transpose();
+        const Vector3d p_WVn = p + R * t_BC;
+        const Vector3d sn = lambda * R_VWn * (p - p_WVn), un = lambda * R_VWn * v;
+
+        // Columns: the old error state, then dl' (the new run's scale; folded into dl when the scale is kept).
+        const int scaleColumn = newScale ? nOld : (int)kScale;
+        MatrixXd thetaOld = MatrixXd::Zero(3, nOld + 1);
+        thetaOld.middleCols(kTheta, 3).setIdentity();
+        const MatrixXd dTheta_V = R_BC.transpose() * thetaOld;
+        MatrixXd dp = MatrixXd::Zero(3, nOld + 1), dv = MatrixXd::Zero(3, nOld + 1);
+        dp.leftCols(nOld) = Jw.topRows(3);
+        dv.leftCols(nOld) = Jw.bottomRows(3);
+        const MatrixXd dp_V = dp - R * skew(t_BC) * thetaOld;
+        MatrixXd M = MatrixXd::Zero(kWithVision, nOld + 1);
+        M.middleRows(kP, 3) = lambda * R_VWn * (dp - dp_V) + skew(sn) * dTheta_V;
+        M.block<3, 1>(kP, scaleColumn) += sn / lambda;
+        M.middleRows(kV, 3) = lambda * R_VWn * dv + skew(un) * dTheta_V;
+        M.block<3, 1>(kV, scaleColumn) += un / lambda;
+        M.block(kTheta, kTheta, kScale - kTheta, kScale - kTheta).setIdentity();  // attitude and biases
+        M(kScale, scaleColumn) = 1;
+        M.middleRows(kVTheta, 3) = dTheta_V;
+        M.middleRows(kVP, 3) = dp_V;
+        MatrixXd Paug = MatrixXd::Zero(nOld + 1, nOld + 1);
+        Paug.topLeftCorner(nOld, nOld) = P;
+        if (newScale) Paug(nOld, nOld) = std::pow(o.initialScaleSigma * lambda, 2);
+        P = M * Paug * M.transpose();
+        P = 0.5 * (P + P.transpose());
+
+        s = sn;
+        u = un;
+        q_WV = Quaterniond(R_WVn).normalized();
+        p_WV = p_WVn;
+        lam = lambda;
+        hasVision = true;
     }
 
     /** EKF update with residual r (measurement minus prediction), Jacobian H (m x P.cols()) and noise Rm:
@@ -438,49 +488,23 @@ void ImuEkf::setVisionFrame(double initialScale) {
     if (!(std::isfinite(initialScale) && initialScale >= 0))
         CV_Error_(Error::StsBadArg, ("ImuEkf::setVisionFrame: initialScale must be >= 0 (0 = keep), got %g",
                                      initialScale));
-    // The new frame V' is the current camera pose: R_WV' = R_WB R_BC, p_WV' = p_WB + R_WB t_BC, and the body
-    // in V' units is s' = lambda' R_V'W (p_WB - p_WV'), u' = lambda' R_V'W v_WB. The new error state is a
-    // linear function M of the old one and of the error of the new scale l' (independent, since a new VO run
-    // has its own scale): P' = M blkdiag(P, sigma_l^2) M^T keeps the clone fully correlated with the body.
-    const int nOld = (int)m.P.rows();
-    const MatrixXd Jw = m.worldJacobian();  // old dp, dv
-    const Vector3d p = m.worldPosition(), v = m.worldVelocity();
-    const Matrix3d R = m.q.toRotationMatrix();
-    const double lambda = initialScale > 0 ? initialScale : m.lam;
-    const Matrix3d R_WV = R * m.R_BC, R_VW = R_WV.transpose();
-    const Vector3d p_WV = p + R * m.t_BC;
-    const Vector3d s = lambda * R_VW * (p - p_WV), u = lambda * R_VW * v;
-
-    const int newScale = nOld;  // column of dl' in the augmented old error state
-    MatrixXd thetaOld = MatrixXd::Zero(3, nOld + 1);
-    thetaOld.middleCols(kTheta, 3).setIdentity();
-    const MatrixXd dTheta_V = m.R_BC.transpose() * thetaOld;
-    MatrixXd dp = MatrixXd::Zero(3, nOld + 1), dv = MatrixXd::Zero(3, nOld + 1);
-    dp.leftCols(nOld) = Jw.topRows(3);
-    dv.leftCols(nOld) = Jw.bottomRows(3);
-    const MatrixXd dp_V = dp - R * skew(m.t_BC) * thetaOld;
-    MatrixXd M = MatrixXd::Zero(kWithVision, nOld + 1);
-    M.middleRows(kP, 3) = lambda * R_VW * (dp - dp_V) + skew(s) * dTheta_V;
-    M.block<3, 1>(kP, newScale) += s / lambda;
-    M.middleRows(kV, 3) = lambda * R_VW * dv + skew(u) * dTheta_V;
-    M.block<3, 1>(kV, newScale) += u / lambda;
-    M.block(kTheta, kTheta, kScale - kTheta, kScale - kTheta).setIdentity();  // attitude and biases
-    M(kScale, newScale) = 1;
-    M.middleRows(kVTheta, 3) = dTheta_V;
-    M.middleRows(kVP, 3) = dp_V;
-    MatrixXd Paug = MatrixXd::Zero(nOld + 1, nOld + 1);
-    Paug.topLeftCorner(nOld, nOld) = m.P;
-    Paug(newScale, newScale) = std::pow(m.o.initialScaleSigma * lambda, 2);
-    m.P = M * Paug * M.transpose();
-    m.P = 0.5 * (m.P + m.P.transpose());
-
-    m.s = s;
-    m.u = u;
-    m.q_WV = Quaterniond(R_WV).normalized();
-    m.p_WV = p_WV;
-    m.lam = lambda;
-    m.hasVision = true;
+    m.anchorVisionFrame(initialScale > 0 ? initialScale : m.lam, true);
     m.visionMoved = false;
+    m.R_V0V.setIdentity();
+    m.p_V0V.setZero();
+}
+
+void ImuEkf::setVisionKeyframe() {
+    Impl& m = *impl_;
+    m.requireInitialized("setVisionKeyframe");
+    if (!m.hasVision)
+        CV_Error(Error::StsError, "ImuEkf::setVisionKeyframe: no vision frame (call setVisionFrame() first)");
+    // Where the new frame sits in the segment's first one, for the minVisionBaseline test (an estimate is enough).
+    const double lambda = m.frameScale();
+    const Matrix3d R = m.q.toRotationMatrix(), R_VW = m.q_WV.toRotationMatrix().transpose();
+    m.p_V0V += m.R_V0V * (m.s + lambda * R_VW * R * m.t_BC);
+    m.R_V0V = m.R_V0V * (R_VW * R * m.R_BC);
+    m.anchorVisionFrame(m.lam, false);
 }
 
 bool ImuEkf::hasVisionFrame() const { return impl_->hasVision; }
@@ -519,7 +543,8 @@ bool ImuEkf::updateVisionPose(const Vec3d& p_VC, const Quatd& q_VC, const Matx66
     // moved minVisionBaseline position sigmas, only the rotation is fused; the velocity the IMU built up by then
     // makes the scale observable at once (like a VO restart in flight).
     const double positionSigma = std::sqrt(Rm.bottomRightCorner<3, 3>().trace() / 3);
-    if (!m.visionMoved && toEigen(p_VC).norm() >= m.o.minVisionBaseline * positionSigma) m.visionMoved = true;
+    const Vector3d fromSegmentStart = m.p_V0V + m.R_V0V * toEigen(p_VC);
+    if (!m.visionMoved && fromSegmentStart.norm() >= m.o.minVisionBaseline * positionSigma) m.visionMoved = true;
     if (!m.visionMoved)
         return m.applyUpdate(r.head<3>(), H.topRows(3), Rm.topLeftCorner<3, 3>());
     return m.applyUpdate(r, H, Rm);

@@ -65,6 +65,7 @@ void OmniVoOptions::validate() const {
     requirePositive(maxFrameGap, "maxFrameGap");
     requirePositive(imuInitSeconds, "imuInitSeconds");
     requirePositive(visionCovarianceScale, "visionCovarianceScale");
+    requirePositive(relativeUpdateScaleSigma, "relativeUpdateScaleSigma");
     if (!(visionDriftRate >= 0) || !(visionRotationDrift >= 0))
         CV_Error(Error::StsBadArg, "OmniVoOptions: visionDriftRate and visionRotationDrift must be >= 0");
     requirePositive(cloudParallaxDeg, "cloudParallaxDeg");
@@ -294,6 +295,9 @@ struct OmniVisualOdometry::Impl {
             const double metric = norm(ekf.cameraPose().position - refEkfCamera.position);
             ekf.setVisionFrame(metric > 0.01 ? baseline / metric : 0.0);
             segmentScale = ekf.state().scale;
+            visionKeyR = Matx33d::eye();  // the segment frame is the current camera
+            visionKeyC = Vec3d();
+            relativeStarted = false;
         } else if (firstSegment) {
             segment = SegmentTransform();
         } else {
@@ -468,7 +472,8 @@ struct OmniVisualOdometry::Impl {
         if (options.useImu) {
             const StampedPose V = ekf.visionFrame();
             const double lambda = ekf.state().scale;
-            return StampedPose::fromRotation(t, V.position + V.rotation() * (c * (1.0 / lambda)), V.rotation() * R);
+            return StampedPose::fromRotation(t, V.position + V.rotation() * (toVisionFrame(c) * (1.0 / lambda)),
+                                             V.rotation() * (visionKeyR.t() * R));
         }
         return segment.apply(t, R, c);
     }
@@ -476,9 +481,34 @@ struct OmniVisualOdometry::Impl {
     Vec3d outputPoint(const Vec3d& X) const {
         if (options.useImu) {
             const StampedPose V = ekf.visionFrame();
-            return V.position + V.rotation() * (X * (1.0 / ekf.state().scale));
+            return V.position + V.rotation() * (toVisionFrame(X) * (1.0 / ekf.state().scale));
         }
         return segment.s * (segment.R * X) + segment.t;
+    }
+
+    // The EKF's vision frame in the VO segment's coordinates: the segment start, or with relativeVisionUpdates the
+    // last keyframe the EKF cloned.
+    Matx33d visionKeyR = Matx33d::eye();
+    Vec3d visionKeyC;
+    bool relativeStarted = false;  // the segment's VO poses go to the EKF relative to keyframes
+    Vec3d toVisionFrame(const Vec3d& X) const { return visionKeyR.t() * (X - visionKeyC); }
+    /** The window covariance (rotation in the camera frame, position in segment coordinates) in the vision frame. */
+    Matx66d visionCovariance(const Matx66d& c) const {
+        Matx66d J = Matx66d::eye();
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) J(3 + i, 3 + j) = visionKeyR(j, i);
+        return J * c * J.t();
+    }
+    /** With relativeVisionUpdates, a frame the window keeps fixed becomes the EKF's vision frame (a clone). */
+    void moveVisionKeyframe(const Matx33d& R, const Vec3d& c) {
+        if (!options.relativeVisionUpdates || !newestIsKeyframe) return;
+        if (!relativeStarted && !(std::sqrt(ekf.covariance()(15, 15)) < options.relativeUpdateScaleSigma)) return;
+        relativeStarted = true;
+        ekf.setVisionKeyframe();
+        visionKeyR = R;
+        visionKeyC = c;
+        segmentPath = 0;  // the drift allowance counts from the reference
+        segmentFrames = 0;
     }
 
     bool pendingImuGap = false;  // an IMU gap seen by feedImu, reported with the next frame
@@ -523,7 +553,7 @@ struct OmniVisualOdometry::Impl {
             const Matx33d R = useWindow ? window.frames.back().R : f2fPose.rotation();
             const Vec3d c = useWindow ? window.frames.back().c : f2fPose.position;
             if (options.useImu && useWindow && ekf.hasVisionFrame()) {
-                Matx66d cov = lastCovariance * options.visionCovarianceScale;
+                Matx66d cov = visionCovariance(lastCovariance * options.visionCovarianceScale);
                 segmentPath += norm(c - lastSegmentPosition);
                 lastSegmentPosition = c;
                 ++segmentFrames;
@@ -533,8 +563,8 @@ struct OmniVisualOdometry::Impl {
                     cov(i, i) += rotDrift;
                     cov(3 + i, 3 + i) += posDrift;
                 }
-                const Quatd q = Quatd::createFromRotMat(R);
-                const bool accepted = ekf.updateVisionPose(c, q, cov);
+                const Quatd q = Quatd::createFromRotMat(visionKeyR.t() * R);
+                const bool accepted = ekf.updateVisionPose(toVisionFrame(c), q, cov);
                 const double lambda = ekf.state().scale;
                 if (!(lambda > segmentScale / 3 && lambda < segmentScale * 3) || !std::isfinite(norm(ekf.state().p))) {
                     // The scale ran away from its initial value (the VO broke or the fusion diverged): restart.
@@ -546,6 +576,7 @@ struct OmniVisualOdometry::Impl {
                     noteFusionRestart(t);
                 } else if (accepted) {
                     gatedInARow = 0;
+                    moveVisionKeyframe(R, c);
                 } else {
                     result.event += (result.event.empty() ? "" : "; ") + std::string("vo update gated");
                     if (++gatedInARow >= options.maxGatedUpdates) {

@@ -267,6 +267,110 @@ TEST(Omnivo_ImuEkf, voRestartWithANewFrameAndScale) {
               << " -> " << run.positionVarianceAfterRestart << std::endl;
 }
 
+// A vision keyframe is a change of coordinates: the state, its covariance and the answer to a measurement are
+// those of the frame before, given the same pose expressed in the new frame.
+TEST(Omnivo_ImuEkf, visionKeyframeIsAChangeOfCoordinates) {
+    ImuEkf a;
+    runOfficeFusion("good", 8, 0, &a);
+    ImuEkf b = a;
+    const StampedPose cam = a.cameraPose();
+    b.setVisionKeyframe();
+    const ImuEkfState sa = a.state(), sb = b.state();
+    EXPECT_LT(norm(sa.p - sb.p), 1e-12);
+    EXPECT_LT(norm(sa.v - sb.v), 1e-12);
+    EXPECT_LT(rotationAngle(sa.q.toRotMat3x3(), sb.q.toRotMat3x3()), 1e-12);
+    EXPECT_EQ(sa.scale, sb.scale);
+    const Matx<double, 16, 16> Pa = a.covariance(), Pb = b.covariance();
+    EXPECT_LT(norm(Pa - Pb, NORM_INF), 1e-9 * norm(Pa, NORM_INF));
+    EXPECT_LT(norm(b.visionFrame().position - cam.position), 1e-12);
+    EXPECT_LT(rotationAngle(b.visionFrame().rotation(), cam.rotation()), 1e-12);
+
+    // The clone is the camera pose itself: a VO pose of the new frame at once carries no information (zero
+    // gain), whatever it says; the NIS is that of the measurement noise alone.
+    Matx66d cov = Matx66d::eye() * 1e-4;
+    const Vec3d offset(0.01, -0.02, 0.005);
+    ASSERT_TRUE(b.updateVisionPose(offset, Quatd(1, 0, 0, 0), cov));
+    EXPECT_NEAR(b.lastNis(), offset.dot(offset) / 1e-4, 1e-6 * b.lastNis());
+    EXPECT_LT(norm(b.state().p - sb.p), 1e-9);
+    EXPECT_LT(std::abs(b.state().scale - sb.scale), 1e-12);
+}
+
+// The VO as relative updates: each pose is measured against the last keyframe, with white noise on that
+// relative pose, so the VO's own trajectory (the keyframe poses chained) drifts like a random walk. The filter
+// clones every keyframe and stays consistent: the metric scale, a position error within its covariance, NIS.
+TEST(Omnivo_ImuEkf, relativeUpdatesAgainstClonedKeyframesFollowADriftingVo) {
+    const Flight flight(SceneType::OFFICE_EIGHT);
+    const ImuNoise noise = ImuNoise::preset("good");
+    const std::vector<ImuSample> imu = synthesizeImu(flight, 200, noise, 11);
+    ImuEkfOptions o;
+    o.noise = noise;
+    o.initialGyroBiasSigma = 0.02;
+    o.initialAccBiasSigma = 0.2;
+    o.scaleRandomWalk = 1e-4;
+    Flight::cameraToBody(o.R_BC, o.t_BC);
+    ImuEkf ekf(o);
+    ekf.initialize(trueState(flight, 0));
+    ekf.propagate(imu[0]);
+    ekf.setVisionFrame();
+    FlightState key = flight.state(0);
+    RNG rng(5);
+    double nisSum = 0, chainedDrift = 0;
+    int nisCount = 0, frame = 1, keyframes = 0;
+    // Relative-pose noise of a window VO against its fixed keyframe: 0.5 mrad, 2 mm.
+    const double rotSigma = 5e-4, posSigma = 2e-3 * kScale;
+    Matx66d cov = Matx66d::zeros();
+    for (int k = 0; k < 3; ++k) {
+        cov(k, k) = rotSigma * rotSigma;
+        cov(3 + k, 3 + k) = posSigma * posSigma;
+    }
+    Matx33d voR = Matx33d::eye();  // the VO's own (chained) keyframe pose in the first vision frame, metres
+    Vec3d voP;
+    for (size_t i = 1; i < imu.size(); ++i) {
+        for (double tf = frame / 30.0; tf <= imu[i].t; tf = ++frame / 30.0) {
+            ekf.propagateTo(tf);
+            const FlightState st = flight.state(tf);
+            const Matx33d R_KC = (key.R * o.R_BC).t() * (st.R * o.R_BC);
+            const Vec3d p_KC = (key.R * o.R_BC).t() * (st.position + st.R * o.t_BC - key.position - key.R * o.t_BC);
+            const Vec3d pNoise(rng.gaussian(posSigma), rng.gaussian(posSigma), rng.gaussian(posSigma));
+            const Vec3d rNoise(rng.gaussian(rotSigma), rng.gaussian(rotSigma), rng.gaussian(rotSigma));
+            const Matx33d measR = R_KC * rotationFromVector(rNoise);
+            const Vec3d measP = kScale * p_KC + pNoise;
+            ASSERT_TRUE(ekf.updateVisionPose(measP, Quatd::createFromRotMat(measR), cov));
+            if (tf > 5) {
+                nisSum += ekf.lastNis();
+                ++nisCount;
+            }
+            // A keyframe: its measured pose is where the VO goes on from. As in OmniVisualOdometry, the filter
+            // takes the poses relative to keyframes once the scale is known (a relative pose with a scale 2.7 times
+            // off, as here at the start, linearises too far from the truth).
+            const double scaleSigma = std::sqrt(ekf.covariance()(15, 15));
+            if (frame % 6 == 0 && (keyframes > 0 || scaleSigma < 0.05)) {
+                voP += voR * (measP * (1 / kScale));
+                voR = voR * measR;
+                ekf.setVisionKeyframe();
+                key = st;
+                ++keyframes;
+            }
+        }
+        ekf.propagate(imu[i]);
+    }
+    const FlightState end = flight.state(ekf.state().t);
+    const FlightState start = flight.state(0);
+    const Vec3d trueVo = (start.R * o.R_BC).t() * (key.position + key.R * o.t_BC - start.position - start.R * o.t_BC);
+    chainedDrift = norm(voP - trueVo);
+    const double error = norm(ekf.state().p - end.position);
+    const double sigma = std::sqrt(trace(positionCovariance(ekf)));
+    const double meanNis = nisSum / nisCount;
+    EXPECT_GT(chainedDrift, 0.02);  // the chained VO has drifted (metres); the filter knows its position drifts too
+    EXPECT_GT(sigma, 0.01);
+    EXPECT_LT(error, 3 * sigma);
+    EXPECT_NEAR(ekf.state().scale, kScale, 0.01 * kScale);
+    EXPECT_GT(meanNis, 6 * 0.7);
+    EXPECT_LT(meanNis, 6 * 1.3);
+    std::cout << keyframes << " keyframes: chained VO drift " << chainedDrift << " m, fused error " << error
+              << " m (sigma " << sigma << "), scale " << ekf.state().scale << ", mean NIS " << meanNis << std::endl;
+}
+
 TEST(Omnivo_ImuEkf, voPositionsNearTheOriginOfTheVisionFrameAreNotFused) {
     ImuEkf ekf;  // minVisionBaseline 50: positions count from 50 sigmas = 0.5 vision units on
     ekf.initialize(ImuEkfState());
@@ -475,6 +579,7 @@ TEST(Omnivo_ImuEkf, badInputThrowsNamingTheParameter) {
 
     // Vision updates.
     expectThrowNaming([&] { ekf.updateVisionPose(Vec3d(), Quatd(1, 0, 0, 0), Matx66d::eye()); }, "setVisionFrame");
+    expectThrowNaming([&] { ekf.setVisionKeyframe(); }, "setVisionFrame");
     expectThrowNaming([&] { ekf.setVisionFrame(-1); }, "initialScale");
     ekf.setVisionFrame();
     expectThrowNaming([&] { ekf.updateVisionPose(Vec3d(NAN, 0, 0), Quatd(1, 0, 0, 0), Matx66d::eye()); }, "p_VC");

@@ -53,8 +53,10 @@ if(BUILD_TESTS AND TARGET omni_sim AND TARGET traj_eval)
   omnivo_tool_test(run_eval_imu 0 $<TARGET_FILE:omnivo_run> --sequence ${out}/vo_indoor --out ${out}/vo_run_imu --imu --eval --force --quiet)
   omnivo_tool_test(run_eval_hand_on 0 $<TARGET_FILE:omnivo_run> --sequence ${out}/vo_indoor --out ${out}/vo_run_hand_on
                    --hand-on-anchors --eval --force --quiet)
+  omnivo_tool_test(run_eval_imu_absolute 0 $<TARGET_FILE:omnivo_run> --sequence ${out}/vo_indoor
+                   --out ${out}/vo_run_imu_absolute --imu --absolute-vision-updates --eval --force --quiet)
   set_tests_properties(omnivo_tool_run_eval omnivo_tool_run_eval_imu omnivo_tool_run_eval_hand_on
-                       PROPERTIES FIXTURES_REQUIRED vo_sequence)
+                       omnivo_tool_run_eval_imu_absolute PROPERTIES FIXTURES_REQUIRED vo_sequence)
   set(RV_LINES 1)
   omnivo_tool_test(run_imu_missing 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/vo_no_imu --imu --out ${out}/vo)
   omnivo_tool_test(run_bad_imu_noise 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/office_eight_tiny --imu

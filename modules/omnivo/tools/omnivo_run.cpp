@@ -2,6 +2,7 @@
 // omnivo_run: visual odometry (optionally fused with the IMU) on a sequence in the Multi-FoV layout.
 //   omnivo_run --sequence DIR [--imu] [--method inverse|forward|frame-to-frame] [--out DIR] [--eval]
 //              [--align sim3|se3|posyaw|none] [--window L] [--features N] [--frames N] [--hand-on-anchors]
+//              [--absolute-vision-updates]
 //              [--quiet] [--force]
 // Writes stamped_traj_estimate.txt (rpg format), timing.csv (stages of thesis Table 2.6), cloud.ply and, with
 // --eval, eval.json and trajectory.png against the sequence's ground truth.
@@ -23,17 +24,21 @@ namespace {
 const char* kUsage =
     "usage: omnivo_run --sequence DIR [--imu] [--method inverse|forward|frame-to-frame] [--out DIR] [--eval]\n"
     "                  [--align sim3|se3|posyaw|none] [--window L] [--features N] [--keyframe-parallax DEG] [--frames N]\n"
-    "                  [--imu-noise ideal|good|cheap|FILE] [--camera-imu FILE] [--hand-on-anchors] [--quiet] [--force]\n"
+    "                  [--imu-noise ideal|good|cheap|FILE] [--camera-imu FILE] [--hand-on-anchors]\n"
+    "                  [--absolute-vision-updates] [--quiet] [--force]\n"
     "  --imu-noise   IMU noise densities for the EKF: a preset or a EuRoC sensor.yaml (default: the sequence's\n"
     "                imu0/sensor.yaml, else the 'good' preset)\n"
     "  --camera-imu  EuRoC sensor.yaml whose T_BS is the camera-to-IMU transform (default: the sequence's\n"
     "                cam0/sensor.yaml, else omni_sim's rig)\n"
     "  --hand-on-anchors  a feature whose first frame leaves the window is re-anchored on its next observation\n"
-    "                (OmniVoOptions::keepAnchors = false; the default keeps the first frame as its anchor)";
+    "                (OmniVoOptions::keepAnchors = false; the default keeps the first frame as its anchor)\n"
+    "  --absolute-vision-updates  with --imu, every VO pose enters the EKF absolute in its segment with a drift\n"
+    "                allowance (OmniVoOptions::relativeVisionUpdates = false; the default: relative to cloned keyframes)";
 
 struct Options {
     std::string sequence, out = "omnivo_out", method = "inverse", align;
-    bool imu = false, eval = false, quiet = false, force = false, handOnAnchors = false;
+    bool imu = false, eval = false, quiet = false, force = false, handOnAnchors = false,
+         absoluteVisionUpdates = false;
     long window = -1, features = -1, frames = -1;
     double keyframeParallax = -1;
     std::string imuNoise, cameraImu;
@@ -57,6 +62,7 @@ Options parse(int argc, char** argv) {
         else if (f == "--frames") o.frames = a.integer(f);
         else if (f == "--keyframe-parallax") o.keyframeParallax = a.number(f);
         else if (f == "--hand-on-anchors") o.handOnAnchors = true;
+        else if (f == "--absolute-vision-updates") o.absoluteVisionUpdates = true;
         else if (f == "--quiet") o.quiet = true;
         else if (f == "--force") o.force = true;
         else if (f == "--help" || f == "-h") { std::cout << kUsage << "\n"; std::exit(kOk); }
@@ -87,6 +93,7 @@ OmniVoOptions voOptions(const Options& o) {
     if (o.features > 0) v.tracker.maxFeatures = (int)o.features;
     if (o.keyframeParallax > 0) v.keyframeParallaxDeg = o.keyframeParallax;
     if (o.handOnAnchors) v.keepAnchors = false;
+    if (o.absoluteVisionUpdates) v.relativeVisionUpdates = false;
     v.useImu = o.imu;
     return v;
 }

@@ -116,6 +116,14 @@ public:
     initialScaleSigma without cross terms. */
     void setVisionFrame(double initialScale = 0);
 
+    /** @brief Moves the vision frame V onto the current camera pose estimate as a stochastic clone, keeping the
+    scale and its correlations (the same VO run goes on). Call it after the update of a VO keyframe and give the
+    next VO poses relative to that keyframe: the VO's drift then enters as the sum of its keyframe-to-keyframe
+    errors, as it builds up, instead of as noise on absolute poses (relative updates, cf. Mourikis' stochastic
+    cloning). The minVisionBaseline test keeps counting from the setVisionFrame() origin. Throws StsError before
+    setVisionFrame(). */
+    void setVisionKeyframe();
+
     /** @brief True once setVisionFrame() was called. */
     bool hasVisionFrame() const;
 

@@ -59,9 +59,17 @@ struct CV_EXPORTS OmniVoOptions {
     bool useImu = false;               //!< fuse the IMU (feedImu) with the error-state EKF: metric poses
     ImuEkfOptions ekf;                 //!< EKF noise, camera-to-body transform; the VO sets ekf.chi2Gate to
                                        //!< 22.46 (99.9 % for 6 dof) if it is 0
-    double visionDriftRate = 0.01;     //!< VO poses are absolute in the segment but drift: the EKF adds
-                                       //!< (rate * path length since the segment start)^2 to the position variance
-    double visionRotationDrift = 3e-3; //!< ... and (this * sqrt(frames since the start))^2 rad^2 to the rotation's
+    /** @brief true: each VO pose enters the EKF relative to the last keyframe (the newest frame kept fixed in
+    the window), whose pose the EKF clones (ImuEkf::setVisionKeyframe): the VO's drift builds up in the filter
+    as the sum of keyframe-to-keyframe errors. false: each VO pose is absolute in its segment (the camera at the
+    VO's initialisation), with the drift allowance below as independent noise on every pose. */
+    bool relativeVisionUpdates = true;
+    //! ... from the moment the EKF knows the segment's scale to this relative sigma (before, the poses are taken
+    //! absolute in the segment: a relative pose of a few centimetres linearised at a scale far off diverges)
+    double relativeUpdateScaleSigma = 0.05;
+    double visionDriftRate = 0.01;     //!< VO poses drift: the EKF adds (rate * path length since the reference
+                                       //!< (keyframe or segment start))^2 to the position variance
+    double visionRotationDrift = 3e-3; //!< ... and (this * sqrt(frames since the reference))^2 rad^2 to the rotation's
     int maxGatedUpdates = 15;          //!< this many VO updates in a row rejected by the EKF gate restart the VO
     /** Fusion restarts (scale runaway or maxGatedUpdates gated VO updates) within fusionRestartWindow seconds
     after which the IMU is no longer fused and the run goes on vision-only (poses in the VO's own scale,
