@@ -53,10 +53,13 @@ if(BUILD_TESTS AND TARGET omni_sim AND TARGET traj_eval)
   omnivo_tool_test(run_eval_imu 0 $<TARGET_FILE:omnivo_run> --sequence ${out}/vo_indoor --out ${out}/vo_run_imu --imu --eval --force --quiet)
   omnivo_tool_test(run_eval_hand_on 0 $<TARGET_FILE:omnivo_run> --sequence ${out}/vo_indoor --out ${out}/vo_run_hand_on
                    --hand-on-anchors --eval --force --quiet)
+  omnivo_tool_test(run_eval_imu_time_offset 0 $<TARGET_FILE:omnivo_run> --sequence ${out}/vo_indoor
+                   --out ${out}/vo_run_imu_offset --imu --imu-time-offset auto --eval --force --quiet)
   omnivo_tool_test(run_eval_imu_absolute 0 $<TARGET_FILE:omnivo_run> --sequence ${out}/vo_indoor
                    --out ${out}/vo_run_imu_absolute --imu --absolute-vision-updates --eval --force --quiet)
   set_tests_properties(omnivo_tool_run_eval omnivo_tool_run_eval_imu omnivo_tool_run_eval_hand_on
-                       omnivo_tool_run_eval_imu_absolute PROPERTIES FIXTURES_REQUIRED vo_sequence)
+                       omnivo_tool_run_eval_imu_absolute omnivo_tool_run_eval_imu_time_offset
+                       PROPERTIES FIXTURES_REQUIRED vo_sequence)
   set(RV_LINES 1)
   omnivo_tool_test(run_imu_missing 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/vo_no_imu --imu --out ${out}/vo)
   omnivo_tool_test(run_bad_imu_noise 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/office_eight_tiny --imu
@@ -65,6 +68,15 @@ if(BUILD_TESTS AND TARGET omni_sim AND TARGET traj_eval)
                    --imu-noise ${data}/cam0_sensor.yaml --out ${out}/vo)
   omnivo_tool_test(run_bad_camera_imu 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/office_eight_tiny --imu
                    --camera-imu ${data}/sensor_bad_rotation.yaml --out ${out}/vo)
+  omnivo_tool_test(run_time_offset_without_imu 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/office_eight_tiny
+                   --imu-time-offset 0.01 --out ${out}/vo)
+  omnivo_tool_test(run_bad_time_offset 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/office_eight_tiny --imu
+                   --imu-time-offset 3 --out ${out}/vo)
+  omnivo_tool_test(run_bad_time_offset_text 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/office_eight_tiny --imu
+                   --imu-time-offset 0.01s --out ${out}/vo)
+  # 12 frames: too few vision-only poses to estimate the offset from.
+  omnivo_tool_test(run_time_offset_unobservable 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/office_eight_tiny --imu
+                   --imu-time-offset auto --out ${out}/vo)
   unset(RV_LINES)
   omnivo_tool_test(sim_render_tiny 0 $<TARGET_FILE:omni_sim> --scene urban_canyon --out ${out}/urban --frames 3 --size 96
                    --supersample 1 --drop-rate 0.3 --time-offset 0.01 --force)

@@ -2,7 +2,7 @@
 // omnivo_run: visual odometry (optionally fused with the IMU) on a sequence in the Multi-FoV layout.
 //   omnivo_run --sequence DIR [--imu] [--method inverse|forward|frame-to-frame] [--out DIR] [--eval]
 //              [--align sim3|se3|posyaw|none] [--window L] [--features N] [--frames N] [--hand-on-anchors]
-//              [--absolute-vision-updates]
+//              [--absolute-vision-updates] [--imu-time-offset S|auto]
 //              [--quiet] [--force]
 // Writes stamped_traj_estimate.txt (rpg format), timing.csv (stages of thesis Table 2.6), cloud.ply and, with
 // --eval, eval.json and trajectory.png against the sequence's ground truth.
@@ -25,7 +25,7 @@ const char* kUsage =
     "usage: omnivo_run --sequence DIR [--imu] [--method inverse|forward|frame-to-frame] [--out DIR] [--eval]\n"
     "                  [--align sim3|se3|posyaw|none] [--window L] [--features N] [--keyframe-parallax DEG] [--frames N]\n"
     "                  [--imu-noise ideal|good|cheap|FILE] [--camera-imu FILE] [--hand-on-anchors]\n"
-    "                  [--absolute-vision-updates] [--quiet] [--force]\n"
+    "                  [--absolute-vision-updates] [--imu-time-offset S|auto] [--quiet] [--force]\n"
     "  --imu-noise   IMU noise densities for the EKF: a preset or a EuRoC sensor.yaml (default: the sequence's\n"
     "                imu0/sensor.yaml, else the 'good' preset)\n"
     "  --camera-imu  EuRoC sensor.yaml whose T_BS is the camera-to-IMU transform (default: the sequence's\n"
@@ -33,7 +33,10 @@ const char* kUsage =
     "  --hand-on-anchors  a feature whose first frame leaves the window is re-anchored on its next observation\n"
     "                (OmniVoOptions::keepAnchors = false; the default keeps the first frame as its anchor)\n"
     "  --absolute-vision-updates  with --imu, every VO pose enters the EKF absolute in its segment with a drift\n"
-    "                allowance (OmniVoOptions::relativeVisionUpdates = false; the default: relative to cloned keyframes)";
+    "                allowance (OmniVoOptions::relativeVisionUpdates = false; the default: relative to cloned keyframes)\n"
+    "  --imu-time-offset  with --imu, seconds the IMU clock runs ahead of the camera's (subtracted from the IMU\n"
+    "                stamps), or 'auto': estimated from the gyro and a vision-only pass over the first 20 s\n"
+    "                (estimateImuTimeOffset, searched within +-0.1 s)";
 
 struct Options {
     std::string sequence, out = "omnivo_out", method = "inverse", align;
@@ -42,6 +45,7 @@ struct Options {
     long window = -1, features = -1, frames = -1;
     double keyframeParallax = -1;
     std::string imuNoise, cameraImu;
+    std::string imuTimeOffset;  // empty, a number of seconds or "auto"
 };
 
 Options parse(int argc, char** argv) {
@@ -63,6 +67,7 @@ Options parse(int argc, char** argv) {
         else if (f == "--keyframe-parallax") o.keyframeParallax = a.number(f);
         else if (f == "--hand-on-anchors") o.handOnAnchors = true;
         else if (f == "--absolute-vision-updates") o.absoluteVisionUpdates = true;
+        else if (f == "--imu-time-offset") o.imuTimeOffset = a.value(f);
         else if (f == "--quiet") o.quiet = true;
         else if (f == "--force") o.force = true;
         else if (f == "--help" || f == "-h") { std::cout << kUsage << "\n"; std::exit(kOk); }
@@ -77,6 +82,15 @@ Options parse(int argc, char** argv) {
     if (o.frames == 0 || o.frames < -1) throw UsageError{"--frames must be >= 1"};
     if (o.keyframeParallax != -1 && !(o.keyframeParallax > 0 && o.keyframeParallax <= 30))
         throw UsageError{"--keyframe-parallax must be in (0, 30] degrees"};
+    if (!o.imuTimeOffset.empty()) {
+        if (!o.imu) throw UsageError{"--imu-time-offset needs --imu"};
+        if (o.imuTimeOffset != "auto") {
+            char* end = nullptr;
+            const double s = std::strtod(o.imuTimeOffset.c_str(), &end);
+            if (end == o.imuTimeOffset.c_str() || *end != '\0' || !(std::abs(s) <= 1))
+                throw UsageError{"--imu-time-offset must be 'auto' or seconds within [-1, 1], got '" + o.imuTimeOffset + "'"};
+        }
+    }
     if (o.align.empty()) o.align = o.imu ? "se3" : "sim3";
     parseAlignment(o.align);  // throws a cv::Exception naming the value
     return o;
@@ -135,6 +149,36 @@ double percentile(std::vector<double> v, double p) {
     return v[std::min(v.size() - 1, (size_t)std::ceil(p / 100.0 * v.size()) - (p > 0 ? 1 : 0))];
 }
 
+/** Camera poses of a vision-only pass over the first `seconds` of the sequence (for the time-offset estimate). */
+Trajectory visionOnlyPoses(const OmniSequence& seq, OmniVoOptions v, double seconds) {
+    v.useImu = false;
+    OmniVisualOdometry vo(*seq.camera, v, seq.mask);
+    Trajectory poses;
+    for (size_t i = 0; i < seq.frames.size() && seq.frames[i].t - seq.frames.front().t <= seconds; ++i) {
+        const VoFrameResult& r = vo.feedImage(seq.frames[i].t, seq.image(i));
+        if (r.poseValid && r.state == VoState::TRACKING) poses.push_back(r.pose);
+    }
+    return poses;
+}
+
+/** Applies --imu-time-offset to the IMU stamps; returns the offset used (s). */
+double correctImuClock(const Options& o, const OmniSequence& seq, const OmniVoOptions& v, std::vector<ImuSample>& imu) {
+    if (o.imuTimeOffset.empty()) return 0;
+    double offset = 0;
+    if (o.imuTimeOffset == "auto") {
+        const Trajectory poses = visionOnlyPoses(seq, v, 20.0);
+        const ImuTimeOffset e = estimateImuTimeOffset(poses, imu, v.ekf.R_BC, 0.1);
+        std::fprintf(stderr, "omnivo_run: IMU time offset %.2f ms (from %d intervals of %zu vision-only poses; rate "
+                     "residual %.3f rad/s, camera rate RMS %.3f rad/s)\n", 1e3 * e.offset, e.intervals, poses.size(),
+                     e.residualRms, e.rotationRateRms);
+        offset = e.offset;
+    } else {
+        offset = std::strtod(o.imuTimeOffset.c_str(), nullptr);
+    }
+    for (ImuSample& s : imu) s.t -= offset;
+    return offset;
+}
+
 int run(const Options& o) {
     const OmniSequence seq = OmniSequence::open(o.sequence);
     if (!seq.camera) throw UsageError{"sequence '" + o.sequence + "' has no info/intrinsics.txt (the calibration)"};
@@ -142,12 +186,13 @@ int run(const Options& o) {
     if (seq.frames.empty() || seq.frames.front().image.empty())
         throw UsageError{"sequence '" + o.sequence + "' lists no images (info/images.txt)"};
     if (o.eval && seq.groundTruth().size() < 3) throw UsageError{"--eval: the sequence has no ground truth"};
-    const std::vector<ImuSample> imu = o.imu ? readImuCsv(seq.imuCsv) : std::vector<ImuSample>();
+    std::vector<ImuSample> imu = o.imu ? readImuCsv(seq.imuCsv) : std::vector<ImuSample>();
     OmniVoOptions vopt = voOptions(o);
     setRig(o, seq, vopt);  // before the output folder: a bad rig file creates nothing
+    setNumThreads(1);  // the odometry is single-threaded by design (one core of the target)
+    const double imuOffset = correctImuClock(o, seq, vopt, imu);  // likewise: an offset it cannot estimate
     prepareOutputDir(o.out, o.force);
 
-    setNumThreads(1);  // the odometry is single-threaded by design (one core of the target)
     OmniVisualOdometry vo(*seq.camera, vopt, seq.mask);
     const size_t n = o.frames > 0 ? std::min(seq.frames.size(), (size_t)o.frames) : seq.frames.size();
     Trajectory estimate;
@@ -188,7 +233,9 @@ int run(const Options& o) {
         printError("omnivo_run", "the odometry never initialised: no trajectory written");
         return kNoResult;
     }
-    writeTrajectory(trajPath, estimate, format("omnivo_run --method %s%s", o.method.c_str(), o.imu ? " --imu" : ""));
+    writeTrajectory(trajPath, estimate, format("omnivo_run --method %s%s%s", o.method.c_str(), o.imu ? " --imu" : "",
+                                               o.imuTimeOffset.empty() ? "" : format(" (IMU clock corrected by %.6f s)",
+                                                                                     imuOffset).c_str()));
     if (o.eval) {
         const TrajectoryErrors e = evaluateTrajectory(seq.groundTruth(), estimate, parseAlignment(o.align));
         std::ofstream(utils::fs::join(o.out, "eval.json")) << toJson(e, 2) << "\n";

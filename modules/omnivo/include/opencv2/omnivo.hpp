@@ -40,6 +40,7 @@ The building blocks of the omnidirectional visual odometry of thesis 2.2.3:
 #include "opencv2/omnivo/two_view_geometry.hpp"
 #include "opencv2/omnivo/window_estimator.hpp"
 #include "opencv2/omnivo/imu_ekf.hpp"
+#include "opencv2/omnivo/time_offset.hpp"
 #include "opencv2/omnivo/point_cloud.hpp"
 #include "opencv2/omnivo/visual_odometry.hpp"
 
