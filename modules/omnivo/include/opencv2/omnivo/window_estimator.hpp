@@ -32,7 +32,8 @@ enum class AnchorRay {
     /** The anchor ray as a measurement on the solves that free the window poses (refine(), or solve() with
     refineWindowPoses): after such a solve the point of every inlier feature with an outside anchor is refined in
     3-D over all its observations, the anchor pixel included, with the solved poses fixed (Gauss-Newton on a 2-D
-    perturbation of the anchor ray and the inverse depth, Huber weights, pointIterations steps). obs[0].bearing
+    perturbation of the anchor ray and the inverse depth, pixel errors with Huber weights for both methods,
+    pointIterations steps; a feature that does not project or whose step fails is left as it was). obs[0].bearing
     and inverseDepth take the refined ray and depth; obs[0].pixel keeps the measurement. Together with the pose
     refinement this is a block-coordinate step of the window's full bundle adjustment. */
     MEASURED_ON_REFINE,
