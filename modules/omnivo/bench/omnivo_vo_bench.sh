@@ -77,6 +77,7 @@ for f in "${flights[@]}"; do
   runone "$f" inverse+imu se3 --method inverse --imu
   runone "$f" forward+imu se3 --method forward --imu
   runone "$f" inverse-hand-on sim3 --method inverse --hand-on-anchors
+  runone "$f" inverse-n6 sim3 --method inverse --refine-keyframes 0 --anchor-ray exact
   runone "$f" inverse+imu-absolute se3 --method inverse --imu --absolute-vision-updates
   "$evaltool" --gt "$work/$f/stamped_groundtruth.txt" \
       --est "$work/out_${f}_inverse/stamped_traj_estimate.txt" --label inverse \
@@ -118,6 +119,8 @@ render urban_canyon 1
 render office_eight 1
 runone urban_canyon_seed1 inverse sim3 --method inverse
 runone urban_canyon_seed1 inverse-hand-on sim3 --method inverse --hand-on-anchors
+runone urban_canyon_seed1 inverse-n6 sim3 --method inverse --refine-keyframes 0 --anchor-ray exact
+runone urban_canyon_seed1 forward sim3 --method forward
 runone office_eight_seed1 inverse+imu se3 --method inverse --imu
 runone office_eight_seed1 inverse-hand-on+imu se3 --method inverse --imu --hand-on-anchors
 runone office_eight_seed1 inverse+imu-absolute se3 --method inverse --imu --absolute-vision-updates

@@ -351,7 +351,9 @@ struct OmniVisualOdometry::Impl {
 
         tick = getTickCount();
         // The amortised bundle adjustment: after every k-th new keyframe this frame's solve frees the window poses.
-        const bool refineNow = options.refineKeyframeInterval > 0 && keyframesSinceRefine >= options.refineKeyframeInterval;
+        // Not with the IMU: the EKF cloned the keyframes' poses (see refineKeyframeInterval).
+        const bool refineNow = !options.useImu && options.refineKeyframeInterval > 0 &&
+                               keyframesSinceRefine >= options.refineKeyframeInterval;
         if (refineNow) keyframesSinceRefine = 0;
         WindowSolution sol = refineNow ? estimator.refine(window.frames, window.features)
                                        : estimator.solve(window.frames, window.features);

@@ -55,10 +55,12 @@ if(BUILD_TESTS AND TARGET omni_sim AND TARGET traj_eval)
                    --hand-on-anchors --eval --force --quiet)
   omnivo_tool_test(run_eval_imu_time_offset 0 $<TARGET_FILE:omnivo_run> --sequence ${out}/vo_indoor
                    --out ${out}/vo_run_imu_offset --imu --imu-time-offset auto --eval --force --quiet)
+  omnivo_tool_test(run_eval_n6 0 $<TARGET_FILE:omnivo_run> --sequence ${out}/vo_indoor --out ${out}/vo_run_n6
+                   --refine-keyframes 0 --anchor-ray exact --eval --force --quiet)
   omnivo_tool_test(run_eval_imu_absolute 0 $<TARGET_FILE:omnivo_run> --sequence ${out}/vo_indoor
                    --out ${out}/vo_run_imu_absolute --imu --absolute-vision-updates --eval --force --quiet)
   set_tests_properties(omnivo_tool_run_eval omnivo_tool_run_eval_imu omnivo_tool_run_eval_hand_on
-                       omnivo_tool_run_eval_imu_absolute omnivo_tool_run_eval_imu_time_offset
+                       omnivo_tool_run_eval_imu_absolute omnivo_tool_run_eval_imu_time_offset omnivo_tool_run_eval_n6
                        PROPERTIES FIXTURES_REQUIRED vo_sequence)
   set(RV_LINES 1)
   omnivo_tool_test(run_imu_missing 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/vo_no_imu --imu --out ${out}/vo)
@@ -68,6 +70,10 @@ if(BUILD_TESTS AND TARGET omni_sim AND TARGET traj_eval)
                    --imu-noise ${data}/cam0_sensor.yaml --out ${out}/vo)
   omnivo_tool_test(run_bad_camera_imu 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/office_eight_tiny --imu
                    --camera-imu ${data}/sensor_bad_rotation.yaml --out ${out}/vo)
+  omnivo_tool_test(run_bad_refine_keyframes 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/office_eight_tiny
+                   --refine-keyframes -2 --out ${out}/vo)
+  omnivo_tool_test(run_bad_anchor_ray 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/office_eight_tiny
+                   --anchor-ray fixed --out ${out}/vo)
   omnivo_tool_test(run_time_offset_without_imu 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/office_eight_tiny
                    --imu-time-offset 0.01 --out ${out}/vo)
   omnivo_tool_test(run_bad_time_offset 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/office_eight_tiny --imu

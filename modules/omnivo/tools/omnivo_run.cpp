@@ -2,7 +2,8 @@
 // omnivo_run: visual odometry (optionally fused with the IMU) on a sequence in the Multi-FoV layout.
 //   omnivo_run --sequence DIR [--imu] [--method inverse|forward|frame-to-frame] [--out DIR] [--eval]
 //              [--align sim3|se3|posyaw|none] [--window L] [--features N] [--frames N] [--hand-on-anchors]
-//              [--absolute-vision-updates] [--imu-time-offset S|auto]
+//              [--absolute-vision-updates] [--imu-time-offset S|auto] [--refine-keyframes K]
+//              [--anchor-ray exact|measured-on-refine|measured]
 //              [--quiet] [--force]
 // Writes stamped_traj_estimate.txt (rpg format), timing.csv (stages of thesis Table 2.6), cloud.ply and, with
 // --eval, eval.json and trajectory.png against the sequence's ground truth.
@@ -25,7 +26,8 @@ const char* kUsage =
     "usage: omnivo_run --sequence DIR [--imu] [--method inverse|forward|frame-to-frame] [--out DIR] [--eval]\n"
     "                  [--align sim3|se3|posyaw|none] [--window L] [--features N] [--keyframe-parallax DEG] [--frames N]\n"
     "                  [--imu-noise ideal|good|cheap|FILE] [--camera-imu FILE] [--hand-on-anchors]\n"
-    "                  [--absolute-vision-updates] [--imu-time-offset S|auto] [--quiet] [--force]\n"
+    "                  [--absolute-vision-updates] [--imu-time-offset S|auto] [--refine-keyframes K]\n"
+    "                  [--anchor-ray exact|measured-on-refine|measured] [--quiet] [--force]\n"
     "  --imu-noise   IMU noise densities for the EKF: a preset or a EuRoC sensor.yaml (default: the sequence's\n"
     "                imu0/sensor.yaml, else the 'good' preset)\n"
     "  --camera-imu  EuRoC sensor.yaml whose T_BS is the camera-to-IMU transform (default: the sequence's\n"
@@ -36,7 +38,11 @@ const char* kUsage =
     "                allowance (OmniVoOptions::relativeVisionUpdates = false; the default: relative to cloned keyframes)\n"
     "  --imu-time-offset  with --imu, seconds the IMU clock runs ahead of the camera's (subtracted from the IMU\n"
     "                stamps), or 'auto': estimated from the gyro and a vision-only pass over the first 20 s\n"
-    "                (estimateImuTimeOffset, searched within +-0.1 s)";
+    "                (estimateImuTimeOffset, searched within +-0.1 s)\n"
+    "  --refine-keyframes  vision only: free the window poses on the frame after every K-th new keyframe\n"
+    "                (OmniVoOptions::refineKeyframeInterval, default 1; 0: the thesis' N + 6 problem on every frame)\n"
+    "  --anchor-ray  the anchor ray of a feature whose first frame left the window: exact, or a measurement after\n"
+    "                the refinement solves (measured-on-refine, default) or after every solve (measured)";
 
 struct Options {
     std::string sequence, out = "omnivo_out", method = "inverse", align;
@@ -46,6 +52,8 @@ struct Options {
     double keyframeParallax = -1;
     std::string imuNoise, cameraImu;
     std::string imuTimeOffset;  // empty, a number of seconds or "auto"
+    long refineKeyframes = -1;
+    std::string anchorRay;
 };
 
 Options parse(int argc, char** argv) {
@@ -68,6 +76,8 @@ Options parse(int argc, char** argv) {
         else if (f == "--hand-on-anchors") o.handOnAnchors = true;
         else if (f == "--absolute-vision-updates") o.absoluteVisionUpdates = true;
         else if (f == "--imu-time-offset") o.imuTimeOffset = a.value(f);
+        else if (f == "--refine-keyframes") o.refineKeyframes = a.integer(f);
+        else if (f == "--anchor-ray") o.anchorRay = a.value(f);
         else if (f == "--quiet") o.quiet = true;
         else if (f == "--force") o.force = true;
         else if (f == "--help" || f == "-h") { std::cout << kUsage << "\n"; std::exit(kOk); }
@@ -91,6 +101,10 @@ Options parse(int argc, char** argv) {
                 throw UsageError{"--imu-time-offset must be 'auto' or seconds within [-1, 1], got '" + o.imuTimeOffset + "'"};
         }
     }
+    if (o.refineKeyframes != -1 && (o.refineKeyframes < 0 || o.refineKeyframes > 1000))
+        throw UsageError{"--refine-keyframes must be in [0, 1000]"};
+    if (!o.anchorRay.empty() && o.anchorRay != "exact" && o.anchorRay != "measured-on-refine" && o.anchorRay != "measured")
+        throw UsageError{"--anchor-ray must be exact, measured-on-refine or measured, got '" + o.anchorRay + "'"};
     if (o.align.empty()) o.align = o.imu ? "se3" : "sim3";
     parseAlignment(o.align);  // throws a cv::Exception naming the value
     return o;
@@ -108,6 +122,10 @@ OmniVoOptions voOptions(const Options& o) {
     if (o.keyframeParallax > 0) v.keyframeParallaxDeg = o.keyframeParallax;
     if (o.handOnAnchors) v.keepAnchors = false;
     if (o.absoluteVisionUpdates) v.relativeVisionUpdates = false;
+    if (o.refineKeyframes >= 0) v.refineKeyframeInterval = (int)o.refineKeyframes;
+    if (o.anchorRay == "exact") v.window.anchorRay = AnchorRay::EXACT;
+    if (o.anchorRay == "measured-on-refine") v.window.anchorRay = AnchorRay::MEASURED_ON_REFINE;
+    if (o.anchorRay == "measured") v.window.anchorRay = AnchorRay::MEASURED;
     v.useImu = o.imu;
     return v;
 }

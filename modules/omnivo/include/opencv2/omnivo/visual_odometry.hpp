@@ -47,11 +47,14 @@ struct CV_EXPORTS OmniVoOptions {
     observation's ray, which passes each frame's rotation error on to the next (urban canyon, vision only: final
     displacement 1.85 % of the path against 1.18 % with anchors kept; see the README). */
     bool keepAnchors = true;
-    /** @brief Amortised window bundle adjustment: 0 (default) = never (unless window.refineWindowPoses, which
-    refines on every frame); k > 0 = on the frame after every k-th newly kept keyframe the solve frees all window
-    poses but the two oldest (WindowEstimator::refine), the other frames run the N + 6 problem. Every frame still
-    gets its full pose update. Must be in [0, 1000]. */
-    int refineKeyframeInterval = 0;
+    /** @brief Amortised window bundle adjustment, vision only: k > 0 = on the frame after every k-th newly kept
+    keyframe the solve frees all window poses but the two oldest (WindowEstimator::refine, with
+    window.refineIterations and window.anchorRay), the other frames run the N + 6 problem; every frame still gets
+    its full pose update. 0 = never (unless window.refineWindowPoses, which refines on every frame). Default 1:
+    urban canyon final displacement 0.80 % (seeds 0 and 1) instead of 1.18 / 1.19 % (README). Not run while the IMU
+    is fused: the EKF has cloned the keyframe poses the refinement would move afterwards (measured with it: office
+    scale error +5.8 % on seed 1 instead of -0.4 %). Must be in [0, 1000]. */
+    int refineKeyframeInterval = 1;
     double triangulationParallaxDeg = 0.5;  //!< a feature gets its first depth once its rays differ this much
     double initParallaxDeg = 2.0;      //!< initialisation waits for this median parallax to the reference frame
     int initMinInliers = 40;           //!< relative-pose RANSAC inliers needed to initialise

@@ -57,12 +57,12 @@ struct CV_EXPORTS WindowEstimatorOptions {
     /** @brief How the anchor observation of a feature whose anchor frame has left the window is treated (see
     AnchorRay). MEASURED_ON_REFINE with OmniVoOptions::refineKeyframeInterval = 1 brings the urban canyon's final
     displacement under 1 % (README, "Visual odometry", urban canyon). */
-    AnchorRay anchorRay = AnchorRay::EXACT;
+    AnchorRay anchorRay = AnchorRay::MEASURED_ON_REFINE;
     int pointIterations = 2;     //!< Gauss-Newton steps of the point refinement (AnchorRay::MEASURED*), [1, 20]
     /** @brief Levenberg-Marquardt iterations of the solves that free the window poses (refine(), or solve() with
     refineWindowPoses); 0 = maxIterations. Those solves start from poses the N + 6 solves already fitted, so
     they converge in about two steps; a cap bounds their cost (the 99th percentile per frame). [0, 100]. */
-    int refineIterations = 0;
+    int refineIterations = 2;
     /** @brief Throws StsBadArg naming the first bad field. */
     void validate() const;
 };
