@@ -142,6 +142,23 @@ TEST(Omnivo_VisualOdometry, imuFusionGivesMetricScale) {
     }
 }
 
+// The amortised window refinement would move keyframes the EKF has cloned: with the IMU it is not run, and the
+// trajectory is the one without it, bit for bit.
+TEST(Omnivo_VisualOdometry, windowRefinementIsNotRunWithTheImu) {
+    const RenderedFlight& f = officeFlight();
+    OmniVoOptions o = smallImageOptions(true);
+    ASSERT_EQ(o.refineKeyframeInterval, 1);
+    OmniVisualOdometry refining(f.camera, o, f.mask);
+    o.refineKeyframeInterval = 0;
+    OmniVisualOdometry plain(f.camera, o, f.mask);
+    const Trajectory a = run(refining, f), b = run(plain, f);
+    ASSERT_EQ(a.size(), b.size());
+    for (size_t i = 0; i < a.size(); ++i) {
+        ASSERT_EQ(a[i].t, b[i].t);
+        ASSERT_EQ(a[i].position, b[i].position) << i;
+    }
+}
+
 TEST(Omnivo_VisualOdometry, abandonsTheFusionOfAnImuTheFilterIsWrongAbout) {
     // The good IMU with an accelerometer bias of 0.5 m/s^2 per axis that the EKF does not expect (5 sigma).
     RenderedFlight f = officeFlight();  // shallow copy of the images
