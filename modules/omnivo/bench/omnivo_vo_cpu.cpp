@@ -3,7 +3,7 @@
 // that stays comparable when other work shares the machine (wall clock does not). Decodes the sequence's images
 // first, then times every feedImage() with CLOCK_THREAD_CPUTIME_ID and prints one Markdown table row:
 // mean, 99th percentile and maximum over the frames.
-//   omnivo_vo_cpu --sequence DIR [--frames N] [--method inverse|forward] [--hand-on-anchors]
+//   omnivo_vo_cpu --sequence DIR [--frames N] [--method inverse|forward] [--hand-on-anchors] [--n6]
 #include "opencv2/omnivo.hpp"
 #include <algorithm>
 #include <cstdio>
@@ -24,7 +24,7 @@ double threadCpuMs() {
 
 int usage(const std::string& msg) {
     std::fprintf(stderr, "omnivo_vo_cpu: %s (usage: omnivo_vo_cpu --sequence DIR [--frames N] [--method inverse|forward]"
-                         " [--hand-on-anchors])\n", msg.c_str());
+                         " [--hand-on-anchors] [--n6])\n", msg.c_str());
     return 2;
 }
 
@@ -33,13 +33,14 @@ int usage(const std::string& msg) {
 int main(int argc, char** argv) {
     std::string folder, method = "inverse";
     long frames = -1;
-    bool handOn = false;
+    bool handOn = false, n6 = false;  // --n6: the thesis' N + 6 solve on every frame, no window refinement
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--sequence" && i + 1 < argc) folder = argv[++i];
         else if (a == "--frames" && i + 1 < argc) frames = std::atol(argv[++i]);
         else if (a == "--method" && i + 1 < argc) method = argv[++i];
         else if (a == "--hand-on-anchors") handOn = true;
+        else if (a == "--n6") n6 = true;
         else return usage("unknown argument '" + a + "'");
     }
     if (folder.empty()) return usage("--sequence is required");
@@ -48,6 +49,10 @@ int main(int argc, char** argv) {
         OmniVoOptions o;
         o.window.method = parseMotionMethod(method);
         o.keepAnchors = !handOn;
+        if (n6) {
+            o.refineKeyframeInterval = 0;
+            o.window.anchorRay = AnchorRay::EXACT;
+        }
         const OmniSequence seq = OmniSequence::open(folder);
         if (!seq.camera) return usage("the sequence has no calibration");
         const size_t n = frames < 0 ? seq.frames.size() : std::min(seq.frames.size(), (size_t)frames);
