@@ -264,6 +264,7 @@ TEST(Omnivo_WindowEstimator, refinesAllWindowPosesButTheGauge) {
     WindowEstimatorOptions o;
     o.refineWindowPoses = true;
     o.maxIterations = 30;
+    o.refineIterations = 0;  // run to convergence (the default caps the refinement solves at one iteration)
     WindowEstimator est(s.camera, o);
     const WindowSolution sol = est.solve(s.frames, s.features);
     ASSERT_TRUE(sol.success);
