@@ -56,7 +56,6 @@ Matrix3d toEigen(const Matx33d& m) {
 }
 Quatd toCv(const Quaterniond& q) { return Quatd(q.w(), q.x(), q.y(), q.z()); }
 
-bool finite3(const Vec3d& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
 bool finiteQuat(const Quatd& q) {
     return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
 }
@@ -71,7 +70,7 @@ Quaterniond unitQuaternion(const Quatd& q, const char* what) {
 }
 
 void requireFinite3(const Vec3d& v, const char* what) {
-    if (!finite3(v)) CV_Error_(Error::StsBadArg, ("%s must be finite, got (%g, %g, %g)", what, v[0], v[1], v[2]));
+    if (!detail::isFinite(v)) CV_Error_(Error::StsBadArg, ("%s must be finite, got (%g, %g, %g)", what, v[0], v[1], v[2]));
 }
 
 /** Throws naming `what` unless M is finite, symmetric and positive definite. */
@@ -112,7 +111,7 @@ void ImuEkfOptions::validate() const {
     const double orthoError = R.allFinite() ? (R.transpose() * R - Matrix3d::Identity()).cwiseAbs().maxCoeff() : 1e9;
     requireOption(orthoError < 1e-6, "R_BC", orthoError, "a rotation matrix (R^T R = I); orthogonality error");
     requireOption(R.determinant() > 0, "R_BC", R.determinant(), "a proper rotation; determinant");
-    requireOption(finite3(t_BC), "t_BC", norm(t_BC), "finite; norm");
+    requireOption(detail::isFinite(t_BC), "t_BC", norm(t_BC), "finite; norm");
     requireOption(std::isfinite(gravity) && gravity > 0, "gravity", gravity, "> 0");
     requireOption(std::isfinite(scaleRandomWalk) && scaleRandomWalk >= 0, "scaleRandomWalk", scaleRandomWalk, ">= 0");
     requireOption(std::isfinite(initialScaleSigma) && initialScaleSigma > 0, "initialScaleSigma", initialScaleSigma,
@@ -412,7 +411,7 @@ void ImuEkf::initializeAtRest(const std::vector<ImuSample>& samples) {
     Vector3d wMean = Vector3d::Zero(), aMean = Vector3d::Zero();
     for (size_t i = 0; i < samples.size(); ++i) {
         const ImuSample& s = samples[i];
-        if (!std::isfinite(s.t) || !finite3(s.gyro) || !finite3(s.acc))
+        if (!std::isfinite(s.t) || !detail::isFinite(s.gyro) || !detail::isFinite(s.acc))
             CV_Error_(Error::StsBadArg, ("ImuEkf::initializeAtRest: samples[%d] is not finite", (int)i));
         wMean += toEigen(s.gyro);
         aMean += toEigen(s.acc);
@@ -450,7 +449,7 @@ bool ImuEkf::isInitialized() const { return impl_->initialized; }
 void ImuEkf::propagate(const ImuSample& s) {
     Impl& m = *impl_;
     m.requireInitialized("propagate");
-    if (!std::isfinite(s.t) || !finite3(s.gyro) || !finite3(s.acc))
+    if (!std::isfinite(s.t) || !detail::isFinite(s.gyro) || !detail::isFinite(s.acc))
         CV_Error_(Error::StsBadArg, ("ImuEkf::propagate: sample at t = %g is not finite", s.t));
     if (s.t < m.t || (m.hasImu && !(s.t > m.last.t)))
         CV_Error_(Error::StsBadArg, ("ImuEkf::propagate: sample time %.9f does not increase (filter time %.9f, last "

@@ -72,6 +72,9 @@ inline double polyval(const std::vector<double>& c, double x, double* derivative
     return value;
 }
 
+/** True if every component of v is finite. */
+inline bool isFinite(const Vec3d& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+
 /** Rotation vector of R (log map). cv::Rodrigues returns zero below 1e-5 rad, too coarse for rates. */
 inline Vec3d logSO3(const Matx33d& R) {
     const Vec3d v(0.5 * (R(2, 1) - R(1, 2)), 0.5 * (R(0, 2) - R(2, 0)), 0.5 * (R(1, 0) - R(0, 1)));

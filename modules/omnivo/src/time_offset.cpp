@@ -14,7 +14,6 @@ const double kSpan = 0.1;           // s: the rates are compared over spans of a
 const int kMinIntervals = 10;
 const double kMinRateRms = 0.05;    // rad/s
 
-bool finite3(const Vec3d& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
 
 /** The gyro's running integral: the mean rate over any time span in O(log n), exact for piecewise-linear rates. */
 class GyroIntegral {
@@ -76,7 +75,7 @@ void checkInput(const Trajectory& poses, const std::vector<ImuSample>& imu, cons
                                      (int)poses.size()));
     for (size_t i = 0; i < poses.size(); ++i) {
         const StampedPose& p = poses[i];
-        if (!std::isfinite(p.t) || !finite3(p.position) || !std::isfinite(p.orientation.w) ||
+        if (!std::isfinite(p.t) || !detail::isFinite(p.position) || !std::isfinite(p.orientation.w) ||
             !std::isfinite(p.orientation.x) || !std::isfinite(p.orientation.y) || !std::isfinite(p.orientation.z))
             CV_Error_(Error::StsBadArg, ("estimateImuTimeOffset: cameraPoses[%d] is not finite", (int)i));
         if (i > 0 && !(p.t > poses[i - 1].t))
@@ -84,7 +83,7 @@ void checkInput(const Trajectory& poses, const std::vector<ImuSample>& imu, cons
     }
     if (imu.size() < 2) CV_Error(Error::StsBadArg, "estimateImuTimeOffset: imu needs >= 2 samples");
     for (size_t i = 0; i < imu.size(); ++i) {
-        if (!std::isfinite(imu[i].t) || !finite3(imu[i].gyro))
+        if (!std::isfinite(imu[i].t) || !detail::isFinite(imu[i].gyro))
             CV_Error_(Error::StsBadArg, ("estimateImuTimeOffset: imu[%d] is not finite", (int)i));
         if (i > 0 && !(imu[i].t > imu[i - 1].t))
             CV_Error_(Error::StsBadArg, ("estimateImuTimeOffset: imu times must increase (sample %d)", (int)i));

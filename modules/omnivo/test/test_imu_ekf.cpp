@@ -37,16 +37,6 @@ ImuEkfState trueState(const Flight& flight, double t) {
     return s;
 }
 
-// Expects fn to throw a cv::Exception whose message contains needle.
-void expectThrowNaming(const std::function<void()>& fn, const std::string& needle) {
-    try {
-        fn();
-        ADD_FAILURE() << "no exception, expected one naming '" << needle << "'";
-    } catch (const cv::Exception& e) {
-        EXPECT_NE(e.err.find(needle), std::string::npos) << e.err;
-    }
-}
-
 TEST(Omnivo_ImuEkf, constantRateRotationIsIntegratedExactly) {
     // Hovering body spinning about a fixed tilted axis: R(t) = Exp(w t), specific force R^T (0, 0, g).
     const Vec3d w(0.3, -0.2, 0.5);

@@ -80,37 +80,29 @@ TEST(Omnivo_TimeOffset, badInputThrowsNamingTheParameter) {
     const Trajectory poses = cameraPoses(flight, 5);
     const std::vector<ImuSample> imu = synthesizeImu(flight, 200, ImuNoise::preset("good"), 5);
     const Matx33d R = cameraToBodyRotation();
-    auto expectNaming = [](const std::function<void()>& fn, const std::string& needle) {
-        try {
-            fn();
-            ADD_FAILURE() << "no exception, expected one naming " << needle;
-        } catch (const cv::Exception& e) {
-            EXPECT_NE(e.err.find(needle), std::string::npos) << e.err;
-        }
-    };
-    expectNaming([&] { estimateImuTimeOffset(poses, imu, R, 0); }, "maxOffset");
-    expectNaming([&] { estimateImuTimeOffset(poses, imu, R, std::nan("")); }, "maxOffset");
-    expectNaming([&] { estimateImuTimeOffset(poses, imu, R * 2.0, 0.1); }, "R_BC");
-    expectNaming([&] { estimateImuTimeOffset(Trajectory(poses.begin(), poses.begin() + 5), imu, R, 0.1); },
+    expectThrowNaming([&] { estimateImuTimeOffset(poses, imu, R, 0); }, "maxOffset");
+    expectThrowNaming([&] { estimateImuTimeOffset(poses, imu, R, std::nan("")); }, "maxOffset");
+    expectThrowNaming([&] { estimateImuTimeOffset(poses, imu, R * 2.0, 0.1); }, "R_BC");
+    expectThrowNaming([&] { estimateImuTimeOffset(Trajectory(poses.begin(), poses.begin() + 5), imu, R, 0.1); },
                  "cameraPoses");
     Trajectory unordered = poses;
     std::swap(unordered[3], unordered[4]);
-    expectNaming([&] { estimateImuTimeOffset(unordered, imu, R, 0.1); }, "cameraPoses");
+    expectThrowNaming([&] { estimateImuTimeOffset(unordered, imu, R, 0.1); }, "cameraPoses");
     Trajectory nan = poses;
     nan[2].position[0] = std::nan("");
-    expectNaming([&] { estimateImuTimeOffset(nan, imu, R, 0.1); }, "cameraPoses[2]");
-    expectNaming([&] { estimateImuTimeOffset(poses, std::vector<ImuSample>(), R, 0.1); }, "imu");
+    expectThrowNaming([&] { estimateImuTimeOffset(nan, imu, R, 0.1); }, "cameraPoses[2]");
+    expectThrowNaming([&] { estimateImuTimeOffset(poses, std::vector<ImuSample>(), R, 0.1); }, "imu");
     std::vector<ImuSample> badImu = imu;
     badImu[7].t = badImu[6].t;
-    expectNaming([&] { estimateImuTimeOffset(poses, badImu, R, 0.1); }, "imu");
+    expectThrowNaming([&] { estimateImuTimeOffset(poses, badImu, R, 0.1); }, "imu");
     // The IMU far from the poses in time: nothing to compare.
     std::vector<ImuSample> late = imu;
     for (ImuSample& s : late) s.t += 100;
-    expectNaming([&] { estimateImuTimeOffset(poses, late, R, 0.1); }, "imu covers");
+    expectThrowNaming([&] { estimateImuTimeOffset(poses, late, R, 0.1); }, "imu covers");
     // A camera that does not rotate.
     Trajectory still = poses;
     for (StampedPose& p : still) p.orientation = Quatd(1, 0, 0, 0);
-    expectNaming([&] { estimateImuTimeOffset(still, imu, R, 0.1); }, "barely rotate");
+    expectThrowNaming([&] { estimateImuTimeOffset(still, imu, R, 0.1); }, "barely rotate");
 }
 
 }  // namespace
