@@ -146,5 +146,59 @@ TEST(Sec_Tool, pddl_refuses_non_empty_folder)
     rmdir(dir.c_str());
 }
 
+/** Width and height from a PNG's IHDR chunk (bytes 16-23, big-endian); (0, 0) if it is no PNG. */
+cv::Size pngSize(const std::string& path)
+{
+    const std::string bytes = slurp(path);
+    if (bytes.size() < 24 || bytes.compare(1, 3, "PNG") != 0)
+        return cv::Size();
+    auto be32 = [&](size_t at) {
+        return (int)(((unsigned char)bytes[at] << 24) | ((unsigned char)bytes[at + 1] << 16) |
+                     ((unsigned char)bytes[at + 2] << 8) | (unsigned char)bytes[at + 3]);
+    };
+    return cv::Size(be32(16), be32(20));
+}
+
+TEST(Sec_Tool, draw_plan_strip_has_a_panel_per_step)
+{
+    const std::string png = cv::tempfile(".png");
+    ToolRun r = runTool("draw " + scene("scenario2_pick_and_place.yml") + " --main cutting_board" +
+                        " --goal \"pick_and_place cutting_board plate\" --out " + png);
+    ASSERT_EQ(0, r.code) << r.err;
+    // the start scene and one panel after each of the plan's three steps (plan_json_ok), 420 x 300 each
+    EXPECT_EQ(cv::Size(4 * 420, 300), pngSize(png));
+    r = runTool("draw " + scene("scenario2_pick_and_place.yml") + " --out " + png);
+    EXPECT_EQ(2, r.code);
+    EXPECT_NE(std::string::npos, r.err.find("--force")) << r.err;
+    EXPECT_EQ(1, lineCount(r.err));
+    r = runTool("draw " + scene("scenario2_pick_and_place.yml") + " --out " + png + " --force");
+    ASSERT_EQ(0, r.code) << r.err;
+    EXPECT_EQ(cv::Size(420, 300), pngSize(png));
+    std::remove(png.c_str());
+}
+
+TEST(Sec_Tool, draw_without_plan_exits_1_with_the_start_scene)
+{
+    const std::string png = cv::tempfile(".png");
+    ToolRun r = runTool("draw " + scene("scenario2_pick_and_place.yml") +
+                        " --goal \"pick_and_place cutting_board plate\" --max-length 1 --out " + png);
+    EXPECT_EQ(1, r.code);
+    EXPECT_NE(std::string::npos, r.err.find("no plan")) << r.err;
+    EXPECT_EQ(cv::Size(420, 300), pngSize(png));
+    std::remove(png.c_str());
+}
+
+TEST(Sec_Tool, draw_bad_input_exits_2)
+{
+    const std::string png = cv::tempfile(".png");
+    for (const std::string& args : {std::string(" --out ") + cv::tempfile(".jpg"), " --main nothing --out " + png,
+                                    std::string("")}) {
+        ToolRun r = runTool("draw " + scene("scenario2_pick_and_place.yml") + args);
+        EXPECT_EQ(2, r.code) << args;
+        EXPECT_EQ(1, lineCount(r.err)) << args << ": " << r.err;
+    }
+    EXPECT_EQ(cv::Size(), pngSize(png));  // nothing written on bad input
+}
+
 }  // namespace
 }  // namespace opencv_test

@@ -1,6 +1,8 @@
-// `sec`: command-line front end of cv::sec (issue 3). Subcommands show / afford / plan / pddl / table38.
+// `sec`: command-line front end of cv::sec (issue 3). Subcommands show / afford / plan / pddl / draw / table38.
 // Exit codes: 0 success, 1 ran but no plan, 2 bad input (one line on stderr).
 #include "json_writer.hpp"
+#include "scene_drawing.hpp"
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/sec.hpp>
 
 #include <dirent.h>
@@ -22,6 +24,7 @@ const char* kUsage =
     "       sec plan    --scene FILE --goal \"<action> <main> [<secondary>]\" [--max-length N] [--all]\n"
     "                   [--symbolic] [--rules FILE] [--max-nodes N] [--json]\n"
     "       sec pddl    --scene FILE --goal \"...\" --out DIR [--force]\n"
+    "       sec draw    --scene FILE --out PNG [--main A] [--goal \"...\" [--symbolic]] [--force]\n"
     "       sec table38 [--table FILE]\n"
     "common: --ontology FILE (default <data>/ontology.yml); <data> is $SEC_DATA_DIR or the installed data/sec\n";
 
@@ -54,10 +57,10 @@ Args parseArgs(int argc, char** argv)
     static const std::set<std::string> flagNames{"json", "all", "symbolic", "force"};
     static const std::set<std::string> valueNames{"scene", "main", "primary", "secondary", "goal", "max-length",
                                                   "rules", "ontology", "out", "max-nodes", "table"};
-    static const std::set<std::string> commands{"show", "afford", "plan", "pddl", "table38"};
+    static const std::set<std::string> commands{"show", "afford", "plan", "pddl", "draw", "table38"};
     Args a;
     if (argc < 2)
-        throw BadInput{"missing subcommand (show, afford, plan, pddl, table38); run 'sec --help'"};
+        throw BadInput{"missing subcommand (show, afford, plan, pddl, draw, table38); run 'sec --help'"};
     a.command = argv[1];
     if (!commands.count(a.command))
         throw BadInput{"unknown subcommand '" + a.command + "'"};
@@ -250,10 +253,10 @@ void writePlanText(const Scene& scene, const Ontology& ontology, const PlanResul
               << (r.budgetExhausted ? " (node budget exhausted)" : "") << "\n";
 }
 
-int cmdPlan(const Args& a)
+// The plan of --goal with the planner options and the symbolic layer as the arguments ask; @p why says why
+// there is none.
+PlanResult planFromArgs(const Args& a, const Scene& scene, const Ontology& ontology, std::string& why)
 {
-    Scene scene = readScene(a.require("scene"));
-    Ontology ontology = loadOntology(a);
     Goal goal = parseGoal(a.require("goal"), scene, ontology);
     PlannerOptions options;
     options.maxLength = parseCount(a, "max-length", options.maxLength, 1);
@@ -262,7 +265,6 @@ int cmdPlan(const Args& a)
     if (a.flag("symbolic") && a.has("rules"))
         throw BadInput{"give either --symbolic (shipped rules) or --rules FILE"};
     PlanResult r;
-    std::string why;
     if (a.flag("symbolic") || a.has("rules")) {
         if (options.listAll)
             throw BadInput{"--all is not available with the symbolic layer (one plan per SEC-level goal)"};
@@ -275,6 +277,15 @@ int cmdPlan(const Args& a)
     }
     if (!r.found() && why.empty())
         why = r.budgetExhausted ? "node budget exhausted" : "no plan within the maximum length";
+    return r;
+}
+
+int cmdPlan(const Args& a)
+{
+    Scene scene = readScene(a.require("scene"));
+    Ontology ontology = loadOntology(a);
+    std::string why;
+    PlanResult r = planFromArgs(a, scene, ontology, why);
     if (a.flag("json"))
         writePlanJson(scene, ontology, r);
     else
@@ -355,6 +366,43 @@ char cell(AffordanceStatus s)
     return s == AFFORD_ALLOWED ? 'y' : s == AFFORD_UNDECIDABLE ? 'n' : '-';
 }
 
+// sec draw: the scene graph (Fig. 3.9 colours around --main), or with --goal the plan as a strip of the
+// scenes predicted after every step. Writes one PNG; an existing file only with --force.
+int cmdDraw(const Args& a)
+{
+    Scene scene = readScene(a.require("scene"));
+    const std::string out = a.require("out");
+    if (out.size() < 5 || out.compare(out.size() - 4, 4, ".png") != 0)
+        throw BadInput{"--out must name a .png file, got '" + out + "'"};
+    if (isFile(out) && !a.flag("force"))
+        throw BadInput{"--out '" + out + "' exists (use --force)"};
+    const int main = optionalObject(scene, a, "main");
+    const cv::Size panel(420, 300);
+    std::vector<cv::Mat> panels{sectool::drawScene(scene, main, "start", panel)};
+    std::string why;
+    PlanResult r;
+    if (a.has("goal")) {
+        Ontology ontology = loadOntology(a);
+        r = planFromArgs(a, scene, ontology, why);
+        if (r.found()) {
+            const Plan& plan = r.plans.front();
+            const std::vector<Scene> after = predictScenes(scene, ontology, plan);
+            for (size_t i = 0; i < after.size(); ++i)
+                panels.push_back(sectool::drawScene(after[i], -1,
+                                                    std::to_string(i + 1) + ". " + formatStep(plan.steps[i], scene, ontology),
+                                                    panel));
+        }
+    }
+    if (!cv::imwrite(out, sectool::concatPanels(panels)))
+        throw BadInput{"cannot write --out '" + out + "'"};
+    std::cout << "wrote " << out << " (" << panels.size() << " panel" << (panels.size() > 1 ? "s" : "") << ")\n";
+    if (a.has("goal") && !r.found()) {
+        std::cerr << "sec: no plan: " << why << "\n";
+        return 1;
+    }
+    return 0;
+}
+
 int cmdTable38(const Args& a)
 {
     std::string tablePath = a.get("table", dataDir() + "/table_3_8.yml");
@@ -433,6 +481,8 @@ int main(int argc, char** argv)
             return cmdPlan(a);
         if (a.command == "pddl")
             return cmdPddl(a);
+        if (a.command == "draw")
+            return cmdDraw(a);
         return cmdTable38(a);
     } catch (const BadInput& e) {
         std::cerr << "sec: " << e.message << "\n";
