@@ -8,6 +8,7 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD_DIR="${BUILD_DIR:-$ROOT/build}"
 OUT_DIR="${OUT_DIR:-$ROOT/out/demo}"
 "$ROOT/scripts/install_deps.sh"
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$ROOT}"   # cache hits across clones in other folders
 cmake -S "$ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$BUILD_DIR" -j "$(nproc)" --target epf_denoise_folder epf_quality_2d
 mkdir -p "$OUT_DIR"

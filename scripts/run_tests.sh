@@ -8,6 +8,8 @@ BUILD_DIR="${BUILD_DIR:-$ROOT/build}"
 JOBS="${JOBS:-$(nproc)}"
 "$ROOT/scripts/install_deps.sh"
 export CCACHE_DIR="${CCACHE_DIR:-$HOME/.ccache}"
+# Paths below the checkout hash as relative ones, so a fresh clone in another folder (CI) hits the cache too.
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$ROOT}"
 cmake -S "$ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$BUILD_DIR" -j "$JOBS"
 ctest --test-dir "$BUILD_DIR" -j "$JOBS" --output-on-failure --timeout 600
