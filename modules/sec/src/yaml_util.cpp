@@ -7,8 +7,43 @@ namespace cv {
 namespace sec {
 namespace detail {
 
+namespace {
+
+/** Length of the UTF-8 sequence starting at text[i] (1-4), or 0 if it is not valid UTF-8 there. */
+size_t utf8Length(const std::string& text, size_t i)
+{
+    const unsigned char lead = (unsigned char)text[i];
+    const size_t n = lead < 0x80 ? 1 : lead >= 0xC2 && lead <= 0xDF ? 2 : lead >= 0xE0 && lead <= 0xEF ? 3
+                   : lead >= 0xF0 && lead <= 0xF4 ? 4 : 0;
+    if (n == 0 || i + n > text.size())
+        return 0;
+    for (size_t k = 1; k < n; ++k)
+        if (((unsigned char)text[i + k] & 0xC0) != 0x80)
+            return 0;
+    return n;
+}
+
+/** YAML is UTF-8 text: OpenCV 4.6's parser hangs or aborts on some binary input (found by fuzz/), so every
+    reader rejects NUL and other control bytes and malformed UTF-8 first, naming the line. */
+void requireText(const std::string& text, const std::string& source)
+{
+    int line = 1;
+    for (size_t i = 0; i < text.size();) {
+        const unsigned char c = (unsigned char)text[i];
+        const size_t n = utf8Length(text, i);
+        if (n == 0 || (c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F)
+            CV_Error(cv::Error::StsBadArg, cv::format("%s: line %d: byte 0x%02X is not YAML text (UTF-8 without "
+                                                      "control characters)", source.c_str(), line, c));
+        line += c == '\n';
+        i += n;
+    }
+}
+
+}  // namespace
+
 cv::FileStorage openYaml(const std::string& yamlText, const std::string& source)
 {
+    requireText(yamlText, source);
     // cv::FileStorage wants the %YAML header; accept files written without it.
     std::string text = yamlText;
     if (text.compare(0, 5, "%YAML") != 0)
@@ -18,6 +53,9 @@ cv::FileStorage openYaml(const std::string& yamlText, const std::string& source)
         fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
     } catch (const cv::Exception& e) {
         CV_Error(cv::Error::StsBadArg, source + ": not valid YAML: " + e.err);
+    } catch (const std::exception& e) {
+        // OpenCV 4.6's parser lets std::length_error out on some malformed input (fuzz/regressions/sec_*)
+        CV_Error(cv::Error::StsBadArg, source + ": not valid YAML (" + e.what() + ")");
     }
     if (!fs.isOpened())
         CV_Error(cv::Error::StsBadArg, source + ": not valid YAML");

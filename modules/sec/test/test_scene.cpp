@@ -111,6 +111,21 @@ TEST(Sec_Scene, missing_file_is_named)
     EXPECT_NE(std::string::npos, msg.find("/nonexistent/scene.yml"));
 }
 
+// OpenCV 4.6's YAML parser hangs or aborts on some binary input (fuzz/regressions/sec_*): every reader
+// rejects bytes that are not UTF-8 text first, naming the source and the line.
+TEST(Sec_Scene, binary_bytes_are_rejected_with_their_line)
+{
+    const std::string good = "objects: [table, cup]\nsupports: [table]\ntouching: [\"table cup\"]\n";
+    EXPECT_NO_THROW(parseScene(good, "good"));
+    EXPECT_NE(std::string::npos, errorOf([&] { parseScene(good + "# \xff\n", "s.yml"); })
+                                      .find("s.yml: line 4: byte 0xFF is not YAML text"));
+    EXPECT_NE(std::string::npos, errorOf([&] { parseScene(std::string("objects:\n  - a\0b\n", 17), "s.yml"); })
+                                      .find("s.yml: line 2: byte 0x00"));
+    EXPECT_NE(std::string::npos, errorOf([&] { Ontology::parse("actions: []\n\x01", "o.yml"); }).find("o.yml: line 2"));
+    EXPECT_NE(std::string::npos, errorOf([&] { SymbolicRules::parse("rules: [\xc3]", "r.yml"); }).find("0xC3"));
+    EXPECT_NO_THROW(parseScene("objects: [table, \"gr\xc3\xbcn\"]\nsupports: [table]\ntouching: []\n", "utf8"));  // UTF-8 names
+}
+
 TEST(Sec_SemanticEventMatrix, symmetric_set_and_changes)
 {
     SemanticEventMatrix a(3), b(3);

@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# Fuzzing stage (issue #17): builds every fuzz/ target with clang's libFuzzer plus AddressSanitizer and
+# UndefinedBehaviorSanitizer (-fno-sanitize-recover) in FUZZ_BUILD_DIR, replays the regression inputs, then
+# fuzzes each target for FUZZ_SECONDS from its seed corpus (fuzz/corpus/; new inputs go to the build folder,
+# the repository's corpus is never written). Fails on any crash, leak, timeout, out-of-memory or sanitizer
+# report, and prints a Markdown table: target, seconds, executions, corpus size, result.
+#   FUZZ_BUILD_DIR (default build-fuzz/)   FUZZ_SECONDS (default 20)   JOBS (default nproc)
+#   FUZZ_TARGETS   (default: all; space-separated names, e.g. "sec_scene sec_plan")
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+BUILD_DIR="${FUZZ_BUILD_DIR:-$ROOT/build-fuzz}"
+SECONDS_EACH="${FUZZ_SECONDS:-20}"
+JOBS="${JOBS:-$(nproc)}"
+[[ $SECONDS_EACH =~ ^[0-9]+$ && $SECONDS_EACH -ge 1 ]] || { echo "run_fuzz: FUZZ_SECONDS must be >= 1" >&2; exit 2; }
+
+"$ROOT/scripts/install_deps.sh"
+export CCACHE_DIR="${CCACHE_DIR:-$HOME/.ccache}"
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$ROOT}"
+mkdir -p "$BUILD_DIR"
+cmake -S "$ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+      -DBUILD_FUZZERS=ON -DRV_SANITIZE=address,undefined \
+      -DBUILD_TESTS=OFF -DBUILD_PERF_TESTS=OFF -DBUILD_BENCH=OFF -DBUILD_SAMPLES=OFF >"$BUILD_DIR/configure.log" 2>&1 ||
+  { tail -20 "$BUILD_DIR/configure.log" >&2; echo "run_fuzz: configure failed" >&2; exit 1; }
+list="$BUILD_DIR/fuzz/targets.txt"
+[[ -f $list ]] || { echo "run_fuzz: no $list (configure did not list the fuzz targets)" >&2; exit 1; }
+
+names=()
+while read -r name exe corpus regressions; do
+  [[ -n ${name:-} ]] || continue
+  if [[ -n ${FUZZ_TARGETS:-} && " $FUZZ_TARGETS " != *" $name "* ]]; then continue; fi
+  names+=("$name")
+done <"$list"
+[[ ${#names[@]} -gt 0 ]] || { echo "run_fuzz: no target selected" >&2; exit 2; }
+cmake --build "$BUILD_DIR" -j "$JOBS" --target "${names[@]/#/fuzz_}"
+
+# Leaks are findings too; UBSan reports stop the program (-fno-sanitize-recover) with a stack.
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:symbolize=1"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+failed=0
+rows=()
+while read -r name exe corpus regressions; do
+  [[ " ${names[*]} " == *" $name "* ]] || continue
+  work="$BUILD_DIR/fuzz/work/$name"
+  artifacts="$BUILD_DIR/fuzz/artifacts/$name"
+  mkdir -p "$work" "$artifacts"
+  log="$BUILD_DIR/fuzz/$name.log"
+  status=ok
+  if [[ -d $regressions ]] && ls "$regressions"/* >/dev/null 2>&1; then
+    "$exe" -runs=0 "$regressions"/* >"$log.regressions" 2>&1 || status="regression failed ($log.regressions)"
+  fi
+  if [[ $status == ok ]]; then
+    "$exe" -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 \
+           -artifact_prefix="$artifacts/" "$work" "$corpus" >"$log" 2>&1 || status="FAILED: $(ls "$artifacts" | head -1) ($log)"
+  fi
+  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" 2>/dev/null | awk '{print $2}' | tail -1)
+  units=$(ls "$work" | wc -l)
+  rows+=("| $name | $SECONDS_EACH | ${execs:-0} | $units | $status |")
+  [[ $status == ok ]] || failed=1
+done <"$list"
+
+echo
+echo "Fuzzing: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(clang++ --version | head -1);"
+echo "command: FUZZ_SECONDS=$SECONDS_EACH scripts/run_fuzz.sh (ASan + UBSan, -fno-sanitize-recover)"
+echo
+echo "| target | seconds | executions | new corpus inputs | result |"
+echo "|---|---|---|---|---|"
+printf '%s\n' "${rows[@]}"
+if [[ $failed != 0 ]]; then
+  echo "run_fuzz: a target failed; its input is in $BUILD_DIR/fuzz/artifacts/<target>/ (copy it to fuzz/regressions/<target>/ once fixed)" >&2
+  exit 1
+fi
