@@ -43,6 +43,7 @@ while read -r name exe corpus regressions; do
   [[ " ${names[*]} " == *" $name "* ]] || continue
   work="$BUILD_DIR/fuzz/work/$name"
   artifacts="$BUILD_DIR/fuzz/artifacts/$name"
+  rm -rf "$artifacts"
   mkdir -p "$work" "$artifacts"
   log="$BUILD_DIR/fuzz/$name.log"
   status=ok
