@@ -37,41 +37,54 @@ enum EpfWindowShape {
 
 /** All parameters of the filter. Defaults follow the thesis where it gives one. */
 struct CV_EXPORTS_W_SIMPLE EdgePreservingParams {
+    /** The defaults below (members in declaration order). Written as a constructor, not as member
+        initialisers, because OpenCV 4.6's Python binding parser cannot read the latter. */
+    CV_WRAP EdgePreservingParams()
+        : mode(EPF_MODE_DEFAULT),
+          windowSize(1, 9),
+          threshold(20.0),
+          smoothingKernel(5),
+          smoothingSigma(0.3),
+          borderType(BORDER_REFLECT_101),
+          windowShape(EPF_WINDOW_RECT),
+          impulseFactor(3.0),
+          trustExponent(1),
+          distanceNorm(NORM_L2) {}
     /** EPF_MODE_DEFAULT or EPF_MODE_THESIS. */
-    CV_PROP_RW int mode = EPF_MODE_DEFAULT;
+    CV_PROP_RW int mode;
     /** Subwindow size per dimension of the data (outermost first, e.g. {rows, cols} for an image, {n} for
         a 1-D signal of n samples stored as 1 x n or n x 1), or one value used for every dimension.
         Sizes must be odd (centred windows), at least 1, and not larger than the data along that axis. */
-    CV_PROP_RW std::vector<int> windowSize = std::vector<int>(1, 9);
+    CV_PROP_RW std::vector<int> windowSize;
     /** Threshold \f$\tau\f$ between noise and a colour edge, in the units of the data (e.g. 0..255 for
         CV_8U), applied to Euclidean distances over all channels of an element. EPF_MODE_DEFAULT reads it
         as the noise it admits: total noise variance \f$\nu=\tau^2/4\f$ over the channels (e.g. tau 20 for
         Gaussian noise of sigma of about 6 per channel of a colour image). Must be finite and >= 0. */
-    CV_PROP_RW double threshold = 20.0;
+    CV_PROP_RW double threshold;
     /** Gaussian pre-smoothing of the data the window statistics are computed on (thesis 2.2.2, step b):
         kernel size (odd, 1 = off) and sigma. Thesis heuristic: 5 and 0.3. */
-    CV_PROP_RW int smoothingKernel = 5;
-    CV_PROP_RW double smoothingSigma = 0.3;
+    CV_PROP_RW int smoothingKernel;
+    CV_PROP_RW double smoothingSigma;
     /** Border handling: BORDER_REFLECT_101 (default, thesis Fig. 2.5 mirrored borders), BORDER_REFLECT,
         BORDER_REPLICATE or BORDER_WRAP (periodic). */
-    CV_PROP_RW int borderType = BORDER_REFLECT_101;
+    CV_PROP_RW int borderType;
     /** EpfWindowShape. */
-    CV_PROP_RW int windowShape = EPF_WINDOW_RECT;
+    CV_PROP_RW int windowShape;
     /** EPF_MODE_DEFAULT only: a value is an impulse (salt-and-pepper outlier) when it lies more than
         impulseFactor * threshold above the second-largest (or below the second-smallest) value of its
         neighbours in the same channel (third-largest / third-smallest in a second pass over 1-D signals),
         unless every channel of the element stands out to the same side (a speck of the scene, kept).
         Impulses are far outside the noise that threshold describes, and a factor of 3 keeps fine
         texture peaks. 0 disables the impulse stage. */
-    CV_PROP_RW double impulseFactor = 3.0;
+    CV_PROP_RW double impulseFactor;
     /** EPF_MODE_DEFAULT only: exponent p of the trust in a window, \f$w_c = (\nu / (s_c + \nu))^p\f$ with
         \f$s_c\f$ the window's total variance and \f$\nu = \tau^2/4\f$ (see @ref epf). Larger p lets the
         flattest windows covering an element dominate, which suits piecewise-constant signals (1-D steps:
         measured in the README); 1 is best on natural images. Integer from 1 to 8. */
-    CV_PROP_RW int trustExponent = 1;
+    CV_PROP_RW int trustExponent;
     /** Distance between elements: NORM_L2 (Euclidean over channels, default), NORM_L1 or NORM_INF.
         EPF_MODE_DEFAULT measures window spread as a variance and supports NORM_L2 only. */
-    CV_PROP_RW int distanceNorm = NORM_L2;
+    CV_PROP_RW int distanceNorm;
 };
 
 /** @brief Edge-preserving filter with the signature of cv::ximgproc::edgePreservingFilter.
@@ -88,10 +101,10 @@ NaN or Inf raise cv::Exception (StsBadArg) naming `src`.
 CV_EXPORTS_W void edgePreservingFilter(InputArray src, OutputArray dst, int d, double threshold);
 
 /** @overload Full parameter set. */
-CV_EXPORTS void edgePreservingFilter(InputArray src, OutputArray dst, const EdgePreservingParams& params);
+CV_EXPORTS_W void edgePreservingFilter(InputArray src, OutputArray dst, const EdgePreservingParams& params);
 
 /** @overload 1-D signal as std::vector<float> or std::vector<double> (or a 1 x n / n x 1 Mat). */
-CV_EXPORTS void edgePreservingFilter1D(InputArray src, OutputArray dst, int d, double threshold);
+CV_EXPORTS_W void edgePreservingFilter1D(InputArray src, OutputArray dst, int d, double threshold);
 
 /** @brief The filter as a cv::Algorithm that keeps its work buffers between calls (video streams).
 
@@ -104,10 +117,12 @@ class CV_EXPORTS_W EdgePreservingFilter : public Algorithm {
 public:
     /** Filters src into dst (see edgePreservingFilter). */
     CV_WRAP virtual void apply(InputArray src, OutputArray dst) = 0;
-    virtual void setParams(const EdgePreservingParams& params) = 0;
-    virtual EdgePreservingParams getParams() const = 0;
+    /** Replaces the parameters (validated as in createEdgePreservingFilter()). */
+    CV_WRAP virtual void setParams(const EdgePreservingParams& params) = 0;
+    /** The current parameters. */
+    CV_WRAP virtual EdgePreservingParams getParams() const = 0;
     /** Bytes of work memory held between calls. */
-    virtual size_t bufferBytes() const = 0;
+    CV_WRAP virtual size_t bufferBytes() const = 0;
 };
 
 /** Creates the filter; parameters are validated here and again against each input in apply(). */

@@ -21,10 +21,15 @@ enum AffordanceStatus {
 CV_EXPORTS const char* affordanceName(AffordanceStatus s);
 
 /** Objects bound to the roles of an action (ids, -1 when not given). */
-struct CV_EXPORTS RoleBinding {
-    int main = -1;       //!< object the hand manipulates
-    int primary = -1;    //!< object main separates from
-    int secondary = -1;  //!< object main joins
+struct CV_EXPORTS_W_SIMPLE RoleBinding {
+    /* Defaults in constructors rather than member initialisers: OpenCV 4.6's Python binding parser
+       reads `int x = 1;` as a property named "x = 1". */
+    /** Roles by id (-1: not given); `RoleBinding{main, primary, secondary}` reads as before. */
+    CV_WRAP RoleBinding(int main_ = -1, int primary_ = -1, int secondary_ = -1)
+        : main(main_), primary(primary_), secondary(secondary_) {}
+    CV_PROP_RW int main;       //!< object the hand manipulates
+    CV_PROP_RW int primary;    //!< object main separates from
+    CV_PROP_RW int secondary;  //!< object main joins
 };
 
 /** Result of the affordance check: status and the reason (which precondition failed). */

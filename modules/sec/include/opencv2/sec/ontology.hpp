@@ -54,17 +54,17 @@ struct CV_EXPORTS ActionDefinition {
 };
 
 /** The action ontology, read from YAML so users can add actions without recompiling. */
-class CV_EXPORTS Ontology {
+class CV_EXPORTS_W_SIMPLE Ontology {
 public:
     /** Reads the ontology file (key `actions`, one map per action; see data/sec/ontology.yml).
         CV_Error(StsBadArg) naming file, key and entry on a missing or malformed field. */
-    static Ontology load(const std::string& filename);
+    CV_WRAP static Ontology load(const std::string& filename);
     /** Parses ontology YAML held in memory; @p source names it in error messages. */
-    static Ontology parse(const std::string& yamlText, const std::string& source);
+    CV_WRAP static Ontology parse(const std::string& yamlText, const std::string& source);
     /** All actions in file order. */
     const std::vector<ActionDefinition>& actions() const { return actions_; }
     /** Index of the action called @p name, or -1. */
-    int find(const std::string& name) const;
+    CV_WRAP int find(const std::string& name) const;
     /** The action called @p name; CV_Error(StsBadArg) naming @p name if unknown. */
     const ActionDefinition& get(const std::string& name) const;
     /** Adds an action (CV_Error if the name exists already). */

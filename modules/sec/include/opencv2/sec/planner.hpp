@@ -11,9 +11,13 @@ namespace sec {
 //! @{
 
 /** The goal given to the planner: an action with its objects (Fig. 3.12 b). */
-struct CV_EXPORTS Goal {
-    int action = -1;    //!< index in Ontology::actions()
-    RoleBinding roles;  //!< main (required), secondary / primary as the action needs
+struct CV_EXPORTS_W_SIMPLE Goal {
+    /* Defaults in constructors rather than member initialisers: OpenCV 4.6's Python binding parser
+       reads `int x = 1;` as a property named "x = 1". */
+    /** Goal by action index and roles (-1: none). */
+    CV_WRAP Goal(int action_ = -1, const RoleBinding& roles_ = RoleBinding()) : action(action_), roles(roles_) {}
+    CV_PROP_RW int action;         //!< index in Ontology::actions()
+    CV_PROP_RW RoleBinding roles;  //!< main (required), secondary / primary as the action needs
 };
 
 /** Largest scene planSec() accepts. */
@@ -22,36 +26,48 @@ const int kMaxPlannerObjects = 100;
 /** Parses "<action> <main> [<secondary>]" (names as in the scene / ontology). CV_Error(StsBadArg) naming
 the goal text and the offending word on an unknown action or object, a missing main or secondary, or
 extra words. */
-CV_EXPORTS Goal parseGoal(const std::string& text, const Scene& scene, const Ontology& ontology);
+CV_EXPORTS_W Goal parseGoal(const std::string& text, const Scene& scene, const Ontology& ontology);
 /** "action main [secondary]" with names, the inverse of parseGoal(). */
-CV_EXPORTS std::string formatGoal(const Goal& goal, const Scene& scene, const Ontology& ontology);
+CV_EXPORTS_W std::string formatGoal(const Goal& goal, const Scene& scene, const Ontology& ontology);
 
 /** Planner options. */
-struct CV_EXPORTS PlannerOptions {
-    int maxLength = 5;           //!< maximum number of actions in a plan, the goal action included
-    bool listAll = false;        //!< list all loop-free solutions up to maxLength, not only the best
+struct CV_EXPORTS_W_SIMPLE PlannerOptions {
+    /* Defaults in constructors rather than member initialisers: OpenCV 4.6's Python binding parser
+       reads `int x = 1;` as a property named "x = 1". */
+    /** maxLength 5, best plan only, 200000 nodes, 256 MiB. */
+    CV_WRAP PlannerOptions() : maxLength(5), listAll(false), maxNodes(200000), maxMemoryBytes(size_t(256) << 20) {}
+    CV_PROP_RW int maxLength;     //!< maximum number of actions in a plan, the goal action included
+    CV_PROP_RW bool listAll;      //!< list all loop-free solutions up to maxLength, not only the best
     /** Budget of tree nodes kept in memory (one SEM each): no node is expanded once the tree holds this
         many, which bounds memory and time on huge trees (PlanResult::budgetExhausted tells). */
-    size_t maxNodes = 200000;
+    CV_PROP_RW size_t maxNodes;
     /** Budget of bytes of stored SEMs (n * n per node): together with maxNodes it bounds the memory. */
-    size_t maxMemoryBytes = size_t(256) << 20;
+    CV_PROP_RW size_t maxMemoryBytes;
 };
 
 /** A plan: preparation steps followed by the goal action. */
-struct CV_EXPORTS Plan {
-    std::vector<PlanStep> steps;  //!< in execution order, the last one is the goal action
-    int relationChanges = 0;      //!< total relation changes of all steps (the "length of the SEC")
+struct CV_EXPORTS_W_SIMPLE Plan {
+    /* Defaults in constructors rather than member initialisers: OpenCV 4.6's Python binding parser
+       reads `int x = 1;` as a property named "x = 1". */
+    /** No steps. */
+    CV_WRAP Plan() : relationChanges(0) {}
+    CV_PROP_RW std::vector<PlanStep> steps;  //!< in execution order, the last one is the goal action
+    CV_PROP_RW int relationChanges;          //!< total relation changes of all steps (the "length of the SEC")
 };
 
 /** Result of planning. */
-struct CV_EXPORTS PlanResult {
-    std::vector<Plan> plans;       //!< best first: fewer actions, then fewer relation changes, then ids
-    size_t expandedNodes = 0;      //!< tree nodes whose children were generated
-    size_t storedNodes = 0;        //!< tree nodes kept in memory (one SEM each): the memory bound
-    double timeMs = 0;             //!< wall time of the search
-    bool budgetExhausted = false;  //!< true if maxNodes stopped the search before it was complete
+struct CV_EXPORTS_W_SIMPLE PlanResult {
+    /* Defaults in constructors rather than member initialisers: OpenCV 4.6's Python binding parser
+       reads `int x = 1;` as a property named "x = 1". */
+    /** No plans, nothing expanded. */
+    CV_WRAP PlanResult() : expandedNodes(0), storedNodes(0), timeMs(0), budgetExhausted(false) {}
+    CV_PROP_RW std::vector<Plan> plans;  //!< best first: fewer actions, then fewer relation changes, then ids
+    CV_PROP_RW size_t expandedNodes;     //!< tree nodes whose children were generated
+    CV_PROP_RW size_t storedNodes;       //!< tree nodes kept in memory (one SEM each): the memory bound
+    CV_PROP_RW double timeMs;            //!< wall time of the search
+    CV_PROP_RW bool budgetExhausted;     //!< true if maxNodes stopped the search before it was complete
     /** True if at least one plan was found. */
-    bool found() const { return !plans.empty(); }
+    CV_WRAP bool found() const { return !plans.empty(); }
 };
 
 /** Plans @p goal from @p scene (thesis 3.2.6, Fig. 3.12).
@@ -72,14 +88,14 @@ when the ontology lets no action lift a main with something on top.
 
 CV_Error(StsBadArg) if the goal's ids or action are out of range, maxLength < 1, or the scene has more than
 kMaxPlannerObjects objects (one expansion stores up to n^2 distinct children of n^2 bytes each). */
-CV_EXPORTS PlanResult planSec(const Scene& scene, const Ontology& ontology, const Goal& goal,
+CV_EXPORTS_W PlanResult planSec(const Scene& scene, const Ontology& ontology, const Goal& goal,
                               const PlannerOptions& options = PlannerOptions());
 
 /** Replays @p plan from @p scene: the scene after each step (size = plan.steps.size()). */
-CV_EXPORTS std::vector<Scene> predictScenes(const Scene& scene, const Ontology& ontology, const Plan& plan);
+CV_EXPORTS_W std::vector<Scene> predictScenes(const Scene& scene, const Ontology& ontology, const Plan& plan);
 
 /** "pick_and_place red_apple table" etc., one step. */
-CV_EXPORTS std::string formatStep(const PlanStep& step, const Scene& scene, const Ontology& ontology);
+CV_EXPORTS_W std::string formatStep(const PlanStep& step, const Scene& scene, const Ontology& ontology);
 
 //! @}
 

@@ -12,9 +12,13 @@ namespace sec {
 //! @{
 
 /** One step of a plan: an action of the ontology with its role objects. */
-struct CV_EXPORTS PlanStep {
-    int action = -1;     //!< index in Ontology::actions()
-    RoleBinding roles;   //!< main / primary / secondary ids
+struct CV_EXPORTS_W_SIMPLE PlanStep {
+    /* Defaults in constructors rather than member initialisers: OpenCV 4.6's Python binding parser
+       reads `int x = 1;` as a property named "x = 1". */
+    /** Step by action index and roles (-1: none). */
+    CV_WRAP PlanStep(int action_ = -1, const RoleBinding& roles_ = RoleBinding()) : action(action_), roles(roles_) {}
+    CV_PROP_RW int action;          //!< index in Ontology::actions()
+    CV_PROP_RW RoleBinding roles;   //!< main / primary / secondary ids
 };
 
 /** The scene after executing @p action with @p roles (no precondition check; see evaluateAffordance()).
