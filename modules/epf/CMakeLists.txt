@@ -3,6 +3,10 @@ if(COMMAND ocv_define_module)
   # Inside an OpenCV source tree (OPENCV_EXTRA_MODULES_PATH=<repo>/modules/epf): OpenCV's own machinery
   # globs include/, src/, test/, perf/ and builds opencv_epf, opencv_test_epf and opencv_perf_epf.
   set(the_description "Edge-preserving filter for data of any dimension")
+  # Our sources are C++17; OpenCV 4.6 builds as C++11. Raised for this module's targets only (library,
+  # tests, perf tests), so users need no tree-wide flag; the public headers stay C++11-clean because
+  # OpenCV's Python wrapper (cv2) compiles them at the tree's standard.
+  set(CMAKE_CXX_STANDARD 17)
   ocv_define_module(epf opencv_core opencv_imgproc WRAP python)
   return()
 endif()

@@ -1,8 +1,18 @@
 # The `sec` command-line tool: show / afford / plan / pddl (see modules/sec/README.md).
+# Built in the standalone build and inside an OpenCV tree (the module's tests run it in both).
+# SEC_DATA_DIR (set by the module) is the repository's data/sec, the tool's default before installation.
+if(COMMAND ocv_define_module)
+  set(sec_bin_dir "${OPENCV_BIN_INSTALL_PATH}")
+  set(sec_data_dir "${OPENCV_OTHER_INSTALL_PATH}/sec")
+else()
+  set(sec_bin_dir "${CMAKE_INSTALL_BINDIR}")
+  set(sec_data_dir "${CMAKE_INSTALL_DATADIR}/robovision/sec")
+endif()
 add_executable(sec sec_tool.cpp json_writer.cpp)
 target_link_libraries(sec PRIVATE opencv_sec)
 target_compile_options(sec PRIVATE -Wall -Wextra)
-target_compile_definitions(sec PRIVATE SEC_DEFAULT_DATA_DIR="${CMAKE_SOURCE_DIR}/data/sec"
-    SEC_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/robovision/sec")
-install(TARGETS sec RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY ${CMAKE_SOURCE_DIR}/data/sec/ DESTINATION ${CMAKE_INSTALL_DATADIR}/robovision/sec)
+set_target_properties(sec PROPERTIES CXX_STANDARD 17)
+target_compile_definitions(sec PRIVATE SEC_DEFAULT_DATA_DIR="${SEC_DATA_DIR}"
+    SEC_INSTALL_DATA_DIR="${CMAKE_INSTALL_PREFIX}/${sec_data_dir}")
+install(TARGETS sec RUNTIME DESTINATION ${sec_bin_dir})
+install(DIRECTORY ${SEC_DATA_DIR}/ DESTINATION ${sec_data_dir})
