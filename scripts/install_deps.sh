@@ -7,7 +7,7 @@ PACKAGES=(
   libopencv-dev libopencv-contrib-dev opencv-doc
   libeigen3-dev libceres-dev libopengv-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  pybind11-dev python3-dev python3-numpy python3-pytest
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-opencv
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

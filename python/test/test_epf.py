@@ -105,3 +105,13 @@ def test_standalone_output_shares_the_cpp_buffer():
     out = epf.edgePreservingFilter(noisy_flat(5), 9, 20)
     assert not out.flags.owndata  # a view of the cv::Mat's buffer, no copy
     out[0, 0] = 1  # writable
+
+
+@pytest.mark.skipif(BACKEND != "robovision", reason="the standalone package next to Debian's python3-opencv")
+def test_standalone_next_to_debian_cv2():
+    cv2 = pytest.importorskip("cv2", reason="python3-opencv is not installed")
+    from backend import data_path
+    img = cv2.imread(data_path("epf/images/fruits.jpg"))
+    assert img is not None
+    out = epf.edgePreservingFilter(img, 9, 20)
+    assert out.shape == img.shape and cv2.PSNR(img, out) > 25  # smoothed, not replaced
