@@ -10,6 +10,10 @@ else()
 endif()
 add_executable(sec sec_tool.cpp json_writer.cpp)
 target_link_libraries(sec PRIVATE opencv_sec)
+if(COMMAND ocv_target_include_modules_recurse)
+  # OpenCV's module targets carry no usage requirements: their include folders are added explicitly
+  ocv_target_include_modules_recurse(sec opencv_sec)
+endif()
 target_compile_options(sec PRIVATE -Wall -Wextra)
 set_target_properties(sec PROPERTIES CXX_STANDARD 17)
 target_compile_definitions(sec PRIVATE SEC_DEFAULT_DATA_DIR="${SEC_DATA_DIR}"
