@@ -8,6 +8,12 @@ if(COMMAND ocv_define_module)
   # OpenCV's Python wrapper (cv2) compiles them at the tree's standard.
   set(CMAKE_CXX_STANDARD 17)
   ocv_define_module(epf opencv_core opencv_imgproc WRAP python)
+  # The tests check header-only kernels of src/ (e.g. medianOf8) directly, as in the standalone build.
+  foreach(t opencv_test_epf opencv_perf_epf)
+    if(TARGET ${t})
+      target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_LIST_DIR}/src)
+    endif()
+  endforeach()
   return()
 endif()
 

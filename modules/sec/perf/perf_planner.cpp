@@ -21,8 +21,9 @@ PERF_TEST_P(Scenario, plan, testing::Values(
     Goal goal = parseGoal(get<1>(GetParam()), scene, ontology);
     std::vector<Goal> goals{goal};
     std::string why;
-    if (get<2>(GetParam()))
+    if (get<2>(GetParam())) {  // braces: gtest's macros end in an `else` (-Wdangling-else in OpenCV's flags)
         ASSERT_TRUE(rules.expand(scene, ontology, goal, goals, why));
+    }
     PlanResult r;
     TEST_CYCLE() r = planSequence(scene, ontology, goals);
     ASSERT_TRUE(r.found());

@@ -211,8 +211,9 @@ TEST(Sec_Planner, list_all_equals_the_plain_tree_and_is_ranked)
         std::sort(lengths.begin(), lengths.end());
         EXPECT_EQ(lengths, ours);  // ranked by number of actions first
         for (size_t i = 1; i < all.plans.size(); ++i)
-            if (all.plans[i].steps.size() == all.plans[i - 1].steps.size())
+            if (all.plans[i].steps.size() == all.plans[i - 1].steps.size()) {  // braces: -Wdangling-else
                 EXPECT_LE(all.plans[i - 1].relationChanges, all.plans[i].relationChanges);
+            }
         // No plan visits a SEM twice (loop cutting) and every plan is at most maxLength long.
         for (const Plan& p : all.plans) {
             EXPECT_LE((int)p.steps.size(), maxLength);
