@@ -8,6 +8,7 @@ PACKAGES=(
   libeigen3-dev libceres-dev libopengv-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-opencv
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -20,7 +20,7 @@ mkdir -p "$BUILD_DIR"
 cmake -S "$ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
       -DBUILD_FUZZERS=ON -DRV_SANITIZE=address,undefined \
-      -DBUILD_TESTS=OFF -DBUILD_PERF_TESTS=OFF -DBUILD_BENCH=OFF -DBUILD_SAMPLES=OFF >"$BUILD_DIR/configure.log" 2>&1 ||
+      -DBUILD_TESTS=OFF -DBUILD_PERF_TESTS=OFF -DBUILD_BENCH=OFF -DBUILD_SAMPLES=OFF -DBUILD_PYTHON=OFF >"$BUILD_DIR/configure.log" 2>&1 ||
   { tail -20 "$BUILD_DIR/configure.log" >&2; echo "run_fuzz: configure failed" >&2; exit 1; }
 list="$BUILD_DIR/fuzz/targets.txt"
 [[ -f $list ]] || { echo "run_fuzz: no $list (configure did not list the fuzz targets)" >&2; exit 1; }
