@@ -16,15 +16,15 @@ struct Where {
     }
 };
 
-bool readFlag(const cv::FileNode& node, const Where& w, const std::string& key, bool fallback)
+bool readFlag(const detail::YamlNode& node, const Where& w, const std::string& key, bool fallback)
 {
-    cv::FileNode f = node[key];
-    if (f.empty() || f.isNone())
+    const detail::YamlNode& f = node[key];
+    if (f.isNone())
         return fallback;
     if (f.isInt())
-        return (int)f != 0;
+        return f.toInt() != 0;
     if (f.isString()) {
-        std::string s = (std::string)f;
+        const std::string& s = f.text;
         if (s == "true" || s == "yes")
             return true;
         if (s == "false" || s == "no")
@@ -33,39 +33,39 @@ bool readFlag(const cv::FileNode& node, const Where& w, const std::string& key, 
     CV_Error(cv::Error::StsBadArg, w.at(key) + ": expected true or false");
 }
 
-int readInt(const cv::FileNode& node, const Where& w, const std::string& key, int fallback)
+int readInt(const detail::YamlNode& node, const Where& w, const std::string& key, int fallback)
 {
-    cv::FileNode f = node[key];
-    if (f.empty() || f.isNone())
+    const detail::YamlNode& f = node[key];
+    if (f.isNone())
         return fallback;
     if (!f.isInt())
         CV_Error(cv::Error::StsBadArg, w.at(key) + ": expected an integer");
-    return (int)f;
+    return f.toInt();
 }
 
-std::string readWord(const cv::FileNode& node, const Where& w, const std::string& key, const std::string& fallback)
+std::string readWord(const detail::YamlNode& node, const Where& w, const std::string& key, const std::string& fallback)
 {
-    cv::FileNode f = node[key];
-    if (f.empty() || f.isNone())
+    const detail::YamlNode& f = node[key];
+    if (f.isNone())
         return fallback;
     if (f.isInt())
-        return std::to_string((int)f);
+        return std::to_string(f.toInt());
     if (!f.isString())
         CV_Error(cv::Error::StsBadArg, w.at(key) + ": expected a word");
-    return (std::string)f;
+    return f.text;
 }
 
 // A structure set is a list of Fig. 3.9 names (alone/side/tower or a/b/c), or the word `n`
 // (not relevant) where @p allowN.
-StructureSet readStructures(const cv::FileNode& node, const Where& w, const std::string& key, bool allowN,
+StructureSet readStructures(const detail::YamlNode& node, const Where& w, const std::string& key, bool allowN,
                             bool& relevant)
 {
-    cv::FileNode f = node[key];
+    const detail::YamlNode& f = node[key];
     relevant = true;
-    if (f.empty() || f.isNone())
+    if (f.isNone())
         CV_Error(cv::Error::StsBadArg, w.at(key) + ": missing (list of alone/side/tower" +
                                            std::string(allowN ? ", or n" : "") + ")");
-    if (f.isString() && (std::string)f == "n" && allowN) {
+    if (f.isString() && f.text == "n" && allowN) {
         relevant = false;
         return 0;
     }
@@ -80,11 +80,11 @@ StructureSet readStructures(const cv::FileNode& node, const Where& w, const std:
     return set;
 }
 
-ActionEffect readEffect(const cv::FileNode& node, const Where& w)
+ActionEffect readEffect(const detail::YamlNode& node, const Where& w)
 {
     ActionEffect e;
-    cv::FileNode f = node["effect"];
-    if (f.empty() || f.isNone())
+    const detail::YamlNode& f = node["effect"];
+    if (f.isNone())
         return e;
     if (!f.isMap())
         CV_Error(cv::Error::StsBadArg, w.at("effect") + ": expected a map");
@@ -106,7 +106,7 @@ ActionEffect readEffect(const cv::FileNode& node, const Where& w)
     return e;
 }
 
-ActionDefinition readAction(const cv::FileNode& node, const Where& w)
+ActionDefinition readAction(const detail::YamlNode& node, const Where& w)
 {
     ActionDefinition a;
     a.name = w.name;
@@ -146,22 +146,22 @@ ActionDefinition readAction(const cv::FileNode& node, const Where& w)
 
 Ontology Ontology::parse(const std::string& yamlText, const std::string& source)
 {
-    cv::FileStorage fs = detail::openYaml(yamlText, source);
-    cv::FileNode list = fs["actions"];
+    const detail::YamlNode root = detail::openYaml(yamlText, source);
+    const detail::YamlNode& list = root["actions"];
     if (!list.isSeq() || list.size() == 0)
         CV_Error(cv::Error::StsBadArg, source + ": key 'actions': missing or not a list");
     Ontology ontology;
-    int entry = 0;
-    for (cv::FileNodeIterator it = list.begin(); it != list.end(); ++it, ++entry) {
+    for (int entry = 0; entry < (int)list.size(); ++entry) {
+        const detail::YamlNode& item = list.items[entry];
         Where w{source, entry, ""};
-        if (!(*it).isMap())
+        if (!item.isMap())
             CV_Error(cv::Error::StsBadArg, cv::format("%s: key 'actions' entry %d: expected a map", source.c_str(), entry));
-        w.name = readWord(*it, w, "name", "");
+        w.name = readWord(item, w, "name", "");
         if (w.name.empty())
             CV_Error(cv::Error::StsBadArg, w.at("name") + ": missing");
         if (ontology.find(w.name) >= 0)
             CV_Error(cv::Error::StsBadArg, w.at("name") + ": duplicated action name");
-        ontology.actions_.push_back(readAction(*it, w));
+        ontology.actions_.push_back(readAction(item, w));
     }
     return ontology;
 }

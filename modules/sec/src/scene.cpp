@@ -86,9 +86,9 @@ Relation parseRelationToken(const std::string& token, const std::string& where)
     CV_Error(cv::Error::StsBadArg, where + ": '" + token + "' is not T, N or A");
 }
 
-std::vector<Object> readObjects(const cv::FileStorage& fs, const std::string& source)
+std::vector<Object> readObjects(const detail::YamlNode& root, const std::string& source)
 {
-    std::vector<std::string> names = detail::readStringList(fs["objects"], source, "objects");
+    std::vector<std::string> names = detail::readStringList(root["objects"], source, "objects");
     if (names.empty())
         CV_Error(cv::Error::StsBadArg, source + ": key 'objects': missing or empty");
     std::vector<Object> objects;
@@ -119,7 +119,7 @@ int requireName(const Scene& scene, const std::string& name, const std::string& 
 }
 
 // `sem`: one string per row, "T"/"N"/"A" off the diagonal and the row's id on it (thesis 3.3.3).
-SemanticEventMatrix readSemRows(const cv::FileNode& node, int n, const std::string& source)
+SemanticEventMatrix readSemRows(const detail::YamlNode& node, int n, const std::string& source)
 {
     std::vector<std::string> rows = detail::readStringList(node, source, "sem");
     if ((int)rows.size() != n)
@@ -152,15 +152,15 @@ SemanticEventMatrix readSemRows(const cv::FileNode& node, int n, const std::stri
 }
 
 // `touching`: a list of name pairs ("a b" strings or two-element lists); every other relation is N.
-SemanticEventMatrix readTouchingPairs(const cv::FileNode& node, const Scene& scene, const std::string& source)
+SemanticEventMatrix readTouchingPairs(const detail::YamlNode& node, const Scene& scene, const std::string& source)
 {
     SemanticEventMatrix sem(scene.size());
     if (!node.isSeq())
         CV_Error(cv::Error::StsBadArg, source + ": key 'touching': expected a list of name pairs");
-    int entry = 0;
-    for (cv::FileNodeIterator it = node.begin(); it != node.end(); ++it, ++entry) {
-        std::vector<std::string> pair = (*it).isString() ? detail::splitWords((std::string)(*it))
-                                                         : detail::readStringList(*it, source, "touching");
+    for (int entry = 0; entry < (int)node.size(); ++entry) {
+        const detail::YamlNode& item = node.items[entry];
+        std::vector<std::string> pair = item.isString() ? detail::splitWords(item.text)
+                                                        : detail::readStringList(item, source, "touching");
         if (pair.size() != 2)
             CV_Error(cv::Error::StsBadArg, cv::format("%s: key 'touching' entry %d: expected two names",
                                                       source.c_str(), entry));
@@ -174,16 +174,16 @@ SemanticEventMatrix readTouchingPairs(const cv::FileNode& node, const Scene& sce
     return sem;
 }
 
-void readProperties(const cv::FileNode& node, Scene& scene, const std::string& source)
+void readProperties(const detail::YamlNode& node, Scene& scene, const std::string& source)
 {
-    if (node.empty() || node.isNone())
+    if (node.isNone())
         return;
     if (!node.isMap())
         CV_Error(cv::Error::StsBadArg, source + ": key 'properties': expected a map name -> list of words");
-    int entry = 0;
-    for (cv::FileNodeIterator it = node.begin(); it != node.end(); ++it, ++entry) {
-        int id = requireName(scene, (*it).name(), source, "properties", entry);
-        scene.objects[id].properties = detail::readStringList(*it, source, "properties/" + (*it).name());
+    for (int entry = 0; entry < (int)node.size(); ++entry) {
+        const detail::YamlNode& item = node.items[entry];
+        int id = requireName(scene, item.key, source, "properties", entry);
+        scene.objects[id].properties = detail::readStringList(item, source, "properties/" + item.key);
     }
 }
 
@@ -191,10 +191,10 @@ void readProperties(const cv::FileNode& node, Scene& scene, const std::string& s
 
 Scene parseScene(const std::string& yamlText, const std::string& source)
 {
-    cv::FileStorage fs = detail::openYaml(yamlText, source);
+    const detail::YamlNode root = detail::openYaml(yamlText, source);
     Scene scene;
-    scene.objects = readObjects(fs, source);
-    std::vector<std::string> supportNames = detail::readStringList(fs["supports"], source, "supports");
+    scene.objects = readObjects(root, source);
+    std::vector<std::string> supportNames = detail::readStringList(root["supports"], source, "supports");
     if (supportNames.empty())
         CV_Error(cv::Error::StsBadArg, source + ": key 'supports': missing or empty (a scene needs a support)");
     for (size_t i = 0; i < supportNames.size(); ++i)
@@ -203,14 +203,14 @@ Scene parseScene(const std::string& yamlText, const std::string& source)
     if (std::adjacent_find(scene.supports.begin(), scene.supports.end()) != scene.supports.end())
         CV_Error(cv::Error::StsBadArg, source + ": key 'supports': a support is listed twice");
 
-    bool hasSem = !fs["sem"].empty() && !fs["sem"].isNone();
-    bool hasTouching = !fs["touching"].empty() && !fs["touching"].isNone();
+    bool hasSem = !root["sem"].isNone();
+    bool hasTouching = !root["touching"].isNone();
     if (hasSem == hasTouching)
         CV_Error(cv::Error::StsBadArg, source + ": exactly one of the keys 'sem' and 'touching' must be given");
     scene.touchingList = hasTouching;
-    scene.sem = hasSem ? readSemRows(fs["sem"], scene.size(), source)
-                       : readTouchingPairs(fs["touching"], scene, source);
-    readProperties(fs["properties"], scene, source);
+    scene.sem = hasSem ? readSemRows(root["sem"], scene.size(), source)
+                       : readTouchingPairs(root["touching"], scene, source);
+    readProperties(root["properties"], scene, source);
     scene.validate(source);
     return scene;
 }

@@ -7,17 +7,17 @@ namespace sec {
 
 namespace {
 
-std::string field(const cv::FileNode& node, const std::string& key, const std::string& where, bool required)
+std::string field(const detail::YamlNode& node, const std::string& key, const std::string& where, bool required)
 {
-    cv::FileNode f = node[key];
-    if (f.empty() || f.isNone()) {
+    const detail::YamlNode& f = node[key];
+    if (f.isNone()) {
         if (required)
             CV_Error(cv::Error::StsBadArg, where + " field '" + key + "': missing");
         return "";
     }
     if (!f.isString())
         CV_Error(cv::Error::StsBadArg, where + " field '" + key + "': expected a word");
-    return (std::string)f;
+    return f.text;
 }
 
 int roleObject(const Goal& goal, const std::string& role)
@@ -29,27 +29,27 @@ int roleObject(const Goal& goal, const std::string& role)
 
 SymbolicRules SymbolicRules::parse(const std::string& yamlText, const std::string& source)
 {
-    cv::FileStorage fs = detail::openYaml(yamlText, source);
-    cv::FileNode list = fs["rules"];
+    const detail::YamlNode root = detail::openYaml(yamlText, source);
+    const detail::YamlNode& list = root["rules"];
     if (!list.isSeq())
         CV_Error(cv::Error::StsBadArg, source + ": key 'rules': missing or not a list");
     SymbolicRules rules;
-    int entry = 0;
-    for (cv::FileNodeIterator it = list.begin(); it != list.end(); ++it, ++entry) {
+    for (int entry = 0; entry < (int)list.size(); ++entry) {
+        const detail::YamlNode& item = list.items[entry];
         std::string where = cv::format("%s: key 'rules' entry %d", source.c_str(), entry);
-        if (!(*it).isMap())
+        if (!item.isMap())
             CV_Error(cv::Error::StsBadArg, where + ": expected a map");
         SymbolicRule r;
-        r.action = field(*it, "action", where, true);
-        r.role = field(*it, "role", where, true);
+        r.action = field(item, "action", where, true);
+        r.role = field(item, "role", where, true);
         if (r.role != "main" && r.role != "secondary")
             CV_Error(cv::Error::StsBadArg, where + " field 'role': '" + r.role + "' is not main or secondary");
-        std::string on = field(*it, "on", where, false), is = field(*it, "is", where, false);
+        std::string on = field(item, "on", where, false), is = field(item, "is", where, false);
         if (on.empty() == is.empty())
             CV_Error(cv::Error::StsBadArg, where + ": give exactly one of 'on' and 'is'");
         r.kind = on.empty() ? SymbolicRule::IS : SymbolicRule::ON;
         r.property = on.empty() ? is : on;
-        std::string via = field(*it, "via", where, false);
+        std::string via = field(item, "via", where, false);
         if (!via.empty())
             r.via = via;
         rules.rules_.push_back(r);

@@ -23,8 +23,8 @@ size_t utf8Length(const std::string& text, size_t i)
     return n;
 }
 
-/** YAML is UTF-8 text: OpenCV 4.6's parser hangs or aborts on some binary input (found by fuzz/), so every
-    reader rejects NUL and other control bytes and malformed UTF-8 first, naming the line. */
+/** YAML is UTF-8 text: every reader rejects NUL and other control bytes and malformed UTF-8 first, naming
+    the line (binary input made OpenCV 4.6's parser hang, fuzz/regressions/sec_*). */
 void requireText(const std::string& text, const std::string& source)
 {
     int line = 1;
@@ -41,25 +41,12 @@ void requireText(const std::string& text, const std::string& source)
 
 }  // namespace
 
-cv::FileStorage openYaml(const std::string& yamlText, const std::string& source)
+YamlNode openYaml(const std::string& yamlText, const std::string& source)
 {
-    requireText(yamlText, source);
-    // cv::FileStorage wants the %YAML header; accept files written without it.
-    std::string text = yamlText;
-    if (text.compare(0, 5, "%YAML") != 0)
-        text = "%YAML:1.0\n---\n" + text;
-    cv::FileStorage fs;
-    try {
-        fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
-    } catch (const cv::Exception& e) {
-        CV_Error(cv::Error::StsBadArg, source + ": not valid YAML: " + e.err);
-    } catch (const std::exception& e) {
-        // OpenCV 4.6's parser lets std::length_error out on some malformed input (fuzz/regressions/sec_*)
-        CV_Error(cv::Error::StsBadArg, source + ": not valid YAML (" + e.what() + ")");
-    }
-    if (!fs.isOpened())
-        CV_Error(cv::Error::StsBadArg, source + ": not valid YAML");
-    return fs;
+    // Not cv::FileStorage: OpenCV 4.6's parser hangs on small malformed text (fuzz/regressions/, issue #17).
+    if (yamlText.size() <= YamlLimits::maxBytes)  // else parseYaml names the limit without a scan
+        requireText(yamlText, source);
+    return parseYaml(yamlText, source);
 }
 
 std::string readTextFile(const std::string& filename, const std::string& what)
@@ -72,23 +59,22 @@ std::string readTextFile(const std::string& filename, const std::string& what)
     return ss.str();
 }
 
-std::vector<std::string> readStringList(const cv::FileNode& node, const std::string& source, const std::string& key)
+std::vector<std::string> readStringList(const YamlNode& node, const std::string& source, const std::string& key)
 {
     std::vector<std::string> out;
-    if (node.empty() || node.isNone())
+    if (node.isNone())
         return out;
     if (node.isString()) {
-        out.push_back((std::string)node);
+        out.push_back(node.text);
         return out;
     }
     if (!node.isSeq())
         CV_Error(cv::Error::StsBadArg, source + ": key '" + key + "': expected a list of names");
-    int index = 0;
-    for (cv::FileNodeIterator it = node.begin(); it != node.end(); ++it, ++index) {
-        if (!(*it).isString())
+    for (size_t i = 0; i < node.size(); ++i) {
+        if (!node.items[i].isString())
             CV_Error(cv::Error::StsBadArg, cv::format("%s: key '%s' entry %d: expected a name", source.c_str(),
-                                                      key.c_str(), index));
-        out.push_back((std::string)(*it));
+                                                      key.c_str(), (int)i));
+        out.push_back(node.items[i].text);
     }
     return out;
 }
