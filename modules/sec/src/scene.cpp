@@ -86,6 +86,15 @@ Relation parseRelationToken(const std::string& token, const std::string& where)
     CV_Error(cv::Error::StsBadArg, where + ": '" + token + "' is not T, N or A");
 }
 
+/** Names and property words are single words: no blanks or line breaks, and no leading quote (cv::FileStorage,
+    which writes the scene back, would write a word like 'a' without quotes and it would read back as a). */
+void requireWord(const std::string& word, const std::string& source, const std::string& key, int entry)
+{
+    if (word.empty() || word.find_first_of(" \t\r\n") != std::string::npos || word[0] == '"' || word[0] == '\'')
+        CV_Error(cv::Error::StsBadArg, cv::format("%s: key '%s' entry %d: '%s' is not a single word", source.c_str(),
+                                                  key.c_str(), entry, word.c_str()));
+}
+
 std::vector<Object> readObjects(const detail::YamlNode& root, const std::string& source)
 {
     std::vector<std::string> names = detail::readStringList(root["objects"], source, "objects");
@@ -94,9 +103,7 @@ std::vector<Object> readObjects(const detail::YamlNode& root, const std::string&
     std::vector<Object> objects;
     std::set<std::string> seen;
     for (size_t i = 0; i < names.size(); ++i) {
-        if (names[i].empty() || names[i].find_first_of(" \t") != std::string::npos)
-            CV_Error(cv::Error::StsBadArg, cv::format("%s: key 'objects' entry %d: '%s' is not a single word",
-                                                      source.c_str(), (int)i, names[i].c_str()));
+        requireWord(names[i], source, "objects", (int)i);
         if (!seen.insert(names[i]).second)
             CV_Error(cv::Error::StsBadArg, cv::format("%s: key 'objects' entry %d: duplicated name '%s'",
                                                       source.c_str(), (int)i, names[i].c_str()));
@@ -183,7 +190,10 @@ void readProperties(const detail::YamlNode& node, Scene& scene, const std::strin
     for (int entry = 0; entry < (int)node.size(); ++entry) {
         const detail::YamlNode& item = node.items[entry];
         int id = requireName(scene, item.key, source, "properties", entry);
-        scene.objects[id].properties = detail::readStringList(item, source, "properties/" + item.key);
+        const std::string key = "properties/" + item.key;
+        scene.objects[id].properties = detail::readStringList(item, source, key);
+        for (size_t i = 0; i < scene.objects[id].properties.size(); ++i)
+            requireWord(scene.objects[id].properties[i], source, key, (int)i);
     }
 }
 

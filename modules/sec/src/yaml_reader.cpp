@@ -306,7 +306,7 @@ private:
         const char e = peek();
         advance();
         static const char plainEscapes[] = "\"\\/' ";
-        if (std::strchr(plainEscapes, e)) {
+        if (e != '\0' && std::strchr(plainEscapes, e)) {
             out += e;
             return;
         }

@@ -70,22 +70,25 @@ TEST(Sec_Yaml, header_and_line_end_variants_read_the_same)
 
 TEST(Sec_Yaml, reads_back_what_cv_FileStorage_writes)
 {
-    // Words with the characters cv::FileStorage quotes or escapes, written by cv::FileStorage itself (a word
+    // Values with the characters cv::FileStorage quotes or escapes, written by cv::FileStorage itself (a value
     // starting with '[' or '{' would open a collection there).
     const std::vector<std::string> words = {"plain_word", "with space", "7starts_with_digit", "-dash", "quote\"d",
                                             "apo'strophe", "back\\slash", "hash#tag", "colon: x", "in[bracket]",
                                             "in{brace}", "comma,", "gr\xc3\xbcn", "tab\there", "new\nline", "12",
                                             "1.5", "true", "~"};
     cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
-    fs << "objects" << "[" << "table" << "cup" << "]" << "supports" << "[:" << "table" << "]";
-    fs << "touching" << "[" << "table cup" << "]" << "properties" << "{" << "cup" << "[";
-    for (const std::string& w : words)
-        fs << w;
-    fs << "]" << "}";
+    fs << "actions" << "[";
+    for (size_t i = 0; i < words.size(); ++i)
+        fs << "{" << "name" << cv::format("a%d", (int)i) << "goal" << words[i] << "category" << "with_main_support"
+           << "roles" << "[:" << "main" << "]" << "pre_main" << "[" << "alone" << "]" << "pre_secondary" << "n"
+           << "post_main" << "[:" << "alone" << "side" << "]" << "}";
+    fs << "]";
     const std::string text = fs.releaseAndGetString();
     ASSERT_EQ(0u, text.find("%YAML:1.0\n---\n"));
-    Scene s = parseScene(text, "written");
-    EXPECT_EQ(words, s.objects[1].properties) << text;
+    Ontology written = Ontology::parse(text, "written");
+    ASSERT_EQ(words.size(), written.actions().size()) << text;
+    for (size_t i = 0; i < words.size(); ++i)
+        EXPECT_EQ(words[i], written.actions()[i].goal) << text;
     Ontology o = Ontology::parse("actions:\n  - { name: x, number: 12, type: -3, category: with_main_support, "
                                  "roles: [main], pre_main: [alone], pre_secondary: n, post_main: [alone], "
                                  "changes_structure: 1, priority: +7 }\n", "o.yml");
@@ -148,6 +151,18 @@ TEST(Sec_Yaml, syntax_errors_name_source_line_and_key)
         for (const std::string& part : b.parts)
             EXPECT_NE(std::string::npos, msg.find(part)) << b.text << " -> " << msg;
     }
+}
+
+TEST(Sec_Yaml, scene_names_and_properties_are_single_words)
+{
+    // cv::FileStorage writes a scene back; a word with blanks or a leading quote would not read back the same.
+    const std::string head = "objects: [t, x]\nsupports: [t]\ntouching: [\"t x\"]\n";
+    EXPECT_NE(std::string::npos, errorOf([&] { parseScene(head + "properties: {x: [ok, \"a b\"]}\n", "s.yml"); })
+                                     .find("s.yml: key 'properties/x' entry 1: 'a b' is not a single word"));
+    EXPECT_NE(std::string::npos, errorOf([&] { parseScene(head + "properties: {x: [\"'q'\"]}\n", "s.yml"); })
+                                     .find("'properties/x' entry 0"));
+    EXPECT_NE(std::string::npos, errorOf([] { parseScene("objects: [t, \"'x'\"]\nsupports: [t]\ntouching: []\n", "s.yml"); })
+                                     .find("key 'objects' entry 1: ''x'' is not a single word"));
 }
 
 TEST(Sec_Yaml, numbers_are_not_names_and_quoted_numbers_are_not_integers)
