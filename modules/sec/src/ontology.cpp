@@ -9,10 +9,12 @@ namespace {
 struct Where {
     std::string source;
     int entry;
+    int line;  // of the entry in the file
     std::string name;
     std::string at(const std::string& key) const
     {
-        return cv::format("%s: key 'actions' entry %d ('%s') field '%s'", source.c_str(), entry, name.c_str(), key.c_str());
+        return cv::format("%s: key 'actions' entry %d ('%s', line %d) field '%s'", source.c_str(), entry, name.c_str(),
+                          line, key.c_str());
     }
 };
 
@@ -153,9 +155,10 @@ Ontology Ontology::parse(const std::string& yamlText, const std::string& source)
     Ontology ontology;
     for (int entry = 0; entry < (int)list.size(); ++entry) {
         const detail::YamlNode& item = list.items[entry];
-        Where w{source, entry, ""};
+        Where w{source, entry, item.line, ""};
         if (!item.isMap())
-            CV_Error(cv::Error::StsBadArg, cv::format("%s: key 'actions' entry %d: expected a map", source.c_str(), entry));
+            CV_Error(cv::Error::StsBadArg, cv::format("%s: key 'actions' entry %d (line %d): expected a map", source.c_str(),
+                                                      entry, item.line));
         w.name = readWord(item, w, "name", "");
         if (w.name.empty())
             CV_Error(cv::Error::StsBadArg, w.at("name") + ": missing");

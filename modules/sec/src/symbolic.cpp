@@ -36,7 +36,7 @@ SymbolicRules SymbolicRules::parse(const std::string& yamlText, const std::strin
     SymbolicRules rules;
     for (int entry = 0; entry < (int)list.size(); ++entry) {
         const detail::YamlNode& item = list.items[entry];
-        std::string where = cv::format("%s: key 'rules' entry %d", source.c_str(), entry);
+        std::string where = cv::format("%s: key 'rules' entry %d (line %d)", source.c_str(), entry, item.line);
         if (!item.isMap())
             CV_Error(cv::Error::StsBadArg, where + ": expected a map");
         SymbolicRule r;

@@ -69,11 +69,12 @@ std::vector<std::string> readStringList(const YamlNode& node, const std::string&
         return out;
     }
     if (!node.isSeq())
-        CV_Error(cv::Error::StsBadArg, source + ": key '" + key + "': expected a list of names");
+        CV_Error(cv::Error::StsBadArg, cv::format("%s: key '%s' (line %d): expected a list of names", source.c_str(),
+                                                  key.c_str(), node.line));
     for (size_t i = 0; i < node.size(); ++i) {
         if (!node.items[i].isString())
-            CV_Error(cv::Error::StsBadArg, cv::format("%s: key '%s' entry %d: expected a name", source.c_str(),
-                                                      key.c_str(), (int)i));
+            CV_Error(cv::Error::StsBadArg, cv::format("%s: key '%s' entry %d (line %d): expected a name",
+                                                      source.c_str(), key.c_str(), (int)i, node.items[i].line));
         out.push_back(node.items[i].text);
     }
     return out;

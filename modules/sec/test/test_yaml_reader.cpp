@@ -47,7 +47,7 @@ TEST(Sec_Yaml, deep_nesting_is_rejected_not_recursed)
             EXPECT_NE(std::string::npos, msg.find(depthError)) << msg.substr(0, 200);
     // 64 levels are still read (the files use 4)
     const std::string ok = "objects: " + std::string(63, '[') + std::string(63, ']') + "\n";
-    EXPECT_NE(std::string::npos, errorOf([&] { parseScene(ok, "ok.yml"); }).find("entry 0: expected a name"));
+    EXPECT_NE(std::string::npos, errorOf([&] { parseScene(ok, "ok.yml"); }).find("entry 0 (line 1): expected a name"));
 }
 
 TEST(Sec_Yaml, header_and_line_end_variants_read_the_same)
@@ -168,7 +168,7 @@ TEST(Sec_Yaml, scene_names_and_properties_are_single_words)
 TEST(Sec_Yaml, numbers_are_not_names_and_quoted_numbers_are_not_integers)
 {
     EXPECT_NE(std::string::npos, errorOf([] { parseScene("objects: [t, 1]\nsupports: [t]\ntouching: []\n", "s.yml"); })
-                                     .find("key 'objects' entry 1: expected a name"));
+                                     .find("key 'objects' entry 1 (line 1): expected a name"));
     EXPECT_NO_THROW(parseScene("objects: [t, \"1\"]\nsupports: [t]\ntouching: []\n", "s.yml"));
     const std::string action = "actions:\n  - { name: x, number: NUMBER, category: with_main_support, roles: [main], "
                                "pre_main: [alone], pre_secondary: n, post_main: [alone] }\n";
