@@ -1,5 +1,5 @@
 # cv::sec - Semantic Event Chains, action ontology, affordance and planning (thesis chapter 3).
-# Dependencies: opencv_core only (cv::FileStorage reads the YAML scenes, ontology and rules).
+# Dependencies: opencv_core only (the YAML scenes, ontology and rules are read by src/yaml_reader.cpp).
 if(COMMAND ocv_define_module)
   # Inside an OpenCV source tree (OPENCV_EXTRA_MODULES_PATH=<repo>/modules/sec).
   set(the_description "Semantic Event Chains: scene graphs, action ontology, affordance and planning")
