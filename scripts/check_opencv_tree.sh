@@ -22,10 +22,11 @@ export CCACHE_DIR="${CCACHE_DIR:-$HOME/.ccache}"
 
 say() { echo "check_opencv_tree: $*"; }
 fail() { echo "check_opencv_tree: $*" >&2; exit 1; }
-timed() {  # timed <phase> <command...>: runs the command and prints how long it took
-  local phase=$1 start=$SECONDS; shift
-  "$@"
+timed() {  # timed <phase> <command...>: runs the command, prints how long it took, returns its status
+  local phase=$1 start=$SECONDS rc=0; shift
+  "$@" || rc=$?
   say "$phase took $((SECONDS - start)) s"
+  return $rc
 }
 
 # --- 1. OpenCV's source from Debian -------------------------------------------------------------------------

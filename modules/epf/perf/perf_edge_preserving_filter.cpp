@@ -38,7 +38,7 @@ PERF_TEST_P(Epf_Size_Window, thesis_mode, testing::Combine(testing::Values(Size(
 
 PERF_TEST_P(Epf_Size_Window, algorithm_reuse_video, testing::Combine(testing::Values(szVGA), testing::Values(9)))
 {
-    Mat src(get<0>(GetParam()), CV_8UC3), dst;
+    Mat src(get<0>(GetParam()), CV_8UC3), dst(get<0>(GetParam()), CV_8UC3);  // OpenCV's ts rejects empty outputs
     declare.in(src, WARMUP_RNG).out(dst);
     cv::epf::EdgePreservingParams p;
     p.windowSize = {get<1>(GetParam())};
@@ -52,7 +52,7 @@ typedef TestBaseWithParam<int> Epf_Length;
 
 PERF_TEST_P(Epf_Length, signal_1d, testing::Values(1000, 1000000))
 {
-    Mat src(1, GetParam(), CV_32FC1), dst;
+    Mat src(1, GetParam(), CV_32FC1), dst(1, GetParam(), CV_32FC1);
     declare.in(src, WARMUP_RNG).out(dst);
     TEST_CYCLE() cv::epf::edgePreservingFilter(src, dst, 9, 0.1);
     SANITY_CHECK_NOTHING();
@@ -64,7 +64,7 @@ PERF_TEST_P(Epf_Volume, volume_3d, testing::Values(64, 128))
 {
     const int n = GetParam();
     const int sz[] = {n, n, n};
-    Mat src(3, sz, CV_32FC1), dst;
+    Mat src(3, sz, CV_32FC1), dst(3, sz, CV_32FC1);
     declare.in(src, WARMUP_RNG).out(dst);
     TEST_CYCLE() cv::epf::edgePreservingFilter(src, dst, 5, 0.1);
     SANITY_CHECK_NOTHING();
