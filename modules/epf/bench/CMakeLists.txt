@@ -1,6 +1,6 @@
 # Benchmark programs that print the Markdown tables quoted in the module README. Not part of CTest except a
 # --quick smoke run of each (they are slow in full).
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs photo ximgproc)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs photo ximgproc xphoto)
 
 add_library(epf_bench_util STATIC bench_util.cpp)
 target_link_libraries(epf_bench_util PUBLIC opencv_core opencv_imgproc opencv_imgcodecs)
@@ -10,7 +10,7 @@ target_include_directories(epf_bench_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 function(epf_bench name)
   add_executable(${name} ${name}.cpp ${ARGN})
   target_link_libraries(${name} PRIVATE epf_bench_util opencv_epf opencv_core opencv_imgproc opencv_imgcodecs
-      opencv_photo opencv_ximgproc)
+      opencv_photo opencv_ximgproc opencv_xphoto)
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endfunction()

@@ -18,7 +18,9 @@
 // with the lowest mean RMSE over --tune-trials separate tuning trials (other seeds), and is then measured
 // on --trials test trials. Grids (full run):
 //   epf default / epf thesis: d in {3,5,7,9,11,15,21,31,41,61,81} x tau in {2,3,5,10,15,20,30,40,60,90,130,200}
-//              (epf default also impulseFactor k in {0.5,1,2,3} and trustExponent p in {1,4})
+//              (epf default also impulseFactor k in {0.5,1,2,3} and trustExponent p in {1,4}; the row
+//              "EPF default, 4-arg API" tunes d and tau only, edgePreservingFilter(src, dst, d, tau), and
+//              "EPF auto, 4-arg API" d only, with tau = EPF_THRESHOLD_AUTO)
 //   Gaussian:  k in {3,5,7,9,11,15,21,31,41,61} x sigma in {0.5,1,2,3,5,8,12,20}
 //   bilateral: d in {5,9,15,25,41,61,81} x sigma_colour in {10,20,30,50,100,200,400} x sigma_space in {2,5,10,20,40,60}
 //              (cv::bilateralFilter on a 1 x n Mat: its disc of radius d/2 reflects the single row, so the
@@ -36,11 +38,12 @@
 //   --sigma S --gauss-mean M --sp P   noise (default 10, 1, 0.05)
 //   --amplitude A      signal range [0, A] (default 100)
 //   --no-fixed         skip the table of the thesis' fixed settings
+//   --plain-only       skip the "EPF default" row with the full parameter grid (the slowest one)
 //   --quick            20 trials, 5 tuning trials, tiny grids (smoke test)
 #include "bench_util.hpp"
 
 #include <opencv2/core/utility.hpp>
-#include <opencv2/epf/edge_preserving_filter.hpp>
+#include <opencv2/epf.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -75,6 +78,7 @@ bool atEnd(const std::vector<T>& axis, T v) {
 struct Method {
     std::string name;
     std::vector<Setting> grid;
+    bool ours = false;  // an EPF default-mode row (not a peer)
 };
 
 struct Signal {
@@ -159,6 +163,13 @@ Setting epfSetting(int mode, int d, double tau, double impulseFactor = 3.0, int 
             [p](const cv::Mat& in, cv::Mat& out) { cv::epf::edgePreservingFilter(in, out, p); }};
 }
 
+/** edgePreservingFilter(src, dst, d, tau): the plain API a new user calls (tau may be EPF_THRESHOLD_AUTO). */
+Setting plainSetting(int d, double tau) {
+    const std::string t = tau == cv::epf::EPF_THRESHOLD_AUTO ? "auto" : fmt(tau, 0);
+    return {"d=" + std::to_string(d) + " t=" + t,
+            [d, tau](const cv::Mat& in, cv::Mat& out) { cv::epf::edgePreservingFilter(in, out, d, tau); }};
+}
+
 Setting gaussianSetting(int k, double sigma) {
     return {"k=" + std::to_string(k) + " s=" + fmt(sigma, sigma < 1 ? 1 : 0), [k, sigma](const cv::Mat& in, cv::Mat& out) {
                 cv::GaussianBlur(in, out, cv::Size(k, 1), sigma, 0, cv::BORDER_REFLECT_101);
@@ -187,7 +198,7 @@ std::vector<Setting> grid2(const std::vector<A>& as, const std::vector<B>& bs, M
     return grid;
 }
 
-std::vector<Method> tunedMethods(bool quick) {
+std::vector<Method> tunedMethods(bool quick, bool plainOnly) {
     using IV = std::vector<int>;
     using DV = std::vector<double>;
     const IV epfD = quick ? IV{9, 11} : IV{3, 5, 7, 9, 11, 15, 21, 31, 41, 61, 81};
@@ -222,14 +233,26 @@ std::vector<Method> tunedMethods(bool quick) {
         median.push_back(medianSetting(k));
         median.back().onGridEdge = atEnd(medK, k);
     }
-    return {
+    // The plain 4-argument API, edgePreservingFilter(src, dst, d, tau), and its automatic threshold: d and tau
+    // only, every other parameter at its default
+    const std::vector<Setting> plainGrid = grid2(epfD, epfT, [](int d, double t) { return plainSetting(d, t); });
+    std::vector<Setting> autoGrid;
+    for (int d : epfD) {
+        autoGrid.push_back(plainSetting(d, cv::epf::EPF_THRESHOLD_AUTO));
+        autoGrid.back().onGridEdge = atEnd(epfD, d);
+    }
+    std::vector<Method> methods = {
         {"No denoising", {{"", [](const cv::Mat& in, cv::Mat& out) { in.copyTo(out); }}}},
-        {"**EPF default**", epfDefaultGrid},
+        {"**EPF default**", epfDefaultGrid, true},
+        {"**EPF default, 4-arg API**", plainGrid, true},
+        {"**EPF auto, 4-arg API**", autoGrid, true},
         {"EPF thesis mode", grid2(epfD, epfT, [](int d, double t) { return epfSetting(cv::epf::EPF_MODE_THESIS, d, t); })},
         {"Bilateral", bilateral},
         {"Gaussian", grid2(gaussK, gaussS, gaussianSetting)},
         {"Median", median},
     };
+    if (plainOnly) methods.erase(methods.begin() + 1);
+    return methods;
 }
 
 /** The settings thesis 2.3.4 used for Table 2.2, one per filter. */
@@ -238,7 +261,7 @@ std::vector<Method> thesisFixedMethods() {
     // no diameter, so that is the most literal reading of "sigma_c = 30, sigma_s = 30".
     return {
         {"No denoising", {{"", [](const cv::Mat& in, cv::Mat& out) { in.copyTo(out); }}}},
-        {"**EPF default**", {epfSetting(cv::epf::EPF_MODE_DEFAULT, 11, 30)}},
+        {"**EPF default**", {epfSetting(cv::epf::EPF_MODE_DEFAULT, 11, 30)}, true},
         {"EPF thesis mode", {epfSetting(cv::epf::EPF_MODE_THESIS, 11, 30)}},
         {"Bilateral", {bilateralSetting(0, 30, 30)}},
         {"Gaussian", {gaussianSetting(7, 3)}},
@@ -246,10 +269,13 @@ std::vector<Method> thesisFixedMethods() {
     };
 }
 
-/** Thesis Table 2.2 row for our method row (both EPF modes are shown next to the thesis EPF). */
-int thesisRowOf(size_t methodIndex) {
-    static const int rows[] = {kNone, kEpf, kEpf, kBilateral, kGaussian, kMedian};
-    return rows[methodIndex];
+/** Thesis Table 2.2 row for a method row (every EPF row is shown next to the thesis EPF). */
+int thesisRowOf(const Method& m) {
+    if (m.name == "No denoising") return kNone;
+    if (m.name == "Bilateral") return kBilateral;
+    if (m.name == "Gaussian") return kGaussian;
+    if (m.name == "Median") return kMedian;
+    return kEpf;
 }
 
 struct Score {
@@ -332,21 +358,23 @@ size_t bestMethod(const CellResult& cell) {
     return best;
 }
 
-/** True if our default (index 1) has strictly the lowest RMSE of all denoising methods. */
-bool defaultStrictlyBest(const CellResult& cell) {
-    for (size_t m = 2; m < cell.scores.size(); ++m)
-        if (cell.scores[m].rmse <= cell.scores[1].rmse) return false;
+/** True if our row `ours` has strictly the lowest RMSE of itself and every method that is not ours
+    (the thesis mode included). */
+bool strictlyBest(const std::vector<Method>& methods, const CellResult& cell, size_t ours) {
+    for (size_t m = 1; m < cell.scores.size(); ++m)
+        if (!methods[m].ours && cell.scores[m].rmse <= cell.scores[ours].rmse) return false;
     return true;
 }
 
-/** RMSE table with the thesis value in parentheses, best per cell in bold; returns cells won by default. */
-int printRmseTable(const std::vector<Method>& methods, const std::vector<Signal>& signals,
+/** RMSE table with the thesis value in parentheses, best per cell in bold; returns, per method, the cells
+    it wins against every method that is not ours (0 for the peers). */
+std::vector<int> printRmseTable(const std::vector<Method>& methods, const std::vector<Signal>& signals,
                    const std::vector<std::vector<CellResult>>& cells, bool withSettings) {
     std::vector<std::string> header = {"signal", "filter"};
     for (const NoiseModel& n : kNoises) header.push_back(n.name + " RMSE (thesis)");
     for (const NoiseModel& n : kNoises) header.push_back(n.name + " PSNR");
     Table table(header);
-    int won = 0;
+    std::vector<int> won(methods.size(), 0);
     for (size_t si = 0; si < signals.size(); ++si) {
         for (size_t m = 0; m < methods.size(); ++m) {
             std::vector<std::string> row = {m == 0 ? signals[si].name : "", methods[m].name};
@@ -354,7 +382,7 @@ int printRmseTable(const std::vector<Method>& methods, const std::vector<Signal>
                 const CellResult& cell = cells[si][ni];
                 std::string v = fmt(cell.scores[m].rmse, 2);
                 if (m > 0 && bestMethod(cell) == m) v = "**" + v + "**";
-                const int tr = thesisRowOf(m);
+                const int tr = thesisRowOf(methods[m]);
                 v += tr >= 0 ? " (" + fmt(kThesisRmse[si][tr][ni], 1) + ")" : "";
                 if (withSettings && !cell.settings[m].empty())
                     v += " " + cell.settings[m] + (cell.onGridEdge[m] ? " (grid end)" : "");
@@ -363,7 +391,9 @@ int printRmseTable(const std::vector<Method>& methods, const std::vector<Signal>
             for (size_t ni = 0; ni < kNoises.size(); ++ni) row.push_back(fmt(cells[si][ni].scores[m].psnr, 1));
             table.add(row);
         }
-        for (size_t ni = 0; ni < kNoises.size(); ++ni) won += defaultStrictlyBest(cells[si][ni]) ? 1 : 0;
+        for (size_t ni = 0; ni < kNoises.size(); ++ni)
+            for (size_t m = 1; m < methods.size(); ++m)
+                won[m] += methods[m].ours && strictlyBest(methods, cells[si][ni], m) ? 1 : 0;
     }
     table.print(std::cout);
     return won;
@@ -379,7 +409,7 @@ std::vector<std::vector<CellResult>> runAll(const std::vector<Method>& methods, 
 
 int run(int argc, char** argv) {
     const Options o(argc, argv, {"--trials", "--tune-trials", "--seed", "--sigma", "--gauss-mean", "--sp", "--amplitude"},
-                    {"--quick", "--no-fixed"});
+                    {"--quick", "--no-fixed", "--plain-only"});
     const bool quick = o.flag("--quick");
     RunConfig c;
     c.testTrials = o.integer("--trials", quick ? 20 : 1000);
@@ -402,14 +432,17 @@ int run(int argc, char** argv) {
               << " % of samples (to the signal's min/max); " << c.testTrials << " test trials and "
               << c.tuneTrials << " tuning trials per cell, seed " << c.seed << ".\n\n";
 
-    const std::vector<Method> methods = tunedMethods(quick);
+    const std::vector<Method> methods = tunedMethods(quick, o.flag("--plain-only"));
     const auto cells = runAll(methods, signals, c);
     std::cout << "### Thesis Table 2.2 reproduced, every filter tuned per cell: mean RMSE (thesis RMSE) and the"
                  " chosen setting, mean PSNR [dB]\n\n";
-    const int won = printRmseTable(methods, signals, cells, true);
-    std::cout << "\nBold: lowest RMSE of the cell. EPF default strictly best (lowest RMSE of all filters,"
-                 " thesis mode included) in "
-              << won << " of 9 cells.\n";
+    const std::vector<int> won = printRmseTable(methods, signals, cells, true);
+    std::cout << "\nBold: lowest RMSE of the cell.";
+    for (size_t m = 0; m < methods.size(); ++m)
+        if (methods[m].ours)
+            std::cout << " " << methods[m].name << " strictly best (lower RMSE than every other filter, thesis mode"
+                      << " included, the other EPF default rows excluded) in " << won[m] << " of 9 cells.";
+    std::cout << "\n";
     std::cout << "Thesis values in parentheses (both EPF rows show the thesis' EPF); the thesis used fixed"
                  " settings (next table), not per-cell tuning.\n\n";
 
@@ -418,8 +451,8 @@ int run(int argc, char** argv) {
         const auto fixedCells = runAll(fixed, signals, c);
         std::cout << "### Fixed settings of thesis 2.3.4 (EPF N=11 tau=30, Gaussian 7 sigma 3, bilateral sigma_c 30"
                      " sigma_s 30, median 9): mean RMSE (thesis RMSE), mean PSNR [dB]\n\n";
-        const int fixedWon = printRmseTable(fixed, signals, fixedCells, false);
-        std::cout << "\nEPF default strictly best in " << fixedWon << " of 9 cells with these settings.\n";
+        const std::vector<int> fixedWon = printRmseTable(fixed, signals, fixedCells, false);
+        std::cout << "\nEPF default strictly best in " << fixedWon[1] << " of 9 cells with these settings.\n";
     }
     return 0;
 }

@@ -19,13 +19,30 @@
 //   --no-table2         skip table 2
 //   --out DIR           write before/after PNG crops there
 //   --quick             first image only, small grids (smoke test)
+//   --models a,b,...    instead of tables 1 and 2: the noise-model tables (issue #18), models among
+//                       whole4 elem5 elem20 random10 grey gauss5 gauss10 gauss30 thesis, or "all". Every
+//                       filter picks its best setting from its grid on the TUNING images (mean PSNR), and is
+//                       reported on the REPORT images with that setting (other seeds):
+//   --tune-images a,..  tuning set (default: the 5 bundled photos apple,building,butterfly,fruits,home)
+//   --report-images a,.. reporting set (default: the 7 other opencv-doc photos of table 1)
+//   --fast-peers        without the slow peers NLM and DCT (for tuning runs)
+//   --grey-report-images a,.. reporting set of the grey model (default: those 7 + aero3,stuff,smarties)
+// Peer grids of the model tables: median k in {3,5}; bilateral d in {5,9} x sigma_colour in {20,40,80,160} x
+// sigma_space in {2,5}; non-local means (fastNlMeansDenoising[Colored], template 7, search 21) h in
+// {5,10,20,30}; DCT denoising (xphoto::dctDenoising, 8x8 patches: 16x16 takes 3x longer) sigma in
+// {5,10,20,40}; guided filter (ximgproc::guidedFilter, the image as its own guide) radius in {1,2,4} x eps in
+// {50,200,800,3200}; median 3 then bilateral d in {5,9} x sigma_colour in {20,40,80} x sigma_space in {2,5};
+// epf default d in {3,5,7,9} x tau in {5,10,15,20,30,40,60,80,120,160}; epf auto (EPF_THRESHOLD_AUTO) d in
+// {3,5,7,9}. All epf rows use the 4-argument edgePreservingFilter(src, dst, d, tau).
 #include "bench_util.hpp"
 #include "epf_noise_protocol.hpp"
 
-#include <opencv2/epf/edge_preserving_filter.hpp>
+#include <opencv2/epf.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/photo.hpp>
+#include <opencv2/xphoto/dct_image_denoising.hpp>
+#include <opencv2/ximgproc/edge_filter.hpp>
 #include <opencv2/ximgproc/edgepreserving_filter.hpp>
 
 #include <cstdlib>
@@ -270,11 +287,230 @@ void printGrid(const Options& o, const std::vector<Image>& images, uint64_t seed
     }
 }
 
+// ---- Noise-model tables (issue #18): tune on one set of images, report on another ----
+
+/** One noise model of the model tables. */
+struct NoiseModel {
+    std::string key, label;
+    double sigma;
+    epf_protocol::Impulses impulses;
+    double fraction;
+    bool grey;
+    bool thesis;  // addThesisNoise (one channel of 4 % of the pixels + sigma 5)
+};
+
+const std::vector<NoiseModel> kModels = {
+    {"whole4", "whole-pixel impulses 4 % + Gaussian sigma 5", 5, epf_protocol::Impulses::wholePixel, 0.04, false, false},
+    {"elem5", "per-element impulses 5 %", 0, epf_protocol::Impulses::perElement, 0.05, false, false},
+    {"elem20", "per-element impulses 20 %", 0, epf_protocol::Impulses::perElement, 0.20, false, false},
+    {"random10", "random-valued impulses 10 %", 0, epf_protocol::Impulses::randomValued, 0.10, false, false},
+    {"grey", "grey: Gaussian sigma 10 + impulses 5 %", 10, epf_protocol::Impulses::perElement, 0.05, true, false},
+    {"gauss5", "Gaussian sigma 5", 5, epf_protocol::Impulses::none, 0, false, false},
+    {"gauss10", "Gaussian sigma 10", 10, epf_protocol::Impulses::none, 0, false, false},
+    {"gauss30", "Gaussian sigma 30", 30, epf_protocol::Impulses::none, 0, false, false},
+    {"thesis", "thesis 2.3.3: sigma 5 + impulses on one channel of 4 % of the pixels", 5,
+     epf_protocol::Impulses::none, 0.04, false, true},
+};
+
+cv::Mat corrupt(const NoiseModel& m, const cv::Mat& clean, uint64_t seed) {
+    if (m.thesis) return epf_protocol::addThesisNoise(clean, seed, m.sigma, m.fraction);
+    return epf_protocol::addImpulseNoise(clean, seed, m.sigma, m.impulses, m.fraction);
+}
+
+/** A filter of the model tables with its parameter grid. */
+struct Peer {
+    std::string name;
+    std::vector<Method> grid;
+};
+
+template <typename A, typename B, typename Make>
+std::vector<Method> grid2(const std::vector<A>& as, const std::vector<B>& bs, Make make) {
+    std::vector<Method> g;
+    for (const A& a : as)
+        for (const B& b : bs) g.push_back(make(a, b));
+    return g;
+}
+
+std::vector<Method> bilateralSettings(const std::vector<int>& ds, const std::vector<double>& scs,
+                                      const std::vector<double>& sss, bool medianFirst) {
+    std::vector<Method> g;
+    for (int d : ds)
+        for (double sc : scs)
+            for (double ss : sss)
+                g.push_back({"d=" + std::to_string(d) + " sc=" + fmt(sc, 0) + " ss=" + fmt(ss, 0),
+                             [d, sc, ss, medianFirst](const cv::Mat& in, cv::Mat& out) {
+                                 if (!medianFirst) return cv::bilateralFilter(in, out, d, sc, ss);
+                                 cv::Mat m;
+                                 cv::medianBlur(in, m, 3);
+                                 cv::bilateralFilter(m, out, d, sc, ss);
+                             }});
+    return g;
+}
+
+std::vector<Peer> modelPeers(bool quick) {
+    using IV = std::vector<int>;
+    using DV = std::vector<double>;
+    auto pick = [quick](auto full, auto small) { return quick ? small : full; };
+    std::vector<Peer> peers;
+    peers.push_back({"noisy", {{"", [](const cv::Mat& in, cv::Mat& out) { in.copyTo(out); }}}});
+    std::vector<Method> median;
+    for (int k : pick(IV{3, 5}, IV{3}))
+        median.push_back({"k=" + std::to_string(k), [k](const cv::Mat& in, cv::Mat& out) { cv::medianBlur(in, out, k); }});
+    peers.push_back({"median", median});
+    peers.push_back({"bilateral", bilateralSettings(pick(IV{5, 9}, IV{5}), pick(DV{20, 40, 80, 160}, DV{40}),
+                                                    pick(DV{2, 5}, DV{2}), false)});
+    std::vector<Method> nlm;
+    for (double h : pick(DV{5, 10, 20, 30}, DV{10}))
+        nlm.push_back({"h=" + fmt(h, 0), [h](const cv::Mat& in, cv::Mat& out) {
+                           if (in.channels() == 1) cv::fastNlMeansDenoising(in, out, (float)h, 7, 21);
+                           else cv::fastNlMeansDenoisingColored(in, out, (float)h, (float)h, 7, 21);
+                       }});
+    peers.push_back({"NLM", nlm});
+    std::vector<Method> dct;
+    for (double sg : pick(DV{5, 10, 20, 40}, DV{10}))
+        dct.push_back({"s=" + fmt(sg, 0), [sg](const cv::Mat& in, cv::Mat& out) { cv::xphoto::dctDenoising(in, out, sg, 8); }});
+    peers.push_back({"DCT", dct});
+    peers.push_back({"guided", grid2(pick(IV{1, 2, 4}, IV{2}), pick(DV{50, 200, 800, 3200}, DV{200}), [](int r, double eps) {
+                         return Method{"r=" + std::to_string(r) + " eps=" + fmt(eps, 0), [r, eps](const cv::Mat& in, cv::Mat& out) {
+                                           cv::ximgproc::guidedFilter(in, in, out, r, eps);
+                                       }};
+                     })});
+    peers.push_back({"median 3 + bilateral", bilateralSettings(pick(IV{5, 9}, IV{5}), pick(DV{20, 40, 80}, DV{40}),
+                                                               pick(DV{2, 5}, DV{2}), true)});
+    peers.push_back({"epf default", grid2(pick(IV{3, 5, 7, 9}, IV{5}), pick(DV{5, 10, 15, 20, 30, 40, 60, 80, 120, 160}, DV{20}),
+                                          [](int d, double t) {
+                                              return Method{"d=" + std::to_string(d) + " t=" + fmt(t, 0),
+                                                            [d, t](const cv::Mat& in, cv::Mat& out) {
+                                                                cv::epf::edgePreservingFilter(in, out, d, t);
+                                                            }};
+                                          })});
+    std::vector<Method> autoT;
+    for (int d : pick(IV{3, 5, 7, 9}, IV{5}))
+        autoT.push_back({"d=" + std::to_string(d), [d](const cv::Mat& in, cv::Mat& out) {
+                             cv::epf::edgePreservingFilter(in, out, d, cv::epf::EPF_THRESHOLD_AUTO);
+                         }});
+    peers.push_back({"epf auto", autoT});
+    return peers;
+}
+
+std::vector<std::string> nameList(const Options& o, const std::string& key, const std::vector<std::string>& fallback) {
+    if (!o.has(key)) return fallback;
+    std::vector<std::string> names;
+    std::stringstream ss(o.str(key, ""));
+    for (std::string n; std::getline(ss, n, ',');) names.push_back(n);
+    return names;
+}
+
+std::vector<Image> greyVersions(std::vector<Image> images) {
+    for (Image& im : images) cv::cvtColor(im.clean, im.clean, cv::COLOR_BGR2GRAY);
+    return images;
+}
+
+/** PSNR of one setting on every image. */
+std::vector<double> psnrs(const Method& m, const std::vector<Image>& images, const std::vector<cv::Mat>& noisy) {
+    std::vector<double> p;
+    cv::Mat out;
+    for (size_t i = 0; i < images.size(); ++i) {
+        m.run(noisy[i], out);
+        p.push_back(epf_protocol::psnr(images[i].clean, out));
+    }
+    return p;
+}
+
+double mean(const std::vector<double>& v) {
+    double s = 0;
+    for (double x : v) s += x;
+    return v.empty() ? 0 : s / double(v.size());
+}
+
+/** The setting of the grid with the best mean PSNR on the tuning images. */
+const Method& tuned(const Peer& peer, const std::vector<Image>& images, const std::vector<cv::Mat>& noisy) {
+    size_t best = 0;
+    double bestPsnr = -1e9;
+    for (size_t k = 0; k < peer.grid.size() && peer.grid.size() > 1; ++k) {
+        const double p = mean(psnrs(peer.grid[k], images, noisy));
+        if (p > bestPsnr) bestPsnr = p, best = k;
+    }
+    return peer.grid[best];
+}
+
+std::vector<cv::Mat> corruptAll(const NoiseModel& m, const std::vector<Image>& images, uint64_t seed) {
+    std::vector<cv::Mat> noisy;
+    for (size_t i = 0; i < images.size(); ++i) noisy.push_back(corrupt(m, images[i].clean, seed + i));
+    return noisy;
+}
+
+void printModels(const Options& o, const std::string& dir, uint64_t seed) {
+    const bool quick = o.flag("--quick");
+    std::vector<std::string> tuneNames = nameList(o, "--tune-images", {"apple", "building", "butterfly", "fruits", "home"});
+    std::vector<std::string> reportNames =
+        nameList(o, "--report-images", {"baboon", "orange", "messi5", "board", "aero1", "leuvenA", "squirrel_cls"});
+    std::vector<std::string> greyNames = nameList(o, "--grey-report-images",
+                                                  {"baboon", "orange", "messi5", "board", "aero1", "leuvenA",
+                                                   "squirrel_cls", "aero3", "stuff", "smarties"});
+    if (quick) tuneNames.resize(1), reportNames.resize(1), greyNames.resize(1);
+    const std::vector<Image> tuneColour = loadImages(dir, tuneNames), reportColour = loadImages(dir, reportNames);
+    const std::vector<Image> tuneGrey = greyVersions(tuneColour), reportGrey = greyVersions(loadImages(dir, greyNames));
+    std::vector<std::string> keys = nameList(o, "--models", {});
+    if (keys.size() == 1 && keys[0] == "all") {
+        keys.clear();
+        for (const NoiseModel& m : kModels) keys.push_back(m.key);
+    }
+    std::vector<Peer> peers = modelPeers(quick);
+    if (o.flag("--fast-peers"))  // tuning runs of our filter: without the slow peers (NLM, DCT)
+        peers.erase(std::remove_if(peers.begin(), peers.end(), [](const Peer& p) { return p.name == "NLM" || p.name == "DCT"; }),
+                    peers.end());
+    std::vector<std::string> header = {"noise model"};
+    for (const Peer& p : peers) header.push_back(p.name);
+    header.insert(header.end(), {"auto - default [dB]", "epf default best on"});
+    Table table(header);
+    for (size_t mi = 0; mi < keys.size(); ++mi) {
+        const auto it = std::find_if(kModels.begin(), kModels.end(), [&](const NoiseModel& m) { return m.key == keys[mi]; });
+        if (it == kModels.end()) throw UsageError{"option --models: unknown model '" + keys[mi] + "'"};
+        const NoiseModel& m = *it;
+        const std::vector<Image>& tune = m.grey ? tuneGrey : tuneColour;
+        const std::vector<Image>& report = m.grey ? reportGrey : reportColour;
+        const uint64_t modelSeed = seed + 100000ull * uint64_t(it - kModels.begin() + 1);
+        const std::vector<cv::Mat> tuneNoisy = corruptAll(m, tune, modelSeed), reportNoisy = corruptAll(m, report, modelSeed + 500);
+        std::vector<std::string> row = {m.label};
+        std::vector<std::vector<double>> results;
+        for (const Peer& p : peers) {
+            const Method& chosen = tuned(p, tune, tuneNoisy);
+            results.push_back(psnrs(chosen, report, reportNoisy));
+            row.push_back(fmt(mean(results.back()), 2) + (chosen.name.empty() ? "" : " (" + chosen.name + ")"));
+            std::cerr << m.key << " " << p.name << " " << chosen.name << " " << fmt(mean(results.back()), 2) << "\n";
+        }
+        const size_t ours = peers.size() - 2, autoRow = peers.size() - 1;
+        int wins = 0;
+        for (size_t i = 0; i < report.size(); ++i) {
+            bool best = true;
+            for (size_t k = 1; k < ours; ++k) best = best && results[ours][i] > results[k][i];
+            wins += best ? 1 : 0;
+        }
+        row.push_back(fmt(mean(results[autoRow]) - mean(results[ours]), 2));
+        row.push_back(std::to_string(wins) + " / " + std::to_string(report.size()));
+        table.add(row);
+    }
+    std::cout << "### Noise models, mean PSNR [dB] on the reporting images, each filter at its best grid setting on "
+                 "the tuning images\n\n";
+    std::cout << "Tuning images: ";
+    for (const Image& im : tuneColour) std::cout << im.name << " ";
+    std::cout << "(grey versions for the grey model). Reporting images: ";
+    for (const Image& im : reportColour) std::cout << im.name << " ";
+    std::cout << "(grey model: ";
+    for (const std::string& n : greyNames) std::cout << n << " ";
+    std::cout << "in grey).\n\n";
+    table.print(std::cout);
+    std::cout << "\n\"epf default best on\": reporting images where epf default beats every peer (strictly higher PSNR, "
+                 "epf rows excluded).\n\n";
+}
+
 int run(int argc, char** argv) {
     const Options o(argc, argv,
                     {"--data", "--images", "--seed", "--default-d", "--default-t", "--thesis-d", "--thesis-t",
-                     "--smooth-k", "--smooth-sigma", "--grid-d", "--grid-t", "--out"},
-                    {"--grid", "--no-table2", "--quick"});
+                     "--smooth-k", "--smooth-sigma", "--grid-d", "--grid-t", "--out", "--models", "--tune-images",
+                     "--report-images", "--grey-report-images"},
+                    {"--grid", "--no-table2", "--quick", "--fast-peers"});
     const char* env = std::getenv("EPF_BENCH_DATA");
     const std::string dir = o.str("--data", env ? env : "/usr/share/doc/opencv-doc/examples/data");
     std::vector<std::string> names = kIssueImages;
@@ -284,8 +520,14 @@ int run(int argc, char** argv) {
         for (std::string n; std::getline(ss, n, ',');) names.push_back(n);
     }
     if (o.flag("--quick")) names.resize(1);
-    const std::vector<Image> images = loadImages(dir, names);
     const uint64_t seed = uint64_t(o.integer("--seed", 20231));
+    if (o.has("--models")) {
+        printPreamble(std::cout, o);
+        std::cout << "Images from " << dir << ", seed " << seed << ".\n\n";
+        printModels(o, dir, seed);
+        return 0;
+    }
+    const std::vector<Image> images = loadImages(dir, names);
     if (o.has("--out")) fs::create_directories(o.str("--out", ""));
 
     printPreamble(std::cout, o);

@@ -39,6 +39,48 @@ inline cv::Mat addThesisNoise(const cv::Mat& clean8u, uint64_t seed, double sigm
     return out;
 }
 
+/** How impulses hit an image (addImpulseNoise). */
+enum class Impulses {
+    none,
+    wholePixel,    //!< every channel of the pixel to 0, or every channel to 255 (dead / hot pixels, specks)
+    perElement,    //!< each value independently to 0 or 255 (salt-and-pepper per channel)
+    randomValued   //!< each value independently to a uniform random value in 0..255
+};
+
+/** Gaussian noise of standard deviation sigma on every value, then impulses: with probability `fraction`
+    per pixel (wholePixel) or per value (perElement, randomValued), equal odds of 0 and 255 for
+    salt-and-pepper. Saturated to CV_8U; same seed -> same noise. */
+inline cv::Mat addImpulseNoise(const cv::Mat& clean8u, uint64_t seed, double sigma, Impulses kind, double fraction) {
+    CV_Assert(clean8u.depth() == CV_8U && clean8u.dims == 2);
+    cv::RNG rng(seed);
+    cv::Mat noisy;
+    clean8u.convertTo(noisy, CV_MAKETYPE(CV_32F, clean8u.channels()));
+    if (sigma > 0) {
+        cv::Mat gauss(noisy.size(), noisy.type());
+        rng.fill(gauss, cv::RNG::NORMAL, cv::Scalar::all(0), cv::Scalar::all(sigma));
+        noisy += gauss;
+    }
+    const int cn = noisy.channels();
+    for (int y = 0; y < noisy.rows && kind != Impulses::none; ++y) {
+        float* row = noisy.ptr<float>(y);
+        for (int x = 0; x < noisy.cols; ++x) {
+            if (kind == Impulses::wholePixel) {
+                if (rng.uniform(0.0, 1.0) >= fraction) continue;
+                const float v = rng.uniform(0, 2) ? 255.f : 0.f;
+                for (int c = 0; c < cn; ++c) row[x * cn + c] = v;
+                continue;
+            }
+            for (int c = 0; c < cn; ++c) {
+                if (rng.uniform(0.0, 1.0) >= fraction) continue;
+                row[x * cn + c] = kind == Impulses::randomValued ? (float)rng.uniform(0, 256) : rng.uniform(0, 2) ? 255.f : 0.f;
+            }
+        }
+    }
+    cv::Mat out;
+    noisy.convertTo(out, clean8u.type());
+    return out;
+}
+
 /** Root mean square error over all channels of all pixels. */
 inline double rmse(const cv::Mat& a, const cv::Mat& b) {
     CV_Assert(a.size == b.size && a.type() == b.type());

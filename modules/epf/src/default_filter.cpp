@@ -592,13 +592,14 @@ void defaultSlab(const Mat& src, Mat& dst, const FilterPlan& plan, const BorderM
     loadSlab<T>(src, plan, bm, slab, raw);
     Block<WT> x = makeBlock(wb.x, slabShape(plan, slab, xMargin), plan.cn);
     if (plan.impulsePasses == 2) {
-        // 1-D: the first pass (two close neighbours needed) removes single impulses and pairs, so that
-        // the second one (three needed) sees clean edges and removes clusters of three
+        // the first pass (two close neighbours needed) removes single impulses and pairs; the second sees
+        // their neighbours cleaned: it removes impulses that the first pass left without any close
+        // neighbour (dense impulses) and, in 1-D where it needs three, clusters of three next to clean edges
         Block<WT> once = makeBlock(wb.p, slabShape(plan, slab, margins(xMargin, 1, ir, 1)), plan.cn);
-        removeImpulses(raw, once, ir, plan.impulseThreshold, 2);
-        removeImpulses(once, x, ir, plan.impulseThreshold, 3);
+        removeImpulses(raw, once, ir, plan.impulseThreshold, 2, plan.keepSpecks);
+        removeImpulses(once, x, ir, plan.impulseThreshold, plan.secondPassNeeds, plan.keepSpecks);
     } else
-        removeImpulses(raw, x, ir, plan.impulseThreshold, 2);
+        removeImpulses(raw, x, ir, plan.impulseThreshold, 2, plan.keepSpecks);
 
     const double wsum = windowWeightSum(plan);
     const int rLast = plan.windowRadius.back();

@@ -8,15 +8,6 @@ namespace epf {
 
 namespace {
 
-void checkFinite(const Mat& src) {
-    if (src.depth() != CV_32F && src.depth() != CV_64F) return;
-    const Mat dense = src.isContinuous() ? src : src.clone();
-    const Mat flat(1, (int)(dense.total() * dense.channels()), dense.depth(), dense.data);
-    if (!checkRange(flat, true))
-        CV_Error(Error::StsBadArg, "src contains NaN or Inf: the filter needs finite values "
-                                   "(replace them first, e.g. with cv::patchNaNs)");
-}
-
 /** The default mode in the best build of its kernels for this CPU (cpu_namespace.hpp). */
 void filterDefaultForCpu(const Mat& src, Mat& dst, const detail::FilterPlan& plan, std::vector<detail::Workspace>& pool) {
 #ifdef RV_HAVE_CPU_VARIANT_AVX2
@@ -32,8 +23,11 @@ bool overlaps(const Mat& a, const Mat& b) {
 void run(InputArray _src, OutputArray _dst, const EdgePreservingParams& params, std::vector<detail::Workspace>& pool) {
     if (_src.empty()) CV_Error(Error::StsBadArg, "src is empty");
     Mat src = _src.getMat();
-    const detail::FilterPlan plan = detail::makeFilterPlan(src, params);
-    checkFinite(src);
+    detail::checkParams(params);
+    detail::checkSource(src);
+    EdgePreservingParams resolved = params;
+    if (params.threshold == EPF_THRESHOLD_AUTO) resolved.threshold = estimateThreshold(src);
+    const detail::FilterPlan plan = detail::makeFilterPlan(src, resolved);
     _dst.create(src.dims, src.size.p, src.type());
     Mat dst = _dst.getMat();
     if (overlaps(src, dst)) src = src.clone();  // in-place: every output reads a neighbourhood of inputs

@@ -116,8 +116,8 @@ void checkParams(const EdgePreservingParams& params) {
         if (w % 2 == 0)
             CV_Error_(Error::StsBadArg, ("windowSize[%d]=%d must be odd: windows are centred on the element", (int)k, w));
     }
-    if (!std::isfinite(params.threshold) || params.threshold < 0)
-        CV_Error_(Error::StsBadArg, ("threshold=%g must be finite and >= 0", params.threshold));
+    if (!std::isfinite(params.threshold) || (params.threshold < 0 && params.threshold != EPF_THRESHOLD_AUTO))
+        CV_Error_(Error::StsBadArg, ("threshold=%g must be finite and >= 0, or EPF_THRESHOLD_AUTO (-1)", params.threshold));
     if (!std::isfinite(params.impulseFactor) || params.impulseFactor < 0)
         CV_Error_(Error::StsBadArg, ("impulseFactor=%g must be finite and >= 0 (0 = no impulse stage)", params.impulseFactor));
     if (params.trustExponent < 1 || params.trustExponent > 8)
@@ -139,13 +139,25 @@ void checkParams(const EdgePreservingParams& params) {
                                      "supports NORM_L2 only (use EPF_MODE_THESIS for L1/INF)", params.distanceNorm));
 }
 
-FilterPlan makeFilterPlan(const Mat& src, const EdgePreservingParams& params) {
+void checkSource(const Mat& src) {
     if (src.empty()) CV_Error(Error::StsBadArg, "src is empty");
     const int depth = src.depth();
     if (depth != CV_8U && depth != CV_16U && depth != CV_16S && depth != CV_32F && depth != CV_64F)
         CV_Error_(Error::StsUnsupportedFormat, ("src depth %s is not supported: use CV_8U, CV_16U, CV_16S, CV_32F or CV_64F",
                                                  typeToString(src.type()).c_str()));
+    if (depth != CV_32F && depth != CV_64F) return;
+    const Mat dense = src.isContinuous() ? src : src.clone();
+    const Mat flat(1, (int)(dense.total() * dense.channels()), dense.depth(), dense.data);
+    if (!checkRange(flat, true))
+        CV_Error(Error::StsBadArg, "src contains NaN or Inf: the filter needs finite values "
+                                   "(replace them first, e.g. with cv::patchNaNs)");
+}
+
+FilterPlan makeFilterPlan(const Mat& src, const EdgePreservingParams& params) {
+    checkSource(src);
+    const int depth = src.depth();
     checkParams(params);
+    CV_Assert(params.threshold >= 0);  // EPF_THRESHOLD_AUTO is resolved by the caller (edge_preserving_filter.cpp)
 
     FilterPlan p;
     p.mode = params.mode;
@@ -157,6 +169,7 @@ FilterPlan makeFilterPlan(const Mat& src, const EdgePreservingParams& params) {
     p.threshold = params.threshold;
     p.impulseThreshold = params.impulseFactor * params.threshold;
     p.trustExponent = params.trustExponent;
+    p.keepSpecks = params.keepSpecks;
     for (int k = 0; k < src.dims; ++k)
         if (src.size[k] > 1) p.matAxis.push_back(k), p.size.push_back(src.size[k]);
     if (p.size.empty()) p.matAxis.push_back(src.dims - 1), p.size.push_back(1);
@@ -173,7 +186,8 @@ FilterPlan makeFilterPlan(const Mat& src, const EdgePreservingParams& params) {
         const int ir = n == 1 ? 3 : 1;
         p.impulseRadius.push_back(std::min(ir, std::max(0, p.size[a] - 1)));
     }
-    p.impulsePasses = n == 1 ? 2 : 1;
+    p.impulsePasses = 2;
+    p.secondPassNeeds = n == 1 ? 3 : 1;
     p.smoothTaps = params.smoothingKernel > 1 ? gaussianTaps(params.smoothingKernel, params.smoothingSigma)
                                               : std::vector<double>(1, 1.0);
     // Outer taps below 1e-9 of the centre change no result beyond rounding (the thesis default, 5 px with

@@ -27,13 +27,18 @@ struct FilterPlan {
     double threshold = 0;
     double impulseThreshold = 0;    //!< impulseFactor * threshold (default mode; 0 = no impulse stage)
     int trustExponent = 1;          //!< default mode: exponent of the window trust
+    bool keepSpecks = false;        //!< default mode: keep elements whose channels all stand out the same way
 
     // Effective axes: the axes of the Mat with more than one element (at least one axis is kept).
     std::vector<int> size;          //!< extent per effective axis, outermost first
     std::vector<int> matAxis;       //!< which Mat axis each effective axis is
     std::vector<int> windowRadius;  //!< (window size - 1) / 2 per effective axis
     std::vector<int> impulseRadius; //!< radius of the outlier neighbourhood per axis (default mode)
-    int impulsePasses = 1;          //!< 2 for 1-D signals: a second pass removes clusters of three
+    int impulsePasses = 2;          //!< the second pass, on the first one's result, removes impulses that had
+                                    //!< impulse neighbours (dense impulses, clusters)
+    int secondPassNeeds = 1;        //!< close neighbours the second pass needs: 1 (what the first pass left
+                                    //!< isolated; 2 would shorten every line end by one more element), 3 for
+                                    //!< 1-D signals (clusters of three next to clean edges)
     std::vector<int> smoothRadius;  //!< radius of the Gaussian pre-smoothing per axis (0 = none)
 
     std::vector<double> smoothTaps;               //!< 1-D Gaussian taps (2*r+1), shared by all axes
@@ -51,6 +56,10 @@ FilterPlan makeFilterPlan(const Mat& src, const EdgePreservingParams& params);
 
 /** Validates params that do not depend on the data (used by createEdgePreservingFilter). */
 void checkParams(const EdgePreservingParams& params);
+
+/** Validates the data itself: not empty, a supported depth, finite (float depths). Throws cv::Exception
+    naming `src`. */
+void checkSource(const Mat& src);
 
 }  // namespace detail
 }  // namespace epf

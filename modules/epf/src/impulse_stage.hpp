@@ -126,14 +126,14 @@ inline int outlierSide(const WT* s, const std::vector<ptrdiff_t>& offs, WT t, in
     return above < need ? 1 : below < need ? -1 : 0;
 }
 
-/** Channel k of the element starting at e is an impulse: an outlier, and (for more than one channel) not
-    one of an element whose channels all stand out to the same side. A bright or dark speck of the scene
-    raises or lowers every channel together and is kept; salt-and-pepper on some channels of an element
-    (thesis 2.3.3: one channel) is not. */
+/** Channel k of the element starting at e is an impulse: an outlier in its channel. With keepSpecks (off by
+    default), not when every channel of the element stands out to the same side: that keeps isolated bright
+    or dark specks of the scene, but also whole-pixel impulses (dead and hot pixels, white and black specks),
+    which is why it is off. */
 template <typename WT>
-inline bool isImpulse(const WT* e, int k, int cn, const std::vector<ptrdiff_t>& offs, WT t, int need) {
+inline bool isImpulse(const WT* e, int k, int cn, const std::vector<ptrdiff_t>& offs, WT t, int need, bool keepSpecks) {
     const int side = outlierSide(e + k, offs, t, need);
-    if (side == 0 || cn == 1) return side != 0;
+    if (side == 0 || cn == 1 || !keepSpecks) return side != 0;
     for (int c = 0; c < cn; ++c)
         if (c != k && outlierSide(e + c, offs, t, need) != side) return true;
     return false;
@@ -141,11 +141,13 @@ inline bool isImpulse(const WT* e, int k, int cn, const std::vector<ptrdiff_t>& 
 
 
 /** out = in with outliers replaced; in = out plus `radius` per axis. A value is kept when at least
-    `closeNeeded` neighbours come within tau of it on each side (at most half the neighbours, at least two).
+    `closeNeeded` neighbours come within tau of it on each side (at most half the neighbours, at least two),
+    and, without keepSpecks, within tau / 2 on the side of a strong impulse (beyond 1.5 tau) in another
+    channel of its element.
     tau <= 0 disables the stage (every difference is then an edge). */
 template <typename WT>
 void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>& radius, double tau,
-                    int closeNeeded = 2) {
+                    int closeNeeded, bool keepSpecks) {
     typedef SimdOf<WT> S;
     const int lanes = (int)S::V::nlanes;
     const std::vector<ptrdiff_t> offs = neighbourOffsets(in, radius);
@@ -159,10 +161,31 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
         *d = medianOf(scratch.data(), (int)offs.size());
     };
     const int cn = in.cn;
-    const int need = std::max(2, std::min(closeNeeded, (int)offs.size() / 2));
+    // one close neighbour is enough only where asked for (the second pass over images); otherwise at least
+    // two and at most half the neighbours
+    const int need = closeNeeded == 1 ? 1 : std::max(2, std::min(closeNeeded, (int)offs.size() / 2));
+    // Elements of the row with a strong impulse (beyond 1.5 t) in some channel: their other channels are
+    // tested again, once the row is written, at half the threshold and on the same side. An impulse that
+    // hits a whole pixel (a dead or hot pixel, a white or black speck) moves every channel the same way, but
+    // some only by a little (a black speck on dark red); a per-channel impulse leaves the other channels
+    // clean, and they pass either way. (Triggering at t instead of 1.5 t costs 0.2 dB on Gaussian noise:
+    // texture peaks just beyond t.)
+    const bool siblings = cn > 1 && !keepSpecks;
+    const WT tSibling = t / 2, tStrong = t * (WT)1.5;
+    std::vector<std::pair<size_t, int>> flagged;  // element, side of its strong impulse
     auto test = [&](const WT* src, WT* dst, size_t v) {  // value v of a row (rows start at an element)
         const int k = (int)(v % (size_t)cn);
-        if (isImpulse(src + v - k, k, cn, offs, t, need)) replace(src + v, dst + v);
+        if (!isImpulse(src + v - k, k, cn, offs, t, need, keepSpecks)) return;
+        replace(src + v, dst + v);
+        const int side = siblings ? outlierSide(src + v, offs, tStrong, need) : 0;
+        if (side != 0 && (flagged.empty() || flagged.back().first != v - k)) flagged.push_back({v - k, side});
+    };
+    auto testSiblings = [&](const WT* src, WT* dst) {
+        for (const std::pair<size_t, int>& f : flagged)
+            for (int c = 0; c < cn; ++c)
+                if (outlierSide(src + f.first + c, offs, tSibling, need) == f.second)
+                    replace(src + f.first + c, dst + f.first + c);
+        flagged.clear();
     };
     const bool eight = offs.size() == 8;  // every 2-D image: the unrolled test
     auto testVector = [&](const WT* src, WT* dst, size_t j) {
@@ -196,6 +219,7 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
             dst[j] = src[j];
             test(src, dst, j);
         }
+        testSiblings(src, dst);
     });
 }
 

@@ -242,9 +242,11 @@ inline Mat thesis(const Mat& src, const cv::epf::EdgePreservingParams& params) {
 
 /** Default mode step 1 on `raw` (one neighbourhood radius ir smaller on every side): a value is an
     impulse when fewer than `need` neighbours of the same channel come within impulseTau of it on one
-    side (need = min(closeNeeded, half the neighbours), at least 2), unless every channel of its element
-    stands out to the same side (a speck of the scene); impulses get the median of the neighbours. */
-inline Field removeImpulses(const Field& raw, int ir, const std::vector<int>& size, double impulseTau, int closeNeeded) {
+    side (need = min(closeNeeded, half the neighbours), at least 2), unless keepSpecks and every channel of
+    its element stands out to the same side (a speck of the scene); impulses get the median of the
+    neighbours. */
+inline Field removeImpulses(const Field& raw, int ir, const std::vector<int>& size, double impulseTau, int closeNeeded,
+                            bool keepSpecks) {
     const int n = (int)raw.lo.size(), cn = raw.cn;
     std::vector<int> lo(raw.lo), hi(raw.hi);
     for (int a = 0; a < n; ++a) lo[a] += ir, hi[a] -= ir;
@@ -263,17 +265,31 @@ inline Field removeImpulses(const Field& raw, int ir, const std::vector<int>& si
                 if (std::any_of(o.begin(), o.end(), [](int v) { return v != 0; })) nb.push_back(raw.at(add(p, o))[c]);
             });
             std::sort(nb.begin(), nb.end());
-            const size_t k = nb.size(), need = (size_t)std::max(2, std::min(closeNeeded, (int)k / 2));
+            const size_t k = nb.size(), need = closeNeeded == 1 ? 1 : (size_t)std::max(2, std::min(closeNeeded, (int)k / 2));
             const double v = raw.at(p)[c];
             if (impulseTau > 0 && k >= need) {
                 if (v - nb[k - need] > impulseTau) side[c] = 1;
                 else if (nb[need - 1] - v > impulseTau) side[c] = -1;
             }
         }
+        // without keepSpecks, a strong impulse (beyond 1.5 impulseTau) in one channel makes the element's
+        // other channels impulses when they stand out by impulseTau / 2 on its side (a whole-pixel impulse
+        // that hits some channels only by a little); the first strong channel gives the side
+        auto sideAt = [&](int c, double t) {
+            const std::vector<double>& nb = nbs[c];
+            const size_t k = nb.size(), need = closeNeeded == 1 ? 1 : (size_t)std::max(2, std::min(closeNeeded, (int)k / 2));
+            const double v = raw.at(p)[c];
+            if (!(t > 0) || k < need) return 0;
+            return v - nb[k - need] > t ? 1 : nb[need - 1] - v > t ? -1 : 0;
+        };
+        int strongSide = 0;
+        for (int c = 0; c < cn && strongSide == 0 && cn > 1 && !keepSpecks; ++c) strongSide = sideAt(c, 1.5 * impulseTau);
+        for (int c = 0; c < cn && strongSide != 0; ++c)
+            if (side[c] == 0 && sideAt(c, impulseTau / 2) == strongSide) side[c] = 2;
         for (int c = 0; c < cn; ++c) {
             const std::vector<double>& nb = nbs[c];
             const size_t k = nb.size();
-            bool speck = cn > 1;
+            bool speck = keepSpecks && cn > 1;
             for (int j = 0; j < cn; ++j) speck = speck && side[j] == side[c];
             x.at(p)[c] = side[c] != 0 && !speck ? (k % 2 ? nb[k / 2] : (nb[k / 2 - 1] + nb[k / 2]) / 2) : raw.at(p)[c];
         }
@@ -286,15 +302,16 @@ inline Mat defaultMode(const Mat& src, const cv::epf::EdgePreservingParams& para
     const Setup s(src, params);
     const int n = s.dims(), cn = s.cn, sr = params.smoothingKernel / 2;
     const int maxWr = maxWindowRadius(s);
-    const int ir = n == 1 ? 3 : 1, passes = n == 1 ? 2 : 1;
+    const int ir = n == 1 ? 3 : 1, passes = 2, secondNeeds = n == 1 ? 3 : 1;
     const double tau = params.threshold, impulseTau = params.impulseFactor * params.threshold;
     const int halo = passes * ir + sr + 2 * maxWr;
     const Field raw = padded(src, s, halo);
 
-    // 1. impulses: two close neighbours needed; 1-D signals get a second pass that needs three (the
+    // 1. impulses: two passes, the second on the first one's result; two close neighbours needed, in the
+    //    second pass one (images, volumes: what the first pass left isolated) or three (1-D signals: the
     //    first removes single impulses and pairs, so the second sees clean edges)
-    const Field x = passes == 1 ? removeImpulses(raw, ir, s.size, impulseTau, 2)
-                                : removeImpulses(removeImpulses(raw, ir, s.size, impulseTau, 2), ir, s.size, impulseTau, 3);
+    const bool ks = params.keepSpecks;
+    const Field x = removeImpulses(removeImpulses(raw, ir, s.size, impulseTau, 2, ks), ir, s.size, impulseTau, secondNeeds, ks);
     // 2. pre-smoothing
     const Field psi = smooth(x, s);
     // 3. basis: the orthonormal opponent-colour matrix for three channels, the identity otherwise

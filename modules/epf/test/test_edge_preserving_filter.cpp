@@ -207,20 +207,26 @@ TEST(Epf_Fig26, default_mode_reduces_noise_but_threshold_zero_keeps_signal) {
     EXPECT_LE(cvtest::norm(out0, s, NORM_INF), 1e-4) << "tau = 0: every difference is an edge";
 }
 
-TEST(Epf_Impulse, colour_speck_kept_single_channel_impulse_removed) {
-    // flat grey image; at (5,5) all three channels +120 (a bright speck of the scene), at (12,12) only
-    // channel 1 (salt-and-pepper on one channel, thesis 2.3.3)
+TEST(Epf_Impulse, colour_speck_removed_by_default_kept_with_keepSpecks) {
+    // flat grey image; at (5,5) all three channels +120 (a white speck: a hot pixel, or a speck of the
+    // scene), at (12,12) only channel 1 (salt-and-pepper on one channel, thesis 2.3.3)
     Mat src(18, 18, CV_8UC3, Scalar::all(100));
     src.at<Vec3b>(5, 5) = Vec3b(220, 220, 220);
     src.at<Vec3b>(12, 12) = Vec3b(100, 220, 100);
     EdgePreservingParams p = params(cv::epf::EPF_MODE_DEFAULT, 3, 20);
     p.smoothingKernel = 1;
-    Mat out;
-    cv::epf::edgePreservingFilter(src, out, p);
-    const Vec3b speck = out.at<Vec3b>(5, 5), impulse = out.at<Vec3b>(12, 12);
-    for (int c = 0; c < 3; ++c) EXPECT_GT(speck[c], 150) << "channel " << c;
-    EXPECT_EQ(impulse, Vec3b(100, 100, 100));
-    expectMatchesReference(src, p);
+    for (bool keep : {false, true}) {
+        p.keepSpecks = keep;
+        Mat out;
+        cv::epf::edgePreservingFilter(src, out, p);
+        const Vec3b speck = out.at<Vec3b>(5, 5), impulse = out.at<Vec3b>(12, 12);
+        if (keep)
+            for (int c = 0; c < 3; ++c) EXPECT_GT(speck[c], 150) << "channel " << c;
+        else
+            EXPECT_EQ(speck, Vec3b(100, 100, 100)) << "a whole-pixel impulse is removed by default";
+        EXPECT_EQ(impulse, Vec3b(100, 100, 100)) << "keepSpecks " << keep;
+        expectMatchesReference(src, p);
+    }
 }
 
 TEST(Epf_Impulse, one_dimensional_triple_of_impulses_removed_step_kept) {
@@ -336,7 +342,8 @@ TEST(Epf_BadInput, every_case_names_the_parameter) {
     expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, -3, 20); }, "windowSize");
     expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 4, 20); }, "must be odd");
     expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 21, 20); }, "exceeds the data size");
-    expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 9, -1); }, "threshold");
+    expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 9, -5); }, "threshold");  // -1 is EPF_THRESHOLD_AUTO
+    expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 9, -1e-9); }, "threshold");
     expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 9, std::nan("")); }, "threshold");
     expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 9, INFINITY); }, "threshold");
     expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.windowSize = {}; }), "windowSize is empty");

@@ -2,6 +2,7 @@
 #define OPENCV_EPF_HPP
 
 #include "opencv2/epf/edge_preserving_filter.hpp"
+#include "opencv2/epf/noise_estimate.hpp"
 
 /**
 @defgroup epf Edge-Preserving Filter

@@ -46,7 +46,8 @@ struct CV_EXPORTS_W_SIMPLE EdgePreservingParams {
     /** Threshold \f$\tau\f$ between noise and a colour edge, in the units of the data (e.g. 0..255 for
         CV_8U), applied to Euclidean distances over all channels of an element. EPF_MODE_DEFAULT reads it
         as the noise it admits: total noise variance \f$\nu=\tau^2/4\f$ over the channels (e.g. tau 20 for
-        Gaussian noise of sigma of about 6 per channel of a colour image). Must be finite and >= 0. */
+        Gaussian noise of sigma of about 6 per channel of a colour image). Must be finite and >= 0, or
+        EPF_THRESHOLD_AUTO (-1): then \f$\tau\f$ = estimateThreshold(src), from a robust noise estimate. */
     CV_PROP_RW double threshold = 20.0;
     /** Gaussian pre-smoothing of the data the window statistics are computed on (thesis 2.2.2, step b):
         kernel size (odd, 1 = off) and sigma. Thesis heuristic: 5 and 0.3. */
@@ -59,8 +60,8 @@ struct CV_EXPORTS_W_SIMPLE EdgePreservingParams {
     CV_PROP_RW int windowShape = EPF_WINDOW_RECT;
     /** EPF_MODE_DEFAULT only: a value is an impulse (salt-and-pepper outlier) when it lies more than
         impulseFactor * threshold above the second-largest (or below the second-smallest) value of its
-        neighbours in the same channel (third-largest / third-smallest in a second pass over 1-D signals),
-        unless every channel of the element stands out to the same side (a speck of the scene, kept).
+        neighbours in the same channel (third-largest / third-smallest in a second pass over 1-D signals)
+        (see keepSpecks for elements whose channels all stand out together).
         Impulses are far outside the noise that threshold describes, and a factor of 3 keeps fine
         texture peaks. 0 disables the impulse stage. */
     CV_PROP_RW double impulseFactor = 3.0;
@@ -72,6 +73,11 @@ struct CV_EXPORTS_W_SIMPLE EdgePreservingParams {
     /** Distance between elements: NORM_L2 (Euclidean over channels, default), NORM_L1 or NORM_INF.
         EPF_MODE_DEFAULT measures window spread as a variance and supports NORM_L2 only. */
     CV_PROP_RW int distanceNorm = NORM_L2;
+    /** EPF_MODE_DEFAULT only: keep an outlier whose element has every channel standing out to the same side
+        (an isolated bright or dark speck of the scene, e.g. a star). Off by default: such elements are also
+        what whole-pixel impulses (dead and hot pixels, white and black specks) look like. Lines, corners and
+        structures of two or more elements are kept either way. No effect on one-channel data. */
+    CV_PROP_RW bool keepSpecks = false;
 };
 
 /** @brief Edge-preserving filter with the signature of cv::ximgproc::edgePreservingFilter.
@@ -80,7 +86,8 @@ struct CV_EXPORTS_W_SIMPLE EdgePreservingParams {
 number of channels; may be a ROI; may be the same Mat as dst (in-place).
 @param dst output of the size and type of src.
 @param d window diameter, odd, >= 1 (used along every dimension).
-@param threshold \f$\tau\f$ in data units, >= 0.
+@param threshold \f$\tau\f$ in data units, >= 0, or EPF_THRESHOLD_AUTO (estimated from src, see
+estimateThreshold).
 
 Uses EPF_MODE_DEFAULT and the other defaults of EdgePreservingParams. Float input must be finite:
 NaN or Inf raise cv::Exception (StsBadArg) naming `src`.
