@@ -588,14 +588,14 @@ void defaultSlab(const Mat& src, Mat& dst, const FilterPlan& plan, const BorderM
     const std::vector<int>& wr = plan.windowRadius;
     const std::vector<int> xMargin = margins(plan.smoothRadius, 1, wr, 2);
     const std::vector<int>& ir = plan.impulseRadius;
-    Block<WT> raw = makeBlock(wb.raw, slabShape(plan, slab, margins(xMargin, 1, ir, plan.impulsePasses)), plan.cn);
+    Block<WT> raw = makeBlock(wb.raw, slabShape(plan, slab, margins(xMargin, 1, ir, 2 * plan.impulsePasses)), plan.cn);
     loadSlab<T>(src, plan, bm, slab, raw);
     Block<WT> x = makeBlock(wb.x, slabShape(plan, slab, xMargin), plan.cn);
     if (plan.impulsePasses == 2) {
         // the first pass (two close neighbours needed) removes single impulses and pairs; the second sees
         // their neighbours cleaned: it removes impulses that the first pass left without any close
         // neighbour (dense impulses) and, in 1-D where it needs three, clusters of three next to clean edges
-        Block<WT> once = makeBlock(wb.p, slabShape(plan, slab, margins(xMargin, 1, ir, 1)), plan.cn);
+        Block<WT> once = makeBlock(wb.p, slabShape(plan, slab, margins(xMargin, 1, ir, 2)), plan.cn);
         removeImpulses(raw, once, ir, plan.impulseThreshold, 2, plan.keepSpecks);
         removeImpulses(once, x, ir, plan.impulseThreshold, plan.secondPassNeeds, plan.keepSpecks);
     } else
@@ -633,7 +633,7 @@ void defaultSlab(const Mat& src, Mat& dst, const FilterPlan& plan, const BorderM
 
 template <typename T, typename WT>
 void runDefault(const Mat& src, Mat& dst, const FilterPlan& plan, std::vector<Workspace>& pool) {
-    const BorderMaps bm(plan, margins(plan.smoothRadius, 1, plan.windowRadius, 2, plan.impulseRadius, plan.impulsePasses));
+    const BorderMaps bm(plan, margins(plan.smoothRadius, 1, plan.windowRadius, 2, plan.impulseRadius, 2 * plan.impulsePasses));
     runSlabs(plan, pool, [&](const Slab& slab, Workspace& ws) {
         WorkBuffers<WT>& wb = ws.get<WT>();
         switch (plan.cn) {

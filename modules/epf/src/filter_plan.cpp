@@ -103,7 +103,7 @@ void buildWindow(FilterPlan& p) {
 
 int FilterPlan::halo(int a) const {
     const int stages = smoothRadius[a] + 2 * windowRadius[a];
-    return mode == EPF_MODE_DEFAULT ? stages + impulsePasses * impulseRadius[a] : stages;
+    return mode == EPF_MODE_DEFAULT ? stages + 2 * impulsePasses * impulseRadius[a] : stages;  // see removeImpulses
 }
 
 void checkParams(const EdgePreservingParams& params) {

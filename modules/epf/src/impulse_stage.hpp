@@ -115,15 +115,30 @@ inline bool anyOutlier(const float* s, const std::vector<ptrdiff_t>& offsList, c
     return v_check_any((above > minusTwo) | (below > minusTwo));
 }
 
-/** The same test for one value, with its side: +1 above its neighbours (fewer than `need` reach x - t),
-    -1 below them (fewer than `need` reach down to x + t), 0 no outlier. With at least 2 need neighbours
-    both cannot hold at once. */
+/** Neighbours of the value at s that come within t of it from the side `side` (+1: reach s[0] - t). */
 template <typename WT>
-inline int outlierSide(const WT* s, const std::vector<ptrdiff_t>& offs, WT t, int need) {
+inline int closeOnSide(const WT* s, const std::vector<ptrdiff_t>& offs, WT t, int side) {
+    int n = 0;
+    for (ptrdiff_t off : offs) n += side > 0 ? s[off] >= s[0] - t : s[off] <= s[0] + t;
+    return n;
+}
+
+/** The same test for one value, with its side: +1 above its neighbours (fewer than `need` reach x - t),
+    -1 below them (fewer than `need` reach down to x + t), 0 no outlier. With at least 1 neighbour both
+    cannot hold at once. With lineEnds (images and volumes; 1-D signals have no lines) and need = 2, the
+    end of a line is no outlier: a value with exactly one close neighbour, which itself has two close
+    neighbours on the same side (the rest of the line, the value included); a pair of impulses is (each
+    has only the other). Reads up to twice the neighbourhood radius around s. */
+template <typename WT>
+inline int outlierSide(const WT* s, const std::vector<ptrdiff_t>& offs, WT t, int need, bool lineEnds) {
     const WT up = s[0] - t, down = s[0] + t;
     int above = 0, below = 0;
     for (ptrdiff_t off : offs) above += s[off] >= up, below += s[off] <= down;
-    return above < need ? 1 : below < need ? -1 : 0;
+    const int side = above < need ? 1 : below < need ? -1 : 0;
+    if (side == 0 || !lineEnds || need != 2 || (side > 0 ? above : below) != 1) return side;
+    for (ptrdiff_t off : offs)
+        if (side > 0 ? s[off] >= up : s[off] <= down) return closeOnSide(s + off, offs, t, side) >= 2 ? 0 : side;
+    return side;
 }
 
 /** Channel k of the element starting at e is an impulse: an outlier in its channel. With keepSpecks (off by
@@ -131,16 +146,17 @@ inline int outlierSide(const WT* s, const std::vector<ptrdiff_t>& offs, WT t, in
     or dark specks of the scene, but also whole-pixel impulses (dead and hot pixels, white and black specks),
     which is why it is off. */
 template <typename WT>
-inline bool isImpulse(const WT* e, int k, int cn, const std::vector<ptrdiff_t>& offs, WT t, int need, bool keepSpecks) {
-    const int side = outlierSide(e + k, offs, t, need);
+inline bool isImpulse(const WT* e, int k, int cn, const std::vector<ptrdiff_t>& offs, WT t, int need, bool keepSpecks,
+                      bool lineEnds) {
+    const int side = outlierSide(e + k, offs, t, need, lineEnds);
     if (side == 0 || cn == 1 || !keepSpecks) return side != 0;
     for (int c = 0; c < cn; ++c)
-        if (c != k && outlierSide(e + c, offs, t, need) != side) return true;
+        if (c != k && outlierSide(e + c, offs, t, need, lineEnds) != side) return true;
     return false;
 }
 
 
-/** out = in with outliers replaced; in = out plus `radius` per axis. A value is kept when at least
+/** out = in with outliers replaced; in = out plus twice `radius` per axis (see outlierSide). A value is kept when at least
     `closeNeeded` neighbours come within tau of it on each side (at most half the neighbours, at least two),
     and, without keepSpecks, within tau / 2 on the side of a strong impulse (beyond 1.5 tau) in another
     channel of its element.
@@ -161,6 +177,7 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
         *d = medianOf(scratch.data(), (int)offs.size());
     };
     const int cn = in.cn;
+    const bool lineEnds = in.dims() >= 2;
     // one close neighbour is enough only where asked for (the second pass over images); otherwise at least
     // two and at most half the neighbours
     const int need = closeNeeded == 1 ? 1 : std::max(2, std::min(closeNeeded, (int)offs.size() / 2));
@@ -175,15 +192,15 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
     std::vector<std::pair<size_t, int>> flagged;  // element, side of its strong impulse
     auto test = [&](const WT* src, WT* dst, size_t v) {  // value v of a row (rows start at an element)
         const int k = (int)(v % (size_t)cn);
-        if (!isImpulse(src + v - k, k, cn, offs, t, need, keepSpecks)) return;
+        if (!isImpulse(src + v - k, k, cn, offs, t, need, keepSpecks, lineEnds)) return;
         replace(src + v, dst + v);
-        const int side = siblings ? outlierSide(src + v, offs, tStrong, need) : 0;
+        const int side = siblings ? outlierSide(src + v, offs, tStrong, need, lineEnds) : 0;
         if (side != 0 && (flagged.empty() || flagged.back().first != v - k)) flagged.push_back({v - k, side});
     };
     auto testSiblings = [&](const WT* src, WT* dst) {
         for (const std::pair<size_t, int>& f : flagged)
             for (int c = 0; c < cn; ++c)
-                if (outlierSide(src + f.first + c, offs, tSibling, need) == f.second)
+                if (outlierSide(src + f.first + c, offs, tSibling, need, lineEnds) == f.second)
                     replace(src + f.first + c, dst + f.first + c);
         flagged.clear();
     };
@@ -194,7 +211,9 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
     };
     // the quick exit of surelyInlier for two vectors at once, with its neighbours' offsets in registers
     const ptrdiff_t* quick = offs.data() + offs.size() / 2 - (need - 1);
-    forEachRow(out.ext, out.cn, in.ext, in.cn, radius, [&](size_t o, size_t i) {
+    std::vector<int> margin(radius);  // the line-end exception of outlierSide looks twice as far
+    for (int& m : margin) m *= 2;
+    forEachRow(out.ext, out.cn, in.ext, in.cn, margin, [&](size_t o, size_t i) {
         WT* dst = out.data + o;
         const WT* src = in.data + i;
         if (!enabled) {

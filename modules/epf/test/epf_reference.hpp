@@ -249,43 +249,61 @@ inline Field removeImpulses(const Field& raw, int ir, const std::vector<int>& si
                             bool keepSpecks) {
     const int n = (int)raw.lo.size(), cn = raw.cn;
     std::vector<int> lo(raw.lo), hi(raw.hi);
-    for (int a = 0; a < n; ++a) lo[a] += ir, hi[a] -= ir;
+    for (int a = 0; a < n; ++a) lo[a] += 2 * ir, hi[a] -= 2 * ir;
     Field x(lo, hi, cn);
     std::vector<int> rlo(n), rhi(n);
     for (int a = 0; a < n; ++a) {
         const int r = std::min(ir, std::max(0, size[a] - 1));
         rlo[a] = -r, rhi[a] = r + 1;
     }
+    auto neighbours = [&](const std::vector<int>& q, int c) {
+        std::vector<double> nb;
+        forBox(rlo, rhi, [&](const std::vector<int>& o) {
+            if (std::any_of(o.begin(), o.end(), [](int v) { return v != 0; })) nb.push_back(raw.at(add(q, o))[c]);
+        });
+        return nb;
+    };
+    // close neighbours of q from the side `side` (+1: at least value - t)
+    auto closeOnSide = [&](const std::vector<int>& q, int c, double t, int side) {
+        int count = 0;
+        const double v = raw.at(q)[c];
+        for (double m : neighbours(q, c)) count += side > 0 ? m >= v - t : m <= v + t;
+        return count;
+    };
+    // +1 / -1: an outlier above / below its neighbours at threshold t, 0 none; in images and volumes, for
+    // need = 2, a line end (exactly one close neighbour, which has two close neighbours on the same side)
+    // is none
+    auto sideOf = [&](const std::vector<int>& q, int c, double t) {
+        std::vector<double> nb = neighbours(q, c);
+        std::sort(nb.begin(), nb.end());
+        const size_t k = nb.size(), need = closeNeeded == 1 ? 1 : (size_t)std::max(2, std::min(closeNeeded, (int)k / 2));
+        const double v = raw.at(q)[c];
+        if (!(t > 0) || k < need) return 0;
+        const int side = v - nb[k - need] > t ? 1 : nb[need - 1] - v > t ? -1 : 0;
+        if (side == 0 || n < 2 || need != 2 || closeOnSide(q, c, t, side) != 1) return side;
+        int result = side;
+        forBox(rlo, rhi, [&](const std::vector<int>& o) {
+            if (std::all_of(o.begin(), o.end(), [](int x) { return x == 0; })) return;
+            const double m = raw.at(add(q, o))[c];
+            if ((side > 0 ? m >= v - t : m <= v + t) && closeOnSide(add(q, o), c, t, side) >= 2) result = 0;
+        });
+        return result;
+    };
     forBox(lo, hi, [&](const std::vector<int>& p) {
         std::vector<std::vector<double>> nbs(cn);
         std::vector<int> side(cn, 0);
         for (int c = 0; c < cn; ++c) {
-            std::vector<double>& nb = nbs[c];
-            forBox(rlo, rhi, [&](const std::vector<int>& o) {
-                if (std::any_of(o.begin(), o.end(), [](int v) { return v != 0; })) nb.push_back(raw.at(add(p, o))[c]);
-            });
-            std::sort(nb.begin(), nb.end());
-            const size_t k = nb.size(), need = closeNeeded == 1 ? 1 : (size_t)std::max(2, std::min(closeNeeded, (int)k / 2));
-            const double v = raw.at(p)[c];
-            if (impulseTau > 0 && k >= need) {
-                if (v - nb[k - need] > impulseTau) side[c] = 1;
-                else if (nb[need - 1] - v > impulseTau) side[c] = -1;
-            }
+            nbs[c] = neighbours(p, c);
+            std::sort(nbs[c].begin(), nbs[c].end());
+            side[c] = sideOf(p, c, impulseTau);
         }
         // without keepSpecks, a strong impulse (beyond 1.5 impulseTau) in one channel makes the element's
         // other channels impulses when they stand out by impulseTau / 2 on its side (a whole-pixel impulse
         // that hits some channels only by a little); the first strong channel gives the side
-        auto sideAt = [&](int c, double t) {
-            const std::vector<double>& nb = nbs[c];
-            const size_t k = nb.size(), need = closeNeeded == 1 ? 1 : (size_t)std::max(2, std::min(closeNeeded, (int)k / 2));
-            const double v = raw.at(p)[c];
-            if (!(t > 0) || k < need) return 0;
-            return v - nb[k - need] > t ? 1 : nb[need - 1] - v > t ? -1 : 0;
-        };
         int strongSide = 0;
-        for (int c = 0; c < cn && strongSide == 0 && cn > 1 && !keepSpecks; ++c) strongSide = sideAt(c, 1.5 * impulseTau);
+        for (int c = 0; c < cn && strongSide == 0 && cn > 1 && !keepSpecks; ++c) strongSide = sideOf(p, c, 1.5 * impulseTau);
         for (int c = 0; c < cn && strongSide != 0; ++c)
-            if (side[c] == 0 && sideAt(c, impulseTau / 2) == strongSide) side[c] = 2;
+            if (side[c] == 0 && sideOf(p, c, impulseTau / 2) == strongSide) side[c] = 2;
         for (int c = 0; c < cn; ++c) {
             const std::vector<double>& nb = nbs[c];
             const size_t k = nb.size();
@@ -304,7 +322,7 @@ inline Mat defaultMode(const Mat& src, const cv::epf::EdgePreservingParams& para
     const int maxWr = maxWindowRadius(s);
     const int ir = n == 1 ? 3 : 1, passes = 2, secondNeeds = n == 1 ? 3 : 1;
     const double tau = params.threshold, impulseTau = params.impulseFactor * params.threshold;
-    const int halo = passes * ir + sr + 2 * maxWr;
+    const int halo = passes * 2 * ir + sr + 2 * maxWr;  // each pass looks up to 2 ir far (line ends)
     const Field raw = padded(src, s, halo);
 
     // 1. impulses: two passes, the second on the first one's result; two close neighbours needed, in the
