@@ -20,6 +20,7 @@ if(BUILD_TESTS)
              COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:epf_denoise_${tool}> -DCASES=${tool}
                      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/sample_test_${tool}
                      -DEXAMPLE_CSV=${RV_TEST_DATA_DIR}/epf/signals/range_sensors.csv
+                     -DRGBA_PNG=${CMAKE_CURRENT_SOURCE_DIR}/testdata/rgba.png
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/test_samples.cmake)
     set_tests_properties(epf_sample_denoise_${tool} PROPERTIES LABELS "samples;epf" TIMEOUT 60)
   endforeach()

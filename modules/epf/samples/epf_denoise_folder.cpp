@@ -1,12 +1,15 @@
 // Sample: denoise every image of a folder with the edge-preserving filter, results as PNG in another folder.
 //
-//   epf_denoise_folder --in DIR --out DIR [--d 9] [--threshold 20] [--mode default|thesis]
+//   epf_denoise_folder --in DIR --out DIR [--d 9] [--threshold 20|auto] [--mode default|thesis]
 //                      [--add-noise] [--seed N] [--clean DIR] [--csv FILE] [--force]
 //
 // Every regular file of --in (not recursive, in name order) that cv::imread reads (8- or 16-bit, grey or
-// colour) is filtered and written as --out/<name>.png (<file name>.png when two inputs share a name).
+// colour, with or without alpha) is filtered and written as --out/<name>.png (<file name>.png when two
+// inputs share a name) with the channel count and depth of the input: grey stays grey, 16-bit stays
+// 16-bit, and an alpha channel (grey + alpha, BGRA) is copied unchanged while the colour is filtered.
 // Files that are not readable images are reported on stderr and skipped. The threshold is in data units
-// (0..255 for 8-bit, 0..65535 for 16-bit images).
+// (0..255 for 8-bit, 0..65535 for 16-bit images); "auto" estimates it from each image
+// (cv::epf::EPF_THRESHOLD_AUTO).
 // --add-noise corrupts each 8-bit image first with the thesis 2.3.3 protocol (Gaussian sigma 5 on every
 // channel, salt-and-pepper on one channel of 4 % of the pixels; image i in name order uses seed N + i,
 // default N = 20231) and also writes the noisy image as <name>_noisy.png.
@@ -19,7 +22,7 @@
 #include "epf_noise_protocol.hpp"
 #include "sample_cli.hpp"
 
-#include <opencv2/epf/edge_preserving_filter.hpp>
+#include <opencv2/epf.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
@@ -32,7 +35,7 @@ using namespace epf_sample;
 namespace {
 
 const char* kUsage =
-    "usage: epf_denoise_folder --in DIR --out DIR [--d 9] [--threshold 20] [--mode default|thesis] "
+    "usage: epf_denoise_folder --in DIR --out DIR [--d 9] [--threshold 20|auto] [--mode default|thesis] "
     "[--add-noise] [--seed N] [--clean DIR] [--csv FILE] [--force]";
 
 struct Settings {
@@ -100,11 +103,12 @@ std::vector<fs::path> listFiles(const fs::path& dir) {
     return files;
 }
 
-/** 8- or 16-bit image with 1 or 3 channels (alpha dropped), or an empty Mat if the file is no such image. */
+/** 8- or 16-bit image as stored (1 to 4 channels, alpha included), or an empty Mat if the file is no such
+    image. */
 cv::Mat readImage(const fs::path& p, std::string& why) {
     cv::Mat img;
     try {
-        img = cv::imread(p.string(), cv::IMREAD_ANYCOLOR | cv::IMREAD_ANYDEPTH);
+        img = cv::imread(p.string(), cv::IMREAD_UNCHANGED);
     } catch (const cv::Exception& e) {
         why = oneLine(e);
         return cv::Mat();
@@ -137,6 +141,31 @@ cv::Mat findClean(const Settings& s, const fs::path& input, const cv::Mat& origi
 }
 
 double peakOf(const cv::Mat& img) { return img.depth() == CV_16U ? 65535.0 : 255.0; }
+
+/** Whether the last channel is alpha (grey + alpha, BGRA): it is kept, not filtered or corrupted. */
+bool hasAlpha(const cv::Mat& img) { return img.channels() == 2 || img.channels() == 4; }
+
+/** The colour channels of img (all but alpha). */
+cv::Mat colourOf(const cv::Mat& img) {
+    if (!hasAlpha(img)) return img;
+    cv::Mat colour(img.size(), CV_MAKETYPE(img.depth(), img.channels() - 1));
+    std::vector<int> pairs;
+    for (int c = 0; c < colour.channels(); ++c) pairs.push_back(c), pairs.push_back(c);
+    cv::mixChannels(std::vector<cv::Mat>{img}, std::vector<cv::Mat>{colour}, pairs);
+    return colour;
+}
+
+/** colour with the alpha channel of `withAlpha` appended (colour itself if it has none). */
+cv::Mat withAlphaOf(const cv::Mat& colour, const cv::Mat& withAlpha) {
+    if (!hasAlpha(withAlpha)) return colour;
+    cv::Mat out(colour.size(), withAlpha.type());
+    const int cn = colour.channels();
+    std::vector<int> pairs;
+    for (int c = 0; c < cn; ++c) pairs.push_back(c), pairs.push_back(c);
+    pairs.push_back(cn + cn), pairs.push_back(cn);  // the alpha channel of withAlpha (after colour's cn)
+    cv::mixChannels(std::vector<cv::Mat>{colour, withAlpha}, std::vector<cv::Mat>{out}, pairs);
+    return out;
+}
 
 /** Output name: <stem>.png, or <file name>.png if that stem was already used by an earlier input. */
 fs::path outputName(const fs::path& input, std::set<std::string>& used) {
@@ -189,10 +218,13 @@ int run(int argc, char** argv) {
             continue;
         }
         const fs::path outName = outputName(files[i], used);
-        const cv::Mat input = s.addNoise ? epf_protocol::addThesisNoise(original, s.seed + i) : original;
+        const cv::Mat input =
+            s.addNoise ? withAlphaOf(epf_protocol::addThesisNoise(colourOf(original), s.seed + i), original) : original;
         cv::Mat result;
         try {
-            filter->apply(input, result);
+            cv::Mat colour;
+            filter->apply(colourOf(input), colour);
+            result = withAlphaOf(colour, input);
         } catch (const cv::Exception& e) {  // e.g. an image smaller than the window
             std::cerr << progress << name << ": skipped, " << oneLine(e) << "\n";
             ++skipped;

@@ -5,6 +5,7 @@
 #define EPF_SAMPLES_SAMPLE_CLI_HPP
 
 #include <opencv2/core.hpp>
+#include <opencv2/epf/noise_estimate.hpp>
 
 #include <cerrno>
 #include <cmath>
@@ -121,6 +122,7 @@ inline int checkedWindow(const Args& args, int fallback) {
 }
 
 inline double checkedThreshold(const Args& args, double fallback) {
+    if (args.str("--threshold") == "auto") return cv::epf::EPF_THRESHOLD_AUTO;  // estimated from each input
     const double t = args.real("--threshold", fallback);
     if (t < 0) throw BadInput{"option --threshold: must be >= 0, got " + args.str("--threshold")};
     return t;

@@ -1,5 +1,6 @@
 # Command-line tests of the epf samples, run by CTest as
-#   cmake -DTOOL=<exe> -DCASES=folder|csv -DWORK=<scratch dir> -DEXAMPLE_CSV=<bundled csv> -P test_samples.cmake
+#   cmake -DTOOL=<exe> -DCASES=folder|csv -DWORK=<scratch dir> -DEXAMPLE_CSV=<bundled csv> -DRGBA_PNG=<fixture>
+#         -P test_samples.cmake
 # The script writes its own tiny data (ASCII PPM/PGM images and CSV files) into WORK, runs the sample and
 # checks exit codes, messages and outputs against expectations that follow from the filter's definition
 # (a pure step is kept, an isolated outlier on a constant signal is removed) and the tool rules (exit 2 +
@@ -71,8 +72,15 @@ file(MAKE_DIRECTORY ${WORK})
 
 # ---------------------------------------------------------------------------------------------------------
 # Tiny images written as ASCII PPM (colour) / PGM (grey): smooth ramps with a bright square (an edge).
+# An optional fifth argument `scale` multiplies every value and writes maxval 255 * scale (scale 257: a
+# 16-bit image).
 function(write_image path magic w h)
-  set(text "${magic}\n${w} ${h}\n255\n")
+  set(scale 1)
+  if(ARGC GREATER 4)
+    set(scale ${ARGV4})
+  endif()
+  math(EXPR maxval "255 * ${scale}")
+  set(text "${magic}\n${w} ${h}\n${maxval}\n")
   math(EXPR ymax "${h} - 1")
   math(EXPR xmax "${w} - 1")
   foreach(y RANGE ${ymax})
@@ -84,8 +92,11 @@ function(write_image path magic w h)
         set(r 220)
         set(g 200)
       endif()
+      math(EXPR r "${r} * ${scale}")
+      math(EXPR g "${g} * ${scale}")
+      math(EXPR b "90 * ${scale}")
       if(magic STREQUAL "P3")
-        string(APPEND row "${r} ${g} 90 ")
+        string(APPEND row "${r} ${g} ${b} ")
       else()
         string(APPEND row "${r} ")
       endif()
@@ -156,6 +167,30 @@ if(CASES STREQUAL "folder")
 
   foreach(f a.ppm b.pgm notes.png)
     expect_same_file(${WORK}/in/${f} ${WORK}/pristine/in/${f})
+  endforeach()
+
+  # Channel count and depth are kept: grey stays grey, 16-bit stays 16-bit, a 4-channel PNG keeps its
+  # alpha (RGBA_PNG: a 24 x 24 BGRA fixture with an alpha ramp). Checked in the PNG header: bit depth and
+  # colour type (0 grey, 2 colour, 6 colour + alpha), IHDR bytes 24 and 25.
+  file(MAKE_DIRECTORY ${WORK}/kinds)
+  write_image(${WORK}/kinds/grey16.pgm P2 24 24 257)
+  write_image(${WORK}/kinds/colour16.ppm P3 24 24 257)
+  file(COPY ${RGBA_PNG} DESTINATION ${WORK}/kinds)
+  file(COPY ${WORK}/in/a.ppm ${WORK}/in/b.pgm DESTINATION ${WORK}/kinds)
+  check_run(0 "folder: channels and depth kept" --in kinds --out kinds_out --threshold auto)
+  get_filename_component(rgba_stem ${RGBA_PNG} NAME_WE)
+  foreach(case "grey16;1000" "colour16;1002" "${rgba_stem};0806" "a;0802" "b;0800")
+    list(GET case 0 stem)
+    list(GET case 1 expected)
+    set(png ${WORK}/kinds_out/${stem}.png)
+    if(NOT EXISTS ${png})
+      fail("${png} not written")
+      continue()
+    endif()
+    file(READ ${png} ihdr OFFSET 24 LIMIT 2 HEX)
+    if(NOT ihdr STREQUAL expected)
+      fail("${stem}.png: bit depth / colour type ${ihdr}, expected ${expected}")
+    endif()
   endforeach()
 endif()
 
