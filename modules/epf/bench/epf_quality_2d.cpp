@@ -26,6 +26,7 @@
 //   --tune-images a,..  tuning set (default: the 5 bundled photos apple,building,butterfly,fruits,home)
 //   --report-images a,.. reporting set (default: the 7 other opencv-doc photos of table 1)
 //   --fast-peers        without the slow peers NLM and DCT (for tuning runs)
+//   --slow-peers        only NLM and DCT next to the epf rows (the two runs together give the whole table)
 //   --grey-report-images a,.. reporting set of the grey model (default: those 7 + aero3,stuff,smarties)
 // Peer grids of the model tables: median k in {3,5}; bilateral d in {5,9} x sigma_colour in {20,40,80,160} x
 // sigma_space in {2,5}; non-local means (fastNlMeansDenoising[Colored], template 7, search 21) h in
@@ -460,6 +461,11 @@ void printModels(const Options& o, const std::string& dir, uint64_t seed) {
     if (o.flag("--fast-peers"))  // tuning runs of our filter: without the slow peers (NLM, DCT)
         peers.erase(std::remove_if(peers.begin(), peers.end(), [](const Peer& p) { return p.name == "NLM" || p.name == "DCT"; }),
                     peers.end());
+    if (o.flag("--slow-peers"))  // only the slow peers (NLM, DCT) next to the epf rows, to run separately
+        peers.erase(std::remove_if(peers.begin(), peers.end(), [](const Peer& p) {
+                        return p.name != "noisy" && p.name != "NLM" && p.name != "DCT" && p.name.rfind("epf", 0) != 0;
+                    }),
+                    peers.end());
     std::vector<std::string> header = {"noise model"};
     for (const Peer& p : peers) header.push_back(p.name);
     header.insert(header.end(), {"auto - default [dB]", "epf default best on"});
@@ -510,7 +516,7 @@ int run(int argc, char** argv) {
                     {"--data", "--images", "--seed", "--default-d", "--default-t", "--thesis-d", "--thesis-t",
                      "--smooth-k", "--smooth-sigma", "--grid-d", "--grid-t", "--out", "--models", "--tune-images",
                      "--report-images", "--grey-report-images"},
-                    {"--grid", "--no-table2", "--quick", "--fast-peers"});
+                    {"--grid", "--no-table2", "--quick", "--fast-peers", "--slow-peers"});
     const char* env = std::getenv("EPF_BENCH_DATA");
     const std::string dir = o.str("--data", env ? env : "/usr/share/doc/opencv-doc/examples/data");
     std::vector<std::string> names = kIssueImages;

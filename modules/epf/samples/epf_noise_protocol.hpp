@@ -9,13 +9,9 @@
 
 namespace epf_protocol {
 
-/** Gaussian noise of standard deviation sigma on every channel of every pixel, then, with probability
-    spFraction per pixel, ONE uniformly chosen channel of that pixel set to 0 or 255 (equal odds).
-    The result is saturated to CV_8U. Same seed -> same noise (cv::RNG is deterministic). */
-inline cv::Mat addThesisNoise(const cv::Mat& clean8u, uint64_t seed, double sigma = 5.0,
-                              double spFraction = 0.04) {
+/** clean8u in CV_32F plus Gaussian noise of standard deviation sigma on every value (none for sigma 0). */
+inline cv::Mat withGaussianNoise(const cv::Mat& clean8u, cv::RNG& rng, double sigma) {
     CV_Assert(clean8u.depth() == CV_8U && clean8u.dims == 2);
-    cv::RNG rng(seed);
     cv::Mat noisy;
     clean8u.convertTo(noisy, CV_MAKETYPE(CV_32F, clean8u.channels()));
     if (sigma > 0) {
@@ -23,6 +19,16 @@ inline cv::Mat addThesisNoise(const cv::Mat& clean8u, uint64_t seed, double sigm
         rng.fill(gauss, cv::RNG::NORMAL, cv::Scalar::all(0), cv::Scalar::all(sigma));
         noisy += gauss;
     }
+    return noisy;
+}
+
+/** Gaussian noise of standard deviation sigma on every channel of every pixel, then, with probability
+    spFraction per pixel, ONE uniformly chosen channel of that pixel set to 0 or 255 (equal odds).
+    The result is saturated to CV_8U. Same seed -> same noise (cv::RNG is deterministic). */
+inline cv::Mat addThesisNoise(const cv::Mat& clean8u, uint64_t seed, double sigma = 5.0,
+                              double spFraction = 0.04) {
+    cv::RNG rng(seed);
+    cv::Mat noisy = withGaussianNoise(clean8u, rng, sigma);
     const int cn = noisy.channels();
     if (spFraction > 0) {
         for (int y = 0; y < noisy.rows; ++y) {
@@ -51,15 +57,8 @@ enum class Impulses {
     per pixel (wholePixel) or per value (perElement, randomValued), equal odds of 0 and 255 for
     salt-and-pepper. Saturated to CV_8U; same seed -> same noise. */
 inline cv::Mat addImpulseNoise(const cv::Mat& clean8u, uint64_t seed, double sigma, Impulses kind, double fraction) {
-    CV_Assert(clean8u.depth() == CV_8U && clean8u.dims == 2);
     cv::RNG rng(seed);
-    cv::Mat noisy;
-    clean8u.convertTo(noisy, CV_MAKETYPE(CV_32F, clean8u.channels()));
-    if (sigma > 0) {
-        cv::Mat gauss(noisy.size(), noisy.type());
-        rng.fill(gauss, cv::RNG::NORMAL, cv::Scalar::all(0), cv::Scalar::all(sigma));
-        noisy += gauss;
-    }
+    cv::Mat noisy = withGaussianNoise(clean8u, rng, sigma);
     const int cn = noisy.channels();
     for (int y = 0; y < noisy.rows && kind != Impulses::none; ++y) {
         float* row = noisy.ptr<float>(y);

@@ -10,7 +10,7 @@ namespace epf {
 
 namespace {
 
-const int kMaxSamples = 1 << 14;         // positions per channel: the median of |h| to about 1 %
+const int kMaxSamples = 1 << 12;         // positions per channel: the median of |h| to about 2 %
 const double kExcludeFactor = 4.0;        // an element more than 4 sigma off its neighbours' rank 2 is excluded
 const double kMadToSigma = 1.0 / 0.6744897501960817;  // sigma of a normal distribution per median |x|
 // tau / sqrt(sum sigma_k^2), tuned on the bundled photos (README): one channel wants the noise it admits,

@@ -16,7 +16,7 @@ enum EpfThreshold { EPF_THRESHOLD_AUTO = -1 };
 
 /** @brief Robust estimate of the standard deviation of additive white noise, per channel.
 
-For every channel, at up to 16384 positions spread evenly over the data: the separable second difference
+For every channel, at up to 4096 positions spread evenly over the data: the separable second difference
 \f$h = (1,-2,1)^{\otimes n}\f$ over the 3^n neighbourhood (Immerkaer's mask for images, n the number of axes
 with at least 5 elements; 1-D signals, images and volumes alike), whose response to white noise of
 standard deviation \f$\sigma\f$ has standard deviation \f$6^{n/2}\sigma\f$ and to a locally linear signal is 0.
