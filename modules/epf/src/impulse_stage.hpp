@@ -126,9 +126,10 @@ inline int closeOnSide(const WT* s, const std::vector<ptrdiff_t>& offs, WT t, in
 /** The same test for one value, with its side: +1 above its neighbours (fewer than `need` reach x - t),
     -1 below them (fewer than `need` reach down to x + t), 0 no outlier. With at least 1 neighbour both
     cannot hold at once. With lineEnds (images and volumes; 1-D signals have no lines) and need = 2, the
-    end of a line is no outlier: a value with exactly one close neighbour, which itself has two close
-    neighbours on the same side (the rest of the line, the value included); a pair of impulses is (each
-    has only the other). Reads up to twice the neighbourhood radius around s. */
+    end of a one-element-wide line is no outlier: a value with exactly one close neighbour, which itself
+    has exactly two close neighbours on the same side (the value and the next element of the line). A pair
+    of impulses is an outlier (each has only the other), and so is an impulse next to a bright or dark
+    region (its close neighbour there has more than two). Reads up to twice the neighbourhood radius. */
 template <typename WT>
 inline int outlierSide(const WT* s, const std::vector<ptrdiff_t>& offs, WT t, int need, bool lineEnds) {
     const WT up = s[0] - t, down = s[0] + t;
@@ -137,7 +138,7 @@ inline int outlierSide(const WT* s, const std::vector<ptrdiff_t>& offs, WT t, in
     const int side = above < need ? 1 : below < need ? -1 : 0;
     if (side == 0 || !lineEnds || need != 2 || (side > 0 ? above : below) != 1) return side;
     for (ptrdiff_t off : offs)
-        if (side > 0 ? s[off] >= up : s[off] <= down) return closeOnSide(s + off, offs, t, side) >= 2 ? 0 : side;
+        if (side > 0 ? s[off] >= up : s[off] <= down) return closeOnSide(s + off, offs, t, side) == 2 ? 0 : side;
     return side;
 }
 

@@ -271,8 +271,8 @@ inline Field removeImpulses(const Field& raw, int ir, const std::vector<int>& si
         return count;
     };
     // +1 / -1: an outlier above / below its neighbours at threshold t, 0 none; in images and volumes, for
-    // need = 2, a line end (exactly one close neighbour, which has two close neighbours on the same side)
-    // is none
+    // need = 2, a line end (exactly one close neighbour, which has exactly two close neighbours on the same
+    // side) is none
     auto sideOf = [&](const std::vector<int>& q, int c, double t) {
         std::vector<double> nb = neighbours(q, c);
         std::sort(nb.begin(), nb.end());
@@ -285,7 +285,7 @@ inline Field removeImpulses(const Field& raw, int ir, const std::vector<int>& si
         forBox(rlo, rhi, [&](const std::vector<int>& o) {
             if (std::all_of(o.begin(), o.end(), [](int x) { return x == 0; })) return;
             const double m = raw.at(add(q, o))[c];
-            if ((side > 0 ? m >= v - t : m <= v + t) && closeOnSide(add(q, o), c, t, side) >= 2) result = 0;
+            if ((side > 0 ? m >= v - t : m <= v + t) && closeOnSide(add(q, o), c, t, side) == 2) result = 0;
         });
         return result;
     };
@@ -299,9 +299,11 @@ inline Field removeImpulses(const Field& raw, int ir, const std::vector<int>& si
         }
         // without keepSpecks, a strong impulse (beyond 1.5 impulseTau) in one channel makes the element's
         // other channels impulses when they stand out by impulseTau / 2 on its side (a whole-pixel impulse
-        // that hits some channels only by a little); the first strong channel gives the side
+        // that hits some channels only by a little); the first channel that is an impulse and strong gives
+        // the side
         int strongSide = 0;
-        for (int c = 0; c < cn && strongSide == 0 && cn > 1 && !keepSpecks; ++c) strongSide = sideOf(p, c, 1.5 * impulseTau);
+        for (int c = 0; c < cn && strongSide == 0 && cn > 1 && !keepSpecks; ++c)
+            if (side[c] != 0) strongSide = sideOf(p, c, 1.5 * impulseTau);
         for (int c = 0; c < cn && strongSide != 0; ++c)
             if (side[c] == 0 && sideOf(p, c, impulseTau / 2) == strongSide) side[c] = 2;
         for (int c = 0; c < cn; ++c) {

@@ -158,10 +158,10 @@ struct ImpulseCase {
 
 TEST(Epf_Impulses, beats_the_median_on_every_impulse_kind) {
     const ImpulseCase cases[] = {
-        {"whole-pixel 4 % + sigma 5", 5, Kind::wholePixel, 0.04, false, 5, 20, 30.26},  // median 23.10
-        {"per-element 5 %", 0, Kind::perElement, 0.05, false, 5, 10, 30.73},            // median 23.04
-        {"random-valued 10 %", 0, Kind::randomValued, 0.10, false, 5, 5, 29.06},        // median 22.59
-        {"grey sigma 10 + 5 %", 10, Kind::perElement, 0.05, true, 5, 20, 30.42},        // median 23.52
+        {"whole-pixel 4 % + sigma 5", 5, Kind::wholePixel, 0.04, false, 5, 20, 30.65},  // median 23.10
+        {"per-element 5 %", 0, Kind::perElement, 0.05, false, 5, 10, 31.29},            // median 23.04
+        {"random-valued 10 %", 0, Kind::randomValued, 0.10, false, 5, 5, 28.84},        // median 22.59
+        {"grey sigma 10 + 5 %", 10, Kind::perElement, 0.05, true, 5, 20, 30.71},        // median 23.52
     };
     Mat card = testCard();
     for (const ImpulseCase& c : cases) {
