@@ -115,37 +115,56 @@ inline bool anyOutlier(const float* s, const std::vector<ptrdiff_t>& offsList, c
     return v_check_any((above > minusTwo) | (below > minusTwo));
 }
 
-/** The same test for one value, with its side: +1 above its neighbours (fewer than `need` reach x - t),
-    -1 below them (fewer than `need` reach down to x + t), 0 no outlier. With at least 2 need neighbours
-    both cannot hold at once. */
+/** Neighbours of the value at s that come within t of it from the side `side` (+1: reach s[0] - t). */
 template <typename WT>
-inline int outlierSide(const WT* s, const std::vector<ptrdiff_t>& offs, WT t, int need) {
+inline int closeOnSide(const WT* s, const std::vector<ptrdiff_t>& offs, WT t, int side) {
+    int n = 0;
+    for (ptrdiff_t off : offs) n += side > 0 ? s[off] >= s[0] - t : s[off] <= s[0] + t;
+    return n;
+}
+
+/** The same test for one value, with its side: +1 above its neighbours (fewer than `need` reach x - t),
+    -1 below them (fewer than `need` reach down to x + t), 0 no outlier. With at least 1 neighbour both
+    cannot hold at once. With lineEnds (images and volumes; 1-D signals have no lines) and need = 2, the
+    end of a one-element-wide line is no outlier: a value with exactly one close neighbour, which itself
+    has exactly two close neighbours on the same side (the value and the next element of the line). A pair
+    of impulses is an outlier (each has only the other), and so is an impulse next to a bright or dark
+    region (its close neighbour there has more than two). Reads up to twice the neighbourhood radius. */
+template <typename WT>
+inline int outlierSide(const WT* s, const std::vector<ptrdiff_t>& offs, WT t, int need, bool lineEnds) {
     const WT up = s[0] - t, down = s[0] + t;
     int above = 0, below = 0;
     for (ptrdiff_t off : offs) above += s[off] >= up, below += s[off] <= down;
-    return above < need ? 1 : below < need ? -1 : 0;
+    const int side = above < need ? 1 : below < need ? -1 : 0;
+    if (side == 0 || !lineEnds || need != 2 || (side > 0 ? above : below) != 1) return side;
+    for (ptrdiff_t off : offs)
+        if (side > 0 ? s[off] >= up : s[off] <= down) return closeOnSide(s + off, offs, t, side) == 2 ? 0 : side;
+    return side;
 }
 
-/** Channel k of the element starting at e is an impulse: an outlier, and (for more than one channel) not
-    one of an element whose channels all stand out to the same side. A bright or dark speck of the scene
-    raises or lowers every channel together and is kept; salt-and-pepper on some channels of an element
-    (thesis 2.3.3: one channel) is not. */
+/** Channel k of the element starting at e is an impulse: an outlier in its channel. With keepSpecks (off by
+    default), not when every channel of the element stands out to the same side: that keeps isolated bright
+    or dark specks of the scene, but also whole-pixel impulses (dead and hot pixels, white and black specks),
+    which is why it is off. */
 template <typename WT>
-inline bool isImpulse(const WT* e, int k, int cn, const std::vector<ptrdiff_t>& offs, WT t, int need) {
-    const int side = outlierSide(e + k, offs, t, need);
-    if (side == 0 || cn == 1) return side != 0;
+inline bool isImpulse(const WT* e, int k, int cn, const std::vector<ptrdiff_t>& offs, WT t, int need, bool keepSpecks,
+                      bool lineEnds) {
+    const int side = outlierSide(e + k, offs, t, need, lineEnds);
+    if (side == 0 || cn == 1 || !keepSpecks) return side != 0;
     for (int c = 0; c < cn; ++c)
-        if (c != k && outlierSide(e + c, offs, t, need) != side) return true;
+        if (c != k && outlierSide(e + c, offs, t, need, lineEnds) != side) return true;
     return false;
 }
 
 
-/** out = in with outliers replaced; in = out plus `radius` per axis. A value is kept when at least
-    `closeNeeded` neighbours come within tau of it on each side (at most half the neighbours, at least two).
+/** out = in with outliers replaced; in = out plus twice `radius` per axis (see outlierSide). A value is kept when at least
+    `closeNeeded` neighbours come within tau of it on each side (at most half the neighbours, at least two),
+    and, without keepSpecks, within tau / 2 on the side of a strong impulse (beyond 1.5 tau) in another
+    channel of its element.
     tau <= 0 disables the stage (every difference is then an edge). */
 template <typename WT>
 void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>& radius, double tau,
-                    int closeNeeded = 2) {
+                    int closeNeeded, bool keepSpecks) {
     typedef SimdOf<WT> S;
     const int lanes = (int)S::V::nlanes;
     const std::vector<ptrdiff_t> offs = neighbourOffsets(in, radius);
@@ -159,10 +178,32 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
         *d = medianOf(scratch.data(), (int)offs.size());
     };
     const int cn = in.cn;
-    const int need = std::max(2, std::min(closeNeeded, (int)offs.size() / 2));
+    const bool lineEnds = in.dims() >= 2;
+    // one close neighbour is enough only where asked for (the second pass over images); otherwise at least
+    // two and at most half the neighbours
+    const int need = closeNeeded == 1 ? 1 : std::max(2, std::min(closeNeeded, (int)offs.size() / 2));
+    // Elements of the row with a strong impulse (beyond 1.5 t) in some channel: their other channels are
+    // tested again, once the row is written, at half the threshold and on the same side. An impulse that
+    // hits a whole pixel (a dead or hot pixel, a white or black speck) moves every channel the same way, but
+    // some only by a little (a black speck on dark red); a per-channel impulse leaves the other channels
+    // clean, and they pass either way. (Triggering at t instead of 1.5 t costs 0.2 dB on Gaussian noise:
+    // texture peaks just beyond t.)
+    const bool siblings = cn > 1 && !keepSpecks;
+    const WT tSibling = t / 2, tStrong = t * (WT)1.5;
+    std::vector<std::pair<size_t, int>> flagged;  // element, side of its strong impulse
     auto test = [&](const WT* src, WT* dst, size_t v) {  // value v of a row (rows start at an element)
         const int k = (int)(v % (size_t)cn);
-        if (isImpulse(src + v - k, k, cn, offs, t, need)) replace(src + v, dst + v);
+        if (!isImpulse(src + v - k, k, cn, offs, t, need, keepSpecks, lineEnds)) return;
+        replace(src + v, dst + v);
+        const int side = siblings ? outlierSide(src + v, offs, tStrong, need, lineEnds) : 0;
+        if (side != 0 && (flagged.empty() || flagged.back().first != v - k)) flagged.push_back({v - k, side});
+    };
+    auto testSiblings = [&](const WT* src, WT* dst) {
+        for (const std::pair<size_t, int>& f : flagged)
+            for (int c = 0; c < cn; ++c)
+                if (outlierSide(src + f.first + c, offs, tSibling, need, lineEnds) == f.second)
+                    replace(src + f.first + c, dst + f.first + c);
+        flagged.clear();
     };
     const bool eight = offs.size() == 8;  // every 2-D image: the unrolled test
     auto testVector = [&](const WT* src, WT* dst, size_t j) {
@@ -171,7 +212,9 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
     };
     // the quick exit of surelyInlier for two vectors at once, with its neighbours' offsets in registers
     const ptrdiff_t* quick = offs.data() + offs.size() / 2 - (need - 1);
-    forEachRow(out.ext, out.cn, in.ext, in.cn, radius, [&](size_t o, size_t i) {
+    std::vector<int> margin(radius);  // the line-end exception of outlierSide looks twice as far
+    for (int& m : margin) m *= 2;
+    forEachRow(out.ext, out.cn, in.ext, in.cn, margin, [&](size_t o, size_t i) {
         WT* dst = out.data + o;
         const WT* src = in.data + i;
         if (!enabled) {
@@ -196,6 +239,7 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
             dst[j] = src[j];
             test(src, dst, j);
         }
+        testSiblings(src, dst);
     });
 }
 
