@@ -14,7 +14,12 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(BUILD_SHARED_LIBS "Build shared libraries (like OpenCV)" ON)
 option(BUILD_EPF         "Build the edge-preserving filter module (cv::epf)" ON)
-option(BUILD_OMNIVO      "Build the omnidirectional VO module (cv::omnivo)" ON)
+# The omni modules, one-way: omnicam, omnieval <- omnidata <- omnisim, omnivio (issue #16).
+option(BUILD_OMNICAM     "Build the omnidirectional camera models and calibration (cv::omnicam)" ON)
+option(BUILD_OMNIEVAL    "Build the trajectory evaluation (cv::omnieval)" ON)
+option(BUILD_OMNIDATA    "Build the IMU / EuRoC / Multi-FoV data I/O (cv::omnidata; needs omnicam, omnieval)" ON)
+option(BUILD_OMNISIM     "Build the omni_sim simulator (cv::omnisim; needs omnidata)" ON)
+option(BUILD_OMNIVIO     "Build the omnidirectional visual-inertial odometry (cv::omnivio; needs omnidata)" ON)
 option(BUILD_SEC         "Build the semantic event chain module (cv::sec)" ON)
 option(WITH_ROS          "Build the ROS 1 node variants of the apps" OFF)
 option(BUILD_TESTS       "Build accuracy tests (opencv_test_<m>)" ON)
@@ -46,7 +51,7 @@ set(RV_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data" CACHE PATH "Default test
 if(BUILD_TESTS OR BUILD_PERF_TESTS)
   add_subdirectory(modules/ts)
 endif()
-foreach(m epf sec omnivo)
+foreach(m epf sec omnicam omnieval omnidata omnisim omnivio)  # dependencies first
   string(TOUPPER ${m} M)
   if(BUILD_${M} AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/modules/${m}/CMakeLists.txt")
     add_subdirectory(modules/${m})

@@ -1,11 +1,9 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
-// Speed of project/unproject of the omni models (10^4 points per cycle) and of rendering a small frame.
+// Speed of project/unproject of the omni models (10^4 points per cycle); rendering is in omnisim.
 #include "perf_precomp.hpp"
 
 namespace opencv_test {
 namespace {
-
-using namespace cv::omnivo;
 
 typedef perf::TestBaseWithParam<std::string> CameraName;
 
@@ -37,24 +35,6 @@ PERF_TEST_P(CameraName, unprojectProject, testing::Values("hyperbolic", "polynom
         }
     }
     EXPECT_GT(checksum, 0);
-    SANITY_CHECK_NOTHING();
-}
-
-typedef perf::TestBaseWithParam<int> ImageSide;
-
-PERF_TEST_P(ImageSide, renderIndoorFrame, testing::Values(160)) {
-    HyperbolicMirrorParams p = HyperbolicMirrorParams::standard();
-    const int side = GetParam();
-    p.focal *= side / 480.0;
-    p.selfRadius *= side / 480.0;
-    p.center = Point2d((side - 1) / 2.0, (side - 1) / 2.0);
-    p.size = Size(side, side);
-    const OmniRenderer renderer{HyperbolicCamera(p)};
-    const SyntheticScene scene = SyntheticScene::create(SceneType::INDOOR, 0);
-    const FlightState st = Flight(SceneType::INDOOR).state(10.0);
-    Mat image;
-    declare.out(image);
-    TEST_CYCLE() renderer.render(scene, StampedPose::fromRotation(10.0, st.position, st.R), image);
     SANITY_CHECK_NOTHING();
 }
 

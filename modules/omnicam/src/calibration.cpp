@@ -4,7 +4,7 @@
 #include "precomp.hpp"
 
 namespace cv {
-namespace omnivo {
+namespace omnicam {
 
 namespace {
 
@@ -262,5 +262,5 @@ PolynomialCalibration calibratePolynomialCamera(const std::vector<std::vector<Po
     return result;
 }
 
-}  // namespace omnivo
+}  // namespace omnicam
 }  // namespace cv

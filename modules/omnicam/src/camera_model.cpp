@@ -2,7 +2,7 @@
 #include "precomp.hpp"
 
 namespace cv {
-namespace omnivo {
+namespace omnicam {
 
 CameraModel::~CameraModel() {}
 
@@ -35,5 +35,5 @@ double angleBetweenPixels(const CameraModel& camera, const Point2d& a, const Poi
     return std::atan2(norm(ra.cross(rb)), ra.dot(rb));
 }
 
-}  // namespace omnivo
+}  // namespace omnicam
 }  // namespace cv

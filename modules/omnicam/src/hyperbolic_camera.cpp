@@ -3,7 +3,7 @@
 #include "precomp.hpp"
 
 namespace cv {
-namespace omnivo {
+namespace omnicam {
 
 HyperbolicMirrorParams HyperbolicMirrorParams::standard() {
     // a = b = 2 cm and f = 622 px put the horizon on radius 219.9 px of the 480 x 480 image, so 5 px on the
@@ -132,5 +132,5 @@ bool HyperbolicCamera::worldToImage(const Vec3d& world, const Vec3d& c, const Ma
     return project(R.t() * (world - c), pixel);
 }
 
-}  // namespace omnivo
+}  // namespace omnicam
 }  // namespace cv

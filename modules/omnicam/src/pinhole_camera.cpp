@@ -2,7 +2,7 @@
 #include "precomp.hpp"
 
 namespace cv {
-namespace omnivo {
+namespace omnicam {
 
 PinholeCamera::PinholeCamera(double fx, double fy, double cx, double cy, Size size)
     : fx_(fx), fy_(fy), cx_(cx), cy_(cy), size_(size) {
@@ -33,5 +33,5 @@ Ptr<CameraModel> PinholeCamera::clone() const { return makePtr<PinholeCamera>(*t
 
 Matx33d PinholeCamera::cameraMatrix() const { return Matx33d(fx_, 0, cx_, 0, fy_, cy_, 0, 0, 1); }
 
-}  // namespace omnivo
+}  // namespace omnicam
 }  // namespace cv

@@ -3,7 +3,7 @@
 #include "precomp.hpp"
 
 namespace cv {
-namespace omnivo {
+namespace omnicam {
 
 PolynomialCamera::PolynomialCamera(const std::vector<double>& pol, const std::vector<double>& invpol,
                                    Point2d center, Vec3d affine, Size size, Vec2d validRadius)
@@ -202,7 +202,8 @@ std::vector<double> readFixed(std::ifstream& in, const std::string& path, int& l
 }  // namespace
 
 PolynomialCamera PolynomialCamera::readOCamCalib(const std::string& path) {
-    detail::rejectFolder(path, "readOCamCalib");
+    if (cv::utils::fs::isDirectory(path))  // an ifstream would open a folder and read nothing
+        CV_Error_(Error::StsBadArg, ("readOCamCalib: '%s' is a folder, not a file", path.c_str()));
     std::ifstream in(path);
     if (!in) CV_Error_(Error::StsBadArg, ("readOCamCalib: cannot open '%s'", path.c_str()));
     int lineNo = 0;
@@ -239,5 +240,5 @@ void PolynomialCamera::writeOCamCalib(const std::string& path) const {
     if (!out) CV_Error_(Error::StsError, ("writeOCamCalib: write to '%s' failed", path.c_str()));
 }
 
-}  // namespace omnivo
+}  // namespace omnicam
 }  // namespace cv

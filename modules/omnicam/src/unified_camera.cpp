@@ -3,7 +3,7 @@
 #include "precomp.hpp"
 
 namespace cv {
-namespace omnivo {
+namespace omnicam {
 
 UnifiedCamera::UnifiedCamera(double xi, double fx, double fy, double cx, double cy, Size size, double skew,
                              Vec4d distortion)
@@ -101,5 +101,5 @@ bool UnifiedCamera::unproject(const Point2d& pixel, Vec3d& bearing, Matx32d* J) 
     return true;
 }
 
-}  // namespace omnivo
+}  // namespace omnicam
 }  // namespace cv

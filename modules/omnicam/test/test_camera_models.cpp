@@ -9,8 +9,6 @@
 namespace opencv_test {
 namespace {
 
-using namespace cv::omnivo;
-
 // A catadioptric-like OCamCalib polynomial (a0 < 0; the rim sees above the horizon).
 PolynomialCamera makePolynomial() {
     std::vector<double> pol = {-120.7284, 0.0, 3.047436e-03, -3.064551e-06, 1.096428e-08};
@@ -32,7 +30,7 @@ std::vector<Ptr<CameraModel> > allModels() {
 
 double roundTripTolerance(const CameraModel& cam) { return cam.name() == "polynomial" ? 0.04 : 1e-6; }
 
-TEST(Omnivo_CameraModel, roundTripOverWholeValidImage) {
+TEST(Omnicam_CameraModel, roundTripOverWholeValidImage) {
     for (const Ptr<CameraModel>& cam : allModels()) {
         const Size s = cam->imageSize();
         int tested = 0;
@@ -54,7 +52,7 @@ TEST(Omnivo_CameraModel, roundTripOverWholeValidImage) {
     }
 }
 
-TEST(Omnivo_CameraModel, jacobiansMatchNumericDifferentiation) {
+TEST(Omnicam_CameraModel, jacobiansMatchNumericDifferentiation) {
     const double h = 1e-6;
     for (const Ptr<CameraModel>& cam : allModels()) {
         const Size s = cam->imageSize();
@@ -93,7 +91,7 @@ TEST(Omnivo_CameraModel, jacobiansMatchNumericDifferentiation) {
     }
 }
 
-TEST(Omnivo_CameraModel, omniModelsSeeRaysBeyondNinetyDegrees) {
+TEST(Omnicam_CameraModel, omniModelsSeeRaysBeyondNinetyDegrees) {
     HyperbolicCamera mirror;
     const Point2d c = mirror.params().center;
     Vec3d inner, rim;
@@ -118,7 +116,7 @@ TEST(Omnivo_CameraModel, omniModelsSeeRaysBeyondNinetyDegrees) {
     EXPECT_LT(norm(back - ray120), 1e-9);
 }
 
-TEST(Omnivo_CameraModel, hyperbolicPixelsReflectOnTheMirrorSurface) {
+TEST(Omnicam_CameraModel, hyperbolicPixelsReflectOnTheMirrorSurface) {
     HyperbolicCamera mirror;
     const HyperbolicMirrorParams& p = mirror.params();
     const double eps = std::sqrt(p.a * p.a + p.b * p.b);
@@ -146,7 +144,7 @@ TEST(Omnivo_CameraModel, hyperbolicPixelsReflectOnTheMirrorSurface) {
     }
 }
 
-TEST(Omnivo_CameraModel, thesisAngularResolutionExample) {
+TEST(Omnicam_CameraModel, thesisAngularResolutionExample) {
     // Thesis 2.2.3: 480 x 480 px, object at 2 m, 5 px needed to separate it -> about 1.3 degrees.
     HyperbolicCamera mirror;
     const double horizon = mirror.imageRadiusOfElevation(0.0);
@@ -163,7 +161,7 @@ TEST(Omnivo_CameraModel, thesisAngularResolutionExample) {
     EXPECT_NEAR(norm(p1 - p2), 5.0, 0.1);
 }
 
-TEST(Omnivo_CameraModel, unifiedAgreesWithOmnidir) {
+TEST(Omnicam_CameraModel, unifiedAgreesWithOmnidir) {
     UnifiedCamera mei = makeUnified();
     Mat K, D, xi;
     mei.toOmnidir(K, D, xi);
@@ -201,7 +199,7 @@ TEST(Omnivo_CameraModel, unifiedAgreesWithOmnidir) {
     }
 }
 
-TEST(Omnivo_PolynomialCamera, inverseDegreeEightKeepsErrorSmall) {
+TEST(Omnicam_PolynomialCamera, inverseDegreeEightKeepsErrorSmall) {
     PolynomialCamera cam = makePolynomial();
     EXPECT_LT(cam.fitInversePolynomial(8), 0.04);
     EXPECT_GT(cam.fitInversePolynomial(3), 0.04);  // too low a degree is visibly worse
@@ -219,7 +217,7 @@ TEST(Omnivo_PolynomialCamera, inverseDegreeEightKeepsErrorSmall) {
     EXPECT_THROW(PolynomialCamera({-1.0, 1.0}, {}, Point2d(1, 1), Vec3d(0, 1, 0), Size(4, 4)), cv::Exception);
 }
 
-TEST(Omnivo_PolynomialCamera, fitToTheExactMirrorReprojectsItsRays) {
+TEST(Omnicam_PolynomialCamera, fitToTheExactMirrorReprojectsItsRays) {
     // The odometry sees a fitted Eq. 2.11 model, not the mirror: degree 4 must follow the exact geometry.
     const HyperbolicCamera mirror;
     const Vec2d range(mirror.params().selfRadius + 1, mirror.rimImageRadius() - 1);
@@ -253,7 +251,7 @@ std::string writeTemp(const std::string& name, const std::string& text) {
     return path;
 }
 
-TEST(Omnivo_PolynomialCamera, ocamCalibFileRoundTripAndRowColumnCentre) {
+TEST(Omnicam_PolynomialCamera, ocamCalibFileRoundTripAndRowColumnCentre) {
     const std::string path = writeTemp("_calib.txt",
         "#polynomial coefficients for the DIRECT mapping function\n\n5 -1.207284e+02 0.0 3.047436e-03 -3.064551e-06 1.096428e-08\n\n"
         "#inverse\n\n3 100 50 10\n\n#center: \"row\" and \"column\"\n\n230.5 250.25\n\n#affine\n\n1.0 0.001 -0.002\n\n"
@@ -276,7 +274,7 @@ TEST(Omnivo_PolynomialCamera, ocamCalibFileRoundTripAndRowColumnCentre) {
     std::remove(out.c_str());
 }
 
-TEST(Omnivo_PolynomialCamera, badOcamCalibFilesGiveClearErrors) {
+TEST(Omnicam_PolynomialCamera, badOcamCalibFilesGiveClearErrors) {
     EXPECT_THROW(PolynomialCamera::readOCamCalib("/nonexistent/calib_results.txt"), cv::Exception);
     const char* bad[] = {
         "5 -120 0 0.003\n3 1 2 3\n240 240\n1 0 0\n480 480\n",      // count says 5, 4 given
@@ -296,7 +294,7 @@ TEST(Omnivo_PolynomialCamera, badOcamCalibFilesGiveClearErrors) {
     }
 }
 
-TEST(Omnivo_CameraModel, badParametersAreRejected) {
+TEST(Omnicam_CameraModel, badParametersAreRejected) {
     HyperbolicMirrorParams p = HyperbolicMirrorParams::standard();
     p.a = -1;
     EXPECT_THROW(HyperbolicCamera{p}, cv::Exception);

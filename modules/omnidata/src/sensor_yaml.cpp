@@ -1,14 +1,14 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // EuRoC / Kalibr sensor.yaml: sensor-to-body transform, rate and IMU noise densities.
 #include "precomp.hpp"
-#include "opencv2/omnivo/sensor_yaml.hpp"
+#include "opencv2/omnidata/sensor_yaml.hpp"
 
 #include <fstream>
 #include <iomanip>
 #include <sstream>
 
 namespace cv {
-namespace omnivo {
+namespace omnidata {
 
 namespace {
 
@@ -109,5 +109,5 @@ void writeSensorYaml(const std::string& path, const SensorYaml& s) {
     if (!out) CV_Error_(Error::StsError, ("writeSensorYaml: write to '%s' failed", path.c_str()));
 }
 
-}  // namespace omnivo
+}  // namespace omnidata
 }  // namespace cv

@@ -7,7 +7,7 @@
 #include <map>
 
 namespace cv {
-namespace omnivo {
+namespace omnidata {
 
 namespace fs = cv::utils::fs;
 
@@ -192,5 +192,5 @@ void SequenceWriter::finish() {
     writeTrajectory(path("stamped_groundtruth.txt"), stamped, "camera (mirror focus) to world, ground truth");
 }
 
-}  // namespace omnivo
+}  // namespace omnidata
 }  // namespace cv

@@ -1,14 +1,12 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // EuRoC / Kalibr sensor.yaml: the published EuRoC file, round trips and every malformed entry.
 #include "test_precomp.hpp"
-#include "opencv2/omnivo/sensor_yaml.hpp"
+#include "opencv2/omnidata/sensor_yaml.hpp"
 
 #include <fstream>
 
 namespace opencv_test {
 namespace {
-
-using namespace cv::omnivo;
 
 std::string writeText(const std::string& text) {
     const std::string path = cv::tempfile("_sensor.yaml");
@@ -38,7 +36,7 @@ accelerometer_noise_density: 2.0000e-3  # [ m / s^2 / sqrt(Hz) ]   ( accel "whit
 accelerometer_random_walk: 3.0000e-3    # [ m / s^3 / sqrt(Hz) ].  ( accel bias diffusion )
 )";
 
-TEST(Omnivo_SensorYaml, readsTheEurocImuFile) {
+TEST(Omnidata_SensorYaml, readsTheEurocImuFile) {
     const std::string path = writeText(kEurocImu);
     const SensorYaml s = readSensorYaml(path);
     std::remove(path.c_str());
@@ -54,7 +52,7 @@ TEST(Omnivo_SensorYaml, readsTheEurocImuFile) {
     EXPECT_DOUBLE_EQ(good.accBiasWalk, s.noise.accBiasWalk);
 }
 
-TEST(Omnivo_SensorYaml, cameraRoundTrip) {
+TEST(Omnidata_SensorYaml, cameraRoundTrip) {
     SensorYaml cam;
     cam.sensorType = "camera";
     cam.rateHz = 30;
@@ -74,7 +72,7 @@ TEST(Omnivo_SensorYaml, cameraRoundTrip) {
     EXPECT_EQ(0.0, back.noise.gyroNoise);  // cameras carry no IMU densities
 }
 
-TEST(Omnivo_SensorYaml, imuRoundTrip) {
+TEST(Omnidata_SensorYaml, imuRoundTrip) {
     SensorYaml imu;
     imu.sensorType = "imu";
     imu.rateHz = 400;
@@ -90,7 +88,7 @@ TEST(Omnivo_SensorYaml, imuRoundTrip) {
     EXPECT_DOUBLE_EQ(imu.noise.accBiasWalk, back.noise.accBiasWalk);
 }
 
-TEST(Omnivo_SensorYaml, rejectsMalformedFilesNamingFileAndKey) {
+TEST(Omnidata_SensorYaml, rejectsMalformedFilesNamingFileAndKey) {
     EXPECT_THROW(readSensorYaml("/nonexistent/sensor.yaml"), cv::Exception);
     const std::string good = kEurocImu;
     auto replace = [&good](const std::string& from, const std::string& to) {

@@ -8,7 +8,6 @@
 namespace opencv_test {
 namespace {
 
-using namespace cv::omnivo;
 namespace fs = cv::utils::fs;
 
 std::string freshFolder(const std::string& name) {
@@ -17,7 +16,7 @@ std::string freshFolder(const std::string& name) {
     return dir;
 }
 
-TEST(Omnivo_Sequence, writerAndReaderAgree) {
+TEST(Omnidata_Sequence, writerAndReaderAgree) {
     const std::string dir = freshFolder("_seq");
     SequenceWriter w(dir);
     const Trajectory poses = Flight(SceneType::INDOOR).sample(30);
@@ -52,7 +51,7 @@ TEST(Omnivo_Sequence, writerAndReaderAgree) {
     fs::remove_all(dir);
 }
 
-TEST(Omnivo_Sequence, bundledRenderedSequenceMatchesItsFlight) {
+TEST(Omnidata_Sequence, bundledRenderedSequenceMatchesItsFlight) {
     // data/omnivo/office_eight_tiny: omni_sim --scene office_eight --frames 12 --size 240 --seed 1
     const std::string images = cvtest::findDataFile("omnivo/office_eight_tiny/info/images.txt");
     const OmniSequence seq = OmniSequence::open(images.substr(0, images.size() - std::string("/info/images.txt").size()));
@@ -99,7 +98,7 @@ void expectOpenFails(const std::string& dir, const std::string& file, const std:
     }
 }
 
-TEST(Omnivo_Sequence, malformedFoldersGiveClearErrors) {
+TEST(Omnidata_Sequence, malformedFoldersGiveClearErrors) {
     EXPECT_THROW(OmniSequence::open("/nonexistent/sequence"), cv::Exception);
     const std::string dir = freshFolder("_badseq");
     EXPECT_THROW(OmniSequence::open(dir), cv::Exception);  // no info/ files

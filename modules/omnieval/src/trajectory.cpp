@@ -4,7 +4,7 @@
 #include <iomanip>
 
 namespace cv {
-namespace omnivo {
+namespace omnieval {
 
 Matx33d StampedPose::rotation() const { return orientation.toRotMat3x3(); }
 
@@ -89,5 +89,5 @@ void associate(const Trajectory& gt, const Trajectory& est, double maxDt, Trajec
     }
 }
 
-}  // namespace omnivo
+}  // namespace omnieval
 }  // namespace cv

@@ -5,7 +5,7 @@
 #include <iomanip>
 
 namespace cv {
-namespace omnivo {
+namespace omnieval {
 
 Alignment parseAlignment(const std::string& name) {
     if (name == "sim3") return Alignment::SIM3;
@@ -196,5 +196,5 @@ std::string toJson(const TrajectoryErrors& r, int indent) {
     return o.str();
 }
 
-}  // namespace omnivo
+}  // namespace omnieval
 }  // namespace cv

@@ -4,7 +4,7 @@
 #include "precomp.hpp"
 
 namespace cv {
-namespace omnivo {
+namespace omnieval {
 
 namespace {
 
@@ -112,5 +112,5 @@ Mat plotTrajectories(const std::vector<TrajectoryErrors>& results, const std::ve
     return canvas;
 }
 
-}  // namespace omnivo
+}  // namespace omnieval
 }  // namespace cv

@@ -7,8 +7,6 @@
 namespace opencv_test {
 namespace {
 
-using namespace cv::omnivo;
-
 Matx33d randomRotation(RNG& rng) {
     Vec3d r(rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0));
     Matx33d R;
@@ -35,7 +33,7 @@ Trajectory transformed(const Trajectory& in, double scale, const Matx33d& R, con
     return out;
 }
 
-TEST(Omnivo_TrajectoryEval, umeyamaRecoversKnownSimilarity) {
+TEST(Omnieval_TrajectoryEval, umeyamaRecoversKnownSimilarity) {
     RNG rng(11);
     for (int trial = 0; trial < 5; ++trial) {
         std::vector<Vec3d> x, y;
@@ -71,7 +69,7 @@ TEST(Omnivo_TrajectoryEval, umeyamaRecoversKnownSimilarity) {
     EXPECT_NEAR(determinant(alignPositions(x, y, Alignment::SE3).R), 1.0, 1e-12);
 }
 
-TEST(Omnivo_TrajectoryEval, trajectoryAgainstItselfHasNoError) {
+TEST(Omnieval_TrajectoryEval, trajectoryAgainstItselfHasNoError) {
     const Trajectory gt = makeFlight();
     for (Alignment a : {Alignment::SIM3, Alignment::SE3, Alignment::POSYAW, Alignment::NONE}) {
         const TrajectoryErrors e = evaluateTrajectory(gt, gt, a);
@@ -97,7 +95,7 @@ TEST(Omnivo_TrajectoryEval, trajectoryAgainstItselfHasNoError) {
     EXPECT_NEAR(e.final_displacement_m, 0, 1e-8);
 }
 
-TEST(Omnivo_TrajectoryEval, analyticStraightLineWithDrift) {
+TEST(Omnieval_TrajectoryEval, analyticStraightLineWithDrift) {
     // Ground truth: 10 m along x. Estimate: same start, drifting sideways y = 0.1 x, same orientation.
     Trajectory gt, est;
     // Steps of 0.125 m are exact in binary, so the 1 m sub-trajectories span exactly 8 steps.
@@ -130,7 +128,7 @@ TEST(Omnivo_TrajectoryEval, analyticStraightLineWithDrift) {
     EXPECT_NEAR(evaluateTrajectory(gt, shifted, Alignment::NONE).final_displacement_m, 0.0, 1e-12);
 }
 
-TEST(Omnivo_TrajectoryEval, associationByTimestamp) {
+TEST(Omnieval_TrajectoryEval, associationByTimestamp) {
     const Trajectory gt = makeFlight(50);
     Trajectory est;
     for (size_t i = 0; i < gt.size(); i += 2) {
@@ -154,7 +152,7 @@ std::string writeTemp(const std::string& text) {
     return path;
 }
 
-TEST(Omnivo_TrajectoryEval, fileRoundTrip) {
+TEST(Omnieval_TrajectoryEval, fileRoundTrip) {
     const Trajectory gt = makeFlight(30);
     const std::string path = cv::tempfile("_traj_rt.txt");
     writeTrajectory(path, gt, "test trajectory");
@@ -168,7 +166,7 @@ TEST(Omnivo_TrajectoryEval, fileRoundTrip) {
     std::remove(path.c_str());
 }
 
-TEST(Omnivo_TrajectoryEval, badInputGivesClearErrors) {
+TEST(Omnieval_TrajectoryEval, badInputGivesClearErrors) {
     EXPECT_THROW(readTrajectory("/nonexistent/traj.txt"), cv::Exception);
     EXPECT_THROW(readTrajectory("/"), cv::Exception);  // a folder
     const char* bad[] = {"0 1 2 3 0 0 0 1\n1 1 2 3 0 0 1\n",         // 7 columns
@@ -196,7 +194,7 @@ TEST(Omnivo_TrajectoryEval, badInputGivesClearErrors) {
                  cv::Exception);
 }
 
-TEST(Omnivo_TrajectoryEval, jsonAndPlot) {
+TEST(Omnieval_TrajectoryEval, jsonAndPlot) {
     const Trajectory gt = makeFlight();
     Trajectory est = gt;
     for (size_t i = 0; i < est.size(); ++i) est[i].position += Vec3d(0.002 * i, 0, 0);

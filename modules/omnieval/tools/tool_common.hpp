@@ -1,7 +1,7 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
-// Shared command-line handling of the omnivo tools: exit codes 0 success, 1 ran but no result, 2 bad input.
-#ifndef OPENCV_OMNIVO_TOOL_COMMON_HPP
-#define OPENCV_OMNIVO_TOOL_COMMON_HPP
+// Shared command-line handling of the omni tools (omni_sim, omnivo_run, traj_eval): exit codes 0 success, 1 ran but no result, 2 bad input.
+#ifndef OPENCV_OMNIEVAL_TOOL_COMMON_HPP
+#define OPENCV_OMNIEVAL_TOOL_COMMON_HPP
 
 #include <opencv2/core.hpp>
 #include <opencv2/core/utils/filesystem.hpp>
@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace omnivo_tool {
+namespace omni_tool {
 
 enum ExitCode { kOk = 0, kNoResult = 1, kBadInput = 2 };
 
@@ -70,6 +70,6 @@ inline void prepareOutputDir(const std::string& dir, bool force) {
     }
 }
 
-}  // namespace omnivo_tool
+}  // namespace omnieval_tool
 
 #endif

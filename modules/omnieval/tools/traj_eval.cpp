@@ -3,14 +3,14 @@
 //   traj_eval --gt FILE --est FILE [--est FILE ...] [--label NAME ...] [--align sim3|se3|posyaw|none]
 //             [--max-dt S] [--json] [--plot OUT.png] [--force]
 // Exit codes: 0 success, 1 no poses matched in time, 2 bad input.
-#include "opencv2/omnivo.hpp"
+#include "opencv2/omnieval.hpp"
 #include "tool_common.hpp"
 #include <opencv2/imgcodecs.hpp>
 #include <iostream>
 
 using namespace cv;
-using namespace cv::omnivo;
-using namespace omnivo_tool;
+using namespace cv::omnieval;
+using namespace omni_tool;
 
 namespace {
 

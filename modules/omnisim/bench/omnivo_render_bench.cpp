@@ -2,7 +2,7 @@
 // Render speed of omni_sim's ray caster: seconds per 480x480 frame with 2x2 supersampling (issue #4 target:
 // <= 0.1 s on 2 cores). Prints a Markdown table with the machine and command.
 //   omnivo_render_bench [--frames N] [--threads T] [--size PX] [--supersample K]
-#include "opencv2/omnivo.hpp"
+#include "opencv2/omnisim.hpp"
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -12,7 +12,10 @@
 #include <thread>
 
 using namespace cv;
-using namespace cv::omnivo;
+using namespace cv::omnicam;
+using namespace cv::omnieval;
+using namespace cv::omnidata;
+using namespace cv::omnisim;
 
 static std::string cpuModel() {
     std::ifstream in("/proc/cpuinfo");

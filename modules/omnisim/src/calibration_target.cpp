@@ -3,7 +3,7 @@
 #include "precomp.hpp"
 
 namespace cv {
-namespace omnivo {
+namespace omnisim {
 
 namespace {
 
@@ -123,5 +123,5 @@ PolynomialCalibration calibrateFromRenderedTarget(const HyperbolicCamera& mirror
     return result;
 }
 
-}  // namespace omnivo
+}  // namespace omnisim
 }  // namespace cv

@@ -3,7 +3,7 @@
 #include "precomp.hpp"
 
 namespace cv {
-namespace omnivo {
+namespace omnisim {
 
 namespace {
 const double kGravity = 9.81;
@@ -147,7 +147,7 @@ FlightState Flight::state(double t) const {
     // omega = vee(log(R(t-h)^T R(t+h))) / 2h, one-sided at the ends.
     const double h = 1e-4, t0 = std::max(0.0, t - h), t1 = std::min(duration_, t + h);
     const Matx33d dR = attitude(t0).t() * attitude(t1);
-    st.omegaBody = detail::logSO3(dR) * (1.0 / (t1 - t0));
+    st.omegaBody = omnieval::logSO3(dR) * (1.0 / (t1 - t0));
     return st;
 }
 
@@ -167,5 +167,5 @@ void Flight::cameraToBody(Matx33d& R_BC, Vec3d& t_BC) {
     t_BC = Vec3d(0, 0, 0.08);
 }
 
-}  // namespace omnivo
+}  // namespace omnisim
 }  // namespace cv

@@ -4,7 +4,7 @@
 #include "precomp.hpp"
 
 namespace cv {
-namespace omnivo {
+namespace omnisim {
 
 OmniRenderer::OmniRenderer(const HyperbolicCamera& camera, const RenderOptions& o) : camera_(camera), options_(o) {
     if (o.supersample < 1 || o.supersample > 4)
@@ -81,5 +81,5 @@ void OmniRenderer::render(const SyntheticScene& scene, const StampedPose& pose, 
     if (depth) depth->setTo(Scalar(0), mask_ == 0);
 }
 
-}  // namespace omnivo
+}  // namespace omnisim
 }  // namespace cv

@@ -4,7 +4,7 @@
 #include <limits>
 
 namespace cv {
-namespace omnivo {
+namespace omnisim {
 
 namespace {
 
@@ -304,5 +304,5 @@ SyntheticScene SyntheticScene::create(SceneType type, uint64 seed) {
     return s;
 }
 
-}  // namespace omnivo
+}  // namespace omnisim
 }  // namespace cv

@@ -7,8 +7,6 @@
 namespace opencv_test {
 namespace {
 
-using namespace cv::omnivo;
-
 // Log map written out (cv::Rodrigues returns zero for rotations below 1e-5 rad).
 Vec3d logSO3(const Matx33d& R) {
     const Vec3d v(0.5 * (R(2, 1) - R(1, 2)), 0.5 * (R(0, 2) - R(2, 0)), 0.5 * (R(1, 0) - R(0, 1)));
@@ -22,7 +20,7 @@ Matx33d expSO3(const Vec3d& w) {
     return R;
 }
 
-TEST(Omnivo_Flight, lengthsDurationsAndEndpointsOfTheThreeScenes) {
+TEST(Omnisim_Flight, lengthsDurationsAndEndpointsOfTheThreeScenes) {
     const Flight urban(SceneType::URBAN_CANYON), indoor(SceneType::INDOOR), office(SceneType::OFFICE_EIGHT);
     EXPECT_NEAR(urban.pathLength(), 400.0, 0.01);
     EXPECT_NEAR(indoor.pathLength(), 3 * CV_PI * 3.0, 0.01);  // three circles of 3 m diameter
@@ -45,7 +43,7 @@ TEST(Omnivo_Flight, lengthsDurationsAndEndpointsOfTheThreeScenes) {
     EXPECT_EQ(parseScene(sceneName(SceneType::INDOOR)), SceneType::INDOOR);
 }
 
-TEST(Omnivo_Flight, derivativesAreConsistentAndContinuous) {
+TEST(Omnisim_Flight, derivativesAreConsistentAndContinuous) {
     const Flight f(SceneType::OFFICE_EIGHT);
     const double h = 1e-5;
     for (double t : {0.5, 2.9999, 3.0, 3.0001, 10.0, 20.0, 35.4, 38.0}) {
@@ -85,7 +83,7 @@ void integrate(const std::vector<ImuSample>& imu, const FlightState& start, Vec3
     }
 }
 
-TEST(Omnivo_Imu, idealImuIntegratesBackToTheTrajectory) {
+TEST(Omnisim_Imu, idealImuIntegratesBackToTheTrajectory) {
     for (SceneType scene : {SceneType::INDOOR, SceneType::OFFICE_EIGHT}) {
         const Flight f(scene);
         const std::vector<ImuSample> imu = synthesizeImu(f, 200, ImuNoise::preset("ideal"));
@@ -102,7 +100,7 @@ TEST(Omnivo_Imu, idealImuIntegratesBackToTheTrajectory) {
     }
 }
 
-TEST(Omnivo_Imu, noiseAndBiasFollowTheDensities) {
+TEST(Omnisim_Imu, noiseAndBiasFollowTheDensities) {
     const Flight f(SceneType::INDOOR);
     ImuNoise noise = ImuNoise::preset("good");
     const std::vector<ImuSample> ideal = synthesizeImu(f, 200, ImuNoise::preset("ideal"));
@@ -134,7 +132,7 @@ TEST(Omnivo_Imu, noiseAndBiasFollowTheDensities) {
     EXPECT_THROW(synthesizeImu(f, 0, noise), cv::Exception);
 }
 
-TEST(Omnivo_Imu, csvRoundTripAndBadFiles) {
+TEST(Omnisim_Imu, csvRoundTripAndBadFiles) {
     const Flight f(SceneType::OFFICE_EIGHT);
     std::vector<ImuSample> imu = synthesizeImu(f, 200, ImuNoise::preset("cheap"), 3);
     imu.resize(100);

@@ -4,7 +4,8 @@
 //            [--imu-preset ideal|good|cheap] [--time-offset S] [--drop-rate P] [--size PX] [--supersample K]
 //            [--depth] [--threads N] [--calibration fit|target] [--force]
 // Exit codes: 0 success, 1 target calibration found too few boards, 2 bad input.
-#include "opencv2/omnivo.hpp"
+#include "opencv2/omnidata.hpp"
+#include "opencv2/omnisim.hpp"
 #include "tool_common.hpp"
 #include <opencv2/core/utils/filesystem.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -13,8 +14,11 @@
 #include <iostream>
 
 using namespace cv;
-using namespace cv::omnivo;
-using namespace omnivo_tool;
+using namespace cv::omnicam;
+using namespace cv::omnieval;
+using namespace cv::omnidata;
+using namespace cv::omnisim;
+using namespace omni_tool;
 
 namespace {
 

@@ -1,10 +1,11 @@
-# Benchmark programs of cv::omnivo; each prints a Markdown table quoted in the module README.
-add_executable(omnivo_render_bench omnivo_render_bench.cpp)
-target_link_libraries(omnivo_render_bench PRIVATE opencv_omnivo)
-add_executable(omnivo_vo_memory omnivo_vo_memory.cpp)
-target_link_libraries(omnivo_vo_memory PRIVATE opencv_omnivo)
+# Benchmark programs of cv::omnivio; each prints a Markdown table quoted in the module README.
+# omnivo_vo_memory links omnisim for omni_sim's camera rig (Flight::cameraToBody).
+if(TARGET opencv_omnisim)
+  add_executable(omnivo_vo_memory omnivo_vo_memory.cpp)
+  target_link_libraries(omnivo_vo_memory PRIVATE opencv_omnivio opencv_omnisim)
+endif()
 add_executable(omnivo_vo_cpu omnivo_vo_cpu.cpp)
-target_link_libraries(omnivo_vo_cpu PRIVATE opencv_omnivo)
+target_link_libraries(omnivo_vo_cpu PRIVATE opencv_omnivio)
 if(BUILD_TESTS)
   # bad input: one stderr line and exit 2; a smoke run on the bundled tiny sequence
   foreach(case "missing|--sequence|${CMAKE_CURRENT_BINARY_DIR}/no_such_sequence" "frames|--sequence|${RV_TEST_DATA_DIR}/omnivo/office_eight_tiny|--frames|0"
@@ -12,11 +13,11 @@ if(BUILD_TESTS)
     string(REPLACE "|" ";" args "${case}")
     list(POP_FRONT args name)
     string(REPLACE ";" "|" cmd "$<TARGET_FILE:omnivo_vo_cpu>;${args}")
-    add_test(NAME omnivo_bench_vo_cpu_bad_${name}
+    add_test(NAME omnivio_bench_vo_cpu_bad_${name}
              COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" -DEXPECTED=2 -DSTDERR_LINES=1
-                     -P ${CMAKE_CURRENT_SOURCE_DIR}/../tools/expect_exit.cmake)
-    set_tests_properties(omnivo_bench_vo_cpu_bad_${name} PROPERTIES LABELS "bench;omnivo")
+                     -P ${PROJECT_SOURCE_DIR}/modules/omnieval/tools/expect_exit.cmake)
+    set_tests_properties(omnivio_bench_vo_cpu_bad_${name} PROPERTIES LABELS "bench;omnivio;omni")
   endforeach()
-  add_test(NAME omnivo_bench_vo_cpu_smoke COMMAND omnivo_vo_cpu --sequence ${RV_TEST_DATA_DIR}/omnivo/office_eight_tiny)
-  set_tests_properties(omnivo_bench_vo_cpu_smoke PROPERTIES LABELS "bench;omnivo")
+  add_test(NAME omnivio_bench_vo_cpu_smoke COMMAND omnivo_vo_cpu --sequence ${RV_TEST_DATA_DIR}/omnivo/office_eight_tiny)
+  set_tests_properties(omnivio_bench_vo_cpu_smoke PROPERTIES LABELS "bench;omnivio;omni")
 endif()

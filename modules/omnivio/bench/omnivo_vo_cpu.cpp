@@ -4,7 +4,8 @@
 // first, then times every feedImage() with CLOCK_THREAD_CPUTIME_ID and prints one Markdown table row:
 // mean, 99th percentile and maximum over the frames.
 //   omnivo_vo_cpu --sequence DIR [--frames N] [--method inverse|forward] [--hand-on-anchors] [--n6]
-#include "opencv2/omnivo.hpp"
+#include "opencv2/omnidata.hpp"
+#include "opencv2/omnivio.hpp"
 #include <algorithm>
 #include <cstdio>
 #include <ctime>
@@ -12,7 +13,10 @@
 #include <vector>
 
 using namespace cv;
-using namespace cv::omnivo;
+using namespace cv::omnicam;
+using namespace cv::omnieval;
+using namespace cv::omnidata;
+using namespace cv::omnivio;
 
 namespace {
 

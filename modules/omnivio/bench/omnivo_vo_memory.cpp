@@ -3,14 +3,21 @@
 // Feeds the frames of a sequence again and again (timestamps keep increasing; each wrap-around is a jump the VO
 // recovers from) and prints the process's resident set and heap in use after every block of frames.
 //   omnivo_vo_memory --sequence DIR [--frames N] [--block N] [--imu]
-#include "opencv2/omnivo.hpp"
+#include "opencv2/omnidata.hpp"
+#include "opencv2/omnieval.hpp"
+#include "opencv2/omnisim/flight.hpp"  // omni_sim's camera rig, the fallback without cam0/sensor.yaml
+#include "opencv2/omnivio.hpp"
 #include <malloc.h>
 #include <cstdio>
 #include <fstream>
 #include <string>
 
 using namespace cv;
-using namespace cv::omnivo;
+using namespace cv::omnicam;
+using namespace cv::omnieval;
+using namespace cv::omnidata;
+using namespace cv::omnivio;
+using cv::omnisim::Flight;
 
 namespace {
 

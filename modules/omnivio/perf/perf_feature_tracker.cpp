@@ -1,18 +1,16 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // Speed of FeatureTracker at 480x480 with the default 160 tracks (brief of issue #5: flow + forward-backward
 // <= 1.5 ms, detection <= 1 ms on one core). Run e.g.
-//   opencv_perf_omnivo --gtest_filter='*Tracker*' --perf_threads=1
+//   opencv_perf_omnivio --gtest_filter='*Tracker*' --perf_threads=1
 // Besides the cycle time, each test prints the mean of the tracker's own stage timings (lastStats()).
 #include "perf_precomp.hpp"
-#include "opencv2/omnivo/feature_tracker.hpp"
+#include "opencv2/omnivio/feature_tracker.hpp"
 #include <opencv2/imgproc.hpp>
 #include <cstdio>
 #include <map>
 
 namespace opencv_test {
 namespace {
-
-using namespace cv::omnivo;
 
 /** A short clip and its valid mask: "rendered" = the indoor flight through the exact mirror at 30 Hz,
 "texture" = blurred noise in an annulus moving by (0.6, -0.4) px per frame. */

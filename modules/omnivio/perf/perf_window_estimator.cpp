@@ -3,17 +3,15 @@
 // 160 features seen in all of them, 0.5 px noise, the current pose started 2 cm and 0.3 degrees off. Observations
 // come from the exact mirror, the estimator uses the polynomial model fitted to it (as omni_sim's calibration and
 // the odometry do; its projection is a large part of the solve). Run e.g.
-//   opencv_perf_omnivo --gtest_filter='*WindowSolve*' --perf_threads=1
+//   opencv_perf_omnivio --gtest_filter='*WindowSolve*' --perf_threads=1
 #include "perf_precomp.hpp"
-#include "opencv2/omnivo/window_estimator.hpp"
+#include "opencv2/omnivio/window_estimator.hpp"
 #include "../test/window_scene.hpp"
 #include <opencv2/calib3d.hpp>  // Rodrigues
 #include <cstdio>
 
 namespace opencv_test {
 namespace {
-
-using namespace cv::omnivo;
 
 /** Random points 2-12 m around a short forward path, observed through the exact mirror in every frame
     (window_scene.hpp). */

@@ -6,7 +6,7 @@
 #include <cstring>
 
 namespace cv {
-namespace omnivo {
+namespace omnivio {
 namespace detail {
 
 namespace {
@@ -290,5 +290,5 @@ AffinePatchRefiner::Outcome AffinePatchRefiner::refine(int slot, const Mat& imag
 }
 
 }  // namespace detail
-}  // namespace omnivo
+}  // namespace omnivio
 }  // namespace cv

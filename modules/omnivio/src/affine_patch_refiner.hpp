@@ -2,14 +2,14 @@
 // Inverse-compositional affine Lucas-Kanade refinement of tracks against a reference template (internal to
 // FeatureTracker). Baker & Matthews, "Lucas-Kanade 20 Years On" (IJCV 2004), section 3.2, with an additive
 // brightness offset as a 7th parameter.
-#ifndef OPENCV_OMNIVO_AFFINE_PATCH_REFINER_HPP
-#define OPENCV_OMNIVO_AFFINE_PATCH_REFINER_HPP
+#ifndef OPENCV_OMNIVIO_AFFINE_PATCH_REFINER_HPP
+#define OPENCV_OMNIVIO_AFFINE_PATCH_REFINER_HPP
 
 #include <opencv2/core.hpp>
 #include <vector>
 
 namespace cv {
-namespace omnivo {
+namespace omnivio {
 namespace detail {
 
 /** Keeps one reference template per slot (the patch around a track in its anchor frame, with the steepest-descent
@@ -67,7 +67,7 @@ private:
 };
 
 }  // namespace detail
-}  // namespace omnivo
+}  // namespace omnivio
 }  // namespace cv
 
 #endif

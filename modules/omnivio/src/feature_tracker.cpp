@@ -1,13 +1,13 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // FAST corners + pyramidal Lucas-Kanade tracks on the raw omni image (thesis 2.2.3, "Feature Set").
 #include "precomp.hpp"
-#include "opencv2/omnivo/feature_tracker.hpp"
+#include "opencv2/omnivio/feature_tracker.hpp"
 #include "affine_patch_refiner.hpp"
 #include <opencv2/features2d.hpp>
 #include <opencv2/video/tracking.hpp>
 
 namespace cv {
-namespace omnivo {
+namespace omnivio {
 
 namespace {
 
@@ -458,5 +458,5 @@ void FeatureTracker::reset() {
     hasPrevious_ = false;
 }
 
-}  // namespace omnivo
+}  // namespace omnivio
 }  // namespace cv

@@ -3,7 +3,7 @@
 #include "feature_window.hpp"
 
 namespace cv {
-namespace omnivo {
+namespace omnivio {
 namespace detail {
 
 void FeatureWindow::reset(int maxFeatures, int windowLength, bool keepAnchors) {
@@ -102,5 +102,5 @@ double FeatureWindow::medianParallax(int i, int j) {
 }
 
 }  // namespace detail
-}  // namespace omnivo
+}  // namespace omnivio
 }  // namespace cv

@@ -1,13 +1,13 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // The sliding window of frames and the features observed in it (internal to OmniVisualOdometry).
-#ifndef OPENCV_OMNIVO_FEATURE_WINDOW_HPP
-#define OPENCV_OMNIVO_FEATURE_WINDOW_HPP
+#ifndef OPENCV_OMNIVIO_FEATURE_WINDOW_HPP
+#define OPENCV_OMNIVIO_FEATURE_WINDOW_HPP
 
-#include "opencv2/omnivo/feature_tracker.hpp"
-#include "opencv2/omnivo/window_estimator.hpp"
+#include "opencv2/omnivio/feature_tracker.hpp"
+#include "opencv2/omnivio/window_estimator.hpp"
 
 namespace cv {
-namespace omnivo {
+namespace omnivio {
 namespace detail {
 
 /** Frames of the window (the last one is the current frame) and the features seen in them, sorted by tracker id.
@@ -101,7 +101,7 @@ void FeatureWindow::pushFrame(const WindowFrame& frame, const std::vector<Tracke
 }
 
 }  // namespace detail
-}  // namespace omnivo
+}  // namespace omnivio
 }  // namespace cv
 
 #endif

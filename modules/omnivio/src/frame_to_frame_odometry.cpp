@@ -3,7 +3,7 @@
 #include "frame_to_frame_odometry.hpp"
 
 namespace cv {
-namespace omnivo {
+namespace omnivio {
 namespace detail {
 
 namespace {
@@ -108,5 +108,5 @@ bool FrameToFrameOdometry::track(const std::vector<TrackedFeature>& tracked, con
 }
 
 }  // namespace detail
-}  // namespace omnivo
+}  // namespace omnivio
 }  // namespace cv

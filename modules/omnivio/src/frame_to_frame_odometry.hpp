@@ -1,13 +1,13 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // The plain baseline of issue #5: two-view relative pose on bearings to the last keyframe + scale propagation.
-#ifndef OPENCV_OMNIVO_FRAME_TO_FRAME_ODOMETRY_HPP
-#define OPENCV_OMNIVO_FRAME_TO_FRAME_ODOMETRY_HPP
+#ifndef OPENCV_OMNIVIO_FRAME_TO_FRAME_ODOMETRY_HPP
+#define OPENCV_OMNIVIO_FRAME_TO_FRAME_ODOMETRY_HPP
 
-#include "opencv2/omnivo/feature_tracker.hpp"
-#include "opencv2/omnivo/two_view_geometry.hpp"
+#include "opencv2/omnivio/feature_tracker.hpp"
+#include "opencv2/omnivio/two_view_geometry.hpp"
 
 namespace cv {
-namespace omnivo {
+namespace omnivio {
 namespace detail {
 
 /** Each frame: 5-point RANSAC between the keyframe and the frame; the translation length comes from the features
@@ -42,7 +42,7 @@ private:
 };
 
 }  // namespace detail
-}  // namespace omnivo
+}  // namespace omnivio
 }  // namespace cv
 
 #endif

@@ -3,11 +3,11 @@
 // Layout after Weiss' single-sensor fusion (scale in the state, vision frame as states) and OpenVINS
 // (stochastic cloning, discrete noise). Equations are given in the header and next to the code.
 #include "precomp.hpp"
-#include "opencv2/omnivo/imu_ekf.hpp"
+#include "opencv2/omnivio/imu_ekf.hpp"
 #include <Eigen/Dense>
 
 namespace cv {
-namespace omnivo {
+namespace omnivio {
 
 namespace {
 
@@ -624,5 +624,5 @@ int ImuEkf::rejectedUpdates() const { return impl_->rejected; }
 int ImuEkf::imuGaps() const { return impl_->gaps; }
 const ImuEkfOptions& ImuEkf::options() const { return impl_->o; }
 
-}  // namespace omnivo
+}  // namespace omnivio
 }  // namespace cv

@@ -1,12 +1,12 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // Fixed-capacity point cloud and its PLY input/output.
 #include "precomp.hpp"
-#include "opencv2/omnivo/point_cloud.hpp"
+#include "opencv2/omnivio/point_cloud.hpp"
 
 #include <cstring>
 
 namespace cv {
-namespace omnivo {
+namespace omnivio {
 
 PointCloudBuffer::PointCloudBuffer(int capacity) {
     if (capacity < 1) CV_Error_(Error::StsBadArg, ("PointCloudBuffer: capacity must be >= 1, got %d", capacity));
@@ -37,7 +37,7 @@ std::vector<Point3f> PointCloudBuffer::points() const {
 }
 
 void PointCloudBuffer::writePly(const std::string& path) const {
-    detail::rejectFolder(path, "PointCloudBuffer::writePly");
+    omnieval::detail::rejectFolder(path, "PointCloudBuffer::writePly");
     std::ofstream out(path, std::ios::binary);
     if (!out) CV_Error_(Error::StsError, ("PointCloudBuffer::writePly: cannot write '%s'", path.c_str()));
     out << "ply\nformat binary_little_endian 1.0\ncomment RoboVision cv::omnivo triangulated features\n"
@@ -50,7 +50,7 @@ void PointCloudBuffer::writePly(const std::string& path) const {
 }
 
 std::vector<Point3f> readPly(const std::string& path) {
-    detail::rejectFolder(path, "readPly");
+    omnieval::detail::rejectFolder(path, "readPly");
     std::ifstream in(path, std::ios::binary);
     if (!in) CV_Error_(Error::StsBadArg, ("readPly: cannot open '%s'", path.c_str()));
     std::string line, format;
@@ -107,5 +107,5 @@ std::vector<Point3f> readPly(const std::string& path) {
     return pts;
 }
 
-}  // namespace omnivo
+}  // namespace omnivio
 }  // namespace cv

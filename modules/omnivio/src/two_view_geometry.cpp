@@ -1,7 +1,7 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // Two-view geometry on bearings: robust relative pose (OpenGV 5-point RANSAC) and midpoint triangulation.
 #include "precomp.hpp"
-#include "opencv2/omnivo/two_view_geometry.hpp"
+#include "opencv2/omnivio/two_view_geometry.hpp"
 
 #include <Eigen/Core>
 #include <opengv/relative_pose/CentralRelativeAdapter.hpp>
@@ -10,7 +10,7 @@
 #include <opengv/sac_problems/relative_pose/CentralRelativePoseSacProblem.hpp>
 
 namespace cv {
-namespace omnivo {
+namespace omnivio {
 
 namespace {
 
@@ -178,5 +178,5 @@ bool triangulateMidpoint(const Vec3d& b1, const Vec3d& b2, const Matx33d& R_12, 
     return std::isfinite(depth1);
 }
 
-}  // namespace omnivo
+}  // namespace omnivio
 }  // namespace cv

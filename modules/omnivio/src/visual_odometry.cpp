@@ -1,12 +1,12 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // OmniVisualOdometry: tracking, initialisation, the window estimator, IMU fusion and the cloud (thesis 2.2.3).
 #include "precomp.hpp"
-#include "opencv2/omnivo/visual_odometry.hpp"
+#include "opencv2/omnivio/visual_odometry.hpp"
 #include "feature_window.hpp"
 #include "frame_to_frame_odometry.hpp"
 
 namespace cv {
-namespace omnivo {
+namespace omnivio {
 
 std::string voStateName(VoState state) {
     switch (state) {
@@ -393,7 +393,7 @@ struct OmniVisualOdometry::Impl {
             const WindowFrame& b = window.frames[n - 2];
             const double k = (t - a.t) / std::max(1e-9, a.t - b.t);
             f.c = a.c + k * (a.c - b.c);
-            const Vec3d w = detail::logSO3(b.R.t() * a.R);
+            const Vec3d w = omnieval::logSO3(b.R.t() * a.R);
             Matx33d dR;
             Rodrigues(Vec3d(w * k), dR);
             f.R = a.R * dR;
@@ -708,5 +708,5 @@ const ImuEkf& OmniVisualOdometry::ekf() const { return impl_->ekf; }
 const PointCloudBuffer& OmniVisualOdometry::cloud() const { return impl_->cloud; }
 const OmniVoOptions& OmniVisualOdometry::options() const { return impl_->options; }
 
-}  // namespace omnivo
+}  // namespace omnivio
 }  // namespace cv

@@ -1,14 +1,14 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // Joint motion and depth estimation over the last L frames (thesis 2.2.3, the N + 6 problem) with Ceres.
 #include "precomp.hpp"
-#include "opencv2/omnivo/window_estimator.hpp"
+#include "opencv2/omnivio/window_estimator.hpp"
 #include "window_residuals.hpp"
 
 #include <Eigen/Cholesky>
 #include <opencv2/core/eigen.hpp>
 
 namespace cv {
-namespace omnivo {
+namespace omnivio {
 
 MotionMethod parseMotionMethod(const std::string& name) {
     if (name == "inverse") return MotionMethod::INVERSE;
@@ -500,5 +500,5 @@ WindowSolution WindowEstimator::run(std::vector<WindowFrame>& frames, std::vecto
     return sol;
 }
 
-}  // namespace omnivo
+}  // namespace omnivio
 }  // namespace cv

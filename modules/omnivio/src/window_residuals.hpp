@@ -1,10 +1,10 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // Ceres residuals of the window estimator (thesis 2.2.3) with analytic Jacobians. Internal header, also
 // compiled into the tests that check the Jacobians against numeric derivatives.
-#ifndef OPENCV_OMNIVO_WINDOW_RESIDUALS_HPP
-#define OPENCV_OMNIVO_WINDOW_RESIDUALS_HPP
+#ifndef OPENCV_OMNIVIO_WINDOW_RESIDUALS_HPP
+#define OPENCV_OMNIVIO_WINDOW_RESIDUALS_HPP
 
-#include "opencv2/omnivo/camera_model.hpp"
+#include "opencv2/omnicam/camera_model.hpp"
 #include <ceres/ceres.h>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -12,7 +12,7 @@
 #include <vector>
 
 namespace cv {
-namespace omnivo {
+namespace omnivio {
 namespace detail {
 
 /** Pose parameter block: [qx qy qz qw cx cy cz], camera-to-world rotation and camera centre. */
@@ -318,7 +318,7 @@ inline void unpackPose(const double* x, Matx33d& R, Vec3d& c) {
 }
 
 }  // namespace detail
-}  // namespace omnivo
+}  // namespace omnivio
 }  // namespace cv
 
 #endif

@@ -1,7 +1,7 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // FeatureTracker (thesis 2.2.3 "Feature Set") on synthetic textures with known motion.
 #include "test_precomp.hpp"
-#include "opencv2/omnivo/feature_tracker.hpp"
+#include "opencv2/omnivio/feature_tracker.hpp"
 #include <opencv2/imgproc.hpp>
 #include <opencv2/features2d.hpp>
 
@@ -9,8 +9,6 @@
 
 namespace opencv_test {
 namespace {
-
-using namespace cv::omnivo;
 
 /** Blurred uniform noise stretched to [128 - 127 c, 128 + 127 c]: corners everywhere, smooth enough for LK. */
 Mat makeTexture(Size size, uint64 seed, double contrast = 1.0, double sigma = 1.5) {
@@ -211,30 +209,30 @@ void expectTracksFollowShift(const FeatureTrackerOptions& options) {
     }
 }
 
-TEST(Omnivo_FeatureTracker, subpixelShiftMovesEveryTrackByTheShift) {
+TEST(Omnivio_FeatureTracker, subpixelShiftMovesEveryTrackByTheShift) {
     expectTracksFollowShift(FeatureTrackerOptions());
 }
 
-TEST(Omnivo_FeatureTracker, subpixelShiftWithoutTheAffineRefinement) {
+TEST(Omnivio_FeatureTracker, subpixelShiftWithoutTheAffineRefinement) {
     FeatureTrackerOptions o;
     o.refineHalfWindow = 0;
     expectTracksFollowShift(o);
 }
 
-TEST(Omnivo_FeatureTracker, subpixelShiftWithTheFullBackwardCheck) {
+TEST(Omnivio_FeatureTracker, subpixelShiftWithTheFullBackwardCheck) {
     FeatureTrackerOptions o;
     o.backwardLevels = -1;
     expectTracksFollowShift(o);
 }
 
-TEST(Omnivo_FeatureTracker, subpixelShiftWithTheFullSearches) {
+TEST(Omnivio_FeatureTracker, subpixelShiftWithTheFullSearches) {
     FeatureTrackerOptions o;
     o.predictionLevels = -1;
     o.backwardLevels = -1;
     expectTracksFollowShift(o);
 }
 
-TEST(Omnivo_FeatureTracker, predictionFallsBackToTheFullSearchAfterAJerk) {
+TEST(Omnivio_FeatureTracker, predictionFallsBackToTheFullSearchAfterAJerk) {
     // Smooth motion of 0.5 px per frame, then a jump of 12 px (e.g. dropped frames): the prediction (0.5 px,
     // searched at full resolution only) misses, the full pyramid search of the second pass finds it.
     const Mat base = makeTexture(Size(320, 320), 12);
@@ -258,7 +256,7 @@ TEST(Omnivo_FeatureTracker, predictionFallsBackToTheFullSearchAfterAJerk) {
     EXPECT_GE(followed, int(0.8 * before.size()));  // some leave the image on the right
 }
 
-TEST(Omnivo_FeatureTracker, detectionsCoverTheBucketsInsideTheErodedMask) {
+TEST(Omnivio_FeatureTracker, detectionsCoverTheBucketsInsideTheErodedMask) {
     const Size size(480, 480);
     const Mat mask = annulusMask(size, 60, 230);
     // Strong texture on the left, weak (but detectable) on the right: without buckets the strongest corners
@@ -310,7 +308,7 @@ TEST(Omnivo_FeatureTracker, detectionsCoverTheBucketsInsideTheErodedMask) {
     EXPECT_GE(right, int(0.35 * f.size()));
 }
 
-TEST(Omnivo_FeatureTracker, weakBucketsRetryWithHalfTheThreshold) {
+TEST(Omnivio_FeatureTracker, weakBucketsRetryWithHalfTheThreshold) {
     // The right half is so flat that FAST at the threshold finds (almost) nothing there, at half of it plenty.
     const Size size(320, 320);
     Mat image = makeTexture(size, 14, 1.0);
@@ -329,7 +327,7 @@ TEST(Omnivo_FeatureTracker, weakBucketsRetryWithHalfTheThreshold) {
     EXPECT_GE(inRight, 20);  // right-half buckets retried; without the retry at most full.size()
 }
 
-TEST(Omnivo_FeatureTracker, replenishesAfterMostTracksAreRemoved) {
+TEST(Omnivio_FeatureTracker, replenishesAfterMostTracksAreRemoved) {
     const Mat base = makeTexture(Size(320, 320), 4);
     FeatureTracker tracker;
     const FeatureTrackerOptions& o = tracker.options();
@@ -356,7 +354,7 @@ TEST(Omnivo_FeatureTracker, replenishesAfterMostTracksAreRemoved) {
         if (f.age == 1) EXPECT_GT(f.id, maxId(first));
 }
 
-TEST(Omnivo_FeatureTracker, noReplenishWhileTracksAreEnough) {
+TEST(Omnivio_FeatureTracker, noReplenishWhileTracksAreEnough) {
     const Mat base = makeTexture(Size(320, 320), 5);
     FeatureTracker tracker;
     const std::vector<TrackedFeature> first = tracker.track(base);
@@ -402,7 +400,7 @@ std::pair<double, int> convergeTracks(int crowdDistance, std::vector<TrackedFeat
     return std::make_pair(closest, dropped);
 }
 
-TEST(Omnivo_FeatureTracker, convergingTracksAreThinnedToTheCrowdDistance) {
+TEST(Omnivio_FeatureTracker, convergingTracksAreThinnedToTheCrowdDistance) {
     const FeatureTrackerOptions defaults;
     ASSERT_GT(defaults.crowdDistance, 0);
     // Without the check the zoom brings tracks closer than crowdDistance (so the check below can fail).
@@ -417,7 +415,7 @@ TEST(Omnivo_FeatureTracker, convergingTracksAreThinnedToTheCrowdDistance) {
     for (size_t i = 1; i < last.size(); ++i) EXPECT_LT(last[i - 1].id, last[i].id);
 }
 
-TEST(Omnivo_FeatureTracker, unrelatedFrameOrFastFlipLosesTheTracks) {
+TEST(Omnivio_FeatureTracker, unrelatedFrameOrFastFlipLosesTheTracks) {
     const Size size(320, 320);
     const Mat a = makeTexture(size, 6);
     Mat flipped;
@@ -454,7 +452,7 @@ TEST(Omnivo_FeatureTracker, unrelatedFrameOrFastFlipLosesTheTracks) {
     }
 }
 
-TEST(Omnivo_FeatureTracker, blankFramesLoseEverythingAndTrackingRecovers) {
+TEST(Omnivio_FeatureTracker, blankFramesLoseEverythingAndTrackingRecovers) {
     const Size size(240, 240);
     const Mat textured = makeTexture(size, 8);
     const Mat blanks[] = {Mat(size, CV_8U, Scalar(0)), Mat(size, CV_8U, Scalar(128))};
@@ -479,7 +477,7 @@ TEST(Omnivo_FeatureTracker, blankFramesLoseEverythingAndTrackingRecovers) {
     }
 }
 
-TEST(Omnivo_FeatureTracker, resetKeepsIdsIncreasing) {
+TEST(Omnivio_FeatureTracker, resetKeepsIdsIncreasing) {
     const Mat base = makeTexture(Size(240, 240), 9);
     FeatureTracker tracker;
     const std::vector<TrackedFeature> first = tracker.track(base);
@@ -494,7 +492,7 @@ TEST(Omnivo_FeatureTracker, resetKeepsIdsIncreasing) {
     }
 }
 
-TEST(Omnivo_FeatureTracker, colourInputTracksLikeGrey) {
+TEST(Omnivio_FeatureTracker, colourInputTracksLikeGrey) {
     const Mat grey = makeTexture(Size(240, 240), 10);
     Mat colour;
     cvtColor(grey, colour, COLOR_GRAY2BGR);
@@ -505,7 +503,7 @@ TEST(Omnivo_FeatureTracker, colourInputTracksLikeGrey) {
     for (size_t i = 0; i < fa.size(); ++i) EXPECT_EQ(fa[i].pixel, fb[i].pixel);
 }
 
-TEST(Omnivo_FeatureTracker, tracksFollowTheRenderedIndoorFlight) {
+TEST(Omnivio_FeatureTracker, tracksFollowTheRenderedIndoorFlight) {
     // Ground truth from the renderer: a track's ray distance in frame k gives its 3-D point, which the exact
     // mirror model projects into frame k + 1 (30 Hz). Corners often sit on depth edges, where the depth of
     // the rounded pixel belongs to the wrong surface, so the check is on the bulk of the tracks (85 % pass when
@@ -546,7 +544,7 @@ TEST(Omnivo_FeatureTracker, tracksFollowTheRenderedIndoorFlight) {
     EXPECT_GE(close, int(0.7 * checked)) << close << " of " << checked << " within 0.5 px of the projection";
 }
 
-TEST(Omnivo_FeatureTracker, affineRefinementFollowsARotatedTexture) {
+TEST(Omnivio_FeatureTracker, affineRefinementFollowsARotatedTexture) {
     // Analytic case: a 3 degree rotation of a band-limited texture. The translation-only flow is biased by the
     // rotation inside its window; the affine refinement against the first frame's template is not.
     const Mat base = makeTexture(Size(320, 320), 21);
@@ -563,7 +561,7 @@ TEST(Omnivo_FeatureTracker, affineRefinementFollowsARotatedTexture) {
     EXPECT_GT(errPlain, 2 * errRefined);  // the case is hard enough for the plain flow to show its bias
 }
 
-TEST(Omnivo_FeatureTracker, affineRefinementRemovesTheRotationBiasOnTheOmniImage) {
+TEST(Omnivio_FeatureTracker, affineRefinementRemovesTheRotationBiasOnTheOmniImage) {
     // A rendered indoor frame (480 px, exact mirror), slightly blurred so that it is close to band-limited, rotated
     // by 1.2 degrees about the image centre with Fourier shears: the tracks' azimuth change must be 1.2 degrees.
     // When written: plain flow -0.83 %, refined -0.05 % (median position errors 0.073 / 0.028 px).
@@ -585,7 +583,7 @@ TEST(Omnivo_FeatureTracker, affineRefinementRemovesTheRotationBiasOnTheOmniImage
     EXPECT_GT(std::fabs(biasPlain), 0.004);  // the bias the refinement is there for
 }
 
-TEST(Omnivo_FeatureTracker, refinedTracksDoNotDriftOnTheRenderedFlight) {
+TEST(Omnivio_FeatureTracker, refinedTracksDoNotDriftOnTheRenderedFlight) {
     // Ground truth: the first frame's corners back-projected with the rendered depth (corners whose 2x2 depth
     // neighbourhood varies by > 1 % sit on a depth edge and are skipped), projected with the true pose of frame
     // 10 (30 Hz) through the exact mirror. Chained flow accumulates its per-frame error; the refinement against
@@ -639,7 +637,7 @@ TEST(Omnivo_FeatureTracker, refinedTracksDoNotDriftOnTheRenderedFlight) {
     EXPECT_GT(chained, 2 * refined);
 }
 
-TEST(Omnivo_FeatureTracker, rejectsBadImages) {
+TEST(Omnivio_FeatureTracker, rejectsBadImages) {
     const Mat good = makeTexture(Size(120, 120), 11);
     FeatureTracker tracker;
     expectErrorCode([&] { tracker.track(Mat()); }, Error::StsBadArg, "empty image");
@@ -652,7 +650,7 @@ TEST(Omnivo_FeatureTracker, rejectsBadImages) {
     expectErrorCode([&] { masked.track(good); }, Error::StsBadSize, "image size != mask size");
 }
 
-TEST(Omnivo_FeatureTracker, rejectsBadMasks) {
+TEST(Omnivio_FeatureTracker, rejectsBadMasks) {
     const FeatureTrackerOptions o;
     expectErrorCode([&] { FeatureTracker t(o, Mat(100, 100, CV_32FC1, Scalar(1))); }, Error::StsBadArg, "CV_32F mask");
     expectErrorCode([&] { FeatureTracker t(o, Mat(100, 100, CV_8UC3, Scalar::all(255))); }, Error::StsBadArg, "3-channel mask");
@@ -665,7 +663,7 @@ TEST(Omnivo_FeatureTracker, rejectsBadMasks) {
     EXPECT_FALSE(small.track(makeTexture(Size(100, 100), 13)).empty());  // the rejected frame fixed no size
 }
 
-TEST(Omnivo_FeatureTracker, rejectsBadOptions) {
+TEST(Omnivio_FeatureTracker, rejectsBadOptions) {
     typedef void (*Spoil)(FeatureTrackerOptions&);
     const std::pair<const char*, Spoil> cases[] = {
         {"maxFeatures", [](FeatureTrackerOptions& o) { o.maxFeatures = 0; }},

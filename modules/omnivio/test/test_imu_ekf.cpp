@@ -2,13 +2,11 @@
 // ImuEkf: propagation against analytic motion and the flights, fusion with simulated scale-free VO (scale,
 // biases, NIS), the chi-square gate, the generic update and bad input.
 #include "test_precomp.hpp"
-#include "opencv2/omnivo/imu_ekf.hpp"
+#include "opencv2/omnivio/imu_ekf.hpp"
 #include <functional>
 
 namespace opencv_test {
 namespace {
-
-using namespace cv::omnivo;
 
 double rotationAngle(const Matx33d& A, const Matx33d& B) {
     const Matx33d D = A.t() * B;
@@ -37,7 +35,7 @@ ImuEkfState trueState(const Flight& flight, double t) {
     return s;
 }
 
-TEST(Omnivo_ImuEkf, constantRateRotationIsIntegratedExactly) {
+TEST(Omnivio_ImuEkf, constantRateRotationIsIntegratedExactly) {
     // Hovering body spinning about a fixed tilted axis: R(t) = Exp(w t), specific force R^T (0, 0, g).
     const Vec3d w(0.3, -0.2, 0.5);
     ImuEkf ekf;
@@ -59,7 +57,7 @@ TEST(Omnivo_ImuEkf, constantRateRotationIsIntegratedExactly) {
     EXPECT_LT(norm(s.v), 1e-9);
 }
 
-TEST(Omnivo_ImuEkf, constantAccelerationWithBiasesFollowsTheParabola) {
+TEST(Omnivio_ImuEkf, constantAccelerationWithBiasesFollowsTheParabola) {
     // Level body (yaw 0.7 rad), constant world acceleration a, known biases in the state and the samples.
     const Vec3d a(1.0, -0.5, 0.2), bg(0.01, -0.02, 0.03), ba(0.1, 0.05, -0.08), p0(1, 2, 3), v0(0.5, 0, -0.1);
     const Matx33d R = rotationFromVector(Vec3d(0, 0, 0.7));
@@ -85,7 +83,7 @@ TEST(Omnivo_ImuEkf, constantAccelerationWithBiasesFollowsTheParabola) {
     EXPECT_LT(rotationAngle(s.q.toRotMat3x3(), R), 1e-12);
 }
 
-TEST(Omnivo_ImuEkf, idealImuOnTheOfficeFlightAndGrowingCovariance) {
+TEST(Omnivio_ImuEkf, idealImuOnTheOfficeFlightAndGrowingCovariance) {
     const Flight flight(SceneType::OFFICE_EIGHT);
     const std::vector<ImuSample> imu = synthesizeImu(flight, 200, ImuNoise::preset("ideal"));
     ImuEkf ekf;  // "good" densities for Q: the covariance has to grow without updates
@@ -195,7 +193,7 @@ FusionRun runOfficeFusion(const std::string& preset, double duration, double chi
     return run;
 }
 
-TEST(Omnivo_ImuEkf, fusionWithScaledVoRecoversTheMetricScale) {
+TEST(Omnivio_ImuEkf, fusionWithScaledVoRecoversTheMetricScale) {
     const Flight flight(SceneType::OFFICE_EIGHT);
     const FusionRun run = runOfficeFusion("good", flight.duration());
     EXPECT_NEAR(run.final.scale, kScale, 0.01 * kScale);
@@ -207,7 +205,7 @@ TEST(Omnivo_ImuEkf, fusionWithScaledVoRecoversTheMetricScale) {
               << " m, mean NIS " << run.meanNis << " over " << run.updates << " updates" << std::endl;
 }
 
-TEST(Omnivo_ImuEkf, fusionScaleOverSeveralSeeds) {
+TEST(Omnivio_ImuEkf, fusionScaleOverSeveralSeeds) {
     // The same flight with other IMU and VO noise draws: the scale error stays small for every seed, and
     // half of them are within 1 % (the filter starts from scale 1, 170 % off).
     const Flight flight(SceneType::OFFICE_EIGHT);
@@ -225,7 +223,7 @@ TEST(Omnivo_ImuEkf, fusionScaleOverSeveralSeeds) {
     EXPECT_LT(errors[errors.size() / 2], 0.01);  // median
 }
 
-TEST(Omnivo_ImuEkf, fusionWithACheapImuEstimatesTheBiases) {
+TEST(Omnivio_ImuEkf, fusionWithACheapImuEstimatesTheBiases) {
     const Flight flight(SceneType::OFFICE_EIGHT);
     const FusionRun run = runOfficeFusion("cheap", flight.duration());
     const ImuNoise cheap = ImuNoise::preset("cheap");
@@ -242,7 +240,7 @@ TEST(Omnivo_ImuEkf, fusionWithACheapImuEstimatesTheBiases) {
               << " final position error " << norm(run.final.p - run.truePosition) << " m" << std::endl;
 }
 
-TEST(Omnivo_ImuEkf, voRestartWithANewFrameAndScale) {
+TEST(Omnivio_ImuEkf, voRestartWithANewFrameAndScale) {
     const Flight flight(SceneType::OFFICE_EIGHT);
     const FusionRun run = runOfficeFusion("good", flight.duration(), 0, nullptr, 19.0, 0.8);
     // The first pose of the new VO run is the camera relative to itself: it says nothing about the world
@@ -259,7 +257,7 @@ TEST(Omnivo_ImuEkf, voRestartWithANewFrameAndScale) {
 
 // A vision keyframe is a change of coordinates: the state, its covariance and the answer to a measurement are
 // those of the frame before, given the same pose expressed in the new frame.
-TEST(Omnivo_ImuEkf, visionKeyframeIsAChangeOfCoordinates) {
+TEST(Omnivio_ImuEkf, visionKeyframeIsAChangeOfCoordinates) {
     ImuEkf a;
     runOfficeFusion("good", 8, 0, &a);
     ImuEkf b = a;
@@ -288,7 +286,7 @@ TEST(Omnivo_ImuEkf, visionKeyframeIsAChangeOfCoordinates) {
 // The VO as relative updates: each pose is measured against the last keyframe, with white noise on that
 // relative pose, so the VO's own trajectory (the keyframe poses chained) drifts like a random walk. The filter
 // clones every keyframe and stays consistent: the metric scale, a position error within its covariance, NIS.
-TEST(Omnivo_ImuEkf, relativeUpdatesAgainstClonedKeyframesFollowADriftingVo) {
+TEST(Omnivio_ImuEkf, relativeUpdatesAgainstClonedKeyframesFollowADriftingVo) {
     const Flight flight(SceneType::OFFICE_EIGHT);
     const ImuNoise noise = ImuNoise::preset("good");
     const std::vector<ImuSample> imu = synthesizeImu(flight, 200, noise, 11);
@@ -361,7 +359,7 @@ TEST(Omnivo_ImuEkf, relativeUpdatesAgainstClonedKeyframesFollowADriftingVo) {
               << " m (sigma " << sigma << "), scale " << ekf.state().scale << ", mean NIS " << meanNis << std::endl;
 }
 
-TEST(Omnivo_ImuEkf, voPositionsNearTheOriginOfTheVisionFrameAreNotFused) {
+TEST(Omnivio_ImuEkf, voPositionsNearTheOriginOfTheVisionFrameAreNotFused) {
     ImuEkf ekf;  // minVisionBaseline 50: positions count from 50 sigmas = 0.5 vision units on
     ekf.initialize(ImuEkfState());
     ImuSample s;
@@ -382,7 +380,7 @@ TEST(Omnivo_ImuEkf, voPositionsNearTheOriginOfTheVisionFrameAreNotFused) {
     EXPECT_LT(ekf.state().p[0], x);
 }
 
-TEST(Omnivo_ImuEkf, chiSquareGateRejectsAGrossOutlier) {
+TEST(Omnivio_ImuEkf, chiSquareGateRejectsAGrossOutlier) {
     ImuEkf ekf;
     const FusionRun run = runOfficeFusion("good", 8, 22.46, &ekf);
     EXPECT_LE(run.rejected, 3);  // 99.9 % gate: about one in a thousand consistent updates
@@ -405,7 +403,7 @@ TEST(Omnivo_ImuEkf, chiSquareGateRejectsAGrossOutlier) {
     (void)o;
 }
 
-TEST(Omnivo_ImuEkf, genericUpdateIsTheKalmanFormula) {
+TEST(Omnivio_ImuEkf, genericUpdateIsTheKalmanFormula) {
     // Position prior N(p0, I), measurement z = p + n with n ~ N(0, I): posterior mean (p0 + z) / 2, variance 1/2.
     ImuEkfOptions o;
     o.initialPositionSigma = 1;
@@ -425,7 +423,7 @@ TEST(Omnivo_ImuEkf, genericUpdateIsTheKalmanFormula) {
     EXPECT_EQ(norm(ekf.state().v), 0.0);
 }
 
-TEST(Omnivo_ImuEkf, genericUpdateInVisionModeIsTheKalmanFormulaOnThePublicState) {
+TEST(Omnivio_ImuEkf, genericUpdateInVisionModeIsTheKalmanFormulaOnThePublicState) {
     // With a vision frame the filter keeps position and velocity in vision units; update() and covariance()
     // still use the world error state, so the public covariance must follow P - P H^T S^-1 H P exactly.
     ImuEkf ekf;
@@ -453,7 +451,7 @@ TEST(Omnivo_ImuEkf, genericUpdateInVisionModeIsTheKalmanFormulaOnThePublicState)
     EXPECT_NEAR(std::log(ekf.state().scale / s0.scale), dx.at<double>(15), 1e-3 * norm(dx));
 }
 
-TEST(Omnivo_ImuEkf, initialisationAtRestFindsRollPitchAndGyroBias) {
+TEST(Omnivio_ImuEkf, initialisationAtRestFindsRollPitchAndGyroBias) {
     const Matx33d R = rotationFromVector(Vec3d(0, 0.1, 0)) * rotationFromVector(Vec3d(-0.2, 0, 0));  // pitch 0.1, roll -0.2
     const Vec3d bias(0.01, -0.02, 0.005);
     std::vector<ImuSample> samples;
@@ -486,7 +484,7 @@ TEST(Omnivo_ImuEkf, initialisationAtRestFindsRollPitchAndGyroBias) {
     expectThrowNaming([&] { ekf.initializeAtRest(std::vector<ImuSample>()); }, "samples is empty");
 }
 
-TEST(Omnivo_ImuEkf, imuGapsAreIntegratedAndCounted) {
+TEST(Omnivio_ImuEkf, imuGapsAreIntegratedAndCounted) {
     ImuEkf ekf;
     ekf.initialize(ImuEkfState());
     ImuSample s;
@@ -500,7 +498,7 @@ TEST(Omnivo_ImuEkf, imuGapsAreIntegratedAndCounted) {
     EXPECT_LT(norm(ekf.state().p), 1e-12);  // still hovering
 }
 
-TEST(Omnivo_ImuEkf, badInputThrowsNamingTheParameter) {
+TEST(Omnivio_ImuEkf, badInputThrowsNamingTheParameter) {
     using Mutator = std::function<void(ImuEkfOptions&)>;
     const std::vector<std::pair<std::string, Mutator>> badOptions = {
         {"noise.gyroNoise", [](ImuEkfOptions& o) { o.noise.gyroNoise = -1; }},

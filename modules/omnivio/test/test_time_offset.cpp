@@ -2,12 +2,10 @@
 // estimateImuTimeOffset: known offsets of synthesized IMU data against the flights' camera poses, noisy poses,
 // bad input.
 #include "test_precomp.hpp"
-#include "opencv2/omnivo/time_offset.hpp"
+#include "opencv2/omnivio/time_offset.hpp"
 
 namespace opencv_test {
 namespace {
-
-using namespace cv::omnivo;
 
 /** Camera poses of the flight at 30 Hz over [0, duration], with rotation noise of rotSigma rad per pose. */
 Trajectory cameraPoses(const Flight& flight, double duration, double rotSigma = 0, uint64 seed = 3) {
@@ -31,7 +29,7 @@ Matx33d cameraToBodyRotation() {
     return R_BC;
 }
 
-TEST(Omnivo_TimeOffset, findsKnownOffsetsOnTheFlights) {
+TEST(Omnivio_TimeOffset, findsKnownOffsetsOnTheFlights) {
     for (SceneType scene : {SceneType::OFFICE_EIGHT, SceneType::INDOOR}) {
         const Flight flight(scene);
         const Trajectory poses = cameraPoses(flight, 20);
@@ -50,7 +48,7 @@ TEST(Omnivo_TimeOffset, findsKnownOffsetsOnTheFlights) {
 // White rotation noise of 1 mrad on every pose (a VO's is smaller and correlated): over 20 s of the smooth
 // figure-of-eight the offset shows only through the changes of the rate, so the estimate scatters by milliseconds
 // (measured over these 10 seeds: RMS 2.5 ms, worst 5.3 ms).
-TEST(Omnivo_TimeOffset, noisyPosesAsFromAVisualOdometry) {
+TEST(Omnivio_TimeOffset, noisyPosesAsFromAVisualOdometry) {
     const Flight flight(SceneType::OFFICE_EIGHT);
     const std::vector<ImuSample> imu = synthesizeImu(flight, 200, ImuNoise::preset("good"), 5, 0.025);
     double sumSq = 0;
@@ -64,7 +62,7 @@ TEST(Omnivo_TimeOffset, noisyPosesAsFromAVisualOdometry) {
     std::cout << "1 mrad pose noise, 10 seeds: offset error RMS " << rms * 1e3 << " ms" << std::endl;
 }
 
-TEST(Omnivo_TimeOffset, aWrongCameraRotationIsSeenInTheResidual) {
+TEST(Omnivio_TimeOffset, aWrongCameraRotationIsSeenInTheResidual) {
     const Flight flight(SceneType::OFFICE_EIGHT);
     const Trajectory poses = cameraPoses(flight, 20);
     const std::vector<ImuSample> imu = synthesizeImu(flight, 200, ImuNoise::preset("ideal"), 5, 0.01);
@@ -75,7 +73,7 @@ TEST(Omnivo_TimeOffset, aWrongCameraRotationIsSeenInTheResidual) {
     EXPECT_GT(wrong.residualRms, 5 * right.residualRms);
 }
 
-TEST(Omnivo_TimeOffset, badInputThrowsNamingTheParameter) {
+TEST(Omnivio_TimeOffset, badInputThrowsNamingTheParameter) {
     const Flight flight(SceneType::OFFICE_EIGHT);
     const Trajectory poses = cameraPoses(flight, 5);
     const std::vector<ImuSample> imu = synthesizeImu(flight, 200, ImuNoise::preset("good"), 5);

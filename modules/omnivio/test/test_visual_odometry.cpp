@@ -8,8 +8,6 @@
 namespace opencv_test {
 namespace {
 
-using namespace cv::omnivo;
-
 /** A short rendered flight: frames at 30 Hz, the camera pose of each, and the 200 Hz IMU. */
 struct RenderedFlight {
     HyperbolicCamera camera;
@@ -81,7 +79,7 @@ const RenderedFlight& officeFlight() {
     return f;
 }
 
-TEST(Omnivo_VisualOdometry, indoorVisionOnlyFollowsTheFlight) {
+TEST(Omnivio_VisualOdometry, indoorVisionOnlyFollowsTheFlight) {
     const RenderedFlight& f = indoorFlight();
     for (MotionMethod method : {MotionMethod::INVERSE, MotionMethod::FORWARD}) {
         OmniVoOptions o = smallImageOptions();
@@ -103,7 +101,7 @@ TEST(Omnivo_VisualOdometry, indoorVisionOnlyFollowsTheFlight) {
     }
 }
 
-TEST(Omnivo_VisualOdometry, frameToFrameBaselineRuns) {
+TEST(Omnivio_VisualOdometry, frameToFrameBaselineRuns) {
     const RenderedFlight& f = indoorFlight();
     OmniVoOptions o = smallImageOptions();
     o.method = VoMethod::FRAME_TO_FRAME;
@@ -114,7 +112,7 @@ TEST(Omnivo_VisualOdometry, frameToFrameBaselineRuns) {
     EXPECT_LT(e.ate_rmse_m, 0.25 * e.path_length_m);  // the baseline is weak on small images; this checks it works
 }
 
-TEST(Omnivo_VisualOdometry, imuFusionGivesMetricScale) {
+TEST(Omnivio_VisualOdometry, imuFusionGivesMetricScale) {
     const RenderedFlight& f = officeFlight();
     for (bool relative : {true, false}) {  // VO poses relative to cloned keyframes, or absolute in the segment
         OmniVoOptions o = smallImageOptions(true);
@@ -144,7 +142,7 @@ TEST(Omnivo_VisualOdometry, imuFusionGivesMetricScale) {
 
 // The amortised window refinement would move keyframes the EKF has cloned: with the IMU it is not run, and the
 // trajectory is the one without it, bit for bit.
-TEST(Omnivo_VisualOdometry, windowRefinementIsNotRunWithTheImu) {
+TEST(Omnivio_VisualOdometry, windowRefinementIsNotRunWithTheImu) {
     const RenderedFlight& f = officeFlight();
     OmniVoOptions o = smallImageOptions(true);
     ASSERT_EQ(o.refineKeyframeInterval, 1);
@@ -159,7 +157,7 @@ TEST(Omnivo_VisualOdometry, windowRefinementIsNotRunWithTheImu) {
     }
 }
 
-TEST(Omnivo_VisualOdometry, abandonsTheFusionOfAnImuTheFilterIsWrongAbout) {
+TEST(Omnivio_VisualOdometry, abandonsTheFusionOfAnImuTheFilterIsWrongAbout) {
     // The good IMU with an accelerometer bias of 0.5 m/s^2 per axis that the EKF does not expect (5 sigma).
     RenderedFlight f = officeFlight();  // shallow copy of the images
     f.imu.clear();
@@ -185,7 +183,7 @@ TEST(Omnivo_VisualOdometry, abandonsTheFusionOfAnImuTheFilterIsWrongAbout) {
     EXPECT_LT(e.ate_rmse_m, 0.5 * e.path_length_m);
 }
 
-TEST(Omnivo_VisualOdometry, survivesDarkFramesFlipsAndDroppedFrames) {
+TEST(Omnivio_VisualOdometry, survivesDarkFramesFlipsAndDroppedFrames) {
     const RenderedFlight& f = indoorFlight();
     OmniVisualOdometry vo(f.camera, smallImageOptions(), f.mask);
     std::vector<VoFrameResult> results;
@@ -212,7 +210,7 @@ TEST(Omnivo_VisualOdometry, survivesDarkFramesFlipsAndDroppedFrames) {
     EXPECT_GT(est.size(), 150u);
 }
 
-TEST(Omnivo_VisualOdometry, imuGapAndMemoryBounds) {
+TEST(Omnivio_VisualOdometry, imuGapAndMemoryBounds) {
     const RenderedFlight& f = officeFlight();
     OmniVoOptions o = smallImageOptions(true);
     o.maxCloudPoints = 10;
@@ -231,7 +229,7 @@ TEST(Omnivo_VisualOdometry, imuGapAndMemoryBounds) {
     EXPECT_GT(vo.cloud().added(), 10);
 }
 
-TEST(Omnivo_VisualOdometry, rejectsBadInput) {
+TEST(Omnivio_VisualOdometry, rejectsBadInput) {
     const HyperbolicCamera camera(HyperbolicMirrorParams::standardForSize(320));
     auto bad = [&](void (*edit)(OmniVoOptions&)) {
         OmniVoOptions o = smallImageOptions();
@@ -275,7 +273,7 @@ TEST(Omnivo_VisualOdometry, rejectsBadInput) {
     EXPECT_THROW(vo.feedImu(2.0, Vec3d(std::nan(""), 0, 0), Vec3d(0, 0, 9.81)), cv::Exception);
 }
 
-TEST(Omnivo_VisualOdometry, reportsAnImuThatIsNotAtRest) {
+TEST(Omnivio_VisualOdometry, reportsAnImuThatIsNotAtRest) {
     const RenderedFlight& f = indoorFlight();
     OmniVisualOdometry vo(f.camera, smallImageOptions(true), f.mask);
     for (int i = 0; i < 40; ++i) vo.feedImu(0.005 * i, Vec3d(), Vec3d(0, 0, 15.0));  // 50 % off gravity
@@ -285,7 +283,7 @@ TEST(Omnivo_VisualOdometry, reportsAnImuThatIsNotAtRest) {
     EXPECT_FALSE(vo.ekf().isInitialized());
 }
 
-TEST(Omnivo_PointCloud, ringBufferAndPlyRoundTrip) {
+TEST(Omnivio_PointCloud, ringBufferAndPlyRoundTrip) {
     PointCloudBuffer cloud(3);
     for (int i = 0; i < 5; ++i) cloud.add(Point3f((float)i, 2.f * i, -1.f));
     cloud.add(Point3f(std::nanf(""), 0, 0));

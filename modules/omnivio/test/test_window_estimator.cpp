@@ -6,13 +6,11 @@
 #include "../src/feature_window.hpp"
 #include "../src/window_residuals.hpp"
 #include "window_scene.hpp"
-#include "opencv2/omnivo/two_view_geometry.hpp"
-#include "opencv2/omnivo/window_estimator.hpp"
+#include "opencv2/omnivio/two_view_geometry.hpp"
+#include "opencv2/omnivio/window_estimator.hpp"
 
 namespace opencv_test {
 namespace {
-
-using namespace cv::omnivo;
 
 /** A scene of random points 2-12 m around a camera path and their observations through the mirror. */
 struct WindowScene {
@@ -37,13 +35,13 @@ struct WindowScene {
 template <class Cost, int Rows>
 void expectJacobiansMatchNumeric(const Cost& cost) {
     double anchor[7], obs[7], rho = 0.2;
-    cv::omnivo::detail::packPose(rotationFromVector(Vec3d(0.1, -0.2, 0.3)), Vec3d(0.5, -0.3, 0.2), anchor);
-    cv::omnivo::detail::packPose(rotationFromVector(Vec3d(-0.05, 0.15, 0.9)), Vec3d(1.1, 0.4, -0.1), obs);
+    cv::omnivio::detail::packPose(rotationFromVector(Vec3d(0.1, -0.2, 0.3)), Vec3d(0.5, -0.3, 0.2), anchor);
+    cv::omnivio::detail::packPose(rotationFromVector(Vec3d(-0.05, 0.15, 0.9)), Vec3d(1.1, 0.4, -0.1), obs);
     const double* x[3] = {anchor, obs, &rho};
     double r[Rows], J0[Rows * 7], J1[Rows * 7], J2[Rows];
     double* J[3] = {J0, J1, J2};
     ASSERT_TRUE(cost.Evaluate(x, r, J));
-    cv::omnivo::detail::PoseManifold manifold;
+    cv::omnivio::detail::PoseManifold manifold;
     const double h = 1e-6;
     for (int block = 0; block < 3; ++block) {
         const int dims = block < 2 ? 6 : 1;
@@ -76,27 +74,27 @@ void expectJacobiansMatchNumeric(const Cost& cost) {
     }
 }
 
-TEST(Omnivo_WindowEstimator, reprojectionJacobiansMatchNumeric) {
+TEST(Omnivio_WindowEstimator, reprojectionJacobiansMatchNumeric) {
     HyperbolicCamera camera;
-    cv::omnivo::detail::ReprojectionResidual cost(camera);
+    cv::omnivio::detail::ReprojectionResidual cost(camera);
     cost.setBearing(normalize(Vec3d(0.7, 0.2, -0.3)));
     cost.set(Point2f(100, 200), 0.5);
-    expectJacobiansMatchNumeric<cv::omnivo::detail::ReprojectionResidual, 2>(cost);
+    expectJacobiansMatchNumeric<cv::omnivio::detail::ReprojectionResidual, 2>(cost);
 }
 
-TEST(Omnivo_WindowEstimator, bearingJacobiansMatchNumeric) {
-    cv::omnivo::detail::BearingResidual cost;
+TEST(Omnivio_WindowEstimator, bearingJacobiansMatchNumeric) {
+    cv::omnivio::detail::BearingResidual cost;
     cost.setBearing(normalize(Vec3d(0.7, 0.2, -0.3)));
     cost.set(normalize(Vec3d(0.5, 0.5, -0.2)), 0.004);
-    expectJacobiansMatchNumeric<cv::omnivo::detail::BearingResidual, 3>(cost);
+    expectJacobiansMatchNumeric<cv::omnivio::detail::BearingResidual, 3>(cost);
 }
 
 /** The depth-only residual (both poses fixed) against the full one: same residual, same depth derivative. */
 template <class Full, class DepthOnly>
 void expectDepthOnlyMatchesFull(Full& full, DepthOnly& depthOnly, int rows) {
     double anchor[7], obs[7];
-    cv::omnivo::detail::packPose(rotationFromVector(Vec3d(0.1, -0.2, 0.3)), Vec3d(0.5, -0.3, 0.2), anchor);
-    cv::omnivo::detail::packPose(rotationFromVector(Vec3d(-0.05, 0.15, 0.9)), Vec3d(1.1, 0.4, -0.1), obs);
+    cv::omnivio::detail::packPose(rotationFromVector(Vec3d(0.1, -0.2, 0.3)), Vec3d(0.5, -0.3, 0.2), anchor);
+    cv::omnivio::detail::packPose(rotationFromVector(Vec3d(-0.05, 0.15, 0.9)), Vec3d(1.1, 0.4, -0.1), obs);
     const Vec3d bearing = normalize(Vec3d(0.7, 0.2, -0.3));
     full.setBearing(bearing);
     depthOnly.setPoses(anchor, obs, bearing);
@@ -119,15 +117,15 @@ void expectDepthOnlyMatchesFull(Full& full, DepthOnly& depthOnly, int rows) {
     EXPECT_GE(evaluated, 3);
 }
 
-TEST(Omnivo_WindowEstimator, depthOnlyResidualsMatchTheFullOnesForFixedPoses) {
+TEST(Omnivio_WindowEstimator, depthOnlyResidualsMatchTheFullOnesForFixedPoses) {
     HyperbolicCamera camera;
-    cv::omnivo::detail::ReprojectionResidual pixel(camera);
-    cv::omnivo::detail::DepthReprojectionResidual pixelDepth(camera);
+    cv::omnivio::detail::ReprojectionResidual pixel(camera);
+    cv::omnivio::detail::DepthReprojectionResidual pixelDepth(camera);
     pixel.set(Point2f(100, 200), 0.5);
     pixelDepth.set(Point2f(100, 200), 0.5);
     expectDepthOnlyMatchesFull(pixel, pixelDepth, 2);
-    cv::omnivo::detail::BearingResidual ray;
-    cv::omnivo::detail::DepthBearingResidual rayDepth;
+    cv::omnivio::detail::BearingResidual ray;
+    cv::omnivio::detail::DepthBearingResidual rayDepth;
     ray.set(normalize(Vec3d(0.5, 0.5, -0.2)), 0.004);
     rayDepth.set(normalize(Vec3d(0.5, 0.5, -0.2)), 0.004);
     expectDepthOnlyMatchesFull(ray, rayDepth, 3);
@@ -150,7 +148,7 @@ void expectFixedPoseBlockMatchesSingleBlocks(Fixed& fixed, std::vector<std::uniq
     const double huber = 3;  // sigma units, as the estimator's 1.5 px / 0.5 px
     std::vector<std::array<double, 7>> poses(4);
     for (int i = 0; i < 4; ++i)
-        cv::omnivo::detail::packPose(rotationFromVector(Vec3d(0.1 * i, -0.2, 0.3 + 0.05 * i)),
+        cv::omnivio::detail::packPose(rotationFromVector(Vec3d(0.1 * i, -0.2, 0.3 + 0.05 * i)),
                                      Vec3d(0.5 + 0.3 * i, -0.3, 0.2 * i), poses[i].data());
     const Vec3d bearing = normalize(Vec3d(0.7, 0.2, -0.3));
     for (double rho : {0.2, 0.21}) {  // near the depth the measurements were made for (see the caller)
@@ -187,22 +185,22 @@ void expectFixedPoseBlockMatchesSingleBlocks(Fixed& fixed, std::vector<std::uniq
     }
 }
 
-TEST(Omnivo_WindowEstimator, fixedPoseBlockHasTheCostAndGradientOfSingleHuberBlocks) {
+TEST(Omnivio_WindowEstimator, fixedPoseBlockHasTheCostAndGradientOfSingleHuberBlocks) {
     HyperbolicCamera camera;
-    cv::omnivo::detail::FixedPoseReprojectionResidual pixels(kMaxWindow, camera);
-    std::vector<std::unique_ptr<cv::omnivo::detail::DepthReprojectionResidual>> pixelSingles;
-    for (int k = 0; k < 3; ++k) pixelSingles.emplace_back(new cv::omnivo::detail::DepthReprojectionResidual(camera));
+    cv::omnivio::detail::FixedPoseReprojectionResidual pixels(kMaxWindow, camera);
+    std::vector<std::unique_ptr<cv::omnivio::detail::DepthReprojectionResidual>> pixelSingles;
+    for (int k = 0; k < 3; ++k) pixelSingles.emplace_back(new cv::omnivio::detail::DepthReprojectionResidual(camera));
     // Measurements so that some observations are within 1.5 px of the prediction and some beyond (sigma 0.5 px).
     std::vector<Point2f> measured;
     {
         double anchor[7], obs[7], rho = 0.2;
         const Vec3d bearing = normalize(Vec3d(0.7, 0.2, -0.3));
-        cv::omnivo::detail::packPose(rotationFromVector(Vec3d(0, -0.2, 0.3)), Vec3d(0.5, -0.3, 0), anchor);
+        cv::omnivio::detail::packPose(rotationFromVector(Vec3d(0, -0.2, 0.3)), Vec3d(0.5, -0.3, 0), anchor);
         measured.push_back(Point2f());
         for (int k = 1; k < 4; ++k) {
-            cv::omnivo::detail::packPose(rotationFromVector(Vec3d(0.1 * k, -0.2, 0.3 + 0.05 * k)),
+            cv::omnivio::detail::packPose(rotationFromVector(Vec3d(0.1 * k, -0.2, 0.3 + 0.05 * k)),
                                          Vec3d(0.5 + 0.3 * k, -0.3, 0.2 * k), obs);
-            cv::omnivo::detail::ScaledPoint sp;
+            cv::omnivio::detail::ScaledPoint sp;
             sp.compute(anchor, obs, rho, Eigen::Vector3d(bearing[0], bearing[1], bearing[2]));
             Point2d uv;
             ASSERT_TRUE(camera.project(Vec3d(sp.p.x(), sp.p.y(), sp.p.z()), uv));
@@ -210,23 +208,23 @@ TEST(Omnivo_WindowEstimator, fixedPoseBlockHasTheCostAndGradientOfSingleHuberBlo
             measured.push_back(Point2f(float(uv.x + offset), float(uv.y - 0.5 * offset)));
         }
     }
-    expectFixedPoseBlockMatchesSingleBlocks(pixels, pixelSingles, [&](cv::omnivo::detail::DepthReprojectionResidual& t,
+    expectFixedPoseBlockMatchesSingleBlocks(pixels, pixelSingles, [&](cv::omnivio::detail::DepthReprojectionResidual& t,
                                                                       int k) { t.set(measured[k], 0.5); });
-    cv::omnivo::detail::FixedPoseBearingResidual rays(kMaxWindow);
-    std::vector<std::unique_ptr<cv::omnivo::detail::DepthBearingResidual>> raySingles;
-    for (int k = 0; k < 3; ++k) raySingles.emplace_back(new cv::omnivo::detail::DepthBearingResidual());
+    cv::omnivio::detail::FixedPoseBearingResidual rays(kMaxWindow);
+    std::vector<std::unique_ptr<cv::omnivio::detail::DepthBearingResidual>> raySingles;
+    for (int k = 0; k < 3; ++k) raySingles.emplace_back(new cv::omnivio::detail::DepthBearingResidual());
     std::vector<Vec3d> rays3;
     for (const Point2f& p : measured) {
         Vec3d b;
         camera.unproject(p, b);
         rays3.push_back(b);
     }
-    expectFixedPoseBlockMatchesSingleBlocks(rays, raySingles, [&](cv::omnivo::detail::DepthBearingResidual& t, int k) {
+    expectFixedPoseBlockMatchesSingleBlocks(rays, raySingles, [&](cv::omnivio::detail::DepthBearingResidual& t, int k) {
         t.set(rays3[k], 0.004);
     });
 }
 
-TEST(Omnivo_WindowEstimator, recoversMotionAndDepthsWithoutNoise) {
+TEST(Omnivio_WindowEstimator, recoversMotionAndDepthsWithoutNoise) {
     for (MotionMethod method : {MotionMethod::INVERSE, MotionMethod::FORWARD}) {
         WindowScene s(5, 80, 0.0, 7);
         const WindowFrame truth = s.frames.back();
@@ -245,7 +243,7 @@ TEST(Omnivo_WindowEstimator, recoversMotionAndDepthsWithoutNoise) {
         EXPECT_EQ(80, sol.features);
         EXPECT_EQ(0, sol.outliers);
         EXPECT_LT(norm(s.frames.back().c - truth.c), 1e-6);
-        EXPECT_LT(norm(cv::omnivo::detail::logSO3(truth.R.t() * s.frames.back().R)), 1e-6);
+        EXPECT_LT(norm(cv::omnieval::logSO3(truth.R.t() * s.frames.back().R)), 1e-6);
         for (size_t j = 0; j < s.features.size(); ++j)
             EXPECT_NEAR(trueRho[j], s.features[j].inverseDepth, 1e-6 + 1e-4 * trueRho[j]);
         EXPECT_LT(sol.finalRmsPx, 1e-4);
@@ -253,7 +251,7 @@ TEST(Omnivo_WindowEstimator, recoversMotionAndDepthsWithoutNoise) {
     }
 }
 
-TEST(Omnivo_WindowEstimator, refinesAllWindowPosesButTheGauge) {
+TEST(Omnivio_WindowEstimator, refinesAllWindowPosesButTheGauge) {
     WindowScene s(6, 80, 0.0, 17);
     const std::vector<WindowFrame> truth = s.frames;
     for (int i = 2; i < 6; ++i) {
@@ -270,7 +268,7 @@ TEST(Omnivo_WindowEstimator, refinesAllWindowPosesButTheGauge) {
     ASSERT_TRUE(sol.success);
     for (int i = 0; i < 6; ++i) {
         EXPECT_LT(norm(s.frames[i].c - truth[i].c), 1e-6) << i;
-        EXPECT_LT(norm(cv::omnivo::detail::logSO3(truth[i].R.t() * s.frames[i].R)), 1e-6) << i;
+        EXPECT_LT(norm(cv::omnieval::logSO3(truth[i].R.t() * s.frames[i].R)), 1e-6) << i;
     }
     EXPECT_LT(sol.finalRmsPx, 1e-4);
 }
@@ -285,7 +283,7 @@ void moveOldestFrameOut(WindowScene& s) {
     s.frames.erase(s.frames.begin());
 }
 
-TEST(Omnivo_WindowEstimator, anchorOutsideTheWindowIsTheSameProblem) {
+TEST(Omnivio_WindowEstimator, anchorOutsideTheWindowIsTheSameProblem) {
     // The anchor frame is fixed either way, so keeping its pose in the feature instead of the window must give
     // the same solution (same residuals, same order), for both formulations.
     for (MotionMethod method : {MotionMethod::INVERSE, MotionMethod::FORWARD}) {
@@ -301,7 +299,7 @@ TEST(Omnivo_WindowEstimator, anchorOutsideTheWindowIsTheSameProblem) {
         ASSERT_TRUE(sa.success && sb.success) << motionMethodName(method);
         EXPECT_EQ(sa.residuals, sb.residuals);
         EXPECT_LT(norm(inside.frames.back().c - outside.frames.back().c), 1e-9);
-        EXPECT_LT(norm(cv::omnivo::detail::logSO3(inside.frames.back().R.t() * outside.frames.back().R)), 1e-9);
+        EXPECT_LT(norm(cv::omnieval::logSO3(inside.frames.back().R.t() * outside.frames.back().R)), 1e-9);
         for (size_t j = 0; j < inside.features.size(); ++j)
             EXPECT_NEAR(inside.features[j].inverseDepth, outside.features[j].inverseDepth, 1e-9) << j;
         for (int r = 0; r < 6; ++r)
@@ -310,7 +308,7 @@ TEST(Omnivo_WindowEstimator, anchorOutsideTheWindowIsTheSameProblem) {
     }
 }
 
-TEST(Omnivo_WindowEstimator, refineIsTheSolveWithWindowPosesFree) {
+TEST(Omnivio_WindowEstimator, refineIsTheSolveWithWindowPosesFree) {
     // The amortised refinement (OmniVoOptions::refineKeyframeInterval) calls refine() on some frames: that must be
     // exactly the refineWindowPoses solve, and the plain solve() must keep the earlier poses.
     WindowScene a(6, 60, 0.3, 31);
@@ -336,7 +334,7 @@ TEST(Omnivo_WindowEstimator, refineIsTheSolveWithWindowPosesFree) {
     EXPECT_GT(norm(b.frames[3].c - c.frames[3].c), 1e-3);  // refine() did move it (towards the truth)
 }
 
-TEST(Omnivo_WindowEstimator, refineIterationsCapOnlyTheRefinement) {
+TEST(Omnivio_WindowEstimator, refineIterationsCapOnlyTheRefinement) {
     WindowScene s(6, 60, 0.3, 37);
     for (int i = 2; i < 6; ++i) s.frames[i].c += Vec3d(0.02 * i, -0.01, 0.015);
     WindowScene t = s;
@@ -370,7 +368,7 @@ double worstRayError(const WindowScene& s, const std::vector<Vec3d>& trueRays) {
     return worst;
 }
 
-TEST(Omnivo_WindowEstimator, measuredAnchorRayReturnsToTheAnchorPixel) {
+TEST(Omnivio_WindowEstimator, measuredAnchorRayReturnsToTheAnchorPixel) {
     // Every pixel (the anchor's too) is exact and the poses are the truth: the anchor-ray step must put each ray
     // back through its anchor pixel and the depth back to the truth, where the exact-ray N + 6 problem keeps them.
     for (MotionMethod method : {MotionMethod::INVERSE, MotionMethod::FORWARD}) {
@@ -411,10 +409,10 @@ TEST(Omnivo_WindowEstimator, measuredAnchorRayReturnsToTheAnchorPixel) {
     }
 }
 
-TEST(Omnivo_FeatureWindow, keptAnchorKeepsThePointWhenTheOldestFrameLeaves) {
+TEST(Omnivio_FeatureWindow, keptAnchorKeepsThePointWhenTheOldestFrameLeaves) {
     WindowScene s(5, 12, 0.2, 29);
     for (bool keep : {true, false}) {
-        cv::omnivo::detail::FeatureWindow w;
+        cv::omnivio::detail::FeatureWindow w;
         w.reset(32, 10, keep);
         w.frames = s.frames;
         w.features = s.features;
@@ -454,7 +452,7 @@ TEST(Omnivo_FeatureWindow, keptAnchorKeepsThePointWhenTheOldestFrameLeaves) {
     }
 }
 
-TEST(Omnivo_WindowEstimator, covarianceMatchesTheErrorsOfNoisyTrials) {
+TEST(Omnivio_WindowEstimator, covarianceMatchesTheErrorsOfNoisyTrials) {
     // Normalised estimation error squared averaged over trials ~ 6 (the pose's dimension) if the covariance is right.
     // The anchor rays are treated as exact (the N + 6 parameterisation has no residual for them), so the test
     // puts the noise on the other observations only.
@@ -472,7 +470,7 @@ TEST(Omnivo_WindowEstimator, covarianceMatchesTheErrorsOfNoisyTrials) {
         const WindowSolution sol = est.solve(s.frames, s.features);
         ASSERT_TRUE(sol.success);
         Vec6d e;
-        const Vec3d dtheta = cv::omnivo::detail::logSO3(truth.R.t() * s.frames.back().R), dc = s.frames.back().c - truth.c;
+        const Vec3d dtheta = cv::omnieval::logSO3(truth.R.t() * s.frames.back().R), dc = s.frames.back().c - truth.c;
         for (int i = 0; i < 3; ++i) { e[i] = dtheta[i]; e[3 + i] = dc[i]; }
         nees += (e.t() * sol.covariance.inv(DECOMP_CHOLESKY) * e)(0) / trials;
     }
@@ -480,7 +478,7 @@ TEST(Omnivo_WindowEstimator, covarianceMatchesTheErrorsOfNoisyTrials) {
     EXPECT_LT(nees, 8.5);
 }
 
-TEST(Omnivo_WindowEstimator, marksGrossOutliers) {
+TEST(Omnivio_WindowEstimator, marksGrossOutliers) {
     WindowScene s(5, 60, 0.2, 3);
     s.features[5].obs[4].pixel += Point2f(25, -20);
     s.features[9].obs[4].pixel += Point2f(-30, 10);
@@ -492,7 +490,7 @@ TEST(Omnivo_WindowEstimator, marksGrossOutliers) {
     EXPECT_EQ(2, sol.outliers);
 }
 
-TEST(Omnivo_WindowEstimator, poseOnlyKeepsDepths) {
+TEST(Omnivio_WindowEstimator, poseOnlyKeepsDepths) {
     WindowScene s(4, 50, 0.0, 11);
     const WindowFrame truth = s.frames.back();
     s.frames.back().c += Vec3d(0.04, 0, 0);
@@ -504,13 +502,13 @@ TEST(Omnivo_WindowEstimator, poseOnlyKeepsDepths) {
     for (size_t j = 0; j < rho.size(); ++j) EXPECT_EQ(rho[j], s.features[j].inverseDepth);
 }
 
-TEST(Omnivo_WindowEstimator, tooFewFeaturesIsNoSuccess) {
+TEST(Omnivio_WindowEstimator, tooFewFeaturesIsNoSuccess) {
     WindowScene s(3, 4, 0.0, 5);
     WindowEstimator est(s.camera);
     EXPECT_FALSE(est.solve(s.frames, s.features).success);
 }
 
-TEST(Omnivo_WindowEstimator, rejectsBadInput) {
+TEST(Omnivio_WindowEstimator, rejectsBadInput) {
     HyperbolicCamera camera;
     auto bad = [&](void (*edit)(WindowEstimatorOptions&)) {
         WindowEstimatorOptions o;
@@ -577,7 +575,7 @@ std::vector<Vec3d> randomBearings(RNG& rng, int n) {
     return b;
 }
 
-TEST(Omnivo_TwoViewGeometry, relativePoseWithOutliers) {
+TEST(Omnivio_TwoViewGeometry, relativePoseWithOutliers) {
     RNG rng(42);
     const Matx33d R_12 = rotationFromVector(Vec3d(0.05, -0.1, 0.4));
     const Vec3d t_12 = normalize(Vec3d(0.3, -0.2, 0.05));
@@ -589,7 +587,7 @@ TEST(Omnivo_TwoViewGeometry, relativePoseWithOutliers) {
     for (int i = 0; i < 40; ++i) b2[i] = randomBearings(rng, 1)[0];  // 20 % outliers
     RelativePose rp;
     ASSERT_TRUE(estimateRelativePose(b1, b2, 0.002, 200, rp));
-    EXPECT_LT(norm(cv::omnivo::detail::logSO3(R_12.t() * rp.R_12)), 1e-6);
+    EXPECT_LT(norm(cv::omnieval::logSO3(R_12.t() * rp.R_12)), 1e-6);
     EXPECT_LT(norm(rp.t_12 - t_12), 1e-6);
     EXPECT_GE(rp.inlierCount, 158);
     EXPECT_LE(rp.inlierCount, 162);  // an outlier may happen to be consistent
@@ -606,7 +604,7 @@ TEST(Omnivo_TwoViewGeometry, relativePoseWithOutliers) {
     EXPECT_FALSE(triangulateMidpoint(Vec3d(1, 0, 0), Vec3d(1, 0, 0), Matx33d::eye(), Vec3d(0, 1, 0) * 1e-9, depth, parallax));
 }
 
-TEST(Omnivo_TwoViewGeometry, refinementLaterGivesTheSamePose) {
+TEST(Omnivio_TwoViewGeometry, refinementLaterGivesTheSamePose) {
     RNG rng(7);
     const Matx33d R_12 = rotationFromVector(Vec3d(-0.1, 0.05, 0.3));
     const Vec3d t_12 = normalize(Vec3d(-0.2, 0.4, 0.1));
@@ -625,19 +623,19 @@ TEST(Omnivo_TwoViewGeometry, refinementLaterGivesTheSamePose) {
     ASSERT_TRUE(refineRelativePose(b1, b2, 0.003, later));
     // Started from the unit translation (the direct path starts from the RANSAC's own vector), the
     // Levenberg-Marquardt iterations stop at their tolerance a little elsewhere: within 1e-6, far below the noise.
-    EXPECT_LT(norm(cv::omnivo::detail::logSO3(direct.R_12.t() * later.R_12)), 1e-6);
+    EXPECT_LT(norm(cv::omnieval::logSO3(direct.R_12.t() * later.R_12)), 1e-6);
     EXPECT_LT(norm(direct.t_12 - later.t_12), 1e-6);
     EXPECT_EQ(direct.inlierCount, later.inlierCount);
     EXPECT_EQ(direct.inliers, later.inliers);
     // Both are close to the truth; the unrefined model is further off than the refined one.
-    const double refinedError = norm(cv::omnivo::detail::logSO3(R_12.t() * direct.R_12));
-    const double ransacError = norm(cv::omnivo::detail::logSO3(R_12.t() * ransacOnly.R_12));
+    const double refinedError = norm(cv::omnieval::logSO3(R_12.t() * direct.R_12));
+    const double ransacError = norm(cv::omnieval::logSO3(R_12.t() * ransacOnly.R_12));
     EXPECT_LT(refinedError, 1e-3);
     EXPECT_LT(ransacError, 1e-2);
     EXPECT_NE(ransacError, refinedError);
 }
 
-TEST(Omnivo_TwoViewGeometry, rotationOnlyResidualSeparatesRotationFromTranslation) {
+TEST(Omnivio_TwoViewGeometry, rotationOnlyResidualSeparatesRotationFromTranslation) {
     RNG rng(11);
     const Matx33d R_12 = rotationFromVector(Vec3d(0.2, -0.1, 0.6));
     std::vector<Vec3d> b1 = randomBearings(rng, 200), rotated, moved;
@@ -652,7 +650,7 @@ TEST(Omnivo_TwoViewGeometry, rotationOnlyResidualSeparatesRotationFromTranslatio
     for (int i = 0; i < 50; ++i) rotated[i] = moved[i] = randomBearings(rng, 1)[0];  // 25 % outliers
     Matx33d R;
     EXPECT_LT(rotationOnlyResidual(b1, rotated, &R), 1e-7);  // exact despite the outliers (acos resolves 1.5e-8)
-    EXPECT_LT(norm(cv::omnivo::detail::logSO3(R_12.t() * R)), 1e-9);
+    EXPECT_LT(norm(cv::omnieval::logSO3(R_12.t() * R)), 1e-9);
     // With the translation, the best rotation leaves a good part of the true parallax (its median over the
     // inliers, computed here from the points) unexplained.
     std::vector<double> inlierParallax(parallax.begin() + 50, parallax.end());
@@ -662,7 +660,7 @@ TEST(Omnivo_TwoViewGeometry, rotationOnlyResidualSeparatesRotationFromTranslatio
     EXPECT_LT(residual, 2.0 * inlierParallax[75]);
 }
 
-TEST(Omnivo_TwoViewGeometry, rejectsBadInput) {
+TEST(Omnivio_TwoViewGeometry, rejectsBadInput) {
     RNG rng(1);
     std::vector<Vec3d> b = randomBearings(rng, 10), few = randomBearings(rng, 5);
     RelativePose rp;

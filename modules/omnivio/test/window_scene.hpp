@@ -1,11 +1,11 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // Synthetic windows for the WindowEstimator tests and perf test: random points around a camera path and their
 // noisy observations through a camera model, as WindowFeatures anchored in the first frame.
-#ifndef OPENCV_OMNIVO_TEST_WINDOW_SCENE_HPP
-#define OPENCV_OMNIVO_TEST_WINDOW_SCENE_HPP
+#ifndef OPENCV_OMNIVIO_TEST_WINDOW_SCENE_HPP
+#define OPENCV_OMNIVIO_TEST_WINDOW_SCENE_HPP
 
-#include "opencv2/omnivo/camera_model.hpp"
-#include "opencv2/omnivo/window_estimator.hpp"
+#include "opencv2/omnicam/camera_model.hpp"
+#include "opencv2/omnivio/window_estimator.hpp"
 #include <cmath>
 #include <vector>
 
@@ -16,17 +16,17 @@ namespace omnivo_scene {
     `camera` with Gaussian pixel noise (the anchor observation noise-free unless noisyAnchor); points that leave
     the valid image in some frame are drawn again. Features get the exact inverse depth; `points` (if given)
     receives the 3-D points. */
-inline std::vector<cv::omnivo::WindowFeature> observedPoints(const cv::omnivo::CameraModel& camera,
-                                                             const std::vector<cv::omnivo::WindowFrame>& frames,
+inline std::vector<cv::omnivio::WindowFeature> observedPoints(const cv::omnicam::CameraModel& camera,
+                                                             const std::vector<cv::omnivio::WindowFrame>& frames,
                                                              int nPoints, double pixelNoise, cv::RNG& rng,
                                                              bool noisyAnchor = true,
                                                              std::vector<cv::Vec3d>* points = nullptr) {
-    std::vector<cv::omnivo::WindowFeature> features;
+    std::vector<cv::omnivio::WindowFeature> features;
     const int nFrames = (int)frames.size();
     while ((int)features.size() < nPoints) {
         const double az = rng.uniform(0.0, 2 * CV_PI), el = rng.uniform(-0.5, 0.3), d = rng.uniform(2.0, 12.0);
         const cv::Vec3d X = frames[0].c + d * cv::Vec3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
-        cv::omnivo::WindowFeature f;
+        cv::omnivio::WindowFeature f;
         f.id = (int64)features.size();
         bool ok = true;
         for (int i = 0; i < nFrames && ok; ++i) {
@@ -50,7 +50,7 @@ inline std::vector<cv::omnivo::WindowFeature> observedPoints(const cv::omnivo::C
     return features;
 }
 
-}  // namespace omnivo_scene
+}  // namespace omnivio_scene
 }  // namespace opencv_test
 
 #endif

@@ -8,7 +8,10 @@
 // Writes stamped_traj_estimate.txt (rpg format), timing.csv (stages of thesis Table 2.6), cloud.ply and, with
 // --eval, eval.json and trajectory.png against the sequence's ground truth.
 // Exit codes: 0 success, 1 the odometry never initialised (no estimate), 2 bad input.
-#include "opencv2/omnivo.hpp"
+#include "opencv2/omnidata.hpp"
+#include "opencv2/omnieval.hpp"
+#include "opencv2/omnisim/flight.hpp"  // omni_sim's camera rig, the fallback without cam0/sensor.yaml
+#include "opencv2/omnivio.hpp"
 #include "tool_common.hpp"
 #include <opencv2/core/utils/filesystem.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -17,8 +20,12 @@
 #include <iostream>
 
 using namespace cv;
-using namespace cv::omnivo;
-using namespace omnivo_tool;
+using namespace cv::omnicam;
+using namespace cv::omnieval;
+using namespace cv::omnidata;
+using namespace cv::omnivio;
+using cv::omnisim::Flight;
+using namespace omni_tool;
 
 namespace {
 

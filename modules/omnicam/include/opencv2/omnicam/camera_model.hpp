@@ -1,14 +1,14 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
-#ifndef OPENCV_OMNIVO_CAMERA_MODEL_HPP
-#define OPENCV_OMNIVO_CAMERA_MODEL_HPP
+#ifndef OPENCV_OMNICAM_CAMERA_MODEL_HPP
+#define OPENCV_OMNICAM_CAMERA_MODEL_HPP
 
 #include <opencv2/core.hpp>
 #include <string>
 
 namespace cv {
-namespace omnivo {
+namespace omnicam {
 
-//! @addtogroup omnivo
+//! @addtogroup omnicam
 //! @{
 
 /** @brief Common interface of all camera models: pixel <-> unit bearing vector in the camera frame.
@@ -58,7 +58,7 @@ CV_EXPORTS double angleBetweenPixels(const CameraModel& camera, const Point2d& a
 
 //! @}
 
-}  // namespace omnivo
+}  // namespace omnicam
 }  // namespace cv
 
 #endif

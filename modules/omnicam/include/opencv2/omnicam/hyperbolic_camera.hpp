@@ -1,13 +1,13 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
-#ifndef OPENCV_OMNIVO_HYPERBOLIC_CAMERA_HPP
-#define OPENCV_OMNIVO_HYPERBOLIC_CAMERA_HPP
+#ifndef OPENCV_OMNICAM_HYPERBOLIC_CAMERA_HPP
+#define OPENCV_OMNICAM_HYPERBOLIC_CAMERA_HPP
 
-#include "opencv2/omnivo/camera_model.hpp"
+#include "opencv2/omnicam/camera_model.hpp"
 
 namespace cv {
-namespace omnivo {
+namespace omnicam {
 
-//! @addtogroup omnivo
+//! @addtogroup omnicam
 //! @{
 
 /** @brief Geometry of a pinhole camera under a hyperbolic mirror (thesis 2.2.1, Eq. 2.12).
@@ -75,7 +75,7 @@ private:
 
 //! @}
 
-}  // namespace omnivo
+}  // namespace omnicam
 }  // namespace cv
 
 #endif

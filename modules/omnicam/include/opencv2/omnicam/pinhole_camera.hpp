@@ -1,13 +1,13 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
-#ifndef OPENCV_OMNIVO_PINHOLE_CAMERA_HPP
-#define OPENCV_OMNIVO_PINHOLE_CAMERA_HPP
+#ifndef OPENCV_OMNICAM_PINHOLE_CAMERA_HPP
+#define OPENCV_OMNICAM_PINHOLE_CAMERA_HPP
 
-#include "opencv2/omnivo/camera_model.hpp"
+#include "opencv2/omnicam/camera_model.hpp"
 
 namespace cv {
-namespace omnivo {
+namespace omnicam {
 
-//! @addtogroup omnivo
+//! @addtogroup omnicam
 //! @{
 
 /** @brief Distortion-free pinhole camera: u = fx x/z + cx, v = fy y/z + cy; points need z > 0. */
@@ -32,7 +32,7 @@ private:
 
 //! @}
 
-}  // namespace omnivo
+}  // namespace omnicam
 }  // namespace cv
 
 #endif

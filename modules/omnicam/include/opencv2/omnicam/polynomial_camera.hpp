@@ -1,14 +1,14 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
-#ifndef OPENCV_OMNIVO_POLYNOMIAL_CAMERA_HPP
-#define OPENCV_OMNIVO_POLYNOMIAL_CAMERA_HPP
+#ifndef OPENCV_OMNICAM_POLYNOMIAL_CAMERA_HPP
+#define OPENCV_OMNICAM_POLYNOMIAL_CAMERA_HPP
 
-#include "opencv2/omnivo/camera_model.hpp"
+#include "opencv2/omnicam/camera_model.hpp"
 #include <vector>
 
 namespace cv {
-namespace omnivo {
+namespace omnicam {
 
-//! @addtogroup omnivo
+//! @addtogroup omnicam
 //! @{
 
 /** @brief Scaramuzza's polynomial omnidirectional model (thesis Eq. 2.11, OCamCalib).
@@ -82,7 +82,7 @@ private:
 
 //! @}
 
-}  // namespace omnivo
+}  // namespace omnicam
 }  // namespace cv
 
 #endif

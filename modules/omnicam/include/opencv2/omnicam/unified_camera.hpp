@@ -1,13 +1,13 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
-#ifndef OPENCV_OMNIVO_UNIFIED_CAMERA_HPP
-#define OPENCV_OMNIVO_UNIFIED_CAMERA_HPP
+#ifndef OPENCV_OMNICAM_UNIFIED_CAMERA_HPP
+#define OPENCV_OMNICAM_UNIFIED_CAMERA_HPP
 
-#include "opencv2/omnivo/camera_model.hpp"
+#include "opencv2/omnicam/camera_model.hpp"
 
 namespace cv {
-namespace omnivo {
+namespace omnicam {
 
-//! @addtogroup omnivo
+//! @addtogroup omnicam
 //! @{
 
 /** @brief Mei's unified omnidirectional model with radial-tangential distortion, as cv::omnidir uses it.
@@ -45,7 +45,7 @@ private:
 
 //! @}
 
-}  // namespace omnivo
+}  // namespace omnicam
 }  // namespace cv
 
 #endif

@@ -1,13 +1,15 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
-#ifndef OPENCV_OMNIVO_IMU_HPP
-#define OPENCV_OMNIVO_IMU_HPP
+#ifndef OPENCV_OMNIDATA_IMU_HPP
+#define OPENCV_OMNIDATA_IMU_HPP
 
-#include "opencv2/omnivo/flight.hpp"
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
 
 namespace cv {
-namespace omnivo {
+namespace omnidata {
 
-//! @addtogroup omnivo
+//! @addtogroup omnidata
 //! @{
 
 /** @brief Continuous-time IMU noise model (Kalibr / EuRoC conventions).
@@ -37,15 +39,6 @@ struct CV_EXPORTS ImuSample {
     Vec3d acc;      //!< specific force (m/s^2): R^T (a - g), g = (0, 0, -9.81)
 };
 
-/** @brief Samples the IMU of a flight.
-@param flight the flight.
-@param rate sample rate (Hz, > 0; omni_sim uses 200).
-@param noise noise model.
-@param seed random seed of the noise.
-@param timeOffset added to every IMU timestamp (the IMU clock runs ahead by this many seconds). */
-CV_EXPORTS std::vector<ImuSample> synthesizeImu(const Flight& flight, double rate, const ImuNoise& noise,
-                                                uint64 seed = 1, double timeOffset = 0);
-
 /** @brief Writes the EuRoC imu0/data.csv layout: "#timestamp [ns],w_RS_S_x [rad s^-1],...,a_RS_S_z [m s^-2]". */
 CV_EXPORTS void writeImuCsv(const std::string& path, const std::vector<ImuSample>& samples);
 
@@ -55,7 +48,7 @@ CV_EXPORTS std::vector<ImuSample> readImuCsv(const std::string& path);
 
 //! @}
 
-}  // namespace omnivo
+}  // namespace omnidata
 }  // namespace cv
 
 #endif

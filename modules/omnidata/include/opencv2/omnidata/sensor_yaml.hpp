@@ -1,13 +1,13 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
-#ifndef OPENCV_OMNIVO_SENSOR_YAML_HPP
-#define OPENCV_OMNIVO_SENSOR_YAML_HPP
+#ifndef OPENCV_OMNIDATA_SENSOR_YAML_HPP
+#define OPENCV_OMNIDATA_SENSOR_YAML_HPP
 
-#include "opencv2/omnivo/imu.hpp"
+#include "opencv2/omnidata/imu.hpp"
 
 namespace cv {
-namespace omnivo {
+namespace omnidata {
 
-//! @addtogroup omnivo
+//! @addtogroup omnidata
 //! @{
 
 /** @brief One sensor of a EuRoC / Kalibr `<sensor>/sensor.yaml`: its pose in the body frame and its rate; for an
@@ -38,7 +38,7 @@ CV_EXPORTS void writeSensorYaml(const std::string& path, const SensorYaml& senso
 
 //! @}
 
-}  // namespace omnivo
+}  // namespace omnidata
 }  // namespace cv
 
 #endif

@@ -1,14 +1,14 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
-#ifndef OPENCV_OMNIVO_SEQUENCE_HPP
-#define OPENCV_OMNIVO_SEQUENCE_HPP
+#ifndef OPENCV_OMNIDATA_SEQUENCE_HPP
+#define OPENCV_OMNIDATA_SEQUENCE_HPP
 
-#include "opencv2/omnivo/polynomial_camera.hpp"
-#include "opencv2/omnivo/trajectory.hpp"
+#include "opencv2/omnicam/polynomial_camera.hpp"
+#include "opencv2/omnieval/trajectory.hpp"
 
 namespace cv {
-namespace omnivo {
+namespace omnidata {
 
-//! @addtogroup omnivo
+//! @addtogroup omnidata
 //! @{
 
 /** @brief One frame of a sequence in the Multi-FoV layout. */
@@ -17,7 +17,7 @@ struct CV_EXPORTS SequenceFrame {
     double t = 0;            //!< timestamp (s)
     std::string image;       //!< image path, absolute or relative to the sequence folder ("" if not rendered)
     bool hasPose = false;    //!< whether info/groundtruth.txt has this id
-    StampedPose pose;        //!< camera-to-world ground truth (if hasPose)
+    omnieval::StampedPose pose;        //!< camera-to-world ground truth (if hasPose)
 };
 
 /** @brief A sequence folder in the Multi-FoV layout (Zhang et al., ICRA 2016), ours or a real download:
@@ -42,7 +42,7 @@ public:
 
     std::string folder;                  //!< sequence root
     std::vector<SequenceFrame> frames;   //!< frames in file order (images.txt, else groundtruth ids)
-    Ptr<PolynomialCamera> camera;        //!< info/intrinsics.txt, empty if absent
+    Ptr<omnicam::PolynomialCamera> camera;        //!< info/intrinsics.txt, empty if absent
     Mat mask;                            //!< info/mask.png, empty if absent
     std::string imuCsv;                  //!< path of imu0/data.csv, "" if absent
     std::string imuYaml;                 //!< path of imu0/sensor.yaml, "" if absent
@@ -51,7 +51,7 @@ public:
     /** @brief Loads a frame image (throws StsBadArg naming the file if unreadable). */
     Mat image(size_t index, int flags = 0) const;
     /** @brief Ground-truth poses of the frames that have one, with timestamps. */
-    Trajectory groundTruth() const;
+    omnieval::Trajectory groundTruth() const;
 };
 
 /** @brief Writes a sequence folder in the same layout; frames are added one by one, the index files at the end. */
@@ -60,7 +60,7 @@ public:
     /** @brief Prepares folder (must exist) and its data/img, info sub-folders. */
     explicit SequenceWriter(const std::string& folder);
     /** @brief Adds a frame. image may be empty (ground truth only); depth (CV_32F ray distances) optional. */
-    void addFrame(int id, double t, const StampedPose& cameraToWorld, const Mat& image = Mat(), const Mat& depth = Mat());
+    void addFrame(int id, double t, const omnieval::StampedPose& cameraToWorld, const Mat& image = Mat(), const Mat& depth = Mat());
     /** @brief Writes info/images.txt (if images were added), info/groundtruth.txt and stamped_groundtruth.txt. */
     void finish();
     /** @brief Path below the sequence folder. */
@@ -73,7 +73,7 @@ private:
 
 //! @}
 
-}  // namespace omnivo
+}  // namespace omnidata
 }  // namespace cv
 
 #endif

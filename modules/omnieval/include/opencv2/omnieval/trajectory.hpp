@@ -1,6 +1,6 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
-#ifndef OPENCV_OMNIVO_TRAJECTORY_HPP
-#define OPENCV_OMNIVO_TRAJECTORY_HPP
+#ifndef OPENCV_OMNIEVAL_TRAJECTORY_HPP
+#define OPENCV_OMNIEVAL_TRAJECTORY_HPP
 
 #include <opencv2/core.hpp>
 #include <opencv2/core/quaternion.hpp>
@@ -8,9 +8,9 @@
 #include <vector>
 
 namespace cv {
-namespace omnivo {
+namespace omnieval {
 
-//! @addtogroup omnivo
+//! @addtogroup omnieval
 //! @{
 
 /** @brief A timestamped pose, body (or camera) to world. */
@@ -52,7 +52,7 @@ CV_EXPORTS void associate(const Trajectory& gt, const Trajectory& est, double ma
 
 //! @}
 
-}  // namespace omnivo
+}  // namespace omnieval
 }  // namespace cv
 
 #endif

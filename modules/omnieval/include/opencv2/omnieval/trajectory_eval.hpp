@@ -1,13 +1,13 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
-#ifndef OPENCV_OMNIVO_TRAJECTORY_EVAL_HPP
-#define OPENCV_OMNIVO_TRAJECTORY_EVAL_HPP
+#ifndef OPENCV_OMNIEVAL_TRAJECTORY_EVAL_HPP
+#define OPENCV_OMNIEVAL_TRAJECTORY_EVAL_HPP
 
-#include "opencv2/omnivo/trajectory.hpp"
+#include "opencv2/omnieval/trajectory.hpp"
 
 namespace cv {
-namespace omnivo {
+namespace omnieval {
 
-//! @addtogroup omnivo
+//! @addtogroup omnieval
 //! @{
 
 /** @brief How an estimate is aligned to ground truth before errors are computed (as rpg_trajectory_evaluation). */
@@ -86,7 +86,7 @@ CV_EXPORTS Mat plotTrajectories(const std::vector<TrajectoryErrors>& results, co
 
 //! @}
 
-}  // namespace omnivo
+}  // namespace omnieval
 }  // namespace cv
 
 #endif

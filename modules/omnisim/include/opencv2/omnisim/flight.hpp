@@ -1,13 +1,13 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
-#ifndef OPENCV_OMNIVO_FLIGHT_HPP
-#define OPENCV_OMNIVO_FLIGHT_HPP
+#ifndef OPENCV_OMNISIM_FLIGHT_HPP
+#define OPENCV_OMNISIM_FLIGHT_HPP
 
-#include "opencv2/omnivo/trajectory.hpp"
+#include "opencv2/omnieval/trajectory.hpp"
 
 namespace cv {
-namespace omnivo {
+namespace omnisim {
 
-//! @addtogroup omnivo
+//! @addtogroup omnisim
 //! @{
 
 /** @brief The synthetic scenes of omni_sim (after thesis 2.3.6 and Fig. 2.21). */
@@ -56,7 +56,7 @@ public:
     FlightState state(double t) const;
 
     /** @brief Body poses sampled at rate Hz from 0 to the duration. */
-    Trajectory sample(double rate) const;
+    omnieval::Trajectory sample(double rate) const;
 
     /** @brief Camera-to-body transform used by omni_sim (camera 8 cm above the IMU, axes aligned). */
     static void cameraToBody(Matx33d& R_BC, Vec3d& t_BC);
@@ -78,7 +78,7 @@ private:
 
 //! @}
 
-}  // namespace omnivo
+}  // namespace omnisim
 }  // namespace cv
 
 #endif

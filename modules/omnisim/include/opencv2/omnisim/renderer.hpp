@@ -1,14 +1,14 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
-#ifndef OPENCV_OMNIVO_RENDERER_HPP
-#define OPENCV_OMNIVO_RENDERER_HPP
+#ifndef OPENCV_OMNISIM_RENDERER_HPP
+#define OPENCV_OMNISIM_RENDERER_HPP
 
-#include "opencv2/omnivo/hyperbolic_camera.hpp"
-#include "opencv2/omnivo/synthetic_scene.hpp"
+#include "opencv2/omnicam/hyperbolic_camera.hpp"
+#include "opencv2/omnisim/synthetic_scene.hpp"
 
 namespace cv {
-namespace omnivo {
+namespace omnisim {
 
-//! @addtogroup omnivo
+//! @addtogroup omnisim
 //! @{
 
 /** @brief Image formation options of OmniRenderer. */
@@ -22,14 +22,14 @@ struct CV_EXPORTS RenderOptions {
 
 /** @brief CPU ray caster rendering a SyntheticScene through the exact hyperbolic mirror (thesis Eq. 2.12).
 
-The rays of all sub-pixel samples are computed once with HyperbolicCamera::unproject (T_H); each frame
+The rays of all sub-pixel samples are computed once with omnicam::HyperbolicCamera::unproject (T_H); each frame
 rotates them into the world and traces them with cv::parallel_for_. Output: 8-bit grey image, the mirror
 rim (outside) black and the central self-reflection (camera body) dark; mask() marks valid pixels.
 */
 class CV_EXPORTS OmniRenderer {
 public:
     /** @brief Throws StsBadArg for supersample outside [1, 4] or negative blur, vignetting or noise. */
-    OmniRenderer(const HyperbolicCamera& camera, const RenderOptions& options = RenderOptions());
+    OmniRenderer(const omnicam::HyperbolicCamera& camera, const RenderOptions& options = RenderOptions());
 
     /** @brief Renders one frame.
     @param scene the scene.
@@ -37,16 +37,16 @@ public:
     @param image output CV_8U image.
     @param depth if not null, receives CV_32F ray distances from F1 of the pixel centres (0 where invalid).
     @param noiseSeed seed of the sensor noise. */
-    void render(const SyntheticScene& scene, const StampedPose& cameraToWorld, Mat& image, Mat* depth = nullptr,
+    void render(const SyntheticScene& scene, const omnieval::StampedPose& cameraToWorld, Mat& image, Mat* depth = nullptr,
                 uint64 noiseSeed = 0) const;
 
     /** @brief Valid-pixel mask (255 inside the mirror annulus, one pixel eroded at both borders). */
     const Mat& mask() const { return mask_; }
     /** @brief The camera. */
-    const HyperbolicCamera& camera() const { return camera_; }
+    const omnicam::HyperbolicCamera& camera() const { return camera_; }
 
 private:
-    HyperbolicCamera camera_;
+    omnicam::HyperbolicCamera camera_;
     RenderOptions options_;
     std::vector<Vec3f> rays_;  // camera-frame rays, supersample^2 per pixel, row-major; zero if none
     Mat mask_, self_, vignette_;
@@ -54,7 +54,7 @@ private:
 
 //! @}
 
-}  // namespace omnivo
+}  // namespace omnisim
 }  // namespace cv
 
 #endif

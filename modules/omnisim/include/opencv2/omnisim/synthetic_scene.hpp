@@ -1,13 +1,13 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
-#ifndef OPENCV_OMNIVO_SYNTHETIC_SCENE_HPP
-#define OPENCV_OMNIVO_SYNTHETIC_SCENE_HPP
+#ifndef OPENCV_OMNISIM_SYNTHETIC_SCENE_HPP
+#define OPENCV_OMNISIM_SYNTHETIC_SCENE_HPP
 
-#include "opencv2/omnivo/flight.hpp"
+#include "opencv2/omnisim/flight.hpp"
 
 namespace cv {
-namespace omnivo {
+namespace omnisim {
 
-//! @addtogroup omnivo
+//! @addtogroup omnisim
 //! @{
 
 /** @brief Procedural surface textures (multi-octave value noise; cells with random shades so no pattern repeats). */
@@ -83,7 +83,7 @@ private:
 
 //! @}
 
-}  // namespace omnivo
+}  // namespace omnisim
 }  // namespace cv
 
 #endif

@@ -1,18 +1,18 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
-#ifndef OPENCV_OMNIVO_FEATURE_TRACKER_HPP
-#define OPENCV_OMNIVO_FEATURE_TRACKER_HPP
+#ifndef OPENCV_OMNIVIO_FEATURE_TRACKER_HPP
+#define OPENCV_OMNIVIO_FEATURE_TRACKER_HPP
 
 #include <opencv2/core.hpp>
 #include <vector>
 
 namespace cv {
-namespace omnivo {
+namespace omnivio {
 
 namespace detail {
 class AffinePatchRefiner;
 }
 
-//! @addtogroup omnivo
+//! @addtogroup omnivio
 //! @{
 
 /** @brief Options of FeatureTracker (thesis 2.2.3 "Feature Set": FAST corners, pyramidal Lucas-Kanade flow). */
@@ -137,7 +137,7 @@ public:
     /** @brief Creates a tracker.
     @param options validated with FeatureTrackerOptions::validate().
     @param mask optional CV_8UC1 valid-pixel mask (non-zero = valid, e.g. OmniRenderer::mask() or
-           CameraModel::validMask()); it fixes the image size. Empty: the whole image is valid (the image
+           omnicam::CameraModel::validMask()); it fixes the image size. Empty: the whole image is valid (the image
            border still counts as the mask border). Throws StsBadArg for another type or if nothing is
            left after the erosion by borderMargin. */
     explicit FeatureTracker(const FeatureTrackerOptions& options = FeatureTrackerOptions(), const Mat& mask = Mat());
@@ -225,7 +225,7 @@ private:
 
 //! @}
 
-}  // namespace omnivo
+}  // namespace omnivio
 }  // namespace cv
 
 #endif

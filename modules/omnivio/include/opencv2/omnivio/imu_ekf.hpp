@@ -1,20 +1,20 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
-#ifndef OPENCV_OMNIVO_IMU_EKF_HPP
-#define OPENCV_OMNIVO_IMU_EKF_HPP
+#ifndef OPENCV_OMNIVIO_IMU_EKF_HPP
+#define OPENCV_OMNIVIO_IMU_EKF_HPP
 
-#include "opencv2/omnivo/imu.hpp"
-#include "opencv2/omnivo/trajectory.hpp"
+#include "opencv2/omnidata/imu.hpp"
+#include "opencv2/omnieval/trajectory.hpp"
 #include <memory>
 
 namespace cv {
-namespace omnivo {
+namespace omnivio {
 
-//! @addtogroup omnivo
+//! @addtogroup omnivio
 //! @{
 
 /** @brief Options of ImuEkf. All sigmas are standard deviations; validate() names the first bad field. */
 struct CV_EXPORTS ImuEkfOptions {
-    ImuNoise noise = ImuNoise::preset("good");  //!< IMU noise densities used for the process noise Q
+    omnidata::ImuNoise noise = omnidata::ImuNoise::preset("good");  //!< IMU noise densities used for the process noise Q
     Matx33d R_BC = Matx33d::eye();  //!< camera-to-body rotation (omni_sim: Flight::cameraToBody)
     Vec3d t_BC;                     //!< camera position in the body (IMU) frame (metres)
     double gravity = 9.81;          //!< magnitude of gravity (m/s^2); world z points up
@@ -93,7 +93,7 @@ public:
     last sample (which is kept as the start of the next propagation step). Throws StsBadArg if samples is
     empty, not finite, or clearly not at rest (mean specific force off gravity by more than 10 %, gyro or
     accelerometer scatter above 0.1 rad/s or 1.5 m/s^2 RMS). */
-    void initializeAtRest(const std::vector<ImuSample>& samples);
+    void initializeAtRest(const std::vector<omnidata::ImuSample>& samples);
 
     /** @brief Initialisation from a known state; the covariance comes from the initial* options. Throws
     StsBadArg for a non-finite field, a zero quaternion or a non-positive scale. */
@@ -105,7 +105,7 @@ public:
     /** @brief Propagates to s.t with the IMU sample s. Times must increase strictly (the first sample after
     initialisation may carry the filter time); otherwise, or for a non-finite sample, throws StsBadArg.
     A step longer than maxImuGap is still integrated and counted by imuGaps(). */
-    void propagate(const ImuSample& s);
+    void propagate(const omnidata::ImuSample& s);
 
     /** @brief Propagates to time t >= the filter time holding the last IMU sample (use it to reach a camera
     frame between two IMU samples; the next propagate() interpolates from there). Needs one sample seen. */
@@ -147,11 +147,11 @@ public:
     /** @brief 16x16 covariance of the error state (class description order). */
     Matx<double, 16, 16> covariance() const;
     /** @brief Body (IMU) pose in the world at the filter time. */
-    StampedPose bodyPose() const;
+    omnieval::StampedPose bodyPose() const;
     /** @brief Camera pose in the world at the filter time (body pose composed with R_BC, t_BC). */
-    StampedPose cameraPose() const;
+    omnieval::StampedPose cameraPose() const;
     /** @brief Pose of the vision frame V in the world (identity before setVisionFrame()). */
-    StampedPose visionFrame() const;
+    omnieval::StampedPose visionFrame() const;
 
     /** @brief Normalised innovation squared of the last update attempt (accepted or not); -1 before any. */
     double lastNis() const;
@@ -169,7 +169,7 @@ private:
 
 //! @}
 
-}  // namespace omnivo
+}  // namespace omnivio
 }  // namespace cv
 
 #endif

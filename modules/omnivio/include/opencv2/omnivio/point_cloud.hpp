@@ -1,15 +1,15 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
-#ifndef OPENCV_OMNIVO_POINT_CLOUD_HPP
-#define OPENCV_OMNIVO_POINT_CLOUD_HPP
+#ifndef OPENCV_OMNIVIO_POINT_CLOUD_HPP
+#define OPENCV_OMNIVIO_POINT_CLOUD_HPP
 
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
 namespace cv {
-namespace omnivo {
+namespace omnivio {
 
-//! @addtogroup omnivo
+//! @addtogroup omnivio
 //! @{
 
 /** @brief Fixed-capacity point cloud: once full, each new point replaces the oldest, so a long run keeps its
@@ -48,7 +48,7 @@ CV_EXPORTS std::vector<Point3f> readPly(const std::string& path);
 
 //! @}
 
-}  // namespace omnivo
+}  // namespace omnivio
 }  // namespace cv
 
 #endif

@@ -1,14 +1,14 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
-#ifndef OPENCV_OMNIVO_TIME_OFFSET_HPP
-#define OPENCV_OMNIVO_TIME_OFFSET_HPP
+#ifndef OPENCV_OMNIVIO_TIME_OFFSET_HPP
+#define OPENCV_OMNIVIO_TIME_OFFSET_HPP
 
-#include "opencv2/omnivo/imu.hpp"
-#include "opencv2/omnivo/trajectory.hpp"
+#include "opencv2/omnidata/imu.hpp"
+#include "opencv2/omnieval/trajectory.hpp"
 
 namespace cv {
-namespace omnivo {
+namespace omnivio {
 
-//! @addtogroup omnivo
+//! @addtogroup omnivio
 //! @{
 
 /** @brief Result of estimateImuTimeOffset(). */
@@ -35,12 +35,12 @@ frames, a lost VO) are not used.
 non-finite value, a maxOffset that is not positive, R_BC that is not a rotation, fewer than 10 intervals
 overlapping the IMU at every candidate offset, or a camera that barely rotates (RMS rate below 0.05 rad/s: the
 offset is not observable). */
-CV_EXPORTS ImuTimeOffset estimateImuTimeOffset(const Trajectory& cameraPoses, const std::vector<ImuSample>& imu,
+CV_EXPORTS ImuTimeOffset estimateImuTimeOffset(const omnieval::Trajectory& cameraPoses, const std::vector<omnidata::ImuSample>& imu,
                                                const Matx33d& R_BC, double maxOffset = 0.1);
 
 //! @}
 
-}  // namespace omnivo
+}  // namespace omnivio
 }  // namespace cv
 
 #endif

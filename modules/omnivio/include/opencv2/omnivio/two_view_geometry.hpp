@@ -1,14 +1,14 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
-#ifndef OPENCV_OMNIVO_TWO_VIEW_GEOMETRY_HPP
-#define OPENCV_OMNIVO_TWO_VIEW_GEOMETRY_HPP
+#ifndef OPENCV_OMNIVIO_TWO_VIEW_GEOMETRY_HPP
+#define OPENCV_OMNIVIO_TWO_VIEW_GEOMETRY_HPP
 
 #include <opencv2/core.hpp>
 #include <vector>
 
 namespace cv {
-namespace omnivo {
+namespace omnivio {
 
-//! @addtogroup omnivo
+//! @addtogroup omnivio
 //! @{
 
 /** @brief Result of estimateRelativePose(). */
@@ -64,7 +64,7 @@ CV_EXPORTS bool triangulateMidpoint(const Vec3d& b1, const Vec3d& b2, const Matx
 
 //! @}
 
-}  // namespace omnivo
+}  // namespace omnivio
 }  // namespace cv
 
 #endif

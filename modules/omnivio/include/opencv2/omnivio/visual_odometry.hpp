@@ -1,18 +1,18 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
-#ifndef OPENCV_OMNIVO_VISUAL_ODOMETRY_HPP
-#define OPENCV_OMNIVO_VISUAL_ODOMETRY_HPP
+#ifndef OPENCV_OMNIVIO_VISUAL_ODOMETRY_HPP
+#define OPENCV_OMNIVIO_VISUAL_ODOMETRY_HPP
 
-#include "opencv2/omnivo/camera_model.hpp"
-#include "opencv2/omnivo/feature_tracker.hpp"
-#include "opencv2/omnivo/imu_ekf.hpp"
-#include "opencv2/omnivo/point_cloud.hpp"
-#include "opencv2/omnivo/window_estimator.hpp"
+#include "opencv2/omnicam/camera_model.hpp"
+#include "opencv2/omnivio/feature_tracker.hpp"
+#include "opencv2/omnivio/imu_ekf.hpp"
+#include "opencv2/omnivio/point_cloud.hpp"
+#include "opencv2/omnivio/window_estimator.hpp"
 #include <memory>
 
 namespace cv {
-namespace omnivo {
+namespace omnivio {
 
-//! @addtogroup omnivo
+//! @addtogroup omnivio
 //! @{
 
 /** @brief Tracking state of OmniVisualOdometry, reported per frame. */
@@ -114,7 +114,7 @@ struct CV_EXPORTS VoFrameResult {
     double t = 0;                    //!< timestamp
     VoState state = VoState::INITIALIZING;  //!< state after this frame
     bool poseValid = false;          //!< pose holds an estimate for this frame
-    StampedPose pose;                //!< camera-to-world (VO units without IMU, metres with IMU)
+    omnieval::StampedPose pose;                //!< camera-to-world (VO units without IMU, metres with IMU)
     Matx66d covariance;              //!< rotation (camera frame, rad) then position; VO units or metres
     int tracks = 0;                  //!< live feature tracks
     int inWindow = 0;                //!< features in the motion problem
@@ -126,7 +126,7 @@ struct CV_EXPORTS VoFrameResult {
                                      //!< "frame gap ...", "imu gap", "imu not at rest"
     /** @brief Poses of earlier frames estimated only now (the frames between the reference frame and the frame
     that completed the initialisation), to be inserted in a trajectory. Empty on most frames. */
-    std::vector<StampedPose> backfill;
+    std::vector<omnieval::StampedPose> backfill;
 };
 
 /** @brief Visual odometry on raw omnidirectional images with optional IMU fusion (thesis 2.2.3, Fig. 2.7).
@@ -149,7 +149,7 @@ Usage, in the style of a VIO facade:
 class CV_EXPORTS OmniVisualOdometry {
 public:
     /** @brief The camera is copied. mask: optional CV_8UC1 valid-pixel mask of the camera's image size. */
-    OmniVisualOdometry(const CameraModel& camera, const OmniVoOptions& options = OmniVoOptions(),
+    OmniVisualOdometry(const omnicam::CameraModel& camera, const OmniVoOptions& options = OmniVoOptions(),
                        const Mat& mask = Mat());
     ~OmniVisualOdometry();
 
@@ -166,7 +166,7 @@ public:
     /** @brief Result of the last frame. */
     const VoFrameResult& lastResult() const;
     /** @brief Current camera-to-world pose and its covariance (see VoFrameResult). */
-    StampedPose pose() const;
+    omnieval::StampedPose pose() const;
     Matx66d poseCovariance() const;
     /** @brief The EKF (only meaningful with useImu). */
     const ImuEkf& ekf() const;
@@ -182,7 +182,7 @@ private:
 
 //! @}
 
-}  // namespace omnivo
+}  // namespace omnivio
 }  // namespace cv
 
 #endif

@@ -1,15 +1,15 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
-#ifndef OPENCV_OMNIVO_WINDOW_ESTIMATOR_HPP
-#define OPENCV_OMNIVO_WINDOW_ESTIMATOR_HPP
+#ifndef OPENCV_OMNIVIO_WINDOW_ESTIMATOR_HPP
+#define OPENCV_OMNIVIO_WINDOW_ESTIMATOR_HPP
 
-#include "opencv2/omnivo/camera_model.hpp"
+#include "opencv2/omnicam/camera_model.hpp"
 #include <memory>
 #include <vector>
 
 namespace cv {
-namespace omnivo {
+namespace omnivio {
 
-//! @addtogroup omnivo
+//! @addtogroup omnivio
 //! @{
 
 /** @brief The two motion-and-depth formulations of thesis 2.2.3 ("Computing the feature correspondence"). */
@@ -133,7 +133,7 @@ depths eliminated, J weighted by 1 / pixelSigma.
 class CV_EXPORTS WindowEstimator {
 public:
     /** @brief The camera must outlive the estimator; options are validated. */
-    WindowEstimator(const CameraModel& camera, const WindowEstimatorOptions& options = WindowEstimatorOptions());
+    WindowEstimator(const omnicam::CameraModel& camera, const WindowEstimatorOptions& options = WindowEstimatorOptions());
     ~WindowEstimator();
 
     /** @brief Optimises frames.back() and the inverse depths of the usable features in place.
@@ -159,7 +159,7 @@ public:
 
 private:
     struct Impl;
-    const CameraModel& camera_;
+    const omnicam::CameraModel& camera_;
     WindowEstimatorOptions options_;
     double radPerPx_ = 0;
     std::unique_ptr<Impl> impl_;
@@ -170,7 +170,7 @@ private:
 
 //! @}
 
-}  // namespace omnivo
+}  // namespace omnivio
 }  // namespace cv
 
 #endif

@@ -1,0 +1,20 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+#ifndef OPENCV_OMNIEVAL_HPP
+#define OPENCV_OMNIEVAL_HPP
+
+/**
+@defgroup omnieval Trajectory files and trajectory evaluation
+
+The trajectory type (cv::omnieval::StampedPose, cv::omnieval::Trajectory) with rpg_trajectory_evaluation
+files, Umeyama alignment (SE3 / SIM3 / position only), absolute trajectory error, relative errors over
+fractions of the path, scale error, the thesis "final displacement" and plots like thesis Fig. 2.17-2.19.
+
+Dependencies: core, imgproc only: a user who only evaluates a trajectory links this library alone. It does
+not depend on the camera, data, simulator or estimator modules.
+*/
+
+#include "opencv2/omnieval/trajectory.hpp"
+#include "opencv2/omnieval/trajectory_eval.hpp"
+#include "opencv2/omnieval/rotation.hpp"
+
+#endif

@@ -1,0 +1,20 @@
+# Shared by the tools/ folders of the omni modules (omnieval, omnisim, omnivio) and their bench/ folders.
+#   omni_tool_test(<module> <name> <expected exit code> <command> <args...>)
+# adds the CTest <module>_tool_<name>: runs the command, checks its exit code and, with RV_LINES set, the
+# number of lines on stderr (bad input: one line). Labels: accuracy, <module>, omni.
+# OMNI_TOOL_DIR: this folder (expect_exit.cmake, tool_common.hpp).
+set(OMNI_TOOL_DIR ${CMAKE_CURRENT_LIST_DIR})
+function(omni_tool_test module name expected)
+  string(REPLACE ";" "|" cmd "${ARGN}")
+  add_test(NAME ${module}_tool_${name}
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" -DEXPECTED=${expected} -DSTDERR_LINES=${RV_LINES}
+                   -P ${OMNI_TOOL_DIR}/expect_exit.cmake)
+  set_tests_properties(${module}_tool_${name} PROPERTIES LABELS "accuracy;${module};omni")
+endfunction()
+# omni_add_tool(<name> <libraries...>): a command-line tool with the shared tool_common.hpp, installed.
+function(omni_add_tool name)
+  add_executable(${name} ${name}.cpp ${OMNI_TOOL_DIR}/tool_common.hpp)
+  target_include_directories(${name} PRIVATE ${OMNI_TOOL_DIR})
+  target_link_libraries(${name} PRIVATE ${ARGN})
+  install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endfunction()

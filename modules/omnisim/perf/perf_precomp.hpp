@@ -1,0 +1,15 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+#ifndef OPENCV_OMNISIM_PERF_PRECOMP_HPP
+#define OPENCV_OMNISIM_PERF_PRECOMP_HPP
+
+#include "opencv2/ts/ts_perf.hpp"
+#include "opencv2/omnisim.hpp"
+
+namespace opencv_test {
+using namespace cv::omnicam;
+using namespace cv::omnieval;
+using namespace cv::omnidata;
+using namespace cv::omnisim;
+}  // namespace opencv_test
+
+#endif

@@ -1,0 +1,19 @@
+# omni_sim, the command-line simulator of cv::omnisim (standalone build only).
+include(${PROJECT_SOURCE_DIR}/modules/omnieval/tools/omni_tool_test.cmake)
+omni_add_tool(omni_sim opencv_omnisim opencv_imgcodecs)
+
+# Tool tests: exit codes on bad input (one stderr line) and small end-to-end renderings.
+if(BUILD_TESTS)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/tooltest)
+  set(RV_LINES 1)
+  omni_tool_test(omnisim no_scene 2 $<TARGET_FILE:omni_sim> --out ${out}/x)
+  omni_tool_test(omnisim bad_scene 2 $<TARGET_FILE:omni_sim> --scene mars --out ${out}/x)
+  omni_tool_test(omnisim bad_frames 2 $<TARGET_FILE:omni_sim> --scene indoor --out ${out}/x --frames 0)
+  omni_tool_test(omnisim bad_calibration 2 $<TARGET_FILE:omni_sim> --scene indoor --out ${out}/x --calibration magic)
+  omni_tool_test(omnisim too_many_frames 2 $<TARGET_FILE:omni_sim> --scene indoor --out ${out}/x --frames 100000)
+  omni_tool_test(omnisim non_empty_out 2 $<TARGET_FILE:omni_sim> --scene indoor --out ${CMAKE_CURRENT_SOURCE_DIR} --trajectory-only)
+  unset(RV_LINES)
+  omni_tool_test(omnisim trajectory_only 0 $<TARGET_FILE:omni_sim> --scene office_eight --out ${out}/office --trajectory-only --force)
+  omni_tool_test(omnisim render_tiny 0 $<TARGET_FILE:omni_sim> --scene urban_canyon --out ${out}/urban --frames 3 --size 96
+                 --supersample 1 --drop-rate 0.3 --time-offset 0.01 --force)
+endif()
