@@ -94,7 +94,7 @@ SensorYaml readSensorYaml(const std::string& path) {
 void writeSensorYaml(const std::string& path, const SensorYaml& s) {
     std::ofstream out(path);
     if (!out) CV_Error_(Error::StsError, ("writeSensorYaml: cannot write '%s'", path.c_str()));
-    out << std::setprecision(12) << "# EuRoC / Kalibr sensor description (written by cv::omnivo::writeSensorYaml)\n"
+    out << std::setprecision(12) << "# EuRoC / Kalibr sensor description (written by cv::omnidata::writeSensorYaml)\n"
         << "sensor_type: " << s.sensorType << "\n"
         << "# sensor-to-body transform\nT_BS:\n  cols: 4\n  rows: 4\n  data: [";
     for (int r = 0; r < 3; ++r)

@@ -1,5 +1,5 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
-// The Multi-FoV sequence layout (Zhang et al., ICRA 2016): reader and writer.
+// The Multi-FoV sequence layout (Zhang et al., ICRA 2016): reader (also of omni_sim's older layout) and writer.
 #include "precomp.hpp"
 #include <opencv2/core/utils/filesystem.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -39,6 +39,28 @@ std::vector<TextRow> readRows(const std::string& path, size_t numbers, bool with
         rows.push_back(row);
     });
     return rows;
+}
+
+void addNote(OmniSequence& seq, const std::string& note) {
+    seq.layoutNote += (seq.layoutNote.empty() ? "" : ", ") + note;
+}
+
+/** calib_results.txt (OCamCalib, with the inverse polynomial) in preference, else info/intrinsics.txt in the
+Multi-FoV layout or, from omni_sim before issue #16, in the OCamCalib layout. */
+void readCamera(OmniSequence& seq) {
+    const std::string ocam = fs::join(seq.folder, "calib_results.txt");
+    const std::string intrinsics = fs::join(seq.folder, "info/intrinsics.txt");
+    const bool haveIntrinsics = fs::exists(intrinsics);
+    const bool multiFov = haveIntrinsics && isMultiFovIntrinsics(intrinsics);
+    if (haveIntrinsics && !multiFov) addNote(seq, "info/intrinsics.txt is in the OCamCalib layout");
+    if (fs::exists(ocam)) {
+        seq.calibrationFile = ocam;
+        seq.camera = makePtr<PolynomialCamera>(PolynomialCamera::readOCamCalib(ocam));
+    } else if (haveIntrinsics) {
+        seq.calibrationFile = intrinsics;
+        seq.camera = makePtr<PolynomialCamera>(multiFov ? readMultiFovIntrinsics(intrinsics)
+                                                        : PolynomialCamera::readOCamCalib(intrinsics));
+    }
 }
 
 }  // namespace
@@ -93,6 +115,8 @@ OmniSequence OmniSequence::open(const std::string& folder) {
                 f.id = id;
                 f.hasPose = true;
                 f.pose = p;
+                const std::string image = fs::join(folder, format("data/img/img%04d_0.png", id));
+                if (fs::exists(image)) f.image = image;  // a download without info/images.txt
                 seq.frames.push_back(f);
             }
         }
@@ -106,8 +130,11 @@ OmniSequence OmniSequence::open(const std::string& folder) {
                                              (int)st.size(), (int)seq.frames.size()));
         for (size_t i = 0; i < st.size(); ++i) seq.frames[i].t = seq.frames[i].pose.t = st[i].t;
     }
-    const std::string intrinsics = fs::join(folder, "info/intrinsics.txt");
-    if (fs::exists(intrinsics)) seq.camera = makePtr<PolynomialCamera>(PolynomialCamera::readOCamCalib(intrinsics));
+    readCamera(seq);
+    for (SequenceFrame& f : seq.frames) {
+        const std::string depth = fs::join(folder, format("data/depth/img%04d_0.depth", f.id));
+        if (fs::exists(depth)) f.depth = depth;
+    }
     const std::string mask = fs::join(folder, "info/mask.png");
     if (fs::exists(mask)) {
         seq.mask = imread(mask, IMREAD_GRAYSCALE);
@@ -119,7 +146,33 @@ OmniSequence OmniSequence::open(const std::string& folder) {
     if (fs::exists(imuYaml)) seq.imuYaml = imuYaml;
     const std::string cameraYaml = fs::join(folder, "cam0/sensor.yaml");
     if (fs::exists(cameraYaml)) seq.cameraYaml = cameraYaml;
+    if (!seq.frames.empty() && seq.frames.front().id == 0) addNote(seq, "frame ids start at 0");
+    if (!seq.layoutNote.empty())
+        seq.layoutNote = "'" + folder + "' is in omni_sim's layout before issue #16 (" + seq.layoutNote +
+                         "), not the Multi-FoV layout; read anyway";
     return seq;
+}
+
+Mat OmniSequence::depth(size_t index) const {
+    if (index >= frames.size())
+        CV_Error_(Error::StsBadArg, ("OmniSequence::depth: index %d out of %d frames", (int)index, (int)frames.size()));
+    const std::string& path = frames[index].depth;
+    if (path.empty()) CV_Error_(Error::StsBadArg, ("OmniSequence::depth: frame %d has no depth map", frames[index].id));
+    Mat depth;
+    detail::forEachDataLine(path, "OmniSequence::depth", [&](int lineNo, const std::string& line) {
+        std::istringstream ss(line);
+        std::vector<float> row;
+        std::string token;
+        while (ss >> token) row.push_back((float)detail::parseNumber(token, path, lineNo, (int)row.size() + 1));
+        if (!depth.empty() && (int)row.size() != depth.cols)
+            CV_Error_(Error::StsParseError, ("%s:%d: %d values, the first row has %d", path.c_str(), lineNo,
+                                             (int)row.size(), depth.cols));
+        depth.push_back(Mat(row).reshape(1, 1));
+    });
+    if (camera && depth.size() != camera->imageSize())
+        CV_Error_(Error::StsParseError, ("%s: depth map is %d x %d, the camera's image %d x %d", path.c_str(), depth.cols,
+                                         depth.rows, camera->imageSize().width, camera->imageSize().height));
+    return depth;
 }
 
 Mat OmniSequence::image(size_t index, int flags) const {
@@ -147,6 +200,7 @@ SequenceWriter::SequenceWriter(const std::string& folder) : folder_(folder) {
 std::string SequenceWriter::path(const std::string& relative) const { return fs::join(folder_, relative); }
 
 void SequenceWriter::addFrame(int id, double t, const StampedPose& pose, const Mat& image, const Mat& depth) {
+    if (id < 0) CV_Error_(Error::StsBadArg, ("SequenceWriter::addFrame: id must be >= 0, got %d", id));
     SequenceFrame f;
     f.id = id;
     f.t = t;

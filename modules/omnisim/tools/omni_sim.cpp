@@ -153,7 +153,7 @@ int run(const Options& o) {
             camera, camera.params().center, Vec2d(camera.params().selfRadius + 1, rim - 1), 4));
     }
     const PolynomialCamera& calib = *calibPtr;
-    calib.writeOCamCalib(writer.path("info/intrinsics.txt"));
+    writeMultiFovIntrinsics(writer.path("info/intrinsics.txt"), calib);  // the Multi-FoV layout
     calib.writeOCamCalib(writer.path("calib_results.txt"));
     writeCameraYaml(writer.path("info/camera.yml"), camera, o);
 
@@ -177,7 +177,7 @@ int run(const Options& o) {
         const StampedPose pose = cameraPose(flight.state(t));
         Mat image, depth;
         if (renderer) renderer->render(scene, pose, image, o.depth ? &depth : nullptr, (uint64)(o.seed * 100003 + i));
-        writer.addFrame((int)i, t, pose, image, depth);
+        writer.addFrame((int)i + 1, t, pose, image, depth);  // Multi-FoV ids start at 1
         ++written;
         if (renderer && (i % 50 == 0 || i + 1 == frames)) {
             const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -40,7 +40,7 @@ void PointCloudBuffer::writePly(const std::string& path) const {
     omnieval::detail::rejectFolder(path, "PointCloudBuffer::writePly");
     std::ofstream out(path, std::ios::binary);
     if (!out) CV_Error_(Error::StsError, ("PointCloudBuffer::writePly: cannot write '%s'", path.c_str()));
-    out << "ply\nformat binary_little_endian 1.0\ncomment RoboVision cv::omnivo triangulated features\n"
+    out << "ply\nformat binary_little_endian 1.0\ncomment RoboVision cv::omnivio triangulated features\n"
         << "element vertex " << count_ << "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
     for (const Point3f& p : points()) {
         const float xyz[3] = {p.x, p.y, p.z};

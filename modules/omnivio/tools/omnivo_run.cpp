@@ -207,6 +207,7 @@ double correctImuClock(const Options& o, const OmniSequence& seq, const OmniVoOp
 int run(const Options& o) {
     const OmniSequence seq = OmniSequence::open(o.sequence);
     if (!seq.camera) throw UsageError{"sequence '" + o.sequence + "' has no info/intrinsics.txt (the calibration)"};
+    if (!seq.layoutNote.empty()) std::cerr << "omnivo_run: " << seq.layoutNote << "\n";
     if (o.imu && seq.imuCsv.empty()) throw UsageError{"--imu: sequence '" + o.sequence + "' has no imu0/data.csv"};
     if (seq.frames.empty() || seq.frames.front().image.empty())
         throw UsageError{"sequence '" + o.sequence + "' lists no images (info/images.txt)"};

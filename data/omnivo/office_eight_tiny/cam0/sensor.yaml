@@ -1,4 +1,4 @@
-# EuRoC / Kalibr sensor description (written by cv::omnivo::writeSensorYaml)
+# EuRoC / Kalibr sensor description (written by cv::omnidata::writeSensorYaml)
 sensor_type: camera
 # sensor-to-body transform
 T_BS:

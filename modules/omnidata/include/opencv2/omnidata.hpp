@@ -15,6 +15,7 @@ Dependencies: cv::omnicam (the sequence's camera), cv::omnieval (its ground-trut
 
 #include "opencv2/omnidata/imu.hpp"
 #include "opencv2/omnidata/sensor_yaml.hpp"
+#include "opencv2/omnidata/multifov_intrinsics.hpp"
 #include "opencv2/omnidata/sequence.hpp"
 
 #endif

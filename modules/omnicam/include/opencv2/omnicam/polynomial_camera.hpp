@@ -58,7 +58,8 @@ public:
     static PolynomialCamera fitToModel(const CameraModel& model, Point2d center, Vec2d validRadius, int degree = 4);
 
     /** @brief Reads an OCamCalib calib_results.txt (centre stored as row, column; image size as height,
-    width). The Multi-FoV data set's omni info/intrinsics.txt is read with the same parser. Throws with the
+    width). (The Multi-FoV data set's info/intrinsics.txt has a layout of its own, read by
+    cv::omnidata::readMultiFovIntrinsics.) Throws with the
     file, line and entry on a malformed file. */
     static PolynomialCamera readOCamCalib(const std::string& path);
 

@@ -13,25 +13,32 @@ namespace omnidata {
 
 /** @brief One frame of a sequence in the Multi-FoV layout. */
 struct CV_EXPORTS SequenceFrame {
-    int id = 0;              //!< frame id (img%04d_0.png)
+    int id = 0;              //!< frame id (img%04d_0.png; from 1 in the Multi-FoV layout)
     double t = 0;            //!< timestamp (s)
     std::string image;       //!< image path, absolute or relative to the sequence folder ("" if not rendered)
+    std::string depth;       //!< depth map path (data/depth/img%04d_0.depth), "" if there is none
     bool hasPose = false;    //!< whether info/groundtruth.txt has this id
     omnieval::StampedPose pose;        //!< camera-to-world ground truth (if hasPose)
 };
 
-/** @brief A sequence folder in the Multi-FoV layout (Zhang et al., ICRA 2016), ours or a real download:
+/** @brief A sequence folder in the Multi-FoV layout (Zhang et al., ICRA 2016), ours or a real download, as
+public readers (mdso's MultiFovReader) read it:
 
-    data/img/img%04d_0.png        images
-    data/depth/img%04d_0.depth    optional ray-distance depth maps (text, one value per pixel, row-major)
-    info/images.txt               "id timestamp img/img%04d_0.png" (path relative to data/)
-    info/groundtruth.txt          "id tx ty tz qx qy qz qw", camera to world
-    info/intrinsics.txt           the camera (OCamCalib calib_results.txt layout)
+    data/img/img%04d_0.png        images, ids from 1 (img0001_0.png)
+    data/depth/img%04d_0.depth    optional ray-distance depth maps (text, whitespace-separated, H lines of W values)
+    info/images.txt               "id timestamp img/img%04d_0.png" (path relative to data/; optional)
+    info/groundtruth.txt          "id tx ty tz qx qy qz qw", camera to world, ids from 1
+    info/intrinsics.txt           the omni camera: "width height", a0..a4, "cx cy" (readMultiFovIntrinsics)
+    calib_results.txt             the same camera as an OCamCalib file (ours; read in preference: it holds the
+                                  inverse polynomial too)
     info/mask.png                 optional valid-pixel mask (255 = mirror area)
     stamped_groundtruth.txt       rpg-style "t tx ty tz qx qy qz qw" (ours)
     imu0/data.csv                 EuRoC-style IMU (ours)
     imu0/sensor.yaml              EuRoC-style IMU noise densities and rate (optional, readSensorYaml)
     cam0/sensor.yaml              EuRoC-style camera-to-body (IMU) transform T_BS (optional, readSensorYaml)
+
+Sequences omni_sim wrote before issue #16 (ids from 0, info/intrinsics.txt in the OCamCalib layout) are still
+read; OmniSequence::layoutNote then says so.
 */
 class CV_EXPORTS OmniSequence {
 public:
@@ -47,9 +54,16 @@ public:
     std::string imuCsv;                  //!< path of imu0/data.csv, "" if absent
     std::string imuYaml;                 //!< path of imu0/sensor.yaml, "" if absent
     std::string cameraYaml;              //!< path of cam0/sensor.yaml, "" if absent
+    std::string calibrationFile;         //!< the file camera was read from ("" if none)
+    /** What the reader accepted that is not the Multi-FoV layout ("" for a folder in it): frame ids from 0 or
+    an info/intrinsics.txt in the OCamCalib layout, as omni_sim wrote them before issue #16. Tools print it. */
+    std::string layoutNote;
 
     /** @brief Loads a frame image (throws StsBadArg naming the file if unreadable). */
     Mat image(size_t index, int flags = 0) const;
+    /** @brief Loads a frame's depth map (CV_32F, H x W ray distances); throws StsBadArg if the frame has none
+    and StsParseError naming file and line if rows differ in length or the size is not the camera's. */
+    Mat depth(size_t index) const;
     /** @brief Ground-truth poses of the frames that have one, with timestamps. */
     omnieval::Trajectory groundTruth() const;
 };
@@ -59,7 +73,8 @@ class CV_EXPORTS SequenceWriter {
 public:
     /** @brief Prepares folder (must exist) and its data/img, info sub-folders. */
     explicit SequenceWriter(const std::string& folder);
-    /** @brief Adds a frame. image may be empty (ground truth only); depth (CV_32F ray distances) optional. */
+    /** @brief Adds a frame (ids from 1 in the Multi-FoV layout; throws StsBadArg for id < 0). image may be empty
+    (ground truth only); depth (CV_32F ray distances) optional. */
     void addFrame(int id, double t, const omnieval::StampedPose& cameraToWorld, const Mat& image = Mat(), const Mat& depth = Mat());
     /** @brief Writes info/images.txt (if images were added), info/groundtruth.txt and stamped_groundtruth.txt. */
     void finish();
