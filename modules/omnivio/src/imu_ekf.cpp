@@ -4,6 +4,7 @@
 // (stochastic cloning, discrete noise). Equations are given in the header and next to the code.
 #include "precomp.hpp"
 #include "opencv2/omnivio/imu_ekf.hpp"
+#include "so3.hpp"
 #include <Eigen/Dense>
 
 namespace cv {
@@ -21,30 +22,10 @@ using Eigen::VectorXd;
 enum : int { kP = 0, kV = 3, kTheta = 6, kBg = 9, kBa = 12, kScale = 15, kCore = 16, kVTheta = 16, kVP = 19,
              kWithVision = 22 };
 
-Matrix3d skew(const Vector3d& w) {
-    Matrix3d S;
-    S << 0, -w.z(), w.y(), w.z(), 0, -w.x(), -w.y(), w.x(), 0;
-    return S;
-}
-
-Matrix3d expSO3(const Vector3d& w) {
-    const double angle = w.norm();
-    if (angle < 1e-12) return Matrix3d::Identity() + skew(w);
-    return Eigen::AngleAxisd(angle, w / angle).toRotationMatrix();
-}
-
-Vector3d logSO3(const Matrix3d& R) {
-    const Eigen::AngleAxisd aa(R);
-    return aa.angle() * aa.axis();
-}
-
-// Right Jacobian of SO(3): Exp(w + dw) ~ Exp(w) Exp(Jr(w) dw).
-Matrix3d rightJacobian(const Vector3d& w) {
-    const double a = w.norm();
-    const Matrix3d W = skew(w);
-    if (a < 1e-6) return Matrix3d::Identity() - 0.5 * W;
-    return Matrix3d::Identity() - (1 - std::cos(a)) / (a * a) * W + (a - std::sin(a)) / (a * a * a) * W * W;
-}
+using detail::expSO3;
+using detail::logSO3;
+using detail::rightJacobian;
+using detail::skew;
 
 Vector3d toEigen(const Vec3d& v) { return Vector3d(v[0], v[1], v[2]); }
 Vec3d toCv(const Vector3d& v) { return Vec3d(v.x(), v.y(), v.z()); }

@@ -3,7 +3,6 @@
 #define OPENCV_OMNIVIO_PRECOMP_HPP
 
 #include "opencv2/omnivio.hpp"
-#include "opencv2/omnieval/rotation.hpp"
 #include "opencv2/omnieval/detail/text_lines.hpp"
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>

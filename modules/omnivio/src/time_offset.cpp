@@ -1,6 +1,7 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // Camera-IMU time offset from rotation rates (see time_offset.hpp).
 #include "precomp.hpp"
+#include "so3.hpp"
 #include "opencv2/omnivio/time_offset.hpp"
 
 namespace cv {
@@ -111,7 +112,7 @@ ImuTimeOffset estimateImuTimeOffset(const Trajectory& cameraPoses, const std::ve
         const StampedPose &a = cameraPoses[i - span], &b = cameraPoses[i];
         const double dt = b.t - a.t;
         // R_WC(t1) = R_WC(t0) Exp(omega_C dt); the body sees omega_B = R_BC omega_C.
-        const Vec3d rate = R_BC * omnieval::logSO3(a.rotation().t() * b.rotation()) * (1.0 / dt);
+        const Vec3d rate = R_BC * detail::logSO3(a.rotation().t() * b.rotation()) * (1.0 / dt);
         intervals.push_back({a.t, b.t, rate});
         rateSq += rate.dot(rate);
     }

@@ -1,6 +1,7 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // OmniVisualOdometry: tracking, initialisation, the window estimator, IMU fusion and the cloud (thesis 2.2.3).
 #include "precomp.hpp"
+#include "so3.hpp"
 #include "opencv2/omnivio/visual_odometry.hpp"
 #include "feature_window.hpp"
 #include "frame_to_frame_odometry.hpp"
@@ -393,7 +394,7 @@ struct OmniVisualOdometry::Impl {
             const WindowFrame& b = window.frames[n - 2];
             const double k = (t - a.t) / std::max(1e-9, a.t - b.t);
             f.c = a.c + k * (a.c - b.c);
-            const Vec3d w = omnieval::logSO3(b.R.t() * a.R);
+            const Vec3d w = detail::logSO3(b.R.t() * a.R);
             Matx33d dR;
             Rodrigues(Vec3d(w * k), dR);
             f.R = a.R * dR;

@@ -5,6 +5,7 @@
 #define OPENCV_OMNIVIO_WINDOW_RESIDUALS_HPP
 
 #include "opencv2/omnicam/camera_model.hpp"
+#include "so3.hpp"
 #include <ceres/ceres.h>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -18,20 +19,6 @@ namespace detail {
 /** Pose parameter block: [qx qy qz qw cx cy cz], camera-to-world rotation and camera centre. */
 typedef Eigen::Map<const Eigen::Quaterniond> ConstQuatMap;
 typedef Eigen::Map<const Eigen::Vector3d> ConstVecMap;
-
-inline Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-    Eigen::Matrix3d S;
-    S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-    return S;
-}
-
-/** Exp map of SO(3) as a quaternion. */
-inline Eigen::Quaterniond expQuat(const Eigen::Vector3d& w) {
-    const double theta = w.norm();
-    if (theta < 1e-12) return Eigen::Quaterniond(1, 0.5 * w.x(), 0.5 * w.y(), 0.5 * w.z()).normalized();
-    const Eigen::Vector3d axis = w / theta;
-    return Eigen::Quaterniond(Eigen::AngleAxisd(theta, axis));
-}
 
 /** Right-perturbed pose manifold: q <- q Exp(dtheta), c <- c + dc. The residuals return their Jacobians on the
     tangent directly in the first six ambient columns (the seventh is zero), so PlusJacobian is [I6; 0]. */

@@ -243,7 +243,7 @@ TEST(Omnivio_WindowEstimator, recoversMotionAndDepthsWithoutNoise) {
         EXPECT_EQ(80, sol.features);
         EXPECT_EQ(0, sol.outliers);
         EXPECT_LT(norm(s.frames.back().c - truth.c), 1e-6);
-        EXPECT_LT(norm(cv::omnieval::logSO3(truth.R.t() * s.frames.back().R)), 1e-6);
+        EXPECT_LT(norm(cv::omnivio::detail::logSO3(truth.R.t() * s.frames.back().R)), 1e-6);
         for (size_t j = 0; j < s.features.size(); ++j)
             EXPECT_NEAR(trueRho[j], s.features[j].inverseDepth, 1e-6 + 1e-4 * trueRho[j]);
         EXPECT_LT(sol.finalRmsPx, 1e-4);
@@ -268,7 +268,7 @@ TEST(Omnivio_WindowEstimator, refinesAllWindowPosesButTheGauge) {
     ASSERT_TRUE(sol.success);
     for (int i = 0; i < 6; ++i) {
         EXPECT_LT(norm(s.frames[i].c - truth[i].c), 1e-6) << i;
-        EXPECT_LT(norm(cv::omnieval::logSO3(truth[i].R.t() * s.frames[i].R)), 1e-6) << i;
+        EXPECT_LT(norm(cv::omnivio::detail::logSO3(truth[i].R.t() * s.frames[i].R)), 1e-6) << i;
     }
     EXPECT_LT(sol.finalRmsPx, 1e-4);
 }
@@ -299,7 +299,7 @@ TEST(Omnivio_WindowEstimator, anchorOutsideTheWindowIsTheSameProblem) {
         ASSERT_TRUE(sa.success && sb.success) << motionMethodName(method);
         EXPECT_EQ(sa.residuals, sb.residuals);
         EXPECT_LT(norm(inside.frames.back().c - outside.frames.back().c), 1e-9);
-        EXPECT_LT(norm(cv::omnieval::logSO3(inside.frames.back().R.t() * outside.frames.back().R)), 1e-9);
+        EXPECT_LT(norm(cv::omnivio::detail::logSO3(inside.frames.back().R.t() * outside.frames.back().R)), 1e-9);
         for (size_t j = 0; j < inside.features.size(); ++j)
             EXPECT_NEAR(inside.features[j].inverseDepth, outside.features[j].inverseDepth, 1e-9) << j;
         for (int r = 0; r < 6; ++r)
@@ -470,7 +470,7 @@ TEST(Omnivio_WindowEstimator, covarianceMatchesTheErrorsOfNoisyTrials) {
         const WindowSolution sol = est.solve(s.frames, s.features);
         ASSERT_TRUE(sol.success);
         Vec6d e;
-        const Vec3d dtheta = cv::omnieval::logSO3(truth.R.t() * s.frames.back().R), dc = s.frames.back().c - truth.c;
+        const Vec3d dtheta = cv::omnivio::detail::logSO3(truth.R.t() * s.frames.back().R), dc = s.frames.back().c - truth.c;
         for (int i = 0; i < 3; ++i) { e[i] = dtheta[i]; e[3 + i] = dc[i]; }
         nees += (e.t() * sol.covariance.inv(DECOMP_CHOLESKY) * e)(0) / trials;
     }
@@ -587,7 +587,7 @@ TEST(Omnivio_TwoViewGeometry, relativePoseWithOutliers) {
     for (int i = 0; i < 40; ++i) b2[i] = randomBearings(rng, 1)[0];  // 20 % outliers
     RelativePose rp;
     ASSERT_TRUE(estimateRelativePose(b1, b2, 0.002, 200, rp));
-    EXPECT_LT(norm(cv::omnieval::logSO3(R_12.t() * rp.R_12)), 1e-6);
+    EXPECT_LT(norm(cv::omnivio::detail::logSO3(R_12.t() * rp.R_12)), 1e-6);
     EXPECT_LT(norm(rp.t_12 - t_12), 1e-6);
     EXPECT_GE(rp.inlierCount, 158);
     EXPECT_LE(rp.inlierCount, 162);  // an outlier may happen to be consistent
@@ -623,13 +623,13 @@ TEST(Omnivio_TwoViewGeometry, refinementLaterGivesTheSamePose) {
     ASSERT_TRUE(refineRelativePose(b1, b2, 0.003, later));
     // Started from the unit translation (the direct path starts from the RANSAC's own vector), the
     // Levenberg-Marquardt iterations stop at their tolerance a little elsewhere: within 1e-6, far below the noise.
-    EXPECT_LT(norm(cv::omnieval::logSO3(direct.R_12.t() * later.R_12)), 1e-6);
+    EXPECT_LT(norm(cv::omnivio::detail::logSO3(direct.R_12.t() * later.R_12)), 1e-6);
     EXPECT_LT(norm(direct.t_12 - later.t_12), 1e-6);
     EXPECT_EQ(direct.inlierCount, later.inlierCount);
     EXPECT_EQ(direct.inliers, later.inliers);
     // Both are close to the truth; the unrefined model is further off than the refined one.
-    const double refinedError = norm(cv::omnieval::logSO3(R_12.t() * direct.R_12));
-    const double ransacError = norm(cv::omnieval::logSO3(R_12.t() * ransacOnly.R_12));
+    const double refinedError = norm(cv::omnivio::detail::logSO3(R_12.t() * direct.R_12));
+    const double ransacError = norm(cv::omnivio::detail::logSO3(R_12.t() * ransacOnly.R_12));
     EXPECT_LT(refinedError, 1e-3);
     EXPECT_LT(ransacError, 1e-2);
     EXPECT_NE(ransacError, refinedError);
@@ -650,7 +650,7 @@ TEST(Omnivio_TwoViewGeometry, rotationOnlyResidualSeparatesRotationFromTranslati
     for (int i = 0; i < 50; ++i) rotated[i] = moved[i] = randomBearings(rng, 1)[0];  // 25 % outliers
     Matx33d R;
     EXPECT_LT(rotationOnlyResidual(b1, rotated, &R), 1e-7);  // exact despite the outliers (acos resolves 1.5e-8)
-    EXPECT_LT(norm(cv::omnieval::logSO3(R_12.t() * R)), 1e-9);
+    EXPECT_LT(norm(cv::omnivio::detail::logSO3(R_12.t() * R)), 1e-9);
     // With the translation, the best rotation leaves a good part of the true parallax (its median over the
     // inliers, computed here from the points) unexplained.
     std::vector<double> inlierParallax(parallax.begin() + 50, parallax.end());
