@@ -3,6 +3,7 @@
 #include "precomp.hpp"
 #include "opencv2/omnivio/feature_tracker.hpp"
 #include "affine_patch_refiner.hpp"
+#include "option_check.hpp"
 #include <opencv2/features2d.hpp>
 #include <opencv2/video/tracking.hpp>
 
@@ -21,14 +22,10 @@ bool insideMask(const Mat& mask, const Point2f& p) {
     return x < mask.cols && y < mask.rows && mask.at<uchar>(y, x) != 0;
 }
 
-// Throws StsBadArg naming the option, its value and the allowed range.
-void requireOption(bool ok, const char* field, double value, const char* range) {
-    if (!ok) CV_Error_(Error::StsBadArg, ("FeatureTrackerOptions::%s = %g must be %s", field, value, range));
-}
-
 }  // namespace
 
 void FeatureTrackerOptions::validate() const {
+    const detail::OptionCheck requireOption("FeatureTrackerOptions");
     requireOption(maxFeatures > 0, "maxFeatures", maxFeatures, "> 0");
     requireOption(gridCols > 0, "gridCols", gridCols, "> 0");
     requireOption(gridRows > 0, "gridRows", gridRows, "> 0");

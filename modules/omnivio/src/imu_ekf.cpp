@@ -4,6 +4,7 @@
 // (stochastic cloning, discrete noise). Equations are given in the header and next to the code.
 #include "precomp.hpp"
 #include "opencv2/omnivio/imu_ekf.hpp"
+#include "option_check.hpp"
 #include "so3.hpp"
 #include <Eigen/Dense>
 
@@ -64,10 +65,6 @@ void requireCovariance(const MatrixXd& M, const char* what) {
         CV_Error_(Error::StsBadArg, ("%s must be positive definite (Cholesky failed)", what));
 }
 
-void requireOption(bool ok, const char* field, double value, const char* rule) {
-    if (!ok) CV_Error_(Error::StsBadArg, ("ImuEkfOptions.%s must be %s, got %g", field, rule, value));
-}
-
 MatrixXd toEigen(const Mat& m, const char* what) {
     if (m.empty() || m.channels() != 1 || (m.depth() != CV_64F && m.depth() != CV_32F))
         CV_Error_(Error::StsBadArg, ("%s must be a non-empty single-channel CV_64F or CV_32F matrix", what));
@@ -82,6 +79,7 @@ MatrixXd toEigen(const Mat& m, const char* what) {
 }  // namespace
 
 void ImuEkfOptions::validate() const {
+    const detail::OptionCheck requireOption("ImuEkfOptions");
     requireOption(std::isfinite(noise.gyroNoise) && noise.gyroNoise >= 0, "noise.gyroNoise", noise.gyroNoise, ">= 0");
     requireOption(std::isfinite(noise.gyroBiasWalk) && noise.gyroBiasWalk >= 0, "noise.gyroBiasWalk",
                   noise.gyroBiasWalk, ">= 0");

@@ -1,6 +1,7 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // OmniVisualOdometry: tracking, initialisation, the window estimator, IMU fusion and the cloud (thesis 2.2.3).
 #include "precomp.hpp"
+#include "option_check.hpp"
 #include "so3.hpp"
 #include "opencv2/omnivio/visual_odometry.hpp"
 #include "feature_window.hpp"
@@ -19,11 +20,6 @@ std::string voStateName(VoState state) {
 }
 
 namespace {
-
-void requirePositive(double v, const char* name) {
-    if (!(v > 0) || !std::isfinite(v))
-        CV_Error_(Error::StsBadArg, ("OmniVoOptions: %s must be > 0, got %g", name, v));
-}
 
 double deg2rad(double d) { return d * CV_PI / 180.0; }
 
@@ -53,39 +49,34 @@ struct SegmentTransform {
 }  // namespace
 
 void OmniVoOptions::validate() const {
+    const detail::OptionCheck check("OmniVoOptions");
     tracker.validate();
     window.validate();
-    if (method != VoMethod::WINDOW && method != VoMethod::FRAME_TO_FRAME)
-        CV_Error(Error::StsBadArg, "OmniVoOptions: method is not WINDOW or FRAME_TO_FRAME");
-    requirePositive(keyframeParallaxDeg, "keyframeParallaxDeg");
-    requirePositive(triangulationParallaxDeg, "triangulationParallaxDeg");
-    if (!(keyframeFeatureRatio >= 0 && keyframeFeatureRatio <= 1))
-        CV_Error_(Error::StsBadArg, ("OmniVoOptions: keyframeFeatureRatio must be in [0, 1], got %g", keyframeFeatureRatio));
-    requirePositive(initParallaxDeg, "initParallaxDeg");
-    requirePositive(ransacThresholdPx, "ransacThresholdPx");
-    requirePositive(maxFrameGap, "maxFrameGap");
-    requirePositive(imuInitSeconds, "imuInitSeconds");
-    requirePositive(visionCovarianceScale, "visionCovarianceScale");
-    requirePositive(relativeUpdateScaleSigma, "relativeUpdateScaleSigma");
-    if (!(visionDriftRate >= 0) || !(visionRotationDrift >= 0))
-        CV_Error(Error::StsBadArg, "OmniVoOptions: visionDriftRate and visionRotationDrift must be >= 0");
-    requirePositive(cloudParallaxDeg, "cloudParallaxDeg");
-    if (initMinInliers < 8) CV_Error_(Error::StsBadArg, ("OmniVoOptions: initMinInliers must be >= 8, got %d", initMinInliers));
-    if (ransacIterations < 1)
-        CV_Error_(Error::StsBadArg, ("OmniVoOptions: ransacIterations must be >= 1, got %d", ransacIterations));
-    if (minTracks < 6) CV_Error_(Error::StsBadArg, ("OmniVoOptions: minTracks must be >= 6, got %d", minTracks));
-    if (!(darkFrameLevel >= 0 && darkFrameLevel < 255))
-        CV_Error_(Error::StsBadArg, ("OmniVoOptions: darkFrameLevel must be in [0, 255), got %g", darkFrameLevel));
-    if (refineKeyframeInterval < 0 || refineKeyframeInterval > 1000)
-        CV_Error_(Error::StsBadArg, ("OmniVoOptions: refineKeyframeInterval must be in [0, 1000], got %d",
-                                     refineKeyframeInterval));
-    if (maxGatedUpdates < 1)
-        CV_Error_(Error::StsBadArg, ("OmniVoOptions: maxGatedUpdates must be >= 1, got %d", maxGatedUpdates));
-    if (maxFusionRestarts < 0)
-        CV_Error_(Error::StsBadArg, ("OmniVoOptions: maxFusionRestarts must be >= 0, got %d", maxFusionRestarts));
-    requirePositive(fusionRestartWindow, "fusionRestartWindow");
-    if (maxCloudPoints < 1)
-        CV_Error_(Error::StsBadArg, ("OmniVoOptions: maxCloudPoints must be >= 1, got %d", maxCloudPoints));
+    check(method == VoMethod::WINDOW || method == VoMethod::FRAME_TO_FRAME, "method", (int)method,
+          "WINDOW or FRAME_TO_FRAME");
+    check.positive("keyframeParallaxDeg", keyframeParallaxDeg);
+    check.positive("triangulationParallaxDeg", triangulationParallaxDeg);
+    check(keyframeFeatureRatio >= 0 && keyframeFeatureRatio <= 1, "keyframeFeatureRatio", keyframeFeatureRatio,
+          "in [0, 1]");
+    check.positive("initParallaxDeg", initParallaxDeg);
+    check.positive("ransacThresholdPx", ransacThresholdPx);
+    check.positive("maxFrameGap", maxFrameGap);
+    check.positive("imuInitSeconds", imuInitSeconds);
+    check.positive("visionCovarianceScale", visionCovarianceScale);
+    check.positive("relativeUpdateScaleSigma", relativeUpdateScaleSigma);
+    check(visionDriftRate >= 0, "visionDriftRate", visionDriftRate, ">= 0");
+    check(visionRotationDrift >= 0, "visionRotationDrift", visionRotationDrift, ">= 0");
+    check.positive("cloudParallaxDeg", cloudParallaxDeg);
+    check(initMinInliers >= 8, "initMinInliers", initMinInliers, ">= 8");
+    check(ransacIterations >= 1, "ransacIterations", ransacIterations, ">= 1");
+    check(minTracks >= 6, "minTracks", minTracks, ">= 6");
+    check(darkFrameLevel >= 0 && darkFrameLevel < 255, "darkFrameLevel", darkFrameLevel, "in [0, 255)");
+    check(refineKeyframeInterval >= 0 && refineKeyframeInterval <= 1000, "refineKeyframeInterval",
+          refineKeyframeInterval, "in [0, 1000]");
+    check(maxGatedUpdates >= 1, "maxGatedUpdates", maxGatedUpdates, ">= 1");
+    check(maxFusionRestarts >= 0, "maxFusionRestarts", maxFusionRestarts, ">= 0");
+    check.positive("fusionRestartWindow", fusionRestartWindow);
+    check(maxCloudPoints >= 1, "maxCloudPoints", maxCloudPoints, ">= 1");
     if (useImu) ekf.validate();
 }
 

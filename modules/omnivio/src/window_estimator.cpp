@@ -2,6 +2,7 @@
 // Joint motion and depth estimation over the last L frames (thesis 2.2.3, the N + 6 problem) with Ceres.
 #include "precomp.hpp"
 #include "opencv2/omnivio/window_estimator.hpp"
+#include "option_check.hpp"
 #include "window_residuals.hpp"
 
 #include <Eigen/Cholesky>
@@ -21,32 +22,21 @@ std::string motionMethodName(MotionMethod method) {
 }
 
 void WindowEstimatorOptions::validate() const {
-    if (method != MotionMethod::INVERSE && method != MotionMethod::FORWARD)
-        CV_Error(Error::StsBadArg, "WindowEstimatorOptions: method is not INVERSE or FORWARD");
-    if (windowLength < 2 || windowLength > kMaxWindow)
-        CV_Error_(Error::StsBadArg, ("WindowEstimatorOptions: windowLength must be in [2, %d], got %d", kMaxWindow,
-                                     windowLength));
-    if (minObservations < 2 || minObservations > windowLength)
-        CV_Error_(Error::StsBadArg, ("WindowEstimatorOptions: minObservations must be in [2, windowLength], got %d",
-                                     minObservations));
-    if (!(pixelSigma > 0) || !std::isfinite(pixelSigma))
-        CV_Error_(Error::StsBadArg, ("WindowEstimatorOptions: pixelSigma must be > 0, got %g", pixelSigma));
-    if (!(huberPx > 0) || !std::isfinite(huberPx))
-        CV_Error_(Error::StsBadArg, ("WindowEstimatorOptions: huberPx must be > 0, got %g", huberPx));
-    if (!(outlierPx > 0) || !std::isfinite(outlierPx))
-        CV_Error_(Error::StsBadArg, ("WindowEstimatorOptions: outlierPx must be > 0, got %g", outlierPx));
-    if (anchorRay != AnchorRay::EXACT && anchorRay != AnchorRay::MEASURED_ON_REFINE && anchorRay != AnchorRay::MEASURED)
-        CV_Error_(Error::StsBadArg, ("WindowEstimatorOptions: anchorRay is not EXACT, MEASURED_ON_REFINE or MEASURED, "
-                                     "got %d", (int)anchorRay));
-    if (refineIterations < 0 || refineIterations > 100)
-        CV_Error_(Error::StsBadArg, ("WindowEstimatorOptions: refineIterations must be in [0, 100], got %d",
-                                     refineIterations));
-    if (pointIterations < 1 || pointIterations > 20)
-        CV_Error_(Error::StsBadArg, ("WindowEstimatorOptions: pointIterations must be in [1, 20], got %d",
-                                     pointIterations));
-    if (maxIterations < 1 || maxIterations > 100)
-        CV_Error_(Error::StsBadArg, ("WindowEstimatorOptions: maxIterations must be in [1, 100], got %d",
-                                     maxIterations));
+    const detail::OptionCheck check("WindowEstimatorOptions");
+    check(method == MotionMethod::INVERSE || method == MotionMethod::FORWARD, "method", (int)method,
+          "INVERSE or FORWARD");
+    check(windowLength >= 2 && windowLength <= kMaxWindow, "windowLength", windowLength,
+          format("in [2, %d]", kMaxWindow).c_str());
+    check(minObservations >= 2 && minObservations <= windowLength, "minObservations", minObservations,
+          "in [2, windowLength]");
+    check.positive("pixelSigma", pixelSigma);
+    check.positive("huberPx", huberPx);
+    check.positive("outlierPx", outlierPx);
+    check(anchorRay == AnchorRay::EXACT || anchorRay == AnchorRay::MEASURED_ON_REFINE || anchorRay == AnchorRay::MEASURED,
+          "anchorRay", (int)anchorRay, "EXACT, MEASURED_ON_REFINE or MEASURED");
+    check(refineIterations >= 0 && refineIterations <= 100, "refineIterations", refineIterations, "in [0, 100]");
+    check(pointIterations >= 1 && pointIterations <= 20, "pointIterations", pointIterations, "in [1, 20]");
+    check(maxIterations >= 1 && maxIterations <= 100, "maxIterations", maxIterations, "in [1, 100]");
 }
 
 /** Cost-function pools and parameter storage, kept between frames so a solve does not allocate per feature. */
