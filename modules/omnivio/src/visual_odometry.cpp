@@ -82,7 +82,7 @@ void OmniVoOptions::validate() const {
 
 struct OmniVisualOdometry::Impl {
     Impl(const CameraModel& cam, const OmniVoOptions& o, const Mat& mask)
-        : camera(cam.clone()), options(o), tracker(o.tracker, mask), estimator(*camera, o.window), ekf(gatedEkfOptions(o.ekf)),
+        : camera(cam.clone()), options(o), fusingImu(o.useImu), tracker(o.tracker, mask), estimator(*camera, o.window), ekf(gatedEkfOptions(o.ekf)),
           cloud(o.maxCloudPoints) {
         const int capacity = 2 * o.tracker.maxFeatures + 64;
         window.reset(capacity, o.window.windowLength, options.keepAnchors);
@@ -95,7 +95,8 @@ struct OmniVisualOdometry::Impl {
     }
 
     Ptr<CameraModel> camera;
-    OmniVoOptions options;
+    const OmniVoOptions options;  // as the user gave them; run-time state is below (fusingImu)
+    bool fusingImu;                // the IMU is fused now: options.useImu until the fusion is abandoned
     FeatureTracker tracker;
     WindowEstimator estimator;
     ImuEkf ekf;
@@ -184,7 +185,7 @@ struct OmniVisualOdometry::Impl {
     // --- initialisation -----------------------------------------------------------------------------
     /** Reference frame = first frame of window.frames; the newest frame is replaced until the parallax suffices. */
     bool initialize(double t, const std::vector<TrackedFeature>& tracked) {
-        if (options.useImu && !ekf.isInitialized()) {
+        if (fusingImu && !ekf.isInitialized()) {
             if (result.event.empty()) result.event = waitingForImuEvent();
             return false;
         }
@@ -193,7 +194,7 @@ struct OmniVisualOdometry::Impl {
         if (window.frames.size() == 2) window.popNewestFrame();
         window.pushFrame(frame, tracked, bearings, [](const WindowFeature&) {});
         if (window.frames.size() == 1) {
-            if (options.useImu) refEkfCamera = ekf.cameraPose();
+            if (fusingImu) refEkfCamera = ekf.cameraPose();
             return false;
         }
         // Correspondences reference <-> current.
@@ -287,7 +288,7 @@ struct OmniVisualOdometry::Impl {
         segmentPath = 0;
         segmentFrames = 0;
         lastSegmentPosition = Vec3d();
-        if (options.useImu) {
+        if (fusingImu) {
             const double metric = norm(ekf.cameraPose().position - refEkfCamera.position);
             ekf.setVisionFrame(metric > 0.01 ? baseline / metric : 0.0);
             segmentScale = ekf.state().scale;
@@ -317,7 +318,7 @@ struct OmniVisualOdometry::Impl {
         WindowFrame frame;
         frame.t = t;
         window.pushFrame(frame, tracked, bearings, [](const WindowFeature&) {});
-        if (options.useImu) refEkfCamera = ekf.cameraPose();
+        if (fusingImu) refEkfCamera = ekf.cameraPose();
     }
 
     bool lostThisFrame = false;
@@ -344,7 +345,7 @@ struct OmniVisualOdometry::Impl {
         tick = getTickCount();
         // The amortised bundle adjustment: after every k-th new keyframe this frame's solve frees the window poses.
         // Not with the IMU: the EKF cloned the keyframes' poses (see refineKeyframeInterval).
-        const bool refineNow = !options.useImu && options.refineKeyframeInterval > 0 &&
+        const bool refineNow = !fusingImu && options.refineKeyframeInterval > 0 &&
                                keyframesSinceRefine >= options.refineKeyframeInterval;
         if (refineNow) keyframesSinceRefine = 0;
         WindowSolution sol = refineNow ? estimator.refine(window.frames, window.features)
@@ -390,7 +391,7 @@ struct OmniVisualOdometry::Impl {
             Rodrigues(Vec3d(w * k), dR);
             f.R = a.R * dR;
         }
-        if (options.useImu && ekf.isInitialized() && haveEkfRotation) {
+        if (fusingImu && ekf.isInitialized() && haveEkfRotation) {
             // The gyro's rotation since the last frame; the EKF's absolute attitude is not needed, so an EKF error
             // cannot leak into the VO's initial guess.
             f.R = a.R * (lastEkfRotation.t() * ekf.cameraPose().rotation());
@@ -430,7 +431,7 @@ struct OmniVisualOdometry::Impl {
     // --- the baseline ----------------------------------------------------------------------------------
     bool f2fStarted = false;
     bool frameToFrame(double t, const std::vector<TrackedFeature>& tracked) {
-        if (options.useImu && !ekf.isInitialized()) {
+        if (fusingImu && !ekf.isInitialized()) {
             result.event = waitingForImuEvent();
             return false;
         }
@@ -475,7 +476,7 @@ struct OmniVisualOdometry::Impl {
 
     // --- output and fusion -----------------------------------------------------------------------------
     StampedPose outputPose(double t, const Matx33d& R, const Vec3d& c) const {
-        if (options.useImu) {
+        if (fusingImu) {
             const StampedPose V = ekf.visionFrame();
             const double lambda = ekf.state().scale;
             return StampedPose::fromRotation(t, V.position + V.rotation() * (toVisionFrame(c) * (1.0 / lambda)),
@@ -485,7 +486,7 @@ struct OmniVisualOdometry::Impl {
     }
 
     Vec3d outputPoint(const Vec3d& X) const {
-        if (options.useImu) {
+        if (fusingImu) {
             const StampedPose V = ekf.visionFrame();
             return V.position + V.rotation() * (toVisionFrame(X) * (1.0 / ekf.state().scale));
         }
@@ -519,7 +520,7 @@ struct OmniVisualOdometry::Impl {
 
     bool pendingImuGap = false;  // an IMU gap seen by feedImu, reported with the next frame
     void fuseImuTo(double t) {
-        if (!options.useImu || !ekf.isInitialized()) return;
+        if (!fusingImu || !ekf.isInitialized()) return;
         const int gaps = ekf.imuGaps();
         if (t > ekf.state().t) ekf.propagateTo(t);
         if (ekf.imuGaps() > gaps || pendingImuGap) result.event = "imu gap";
@@ -545,7 +546,7 @@ struct OmniVisualOdometry::Impl {
         if (options.maxFusionRestarts == 0 || fusionRestarts < options.maxFusionRestarts) return;
         result.event += format("; imu fusion abandoned after %d restarts in %.1f s: vision only from here",
                                fusionRestarts, t - firstFusionRestart);
-        options.useImu = false;  // the vision-only segment continues from the last output pose
+        fusingImu = false;  // the vision-only segment continues from the last output pose
         goodOut = 0;  // ... but not with the fused velocity, which is what went wrong: the VO's own unit scale
     }
 
@@ -558,7 +559,7 @@ struct OmniVisualOdometry::Impl {
             const bool useWindow = options.method == VoMethod::WINDOW;
             const Matx33d R = useWindow ? window.frames.back().R : f2fPose.rotation();
             const Vec3d c = useWindow ? window.frames.back().c : f2fPose.position;
-            if (options.useImu && useWindow && ekf.hasVisionFrame()) {
+            if (fusingImu && useWindow && ekf.hasVisionFrame()) {
                 Matx66d cov = visionCovariance(lastCovariance * options.visionCovarianceScale);
                 segmentPath += norm(c - lastSegmentPosition);
                 lastSegmentPosition = c;
@@ -595,25 +596,25 @@ struct OmniVisualOdometry::Impl {
                     }
                 }
             }
-            result.pose = options.useImu && ekf.hasVisionFrame() ? ekf.cameraPose() : (useWindow ? outputPose(t, R, c) : f2fPose);
+            result.pose = fusingImu && ekf.hasVisionFrame() ? ekf.cameraPose() : (useWindow ? outputPose(t, R, c) : f2fPose);
             result.pose.t = t;
-            result.covariance = options.useImu ? cameraCovariance() : outputCovariance(lastCovariance);
+            result.covariance = fusingImu ? cameraCovariance() : outputCovariance(lastCovariance);
             result.poseValid = true;
             prevOut = lastOut;
             lastOut = result.pose;
             ++goodOut;
-        } else if (options.useImu && ekf.isInitialized()) {
+        } else if (fusingImu && ekf.isInitialized()) {
             result.pose = ekf.cameraPose();
             result.pose.t = t;
             result.covariance = cameraCovariance();
             result.poseValid = true;
         }
-        result.scale = options.useImu ? (ekf.hasVisionFrame() ? ekf.state().scale : 1.0) : 1.0 / segment.s;
-        if (options.useImu && ekf.isInitialized()) {
+        result.scale = fusingImu ? (ekf.hasVisionFrame() ? ekf.state().scale : 1.0) : 1.0 / segment.s;
+        if (fusingImu && ekf.isInitialized()) {
             lastEkfRotation = ekf.cameraPose().rotation();
             haveEkfRotation = true;
         }
-        result.timing.fusionMs = options.useImu ? msSince(tick) : 0.0;
+        result.timing.fusionMs = fusingImu ? msSince(tick) : 0.0;
         result.timing.totalMs = msSince(t0);
     }
 
@@ -643,7 +644,7 @@ struct OmniVisualOdometry::Impl {
     }
 
     void feedImu(double t, const Vec3d& gyro, const Vec3d& acc) {
-        if (!options.useImu) return;
+        if (!fusingImu) return;
         if (!std::isfinite(t) || !std::isfinite(norm(gyro)) || !std::isfinite(norm(acc)))
             CV_Error(Error::StsBadArg, "OmniVisualOdometry::feedImu: t, gyro and acc must be finite");
         if (!(t > lastImuTime))
@@ -699,6 +700,7 @@ Matx66d OmniVisualOdometry::poseCovariance() const { return impl_->result.covari
 const ImuEkf& OmniVisualOdometry::ekf() const { return impl_->ekf; }
 const PointCloudBuffer& OmniVisualOdometry::cloud() const { return impl_->cloud; }
 const OmniVoOptions& OmniVisualOdometry::options() const { return impl_->options; }
+bool OmniVisualOdometry::isFusingImu() const { return impl_->fusingImu; }
 
 }  // namespace omnivio
 }  // namespace cv

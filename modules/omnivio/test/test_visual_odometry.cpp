@@ -174,7 +174,8 @@ TEST(Omnivio_VisualOdometry, abandonsTheFusionOfAnImuTheFilterIsWrongAbout) {
     for (size_t i = 0; i < results.size(); ++i)
         if (results[i].event.find("imu fusion abandoned") != std::string::npos) abandoned = (int)i;
     ASSERT_GE(abandoned, 0) << "the fusion kept restarting without giving up";
-    EXPECT_FALSE(vo.options().useImu);
+    EXPECT_FALSE(vo.isFusingImu());
+    EXPECT_TRUE(vo.options().useImu);  // the options stay as given
     int trackingAfter = 0;
     for (size_t i = abandoned + 1; i < results.size(); ++i) trackingAfter += results[i].state == VoState::TRACKING;
     EXPECT_GT(trackingAfter, int(results.size() - abandoned) / 2);

@@ -81,7 +81,8 @@ struct CV_EXPORTS OmniVoOptions {
     int maxGatedUpdates = 15;          //!< this many VO updates in a row rejected by the EKF gate restart the VO
     /** Fusion restarts (scale runaway or maxGatedUpdates gated VO updates) within fusionRestartWindow seconds
     after which the IMU is no longer fused and the run goes on vision-only (poses in the VO's own scale,
-    continued from the last pose; options().useImu then reads false and the frame's event says so). Why: an
+    continued from the last pose; OmniVisualOdometry::isFusingImu() then returns false and the frame's event
+    says so; the options themselves never change after construction). Why: an
     IMU the EKF is wrong about (noise densities far off, a large accelerometer bias the initialisation
     cannot see) makes every restart dead-reckon with a wrong velocity, and the output drifts without bound.
     0: never give up. */
@@ -172,8 +173,11 @@ public:
     const ImuEkf& ekf() const;
     /** @brief Triangulated features in the world frame of pose(). */
     const PointCloudBuffer& cloud() const;
-    /** @brief Options in use. */
+    /** @brief The options given at construction (never changed by the odometry). */
     const OmniVoOptions& options() const;
+    /** @brief Whether the IMU is being fused: options().useImu until the fusion is abandoned
+    (OmniVoOptions::maxFusionRestarts), false from then on. */
+    bool isFusingImu() const;
 
 private:
     struct Impl;
