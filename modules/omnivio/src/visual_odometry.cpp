@@ -132,12 +132,12 @@ struct OmniVisualOdometry::Impl {
         lastImageTime = t;
         fuseImuTo(t);
         if (isDark(image)) {
-            result.event = "dark frame skipped";
+            setEvent(VoEventType::DARK_FRAME_SKIPPED, "dark frame skipped");
             finishFrame(t, t0, false);
             return result;
         }
         if (gap > options.maxFrameGap && state != VoState::INITIALIZING) {
-            result.event = format("frame gap %.3f s: restarting", gap);
+            setEvent(VoEventType::FRAME_GAP, format("frame gap %.3f s: restarting", gap));
             lostThisFrame = true;
             loseTracking(true);
         }
@@ -186,7 +186,7 @@ struct OmniVisualOdometry::Impl {
     /** Reference frame = first frame of window.frames; the newest frame is replaced until the parallax suffices. */
     bool initialize(double t, const std::vector<TrackedFeature>& tracked) {
         if (fusingImu && !ekf.isInitialized()) {
-            if (result.event.empty()) result.event = waitingForImuEvent();
+            if (result.events.empty()) setWaitingForImuEvent();
             return false;
         }
         WindowFrame frame;
@@ -265,7 +265,7 @@ struct OmniVisualOdometry::Impl {
         startSegment(t, ref);
         state = VoState::TRACKING;
         newestIsKeyframe = true;
-        result.event = result.event.empty() ? "initialized" : result.event + "; initialized";
+        addEvent(VoEventType::INITIALIZED, "initialized");
         result.inWindow = triangulated;
         lastCovariance = Matx66d::eye() * 1e-4;
         return true;
@@ -356,7 +356,7 @@ struct OmniVisualOdometry::Impl {
         result.outliers = sol.outliers;
         result.rmsPx = sol.finalRmsPx;
         if (!sol.success || result.inWindow < options.minTracks) {
-            result.event = format("lost: %d features in the motion problem", result.inWindow);
+            setEvent(VoEventType::LOST, format("lost: %d features in the motion problem", result.inWindow));
             lostThisFrame = true;
             loseTracking(false);
             restartInitialization(t, tracked);  // this frame becomes the new reference
@@ -432,7 +432,7 @@ struct OmniVisualOdometry::Impl {
     bool f2fStarted = false;
     bool frameToFrame(double t, const std::vector<TrackedFeature>& tracked) {
         if (fusingImu && !ekf.isInitialized()) {
-            result.event = waitingForImuEvent();
+            setWaitingForImuEvent();
             return false;
         }
         const int64 tick = getTickCount();
@@ -461,7 +461,7 @@ struct OmniVisualOdometry::Impl {
         tracker.remove(outlierIds);
         if (!ok) {
             if (state == VoState::TRACKING) {
-                result.event = format("lost: %d relative-pose inliers", inliers);
+                setEvent(VoEventType::LOST, format("lost: %d relative-pose inliers", inliers));
                 lostThisFrame = true;
                 loseTracking(false);
             }
@@ -523,7 +523,7 @@ struct OmniVisualOdometry::Impl {
         if (!fusingImu || !ekf.isInitialized()) return;
         const int gaps = ekf.imuGaps();
         if (t > ekf.state().t) ekf.propagateTo(t);
-        if (ekf.imuGaps() > gaps || pendingImuGap) result.event = "imu gap";
+        if (ekf.imuGaps() > gaps || pendingImuGap) setEvent(VoEventType::IMU_GAP, "imu gap");
         pendingImuGap = false;
     }
 
@@ -544,8 +544,8 @@ struct OmniVisualOdometry::Impl {
         }
         ++fusionRestarts;
         if (options.maxFusionRestarts == 0 || fusionRestarts < options.maxFusionRestarts) return;
-        result.event += format("; imu fusion abandoned after %d restarts in %.1f s: vision only from here",
-                               fusionRestarts, t - firstFusionRestart);
+        addEvent(VoEventType::FUSION_ABANDONED, format("imu fusion abandoned after %d restarts in %.1f s: vision only "
+                                                       "from here", fusionRestarts, t - firstFusionRestart));
         fusingImu = false;  // the vision-only segment continues from the last output pose
         goodOut = 0;  // ... but not with the fused velocity, which is what went wrong: the VO's own unit scale
     }
@@ -575,8 +575,8 @@ struct OmniVisualOdometry::Impl {
                 const double lambda = ekf.state().scale;
                 if (!(lambda > segmentScale / 3 && lambda < segmentScale * 3) || !std::isfinite(norm(ekf.state().p))) {
                     // The scale ran away from its initial value (the VO broke or the fusion diverged): restart.
-                    result.event += (result.event.empty() ? "" : "; ") + format("scale %.3g left [%.3g, %.3g]: restarting",
-                                                                                lambda, segmentScale / 3, segmentScale * 3);
+                    addEvent(VoEventType::SCALE_RESTART, format("scale %.3g left [%.3g, %.3g]: restarting", lambda,
+                                                                segmentScale / 3, segmentScale * 3));
                     lostThisFrame = true;
                     loseTracking(false);
                     gatedInARow = 0;
@@ -585,10 +585,10 @@ struct OmniVisualOdometry::Impl {
                     gatedInARow = 0;
                     moveVisionKeyframe(R, c);
                 } else {
-                    result.event += (result.event.empty() ? "" : "; ") + std::string("vo update gated");
+                    addEvent(VoEventType::VO_UPDATE_GATED, "vo update gated");
                     if (++gatedInARow >= options.maxGatedUpdates) {
                         // VO and EKF disagree for too long: start a new VO segment (and vision frame) from here.
-                        result.event += "; vo and imu inconsistent: restarting";
+                        addEvent(VoEventType::FUSION_INCONSISTENT, "vo and imu inconsistent: restarting");
                         lostThisFrame = true;
                         loseTracking(false);
                         gatedInARow = 0;
@@ -672,9 +672,14 @@ struct OmniVisualOdometry::Impl {
         }
     }
     bool imuNotAtRest = false;
-    const char* waitingForImuEvent() const {
-        return imuNotAtRest ? "imu not at rest: waiting for the IMU initialisation" : "waiting for the IMU initialisation";
+    void setWaitingForImuEvent() {
+        if (imuNotAtRest) setEvent(VoEventType::IMU_NOT_AT_REST, "imu not at rest: waiting for the IMU initialisation");
+        else setEvent(VoEventType::WAITING_FOR_IMU, "waiting for the IMU initialisation");
     }
+    /** The frame's only event (replaces what an earlier stage of the frame reported). */
+    void setEvent(VoEventType type, const std::string& message) { result.events.assign(1, VoEvent{type, message}); }
+    /** One more event of the frame. */
+    void addEvent(VoEventType type, const std::string& message) { result.events.push_back(VoEvent{type, message}); }
 
     std::vector<Vec3d> scratch1, scratch2;
     std::vector<int> scratchIdx;
@@ -700,6 +705,16 @@ Matx66d OmniVisualOdometry::poseCovariance() const { return impl_->result.covari
 const ImuEkf& OmniVisualOdometry::ekf() const { return impl_->ekf; }
 const PointCloudBuffer& OmniVisualOdometry::cloud() const { return impl_->cloud; }
 const OmniVoOptions& OmniVisualOdometry::options() const { return impl_->options; }
+
+bool VoFrameResult::hasEvent(VoEventType type) const {
+    return std::any_of(events.begin(), events.end(), [type](const VoEvent& e) { return e.type == type; });
+}
+
+std::string VoFrameResult::eventText() const {
+    std::string text;
+    for (const VoEvent& e : events) text += (text.empty() ? "" : "; ") + e.message;
+    return text;
+}
 bool OmniVisualOdometry::isFusingImu() const { return impl_->fusingImu; }
 
 }  // namespace omnivio

@@ -172,7 +172,7 @@ TEST(Omnivio_VisualOdometry, abandonsTheFusionOfAnImuTheFilterIsWrongAbout) {
     const Trajectory est = run(vo, f, &results);
     int abandoned = -1;
     for (size_t i = 0; i < results.size(); ++i)
-        if (results[i].event.find("imu fusion abandoned") != std::string::npos) abandoned = (int)i;
+        if (results[i].hasEvent(VoEventType::FUSION_ABANDONED)) abandoned = (int)i;
     ASSERT_GE(abandoned, 0) << "the fusion kept restarting without giving up";
     EXPECT_FALSE(vo.isFusingImu());
     EXPECT_TRUE(vo.options().useImu);  // the options stay as given
@@ -201,7 +201,7 @@ TEST(Omnivio_VisualOdometry, survivesDarkFramesFlipsAndDroppedFrames) {
     const Trajectory est = run(vo, f, &results, edit, {60, 61, 62, 63});  // four dropped frames
     int dark = 0, lost = 0, recovered = 0;
     for (const VoFrameResult& r : results) {
-        dark += r.event == "dark frame skipped";
+        dark += r.hasEvent(VoEventType::DARK_FRAME_SKIPPED);
         lost += r.state == VoState::LOST;
         if (r.frame > 160 && r.state == VoState::TRACKING) ++recovered;
     }
@@ -223,7 +223,7 @@ TEST(Omnivio_VisualOdometry, imuGapAndMemoryBounds) {
     std::vector<VoFrameResult> results;
     run(vo, copy, &results);
     int gaps = 0;
-    for (const VoFrameResult& r : results) gaps += r.event.find("imu gap") != std::string::npos;
+    for (const VoFrameResult& r : results) gaps += r.hasEvent(VoEventType::IMU_GAP);
     EXPECT_GE(gaps, 1);
     EXPECT_GE(vo.ekf().imuGaps(), 1);
     EXPECT_LE(vo.cloud().size(), 10);  // the ring keeps its capacity
@@ -279,7 +279,8 @@ TEST(Omnivio_VisualOdometry, reportsAnImuThatIsNotAtRest) {
     OmniVisualOdometry vo(f.camera, smallImageOptions(true), f.mask);
     for (int i = 0; i < 40; ++i) vo.feedImu(0.005 * i, Vec3d(), Vec3d(0, 0, 15.0));  // 50 % off gravity
     const VoFrameResult& r = vo.feedImage(0.2, f.images[0]);
-    EXPECT_NE(std::string::npos, r.event.find("imu not at rest")) << r.event;
+    EXPECT_TRUE(r.hasEvent(VoEventType::IMU_NOT_AT_REST)) << r.eventText();
+    EXPECT_NE(std::string::npos, r.eventText().find("imu not at rest")) << r.eventText();
     EXPECT_FALSE(r.poseValid);
     EXPECT_FALSE(vo.ekf().isInitialized());
 }

@@ -241,7 +241,7 @@ int run(const Options& o) {
         timing << format("%lld,%.6f,%s,%d,%d,%d,%.3f,%.6g,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,", (long long)r.frame, t,
                          voStateName(r.state).c_str(), r.tracks, r.inWindow, r.outliers, r.rmsPx, r.scale, r.timing.featuresMs,
                          r.timing.flowMs, r.timing.motionMs, r.timing.depthMs, r.timing.fusionMs, r.timing.totalMs)
-               << r.event << "\n";
+               << r.eventText() << "\n";
         if (!o.quiet && (i % 50 == 0 || i + 1 == n))
             std::fprintf(stderr, "\romnivo_run: frame %zu/%zu  %-12s tracks %3d  %.2f ms   ", i + 1, n,
                          voStateName(r.state).c_str(), r.tracks, r.timing.totalMs);

@@ -25,6 +25,28 @@ enum class VoState {
 /** @brief "initializing", "tracking" or "lost". */
 CV_EXPORTS std::string voStateName(VoState state);
 
+/** @brief What happened in a frame besides the pose update (VoFrameResult::events). */
+enum class VoEventType {
+    DARK_FRAME_SKIPPED,   //!< the frame was too dark or blank to track (OmniVoOptions::darkFrameLevel)
+    FRAME_GAP,            //!< the time since the last frame exceeded maxFrameGap: restarting
+    WAITING_FOR_IMU,      //!< useImu: the EKF waits for its static initialisation
+    IMU_NOT_AT_REST,      //!< ... and the IMU samples seen so far were not at rest
+    INITIALIZED,          //!< the odometry (re)initialised in this frame
+    LOST,                 //!< too few features or relative-pose inliers: the next frame starts over
+    IMU_GAP,              //!< the IMU stream had a gap before this frame
+    SCALE_RESTART,        //!< the fused scale left its allowed range: a new VO segment starts
+    VO_UPDATE_GATED,      //!< the EKF's chi-square gate rejected this frame's VO pose
+    FUSION_INCONSISTENT,  //!< maxGatedUpdates VO poses in a row were gated: a new VO segment starts
+    FUSION_ABANDONED      //!< maxFusionRestarts restarts within fusionRestartWindow: vision only from here
+};
+
+/** @brief One event of a frame: its type and a message with the numbers (e.g. "lost: 12 features in the motion
+problem"). */
+struct CV_EXPORTS VoEvent {
+    VoEventType type = VoEventType::INITIALIZED;  //!< what happened
+    std::string message;                          //!< human-readable, with the values involved
+};
+
 /** @brief Motion estimators of OmniVisualOdometry. */
 enum class VoMethod {
     WINDOW,         //!< joint motion and depth over the last L frames (thesis 2.2.3), WindowEstimatorOptions::method
@@ -123,8 +145,11 @@ struct CV_EXPORTS VoFrameResult {
     double rmsPx = 0;                //!< reprojection RMS after the solve
     double scale = 1;                //!< VO units per output unit: the EKF's lambda with the IMU, else the segment's
     VoFrameTiming timing;            //!< stage timing
-    std::string event;               //!< "" or what happened: "initialized", "lost: ...", "dark frame skipped",
-                                     //!< "frame gap ...", "imu gap", "imu not at rest"
+    std::vector<VoEvent> events;     //!< what happened besides the pose update, in order (usually none)
+    /** @brief Whether events holds an event of this type. */
+    bool hasEvent(VoEventType type) const;
+    /** @brief The events' messages joined by "; " ("" without events), as omnivo_run's timing.csv shows them. */
+    std::string eventText() const;
     /** @brief Poses of earlier frames estimated only now (the frames between the reference frame and the frame
     that completed the initialisation), to be inserted in a trajectory. Empty on most frames. */
     std::vector<omnieval::StampedPose> backfill;
