@@ -173,6 +173,27 @@ struct WindowEstimator::Impl {
     detail::FixedPoseBearingResidual* makeBearingCost(detail::FixedPoseBearingResidual*) {
         return new detail::FixedPoseBearingResidual(kMaxWindow);
     }
+
+    // The stages of WindowEstimator::run, in order (defined below).
+    /** What the stages of one run share. */
+    struct RunSetup {
+        MotionMethod method;
+        bool inverse, freeDepths;
+        double sigma, huber;  // of an observation (px or rad); Huber threshold in sigma units
+        int rows;             // residual rows per observation
+        int last, firstFree;  // the current frame; the first frame with a free pose
+    };
+    void packWindow(const std::vector<WindowFrame>& frames, size_t featureCount);
+    double observationError(const WindowEstimator& est, const std::vector<WindowFrame>& frames, const RunSetup& s,
+                            const WindowFeature& f, const Evaluated& e) const;
+    double addFeatures(const WindowEstimator& est, ceres::Problem& problem, ceres::LossFunction* loss,
+                       const std::vector<WindowFrame>& frames, std::vector<WindowFeature>& features, const RunSetup& s,
+                       WindowSolution& sol);
+    void setPoseBlocks(ceres::Problem& problem, const RunSetup& s);
+    ceres::Solver::Summary solveProblem(ceres::Problem& problem, const WindowEstimatorOptions& o, const RunSetup& s);
+    int addInformation(const WindowEstimator& est, const std::vector<WindowFrame>& frames,
+                       std::vector<WindowFeature>& features, const RunSetup& s, WindowSolution& sol, double& sumSq);
+    bool poseCovariance(const ceres::Problem& problem, const RunSetup& s, int inlierObs, WindowSolution& sol);
 };
 
 WindowEstimator::WindowEstimator(const CameraModel& camera, const WindowEstimatorOptions& options)
@@ -298,158 +319,152 @@ void WindowEstimator::refineAnchoredPoint(const std::vector<WindowFrame>& frames
     }
 }
 
-WindowSolution WindowEstimator::run(std::vector<WindowFrame>& frames, std::vector<WindowFeature>& features,
-                                    bool freeDepths, bool refinePoses) {
-    checkWindow(frames, features, options_.windowLength);
-    Impl& m = *impl_;
-    const int last = (int)frames.size() - 1;
-    m.poses.resize(7 * frames.size());
-    for (size_t i = 0; i < frames.size(); ++i) detail::packPose(frames[i].R, frames[i].c, &m.poses[7 * i]);
-    m.rho.resize(features.size());
-    m.anchors.resize(7 * features.size());
-    m.used.clear();
+void WindowEstimator::Impl::packWindow(const std::vector<WindowFrame>& frames, size_t featureCount) {
+    poses.resize(7 * frames.size());
+    for (size_t i = 0; i < frames.size(); ++i) detail::packPose(frames[i].R, frames[i].c, &poses[7 * i]);
+    rho.resize(featureCount);
+    anchors.resize(7 * featureCount);
+    used.clear();
+}
 
-    ceres::Problem::Options po;
-    po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-    po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-    po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-    po.enable_fast_removal = false;
-    ceres::Problem problem(po);
-    const bool inverse = options_.method == MotionMethod::INVERSE;
-    const double sigma = inverse ? options_.pixelSigma : options_.pixelSigma * radPerPx_;
-    ceres::HuberLoss loss(options_.huberPx / options_.pixelSigma);  // residuals are already divided by sigma
+// Pixel error of an evaluated observation. The inverse method's residual is the pixel error over sigma; the
+// forward one's is a bearing error, so its outlier test and RMS take the projection (pixels, like the inverse).
+double WindowEstimator::Impl::observationError(const WindowEstimator& est, const std::vector<WindowFrame>& frames,
+                                               const RunSetup& s, const WindowFeature& f, const Evaluated& e) const {
+    return s.inverse ? s.sigma * std::sqrt(e.r[0] * e.r[0] + e.r[1] * e.r[1]) : est.pixelError(frames, f, e.obs);
+}
 
-    // Free poses: the last one (thesis), or all but the two oldest (they fix position, rotation and scale).
-    const int firstFree = (refinePoses && freeDepths && last >= 2) ? 2 : last;
-    WindowSolution sol;
+// Adds the residuals of every usable feature whose prediction projects; returns their initial sum of squared
+// pixel errors and sets sol.features and sol.residuals.
+double WindowEstimator::Impl::addFeatures(const WindowEstimator& est, ceres::Problem& problem, ceres::LossFunction* loss,
+                                          const std::vector<WindowFrame>& frames, std::vector<WindowFeature>& features,
+                                          const RunSetup& s, WindowSolution& sol) {
     size_t poseIndex = 0, fixedIndex = 0;  // cost functions used from each pool
     int depthObservations = 0;             // observations in the fixed-pose blocks
-    const double huber = options_.huberPx / options_.pixelSigma;
-    const int rows = inverse ? 2 : 3;  // residual rows per observation
-    // Pixel error of an evaluated observation. The inverse method's residual is the pixel error over sigma; the
-    // forward one's is a bearing error, so its outlier test and RMS take the projection (pixels, like the inverse).
-    auto observationError = [&](const WindowFeature& f, const Impl::Evaluated& e) {
-        return inverse ? sigma * std::sqrt(e.r[0] * e.r[0] + e.r[1] * e.r[1]) : pixelError(frames, f, e.obs);
-    };
     double sumSq0 = 0;
-    m.costs.clear();
+    costs.clear();
     for (size_t j = 0; j < features.size(); ++j) {
         WindowFeature& f = features[j];
-        if (!usable(f, last, options_.minObservations)) continue;
-        m.rho[j] = f.inverseDepth;
-        Impl::FeatureCosts c;
-        c.anchor = m.anchorPose(f, j);
-        c.fixed = m.fixedPoseCost(options_.method, fixedIndex, f, c.anchor, firstFree, sigma, huber);
-        c.fixedTerms = c.fixed ? c.fixed->num_residuals() / rows : 0;
+        if (!usable(f, s.last, est.options().minObservations)) continue;
+        rho[j] = f.inverseDepth;
+        FeatureCosts c;
+        c.anchor = anchorPose(f, j);
+        c.fixed = fixedPoseCost(s.method, fixedIndex, f, c.anchor, s.firstFree, s.sigma, s.huber);
+        c.fixedTerms = c.fixed ? c.fixed->num_residuals() / s.rows : 0;
         c.poseBegin = poseIndex;
         for (int k = 1 + c.fixedTerms; k < f.count; ++k) {  // the fixed-pose observations come first
-            m.observationCost(options_.method, poseIndex + c.poseCount, f, k, sigma);
+            observationCost(s.method, poseIndex + c.poseCount, f, k, s.sigma);
             c.poseObs[c.poseCount++] = k;
         }
         // Skip a feature whose current prediction does not project (behind the mirror): the solver could not start.
-        if (!m.evaluateFeature(options_.method, c, f, &m.rho[j], firstFree, false)) continue;
+        if (!evaluateFeature(s.method, c, f, &rho[j], s.firstFree, false)) continue;
         double featureSq = 0;
         bool projects = true;
-        for (int q = 0; q < m.evaluatedCount && projects; ++q) {
-            const double e = observationError(f, m.evaluated[q]);
+        for (int q = 0; q < evaluatedCount && projects; ++q) {
+            const double e = observationError(est, frames, s, f, evaluated[q]);
             projects = std::isfinite(e);
             featureSq += e * e;
         }
         if (!projects) continue;
         sumSq0 += featureSq;
         if (c.fixed) {
-            problem.AddResidualBlock(c.fixed, nullptr, &m.rho[j]);  // the Huber loss is inside, per observation
+            problem.AddResidualBlock(c.fixed, nullptr, &rho[j]);  // the Huber loss is inside, per observation
             ++fixedIndex;
         }
         for (int q = 0; q < c.poseCount; ++q)
-            problem.AddResidualBlock(inverse ? static_cast<ceres::CostFunction*>(m.reprojection[poseIndex + q].get())
-                                             : static_cast<ceres::CostFunction*>(m.bearing[poseIndex + q].get()),
-                                     &loss, c.anchor, &m.poses[7 * f.obs[c.poseObs[q]].frame], &m.rho[j]);
+            problem.AddResidualBlock(s.inverse ? static_cast<ceres::CostFunction*>(reprojection[poseIndex + q].get())
+                                               : static_cast<ceres::CostFunction*>(bearing[poseIndex + q].get()),
+                                     loss, c.anchor, &poses[7 * f.obs[c.poseObs[q]].frame], &rho[j]);
         poseIndex += c.poseCount;
         depthObservations += c.fixedTerms;
         if (f.obs[0].frame == WindowFeature::kAnchorOutside && problem.HasParameterBlock(c.anchor)) {
-            problem.SetManifold(c.anchor, &m.manifold);
+            problem.SetManifold(c.anchor, &manifold);
             problem.SetParameterBlockConstant(c.anchor);
         }
-        problem.SetParameterLowerBound(&m.rho[j], 0, 1e-6);
-        if (!freeDepths) problem.SetParameterBlockConstant(&m.rho[j]);
-        m.used.push_back((int)j);
-        m.costs.push_back(c);
+        problem.SetParameterLowerBound(&rho[j], 0, 1e-6);
+        if (!s.freeDepths) problem.SetParameterBlockConstant(&rho[j]);
+        used.push_back((int)j);
+        costs.push_back(c);
     }
-    sol.features = (int)m.used.size();
+    sol.features = (int)used.size();
     sol.residuals = (int)poseIndex + depthObservations;
-    if (sol.features < 6) return sol;  // fewer constraints than a pose needs, with margin
+    return sumSq0;
+}
 
-    for (int i = 0; i <= last; ++i) {
-        double* x = &m.poses[7 * i];
+// The window's poses on the pose manifold; the ones before firstFree constant.
+void WindowEstimator::Impl::setPoseBlocks(ceres::Problem& problem, const RunSetup& s) {
+    for (int i = 0; i <= s.last; ++i) {
+        double* x = &poses[7 * i];
         if (!problem.HasParameterBlock(x)) continue;
-        problem.SetManifold(x, &m.manifold);
-        if (i < firstFree) problem.SetParameterBlockConstant(x);
+        problem.SetManifold(x, &manifold);
+        if (i < s.firstFree) problem.SetParameterBlockConstant(x);
     }
-    if (!problem.HasParameterBlock(&m.poses[7 * last])) return sol;
+}
 
+ceres::Solver::Summary WindowEstimator::Impl::solveProblem(ceres::Problem& problem, const WindowEstimatorOptions& o,
+                                                           const RunSetup& s) {
     ceres::Solver::Options so;
-    so.linear_solver_type = freeDepths ? ceres::DENSE_SCHUR : ceres::DENSE_QR;
-    so.max_num_iterations = options_.maxIterations;
-    if (firstFree < last && options_.refineIterations > 0) so.max_num_iterations = options_.refineIterations;
+    so.linear_solver_type = s.freeDepths ? ceres::DENSE_SCHUR : ceres::DENSE_QR;
+    so.max_num_iterations = o.maxIterations;
+    if (s.firstFree < s.last && o.refineIterations > 0) so.max_num_iterations = o.refineIterations;
     so.num_threads = 1;
     so.logging_type = ceres::SILENT;
     so.minimizer_progress_to_stdout = false;
     so.function_tolerance = 1e-5;
     so.gradient_tolerance = 1e-8;
     so.parameter_tolerance = 1e-7;
-    if (freeDepths) {
+    if (s.freeDepths) {
         // Eliminate the depths first (Schur complement onto the 6-DoF pose).
         auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
-        for (int j : m.used) ordering->AddElementToGroup(&m.rho[j], 0);
-        for (int i = firstFree; i <= last; ++i)
-            if (problem.HasParameterBlock(&m.poses[7 * i])) ordering->AddElementToGroup(&m.poses[7 * i], 1);
+        for (int j : used) ordering->AddElementToGroup(&rho[j], 0);
+        for (int i = s.firstFree; i <= s.last; ++i)
+            if (problem.HasParameterBlock(&poses[7 * i])) ordering->AddElementToGroup(&poses[7 * i], 1);
         so.linear_solver_ordering = ordering;
     }
     ceres::Solver::Summary summary;
     ceres::Solve(so, &problem, &summary);
-    sol.iterations = (int)summary.iterations.size();
-    if (summary.termination_type == ceres::FAILURE || !std::isfinite(summary.final_cost)) return sol;
+    return summary;
+}
 
-    for (int i = firstFree; i <= last; ++i) detail::unpackPose(&m.poses[7 * i], frames[i].R, frames[i].c);
-    for (int j : m.used) features[j].inverseDepth = m.rho[j];
-
-    // Outlier test, RMS and covariance: Gauss-Newton information of the inliers over the free poses with the depths
-    // eliminated (Schur complement); the covariance of the current pose is the last 6x6 block of its inverse.
-    const int nFree = last - firstFree + 1;
-    Eigen::MatrixXd& H = m.information;
+// Outlier test and RMS at the solution, and the Gauss-Newton information of the inliers over the free poses
+// with the depths eliminated (Schur complement) into `information`. Returns the inlier observations.
+int WindowEstimator::Impl::addInformation(const WindowEstimator& est, const std::vector<WindowFrame>& frames,
+                                          std::vector<WindowFeature>& features, const RunSetup& s,
+                                          WindowSolution& sol, double& sumSq) {
+    const int nFree = s.last - s.firstFree + 1;
+    Eigen::MatrixXd& H = information;
     H.setZero(6 * nFree, 6 * nFree);
-    Eigen::VectorXd& hpj = m.coupling;
+    Eigen::VectorXd& hpj = coupling;
     hpj.resize(6 * nFree);
-    double sumSq = 0;
+    sumSq = 0;
     int inlierObs = 0;
-    for (size_t u = 0; u < m.used.size(); ++u) {
-        const int j = m.used[u];
+    for (size_t u = 0; u < used.size(); ++u) {
+        const int j = used[u];
         WindowFeature& f = features[j];
         double worst = 0, featureSq = 0;
-        if (!m.evaluateFeature(options_.method, m.costs[u], f, &m.rho[j], firstFree, true)) {
+        if (!evaluateFeature(s.method, costs[u], f, &rho[j], s.firstFree, true)) {
             worst = std::numeric_limits<double>::infinity();
         } else {
-            for (int q = 0; q < m.evaluatedCount; ++q) {
-                const double e = observationError(f, m.evaluated[q]);
+            for (int q = 0; q < evaluatedCount; ++q) {
+                const double e = observationError(est, frames, s, f, evaluated[q]);
                 worst = std::max(worst, e);
                 featureSq += e * e;
             }
         }
         sumSq += featureSq;
-        if (!(worst <= options_.outlierPx)) {
+        if (!(worst <= est.options().outlierPx)) {
             f.outlier = true;
             ++sol.outliers;
             continue;
         }
         hpj.setZero();
         double hjj = 0;
-        const int anchorFree = f.obs[0].frame - firstFree;
-        for (int q = 0; q < m.evaluatedCount; ++q) {
-            const Impl::Evaluated& ev = m.evaluated[q];
-            const int obsFree = f.obs[ev.obs].frame - firstFree;
+        const int anchorFree = f.obs[0].frame - s.firstFree;
+        for (int q = 0; q < evaluatedCount; ++q) {
+            const Evaluated& ev = evaluated[q];
+            const int obsFree = f.obs[ev.obs].frame - s.firstFree;
             ++inlierObs;
-            for (int a = 0; a < rows; ++a) {
+            for (int a = 0; a < s.rows; ++a) {
                 hjj += ev.Jrho[a] * ev.Jrho[a];
                 Eigen::Matrix<double, 6, 1> ja = Eigen::Matrix<double, 6, 1>::Zero(), jo = ja;
                 if (ev.anchorFree) ja = Eigen::Map<const Eigen::Matrix<double, 1, 7>>(ev.Janchor + 7 * a).leftCols<6>().transpose();
@@ -468,25 +483,73 @@ WindowSolution WindowEstimator::run(std::vector<WindowFrame>& frames, std::vecto
                 }
             }
         }
-        if (freeDepths && hjj > 1e-12) H -= hpj * hpj.transpose() / hjj;
+        if (s.freeDepths && hjj > 1e-12) H -= hpj * hpj.transpose() / hjj;
     }
+    return inlierObs;
+}
+
+// The covariance of the current pose: the last 6x6 block of the inverse information. False if it is singular.
+bool WindowEstimator::Impl::poseCovariance(const ceres::Problem& problem, const RunSetup& s, int inlierObs,
+                                           WindowSolution& sol) {
+    const int nFree = s.last - s.firstFree + 1;
+    Eigen::MatrixXd& H = information;
+    for (int i = s.firstFree; i <= s.last; ++i)  // a free pose no residual touched is decoupled
+        if (!problem.HasParameterBlock(&poses[7 * i]))
+            H.block<6, 6>(6 * (i - s.firstFree), 6 * (i - s.firstFree)).setIdentity();
+    Eigen::LDLT<Eigen::MatrixXd> ldlt(H);
+    if (inlierObs < 6 || ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 0)) return false;
+    const Eigen::MatrixXd cov = ldlt.solve(Eigen::MatrixXd::Identity(6 * nFree, 6 * nFree));
+    for (int a = 0; a < 6; ++a)
+        for (int b = 0; b < 6; ++b) sol.covariance(a, b) = cov(6 * (nFree - 1) + a, 6 * (nFree - 1) + b);
+    return true;
+}
+
+WindowSolution WindowEstimator::run(std::vector<WindowFrame>& frames, std::vector<WindowFeature>& features,
+                                    bool freeDepths, bool refinePoses) {
+    checkWindow(frames, features, options_.windowLength);
+    Impl& m = *impl_;
+    m.packWindow(frames, features.size());
+    Impl::RunSetup s;
+    s.method = options_.method;
+    s.inverse = options_.method == MotionMethod::INVERSE;
+    s.freeDepths = freeDepths;
+    s.sigma = s.inverse ? options_.pixelSigma : options_.pixelSigma * radPerPx_;
+    s.huber = options_.huberPx / options_.pixelSigma;  // residuals are already divided by sigma
+    s.rows = s.inverse ? 2 : 3;
+    s.last = (int)frames.size() - 1;
+    // Free poses: the last one (thesis), or all but the two oldest (they fix position, rotation and scale).
+    s.firstFree = (refinePoses && freeDepths && s.last >= 2) ? 2 : s.last;
+
+    ceres::Problem::Options po;
+    po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+    po.enable_fast_removal = false;
+    ceres::Problem problem(po);
+    ceres::HuberLoss loss(s.huber);
+    WindowSolution sol;
+    const double sumSq0 = m.addFeatures(*this, problem, &loss, frames, features, s, sol);
+    if (sol.features < 6) return sol;  // fewer constraints than a pose needs, with margin
+    m.setPoseBlocks(problem, s);
+    if (!problem.HasParameterBlock(&m.poses[7 * s.last])) return sol;
+
+    const ceres::Solver::Summary summary = m.solveProblem(problem, options_, s);
+    sol.iterations = (int)summary.iterations.size();
+    if (summary.termination_type == ceres::FAILURE || !std::isfinite(summary.final_cost)) return sol;
+    for (int i = s.firstFree; i <= s.last; ++i) detail::unpackPose(&m.poses[7 * i], frames[i].R, frames[i].c);
+    for (int j : m.used) features[j].inverseDepth = m.rho[j];
+
+    double sumSq = 0;
+    const int inlierObs = m.addInformation(*this, frames, features, s, sol, sumSq);
     const bool pointStep = freeDepths && (options_.anchorRay == AnchorRay::MEASURED ||
-                                          (options_.anchorRay == AnchorRay::MEASURED_ON_REFINE && firstFree < last));
+                                          (options_.anchorRay == AnchorRay::MEASURED_ON_REFINE && s.firstFree < s.last));
     if (pointStep)
         for (int j : m.used)
             if (!features[j].outlier && features[j].obs[0].frame == WindowFeature::kAnchorOutside)
                 refineAnchoredPoint(frames, features[j]);
     sol.initialRmsPx = std::sqrt(sumSq0 / std::max(1, sol.residuals));
     sol.finalRmsPx = std::sqrt(sumSq / std::max(1, sol.residuals));
-    for (int i = firstFree; i <= last; ++i)  // a free pose no residual touched is decoupled
-        if (!problem.HasParameterBlock(&m.poses[7 * i]))
-            H.block<6, 6>(6 * (i - firstFree), 6 * (i - firstFree)).setIdentity();
-    Eigen::LDLT<Eigen::MatrixXd> ldlt(H);
-    if (inlierObs < 6 || ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 0)) return sol;
-    const Eigen::MatrixXd cov = ldlt.solve(Eigen::MatrixXd::Identity(6 * nFree, 6 * nFree));
-    for (int a = 0; a < 6; ++a)
-        for (int b = 0; b < 6; ++b) sol.covariance(a, b) = cov(6 * (nFree - 1) + a, 6 * (nFree - 1) + b);
-    sol.success = true;
+    sol.success = m.poseCovariance(problem, s, inlierObs, sol);
     return sol;
 }
 
