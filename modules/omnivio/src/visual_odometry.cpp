@@ -1,6 +1,7 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // OmniVisualOdometry: tracking, initialisation, the window estimator, IMU fusion and the cloud (thesis 2.2.3).
 #include "precomp.hpp"
+#include "fusion_restart_policy.hpp"
 #include "option_check.hpp"
 #include "so3.hpp"
 #include "opencv2/omnivio/visual_odometry.hpp"
@@ -534,18 +535,12 @@ struct OmniVisualOdometry::Impl {
     Vec3d lastSegmentPosition;
     bool haveEkfRotation = false;
     Matx33d lastEkfRotation;
-    int fusionRestarts = 0;        // in the current burst
-    double firstFusionRestart = 0;  // time of the burst's first restart
+    detail::FusionRestartPolicy restartPolicy{options.maxFusionRestarts, options.fusionRestartWindow};
     /** Counts a fusion restart; too many in fusionRestartWindow seconds end the fusion (see maxFusionRestarts). */
     void noteFusionRestart(double t) {
-        if (fusionRestarts == 0 || t - firstFusionRestart > options.fusionRestartWindow) {
-            fusionRestarts = 0;
-            firstFusionRestart = t;
-        }
-        ++fusionRestarts;
-        if (options.maxFusionRestarts == 0 || fusionRestarts < options.maxFusionRestarts) return;
+        if (!restartPolicy.noteRestart(t)) return;
         addEvent(VoEventType::FUSION_ABANDONED, format("imu fusion abandoned after %d restarts in %.1f s: vision only "
-                                                       "from here", fusionRestarts, t - firstFusionRestart));
+                                                       "from here", restartPolicy.restarts(), restartPolicy.burstSeconds(t)));
         fusingImu = false;  // the vision-only segment continues from the last output pose
         goodOut = 0;  // ... but not with the fused velocity, which is what went wrong: the VO's own unit scale
     }

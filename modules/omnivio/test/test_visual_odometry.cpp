@@ -2,6 +2,7 @@
 // OmniVisualOdometry end to end on short rendered flights (small images), with and without the IMU; robustness to
 // dark frames, a flip, dropped frames and IMU gaps; bounded memory; bad input; the point cloud and its PLY file.
 #include "test_precomp.hpp"
+#include "../src/fusion_restart_policy.hpp"
 #include <opencv2/core/utils/filesystem.hpp>
 #include <fstream>
 
@@ -319,6 +320,24 @@ TEST(Omnivio_PointCloud, ringBufferAndPlyRoundTrip) {
     EXPECT_THROW(readPly("/nonexistent/cloud.ply"), cv::Exception);
     EXPECT_THROW(PointCloudBuffer(0), cv::Exception);
     EXPECT_THROW(cloud.writePly("/nonexistent/dir/cloud.ply"), cv::Exception);
+}
+
+TEST(Omnivio_VisualOdometry, fusionRestartPolicyCountsBursts) {
+    cv::omnivio::detail::FusionRestartPolicy p(3, 10.0);
+    EXPECT_FALSE(p.noteRestart(0.0));
+    EXPECT_FALSE(p.noteRestart(4.0));
+    EXPECT_TRUE(p.noteRestart(9.5));  // the third within 10 s of the first
+    EXPECT_EQ(3, p.restarts());
+    EXPECT_DOUBLE_EQ(9.5, p.burstSeconds(9.5));
+    cv::omnivio::detail::FusionRestartPolicy q(3, 10.0);
+    EXPECT_FALSE(q.noteRestart(0.0));
+    EXPECT_FALSE(q.noteRestart(6.0));
+    EXPECT_FALSE(q.noteRestart(10.5));  // more than 10 s after the burst's first: a new burst
+    EXPECT_EQ(1, q.restarts());
+    EXPECT_FALSE(q.noteRestart(12.0));
+    EXPECT_TRUE(q.noteRestart(20.0));
+    cv::omnivio::detail::FusionRestartPolicy never(0, 10.0);
+    for (int i = 0; i < 10; ++i) EXPECT_FALSE(never.noteRestart(0.1 * i));  // 0: never give up
 }
 
 }  // namespace
