@@ -1,0 +1,217 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+#ifndef OPENCV_OMNIVIO_VISUAL_ODOMETRY_HPP
+#define OPENCV_OMNIVIO_VISUAL_ODOMETRY_HPP
+
+#include "opencv2/omnicam/camera_model.hpp"
+#include "opencv2/omnivio/feature_tracker.hpp"
+#include "opencv2/omnivio/imu_ekf.hpp"
+#include "opencv2/omnivio/point_cloud.hpp"
+#include "opencv2/omnivio/window_estimator.hpp"
+#include <memory>
+
+namespace cv {
+namespace omnivio {
+
+//! @addtogroup omnivio
+//! @{
+
+/** @brief Tracking state of OmniVisualOdometry, reported per frame. */
+enum class VoState {
+    INITIALIZING,  //!< waiting for enough parallax to the reference frame (first start or after LOST)
+    TRACKING,      //!< every frame gets a full pose update
+    LOST           //!< this frame could not be tracked; the next frame starts a new initialisation
+};
+
+/** @brief "initializing", "tracking" or "lost". */
+CV_EXPORTS std::string voStateName(VoState state);
+
+/** @brief What happened in a frame besides the pose update (VoFrameResult::events). */
+enum class VoEventType {
+    DARK_FRAME_SKIPPED,   //!< the frame was too dark or blank to track (OmniVoOptions::darkFrameLevel)
+    FRAME_GAP,            //!< the time since the last frame exceeded maxFrameGap: restarting
+    WAITING_FOR_IMU,      //!< useImu: the EKF waits for its static initialisation
+    IMU_NOT_AT_REST,      //!< ... and the IMU samples seen so far were not at rest
+    INITIALIZED,          //!< the odometry (re)initialised in this frame
+    LOST,                 //!< too few features or relative-pose inliers: the next frame starts over
+    IMU_GAP,              //!< the IMU stream had a gap before this frame
+    SCALE_RESTART,        //!< the fused scale left its allowed range: a new VO segment starts
+    VO_UPDATE_GATED,      //!< the EKF's chi-square gate rejected this frame's VO pose
+    FUSION_INCONSISTENT,  //!< maxGatedUpdates VO poses in a row were gated: a new VO segment starts
+    FUSION_ABANDONED      //!< maxFusionRestarts restarts within fusionRestartWindow: vision only from here
+};
+
+/** @brief One event of a frame: its type and a message with the numbers (e.g. "lost: 12 features in the motion
+problem"). */
+struct CV_EXPORTS VoEvent {
+    VoEventType type = VoEventType::INITIALIZED;  //!< what happened
+    std::string message;                          //!< human-readable, with the values involved
+};
+
+/** @brief Motion estimators of OmniVisualOdometry. */
+enum class VoMethod {
+    WINDOW,         //!< joint motion and depth over the last L frames (thesis 2.2.3), WindowEstimatorOptions::method
+    FRAME_TO_FRAME  //!< plain baseline: two-view relative pose on bearings to the last keyframe + scale propagation
+};
+
+/** @brief Options of OmniVisualOdometry (validated by the constructor). */
+struct CV_EXPORTS OmniVoOptions {
+    FeatureTrackerOptions tracker;   //!< FAST + pyramidal Lucas-Kanade on the raw omni image
+    WindowEstimatorOptions window;   //!< the N + 6 problem (method INVERSE or FORWARD, window length L)
+    VoMethod method = VoMethod::WINDOW;  //!< WINDOW (thesis) or FRAME_TO_FRAME (baseline)
+
+    double keyframeParallaxDeg = 2.0;  //!< a frame stays in the window when the median rotation-compensated
+                                       //!< parallax to the newest kept frame exceeds this; else the next frame
+                                       //!< replaces it (every frame still gets its pose)
+    double keyframeFeatureRatio = 0.6; //!< ... or when fewer than this fraction of the live tracks are in the
+                                       //!< motion problem (new features need a kept frame to gather observations)
+    /** @brief true: a feature whose first frame leaves the window keeps that frame's (fixed) pose as its anchor, so
+    its point stays where that frame put it while the track lives (a local map). false: it is handed on to its next
+    observation's ray, which passes each frame's rotation error on to the next (urban canyon, vision only: final
+    displacement 1.85 % of the path against 1.18 % with anchors kept; see the README). */
+    bool keepAnchors = true;
+    /** @brief Amortised window bundle adjustment, vision only: k > 0 = on the frame after every k-th newly kept
+    keyframe the solve frees all window poses but the two oldest (WindowEstimator::refine, with
+    window.refineIterations and window.anchorRay), the other frames run the N + 6 problem; every frame still gets
+    its full pose update. 0 = never (unless window.refineWindowPoses, which refines on every frame). Default 1:
+    urban canyon final displacement 0.80 % (seeds 0 and 1) instead of 1.18 / 1.19 % (README). Not run while the IMU
+    is fused: the EKF has cloned the keyframe poses the refinement would move afterwards (measured with it: office
+    scale error +5.8 % on seed 1 instead of -0.4 %). Must be in [0, 1000]. */
+    int refineKeyframeInterval = 1;
+    double triangulationParallaxDeg = 0.5;  //!< a feature gets its first depth once its rays differ this much
+    double initParallaxDeg = 2.0;      //!< initialisation waits for this median parallax to the reference frame
+    int initMinInliers = 40;           //!< relative-pose RANSAC inliers needed to initialise
+    double ransacThresholdPx = 1.0;    //!< RANSAC inlier threshold (pixels, converted to an angle)
+    int ransacIterations = 200;        //!< RANSAC iterations
+    int minTracks = 20;                //!< fewer features in the motion problem: the frame is LOST
+    double maxFrameGap = 0.5;          //!< seconds; a longer gap between frames restarts the initialisation
+    double darkFrameLevel = 10;        //!< frames with mean or standard deviation (grey levels) below are skipped
+
+    bool useImu = false;               //!< fuse the IMU (feedImu) with the error-state EKF: metric poses
+    ImuEkfOptions ekf;                 //!< EKF noise, camera-to-body transform; the VO sets ekf.chi2Gate to
+                                       //!< 22.46 (99.9 % for 6 dof) if it is 0
+    /** @brief true: each VO pose enters the EKF relative to the last keyframe (the newest frame kept fixed in
+    the window), whose pose the EKF clones (ImuEkf::setVisionKeyframe): the VO's drift builds up in the filter
+    as the sum of keyframe-to-keyframe errors. false: each VO pose is absolute in its segment (the camera at the
+    VO's initialisation), with the drift allowance below as independent noise on every pose. */
+    bool relativeVisionUpdates = true;
+    //! ... from the moment the EKF knows the segment's scale to this relative sigma (before, the poses are taken
+    //! absolute in the segment: a relative pose of a few centimetres linearised at a scale far off diverges)
+    double relativeUpdateScaleSigma = 0.05;
+    double visionDriftRate = 0.01;     //!< VO poses drift: the EKF adds (rate * path length since the reference
+                                       //!< (keyframe or segment start))^2 to the position variance
+    double visionRotationDrift = 3e-3; //!< ... and (this * sqrt(frames since the reference))^2 rad^2 to the rotation's
+    int maxGatedUpdates = 15;          //!< this many VO updates in a row rejected by the EKF gate restart the VO
+    /** Fusion restarts (scale runaway or maxGatedUpdates gated VO updates) within fusionRestartWindow seconds
+    after which the IMU is no longer fused and the run goes on vision-only (poses in the VO's own scale,
+    continued from the last pose; OmniVisualOdometry::isFusingImu() then returns false and the frame's event
+    says so; the options themselves never change after construction). Why: an
+    IMU the EKF is wrong about (noise densities far off, a large accelerometer bias the initialisation
+    cannot see) makes every restart dead-reckon with a wrong velocity, and the output drifts without bound.
+    0: never give up. */
+    int maxFusionRestarts = 3;
+    double fusionRestartWindow = 10;   //!< seconds (> 0), see maxFusionRestarts
+    double imuInitSeconds = 0.05;      //!< IMU samples at rest averaged for the static initialisation (short:
+                                       //!< a quadrotor that starts moving tilts before the accelerometer shows it)
+    double visionCovarianceScale = 1;  //!< the window covariance is conditional on the fixed earlier poses and
+                                       //!< ignores the anchor-ray noise; the EKF gets it times this factor
+
+    int maxCloudPoints = 200000;       //!< capacity of the point cloud (a ring: the oldest points are replaced)
+    double cloudParallaxDeg = 3.0;     //!< a feature enters the cloud when it dies with at least this parallax
+    /** @brief Throws StsBadArg naming the first bad field (also validates the nested options). */
+    void validate() const;
+};
+
+/** @brief Per-frame wall time of the stages of thesis Table 2.6 (milliseconds). */
+struct CV_EXPORTS VoFrameTiming {
+    double featuresMs = 0;  //!< FAST detection and bucketing
+    double flowMs = 0;      //!< pyramid and forward-backward Lucas-Kanade
+    double motionMs = 0;    //!< motion (and joint depth) estimation, or the two-view RANSAC
+    double depthMs = 0;     //!< triangulation of new features, window and map bookkeeping, cloud
+    double fusionMs = 0;    //!< EKF propagation and update
+    double totalMs = 0;     //!< the whole feedImage() call
+};
+
+/** @brief What feedImage() did with a frame. */
+struct CV_EXPORTS VoFrameResult {
+    int64 frame = -1;                //!< running frame number (0 = first frame fed)
+    double t = 0;                    //!< timestamp
+    VoState state = VoState::INITIALIZING;  //!< state after this frame
+    bool poseValid = false;          //!< pose holds an estimate for this frame
+    omnieval::StampedPose pose;                //!< camera-to-world (VO units without IMU, metres with IMU)
+    Matx66d covariance;              //!< rotation (camera frame, rad) then position; VO units or metres
+    int tracks = 0;                  //!< live feature tracks
+    int inWindow = 0;                //!< features in the motion problem
+    int outliers = 0;                //!< features removed as outliers in this frame
+    double rmsPx = 0;                //!< reprojection RMS after the solve
+    double scale = 1;                //!< VO units per output unit: the EKF's lambda with the IMU, else the segment's
+    VoFrameTiming timing;            //!< stage timing
+    std::vector<VoEvent> events;     //!< what happened besides the pose update, in order (usually none)
+    /** @brief Whether events holds an event of this type. */
+    bool hasEvent(VoEventType type) const;
+    /** @brief The events' messages joined by "; " ("" without events), as omnivo_run's timing.csv shows them. */
+    std::string eventText() const;
+    /** @brief Poses of earlier frames estimated only now (the frames between the reference frame and the frame
+    that completed the initialisation), to be inserted in a trajectory. Empty on most frames. */
+    std::vector<omnieval::StampedPose> backfill;
+};
+
+/** @brief Visual odometry on raw omnidirectional images with optional IMU fusion (thesis 2.2.3, Fig. 2.7).
+
+Pipeline per frame: FAST corners bucketed over the valid mirror area and tracked with pyramidal Lucas-Kanade and a
+forward-backward check; bearings from the calibrated model; initialisation by 5-point RANSAC on bearings to a
+reference frame; then every frame the joint motion-and-depth problem over the last L frames (WindowEstimator,
+inverse or forward formulation) with outlier removal, triangulation of new features and a bounded point cloud.
+With useImu an error-state EKF (ImuEkf) propagates with the IMU and fuses each VO pose with its covariance, which
+makes the scale metric. A lost frame (too few features, failed solve, frame gap) restarts the initialisation; the
+trajectory continues from the last pose and speed. Memory is bounded (fixed-capacity tables, ring-buffer cloud).
+
+Usage, in the style of a VIO facade:
+@code
+    OmniVisualOdometry vo(camera, options, mask);
+    for (...) { vo.feedImu(t, gyro, acc); ... const VoFrameResult& r = vo.feedImage(t, image); }
+    vo.cloud().writePly("cloud.ply");
+@endcode
+*/
+class CV_EXPORTS OmniVisualOdometry {
+public:
+    /** @brief The camera is copied. mask: optional CV_8UC1 valid-pixel mask of the camera's image size. */
+    OmniVisualOdometry(const omnicam::CameraModel& camera, const OmniVoOptions& options = OmniVoOptions(),
+                       const Mat& mask = Mat());
+    ~OmniVisualOdometry();
+
+    /** @brief Processes a frame. Timestamps must increase (StsBadArg otherwise); the image must be CV_8UC1/CV_8UC3
+    of the camera's size (StsBadSize / StsUnsupportedFormat). Dark or blank frames are skipped and reported. */
+    const VoFrameResult& feedImage(double t, const Mat& image);
+
+    /** @brief Adds an IMU sample (body frame; gyro rad/s, specific force m/s^2). Ignored unless useImu. Times must
+    increase (StsBadArg); non-finite values are rejected (StsBadArg). */
+    void feedImu(double t, const Vec3d& gyro, const Vec3d& acc);
+
+    /** @brief State after the last frame. */
+    VoState state() const;
+    /** @brief Result of the last frame. */
+    const VoFrameResult& lastResult() const;
+    /** @brief Current camera-to-world pose and its covariance (see VoFrameResult). */
+    omnieval::StampedPose pose() const;
+    Matx66d poseCovariance() const;
+    /** @brief The EKF (only meaningful with useImu). */
+    const ImuEkf& ekf() const;
+    /** @brief Triangulated features in the world frame of pose(). */
+    const PointCloudBuffer& cloud() const;
+    /** @brief The options given at construction (never changed by the odometry). */
+    const OmniVoOptions& options() const;
+    /** @brief Whether the IMU is being fused: options().useImu until the fusion is abandoned
+    (OmniVoOptions::maxFusionRestarts), false from then on. */
+    bool isFusingImu() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+//! @}
+
+}  // namespace omnivio
+}  // namespace cv
+
+#endif

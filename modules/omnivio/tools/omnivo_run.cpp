@@ -1,0 +1,288 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// omnivo_run: visual odometry (optionally fused with the IMU) on a sequence in the Multi-FoV layout.
+//   omnivo_run --sequence DIR [--imu] [--method inverse|forward|frame-to-frame] [--out DIR] [--eval]
+//              [--align sim3|se3|posyaw|none] [--window L] [--features N] [--frames N] [--hand-on-anchors]
+//              [--absolute-vision-updates] [--imu-time-offset S|auto] [--refine-keyframes K]
+//              [--anchor-ray exact|measured-on-refine|measured]
+//              [--quiet] [--force]
+// Writes stamped_traj_estimate.txt (rpg format), timing.csv (stages of thesis Table 2.6), cloud.ply and, with
+// --eval, eval.json and trajectory.png against the sequence's ground truth.
+// Exit codes: 0 success, 1 the odometry never initialised (no estimate), 2 bad input.
+#include "opencv2/omnidata.hpp"
+#include "opencv2/omnieval.hpp"
+#include "opencv2/omnisim/flight.hpp"  // omni_sim's camera rig, the fallback without cam0/sensor.yaml
+#include "opencv2/omnivio.hpp"
+#include "tool_common.hpp"
+#include <opencv2/core/utils/filesystem.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+
+using namespace cv;
+using namespace cv::omnicam;
+using namespace cv::omnieval;
+using namespace cv::omnidata;
+using namespace cv::omnivio;
+using cv::omnisim::Flight;
+using namespace omni_tool;
+
+namespace {
+
+const char* kUsage =
+    "usage: omnivo_run --sequence DIR [--imu] [--method inverse|forward|frame-to-frame] [--out DIR] [--eval]\n"
+    "                  [--align sim3|se3|posyaw|none] [--window L] [--features N] [--keyframe-parallax DEG] [--frames N]\n"
+    "                  [--imu-noise ideal|good|cheap|FILE] [--camera-imu FILE] [--hand-on-anchors]\n"
+    "                  [--absolute-vision-updates] [--imu-time-offset S|auto] [--refine-keyframes K]\n"
+    "                  [--anchor-ray exact|measured-on-refine|measured] [--quiet] [--force]\n"
+    "  --imu-noise   IMU noise densities for the EKF: a preset or a EuRoC sensor.yaml (default: the sequence's\n"
+    "                imu0/sensor.yaml, else the 'good' preset)\n"
+    "  --camera-imu  EuRoC sensor.yaml whose T_BS is the camera-to-IMU transform (default: the sequence's\n"
+    "                cam0/sensor.yaml, else omni_sim's rig)\n"
+    "  --hand-on-anchors  a feature whose first frame leaves the window is re-anchored on its next observation\n"
+    "                (OmniVoOptions::keepAnchors = false; the default keeps the first frame as its anchor)\n"
+    "  --absolute-vision-updates  with --imu, every VO pose enters the EKF absolute in its segment with a drift\n"
+    "                allowance (OmniVoOptions::relativeVisionUpdates = false; the default: relative to cloned keyframes)\n"
+    "  --imu-time-offset  with --imu, seconds the IMU clock runs ahead of the camera's (subtracted from the IMU\n"
+    "                stamps), or 'auto': estimated from the gyro and a vision-only pass over the first 20 s\n"
+    "                (estimateImuTimeOffset, searched within +-0.1 s)\n"
+    "  --refine-keyframes  vision only: free the window poses on the frame after every K-th new keyframe\n"
+    "                (OmniVoOptions::refineKeyframeInterval, default 1; 0: the thesis' N + 6 problem on every frame)\n"
+    "  --anchor-ray  the anchor ray of a feature whose first frame left the window: exact, or a measurement after\n"
+    "                the refinement solves (measured-on-refine, default) or after every solve (measured)";
+
+struct Options {
+    std::string sequence, out = "omnivo_out", method = "inverse", align;
+    bool imu = false, eval = false, quiet = false, force = false, handOnAnchors = false,
+         absoluteVisionUpdates = false;
+    long window = -1, features = -1, frames = -1;
+    double keyframeParallax = -1;
+    std::string imuNoise, cameraImu;
+    std::string imuTimeOffset;  // empty, a number of seconds or "auto"
+    long refineKeyframes = -1;
+    std::string anchorRay;
+};
+
+Options parse(int argc, char** argv) {
+    Options o;
+    Args a(argc, argv);
+    while (!a.done()) {
+        const std::string f = a.next();
+        if (f == "--sequence") o.sequence = a.value(f);
+        else if (f == "--imu") o.imu = true;
+        else if (f == "--imu-noise") o.imuNoise = a.value(f);
+        else if (f == "--camera-imu") o.cameraImu = a.value(f);
+        else if (f == "--method") o.method = a.value(f);
+        else if (f == "--out") o.out = a.value(f);
+        else if (f == "--eval") o.eval = true;
+        else if (f == "--align") o.align = a.value(f);
+        else if (f == "--window") o.window = a.integer(f);
+        else if (f == "--features") o.features = a.integer(f);
+        else if (f == "--frames") o.frames = a.integer(f);
+        else if (f == "--keyframe-parallax") o.keyframeParallax = a.number(f);
+        else if (f == "--hand-on-anchors") o.handOnAnchors = true;
+        else if (f == "--absolute-vision-updates") o.absoluteVisionUpdates = true;
+        else if (f == "--imu-time-offset") o.imuTimeOffset = a.value(f);
+        else if (f == "--refine-keyframes") o.refineKeyframes = a.integer(f);
+        else if (f == "--anchor-ray") o.anchorRay = a.value(f);
+        else if (f == "--quiet") o.quiet = true;
+        else if (f == "--force") o.force = true;
+        else if (f == "--help" || f == "-h") { std::cout << kUsage << "\n"; std::exit(kOk); }
+        else throw UsageError{"unknown argument '" + f + "'"};
+    }
+    if (o.sequence.empty()) throw UsageError{"--sequence is required"};
+    if (o.method != "inverse" && o.method != "forward" && o.method != "frame-to-frame")
+        throw UsageError{"--method must be inverse, forward or frame-to-frame, got '" + o.method + "'"};
+    if (o.window != -1 && (o.window < 2 || o.window > kMaxWindow))
+        throw UsageError{format("--window must be in [2, %d]", kMaxWindow)};
+    if (o.features != -1 && (o.features < 10 || o.features > 5000)) throw UsageError{"--features must be in [10, 5000]"};
+    if (o.frames == 0 || o.frames < -1) throw UsageError{"--frames must be >= 1"};
+    if (o.keyframeParallax != -1 && !(o.keyframeParallax > 0 && o.keyframeParallax <= 30))
+        throw UsageError{"--keyframe-parallax must be in (0, 30] degrees"};
+    if (!o.imuTimeOffset.empty()) {
+        if (!o.imu) throw UsageError{"--imu-time-offset needs --imu"};
+        if (o.imuTimeOffset != "auto") {
+            char* end = nullptr;
+            const double s = std::strtod(o.imuTimeOffset.c_str(), &end);
+            if (end == o.imuTimeOffset.c_str() || *end != '\0' || !(std::abs(s) <= 1))
+                throw UsageError{"--imu-time-offset must be 'auto' or seconds within [-1, 1], got '" + o.imuTimeOffset + "'"};
+        }
+    }
+    if (o.refineKeyframes != -1 && (o.refineKeyframes < 0 || o.refineKeyframes > 1000))
+        throw UsageError{"--refine-keyframes must be in [0, 1000]"};
+    if (!o.anchorRay.empty() && o.anchorRay != "exact" && o.anchorRay != "measured-on-refine" && o.anchorRay != "measured")
+        throw UsageError{"--anchor-ray must be exact, measured-on-refine or measured, got '" + o.anchorRay + "'"};
+    if (o.align.empty()) o.align = o.imu ? "se3" : "sim3";
+    parseAlignment(o.align);  // throws a cv::Exception naming the value
+    return o;
+}
+
+OmniVoOptions voOptions(const Options& o) {
+    OmniVoOptions v;
+    if (o.method == "frame-to-frame") v.method = VoMethod::FRAME_TO_FRAME;
+    else v.window.method = parseMotionMethod(o.method);
+    if (o.window > 0) {
+        v.window.windowLength = (int)o.window;
+        v.window.minObservations = std::min(v.window.minObservations, v.window.windowLength);
+    }
+    if (o.features > 0) v.tracker.maxFeatures = (int)o.features;
+    if (o.keyframeParallax > 0) v.keyframeParallaxDeg = o.keyframeParallax;
+    if (o.handOnAnchors) v.keepAnchors = false;
+    if (o.absoluteVisionUpdates) v.relativeVisionUpdates = false;
+    if (o.refineKeyframes >= 0) v.refineKeyframeInterval = (int)o.refineKeyframes;
+    if (o.anchorRay == "exact") v.window.anchorRay = AnchorRay::EXACT;
+    if (o.anchorRay == "measured-on-refine") v.window.anchorRay = AnchorRay::MEASURED_ON_REFINE;
+    if (o.anchorRay == "measured") v.window.anchorRay = AnchorRay::MEASURED;
+    v.useImu = o.imu;
+    return v;
+}
+
+/** The EKF's IMU noise and camera-to-IMU transform: command line, else the sequence's sensor.yaml files, else
+omni_sim's defaults (said on stderr, since a real rig needs its own). */
+void setRig(const Options& o, const OmniSequence& seq, OmniVoOptions& v) {
+    const bool preset = o.imuNoise == "ideal" || o.imuNoise == "good" || o.imuNoise == "cheap";
+    const std::string noiseFile = preset ? "" : (o.imuNoise.empty() ? seq.imuYaml : o.imuNoise);
+    Matx33d R_BI = Matx33d::eye();  // IMU-to-body: identity unless the IMU's sensor.yaml says otherwise
+    Vec3d t_BI;
+    if (preset) {
+        v.ekf.noise = ImuNoise::preset(o.imuNoise);
+    } else if (!noiseFile.empty()) {
+        const SensorYaml imu = readSensorYaml(noiseFile);
+        if (imu.sensorType != "imu")
+            throw UsageError{"--imu-noise: '" + noiseFile + "' has sensor_type " + imu.sensorType + ", expected imu"};
+        v.ekf.noise = imu.noise;
+        R_BI = imu.R_BS;
+        t_BI = imu.t_BS;
+    } else if (o.imu) {
+        std::cerr << "omnivo_run: no imu0/sensor.yaml and no --imu-noise: using the 'good' IMU preset\n";
+    }
+    const std::string rigFile = o.cameraImu.empty() ? seq.cameraYaml : o.cameraImu;
+    if (!rigFile.empty()) {
+        const SensorYaml cam = readSensorYaml(rigFile);
+        // The EKF wants the camera in the IMU frame: T_IC = T_BI^-1 T_BC.
+        v.ekf.R_BC = R_BI.t() * cam.R_BS;
+        v.ekf.t_BC = R_BI.t() * (cam.t_BS - t_BI);
+    } else {
+        if (o.imu) std::cerr << "omnivo_run: no cam0/sensor.yaml and no --camera-imu: using omni_sim's camera rig\n";
+        Flight::cameraToBody(v.ekf.R_BC, v.ekf.t_BC);
+    }
+}
+
+double percentile(std::vector<double> v, double p) {
+    if (v.empty()) return 0;
+    std::sort(v.begin(), v.end());
+    return v[std::min(v.size() - 1, (size_t)std::ceil(p / 100.0 * v.size()) - (p > 0 ? 1 : 0))];
+}
+
+/** Camera poses of a vision-only pass over the first `seconds` of the sequence (for the time-offset estimate). */
+Trajectory visionOnlyPoses(const OmniSequence& seq, OmniVoOptions v, double seconds) {
+    v.useImu = false;
+    OmniVisualOdometry vo(*seq.camera, v, seq.mask);
+    Trajectory poses;
+    for (size_t i = 0; i < seq.frames.size() && seq.frames[i].t - seq.frames.front().t <= seconds; ++i) {
+        const VoFrameResult& r = vo.feedImage(seq.frames[i].t, seq.image(i));
+        if (r.poseValid && r.state == VoState::TRACKING) poses.push_back(r.pose);
+    }
+    return poses;
+}
+
+/** Applies --imu-time-offset to the IMU stamps; returns the offset used (s). */
+double correctImuClock(const Options& o, const OmniSequence& seq, const OmniVoOptions& v, std::vector<ImuSample>& imu) {
+    if (o.imuTimeOffset.empty()) return 0;
+    double offset = 0;
+    if (o.imuTimeOffset == "auto") {
+        const Trajectory poses = visionOnlyPoses(seq, v, 20.0);
+        const ImuTimeOffset e = estimateImuTimeOffset(poses, imu, v.ekf.R_BC, 0.1);
+        std::fprintf(stderr, "omnivo_run: IMU time offset %.2f ms (from %d intervals of %zu vision-only poses; rate "
+                     "residual %.3f rad/s, camera rate RMS %.3f rad/s)\n", 1e3 * e.offset, e.intervals, poses.size(),
+                     e.residualRms, e.rotationRateRms);
+        offset = e.offset;
+    } else {
+        offset = std::strtod(o.imuTimeOffset.c_str(), nullptr);
+    }
+    for (ImuSample& s : imu) s.t -= offset;
+    return offset;
+}
+
+int run(const Options& o) {
+    const OmniSequence seq = OmniSequence::open(o.sequence);
+    if (!seq.camera) throw UsageError{"sequence '" + o.sequence + "' has no info/intrinsics.txt (the calibration)"};
+    if (!seq.layoutNote.empty()) std::cerr << "omnivo_run: " << seq.layoutNote << "\n";
+    if (o.imu && seq.imuCsv.empty()) throw UsageError{"--imu: sequence '" + o.sequence + "' has no imu0/data.csv"};
+    if (seq.frames.empty() || seq.frames.front().image.empty())
+        throw UsageError{"sequence '" + o.sequence + "' lists no images (info/images.txt)"};
+    if (o.eval && seq.groundTruth().size() < 3) throw UsageError{"--eval: the sequence has no ground truth"};
+    std::vector<ImuSample> imu = o.imu ? readImuCsv(seq.imuCsv) : std::vector<ImuSample>();
+    OmniVoOptions vopt = voOptions(o);
+    setRig(o, seq, vopt);  // before the output folder: a bad rig file creates nothing
+    setNumThreads(1);  // the odometry is single-threaded by design (one core of the target)
+    const double imuOffset = correctImuClock(o, seq, vopt, imu);  // likewise: an offset it cannot estimate
+    prepareOutputDir(o.out, o.force);
+
+    OmniVisualOdometry vo(*seq.camera, vopt, seq.mask);
+    const size_t n = o.frames > 0 ? std::min(seq.frames.size(), (size_t)o.frames) : seq.frames.size();
+    Trajectory estimate;
+    std::ofstream timing(utils::fs::join(o.out, "timing.csv"));
+    timing << "frame,t,state,tracks,in_window,outliers,rms_px,scale,features_ms,flow_ms,motion_ms,depth_ms,fusion_ms,total_ms,event\n";
+    std::vector<double> totals;
+    size_t imuNext = 0, tracked = 0, lost = 0;
+    for (size_t i = 0; i < n; ++i) {
+        const double t = seq.frames[i].t;
+        for (; imuNext < imu.size() && imu[imuNext].t <= t; ++imuNext)
+            vo.feedImu(imu[imuNext].t, imu[imuNext].gyro, imu[imuNext].acc);
+        const Mat image = seq.image(i);
+        const VoFrameResult& r = vo.feedImage(t, image);
+        for (const StampedPose& p : r.backfill)
+            if (estimate.empty() || p.t > estimate.back().t) estimate.push_back(p);
+        if (r.poseValid && (estimate.empty() || r.pose.t > estimate.back().t)) estimate.push_back(r.pose);
+        tracked += r.state == VoState::TRACKING;
+        lost += r.state == VoState::LOST;
+        totals.push_back(r.timing.totalMs);
+        timing << format("%lld,%.6f,%s,%d,%d,%d,%.3f,%.6g,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,", (long long)r.frame, t,
+                         voStateName(r.state).c_str(), r.tracks, r.inWindow, r.outliers, r.rmsPx, r.scale, r.timing.featuresMs,
+                         r.timing.flowMs, r.timing.motionMs, r.timing.depthMs, r.timing.fusionMs, r.timing.totalMs)
+               << r.eventText() << "\n";
+        if (!o.quiet && (i % 50 == 0 || i + 1 == n))
+            std::fprintf(stderr, "\romnivo_run: frame %zu/%zu  %-12s tracks %3d  %.2f ms   ", i + 1, n,
+                         voStateName(r.state).c_str(), r.tracks, r.timing.totalMs);
+    }
+    if (!o.quiet) std::fprintf(stderr, "\n");
+    const std::string trajPath = utils::fs::join(o.out, "stamped_traj_estimate.txt");
+    vo.cloud().writePly(utils::fs::join(o.out, "cloud.ply"));
+    double mean = 0;
+    for (double x : totals) mean += x / totals.size();
+    std::printf("frames %zu, tracking %zu, lost %zu, poses %zu, cloud %d points\n", n, tracked, lost, estimate.size(),
+                vo.cloud().size());
+    std::printf("time per frame: mean %.2f ms, p99 %.2f ms, max %.2f ms\n", mean, percentile(totals, 99),
+                percentile(totals, 100));
+    if (estimate.empty()) {
+        printError("omnivo_run", "the odometry never initialised: no trajectory written");
+        return kNoResult;
+    }
+    writeTrajectory(trajPath, estimate, format("omnivo_run --method %s%s%s", o.method.c_str(), o.imu ? " --imu" : "",
+                                               o.imuTimeOffset.empty() ? "" : format(" (IMU clock corrected by %.6f s)",
+                                                                                     imuOffset).c_str()));
+    if (o.eval) {
+        const TrajectoryErrors e = evaluateTrajectory(seq.groundTruth(), estimate, parseAlignment(o.align));
+        std::ofstream(utils::fs::join(o.out, "eval.json")) << toJson(e, 2) << "\n";
+        imwrite(utils::fs::join(o.out, "trajectory.png"), plotTrajectories({e}, {o.method + (o.imu ? "+imu" : "")}));
+        std::printf("eval (%s): ATE %.4f m, final displacement %.4f m (%.3f %% of %.2f m), scale error %+.4f\n",
+                    o.align.c_str(), e.ate_rmse_m, e.final_displacement_m, 100 * e.final_displacement_m / e.path_length_m,
+                    e.path_length_m, e.scale_error);
+    }
+    return kOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        return run(parse(argc, argv));
+    } catch (const UsageError& e) {
+        printError("omnivo_run", e.message);
+        return kBadInput;
+    } catch (const cv::Exception& e) {
+        printError("omnivo_run", e.err);
+        return kBadInput;
+    }
+}
