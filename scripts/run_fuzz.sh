@@ -6,6 +6,8 @@
 # report, and prints a Markdown table: target, seconds, executions, corpus size, result.
 #   FUZZ_BUILD_DIR (default build-fuzz/)   FUZZ_SECONDS (default 20)   JOBS (default nproc)
 #   FUZZ_TARGETS   (default: all; space-separated names, e.g. "sec_scene sec_plan")
+#   FUZZ_SEED      (default 1: libFuzzer's mutation sequence is fixed, so a run repeats the one measured here;
+#                   0 lets libFuzzer pick a new seed every run, for longer local runs)
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD_DIR="${FUZZ_BUILD_DIR:-$ROOT/build-fuzz}"
@@ -51,7 +53,7 @@ while read -r name exe corpus regressions; do
     "$exe" -runs=0 "$regressions"/* >"$log.regressions" 2>&1 || status="regression failed ($log.regressions)"
   fi
   if [[ $status == ok ]]; then
-    "$exe" -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 \
+    "$exe" -seed="${FUZZ_SEED:-1}" -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 \
            -artifact_prefix="$artifacts/" "$work" "$corpus" >"$log" 2>&1 || status="FAILED: $(ls "$artifacts" | head -1) ($log)"
   fi
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" 2>/dev/null | awk '{print $2}' | tail -1)

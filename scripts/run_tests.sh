@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Second set-up command of the README: installs the dependencies, builds everything once (ccache) and
-# runs the whole test suite (accuracy tests, perf smoke runs, bench/sample smoke runs, install test).
-#   BUILD_DIR (default build/)   JOBS (default nproc)
+# runs the whole test suite (accuracy tests, perf smoke runs, bench/sample smoke runs, install test, Python
+# tests, the odometry goals on rendered flights), then the fuzzing stage (scripts/run_fuzz.sh: clang,
+# ASan + UBSan, FUZZ_SECONDS per target; RV_FUZZ=0 skips it).
+#   BUILD_DIR (default build/)   JOBS (default nproc)   FUZZ_SECONDS (default 20)   RV_FUZZ (default 1)
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD_DIR="${BUILD_DIR:-$ROOT/build}"
@@ -13,3 +15,6 @@ export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$ROOT}"
 cmake -S "$ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$BUILD_DIR" -j "$JOBS"
 ctest --test-dir "$BUILD_DIR" -j "$JOBS" --output-on-failure --timeout 600
+if [[ ${RV_FUZZ:-1} != 0 ]]; then
+  FUZZ_SECONDS="${FUZZ_SECONDS:-20}" "$ROOT/scripts/run_fuzz.sh"
+fi
