@@ -7,6 +7,7 @@ PACKAGES=(
   libopencv-dev libopencv-contrib-dev opencv-doc
   libeigen3-dev libceres-dev libopengv-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libpcl-dev
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

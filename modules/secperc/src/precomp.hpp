@@ -1,0 +1,13 @@
+#ifndef OPENCV_SECPERC_PRECOMP_HPP
+#define OPENCV_SECPERC_PRECOMP_HPP
+
+#include "opencv2/secperc.hpp"
+#include <opencv2/core/utility.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#endif

@@ -1,0 +1,35 @@
+#ifndef OPENCV_SECPERC_TEST_PRECOMP_HPP
+#define OPENCV_SECPERC_TEST_PRECOMP_HPP
+
+#include "opencv2/ts.hpp"
+#include "opencv2/secperc.hpp"
+
+#include <opencv2/core/utils/filesystem.hpp>
+#include <fstream>
+#include <functional>
+#include <string>
+
+namespace opencv_test {
+
+/** Runs @p f and returns the cv::Exception message it throws ("" if it does not throw). */
+inline std::string secpercErrorOf(const std::function<void()>& f)
+{
+    try {
+        f();
+    } catch (const cv::Exception& e) {
+        return e.err;
+    }
+    return "";
+}
+
+/** A fresh empty folder under the temp dir. */
+inline std::string secpercTempDir(const std::string& tag)
+{
+    std::string dir = cv::tempfile(tag.c_str());
+    cv::utils::fs::createDirectories(dir);
+    return dir;
+}
+
+}  // namespace opencv_test
+
+#endif

@@ -1,0 +1,1 @@
+# Tools: secperc_sim (synthetic RGB-D sequences), secperc (segment / sec / recognise / reason).
