@@ -25,5 +25,13 @@ actions gives the ground truth the module is tested and benchmarked on (tool `se
 #include "opencv2/secperc/renderer.hpp"
 #include "opencv2/secperc/tabletop.hpp"
 #include "opencv2/secperc/action_script.hpp"
+#include "opencv2/secperc/support_plane.hpp"
+#include "opencv2/secperc/segmentation.hpp"
+#include "opencv2/secperc/relations.hpp"
+#include "opencv2/secperc/tracker.hpp"
+#include "opencv2/secperc/chain_builder.hpp"
+#include "opencv2/secperc/pipeline.hpp"
+#include "opencv2/secperc/recognition.hpp"
+#include "opencv2/secperc/evaluation.hpp"
 
 #endif

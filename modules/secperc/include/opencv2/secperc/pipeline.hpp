@@ -1,0 +1,88 @@
+// The per-frame perception pipeline: support plane -> segments -> tracks -> touching relations -> SEM/SEC.
+#ifndef OPENCV_SECPERC_PIPELINE_HPP
+#define OPENCV_SECPERC_PIPELINE_HPP
+
+#include "opencv2/secperc/chain_builder.hpp"
+#include "opencv2/secperc/frame_io.hpp"
+#include "opencv2/secperc/relations.hpp"
+#include "opencv2/secperc/segmentation.hpp"
+#include "opencv2/secperc/support_plane.hpp"
+#include "opencv2/secperc/tracker.hpp"
+#include <map>
+
+namespace cv {
+namespace secperc {
+
+//! @addtogroup secperc
+//! @{
+
+/** Parameters of every step of SecPerception. */
+struct CV_EXPORTS PerceptionParams {
+    SupportPlaneParams plane;          //!< support plane
+    SegmentationParams segmentation;   //!< supervoxels + LCCP
+    TrackerParams tracker;             //!< persistent ids
+    TouchingParams touching;           //!< touching threshold, hysteresis, minimum duration
+    double maxHeight = 0.6;            //!< points higher above the support are not objects (background)
+    cv::Vec3b handColour = cv::Vec3b(90, 120, 230);  //!< BGR of the hand / gripper (secperc_sim's default)
+    double handChroma = 0.035;         //!< a segment whose mean chromaticity is this close is the hand;
+                                       //!< <= 0: no hand detection
+};
+
+/** Wall-clock milliseconds of the steps of one frame. */
+struct CV_EXPORTS StepTiming {
+    double plane = 0;          //!< fitSupportPlane()
+    double segmentation = 0;   //!< segmentObjects()
+    double tracking = 0;       //!< segment statistics + ObjectTracker
+    double relations = 0;      //!< distances, filters, SEM
+    double total = 0;          //!< the whole process() call
+};
+
+/** What process() returns for one frame. */
+struct CV_EXPORTS FrameResult {
+    cv::Mat segments;               //!< CV_32SC1 LCCP segment labels of this frame (0 = none)
+    cv::Mat objects;                //!< CV_32SC1 1 + object id per pixel (1 = the support), 0 = none
+    sec::SemanticEventMatrix sem;   //!< accepted relations after this frame (may still be re-dated)
+    StepTiming timing;              //!< per-step wall-clock time
+};
+
+/** RGB-D frames in, a Semantic Event Chain out (thesis 3.2.2 on real sensor data).
+
+Object 0 is the support ("table"), the hand ("hand") gets an id when first seen, every other object an id
+when its track is confirmed ("object_1", ...); objects are A before they appear and after they stay lost. */
+class CV_EXPORTS SecPerception {
+public:
+    /** A pipeline with the given parameters. */
+    explicit SecPerception(const PerceptionParams& params = PerceptionParams());
+    /** Processes the next frame (organized, with colour). CV_Error(StsBadArg) naming the frame's parameter on
+        bad input (checkOrganizedFrame(), all-NaN cloud, no support plane). */
+    FrameResult process(const RgbdFrame& frame);
+    /** The chain so far (keyframes are final once minDuration frames have passed). */
+    sec::SemanticEventChain chain() const { return builder_.chain(); }
+    /** Frame indices of chain()'s keyframes. */
+    std::vector<int> keyframes() const { return builder_.keyframes(); }
+    /** Object names in id order. */
+    const std::vector<std::string>& objectNames() const { return builder_.names(); }
+    /** Id of the hand, -1 until it is seen. */
+    int hand() const { return hand_; }
+    /** Ids of the supports ({0}). */
+    std::vector<int> supports() const { return {0}; }
+    /** The current relations as a cv::sec scene (the hand left out unless @p withHand). */
+    sec::Scene scene(bool withHand = false) const;
+    /** Frames processed. */
+    int frames() const { return frame_; }
+
+private:
+    PerceptionParams params_;
+    ObjectTracker tracker_;
+    SecBuilder builder_;
+    std::map<std::pair<int, int>, RelationFilter> filters_;
+    std::map<int, int> objectOfTrack_;
+    int hand_ = -1, handMissed_ = 0, handBorn_ = 0, frame_ = 0;
+};
+
+//! @}
+
+}  // namespace secperc
+}  // namespace cv
+
+#endif
