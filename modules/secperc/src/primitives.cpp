@@ -169,5 +169,40 @@ double primitiveDistance(const Primitive& a, const Primitive& b, int samples)
     return std::max(best, 0.0);
 }
 
+namespace {
+
+/** True if a point of @p moving, translated by t * d with t in (0, reach], enters @p fixed (sliding
+    along a contact face is free). */
+bool sweepHits(const std::vector<cv::Vec3d>& moving, const Primitive& fixed, const cv::Vec3d& d, double reach)
+{
+    const double step = 0.0005;
+    for (const cv::Vec3d& p : moving) {
+        if (fixed.signedDistance(p + step * d) < -1e-7)  // a touching point moving inwards
+            return true;
+        cv::Vec3d n;
+        double t = fixed.intersect(p, d, 1e-6, n);
+        if (t > 0 && t <= reach)
+            return true;
+    }
+    return false;
+}
+
+}  // namespace
+
+std::vector<bool> sweptFreeDirections(const Primitive& a, const Primitive& b, const std::vector<cv::Vec3d>& directions,
+                                      double reach, int samples)
+{
+    CV_CheckGT(reach, 0.0, "sweptFreeDirections: reach");
+    std::vector<cv::Vec3d> sa = a.surfaceSamples(samples), sb = b.surfaceSamples(samples);
+    std::vector<uchar> free(directions.size());  // bytes: threads write neighbouring entries
+    cv::parallel_for_(cv::Range(0, (int)directions.size()), [&](const cv::Range& r) {
+        for (int i = r.start; i < r.end; ++i) {
+            cv::Vec3d d = cv::normalize(directions[i]);
+            free[i] = !sweepHits(sa, b, d, reach) && !sweepHits(sb, a, -d, reach);
+        }
+    });
+    return std::vector<bool>(free.begin(), free.end());
+}
+
 }  // namespace secperc
 }  // namespace cv

@@ -43,6 +43,13 @@ struct CV_EXPORTS Primitive {
 surface samples of each evaluated against the other's exact signed distance; @p samples per primitive. */
 CV_EXPORTS double primitiveDistance(const Primitive& a, const Primitive& b, int samples = 1500);
 
+/** Ground truth of geometric reasoning by a swept collision test: for every direction of @p directions,
+false if moving @p a along it by up to @p reach metres makes it touch or enter @p b (rays from surface
+samples of a along d into b, and of b along -d into a), true if the motion is free. */
+CV_EXPORTS std::vector<bool> sweptFreeDirections(const Primitive& a, const Primitive& b,
+                                                 const std::vector<cv::Vec3d>& directions, double reach,
+                                                 int samples = 400);
+
 //! @}
 
 }  // namespace secperc

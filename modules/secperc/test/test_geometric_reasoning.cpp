@@ -1,0 +1,112 @@
+// Geometric reasoning: the Fig. 3.8 two-box example in thesis mode, the improved mode against the swept
+// collision ground truth, the direction set's geometry and bad inputs.
+#include "test_precomp.hpp"
+
+namespace opencv_test {
+namespace {
+
+using namespace cv::secperc;
+
+/** World-frame points of every object of a rendered view (from the renderer's labels). */
+std::vector<std::vector<cv::Vec3f>> objectPoints(const TabletopScene& s, const RenderView& view, uint64 seed)
+{
+    RenderedFrame f = renderFrame(s.primitives(), view, DepthNoise(), seed);
+    cv::Mat pts = depthToPoints(f.depth, view.camera);
+    std::vector<std::vector<cv::Vec3f>> out(s.objects.size());
+    for (int v = 0; v < pts.rows; ++v)
+        for (int u = 0; u < pts.cols; ++u) {
+            cv::Vec3f p = pts.at<cv::Vec3f>(v, u);
+            int l = f.labels.at<int>(v, u);
+            if (l > 0 && std::isfinite(p[2]))
+                out[l - 1].push_back(cv::Vec3f(view.rotation * cv::Vec3d(p) + view.position));
+        }
+    return out;
+}
+
+TEST(Secperc_DirectionSet, support_forbids_the_lower_half_sphere)
+{
+    DirectionSet s;
+    EXPECT_TRUE(s.isFree(cv::Vec3d(0, 0, -1)));
+    EXPECT_NEAR(s.freeSolidAngle(), 4 * CV_PI, 1e-9);
+    s.addSupport(cv::Vec3d(0, 0, -2));
+    EXPECT_FALSE(s.isFree(cv::Vec3d(0.1, 0, -1)));
+    EXPECT_TRUE(s.isFree(cv::Vec3d(0.1, 0, 1)));
+    EXPECT_NEAR(s.freeSolidAngle(20000), 2 * CV_PI, 0.01);
+    double half = 0;
+    cv::Vec3d c = s.largestFreeCone(&half, 20000);
+    EXPECT_GT(c[2], 0.999);
+    EXPECT_NEAR(half, CV_PI / 2, 0.02);
+}
+
+TEST(Secperc_GeometricReasoning, fig_3_8_two_boxes_thesis_mode)
+{
+    TabletopScene s = makeTabletopScene("two_boxes");  // green at x = -0.05, blue at x = +0.05, 4 cm gap
+    RenderView view = RenderView::lookAt(cv::Vec3d(0, -0.8, 0.6), cv::Vec3d(0, 0, 0.03));
+    std::vector<std::vector<cv::Vec3f>> pts = objectPoints(s, view, 3);
+    ReasoningParams p;
+    p.mode = REASON_THESIS;
+    p.viewpoint = view.position;
+    DirectionSet set = reasonDirections(pts[s.find("green_cube")], pts[s.find("blue_cube")], p);
+    ASSERT_FALSE(set.forbidden.empty());
+    EXPECT_LE((int)set.forbidden.size(), 8);
+    for (const DirectionCone& c : set.forbidden)
+        EXPECT_NEAR(c.halfAngle, CV_PI / 2, 1e-12);  // half-spheres
+    EXPECT_FALSE(set.isFree(cv::Vec3d(1, 0, 0)));  // towards the blue cube
+    EXPECT_LE(set.largestFreeCone()[0], 0.0);       // the approach direction does not point at it
+}
+
+TEST(Secperc_GeometricReasoning, improved_mode_calls_no_colliding_direction_free)
+{
+    std::vector<cv::Vec3d> dirs = sphereDirections(1500);
+    for (const char* name : {"two_boxes", "side_by_side", "stacked"}) {
+        SCOPED_TRACE(name);
+        TabletopScene s = makeTabletopScene(name);
+        RenderView view = RenderView::lookAt(cv::Vec3d(0.1, -0.8, 0.6), cv::Vec3d(0, 0, 0.03));
+        std::vector<std::vector<cv::Vec3f>> pts = objectPoints(s, view, 4);
+        int a = 2, b = 1;  // the second object against the first (the top box against the bottom one)
+        ReasoningParams params;
+        params.viewpoint = view.position;
+        DirectionSet set = reasonDirections(pts[a], pts[b], params);
+        std::vector<bool> truth = sweptFreeDirections(s.objects[a].solid, s.objects[b].solid, dirs, 0.3);
+        int calledFree = 0, wrong = 0;
+        for (size_t i = 0; i < dirs.size(); ++i)
+            if (set.isFree(dirs[i])) {
+                ++calledFree;
+                wrong += !truth[i];
+            }
+        EXPECT_GT(calledFree, 0);
+        EXPECT_EQ(wrong, 0) << "of " << calledFree << " free";
+        cv::Vec3d centre = set.largestFreeCone();
+        std::vector<bool> centreFree = sweptFreeDirections(s.objects[a].solid, s.objects[b].solid, {centre}, 0.3);
+        EXPECT_TRUE(centreFree[0]);
+    }
+}
+
+TEST(Secperc_GeometricReasoning, swept_ground_truth_of_two_separated_cubes)
+{
+    TabletopScene s = makeTabletopScene("two_boxes");
+    const Primitive& green = s.objects[s.find("green_cube")].solid;
+    const Primitive& blue = s.objects[s.find("blue_cube")].solid;
+    std::vector<bool> f = sweptFreeDirections(green, blue, {cv::Vec3d(1, 0, 0), cv::Vec3d(-1, 0, 0), cv::Vec3d(0, 0, 1),
+                                                            cv::Vec3d(1, 0, 0.2), cv::Vec3d(1, 0, 2)}, 0.3);
+    EXPECT_FALSE(f[0]);  // straight into the blue cube
+    EXPECT_TRUE(f[1]);
+    EXPECT_TRUE(f[2]);
+    EXPECT_FALSE(f[3]);  // 11 degrees up still hits (the cube is 6 cm high, 4 cm away)
+    EXPECT_TRUE(f[4]);   // 63 degrees up the bottom edge passes over it (56.3 degrees needed)
+}
+
+TEST(Secperc_GeometricReasoning, rejects_bad_input)
+{
+    std::vector<cv::Vec3f> one{cv::Vec3f(0, 0, 1)};
+    float nan = std::numeric_limits<float>::quiet_NaN();
+    EXPECT_NE(secpercErrorOf([&] { reasonDirections({}, one); }).find("a is empty"), std::string::npos);
+    EXPECT_NE(secpercErrorOf([&] { reasonDirections(one, {cv::Vec3f(nan, nan, nan)}); }).find("b has no finite"),
+              std::string::npos);
+    ReasoningParams p;
+    p.voxel = 0;
+    EXPECT_NE(secpercErrorOf([&] { reasonDirections(one, one, p); }).find("params.voxel"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace opencv_test
