@@ -43,10 +43,11 @@ const double kLift = 0.10;
 double halfHeight(const Primitive& p) { return p.centre[2] - p.zRange()[0]; }
 double halfExtent(const Primitive& p, int axis) { return p.shape == SHAPE_BOX ? p.size[axis] : p.size[0]; }
 
-/** Hand height for pushing: its lowest point 1.2 cm above main's bottom. */
+/** Hand height for pushing: its lowest point 2.5 cm above main's bottom (well clear of the support: more
+    than the touching threshold at 1.2 m, so the hand never seems to touch the table). */
 double pushHeight(const Primitive& hand, const Primitive& main)
 {
-    return main.zRange()[0] + 0.012 + hand.size[2] + hand.size[0];
+    return main.zRange()[0] + 0.025 + hand.size[2] + hand.size[0];
 }
 
 /** Hand centre touching main's top from above. */

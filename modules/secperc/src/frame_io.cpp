@@ -1,5 +1,6 @@
 // RGB-D frames from depth PNG + colour + intrinsics, and the MANIAC folder layout.
 #include "precomp.hpp"
+#include <opencv2/core/utils/filesystem.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <cstdio>
 #include <fstream>
@@ -27,7 +28,8 @@ namespace {
 
 cv::Mat readImageOrFail(const std::string& file, int flags, const char* what)
 {
-    cv::Mat img = cv::imread(file, flags);
+    // checked first: imread would also print a warning line of its own
+    cv::Mat img = cv::utils::fs::exists(file) ? cv::imread(file, flags) : cv::Mat();
     if (img.empty())
         CV_Error(cv::Error::StsBadArg, std::string(what) + " missing or unreadable: " + file);
     return img;

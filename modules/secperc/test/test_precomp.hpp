@@ -5,7 +5,9 @@
 #include "opencv2/secperc.hpp"
 
 #include <opencv2/core/utils/filesystem.hpp>
+#include <algorithm>
 #include <fstream>
+#include <sstream>
 #include <functional>
 #include <string>
 

@@ -35,7 +35,7 @@ struct CV_EXPORTS ReasoningParams {
     double reach = 0.3;          //!< IMPROVED: A moving this far must not touch B (the gripper's travel)
     double marginDeg = 14.0;     //!< IMPROVED: cone widening for unseen surface, degrees
     double contactDistance = 0.012;  //!< IMPROVED: closer than this the pair is touching
-    int maxVoxels = 150;         //!< IMPROVED: voxels per object at most (the grid is coarsened)
+    int maxVoxels = 400;         //!< IMPROVED: voxels per object at most (the grid is coarsened)
     uint64 seed = 1;             //!< IMPROVED: spherical k-means seed
     double hiddenDepth = 0.03;   //!< IMPROVED: objects are taken to be solid this far behind their seen
                                  //!< surface along the viewing ray (single views miss the back); 0 = off

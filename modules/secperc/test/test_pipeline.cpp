@@ -1,0 +1,62 @@
+// The whole pipeline on a rendered push and a rendered pick-and-place, and its bad inputs.
+#include "test_precomp.hpp"
+
+namespace opencv_test {
+namespace {
+
+using namespace cv::secperc;
+
+/** Runs SecPerception over a rendered sequence; returns the chain's short form with the true names. */
+std::vector<std::string> perceive(const ActionSequence& seq, SecPerception& perception, ObjectMatcher& matcher)
+{
+    RenderView view = RenderView::lookAt(cv::Vec3d(0.05, -0.85, 0.75), cv::Vec3d(0, 0.02, 0.05));
+    for (size_t f = 0; f < seq.frames.size(); ++f) {
+        RenderedFrame r = renderFrame(seq.frames[f].primitives(), view, DepthNoise(), 11 + f);
+        RgbdFrame frame;
+        frame.points = depthToPoints(r.depth, view.camera);
+        frame.colour = r.colour;
+        FrameResult res = perception.process(frame);
+        matcher.add(res.objects, r.labels);
+    }
+    return perception.chain().shortForm();
+}
+
+TEST(Secperc_Pipeline, rendered_actions_give_the_true_sec)
+{
+    for (int action : {0, 1}) {  // push, pick_and_place
+        ActionSequence seq = randomActionSequence(21, action, 3);
+        SCOPED_TRACE(seq.action);
+        SecPerception perception;
+        ObjectMatcher matcher;
+        perceive(seq, perception, matcher);
+        std::vector<int> trueIdOf = matcher.assignment((int)perception.objectNames().size());
+        std::vector<cv::sec::SemanticEventMatrix> none(seq.frames.size(), cv::sec::SemanticEventMatrix(seq.relations[0].size()));
+        ChainScore s = compareChains(seq.chain(), seq.keyframes(), seq.relations, perception.chain(),
+                                     perception.keyframes(), none, trueIdOf);
+        EXPECT_TRUE(s.equal) << s.estimatedKeyframes << " keyframes perceived, " << s.trueKeyframes << " true";
+        EXPECT_LE(s.meanKeyframeOffset, 1.0);
+        ASSERT_GE(perception.hand(), 0);
+        EXPECT_EQ(trueIdOf[perception.hand()], seq.frames[0].hand());
+    }
+}
+
+TEST(Secperc_Pipeline, rejects_bad_frames)
+{
+    SecPerception p;
+    RgbdFrame empty;
+    EXPECT_NE(secpercErrorOf([&] { p.process(empty); }).find("frame.points is empty"), std::string::npos);
+    RgbdFrame line;
+    line.points = cv::Mat(1, 50, CV_32FC3, cv::Scalar(0, 0, 1));
+    line.colour = cv::Mat(1, 50, CV_8UC3);
+    EXPECT_NE(secpercErrorOf([&] { p.process(line); }).find("unorganized"), std::string::npos);
+    RgbdFrame nan;
+    nan.points = cv::Mat(48, 64, CV_32FC3, cv::Scalar::all(std::numeric_limits<float>::quiet_NaN()));
+    nan.colour = cv::Mat(48, 64, CV_8UC3, cv::Scalar(0));
+    EXPECT_NE(secpercErrorOf([&] { p.process(nan); }).find("no valid"), std::string::npos);
+    RgbdFrame sizes = nan;
+    sizes.colour = cv::Mat(40, 64, CV_8UC3);
+    EXPECT_NE(secpercErrorOf([&] { p.process(sizes); }).find("frame.colour"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace opencv_test

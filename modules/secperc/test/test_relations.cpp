@@ -1,0 +1,130 @@
+// Touching relations on constructed distances, the SEC builder, the tracker and recognition.
+#include "test_precomp.hpp"
+#include <opencv2/sec/ontology.hpp>
+
+namespace opencv_test {
+namespace {
+
+using namespace cv::secperc;
+using cv::sec::REL_ABSENT;
+using cv::sec::REL_NOT_TOUCHING;
+using cv::sec::REL_TOUCHING;
+
+TEST(Secperc_Relations, threshold_grows_with_depth)
+{
+    TouchingParams p;
+    EXPECT_DOUBLE_EQ(touchingThreshold(0.5, p), p.minGap);
+    EXPECT_GT(touchingThreshold(2.0, p), touchingThreshold(1.0, p));
+    // at 2 m: 3 sigma = 3 (1.2 + 1.9 * 2.56) mm = 18.2 mm plus one disparity step 4 / 348 m = 11.5 mm
+    EXPECT_NEAR(touchingThreshold(2.0, p), 0.0182 + 0.0115, 0.0005);
+}
+
+TEST(Secperc_Relations, filter_ignores_single_frame_noise_and_dates_real_changes)
+{
+    TouchingParams p;
+    p.minDuration = 3;
+    RelationFilter f(p);
+    const double z = 1.0, on = touchingThreshold(z, p);
+    EXPECT_EQ(f.observe(0, 0.1, z), REL_NOT_TOUCHING);  // first evidence is taken as it is
+    EXPECT_EQ(f.observe(1, 0.0, z), REL_NOT_TOUCHING);  // one touching frame: noise
+    EXPECT_EQ(f.observe(2, 0.1, z), REL_NOT_TOUCHING);
+    EXPECT_EQ(f.observe(3, 0.5 * on, z), REL_NOT_TOUCHING);
+    EXPECT_EQ(f.observe(4, 0.5 * on, z), REL_NOT_TOUCHING);
+    EXPECT_EQ(f.observe(5, 0.5 * on, z), REL_TOUCHING);
+    EXPECT_TRUE(f.changed());
+    EXPECT_EQ(f.changeStart(), 3);  // the keyframe is where the contact began
+    // hysteresis: slightly above the threshold stays touching
+    for (int k = 6; k < 12; ++k)
+        EXPECT_EQ(f.observe(k, 1.3 * on, z), REL_TOUCHING);
+    for (int k = 12; k < 14; ++k)
+        EXPECT_EQ(f.observe(k, 2.0 * on, z), REL_TOUCHING);
+    EXPECT_EQ(f.observe(14, 2.0 * on, z), REL_NOT_TOUCHING);
+    EXPECT_EQ(f.changeStart(), 12);
+    EXPECT_EQ(f.absent(15), REL_ABSENT);
+}
+
+TEST(Secperc_Relations, segment_distance_of_two_point_grids)
+{
+    std::vector<cv::Vec3f> a, b;
+    for (int i = 0; i < 30; ++i)
+        for (int j = 0; j < 30; ++j) {
+            a.push_back(cv::Vec3f(0.002f * i, 0.002f * j, 1.0f));
+            b.push_back(cv::Vec3f(0.002f * i + 0.1f, 0.002f * j, 1.0f));  // 0.1 - 0.058 = 0.042 apart
+        }
+    double depth = 0;
+    EXPECT_NEAR(segmentDistance(a, b, &depth), 0.042, 1e-6);
+    EXPECT_NEAR(depth, 1.0, 1e-6);
+    EXPECT_NE(secpercErrorOf([&] { segmentDistance({}, b); }).find("a is empty"), std::string::npos);
+}
+
+TEST(Secperc_SecBuilder, keyframes_redated_within_the_window)
+{
+    SecBuilder b(3);
+    b.addObject("table");
+    int box = b.addObject("box");
+    for (int f = 0; f < 10; ++f) {
+        b.beginFrame(f);
+        if (f == 0)
+            b.set(0, box, REL_TOUCHING, 0);
+        if (f == 6)
+            b.set(0, box, REL_NOT_TOUCHING, 4);  // accepted at 6, began at 4
+    }
+    EXPECT_EQ(b.keyframes(), std::vector<int>({0, 4}));
+    int hand = b.addObject("hand");  // appears later: absent before
+    b.beginFrame(10);
+    b.set(box, hand, REL_TOUCHING, 10);
+    cv::sec::SemanticEventChain c = b.chain();
+    ASSERT_EQ(c.length(), 3);
+    EXPECT_EQ(c.sem(0).at(box, hand), REL_ABSENT);
+    EXPECT_EQ(c.keyframe(2), 10);
+    EXPECT_NE(secpercErrorOf([&] { b.beginFrame(10); }).find("does not follow"), std::string::npos);
+}
+
+TEST(Secperc_Tracker, persistent_ids_confirmation_and_absence)
+{
+    TrackerParams p;
+    p.confirmFrames = 2;
+    p.lostFrames = 2;
+    ObjectTracker t(p);
+    auto obs = [](float x, float c) {
+        SegmentObservation o;
+        o.centroid = cv::Vec3f(x, 0, 1);
+        o.chroma = cv::Vec3f(c, 0.3f, 0.7f - c);
+        o.pixels = 500;
+        return o;
+    };
+    EXPECT_EQ(t.update({obs(0, 0.2f), obs(0.3f, 0.5f)}), std::vector<int>({-1, -1}));
+    EXPECT_EQ(t.update({obs(0.31f, 0.5f), obs(0.01f, 0.2f)}), std::vector<int>({0, 1}));  // order swapped
+    EXPECT_EQ(t.update({obs(0.02f, 0.2f)}), std::vector<int>({1}));
+    EXPECT_TRUE(t.present(0));  // missed once: still present
+    t.update({obs(0.03f, 0.2f)});
+    t.update({obs(0.04f, 0.2f)});
+    EXPECT_FALSE(t.present(0));  // lost for 3 frames: absent
+    EXPECT_EQ(t.update({obs(0.32f, 0.5f), obs(0.05f, 0.2f)}), std::vector<int>({0, 1}));  // re-found with its id
+    EXPECT_EQ(t.objects(), 2);
+}
+
+TEST(Secperc_Recognition, scripted_ground_truth_chains_are_recognised)
+{
+    cv::sec::Ontology ontology = cv::sec::Ontology::load(cvtest::findDataFile("sec/ontology.yml"));
+    for (int a = 0; a < (int)scriptedActions().size(); ++a) {
+        ActionSequence seq = randomActionSequence(7, a, 2);
+        SCOPED_TRACE(seq.action);
+        std::vector<std::string> names;
+        for (const SceneObject& o : seq.frames[0].objects)
+            names.push_back(o.name);
+        std::vector<Recognition> r =
+            recogniseAction(seq.chain(), names, {0}, seq.frames[0].hand(), ontology, scriptedActions());
+        ASSERT_FALSE(r.empty());
+        EXPECT_EQ(r[0].action, seq.action);
+        EXPECT_EQ(r[0].roles.main, seq.roles.main);
+        EXPECT_DOUBLE_EQ(r[0].similarity, 1.0);
+    }
+    ActionSequence seq = randomActionSequence(7, 0, 2);
+    EXPECT_NE(secpercErrorOf([&] { recogniseAction(seq.chain(), {"x"}, {0}, 1, ontology, scriptedActions()); })
+                  .find("names"),
+              std::string::npos);
+}
+
+}  // namespace
+}  // namespace opencv_test
