@@ -1,6 +1,7 @@
 // Perception benchmark on generated action sequences: SEC equality, action recognition, touching F1,
 // spurious keyframes and the per-step timing of SecPerception on 640x480 frames. Prints Markdown.
 //   secperc_bench_actions [--sequences N] [--seed S] [--frames-per-phase F] [--threads T]
+#include "bench_machine.hpp"
 #include <opencv2/secperc.hpp>
 #include <opencv2/sec/ontology.hpp>
 #include <opencv2/core/utility.hpp>
@@ -22,15 +23,6 @@ struct Tally {
     int offsetCount = 0;
 };
 
-std::string cpuModel()
-{
-    std::ifstream in("/proc/cpuinfo");
-    std::string line;
-    while (std::getline(in, line))
-        if (line.rfind("model name", 0) == 0)
-            return line.substr(line.find(':') + 2);
-    return "unknown";
-}
 
 double f1(long tp, long fp, long fn) { return tp ? 2.0 * tp / (2.0 * tp + fp + fn) : (fp + fn ? 0.0 : 1.0); }
 

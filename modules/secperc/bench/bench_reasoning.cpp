@@ -3,6 +3,7 @@
 // success (its centre is free), directions called free that collide, per ordered object pair within reach,
 // for the thesis mode and the improved mode (single view, and 3 views fused). Prints Markdown.
 //   secperc_bench_reasoning [--views N] [--radius R]
+#include "bench_machine.hpp"
 #include <opencv2/secperc.hpp>
 #include <opencv2/core/utility.hpp>
 #include <cstdio>
@@ -19,30 +20,11 @@ struct Score {
     double ms = 0;
 };
 
-std::string cpuModel()
-{
-    std::ifstream in("/proc/cpuinfo");
-    std::string line;
-    while (std::getline(in, line))
-        if (line.rfind("model name", 0) == 0)
-            return line.substr(line.find(':') + 2);
-    return "unknown";
-}
 
 /** World-frame points of every object, from the renderer's labels (segmentation is not under test here). */
 std::vector<std::vector<cv::Vec3f>> objectPoints(const TabletopScene& s, const RenderView& view, uint64 seed)
 {
-    RenderedFrame f = renderFrame(s.primitives(), view, DepthNoise(), seed);
-    cv::Mat pts = depthToPoints(f.depth, view.camera);
-    std::vector<std::vector<cv::Vec3f>> out(s.objects.size());
-    for (int v = 0; v < pts.rows; ++v)
-        for (int u = 0; u < pts.cols; ++u) {
-            cv::Vec3f p = pts.at<cv::Vec3f>(v, u);
-            int l = f.labels.at<int>(v, u);
-            if (l > 0 && std::isfinite(p[2]))
-                out[l - 1].push_back(cv::Vec3f(view.rotation * cv::Vec3d(p) + view.position));
-        }
-    return out;
+    return worldPointsByLabel(renderFrame(s.primitives(), view, DepthNoise(), seed), view, (int)s.objects.size());
 }
 
 void score(const DirectionSet& set, const std::vector<cv::Vec3d>& dirs, const std::vector<bool>& truth,

@@ -1,4 +1,5 @@
 // SecPerception: support plane -> LCCP segments -> tracks -> filtered touching relations -> SEC.
+#include "scene_view.hpp"
 #include "segment_distance.hpp"
 #include <opencv2/core/utility.hpp>
 
@@ -62,24 +63,7 @@ SecPerception::SecPerception(const PerceptionParams& params)
 
 sec::Scene SecPerception::scene(bool withHand) const
 {
-    const sec::SemanticEventMatrix& all = builder_.current();
-    std::vector<int> keep;
-    for (int i = 0; i < all.size(); ++i)
-        if (withHand || i != hand_)
-            keep.push_back(i);
-    sec::Scene s;
-    s.sem = sec::SemanticEventMatrix((int)keep.size());
-    for (int a = 0; a < (int)keep.size(); ++a) {
-        sec::Object o;
-        o.id = a;
-        o.name = builder_.names()[keep[a]];
-        s.objects.push_back(o);
-        for (int b = a + 1; b < (int)keep.size(); ++b)
-            s.sem.set(a, b, all.at(keep[a], keep[b]));
-    }
-    s.supports = {0};
-    s.touchingList = true;
-    return s;
+    return detail::sceneWithout(builder_.current(), builder_.names(), supports(), withHand ? -1 : hand_);
 }
 
 FrameResult SecPerception::process(const RgbdFrame& frame)

@@ -1,5 +1,5 @@
 // Action recognition: every candidate action and role binding simulated from the first keyframe.
-#include "precomp.hpp"
+#include "scene_view.hpp"
 #include <opencv2/sec/simulator.hpp>
 
 namespace cv {
@@ -11,24 +11,7 @@ namespace {
 sec::Scene sceneAt(const sec::SemanticEventChain& chain, int k, const std::vector<std::string>& names,
                    const std::vector<int>& supports, int hand)
 {
-    const sec::SemanticEventMatrix& m = chain.sem(k);
-    sec::Scene s;
-    std::vector<int> keep;
-    for (int i = 0; i < m.size(); ++i)
-        if (i != hand)
-            keep.push_back(i);
-    s.sem = sec::SemanticEventMatrix((int)keep.size());
-    for (int a = 0; a < (int)keep.size(); ++a) {
-        sec::Object o;
-        o.id = a;
-        o.name = names[keep[a]];
-        s.objects.push_back(o);
-        if (std::find(supports.begin(), supports.end(), keep[a]) != supports.end())
-            s.supports.push_back(a);
-        for (int b = a + 1; b < (int)keep.size(); ++b)
-            s.sem.set(a, b, m.at(keep[a], keep[b]));
-    }
-    return s;
+    return detail::sceneWithout(chain.sem(k), names, supports, hand);
 }
 
 int withoutHand(int id, int hand) { return id < 0 ? -1 : id > hand ? id - 1 : id; }

@@ -129,5 +129,20 @@ RenderedFrame renderFrame(const std::vector<Primitive>& primitives, const Render
     return out;
 }
 
+std::vector<std::vector<cv::Vec3f>> worldPointsByLabel(const RenderedFrame& frame, const RenderView& view, int labels)
+{
+    CV_CheckGE(labels, 0, "worldPointsByLabel: labels");
+    cv::Mat pts = depthToPoints(frame.depth, view.camera);
+    std::vector<std::vector<cv::Vec3f>> out(labels);
+    for (int v = 0; v < pts.rows; ++v)
+        for (int u = 0; u < pts.cols; ++u) {
+            const cv::Vec3f& p = pts.at<cv::Vec3f>(v, u);
+            int l = frame.labels.at<int>(v, u);
+            if (l > 0 && l <= labels && std::isfinite(p[2]))
+                out[l - 1].push_back(cv::Vec3f(view.rotation * cv::Vec3d(p) + view.position));
+        }
+    return out;
+}
+
 }  // namespace secperc
 }  // namespace cv

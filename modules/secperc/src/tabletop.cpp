@@ -1,5 +1,5 @@
 // Synthetic tabletop scenes: the named scenes (Fig. 3.8, 3.13 copies), random clutter and the views.
-#include "precomp.hpp"
+#include "scene_view.hpp"
 
 namespace cv {
 namespace secperc {
@@ -43,24 +43,14 @@ sec::SemanticEventMatrix TabletopScene::relations(double contactTolerance) const
 
 sec::Scene TabletopScene::toSecScene(bool withHand, double contactTolerance) const
 {
-    sec::SemanticEventMatrix all = relations(contactTolerance);
-    std::vector<int> keep;
-    for (int i = 0; i < (int)objects.size(); ++i)
-        if (withHand || !objects[i].hand)
-            keep.push_back(i);
-    sec::Scene s;
-    s.sem = sec::SemanticEventMatrix((int)keep.size());
-    for (int a = 0; a < (int)keep.size(); ++a) {
-        sec::Object o;
-        o.id = a;
-        o.name = objects[keep[a]].name;
-        s.objects.push_back(o);
-        if (objects[keep[a]].support)
-            s.supports.push_back(a);
-        for (int b = a + 1; b < (int)keep.size(); ++b)
-            s.sem.set(a, b, all.at(keep[a], keep[b]));
+    std::vector<std::string> names;
+    std::vector<int> supports;
+    for (int i = 0; i < (int)objects.size(); ++i) {
+        names.push_back(objects[i].name);
+        if (objects[i].support)
+            supports.push_back(i);
     }
-    s.touchingList = true;
+    sec::Scene s = detail::sceneWithout(relations(contactTolerance), names, supports, withHand ? -1 : hand());
     s.validate("TabletopScene::toSecScene");
     return s;
 }

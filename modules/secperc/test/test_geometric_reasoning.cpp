@@ -10,17 +10,7 @@ using namespace cv::secperc;
 /** World-frame points of every object of a rendered view (from the renderer's labels). */
 std::vector<std::vector<cv::Vec3f>> objectPoints(const TabletopScene& s, const RenderView& view, uint64 seed)
 {
-    RenderedFrame f = renderFrame(s.primitives(), view, DepthNoise(), seed);
-    cv::Mat pts = depthToPoints(f.depth, view.camera);
-    std::vector<std::vector<cv::Vec3f>> out(s.objects.size());
-    for (int v = 0; v < pts.rows; ++v)
-        for (int u = 0; u < pts.cols; ++u) {
-            cv::Vec3f p = pts.at<cv::Vec3f>(v, u);
-            int l = f.labels.at<int>(v, u);
-            if (l > 0 && std::isfinite(p[2]))
-                out[l - 1].push_back(cv::Vec3f(view.rotation * cv::Vec3d(p) + view.position));
-        }
-    return out;
+    return worldPointsByLabel(renderFrame(s.primitives(), view, DepthNoise(), seed), view, (int)s.objects.size());
 }
 
 TEST(Secperc_DirectionSet, support_forbids_the_lower_half_sphere)

@@ -145,12 +145,5 @@ int run(int argc, char** argv)
 
 int main(int argc, char** argv)
 {
-    try {
-        return run(argc, argv);
-    } catch (const BadInput& e) {
-        std::fprintf(stderr, "secperc_sim: %s\n", e.message.c_str());
-    } catch (const cv::Exception& e) {
-        std::fprintf(stderr, "secperc_sim: %s\n", e.err.c_str());
-    }
-    return 2;
+    return guardedMain("secperc_sim", run, argc, argv);
 }

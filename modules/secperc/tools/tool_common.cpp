@@ -96,6 +96,18 @@ std::vector<int> listSimFrames(const std::string& dir)
     return out;
 }
 
+int guardedMain(const char* tool, int (*run)(int, char**), int argc, char** argv)
+{
+    try {
+        return run(argc, argv);
+    } catch (const BadInput& e) {
+        std::fprintf(stderr, "%s: %s\n", tool, e.message.c_str());
+    } catch (const cv::Exception& e) {
+        std::fprintf(stderr, "%s: %s\n", tool, e.err.c_str());
+    }
+    return 2;
+}
+
 std::string quote(const std::string& s)
 {
     std::string out = "\"";

@@ -33,6 +33,8 @@ void refuseExistingFile(const std::string& file, bool force);
 std::string frameName(int index);
 /** Frame indices of a secperc_sim sequence folder (NNNNN_depth.png files), sorted; BadInput if none. */
 std::vector<int> listSimFrames(const std::string& dir);
+/** Runs @p run and turns BadInput and cv::Exception into one line "<tool>: message" on stderr and exit 2. */
+int guardedMain(const char* tool, int (*run)(int, char**), int argc, char** argv);
 /** JSON string literal. */
 std::string quote(const std::string& s);
 

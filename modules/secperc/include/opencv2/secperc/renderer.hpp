@@ -54,6 +54,11 @@ always gives the same images. CV_Error(StsBadArg) on invalid intrinsics or an em
 CV_EXPORTS RenderedFrame renderFrame(const std::vector<Primitive>& primitives, const RenderView& view,
                                      const DepthNoise& noise = DepthNoise(), uint64 seed = 0);
 
+/** The measured points of @p frame in the world frame of @p view, grouped by label: element i holds the
+points whose label is i + 1 (pixels with depth only), for @p labels groups. */
+CV_EXPORTS std::vector<std::vector<cv::Vec3f>> worldPointsByLabel(const RenderedFrame& frame, const RenderView& view,
+                                                                  int labels);
+
 //! @}
 
 }  // namespace secperc
