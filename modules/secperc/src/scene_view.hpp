@@ -30,7 +30,11 @@ inline sec::Scene sceneWithout(const sec::SemanticEventMatrix& all, const std::v
         for (int b = a + 1; b < (int)keep.size(); ++b)
             s.sem.set(a, b, all.at(keep[a], keep[b]));
     }
+    // the `touching` list form cannot hold A (an object lost or not yet seen): write `sem` rows then
     s.touchingList = true;
+    for (int a = 0; a < s.sem.size(); ++a)
+        for (int b = a + 1; b < s.sem.size(); ++b)
+            s.touchingList &= s.sem.at(a, b) != sec::REL_ABSENT;
     return s;
 }
 

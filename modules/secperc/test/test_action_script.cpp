@@ -73,6 +73,19 @@ TEST(Secperc_ActionScript, rejects_unknown_actions_and_missing_roles)
     EXPECT_NE(secpercErrorOf([&] { makeTabletopScene("kitchen"); }).find("kitchen"), std::string::npos);
 }
 
+TEST(Secperc_Tabletop, absent_objects_survive_the_scene_file)
+{
+    TabletopScene s = makeTabletopScene("stacked");
+    s.objects[s.find("box_b")].solid.visible = false;  // not (yet) in the scene
+    cv::sec::Scene scene = s.toSecScene();
+    EXPECT_TRUE(scene.isAbsent(scene.find("box_b")));
+    std::string file = cv::tempfile(".yml");
+    cv::sec::writeScene(file, scene);  // the `touching` form cannot hold A: rows are written
+    cv::sec::Scene back = cv::sec::readScene(file);
+    EXPECT_EQ(back.sem.rows(), scene.sem.rows());
+    std::remove(file.c_str());
+}
+
 TEST(Secperc_Tabletop, scene_copies_have_the_relations_of_the_sec_files)
 {
     for (int k = 1; k <= 3; ++k) {

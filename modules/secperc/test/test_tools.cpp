@@ -57,7 +57,7 @@ TEST(Secperc_Tools, bad_input_exits_2_with_one_line)
 TEST(Secperc_Tools, sim_segment_reason_and_no_overwrite)
 {
     std::string dir = secpercTempDir("secperc_sim_scene");
-    ASSERT_EQ(runTool(SECPERC_SIM_TOOL_PATH, "--scene two_boxes --views 2 --out " + dir).code, 0);
+    ASSERT_EQ(runTool(SECPERC_SIM_TOOL_PATH, "--scene two_boxes --out " + dir).code, 0);
     std::string v0 = dir + "/view_0/";
     ASSERT_FALSE(slurpFile(v0 + "00000_depth.png").empty());
     ASSERT_FALSE(slurpFile(dir + "/ground_truth.yml").empty());
