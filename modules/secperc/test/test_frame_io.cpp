@@ -71,6 +71,8 @@ TEST(Secperc_FrameIO, maniac_layout_round_trip_and_listing)
     EXPECT_NE(secpercErrorOf([&] { readManiacFrame(dir, 7); }).find("00007_pc.pcd"), std::string::npos);
     std::string empty = secpercTempDir("maniac_empty");
     EXPECT_NE(secpercErrorOf([&] { listManiacFrames(empty); }).find("not a MANIAC sequence"), std::string::npos);
+    cv::utils::fs::remove_all(dir);
+    cv::utils::fs::remove_all(empty);
 }
 
 TEST(Secperc_FrameIO, depth_png_with_colour_and_intrinsics)
@@ -102,6 +104,7 @@ TEST(Secperc_FrameIO, depth_png_with_colour_and_intrinsics)
               std::string::npos);
     EXPECT_NE(secpercErrorOf([&] { readDepthFrame(dir + "/depth.png", dir + "/colour.png"); }).find("640x480"),
               std::string::npos);
+    cv::utils::fs::remove_all(dir);
 }
 
 TEST(Secperc_FrameIO, bad_clouds_are_named)

@@ -76,6 +76,7 @@ TEST(Secperc_Tools, sim_segment_reason_and_no_overwrite)
     EXPECT_EQ(rs.code, 0) << rs.err;
     EXPECT_NE(rs.out.find("largest_free_cone"), std::string::npos);
     EXPECT_EQ(runTool(SECPERC_TOOL_PATH, "reason " + frame + " --a object_1 --b nothing").code, 2);
+    cv::utils::fs::remove_all(dir);
 }
 
 TEST(Secperc_Tools, perceived_sequence_feeds_sec_show_and_sec_plan)
@@ -97,6 +98,7 @@ TEST(Secperc_Tools, perceived_sequence_feeds_sec_show_and_sec_plan)
     ToolRun rec = runTool(SECPERC_TOOL_PATH, "recognise --sequence " + dir + "/view_0 --json");
     EXPECT_EQ(rec.code, 0) << rec.err;
     EXPECT_NE(rec.out.find("\"put_on_top\""), std::string::npos) << rec.out;
+    cv::utils::fs::remove_all(dir);
 }
 
 #endif
