@@ -21,6 +21,7 @@ option(BUILD_OMNIDATA    "Build the IMU / EuRoC / Multi-FoV data I/O (cv::omnida
 option(BUILD_OMNISIM     "Build the omni_sim simulator (cv::omnisim; needs omnidata)" ON)
 option(BUILD_OMNIVIO     "Build the omnidirectional visual-inertial odometry (cv::omnivio; needs omnidata)" ON)
 option(BUILD_SEC         "Build the semantic event chain module (cv::sec)" ON)
+option(BUILD_SECPERC     "Build the SEC perception module (cv::secperc; needs PCL, libpcl-dev)" ON)
 option(WITH_ROS          "Build the ROS 1 node variants of the apps" OFF)
 option(BUILD_TESTS       "Build accuracy tests (opencv_test_<m>)" ON)
 option(BUILD_PERF_TESTS  "Build perf tests (opencv_perf_<m>)" ON)
@@ -66,7 +67,15 @@ set(RV_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data" CACHE PATH "Default test
 if(BUILD_TESTS OR BUILD_PERF_TESTS)
   add_subdirectory(modules/ts)
 endif()
-foreach(m epf sec omnicam omnieval omnidata omnisim omnivio)  # dependencies first
+# PCL is looked for once, here; without it secperc is skipped (the other modules do not need it).
+if(BUILD_SECPERC)
+  find_package(PCL 1.10 QUIET COMPONENTS common io search kdtree filters features sample_consensus segmentation)
+  if(NOT PCL_FOUND)
+    message(STATUS "PCL not found: modules/secperc is not built (apt-get install libpcl-dev)")
+    set(BUILD_SECPERC OFF)
+  endif()
+endif()
+foreach(m epf sec omnicam omnieval omnidata omnisim omnivio secperc)  # dependencies first
   string(TOUPPER ${m} M)
   if(BUILD_${M} AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/modules/${m}/CMakeLists.txt")
     add_subdirectory(modules/${m})
