@@ -11,16 +11,19 @@ The Edge-Preserving Filter (EPF) of S. Reich, "From low level perception towards
 (thesis, section 2.2.2 and appendix A.1; also Reich, Wörgötter, Dellen, VISAPP 2018) removes small-scale
 Gaussian noise and large-scale outliers (salt-and-pepper) while keeping colour edges. It works on a
 cv::Mat of any dimension: 1-D sensor signals, images with 1 to CV_CN_MAX channels and n-D volumes,
-for the depths CV_8U, CV_16U, CV_16S, CV_32F and CV_64F.
+for the depths CV_8U, CV_16U, CV_16S, CV_32F and CV_64F. The threshold can be estimated from the data
+(cv::epf::EPF_THRESHOLD_AUTO, cv::epf::estimateNoiseSigma, cv::epf::estimateThreshold).
 
 Two modes are provided:
 - cv::epf::EPF_MODE_THESIS implements thesis Eq. 2.4-2.10 literally (sliding centred subwindows, mean
   colour, pixelwise and mean distances, edge / noise / neither classification, weight \f$(\tau-\delta)^2\f$).
 - cv::epf::EPF_MODE_DEFAULT is our improved filter. With \f$\nu=\tau^2/4\f$ the noise variance that
   \f$\tau\f$ admits over the n channels:
-  1. impulses: a value with fewer than two neighbours (of its 3^n - 1) within impulseFactor \f$\cdot\tau\f$
-     on one side is replaced by the neighbours' median, unless all channels of its element stand out to
-     the same side (a speck of the scene); 1-D signals get a second pass that needs three of six;
+  1. impulses, two passes: a value with fewer than two neighbours (of its 3^n - 1) within
+     impulseFactor \f$\cdot\tau\f$ on one side is replaced by the neighbours' median (the end of a
+     one-pixel line is kept; an element whose channels all stand out together is removed unless
+     keepSpecks; the other channels of an element with a strong impulse are tested at half the
+     threshold); the second pass needs one close neighbour (three of six for 1-D signals);
   2. pre-smoothing \f$\psi\f$ (thesis 2.2.2 step b);
   3. for three channels \f$y=R\psi\f$ with the orthonormal opponent-colour matrix R (luminance, two colour
      differences), R = I otherwise;
