@@ -82,7 +82,7 @@ def test_one_dimensional_signal():
 
 @pytest.mark.parametrize("call, words", [
     (lambda: epf.edgePreservingFilter(np.zeros((16, 16), np.uint8), 4, 20), ["4"]),
-    (lambda: epf.edgePreservingFilter(np.zeros((16, 16), np.uint8), 9, -1), ["-1"]),
+    (lambda: epf.edgePreservingFilter(np.zeros((16, 16), np.uint8), 9, -5), ["-5"]),  # -1 is EPF_THRESHOLD_AUTO
     (lambda: epf.edgePreservingFilter(np.full((16, 16), np.nan, np.float32), 9, 20), ["src", "NaN"]),
 ])
 def test_bad_input_raises_with_the_cpp_message(call, words):
