@@ -67,6 +67,8 @@ set(RV_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data" CACHE PATH "Default test
 if(BUILD_TESTS OR BUILD_PERF_TESTS)
   add_subdirectory(modules/ts)
 endif()
+# The shared program helpers (rv::cli, rv::JsonWriter) for tools, samples, bench and apps.
+add_subdirectory(common)
 # PCL is looked for once, here; without it secperc is skipped (the other modules do not need it).
 if(BUILD_SECPERC)
   find_package(PCL 1.10 QUIET COMPONENTS common io search kdtree filters features sample_consensus segmentation)

@@ -8,7 +8,9 @@ else()
   set(sec_bin_dir "${CMAKE_INSTALL_BINDIR}")
   set(sec_data_dir "${CMAKE_INSTALL_DATADIR}/robovision/sec")
 endif()
-add_executable(sec sec_tool.cpp json_writer.cpp scene_drawing.cpp)
+add_executable(sec sec_tool.cpp scene_drawing.cpp)
+# the shared program helpers (common/include: one JSON writer), found relative to the module in both builds
+target_include_directories(sec PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../../common/include)
 target_link_libraries(sec PRIVATE opencv_sec opencv_imgproc opencv_imgcodecs)
 if(COMMAND ocv_target_include_modules_recurse)
   # OpenCV's module targets carry no usage requirements: their include folders are added explicitly

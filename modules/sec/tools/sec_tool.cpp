@@ -1,6 +1,6 @@
 // `sec`: command-line front end of cv::sec (issue 3). Subcommands show / afford / plan / pddl / draw / table38.
 // Exit codes: 0 success, 1 ran but no plan, 2 bad input (one line on stderr).
-#include "json_writer.hpp"
+#include "robovision/json_writer.hpp"
 #include "scene_drawing.hpp"
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/sec.hpp>
@@ -14,7 +14,7 @@
 #include <set>
 
 using namespace cv::sec;
-using sectool::JsonWriter;
+using rv::JsonWriter;
 
 namespace {
 

@@ -1,0 +1,249 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// The one command-line helper of the project's programs (tools, samples, bench, apps; issue #15):
+// declared "--key value" options and "--flag" switches, typed and range-checked values, output-folder and
+// overwrite rules, atomic file writes, and the exit-code convention (0 success, 1 ran but no result,
+// 2 bad input with one line on stderr). Header-only and internal: it is not installed with the modules.
+#ifndef ROBOVISION_CLI_HPP
+#define ROBOVISION_CLI_HPP
+
+#include <opencv2/core.hpp>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <system_error>
+#include <vector>
+
+namespace rv {
+namespace cli {
+
+namespace fs = std::filesystem;
+
+enum ExitCode { kOk = 0, kNoResult = 1, kBadInput = 2 };
+
+/** Bad input (command line, file contents, paths): runMain() prints the message on one line and exits 2. */
+struct BadInput {
+    std::string message;
+};
+
+/** One declared option: "--name" with a value, or a switch. */
+struct Option {
+    std::string name;      //!< with the dashes, e.g. "--out"
+    bool takesValue;       //!< false: a switch
+    std::string help;      //!< one line for --help
+};
+
+/** Parsed command line. Every option must be declared; each may be given once; positional arguments are
+refused (programs take named options only). "--help" is always accepted: helpRequested() then says so. */
+class Args {
+public:
+    Args(int argc, char** argv, std::vector<Option> options, std::string usage = "")
+        : options_(std::move(options)), usage_(std::move(usage)) {
+        for (int i = 1; i < argc; ++i) {
+            const std::string key = argv[i];
+            if (key == "--help" || key == "-h") {
+                help_ = true;
+                continue;
+            }
+            const Option* o = find(key);
+            if (!o) throw BadInput{"unknown option '" + key + "' (try --help)"};
+            if (values_.count(key) || flags_.count(key)) throw BadInput{"option " + key + " given twice"};
+            if (!o->takesValue) {
+                flags_[key] = true;
+                continue;
+            }
+            if (i + 1 >= argc) throw BadInput{"option " + key + " needs a value"};
+            values_[key] = argv[++i];
+        }
+    }
+
+    bool helpRequested() const { return help_; }
+    /** Usage line and one line per option. */
+    std::string helpText(const std::string& program) const {
+        std::ostringstream s;
+        s << "usage: " << program << " " << usage_ << "\n";
+        for (const Option& o : options_) s << "  " << o.name << (o.takesValue ? " VALUE" : "") << "  " << o.help << "\n";
+        return s.str();
+    }
+
+    bool flag(const std::string& key) const { return flags_.count(declared(key)) > 0; }
+    bool has(const std::string& key) const { return values_.count(declared(key)) > 0; }
+
+    std::string str(const std::string& key, const std::string& fallback = "") const {
+        auto it = values_.find(declared(key));
+        return it == values_.end() ? fallback : it->second;
+    }
+
+    std::string required(const std::string& key) const {
+        if (!has(key)) throw BadInput{"option " + key + " is required (try --help)"};
+        if (str(key).empty()) throw BadInput{"option " + key + ": empty value"};
+        return str(key);
+    }
+
+    /** Integer in [lo, hi]; fallback when absent. */
+    long integer(const std::string& key, long fallback, long lo = -1000000000L, long hi = 1000000000L) const {
+        if (!has(key)) return fallback;
+        const std::string text = str(key);
+        char* end = nullptr;
+        errno = 0;
+        const long v = std::strtol(text.c_str(), &end, 10);
+        if (text.empty() || *end != '\0' || errno == ERANGE) throw BadInput{"option " + key + ": '" + text + "' is not an integer"};
+        if (v < lo || v > hi)
+            throw BadInput{"option " + key + ": " + text + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]"};
+        return v;
+    }
+
+    /** Finite number in [lo, hi]; fallback when absent. */
+    double real(const std::string& key, double fallback, double lo = -HUGE_VAL, double hi = HUGE_VAL) const {
+        if (!has(key)) return fallback;
+        const std::string text = str(key);
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || !std::isfinite(v))
+            throw BadInput{"option " + key + ": '" + text + "' is not a finite number"};
+        if (v < lo || v > hi) {
+            std::ostringstream s;
+            s << "option " << key << ": " << text << " is outside [" << lo << ", " << hi << "]";
+            throw BadInput{s.str()};
+        }
+        return v;
+    }
+
+    /** One of the listed words; fallback when absent. */
+    std::string choice(const std::string& key, const std::vector<std::string>& words, const std::string& fallback) const {
+        if (!has(key)) return fallback;
+        const std::string v = str(key);
+        std::string all;
+        for (const std::string& w : words) {
+            if (w == v) return v;
+            all += (all.empty() ? "" : ", ") + w;
+        }
+        throw BadInput{"option " + key + ": '" + v + "' is not one of " + all};
+    }
+
+private:
+    const Option* find(const std::string& key) const {
+        for (const Option& o : options_)
+            if (o.name == key) return &o;
+        return nullptr;
+    }
+    // A typo in the program's own key is a programming error, not bad input.
+    const std::string& declared(const std::string& key) const {
+        CV_Assert(find(key) != nullptr);
+        return key;
+    }
+    std::vector<Option> options_;
+    std::string usage_;
+    std::map<std::string, std::string> values_;
+    std::map<std::string, bool> flags_;
+    bool help_ = false;
+};
+
+/** Absolute, normalised path; symlinks of existing parts resolved. */
+inline fs::path normalised(const fs::path& p) {
+    std::error_code ec;
+    fs::path n = fs::weakly_canonical(fs::absolute(p), ec);
+    return ec ? fs::absolute(p).lexically_normal() : n;
+}
+
+/** True if `p` is `dir` or lies somewhere below it. */
+inline bool isSameOrInside(const fs::path& p, const fs::path& dir) {
+    const fs::path a = normalised(p), b = normalised(dir);
+    auto ai = a.begin();
+    for (auto bi = b.begin(); bi != b.end(); ++bi, ++ai) {
+        if (bi->empty()) continue;  // trailing separator
+        if (ai == a.end() || *ai != *bi) return false;
+    }
+    return true;
+}
+
+/** Input folder that must exist. */
+inline fs::path requireFolder(const std::string& option, const std::string& dir) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) throw BadInput{"option " + option + ": folder '" + dir + "' not found"};
+    return fs::path(dir);
+}
+
+/** Input file that must exist and be a regular file. */
+inline fs::path requireFile(const std::string& option, const std::string& file) {
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) throw BadInput{"option " + option + ": file '" + file + "' not found"};
+    return fs::path(file);
+}
+
+/** Output folder rules: created if absent; an existing non-empty folder needs force; never an input folder
+or a folder that contains one (so a run cannot write over its inputs). */
+inline void prepareOutputDir(const std::string& option, const std::string& dir, bool force,
+                             const std::vector<std::string>& inputs = {}) {
+    std::error_code ec;
+    for (const std::string& in : inputs)
+        if (!in.empty() && (isSameOrInside(in, dir) || isSameOrInside(dir, in)))
+            throw BadInput{"option " + option + ": '" + dir + "' overlaps the input '" + in + "'"};
+    if (fs::exists(dir, ec)) {
+        if (!fs::is_directory(dir, ec)) throw BadInput{"option " + option + ": '" + dir + "' exists and is not a folder"};
+        if (!fs::is_empty(dir, ec) && !force)
+            throw BadInput{"option " + option + ": '" + dir + "' is not empty (use --force to write into it)"};
+        return;
+    }
+    if (!fs::create_directories(dir, ec)) throw BadInput{"option " + option + ": cannot create '" + dir + "'"};
+}
+
+/** Writes text to a temporary file next to `path` and renames it over `path`: readers never see half a file,
+and an interrupted run leaves the old file (or none), not a truncated one. Throws std::runtime_error. */
+inline void writeFileAtomic(const fs::path& path, const std::string& text) {
+    const fs::path tmp = path.string() + ".tmp";
+    {
+        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+        if (!f) throw std::runtime_error("cannot write " + tmp.string());
+        f << text;
+        f.flush();
+        if (!f) throw std::runtime_error("cannot write " + tmp.string());
+    }
+    std::error_code ec;
+    fs::rename(tmp, path, ec);
+    if (ec) {
+        fs::remove(tmp, ec);
+        throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string());
+    }
+}
+
+/** First line of an OpenCV error (its message without the file/function decoration). */
+inline std::string oneLine(const cv::Exception& e) {
+    std::string m = e.err.empty() ? std::string(e.what()) : e.err;
+    const size_t nl = m.find('\n');
+    return nl == std::string::npos ? m : m.substr(0, nl);
+}
+
+/** Runs body() with the exit-code convention; `program` prefixes the one error line. A cv::Exception is bad
+input (exit 2): the libraries throw StsBadArg & co for the data and options they reject; any other exception
+means the run failed (exit 1). */
+inline int runMain(const char* program, const std::function<int()>& body) {
+    try {
+        return body();
+    } catch (const BadInput& e) {
+        std::cerr << program << ": " << e.message << "\n";
+        return kBadInput;
+    } catch (const cv::Exception& e) {
+        std::cerr << program << ": " << oneLine(e) << "\n";
+        return kBadInput;
+    } catch (const std::exception& e) {
+        std::string m = e.what();
+        for (char& c : m)
+            if (c == '\n') c = ' ';
+        std::cerr << program << ": " << m << "\n";
+        return kNoResult;
+    }
+}
+
+}  // namespace cli
+}  // namespace rv
+
+#endif

@@ -1,0 +1,125 @@
+// Tests of rv::cli against hand-written command lines and folders.
+#include "robovision/cli.hpp"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using rv::cli::Args;
+using rv::cli::BadInput;
+namespace fs = std::filesystem;
+
+const std::vector<rv::cli::Option> kOptions = {
+    {"--out", true, "output folder"}, {"--rate", true, "Hz"}, {"--frames", true, "count"},
+    {"--mode", true, "fast|exact"}, {"--force", false, "write into a non-empty folder"}};
+
+Args parse(std::vector<std::string> words) {
+    std::vector<char*> argv{const_cast<char*>("prog")};
+    for (std::string& w : words) argv.push_back(&w[0]);
+    return Args(int(argv.size()), argv.data(), kOptions, "--out DIR");
+}
+
+std::string badInputMessage(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const BadInput& e) {
+        return e.message;
+    }
+    return "";
+}
+
+fs::path freshDir(const std::string& name) {
+    const fs::path d = fs::temp_directory_path() / ("rv_cli_test_" + name);
+    fs::remove_all(d);
+    return d;
+}
+
+TEST(RvCli, parsesValuesAndSwitches) {
+    const Args a = parse({"--out", "x", "--rate", "30.5", "--frames", "12", "--force"});
+    EXPECT_EQ(a.str("--out"), "x");
+    EXPECT_DOUBLE_EQ(a.real("--rate", 0), 30.5);
+    EXPECT_EQ(a.integer("--frames", 0), 12);
+    EXPECT_TRUE(a.flag("--force"));
+    EXPECT_FALSE(a.has("--mode"));
+    EXPECT_EQ(a.choice("--mode", {"fast", "exact"}, "fast"), "fast");
+    EXPECT_FALSE(a.helpRequested());
+}
+
+TEST(RvCli, rejectsUnknownRepeatedAndMissingValues) {
+    EXPECT_NE(badInputMessage([] { parse({"--bogus"}); }).find("unknown option '--bogus'"), std::string::npos);
+    EXPECT_NE(badInputMessage([] { parse({"positional"}); }).find("unknown option"), std::string::npos);
+    EXPECT_NE(badInputMessage([] { parse({"--out", "a", "--out", "b"}); }).find("given twice"), std::string::npos);
+    EXPECT_NE(badInputMessage([] { parse({"--out"}); }).find("needs a value"), std::string::npos);
+    EXPECT_NE(badInputMessage([] { parse({}).required("--out"); }).find("--out is required"), std::string::npos);
+}
+
+TEST(RvCli, rejectsBadNumbersNamingTheOption) {
+    EXPECT_NE(badInputMessage([] { parse({"--rate", "fast"}).real("--rate", 0); }).find("--rate"), std::string::npos);
+    EXPECT_NE(badInputMessage([] { parse({"--rate", "nan"}).real("--rate", 0); }).find("finite"), std::string::npos);
+    EXPECT_NE(badInputMessage([] { parse({"--rate", "0"}).real("--rate", 1, 1e-3, 1e3); }).find("outside"), std::string::npos);
+    EXPECT_NE(badInputMessage([] { parse({"--frames", "1.5"}).integer("--frames", 0); }).find("not an integer"),
+              std::string::npos);
+    EXPECT_NE(badInputMessage([] { parse({"--frames", "99999999999999999999"}).integer("--frames", 0); }).find("not an integer"),
+              std::string::npos);
+    EXPECT_NE(badInputMessage([] { parse({"--frames", "-3"}).integer("--frames", 0, 1, 100); }).find("outside [1, 100]"),
+              std::string::npos);
+    EXPECT_NE(badInputMessage([] { parse({"--mode", "slow"}).choice("--mode", {"fast", "exact"}, "fast"); }).find("fast, exact"),
+              std::string::npos);
+}
+
+TEST(RvCli, helpListsEveryOption) {
+    const Args a = parse({"--help"});
+    EXPECT_TRUE(a.helpRequested());
+    const std::string h = a.helpText("prog");
+    for (const rv::cli::Option& o : kOptions) EXPECT_NE(h.find(o.name), std::string::npos) << o.name;
+}
+
+TEST(RvCli, outputFolderRules) {
+    const fs::path d = freshDir("out");
+    rv::cli::prepareOutputDir("--out", d.string(), false);  // created
+    EXPECT_TRUE(fs::is_directory(d));
+    rv::cli::prepareOutputDir("--out", d.string(), false);  // empty: accepted
+    std::ofstream(d / "keep.txt") << "user data";
+    EXPECT_NE(badInputMessage([&] { rv::cli::prepareOutputDir("--out", d.string(), false); }).find("not empty"), std::string::npos);
+    rv::cli::prepareOutputDir("--out", d.string(), true);  // forced
+    EXPECT_TRUE(fs::exists(d / "keep.txt"));               // and nothing was removed
+    EXPECT_NE(badInputMessage([&] { rv::cli::prepareOutputDir("--out", (d / "keep.txt").string(), true); }).find("not a folder"),
+              std::string::npos);
+    // an output inside the input (or the other way round) is refused even with --force
+    EXPECT_NE(badInputMessage([&] { rv::cli::prepareOutputDir("--out", (d / "sub").string(), true, {d.string()}); }).find("overlaps"),
+              std::string::npos);
+    EXPECT_NE(badInputMessage([&] { rv::cli::prepareOutputDir("--out", d.string(), true, {(d / "sub").string()}); }).find("overlaps"),
+              std::string::npos);
+    fs::remove_all(d);
+}
+
+TEST(RvCli, atomicWriteReplacesWholeFiles) {
+    const fs::path d = freshDir("atomic");
+    fs::create_directories(d);
+    rv::cli::writeFileAtomic(d / "a.txt", "first");
+    rv::cli::writeFileAtomic(d / "a.txt", "second");
+    std::ifstream f(d / "a.txt");
+    std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(text, "second");
+    EXPECT_FALSE(fs::exists(d / "a.txt.tmp"));
+    EXPECT_THROW(rv::cli::writeFileAtomic(d / "no_such_dir" / "a.txt", "x"), std::runtime_error);
+    fs::remove_all(d);
+}
+
+TEST(RvCli, runMainMapsErrorsToExitCodes) {
+    EXPECT_EQ(rv::cli::runMain("prog", [] { return 0; }), 0);
+    EXPECT_EQ(rv::cli::runMain("prog", []() -> int { throw BadInput{"bad"}; }), 2);
+    EXPECT_EQ(rv::cli::runMain("prog", []() -> int { CV_Error(cv::Error::StsBadArg, "threshold must be >= 0"); }), 2);
+    EXPECT_EQ(rv::cli::runMain("prog", []() -> int { throw std::runtime_error("disk full"); }), 1);
+}
+
+TEST(RvCli, requireFileAndFolder) {
+    const fs::path d = freshDir("inputs");
+    EXPECT_NE(badInputMessage([&] { rv::cli::requireFolder("--sequence", d.string()); }).find("--sequence"), std::string::npos);
+    fs::create_directories(d);
+    EXPECT_NO_THROW(rv::cli::requireFolder("--sequence", d.string()));
+    EXPECT_NE(badInputMessage([&] { rv::cli::requireFile("--config", d.string()); }).find("--config"), std::string::npos);
+    fs::remove_all(d);
+}
+
+}  // namespace
