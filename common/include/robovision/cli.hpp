@@ -45,9 +45,10 @@ struct Option {
 refused (programs take named options only). "--help" is always accepted: helpRequested() then says so. */
 class Args {
 public:
-    Args(int argc, char** argv, std::vector<Option> options, std::string usage = "")
+    /** Parses argv[first..argc) (first = 2 after a subcommand word). */
+    Args(int argc, char** argv, std::vector<Option> options, std::string usage = "", int first = 1)
         : options_(std::move(options)), usage_(std::move(usage)) {
-        for (int i = 1; i < argc; ++i) {
+        for (int i = first; i < argc; ++i) {
             const std::string key = argv[i];
             if (key == "--help" || key == "-h") {
                 help_ = true;
@@ -64,6 +65,11 @@ public:
             values_[key] = argv[++i];
         }
     }
+
+    /** Shorthand for programs that print their own usage text: value options and switches by name. */
+    Args(int argc, char** argv, const std::vector<std::string>& valueKeys, const std::vector<std::string>& switchKeys,
+         int first = 1)
+        : Args(argc, argv, declare(valueKeys, switchKeys), "", first) {}
 
     bool helpRequested() const { return help_; }
     /** Usage line and one line per option. */
@@ -130,6 +136,12 @@ public:
     }
 
 private:
+    static std::vector<Option> declare(const std::vector<std::string>& valueKeys, const std::vector<std::string>& switchKeys) {
+        std::vector<Option> o;
+        for (const std::string& k : valueKeys) o.push_back({k, true, ""});
+        for (const std::string& k : switchKeys) o.push_back({k, false, ""});
+        return o;
+    }
     const Option* find(const std::string& key) const {
         for (const Option& o : options_)
             if (o.name == key) return &o;

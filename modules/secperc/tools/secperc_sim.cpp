@@ -28,17 +28,17 @@ struct Sequence {
 
 Sequence makeSequence(const Args& args)
 {
-    int sources = args.has("scene") + args.has("random") + args.has("action");
+    int sources = args.has("--scene") + args.has("--random") + args.has("--action");
     if (sources != 1)
         throw BadInput{"give exactly one of --scene, --random, --action"};
-    uint64 seed = (uint64)args.integer("seed", 1);
+    uint64 seed = (uint64)args.integer("--seed", 1);
     Sequence s;
-    if (args.has("action")) {
+    if (args.has("--action")) {
         std::vector<std::string> actions = scriptedActions();
-        auto it = std::find(actions.begin(), actions.end(), args.get("action"));
+        auto it = std::find(actions.begin(), actions.end(), args.str("--action"));
         if (it == actions.end())
-            throw BadInput{"unknown --action '" + args.get("action") + "'"};
-        int fpp = args.integer("frames-per-phase", 4);
+            throw BadInput{"unknown --action '" + args.str("--action") + "'"};
+        int fpp = args.integer("--frames-per-phase", 4);
         if (fpp < 2)
             throw BadInput{"--frames-per-phase must be >= 2"};
         ActionSequence a = randomActionSequence(seed, (int)(it - actions.begin()), fpp);
@@ -50,13 +50,13 @@ Sequence makeSequence(const Args& args)
         return s;
     }
     TabletopScene scene;
-    if (args.has("scene")) {
+    if (args.has("--scene")) {
         std::vector<std::string> names = tabletopSceneNames();
-        if (std::find(names.begin(), names.end(), args.get("scene")) == names.end())
-            throw BadInput{"unknown --scene '" + args.get("scene") + "'"};
-        scene = makeTabletopScene(args.get("scene"));
+        if (std::find(names.begin(), names.end(), args.str("--scene")) == names.end())
+            throw BadInput{"unknown --scene '" + args.str("--scene") + "'"};
+        scene = makeTabletopScene(args.str("--scene"));
     } else {
-        int n = args.integer("random", 0);
+        int n = args.integer("--random", 0);
         if (n < 1 || n > 12)
             throw BadInput{"--random must be 1..12 objects"};
         scene = randomTabletopScene(n, seed);
@@ -103,20 +103,23 @@ void writeGroundTruth(const std::string& file, const Sequence& s, const std::vec
 
 int run(int argc, char** argv)
 {
-    Args args(argc, argv, 1, {"force", "no-noise", "help"});
-    if (args.flag("help") || argc == 1) {
-        std::cout << kUsage;
-        return args.flag("help") ? 0 : 2;
+    if (argc == 1) {
+        std::cerr << kUsage;
+        return 2;
     }
-    std::string out = args.require("out", "secperc_sim");
-    int views = args.integer("views", 1);
-    if (views < 1 || views > 10)
-        throw BadInput{"--views must be 1..10"};
+    const Args args(argc, argv, {"--scene", "--random", "--action", "--seed", "--views", "--frames-per-phase", "--out"},
+                    {"--force", "--no-noise"});
+    if (args.helpRequested()) {
+        std::cout << kUsage;
+        return 0;
+    }
+    std::string out = args.required("--out");
+    const int views = (int)args.integer("--views", 1, 1, 10);
     Sequence seq = makeSequence(args);
-    prepareOutputFolder(out, args.flag("force"));
+    prepareOutputFolder(out, args.flag("--force"));
     DepthNoise noise;
-    noise.enabled = !args.flag("no-noise");
-    uint64 seed = (uint64)args.integer("seed", 1);
+    noise.enabled = !args.flag("--no-noise");
+    uint64 seed = (uint64)args.integer("--seed", 1);
     std::vector<RenderView> vs;
     for (int k = 0; k < views; ++k) {
         vs.push_back(views == 1 && !seq.action.empty()
@@ -145,5 +148,5 @@ int run(int argc, char** argv)
 
 int main(int argc, char** argv)
 {
-    return guardedMain("secperc_sim", run, argc, argv);
+    return rv::cli::runMain("secperc_sim", [&] { return run(argc, argv); });
 }

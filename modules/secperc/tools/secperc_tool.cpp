@@ -1,5 +1,6 @@
 // secperc: perception on the shell. segment / sec / recognise / reason, each with --json.
 #include "tool_common.hpp"
+#include "robovision/json_writer.hpp"
 #include <opencv2/secperc.hpp>
 #include <opencv2/sec/ontology.hpp>
 #include <opencv2/core/utils/filesystem.hpp>
@@ -24,17 +25,17 @@ const char* kUsage =
     "common: --force (overwrite an existing output file). DIR: a secperc_sim view folder (NNNNN_depth.png,\n"
     "NNNNN_colour.png, intrinsics.yml) or a MANIAC folder (NNNNN_pc.pcd). Exit: 0 ok, 1 no result, 2 bad input.\n";
 
-RgbdFrame readSingleFrame(const Args& a, const std::string& command)
+RgbdFrame readSingleFrame(const Args& a)
 {
-    if (a.has("pcd"))
-        return readPcd(a.get("pcd"));
-    return readDepthFrame(a.require("depth", command), a.get("colour"), a.get("intrinsics"));
+    if (a.has("--pcd"))
+        return readPcd(a.str("--pcd"));
+    return readDepthFrame(a.required("--depth"), a.str("--colour"), a.str("--intrinsics"));
 }
 
 /** Feeds every frame of a sequence folder (secperc_sim or MANIAC layout) to @p perception. */
-void runSequence(const Args& a, const std::string& command, SecPerception& perception)
+void runSequence(const Args& a, SecPerception& perception)
 {
-    std::string dir = a.require("sequence", command);
+    std::string dir = a.required("--sequence");
     if (!cv::utils::fs::isDirectory(dir))
         throw BadInput{"sequence folder not found: " + dir};
     std::vector<cv::String> pcds;
@@ -44,11 +45,16 @@ void runSequence(const Args& a, const std::string& command, SecPerception& perce
             perception.process(readManiacFrame(dir, i));
         return;
     }
-    std::string intrinsics = a.get("intrinsics", dir + "/intrinsics.yml");
+    std::string intrinsics = a.str("--intrinsics", dir + "/intrinsics.yml");
     for (int i : listSimFrames(dir)) {
         std::string base = dir + "/" + frameName(i);
         perception.process(readDepthFrame(base + "_depth.png", base + "_colour.png", intrinsics));
     }
+}
+
+void writeVec(rv::JsonWriter& j, const cv::Vec3d& v)
+{
+    j.beginArray().value(v[0]).value(v[1]).value(v[2]).endArray();
 }
 
 std::string vec(const cv::Vec3d& v)
@@ -60,29 +66,30 @@ std::string vec(const cv::Vec3d& v)
 
 int segment(const Args& a)
 {
-    RgbdFrame frame = readSingleFrame(a, "segment");
+    RgbdFrame frame = readSingleFrame(a);
     checkOrganizedFrame(frame, "input frame");
-    if (a.has("overlay"))
-        refuseExistingFile(a.get("overlay"), a.flag("force"));
+    if (a.has("--overlay"))
+        refuseExistingFile(a.str("--overlay"), a.flag("--force"));
     SupportPlane plane = fitSupportPlane(frame.points);
     cv::Mat labels = segmentObjects(frame.points, frame.colour, plane.mask);
     double maxLabel = 0;
     cv::minMaxLoc(labels, nullptr, &maxLabel);
-    std::ostringstream js;
-    js << "{\"support_pixels\": " << plane.inliers << ", \"segments\": [";
+    rv::JsonWriter js;
+    js.beginObject().key("support_pixels").value(plane.inliers).key("segments").beginArray();
     for (int l = 1; l <= (int)maxLabel; ++l) {
         cv::Mat m = labels == l;
         cv::Scalar c = cv::mean(frame.points, m);
-        js << (l > 1 ? ", " : "") << "{\"label\": " << l << ", \"pixels\": " << cv::countNonZero(m)
-           << ", \"centroid\": " << vec(cv::Vec3d(c[0], c[1], c[2])) << "}";
-        if (!a.flag("json"))
+        js.beginObject().key("label").value(l).key("pixels").value(cv::countNonZero(m)).key("centroid");
+        writeVec(js, cv::Vec3d(c[0], c[1], c[2]));
+        js.endObject();
+        if (!a.flag("--json"))
             std::printf("segment %d: %d pixels, centroid %s m\n", l, cv::countNonZero(m),
                         vec(cv::Vec3d(c[0], c[1], c[2])).c_str());
     }
-    js << "]}";
-    if (a.flag("json"))
+    js.endArray().endObject();
+    if (a.flag("--json"))
         std::printf("%s\n", js.str().c_str());
-    if (a.has("overlay")) {
+    if (a.has("--overlay")) {
         cv::Mat vis = frame.colour.clone();
         for (int l = 1; l <= (int)maxLabel; ++l) {
             cv::RNG rng(l * 7919);
@@ -91,18 +98,18 @@ int segment(const Args& a)
             cv::addWeighted(vis, 0.4, colour, 0.6, 0, blended);
             blended.copyTo(vis, labels == l);
         }
-        if (!cv::imwrite(a.get("overlay"), vis))
-            throw BadInput{"cannot write " + a.get("overlay")};
+        if (!cv::imwrite(a.str("--overlay"), vis))
+            throw BadInput{"cannot write " + a.str("--overlay")};
     }
     return maxLabel > 0 ? 0 : 1;
 }
 
 int sec(const Args& a)
 {
-    std::string out = a.require("out", "sec");
-    refuseExistingFile(out, a.flag("force"));
+    std::string out = a.required("--out");
+    refuseExistingFile(out, a.flag("--force"));
     SecPerception perception;
-    runSequence(a, "sec", perception);
+    runSequence(a, perception);
     cv::sec::Scene scene = perception.scene(false);
     scene.validate("perceived scene");
     cv::sec::SemanticEventChain chain = perception.chain();
@@ -126,15 +133,14 @@ int sec(const Args& a)
         throw BadInput{"cannot write " + out};
     f << text << extra.str();
     f.close();
-    if (a.flag("json")) {
-        std::printf("{\"objects\": %d, \"keyframes\": [", (int)perception.objectNames().size());
-        for (size_t k = 0; k < keys.size(); ++k)
-            std::printf("%s%d", k ? ", " : "", keys[k]);
-        std::printf("], \"short_form\": [");
-        std::vector<std::string> sf = chain.shortForm();
-        for (size_t k = 0; k < sf.size(); ++k)
-            std::printf("%s%s", k ? ", " : "", quote(sf[k]).c_str());
-        std::printf("], \"out\": %s}\n", quote(out).c_str());
+    if (a.flag("--json")) {
+        rv::JsonWriter j;
+        j.beginObject().key("objects").value(perception.objectNames().size()).key("keyframes").beginArray();
+        for (int k : keys) j.value(k);
+        j.endArray().key("short_form").beginArray();
+        for (const std::string& line : chain.shortForm()) j.value(line);
+        j.endArray().key("out").value(out).endObject();
+        std::printf("%s\n", j.str().c_str());
     } else {
         for (const std::string& line : chain.shortForm())
             std::printf("%s\n", line.c_str());
@@ -146,27 +152,34 @@ int sec(const Args& a)
 int recognise(const Args& a)
 {
     cv::sec::Ontology ontology =
-        cv::sec::Ontology::load(a.get("ontology", std::string(SECPERC_DEFAULT_DATA_DIR) + "/sec/ontology.yml"));
+        cv::sec::Ontology::load(a.str("--ontology", std::string(SECPERC_DEFAULT_DATA_DIR) + "/sec/ontology.yml"));
     SecPerception perception;
-    runSequence(a, "recognise", perception);
+    runSequence(a, perception);
     if (perception.hand() < 0) {
-        std::printf(a.flag("json") ? "{\"status\": \"no_hand\"}\n" : "no hand seen: nothing to recognise\n");
+        std::printf(a.flag("--json") ? "{\"status\": \"no_hand\"}\n" : "no hand seen: nothing to recognise\n");
         return 1;
     }
     std::vector<Recognition> r = recogniseAction(perception.chain(), perception.objectNames(), perception.supports(),
                                                  perception.hand(), ontology, scriptedActions());
     if (r.empty()) {
-        std::printf(a.flag("json") ? "{\"status\": \"no_action\"}\n" : "no action matches the perceived chain\n");
+        std::printf(a.flag("--json") ? "{\"status\": \"no_action\"}\n" : "no action matches the perceived chain\n");
         return 1;
     }
     const std::vector<std::string>& names = perception.objectNames();
     auto name = [&](int id) { return id < 0 ? std::string() : names[id]; };
-    if (a.flag("json"))
-        std::printf("{\"status\": \"ok\", \"action\": %s, \"main\": %s, \"primary\": %s, \"secondary\": %s, "
-                    "\"similarity\": %.3f, \"afforded\": %s}\n",
-                    quote(r[0].action).c_str(), quote(name(r[0].roles.main)).c_str(),
-                    quote(name(r[0].roles.primary)).c_str(), quote(name(r[0].roles.secondary)).c_str(), r[0].similarity,
-                    r[0].afforded ? "true" : "false");
+    if (a.flag("--json"))
+        std::printf("%s\n", rv::JsonWriter()
+                                 .beginObject()
+                                 .key("status").value("ok")
+                                 .key("action").value(r[0].action)
+                                 .key("main").value(name(r[0].roles.main))
+                                 .key("primary").value(name(r[0].roles.primary))
+                                 .key("secondary").value(name(r[0].roles.secondary))
+                                 .key("similarity").value(r[0].similarity, 3)
+                                 .key("afforded").value(r[0].afforded)
+                                 .endObject()
+                                 .str()
+                                 .c_str());
     else
         std::printf("%s main=%s primary=%s secondary=%s similarity=%.3f\n", r[0].action.c_str(),
                     name(r[0].roles.main).c_str(), name(r[0].roles.primary).c_str(), name(r[0].roles.secondary).c_str(),
@@ -186,8 +199,8 @@ std::vector<cv::Vec3f> pointsOf(const RgbdFrame& frame, const cv::Mat& objects, 
 
 int reason(const Args& a)
 {
-    RgbdFrame frame = readSingleFrame(a, "reason");
-    std::string mode = a.get("mode", "improved");
+    RgbdFrame frame = readSingleFrame(a);
+    std::string mode = a.str("--mode", "improved");
     if (mode != "thesis" && mode != "improved")
         throw BadInput{"--mode must be thesis or improved, got '" + mode + "'"};
     PerceptionParams pp;
@@ -196,7 +209,7 @@ int reason(const Args& a)
     FrameResult res = perception.process(frame);
     const std::vector<std::string>& names = perception.objectNames();
     auto idOf = [&](const std::string& key) {
-        std::string n = a.require(key, "reason");
+        std::string n = a.required("--" + key);
         for (size_t i = 0; i < names.size(); ++i)
             if (names[i] == n)
                 return (int)i;
@@ -208,13 +221,19 @@ int reason(const Args& a)
     DirectionSet set = reasonDirections(pointsOf(frame, res.objects, ia), pointsOf(frame, res.objects, ib), rp);
     double half = 0;
     cv::Vec3d centre = set.largestFreeCone(&half);
-    if (a.flag("json")) {
-        std::printf("{\"frame\": \"camera\", \"forbidden\": [");
-        for (size_t i = 0; i < set.forbidden.size(); ++i)
-            std::printf("%s{\"axis\": %s, \"half_angle_deg\": %.2f}", i ? ", " : "", vec(set.forbidden[i].axis).c_str(),
-                        set.forbidden[i].halfAngle * 180 / CV_PI);
-        std::printf("], \"largest_free_cone\": {\"axis\": %s, \"half_angle_deg\": %.2f}, \"free_solid_angle_sr\": %.3f}\n",
-                    vec(centre).c_str(), half * 180 / CV_PI, set.freeSolidAngle());
+    if (a.flag("--json")) {
+        rv::JsonWriter j;
+        j.beginObject().key("frame").value("camera").key("forbidden").beginArray();
+        for (const DirectionCone& c : set.forbidden) {
+            j.beginObject().key("axis");
+            writeVec(j, c.axis);
+            j.key("half_angle_deg").value(c.halfAngle * 180 / CV_PI, 2).endObject();
+        }
+        j.endArray().key("largest_free_cone").beginObject().key("axis");
+        writeVec(j, centre);
+        j.key("half_angle_deg").value(half * 180 / CV_PI, 2).endObject();
+        j.key("free_solid_angle_sr").value(set.freeSolidAngle(), 3).endObject();
+        std::printf("%s\n", j.str().c_str());
     } else {
         for (const DirectionCone& c : set.forbidden)
             std::printf("forbidden cone: axis %s, half-angle %.1f deg\n", vec(c.axis).c_str(), c.halfAngle * 180 / CV_PI);
@@ -233,11 +252,13 @@ int run(int argc, char** argv)
         std::cout << kUsage;
         return 0;
     }
-    Args args(argc, argv, 2, {"json", "force"});
-    if (cmd == "segment") return segment(args);
-    if (cmd == "sec") return sec(args);
-    if (cmd == "recognise") return recognise(args);
-    if (cmd == "reason") return reason(args);
+    // each subcommand declares its own options: any other is refused (rv::cli)
+    const std::vector<std::string> switches{"--json", "--force"};
+    if (cmd == "segment") return segment(Args(argc, argv, {"--depth", "--colour", "--intrinsics", "--pcd", "--overlay"}, switches, 2));
+    if (cmd == "sec") return sec(Args(argc, argv, {"--sequence", "--intrinsics", "--out"}, switches, 2));
+    if (cmd == "recognise") return recognise(Args(argc, argv, {"--sequence", "--intrinsics", "--ontology"}, switches, 2));
+    if (cmd == "reason")
+        return reason(Args(argc, argv, {"--depth", "--colour", "--intrinsics", "--pcd", "--a", "--b", "--mode"}, switches, 2));
     throw BadInput{"unknown subcommand '" + cmd + "' (segment, sec, recognise, reason)"};
 }
 
@@ -245,5 +266,5 @@ int run(int argc, char** argv)
 
 int main(int argc, char** argv)
 {
-    return guardedMain("secperc", run, argc, argv);
+    return rv::cli::runMain("secperc", [&] { return run(argc, argv); });
 }
