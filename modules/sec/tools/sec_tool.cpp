@@ -1,5 +1,6 @@
 // `sec`: command-line front end of cv::sec (issue 3). Subcommands show / afford / plan / pddl / draw / table38.
 // Exit codes: 0 success, 1 ran but no plan, 2 bad input (one line on stderr).
+#include "robovision/cli.hpp"
 #include "robovision/json_writer.hpp"
 #include "scene_drawing.hpp"
 #include <opencv2/imgcodecs.hpp>
@@ -28,58 +29,27 @@ const char* kUsage =
     "       sec table38 [--table FILE]\n"
     "common: --ontology FILE (default <data>/ontology.yml); <data> is $SEC_DATA_DIR or the installed data/sec\n";
 
-struct BadInput {
-    std::string message;
-};
+using rv::cli::BadInput;
 
-struct Args {
+/** The subcommand word and its options (rv::cli: every option declared, each once). */
+struct Args : rv::cli::Args {
     std::string command;
-    std::map<std::string, std::string> values;
-    std::set<std::string> flags;
-
-    bool has(const std::string& k) const { return values.count(k) > 0; }
-    bool flag(const std::string& k) const { return flags.count(k) > 0; }
-    std::string get(const std::string& k, const std::string& fallback = "") const
-    {
-        auto it = values.find(k);
-        return it == values.end() ? fallback : it->second;
-    }
-    std::string require(const std::string& k) const
-    {
-        if (!has(k))
-            throw BadInput{command + " needs --" + k};
-        return get(k);
-    }
+    Args(int argc, char** argv, const std::string& cmd)
+        : rv::cli::Args(argc, argv,
+                        {"--scene", "--main", "--primary", "--secondary", "--goal", "--max-length", "--rules", "--ontology",
+                         "--out", "--max-nodes", "--table"},
+                        {"--json", "--all", "--symbolic", "--force"}, 2),
+          command(cmd) {}
 };
 
 Args parseArgs(int argc, char** argv)
 {
-    static const std::set<std::string> flagNames{"json", "all", "symbolic", "force"};
-    static const std::set<std::string> valueNames{"scene", "main", "primary", "secondary", "goal", "max-length",
-                                                  "rules", "ontology", "out", "max-nodes", "table"};
     static const std::set<std::string> commands{"show", "afford", "plan", "pddl", "draw", "table38"};
-    Args a;
     if (argc < 2)
         throw BadInput{"missing subcommand (show, afford, plan, pddl, draw, table38); run 'sec --help'"};
-    a.command = argv[1];
-    if (!commands.count(a.command))
-        throw BadInput{"unknown subcommand '" + a.command + "'"};
-    for (int i = 2; i < argc; ++i) {
-        std::string arg = argv[i];
-        if (arg.compare(0, 2, "--") != 0)
-            throw BadInput{"unexpected argument '" + arg + "'"};
-        std::string name = arg.substr(2);
-        if (flagNames.count(name)) {
-            a.flags.insert(name);
-        } else if (valueNames.count(name)) {
-            if (i + 1 >= argc)
-                throw BadInput{"--" + name + " needs a value"};
-            a.values[name] = argv[++i];
-        } else {
-            throw BadInput{"unknown option '" + arg + "'"};
-        }
-    }
-    return a;
+    if (!commands.count(argv[1]))
+        throw BadInput{"unknown subcommand '" + std::string(argv[1]) + "'"};
+    return Args(argc, argv, argv[1]);
 }
 
 bool isFile(const std::string& path)
@@ -97,26 +67,14 @@ std::string dataDir()
     return SEC_INSTALL_DATA_DIR;
 }
 
-int parseCount(const Args& a, const std::string& key, int fallback, int minimum)
-{
-    if (!a.has(key))
-        return fallback;
-    std::string text = a.get(key);
-    char* end = nullptr;
-    long v = std::strtol(text.c_str(), &end, 10);
-    if (text.empty() || *end != '\0' || v < minimum || v > 1000000000L)
-        throw BadInput{"--" + key + " must be an integer >= " + std::to_string(minimum) + ", got '" + text + "'"};
-    return (int)v;
-}
-
 Ontology loadOntology(const Args& a)
 {
-    return Ontology::load(a.get("ontology", dataDir() + "/ontology.yml"));
+    return Ontology::load(a.str("--ontology", dataDir() + "/ontology.yml"));
 }
 
 int optionalObject(const Scene& scene, const Args& a, const std::string& key)
 {
-    return a.has(key) ? scene.require(a.get(key), "--" + key) : -1;
+    return a.has("--" + key) ? scene.require(a.str("--" + key), "--" + key) : -1;
 }
 
 std::string subgraphLine(const Scene& scene, const Subgraph& g)
@@ -133,12 +91,12 @@ std::string subgraphLine(const Scene& scene, const Subgraph& g)
 
 int cmdShow(const Args& a)
 {
-    Scene scene = readScene(a.require("scene"));
+    Scene scene = readScene(a.required("--scene"));
     int main = optionalObject(scene, a, "main");
     std::vector<Subgraph> subgraphs;
     if (main >= 0)
         subgraphs = decomposeAround(scene, main);
-    if (a.flag("json")) {
+    if (a.flag("--json")) {
         JsonWriter j;
         j.beginObject().key("objects").beginArray();
         for (const Object& o : scene.objects)
@@ -187,14 +145,14 @@ int cmdShow(const Args& a)
 
 int cmdAfford(const Args& a)
 {
-    Scene scene = readScene(a.require("scene"));
+    Scene scene = readScene(a.required("--scene"));
     Ontology ontology = loadOntology(a);
     RoleBinding roles;
-    roles.main = scene.require(a.require("main"), "--main");
+    roles.main = scene.require(a.required("--main"), "--main");
     roles.primary = optionalObject(scene, a, "primary");
     roles.secondary = optionalObject(scene, a, "secondary");
     std::vector<Affordance> result = affordAll(scene, ontology, roles);
-    if (a.flag("json")) {
+    if (a.flag("--json")) {
         JsonWriter j;
         j.beginObject().key("actions").beginObject();
         for (size_t i = 0; i < result.size(); ++i)
@@ -257,18 +215,18 @@ void writePlanText(const Scene& scene, const Ontology& ontology, const PlanResul
 // there is none.
 PlanResult planFromArgs(const Args& a, const Scene& scene, const Ontology& ontology, std::string& why)
 {
-    Goal goal = parseGoal(a.require("goal"), scene, ontology);
+    Goal goal = parseGoal(a.required("--goal"), scene, ontology);
     PlannerOptions options;
-    options.maxLength = parseCount(a, "max-length", options.maxLength, 1);
-    options.maxNodes = (size_t)parseCount(a, "max-nodes", (int)options.maxNodes, 1);
-    options.listAll = a.flag("all");
-    if (a.flag("symbolic") && a.has("rules"))
+    options.maxLength = (int)a.integer("--max-length", options.maxLength, 1);
+    options.maxNodes = (size_t)(int)a.integer("--max-nodes", (int)options.maxNodes, 1);
+    options.listAll = a.flag("--all");
+    if (a.flag("--symbolic") && a.has("--rules"))
         throw BadInput{"give either --symbolic (shipped rules) or --rules FILE"};
     PlanResult r;
-    if (a.flag("symbolic") || a.has("rules")) {
+    if (a.flag("--symbolic") || a.has("--rules")) {
         if (options.listAll)
             throw BadInput{"--all is not available with the symbolic layer (one plan per SEC-level goal)"};
-        SymbolicRules rules = SymbolicRules::load(a.get("rules", dataDir() + "/rules.yml"));
+        SymbolicRules rules = SymbolicRules::load(a.str("--rules", dataDir() + "/rules.yml"));
         std::vector<Goal> goals;
         if (rules.expand(scene, ontology, goal, goals, why))
             r = planSequence(scene, ontology, goals, options);
@@ -282,11 +240,11 @@ PlanResult planFromArgs(const Args& a, const Scene& scene, const Ontology& ontol
 
 int cmdPlan(const Args& a)
 {
-    Scene scene = readScene(a.require("scene"));
+    Scene scene = readScene(a.required("--scene"));
     Ontology ontology = loadOntology(a);
     std::string why;
     PlanResult r = planFromArgs(a, scene, ontology, why);
-    if (a.flag("json"))
+    if (a.flag("--json"))
         writePlanJson(scene, ontology, r);
     else
         writePlanText(scene, ontology, r, r.found() ? std::string() : why);
@@ -319,13 +277,13 @@ bool dirIsEmptyOrMissing(const std::string& dir, bool& exists)
 
 int cmdPddl(const Args& a)
 {
-    std::string scenePath = a.require("scene");
+    std::string scenePath = a.required("--scene");
     Scene scene = readScene(scenePath);
     Ontology ontology = loadOntology(a);
-    Goal goal = parseGoal(a.require("goal"), scene, ontology);
-    std::string out = a.require("out");
+    Goal goal = parseGoal(a.required("--goal"), scene, ontology);
+    std::string out = a.required("--out");
     bool exists = false;
-    if (!dirIsEmptyOrMissing(out, exists) && !a.flag("force"))
+    if (!dirIsEmptyOrMissing(out, exists) && !a.flag("--force"))
         throw BadInput{"--out '" + out + "' is not empty (use --force)"};
     if (!exists && mkdir(out.c_str(), 0777) != 0)
         throw BadInput{"cannot create --out folder '" + out + "'"};
@@ -370,18 +328,18 @@ char cell(AffordanceStatus s)
 // scenes predicted after every step. Writes one PNG; an existing file only with --force.
 int cmdDraw(const Args& a)
 {
-    Scene scene = readScene(a.require("scene"));
-    const std::string out = a.require("out");
+    Scene scene = readScene(a.required("--scene"));
+    const std::string out = a.required("--out");
     if (out.size() < 5 || out.compare(out.size() - 4, 4, ".png") != 0)
         throw BadInput{"--out must name a .png file, got '" + out + "'"};
-    if (isFile(out) && !a.flag("force"))
+    if (isFile(out) && !a.flag("--force"))
         throw BadInput{"--out '" + out + "' exists (use --force)"};
     const int main = optionalObject(scene, a, "main");
     const cv::Size panel(420, 300);
     std::vector<cv::Mat> panels{sectool::drawScene(scene, main, "start", panel)};
     std::string why;
     PlanResult r;
-    if (a.has("goal")) {
+    if (a.has("--goal")) {
         Ontology ontology = loadOntology(a);
         r = planFromArgs(a, scene, ontology, why);
         if (r.found()) {
@@ -396,7 +354,7 @@ int cmdDraw(const Args& a)
     if (!cv::imwrite(out, sectool::concatPanels(panels)))
         throw BadInput{"cannot write --out '" + out + "'"};
     std::cout << "wrote " << out << " (" << panels.size() << " panel" << (panels.size() > 1 ? "s" : "") << ")\n";
-    if (a.has("goal") && !r.found()) {
+    if (a.has("--goal") && !r.found()) {
         std::cerr << "sec: no plan: " << why << "\n";
         return 1;
     }
@@ -405,7 +363,7 @@ int cmdDraw(const Args& a)
 
 int cmdTable38(const Args& a)
 {
-    std::string tablePath = a.get("table", dataDir() + "/table_3_8.yml");
+    std::string tablePath = a.str("--table", dataDir() + "/table_3_8.yml");
     Ontology ontology = loadOntology(a);
     cv::FileStorage fs(tablePath, cv::FileStorage::READ);
     if (!fs.isOpened())
@@ -471,7 +429,7 @@ int main(int argc, char** argv)
         std::cout << kUsage;
         return 0;
     }
-    try {
+    return rv::cli::runMain("sec", [&] {
         Args a = parseArgs(argc, argv);
         if (a.command == "show")
             return cmdShow(a);
@@ -484,13 +442,6 @@ int main(int argc, char** argv)
         if (a.command == "draw")
             return cmdDraw(a);
         return cmdTable38(a);
-    } catch (const BadInput& e) {
-        std::cerr << "sec: " << e.message << "\n";
-    } catch (const cv::Exception& e) {
-        std::cerr << "sec: " << e.err << "\n";
-    } catch (const std::exception& e) {
-        std::cerr << "sec: " << e.what() << "\n";
-    }
-    return 2;
+    });
 }
 
