@@ -67,6 +67,23 @@ TEST(RvCli, rejectsBadNumbersNamingTheOption) {
               std::string::npos);
 }
 
+TEST(RvCli, listsAreCheckedPartByPart) {
+    const std::vector<rv::cli::Option> o = {{"--sizes", true, ""}, {"--sigmas", true, ""}};
+    std::vector<std::string> w = {"prog", "--sizes", "3,5,9", "--sigmas", "0.5,2"};
+    std::vector<char*> argv;
+    for (std::string& x : w) argv.push_back(&x[0]);
+    const Args a(int(argv.size()), argv.data(), o);
+    EXPECT_EQ(a.integerList("--sizes", {}), (std::vector<long>{3, 5, 9}));
+    EXPECT_EQ(a.realList("--sigmas", {}), (std::vector<double>{0.5, 2}));
+    EXPECT_NE(badInputMessage([&] { a.integerList("--sizes", {}, 4, 10); }).find("3 is outside [4, 10]"), std::string::npos);
+    EXPECT_EQ(a.commandLine(), "prog --sizes 3,5,9 --sigmas 0.5,2");
+    std::vector<std::string> bad = {"prog", "--sizes", "3,x"};
+    std::vector<char*> badArgv;
+    for (std::string& x : bad) badArgv.push_back(&x[0]);
+    const Args b(int(badArgv.size()), badArgv.data(), o);
+    EXPECT_NE(badInputMessage([&] { b.integerList("--sizes", {}); }).find("'x' is not an integer"), std::string::npos);
+}
+
 TEST(RvCli, helpListsEveryOption) {
     const Args a = parse({"--help"});
     EXPECT_TRUE(a.helpRequested());

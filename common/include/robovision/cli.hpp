@@ -48,6 +48,7 @@ public:
     /** Parses argv[first..argc) (first = 2 after a subcommand word). */
     Args(int argc, char** argv, std::vector<Option> options, std::string usage = "", int first = 1)
         : options_(std::move(options)), usage_(std::move(usage)) {
+        for (int i = 0; i < argc; ++i) command_ += (i ? " " : "") + std::string(argv[i]);
         for (int i = first; i < argc; ++i) {
             const std::string key = argv[i];
             if (key == "--help" || key == "-h") {
@@ -123,6 +124,20 @@ public:
         return v;
     }
 
+    /** Comma-separated integers ("3,5,9"), each in [lo, hi]; fallback when absent. */
+    std::vector<long> integerList(const std::string& key, const std::vector<long>& fallback, long lo = -1000000000L,
+                                  long hi = 1000000000L) const {
+        return list<long>(key, fallback, [&](const Args& one) { return one.integer(key, 0, lo, hi); });
+    }
+    /** Comma-separated finite numbers, each in [lo, hi]; fallback when absent. */
+    std::vector<double> realList(const std::string& key, const std::vector<double>& fallback, double lo = -HUGE_VAL,
+                                 double hi = HUGE_VAL) const {
+        return list<double>(key, fallback, [&](const Args& one) { return one.real(key, 0, lo, hi); });
+    }
+
+    /** The exact command line (for the header of a bench table). */
+    const std::string& commandLine() const { return command_; }
+
     /** One of the listed words; fallback when absent. */
     std::string choice(const std::string& key, const std::vector<std::string>& words, const std::string& fallback) const {
         if (!has(key)) return fallback;
@@ -136,6 +151,23 @@ public:
     }
 
 private:
+    Args() = default;
+    // Each comma-separated part is checked by the single-value parser, so lists give the same messages.
+    template <typename T, typename Parse>
+    std::vector<T> list(const std::string& key, const std::vector<T>& fallback, Parse parseOne) const {
+        if (!has(key)) return fallback;
+        std::vector<T> out;
+        std::stringstream parts(str(key));
+        std::string part;
+        while (std::getline(parts, part, ',')) {
+            Args one;
+            one.options_ = {{key, true, ""}};
+            one.values_[key] = part;
+            out.push_back(parseOne(one));
+        }
+        if (out.empty()) throw BadInput{"option " + key + " needs at least one value"};
+        return out;
+    }
     static std::vector<Option> declare(const std::vector<std::string>& valueKeys, const std::vector<std::string>& switchKeys) {
         std::vector<Option> o;
         for (const std::string& k : valueKeys) o.push_back({k, true, ""});
@@ -156,6 +188,7 @@ private:
     std::string usage_;
     std::map<std::string, std::string> values_;
     std::map<std::string, bool> flags_;
+    std::string command_;
     bool help_ = false;
 };
 

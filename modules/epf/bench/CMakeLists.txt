@@ -3,7 +3,7 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs photo ximgproc xphoto)
 
 add_library(epf_bench_util STATIC bench_util.cpp)
-target_link_libraries(epf_bench_util PUBLIC opencv_core opencv_imgproc opencv_imgcodecs)
+target_link_libraries(epf_bench_util PUBLIC opencv_core opencv_imgproc opencv_imgcodecs robovision_common)
 target_include_directories(epf_bench_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
     ${CMAKE_CURRENT_SOURCE_DIR}/../samples)  # epf_noise_protocol.hpp, shared with the samples
 

@@ -7,37 +7,29 @@
 #include <string>
 #include <vector>
 #include <opencv2/core.hpp>
+#include "robovision/cli.hpp"
 
 #include <functional>
 #include <iosfwd>
 
 namespace epf_bench {
 
-/** Thrown for a bad command line; main() prints the message on one line and exits 2. */
-struct UsageError {
-    std::string message;
-};
+/** Bad command line: runMain() prints the message on one line and exits 2 (rv::cli::BadInput). */
+using UsageError = rv::cli::BadInput;
 
-/** "--key value" and "--flag" options. Every key must be declared; unknown ones are a UsageError. */
-class Options {
+/** "--key value" and "--flag" options of a bench program, on the project's one command-line helper. */
+class Options : public rv::cli::Args {
 public:
-    Options(int argc, char** argv, const std::vector<std::string>& valueKeys,
-            const std::vector<std::string>& flagKeys);
-    bool flag(const std::string& key) const;
-    bool has(const std::string& key) const;
-    std::string str(const std::string& key, const std::string& fallback) const;
-    int integer(const std::string& key, int fallback) const;
-    double real(const std::string& key, double fallback) const;
+    using rv::cli::Args::Args;
+    std::string str(const std::string& key, const std::string& fallback) const { return Args::str(key, fallback); }
+    int integer(const std::string& key, int fallback) const { return int(Args::integer(key, fallback)); }
     /** Comma-separated integers, e.g. "3,5,9". */
-    std::vector<int> intList(const std::string& key, const std::vector<int>& fallback) const;
-    std::vector<double> realList(const std::string& key, const std::vector<double>& fallback) const;
+    std::vector<int> intList(const std::string& key, const std::vector<int>& fallback) const {
+        const std::vector<long> v = integerList(key, std::vector<long>(fallback.begin(), fallback.end()));
+        return std::vector<int>(v.begin(), v.end());
+    }
     /** The exact command line, for the table header. */
-    const std::string& command() const { return command_; }
-
-private:
-    std::map<std::string, std::string> values_;
-    std::map<std::string, bool> flags_;
-    std::string command_;
+    const std::string& command() const { return commandLine(); }
 };
 
 /** A Markdown table built row by row. */
