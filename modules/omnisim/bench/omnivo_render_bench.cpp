@@ -2,6 +2,7 @@
 // Render speed of omni_sim's ray caster: seconds per 480x480 frame with 2x2 supersampling (issue #4 target:
 // <= 0.1 s on 2 cores). Prints a Markdown table with the machine and command.
 //   omnivo_render_bench [--frames N] [--threads T] [--size PX] [--supersample K]
+#include "robovision/cli.hpp"
 #include "opencv2/omnisim.hpp"
 #include <algorithm>
 #include <chrono>
@@ -25,22 +26,13 @@ static std::string cpuModel() {
     return "unknown";
 }
 
-int main(int argc, char** argv) {
-    int frames = 20, threads = 2, size = 480, ss = 2;
-    std::string command = argv[0];
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        command += " " + a;
-        if (i + 1 >= argc) { std::fprintf(stderr, "omnivo_render_bench: %s needs a value\n", a.c_str()); return 2; }
-        const int v = std::atoi(argv[++i]);
-        command += std::string(" ") + argv[i];
-        if (v < 1) { std::fprintf(stderr, "omnivo_render_bench: %s must be >= 1\n", a.c_str()); return 2; }
-        if (a == "--frames") frames = v;
-        else if (a == "--threads") threads = v;
-        else if (a == "--size") size = v;
-        else if (a == "--supersample") ss = v;
-        else { std::fprintf(stderr, "omnivo_render_bench: unknown argument %s\n", a.c_str()); return 2; }
-    }
+static int run(int argc, char** argv) {
+    const rv::cli::Args args(argc, argv, {"--frames", "--threads", "--size", "--supersample"}, {});
+    const int frames = (int)args.integer("--frames", 20, 1, 100000);
+    const int threads = (int)args.integer("--threads", 2, 1, 256);
+    const int size = (int)args.integer("--size", 480, 16, 8192);
+    const int ss = (int)args.integer("--supersample", 2, 1, 4);
+    const std::string command = args.commandLine();
     setNumThreads(threads);
     const HyperbolicMirrorParams p = HyperbolicMirrorParams::standardForSize(size);
     RenderOptions ro;
@@ -71,4 +63,8 @@ int main(int argc, char** argv) {
                     threads, frames, sorted[sorted.size() / 2], mean, sorted.front());
     }
     return 0;
+}
+
+int main(int argc, char** argv) {
+    return rv::cli::runMain("omnivo_render_bench", [&] { return run(argc, argv); });
 }

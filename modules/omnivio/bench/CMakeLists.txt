@@ -2,10 +2,10 @@
 # omnivo_vo_memory links omnisim for omni_sim's camera rig (Flight::cameraToBody).
 if(TARGET opencv_omnisim)
   add_executable(omnivo_vo_memory omnivo_vo_memory.cpp)
-  target_link_libraries(omnivo_vo_memory PRIVATE opencv_omnivio opencv_omnisim)
+  target_link_libraries(omnivo_vo_memory PRIVATE opencv_omnivio opencv_omnisim robovision_common)
 endif()
 add_executable(omnivo_vo_cpu omnivo_vo_cpu.cpp)
-target_link_libraries(omnivo_vo_cpu PRIVATE opencv_omnivio)
+target_link_libraries(omnivo_vo_cpu PRIVATE opencv_omnivio robovision_common)
 if(BUILD_TESTS)
   # bad input: one stderr line and exit 2; a smoke run on the bundled tiny sequence
   foreach(case "missing|--sequence|${CMAKE_CURRENT_BINARY_DIR}/no_such_sequence" "frames|--sequence|${RV_TEST_DATA_DIR}/omnivo/office_eight_tiny|--frames|0"
