@@ -36,9 +36,9 @@ struct BadInput {
 
 /** One declared option: "--name" with a value, or a switch. */
 struct Option {
-    std::string name;      //!< with the dashes, e.g. "--out"
-    bool takesValue;       //!< false: a switch
-    std::string help;      //!< one line for --help
+    std::string name;   //!< with the dashes, e.g. "--out"
+    bool takesValue;    //!< false: a switch
+    std::string help;   //!< one line for --help
 };
 
 /** Parsed command line. Every option must be declared; each may be given once; positional arguments are
@@ -67,10 +67,13 @@ public:
         }
     }
 
-    /** Shorthand for programs that print their own usage text: value options and switches by name. */
-    Args(int argc, char** argv, const std::vector<std::string>& valueKeys, const std::vector<std::string>& switchKeys,
-         int first = 1)
-        : Args(argc, argv, declare(valueKeys, switchKeys), "", first) {}
+    /** Shorthand for programs that print their own usage text: value options and switches by name. (A function, not a
+    constructor: a brace list of two names would also convert to std::vector<Option> through its iterator-pair
+    constructor, and the call would be ambiguous.) */
+    static Args fromNames(int argc, char** argv, const std::vector<std::string>& valueKeys,
+                          const std::vector<std::string>& switchKeys, int first = 1) {
+        return Args(argc, argv, declare(valueKeys, switchKeys), "", first);
+    }
 
     bool helpRequested() const { return help_; }
     /** Usage line and one line per option. */

@@ -20,7 +20,8 @@ using UsageError = rv::cli::BadInput;
 /** "--key value" and "--flag" options of a bench program, on the project's one command-line helper. */
 class Options : public rv::cli::Args {
 public:
-    using rv::cli::Args::Args;
+    Options(int argc, char** argv, const std::vector<std::string>& valueKeys, const std::vector<std::string>& flagKeys)
+        : Args(fromNames(argc, argv, valueKeys, flagKeys)) {}
     std::string str(const std::string& key, const std::string& fallback) const { return Args::str(key, fallback); }
     int integer(const std::string& key, int fallback) const { return int(Args::integer(key, fallback)); }
     /** Comma-separated integers, e.g. "3,5,9". */

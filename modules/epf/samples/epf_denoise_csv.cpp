@@ -134,7 +134,7 @@ int parseMode(const Args& args) {
 int run(int argc, char** argv) {
     for (int i = 1; i < argc; ++i)
         if (std::string(argv[i]) == "--help") return std::cout << kUsage << "\n", 0;
-    const Args args(argc, argv, {"--in", "--out", "--d", "--threshold", "--mode", "--keep-columns"},
+    const Args args = Args::fromNames(argc, argv, {"--in", "--out", "--d", "--threshold", "--mode", "--keep-columns"},
                     {"--header", "--force"});
     const std::string inPath = args.required("--in"), outPath = args.required("--out");
     cv::epf::EdgePreservingParams params;

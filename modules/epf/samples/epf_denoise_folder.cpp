@@ -192,7 +192,7 @@ void writePsnrCsv(const fs::path& path, const std::vector<PsnrRow>& rows) {
 int run(int argc, char** argv) {
     for (int i = 1; i < argc; ++i)
         if (std::string(argv[i]) == "--help") return std::cout << kUsage << "\n", 0;
-    const Args args(argc, argv, {"--in", "--out", "--d", "--threshold", "--mode", "--seed", "--clean", "--csv"},
+    const Args args = Args::fromNames(argc, argv, {"--in", "--out", "--d", "--threshold", "--mode", "--seed", "--clean", "--csv"},
                     {"--add-noise", "--force"});
     const Settings s = parseSettings(args);
     const std::vector<fs::path> files = listFiles(s.in);

@@ -27,7 +27,7 @@ static std::string cpuModel() {
 }
 
 static int run(int argc, char** argv) {
-    const rv::cli::Args args(argc, argv, {"--frames", "--threads", "--size", "--supersample"}, {});
+    const rv::cli::Args args = rv::cli::Args::fromNames(argc, argv, {"--frames", "--threads", "--size", "--supersample"}, {});
     const int frames = (int)args.integer("--frames", 20, 1, 100000);
     const int threads = (int)args.integer("--threads", 2, 1, 256);
     const int size = (int)args.integer("--size", 480, 16, 8192);

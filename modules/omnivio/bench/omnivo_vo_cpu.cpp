@@ -30,7 +30,7 @@ double threadCpuMs() {
 }  // namespace
 
 static int run(int argc, char** argv) {
-    const rv::cli::Args args(argc, argv, {"--sequence", "--frames", "--method"}, {"--hand-on-anchors", "--n6"});
+    const rv::cli::Args args = rv::cli::Args::fromNames(argc, argv, {"--sequence", "--frames", "--method"}, {"--hand-on-anchors", "--n6"});
     const std::string folder = args.required("--sequence");
     const std::string method = args.choice("--method", {"inverse", "forward"}, "inverse");
     const long frames = args.integer("--frames", -1, 1, 100000000L);  // -1 (absent): all

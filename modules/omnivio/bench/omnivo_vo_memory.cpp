@@ -39,7 +39,7 @@ long residentKiB() {
 }  // namespace
 
 static int run(int argc, char** argv) {
-    const rv::cli::Args args(argc, argv, {"--sequence", "--frames", "--block"}, {"--imu"});
+    const rv::cli::Args args = rv::cli::Args::fromNames(argc, argv, {"--sequence", "--frames", "--block"}, {"--imu"});
     const std::string folder = args.required("--sequence");
     const long frames = args.integer("--frames", 10000, 1, 100000000L);
     const long block = args.integer("--block", 1000, 1, 100000000L);

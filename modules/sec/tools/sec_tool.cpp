@@ -35,10 +35,10 @@ using rv::cli::BadInput;
 struct Args : rv::cli::Args {
     std::string command;
     Args(int argc, char** argv, const std::string& cmd)
-        : rv::cli::Args(argc, argv,
+        : rv::cli::Args(rv::cli::Args::fromNames(argc, argv,
                         {"--scene", "--main", "--primary", "--secondary", "--goal", "--max-length", "--rules", "--ontology",
                          "--out", "--max-nodes", "--table"},
-                        {"--json", "--all", "--symbolic", "--force"}, 2),
+                        {"--json", "--all", "--symbolic", "--force"}, 2)),
           command(cmd) {}
 };
 

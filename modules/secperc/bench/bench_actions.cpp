@@ -1,6 +1,7 @@
 // Perception benchmark on generated action sequences: SEC equality, action recognition, touching F1,
 // spurious keyframes and the per-step timing of SecPerception on 640x480 frames. Prints Markdown.
 //   secperc_bench_actions [--sequences N] [--seed S] [--frames-per-phase F] [--threads T]
+#include "robovision/cli.hpp"
 #include "bench_machine.hpp"
 #include <opencv2/secperc.hpp>
 #include <opencv2/sec/ontology.hpp>
@@ -28,19 +29,16 @@ double f1(long tp, long fp, long fn) { return tp ? 2.0 * tp / (2.0 * tp + fp + f
 
 }  // namespace
 
-int main(int argc, char** argv)
+static int run(int argc, char** argv)
 {
     int sequences = 60, framesPerPhase = 4, threads = 2, verbose = 0;
     unsigned long long seed = 1000;
-    for (int i = 1; i + 1 < argc; i += 2) {
-        std::string k = argv[i];
-        if (k == "--sequences") sequences = std::atoi(argv[i + 1]);
-        else if (k == "--seed") seed = std::strtoull(argv[i + 1], nullptr, 10);
-        else if (k == "--frames-per-phase") framesPerPhase = std::atoi(argv[i + 1]);
-        else if (k == "--threads") threads = std::atoi(argv[i + 1]);
-        else if (k == "--verbose") verbose = std::atoi(argv[i + 1]);
-        else { std::fprintf(stderr, "secperc_bench_actions: unknown option %s\n", argv[i]); return 2; }
-    }
+    const rv::cli::Args args = rv::cli::Args::fromNames(argc, argv, {"--sequences", "--seed", "--frames-per-phase", "--threads", "--verbose"}, {});
+    sequences = (int)args.integer("--sequences", sequences, 1, 100000);
+    seed = (uint64_t)args.integer("--seed", (long)seed, 0, 1000000000L);
+    framesPerPhase = (int)args.integer("--frames-per-phase", framesPerPhase, 1, 100);
+    threads = (int)args.integer("--threads", threads, 1, 256);
+    verbose = (int)args.integer("--verbose", verbose, 0, 2);
     cv::setNumThreads(threads);
     cv::sec::Ontology ontology = cv::sec::Ontology::load(std::string(SECPERC_DEFAULT_DATA_DIR) + "/sec/ontology.yml");
     std::vector<std::string> actions = scriptedActions();
@@ -151,4 +149,9 @@ int main(int argc, char** argv)
                 "machine: %d cores (cv::getNumberOfCPUs), %s, OpenCV %s.\n",
                 frames, sequences, seed, framesPerPhase, threads, cv::getNumberOfCPUs(), cpuModel().c_str(), CV_VERSION);
     return 0;
+}
+
+int main(int argc, char** argv)
+{
+    return rv::cli::runMain("secperc_bench_actions", [&] { return run(argc, argv); });
 }

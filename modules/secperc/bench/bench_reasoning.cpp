@@ -3,6 +3,7 @@
 // success (its centre is free), directions called free that collide, per ordered object pair within reach,
 // for the thesis mode and the improved mode (single view, and 3 views fused). Prints Markdown.
 //   secperc_bench_reasoning [--views N] [--radius R]
+#include "robovision/cli.hpp"
 #include "bench_machine.hpp"
 #include <opencv2/secperc.hpp>
 #include <opencv2/core/utility.hpp>
@@ -56,16 +57,13 @@ void score(const DirectionSet& set, const std::vector<cv::Vec3d>& dirs, const st
 
 }  // namespace
 
-int main(int argc, char** argv)
+static int run(int argc, char** argv)
 {
     int views = 10;
     double radius = 0.12, reach = 0.3;
-    for (int i = 1; i + 1 < argc; i += 2) {
-        std::string k = argv[i];
-        if (k == "--views") views = std::atoi(argv[i + 1]);
-        else if (k == "--radius") radius = std::atof(argv[i + 1]);
-        else { std::fprintf(stderr, "secperc_bench_reasoning: unknown option %s\n", argv[i]); return 2; }
-    }
+    const rv::cli::Args args = rv::cli::Args::fromNames(argc, argv, {"--views", "--radius"}, {});
+    views = (int)args.integer("--views", views, 1, 10000);
+    radius = args.real("--radius", radius, 1e-6, 1e3);
     std::vector<cv::Vec3d> dirs = sphereDirections(1000);
     std::printf("| scene | mode | ordered pairs x views | strict success | relaxed success | free but colliding (of called free) | touching pairs with a colliding free direction | ms / pair |\n");
     std::printf("|---|---|---|---|---|---|---|---|\n");
@@ -135,4 +133,9 @@ int main(int argc, char** argv)
                 "machine: %d cores, %s, OpenCV %s (timing with cv::getNumThreads() = %d).\n",
                 views, radius, reach, cv::getNumberOfCPUs(), cpuModel().c_str(), CV_VERSION, cv::getNumThreads());
     return 0;
+}
+
+int main(int argc, char** argv)
+{
+    return rv::cli::runMain("secperc_bench_reasoning", [&] { return run(argc, argv); });
 }

@@ -107,7 +107,7 @@ int run(int argc, char** argv)
         std::cerr << kUsage;
         return 2;
     }
-    const Args args(argc, argv, {"--scene", "--random", "--action", "--seed", "--views", "--frames-per-phase", "--out"},
+    const Args args = Args::fromNames(argc, argv, {"--scene", "--random", "--action", "--seed", "--views", "--frames-per-phase", "--out"},
                     {"--force", "--no-noise"});
     if (args.helpRequested()) {
         std::cout << kUsage;

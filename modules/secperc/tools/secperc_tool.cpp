@@ -254,11 +254,11 @@ int run(int argc, char** argv)
     }
     // each subcommand declares its own options: any other is refused (rv::cli)
     const std::vector<std::string> switches{"--json", "--force"};
-    if (cmd == "segment") return segment(Args(argc, argv, {"--depth", "--colour", "--intrinsics", "--pcd", "--overlay"}, switches, 2));
-    if (cmd == "sec") return sec(Args(argc, argv, {"--sequence", "--intrinsics", "--out"}, switches, 2));
-    if (cmd == "recognise") return recognise(Args(argc, argv, {"--sequence", "--intrinsics", "--ontology"}, switches, 2));
+    if (cmd == "segment") return segment(Args::fromNames(argc, argv, {"--depth", "--colour", "--intrinsics", "--pcd", "--overlay"}, switches, 2));
+    if (cmd == "sec") return sec(Args::fromNames(argc, argv, {"--sequence", "--intrinsics", "--out"}, switches, 2));
+    if (cmd == "recognise") return recognise(Args::fromNames(argc, argv, {"--sequence", "--intrinsics", "--ontology"}, switches, 2));
     if (cmd == "reason")
-        return reason(Args(argc, argv, {"--depth", "--colour", "--intrinsics", "--pcd", "--a", "--b", "--mode"}, switches, 2));
+        return reason(Args::fromNames(argc, argv, {"--depth", "--colour", "--intrinsics", "--pcd", "--a", "--b", "--mode"}, switches, 2));
     throw BadInput{"unknown subcommand '" + cmd + "' (segment, sec, recognise, reason)"};
 }
 
