@@ -84,6 +84,20 @@ TEST(RvCli, listsAreCheckedPartByPart) {
     EXPECT_NE(badInputMessage([&] { b.integerList("--sizes", {}); }).find("'x' is not an integer"), std::string::npos);
 }
 
+TEST(RvCli, repeatableOptionsKeepEveryValue) {
+    const std::vector<rv::cli::Option> o = {{"--est", true, "", true}, {"--gt", true, ""}};
+    std::vector<std::string> w = {"prog", "--est", "a.txt", "--gt", "g.txt", "--est", "b.txt"};
+    std::vector<char*> argv;
+    for (std::string& x : w) argv.push_back(&x[0]);
+    const Args a(int(argv.size()), argv.data(), o);
+    EXPECT_EQ(a.all("--est"), (std::vector<std::string>{"a.txt", "b.txt"}));
+    EXPECT_EQ(a.all("--gt"), (std::vector<std::string>{"g.txt"}));
+    std::vector<std::string> twice = {"prog", "--gt", "g.txt", "--gt", "h.txt"};
+    std::vector<char*> argv2;
+    for (std::string& x : twice) argv2.push_back(&x[0]);
+    EXPECT_NE(badInputMessage([&] { Args(int(argv2.size()), argv2.data(), o); }).find("--gt given twice"), std::string::npos);
+}
+
 TEST(RvCli, helpListsEveryOption) {
     const Args a = parse({"--help"});
     EXPECT_TRUE(a.helpRequested());

@@ -39,9 +39,10 @@ struct Option {
     std::string name;   //!< with the dashes, e.g. "--out"
     bool takesValue;    //!< false: a switch
     std::string help;   //!< one line for --help
+    bool repeatable = false;  //!< may be given several times (values in order: Args::all)
 };
 
-/** Parsed command line. Every option must be declared; each may be given once; positional arguments are
+/** Parsed command line. Every option must be declared; each may be given once (unless repeatable); positional arguments are
 refused (programs take named options only). "--help" is always accepted: helpRequested() then says so. */
 class Args {
 public:
@@ -57,13 +58,13 @@ public:
             }
             const Option* o = find(key);
             if (!o) throw BadInput{"unknown option '" + key + "' (try --help)"};
-            if (values_.count(key) || flags_.count(key)) throw BadInput{"option " + key + " given twice"};
+            if ((values_.count(key) && !o->repeatable) || flags_.count(key)) throw BadInput{"option " + key + " given twice"};
             if (!o->takesValue) {
                 flags_[key] = true;
                 continue;
             }
             if (i + 1 >= argc) throw BadInput{"option " + key + " needs a value"};
-            values_[key] = argv[++i];
+            values_[key].push_back(argv[++i]);
         }
     }
 
@@ -89,7 +90,13 @@ public:
 
     std::string str(const std::string& key, const std::string& fallback = "") const {
         auto it = values_.find(declared(key));
-        return it == values_.end() ? fallback : it->second;
+        return it == values_.end() ? fallback : it->second.back();
+    }
+
+    /** Every value of a repeatable option, in command-line order (empty when absent). */
+    std::vector<std::string> all(const std::string& key) const {
+        auto it = values_.find(declared(key));
+        return it == values_.end() ? std::vector<std::string>() : it->second;
     }
 
     std::string required(const std::string& key) const {
@@ -165,7 +172,7 @@ private:
         while (std::getline(parts, part, ',')) {
             Args one;
             one.options_ = {{key, true, ""}};
-            one.values_[key] = part;
+            one.values_[key] = {part};
             out.push_back(parseOne(one));
         }
         if (out.empty()) throw BadInput{"option " + key + " needs at least one value"};
@@ -189,7 +196,7 @@ private:
     }
     std::vector<Option> options_;
     std::string usage_;
-    std::map<std::string, std::string> values_;
+    std::map<std::string, std::vector<std::string>> values_;
     std::map<std::string, bool> flags_;
     std::string command_;
     bool help_ = false;

@@ -2,21 +2,18 @@
 // traj_eval: evaluates estimated trajectories against ground truth (rpg-style files).
 //   traj_eval --gt FILE --est FILE [--est FILE ...] [--label NAME ...] [--align sim3|se3|posyaw|none]
 //             [--max-dt S] [--json] [--plot OUT.png] [--force]
-// Exit codes: 0 success, 1 no poses matched in time, 2 bad input.
+// Exit codes (rv::cli): 0 success, 1 no poses matched in time, 2 bad input.
 #include "opencv2/omnieval.hpp"
-#include "tool_common.hpp"
+#include "robovision/cli.hpp"
+#include <opencv2/core/utils/filesystem.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <iostream>
 
 using namespace cv;
 using namespace cv::omnieval;
-using namespace omni_tool;
+using rv::cli::BadInput;
 
 namespace {
-
-const char* kUsage =
-    "usage: traj_eval --gt FILE --est FILE [--est FILE ...] [--label NAME ...] [--align sim3|se3|posyaw|none]\n"
-    "                 [--max-dt SECONDS] [--json] [--plot OUT.png] [--force]";
 
 struct Options {
     std::string gt, plot;
@@ -26,37 +23,39 @@ struct Options {
     bool json = false, force = false;
 };
 
-Options parse(int argc, char** argv) {
+const std::vector<rv::cli::Option> kOptions = {
+    {"--gt", true, "ground-truth trajectory (rpg format: t tx ty tz qx qy qz qw)"},
+    {"--est", true, "estimated trajectory; repeat for several", true},
+    {"--label", true, "name of the matching --est in the output; repeat, one per --est", true},
+    {"--align", true, "sim3 (default), se3, posyaw or none"},
+    {"--max-dt", true, "largest time difference of associated poses (s, default 0.02)"},
+    {"--json", false, "print the metrics as JSON"},
+    {"--plot", true, "write a top-view plot (.png)"},
+    {"--force", false, "replace an existing --plot file"}};
+
+Options parse(const rv::cli::Args& a) {
     Options o;
-    Args a(argc, argv);
-    while (!a.done()) {
-        const std::string f = a.next();
-        if (f == "--gt") o.gt = a.value(f);
-        else if (f == "--est") o.est.push_back(a.value(f));
-        else if (f == "--label") o.labels.push_back(a.value(f));
-        else if (f == "--align") {
-            try { o.align = parseAlignment(a.value(f)); }
-            catch (const cv::Exception& e) { throw UsageError{"--align: " + e.err}; }
-        }
-        else if (f == "--max-dt") o.maxDt = a.number(f);
-        else if (f == "--json") o.json = true;
-        else if (f == "--plot") o.plot = a.value(f);
-        else if (f == "--force") o.force = true;
-        else if (f == "--help" || f == "-h") { std::cout << kUsage << "\n"; std::exit(kOk); }
-        else throw UsageError{"unknown argument '" + f + "'"};
+    o.gt = a.required("--gt");
+    o.est = a.all("--est");
+    o.labels = a.all("--label");
+    if (a.has("--align")) {
+        try { o.align = parseAlignment(a.str("--align")); }
+        catch (const cv::Exception& e) { throw BadInput{"option --align: " + e.err}; }
     }
-    if (o.gt.empty()) throw UsageError{"--gt is required"};
-    if (o.est.empty()) throw UsageError{"--est is required"};
-    if (!(o.maxDt > 0)) throw UsageError{"--max-dt must be > 0"};
-    if (!o.labels.empty() && o.labels.size() != o.est.size()) throw UsageError{"give one --label per --est"};
+    o.maxDt = a.real("--max-dt", o.maxDt, 1e-9, 1e6);
+    o.json = a.flag("--json");
+    o.plot = a.str("--plot");
+    o.force = a.flag("--force");
+    if (o.est.empty()) throw BadInput{"option --est is required (try --help)"};
+    if (!o.labels.empty() && o.labels.size() != o.est.size()) throw BadInput{"give one --label per --est"};
     if (o.labels.empty())
         for (const std::string& e : o.est) o.labels.push_back(e.substr(e.find_last_of('/') + 1));
     if (!o.plot.empty()) {
         if (o.plot == o.gt || std::find(o.est.begin(), o.est.end(), o.plot) != o.est.end())
-            throw UsageError{"--plot '" + o.plot + "' would overwrite an input"};
-        if (utils::fs::exists(o.plot) && !o.force) throw UsageError{"--plot '" + o.plot + "' exists (use --force)"};
+            throw BadInput{"option --plot: '" + o.plot + "' would overwrite an input"};
+        if (utils::fs::exists(o.plot) && !o.force) throw BadInput{"option --plot: '" + o.plot + "' exists (use --force)"};
         const size_t dot = o.plot.find_last_of('.');
-        if (dot == std::string::npos || o.plot.substr(dot) != ".png") throw UsageError{"--plot must end in .png"};
+        if (dot == std::string::npos || o.plot.substr(dot) != ".png") throw BadInput{"option --plot must end in .png"};
     }
     return o;
 }
@@ -72,31 +71,25 @@ void printTable(const std::string& label, const TrajectoryErrors& e) {
                     100 * r.fraction, r.length_m, r.pairs, r.trans_rmse_m, r.trans_mean_pct, r.rot_rmse_deg);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-    Options o;
+int run(int argc, char** argv) {
+    const rv::cli::Args args(argc, argv, kOptions, "--gt FILE --est FILE [--est FILE ...] [options]");
+    if (args.helpRequested()) {
+        std::cout << args.helpText("traj_eval");
+        return rv::cli::kOk;
+    }
+    const Options o = parse(args);
     std::vector<TrajectoryErrors> results;
-    try {
-        o = parse(argc, argv);
-        const Trajectory gt = readTrajectory(o.gt);
-        for (const std::string& path : o.est) {
-            const Trajectory est = readTrajectory(path);
-            Trajectory g, e;
-            associate(gt, est, o.maxDt, g, e);
-            if (g.size() < 3) {
-                printError("traj_eval", format("only %d poses of '%s' match ground truth within %g s", (int)g.size(),
-                                               path.c_str(), o.maxDt));
-                return kNoResult;
-            }
-            results.push_back(evaluateTrajectory(gt, est, o.align, o.maxDt));
+    const Trajectory gt = readTrajectory(o.gt);
+    for (const std::string& path : o.est) {
+        const Trajectory est = readTrajectory(path);
+        Trajectory g, e;
+        associate(gt, est, o.maxDt, g, e);
+        if (g.size() < 3) {
+            std::cerr << format("traj_eval: only %d poses of '%s' match ground truth within %g s\n", (int)g.size(),
+                                path.c_str(), o.maxDt);
+            return rv::cli::kNoResult;
         }
-    } catch (const UsageError& e) {
-        printError("traj_eval", e.message + " (see --help)");
-        return kBadInput;
-    } catch (const cv::Exception& e) {
-        printError("traj_eval", e.err);
-        return kBadInput;
+        results.push_back(evaluateTrajectory(gt, est, o.align, o.maxDt));
     }
     if (o.json) {
         if (results.size() == 1) {
@@ -109,9 +102,13 @@ int main(int argc, char** argv) {
     } else {
         for (size_t i = 0; i < results.size(); ++i) printTable(o.labels[i], results[i]);
     }
-    if (!o.plot.empty() && !imwrite(o.plot, plotTrajectories(results, o.labels))) {
-        printError("traj_eval", "cannot write --plot '" + o.plot + "'");
-        return kBadInput;
-    }
-    return kOk;
+    if (!o.plot.empty() && !imwrite(o.plot, plotTrajectories(results, o.labels)))
+        throw BadInput{"cannot write --plot '" + o.plot + "'"};
+    return rv::cli::kOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    return rv::cli::runMain("traj_eval", [&] { return run(argc, argv); });
 }

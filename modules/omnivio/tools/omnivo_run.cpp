@@ -12,7 +12,7 @@
 #include "opencv2/omnieval.hpp"
 #include "opencv2/omnisim/flight.hpp"  // omni_sim's camera rig, the fallback without cam0/sensor.yaml
 #include "opencv2/omnivio.hpp"
-#include "tool_common.hpp"
+#include "robovision/cli.hpp"
 #include <opencv2/core/utils/filesystem.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <algorithm>
@@ -25,7 +25,7 @@ using namespace cv::omnieval;
 using namespace cv::omnidata;
 using namespace cv::omnivio;
 using cv::omnisim::Flight;
-using namespace omni_tool;
+using rv::cli::BadInput;
 
 namespace {
 
@@ -63,55 +63,36 @@ struct Options {
     std::string anchorRay;
 };
 
-Options parse(int argc, char** argv) {
+Options parse(const rv::cli::Args& a) {
     Options o;
-    Args a(argc, argv);
-    while (!a.done()) {
-        const std::string f = a.next();
-        if (f == "--sequence") o.sequence = a.value(f);
-        else if (f == "--imu") o.imu = true;
-        else if (f == "--imu-noise") o.imuNoise = a.value(f);
-        else if (f == "--camera-imu") o.cameraImu = a.value(f);
-        else if (f == "--method") o.method = a.value(f);
-        else if (f == "--out") o.out = a.value(f);
-        else if (f == "--eval") o.eval = true;
-        else if (f == "--align") o.align = a.value(f);
-        else if (f == "--window") o.window = a.integer(f);
-        else if (f == "--features") o.features = a.integer(f);
-        else if (f == "--frames") o.frames = a.integer(f);
-        else if (f == "--keyframe-parallax") o.keyframeParallax = a.number(f);
-        else if (f == "--hand-on-anchors") o.handOnAnchors = true;
-        else if (f == "--absolute-vision-updates") o.absoluteVisionUpdates = true;
-        else if (f == "--imu-time-offset") o.imuTimeOffset = a.value(f);
-        else if (f == "--refine-keyframes") o.refineKeyframes = a.integer(f);
-        else if (f == "--anchor-ray") o.anchorRay = a.value(f);
-        else if (f == "--quiet") o.quiet = true;
-        else if (f == "--force") o.force = true;
-        else if (f == "--help" || f == "-h") { std::cout << kUsage << "\n"; std::exit(kOk); }
-        else throw UsageError{"unknown argument '" + f + "'"};
-    }
-    if (o.sequence.empty()) throw UsageError{"--sequence is required"};
-    if (o.method != "inverse" && o.method != "forward" && o.method != "frame-to-frame")
-        throw UsageError{"--method must be inverse, forward or frame-to-frame, got '" + o.method + "'"};
-    if (o.window != -1 && (o.window < 2 || o.window > kMaxWindow))
-        throw UsageError{format("--window must be in [2, %d]", kMaxWindow)};
-    if (o.features != -1 && (o.features < 10 || o.features > 5000)) throw UsageError{"--features must be in [10, 5000]"};
-    if (o.frames == 0 || o.frames < -1) throw UsageError{"--frames must be >= 1"};
-    if (o.keyframeParallax != -1 && !(o.keyframeParallax > 0 && o.keyframeParallax <= 30))
-        throw UsageError{"--keyframe-parallax must be in (0, 30] degrees"};
+    o.sequence = a.required("--sequence");
+    o.imu = a.flag("--imu");
+    o.imuNoise = a.str("--imu-noise");
+    o.cameraImu = a.str("--camera-imu");
+    o.method = a.choice("--method", {"inverse", "forward", "frame-to-frame"}, o.method);
+    o.out = a.str("--out", o.out);
+    o.eval = a.flag("--eval");
+    o.align = a.str("--align");
+    o.window = a.integer("--window", -1, 2, kMaxWindow);
+    o.features = a.integer("--features", -1, 10, 5000);
+    o.frames = a.integer("--frames", -1, 1, 1000000000L);
+    o.keyframeParallax = a.real("--keyframe-parallax", -1, 1e-6, 30);
+    o.handOnAnchors = a.flag("--hand-on-anchors");
+    o.absoluteVisionUpdates = a.flag("--absolute-vision-updates");
+    o.imuTimeOffset = a.str("--imu-time-offset");
+    o.refineKeyframes = a.integer("--refine-keyframes", -1, 0, 1000);
+    o.anchorRay = a.choice("--anchor-ray", {"exact", "measured-on-refine", "measured"}, "");
+    o.quiet = a.flag("--quiet");
+    o.force = a.flag("--force");
     if (!o.imuTimeOffset.empty()) {
-        if (!o.imu) throw UsageError{"--imu-time-offset needs --imu"};
+        if (!o.imu) throw BadInput{"--imu-time-offset needs --imu"};
         if (o.imuTimeOffset != "auto") {
             char* end = nullptr;
             const double s = std::strtod(o.imuTimeOffset.c_str(), &end);
             if (end == o.imuTimeOffset.c_str() || *end != '\0' || !(std::abs(s) <= 1))
-                throw UsageError{"--imu-time-offset must be 'auto' or seconds within [-1, 1], got '" + o.imuTimeOffset + "'"};
+                throw BadInput{"--imu-time-offset must be 'auto' or seconds within [-1, 1], got '" + o.imuTimeOffset + "'"};
         }
     }
-    if (o.refineKeyframes != -1 && (o.refineKeyframes < 0 || o.refineKeyframes > 1000))
-        throw UsageError{"--refine-keyframes must be in [0, 1000]"};
-    if (!o.anchorRay.empty() && o.anchorRay != "exact" && o.anchorRay != "measured-on-refine" && o.anchorRay != "measured")
-        throw UsageError{"--anchor-ray must be exact, measured-on-refine or measured, got '" + o.anchorRay + "'"};
     if (o.align.empty()) o.align = o.imu ? "se3" : "sim3";
     parseAlignment(o.align);  // throws a cv::Exception naming the value
     return o;
@@ -149,7 +130,7 @@ void setRig(const Options& o, const OmniSequence& seq, OmniVoOptions& v) {
     } else if (!noiseFile.empty()) {
         const SensorYaml imu = readSensorYaml(noiseFile);
         if (imu.sensorType != "imu")
-            throw UsageError{"--imu-noise: '" + noiseFile + "' has sensor_type " + imu.sensorType + ", expected imu"};
+            throw BadInput{"--imu-noise: '" + noiseFile + "' has sensor_type " + imu.sensorType + ", expected imu"};
         v.ekf.noise = imu.noise;
         R_BI = imu.R_BS;
         t_BI = imu.t_BS;
@@ -206,18 +187,18 @@ double correctImuClock(const Options& o, const OmniSequence& seq, const OmniVoOp
 
 int run(const Options& o) {
     const OmniSequence seq = OmniSequence::open(o.sequence);
-    if (!seq.camera) throw UsageError{"sequence '" + o.sequence + "' has no info/intrinsics.txt (the calibration)"};
+    if (!seq.camera) throw BadInput{"sequence '" + o.sequence + "' has no info/intrinsics.txt (the calibration)"};
     if (!seq.layoutNote.empty()) std::cerr << "omnivo_run: " << seq.layoutNote << "\n";
-    if (o.imu && seq.imuCsv.empty()) throw UsageError{"--imu: sequence '" + o.sequence + "' has no imu0/data.csv"};
+    if (o.imu && seq.imuCsv.empty()) throw BadInput{"--imu: sequence '" + o.sequence + "' has no imu0/data.csv"};
     if (seq.frames.empty() || seq.frames.front().image.empty())
-        throw UsageError{"sequence '" + o.sequence + "' lists no images (info/images.txt)"};
-    if (o.eval && seq.groundTruth().size() < 3) throw UsageError{"--eval: the sequence has no ground truth"};
+        throw BadInput{"sequence '" + o.sequence + "' lists no images (info/images.txt)"};
+    if (o.eval && seq.groundTruth().size() < 3) throw BadInput{"--eval: the sequence has no ground truth"};
     std::vector<ImuSample> imu = o.imu ? readImuCsv(seq.imuCsv) : std::vector<ImuSample>();
     OmniVoOptions vopt = voOptions(o);
     setRig(o, seq, vopt);  // before the output folder: a bad rig file creates nothing
     setNumThreads(1);  // the odometry is single-threaded by design (one core of the target)
     const double imuOffset = correctImuClock(o, seq, vopt, imu);  // likewise: an offset it cannot estimate
-    prepareOutputDir(o.out, o.force);
+    rv::cli::prepareOutputDir("--out", o.out, o.force, {o.sequence});
 
     OmniVisualOdometry vo(*seq.camera, vopt, seq.mask);
     const size_t n = o.frames > 0 ? std::min(seq.frames.size(), (size_t)o.frames) : seq.frames.size();
@@ -256,8 +237,8 @@ int run(const Options& o) {
     std::printf("time per frame: mean %.2f ms, p99 %.2f ms, max %.2f ms\n", mean, percentile(totals, 99),
                 percentile(totals, 100));
     if (estimate.empty()) {
-        printError("omnivo_run", "the odometry never initialised: no trajectory written");
-        return kNoResult;
+        std::cerr << "omnivo_run: the odometry never initialised: no trajectory written\n";
+        return rv::cli::kNoResult;
     }
     writeTrajectory(trajPath, estimate, format("omnivo_run --method %s%s%s", o.method.c_str(), o.imu ? " --imu" : "",
                                                o.imuTimeOffset.empty() ? "" : format(" (IMU clock corrected by %.6f s)",
@@ -270,19 +251,22 @@ int run(const Options& o) {
                     o.align.c_str(), e.ate_rmse_m, e.final_displacement_m, 100 * e.final_displacement_m / e.path_length_m,
                     e.path_length_m, e.scale_error);
     }
-    return kOk;
+    return rv::cli::kOk;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-    try {
-        return run(parse(argc, argv));
-    } catch (const UsageError& e) {
-        printError("omnivo_run", e.message);
-        return kBadInput;
-    } catch (const cv::Exception& e) {
-        printError("omnivo_run", e.err);
-        return kBadInput;
-    }
+    return rv::cli::runMain("omnivo_run", [&] {
+        const rv::cli::Args args = rv::cli::Args::fromNames(
+            argc, argv,
+            {"--sequence", "--imu-noise", "--camera-imu", "--method", "--out", "--align", "--window", "--features",
+             "--frames", "--keyframe-parallax", "--imu-time-offset", "--refine-keyframes", "--anchor-ray"},
+            {"--imu", "--eval", "--hand-on-anchors", "--absolute-vision-updates", "--quiet", "--force"});
+        if (args.helpRequested()) {
+            std::cout << kUsage << "\n";
+            return int(rv::cli::kOk);
+        }
+        return run(parse(args));
+    });
 }
