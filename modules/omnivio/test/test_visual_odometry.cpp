@@ -93,12 +93,16 @@ TEST(Omnivio_VisualOdometry, indoorVisionOnlyFollowsTheFlight) {
         EXPECT_GT(tracking, 200) << motionMethodName(method);
         ASSERT_GT(est.size(), 200u);
         const TrajectoryErrors e = evaluateTrajectory(f.truth, est, Alignment::SIM3);
-        // Loose enough for the small images, tight enough to catch a broken estimator (a random walk or a wrong sign
-        // gives metres); the 480x480 figures are in the README. The final displacement is taken after aligning the
-        // first pose only, so it also carries the first pose's rotation error.
-        EXPECT_LT(e.ate_rmse_m, 0.015 * e.path_length_m) << motionMethodName(method);
-        EXPECT_LT(e.final_displacement_m, 0.12 * e.path_length_m) << motionMethodName(method);
+        // Measured on these 320 x 320 images (17 Dec 2026): ATE 0.0143 m (0.20 % of the 7.01 m path) for both
+        // methods, final displacement 0.024 m inverse / 0.032 m forward (0.35 / 0.46 %). The bounds are 1.5 times the
+        // worse method, so a change that makes the estimator half as accurate fails here. The final displacement is
+        // taken after aligning the first pose only, so it also carries the first pose's rotation error.
+        EXPECT_LT(e.ate_rmse_m, 0.003 * e.path_length_m) << motionMethodName(method);
+        EXPECT_LT(e.final_displacement_m, 0.007 * e.path_length_m) << motionMethodName(method);
         EXPECT_GT(vo.cloud().size(), 20) << motionMethodName(method);
+        std::cout << motionMethodName(method) << ": ATE " << e.ate_rmse_m << " m, final displacement "
+                  << e.final_displacement_m << " m over " << e.path_length_m << " m, " << tracking << " tracking frames"
+                  << std::endl;
     }
 }
 
@@ -110,7 +114,10 @@ TEST(Omnivio_VisualOdometry, frameToFrameBaselineRuns) {
     const Trajectory est = run(vo, f);
     ASSERT_GT(est.size(), 200u);
     const TrajectoryErrors e = evaluateTrajectory(f.truth, est, Alignment::SIM3);
-    EXPECT_LT(e.ate_rmse_m, 0.25 * e.path_length_m);  // the baseline is weak on small images; this checks it works
+    // The baseline is weak on small images (measured: ATE 1.39 m, 19.8 % of the path); this checks that it runs and
+    // stays in that range.
+    EXPECT_LT(e.ate_rmse_m, 0.25 * e.path_length_m);
+    std::cout << "frame-to-frame: ATE " << e.ate_rmse_m << " m over " << e.path_length_m << " m" << std::endl;
 }
 
 TEST(Omnivio_VisualOdometry, imuFusionGivesMetricScale) {
@@ -125,7 +132,9 @@ TEST(Omnivio_VisualOdometry, imuFusionGivesMetricScale) {
         const TrajectoryErrors sim3 = evaluateTrajectory(f.truth, est, Alignment::SIM3);
         // Metric within 10 % after 10 s on these images (no supersampling, 120 features; measured 9.3 %). The
         // relative updates start once the scale sigma is 5 % and keep the scale of the first seconds longer:
-        // measured 12.6 % here (the 480 x 480 flights of the README: within 1 % either way).
+        // measured 12.6 % here (the 480 x 480 flights of the README: within 1 % either way). Final displacement
+        // measured 11.1 % (relative) / 7.9 % (absolute) and ATE 3.6 % / 2.8 % of the 4.63 m path: the bounds below are
+        // 1.2-1.4 times those.
         const double scaleLimit = relative ? 0.15 : 0.10;
         EXPECT_LT(std::abs(sim3.scale_error), scaleLimit) << relative;
         EXPECT_LT(se3.final_displacement_m, (relative ? 0.15 : 0.10) * se3.path_length_m) << relative;
