@@ -5,7 +5,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs photo ximgproc xp
 add_library(epf_bench_util STATIC bench_util.cpp)
 target_link_libraries(epf_bench_util PUBLIC opencv_core opencv_imgproc opencv_imgcodecs robovision_common)
 target_include_directories(epf_bench_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
-    ${CMAKE_CURRENT_SOURCE_DIR}/../samples)  # epf_noise_protocol.hpp, shared with the samples
+    ${CMAKE_CURRENT_SOURCE_DIR}/../tools)  # epf_noise_protocol.hpp, shared with the tools
 
 function(epf_bench name)
   add_executable(${name} ${name}.cpp ${ARGN})

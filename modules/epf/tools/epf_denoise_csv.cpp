@@ -11,7 +11,7 @@
 // Blank lines are skipped. Values are written with 8 significant digits. Ragged rows, empty fields and non-numbers (also NaN/Inf) are rejected with
 // file:line. The output never replaces the input, and an existing output needs --force.
 // Exit codes: 0 written, 2 bad command line or bad input (one line on stderr).
-#include "sample_cli.hpp"
+#include "tool_cli.hpp"
 
 #include <opencv2/epf/edge_preserving_filter.hpp>
 
@@ -19,7 +19,7 @@
 #include <iomanip>
 #include <sstream>
 
-using namespace epf_sample;
+using namespace epf_tool;
 
 namespace {
 

@@ -20,7 +20,7 @@
 // be inside --in / --clean and is not replaced unless --force.
 // Exit codes: 0 at least one image written, 1 no image written, 2 bad command line (one line on stderr).
 #include "epf_noise_protocol.hpp"
-#include "sample_cli.hpp"
+#include "tool_cli.hpp"
 
 #include <opencv2/epf.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -30,7 +30,7 @@
 #include <iomanip>
 #include <set>
 
-using namespace epf_sample;
+using namespace epf_tool;
 
 namespace {
 

@@ -1,7 +1,7 @@
-// The epf samples' option checks (window, threshold) on top of the project's one command-line helper, rv::cli
+// The epf tools' option checks (window, threshold) on top of the project's one command-line helper, rv::cli
 // (declared options, path safety, exit codes 0 / 1 no result / 2 bad input with one line on stderr).
-#ifndef EPF_SAMPLES_SAMPLE_CLI_HPP
-#define EPF_SAMPLES_SAMPLE_CLI_HPP
+#ifndef EPF_TOOLS_TOOL_CLI_HPP
+#define EPF_TOOLS_TOOL_CLI_HPP
 
 #include <opencv2/core.hpp>
 #include <opencv2/epf/noise_estimate.hpp>
@@ -18,7 +18,7 @@
 #include <system_error>
 #include <vector>
 
-namespace epf_sample {
+namespace epf_tool {
 
 namespace fs = std::filesystem;
 
@@ -50,6 +50,6 @@ inline double checkedThreshold(const Args& args, double fallback) {
     return t;
 }
 
-}  // namespace epf_sample
+}  // namespace epf_tool
 
 #endif

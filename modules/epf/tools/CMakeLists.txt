@@ -1,6 +1,6 @@
-# Samples of cv::epf (issue #2, section 5): small command-line programs over folders and CSV files.
-# Added by modules/epf/CMakeLists.txt (standalone build, BUILD_SAMPLES=ON).
-function(epf_sample name)
+# Command-line tools of cv::epf (issue #2, section 5): programs over folders of images and CSV files.
+# Added by modules/epf/CMakeLists.txt (standalone build).
+function(epf_tool name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE opencv_epf opencv_core opencv_imgproc opencv_imgcodecs)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -10,19 +10,19 @@ function(epf_sample name)
   install(TARGETS ${name} RUNTIME DESTINATION bin)
 endfunction()
 
-epf_sample(epf_denoise_folder)
-epf_sample(epf_denoise_csv)
+epf_tool(epf_denoise_folder)
+epf_tool(epf_denoise_csv)
 
 if(BUILD_TESTS)
-  # Command-line tests: test_samples.cmake writes its own tiny data (ASCII PPM/PGM images, CSV files) into
-  # the build tree, runs the samples and checks exit codes, messages and outputs.
+  # Command-line tests: test_tools.cmake writes its own tiny data (ASCII PPM/PGM images, CSV files) into
+  # the build tree, runs the tools and checks exit codes, messages and outputs.
   foreach(tool folder csv)
-    add_test(NAME epf_sample_denoise_${tool}
+    add_test(NAME epf_tool_denoise_${tool}
              COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:epf_denoise_${tool}> -DCASES=${tool}
-                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/sample_test_${tool}
+                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/tool_test_${tool}
                      -DEXAMPLE_CSV=${RV_TEST_DATA_DIR}/epf/signals/range_sensors.csv
                      -DRGBA_PNG=${CMAKE_CURRENT_SOURCE_DIR}/testdata/rgba.png
-                     -P ${CMAKE_CURRENT_SOURCE_DIR}/test_samples.cmake)
-    set_tests_properties(epf_sample_denoise_${tool} PROPERTIES LABELS "samples;epf" TIMEOUT 60)
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/test_tools.cmake)
+    set_tests_properties(epf_tool_denoise_${tool} PROPERTIES LABELS "tools;epf" TIMEOUT 60)
   endforeach()
 endif()

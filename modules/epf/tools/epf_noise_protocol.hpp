@@ -1,5 +1,5 @@
-// Noise and PSNR of thesis 2.3.3, shared by the samples and the bench/ programs so every table
-// uses exactly the same corruption. Header-only on purpose: samples stay one-file examples.
+// Noise and PSNR of thesis 2.3.3, shared by the tools and the bench/ programs so every table
+// uses exactly the same corruption. Header-only on purpose: each tool stays one file plus headers.
 #ifndef EPF_SAMPLES_NOISE_PROTOCOL_HPP
 #define EPF_SAMPLES_NOISE_PROTOCOL_HPP
 
