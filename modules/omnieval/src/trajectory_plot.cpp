@@ -69,14 +69,28 @@ Rect2d bounds(const std::vector<Point2d>& pts) {
     return Rect2d(x0, y0, x1 - x0, y1 - y0);
 }
 
+void checkPlotInput(const char* name, const std::vector<TrajectoryErrors>& results, const std::vector<std::string>& labels,
+                    Size size) {
+    if (results.empty()) CV_Error_(Error::StsBadArg, ("%s: no results to plot", name));
+    if (labels.size() != results.size())
+        CV_Error_(Error::StsBadArg, ("%s: %d labels for %d results", name, (int)labels.size(), (int)results.size()));
+    if (size.width < 400 || size.height < 300)
+        CV_Error_(Error::StsBadArg, ("%s: size must be at least 400x300, got %dx%d", name, size.width, size.height));
+}
+
+void drawLegend(Mat& canvas, const std::vector<std::string>& labels, bool withGroundTruth) {
+    int y = 40;
+    if (withGroundTruth) {
+        putText(canvas, "ground truth", Point(70, y), FONT_HERSHEY_PLAIN, 1.1, kGtColor);
+        y += 18;
+    }
+    for (size_t k = 0; k < labels.size(); ++k, y += 18) putText(canvas, labels[k], Point(70, y), FONT_HERSHEY_PLAIN, 1.1, estimateColor(k));
+}
+
 }  // namespace
 
 Mat plotTrajectories(const std::vector<TrajectoryErrors>& results, const std::vector<std::string>& labels, Size size) {
-    if (results.empty()) CV_Error(Error::StsBadArg, "plotTrajectories: no results to plot");
-    if (labels.size() != results.size())
-        CV_Error_(Error::StsBadArg, ("plotTrajectories: %d labels for %d results", (int)labels.size(), (int)results.size()));
-    if (size.width < 400 || size.height < 300)
-        CV_Error_(Error::StsBadArg, ("plotTrajectories: size must be at least 400x300, got %dx%d", size.width, size.height));
+    checkPlotInput("plotTrajectories", results, labels, size);
     Mat canvas(size, CV_8UC3, Scalar(255, 255, 255));
     const int half = size.width / 2;
 
@@ -90,9 +104,7 @@ Mat plotTrajectories(const std::vector<TrajectoryErrors>& results, const std::ve
     Panel xy(canvas, Rect(0, 0, half, size.height), bounds(all), "x [m]", "y [m]", true);
     xy.curve(gtXY, kGtColor, 2);
     for (size_t k = 0; k < results.size(); ++k) xy.curve(estXY[k], estimateColor(k), 1);
-    putText(canvas, "ground truth", Point(70, 40), FONT_HERSHEY_PLAIN, 1.1, kGtColor);
-    for (size_t k = 0; k < results.size(); ++k)
-        putText(canvas, labels[k], Point(70, 58 + 18 * (int)k), FONT_HERSHEY_PLAIN, 1.1, estimateColor(k));
+    drawLegend(canvas, labels, true);
 
     // Right: x, y, z error over time, one panel per axis.
     const char* axisNames[] = {"x error [m]", "y error [m]", "z error [m]"};
@@ -109,6 +121,32 @@ Mat plotTrajectories(const std::vector<TrajectoryErrors>& results, const std::ve
                 axisNames[axis], false);
         for (size_t k = 0; k < results.size(); ++k) p.curve(err[k], estimateColor(k), 1);
     }
+    return canvas;
+}
+
+std::vector<Point2d> errorOverDistance(const TrajectoryErrors& e) {
+    std::vector<Point2d> curve;
+    double travelled = 0;
+    for (size_t i = 0; i < e.gtPositions.size() && i < e.estAligned.size(); ++i) {
+        if (i > 0) travelled += cv::norm(e.gtPositions[i] - e.gtPositions[i - 1]);
+        curve.push_back(Point2d(travelled, cv::norm(e.estAligned[i] - e.gtPositions[i])));
+    }
+    return curve;
+}
+
+Mat plotErrorOverDistance(const std::vector<TrajectoryErrors>& results, const std::vector<std::string>& labels, Size size) {
+    checkPlotInput("plotErrorOverDistance", results, labels, size);
+    Mat canvas(size, CV_8UC3, Scalar(255, 255, 255));
+    std::vector<std::vector<Point2d> > curves;
+    std::vector<Point2d> all{Point2d(0, 0)};  // the error axis starts at zero
+    for (const TrajectoryErrors& e : results) {
+        curves.push_back(errorOverDistance(e));
+        all.insert(all.end(), curves.back().begin(), curves.back().end());
+    }
+    Panel panel(canvas, Rect(0, 0, size.width, size.height), bounds(all), "distance travelled [m]",
+                "position error after alignment [m]", false);
+    for (size_t k = 0; k < curves.size(); ++k) panel.curve(curves[k], estimateColor(k), 2);
+    drawLegend(canvas, labels, false);
     return canvas;
 }
 

@@ -213,5 +213,34 @@ TEST(Omnieval_TrajectoryEval, jsonAndPlot) {
     EXPECT_THROW(plotTrajectories({e}, {"a", "b"}), cv::Exception);
 }
 
+// Straight-line case with an analytic answer: ground truth along x at 1 m per pose, the estimate 0.1 m off in y
+// and not aligned (alignment NONE), so the error is 0.1 m everywhere and the distance is the index.
+TEST(Omnieval_TrajectoryEval, errorOverDistanceOnAStraightLine) {
+    Trajectory gt, est;
+    for (int i = 0; i < 10; ++i) {
+        StampedPose p;
+        p.t = i;
+        p.position = Vec3d(i, 0, 0);
+        gt.push_back(p);
+        p.position = Vec3d(i, 0.1, 0);
+        est.push_back(p);
+    }
+    const TrajectoryErrors e = evaluateTrajectory(gt, est, Alignment::NONE);
+    const std::vector<Point2d> curve = errorOverDistance(e);
+    ASSERT_EQ(curve.size(), 10u);
+    for (int i = 0; i < 10; ++i) {
+        EXPECT_NEAR(curve[i].x, i, 1e-12);
+        EXPECT_NEAR(curve[i].y, 0.1, 1e-12);
+    }
+    const Mat plot = plotErrorOverDistance({e}, {"offset"});
+    EXPECT_EQ(plot.size(), Size(900, 450));
+    Mat green;
+    inRange(plot, Scalar(0, 100, 0), Scalar(60, 180, 60), green);
+    EXPECT_GT(countNonZero(green), 200);
+    EXPECT_THROW(plotErrorOverDistance({}, {}), cv::Exception);
+    EXPECT_THROW(plotErrorOverDistance({e}, {"a", "b"}), cv::Exception);
+    EXPECT_THROW(plotErrorOverDistance({e}, {"a"}, Size(100, 100)), cv::Exception);
+}
+
 }  // namespace
 }  // namespace opencv_test

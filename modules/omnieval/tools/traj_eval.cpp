@@ -1,7 +1,7 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // traj_eval: evaluates estimated trajectories against ground truth (rpg-style files).
 //   traj_eval --gt FILE --est FILE [--est FILE ...] [--label NAME ...] [--align sim3|se3|posyaw|none]
-//             [--max-dt S] [--json] [--plot OUT.png] [--force]
+//             [--max-dt S] [--json] [--plot OUT.png] [--plot-distance OUT.png] [--force]
 // Exit codes (rv::cli): 0 success, 1 no poses matched in time, 2 bad input.
 #include "opencv2/omnieval.hpp"
 #include "robovision/cli.hpp"
@@ -16,7 +16,7 @@ using rv::cli::BadInput;
 namespace {
 
 struct Options {
-    std::string gt, plot;
+    std::string gt, plot, plotDistance;
     std::vector<std::string> est, labels;
     Alignment align = Alignment::SIM3;
     double maxDt = 0.02;
@@ -30,7 +30,8 @@ const std::vector<rv::cli::Option> kOptions = {
     {"--align", true, "sim3 (default), se3, posyaw or none"},
     {"--max-dt", true, "largest time difference of associated poses (s, default 0.02)"},
     {"--json", false, "print the metrics as JSON"},
-    {"--plot", true, "write a top-view plot (.png)"},
+    {"--plot", true, "write a top-view plot with the x, y, z errors over time (.png)"},
+    {"--plot-distance", true, "write the position error over the distance travelled (.png)"},
     {"--force", false, "replace an existing --plot file"}};
 
 Options parse(const rv::cli::Args& a) {
@@ -45,18 +46,21 @@ Options parse(const rv::cli::Args& a) {
     o.maxDt = a.real("--max-dt", o.maxDt, 1e-9, 1e6);
     o.json = a.flag("--json");
     o.plot = a.str("--plot");
+    o.plotDistance = a.str("--plot-distance");
     o.force = a.flag("--force");
     if (o.est.empty()) throw BadInput{"option --est is required (try --help)"};
     if (!o.labels.empty() && o.labels.size() != o.est.size()) throw BadInput{"give one --label per --est"};
     if (o.labels.empty())
         for (const std::string& e : o.est) o.labels.push_back(e.substr(e.find_last_of('/') + 1));
-    if (!o.plot.empty()) {
-        if (o.plot == o.gt || std::find(o.est.begin(), o.est.end(), o.plot) != o.est.end())
-            throw BadInput{"option --plot: '" + o.plot + "' would overwrite an input"};
-        if (utils::fs::exists(o.plot) && !o.force) throw BadInput{"option --plot: '" + o.plot + "' exists (use --force)"};
-        const size_t dot = o.plot.find_last_of('.');
-        if (dot == std::string::npos || o.plot.substr(dot) != ".png") throw BadInput{"option --plot must end in .png"};
+    for (const std::string* plot : {&o.plot, &o.plotDistance}) {
+        if (plot->empty()) continue;
+        if (*plot == o.gt || std::find(o.est.begin(), o.est.end(), *plot) != o.est.end())
+            throw BadInput{"'" + *plot + "' would overwrite an input"};
+        if (utils::fs::exists(*plot) && !o.force) throw BadInput{"'" + *plot + "' exists (use --force)"};
+        const size_t dot = plot->find_last_of('.');
+        if (dot == std::string::npos || plot->substr(dot) != ".png") throw BadInput{"plot '" + *plot + "' must end in .png"};
     }
+    if (!o.plot.empty() && o.plot == o.plotDistance) throw BadInput{"--plot and --plot-distance name the same file"};
     return o;
 }
 
@@ -104,6 +108,8 @@ int run(int argc, char** argv) {
     }
     if (!o.plot.empty() && !imwrite(o.plot, plotTrajectories(results, o.labels)))
         throw BadInput{"cannot write --plot '" + o.plot + "'"};
+    if (!o.plotDistance.empty() && !imwrite(o.plotDistance, plotErrorOverDistance(results, o.labels)))
+        throw BadInput{"cannot write --plot-distance '" + o.plotDistance + "'"};
     return rv::cli::kOk;
 }
 

@@ -84,6 +84,15 @@ x, y, z errors of every estimate over time (right). Labels name the estimates (s
 CV_EXPORTS Mat plotTrajectories(const std::vector<TrajectoryErrors>& results, const std::vector<std::string>& labels,
                                 Size size = Size(1200, 600));
 
+/** @brief The position error of each matched pose after alignment, |estAligned - gtPositions|, against the distance
+travelled along the ground truth up to that pose: (metres, metres), one point per matched pose. */
+CV_EXPORTS std::vector<Point2d> errorOverDistance(const TrajectoryErrors& errors);
+
+/** @brief Plot of errorOverDistance() for every estimate (one curve each, labels as in plotTrajectories; StsBadArg
+for no results, a label count that differs, or a size below 400x300). */
+CV_EXPORTS Mat plotErrorOverDistance(const std::vector<TrajectoryErrors>& results, const std::vector<std::string>& labels,
+                                     Size size = Size(900, 450));
+
 //! @}
 
 }  // namespace omnieval
