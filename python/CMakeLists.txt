@@ -2,8 +2,8 @@
 # cv2.epf / cv2.sec bindings, for Debian's python3-opencv users who do not rebuild OpenCV.
 # Debian's own interpreter by default: a pyenv python on PATH has neither NumPy nor pytest.
 set(RV_PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter the package is built and tested for")
-if(NOT TARGET opencv_epf OR NOT TARGET opencv_sec)
-  message(STATUS "robovision Python package: off (needs BUILD_EPF and BUILD_SEC)")
+if(NOT TARGET opencv_epf OR NOT TARGET opencv_sec OR NOT TARGET opencv_omnivio)
+  message(STATUS "robovision Python package: off (needs BUILD_EPF, BUILD_SEC and the omni modules)")
   return()
 endif()
 set(Python_EXECUTABLE "${RV_PYTHON_EXECUTABLE}")
@@ -18,7 +18,7 @@ message(STATUS "robovision Python package: Python ${Python_VERSION} (${Python_EX
 
 file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 pybind11_add_module(robovision_python MODULE ${srcs})
-target_link_libraries(robovision_python PRIVATE opencv_epf opencv_sec)
+target_link_libraries(robovision_python PRIVATE opencv_epf opencv_sec opencv_omnicam opencv_omnieval opencv_omnivio)
 target_compile_options(robovision_python PRIVATE -Wall -Wextra)
 
 # Installed next to Python's own packages: Debian reads /usr/lib/python3/dist-packages, and
@@ -38,6 +38,11 @@ install(TARGETS robovision_python LIBRARY DESTINATION ${RV_PYTHON_INSTALL_DIR})
 if(BUILD_TESTS)
   add_test(NAME python_robovision
       COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test)
+  # the VO test reads the indoor flight the omnivio tool tests render (fixture vo_sequence)
+  set(rv_vo_sequence ${PROJECT_BINARY_DIR}/modules/omnivio/tools/tooltest/vo_indoor)
   set_tests_properties(python_robovision PROPERTIES LABELS "python"
-      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;OPENCV_TEST_DATA_PATH=${RV_TEST_DATA_DIR}")
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;OPENCV_TEST_DATA_PATH=${RV_TEST_DATA_DIR};ROBOVISION_VO_SEQUENCE=${rv_vo_sequence}")
+  if(TARGET omni_sim AND TARGET omnivo_run)
+    set_tests_properties(python_robovision PROPERTIES FIXTURES_REQUIRED vo_sequence)
+  endif()
 endif()

@@ -11,6 +11,8 @@ namespace python {
 void addEpf(pybind11::module_& parent);
 /** Adds robovision.sec (cv::sec). */
 void addSec(pybind11::module_& parent);
+/** Adds robovision.omnicam, robovision.omnieval and robovision.omnivio (the omni modules, NumPy-style names). */
+void addOmni(pybind11::module_& parent);
 
 }  // namespace python
 }  // namespace robovision

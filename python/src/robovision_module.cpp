@@ -6,11 +6,12 @@
 namespace py = pybind11;
 
 PYBIND11_MODULE(robovision, m) {
-    m.doc() = "RoboVision modules (cv::epf, cv::sec) for NumPy arrays; see the module READMEs.";
+    m.doc() = "RoboVision modules (cv::epf, cv::sec, the omni modules) for NumPy arrays; see the module READMEs.";
     robovision::python::registerErrors(m);
     robovision::python::addEpf(m);
     robovision::python::addSec(m);
+    robovision::python::addOmni(m);
     // `import robovision.epf` works as well as `from robovision import epf`
     py::dict modules = py::module_::import("sys").attr("modules");
-    for (const char* sub : {"epf", "sec"}) modules[(std::string("robovision.") + sub).c_str()] = m.attr(sub);
+    for (const char* sub : {"epf", "sec", "omnicam", "omnieval", "omnivio"}) modules[(std::string("robovision.") + sub).c_str()] = m.attr(sub);
 }
