@@ -24,8 +24,8 @@ vo() {  # vo <scene> <name> <omnivo_run options...>
   local scene=$1 name=$2; shift 2
   "$RUN" --sequence "$SEQS/$scene" --out "$WORK/${scene}_$name" --force --quiet "$@" >"$WORK/${scene}_$name.log"
 }
-vo office_eight inverse
-vo office_eight imu --imu
+vo office_eight inverse+imu --imu
+vo office_eight forward+imu --imu --method forward
 vo indoor inverse
 vo indoor forward --method forward
 vo urban_canyon inverse
@@ -39,7 +39,7 @@ plot() {  # plot <scene> <align> <name>...: top view + errors over time, and err
     --plot "$IMAGES/omni_traj_$scene.png" --plot-distance "$IMAGES/omni_error_distance_$scene.png" \
     | tee "$WORK/${scene}_eval.txt"
 }
-plot office_eight se3 inverse imu
+plot office_eight se3 inverse+imu forward+imu  # metric: aligned without scale
 plot indoor sim3 inverse forward
 plot urban_canyon sim3 inverse forward
 

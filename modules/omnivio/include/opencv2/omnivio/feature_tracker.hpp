@@ -35,9 +35,8 @@ struct CV_EXPORTS FeatureTrackerOptions {
     /** Backward flow of the forward-backward check. -1: full check, the same pyramid as the forward flow and
     started at the forward result. 0..8 (default 0): cheaper check, started at the track's origin and searching
     only that many levels above full resolution; it lets more wrong matches through after big jumps (the
-    maxPatchError check then catches most of them). Default 0 since the affine refinement: on the rendered
-    indoor clip (perf test) the flow stage takes 2.3 ms instead of 4.3 ms with prediction 0 as well, with the
-    same track accuracy (median error after 10 frames 0.22 vs 0.20 px indoor, 0.11 vs 0.11 px urban). */
+    maxPatchError check then catches most of them). Default 0 since the affine refinement: about half the cost of
+    the flow stage with the same track accuracy (the measurements: doc/experiments.md). */
     int backwardLevels = 0;
     /** Forward flow. -1: search the whole pyramid from the old position. 0..8 (default 0): start at the position
     predicted with the track's last flow (constant velocity) and search only that many levels above full
@@ -124,9 +123,9 @@ than crowdDistance to a longer track) are dropped every frame so the budget does
 
 Each kept track is then refined at full resolution (refineHalfWindow > 0, the default): an inverse-compositional
 affine Lucas-Kanade alignment (Baker & Matthews 2004) of the track's reference template, the patch around it in the
-frame it was detected in, started at the pyramidal flow's position. Measured on the rendered flights (median error
-against the renderer's depth ground truth after 10 frames): 1.10 -> 0.20 px indoor, 0.35 -> 0.11 px urban canyon;
-the azimuth bias on an exactly rotated omni frame falls from -0.83 % to -0.09 %. The template is taken again
+frame it was detected in, started at the pyramidal flow's position. It removes the drift of chained flow and the
+bias of a translational window under the omni image's rotating flow field (the measurements against the
+renderer's depth ground truth: doc/experiments.md and modules/omnivio/README.md). The template is taken again
 (re-anchored) when the warp's scale or shear passes refineMaxDeformation or the alignment is not trusted
 (refineMaxError, refineMaxShift); then the track keeps the pyramidal flow's position for that frame.
 

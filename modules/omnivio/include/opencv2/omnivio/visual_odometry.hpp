@@ -66,16 +66,16 @@ struct CV_EXPORTS OmniVoOptions {
                                        //!< motion problem (new features need a kept frame to gather observations)
     /** @brief true: a feature whose first frame leaves the window keeps that frame's (fixed) pose as its anchor, so
     its point stays where that frame put it while the track lives (a local map). false: it is handed on to its next
-    observation's ray, which passes each frame's rotation error on to the next (urban canyon, vision only: final
-    displacement 1.85 % of the path against 1.18 % with anchors kept; see the README). */
+    observation's ray, which passes each frame's rotation error on to the next and drifts more (the urban canyon
+    measurements: doc/experiments.md). */
     bool keepAnchors = true;
     /** @brief Amortised window bundle adjustment, vision only: k > 0 = on the frame after every k-th newly kept
     keyframe the solve frees all window poses but the two oldest (WindowEstimator::refine, with
     window.refineIterations and window.anchorRay), the other frames run the N + 6 problem; every frame still gets
-    its full pose update. 0 = never (unless window.refineWindowPoses, which refines on every frame). Default 1:
-    urban canyon final displacement 0.80 % (seeds 0 and 1) instead of 1.18 / 1.19 % (README). Not run while the IMU
-    is fused: the EKF has cloned the keyframe poses the refinement would move afterwards (measured with it: office
-    scale error +5.8 % on seed 1 instead of -0.4 %). Must be in [0, 1000]. */
+    its full pose update. 0 = never (unless window.refineWindowPoses, which refines on every frame). Default 1 (it
+    brings the urban canyon's vision-only drift under 1 % of the path; README). Not run while the IMU is fused: the
+    EKF has cloned the keyframe poses the refinement would move afterwards (with it the metric scale degrades;
+    doc/experiments.md). Must be in [0, 1000]. */
     int refineKeyframeInterval = 1;
     double triangulationParallaxDeg = 0.5;  //!< a feature gets its first depth once its rays differ this much
     double initParallaxDeg = 2.0;      //!< initialisation waits for this median parallax to the reference frame

@@ -56,14 +56,13 @@ struct CV_EXPORTS WindowEstimatorOptions {
     bool refineWindowPoses = false;
     /** @brief How the anchor observation of a feature whose anchor frame has left the window is treated (see
     AnchorRay). MEASURED_ON_REFINE with OmniVoOptions::refineKeyframeInterval = 1 brings the urban canyon's final
-    displacement under 1 % (README, "Visual odometry", urban canyon). */
+    displacement under 1 % (modules/omnivio/README.md, Results). */
     AnchorRay anchorRay = AnchorRay::MEASURED_ON_REFINE;
     int pointIterations = 2;     //!< Gauss-Newton steps of the point refinement (AnchorRay::MEASURED*), [1, 20]
     /** @brief Levenberg-Marquardt iterations of the solves that free the window poses (refine(), or solve() with
     refineWindowPoses); 0 = maxIterations. Those solves start from poses the N + 6 solves already fitted, so one
-    or two steps get most of the gain; the cap bounds their cost (the 99th percentile per frame). Default 1: urban
-    canyon final displacement 0.80 / 0.80 % (seeds 0 / 1) as with 2; the 99th percentile of the thread CPU time
-    per frame was 0.8-1.6 ms lower in 5 of 6 paired runs (README). [0, 100]. */
+    or two steps get most of the gain; the cap bounds their cost (the 99th percentile per frame). Default 1: the
+    same accuracy as 2 at a lower 99th percentile of the time per frame (doc/experiments.md). [0, 100]. */
     int refineIterations = 1;
     /** @brief Throws StsBadArg naming the first bad field. */
     void validate() const;
