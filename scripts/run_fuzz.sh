@@ -1,29 +1,24 @@
 #!/usr/bin/env bash
 # Fuzzing stage (issue #17): builds every fuzz/ target with clang's libFuzzer plus AddressSanitizer and
-# UndefinedBehaviorSanitizer (-fno-sanitize-recover) in FUZZ_BUILD_DIR, replays the regression inputs, then
+# UndefinedBehaviorSanitizer (-fno-sanitize-recover) in the sanitizer build (scripts/sanitizer_build.sh), replays the regression inputs, then
 # fuzzes each target for FUZZ_SECONDS from its seed corpus (fuzz/corpus/; new inputs go to the build folder,
 # the repository's corpus is never written). Fails on any crash, leak, timeout, out-of-memory or sanitizer
 # report, and prints a Markdown table: target, seconds, executions, corpus size, result.
-#   FUZZ_BUILD_DIR (default build-fuzz/)   FUZZ_SECONDS (default 20)   JOBS (default nproc)
+#   SAN_BUILD_DIR (default build-san/)   FUZZ_SECONDS (default 20)   JOBS (default nproc)
 #   FUZZ_TARGETS   (default: all; space-separated names, e.g. "sec_scene sec_plan")
 #   FUZZ_SEED      (default 1: libFuzzer's mutation sequence is fixed, so a run repeats the one measured here;
 #                   0 lets libFuzzer pick a new seed every run, for longer local runs)
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-BUILD_DIR="${FUZZ_BUILD_DIR:-$ROOT/build-fuzz}"
 SECONDS_EACH="${FUZZ_SECONDS:-20}"
 JOBS="${JOBS:-$(nproc)}"
 [[ $SECONDS_EACH =~ ^[0-9]+$ && $SECONDS_EACH -ge 1 ]] || { echo "run_fuzz: FUZZ_SECONDS must be >= 1" >&2; exit 2; }
 
 "$ROOT/scripts/install_deps.sh"
-export CCACHE_DIR="${CCACHE_DIR:-$HOME/.ccache}"
-export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$ROOT}"
-mkdir -p "$BUILD_DIR"
-cmake -S "$ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-      -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-      -DBUILD_FUZZERS=ON -DRV_SANITIZE=address,undefined \
-      -DBUILD_TESTS=OFF -DBUILD_PERF_TESTS=OFF -DBUILD_BENCH=OFF -DBUILD_SAMPLES=OFF -DBUILD_PYTHON=OFF >"$BUILD_DIR/configure.log" 2>&1 ||
-  { tail -20 "$BUILD_DIR/configure.log" >&2; echo "run_fuzz: configure failed" >&2; exit 1; }
+# shellcheck source=scripts/sanitizer_build.sh
+source "$ROOT/scripts/sanitizer_build.sh"  # the build run_sanitizers.sh uses too
+BUILD_DIR="$SAN_BUILD_DIR"
+configure_sanitizer_build
 list="$BUILD_DIR/fuzz/targets.txt"
 [[ -f $list ]] || { echo "run_fuzz: no $list (configure did not list the fuzz targets)" >&2; exit 1; }
 
@@ -36,9 +31,6 @@ done <"$list"
 [[ ${#names[@]} -gt 0 ]] || { echo "run_fuzz: no target selected" >&2; exit 2; }
 cmake --build "$BUILD_DIR" -j "$JOBS" --target "${names[@]/#/fuzz_}"
 
-# Leaks are findings too; UBSan reports stop the program (-fno-sanitize-recover) with a stack.
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:symbolize=1"
-export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 failed=0
 rows=()
 while read -r name exe corpus regressions; do
