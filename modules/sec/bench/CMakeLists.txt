@@ -2,3 +2,13 @@
 add_executable(sec_bench_planner bench_planner.cpp)
 target_link_libraries(sec_bench_planner PRIVATE opencv_sec)
 target_compile_definitions(sec_bench_planner PRIVATE SEC_DEFAULT_DATA_DIR="${CMAKE_SOURCE_DIR}/data/sec")
+
+# Reference answers of the planner for test_plan_reference.cpp (see the header of the source).
+add_executable(sec_plan_reference sec_plan_reference.cpp)
+target_link_libraries(sec_plan_reference PRIVATE opencv_sec)
+target_compile_definitions(sec_plan_reference PRIVATE SEC_DEFAULT_DATA_DIR="${CMAKE_SOURCE_DIR}/data/sec")
+
+# Planner scaling with clutter (issue #14): the table and curve of the README.
+add_executable(sec_plan_scaling sec_plan_scaling.cpp)
+target_link_libraries(sec_plan_scaling PRIVATE opencv_sec robovision_common opencv_imgproc opencv_imgcodecs)
+target_compile_definitions(sec_plan_scaling PRIVATE SEC_DEFAULT_DATA_DIR="${CMAKE_SOURCE_DIR}/data/sec")

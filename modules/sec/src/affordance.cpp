@@ -1,5 +1,6 @@
 // Affordance: SEC-level preconditions of an action for chosen objects (thesis 3.2.5, Table 3.3).
 #include "precomp.hpp"
+#include "affordance_check.hpp"
 
 namespace cv {
 namespace sec {
@@ -29,47 +30,77 @@ void checkId(const Scene& scene, int id, const char* role)
         CV_Error(cv::Error::StsBadArg, cv::format("evaluateAffordance: %s id %d out of range [0, %d)", role, id, scene.size()));
 }
 
-// Layer 2 (3.2.5): every subgraph around the object must be one of the allowed Fig. 3.9 structures.
-bool structuresAllowed(const Scene& scene, int object, StructureSet allowed, const std::vector<int>& levels,
-                       const char* role, std::string& reason)
+// The touch-graph view of a Scene for detail::checkAffordance().
+struct SceneView {
+    const Scene& scene;
+    const std::vector<int>& levels;
+    int level(int i) const { return levels[i]; }
+    bool isSupport(int i) const { return scene.isSupport(i); }
+    bool isAbsent(int i) const { return scene.isAbsent(i); }
+    bool touching(int i, int j) const { return scene.sem.at(i, j) == REL_TOUCHING; }
+    StructureSet structures(int i) const { return detail::structureSetOf(*this, i); }
+    template <class F>
+    void forEachTouching(int i, F f) const
+    {
+        for (int j = 0; j < scene.size(); ++j)
+            if (j != i && scene.sem.at(i, j) == REL_TOUCHING)
+                f(j);
+    }
+};
+
+// The first subgraph around the object whose Fig. 3.9 structure is not allowed (Table 3.3).
+std::string structureReason(const Scene& scene, int object, StructureSet allowed, const std::vector<int>& levels,
+                            const char* role)
 {
     for (const Subgraph& g : decomposeAround(scene, object, levels)) {
         if (allowed & structureBit(g.type))
             continue;
-        reason = std::string(role) + " '" + scene.name(object) + "': " + structureName(g.type) + " subgraph (Fig. 3.9" +
-                 char('a' + (int)g.type) + ")";
+        std::string reason = std::string(role) + " '" + scene.name(object) + "': " + structureName(g.type) +
+                             " subgraph (Fig. 3.9" + char('a' + (int)g.type) + ")";
         if (g.primary >= 0)
             reason += " with '" + scene.name(g.primary) + "'";
-        reason += " is not allowed (Table 3.3)";
-        return false;
+        return reason + " is not allowed (Table 3.3)";
     }
-    return true;
+    return std::string(role) + " '" + scene.name(object) + "': structure not allowed (Table 3.3)";
 }
 
-// Objects that can take part at all: present and standing on a support (hanging structures are not
-// analysed, 3.2.4).
-bool placed(const Scene& scene, int object, const std::vector<int>& levels, const char* role, std::string& reason)
+std::string reasonOf(detail::AffordanceCheck c, const Scene& scene, const ActionDefinition& action,
+                     const RoleBinding& roles, const std::vector<int>& levels)
 {
-    if (scene.isAbsent(object)) {
-        reason = std::string(role) + " '" + scene.name(object) + "' is absent";
-        return false;
+    using namespace detail;
+    const std::string m = "'" + scene.name(roles.main) + "'";
+    auto name = [&scene](int id) { return "'" + scene.name(id) + "'"; };
+    switch (c) {
+    case CHECK_OK: return "all SEC-level preconditions hold";
+    case CHECK_HIGH_LEVEL: return "needs high-level object knowledge (Table 3.8 'n')";
+    case CHECK_MAIN_IS_SUPPORT: return "main " + m + " is a support";
+    case CHECK_MAIN_ABSENT: return "main " + m + " is absent";
+    case CHECK_MAIN_UNSUPPORTED: return "main " + m + " has no support below it";
+    case CHECK_NO_PRIMARY: return "needs a primary object";
+    case CHECK_PRIMARY_NOT_TOUCHING: return "primary " + name(roles.primary) + " does not touch main " + m + " (3.2.1)";
+    case CHECK_PRIMARY_SUPPORTS_MAIN:
+        return "primary " + name(roles.primary) + " is the support of main " + m + "; main keeps its support (Table 3.2)";
+    case CHECK_NO_SECONDARY: return "needs a secondary object";
+    case CHECK_SECONDARY_IS_MAIN: return "secondary and main are the same object";
+    case CHECK_SECONDARY_ABSENT: return "secondary " + name(roles.secondary) + " is absent";
+    case CHECK_SECONDARY_UNSUPPORTED: return "secondary " + name(roles.secondary) + " has no support below it";
+    case CHECK_SECONDARY_TOUCHES: return "secondary " + name(roles.secondary) + " already touches main " + m + " (3.2.1)";
+    case CHECK_NOT_SAME_SUPPORT:
+        return "secondary " + name(roles.secondary) + " does not stand on the support of main " + m +
+               " (action with main support, Table 3.2)";
+    case CHECK_MAIN_STRUCTURE: return structureReason(scene, roles.main, action.preMain, levels, "main");
+    default: return structureReason(scene, roles.secondary, action.preSecondary, levels, "secondary");
     }
-    if (levels[object] < 0) {
-        reason = std::string(role) + " '" + scene.name(object) + "' has no support below it";
-        return false;
-    }
-    return true;
 }
 
-bool standsOnSupportOf(const Scene& scene, int other, int main, const std::vector<int>& levels)
+AffordanceStatus statusOf(detail::AffordanceCheck c)
 {
-    if (levels[other] != levels[main])
-        return false;
-    for (int s = 0; s < scene.size(); ++s)
-        if (s != main && s != other && levels[s] < levels[main] && scene.sem.at(main, s) == REL_TOUCHING &&
-            scene.sem.at(other, s) == REL_TOUCHING)
-            return true;
-    return false;
+    using namespace detail;
+    if (c == CHECK_OK)
+        return AFFORD_ALLOWED;
+    if (c == CHECK_HIGH_LEVEL || c == CHECK_NO_PRIMARY || c == CHECK_NO_SECONDARY)
+        return AFFORD_UNDECIDABLE;
+    return AFFORD_DENIED;
 }
 
 }  // namespace
@@ -82,50 +113,11 @@ Affordance evaluateAffordance(const Scene& scene, const ActionDefinition& action
     checkId(scene, roles.secondary, "secondary");
     if (roles.main < 0)
         CV_Error(cv::Error::StsBadArg, "evaluateAffordance: no main object given");
-    if (action.needsHighLevel)
-        return result(AFFORD_UNDECIDABLE, "needs high-level object knowledge (Table 3.8 'n')");
-    const int m = roles.main;
-    std::string reason;
-    if (scene.isSupport(m))
-        return result(AFFORD_DENIED, "main '" + scene.name(m) + "' is a support");
-    if (!placed(scene, m, levels, "main", reason))
-        return result(AFFORD_DENIED, reason);
-
-    // Layer 1: relations of the roles at the start (3.2.1).
-    if (action.needsPrimary) {
-        if (roles.primary < 0)
-            return result(AFFORD_UNDECIDABLE, "needs a primary object");
-        if (roles.primary == m || scene.sem.at(m, roles.primary) != REL_TOUCHING)
-            return result(AFFORD_DENIED, "primary '" + scene.name(roles.primary) + "' does not touch main '" +
-                                             scene.name(m) + "' (3.2.1)");
-        // Pushing main away from primary keeps main on its support (actions with main support, Table 3.2):
-        // the primary it separates from is beside it, not below it.
-        if (action.effect.detach == ActionEffect::DETACH_PRIMARY && levels[roles.primary] < levels[m])
-            return result(AFFORD_DENIED, "primary '" + scene.name(roles.primary) + "' is the support of main '" +
-                                             scene.name(m) + "'; main keeps its support (Table 3.2)");
-    }
-    const int s = roles.secondary;
-    if (action.needsSecondary) {
-        if (s < 0)
-            return result(AFFORD_UNDECIDABLE, "needs a secondary object");
-        if (s == m)
-            return result(AFFORD_DENIED, "secondary and main are the same object");
-        if (!placed(scene, s, levels, "secondary", reason))
-            return result(AFFORD_DENIED, reason);
-        if (scene.sem.at(m, s) == REL_TOUCHING)
-            return result(AFFORD_DENIED, "secondary '" + scene.name(s) + "' already touches main '" + scene.name(m) +
-                                             "' (3.2.1)");
-        if (action.sameSupport && !standsOnSupportOf(scene, s, m, levels))
-            return result(AFFORD_DENIED, "secondary '" + scene.name(s) + "' does not stand on the support of main '" +
-                                             scene.name(m) + "' (action with main support, Table 3.2)");
-    }
-    // Layer 2: topology around main and, where Table 3.3 asks, around secondary.
-    if (!structuresAllowed(scene, m, action.preMain, levels, "main", reason))
-        return result(AFFORD_DENIED, reason);
-    if (action.needsSecondary && action.secondaryRelevant && !scene.isSupport(s) &&
-        !structuresAllowed(scene, s, action.preSecondary, levels, "secondary", reason))
-        return result(AFFORD_DENIED, reason);
-    return result(AFFORD_ALLOWED, "all SEC-level preconditions hold");
+    if ((int)levels.size() != scene.size())
+        CV_Error(cv::Error::StsBadArg, cv::format("evaluateAffordance: %d levels for a scene of %d objects",
+                                                  (int)levels.size(), scene.size()));
+    detail::AffordanceCheck c = detail::checkAffordance(SceneView{scene, levels}, action, roles);
+    return result(statusOf(c), reasonOf(c, scene, action, roles, levels));
 }
 
 Affordance evaluateAffordance(const Scene& scene, const ActionDefinition& action, const RoleBinding& roles)

@@ -1,5 +1,8 @@
 // SEC planner: tree search over simulated SEMs (thesis 3.2.6, Fig. 3.12).
 #include "precomp.hpp"
+#include "affordance_check.hpp"
+#include "effect.hpp"
+#include "search_state.hpp"
 #include <array>
 #include <chrono>
 #include <queue>
@@ -35,18 +38,27 @@ struct Cost {
     }
 };
 
+using detail::ChangeList;
+using detail::RelationChange;
+using detail::SearchBase;
+using detail::SearchView;
+
+// A tree node: the scene is stored as its changes against the root (sorted, few), not as a SEM.
 struct Node {
-    SemanticEventMatrix sem;
     int parent = -1;
     PlanStep step;       // the action that led here (none for the root)
     Cost cost;           // preparation actions so far
     Cost bound;          // lower bound on any solution below this node
+    int size = 0;        // objects (pieces add some)
+    ChangeList fromRoot; // relations that differ from the root's (from = the root's value)
+    uint64_t hash = 0;   // of (size, fromRoot)
 };
 
+// A child of the expanded node: its changes against that node.
 struct Child {
     PlanStep step;
-    SemanticEventMatrix sem;
-    int changes;
+    ChangeList changes;
+    int size;
     std::vector<int> levels;  // objectLevels() of the child, computed once for the hanging check
 };
 
@@ -56,21 +68,61 @@ struct Solution {
     PlanStep goalStep;
 };
 
-std::string semKey(const SemanticEventMatrix& sem)
+uint64_t mix(uint64_t h, uint64_t v)
 {
-    return std::string(sem.data().begin(), sem.data().end());
+    return h ^ (v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2));
+}
+
+uint64_t stateHash(int size, const ChangeList& fromRoot)
+{
+    uint64_t h = mix(0, (uint64_t)size);
+    for (const RelationChange& c : fromRoot)
+        h = mix(h, ((uint64_t)c.i << 34) ^ ((uint64_t)c.j << 2) ^ c.to);
+    return h;
+}
+
+// The root-relative changes after applying @p step (changes against the parent) to @p parent.
+ChangeList composeChanges(const ChangeList& parent, const ChangeList& step)
+{
+    ChangeList out;
+    out.reserve(parent.size() + step.size());
+    size_t a = 0, b = 0;
+    while (a < parent.size() || b < step.size()) {
+        if (b == step.size() || (a < parent.size() && parent[a] < step[b])) {
+            out.push_back(parent[a++]);
+        } else if (a == parent.size() || step[b] < parent[a]) {
+            out.push_back(step[b++]);  // untouched so far: its value before is the root's
+        } else {
+            RelationChange c = parent[a++];
+            c.to = step[b++].to;
+            if (c.to != c.from)
+                out.push_back(c);
+        }
+    }
+    return out;
+}
+
+std::string changeKey(int size, const ChangeList& changes)
+{
+    std::string key((const char*)&size, sizeof(size));
+    for (const RelationChange& c : changes) {
+        int entry[3] = {c.i, c.j, c.to};
+        key.append((const char*)entry, sizeof(entry));
+    }
+    return key;
 }
 
 class Search {
 public:
     Search(const Scene& scene, const Ontology& ontology, const Goal& goal, const PlannerOptions& options)
-        : ontology_(ontology), goal_(goal), options_(options), work_(scene)
+        : ontology_(ontology), goal_(goal), options_(options), supports_(scene.supports)
     {
         for (size_t a = 0; a < ontology.actions().size(); ++a) {
             const ActionDefinition& def = ontology.actions()[a];
             if (def.changesStructure && !def.needsHighLevel)
                 expandable_.push_back((int)a);  // 3.2.6: only structure-changing actions expand the tree
         }
+        root_.load(supports_, scene.sem);
         towerBound_ = towerBoundIsValid();
         minLeaveChanges_ = minLeaveChanges();
         goalMinChanges_ = goalMinChanges();
@@ -81,12 +133,13 @@ public:
         auto t0 = std::chrono::steady_clock::now();
         PlanResult result;
         Node root;
-        root.sem = work_.sem;
-        nodes_.push_back(root);
+        root.size = root_.sem.size();
+        root.hash = stateHash(root.size, root.fromRoot);
+        addNode(root);
         if (options_.listAll)
-            enumerate(result);
+            enumerate();
         else
-            bestFirst(result);
+            bestFirst();
         result.expandedNodes = expanded_;
         result.storedNodes = nodes_.size();
         result.budgetExhausted = budgetExhausted_;
@@ -99,19 +152,19 @@ public:
     }
 
 private:
-    // The planner's scene: base objects plus placeholders for pieces created on a branch.
-    void load(const SemanticEventMatrix& sem, const std::vector<int>* levels = nullptr)
+    // Materialises node @p i as the base of the views of its children.
+    void load(int i)
     {
-        work_.sem = sem;
-        while (work_.size() < sem.size()) {
-            Object o;
-            o.id = work_.size();
-            o.name = "piece" + std::to_string(o.id);
-            work_.objects.push_back(o);
-        }
-        work_.objects.resize(sem.size());
-        levels_ = levels ? *levels : objectLevels(work_);
+        const Node& node = nodes_[i];
+        SemanticEventMatrix sem = root_.sem;
+        while (sem.size() < node.size)
+            sem.addObject(REL_ABSENT);
+        for (const RelationChange& c : node.fromRoot)
+            sem.set(c.i, c.j, (Relation)c.to);
+        work_.load(supports_, sem);
     }
+
+    SearchView baseView() const { return SearchView(work_, nullptr, work_.sem.size(), &work_.levels); }
 
     // The lower bound (see planSec()) holds only if no expandable action can lift a main with something
     // on top, and joining a secondary without lifting main keeps main on its support (levels of objects
@@ -131,13 +184,14 @@ private:
     }
 
     // Objects piled on @p object (higher and touching, transitively).
-    void collectAbove(int object, std::vector<char>& mark) const
+    static void collectAbove(const SearchView& v, int object, std::vector<char>& mark)
     {
-        for (int j = 0; j < work_.size(); ++j)
-            if (j != object && !mark[j] && levels_[j] > levels_[object] && work_.sem.at(object, j) == REL_TOUCHING) {
+        v.forEachTouching(object, [&](int j) {
+            if (!mark[j] && v.level(j) > v.level(object)) {
                 mark[j] = 1;
-                collectAbove(j, mark);
+                collectAbove(v, j, mark);
             }
+        });
     }
 
     // Fewest relation changes of an action that lifts an object off a pile: detach all (>= 1, it touches what
@@ -160,19 +214,19 @@ private:
         return (e.detach != ActionEffect::DETACH_NONE ? 1 : 0) + (e.attachSecondary ? 1 : 0);
     }
 
-    int lowerBound(int& changes) const
+    int lowerBound(const SearchView& v, int& changes) const
     {
         changes = 1;
         if (!towerBound_)
             return 1;
         const ActionDefinition& g = ontology_.actions()[goal_.action];
-        std::vector<char> mark(work_.size(), 0);
+        std::vector<char> mark(v.size(), 0);
         int m = goal_.roles.main, s = goal_.roles.secondary;
-        if (!(g.preMain & structureBit(STRUCT_TOWER)) && m >= 0 && m < work_.size() && levels_[m] > 0)
-            collectAbove(m, mark);
+        if (!(g.preMain & structureBit(STRUCT_TOWER)) && m >= 0 && m < v.size() && v.level(m) > 0)
+            collectAbove(v, m, mark);
         if (g.needsSecondary && g.secondaryRelevant && !(g.preSecondary & structureBit(STRUCT_TOWER)) && s >= 0 &&
-            s < work_.size() && levels_[s] > 0)
-            collectAbove(s, mark);
+            s < v.size() && v.level(s) > 0)
+            collectAbove(v, s, mark);
         int count = 0;
         for (char c : mark)
             count += c;
@@ -180,8 +234,17 @@ private:
         return std::max(1, count);
     }
 
-    // Fig. 3.12 c): do the goal action's preconditions hold in the loaded scene? Binds a missing primary.
-    bool goalHolds(PlanStep& step, int& changes) const
+    // The changes of applying @p def with @p roles in view @p v (levels @p levels).
+    static ChangeList effectChanges(const SearchView& v, const std::vector<int>& levels, const ActionDefinition& def,
+                                    const RoleBinding& roles, int& size)
+    {
+        detail::ChangeRecorder recorder(v);
+        detail::applyEffectTo(recorder, levels, def.effect, roles);
+        return recorder.take(size);
+    }
+
+    // Fig. 3.12 c): do the goal action's preconditions hold in view @p v? Binds a missing primary.
+    bool goalHolds(const SearchView& v, const std::vector<int>& levels, PlanStep& step, int& changes) const
     {
         step.action = goal_.action;
         step.roles = goal_.roles;
@@ -189,14 +252,14 @@ private:
         std::vector<int> primaries{goal_.roles.primary};
         if (def.needsPrimary && goal_.roles.primary < 0) {
             primaries.clear();
-            for (int j = 0; j < work_.size(); ++j)
-                if (j != goal_.roles.main && work_.sem.at(goal_.roles.main, j) == REL_TOUCHING)
-                    primaries.push_back(j);
+            v.forEachTouching(goal_.roles.main, [&](int j) { primaries.push_back(j); });
+            std::sort(primaries.begin(), primaries.end());
         }
         for (int p : primaries) {
             step.roles.primary = p;
-            if (evaluateAffordance(work_, def, step.roles, levels_).status == AFFORD_ALLOWED) {
-                changes = relationChanges(work_.sem, detail::applyEffect(work_.sem, levels_, def.effect, step.roles));
+            if (detail::checkAffordance(v, def, step.roles) == detail::CHECK_OK) {
+                int size = 0;
+                changes = (int)effectChanges(v, levels, def, step.roles, size).size();
                 return true;
             }
         }
@@ -207,41 +270,62 @@ private:
     // same SEM are merged (the lowest step key is kept).
     std::vector<Child> children() const
     {
-        std::unordered_map<std::string, size_t> seen;
+        const SearchView v = baseView();
+        EffectMemo effects;
+        SceneMemo scenes;
         std::vector<Child> out;
-        const int n = work_.size();
-        std::vector<StructureSet> around(n, 0);
-        for (int i = 0; i < n; ++i)
-            for (const Subgraph& g : decomposeAround(work_, i, levels_))
-                around[i] |= structureBit(g.type);
+        const int n = v.size();
+        const std::vector<StructureSet>& around = work_.structures;
+        std::vector<int> primaries, secondaries;
         for (int a : expandable_) {
             const ActionDefinition& def = ontology_.actions()[a];
             for (int m = 0; m < n; ++m) {
-                if (levels_[m] <= 0 || (around[m] & ~def.preMain) != 0)
+                if (v.level(m) <= 0 || (around[m] & ~def.preMain) != 0)
                     continue;
-                std::vector<int> primaries{-1}, secondaries{-1};
+                primaries.assign(1, -1);
+                secondaries.assign(1, -1);
                 if (def.needsPrimary) {
                     primaries.clear();
-                    for (int j = 0; j < n; ++j)
-                        if (j != m && work_.sem.at(m, j) == REL_TOUCHING)
-                            primaries.push_back(j);
+                    v.forEachTouching(m, [&](int j) { primaries.push_back(j); });
+                    std::sort(primaries.begin(), primaries.end());
                 }
                 if (def.needsSecondary) {
                     secondaries.clear();
                     for (int j = 0; j < n; ++j)
-                        if (j != m && levels_[j] >= 0 && work_.sem.at(m, j) != REL_TOUCHING &&
-                            (!def.secondaryRelevant || work_.isSupport(j) || (around[j] & ~def.preSecondary) == 0))
+                        if (j != m && v.level(j) >= 0 && !v.touching(m, j) &&
+                            (!def.secondaryRelevant || v.isSupport(j) || (around[j] & ~def.preSecondary) == 0))
                             secondaries.push_back(j);
                 }
                 for (int p : primaries)
                     for (int s : secondaries)
-                        addChild(a, m, p, s, seen, out);
+                        addChild(v, a, m, p, s, effects, scenes, out);
             }
         }
         return out;
     }
 
-    void addChild(int a, int m, int p, int s, std::unordered_map<std::string, size_t>& seen, std::vector<Child>& out) const
+    // Results of the effects computed in one expansion, by effectKey(); and of the change lists, by
+    // changeKey(): the index of the child, or one of the two marks.
+    typedef std::unordered_map<uint64_t, size_t> EffectMemo;
+    typedef std::unordered_map<std::string, size_t> SceneMemo;
+    static const size_t kHanging = (size_t)-1;   // an object would float
+    static const size_t kNoChange = (size_t)-2;  // the SEM would repeat
+
+    // The changes of an effect depend on main and only on the roles the effect uses (detach primary: the
+    // primary; attach and pour: the secondary), so the bindings of actions with the same effect share them.
+    static uint64_t effectKey(const ActionEffect& e, const RoleBinding& r)
+    {
+        const bool usesPrimary = e.detach == ActionEffect::DETACH_PRIMARY;
+        const bool usesSecondary = e.attachSecondary || e.loadToSecondary;
+        return (uint64_t)e.detach | (uint64_t)e.attachSecondary << 2 | (uint64_t)e.createPiece << 3 |
+               (uint64_t)e.loadToSecondary << 4 | (uint64_t)(r.main + 1) << 5 |
+               (uint64_t)(usesPrimary ? r.primary + 1 : 0) << 25 | (uint64_t)(usesSecondary ? r.secondary + 1 : 0) << 45;
+    }
+
+    // The child of one binding, or what it merges with: children giving the same SEM are merged, the lowest
+    // step key is kept.
+    void addChild(const SearchView& v, int a, int m, int p, int s, EffectMemo& effects, SceneMemo& scenes,
+                  std::vector<Child>& out) const
     {
         const ActionDefinition& def = ontology_.actions()[a];
         PlanStep step;
@@ -249,36 +333,38 @@ private:
         step.roles.main = m;
         step.roles.primary = p;
         step.roles.secondary = s;
-        if (evaluateAffordance(work_, def, step.roles, levels_).status != AFFORD_ALLOWED)
+        if (detail::checkAffordance(v, def, step.roles) != detail::CHECK_OK)
             return;
-        SemanticEventMatrix next = detail::applyEffect(work_.sem, levels_, def.effect, step.roles);
-        if (next == work_.sem)
-            return;  // no relation changes: the SEM would repeat (a loop of length one)
-        std::vector<int> after;
-        if (leavesHanging(next, after))
-            return;  // an object would float: not a scene the SEC level describes (3.2.4)
-        std::string key = semKey(next);
-        auto it = seen.find(key);
-        if (it != seen.end()) {
-            if (stepKey(step, ontology_) < stepKey(out[it->second].step, ontology_))
-                out[it->second].step = step;
-            return;
-        }
-        seen[key] = out.size();
-        out.push_back(Child{step, next, relationChanges(work_.sem, next), after});
+        auto known = effects.emplace(effectKey(def.effect, step.roles), 0);
+        if (known.second)
+            known.first->second = newChild(v, step, scenes, out);
+        else
+            mergeInto(known.first->second, step, out);
     }
 
-    bool leavesHanging(const SemanticEventMatrix& next, std::vector<int>& after) const
+    void mergeInto(size_t k, const PlanStep& step, std::vector<Child>& out) const
     {
-        Scene probe;
-        probe.supports = work_.supports;
-        probe.sem = next;
-        probe.objects.resize(next.size());
-        after = objectLevels(probe);
-        for (int i = 0; i < work_.size(); ++i)
-            if (levels_[i] >= 0 && after[i] < 0)
-                return true;
-        return false;
+        if (k != kHanging && k != kNoChange && stepKey(step, ontology_) < stepKey(out[k].step, ontology_))
+            out[k].step = step;
+    }
+
+    size_t newChild(const SearchView& v, const PlanStep& step, SceneMemo& scenes, std::vector<Child>& out) const
+    {
+        int size = 0;
+        ChangeList changes = effectChanges(v, work_.levels, ontology_.actions()[step.action], step.roles, size);
+        if (changes.empty() && size == v.size())
+            return kNoChange;  // no relation changes: a loop of length one
+        auto inserted = scenes.emplace(changeKey(size, changes), out.size());
+        if (!inserted.second) {
+            mergeInto(inserted.first->second, step, out);
+            return inserted.first->second;
+        }
+        std::vector<int> after = SearchView::levelsAfter(work_, changes, size);
+        for (int i = 0; i < v.size(); ++i)
+            if (v.level(i) >= 0 && after[i] < 0)
+                return inserted.first->second = kHanging;  // not a scene the SEC level describes (3.2.4)
+        out.push_back(Child{step, std::move(changes), size, std::move(after)});
+        return out.size() - 1;
     }
 
     Cost extend(const Cost& c, const PlanStep& step, int changes) const
@@ -290,10 +376,15 @@ private:
         return e;
     }
 
-    bool onBranch(int node, const SemanticEventMatrix& sem) const
+    static bool sameScene(const Node& a, const Node& b)
+    {
+        return a.hash == b.hash && a.size == b.size && a.fromRoot == b.fromRoot;
+    }
+
+    bool onBranch(int node, const Node& probe) const
     {
         for (int i = node; i >= 0; i = nodes_[i].parent)
-            if (nodes_[i].sem == sem)
+            if (sameScene(nodes_[i], probe))
                 return true;
         return false;
     }
@@ -306,8 +397,7 @@ private:
 
     bool spendBudget()
     {
-        size_t semBytes = (size_t)work_.size() * work_.size();
-        if (nodes_.size() >= options_.maxNodes || nodes_.size() * semBytes >= options_.maxMemoryBytes) {
+        if (nodes_.size() >= options_.maxNodes || storedBytes_ >= options_.maxMemoryBytes) {
             budgetExhausted_ = true;
             return false;
         }
@@ -315,88 +405,108 @@ private:
         return true;
     }
 
-    void recordIfGoal(int node, bool& isGoal)
+    int addNode(Node node)
+    {
+        storedBytes_ += sizeof(Node) + node.fromRoot.capacity() * sizeof(RelationChange) +
+                        node.cost.key.capacity() * sizeof(StepKey);
+        nodes_.push_back(std::move(node));
+        return (int)nodes_.size() - 1;
+    }
+
+    // The node a child becomes (its changes composed with the parent's).
+    Node childNode(int parent, const Child& kid) const
+    {
+        Node child;
+        child.parent = parent;
+        child.step = kid.step;
+        child.size = kid.size;
+        child.fromRoot = composeChanges(nodes_[parent].fromRoot, kid.changes);
+        child.hash = stateHash(child.size, child.fromRoot);
+        child.cost = extend(nodes_[parent].cost, kid.step, (int)kid.changes.size());
+        return child;
+    }
+
+    void recordIfGoal(int node, const SearchView& v, const std::vector<int>& levels, bool& isGoal)
     {
         PlanStep step;
         int changes = 0;
-        isGoal = goalHolds(step, changes);
+        isGoal = goalHolds(v, levels, step, changes);
         if (isGoal)
             solutions_.push_back(Solution{extend(nodes_[node].cost, step, changes), node, step});
     }
 
     // listAll: the thesis tree, depth first; loops (a SEM repeated on the branch) and long branches are cut.
-    void enumerate(PlanResult&)
+    void enumerate()
     {
         std::vector<int> stack{0};
         while (!stack.empty() && !budgetExhausted_) {
             int i = stack.back();
             stack.pop_back();
-            load(nodes_[i].sem);
+            load(i);
             bool isGoal = false;
-            recordIfGoal(i, isGoal);
+            recordIfGoal(i, baseView(), work_.levels, isGoal);
             if (isGoal || !mayExpand(nodes_[i]) || !spendBudget())
                 continue;
             std::vector<Child> kids = children();
             for (auto it = kids.rbegin(); it != kids.rend(); ++it) {
-                if (onBranch(i, it->sem))
-                    continue;
-                Node child;
-                child.sem = it->sem;
-                child.parent = i;
-                child.step = it->step;
-                child.cost = extend(nodes_[i].cost, it->step, it->changes);
-                nodes_.push_back(child);
-                stack.push_back((int)nodes_.size() - 1);
+                Node child = childNode(i, *it);
+                if (!onBranch(i, child))
+                    stack.push_back(addNode(std::move(child)));
             }
         }
     }
 
+    // Transposition table: the best-ranked node reaching the scene of @p probe, or nullptr.
+    int* bestAt(const Node& probe)
+    {
+        auto range = bestAt_.equal_range(probe.hash);
+        for (auto it = range.first; it != range.second; ++it)
+            if (sameScene(nodes_[it->second], probe))
+                return &it->second;
+        return nullptr;
+    }
+
     // Best plan: the same tree, best-first on the lower bound; a SEM reached again by a worse-ranked
     // branch is not expanded again (its subtree is the same, so it cannot rank better).
-    void bestFirst(PlanResult&)
+    void bestFirst()
     {
         auto worse = [this](int a, int b) { return nodes_[b].bound < nodes_[a].bound; };
         std::priority_queue<int, std::vector<int>, decltype(worse)> open(worse);
-        std::unordered_map<std::string, int> bestAt;
-        load(nodes_[0].sem);
+        load(0);
         bool isGoal = false;
-        recordIfGoal(0, isGoal);
+        recordIfGoal(0, baseView(), work_.levels, isGoal);
         if (isGoal)
             return;
-        setBound(0);
-        bestAt[semKey(nodes_[0].sem)] = 0;
+        setBound(0, baseView());
+        bestAt_.emplace(nodes_[0].hash, 0);
         open.push(0);
         while (!open.empty()) {
             int i = open.top();
             open.pop();
             if (!solutions_.empty() && !(nodes_[i].bound < solutions_.front().cost))
                 break;  // nothing left can rank better
-            if (bestAt[semKey(nodes_[i].sem)] != i || !mayExpand(nodes_[i]))
+            if (*bestAt(nodes_[i]) != i || !mayExpand(nodes_[i]))
                 continue;
             if (!spendBudget())
                 break;
-            load(nodes_[i].sem);
+            load(i);
             for (const Child& kid : children()) {
-                Cost cost = extend(nodes_[i].cost, kid.step, kid.changes);
-                std::string key = semKey(kid.sem);
-                auto it = bestAt.find(key);
-                if (it != bestAt.end() && !(cost < nodes_[it->second].cost))
+                Node child = childNode(i, kid);
+                int* known = bestAt(child);
+                if (known && !(child.cost < nodes_[*known].cost))
                     continue;  // loop or transposition
-                Node child;
-                child.sem = kid.sem;
-                child.parent = i;
-                child.step = kid.step;
-                child.cost = cost;
-                nodes_.push_back(child);
-                int c = (int)nodes_.size() - 1;
-                bestAt[key] = c;
-                load(child.sem, &kid.levels);
-                recordIfGoal(c, isGoal);
+                int c = addNode(std::move(child));
+                if (known)
+                    *known = c;
+                else
+                    bestAt_.emplace(nodes_[c].hash, c);
+                const SearchView v(work_, &kid.changes, kid.size, &kid.levels);
+                recordIfGoal(c, v, kid.levels, isGoal);
                 if (isGoal) {
                     keepBestSolution();
                     continue;
                 }
-                setBound(c);
+                setBound(c, v);
                 open.push(c);
             }
         }
@@ -410,13 +520,13 @@ private:
         solutions_.assign(1, keep);
     }
 
-    // Needs the node loaded: bound = (actions + h + goal, changes + hc + goal's minimum, key). Every
+    // bound = (actions + h + goal, changes + hc + goal's minimum, key) in the node's view @p v. Every
     // remaining preparation action changes at least one relation; each piled object is lifted by its own
     // action costing at least minLeaveChanges.
-    void setBound(int i)
+    void setBound(int i, const SearchView& v)
     {
         int hc = 1;
-        int h = lowerBound(hc);
+        int h = lowerBound(v, hc);
         Node& n = nodes_[i];
         n.bound = n.cost;
         n.bound.actions += h + 1;
@@ -437,13 +547,16 @@ private:
     const Ontology& ontology_;
     Goal goal_;
     PlannerOptions options_;
-    Scene work_;
-    std::vector<int> levels_;
+    std::vector<int> supports_;
+    SearchBase root_;  // the start scene
+    SearchBase work_;  // the node being expanded
     std::vector<int> expandable_;
     bool towerBound_ = false;
     int minLeaveChanges_ = 1;
     int goalMinChanges_ = 0;
     std::vector<Node> nodes_;
+    std::unordered_multimap<uint64_t, int> bestAt_;
+    size_t storedBytes_ = 0;
     std::vector<Solution> solutions_;
     size_t expanded_ = 0;
     bool budgetExhausted_ = false;

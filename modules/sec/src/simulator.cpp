@@ -1,5 +1,6 @@
 // Forward simulation on the SEC level (thesis 3.2.6, Table 3.4 made concrete by ActionEffect).
 #include "precomp.hpp"
+#include "effect.hpp"
 
 namespace cv {
 namespace sec {
@@ -14,25 +15,6 @@ std::string freshName(const Scene& scene, const std::string& base)
     return name;
 }
 
-bool isAbsentIn(const SemanticEventMatrix& sem, int id)
-{
-    for (int j = 0; j < sem.size(); ++j)
-        if (j != id && sem.at(id, j) != REL_ABSENT)
-            return false;
-    return sem.size() > 1;
-}
-
-// A new object is present: N to every present object, A stays towards absent ones.
-void makePresent(SemanticEventMatrix& sem, int id)
-{
-    std::vector<bool> absent(sem.size());
-    for (int j = 0; j < sem.size(); ++j)
-        absent[j] = j != id && isAbsentIn(sem, j);
-    for (int j = 0; j < sem.size(); ++j)
-        if (j != id && !absent[j])
-            sem.set(id, j, REL_NOT_TOUCHING);
-}
-
 }  // namespace
 
 namespace detail {
@@ -40,40 +22,8 @@ namespace detail {
 SemanticEventMatrix applyEffect(const SemanticEventMatrix& sem, const std::vector<int>& levels,
                                 const ActionEffect& e, const RoleBinding& roles)
 {
-    const int m = roles.main;
     SemanticEventMatrix next = sem;
-    std::vector<int> below;
-    for (int j = 0; j < sem.size(); ++j)
-        if (j != m && sem.at(m, j) == REL_TOUCHING && levels[j] >= 0 && levels[j] < levels[m])
-            below.push_back(j);
-    if (e.detach == ActionEffect::DETACH_ALL) {
-        for (int j = 0; j < next.size(); ++j)
-            if (j != m && next.at(m, j) == REL_TOUCHING)
-                next.set(m, j, REL_NOT_TOUCHING);
-    } else if (e.detach == ActionEffect::DETACH_PRIMARY && roles.primary >= 0) {
-        next.set(m, roles.primary, REL_NOT_TOUCHING);
-    }
-    if (e.attachSecondary && roles.secondary >= 0)
-        next.set(m, roles.secondary, REL_TOUCHING);
-    if (e.createPiece) {
-        // Cut / chop (Table 3.4: main ends with a second object next to it): the piece lies beside main
-        // on main's supports.
-        int piece = next.addObject(REL_ABSENT);
-        makePresent(next, piece);
-        next.set(piece, m, REL_TOUCHING);
-        for (int b : below)
-            next.set(piece, b, REL_TOUCHING);
-    }
-    if (e.loadToSecondary && roles.secondary >= 0) {
-        // Pour (Table 3.2, unloading): the load hidden in main (the lowest-id absent object, e.g. the sauce
-        // of scenario 3) appears touching the secondary (the container).
-        for (int l = 0; l < next.size(); ++l)
-            if (isAbsentIn(next, l)) {
-                makePresent(next, l);
-                next.set(l, roles.secondary, REL_TOUCHING);
-                break;
-            }
-    }
+    applyEffectTo(next, levels, e, roles);
     return next;
 }
 

@@ -1,0 +1,69 @@
+// The planner against stored answers of the planner before issue #14 (plan_reference.inc, written by
+// modules/sec/bench/sec_plan_reference.cpp with commit 1921e62): on generated scenes of 10 to 100 objects
+// and several seeds, random goals of every structure-changing action, the full tree and the node budget,
+// the same plans, the same number of plans, and the same expanded and stored node counts.
+#include "test_precomp.hpp"
+
+namespace opencv_test {
+namespace {
+
+using namespace cv::sec;
+
+struct ReferenceCase {
+    int objects, piled;
+    unsigned seed;
+    const char* goal;
+    int maxLength;
+    bool listAll;
+    size_t maxNodes;
+    const char* plans;  // up to three, "step; step (relation changes) | ..."
+    size_t numPlans, expanded, stored;
+    bool budgetExhausted;
+};
+
+const ReferenceCase kReference[] = {
+#include "plan_reference.inc"
+};
+
+std::string planText(const Scene& scene, const Ontology& ontology, const Plan& plan)
+{
+    std::string text;
+    Scene current = scene;
+    for (const PlanStep& s : plan.steps) {
+        text += (text.empty() ? "" : "; ") + formatStep(s, current, ontology);
+        current = simulateAction(current, ontology.actions()[s.action], s.roles);
+    }
+    return text + " (" + std::to_string(plan.relationChanges) + ")";
+}
+
+void checkCase(const ReferenceCase& c, const Ontology& ontology)
+{
+    Scene scene = makeClutteredScene(c.objects, c.piled, c.seed);
+    PlannerOptions options;
+    options.maxLength = c.maxLength;
+    options.listAll = c.listAll;
+    options.maxNodes = c.maxNodes;
+    PlanResult r = planSec(scene, ontology, parseGoal(c.goal, scene, ontology), options);
+    std::string plans;
+    for (size_t k = 0; k < r.plans.size() && k < 3; ++k)
+        plans += (k ? " | " : "") + planText(scene, ontology, r.plans[k]);
+    EXPECT_EQ(std::string(c.plans), plans);
+    EXPECT_EQ(c.numPlans, r.plans.size());
+    EXPECT_EQ(c.expanded, r.expandedNodes);
+    EXPECT_EQ(c.stored, r.storedNodes);
+    EXPECT_EQ(c.budgetExhausted, r.budgetExhausted);
+}
+
+TEST(Sec_PlanReference, same_answers_as_the_planner_before_issue_14)
+{
+    Ontology ontology = loadTestOntology();
+    ASSERT_GE(sizeof(kReference) / sizeof(kReference[0]), 80u);
+    for (const ReferenceCase& c : kReference) {
+        SCOPED_TRACE(cv::format("%d objects, %d piled, seed %u, goal '%s', max length %d%s", c.objects, c.piled, c.seed,
+                                c.goal, c.maxLength, c.listAll ? ", all" : ""));
+        checkCase(c, ontology);
+    }
+}
+
+}  // namespace
+}  // namespace opencv_test
