@@ -11,6 +11,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
+#include <iterator>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -22,6 +24,7 @@ namespace cli = rv::cli;
 namespace {
 
 const int kObjects[] = {10, 20, 30, 50, 75, 100, 150};
+const int kBeyond[] = {200, 300};  // only with --beyond: the cost towards kMaxPlannerObjects
 const int kPiled = 4;            // four objects on the board: a 5-step plan
 const unsigned kFirstSeed = 11;  // the reference test uses seeds 1-3: the bench reports on other scenes
 
@@ -35,6 +38,14 @@ std::string cpuModel()
     return "unknown";
 }
 
+// CPU time of this thread: on a shared machine it leaves out the time other processes held the core.
+double threadCpuMs()
+{
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
 double median(std::vector<double> v)
 {
     std::sort(v.begin(), v.end());
@@ -44,7 +55,8 @@ double median(std::vector<double> v)
 
 struct Row {
     int objects = 0;
-    double medianMs = 0, minMs = 0, maxMs = 0;  // over seeds, each seed the median of the repeats
+    double medianMs = 0, minMs = 0, maxMs = 0;  // wall time over seeds, each seed the median of the repeats
+    double cpuMs = 0;                           // CPU time of the planning thread, median as above
     double expanded = 0, stored = 0;            // medians over seeds
     int planLength = 0;                         // of the first seed; "refused" when the planner refused
     std::string status = "ok";
@@ -54,14 +66,15 @@ Row measure(int objects, const Ontology& ontology, int seeds, int repeats)
 {
     Row row;
     row.objects = objects;
-    std::vector<double> perSeed, expanded, stored;
+    std::vector<double> perSeed, perSeedCpu, expanded, stored;
     for (int k = 0; k < seeds; ++k) {
         Scene scene = makeClutteredScene(objects, kPiled, kFirstSeed + (unsigned)k);
         Goal goal = parseGoal("pick_and_place board plate", scene, ontology);
-        std::vector<double> times;
+        std::vector<double> times, cpu;
         PlanResult r;
         for (int rep = 0; rep < repeats; ++rep) {
             auto t0 = std::chrono::steady_clock::now();
+            const double c0 = threadCpuMs();
             try {
                 r = planSec(scene, ontology, goal);
             } catch (const cv::Exception& e) {
@@ -69,16 +82,19 @@ Row measure(int objects, const Ontology& ontology, int seeds, int repeats)
                 return row;
             }
             times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+            cpu.push_back(threadCpuMs() - c0);
         }
         if (!r.found())
             row.status = r.budgetExhausted ? "budget exhausted" : "no plan";
         perSeed.push_back(median(times));
+        perSeedCpu.push_back(median(cpu));
         expanded.push_back((double)r.expandedNodes);
         stored.push_back((double)r.storedNodes);
         if (k == 0)
             row.planLength = r.found() ? (int)r.plans.front().steps.size() : 0;
     }
     row.medianMs = median(perSeed);
+    row.cpuMs = median(perSeedCpu);
     row.minMs = *std::min_element(perSeed.begin(), perSeed.end());
     row.maxMs = *std::max_element(perSeed.begin(), perSeed.end());
     row.expanded = median(expanded);
@@ -89,9 +105,10 @@ Row measure(int objects, const Ontology& ontology, int seeds, int repeats)
 std::string toCsv(const std::vector<Row>& rows)
 {
     std::ostringstream s;
-    s << "objects,median_ms,min_ms,max_ms,expanded,stored,plan_length,status\n";
+    s << "objects,median_ms,min_ms,max_ms,cpu_ms,expanded,stored,plan_length,status\n";
     for (const Row& r : rows)
-        s << r.objects << "," << r.medianMs << "," << r.minMs << "," << r.maxMs << "," << r.expanded << "," << r.stored
+        s << r.objects << "," << r.medianMs << "," << r.minMs << "," << r.maxMs << "," << r.cpuMs << "," << r.expanded
+          << "," << r.stored
           << "," << r.planLength << "," << r.status << "\n";
     return s.str();
 }
@@ -107,8 +124,8 @@ std::vector<Row> fromCsv(const std::string& path)
     for (int n = 2; std::getline(in, line); ++n) {
         Row r;
         char status[256] = {0};
-        if (std::sscanf(line.c_str(), "%d,%lf,%lf,%lf,%lf,%lf,%d,%255[^\n]", &r.objects, &r.medianMs, &r.minMs,
-                        &r.maxMs, &r.expanded, &r.stored, &r.planLength, status) != 8)
+        if (std::sscanf(line.c_str(), "%d,%lf,%lf,%lf,%lf,%lf,%lf,%d,%255[^\n]", &r.objects, &r.medianMs, &r.minMs,
+                        &r.maxMs, &r.cpuMs, &r.expanded, &r.stored, &r.planLength, status) != 9)
             throw cli::BadInput{"option --before: '" + path + "' line " + std::to_string(n) + ": bad row '" + line + "'"};
         r.status = status;
         rows.push_back(r);
@@ -116,10 +133,10 @@ std::vector<Row> fromCsv(const std::string& path)
     return rows;
 }
 
-// Log-log axes: x objects 10..150, y ms 0.1..10000.
+// Log-log axes: x objects 10..300, y ms 0.1..10000.
 cv::Point toPixel(double objects, double ms, const cv::Rect& plot)
 {
-    double fx = (std::log10(objects) - 1.0) / (std::log10(150.0) - 1.0);
+    double fx = (std::log10(objects) - 1.0) / (std::log10(300.0) - 1.0);
     double fy = (std::log10(std::max(ms, 0.1)) + 1.0) / 5.0;
     return cv::Point(plot.x + (int)std::lround(fx * plot.width), plot.y + plot.height - (int)std::lround(fy * plot.height));
 }
@@ -145,11 +162,11 @@ cv::Mat drawPlot(const std::vector<Row>& after, const std::vector<Row>& before)
     const cv::Rect plot(70, 30, 540, 330);
     const cv::Scalar grey(200, 200, 200), black(0, 0, 0);
     for (double ms : {0.1, 1.0, 10.0, 100.0, 1000.0, 10000.0}) {
-        cv::Point a = toPixel(10, ms, plot), b = toPixel(150, ms, plot);
+        cv::Point a = toPixel(10, ms, plot), b = toPixel(300, ms, plot);
         cv::line(img, a, b, grey, 1);
         cv::putText(img, cv::format("%g", ms), a + cv::Point(-60, 5), cv::FONT_HERSHEY_SIMPLEX, 0.45, black, 1, cv::LINE_AA);
     }
-    for (int n : kObjects) {
+    for (int n : {10, 20, 30, 50, 75, 100, 150, 200, 300}) {
         cv::Point a = toPixel(n, 0.1, plot), b = toPixel(n, 10000, plot);
         cv::line(img, a, b, grey, 1);
         cv::putText(img, std::to_string(n), a + cv::Point(-10, 20), cv::FONT_HERSHEY_SIMPLEX, 0.45, black, 1, cv::LINE_AA);
@@ -175,8 +192,9 @@ int run(int argc, char** argv)
                     {"--csv", true, "also write the table as CSV"},
                     {"--before", true, "CSV of an earlier run, drawn as the second curve"},
                     {"--png", true, "draw the curve"},
+                    {"--beyond", false, "also 200 and 300 objects"},
                     {"--force", false, "overwrite --csv / --png files"}},
-                   "[--ontology FILE] [--seeds N] [--repeats R] [--csv OUT] [--before CSV] [--png OUT] [--force]");
+                   "[--ontology FILE] [--seeds N] [--repeats R] [--csv OUT] [--before CSV] [--png OUT] [--beyond] [--force]");
     if (args.helpRequested()) {
         std::printf("%s", args.helpText("sec_plan_scaling").c_str());
         return cli::kOk;
@@ -199,19 +217,23 @@ int run(int argc, char** argv)
         command += (i ? " " : "") + std::string(argv[i]);
     std::printf("Command: %s\n\n", command.c_str());
     std::printf("Task `pick_and_place board plate`, makeClutteredScene(objects, %d piled, seeds %u..%u), default "
-                "PlannerOptions; time: median over seeds of the median of %d runs (min-max over seeds).\n\n",
+                "PlannerOptions; time: wall time, median over seeds of the median of %d runs (min-max over seeds); CPU: the "
+                "planning thread's CPU time, same medians.\n\n",
                 kPiled, kFirstSeed, kFirstSeed + seeds - 1, repeats);
-    std::printf("| objects | time ms (median) | min-max ms | expanded nodes | stored nodes | plan length | status |\n");
-    std::printf("|---|---|---|---|---|---|---|\n");
+    std::printf("| objects | time ms (median) | min-max ms | CPU ms | expanded nodes | stored nodes | plan length | status |\n");
+    std::printf("|---|---|---|---|---|---|---|---|\n");
+    std::vector<int> sizes(std::begin(kObjects), std::end(kObjects));
+    if (args.flag("--beyond"))
+        sizes.insert(sizes.end(), std::begin(kBeyond), std::end(kBeyond));
     std::vector<Row> rows;
-    for (int n : kObjects) {
+    for (int n : sizes) {
         Row r = measure(n, ontology, seeds, repeats);
         rows.push_back(r);
         if (r.status.compare(0, 7, "refused") == 0)
-            std::printf("| %d | - | - | - | - | - | %s |\n", n, r.status.c_str());
+            std::printf("| %d | - | - | - | - | - | - | %s |\n", n, r.status.c_str());
         else
-            std::printf("| %d | %.2f | %.2f-%.2f | %.0f | %.0f | %d | %s |\n", n, r.medianMs, r.minMs, r.maxMs, r.expanded,
-                        r.stored, r.planLength, r.status.c_str());
+            std::printf("| %d | %.2f | %.2f-%.2f | %.2f | %.0f | %.0f | %d | %s |\n", n, r.medianMs, r.minMs, r.maxMs,
+                        r.cpuMs, r.expanded, r.stored, r.planLength, r.status.c_str());
         std::fflush(stdout);
     }
     if (args.has("--csv"))

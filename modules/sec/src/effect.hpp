@@ -61,11 +61,12 @@ template <class M>
 void applyEffectTo(M& next, const std::vector<int>& levels, const ActionEffect& e, const RoleBinding& roles)
 {
     const int m = roles.main;
-    const std::vector<int> touching = touchingOf(next, m);
-    std::vector<int> below;
-    for (int j : touching)
-        if (levels[j] >= 0 && levels[j] < levels[m])
-            below.push_back(j);
+    const std::vector<int>& touching = touchingOf(next, m);
+    std::vector<int> below;  // main's supports before the action, where a piece will lie
+    if (e.createPiece)
+        for (int j : touching)
+            if (levels[j] >= 0 && levels[j] < levels[m])
+                below.push_back(j);
     if (e.detach == ActionEffect::DETACH_ALL) {
         for (int j : touching)
             next.set(m, j, REL_NOT_TOUCHING);

@@ -54,12 +54,16 @@ struct Node {
     uint64_t hash = 0;   // of (size, fromRoot)
 };
 
-// A child of the expanded node: its changes against that node.
+// A child of the expanded node: its changes against that node, and what its scene gives (Fig. 3.12 c:
+// is it a solution; else the lower bound below it), evaluated once when the child is made.
 struct Child {
     PlanStep step;
     ChangeList changes;
-    int size;
-    std::vector<int> levels;  // objectLevels() of the child, computed once for the hanging check
+    int size = 0;
+    bool isGoal = false;
+    PlanStep goalStep;    // the goal action with its primary bound, if isGoal
+    int goalChanges = 0;  // relation changes of the goal action, if isGoal
+    int h = 0, hc = 0;    // lowerBound() of the child, if not isGoal
 };
 
 struct Solution {
@@ -235,12 +239,12 @@ private:
     }
 
     // The changes of applying @p def with @p roles in view @p v (levels @p levels).
-    static ChangeList effectChanges(const SearchView& v, const std::vector<int>& levels, const ActionDefinition& def,
-                                    const RoleBinding& roles, int& size)
+    ChangeList effectChanges(const SearchView& v, const std::vector<int>& levels, const ActionDefinition& def,
+                             const RoleBinding& roles, int& size) const
     {
-        detail::ChangeRecorder recorder(v);
-        detail::applyEffectTo(recorder, levels, def.effect, roles);
-        return recorder.take(size);
+        recorder_.reset(v);
+        detail::applyEffectTo(recorder_, levels, def.effect, roles);
+        return recorder_.take(size);
     }
 
     // Fig. 3.12 c): do the goal action's preconditions hold in view @p v? Binds a missing primary.
@@ -359,11 +363,19 @@ private:
             mergeInto(inserted.first->second, step, out);
             return inserted.first->second;
         }
-        std::vector<int> after = SearchView::levelsAfter(work_, changes, size);
+        const std::vector<int> after = SearchView::levelsAfter(work_, changes, size);
         for (int i = 0; i < v.size(); ++i)
             if (v.level(i) >= 0 && after[i] < 0)
                 return inserted.first->second = kHanging;  // not a scene the SEC level describes (3.2.4)
-        out.push_back(Child{step, std::move(changes), size, std::move(after)});
+        Child kid;
+        kid.step = step;
+        kid.size = size;
+        kid.changes = std::move(changes);
+        const SearchView child(work_, &kid.changes, size, &after);
+        kid.isGoal = goalHolds(child, after, kid.goalStep, kid.goalChanges);
+        if (!kid.isGoal)
+            kid.h = lowerBound(child, kid.hc);
+        out.push_back(std::move(kid));
         return out.size() - 1;
     }
 
@@ -477,7 +489,9 @@ private:
         recordIfGoal(0, baseView(), work_.levels, isGoal);
         if (isGoal)
             return;
-        setBound(0, baseView());
+        int hc = 1;
+        int h = lowerBound(baseView(), hc);
+        setBound(0, h, hc);
         bestAt_.emplace(nodes_[0].hash, 0);
         open.push(0);
         while (!open.empty()) {
@@ -500,13 +514,12 @@ private:
                     *known = c;
                 else
                     bestAt_.emplace(nodes_[c].hash, c);
-                const SearchView v(work_, &kid.changes, kid.size, &kid.levels);
-                recordIfGoal(c, v, kid.levels, isGoal);
-                if (isGoal) {
+                if (kid.isGoal) {
+                    solutions_.push_back(Solution{extend(nodes_[c].cost, kid.goalStep, kid.goalChanges), c, kid.goalStep});
                     keepBestSolution();
                     continue;
                 }
-                setBound(c, v);
+                setBound(c, kid.h, kid.hc);
                 open.push(c);
             }
         }
@@ -520,13 +533,11 @@ private:
         solutions_.assign(1, keep);
     }
 
-    // bound = (actions + h + goal, changes + hc + goal's minimum, key) in the node's view @p v. Every
-    // remaining preparation action changes at least one relation; each piled object is lifted by its own
-    // action costing at least minLeaveChanges.
-    void setBound(int i, const SearchView& v)
+    // bound = (actions + h + goal, changes + hc + goal's minimum, key) with h, hc the lowerBound() of the
+    // node's scene. Every remaining preparation action changes at least one relation; each piled object is
+    // lifted by its own action costing at least minLeaveChanges.
+    void setBound(int i, int h, int hc)
     {
-        int hc = 1;
-        int h = lowerBound(v, hc);
         Node& n = nodes_[i];
         n.bound = n.cost;
         n.bound.actions += h + 1;
@@ -550,6 +561,7 @@ private:
     std::vector<int> supports_;
     SearchBase root_;  // the start scene
     SearchBase work_;  // the node being expanded
+    mutable detail::ChangeRecorder recorder_;  // scratch of effectChanges(), kept to reuse its buffers
     std::vector<int> expandable_;
     bool towerBound_ = false;
     int minLeaveChanges_ = 1;

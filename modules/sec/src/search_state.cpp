@@ -192,6 +192,15 @@ std::vector<int> SearchView::levelsAfter(const SearchBase& base, const ChangeLis
     return levels;
 }
 
+void ChangeRecorder::reset(const SearchView& view)
+{
+    view_ = &view;
+    size_ = view.size();
+    changes_.clear();
+    index_.clear();
+    addedRows_.clear();
+}
+
 RelationChange* ChangeRecorder::find(int i, int j)
 {
     if (index_.empty()) {
@@ -208,27 +217,27 @@ Relation ChangeRecorder::at(int i, int j) const
 {
     if (i > j)
         std::swap(i, j);
-    if (j >= view_.size()) {
-        const std::vector<uint8_t>& row = addedRows_[j - view_.size()];
+    if (j >= view_->size()) {
+        const std::vector<uint8_t>& row = addedRows_[j - view_->size()];
         return (Relation)row[i];
     }
     const RelationChange* c = find(i, j);
-    return c ? (Relation)c->to : view_.at(i, j);
+    return c ? (Relation)c->to : view_->at(i, j);
 }
 
 void ChangeRecorder::set(int i, int j, Relation r)
 {
     if (i > j)
         std::swap(i, j);
-    if (j >= view_.size()) {
-        addedRows_[j - view_.size()][i] = (uint8_t)r;
+    if (j >= view_->size()) {
+        addedRows_[j - view_->size()][i] = (uint8_t)r;
         return;
     }
     if (RelationChange* c = find(i, j)) {
         c->to = (uint8_t)r;  // a pair set back to its old value stays listed; take() drops it
         return;
     }
-    const Relation old = view_.at(i, j);
+    const Relation old = view_->at(i, j);
     if (old == r)
         return;
     changes_.push_back(RelationChange{i, j, (uint8_t)old, (uint8_t)r});
@@ -247,30 +256,31 @@ int ChangeRecorder::addObject(Relation fill)
 
 int ChangeRecorder::firstAbsent() const
 {
-    for (int l : view_.base().absentIds)
+    for (int l : view_->base().absentIds)
         if (isAbsentIn(*this, l))
             return l;
-    for (int l = view_.base().sem.size(); l < size_; ++l)
+    for (int l = view_->base().sem.size(); l < size_; ++l)
         if (isAbsentIn(*this, l))
             return l;
     return -1;
 }
 
-std::vector<int> ChangeRecorder::touchingOf(int m) const
+const std::vector<int>& ChangeRecorder::touchingOf(int m) const
 {
-    std::vector<int> out;
-    if (m < view_.size())
-        view_.forEachTouching(m, [&](int j) {
+    std::vector<int>& out = touching_;
+    out.clear();
+    if (m < view_->size())
+        view_->forEachTouching(m, [&](int j) {
             if (at(m, j) == REL_TOUCHING)
                 out.push_back(j);
         });
     for (const RelationChange& c : changes_)
         if (c.to == REL_TOUCHING && c.from != REL_TOUCHING && (c.i == m || c.j == m))
             out.push_back(c.i == m ? c.j : c.i);
-    for (int j = std::max(m + 1, view_.size()); j < size_; ++j)
+    for (int j = std::max(m + 1, view_->size()); j < size_; ++j)
         if (at(m, j) == REL_TOUCHING)
             out.push_back(j);
-    if (m >= view_.size())
+    if (m >= view_->size())
         for (int j = 0; j < m; ++j)
             if (at(m, j) == REL_TOUCHING)
                 out.push_back(j);
@@ -288,7 +298,7 @@ ChangeList ChangeRecorder::take(int& size) const
     for (size_t k = 0; k < addedRows_.size(); ++k)
         for (size_t i = 0; i < addedRows_[k].size(); ++i)
             if (addedRows_[k][i] != REL_ABSENT)
-                out.push_back(RelationChange{(int)i, view_.size() + (int)k, REL_ABSENT, addedRows_[k][i]});
+                out.push_back(RelationChange{(int)i, view_->size() + (int)k, REL_ABSENT, addedRows_[k][i]});
     std::sort(out.begin(), out.end());
     size = size_;
     return out;

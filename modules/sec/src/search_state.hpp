@@ -95,7 +95,8 @@ objects are dense (a piece touches up to n relations), changes of existing pairs
 are many (pour makes a hidden load present: up to n changes). */
 class ChangeRecorder {
 public:
-    explicit ChangeRecorder(const SearchView& view) : view_(view), size_(view.size()) {}
+    /** Starts recording over @p view (the buffers are kept from one effect to the next). */
+    void reset(const SearchView& view);
     int size() const { return size_; }
     Relation at(int i, int j) const;
     void set(int i, int j, Relation r);
@@ -104,7 +105,7 @@ public:
     never make an object absent, so only the base's absent objects and added ones can be. */
     int firstAbsent() const;
     /** Objects touching @p m now, ascending (the touchingOf() of effect.hpp for this type). */
-    std::vector<int> touchingOf(int m) const;
+    const std::vector<int>& touchingOf(int m) const;
     /** The changes in canonical order; the size after the effect in @p size. */
     ChangeList take(int& size) const;
 
@@ -112,8 +113,9 @@ private:
     RelationChange* find(int i, int j);
     const RelationChange* find(int i, int j) const { return const_cast<ChangeRecorder*>(this)->find(i, j); }
 
-    const SearchView& view_;
-    int size_;
+    const SearchView* view_ = nullptr;
+    int size_ = 0;
+    mutable std::vector<int> touching_;               // touchingOf()
     ChangeList changes_;                              // pairs of existing objects, unsorted
     std::unordered_map<long long, size_t> index_;     // pair -> position in changes_, once it is long
     std::vector<std::vector<uint8_t>> addedRows_;     // relations of each added object to every lower id
@@ -126,7 +128,7 @@ inline int firstAbsent(const ChangeRecorder& recorder)
 }
 
 /** touchingOf() of effect.hpp for the recorder. */
-inline std::vector<int> touchingOf(const ChangeRecorder& recorder, int m)
+inline const std::vector<int>& touchingOf(const ChangeRecorder& recorder, int m)
 {
     return recorder.touchingOf(m);
 }

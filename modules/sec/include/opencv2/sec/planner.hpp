@@ -20,8 +20,11 @@ struct CV_EXPORTS_W_SIMPLE Goal {
     CV_PROP_RW RoleBinding roles;  //!< main (required), secondary / primary as the action needs
 };
 
-/** Largest scene planSec() accepts. */
-const int kMaxPlannerObjects = 100;
+/** Largest scene planSec() accepts. One expansion makes up to about (actions) x n^2 children, each kept as
+a tree node of a few hundred bytes (its relation changes against the start scene): at 500 objects and the
+default maxNodes that is some hundred MB and seconds per expansion, so larger scenes are refused rather
+than left to run away (modules/sec/README.md, "Planner scaling", has the measured curve). */
+const int kMaxPlannerObjects = 500;
 
 /** Parses "<action> <main> [<secondary>]" (names as in the scene / ontology). CV_Error(StsBadArg) naming
 the goal text and the offending word on an unknown action or object, a missing main or secondary, or
@@ -41,7 +44,8 @@ struct CV_EXPORTS_W_SIMPLE PlannerOptions {
     /** Budget of tree nodes kept in memory (one SEM each): no node is expanded once the tree holds this
         many, which bounds memory and time on huge trees (PlanResult::budgetExhausted tells). */
     CV_PROP_RW size_t maxNodes;
-    /** Budget of bytes of stored SEMs (n * n per node): together with maxNodes it bounds the memory. */
+    /** Budget of bytes of the stored tree (per node: its bookkeeping and relation changes): no node is
+        expanded once the tree holds this much; together with maxNodes it bounds the memory. */
     CV_PROP_RW size_t maxMemoryBytes;
 };
 
@@ -86,8 +90,13 @@ the ranking above (the first entry listAll would give) without enumerating the t
 counts the objects piled on the goal's main / secondary, each of which must be moved by its own action
 when the ontology lets no action lift a main with something on top.
 
-CV_Error(StsBadArg) if the goal's ids or action are out of range, maxLength < 1, or the scene has more than
-kMaxPlannerObjects objects (one expansion stores up to n^2 distinct children of n^2 bytes each). */
+Cost: a node is expanded by materialising its scene once; its children are kept as the few relations
+they change (not as n x n matrices), effects shared by actions with the same ActionEffect are computed
+once per binding, and levels are updated incrementally where that is exact. The answers (plans, expanded
+and stored node counts) are those of the plain algorithm (test_plan_reference.cpp).
+
+CV_Error(StsBadArg) if the goal's ids or action are out of range, maxLength < 1, maxNodes < 1, or the scene
+has more than kMaxPlannerObjects objects. */
 CV_EXPORTS_W PlanResult planSec(const Scene& scene, const Ontology& ontology, const Goal& goal,
                               const PlannerOptions& options = PlannerOptions());
 
