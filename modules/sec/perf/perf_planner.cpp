@@ -1,4 +1,5 @@
-// Planner speed: the four scenarios of thesis 3.3.3 and the generated 20-object scene (plan length 5).
+// Planner speed: the four scenarios of thesis 3.3.3 and generated scenes of 12 to 100 objects (issue #14: 50 and
+// 100 objects with the 5-step unstacking plan).
 #include "perf_precomp.hpp"
 
 namespace opencv_test {
@@ -32,7 +33,8 @@ PERF_TEST_P(Scenario, plan, testing::Values(
 
 typedef perf::TestBaseWithParam<tuple<int, int>> Cluttered;
 
-PERF_TEST_P(Cluttered, plan, testing::Values(make_tuple(20, 4), make_tuple(20, 2), make_tuple(12, 4)))
+PERF_TEST_P(Cluttered, plan, testing::Values(make_tuple(20, 4), make_tuple(20, 2), make_tuple(12, 4), make_tuple(50, 4),
+                                             make_tuple(100, 4)))
 {
     Ontology ontology = Ontology::load(cvtest::findDataFile("sec/ontology.yml"));
     Scene scene = makeClutteredScene(get<0>(GetParam()), get<1>(GetParam()));

@@ -126,6 +126,17 @@ public:
             if (def.changesStructure && !def.needsHighLevel)
                 expandable_.push_back((int)a);  // 3.2.6: only structure-changing actions expand the tree
         }
+        effectClass_.assign(ontology.actions().size(), -1);
+        std::vector<std::array<int, 4>> effects;  // the distinct ActionEffects of the expandable actions
+        for (int a : expandable_) {
+            const ActionEffect& e = ontology.actions()[a].effect;
+            std::array<int, 4> k{(int)e.detach, e.attachSecondary, e.createPiece, e.loadToSecondary};
+            auto it = std::find(effects.begin(), effects.end(), k);
+            effectClass_[a] = (int)(it - effects.begin());
+            if (it == effects.end())
+                effects.push_back(k);
+        }
+        numEffectClasses_ = (int)effects.size();
         root_.load(supports_, scene.sem);
         towerBound_ = towerBoundIsValid();
         minLeaveChanges_ = minLeaveChanges();
@@ -275,10 +286,10 @@ private:
     std::vector<Child> children() const
     {
         const SearchView v = baseView();
-        EffectMemo effects;
+        const int n = v.size();
+        EffectMemo effects(numEffectClasses_, n);
         SceneMemo scenes;
         std::vector<Child> out;
-        const int n = v.size();
         const std::vector<StructureSet>& around = work_.structures;
         std::vector<int> primaries, secondaries;
         for (int a : expandable_) {
@@ -308,23 +319,37 @@ private:
         return out;
     }
 
-    // Results of the effects computed in one expansion, by effectKey(); and of the change lists, by
-    // changeKey(): the index of the child, or one of the two marks.
-    typedef std::unordered_map<uint64_t, size_t> EffectMemo;
+    // Results of the change lists computed in one expansion, by changeKey(): the index of the child, or
+    // one of the marks.
     typedef std::unordered_map<std::string, size_t> SceneMemo;
     static const size_t kHanging = (size_t)-1;   // an object would float
     static const size_t kNoChange = (size_t)-2;  // the SEM would repeat
+    static const size_t kUnset = (size_t)-3;     // not computed yet
 
     // The changes of an effect depend on main and only on the roles the effect uses (detach primary: the
     // primary; attach and pour: the secondary), so the bindings of actions with the same effect share them.
-    static uint64_t effectKey(const ActionEffect& e, const RoleBinding& r)
-    {
-        const bool usesPrimary = e.detach == ActionEffect::DETACH_PRIMARY;
-        const bool usesSecondary = e.attachSecondary || e.loadToSecondary;
-        return (uint64_t)e.detach | (uint64_t)e.attachSecondary << 2 | (uint64_t)e.createPiece << 3 |
-               (uint64_t)e.loadToSecondary << 4 | (uint64_t)(r.main + 1) << 5 |
-               (uint64_t)(usesPrimary ? r.primary + 1 : 0) << 25 | (uint64_t)(usesSecondary ? r.secondary + 1 : 0) << 45;
-    }
+    // The results of one expansion: dense over (effect class, main, the one role used), hashed when the
+    // effect uses both roles.
+    class EffectMemo {
+    public:
+        EffectMemo(int classes, int n) : n_(n), dense_((size_t)classes * n * (n + 1), kUnset) {}
+        size_t& slot(int effectClass, const ActionEffect& e, const RoleBinding& r)
+        {
+            const bool usesPrimary = e.detach == ActionEffect::DETACH_PRIMARY;
+            const bool usesSecondary = e.attachSecondary || e.loadToSecondary;
+            if (usesPrimary && usesSecondary)
+                return both_.emplace(((uint64_t)effectClass << 42) | ((uint64_t)r.main << 21) |
+                                         (uint64_t)(r.primary * (n_ + 1) + r.secondary + 1), kUnset)
+                    .first->second;
+            const int role = usesPrimary ? r.primary : usesSecondary ? r.secondary : -1;
+            return dense_[((size_t)effectClass * n_ + r.main) * (n_ + 1) + role + 1];
+        }
+
+    private:
+        int n_;
+        std::vector<size_t> dense_;
+        std::unordered_map<uint64_t, size_t> both_;
+    };
 
     // The child of one binding, or what it merges with: children giving the same SEM are merged, the lowest
     // step key is kept.
@@ -339,11 +364,11 @@ private:
         step.roles.secondary = s;
         if (detail::checkAffordance(v, def, step.roles) != detail::CHECK_OK)
             return;
-        auto known = effects.emplace(effectKey(def.effect, step.roles), 0);
-        if (known.second)
-            known.first->second = newChild(v, step, scenes, out);
+        size_t& known = effects.slot(effectClass_[a], def.effect, step.roles);
+        if (known == kUnset)
+            known = newChild(v, step, scenes, out);
         else
-            mergeInto(known.first->second, step, out);
+            mergeInto(known, step, out);
     }
 
     void mergeInto(size_t k, const PlanStep& step, std::vector<Child>& out) const
@@ -563,6 +588,8 @@ private:
     SearchBase work_;  // the node being expanded
     mutable detail::ChangeRecorder recorder_;  // scratch of effectChanges(), kept to reuse its buffers
     std::vector<int> expandable_;
+    std::vector<int> effectClass_;  // per action: index of its ActionEffect among the expandable actions'
+    int numEffectClasses_ = 0;
     bool towerBound_ = false;
     int minLeaveChanges_ = 1;
     int goalMinChanges_ = 0;

@@ -232,6 +232,39 @@ TEST(Sec_Planner, list_all_equals_the_plain_tree_and_is_ranked)
     }
 }
 
+TEST(Sec_Planner, list_all_equals_the_plain_tree_with_pieces_and_loads)
+{
+    // Trees in which cut / chop add pieces and pour makes the hidden sauce appear (the planner's change
+    // lists grow the scene there) against the plain recursive tree on whole scenes.
+    Ontology o = loadTestOntology();
+    const char* cases[][2] = {{"scenario3_pour.yml", "pick_and_place bottle bowl"},
+                              {"scenario4_cut.yml", "pick_and_place cutting_board cucumber"}};
+    for (const auto& c : cases) {
+        Scene s = loadTestScene(c[0]);
+        Goal goal = parseGoal(c[1], s, o);
+        PlannerOptions opt;
+        opt.maxLength = 3;
+        opt.listAll = true;
+        PlanResult all = planSec(s, o, goal, opt);
+        std::vector<SemanticEventMatrix> branch{s.sem};
+        std::vector<int> lengths;
+        int maxChildren = 0;
+        referenceTree(s, o, goal, opt.maxLength, branch, lengths, maxChildren);
+        std::sort(lengths.begin(), lengths.end());
+        std::vector<int> ours;
+        for (const Plan& p : all.plans)
+            ours.push_back((int)p.steps.size());
+        EXPECT_EQ(lengths, ours) << c[0] << ": " << c[1];
+        EXPECT_GT(maxChildren, 1) << c[0];
+        EXPECT_GT(ours.size(), 1u) << c[0];
+        bool grows = false;  // some plan of the tree passes through a scene with a piece or the sauce present
+        for (const Plan& p : all.plans)
+            for (const Scene& step : predictScenes(s, o, p))
+                grows = grows || step.size() > s.size() || (s.isAbsent(s.size() - 1) && !step.isAbsent(s.size() - 1));
+        EXPECT_TRUE(grows) << c[0];
+    }
+}
+
 TEST(Sec_Planner, best_first_matches_enumeration_on_random_towers)
 {
     // Random small scenes of stacked objects: the best-first answer equals the best of the full tree.
@@ -326,10 +359,33 @@ TEST(Sec_Planner, budget_and_size_limits)
     EXPECT_FALSE(r.budgetExhausted);
     EXPECT_EQ(4u, r.plans.front().steps.size());  // three piled objects, then the board
     EXPECT_EQ(3u, r.expandedNodes);
+    // The memory budget counts the stored tree: a tiny one stops after the first expansion.
+    opt.maxMemoryBytes = 1;
+    r = planSec(s, o, goal, opt);
+    EXPECT_TRUE(r.budgetExhausted);
+    EXPECT_FALSE(r.found());
+    EXPECT_EQ(0u, r.expandedNodes);
     Scene big = makeClutteredScene(kMaxPlannerObjects + 1, 1);
     std::string msg = errorOf([&] { planSec(big, o, parseGoal("pick_and_place board plate", big, o)); });
     EXPECT_NE(std::string::npos, msg.find("at most")) << msg;
     EXPECT_THROW(makeClutteredScene(3, 1), cv::Exception);
+}
+
+TEST(Sec_Planner, plans_beyond_the_old_100_object_limit)
+{
+    // 150 objects (the planner refused more than 100 before issue #14): four objects in two towers on the
+    // board, so the plan lifts each top object, then its base, then the board (lower ids first, 3.3.3).
+    Ontology o = loadTestOntology();
+    Scene s = makeClutteredScene(150, 4, 5);
+    PlanResult r = planSec(s, o, parseGoal("pick_and_place board plate", s, o));
+    ASSERT_TRUE(r.found());
+    EXPECT_FALSE(r.budgetExhausted);
+    EXPECT_EQ(4u, r.expandedNodes);
+    std::vector<std::string> expected{"pick_and_place pile_1 table", "pick_and_place pile_0 table",
+                                      "pick_and_place pile_3 table", "pick_and_place pile_2 table",
+                                      "pick_and_place board plate"};
+    EXPECT_EQ(expected, stepsOf(s, o, r.plans.front()));
+    EXPECT_EQ(10, r.plans.front().relationChanges);  // each step: one T ends, one begins
 }
 
 }  // namespace
