@@ -58,11 +58,9 @@ void row(int objects, int piled, const Ontology& ontology, const PlannerOptions&
     Goal goal = parseGoal("pick_and_place board plate", scene, ontology);
     Measured m = measure(scene, ontology, goal, options, repeats);
     const PlanResult& r = m.result;
-    size_t semBytes = (size_t)scene.size() * scene.size();
-    std::printf("| %d | %d | %s | %zu | %zu | %.1f | %.3f | %s |\n", objects, piled + 1,
+    std::printf("| %d | %d | %s | %zu | %zu | %.3f | %s |\n", objects, piled + 1,
                 r.found() ? std::to_string(r.plans.front().steps.size()).c_str() : "none", r.expandedNodes,
-                r.storedNodes, r.storedNodes * (semBytes + sizeof(void*) * 8 + 20.0 * (piled + 1)) / 1024.0, m.medianMs,
-                r.budgetExhausted ? "budget exhausted" : "");
+                r.storedNodes, m.medianMs, r.budgetExhausted ? "budget exhausted" : "");
 }
 
 }  // namespace
@@ -78,9 +76,10 @@ int main(int argc, char** argv)
     PlannerOptions best;
     best.maxLength = 8;
     std::printf("Best-first planner (default mode), task `pick_and_place board plate`, median of 5 runs.\n"
-                "Memory estimate: stored tree nodes x (n*n SEM bytes + 64 B node + 20 B per step of the tie-break key).\n\n");
-    std::printf("| objects | plan length (goal) | plan found | expanded nodes | stored nodes | memory est. KiB | time ms | note |\n");
-    std::printf("|---|---|---|---|---|---|---|---|\n");
+                "Memory: a stored node keeps its relation changes against the start scene (a few dozen bytes per\n"
+                "step), not a SEM; the peak RSS of the process is printed at the end.\n\n");
+    std::printf("| objects | plan length (goal) | plan found | expanded nodes | stored nodes | time ms | note |\n");
+    std::printf("|---|---|---|---|---|---|---|\n");
     for (int objects : {8, 12, 16, 20, 24, 32, 48})
         row(objects, 4, ontology, best, 5);
     for (int piled : {0, 1, 2, 3, 5, 6, 7})

@@ -1,7 +1,8 @@
 // The planner against stored answers of the planner before issue #14 (plan_reference.inc, written by
 // modules/sec/bench/sec_plan_reference.cpp with commit 1921e62): on generated scenes of 10 to 100 objects
-// and several seeds, random goals of every structure-changing action, the full tree and the node budget,
-// the same plans, the same number of plans, and the same expanded and stored node counts.
+// and several seeds, random goals of every structure-changing action, random small scenes (several
+// supports, an absent object) with random goals of any action in both modes, the full tree and the node
+// budget: the same plans, the same number of plans, and the same expanded and stored node counts.
 #include "test_precomp.hpp"
 
 namespace opencv_test {
@@ -19,6 +20,7 @@ struct ReferenceCase {
     const char* plans;  // up to three, "step; step (relation changes) | ..."
     size_t numPlans, expanded, stored;
     bool budgetExhausted;
+    const char* sceneText;  // a random scene as formatScene() writes it, or "": makeClutteredScene()
 };
 
 const ReferenceCase kReference[] = {
@@ -38,7 +40,7 @@ std::string planText(const Scene& scene, const Ontology& ontology, const Plan& p
 
 void checkCase(const ReferenceCase& c, const Ontology& ontology)
 {
-    Scene scene = makeClutteredScene(c.objects, c.piled, c.seed);
+    Scene scene = *c.sceneText ? parseScene(c.sceneText, "random") : makeClutteredScene(c.objects, c.piled, c.seed);
     PlannerOptions options;
     options.maxLength = c.maxLength;
     options.listAll = c.listAll;
@@ -57,10 +59,10 @@ void checkCase(const ReferenceCase& c, const Ontology& ontology)
 TEST(Sec_PlanReference, same_answers_as_the_planner_before_issue_14)
 {
     Ontology ontology = loadTestOntology();
-    ASSERT_GE(sizeof(kReference) / sizeof(kReference[0]), 80u);
+    ASSERT_GE(sizeof(kReference) / sizeof(kReference[0]), 200u);
     for (const ReferenceCase& c : kReference) {
-        SCOPED_TRACE(cv::format("%d objects, %d piled, seed %u, goal '%s', max length %d%s", c.objects, c.piled, c.seed,
-                                c.goal, c.maxLength, c.listAll ? ", all" : ""));
+        SCOPED_TRACE(cv::format("%d objects, %d piled, seed %u, goal '%s', max length %d%s%s", c.objects, c.piled, c.seed,
+                                c.goal, c.maxLength, c.listAll ? ", all" : "", *c.sceneText ? ", random scene" : ""));
         checkCase(c, ontology);
     }
 }
