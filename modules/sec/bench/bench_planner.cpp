@@ -2,6 +2,7 @@
 // "pick_and_place board plate". Prints Markdown tables: best-first search vs objects and plan length, and the
 // full thesis tree (listAll) on small scenes. Run: sec_bench_planner [ontology.yml]
 #include <opencv2/sec.hpp>
+#include "bench_util.hpp"
 
 #include <sys/resource.h>
 #include <algorithm>
@@ -16,15 +17,8 @@ using namespace cv::sec;
 
 namespace {
 
-std::string cpuModel()
-{
-    std::ifstream in("/proc/cpuinfo");
-    std::string line;
-    while (std::getline(in, line))
-        if (line.compare(0, 10, "model name") == 0)
-            return line.substr(line.find(':') + 2);
-    return "unknown";
-}
+using sec_bench::cpuModel;
+
 
 long peakRssKb()
 {

@@ -16,11 +16,8 @@ namespace {
 std::string planText(const Scene& scene, const Ontology& ontology, const Plan& plan)
 {
     std::string text;
-    Scene current = scene;
-    for (const PlanStep& s : plan.steps) {
-        text += (text.empty() ? "" : "; ") + formatStep(s, current, ontology);
-        current = simulateAction(current, ontology.actions()[s.action], s.roles);
-    }
+    for (const std::string& step : formatPlan(scene, ontology, plan))
+        text += (text.empty() ? "" : "; ") + step;
     return text;
 }
 

@@ -4,6 +4,7 @@
 // as a second curve).
 // Run: sec_plan_scaling [--ontology FILE] [--seeds N] [--repeats R] [--csv OUT] [--before CSV] [--png OUT] [--force]
 #include <opencv2/sec.hpp>
+#include "bench_util.hpp"
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <robovision/cli.hpp>
@@ -23,20 +24,14 @@ namespace cli = rv::cli;
 
 namespace {
 
+using sec_bench::cpuModel;
+using sec_bench::median;
+
 const int kObjects[] = {10, 20, 30, 50, 75, 100, 150};
 const int kBeyond[] = {200, 300};  // only with --beyond: the cost towards kMaxPlannerObjects
 const int kPiled = 4;            // four objects on the board: a 5-step plan
 const unsigned kFirstSeed = 11;  // the reference test uses seeds 1-3: the bench reports on other scenes
 
-std::string cpuModel()
-{
-    std::ifstream in("/proc/cpuinfo");
-    std::string line;
-    while (std::getline(in, line))
-        if (line.compare(0, 10, "model name") == 0)
-            return line.substr(line.find(':') + 2);
-    return "unknown";
-}
 
 // CPU time of this thread: on a shared machine it leaves out the time other processes held the core.
 double threadCpuMs()
@@ -46,12 +41,6 @@ double threadCpuMs()
     return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
 }
 
-double median(std::vector<double> v)
-{
-    std::sort(v.begin(), v.end());
-    size_t h = v.size() / 2;
-    return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
-}
 
 struct Row {
     int objects = 0;
@@ -113,20 +102,20 @@ std::string toCsv(const std::vector<Row>& rows)
     return s.str();
 }
 
-std::vector<Row> fromCsv(const std::string& path)
+std::vector<Row> fromCsv(const std::string& option, const std::string& path)
 {
     std::ifstream in(path);
     std::string line;
     std::vector<Row> rows;
     std::getline(in, line);
     if (line.compare(0, 8, "objects,") != 0)
-        throw cli::BadInput{"option --before: '" + path + "' is not a CSV written by --csv"};
+        throw cli::BadInput{"option " + option + ": '" + path + "' is not a CSV written by --csv"};
     for (int n = 2; std::getline(in, line); ++n) {
         Row r;
         char status[256] = {0};
         if (std::sscanf(line.c_str(), "%d,%lf,%lf,%lf,%lf,%lf,%lf,%d,%255[^\n]", &r.objects, &r.medianMs, &r.minMs,
                         &r.maxMs, &r.cpuMs, &r.expanded, &r.stored, &r.planLength, status) != 9)
-            throw cli::BadInput{"option --before: '" + path + "' line " + std::to_string(n) + ": bad row '" + line + "'"};
+            throw cli::BadInput{"option " + option + ": '" + path + "' line " + std::to_string(n) + ": bad row '" + line + "'"};
         r.status = status;
         rows.push_back(r);
     }
@@ -141,24 +130,27 @@ cv::Point toPixel(double objects, double ms, const cv::Rect& plot)
     return cv::Point(plot.x + (int)std::lround(fx * plot.width), plot.y + plot.height - (int)std::lround(fy * plot.height));
 }
 
-void drawCurve(cv::Mat& img, const std::vector<Row>& rows, const cv::Rect& plot, const cv::Scalar& colour)
+// Wall time (thick, with the min-max bar over seeds) or CPU time (thin); rows without a plan are left out.
+void drawCurve(cv::Mat& img, const std::vector<Row>& rows, const cv::Rect& plot, const cv::Scalar& colour, bool cpu)
 {
     cv::Point last(-1, -1);
     for (const Row& r : rows) {
-        if (r.status != "ok")
+        const double ms = cpu ? r.cpuMs : r.medianMs;
+        if (r.status != "ok" || !(ms > 0))
             continue;
-        cv::Point p = toPixel(r.objects, r.medianMs, plot);
-        cv::line(img, toPixel(r.objects, r.minMs, plot), toPixel(r.objects, r.maxMs, plot), colour, 1, cv::LINE_AA);
-        cv::circle(img, p, 4, colour, cv::FILLED, cv::LINE_AA);
+        cv::Point p = toPixel(r.objects, ms, plot);
+        if (!cpu)
+            cv::line(img, toPixel(r.objects, r.minMs, plot), toPixel(r.objects, r.maxMs, plot), colour, 1, cv::LINE_AA);
+        cv::circle(img, p, cpu ? 2 : 4, colour, cv::FILLED, cv::LINE_AA);
         if (last.x >= 0)
-            cv::line(img, last, p, colour, 2, cv::LINE_AA);
+            cv::line(img, last, p, colour, cpu ? 1 : 2, cv::LINE_AA);
         last = p;
     }
 }
 
 cv::Mat drawPlot(const std::vector<Row>& after, const std::vector<Row>& before)
 {
-    cv::Mat img(420, 640, CV_8UC3, cv::Scalar::all(255));
+    cv::Mat img(420, 660, CV_8UC3, cv::Scalar::all(255));
     const cv::Rect plot(70, 30, 540, 330);
     const cv::Scalar grey(200, 200, 200), black(0, 0, 0);
     for (double ms : {0.1, 1.0, 10.0, 100.0, 1000.0, 10000.0}) {
@@ -174,12 +166,14 @@ cv::Mat drawPlot(const std::vector<Row>& after, const std::vector<Row>& before)
     // The goals of issue #14: <= 50 ms at 50 objects, <= 200 ms at 100.
     for (auto goal : {std::make_pair(50.0, 50.0), std::make_pair(100.0, 200.0)})
         cv::drawMarker(img, toPixel(goal.first, goal.second, plot), cv::Scalar(0, 160, 0), cv::MARKER_TRIANGLE_DOWN, 14, 2);
-    drawCurve(img, before, plot, cv::Scalar(40, 40, 220));
-    drawCurve(img, after, plot, cv::Scalar(200, 90, 20));
+    for (bool cpu : {false, true}) {
+        drawCurve(img, before, plot, cv::Scalar(40, 40, 220), cpu);
+        drawCurve(img, after, plot, cv::Scalar(200, 90, 20), cpu);
+    }
     cv::putText(img, "planSec time [ms] vs objects (log-log), 5-step plan", cv::Point(70, 20), cv::FONT_HERSHEY_SIMPLEX,
                 0.5, black, 1, cv::LINE_AA);
-    cv::putText(img, "blue: now   red: before   green: goals", cv::Point(70, 405), cv::FONT_HERSHEY_SIMPLEX, 0.45, black, 1,
-                cv::LINE_AA);
+    cv::putText(img, "blue: now  red: before  green: goals  thick: wall time  thin: CPU time", cv::Point(70, 405),
+                cv::FONT_HERSHEY_SIMPLEX, 0.42, black, 1, cv::LINE_AA);
     return img;
 }
 
@@ -193,8 +187,10 @@ int run(int argc, char** argv)
                     {"--before", true, "CSV of an earlier run, drawn as the second curve"},
                     {"--png", true, "draw the curve"},
                     {"--beyond", false, "also 200 and 300 objects"},
+                    {"--from", true, "no measuring: the rows of an earlier --csv (to redraw the --png)"},
                     {"--force", false, "overwrite --csv / --png files"}},
-                   "[--ontology FILE] [--seeds N] [--repeats R] [--csv OUT] [--before CSV] [--png OUT] [--beyond] [--force]");
+                   "[--ontology FILE] [--seeds N] [--repeats R] [--csv OUT] [--before CSV] [--png OUT] [--beyond] [--from CSV] "
+                   "[--force]");
     if (args.helpRequested()) {
         std::printf("%s", args.helpText("sec_plan_scaling").c_str());
         return cli::kOk;
@@ -205,10 +201,12 @@ int run(int argc, char** argv)
     const int repeats = (int)args.integer("--repeats", 3, 1, 100);
     std::vector<Row> before;
     if (args.has("--before"))
-        before = fromCsv(cli::requireFile("--before", args.str("--before")).string());
+        before = fromCsv("--before", cli::requireFile("--before", args.str("--before")).string());
     for (const char* key : {"--csv", "--png"})
         if (args.has(key) && std::ifstream(args.str(key)).good() && !args.flag("--force"))
             throw cli::BadInput{std::string("option ") + key + ": '" + args.str(key) + "' exists (use --force)"};
+    const std::vector<Row> earlier =
+        args.has("--from") ? fromCsv("--from", cli::requireFile("--from", args.str("--from")).string()) : std::vector<Row>();
     Ontology ontology = Ontology::load(ontologyPath);
 
     std::printf("Machine: nproc %ld, CPU %s, OpenCV %s\n", sysconf(_SC_NPROCESSORS_ONLN), cpuModel().c_str(), CV_VERSION);
@@ -216,6 +214,8 @@ int run(int argc, char** argv)
     for (int i = 0; i < argc; ++i)
         command += (i ? " " : "") + std::string(argv[i]);
     std::printf("Command: %s\n\n", command.c_str());
+    if (args.has("--from"))
+        std::printf("Rows read from %s (measured by an earlier run, not by this one).\n\n", args.str("--from").c_str());
     std::printf("Task `pick_and_place board plate`, makeClutteredScene(objects, %d piled, seeds %u..%u), default "
                 "PlannerOptions; time: wall time, median over seeds of the median of %d runs (min-max over seeds); CPU: the "
                 "planning thread's CPU time, same medians.\n\n",
@@ -225,9 +225,15 @@ int run(int argc, char** argv)
     std::vector<int> sizes(std::begin(kObjects), std::end(kObjects));
     if (args.flag("--beyond"))
         sizes.insert(sizes.end(), std::begin(kBeyond), std::end(kBeyond));
+    if (args.has("--from")) {
+        sizes.clear();
+        for (const Row& r : earlier)
+            sizes.push_back(r.objects);
+    }
     std::vector<Row> rows;
-    for (int n : sizes) {
-        Row r = measure(n, ontology, seeds, repeats);
+    for (size_t k = 0; k < sizes.size(); ++k) {
+        const int n = sizes[k];
+        Row r = args.has("--from") ? earlier[k] : measure(n, ontology, seeds, repeats);
         rows.push_back(r);
         if (r.status.compare(0, 7, "refused") == 0)
             std::printf("| %d | - | - | - | - | - | - | %s |\n", n, r.status.c_str());

@@ -645,6 +645,19 @@ std::vector<Scene> predictScenes(const Scene& scene, const Ontology& ontology, c
     return out;
 }
 
+std::vector<std::string> formatPlan(const Scene& scene, const Ontology& ontology, const Plan& plan)
+{
+    std::vector<std::string> out;
+    Scene current = scene;
+    for (const PlanStep& s : plan.steps) {
+        if (s.action < 0 || s.action >= (int)ontology.actions().size())
+            CV_Error(cv::Error::StsBadArg, cv::format("formatPlan: action index %d out of range", s.action));
+        out.push_back(formatStep(s, current, ontology));
+        current = simulateAction(current, ontology.actions()[s.action], s.roles);
+    }
+    return out;
+}
+
 std::string formatStep(const PlanStep& step, const Scene& scene, const Ontology& ontology)
 {
     std::string text = ontology.actions().at(step.action).name + " " + scene.name(step.roles.main);

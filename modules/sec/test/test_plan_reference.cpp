@@ -4,6 +4,7 @@
 // supports, an absent object) with random goals of any action in both modes, the full tree and the node
 // budget: the same plans, the same number of plans, and the same expanded and stored node counts.
 #include "test_precomp.hpp"
+#include <cstdlib>
 
 namespace opencv_test {
 namespace {
@@ -27,15 +28,24 @@ const ReferenceCase kReference[] = {
 #include "plan_reference.inc"
 };
 
-std::string planText(const Scene& scene, const Ontology& ontology, const Plan& plan)
+// "a; b (6) | c (2)" -> {{"a", "b"}, 6}, {{"c"}, 2}
+std::vector<std::pair<std::vector<std::string>, int>> parsePlans(const std::string& text)
 {
-    std::string text;
-    Scene current = scene;
-    for (const PlanStep& s : plan.steps) {
-        text += (text.empty() ? "" : "; ") + formatStep(s, current, ontology);
-        current = simulateAction(current, ontology.actions()[s.action], s.roles);
+    std::vector<std::pair<std::vector<std::string>, int>> plans;
+    size_t start = 0;
+    while (start < text.size()) {
+        size_t end = std::min(text.find(" | ", start), text.size());
+        std::string plan = text.substr(start, end - start);
+        size_t open = plan.rfind(" (");
+        std::vector<std::string> steps;
+        for (size_t from = 0, to; from < open; from = to + 2) {
+            to = std::min(plan.find("; ", from), open);
+            steps.push_back(plan.substr(from, to - from));
+        }
+        plans.push_back({steps, std::atoi(plan.c_str() + open + 2)});
+        start = end + 3;
     }
-    return text + " (" + std::to_string(plan.relationChanges) + ")";
+    return plans;
 }
 
 void checkCase(const ReferenceCase& c, const Ontology& ontology)
@@ -46,10 +56,10 @@ void checkCase(const ReferenceCase& c, const Ontology& ontology)
     options.listAll = c.listAll;
     options.maxNodes = c.maxNodes;
     PlanResult r = planSec(scene, ontology, parseGoal(c.goal, scene, ontology), options);
-    std::string plans;
+    std::vector<std::pair<std::vector<std::string>, int>> plans;
     for (size_t k = 0; k < r.plans.size() && k < 3; ++k)
-        plans += (k ? " | " : "") + planText(scene, ontology, r.plans[k]);
-    EXPECT_EQ(std::string(c.plans), plans);
+        plans.push_back({formatPlan(scene, ontology, r.plans[k]), r.plans[k].relationChanges});
+    EXPECT_EQ(parsePlans(c.plans), plans);
     EXPECT_EQ(c.numPlans, r.plans.size());
     EXPECT_EQ(c.expanded, r.expandedNodes);
     EXPECT_EQ(c.stored, r.storedNodes);

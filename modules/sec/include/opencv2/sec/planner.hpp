@@ -106,6 +106,10 @@ CV_EXPORTS_W std::vector<Scene> predictScenes(const Scene& scene, const Ontology
 /** "pick_and_place red_apple table" etc., one step. */
 CV_EXPORTS_W std::string formatStep(const PlanStep& step, const Scene& scene, const Ontology& ontology);
 
+/** The steps of @p plan from @p scene as formatStep() text, each named in the scene it is applied to (so a
+piece made by a cut has its name, e.g. "cucumber_piece"). */
+CV_EXPORTS_W std::vector<std::string> formatPlan(const Scene& scene, const Ontology& ontology, const Plan& plan);
+
 //! @}
 
 }  // namespace sec
