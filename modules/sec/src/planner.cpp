@@ -106,16 +106,6 @@ ChangeList composeChanges(const ChangeList& parent, const ChangeList& step)
     return out;
 }
 
-std::string changeKey(int size, const ChangeList& changes)
-{
-    std::string key((const char*)&size, sizeof(size));
-    for (const RelationChange& c : changes) {
-        int entry[3] = {c.i, c.j, c.to};
-        key.append((const char*)entry, sizeof(entry));
-    }
-    return key;
-}
-
 class Search {
 public:
     Search(const Scene& scene, const Ontology& ontology, const Goal& goal, const PlannerOptions& options)
@@ -319,12 +309,41 @@ private:
         return out;
     }
 
-    // Results of the change lists computed in one expansion, by changeKey(): the index of the child, or
-    // one of the marks.
-    typedef std::unordered_map<std::string, size_t> SceneMemo;
     static const size_t kHanging = (size_t)-1;   // an object would float
     static const size_t kNoChange = (size_t)-2;  // the SEM would repeat
     static const size_t kUnset = (size_t)-3;     // not computed yet
+
+    // The scenes (change lists) reached in one expansion, found by hash and compared exactly: the index
+    // of their child, or kHanging (whose lists are kept here; a child's are in the child).
+    class SceneMemo {
+    public:
+        size_t find(int size, const ChangeList& changes, const std::vector<Child>& out) const
+        {
+            auto range = index_.equal_range(stateHash(size, changes));
+            for (auto it = range.first; it != range.second; ++it) {
+                const Entry& e = entries_[it->second];
+                const bool same = e.result == kHanging ? e.size == size && e.changes == changes
+                                                       : out[e.result].size == size && out[e.result].changes == changes;
+                if (same)
+                    return e.result;
+            }
+            return kUnset;
+        }
+        void add(int size, const ChangeList& changes, size_t result)
+        {
+            index_.emplace(stateHash(size, changes), entries_.size());
+            entries_.push_back(Entry{size, result == kHanging ? changes : ChangeList(), result});
+        }
+
+    private:
+        struct Entry {
+            int size;
+            ChangeList changes;  // hanging entries only
+            size_t result;
+        };
+        std::unordered_multimap<uint64_t, size_t> index_;
+        std::vector<Entry> entries_;
+    };
 
     // The changes of an effect depend on main and only on the roles the effect uses (detach primary: the
     // primary; attach and pour: the secondary), so the bindings of actions with the same effect share them.
@@ -383,15 +402,18 @@ private:
         ChangeList changes = effectChanges(v, work_.levels, ontology_.actions()[step.action], step.roles, size);
         if (changes.empty() && size == v.size())
             return kNoChange;  // no relation changes: a loop of length one
-        auto inserted = scenes.emplace(changeKey(size, changes), out.size());
-        if (!inserted.second) {
-            mergeInto(inserted.first->second, step, out);
-            return inserted.first->second;
+        const size_t known = scenes.find(size, changes, out);
+        if (known != kUnset) {
+            mergeInto(known, step, out);
+            return known;
         }
         const std::vector<int> after = SearchView::levelsAfter(work_, changes, size);
         for (int i = 0; i < v.size(); ++i)
-            if (v.level(i) >= 0 && after[i] < 0)
-                return inserted.first->second = kHanging;  // not a scene the SEC level describes (3.2.4)
+            if (v.level(i) >= 0 && after[i] < 0) {
+                scenes.add(size, changes, kHanging);  // not a scene the SEC level describes (3.2.4)
+                return kHanging;
+            }
+        scenes.add(size, changes, out.size());
         Child kid;
         kid.step = step;
         kid.size = size;
