@@ -21,9 +21,10 @@ struct CV_EXPORTS_W_SIMPLE Goal {
 };
 
 /** Largest scene planSec() accepts. One expansion makes up to about (actions) x n^2 children, each kept as
-a tree node of a few hundred bytes (its relation changes against the start scene): at 500 objects and the
-default maxNodes that is some hundred MB and seconds per expansion, so larger scenes are refused rather
-than left to run away (modules/sec/README.md, "Planner scaling", has the measured curve). */
+a tree node (its relation changes against the start scene). Measured on the generated 5-step scene of 500
+objects with the default options: 386732 nodes stored before maxNodes stopped the search, 2.3 s CPU, 174 MB
+peak RSS; larger scenes are refused rather than left to run away (modules/sec/README.md, "Planner
+scaling"). */
 const int kMaxPlannerObjects = 500;
 
 /** Parses "<action> <main> [<secondary>]" (names as in the scene / ontology). CV_Error(StsBadArg) naming
