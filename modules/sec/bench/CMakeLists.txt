@@ -12,3 +12,13 @@ target_compile_definitions(sec_plan_reference PRIVATE SEC_DEFAULT_DATA_DIR="${CM
 add_executable(sec_plan_scaling sec_plan_scaling.cpp)
 target_link_libraries(sec_plan_scaling PRIVATE opencv_sec robovision_common opencv_imgproc opencv_imgcodecs)
 target_compile_definitions(sec_plan_scaling PRIVATE SEC_DEFAULT_DATA_DIR="${CMAKE_SOURCE_DIR}/data/sec")
+
+# Smoke runs under CTest (label bench): the scaling table in its quick form, and its bad-input exit code.
+if(BUILD_TESTS)
+  add_test(NAME sec_bench_plan_scaling_quick COMMAND sec_plan_scaling --quick)
+  add_test(NAME sec_bench_plan_scaling_bad_input COMMAND sec_plan_scaling --seeds 0)
+  set_tests_properties(sec_bench_plan_scaling_bad_input PROPERTIES
+      PASS_REGULAR_EXPRESSION "^sec_plan_scaling: option --seeds: 0 is outside \\[1, 100\\]")
+  set_tests_properties(sec_bench_plan_scaling_quick sec_bench_plan_scaling_bad_input
+      PROPERTIES LABELS "bench;sec" TIMEOUT 60)
+endif()

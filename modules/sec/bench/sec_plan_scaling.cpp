@@ -187,18 +187,20 @@ int run(int argc, char** argv)
                     {"--before", true, "CSV of an earlier run, drawn as the second curve"},
                     {"--png", true, "draw the curve"},
                     {"--beyond", false, "also 200 and 300 objects"},
+                    {"--quick", false, "smoke run: 10 and 20 objects, one seed, one run"},
                     {"--from", true, "no measuring: the rows of an earlier --csv (to redraw the --png)"},
                     {"--force", false, "overwrite --csv / --png files"}},
                    "[--ontology FILE] [--seeds N] [--repeats R] [--csv OUT] [--before CSV] [--png OUT] [--beyond] [--from CSV] "
-                   "[--force]");
+                   "[--quick] [--force]");
     if (args.helpRequested()) {
         std::printf("%s", args.helpText("sec_plan_scaling").c_str());
         return cli::kOk;
     }
     const std::string ontologyPath = args.str("--ontology", std::string(SEC_DEFAULT_DATA_DIR) + "/ontology.yml");
     cli::requireFile("--ontology", ontologyPath);
-    const int seeds = (int)args.integer("--seeds", 5, 1, 100);
-    const int repeats = (int)args.integer("--repeats", 3, 1, 100);
+    const bool quick = args.flag("--quick");
+    const int seeds = quick ? 1 : (int)args.integer("--seeds", 5, 1, 100);
+    const int repeats = quick ? 1 : (int)args.integer("--repeats", 3, 1, 100);
     std::vector<Row> before;
     if (args.has("--before"))
         before = fromCsv("--before", cli::requireFile("--before", args.str("--before")).string());
@@ -225,6 +227,8 @@ int run(int argc, char** argv)
     std::vector<int> sizes(std::begin(kObjects), std::end(kObjects));
     if (args.flag("--beyond"))
         sizes.insert(sizes.end(), std::begin(kBeyond), std::end(kBeyond));
+    if (quick)
+        sizes = {10, 20};
     if (args.has("--from")) {
         sizes.clear();
         for (const Row& r : earlier)
