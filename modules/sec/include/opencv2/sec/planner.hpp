@@ -20,8 +20,12 @@ struct CV_EXPORTS_W_SIMPLE Goal {
     CV_PROP_RW RoleBinding roles;  //!< main (required), secondary / primary as the action needs
 };
 
-/** Largest scene planSec() accepts. */
-const int kMaxPlannerObjects = 100;
+/** Largest scene planSec() accepts. One expansion makes up to about (actions) x n^2 children, each kept as
+a tree node (its relation changes against the start scene). Measured on the generated 5-step scene of 500
+objects with the default options: 386732 nodes stored before maxNodes stopped the search, 2.3 s CPU, 174 MB
+peak RSS; larger scenes are refused rather than left to run away (modules/sec/README.md, "Planner
+scaling"). */
+const int kMaxPlannerObjects = 500;
 
 /** Parses "<action> <main> [<secondary>]" (names as in the scene / ontology). CV_Error(StsBadArg) naming
 the goal text and the offending word on an unknown action or object, a missing main or secondary, or
@@ -41,7 +45,8 @@ struct CV_EXPORTS_W_SIMPLE PlannerOptions {
     /** Budget of tree nodes kept in memory (one SEM each): no node is expanded once the tree holds this
         many, which bounds memory and time on huge trees (PlanResult::budgetExhausted tells). */
     CV_PROP_RW size_t maxNodes;
-    /** Budget of bytes of stored SEMs (n * n per node): together with maxNodes it bounds the memory. */
+    /** Budget of bytes of the stored tree (per node: its bookkeeping and relation changes): no node is
+        expanded once the tree holds this much; together with maxNodes it bounds the memory. */
     CV_PROP_RW size_t maxMemoryBytes;
 };
 
@@ -86,8 +91,13 @@ the ranking above (the first entry listAll would give) without enumerating the t
 counts the objects piled on the goal's main / secondary, each of which must be moved by its own action
 when the ontology lets no action lift a main with something on top.
 
-CV_Error(StsBadArg) if the goal's ids or action are out of range, maxLength < 1, or the scene has more than
-kMaxPlannerObjects objects (one expansion stores up to n^2 distinct children of n^2 bytes each). */
+Cost: a node is expanded by materialising its scene once; its children are kept as the few relations
+they change (not as n x n matrices), effects shared by actions with the same ActionEffect are computed
+once per binding, and levels are updated incrementally where that is exact. The answers (plans, expanded
+and stored node counts) are those of the plain algorithm (test_plan_reference.cpp).
+
+CV_Error(StsBadArg) if the goal's ids or action are out of range, maxLength < 1, maxNodes < 1, or the scene
+has more than kMaxPlannerObjects objects. */
 CV_EXPORTS_W PlanResult planSec(const Scene& scene, const Ontology& ontology, const Goal& goal,
                               const PlannerOptions& options = PlannerOptions());
 
@@ -96,6 +106,10 @@ CV_EXPORTS_W std::vector<Scene> predictScenes(const Scene& scene, const Ontology
 
 /** "pick_and_place red_apple table" etc., one step. */
 CV_EXPORTS_W std::string formatStep(const PlanStep& step, const Scene& scene, const Ontology& ontology);
+
+/** The steps of @p plan from @p scene as formatStep() text, each named in the scene it is applied to (so a
+piece made by a cut has its name, e.g. "cucumber_piece"). */
+CV_EXPORTS_W std::vector<std::string> formatPlan(const Scene& scene, const Ontology& ontology, const Plan& plan);
 
 //! @}
 
