@@ -99,6 +99,7 @@ void addPlanner(py::module_& m) {
           py::arg("options") = PlannerOptions(), py::call_guard<py::gil_scoped_release>());
     m.def("predictScenes", &predictScenes, py::arg("scene"), py::arg("ontology"), py::arg("plan"));
     m.def("formatStep", &formatStep, py::arg("step"), py::arg("scene"), py::arg("ontology"));
+    m.def("formatPlan", &formatPlan, py::arg("scene"), py::arg("ontology"), py::arg("plan"));
 }
 
 }  // namespace

@@ -40,6 +40,7 @@ def test_plan_empties_the_board_before_moving_it():
     assert [sec.formatStep(step, s, o) for step in best.steps] == [
         "pick_and_place red_apple table", "pick_and_place green_apple table", "pick_and_place cutting_board plate"]
     assert best.relationChanges == 6
+    assert list(sec.formatPlan(s, o, best)) == [sec.formatStep(step, s, o) for step in best.steps]
     after = sec.predictScenes(s, o, best)
     assert len(after) == 3 and after[-1].sem.at(3, 4) == sec.REL_TOUCHING
 
