@@ -1,31 +1,38 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // IMU synthesis from a flight: white noise + bias random walk (Kalibr / EuRoC noise model).
 #include "precomp.hpp"
+#include "opencv2/omnisim/imu_synthesizer.hpp"
 
 namespace cv {
 namespace omnisim {
 
+ImuSynthesizer::ImuSynthesizer(double rate, const ImuNoise& noise, uint64 seed, double timeOffset)
+    : noise_(noise), rng_(seed), sqrtRate_(std::sqrt(rate)), timeOffset_(timeOffset), bg_(noise.gyroBias0),
+      ba_(noise.accBias0) {
+    if (!(rate > 0) || !std::isfinite(rate)) CV_Error_(Error::StsBadArg, ("synthesizeImu: rate must be > 0, got %g", rate));
+    if (!(noise.gyroNoise >= 0 && noise.accNoise >= 0 && noise.gyroBiasWalk >= 0 && noise.accBiasWalk >= 0))
+        CV_Error(Error::StsBadArg, "ImuSynthesizer: noise densities must be >= 0");
+    if (!std::isfinite(timeOffset)) CV_Error(Error::StsBadArg, "ImuSynthesizer: timeOffset must be finite");
+}
+
+Vec3d ImuSynthesizer::gauss3(double sigma) { return Vec3d(rng_.gaussian(sigma), rng_.gaussian(sigma), rng_.gaussian(sigma)); }
+
+ImuSample ImuSynthesizer::sample(const FlightState& st) {
+    ImuSample s;
+    s.t = st.t + timeOffset_;
+    s.gyro = st.omegaBody + bg_ + gauss3(noise_.gyroNoise * sqrtRate_);
+    s.acc = st.R.t() * (st.acceleration + Vec3d(0, 0, 9.81)) + ba_ + gauss3(noise_.accNoise * sqrtRate_);
+    bg_ += gauss3(noise_.gyroBiasWalk / sqrtRate_);
+    ba_ += gauss3(noise_.accBiasWalk / sqrtRate_);
+    return s;
+}
+
 std::vector<ImuSample> synthesizeImu(const Flight& flight, double rate, const ImuNoise& noise, uint64 seed,
                                      double timeOffset) {
-    if (!(rate > 0)) CV_Error_(Error::StsBadArg, ("synthesizeImu: rate must be > 0, got %g", rate));
-    RNG rng(seed);
-    const double sqrtRate = std::sqrt(rate);
-    Vec3d bg = noise.gyroBias0, ba = noise.accBias0;
-    auto gauss3 = [&rng](double sigma) {
-        return Vec3d(rng.gaussian(sigma), rng.gaussian(sigma), rng.gaussian(sigma));
-    };
+    ImuSynthesizer imu(rate, noise, seed, timeOffset);
     std::vector<ImuSample> out;
     const int n = (int)std::floor(flight.duration() * rate + 1e-9);
-    for (int i = 0; i <= n; ++i) {
-        const FlightState st = flight.state(i / rate);
-        ImuSample s;
-        s.t = st.t + timeOffset;
-        s.gyro = st.omegaBody + bg + gauss3(noise.gyroNoise * sqrtRate);
-        s.acc = st.R.t() * (st.acceleration + Vec3d(0, 0, 9.81)) + ba + gauss3(noise.accNoise * sqrtRate);
-        out.push_back(s);
-        bg += gauss3(noise.gyroBiasWalk / sqrtRate);
-        ba += gauss3(noise.accBiasWalk / sqrtRate);
-    }
+    for (int i = 0; i <= n; ++i) out.push_back(imu.sample(flight.state(i / rate)));
     return out;
 }
 

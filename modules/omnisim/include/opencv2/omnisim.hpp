@@ -8,7 +8,8 @@
 The simulator behind `omni_sim`: smooth quadrotor flights for three synthetic scenes
 (cv::omnisim::Flight), the textured scenes (cv::omnisim::SyntheticScene), a CPU ray caster rendering them
 through the exact hyperbolic mirror (cv::omnisim::OmniRenderer), IMU synthesis with the Kalibr noise model
-(cv::omnisim::synthesizeImu) and an OCamCalib-style calibration from rendered checkerboard views
+(cv::omnisim::synthesizeImu, per sample cv::omnisim::ImuSynthesizer), quadrotor dynamics for closed-loop
+flights (cv::omnisim::QuadrotorModel) and an OCamCalib-style calibration from rendered checkerboard views
 (cv::omnisim::calibrateFromRenderedTarget).
 
 Dependencies: cv::omnicam, cv::omnieval, cv::omnidata, calib3d. The estimator (cv::omnivio) does not depend
@@ -19,6 +20,8 @@ on this module; only its tests and tools use it.
 #include "opencv2/omnisim/synthetic_scene.hpp"
 #include "opencv2/omnisim/renderer.hpp"
 #include "opencv2/omnisim/imu_synthesis.hpp"
+#include "opencv2/omnisim/imu_synthesizer.hpp"
+#include "opencv2/omnisim/quadrotor.hpp"
 #include "opencv2/omnisim/calibration_target.hpp"
 
 #endif
