@@ -31,17 +31,21 @@ void OutputFolder::writeImage(const std::string& name, const cv::Mat& image) con
     rv::cli::writeFileAtomic(path(name), std::string(bytes.begin(), bytes.end()));
 }
 
-void OutputFolder::writeTrajectory(const std::string& name, const cv::omnieval::Trajectory& trajectory,
-                                   const std::string& header) const {
-    // omnieval owns the rpg format: let it write the temporary file, then rename it into place.
+void OutputFolder::writeVia(const std::string& name, const std::function<void(const std::string&)>& write) const {
     const fs::path final = path(name), tmp = final.string() + ".tmp";
-    cv::omnieval::writeTrajectory(tmp.string(), trajectory, header);
+    write(tmp.string());
     std::error_code ec;
     fs::rename(tmp, final, ec);
     if (ec) {
         fs::remove(tmp, ec);
         throw std::runtime_error("cannot rename " + tmp.string() + " to " + final.string());
     }
+}
+
+void OutputFolder::writeTrajectory(const std::string& name, const cv::omnieval::Trajectory& trajectory,
+                                   const std::string& header) const {
+    // omnieval owns the rpg format: it writes the temporary file.
+    writeVia(name, [&](const std::string& tmp) { cv::omnieval::writeTrajectory(tmp, trajectory, header); });
 }
 
 void writeTrajectoryErrors(rv::JsonWriter& w, const cv::omnieval::TrajectoryErrors& e) {

@@ -5,6 +5,7 @@
 #include "robovision/json_writer.hpp"
 #include "opencv2/omnieval/trajectory.hpp"
 #include "opencv2/omnieval/trajectory_eval.hpp"
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,9 @@ public:
     /** @brief Writes an rpg_trajectory_evaluation file ("t tx ty tz qx qy qz qw"), header lines as '#' comments. */
     void writeTrajectory(const std::string& name, const cv::omnieval::Trajectory& trajectory,
                          const std::string& header = "") const;
+    /** @brief Atomic write through a library's own writer: write(tmpPath) writes the file (e.g.
+    PointCloudBuffer::writePly), then it is renamed to name. */
+    void writeVia(const std::string& name, const std::function<void(const std::string& tmpPath)>& write) const;
     /** @brief The folder. */
     const std::string& folder() const { return folder_; }
 

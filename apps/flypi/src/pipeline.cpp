@@ -1,0 +1,104 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// FlyPi's estimator: causal EPF on the IMU -> VO + EKF -> body pose and velocity.
+#include "flypi/pipeline.hpp"
+
+#include <opencv2/core/utility.hpp>
+#include <cmath>
+
+namespace rv {
+namespace apps {
+
+namespace {
+
+double msSince(int64 tick) { return 1e3 * (double)(cv::getTickCount() - tick) / cv::getTickFrequency(); }
+
+bool finite(const cv::Vec3d& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+
+}  // namespace
+
+struct FlyPiPipeline::Impl {
+    FlyPiConfig config;
+    ImuPrefilter prefilter;
+    cv::omnivio::OmniVisualOdometry vo;
+    FlyPiFrameResult result;
+    bool haveFiltered = false;
+    double pendingFilterMs = 0, pendingFuseMs = 0;
+    bool havePrevious = false;
+    cv::omnieval::StampedPose previous;
+
+    Impl(const FlyPiConfig& c, const cv::omnicam::CameraModel& camera, const cv::Mat& mask)
+        : config(c), prefilter(c.epf), vo(camera, c.vo, mask) {
+        config.controller.validate();
+    }
+
+    void feedImu(const cv::omnidata::ImuSample& s) {
+        int64 tick = cv::getTickCount();
+        const bool ready = prefilter.push(s);
+        pendingFilterMs += msSince(tick);
+        if (!ready) return;
+        haveFiltered = true;
+        tick = cv::getTickCount();
+        const cv::omnidata::ImuSample& f = prefilter.output();
+        vo.feedImu(f.t, f.gyro, f.acc);
+        pendingFuseMs += msSince(tick);
+    }
+
+    /** Body pose and velocity from the EKF (IMU fused) or from the camera pose (vision only: differenced). */
+    void bodyState(FlyPiFrameResult& r) {
+        if (vo.isFusingImu() && vo.ekf().isInitialized()) {
+            const cv::omnivio::ImuEkfState s = vo.ekf().state();
+            r.bodyPose.t = r.t;
+            r.bodyPose.position = s.p;
+            r.bodyPose.orientation = s.q;
+            r.velocity = s.v;
+            return;
+        }
+        const cv::Matx33d R_WC = r.cameraPose.rotation(), R_BC = config.vo.ekf.R_BC;
+        const cv::Matx33d R_WB = R_WC * R_BC.t();
+        r.bodyPose = cv::omnieval::StampedPose::fromRotation(r.t, r.cameraPose.position - R_WB * config.vo.ekf.t_BC, R_WB);
+        r.velocity = havePrevious && r.t > previous.t ? (r.bodyPose.position - previous.position) * (1.0 / (r.t - previous.t))
+                                                      : cv::Vec3d();
+    }
+
+    const FlyPiFrameResult& feedImage(double t, const cv::Mat& image) {
+        const int64 tick = cv::getTickCount();
+        const cv::omnivio::VoFrameResult& v = vo.feedImage(t, image);
+        FlyPiFrameResult r;
+        r.t = t;
+        r.timing.voMs = msSince(tick);
+        r.timing.imuFilterMs = pendingFilterMs;
+        r.timing.imuFuseMs = pendingFuseMs;
+        r.timing.totalMs = r.timing.voMs + pendingFilterMs + pendingFuseMs;
+        pendingFilterMs = pendingFuseMs = 0;
+        r.voState = v.state;
+        r.fusingImu = vo.isFusingImu() && vo.ekf().isInitialized();
+        r.tracks = v.tracks;
+        r.events = v.eventText();
+        r.cameraPose = v.pose;
+        r.covariance = v.covariance;
+        r.valid = v.poseValid && finite(v.pose.position);
+        if (r.valid) {
+            bodyState(r);
+            r.valid = finite(r.bodyPose.position) && finite(r.velocity);  // never hand a NaN pose on
+            previous = r.bodyPose;
+            havePrevious = r.valid;
+        }
+        result = r;
+        return result;
+    }
+};
+
+FlyPiPipeline::FlyPiPipeline(const FlyPiConfig& config, const cv::omnicam::CameraModel& camera, const cv::Mat& mask)
+    : impl_(new Impl(config, camera, mask)) {}
+FlyPiPipeline::~FlyPiPipeline() = default;
+void FlyPiPipeline::feedImu(const cv::omnidata::ImuSample& s) { impl_->feedImu(s); }
+const FlyPiFrameResult& FlyPiPipeline::feedImage(double t, const cv::Mat& image) { return impl_->feedImage(t, image); }
+const FlyPiFrameResult& FlyPiPipeline::lastResult() const { return impl_->result; }
+const cv::omnivio::PointCloudBuffer& FlyPiPipeline::cloud() const { return impl_->vo.cloud(); }
+const cv::omnidata::ImuSample& FlyPiPipeline::filteredImu() const { return impl_->prefilter.output(); }
+bool FlyPiPipeline::hasFilteredImu() const { return impl_->haveFiltered; }
+double FlyPiPipeline::imuFilterLatency(double imuRate) const { return impl_->prefilter.latencySeconds(imuRate); }
+const FlyPiConfig& FlyPiPipeline::config() const { return impl_->config; }
+
+}  // namespace apps
+}  // namespace rv
