@@ -67,6 +67,7 @@ void readSim(const ConfigReader& c, FlyPiSimConfig& s) {
     if (s.imuPreset != "ideal" && s.imuPreset != "good" && s.imuPreset != "cheap")
         c.fail("imu_preset", "'" + s.imuPreset + "' is not one of ideal, good, cheap");
     s.settleSeconds = c.realOr("settle_seconds", s.settleSeconds, 0.1, 10.0);
+    s.visionHeight = c.realOr("vision_height", s.visionHeight, 0.0, 2.0);
     s.speed = c.realOr("speed", s.speed, 0.05, 5.0);
     s.timeoutSeconds = c.realOr("timeout_seconds", s.timeoutSeconds, 1.0, 600.0);
     cv::omnisim::QuadrotorParams& q = s.quad;
@@ -82,6 +83,9 @@ void readSim(const ConfigReader& c, FlyPiSimConfig& s) {
 FlyPiConfig defaultFlyPiConfig() {
     FlyPiConfig cfg;
     cfg.vo.useImu = true;
+    // The drone rests on the floor before the take-off: a long static start averages the gyro bias down (0.05 s,
+    // 10 samples of the 'good' IMU, leave 8e-4 rad/s, which tilts the IMU-only prediction by 5 mrad in 6 s).
+    cfg.vo.imuInitSeconds = 1.5;
     cv::omnisim::Flight::cameraToBody(cfg.vo.ekf.R_BC, cfg.vo.ekf.t_BC);
     // The office room of omni_sim's office_eight scene (walls at x +-5.7 m, y +-4.1 m, ceiling 3 m), 0.5-0.7 m inside.
     cfg.sim.bounds.lo = cv::Vec3d(-5.0, -3.5, 0.0);

@@ -158,7 +158,10 @@ int runSimulation(const rv::cli::Args& a, const std::string& cmd) {
     const bool quiet = a.flag("--quiet");
     const SimReport r = sim.run([&](const SimFrameRecord& f) {
         const FlyPiTiming& t = f.estimate.timing;
-        const std::string note = f.processed ? f.phase + (f.estimate.events.empty() ? "" : "; " + f.estimate.events) : "dropped";
+        const std::string note = f.processed ? f.phase + " " + cv::omnivio::voStateName(f.estimate.voState) + " tracks " +
+                                                   std::to_string(f.estimate.tracks) +
+                                                   (f.estimate.events.empty() ? "" : "; " + f.estimate.events)
+                                             : "dropped";
         timing.add(f.frame, f.t, {t.imuFilterMs, t.imuFuseMs, t.voMs, f.controllerMs, t.totalMs + f.controllerMs}, note);
         if (f.processed)
             odometry.add(f.estimateWorld, f.estimate.velocity, cv::Vec3d(std::sqrt(f.estimate.covariance(3, 3)),

@@ -60,6 +60,32 @@ struct FlyPiPipeline::Impl {
                                                       : cv::Vec3d();
     }
 
+    const FlyPiFrameResult& predict(double t) {
+        FlyPiFrameResult r;
+        r.t = t;
+        r.timing.imuFilterMs = pendingFilterMs;
+        r.timing.imuFuseMs = pendingFuseMs;
+        r.timing.totalMs = pendingFilterMs + pendingFuseMs;
+        pendingFilterMs = pendingFuseMs = 0;
+        r.voState = vo.state();
+        r.fusingImu = vo.isFusingImu() && vo.ekf().isInitialized();
+        if (r.fusingImu) {
+            bodyState(r);
+            const cv::Matx33d R_WB = r.bodyPose.rotation();
+            r.cameraPose = cv::omnieval::StampedPose::fromRotation(t, r.bodyPose.position + R_WB * config.vo.ekf.t_BC,
+                                                                  R_WB * config.vo.ekf.R_BC);
+            const cv::Matx<double, 16, 16> P = vo.ekf().covariance();
+            for (int i = 0; i < 3; ++i)
+                for (int j = 0; j < 3; ++j) {
+                    r.covariance(i, j) = P(6 + i, 6 + j);  // body attitude error stands for the camera's
+                    r.covariance(3 + i, 3 + j) = P(i, j);
+                }
+            r.valid = finite(r.bodyPose.position) && finite(r.velocity);
+        }
+        result = r;
+        return result;
+    }
+
     const FlyPiFrameResult& feedImage(double t, const cv::Mat& image) {
         const int64 tick = cv::getTickCount();
         const cv::omnivio::VoFrameResult& v = vo.feedImage(t, image);
@@ -93,6 +119,7 @@ FlyPiPipeline::FlyPiPipeline(const FlyPiConfig& config, const cv::omnicam::Camer
 FlyPiPipeline::~FlyPiPipeline() = default;
 void FlyPiPipeline::feedImu(const cv::omnidata::ImuSample& s) { impl_->feedImu(s); }
 const FlyPiFrameResult& FlyPiPipeline::feedImage(double t, const cv::Mat& image) { return impl_->feedImage(t, image); }
+const FlyPiFrameResult& FlyPiPipeline::predict(double t) { return impl_->predict(t); }
 const FlyPiFrameResult& FlyPiPipeline::lastResult() const { return impl_->result; }
 const cv::omnivio::PointCloudBuffer& FlyPiPipeline::cloud() const { return impl_->vo.cloud(); }
 const cv::omnidata::ImuSample& FlyPiPipeline::filteredImu() const { return impl_->prefilter.output(); }

@@ -124,7 +124,8 @@ SimReport ClosedLoopSimulation::Impl::run(const std::function<void(const SimFram
     command.thrust = 0;  // motors idle on the floor
     double pendingAt = HUGE_VAL, busyUntil = 0, lastControl = -1;
     double pathStart = -1;  // simulated time at which the commanded path starts
-    bool motorsOff = false;
+    bool motorsOff = false, visionStarted = false;
+    cv::Vec3d lastEstimate = start;
     long imuIndex = 0, frameIndex = 0;
     std::vector<double> trackErr, estErr, estMs, ctrlMs, frameMs;
     double now = 0;
@@ -170,15 +171,22 @@ SimReport ClosedLoopSimulation::Impl::run(const std::function<void(const SimFram
         rec.phase = pathStart < 0 ? "settle" : (motorsOff ? "landed" : "flight");
         const bool late = realTime && busyUntil - now > options.budgetMs * 1e-3;
         if (!late) {
+            // The camera is used from visionHeight above the floor on: below, the floor 8 cm under the mirror fills
+            // the view with texture the tracker loses within centimetres of climbing, and the VO's reference frame
+            // taken there never reaches its initialisation parallax (measured: office_eight seed 0 still
+            // initialising after 12 s of flight). Until then the EKF predicts from the IMU alone.
+            const bool useCamera = visionStarted || (pathStart >= 0 && lastEstimate[2] - start[2] >= sc.visionHeight);
+            visionStarted = useCamera;
             cv::Mat image;
-            renderer.render(scene, cameraPose(st), image, nullptr, options.seed * 100003 + (uint64)frameIndex);
-            const FlyPiFrameResult& r = pipeline.feedImage(now, image);
+            if (useCamera) renderer.render(scene, cameraPose(st), image, nullptr, options.seed * 100003 + (uint64)frameIndex);
+            const FlyPiFrameResult& r = useCamera ? pipeline.feedImage(now, image) : pipeline.predict(now);
             rec.processed = true;
             rec.estimate = r;
             if (r.voState == cv::omnivio::VoState::TRACKING && rep.voInitFrame < 0) rep.voInitFrame = (int)rec.frame;
             const int64 tick = cv::getTickCount();
             const cv::Vec3d pEst = start + r.bodyPose.position;  // the EKF's origin is the body at its static start
             rec.estimateWorld = StampedPose::fromRotation(now, pEst, r.bodyPose.rotation());
+            if (r.valid) lastEstimate = pEst;
             if (pathStart < 0 && r.valid && now >= sc.settleSeconds) {
                 pathStart = now;
                 controller.reset();

@@ -1,4 +1,4 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
-#include "opencv2/ts.hpp"
+#include "test_precomp.hpp"
 
 CV_TEST_MAIN("")

@@ -18,7 +18,7 @@ vo:
    window: 10
    keyframe_parallax_deg: 2.0
    init_parallax_deg: 2.0
-   imu_init_seconds: 0.05
+   imu_init_seconds: 1.5
 # causal EPF on the IMU streams (thesis chapter 4); window and history in samples;
 # delay_samples 0 = latency-free (output at the newest sample), 2 = centred 5-sample window (10 ms at 200 Hz)
 epf:
@@ -40,11 +40,12 @@ controller:
 # closed-loop simulation (flypi --simulate)
 sim:
    image_size: 480
-   supersample: 1
+   supersample: 2
    camera_rate: 30
    imu_rate: 200
    imu_preset: good
-   settle_seconds: 0.5
+   settle_seconds: 2.0
+   vision_height: 0.3
    speed: 0.5
    timeout_seconds: 30
    attitude_time_constant: 0.08

@@ -15,11 +15,12 @@ namespace apps {
 /** @brief Closed-loop simulation settings of FlyPi (used by `flypi --simulate` and the bench only). */
 struct FlyPiSimConfig {
     int imageSize = 480;            //!< rendered omni image (pixels, square)
-    int supersample = 1;            //!< renderer samples per pixel and axis
+    int supersample = 2;            //!< renderer samples per pixel and axis (1 aliases: the VO+EKF then diverges)
     double cameraRate = 30;         //!< Hz
     double imuRate = 200;           //!< Hz
     std::string imuPreset = "good"; //!< noise of the simulated IMU: ideal, good, cheap
-    double settleSeconds = 0.5;     //!< on the floor, motors idle, before the take-off (the EKF's static start)
+    double settleSeconds = 2.0;     //!< on the floor, motors idle, before the take-off (the EKF's static start)
+    double visionHeight = 0.3;      //!< m: the camera is used once the estimate is this far above the floor
     double speed = 0.5;             //!< cruise speed (m/s) when the mission gives none
     double timeoutSeconds = 30;     //!< extra time after the mission's end before the run is called failed
     cv::omnisim::QuadrotorParams quad;  //!< the simulated airframe

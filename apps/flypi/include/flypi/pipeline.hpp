@@ -59,7 +59,11 @@ public:
     /** @brief Processes a frame (CV_8UC1 or CV_8UC3 of the camera's size; times must increase). */
     const FlyPiFrameResult& feedImage(double t, const cv::Mat& image);
 
-    /** @brief Result of the last frame. */
+    /** @brief The IMU-only estimate without an image: the EKF's state after the last IMU sample, stamped t (valid
+    once the EKF made its static start; the VO is not touched). For the phases that do not use the camera (on the
+    floor, the first centimetres of a take-off, see the README). Returns lastResult() afterwards. */
+    const FlyPiFrameResult& predict(double t);
+    /** @brief Result of the last frame (or predict()). */
     const FlyPiFrameResult& lastResult() const;
     /** @brief The triangulated map (world frame of the poses). */
     const cv::omnivio::PointCloudBuffer& cloud() const;
