@@ -12,8 +12,10 @@ if(BUILD_TESTS)
   add_executable(test_rv_apps_common test/test_main.cpp test/test_config_reader.cpp test/test_mission.cpp
                  test/test_output.cpp test/test_sequence_source.cpp)
   target_link_libraries(test_rv_apps_common PRIVATE rv_apps_common opencv_ts)
+  # gtest_discover_tests takes one label; "apps" comes from the directory property (as in RvModule.cmake).
+  set_property(DIRECTORY APPEND PROPERTY LABELS apps)
   gtest_discover_tests(test_rv_apps_common DISCOVERY_MODE PRE_TEST
-      PROPERTIES LABELS "apps;accuracy" ENVIRONMENT "OPENCV_TEST_DATA_PATH=${RV_TEST_DATA_DIR}")
+      PROPERTIES LABELS accuracy ENVIRONMENT "OPENCV_TEST_DATA_PATH=${RV_TEST_DATA_DIR}")
 endif()
 
 # apps_tool_test(<app> <name> <expected exit code> <command> <args...>): the CTest <app>_tool_<name> runs the

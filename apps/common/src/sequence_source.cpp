@@ -37,7 +37,8 @@ void SequenceSource::checkImu(double maxImuGap) {
     const double first = seq_.frames.front().t, last = seq_.frames.back().t;
     if (imu_.front().t > first)
         warnings_.push_back(format("the IMU starts at t = %.3f s, after the first frame (t = %.3f s)", imu_.front().t, first));
-    for (const cv::omnidata::SequenceFrame& f : seq_.frames) framesAfterImu_ += f.t > imu_.back().t;
+    imuEnd_ = imu_.back().t + maxImuGap;  // a frame this close after the last sample is a gap, not the end
+    for (const cv::omnidata::SequenceFrame& f : seq_.frames) framesAfterImu_ += f.t > imuEnd_;
     if (framesAfterImu_ > 0)
         warnings_.push_back(format("the IMU ends early: last sample at t = %.3f s, last frame at t = %.3f s (%.0f frames "
                                    "after the IMU)", imu_.back().t, last, (double)framesAfterImu_));

@@ -64,7 +64,8 @@ TEST(AppsCommon_SequenceSource, yieldsTimeOrderedEvents) {
 
 TEST(AppsCommon_SequenceSource, reportsImuEndingEarlyAndGaps) {
     SequenceSource src(makeSequence(0.25, true), true);
-    EXPECT_EQ(src.framesAfterImu(), 3u);  // frames at 0.3, 0.4, 0.5 s
+    EXPECT_EQ(src.framesAfterImu(), 2u);  // frames at 0.4 and 0.5 s; 0.3 s is within the 0.1 s gap tolerance
+    EXPECT_NEAR(src.imuEnd(), 0.35, 1e-9);
     ASSERT_EQ(src.warnings().size(), 2u);
     EXPECT_NE(src.warnings()[0].find("ends early"), std::string::npos) << src.warnings()[0];
     EXPECT_NE(src.warnings()[1].find("gaps"), std::string::npos) << src.warnings()[1];

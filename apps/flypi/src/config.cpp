@@ -83,9 +83,6 @@ void readSim(const ConfigReader& c, FlyPiSimConfig& s) {
 FlyPiConfig defaultFlyPiConfig() {
     FlyPiConfig cfg;
     cfg.vo.useImu = true;
-    // The drone rests on the floor before the take-off: a long static start averages the gyro bias down (0.05 s,
-    // 10 samples of the 'good' IMU, leave 8e-4 rad/s, which tilts the IMU-only prediction by 5 mrad in 6 s).
-    cfg.vo.imuInitSeconds = 1.5;
     cv::omnisim::Flight::cameraToBody(cfg.vo.ekf.R_BC, cfg.vo.ekf.t_BC);
     // The office room of omni_sim's office_eight scene (walls at x +-5.7 m, y +-4.1 m, ceiling 3 m), 0.5-0.7 m inside.
     cfg.sim.bounds.lo = cv::Vec3d(-5.0, -3.5, 0.0);

@@ -65,7 +65,6 @@ int runSequence(const rv::cli::Args& a, const std::string& cmd) {
     OdometryCsv odometry;
     TimingCsv timing(kStages);
     Trajectory estimate;
-    const double lastImu = src.imu().empty() ? HUGE_VAL : src.imu().back().t;
     SourceEvent e;
     size_t frames = 0;
     while (src.next(e)) {
@@ -73,7 +72,7 @@ int runSequence(const rv::cli::Args& a, const std::string& cmd) {
             pipe.feedImu(e.imu);
             continue;
         }
-        if (stopAtImuEnd && e.t > lastImu) break;
+        if (stopAtImuEnd && e.t > src.imuEnd()) break;
         const FlyPiFrameResult& r = pipe.feedImage(e.t, src.image(e.frameIndex));
         ++frames;
         const cv::Matx66d& P = r.covariance;

@@ -80,6 +80,14 @@ struct ClosedLoopSimulation::Impl {
     FlyPiPipeline pipeline;
     cv::Vec3d start;
 
+    /** The drone rests on the floor for settleSeconds: the EKF's static start averages (almost) all of it, which
+    takes the gyro bias down (10 samples of the 'good' IMU, the VO's 0.05 s default, leave 8e-4 rad/s: a 5 mrad
+    tilt of the IMU-only prediction after 6 s). */
+    static FlyPiConfig withStaticStart(FlyPiConfig c) {
+        c.vo.imuInitSeconds = std::max(c.vo.imuInitSeconds, c.sim.settleSeconds - 0.5);
+        return c;
+    }
+
     static cv::omnisim::RenderOptions renderOptions(const FlyPiConfig& c) {
         cv::omnisim::RenderOptions r;
         r.supersample = c.sim.supersample;
@@ -91,7 +99,7 @@ struct ClosedLoopSimulation::Impl {
           camera(cv::omnicam::HyperbolicMirrorParams::standardForSize(c.sim.imageSize)),
           renderer(camera, renderOptions(c)),
           scene(cv::omnisim::SyntheticScene::create(cv::omnisim::SceneType::OFFICE_EIGHT, o.seed)),
-          pipeline(c, estimatorCamera(camera), renderer.mask()) {
+          pipeline(withStaticStart(c), estimatorCamera(camera), renderer.mask()) {
         validate(o);
         if (m.waypoints.empty()) CV_Error(cv::Error::StsBadArg, "ClosedLoopSimulation: the mission has no waypoints");
         for (size_t i = 0; i < m.waypoints.size(); ++i)

@@ -18,7 +18,7 @@ vo:
    window: 10
    keyframe_parallax_deg: 2.0
    init_parallax_deg: 2.0
-   imu_init_seconds: 1.5
+   imu_init_seconds: 0.05
 # causal EPF on the IMU streams (thesis chapter 4); window and history in samples;
 # delay_samples 0 = latency-free (output at the newest sample), 2 = centred 5-sample window (10 ms at 200 Hz)
 epf:
@@ -37,7 +37,7 @@ controller:
    max_tilt_deg: 30
    max_up_acc: 5.0
    max_down_acc: 4.0
-# closed-loop simulation (flypi --simulate)
+# closed-loop simulation (flypi --simulate); the EKF static start then averages settle_seconds - 0.5 s at least
 sim:
    image_size: 480
    supersample: 2

@@ -4,6 +4,7 @@
 
 #include "opencv2/omnidata/imu.hpp"
 #include "opencv2/omnidata/sequence.hpp"
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -24,8 +25,8 @@ imu0/data.csv) as one time-ordered stream of IMU samples and frames, as a robot 
 samples up to and including a frame's time come before the frame.
 
 Defined behaviour for imperfect streams (each is also reported once in warnings()):
-- the IMU ends before the last frame: frames after the last IMU sample are still yielded; framesAfterImu()
-  counts them so the app can stop or go on vision-only;
+- the IMU ends before the last frame: frames later than the last IMU sample plus maxImuGap (imuEnd()) are still
+  yielded; framesAfterImu() counts them so the app can stop there or go on vision-only;
 - the IMU starts after the first frame, or has gaps longer than maxImuGap: reported, the stream is unchanged.
 Throws StsBadArg (naming the folder) for a sequence without a calibration, without frames with images, or,
 with requireImu, without imu0/data.csv; the IMU reader's StsParseError names file and line. */
@@ -44,8 +45,11 @@ public:
     const std::vector<cv::omnidata::ImuSample>& imu() const { return imu_; }
     /** @brief Loads a frame's image (grey); StsBadArg naming the file if it cannot be read. */
     cv::Mat image(size_t frameIndex) const { return seq_.image(frameIndex); }
-    /** @brief Frames later than the last IMU sample (0 if the IMU covers the run or there is no IMU). */
+    /** @brief Frames later than imuEnd() (0 if the IMU covers the run or there is no IMU). */
     size_t framesAfterImu() const { return framesAfterImu_; }
+    /** @brief The last IMU sample's time plus maxImuGap (a frame up to this is within an ordinary gap); +inf
+    without IMU samples. */
+    double imuEnd() const { return imuEnd_; }
     /** @brief Human-readable notes on the streams (layout note, IMU ending early, starting late, gaps). */
     const std::vector<std::string>& warnings() const { return warnings_; }
 
@@ -55,6 +59,7 @@ private:
     std::vector<cv::omnidata::ImuSample> imu_;
     std::vector<std::string> warnings_;
     size_t nextImu_ = 0, nextFrame_ = 0, framesAfterImu_ = 0;
+    double imuEnd_ = HUGE_VAL;
 };
 
 }  // namespace apps
