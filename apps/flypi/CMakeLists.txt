@@ -13,6 +13,7 @@ install(TARGETS flypi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(BUILD_BENCH)
   add_executable(flypi_bench ${PROJECT_SOURCE_DIR}/bench/flypi_bench.cpp)
   target_link_libraries(flypi_bench PRIVATE rv_flypi)
+  target_compile_definitions(flypi_bench PRIVATE RV_FLYPI_DATA_DIR="${PROJECT_SOURCE_DIR}/data/apps/flypi")
 endif()
 
 if(BUILD_TESTS)

@@ -25,7 +25,7 @@ namespace {
 
 const char* kProgram = "flypi";
 
-const std::vector<std::string> kStages = {"imu_filter", "imu_fuse", "vo", "controller", "total"};
+const std::vector<std::string> kStages = {"imu_filter", "imu_fuse", "vo", "controller", "total", "cpu"};
 
 std::string commandLine(int argc, char** argv) {
     std::string s;
@@ -78,7 +78,7 @@ int runSequence(const rv::cli::Args& a, const std::string& cmd) {
         const cv::Matx66d& P = r.covariance;
         odometry.add(r.bodyPose, r.velocity, cv::Vec3d(std::sqrt(P(3, 3)), std::sqrt(P(4, 4)), std::sqrt(P(5, 5))), r.valid,
                      cv::omnivio::voStateName(r.voState));
-        timing.add((long)e.frameIndex, e.t, {r.timing.imuFilterMs, r.timing.imuFuseMs, r.timing.voMs, 0.0, r.timing.totalMs},
+        timing.add((long)e.frameIndex, e.t, {r.timing.imuFilterMs, r.timing.imuFuseMs, r.timing.voMs, 0.0, r.timing.totalMs, r.timing.cpuMs},
                    r.events);
         if (r.valid && (estimate.empty() || r.cameraPose.t > estimate.back().t)) estimate.push_back(r.cameraPose);
         if (!a.flag("--quiet") && frames % 100 == 0)
@@ -121,6 +121,7 @@ void writeSimJson(const OutputFolder& out, const SimReport& r, const Mission& m,
     w.key("estimator_ms_mean").value(r.estimatorMsMean, 3).key("estimator_ms_p99").value(r.estimatorMsP99, 3);
     w.key("controller_ms_mean").value(r.controllerMsMean, 4);
     w.key("per_frame_ms_mean").value(r.perFrameMsMean, 3).key("per_frame_ms_p99").value(r.perFrameMsP99, 3);
+    w.key("per_frame_cpu_ms_mean").value(r.perFrameCpuMsMean, 3).key("per_frame_cpu_ms_p99").value(r.perFrameCpuMsP99, 3);
     w.key("imu_filter_latency_ms").value(r.imuFilterLatencyMs, 2);
     w.key("waypoints").beginArray();
     for (size_t i = 0; i < r.reached.size(); ++i)
@@ -161,7 +162,8 @@ int runSimulation(const rv::cli::Args& a, const std::string& cmd) {
                                                    std::to_string(f.estimate.tracks) +
                                                    (f.estimate.events.empty() ? "" : "; " + f.estimate.events)
                                              : "dropped";
-        timing.add(f.frame, f.t, {t.imuFilterMs, t.imuFuseMs, t.voMs, f.controllerMs, t.totalMs + f.controllerMs}, note);
+        timing.add(f.frame, f.t, {t.imuFilterMs, t.imuFuseMs, t.voMs, f.controllerMs, t.totalMs + f.controllerMs,
+                             t.cpuMs + f.controllerCpuMs}, note);
         if (f.processed)
             odometry.add(f.estimateWorld, f.estimate.velocity, cv::Vec3d(std::sqrt(f.estimate.covariance(3, 3)),
                          std::sqrt(f.estimate.covariance(4, 4)), std::sqrt(f.estimate.covariance(5, 5))),
@@ -186,10 +188,11 @@ int runSimulation(const rv::cli::Args& a, const std::string& cmd) {
     }
     writeSimJson(out, r, mission, o, cmd, canEval ? &err : nullptr);
     std::printf("| mission | seed | completed | tracking RMS [m] | tracking max [m] | estimate RMS [m] | landing error [m] | "
-                "frames (dropped) | estimator+controller mean / p99 [ms] |\n|---|---|---|---|---|---|---|---|---|\n");
-    std::printf("| %s | %llu | %s | %.3f | %.3f | %.3f | %.3f | %ld (%ld) | %.2f / %.2f |\n", mission.name.c_str(),
+                "frames (dropped) | estimator+controller wall mean / p99 [ms] | CPU mean / p99 [ms] |\n"
+                "|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("| %s | %llu | %s | %.3f | %.3f | %.3f | %.3f | %ld (%ld) | %.2f / %.2f | %.2f / %.2f |\n", mission.name.c_str(),
                 (unsigned long long)o.seed, r.completed ? "yes" : "no", r.trackingRms, r.trackingMax, r.estimateRms,
-                r.landingError, r.frames, r.dropped, r.perFrameMsMean, r.perFrameMsP99);
+                r.landingError, r.frames, r.dropped, r.perFrameMsMean, r.perFrameMsP99, r.perFrameCpuMsMean, r.perFrameCpuMsP99);
     for (const std::string& w : r.warnings) std::cerr << kProgram << ": warning: " << w << "\n";
     if (!r.completed) {
         std::cerr << kProgram << ": the mission failed: " << r.failure << "\n";

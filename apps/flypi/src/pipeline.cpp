@@ -1,6 +1,7 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // FlyPi's estimator: causal EPF on the IMU -> VO + EKF -> body pose and velocity.
 #include "flypi/pipeline.hpp"
+#include "stopwatch.hpp"
 
 #include <opencv2/core/utility.hpp>
 #include <cmath>
@@ -10,7 +11,6 @@ namespace apps {
 
 namespace {
 
-double msSince(int64 tick) { return 1e3 * (double)(cv::getTickCount() - tick) / cv::getTickFrequency(); }
 
 bool finite(const cv::Vec3d& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
 
@@ -22,7 +22,7 @@ struct FlyPiPipeline::Impl {
     cv::omnivio::OmniVisualOdometry vo;
     FlyPiFrameResult result;
     bool haveFiltered = false;
-    double pendingFilterMs = 0, pendingFuseMs = 0;
+    double pendingFilterMs = 0, pendingFuseMs = 0, pendingCpuMs = 0;
     bool havePrevious = false;
     cv::omnieval::StampedPose previous;
 
@@ -32,15 +32,20 @@ struct FlyPiPipeline::Impl {
     }
 
     void feedImu(const cv::omnidata::ImuSample& s) {
+        const double cpu0 = threadCpuMs();
         int64 tick = cv::getTickCount();
         const bool ready = prefilter.push(s);
         pendingFilterMs += msSince(tick);
-        if (!ready) return;
+        if (!ready) {
+            pendingCpuMs += threadCpuMs() - cpu0;
+            return;
+        }
         haveFiltered = true;
         tick = cv::getTickCount();
         const cv::omnidata::ImuSample& f = prefilter.output();
         vo.feedImu(f.t, f.gyro, f.acc);
         pendingFuseMs += msSince(tick);
+        pendingCpuMs += threadCpuMs() - cpu0;
     }
 
     /** Body pose and velocity from the EKF (IMU fused) or from the camera pose (vision only: differenced). */
@@ -66,7 +71,8 @@ struct FlyPiPipeline::Impl {
         r.timing.imuFilterMs = pendingFilterMs;
         r.timing.imuFuseMs = pendingFuseMs;
         r.timing.totalMs = pendingFilterMs + pendingFuseMs;
-        pendingFilterMs = pendingFuseMs = 0;
+        r.timing.cpuMs = pendingCpuMs;
+        pendingFilterMs = pendingFuseMs = pendingCpuMs = 0;
         r.voState = vo.state();
         r.fusingImu = vo.isFusingImu() && vo.ekf().isInitialized();
         if (r.fusingImu) {
@@ -87,15 +93,18 @@ struct FlyPiPipeline::Impl {
     }
 
     const FlyPiFrameResult& feedImage(double t, const cv::Mat& image) {
+        const double cpu0 = threadCpuMs();
         const int64 tick = cv::getTickCount();
         const cv::omnivio::VoFrameResult& v = vo.feedImage(t, image);
+        const double cpu = threadCpuMs() - cpu0;
         FlyPiFrameResult r;
         r.t = t;
         r.timing.voMs = msSince(tick);
         r.timing.imuFilterMs = pendingFilterMs;
         r.timing.imuFuseMs = pendingFuseMs;
         r.timing.totalMs = r.timing.voMs + pendingFilterMs + pendingFuseMs;
-        pendingFilterMs = pendingFuseMs = 0;
+        r.timing.cpuMs = cpu + pendingCpuMs;
+        pendingFilterMs = pendingFuseMs = pendingCpuMs = 0;
         r.voState = v.state;
         r.fusingImu = vo.isFusingImu() && vo.ekf().isInitialized();
         r.tracks = v.tracks;

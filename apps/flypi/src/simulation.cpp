@@ -2,6 +2,7 @@
 // Closed loop: quadrotor model <- controller <- estimated pose <- rendered image + synthesized IMU of the true state.
 #include "flypi/simulation.hpp"
 #include "flypi/mission_path.hpp"
+#include "stopwatch.hpp"
 
 #include "opencv2/omnicam/polynomial_camera.hpp"
 #include "opencv2/omnisim/imu_synthesizer.hpp"
@@ -17,7 +18,6 @@ namespace {
 
 using cv::omnieval::StampedPose;
 
-double msSince(int64 tick) { return 1e3 * (double)(cv::getTickCount() - tick) / cv::getTickFrequency(); }
 
 double percentile(std::vector<double> v, double p) {
     if (v.empty()) return 0;
@@ -135,7 +135,7 @@ SimReport ClosedLoopSimulation::Impl::run(const std::function<void(const SimFram
     bool motorsOff = false, visionStarted = false;
     cv::Vec3d lastEstimate = start;
     long imuIndex = 0, frameIndex = 0;
-    std::vector<double> trackErr, estErr, estMs, ctrlMs, frameMs;
+    std::vector<double> trackErr, estErr, estMs, ctrlMs, frameMs, frameCpuMs;
     double now = 0;
     WorldBounds outerBounds = sc.bounds;
     outerBounds.lo -= cv::Vec3d(0.5, 0.5, 0.5);
@@ -192,6 +192,7 @@ SimReport ClosedLoopSimulation::Impl::run(const std::function<void(const SimFram
             rec.estimate = r;
             if (r.voState == cv::omnivio::VoState::TRACKING && rep.voInitFrame < 0) rep.voInitFrame = (int)rec.frame;
             const int64 tick = cv::getTickCount();
+            const double cpu0 = threadCpuMs();
             const cv::Vec3d pEst = start + r.bodyPose.position;  // the EKF's origin is the body at its static start
             rec.estimateWorld = StampedPose::fromRotation(now, pEst, r.bodyPose.rotation());
             if (r.valid) lastEstimate = pEst;
@@ -216,15 +217,20 @@ SimReport ClosedLoopSimulation::Impl::run(const std::function<void(const SimFram
                 }  // an invalid estimate keeps the last command (the attitude loop holds it)
             }
             rec.controllerMs = msSince(tick);
+            rec.controllerCpuMs = threadCpuMs() - cpu0;
             const double procMs = r.timing.totalMs + rec.controllerMs;
+            // Real-time mode: the robot's core does only this work, so its time is the thread CPU time here (the
+            // wall clock of a shared host would count the other jobs too).
+            const double procCpuMs = r.timing.cpuMs + rec.controllerCpuMs;
             if (pathStart >= 0 && !motorsOff) {
                 estMs.push_back(r.timing.totalMs);
                 ctrlMs.push_back(rec.controllerMs);
                 frameMs.push_back(procMs);
+                frameCpuMs.push_back(procCpuMs);
             }
             if (realTime) {
                 const double begin = std::max(now, busyUntil);
-                busyUntil = begin + procMs * options.cpuSlowdown * 1e-3;
+                busyUntil = begin + procCpuMs * options.cpuSlowdown * 1e-3;
                 pending = next;
                 pendingAt = busyUntil;
             } else {
@@ -270,6 +276,8 @@ SimReport ClosedLoopSimulation::Impl::run(const std::function<void(const SimFram
     rep.controllerMsMean = mean(ctrlMs);
     rep.perFrameMsMean = mean(frameMs);
     rep.perFrameMsP99 = percentile(frameMs, 99);
+    rep.perFrameCpuMsMean = mean(frameCpuMs);
+    rep.perFrameCpuMsP99 = percentile(frameCpuMs, 99);
     if (pathStart < 0 && rep.failure.empty() && !rep.completed) rep.failure = "the estimator never gave a pose";
     return rep;
 }

@@ -18,6 +18,7 @@ struct FlyPiTiming {
     double imuFuseMs = 0;    //!< EKF propagation with those samples
     double voMs = 0;         //!< OmniVisualOdometry::feedImage (tracking, motion, EKF update)
     double totalMs = 0;      //!< the three above (the estimator's share of the frame)
+    double cpuMs = 0;        //!< thread CPU time of the same work (what one core spends; robust to a shared host)
 };
 
 /** @brief The pipeline's answer to one frame. */

@@ -31,6 +31,7 @@ struct SimFrameRecord {
     cv::omnieval::StampedPose estimateWorld;  //!< estimated body pose in the mission's world frame
     cv::Vec3d commanded;                 //!< commanded (reference) position
     double controllerMs = 0;             //!< controller wall time
+    double controllerCpuMs = 0;          //!< controller thread CPU time
     std::string phase;                   //!< settle, flight, landed
 };
 
@@ -47,7 +48,8 @@ struct SimReport {
     long frames = 0, processed = 0, dropped = 0;  //!< camera frames in flight; processed; dropped (real-time mode)
     double estimatorMsMean = 0, estimatorMsP99 = 0;  //!< FlyPiTiming::totalMs over processed frames
     double controllerMsMean = 0;         //!< controller update
-    double perFrameMsMean = 0, perFrameMsP99 = 0;  //!< estimator + controller
+    double perFrameMsMean = 0, perFrameMsP99 = 0;  //!< estimator + controller, wall clock
+    double perFrameCpuMsMean = 0, perFrameCpuMsP99 = 0;  //!< estimator + controller, thread CPU time (one core)
     double imuFilterLatencyMs = 0;       //!< the EPF's added latency
     int voInitFrame = -1;                //!< first frame the VO tracked (-1: never)
     cv::omnieval::Trajectory truth, estimate, commanded;  //!< body positions per frame (world)
@@ -63,7 +65,7 @@ static start); the commanded path (MissionPath) starts once the estimator gives 
 initialised (it needs parallax, so the take-off leg moves the drone) the controller flies on the EKF's IMU-only
 prediction. After the last waypoint the motors stop when the estimate is within 3 cm of the floor or 1.5 s after
 the path's end. Real-time mode (budgetMs > 0): each frame occupies the estimator for its measured processing time
-(times cpuSlowdown); its command takes effect only then; a frame that would have to wait more than budgetMs for
+(thread CPU time, times cpuSlowdown); its command takes effect only then; a frame that would have to wait more than budgetMs for
 the estimator is dropped, as on the robot. The controller runs once per processed frame.
 @code
     ClosedLoopSimulation sim(config, mission, options);
