@@ -3,6 +3,7 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tooltest)
 add_executable(test_flypi test_main.cpp test_controller.cpp test_mission_path.cpp test_config.cpp
                test_imu_prefilter.cpp test_closed_loop.cpp)
 target_link_libraries(test_flypi PRIVATE rv_flypi opencv_ts)
+target_include_directories(test_flypi PRIVATE ${RV_APPS_COMMON_DIR}/test)
 target_compile_definitions(test_flypi PRIVATE RV_FLYPI_DATA_DIR="${PROJECT_SOURCE_DIR}/data/apps/flypi")
 # gtest_discover_tests takes one label; "apps" and "flypi" come from the directory property (as in RvModule.cmake).
 set_property(DIRECTORY APPEND PROPERTY LABELS apps flypi)
