@@ -89,8 +89,10 @@ int runSequence(const rv::cli::Args& a, const std::string& cmd) {
     odometry.table().save(out, "odometry.csv");
     timing.table().save(out, "timing.csv");
     out.writeVia("cloud.ply", [&](const std::string& p) { pipe.cloud().writePly(p); });
-    std::printf("frames %zu, poses %zu, cloud %d points, IMU filter latency %.1f ms\n", frames, estimate.size(),
-                pipe.cloud().size(), 1e3 * pipe.imuFilterLatency(200.0));
+    const std::vector<cv::omnidata::ImuSample>& imu = src.imu();
+    const double imuRate = imu.size() > 1 ? (imu.size() - 1) / (imu.back().t - imu.front().t) : 200.0;
+    std::printf("frames %zu, poses %zu, cloud %d points, IMU filter latency %.1f ms (at %.0f Hz)\n", frames,
+                estimate.size(), pipe.cloud().size(), 1e3 * pipe.imuFilterLatency(imuRate), imuRate);
     if (estimate.empty()) {
         std::cerr << kProgram << ": the estimator gave no pose: no trajectory written\n";
         return rv::cli::kNoResult;
