@@ -1,0 +1,48 @@
+# Tool test of `flypi --sequence`: renders a short office sequence with omni_sim, runs flypi on it, checks the
+# outputs; then on a copy whose IMU ends early (logged warning, the frames after it not processed, exit 0);
+# then that a second run into the same folder is refused (exit 2) and overwrites nothing.
+# -DOMNI_SIM=... -DFLYPI=... -DWORK=<scratch folder>
+file(REMOVE_RECURSE ${WORK})
+function(run expected)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT "${rc}" STREQUAL "${expected}")
+    message(FATAL_ERROR "${ARGN}\nexit code ${rc}, expected ${expected}\nstdout: ${out}\nstderr: ${err}")
+  endif()
+  set(last_err "${err}" PARENT_SCOPE)
+endfunction()
+function(expect_rows file expected what)
+  file(STRINGS ${file} rows)
+  list(LENGTH rows n)
+  if(NOT n EQUAL expected)
+    message(FATAL_ERROR "${file} has ${n} lines, expected ${expected} (${what})")
+  endif()
+endfunction()
+run(0 ${OMNI_SIM} --scene office_eight --out ${WORK}/seq --frames 45 --size 160 --supersample 1 --force)
+run(0 ${FLYPI} --sequence ${WORK}/seq --out ${WORK}/out --quiet)
+foreach(f trajectory.txt odometry.csv timing.csv cloud.ply eval.json trajectory.png)
+  if(NOT EXISTS ${WORK}/out/${f})
+    message(FATAL_ERROR "flypi --sequence did not write ${f}")
+  endif()
+endforeach()
+expect_rows(${WORK}/out/odometry.csv 46 "a header and 45 frames")
+# the IMU ends after 0.81 s (header + 163 samples at 200 Hz): a warning; the frames later than the last sample plus
+# the 0.1 s gap tolerance are not processed
+file(COPY ${WORK}/seq/ DESTINATION ${WORK}/short)
+file(STRINGS ${WORK}/seq/imu0/data.csv imu)
+list(SUBLIST imu 0 164 imu)
+list(JOIN imu "\n" text)
+file(WRITE ${WORK}/short/imu0/data.csv "${text}\n")
+run(0 ${FLYPI} --sequence ${WORK}/short --out ${WORK}/out_short --quiet)
+if(NOT last_err MATCHES "ends early")
+  message(FATAL_ERROR "no warning about the IMU ending early: ${last_err}")
+endif()
+expect_rows(${WORK}/out_short/odometry.csv 29 "a header and the 28 frames up to 0.9 s")
+# nothing overwritten: a second run into the same folder is refused and the files stay
+file(SHA256 ${WORK}/out/trajectory.txt before)
+run(2 ${FLYPI} --sequence ${WORK}/seq --out ${WORK}/out --quiet)
+file(SHA256 ${WORK}/out/trajectory.txt after)
+if(NOT before STREQUAL after)
+  message(FATAL_ERROR "a refused run changed trajectory.txt")
+endif()
+# the output folder may not be the input
+run(2 ${FLYPI} --sequence ${WORK}/seq --out ${WORK}/seq/sub --quiet)
