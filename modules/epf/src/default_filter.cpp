@@ -347,7 +347,7 @@ template <typename WT>
 struct BoxRow {
     typedef typename SimdOf<WT>::V V;
     /** Elements per range: a multiple of 4, so the four-at-a-time steps split a row as they would whole. */
-    static const int chunk = 16;
+    static constexpr int chunk = 16;  // constexpr: inline in C++17, so std::min(chunk, ...) needs no definition
     const WT* p;
     int len, r, cnF, nv;
     V acc[8];
