@@ -1,6 +1,7 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // The IMU noise presets and the EuRoC imu0/data.csv layout.
 #include "precomp.hpp"
+#include "csv_numbers.hpp"
 #include <iomanip>
 
 namespace cv {
@@ -42,10 +43,7 @@ void writeImuCsv(const std::string& path, const std::vector<ImuSample>& samples)
 std::vector<ImuSample> readImuCsv(const std::string& path) {
     std::vector<ImuSample> out;
     detail::forEachDataLine(path, "readImuCsv", [&](int lineNo, const std::string& line) {
-        std::vector<double> v;
-        std::stringstream ss(line);
-        std::string cell;
-        while (std::getline(ss, cell, ',')) v.push_back(detail::parseNumber(cell, path, lineNo, (int)v.size() + 1));
+        const std::vector<double> v = internal::parseCsvNumbers(line, path, lineNo);
         if (v.size() != 7)
             CV_Error_(Error::StsParseError, ("%s:%d: expected 7 columns (timestamp, gyro xyz, acc xyz), got %d",
                                              path.c_str(), lineNo, (int)v.size()));

@@ -142,6 +142,8 @@ OmniSequence OmniSequence::open(const std::string& folder) {
     }
     const std::string imu = fs::join(folder, "imu0/data.csv");
     if (fs::exists(imu)) seq.imuCsv = imu;
+    const std::string wheels = fs::join(folder, "wheels0/data.csv");
+    if (fs::exists(wheels)) seq.wheelCsv = wheels;
     const std::string imuYaml = fs::join(folder, "imu0/sensor.yaml");
     if (fs::exists(imuYaml)) seq.imuYaml = imuYaml;
     const std::string cameraYaml = fs::join(folder, "cam0/sensor.yaml");

@@ -1,32 +1,44 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
-// IMU synthesis from a flight: white noise + bias random walk (Kalibr / EuRoC noise model).
+// IMU synthesis from a body motion: white noise + bias random walk (Kalibr / EuRoC noise model).
 #include "precomp.hpp"
 
 namespace cv {
 namespace omnisim {
 
-std::vector<ImuSample> synthesizeImu(const Flight& flight, double rate, const ImuNoise& noise, uint64 seed,
-                                     double timeOffset) {
-    if (!(rate > 0)) CV_Error_(Error::StsBadArg, ("synthesizeImu: rate must be > 0, got %g", rate));
-    RNG rng(seed);
-    const double sqrtRate = std::sqrt(rate);
-    Vec3d bg = noise.gyroBias0, ba = noise.accBias0;
-    auto gauss3 = [&rng](double sigma) {
-        return Vec3d(rng.gaussian(sigma), rng.gaussian(sigma), rng.gaussian(sigma));
+ImuSynthesizer::ImuSynthesizer(double rate, const ImuNoise& noise, uint64 seed, double timeOffset)
+    : rate_(rate), timeOffset_(timeOffset), noise_(noise), rng_(seed), bg_(noise.gyroBias0), ba_(noise.accBias0) {
+    if (!(rate > 0) || !std::isfinite(rate)) CV_Error_(Error::StsBadArg, ("synthesizeImu: rate must be > 0, got %g", rate));
+}
+
+std::vector<ImuSample> ImuSynthesizer::readUpTo(const std::function<FlightState(double)>& state, double tEnd) {
+    const double sqrtRate = std::sqrt(rate_);
+    auto gauss3 = [this](double sigma) {
+        return Vec3d(rng_.gaussian(sigma), rng_.gaussian(sigma), rng_.gaussian(sigma));
     };
     std::vector<ImuSample> out;
-    const int n = (int)std::floor(flight.duration() * rate + 1e-9);
-    for (int i = 0; i <= n; ++i) {
-        const FlightState st = flight.state(i / rate);
+    for (; next_ <= (long)std::floor(tEnd * rate_ + 1e-9); ++next_) {
+        const FlightState st = state(next_ / rate_);
         ImuSample s;
-        s.t = st.t + timeOffset;
-        s.gyro = st.omegaBody + bg + gauss3(noise.gyroNoise * sqrtRate);
-        s.acc = st.R.t() * (st.acceleration + Vec3d(0, 0, 9.81)) + ba + gauss3(noise.accNoise * sqrtRate);
+        s.t = st.t + timeOffset_;
+        s.gyro = st.omegaBody + bg_ + gauss3(noise_.gyroNoise * sqrtRate);
+        s.acc = st.R.t() * (st.acceleration + Vec3d(0, 0, 9.81)) + ba_ + gauss3(noise_.accNoise * sqrtRate);
         out.push_back(s);
-        bg += gauss3(noise.gyroBiasWalk / sqrtRate);
-        ba += gauss3(noise.accBiasWalk / sqrtRate);
+        bg_ += gauss3(noise_.gyroBiasWalk / sqrtRate);
+        ba_ += gauss3(noise_.accBiasWalk / sqrtRate);
     }
     return out;
+}
+
+std::vector<ImuSample> synthesizeImu(const Flight& flight, double rate, const ImuNoise& noise, uint64 seed,
+                                     double timeOffset) {
+    ImuSynthesizer imu(rate, noise, seed, timeOffset);
+    return imu.readUpTo([&flight](double t) { return flight.state(t); }, flight.duration());
+}
+
+std::vector<ImuSample> synthesizeImu(const GroundVehicle& vehicle, double rate, const ImuNoise& noise, uint64 seed,
+                                     double timeOffset) {
+    ImuSynthesizer imu(rate, noise, seed, timeOffset);
+    return imu.readUpTo([&vehicle](double t) { return vehicle.state(t); }, vehicle.time());
 }
 
 }  // namespace omnisim

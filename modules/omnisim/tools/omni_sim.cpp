@@ -3,6 +3,9 @@
 //   omni_sim --scene urban_canyon|indoor|office_eight --out DIR [--frames N] [--seed K] [--trajectory-only]
 //            [--imu-preset ideal|good|cheap] [--time-offset S] [--drop-rate P] [--size PX] [--supersample K]
 //            [--depth] [--threads N] [--calibration fit|target] [--force]
+//            [--vehicle flight|ground] [--camera-rate HZ] [--slip P] [--lateral-slip S] [--speed M/S]
+// --vehicle ground (scenes urban_canyon: the 200 m street loop, indoor: the 3 m circle twice) drives a
+// differential-drive robot along the scene's ground route and also writes wheels0/data.csv (wheel rim speeds).
 // Exit codes: 0 success, 1 target calibration found too few boards, 2 bad input.
 #include "opencv2/omnidata.hpp"
 #include "opencv2/omnisim.hpp"
@@ -25,15 +28,22 @@ namespace {
 const char* kUsage =
     "usage: omni_sim --scene urban_canyon|indoor|office_eight --out DIR [--frames N] [--seed K] [--trajectory-only]\n"
     "                [--imu-preset ideal|good|cheap] [--time-offset S] [--drop-rate P] [--size PX]\n"
-    "                [--supersample K] [--depth] [--threads N] [--calibration fit|target] [--force]";
+    "                [--supersample K] [--depth] [--threads N] [--calibration fit|target] [--force]\n"
+    "                [--vehicle flight|ground] [--camera-rate HZ] [--slip P] [--lateral-slip S] [--speed M/S]\n"
+    "  --vehicle ground  a wheeled robot on the scene's ground route (urban_canyon, indoor); writes wheels0/data.csv\n"
+    "  --camera-rate     frames per second (default 30)\n"
+    "  --slip            ground vehicle: longitudinal wheel slip, fraction in [0, 0.5] (encoders over-read by 1 + P)\n"
+    "  --lateral-slip    ground vehicle: sideways skid in turns, seconds (skid speed = S * v * yaw rate)\n"
+    "  --speed           ground vehicle: cruise speed in m/s (default 1.5)";
 
-const double kCameraRate = 30.0, kImuRate = 200.0;
+const double kImuRate = 200.0;
 
 struct Options {
     SceneType scene = SceneType::INDOOR;
     std::string sceneArg, out, imuPreset = "good", calibration = "fit";
     long frames = -1, seed = 0, size = 480, supersample = 2, threads = 2;
-    double timeOffset = 0, dropRate = 0;
+    double timeOffset = 0, dropRate = 0, cameraRate = 30, slip = 0, lateralSlip = 0, speed = 1.5;
+    std::string vehicle = "flight";
     bool trajectoryOnly = false, depth = false, force = false;
 };
 
@@ -56,6 +66,11 @@ Options parse(int argc, char** argv) {
         else if (f == "--threads") o.threads = a.integer(f);
         else if (f == "--calibration") o.calibration = a.value(f);
         else if (f == "--force") o.force = true;
+        else if (f == "--vehicle") o.vehicle = a.value(f);
+        else if (f == "--camera-rate") o.cameraRate = a.number(f);
+        else if (f == "--slip") o.slip = a.number(f);
+        else if (f == "--lateral-slip") o.lateralSlip = a.number(f);
+        else if (f == "--speed") o.speed = a.number(f);
         else if (f == "--help" || f == "-h") { std::cout << kUsage << "\n"; std::exit(kOk); }
         else throw UsageError{"unknown argument '" + f + "'"};
     }
@@ -72,6 +87,14 @@ Options parse(int argc, char** argv) {
     if (o.threads < 1 || o.threads > 64) throw UsageError{"--threads must be in [1, 64]"};
     if (!(o.dropRate >= 0 && o.dropRate < 1)) throw UsageError{"--drop-rate must be in [0, 1)"};
     if (!(std::abs(o.timeOffset) <= 1)) throw UsageError{"--time-offset must be within [-1, 1] s"};
+    if (o.vehicle != "flight" && o.vehicle != "ground")
+        throw UsageError{"--vehicle must be flight or ground, got '" + o.vehicle + "'"};
+    if (!(o.cameraRate >= 1 && o.cameraRate <= 200)) throw UsageError{"--camera-rate must be in [1, 200] Hz"};
+    if (!(o.slip >= 0 && o.slip <= 0.5)) throw UsageError{"--slip must be in [0, 0.5]"};
+    if (!(o.lateralSlip >= 0 && o.lateralSlip <= 1)) throw UsageError{"--lateral-slip must be in [0, 1] s"};
+    if (!(o.speed > 0 && o.speed <= 3)) throw UsageError{"--speed must be in (0, 3] m/s"};
+    if (o.vehicle == "ground" && o.scene == SceneType::OFFICE_EIGHT)
+        throw UsageError{"--vehicle ground needs --scene urban_canyon or indoor"};
     return o;
 }
 
@@ -91,7 +114,7 @@ void writeCameraYaml(const std::string& path, const HyperbolicCamera& cam, const
     Vec3d t_BC;
     Flight::cameraToBody(R_BC, t_BC);
     fs << "R_body_camera" << Mat(R_BC) << "t_body_camera" << Mat(t_BC);
-    fs << "camera_rate_hz" << kCameraRate << "imu_rate_hz" << kImuRate << "imu_preset" << o.imuPreset
+    fs << "camera_rate_hz" << o.cameraRate << "imu_rate_hz" << kImuRate << "imu_preset" << o.imuPreset
        << "imu_time_offset_s" << o.timeOffset;
     const ImuNoise n = ImuNoise::preset(o.imuPreset);
     fs << "gyroscope_noise_density" << n.gyroNoise << "gyroscope_random_walk" << n.gyroBiasWalk
@@ -108,7 +131,7 @@ void writeRigYaml(SequenceWriter& writer, const Options& o) {
     writeSensorYaml(writer.path("imu0/sensor.yaml"), imu);
     SensorYaml cam;
     cam.sensorType = "camera";
-    cam.rateHz = kCameraRate;
+    cam.rateHz = o.cameraRate;
     cam.resolution = Size(o.size, o.size);
     Flight::cameraToBody(cam.R_BS, cam.t_BS);
     utils::fs::createDirectories(writer.path("cam0"));
@@ -122,13 +145,51 @@ StampedPose cameraPose(const FlightState& st) {
     return StampedPose::fromRotation(st.t, st.position + st.R * t_BC, st.R * R_BC);
 }
 
+/** The body motion: a flight of the scene, or the ground vehicle driven along the scene's ground route. */
+struct Motion {
+    Ptr<Flight> flight;
+    Ptr<GroundVehicle> ground;
+    double duration() const { return flight ? flight->duration() : ground->time(); }
+    double pathLength() const { return flight ? flight->pathLength() : ground->pathLength(); }
+    FlightState state(double t) const { return flight ? flight->state(t) : ground->state(t); }
+    std::vector<ImuSample> imu(const ImuNoise& noise, uint64 seed, double offset) const {
+        return flight ? synthesizeImu(*flight, kImuRate, noise, seed, offset)
+                      : synthesizeImu(*ground, kImuRate, noise, seed, offset);
+    }
+};
+
+Motion makeMotion(const Options& o) {
+    Motion m;
+    if (o.vehicle == "flight") {
+        m.flight = makePtr<Flight>(o.scene);
+        return m;
+    }
+    GroundVehicleOptions vehicle;
+    vehicle.lateralSlip = o.lateralSlip;
+    RouteFollowerOptions follower;
+    follower.cruiseSpeed = o.speed;
+    if (o.scene == SceneType::INDOOR) follower.cruiseSpeed = std::min(o.speed, 0.6);  // a 1.5 m radius circle
+    m.ground = makePtr<GroundVehicle>(driveRoute(groundRoute(o.scene), vehicle, follower));
+    return m;
+}
+
+/** wheels0/data.csv of the ground vehicle up to the last frame (encoder seed from the scene seed). */
+void writeWheels(SequenceWriter& writer, const Options& o, const GroundVehicle& vehicle, double lastTime) {
+    WheelEncoderOptions enc;
+    enc.longitudinalSlip = o.slip;
+    std::vector<WheelSample> wheels = synthesizeWheels(vehicle, enc, (uint64)o.seed * 31 + 7);
+    while (!wheels.empty() && wheels.back().t > lastTime + 1e-9) wheels.pop_back();
+    utils::fs::createDirectories(writer.path("wheels0"));
+    writeWheelCsv(writer.path("wheels0/data.csv"), wheels);
+}
+
 int run(const Options& o) {
     setNumThreads((int)o.threads);
-    const Flight flight(o.scene);
-    const long available = (long)std::floor(flight.duration() * kCameraRate + 1e-9) + 1;
+    const Motion motion = makeMotion(o);
+    const long available = (long)std::floor(motion.duration() * o.cameraRate + 1e-9) + 1;
     if (o.frames > available)
-        throw UsageError{format("--frames %ld exceeds the %ld frames of the %s flight", o.frames, available,
-                                o.sceneArg.c_str())};
+        throw UsageError{format("--frames %ld exceeds the %ld frames of the %s %s", o.frames, available,
+                                o.sceneArg.c_str(), o.vehicle == "flight" ? "flight" : "ground route")};
     const long frames = o.frames > 0 ? o.frames : available;
     prepareOutputDir(o.out, o.force);
     SequenceWriter writer(o.out);
@@ -171,10 +232,10 @@ int run(const Options& o) {
     double lastTime = 0;
     const auto start = std::chrono::steady_clock::now();
     for (long i = 0; i < frames; ++i) {
-        const double t = i / kCameraRate;
+        const double t = i / o.cameraRate;
         lastTime = t;
         if (i > 0 && o.dropRate > 0 && dropRng.uniform(0.0, 1.0) < o.dropRate) { ++dropped; continue; }
-        const StampedPose pose = cameraPose(flight.state(t));
+        const StampedPose pose = cameraPose(motion.state(t));
         Mat image, depth;
         if (renderer) renderer->render(scene, pose, image, o.depth ? &depth : nullptr, (uint64)(o.seed * 100003 + i));
         writer.addFrame((int)i + 1, t, pose, image, depth);  // Multi-FoV ids start at 1
@@ -189,27 +250,28 @@ int run(const Options& o) {
     writer.finish();
 
     // IMU over the rendered time span (plus the whole flight when all frames are requested).
-    std::vector<ImuSample> imu = synthesizeImu(flight, kImuRate, ImuNoise::preset(o.imuPreset), (uint64)o.seed + 1,
-                                               o.timeOffset);
+    std::vector<ImuSample> imu = motion.imu(ImuNoise::preset(o.imuPreset), (uint64)o.seed + 1, o.timeOffset);
     while (!imu.empty() && imu.back().t > lastTime + o.timeOffset + 1e-9) imu.pop_back();
     utils::fs::createDirectories(writer.path("imu0"));
     writeImuCsv(writer.path("imu0/data.csv"), imu);
     writeRigYaml(writer, o);
+    if (motion.ground) writeWheels(writer, o, *motion.ground, lastTime);
 
     Trajectory body;
     for (long i = 0; i < frames; ++i) {
-        const FlightState st = flight.state(i / kCameraRate);
+        const FlightState st = motion.state(i / o.cameraRate);
         body.push_back(StampedPose::fromRotation(st.t, st.position, st.R));
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::ofstream js(writer.path("summary.json"));
     js << "{\n  \"scene\": \"" << o.sceneArg << "\",\n  \"seed\": " << o.seed << ",\n  \"frames\": " << written
        << ",\n  \"dropped_frames\": " << dropped << ",\n  \"rendered\": " << (renderer ? "true" : "false")
-       << ",\n  \"image_size\": [" << o.size << ", " << o.size << "],\n  \"camera_rate_hz\": " << kCameraRate
+       << ",\n  \"image_size\": [" << o.size << ", " << o.size << "],\n  \"camera_rate_hz\": " << o.cameraRate
        << ",\n  \"imu_rate_hz\": " << kImuRate << ",\n  \"imu_samples\": " << imu.size() << ",\n  \"imu_preset\": \""
        << o.imuPreset << "\",\n  \"imu_time_offset_s\": " << o.timeOffset << ",\n  \"duration_s\": " << lastTime
-       << ",\n  \"path_length_m\": " << pathLength(body) << ",\n  \"flight_path_length_m\": " << flight.pathLength()
-       << ",\n  \"flight_duration_s\": " << flight.duration() << ",\n  \"calibration\": \"" << o.calibration
+       << ",\n  \"path_length_m\": " << pathLength(body) << ",\n  \"flight_path_length_m\": " << motion.pathLength()
+       << ",\n  \"flight_duration_s\": " << motion.duration() << ",\n  \"vehicle\": \"" << o.vehicle << "\",\n  \"wheel_slip\": " << o.slip
+       << ",\n  \"calibration\": \"" << o.calibration
        << "\",\n  \"calibration_rms_px\": " << calibRms << ",\n  \"wall_time_s\": " << seconds << "\n}\n";
     if (!js) throw UsageError{"cannot write summary.json"};
     std::printf("omni_sim: wrote %d frames (%d dropped) of %s to %s\n", written, dropped, o.sceneArg.c_str(), o.out.c_str());

@@ -9,13 +9,18 @@ The simulator behind `omni_sim`: smooth quadrotor flights for three synthetic sc
 (cv::omnisim::Flight), the textured scenes (cv::omnisim::SyntheticScene), a CPU ray caster rendering them
 through the exact hyperbolic mirror (cv::omnisim::OmniRenderer), IMU synthesis with the Kalibr noise model
 (cv::omnisim::synthesizeImu) and an OCamCalib-style calibration from rendered checkerboard views
-(cv::omnisim::calibrateFromRenderedTarget).
+(cv::omnisim::calibrateFromRenderedTarget). For ground robots: a planar differential-drive vehicle
+(cv::omnisim::GroundVehicle) driven along a route by a pure-pursuit controller (cv::omnisim::RouteFollower,
+cv::omnisim::driveRoute) and its wheel encoders (cv::omnisim::WheelEncoder).
 
 Dependencies: cv::omnicam, cv::omnieval, cv::omnidata, calib3d. The estimator (cv::omnivio) does not depend
 on this module; only its tests and tools use it.
 */
 
 #include "opencv2/omnisim/flight.hpp"
+#include "opencv2/omnisim/ground_vehicle.hpp"
+#include "opencv2/omnisim/route_follower.hpp"
+#include "opencv2/omnisim/wheel_encoder.hpp"
 #include "opencv2/omnisim/synthetic_scene.hpp"
 #include "opencv2/omnisim/renderer.hpp"
 #include "opencv2/omnisim/imu_synthesis.hpp"

@@ -34,6 +34,7 @@ public readers (mdso's MultiFovReader) read it:
     info/mask.png                 optional valid-pixel mask (255 = mirror area)
     stamped_groundtruth.txt       rpg-style "t tx ty tz qx qy qz qw" (ours)
     imu0/data.csv                 EuRoC-style IMU (ours)
+    wheels0/data.csv              wheel rim speeds of a ground robot (ours, readWheelCsv; optional)
     imu0/sensor.yaml              EuRoC-style IMU noise densities and rate (optional, readSensorYaml)
     cam0/sensor.yaml              EuRoC-style camera-to-body (IMU) transform T_BS (optional, readSensorYaml)
 
@@ -52,6 +53,7 @@ public:
     Ptr<omnicam::PolynomialCamera> camera;        //!< info/intrinsics.txt, empty if absent
     Mat mask;                            //!< info/mask.png, empty if absent
     std::string imuCsv;                  //!< path of imu0/data.csv, "" if absent
+    std::string wheelCsv;                //!< path of wheels0/data.csv (readWheelCsv), "" if absent
     std::string imuYaml;                 //!< path of imu0/sensor.yaml, "" if absent
     std::string cameraYaml;              //!< path of cam0/sensor.yaml, "" if absent
     std::string calibrationFile;         //!< the file camera was read from ("" if none)

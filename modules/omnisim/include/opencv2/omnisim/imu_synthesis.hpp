@@ -4,12 +4,32 @@
 
 #include "opencv2/omnidata/imu.hpp"
 #include "opencv2/omnisim/flight.hpp"
+#include "opencv2/omnisim/ground_vehicle.hpp"
+#include <functional>
 
 namespace cv {
 namespace omnisim {
 
 //! @addtogroup omnisim
 //! @{
+
+/** @brief Incremental IMU synthesis from any body motion (the noise model of ImuNoise: white noise plus bias
+random walks). Sample i is taken at i / rate from the state the caller's function gives for that time; the
+closed loop (a vehicle driven step by step) reads the samples as the motion goes on. */
+class CV_EXPORTS ImuSynthesizer {
+public:
+    /** @brief rate in Hz (> 0, StsBadArg otherwise); timeOffset is added to every timestamp. */
+    ImuSynthesizer(double rate, const omnidata::ImuNoise& noise, uint64 seed = 1, double timeOffset = 0);
+    /** @brief The samples with (true) times up to tEnd not read yet; state(t) gives the body state at t. */
+    std::vector<omnidata::ImuSample> readUpTo(const std::function<FlightState(double)>& state, double tEnd);
+
+private:
+    double rate_, timeOffset_;
+    omnidata::ImuNoise noise_;
+    RNG rng_;
+    Vec3d bg_, ba_;
+    long next_ = 0;
+};
 
 /** @brief Samples the IMU of a flight.
 @param flight the flight.
@@ -19,6 +39,11 @@ namespace omnisim {
 @param timeOffset added to every IMU timestamp (the IMU clock runs ahead by this many seconds). */
 CV_EXPORTS std::vector<omnidata::ImuSample> synthesizeImu(const Flight& flight, double rate, const omnidata::ImuNoise& noise,
                                                 uint64 seed = 1, double timeOffset = 0);
+
+/** @brief Samples the IMU of a ground vehicle over its driven history, from time 0 to vehicle.time(). */
+CV_EXPORTS std::vector<omnidata::ImuSample> synthesizeImu(const GroundVehicle& vehicle, double rate,
+                                                          const omnidata::ImuNoise& noise, uint64 seed = 1,
+                                                          double timeOffset = 0);
 
 //! @}
 

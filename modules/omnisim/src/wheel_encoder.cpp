@@ -1,0 +1,49 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// Wheel encoder synthesis: quantised tick counts, traction slip and timing noise (issue #13, WheelPi).
+#include "precomp.hpp"
+
+namespace cv {
+namespace omnisim {
+
+void WheelEncoderOptions::validate() const {
+    if (!(rate > 0) || !std::isfinite(rate))
+        CV_Error_(Error::StsBadArg, ("WheelEncoderOptions: rate must be > 0, got %g", rate));
+    if (ticksPerRevolution < 1)
+        CV_Error_(Error::StsBadArg, ("WheelEncoderOptions: ticksPerRevolution must be >= 1, got %d", ticksPerRevolution));
+    if (!(wheelRadius > 0) || !std::isfinite(wheelRadius))
+        CV_Error_(Error::StsBadArg, ("WheelEncoderOptions: wheelRadius must be > 0, got %g", wheelRadius));
+    if (!(longitudinalSlip >= 0 && longitudinalSlip <= 0.5))
+        CV_Error_(Error::StsBadArg, ("WheelEncoderOptions: longitudinalSlip must be in [0, 0.5], got %g", longitudinalSlip));
+    if (!(speedNoise >= 0) || !std::isfinite(speedNoise))
+        CV_Error_(Error::StsBadArg, ("WheelEncoderOptions: speedNoise must be >= 0, got %g", speedNoise));
+}
+
+WheelEncoder::WheelEncoder(const WheelEncoderOptions& options, uint64 seed) : options_(options), rng_(seed) {
+    options_.validate();
+}
+
+std::vector<WheelSample> WheelEncoder::readUpTo(const GroundVehicle& vehicle) {
+    const WheelEncoderOptions& o = options_;
+    const double ticksPerMetre = o.ticksPerRevolution / (2 * CV_PI * o.wheelRadius);
+    const double dt = 1 / o.rate;
+    std::vector<WheelSample> out;
+    for (; next_ / o.rate <= vehicle.time() + 1e-9; ++next_) {
+        const double t = next_ / o.rate;
+        const Vec2d distance = vehicle.wheelDistances(std::min(t, vehicle.time())) * (1 + o.longitudinalSlip);
+        const Vec2d ticks(std::floor(distance[0] * ticksPerMetre), std::floor(distance[1] * ticksPerMetre));
+        WheelSample s;
+        s.t = t;
+        s.left = (ticks[0] - lastTicks_[0]) / ticksPerMetre / dt + rng_.gaussian(o.speedNoise);
+        s.right = (ticks[1] - lastTicks_[1]) / ticksPerMetre / dt + rng_.gaussian(o.speedNoise);
+        lastTicks_ = ticks;
+        out.push_back(s);
+    }
+    return out;
+}
+
+std::vector<WheelSample> synthesizeWheels(const GroundVehicle& vehicle, const WheelEncoderOptions& options, uint64 seed) {
+    return WheelEncoder(options, seed).readUpTo(vehicle);
+}
+
+}  // namespace omnisim
+}  // namespace cv
