@@ -46,15 +46,17 @@ void GroundVehicle::drive(const GroundCommand& command, double dt) {
     while (time() < tEnd - 1e-12) {
         Step s = steps_.back();
         const double h = std::min(o.step, tEnd - s.t);
-        // Rates of this step (held over it): the lag towards the command, within the acceleration limit.
-        const double dv = clampAbs((vCmd - s.v) / o.responseTime, o.maxAcceleration);
-        const double dw = (wCmd - s.omega) / o.responseTime;
+        // Critically damped second-order response towards the command: acceleration and angular acceleration
+        // stay continuous (an IMU integrated with the trapezoidal rule sees no jumps), within the limit.
+        const double wn = 1 / o.responseTime;
+        const double jerk = wn * wn * (vCmd - s.v) - 2 * wn * s.dv;
+        const double dAlpha = wn * wn * (wCmd - s.omega) - 2 * wn * s.domega;
         Step n = s;
         n.t = s.t + h;
-        n.v = s.v + dv * h;
-        n.omega = s.omega + dw * h;
-        n.dv = dv;
-        n.domega = dw;
+        n.dv = clampAbs(s.dv + jerk * h, o.maxAcceleration);
+        n.domega = s.domega + dAlpha * h;
+        n.v = s.v + 0.5 * (s.dv + n.dv) * h;
+        n.omega = s.omega + 0.5 * (s.domega + n.domega) * h;
         // Midpoint rule for heading and position; the skid slides the body to the outside of the turn.
         const double vm = 0.5 * (s.v + n.v), wm = 0.5 * (s.omega + n.omega);
         const double yawMid = s.yaw + 0.5 * wm * h;
@@ -80,8 +82,8 @@ GroundVehicle::Step GroundVehicle::interpolate(double t) const {
     const Step& a = *(it - 1);
     const double w = (t - a.t) / (b.t - a.t);
     auto mix = [w](double x, double y) { return x + w * (y - x); };
-    // The rates (dv, domega) are those of the step that ends at b.
-    return Step{t, mix(a.x, b.x), mix(a.y, b.y), mix(a.yaw, b.yaw), mix(a.v, b.v), mix(a.omega, b.omega), b.dv, b.domega,
+    return Step{t, mix(a.x, b.x), mix(a.y, b.y), mix(a.yaw, b.yaw), mix(a.v, b.v), mix(a.omega, b.omega), mix(a.dv, b.dv),
+                mix(a.domega, b.domega),
                 mix(a.left, b.left), mix(a.right, b.right), mix(a.path, b.path)};
 }
 

@@ -152,7 +152,7 @@ GroundVehicle driveRoute(const std::vector<Vec2d>& waypoints, const GroundVehicl
         const Vec3d pose = vehicle.planarPose(vehicle.time());
         vehicle.drive(follower.command(Vec2d(pose[0], pose[1]), pose[2]), dt);
     }
-    vehicle.drive(GroundCommand(), 1.0);
+    vehicle.drive(GroundCommand(), 2.0);
     return vehicle;
 }
 

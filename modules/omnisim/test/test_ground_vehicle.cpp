@@ -1,5 +1,5 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
-// The ground vehicle (analytic lag response, circle, skid, derivatives), its IMU, the route follower on the
+// The ground vehicle (analytic step response, circle, skid, derivatives), its IMU, the route follower on the
 // standard routes, and the wheel encoders (quantisation, slip), with bad input.
 #include "test_precomp.hpp"
 
@@ -8,17 +8,23 @@ namespace {
 
 GroundVehicleOptions unlimited() {
     GroundVehicleOptions o;
-    o.maxAcceleration = 1e3;  // the pure first-order lag, so the response is analytic
+    o.maxAcceleration = 1e3;  // the pure second-order response, so it is analytic
     return o;
 }
 
-TEST(Omnisim_GroundVehicle, straightLineFollowsTheFirstOrderLag) {
+TEST(Omnisim_GroundVehicle, straightLineFollowsTheCriticallyDampedResponse) {
     GroundVehicle car(unlimited());
     car.drive(GroundCommand{1.0, 0.0}, 2.0);
-    const double tau = 0.15, t = 2.0;
+    const double wn = 1 / 0.15;
+    for (double t : {0.1, 0.3, 2.0}) {
+        const FlightState st = car.state(t);
+        const double e = std::exp(-wn * t);
+        EXPECT_NEAR(st.velocity[0], 1 - (1 + wn * t) * e, 2e-3) << t;              // step response (Euler, 1 ms)
+        EXPECT_NEAR(st.position[0], t - 2 / wn + (2 / wn + t) * e, 2e-3) << t;     // its integral
+        EXPECT_NEAR(st.acceleration[0], wn * wn * t * e, 2e-2) << t;               // its derivative
+    }
+    const double t = 2.0;
     const FlightState st = car.state(t);
-    EXPECT_NEAR(st.velocity[0], 1 - std::exp(-t / tau), 1e-3);            // v(t) = 1 - exp(-t / tau)
-    EXPECT_NEAR(st.position[0], t - tau * (1 - std::exp(-t / tau)), 1e-3);  // its integral
     EXPECT_NEAR(st.position[1], 0, 1e-12);
     EXPECT_NEAR(st.position[2], car.options().bodyHeight, 1e-12);
     EXPECT_NEAR(car.pathLength(), st.position[0], 1e-9);
@@ -52,7 +58,7 @@ TEST(Omnisim_GroundVehicle, velocityAndAccelerationAreTheDerivativesAndTheSkidIs
     for (double t : {1.0, 2.5, 3.3, 5.5}) {
         const FlightState a = car.state(t - h), b = car.state(t), c = car.state(t + h);
         EXPECT_LT(cv::norm((c.position - a.position) / (2 * h) - b.velocity), 2e-3) << "t=" << t;
-        EXPECT_LT(cv::norm((c.velocity - a.velocity) / (2 * h) - b.acceleration), 5e-2) << "t=" << t;
+        EXPECT_LT(cv::norm((c.velocity - a.velocity) / (2 * h) - b.acceleration), 2e-3) << "t=" << t;
         const Vec3d vBody = b.R.t() * b.velocity;
         EXPECT_NEAR(vBody[1], -o.lateralSlip * vBody[0] * b.omegaBody[2], 1e-9);  // skid to the outside
         EXPECT_NEAR(vBody[2], 0, 1e-12);
@@ -97,9 +103,9 @@ TEST(Omnisim_RouteFollower, urbanLoopIs200MetresAndEndsAtTheStart) {
     EXPECT_NEAR(probe.length(), 200.0, 0.05);  // chords of the 3 m half circles are 0.1 % short at most
     const GroundVehicle car = driveRoute(route);
     const Vec3d end = car.planarPose(car.time());
-    EXPECT_LT(cv::norm(Vec2d(end[0], end[1]) - route.front()), 0.1);
+    EXPECT_LT(cv::norm(Vec2d(end[0], end[1]) - route.front()), 0.2);  // the response lags the braking command
     EXPECT_NEAR(car.pathLength(), 200.0, 1.0);
-    EXPECT_LT(cv::norm(car.state().velocity), 5e-3);  // stopped (the lag leaves exp(-1 / 0.15) of the speed)
+    EXPECT_LT(cv::norm(car.state().velocity), 1e-3);  // stopped
     // Tracking: the true path stays near the route.
     RouteFollower follower(route);
     double worst = 0;

@@ -693,6 +693,10 @@ OmniVisualOdometry::~OmniVisualOdometry() = default;
 
 const VoFrameResult& OmniVisualOdometry::feedImage(double t, const Mat& image) { return impl_->feed(t, image); }
 void OmniVisualOdometry::feedImu(double t, const Vec3d& gyro, const Vec3d& acc) { impl_->feedImu(t, gyro, acc); }
+bool OmniVisualOdometry::updateEkf(const Mat& residual, const Mat& H, const Mat& R) {
+    if (!impl_->fusingImu || !impl_->ekf.isInitialized()) return false;
+    return impl_->ekf.update(residual, H, R);
+}
 VoState OmniVisualOdometry::state() const { return impl_->state; }
 const VoFrameResult& OmniVisualOdometry::lastResult() const { return impl_->result; }
 StampedPose OmniVisualOdometry::pose() const { return impl_->result.pose; }

@@ -16,7 +16,7 @@ struct CV_EXPORTS GroundVehicleOptions {
     double trackWidth = 0.30;      //!< distance between the wheel contacts (m, > 0)
     double bodyHeight = 0.50;      //!< height of the body (IMU) origin above the ground, above the axle centre (m);
                                    //!< the camera sits Flight::cameraToBody() above it
-    double responseTime = 0.15;    //!< first-order lag of speed and yaw rate behind the commands (s, > 0)
+    double responseTime = 0.15;    //!< 1 / natural frequency of the critically damped response to commands (s, > 0)
     double maxAcceleration = 1.0;  //!< limit of |dv/dt| (m/s^2, > 0)
     double maxSpeed = 3.0;         //!< commands are clamped to |v| <= maxSpeed (m/s, > 0)
     double maxYawRate = 2.0;       //!< ... and |omega| <= maxYawRate (rad/s, > 0)
@@ -38,8 +38,9 @@ struct CV_EXPORTS GroundCommand {
 /** @brief A planar, non-holonomic ground vehicle (unicycle kinematics of a differential drive) on flat ground
 z = 0, simulated from speed and yaw-rate commands.
 
-**Model.** Speed v and yaw rate omega follow the (clamped) commands with a first-order lag
-(GroundVehicleOptions::responseTime) and an acceleration limit; the body moves along its heading at v plus the
+**Model.** Speed v and yaw rate omega follow the (clamped) commands as critically damped second-order
+systems (natural frequency 1 / GroundVehicleOptions::responseTime; |dv/dt| limited), so the acceleration and the
+angular acceleration are continuous; the body moves along its heading at v plus the
 lateral skid -lateralSlip * v * omega (body y), so without skid its velocity has no lateral or vertical
 component (the non-holonomic constraint). Integrated with a fixed step; the history of all steps is kept so
 state(t) can be asked for any past time (linear interpolation between steps, velocity and acceleration from

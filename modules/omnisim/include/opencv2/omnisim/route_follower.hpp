@@ -66,7 +66,7 @@ CV_EXPORTS std::vector<Vec2d> groundRoute(SceneType scene);
 
 /** @brief Drives a vehicle along a route with the true pose in the loop: at rest for startPause seconds (so an
 IMU can initialise at rest), then RouteFollower commands at controlRate Hz until the route is finished (plus
-one second at rest) or maxDuration seconds passed. What omni_sim --vehicle ground records. Throws StsBadArg for
+two seconds to come to rest) or maxDuration seconds passed. What omni_sim --vehicle ground records. Throws StsBadArg for
 bad rates or durations and StsError if the route was not finished in maxDuration. */
 CV_EXPORTS GroundVehicle driveRoute(const std::vector<Vec2d>& waypoints,
                                     const GroundVehicleOptions& vehicle = GroundVehicleOptions(),

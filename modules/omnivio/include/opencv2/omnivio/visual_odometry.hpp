@@ -187,6 +187,12 @@ public:
     increase (StsBadArg); non-finite values are rejected (StsBadArg). */
     void feedImu(double t, const Vec3d& gyro, const Vec3d& acc);
 
+    /** @brief Fuses another sensor's measurement (e.g. wheelVelocityMeasurement) into the EKF at its current time,
+    the last IMU sample fed; the caller linearises it at ekf().state(). See ImuEkf::update for the arguments.
+    @return false without an update if the IMU is not being fused (useImu off or the fusion abandoned) or the
+    EKF is not initialised yet, and false if its chi-square gate rejected the measurement. */
+    bool updateEkf(const Mat& residual, const Mat& H, const Mat& R);
+
     /** @brief State after the last frame. */
     VoState state() const;
     /** @brief Result of the last frame. */
