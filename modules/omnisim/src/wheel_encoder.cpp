@@ -22,6 +22,11 @@ WheelEncoder::WheelEncoder(const WheelEncoderOptions& options, uint64 seed) : op
     options_.validate();
 }
 
+double WheelEncoder::speed(double ticks, double ticksPerMetreSecond) {
+    // A wheel that did not turn reads exactly zero; the timing jitter only blurs moving counts.
+    return ticks == 0 ? 0.0 : ticks / ticksPerMetreSecond + rng_.gaussian(options_.speedNoise);
+}
+
 std::vector<WheelSample> WheelEncoder::readUpTo(const GroundVehicle& vehicle) {
     const WheelEncoderOptions& o = options_;
     const double ticksPerMetre = o.ticksPerRevolution / (2 * CV_PI * o.wheelRadius);
@@ -33,8 +38,8 @@ std::vector<WheelSample> WheelEncoder::readUpTo(const GroundVehicle& vehicle) {
         const Vec2d ticks(std::floor(distance[0] * ticksPerMetre), std::floor(distance[1] * ticksPerMetre));
         WheelSample s;
         s.t = t;
-        s.left = (ticks[0] - lastTicks_[0]) / ticksPerMetre / dt + rng_.gaussian(o.speedNoise);
-        s.right = (ticks[1] - lastTicks_[1]) / ticksPerMetre / dt + rng_.gaussian(o.speedNoise);
+        s.left = speed(ticks[0] - lastTicks_[0], ticksPerMetre * dt);
+        s.right = speed(ticks[1] - lastTicks_[1], ticksPerMetre * dt);
         lastTicks_ = ticks;
         out.push_back(s);
     }

@@ -19,7 +19,8 @@ struct CV_EXPORTS WheelEncoderOptions {
     /** @brief Longitudinal slip (fraction, in [0, 0.5]): the wheels turn this much faster than their contacts
     move over the ground (traction slip), so the encoders over-read the distance by 1 + slip. */
     double longitudinalSlip = 0;
-    double speedNoise = 0.005;      //!< white noise on each reported speed (m/s, >= 0): timing jitter of the counts
+    double speedNoise = 0.005;      //!< white noise on each reported speed of a turning wheel (m/s, >= 0): timing
+                                    //!< jitter of the counts (a wheel at rest reads 0)
 
     /** @brief Throws StsBadArg naming the field and its value if an option is out of range. */
     void validate() const;
@@ -44,6 +45,7 @@ private:
     RNG rng_;
     long next_ = 1;
     Vec2d lastTicks_;
+    double speed(double ticks, double ticksPerMetreSecond);
 };
 
 /** @brief All encoder samples of a driven vehicle (WheelEncoder over the whole history). */

@@ -1,0 +1,50 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+#ifndef ROBOVISION_WHEELPI_CLOSED_LOOP_HPP
+#define ROBOVISION_WHEELPI_CLOSED_LOOP_HPP
+
+#include "wheelpi/simulator.hpp"
+#include <vector>
+
+namespace rv {
+namespace apps {
+
+/** @brief Outcome of a closed-loop WheelPi run. */
+struct ClosedLoopResult {
+    bool finished = false;          //!< the route follower reached the last waypoint within maxDuration
+    double duration = 0;            //!< simulated seconds
+    double pathLength = 0;          //!< true path length (m)
+    double crossTrackRms = 0;       //!< true body position against the commanded route, RMS over frames (m)
+    double crossTrackMax = 0;       //!< ... maximum (m)
+    double goalError = 0;           //!< true final position against the last waypoint (m)
+    double estimateFinalError = 0;  //!< estimated against true final body position (m)
+    double renderSeconds = 0;       //!< wall time of the renderer
+    cv::omnieval::Trajectory estimate;  //!< estimated camera poses of the frames (world frame), valid ones only
+    cv::omnieval::Trajectory truth;     //!< true camera poses of all frames
+    std::vector<WheelPiEstimate> frames;  //!< per-frame estimates (world frame)
+};
+
+/** @brief Drives the simulated robot along waypoints (x, y in the world; it starts at rest on the first one,
+facing the second) with a pure-pursuit controller that sees only the ESTIMATED pose: the odometry frame of
+the pipeline is mapped into the world by the known start pose. The robot stands still for one second first
+(the IMU initialises at rest), commands go out at simulation.controlRate, camera, IMU and encoders are
+rendered from the true state each step. Throws StsBadArg for a config the pipeline or simulator rejects
+(e.g. sensors vo: the controller needs metric poses). */
+ClosedLoopResult runClosedLoop(const WheelPiConfig& config, const std::vector<cv::Vec2d>& waypoints);
+
+/** @brief The same drive with several estimators fed the same sensor data (one result each, same truth): steering
+is the index of the estimator whose pose the controller uses, or -1 to steer on the TRUE pose (open loop: what
+bench/wheelpi_bench compares the sensor combinations on). Throws StsBadArg for an empty list, a bad index or a
+steering estimator with sensors vo. */
+std::vector<ClosedLoopResult> runSimulatedDrive(const WheelPiSimulation& simulation,
+                                                const std::vector<WheelPiOptions>& estimators,
+                                                const std::vector<cv::Vec2d>& waypoints, int steering);
+
+/** @brief Maps a pose of the odometry frame (the body at the start) into the world: start (x, y) and yaw, and the
+body height of the start. */
+cv::omnieval::StampedPose odometryToWorld(const cv::omnieval::StampedPose& pose, const cv::Vec2d& start, double yaw,
+                                          double height);
+
+}  // namespace apps
+}  // namespace rv
+
+#endif

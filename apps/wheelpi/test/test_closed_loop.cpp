@@ -1,0 +1,46 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// The closed loop on a short indoor mission (96 px images): the robot reaches the goal on its estimated pose.
+#include "test_precomp.hpp"
+
+namespace opencv_test {
+namespace {
+
+WheelPiConfig shortIndoor(WheelPiSensors sensors) {
+    WheelPiConfig c;
+    c.estimator.sensors = sensors;
+    cv::omnisim::Flight::cameraToBody(c.estimator.vo.ekf.R_BC, c.estimator.vo.ekf.t_BC);
+    c.simulation.scene = "indoor";
+    c.simulation.imageSize = 96;
+    c.simulation.cameraRate = 10;
+    c.simulation.maxDuration = 40;
+    c.simulation.follower.cruiseSpeed = 0.5;
+    return c;
+}
+
+const std::vector<cv::Vec2d> kRoute = {cv::Vec2d(0, 0), cv::Vec2d(-1.5, 0), cv::Vec2d(-2.0, 0.8)};
+
+TEST(WheelPi_ClosedLoop, reachesTheGoalOnTheEstimatedPose) {
+    for (WheelPiSensors s : {WheelPiSensors::WHEELS, WheelPiSensors::ALL}) {
+        const ClosedLoopResult r = runClosedLoop(shortIndoor(s), kRoute);
+        SCOPED_TRACE(wheelPiSensorsName(s));
+        EXPECT_TRUE(r.finished);
+        EXPECT_LT(r.goalError, 0.2);          // the goal tolerance plus the braking overshoot
+        EXPECT_LT(r.crossTrackMax, 0.3);
+        EXPECT_GE(r.estimateFinalError, 0.0);
+        EXPECT_LT(r.estimateFinalError, 0.1);  // 2.5 m of driving
+        EXPECT_NEAR(r.pathLength, 2.44, 0.3);
+        EXPECT_EQ(r.truth.size(), r.frames.size());
+        EXPECT_GT(r.estimate.size(), r.frames.size() / 2);
+    }
+}
+
+TEST(WheelPi_ClosedLoop, rejectsVisionOnlyAndBadRoutes) {
+    EXPECT_NE(errorOf([] { runClosedLoop(shortIndoor(WheelPiSensors::VO), kRoute); }).find("unknown scale"), std::string::npos);
+    EXPECT_NE(errorOf([] { runClosedLoop(shortIndoor(WheelPiSensors::WHEELS), {cv::Vec2d(0, 0)}); }), "");
+    WheelPiConfig c = shortIndoor(WheelPiSensors::WHEELS);
+    c.simulation.cameraRate = 0;
+    EXPECT_NE(errorOf([&] { runClosedLoop(c, kRoute); }).find("camera_rate_hz"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace opencv_test

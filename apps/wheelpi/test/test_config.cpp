@@ -1,0 +1,41 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// The WheelPi config: the bundled file holds the defaults; bad values name file and key.
+#include "test_precomp.hpp"
+
+namespace opencv_test {
+namespace {
+
+TEST(WheelPi_Config, bundledFileHoldsTheDefaults) {
+    const WheelPiConfig c = loadWheelPiConfig(wheelpiData("wheelpi.yaml"));
+    const WheelPiConfig d;
+    EXPECT_EQ(c.estimator.sensors, WheelPiSensors::ALL);
+    EXPECT_DOUBLE_EQ(c.estimator.wheels.trackWidth, d.estimator.wheels.trackWidth);
+    EXPECT_DOUBLE_EQ(c.estimator.wheels.forwardSlipSigma, d.estimator.wheels.forwardSlipSigma);
+    EXPECT_EQ(c.estimator.vo.tracker.maxFeatures, d.estimator.vo.tracker.maxFeatures);
+    EXPECT_EQ(c.estimator.vo.window.windowLength, d.estimator.vo.window.windowLength);
+    EXPECT_EQ(c.simulation.scene, "urban_canyon");
+    EXPECT_EQ(c.simulation.imageSize, d.simulation.imageSize);
+    EXPECT_DOUBLE_EQ(c.simulation.cameraRate, d.simulation.cameraRate);
+    EXPECT_DOUBLE_EQ(c.simulation.follower.cruiseSpeed, d.simulation.follower.cruiseSpeed);
+    EXPECT_DOUBLE_EQ(c.simulation.encoder.longitudinalSlip, 0.0);
+}
+
+TEST(WheelPi_Config, badValuesNameFileAndKey) {
+    const std::string track = wheelpiData("test/bad_track.yaml");
+    const std::string e1 = errorOf([&] { loadWheelPiConfig(track); });
+    EXPECT_NE(e1.find("wheels.track_width"), std::string::npos) << e1;
+    EXPECT_NE(e1.find("bad_track.yaml"), std::string::npos) << e1;
+    const std::string e2 = errorOf([&] { loadWheelPiConfig(wheelpiData("test/bad_sensors.yaml")); });
+    EXPECT_NE(e2.find("'sensors'"), std::string::npos) << e2;
+    EXPECT_NE(e2.find("lidar"), std::string::npos) << e2;
+    EXPECT_NE(errorOf([&] { loadWheelPiConfig("/nonexistent/wheelpi.yaml"); }), "");
+}
+
+TEST(WheelPi_Config, sensorNames) {
+    for (const char* name : {"wheels", "vo", "vo+imu", "all"})
+        EXPECT_EQ(wheelPiSensorsName(parseWheelPiSensors(name)), name);
+    EXPECT_NE(errorOf([] { parseWheelPiSensors("gps"); }).find("'gps'"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace opencv_test

@@ -1,0 +1,62 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// WheelPiPipeline without images: wheels-only dead reckoning against a simulated drive, and bad input.
+#include "test_precomp.hpp"
+#include "opencv2/omnisim.hpp"
+
+namespace opencv_test {
+namespace {
+
+cv::omnicam::PolynomialCamera smallCamera() {
+    const cv::omnicam::HyperbolicCamera mirror(cv::omnicam::HyperbolicMirrorParams::standardForSize(96));
+    return cv::omnicam::PolynomialCamera::fitToModel(mirror, mirror.params().center,
+                                                     cv::Vec2d(mirror.params().selfRadius + 1, mirror.rimImageRadius() - 1), 4);
+}
+
+WheelPiOptions wheelsOnly() {
+    WheelPiOptions o;
+    o.sensors = WheelPiSensors::WHEELS;
+    return o;
+}
+
+TEST(WheelPi_Pipeline, wheelsOnlyFollowsASimulatedDrive) {
+    using namespace cv::omnisim;
+    const GroundVehicle car = driveRoute({cv::Vec2d(0, 0), cv::Vec2d(6, 0), cv::Vec2d(6, 4)});
+    WheelEncoderOptions enc;
+    enc.speedNoise = 0;
+    WheelPiPipeline p(smallCamera(), wheelsOnly());
+    for (const cv::omnidata::WheelSample& s : synthesizeWheels(car, enc)) p.feedWheels(s.t, s.left, s.right);
+    const WheelPiEstimate& e = p.feedImage(car.time(), cv::Mat());  // the image is not used by the wheels
+    ASSERT_TRUE(e.valid);
+    EXPECT_EQ(e.state, "dead-reckoning");
+    const cv::Vec3d truth = car.state().position;  // the start is the origin with yaw 0, as the odometry frame
+    // Ticks and the interval means: centimetres over 10 m.
+    EXPECT_LT(cv::norm(cv::Vec2d(e.body.position[0] - truth[0], e.body.position[1] - truth[1])), 0.05);
+    bool valid = false;
+    EXPECT_LT(cv::norm(p.bodyPoseNow(valid).position - e.body.position), 1e-9);
+    EXPECT_TRUE(valid);
+    EXPECT_EQ(p.visualOdometry(), nullptr);
+    EXPECT_EQ(p.wheelGaps(), 0);
+}
+
+TEST(WheelPi_Pipeline, badInputIsRejected) {
+    WheelPiPipeline p(smallCamera(), wheelsOnly());
+    p.feedWheels(1.0, 0.5, 0.5);
+    EXPECT_NE(errorOf([&] { p.feedWheels(0.5, 0.5, 0.5); }).find("does not increase"), std::string::npos);
+    EXPECT_NE(errorOf([&] { p.feedWheels(2.0, std::nan(""), 0.5); }).find("finite"), std::string::npos);
+    EXPECT_NE(errorOf([&] { p.feedWheels(2.0, 0.5, HUGE_VAL); }).find("finite"), std::string::npos);
+    p.feedWheels(3.0, 0.5, 0.5);  // a pause of 2 s: counted
+    EXPECT_EQ(p.wheelGaps(), 1);
+    cv::omnidata::ImuSample s;
+    s.t = 1;
+    p.feedImu(s);
+    EXPECT_NE(errorOf([&] { p.feedImu(s); }).find("does not increase"), std::string::npos);
+    WheelPiOptions bad = wheelsOnly();
+    bad.maxWheelGap = 0;
+    EXPECT_NE(errorOf([&] { WheelPiPipeline q(smallCamera(), bad); }).find("maxWheelGap"), std::string::npos);
+    bad = wheelsOnly();
+    bad.wheels.trackWidth = -1;
+    EXPECT_NE(errorOf([&] { WheelPiPipeline q(smallCamera(), bad); }).find("trackWidth"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace opencv_test

@@ -1,0 +1,4 @@
+%YAML:1.0
+---
+wheels:
+  track_width: -0.3

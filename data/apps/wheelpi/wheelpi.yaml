@@ -1,0 +1,46 @@
+%YAML:1.0
+---
+# WheelPi config: every key is optional; these are the defaults. wheelpi --config FILE.
+# (cv::FileStorage reads a comment after a word as part of it: comments go on their own lines.)
+# sensors: wheels | vo | vo+imu | all (wheelpi --sensors overrides)
+sensors: all
+# EKF IMU noise preset ideal | good | cheap; a sequence's imu0/sensor.yaml takes precedence
+imu_noise: good
+# longer pauses of the wheel stream (s) are counted and reported
+max_wheel_gap_s: 0.2
+# Differential drive; wheels0/data.csv holds rim speeds in m/s. Sigmas: forward m/s plus a fraction of the
+# speed (unmodelled slip), lateral and vertical body velocity m/s (the non-holonomic constraint), height m
+# (planar: the body stays at its start height).
+wheels:
+  track_width: 0.30
+  forward_sigma: 0.02
+  forward_slip_sigma: 0.05
+  lateral_sigma: 0.05
+  vertical_sigma: 0.02
+  planar: true
+  height_sigma: 0.02
+# method: inverse | forward | frame-to-frame
+vo:
+  method: inverse
+  max_features: 160
+  window: 10
+# wheelpi --simulate only. scene: urban_canyon | indoor; imu_preset: ideal | good | cheap; slip: longitudinal
+# wheel slip (the encoders over-read by 1 + slip); lateral_slip: s, sideways skid speed = lateral_slip * v * yaw
+# rate; cruise_speed: m/s (a mission's speed wins); lookahead: m (pure pursuit).
+simulation:
+  scene: urban_canyon
+  seed: 0
+  imu_preset: good
+  image_size: 320
+  supersample: 1
+  camera_rate_hz: 15
+  control_rate_hz: 50
+  max_duration_s: 600
+  slip: 0.0
+  lateral_slip: 0.0
+  cruise_speed: 1.5
+  lookahead: 1.0
+  wheel_rate_hz: 50
+  ticks_per_revolution: 1024
+  wheel_radius: 0.05
+  wheel_speed_noise: 0.005
