@@ -1,7 +1,8 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // wheelpi_bench: the WheelPi sensor-combination table (issue #13). For every seed the simulated robot drives the
 // scene's ground route (the 200 m urban loop by default) on its TRUE pose, and the same camera / IMU / encoder
-// data go to four estimators: wheels, vo, vo+imu, all; a second drive with wheel slip feeds wheels and all.
+// data go to five estimators: wheels, wheels+imu, vo, vo+imu, all; a second drive with wheel slip feeds the three
+// that use the wheels.
 // Prints a Markdown table (final drift = end-point error after aligning the first pose, as omnieval defines the
 // final displacement; vo is aligned with sim3, the others se3) plus the command and the machine.
 //   wheelpi_bench [--seeds 0,1,2,3] [--slip 0.05] [--scene urban_canyon|indoor] [--size 320] [--rate 15]
@@ -104,8 +105,8 @@ int body(int argc, char** argv) {
     for (int seed : seeds) {
         sim.seed = seed;
         sim.encoder.longitudinalSlip = 0;
-        const std::vector<WheelPiSensors> all = {WheelPiSensors::WHEELS, WheelPiSensors::VO, WheelPiSensors::VO_IMU,
-                                                 WheelPiSensors::ALL};
+        const std::vector<WheelPiSensors> all = {WheelPiSensors::WHEELS, WheelPiSensors::WHEELS_IMU, WheelPiSensors::VO,
+                                                 WheelPiSensors::VO_IMU, WheelPiSensors::ALL};
         std::vector<WheelPiOptions> est;
         for (WheelPiSensors s : all) est.push_back(estimator(s, imu));
         const std::vector<ClosedLoopResult> r = runSimulatedDrive(sim, est, route, -1);
@@ -113,7 +114,8 @@ int body(int argc, char** argv) {
         renderS += r.front().renderSeconds;
         if (slip <= 0) continue;
         sim.encoder.longitudinalSlip = slip;
-        const std::vector<WheelPiSensors> slipped = {WheelPiSensors::WHEELS, WheelPiSensors::ALL};
+        const std::vector<WheelPiSensors> slipped = {WheelPiSensors::WHEELS, WheelPiSensors::WHEELS_IMU,
+                                                     WheelPiSensors::ALL};
         est.clear();
         for (WheelPiSensors s : slipped) est.push_back(estimator(s, imu));
         const std::vector<ClosedLoopResult> rs = runSimulatedDrive(sim, est, route, -1);

@@ -44,6 +44,11 @@ void readVo(const ConfigReader& v, cv::omnivio::OmniVoOptions& o) {
     o.tracker.maxFeatures = v.integerOr("max_features", o.tracker.maxFeatures, 10, 5000);
     o.window.windowLength = v.integerOr("window", o.window.windowLength, 2, cv::omnivio::kMaxWindow);
     o.window.minObservations = std::min(o.window.minObservations, o.window.windowLength);
+    o.imuInitSeconds = v.realOr("imu_init_s", o.imuInitSeconds, 0.005, 10);
+    o.ekf.initialGyroBiasSigma = v.realOr("initial_gyro_bias_sigma", o.ekf.initialGyroBiasSigma, 1e-6, 1);
+    o.visionCovarianceScale = v.realOr("vision_covariance_scale", o.visionCovarianceScale, 1e-3, 1e6);
+    o.visionRotationDrift = v.realOr("vision_rotation_drift", o.visionRotationDrift, 0, 1);
+    o.visionDriftRate = v.realOr("vision_drift_rate", o.visionDriftRate, 0, 1);
 }
 
 void readSimulation(const ConfigReader& s, WheelPiSimulation& o) {
@@ -70,7 +75,7 @@ void readSimulation(const ConfigReader& s, WheelPiSimulation& o) {
 WheelPiConfig loadWheelPiConfig(const std::string& file) {
     const ConfigReader cfg = ConfigReader::open(file);
     WheelPiConfig c;
-    c.estimator.sensors = parseWheelPiSensors(oneOf(cfg, "sensors", "all", {"wheels", "vo", "vo+imu", "all"}));
+    c.estimator.sensors = parseWheelPiSensors(oneOf(cfg, "sensors", "all", {"wheels", "wheels+imu", "vo", "vo+imu", "all"}));
     c.imuNoise = oneOf(cfg, "imu_noise", c.imuNoise, {"ideal", "good", "cheap"});
     c.estimator.maxWheelGap = cfg.realOr("max_wheel_gap_s", c.estimator.maxWheelGap, 1e-3, 10);
     ConfigReader section = cfg;

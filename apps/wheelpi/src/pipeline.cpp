@@ -21,19 +21,29 @@ StampedPose compose(const StampedPose& a, const Matx33d& R, const Vec3d& t) {
 
 WheelPiSensors parseWheelPiSensors(const std::string& name) {
     if (name == "wheels") return WheelPiSensors::WHEELS;
+    if (name == "wheels+imu") return WheelPiSensors::WHEELS_IMU;
     if (name == "vo") return WheelPiSensors::VO;
     if (name == "vo+imu") return WheelPiSensors::VO_IMU;
     if (name == "all") return WheelPiSensors::ALL;
-    CV_Error_(Error::StsBadArg, ("sensors must be wheels, vo, vo+imu or all, got '%s'", name.c_str()));
+    CV_Error_(Error::StsBadArg, ("sensors must be wheels, wheels+imu, vo, vo+imu or all, got '%s'", name.c_str()));
 }
 
 std::string wheelPiSensorsName(WheelPiSensors s) {
     switch (s) {
     case WheelPiSensors::WHEELS: return "wheels";
+    case WheelPiSensors::WHEELS_IMU: return "wheels+imu";
     case WheelPiSensors::VO: return "vo";
     case WheelPiSensors::VO_IMU: return "vo+imu";
     default: return "all";
     }
+}
+
+cv::omnivio::OmniVoOptions groundVoOptions() {
+    cv::omnivio::OmniVoOptions o;
+    o.imuInitSeconds = 0.9;
+    o.ekf.initialGyroBiasSigma = 1e-3;
+    o.visionCovarianceScale = 10;
+    return o;
 }
 
 void WheelPiOptions::validate() const {
@@ -45,7 +55,9 @@ void WheelPiOptions::validate() const {
 
 struct WheelPiPipeline::Impl {
     WheelPiOptions options;
-    std::unique_ptr<OmniVisualOdometry> vo;  // null for WHEELS
+    std::unique_ptr<OmniVisualOdometry> vo;  // null for WHEELS and WHEELS_IMU
+    std::unique_ptr<ImuEkf> ekf;             // WHEELS_IMU: the EKF without vision
+    std::vector<omnidata::ImuSample> imuInit;
     WheelOdometry deadReckoning;
     WheelPiEstimate estimate;
     double lastWheelT = -HUGE_VAL, lastImuT = -HUGE_VAL, wheelMs = 0;
@@ -55,10 +67,32 @@ struct WheelPiPipeline::Impl {
         : options(o), deadReckoning(o.wheels) {
         options.vo.useImu = o.sensors == WheelPiSensors::VO_IMU || o.sensors == WheelPiSensors::ALL;
         options.validate();
-        if (o.sensors != WheelPiSensors::WHEELS) vo.reset(new OmniVisualOdometry(camera, options.vo, mask));
+        if (o.sensors == WheelPiSensors::WHEELS_IMU) ekf.reset(new ImuEkf(options.vo.ekf));
+        else if (o.sensors != WheelPiSensors::WHEELS) vo.reset(new OmniVisualOdometry(camera, options.vo, mask));
     }
 
-    bool fusesWheels() const { return options.sensors == WheelPiSensors::ALL && vo && vo->isFusingImu(); }
+    /** The EKF that takes the wheel updates, if it is running: the VO's (all) or our own (wheels+imu). */
+    const ImuEkf* fusionEkf() const {
+        if (ekf) return ekf->isInitialized() ? ekf.get() : nullptr;
+        return vo && vo->isFusingImu() && vo->ekf().isInitialized() ? &vo->ekf() : nullptr;
+    }
+
+    void feedImu(const omnidata::ImuSample& s) {
+        if (vo) vo->feedImu(s.t, s.gyro, s.acc);  // ignored by the VO unless it fuses the IMU
+        if (!ekf) return;
+        if (ekf->isInitialized()) {
+            ekf->propagate(s);
+            return;
+        }
+        // Static initialisation as the VO does it: a window of imuInitSeconds at rest, slid until it is.
+        imuInit.push_back(s);
+        if (imuInit.back().t - imuInit.front().t < options.vo.imuInitSeconds) return;
+        try {
+            ekf->initializeAtRest(imuInit);
+        } catch (const cv::Exception&) {
+            imuInit.erase(imuInit.begin(), imuInit.begin() + imuInit.size() / 2);
+        }
+    }
 
     void feedWheels(double t, double left, double right) {
         if (!std::isfinite(t) || !std::isfinite(left) || !std::isfinite(right))
@@ -71,11 +105,12 @@ struct WheelPiPipeline::Impl {
         lastWheelT = t;
         const omnidata::WheelSample s{t, left, right};
         deadReckoning.feed(s);
-        if (fusesWheels() && vo->ekf().isInitialized()) {
+        const ImuEkf* fused = fusionEkf();
+        if (fused && (ekf || options.sensors == WheelPiSensors::ALL)) {
             Mat residual, H, R;
-            wheelVelocityMeasurement(vo->ekf().state(), s, options.wheels, residual, H, R);
+            wheelVelocityMeasurement(fused->state(), s, options.wheels, residual, H, R);
             ++updates;
-            if (!vo->updateEkf(residual, H, R)) ++rejected;
+            if (!(ekf ? ekf->update(residual, H, R) : vo->updateEkf(residual, H, R))) ++rejected;
         }
         wheelMs += msSince(tick);
     }
@@ -95,6 +130,16 @@ struct WheelPiPipeline::Impl {
             e.state = voStateName(r.state);
             e.events = r.eventText();
             if (vo->isFusingImu() && vo->ekf().isInitialized()) e.velocity = vo->ekf().state().v;
+        } else if (ekf) {
+            e.valid = ekf->isInitialized();
+            if (e.valid) {
+                ekf->propagateTo(std::max(t, ekf->state().t));
+                e.camera = ekf->cameraPose();
+                e.velocity = ekf->state().v;
+                const Matx<double, 16, 16> P = ekf->covariance();
+                for (int i = 0; i < 3; ++i) e.covariance(3 + i, 3 + i) = P(i, i);
+            }
+            e.state = e.valid ? "imu+wheels" : "waiting-for-imu";
         } else {
             e.valid = deadReckoning.started();
             e.camera = compose(deadReckoning.bodyPose(), R_BC, t_BC);
@@ -115,9 +160,13 @@ struct WheelPiPipeline::Impl {
     }
 
     StampedPose bodyPoseNow(bool& valid) const {
-        if (vo && vo->isFusingImu() && vo->ekf().isInitialized()) {
+        if (const ImuEkf* f = fusionEkf()) {
             valid = true;
-            return vo->ekf().bodyPose();
+            return f->bodyPose();
+        }
+        if (ekf) {
+            valid = false;
+            return StampedPose();
         }
         if (!vo) {
             valid = deadReckoning.started();
@@ -137,7 +186,7 @@ void WheelPiPipeline::feedImu(const omnidata::ImuSample& s) {
         CV_Error_(Error::StsBadArg, ("WheelPiPipeline::feedImu: t=%.9f does not increase (previous %.9f)", s.t,
                                      impl_->lastImuT));
     impl_->lastImuT = s.t;
-    if (impl_->vo) impl_->vo->feedImu(s.t, s.gyro, s.acc);  // ignored by the VO unless it fuses the IMU
+    impl_->feedImu(s);
 }
 void WheelPiPipeline::feedWheels(double t, double left, double right) { impl_->feedWheels(t, left, right); }
 const WheelPiEstimate& WheelPiPipeline::feedImage(double t, const Mat& image) { return impl_->feedImage(t, image); }

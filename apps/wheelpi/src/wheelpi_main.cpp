@@ -1,6 +1,6 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // wheelpi: the WheelPi estimator on a recorded sequence, or the closed-loop simulation (issue #13).
-//   wheelpi --sequence DIR --out DIR [--config FILE] [--sensors wheels|vo|vo+imu|all] [--frames N] [--force]
+//   wheelpi --sequence DIR --out DIR [--config FILE] [--sensors wheels|wheels+imu|vo|vo+imu|all] [--frames N] [--force]
 //   wheelpi --simulate --mission FILE --out DIR [--config FILE] [--sensors ...] [--force]
 // Writes trajectory.txt (rpg, camera poses), odometry.csv (body), timing.csv and, with ground truth, eval.json and
 // trajectory.png. Exit codes: 0 success, 1 no estimate (or the mission was not finished), 2 bad input.
@@ -39,25 +39,34 @@ std::vector<rv::cli::Option> options() {
             {"--mission", true, "mission file (YAML waypoints, z: 0) for --simulate"},
             {"--out", true, "output folder (created; refused if not empty unless --force)"},
             {"--config", true, "WheelPi config YAML (default: built-in defaults, see data/apps/wheelpi/wheelpi.yaml)"},
-            {"--sensors", true, "wheels | vo | vo+imu | all (overrides the config)"},
+            {"--sensors", true, "wheels | wheels+imu | vo | vo+imu | all (overrides the config)"},
             {"--frames", true, "--sequence: use only the first N frames"},
             {"--quiet", false, "no progress on stderr"},
             {"--force", false, "write into a non-empty output folder"}};
 }
 
+/** Warnings are kept with the run and printed once it ran (bad input then stays one stderr line). */
 void warn(Run& run, const std::string& w, bool quiet) {
+    (void)quiet;
     run.warnings.push_back(w);
-    if (!quiet) std::cerr << kProgram << ": warning: " << w << "\n";
 }
 
-bool usesWheels(WheelPiSensors s) { return s == WheelPiSensors::WHEELS || s == WheelPiSensors::ALL; }
-bool usesImu(WheelPiSensors s) { return s == WheelPiSensors::VO_IMU || s == WheelPiSensors::ALL; }
+void printWarnings(const Run& run) {
+    for (const std::string& w : run.warnings) std::cerr << kProgram << ": warning: " << w << "\n";
+}
+
+bool usesWheels(WheelPiSensors s) {
+    return s == WheelPiSensors::WHEELS || s == WheelPiSensors::WHEELS_IMU || s == WheelPiSensors::ALL;
+}
+bool usesImu(WheelPiSensors s) {
+    return s == WheelPiSensors::WHEELS_IMU || s == WheelPiSensors::VO_IMU || s == WheelPiSensors::ALL;
+}
 
 WheelPiConfig loadConfig(const rv::cli::Args& args) {
     WheelPiConfig c = args.has("--config") ? loadWheelPiConfig(rv::cli::requireFile("--config", args.str("--config")).string())
                                            : WheelPiConfig();
     if (!args.has("--config")) cv::omnisim::Flight::cameraToBody(c.estimator.vo.ekf.R_BC, c.estimator.vo.ekf.t_BC);
-    if (args.has("--sensors")) c.estimator.sensors = parseWheelPiSensors(args.choice("--sensors", {"wheels", "vo", "vo+imu", "all"}, "all"));
+    if (args.has("--sensors")) c.estimator.sensors = parseWheelPiSensors(args.choice("--sensors", {"wheels", "wheels+imu", "vo", "vo+imu", "all"}, "all"));
     return c;
 }
 
@@ -245,6 +254,7 @@ int body(int argc, char** argv) {
         run.frames = loop.frames;
         if (!loop.finished) warn(run, format("the mission was not finished in %.0f s", config.simulation.maxDuration), quiet);
         writeOutputs(out, run, config, &loop);
+        if (!quiet) printWarnings(run);
         std::printf("%s: closed loop %s, %.1f m in %.1f s, cross-track RMS %.3f m (max %.3f), goal error %.3f m, "
                     "estimate final error %.3f m\n", kProgram, loop.finished ? "finished" : "NOT finished",
                     loop.pathLength, loop.duration, loop.crossTrackRms, loop.crossTrackMax, loop.goalError,
@@ -255,6 +265,7 @@ int body(int argc, char** argv) {
     SequenceJob job = prepareSequence(args, config, quiet);  // inputs are checked before the output folder
     const OutputFolder out("--out", outDir, args.flag("--force"), inputs);
     processSequence(job, config, maxFrames, quiet);
+    printWarnings(job.run);  // also with --quiet: a stream that ends early must not go unnoticed
     writeOutputs(out, job.run, config, nullptr);
     if (job.run.estimate.empty()) {
         std::cerr << kProgram << ": no estimate in " << job.run.frames.size() << " frames\n";

@@ -1,17 +1,19 @@
 # WheelPi tests: unit tests of the pipeline, config and closed loop (test_wheelpi), and tool tests of the program
 # (exit codes, malformed / short wheel files, a smoke run). Labels: apps, wheelpi.
+set_property(DIRECTORY APPEND PROPERTY LABELS apps wheelpi)  # every test here (gtest's PROPERTIES takes one label)
 add_executable(test_wheelpi test_main.cpp test_pipeline.cpp test_config.cpp test_closed_loop.cpp)
 target_link_libraries(test_wheelpi PRIVATE rv_wheelpi opencv_ts)
 gtest_discover_tests(test_wheelpi DISCOVERY_MODE PRE_TEST
-    PROPERTIES LABELS "apps;wheelpi;accuracy" ENVIRONMENT "OPENCV_TEST_DATA_PATH=${RV_TEST_DATA_DIR}")
+    PROPERTIES LABELS accuracy ENVIRONMENT "OPENCV_TEST_DATA_PATH=${RV_TEST_DATA_DIR}")
 
 set(data ${PROJECT_SOURCE_DIR}/data/apps/wheelpi)
 set(out ${CMAKE_CURRENT_BINARY_DIR}/tooltest)
 set(seq ${out}/seq)
 set(wp $<TARGET_FILE:wheelpi>)
-# A short rendered ground sequence (indoor circle, 96 px, 45 frames) shared by the sequence tests.
-add_test(NAME wheelpi_make_sequence COMMAND omni_sim --scene indoor --vehicle ground --out ${seq} --frames 45
-         --size 96 --supersample 1 --camera-rate 15 --force)
+# A short rendered ground sequence (indoor circle, 160 px, 90 frames: the VO initialises at about frame 30) shared
+# by the sequence tests.
+add_test(NAME wheelpi_make_sequence COMMAND omni_sim --scene indoor --vehicle ground --out ${seq} --frames 90
+         --size 160 --supersample 1 --camera-rate 15 --force)
 set_tests_properties(wheelpi_make_sequence PROPERTIES LABELS "apps;wheelpi" FIXTURES_SETUP wheelpi_seq)
 # Copies of it with a malformed and an early-ending wheels0/data.csv.
 add_test(NAME wheelpi_make_bad_wheels COMMAND ${CMAKE_COMMAND} -DSEQ=${seq} -DOUT=${out}
@@ -37,10 +39,10 @@ set_tests_properties(wheelpi_tool_bad_sensors wheelpi_tool_bad_config_value whee
                      wheelpi_tool_missing_config wheelpi_tool_non_empty_out wheelpi_tool_both_modes
                      PROPERTIES FIXTURES_REQUIRED wheelpi_seq)
 set_tests_properties(wheelpi_tool_malformed_wheels PROPERTIES FIXTURES_REQUIRED wheelpi_bad)
-# Defined behaviour for a wheel file that ends early: a warning, the run goes on (exit 0).
-apps_tool_test(wheelpi short_wheels 0 ${wp} --sequence ${out}/seq_short --out ${out}/short --force --quiet)
-set_tests_properties(wheelpi_tool_short_wheels PROPERTIES FIXTURES_REQUIRED wheelpi_bad
-                     PASS_REGULAR_EXPRESSION "the wheels end early")
+# Defined behaviour for a wheel file that ends early: a warning, the run goes on to its summary line.
+add_test(NAME wheelpi_tool_short_wheels COMMAND wheelpi --sequence ${out}/seq_short --out ${out}/short --force --quiet)
+set_tests_properties(wheelpi_tool_short_wheels PROPERTIES FIXTURES_REQUIRED wheelpi_bad LABELS "apps;wheelpi"
+                     PASS_REGULAR_EXPRESSION "the wheels end early.*final drift")
 # Smoke runs: every sensor combination on the sequence, and a short closed loop.
 foreach(s wheels vo vo+imu all)
   string(REPLACE "+" "_" name ${s})

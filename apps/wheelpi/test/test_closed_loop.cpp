@@ -20,7 +20,7 @@ WheelPiConfig shortIndoor(WheelPiSensors sensors) {
 const std::vector<cv::Vec2d> kRoute = {cv::Vec2d(0, 0), cv::Vec2d(-1.5, 0), cv::Vec2d(-2.0, 0.8)};
 
 TEST(WheelPi_ClosedLoop, reachesTheGoalOnTheEstimatedPose) {
-    for (WheelPiSensors s : {WheelPiSensors::WHEELS, WheelPiSensors::ALL}) {
+    for (WheelPiSensors s : {WheelPiSensors::WHEELS, WheelPiSensors::WHEELS_IMU, WheelPiSensors::ALL}) {
         const ClosedLoopResult r = runClosedLoop(shortIndoor(s), kRoute);
         SCOPED_TRACE(wheelPiSensorsName(s));
         EXPECT_TRUE(r.finished);

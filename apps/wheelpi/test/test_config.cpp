@@ -13,6 +13,10 @@ TEST(WheelPi_Config, bundledFileHoldsTheDefaults) {
     EXPECT_DOUBLE_EQ(c.estimator.wheels.forwardSlipSigma, d.estimator.wheels.forwardSlipSigma);
     EXPECT_EQ(c.estimator.vo.tracker.maxFeatures, d.estimator.vo.tracker.maxFeatures);
     EXPECT_EQ(c.estimator.vo.window.windowLength, d.estimator.vo.window.windowLength);
+    EXPECT_DOUBLE_EQ(c.estimator.vo.imuInitSeconds, d.estimator.vo.imuInitSeconds);
+    EXPECT_DOUBLE_EQ(c.estimator.vo.ekf.initialGyroBiasSigma, d.estimator.vo.ekf.initialGyroBiasSigma);
+    EXPECT_DOUBLE_EQ(c.estimator.vo.visionCovarianceScale, d.estimator.vo.visionCovarianceScale);
+    EXPECT_DOUBLE_EQ(c.estimator.vo.visionRotationDrift, d.estimator.vo.visionRotationDrift);
     EXPECT_EQ(c.simulation.scene, "urban_canyon");
     EXPECT_EQ(c.simulation.imageSize, d.simulation.imageSize);
     EXPECT_DOUBLE_EQ(c.simulation.cameraRate, d.simulation.cameraRate);
@@ -32,7 +36,7 @@ TEST(WheelPi_Config, badValuesNameFileAndKey) {
 }
 
 TEST(WheelPi_Config, sensorNames) {
-    for (const char* name : {"wheels", "vo", "vo+imu", "all"})
+    for (const char* name : {"wheels", "wheels+imu", "vo", "vo+imu", "all"})
         EXPECT_EQ(wheelPiSensorsName(parseWheelPiSensors(name)), name);
     EXPECT_NE(errorOf([] { parseWheelPiSensors("gps"); }).find("'gps'"), std::string::npos);
 }

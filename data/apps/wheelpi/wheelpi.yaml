@@ -2,7 +2,7 @@
 ---
 # WheelPi config: every key is optional; these are the defaults. wheelpi --config FILE.
 # (cv::FileStorage reads a comment after a word as part of it: comments go on their own lines.)
-# sensors: wheels | vo | vo+imu | all (wheelpi --sensors overrides)
+# sensors: wheels | wheels+imu | vo | vo+imu | all (wheelpi --sensors overrides)
 sensors: all
 # EKF IMU noise preset ideal | good | cheap; a sequence's imu0/sensor.yaml takes precedence
 imu_noise: good
@@ -19,11 +19,18 @@ wheels:
   vertical_sigma: 0.02
   planar: true
   height_sigma: 0.02
-# method: inverse | forward | frame-to-frame
+# method: inverse | forward | frame-to-frame. The robot starts at rest: the IMU initialisation averages
+# imu_init_s seconds and trusts its gyro bias to initial_gyro_bias_sigma rad/s; VO poses enter the EKF with
+# vision_covariance_scale times their covariance plus the drift allowances (groundVoOptions()).
 vo:
   method: inverse
   max_features: 160
   window: 10
+  imu_init_s: 0.9
+  initial_gyro_bias_sigma: 0.001
+  vision_covariance_scale: 10
+  vision_rotation_drift: 0.003
+  vision_drift_rate: 0.01
 # wheelpi --simulate only. scene: urban_canyon | indoor; imu_preset: ideal | good | cheap; slip: longitudinal
 # wheel slip (the encoders over-read by 1 + slip); lateral_slip: s, sideways skid speed = lateral_slip * v * yaw
 # rate; cruise_speed: m/s (a mission's speed wins); lookahead: m (pure pursuit).

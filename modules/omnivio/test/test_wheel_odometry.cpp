@@ -95,6 +95,7 @@ double drive(bool wheels, double slip, const char* imuPreset, double& distance) 
     const std::vector<WheelSample> w = synthesizeWheels(car, enc, 9);
     ImuEkfOptions eo;
     eo.noise = ImuNoise::preset(imuPreset);
+    eo.initialGyroBiasSigma = 1e-3;  // a second at rest pins the gyro bias (as WheelPi's groundVoOptions)
     ImuEkf ekf(eo);
     std::vector<ImuSample> rest(imu.begin(), imu.begin() + 200);  // the first second, at rest
     ekf.initializeAtRest(rest);
@@ -113,12 +114,12 @@ TEST(Omnivio_WheelOdometry, wheelsBoundTheImuDriftAndSlipStaysBounded) {
     const double fused = drive(true, 0, "good", distance);
     const double slipped = drive(true, 0.05, "good", distance);
     EXPECT_NEAR(distance, 27.0, 0.5);
-    // Measured: IMU alone 29.0 m (the EuRoC accelerometer bias walk), IMU + wheels 0.66 m, 5 % slip 2.73 m. The
-    // heading is unobservable without vision and the wheels' errors (interval means, slip) pull it through the
-    // lateral constraint: a wheel scale state would be needed to do better (README).
-    EXPECT_LT(fused, 0.03 * distance);
-    EXPECT_GT(imuOnly, 20 * fused);
-    EXPECT_LT(slipped, 0.12 * distance);   // 5 % slip: bounded, not broken
+    // Measured: IMU alone 29.0 m (the EuRoC accelerometer bias walk), IMU + wheels 0.011 m, 5 % slip 0.89 m: the
+    // slip scales the distance (the EKF has no wheel scale state), so the error is about the slip times the
+    // displacement (19 m here), not more.
+    EXPECT_LT(fused, 0.002 * distance);
+    EXPECT_GT(imuOnly, 100 * fused);
+    EXPECT_LT(slipped, 0.05 * 20);
 }
 
 }  // namespace

@@ -15,20 +15,30 @@ namespace apps {
 /** @brief Which sensors the WheelPi estimator uses (the rows of the WheelPi table). */
 enum class WheelPiSensors {
     WHEELS,  //!< dead reckoning from the wheel encoders alone (omnivio::WheelOdometry)
+    WHEELS_IMU,  //!< the error-state EKF with the IMU and the wheel measurements, no vision
     VO,      //!< omni visual odometry alone: poses in the VO's own (unknown) scale
     VO_IMU,  //!< visual odometry fused with the IMU in the error-state EKF (metric)
     ALL      //!< VO + IMU + the wheels' body-velocity, non-holonomic and planar constraints in the same EKF
 };
 
-/** @brief Parses "wheels", "vo", "vo+imu" or "all"; throws StsBadArg naming the value otherwise. */
+/** @brief Parses "wheels", "wheels+imu", "vo", "vo+imu" or "all"; throws StsBadArg naming the value otherwise. */
 WheelPiSensors parseWheelPiSensors(const std::string& name);
 /** @brief The name parseWheelPiSensors() reads. */
 std::string wheelPiSensorsName(WheelPiSensors sensors);
 
+/** @brief The VO / EKF options of a ground robot that starts at rest for a second: the IMU's static initialisation
+averages 0.9 s (vo.imuInitSeconds; the quadrotor default 0.05 s) and the gyro bias it finds is trusted to
+1e-3 rad/s (vo.ekf.initialGyroBiasSigma; default 0.01), and the VO poses enter the EKF with 10 times their
+window covariance (vo.visionCovarianceScale; tuned on the 200 m loop, seed 0: final drift of all three sensors
+0.90 m with 10, 1.56 m with 1, 1.65 m with 100). Why the bias sigma: with the wheels the heading is only held by the gyro
+(and VO); a bias sigma of 0.01 rad/s let the lateral constraint steer the yaw after the accelerometer noise, and
+IMU + wheels ended 34 m off on the 200 m loop (seed 0) instead of 0.4 m. */
+cv::omnivio::OmniVoOptions groundVoOptions();
+
 /** @brief Options of WheelPiPipeline; validate() names the first bad field. */
 struct WheelPiOptions {
     WheelPiSensors sensors = WheelPiSensors::ALL;  //!< sensor combination
-    cv::omnivio::OmniVoOptions vo;                 //!< visual odometry and EKF (vo.useImu is set from sensors)
+    cv::omnivio::OmniVoOptions vo = groundVoOptions();  //!< visual odometry and EKF (vo.useImu is set from sensors)
     cv::omnivio::WheelFusionOptions wheels;        //!< wheel geometry and measurement noise
     double maxWheelGap = 0.2;  //!< seconds; a longer pause between wheel samples is counted (wheelGaps())
 
@@ -90,7 +100,7 @@ public:
     /** @brief Wheel samples fused into the EKF, and rejected by its gate. */
     int wheelUpdates() const;
     int wheelRejected() const;
-    /** @brief The visual odometry (its EKF, cloud); null for WheelPiSensors::WHEELS. */
+    /** @brief The visual odometry (its EKF, cloud); null for WheelPiSensors::WHEELS and WHEELS_IMU. */
     const cv::omnivio::OmniVisualOdometry* visualOdometry() const;
     /** @brief The options. */
     const WheelPiOptions& options() const;
