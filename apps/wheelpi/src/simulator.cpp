@@ -32,7 +32,7 @@ struct WheelPiSimulator::Impl {
     SyntheticScene scene;
     ImuSynthesizer imu;
     WheelEncoder encoder;
-    long nextFrame = 0;
+    long nextFrame = 0, nextImu = 0;
     double renderSeconds = 0;
 
     Impl(const WheelPiSimulation& c, const Vec2d& start, double yaw)
@@ -57,12 +57,11 @@ struct WheelPiSimulator::Impl {
     std::vector<SimulatedReading> drive(const GroundCommand& command, double dt) {
         vehicle.drive(command, dt);
         std::vector<SimulatedReading> out;
-        const GroundVehicle& v = vehicle;
-        for (const omnidata::ImuSample& s : imu.readUpTo([&v](double t) { return v.state(t); }, v.time())) {
+        for (; nextImu / kImuRate <= vehicle.time() + 1e-9; ++nextImu) {
             SimulatedReading r;
             r.kind = SimulatedReading::IMU;
-            r.t = s.t;
-            r.imu = s;
+            r.imu = imu.sample(vehicle.state(std::min(nextImu / kImuRate, vehicle.time())));
+            r.t = r.imu.t;
             out.push_back(r);
         }
         for (const omnidata::WheelSample& s : encoder.readUpTo(vehicle)) {

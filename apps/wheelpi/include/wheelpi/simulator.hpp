@@ -4,7 +4,7 @@
 
 #include "wheelpi/config.hpp"
 #include "opencv2/omnicam/polynomial_camera.hpp"
-#include "opencv2/omnisim/imu_synthesis.hpp"
+#include "opencv2/omnisim/imu_synthesizer.hpp"
 #include "opencv2/omnisim/renderer.hpp"
 #include <memory>
 
