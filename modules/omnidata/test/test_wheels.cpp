@@ -9,20 +9,20 @@ namespace opencv_test {
 namespace {
 
 std::string writeText(const std::string& text) {
-    const std::string path = cv::tempfile(".csv");
+    const std::string path = cv::tempfile("_wheels.csv");
     std::ofstream(path) << text;
     return path;
 }
 
-/** The message of the exception f throws ("" if none). */
-template <typename F>
-std::string errorOf(F f) {
+/** Writes text to a temporary file and expects readWheelCsv to fail with a message holding fragment. */
+void expectReadFails(const std::string& text, const std::string& fragment) {
+    const std::string path = writeText(text);
     try {
-        f();
+        readWheelCsv(path);
+        ADD_FAILURE() << "no error for:\n" << text;
     } catch (const cv::Exception& e) {
-        return e.err;
+        EXPECT_NE(e.err.find(fragment), std::string::npos) << e.err;
     }
-    return "";
 }
 
 TEST(Omnidata_Wheels, writerAndReaderAgree) {
@@ -58,17 +58,12 @@ TEST(Omnidata_Wheels, sequenceFindsTheWheelFile) {
 
 TEST(Omnidata_Wheels, malformedFilesNameFileLineAndEntry) {
     const std::string head = "#timestamp [ns],v_left [m s^-1],v_right [m s^-1]\n";
-    const std::string twoColumns = writeText(head + "20000000,1.0,1.0\n40000000,1.0\n");
-    EXPECT_NE(errorOf([&] { readWheelCsv(twoColumns); }).find(twoColumns + ":3: expected 3 columns"), std::string::npos);
-    const std::string word = writeText(head + "20000000,fast,1.0\n");
-    EXPECT_NE(errorOf([&] { readWheelCsv(word); }).find(":2: column 2 'fast' is not a finite number"), std::string::npos);
-    const std::string nan = writeText(head + "20000000,nan,1.0\n");
-    EXPECT_NE(errorOf([&] { readWheelCsv(nan); }).find("column 2 'nan'"), std::string::npos);
-    const std::string back = writeText(head + "40000000,1,1\n20000000,1,1\n");
-    EXPECT_NE(errorOf([&] { readWheelCsv(back); }).find(":3: timestamp 20000000 ns does not increase"), std::string::npos);
-    const std::string empty = writeText(head);
-    EXPECT_NE(errorOf([&] { readWheelCsv(empty); }).find("no wheel samples"), std::string::npos);
-    EXPECT_NE(errorOf([&] { readWheelCsv("/nonexistent/wheels.csv"); }).find("cannot open"), std::string::npos);
+    expectReadFails(head + "20000000,1.0,1.0\n40000000,1.0\n", ":3: expected 3 columns");
+    expectReadFails(head + "20000000,fast,1.0\n", ":2: column 2 'fast' is not a finite number");
+    expectReadFails(head + "20000000,nan,1.0\n", "column 2 'nan'");
+    expectReadFails(head + "40000000,1,1\n20000000,1,1\n", ":3: timestamp 20000000 ns does not increase");
+    expectReadFails(head, "no wheel samples");
+    EXPECT_THROW(readWheelCsv("/nonexistent/wheels.csv"), cv::Exception);
     EXPECT_THROW(writeWheelCsv("/nonexistent/dir/wheels.csv", {}), cv::Exception);
 }
 

@@ -1,29 +1,25 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // A planar differential-drive vehicle driven by speed / yaw-rate commands (issue #13, WheelPi).
 #include "precomp.hpp"
+#include "option_check.hpp"
 
 namespace cv {
 namespace omnisim {
 
 namespace {
-void checkPositive(const char* name, double value) {
-    if (!(value > 0) || !std::isfinite(value))
-        CV_Error_(Error::StsBadArg, ("GroundVehicleOptions: %s must be > 0 and finite, got %g", name, value));
-}
 double clampAbs(double x, double limit) { return std::max(-limit, std::min(limit, x)); }
 }  // namespace
 
 void GroundVehicleOptions::validate() const {
-    checkPositive("trackWidth", trackWidth);
-    checkPositive("bodyHeight", bodyHeight);
-    checkPositive("responseTime", responseTime);
-    checkPositive("maxAcceleration", maxAcceleration);
-    checkPositive("maxSpeed", maxSpeed);
-    checkPositive("maxYawRate", maxYawRate);
-    if (!(lateralSlip >= 0 && lateralSlip <= 1))
-        CV_Error_(Error::StsBadArg, ("GroundVehicleOptions: lateralSlip must be in [0, 1] s, got %g", lateralSlip));
-    if (!(step > 0 && step <= 0.01))
-        CV_Error_(Error::StsBadArg, ("GroundVehicleOptions: step must be in (0, 0.01] s, got %g", step));
+    const detail::OptionCheck check("GroundVehicleOptions");
+    check.positive("trackWidth", trackWidth);
+    check.positive("bodyHeight", bodyHeight);
+    check.positive("responseTime", responseTime);
+    check.positive("maxAcceleration", maxAcceleration);
+    check.positive("maxSpeed", maxSpeed);
+    check.positive("maxYawRate", maxYawRate);
+    check(lateralSlip >= 0 && lateralSlip <= 1, "lateralSlip", lateralSlip, "in [0, 1] s");
+    check(step > 0 && step <= 0.01, "step", step, "in (0, 0.01] s");
 }
 
 GroundVehicle::GroundVehicle(const GroundVehicleOptions& options, const Vec2d& start, double yaw) : options_(options) {

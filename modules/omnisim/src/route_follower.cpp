@@ -1,6 +1,7 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // Pure-pursuit route following for the ground vehicle, and omni_sim's standard ground routes.
 #include "precomp.hpp"
+#include "option_check.hpp"
 
 namespace cv {
 namespace omnisim {
@@ -9,11 +10,6 @@ namespace {
 const double kSpacing = 0.05;     // route resampling (m)
 const double kSearchBack = 1.0;   // the nearest route point is searched this far behind the progress (m) ...
 const double kSearchAhead = 3.0;  // ... and this far ahead
-
-void checkPositive(const char* name, double value) {
-    if (!(value > 0) || !std::isfinite(value))
-        CV_Error_(Error::StsBadArg, ("RouteFollowerOptions: %s must be > 0 and finite, got %g", name, value));
-}
 
 double wrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
@@ -26,11 +22,12 @@ void appendArc(std::vector<Vec2d>& pts, const Vec2d& centre, double radius, doub
 }  // namespace
 
 void RouteFollowerOptions::validate() const {
-    checkPositive("lookahead", lookahead);
-    checkPositive("cruiseSpeed", cruiseSpeed);
-    checkPositive("maxLateralAcceleration", maxLateralAcceleration);
-    checkPositive("deceleration", deceleration);
-    checkPositive("goalTolerance", goalTolerance);
+    const detail::OptionCheck check("RouteFollowerOptions");
+    check.positive("lookahead", lookahead);
+    check.positive("cruiseSpeed", cruiseSpeed);
+    check.positive("maxLateralAcceleration", maxLateralAcceleration);
+    check.positive("deceleration", deceleration);
+    check.positive("goalTolerance", goalTolerance);
 }
 
 RouteFollower::RouteFollower(const std::vector<Vec2d>& waypoints, const RouteFollowerOptions& options)

@@ -1,21 +1,18 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // Wheel encoder synthesis: quantised tick counts, traction slip and timing noise (issue #13, WheelPi).
 #include "precomp.hpp"
+#include "option_check.hpp"
 
 namespace cv {
 namespace omnisim {
 
 void WheelEncoderOptions::validate() const {
-    if (!(rate > 0) || !std::isfinite(rate))
-        CV_Error_(Error::StsBadArg, ("WheelEncoderOptions: rate must be > 0, got %g", rate));
-    if (ticksPerRevolution < 1)
-        CV_Error_(Error::StsBadArg, ("WheelEncoderOptions: ticksPerRevolution must be >= 1, got %d", ticksPerRevolution));
-    if (!(wheelRadius > 0) || !std::isfinite(wheelRadius))
-        CV_Error_(Error::StsBadArg, ("WheelEncoderOptions: wheelRadius must be > 0, got %g", wheelRadius));
-    if (!(longitudinalSlip >= 0 && longitudinalSlip <= 0.5))
-        CV_Error_(Error::StsBadArg, ("WheelEncoderOptions: longitudinalSlip must be in [0, 0.5], got %g", longitudinalSlip));
-    if (!(speedNoise >= 0) || !std::isfinite(speedNoise))
-        CV_Error_(Error::StsBadArg, ("WheelEncoderOptions: speedNoise must be >= 0, got %g", speedNoise));
+    const detail::OptionCheck check("WheelEncoderOptions");
+    check.positive("rate", rate);
+    check(ticksPerRevolution >= 1, "ticksPerRevolution", ticksPerRevolution, ">= 1");
+    check.positive("wheelRadius", wheelRadius);
+    check(longitudinalSlip >= 0 && longitudinalSlip <= 0.5, "longitudinalSlip", longitudinalSlip, "in [0, 0.5]");
+    check(speedNoise >= 0, "speedNoise", speedNoise, ">= 0");
 }
 
 WheelEncoder::WheelEncoder(const WheelEncoderOptions& options, uint64 seed) : options_(options), rng_(seed) {

@@ -3,16 +3,12 @@
 // reckoning (issue #13, WheelPi; thesis 2.2.1's wheeled robot).
 #include "precomp.hpp"
 #include "opencv2/omnivio/wheel_odometry.hpp"
+#include "option_check.hpp"
 
 namespace cv {
 namespace omnivio {
 
 namespace {
-void checkPositive(const char* name, double value) {
-    if (!(value > 0) || !std::isfinite(value))
-        CV_Error_(Error::StsBadArg, ("WheelFusionOptions: %s must be > 0 and finite, got %g", name, value));
-}
-
 void requireFiniteSample(const WheelSample& s, const char* caller) {
     if (!std::isfinite(s.t) || !std::isfinite(s.left) || !std::isfinite(s.right))
         CV_Error_(Error::StsBadArg, ("%s: wheel sample t=%g left=%g right=%g must be finite", caller, s.t, s.left, s.right));
@@ -20,13 +16,13 @@ void requireFiniteSample(const WheelSample& s, const char* caller) {
 }  // namespace
 
 void WheelFusionOptions::validate() const {
-    checkPositive("trackWidth", trackWidth);
-    checkPositive("forwardSigma", forwardSigma);
-    if (!(forwardSlipSigma >= 0) || !std::isfinite(forwardSlipSigma))
-        CV_Error_(Error::StsBadArg, ("WheelFusionOptions: forwardSlipSigma must be >= 0, got %g", forwardSlipSigma));
-    checkPositive("lateralSigma", lateralSigma);
-    checkPositive("verticalSigma", verticalSigma);
-    checkPositive("heightSigma", heightSigma);
+    const detail::OptionCheck check("WheelFusionOptions");
+    check.positive("trackWidth", trackWidth);
+    check.positive("forwardSigma", forwardSigma);
+    check(forwardSlipSigma >= 0 && std::isfinite(forwardSlipSigma), "forwardSlipSigma", forwardSlipSigma, ">= 0");
+    check.positive("lateralSigma", lateralSigma);
+    check.positive("verticalSigma", verticalSigma);
+    check.positive("heightSigma", heightSigma);
 }
 
 void wheelVelocityMeasurement(const ImuEkfState& state, const WheelSample& sample, const WheelFusionOptions& options,

@@ -30,9 +30,9 @@ std::string wheelPiSensorsName(WheelPiSensors sensors);
 averages 0.9 s (vo.imuInitSeconds; the quadrotor default 0.05 s) and the gyro bias it finds is trusted to
 1e-3 rad/s (vo.ekf.initialGyroBiasSigma; default 0.01), and the VO poses enter the EKF with 10 times their
 window covariance (vo.visionCovarianceScale; tuned on the 200 m loop, seed 0: final drift of all three sensors
-0.90 m with 10, 1.56 m with 1, 1.65 m with 100). Why the bias sigma: with the wheels the heading is only held by the gyro
-(and VO); a bias sigma of 0.01 rad/s let the lateral constraint steer the yaw after the accelerometer noise, and
-IMU + wheels ended 34 m off on the 200 m loop (seed 0) instead of 0.4 m. */
+0.90 m with 10, 1.56 m with 1, 1.65 m with 100). Why the bias sigma: with the wheels the heading is only held by
+the gyro (and VO); a bias sigma of 0.01 rad/s let the lateral constraint steer the yaw after the accelerometer
+noise, and IMU + wheels ended 34 m off on a drive of the 200 m loop (IMU noise seed 5) instead of 0.42 m. */
 cv::omnivio::OmniVoOptions groundVoOptions();
 
 /** @brief Options of WheelPiPipeline; validate() names the first bad field. */
