@@ -89,6 +89,8 @@ std::vector<ClosedLoopResult> runSimulatedDrive(const WheelPiSimulation& simulat
         const StampedPose body = worldBody(k, valid);
         r.estimateFinalError = valid ? cv::norm(body.position - v.state().position) : -1;
         r.renderSeconds = sim.renderSeconds();
+        r.wheelUpdates = pipelines[k]->wheelUpdates();
+        r.wheelRejected = pipelines[k]->wheelRejected();
     }
     return results;
 }

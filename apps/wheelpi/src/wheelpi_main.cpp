@@ -252,6 +252,8 @@ int body(int argc, char** argv) {
         run.estimate = loop.estimate;
         run.truth = loop.truth;
         run.frames = loop.frames;
+        run.wheelUpdates = loop.wheelUpdates;
+        run.wheelRejected = loop.wheelRejected;
         if (!loop.finished) warn(run, format("the mission was not finished in %.0f s", config.simulation.maxDuration), quiet);
         writeOutputs(out, run, config, &loop);
         if (!quiet) printWarnings(run);

@@ -31,6 +31,7 @@ TEST(WheelPi_ClosedLoop, reachesTheGoalOnTheEstimatedPose) {
         EXPECT_NEAR(r.pathLength, 2.44, 0.3);
         EXPECT_EQ(r.truth.size(), r.frames.size());
         EXPECT_GT(r.estimate.size(), r.frames.size() / 2);
+        if (s != WheelPiSensors::WHEELS) EXPECT_GT(r.wheelUpdates, 100);  // 50 Hz while the EKF runs
     }
 }
 

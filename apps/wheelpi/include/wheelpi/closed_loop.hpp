@@ -18,6 +18,8 @@ struct ClosedLoopResult {
     double goalError = 0;           //!< true final position against the last waypoint (m)
     double estimateFinalError = 0;  //!< estimated against true final body position (m)
     double renderSeconds = 0;       //!< wall time of the renderer
+    int wheelUpdates = 0;           //!< wheel samples fused into the EKF (WheelPiPipeline::wheelUpdates)
+    int wheelRejected = 0;          //!< ... of which the chi-square gate rejected
     cv::omnieval::Trajectory estimate;  //!< estimated camera poses of the frames (world frame), valid ones only
     cv::omnieval::Trajectory truth;     //!< true camera poses of all frames
     std::vector<WheelPiEstimate> frames;  //!< per-frame estimates (world frame)
