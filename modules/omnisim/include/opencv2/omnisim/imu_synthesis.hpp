@@ -4,6 +4,7 @@
 
 #include "opencv2/omnidata/imu.hpp"
 #include "opencv2/omnisim/flight.hpp"
+#include "opencv2/omnisim/ground_vehicle.hpp"
 
 namespace cv {
 namespace omnisim {
@@ -19,6 +20,11 @@ namespace omnisim {
 @param timeOffset added to every IMU timestamp (the IMU clock runs ahead by this many seconds). */
 CV_EXPORTS std::vector<omnidata::ImuSample> synthesizeImu(const Flight& flight, double rate, const omnidata::ImuNoise& noise,
                                                 uint64 seed = 1, double timeOffset = 0);
+
+/** @brief Samples the IMU of a ground vehicle over its driven history, from time 0 to vehicle.time(). */
+CV_EXPORTS std::vector<omnidata::ImuSample> synthesizeImu(const GroundVehicle& vehicle, double rate,
+                                                          const omnidata::ImuNoise& noise, uint64 seed = 1,
+                                                          double timeOffset = 0);
 
 //! @}
 

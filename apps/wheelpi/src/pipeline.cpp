@@ -1,0 +1,202 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// WheelPi's estimator: wheel dead reckoning, omni VO, VO + IMU, or VO + IMU + wheels in one error-state EKF.
+#include "wheelpi/pipeline.hpp"
+#include <opencv2/core/utility.hpp>
+#include <cmath>
+
+namespace rv {
+namespace apps {
+
+using namespace cv;
+using namespace cv::omnivio;
+using cv::omnieval::StampedPose;
+
+namespace {
+double msSince(int64 tick) { return 1e3 * (double)(getTickCount() - tick) / getTickFrequency(); }
+
+StampedPose compose(const StampedPose& a, const Matx33d& R, const Vec3d& t) {
+    return StampedPose::fromRotation(a.t, a.position + a.rotation() * t, a.rotation() * R);
+}
+}  // namespace
+
+WheelPiSensors parseWheelPiSensors(const std::string& name) {
+    if (name == "wheels") return WheelPiSensors::WHEELS;
+    if (name == "wheels+imu") return WheelPiSensors::WHEELS_IMU;
+    if (name == "vo") return WheelPiSensors::VO;
+    if (name == "vo+imu") return WheelPiSensors::VO_IMU;
+    if (name == "all") return WheelPiSensors::ALL;
+    CV_Error_(Error::StsBadArg, ("sensors must be wheels, wheels+imu, vo, vo+imu or all, got '%s'", name.c_str()));
+}
+
+std::string wheelPiSensorsName(WheelPiSensors s) {
+    switch (s) {
+    case WheelPiSensors::WHEELS: return "wheels";
+    case WheelPiSensors::WHEELS_IMU: return "wheels+imu";
+    case WheelPiSensors::VO: return "vo";
+    case WheelPiSensors::VO_IMU: return "vo+imu";
+    default: return "all";
+    }
+}
+
+cv::omnivio::OmniVoOptions groundVoOptions() {
+    cv::omnivio::OmniVoOptions o;
+    o.imuInitSeconds = 0.9;
+    o.ekf.initialGyroBiasSigma = 1e-3;
+    o.visionCovarianceScale = 10;
+    return o;
+}
+
+void WheelPiOptions::validate() const {
+    vo.validate();
+    wheels.validate();
+    if (!(maxWheelGap > 0) || !std::isfinite(maxWheelGap))
+        CV_Error_(Error::StsBadArg, ("WheelPiOptions: maxWheelGap must be > 0 s, got %g", maxWheelGap));
+}
+
+struct WheelPiPipeline::Impl {
+    WheelPiOptions options;
+    std::unique_ptr<OmniVisualOdometry> vo;  // null for WHEELS and WHEELS_IMU
+    std::unique_ptr<ImuEkf> ekf;             // WHEELS_IMU: the EKF without vision
+    std::vector<omnidata::ImuSample> imuInit;
+    WheelOdometry deadReckoning;
+    WheelPiEstimate estimate;
+    double lastWheelT = -HUGE_VAL, lastImuT = -HUGE_VAL, wheelMs = 0;
+    int gaps = 0, updates = 0, rejected = 0;
+
+    Impl(const omnicam::CameraModel& camera, const WheelPiOptions& o, const Mat& mask)
+        : options(o), deadReckoning(o.wheels) {
+        options.vo.useImu = o.sensors == WheelPiSensors::VO_IMU || o.sensors == WheelPiSensors::ALL;
+        options.validate();
+        if (o.sensors == WheelPiSensors::WHEELS_IMU) ekf.reset(new ImuEkf(options.vo.ekf));
+        else if (o.sensors != WheelPiSensors::WHEELS) vo.reset(new OmniVisualOdometry(camera, options.vo, mask));
+    }
+
+    /** The EKF that takes the wheel updates, if it is running: the VO's (all) or our own (wheels+imu). */
+    const ImuEkf* fusionEkf() const {
+        if (ekf) return ekf->isInitialized() ? ekf.get() : nullptr;
+        return vo && vo->isFusingImu() && vo->ekf().isInitialized() ? &vo->ekf() : nullptr;
+    }
+
+    void feedImu(const omnidata::ImuSample& s) {
+        if (vo) vo->feedImu(s.t, s.gyro, s.acc);  // ignored by the VO unless it fuses the IMU
+        if (!ekf) return;
+        if (ekf->isInitialized()) {
+            ekf->propagate(s);
+            return;
+        }
+        // Static initialisation as the VO does it: a window of imuInitSeconds at rest, slid until it is.
+        imuInit.push_back(s);
+        if (imuInit.back().t - imuInit.front().t < options.vo.imuInitSeconds) return;
+        try {
+            ekf->initializeAtRest(imuInit);
+        } catch (const cv::Exception&) {
+            imuInit.erase(imuInit.begin(), imuInit.begin() + imuInit.size() / 2);
+        }
+    }
+
+    void feedWheels(double t, double left, double right) {
+        if (!std::isfinite(t) || !std::isfinite(left) || !std::isfinite(right))
+            CV_Error_(Error::StsBadArg, ("WheelPiPipeline::feedWheels: t=%g left=%g right=%g must be finite", t, left, right));
+        if (!(t > lastWheelT))
+            CV_Error_(Error::StsBadArg, ("WheelPiPipeline::feedWheels: t=%.9f does not increase (previous %.9f)", t,
+                                         lastWheelT));
+        const int64 tick = getTickCount();
+        if (t - lastWheelT > options.maxWheelGap && std::isfinite(lastWheelT)) ++gaps;
+        lastWheelT = t;
+        const omnidata::WheelSample s{t, left, right};
+        deadReckoning.feed(s);
+        const ImuEkf* fused = fusionEkf();
+        if (fused && (ekf || options.sensors == WheelPiSensors::ALL)) {
+            Mat residual, H, R;
+            wheelVelocityMeasurement(fused->state(), s, options.wheels, residual, H, R);
+            ++updates;
+            if (!(ekf ? ekf->update(residual, H, R) : vo->updateEkf(residual, H, R))) ++rejected;
+        }
+        wheelMs += msSince(tick);
+    }
+
+    const WheelPiEstimate& feedImage(double t, const Mat& image) {
+        const int64 tick = getTickCount();
+        WheelPiEstimate e;
+        e.t = t;
+        Matx33d R_BC = options.vo.ekf.R_BC;
+        Vec3d t_BC = options.vo.ekf.t_BC;
+        if (vo) {
+            const VoFrameResult& r = vo->feedImage(t, image);
+            e.timing.voMs = r.timing.totalMs;
+            e.valid = r.poseValid;
+            e.camera = r.pose;
+            e.covariance = r.covariance;
+            e.state = voStateName(r.state);
+            e.events = r.eventText();
+            if (vo->isFusingImu() && vo->ekf().isInitialized()) e.velocity = vo->ekf().state().v;
+        } else if (ekf) {
+            e.valid = ekf->isInitialized();
+            if (e.valid) {
+                ekf->propagateTo(std::max(t, ekf->state().t));
+                e.camera = ekf->cameraPose();
+                e.velocity = ekf->state().v;
+                const Matx<double, 16, 16> P = ekf->covariance();
+                for (int i = 0; i < 3; ++i) e.covariance(3 + i, 3 + i) = P(i, i);
+            }
+            e.state = e.valid ? "imu+wheels" : "waiting-for-imu";
+        } else {
+            e.valid = deadReckoning.started();
+            e.camera = compose(deadReckoning.bodyPose(), R_BC, t_BC);
+            e.state = e.valid ? "dead-reckoning" : "no-wheels";
+            const Vec2d rates = deadReckoning.rates();
+            const double yaw = deadReckoning.planarPose()[2];
+            e.velocity = Vec3d(rates[0] * std::cos(yaw), rates[0] * std::sin(yaw), 0);
+        }
+        e.camera.t = t;
+        e.body = compose(e.camera, R_BC.t(), -(R_BC.t() * t_BC));
+        if (options.sensors == WheelPiSensors::ALL && !std::isfinite(lastWheelT))
+            e.events += std::string(e.events.empty() ? "" : "; ") + "no wheel samples yet";
+        e.timing.wheelsMs = wheelMs;
+        e.timing.totalMs = msSince(tick) + wheelMs;
+        wheelMs = 0;
+        estimate = e;
+        return estimate;
+    }
+
+    StampedPose bodyPoseNow(bool& valid) const {
+        if (const ImuEkf* f = fusionEkf()) {
+            valid = true;
+            return f->bodyPose();
+        }
+        if (ekf) {
+            valid = false;
+            return StampedPose();
+        }
+        if (!vo) {
+            valid = deadReckoning.started();
+            return deadReckoning.bodyPose();
+        }
+        valid = estimate.valid;
+        return estimate.body;
+    }
+};
+
+WheelPiPipeline::WheelPiPipeline(const omnicam::CameraModel& camera, const WheelPiOptions& options, const Mat& mask)
+    : impl_(new Impl(camera, options, mask)) {}
+WheelPiPipeline::~WheelPiPipeline() = default;
+
+void WheelPiPipeline::feedImu(const omnidata::ImuSample& s) {
+    if (!(s.t > impl_->lastImuT))
+        CV_Error_(Error::StsBadArg, ("WheelPiPipeline::feedImu: t=%.9f does not increase (previous %.9f)", s.t,
+                                     impl_->lastImuT));
+    impl_->lastImuT = s.t;
+    impl_->feedImu(s);
+}
+void WheelPiPipeline::feedWheels(double t, double left, double right) { impl_->feedWheels(t, left, right); }
+const WheelPiEstimate& WheelPiPipeline::feedImage(double t, const Mat& image) { return impl_->feedImage(t, image); }
+const WheelPiEstimate& WheelPiPipeline::last() const { return impl_->estimate; }
+StampedPose WheelPiPipeline::bodyPoseNow(bool& valid) const { return impl_->bodyPoseNow(valid); }
+int WheelPiPipeline::wheelGaps() const { return impl_->gaps; }
+int WheelPiPipeline::wheelUpdates() const { return impl_->updates; }
+int WheelPiPipeline::wheelRejected() const { return impl_->rejected; }
+const OmniVisualOdometry* WheelPiPipeline::visualOdometry() const { return impl_->vo.get(); }
+const WheelPiOptions& WheelPiPipeline::options() const { return impl_->options; }
+
+}  // namespace apps
+}  // namespace rv
