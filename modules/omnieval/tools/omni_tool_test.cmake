@@ -2,7 +2,7 @@
 #   omni_tool_test(<module> <name> <expected exit code> <command> <args...>)
 # adds the CTest <module>_tool_<name>: runs the command, checks its exit code and, with RV_LINES set, the
 # number of lines on stderr (bad input: one line). Labels: accuracy, <module>, omni.
-# OMNI_TOOL_DIR: this folder (expect_exit.cmake, tool_common.hpp).
+# OMNI_TOOL_DIR: this folder (expect_exit.cmake).
 set(OMNI_TOOL_DIR ${CMAKE_CURRENT_LIST_DIR})
 function(omni_tool_test module name expected)
   string(REPLACE ";" "|" cmd "${ARGN}")
@@ -11,10 +11,9 @@ function(omni_tool_test module name expected)
                    -P ${OMNI_TOOL_DIR}/expect_exit.cmake)
   set_tests_properties(${module}_tool_${name} PROPERTIES LABELS "accuracy;${module};omni")
 endfunction()
-# omni_add_tool(<name> <libraries...>): a command-line tool with the shared tool_common.hpp, installed.
+# omni_add_tool(<name> <libraries...>): a command-line tool on the shared rv::cli (common/), installed.
 function(omni_add_tool name)
-  add_executable(${name} ${name}.cpp ${OMNI_TOOL_DIR}/tool_common.hpp)
-  target_include_directories(${name} PRIVATE ${OMNI_TOOL_DIR})
+  add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${ARGN} robovision_common)
   install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endfunction()

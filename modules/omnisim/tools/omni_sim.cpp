@@ -9,7 +9,7 @@
 // Exit codes: 0 success, 1 target calibration found too few boards, 2 bad input.
 #include "opencv2/omnidata.hpp"
 #include "opencv2/omnisim.hpp"
-#include "tool_common.hpp"
+#include "robovision/cli.hpp"
 #include <opencv2/core/utils/filesystem.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <chrono>
@@ -21,7 +21,7 @@ using namespace cv::omnicam;
 using namespace cv::omnieval;
 using namespace cv::omnidata;
 using namespace cv::omnisim;
-using namespace omni_tool;
+using UsageError = rv::cli::BadInput;
 
 namespace {
 
@@ -47,52 +47,29 @@ struct Options {
     bool trajectoryOnly = false, depth = false, force = false;
 };
 
-Options parse(int argc, char** argv) {
+Options parse(const rv::cli::Args& a) {
     Options o;
-    Args a(argc, argv);
-    while (!a.done()) {
-        const std::string f = a.next();
-        if (f == "--scene") o.sceneArg = a.value(f);
-        else if (f == "--out") o.out = a.value(f);
-        else if (f == "--frames") o.frames = a.integer(f);
-        else if (f == "--seed") o.seed = a.integer(f);
-        else if (f == "--trajectory-only") o.trajectoryOnly = true;
-        else if (f == "--imu-preset") o.imuPreset = a.value(f);
-        else if (f == "--time-offset") o.timeOffset = a.number(f);
-        else if (f == "--drop-rate") o.dropRate = a.number(f);
-        else if (f == "--size") o.size = a.integer(f);
-        else if (f == "--supersample") o.supersample = a.integer(f);
-        else if (f == "--depth") o.depth = true;
-        else if (f == "--threads") o.threads = a.integer(f);
-        else if (f == "--calibration") o.calibration = a.value(f);
-        else if (f == "--force") o.force = true;
-        else if (f == "--vehicle") o.vehicle = a.value(f);
-        else if (f == "--camera-rate") o.cameraRate = a.number(f);
-        else if (f == "--slip") o.slip = a.number(f);
-        else if (f == "--lateral-slip") o.lateralSlip = a.number(f);
-        else if (f == "--speed") o.speed = a.number(f);
-        else if (f == "--help" || f == "-h") { std::cout << kUsage << "\n"; std::exit(kOk); }
-        else throw UsageError{"unknown argument '" + f + "'"};
-    }
-    if (o.sceneArg.empty()) throw UsageError{"--scene is required"};
-    if (o.out.empty()) throw UsageError{"--out is required"};
+    o.sceneArg = a.required("--scene");
+    o.out = a.required("--out");
+    o.frames = a.integer("--frames", -1, 1, 100000000L);
+    o.seed = a.integer("--seed", 0, 0, 1000000000L);
+    o.trajectoryOnly = a.flag("--trajectory-only");
+    o.imuPreset = a.str("--imu-preset", o.imuPreset);
+    o.timeOffset = a.real("--time-offset", 0, -1, 1);
+    o.dropRate = a.real("--drop-rate", 0, 0, 0.999999);
+    o.size = a.integer("--size", o.size, 64, 4096);
+    o.supersample = a.integer("--supersample", o.supersample, 1, 4);
+    o.depth = a.flag("--depth");
+    o.threads = a.integer("--threads", o.threads, 1, 64);
+    o.calibration = a.choice("--calibration", {"fit", "target"}, o.calibration);
+    o.force = a.flag("--force");
+    o.vehicle = a.choice("--vehicle", {"flight", "ground"}, o.vehicle);
+    o.cameraRate = a.real("--camera-rate", o.cameraRate, 1, 200);
+    o.slip = a.real("--slip", 0, 0, 0.5);
+    o.lateralSlip = a.real("--lateral-slip", 0, 0, 1);
+    o.speed = a.real("--speed", o.speed, 1e-6, 3);
     try { o.scene = parseScene(o.sceneArg); ImuNoise::preset(o.imuPreset); }
     catch (const cv::Exception& e) { throw UsageError{e.err}; }
-    if (o.frames == 0 || o.frames < -1) throw UsageError{"--frames must be >= 1"};
-    if (o.seed < 0) throw UsageError{"--seed must be >= 0"};
-    if (o.calibration != "fit" && o.calibration != "target")
-        throw UsageError{"--calibration must be fit or target, got '" + o.calibration + "'"};
-    if (o.size < 64 || o.size > 4096) throw UsageError{"--size must be in [64, 4096]"};
-    if (o.supersample < 1 || o.supersample > 4) throw UsageError{"--supersample must be in [1, 4]"};
-    if (o.threads < 1 || o.threads > 64) throw UsageError{"--threads must be in [1, 64]"};
-    if (!(o.dropRate >= 0 && o.dropRate < 1)) throw UsageError{"--drop-rate must be in [0, 1)"};
-    if (!(std::abs(o.timeOffset) <= 1)) throw UsageError{"--time-offset must be within [-1, 1] s"};
-    if (o.vehicle != "flight" && o.vehicle != "ground")
-        throw UsageError{"--vehicle must be flight or ground, got '" + o.vehicle + "'"};
-    if (!(o.cameraRate >= 1 && o.cameraRate <= 200)) throw UsageError{"--camera-rate must be in [1, 200] Hz"};
-    if (!(o.slip >= 0 && o.slip <= 0.5)) throw UsageError{"--slip must be in [0, 0.5]"};
-    if (!(o.lateralSlip >= 0 && o.lateralSlip <= 1)) throw UsageError{"--lateral-slip must be in [0, 1] s"};
-    if (!(o.speed > 0 && o.speed <= 3)) throw UsageError{"--speed must be in (0, 3] m/s"};
     if (o.vehicle == "ground" && o.scene == SceneType::OFFICE_EIGHT)
         throw UsageError{"--vehicle ground needs --scene urban_canyon or indoor"};
     return o;
@@ -191,7 +168,7 @@ int run(const Options& o) {
         throw UsageError{format("--frames %ld exceeds the %ld frames of the %s %s", o.frames, available,
                                 o.sceneArg.c_str(), o.vehicle == "flight" ? "flight" : "ground route")};
     const long frames = o.frames > 0 ? o.frames : available;
-    prepareOutputDir(o.out, o.force);
+    rv::cli::prepareOutputDir("--out", o.out, o.force);
     SequenceWriter writer(o.out);
     const HyperbolicCamera camera(mirrorForSize((int)o.size));
     const double rim = camera.rimImageRadius();
@@ -206,8 +183,8 @@ int run(const Options& o) {
             std::fprintf(stderr, "omni_sim: calibrated from %d rendered board views, rms %.3f px\n", c.views, c.rmsPx);
         } catch (const cv::Exception& e) {
             if (e.code != Error::StsError) throw;
-            printError("omni_sim", e.err);
-            return kNoResult;
+            std::cerr << "omni_sim: " << e.err << "\n";
+            return rv::cli::kNoResult;
         }
     } else {
         calibPtr = makePtr<PolynomialCamera>(PolynomialCamera::fitToModel(
@@ -275,19 +252,23 @@ int run(const Options& o) {
        << "\",\n  \"calibration_rms_px\": " << calibRms << ",\n  \"wall_time_s\": " << seconds << "\n}\n";
     if (!js) throw UsageError{"cannot write summary.json"};
     std::printf("omni_sim: wrote %d frames (%d dropped) of %s to %s\n", written, dropped, o.sceneArg.c_str(), o.out.c_str());
-    return kOk;
+    return rv::cli::kOk;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-    try {
-        return run(parse(argc, argv));
-    } catch (const UsageError& e) {
-        printError("omni_sim", e.message + " (see --help)");
-        return kBadInput;
-    } catch (const cv::Exception& e) {
-        printError("omni_sim", e.err);
-        return kBadInput;
-    }
+    return rv::cli::runMain("omni_sim", [&] {
+        const rv::cli::Args args = rv::cli::Args::fromNames(
+            argc, argv,
+            {"--scene", "--out", "--frames", "--seed", "--imu-preset", "--time-offset", "--drop-rate", "--size",
+             "--supersample", "--threads", "--calibration", "--vehicle", "--camera-rate", "--slip", "--lateral-slip",
+             "--speed"},
+            {"--trajectory-only", "--depth", "--force"});
+        if (args.helpRequested()) {
+            std::cout << kUsage << "\n";
+            return int(rv::cli::kOk);
+        }
+        return run(parse(args));
+    });
 }
