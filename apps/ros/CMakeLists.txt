@@ -1,0 +1,45 @@
+# ROS 1 nodes of the robot apps (issue #13), built with -DWITH_ROS=ON from Debian 12's ROS packages with plain
+# CMake (no catkin workspace): the bridge library rv_ros_bridge (message conversions, replay schedule, node
+# parameters), the nodes (sequence_player, flypi_node, wheelpi_node) and their CTest tests (label ros).
+
+# The ROS CMake configs run Python helpers: a pyenv python3 on PATH lacks the ROS modules.
+set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python with the ROS modules (catkin)")
+# catkin's own gtest/nosetests targets are not used: our tests are plain CTest entries.
+set(CATKIN_ENABLE_TESTING OFF)
+set(RV_ROS_COMPONENTS roscpp std_msgs sensor_msgs geometry_msgs nav_msgs tf2_ros)
+find_package(catkin QUIET COMPONENTS ${RV_ROS_COMPONENTS})
+set(missing "")
+if(NOT catkin_FOUND)
+  set(missing catkin)
+endif()
+foreach(c ${RV_ROS_COMPONENTS})
+  if(NOT ${c}_FOUND)
+    list(APPEND missing ${c})
+  endif()
+endforeach()
+if(missing)
+  message(FATAL_ERROR "WITH_ROS=ON but these ROS 1 packages were not found: ${missing}. Install them with "
+                      "scripts/install_deps.sh (Debian 12: catkin libroscpp-dev libsensor-msgs-dev libnav-msgs-dev "
+                      "libgeometry-msgs-dev libtf2-ros-dev libstd-msgs-dev) or configure with -DWITH_ROS=OFF.")
+endif()
+message(STATUS "ROS 1 nodes: catkin ${catkin_VERSION}, apps/ros is built")
+
+file(GLOB bridge_srcs CONFIGURE_DEPENDS bridge/src/*.cpp)
+add_library(rv_ros_bridge STATIC ${bridge_srcs})
+target_include_directories(rv_ros_bridge PUBLIC bridge/include)
+# ROS headers are system headers: their warnings are not ours.
+target_include_directories(rv_ros_bridge SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(rv_ros_bridge PUBLIC ${catkin_LIBRARIES} opencv_omnidata robovision_common)
+target_compile_options(rv_ros_bridge PRIVATE -Wall -Wextra)
+
+function(rv_ros_node name)
+  add_executable(${name} nodes/${name}.cpp)
+  target_link_libraries(${name} PRIVATE rv_ros_bridge ${ARGN})
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_LIBDIR}/robovision_ros)
+endfunction()
+rv_ros_node(sequence_player opencv_imgcodecs)
+
+if(BUILD_TESTS)
+  add_subdirectory(test)
+endif()

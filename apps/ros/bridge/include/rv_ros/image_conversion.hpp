@@ -1,0 +1,24 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// cv::Mat <-> sensor_msgs/Image for the omni frames (mono8 only).
+#ifndef RV_ROS_IMAGE_CONVERSION_HPP
+#define RV_ROS_IMAGE_CONVERSION_HPP
+
+#include <opencv2/core.hpp>
+#include <sensor_msgs/Image.h>
+
+namespace rv {
+namespace ros_bridge {
+
+/** @brief A mono8 sensor_msgs/Image of a CV_8UC1 image (rows copied into a packed buffer, step = width).
+Throws StsBadArg for an empty image and StsUnsupportedFormat for another type. */
+sensor_msgs::Image toImageMsg(const cv::Mat& mono8, const ros::Time& stamp, const std::string& frameId);
+
+/** @brief The CV_8UC1 image of a mono8 message (a copy, so the message may go away). Throws StsBadArg naming
+the field and value for: an encoding other than "mono8", a zero or oversized width/height, a step smaller than
+the width, or a data size that is not step * height. Nodes log it as a warning and drop the frame. */
+cv::Mat fromImageMsg(const sensor_msgs::Image& msg);
+
+}  // namespace ros_bridge
+}  // namespace rv
+
+#endif

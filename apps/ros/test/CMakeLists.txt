@@ -1,0 +1,54 @@
+# Tests of the ROS nodes (label ros). Plain unit tests of the bridge need no master; the node tests run under
+# the fixture ros_master (ros_fixture.sh: a private rosmaster on 127.0.0.1, free port, stopped by pid) on a
+# short sequence the fixture ros_sequence renders with omni_sim.
+set(state ${CMAKE_CURRENT_BINARY_DIR}/master)
+set(fixture sh ${CMAKE_CURRENT_SOURCE_DIR}/ros_fixture.sh)
+set_property(DIRECTORY APPEND PROPERTY LABELS ros)
+
+add_executable(test_rv_ros_bridge test_bridge.cpp)
+target_link_libraries(test_rv_ros_bridge PRIVATE rv_ros_bridge opencv_ts)
+gtest_discover_tests(test_rv_ros_bridge DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "ros;accuracy")
+
+add_library(rv_ros_test_support STATIC ros_test_support.cpp)
+target_include_directories(rv_ros_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rv_ros_test_support PUBLIC rv_ros_bridge)
+
+add_test(NAME ros_master_start COMMAND ${fixture} start ${state})
+add_test(NAME ros_master_stop COMMAND ${fixture} stop ${state})
+set_tests_properties(ros_master_start PROPERTIES FIXTURES_SETUP ros_master LABELS ros)
+set_tests_properties(ros_master_stop PROPERTIES FIXTURES_CLEANUP ros_master LABELS ros)
+
+# rv_ros_test(<name> <fixtures> <command...>): runs the command under the master fixture.
+function(rv_ros_test name fixtures)
+  add_test(NAME ${name} COMMAND ${fixture} run ${state} ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS ros FIXTURES_REQUIRED "ros_master;${fixtures}" TIMEOUT 120)
+endfunction()
+
+# Node exit codes on bad input (one line on stderr).
+set(expect ${PROJECT_SOURCE_DIR}/modules/omnieval/tools/expect_exit.cmake)
+rv_ros_test(ros_player_bad_folder "" ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:sequence_player>|_sequence:=${CMAKE_CURRENT_BINARY_DIR}/no_such_folder"
+            -DEXPECTED=2 -DSTDERR_LINES=1 -P ${expect})
+rv_ros_test(ros_player_no_sequence_param "" ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:sequence_player>"
+            -DEXPECTED=2 -DSTDERR_LINES=1 -P ${expect})
+rv_ros_test(ros_player_bad_rate "" ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:sequence_player>|_sequence:=${CMAKE_CURRENT_SOURCE_DIR}|_rate:=-1"
+            -DEXPECTED=2 -DSTDERR_LINES=1 -P ${expect})
+# Without a master: exit 2 after roscpp's 3 s retry, not a hang (roscpp logs its retries, so no line count).
+add_test(NAME ros_player_no_master COMMAND ${CMAKE_COMMAND} -E env ROS_MASTER_URI=http://127.0.0.1:9/ ROS_IP=127.0.0.1
+         ROS_HOME=${CMAKE_CURRENT_BINARY_DIR}/nomaster ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:sequence_player>|_sequence:=/x"
+         -DEXPECTED=2 -P ${expect})
+set_tests_properties(ros_player_no_master PROPERTIES LABELS ros TIMEOUT 30)
+
+if(TARGET omni_sim)
+  # A short flight (office figure-of-eight, 2.5 s at 30 Hz, 200 Hz IMU) at a small size.
+  set(seq ${CMAKE_CURRENT_BINARY_DIR}/office_short)
+  add_test(NAME ros_render_sequence COMMAND omni_sim --scene office_eight --frames 75 --size 192 --supersample 1
+           --out ${seq} --force)
+  set_tests_properties(ros_render_sequence PROPERTIES FIXTURES_SETUP ros_sequence LABELS ros)
+
+  add_executable(test_rv_ros_player test_player_node.cpp)
+  target_link_libraries(test_rv_ros_player PRIVATE rv_ros_test_support opencv_ts)
+  add_dependencies(test_rv_ros_player sequence_player)
+  rv_ros_test(ros_player_topics ros_sequence $<TARGET_FILE:test_rv_ros_player>)
+  set_tests_properties(ros_player_topics PROPERTIES
+      ENVIRONMENT "RV_ROS_PLAYER=$<TARGET_FILE:sequence_player>;RV_ROS_SEQUENCE=${seq}")
+endif()
