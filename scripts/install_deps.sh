@@ -10,6 +10,10 @@ PACKAGES=(
   clang libclang-rt-14-dev
   pybind11-dev python3-dev python3-numpy python3-pytest python3-opencv
   libpcl-dev
+  # ROS 1 (Debian 12's packages) for the nodes of apps/ros (-DWITH_ROS=ON): the C++ client, the messages,
+  # tf2, the master for the tests and roslaunch for the launch files
+  catkin libroscpp-dev libstd-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev libnav-msgs-dev libtf2-ros-dev
+  python3-rosmaster python3-roslaunch
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Second set-up command of the README: installs the dependencies, builds everything once (ccache) and
 # runs the whole test suite (accuracy tests, perf smoke runs, bench/sample smoke runs, install test, Python
-# tests, the odometry goals on rendered flights), then the fuzzing stage (scripts/run_fuzz.sh: clang,
+# tests, the odometry goals on rendered flights, the ROS 1 node tests under a private rosmaster), then the fuzzing stage (scripts/run_fuzz.sh: clang,
 # ASan + UBSan, FUZZ_SECONDS per target; RV_FUZZ=0 skips it).
 #   BUILD_DIR (default build/)   JOBS (default nproc)   FUZZ_SECONDS (default 20)   RV_FUZZ (default 1)
 set -euo pipefail
@@ -12,7 +12,7 @@ JOBS="${JOBS:-$(nproc)}"
 export CCACHE_DIR="${CCACHE_DIR:-$HOME/.ccache}"
 # Paths below the checkout hash as relative ones, so a fresh clone in another folder (CI) hits the cache too.
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$ROOT}"
-cmake -S "$ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release
+cmake -S "$ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DWITH_ROS=ON
 cmake --build "$BUILD_DIR" -j "$JOBS"
 ctest --test-dir "$BUILD_DIR" -j "$JOBS" --output-on-failure --timeout 600
 if [[ ${RV_FUZZ:-1} != 0 ]]; then

@@ -5,7 +5,7 @@ set(state ${CMAKE_CURRENT_BINARY_DIR}/master)
 set(fixture sh ${CMAKE_CURRENT_SOURCE_DIR}/ros_fixture.sh)
 set_property(DIRECTORY APPEND PROPERTY LABELS ros)
 
-add_executable(test_rv_ros_bridge test_bridge.cpp)
+add_executable(test_rv_ros_bridge test_main.cpp test_bridge.cpp test_sensor_sync.cpp)
 target_link_libraries(test_rv_ros_bridge PRIVATE rv_ros_bridge opencv_ts)
 gtest_discover_tests(test_rv_ros_bridge DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "ros;accuracy")
 

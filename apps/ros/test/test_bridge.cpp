@@ -265,5 +265,3 @@ TEST(RosBridge_ReplaySchedule, delayScalesWithTheRateAndBadInputIsRejected) {
 
 }  // namespace
 }  // namespace opencv_test
-
-CV_TEST_MAIN("")
