@@ -138,7 +138,8 @@ TEST(RosBridge_Pose, covarianceBlocksAreSwappedAndRotatedToTheWorld) {
     ours(4, 4) = 0.02;
     ours(5, 5) = 0.03;
     ours(0, 3) = ours(3, 0) = 5e-5;  // body-x rotation with world-x position
-    const nav_msgs::Odometry odom = toOdometryMsg(quarterTurnAboutZ(), ours, "odom", "base_link");
+    const omnieval::StampedPose pose = quarterTurnAboutZ();
+    const nav_msgs::Odometry odom = toOdometryMsg(pose, toRosCovariance(ours, pose.rotation()), "odom", "base_link");
     const auto& c = odom.pose.covariance;
     auto at = [&](int r, int col) { return c[r * 6 + col]; };
     EXPECT_NEAR(0.01, at(0, 0), 1e-15);
@@ -156,7 +157,8 @@ TEST(RosBridge_Pose, covarianceBlocksAreSwappedAndRotatedToTheWorld) {
 
 TEST(RosBridge_Pose, odometryPoseAndTransformAgree) {
     const omnieval::StampedPose p = quarterTurnAboutZ();
-    const nav_msgs::Odometry odom = toOdometryMsg(p, Matx66d::eye(), "odom", "base_link");
+    const RosCovariance eye = toRosCovariance(Matx66d::eye(), p.rotation());
+    const nav_msgs::Odometry odom = toOdometryMsg(p, eye, "odom", "base_link");
     EXPECT_DOUBLE_EQ(7.0, odom.header.stamp.toSec());
     EXPECT_EQ(2.0, odom.pose.pose.position.y);
     EXPECT_NEAR(std::sqrt(0.5), odom.pose.pose.orientation.z, 1e-12);  // 90 deg about z
@@ -169,18 +171,18 @@ TEST(RosBridge_Pose, odometryPoseAndTransformAgree) {
     EXPECT_EQ("base_link", tf.child_frame_id);
     EXPECT_EQ(3.0, tf.transform.translation.z);
     EXPECT_EQ(odom.pose.pose.orientation.z, tf.transform.rotation.z);
-    const geometry_msgs::PoseWithCovarianceStamped pc = toPoseWithCovarianceMsg(p, Matx66d::eye(), "odom");
+    const geometry_msgs::PoseWithCovarianceStamped pc = toPoseWithCovarianceMsg(p, eye, "odom");
     EXPECT_EQ(odom.pose.covariance, pc.pose.covariance);
 }
 
 TEST(RosBridge_Pose, badPosesAreRejected) {
     omnieval::StampedPose p = quarterTurnAboutZ();
     p.position[1] = kNaN;
-    EXPECT_THROW(toOdometryMsg(p, Matx66d::eye(), "o", "b"), cv::Exception);
+    EXPECT_THROW(toOdometryMsg(p, RosCovariance(), "o", "b"), cv::Exception);
     EXPECT_THROW(toTransformMsg(p, "o", "b"), cv::Exception);
     Matx66d cov = Matx66d::eye();
     cov(2, 2) = kNaN;
-    EXPECT_THROW(toPoseWithCovarianceMsg(quarterTurnAboutZ(), cov, "o"), cv::Exception);
+    EXPECT_THROW(toRosCovariance(cov, Matx33d::eye()), cv::Exception);
     nav_msgs::Odometry zero;  // all-zero quaternion
     EXPECT_THROW(fromOdometryMsg(zero), cv::Exception);
 }

@@ -4,6 +4,7 @@
 #include "robovision/cli.hpp"
 
 #include <cmath>
+#include <csignal>
 #include <sstream>
 
 namespace rv {
@@ -68,6 +69,8 @@ int runNode(int argc, char** argv, const char* name,
     // ros::init sets the "_name:=value" parameters on the master and would retry for ever without one.
     ros::master::setRetryTimeout(ros::WallDuration(3.0));
     ros::init(argc, argv, name);
+    // SIGTERM (how launchers and the tests stop a node) ends ros::spin() like SIGINT does, so nodes finish cleanly.
+    std::signal(SIGTERM, [](int) { ros::requestShutdown(); });
     return rv::cli::runMain(name, [&] {
         if (!ros::master::check()) throw BadInput{"no ROS master answers at " + ros::master::getURI()};
         ros::NodeHandle nh, priv("~");

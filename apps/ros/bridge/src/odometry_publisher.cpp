@@ -24,17 +24,26 @@ OdometryPublisher::OdometryPublisher(ros::NodeHandle& nh, const RobotFrames& fra
     pathMsg_.header.frame_id = frames_.odom;
 }
 
-void OdometryPublisher::publishPose(const cv::omnieval::StampedPose& bodyToOdom, const cv::Matx66d& covariance,
-                                    const cv::omnieval::StampedPose& cameraToBody) {
-    odom_.publish(toOdometryMsg(bodyToOdom, covariance, frames_.odom, frames_.base));
-    pose_.publish(toPoseWithCovarianceMsg(bodyToOdom, covariance, frames_.odom));
-    tf_.sendTransform(toTransformMsg(bodyToOdom, frames_.odom, frames_.base));
+void OdometryPublisher::publishPose(const ros::Time& stamp, const cv::omnieval::StampedPose& bodyToOdom,
+                                    const RosCovariance& covariance, const cv::omnieval::StampedPose& cameraToBody) {
+    // The frame's own stamp, not one rebuilt from the double time: consumers match messages by stamp.
+    nav_msgs::Odometry odom = toOdometryMsg(bodyToOdom, covariance, frames_.odom, frames_.base);
+    odom.header.stamp = stamp;
+    odom_.publish(odom);
+    geometry_msgs::PoseWithCovarianceStamped pose = toPoseWithCovarianceMsg(bodyToOdom, covariance, frames_.odom);
+    pose.header.stamp = stamp;
+    pose_.publish(pose);
+    geometry_msgs::TransformStamped tf = toTransformMsg(bodyToOdom, frames_.odom, frames_.base);
+    tf.header.stamp = stamp;
+    tf_.sendTransform(tf);
     if (!cameraSent_) {
-        staticTf_.sendTransform(toTransformMsg(cameraToBody, frames_.base, frames_.camera));
+        geometry_msgs::TransformStamped cam = toTransformMsg(cameraToBody, frames_.base, frames_.camera);
+        cam.header.stamp = stamp;
+        staticTf_.sendTransform(cam);
         cameraSent_ = true;
     }
     geometry_msgs::PoseStamped p;
-    p.header.stamp = ros::Time(bodyToOdom.t);
+    p.header.stamp = stamp;
     p.header.frame_id = frames_.odom;
     p.pose = toPoseMsg(bodyToOdom);
     // Bounded like the pipelines' memory: the oldest poses leave the published path.
@@ -45,8 +54,8 @@ void OdometryPublisher::publishPose(const cv::omnieval::StampedPose& bodyToOdom,
     ++poses_;
 }
 
-void OdometryPublisher::publishCloud(const std::vector<cv::Point3f>& points, double t) {
-    if (cloud_.getNumSubscribers() > 0) cloud_.publish(toPointCloud2Msg(points, ros::Time(t), frames_.odom));
+void OdometryPublisher::publishCloud(const std::vector<cv::Point3f>& points, const ros::Time& stamp) {
+    cloud_.publish(toPointCloud2Msg(points, stamp, frames_.odom));
 }
 
 void OdometryPublisher::publishFilteredImu(const cv::omnidata::ImuSample& sample) {

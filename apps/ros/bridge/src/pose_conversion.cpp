@@ -17,7 +17,7 @@ void requireFinite(const StampedPose& p, const char* what) {
 }
 }  // namespace
 
-boost::array<double, 36> toRosCovariance(const cv::Matx66d& cov, const cv::Matx33d& R) {
+RosCovariance toRosCovariance(const cv::Matx66d& cov, const cv::Matx33d& R) {
     for (int i = 0; i < 36; ++i)
         if (!std::isfinite(cov.val[i])) CV_Error(cv::Error::StsBadArg, cv::format("covariance entry %d is %g", i, cov.val[i]));
     // ours: [rotation (body) | position]; ROS: [position | rotation], both in the parent frame.
@@ -28,7 +28,7 @@ boost::array<double, 36> toRosCovariance(const cv::Matx66d& cov, const cv::Matx3
             T(3 + i, j) = R(i, j);
         }
     const cv::Matx66d ros = T * cov * T.t();
-    boost::array<double, 36> out;
+    RosCovariance out;
     for (int i = 0; i < 36; ++i) out[i] = ros.val[i];
     return out;
 }
@@ -47,7 +47,7 @@ geometry_msgs::Pose toPoseMsg(const StampedPose& pose) {
     return m;
 }
 
-nav_msgs::Odometry toOdometryMsg(const StampedPose& pose, const cv::Matx66d& covariance, const std::string& frameId,
+nav_msgs::Odometry toOdometryMsg(const StampedPose& pose, const RosCovariance& covariance, const std::string& frameId,
                                  const std::string& childFrameId) {
     requireFinite(pose, "toOdometryMsg");
     nav_msgs::Odometry m;
@@ -55,19 +55,19 @@ nav_msgs::Odometry toOdometryMsg(const StampedPose& pose, const cv::Matx66d& cov
     m.header.frame_id = frameId;
     m.child_frame_id = childFrameId;
     m.pose.pose = toPoseMsg(pose);
-    m.pose.covariance = toRosCovariance(covariance, pose.rotation());
+    m.pose.covariance = covariance;
     m.twist.covariance[0] = -1;  // the twist is not estimated
     return m;
 }
 
-geometry_msgs::PoseWithCovarianceStamped toPoseWithCovarianceMsg(const StampedPose& pose, const cv::Matx66d& covariance,
+geometry_msgs::PoseWithCovarianceStamped toPoseWithCovarianceMsg(const StampedPose& pose, const RosCovariance& covariance,
                                                                  const std::string& frameId) {
     requireFinite(pose, "toPoseWithCovarianceMsg");
     geometry_msgs::PoseWithCovarianceStamped m;
     m.header.stamp = ros::Time(pose.t);
     m.header.frame_id = frameId;
     m.pose.pose = toPoseMsg(pose);
-    m.pose.covariance = toRosCovariance(covariance, pose.rotation());
+    m.pose.covariance = covariance;
     return m;
 }
 

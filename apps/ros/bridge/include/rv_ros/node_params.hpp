@@ -27,7 +27,7 @@ private:
     ros::NodeHandle nh_;
 };
 
-/** @brief main() of a node: ros::init, then a check that the master answers (bad input if not: one line, exit
+/** @brief main() of a node: ros::init (SIGTERM then shuts the node down like SIGINT), then a check that the master answers (bad input if not: one line, exit
 2, instead of waiting for ever), then body(publicHandle, privateHandle) under rv::cli::runMain's exit codes. */
 int runNode(int argc, char** argv, const char* name,
             const std::function<int(ros::NodeHandle&, ros::NodeHandle&)>& body);

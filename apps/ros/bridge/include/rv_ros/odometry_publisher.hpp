@@ -4,7 +4,7 @@
 #define RV_ROS_ODOMETRY_PUBLISHER_HPP
 
 #include "opencv2/omnidata/imu.hpp"
-#include "opencv2/omnieval/trajectory.hpp"
+#include "rv_ros/pose_conversion.hpp"
 
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
@@ -30,12 +30,14 @@ public:
     /** Throws StsBadArg for maxPathPoses < 1. */
     OdometryPublisher(ros::NodeHandle& nh, const RobotFrames& frames, int maxPathPoses);
 
-    /** @brief One estimate: the body-to-odom pose and its covariance (rotation in the body frame first, then
-    position, as the pipelines give it), and the camera-to-body transform (sent once as static TF). */
-    void publishPose(const cv::omnieval::StampedPose& bodyToOdom, const cv::Matx66d& covariance,
+    /** @brief One estimate at the stamp of its frame: the body-to-odom pose, its covariance in the ROS order
+    (toRosCovariance), and the camera-to-body transform (sent once, as static TF). */
+    void publishPose(const ros::Time& stamp, const cv::omnieval::StampedPose& bodyToOdom, const RosCovariance& covariance,
                      const cv::omnieval::StampedPose& cameraToBody);
     /** @brief The map in the odom frame. */
-    void publishCloud(const std::vector<cv::Point3f>& points, double t);
+    void publishCloud(const std::vector<cv::Point3f>& points, const ros::Time& stamp);
+    /** @brief Whether anyone listens to the map (converting it is then worth it). */
+    bool cloudWanted() const { return cloud_.getNumSubscribers() > 0; }
     /** @brief The filtered IMU sample, in the base frame. */
     void publishFilteredImu(const cv::omnidata::ImuSample& sample);
 

@@ -17,6 +17,7 @@ struct SensorEvent {
     enum Stream { IMU, WHEELS, IMAGE };
     Stream stream = IMU;
     double t = 0;
+    uint64_t stampNs = 0;         //!< the message's own stamp, carried through for the outputs (ns)
     cv::omnidata::ImuSample imu;  //!< IMU
     WheelSpeeds wheels;           //!< WHEELS
     cv::Mat image;                //!< IMAGE

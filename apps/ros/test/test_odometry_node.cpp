@@ -1,0 +1,125 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// End-to-end test of a robot node (flypi_node, wheelpi_node) under CTest with the ros_fixture.sh master: the
+// player replays a short rendered sequence, the node estimates, this test node checks the published odometry
+// against the sequence's ground truth (read here, independently of the node) and that the node kept up.
+//   env: RV_ROS_PLAYER, RV_ROS_NODE (binaries), RV_ROS_SEQUENCE (omni_sim output), RV_ROS_CONFIG (the app's YAML),
+//        RV_ROS_MAX_ATE_M (bound on the se3-aligned ATE, measured), RV_ROS_MIN_OUTPUT_RATIO (odometry messages
+//        per replayed frame), RV_ROS_MAX_LATENCY_S (mean frame-in to odometry-out delay)
+#include "ros_test_support.hpp"
+
+#include "rv_ros/pose_conversion.hpp"
+
+#include "opencv2/omnidata.hpp"
+#include "opencv2/omnieval.hpp"
+#include "opencv2/ts.hpp"
+#include <nav_msgs/Odometry.h>
+#include <nav_msgs/Path.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/PointCloud2.h>
+
+#include <map>
+
+namespace opencv_test {
+namespace {
+
+using namespace rv_ros_test;
+
+double envNumber(const char* name) { return std::stod(requiredEnv(name)); }
+
+/** Ground truth of the body (IMU) frame: the sequence holds camera-to-world poses and cam0's camera-to-body. */
+omnieval::Trajectory bodyGroundTruth(const omnidata::OmniSequence& seq) {
+    const omnidata::SensorYaml cam = omnidata::readSensorYaml(seq.cameraYaml);
+    const Matx33d R_CB = cam.R_BS.t();
+    const Vec3d t_CB = -(R_CB * cam.t_BS);
+    omnieval::Trajectory body;
+    for (const omnieval::StampedPose& c : seq.groundTruth())
+        body.push_back(omnieval::StampedPose::fromRotation(c.t, c.rotation() * t_CB + c.position, c.rotation() * R_CB));
+    return body;
+}
+
+struct Run {
+    int playerExit = -1;
+    bool nodeAlive = false;
+    std::vector<Recorder<nav_msgs::Odometry>::Entry> odom;
+    std::vector<Recorder<sensor_msgs::Image>::Entry> images;
+    size_t filteredImu = 0, paths = 0, clouds = 0, cloudPoints = 0;
+};
+
+Run runNodeOnSequence(const std::string& ns) {
+    ros::NodeHandle nh(ns);
+    Recorder<nav_msgs::Odometry> odom;
+    Recorder<sensor_msgs::Image> images;
+    Recorder<sensor_msgs::Imu> imu;
+    Recorder<nav_msgs::Path> path;
+    Recorder<sensor_msgs::PointCloud2> cloud;
+    ros::Subscriber s1 = nh.subscribe("odom", 1000, &Recorder<nav_msgs::Odometry>::callback, &odom);
+    ros::Subscriber s2 = nh.subscribe("omni/image_raw", 1000, &Recorder<sensor_msgs::Image>::callback, &images);
+    ros::Subscriber s3 = nh.subscribe("imu/filtered", 10000, &Recorder<sensor_msgs::Imu>::callback, &imu);
+    ros::Subscriber s4 = nh.subscribe("path", 1000, &Recorder<nav_msgs::Path>::callback, &path);
+    ros::Subscriber s5 = nh.subscribe("map_cloud", 1000, &Recorder<sensor_msgs::PointCloud2>::callback, &cloud);
+    ros::AsyncSpinner spinner(2);
+    spinner.start();
+    ChildProcess node({requiredEnv("RV_ROS_NODE"), "__ns:=" + ns, "_config:=" + requiredEnv("RV_ROS_CONFIG")});
+    // two subscribers per input topic: the node and this test (which times the frames' arrival)
+    ChildProcess player({requiredEnv("RV_ROS_PLAYER"), "__ns:=" + ns, "_sequence:=" + requiredEnv("RV_ROS_SEQUENCE"),
+                         "_wait_for_subscribers:=2", "_wait_timeout:=30"});
+    Run r;
+    r.playerExit = player.wait(90);
+    ros::WallDuration(1.0).sleep();  // the node finishes the frames it still holds
+    r.nodeAlive = node.running();
+    spinner.stop();
+    r.odom = odom.entries();
+    r.images = images.entries();
+    r.filteredImu = imu.size();
+    r.paths = path.size();
+    for (const auto& c : cloud.entries()) r.cloudPoints = std::max(r.cloudPoints, (size_t)c.msg.width);
+    r.clouds = cloud.size();
+    return r;
+}
+
+TEST(RosOdometryNode, tracksTheRenderedFlightAndKeepsUp) {
+    const omnidata::OmniSequence seq = omnidata::OmniSequence::open(requiredEnv("RV_ROS_SEQUENCE"));
+    const size_t imuSamples = omnidata::readImuCsv(seq.imuCsv).size();
+    const Run r = runNodeOnSequence("/robot_test");
+    ASSERT_EQ(0, r.playerExit);
+    EXPECT_TRUE(r.nodeAlive) << "the node ended before the replay did";
+    ASSERT_EQ(seq.frames.size(), r.images.size());
+
+    // kept up: odometry for (nearly) every frame, soon after the frame
+    std::map<int64_t, std::chrono::steady_clock::time_point> frameArrival;
+    for (const auto& e : r.images) frameArrival[e.msg.header.stamp.toNSec()] = e.arrival;
+    double latencySum = 0;
+    size_t latencies = 0;
+    omnieval::Trajectory est;
+    for (const auto& e : r.odom) {
+        const auto it = frameArrival.find(e.msg.header.stamp.toNSec());
+        ASSERT_TRUE(it != frameArrival.end()) << "odometry at " << e.msg.header.stamp.toSec() << " has no frame";
+        latencySum += secondsBetween(it->second, e.arrival);
+        ++latencies;
+        for (double c : e.msg.pose.covariance) ASSERT_TRUE(std::isfinite(c));
+        est.push_back(rv::ros_bridge::fromOdometryMsg(e.msg));
+    }
+    const double outputRatio = (double)r.odom.size() / (double)r.images.size();
+    const double meanLatency = latencies ? latencySum / (double)latencies : HUGE_VAL;
+    EXPECT_GE(outputRatio, envNumber("RV_ROS_MIN_OUTPUT_RATIO"));
+    EXPECT_LE(meanLatency, envNumber("RV_ROS_MAX_LATENCY_S"));
+
+    // accuracy against the ground truth of the body
+    const omnieval::TrajectoryErrors err = omnieval::evaluateTrajectory(bodyGroundTruth(seq), est, omnieval::Alignment::SE3);
+    EXPECT_LE(err.ate_rmse_m, envNumber("RV_ROS_MAX_ATE_M"));
+    std::printf("[ measured ] frames %zu, odometry %zu (ratio %.3f), mean latency %.1f ms, ATE se3 %.4f m over %.2f m, "
+                "filtered IMU %zu of %zu, paths %zu, clouds %zu (max %zu points)\n",
+                r.images.size(), r.odom.size(), outputRatio, 1e3 * meanLatency, err.ate_rmse_m, err.path_length_m,
+                r.filteredImu, imuSamples, r.paths, r.clouds, r.cloudPoints);
+    // the other outputs came too
+    EXPECT_GE(r.filteredImu, imuSamples * 9 / 10);
+    EXPECT_GE(r.paths, r.odom.size() / 2);
+    EXPECT_GT(r.cloudPoints, 0u);
+}
+
+}  // namespace
+}  // namespace opencv_test
+
+CV_TEST_MAIN("", ros::init(argc, argv, "test_odometry_node", ros::init_options::AnonymousName);
+             ros::start())
