@@ -32,10 +32,21 @@ target_include_directories(rv_ros_bridge SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(rv_ros_bridge PUBLIC ${catkin_LIBRARIES} opencv_omnidata robovision_common)
 target_compile_options(rv_ros_bridge PRIVATE -Wall -Wextra)
 
+# A ROS package folder in the build tree, so roslaunch finds the nodes and launch files:
+#   ROS_PACKAGE_PATH=<build>/apps/ros/package roslaunch robovision_ros flypi.launch config:=...
+set(RV_ROS_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/package/robovision_ros)
+file(MAKE_DIRECTORY ${RV_ROS_PACKAGE_DIR})
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/package.xml ${RV_ROS_PACKAGE_DIR}/package.xml SYMBOLIC)
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/launch ${RV_ROS_PACKAGE_DIR}/launch SYMBOLIC)
+install(FILES package.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/robovision_ros)
+install(DIRECTORY launch DESTINATION ${CMAKE_INSTALL_DATADIR}/robovision_ros)
+
 function(rv_ros_node name)
   add_executable(${name} nodes/${name}.cpp)
   target_link_libraries(${name} PRIVATE rv_ros_bridge ${ARGN})
   target_compile_options(${name} PRIVATE -Wall -Wextra)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${RV_ROS_PACKAGE_DIR}/bin)
+  # catkin's layout: roslaunch looks for a package's nodes in <prefix>/lib/<package>
   install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_LIBDIR}/robovision_ros)
 endfunction()
 rv_ros_node(sequence_player opencv_imgcodecs)

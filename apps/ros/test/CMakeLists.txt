@@ -52,3 +52,41 @@ if(TARGET omni_sim)
   set_tests_properties(ros_player_topics PROPERTIES
       ENVIRONMENT "RV_ROS_PLAYER=$<TARGET_FILE:sequence_player>;RV_ROS_SEQUENCE=${seq}")
 endif()
+
+# The launch files resolve (package found, arguments complete) and start the right binaries with the robot's
+# namespace: roslaunch --args prints a node's command line without starting anything.
+function(rv_ros_launch_test name launch node pattern)
+  add_test(NAME ros_launch_${name} COMMAND ${CMAKE_COMMAND} -E env ROS_PACKAGE_PATH=${RV_ROS_PACKAGE_DIR}/..
+           ROS_HOME=${CMAKE_CURRENT_BINARY_DIR}/launch_home roslaunch --args ${node} robovision_ros ${launch} ${ARGN})
+  set_tests_properties(ros_launch_${name} PROPERTIES LABELS ros PASS_REGULAR_EXPRESSION "${pattern}")
+endfunction()
+rv_ros_launch_test(player sequence_player.launch /flypi/sequence_player
+                   "ROS_NAMESPACE=\"/flypi\" ${RV_ROS_PACKAGE_DIR}/bin/sequence_player" sequence:=/seq)
+foreach(app flypi wheelpi)
+  if(TARGET ${app}_node)
+    rv_ros_launch_test(${app} ${app}.launch /${app}/${app}_node
+                       "ROS_NAMESPACE=\"/${app}\" ${RV_ROS_PACKAGE_DIR}/bin/${app}_node" config:=/c.yaml sequence:=/seq)
+    rv_ros_launch_test(${app}_player ${app}.launch /${app}/sequence_player "bin/sequence_player"
+                       config:=/c.yaml sequence:=/seq)
+  endif()
+endforeach()
+
+# End to end: player + robot node on a short rendered run, odometry checked against ground truth.
+#   rv_ros_e2e_test(<app> <sequence fixture> <sequence dir> <config> <max ATE m> <min odometry per frame>
+#                   <max mean latency s>)
+# The bounds are measured (apps/ros/README.md), not guessed.
+function(rv_ros_e2e_test app seqfixture seq config maxAte minRatio maxLatency)
+  if(NOT TARGET ${app}_node)
+    return()
+  endif()
+  if(NOT TARGET test_rv_ros_odometry)
+    add_executable(test_rv_ros_odometry test_odometry_node.cpp)
+    target_link_libraries(test_rv_ros_odometry PRIVATE rv_ros_test_support opencv_ts opencv_omnieval)
+    add_dependencies(test_rv_ros_odometry sequence_player)
+  endif()
+  add_dependencies(test_rv_ros_odometry ${app}_node)
+  rv_ros_test(ros_${app}_node_e2e ${seqfixture} $<TARGET_FILE:test_rv_ros_odometry>)
+  set_tests_properties(ros_${app}_node_e2e PROPERTIES
+      ENVIRONMENT "RV_ROS_PLAYER=$<TARGET_FILE:sequence_player>;RV_ROS_NODE=$<TARGET_FILE:${app}_node>;RV_ROS_SEQUENCE=${seq};RV_ROS_CONFIG=${config};RV_ROS_MAX_ATE_M=${maxAte};RV_ROS_MIN_OUTPUT_RATIO=${minRatio};RV_ROS_MAX_LATENCY_S=${maxLatency}"
+      RESOURCE_LOCK ros_cpu)  # timing-sensitive: not next to another node test
+endfunction()

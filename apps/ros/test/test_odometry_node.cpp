@@ -2,7 +2,8 @@
 // End-to-end test of a robot node (flypi_node, wheelpi_node) under CTest with the ros_fixture.sh master: the
 // player replays a short rendered sequence, the node estimates, this test node checks the published odometry
 // against the sequence's ground truth (read here, independently of the node) and that the node kept up.
-//   env: RV_ROS_PLAYER, RV_ROS_NODE (binaries), RV_ROS_SEQUENCE (omni_sim output), RV_ROS_CONFIG (the app's YAML),
+//   env: RV_ROS_PLAYER, RV_ROS_NODE (binaries), RV_ROS_SEQUENCE (omni_sim output; the node gets its calibration
+//        file), RV_ROS_CONFIG (the app's YAML),
 //        RV_ROS_MAX_ATE_M (bound on the se3-aligned ATE, measured), RV_ROS_MIN_OUTPUT_RATIO (odometry messages
 //        per replayed frame), RV_ROS_MAX_LATENCY_S (mean frame-in to odometry-out delay)
 #include "ros_test_support.hpp"
@@ -60,7 +61,9 @@ Run runNodeOnSequence(const std::string& ns) {
     ros::Subscriber s5 = nh.subscribe("map_cloud", 1000, &Recorder<sensor_msgs::PointCloud2>::callback, &cloud);
     ros::AsyncSpinner spinner(2);
     spinner.start();
-    ChildProcess node({requiredEnv("RV_ROS_NODE"), "__ns:=" + ns, "_config:=" + requiredEnv("RV_ROS_CONFIG")});
+    const omnidata::OmniSequence seq = omnidata::OmniSequence::open(requiredEnv("RV_ROS_SEQUENCE"));
+    ChildProcess node({requiredEnv("RV_ROS_NODE"), "__ns:=" + ns, "_config:=" + requiredEnv("RV_ROS_CONFIG"),
+                       "_calibration:=" + seq.calibrationFile});
     // two subscribers per input topic: the node and this test (which times the frames' arrival)
     ChildProcess player({requiredEnv("RV_ROS_PLAYER"), "__ns:=" + ns, "_sequence:=" + requiredEnv("RV_ROS_SEQUENCE"),
                          "_wait_for_subscribers:=2", "_wait_timeout:=30"});

@@ -1,0 +1,11 @@
+<!-- The wheelpi node (robot.launch with app=wheelpi); with a sequence given, the player feeds it. -->
+<launch>
+  <arg name="config" doc="wheelpi YAML (the file 'wheelpi --config' reads)"/>
+  <arg name="calibration" default="" doc="OCamCalib file; empty = the one the config names"/>
+  <arg name="robot" default="wheelpi" doc="namespace: one per robot"/>
+  <arg name="sequence" default="" doc="optional sequence folder to replay into the node"/>
+  <arg name="rate" default="1.0" doc="replay speed factor"/>
+  <include file="$(find robovision_ros)/launch/robot.launch" pass_all_args="true">
+    <arg name="app" value="wheelpi"/>
+  </include>
+</launch>
