@@ -90,3 +90,12 @@ function(rv_ros_e2e_test app seqfixture seq config maxAte minRatio maxLatency)
       ENVIRONMENT "RV_ROS_PLAYER=$<TARGET_FILE:sequence_player>;RV_ROS_NODE=$<TARGET_FILE:${app}_node>;RV_ROS_SEQUENCE=${seq};RV_ROS_CONFIG=${config};RV_ROS_MAX_ATE_M=${maxAte};RV_ROS_MIN_OUTPUT_RATIO=${minRatio};RV_ROS_MAX_LATENCY_S=${maxLatency}"
       RESOURCE_LOCK ros_cpu)  # timing-sensitive: not next to another node test
 endfunction()
+
+if(TARGET omni_sim)
+  # FlyPi: 5 s of the office figure-of-eight (150 frames at 30 Hz, 200 Hz IMU), 320 px.
+  set(flight ${CMAKE_CURRENT_BINARY_DIR}/office_flight)
+  add_test(NAME ros_render_flight COMMAND omni_sim --scene office_eight --frames 150 --size 320 --supersample 1
+           --out ${flight} --force)
+  set_tests_properties(ros_render_flight PROPERTIES FIXTURES_SETUP ros_flight LABELS ros)
+  rv_ros_e2e_test(flypi ros_flight ${flight} ${PROJECT_SOURCE_DIR}/data/apps/flypi/flypi.yaml 1.0 0.5 1.0)
+endif()

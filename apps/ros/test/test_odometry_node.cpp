@@ -39,7 +39,7 @@ omnieval::Trajectory bodyGroundTruth(const omnidata::OmniSequence& seq) {
     return body;
 }
 
-struct Run {
+struct NodeRun {
     int playerExit = -1;
     bool nodeAlive = false;
     std::vector<Recorder<nav_msgs::Odometry>::Entry> odom;
@@ -47,7 +47,7 @@ struct Run {
     size_t filteredImu = 0, paths = 0, clouds = 0, cloudPoints = 0;
 };
 
-Run runNodeOnSequence(const std::string& ns) {
+NodeRun runNodeOnSequence(const std::string& ns) {
     ros::NodeHandle nh(ns);
     Recorder<nav_msgs::Odometry> odom;
     Recorder<sensor_msgs::Image> images;
@@ -59,6 +59,8 @@ Run runNodeOnSequence(const std::string& ns) {
     ros::Subscriber s3 = nh.subscribe("imu/filtered", 10000, &Recorder<sensor_msgs::Imu>::callback, &imu);
     ros::Subscriber s4 = nh.subscribe("path", 1000, &Recorder<nav_msgs::Path>::callback, &path);
     ros::Subscriber s5 = nh.subscribe("map_cloud", 1000, &Recorder<sensor_msgs::PointCloud2>::callback, &cloud);
+    Recorder<sensor_msgs::Imu> rawImu;  // the player waits for two subscribers on every topic
+    ros::Subscriber s6 = nh.subscribe("imu/data_raw", 10000, &Recorder<sensor_msgs::Imu>::callback, &rawImu);
     ros::AsyncSpinner spinner(2);
     spinner.start();
     const omnidata::OmniSequence seq = omnidata::OmniSequence::open(requiredEnv("RV_ROS_SEQUENCE"));
@@ -67,7 +69,7 @@ Run runNodeOnSequence(const std::string& ns) {
     // two subscribers per input topic: the node and this test (which times the frames' arrival)
     ChildProcess player({requiredEnv("RV_ROS_PLAYER"), "__ns:=" + ns, "_sequence:=" + requiredEnv("RV_ROS_SEQUENCE"),
                          "_wait_for_subscribers:=2", "_wait_timeout:=30"});
-    Run r;
+    NodeRun r;
     r.playerExit = player.wait(90);
     ros::WallDuration(1.0).sleep();  // the node finishes the frames it still holds
     r.nodeAlive = node.running();
@@ -84,7 +86,7 @@ Run runNodeOnSequence(const std::string& ns) {
 TEST(RosOdometryNode, tracksTheRenderedFlightAndKeepsUp) {
     const omnidata::OmniSequence seq = omnidata::OmniSequence::open(requiredEnv("RV_ROS_SEQUENCE"));
     const size_t imuSamples = omnidata::readImuCsv(seq.imuCsv).size();
-    const Run r = runNodeOnSequence("/robot_test");
+    const NodeRun r = runNodeOnSequence("/robot_test");
     ASSERT_EQ(0, r.playerExit);
     EXPECT_TRUE(r.nodeAlive) << "the node ended before the replay did";
     ASSERT_EQ(seq.frames.size(), r.images.size());
