@@ -4,7 +4,9 @@
 //   using Pipeline; using Result;  static const char* name;  static const bool usesWheels;
 //   static std::unique_ptr<Pipeline> make(const NodeSetup&);
 //   static void feedWheels(Pipeline&, const WheelSpeeds&);   (used only if usesWheels)
-//   static Estimate estimate(const Result&);
+//   static Estimate estimate(const Result&);   (Result: what Pipeline::feedImage returns)
+//   static bool filteredImu(const Pipeline&, cv::omnidata::ImuSample&);   false if the app has none (yet)
+//   static std::vector<cv::Point3f> cloud(const Pipeline&);
 #ifndef RV_ROS_ROBOT_NODE_HPP
 #define RV_ROS_ROBOT_NODE_HPP
 
@@ -16,6 +18,8 @@
 #include "rv_ros/wheel_conversion.hpp"
 
 #include "opencv2/omnicam/polynomial_camera.hpp"
+#include "opencv2/omnidata/sensor_yaml.hpp"
+#include "opencv2/omnivio/visual_odometry.hpp"
 #include "robovision/cli.hpp"
 #include <opencv2/imgcodecs.hpp>
 #include <sensor_msgs/Image.h>
@@ -32,7 +36,16 @@ struct NodeSetup {
     std::string configFile;   //!< ~config: the app's YAML (the same file the file-mode program reads)
     std::string calibration;  //!< ~calibration: OCamCalib file; "" = the one the config names
     cv::Mat mask;             //!< ~mask: optional valid-pixel PNG
+    bool hasRig = false;      //!< ~rig given: an EuRoC cam0/sensor.yaml whose T_BS (camera-to-body) replaces the config's
+    cv::omnidata::SensorYaml rig;
 };
+
+/** The rig of ~rig (if given) in the VO options, as the file-mode programs take the sequence's cam0/sensor.yaml. */
+inline void applyRig(const NodeSetup& setup, cv::omnivio::OmniVoOptions& vo) {
+    if (!setup.hasRig) return;
+    vo.ekf.R_BC = setup.rig.R_BS;
+    vo.ekf.t_BC = setup.rig.t_BS;
+}
 
 /** A pipeline's answer to a frame, in the terms the outputs need. */
 struct Estimate {
@@ -86,6 +99,13 @@ private:
             s.mask = cv::imread(mask, cv::IMREAD_GRAYSCALE);
             if (s.mask.empty()) throw rv::cli::BadInput{"parameter ~mask: cannot read '" + mask + "' as an image"};
         }
+        const std::string rig = p.string("rig", "");
+        if (!rig.empty()) {
+            s.rig = cv::omnidata::readSensorYaml(rv::cli::requireFile("~rig", rig).string());
+            s.hasRig = true;
+        }
+        // The estimator runs on one core of the robot, as the file-mode programs do.
+        cv::setNumThreads(p.integer("threads", 1, 1, 64));
         return s;
     }
 
@@ -173,9 +193,10 @@ private:
 
     void processImu(const cv::omnidata::ImuSample& s) {
         pipeline_->feedImu(s);
-        if (pipeline_->hasFilteredImu() && pipeline_->filteredImu().t > lastFilteredT_) {
-            lastFilteredT_ = pipeline_->filteredImu().t;
-            out_.publishFilteredImu(pipeline_->filteredImu());
+        cv::omnidata::ImuSample filtered;
+        if (App::filteredImu(*pipeline_, filtered) && filtered.t > lastFilteredT_) {
+            lastFilteredT_ = filtered.t;
+            out_.publishFilteredImu(filtered);
         }
     }
 
@@ -188,7 +209,7 @@ private:
         const cv::omnieval::StampedPose cameraToBody = relative(est.body, est.camera);
         out_.publishPose(stamp, est.body, toRosCovariance(est.covariance, est.camera.rotation()), cameraToBody);
         if (framesProcessed_ % (size_t)cloudEvery_ == 0 && out_.cloudWanted())
-            out_.publishCloud(pipeline_->cloud().points(), stamp);
+            out_.publishCloud(App::cloud(*pipeline_), stamp);
     }
 
     /** b^-1 * c: the pose of c in the frame of b. */

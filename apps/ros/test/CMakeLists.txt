@@ -97,5 +97,7 @@ if(TARGET omni_sim)
   add_test(NAME ros_render_flight COMMAND omni_sim --scene office_eight --frames 150 --size 320 --supersample 1
            --out ${flight} --force)
   set_tests_properties(ros_render_flight PROPERTIES FIXTURES_SETUP ros_flight LABELS ros)
-  rv_ros_e2e_test(flypi ros_flight ${flight} ${PROJECT_SOURCE_DIR}/data/apps/flypi/flypi.yaml 1.0 0.5 1.0)
+  # Measured (5 runs, shared machine): ATE 0.068 m, 0.98-0.99 odometry per frame, 8-11 ms mean latency; the
+  # latency bound is one frame period (the node keeps up with 30 Hz).
+  rv_ros_e2e_test(flypi ros_flight ${flight} ${PROJECT_SOURCE_DIR}/data/apps/flypi/flypi.yaml 0.10 0.95 0.033)
 endif()

@@ -2,8 +2,8 @@
 // End-to-end test of a robot node (flypi_node, wheelpi_node) under CTest with the ros_fixture.sh master: the
 // player replays a short rendered sequence, the node estimates, this test node checks the published odometry
 // against the sequence's ground truth (read here, independently of the node) and that the node kept up.
-//   env: RV_ROS_PLAYER, RV_ROS_NODE (binaries), RV_ROS_SEQUENCE (omni_sim output; the node gets its calibration
-//        file), RV_ROS_CONFIG (the app's YAML),
+//   env: RV_ROS_PLAYER, RV_ROS_NODE (binaries), RV_ROS_SEQUENCE (omni_sim output; the node gets its calibration,
+//        mask and rig files like the file-mode programs take them), RV_ROS_CONFIG (the app's YAML),
 //        RV_ROS_MAX_ATE_M (bound on the se3-aligned ATE, measured), RV_ROS_MIN_OUTPUT_RATIO (odometry messages
 //        per replayed frame), RV_ROS_MAX_LATENCY_S (mean frame-in to odometry-out delay)
 #include "ros_test_support.hpp"
@@ -28,16 +28,16 @@ using namespace rv_ros_test;
 
 double envNumber(const char* name) { return std::stod(requiredEnv(name)); }
 
-/** Ground truth of the body (IMU) frame: the sequence holds camera-to-world poses and cam0's camera-to-body. */
-omnieval::Trajectory bodyGroundTruth(const omnidata::OmniSequence& seq) {
-    const omnidata::SensorYaml cam = omnidata::readSensorYaml(seq.cameraYaml);
-    const Matx33d R_CB = cam.R_BS.t();
-    const Vec3d t_CB = -(R_CB * cam.t_BS);
-    omnieval::Trajectory body;
-    for (const omnieval::StampedPose& c : seq.groundTruth())
-        body.push_back(omnieval::StampedPose::fromRotation(c.t, c.rotation() * t_CB + c.position, c.rotation() * R_CB));
-    return body;
+/** Every pose of a trajectory composed with a fixed transform (R, t) on the right: T_W? = T_WX * T_X?. */
+omnieval::Trajectory composeRight(const omnieval::Trajectory& in, const Matx33d& R, const Vec3d& t) {
+    omnieval::Trajectory out;
+    for (const omnieval::StampedPose& p : in)
+        out.push_back(omnieval::StampedPose::fromRotation(p.t, p.rotation() * t + p.position, p.rotation() * R));
+    return out;
 }
+
+/** cam0/sensor.yaml: the camera-to-body transform of the rig (T_BS). */
+omnidata::SensorYaml cameraRig(const omnidata::OmniSequence& seq) { return omnidata::readSensorYaml(seq.cameraYaml); }
 
 struct NodeRun {
     int playerExit = -1;
@@ -65,7 +65,8 @@ NodeRun runNodeOnSequence(const std::string& ns) {
     spinner.start();
     const omnidata::OmniSequence seq = omnidata::OmniSequence::open(requiredEnv("RV_ROS_SEQUENCE"));
     ChildProcess node({requiredEnv("RV_ROS_NODE"), "__ns:=" + ns, "_config:=" + requiredEnv("RV_ROS_CONFIG"),
-                       "_calibration:=" + seq.calibrationFile});
+                       "_calibration:=" + seq.calibrationFile, "_mask:=" + seq.folder + "/info/mask.png",
+                       "_rig:=" + seq.cameraYaml});
     // two subscribers per input topic: the node and this test (which times the frames' arrival)
     ChildProcess player({requiredEnv("RV_ROS_PLAYER"), "__ns:=" + ns, "_sequence:=" + requiredEnv("RV_ROS_SEQUENCE"),
                          "_wait_for_subscribers:=2", "_wait_timeout:=30"});
@@ -110,13 +111,20 @@ TEST(RosOdometryNode, tracksTheRenderedFlightAndKeepsUp) {
     EXPECT_GE(outputRatio, envNumber("RV_ROS_MIN_OUTPUT_RATIO"));
     EXPECT_LE(meanLatency, envNumber("RV_ROS_MAX_LATENCY_S"));
 
-    // accuracy against the ground truth of the body
-    const omnieval::TrajectoryErrors err = omnieval::evaluateTrajectory(bodyGroundTruth(seq), est, omnieval::Alignment::SE3);
+    // Accuracy against the ground truth of the body, which the sequence holds as camera poses plus the rig's
+    // camera-to-body transform; the camera poses of the estimate (body * camera-to-body) are also compared with
+    // the camera ground truth, the way the file-mode programs evaluate (printed, for the README).
+    const omnidata::SensorYaml rig = cameraRig(seq);
+    const Matx33d R_CB = rig.R_BS.t();
+    const omnieval::Trajectory bodyGt = composeRight(seq.groundTruth(), R_CB, -(R_CB * rig.t_BS));
+    const omnieval::TrajectoryErrors err = omnieval::evaluateTrajectory(bodyGt, est, omnieval::Alignment::SE3);
+    const omnieval::TrajectoryErrors camErr =
+        omnieval::evaluateTrajectory(seq.groundTruth(), composeRight(est, rig.R_BS, rig.t_BS), omnieval::Alignment::SE3);
     EXPECT_LE(err.ate_rmse_m, envNumber("RV_ROS_MAX_ATE_M"));
-    std::printf("[ measured ] frames %zu, odometry %zu (ratio %.3f), mean latency %.1f ms, ATE se3 %.4f m over %.2f m, "
-                "filtered IMU %zu of %zu, paths %zu, clouds %zu (max %zu points)\n",
-                r.images.size(), r.odom.size(), outputRatio, 1e3 * meanLatency, err.ate_rmse_m, err.path_length_m,
-                r.filteredImu, imuSamples, r.paths, r.clouds, r.cloudPoints);
+    std::printf("[ measured ] frames %zu, odometry %zu (ratio %.3f), mean latency %.1f ms, ATE se3 body %.4f m "
+                "(camera %.4f m) over %.2f m, filtered IMU %zu of %zu, paths %zu, clouds %zu (max %zu points)\n",
+                r.images.size(), r.odom.size(), outputRatio, 1e3 * meanLatency, err.ate_rmse_m, camErr.ate_rmse_m,
+                err.path_length_m, r.filteredImu, imuSamples, r.paths, r.clouds, r.cloudPoints);
     // the other outputs came too
     EXPECT_GE(r.filteredImu, imuSamples * 9 / 10);
     EXPECT_GE(r.paths, r.odom.size() / 2);
