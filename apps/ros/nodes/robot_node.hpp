@@ -236,7 +236,7 @@ template <class App>
 int runRobotNode(int argc, char** argv) {
     return runNode(argc, argv, App::name, [](ros::NodeHandle& nh, ros::NodeHandle& priv) {
         RobotNode<App> node(nh, priv);
-        ros::spin();
+        spinUntilStopped();
         return rv::cli::kOk;
     });
 }

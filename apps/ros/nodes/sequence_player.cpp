@@ -65,7 +65,7 @@ public:
     bool waitForSubscribers() const {
         const auto deadline = Clock::now() + std::chrono::duration<double>(o_.waitTimeout);
         const unsigned need = (unsigned)o_.waitForSubscribers;
-        while (ros::ok() && Clock::now() < deadline) {
+        while (!stopRequested() && Clock::now() < deadline) {
             const bool imagesOk = image_.getNumSubscribers() >= need;
             const bool imuOk = r_.imu.empty() || imu_.getNumSubscribers() >= need;
             const bool wheelsOk = r_.wheels.empty() || wheels_.getNumSubscribers() >= need;
@@ -79,7 +79,7 @@ public:
         const auto start = Clock::now();
         const double t0 = events.front().t;
         for (const ReplayEvent& e : events) {
-            if (!ros::ok()) break;
+            if (stopRequested()) break;
             // Load before waiting: the publish then happens on time, not after the image read.
             sensor_msgs::Image frame;
             if (e.stream == ReplayEvent::IMAGE) frame = loadFrame(e.index);

@@ -2,6 +2,9 @@
 #include "ros_test_support.hpp"
 
 #include <cerrno>
+#include <fcntl.h>
+#include <fstream>
+#include <sstream>
 #include <csignal>
 #include <spawn.h>
 #include <stdexcept>
@@ -13,17 +16,25 @@ extern char** environ;
 
 namespace rv_ros_test {
 
-ChildProcess::ChildProcess(const std::vector<std::string>& argv) {
+ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::string& logFile) {
     std::vector<char*> args;
     for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
-    if (posix_spawn(&pid_, args[0], nullptr, nullptr, args.data(), environ) != 0) {
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    if (!logFile.empty()) {
+        posix_spawn_file_actions_addopen(&actions, 1, logFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    }
+    const int rc = posix_spawn(&pid_, args[0], &actions, nullptr, args.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (rc != 0) {
         pid_ = -1;
         throw std::runtime_error("cannot start " + argv[0]);
     }
 }
 
-ChildProcess::~ChildProcess() { stop(); }
+ChildProcess::~ChildProcess() { terminate(); }
 
 bool ChildProcess::running() {
     if (pid_ < 0) return false;
@@ -39,7 +50,7 @@ int ChildProcess::wait(double timeoutSec) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeoutSec);
     while (running()) {
         if (std::chrono::steady_clock::now() > deadline) {
-            stop();
+            terminate();
             return -1;
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -47,15 +58,23 @@ int ChildProcess::wait(double timeoutSec) {
     return status_;
 }
 
-void ChildProcess::stop() {
-    if (!running()) return;
+int ChildProcess::terminate() {
+    if (!running()) return status_;
     kill(pid_, SIGTERM);
-    for (int i = 0; i < 100 && running(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    if (running()) {
-        kill(pid_, SIGKILL);
-        waitpid(pid_, nullptr, 0);
-        pid_ = -1;
-    }
+    for (int i = 0; i < 150 && running(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (!running()) return status_;
+    kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+    pid_ = -1;
+    status_ = -1;
+    return -1;
+}
+
+std::string readText(const std::string& path) {
+    std::ifstream f(path);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
 }
 
 std::string requiredEnv(const char* name) {

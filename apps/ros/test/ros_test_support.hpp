@@ -17,7 +17,8 @@ namespace rv_ros_test {
 destroyed before it ended. */
 class ChildProcess {
 public:
-    explicit ChildProcess(const std::vector<std::string>& argv);
+    /** logFile: if not empty, the child's stdout and stderr go to that file (truncated). */
+    explicit ChildProcess(const std::vector<std::string>& argv, const std::string& logFile = "");
     ~ChildProcess();
     ChildProcess(const ChildProcess&) = delete;
     ChildProcess& operator=(const ChildProcess&) = delete;
@@ -25,12 +26,16 @@ public:
     signal N ended it. */
     int wait(double timeoutSec);
     bool running();
+    /** SIGTERM, then SIGKILL after 3 s: the exit code if it ended on SIGTERM, -1 if it had to be killed. */
+    int terminate();
 
 private:
-    void stop();
     int pid_ = -1;
     int status_ = -1;
 };
+
+/** @brief The whole text of a file ("" if it cannot be read). */
+std::string readText(const std::string& path);
 
 /** @brief Path from an environment variable the CTest entry sets (the test fails clearly without it). */
 std::string requiredEnv(const char* name);

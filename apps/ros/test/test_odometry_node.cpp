@@ -28,6 +28,8 @@ using namespace rv_ros_test;
 
 double envNumber(const char* name) { return std::stod(requiredEnv(name)); }
 
+const double kBadStamp = 1000.0;  // after any test sequence: a message there that were not dropped would show
+
 /** Every pose of a trajectory composed with a fixed transform (R, t) on the right: T_W? = T_WX * T_X?. */
 omnieval::Trajectory composeRight(const omnieval::Trajectory& in, const Matx33d& R, const Vec3d& t) {
     omnieval::Trajectory out;
@@ -42,6 +44,8 @@ omnidata::SensorYaml cameraRig(const omnidata::OmniSequence& seq) { return omnid
 struct NodeRun {
     int playerExit = -1;
     bool nodeAlive = false;
+    int nodeExit = -1;
+    std::string nodeLog;
     std::vector<Recorder<nav_msgs::Odometry>::Entry> odom;
     std::vector<Recorder<sensor_msgs::Image>::Entry> images;
     size_t filteredImu = 0, paths = 0, clouds = 0, cloudPoints = 0;
@@ -64,9 +68,29 @@ NodeRun runNodeOnSequence(const std::string& ns) {
     ros::AsyncSpinner spinner(2);
     spinner.start();
     const omnidata::OmniSequence seq = omnidata::OmniSequence::open(requiredEnv("RV_ROS_SEQUENCE"));
+    const std::string nodeLog = ns.substr(1) + "_node.log";  // in the test's working folder (the build tree)
     ChildProcess node({requiredEnv("RV_ROS_NODE"), "__ns:=" + ns, "_config:=" + requiredEnv("RV_ROS_CONFIG"),
                        "_calibration:=" + seq.calibrationFile, "_mask:=" + seq.folder + "/info/mask.png",
-                       "_rig:=" + seq.cameraYaml});
+                       "_rig:=" + seq.cameraYaml},
+                      nodeLog);
+    // Bad input first: a frame in the wrong encoding and an IMU sample with NaN must be dropped with a warning
+    // (no odometry at their stamp, the node keeps running).
+    ros::Publisher badImage = nh.advertise<sensor_msgs::Image>("omni/image_raw", 1);
+    ros::Publisher badImu = nh.advertise<sensor_msgs::Imu>("imu/data_raw", 1);
+    // two subscribers each: this test's own recorders and the node
+    for (int i = 0; i < 500 && (badImage.getNumSubscribers() < 2 || badImu.getNumSubscribers() < 2); ++i)
+        ros::WallDuration(0.02).sleep();
+    sensor_msgs::Image rgb;
+    rgb.header.stamp = ros::Time(kBadStamp);
+    rgb.encoding = "rgb8";
+    rgb.width = rgb.height = 4;
+    rgb.step = 12;
+    rgb.data.assign(48, 7);
+    badImage.publish(rgb);
+    sensor_msgs::Imu nan;
+    nan.header.stamp = ros::Time(kBadStamp);
+    nan.angular_velocity.x = std::nan("");
+    badImu.publish(nan);
     // two subscribers per input topic: the node and this test (which times the frames' arrival)
     ChildProcess player({requiredEnv("RV_ROS_PLAYER"), "__ns:=" + ns, "_sequence:=" + requiredEnv("RV_ROS_SEQUENCE"),
                          "_wait_for_subscribers:=2", "_wait_timeout:=30"});
@@ -74,6 +98,8 @@ NodeRun runNodeOnSequence(const std::string& ns) {
     r.playerExit = player.wait(90);
     ros::WallDuration(1.0).sleep();  // the node finishes the frames it still holds
     r.nodeAlive = node.running();
+    r.nodeExit = node.terminate();  // SIGTERM: the node shuts down cleanly and prints its summary
+    r.nodeLog = readText(nodeLog);
     spinner.stop();
     r.odom = odom.entries();
     r.images = images.entries();
@@ -89,12 +115,17 @@ TEST(RosOdometryNode, tracksTheRenderedFlightAndKeepsUp) {
     const size_t imuSamples = omnidata::readImuCsv(seq.imuCsv).size();
     const NodeRun r = runNodeOnSequence("/robot_test");
     ASSERT_EQ(0, r.playerExit);
-    EXPECT_TRUE(r.nodeAlive) << "the node ended before the replay did";
-    ASSERT_EQ(seq.frames.size(), r.images.size());
+    EXPECT_TRUE(r.nodeAlive) << "the node ended before the replay did:\n" << r.nodeLog;
+    EXPECT_EQ(0, r.nodeExit) << r.nodeLog;
+    EXPECT_NE(std::string::npos, r.nodeLog.find("dropped a bad image message: image message: encoding 'rgb8' is not mono8"))
+        << r.nodeLog;
+    EXPECT_NE(std::string::npos, r.nodeLog.find("dropped a bad imu message")) << r.nodeLog;
 
     // kept up: odometry for (nearly) every frame, soon after the frame
     std::map<int64_t, std::chrono::steady_clock::time_point> frameArrival;
-    for (const auto& e : r.images) frameArrival[e.msg.header.stamp.toNSec()] = e.arrival;
+    for (const auto& e : r.images)  // the replayed frames (this test's own bad frame may come back too)
+        if (e.msg.header.stamp.toSec() != kBadStamp) frameArrival[e.msg.header.stamp.toNSec()] = e.arrival;
+    ASSERT_EQ(seq.frames.size(), frameArrival.size());
     double latencySum = 0;
     size_t latencies = 0;
     omnieval::Trajectory est;
@@ -106,7 +137,7 @@ TEST(RosOdometryNode, tracksTheRenderedFlightAndKeepsUp) {
         for (double c : e.msg.pose.covariance) ASSERT_TRUE(std::isfinite(c));
         est.push_back(rv::ros_bridge::fromOdometryMsg(e.msg));
     }
-    const double outputRatio = (double)r.odom.size() / (double)r.images.size();
+    const double outputRatio = (double)r.odom.size() / (double)seq.frames.size();
     const double meanLatency = latencies ? latencySum / (double)latencies : HUGE_VAL;
     EXPECT_GE(outputRatio, envNumber("RV_ROS_MIN_OUTPUT_RATIO"));
     EXPECT_LE(meanLatency, envNumber("RV_ROS_MAX_LATENCY_S"));
@@ -123,7 +154,7 @@ TEST(RosOdometryNode, tracksTheRenderedFlightAndKeepsUp) {
     EXPECT_LE(err.ate_rmse_m, envNumber("RV_ROS_MAX_ATE_M"));
     std::printf("[ measured ] frames %zu, odometry %zu (ratio %.3f), mean latency %.1f ms, ATE se3 body %.4f m "
                 "(camera %.4f m) over %.2f m, filtered IMU %zu of %zu, paths %zu, clouds %zu (max %zu points)\n",
-                r.images.size(), r.odom.size(), outputRatio, 1e3 * meanLatency, err.ate_rmse_m, camErr.ate_rmse_m,
+                seq.frames.size(), r.odom.size(), outputRatio, 1e3 * meanLatency, err.ate_rmse_m, camErr.ate_rmse_m,
                 err.path_length_m, r.filteredImu, imuSamples, r.paths, r.clouds, r.cloudPoints);
     // the other outputs came too
     EXPECT_GE(r.filteredImu, imuSamples * 9 / 10);

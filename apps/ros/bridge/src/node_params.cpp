@@ -2,7 +2,9 @@
 #include "rv_ros/node_params.hpp"
 
 #include "robovision/cli.hpp"
+#include <ros/callback_queue.h>
 
+#include <atomic>
 #include <cmath>
 #include <csignal>
 #include <sstream>
@@ -64,13 +66,26 @@ bool NodeParams::flag(const std::string& name, bool fallback) const {
     return v;
 }
 
+namespace {
+std::atomic<bool> g_stop{false};
+extern "C" void requestStopFromSignal(int) { g_stop = true; }
+}  // namespace
+
+bool stopRequested() { return g_stop || !ros::ok(); }
+
+void spinUntilStopped() {
+    while (!stopRequested()) ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.05));
+}
+
 int runNode(int argc, char** argv, const char* name,
             const std::function<int(ros::NodeHandle&, ros::NodeHandle&)>& body) {
     // ros::init sets the "_name:=value" parameters on the master and would retry for ever without one.
     ros::master::setRetryTimeout(ros::WallDuration(3.0));
-    ros::init(argc, argv, name);
-    // SIGTERM (how launchers and the tests stop a node) ends ros::spin() like SIGINT does, so nodes finish cleanly.
-    std::signal(SIGTERM, [](int) { ros::requestShutdown(); });
+    // Our own SIGINT/SIGTERM handler (SIGTERM is how launchers and the tests stop a node): the node leaves its
+    // loop with ROS still up, so it can log its summary; roscpp's handler would shut ROS down first.
+    ros::init(argc, argv, name, ros::init_options::NoSigintHandler);
+    std::signal(SIGINT, requestStopFromSignal);
+    std::signal(SIGTERM, requestStopFromSignal);
     return rv::cli::runMain(name, [&] {
         if (!ros::master::check()) throw BadInput{"no ROS master answers at " + ros::master::getURI()};
         ros::NodeHandle nh, priv("~");

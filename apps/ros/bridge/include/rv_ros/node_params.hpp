@@ -27,7 +27,12 @@ private:
     ros::NodeHandle nh_;
 };
 
-/** @brief main() of a node: ros::init (SIGTERM then shuts the node down like SIGINT), then a check that the master answers (bad input if not: one line, exit
+/** @brief True once SIGINT or SIGTERM came (or ROS shut down): the nodes' loops end, ROS still up. */
+bool stopRequested();
+/** @brief Processes callbacks until stopRequested() (what ros::spin() does, but it returns with ROS up). */
+void spinUntilStopped();
+
+/** @brief main() of a node: ros::init (SIGINT and SIGTERM then end spinUntilStopped()), then a check that the master answers (bad input if not: one line, exit
 2, instead of waiting for ever), then body(publicHandle, privateHandle) under rv::cli::runMain's exit codes. */
 int runNode(int argc, char** argv, const char* name,
             const std::function<int(ros::NodeHandle&, ros::NodeHandle&)>& body);
