@@ -15,6 +15,7 @@ struct FlyPiApp {
     using Pipeline = rv::apps::FlyPiPipeline;
     static constexpr const char* name = "flypi_node";
     static constexpr bool usesWheels = false;
+    static constexpr bool hasImuFilter = true;  // the causal EPF
 
     static std::unique_ptr<Pipeline> make(const rv::ros_bridge::NodeSetup& setup) {
         rv::apps::FlyPiConfig config = rv::apps::loadFlyPiConfig(setup.configFile);

@@ -5,7 +5,10 @@
 //   static std::unique_ptr<Pipeline> make(const NodeSetup&);
 //   static void feedWheels(Pipeline&, const WheelSpeeds&);   (used only if usesWheels)
 //   static Estimate estimate(const Result&);   (Result: what Pipeline::feedImage returns)
-//   static bool filteredImu(const Pipeline&, cv::omnidata::ImuSample&);   false if the app has none (yet)
+//   static bool filteredImu(const Pipeline&, cv::omnidata::ImuSample&);   false while the app's filter has no
+//                                                                          output; an app without a filter gives
+//                                                                          false and sets hasImuFilter = false:
+//   static const bool hasImuFilter;    the node then publishes the samples it fed unchanged
 //   static std::vector<cv::Point3f> cloud(const Pipeline&);
 #ifndef RV_ROS_ROBOT_NODE_HPP
 #define RV_ROS_ROBOT_NODE_HPP
@@ -38,13 +41,17 @@ struct NodeSetup {
     cv::Mat mask;             //!< ~mask: optional valid-pixel PNG
     bool hasRig = false;      //!< ~rig given: an EuRoC cam0/sensor.yaml whose T_BS (camera-to-body) replaces the config's
     cv::omnidata::SensorYaml rig;
+    bool hasImuYaml = false;  //!< ~imu_yaml given: an EuRoC imu0/sensor.yaml whose noise densities replace the config's
+    cv::omnidata::ImuNoise imuNoise;
 };
 
-/** The rig of ~rig (if given) in the VO options, as the file-mode programs take the sequence's cam0/sensor.yaml. */
+/** ~rig and ~imu_yaml (if given) in the VO options, as the file-mode programs take a sequence's sensor files. */
 inline void applyRig(const NodeSetup& setup, cv::omnivio::OmniVoOptions& vo) {
-    if (!setup.hasRig) return;
-    vo.ekf.R_BC = setup.rig.R_BS;
-    vo.ekf.t_BC = setup.rig.t_BS;
+    if (setup.hasRig) {
+        vo.ekf.R_BC = setup.rig.R_BS;
+        vo.ekf.t_BC = setup.rig.t_BS;
+    }
+    if (setup.hasImuYaml) vo.ekf.noise = setup.imuNoise;
 }
 
 /** A pipeline's answer to a frame, in the terms the outputs need. */
@@ -103,6 +110,11 @@ private:
         if (!rig.empty()) {
             s.rig = cv::omnidata::readSensorYaml(rv::cli::requireFile("~rig", rig).string());
             s.hasRig = true;
+        }
+        const std::string imuYaml = p.string("imu_yaml", "");
+        if (!imuYaml.empty()) {
+            s.imuNoise = cv::omnidata::readSensorYaml(rv::cli::requireFile("~imu_yaml", imuYaml).string()).noise;
+            s.hasImuYaml = true;
         }
         // The estimator runs on one core of the robot, as the file-mode programs do.
         cv::setNumThreads(p.integer("threads", 1, 1, 64));
@@ -193,8 +205,8 @@ private:
 
     void processImu(const cv::omnidata::ImuSample& s) {
         pipeline_->feedImu(s);
-        cv::omnidata::ImuSample filtered;
-        if (App::filteredImu(*pipeline_, filtered) && filtered.t > lastFilteredT_) {
+        cv::omnidata::ImuSample filtered = s;
+        if (!App::hasImuFilter || (App::filteredImu(*pipeline_, filtered) && filtered.t > lastFilteredT_)) {
             lastFilteredT_ = filtered.t;
             out_.publishFilteredImu(filtered);
         }

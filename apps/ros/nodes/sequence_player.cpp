@@ -11,6 +11,9 @@
 #include "rv_ros/replay_schedule.hpp"
 
 #include "robovision/cli.hpp"
+#ifdef RV_ROS_HAVE_WHEEL_CSV
+#include "opencv2/omnidata/wheels.hpp"
+#endif
 #include <opencv2/imgcodecs.hpp>
 
 #include <chrono>
@@ -50,6 +53,11 @@ Recording load(const std::string& folder) {
     Recording r;
     r.sequence = cv::omnidata::OmniSequence::open(folder);
     if (!r.sequence.imuCsv.empty()) r.imu = cv::omnidata::readImuCsv(r.sequence.imuCsv);
+#ifdef RV_ROS_HAVE_WHEEL_CSV  // omnidata's wheels0/data.csv reader (apps/wheelpi's issue #13 part)
+    if (!r.sequence.wheelCsv.empty())
+        for (const cv::omnidata::WheelSample& w : cv::omnidata::readWheelCsv(r.sequence.wheelCsv))
+            r.wheels.push_back({w.t, w.left, w.right});
+#endif
     return r;
 }
 

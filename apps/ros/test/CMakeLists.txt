@@ -75,7 +75,7 @@ endforeach()
 #   rv_ros_e2e_test(<app> <sequence fixture> <sequence dir> <config> <max ATE m> <min odometry per frame>
 #                   <max mean latency s>)
 # The bounds are measured (apps/ros/README.md), not guessed.
-function(rv_ros_e2e_test app seqfixture seq config maxAte minRatio maxLatency)
+function(rv_ros_e2e_test app seqfixture seq config maxAte minRatio maxLatency extraEnv)
   if(NOT TARGET ${app}_node)
     return()
   endif()
@@ -87,7 +87,7 @@ function(rv_ros_e2e_test app seqfixture seq config maxAte minRatio maxLatency)
   add_dependencies(test_rv_ros_odometry ${app}_node)
   rv_ros_test(ros_${app}_node_e2e ${seqfixture} $<TARGET_FILE:test_rv_ros_odometry>)
   set_tests_properties(ros_${app}_node_e2e PROPERTIES
-      ENVIRONMENT "RV_ROS_PLAYER=$<TARGET_FILE:sequence_player>;RV_ROS_NODE=$<TARGET_FILE:${app}_node>;RV_ROS_SEQUENCE=${seq};RV_ROS_CONFIG=${config};RV_ROS_MAX_ATE_M=${maxAte};RV_ROS_MIN_OUTPUT_RATIO=${minRatio};RV_ROS_MAX_LATENCY_S=${maxLatency}"
+      ENVIRONMENT "RV_ROS_PLAYER=$<TARGET_FILE:sequence_player>;RV_ROS_NODE=$<TARGET_FILE:${app}_node>;RV_ROS_SEQUENCE=${seq};RV_ROS_CONFIG=${config};RV_ROS_MAX_ATE_M=${maxAte};RV_ROS_MIN_OUTPUT_RATIO=${minRatio};RV_ROS_MAX_LATENCY_S=${maxLatency};${extraEnv}"
       RESOURCE_LOCK ros_cpu)  # timing-sensitive: not next to another node test
 endfunction()
 
@@ -99,5 +99,14 @@ if(TARGET omni_sim)
   set_tests_properties(ros_render_flight PROPERTIES FIXTURES_SETUP ros_flight LABELS ros)
   # Measured (5 runs, shared machine): ATE 0.068 m, 0.98-0.99 odometry per frame, 8-11 ms mean latency; the
   # latency bound is one frame period (the node keeps up with 30 Hz).
-  rv_ros_e2e_test(flypi ros_flight ${flight} ${PROJECT_SOURCE_DIR}/data/apps/flypi/flypi.yaml 0.10 0.95 0.033)
+  rv_ros_e2e_test(flypi ros_flight ${flight} ${PROJECT_SOURCE_DIR}/data/apps/flypi/flypi.yaml 0.10 0.95 0.033 "")
+  if(TARGET wheelpi_node)
+    # WheelPi: the indoor ground circle with wheels0/data.csv (15 Hz camera as the wheelpi tests use), 320 px.
+    set(drive ${CMAKE_CURRENT_BINARY_DIR}/indoor_drive)
+    add_test(NAME ros_render_drive COMMAND omni_sim --scene indoor --vehicle ground --frames 90 --size 320
+             --supersample 1 --camera-rate 15 --out ${drive} --force)
+    set_tests_properties(ros_render_drive PROPERTIES FIXTURES_SETUP ros_drive LABELS ros)
+    rv_ros_e2e_test(wheelpi ros_drive ${drive} ${PROJECT_SOURCE_DIR}/data/apps/wheelpi/wheelpi.yaml 1.0 0.5 0.066
+                    "RV_ROS_USE_IMU_YAML=1")
+  endif()
 endif()

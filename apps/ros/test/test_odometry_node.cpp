@@ -5,7 +5,8 @@
 //   env: RV_ROS_PLAYER, RV_ROS_NODE (binaries), RV_ROS_SEQUENCE (omni_sim output; the node gets its calibration,
 //        mask and rig files like the file-mode programs take them), RV_ROS_CONFIG (the app's YAML),
 //        RV_ROS_MAX_ATE_M (bound on the se3-aligned ATE, measured), RV_ROS_MIN_OUTPUT_RATIO (odometry messages
-//        per replayed frame), RV_ROS_MAX_LATENCY_S (mean frame-in to odometry-out delay)
+//        per replayed frame), RV_ROS_MAX_LATENCY_S (mean frame-in to odometry-out delay), RV_ROS_USE_IMU_YAML
+//        (set: the node also gets imu0/sensor.yaml, as the wheelpi program takes it)
 #include "ros_test_support.hpp"
 
 #include "rv_ros/pose_conversion.hpp"
@@ -69,10 +70,11 @@ NodeRun runNodeOnSequence(const std::string& ns) {
     spinner.start();
     const omnidata::OmniSequence seq = omnidata::OmniSequence::open(requiredEnv("RV_ROS_SEQUENCE"));
     const std::string nodeLog = ns.substr(1) + "_node.log";  // in the test's working folder (the build tree)
-    ChildProcess node({requiredEnv("RV_ROS_NODE"), "__ns:=" + ns, "_config:=" + requiredEnv("RV_ROS_CONFIG"),
-                       "_calibration:=" + seq.calibrationFile, "_mask:=" + seq.folder + "/info/mask.png",
-                       "_rig:=" + seq.cameraYaml},
-                      nodeLog);
+    std::vector<std::string> args = {requiredEnv("RV_ROS_NODE"), "__ns:=" + ns, "_config:=" + requiredEnv("RV_ROS_CONFIG"),
+                                      "_calibration:=" + seq.calibrationFile, "_mask:=" + seq.folder + "/info/mask.png",
+                                      "_rig:=" + seq.cameraYaml};
+    if (std::getenv("RV_ROS_USE_IMU_YAML")) args.push_back("_imu_yaml:=" + seq.imuYaml);  // as wheelpi --sequence does
+    ChildProcess node(args, nodeLog);
     // Bad input first: a frame in the wrong encoding and an IMU sample with NaN must be dropped with a warning
     // (no odometry at their stamp, the node keeps running).
     ros::Publisher badImage = nh.advertise<sensor_msgs::Image>("omni/image_raw", 1);
