@@ -27,12 +27,7 @@ struct FlyPiApp {
     static void feedWheels(Pipeline&, const rv::ros_bridge::WheelSpeeds&) {}  // FlyPi has no wheels
 
     static rv::ros_bridge::Estimate estimate(const rv::apps::FlyPiFrameResult& r) {
-        rv::ros_bridge::Estimate e;
-        e.valid = r.valid;
-        e.body = r.bodyPose;
-        e.camera = r.cameraPose;
-        e.covariance = r.covariance;
-        return e;
+        return rv::ros_bridge::makeEstimate(r.valid, r.bodyPose, r.cameraPose, r.covariance);
     }
 
     static bool filteredImu(const Pipeline& p, cv::omnidata::ImuSample& s) {

@@ -62,6 +62,17 @@ struct Estimate {
     cv::Matx66d covariance;            //!< camera rotation (camera axes, rad) then position (m)
 };
 
+/** The Estimate of a pipeline result's fields (the two pipelines name them differently). */
+inline Estimate makeEstimate(bool valid, const cv::omnieval::StampedPose& body, const cv::omnieval::StampedPose& camera,
+                             const cv::Matx66d& covariance) {
+    Estimate e;
+    e.valid = valid;
+    e.body = body;
+    e.camera = camera;
+    e.covariance = covariance;
+    return e;
+}
+
 /** Reads the camera the node runs with: ~calibration, else the config's file. */
 inline cv::omnicam::PolynomialCamera loadCamera(const NodeSetup& setup, const std::string& configCalibration) {
     const std::string file = setup.calibration.empty() ? configCalibration : setup.calibration;

@@ -32,12 +32,7 @@ struct WheelPiApp {
     static void feedWheels(Pipeline& p, const rv::ros_bridge::WheelSpeeds& w) { p.feedWheels(w.t, w.left, w.right); }
 
     static rv::ros_bridge::Estimate estimate(const rv::apps::WheelPiEstimate& r) {
-        rv::ros_bridge::Estimate e;
-        e.valid = r.valid;
-        e.body = r.body;
-        e.camera = r.camera;
-        e.covariance = r.covariance;
-        return e;
+        return rv::ros_bridge::makeEstimate(r.valid, r.body, r.camera, r.covariance);
     }
 
     static bool filteredImu(const Pipeline&, cv::omnidata::ImuSample&) { return false; }

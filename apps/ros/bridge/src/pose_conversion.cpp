@@ -47,27 +47,25 @@ geometry_msgs::Pose toPoseMsg(const StampedPose& pose) {
     return m;
 }
 
-nav_msgs::Odometry toOdometryMsg(const StampedPose& pose, const RosCovariance& covariance, const std::string& frameId,
-                                 const std::string& childFrameId) {
-    requireFinite(pose, "toOdometryMsg");
-    nav_msgs::Odometry m;
-    m.header.stamp = ros::Time(pose.t);
-    m.header.frame_id = frameId;
-    m.child_frame_id = childFrameId;
-    m.pose.pose = toPoseMsg(pose);
-    m.pose.covariance = covariance;
-    m.twist.covariance[0] = -1;  // the twist is not estimated
-    return m;
-}
-
 geometry_msgs::PoseWithCovarianceStamped toPoseWithCovarianceMsg(const StampedPose& pose, const RosCovariance& covariance,
                                                                  const std::string& frameId) {
-    requireFinite(pose, "toPoseWithCovarianceMsg");
+    requireFinite(pose, "pose message");
     geometry_msgs::PoseWithCovarianceStamped m;
     m.header.stamp = ros::Time(pose.t);
     m.header.frame_id = frameId;
     m.pose.pose = toPoseMsg(pose);
     m.pose.covariance = covariance;
+    return m;
+}
+
+nav_msgs::Odometry toOdometryMsg(const StampedPose& pose, const RosCovariance& covariance, const std::string& frameId,
+                                 const std::string& childFrameId) {
+    const geometry_msgs::PoseWithCovarianceStamped p = toPoseWithCovarianceMsg(pose, covariance, frameId);
+    nav_msgs::Odometry m;
+    m.header = p.header;
+    m.child_frame_id = childFrameId;
+    m.pose = p.pose;
+    m.twist.covariance[0] = -1;  // the twist is not estimated
     return m;
 }
 
