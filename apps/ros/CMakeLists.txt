@@ -18,6 +18,7 @@ foreach(c ${RV_ROS_COMPONENTS})
   endif()
 endforeach()
 if(missing)
+  string(REPLACE ";" ", " missing "${missing}")
   message(FATAL_ERROR "WITH_ROS=ON but these ROS 1 packages were not found: ${missing}. Install them with "
                       "scripts/install_deps.sh (Debian 12: catkin libroscpp-dev libsensor-msgs-dev libnav-msgs-dev "
                       "libgeometry-msgs-dev libtf2-ros-dev libstd-msgs-dev) or configure with -DWITH_ROS=OFF.")
