@@ -106,7 +106,9 @@ if(TARGET omni_sim)
     add_test(NAME ros_render_drive COMMAND omni_sim --scene indoor --vehicle ground --frames 90 --size 320
              --supersample 1 --camera-rate 15 --out ${drive} --force)
     set_tests_properties(ros_render_drive PROPERTIES FIXTURES_SETUP ros_drive LABELS ros)
-    rv_ros_e2e_test(wheelpi ros_drive ${drive} ${PROJECT_SOURCE_DIR}/data/apps/wheelpi/wheelpi.yaml 1.0 0.5 0.066
+    # Measured (3 runs in a scratch tree of branch wheelpi at 5907445 + this folder): ATE 0.0071 m over 2.74 m
+    # (wheelpi --sequence: 0.0072 m), 89 of 90 frames, 15-17 ms mean latency; latency bound = one frame period.
+    rv_ros_e2e_test(wheelpi ros_drive ${drive} ${PROJECT_SOURCE_DIR}/data/apps/wheelpi/wheelpi.yaml 0.015 0.95 0.066
                     "RV_ROS_USE_IMU_YAML=1")
   endif()
 endif()

@@ -18,6 +18,7 @@
 #include <nav_msgs/Path.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/Imu.h>
+#include <sensor_msgs/JointState.h>
 #include <sensor_msgs/PointCloud2.h>
 
 #include <map>
@@ -64,8 +65,10 @@ NodeRun runNodeOnSequence(const std::string& ns) {
     ros::Subscriber s3 = nh.subscribe("imu/filtered", 10000, &Recorder<sensor_msgs::Imu>::callback, &imu);
     ros::Subscriber s4 = nh.subscribe("path", 1000, &Recorder<nav_msgs::Path>::callback, &path);
     ros::Subscriber s5 = nh.subscribe("map_cloud", 1000, &Recorder<sensor_msgs::PointCloud2>::callback, &cloud);
-    Recorder<sensor_msgs::Imu> rawImu;  // the player waits for two subscribers on every topic
+    Recorder<sensor_msgs::Imu> rawImu;  // the player waits for two subscribers on every topic it has
     ros::Subscriber s6 = nh.subscribe("imu/data_raw", 10000, &Recorder<sensor_msgs::Imu>::callback, &rawImu);
+    Recorder<sensor_msgs::JointState> wheels;
+    ros::Subscriber s7 = nh.subscribe("wheels/joint_states", 10000, &Recorder<sensor_msgs::JointState>::callback, &wheels);
     ros::AsyncSpinner spinner(2);
     spinner.start();
     const omnidata::OmniSequence seq = omnidata::OmniSequence::open(requiredEnv("RV_ROS_SEQUENCE"));
