@@ -67,6 +67,7 @@ void readSim(const ConfigReader& c, FlyPiSimConfig& s) {
     if (s.imuPreset != "ideal" && s.imuPreset != "good" && s.imuPreset != "cheap")
         c.fail("imu_preset", "'" + s.imuPreset + "' is not one of ideal, good, cheap");
     s.settleSeconds = c.realOr("settle_seconds", s.settleSeconds, 0.1, 10.0);
+    s.visionHeight = c.realOr("vision_height", s.visionHeight, 0.0, 2.0);
     s.speed = c.realOr("speed", s.speed, 0.05, 5.0);
     s.timeoutSeconds = c.realOr("timeout_seconds", s.timeoutSeconds, 1.0, 600.0);
     cv::omnisim::QuadrotorParams& q = s.quad;

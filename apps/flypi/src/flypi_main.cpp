@@ -65,7 +65,6 @@ int runSequence(const rv::cli::Args& a, const std::string& cmd) {
     OdometryCsv odometry;
     TimingCsv timing(kStages);
     Trajectory estimate;
-    const double lastImu = src.imu().empty() ? HUGE_VAL : src.imu().back().t;
     SourceEvent e;
     size_t frames = 0;
     while (src.next(e)) {
@@ -73,7 +72,7 @@ int runSequence(const rv::cli::Args& a, const std::string& cmd) {
             pipe.feedImu(e.imu);
             continue;
         }
-        if (stopAtImuEnd && e.t > lastImu) break;
+        if (stopAtImuEnd && e.t > src.imuEnd()) break;
         const FlyPiFrameResult& r = pipe.feedImage(e.t, src.image(e.frameIndex));
         ++frames;
         const cv::Matx66d& P = r.covariance;
@@ -158,7 +157,10 @@ int runSimulation(const rv::cli::Args& a, const std::string& cmd) {
     const bool quiet = a.flag("--quiet");
     const SimReport r = sim.run([&](const SimFrameRecord& f) {
         const FlyPiTiming& t = f.estimate.timing;
-        const std::string note = f.processed ? f.phase + (f.estimate.events.empty() ? "" : "; " + f.estimate.events) : "dropped";
+        const std::string note = f.processed ? f.phase + " " + cv::omnivio::voStateName(f.estimate.voState) + " tracks " +
+                                                   std::to_string(f.estimate.tracks) +
+                                                   (f.estimate.events.empty() ? "" : "; " + f.estimate.events)
+                                             : "dropped";
         timing.add(f.frame, f.t, {t.imuFilterMs, t.imuFuseMs, t.voMs, f.controllerMs, t.totalMs + f.controllerMs}, note);
         if (f.processed)
             odometry.add(f.estimateWorld, f.estimate.velocity, cv::Vec3d(std::sqrt(f.estimate.covariance(3, 3)),

@@ -37,14 +37,15 @@ controller:
    max_tilt_deg: 30
    max_up_acc: 5.0
    max_down_acc: 4.0
-# closed-loop simulation (flypi --simulate)
+# closed-loop simulation (flypi --simulate); the EKF static start then averages settle_seconds - 0.5 s at least
 sim:
    image_size: 480
-   supersample: 1
+   supersample: 2
    camera_rate: 30
    imu_rate: 200
    imu_preset: good
-   settle_seconds: 0.5
+   settle_seconds: 2.0
+   vision_height: 0.3
    speed: 0.5
    timeout_seconds: 30
    attitude_time_constant: 0.08

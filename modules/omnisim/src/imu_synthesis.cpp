@@ -1,5 +1,5 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
-// IMU synthesis from a flight: white noise + bias random walk (Kalibr / EuRoC noise model).
+// IMU synthesis from a body motion: white noise + bias random walk (Kalibr / EuRoC noise model).
 #include "precomp.hpp"
 #include "opencv2/omnisim/imu_synthesizer.hpp"
 
@@ -27,13 +27,27 @@ ImuSample ImuSynthesizer::sample(const FlightState& st) {
     return s;
 }
 
-std::vector<ImuSample> synthesizeImu(const Flight& flight, double rate, const ImuNoise& noise, uint64 seed,
-                                     double timeOffset) {
+namespace {
+/** The samples at i / rate, i = 0 .. floor(duration * rate), of a motion with a state(t). */
+template <class Motion>
+std::vector<ImuSample> sampleMotion(const Motion& motion, double duration, double rate, const ImuNoise& noise,
+                                    uint64 seed, double timeOffset) {
     ImuSynthesizer imu(rate, noise, seed, timeOffset);
     std::vector<ImuSample> out;
-    const int n = (int)std::floor(flight.duration() * rate + 1e-9);
-    for (int i = 0; i <= n; ++i) out.push_back(imu.sample(flight.state(i / rate)));
+    const long n = (long)std::floor(duration * rate + 1e-9);
+    for (long i = 0; i <= n; ++i) out.push_back(imu.sample(motion.state(i / rate)));
     return out;
+}
+}  // namespace
+
+std::vector<ImuSample> synthesizeImu(const Flight& flight, double rate, const ImuNoise& noise, uint64 seed,
+                                     double timeOffset) {
+    return sampleMotion(flight, flight.duration(), rate, noise, seed, timeOffset);
+}
+
+std::vector<ImuSample> synthesizeImu(const GroundVehicle& vehicle, double rate, const ImuNoise& noise, uint64 seed,
+                                     double timeOffset) {
+    return sampleMotion(vehicle, vehicle.time(), rate, noise, seed, timeOffset);
 }
 
 }  // namespace omnisim
