@@ -97,8 +97,8 @@ if(TARGET omni_sim)
   add_test(NAME ros_render_flight COMMAND omni_sim --scene office_eight --frames 150 --size 320 --supersample 1
            --out ${flight} --force)
   set_tests_properties(ros_render_flight PROPERTIES FIXTURES_SETUP ros_flight LABELS ros)
-  # Measured (5 runs, shared machine): ATE 0.068 m, 0.98-0.99 odometry per frame, 8-11 ms mean latency; the
-  # latency bound is one frame period (the node keeps up with 30 Hz).
+  # Measured (shared machine, 12 runs): ATE 0.068 m, first pose at frame 2, then a pose for every frame, 8-11 ms
+  # mean latency; the latency bound is one frame period (the node keeps up with 30 Hz).
   rv_ros_e2e_test(flypi ros_flight ${flight} ${PROJECT_SOURCE_DIR}/data/apps/flypi/flypi.yaml 0.10 0.95 0.033 "")
   if(TARGET wheelpi_node)
     # WheelPi: the indoor ground circle with wheels0/data.csv (15 Hz camera as the wheelpi tests use), 320 px.
@@ -106,9 +106,10 @@ if(TARGET omni_sim)
     add_test(NAME ros_render_drive COMMAND omni_sim --scene indoor --vehicle ground --frames 90 --size 320
              --supersample 1 --camera-rate 15 --out ${drive} --force)
     set_tests_properties(ros_render_drive PROPERTIES FIXTURES_SETUP ros_drive LABELS ros)
-    # Measured (3 runs in a scratch tree of branch wheelpi at 5907445 + this folder): ATE 0.0071 m over 2.74 m
-    # (wheelpi --sequence: 0.0072 m), 89 of 90 frames, 15-17 ms mean latency; latency bound = one frame period.
-    rv_ros_e2e_test(wheelpi ros_drive ${drive} ${PROJECT_SOURCE_DIR}/data/apps/wheelpi/wheelpi.yaml 0.015 0.95 0.066
+    # Measured (3 runs, shared machine, wheelpi at 2de5eb6): ATE 0.0027 m over 2.74 m (wheelpi --sequence on the
+    # same folder: camera ATE 0.0024 m, the node 0.0026 m), first pose at frame 14 (0.9 s static IMU start), then a pose for every frame,
+    # 17-18 ms mean latency; latency bound = one frame period (15 Hz).
+    rv_ros_e2e_test(wheelpi ros_drive ${drive} ${PROJECT_SOURCE_DIR}/data/apps/wheelpi/wheelpi.yaml 0.005 0.95 0.066
                     "RV_ROS_USE_IMU_YAML=1")
   endif()
 endif()

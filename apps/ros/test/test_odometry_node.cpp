@@ -5,7 +5,7 @@
 //   env: RV_ROS_PLAYER, RV_ROS_NODE (binaries), RV_ROS_SEQUENCE (omni_sim output; the node gets its calibration,
 //        mask and rig files like the file-mode programs take them), RV_ROS_CONFIG (the app's YAML),
 //        RV_ROS_MAX_ATE_M (bound on the se3-aligned ATE, measured), RV_ROS_MIN_OUTPUT_RATIO (odometry messages
-//        per replayed frame), RV_ROS_MAX_LATENCY_S (mean frame-in to odometry-out delay), RV_ROS_USE_IMU_YAML
+//        per replayed frame from the first pose on), RV_ROS_MAX_LATENCY_S (mean frame-in to odometry-out delay), RV_ROS_USE_IMU_YAML
 //        (set: the node also gets imu0/sensor.yaml, as the wheelpi program takes it)
 #include "ros_test_support.hpp"
 
@@ -142,7 +142,12 @@ TEST(RosOdometryNode, tracksTheRenderedFlightAndKeepsUp) {
         for (double c : e.msg.pose.covariance) ASSERT_TRUE(std::isfinite(c));
         est.push_back(rv::ros_bridge::fromOdometryMsg(e.msg));
     }
-    const double outputRatio = (double)r.odom.size() / (double)seq.frames.size();
+    // Frames before the first pose are the pipeline's start-up (static IMU initialisation, VO initialisation),
+    // not the node falling behind: the ratio counts the frames from the first pose on.
+    size_t framesSinceFirstPose = 0;
+    if (!r.odom.empty())
+        for (const auto& f : frameArrival) framesSinceFirstPose += f.first >= r.odom.front().msg.header.stamp.toNSec();
+    const double outputRatio = framesSinceFirstPose ? (double)r.odom.size() / (double)framesSinceFirstPose : 0.0;
     const double meanLatency = latencies ? latencySum / (double)latencies : HUGE_VAL;
     EXPECT_GE(outputRatio, envNumber("RV_ROS_MIN_OUTPUT_RATIO"));
     EXPECT_LE(meanLatency, envNumber("RV_ROS_MAX_LATENCY_S"));
@@ -157,9 +162,9 @@ TEST(RosOdometryNode, tracksTheRenderedFlightAndKeepsUp) {
     const omnieval::TrajectoryErrors camErr =
         omnieval::evaluateTrajectory(seq.groundTruth(), composeRight(est, rig.R_BS, rig.t_BS), omnieval::Alignment::SE3);
     EXPECT_LE(err.ate_rmse_m, envNumber("RV_ROS_MAX_ATE_M"));
-    std::printf("[ measured ] frames %zu, odometry %zu (ratio %.3f), mean latency %.1f ms, ATE se3 body %.4f m "
+    std::printf("[ measured ] frames %zu, first pose at frame %zu, odometry %zu (ratio %.3f), mean latency %.1f ms, ATE se3 body %.4f m "
                 "(camera %.4f m) over %.2f m, filtered IMU %zu of %zu, paths %zu, clouds %zu (max %zu points)\n",
-                seq.frames.size(), r.odom.size(), outputRatio, 1e3 * meanLatency, err.ate_rmse_m, camErr.ate_rmse_m,
+                seq.frames.size(), seq.frames.size() - framesSinceFirstPose, r.odom.size(), outputRatio, 1e3 * meanLatency, err.ate_rmse_m, camErr.ate_rmse_m,
                 err.path_length_m, r.filteredImu, imuSamples, r.paths, r.clouds, r.cloudPoints);
     // the other outputs came too
     EXPECT_GE(r.filteredImu, imuSamples * 9 / 10);
