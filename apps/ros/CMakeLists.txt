@@ -51,12 +51,6 @@ function(rv_ros_node name)
   install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_LIBDIR}/robovision_ros)
 endfunction()
 rv_ros_node(sequence_player opencv_imgcodecs)
-# The wheel stream needs omnidata's wheels0/data.csv reader, which comes with apps/wheelpi's part of issue #13.
-if(EXISTS ${PROJECT_SOURCE_DIR}/modules/omnidata/include/opencv2/omnidata/wheels.hpp)
-  target_compile_definitions(sequence_player PRIVATE RV_ROS_HAVE_WHEEL_CSV=1)
-else()
-  message(STATUS "apps/ros: sequence_player replays no wheels (omnidata has no wheels0/data.csv reader yet)")
-endif()
 # The robot nodes wrap the apps' ROS-free pipelines (apps/flypi, apps/wheelpi) through nodes/robot_node.hpp.
 if(TARGET rv_flypi)
   rv_ros_node(flypi_node rv_flypi opencv_imgcodecs)

@@ -1,7 +1,7 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // sequence_player: replays a sequence folder (omni_sim output or a recording in the same layout) as ROS topics
 // with its real timing.
-//   rosrun-style: sequence_player _sequence:=DIR [_rate:=1.0] [_wait_for_subscribers:=0] [_wait_timeout:=10]
+//   sequence_player _sequence:=DIR [_rate:=1.0] [_wait_for_subscribers:=0] [_wait_timeout:=10]
 // Publishes (relative names, so one namespace per robot): omni/image_raw (sensor_msgs/Image mono8),
 // imu/data_raw (sensor_msgs/Imu), wheels/joint_states (sensor_msgs/JointState, if the sequence has wheels).
 // Exit codes: 0 replayed, 1 no subscriber came within the wait, 2 bad input (one line on stderr).
@@ -11,9 +11,6 @@
 #include "rv_ros/replay_schedule.hpp"
 
 #include "robovision/cli.hpp"
-#ifdef RV_ROS_HAVE_WHEEL_CSV
-#include "opencv2/omnidata/wheels.hpp"
-#endif
 #include <opencv2/imgcodecs.hpp>
 
 #include <chrono>
@@ -53,11 +50,7 @@ Recording load(const std::string& folder) {
     Recording r;
     r.sequence = cv::omnidata::OmniSequence::open(folder);
     if (!r.sequence.imuCsv.empty()) r.imu = cv::omnidata::readImuCsv(r.sequence.imuCsv);
-#ifdef RV_ROS_HAVE_WHEEL_CSV  // omnidata's wheels0/data.csv reader (apps/wheelpi's issue #13 part)
-    if (!r.sequence.wheelCsv.empty())
-        for (const cv::omnidata::WheelSample& w : cv::omnidata::readWheelCsv(r.sequence.wheelCsv))
-            r.wheels.push_back({w.t, w.left, w.right});
-#endif
+    if (!r.sequence.wheelCsv.empty()) r.wheels = cv::omnidata::readWheelCsv(r.sequence.wheelCsv);
     return r;
 }
 

@@ -3,19 +3,16 @@
 #ifndef RV_ROS_WHEEL_CONVERSION_HPP
 #define RV_ROS_WHEEL_CONVERSION_HPP
 
+#include "opencv2/omnidata/wheels.hpp"
 #include <sensor_msgs/JointState.h>
 #include <string>
 
 namespace rv {
 namespace ros_bridge {
 
-/** @brief Speeds of the two wheels of a differential-drive robot at time t, in the unit of the sequence's
-wheel file (the JointState velocity field carries them unchanged). */
-struct WheelSpeeds {
-    double t = 0;      //!< timestamp (s)
-    double left = 0;   //!< left wheel speed
-    double right = 0;  //!< right wheel speed
-};
+/** @brief The wheel reading of omnidata (wheels0/data.csv): rim speeds in m/s of the left and right wheel at t;
+the JointState velocity field carries them unchanged. */
+using WheelSpeeds = cv::omnidata::WheelSample;
 
 /** Joint names the nodes publish and look for. */
 extern const char* const kLeftWheelJoint;   //!< "left_wheel"
