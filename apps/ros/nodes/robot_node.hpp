@@ -149,40 +149,33 @@ private:
     // Callbacks: convert (a bad message is a warning and is dropped), restore the time order, process.
     void onImage(const sensor_msgs::Image::ConstPtr& msg) {
         ++framesIn_;
-        SensorEvent e;
-        e.stream = SensorEvent::IMAGE;
-        e.t = msg->header.stamp.toSec();
-        e.stampNs = msg->header.stamp.toNSec();
-        if (!convert([&] { e.image = fromImageMsg(*msg); }, "image")) return;
-        accept(e);
+        receive(SensorEvent::IMAGE, "image", msg->header.stamp, [&](SensorEvent& e) { e.image = fromImageMsg(*msg); });
     }
 
     void onImu(const sensor_msgs::Imu::ConstPtr& msg) {
-        SensorEvent e;
-        e.stream = SensorEvent::IMU;
-        if (!convert([&] { e.imu = fromImuMsg(*msg); }, "imu")) return;
-        e.t = e.imu.t;
-        accept(e);
+        receive(SensorEvent::IMU, "imu", msg->header.stamp, [&](SensorEvent& e) { e.imu = fromImuMsg(*msg); });
     }
 
     void onWheels(const sensor_msgs::JointState::ConstPtr& msg) {
-        SensorEvent e;
-        e.stream = SensorEvent::WHEELS;
-        if (!convert([&] { e.wheels = fromJointStateMsg(*msg); }, "wheels")) return;
-        e.t = e.wheels.t;
-        accept(e);
+        receive(SensorEvent::WHEELS, "wheels", msg->header.stamp,
+                [&](SensorEvent& e) { e.wheels = fromJointStateMsg(*msg); });
     }
 
+    /** convert(e) fills the stream's data from the message (throwing cv::Exception for a bad one). */
     template <class F>
-    bool convert(F&& f, const char* what) {
+    void receive(SensorEvent::Stream stream, const char* what, const ros::Time& stamp, F&& convert) {
+        SensorEvent e;
+        e.stream = stream;
+        e.t = stamp.toSec();
+        e.stampNs = stamp.toNSec();
         try {
-            f();
-            return true;
+            convert(e);
         } catch (const cv::Exception& ex) {
             ++dropped_;
             ROS_WARN_THROTTLE(1.0, "%s: dropped a bad %s message: %s", App::name, what, rv::cli::oneLine(ex).c_str());
-            return false;
+            return;
         }
+        accept(e);
     }
 
     void accept(const SensorEvent& e) {
