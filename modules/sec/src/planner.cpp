@@ -309,9 +309,9 @@ private:
         return out;
     }
 
-    static const size_t kHanging = (size_t)-1;   // an object would float
-    static const size_t kNoChange = (size_t)-2;  // the SEM would repeat
-    static const size_t kUnset = (size_t)-3;     // not computed yet
+    static constexpr size_t kHanging = (size_t)-1;   // an object would float
+    static constexpr size_t kNoChange = (size_t)-2;  // the SEM would repeat
+    static constexpr size_t kUnset = (size_t)-3;     // not computed yet
 
     // The scenes (change lists) reached in one expansion, found by hash and compared exactly: the index
     // of their child, or kHanging (whose lists are kept here; a child's are in the child).
