@@ -30,7 +30,7 @@ function(sample_test name code)
   add_test(NAME sample_${name} COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" -DEXPECTED=${code} -P ${expect})
   set_tests_properties(sample_${name} PROPERTIES LABELS samples TIMEOUT 120)
 endfunction()
-add_test(NAME sample_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${work})
+add_test(NAME sample_clean COMMAND sh -c "rm -rf '${work}' && mkdir -p '${work}'")
 set_tests_properties(sample_clean PROPERTIES FIXTURES_SETUP sample_work LABELS samples)
 
 if(TARGET epf_denoise_images)
