@@ -7,6 +7,8 @@ export CCACHE_DIR="${CCACHE_DIR:-$HOME/.ccache}"
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$ROOT}"
 # Leaks are findings too; UBSan reports stop the program (-fno-sanitize-recover) with a stack.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:symbolize=1}"
+# Debug info (-g) makes ccache hash the build folder; CI clones into a new folder each time, so do not.
+export CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 
 configure_sanitizer_build() {
