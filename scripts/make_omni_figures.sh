@@ -7,7 +7,7 @@
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="$(cd "${1:-$ROOT/build}" && pwd)"
-find_tool() { find "$BUILD" -name "$1" -type f -executable -print -quit; }
+find_tool() { find "$BUILD" -path "*/install_test" -prune -o -name "$1" -type f -executable -print -quit; }
 SIM=$(find_tool omni_sim) RUN=$(find_tool omnivo_run) EVAL=$(find_tool traj_eval) SAMPLE=$(find_tool omni_vo_folder)
 for t in "$SIM" "$RUN" "$EVAL" "$SAMPLE"; do
   [[ -n $t ]] || { echo "make_omni_figures: build omni_sim, omnivo_run, traj_eval and omni_vo_folder first" >&2; exit 2; }

@@ -16,7 +16,8 @@ OUT_DIR="${OUT_DIR:-$ROOT/out/demo}"
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$ROOT}"   # cache hits across clones in other folders
 cmake -S "$ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$BUILD_DIR" -j "$(nproc)" --target epf_denoise_folder epf_quality_2d flypi sec
-tool() { find "$BUILD_DIR" -name "$1" -type f -executable -print -quit; }
+# the built program, not the copy the install test puts below test/install_test
+tool() { find "$BUILD_DIR" -path "*/install_test" -prune -o -name "$1" -type f -executable -print -quit; }
 rm -rf "$OUT_DIR"
 mkdir -p "$OUT_DIR"
 
