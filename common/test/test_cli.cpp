@@ -34,7 +34,7 @@ fs::path freshDir(const std::string& name) {
     return d;
 }
 
-TEST(RvCli, parsesValuesAndSwitches) {
+TEST(Common_Cli, parses_values_and_switches) {
     const Args a = parse({"--out", "x", "--rate", "30.5", "--frames", "12", "--force"});
     EXPECT_EQ(a.str("--out"), "x");
     EXPECT_DOUBLE_EQ(a.real("--rate", 0), 30.5);
@@ -45,7 +45,7 @@ TEST(RvCli, parsesValuesAndSwitches) {
     EXPECT_FALSE(a.helpRequested());
 }
 
-TEST(RvCli, rejectsUnknownRepeatedAndMissingValues) {
+TEST(Common_Cli, rejects_unknown_repeated_and_missing_values) {
     EXPECT_NE(badInputMessage([] { parse({"--bogus"}); }).find("unknown option '--bogus'"), std::string::npos);
     EXPECT_NE(badInputMessage([] { parse({"positional"}); }).find("unknown option"), std::string::npos);
     EXPECT_NE(badInputMessage([] { parse({"--out", "a", "--out", "b"}); }).find("given twice"), std::string::npos);
@@ -53,7 +53,7 @@ TEST(RvCli, rejectsUnknownRepeatedAndMissingValues) {
     EXPECT_NE(badInputMessage([] { parse({}).required("--out"); }).find("--out is required"), std::string::npos);
 }
 
-TEST(RvCli, rejectsBadNumbersNamingTheOption) {
+TEST(Common_Cli, rejects_bad_numbers_naming_the_option) {
     EXPECT_NE(badInputMessage([] { parse({"--rate", "fast"}).real("--rate", 0); }).find("--rate"), std::string::npos);
     EXPECT_NE(badInputMessage([] { parse({"--rate", "nan"}).real("--rate", 0); }).find("finite"), std::string::npos);
     EXPECT_NE(badInputMessage([] { parse({"--rate", "0"}).real("--rate", 1, 1e-3, 1e3); }).find("outside"), std::string::npos);
@@ -67,7 +67,7 @@ TEST(RvCli, rejectsBadNumbersNamingTheOption) {
               std::string::npos);
 }
 
-TEST(RvCli, listsAreCheckedPartByPart) {
+TEST(Common_Cli, lists_are_checked_part_by_part) {
     const std::vector<rv::cli::Option> o = {{"--sizes", true, ""}, {"--sigmas", true, ""}};
     std::vector<std::string> w = {"prog", "--sizes", "3,5,9", "--sigmas", "0.5,2"};
     std::vector<char*> argv;
@@ -84,7 +84,7 @@ TEST(RvCli, listsAreCheckedPartByPart) {
     EXPECT_NE(badInputMessage([&] { b.integerList("--sizes", {}); }).find("'x' is not an integer"), std::string::npos);
 }
 
-TEST(RvCli, repeatableOptionsKeepEveryValue) {
+TEST(Common_Cli, repeatable_options_keep_every_value) {
     const std::vector<rv::cli::Option> o = {{"--est", true, "", true}, {"--gt", true, ""}};
     std::vector<std::string> w = {"prog", "--est", "a.txt", "--gt", "g.txt", "--est", "b.txt"};
     std::vector<char*> argv;
@@ -98,14 +98,14 @@ TEST(RvCli, repeatableOptionsKeepEveryValue) {
     EXPECT_NE(badInputMessage([&] { Args(int(argv2.size()), argv2.data(), o); }).find("--gt given twice"), std::string::npos);
 }
 
-TEST(RvCli, helpListsEveryOption) {
+TEST(Common_Cli, help_lists_every_option) {
     const Args a = parse({"--help"});
     EXPECT_TRUE(a.helpRequested());
     const std::string h = a.helpText("prog");
     for (const rv::cli::Option& o : kOptions) EXPECT_NE(h.find(o.name), std::string::npos) << o.name;
 }
 
-TEST(RvCli, outputFolderRules) {
+TEST(Common_Cli, output_folder_rules) {
     const fs::path d = freshDir("out");
     rv::cli::prepareOutputDir("--out", d.string(), false);  // created
     EXPECT_TRUE(fs::is_directory(d));
@@ -124,7 +124,7 @@ TEST(RvCli, outputFolderRules) {
     fs::remove_all(d);
 }
 
-TEST(RvCli, atomicWriteReplacesWholeFiles) {
+TEST(Common_Cli, atomic_write_replaces_whole_files) {
     const fs::path d = freshDir("atomic");
     fs::create_directories(d);
     rv::cli::writeFileAtomic(d / "a.txt", "first");
@@ -137,14 +137,14 @@ TEST(RvCli, atomicWriteReplacesWholeFiles) {
     fs::remove_all(d);
 }
 
-TEST(RvCli, runMainMapsErrorsToExitCodes) {
+TEST(Common_Cli, run_main_maps_errors_to_exit_codes) {
     EXPECT_EQ(rv::cli::runMain("prog", [] { return 0; }), 0);
     EXPECT_EQ(rv::cli::runMain("prog", []() -> int { throw BadInput{"bad"}; }), 2);
     EXPECT_EQ(rv::cli::runMain("prog", []() -> int { CV_Error(cv::Error::StsBadArg, "threshold must be >= 0"); }), 2);
     EXPECT_EQ(rv::cli::runMain("prog", []() -> int { throw std::runtime_error("disk full"); }), 1);
 }
 
-TEST(RvCli, requireFileAndFolder) {
+TEST(Common_Cli, require_file_and_folder) {
     const fs::path d = freshDir("inputs");
     EXPECT_NE(badInputMessage([&] { rv::cli::requireFolder("--sequence", d.string()); }).find("--sequence"), std::string::npos);
     fs::create_directories(d);

@@ -20,7 +20,7 @@ const char* kConfig =
     "   on: true\n"
     "   off: 0\n";
 
-TEST(AppsCommon_ConfigReader, readsTypedValues) {
+TEST(AppsCommon_ConfigReader, reads_typed_values) {
     const std::string file = writeTempFile("_cfg.yaml", kConfig);
     const ConfigReader cfg = ConfigReader::open(file);
     EXPECT_EQ(cfg.text("name"), "flypi");
@@ -35,7 +35,7 @@ TEST(AppsCommon_ConfigReader, readsTypedValues) {
     EXPECT_FALSE(c.has("absent"));
 }
 
-TEST(AppsCommon_ConfigReader, fallbacksOnlyWhenAbsent) {
+TEST(AppsCommon_ConfigReader, fallbacks_only_when_absent) {
     const ConfigReader c = ConfigReader::open(writeTempFile("_cfg.yaml", kConfig)).section("controller");
     EXPECT_EQ(c.realOr("absent", 7.0, 0, 10), 7.0);
     EXPECT_EQ(c.integerOr("absent", 3, 0, 10), 3);
@@ -46,14 +46,14 @@ TEST(AppsCommon_ConfigReader, fallbacksOnlyWhenAbsent) {
     EXPECT_NE(errorOf([&] { c.realOr("bad", 1.0, 0, 1); }), "");
 }
 
-TEST(AppsCommon_ConfigReader, resolvesPathsNextToTheFile) {
+TEST(AppsCommon_ConfigReader, resolves_paths_next_to_the_file) {
     const std::string file = writeTempFile("_cfg.yaml", kConfig);
     const std::string expected =
         (std::filesystem::path(file).parent_path() / "calib" / "calib_results.txt").lexically_normal().string();
     EXPECT_EQ(ConfigReader::open(file).path("calibration"), expected);
 }
 
-TEST(AppsCommon_ConfigReader, errorsNameFileKeyAndValue) {
+TEST(AppsCommon_ConfigReader, errors_name_file_key_and_value) {
     const std::string file = writeTempFile("_cfg.yaml", kConfig);
     const ConfigReader cfg = ConfigReader::open(file);
     const ConfigReader c = cfg.section("controller");
@@ -79,7 +79,7 @@ TEST(AppsCommon_ConfigReader, errorsNameFileKeyAndValue) {
     EXPECT_NE(errorOf([&] { cfg.section("nothing"); }).find("'nothing': missing"), std::string::npos);
 }
 
-TEST(AppsCommon_ConfigReader, badFiles) {
+TEST(AppsCommon_ConfigReader, bad_files) {
     EXPECT_NE(errorOf([] { ConfigReader::open("/nonexistent/flypi.yaml"); }).find("not found"), std::string::npos);
     EXPECT_NE(errorOf([] { ConfigReader::open(""); }), "");
     const std::string broken = writeTempFile("_broken.yaml", "%YAML:1.0\n---\nkey: [1, 2\nother: {\n");

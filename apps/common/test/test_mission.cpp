@@ -16,7 +16,7 @@ std::string missionText(const std::string& waypoints) {
     return "%YAML:1.0\n---\nname: test\nspeed: 0.5\nhover: 1.5\ntolerance: 0.2\nwaypoints:\n" + waypoints;
 }
 
-TEST(AppsCommon_Mission, readsWaypointsWithDefaults) {
+TEST(AppsCommon_Mission, reads_waypoints_with_defaults) {
     const std::string file = writeTempFile("_mission.yaml", missionText(
         "  - { x: 0, y: 0, z: 1 }\n"
         "  - { x: 1.5, y: -2, z: 2.5, yaw: 90, hover: 3, tolerance: 0.05 }\n"));
@@ -34,7 +34,7 @@ TEST(AppsCommon_Mission, readsWaypointsWithDefaults) {
     EXPECT_DOUBLE_EQ(m.waypoints[1].tolerance, 0.05);
 }
 
-TEST(AppsCommon_Mission, rejectsBadMissions) {
+TEST(AppsCommon_Mission, rejects_bad_missions) {
     const WorldBounds b = room();
     auto error = [&](const std::string& text) {
         const std::string file = writeTempFile("_mission.yaml", text);
@@ -59,7 +59,7 @@ TEST(AppsCommon_Mission, rejectsBadMissions) {
     EXPECT_NE(m.find("expected a map"), std::string::npos) << m;
 }
 
-TEST(AppsCommon_Mission, boundsReadAndChecked) {
+TEST(AppsCommon_Mission, bounds_read_and_checked) {
     const std::string ok = writeTempFile("_b.yaml", "%YAML:1.0\n---\nbounds:\n  min: [-1, -2, 0]\n  max: [1, 2, 3]\n");
     const WorldBounds b = WorldBounds::read(ConfigReader::open(ok).section("bounds"));
     EXPECT_TRUE(b.contains(cv::Vec3d(1, 2, 3)));

@@ -26,7 +26,7 @@ cv::omnieval::Trajectory line(double noise) {
     return t;
 }
 
-TEST(AppsCommon_OutputFolder, folderRules) {
+TEST(AppsCommon_OutputFolder, folder_rules) {
     const std::string dir = cv::tempfile("_out");
     const OutputFolder out("--out", dir, false);
     EXPECT_TRUE(fs::is_directory(dir));
@@ -40,7 +40,7 @@ TEST(AppsCommon_OutputFolder, folderRules) {
     EXPECT_THROW(OutputFolder("--out", "", false), rv::cli::BadInput);
 }
 
-TEST(AppsCommon_OutputFolder, trajectoryRoundTripAndEvaluation) {
+TEST(AppsCommon_OutputFolder, trajectory_round_trip_and_evaluation) {
     const OutputFolder out("--out", cv::tempfile("_out"), false);
     const cv::omnieval::Trajectory gt = line(0), est = line(0.01);
     out.writeTrajectory("trajectory.txt", est, "test header");
@@ -61,7 +61,7 @@ TEST(AppsCommon_OutputFolder, trajectoryRoundTripAndEvaluation) {
                                  cv::omnieval::Alignment::SE3, "short"), cv::Exception);
 }
 
-TEST(AppsCommon_CsvTable, columnsAndQuoting) {
+TEST(AppsCommon_CsvTable, columns_and_quoting) {
     CsvTable t({"a", "b"}, {"note"});
     t.addRow({1.5, std::numeric_limits<double>::quiet_NaN()}, {"x, \"y\""});
     EXPECT_EQ(t.text(), "a,b,note\n1.5,nan,\"x, \"\"y\"\"\"\n");

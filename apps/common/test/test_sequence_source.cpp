@@ -35,7 +35,7 @@ std::string makeSequence(double imuEnd, bool gap, bool withImu = true) {
     return dir;
 }
 
-TEST(AppsCommon_SequenceSource, yieldsTimeOrderedEvents) {
+TEST(AppsCommon_SequenceSource, yields_time_ordered_events) {
     SequenceSource src(makeSequence(0.5, false), true);
     EXPECT_TRUE(src.warnings().empty());
     EXPECT_EQ(src.framesAfterImu(), 0u);
@@ -62,7 +62,7 @@ TEST(AppsCommon_SequenceSource, yieldsTimeOrderedEvents) {
     EXPECT_EQ(e.kind, SourceEvent::IMU);
 }
 
-TEST(AppsCommon_SequenceSource, reportsImuEndingEarlyAndGaps) {
+TEST(AppsCommon_SequenceSource, reports_imu_ending_early_and_gaps) {
     SequenceSource src(makeSequence(0.25, true), true);
     EXPECT_EQ(src.framesAfterImu(), 2u);  // frames at 0.4 and 0.5 s; 0.3 s is within the 0.1 s gap tolerance
     EXPECT_NEAR(src.imuEnd(), 0.35, 1e-9);
@@ -75,7 +75,7 @@ TEST(AppsCommon_SequenceSource, reportsImuEndingEarlyAndGaps) {
     EXPECT_EQ(frames, 6u);  // the frames after the IMU are still delivered
 }
 
-TEST(AppsCommon_SequenceSource, badSequences) {
+TEST(AppsCommon_SequenceSource, bad_sequences) {
     EXPECT_THROW(SequenceSource("/nonexistent/sequence", false), cv::Exception);
     const std::string noImu = makeSequence(0, false, false);
     EXPECT_NE(errorOf([&] { SequenceSource(noImu, true); }).find("no imu0/data.csv"), std::string::npos);

@@ -8,7 +8,7 @@
 namespace opencv_test {
 namespace {
 
-TEST(FlyPi_ClosedLoop, shortTakeOffReachesTheFirstWaypoint) {
+TEST(FlyPi_ClosedLoop, short_take_off_reaches_the_first_waypoint) {
     FlyPiConfig cfg = defaultFlyPiConfig();
     cfg.sim.imageSize = 160;
     cfg.vo.tracker.maxFeatures = 80;
@@ -42,7 +42,7 @@ TEST(FlyPi_ClosedLoop, shortTakeOffReachesTheFirstWaypoint) {
     EXPECT_LT(r.trackingMax, 0.3);
 }
 
-TEST(FlyPi_Pipeline, badInput) {
+TEST(FlyPi_Pipeline, bad_input) {
     const FlyPiConfig cfg = defaultFlyPiConfig();
     const cv::omnicam::HyperbolicCamera cam(cv::omnicam::HyperbolicMirrorParams::standardForSize(96));
     const cv::omnicam::PolynomialCamera calib = cv::omnicam::PolynomialCamera::fitToModel(

@@ -7,7 +7,7 @@ namespace {
 
 std::string bundledConfig() { return std::string(RV_FLYPI_DATA_DIR) + "/flypi.yaml"; }
 
-TEST(FlyPi_Config, bundledFileLoads) {
+TEST(FlyPi_Config, bundled_file_loads) {
     const FlyPiConfig c = loadFlyPiConfig(bundledConfig());
     const FlyPiConfig d = defaultFlyPiConfig();
     EXPECT_TRUE(c.vo.useImu);
@@ -18,7 +18,7 @@ TEST(FlyPi_Config, bundledFileLoads) {
     EXPECT_TRUE(c.calibrationFile.empty());
 }
 
-TEST(FlyPi_Config, badValuesNameFileAndKey) {
+TEST(FlyPi_Config, bad_values_name_file_and_key) {
     auto error = [](const std::string& body) {
         const std::string file = writeTempFile("_flypi.yaml", "%YAML:1.0\n---\n" + body);
         std::string m = errorOf([&] { loadFlyPiConfig(file); });
@@ -45,7 +45,7 @@ TEST(FlyPi_Config, badValuesNameFileAndKey) {
     EXPECT_NE(errorOf([] { loadFlyPiConfig("/nonexistent/flypi.yaml"); }).find("not found"), std::string::npos);
 }
 
-TEST(FlyPi_Config, bundledMissionsAreInsideTheRoom) {
+TEST(FlyPi_Config, bundled_missions_are_inside_the_room) {
     const FlyPiConfig c = defaultFlyPiConfig();
     for (const char* name : {"office_eight", "square", "takeoff_land"}) {
         const Mission m = loadMission(std::string(RV_FLYPI_DATA_DIR) + "/" + name + ".yaml", c.sim.bounds);

@@ -19,7 +19,7 @@ FlyPiControllerGains pdOnly() {
     return g;
 }
 
-TEST(FlyPi_Controller, hoverAtTheReference) {
+TEST(FlyPi_Controller, hover_at_the_reference) {
     FlyPiController c;
     const ControlOutput u = c.update(at(cv::Vec3d(1, 2, 1), 0.3), cv::Vec3d(1, 2, 1), cv::Vec3d(), 0.01);
     EXPECT_LT(cv::norm(u.acceleration), 1e-12);
@@ -30,7 +30,7 @@ TEST(FlyPi_Controller, hoverAtTheReference) {
     EXPECT_FALSE(u.saturated);
 }
 
-TEST(FlyPi_Controller, proportionalDerivativeAndFeedForward) {
+TEST(FlyPi_Controller, proportional_derivative_and_feed_forward) {
     FlyPiController c(pdOnly());
     const FlyPiControllerGains& g = c.gains();
     ControlReference r = at(cv::Vec3d(0.1, -0.2, 1.05));
@@ -49,7 +49,7 @@ TEST(FlyPi_Controller, proportionalDerivativeAndFeedForward) {
     EXPECT_NEAR(cv::determinant(u.attitude), 1.0, 1e-12);
 }
 
-TEST(FlyPi_Controller, integralAndAntiWindup) {
+TEST(FlyPi_Controller, integral_and_anti_windup) {
     FlyPiControllerGains g;
     g.kp = g.kd = cv::Vec3d();
     g.ki = cv::Vec3d(1, 1, 1);
@@ -86,7 +86,7 @@ TEST(FlyPi_Controller, limits) {
     EXPECT_NEAR(u.thrust, 9.81 - g.maxDownAcc, 1e-9);  // never asks for negative thrust
 }
 
-TEST(FlyPi_Controller, closedLoopOnADoubleIntegratorConverges) {
+TEST(FlyPi_Controller, closed_loop_on_a_double_integrator_converges) {
     FlyPiController c;
     cv::Vec3d p(0, 0, 0), v;
     const cv::Vec3d goal(1, -0.5, 1.5);
@@ -100,7 +100,7 @@ TEST(FlyPi_Controller, closedLoopOnADoubleIntegratorConverges) {
     EXPECT_LT(cv::norm(v), 1e-3);
 }
 
-TEST(FlyPi_Controller, badInput) {
+TEST(FlyPi_Controller, bad_input) {
     FlyPiControllerGains g;
     g.kp[1] = -1;
     EXPECT_THROW(FlyPiController c(g), cv::Exception);

@@ -19,7 +19,7 @@ std::vector<cv::omnidata::ImuSample> runFilter(ImuPrefilter& f, const std::vecto
     return out;
 }
 
-TEST(FlyPi_ImuPrefilter, causalWithTheStatedLag) {
+TEST(FlyPi_ImuPrefilter, causal_with_the_stated_lag) {
     ImuPrefilterOptions o;
     o.delaySamples = 2;
     std::vector<double> a(60, 0.0), b = a;
@@ -35,7 +35,7 @@ TEST(FlyPi_ImuPrefilter, causalWithTheStatedLag) {
     }
 }
 
-TEST(FlyPi_ImuPrefilter, keepsConstantAndStepRemovesSpike) {
+TEST(FlyPi_ImuPrefilter, keeps_constant_and_step_removes_spike) {
     ImuPrefilter f;
     std::vector<double> x(80, 1.0);
     for (int i = 40; i < 80; ++i) x[i] = 3.0;  // a step (edge) of 2 m/s^2
@@ -48,7 +48,7 @@ TEST(FlyPi_ImuPrefilter, keepsConstantAndStepRemovesSpike) {
     EXPECT_NEAR(y[10].acc[2], 9.81, 1e-9);
 }
 
-TEST(FlyPi_ImuPrefilter, disabledPassesThroughAndBadInput) {
+TEST(FlyPi_ImuPrefilter, disabled_passes_through_and_bad_input) {
     ImuPrefilterOptions o;
     o.enabled = false;
     ImuPrefilter f(o);

@@ -20,7 +20,7 @@ Mission squareMission() {
     return m;
 }
 
-TEST(FlyPi_MissionPath, passesTheWaypointsSmoothly) {
+TEST(FlyPi_MissionPath, passes_the_waypoints_smoothly) {
     const Mission m = squareMission();
     const MissionPath path(m, cv::Vec3d(0, 0, 0), 0.0, 1.0);
     EXPECT_LT(cv::norm(path.at(-1).position), 1e-12);
@@ -57,7 +57,7 @@ TEST(FlyPi_MissionPath, passesTheWaypointsSmoothly) {
     EXPECT_LT(cv::norm(path.at(path.duration() + 5).position - cv::Vec3d(0, 0, 0)), 1e-12);
 }
 
-TEST(FlyPi_MissionPath, badInput) {
+TEST(FlyPi_MissionPath, bad_input) {
     Mission empty;
     EXPECT_THROW(MissionPath(empty, cv::Vec3d(), 0, 1), cv::Exception);
     const Mission m = squareMission();

@@ -18,7 +18,7 @@ namespace {
 using namespace rv::ros_bridge;
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-TEST(RosBridge_Image, roundTripOfANonContinuousImage) {
+TEST(RosBridge_Image, round_trip_of_a_non_continuous_image) {
     Mat big(40, 50, CV_8UC1);
     cv::randu(big, 0, 256);
     const Mat roi = big(Rect(3, 5, 31, 17));  // step 50 != width 31
@@ -36,7 +36,7 @@ TEST(RosBridge_Image, roundTripOfANonContinuousImage) {
     EXPECT_EQ(0, cvtest::norm(back, roi, NORM_INF));
 }
 
-TEST(RosBridge_Image, paddedStepIsRead) {
+TEST(RosBridge_Image, padded_step_is_read) {
     sensor_msgs::Image msg;
     msg.encoding = "mono8";
     msg.width = 3;
@@ -48,7 +48,7 @@ TEST(RosBridge_Image, paddedStepIsRead) {
     EXPECT_EQ(0, cvtest::norm(m, expected, NORM_INF));
 }
 
-TEST(RosBridge_Image, badMessagesAreRejected) {
+TEST(RosBridge_Image, bad_messages_are_rejected) {
     const sensor_msgs::Image good = toImageMsg(Mat(4, 6, CV_8UC1, Scalar(7)), ros::Time(1), "c");
     sensor_msgs::Image m = good;
     m.encoding = "rgb8";
@@ -69,7 +69,7 @@ TEST(RosBridge_Image, badMessagesAreRejected) {
     EXPECT_THROW(toImageMsg(Mat(), ros::Time(1), "c"), cv::Exception);
 }
 
-TEST(RosBridge_Imu, roundTripAndConventions) {
+TEST(RosBridge_Imu, round_trip_and_conventions) {
     cv::omnidata::ImuSample s;
     s.t = 3.25;
     s.gyro = Vec3d(0.1, -0.2, 0.3);
@@ -87,7 +87,7 @@ TEST(RosBridge_Imu, roundTripAndConventions) {
     EXPECT_EQ(s.acc, back.acc);
 }
 
-TEST(RosBridge_Imu, nonFiniteValuesAreRejected) {
+TEST(RosBridge_Imu, non_finite_values_are_rejected) {
     sensor_msgs::Imu msg = toImuMsg(cv::omnidata::ImuSample(), "b");
     msg.angular_velocity.z = kNaN;
     EXPECT_THROW(fromImuMsg(msg), cv::Exception);
@@ -96,7 +96,7 @@ TEST(RosBridge_Imu, nonFiniteValuesAreRejected) {
     EXPECT_THROW(fromImuMsg(msg), cv::Exception);
 }
 
-TEST(RosBridge_Wheels, roundTripFindsJointsByName) {
+TEST(RosBridge_Wheels, round_trip_finds_joints_by_name) {
     const sensor_msgs::JointState msg = toJointStateMsg({2.0, 1.5, -0.5});
     ASSERT_EQ(2u, msg.name.size());
     EXPECT_EQ("left_wheel", msg.name[0]);
@@ -111,7 +111,7 @@ TEST(RosBridge_Wheels, roundTripFindsJointsByName) {
     EXPECT_EQ(3.0, s.right);
 }
 
-TEST(RosBridge_Wheels, badMessagesAreRejected) {
+TEST(RosBridge_Wheels, bad_messages_are_rejected) {
     sensor_msgs::JointState m = toJointStateMsg({0, 1, 1});
     m.name[1] = "rear_wheel";
     EXPECT_THROW(fromJointStateMsg(m), cv::Exception);
@@ -128,7 +128,7 @@ omnieval::StampedPose quarterTurnAboutZ() {
     return omnieval::StampedPose::fromRotation(7.0, Vec3d(1, 2, 3), Rz);
 }
 
-TEST(RosBridge_Pose, covarianceBlocksAreSwappedAndRotatedToTheWorld) {
+TEST(RosBridge_Pose, covariance_blocks_are_swapped_and_rotated_to_the_world) {
     // ours: rotation (body axes) first, then position; body x is world y after a quarter turn about z.
     Matx66d ours = Matx66d::zeros();
     ours(0, 0) = 1e-4;  // about body x
@@ -155,7 +155,7 @@ TEST(RosBridge_Pose, covarianceBlocksAreSwappedAndRotatedToTheWorld) {
     EXPECT_EQ(-1, odom.twist.covariance[0]);
 }
 
-TEST(RosBridge_Pose, odometryPoseAndTransformAgree) {
+TEST(RosBridge_Pose, odometry_pose_and_transform_agree) {
     const omnieval::StampedPose p = quarterTurnAboutZ();
     const RosCovariance eye = toRosCovariance(Matx66d::eye(), p.rotation());
     const nav_msgs::Odometry odom = toOdometryMsg(p, eye, "odom", "base_link");
@@ -175,7 +175,7 @@ TEST(RosBridge_Pose, odometryPoseAndTransformAgree) {
     EXPECT_EQ(odom.pose.covariance, pc.pose.covariance);
 }
 
-TEST(RosBridge_Pose, badPosesAreRejected) {
+TEST(RosBridge_Pose, bad_poses_are_rejected) {
     omnieval::StampedPose p = quarterTurnAboutZ();
     p.position[1] = kNaN;
     EXPECT_THROW(toOdometryMsg(p, RosCovariance(), "o", "b"), cv::Exception);
@@ -187,7 +187,7 @@ TEST(RosBridge_Pose, badPosesAreRejected) {
     EXPECT_THROW(fromOdometryMsg(zero), cv::Exception);
 }
 
-TEST(RosBridge_Cloud, layoutAndRoundTripWithoutNonFinitePoints) {
+TEST(RosBridge_Cloud, layout_and_round_trip_without_non_finite_points) {
     const float nan = std::numeric_limits<float>::quiet_NaN();
     const std::vector<Point3f> pts = {{1, 2, 3}, {nan, 0, 0}, {-4.5f, 0.25f, 8}};
     const sensor_msgs::PointCloud2 msg = toPointCloud2Msg(pts, ros::Time(2), "odom");
@@ -209,7 +209,7 @@ TEST(RosBridge_Cloud, layoutAndRoundTripWithoutNonFinitePoints) {
     EXPECT_EQ(0u, toPointCloud2Msg({}, ros::Time(2), "odom").width);
 }
 
-TEST(RosBridge_Cloud, badMessagesAreRejected) {
+TEST(RosBridge_Cloud, bad_messages_are_rejected) {
     const sensor_msgs::PointCloud2 good = toPointCloud2Msg({{1, 2, 3}}, ros::Time(1), "o");
     sensor_msgs::PointCloud2 m = good;
     m.fields[1].datatype = sensor_msgs::PointField::FLOAT64;
@@ -240,7 +240,7 @@ cv::omnidata::OmniSequence twoFrames() {
     return seq;
 }
 
-TEST(RosBridge_ReplaySchedule, streamsAreMergedInTimeWithInertialDataFirst) {
+TEST(RosBridge_ReplaySchedule, streams_are_merged_in_time_with_inertial_data_first) {
     std::vector<cv::omnidata::ImuSample> imu(3);
     imu[0].t = 0.0;
     imu[1].t = 0.05;
@@ -256,7 +256,7 @@ TEST(RosBridge_ReplaySchedule, streamsAreMergedInTimeWithInertialDataFirst) {
     EXPECT_DOUBLE_EQ(0.05, ev[2].t);
 }
 
-TEST(RosBridge_ReplaySchedule, delayScalesWithTheRateAndBadInputIsRejected) {
+TEST(RosBridge_ReplaySchedule, delay_scales_with_the_rate_and_bad_input_is_rejected) {
     EXPECT_DOUBLE_EQ(0.25, replayDelay(1.0, 0.5, 2.0));
     EXPECT_DOUBLE_EQ(1.0, replayDelay(1.5, 0.5, 1.0));
     EXPECT_THROW(replayDelay(1, 0, 0), cv::Exception);

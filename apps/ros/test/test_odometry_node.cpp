@@ -115,7 +115,7 @@ NodeRun runNodeOnSequence(const std::string& ns) {
     return r;
 }
 
-TEST(RosOdometryNode, tracksTheRenderedFlightAndKeepsUp) {
+TEST(Ros_OdometryNode, tracks_the_rendered_flight_and_keeps_up) {
     const omnidata::OmniSequence seq = omnidata::OmniSequence::open(requiredEnv("RV_ROS_SEQUENCE"));
     const size_t imuSamples = omnidata::readImuCsv(seq.imuCsv).size();
     const NodeRun r = runNodeOnSequence("/robot_test");

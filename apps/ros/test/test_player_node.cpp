@@ -39,7 +39,7 @@ Replay replay(const std::string& ns, double rate) {
     return r;
 }
 
-TEST(RosSequencePlayer, publishesEveryFrameAndSampleWithItsStampAndTiming) {
+TEST(Ros_SequencePlayer, publishes_every_frame_and_sample_with_its_stamp_and_timing) {
     const cv::omnidata::OmniSequence seq = cv::omnidata::OmniSequence::open(rv_ros_test::requiredEnv("RV_ROS_SEQUENCE"));
     const std::vector<cv::omnidata::ImuSample> imu = cv::omnidata::readImuCsv(seq.imuCsv);
     ASSERT_GE(seq.frames.size(), 10u);

@@ -42,7 +42,7 @@ std::string order(const std::vector<SensorEvent>& events) {
 const std::vector<SensorEvent::Stream> kFlyPi = {SensorEvent::IMU, SensorEvent::IMAGE};
 const std::vector<SensorEvent::Stream> kWheelPi = {SensorEvent::IMU, SensorEvent::WHEELS, SensorEvent::IMAGE};
 
-TEST(RosSensorSync, anImageWaitsForTheImuUpToItsTime) {
+TEST(Ros_SensorSync, an_image_waits_for_the_imu_up_to_its_time) {
     SensorSync sync(kFlyPi);
     std::string released;
     ASSERT_TRUE(sync.push(imageAt(0.10)));  // the image topic is ahead of the IMU topic
@@ -56,7 +56,7 @@ TEST(RosSensorSync, anImageWaitsForTheImuUpToItsTime) {
     EXPECT_EQ(0u, sync.pending());
 }
 
-TEST(RosSensorSync, threeStreamsComeOutInTimeOrder) {
+TEST(Ros_SensorSync, three_streams_come_out_in_time_order) {
     SensorSync sync(kWheelPi);
     std::string released;
     const SensorEvent in[] = {imuAt(0.00), wheelsAt(0.00), imageAt(0.00), imuAt(0.02), imuAt(0.04), imageAt(0.033),
@@ -69,7 +69,7 @@ TEST(RosSensorSync, threeStreamsComeOutInTimeOrder) {
     EXPECT_EQ("I0.00 W0.00 C0.00 I0.02 C0.03 I0.04 W0.05 I0.06 ", released);
 }
 
-TEST(RosSensorSync, aStalledStreamDoesNotHoldTheOthersForEver) {
+TEST(Ros_SensorSync, a_stalled_stream_does_not_hold_the_others_for_ever) {
     SensorSync sync(kFlyPi, 2, 1000);
     ASSERT_TRUE(sync.push(imuAt(0.0)));
     std::vector<SensorEvent> out;
@@ -81,7 +81,7 @@ TEST(RosSensorSync, aStalledStreamDoesNotHoldTheOthersForEver) {
     EXPECT_EQ(2u, sync.pending());
 }
 
-TEST(RosSensorSync, lateOrBadSamplesAreRefused) {
+TEST(Ros_SensorSync, late_or_bad_samples_are_refused) {
     SensorSync sync(kFlyPi);
     ASSERT_TRUE(sync.push(imuAt(1.0)));
     EXPECT_FALSE(sync.push(imuAt(1.0)));  // repeated

@@ -19,7 +19,7 @@ WheelPiConfig shortIndoor(WheelPiSensors sensors) {
 
 const std::vector<cv::Vec2d> kRoute = {cv::Vec2d(0, 0), cv::Vec2d(-1.5, 0), cv::Vec2d(-2.0, 0.8)};
 
-TEST(WheelPi_ClosedLoop, reachesTheGoalOnTheEstimatedPose) {
+TEST(WheelPi_ClosedLoop, reaches_the_goal_on_the_estimated_pose) {
     for (WheelPiSensors s : {WheelPiSensors::WHEELS, WheelPiSensors::WHEELS_IMU, WheelPiSensors::ALL}) {
         const ClosedLoopResult r = runClosedLoop(shortIndoor(s), kRoute);
         SCOPED_TRACE(wheelPiSensorsName(s));
@@ -35,7 +35,7 @@ TEST(WheelPi_ClosedLoop, reachesTheGoalOnTheEstimatedPose) {
     }
 }
 
-TEST(WheelPi_ClosedLoop, rejectsVisionOnlyAndBadRoutes) {
+TEST(WheelPi_ClosedLoop, rejects_vision_only_and_bad_routes) {
     EXPECT_NE(errorOf([] { runClosedLoop(shortIndoor(WheelPiSensors::VO), kRoute); }).find("unknown scale"), std::string::npos);
     EXPECT_NE(errorOf([] { runClosedLoop(shortIndoor(WheelPiSensors::WHEELS), {cv::Vec2d(0, 0)}); }), "");
     WheelPiConfig c = shortIndoor(WheelPiSensors::WHEELS);

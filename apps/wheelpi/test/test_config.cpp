@@ -5,7 +5,7 @@
 namespace opencv_test {
 namespace {
 
-TEST(WheelPi_Config, bundledFileHoldsTheDefaults) {
+TEST(WheelPi_Config, bundled_file_holds_the_defaults) {
     const WheelPiConfig c = loadWheelPiConfig(wheelpiData("wheelpi.yaml"));
     const WheelPiConfig d;
     EXPECT_EQ(c.estimator.sensors, WheelPiSensors::ALL);
@@ -24,7 +24,7 @@ TEST(WheelPi_Config, bundledFileHoldsTheDefaults) {
     EXPECT_DOUBLE_EQ(c.simulation.encoder.longitudinalSlip, 0.0);
 }
 
-TEST(WheelPi_Config, badValuesNameFileAndKey) {
+TEST(WheelPi_Config, bad_values_name_file_and_key) {
     const std::string track = wheelpiData("test/bad_track.yaml");
     const std::string e1 = errorOf([&] { loadWheelPiConfig(track); });
     EXPECT_NE(e1.find("wheels.track_width"), std::string::npos) << e1;
@@ -35,7 +35,7 @@ TEST(WheelPi_Config, badValuesNameFileAndKey) {
     EXPECT_NE(errorOf([&] { loadWheelPiConfig("/nonexistent/wheelpi.yaml"); }), "");
 }
 
-TEST(WheelPi_Config, sensorNames) {
+TEST(WheelPi_Config, sensor_names) {
     for (const char* name : {"wheels", "wheels+imu", "vo", "vo+imu", "all"})
         EXPECT_EQ(wheelPiSensorsName(parseWheelPiSensors(name)), name);
     EXPECT_NE(errorOf([] { parseWheelPiSensors("gps"); }).find("'gps'"), std::string::npos);

@@ -18,7 +18,7 @@ WheelPiOptions wheelsOnly() {
     return o;
 }
 
-TEST(WheelPi_Pipeline, wheelsOnlyFollowsASimulatedDrive) {
+TEST(WheelPi_Pipeline, wheels_only_follows_a_simulated_drive) {
     using namespace cv::omnisim;
     const GroundVehicle car = driveRoute({cv::Vec2d(0, 0), cv::Vec2d(6, 0), cv::Vec2d(6, 4)});
     WheelEncoderOptions enc;
@@ -38,7 +38,7 @@ TEST(WheelPi_Pipeline, wheelsOnlyFollowsASimulatedDrive) {
     EXPECT_EQ(p.wheelGaps(), 0);
 }
 
-TEST(WheelPi_Pipeline, badInputIsRejected) {
+TEST(WheelPi_Pipeline, bad_input_is_rejected) {
     WheelPiPipeline p(smallCamera(), wheelsOnly());
     p.feedWheels(1.0, 0.5, 0.5);
     EXPECT_NE(errorOf([&] { p.feedWheels(0.5, 0.5, 0.5); }).find("does not increase"), std::string::npos);

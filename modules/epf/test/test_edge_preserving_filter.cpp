@@ -207,7 +207,7 @@ TEST(Epf_Fig26, default_mode_reduces_noise_but_threshold_zero_keeps_signal) {
     EXPECT_LE(cvtest::norm(out0, s, NORM_INF), 1e-4) << "tau = 0: every difference is an edge";
 }
 
-TEST(Epf_Impulse, colour_speck_removed_by_default_kept_with_keepSpecks) {
+TEST(Epf_Impulse, colour_speck_removed_by_default_kept_with_keep_specks) {
     // flat grey image; at (5,5) all three channels +120 (a white speck: a hot pixel, or a speck of the
     // scene), at (12,12) only channel 1 (salt-and-pepper on one channel, thesis 2.3.3)
     Mat src(18, 18, CV_8UC3, Scalar::all(100));

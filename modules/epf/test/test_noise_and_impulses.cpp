@@ -115,7 +115,7 @@ TEST(Epf_Structures, one_pixel_lines_and_small_dots_survive) {
         }
 }
 
-TEST(Epf_Structures, isolated_one_pixel_speck_removed_unless_keepSpecks) {
+TEST(Epf_Structures, isolated_one_pixel_speck_removed_unless_keep_specks) {
     Mat src(21, 21, CV_8UC3, Scalar(80, 90, 100));
     src.at<Vec3b>(10, 10) = Vec3b(250, 250, 250);
     EdgePreservingParams p;

@@ -5,7 +5,7 @@
 namespace opencv_test {
 namespace {
 
-typedef perf::TestBaseWithParam<std::string> CameraName;
+typedef perf::TestBaseWithParam<std::string> Omnicam_CameraName;
 
 Ptr<CameraModel> makeCamera(const std::string& name) {
     const HyperbolicCamera mirror;
@@ -16,7 +16,7 @@ Ptr<CameraModel> makeCamera(const std::string& name) {
                                                                    Vec2d(mirror.params().selfRadius + 1, rim - 1)));
 }
 
-PERF_TEST_P(CameraName, unprojectProject, testing::Values("hyperbolic", "polynomial", "unified")) {
+PERF_TEST_P(Omnicam_CameraName, unproject_project, testing::Values("hyperbolic", "polynomial", "unified")) {
     const Ptr<CameraModel> cam = makeCamera(GetParam());
     std::vector<Point2d> pixels;
     RNG rng(1);

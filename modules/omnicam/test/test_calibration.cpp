@@ -39,7 +39,7 @@ std::vector<Point3f> boardPoints() {
     return p;
 }
 
-TEST(Omnicam_Calibration, exactCorrespondencesRecoverTheMirror) {
+TEST(Omnicam_Calibration, exact_correspondences_recover_the_mirror) {
     const HyperbolicCamera mirror;
     std::vector<std::vector<Point3f> > obj;
     std::vector<std::vector<Point2f> > img;
@@ -68,7 +68,7 @@ TEST(Omnicam_Calibration, exactCorrespondencesRecoverTheMirror) {
     ASSERT_EQ(c.R.size(), obj.size());
 }
 
-TEST(Omnicam_Calibration, badInputIsRejected) {
+TEST(Omnicam_Calibration, bad_input_is_rejected) {
     const std::vector<Point3f> board = boardPoints();
     std::vector<Point2f> pixels(board.size(), Point2f(100, 100));
     EXPECT_THROW(calibratePolynomialCamera({board}, {pixels}, Size(480, 480), Point2d(240, 240)), cv::Exception);

@@ -30,7 +30,7 @@ std::vector<Ptr<CameraModel> > allModels() {
 
 double roundTripTolerance(const CameraModel& cam) { return cam.name() == "polynomial" ? 0.04 : 1e-6; }
 
-TEST(Omnicam_CameraModel, roundTripOverWholeValidImage) {
+TEST(Omnicam_CameraModel, round_trip_over_whole_valid_image) {
     for (const Ptr<CameraModel>& cam : allModels()) {
         const Size s = cam->imageSize();
         int tested = 0;
@@ -52,7 +52,7 @@ TEST(Omnicam_CameraModel, roundTripOverWholeValidImage) {
     }
 }
 
-TEST(Omnicam_CameraModel, jacobiansMatchNumericDifferentiation) {
+TEST(Omnicam_CameraModel, jacobians_match_numeric_differentiation) {
     const double h = 1e-6;
     for (const Ptr<CameraModel>& cam : allModels()) {
         const Size s = cam->imageSize();
@@ -91,7 +91,7 @@ TEST(Omnicam_CameraModel, jacobiansMatchNumericDifferentiation) {
     }
 }
 
-TEST(Omnicam_CameraModel, omniModelsSeeRaysBeyondNinetyDegrees) {
+TEST(Omnicam_CameraModel, omni_models_see_rays_beyond_ninety_degrees) {
     HyperbolicCamera mirror;
     const Point2d c = mirror.params().center;
     Vec3d inner, rim;
@@ -116,7 +116,7 @@ TEST(Omnicam_CameraModel, omniModelsSeeRaysBeyondNinetyDegrees) {
     EXPECT_LT(norm(back - ray120), 1e-9);
 }
 
-TEST(Omnicam_CameraModel, hyperbolicPixelsReflectOnTheMirrorSurface) {
+TEST(Omnicam_CameraModel, hyperbolic_pixels_reflect_on_the_mirror_surface) {
     HyperbolicCamera mirror;
     const HyperbolicMirrorParams& p = mirror.params();
     const double eps = std::sqrt(p.a * p.a + p.b * p.b);
@@ -144,7 +144,7 @@ TEST(Omnicam_CameraModel, hyperbolicPixelsReflectOnTheMirrorSurface) {
     }
 }
 
-TEST(Omnicam_CameraModel, thesisAngularResolutionExample) {
+TEST(Omnicam_CameraModel, thesis_angular_resolution_example) {
     // Thesis 2.2.3: 480 x 480 px, object at 2 m, 5 px needed to separate it -> about 1.3 degrees.
     HyperbolicCamera mirror;
     const double horizon = mirror.imageRadiusOfElevation(0.0);
@@ -161,7 +161,7 @@ TEST(Omnicam_CameraModel, thesisAngularResolutionExample) {
     EXPECT_NEAR(norm(p1 - p2), 5.0, 0.1);
 }
 
-TEST(Omnicam_CameraModel, unifiedAgreesWithOmnidir) {
+TEST(Omnicam_CameraModel, unified_agrees_with_omnidir) {
     UnifiedCamera mei = makeUnified();
     Mat K, D, xi;
     mei.toOmnidir(K, D, xi);
@@ -199,7 +199,7 @@ TEST(Omnicam_CameraModel, unifiedAgreesWithOmnidir) {
     }
 }
 
-TEST(Omnicam_PolynomialCamera, inverseDegreeEightKeepsErrorSmall) {
+TEST(Omnicam_PolynomialCamera, inverse_degree_eight_keeps_error_small) {
     PolynomialCamera cam = makePolynomial();
     EXPECT_LT(cam.fitInversePolynomial(8), 0.04);
     EXPECT_GT(cam.fitInversePolynomial(3), 0.04);  // too low a degree is visibly worse
@@ -217,7 +217,7 @@ TEST(Omnicam_PolynomialCamera, inverseDegreeEightKeepsErrorSmall) {
     EXPECT_THROW(PolynomialCamera({-1.0, 1.0}, {}, Point2d(1, 1), Vec3d(0, 1, 0), Size(4, 4)), cv::Exception);
 }
 
-TEST(Omnicam_PolynomialCamera, fitToTheExactMirrorReprojectsItsRays) {
+TEST(Omnicam_PolynomialCamera, fit_to_the_exact_mirror_reprojects_its_rays) {
     // The odometry sees a fitted Eq. 2.11 model, not the mirror: degree 4 must follow the exact geometry.
     const HyperbolicCamera mirror;
     const Vec2d range(mirror.params().selfRadius + 1, mirror.rimImageRadius() - 1);
@@ -251,7 +251,7 @@ std::string writeTemp(const std::string& name, const std::string& text) {
     return path;
 }
 
-TEST(Omnicam_PolynomialCamera, ocamCalibFileRoundTripAndRowColumnCentre) {
+TEST(Omnicam_PolynomialCamera, ocam_calib_file_round_trip_and_row_column_centre) {
     const std::string path = writeTemp("_calib.txt",
         "#polynomial coefficients for the DIRECT mapping function\n\n5 -1.207284e+02 0.0 3.047436e-03 -3.064551e-06 1.096428e-08\n\n"
         "#inverse\n\n3 100 50 10\n\n#center: \"row\" and \"column\"\n\n230.5 250.25\n\n#affine\n\n1.0 0.001 -0.002\n\n"
@@ -274,7 +274,7 @@ TEST(Omnicam_PolynomialCamera, ocamCalibFileRoundTripAndRowColumnCentre) {
     std::remove(out.c_str());
 }
 
-TEST(Omnicam_PolynomialCamera, badOcamCalibFilesGiveClearErrors) {
+TEST(Omnicam_PolynomialCamera, bad_ocam_calib_files_give_clear_errors) {
     EXPECT_THROW(PolynomialCamera::readOCamCalib("/nonexistent/calib_results.txt"), cv::Exception);
     const char* bad[] = {
         "5 -120 0 0.003\n3 1 2 3\n240 240\n1 0 0\n480 480\n",      // count says 5, 4 given
@@ -294,7 +294,7 @@ TEST(Omnicam_PolynomialCamera, badOcamCalibFilesGiveClearErrors) {
     }
 }
 
-TEST(Omnicam_CameraModel, badParametersAreRejected) {
+TEST(Omnicam_CameraModel, bad_parameters_are_rejected) {
     HyperbolicMirrorParams p = HyperbolicMirrorParams::standard();
     p.a = -1;
     EXPECT_THROW(HyperbolicCamera{p}, cv::Exception);

@@ -36,7 +36,7 @@ accelerometer_noise_density: 2.0000e-3  # [ m / s^2 / sqrt(Hz) ]   ( accel "whit
 accelerometer_random_walk: 3.0000e-3    # [ m / s^3 / sqrt(Hz) ].  ( accel bias diffusion )
 )";
 
-TEST(Omnidata_SensorYaml, readsTheEurocImuFile) {
+TEST(Omnidata_SensorYaml, reads_the_euroc_imu_file) {
     const std::string path = writeText(kEurocImu);
     const SensorYaml s = readSensorYaml(path);
     std::remove(path.c_str());
@@ -52,7 +52,7 @@ TEST(Omnidata_SensorYaml, readsTheEurocImuFile) {
     EXPECT_DOUBLE_EQ(good.accBiasWalk, s.noise.accBiasWalk);
 }
 
-TEST(Omnidata_SensorYaml, cameraRoundTrip) {
+TEST(Omnidata_SensorYaml, camera_round_trip) {
     SensorYaml cam;
     cam.sensorType = "camera";
     cam.rateHz = 30;
@@ -72,7 +72,7 @@ TEST(Omnidata_SensorYaml, cameraRoundTrip) {
     EXPECT_EQ(0.0, back.noise.gyroNoise);  // cameras carry no IMU densities
 }
 
-TEST(Omnidata_SensorYaml, imuRoundTrip) {
+TEST(Omnidata_SensorYaml, imu_round_trip) {
     SensorYaml imu;
     imu.sensorType = "imu";
     imu.rateHz = 400;
@@ -88,7 +88,7 @@ TEST(Omnidata_SensorYaml, imuRoundTrip) {
     EXPECT_DOUBLE_EQ(imu.noise.accBiasWalk, back.noise.accBiasWalk);
 }
 
-TEST(Omnidata_SensorYaml, rejectsMalformedFilesNamingFileAndKey) {
+TEST(Omnidata_SensorYaml, rejects_malformed_files_naming_file_and_key) {
     EXPECT_THROW(readSensorYaml("/nonexistent/sensor.yaml"), cv::Exception);
     const std::string good = kEurocImu;
     auto replace = [&good](const std::string& from, const std::string& to) {

@@ -19,7 +19,7 @@ std::string freshFolder(const std::string& name) {
     return dir;
 }
 
-TEST(Omnidata_Sequence, writerAndReaderAgree) {
+TEST(Omnidata_Sequence, writer_and_reader_agree) {
     const std::string dir = freshFolder("_seq");
     SequenceWriter w(dir);
     const Trajectory poses = Flight(SceneType::INDOOR).sample(30);
@@ -54,7 +54,7 @@ TEST(Omnidata_Sequence, writerAndReaderAgree) {
     fs::remove_all(dir);
 }
 
-TEST(Omnidata_Sequence, bundledRenderedSequenceMatchesItsFlight) {
+TEST(Omnidata_Sequence, bundled_rendered_sequence_matches_its_flight) {
     // data/omnivo/office_eight_tiny: omni_sim --scene office_eight --frames 12 --size 240 --seed 1
     const std::string images = cvtest::findDataFile("omnivo/office_eight_tiny/info/images.txt");
     const OmniSequence seq = OmniSequence::open(images.substr(0, images.size() - std::string("/info/images.txt").size()));
@@ -101,7 +101,7 @@ void expectOpenFails(const std::string& dir, const std::string& file, const std:
     }
 }
 
-TEST(Omnidata_Sequence, malformedFoldersGiveClearErrors) {
+TEST(Omnidata_Sequence, malformed_folders_give_clear_errors) {
     EXPECT_THROW(OmniSequence::open("/nonexistent/sequence"), cv::Exception);
     const std::string dir = freshFolder("_badseq");
     EXPECT_THROW(OmniSequence::open(dir), cv::Exception);  // no info/ files
@@ -132,7 +132,7 @@ void writeFile(const std::string& dir, const std::string& relative, const std::s
     std::ofstream(path) << text;
 }
 
-TEST(Omnidata_Sequence, realMultiFovLayoutIsRead) {
+TEST(Omnidata_Sequence, real_multi_fov_layout_is_read) {
     // A download as mdso's MultiFovReader reads it, written here by hand: no info/images.txt, ids from 1,
     // intrinsics "width height / a0..a4 / cx cy", a depth map as H lines of W numbers.
     const std::string dir = freshFolder("_mfov");
@@ -173,7 +173,7 @@ TEST(Omnidata_Sequence, realMultiFovLayoutIsRead) {
     fs::remove_all(dir);
 }
 
-TEST(Omnidata_Sequence, writerWritesTheRealLayout) {
+TEST(Omnidata_Sequence, writer_writes_the_real_layout) {
     const std::string dir = freshFolder("_mfov_writer");
     SequenceWriter w(dir);
     const Trajectory poses = Flight(SceneType::INDOOR).sample(30);
@@ -206,7 +206,7 @@ TEST(Omnidata_Sequence, writerWritesTheRealLayout) {
     fs::remove_all(dir);
 }
 
-TEST(Omnidata_Sequence, omniSimsOldLayoutIsReadWithANote) {
+TEST(Omnidata_Sequence, omni_sims_old_layout_is_read_with_a_note) {
     // data/omnivo/legacy_layout_tiny: omni_sim before issue #16 (ids from 0, OCamCalib info/intrinsics.txt),
     // --scene office_eight --frames 3 --size 96 --supersample 1 --seed 1
     const std::string images = cvtest::findDataFile("omnivo/legacy_layout_tiny/info/images.txt");
@@ -230,7 +230,7 @@ TEST(Omnidata_Sequence, omniSimsOldLayoutIsReadWithANote) {
     fs::remove_all(dir);
 }
 
-TEST(Omnidata_Sequence, malformedMultiFovFilesGiveClearErrors) {
+TEST(Omnidata_Sequence, malformed_multi_fov_files_give_clear_errors) {
     const std::string dir = freshFolder("_badmfov");
     writeFile(dir, "info/groundtruth.txt", "1 0 0 0 0 0 0 1\n2 1 0 0 0 0 0 1\n");
     expectOpenFails(dir, "info/intrinsics.txt", "10 8\n-100 0 0.002 0\n4.5 3.5\n", "intrinsics.txt:2");   // 4 coefficients

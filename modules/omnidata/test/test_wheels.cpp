@@ -25,7 +25,7 @@ void expectReadFails(const std::string& text, const std::string& fragment) {
     }
 }
 
-TEST(Omnidata_Wheels, writerAndReaderAgree) {
+TEST(Omnidata_Wheels, writer_and_reader_agree) {
     std::vector<WheelSample> in;
     for (int i = 1; i <= 20; ++i) in.push_back(WheelSample{i * 0.02, 0.5 + 0.01 * i, -0.25 + 1e-4 * i});
     const std::string path = cv::tempfile(".csv");
@@ -43,7 +43,7 @@ TEST(Omnidata_Wheels, writerAndReaderAgree) {
     EXPECT_EQ(header, "#timestamp [ns],v_left [m s^-1],v_right [m s^-1]");
 }
 
-TEST(Omnidata_Wheels, sequenceFindsTheWheelFile) {
+TEST(Omnidata_Wheels, sequence_finds_the_wheel_file) {
     const std::string dir = cv::tempfile("_wseq");
     cv::utils::fs::createDirectories(dir);
     SequenceWriter w(dir);
@@ -56,7 +56,7 @@ TEST(Omnidata_Wheels, sequenceFindsTheWheelFile) {
     EXPECT_EQ(OmniSequence::open(dir).wheelCsv, w.path("wheels0/data.csv"));
 }
 
-TEST(Omnidata_Wheels, malformedFilesNameFileLineAndEntry) {
+TEST(Omnidata_Wheels, malformed_files_name_file_line_and_entry) {
     const std::string head = "#timestamp [ns],v_left [m s^-1],v_right [m s^-1]\n";
     expectReadFails(head + "20000000,1.0,1.0\n40000000,1.0\n", ":3: expected 3 columns");
     expectReadFails(head + "20000000,fast,1.0\n", ":2: column 2 'fast' is not a finite number");

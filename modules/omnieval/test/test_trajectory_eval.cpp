@@ -33,7 +33,7 @@ Trajectory transformed(const Trajectory& in, double scale, const Matx33d& R, con
     return out;
 }
 
-TEST(Omnieval_TrajectoryEval, umeyamaRecoversKnownSimilarity) {
+TEST(Omnieval_TrajectoryEval, umeyama_recovers_known_similarity) {
     RNG rng(11);
     for (int trial = 0; trial < 5; ++trial) {
         std::vector<Vec3d> x, y;
@@ -69,7 +69,7 @@ TEST(Omnieval_TrajectoryEval, umeyamaRecoversKnownSimilarity) {
     EXPECT_NEAR(determinant(alignPositions(x, y, Alignment::SE3).R), 1.0, 1e-12);
 }
 
-TEST(Omnieval_TrajectoryEval, trajectoryAgainstItselfHasNoError) {
+TEST(Omnieval_TrajectoryEval, trajectory_against_itself_has_no_error) {
     const Trajectory gt = makeFlight();
     for (Alignment a : {Alignment::SIM3, Alignment::SE3, Alignment::POSYAW, Alignment::NONE}) {
         const TrajectoryErrors e = evaluateTrajectory(gt, gt, a);
@@ -95,7 +95,7 @@ TEST(Omnieval_TrajectoryEval, trajectoryAgainstItselfHasNoError) {
     EXPECT_NEAR(e.final_displacement_m, 0, 1e-8);
 }
 
-TEST(Omnieval_TrajectoryEval, analyticStraightLineWithDrift) {
+TEST(Omnieval_TrajectoryEval, analytic_straight_line_with_drift) {
     // Ground truth: 10 m along x. Estimate: same start, drifting sideways y = 0.1 x, same orientation.
     Trajectory gt, est;
     // Steps of 0.125 m are exact in binary, so the 1 m sub-trajectories span exactly 8 steps.
@@ -128,7 +128,7 @@ TEST(Omnieval_TrajectoryEval, analyticStraightLineWithDrift) {
     EXPECT_NEAR(evaluateTrajectory(gt, shifted, Alignment::NONE).final_displacement_m, 0.0, 1e-12);
 }
 
-TEST(Omnieval_TrajectoryEval, associationByTimestamp) {
+TEST(Omnieval_TrajectoryEval, association_by_timestamp) {
     const Trajectory gt = makeFlight(50);
     Trajectory est;
     for (size_t i = 0; i < gt.size(); i += 2) {
@@ -152,7 +152,7 @@ std::string writeTemp(const std::string& text) {
     return path;
 }
 
-TEST(Omnieval_TrajectoryEval, fileRoundTrip) {
+TEST(Omnieval_TrajectoryEval, file_round_trip) {
     const Trajectory gt = makeFlight(30);
     const std::string path = cv::tempfile("_traj_rt.txt");
     writeTrajectory(path, gt, "test trajectory");
@@ -166,7 +166,7 @@ TEST(Omnieval_TrajectoryEval, fileRoundTrip) {
     std::remove(path.c_str());
 }
 
-TEST(Omnieval_TrajectoryEval, badInputGivesClearErrors) {
+TEST(Omnieval_TrajectoryEval, bad_input_gives_clear_errors) {
     EXPECT_THROW(readTrajectory("/nonexistent/traj.txt"), cv::Exception);
     EXPECT_THROW(readTrajectory("/"), cv::Exception);  // a folder
     const char* bad[] = {"0 1 2 3 0 0 0 1\n1 1 2 3 0 0 1\n",         // 7 columns
@@ -194,7 +194,7 @@ TEST(Omnieval_TrajectoryEval, badInputGivesClearErrors) {
                  cv::Exception);
 }
 
-TEST(Omnieval_TrajectoryEval, jsonAndPlot) {
+TEST(Omnieval_TrajectoryEval, json_and_plot) {
     const Trajectory gt = makeFlight();
     Trajectory est = gt;
     for (size_t i = 0; i < est.size(); ++i) est[i].position += Vec3d(0.002 * i, 0, 0);
@@ -215,7 +215,7 @@ TEST(Omnieval_TrajectoryEval, jsonAndPlot) {
 
 // Straight-line case with an analytic answer: ground truth along x at 1 m per pose, the estimate 0.1 m off in y
 // and not aligned (alignment NONE), so the error is 0.1 m everywhere and the distance is the index.
-TEST(Omnieval_TrajectoryEval, errorOverDistanceOnAStraightLine) {
+TEST(Omnieval_TrajectoryEval, error_over_distance_on_a_straight_line) {
     Trajectory gt, est;
     for (int i = 0; i < 10; ++i) {
         StampedPose p;

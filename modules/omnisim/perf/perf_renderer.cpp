@@ -5,9 +5,9 @@
 namespace opencv_test {
 namespace {
 
-typedef perf::TestBaseWithParam<int> ImageSide;
+typedef perf::TestBaseWithParam<int> Omnisim_ImageSide;
 
-PERF_TEST_P(ImageSide, renderIndoorFrame, testing::Values(160)) {
+PERF_TEST_P(Omnisim_ImageSide, render_indoor_frame, testing::Values(160)) {
     HyperbolicMirrorParams p = HyperbolicMirrorParams::standard();
     const int side = GetParam();
     p.focal *= side / 480.0;

@@ -7,7 +7,7 @@
 namespace opencv_test {
 namespace {
 
-TEST(Omnisim_CalibrationTarget, renderedTargetViewsCalibrateTheMirror) {
+TEST(Omnisim_CalibrationTarget, rendered_target_views_calibrate_the_mirror) {
     const HyperbolicCamera mirror;
     TargetCalibrationOptions o;
     const PolynomialCalibration c = calibrateFromRenderedTarget(mirror, o);

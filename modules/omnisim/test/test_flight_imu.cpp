@@ -20,7 +20,7 @@ Matx33d expSO3(const Vec3d& w) {
     return R;
 }
 
-TEST(Omnisim_Flight, lengthsDurationsAndEndpointsOfTheThreeScenes) {
+TEST(Omnisim_Flight, lengths_durations_and_endpoints_of_the_three_scenes) {
     const Flight urban(SceneType::URBAN_CANYON), indoor(SceneType::INDOOR), office(SceneType::OFFICE_EIGHT);
     EXPECT_NEAR(urban.pathLength(), 400.0, 0.01);
     EXPECT_NEAR(indoor.pathLength(), 3 * CV_PI * 3.0, 0.01);  // three circles of 3 m diameter
@@ -43,7 +43,7 @@ TEST(Omnisim_Flight, lengthsDurationsAndEndpointsOfTheThreeScenes) {
     EXPECT_EQ(parseScene(sceneName(SceneType::INDOOR)), SceneType::INDOOR);
 }
 
-TEST(Omnisim_Flight, derivativesAreConsistentAndContinuous) {
+TEST(Omnisim_Flight, derivatives_are_consistent_and_continuous) {
     const Flight f(SceneType::OFFICE_EIGHT);
     const double h = 1e-5;
     for (double t : {0.5, 2.9999, 3.0, 3.0001, 10.0, 20.0, 35.4, 38.0}) {
@@ -83,7 +83,7 @@ void integrate(const std::vector<ImuSample>& imu, const FlightState& start, Vec3
     }
 }
 
-TEST(Omnisim_Imu, idealImuIntegratesBackToTheTrajectory) {
+TEST(Omnisim_Imu, ideal_imu_integrates_back_to_the_trajectory) {
     for (SceneType scene : {SceneType::INDOOR, SceneType::OFFICE_EIGHT}) {
         const Flight f(scene);
         const std::vector<ImuSample> imu = synthesizeImu(f, 200, ImuNoise::preset("ideal"));
@@ -100,7 +100,7 @@ TEST(Omnisim_Imu, idealImuIntegratesBackToTheTrajectory) {
     }
 }
 
-TEST(Omnisim_Imu, noiseAndBiasFollowTheDensities) {
+TEST(Omnisim_Imu, noise_and_bias_follow_the_densities) {
     const Flight f(SceneType::INDOOR);
     ImuNoise noise = ImuNoise::preset("good");
     const std::vector<ImuSample> ideal = synthesizeImu(f, 200, ImuNoise::preset("ideal"));
@@ -132,7 +132,7 @@ TEST(Omnisim_Imu, noiseAndBiasFollowTheDensities) {
     EXPECT_THROW(synthesizeImu(f, 0, noise), cv::Exception);
 }
 
-TEST(Omnisim_Imu, csvRoundTripAndBadFiles) {
+TEST(Omnisim_Imu, csv_round_trip_and_bad_files) {
     const Flight f(SceneType::OFFICE_EIGHT);
     std::vector<ImuSample> imu = synthesizeImu(f, 200, ImuNoise::preset("cheap"), 3);
     imu.resize(100);

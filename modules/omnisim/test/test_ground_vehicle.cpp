@@ -12,7 +12,7 @@ GroundVehicleOptions unlimited() {
     return o;
 }
 
-TEST(Omnisim_GroundVehicle, straightLineFollowsTheCriticallyDampedResponse) {
+TEST(Omnisim_GroundVehicle, straight_line_follows_the_critically_damped_response) {
     GroundVehicle car(unlimited());
     car.drive(GroundCommand{1.0, 0.0}, 2.0);
     const double wn = 1 / 0.15;
@@ -33,7 +33,7 @@ TEST(Omnisim_GroundVehicle, straightLineFollowsTheCriticallyDampedResponse) {
     EXPECT_NEAR(wheels[1], st.position[0], 1e-9);
 }
 
-TEST(Omnisim_GroundVehicle, steadyTurnIsACircleAndTheWheelsDifferByTheTrack) {
+TEST(Omnisim_GroundVehicle, steady_turn_is_a_circle_and_the_wheels_differ_by_the_track) {
     GroundVehicle car(unlimited());
     car.drive(GroundCommand{1.0, 0.5}, 3.0);  // settles to radius v / omega = 2 m
     const Vec3d a = car.planarPose(3.0);
@@ -48,7 +48,7 @@ TEST(Omnisim_GroundVehicle, steadyTurnIsACircleAndTheWheelsDifferByTheTrack) {
     EXPECT_NEAR(w[1] - w[0], car.options().trackWidth * car.planarPose(13.0)[2], 1e-9);
 }
 
-TEST(Omnisim_GroundVehicle, velocityAndAccelerationAreTheDerivativesAndTheSkidIsLateral) {
+TEST(Omnisim_GroundVehicle, velocity_and_acceleration_are_the_derivatives_and_the_skid_is_lateral) {
     GroundVehicleOptions o;
     o.lateralSlip = 0.05;
     GroundVehicle car(o);
@@ -67,7 +67,7 @@ TEST(Omnisim_GroundVehicle, velocityAndAccelerationAreTheDerivativesAndTheSkidIs
     EXPECT_LT(vTurn[1], -0.02);  // a left turn skids to the right
 }
 
-TEST(Omnisim_GroundVehicle, idealImuMeasuresTheYawRateAndTheSpecificForce) {
+TEST(Omnisim_GroundVehicle, ideal_imu_measures_the_yaw_rate_and_the_specific_force) {
     GroundVehicle car;
     car.drive(GroundCommand{1.0, 0.3}, 5.0);
     const std::vector<ImuSample> imu = synthesizeImu(car, 200, ImuNoise::preset("ideal"));
@@ -80,7 +80,7 @@ TEST(Omnisim_GroundVehicle, idealImuMeasuresTheYawRateAndTheSpecificForce) {
     EXPECT_NEAR(imu.front().acc[2], 9.81, 1e-12);  // at rest
 }
 
-TEST(Omnisim_GroundVehicle, badInput) {
+TEST(Omnisim_GroundVehicle, bad_input) {
     GroundVehicle car;
     EXPECT_THROW(car.drive(GroundCommand{std::nan(""), 0}, 0.1), cv::Exception);
     EXPECT_THROW(car.drive(GroundCommand{1, 0}, 0), cv::Exception);
@@ -97,7 +97,7 @@ TEST(Omnisim_GroundVehicle, badInput) {
     EXPECT_THROW(GroundVehicle(GroundVehicleOptions(), Vec2d(std::nan(""), 0)), cv::Exception);
 }
 
-TEST(Omnisim_RouteFollower, urbanLoopIs200MetresAndEndsAtTheStart) {
+TEST(Omnisim_RouteFollower, urban_loop_is_200_metres_and_ends_at_the_start) {
     const std::vector<Vec2d> route = groundRoute(SceneType::URBAN_CANYON);
     RouteFollower probe(route);
     EXPECT_NEAR(probe.length(), 200.0, 0.05);  // chords of the 3 m half circles are 0.1 % short at most
@@ -117,7 +117,7 @@ TEST(Omnisim_RouteFollower, urbanLoopIs200MetresAndEndsAtTheStart) {
     EXPECT_LT(worst, 0.25);
 }
 
-TEST(Omnisim_RouteFollower, indoorCircleAndBadInput) {
+TEST(Omnisim_RouteFollower, indoor_circle_and_bad_input) {
     RouteFollowerOptions slow;
     slow.cruiseSpeed = 0.6;
     const GroundVehicle car = driveRoute(groundRoute(SceneType::INDOOR), GroundVehicleOptions(), slow);
@@ -135,7 +135,7 @@ TEST(Omnisim_RouteFollower, indoorCircleAndBadInput) {
                  cv::Exception);  // 50 m cannot be driven in 5 s
 }
 
-TEST(Omnisim_WheelEncoder, quantisedSpeedsIntegrateToTheSlippedDistance) {
+TEST(Omnisim_WheelEncoder, quantised_speeds_integrate_to_the_slipped_distance) {
     GroundVehicle car;
     car.drive(GroundCommand{1.0, 0.2}, 10.0);
     WheelEncoderOptions o;
@@ -165,7 +165,7 @@ TEST(Omnisim_WheelEncoder, quantisedSpeedsIntegrateToTheSlippedDistance) {
     EXPECT_NEAR(inc[321].right, w[321].right, 1e-9);
 }
 
-TEST(Omnisim_WheelEncoder, badOptions) {
+TEST(Omnisim_WheelEncoder, bad_options) {
     WheelEncoderOptions o;
     o.rate = 0;
     EXPECT_THROW(WheelEncoder{o}, cv::Exception);

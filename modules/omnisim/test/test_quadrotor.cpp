@@ -18,7 +18,7 @@ FlightState startAt(const Vec3d& p) {
 Matx33d rotZ(double a) { return Matx33d(std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a), 0, 0, 0, 1); }
 Matx33d rotX(double a) { return Matx33d(1, 0, 0, 0, std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a)); }
 
-TEST(Omnisim_Quadrotor, hoverHolds) {
+TEST(Omnisim_Quadrotor, hover_holds) {
     QuadrotorModel q(QuadrotorParams(), startAt(Vec3d(1, 2, 1.5)));
     QuadrotorCommand hover;  // thrust g, level
     for (int i = 0; i < 1000; ++i) q.step(hover, 0.005);
@@ -28,7 +28,7 @@ TEST(Omnisim_Quadrotor, hoverHolds) {
     EXPECT_FALSE(q.onGround());
 }
 
-TEST(Omnisim_Quadrotor, freeFallIsBallistic) {
+TEST(Omnisim_Quadrotor, free_fall_is_ballistic) {
     QuadrotorParams p;
     p.drag = 0;
     QuadrotorModel q(p, startAt(Vec3d(0, 0, 10)));
@@ -41,7 +41,7 @@ TEST(Omnisim_Quadrotor, freeFallIsBallistic) {
     EXPECT_NEAR(q.state().acceleration[2], -9.81, 1e-12);
 }
 
-TEST(Omnisim_Quadrotor, attitudeFollowsWithTheTimeConstant) {
+TEST(Omnisim_Quadrotor, attitude_follows_with_the_time_constant) {
     QuadrotorParams p;
     p.attitudeTimeConstant = 0.1;
     p.maxBodyRate = 100;  // no rate limit in this test
@@ -56,7 +56,7 @@ TEST(Omnisim_Quadrotor, attitudeFollowsWithTheTimeConstant) {
     EXPECT_NEAR(q.state().omegaBody[2], 0.5 * std::exp(-5.0) / 0.1, 2e-2);
 }
 
-TEST(Omnisim_Quadrotor, dragGivesTheTerminalVelocity) {
+TEST(Omnisim_Quadrotor, drag_gives_the_terminal_velocity) {
     QuadrotorParams p;
     p.drag = 0.5;
     QuadrotorModel q(p, startAt(Vec3d(0, 0, 5)));
@@ -69,7 +69,7 @@ TEST(Omnisim_Quadrotor, dragGivesTheTerminalVelocity) {
     EXPECT_NEAR(q.state().velocity[2], 0, 1e-3);
 }
 
-TEST(Omnisim_Quadrotor, windPushesDownwind) {
+TEST(Omnisim_Quadrotor, wind_pushes_downwind) {
     QuadrotorParams p;
     p.wind = Vec3d(1, 0, 0);
     QuadrotorModel q(p, startAt(Vec3d(0, 0, 2)));
@@ -77,7 +77,7 @@ TEST(Omnisim_Quadrotor, windPushesDownwind) {
     EXPECT_NEAR(q.state().velocity[0], 1.0, 1e-3);  // drifts with the air
 }
 
-TEST(Omnisim_Quadrotor, floorAndLimits) {
+TEST(Omnisim_Quadrotor, floor_and_limits) {
     QuadrotorModel q(QuadrotorParams(), startAt(Vec3d(0, 0, 0)));
     EXPECT_TRUE(q.onGround());
     QuadrotorCommand idle;
@@ -103,7 +103,7 @@ TEST(Omnisim_Quadrotor, floorAndLimits) {
     EXPECT_EQ(q.state().velocity, Vec3d());
 }
 
-TEST(Omnisim_Quadrotor, imuOnTheModelState) {
+TEST(Omnisim_Quadrotor, imu_on_the_model_state) {
     QuadrotorModel q(QuadrotorParams(), startAt(Vec3d(0, 0, 1)));
     ImuSynthesizer imu(200, ImuNoise::preset("ideal"));
     q.step(QuadrotorCommand(), 0.005);
@@ -122,7 +122,7 @@ TEST(Omnisim_Quadrotor, imuOnTheModelState) {
     }
 }
 
-TEST(Omnisim_Quadrotor, badInput) {
+TEST(Omnisim_Quadrotor, bad_input) {
     QuadrotorParams p;
     p.attitudeTimeConstant = 0;
     EXPECT_THROW(QuadrotorModel(p, startAt(Vec3d(0, 0, 1))), cv::Exception);

@@ -22,7 +22,7 @@ SceneBox makeBox(Vec3d lo, Vec3d hi, Texture t, float brightness, float contrast
     return SceneBox::make(lo, hi, t, brightness, contrast, 3, inside);
 }
 
-TEST(Omnisim_Renderer, smallCubeAppearsWhereTheModelProjectsIt) {
+TEST(Omnisim_Renderer, small_cube_appears_where_the_model_projects_it) {
     const HyperbolicCamera camera(smallMirror(240));
     const OmniRenderer renderer(camera, exactOptions(4));
     const PolynomialCamera fitted = PolynomialCamera::fitToModel(
@@ -59,7 +59,7 @@ double bilinear(const Mat& img, Point2d p) {
     return (1 - a) * (1 - b) * at(y, x) + a * (1 - b) * at(y, x + 1) + (1 - a) * b * at(y + 1, x) + a * b * at(y + 1, x + 1);
 }
 
-TEST(Omnisim_Renderer, textureOfSceneSurfacePointsAppearsAtTheirProjection) {
+TEST(Omnisim_Renderer, texture_of_scene_surface_points_appears_at_their_projection) {
     const HyperbolicCamera camera(smallMirror(320));
     const OmniRenderer renderer(camera, exactOptions(1));
     SyntheticScene scene;
@@ -95,7 +95,7 @@ TEST(Omnisim_Renderer, textureOfSceneSurfacePointsAppearsAtTheirProjection) {
     EXPECT_LT(errCorrect, 0.4 * errShifted);    // a model off by 5 px would be clearly worse
 }
 
-TEST(Omnisim_Renderer, imageFormationMaskAndDepth) {
+TEST(Omnisim_Renderer, image_formation_mask_and_depth) {
     const HyperbolicCamera camera(smallMirror(160));
     RenderOptions o;
     const OmniRenderer renderer(camera, o);

@@ -7,9 +7,9 @@ namespace {
 
 using namespace cv::sec;
 
-typedef perf::TestBaseWithParam<tuple<std::string, std::string, bool>> Scenario;
+typedef perf::TestBaseWithParam<tuple<std::string, std::string, bool>> Sec_Scenario;
 
-PERF_TEST_P(Scenario, plan, testing::Values(
+PERF_TEST_P(Sec_Scenario, plan, testing::Values(
     make_tuple(std::string("scenario1_push.yml"), std::string("push_together red_apple yellow_pedestal"), false),
     make_tuple(std::string("scenario2_pick_and_place.yml"), std::string("pick_and_place cutting_board plate"), false),
     make_tuple(std::string("scenario3_pour.yml"), std::string("pour bottle bowl"), false),
@@ -31,9 +31,9 @@ PERF_TEST_P(Scenario, plan, testing::Values(
     SANITY_CHECK_NOTHING();
 }
 
-typedef perf::TestBaseWithParam<tuple<int, int>> Cluttered;
+typedef perf::TestBaseWithParam<tuple<int, int>> Sec_Cluttered;
 
-PERF_TEST_P(Cluttered, plan, testing::Values(make_tuple(20, 4), make_tuple(20, 2), make_tuple(12, 4), make_tuple(50, 4),
+PERF_TEST_P(Sec_Cluttered, plan, testing::Values(make_tuple(20, 4), make_tuple(20, 2), make_tuple(12, 4), make_tuple(50, 4),
                                              make_tuple(100, 4)))
 {
     Ontology ontology = Ontology::load(cvtest::findDataFile("sec/ontology.yml"));

@@ -68,7 +68,7 @@ TEST(Sec_Yaml, header_and_line_end_variants_read_the_same)
     EXPECT_NE(std::string::npos, errorOf([&] { parseScene(multiLineFlow, "f.yml"); }).find("'supports'"));
 }
 
-TEST(Sec_Yaml, reads_back_what_cv_FileStorage_writes)
+TEST(Sec_Yaml, reads_back_what_cv_file_storage_writes)
 {
     // Values with the characters cv::FileStorage quotes or escapes, written by cv::FileStorage itself (a value
     // starting with '[' or '{' would open a collection there).
@@ -98,7 +98,7 @@ TEST(Sec_Yaml, reads_back_what_cv_FileStorage_writes)
     EXPECT_TRUE(o.actions()[0].changesStructure);
 }
 
-TEST(Sec_Yaml, bundled_files_read_as_cv_FileStorage_reads_them)
+TEST(Sec_Yaml, bundled_files_read_as_cv_file_storage_reads_them)
 {
     // cv::FileStorage is safe on these trusted files and is the independent reference here.
     cv::FileStorage ref(cvtest::findDataFile("sec/ontology.yml"), cv::FileStorage::READ);

@@ -17,9 +17,9 @@ RgbdFrame renderedFrame(const std::string& scene)
     return f;
 }
 
-typedef perf::TestBaseWithParam<std::string> Scene;
+typedef perf::TestBaseWithParam<std::string> Secperc_Scene;
 
-PERF_TEST_P(Scene, support_plane, testing::Values("scene1", "scene2"))
+PERF_TEST_P(Secperc_Scene, support_plane, testing::Values("scene1", "scene2"))
 {
     RgbdFrame f = renderedFrame(GetParam());
     SupportPlane p;
@@ -28,7 +28,7 @@ PERF_TEST_P(Scene, support_plane, testing::Values("scene1", "scene2"))
     SANITY_CHECK_NOTHING();
 }
 
-PERF_TEST_P(Scene, segmentation, testing::Values("scene1", "scene2"))
+PERF_TEST_P(Secperc_Scene, segmentation, testing::Values("scene1", "scene2"))
 {
     RgbdFrame f = renderedFrame(GetParam());
     SupportPlane p = fitSupportPlane(f.points);
@@ -37,7 +37,7 @@ PERF_TEST_P(Scene, segmentation, testing::Values("scene1", "scene2"))
     SANITY_CHECK_NOTHING();
 }
 
-PERF_TEST_P(Scene, whole_frame, testing::Values("scene1", "scene2"))
+PERF_TEST_P(Secperc_Scene, whole_frame, testing::Values("scene1", "scene2"))
 {
     RgbdFrame f = renderedFrame(GetParam());
     SecPerception perception;
@@ -45,7 +45,7 @@ PERF_TEST_P(Scene, whole_frame, testing::Values("scene1", "scene2"))
     SANITY_CHECK_NOTHING();
 }
 
-PERF_TEST_P(Scene, reasoning_pair, testing::Values("two_boxes", "stacked"))
+PERF_TEST_P(Secperc_Scene, reasoning_pair, testing::Values("two_boxes", "stacked"))
 {
     TabletopScene s = makeTabletopScene(GetParam());
     std::vector<cv::Vec3f> a, b;
