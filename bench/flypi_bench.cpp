@@ -59,13 +59,14 @@ const char* kHeader =
 
 int main(int argc, char** argv) {
     return rv::cli::runMain("flypi_bench", [&]() {
-        const rv::cli::Args a(argc, argv,
-                              {{"--mission", true, "mission (default data/apps/flypi/office_eight.yaml)"},
-                               {"--config", true, "FlyPi YAML (default: built-in defaults)"},
-                               {"--seeds", true, "comma-separated seeds (default 0,1,2,3,4,5; 0 is the tuning seed)"},
-                               {"--budget-seed", true, "seed of the --budget-ms table (default 0)"},
-                               {"--budgets", true, "budget_ms:cpu_slowdown list (default 33:1,33:4,33:8; empty: none)"}},
-                              "[--mission FILE] [--config FILE] [--seeds LIST] [--budget-seed S] [--budgets LIST]");
+        const rv::cli::Args a(
+            argc, argv,
+            {{"--mission", true, "mission (default data/apps/flypi/office_eight.yaml)"},
+             {"--config", true, "FlyPi YAML (default: built-in defaults)"},
+             {"--seeds", true, "comma-separated seeds (default 0,1,2,3,4,5; 0 is the tuning seed)"},
+             {"--budget-seed", true, "seed of the --budget-ms table (default 0)"},
+             {"--budgets", true, "budget_ms:cpu_slowdown list (default 33:1,33:4,33:8; empty: none)"}},
+            "[--mission FILE] [--config FILE] [--seeds LIST] [--budget-seed S] [--budgets LIST]");
         if (a.helpRequested()) {
             std::printf("%s", a.helpText("flypi_bench").c_str());
             return 0;
@@ -74,7 +75,8 @@ int main(int argc, char** argv) {
         const FlyPiConfig cfg = a.has("--config") ? loadFlyPiConfig(a.str("--config")) : defaultFlyPiConfig();
         const Mission mission = loadMission(rv::cli::requireFile("--mission", missionFile).string(), cfg.sim.bounds);
         std::vector<uint64> seeds;
-        for (const std::string& s : split(a.str("--seeds", "0,1,2,3,4,5"), ',')) seeds.push_back((uint64)number("--seeds", s));
+        for (const std::string& s : split(a.str("--seeds", "0,1,2,3,4,5"), ','))
+            seeds.push_back((uint64)number("--seeds", s));
         const uint64 budgetSeed = (uint64)a.integer("--budget-seed", 0, 0, 1000000);
         std::vector<std::pair<double, double>> budgets;
         for (const std::string& b : split(a.str("--budgets", "33:1,33:4,33:8"), ',')) {
@@ -85,10 +87,12 @@ int main(int argc, char** argv) {
         cv::setNumThreads(1);
         std::string cmd;
         for (int i = 0; i < argc; ++i) cmd += (i ? " " : "") + std::string(argv[i]);
-        std::printf("FlyPi closed loop, mission %s (%s), %d x %d images, %dx%d supersampling, %.0f Hz camera, %.0f Hz IMU "
-                    "(%s), EPF on the IMU %s (latency %d samples)\n\n", mission.name.c_str(), missionFile.c_str(),
-                    cfg.sim.imageSize, cfg.sim.imageSize, cfg.sim.supersample, cfg.sim.supersample, cfg.sim.cameraRate,
-                    cfg.sim.imuRate, cfg.sim.imuPreset.c_str(), cfg.epf.enabled ? "on" : "off", cfg.epf.delaySamples);
+        std::printf(
+            "FlyPi closed loop, mission %s (%s), %d x %d images, %dx%d supersampling, %.0f Hz camera, %.0f Hz IMU "
+            "(%s), EPF on the IMU %s (latency %d samples)\n\n",
+            mission.name.c_str(), missionFile.c_str(), cfg.sim.imageSize, cfg.sim.imageSize, cfg.sim.supersample,
+            cfg.sim.supersample, cfg.sim.cameraRate, cfg.sim.imuRate, cfg.sim.imuPreset.c_str(),
+            cfg.epf.enabled ? "on" : "off", cfg.epf.delaySamples);
         std::printf("%s", kHeader);
         for (uint64 seed : seeds) {
             SimRunOptions o;
@@ -98,9 +102,10 @@ int main(int argc, char** argv) {
             row(cv::format("seed %llu%s", (unsigned long long)seed, seed == 0 ? " (tuning)" : "").c_str(), r);
         }
         if (!budgets.empty()) {
-            std::printf("\n--budget-ms (real-time mode) on seed %llu: a frame that would wait longer than the budget for "
-                        "the estimator is dropped; processing times are the measured ones times the CPU slowdown\n\n",
-                        (unsigned long long)budgetSeed);
+            std::printf(
+                "\n--budget-ms (real-time mode) on seed %llu: a frame that would wait longer than the budget for "
+                "the estimator is dropped; processing times are the measured ones times the CPU slowdown\n\n",
+                (unsigned long long)budgetSeed);
             std::printf("%s", kHeader);
             for (const auto& b : budgets) {
                 SimRunOptions o;
@@ -111,9 +116,10 @@ int main(int argc, char** argv) {
                 row(cv::format("budget %.0f ms, CPU x%.0f", b.first, b.second).c_str(), sim.run());
             }
         }
-        std::printf("\ncommand: %s\nmachine: nproc %u, %s, OpenCV %s; one thread (cv::setNumThreads(1)); the machine was "
-                    "shared with other jobs, so times are noisy\n", cmd.c_str(), std::thread::hardware_concurrency(),
-                    cpuModel().c_str(), CV_VERSION);
+        std::printf(
+            "\ncommand: %s\nmachine: nproc %u, %s, OpenCV %s; one thread (cv::setNumThreads(1)); the machine was "
+            "shared with other jobs, so times are noisy\n",
+            cmd.c_str(), std::thread::hardware_concurrency(), cpuModel().c_str(), CV_VERSION);
         return 0;
     });
 }

@@ -36,7 +36,8 @@ std::vector<int> parseSeeds(const std::string& text) {
     while (std::getline(ss, item, ',')) {
         char* end = nullptr;
         const long v = std::strtol(item.c_str(), &end, 10);
-        if (item.empty() || *end != '\0' || v < 0 || v > 1000000) throw rv::cli::BadInput{"--seeds: '" + item + "' is not a seed"};
+        if (item.empty() || *end != '\0' || v < 0 || v > 1000000)
+            throw rv::cli::BadInput{"--seeds: '" + item + "' is not a seed"};
         seeds.push_back((int)v);
     }
     if (seeds.empty()) throw rv::cli::BadInput{"--seeds: empty list"};
@@ -98,7 +99,8 @@ int body(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
     setNumThreads(1);  // one core per estimator, as on the robot; the renderer runs single-threaded too
     const std::vector<Vec2d> route = omnisim::groundRoute(omnisim::parseScene(sim.scene));
-    std::printf("| seed | slip | sensors | path m | final drift m | final drift %% | ATE m | poses/frames | ms/frame |\n");
+    std::printf(
+        "| seed | slip | sensors | path m | final drift m | final drift %% | ATE m | poses/frames | ms/frame |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|\n");
     const auto start = std::chrono::steady_clock::now();
     double renderS = 0;
@@ -123,9 +125,11 @@ int body(int argc, char** argv) {
         renderS += rs.front().renderSeconds;
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("\nCommand: `%s` (scene %s, %dx%d px, supersampling %d, %.0f Hz camera, 200 Hz IMU '%s', %.0f Hz "
-                "encoders, %.1f m/s cruise)\n", command.c_str(), sim.scene.c_str(), sim.imageSize, sim.imageSize,
-                sim.supersample, sim.cameraRate, imu.c_str(), sim.encoder.rate, sim.follower.cruiseSpeed);
+    std::printf(
+        "\nCommand: `%s` (scene %s, %dx%d px, supersampling %d, %.0f Hz camera, 200 Hz IMU '%s', %.0f Hz "
+        "encoders, %.1f m/s cruise)\n",
+        command.c_str(), sim.scene.c_str(), sim.imageSize, sim.imageSize, sim.supersample, sim.cameraRate, imu.c_str(),
+        sim.encoder.rate, sim.follower.cruiseSpeed);
     std::printf("Machine: %u hardware threads (nproc), CPU %s, OpenCV %s; wall %.0f s, of which rendering %.0f s\n",
                 std::thread::hardware_concurrency(), cpuModel().c_str(), CV_VERSION, wall, renderS);
     return rv::cli::kOk;

@@ -4,8 +4,7 @@
 
 #include <opencv2/sec.hpp>
 
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
-{
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     return rvfuzz::expectOnlyCvErrors([&] {
         const cv::sec::Ontology ontology = cv::sec::Ontology::parse(rvfuzz::asText(data, size), "fuzz");
         for (size_t i = 0; i < ontology.actions().size(); ++i)

@@ -9,24 +9,19 @@
 
 namespace {
 
-const cv::sec::Ontology& shippedOntology()
-{
+const cv::sec::Ontology& shippedOntology() {
     static const cv::sec::Ontology ontology = cv::sec::Ontology::load(RV_FUZZ_DATA_DIR "/sec/ontology.yml");
     return ontology;
 }
 
-void planGoalPickedBy(size_t hash, const cv::sec::Scene& scene, const cv::sec::Ontology& ontology)
-{
-    if (scene.size() == 0)
-        return;
+void planGoalPickedBy(size_t hash, const cv::sec::Scene& scene, const cv::sec::Ontology& ontology) {
+    if (scene.size() == 0) return;
     cv::sec::Goal goal;
     goal.action = (int)(hash % ontology.actions().size());
     const cv::sec::ActionDefinition& action = ontology.actions()[goal.action];
     goal.roles.main = (int)((hash / 101) % scene.size());
-    if (action.needsSecondary)
-        goal.roles.secondary = (int)((hash / 10007) % scene.size());
-    if (action.needsPrimary)
-        goal.roles.primary = (int)((hash / 1000003) % scene.size());
+    if (action.needsSecondary) goal.roles.secondary = (int)((hash / 10007) % scene.size());
+    if (action.needsPrimary) goal.roles.primary = (int)((hash / 1000003) % scene.size());
     cv::sec::PlannerOptions options;
     options.maxNodes = 2000;
     options.maxLength = 3;
@@ -37,8 +32,7 @@ void planGoalPickedBy(size_t hash, const cv::sec::Scene& scene, const cv::sec::O
 
 }  // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
-{
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const std::string text = rvfuzz::asText(data, size);
     return rvfuzz::expectOnlyCvErrors([&] {
         const cv::sec::Scene scene = cv::sec::parseScene(text, "fuzz");

@@ -3,8 +3,6 @@
 
 #include <opencv2/sec.hpp>
 
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
-{
-    return rvfuzz::expectOnlyCvErrors(
-        [&] { cv::sec::SymbolicRules::parse(rvfuzz::asText(data, size), "fuzz"); });
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    return rvfuzz::expectOnlyCvErrors([&] { cv::sec::SymbolicRules::parse(rvfuzz::asText(data, size), "fuzz"); });
 }

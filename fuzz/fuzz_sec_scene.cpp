@@ -5,16 +5,13 @@
 
 #include <opencv2/sec.hpp>
 
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
-{
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     return rvfuzz::expectOnlyCvErrors([&] {
         const cv::sec::Scene scene = cv::sec::parseScene(rvfuzz::asText(data, size), "fuzz");
         const std::string text = cv::sec::formatScene(scene);
         const cv::sec::Scene again = cv::sec::parseScene(text, "fuzz round trip");
-        if (cv::sec::formatScene(again) != text || !(again.sem == scene.sem))
-            rvfuzz::fail("scene round trip", text);
+        if (cv::sec::formatScene(again) != text || !(again.sem == scene.sem)) rvfuzz::fail("scene round trip", text);
         const std::vector<int> levels = cv::sec::objectLevels(scene);
-        for (int id = 0; id < scene.size(); ++id)
-            cv::sec::decomposeAround(scene, id, levels);
+        for (int id = 0; id < scene.size(); ++id) cv::sec::decomposeAround(scene, id, levels);
     });
 }

@@ -16,20 +16,17 @@ namespace rvfuzz {
 inline std::string asText(const uint8_t* data, size_t size) { return std::string((const char*)data, size); }
 
 /** Stops the run with a report, as a sanitizer would: a wrong answer is a finding like a crash. */
-[[noreturn]] inline void fail(const char* what, const std::string& detail)
-{
+[[noreturn]] inline void fail(const char* what, const std::string& detail) {
     std::fprintf(stderr, "FUZZ CHECK FAILED: %s\n%s\n", what, detail.c_str());
     std::abort();
 }
 
 /** Runs @p body; a cv::Exception is the expected answer to bad input and ends the case quietly. */
 template <class Body>
-int expectOnlyCvErrors(Body body)
-{
+int expectOnlyCvErrors(Body body) {
     try {
         body();
-    } catch (const cv::Exception&) {
-    }
+    } catch (const cv::Exception&) {}
     return 0;
 }
 

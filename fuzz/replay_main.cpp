@@ -14,21 +14,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);
 
 namespace {
 
-bool isDirectory(const std::string& path)
-{
+bool isDirectory(const std::string& path) {
     struct stat st;
     return stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
 }
 
-std::vector<std::string> filesOf(const std::string& path)
-{
-    if (!isDirectory(path))
-        return {path};
+std::vector<std::string> filesOf(const std::string& path) {
+    if (!isDirectory(path)) return {path};
     std::vector<std::string> files;
     if (DIR* d = opendir(path.c_str())) {
         while (dirent* e = readdir(d))
-            if (e->d_name[0] != '.')
-                files.push_back(path + "/" + e->d_name);
+            if (e->d_name[0] != '.') files.push_back(path + "/" + e->d_name);
         closedir(d);
     }
     return files;
@@ -36,8 +32,7 @@ std::vector<std::string> filesOf(const std::string& path)
 
 }  // namespace
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
     if (argc < 2) {
         std::fprintf(stderr, "usage: %s FILE|DIR ...\n", argv[0]);
         return 2;

@@ -48,7 +48,8 @@ int main(int argc, char** argv) {
     if (cv::utils::fs::isDirectory(input)) cv::utils::fs::glob(input, "*", all, false, false);
     for (const cv::String& f : all) {
         const std::string ext = f.substr(f.find_last_of('.') + 1);
-        if (std::string(" png jpg jpeg ppm pgm tif tiff ").find(" " + ext + " ") != std::string::npos) files.push_back(f);
+        if (std::string(" png jpg jpeg ppm pgm tif tiff ").find(" " + ext + " ") != std::string::npos)
+            files.push_back(f);
     }
     int written = 0;
     for (const cv::String& file : files) {

@@ -55,7 +55,8 @@ int main(int argc, char** argv) {
         cv::omnieval::Trajectory trajectory;
         for (size_t i = 0; i < files.size(); ++i) {
             const cv::Mat image = cv::imread(files[i], cv::IMREAD_GRAYSCALE);
-            if (image.empty()) throw cv::Exception(cv::Error::StsBadArg, "not an image: " + files[i], "main", __FILE__, __LINE__);
+            if (image.empty())
+                throw cv::Exception(cv::Error::StsBadArg, "not an image: " + files[i], "main", __FILE__, __LINE__);
             const cv::omnivio::VoFrameResult& r = vo.feedImage(double(i) / fps, image);
             if (r.poseValid) trajectory.push_back(r.pose);
             if (tracksPng.empty() || (int)i > tracksFrame) continue;
@@ -65,7 +66,8 @@ int main(int argc, char** argv) {
             cv::cvtColor(image, canvas, cv::COLOR_GRAY2BGR);
             for (const cv::omnivio::TrackedFeature& f : drawer.features()) {
                 const std::vector<cv::Point2f>& h = history[f.id];
-                for (size_t k = 1; k < h.size(); ++k) cv::line(canvas, h[k - 1], h[k], cv::Scalar(0, 200, 255), 1, cv::LINE_AA);
+                for (size_t k = 1; k < h.size(); ++k)
+                    cv::line(canvas, h[k - 1], h[k], cv::Scalar(0, 200, 255), 1, cv::LINE_AA);
                 cv::circle(canvas, f.pixel, 2, cv::Scalar(0, 255, 0), -1, cv::LINE_AA);
             }
             if (!cv::imwrite(tracksPng, canvas)) std::cerr << "omni_vo_folder: cannot write " << tracksPng << "\n";

@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
     }
     try {
         const cv::sec::Ontology ontology = cv::sec::Ontology::load(ontologyFile);
-        const cv::sec::Scene scene = cv::sec::readScene(sceneFile);      // validated: errors name file and line
+        const cv::sec::Scene scene = cv::sec::readScene(sceneFile);  // validated: errors name file and line
         const cv::sec::Goal goal = cv::sec::parseGoal(goalText, scene, ontology);  // names must be in the scene
         cv::sec::PlannerOptions options;
         options.maxLength = maxLength;

@@ -9,9 +9,11 @@ using rv::cli::Args;
 using rv::cli::BadInput;
 namespace fs = std::filesystem;
 
-const std::vector<rv::cli::Option> kOptions = {
-    {"--out", true, "output folder"}, {"--rate", true, "Hz"}, {"--frames", true, "count"},
-    {"--mode", true, "fast|exact"}, {"--force", false, "write into a non-empty folder"}};
+const std::vector<rv::cli::Option> kOptions = {{"--out", true, "output folder"},
+                                               {"--rate", true, "Hz"},
+                                               {"--frames", true, "count"},
+                                               {"--mode", true, "fast|exact"},
+                                               {"--force", false, "write into a non-empty folder"}};
 
 Args parse(std::vector<std::string> words) {
     std::vector<char*> argv{const_cast<char*>("prog")};
@@ -56,14 +58,25 @@ TEST(Common_Cli, rejects_unknown_repeated_and_missing_values) {
 TEST(Common_Cli, rejects_bad_numbers_naming_the_option) {
     EXPECT_NE(badInputMessage([] { parse({"--rate", "fast"}).real("--rate", 0); }).find("--rate"), std::string::npos);
     EXPECT_NE(badInputMessage([] { parse({"--rate", "nan"}).real("--rate", 0); }).find("finite"), std::string::npos);
-    EXPECT_NE(badInputMessage([] { parse({"--rate", "0"}).real("--rate", 1, 1e-3, 1e3); }).find("outside"), std::string::npos);
-    EXPECT_NE(badInputMessage([] { parse({"--frames", "1.5"}).integer("--frames", 0); }).find("not an integer"),
+    EXPECT_NE(badInputMessage([] {
+                  parse({"--rate", "0"}).real("--rate", 1, 1e-3, 1e3);
+              }).find("outside"),
               std::string::npos);
-    EXPECT_NE(badInputMessage([] { parse({"--frames", "99999999999999999999"}).integer("--frames", 0); }).find("not an integer"),
+    EXPECT_NE(badInputMessage([] {
+                  parse({"--frames", "1.5"}).integer("--frames", 0);
+              }).find("not an integer"),
               std::string::npos);
-    EXPECT_NE(badInputMessage([] { parse({"--frames", "-3"}).integer("--frames", 0, 1, 100); }).find("outside [1, 100]"),
+    EXPECT_NE(badInputMessage([] {
+                  parse({"--frames", "99999999999999999999"}).integer("--frames", 0);
+              }).find("not an integer"),
               std::string::npos);
-    EXPECT_NE(badInputMessage([] { parse({"--mode", "slow"}).choice("--mode", {"fast", "exact"}, "fast"); }).find("fast, exact"),
+    EXPECT_NE(badInputMessage([] {
+                  parse({"--frames", "-3"}).integer("--frames", 0, 1, 100);
+              }).find("outside [1, 100]"),
+              std::string::npos);
+    EXPECT_NE(badInputMessage([] {
+                  parse({"--mode", "slow"}).choice("--mode", {"fast", "exact"}, "fast");
+              }).find("fast, exact"),
               std::string::npos);
 }
 
@@ -75,7 +88,8 @@ TEST(Common_Cli, lists_are_checked_part_by_part) {
     const Args a(int(argv.size()), argv.data(), o);
     EXPECT_EQ(a.integerList("--sizes", {}), (std::vector<long>{3, 5, 9}));
     EXPECT_EQ(a.realList("--sigmas", {}), (std::vector<double>{0.5, 2}));
-    EXPECT_NE(badInputMessage([&] { a.integerList("--sizes", {}, 4, 10); }).find("3 is outside [4, 10]"), std::string::npos);
+    EXPECT_NE(badInputMessage([&] { a.integerList("--sizes", {}, 4, 10); }).find("3 is outside [4, 10]"),
+              std::string::npos);
     EXPECT_EQ(a.commandLine(), "prog --sizes 3,5,9 --sigmas 0.5,2");
     std::vector<std::string> bad = {"prog", "--sizes", "3,x"};
     std::vector<char*> badArgv;
@@ -95,7 +109,8 @@ TEST(Common_Cli, repeatable_options_keep_every_value) {
     std::vector<std::string> twice = {"prog", "--gt", "g.txt", "--gt", "h.txt"};
     std::vector<char*> argv2;
     for (std::string& x : twice) argv2.push_back(&x[0]);
-    EXPECT_NE(badInputMessage([&] { Args(int(argv2.size()), argv2.data(), o); }).find("--gt given twice"), std::string::npos);
+    EXPECT_NE(badInputMessage([&] { Args(int(argv2.size()), argv2.data(), o); }).find("--gt given twice"),
+              std::string::npos);
 }
 
 TEST(Common_Cli, help_lists_every_option) {
@@ -111,15 +126,22 @@ TEST(Common_Cli, output_folder_rules) {
     EXPECT_TRUE(fs::is_directory(d));
     rv::cli::prepareOutputDir("--out", d.string(), false);  // empty: accepted
     std::ofstream(d / "keep.txt") << "user data";
-    EXPECT_NE(badInputMessage([&] { rv::cli::prepareOutputDir("--out", d.string(), false); }).find("not empty"), std::string::npos);
+    EXPECT_NE(badInputMessage([&] { rv::cli::prepareOutputDir("--out", d.string(), false); }).find("not empty"),
+              std::string::npos);
     rv::cli::prepareOutputDir("--out", d.string(), true);  // forced
     EXPECT_TRUE(fs::exists(d / "keep.txt"));               // and nothing was removed
-    EXPECT_NE(badInputMessage([&] { rv::cli::prepareOutputDir("--out", (d / "keep.txt").string(), true); }).find("not a folder"),
+    EXPECT_NE(badInputMessage([&] {
+                  rv::cli::prepareOutputDir("--out", (d / "keep.txt").string(), true);
+              }).find("not a folder"),
               std::string::npos);
     // an output inside the input (or the other way round) is refused even with --force
-    EXPECT_NE(badInputMessage([&] { rv::cli::prepareOutputDir("--out", (d / "sub").string(), true, {d.string()}); }).find("overlaps"),
+    EXPECT_NE(badInputMessage([&] {
+                  rv::cli::prepareOutputDir("--out", (d / "sub").string(), true, {d.string()});
+              }).find("overlaps"),
               std::string::npos);
-    EXPECT_NE(badInputMessage([&] { rv::cli::prepareOutputDir("--out", d.string(), true, {(d / "sub").string()}); }).find("overlaps"),
+    EXPECT_NE(badInputMessage([&] {
+                  rv::cli::prepareOutputDir("--out", d.string(), true, {(d / "sub").string()});
+              }).find("overlaps"),
               std::string::npos);
     fs::remove_all(d);
 }
@@ -146,10 +168,12 @@ TEST(Common_Cli, run_main_maps_errors_to_exit_codes) {
 
 TEST(Common_Cli, require_file_and_folder) {
     const fs::path d = freshDir("inputs");
-    EXPECT_NE(badInputMessage([&] { rv::cli::requireFolder("--sequence", d.string()); }).find("--sequence"), std::string::npos);
+    EXPECT_NE(badInputMessage([&] { rv::cli::requireFolder("--sequence", d.string()); }).find("--sequence"),
+              std::string::npos);
     fs::create_directories(d);
     EXPECT_NO_THROW(rv::cli::requireFolder("--sequence", d.string()));
-    EXPECT_NE(badInputMessage([&] { rv::cli::requireFile("--config", d.string()); }).find("--config"), std::string::npos);
+    EXPECT_NE(badInputMessage([&] { rv::cli::requireFile("--config", d.string()); }).find("--config"),
+              std::string::npos);
     fs::remove_all(d);
 }
 

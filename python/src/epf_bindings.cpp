@@ -28,7 +28,8 @@ py::array filterArray(const py::array& src, Filter filter) {
 }
 
 void addParams(py::module_& m) {
-    py::class_<EdgePreservingParams>(m, "EdgePreservingParams", "All parameters of the filter (cv::epf::EdgePreservingParams).")
+    py::class_<EdgePreservingParams>(m, "EdgePreservingParams",
+                                     "All parameters of the filter (cv::epf::EdgePreservingParams).")
         .def(py::init<>())
         .def_readwrite("mode", &EdgePreservingParams::mode)
         .def_readwrite("windowSize", &EdgePreservingParams::windowSize)
@@ -46,44 +47,47 @@ void addParams(py::module_& m) {
 using WindowFilter = void (*)(cv::InputArray, cv::OutputArray, int, double);
 
 void defWindowFilter(py::module_& m, const char* name, WindowFilter fn, const char* doc) {
-    m.def(name,
-          [fn](const py::array& src, int d, double threshold) {
-              return filterArray(src, [&](const cv::Mat& in, cv::Mat& out) { fn(in, out, d, threshold); });
-          },
-          py::arg("src"), py::arg("d"), py::arg("threshold"), doc);
+    m.def(
+        name,
+        [fn](const py::array& src, int d, double threshold) {
+            return filterArray(src, [&](const cv::Mat& in, cv::Mat& out) { fn(in, out, d, threshold); });
+        },
+        py::arg("src"), py::arg("d"), py::arg("threshold"), doc);
 }
 
 void addFunctions(py::module_& m) {
     defWindowFilter(m, "edgePreservingFilter", static_cast<WindowFilter>(&cv::epf::edgePreservingFilter),
                     "edgePreservingFilter(src, d, threshold) -> dst: default mode, window d along every axis.");
-    m.def("edgePreservingFilter",
-          [](const py::array& src, const EdgePreservingParams& params) {
-              return filterArray(src, [&](const cv::Mat& in, cv::Mat& out) {
-                  cv::epf::edgePreservingFilter(in, out, params);
-              });
-          },
-          py::arg("src"), py::arg("params"), "edgePreservingFilter(src, params) -> dst: full parameter set.");
+    m.def(
+        "edgePreservingFilter",
+        [](const py::array& src, const EdgePreservingParams& params) {
+            return filterArray(
+                src, [&](const cv::Mat& in, cv::Mat& out) { cv::epf::edgePreservingFilter(in, out, params); });
+        },
+        py::arg("src"), py::arg("params"), "edgePreservingFilter(src, params) -> dst: full parameter set.");
     defWindowFilter(m, "edgePreservingFilter1D", &cv::epf::edgePreservingFilter1D,
                     "edgePreservingFilter1D(src, d, threshold) -> dst for a 1-D signal (float32 or float64).");
 }
 
 void addAlgorithm(py::module_& m) {
-    py::class_<EdgePreservingFilter, std::shared_ptr<EdgePreservingFilter>>(m, "EdgePreservingFilter",
-            "The filter keeping its work buffers between calls (cv::epf::EdgePreservingFilter).")
-        .def("apply",
-             [](EdgePreservingFilter& f, const py::array& src) {
-                 return filterArray(src, [&](const cv::Mat& in, cv::Mat& out) { f.apply(in, out); });
-             },
-             py::arg("src"))
+    py::class_<EdgePreservingFilter, std::shared_ptr<EdgePreservingFilter>>(
+        m, "EdgePreservingFilter", "The filter keeping its work buffers between calls (cv::epf::EdgePreservingFilter).")
+        .def(
+            "apply",
+            [](EdgePreservingFilter& f, const py::array& src) {
+                return filterArray(src, [&](const cv::Mat& in, cv::Mat& out) { f.apply(in, out); });
+            },
+            py::arg("src"))
         .def("setParams", &EdgePreservingFilter::setParams, py::arg("params"))
         .def("getParams", &EdgePreservingFilter::getParams)
         .def("bufferBytes", &EdgePreservingFilter::bufferBytes);
     // cv::Ptr is a std::shared_ptr: the Python object shares the filter's ownership
-    m.def("createEdgePreservingFilter",
-          [](const EdgePreservingParams& p) -> std::shared_ptr<EdgePreservingFilter> {
-              return cv::epf::createEdgePreservingFilter(p);
-          },
-          py::arg("params") = EdgePreservingParams());
+    m.def(
+        "createEdgePreservingFilter",
+        [](const EdgePreservingParams& p) -> std::shared_ptr<EdgePreservingFilter> {
+            return cv::epf::createEdgePreservingFilter(p);
+        },
+        py::arg("params") = EdgePreservingParams());
 }
 
 }  // namespace

@@ -28,14 +28,22 @@ int depthOf(const py::dtype& dt, const char* name) {
 
 py::dtype dtypeOf(int depth) {
     switch (depth) {
-    case CV_8U: return py::dtype::of<uint8_t>();
-    case CV_8S: return py::dtype::of<int8_t>();
-    case CV_16U: return py::dtype::of<uint16_t>();
-    case CV_16S: return py::dtype::of<int16_t>();
-    case CV_32S: return py::dtype::of<int32_t>();
-    case CV_32F: return py::dtype::of<float>();
-    case CV_64F: return py::dtype::of<double>();
-    default: CV_Error(cv::Error::StsNotImplemented, cv::format("no NumPy dtype for depth %d", depth));
+        case CV_8U:
+            return py::dtype::of<uint8_t>();
+        case CV_8S:
+            return py::dtype::of<int8_t>();
+        case CV_16U:
+            return py::dtype::of<uint16_t>();
+        case CV_16S:
+            return py::dtype::of<int16_t>();
+        case CV_32S:
+            return py::dtype::of<int32_t>();
+        case CV_32F:
+            return py::dtype::of<float>();
+        case CV_64F:
+            return py::dtype::of<double>();
+        default:
+            CV_Error(cv::Error::StsNotImplemented, cv::format("no NumPy dtype for depth %d", depth));
     }
     return py::dtype::of<uint8_t>();  // not reached: CV_Error throws
 }
@@ -67,10 +75,9 @@ cv::Mat matFromArray(const py::array& array, const char* name, py::array& keep) 
     const int channels = channelAxis ? (int)array.shape(2) : 1;
     const int matDims = ndim == 1 ? 1 : (channelAxis ? 2 : ndim);
     const size_t elemBytes = (size_t)array.itemsize() * channels;
-    keep = viewable(array, elemBytes, matDims)
-               ? array
-               : py::array(py::module_::import("numpy").attr("ascontiguousarray")(array,
-                           array.dtype().attr("newbyteorder")("=")));
+    keep = viewable(array, elemBytes, matDims) ? array
+                                               : py::array(py::module_::import("numpy").attr("ascontiguousarray")(
+                                                     array, array.dtype().attr("newbyteorder")("=")));
     std::vector<int> sizes;
     std::vector<size_t> steps;
     for (int k = 0; k < matDims; ++k) {

@@ -61,78 +61,99 @@ py::array_t<double> arrayFromPoints(const std::vector<Vec3d>& pts) {
 }
 
 void addOmnicam(py::module_& m) {
-    py::class_<omnicam::CameraModel, std::shared_ptr<omnicam::CameraModel>>(m, "CameraModel", "A calibrated central camera (cv::omnicam::CameraModel).")
-        .def("imageSize", [](const omnicam::CameraModel& c) { return py::make_tuple(c.imageSize().width, c.imageSize().height); })
+    py::class_<omnicam::CameraModel, std::shared_ptr<omnicam::CameraModel>>(
+        m, "CameraModel", "A calibrated central camera (cv::omnicam::CameraModel).")
+        .def("imageSize",
+             [](const omnicam::CameraModel& c) { return py::make_tuple(c.imageSize().width, c.imageSize().height); })
         .def("name", &omnicam::CameraModel::name)
         .def("validMask", [](const omnicam::CameraModel& c) { return arrayFromMat(c.validMask()); })
-        .def("project",
-             [](const omnicam::CameraModel& c, const py::array_t<double, py::array::c_style | py::array::forcecast>& points) {
-                 const std::vector<const double*> rows = rowsOf(points, 3, "points");
-                 py::array_t<double> pixels = matrix((ssize_t)rows.size(), 2);
-                 py::array_t<bool> valid((ssize_t)rows.size());
-                 for (size_t i = 0; i < rows.size(); ++i) {
-                     Point2d px(NAN, NAN);
-                     *valid.mutable_data((ssize_t)i) = c.project(Vec3d(rows[i][0], rows[i][1], rows[i][2]), px);
-                     *pixels.mutable_data((ssize_t)i, 0) = px.x;
-                     *pixels.mutable_data((ssize_t)i, 1) = px.y;
-                 }
-                 return py::make_tuple(pixels, valid);
-             },
-             py::arg("points"), "(N, 3) camera-frame points -> ((N, 2) pixels (u, v), (N,) bool: inside the model)")
-        .def("unproject",
-             [](const omnicam::CameraModel& c, const py::array_t<double, py::array::c_style | py::array::forcecast>& pixels) {
-                 const std::vector<const double*> rows = rowsOf(pixels, 2, "pixels");
-                 py::array_t<double> bearings = matrix((ssize_t)rows.size(), 3);
-                 py::array_t<bool> valid((ssize_t)rows.size());
-                 for (size_t i = 0; i < rows.size(); ++i) {
-                     Vec3d b(NAN, NAN, NAN);
-                     *valid.mutable_data((ssize_t)i) = c.unproject(Point2d(rows[i][0], rows[i][1]), b);
-                     for (int k = 0; k < 3; ++k) *bearings.mutable_data((ssize_t)i, k) = b[k];
-                 }
-                 return py::make_tuple(bearings, valid);
-             },
-             py::arg("pixels"), "(N, 2) pixels -> ((N, 3) unit bearings, (N,) bool: inside the calibrated area)");
+        .def(
+            "project",
+            [](const omnicam::CameraModel& c,
+               const py::array_t<double, py::array::c_style | py::array::forcecast>& points) {
+                const std::vector<const double*> rows = rowsOf(points, 3, "points");
+                py::array_t<double> pixels = matrix((ssize_t)rows.size(), 2);
+                py::array_t<bool> valid((ssize_t)rows.size());
+                for (size_t i = 0; i < rows.size(); ++i) {
+                    Point2d px(NAN, NAN);
+                    *valid.mutable_data((ssize_t)i) = c.project(Vec3d(rows[i][0], rows[i][1], rows[i][2]), px);
+                    *pixels.mutable_data((ssize_t)i, 0) = px.x;
+                    *pixels.mutable_data((ssize_t)i, 1) = px.y;
+                }
+                return py::make_tuple(pixels, valid);
+            },
+            py::arg("points"), "(N, 3) camera-frame points -> ((N, 2) pixels (u, v), (N,) bool: inside the model)")
+        .def(
+            "unproject",
+            [](const omnicam::CameraModel& c,
+               const py::array_t<double, py::array::c_style | py::array::forcecast>& pixels) {
+                const std::vector<const double*> rows = rowsOf(pixels, 2, "pixels");
+                py::array_t<double> bearings = matrix((ssize_t)rows.size(), 3);
+                py::array_t<bool> valid((ssize_t)rows.size());
+                for (size_t i = 0; i < rows.size(); ++i) {
+                    Vec3d b(NAN, NAN, NAN);
+                    *valid.mutable_data((ssize_t)i) = c.unproject(Point2d(rows[i][0], rows[i][1]), b);
+                    for (int k = 0; k < 3; ++k) *bearings.mutable_data((ssize_t)i, k) = b[k];
+                }
+                return py::make_tuple(bearings, valid);
+            },
+            py::arg("pixels"), "(N, 2) pixels -> ((N, 3) unit bearings, (N,) bool: inside the calibrated area)");
     py::class_<omnicam::PolynomialCamera, omnicam::CameraModel, std::shared_ptr<omnicam::PolynomialCamera>>(
         m, "PolynomialCamera", "Scaramuzza's polynomial (OCamCalib) model (cv::omnicam::PolynomialCamera).")
-        .def_static("readOCamCalib", [](const std::string& path) { return std::make_shared<omnicam::PolynomialCamera>(omnicam::PolynomialCamera::readOCamCalib(path)); },
-                    py::arg("path"), "Reads an OCamCalib calib_results.txt.");
+        .def_static(
+            "readOCamCalib",
+            [](const std::string& path) {
+                return std::make_shared<omnicam::PolynomialCamera>(omnicam::PolynomialCamera::readOCamCalib(path));
+            },
+            py::arg("path"), "Reads an OCamCalib calib_results.txt.");
 }
 
 void addOmnieval(py::module_& m) {
-    m.def("readTrajectory", [](const std::string& path) { return arrayFromTrajectory(omnieval::readTrajectory(path)); },
-          py::arg("path"), "rpg trajectory file -> (N, 8) array t x y z qx qy qz qw");
-    m.def("writeTrajectory",
-          [](const std::string& path, const py::array_t<double, py::array::c_style | py::array::forcecast>& trajectory,
-             const std::string& comment) { omnieval::writeTrajectory(path, trajectoryFromArray(trajectory, "trajectory"), comment); },
-          py::arg("path"), py::arg("trajectory"), py::arg("comment") = "");
-    py::class_<omnieval::TrajectoryErrors>(m, "TrajectoryErrors", "Errors of one estimate (cv::omnieval::TrajectoryErrors).")
+    m.def(
+        "readTrajectory", [](const std::string& path) { return arrayFromTrajectory(omnieval::readTrajectory(path)); },
+        py::arg("path"), "rpg trajectory file -> (N, 8) array t x y z qx qy qz qw");
+    m.def(
+        "writeTrajectory",
+        [](const std::string& path, const py::array_t<double, py::array::c_style | py::array::forcecast>& trajectory,
+           const std::string& comment) {
+            omnieval::writeTrajectory(path, trajectoryFromArray(trajectory, "trajectory"), comment);
+        },
+        py::arg("path"), py::arg("trajectory"), py::arg("comment") = "");
+    py::class_<omnieval::TrajectoryErrors>(m, "TrajectoryErrors",
+                                           "Errors of one estimate (cv::omnieval::TrajectoryErrors).")
         .def_readonly("matched", &omnieval::TrajectoryErrors::matched)
         .def_readonly("ate_rmse_m", &omnieval::TrajectoryErrors::ate_rmse_m)
         .def_readonly("ate_rot_rmse_deg", &omnieval::TrajectoryErrors::ate_rot_rmse_deg)
         .def_readonly("final_displacement_m", &omnieval::TrajectoryErrors::final_displacement_m)
         .def_readonly("path_length_m", &omnieval::TrajectoryErrors::path_length_m)
         .def_readonly("scale_error", &omnieval::TrajectoryErrors::scale_error)
-        .def_property_readonly("gt_positions", [](const omnieval::TrajectoryErrors& e) { return arrayFromPoints(e.gtPositions); })
-        .def_property_readonly("est_aligned", [](const omnieval::TrajectoryErrors& e) { return arrayFromPoints(e.estAligned); })
+        .def_property_readonly("gt_positions",
+                               [](const omnieval::TrajectoryErrors& e) { return arrayFromPoints(e.gtPositions); })
+        .def_property_readonly("est_aligned",
+                               [](const omnieval::TrajectoryErrors& e) { return arrayFromPoints(e.estAligned); })
         .def("toJson", [](const omnieval::TrajectoryErrors& e) { return omnieval::toJson(e); });
-    m.def("evaluateTrajectory",
-          [](const py::array_t<double, py::array::c_style | py::array::forcecast>& gt,
-             const py::array_t<double, py::array::c_style | py::array::forcecast>& est, const std::string& align, double maxDt) {
-              return omnieval::evaluateTrajectory(trajectoryFromArray(gt, "gt"), trajectoryFromArray(est, "est"),
-                                                  omnieval::parseAlignment(align), maxDt);
-          },
-          py::arg("gt"), py::arg("est"), py::arg("align") = "sim3", py::arg("maxDt") = 0.02,
-          "ATE, final displacement, scale error, RPE of est against gt ((N, 8) arrays); align sim3|se3|posyaw|none");
-    m.def("plotTrajectories",
-          [](const std::vector<omnieval::TrajectoryErrors>& r, const std::vector<std::string>& labels) {
-              return arrayFromMat(omnieval::plotTrajectories(r, labels));
-          },
-          py::arg("results"), py::arg("labels"), "Top view and x, y, z errors over time as a BGR image");
-    m.def("plotErrorOverDistance",
-          [](const std::vector<omnieval::TrajectoryErrors>& r, const std::vector<std::string>& labels) {
-              return arrayFromMat(omnieval::plotErrorOverDistance(r, labels));
-          },
-          py::arg("results"), py::arg("labels"), "Position error over the distance travelled as a BGR image");
+    m.def(
+        "evaluateTrajectory",
+        [](const py::array_t<double, py::array::c_style | py::array::forcecast>& gt,
+           const py::array_t<double, py::array::c_style | py::array::forcecast>& est, const std::string& align,
+           double maxDt) {
+            return omnieval::evaluateTrajectory(trajectoryFromArray(gt, "gt"), trajectoryFromArray(est, "est"),
+                                                omnieval::parseAlignment(align), maxDt);
+        },
+        py::arg("gt"), py::arg("est"), py::arg("align") = "sim3", py::arg("maxDt") = 0.02,
+        "ATE, final displacement, scale error, RPE of est against gt ((N, 8) arrays); align sim3|se3|posyaw|none");
+    m.def(
+        "plotTrajectories",
+        [](const std::vector<omnieval::TrajectoryErrors>& r, const std::vector<std::string>& labels) {
+            return arrayFromMat(omnieval::plotTrajectories(r, labels));
+        },
+        py::arg("results"), py::arg("labels"), "Top view and x, y, z errors over time as a BGR image");
+    m.def(
+        "plotErrorOverDistance",
+        [](const std::vector<omnieval::TrajectoryErrors>& r, const std::vector<std::string>& labels) {
+            return arrayFromMat(omnieval::plotErrorOverDistance(r, labels));
+        },
+        py::arg("results"), py::arg("labels"), "Position error over the distance travelled as a BGR image");
 }
 
 py::dict frameResult(const omnivio::VoFrameResult& r) {
@@ -153,9 +174,10 @@ py::dict frameResult(const omnivio::VoFrameResult& r) {
 }
 
 void addOmnivio(py::module_& m) {
-    py::class_<omnivio::OmniVisualOdometry>(m, "OmniVisualOdometry",
-                                             "Visual(-inertial) odometry on raw omni images (cv::omnivio::OmniVisualOdometry).")
-        .def(py::init([](const omnicam::CameraModel& camera, const std::string& method, bool useImu, const py::object& mask) {
+    py::class_<omnivio::OmniVisualOdometry>(
+        m, "OmniVisualOdometry", "Visual(-inertial) odometry on raw omni images (cv::omnivio::OmniVisualOdometry).")
+        .def(py::init([](const omnicam::CameraModel& camera, const std::string& method, bool useImu,
+                         const py::object& mask) {
                  omnivio::OmniVoOptions o;
                  o.window.method = omnivio::parseMotionMethod(method);
                  o.useImu = useImu;
@@ -165,30 +187,37 @@ void addOmnivio(py::module_& m) {
                  return new omnivio::OmniVisualOdometry(camera, o, m);
              }),
              py::arg("camera"), py::arg("method") = "inverse", py::arg("useImu") = false, py::arg("mask") = py::none())
-        .def("feedImu",
-             [](omnivio::OmniVisualOdometry& vo, double t, const std::array<double, 3>& gyro, const std::array<double, 3>& acc) {
-                 vo.feedImu(t, Vec3d(gyro[0], gyro[1], gyro[2]), Vec3d(acc[0], acc[1], acc[2]));
-             },
-             py::arg("t"), py::arg("gyro"), py::arg("acc"))
-        .def("feedImage",
-             [](omnivio::OmniVisualOdometry& vo, double t, const py::array& image) {
-                 py::array keep;
-                 const Mat img = matFromArray(image, "image", keep);
-                 const omnivio::VoFrameResult* r = nullptr;
-                 {
-                     py::gil_scoped_release unlocked;
-                     r = &vo.feedImage(t, img);
-                 }
-                 return frameResult(*r);
-             },
-             py::arg("t"), py::arg("image"),
-             "One frame -> dict: frame, t, state, poseValid, pose ((1, 8) t x y z qx qy qz qw), backfill ((K, 8): earlier "
-             "frames estimated only now), tracks, scale, totalMs, events")
-        .def("cloud", [](const omnivio::OmniVisualOdometry& vo) {
-            std::vector<Vec3d> pts;
-            for (const Point3f& p : vo.cloud().points()) pts.push_back(Vec3d(p.x, p.y, p.z));
-            return arrayFromPoints(pts);
-        }, "The triangulated points, (N, 3), world frame");
+        .def(
+            "feedImu",
+            [](omnivio::OmniVisualOdometry& vo, double t, const std::array<double, 3>& gyro,
+               const std::array<double, 3>& acc) {
+                vo.feedImu(t, Vec3d(gyro[0], gyro[1], gyro[2]), Vec3d(acc[0], acc[1], acc[2]));
+            },
+            py::arg("t"), py::arg("gyro"), py::arg("acc"))
+        .def(
+            "feedImage",
+            [](omnivio::OmniVisualOdometry& vo, double t, const py::array& image) {
+                py::array keep;
+                const Mat img = matFromArray(image, "image", keep);
+                const omnivio::VoFrameResult* r = nullptr;
+                {
+                    py::gil_scoped_release unlocked;
+                    r = &vo.feedImage(t, img);
+                }
+                return frameResult(*r);
+            },
+            py::arg("t"), py::arg("image"),
+            "One frame -> dict: frame, t, state, poseValid, pose ((1, 8) t x y z qx qy qz qw), backfill ((K, 8): "
+            "earlier "
+            "frames estimated only now), tracks, scale, totalMs, events")
+        .def(
+            "cloud",
+            [](const omnivio::OmniVisualOdometry& vo) {
+                std::vector<Vec3d> pts;
+                for (const Point3f& p : vo.cloud().points()) pts.push_back(Vec3d(p.x, p.y, p.z));
+                return arrayFromPoints(pts);
+            },
+            "The triangulated points, (N, 3), world frame");
 }
 
 }  // namespace

@@ -13,5 +13,6 @@ PYBIND11_MODULE(robovision, m) {
     robovision::python::addOmni(m);
     // `import robovision.epf` works as well as `from robovision import epf`
     py::dict modules = py::module_::import("sys").attr("modules");
-    for (const char* sub : {"epf", "sec", "omnicam", "omnieval", "omnivio"}) modules[(std::string("robovision.") + sub).c_str()] = m.attr(sub);
+    for (const char* sub : {"epf", "sec", "omnicam", "omnieval", "omnivio"})
+        modules[(std::string("robovision.") + sub).c_str()] = m.attr(sub);
 }

@@ -22,14 +22,18 @@ void addScene(py::module_& m) {
         .def_readwrite("name", &Object::name)
         .def_readwrite("properties", &Object::properties)
         .def("hasProperty", &Object::hasProperty, py::arg("word"));
-    py::class_<SemanticEventMatrix>(m, "SemanticEventMatrix", "Symmetric n x n relation matrix (cv::sec::SemanticEventMatrix).")
+    py::class_<SemanticEventMatrix>(m, "SemanticEventMatrix",
+                                    "Symmetric n x n relation matrix (cv::sec::SemanticEventMatrix).")
         .def(py::init<>())
-        .def(py::init([](int n, int fill) { return SemanticEventMatrix(n, (Relation)fill); }),
-             py::arg("n"), py::arg("fill") = (int)REL_NOT_TOUCHING)
+        .def(py::init([](int n, int fill) { return SemanticEventMatrix(n, (Relation)fill); }), py::arg("n"),
+             py::arg("fill") = (int)REL_NOT_TOUCHING)
         .def("size", &SemanticEventMatrix::size)
-        .def("at", [](const SemanticEventMatrix& s, int i, int j) { return (int)s.at(i, j); }, py::arg("i"), py::arg("j"))
-        .def("set", [](SemanticEventMatrix& s, int i, int j, int r) { s.set(i, j, (Relation)r); },
-             py::arg("i"), py::arg("j"), py::arg("r"))
+        .def(
+            "at", [](const SemanticEventMatrix& s, int i, int j) { return (int)s.at(i, j); }, py::arg("i"),
+            py::arg("j"))
+        .def(
+            "set", [](SemanticEventMatrix& s, int i, int j, int r) { s.set(i, j, (Relation)r); }, py::arg("i"),
+            py::arg("j"), py::arg("r"))
         .def("countChanges", &SemanticEventMatrix::countChanges, py::arg("other"))
         .def("rows", &SemanticEventMatrix::rows);
     py::class_<Scene>(m, "Scene", "Objects, supports and the current SEM (cv::sec::Scene).")

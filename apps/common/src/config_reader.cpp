@@ -46,7 +46,8 @@ ConfigReader ConfigReader::open(const std::string& file) {
         std::string m = e.err.substr(0, e.err.find('\n'));
         CV_Error(cv::Error::StsBadArg, "config file '" + file + "' cannot be parsed: " + m);
     }
-    if (!fs->isOpened()) CV_Error(cv::Error::StsBadArg, "config file '" + file + "' cannot be read (not YAML/XML/JSON?)");
+    if (!fs->isOpened())
+        CV_Error(cv::Error::StsBadArg, "config file '" + file + "' cannot be read (not YAML/XML/JSON?)");
     const cv::FileNode root = fs->root();
     if (!root.isMap()) CV_Error(cv::Error::StsBadArg, "config file '" + file + "' is not a map of keys");
     return ConfigReader(fs, root, file, "");
@@ -80,7 +81,8 @@ ConfigReader ConfigReader::element(const std::string& listKey, int index) const 
     const std::string name = keyPath(listKey) + "[" + std::to_string(index) + "]";
     if (index < 0 || index >= (int)list.size()) CV_Error(cv::Error::StsBadArg, file_ + ": key '" + name + "': missing");
     const cv::FileNode n = list[index];
-    if (!n.isMap()) CV_Error(cv::Error::StsBadArg, file_ + ": key '" + name + "': expected a map of keys, got " + describe(n));
+    if (!n.isMap())
+        CV_Error(cv::Error::StsBadArg, file_ + ": key '" + name + "': expected a map of keys, got " + describe(n));
     return ConfigReader(fs_, n, file_, name);
 }
 
@@ -148,7 +150,9 @@ bool ConfigReader::flagOr(const std::string& key, bool fallback) const {
 
 cv::Vec3d ConfigReader::vec3(const std::string& key, double lo, double hi) const {
     const cv::FileNode n = required(key);
-    if (!n.isSeq() || n.size() != 3) fail(key, "expected a list of 3 numbers, got " + (n.isSeq() ? "a list of " + std::to_string(n.size()) : describe(n)));
+    if (!n.isSeq() || n.size() != 3)
+        fail(key, "expected a list of 3 numbers, got " +
+                      (n.isSeq() ? "a list of " + std::to_string(n.size()) : describe(n)));
     cv::Vec3d v;
     for (int i = 0; i < 3; ++i) {
         const std::string element = key + "[" + std::to_string(i) + "]";

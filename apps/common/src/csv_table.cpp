@@ -45,8 +45,9 @@ CsvTable::CsvTable(std::vector<std::string> numericColumns, std::vector<std::str
 
 void CsvTable::addRow(const std::vector<double>& numbers, const std::vector<std::string>& texts) {
     if (numbers.size() != numeric_ || texts.size() != texts_)
-        CV_Error_(cv::Error::StsBadArg, ("CsvTable::addRow: %zu numbers and %zu texts for a table of %zu and %zu columns",
-                                         numbers.size(), texts.size(), numeric_, texts_));
+        CV_Error_(cv::Error::StsBadArg,
+                  ("CsvTable::addRow: %zu numbers and %zu texts for a table of %zu and %zu columns", numbers.size(),
+                   texts.size(), numeric_, texts_));
     char buf[32];
     bool first = true;
     for (double v : numbers) {
@@ -67,14 +68,15 @@ std::string CsvTable::text() const { return header_ + body_.str(); }
 void CsvTable::save(const OutputFolder& out, const std::string& name) const { out.writeText(name, text()); }
 
 OdometryCsv::OdometryCsv()
-    : table_({"t", "px", "py", "pz", "qx", "qy", "qz", "qw", "vx", "vy", "vz", "sigma_px", "sigma_py", "sigma_pz", "valid"},
+    : table_({"t", "px", "py", "pz", "qx", "qy", "qz", "qw", "vx", "vy", "vz", "sigma_px", "sigma_py", "sigma_pz",
+              "valid"},
              {"state"}) {}
 
 void OdometryCsv::add(const cv::omnieval::StampedPose& p, const cv::Vec3d& v, const cv::Vec3d& s, bool valid,
                       const std::string& state) {
     const cv::Quatd& q = p.orientation;
-    table_.addRow({p.t, p.position[0], p.position[1], p.position[2], q.x, q.y, q.z, q.w, v[0], v[1], v[2], s[0], s[1], s[2],
-                   valid ? 1.0 : 0.0},
+    table_.addRow({p.t, p.position[0], p.position[1], p.position[2], q.x, q.y, q.z, q.w, v[0], v[1], v[2], s[0], s[1],
+                   s[2], valid ? 1.0 : 0.0},
                   {state});
 }
 

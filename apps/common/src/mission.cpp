@@ -61,7 +61,8 @@ Mission loadMission(const std::string& file, const WorldBounds& bounds) {
     if (list.empty()) cfg.fail("waypoints", "missing (a mission needs at least one waypoint)");
     if (!list.isSeq()) cfg.fail("waypoints", "expected a list of waypoints");
     if (list.size() == 0) cfg.fail("waypoints", "empty (a mission needs at least one waypoint)");
-    for (int i = 0; i < (int)list.size(); ++i) m.waypoints.push_back(readWaypoint(cfg.element("waypoints", i), defaults, bounds));
+    for (int i = 0; i < (int)list.size(); ++i)
+        m.waypoints.push_back(readWaypoint(cfg.element("waypoints", i), defaults, bounds));
     return m;
 }
 

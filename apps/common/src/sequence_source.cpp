@@ -18,10 +18,12 @@ std::string format(const char* fmt, double a, double b = 0, double c = 0) {
 
 SequenceSource::SequenceSource(const std::string& folder, bool requireImu, double maxImuGap)
     : seq_(cv::omnidata::OmniSequence::open(folder)) {
-    if (!seq_.camera) CV_Error(cv::Error::StsBadArg, "sequence '" + folder + "' has no calibration (info/intrinsics.txt)");
+    if (!seq_.camera)
+        CV_Error(cv::Error::StsBadArg, "sequence '" + folder + "' has no calibration (info/intrinsics.txt)");
     if (seq_.frames.empty() || seq_.frames.front().image.empty())
         CV_Error(cv::Error::StsBadArg, "sequence '" + folder + "' lists no images (info/images.txt)");
-    if (requireImu && seq_.imuCsv.empty()) CV_Error(cv::Error::StsBadArg, "sequence '" + folder + "' has no imu0/data.csv");
+    if (requireImu && seq_.imuCsv.empty())
+        CV_Error(cv::Error::StsBadArg, "sequence '" + folder + "' has no imu0/data.csv");
     if (!seq_.layoutNote.empty()) warnings_.push_back(seq_.layoutNote);
     if (!seq_.imuCsv.empty()) {
         imu_ = cv::omnidata::readImuCsv(seq_.imuCsv);
@@ -36,12 +38,15 @@ void SequenceSource::checkImu(double maxImuGap) {
     }
     const double first = seq_.frames.front().t, last = seq_.frames.back().t;
     if (imu_.front().t > first)
-        warnings_.push_back(format("the IMU starts at t = %.3f s, after the first frame (t = %.3f s)", imu_.front().t, first));
+        warnings_.push_back(
+            format("the IMU starts at t = %.3f s, after the first frame (t = %.3f s)", imu_.front().t, first));
     imuEnd_ = imu_.back().t + maxImuGap;  // a frame this close after the last sample is a gap, not the end
     for (const cv::omnidata::SequenceFrame& f : seq_.frames) framesAfterImu_ += f.t > imuEnd_;
     if (framesAfterImu_ > 0)
-        warnings_.push_back(format("the IMU ends early: last sample at t = %.3f s, last frame at t = %.3f s (%.0f frames "
-                                   "after the IMU)", imu_.back().t, last, (double)framesAfterImu_));
+        warnings_.push_back(
+            format("the IMU ends early: last sample at t = %.3f s, last frame at t = %.3f s (%.0f frames "
+                   "after the IMU)",
+                   imu_.back().t, last, (double)framesAfterImu_));
     size_t gaps = 0;
     double longest = 0;
     for (size_t i = 1; i < imu_.size(); ++i) {
@@ -52,7 +57,8 @@ void SequenceSource::checkImu(double maxImuGap) {
         }
     }
     if (gaps > 0)
-        warnings_.push_back(format("the IMU has %.0f gaps longer than %.3f s (longest %.3f s)", (double)gaps, maxImuGap, longest));
+        warnings_.push_back(
+            format("the IMU has %.0f gaps longer than %.3f s (longest %.3f s)", (double)gaps, maxImuGap, longest));
 }
 
 bool SequenceSource::next(SourceEvent& e) {

@@ -17,9 +17,9 @@ std::string missionText(const std::string& waypoints) {
 }
 
 TEST(AppsCommon_Mission, reads_waypoints_with_defaults) {
-    const std::string file = writeTempFile("_mission.yaml", missionText(
-        "  - { x: 0, y: 0, z: 1 }\n"
-        "  - { x: 1.5, y: -2, z: 2.5, yaw: 90, hover: 3, tolerance: 0.05 }\n"));
+    const std::string file = writeTempFile(
+        "_mission.yaml", missionText("  - { x: 0, y: 0, z: 1 }\n"
+                                     "  - { x: 1.5, y: -2, z: 2.5, yaw: 90, hover: 3, tolerance: 0.05 }\n"));
     const Mission m = loadMission(file, room());
     EXPECT_EQ(m.name, "test");
     EXPECT_DOUBLE_EQ(m.speed, 0.5);

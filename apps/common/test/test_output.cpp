@@ -58,7 +58,8 @@ TEST(AppsCommon_OutputFolder, trajectory_round_trip_and_evaluation) {
     const cv::Mat plot = cv::imread(out.path("trajectory.png"));
     EXPECT_FALSE(plot.empty());
     EXPECT_THROW(writeEvaluation(out, gt, cv::omnieval::Trajectory(est.begin(), est.begin() + 2),
-                                 cv::omnieval::Alignment::SE3, "short"), cv::Exception);
+                                 cv::omnieval::Alignment::SE3, "short"),
+                 cv::Exception);
 }
 
 TEST(AppsCommon_CsvTable, columns_and_quoting) {
@@ -80,7 +81,8 @@ TEST(AppsCommon_CsvTable, columns_and_quoting) {
     p.position = cv::Vec3d(1, 2, 3);
     odo.add(p, cv::Vec3d(0.5, 0, 0), cv::Vec3d(0.01, 0.01, 0.02), true, "tracking");
     const std::string text = odo.table().text();
-    EXPECT_EQ(text.substr(0, text.find('\n')), "t,px,py,pz,qx,qy,qz,qw,vx,vy,vz,sigma_px,sigma_py,sigma_pz,valid,state");
+    EXPECT_EQ(text.substr(0, text.find('\n')),
+              "t,px,py,pz,qx,qy,qz,qw,vx,vy,vz,sigma_px,sigma_py,sigma_pz,valid,state");
     EXPECT_NE(text.find("2,1,2,3,0,0,0,1,0.5,0,0,0.01,0.01,0.02,1,tracking"), std::string::npos) << text;
 }
 

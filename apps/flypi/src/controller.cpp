@@ -13,8 +13,8 @@ bool finite(const cv::Vec3d& v) { return std::isfinite(v[0]) && std::isfinite(v[
 
 void requireGains(const char* name, const cv::Vec3d& g) {
     if (!finite(g) || g[0] < 0 || g[1] < 0 || g[2] < 0)
-        CV_Error_(cv::Error::StsBadArg, ("FlyPiControllerGains::%s must be finite and >= 0, got (%g, %g, %g)", name, g[0],
-                                         g[1], g[2]));
+        CV_Error_(cv::Error::StsBadArg,
+                  ("FlyPiControllerGains::%s must be finite and >= 0, got (%g, %g, %g)", name, g[0], g[1], g[2]));
 }
 
 }  // namespace
@@ -32,7 +32,8 @@ void FlyPiControllerGains::validate() const {
     if (!(maxUpAcc > 0) || !std::isfinite(maxUpAcc))
         CV_Error_(cv::Error::StsBadArg, ("FlyPiControllerGains::maxUpAcc must be > 0, got %g", maxUpAcc));
     if (!(maxDownAcc > 0 && maxDownAcc < gravity))
-        CV_Error_(cv::Error::StsBadArg, ("FlyPiControllerGains::maxDownAcc must be in (0, gravity), got %g", maxDownAcc));
+        CV_Error_(cv::Error::StsBadArg,
+                  ("FlyPiControllerGains::maxDownAcc must be in (0, gravity), got %g", maxDownAcc));
 }
 
 FlyPiController::FlyPiController(const FlyPiControllerGains& gains) : gains_(gains) { gains_.validate(); }
@@ -71,21 +72,24 @@ void FlyPiController::thrustAndAttitude(const cv::Vec3d& a, double yaw, double g
 }
 
 ControlOutput FlyPiController::update(const ControlReference& r, const cv::Vec3d& p, const cv::Vec3d& v, double dt) {
-    if (!(dt > 0 && dt <= 1)) CV_Error_(cv::Error::StsBadArg, ("FlyPiController::update: dt must be in (0, 1] s, got %g", dt));
+    if (!(dt > 0 && dt <= 1))
+        CV_Error_(cv::Error::StsBadArg, ("FlyPiController::update: dt must be in (0, 1] s, got %g", dt));
     if (!finite(r.position) || !finite(r.velocity) || !finite(r.acceleration) || !std::isfinite(r.yaw))
         CV_Error(cv::Error::StsBadArg, "FlyPiController::update: the reference must be finite");
     if (!finite(p) || !finite(v))
         CV_Error(cv::Error::StsBadArg, "FlyPiController::update: the estimated position and velocity must be finite");
     const cv::Vec3d e = r.position - p, ev = r.velocity - v;
     cv::Vec3d a;
-    for (int i = 0; i < 3; ++i) a[i] = r.acceleration[i] + gains_.kp[i] * e[i] + gains_.kd[i] * ev[i] + gains_.ki[i] * integral_[i];
+    for (int i = 0; i < 3; ++i)
+        a[i] = r.acceleration[i] + gains_.kp[i] * e[i] + gains_.kd[i] * ev[i] + gains_.ki[i] * integral_[i];
     ControlOutput out;
     cv::Vec3b axis;
     out.acceleration = limit(a, out.saturated, axis);
     // Conditional integration: an axis pushing against its limit in the direction of its error does not wind up.
     for (int i = 0; i < 3; ++i) {
         const bool windingUp = axis[i] && (e[i] * (a[i] - out.acceleration[i]) > 0);
-        if (!windingUp) integral_[i] = std::min(std::max(integral_[i] + e[i] * dt, -gains_.maxIntegral), gains_.maxIntegral);
+        if (!windingUp)
+            integral_[i] = std::min(std::max(integral_[i] + e[i] * dt, -gains_.maxIntegral), gains_.maxIntegral);
     }
     out.integral = integral_;
     thrustAndAttitude(out.acceleration, r.yaw, gains_.gravity, out.thrust, out.attitude);

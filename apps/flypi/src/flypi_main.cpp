@@ -51,9 +51,9 @@ int runSequence(const rv::cli::Args& a, const std::string& cmd) {
     const std::string dir = rv::cli::requireFolder("--sequence", a.required("--sequence")).string();
     SequenceSource src(dir, cfg.vo.useImu);
     applySequenceRig(src, cfg);
-    const cv::omnicam::PolynomialCamera camera = cfg.calibrationFile.empty()
-                                                     ? *src.sequence().camera
-                                                     : cv::omnicam::PolynomialCamera::readOCamCalib(cfg.calibrationFile);
+    const cv::omnicam::PolynomialCamera camera =
+        cfg.calibrationFile.empty() ? *src.sequence().camera
+                                    : cv::omnicam::PolynomialCamera::readOCamCalib(cfg.calibrationFile);
     const OutputFolder out("--out", a.required("--out"), a.flag("--force"), {dir});  // inputs are valid by now
     for (const std::string& w : src.warnings()) std::cerr << kProgram << ": warning: " << w << "\n";
     const bool stopAtImuEnd = cfg.vo.useImu && src.framesAfterImu() > 0;
@@ -76,14 +76,15 @@ int runSequence(const rv::cli::Args& a, const std::string& cmd) {
         const FlyPiFrameResult& r = pipe.feedImage(e.t, src.image(e.frameIndex));
         ++frames;
         const cv::Matx66d& P = r.covariance;
-        odometry.add(r.bodyPose, r.velocity, cv::Vec3d(std::sqrt(P(3, 3)), std::sqrt(P(4, 4)), std::sqrt(P(5, 5))), r.valid,
-                     cv::omnivio::voStateName(r.voState));
-        timing.add((long)e.frameIndex, e.t, {r.timing.imuFilterMs, r.timing.imuFuseMs, r.timing.voMs, 0.0, r.timing.totalMs, r.timing.cpuMs},
+        odometry.add(r.bodyPose, r.velocity, cv::Vec3d(std::sqrt(P(3, 3)), std::sqrt(P(4, 4)), std::sqrt(P(5, 5))),
+                     r.valid, cv::omnivio::voStateName(r.voState));
+        timing.add((long)e.frameIndex, e.t,
+                   {r.timing.imuFilterMs, r.timing.imuFuseMs, r.timing.voMs, 0.0, r.timing.totalMs, r.timing.cpuMs},
                    r.events);
         if (r.valid && (estimate.empty() || r.cameraPose.t > estimate.back().t)) estimate.push_back(r.cameraPose);
         if (!a.flag("--quiet") && frames % 100 == 0)
-            std::fprintf(stderr, "\rflypi: frame %zu  %s  %.2f ms   ", frames, cv::omnivio::voStateName(r.voState).c_str(),
-                         r.timing.totalMs);
+            std::fprintf(stderr, "\rflypi: frame %zu  %s  %.2f ms   ", frames,
+                         cv::omnivio::voStateName(r.voState).c_str(), r.timing.totalMs);
     }
     if (!a.flag("--quiet")) std::fprintf(stderr, "\n");
     odometry.table().save(out, "odometry.csv");
@@ -100,7 +101,8 @@ int runSequence(const rv::cli::Args& a, const std::string& cmd) {
     out.writeTrajectory("trajectory.txt", estimate, cmd + "\ncamera-to-world poses (the ground truth's convention)");
     const Trajectory gt = src.sequence().groundTruth();
     if (gt.size() >= 3) {
-        const cv::omnieval::TrajectoryErrors err = writeEvaluation(out, gt, estimate, cv::omnieval::Alignment::SE3, "flypi");
+        const cv::omnieval::TrajectoryErrors err =
+            writeEvaluation(out, gt, estimate, cv::omnieval::Alignment::SE3, "flypi");
         std::printf("eval (se3): ATE %.4f m, final displacement %.4f m over %.2f m\n", err.ate_rmse_m,
                     err.final_displacement_m, err.path_length_m);
     }
@@ -123,11 +125,19 @@ void writeSimJson(const OutputFolder& out, const SimReport& r, const Mission& m,
     w.key("estimator_ms_mean").value(r.estimatorMsMean, 3).key("estimator_ms_p99").value(r.estimatorMsP99, 3);
     w.key("controller_ms_mean").value(r.controllerMsMean, 4);
     w.key("per_frame_ms_mean").value(r.perFrameMsMean, 3).key("per_frame_ms_p99").value(r.perFrameMsP99, 3);
-    w.key("per_frame_cpu_ms_mean").value(r.perFrameCpuMsMean, 3).key("per_frame_cpu_ms_p99").value(r.perFrameCpuMsP99, 3);
+    w.key("per_frame_cpu_ms_mean")
+        .value(r.perFrameCpuMsMean, 3)
+        .key("per_frame_cpu_ms_p99")
+        .value(r.perFrameCpuMsP99, 3);
     w.key("imu_filter_latency_ms").value(r.imuFilterLatencyMs, 2);
     w.key("waypoints").beginArray();
     for (size_t i = 0; i < r.reached.size(); ++i)
-        w.beginObject().key("closest_m").value(r.waypointMiss[i], 4).key("reached").value((bool)r.reached[i]).endObject();
+        w.beginObject()
+            .key("closest_m")
+            .value(r.waypointMiss[i], 4)
+            .key("reached")
+            .value((bool)r.reached[i])
+            .endObject();
     w.endArray();
     w.key("warnings").beginArray();
     for (const std::string& s : r.warnings) w.value(s);
@@ -160,15 +170,18 @@ int runSimulation(const rv::cli::Args& a, const std::string& cmd) {
     const bool quiet = a.flag("--quiet");
     const SimReport r = sim.run([&](const SimFrameRecord& f) {
         const FlyPiTiming& t = f.estimate.timing;
-        const std::string note = f.processed ? f.phase + " " + cv::omnivio::voStateName(f.estimate.voState) + " tracks " +
-                                                   std::to_string(f.estimate.tracks) +
+        const std::string note = f.processed ? f.phase + " " + cv::omnivio::voStateName(f.estimate.voState) +
+                                                   " tracks " + std::to_string(f.estimate.tracks) +
                                                    (f.estimate.events.empty() ? "" : "; " + f.estimate.events)
                                              : "dropped";
-        timing.add(f.frame, f.t, {t.imuFilterMs, t.imuFuseMs, t.voMs, f.controllerMs, t.totalMs + f.controllerMs,
-                             t.cpuMs + f.controllerCpuMs}, note);
+        timing.add(f.frame, f.t,
+                   {t.imuFilterMs, t.imuFuseMs, t.voMs, f.controllerMs, t.totalMs + f.controllerMs,
+                    t.cpuMs + f.controllerCpuMs},
+                   note);
         if (f.processed)
-            odometry.add(f.estimateWorld, f.estimate.velocity, cv::Vec3d(std::sqrt(f.estimate.covariance(3, 3)),
-                         std::sqrt(f.estimate.covariance(4, 4)), std::sqrt(f.estimate.covariance(5, 5))),
+            odometry.add(f.estimateWorld, f.estimate.velocity,
+                         cv::Vec3d(std::sqrt(f.estimate.covariance(3, 3)), std::sqrt(f.estimate.covariance(4, 4)),
+                                   std::sqrt(f.estimate.covariance(5, 5))),
                          f.estimate.valid, cv::omnivio::voStateName(f.estimate.voState));
         if (!quiet && f.frame % 60 == 0)
             std::fprintf(stderr, "\rflypi: t %6.2f s  %-7s true (%5.2f %5.2f %5.2f)  cmd (%5.2f %5.2f %5.2f)   ", f.t,
@@ -181,7 +194,8 @@ int runSimulation(const rv::cli::Args& a, const std::string& cmd) {
     out.writeVia("cloud.ply", [&](const std::string& p) { sim.pipeline().cloud().writePly(p); });
     cv::omnieval::TrajectoryErrors err;
     const bool canEval = r.estimate.size() >= 3;
-    if (!r.estimate.empty()) out.writeTrajectory("trajectory.txt", r.estimate, cmd + "\nestimated body poses, world frame");
+    if (!r.estimate.empty())
+        out.writeTrajectory("trajectory.txt", r.estimate, cmd + "\nestimated body poses, world frame");
     if (!r.truth.empty()) out.writeTrajectory("truth.txt", r.truth, cmd + "\ntrue body positions");
     if (!r.commanded.empty()) out.writeTrajectory("commanded.txt", r.commanded, cmd + "\ncommanded positions");
     if (canEval) {
@@ -189,12 +203,14 @@ int runSimulation(const rv::cli::Args& a, const std::string& cmd) {
         out.writeImage("trajectory.png", cv::omnieval::plotTrajectories({err}, {"flypi estimate (no alignment)"}));
     }
     writeSimJson(out, r, mission, o, cmd, canEval ? &err : nullptr);
-    std::printf("| mission | seed | completed | tracking RMS [m] | tracking max [m] | estimate RMS [m] | landing error [m] | "
-                "frames (dropped) | estimator+controller wall mean / p99 [ms] | CPU mean / p99 [ms] |\n"
-                "|---|---|---|---|---|---|---|---|---|---|\n");
-    std::printf("| %s | %llu | %s | %.3f | %.3f | %.3f | %.3f | %ld (%ld) | %.2f / %.2f | %.2f / %.2f |\n", mission.name.c_str(),
-                (unsigned long long)o.seed, r.completed ? "yes" : "no", r.trackingRms, r.trackingMax, r.estimateRms,
-                r.landingError, r.frames, r.dropped, r.perFrameMsMean, r.perFrameMsP99, r.perFrameCpuMsMean, r.perFrameCpuMsP99);
+    std::printf(
+        "| mission | seed | completed | tracking RMS [m] | tracking max [m] | estimate RMS [m] | landing error [m] | "
+        "frames (dropped) | estimator+controller wall mean / p99 [ms] | CPU mean / p99 [ms] |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("| %s | %llu | %s | %.3f | %.3f | %.3f | %.3f | %ld (%ld) | %.2f / %.2f | %.2f / %.2f |\n",
+                mission.name.c_str(), (unsigned long long)o.seed, r.completed ? "yes" : "no", r.trackingRms,
+                r.trackingMax, r.estimateRms, r.landingError, r.frames, r.dropped, r.perFrameMsMean, r.perFrameMsP99,
+                r.perFrameCpuMsMean, r.perFrameCpuMsP99);
     for (const std::string& w : r.warnings) std::cerr << kProgram << ": warning: " << w << "\n";
     if (!r.completed) {
         std::cerr << kProgram << ": the mission failed: " << r.failure << "\n";
@@ -207,26 +223,28 @@ int runSimulation(const rv::cli::Args& a, const std::string& cmd) {
 
 int main(int argc, char** argv) {
     return rv::cli::runMain(kProgram, [&]() {
-        const rv::cli::Args a(argc, argv,
-                              {{"--sequence", true, "sequence folder (Multi-FoV layout with imu0/data.csv)"},
-                               {"--simulate", false, "closed-loop flight in the simulated office"},
-                               {"--mission", true, "mission YAML (with --simulate)"},
-                               {"--out", true, "output folder (created; must be empty unless --force)"},
-                               {"--config", true, "FlyPi YAML (default: built-in defaults, see data/apps/flypi/flypi.yaml)"},
-                               {"--seed", true, "simulation seed (scene texture, noise), default 0"},
-                               {"--budget-ms", true, "real-time mode: drop frames that would wait longer than this"},
-                               {"--cpu-slowdown", true, "real-time mode: processing times times this (a slower CPU)"},
-                               {"--max-seconds", true, "stop the simulation after this many seconds"},
-                               {"--force", false, "write into a non-empty output folder"},
-                               {"--quiet", false, "no progress on stderr"}},
-                              "--sequence DIR --out DIR [--config FILE] | --simulate --mission FILE --out DIR [...]");
+        const rv::cli::Args a(
+            argc, argv,
+            {{"--sequence", true, "sequence folder (Multi-FoV layout with imu0/data.csv)"},
+             {"--simulate", false, "closed-loop flight in the simulated office"},
+             {"--mission", true, "mission YAML (with --simulate)"},
+             {"--out", true, "output folder (created; must be empty unless --force)"},
+             {"--config", true, "FlyPi YAML (default: built-in defaults, see data/apps/flypi/flypi.yaml)"},
+             {"--seed", true, "simulation seed (scene texture, noise), default 0"},
+             {"--budget-ms", true, "real-time mode: drop frames that would wait longer than this"},
+             {"--cpu-slowdown", true, "real-time mode: processing times times this (a slower CPU)"},
+             {"--max-seconds", true, "stop the simulation after this many seconds"},
+             {"--force", false, "write into a non-empty output folder"},
+             {"--quiet", false, "no progress on stderr"}},
+            "--sequence DIR --out DIR [--config FILE] | --simulate --mission FILE --out DIR [...]");
         if (a.helpRequested()) {
             std::cout << a.helpText(kProgram);
             return (int)rv::cli::kOk;
         }
         const std::string cmd = commandLine(argc, argv);
         const bool simulate = a.flag("--simulate");
-        if (simulate == a.has("--sequence")) throw rv::cli::BadInput{"give exactly one of --sequence DIR and --simulate"};
+        if (simulate == a.has("--sequence"))
+            throw rv::cli::BadInput{"give exactly one of --sequence DIR and --simulate"};
         if (!simulate) {
             for (const char* k : {"--mission", "--seed", "--budget-ms", "--cpu-slowdown", "--max-seconds"})
                 if (a.has(k)) throw rv::cli::BadInput{std::string("option ") + k + " needs --simulate"};

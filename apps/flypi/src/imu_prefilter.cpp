@@ -23,11 +23,14 @@ bool finite(const cv::Vec3d& v) { return std::isfinite(v[0]) && std::isfinite(v[
 }  // namespace
 
 void ImuPrefilterOptions::validate() const {
-    if (window < 3 || window % 2 == 0) CV_Error_(cv::Error::StsBadArg, ("ImuPrefilterOptions::window must be odd and >= 3, got %d", window));
+    if (window < 3 || window % 2 == 0)
+        CV_Error_(cv::Error::StsBadArg, ("ImuPrefilterOptions::window must be odd and >= 3, got %d", window));
     if (history < window || history > 1000)
-        CV_Error_(cv::Error::StsBadArg, ("ImuPrefilterOptions::history must be in [window = %d, 1000], got %d", window, history));
+        CV_Error_(cv::Error::StsBadArg,
+                  ("ImuPrefilterOptions::history must be in [window = %d, 1000], got %d", window, history));
     if (delaySamples < 0 || delaySamples >= history)
-        CV_Error_(cv::Error::StsBadArg, ("ImuPrefilterOptions::delaySamples must be in [0, history), got %d", delaySamples));
+        CV_Error_(cv::Error::StsBadArg,
+                  ("ImuPrefilterOptions::delaySamples must be in [0, history), got %d", delaySamples));
     if (!(gyroThreshold > 0) || !std::isfinite(gyroThreshold))
         CV_Error_(cv::Error::StsBadArg, ("ImuPrefilterOptions::gyroThreshold must be > 0, got %g", gyroThreshold));
     if (!(accThreshold > 0) || !std::isfinite(accThreshold))
@@ -53,7 +56,8 @@ bool ImuPrefilter::push(const cv::omnidata::ImuSample& s) {
     if (!std::isfinite(s.t) || !finite(s.gyro) || !finite(s.acc))
         CV_Error_(cv::Error::StsBadArg, ("ImuPrefilter::push: sample at t = %g is not finite", s.t));
     if (!(s.t > lastT_))
-        CV_Error_(cv::Error::StsBadArg, ("ImuPrefilter::push: t = %.9f does not increase (previous %.9f)", s.t, lastT_));
+        CV_Error_(cv::Error::StsBadArg,
+                  ("ImuPrefilter::push: t = %.9f does not increase (previous %.9f)", s.t, lastT_));
     lastT_ = s.t;
     if (!options_.enabled) {
         output_ = s;

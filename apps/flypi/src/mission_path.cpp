@@ -37,9 +37,11 @@ MissionPath::MissionPath(const Mission& mission, const cv::Vec3d& start, double 
                          double minLegSeconds) {
     if (mission.waypoints.empty()) CV_Error(cv::Error::StsBadArg, "MissionPath: the mission has no waypoints");
     const double cruise = mission.speed > 0 ? mission.speed : speed;
-    if (!(cruise > 0) || !std::isfinite(cruise)) CV_Error_(cv::Error::StsBadArg, ("MissionPath: speed must be > 0, got %g", cruise));
+    if (!(cruise > 0) || !std::isfinite(cruise))
+        CV_Error_(cv::Error::StsBadArg, ("MissionPath: speed must be > 0, got %g", cruise));
     if (!(minLegSeconds > 0)) CV_Error(cv::Error::StsBadArg, "MissionPath: minLegSeconds must be > 0");
-    if (!std::isfinite(start[0] + start[1] + start[2] + startYaw)) CV_Error(cv::Error::StsBadArg, "MissionPath: start must be finite");
+    if (!std::isfinite(start[0] + start[1] + start[2] + startYaw))
+        CV_Error(cv::Error::StsBadArg, "MissionPath: start must be finite");
     const size_t n = mission.waypoints.size();
     std::vector<cv::Vec3d> pts = {start};
     std::vector<bool> rest = {true};
@@ -93,7 +95,7 @@ ControlReference MissionPath::at(double t) const {
         hermite5(s, order, h[0], h[1], h[2], h[3]);
         const cv::Vec3d value = h[0] * leg->p0 + h[1] * leg->v0 + h[2] * leg->p1 + h[3] * leg->v1;
         const double scale = std::pow(1.0 / T, order);  // d/ds -> d/dt; s is clamped, so outside the leg the
-        if (order == 0) {                                // rest ends give zero velocity and acceleration
+        if (order == 0) {                               // rest ends give zero velocity and acceleration
             r.position = value;
             r.yaw = leg->yaw0 + (leg->yaw1 - leg->yaw0) * h[2];  // rest-to-rest quintic on the yaw
         } else if (order == 1) {

@@ -11,7 +11,6 @@ namespace apps {
 
 namespace {
 
-
 bool finite(const cv::Vec3d& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
 
 }  // namespace
@@ -60,9 +59,11 @@ struct FlyPiPipeline::Impl {
         }
         const cv::Matx33d R_WC = r.cameraPose.rotation(), R_BC = config.vo.ekf.R_BC;
         const cv::Matx33d R_WB = R_WC * R_BC.t();
-        r.bodyPose = cv::omnieval::StampedPose::fromRotation(r.t, r.cameraPose.position - R_WB * config.vo.ekf.t_BC, R_WB);
-        r.velocity = havePrevious && r.t > previous.t ? (r.bodyPose.position - previous.position) * (1.0 / (r.t - previous.t))
-                                                      : cv::Vec3d();
+        r.bodyPose =
+            cv::omnieval::StampedPose::fromRotation(r.t, r.cameraPose.position - R_WB * config.vo.ekf.t_BC, R_WB);
+        r.velocity = havePrevious && r.t > previous.t
+                         ? (r.bodyPose.position - previous.position) * (1.0 / (r.t - previous.t))
+                         : cv::Vec3d();
     }
 
     const FlyPiFrameResult& predict(double t) {
@@ -79,7 +80,7 @@ struct FlyPiPipeline::Impl {
             bodyState(r);
             const cv::Matx33d R_WB = r.bodyPose.rotation();
             r.cameraPose = cv::omnieval::StampedPose::fromRotation(t, r.bodyPose.position + R_WB * config.vo.ekf.t_BC,
-                                                                  R_WB * config.vo.ekf.R_BC);
+                                                                   R_WB * config.vo.ekf.R_BC);
             const cv::Matx<double, 16, 16> P = vo.ekf().covariance();
             for (int i = 0; i < 3; ++i)
                 for (int j = 0; j < 3; ++j) {

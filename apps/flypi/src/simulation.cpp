@@ -18,7 +18,6 @@ namespace {
 
 using cv::omnieval::StampedPose;
 
-
 double percentile(std::vector<double> v, double p) {
     if (v.empty()) return 0;
     std::sort(v.begin(), v.end());
@@ -95,7 +94,9 @@ struct ClosedLoopSimulation::Impl {
     }
 
     Impl(const FlyPiConfig& c, const Mission& m, const SimRunOptions& o)
-        : config(c), mission(m), options(o),
+        : config(c),
+          mission(m),
+          options(o),
           camera(cv::omnicam::HyperbolicMirrorParams::standardForSize(c.sim.imageSize)),
           renderer(camera, renderOptions(c)),
           scene(cv::omnisim::SyntheticScene::create(cv::omnisim::SceneType::OFFICE_EIGHT, o.seed)),
@@ -104,7 +105,8 @@ struct ClosedLoopSimulation::Impl {
         if (m.waypoints.empty()) CV_Error(cv::Error::StsBadArg, "ClosedLoopSimulation: the mission has no waypoints");
         for (size_t i = 0; i < m.waypoints.size(); ++i)
             if (!c.sim.bounds.contains(m.waypoints[i].position))
-                CV_Error_(cv::Error::StsBadArg, ("ClosedLoopSimulation: waypoint %zu is outside the bounds (unreachable)", i));
+                CV_Error_(cv::Error::StsBadArg,
+                          ("ClosedLoopSimulation: waypoint %zu is outside the bounds (unreachable)", i));
         start = cv::Vec3d(m.waypoints[0].position[0], m.waypoints[0].position[1], c.sim.quad.groundHeight);
     }
 
@@ -119,7 +121,8 @@ SimReport ClosedLoopSimulation::Impl::run(const std::function<void(const SimFram
     s0.R = cv::Matx33d::eye();
     s0.position = start;
     cv::omnisim::QuadrotorModel quad(qp, s0);
-    cv::omnisim::ImuSynthesizer imu(sc.imuRate, cv::omnidata::ImuNoise::preset(sc.imuPreset), options.seed * 104729 + 3);
+    cv::omnisim::ImuSynthesizer imu(sc.imuRate, cv::omnidata::ImuNoise::preset(sc.imuPreset),
+                                    options.seed * 104729 + 3);
     const MissionPath path(mission, start, 0.0, sc.speed);
     FlyPiController controller(config.controller);
 
@@ -146,16 +149,18 @@ SimReport ClosedLoopSimulation::Impl::run(const std::function<void(const SimFram
         const double tImu = imuIndex / sc.imuRate, tFrame = frameIndex / sc.cameraRate;
         const double next = std::min(std::min(tImu, tFrame), pendingAt);
         if (next > hardEnd) {
-            if (options.maxSeconds > 0) rep.completed = true;  // a time-limited run ends here by design
-            else rep.failure = "timeout: the mission did not end";
+            if (options.maxSeconds > 0)
+                rep.completed = true;  // a time-limited run ends here by design
+            else
+                rep.failure = "timeout: the mission did not end";
             break;
         }
         if (next > now) quad.step(command, next - now);
         now = next;
         const cv::omnisim::FlightState& st = quad.state();
         if (!outerBounds.contains(st.position)) {  // half a metre beyond the room's bounds: crashed
-            rep.failure = cv::format("left the room at t = %.2f s: (%.2f, %.2f, %.2f)", now, st.position[0], st.position[1],
-                                     st.position[2]);
+            rep.failure = cv::format("left the room at t = %.2f s: (%.2f, %.2f, %.2f)", now, st.position[0],
+                                     st.position[1], st.position[2]);
             break;
         }
         if (now >= pendingAt) {
@@ -186,7 +191,8 @@ SimReport ClosedLoopSimulation::Impl::run(const std::function<void(const SimFram
             const bool useCamera = visionStarted || (pathStart >= 0 && lastEstimate[2] - start[2] >= sc.visionHeight);
             visionStarted = useCamera;
             cv::Mat image;
-            if (useCamera) renderer.render(scene, cameraPose(st), image, nullptr, options.seed * 100003 + (uint64)frameIndex);
+            if (useCamera)
+                renderer.render(scene, cameraPose(st), image, nullptr, options.seed * 100003 + (uint64)frameIndex);
             const FlyPiFrameResult& r = useCamera ? pipeline.feedImage(now, image) : pipeline.predict(now);
             rec.processed = true;
             rec.estimate = r;
@@ -252,7 +258,8 @@ SimReport ClosedLoopSimulation::Impl::run(const std::function<void(const SimFram
                 double arrive, leave;
                 path.waypointWindow(i, arrive, leave);
                 if (tau >= arrive - 0.5 && tau <= leave + 0.5)  // around its window: the closest approach
-                    rep.waypointMiss[i] = std::min(rep.waypointMiss[i], cv::norm(st.position - mission.waypoints[i].position));
+                    rep.waypointMiss[i] =
+                        std::min(rep.waypointMiss[i], cv::norm(st.position - mission.waypoints[i].position));
             }
         }
         if (onFrame) onFrame(rec);
@@ -261,7 +268,8 @@ SimReport ClosedLoopSimulation::Impl::run(const std::function<void(const SimFram
             break;
         }
         if (rec.processed && !rec.estimate.fusingImu && pathStart >= 0 && rep.warnings.empty())
-            rep.warnings.push_back(cv::format("t = %.2f s: the estimator is not fusing the IMU (%s)", now, rec.estimate.events.c_str()));
+            rep.warnings.push_back(
+                cv::format("t = %.2f s: the estimator is not fusing the IMU (%s)", now, rec.estimate.events.c_str()));
     }
     const cv::omnisim::FlightState& end = quad.state();
     rep.flightSeconds = pathStart >= 0 ? std::min(now - pathStart, path.duration()) : 0;
@@ -270,7 +278,8 @@ SimReport ClosedLoopSimulation::Impl::run(const std::function<void(const SimFram
     rep.estimateRms = rms(estErr);
     rep.estimateMax = estErr.empty() ? 0 : *std::max_element(estErr.begin(), estErr.end());
     rep.landingError = cv::norm(end.position - mission.waypoints.back().position);
-    for (size_t i = 0; i < mission.waypoints.size(); ++i) rep.reached.push_back(rep.waypointMiss[i] <= mission.waypoints[i].tolerance);
+    for (size_t i = 0; i < mission.waypoints.size(); ++i)
+        rep.reached.push_back(rep.waypointMiss[i] <= mission.waypoints[i].tolerance);
     rep.estimatorMsMean = mean(estMs);
     rep.estimatorMsP99 = percentile(estMs, 99);
     rep.controllerMsMean = mean(ctrlMs);
@@ -282,10 +291,13 @@ SimReport ClosedLoopSimulation::Impl::run(const std::function<void(const SimFram
     return rep;
 }
 
-ClosedLoopSimulation::ClosedLoopSimulation(const FlyPiConfig& config, const Mission& mission, const SimRunOptions& options)
+ClosedLoopSimulation::ClosedLoopSimulation(const FlyPiConfig& config, const Mission& mission,
+                                           const SimRunOptions& options)
     : impl_(new Impl(config, mission, options)) {}
 ClosedLoopSimulation::~ClosedLoopSimulation() = default;
-SimReport ClosedLoopSimulation::run(const std::function<void(const SimFrameRecord&)>& onFrame) { return impl_->run(onFrame); }
+SimReport ClosedLoopSimulation::run(const std::function<void(const SimFrameRecord&)>& onFrame) {
+    return impl_->run(onFrame);
+}
 const FlyPiPipeline& ClosedLoopSimulation::pipeline() const { return impl_->pipeline; }
 
 }  // namespace apps

@@ -91,7 +91,7 @@ TEST(FlyPi_Controller, closed_loop_on_a_double_integrator_converges) {
     cv::Vec3d p(0, 0, 0), v;
     const cv::Vec3d goal(1, -0.5, 1.5);
     for (int i = 0; i < 6000; ++i) {  // 60 s at 100 Hz (slowest pole of s^3 + 2.8 s^2 + 3 s + 0.4: -0.15/s), the
-                                       // commanded acceleration applied exactly
+                                      // commanded acceleration applied exactly
         const ControlOutput u = c.update(at(goal), p, v, 0.01);
         v += u.acceleration * 0.01;
         p += v * 0.01;

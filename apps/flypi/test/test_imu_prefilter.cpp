@@ -39,7 +39,7 @@ TEST(FlyPi_ImuPrefilter, keeps_constant_and_step_removes_spike) {
     ImuPrefilter f;
     std::vector<double> x(80, 1.0);
     for (int i = 40; i < 80; ++i) x[i] = 3.0;  // a step (edge) of 2 m/s^2
-    x[25] = 8.0;                              // an impulse
+    x[25] = 8.0;                               // an impulse
     const auto y = runFilter(f, x);
     ASSERT_EQ(y.size(), x.size());
     EXPECT_NEAR(y[10].acc[0], 1.0, 1e-9);

@@ -39,7 +39,7 @@ struct NodeSetup {
     std::string configFile;   //!< ~config: the app's YAML (the same file the file-mode program reads)
     std::string calibration;  //!< ~calibration: OCamCalib file; "" = the one the config names
     cv::Mat mask;             //!< ~mask: optional valid-pixel PNG
-    bool hasRig = false;      //!< ~rig given: an EuRoC cam0/sensor.yaml whose T_BS (camera-to-body) replaces the config's
+    bool hasRig = false;  //!< ~rig given: an EuRoC cam0/sensor.yaml whose T_BS (camera-to-body) replaces the config's
     cv::omnidata::SensorYaml rig;
     bool hasImuYaml = false;  //!< ~imu_yaml given: an EuRoC imu0/sensor.yaml whose noise densities replace the config's
     cv::omnidata::ImuNoise imuNoise;
@@ -86,7 +86,9 @@ template <class App>
 class RobotNode {
 public:
     RobotNode(ros::NodeHandle& nh, ros::NodeHandle& priv)
-        : params_(priv), setup_(readSetup(params_)), pipeline_(App::make(setup_)),
+        : params_(priv),
+          setup_(readSetup(params_)),
+          pipeline_(App::make(setup_)),
           out_(nh, readFrames(params_), params_.integer("path_length", 2000, 1, 1000000)),
           sync_(expectedStreams(), params_.integer("max_pending_images", 3, 1, 100), 2000),
           cloudEvery_(params_.integer("cloud_every", 10, 1, 100000)) {
@@ -181,7 +183,8 @@ private:
     void accept(const SensorEvent& e) {
         lastMessage_ = ros::WallTime::now();
         if (!sync_.push(e)) {
-            ROS_WARN_THROTTLE(1.0, "%s: dropped a message at t=%.6f: not after the last one of its topic", App::name, e.t);
+            ROS_WARN_THROTTLE(1.0, "%s: dropped a message at t=%.6f: not after the last one of its topic", App::name,
+                              e.t);
             return;
         }
         for (const SensorEvent& ready : sync_.pop()) process(ready);
@@ -196,9 +199,15 @@ private:
     void process(const SensorEvent& e) {
         try {
             switch (e.stream) {
-            case SensorEvent::IMU: processImu(e.imu); break;
-            case SensorEvent::WHEELS: App::feedWheels(*pipeline_, e.wheels); break;
-            case SensorEvent::IMAGE: processImage(e); break;
+                case SensorEvent::IMU:
+                    processImu(e.imu);
+                    break;
+                case SensorEvent::WHEELS:
+                    App::feedWheels(*pipeline_, e.wheels);
+                    break;
+                case SensorEvent::IMAGE:
+                    processImage(e);
+                    break;
             }
         } catch (const cv::Exception& ex) {
             ++dropped_;

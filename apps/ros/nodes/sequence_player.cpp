@@ -91,8 +91,8 @@ public:
         const double wall = std::chrono::duration<double>(Clock::now() - start).count();
         // roscpp sends from its own thread: give the last messages time to leave before the process ends.
         std::this_thread::sleep_for(std::chrono::milliseconds(500));
-        ROS_INFO("sequence_player: %zu images, %zu IMU and %zu wheel messages in %.2f s (rate %g)", images_,
-                 imuCount_, wheelCount_, wall, o_.rate);
+        ROS_INFO("sequence_player: %zu images, %zu IMU and %zu wheel messages in %.2f s (rate %g)", images_, imuCount_,
+                 wheelCount_, wall, o_.rate);
     }
 
 private:
@@ -103,9 +103,18 @@ private:
 
     void publish(const ReplayEvent& e, const sensor_msgs::Image& frame) {
         switch (e.stream) {
-        case ReplayEvent::IMAGE: image_.publish(frame); ++images_; break;
-        case ReplayEvent::IMU: imu_.publish(toImuMsg(r_.imu[e.index], o_.imuFrame)); ++imuCount_; break;
-        case ReplayEvent::WHEELS: wheels_.publish(toJointStateMsg(r_.wheels[e.index])); ++wheelCount_; break;
+            case ReplayEvent::IMAGE:
+                image_.publish(frame);
+                ++images_;
+                break;
+            case ReplayEvent::IMU:
+                imu_.publish(toImuMsg(r_.imu[e.index], o_.imuFrame));
+                ++imuCount_;
+                break;
+            case ReplayEvent::WHEELS:
+                wheels_.publish(toJointStateMsg(r_.wheels[e.index]));
+                ++wheelCount_;
+                break;
         }
     }
 

@@ -248,7 +248,7 @@ TEST(RosBridge_ReplaySchedule, streams_are_merged_in_time_with_inertial_data_fir
     const std::vector<WheelSpeeds> wheels = {{0.1, 1, 1}};
     const std::vector<ReplayEvent> ev = buildReplaySchedule(twoFrames(), imu, wheels);
     ASSERT_EQ(6u, ev.size());
-    const ReplayEvent::Stream expected[] = {ReplayEvent::IMU, ReplayEvent::IMAGE, ReplayEvent::IMU,
+    const ReplayEvent::Stream expected[] = {ReplayEvent::IMU, ReplayEvent::IMAGE,  ReplayEvent::IMU,
                                             ReplayEvent::IMU, ReplayEvent::WHEELS, ReplayEvent::IMAGE};
     for (size_t i = 0; i < ev.size(); ++i) EXPECT_EQ(expected[i], ev[i].stream) << "event " << i;
     EXPECT_EQ(2u, ev[5].index);  // the third frame of the sequence

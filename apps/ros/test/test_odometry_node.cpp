@@ -68,14 +68,18 @@ NodeRun runNodeOnSequence(const std::string& ns) {
     Recorder<sensor_msgs::Imu> rawImu;  // the player waits for two subscribers on every topic it has
     ros::Subscriber s6 = nh.subscribe("imu/data_raw", 10000, &Recorder<sensor_msgs::Imu>::callback, &rawImu);
     Recorder<sensor_msgs::JointState> wheels;
-    ros::Subscriber s7 = nh.subscribe("wheels/joint_states", 10000, &Recorder<sensor_msgs::JointState>::callback, &wheels);
+    ros::Subscriber s7 =
+        nh.subscribe("wheels/joint_states", 10000, &Recorder<sensor_msgs::JointState>::callback, &wheels);
     ros::AsyncSpinner spinner(2);
     spinner.start();
     const omnidata::OmniSequence seq = omnidata::OmniSequence::open(requiredEnv("RV_ROS_SEQUENCE"));
     const std::string nodeLog = ns.substr(1) + "_node.log";  // in the test's working folder (the build tree)
-    std::vector<std::string> args = {requiredEnv("RV_ROS_NODE"), "__ns:=" + ns, "_config:=" + requiredEnv("RV_ROS_CONFIG"),
-                                      "_calibration:=" + seq.calibrationFile, "_mask:=" + seq.folder + "/info/mask.png",
-                                      "_rig:=" + seq.cameraYaml};
+    std::vector<std::string> args = {requiredEnv("RV_ROS_NODE"),
+                                     "__ns:=" + ns,
+                                     "_config:=" + requiredEnv("RV_ROS_CONFIG"),
+                                     "_calibration:=" + seq.calibrationFile,
+                                     "_mask:=" + seq.folder + "/info/mask.png",
+                                     "_rig:=" + seq.cameraYaml};
     if (std::getenv("RV_ROS_USE_IMU_YAML")) args.push_back("_imu_yaml:=" + seq.imuYaml);  // as wheelpi --sequence does
     ChildProcess node(args, nodeLog);
     // Bad input first: a frame in the wrong encoding and an IMU sample with NaN must be dropped with a warning
@@ -122,7 +126,8 @@ TEST(Ros_OdometryNode, tracks_the_rendered_flight_and_keeps_up) {
     ASSERT_EQ(0, r.playerExit);
     EXPECT_TRUE(r.nodeAlive) << "the node ended before the replay did:\n" << r.nodeLog;
     EXPECT_EQ(0, r.nodeExit) << r.nodeLog;
-    EXPECT_NE(std::string::npos, r.nodeLog.find("dropped a bad image message: image message: encoding 'rgb8' is not mono8"))
+    EXPECT_NE(std::string::npos,
+              r.nodeLog.find("dropped a bad image message: image message: encoding 'rgb8' is not mono8"))
         << r.nodeLog;
     EXPECT_NE(std::string::npos, r.nodeLog.find("dropped a bad imu message")) << r.nodeLog;
 
@@ -159,13 +164,16 @@ TEST(Ros_OdometryNode, tracks_the_rendered_flight_and_keeps_up) {
     const Matx33d R_CB = rig.R_BS.t();
     const omnieval::Trajectory bodyGt = composeRight(seq.groundTruth(), R_CB, -(R_CB * rig.t_BS));
     const omnieval::TrajectoryErrors err = omnieval::evaluateTrajectory(bodyGt, est, omnieval::Alignment::SE3);
-    const omnieval::TrajectoryErrors camErr =
-        omnieval::evaluateTrajectory(seq.groundTruth(), composeRight(est, rig.R_BS, rig.t_BS), omnieval::Alignment::SE3);
+    const omnieval::TrajectoryErrors camErr = omnieval::evaluateTrajectory(
+        seq.groundTruth(), composeRight(est, rig.R_BS, rig.t_BS), omnieval::Alignment::SE3);
     EXPECT_LE(err.ate_rmse_m, envNumber("RV_ROS_MAX_ATE_M"));
-    std::printf("[ measured ] frames %zu, first pose at frame %zu, odometry %zu (ratio %.3f), mean latency %.1f ms, ATE se3 body %.4f m "
-                "(camera %.4f m) over %.2f m, filtered IMU %zu of %zu, paths %zu, clouds %zu (max %zu points)\n",
-                seq.frames.size(), seq.frames.size() - framesSinceFirstPose, r.odom.size(), outputRatio, 1e3 * meanLatency, err.ate_rmse_m, camErr.ate_rmse_m,
-                err.path_length_m, r.filteredImu, imuSamples, r.paths, r.clouds, r.cloudPoints);
+    std::printf(
+        "[ measured ] frames %zu, first pose at frame %zu, odometry %zu (ratio %.3f), mean latency %.1f ms, ATE se3 "
+        "body %.4f m "
+        "(camera %.4f m) over %.2f m, filtered IMU %zu of %zu, paths %zu, clouds %zu (max %zu points)\n",
+        seq.frames.size(), seq.frames.size() - framesSinceFirstPose, r.odom.size(), outputRatio, 1e3 * meanLatency,
+        err.ate_rmse_m, camErr.ate_rmse_m, err.path_length_m, r.filteredImu, imuSamples, r.paths, r.clouds,
+        r.cloudPoints);
     // the other outputs came too
     EXPECT_GE(r.filteredImu, imuSamples * 9 / 10);
     EXPECT_GE(r.paths, r.odom.size() / 2);
@@ -175,5 +183,4 @@ TEST(Ros_OdometryNode, tracks_the_rendered_flight_and_keeps_up) {
 }  // namespace
 }  // namespace opencv_test
 
-CV_TEST_MAIN("", ros::init(argc, argv, "test_odometry_node", ros::init_options::AnonymousName);
-             ros::start())
+CV_TEST_MAIN("", ros::init(argc, argv, "test_odometry_node", ros::init_options::AnonymousName); ros::start())

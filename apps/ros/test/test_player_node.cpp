@@ -40,7 +40,8 @@ Replay replay(const std::string& ns, double rate) {
 }
 
 TEST(Ros_SequencePlayer, publishes_every_frame_and_sample_with_its_stamp_and_timing) {
-    const cv::omnidata::OmniSequence seq = cv::omnidata::OmniSequence::open(rv_ros_test::requiredEnv("RV_ROS_SEQUENCE"));
+    const cv::omnidata::OmniSequence seq =
+        cv::omnidata::OmniSequence::open(rv_ros_test::requiredEnv("RV_ROS_SEQUENCE"));
     const std::vector<cv::omnidata::ImuSample> imu = cv::omnidata::readImuCsv(seq.imuCsv);
     ASSERT_GE(seq.frames.size(), 10u);
     const double rate = 2.0;
@@ -59,7 +60,8 @@ TEST(Ros_SequencePlayer, publishes_every_frame_and_sample_with_its_stamp_and_tim
     // the pixels of one frame, compared with the PNG
     const Mat mid = seq.image(5, 0);
     const sensor_msgs::Image& m5 = r.images[5].msg;
-    EXPECT_EQ(0, cvtest::norm(mid, Mat(mid.rows, mid.cols, CV_8UC1, const_cast<uint8_t*>(m5.data.data()), m5.step), NORM_INF));
+    EXPECT_EQ(0, cvtest::norm(mid, Mat(mid.rows, mid.cols, CV_8UC1, const_cast<uint8_t*>(m5.data.data()), m5.step),
+                              NORM_INF));
     for (size_t i = 0; i < r.imu.size(); ++i) {
         EXPECT_NEAR(imu[i].t, r.imu[i].msg.header.stamp.toSec(), 1e-6) << "imu " << i;
         EXPECT_EQ(imu[i].acc[2], r.imu[i].msg.linear_acceleration.z) << "imu " << i;
@@ -75,5 +77,4 @@ TEST(Ros_SequencePlayer, publishes_every_frame_and_sample_with_its_stamp_and_tim
 }  // namespace
 }  // namespace opencv_test
 
-CV_TEST_MAIN("", ros::init(argc, argv, "test_player_node", ros::init_options::AnonymousName);
-             ros::start())
+CV_TEST_MAIN("", ros::init(argc, argv, "test_player_node", ros::init_options::AnonymousName); ros::start())

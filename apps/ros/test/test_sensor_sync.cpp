@@ -35,7 +35,8 @@ SensorEvent wheelsAt(double t) {
 
 std::string order(const std::vector<SensorEvent>& events) {
     std::string s;
-    for (const SensorEvent& e : events) s += format("%s%.2f ", e.stream == SensorEvent::IMAGE ? "C" : e.stream == SensorEvent::IMU ? "I" : "W", e.t);
+    for (const SensorEvent& e : events)
+        s += format("%s%.2f ", e.stream == SensorEvent::IMAGE ? "C" : e.stream == SensorEvent::IMU ? "I" : "W", e.t);
     return s;
 }
 
@@ -49,7 +50,7 @@ TEST(Ros_SensorSync, an_image_waits_for_the_imu_up_to_its_time) {
     EXPECT_EQ("", order(sync.pop()));       // no IMU yet: it may still send samples up to 0.10
     ASSERT_TRUE(sync.push(imuAt(0.05)));
     released += order(sync.pop());
-    EXPECT_EQ("I0.05 ", released);          // nothing older can come from the image stream
+    EXPECT_EQ("I0.05 ", released);  // nothing older can come from the image stream
     ASSERT_TRUE(sync.push(imuAt(0.10)));
     released += order(sync.pop());
     EXPECT_EQ("I0.05 I0.10 C0.10 ", released);
@@ -59,8 +60,8 @@ TEST(Ros_SensorSync, an_image_waits_for_the_imu_up_to_its_time) {
 TEST(Ros_SensorSync, three_streams_come_out_in_time_order) {
     SensorSync sync(kWheelPi);
     std::string released;
-    const SensorEvent in[] = {imuAt(0.00), wheelsAt(0.00), imageAt(0.00), imuAt(0.02), imuAt(0.04), imageAt(0.033),
-                              wheelsAt(0.05), imuAt(0.06)};
+    const SensorEvent in[] = {imuAt(0.00), wheelsAt(0.00), imageAt(0.00),  imuAt(0.02),
+                              imuAt(0.04), imageAt(0.033), wheelsAt(0.05), imuAt(0.06)};
     for (const SensorEvent& e : in) {
         ASSERT_TRUE(sync.push(e));
         released += order(sync.pop());

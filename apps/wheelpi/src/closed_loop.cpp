@@ -13,7 +13,8 @@ using cv::omnieval::StampedPose;
 StampedPose odometryToWorld(const StampedPose& pose, const Vec2d& start, double yaw, double height) {
     const double c = std::cos(yaw), s = std::sin(yaw);
     const Matx33d R(c, -s, 0, s, c, 0, 0, 0, 1);
-    return StampedPose::fromRotation(pose.t, R * pose.position + Vec3d(start[0], start[1], height), R * pose.rotation());
+    return StampedPose::fromRotation(pose.t, R * pose.position + Vec3d(start[0], start[1], height),
+                                     R * pose.rotation());
 }
 
 namespace {
@@ -27,14 +28,16 @@ std::vector<ClosedLoopResult> runSimulatedDrive(const WheelPiSimulation& simulat
     if (steering < -1 || steering >= (int)estimators.size())
         CV_Error_(Error::StsBadArg, ("runSimulatedDrive: steering %d is not -1 or an estimator index", steering));
     if (steering >= 0 && estimators[steering].sensors == WheelPiSensors::VO)
-        CV_Error(Error::StsBadArg, "closed loop: sensors 'vo' give poses of unknown scale; the controller needs "
-                                   "wheels, vo+imu or all");
+        CV_Error(Error::StsBadArg,
+                 "closed loop: sensors 'vo' give poses of unknown scale; the controller needs "
+                 "wheels, vo+imu or all");
     RouteFollower follower(waypoints, simulation.follower);
     const Vec2d d = follower.route()[1] - follower.route()[0];
     const double yaw0 = std::atan2(d[1], d[0]);
     WheelPiSimulator sim(simulation, waypoints[0], yaw0);
     std::vector<std::unique_ptr<WheelPiPipeline>> pipelines;
-    for (const WheelPiOptions& o : estimators) pipelines.emplace_back(new WheelPiPipeline(sim.calibration(), o, sim.mask()));
+    for (const WheelPiOptions& o : estimators)
+        pipelines.emplace_back(new WheelPiPipeline(sim.calibration(), o, sim.mask()));
     const double height = sim.vehicle().options().bodyHeight;
     std::vector<ClosedLoopResult> results(estimators.size());
     double crossSq = 0, crossMax = 0;

@@ -39,8 +39,10 @@ void readWheels(const ConfigReader& w, cv::omnivio::WheelFusionOptions& o) {
 
 void readVo(const ConfigReader& v, cv::omnivio::OmniVoOptions& o) {
     const std::string method = oneOf(v, "method", "inverse", {"inverse", "forward", "frame-to-frame"});
-    if (method == "frame-to-frame") o.method = cv::omnivio::VoMethod::FRAME_TO_FRAME;
-    else o.window.method = cv::omnivio::parseMotionMethod(method);
+    if (method == "frame-to-frame")
+        o.method = cv::omnivio::VoMethod::FRAME_TO_FRAME;
+    else
+        o.window.method = cv::omnivio::parseMotionMethod(method);
     o.tracker.maxFeatures = v.integerOr("max_features", o.tracker.maxFeatures, 10, 5000);
     o.window.windowLength = v.integerOr("window", o.window.windowLength, 2, cv::omnivio::kMaxWindow);
     o.window.minObservations = std::min(o.window.minObservations, o.window.windowLength);
@@ -75,7 +77,8 @@ void readSimulation(const ConfigReader& s, WheelPiSimulation& o) {
 WheelPiConfig loadWheelPiConfig(const std::string& file) {
     const ConfigReader cfg = ConfigReader::open(file);
     WheelPiConfig c;
-    c.estimator.sensors = parseWheelPiSensors(oneOf(cfg, "sensors", "all", {"wheels", "wheels+imu", "vo", "vo+imu", "all"}));
+    c.estimator.sensors =
+        parseWheelPiSensors(oneOf(cfg, "sensors", "all", {"wheels", "wheels+imu", "vo", "vo+imu", "all"}));
     c.imuNoise = oneOf(cfg, "imu_noise", c.imuNoise, {"ideal", "good", "cheap"});
     c.estimator.maxWheelGap = cfg.realOr("max_wheel_gap_s", c.estimator.maxWheelGap, 1e-3, 10);
     ConfigReader section = cfg;

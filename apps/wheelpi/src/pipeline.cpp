@@ -30,11 +30,16 @@ WheelPiSensors parseWheelPiSensors(const std::string& name) {
 
 std::string wheelPiSensorsName(WheelPiSensors s) {
     switch (s) {
-    case WheelPiSensors::WHEELS: return "wheels";
-    case WheelPiSensors::WHEELS_IMU: return "wheels+imu";
-    case WheelPiSensors::VO: return "vo";
-    case WheelPiSensors::VO_IMU: return "vo+imu";
-    default: return "all";
+        case WheelPiSensors::WHEELS:
+            return "wheels";
+        case WheelPiSensors::WHEELS_IMU:
+            return "wheels+imu";
+        case WheelPiSensors::VO:
+            return "vo";
+        case WheelPiSensors::VO_IMU:
+            return "vo+imu";
+        default:
+            return "all";
     }
 }
 
@@ -67,8 +72,10 @@ struct WheelPiPipeline::Impl {
         : options(o), deadReckoning(o.wheels) {
         options.vo.useImu = o.sensors == WheelPiSensors::VO_IMU || o.sensors == WheelPiSensors::ALL;
         options.validate();
-        if (o.sensors == WheelPiSensors::WHEELS_IMU) ekf.reset(new ImuEkf(options.vo.ekf));
-        else if (o.sensors != WheelPiSensors::WHEELS) vo.reset(new OmniVisualOdometry(camera, options.vo, mask));
+        if (o.sensors == WheelPiSensors::WHEELS_IMU)
+            ekf.reset(new ImuEkf(options.vo.ekf));
+        else if (o.sensors != WheelPiSensors::WHEELS)
+            vo.reset(new OmniVisualOdometry(camera, options.vo, mask));
     }
 
     /** The EKF that takes the wheel updates, if it is running: the VO's (all) or our own (wheels+imu). */
@@ -96,10 +103,11 @@ struct WheelPiPipeline::Impl {
 
     void feedWheels(double t, double left, double right) {
         if (!std::isfinite(t) || !std::isfinite(left) || !std::isfinite(right))
-            CV_Error_(Error::StsBadArg, ("WheelPiPipeline::feedWheels: t=%g left=%g right=%g must be finite", t, left, right));
+            CV_Error_(Error::StsBadArg,
+                      ("WheelPiPipeline::feedWheels: t=%g left=%g right=%g must be finite", t, left, right));
         if (!(t > lastWheelT))
-            CV_Error_(Error::StsBadArg, ("WheelPiPipeline::feedWheels: t=%.9f does not increase (previous %.9f)", t,
-                                         lastWheelT));
+            CV_Error_(Error::StsBadArg,
+                      ("WheelPiPipeline::feedWheels: t=%.9f does not increase (previous %.9f)", t, lastWheelT));
         const int64 tick = getTickCount();
         if (t - lastWheelT > options.maxWheelGap && std::isfinite(lastWheelT)) ++gaps;
         lastWheelT = t;
@@ -183,8 +191,8 @@ WheelPiPipeline::~WheelPiPipeline() = default;
 
 void WheelPiPipeline::feedImu(const omnidata::ImuSample& s) {
     if (!(s.t > impl_->lastImuT))
-        CV_Error_(Error::StsBadArg, ("WheelPiPipeline::feedImu: t=%.9f does not increase (previous %.9f)", s.t,
-                                     impl_->lastImuT));
+        CV_Error_(Error::StsBadArg,
+                  ("WheelPiPipeline::feedImu: t=%.9f does not increase (previous %.9f)", s.t, impl_->lastImuT));
     impl_->lastImuT = s.t;
     impl_->feedImu(s);
 }

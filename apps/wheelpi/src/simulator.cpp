@@ -36,14 +36,17 @@ struct WheelPiSimulator::Impl {
     double renderSeconds = 0;
 
     Impl(const WheelPiSimulation& c, const Vec2d& start, double yaw)
-        : config(c), vehicle(c.vehicle, start, yaw),
+        : config(c),
+          vehicle(c.vehicle, start, yaw),
           camera(omnicam::HyperbolicMirrorParams::standardForSize(c.imageSize)),
           calibration(omnicam::PolynomialCamera::fitToModel(
               camera, camera.params().center, Vec2d(camera.params().selfRadius + 1, camera.rimImageRadius() - 1), 4)),
-          renderer(camera, renderOptions(c)), scene(SyntheticScene::create(parseScene(c.scene), (uint64)c.seed)),
+          renderer(camera, renderOptions(c)),
+          scene(SyntheticScene::create(parseScene(c.scene), (uint64)c.seed)),
           imu(kImuRate, omnidata::ImuNoise::preset(c.imuPreset), (uint64)c.seed + 1),
           encoder(c.encoder, (uint64)c.seed * 31 + 7) {
-        if (!(c.cameraRate > 0)) CV_Error_(Error::StsBadArg, ("simulation: camera_rate_hz must be > 0, got %g", c.cameraRate));
+        if (!(c.cameraRate > 0))
+            CV_Error_(Error::StsBadArg, ("simulation: camera_rate_hz must be > 0, got %g", c.cameraRate));
     }
 
     StampedPose cameraPose(double t) const {
@@ -101,9 +104,14 @@ double WheelPiSimulator::renderSeconds() const { return impl_->renderSeconds; }
 
 const WheelPiEstimate* feedReading(WheelPiPipeline& pipeline, const SimulatedReading& r) {
     switch (r.kind) {
-    case SimulatedReading::IMU: pipeline.feedImu(r.imu); return nullptr;
-    case SimulatedReading::WHEELS: pipeline.feedWheels(r.t, r.wheels.left, r.wheels.right); return nullptr;
-    default: return &pipeline.feedImage(r.t, r.image);
+        case SimulatedReading::IMU:
+            pipeline.feedImu(r.imu);
+            return nullptr;
+        case SimulatedReading::WHEELS:
+            pipeline.feedWheels(r.t, r.wheels.left, r.wheels.right);
+            return nullptr;
+        default:
+            return &pipeline.feedImage(r.t, r.image);
     }
 }
 

@@ -63,17 +63,22 @@ bool usesImu(WheelPiSensors s) {
 }
 
 WheelPiConfig loadConfig(const rv::cli::Args& args) {
-    WheelPiConfig c = args.has("--config") ? loadWheelPiConfig(rv::cli::requireFile("--config", args.str("--config")).string())
-                                           : WheelPiConfig();
+    WheelPiConfig c = args.has("--config")
+                          ? loadWheelPiConfig(rv::cli::requireFile("--config", args.str("--config")).string())
+                          : WheelPiConfig();
     if (!args.has("--config")) cv::omnisim::Flight::cameraToBody(c.estimator.vo.ekf.R_BC, c.estimator.vo.ekf.t_BC);
-    if (args.has("--sensors")) c.estimator.sensors = parseWheelPiSensors(args.choice("--sensors", {"wheels", "wheels+imu", "vo", "vo+imu", "all"}, "all"));
+    if (args.has("--sensors"))
+        c.estimator.sensors =
+            parseWheelPiSensors(args.choice("--sensors", {"wheels", "wheels+imu", "vo", "vo+imu", "all"}, "all"));
     return c;
 }
 
 /** The sequence's rig files override the config: IMU noise (imu0/sensor.yaml), camera-to-body (cam0/sensor.yaml). */
 void applySequenceRig(const cv::omnidata::OmniSequence& seq, WheelPiConfig& c, Run& run, bool quiet) {
-    if (!seq.imuYaml.empty()) c.estimator.vo.ekf.noise = cv::omnidata::readSensorYaml(seq.imuYaml).noise;
-    else if (usesImu(c.estimator.sensors)) warn(run, "no imu0/sensor.yaml: IMU noise preset '" + c.imuNoise + "'", quiet);
+    if (!seq.imuYaml.empty())
+        c.estimator.vo.ekf.noise = cv::omnidata::readSensorYaml(seq.imuYaml).noise;
+    else if (usesImu(c.estimator.sensors))
+        warn(run, "no imu0/sensor.yaml: IMU noise preset '" + c.imuNoise + "'", quiet);
     if (!seq.cameraYaml.empty()) {
         const cv::omnidata::SensorYaml cam = cv::omnidata::readSensorYaml(seq.cameraYaml);
         c.estimator.vo.ekf.R_BC = cam.R_BS;
@@ -86,17 +91,20 @@ void applySequenceRig(const cv::omnidata::OmniSequence& seq, WheelPiConfig& c, R
 /** Reads wheels0/data.csv and reports a stream that starts late, ends early or pauses (defined behaviour: the
 pipeline just gets no wheel samples there; "all" runs as vo+imu, "wheels" holds its last pose). */
 std::vector<cv::omnidata::WheelSample> readWheels(const cv::omnidata::OmniSequence& seq, const WheelPiOptions& o,
-                                                   Run& run, bool quiet) {
+                                                  Run& run, bool quiet) {
     if (seq.wheelCsv.empty())
         throw rv::cli::BadInput{"sensors '" + wheelPiSensorsName(o.sensors) + "': sequence '" + seq.folder +
                                 "' has no wheels0/data.csv"};
     std::vector<cv::omnidata::WheelSample> w = cv::omnidata::readWheelCsv(seq.wheelCsv);
     const double first = seq.frames.front().t, last = seq.frames.back().t;
     if (w.back().t < last - o.maxWheelGap)
-        warn(run, format("the wheels end early: last sample at t = %.3f s, last frame at t = %.3f s (after it: %s)",
-                         w.back().t, last, o.sensors == WheelPiSensors::ALL ? "vo+imu only" : "the last pose is held"), quiet);
+        warn(run,
+             format("the wheels end early: last sample at t = %.3f s, last frame at t = %.3f s (after it: %s)",
+                    w.back().t, last, o.sensors == WheelPiSensors::ALL ? "vo+imu only" : "the last pose is held"),
+             quiet);
     if (w.front().t > first + o.maxWheelGap)
-        warn(run, format("the wheels start at t = %.3f s, after the first frame (t = %.3f s)", w.front().t, first), quiet);
+        warn(run, format("the wheels start at t = %.3f s, after the first frame (t = %.3f s)", w.front().t, first),
+             quiet);
     return w;
 }
 
@@ -148,7 +156,8 @@ void processSequence(SequenceJob& job, const WheelPiConfig& config, long maxFram
     run.wheelRejected = pipeline.wheelRejected();
     run.wheelGaps = pipeline.wheelGaps();
     if (run.wheelGaps > 0)
-        warn(run, format("the wheel stream has %d gaps longer than %.3f s", run.wheelGaps, config.estimator.maxWheelGap),
+        warn(run,
+             format("the wheel stream has %d gaps longer than %.3f s", run.wheelGaps, config.estimator.maxWheelGap),
              quiet);
 }
 
@@ -161,7 +170,8 @@ std::vector<Vec2d> missionRoute(const std::string& file, WheelPiConfig& config) 
     if (m.speed > 0) config.simulation.follower.cruiseSpeed = m.speed;
     std::vector<Vec2d> route;
     for (const Waypoint& w : m.waypoints) route.push_back(Vec2d(w.position[0], w.position[1]));
-    if (route.size() < 2) throw rv::cli::BadInput{"--mission: '" + file + "' needs at least 2 waypoints (start and goal)"};
+    if (route.size() < 2)
+        throw rv::cli::BadInput{"--mission: '" + file + "' needs at least 2 waypoints (start and goal)"};
     return route;
 }
 
@@ -173,8 +183,8 @@ double mean(const std::vector<WheelPiEstimate>& f, double WheelPiTiming::*field)
 
 void writeOutputs(const OutputFolder& out, const Run& run, const WheelPiConfig& config, const ClosedLoopResult* loop) {
     const std::string sensors = wheelPiSensorsName(config.estimator.sensors);
-    out.writeTrajectory("trajectory.txt", run.estimate, "wheelpi --" + run.mode + " --sensors " + sensors +
-                                                            " (camera to world)");
+    out.writeTrajectory("trajectory.txt", run.estimate,
+                        "wheelpi --" + run.mode + " --sensors " + sensors + " (camera to world)");
     OdometryCsv odo;
     TimingCsv timing({"vo", "wheels", "total"});
     long frame = 0;
@@ -191,12 +201,20 @@ void writeOutputs(const OutputFolder& out, const Run& run, const WheelPiConfig& 
     w.key("frames").value((double)run.frames.size()).key("valid_poses").value((double)run.estimate.size());
     w.key("mean_total_ms").value(mean(run.frames, &WheelPiTiming::totalMs));
     w.key("mean_vo_ms").value(mean(run.frames, &WheelPiTiming::voMs));
-    w.key("wheel_updates").value((double)run.wheelUpdates).key("wheel_updates_rejected").value((double)run.wheelRejected);
+    w.key("wheel_updates")
+        .value((double)run.wheelUpdates)
+        .key("wheel_updates_rejected")
+        .value((double)run.wheelRejected);
     w.key("warnings").beginArray();
     for (const std::string& s : run.warnings) w.value(s);
     w.endArray();
     if (loop) {
-        w.key("closed_loop").beginObject().key("finished").value(loop->finished).key("duration_s").value(loop->duration);
+        w.key("closed_loop")
+            .beginObject()
+            .key("finished")
+            .value(loop->finished)
+            .key("duration_s")
+            .value(loop->duration);
         w.key("path_length_m").value(loop->pathLength).key("cross_track_rms_m").value(loop->crossTrackRms);
         w.key("cross_track_max_m").value(loop->crossTrackMax).key("goal_error_m").value(loop->goalError);
         w.key("estimate_final_error_m").value(loop->estimateFinalError).key("render_s").value(loop->renderSeconds);
@@ -210,8 +228,8 @@ void writeOutputs(const OutputFolder& out, const Run& run, const WheelPiConfig& 
         w.key("trajectory");
         writeTrajectoryErrors(w, e);
         out.writeImage("trajectory.png", cv::omnieval::plotTrajectories({e}, {"wheelpi " + sensors}));
-        std::printf("%s: %s, %zu frames, ATE %.3f m, final drift %.3f m = %.3f %% of %.1f m\n", kProgram, sensors.c_str(),
-                    run.frames.size(), e.ate_rmse_m, e.final_displacement_m,
+        std::printf("%s: %s, %zu frames, ATE %.3f m, final drift %.3f m = %.3f %% of %.1f m\n", kProgram,
+                    sensors.c_str(), run.frames.size(), e.ate_rmse_m, e.final_displacement_m,
                     100 * e.final_displacement_m / std::max(e.path_length_m, 1e-9), e.path_length_m);
     }
     w.endObject();
@@ -219,14 +237,16 @@ void writeOutputs(const OutputFolder& out, const Run& run, const WheelPiConfig& 
 }
 
 int body(int argc, char** argv) {
-    const rv::cli::Args args(argc, argv, options(),
-                             "--sequence DIR --out DIR [--config FILE] [--sensors S] | --simulate --mission FILE --out DIR ...");
+    const rv::cli::Args args(
+        argc, argv, options(),
+        "--sequence DIR --out DIR [--config FILE] [--sensors S] | --simulate --mission FILE --out DIR ...");
     if (args.helpRequested()) {
         std::cout << args.helpText(kProgram);
         return rv::cli::kOk;
     }
     const bool simulate = args.flag("--simulate");
-    if (simulate == args.has("--sequence")) throw rv::cli::BadInput{"give exactly one of --sequence DIR and --simulate"};
+    if (simulate == args.has("--sequence"))
+        throw rv::cli::BadInput{"give exactly one of --sequence DIR and --simulate"};
     if (simulate && !args.has("--mission")) throw rv::cli::BadInput{"--simulate needs --mission FILE"};
     if (!simulate && args.has("--mission")) throw rv::cli::BadInput{"--mission is for --simulate"};
     const bool quiet = args.flag("--quiet");
@@ -236,7 +256,8 @@ int body(int argc, char** argv) {
     if (simulate) {
         route = missionRoute(rv::cli::requireFile("--mission", args.str("--mission")).string(), config);
         if (config.estimator.sensors == WheelPiSensors::VO)
-            throw rv::cli::BadInput{"--simulate: sensors 'vo' have no metric scale for the controller (use wheels, vo+imu or all)"};
+            throw rv::cli::BadInput{
+                "--simulate: sensors 'vo' have no metric scale for the controller (use wheels, vo+imu or all)"};
         inputs.push_back(args.str("--mission"));
     } else {
         inputs.push_back(args.required("--sequence"));
@@ -254,13 +275,15 @@ int body(int argc, char** argv) {
         run.frames = loop.frames;
         run.wheelUpdates = loop.wheelUpdates;
         run.wheelRejected = loop.wheelRejected;
-        if (!loop.finished) warn(run, format("the mission was not finished in %.0f s", config.simulation.maxDuration), quiet);
+        if (!loop.finished)
+            warn(run, format("the mission was not finished in %.0f s", config.simulation.maxDuration), quiet);
         writeOutputs(out, run, config, &loop);
         if (!quiet) printWarnings(run);
-        std::printf("%s: closed loop %s, %.1f m in %.1f s, cross-track RMS %.3f m (max %.3f), goal error %.3f m, "
-                    "estimate final error %.3f m\n", kProgram, loop.finished ? "finished" : "NOT finished",
-                    loop.pathLength, loop.duration, loop.crossTrackRms, loop.crossTrackMax, loop.goalError,
-                    loop.estimateFinalError);
+        std::printf(
+            "%s: closed loop %s, %.1f m in %.1f s, cross-track RMS %.3f m (max %.3f), goal error %.3f m, "
+            "estimate final error %.3f m\n",
+            kProgram, loop.finished ? "finished" : "NOT finished", loop.pathLength, loop.duration, loop.crossTrackRms,
+            loop.crossTrackMax, loop.goalError, loop.estimateFinalError);
         return loop.finished && !run.estimate.empty() ? rv::cli::kOk : rv::cli::kNoResult;
     }
     const long maxFrames = args.integer("--frames", -1, 1, 10000000);

@@ -24,7 +24,7 @@ TEST(WheelPi_ClosedLoop, reaches_the_goal_on_the_estimated_pose) {
         const ClosedLoopResult r = runClosedLoop(shortIndoor(s), kRoute);
         SCOPED_TRACE(wheelPiSensorsName(s));
         EXPECT_TRUE(r.finished);
-        EXPECT_LT(r.goalError, 0.2);          // the goal tolerance plus the braking overshoot
+        EXPECT_LT(r.goalError, 0.2);  // the goal tolerance plus the braking overshoot
         EXPECT_LT(r.crossTrackMax, 0.3);
         EXPECT_GE(r.estimateFinalError, 0.0);
         EXPECT_LT(r.estimateFinalError, 0.1);  // 2.5 m of driving
@@ -36,7 +36,8 @@ TEST(WheelPi_ClosedLoop, reaches_the_goal_on_the_estimated_pose) {
 }
 
 TEST(WheelPi_ClosedLoop, rejects_vision_only_and_bad_routes) {
-    EXPECT_NE(errorOf([] { runClosedLoop(shortIndoor(WheelPiSensors::VO), kRoute); }).find("unknown scale"), std::string::npos);
+    EXPECT_NE(errorOf([] { runClosedLoop(shortIndoor(WheelPiSensors::VO), kRoute); }).find("unknown scale"),
+              std::string::npos);
     EXPECT_NE(errorOf([] { runClosedLoop(shortIndoor(WheelPiSensors::WHEELS), {cv::Vec2d(0, 0)}); }), "");
     WheelPiConfig c = shortIndoor(WheelPiSensors::WHEELS);
     c.simulation.cameraRate = 0;

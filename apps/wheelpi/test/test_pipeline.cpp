@@ -8,8 +8,8 @@ namespace {
 
 cv::omnicam::PolynomialCamera smallCamera() {
     const cv::omnicam::HyperbolicCamera mirror(cv::omnicam::HyperbolicMirrorParams::standardForSize(96));
-    return cv::omnicam::PolynomialCamera::fitToModel(mirror, mirror.params().center,
-                                                     cv::Vec2d(mirror.params().selfRadius + 1, mirror.rimImageRadius() - 1), 4);
+    return cv::omnicam::PolynomialCamera::fitToModel(
+        mirror, mirror.params().center, cv::Vec2d(mirror.params().selfRadius + 1, mirror.rimImageRadius() - 1), 4);
 }
 
 WheelPiOptions wheelsOnly() {

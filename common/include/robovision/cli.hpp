@@ -36,9 +36,9 @@ struct BadInput {
 
 /** One declared option: "--name" with a value, or a switch. */
 struct Option {
-    std::string name;   //!< with the dashes, e.g. "--out"
-    bool takesValue;    //!< false: a switch
-    std::string help;   //!< one line for --help
+    std::string name;         //!< with the dashes, e.g. "--out"
+    bool takesValue;          //!< false: a switch
+    std::string help;         //!< one line for --help
     bool repeatable = false;  //!< may be given several times (values in order: Args::all)
 };
 
@@ -58,7 +58,8 @@ public:
             }
             const Option* o = find(key);
             if (!o) throw BadInput{"unknown option '" + key + "' (try --help)"};
-            if ((values_.count(key) && !o->repeatable) || flags_.count(key)) throw BadInput{"option " + key + " given twice"};
+            if ((values_.count(key) && !o->repeatable) || flags_.count(key))
+                throw BadInput{"option " + key + " given twice"};
             if (!o->takesValue) {
                 flags_[key] = true;
                 continue;
@@ -81,7 +82,8 @@ public:
     std::string helpText(const std::string& program) const {
         std::ostringstream s;
         s << "usage: " << program << " " << usage_ << "\n";
-        for (const Option& o : options_) s << "  " << o.name << (o.takesValue ? " VALUE" : "") << "  " << o.help << "\n";
+        for (const Option& o : options_)
+            s << "  " << o.name << (o.takesValue ? " VALUE" : "") << "  " << o.help << "\n";
         return s.str();
     }
 
@@ -112,9 +114,11 @@ public:
         char* end = nullptr;
         errno = 0;
         const long v = std::strtol(text.c_str(), &end, 10);
-        if (text.empty() || *end != '\0' || errno == ERANGE) throw BadInput{"option " + key + ": '" + text + "' is not an integer"};
+        if (text.empty() || *end != '\0' || errno == ERANGE)
+            throw BadInput{"option " + key + ": '" + text + "' is not an integer"};
         if (v < lo || v > hi)
-            throw BadInput{"option " + key + ": " + text + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]"};
+            throw BadInput{"option " + key + ": " + text + " is outside [" + std::to_string(lo) + ", " +
+                           std::to_string(hi) + "]"};
         return v;
     }
 
@@ -149,7 +153,8 @@ public:
     const std::string& commandLine() const { return command_; }
 
     /** One of the listed words; fallback when absent. */
-    std::string choice(const std::string& key, const std::vector<std::string>& words, const std::string& fallback) const {
+    std::string choice(const std::string& key, const std::vector<std::string>& words,
+                       const std::string& fallback) const {
         if (!has(key)) return fallback;
         const std::string v = str(key);
         std::string all;
@@ -178,7 +183,8 @@ private:
         if (out.empty()) throw BadInput{"option " + key + " needs at least one value"};
         return out;
     }
-    static std::vector<Option> declare(const std::vector<std::string>& valueKeys, const std::vector<std::string>& switchKeys) {
+    static std::vector<Option> declare(const std::vector<std::string>& valueKeys,
+                                       const std::vector<std::string>& switchKeys) {
         std::vector<Option> o;
         for (const std::string& k : valueKeys) o.push_back({k, true, ""});
         for (const std::string& k : switchKeys) o.push_back({k, false, ""});
@@ -243,7 +249,8 @@ inline void prepareOutputDir(const std::string& option, const std::string& dir, 
         if (!in.empty() && (isSameOrInside(in, dir) || isSameOrInside(dir, in)))
             throw BadInput{"option " + option + ": '" + dir + "' overlaps the input '" + in + "'"};
     if (fs::exists(dir, ec)) {
-        if (!fs::is_directory(dir, ec)) throw BadInput{"option " + option + ": '" + dir + "' exists and is not a folder"};
+        if (!fs::is_directory(dir, ec))
+            throw BadInput{"option " + option + ": '" + dir + "' exists and is not a folder"};
         if (!fs::is_empty(dir, ec) && !force)
             throw BadInput{"option " + option + ": '" + dir + "' is not empty (use --force to write into it)"};
         return;

@@ -12,7 +12,6 @@
 
 namespace rv {
 
-
 /** Streams compact JSON; keys and values are written in call order, commas are inserted as needed. */
 class JsonWriter {
 public:
@@ -43,76 +42,63 @@ private:
     bool afterKey_ = false;
 };
 
-
-
-
-inline void JsonWriter::separate()
-{
+inline void JsonWriter::separate() {
     if (afterKey_) {
         afterKey_ = false;
         return;
     }
     if (!first_.empty()) {
-        if (!first_.back())
-            out_ << ", ";
+        if (!first_.back()) out_ << ", ";
         first_.back() = false;
     }
 }
 
-inline JsonWriter& JsonWriter::beginObject()
-{
+inline JsonWriter& JsonWriter::beginObject() {
     separate();
     out_ << '{';
     first_.push_back(true);
     return *this;
 }
 
-inline JsonWriter& JsonWriter::endObject()
-{
+inline JsonWriter& JsonWriter::endObject() {
     out_ << '}';
     first_.pop_back();
     return *this;
 }
 
-inline JsonWriter& JsonWriter::beginArray()
-{
+inline JsonWriter& JsonWriter::beginArray() {
     separate();
     out_ << '[';
     first_.push_back(true);
     return *this;
 }
 
-inline JsonWriter& JsonWriter::endArray()
-{
+inline JsonWriter& JsonWriter::endArray() {
     out_ << ']';
     first_.pop_back();
     return *this;
 }
 
-inline JsonWriter& JsonWriter::key(const std::string& k)
-{
+inline JsonWriter& JsonWriter::key(const std::string& k) {
     separate();
     out_ << quote(k) << ": ";
     afterKey_ = true;
     return *this;
 }
 
-inline JsonWriter& JsonWriter::value(const std::string& v)
-{
+inline JsonWriter& JsonWriter::value(const std::string& v) {
     separate();
     out_ << quote(v);
     return *this;
 }
 
-inline JsonWriter& JsonWriter::value(long long v)
-{
+inline JsonWriter& JsonWriter::value(long long v) {
     separate();
     out_ << v;
     return *this;
 }
 
-inline JsonWriter& JsonWriter::value(double v)
-{
+inline JsonWriter& JsonWriter::value(double v) {
     separate();
     if (!std::isfinite(v)) {
         out_ << "null";
@@ -124,39 +110,45 @@ inline JsonWriter& JsonWriter::value(double v)
     return *this;
 }
 
-inline JsonWriter& JsonWriter::value(bool v)
-{
+inline JsonWriter& JsonWriter::value(bool v) {
     separate();
     out_ << (v ? "true" : "false");
     return *this;
 }
 
-inline std::string JsonWriter::quote(const std::string& s)
-{
+inline std::string JsonWriter::quote(const std::string& s) {
     std::string q = "\"";
     for (unsigned char c : s) {
         switch (c) {
-        case '"': q += "\\\""; break;
-        case '\\': q += "\\\\"; break;
-        case '\n': q += "\\n"; break;
-        case '\r': q += "\\r"; break;
-        case '\t': q += "\\t"; break;
-        default:
-            if (c < 0x20) {
-                char buf[8];
-                std::snprintf(buf, sizeof(buf), "\\u%04x", c);
-                q += buf;
-            } else {
-                q += (char)c;
-            }
+            case '"':
+                q += "\\\"";
+                break;
+            case '\\':
+                q += "\\\\";
+                break;
+            case '\n':
+                q += "\\n";
+                break;
+            case '\r':
+                q += "\\r";
+                break;
+            case '\t':
+                q += "\\t";
+                break;
+            default:
+                if (c < 0x20) {
+                    char buf[8];
+                    std::snprintf(buf, sizeof(buf), "\\u%04x", c);
+                    q += buf;
+                } else {
+                    q += (char)c;
+                }
         }
     }
     return q + "\"";
 }
 
-
-inline JsonWriter& JsonWriter::value(double v, int decimals)
-{
+inline JsonWriter& JsonWriter::value(double v, int decimals) {
     separate();
     if (!std::isfinite(v)) {
         out_ << "null";

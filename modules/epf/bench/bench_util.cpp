@@ -49,8 +49,8 @@ static std::string cpuModel() {
 
 std::string machineLine() {
     std::ostringstream s;
-    s << "Machine: nproc " << std::thread::hardware_concurrency() << ", CPU " << cpuModel()
-      << ", OpenCV " << cv::getVersionString() << ", " << cv::getNumThreads() << " OpenCV threads";
+    s << "Machine: nproc " << std::thread::hardware_concurrency() << ", CPU " << cpuModel() << ", OpenCV "
+      << cv::getVersionString() << ", " << cv::getNumThreads() << " OpenCV threads";
     return s.str();
 }
 

@@ -22,7 +22,6 @@ using namespace epf_bench;
 
 namespace {
 
-
 /** Best of `frames` calls of f on `threads` threads (ms). */
 double bestMs(int threads, int frames, const std::function<void()>& f) {
     cv::setNumThreads(threads);
@@ -40,15 +39,18 @@ int run(int argc, char** argv) {
     const bool quick = o.flag("--quick");
     const int rounds = o.integer("--rounds", quick ? 1 : 3), frames = o.integer("--frames", quick ? 3 : 200);
     if (rounds < 1 || frames < 1) throw UsageError{"--rounds and --frames must be >= 1"};
-    const cv::Mat src = noisySpeedInput(o.str("--data", EPF_BUNDLED_IMAGES), quick ? cv::Size(160, 120) : cv::Size(640, 480));
+    const cv::Mat src =
+        noisySpeedInput(o.str("--data", EPF_BUNDLED_IMAGES), quick ? cv::Size(160, 120) : cv::Size(640, 480));
     printPreamble(std::cout, o);
     cv::Ptr<cv::epf::EdgePreservingFilter> filter = cv::epf::createEdgePreservingFilter();
     cv::Mat dst;
-    std::cout << "### Goal figures (" << src.cols << "x" << src.rows << " 8UC3, d = 9, tau = 20; best of " << frames
-              << " frames per round and thread count, ximgproc one call per round, interleaved)\n\n"
-              << "| round | epf default 1 thr [ms] | epf default 2 thr [ms] | ximgproc(9,20) 1 thr [ms] | ximgproc / epf (1 thr) "
-                 "| bilateral(9) 2 thr [ms] | epf, uniform noise, 1 thr [ms] | uniform / photo | epf auto tau 1 thr [ms] |\n"
-              << "|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    std::cout
+        << "### Goal figures (" << src.cols << "x" << src.rows << " 8UC3, d = 9, tau = 20; best of " << frames
+        << " frames per round and thread count, ximgproc one call per round, interleaved)\n\n"
+        << "| round | epf default 1 thr [ms] | epf default 2 thr [ms] | ximgproc(9,20) 1 thr [ms] | ximgproc / epf (1 "
+           "thr) "
+           "| bilateral(9) 2 thr [ms] | epf, uniform noise, 1 thr [ms] | uniform / photo | epf auto tau 1 thr [ms] |\n"
+        << "|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     cv::Mat uniform(src.size(), src.type());
     cv::RNG(7).fill(uniform, cv::RNG::UNIFORM, cv::Scalar::all(0), cv::Scalar::all(256));
     cv::epf::EdgePreservingParams autoParams;
@@ -78,6 +80,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-    return runMain("epf_goal_speed", argc, argv, run);
-}
+int main(int argc, char** argv) { return runMain("epf_goal_speed", argc, argv, run); }

@@ -196,7 +196,8 @@ int run(int argc, char** argv) {
 
     const std::vector<int> sizes = {3, 9, 15, 29};
     const std::vector<double> taus = {10, 15, 30};
-    Table table({"mode", "setting", "outlier residue at " + std::to_string(outlier), "step at " + std::to_string(edge) + " (true " + fmt(e.step, 1) + ")", "RMSE vs clean"});
+    Table table({"mode", "setting", "outlier residue at " + std::to_string(outlier),
+                 "step at " + std::to_string(edge) + " (true " + fmt(e.step, 1) + ")", "RMSE vs clean"});
     addRows(table, "noisy input", e, {{"-", e.noisy, {}}});
     std::vector<cv::Mat> rows;
     for (int mode : {cv::epf::EPF_MODE_THESIS, cv::epf::EPF_MODE_DEFAULT}) {
@@ -229,6 +230,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-    return runMain("epf_plot_1d", argc, argv, run);
-}
+int main(int argc, char** argv) { return runMain("epf_plot_1d", argc, argv, run); }

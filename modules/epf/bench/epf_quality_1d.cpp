@@ -156,9 +156,9 @@ Setting epfSetting(int mode, int d, double tau, double impulseFactor = 3.0, int 
     p.threshold = tau;
     p.impulseFactor = impulseFactor;
     p.trustExponent = trustExponent;
-    const std::string k = mode == cv::epf::EPF_MODE_DEFAULT
-                                  ? " k=" + fmt(impulseFactor, impulseFactor < 1 ? 1 : 0) + " p=" + std::to_string(trustExponent)
-                                  : "";
+    const std::string k = mode == cv::epf::EPF_MODE_DEFAULT ? " k=" + fmt(impulseFactor, impulseFactor < 1 ? 1 : 0) +
+                                                                  " p=" + std::to_string(trustExponent)
+                                                            : "";
     return {"d=" + std::to_string(d) + " t=" + fmt(tau, 0) + k,
             [p](const cv::Mat& in, cv::Mat& out) { cv::epf::edgePreservingFilter(in, out, p); }};
 }
@@ -171,7 +171,8 @@ Setting plainSetting(int d, double tau) {
 }
 
 Setting gaussianSetting(int k, double sigma) {
-    return {"k=" + std::to_string(k) + " s=" + fmt(sigma, sigma < 1 ? 1 : 0), [k, sigma](const cv::Mat& in, cv::Mat& out) {
+    return {"k=" + std::to_string(k) + " s=" + fmt(sigma, sigma < 1 ? 1 : 0),
+            [k, sigma](const cv::Mat& in, cv::Mat& out) {
                 cv::GaussianBlur(in, out, cv::Size(k, 1), sigma, 0, cv::BORDER_REFLECT_101);
             }};
 }
@@ -223,7 +224,9 @@ std::vector<Method> tunedMethods(bool quick, bool plainOnly) {
     std::vector<Setting> epfDefaultGrid;
     for (int pe : epfP)
         for (double k : epfK)
-            for (Setting st : grid2(epfD, epfT, [k, pe](int d, double t) { return epfSetting(cv::epf::EPF_MODE_DEFAULT, d, t, k, pe); })) {
+            for (Setting st : grid2(epfD, epfT, [k, pe](int d, double t) {
+                     return epfSetting(cv::epf::EPF_MODE_DEFAULT, d, t, k, pe);
+                 })) {
                 // p = 1 is the lower bound of the parameter, not a grid end
                 st.onGridEdge = st.onGridEdge || atEnd(epfK, k) || (epfP.size() > 1 && pe == epfP.back());
                 epfDefaultGrid.push_back(st);
@@ -246,7 +249,8 @@ std::vector<Method> tunedMethods(bool quick, bool plainOnly) {
         {"**EPF default**", epfDefaultGrid, true},
         {"**EPF default, 4-arg API**", plainGrid, true},
         {"**EPF auto, 4-arg API**", autoGrid, true},
-        {"EPF thesis mode", grid2(epfD, epfT, [](int d, double t) { return epfSetting(cv::epf::EPF_MODE_THESIS, d, t); })},
+        {"EPF thesis mode",
+         grid2(epfD, epfT, [](int d, double t) { return epfSetting(cv::epf::EPF_MODE_THESIS, d, t); })},
         {"Bilateral", bilateral},
         {"Gaussian", grid2(gaussK, gaussS, gaussianSetting)},
         {"Median", median},
@@ -321,7 +325,7 @@ std::vector<cv::Mat> trials(const Signal& s, const NoiseModel& noise, const Nois
 }
 
 struct CellResult {
-    std::vector<Score> scores;         // per method
+    std::vector<Score> scores;          // per method
     std::vector<std::string> settings;  // chosen setting per method
     std::vector<bool> onGridEdge;       // chosen setting at an end of its grid
 };
@@ -369,7 +373,7 @@ bool strictlyBest(const std::vector<Method>& methods, const CellResult& cell, si
 /** RMSE table with the thesis value in parentheses, best per cell in bold; returns, per method, the cells
     it wins against every method that is not ours (0 for the peers). */
 std::vector<int> printRmseTable(const std::vector<Method>& methods, const std::vector<Signal>& signals,
-                   const std::vector<std::vector<CellResult>>& cells, bool withSettings) {
+                                const std::vector<std::vector<CellResult>>& cells, bool withSettings) {
     std::vector<std::string> header = {"signal", "filter"};
     for (const NoiseModel& n : kNoises) header.push_back(n.name + " RMSE (thesis)");
     for (const NoiseModel& n : kNoises) header.push_back(n.name + " PSNR");
@@ -408,7 +412,8 @@ std::vector<std::vector<CellResult>> runAll(const std::vector<Method>& methods, 
 }
 
 int run(int argc, char** argv) {
-    const Options o(argc, argv, {"--trials", "--tune-trials", "--seed", "--sigma", "--gauss-mean", "--sp", "--amplitude"},
+    const Options o(argc, argv,
+                    {"--trials", "--tune-trials", "--seed", "--sigma", "--gauss-mean", "--sp", "--amplitude"},
                     {"--quick", "--no-fixed", "--plain-only"});
     const bool quick = o.flag("--quick");
     RunConfig c;
@@ -427,10 +432,10 @@ int run(int argc, char** argv) {
 
     printPreamble(std::cout, o);
     const std::vector<Signal> signals = thesisSignals(amplitude);
-    std::cout << "Signals of " << kSamples << " samples in [0, " << fmt(amplitude, 1) << "]; Gaussian noise mean " << fmt(c.levels.mean, 1)
-              << " sigma " << fmt(c.levels.sigma, 1) << ", s&p on " << fmt(100 * c.levels.spFraction, 1)
-              << " % of samples (to the signal's min/max); " << c.testTrials << " test trials and "
-              << c.tuneTrials << " tuning trials per cell, seed " << c.seed << ".\n\n";
+    std::cout << "Signals of " << kSamples << " samples in [0, " << fmt(amplitude, 1) << "]; Gaussian noise mean "
+              << fmt(c.levels.mean, 1) << " sigma " << fmt(c.levels.sigma, 1) << ", s&p on "
+              << fmt(100 * c.levels.spFraction, 1) << " % of samples (to the signal's min/max); " << c.testTrials
+              << " test trials and " << c.tuneTrials << " tuning trials per cell, seed " << c.seed << ".\n\n";
 
     const std::vector<Method> methods = tunedMethods(quick, o.flag("--plain-only"));
     const auto cells = runAll(methods, signals, c);
@@ -459,6 +464,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-    return runMain("epf_quality_1d", argc, argv, run);
-}
+int main(int argc, char** argv) { return runMain("epf_quality_1d", argc, argv, run); }

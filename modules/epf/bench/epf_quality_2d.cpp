@@ -72,9 +72,8 @@ struct EpfSetting {
     double t;
 };
 
-const std::vector<std::string> kIssueImages = {"baboon", "fruits",  "building", "butterfly",
-                                               "home",   "orange",  "apple",    "messi5",
-                                               "board",  "aero1",   "leuvenA",  "squirrel_cls"};
+const std::vector<std::string> kIssueImages = {"baboon", "fruits", "building", "butterfly", "home",    "orange",
+                                               "apple",  "messi5", "board",    "aero1",     "leuvenA", "squirrel_cls"};
 
 std::vector<Image> loadImages(const std::string& dir, const std::vector<std::string>& names) {
     if (!fs::is_directory(dir))
@@ -117,9 +116,11 @@ std::vector<Method> table1Methods(const Options& o) {
         {"bilateral(9,110,5)", [](const cv::Mat& in, cv::Mat& out) { cv::bilateralFilter(in, out, 9, 110, 5); }},
         {"NLM(7,7,7,21)",
          [](const cv::Mat& in, cv::Mat& out) { cv::fastNlMeansDenoisingColored(in, out, 7, 7, 7, 21); }},
-        {"Gaussian 5x5 s2", [](const cv::Mat& in, cv::Mat& out) { cv::GaussianBlur(in, out, {5, 5}, 2); }},
-        {"ximgproc(9,20)",
-         [](const cv::Mat& in, cv::Mat& out) { cv::ximgproc::edgePreservingFilter(in, out, 9, 20); }},
+        {"Gaussian 5x5 s2",
+         [](const cv::Mat& in, cv::Mat& out) {
+             cv::GaussianBlur(in, out, {5, 5}, 2);
+         }},
+        {"ximgproc(9,20)", [](const cv::Mat& in, cv::Mat& out) { cv::ximgproc::edgePreservingFilter(in, out, 9, 20); }},
         epfMethod(o, cv::epf::EPF_MODE_THESIS, o.integer("--thesis-d", 11), o.real("--thesis-t", 10)),
         epfMethod(o, cv::epf::EPF_MODE_THESIS, 5, 50),  // best thesis-mode setting of the --grid table
         epfMethod(o, cv::epf::EPF_MODE_DEFAULT, 5, 20),
@@ -146,8 +147,7 @@ void saveCrops(const fs::path& file, const cv::Mat& clean, const std::vector<cv:
         const std::string& n = methods[m].name;
         const bool shown = n == "noisy" || n.rfind("median", 0) == 0 || n.rfind("bilateral", 0) == 0 ||
                            n.rfind("epf default", 0) == 0 || n.rfind("epf thesis (11", 0) == 0;
-        if (shown)
-            addTile(results[m], n + " " + fmt(epf_protocol::psnr(clean, results[m]), 2) + " dB");
+        if (shown) addTile(results[m], n + " " + fmt(epf_protocol::psnr(clean, results[m]), 2) + " dB");
     }
     cv::Mat strip;
     cv::hconcat(tiles, strip);
@@ -220,7 +220,8 @@ std::vector<Method> epfGrid(const Options& o, int mode) {
     std::vector<Method> grid;
     const bool quick = o.flag("--quick");
     for (int d : o.intList("--grid-d", quick ? std::vector<int>{9} : std::vector<int>{3, 5, 7, 9, 11, 15}))
-        for (double t : o.realList("--grid-t", quick ? std::vector<double>{20} : std::vector<double>{10, 20, 30, 40, 50, 80, 120, 160}))
+        for (double t : o.realList(
+                 "--grid-t", quick ? std::vector<double>{20} : std::vector<double>{10, 20, 30, 40, 50, 80, 120, 160}))
             grid.push_back(epfMethod(o, mode, d, t));
     return grid;
 }
@@ -228,7 +229,8 @@ std::vector<Method> epfGrid(const Options& o, int mode) {
 std::vector<Method> medianGrid(bool quick) {
     std::vector<Method> grid;
     for (int k : quick ? std::vector<int>{3} : std::vector<int>{3, 5, 7})
-        grid.push_back({"k=" + std::to_string(k), [k](const cv::Mat& in, cv::Mat& out) { cv::medianBlur(in, out, k); }});
+        grid.push_back(
+            {"k=" + std::to_string(k), [k](const cv::Mat& in, cv::Mat& out) { cv::medianBlur(in, out, k); }});
     return grid;
 }
 
@@ -237,8 +239,9 @@ std::vector<Method> bilateralGrid(bool quick) {
     for (int d : quick ? std::vector<int>{9} : std::vector<int>{5, 9, 13})
         for (double sc : quick ? std::vector<double>{110} : std::vector<double>{20, 40, 80, 110, 160})
             for (double ss : quick ? std::vector<double>{5} : std::vector<double>{2, 3, 5})
-                grid.push_back({"d=" + std::to_string(d) + " sc=" + fmt(sc, 0) + " ss=" + fmt(ss, 0),
-                                [d, sc, ss](const cv::Mat& in, cv::Mat& out) { cv::bilateralFilter(in, out, d, sc, ss); }});
+                grid.push_back(
+                    {"d=" + std::to_string(d) + " sc=" + fmt(sc, 0) + " ss=" + fmt(ss, 0),
+                     [d, sc, ss](const cv::Mat& in, cv::Mat& out) { cv::bilateralFilter(in, out, d, sc, ss); }});
     return grid;
 }
 
@@ -250,7 +253,8 @@ void printTable2(const Options& o, const std::vector<Image>& images, uint64_t se
     for (const auto& [sigma, thesisValue] : sigmas) {
         std::vector<cv::Mat> noisy;
         for (size_t i = 0; i < images.size(); ++i)
-            noisy.push_back(epf_protocol::addThesisNoise(images[i].clean, seed + 1000 * uint64_t(sigma) + i, sigma, 0.0));
+            noisy.push_back(
+                epf_protocol::addThesisNoise(images[i].clean, seed + 1000 * uint64_t(sigma) + i, sigma, 0.0));
         const Method identity{"", [](const cv::Mat& in, cv::Mat& out) { in.copyTo(out); }};
         const GridResult none = bestOf({identity}, images, noisy);
         const GridResult med = bestOf(medianGrid(quick), images, noisy);
@@ -301,7 +305,8 @@ struct NoiseModel {
 };
 
 const std::vector<NoiseModel> kModels = {
-    {"whole4", "whole-pixel impulses 4 % + Gaussian sigma 5", 5, epf_protocol::Impulses::wholePixel, 0.04, false, false},
+    {"whole4", "whole-pixel impulses 4 % + Gaussian sigma 5", 5, epf_protocol::Impulses::wholePixel, 0.04, false,
+     false},
     {"elem5", "per-element impulses 5 %", 0, epf_protocol::Impulses::perElement, 0.05, false, false},
     {"elem20", "per-element impulses 20 %", 0, epf_protocol::Impulses::perElement, 0.20, false, false},
     {"random10", "random-valued impulses 10 %", 0, epf_protocol::Impulses::randomValued, 0.10, false, false},
@@ -309,8 +314,8 @@ const std::vector<NoiseModel> kModels = {
     {"gauss5", "Gaussian sigma 5", 5, epf_protocol::Impulses::none, 0, false, false},
     {"gauss10", "Gaussian sigma 10", 10, epf_protocol::Impulses::none, 0, false, false},
     {"gauss30", "Gaussian sigma 30", 30, epf_protocol::Impulses::none, 0, false, false},
-    {"thesis", "thesis 2.3.3: sigma 5 + impulses on one channel of 4 % of the pixels", 5,
-     epf_protocol::Impulses::none, 0.04, false, true},
+    {"thesis", "thesis 2.3.3: sigma 5 + impulses on one channel of 4 % of the pixels", 5, epf_protocol::Impulses::none,
+     0.04, false, true},
 };
 
 cv::Mat corrupt(const NoiseModel& m, const cv::Mat& clean, uint64_t seed) {
@@ -356,35 +361,41 @@ std::vector<Peer> modelPeers(bool quick) {
     peers.push_back({"noisy", {{"", [](const cv::Mat& in, cv::Mat& out) { in.copyTo(out); }}}});
     std::vector<Method> median;
     for (int k : pick(IV{3, 5}, IV{3}))
-        median.push_back({"k=" + std::to_string(k), [k](const cv::Mat& in, cv::Mat& out) { cv::medianBlur(in, out, k); }});
+        median.push_back(
+            {"k=" + std::to_string(k), [k](const cv::Mat& in, cv::Mat& out) { cv::medianBlur(in, out, k); }});
     peers.push_back({"median", median});
     peers.push_back({"bilateral", bilateralSettings(pick(IV{5, 9}, IV{5}), pick(DV{20, 40, 80, 160}, DV{40}),
                                                     pick(DV{2, 5}, DV{2}), false)});
     std::vector<Method> nlm;
     for (double h : pick(DV{5, 10, 20, 30}, DV{10}))
         nlm.push_back({"h=" + fmt(h, 0), [h](const cv::Mat& in, cv::Mat& out) {
-                           if (in.channels() == 1) cv::fastNlMeansDenoising(in, out, (float)h, 7, 21);
-                           else cv::fastNlMeansDenoisingColored(in, out, (float)h, (float)h, 7, 21);
+                           if (in.channels() == 1)
+                               cv::fastNlMeansDenoising(in, out, (float)h, 7, 21);
+                           else
+                               cv::fastNlMeansDenoisingColored(in, out, (float)h, (float)h, 7, 21);
                        }});
     peers.push_back({"NLM", nlm});
     std::vector<Method> dct;
     for (double sg : pick(DV{5, 10, 20, 40}, DV{10}))
-        dct.push_back({"s=" + fmt(sg, 0), [sg](const cv::Mat& in, cv::Mat& out) { cv::xphoto::dctDenoising(in, out, sg, 8); }});
+        dct.push_back(
+            {"s=" + fmt(sg, 0), [sg](const cv::Mat& in, cv::Mat& out) { cv::xphoto::dctDenoising(in, out, sg, 8); }});
     peers.push_back({"DCT", dct});
-    peers.push_back({"guided", grid2(pick(IV{1, 2, 4}, IV{2}), pick(DV{50, 200, 800, 3200}, DV{200}), [](int r, double eps) {
-                         return Method{"r=" + std::to_string(r) + " eps=" + fmt(eps, 0), [r, eps](const cv::Mat& in, cv::Mat& out) {
-                                           cv::ximgproc::guidedFilter(in, in, out, r, eps);
-                                       }};
-                     })});
+    peers.push_back(
+        {"guided", grid2(pick(IV{1, 2, 4}, IV{2}), pick(DV{50, 200, 800, 3200}, DV{200}), [](int r, double eps) {
+             return Method{"r=" + std::to_string(r) + " eps=" + fmt(eps, 0), [r, eps](const cv::Mat& in, cv::Mat& out) {
+                               cv::ximgproc::guidedFilter(in, in, out, r, eps);
+                           }};
+         })});
     peers.push_back({"median 3 + bilateral", bilateralSettings(pick(IV{5, 9}, IV{5}), pick(DV{20, 40, 80}, DV{40}),
                                                                pick(DV{2, 5}, DV{2}), true)});
-    peers.push_back({"epf default", grid2(pick(IV{3, 5, 7, 9}, IV{5}), pick(DV{5, 10, 15, 20, 30, 40, 60, 80, 120, 160}, DV{20}),
-                                          [](int d, double t) {
-                                              return Method{"d=" + std::to_string(d) + " t=" + fmt(t, 0),
-                                                            [d, t](const cv::Mat& in, cv::Mat& out) {
-                                                                cv::epf::edgePreservingFilter(in, out, d, t);
-                                                            }};
-                                          })});
+    peers.push_back(
+        {"epf default", grid2(pick(IV{3, 5, 7, 9}, IV{5}), pick(DV{5, 10, 15, 20, 30, 40, 60, 80, 120, 160}, DV{20}),
+                              [](int d, double t) {
+                                  return Method{"d=" + std::to_string(d) + " t=" + fmt(t, 0),
+                                                [d, t](const cv::Mat& in, cv::Mat& out) {
+                                                    cv::epf::edgePreservingFilter(in, out, d, t);
+                                                }};
+                              })});
     std::vector<Method> autoT;
     for (int d : pick(IV{3, 5, 7, 9}, IV{5}))
         autoT.push_back({"d=" + std::to_string(d), [d](const cv::Mat& in, cv::Mat& out) {
@@ -443,12 +454,13 @@ std::vector<cv::Mat> corruptAll(const NoiseModel& m, const std::vector<Image>& i
 
 void printModels(const Options& o, const std::string& dir, uint64_t seed) {
     const bool quick = o.flag("--quick");
-    std::vector<std::string> tuneNames = nameList(o, "--tune-images", {"apple", "building", "butterfly", "fruits", "home"});
+    std::vector<std::string> tuneNames =
+        nameList(o, "--tune-images", {"apple", "building", "butterfly", "fruits", "home"});
     std::vector<std::string> reportNames =
         nameList(o, "--report-images", {"baboon", "orange", "messi5", "board", "aero1", "leuvenA", "squirrel_cls"});
-    std::vector<std::string> greyNames = nameList(o, "--grey-report-images",
-                                                  {"baboon", "orange", "messi5", "board", "aero1", "leuvenA",
-                                                   "squirrel_cls", "aero3", "stuff", "smarties"});
+    std::vector<std::string> greyNames = nameList(
+        o, "--grey-report-images",
+        {"baboon", "orange", "messi5", "board", "aero1", "leuvenA", "squirrel_cls", "aero3", "stuff", "smarties"});
     if (quick) tuneNames.resize(1), reportNames.resize(1), greyNames.resize(1);
     const std::vector<Image> tuneColour = loadImages(dir, tuneNames), reportColour = loadImages(dir, reportNames);
     const std::vector<Image> tuneGrey = greyVersions(tuneColour), reportGrey = greyVersions(loadImages(dir, greyNames));
@@ -459,25 +471,30 @@ void printModels(const Options& o, const std::string& dir, uint64_t seed) {
     }
     std::vector<Peer> peers = modelPeers(quick);
     if (o.flag("--fast-peers"))  // tuning runs of our filter: without the slow peers (NLM, DCT)
-        peers.erase(std::remove_if(peers.begin(), peers.end(), [](const Peer& p) { return p.name == "NLM" || p.name == "DCT"; }),
+        peers.erase(std::remove_if(peers.begin(), peers.end(),
+                                   [](const Peer& p) { return p.name == "NLM" || p.name == "DCT"; }),
                     peers.end());
     if (o.flag("--slow-peers"))  // only the slow peers (NLM, DCT) next to the epf rows, to run separately
-        peers.erase(std::remove_if(peers.begin(), peers.end(), [](const Peer& p) {
-                        return p.name != "noisy" && p.name != "NLM" && p.name != "DCT" && p.name.rfind("epf", 0) != 0;
-                    }),
+        peers.erase(std::remove_if(peers.begin(), peers.end(),
+                                   [](const Peer& p) {
+                                       return p.name != "noisy" && p.name != "NLM" && p.name != "DCT" &&
+                                              p.name.rfind("epf", 0) != 0;
+                                   }),
                     peers.end());
     std::vector<std::string> header = {"noise model"};
     for (const Peer& p : peers) header.push_back(p.name);
     header.insert(header.end(), {"auto - default [dB]", "epf default best on"});
     Table table(header);
     for (size_t mi = 0; mi < keys.size(); ++mi) {
-        const auto it = std::find_if(kModels.begin(), kModels.end(), [&](const NoiseModel& m) { return m.key == keys[mi]; });
+        const auto it =
+            std::find_if(kModels.begin(), kModels.end(), [&](const NoiseModel& m) { return m.key == keys[mi]; });
         if (it == kModels.end()) throw UsageError{"option --models: unknown model '" + keys[mi] + "'"};
         const NoiseModel& m = *it;
         const std::vector<Image>& tune = m.grey ? tuneGrey : tuneColour;
         const std::vector<Image>& report = m.grey ? reportGrey : reportColour;
         const uint64_t modelSeed = seed + 100000ull * uint64_t(it - kModels.begin() + 1);
-        const std::vector<cv::Mat> tuneNoisy = corruptAll(m, tune, modelSeed), reportNoisy = corruptAll(m, report, modelSeed + 500);
+        const std::vector<cv::Mat> tuneNoisy = corruptAll(m, tune, modelSeed),
+                                   reportNoisy = corruptAll(m, report, modelSeed + 500);
         std::vector<std::string> row = {m.label};
         std::vector<std::vector<double>> results;
         for (const Peer& p : peers) {
@@ -507,8 +524,9 @@ void printModels(const Options& o, const std::string& dir, uint64_t seed) {
     for (const std::string& n : greyNames) std::cout << n << " ";
     std::cout << "in grey).\n\n";
     table.print(std::cout);
-    std::cout << "\n\"epf default best on\": reporting images where epf default beats every peer (strictly higher PSNR, "
-                 "epf rows excluded).\n\n";
+    std::cout
+        << "\n\"epf default best on\": reporting images where epf default beats every peer (strictly higher PSNR, "
+           "epf rows excluded).\n\n";
 }
 
 int run(int argc, char** argv) {
@@ -546,6 +564,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-    return runMain("epf_quality_2d", argc, argv, run);
-}
+int main(int argc, char** argv) { return runMain("epf_quality_2d", argc, argv, run); }

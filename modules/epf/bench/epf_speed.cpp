@@ -22,7 +22,6 @@ using namespace epf_bench;
 
 namespace {
 
-
 double timed(int threads, int runs, const std::function<void()>& fn) {
     cv::setNumThreads(threads);
     return medianMs(fn, runs);
@@ -132,7 +131,8 @@ void memoryAndIdentity(const std::string& dir, bool quick) {
             before = heap_counter::current();
             heap_counter::resetPeak();
             cv::ximgproc::edgePreservingFilter(src, dst, 9, 20);
-            t.add({"ximgproc::edgePreservingFilter(src, dst, 9, 20)", "1", fmt((heap_counter::peak() - before) / px, 1), "-"});
+            t.add({"ximgproc::edgePreservingFilter(src, dst, 9, 20)", "1", fmt((heap_counter::peak() - before) / px, 1),
+                   "-"});
         }
     }
     std::cout << "### D. Memory (" << src.cols << "x" << src.rows << " 8UC3, d = 9; dst preallocated)\n\n";
@@ -170,6 +170,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-    return runMain("epf_speed", argc, argv, run);
-}
+int main(int argc, char** argv) { return runMain("epf_speed", argc, argv, run); }

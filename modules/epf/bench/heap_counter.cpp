@@ -21,8 +21,7 @@ void* counted(void* p) {
     if (p) {
         const long long now = g_current.fetch_add((long long)malloc_usable_size(p)) + (long long)malloc_usable_size(p);
         long long prev = g_peak.load();
-        while (now > prev && !g_peak.compare_exchange_weak(prev, now)) {
-        }
+        while (now > prev && !g_peak.compare_exchange_weak(prev, now)) {}
     }
     return p;
 }

@@ -102,12 +102,15 @@ struct Tap {
 };
 
 /** Universal-intrinsic register of the work type. */
-template <typename WT> struct SimdOf;
-template <> struct SimdOf<float> {
+template <typename WT>
+struct SimdOf;
+template <>
+struct SimdOf<float> {
     typedef v_float32x4 V;
     static V all(float x) { return v_setall_f32(x); }
 };
-template <> struct SimdOf<double> {
+template <>
+struct SimdOf<double> {
     typedef v_float64x2 V;
     static V all(double x) { return v_setall_f64(x); }
 };
@@ -125,8 +128,10 @@ inline void tapRow(const WT* src, WT* dst, size_t run, const Tap<WT>* taps, int 
         if (!UNIT) a0 *= w[0], a1 *= w[0];
         for (int t = 1; t < n; ++t) {
             const V b0 = v_load(s + taps[t].offset), b1 = v_load(s + taps[t].offset + lanes);
-            if (UNIT) a0 += b0, a1 += b1;
-            else a0 += w[t] * b0, a1 += w[t] * b1;
+            if (UNIT)
+                a0 += b0, a1 += b1;
+            else
+                a0 += w[t] * b0, a1 += w[t] * b1;
         }
         v_store(dst + j, a0);
         v_store(dst + j + lanes, a1);
@@ -153,9 +158,12 @@ struct TapKernel {
     /** dst[j] = sum_t w_t src[j + o_t] for j < run. */
     void row(const WT* src, WT* dst, size_t run) const {
         const int n = (int)taps.size();
-        if (unit) tapRow<0, true>(src, dst, run, taps.data(), n, w.data());
-        else if (n == 3) tapRow<3, false>(src, dst, run, taps.data(), n, w.data());
-        else tapRow<0, false>(src, dst, run, taps.data(), n, w.data());
+        if (unit)
+            tapRow<0, true>(src, dst, run, taps.data(), n, w.data());
+        else if (n == 3)
+            tapRow<3, false>(src, dst, run, taps.data(), n, w.data());
+        else
+            tapRow<0, false>(src, dst, run, taps.data(), n, w.data());
     }
 };
 
@@ -248,8 +256,8 @@ bool runsAsRunningBox(const std::vector<double>& kernel, size_t stride) {
     The result always lives in `a` or `b` (a copy when no axis needs a pass, unless mayReturnInput);
     `in` must not. */
 template <typename WT>
-Block<WT> separableFilter(const Block<WT>& in, const std::vector<std::vector<double>>& kernels,
-                          Buffer<WT>& a, Buffer<WT>& b, bool mayReturnInput = false) {
+Block<WT> separableFilter(const Block<WT>& in, const std::vector<std::vector<double>>& kernels, Buffer<WT>& a,
+                          Buffer<WT>& b, bool mayReturnInput = false) {
     Block<WT> cur = in;
     Buffer<WT>* target = &a;
     for (int ax = 0; ax < in.dims(); ++ax) {
@@ -259,8 +267,10 @@ Block<WT> separableFilter(const Block<WT>& in, const std::vector<std::vector<dou
         margin[ax] = r;
         Block<WT> next = makeBlock(*target, shrink(cur.ext, margin), cur.cn);
         CV_Assert(next.data != cur.data);
-        if (runsAsRunningBox<WT>(kernels[ax], cur.stride(ax))) boxRunning(cur, next, ax, r);
-        else applyTaps(cur, next, margin, axisTaps(cur, ax, kernels[ax]));
+        if (runsAsRunningBox<WT>(kernels[ax], cur.stride(ax)))
+            boxRunning(cur, next, ax, r);
+        else
+            applyTaps(cur, next, margin, axisTaps(cur, ax, kernels[ax]));
         cur = next;
         target = (target == &a) ? &b : &a;
     }

@@ -101,7 +101,8 @@ void windowMomentsRun(const WT* psi, int cnRuntime, WT* g, int cnG, size_t n) {
     for (; e < n; ++e) {
         const WT* p = psi + e * cn;
         WT* q = g + e * cnG;
-        if (CN == 3) O::forward(p[0], p[1], p[2], q[0], q[1], q[2], O::k3(), O::k2(), O::k6());
+        if (CN == 3)
+            O::forward(p[0], p[1], p[2], q[0], q[1], q[2], O::k3(), O::k2(), O::k6());
         else
             for (int c = 0; c < cn; ++c) q[c] = p[c];
         for (int c = 0; c < cn; ++c) q[cn + c] = q[c] * q[c];
@@ -217,8 +218,8 @@ inline void combinePixel(const WT* g, const WT* x, T* d, int cnRuntime) {
         typedef Opponent<WT> O;
         WT y0, y1, y2, p0, p1, p2;
         O::forward(x[0], x[1], x[2], y0, y1, y2, O::k3(), O::k2(), O::k6());
-        O::inverse((B[0] - C[0] * y0) * inv, (B[1] - C[1] * y1) * inv, (B[2] - C[2] * y2) * inv, p0, p1, p2,
-                   O::k3(), O::k2(), O::k6());
+        O::inverse((B[0] - C[0] * y0) * inv, (B[1] - C[1] * y1) * inv, (B[2] - C[2] * y2) * inv, p0, p1, p2, O::k3(),
+                   O::k2(), O::k6());
         d[0] = saturate_cast<T>(x[0] + p0);
         d[1] = saturate_cast<T>(x[1] + p1);
         d[2] = saturate_cast<T>(x[2] + p2);
@@ -270,7 +271,9 @@ inline int combineRowRgb(const float* g, const float* x, T* d, ptrdiff_t step, i
     return j;
 }
 template <typename T>
-inline int combineRowRgb(const double*, const double*, T*, ptrdiff_t, int, int) { return 0; }
+inline int combineRowRgb(const double*, const double*, T*, ptrdiff_t, int, int) {
+    return 0;
+}
 
 /** combinePixel along `len` elements: g holds their gathered terms (cnF values each); `room` elements of
     the row start at d (at least len; the vector store may write into those after the len, which are
@@ -281,7 +284,6 @@ inline void combineRow(const WT* g, int cnF, const WT* x, T* d, ptrdiff_t step, 
     if (CN == 3 && cnF == 8) j = combineRowRgb(g, x, d, step, len, room);
     for (; j < len; ++j) combinePixel<CN>(g + (size_t)j * cnF, x + (size_t)j * cn, d + j * step, cn);
 }
-
 
 /** combinePixel for every element of the slab, written straight into dst. */
 template <int CN, typename T, typename WT>
@@ -360,8 +362,10 @@ struct BoxRow {
     }
     /** The sums of elements [j0, j1) into out; ranges follow each other from element 0. */
     void run(int j0, int j1, WT* out) {
-        if (nv == 2) runningRow2(acc[0], acc[1], p, out, j0, j1, len, r, cnF);  // colour data
-        else runningRow(acc, nv, p, out, j0, j1, len, r, cnF);
+        if (nv == 2)
+            runningRow2(acc[0], acc[1], p, out, j0, j1, len, r, cnF);  // colour data
+        else
+            runningRow(acc, nv, p, out, j0, j1, len, r, cnF);
     }
 };
 
@@ -409,7 +413,12 @@ struct SmoothedRows {
     WT* scratch;  //!< scratchValues(): one row of x
     int next;
     SmoothedRows(const Block<WT>& x_, const std::vector<double>& taps, int r0_, int r1_)
-        : x(x_), down(axisTaps(x_, 0, taps)), along(axisTaps(x_, 1, taps)), r0(r0_), r1(r1_), scratch(nullptr),
+        : x(x_),
+          down(axisTaps(x_, 0, taps)),
+          along(axisTaps(x_, 1, taps)),
+          r0(r0_),
+          r1(r1_),
+          scratch(nullptr),
           next(0) {}
     size_t scratchValues() const { return (size_t)x.ext[1] * x.cn; }
     int rows() const { return x.ext[0] - 2 * r0; }
@@ -518,8 +527,8 @@ Block<WT> windowTermsLastAxis(const Rows& partial, int r, int cn, double weightS
     saves writing and re-reading the gathered block. `partial` gives the rows of the terms summed over all
     other axes. */
 template <int CN, typename T, typename WT, typename Rows>
-void gatherLastAxisAndCombine(Rows&& partial, int r, const Block<WT>& x, const std::vector<int>& xMargin,
-                              Mat& dst, const FilterPlan& plan, const Slab& slab) {
+void gatherLastAxisAndCombine(Rows&& partial, int r, const Block<WT>& x, const std::vector<int>& xMargin, Mat& dst,
+                              const FilterPlan& plan, const Slab& slab) {
     const int cn = CN > 0 ? CN : plan.cn, cnF = partial.cn();
     const ptrdiff_t step = dstElementStep<T>(dst, plan);
     std::vector<int> outExt(partial.ext());
@@ -606,14 +615,15 @@ void defaultSlab(const Mat& src, Mat& dst, const FilterPlan& plan, const BorderM
     const bool fused = fusedLastAxisApplies<WT>(plan, momentChannels<WT>(plan.cn)) &&
                        fusedLastAxisApplies<WT>(plan, termChannels<WT>(plan.cn));
     const std::vector<int> psiExt = shrink(x.ext, plan.smoothRadius);
-    if (fused && smoothingRunsAsRows<WT>(plan, x.ext) && outerRunsAsRows<WT>(plan, psiExt, momentChannels<WT>(plan.cn)) &&
+    if (fused && smoothingRunsAsRows<WT>(plan, x.ext) &&
+        outerRunsAsRows<WT>(plan, psiExt, momentChannels<WT>(plan.cn)) &&
         outerRunsAsRows<WT>(plan, shrink(psiExt, wr), termChannels<WT>(plan.cn))) {
         streamedSteps<CN, T>(x, xMargin, dst, plan, slab, wb.raw);  // raw is free now
         return;
     }
     const Block<WT> psi = presmooth(x, plan, wb.p, wb.q);  // margin 2 wr
     if (!fused) {
-        const Block<WT> g = windowMoments<CN>(psi, wb.raw);     // raw is free now
+        const Block<WT> g = windowMoments<CN>(psi, wb.raw);      // raw is free now
         const Block<WT> sums = windowSums(g, plan, wb.p, wb.q);  // margin wr
         const Block<WT> terms = windowTerms<CN>(sums, plan.cn, wsum, plan.threshold, plan.trustExponent, wb.raw);
         const Block<WT> gathered = windowSums(terms, plan, wb.p, wb.q);  // margin 0
@@ -633,14 +643,23 @@ void defaultSlab(const Mat& src, Mat& dst, const FilterPlan& plan, const BorderM
 
 template <typename T, typename WT>
 void runDefault(const Mat& src, Mat& dst, const FilterPlan& plan, std::vector<Workspace>& pool) {
-    const BorderMaps bm(plan, margins(plan.smoothRadius, 1, plan.windowRadius, 2, plan.impulseRadius, 2 * plan.impulsePasses));
+    const BorderMaps bm(
+        plan, margins(plan.smoothRadius, 1, plan.windowRadius, 2, plan.impulseRadius, 2 * plan.impulsePasses));
     runSlabs(plan, pool, [&](const Slab& slab, Workspace& ws) {
         WorkBuffers<WT>& wb = ws.get<WT>();
         switch (plan.cn) {
-        case 1: defaultSlab<1, T, WT>(src, dst, plan, bm, slab, wb); break;
-        case 3: defaultSlab<3, T, WT>(src, dst, plan, bm, slab, wb); break;
-        case 4: defaultSlab<4, T, WT>(src, dst, plan, bm, slab, wb); break;
-        default: defaultSlab<0, T, WT>(src, dst, plan, bm, slab, wb); break;
+            case 1:
+                defaultSlab<1, T, WT>(src, dst, plan, bm, slab, wb);
+                break;
+            case 3:
+                defaultSlab<3, T, WT>(src, dst, plan, bm, slab, wb);
+                break;
+            case 4:
+                defaultSlab<4, T, WT>(src, dst, plan, bm, slab, wb);
+                break;
+            default:
+                defaultSlab<0, T, WT>(src, dst, plan, bm, slab, wb);
+                break;
         }
     });
 }

@@ -9,16 +9,15 @@ namespace epf {
 namespace {
 
 /** The default mode in the best build of its kernels for this CPU (cpu_namespace.hpp). */
-void filterDefaultForCpu(const Mat& src, Mat& dst, const detail::FilterPlan& plan, std::vector<detail::Workspace>& pool) {
+void filterDefaultForCpu(const Mat& src, Mat& dst, const detail::FilterPlan& plan,
+                         std::vector<detail::Workspace>& pool) {
 #ifdef RV_HAVE_CPU_VARIANT_AVX2
     if (checkHardwareSupport(CV_CPU_AVX2)) return detail::avx2::filterDefault(src, dst, plan, pool);
 #endif
     detail::baseline::filterDefault(src, dst, plan, pool);
 }
 
-bool overlaps(const Mat& a, const Mat& b) {
-    return a.datastart < b.dataend && b.datastart < a.dataend;
-}
+bool overlaps(const Mat& a, const Mat& b) { return a.datastart < b.dataend && b.datastart < a.dataend; }
 
 void run(InputArray _src, OutputArray _dst, const EdgePreservingParams& params, std::vector<detail::Workspace>& pool) {
     if (_src.empty()) CV_Error(Error::StsBadArg, "src is empty");
@@ -31,8 +30,10 @@ void run(InputArray _src, OutputArray _dst, const EdgePreservingParams& params, 
     _dst.create(src.dims, src.size.p, src.type());
     Mat dst = _dst.getMat();
     if (overlaps(src, dst)) src = src.clone();  // in-place: every output reads a neighbourhood of inputs
-    if (plan.mode == EPF_MODE_THESIS) detail::filterThesis(src, dst, plan, pool);
-    else filterDefaultForCpu(src, dst, plan, pool);
+    if (plan.mode == EPF_MODE_THESIS)
+        detail::filterThesis(src, dst, plan, pool);
+    else
+        filterDefaultForCpu(src, dst, plan, pool);
 }
 
 EdgePreservingParams paramsFor(int d, double threshold) {
@@ -97,8 +98,9 @@ void edgePreservingFilter1D(InputArray src, OutputArray dst, int d, double thres
     if (src.empty()) CV_Error(Error::StsBadArg, "src is empty");
     const Mat s = src.getMat();
     if (s.dims > 2 || (s.rows != 1 && s.cols != 1))
-        CV_Error_(Error::StsBadArg, ("src must be a 1-D signal (1 x n or n x 1, or a std::vector), got %d dims of %d x %d",
-                                     s.dims, s.rows, s.cols));
+        CV_Error_(Error::StsBadArg,
+                  ("src must be a 1-D signal (1 x n or n x 1, or a std::vector), got %d dims of %d x %d", s.dims,
+                   s.rows, s.cols));
     edgePreservingFilter(src, dst, paramsFor(d, threshold));
 }
 

@@ -29,16 +29,19 @@ std::vector<int> windowPerAxis(const Mat& src, const std::vector<int>& matAxis, 
         std::vector<int> out;
         for (int k = 0; k < src.dims; ++k) {
             const bool effective = std::find(matAxis.begin(), matAxis.end(), k) != matAxis.end();
-            if (effective) out.push_back(ws[k]);
+            if (effective)
+                out.push_back(ws[k]);
             else if (ws[k] != 1)
                 CV_Error_(Error::StsBadArg, ("windowSize[%d]=%d but the data has a single element along axis %d; "
-                                             "use 1 there", k, ws[k], k));
+                                             "use 1 there",
+                                             k, ws[k], k));
         }
         if (out.empty()) out.push_back(1);
         return out;
     }
     CV_Error_(Error::StsBadArg, ("windowSize has %d entries; give 1, %d (one per non-singleton axis) or %d (one per "
-                                 "Mat axis)", (int)ws.size(), n, src.dims));
+                                 "Mat axis)",
+                                 (int)ws.size(), n, src.dims));
 }
 
 std::vector<double> gaussianTaps(int ksize, double sigma) {
@@ -56,8 +59,10 @@ void buildWindow(FilterPlan& p) {
     p.windowTaps.assign(n, {});
     for (int a = 0; a < n; ++a) {
         const int r = p.windowRadius[a];
-        if (p.windowShape == EPF_WINDOW_GAUSSIAN && r > 0) p.windowTaps[a] = gaussianTaps(2 * r + 1, (2 * r + 1) / 4.0);
-        else p.windowTaps[a].assign(2 * r + 1, 1.0);
+        if (p.windowShape == EPF_WINDOW_GAUSSIAN && r > 0)
+            p.windowTaps[a] = gaussianTaps(2 * r + 1, (2 * r + 1) / 4.0);
+        else
+            p.windowTaps[a].assign(2 * r + 1, 1.0);
     }
     p.separable = p.windowShape != EPF_WINDOW_DISC;
     p.mask.clear();
@@ -114,43 +119,51 @@ void checkParams(const EdgePreservingParams& params) {
         const int w = params.windowSize[k];
         if (w < 1) CV_Error_(Error::StsBadArg, ("windowSize[%d]=%d must be >= 1", (int)k, w));
         if (w % 2 == 0)
-            CV_Error_(Error::StsBadArg, ("windowSize[%d]=%d must be odd: windows are centred on the element", (int)k, w));
+            CV_Error_(Error::StsBadArg,
+                      ("windowSize[%d]=%d must be odd: windows are centred on the element", (int)k, w));
     }
     if (!std::isfinite(params.threshold) || (params.threshold < 0 && params.threshold != EPF_THRESHOLD_AUTO))
-        CV_Error_(Error::StsBadArg, ("threshold=%g must be finite and >= 0, or EPF_THRESHOLD_AUTO (-1)", params.threshold));
+        CV_Error_(Error::StsBadArg,
+                  ("threshold=%g must be finite and >= 0, or EPF_THRESHOLD_AUTO (-1)", params.threshold));
     if (!std::isfinite(params.impulseFactor) || params.impulseFactor < 0)
-        CV_Error_(Error::StsBadArg, ("impulseFactor=%g must be finite and >= 0 (0 = no impulse stage)", params.impulseFactor));
+        CV_Error_(Error::StsBadArg,
+                  ("impulseFactor=%g must be finite and >= 0 (0 = no impulse stage)", params.impulseFactor));
     if (params.trustExponent < 1 || params.trustExponent > 8)
         CV_Error_(Error::StsBadArg, ("trustExponent=%d must be an integer from 1 to 8", params.trustExponent));
     if (params.smoothingKernel < 1 || params.smoothingKernel % 2 == 0)
-        CV_Error_(Error::StsBadArg, ("smoothingKernel=%d must be odd and >= 1 (1 = no pre-smoothing)", params.smoothingKernel));
+        CV_Error_(Error::StsBadArg,
+                  ("smoothingKernel=%d must be odd and >= 1 (1 = no pre-smoothing)", params.smoothingKernel));
     if (params.smoothingKernel > 1 && !(std::isfinite(params.smoothingSigma) && params.smoothingSigma > 0))
         CV_Error_(Error::StsBadArg, ("smoothingSigma=%g must be finite and > 0", params.smoothingSigma));
     if (!supportedBorder(params.borderType))
         CV_Error_(Error::StsBadArg, ("borderType=%d: use BORDER_REFLECT_101, BORDER_REFLECT, BORDER_REPLICATE or "
-                                     "BORDER_WRAP", params.borderType));
+                                     "BORDER_WRAP",
+                                     params.borderType));
     if (params.windowShape < EPF_WINDOW_RECT || params.windowShape > EPF_WINDOW_GAUSSIAN)
-        CV_Error_(Error::StsBadArg, ("windowShape=%d: use EPF_WINDOW_RECT, EPF_WINDOW_DISC or EPF_WINDOW_GAUSSIAN",
-                                     params.windowShape));
+        CV_Error_(Error::StsBadArg,
+                  ("windowShape=%d: use EPF_WINDOW_RECT, EPF_WINDOW_DISC or EPF_WINDOW_GAUSSIAN", params.windowShape));
     if (params.distanceNorm != NORM_L2 && params.distanceNorm != NORM_L1 && params.distanceNorm != NORM_INF)
         CV_Error_(Error::StsBadArg, ("distanceNorm=%d: use NORM_L2, NORM_L1 or NORM_INF", params.distanceNorm));
     if (params.mode == EPF_MODE_DEFAULT && params.distanceNorm != NORM_L2)
         CV_Error_(Error::StsBadArg, ("distanceNorm=%d: EPF_MODE_DEFAULT measures window spread as a variance and "
-                                     "supports NORM_L2 only (use EPF_MODE_THESIS for L1/INF)", params.distanceNorm));
+                                     "supports NORM_L2 only (use EPF_MODE_THESIS for L1/INF)",
+                                     params.distanceNorm));
 }
 
 void checkSource(const Mat& src) {
     if (src.empty()) CV_Error(Error::StsBadArg, "src is empty");
     const int depth = src.depth();
     if (depth != CV_8U && depth != CV_16U && depth != CV_16S && depth != CV_32F && depth != CV_64F)
-        CV_Error_(Error::StsUnsupportedFormat, ("src depth %s is not supported: use CV_8U, CV_16U, CV_16S, CV_32F or CV_64F",
-                                                 typeToString(src.type()).c_str()));
+        CV_Error_(Error::StsUnsupportedFormat,
+                  ("src depth %s is not supported: use CV_8U, CV_16U, CV_16S, CV_32F or CV_64F",
+                   typeToString(src.type()).c_str()));
     if (depth != CV_32F && depth != CV_64F) return;
     const Mat dense = src.isContinuous() ? src : src.clone();
     const Mat flat(1, (int)(dense.total() * dense.channels()), dense.depth(), dense.data);
     if (!checkRange(flat, true))
-        CV_Error(Error::StsBadArg, "src contains NaN or Inf: the filter needs finite values "
-                                   "(replace them first, e.g. with cv::patchNaNs)");
+        CV_Error(Error::StsBadArg,
+                 "src contains NaN or Inf: the filter needs finite values "
+                 "(replace them first, e.g. with cv::patchNaNs)");
 }
 
 FilterPlan makeFilterPlan(const Mat& src, const EdgePreservingParams& params) {
@@ -178,8 +191,9 @@ FilterPlan makeFilterPlan(const Mat& src, const EdgePreservingParams& params) {
     const int n = p.dims();
     for (int a = 0; a < n; ++a) {
         if (ws[a] > p.size[a])
-            CV_Error_(Error::StsBadArg, ("windowSize %s: %d exceeds the data size %d along axis %d (data size %s)",
-                                         str(params.windowSize).c_str(), ws[a], p.size[a], p.matAxis[a], str(p.size).c_str()));
+            CV_Error_(Error::StsBadArg,
+                      ("windowSize %s: %d exceeds the data size %d along axis %d (data size %s)",
+                       str(params.windowSize).c_str(), ws[a], p.size[a], p.matAxis[a], str(p.size).c_str()));
         p.windowRadius.push_back(ws[a] / 2);
         // Outliers are judged against the 3^n - 1 neighbours; a 1-D signal gets 3 on each side, so that two
         // adjacent outliers and a step edge are still told apart by the second-largest neighbour.

@@ -25,21 +25,21 @@ struct FilterPlan {
     int windowShape = EPF_WINDOW_RECT;
     int distanceNorm = NORM_L2;
     double threshold = 0;
-    double impulseThreshold = 0;    //!< impulseFactor * threshold (default mode; 0 = no impulse stage)
-    int trustExponent = 1;          //!< default mode: exponent of the window trust
-    bool keepSpecks = false;        //!< default mode: keep elements whose channels all stand out the same way
+    double impulseThreshold = 0;  //!< impulseFactor * threshold (default mode; 0 = no impulse stage)
+    int trustExponent = 1;        //!< default mode: exponent of the window trust
+    bool keepSpecks = false;      //!< default mode: keep elements whose channels all stand out the same way
 
     // Effective axes: the axes of the Mat with more than one element (at least one axis is kept).
-    std::vector<int> size;          //!< extent per effective axis, outermost first
-    std::vector<int> matAxis;       //!< which Mat axis each effective axis is
-    std::vector<int> windowRadius;  //!< (window size - 1) / 2 per effective axis
-    std::vector<int> impulseRadius; //!< radius of the outlier neighbourhood per axis (default mode)
-    int impulsePasses = 2;          //!< the second pass, on the first one's result, removes impulses that had
-                                    //!< impulse neighbours (dense impulses, clusters)
-    int secondPassNeeds = 1;        //!< close neighbours the second pass needs: 1 (what the first pass left
-                                    //!< isolated; 2 would shorten every line end by one more element), 3 for
-                                    //!< 1-D signals (clusters of three next to clean edges)
-    std::vector<int> smoothRadius;  //!< radius of the Gaussian pre-smoothing per axis (0 = none)
+    std::vector<int> size;           //!< extent per effective axis, outermost first
+    std::vector<int> matAxis;        //!< which Mat axis each effective axis is
+    std::vector<int> windowRadius;   //!< (window size - 1) / 2 per effective axis
+    std::vector<int> impulseRadius;  //!< radius of the outlier neighbourhood per axis (default mode)
+    int impulsePasses = 2;           //!< the second pass, on the first one's result, removes impulses that had
+                                     //!< impulse neighbours (dense impulses, clusters)
+    int secondPassNeeds = 1;         //!< close neighbours the second pass needs: 1 (what the first pass left
+                                     //!< isolated; 2 would shorten every line end by one more element), 3 for
+                                     //!< 1-D signals (clusters of three next to clean edges)
+    std::vector<int> smoothRadius;   //!< radius of the Gaussian pre-smoothing per axis (0 = none)
 
     std::vector<double> smoothTaps;               //!< 1-D Gaussian taps (2*r+1), shared by all axes
     std::vector<std::vector<double>> windowTaps;  //!< separable window weights per axis (rect, gaussian)

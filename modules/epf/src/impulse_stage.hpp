@@ -156,15 +156,14 @@ inline bool isImpulse(const WT* e, int k, int cn, const std::vector<ptrdiff_t>& 
     return false;
 }
 
-
 /** out = in with outliers replaced; in = out plus twice `radius` per axis (see outlierSide). A value is kept when at least
     `closeNeeded` neighbours come within tau of it on each side (at most half the neighbours, at least two),
     and, without keepSpecks, within tau / 2 on the side of a strong impulse (beyond 1.5 tau) in another
     channel of its element.
     tau <= 0 disables the stage (every difference is then an edge). */
 template <typename WT>
-void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>& radius, double tau,
-                    int closeNeeded, bool keepSpecks) {
+void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>& radius, double tau, int closeNeeded,
+                    bool keepSpecks) {
     typedef SimdOf<WT> S;
     const int lanes = (int)S::V::nlanes;
     const std::vector<ptrdiff_t> offs = neighbourOffsets(in, radius);
@@ -190,7 +189,7 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
     // texture peaks just beyond t.)
     const bool siblings = cn > 1 && !keepSpecks;
     const WT tSibling = t / 2, tStrong = t * (WT)1.5;
-    std::vector<std::pair<size_t, int>> flagged;  // element, side of its strong impulse
+    std::vector<std::pair<size_t, int>> flagged;         // element, side of its strong impulse
     auto test = [&](const WT* src, WT* dst, size_t v) {  // value v of a row (rows start at an element)
         const int k = (int)(v % (size_t)cn);
         if (!isImpulse(src + v - k, k, cn, offs, t, need, keepSpecks, lineEnds)) return;

@@ -10,23 +10,23 @@ namespace epf {
 
 namespace {
 
-const int kMaxSamples = 1 << 12;         // positions per channel: the median of |h| to about 2 %
-const double kExcludeFactor = 4.0;        // an element more than 4 sigma off its neighbours' rank 2 is excluded
+const int kMaxSamples = 1 << 12;    // positions per channel: the median of |h| to about 2 %
+const double kExcludeFactor = 4.0;  // an element more than 4 sigma off its neighbours' rank 2 is excluded
 const double kMadToSigma = 1.0 / 0.6744897501960817;  // sigma of a normal distribution per median |x|
 // tau / sqrt(sum sigma_k^2), tuned on the bundled photos (README): one channel wants the noise it admits,
 // tau^2 / 4, at the noise variance (alpha 2); colour images (opponent basis, whose colour-difference
 // channels are smoother than luminance) a third more
 const double kThresholdPerSigma = 2.3, kThresholdPerSigmaGrey = 2.0;
-const double kSpreadFloor = 0.02;         // tau >= this fraction of the data's 10-90 % spread
-const int kMargin = 2;                    // the neighbourhood of every element of the 3^n support
+const double kSpreadFloor = 0.02;  // tau >= this fraction of the data's 10-90 % spread
+const int kMargin = 2;             // the neighbourhood of every element of the 3^n support
 
 /** Where the samples are taken: the axes of the Mat with at least 2 * kMargin + 1 elements carry the second
     difference ("active"), the other axes are only iterated. */
 struct SampleGrid {
-    std::vector<int> lo, extent;   // per Mat axis: first index and count of sample positions
-    std::vector<size_t> step;      // bytes per index along each Mat axis
+    std::vector<int> lo, extent;                 // per Mat axis: first index and count of sample positions
+    std::vector<size_t> step;                    // bytes per index along each Mat axis
     std::vector<ptrdiff_t> support, neighbours;  // byte offsets of the 3^n support and of the 3^n - 1 neighbours
-    std::vector<double> weight;    // weight of each support offset (tensor product of 1, -2, 1)
+    std::vector<double> weight;                  // weight of each support offset (tensor product of 1, -2, 1)
     int activeAxes = 0;
     size_t positions = 0;
 
@@ -81,10 +81,14 @@ double standOut(const uchar* e, int c, const std::vector<ptrdiff_t>& neighbours)
     double hi1 = -DBL_MAX, hi2 = -DBL_MAX, lo1 = DBL_MAX, lo2 = DBL_MAX;
     for (ptrdiff_t off : neighbours) {
         const double v = (double)reinterpret_cast<const T*>(e + off)[c];
-        if (v > hi1) hi2 = hi1, hi1 = v;
-        else if (v > hi2) hi2 = v;
-        if (v < lo1) lo2 = lo1, lo1 = v;
-        else if (v < lo2) lo2 = v;
+        if (v > hi1)
+            hi2 = hi1, hi1 = v;
+        else if (v > hi2)
+            hi2 = v;
+        if (v < lo1)
+            lo2 = lo1, lo1 = v;
+        else if (v < lo2)
+            lo2 = v;
     }
     if (neighbours.size() < 2) hi2 = hi1, lo2 = lo1;
     const double x = (double)reinterpret_cast<const T*>(e)[c];
@@ -165,11 +169,21 @@ NoiseStats noiseStats(InputArray _src) {
     if (g.positions == 0) return st;
     Samples s;
     switch (src.depth()) {
-    case CV_8U: s = takeSamples<uchar>(src, g); break;
-    case CV_16U: s = takeSamples<ushort>(src, g); break;
-    case CV_16S: s = takeSamples<short>(src, g); break;
-    case CV_32F: s = takeSamples<float>(src, g); break;
-    default: s = takeSamples<double>(src, g); break;
+        case CV_8U:
+            s = takeSamples<uchar>(src, g);
+            break;
+        case CV_16U:
+            s = takeSamples<ushort>(src, g);
+            break;
+        case CV_16S:
+            s = takeSamples<short>(src, g);
+            break;
+        case CV_32F:
+            s = takeSamples<float>(src, g);
+            break;
+        default:
+            s = takeSamples<double>(src, g);
+            break;
     }
     const double responseNorm = std::pow(6.0, 0.5 * g.activeAxes);
     for (int c = 0; c < cn; ++c) {
@@ -187,9 +201,7 @@ double euclidean(const std::vector<double>& v) {
 
 }  // namespace
 
-std::vector<double> estimateNoiseSigma(InputArray src) {
-    return noiseStats(src).sigma;
-}
+std::vector<double> estimateNoiseSigma(InputArray src) { return noiseStats(src).sigma; }
 
 double estimateThreshold(InputArray src) {
     const NoiseStats st = noiseStats(src);

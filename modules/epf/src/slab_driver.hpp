@@ -67,7 +67,9 @@ void loadSlab(const Mat& src, const FilterPlan& plan, const BorderMaps& bm, cons
     // Runs of consecutive source elements along the last axis (the interior of a row, and the mirrored
     // border elements one by one); the same for every row of the slab.
     const int shift0 = last == 0 ? slab.r0 : 0;
-    struct Run { int first, length; };
+    struct Run {
+        int first, length;
+    };
     std::vector<Run> runs;
     for (int j = 0; j < lastExt;) {
         const int first = lastMap[j + shift0];
@@ -139,8 +141,10 @@ void runSlabs(const FilterPlan& plan, std::vector<Workspace>& pool, SlabFn&& sla
             for (int s = s0; s < s1; ++s) slabFn(Slab{s * rows, std::min(plan.size[0], (s + 1) * rows)}, pool[w]);
         }
     };
-    if (nWorkers == 1) work(Range(0, 1));
-    else parallel_for_(Range(0, nWorkers), work, nWorkers);
+    if (nWorkers == 1)
+        work(Range(0, 1));
+    else
+        parallel_for_(Range(0, nWorkers), work, nWorkers);
 }
 
 /** Data type T and work type WT of one depth (work in float for 8-bit data, in double otherwise). */
@@ -154,12 +158,23 @@ struct DepthTypes {
 template <typename Fn>
 void dispatchDepth(int depth, Fn&& fn) {
     switch (depth) {
-    case CV_8U: fn(DepthTypes<uchar, float>()); break;
-    case CV_16U: fn(DepthTypes<ushort, double>()); break;
-    case CV_16S: fn(DepthTypes<short, double>()); break;
-    case CV_32F: fn(DepthTypes<float, double>()); break;
-    case CV_64F: fn(DepthTypes<double, double>()); break;
-    default: CV_Error_(Error::StsUnsupportedFormat, ("src depth %d is not supported", depth));
+        case CV_8U:
+            fn(DepthTypes<uchar, float>());
+            break;
+        case CV_16U:
+            fn(DepthTypes<ushort, double>());
+            break;
+        case CV_16S:
+            fn(DepthTypes<short, double>());
+            break;
+        case CV_32F:
+            fn(DepthTypes<float, double>());
+            break;
+        case CV_64F:
+            fn(DepthTypes<double, double>());
+            break;
+        default:
+            CV_Error_(Error::StsUnsupportedFormat, ("src depth %d is not supported", depth));
     }
 }
 

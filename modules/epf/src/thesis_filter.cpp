@@ -61,14 +61,17 @@ void thesisSlab(const Mat& src, Mat& dst, const FilterPlan& plan, const BorderMa
     const Block<WT> smoothed = presmooth(raw, plan, wb.p, wb.q);  // margin 2 wr
     Block<WT> psi = makeBlock(wb.x, smoothed.ext, cn);
     std::copy(smoothed.data, smoothed.data + smoothed.values(), psi.data);
-    Block<WT> mean = windowSums(psi, plan, wb.p, wb.q);          // margin wr
+    Block<WT> mean = windowSums(psi, plan, wb.p, wb.q);  // margin wr
     const WT inv = (WT)(1.0 / windowWeightSum(plan));
     for (size_t k = 0; k < mean.values(); ++k) mean.data[k] *= inv;
     Block<WT> dm = makeBlock(wb.f, mean.ext, 1);
     meanDistances(psi, mean, plan, dm);
 
     // Window c = q - o for tap o: offsets of c relative to q in the mean and delta_m blocks.
-    struct Covering { ptrdiff_t mean, dm; WT weight; };
+    struct Covering {
+        ptrdiff_t mean, dm;
+        WT weight;
+    };
     std::vector<Covering> covering;
     for (const MaskTap& t : plan.mask)
         if (!t.onBorder) covering.push_back({-mean.offset(t.offset), -dm.offset(t.offset), (WT)t.weight});
@@ -108,9 +111,8 @@ void thesisSlab(const Mat& src, Mat& dst, const FilterPlan& plan, const BorderMa
 template <typename T, typename WT>
 void runThesis(const Mat& src, Mat& dst, const FilterPlan& plan, std::vector<Workspace>& pool) {
     const BorderMaps bm(plan, margins(plan.smoothRadius, 1, plan.windowRadius, 2));
-    runSlabs(plan, pool, [&](const Slab& slab, Workspace& ws) {
-        thesisSlab<T, WT>(src, dst, plan, bm, slab, ws.get<WT>());
-    });
+    runSlabs(plan, pool,
+             [&](const Slab& slab, Workspace& ws) { thesisSlab<T, WT>(src, dst, plan, bm, slab, ws.get<WT>()); });
 }
 
 }  // namespace

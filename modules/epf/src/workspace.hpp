@@ -40,11 +40,18 @@ struct WorkBuffers {
 struct Workspace {
     WorkBuffers<float> f32;
     WorkBuffers<double> f64;
-    template <typename WT> WorkBuffers<WT>& get();
+    template <typename WT>
+    WorkBuffers<WT>& get();
     size_t bytes() const { return f32.bytes() + f64.bytes(); }
 };
-template <> inline WorkBuffers<float>& Workspace::get<float>() { return f32; }
-template <> inline WorkBuffers<double>& Workspace::get<double>() { return f64; }
+template <>
+inline WorkBuffers<float>& Workspace::get<float>() {
+    return f32;
+}
+template <>
+inline WorkBuffers<double>& Workspace::get<double>() {
+    return f64;
+}
 
 }  // namespace detail
 }  // namespace epf

@@ -40,7 +40,8 @@ struct Field {
 };
 
 /** Calls f(p) for every p in the box [lo, hi). */
-inline void forBox(const std::vector<int>& lo, const std::vector<int>& hi, const std::function<void(const std::vector<int>&)>& f) {
+inline void forBox(const std::vector<int>& lo, const std::vector<int>& hi,
+                   const std::function<void(const std::vector<int>&)>& f) {
     std::vector<int> p(lo);
     for (;;) {
         f(p);
@@ -67,9 +68,12 @@ struct Setup {
             if (src.size[k] > 1) matAxis.push_back(k), size.push_back(src.size[k]);
         if (size.empty()) matAxis.push_back(src.dims - 1), size.push_back(1);
         std::vector<int> ws;
-        if (params.windowSize.size() == 1) ws.assign(size.size(), params.windowSize[0]);
-        else if (params.windowSize.size() == size.size()) ws = params.windowSize;
-        else for (int k : matAxis) ws.push_back(params.windowSize[k]);
+        if (params.windowSize.size() == 1)
+            ws.assign(size.size(), params.windowSize[0]);
+        else if (params.windowSize.size() == size.size())
+            ws = params.windowSize;
+        else
+            for (int k : matAxis) ws.push_back(params.windowSize[k]);
         for (int w : ws) wr.push_back(w / 2);
     }
     int dims() const { return (int)size.size(); }
@@ -143,7 +147,8 @@ inline Field smooth(const Field& f, const Setup& s) {
     std::vector<double> g(k, 1.0);
     if (k > 1) {
         double sum = 0;
-        for (int i = 0; i < k; ++i) sum += g[i] = std::exp(-0.5 * (i - r) * (i - r) / (s.p.smoothingSigma * s.p.smoothingSigma));
+        for (int i = 0; i < k; ++i)
+            sum += g[i] = std::exp(-0.5 * (i - r) * (i - r) / (s.p.smoothingSigma * s.p.smoothingSigma));
         for (double& x : g) x /= sum;
     }
     Field cur = f;
@@ -167,9 +172,12 @@ inline double dist(const double* a, const double* b, int cn, int norm) {
     double d = 0;
     for (int c = 0; c < cn; ++c) {
         const double x = std::abs(a[c] - b[c]);
-        if (norm == NORM_L2) d += x * x;
-        else if (norm == NORM_L1) d += x;
-        else d = std::max(d, x);
+        if (norm == NORM_L2)
+            d += x * x;
+        else if (norm == NORM_L1)
+            d += x;
+        else
+            d = std::max(d, x);
     }
     return norm == NORM_L2 ? std::sqrt(d) : d;
 }
@@ -276,7 +284,8 @@ inline Field removeImpulses(const Field& raw, int ir, const std::vector<int>& si
     auto sideOf = [&](const std::vector<int>& q, int c, double t) {
         std::vector<double> nb = neighbours(q, c);
         std::sort(nb.begin(), nb.end());
-        const size_t k = nb.size(), need = closeNeeded == 1 ? 1 : (size_t)std::max(2, std::min(closeNeeded, (int)k / 2));
+        const size_t k = nb.size(),
+                     need = closeNeeded == 1 ? 1 : (size_t)std::max(2, std::min(closeNeeded, (int)k / 2));
         const double v = raw.at(q)[c];
         if (!(t > 0) || k < need) return 0;
         const int side = v - nb[k - need] > t ? 1 : nb[need - 1] - v > t ? -1 : 0;
@@ -331,7 +340,8 @@ inline Mat defaultMode(const Mat& src, const cv::epf::EdgePreservingParams& para
     //    second pass one (images, volumes: what the first pass left isolated) or three (1-D signals: the
     //    first removes single impulses and pairs, so the second sees clean edges)
     const bool ks = params.keepSpecks;
-    const Field x = removeImpulses(removeImpulses(raw, ir, s.size, impulseTau, 2, ks), ir, s.size, impulseTau, secondNeeds, ks);
+    const Field x =
+        removeImpulses(removeImpulses(raw, ir, s.size, impulseTau, 2, ks), ir, s.size, impulseTau, secondNeeds, ks);
     // 2. pre-smoothing
     const Field psi = smooth(x, s);
     // 3. basis: the orthonormal opponent-colour matrix for three channels, the identity otherwise

@@ -16,7 +16,9 @@ Mat randomData(const std::vector<int>& size, int type, uint64 seed) {
     RNG rng(seed);
     Mat m((int)size.size(), size.data(), type);
     const int depth = CV_MAT_DEPTH(type);
-    const double lo = depth == CV_16S ? -3000 : 0, hi = depth == CV_8U ? 256 : depth == CV_32F || depth == CV_64F ? 1 : 4000;
+    const double lo = depth == CV_16S ? -3000 : 0, hi = depth == CV_8U                       ? 256
+                                                        : depth == CV_32F || depth == CV_64F ? 1
+                                                                                             : 4000;
     rng.fill(m, RNG::UNIFORM, lo, hi);
     Mat smooth;  // a mix of flat and textured areas, so that every branch of the window terms runs
     if (m.dims == 2) {
@@ -27,16 +29,16 @@ Mat randomData(const std::vector<int>& size, int type, uint64 seed) {
     return m;
 }
 
-double thresholdFor(int depth) {
-    return depth == CV_8U ? 20 : depth == CV_32F || depth == CV_64F ? 0.1 : 300;
-}
+double thresholdFor(int depth) { return depth == CV_8U ? 20 : depth == CV_32F || depth == CV_64F ? 0.1 : 300; }
 
 Mat runBuild(bool avx2, const Mat& src, const EdgePreservingParams& p) {
     const cv::epf::detail::FilterPlan plan = cv::epf::detail::makeFilterPlan(src, p);
     std::vector<cv::epf::detail::Workspace> pool;
     Mat dst(src.dims, src.size.p, src.type());
-    if (avx2) cv::epf::detail::avx2::filterDefault(src, dst, plan, pool);
-    else cv::epf::detail::baseline::filterDefault(src, dst, plan, pool);
+    if (avx2)
+        cv::epf::detail::avx2::filterDefault(src, dst, plan, pool);
+    else
+        cv::epf::detail::baseline::filterDefault(src, dst, plan, pool);
     return dst;
 }
 #endif
@@ -51,7 +53,8 @@ TEST(Epf_CpuVariant, avx2_build_bit_identical_to_baseline) {
     for (int depth : {CV_8U, CV_16U, CV_16S, CV_32F, CV_64F})
         for (int cn : {1, 3, 4, 5})
             for (const std::vector<int>& shape : shapes)
-                for (int shape_kind : {cv::epf::EPF_WINDOW_RECT, cv::epf::EPF_WINDOW_DISC, cv::epf::EPF_WINDOW_GAUSSIAN}) {
+                for (int shape_kind :
+                     {cv::epf::EPF_WINDOW_RECT, cv::epf::EPF_WINDOW_DISC, cv::epf::EPF_WINDOW_GAUSSIAN}) {
                     const Mat src = randomData(shape, CV_MAKETYPE(depth, cn), 100 + compared);
                     EdgePreservingParams p;
                     p.windowSize = {shape_kind == cv::epf::EPF_WINDOW_RECT ? 9 : 5};

@@ -40,9 +40,7 @@ Mat structuredRandom(const std::vector<int>& size, int type, uint64 seed, double
     return out;
 }
 
-double impulsesFor(int mode) {
-    return mode == cv::epf::EPF_MODE_THESIS ? 0.01 : 0.03;
-}
+double impulsesFor(int mode) { return mode == cv::epf::EPF_MODE_THESIS ? 0.01 : 0.03; }
 
 double tolerance(int depth) {
     return depth == CV_32F || depth == CV_64F ? 1e-4 : 1.0;  // integer outputs: one rounding step
@@ -74,9 +72,10 @@ void expectMatchesReference(const Mat& src, const EdgePreservingParams& p, bool 
     cv::epf::edgePreservingFilter(src, ours, p);
     ASSERT_EQ(ours.type(), src.type());
     ASSERT_EQ(ours.size, src.size);
-    const Mat ref = p.mode == cv::epf::EPF_MODE_THESIS ? epf_reference::thesis(src, p) : epf_reference::defaultMode(src, p);
+    const Mat ref =
+        p.mode == cv::epf::EPF_MODE_THESIS ? epf_reference::thesis(src, p) : epf_reference::defaultMode(src, p);
     EXPECT_MAT_NEAR(ours, ref, tolerance(src.depth())) << "type " << typeToString(src.type()) << " dims " << src.dims
-                                                         << " mode " << p.mode << " shape " << p.windowShape;
+                                                       << " mode " << p.mode << " shape " << p.windowShape;
     if (expectChange) EXPECT_GT(cvtest::norm(ours, src, NORM_INF), 0.0) << "filter left the data unchanged";
 }
 
@@ -109,7 +108,8 @@ INSTANTIATE_TEST_CASE_P(All, Epf_Reference,
 
 TEST(Epf_Reference, four_dims_two_channels) {
     for (int mode : {0, 1})
-        expectMatchesReference(structuredRandom({5, 5, 6, 7}, CV_8UC2, 77, impulsesFor(mode)), params(mode, mode ? 5 : 3, 20));
+        expectMatchesReference(structuredRandom({5, 5, 6, 7}, CV_8UC2, 77, impulsesFor(mode)),
+                               params(mode, mode ? 5 : 3, 20));
 }
 
 TEST(Epf_Reference, many_channels_up_to_cn_max) {
@@ -337,17 +337,23 @@ TEST(Epf_BadInput, every_case_names_the_parameter) {
     };
     expectErrorNaming([&] { cv::epf::edgePreservingFilter(Mat(), out, 9, 20); }, "src is empty");
     expectErrorNaming([&] { cv::epf::edgePreservingFilter(Mat(10, 10, CV_8SC1, Scalar(1)), out, 3, 20); }, "src depth");
-    expectErrorNaming([&] { cv::epf::edgePreservingFilter(Mat(10, 10, CV_32SC1, Scalar(1)), out, 3, 20); }, "src depth");
+    expectErrorNaming([&] { cv::epf::edgePreservingFilter(Mat(10, 10, CV_32SC1, Scalar(1)), out, 3, 20); },
+                      "src depth");
     expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 0, 20); }, "windowSize");
     expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, -3, 20); }, "windowSize");
     expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 4, 20); }, "must be odd");
     expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 21, 20); }, "exceeds the data size");
-    expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 9, -5); }, "threshold");  // -1 is EPF_THRESHOLD_AUTO
+    expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 9, -5); },
+                      "threshold");  // -1 is EPF_THRESHOLD_AUTO
     expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 9, -1e-9); }, "threshold");
     expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 9, std::nan("")); }, "threshold");
     expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 9, INFINITY); }, "threshold");
     expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.windowSize = {}; }), "windowSize is empty");
-    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.windowSize = {3, 3, 3, 3}; }), "windowSize has 4");
+    expectErrorNaming(withParams(img,
+                                 [](EdgePreservingParams& p) {
+                                     p.windowSize = {3, 3, 3, 3};
+                                 }),
+                      "windowSize has 4");
     expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.mode = 7; }), "mode=7");
     expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.borderType = BORDER_CONSTANT; }), "borderType");
     expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.windowShape = 9; }), "windowShape");
@@ -355,12 +361,14 @@ TEST(Epf_BadInput, every_case_names_the_parameter) {
     expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.distanceNorm = NORM_L1; }), "distanceNorm");
     expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.smoothingKernel = 4; }), "smoothingKernel");
     expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.impulseFactor = -1; }), "impulseFactor");
-    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.impulseFactor = std::nan(""); }), "impulseFactor");
+    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.impulseFactor = std::nan(""); }),
+                      "impulseFactor");
     expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.trustExponent = 0; }), "trustExponent");
     expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.trustExponent = 9; }), "trustExponent");
     expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.smoothingKernel = 0; }), "smoothingKernel");
     expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.smoothingSigma = 0; }), "smoothingSigma");
-    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.smoothingSigma = std::nan(""); }), "smoothingSigma");
+    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.smoothingSigma = std::nan(""); }),
+                      "smoothingSigma");
 
     for (float bad : {std::nanf(""), INFINITY, -INFINITY}) {
         Mat f(8, 8, CV_32FC1, Scalar(1));

@@ -22,7 +22,8 @@ double psnr8(const Mat& a, const Mat& b) {
 Mat testCard() {
     Mat img(96, 96, CV_8UC3);
     for (int y = 0; y < img.rows; ++y)
-        for (int x = 0; x < img.cols; ++x) img.at<Vec3b>(y, x) = Vec3b((uchar)(60 + x), (uchar)(90 + y / 2), (uchar)(150 - x / 2));
+        for (int x = 0; x < img.cols; ++x)
+            img.at<Vec3b>(y, x) = Vec3b((uchar)(60 + x), (uchar)(90 + y / 2), (uchar)(150 - x / 2));
     rectangle(img, Rect(10, 10, 30, 20), Scalar(200, 40, 40), FILLED);
     rectangle(img, Rect(55, 15, 25, 35), Scalar(30, 160, 220), FILLED);
     circle(img, Point(30, 65), 16, Scalar(240, 230, 60), FILLED);
@@ -52,7 +53,9 @@ Mat corrupt(const Mat& clean, double sigma, Kind kind, double fraction, uint64 s
             }
             for (int c = 0; c < cn; ++c)
                 if (rng.uniform(0.0, 1.0) < fraction)
-                    row[x * cn + c] = kind == Kind::randomValued ? (float)rng.uniform(0, 256) : rng.uniform(0, 2) ? 255.f : 0.f;
+                    row[x * cn + c] = kind == Kind::randomValued ? (float)rng.uniform(0, 256)
+                                      : rng.uniform(0, 2)        ? 255.f
+                                                                 : 0.f;
         }
     }
     Mat out;
@@ -208,8 +211,11 @@ TEST(Epf_NoiseEstimate, known_sigma_over_depths_and_dimensions) {
         int depth;
         double base, slope, unit;  // unit: sigma scale of this depth
     };
-    const DepthCase depths[] = {{CV_8U, 100, 0.2, 1}, {CV_16U, 20000, 5, 20}, {CV_16S, -3000, 5, 20},
-                                {CV_32F, 0.2, 0.001, 0.01}, {CV_64F, -5, 0.001, 0.01}};
+    const DepthCase depths[] = {{CV_8U, 100, 0.2, 1},
+                                {CV_16U, 20000, 5, 20},
+                                {CV_16S, -3000, 5, 20},
+                                {CV_32F, 0.2, 0.001, 0.01},
+                                {CV_64F, -5, 0.001, 0.01}};
     const std::vector<std::vector<int>> shapes = {{1, 20000}, {20000, 1}, {160, 170}, {26, 27, 28}};
     uint64 seed = 5;
     for (const DepthCase& dc : depths)
@@ -269,7 +275,12 @@ TEST(Epf_NoiseEstimate, bad_input_names_the_problem) {
     Mat f(10, 10, CV_32FC1, Scalar(1));
     f.at<float>(2, 3) = std::nanf("");
     expectError([&] { cv::epf::estimateNoiseSigma(f); }, "NaN");
-    expectError([&] { Mat out; cv::epf::edgePreservingFilter(f, out, 3, cv::epf::EPF_THRESHOLD_AUTO); }, "NaN");
+    expectError(
+        [&] {
+            Mat out;
+            cv::epf::edgePreservingFilter(f, out, 3, cv::epf::EPF_THRESHOLD_AUTO);
+        },
+        "NaN");
     Mat img(10, 10, CV_8UC1, Scalar(3)), out;
     expectError([&] { cv::epf::edgePreservingFilter(img, out, 3, std::nan("")); }, "threshold");
     expectError([&] { cv::epf::edgePreservingFilter(img, out, 3, -2); }, "EPF_THRESHOLD_AUTO");
@@ -302,9 +313,7 @@ Mat thesisNoise(const Mat& clean, bool gauss, bool sp, uint64 seed) {
     return n;
 }
 
-double rmse(const Mat& a, const Mat& b) {
-    return cv::norm(a, b, NORM_L2) / std::sqrt((double)a.total());
-}
+double rmse(const Mat& a, const Mat& b) { return cv::norm(a, b, NORM_L2) / std::sqrt((double)a.total()); }
 
 void median1D(const Mat& in, Mat& out, int k) {
     out.create(in.size(), in.type());
@@ -324,7 +333,9 @@ TEST(Epf_Table22, four_argument_api_beats_the_median_in_its_cells) {
         int d;
         double tau;
     };
-    const Cell cells[] = {{kAlternating, false, 61, 2}, {kSawtooth, false, 11, 2}, {kSinusoid, false, 3, 2},
+    const Cell cells[] = {{kAlternating, false, 61, 2},
+                          {kSawtooth, false, 11, 2},
+                          {kSinusoid, false, 3, 2},
                           {kAlternating, true, 31, 20}};
     for (const Cell& c : cells) {
         const Mat clean = thesisSignal(c.shape);
@@ -341,7 +352,8 @@ TEST(Epf_Table22, four_argument_api_beats_the_median_in_its_cells) {
             }
         }
         const double bestMedian = *std::min_element(median, median + 8);
-        std::cout << "signal " << c.shape << " gauss " << c.gauss << ": epf " << ours << " median " << bestMedian << "\n";
+        std::cout << "signal " << c.shape << " gauss " << c.gauss << ": epf " << ours << " median " << bestMedian
+                  << "\n";
         EXPECT_LT(ours, bestMedian) << "signal " << c.shape << " gauss " << c.gauss << " d " << c.d << " tau " << c.tau;
     }
 }

@@ -31,8 +31,8 @@ const char* kUsage =
 struct CsvSignal {
     std::string header;
     int channels = 0;
-    std::vector<double> values;      // row-major, rows() x channels
-    std::vector<std::string> text;   // the same fields as written in the file (kept columns are copied)
+    std::vector<double> values;     // row-major, rows() x channels
+    std::vector<std::string> text;  // the same fields as written in the file (kept columns are copied)
     size_t rows() const { return channels ? values.size() / size_t(channels) : 0; }
 };
 
@@ -101,7 +101,8 @@ cv::Mat channelsFrom(const CsvSignal& csv, int first) {
     cv::Mat signal(1, int(csv.rows()), CV_MAKETYPE(CV_64F, cn));
     double* s = signal.ptr<double>();
     for (size_t r = 0; r < csv.rows(); ++r)
-        for (int c = 0; c < cn; ++c) s[r * size_t(cn) + size_t(c)] = csv.values[r * size_t(csv.channels) + size_t(first + c)];
+        for (int c = 0; c < cn; ++c)
+            s[r * size_t(cn) + size_t(c)] = csv.values[r * size_t(csv.channels) + size_t(first + c)];
     return signal;
 }
 
@@ -116,8 +117,10 @@ void writeCsv(const std::string& path, const CsvSignal& csv, int first, const cv
     for (size_t r = 0; r < csv.rows(); ++r) {
         for (int c = 0; c < csv.channels; ++c) {
             out << (c ? "," : "");
-            if (c < first) out << csv.text[r * size_t(csv.channels) + size_t(c)];
-            else out << v[r * cn + size_t(c - first)];
+            if (c < first)
+                out << csv.text[r * size_t(csv.channels) + size_t(c)];
+            else
+                out << v[r * cn + size_t(c - first)];
         }
         out << "\n";
     }
@@ -135,7 +138,7 @@ int run(int argc, char** argv) {
     for (int i = 1; i < argc; ++i)
         if (std::string(argv[i]) == "--help") return std::cout << kUsage << "\n", 0;
     const Args args = Args::fromNames(argc, argv, {"--in", "--out", "--d", "--threshold", "--mode", "--keep-columns"},
-                    {"--header", "--force"});
+                                      {"--header", "--force"});
     const std::string inPath = args.required("--in"), outPath = args.required("--out");
     cv::epf::EdgePreservingParams params;
     params.mode = parseMode(args);
@@ -163,8 +166,8 @@ int run(int argc, char** argv) {
     cv::epf::edgePreservingFilter(channelsFrom(csv, keep), filtered, params);
     writeCsv(outPath, csv, keep, filtered);
     std::cout << "epf_denoise_csv: " << csv.rows() << " samples x " << csv.channels - keep << " channels, d "
-              << params.windowSize[0] << ", threshold " << params.threshold << ", mode " << args.str("--mode", "default")
-              << " -> " << outPath << "\n";
+              << params.windowSize[0] << ", threshold " << params.threshold << ", mode "
+              << args.str("--mode", "default") << " -> " << outPath << "\n";
     return 0;
 }
 

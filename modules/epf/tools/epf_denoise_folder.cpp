@@ -113,7 +113,8 @@ cv::Mat readImage(const fs::path& p, std::string& why) {
         why = oneLine(e);
         return cv::Mat();
     }
-    if (img.empty()) why = "not a readable image";
+    if (img.empty())
+        why = "not a readable image";
     else if (img.depth() != CV_8U && img.depth() != CV_16U)
         why = "depth " + std::to_string(img.depth()) + " is not 8- or 16-bit (PNG output)", img.release();
     return img;
@@ -192,8 +193,9 @@ void writePsnrCsv(const fs::path& path, const std::vector<PsnrRow>& rows) {
 int run(int argc, char** argv) {
     for (int i = 1; i < argc; ++i)
         if (std::string(argv[i]) == "--help") return std::cout << kUsage << "\n", 0;
-    const Args args = Args::fromNames(argc, argv, {"--in", "--out", "--d", "--threshold", "--mode", "--seed", "--clean", "--csv"},
-                    {"--add-noise", "--force"});
+    const Args args =
+        Args::fromNames(argc, argv, {"--in", "--out", "--d", "--threshold", "--mode", "--seed", "--clean", "--csv"},
+                        {"--add-noise", "--force"});
     const Settings s = parseSettings(args);
     const std::vector<fs::path> files = listFiles(s.in);
     fs::create_directories(s.out);
@@ -248,16 +250,16 @@ int run(int argc, char** argv) {
             const PsnrRow row{name, epf_protocol::psnr(clean, input, peakOf(clean)),
                               epf_protocol::psnr(clean, result, peakOf(clean))};
             psnrRows.push_back(row);
-            std::cout << std::fixed << std::setprecision(2) << "  PSNR " << row.input << " -> " << row.output
-                      << " dB" << std::defaultfloat;
+            std::cout << std::fixed << std::setprecision(2) << "  PSNR " << row.input << " -> " << row.output << " dB"
+                      << std::defaultfloat;
         } else if (!note.empty()) {
             std::cout << "  (" << note << ")";
         }
         std::cout << std::endl;
     }
     if (!s.csv.empty()) writePsnrCsv(s.csv, psnrRows);
-    std::cout << "epf_denoise_folder: " << written << " written, " << skipped << " skipped, into "
-              << s.out.string() << "\n";
+    std::cout << "epf_denoise_folder: " << written << " written, " << skipped << " skipped, into " << s.out.string()
+              << "\n";
     if (written == 0) {
         std::cerr << "epf_denoise_folder: no image written (" << files.size() << " files in " << s.in.string() << ")\n";
         return 1;

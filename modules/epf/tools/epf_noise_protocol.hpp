@@ -25,8 +25,7 @@ inline cv::Mat withGaussianNoise(const cv::Mat& clean8u, cv::RNG& rng, double si
 /** Gaussian noise of standard deviation sigma on every channel of every pixel, then, with probability
     spFraction per pixel, ONE uniformly chosen channel of that pixel set to 0 or 255 (equal odds).
     The result is saturated to CV_8U. Same seed -> same noise (cv::RNG is deterministic). */
-inline cv::Mat addThesisNoise(const cv::Mat& clean8u, uint64_t seed, double sigma = 5.0,
-                              double spFraction = 0.04) {
+inline cv::Mat addThesisNoise(const cv::Mat& clean8u, uint64_t seed, double sigma = 5.0, double spFraction = 0.04) {
     cv::RNG rng(seed);
     cv::Mat noisy = withGaussianNoise(clean8u, rng, sigma);
     const int cn = noisy.channels();
@@ -48,9 +47,9 @@ inline cv::Mat addThesisNoise(const cv::Mat& clean8u, uint64_t seed, double sigm
 /** How impulses hit an image (addImpulseNoise). */
 enum class Impulses {
     none,
-    wholePixel,    //!< every channel of the pixel to 0, or every channel to 255 (dead / hot pixels, specks)
-    perElement,    //!< each value independently to 0 or 255 (salt-and-pepper per channel)
-    randomValued   //!< each value independently to a uniform random value in 0..255
+    wholePixel,   //!< every channel of the pixel to 0, or every channel to 255 (dead / hot pixels, specks)
+    perElement,   //!< each value independently to 0 or 255 (salt-and-pepper per channel)
+    randomValued  //!< each value independently to a uniform random value in 0..255
 };
 
 /** Gaussian noise of standard deviation sigma on every value, then impulses: with probability `fraction`
@@ -71,7 +70,9 @@ inline cv::Mat addImpulseNoise(const cv::Mat& clean8u, uint64_t seed, double sig
             }
             for (int c = 0; c < cn; ++c) {
                 if (rng.uniform(0.0, 1.0) >= fraction) continue;
-                row[x * cn + c] = kind == Impulses::randomValued ? (float)rng.uniform(0, 256) : rng.uniform(0, 2) ? 255.f : 0.f;
+                row[x * cn + c] = kind == Impulses::randomValued ? (float)rng.uniform(0, 256)
+                                  : rng.uniform(0, 2)            ? 255.f
+                                                                 : 0.f;
             }
         }
     }

@@ -39,7 +39,8 @@ inline bool sameFile(const fs::path& a, const fs::path& b) {
 /** Odd window diameter >= 1, checked here so the user gets the option name rather than a library message. */
 inline int checkedWindow(const Args& args, int fallback) {
     const int d = args.integer("--d", fallback);
-    if (d < 1 || d % 2 == 0) throw BadInput{"option --d: window diameter must be odd and >= 1, got " + std::to_string(d)};
+    if (d < 1 || d % 2 == 0)
+        throw BadInput{"option --d: window diameter must be odd and >= 1, got " + std::to_string(d)};
     return d;
 }
 

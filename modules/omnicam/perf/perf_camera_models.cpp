@@ -12,8 +12,8 @@ Ptr<CameraModel> makeCamera(const std::string& name) {
     if (name == "hyperbolic") return mirror.clone();
     if (name == "unified") return makePtr<UnifiedCamera>(1.1, 300.0, 300.0, 239.5, 239.5, Size(480, 480));
     const double rim = mirror.rimImageRadius();
-    return makePtr<PolynomialCamera>(PolynomialCamera::fitToModel(mirror, mirror.params().center,
-                                                                   Vec2d(mirror.params().selfRadius + 1, rim - 1)));
+    return makePtr<PolynomialCamera>(
+        PolynomialCamera::fitToModel(mirror, mirror.params().center, Vec2d(mirror.params().selfRadius + 1, rim - 1)));
 }
 
 PERF_TEST_P(Omnicam_CameraName, unproject_project, testing::Values("hyperbolic", "polynomial", "unified")) {

@@ -16,7 +16,7 @@ struct View {
 };
 
 struct Extrinsic {
-    Vec3d r1, r2;   // first two rotation columns
+    Vec3d r1, r2;  // first two rotation columns
     double t1 = 0, t2 = 0;
 };
 
@@ -28,7 +28,12 @@ std::vector<Extrinsic> linearExtrinsics(const View& v, Point2d c) {
     for (int i = 0; i < n; ++i) {
         const double X = v.xy[i].x, Y = v.xy[i].y, u = v.px[i].x - c.x, w = v.px[i].y - c.y;
         double* m = M.ptr<double>(i);
-        m[0] = -w * X; m[1] = -w * Y; m[2] = u * X; m[3] = u * Y; m[4] = -w; m[5] = u;
+        m[0] = -w * X;
+        m[1] = -w * Y;
+        m[2] = u * X;
+        m[3] = u * Y;
+        m[4] = -w;
+        m[5] = u;
     }
     Mat h;
     SVD::solveZ(M, h);
@@ -161,8 +166,8 @@ private:
 
 }  // namespace
 
-PolynomialCalibration calibratePolynomialCamera(const std::vector<std::vector<Point3f> >& objectPoints,
-                                                const std::vector<std::vector<Point2f> >& imagePoints, Size imageSize,
+PolynomialCalibration calibratePolynomialCamera(const std::vector<std::vector<Point3f>>& objectPoints,
+                                                const std::vector<std::vector<Point2f>>& imagePoints, Size imageSize,
                                                 Point2d centerGuess, int degree, Vec2d validRadius, bool fixCenter) {
     if (objectPoints.size() != imagePoints.size())
         CV_Error_(Error::StsBadArg, ("calibratePolynomialCamera: %d object views but %d image views",
@@ -175,11 +180,13 @@ PolynomialCalibration calibratePolynomialCamera(const std::vector<std::vector<Po
     for (size_t k = 0; k < views.size(); ++k) {
         if (objectPoints[k].size() != imagePoints[k].size() || objectPoints[k].size() < 6)
             CV_Error_(Error::StsBadArg, ("calibratePolynomialCamera: view %d has %d object and %d image points (need "
-                                         ">= 6, equal)", (int)k, (int)objectPoints[k].size(), (int)imagePoints[k].size()));
+                                         ">= 6, equal)",
+                                         (int)k, (int)objectPoints[k].size(), (int)imagePoints[k].size()));
         for (size_t i = 0; i < objectPoints[k].size(); ++i) {
             if (objectPoints[k][i].z != 0)
                 CV_Error_(Error::StsBadArg, ("calibratePolynomialCamera: view %d point %d has z=%g, the target must be "
-                                             "planar (z = 0)", (int)k, (int)i, objectPoints[k][i].z));
+                                             "planar (z = 0)",
+                                             (int)k, (int)i, objectPoints[k][i].z));
             views[k].xy.push_back(Point2d(objectPoints[k][i].x, objectPoints[k][i].y));
             views[k].px.push_back(Point2d(imagePoints[k][i]));
         }
@@ -191,7 +198,8 @@ PolynomialCalibration calibratePolynomialCamera(const std::vector<std::vector<Po
         View chosen;
         for (int flip = 0; flip < 2; ++flip) {
             View v = views[k];
-            if (flip) for (Point2d& p : v.xy) p.y = -p.y;
+            if (flip)
+                for (Point2d& p : v.xy) p.y = -p.y;
             for (const Extrinsic& e : linearExtrinsics(v, centerGuess)) {
                 std::vector<double> c, t3;
                 const double res = linearPolynomial({v}, {e}, centerGuess, degree, c, t3);
@@ -202,7 +210,8 @@ PolynomialCalibration calibratePolynomialCamera(const std::vector<std::vector<Po
             }
         }
         if (best == DBL_MAX)
-            CV_Error_(Error::StsBadArg, ("calibratePolynomialCamera: view %d gives no consistent linear solution", (int)k));
+            CV_Error_(Error::StsBadArg,
+                      ("calibratePolynomialCamera: view %d gives no consistent linear solution", (int)k));
         views[k] = chosen;
     }
     std::vector<double> coeffs, t3;
@@ -222,8 +231,12 @@ PolynomialCalibration calibratePolynomialCamera(const std::vector<std::vector<Po
         Vec3d rvec;
         Rodrigues(R, rvec);
         double* q = params.ptr<double>(degree + 2 + 6 * (int)k);
-        q[0] = rvec[0]; q[1] = rvec[1]; q[2] = rvec[2];
-        q[3] = ext[k].t1; q[4] = ext[k].t2; q[5] = t3[k];
+        q[0] = rvec[0];
+        q[1] = rvec[1];
+        q[2] = rvec[2];
+        q[3] = ext[k].t1;
+        q[4] = ext[k].t2;
+        q[5] = t3[k];
     }
     Ptr<RayResiduals> cb = makePtr<RayResiduals>(views, degree, fixCenter);
     Ptr<LMSolver> lm = LMSolver::create(cb, 200, 1e-14);
@@ -234,7 +247,8 @@ PolynomialCalibration calibratePolynomialCamera(const std::vector<std::vector<Po
     pol[0] = params.at<double>(0);
     for (int j = 1; j < degree; ++j) pol[j + 1] = params.at<double>(j) / std::pow(kRadiusScale, j + 1);
     const Point2d centre(params.at<double>(degree), params.at<double>(degree + 1));
-    result.camera = makePtr<PolynomialCamera>(pol, std::vector<double>(), centre, Vec3d(1, 0, 0), imageSize, validRadius);
+    result.camera =
+        makePtr<PolynomialCamera>(pol, std::vector<double>(), centre, Vec3d(1, 0, 0), imageSize, validRadius);
     result.camera->fitInversePolynomialAuto(0.04);
     double sum2 = 0;
     int n = 0;

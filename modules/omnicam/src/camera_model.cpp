@@ -8,8 +8,7 @@ CameraModel::~CameraModel() {}
 
 bool CameraModel::isValidPixel(const Point2d& pixel) const {
     const Size s = imageSize();
-    if (!(pixel.x >= -0.5 && pixel.y >= -0.5 && pixel.x <= s.width - 0.5 && pixel.y <= s.height - 0.5))
-        return false;
+    if (!(pixel.x >= -0.5 && pixel.y >= -0.5 && pixel.x <= s.width - 0.5 && pixel.y <= s.height - 0.5)) return false;
     Vec3d bearing;
     return unproject(pixel, bearing);
 }
@@ -19,8 +18,7 @@ Mat CameraModel::validMask() const {
     Mat mask(s, CV_8U, Scalar(0));
     parallel_for_(Range(0, s.height), [&](const Range& rows) {
         for (int y = rows.start; y < rows.end; ++y)
-            for (int x = 0; x < s.width; ++x)
-                mask.at<uchar>(y, x) = isValidPixel(Point2d(x, y)) ? 255 : 0;
+            for (int x = 0; x < s.width; ++x) mask.at<uchar>(y, x) = isValidPixel(Point2d(x, y)) ? 255 : 0;
     });
     return mask;
 }

@@ -34,13 +34,13 @@ HyperbolicMirrorParams HyperbolicMirrorParams::standardForSize(int size) {
 HyperbolicCamera::HyperbolicCamera(const HyperbolicMirrorParams& p) : params_(p) {
     if (!(p.a > 0) || !(p.b > 0))
         CV_Error_(Error::StsBadArg, ("HyperbolicCamera: mirror axes must be > 0, got a=%g b=%g", p.a, p.b));
-    if (!(p.focal > 0))
-        CV_Error_(Error::StsBadArg, ("HyperbolicCamera: focal must be > 0, got %g", p.focal));
+    if (!(p.focal > 0)) CV_Error_(Error::StsBadArg, ("HyperbolicCamera: focal must be > 0, got %g", p.focal));
     if (!(p.rimRadius > 0) || !(p.selfRadius >= 0))
         CV_Error_(Error::StsBadArg, ("HyperbolicCamera: rimRadius must be > 0 and selfRadius >= 0, got %g, %g",
                                      p.rimRadius, p.selfRadius));
     if (p.size.width <= 0 || p.size.height <= 0)
-        CV_Error_(Error::StsBadArg, ("HyperbolicCamera: size must be positive, got %dx%d", p.size.width, p.size.height));
+        CV_Error_(Error::StsBadArg,
+                  ("HyperbolicCamera: size must be positive, got %dx%d", p.size.width, p.size.height));
     eps_ = std::sqrt(p.a * p.a + p.b * p.b);
 }
 
@@ -71,8 +71,7 @@ double HyperbolicCamera::imageRadiusOfElevation(double elevation) const {
 
 bool HyperbolicCamera::isValidPixel(const Point2d& pixel) const {
     const Size s = params_.size;
-    if (!(pixel.x >= -0.5 && pixel.y >= -0.5 && pixel.x <= s.width - 0.5 && pixel.y <= s.height - 0.5))
-        return false;
+    if (!(pixel.x >= -0.5 && pixel.y >= -0.5 && pixel.x <= s.width - 0.5 && pixel.y <= s.height - 0.5)) return false;
     const double r = std::hypot(pixel.x - params_.center.x, pixel.y - params_.center.y);
     return r >= params_.selfRadius && r <= rimImageRadius();
 }

@@ -16,9 +16,7 @@ bool PinholeCamera::project(const Vec3d& p, Point2d& pixel, Matx23d* J) const {
     if (!(p[2] > 0)) return false;
     const double iz = 1.0 / p[2];
     pixel = Point2d(fx_ * p[0] * iz + cx_, fy_ * p[1] * iz + cy_);
-    if (J)
-        *J = Matx23d(fx_ * iz, 0, -fx_ * p[0] * iz * iz,
-                     0, fy_ * iz, -fy_ * p[1] * iz * iz);
+    if (J) *J = Matx23d(fx_ * iz, 0, -fx_ * p[0] * iz * iz, 0, fy_ * iz, -fy_ * p[1] * iz * iz);
     return true;
 }
 

@@ -5,12 +5,13 @@
 namespace cv {
 namespace omnicam {
 
-PolynomialCamera::PolynomialCamera(const std::vector<double>& pol, const std::vector<double>& invpol,
-                                   Point2d center, Vec3d affine, Size size, Vec2d validRadius)
+PolynomialCamera::PolynomialCamera(const std::vector<double>& pol, const std::vector<double>& invpol, Point2d center,
+                                   Vec3d affine, Size size, Vec2d validRadius)
     : pol_(pol), invpol_(invpol), center_(center), affine_(affine), size_(size), validRadius_(validRadius) {
     if (pol.size() < 2 || pol[0] == 0)
         CV_Error_(Error::StsBadArg, ("PolynomialCamera: pol needs >= 2 coefficients and a0 != 0, got %d "
-                                     "coefficients, a0=%g", (int)pol.size(), pol.empty() ? 0.0 : pol[0]));
+                                     "coefficients, a0=%g",
+                                     (int)pol.size(), pol.empty() ? 0.0 : pol[0]));
     if (size.width <= 0 || size.height <= 0)
         CV_Error_(Error::StsBadArg, ("PolynomialCamera: size must be positive, got %dx%d", size.width, size.height));
     const double det = affine[0] - affine[1] * affine[2];
@@ -18,8 +19,8 @@ PolynomialCamera::PolynomialCamera(const std::vector<double>& pol, const std::ve
         CV_Error_(Error::StsBadArg, ("PolynomialCamera: affine (c, d, e)=(%g, %g, %g) is singular (c - d e = 0)",
                                      affine[0], affine[1], affine[2]));
     if (validRadius_[1] <= 0)
-        validRadius_[1] = std::min(std::min(center.x, center.y),
-                                   std::min(size.width - 1 - center.x, size.height - 1 - center.y));
+        validRadius_[1] =
+            std::min(std::min(center.x, center.y), std::min(size.width - 1 - center.x, size.height - 1 - center.y));
     if (!(validRadius_[0] >= 0 && validRadius_[0] < validRadius_[1]))
         CV_Error_(Error::StsBadArg, ("PolynomialCamera: validRadius [%g, %g] must satisfy 0 <= min < max",
                                      validRadius_[0], validRadius_[1]));
@@ -80,8 +81,7 @@ bool PolynomialCamera::project(const Vec3d& p, Point2d& pixel, Matx23d* J) const
         const double s = r2 + p[2] * p[2];
         const Matx13d dTheta(-p[2] * p[0] / (r * s), -p[2] * p[1] / (r * s), r / s);
         const double r3 = r2 * r;
-        const Matx23d dN(p[1] * p[1] / r3, -p[0] * p[1] / r3, 0,
-                         -p[0] * p[1] / r3, p[0] * p[0] / r3, 0);
+        const Matx23d dN(p[1] * p[1] / r3, -p[0] * p[1] / r3, 0, -p[0] * p[1] / r3, p[0] * p[0] / r3, 0);
         const Matx23d dCentred = Matx21d(nx, ny) * (drho * dTheta) + rho * dN;
         *J = Matx22d(1, e, d, c) * dCentred;
     }
@@ -125,8 +125,8 @@ PolynomialCamera PolynomialCamera::fitToModel(const CameraModel& model, Point2d 
     if (degree < 2 || degree > 12)
         CV_Error_(Error::StsBadArg, ("fitToModel: degree must be in [2, 12], got %d", degree));
     if (!(validRadius[0] >= 0 && validRadius[0] < validRadius[1]))
-        CV_Error_(Error::StsBadArg, ("fitToModel: validRadius [%g, %g] must satisfy 0 <= min < max", validRadius[0],
-                                     validRadius[1]));
+        CV_Error_(Error::StsBadArg,
+                  ("fitToModel: validRadius [%g, %g] must satisfy 0 <= min < max", validRadius[0], validRadius[1]));
     std::vector<double> rows;
     std::vector<double> rhs;
     const int radii = 200, azimuths = 16;
@@ -172,8 +172,8 @@ std::vector<double> readDataLine(std::ifstream& in, const std::string& path, int
             char* end = nullptr;
             const double v = std::strtod(token.c_str(), &end);
             if (end == token.c_str() || *end != '\0' || !std::isfinite(v))
-                CV_Error_(Error::StsParseError, ("%s:%d: %s: '%s' is not a number", path.c_str(), lineNo, what,
-                                                 token.c_str()));
+                CV_Error_(Error::StsParseError,
+                          ("%s:%d: %s: '%s' is not a number", path.c_str(), lineNo, what, token.c_str()));
             values.push_back(v);
         }
         return values;
@@ -181,21 +181,21 @@ std::vector<double> readDataLine(std::ifstream& in, const std::string& path, int
     CV_Error_(Error::StsParseError, ("%s: missing %s after line %d", path.c_str(), what, lineNo));
 }
 
-std::vector<double> readCountedCoefficients(std::ifstream& in, const std::string& path, int& lineNo,
-                                            const char* what) {
+std::vector<double> readCountedCoefficients(std::ifstream& in, const std::string& path, int& lineNo, const char* what) {
     std::vector<double> v = readDataLine(in, path, lineNo, what);
     if (v.empty() || v[0] != std::floor(v[0]) || v[0] < 1 || (size_t)v[0] != v.size() - 1)
-        CV_Error_(Error::StsParseError, ("%s:%d: %s: first entry must be the count of the %d coefficients that "
-                                         "follow, got %s", path.c_str(), lineNo, what, (int)v.size() - 1,
-                                         v.empty() ? "nothing" : format("%g", v[0]).c_str()));
+        CV_Error_(Error::StsParseError,
+                  ("%s:%d: %s: first entry must be the count of the %d coefficients that "
+                   "follow, got %s",
+                   path.c_str(), lineNo, what, (int)v.size() - 1, v.empty() ? "nothing" : format("%g", v[0]).c_str()));
     return std::vector<double>(v.begin() + 1, v.end());
 }
 
 std::vector<double> readFixed(std::ifstream& in, const std::string& path, int& lineNo, const char* what, size_t n) {
     std::vector<double> v = readDataLine(in, path, lineNo, what);
     if (v.size() != n)
-        CV_Error_(Error::StsParseError, ("%s:%d: %s: expected %d numbers, got %d", path.c_str(), lineNo, what,
-                                         (int)n, (int)v.size()));
+        CV_Error_(Error::StsParseError,
+                  ("%s:%d: %s: expected %d numbers, got %d", path.c_str(), lineNo, what, (int)n, (int)v.size()));
     return v;
 }
 
@@ -227,16 +227,18 @@ void PolynomialCamera::writeOCamCalib(const std::string& path) const {
     std::ofstream out(path);
     if (!out) CV_Error_(Error::StsError, ("writeOCamCalib: cannot write '%s'", path.c_str()));
     out.precision(17);
-    out << "#polynomial coefficients for the DIRECT mapping function (ocam_model.ss in MATLAB). These are used by cam2world\n\n"
+    out << "#polynomial coefficients for the DIRECT mapping function (ocam_model.ss in MATLAB). These are used by "
+           "cam2world\n\n"
         << pol_.size();
     for (double a : pol_) out << ' ' << a;
-    out << "\n\n#polynomial coefficients for the inverse mapping function (ocam_model.invpol in MATLAB). These are used by world2cam\n\n"
+    out << "\n\n#polynomial coefficients for the inverse mapping function (ocam_model.invpol in MATLAB). These are "
+           "used by world2cam\n\n"
         << invpol_.size();
     for (double b : invpol_) out << ' ' << b;
     out << "\n\n#center: \"row\" and \"column\", starting from 0 (C convention)\n\n"
-        << center_.y << ' ' << center_.x
-        << "\n\n#affine parameters \"c\", \"d\", \"e\"\n\n" << affine_[0] << ' ' << affine_[1] << ' ' << affine_[2]
-        << "\n\n#image size: \"height\" and \"width\"\n\n" << size_.height << ' ' << size_.width << "\n";
+        << center_.y << ' ' << center_.x << "\n\n#affine parameters \"c\", \"d\", \"e\"\n\n"
+        << affine_[0] << ' ' << affine_[1] << ' ' << affine_[2] << "\n\n#image size: \"height\" and \"width\"\n\n"
+        << size_.height << ' ' << size_.width << "\n";
     if (!out) CV_Error_(Error::StsError, ("writeOCamCalib: write to '%s' failed", path.c_str()));
 }
 

@@ -41,13 +41,12 @@ Ptr<CameraModel> UnifiedCamera::clone() const { return makePtr<UnifiedCamera>(*t
 void UnifiedCamera::distort(const Vec2d& m, Vec2d& md, Matx22d* J) const {
     const double x = m[0], y = m[1], k1 = dist_[0], k2 = dist_[1], p1 = dist_[2], p2 = dist_[3];
     const double r2 = x * x + y * y, radial = 1 + k1 * r2 + k2 * r2 * r2;
-    md = Vec2d(x * radial + 2 * p1 * x * y + p2 * (r2 + 2 * x * x),
-               y * radial + p1 * (r2 + 2 * y * y) + 2 * p2 * x * y);
+    md =
+        Vec2d(x * radial + 2 * p1 * x * y + p2 * (r2 + 2 * x * x), y * radial + p1 * (r2 + 2 * y * y) + 2 * p2 * x * y);
     if (J) {
         const double dRadial = k1 + 2 * k2 * r2;  // d(radial)/d(r2)
         *J = Matx22d(radial + 2 * x * x * dRadial + 2 * p1 * y + 6 * p2 * x,
-                     2 * x * y * dRadial + 2 * p1 * x + 2 * p2 * y,
-                     2 * x * y * dRadial + 2 * p1 * x + 2 * p2 * y,
+                     2 * x * y * dRadial + 2 * p1 * x + 2 * p2 * y, 2 * x * y * dRadial + 2 * p1 * x + 2 * p2 * y,
                      radial + 2 * y * y * dRadial + 6 * p1 * y + 2 * p2 * x);
     }
 }

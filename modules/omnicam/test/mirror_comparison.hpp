@@ -10,7 +10,8 @@
 namespace opencv_test {
 
 /** Largest and mean reprojection difference between the calibrated model and the exact mirror. */
-inline void compareWithMirror(const cv::omnicam::PolynomialCamera& cam, const cv::omnicam::HyperbolicCamera& mirror, double& worst, double& mean) {
+inline void compareWithMirror(const cv::omnicam::PolynomialCamera& cam, const cv::omnicam::HyperbolicCamera& mirror,
+                              double& worst, double& mean) {
     worst = mean = 0;
     int n = 0;
     for (int y = 0; y < 480; y += 4)

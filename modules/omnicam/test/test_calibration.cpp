@@ -41,8 +41,8 @@ std::vector<Point3f> boardPoints() {
 
 TEST(Omnicam_Calibration, exact_correspondences_recover_the_mirror) {
     const HyperbolicCamera mirror;
-    std::vector<std::vector<Point3f> > obj;
-    std::vector<std::vector<Point2f> > img;
+    std::vector<std::vector<Point3f>> obj;
+    std::vector<std::vector<Point2f>> img;
     for (int k = 0; k < 10; ++k) {
         const ViewPose pose = viewPose(k);
         std::vector<Point2f> corners;

@@ -22,10 +22,9 @@ UnifiedCamera makeUnified() {
     return UnifiedCamera(1.2, 300.0, 302.0, 240.5, 238.0, Size(480, 480), 0.3, Vec4d(-0.05, 0.01, 0.001, -0.002));
 }
 
-std::vector<Ptr<CameraModel> > allModels() {
-    return {makePtr<PinholeCamera>(400.0, 410.0, 320.0, 240.0, Size(640, 480)),
-            makePtr<UnifiedCamera>(makeUnified()), makePtr<HyperbolicCamera>(),
-            makePtr<PolynomialCamera>(makePolynomial())};
+std::vector<Ptr<CameraModel>> allModels() {
+    return {makePtr<PinholeCamera>(400.0, 410.0, 320.0, 240.0, Size(640, 480)), makePtr<UnifiedCamera>(makeUnified()),
+            makePtr<HyperbolicCamera>(), makePtr<PolynomialCamera>(makePolynomial())};
 }
 
 double roundTripTolerance(const CameraModel& cam) { return cam.name() == "polynomial" ? 0.04 : 1e-6; }
@@ -194,8 +193,10 @@ TEST(Omnicam_CameraModel, unified_agrees_with_omnidir) {
         Vec3d ours;
         ASSERT_TRUE(mei.unproject(px, ours));
         EXPECT_LT(norm(ours - unit), 1e-7);
-        if (unit[2] > 0) EXPECT_LT(norm(lifted - unit), 1e-5);
-        else EXPECT_LT(norm(lifted + unit), 1e-5);  // the flip documented in DESIGN.md
+        if (unit[2] > 0)
+            EXPECT_LT(norm(lifted - unit), 1e-5);
+        else
+            EXPECT_LT(norm(lifted + unit), 1e-5);  // the flip documented in DESIGN.md
     }
 }
 
@@ -252,8 +253,10 @@ std::string writeTemp(const std::string& name, const std::string& text) {
 }
 
 TEST(Omnicam_PolynomialCamera, ocam_calib_file_round_trip_and_row_column_centre) {
-    const std::string path = writeTemp("_calib.txt",
-        "#polynomial coefficients for the DIRECT mapping function\n\n5 -1.207284e+02 0.0 3.047436e-03 -3.064551e-06 1.096428e-08\n\n"
+    const std::string path = writeTemp(
+        "_calib.txt",
+        "#polynomial coefficients for the DIRECT mapping function\n\n5 -1.207284e+02 0.0 3.047436e-03 -3.064551e-06 "
+        "1.096428e-08\n\n"
         "#inverse\n\n3 100 50 10\n\n#center: \"row\" and \"column\"\n\n230.5 250.25\n\n#affine\n\n1.0 0.001 -0.002\n\n"
         "#image size: \"height\" and \"width\"\n\n470 490\n");
     PolynomialCamera cam = PolynomialCamera::readOCamCalib(path);
@@ -276,12 +279,11 @@ TEST(Omnicam_PolynomialCamera, ocam_calib_file_round_trip_and_row_column_centre)
 
 TEST(Omnicam_PolynomialCamera, bad_ocam_calib_files_give_clear_errors) {
     EXPECT_THROW(PolynomialCamera::readOCamCalib("/nonexistent/calib_results.txt"), cv::Exception);
-    const char* bad[] = {
-        "5 -120 0 0.003\n3 1 2 3\n240 240\n1 0 0\n480 480\n",      // count says 5, 4 given
-        "3 -120 0 0.003\n3 1 2 3\n240 240\n1 0 0\n",               // image size missing
-        "3 -120 0 0.003\n3 1 2 3\n240 x240\n1 0 0\n480 480\n",     // not a number
-        "3 -120 0 0.003\n3 1 2 3\n240 240\n1 0 0\n480.5 480\n",    // fractional size
-        "3 -120 0 0.003\n3 1 2 3\n240 240\n0 1 0\n480 480\n"};     // singular affine
+    const char* bad[] = {"5 -120 0 0.003\n3 1 2 3\n240 240\n1 0 0\n480 480\n",    // count says 5, 4 given
+                         "3 -120 0 0.003\n3 1 2 3\n240 240\n1 0 0\n",             // image size missing
+                         "3 -120 0 0.003\n3 1 2 3\n240 x240\n1 0 0\n480 480\n",   // not a number
+                         "3 -120 0 0.003\n3 1 2 3\n240 240\n1 0 0\n480.5 480\n",  // fractional size
+                         "3 -120 0 0.003\n3 1 2 3\n240 240\n0 1 0\n480 480\n"};   // singular affine
     for (const char* text : bad) {
         const std::string path = writeTemp("_bad_calib.txt", text);
         try {
@@ -301,7 +303,8 @@ TEST(Omnicam_CameraModel, bad_parameters_are_rejected) {
     EXPECT_THROW(PinholeCamera(0, 1, 0, 0, Size(2, 2)), cv::Exception);
     EXPECT_THROW(UnifiedCamera(-0.5, 1, 1, 0, 0, Size(2, 2)), cv::Exception);
     EXPECT_THROW(UnifiedCamera::fromOmnidir(Mat::eye(2, 2, CV_64F), Mat::zeros(1, 4, CV_64F), Mat::ones(1, 1, CV_64F),
-                                            Size(4, 4)), cv::Exception);
+                                            Size(4, 4)),
+                 cv::Exception);
     HyperbolicCamera mirror;
     EXPECT_THROW(angleBetweenPixels(mirror, mirror.params().center, Point2d(300, 240)), cv::Exception);
 }

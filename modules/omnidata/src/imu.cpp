@@ -33,7 +33,8 @@ void writeImuCsv(const std::string& path, const std::vector<ImuSample>& samples)
     std::ofstream out(path);
     if (!out) CV_Error_(Error::StsError, ("writeImuCsv: cannot write '%s'", path.c_str()));
     out << "#timestamp [ns],w_RS_S_x [rad s^-1],w_RS_S_y [rad s^-1],w_RS_S_z [rad s^-1],"
-           "a_RS_S_x [m s^-2],a_RS_S_y [m s^-2],a_RS_S_z [m s^-2]\n" << std::setprecision(12);
+           "a_RS_S_x [m s^-2],a_RS_S_y [m s^-2],a_RS_S_z [m s^-2]\n"
+        << std::setprecision(12);
     for (const ImuSample& s : samples)
         out << (long long)std::llround(s.t * 1e9) << ',' << s.gyro[0] << ',' << s.gyro[1] << ',' << s.gyro[2] << ','
             << s.acc[0] << ',' << s.acc[1] << ',' << s.acc[2] << "\n";

@@ -50,8 +50,8 @@ PolynomialCamera readMultiFovIntrinsics(const std::string& path) {
     expectCount(lines[2], 2, path, "cx cy");
     const double w = lines[0].numbers[0], h = lines[0].numbers[1];
     if (!(w >= 1 && h >= 1 && w == std::floor(w) && h == std::floor(h)))
-        CV_Error_(Error::StsParseError, ("%s:%d: image size %g x %g is not a positive integer size", path.c_str(),
-                                         lines[0].line, w, h));
+        CV_Error_(Error::StsParseError,
+                  ("%s:%d: image size %g x %g is not a positive integer size", path.c_str(), lines[0].line, w, h));
     const std::vector<double>& pol = lines[1].numbers;
     if (pol[0] == 0) CV_Error_(Error::StsParseError, ("%s:%d: a0 must not be 0", path.c_str(), lines[1].line));
     const Point2d centre(lines[2].numbers[0], lines[2].numbers[1]);
@@ -67,10 +67,12 @@ void writeMultiFovIntrinsics(const std::string& path, const PolynomialCamera& ca
     std::vector<double> pol = camera.polynomial();
     if (pol.size() > (size_t)kCoefficients)
         CV_Error_(Error::StsBadArg, ("writeMultiFovIntrinsics: the Multi-FoV layout holds 5 polynomial coefficients, "
-                                     "the camera has %d", (int)pol.size()));
+                                     "the camera has %d",
+                                     (int)pol.size()));
     if (camera.affine() != Vec3d(1, 0, 0))
         CV_Error_(Error::StsBadArg, ("writeMultiFovIntrinsics: the Multi-FoV layout has no affine part, the camera's "
-                                     "is (%g, %g, %g)", camera.affine()[0], camera.affine()[1], camera.affine()[2]));
+                                     "is (%g, %g, %g)",
+                                     camera.affine()[0], camera.affine()[1], camera.affine()[2]));
     pol.resize(kCoefficients, 0.0);
     omnieval::detail::rejectFolder(path, "writeMultiFovIntrinsics");
     std::ofstream out(path);

@@ -48,8 +48,8 @@ void readTransform(const FileStorage& fs, const std::string& path, Matx33d& R, V
     t = Vec3d(m[3], m[7], m[11]);
     const double orthoError = norm(R.t() * R - Matx33d::eye(), NORM_INF);
     if (!(orthoError < 1e-6) || determinant(R) < 0)
-        parseError(path, "T_BS", format("rotation part is not a rotation (|R^T R - I| = %g, det = %g)", orthoError,
-                                        determinant(R)));
+        parseError(path, "T_BS",
+                   format("rotation part is not a rotation (|R^T R - I| = %g, det = %g)", orthoError, determinant(R)));
 }
 
 }  // namespace
@@ -75,7 +75,8 @@ SensorYaml readSensorYaml(const std::string& path) {
     s.sensorType = (std::string)type;
     readTransform(fs, path, s.R_BS, s.t_BS);
     s.rateHz = readNumber(fs, path, "rate_hz");
-    if (!(s.rateHz > 0 && std::isfinite(s.rateHz))) parseError(path, "rate_hz", format("must be > 0, got %g", s.rateHz));
+    if (!(s.rateHz > 0 && std::isfinite(s.rateHz)))
+        parseError(path, "rate_hz", format("must be > 0, got %g", s.rateHz));
     if (s.sensorType == "imu") {
         s.noise.gyroNoise = readDensity(fs, path, "gyroscope_noise_density");
         s.noise.gyroBiasWalk = readDensity(fs, path, "gyroscope_random_walk");

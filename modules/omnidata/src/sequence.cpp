@@ -29,13 +29,14 @@ std::vector<TextRow> readRows(const std::string& path, size_t numbers, bool with
         while (ss >> tok) tokens.push_back(tok);
         const size_t expected = numbers + (withTail ? 1 : 0);
         if (tokens.size() != expected)
-            CV_Error_(Error::StsParseError, ("%s:%d: expected %d columns, got %d", path.c_str(), lineNo, (int)expected,
-                                             (int)tokens.size()));
+            CV_Error_(Error::StsParseError,
+                      ("%s:%d: expected %d columns, got %d", path.c_str(), lineNo, (int)expected, (int)tokens.size()));
         TextRow row{lineNo, {}, withTail ? tokens.back() : std::string()};
-        for (size_t i = 0; i < numbers; ++i) row.numbers.push_back(detail::parseNumber(tokens[i], path, lineNo, (int)i + 1));
+        for (size_t i = 0; i < numbers; ++i)
+            row.numbers.push_back(detail::parseNumber(tokens[i], path, lineNo, (int)i + 1));
         if (row.numbers[0] != std::floor(row.numbers[0]) || row.numbers[0] < 0)
-            CV_Error_(Error::StsParseError, ("%s:%d: id '%s' is not a non-negative integer", path.c_str(), lineNo,
-                                             tokens[0].c_str()));
+            CV_Error_(Error::StsParseError,
+                      ("%s:%d: id '%s' is not a non-negative integer", path.c_str(), lineNo, tokens[0].c_str()));
         rows.push_back(row);
     });
     return rows;
@@ -72,7 +73,8 @@ OmniSequence OmniSequence::open(const std::string& folder) {
     const std::string images = fs::join(folder, "info/images.txt"), gt = fs::join(folder, "info/groundtruth.txt");
     if (!fs::exists(images) && !fs::exists(gt))
         CV_Error_(Error::StsBadArg, ("'%s' is not a Multi-FoV sequence: neither info/images.txt nor "
-                                     "info/groundtruth.txt exists", folder.c_str()));
+                                     "info/groundtruth.txt exists",
+                                     folder.c_str()));
     std::map<int, size_t> byId;
     if (fs::exists(images)) {
         for (const TextRow& r : readRows(images, 2, true)) {
@@ -82,7 +84,8 @@ OmniSequence OmniSequence::open(const std::string& folder) {
             // Paths are relative to data/ in the Multi-FoV files; accept bare names under data/img too.
             const std::string inData = fs::join(fs::join(folder, "data"), r.tail);
             f.image = fs::exists(inData) || r.tail.find('/') != std::string::npos
-                          ? inData : fs::join(fs::join(folder, "data/img"), r.tail);
+                          ? inData
+                          : fs::join(fs::join(folder, "data/img"), r.tail);
             if (byId.count(f.id))
                 CV_Error_(Error::StsParseError, ("%s:%d: duplicate id %d", images.c_str(), r.line, f.id));
             if (!seq.frames.empty() && !(f.t > seq.frames.back().t))
@@ -167,13 +170,14 @@ Mat OmniSequence::depth(size_t index) const {
         std::string token;
         while (ss >> token) row.push_back((float)detail::parseNumber(token, path, lineNo, (int)row.size() + 1));
         if (!depth.empty() && (int)row.size() != depth.cols)
-            CV_Error_(Error::StsParseError, ("%s:%d: %d values, the first row has %d", path.c_str(), lineNo,
-                                             (int)row.size(), depth.cols));
+            CV_Error_(Error::StsParseError,
+                      ("%s:%d: %d values, the first row has %d", path.c_str(), lineNo, (int)row.size(), depth.cols));
         depth.push_back(Mat(row).reshape(1, 1));
     });
     if (camera && depth.size() != camera->imageSize())
-        CV_Error_(Error::StsParseError, ("%s: depth map is %d x %d, the camera's image %d x %d", path.c_str(), depth.cols,
-                                         depth.rows, camera->imageSize().width, camera->imageSize().height));
+        CV_Error_(Error::StsParseError,
+                  ("%s: depth map is %d x %d, the camera's image %d x %d", path.c_str(), depth.cols, depth.rows,
+                   camera->imageSize().width, camera->imageSize().height));
     return depth;
 }
 
@@ -193,7 +197,8 @@ Trajectory OmniSequence::groundTruth() const {
 }
 
 SequenceWriter::SequenceWriter(const std::string& folder) : folder_(folder) {
-    if (!fs::isDirectory(folder)) CV_Error_(Error::StsBadArg, ("SequenceWriter: folder '%s' does not exist", folder.c_str()));
+    if (!fs::isDirectory(folder))
+        CV_Error_(Error::StsBadArg, ("SequenceWriter: folder '%s' does not exist", folder.c_str()));
     for (const char* sub : {"data/img", "info"})
         if (!fs::createDirectories(path(sub)))
             CV_Error_(Error::StsError, ("SequenceWriter: cannot create '%s'", path(sub).c_str()));

@@ -57,7 +57,8 @@ TEST(Omnidata_Sequence, writer_and_reader_agree) {
 TEST(Omnidata_Sequence, bundled_rendered_sequence_matches_its_flight) {
     // data/omnivo/office_eight_tiny: omni_sim --scene office_eight --frames 12 --size 240 --seed 1
     const std::string images = cvtest::findDataFile("omnivo/office_eight_tiny/info/images.txt");
-    const OmniSequence seq = OmniSequence::open(images.substr(0, images.size() - std::string("/info/images.txt").size()));
+    const OmniSequence seq =
+        OmniSequence::open(images.substr(0, images.size() - std::string("/info/images.txt").size()));
     ASSERT_EQ(seq.frames.size(), 12u);
     ASSERT_FALSE(seq.camera.empty());
     ASSERT_FALSE(seq.mask.empty());
@@ -91,7 +92,8 @@ TEST(Omnidata_Sequence, bundled_rendered_sequence_matches_its_flight) {
     EXPECT_EQ(Size(240, 240), cam.resolution);
 }
 
-void expectOpenFails(const std::string& dir, const std::string& file, const std::string& text, const std::string& needle) {
+void expectOpenFails(const std::string& dir, const std::string& file, const std::string& text,
+                     const std::string& needle) {
     std::ofstream(fs::join(dir, file)) << text;
     try {
         OmniSequence::open(dir);
@@ -108,13 +110,13 @@ TEST(Omnidata_Sequence, malformed_folders_give_clear_errors) {
     fs::createDirectories(fs::join(dir, "info"));
     const std::string gt = "0 0 0 0 0 0 0 1\n1 1 0 0 0 0 0 1\n";
     std::ofstream(fs::join(dir, "info/groundtruth.txt")) << gt;
-    expectOpenFails(dir, "info/images.txt", "0 0.0\n", "images.txt:1");                          // 2 columns
+    expectOpenFails(dir, "info/images.txt", "0 0.0\n", "images.txt:1");                             // 2 columns
     expectOpenFails(dir, "info/images.txt", "0 0.0 img/a.png\n1 abc img/b.png\n", "images.txt:2");  // not a number
     expectOpenFails(dir, "info/images.txt", "0 0.0 img/a.png\n0 0.1 img/b.png\n", "duplicate id");
     expectOpenFails(dir, "info/images.txt", "0 0.2 img/a.png\n1 0.1 img/b.png\n", "does not increase");
     expectOpenFails(dir, "info/images.txt", "-1 0.2 img/a.png\n", "id");
     std::ofstream(fs::join(dir, "info/images.txt")) << "0 0.0 img/img0000_0.png\n1 0.1 img/img0001_0.png\n";
-    expectOpenFails(dir, "info/groundtruth.txt", "0 0 0 0 0 0 1\n", "groundtruth.txt:1");          // 7 columns
+    expectOpenFails(dir, "info/groundtruth.txt", "0 0 0 0 0 0 1\n", "groundtruth.txt:1");  // 7 columns
     expectOpenFails(dir, "info/groundtruth.txt", "0 0 0 0 0 0 0 0\n", "quaternion");
     std::ofstream(fs::join(dir, "info/groundtruth.txt")) << gt;
     expectOpenFails(dir, "info/intrinsics.txt", "3 1 2\n", "intrinsics.txt");
@@ -137,7 +139,8 @@ TEST(Omnidata_Sequence, real_multi_fov_layout_is_read) {
     // intrinsics "width height / a0..a4 / cx cy", a depth map as H lines of W numbers.
     const std::string dir = freshFolder("_mfov");
     writeFile(dir, "info/intrinsics.txt", "10 8\n-100 0 0.002 0 0\n4.5 3.5\n");
-    writeFile(dir, "info/groundtruth.txt", "1 0 0 0 0 0 0 1\n2 0.5 0 0 0 0 0 1\n3 1 0.25 0 0 0 0.7071067811865476 0.7071067811865476\n");
+    writeFile(dir, "info/groundtruth.txt",
+              "1 0 0 0 0 0 0 1\n2 0.5 0 0 0 0 0 1\n3 1 0.25 0 0 0 0.7071067811865476 0.7071067811865476\n");
     fs::createDirectories(fs::join(dir, "data/img"));
     for (int id = 1; id <= 3; ++id)
         ASSERT_TRUE(imwrite(fs::join(dir, format("data/img/img%04d_0.png", id)), Mat(8, 10, CV_8U, Scalar(20 * id))));
@@ -179,7 +182,8 @@ TEST(Omnidata_Sequence, writer_writes_the_real_layout) {
     const Trajectory poses = Flight(SceneType::INDOOR).sample(30);
     Mat depth(8, 10, CV_32F);
     randu(depth, 0.5, 20.0);
-    for (int id = 1; id <= 3; ++id) w.addFrame(id, poses[id - 1].t, poses[id - 1], Mat(8, 10, CV_8U, Scalar(id)), id == 1 ? depth : Mat());
+    for (int id = 1; id <= 3; ++id)
+        w.addFrame(id, poses[id - 1].t, poses[id - 1], Mat(8, 10, CV_8U, Scalar(id)), id == 1 ? depth : Mat());
     w.finish();
     PolynomialCamera cam({-100.0, 0.0, 0.002, -1e-6}, {}, Point2d(5, 4), Vec3d(1, 0, 0), Size(10, 8));
     cam.fitInversePolynomial(6);
@@ -200,8 +204,18 @@ TEST(Omnidata_Sequence, writer_writes_the_real_layout) {
     PolynomialCamera six({-100.0, 0.0, 0.002, 0, 0, 1e-12}, {}, Point2d(5, 4), Vec3d(1, 0, 0), Size(10, 8));
     PolynomialCamera skewed({-100.0, 0.0, 0.002}, {}, Point2d(5, 4), Vec3d(1, 0.01, 0), Size(10, 8));
     const std::string other = w.path("other.txt");
-    try { writeMultiFovIntrinsics(other, six); ADD_FAILURE(); } catch (const cv::Exception& e) { EXPECT_NE(e.err.find("5 polynomial"), std::string::npos) << e.err; }
-    try { writeMultiFovIntrinsics(other, skewed); ADD_FAILURE(); } catch (const cv::Exception& e) { EXPECT_NE(e.err.find("affine"), std::string::npos) << e.err; }
+    try {
+        writeMultiFovIntrinsics(other, six);
+        ADD_FAILURE();
+    } catch (const cv::Exception& e) {
+        EXPECT_NE(e.err.find("5 polynomial"), std::string::npos) << e.err;
+    }
+    try {
+        writeMultiFovIntrinsics(other, skewed);
+        ADD_FAILURE();
+    } catch (const cv::Exception& e) {
+        EXPECT_NE(e.err.find("affine"), std::string::npos) << e.err;
+    }
     EXPECT_THROW(w.addFrame(-1, 0, poses[0]), cv::Exception);
     fs::remove_all(dir);
 }
@@ -210,7 +224,8 @@ TEST(Omnidata_Sequence, omni_sims_old_layout_is_read_with_a_note) {
     // data/omnivo/legacy_layout_tiny: omni_sim before issue #16 (ids from 0, OCamCalib info/intrinsics.txt),
     // --scene office_eight --frames 3 --size 96 --supersample 1 --seed 1
     const std::string images = cvtest::findDataFile("omnivo/legacy_layout_tiny/info/images.txt");
-    const OmniSequence seq = OmniSequence::open(images.substr(0, images.size() - std::string("/info/images.txt").size()));
+    const OmniSequence seq =
+        OmniSequence::open(images.substr(0, images.size() - std::string("/info/images.txt").size()));
     EXPECT_NE(seq.layoutNote.find("frame ids start at 0"), std::string::npos) << seq.layoutNote;
     EXPECT_NE(seq.layoutNote.find("OCamCalib layout"), std::string::npos) << seq.layoutNote;
     ASSERT_EQ(seq.frames.size(), 3u);
@@ -222,7 +237,8 @@ TEST(Omnidata_Sequence, omni_sims_old_layout_is_read_with_a_note) {
     const std::string dir = freshFolder("_legacy");
     writeFile(dir, "info/groundtruth.txt", "0 0 0 0 0 0 0 1\n1 1 0 0 0 0 0 1\n");
     std::ifstream in(fs::join(seq.folder, "info/intrinsics.txt"));
-    writeFile(dir, "info/intrinsics.txt", std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
+    writeFile(dir, "info/intrinsics.txt",
+              std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
     const OmniSequence copy = OmniSequence::open(dir);
     ASSERT_FALSE(copy.camera.empty());
     EXPECT_EQ(copy.camera->polynomial(), seq.camera->polynomial());
@@ -233,18 +249,29 @@ TEST(Omnidata_Sequence, omni_sims_old_layout_is_read_with_a_note) {
 TEST(Omnidata_Sequence, malformed_multi_fov_files_give_clear_errors) {
     const std::string dir = freshFolder("_badmfov");
     writeFile(dir, "info/groundtruth.txt", "1 0 0 0 0 0 0 1\n2 1 0 0 0 0 0 1\n");
-    expectOpenFails(dir, "info/intrinsics.txt", "10 8\n-100 0 0.002 0\n4.5 3.5\n", "intrinsics.txt:2");   // 4 coefficients
+    expectOpenFails(dir, "info/intrinsics.txt", "10 8\n-100 0 0.002 0\n4.5 3.5\n",
+                    "intrinsics.txt:2");  // 4 coefficients
     expectOpenFails(dir, "info/intrinsics.txt", "10 8\n-100 0 0.002 0 0\n", "3 lines");
-    expectOpenFails(dir, "info/intrinsics.txt", "10 8\n-100 0 0.002 0 0\n4.5 x\n", "intrinsics.txt:3");   // not a number
+    expectOpenFails(dir, "info/intrinsics.txt", "10 8\n-100 0 0.002 0 0\n4.5 x\n", "intrinsics.txt:3");  // not a number
     expectOpenFails(dir, "info/intrinsics.txt", "10.5 8\n-100 0 0.002 0 0\n4.5 3.5\n", "size");
     expectOpenFails(dir, "info/intrinsics.txt", "10 8\n0 0 0.002 0 0\n4.5 3.5\n", "a0");
     expectOpenFails(dir, "info/intrinsics.txt", "10 8\n-100 0 0.002 0 0\n40 3.5\n", "outside");
     writeFile(dir, "info/intrinsics.txt", "10 8\n-100 0 0.002 0 0\n4.5 3.5\n");
     writeFile(dir, "data/depth/img0001_0.depth", "1 2 3\n4 5\n");
     const OmniSequence seq = OmniSequence::open(dir);
-    try { seq.depth(0); ADD_FAILURE(); } catch (const cv::Exception& e) { EXPECT_NE(e.err.find("img0001_0.depth:2"), std::string::npos) << e.err; }
+    try {
+        seq.depth(0);
+        ADD_FAILURE();
+    } catch (const cv::Exception& e) {
+        EXPECT_NE(e.err.find("img0001_0.depth:2"), std::string::npos) << e.err;
+    }
     writeFile(dir, "data/depth/img0001_0.depth", "1 2 3\n4 5 6\n");
-    try { seq.depth(0); ADD_FAILURE(); } catch (const cv::Exception& e) { EXPECT_NE(e.err.find("10 x 8"), std::string::npos) << e.err; }
+    try {
+        seq.depth(0);
+        ADD_FAILURE();
+    } catch (const cv::Exception& e) {
+        EXPECT_NE(e.err.find("10 x 8"), std::string::npos) << e.err;
+    }
     fs::remove_all(dir);
 }
 

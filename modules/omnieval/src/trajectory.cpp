@@ -57,8 +57,8 @@ void writeTrajectory(const std::string& path, const Trajectory& traj, const std:
     for (const StampedPose& p : traj) {
         const Quatd& q = p.orientation;
         out << std::fixed << std::setprecision(6) << p.t << std::defaultfloat << std::setprecision(12) << ' '
-            << p.position[0] << ' ' << p.position[1] << ' ' << p.position[2] << ' ' << q.x << ' ' << q.y << ' '
-            << q.z << ' ' << q.w << "\n";
+            << p.position[0] << ' ' << p.position[1] << ' ' << p.position[2] << ' ' << q.x << ' ' << q.y << ' ' << q.z
+            << ' ' << q.w << "\n";
     }
     if (!out) CV_Error_(Error::StsError, ("writeTrajectory: write to '%s' failed", path.c_str()));
 }
@@ -76,11 +76,14 @@ void associate(const Trajectory& gt, const Trajectory& est, double maxDt, Trajec
     estMatched.clear();
     size_t last = SIZE_MAX;
     for (const StampedPose& e : est) {
-        const auto it = std::lower_bound(gt.begin(), gt.end(), e.t,
-                                         [](const StampedPose& p, double t) { return p.t < t; });
+        const auto it =
+            std::lower_bound(gt.begin(), gt.end(), e.t, [](const StampedPose& p, double t) { return p.t < t; });
         size_t best = SIZE_MAX;
         double bestDt = maxDt;
-        if (it != gt.end() && std::abs(it->t - e.t) <= bestDt) { best = it - gt.begin(); bestDt = std::abs(it->t - e.t); }
+        if (it != gt.end() && std::abs(it->t - e.t) <= bestDt) {
+            best = it - gt.begin();
+            bestDt = std::abs(it->t - e.t);
+        }
         if (it != gt.begin() && std::abs((it - 1)->t - e.t) <= bestDt) best = (it - 1) - gt.begin();
         if (best == SIZE_MAX || best == last) continue;  // each ground-truth pose is used once
         last = best;

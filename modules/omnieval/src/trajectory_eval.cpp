@@ -17,10 +17,14 @@ Alignment parseAlignment(const std::string& name) {
 
 std::string alignmentName(Alignment a) {
     switch (a) {
-    case Alignment::SIM3: return "sim3";
-    case Alignment::SE3: return "se3";
-    case Alignment::POSYAW: return "posyaw";
-    default: return "none";
+        case Alignment::SIM3:
+            return "sim3";
+        case Alignment::SE3:
+            return "se3";
+        case Alignment::POSYAW:
+            return "posyaw";
+        default:
+            return "none";
     }
 }
 
@@ -130,8 +134,8 @@ TrajectoryErrors evaluateTrajectory(const Trajectory& gtIn, const Trajectory& es
     Trajectory gt, est;
     associate(gtIn, estIn, maxDt, gt, est);
     if (gt.size() < 3)
-        CV_Error_(Error::StsBadArg, ("evaluateTrajectory: only %d poses match in time (maxDt=%g s); need >= 3",
-                                     (int)gt.size(), maxDt));
+        CV_Error_(Error::StsBadArg,
+                  ("evaluateTrajectory: only %d poses match in time (maxDt=%g s); need >= 3", (int)gt.size(), maxDt));
     TrajectoryErrors r;
     r.alignment = alignment;
     r.matched = (int)gt.size();
@@ -187,10 +191,11 @@ std::string toJson(const TrajectoryErrors& r, int indent) {
       << pad << "  \"rpe\": [";
     for (size_t i = 0; i < r.rpe.size(); ++i) {
         const RelativeError& e = r.rpe[i];
-        o << (i ? "," : "") << "\n" << pad << "    {\"fraction\": " << e.fraction << ", \"length_m\": " << e.length_m
-          << ", \"pairs\": " << e.pairs << ", \"trans_rmse_m\": " << e.trans_rmse_m << ", \"trans_mean_m\": "
-          << e.trans_mean_m << ", \"trans_mean_pct\": " << e.trans_mean_pct << ", \"rot_rmse_deg\": "
-          << e.rot_rmse_deg << "}";
+        o << (i ? "," : "") << "\n"
+          << pad << "    {\"fraction\": " << e.fraction << ", \"length_m\": " << e.length_m
+          << ", \"pairs\": " << e.pairs << ", \"trans_rmse_m\": " << e.trans_rmse_m
+          << ", \"trans_mean_m\": " << e.trans_mean_m << ", \"trans_mean_pct\": " << e.trans_mean_pct
+          << ", \"rot_rmse_deg\": " << e.rot_rmse_deg << "}";
     }
     o << "\n" << pad << "  ]\n" << pad << "}";
     return o.str();

@@ -168,15 +168,15 @@ TEST(Omnieval_TrajectoryEval, file_round_trip) {
 
 TEST(Omnieval_TrajectoryEval, bad_input_gives_clear_errors) {
     EXPECT_THROW(readTrajectory("/nonexistent/traj.txt"), cv::Exception);
-    EXPECT_THROW(readTrajectory("/"), cv::Exception);  // a folder
-    const char* bad[] = {"0 1 2 3 0 0 0 1\n1 1 2 3 0 0 1\n",         // 7 columns
-                         "0 1 2 3 0 0 0 1\n0.5 1 2 3 0 0 0 1 9\n",   // 9 columns
-                         "1 1 2 3 0 0 0 1\n0.5 1 2 3 0 0 0 1\n",     // unsorted timestamps
-                         "1 1 2 3 0 0 0 1\n1 1 2 3 0 0 0 1\n",       // duplicate timestamp
-                         "0 1 2 x 0 0 0 1\n",                        // not a number
-                         "0 1 2 3 0 0 0 0\n",                        // zero quaternion
-                         "0 1 2 nan 0 0 0 1\n",                      // not finite
-                         "# only a comment\n\n"};                    // no poses
+    EXPECT_THROW(readTrajectory("/"), cv::Exception);               // a folder
+    const char* bad[] = {"0 1 2 3 0 0 0 1\n1 1 2 3 0 0 1\n",        // 7 columns
+                         "0 1 2 3 0 0 0 1\n0.5 1 2 3 0 0 0 1 9\n",  // 9 columns
+                         "1 1 2 3 0 0 0 1\n0.5 1 2 3 0 0 0 1\n",    // unsorted timestamps
+                         "1 1 2 3 0 0 0 1\n1 1 2 3 0 0 0 1\n",      // duplicate timestamp
+                         "0 1 2 x 0 0 0 1\n",                       // not a number
+                         "0 1 2 3 0 0 0 0\n",                       // zero quaternion
+                         "0 1 2 nan 0 0 0 1\n",                     // not finite
+                         "# only a comment\n\n"};                   // no poses
     for (const char* text : bad) {
         const std::string path = writeTemp(text);
         try {
@@ -200,7 +200,8 @@ TEST(Omnieval_TrajectoryEval, json_and_plot) {
     for (size_t i = 0; i < est.size(); ++i) est[i].position += Vec3d(0.002 * i, 0, 0);
     const TrajectoryErrors e = evaluateTrajectory(gt, est, Alignment::SE3);
     const std::string json = toJson(e);
-    for (const char* key : {"\"ate_rmse_m\"", "\"final_displacement_m\"", "\"path_length_m\"", "\"scale_error\"", "\"rpe\""})
+    for (const char* key :
+         {"\"ate_rmse_m\"", "\"final_displacement_m\"", "\"path_length_m\"", "\"scale_error\"", "\"rpe\""})
         EXPECT_NE(json.find(key), std::string::npos) << key;
     const Mat plot = plotTrajectories({e, evaluateTrajectory(gt, gt, Alignment::SE3)}, {"drift", "perfect"});
     ASSERT_EQ(plot.size(), Size(1200, 600));

@@ -40,8 +40,11 @@ Options parse(const rv::cli::Args& a) {
     o.est = a.all("--est");
     o.labels = a.all("--label");
     if (a.has("--align")) {
-        try { o.align = parseAlignment(a.str("--align")); }
-        catch (const cv::Exception& e) { throw BadInput{"option --align: " + e.err}; }
+        try {
+            o.align = parseAlignment(a.str("--align"));
+        } catch (const cv::Exception& e) {
+            throw BadInput{"option --align: " + e.err};
+        }
     }
     o.maxDt = a.real("--max-dt", o.maxDt, 1e-9, 1e6);
     o.json = a.flag("--json");
@@ -58,7 +61,8 @@ Options parse(const rv::cli::Args& a) {
             throw BadInput{"'" + *plot + "' would overwrite an input"};
         if (utils::fs::exists(*plot) && !o.force) throw BadInput{"'" + *plot + "' exists (use --force)"};
         const size_t dot = plot->find_last_of('.');
-        if (dot == std::string::npos || plot->substr(dot) != ".png") throw BadInput{"plot '" + *plot + "' must end in .png"};
+        if (dot == std::string::npos || plot->substr(dot) != ".png")
+            throw BadInput{"plot '" + *plot + "' must end in .png"};
     }
     if (!o.plot.empty() && o.plot == o.plotDistance) throw BadInput{"--plot and --plot-distance name the same file"};
     return o;
@@ -68,8 +72,8 @@ void printTable(const std::string& label, const TrajectoryErrors& e) {
     std::printf("%s (align %s, %d poses, path %.3f m)\n", label.c_str(), alignmentName(e.alignment).c_str(), e.matched,
                 e.path_length_m);
     std::printf("  ATE RMSE %.4f m, %.3f deg; final displacement %.4f m (%.2f %%); scale error %+.4f\n", e.ate_rmse_m,
-                e.ate_rot_rmse_deg, e.final_displacement_m, 100 * e.final_displacement_m / std::max(e.path_length_m, 1e-12),
-                e.scale_error);
+                e.ate_rot_rmse_deg, e.final_displacement_m,
+                100 * e.final_displacement_m / std::max(e.path_length_m, 1e-12), e.scale_error);
     for (const RelativeError& r : e.rpe)
         std::printf("  RPE %2.0f %% (%.2f m, %d pairs): trans RMSE %.4f m, mean %.2f %%; rot RMSE %.3f deg\n",
                     100 * r.fraction, r.length_m, r.pairs, r.trans_rmse_m, r.trans_mean_pct, r.rot_rmse_deg);
@@ -100,7 +104,8 @@ int run(int argc, char** argv) {
             std::cout << toJson(results[0]) << "\n";
         } else {
             std::cout << "[\n";
-            for (size_t i = 0; i < results.size(); ++i) std::cout << toJson(results[i], 2) << (i + 1 < results.size() ? ",\n" : "\n");
+            for (size_t i = 0; i < results.size(); ++i)
+                std::cout << toJson(results[i], 2) << (i + 1 < results.size() ? ",\n" : "\n");
             std::cout << "]\n";
         }
     } else {

@@ -27,7 +27,8 @@ static std::string cpuModel() {
 }
 
 static int run(int argc, char** argv) {
-    const rv::cli::Args args = rv::cli::Args::fromNames(argc, argv, {"--frames", "--threads", "--size", "--supersample"}, {});
+    const rv::cli::Args args =
+        rv::cli::Args::fromNames(argc, argv, {"--frames", "--threads", "--size", "--supersample"}, {});
     const int frames = (int)args.integer("--frames", 20, 1, 100000);
     const int threads = (int)args.integer("--threads", 2, 1, 256);
     const int size = (int)args.integer("--size", 480, 16, 8192);
@@ -59,8 +60,8 @@ static int run(int argc, char** argv) {
         std::sort(sorted.begin(), sorted.end());
         double mean = 0;
         for (double t : times) mean += t / times.size();
-        std::printf("| %s | %dx%d | %dx%d | %d | %d | %.4f | %.4f | %.4f |\n", sceneName(scene).c_str(), size, size, ss, ss,
-                    threads, frames, sorted[sorted.size() / 2], mean, sorted.front());
+        std::printf("| %s | %dx%d | %dx%d | %d | %d | %.4f | %.4f | %.4f |\n", sceneName(scene).c_str(), size, size, ss,
+                    ss, threads, frames, sorted[sorted.size() / 2], mean, sorted.front());
     }
     return 0;
 }

@@ -9,7 +9,8 @@ namespace {
 
 SyntheticScene targetScene(const TargetCalibrationOptions& o) {
     SyntheticScene s;
-    s.addBox(SceneBox::make(Vec3d(-3, -3, -3), Vec3d(3, 3, 3), Texture::CONSTANT, 0.35f, 0, 0, true));  // plain grey room
+    s.addBox(
+        SceneBox::make(Vec3d(-3, -3, -3), Vec3d(3, 3, 3), Texture::CONSTANT, 0.35f, 0, 0, true));  // plain grey room
     // Vertical board 0.5 m ahead with its centre 0.27 m below the viewpoint (the mirror sees up to +4 deg).
     const double w = 0.5 * (o.corners.width + 3) * o.squareSize, h = 0.5 * (o.corners.height + 3) * o.squareSize;
     SceneBox board = SceneBox::make(Vec3d(0.5, -w, -0.27 - h), Vec3d(0.51, w, -0.27 + h), Texture::CHECKER, 0.5f, 0.5f);
@@ -22,12 +23,13 @@ SyntheticScene targetScene(const TargetCalibrationOptions& o) {
 StampedPose viewPose(int k) {
     Matx33d R;
     Rodrigues(Vec3d(0.25 * std::sin(2.1 * k), 0.25 * std::cos(1.3 * k), 0.52 * k), R);
-    return StampedPose::fromRotation(0, Vec3d(0.1 * std::cos(k), 0.3 * std::sin(0.9 * k), 0.15 * std::sin(1.7 * k)), R.t());
+    return StampedPose::fromRotation(0, Vec3d(0.1 * std::cos(k), 0.3 * std::sin(0.9 * k), 0.15 * std::sin(1.7 * k)),
+                                     R.t());
 }
 
 /** Drops views whose RMS is far above the others (a false or mis-ordered detection); true if any dropped. */
-bool dropOutlierViews(const PolynomialCalibration& c, std::vector<std::vector<Point3f> >& obj,
-                      std::vector<std::vector<Point2f> >& img, std::vector<Mat>& images) {
+bool dropOutlierViews(const PolynomialCalibration& c, std::vector<std::vector<Point3f>>& obj,
+                      std::vector<std::vector<Point2f>>& img, std::vector<Mat>& images) {
     std::vector<double> sorted = c.viewRmsPx;
     std::sort(sorted.begin(), sorted.end());
     const double limit = std::max(0.5, 3 * sorted[sorted.size() / 2]);
@@ -82,15 +84,16 @@ PolynomialCalibration calibrateFromRenderedTarget(const HyperbolicCamera& mirror
         CV_Error_(Error::StsBadArg, ("calibrateFromRenderedTarget: views must be in [2, 100], got %d", o.views));
     if (!(o.squareSize > 0 && o.squareSize < 0.2) || o.corners.width < 3 || o.corners.height < 3)
         CV_Error_(Error::StsBadArg, ("calibrateFromRenderedTarget: need squareSize in (0, 0.2) m and >= 3x3 corners, "
-                                     "got %g m, %dx%d", o.squareSize, o.corners.width, o.corners.height));
+                                     "got %g m, %dx%d",
+                                     o.squareSize, o.corners.width, o.corners.height));
     const OmniRenderer renderer(mirror);
     const SyntheticScene scene = targetScene(o);
     std::vector<Point3f> board;
     for (int j = 0; j < o.corners.height; ++j)
         for (int i = 0; i < o.corners.width; ++i)
             board.push_back(Point3f((float)(i * o.squareSize), (float)(j * o.squareSize), 0.f));
-    std::vector<std::vector<Point3f> > obj;
-    std::vector<std::vector<Point2f> > img;
+    std::vector<std::vector<Point3f>> obj;
+    std::vector<std::vector<Point2f>> img;
     std::vector<Mat> images;
     for (int k = 0; k < o.views; ++k) {
         Mat image;
@@ -111,8 +114,8 @@ PolynomialCalibration calibrateFromRenderedTarget(const HyperbolicCamera& mirror
     PolynomialCalibration result = calibratePolynomialCamera(obj, img, mirror.imageSize(), centre, o.degree, range);
     if (dropOutlierViews(result, obj, img, images)) {
         if ((int)obj.size() < o.minViews)
-            CV_Error_(Error::StsError, ("calibrateFromRenderedTarget: only %d consistent views, need %d", (int)obj.size(),
-                                        o.minViews));
+            CV_Error_(Error::StsError,
+                      ("calibrateFromRenderedTarget: only %d consistent views, need %d", (int)obj.size(), o.minViews));
         result = calibratePolynomialCamera(obj, img, mirror.imageSize(), centre, o.degree, range);
     }
     for (int round = 0; round < o.refinements; ++round) {

@@ -24,9 +24,12 @@ SceneType parseScene(const std::string& name) {
 
 std::string sceneName(SceneType scene) {
     switch (scene) {
-    case SceneType::URBAN_CANYON: return "urban_canyon";
-    case SceneType::INDOOR: return "indoor";
-    default: return "office_eight";
+        case SceneType::URBAN_CANYON:
+            return "urban_canyon";
+        case SceneType::INDOOR:
+            return "indoor";
+        default:
+            return "office_eight";
     }
 }
 
@@ -47,34 +50,34 @@ Vec3d Flight::curve(double s, int derivative) const {
 
 Flight::Flight(SceneType scene) : scene_(scene) {
     switch (scene) {
-    case SceneType::URBAN_CANYON:
-        // Along the street (x), weaving 1.5 m sideways and 0.5 m in height; 400 m in 82 s.
-        axes_[0].linear = 400;
-        axes_[1].waves = {Vec3d(1.5, kTwoPi * 5, 0), Vec3d(0.6, kTwoPi * 13, 1.0)};
-        axes_[2].offset = 4;
-        axes_[2].waves = {Vec3d(0.5, kTwoPi * 3, 0.5)};
-        duration_ = 82;
-        ramp_ = 3;
-        scaleToLength(400);
-        break;
-    case SceneType::INDOOR:
-        // Circle of 3 m diameter flown three times at 1.2 m height (28.27 m), 30 s.
-        axes_[0].waves = {Vec3d(1.5, 3 * kTwoPi, CV_PI / 2)};
-        axes_[0].offset = -1.5;  // starts at the origin
-        axes_[1].waves = {Vec3d(1.5, 3 * kTwoPi, 0)};
-        axes_[2].offset = 1.2;
-        duration_ = 30;
-        ramp_ = 2;
-        break;
-    case SceneType::OFFICE_EIGHT:
-        // Figure-of-eight (Gerono lemniscate) crossing at the start, 1.0 m height; 19.4 m in 38.4 s.
-        axes_[0].waves = {Vec3d(1.0, kTwoPi, 0)};
-        axes_[1].waves = {Vec3d(0.5, 2 * kTwoPi, 0)};
-        axes_[2].offset = 1.0;
-        duration_ = 38.4;
-        ramp_ = 3;
-        scaleToLength(19.4);
-        break;
+        case SceneType::URBAN_CANYON:
+            // Along the street (x), weaving 1.5 m sideways and 0.5 m in height; 400 m in 82 s.
+            axes_[0].linear = 400;
+            axes_[1].waves = {Vec3d(1.5, kTwoPi * 5, 0), Vec3d(0.6, kTwoPi * 13, 1.0)};
+            axes_[2].offset = 4;
+            axes_[2].waves = {Vec3d(0.5, kTwoPi * 3, 0.5)};
+            duration_ = 82;
+            ramp_ = 3;
+            scaleToLength(400);
+            break;
+        case SceneType::INDOOR:
+            // Circle of 3 m diameter flown three times at 1.2 m height (28.27 m), 30 s.
+            axes_[0].waves = {Vec3d(1.5, 3 * kTwoPi, CV_PI / 2)};
+            axes_[0].offset = -1.5;  // starts at the origin
+            axes_[1].waves = {Vec3d(1.5, 3 * kTwoPi, 0)};
+            axes_[2].offset = 1.2;
+            duration_ = 30;
+            ramp_ = 2;
+            break;
+        case SceneType::OFFICE_EIGHT:
+            // Figure-of-eight (Gerono lemniscate) crossing at the start, 1.0 m height; 19.4 m in 38.4 s.
+            axes_[0].waves = {Vec3d(1.0, kTwoPi, 0)};
+            axes_[1].waves = {Vec3d(0.5, 2 * kTwoPi, 0)};
+            axes_[2].offset = 1.0;
+            duration_ = 38.4;
+            ramp_ = 3;
+            scaleToLength(19.4);
+            break;
     }
 }
 

@@ -25,7 +25,8 @@ void GroundVehicleOptions::validate() const {
 GroundVehicle::GroundVehicle(const GroundVehicleOptions& options, const Vec2d& start, double yaw) : options_(options) {
     options_.validate();
     if (!std::isfinite(start[0]) || !std::isfinite(start[1]) || !std::isfinite(yaw))
-        CV_Error_(Error::StsBadArg, ("GroundVehicle: start (%g, %g) and yaw %g must be finite", start[0], start[1], yaw));
+        CV_Error_(Error::StsBadArg,
+                  ("GroundVehicle: start (%g, %g) and yaw %g must be finite", start[0], start[1], yaw));
     steps_.push_back(Step{0, start[0], start[1], yaw, 0, 0, 0, 0, 0, 0, 0});
 }
 
@@ -33,9 +34,10 @@ double GroundVehicle::time() const { return steps_.back().t; }
 
 void GroundVehicle::drive(const GroundCommand& command, double dt) {
     if (!std::isfinite(command.speed) || !std::isfinite(command.yawRate))
-        CV_Error_(Error::StsBadArg, ("GroundVehicle::drive: command (%g m/s, %g rad/s) must be finite", command.speed,
-                                     command.yawRate));
-    if (!(dt > 0) || !std::isfinite(dt)) CV_Error_(Error::StsBadArg, ("GroundVehicle::drive: dt must be > 0, got %g", dt));
+        CV_Error_(Error::StsBadArg,
+                  ("GroundVehicle::drive: command (%g m/s, %g rad/s) must be finite", command.speed, command.yawRate));
+    if (!(dt > 0) || !std::isfinite(dt))
+        CV_Error_(Error::StsBadArg, ("GroundVehicle::drive: dt must be > 0, got %g", dt));
     const GroundVehicleOptions& o = options_;
     const double vCmd = clampAbs(command.speed, o.maxSpeed), wCmd = clampAbs(command.yawRate, o.maxYawRate);
     const double tEnd = time() + dt;
@@ -78,9 +80,17 @@ GroundVehicle::Step GroundVehicle::interpolate(double t) const {
     const Step& a = *(it - 1);
     const double w = (t - a.t) / (b.t - a.t);
     auto mix = [w](double x, double y) { return x + w * (y - x); };
-    return Step{t, mix(a.x, b.x), mix(a.y, b.y), mix(a.yaw, b.yaw), mix(a.v, b.v), mix(a.omega, b.omega), mix(a.dv, b.dv),
+    return Step{t,
+                mix(a.x, b.x),
+                mix(a.y, b.y),
+                mix(a.yaw, b.yaw),
+                mix(a.v, b.v),
+                mix(a.omega, b.omega),
+                mix(a.dv, b.dv),
                 mix(a.domega, b.domega),
-                mix(a.left, b.left), mix(a.right, b.right), mix(a.path, b.path)};
+                mix(a.left, b.left),
+                mix(a.right, b.right),
+                mix(a.path, b.path)};
 }
 
 FlightState GroundVehicle::state(double t) const {

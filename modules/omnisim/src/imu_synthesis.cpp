@@ -7,15 +7,22 @@ namespace cv {
 namespace omnisim {
 
 ImuSynthesizer::ImuSynthesizer(double rate, const ImuNoise& noise, uint64 seed, double timeOffset)
-    : noise_(noise), rng_(seed), sqrtRate_(std::sqrt(rate)), timeOffset_(timeOffset), bg_(noise.gyroBias0),
+    : noise_(noise),
+      rng_(seed),
+      sqrtRate_(std::sqrt(rate)),
+      timeOffset_(timeOffset),
+      bg_(noise.gyroBias0),
       ba_(noise.accBias0) {
-    if (!(rate > 0) || !std::isfinite(rate)) CV_Error_(Error::StsBadArg, ("synthesizeImu: rate must be > 0, got %g", rate));
+    if (!(rate > 0) || !std::isfinite(rate))
+        CV_Error_(Error::StsBadArg, ("synthesizeImu: rate must be > 0, got %g", rate));
     if (!(noise.gyroNoise >= 0 && noise.accNoise >= 0 && noise.gyroBiasWalk >= 0 && noise.accBiasWalk >= 0))
         CV_Error(Error::StsBadArg, "ImuSynthesizer: noise densities must be >= 0");
     if (!std::isfinite(timeOffset)) CV_Error(Error::StsBadArg, "ImuSynthesizer: timeOffset must be finite");
 }
 
-Vec3d ImuSynthesizer::gauss3(double sigma) { return Vec3d(rng_.gaussian(sigma), rng_.gaussian(sigma), rng_.gaussian(sigma)); }
+Vec3d ImuSynthesizer::gauss3(double sigma) {
+    return Vec3d(rng_.gaussian(sigma), rng_.gaussian(sigma), rng_.gaussian(sigma));
+}
 
 ImuSample ImuSynthesizer::sample(const FlightState& st) {
     ImuSample s;

@@ -17,7 +17,8 @@ public:
     explicit OptionCheck(const char* options) : options_(options) {}
     /** Throws unless ok (a non-finite value never passes). */
     void operator()(bool ok, const char* field, double value, const char* rule) const {
-        if (!ok || !std::isfinite(value)) CV_Error_(Error::StsBadArg, ("%s.%s must be %s, got %g", options_, field, rule, value));
+        if (!ok || !std::isfinite(value))
+            CV_Error_(Error::StsBadArg, ("%s.%s must be %s, got %g", options_, field, rule, value));
     }
     /** Throws unless value > 0. */
     void positive(const char* field, double value) const { (*this)(value > 0, field, value, "> 0"); }

@@ -25,7 +25,8 @@ bool finite(const Matx33d& m) {
 }
 
 void requirePositive(const char* name, double v) {
-    if (!(v > 0) || !std::isfinite(v)) CV_Error_(Error::StsBadArg, ("QuadrotorParams::%s must be > 0, got %g", name, v));
+    if (!(v > 0) || !std::isfinite(v))
+        CV_Error_(Error::StsBadArg, ("QuadrotorParams::%s must be > 0, got %g", name, v));
 }
 
 /** The rotation R with its body z axis tilted back towards world z so that the tilt is at most maxTilt. */
@@ -48,12 +49,14 @@ void QuadrotorParams::validate() const {
     requirePositive("maxThrust", maxThrust);
     requirePositive("gustTimeConstant", gustTimeConstant);
     requirePositive("maxStep", maxStep);
-    if (!(drag >= 0) || !std::isfinite(drag)) CV_Error_(Error::StsBadArg, ("QuadrotorParams::drag must be >= 0, got %g", drag));
+    if (!(drag >= 0) || !std::isfinite(drag))
+        CV_Error_(Error::StsBadArg, ("QuadrotorParams::drag must be >= 0, got %g", drag));
     if (!(gustSigma >= 0) || !std::isfinite(gustSigma))
         CV_Error_(Error::StsBadArg, ("QuadrotorParams::gustSigma must be >= 0, got %g", gustSigma));
     if (!(maxTiltDeg > 0 && maxTiltDeg < 90))
         CV_Error_(Error::StsBadArg, ("QuadrotorParams::maxTiltDeg must be in (0, 90), got %g", maxTiltDeg));
-    if (!finite(wind) || !std::isfinite(groundHeight)) CV_Error(Error::StsBadArg, "QuadrotorParams: wind and groundHeight must be finite");
+    if (!finite(wind) || !std::isfinite(groundHeight))
+        CV_Error(Error::StsBadArg, "QuadrotorParams: wind and groundHeight must be finite");
     if (maxStep > 0.1) CV_Error_(Error::StsBadArg, ("QuadrotorParams::maxStep must be <= 0.1 s, got %g", maxStep));
 }
 
@@ -64,8 +67,8 @@ QuadrotorModel::QuadrotorModel(const QuadrotorParams& params, const FlightState&
         !finite(initial.acceleration) || !finite(initial.omegaBody))
         CV_Error(Error::StsBadArg, "QuadrotorModel: the initial state must be finite");
     if (initial.position[2] < params.groundHeight - 1e-9)
-        CV_Error_(Error::StsBadArg, ("QuadrotorModel: the initial z %g is below the floor %g", initial.position[2],
-                                     params.groundHeight));
+        CV_Error_(Error::StsBadArg,
+                  ("QuadrotorModel: the initial z %g is below the floor %g", initial.position[2], params.groundHeight));
     state_.R = StampedPose::fromRotation(0, Vec3d(), initial.R).rotation();  // re-orthonormalised
     onGround_ = initial.position[2] <= params.groundHeight + 1e-9 && cv::norm(initial.velocity) == 0;
 }
@@ -73,7 +76,8 @@ QuadrotorModel::QuadrotorModel(const QuadrotorParams& params, const FlightState&
 QuadrotorCommand QuadrotorModel::limited(const QuadrotorCommand& c) const {
     QuadrotorCommand out;
     out.thrust = std::min(std::max(c.thrust, 0.0), params_.maxThrust);
-    out.attitude = limitTilt(StampedPose::fromRotation(0, Vec3d(), c.attitude).rotation(), params_.maxTiltDeg * CV_PI / 180);
+    out.attitude =
+        limitTilt(StampedPose::fromRotation(0, Vec3d(), c.attitude).rotation(), params_.maxTiltDeg * CV_PI / 180);
     return out;
 }
 

@@ -11,8 +11,8 @@ OmniRenderer::OmniRenderer(const HyperbolicCamera& camera, const RenderOptions& 
         CV_Error_(Error::StsBadArg, ("OmniRenderer: supersample must be in [1, 4], got %d", o.supersample));
     if (!(o.blurSigma >= 0) || !(o.vignetting >= 0 && o.vignetting < 1) || !(o.noiseSigma >= 0) || !(o.maxDistance > 0))
         CV_Error_(Error::StsBadArg, ("OmniRenderer: need blurSigma >= 0, vignetting in [0, 1), noiseSigma >= 0, "
-                                     "maxDistance > 0; got %g, %g, %g, %g", o.blurSigma, o.vignetting, o.noiseSigma,
-                                     o.maxDistance));
+                                     "maxDistance > 0; got %g, %g, %g, %g",
+                                     o.blurSigma, o.vignetting, o.noiseSigma, o.maxDistance));
     const Size size = camera.imageSize();
     const int ss = o.supersample;
     rays_.assign((size_t)size.area() * ss * ss, Vec3f(0, 0, 0));

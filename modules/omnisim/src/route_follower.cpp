@@ -39,7 +39,8 @@ RouteFollower::RouteFollower(const std::vector<Vec2d>& waypoints, const RouteFol
         if (!std::isfinite(waypoints[i][0]) || !std::isfinite(waypoints[i][1]))
             CV_Error_(Error::StsBadArg, ("RouteFollower: waypoint %d is not finite", (int)i));
         if (i > 0 && cv::norm(waypoints[i] - waypoints[i - 1]) < 0.01)
-            CV_Error_(Error::StsBadArg, ("RouteFollower: waypoints %d and %d are less than 1 cm apart", (int)i - 1, (int)i));
+            CV_Error_(Error::StsBadArg,
+                      ("RouteFollower: waypoints %d and %d are less than 1 cm apart", (int)i - 1, (int)i));
     }
     route_.push_back(waypoints[0]);
     for (size_t i = 1; i < waypoints.size(); ++i) {
@@ -75,7 +76,10 @@ size_t RouteFollower::nearestAround(const Vec2d& p) const {
     double bestD = std::numeric_limits<double>::infinity();
     for (long i = lo; i <= hi; ++i) {
         const double d = cv::norm(route_[i] - p);
-        if (d < bestD) { bestD = d; best = (size_t)i; }
+        if (d < bestD) {
+            bestD = d;
+            best = (size_t)i;
+        }
     }
     return best;
 }
@@ -126,8 +130,8 @@ std::vector<Vec2d> groundRoute(SceneType scene) {
         appendArc(pts, Vec2d(-1.5, 0), 1.5, 0, 4 * CV_PI, 240);
         return pts;
     }
-    CV_Error_(Error::StsBadArg, ("groundRoute: no ground route for scene '%s' (urban_canyon or indoor)",
-                                 sceneName(scene).c_str()));
+    CV_Error_(Error::StsBadArg,
+              ("groundRoute: no ground route for scene '%s' (urban_canyon or indoor)", sceneName(scene).c_str()));
 }
 
 GroundVehicle driveRoute(const std::vector<Vec2d>& waypoints, const GroundVehicleOptions& vehicleOptions,
@@ -136,7 +140,8 @@ GroundVehicle driveRoute(const std::vector<Vec2d>& waypoints, const GroundVehicl
     if (!(controlRate > 0) || !std::isfinite(controlRate))
         CV_Error_(Error::StsBadArg, ("driveRoute: controlRate must be > 0, got %g", controlRate));
     if (!(startPause >= 0 && maxDuration > startPause) || !std::isfinite(maxDuration))
-        CV_Error_(Error::StsBadArg, ("driveRoute: need 0 <= startPause (%g) < maxDuration (%g)", startPause, maxDuration));
+        CV_Error_(Error::StsBadArg,
+                  ("driveRoute: need 0 <= startPause (%g) < maxDuration (%g)", startPause, maxDuration));
     RouteFollower follower(waypoints, followerOptions);
     const Vec2d d = follower.route()[1] - follower.route()[0];
     GroundVehicle vehicle(vehicleOptions, waypoints[0], std::atan2(d[1], d[0]));

@@ -107,7 +107,8 @@ float SyntheticScene::faceShade(int axis, int sign) {
 void SyntheticScene::addBox(const SceneBox& b) {
     for (int k = 0; k < 3; ++k)
         if (!(b.lo[k] < b.hi[k]))
-            CV_Error_(Error::StsBadArg, ("SyntheticScene::addBox: lo[%d]=%g must be < hi[%d]=%g", k, b.lo[k], k, b.hi[k]));
+            CV_Error_(Error::StsBadArg,
+                      ("SyntheticScene::addBox: lo[%d]=%g must be < hi[%d]=%g", k, b.lo[k], k, b.hi[k]));
     if (!(b.brightness >= 0 && b.brightness <= 1))
         CV_Error_(Error::StsBadArg, ("SyntheticScene::addBox: brightness %g outside [0, 1]", b.brightness));
     boxes_.push_back(b);
@@ -117,20 +118,34 @@ float SyntheticScene::surface(const SceneBox& b, int axis, const Vec3d& p) const
     const double u = axis == 0 ? p[1] : p[0], v = axis == 2 ? p[1] : p[2];
     double t = 0;
     switch (b.texture) {
-    case Texture::NOISE: t = 0.5 + fbm(u, v, 1.2, 6, b.seed + axis); break;
-    case Texture::BRICKS: t = bricks(u, v, b.seed + axis); break;
-    case Texture::FACADE: t = axis == 2 ? 0.5 + 0.3 * fbm(u, v, 0.5, 4, b.seed) : facade(u + v * 0.0, v, b.seed + axis); break;
-    case Texture::ASPHALT: t = 0.5 + 0.6 * fbm(u, v, 0.7, 4, b.seed) + 0.35 * fbm(u, v, 11, 3, b.seed + 1); break;
-    case Texture::WOOD: t = wood(u, v, b.seed + axis); break;
-    case Texture::CONSTANT: t = 0.5; break;
-    case Texture::CHECKER: t = checker(b, axis, u, v); break;
+        case Texture::NOISE:
+            t = 0.5 + fbm(u, v, 1.2, 6, b.seed + axis);
+            break;
+        case Texture::BRICKS:
+            t = bricks(u, v, b.seed + axis);
+            break;
+        case Texture::FACADE:
+            t = axis == 2 ? 0.5 + 0.3 * fbm(u, v, 0.5, 4, b.seed) : facade(u + v * 0.0, v, b.seed + axis);
+            break;
+        case Texture::ASPHALT:
+            t = 0.5 + 0.6 * fbm(u, v, 0.7, 4, b.seed) + 0.35 * fbm(u, v, 11, 3, b.seed + 1);
+            break;
+        case Texture::WOOD:
+            t = wood(u, v, b.seed + axis);
+            break;
+        case Texture::CONSTANT:
+            t = 0.5;
+            break;
+        case Texture::CHECKER:
+            t = checker(b, axis, u, v);
+            break;
     }
     const double value = b.brightness + b.contrast * 2 * (t - 0.5);
     return (float)std::max(0.0, std::min(1.0, value));
 }
 
 BoxCandidates SyntheticScene::boxesNear(const Vec3d& p, double range) const {
-    std::vector<std::pair<double, int> > near;
+    std::vector<std::pair<double, int>> near;
     for (size_t i = 0; i < boxes_.size(); ++i) {
         const SceneBox& b = boxes_[i];
         double d2 = 0;
@@ -138,8 +153,10 @@ BoxCandidates SyntheticScene::boxesNear(const Vec3d& p, double range) const {
             const double d = std::max(0.0, std::max(b.lo[k] - p[k], p[k] - b.hi[k]));
             d2 += d * d;
         }
-        if (b.inside) near.push_back(std::make_pair(0.0, (int)i));
-        else if (d2 <= range * range) near.push_back(std::make_pair(std::sqrt(d2), (int)i));
+        if (b.inside)
+            near.push_back(std::make_pair(0.0, (int)i));
+        else if (d2 <= range * range)
+            near.push_back(std::make_pair(std::sqrt(d2), (int)i));
     }
     std::sort(near.begin(), near.end());
     BoxCandidates c;
@@ -164,8 +181,14 @@ float SyntheticScene::trace(const Vec3d& o, const Vec3d& d, const BoxCandidates&
         for (int k = 0; k < 3; ++k) {
             double t0 = (b.lo[k] - o[k]) * inv[k], t1 = (b.hi[k] - o[k]) * inv[k];
             if (t0 > t1) std::swap(t0, t1);
-            if (t0 > tmin) { tmin = t0; inAxis = k; }
-            if (t1 < tmax) { tmax = t1; outAxis = k; }
+            if (t0 > tmin) {
+                tmin = t0;
+                inAxis = k;
+            }
+            if (t1 < tmax) {
+                tmax = t1;
+                outAxis = k;
+            }
         }
         if (tmax < tmin) continue;
         const double t = b.inside ? tmax : tmin;
@@ -230,10 +253,12 @@ void buildUrbanCanyon(SyntheticScene& s, RNG& rng) {
     for (int side = -1; side <= 1; side += 2) {
         double x = -60;
         while (x < 460) {
-            const double width = rng.uniform(8.0, 25.0), depth = rng.uniform(8.0, 15.0), height = rng.uniform(8.0, 35.0);
+            const double width = rng.uniform(8.0, 25.0), depth = rng.uniform(8.0, 15.0),
+                         height = rng.uniform(8.0, 35.0);
             const double front = rng.uniform(6.5, 8.0);
             const Texture t = rng.uniform(0, 3) == 0 ? Texture::BRICKS : Texture::FACADE;
-            const Vec3d lo(x, side > 0 ? front : -front - depth, 0), hi(x + width, side > 0 ? front + depth : -front, height);
+            const Vec3d lo(x, side > 0 ? front : -front - depth, 0),
+                hi(x + width, side > 0 ? front + depth : -front, height);
             s.addBox(box(lo, hi, t, (float)rng.uniform(0.35, 0.65), 0.45f, rng.next()));
             x += width + (rng.uniform(0, 5) == 0 ? rng.uniform(8.0, 12.0) : rng.uniform(0.0, 1.5));  // side streets
         }
@@ -246,8 +271,8 @@ void buildUrbanCanyon(SyntheticScene& s, RNG& rng) {
 void buildRoom(SyntheticScene& s, RNG& rng, Vec3d lo, Vec3d hi) {
     // Walls, floor and ceiling: the room box seen from inside (walls textured with noise, floor with planks).
     s.addBox(box(lo, hi, Texture::NOISE, 0.55f, 0.45f, rng.next(), true));
-    s.addBox(box(Vec3d(lo[0] + 0.01, lo[1] + 0.01, lo[2]), Vec3d(hi[0] - 0.01, hi[1] - 0.01, lo[2] + 0.005), Texture::WOOD,
-                 0.5f, 0.4f, rng.next()));
+    s.addBox(box(Vec3d(lo[0] + 0.01, lo[1] + 0.01, lo[2]), Vec3d(hi[0] - 0.01, hi[1] - 0.01, lo[2] + 0.005),
+                 Texture::WOOD, 0.5f, 0.4f, rng.next()));
 }
 
 void addFurniture(SyntheticScene& s, RNG& rng, Vec3d lo, Vec3d hi, int count) {
@@ -297,7 +322,8 @@ SyntheticScene SyntheticScene::create(SceneType type, uint64 seed) {
         buildRoom(s, rng, lo, hi);
         for (int side = -1; side <= 1; side += 2) {
             const double cx = side * 0.55 * xmax;
-            s.addBox(box(Vec3d(cx - 0.25, -0.25, 0), Vec3d(cx + 0.25, 0.25, 2.2), Texture::BRICKS, 0.5f, 0.5f, rng.next()));
+            s.addBox(
+                box(Vec3d(cx - 0.25, -0.25, 0), Vec3d(cx + 0.25, 0.25, 2.2), Texture::BRICKS, 0.5f, 0.5f, rng.next()));
         }
         addFurniture(s, rng, lo, hi, 10);
     }

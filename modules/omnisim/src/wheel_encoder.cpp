@@ -43,7 +43,8 @@ std::vector<WheelSample> WheelEncoder::readUpTo(const GroundVehicle& vehicle) {
     return out;
 }
 
-std::vector<WheelSample> synthesizeWheels(const GroundVehicle& vehicle, const WheelEncoderOptions& options, uint64 seed) {
+std::vector<WheelSample> synthesizeWheels(const GroundVehicle& vehicle, const WheelEncoderOptions& options,
+                                          uint64 seed) {
     return WheelEncoder(options, seed).readUpTo(vehicle);
 }
 

@@ -19,9 +19,9 @@ TEST(Omnisim_GroundVehicle, straight_line_follows_the_critically_damped_response
     for (double t : {0.1, 0.3, 2.0}) {
         const FlightState st = car.state(t);
         const double e = std::exp(-wn * t);
-        EXPECT_NEAR(st.velocity[0], 1 - (1 + wn * t) * e, 2e-3) << t;              // step response (Euler, 1 ms)
-        EXPECT_NEAR(st.position[0], t - 2 / wn + (2 / wn + t) * e, 2e-3) << t;     // its integral
-        EXPECT_NEAR(st.acceleration[0], wn * wn * t * e, 2e-2) << t;               // its derivative
+        EXPECT_NEAR(st.velocity[0], 1 - (1 + wn * t) * e, 2e-3) << t;           // step response (Euler, 1 ms)
+        EXPECT_NEAR(st.position[0], t - 2 / wn + (2 / wn + t) * e, 2e-3) << t;  // its integral
+        EXPECT_NEAR(st.acceleration[0], wn * wn * t * e, 2e-2) << t;            // its derivative
     }
     const double t = 2.0;
     const FlightState st = car.state(t);

@@ -62,8 +62,8 @@ TEST(Omnisim_Quadrotor, drag_gives_the_terminal_velocity) {
     QuadrotorModel q(p, startAt(Vec3d(0, 0, 5)));
     QuadrotorCommand c;
     const double tilt = 0.2;
-    c.attitude = rotX(-tilt);      // body z tilted towards +y
-    c.thrust = 9.81 / std::cos(tilt);  // vertical component carries the weight
+    c.attitude = rotX(-tilt);                         // body z tilted towards +y
+    c.thrust = 9.81 / std::cos(tilt);                 // vertical component carries the weight
     for (int i = 0; i < 4000; ++i) q.step(c, 0.005);  // 20 s >> 1 / drag
     EXPECT_NEAR(q.state().velocity[1], 9.81 * std::tan(tilt) / p.drag, 1e-3);
     EXPECT_NEAR(q.state().velocity[2], 0, 1e-3);
@@ -74,7 +74,7 @@ TEST(Omnisim_Quadrotor, wind_pushes_downwind) {
     p.wind = Vec3d(1, 0, 0);
     QuadrotorModel q(p, startAt(Vec3d(0, 0, 2)));
     for (int i = 0; i < 8000; ++i) q.step(QuadrotorCommand(), 0.005);  // 40 s >> 1 / drag
-    EXPECT_NEAR(q.state().velocity[0], 1.0, 1e-3);  // drifts with the air
+    EXPECT_NEAR(q.state().velocity[0], 1.0, 1e-3);                     // drifts with the air
 }
 
 TEST(Omnisim_Quadrotor, floor_and_limits) {

@@ -5,9 +5,7 @@
 namespace opencv_test {
 namespace {
 
-HyperbolicMirrorParams smallMirror(int size) {
-    return HyperbolicMirrorParams::standardForSize(size);
-}
+HyperbolicMirrorParams smallMirror(int size) { return HyperbolicMirrorParams::standardForSize(size); }
 
 RenderOptions exactOptions(int supersample) {
     RenderOptions o;
@@ -31,7 +29,8 @@ TEST(Omnisim_Renderer, small_cube_appears_where_the_model_projects_it) {
     for (const Vec3d& c : centres) {
         SyntheticScene scene;
         scene.addBox(makeBox(Vec3d(-4, -4, -3), Vec3d(4, 4, 3), Texture::CONSTANT, 0.9f, 0.0f, true));
-        scene.addBox(makeBox(c - Vec3d(0.03, 0.03, 0.03), c + Vec3d(0.03, 0.03, 0.03), Texture::CONSTANT, 0.0f, 0.0f, false));
+        scene.addBox(
+            makeBox(c - Vec3d(0.03, 0.03, 0.03), c + Vec3d(0.03, 0.03, 0.03), Texture::CONSTANT, 0.0f, 0.0f, false));
         Mat image;
         renderer.render(scene, StampedPose(), image);
         // Darkness-weighted centroid of the cube's image (walls are >= 0.9 * 0.55 * 255 = 126 after shading).
@@ -40,7 +39,9 @@ TEST(Omnisim_Renderer, small_cube_appears_where_the_model_projects_it) {
             for (int x = 0; x < image.cols; ++x) {
                 if (!renderer.mask().at<uchar>(y, x)) continue;
                 const double w = std::max(0.0, 100.0 - image.at<uchar>(y, x));
-                sw += w; sx += w * x; sy += w * y;
+                sw += w;
+                sx += w * x;
+                sy += w * y;
             }
         ASSERT_GT(sw, 0) << c;
         const Point2d centroid(sx / sw, sy / sw);
@@ -56,7 +57,8 @@ double bilinear(const Mat& img, Point2d p) {
     const int x = (int)std::floor(p.x), y = (int)std::floor(p.y);
     const double a = p.x - x, b = p.y - y;
     auto at = [&](int yy, int xx) { return (double)img.at<uchar>(yy, xx); };
-    return (1 - a) * (1 - b) * at(y, x) + a * (1 - b) * at(y, x + 1) + (1 - a) * b * at(y + 1, x) + a * b * at(y + 1, x + 1);
+    return (1 - a) * (1 - b) * at(y, x) + a * (1 - b) * at(y, x + 1) + (1 - a) * b * at(y + 1, x) +
+           a * b * at(y + 1, x + 1);
 }
 
 TEST(Omnisim_Renderer, texture_of_scene_surface_points_appears_at_their_projection) {
@@ -91,8 +93,8 @@ TEST(Omnisim_Renderer, texture_of_scene_surface_points_appears_at_their_projecti
     }
     errCorrect /= n;
     errShifted /= n;
-    EXPECT_LT(errCorrect, 8.0);                 // grey levels; texture detail below a pixel remains
-    EXPECT_LT(errCorrect, 0.4 * errShifted);    // a model off by 5 px would be clearly worse
+    EXPECT_LT(errCorrect, 8.0);               // grey levels; texture detail below a pixel remains
+    EXPECT_LT(errCorrect, 0.4 * errShifted);  // a model off by 5 px would be clearly worse
 }
 
 TEST(Omnisim_Renderer, image_formation_mask_and_depth) {
@@ -127,7 +129,8 @@ TEST(Omnisim_Renderer, image_formation_mask_and_depth) {
     EXPECT_LT(dmax, std::sqrt(9.0 * 9 + 9 * 9 + 3 * 3));
     // Different seeds give different layouts and textures.
     Mat other;
-    renderer.render(SyntheticScene::create(SceneType::INDOOR, 2), StampedPose::fromRotation(5.0, st.position, st.R), other);
+    renderer.render(SyntheticScene::create(SceneType::INDOOR, 2), StampedPose::fromRotation(5.0, st.position, st.R),
+                    other);
     EXPECT_GT(cv::norm(copy, other, NORM_L1) / countNonZero(mask), 5.0);
     RenderOptions bad;
     bad.supersample = 0;

@@ -68,25 +68,28 @@ Options parse(const rv::cli::Args& a) {
     o.slip = a.real("--slip", 0, 0, 0.5);
     o.lateralSlip = a.real("--lateral-slip", 0, 0, 1);
     o.speed = a.real("--speed", o.speed, 1e-6, 3);
-    try { o.scene = parseScene(o.sceneArg); ImuNoise::preset(o.imuPreset); }
-    catch (const cv::Exception& e) { throw UsageError{e.err}; }
+    try {
+        o.scene = parseScene(o.sceneArg);
+        ImuNoise::preset(o.imuPreset);
+    } catch (const cv::Exception& e) {
+        throw UsageError{e.err};
+    }
     if (o.vehicle == "ground" && o.scene == SceneType::OFFICE_EIGHT)
         throw UsageError{"--vehicle ground needs --scene urban_canyon or indoor"};
     return o;
 }
 
 /** The standard mirror scaled to an image of size px (same field of view). */
-HyperbolicMirrorParams mirrorForSize(int size) {
-    return HyperbolicMirrorParams::standardForSize(size);
-}
+HyperbolicMirrorParams mirrorForSize(int size) { return HyperbolicMirrorParams::standardForSize(size); }
 
 void writeCameraYaml(const std::string& path, const HyperbolicCamera& cam, const Options& o) {
     FileStorage fs(path, FileStorage::WRITE);
     if (!fs.isOpened()) throw UsageError{"cannot write '" + path + "'"};
     const HyperbolicMirrorParams& p = cam.params();
-    fs << "model" << "hyperbolic_mirror" << "a" << p.a << "b" << p.b << "focal" << p.focal << "cx" << p.center.x
-       << "cy" << p.center.y << "width" << p.size.width << "height" << p.size.height << "rim_radius" << p.rimRadius
-       << "self_radius_px" << p.selfRadius;
+    fs << "model"
+       << "hyperbolic_mirror"
+       << "a" << p.a << "b" << p.b << "focal" << p.focal << "cx" << p.center.x << "cy" << p.center.y << "width"
+       << p.size.width << "height" << p.size.height << "rim_radius" << p.rimRadius << "self_radius_px" << p.selfRadius;
     Matx33d R_BC;
     Vec3d t_BC;
     Flight::cameraToBody(R_BC, t_BC);
@@ -211,7 +214,10 @@ int run(const Options& o) {
     for (long i = 0; i < frames; ++i) {
         const double t = i / o.cameraRate;
         lastTime = t;
-        if (i > 0 && o.dropRate > 0 && dropRng.uniform(0.0, 1.0) < o.dropRate) { ++dropped; continue; }
+        if (i > 0 && o.dropRate > 0 && dropRng.uniform(0.0, 1.0) < o.dropRate) {
+            ++dropped;
+            continue;
+        }
         const StampedPose pose = cameraPose(motion.state(t));
         Mat image, depth;
         if (renderer) renderer->render(scene, pose, image, o.depth ? &depth : nullptr, (uint64)(o.seed * 100003 + i));
@@ -247,11 +253,12 @@ int run(const Options& o) {
        << ",\n  \"imu_rate_hz\": " << kImuRate << ",\n  \"imu_samples\": " << imu.size() << ",\n  \"imu_preset\": \""
        << o.imuPreset << "\",\n  \"imu_time_offset_s\": " << o.timeOffset << ",\n  \"duration_s\": " << lastTime
        << ",\n  \"path_length_m\": " << pathLength(body) << ",\n  \"flight_path_length_m\": " << motion.pathLength()
-       << ",\n  \"flight_duration_s\": " << motion.duration() << ",\n  \"vehicle\": \"" << o.vehicle << "\",\n  \"wheel_slip\": " << o.slip
-       << ",\n  \"calibration\": \"" << o.calibration
+       << ",\n  \"flight_duration_s\": " << motion.duration() << ",\n  \"vehicle\": \"" << o.vehicle
+       << "\",\n  \"wheel_slip\": " << o.slip << ",\n  \"calibration\": \"" << o.calibration
        << "\",\n  \"calibration_rms_px\": " << calibRms << ",\n  \"wall_time_s\": " << seconds << "\n}\n";
     if (!js) throw UsageError{"cannot write summary.json"};
-    std::printf("omni_sim: wrote %d frames (%d dropped) of %s to %s\n", written, dropped, o.sceneArg.c_str(), o.out.c_str());
+    std::printf("omni_sim: wrote %d frames (%d dropped) of %s to %s\n", written, dropped, o.sceneArg.c_str(),
+                o.out.c_str());
     return rv::cli::kOk;
 }
 
@@ -259,12 +266,12 @@ int run(const Options& o) {
 
 int main(int argc, char** argv) {
     return rv::cli::runMain("omni_sim", [&] {
-        const rv::cli::Args args = rv::cli::Args::fromNames(
-            argc, argv,
-            {"--scene", "--out", "--frames", "--seed", "--imu-preset", "--time-offset", "--drop-rate", "--size",
-             "--supersample", "--threads", "--calibration", "--vehicle", "--camera-rate", "--slip", "--lateral-slip",
-             "--speed"},
-            {"--trajectory-only", "--depth", "--force"});
+        const rv::cli::Args args =
+            rv::cli::Args::fromNames(argc, argv,
+                                     {"--scene", "--out", "--frames", "--seed", "--imu-preset", "--time-offset",
+                                      "--drop-rate", "--size", "--supersample", "--threads", "--calibration",
+                                      "--vehicle", "--camera-rate", "--slip", "--lateral-slip", "--speed"},
+                                     {"--trajectory-only", "--depth", "--force"});
         if (args.helpRequested()) {
             std::cout << kUsage << "\n";
             return int(rv::cli::kOk);

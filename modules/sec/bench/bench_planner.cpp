@@ -19,9 +19,7 @@ namespace {
 
 using sec_bench::cpuModel;
 
-
-long peakRssKb()
-{
+long peakRssKb() {
     rusage u{};
     getrusage(RUSAGE_SELF, &u);
     return u.ru_maxrss;
@@ -32,8 +30,8 @@ struct Measured {
     double medianMs;
 };
 
-Measured measure(const Scene& scene, const Ontology& ontology, const Goal& goal, const PlannerOptions& options, int repeats)
-{
+Measured measure(const Scene& scene, const Ontology& ontology, const Goal& goal, const PlannerOptions& options,
+                 int repeats) {
     std::vector<double> times;
     Measured m;
     for (int r = 0; r < repeats; ++r) {
@@ -46,8 +44,7 @@ Measured measure(const Scene& scene, const Ontology& ontology, const Goal& goal,
     return m;
 }
 
-void row(int objects, int piled, const Ontology& ontology, const PlannerOptions& options, int repeats)
-{
+void row(int objects, int piled, const Ontology& ontology, const PlannerOptions& options, int repeats) {
     Scene scene = makeClutteredScene(objects, piled);
     Goal goal = parseGoal("pick_and_place board plate", scene, ontology);
     Measured m = measure(scene, ontology, goal, options, repeats);
@@ -59,8 +56,7 @@ void row(int objects, int piled, const Ontology& ontology, const PlannerOptions&
 
 }  // namespace
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
     std::string ontologyPath = argc > 1 ? argv[1] : std::string(SEC_DEFAULT_DATA_DIR) + "/ontology.yml";
     Ontology ontology = Ontology::load(ontologyPath);
     std::printf("Machine: nproc %ld, CPU %s, OpenCV %s\n", sysconf(_SC_NPROCESSORS_ONLN), cpuModel().c_str(),
@@ -69,21 +65,22 @@ int main(int argc, char** argv)
 
     PlannerOptions best;
     best.maxLength = 8;
-    std::printf("Best-first planner (default mode), task `pick_and_place board plate`, median of 5 runs.\n"
-                "Memory: a stored node keeps its relation changes against the start scene (a few dozen bytes per\n"
-                "step), not a SEM; the peak RSS of the process is printed at the end.\n\n");
+    std::printf(
+        "Best-first planner (default mode), task `pick_and_place board plate`, median of 5 runs.\n"
+        "Memory: a stored node keeps its relation changes against the start scene (a few dozen bytes per\n"
+        "step), not a SEM; the peak RSS of the process is printed at the end.\n\n");
     std::printf("| objects | plan length (goal) | plan found | expanded nodes | stored nodes | time ms | note |\n");
     std::printf("|---|---|---|---|---|---|---|\n");
-    for (int objects : {8, 12, 16, 20, 24, 32, 48})
-        row(objects, 4, ontology, best, 5);
-    for (int piled : {0, 1, 2, 3, 5, 6, 7})
-        row(20, piled, ontology, best, 5);
+    for (int objects : {8, 12, 16, 20, 24, 32, 48}) row(objects, 4, ontology, best, 5);
+    for (int piled : {0, 1, 2, 3, 5, 6, 7}) row(20, piled, ontology, best, 5);
 
     PlannerOptions all;
     all.listAll = true;
     all.maxNodes = 2000000;  // larger than the default: show the full trees
-    std::printf("\nFull thesis tree (`--all`: every loop-free branch up to the maximum length), budget %zu stored nodes,"
-                " 1 run.\n\n", all.maxNodes);
+    std::printf(
+        "\nFull thesis tree (`--all`: every loop-free branch up to the maximum length), budget %zu stored nodes,"
+        " 1 run.\n\n",
+        all.maxNodes);
     std::printf("| objects | max length | plans listed | expanded nodes | stored nodes | time ms | note |\n");
     std::printf("|---|---|---|---|---|---|---|\n");
     for (int objects : {5, 6, 8})

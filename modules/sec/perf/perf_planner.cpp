@@ -9,13 +9,14 @@ using namespace cv::sec;
 
 typedef perf::TestBaseWithParam<tuple<std::string, std::string, bool>> Sec_Scenario;
 
-PERF_TEST_P(Sec_Scenario, plan, testing::Values(
-    make_tuple(std::string("scenario1_push.yml"), std::string("push_together red_apple yellow_pedestal"), false),
-    make_tuple(std::string("scenario2_pick_and_place.yml"), std::string("pick_and_place cutting_board plate"), false),
-    make_tuple(std::string("scenario3_pour.yml"), std::string("pour bottle bowl"), false),
-    make_tuple(std::string("scenario4_cut.yml"), std::string("cut cucumber knife"), false),
-    make_tuple(std::string("scenario4_cut.yml"), std::string("cut cucumber knife"), true)))
-{
+PERF_TEST_P(Sec_Scenario, plan,
+            testing::Values(make_tuple(std::string("scenario1_push.yml"),
+                                       std::string("push_together red_apple yellow_pedestal"), false),
+                            make_tuple(std::string("scenario2_pick_and_place.yml"),
+                                       std::string("pick_and_place cutting_board plate"), false),
+                            make_tuple(std::string("scenario3_pour.yml"), std::string("pour bottle bowl"), false),
+                            make_tuple(std::string("scenario4_cut.yml"), std::string("cut cucumber knife"), false),
+                            make_tuple(std::string("scenario4_cut.yml"), std::string("cut cucumber knife"), true))) {
     Ontology ontology = Ontology::load(cvtest::findDataFile("sec/ontology.yml"));
     SymbolicRules rules = SymbolicRules::load(cvtest::findDataFile("sec/rules.yml"));
     Scene scene = readScene(cvtest::findDataFile("sec/" + get<0>(GetParam())));
@@ -33,9 +34,9 @@ PERF_TEST_P(Sec_Scenario, plan, testing::Values(
 
 typedef perf::TestBaseWithParam<tuple<int, int>> Sec_Cluttered;
 
-PERF_TEST_P(Sec_Cluttered, plan, testing::Values(make_tuple(20, 4), make_tuple(20, 2), make_tuple(12, 4), make_tuple(50, 4),
-                                             make_tuple(100, 4)))
-{
+PERF_TEST_P(Sec_Cluttered, plan,
+            testing::Values(make_tuple(20, 4), make_tuple(20, 2), make_tuple(12, 4), make_tuple(50, 4),
+                            make_tuple(100, 4))) {
     Ontology ontology = Ontology::load(cvtest::findDataFile("sec/ontology.yml"));
     Scene scene = makeClutteredScene(get<0>(GetParam()), get<1>(GetParam()));
     Goal goal = parseGoal("pick_and_place board plate", scene, ontology);

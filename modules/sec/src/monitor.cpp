@@ -5,22 +5,19 @@
 namespace cv {
 namespace sec {
 
-ExecutionMonitor::ExecutionMonitor(const Ontology& ontology, const std::vector<Goal>& goals, const PlannerOptions& options)
-    : ontology_(ontology), goals_(goals), options_(options)
-{
-    if (goals_.empty())
-        CV_Error(cv::Error::StsBadArg, "ExecutionMonitor: no goal given");
+ExecutionMonitor::ExecutionMonitor(const Ontology& ontology, const std::vector<Goal>& goals,
+                                   const PlannerOptions& options)
+    : ontology_(ontology), goals_(goals), options_(options) {
+    if (goals_.empty()) CV_Error(cv::Error::StsBadArg, "ExecutionMonitor: no goal given");
 }
 
-bool ExecutionMonitor::start(const Scene& scene)
-{
+bool ExecutionMonitor::start(const Scene& scene) {
     scene_ = scene;
     replan();
     return !failed_;
 }
 
-void ExecutionMonitor::replan()
-{
+void ExecutionMonitor::replan() {
     failure_.clear();
     failed_ = false;
     // goalStepCount_: how many steps belong to each goal, so that confirmed goal actions can be dropped.
@@ -34,21 +31,19 @@ void ExecutionMonitor::replan()
     plan_ = r.plans.front();
 }
 
-const PlanStep& ExecutionMonitor::nextStep() const
-{
+const PlanStep& ExecutionMonitor::nextStep() const {
     if (failed_ || plan_.steps.empty())
         CV_Error(cv::Error::StsError, "ExecutionMonitor::nextStep: no step left (plan finished or failed)");
     return plan_.steps.front();
 }
 
-ExecutionMonitor::Status ExecutionMonitor::observe(const SemanticEventMatrix& observed)
-{
+ExecutionMonitor::Status ExecutionMonitor::observe(const SemanticEventMatrix& observed) {
     const PlanStep step = nextStep();
     Scene predicted = simulateAction(scene_, ontology_.actions()[step.action], step.roles);
     if (observed.size() != scene_.size() && observed.size() != predicted.size())
         CV_Error(cv::Error::StsBadArg, cv::format("ExecutionMonitor::observe: observed SEM has %d objects, expected %d "
-                                                  "(before the step) or %d (after it)", observed.size(), scene_.size(),
-                                                  predicted.size()));
+                                                  "(before the step) or %d (after it)",
+                                                  observed.size(), scene_.size(), predicted.size()));
     if (observed == predicted.sem) {
         scene_ = predicted;
         plan_.steps.erase(plan_.steps.begin());

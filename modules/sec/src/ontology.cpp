@@ -11,62 +11,49 @@ struct Where {
     int entry;
     int line;  // of the entry in the file
     std::string name;
-    std::string at(const std::string& key) const
-    {
+    std::string at(const std::string& key) const {
         return cv::format("%s: key 'actions' entry %d ('%s', line %d) field '%s'", source.c_str(), entry, name.c_str(),
                           line, key.c_str());
     }
 };
 
-bool readFlag(const detail::YamlNode& node, const Where& w, const std::string& key, bool fallback)
-{
+bool readFlag(const detail::YamlNode& node, const Where& w, const std::string& key, bool fallback) {
     const detail::YamlNode& f = node[key];
-    if (f.isNone())
-        return fallback;
-    if (f.isInt())
-        return f.toInt() != 0;
+    if (f.isNone()) return fallback;
+    if (f.isInt()) return f.toInt() != 0;
     if (f.isString()) {
         const std::string& s = f.text;
-        if (s == "true" || s == "yes")
-            return true;
-        if (s == "false" || s == "no")
-            return false;
+        if (s == "true" || s == "yes") return true;
+        if (s == "false" || s == "no") return false;
     }
     CV_Error(cv::Error::StsBadArg, w.at(key) + ": expected true or false");
 }
 
-int readInt(const detail::YamlNode& node, const Where& w, const std::string& key, int fallback)
-{
+int readInt(const detail::YamlNode& node, const Where& w, const std::string& key, int fallback) {
     const detail::YamlNode& f = node[key];
-    if (f.isNone())
-        return fallback;
-    if (!f.isInt())
-        CV_Error(cv::Error::StsBadArg, w.at(key) + ": expected an integer");
+    if (f.isNone()) return fallback;
+    if (!f.isInt()) CV_Error(cv::Error::StsBadArg, w.at(key) + ": expected an integer");
     return f.toInt();
 }
 
-std::string readWord(const detail::YamlNode& node, const Where& w, const std::string& key, const std::string& fallback)
-{
+std::string readWord(const detail::YamlNode& node, const Where& w, const std::string& key,
+                     const std::string& fallback) {
     const detail::YamlNode& f = node[key];
-    if (f.isNone())
-        return fallback;
-    if (f.isInt())
-        return std::to_string(f.toInt());
-    if (!f.isString())
-        CV_Error(cv::Error::StsBadArg, w.at(key) + ": expected a word");
+    if (f.isNone()) return fallback;
+    if (f.isInt()) return std::to_string(f.toInt());
+    if (!f.isString()) CV_Error(cv::Error::StsBadArg, w.at(key) + ": expected a word");
     return f.text;
 }
 
 // A structure set is a list of Fig. 3.9 names (alone/side/tower or a/b/c), or the word `n`
 // (not relevant) where @p allowN.
 StructureSet readStructures(const detail::YamlNode& node, const Where& w, const std::string& key, bool allowN,
-                            bool& relevant)
-{
+                            bool& relevant) {
     const detail::YamlNode& f = node[key];
     relevant = true;
     if (f.isNone())
-        CV_Error(cv::Error::StsBadArg, w.at(key) + ": missing (list of alone/side/tower" +
-                                           std::string(allowN ? ", or n" : "") + ")");
+        CV_Error(cv::Error::StsBadArg,
+                 w.at(key) + ": missing (list of alone/side/tower" + std::string(allowN ? ", or n" : "") + ")");
     if (f.isString() && f.text == "n" && allowN) {
         relevant = false;
         return 0;
@@ -75,21 +62,17 @@ StructureSet readStructures(const detail::YamlNode& node, const Where& w, const 
     std::vector<std::string> words = detail::readStringList(f, w.source, w.at(key));
     for (const std::string& word : words) {
         int t = parseStructure(word);
-        if (t < 0)
-            CV_Error(cv::Error::StsBadArg, w.at(key) + ": '" + word + "' is not alone, side or tower");
+        if (t < 0) CV_Error(cv::Error::StsBadArg, w.at(key) + ": '" + word + "' is not alone, side or tower");
         set |= structureBit((StructureType)t);
     }
     return set;
 }
 
-ActionEffect readEffect(const detail::YamlNode& node, const Where& w)
-{
+ActionEffect readEffect(const detail::YamlNode& node, const Where& w) {
     ActionEffect e;
     const detail::YamlNode& f = node["effect"];
-    if (f.isNone())
-        return e;
-    if (!f.isMap())
-        CV_Error(cv::Error::StsBadArg, w.at("effect") + ": expected a map");
+    if (f.isNone()) return e;
+    if (!f.isMap()) CV_Error(cv::Error::StsBadArg, w.at("effect") + ": expected a map");
     std::string detach = readWord(f, w, "detach", "none");
     if (detach == "none")
         e.detach = ActionEffect::DETACH_NONE;
@@ -108,8 +91,7 @@ ActionEffect readEffect(const detail::YamlNode& node, const Where& w)
     return e;
 }
 
-ActionDefinition readAction(const detail::YamlNode& node, const Where& w)
-{
+ActionDefinition readAction(const detail::YamlNode& node, const Where& w) {
     ActionDefinition a;
     a.name = w.name;
     a.number = readInt(node, w, "number", 0);
@@ -146,8 +128,7 @@ ActionDefinition readAction(const detail::YamlNode& node, const Where& w)
 
 }  // namespace
 
-Ontology Ontology::parse(const std::string& yamlText, const std::string& source)
-{
+Ontology Ontology::parse(const std::string& yamlText, const std::string& source) {
     const detail::YamlNode root = detail::openYaml(yamlText, source);
     const detail::YamlNode& list = root["actions"];
     if (!list.isSeq() || list.size() == 0)
@@ -157,41 +138,33 @@ Ontology Ontology::parse(const std::string& yamlText, const std::string& source)
         const detail::YamlNode& item = list.items[entry];
         Where w{source, entry, item.line, ""};
         if (!item.isMap())
-            CV_Error(cv::Error::StsBadArg, cv::format("%s: key 'actions' entry %d (line %d): expected a map", source.c_str(),
-                                                      entry, item.line));
+            CV_Error(cv::Error::StsBadArg, cv::format("%s: key 'actions' entry %d (line %d): expected a map",
+                                                      source.c_str(), entry, item.line));
         w.name = readWord(item, w, "name", "");
-        if (w.name.empty())
-            CV_Error(cv::Error::StsBadArg, w.at("name") + ": missing");
-        if (ontology.find(w.name) >= 0)
-            CV_Error(cv::Error::StsBadArg, w.at("name") + ": duplicated action name");
+        if (w.name.empty()) CV_Error(cv::Error::StsBadArg, w.at("name") + ": missing");
+        if (ontology.find(w.name) >= 0) CV_Error(cv::Error::StsBadArg, w.at("name") + ": duplicated action name");
         ontology.actions_.push_back(readAction(item, w));
     }
     return ontology;
 }
 
-Ontology Ontology::load(const std::string& filename)
-{
+Ontology Ontology::load(const std::string& filename) {
     return parse(detail::readTextFile(filename, "ontology"), filename);
 }
 
-int Ontology::find(const std::string& name) const
-{
+int Ontology::find(const std::string& name) const {
     for (size_t i = 0; i < actions_.size(); ++i)
-        if (actions_[i].name == name)
-            return (int)i;
+        if (actions_[i].name == name) return (int)i;
     return -1;
 }
 
-const ActionDefinition& Ontology::get(const std::string& name) const
-{
+const ActionDefinition& Ontology::get(const std::string& name) const {
     int i = find(name);
-    if (i < 0)
-        CV_Error(cv::Error::StsBadArg, "Ontology: unknown action '" + name + "'");
+    if (i < 0) CV_Error(cv::Error::StsBadArg, "Ontology: unknown action '" + name + "'");
     return actions_[i];
 }
 
-void Ontology::add(const ActionDefinition& action)
-{
+void Ontology::add(const ActionDefinition& action) {
     if (action.name.empty() || find(action.name) >= 0)
         CV_Error(cv::Error::StsBadArg, "Ontology::add: empty or duplicated action name '" + action.name + "'");
     actions_.push_back(action);

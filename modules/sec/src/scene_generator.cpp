@@ -4,8 +4,7 @@
 namespace cv {
 namespace sec {
 
-Scene makeClutteredScene(int numObjects, int piledOnBoard, uint64 seed)
-{
+Scene makeClutteredScene(int numObjects, int piledOnBoard, uint64 seed) {
     if (piledOnBoard < 0 || numObjects < 3 + piledOnBoard)
         CV_Error(cv::Error::StsBadArg, cv::format("makeClutteredScene: numObjects %d must be >= 3 + piledOnBoard %d",
                                                   numObjects, piledOnBoard));
@@ -20,11 +19,9 @@ Scene makeClutteredScene(int numObjects, int piledOnBoard, uint64 seed)
     add("table");
     add("board");
     add("plate");
-    for (int k = 0; k < piledOnBoard; ++k)
-        add("pile_" + std::to_string(k));
+    for (int k = 0; k < piledOnBoard; ++k) add("pile_" + std::to_string(k));
     int firstClutter = s.size();
-    for (int k = 0; s.size() < numObjects; ++k)
-        add("clutter_" + std::to_string(k));
+    for (int k = 0; s.size() < numObjects; ++k) add("clutter_" + std::to_string(k));
     s.supports = {0};
     s.sem = SemanticEventMatrix(s.size());
     s.sem.set(1, 0, REL_TOUCHING);

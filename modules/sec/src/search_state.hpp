@@ -26,12 +26,12 @@ typedef std::vector<RelationChange> ChangeList;
 struct SearchBase {
     const std::vector<int>* supports = nullptr;  //!< ids of the supports (never change)
     SemanticEventMatrix sem;
-    std::vector<std::vector<int>> touching;     //!< T neighbours of each object
-    std::vector<int> levels;                    //!< objectLevels()
-    std::vector<char> absent;                   //!< Scene::isAbsent()
-    std::vector<int> absentIds;                 //!< the absent objects, ascending
-    std::vector<char> support;                  //!< Scene::isSupport()
-    std::vector<StructureSet> structures;       //!< detail::structureSetOf() of every object
+    std::vector<std::vector<int>> touching;  //!< T neighbours of each object
+    std::vector<int> levels;                 //!< objectLevels()
+    std::vector<char> absent;                //!< Scene::isAbsent()
+    std::vector<int> absentIds;              //!< the absent objects, ascending
+    std::vector<char> support;               //!< Scene::isSupport()
+    std::vector<StructureSet> structures;    //!< detail::structureSetOf() of every object
 
     /** Loads @p s (levels computed here). */
     void load(const std::vector<int>& supportIds, const SemanticEventMatrix& s);
@@ -42,13 +42,10 @@ view of affordance_check.hpp and the matrix of effect.hpp (read only). */
 class SearchView {
 public:
     SearchView(const SearchBase& base, const ChangeList* changes, int size, const std::vector<int>* levels)
-        : base_(base), changes_(changes), size_(size), levels_(levels)
-    {
-    }
+        : base_(base), changes_(changes), size_(size), levels_(levels) {}
     int size() const { return size_; }
     const SearchBase& base() const { return base_; }
-    Relation at(int i, int j) const
-    {
+    Relation at(int i, int j) const {
         if (!changes_ && i < base_.sem.size() && j < base_.sem.size())
             return (Relation)base_.sem.data()[(size_t)i * base_.sem.size() + j];
         return changedAt(i, j);
@@ -57,21 +54,17 @@ public:
     bool isSupport(int i) const { return i < (int)base_.support.size() && base_.support[i]; }
     bool isAbsent(int i) const;
     bool touching(int i, int j) const { return at(i, j) == REL_TOUCHING; }
-    StructureSet structures(int i) const
-    {
+    StructureSet structures(int i) const {
         return !changes_ && i < (int)base_.structures.size() ? base_.structures[i] : structureSetOf(*this, i);
     }
     template <class F>
-    void forEachTouching(int i, F f) const
-    {
+    void forEachTouching(int i, F f) const {
         if (i < (int)base_.touching.size())
             for (int j : base_.touching[i])
-                if (!changes_ || changedPair(i, j) == nullptr)
-                    f(j);
+                if (!changes_ || changedPair(i, j) == nullptr) f(j);
         if (changes_)
             for (const RelationChange& c : *changes_)
-                if (c.to == REL_TOUCHING && (c.i == i || c.j == i))
-                    f(c.i == i ? c.j : c.i);
+                if (c.to == REL_TOUCHING && (c.i == i || c.j == i)) f(c.i == i ? c.j : c.i);
     }
     /** Levels (objectLevels()) of this view, by a search over the touching lists. */
     std::vector<int> computeLevels() const;
@@ -115,23 +108,17 @@ private:
 
     const SearchView* view_ = nullptr;
     int size_ = 0;
-    mutable std::vector<int> touching_;               // touchingOf()
-    ChangeList changes_;                              // pairs of existing objects, unsorted
-    std::unordered_map<long long, size_t> index_;     // pair -> position in changes_, once it is long
-    std::vector<std::vector<uint8_t>> addedRows_;     // relations of each added object to every lower id
+    mutable std::vector<int> touching_;            // touchingOf()
+    ChangeList changes_;                           // pairs of existing objects, unsorted
+    std::unordered_map<long long, size_t> index_;  // pair -> position in changes_, once it is long
+    std::vector<std::vector<uint8_t>> addedRows_;  // relations of each added object to every lower id
 };
 
 /** firstAbsent() of effect.hpp for the recorder. */
-inline int firstAbsent(const ChangeRecorder& recorder)
-{
-    return recorder.firstAbsent();
-}
+inline int firstAbsent(const ChangeRecorder& recorder) { return recorder.firstAbsent(); }
 
 /** touchingOf() of effect.hpp for the recorder. */
-inline const std::vector<int>& touchingOf(const ChangeRecorder& recorder, int m)
-{
-    return recorder.touchingOf(m);
-}
+inline const std::vector<int>& touchingOf(const ChangeRecorder& recorder, int m) { return recorder.touchingOf(m); }
 
 }  // namespace detail
 }  // namespace sec

@@ -7,11 +7,9 @@ namespace sec {
 
 namespace {
 
-std::string freshName(const Scene& scene, const std::string& base)
-{
+std::string freshName(const Scene& scene, const std::string& base) {
     std::string name = base;
-    for (int k = 2; scene.find(name) >= 0; ++k)
-        name = base + "_" + std::to_string(k);
+    for (int k = 2; scene.find(name) >= 0; ++k) name = base + "_" + std::to_string(k);
     return name;
 }
 
@@ -19,9 +17,8 @@ std::string freshName(const Scene& scene, const std::string& base)
 
 namespace detail {
 
-SemanticEventMatrix applyEffect(const SemanticEventMatrix& sem, const std::vector<int>& levels,
-                                const ActionEffect& e, const RoleBinding& roles)
-{
+SemanticEventMatrix applyEffect(const SemanticEventMatrix& sem, const std::vector<int>& levels, const ActionEffect& e,
+                                const RoleBinding& roles) {
     SemanticEventMatrix next = sem;
     applyEffectTo(next, levels, e, roles);
     return next;
@@ -29,11 +26,10 @@ SemanticEventMatrix applyEffect(const SemanticEventMatrix& sem, const std::vecto
 
 }  // namespace detail
 
-Scene simulateAction(const Scene& scene, const ActionDefinition& action, const RoleBinding& roles)
-{
+Scene simulateAction(const Scene& scene, const ActionDefinition& action, const RoleBinding& roles) {
     if (roles.main < 0 || roles.main >= scene.size())
-        CV_Error(cv::Error::StsBadArg, cv::format("simulateAction(%s): main id %d out of range", action.name.c_str(),
-                                                  roles.main));
+        CV_Error(cv::Error::StsBadArg,
+                 cv::format("simulateAction(%s): main id %d out of range", action.name.c_str(), roles.main));
     Scene next = scene;
     next.sem = detail::applyEffect(scene.sem, objectLevels(scene), action.effect, roles);
     while (next.size() < next.sem.size()) {  // a piece appeared: name it after main
@@ -46,8 +42,7 @@ Scene simulateAction(const Scene& scene, const ActionDefinition& action, const R
     return next;
 }
 
-int relationChanges(const SemanticEventMatrix& before, const SemanticEventMatrix& after)
-{
+int relationChanges(const SemanticEventMatrix& before, const SemanticEventMatrix& after) {
     int n = std::max(before.size(), after.size());
     int changes = 0;
     for (int i = 0; i < n; ++i)
@@ -59,11 +54,9 @@ int relationChanges(const SemanticEventMatrix& before, const SemanticEventMatrix
     return changes;
 }
 
-StructureSet structuresAround(const Scene& scene, int main)
-{
+StructureSet structuresAround(const Scene& scene, int main) {
     StructureSet set = 0;
-    for (const Subgraph& g : decomposeAround(scene, main))
-        set |= structureBit(g.type);
+    for (const Subgraph& g : decomposeAround(scene, main)) set |= structureBit(g.type);
     return set;
 }
 

@@ -5,28 +5,25 @@
 namespace cv {
 namespace sec {
 
-const char* structureName(StructureType t)
-{
+const char* structureName(StructureType t) {
     switch (t) {
-    case STRUCT_ALONE: return "alone";
-    case STRUCT_SIDE: return "side";
-    default: return "tower";
+        case STRUCT_ALONE:
+            return "alone";
+        case STRUCT_SIDE:
+            return "side";
+        default:
+            return "tower";
     }
 }
 
-int parseStructure(const std::string& word)
-{
-    if (word == "alone" || word == "a")
-        return STRUCT_ALONE;
-    if (word == "side" || word == "b")
-        return STRUCT_SIDE;
-    if (word == "tower" || word == "c")
-        return STRUCT_TOWER;
+int parseStructure(const std::string& word) {
+    if (word == "alone" || word == "a") return STRUCT_ALONE;
+    if (word == "side" || word == "b") return STRUCT_SIDE;
+    if (word == "tower" || word == "c") return STRUCT_TOWER;
     return -1;
 }
 
-std::vector<int> objectLevels(const Scene& scene)
-{
+std::vector<int> objectLevels(const Scene& scene) {
     // Supports are always below (3.2.4); an object's height is its touching distance to a support, so an
     // apple on a board on the table has height 2 and the board is the apple's support.
     int n = scene.size();
@@ -48,19 +45,17 @@ std::vector<int> objectLevels(const Scene& scene)
     return level;
 }
 
-std::vector<Subgraph> decomposeAround(const Scene& scene, int main, const std::vector<int>& levels)
-{
+std::vector<Subgraph> decomposeAround(const Scene& scene, int main, const std::vector<int>& levels) {
     if (main < 0 || main >= scene.size())
-        CV_Error(cv::Error::StsBadArg, cv::format("decomposeAround: main id %d out of range [0, %d)", main, scene.size()));
+        CV_Error(cv::Error::StsBadArg,
+                 cv::format("decomposeAround: main id %d out of range [0, %d)", main, scene.size()));
     std::vector<Subgraph> out;
-    if (levels[main] <= 0)
-        return out;  // a support, absent or hanging: no Fig. 3.9 structure applies
+    if (levels[main] <= 0) return out;  // a support, absent or hanging: no Fig. 3.9 structure applies
     Subgraph base;
     base.main = main;
     std::vector<int> others;
     for (int j = 0; j < scene.size(); ++j) {
-        if (j == main || scene.sem.at(main, j) != REL_TOUCHING)
-            continue;
+        if (j == main || scene.sem.at(main, j) != REL_TOUCHING) continue;
         if (levels[j] < levels[main])
             base.supports.push_back(j);
         else
@@ -79,8 +74,7 @@ std::vector<Subgraph> decomposeAround(const Scene& scene, int main, const std::v
     return out;
 }
 
-std::vector<Subgraph> decomposeAround(const Scene& scene, int main)
-{
+std::vector<Subgraph> decomposeAround(const Scene& scene, int main) {
     return decomposeAround(scene, main, objectLevels(scene));
 }
 

@@ -12,9 +12,9 @@ namespace detail {
 
 /** Limits of parseYaml(): deeper nesting, more nodes or a longer text is rejected, never recursed into. */
 struct YamlLimits {
-    static constexpr int maxDepth = 64;               ///< nested collections (the sec files use 4)
-    static constexpr size_t maxNodes = 1000000;       ///< scalars plus collections
-    static constexpr size_t maxBytes = 64u << 20;     ///< input text
+    static constexpr int maxDepth = 64;            ///< nested collections (the sec files use 4)
+    static constexpr size_t maxNodes = 1000000;    ///< scalars plus collections
+    static constexpr size_t maxBytes = 64u << 20;  ///< input text
 };
 
 /** One node of a parsed YAML document: a scalar, a sequence, a map (entries in file order) or none (an
@@ -23,10 +23,10 @@ struct YamlLimits {
 struct YamlNode {
     enum Kind { NONE, SCALAR, SEQ, MAP };
     Kind kind = NONE;
-    int line = 0;               ///< 1-based line where the node starts (0: not in the file)
-    std::string key;            ///< the node's key in its parent map
-    std::string text;           ///< scalar value, quotes and escapes resolved
-    bool plain = false;         ///< scalar written without quotes
+    int line = 0;                 ///< 1-based line where the node starts (0: not in the file)
+    std::string key;              ///< the node's key in its parent map
+    std::string text;             ///< scalar value, quotes and escapes resolved
+    bool plain = false;           ///< scalar written without quotes
     std::vector<YamlNode> items;  ///< sequence entries or map values (each with its key)
 
     bool isNone() const { return kind == NONE; }

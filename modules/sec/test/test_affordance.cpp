@@ -25,30 +25,30 @@ const Column kColumns[6] = {
 
 // Thesis Table 3.8 as printed (y = check mark), rows 1-26 and 28-29; row 27/30 are both "grasp".
 const std::pair<const char*, const char*> kThesis[] = {
-    {"punch", "yyyyyy"}, {"flick", "yyyyyy"}, {"poke", "yyyyyy"}, {"chop", "y---y-"}, {"bore", "yyyyyy"},
-    {"cut", "y---y-"}, {"scratch", "yyyyyy"}, {"scissor_cut", "y---y-"}, {"squash", "yyy-yy"}, {"draw", "yyyyyy"},
-    {"push", "yyy-yy"}, {"stir", "nnnnnn"}, {"knead", "yyy-yy"}, {"rub", "yyyyyy"}, {"lever", "nnnnnn"},
-    {"scoop", "yyy-yy"}, {"take_down", "y---y-"}, {"push_down", "y---y-"}, {"rip_off", "y---y-"},
-    {"break_off", "nnnnnn"}, {"uncover_pick_and_place", "nnnnnn"}, {"uncover_push", "nnnnnn"},
-    {"put_on_top", "y-y-y-"}, {"push_on_top", "------"}, {"put_over", "nnnnnn"}, {"push_over", "nnnnnn"},
-    {"grasp", "yyy-yy"}, {"push_apart", "-yy--y"}, {"push_together", "------"},
+    {"punch", "yyyyyy"},        {"flick", "yyyyyy"},         {"poke", "yyyyyy"},
+    {"chop", "y---y-"},         {"bore", "yyyyyy"},          {"cut", "y---y-"},
+    {"scratch", "yyyyyy"},      {"scissor_cut", "y---y-"},   {"squash", "yyy-yy"},
+    {"draw", "yyyyyy"},         {"push", "yyy-yy"},          {"stir", "nnnnnn"},
+    {"knead", "yyy-yy"},        {"rub", "yyyyyy"},           {"lever", "nnnnnn"},
+    {"scoop", "yyy-yy"},        {"take_down", "y---y-"},     {"push_down", "y---y-"},
+    {"rip_off", "y---y-"},      {"break_off", "nnnnnn"},     {"uncover_pick_and_place", "nnnnnn"},
+    {"uncover_push", "nnnnnn"}, {"put_on_top", "y-y-y-"},    {"push_on_top", "------"},
+    {"put_over", "nnnnnn"},     {"push_over", "nnnnnn"},     {"grasp", "yyy-yy"},
+    {"push_apart", "-yy--y"},   {"push_together", "------"},
 };
 
 // Cells where Table 3.8 contradicts the thesis' own Table 3.3 (our ontology follows Table 3.3): the
 // side-structure (Fig. 3.9b) columns 2, 3, 6 and, for draw / rub, column 4 (side + tower). See README.
 const std::set<std::pair<std::string, int>> kKnownDifferences = {
-    {"chop", 1}, {"chop", 2}, {"chop", 5}, {"squash", 1}, {"squash", 2}, {"squash", 5},
-    {"draw", 1}, {"draw", 2}, {"draw", 3}, {"draw", 5}, {"rub", 1}, {"rub", 2}, {"rub", 3}, {"rub", 5},
-    {"take_down", 1}, {"take_down", 2}, {"take_down", 5}, {"push_down", 1}, {"push_down", 2}, {"push_down", 5},
+    {"chop", 1},      {"chop", 2},      {"chop", 5},      {"squash", 1},    {"squash", 2},
+    {"squash", 5},    {"draw", 1},      {"draw", 2},      {"draw", 3},      {"draw", 5},
+    {"rub", 1},       {"rub", 2},       {"rub", 3},       {"rub", 5},       {"take_down", 1},
+    {"take_down", 2}, {"take_down", 5}, {"push_down", 1}, {"push_down", 2}, {"push_down", 5},
 };
 
-char cellOf(AffordanceStatus s)
-{
-    return s == AFFORD_ALLOWED ? 'y' : s == AFFORD_UNDECIDABLE ? 'n' : '-';
-}
+char cellOf(AffordanceStatus s) { return s == AFFORD_ALLOWED ? 'y' : s == AFFORD_UNDECIDABLE ? 'n' : '-'; }
 
-TEST(Sec_Affordance, reproduces_table_3_8)
-{
+TEST(Sec_Affordance, reproduces_table_3_8) {
     Ontology ontology = loadTestOntology();
     int agree = 0, total = 0;
     for (int c = 0; c < 6; ++c) {
@@ -72,8 +72,7 @@ TEST(Sec_Affordance, reproduces_table_3_8)
     EXPECT_EQ(total - (int)kKnownDifferences.size(), agree);
 }
 
-TEST(Sec_Affordance, reasons_name_the_failed_precondition)
-{
+TEST(Sec_Affordance, reasons_name_the_failed_precondition) {
     Ontology ontology = loadTestOntology();
     Scene s = loadTestScene("scenario2_pick_and_place.yml");
     RoleBinding r;
@@ -85,7 +84,8 @@ TEST(Sec_Affordance, reasons_name_the_failed_precondition)
     EXPECT_NE(std::string::npos, a.reason.find("red_apple")) << a.reason;
 
     r.secondary = s.find("red_apple");  // already touching
-    EXPECT_NE(std::string::npos, evaluateAffordance(s, ontology.get("pick_and_place"), r).reason.find("already touches"));
+    EXPECT_NE(std::string::npos,
+              evaluateAffordance(s, ontology.get("pick_and_place"), r).reason.find("already touches"));
     r.secondary = -1;
     EXPECT_EQ(AFFORD_UNDECIDABLE, evaluateAffordance(s, ontology.get("pick_and_place"), r).status);
     EXPECT_EQ(AFFORD_UNDECIDABLE, evaluateAffordance(s, ontology.get("stir"), r).status);
@@ -95,8 +95,7 @@ TEST(Sec_Affordance, reasons_name_the_failed_precondition)
     EXPECT_THROW(evaluateAffordance(s, ontology.get("push"), r), cv::Exception);
 }
 
-TEST(Sec_Affordance, pour_into_an_obstructed_bowl_is_denied)
-{
+TEST(Sec_Affordance, pour_into_an_obstructed_bowl_is_denied) {
     // Scenario 3: the bowl (secondary of pour) carries the apple, a tower (Fig. 3.9c).
     Ontology ontology = loadTestOntology();
     Scene s = loadTestScene("scenario3_pour.yml");
@@ -108,13 +107,18 @@ TEST(Sec_Affordance, pour_into_an_obstructed_bowl_is_denied)
     EXPECT_NE(std::string::npos, a.reason.find("secondary 'bowl'")) << a.reason;
 }
 
-TEST(Sec_Ontology, holds_every_action_of_the_issue)
-{
+TEST(Sec_Ontology, holds_every_action_of_the_issue) {
     Ontology o = loadTestOntology();
-    for (const char* name : {"punch", "flick", "poke", "chop", "bore", "cut", "scratch", "scissor_cut", "squash", "draw",
-                             "push", "stir", "knead", "rub", "lever", "scoop", "take_down", "push_down", "rip_off",
-                             "break_off", "uncover_pick_and_place", "uncover_push", "put_on_top", "push_on_top",
-                             "put_over", "push_over", "push_apart", "push_together", "push_from_to", "grasp",
+    for (const char* name : {"punch",          "flick",        "poke",
+                             "chop",           "bore",         "cut",
+                             "scratch",        "scissor_cut",  "squash",
+                             "draw",           "push",         "stir",
+                             "knead",          "rub",          "lever",
+                             "scoop",          "take_down",    "push_down",
+                             "rip_off",        "break_off",    "uncover_pick_and_place",
+                             "uncover_push",   "put_on_top",   "push_on_top",
+                             "put_over",       "push_over",    "push_apart",
+                             "push_together",  "push_from_to", "grasp",
                              "pick_and_place", "pour"})
         EXPECT_GE(o.find(name), 0) << name;
     // Table 3.3 row 6 (cut) and Table 3.4 row 28 (push together) spot checks.
@@ -129,26 +133,44 @@ TEST(Sec_Ontology, holds_every_action_of_the_issue)
     EXPECT_THROW(o.get("fly"), cv::Exception);
 }
 
-TEST(Sec_Ontology, user_actions_without_recompiling_and_rejections)
-{
-    const char* good = "actions:\n  - { name: slide, category: with_main_support, roles: [main, secondary],\n"
-                       "      pre_main: [alone], pre_secondary: n, post_main: [side], changes_structure: true,\n"
-                       "      same_support: true, effect: { attach: secondary } }\n";
+TEST(Sec_Ontology, user_actions_without_recompiling_and_rejections) {
+    const char* good =
+        "actions:\n  - { name: slide, category: with_main_support, roles: [main, secondary],\n"
+        "      pre_main: [alone], pre_secondary: n, post_main: [side], changes_structure: true,\n"
+        "      same_support: true, effect: { attach: secondary } }\n";
     Ontology o = Ontology::parse(good, "user.yml");
     ASSERT_EQ(1u, o.actions().size());
     EXPECT_TRUE(o.actions()[0].effect.attachSecondary);
     EXPECT_FALSE(o.actions()[0].secondaryRelevant);
 
-    struct Bad { const char* text; const char* word; };
+    struct Bad {
+        const char* text;
+        const char* word;
+    };
     const Bad bad[] = {
-        {"actions:\n  - { name: x, category: flying, roles: [main], pre_main: [alone], pre_secondary: n, post_main: [alone] }\n", "'category'"},
-        {"actions:\n  - { name: x, category: with_main_support, roles: [main], pre_main: [round], pre_secondary: n, post_main: [alone] }\n", "'round'"},
-        {"actions:\n  - { name: x, category: with_main_support, roles: [main], pre_secondary: n, post_main: [alone] }\n", "'pre_main'"},
-        {"actions:\n  - { name: x, category: with_main_support, roles: [hand], pre_main: [a], pre_secondary: n, post_main: [a] }\n", "'hand'"},
-        {"actions:\n  - { name: x, category: with_main_support, roles: [main], pre_main: [a], pre_secondary: n, post_main: [a], effect: { attach: secondary } }\n", "no secondary"},
-        {"actions:\n  - { name: x, category: with_main_support, roles: [main], pre_main: [a], pre_secondary: n, post_main: [a], effect: { detach: some } }\n", "'some'"},
-        {"actions:\n  - { name: x, category: with_main_support, roles: [main], pre_main: [a], pre_secondary: n, post_main: [a] }\n"
-         "  - { name: x, category: with_main_support, roles: [main], pre_main: [a], pre_secondary: n, post_main: [a] }\n", "duplicated"},
+        {"actions:\n  - { name: x, category: flying, roles: [main], pre_main: [alone], pre_secondary: n, post_main: "
+         "[alone] }\n",
+         "'category'"},
+        {"actions:\n  - { name: x, category: with_main_support, roles: [main], pre_main: [round], pre_secondary: n, "
+         "post_main: [alone] }\n",
+         "'round'"},
+        {"actions:\n  - { name: x, category: with_main_support, roles: [main], pre_secondary: n, post_main: [alone] "
+         "}\n",
+         "'pre_main'"},
+        {"actions:\n  - { name: x, category: with_main_support, roles: [hand], pre_main: [a], pre_secondary: n, "
+         "post_main: [a] }\n",
+         "'hand'"},
+        {"actions:\n  - { name: x, category: with_main_support, roles: [main], pre_main: [a], pre_secondary: n, "
+         "post_main: [a], effect: { attach: secondary } }\n",
+         "no secondary"},
+        {"actions:\n  - { name: x, category: with_main_support, roles: [main], pre_main: [a], pre_secondary: n, "
+         "post_main: [a], effect: { detach: some } }\n",
+         "'some'"},
+        {"actions:\n  - { name: x, category: with_main_support, roles: [main], pre_main: [a], pre_secondary: n, "
+         "post_main: [a] }\n"
+         "  - { name: x, category: with_main_support, roles: [main], pre_main: [a], pre_secondary: n, post_main: [a] "
+         "}\n",
+         "duplicated"},
         {"nothing: 1\n", "'actions'"},
     };
     for (const Bad& b : bad) {

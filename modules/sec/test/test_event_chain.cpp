@@ -6,8 +6,7 @@ namespace {
 
 using namespace cv::sec;
 
-TEST(Sec_EventChain, push_example_short_form)
-{
+TEST(Sec_EventChain, push_example_short_form) {
     // Fig. 3.5: support, main, hand. The hand touches main in keyframe 2 only: "main - hand: N T N".
     SemanticEventChain chain({"support", "main", "hand"});
     SemanticEventMatrix k1(3);
@@ -24,8 +23,7 @@ TEST(Sec_EventChain, push_example_short_form)
     EXPECT_EQ("main - hand: N T N", chain.shortForm()[0]);
 }
 
-TEST(Sec_EventChain, rejects_wrong_size_and_order)
-{
+TEST(Sec_EventChain, rejects_wrong_size_and_order) {
     SemanticEventChain chain({"a", "b"});
     chain.append(SemanticEventMatrix(2), 5);
     EXPECT_THROW(chain.append(SemanticEventMatrix(3), 6), cv::Exception);
@@ -33,8 +31,7 @@ TEST(Sec_EventChain, rejects_wrong_size_and_order)
     EXPECT_THROW(chain.sem(1), cv::Exception);
 }
 
-TEST(Sec_EnrichedSEC, equation_3_2_mirrors_vectors)
-{
+TEST(Sec_EnrichedSEC, equation_3_2_mirrors_vectors) {
     // Eq. 3.2: (0,1) = (T, (0,0,1)) and (1,0) = (T, (0,0,-1)); (1,2) = (N, (-0.71, 0, 0.71)).
     EnrichedSemanticEventMatrix k(3, 8);
     k.set(0, 1, REL_TOUCHING, {cv::Vec3d(0, 0, 1)});
@@ -46,8 +43,7 @@ TEST(Sec_EnrichedSEC, equation_3_2_mirrors_vectors)
     EXPECT_EQ(REL_TOUCHING, k.sem().at(0, 1));
 }
 
-TEST(Sec_EnrichedSEC, rejects_non_unit_and_too_many_vectors)
-{
+TEST(Sec_EnrichedSEC, rejects_non_unit_and_too_many_vectors) {
     EnrichedSemanticEventMatrix k(2, 2);
     std::string msg = errorOf([&] { k.set(0, 1, REL_TOUCHING, {cv::Vec3d(0, 0, 2)}); });
     EXPECT_NE(std::string::npos, msg.find("unit"));
@@ -57,8 +53,7 @@ TEST(Sec_EnrichedSEC, rejects_non_unit_and_too_many_vectors)
     EXPECT_THROW(k.set(0, 0, REL_TOUCHING), cv::Exception);
 }
 
-TEST(Sec_EnrichedSEC, chain_gives_the_plain_short_form)
-{
+TEST(Sec_EnrichedSEC, chain_gives_the_plain_short_form) {
     EnrichedSemanticEventChain chain({"support", "main", "hand"});
     EnrichedSemanticEventMatrix k1(3), k2(3);
     k1.set(0, 1, REL_TOUCHING, {cv::Vec3d(0, 0, 1)});

@@ -29,8 +29,7 @@ const ReferenceCase kReference[] = {
 };
 
 // "a; b (6) | c (2)" -> {{"a", "b"}, 6}, {{"c"}, 2}
-std::vector<std::pair<std::vector<std::string>, int>> parsePlans(const std::string& text)
-{
+std::vector<std::pair<std::vector<std::string>, int>> parsePlans(const std::string& text) {
     std::vector<std::pair<std::vector<std::string>, int>> plans;
     size_t start = 0;
     while (start < text.size()) {
@@ -48,8 +47,7 @@ std::vector<std::pair<std::vector<std::string>, int>> parsePlans(const std::stri
     return plans;
 }
 
-void checkCase(const ReferenceCase& c, const Ontology& ontology)
-{
+void checkCase(const ReferenceCase& c, const Ontology& ontology) {
     Scene scene = *c.sceneText ? parseScene(c.sceneText, "random") : makeClutteredScene(c.objects, c.piled, c.seed);
     PlannerOptions options;
     options.maxLength = c.maxLength;
@@ -66,13 +64,13 @@ void checkCase(const ReferenceCase& c, const Ontology& ontology)
     EXPECT_EQ(c.budgetExhausted, r.budgetExhausted);
 }
 
-TEST(Sec_PlanReference, same_answers_as_the_planner_before_issue_14)
-{
+TEST(Sec_PlanReference, same_answers_as_the_planner_before_issue_14) {
     Ontology ontology = loadTestOntology();
     ASSERT_GE(sizeof(kReference) / sizeof(kReference[0]), 200u);
     for (const ReferenceCase& c : kReference) {
-        SCOPED_TRACE(cv::format("%d objects, %d piled, seed %u, goal '%s', max length %d%s%s", c.objects, c.piled, c.seed,
-                                c.goal, c.maxLength, c.listAll ? ", all" : "", *c.sceneText ? ", random scene" : ""));
+        SCOPED_TRACE(cv::format("%d objects, %d piled, seed %u, goal '%s', max length %d%s%s", c.objects, c.piled,
+                                c.seed, c.goal, c.maxLength, c.listAll ? ", all" : "",
+                                *c.sceneText ? ", random scene" : ""));
         checkCase(c, ontology);
     }
 }

@@ -8,8 +8,7 @@ namespace {
 
 using namespace cv::sec;
 
-std::vector<std::string> stepsOf(const Scene& scene, const Ontology& o, const Plan& plan)
-{
+std::vector<std::string> stepsOf(const Scene& scene, const Ontology& o, const Plan& plan) {
     std::vector<std::string> out;
     Scene current = scene;
     for (const PlanStep& s : plan.steps) {
@@ -19,8 +18,7 @@ std::vector<std::string> stepsOf(const Scene& scene, const Ontology& o, const Pl
     return out;
 }
 
-std::vector<std::string> bestPlan(const std::string& file, const std::string& goal, int maxLength = 5)
-{
+std::vector<std::string> bestPlan(const std::string& file, const std::string& goal, int maxLength = 5) {
     Ontology o = loadTestOntology();
     Scene s = loadTestScene(file);
     PlannerOptions opt;
@@ -29,21 +27,18 @@ std::vector<std::string> bestPlan(const std::string& file, const std::string& go
     return r.found() ? stepsOf(s, o, r.plans.front()) : std::vector<std::string>();
 }
 
-TEST(Sec_Planner, scenario1_push_needs_no_preparation)
-{
+TEST(Sec_Planner, scenario1_push_needs_no_preparation) {
     EXPECT_EQ(std::vector<std::string>{"push_together red_apple yellow_pedestal"},
               bestPlan("scenario1_push.yml", "push_together red_apple yellow_pedestal"));
 }
 
-TEST(Sec_Planner, scenario2_empties_the_board_red_apple_first)
-{
+TEST(Sec_Planner, scenario2_empties_the_board_red_apple_first) {
     EXPECT_EQ((std::vector<std::string>{"pick_and_place red_apple table", "pick_and_place green_apple table",
                                         "pick_and_place cutting_board plate"}),
               bestPlan("scenario2_pick_and_place.yml", "pick_and_place cutting_board plate"));
 }
 
-TEST(Sec_Planner, scenario3_removes_the_apple_then_pours)
-{
+TEST(Sec_Planner, scenario3_removes_the_apple_then_pours) {
     EXPECT_EQ((std::vector<std::string>{"pick_and_place red_apple table", "pour bottle bowl"}),
               bestPlan("scenario3_pour.yml", "pour bottle bowl"));
     // The sauce appears in the bowl after pouring.
@@ -54,13 +49,11 @@ TEST(Sec_Planner, scenario3_removes_the_apple_then_pours)
     EXPECT_EQ(REL_TOUCHING, end.sem.at(end.find("sauce"), end.find("bowl")));
 }
 
-TEST(Sec_Planner, scenario4_cut_is_immediate_on_the_sec_level)
-{
+TEST(Sec_Planner, scenario4_cut_is_immediate_on_the_sec_level) {
     EXPECT_EQ(std::vector<std::string>{"cut cucumber knife"}, bestPlan("scenario4_cut.yml", "cut cucumber knife"));
 }
 
-TEST(Sec_Planner, scenario4_symbolic_layer_uses_the_cutting_board)
-{
+TEST(Sec_Planner, scenario4_symbolic_layer_uses_the_cutting_board) {
     Ontology o = loadTestOntology();
     Scene s = loadTestScene("scenario4_cut.yml");
     SymbolicRules rules = SymbolicRules::load(cvtest::findDataFile("sec/rules.yml"));
@@ -76,8 +69,7 @@ TEST(Sec_Planner, scenario4_symbolic_layer_uses_the_cutting_board)
               stepsOf(s, o, r.plans.front()));
 }
 
-TEST(Sec_Planner, symbolic_is_rule_refuses)
-{
+TEST(Sec_Planner, symbolic_is_rule_refuses) {
     Ontology o = loadTestOntology();
     Scene s = loadTestScene("scenario4_cut.yml");
     SymbolicRules rules = SymbolicRules::load(cvtest::findDataFile("sec/rules.yml"));
@@ -85,15 +77,15 @@ TEST(Sec_Planner, symbolic_is_rule_refuses)
     std::string why;
     EXPECT_FALSE(rules.expand(s, o, parseGoal("cut cucumber holder", s, o), goals, why));
     EXPECT_NE(std::string::npos, why.find("tool")) << why;
-    std::string msg = errorOf([] { SymbolicRules::parse("rules:\n  - { action: cut, role: hand, is: tool }\n", "r.yml"); });
+    std::string msg =
+        errorOf([] { SymbolicRules::parse("rules:\n  - { action: cut, role: hand, is: tool }\n", "r.yml"); });
     EXPECT_NE(std::string::npos, msg.find("r.yml"));
     EXPECT_NE(std::string::npos, msg.find("'hand'"));
     msg = errorOf([] { SymbolicRules::parse("rules:\n  - { action: cut, role: main }\n", "r.yml"); });
     EXPECT_NE(std::string::npos, msg.find("entry 0"));
 }
 
-TEST(Sec_Monitor, replans_after_the_cut_was_not_observed)
-{
+TEST(Sec_Monitor, replans_after_the_cut_was_not_observed) {
     // 3.3.3 scenario 4: the cut piece is not seen; the plan is recomputed as "cut the cucumber with the knife".
     Ontology o = loadTestOntology();
     Scene s = loadTestScene("scenario4_cut.yml");
@@ -105,7 +97,8 @@ TEST(Sec_Monitor, replans_after_the_cut_was_not_observed)
     ASSERT_TRUE(monitor.start(s));
     ASSERT_EQ(3u, monitor.plan().steps.size());
     for (int k = 0; k < 2; ++k) {  // the two pick and place steps go as predicted
-        Scene expected = simulateAction(monitor.scene(), o.actions()[monitor.nextStep().action], monitor.nextStep().roles);
+        Scene expected =
+            simulateAction(monitor.scene(), o.actions()[monitor.nextStep().action], monitor.nextStep().roles);
         EXPECT_EQ(ExecutionMonitor::STEP_OK, monitor.observe(expected.sem));
     }
     SemanticEventMatrix unchanged = monitor.scene().sem;  // the cut is not observed
@@ -117,8 +110,7 @@ TEST(Sec_Monitor, replans_after_the_cut_was_not_observed)
     EXPECT_THROW(monitor.observe(SemanticEventMatrix(2)), cv::Exception);
 }
 
-TEST(Sec_Monitor, fails_clearly_when_no_plan_exists)
-{
+TEST(Sec_Monitor, fails_clearly_when_no_plan_exists) {
     Ontology o = loadTestOntology();
     Scene s = loadTestScene("scenario2_pick_and_place.yml");
     PlannerOptions opt;
@@ -127,15 +119,13 @@ TEST(Sec_Monitor, fails_clearly_when_no_plan_exists)
     ASSERT_TRUE(monitor.start(s));
     // Unexpected: the plate has vanished from view (all relations A); the goal cannot be reached any more.
     SemanticEventMatrix seen = s.sem;
-    for (int j = 0; j < 4; ++j)
-        seen.set(4, j, REL_ABSENT);
+    for (int j = 0; j < 4; ++j) seen.set(4, j, REL_ABSENT);
     ASSERT_EQ(ExecutionMonitor::FAILED, monitor.observe(seen));
     EXPECT_FALSE(monitor.failure().empty());
     EXPECT_THROW(monitor.nextStep(), cv::Exception);
 }
 
-TEST(Sec_Planner, max_length_cuts_branches)
-{
+TEST(Sec_Planner, max_length_cuts_branches) {
     EXPECT_TRUE(bestPlan("scenario2_pick_and_place.yml", "pick_and_place cutting_board plate", 2).empty());
     EXPECT_EQ(3u, bestPlan("scenario2_pick_and_place.yml", "pick_and_place cutting_board plate", 3).size());
     Ontology o = loadTestOntology();
@@ -147,50 +137,41 @@ TEST(Sec_Planner, max_length_cuts_branches)
 
 // Plain reference: the thesis tree enumerated recursively with the public API only.
 void referenceTree(const Scene& scene, const Ontology& o, const Goal& goal, int maxLength,
-                   std::vector<SemanticEventMatrix>& branch, std::vector<int>& lengths, int& maxChildren)
-{
+                   std::vector<SemanticEventMatrix>& branch, std::vector<int>& lengths, int& maxChildren) {
     const ActionDefinition& g = o.actions()[goal.action];
     if (evaluateAffordance(scene, g, goal.roles).status == AFFORD_ALLOWED) {
         lengths.push_back((int)branch.size());  // branch holds the root too: preparation steps + goal
         return;
     }
-    if ((int)branch.size() + 1 > maxLength)
-        return;
+    if ((int)branch.size() + 1 > maxLength) return;
     std::map<std::vector<uint8_t>, Scene> kids;
     std::vector<int> levelsBefore = objectLevels(scene);
     for (const ActionDefinition& a : o.actions()) {
-        if (!a.changesStructure || a.needsHighLevel)
-            continue;
+        if (!a.changesStructure || a.needsHighLevel) continue;
         for (int m = 0; m < scene.size(); ++m)
             for (int p = a.needsPrimary ? 0 : -1; p < (a.needsPrimary ? scene.size() : 0); ++p)
                 for (int s = a.needsSecondary ? 0 : -1; s < (a.needsSecondary ? scene.size() : 0); ++s) {
                     RoleBinding r{m, p, s};
-                    if (evaluateAffordance(scene, a, r).status != AFFORD_ALLOWED)
-                        continue;
+                    if (evaluateAffordance(scene, a, r).status != AFFORD_ALLOWED) continue;
                     Scene next = simulateAction(scene, a, r);
                     std::vector<int> lv = objectLevels(next);
                     bool hanging = false;
-                    for (int i = 0; i < scene.size(); ++i)
-                        hanging = hanging || (levelsBefore[i] >= 0 && lv[i] < 0);
-                    if (next.sem != scene.sem && !hanging)
-                        kids.emplace(next.sem.data(), next);
+                    for (int i = 0; i < scene.size(); ++i) hanging = hanging || (levelsBefore[i] >= 0 && lv[i] < 0);
+                    if (next.sem != scene.sem && !hanging) kids.emplace(next.sem.data(), next);
                 }
     }
     maxChildren = std::max(maxChildren, (int)kids.size());
     for (auto& kid : kids) {
         bool loop = false;
-        for (const SemanticEventMatrix& b : branch)
-            loop = loop || b == kid.second.sem;
-        if (loop)
-            continue;
+        for (const SemanticEventMatrix& b : branch) loop = loop || b == kid.second.sem;
+        if (loop) continue;
         branch.push_back(kid.second.sem);
         referenceTree(kid.second, o, goal, maxLength, branch, lengths, maxChildren);
         branch.pop_back();
     }
 }
 
-TEST(Sec_Planner, list_all_equals_the_plain_tree_and_is_ranked)
-{
+TEST(Sec_Planner, list_all_equals_the_plain_tree_and_is_ranked) {
     Ontology o = loadTestOntology();
     Scene s = loadTestScene("scenario2_pick_and_place.yml");
     Goal goal = parseGoal("pick_and_place cutting_board plate", s, o);
@@ -206,8 +187,7 @@ TEST(Sec_Planner, list_all_equals_the_plain_tree_and_is_ranked)
         ASSERT_EQ(lengths.size(), all.plans.size()) << "maxLength " << maxLength;
         EXPECT_GT(maxChildren, 1);
         std::vector<int> ours;
-        for (const Plan& p : all.plans)
-            ours.push_back((int)p.steps.size());
+        for (const Plan& p : all.plans) ours.push_back((int)p.steps.size());
         std::sort(lengths.begin(), lengths.end());
         EXPECT_EQ(lengths, ours);  // ranked by number of actions first
         for (size_t i = 1; i < all.plans.size(); ++i)
@@ -220,8 +200,7 @@ TEST(Sec_Planner, list_all_equals_the_plain_tree_and_is_ranked)
             std::vector<Scene> seen = predictScenes(s, o, p);
             seen.insert(seen.begin(), s);
             for (size_t a = 0; a + 1 < seen.size(); ++a)  // the goal action itself may leave the SEM as is
-                for (size_t b = a + 1; b + 1 < seen.size(); ++b)
-                    EXPECT_NE(seen[a].sem, seen[b].sem);
+                for (size_t b = a + 1; b + 1 < seen.size(); ++b) EXPECT_NE(seen[a].sem, seen[b].sem);
         }
         // The best-first search returns the head of this ranking.
         opt.listAll = false;
@@ -232,8 +211,7 @@ TEST(Sec_Planner, list_all_equals_the_plain_tree_and_is_ranked)
     }
 }
 
-TEST(Sec_Planner, list_all_equals_the_plain_tree_with_pieces_and_loads)
-{
+TEST(Sec_Planner, list_all_equals_the_plain_tree_with_pieces_and_loads) {
     // Trees in which cut / chop add pieces and pour makes the hidden sauce appear (the planner's change
     // lists grow the scene there) against the plain recursive tree on whole scenes.
     Ontology o = loadTestOntology();
@@ -252,8 +230,7 @@ TEST(Sec_Planner, list_all_equals_the_plain_tree_with_pieces_and_loads)
         referenceTree(s, o, goal, opt.maxLength, branch, lengths, maxChildren);
         std::sort(lengths.begin(), lengths.end());
         std::vector<int> ours;
-        for (const Plan& p : all.plans)
-            ours.push_back((int)p.steps.size());
+        for (const Plan& p : all.plans) ours.push_back((int)p.steps.size());
         EXPECT_EQ(lengths, ours) << c[0] << ": " << c[1];
         EXPECT_GT(maxChildren, 1) << c[0];
         EXPECT_GT(ours.size(), 1u) << c[0];
@@ -265,21 +242,19 @@ TEST(Sec_Planner, list_all_equals_the_plain_tree_with_pieces_and_loads)
     }
 }
 
-TEST(Sec_Planner, best_first_matches_enumeration_on_random_towers)
-{
+TEST(Sec_Planner, best_first_matches_enumeration_on_random_towers) {
     // Random small scenes of stacked objects: the best-first answer equals the best of the full tree.
     Ontology o = loadTestOntology();
     cv::RNG rng(3);
     for (int trial = 0; trial < 12; ++trial) {
         int n = 5 + trial % 2;
         std::string text = "objects: [table";
-        for (int i = 1; i < n; ++i)
-            text += ", o" + std::to_string(i);
+        for (int i = 1; i < n; ++i) text += ", o" + std::to_string(i);
         text += "]\nsupports: [table]\ntouching: [";
         for (int i = 1; i < n; ++i) {
             int below = rng.uniform(0, i);  // each object stands on the table or an earlier object
-            text += std::string(i > 1 ? ", " : "") + "\"" + (below ? "o" + std::to_string(below) : std::string("table")) +
-                    " o" + std::to_string(i) + "\"";
+            text += std::string(i > 1 ? ", " : "") + "\"" +
+                    (below ? "o" + std::to_string(below) : std::string("table")) + " o" + std::to_string(i) + "\"";
         }
         text += "]\n";
         Scene s = parseScene(text, "random");
@@ -291,15 +266,13 @@ TEST(Sec_Planner, best_first_matches_enumeration_on_random_towers)
         opt.listAll = false;
         PlanResult best = planSec(s, o, goal, opt);
         ASSERT_EQ(all.found(), best.found()) << text;
-        if (!all.found())
-            continue;
+        if (!all.found()) continue;
         EXPECT_EQ(stepsOf(s, o, all.plans.front()), stepsOf(s, o, best.plans.front())) << text;
         EXPECT_EQ(all.plans.front().relationChanges, best.plans.front().relationChanges);
     }
 }
 
-TEST(Sec_Planner, goal_parsing_rejects_bad_input)
-{
+TEST(Sec_Planner, goal_parsing_rejects_bad_input) {
     Ontology o = loadTestOntology();
     Scene s = loadTestScene("scenario2_pick_and_place.yml");
     EXPECT_NE(std::string::npos, errorOf([&] { parseGoal("fly red_apple", s, o); }).find("'fly'"));
@@ -309,8 +282,7 @@ TEST(Sec_Planner, goal_parsing_rejects_bad_input)
     EXPECT_NE(std::string::npos, errorOf([&] { parseGoal("push", s, o); }).find("expected"));
 }
 
-TEST(Sec_Pddl, exports_domain_and_problem)
-{
+TEST(Sec_Pddl, exports_domain_and_problem) {
     Ontology o = loadTestOntology();
     Scene s = loadTestScene("scenario2_pick_and_place.yml");
     std::string domain, problem;
@@ -341,8 +313,7 @@ namespace {
 
 using namespace cv::sec;
 
-TEST(Sec_Planner, budget_and_size_limits)
-{
+TEST(Sec_Planner, budget_and_size_limits) {
     Ontology o = loadTestOntology();
     Scene s = makeClutteredScene(12, 3);
     Goal goal = parseGoal("pick_and_place board plate", s, o);
@@ -371,8 +342,7 @@ TEST(Sec_Planner, budget_and_size_limits)
     EXPECT_THROW(makeClutteredScene(3, 1), cv::Exception);
 }
 
-TEST(Sec_Planner, plans_beyond_the_old_100_object_limit)
-{
+TEST(Sec_Planner, plans_beyond_the_old_100_object_limit) {
     // 150 objects (the planner refused more than 100 before issue #14): four objects in two towers on the
     // board, so the plan lifts each top object, then its base, then the board (lower ids first, 3.3.3).
     Ontology o = loadTestOntology();

@@ -10,8 +10,7 @@
 namespace opencv_test {
 
 /** Runs @p f and returns the cv::Exception message it throws ("" if it does not throw). */
-inline std::string errorOf(const std::function<void()>& f)
-{
+inline std::string errorOf(const std::function<void()>& f) {
     try {
         f();
     } catch (const cv::Exception& e) {
@@ -20,13 +19,11 @@ inline std::string errorOf(const std::function<void()>& f)
     return "";
 }
 
-inline cv::sec::Ontology loadTestOntology()
-{
+inline cv::sec::Ontology loadTestOntology() {
     return cv::sec::Ontology::load(cvtest::findDataFile("sec/ontology.yml"));
 }
 
-inline cv::sec::Scene loadTestScene(const std::string& name)
-{
+inline cv::sec::Scene loadTestScene(const std::string& name) {
     return cv::sec::readScene(cvtest::findDataFile("sec/" + name));
 }
 

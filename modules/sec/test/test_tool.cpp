@@ -15,16 +15,14 @@ struct ToolRun {
     std::string err;
 };
 
-std::string slurp(const std::string& path)
-{
+std::string slurp(const std::string& path) {
     std::ifstream in(path);
     std::ostringstream ss;
     ss << in.rdbuf();
     return ss.str();
 }
 
-ToolRun runTool(const std::string& args)
-{
+ToolRun runTool(const std::string& args) {
     static int counter = 0;
     std::string base = cv::tempfile("sec_tool") + std::to_string(counter++);
     std::string cmd = std::string("\"") + SEC_TOOL_PATH + "\" " + args + " --ontology \"" +
@@ -36,19 +34,13 @@ ToolRun runTool(const std::string& args)
     return r;
 }
 
-std::string scene(const std::string& name)
-{
-    return "--scene \"" + cvtest::findDataFile("sec/" + name) + "\"";
-}
+std::string scene(const std::string& name) { return "--scene \"" + cvtest::findDataFile("sec/" + name) + "\""; }
 
-int lineCount(const std::string& s)
-{
-    return (int)std::count(s.begin(), s.end(), '\n');
-}
+int lineCount(const std::string& s) { return (int)std::count(s.begin(), s.end(), '\n'); }
 
-TEST(Sec_Tool, plan_json_ok)
-{
-    ToolRun r = runTool("plan " + scene("scenario2_pick_and_place.yml") + " --goal \"pick_and_place cutting_board plate\" --json");
+TEST(Sec_Tool, plan_json_ok) {
+    ToolRun r = runTool("plan " + scene("scenario2_pick_and_place.yml") +
+                        " --goal \"pick_and_place cutting_board plate\" --json");
     ASSERT_EQ(0, r.code) << r.err;
     EXPECT_EQ(0u, r.out.find("{\"status\": \"ok\", \"plans\": [{\"steps\": [{\"action\": \"pick_and_place\", "
                              "\"main\": \"red_apple\", \"secondary\": \"table\"}, "))
@@ -58,30 +50,30 @@ TEST(Sec_Tool, plan_json_ok)
     EXPECT_NE(std::string::npos, r.out.find("\"time_ms\": "));
 }
 
-TEST(Sec_Tool, plan_symbolic_and_all)
-{
-    ToolRun r = runTool("plan " + scene("scenario4_cut.yml") + " --goal \"cut cucumber knife\" --symbolic --rules x.yml");
+TEST(Sec_Tool, plan_symbolic_and_all) {
+    ToolRun r =
+        runTool("plan " + scene("scenario4_cut.yml") + " --goal \"cut cucumber knife\" --symbolic --rules x.yml");
     EXPECT_EQ(2, r.code);
     r = runTool("plan " + scene("scenario4_cut.yml") + " --goal \"cut cucumber knife\" --rules \"" +
                 cvtest::findDataFile("sec/rules.yml") + "\"");
     ASSERT_EQ(0, r.code) << r.err;
     EXPECT_NE(std::string::npos, r.out.find("2. pick_and_place cucumber cutting_board")) << r.out;
-    r = runTool("plan " + scene("scenario2_pick_and_place.yml") + " --goal \"pick_and_place cutting_board plate\" "
+    r = runTool("plan " + scene("scenario2_pick_and_place.yml") +
+                " --goal \"pick_and_place cutting_board plate\" "
                 "--all --max-length 4 --json");
     ASSERT_EQ(0, r.code) << r.err;
     EXPECT_GT(std::count(r.out.begin(), r.out.end(), '{'), 20);
 }
 
-TEST(Sec_Tool, no_plan_exits_1)
-{
-    ToolRun r = runTool("plan " + scene("scenario2_pick_and_place.yml") + " --goal \"pick_and_place cutting_board plate\" "
-                    "--max-length 2 --json");
+TEST(Sec_Tool, no_plan_exits_1) {
+    ToolRun r = runTool("plan " + scene("scenario2_pick_and_place.yml") +
+                        " --goal \"pick_and_place cutting_board plate\" "
+                        "--max-length 2 --json");
     EXPECT_EQ(1, r.code);
     EXPECT_EQ(0u, r.out.find("{\"status\": \"no_plan\", \"plans\": [], \"expanded_nodes\": ")) << r.out;
 }
 
-TEST(Sec_Tool, bad_input_exits_2_with_one_line)
-{
+TEST(Sec_Tool, bad_input_exits_2_with_one_line) {
     const char* cases[] = {
         "plan --goal \"pick_and_place cutting_board plate\"",  // no scene
         "plan --scene /nonexistent.yml --goal \"push red_apple\"",
@@ -115,9 +107,9 @@ TEST(Sec_Tool, bad_input_exits_2_with_one_line)
     std::remove(bad.c_str());
 }
 
-TEST(Sec_Tool, afford_and_show_json)
-{
-    ToolRun r = runTool("afford " + scene("affordance_scene1.yml") + " --main apple --primary red_pedestal --secondary box --json");
+TEST(Sec_Tool, afford_and_show_json) {
+    ToolRun r = runTool("afford " + scene("affordance_scene1.yml") +
+                        " --main apple --primary red_pedestal --secondary box --json");
     ASSERT_EQ(0, r.code) << r.err;
     EXPECT_EQ(0u, r.out.find("{\"actions\": {\"punch\": {\"status\": \"allowed\", \"reason\": ")) << r.out;
     EXPECT_NE(std::string::npos, r.out.find("\"stir\": {\"status\": \"undecidable\""));
@@ -125,21 +117,23 @@ TEST(Sec_Tool, afford_and_show_json)
     r = runTool("show " + scene("scenario2_pick_and_place.yml") + " --main cutting_board --json");
     ASSERT_EQ(0, r.code) << r.err;
     EXPECT_NE(std::string::npos, r.out.find("\"sem\": [\"0 N N T T\", \"N 1 N T N\""));
-    EXPECT_NE(std::string::npos, r.out.find("{\"type\": \"tower\", \"main\": \"cutting_board\", \"primary\": \"red_apple\""));
+    EXPECT_NE(std::string::npos,
+              r.out.find("{\"type\": \"tower\", \"main\": \"cutting_board\", \"primary\": \"red_apple\""));
 }
 
-TEST(Sec_Tool, pddl_refuses_non_empty_folder)
-{
+TEST(Sec_Tool, pddl_refuses_non_empty_folder) {
     std::string dir = cv::tempfile("_pddl");
-    ToolRun r = runTool("pddl " + scene("scenario2_pick_and_place.yml") + " --goal \"pick_and_place cutting_board plate\" --out " + dir);
+    ToolRun r = runTool("pddl " + scene("scenario2_pick_and_place.yml") +
+                        " --goal \"pick_and_place cutting_board plate\" --out " + dir);
     ASSERT_EQ(0, r.code) << r.err;
     EXPECT_NE(std::string::npos, slurp(dir + "/domain.pddl").find("(define (domain sec)"));
     EXPECT_NE(std::string::npos, slurp(dir + "/problem.pddl").find("(:goal (goal-reached))"));
-    r = runTool("pddl " + scene("scenario2_pick_and_place.yml") + " --goal \"pick_and_place cutting_board plate\" --out " + dir);
+    r = runTool("pddl " + scene("scenario2_pick_and_place.yml") +
+                " --goal \"pick_and_place cutting_board plate\" --out " + dir);
     EXPECT_EQ(2, r.code);
     EXPECT_NE(std::string::npos, r.err.find("--force"));
-    r = runTool("pddl " + scene("scenario2_pick_and_place.yml") + " --goal \"pick_and_place cutting_board plate\" --out " +
-                dir + " --force");
+    r = runTool("pddl " + scene("scenario2_pick_and_place.yml") +
+                " --goal \"pick_and_place cutting_board plate\" --out " + dir + " --force");
     EXPECT_EQ(0, r.code) << r.err;
     std::remove((dir + "/domain.pddl").c_str());
     std::remove((dir + "/problem.pddl").c_str());
@@ -147,11 +141,9 @@ TEST(Sec_Tool, pddl_refuses_non_empty_folder)
 }
 
 /** Width and height from a PNG's IHDR chunk (bytes 16-23, big-endian); (0, 0) if it is no PNG. */
-cv::Size pngSize(const std::string& path)
-{
+cv::Size pngSize(const std::string& path) {
     const std::string bytes = slurp(path);
-    if (bytes.size() < 24 || bytes.compare(1, 3, "PNG") != 0)
-        return cv::Size();
+    if (bytes.size() < 24 || bytes.compare(1, 3, "PNG") != 0) return cv::Size();
     auto be32 = [&](size_t at) {
         return (int)(((unsigned char)bytes[at] << 24) | ((unsigned char)bytes[at + 1] << 16) |
                      ((unsigned char)bytes[at + 2] << 8) | (unsigned char)bytes[at + 3]);
@@ -159,8 +151,7 @@ cv::Size pngSize(const std::string& path)
     return cv::Size(be32(16), be32(20));
 }
 
-TEST(Sec_Tool, draw_plan_strip_has_a_panel_per_step)
-{
+TEST(Sec_Tool, draw_plan_strip_has_a_panel_per_step) {
     const std::string png = cv::tempfile(".png");
     ToolRun r = runTool("draw " + scene("scenario2_pick_and_place.yml") + " --main cutting_board" +
                         " --goal \"pick_and_place cutting_board plate\" --out " + png);
@@ -177,8 +168,7 @@ TEST(Sec_Tool, draw_plan_strip_has_a_panel_per_step)
     std::remove(png.c_str());
 }
 
-TEST(Sec_Tool, draw_without_plan_exits_1_with_the_start_scene)
-{
+TEST(Sec_Tool, draw_without_plan_exits_1_with_the_start_scene) {
     const std::string png = cv::tempfile(".png");
     ToolRun r = runTool("draw " + scene("scenario2_pick_and_place.yml") +
                         " --goal \"pick_and_place cutting_board plate\" --max-length 1 --out " + png);
@@ -188,11 +178,10 @@ TEST(Sec_Tool, draw_without_plan_exits_1_with_the_start_scene)
     std::remove(png.c_str());
 }
 
-TEST(Sec_Tool, draw_bad_input_exits_2)
-{
+TEST(Sec_Tool, draw_bad_input_exits_2) {
     const std::string png = cv::tempfile(".png");
-    for (const std::string& args : {std::string(" --out ") + cv::tempfile(".jpg"), " --main nothing --out " + png,
-                                    std::string("")}) {
+    for (const std::string& args :
+         {std::string(" --out ") + cv::tempfile(".jpg"), " --main nothing --out " + png, std::string("")}) {
         ToolRun r = runTool("draw " + scene("scenario2_pick_and_place.yml") + args);
         EXPECT_EQ(2, r.code) << args;
         EXPECT_EQ(1, lineCount(r.err)) << args << ": " << r.err;

@@ -21,8 +21,7 @@ const cv::Scalar kMainFill(120, 185, 255);
 const cv::Scalar kSideFill(250, 205, 160);
 const cv::Scalar kTowerFill(175, 230, 175);
 
-int textWidth(const std::string& text)
-{
+int textWidth(const std::string& text) {
     int baseline = 0;
     return cv::getTextSize(text, kFont, kFontScale, 1, &baseline).width;
 }
@@ -33,12 +32,9 @@ struct Layout {
 };
 
 /** x of every object of one level: near the mean x of the objects it touches below, kept apart. */
-void placeRow(const std::vector<std::pair<double, int>>& wanted, int y, int width, Layout& layout,
-              const Scene& scene)
-{
+void placeRow(const std::vector<std::pair<double, int>>& wanted, int y, int width, Layout& layout, const Scene& scene) {
     std::vector<int> widths;
-    for (const auto& w : wanted)
-        widths.push_back(textWidth(scene.name(w.second)) + 16);
+    for (const auto& w : wanted) widths.push_back(textWidth(scene.name(w.second)) + 16);
     std::vector<double> left(wanted.size());
     double x = kMargin;
     for (size_t i = 0; i < wanted.size(); ++i) {
@@ -53,8 +49,7 @@ void placeRow(const std::vector<std::pair<double, int>>& wanted, int y, int widt
     }
 }
 
-Layout layoutScene(const Scene& scene, cv::Size size, int top)
-{
+Layout layoutScene(const Scene& scene, cv::Size size, int top) {
     const std::vector<int> levels = objectLevels(scene);
     const int maxLevel = std::max(0, *std::max_element(levels.begin(), levels.end()));
     const int rowStep = std::max(kBoxHeight + 8, std::min(70, (size.height - top - 2 * kMargin) / (maxLevel + 2)));
@@ -70,8 +65,7 @@ Layout layoutScene(const Scene& scene, cv::Size size, int top)
         const int wantLevel = level <= maxLevel ? level : -1;
         std::vector<std::pair<double, int>> wanted;
         for (int id = 0; id < scene.size(); ++id) {
-            if (levels[id] != wantLevel || scene.isAbsent(id) || scene.isSupport(id))
-                continue;
+            if (levels[id] != wantLevel || scene.isAbsent(id) || scene.isSupport(id)) continue;
             double sum = 0;
             int n = 0;
             for (int other = 0; other < scene.size(); ++other) {
@@ -90,26 +84,20 @@ Layout layoutScene(const Scene& scene, cv::Size size, int top)
     return layout;
 }
 
-cv::Scalar fillOf(int id, int main, const Scene& scene, const std::vector<Subgraph>& subgraphs)
-{
-    if (scene.isSupport(id))
-        return kSupportFill;
-    if (id == main)
-        return kMainFill;
+cv::Scalar fillOf(int id, int main, const Scene& scene, const std::vector<Subgraph>& subgraphs) {
+    if (scene.isSupport(id)) return kSupportFill;
+    if (id == main) return kMainFill;
     for (const Subgraph& g : subgraphs)
-        if (g.primary == id)
-            return g.type == STRUCT_TOWER ? kTowerFill : kSideFill;
+        if (g.primary == id) return g.type == STRUCT_TOWER ? kTowerFill : kSideFill;
     return kObjectFill;
 }
 
 cv::Point centreOf(const cv::Rect& r) { return {r.x + r.width / 2, r.y + r.height / 2}; }
 
-void drawEdges(cv::Mat& canvas, const Scene& scene, const Layout& layout)
-{
+void drawEdges(cv::Mat& canvas, const Scene& scene, const Layout& layout) {
     for (const auto& a : layout.boxes)
         for (const auto& b : layout.boxes) {
-            if (a.first >= b.first || scene.sem.at(a.first, b.first) != REL_TOUCHING)
-                continue;
+            if (a.first >= b.first || scene.sem.at(a.first, b.first) != REL_TOUCHING) continue;
             cv::Point pa = centreOf(a.second), pb = centreOf(b.second);
             // an object on a support bar touches it straight below itself
             if (scene.isSupport(a.first))
@@ -120,8 +108,7 @@ void drawEdges(cv::Mat& canvas, const Scene& scene, const Layout& layout)
         }
 }
 
-void drawBoxes(cv::Mat& canvas, const Scene& scene, const Layout& layout, int main)
-{
+void drawBoxes(cv::Mat& canvas, const Scene& scene, const Layout& layout, int main) {
     const std::vector<Subgraph> subgraphs =
         main >= 0 && !scene.isSupport(main) ? decomposeAround(scene, main) : std::vector<Subgraph>();
     for (const auto& entry : layout.boxes) {
@@ -136,8 +123,7 @@ void drawBoxes(cv::Mat& canvas, const Scene& scene, const Layout& layout, int ma
 
 }  // namespace
 
-cv::Mat drawScene(const Scene& scene, int main, const std::string& title, cv::Size size)
-{
+cv::Mat drawScene(const Scene& scene, int main, const std::string& title, cv::Size size) {
     CV_CheckGE(size.width, 200, "drawScene: panel width");
     CV_CheckGE(size.height, 150, "drawScene: panel height");
     cv::Mat canvas(size, CV_8UC3, cv::Scalar::all(255));
@@ -153,8 +139,7 @@ cv::Mat drawScene(const Scene& scene, int main, const std::string& title, cv::Si
     return canvas;
 }
 
-cv::Mat concatPanels(const std::vector<cv::Mat>& panels)
-{
+cv::Mat concatPanels(const std::vector<cv::Mat>& panels) {
     CV_Assert(!panels.empty());
     cv::Mat strip;
     cv::hconcat(panels, strip);

@@ -35,78 +35,60 @@ using rv::cli::BadInput;
 struct Args : rv::cli::Args {
     std::string command;
     Args(int argc, char** argv, const std::string& cmd)
-        : rv::cli::Args(rv::cli::Args::fromNames(argc, argv,
-                        {"--scene", "--main", "--primary", "--secondary", "--goal", "--max-length", "--rules", "--ontology",
-                         "--out", "--max-nodes", "--table"},
-                        {"--json", "--all", "--symbolic", "--force"}, 2)),
+        : rv::cli::Args(
+              rv::cli::Args::fromNames(argc, argv,
+                                       {"--scene", "--main", "--primary", "--secondary", "--goal", "--max-length",
+                                        "--rules", "--ontology", "--out", "--max-nodes", "--table"},
+                                       {"--json", "--all", "--symbolic", "--force"}, 2)),
           command(cmd) {}
 };
 
-Args parseArgs(int argc, char** argv)
-{
+Args parseArgs(int argc, char** argv) {
     static const std::set<std::string> commands{"show", "afford", "plan", "pddl", "draw", "table38"};
-    if (argc < 2)
-        throw BadInput{"missing subcommand (show, afford, plan, pddl, draw, table38); run 'sec --help'"};
-    if (!commands.count(argv[1]))
-        throw BadInput{"unknown subcommand '" + std::string(argv[1]) + "'"};
+    if (argc < 2) throw BadInput{"missing subcommand (show, afford, plan, pddl, draw, table38); run 'sec --help'"};
+    if (!commands.count(argv[1])) throw BadInput{"unknown subcommand '" + std::string(argv[1]) + "'"};
     return Args(argc, argv, argv[1]);
 }
 
-bool isFile(const std::string& path)
-{
+bool isFile(const std::string& path) {
     struct stat st;
     return stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
 
-std::string dataDir()
-{
-    if (const char* env = std::getenv("SEC_DATA_DIR"))
-        return env;
-    if (isFile(std::string(SEC_DEFAULT_DATA_DIR) + "/ontology.yml"))
-        return SEC_DEFAULT_DATA_DIR;
+std::string dataDir() {
+    if (const char* env = std::getenv("SEC_DATA_DIR")) return env;
+    if (isFile(std::string(SEC_DEFAULT_DATA_DIR) + "/ontology.yml")) return SEC_DEFAULT_DATA_DIR;
     return SEC_INSTALL_DATA_DIR;
 }
 
-Ontology loadOntology(const Args& a)
-{
-    return Ontology::load(a.str("--ontology", dataDir() + "/ontology.yml"));
-}
+Ontology loadOntology(const Args& a) { return Ontology::load(a.str("--ontology", dataDir() + "/ontology.yml")); }
 
-int optionalObject(const Scene& scene, const Args& a, const std::string& key)
-{
+int optionalObject(const Scene& scene, const Args& a, const std::string& key) {
     return a.has("--" + key) ? scene.require(a.str("--" + key), "--" + key) : -1;
 }
 
-std::string subgraphLine(const Scene& scene, const Subgraph& g)
-{
-    std::string line = std::string(structureName(g.type)) + " (Fig. 3.9" + char('a' + (int)g.type) + "): main " +
-                       scene.name(g.main);
-    if (g.primary >= 0)
-        line += ", primary " + scene.name(g.primary);
+std::string subgraphLine(const Scene& scene, const Subgraph& g) {
+    std::string line =
+        std::string(structureName(g.type)) + " (Fig. 3.9" + char('a' + (int)g.type) + "): main " + scene.name(g.main);
+    if (g.primary >= 0) line += ", primary " + scene.name(g.primary);
     line += ", supports";
-    for (int s : g.supports)
-        line += " " + scene.name(s);
+    for (int s : g.supports) line += " " + scene.name(s);
     return line;
 }
 
-int cmdShow(const Args& a)
-{
+int cmdShow(const Args& a) {
     Scene scene = readScene(a.required("--scene"));
     int main = optionalObject(scene, a, "main");
     std::vector<Subgraph> subgraphs;
-    if (main >= 0)
-        subgraphs = decomposeAround(scene, main);
+    if (main >= 0) subgraphs = decomposeAround(scene, main);
     if (a.flag("--json")) {
         JsonWriter j;
         j.beginObject().key("objects").beginArray();
-        for (const Object& o : scene.objects)
-            j.value(o.name);
+        for (const Object& o : scene.objects) j.value(o.name);
         j.endArray().key("supports").beginArray();
-        for (int s : scene.supports)
-            j.value(scene.name(s));
+        for (int s : scene.supports) j.value(scene.name(s));
         j.endArray().key("sem").beginArray();
-        for (const std::string& row : scene.sem.rows())
-            j.value(row);
+        for (const std::string& row : scene.sem.rows()) j.value(row);
         j.endArray();
         if (main >= 0) {
             j.key("subgraphs").beginArray();
@@ -114,8 +96,7 @@ int cmdShow(const Args& a)
                 j.beginObject().key("type").value(structureName(g.type)).key("main").value(scene.name(g.main));
                 j.key("primary").value(g.primary >= 0 ? scene.name(g.primary) : std::string());
                 j.key("supports").beginArray();
-                for (int s : g.supports)
-                    j.value(scene.name(s));
+                for (int s : g.supports) j.value(scene.name(s));
                 j.endArray().endObject();
             }
             j.endArray();
@@ -125,26 +106,20 @@ int cmdShow(const Args& a)
         return 0;
     }
     std::cout << "objects:";
-    for (const Object& o : scene.objects)
-        std::cout << " " << o.id << "=" << o.name;
+    for (const Object& o : scene.objects) std::cout << " " << o.id << "=" << o.name;
     std::cout << "\nsupports:";
-    for (int s : scene.supports)
-        std::cout << " " << scene.name(s);
+    for (int s : scene.supports) std::cout << " " << scene.name(s);
     std::cout << "\nSEM:\n";
-    for (const std::string& row : scene.sem.rows())
-        std::cout << "  " << row << "\n";
+    for (const std::string& row : scene.sem.rows()) std::cout << "  " << row << "\n";
     if (main >= 0) {
         std::cout << "subgraphs around " << scene.name(main) << ":\n";
-        if (subgraphs.empty())
-            std::cout << "  none (a support, absent or not standing on a support)\n";
-        for (const Subgraph& g : subgraphs)
-            std::cout << "  " << subgraphLine(scene, g) << "\n";
+        if (subgraphs.empty()) std::cout << "  none (a support, absent or not standing on a support)\n";
+        for (const Subgraph& g : subgraphs) std::cout << "  " << subgraphLine(scene, g) << "\n";
     }
     return 0;
 }
 
-int cmdAfford(const Args& a)
-{
+int cmdAfford(const Args& a) {
     Scene scene = readScene(a.required("--scene"));
     Ontology ontology = loadOntology(a);
     RoleBinding roles;
@@ -156,20 +131,24 @@ int cmdAfford(const Args& a)
         JsonWriter j;
         j.beginObject().key("actions").beginObject();
         for (size_t i = 0; i < result.size(); ++i)
-            j.key(ontology.actions()[i].name).beginObject().key("status").value(affordanceName(result[i].status))
-                .key("reason").value(result[i].reason).endObject();
+            j.key(ontology.actions()[i].name)
+                .beginObject()
+                .key("status")
+                .value(affordanceName(result[i].status))
+                .key("reason")
+                .value(result[i].reason)
+                .endObject();
         j.endObject().endObject();
         std::cout << j.str() << "\n";
         return 0;
     }
     for (size_t i = 0; i < result.size(); ++i)
-        std::cout << ontology.actions()[i].name << ": " << affordanceName(result[i].status) << " - "
-                  << result[i].reason << "\n";
+        std::cout << ontology.actions()[i].name << ": " << affordanceName(result[i].status) << " - " << result[i].reason
+                  << "\n";
     return 0;
 }
 
-void writePlanJson(const Scene& scene, const Ontology& ontology, const PlanResult& r)
-{
+void writePlanJson(const Scene& scene, const Ontology& ontology, const PlanResult& r) {
     JsonWriter j;
     j.beginObject().key("status").value(r.found() ? "ok" : "no_plan").key("plans").beginArray();
     for (const Plan& p : r.plans) {
@@ -181,8 +160,7 @@ void writePlanJson(const Scene& scene, const Ontology& ontology, const PlanResul
             const PlanStep& s = p.steps[k];
             const ActionDefinition& def = ontology.actions()[s.action];
             j.beginObject().key("action").value(def.name).key("main").value(before[k].name(s.roles.main));
-            if (def.needsPrimary && s.roles.primary >= 0)
-                j.key("primary").value(before[k].name(s.roles.primary));
+            if (def.needsPrimary && s.roles.primary >= 0) j.key("primary").value(before[k].name(s.roles.primary));
             j.key("secondary").value(s.roles.secondary >= 0 ? before[k].name(s.roles.secondary) : std::string());
             j.endObject();
         }
@@ -192,11 +170,9 @@ void writePlanJson(const Scene& scene, const Ontology& ontology, const PlanResul
     std::cout << j.str() << "\n";
 }
 
-void writePlanText(const Scene& scene, const Ontology& ontology, const PlanResult& r, const std::string& why)
-{
+void writePlanText(const Scene& scene, const Ontology& ontology, const PlanResult& r, const std::string& why) {
     std::cout << "status: " << (r.found() ? "ok" : "no_plan") << "\n";
-    if (!why.empty())
-        std::cout << "reason: " << why << "\n";
+    if (!why.empty()) std::cout << "reason: " << why << "\n";
     for (size_t i = 0; i < r.plans.size(); ++i) {
         const Plan& p = r.plans[i];
         std::cout << "plan " << i + 1 << ": " << p.steps.size() << " actions, " << p.relationChanges
@@ -213,8 +189,7 @@ void writePlanText(const Scene& scene, const Ontology& ontology, const PlanResul
 
 // The plan of --goal with the planner options and the symbolic layer as the arguments ask; @p why says why
 // there is none.
-PlanResult planFromArgs(const Args& a, const Scene& scene, const Ontology& ontology, std::string& why)
-{
+PlanResult planFromArgs(const Args& a, const Scene& scene, const Ontology& ontology, std::string& why) {
     Goal goal = parseGoal(a.required("--goal"), scene, ontology);
     PlannerOptions options;
     options.maxLength = (int)a.integer("--max-length", options.maxLength, 1);
@@ -228,8 +203,7 @@ PlanResult planFromArgs(const Args& a, const Scene& scene, const Ontology& ontol
             throw BadInput{"--all is not available with the symbolic layer (one plan per SEC-level goal)"};
         SymbolicRules rules = SymbolicRules::load(a.str("--rules", dataDir() + "/rules.yml"));
         std::vector<Goal> goals;
-        if (rules.expand(scene, ontology, goal, goals, why))
-            r = planSequence(scene, ontology, goals, options);
+        if (rules.expand(scene, ontology, goal, goals, why)) r = planSequence(scene, ontology, goals, options);
     } else {
         r = planSec(scene, ontology, goal, options);
     }
@@ -238,8 +212,7 @@ PlanResult planFromArgs(const Args& a, const Scene& scene, const Ontology& ontol
     return r;
 }
 
-int cmdPlan(const Args& a)
-{
+int cmdPlan(const Args& a) {
     Scene scene = readScene(a.required("--scene"));
     Ontology ontology = loadOntology(a);
     std::string why;
@@ -248,35 +221,28 @@ int cmdPlan(const Args& a)
         writePlanJson(scene, ontology, r);
     else
         writePlanText(scene, ontology, r, r.found() ? std::string() : why);
-    if (!r.found())
-        std::cerr << "sec: no plan: " << why << "\n";
+    if (!r.found()) std::cerr << "sec: no plan: " << why << "\n";
     return r.found() ? 0 : 1;
 }
 
 // Tools refuse non-empty output folders unless --force (house rules).
-bool dirIsEmptyOrMissing(const std::string& dir, bool& exists)
-{
+bool dirIsEmptyOrMissing(const std::string& dir, bool& exists) {
     struct stat st;
     exists = stat(dir.c_str(), &st) == 0;
-    if (!exists)
-        return true;
-    if (!S_ISDIR(st.st_mode))
-        throw BadInput{"--out '" + dir + "' is not a folder"};
+    if (!exists) return true;
+    if (!S_ISDIR(st.st_mode)) throw BadInput{"--out '" + dir + "' is not a folder"};
     DIR* d = opendir(dir.c_str());
-    if (!d)
-        throw BadInput{"--out '" + dir + "' cannot be read"};
+    if (!d) throw BadInput{"--out '" + dir + "' cannot be read"};
     bool empty = true;
     while (dirent* e = readdir(d)) {
         std::string name = e->d_name;
-        if (name != "." && name != "..")
-            empty = false;
+        if (name != "." && name != "..") empty = false;
     }
     closedir(d);
     return empty;
 }
 
-int cmdPddl(const Args& a)
-{
+int cmdPddl(const Args& a) {
     std::string scenePath = a.required("--scene");
     Scene scene = readScene(scenePath);
     Ontology ontology = loadOntology(a);
@@ -285,55 +251,45 @@ int cmdPddl(const Args& a)
     bool exists = false;
     if (!dirIsEmptyOrMissing(out, exists) && !a.flag("--force"))
         throw BadInput{"--out '" + out + "' is not empty (use --force)"};
-    if (!exists && mkdir(out.c_str(), 0777) != 0)
-        throw BadInput{"cannot create --out folder '" + out + "'"};
+    if (!exists && mkdir(out.c_str(), 0777) != 0) throw BadInput{"cannot create --out folder '" + out + "'"};
     std::string domain, problem;
     writePddl(scene, ontology, goal, domain, problem);
-    for (const auto& file : {std::make_pair(out + "/domain.pddl", domain), std::make_pair(out + "/problem.pddl", problem)}) {
-        if (file.first == scenePath)
-            throw BadInput{"refusing to overwrite the input '" + scenePath + "'"};
+    for (const auto& file :
+         {std::make_pair(out + "/domain.pddl", domain), std::make_pair(out + "/problem.pddl", problem)}) {
+        if (file.first == scenePath) throw BadInput{"refusing to overwrite the input '" + scenePath + "'"};
         std::ofstream f(file.first);
         f << file.second;
-        if (!f)
-            throw BadInput{"cannot write '" + file.first + "'"};
+        if (!f) throw BadInput{"cannot write '" + file.first + "'"};
     }
     std::cout << "wrote " << out << "/domain.pddl and " << out << "/problem.pddl\n";
     return 0;
 }
 
-std::vector<std::string> splitCells(const std::string& text)
-{
+std::vector<std::string> splitCells(const std::string& text) {
     std::vector<std::string> out;
     std::string w;
     for (char c : text) {
         if (c == ' ') {
-            if (!w.empty())
-                out.push_back(w);
+            if (!w.empty()) out.push_back(w);
             w.clear();
         } else {
             w += c;
         }
     }
-    if (!w.empty())
-        out.push_back(w);
+    if (!w.empty()) out.push_back(w);
     return out;
 }
 
-char cell(AffordanceStatus s)
-{
-    return s == AFFORD_ALLOWED ? 'y' : s == AFFORD_UNDECIDABLE ? 'n' : '-';
-}
+char cell(AffordanceStatus s) { return s == AFFORD_ALLOWED ? 'y' : s == AFFORD_UNDECIDABLE ? 'n' : '-'; }
 
 // sec draw: the scene graph (Fig. 3.9 colours around --main), or with --goal the plan as a strip of the
 // scenes predicted after every step. Writes one PNG; an existing file only with --force.
-int cmdDraw(const Args& a)
-{
+int cmdDraw(const Args& a) {
     Scene scene = readScene(a.required("--scene"));
     const std::string out = a.required("--out");
     if (out.size() < 5 || out.compare(out.size() - 4, 4, ".png") != 0)
         throw BadInput{"--out must name a .png file, got '" + out + "'"};
-    if (isFile(out) && !a.flag("--force"))
-        throw BadInput{"--out '" + out + "' exists (use --force)"};
+    if (isFile(out) && !a.flag("--force")) throw BadInput{"--out '" + out + "' exists (use --force)"};
     const int main = optionalObject(scene, a, "main");
     const cv::Size panel(420, 300);
     std::vector<cv::Mat> panels{sectool::drawScene(scene, main, "start", panel)};
@@ -346,13 +302,11 @@ int cmdDraw(const Args& a)
             const Plan& plan = r.plans.front();
             const std::vector<Scene> after = predictScenes(scene, ontology, plan);
             for (size_t i = 0; i < after.size(); ++i)
-                panels.push_back(sectool::drawScene(after[i], -1,
-                                                    std::to_string(i + 1) + ". " + formatStep(plan.steps[i], scene, ontology),
-                                                    panel));
+                panels.push_back(sectool::drawScene(
+                    after[i], -1, std::to_string(i + 1) + ". " + formatStep(plan.steps[i], scene, ontology), panel));
         }
     }
-    if (!cv::imwrite(out, sectool::concatPanels(panels)))
-        throw BadInput{"cannot write --out '" + out + "'"};
+    if (!cv::imwrite(out, sectool::concatPanels(panels))) throw BadInput{"cannot write --out '" + out + "'"};
     std::cout << "wrote " << out << " (" << panels.size() << " panel" << (panels.size() > 1 ? "s" : "") << ")\n";
     if (a.has("--goal") && !r.found()) {
         std::cerr << "sec: no plan: " << why << "\n";
@@ -361,13 +315,11 @@ int cmdDraw(const Args& a)
     return 0;
 }
 
-int cmdTable38(const Args& a)
-{
+int cmdTable38(const Args& a) {
     std::string tablePath = a.str("--table", dataDir() + "/table_3_8.yml");
     Ontology ontology = loadOntology(a);
     cv::FileStorage fs(tablePath, cv::FileStorage::READ);
-    if (!fs.isOpened())
-        throw BadInput{"table file '" + tablePath + "' cannot be read"};
+    if (!fs.isOpened()) throw BadInput{"table file '" + tablePath + "' cannot be read"};
     std::string dir = tablePath.substr(0, tablePath.find_last_of('/') + 1);
     struct Column {
         Scene scene;
@@ -382,15 +334,14 @@ int cmdTable38(const Args& a)
         c.roles.main = c.scene.require((std::string)(*it)["main"], tablePath + " main");
         c.roles.primary = c.scene.require((std::string)(*it)["primary"], tablePath + " primary");
         c.roles.secondary = c.scene.require((std::string)(*it)["secondary"], tablePath + " secondary");
-        c.title = (std::string)(*it)["main"] + "/" + (std::string)(*it)["primary"] + "/" + (std::string)(*it)["secondary"];
+        c.title =
+            (std::string)(*it)["main"] + "/" + (std::string)(*it)["primary"] + "/" + (std::string)(*it)["secondary"];
         columns.push_back(c);
     }
     std::cout << "| row | thesis action | ours (action) |";
-    for (const Column& c : columns)
-        std::cout << " " << c.title << " |";
+    for (const Column& c : columns) std::cout << " " << c.title << " |";
     std::cout << "\n|---|---|---|";
-    for (size_t c = 0; c < columns.size(); ++c)
-        std::cout << "---|";
+    for (size_t c = 0; c < columns.size(); ++c) std::cout << "---|";
     std::cout << "\n";
     std::vector<std::string> diffs;
     int cells = 0, same = 0;
@@ -416,32 +367,24 @@ int cmdTable38(const Args& a)
         std::cout << "\n";
     }
     std::cout << "\n" << same << " of " << cells << " cells agree; differing cells:\n";
-    for (const std::string& d : diffs)
-        std::cout << "- " << d << "\n";
+    for (const std::string& d : diffs) std::cout << "- " << d << "\n";
     return 0;
 }
 
 }  // namespace
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
     if (argc >= 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
         std::cout << kUsage;
         return 0;
     }
     return rv::cli::runMain("sec", [&] {
         Args a = parseArgs(argc, argv);
-        if (a.command == "show")
-            return cmdShow(a);
-        if (a.command == "afford")
-            return cmdAfford(a);
-        if (a.command == "plan")
-            return cmdPlan(a);
-        if (a.command == "pddl")
-            return cmdPddl(a);
-        if (a.command == "draw")
-            return cmdDraw(a);
+        if (a.command == "show") return cmdShow(a);
+        if (a.command == "afford") return cmdAfford(a);
+        if (a.command == "plan") return cmdPlan(a);
+        if (a.command == "pddl") return cmdPddl(a);
+        if (a.command == "draw") return cmdDraw(a);
         return cmdTable38(a);
     });
 }
-

@@ -24,16 +24,15 @@ struct Tally {
     int offsetCount = 0;
 };
 
-
 double f1(long tp, long fp, long fn) { return tp ? 2.0 * tp / (2.0 * tp + fp + fn) : (fp + fn ? 0.0 : 1.0); }
 
 }  // namespace
 
-static int run(int argc, char** argv)
-{
+static int run(int argc, char** argv) {
     int sequences = 60, framesPerPhase = 4, threads = 2, verbose = 0;
     unsigned long long seed = 1000;
-    const rv::cli::Args args = rv::cli::Args::fromNames(argc, argv, {"--sequences", "--seed", "--frames-per-phase", "--threads", "--verbose"}, {});
+    const rv::cli::Args args = rv::cli::Args::fromNames(
+        argc, argv, {"--sequences", "--seed", "--frames-per-phase", "--threads", "--verbose"}, {});
     sequences = (int)args.integer("--sequences", sequences, 1, 100000);
     seed = (uint64_t)args.integer("--seed", (long)seed, 0, 1000000000L);
     framesPerPhase = (int)args.integer("--frames-per-phase", framesPerPhase, 1, 100);
@@ -59,11 +58,9 @@ static int run(int argc, char** argv)
             FrameResult res = perception.process(frame);
             if (verbose) {
                 std::string line;
-                for (const std::string& row : seq.relations[f].rows())
-                    line += row + " | ";
+                for (const std::string& row : seq.relations[f].rows()) line += row + " | ";
                 line += "  est: ";
-                for (const std::string& row : res.sem.rows())
-                    line += row + " | ";
+                for (const std::string& row : res.sem.rows()) line += row + " | ";
                 std::fprintf(stderr, "frame %zu: %s\n", f, line.c_str());
                 if (verbose > 1) {
                     cv::Mat vis;
@@ -86,8 +83,7 @@ static int run(int argc, char** argv)
         std::vector<int> estKeys = perception.keyframes();
         std::vector<cv::sec::SemanticEventMatrix> final(seq.frames.size());
         for (size_t f = 0, k = 0; f < seq.frames.size(); ++f) {
-            while (k + 1 < estKeys.size() && estKeys[k + 1] <= (int)f)
-                ++k;
+            while (k + 1 < estKeys.size() && estKeys[k + 1] <= (int)f) ++k;
             final[f] = est.sem((int)k);
         }
         std::vector<int> trueIdOf = matcher.assignment((int)perception.objectNames().size());
@@ -116,13 +112,14 @@ static int run(int argc, char** argv)
         std::fprintf(stderr, "seq %d %s: equal %d keyframes %d/%d recognised %d\n", s, seq.action.c_str(), score.equal,
                      score.estimatedKeyframes, score.trueKeyframes, correct);
     }
-    std::printf("| action | sequences | SEC equal | action recognised | touching F1 | no spurious keyframe | mean keyframe offset (frames) |\n");
+    std::printf(
+        "| action | sequences | SEC equal | action recognised | touching F1 | no spurious keyframe | mean keyframe "
+        "offset (frames) |\n");
     std::printf("|---|---|---|---|---|---|---|\n");
     Tally all;
     for (const std::string& a : actions) {
         const Tally& t = tally[a];
-        if (!t.sequences)
-            continue;
+        if (!t.sequences) continue;
         std::printf("| %s | %d | %.1f %% | %.1f %% | %.3f | %.1f %% | %.2f |\n", a.c_str(), t.sequences,
                     100.0 * t.equal / t.sequences, 100.0 * t.recognised / t.sequences, f1(t.tp, t.fp, t.fn),
                     100.0 * t.noSpurious / t.sequences, t.offsetCount ? t.offset / t.offsetCount : 0.0);
@@ -145,13 +142,13 @@ static int run(int argc, char** argv)
     std::printf("| segment statistics + tracking | %.1f |\n", sum.tracking / frames);
     std::printf("| touching relations + SEM | %.1f |\n", sum.relations / frames);
     std::printf("| **total per frame** | %.1f |\n\n", sum.total / frames);
-    std::printf("%ld frames. Command: `secperc_bench_actions --sequences %d --seed %llu --frames-per-phase %d --threads %d`; "
-                "machine: %d cores (cv::getNumberOfCPUs), %s, OpenCV %s.\n",
-                frames, sequences, seed, framesPerPhase, threads, cv::getNumberOfCPUs(), cpuModel().c_str(), CV_VERSION);
+    std::printf(
+        "%ld frames. Command: `secperc_bench_actions --sequences %d --seed %llu --frames-per-phase %d --threads %d`; "
+        "machine: %d cores (cv::getNumberOfCPUs), %s, OpenCV %s.\n",
+        frames, sequences, seed, framesPerPhase, threads, cv::getNumberOfCPUs(), cpuModel().c_str(), CV_VERSION);
     return 0;
 }
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
     return rv::cli::runMain("secperc_bench_actions", [&] { return run(argc, argv); });
 }

@@ -21,24 +21,20 @@ struct Score {
     double ms = 0;
 };
 
-
 /** World-frame points of every object, from the renderer's labels (segmentation is not under test here). */
-std::vector<std::vector<cv::Vec3f>> objectPoints(const TabletopScene& s, const RenderView& view, uint64 seed)
-{
+std::vector<std::vector<cv::Vec3f>> objectPoints(const TabletopScene& s, const RenderView& view, uint64 seed) {
     return worldPointsByLabel(renderFrame(s.primitives(), view, DepthNoise(), seed), view, (int)s.objects.size());
 }
 
 void score(const DirectionSet& set, const std::vector<cv::Vec3d>& dirs, const std::vector<bool>& truth,
-           const Primitive& a, const Primitive& b, double reach, bool touching, Score& s)
-{
+           const Primitive& a, const Primitive& b, double reach, bool touching, Score& s) {
     double half = 0;
     cv::Vec3d centre = set.largestFreeCone(&half, 3000);
     bool strict = half > 0, relaxed = half > 0 && sweptFreeDirections(a, b, {centre}, reach)[0];
     long free = 0, wrong = 0;
     for (size_t i = 0; i < dirs.size(); ++i) {
         bool inCone = half > 0 && std::acos(std::max(-1.0, std::min(1.0, centre.dot(dirs[i])))) <= half;
-        if (inCone && !truth[i])
-            strict = false;
+        if (inCone && !truth[i]) strict = false;
         if (set.isFree(dirs[i])) {
             ++free;
             wrong += !truth[i];
@@ -57,15 +53,16 @@ void score(const DirectionSet& set, const std::vector<cv::Vec3d>& dirs, const st
 
 }  // namespace
 
-static int run(int argc, char** argv)
-{
+static int run(int argc, char** argv) {
     int views = 10;
     double radius = 0.12, reach = 0.3;
     const rv::cli::Args args = rv::cli::Args::fromNames(argc, argv, {"--views", "--radius"}, {});
     views = (int)args.integer("--views", views, 1, 10000);
     radius = args.real("--radius", radius, 1e-6, 1e3);
     std::vector<cv::Vec3d> dirs = sphereDirections(1000);
-    std::printf("| scene | mode | ordered pairs x views | strict success | relaxed success | free but colliding (of called free) | touching pairs with a colliding free direction | ms / pair |\n");
+    std::printf(
+        "| scene | mode | ordered pairs x views | strict success | relaxed success | free but colliding (of called "
+        "free) | touching pairs with a colliding free direction | ms / pair |\n");
     std::printf("|---|---|---|---|---|---|---|---|\n");
     for (const char* name : {"scene1", "scene2", "scene3"}) {
         TabletopScene s = makeTabletopScene(name);
@@ -81,9 +78,9 @@ static int run(int argc, char** argv)
             for (int a = 0; a < (int)s.objects.size(); ++a)
                 for (int b = 0; b < (int)s.objects.size(); ++b) {
                     const SceneObject &A = s.objects[a], &B = s.objects[b];
-                    if (a == b || A.support || B.support || A.hand || B.hand)
-                        continue;
-                    if (primitiveDistance(A.solid, B.solid, 600) > radius || seen[0][a].size() < 20 || seen[0][b].size() < 20)
+                    if (a == b || A.support || B.support || A.hand || B.hand) continue;
+                    if (primitiveDistance(A.solid, B.solid, 600) > radius || seen[0][a].size() < 20 ||
+                        seen[0][b].size() < 20)
                         continue;
                     bool touching = rel.at(a, b) == cv::sec::REL_TOUCHING;
                     bool onSupport = rel.at(a, 0) == cv::sec::REL_TOUCHING;
@@ -100,22 +97,19 @@ static int run(int argc, char** argv)
                     t0 = cv::getTickCount();
                     DirectionSet is = reasonDirections(seen[0][a], seen[0][b], ip);
                     single.ms += (cv::getTickCount() - t0) * 1000.0 / cv::getTickFrequency();
-                    if (onSupport)
-                        is.addSupport(cv::Vec3d(0, 0, -1));
+                    if (onSupport) is.addSupport(cv::Vec3d(0, 0, -1));
                     score(is, dirs, truth, A.solid, B.solid, reach, touching, single);
                     // three views fused: each view's forbidden cones (with its own rays) united
                     DirectionSet fs;
                     t0 = cv::getTickCount();
                     for (int k = 0; k < 3; ++k) {
-                        if (seen[k][a].size() < 20 || seen[k][b].size() < 20)
-                            continue;
+                        if (seen[k][a].size() < 20 || seen[k][b].size() < 20) continue;
                         ReasoningParams fp = ip;
                         fp.viewpoint = vs[k].position;
                         fs.merge(reasonDirections(seen[k][a], seen[k][b], fp));
                     }
                     fused.ms += (cv::getTickCount() - t0) * 1000.0 / cv::getTickFrequency();
-                    if (onSupport)
-                        fs.addSupport(cv::Vec3d(0, 0, -1));
+                    if (onSupport) fs.addSupport(cv::Vec3d(0, 0, -1));
                     score(fs, dirs, truth, A.solid, B.solid, reach, touching, fused);
                 }
         }
@@ -129,13 +123,13 @@ static int run(int argc, char** argv)
                         r.ms / std::max(1, r.pairs));
         }
     }
-    std::printf("\nCommand: `secperc_bench_reasoning --views %d --radius %.2f`; reach %.2f m, 1000 sphere directions; "
-                "machine: %d cores, %s, OpenCV %s (timing with cv::getNumThreads() = %d).\n",
-                views, radius, reach, cv::getNumberOfCPUs(), cpuModel().c_str(), CV_VERSION, cv::getNumThreads());
+    std::printf(
+        "\nCommand: `secperc_bench_reasoning --views %d --radius %.2f`; reach %.2f m, 1000 sphere directions; "
+        "machine: %d cores, %s, OpenCV %s (timing with cv::getNumThreads() = %d).\n",
+        views, radius, reach, cv::getNumberOfCPUs(), cpuModel().c_str(), CV_VERSION, cv::getNumThreads());
     return 0;
 }
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
     return rv::cli::runMain("secperc_bench_reasoning", [&] { return run(argc, argv); });
 }

@@ -4,28 +4,22 @@
 namespace cv {
 namespace secperc {
 
-sec::SemanticEventChain ActionSequence::chain() const
-{
+sec::SemanticEventChain ActionSequence::chain() const {
     std::vector<std::string> names;
-    for (const SceneObject& o : frames.front().objects)
-        names.push_back(o.name);
+    for (const SceneObject& o : frames.front().objects) names.push_back(o.name);
     sec::SemanticEventChain c(names);
-    for (int k : keyframes())
-        c.append(relations[k], k);
+    for (int k : keyframes()) c.append(relations[k], k);
     return c;
 }
 
-std::vector<int> ActionSequence::keyframes() const
-{
+std::vector<int> ActionSequence::keyframes() const {
     std::vector<int> k;
     for (int f = 0; f < (int)relations.size(); ++f)
-        if (f == 0 || relations[f] != relations[f - 1])
-            k.push_back(f);
+        if (f == 0 || relations[f] != relations[f - 1]) k.push_back(f);
     return k;
 }
 
-std::vector<std::string> scriptedActions()
-{
+std::vector<std::string> scriptedActions() {
     return {"push", "pick_and_place", "put_on_top", "take_down", "push_apart", "push_together"};
 }
 
@@ -45,20 +39,17 @@ double halfExtent(const Primitive& p, int axis) { return p.shape == SHAPE_BOX ? 
 
 /** Hand height for pushing: its lowest point 2.5 cm above main's bottom (well clear of the support: more
     than the touching threshold at 1.2 m, so the hand never seems to touch the table). */
-double pushHeight(const Primitive& hand, const Primitive& main)
-{
+double pushHeight(const Primitive& hand, const Primitive& main) {
     return main.zRange()[0] + 0.025 + hand.size[2] + hand.size[0];
 }
 
 /** Hand centre touching main's top from above. */
-double graspHeight(const Primitive& hand, const Primitive& main)
-{
+double graspHeight(const Primitive& hand, const Primitive& main) {
     return main.zRange()[1] + hand.size[2] + hand.size[0];
 }
 
 /** Push main by @p shift along the horizontal unit @p dir, the hand touching main's side opposite to it. */
-std::vector<Waypoint> pushWaypoints(const Primitive& hand, const Primitive& main, const cv::Vec3d& dir, double shift)
-{
+std::vector<Waypoint> pushWaypoints(const Primitive& hand, const Primitive& main, const cv::Vec3d& dir, double shift) {
     int axis = std::abs(dir[0]) > 0.5 ? 0 : 1;
     cv::Vec3d m = main.centre;
     cv::Vec3d contact = m - dir * (halfExtent(main, axis) + hand.size[0]);
@@ -66,40 +57,40 @@ std::vector<Waypoint> pushWaypoints(const Primitive& hand, const Primitive& main
     cv::Vec3d high = contact - dir * 0.08;
     high[2] = m[2] + 0.25;
     cv::Vec3d moved = dir * shift;
-    return {{high, m}, {contact - dir * 0.06, m}, {contact, m}, {contact + moved, m + moved},
-            {contact + moved - dir * 0.06, m + moved}, {high + moved, m + moved}};
+    return {{high, m},
+            {contact - dir * 0.06, m},
+            {contact, m},
+            {contact + moved, m + moved},
+            {contact + moved - dir * 0.06, m + moved},
+            {high + moved, m + moved}};
 }
 
 /** Pick main from the top, carry it and set it down with its bottom at @p place (x, y, z of the bottom). */
-std::vector<Waypoint> pickWaypoints(const Primitive& hand, const Primitive& main, const cv::Vec3d& place)
-{
+std::vector<Waypoint> pickWaypoints(const Primitive& hand, const Primitive& main, const cv::Vec3d& place) {
     cv::Vec3d m = main.centre;
     cv::Vec3d grasp(m[0], m[1], graspHeight(hand, main));
     cv::Vec3d placed(place[0], place[1], place[2] + halfHeight(main));
     cv::Vec3d handPlaced = placed + (grasp - m);
     double carryZ = std::max(m[2], placed[2]) + kLift;
     cv::Vec3d carryFrom(m[0], m[1], carryZ), carryTo(placed[0], placed[1], carryZ);
-    return {{grasp + cv::Vec3d(0, 0, 0.15), m}, {grasp, m}, {grasp + (carryFrom - m), carryFrom},
-            {grasp + (carryTo - m), carryTo}, {handPlaced, placed}, {handPlaced + cv::Vec3d(0, 0, 0.12), placed}};
+    return {{grasp + cv::Vec3d(0, 0, 0.15), m}, {grasp, m},           {grasp + (carryFrom - m), carryFrom},
+            {grasp + (carryTo - m), carryTo},   {handPlaced, placed}, {handPlaced + cv::Vec3d(0, 0, 0.12), placed}};
 }
 
-void requireRole(int id, const TabletopScene& s, const std::string& action, const std::string& role)
-{
+void requireRole(int id, const TabletopScene& s, const std::string& action, const std::string& role) {
     if (id < 0 || id >= (int)s.objects.size() || s.objects[id].hand)
         CV_Error(cv::Error::StsBadArg, "scriptAction: " + action + " needs the role '" + role +
                                            "' bound to an object id, got " + std::to_string(id));
 }
 
 std::vector<Waypoint> actionWaypoints(const TabletopScene& s, const std::string& action, const sec::RoleBinding& r,
-                                      const cv::Vec2d& target)
-{
+                                      const cv::Vec2d& target) {
     const Primitive& hand = s.objects[s.hand()].solid;
     requireRole(r.main, s, action, "main");
     const Primitive& main = s.objects[r.main].solid;
     if (s.objects[r.main].support)
         CV_Error(cv::Error::StsBadArg, "scriptAction: main must not be a support, got " + s.objects[r.main].name);
-    if (action == "push")
-        return pushWaypoints(hand, main, cv::Vec3d(1, 0, 0), 0.08);
+    if (action == "push") return pushWaypoints(hand, main, cv::Vec3d(1, 0, 0), 0.08);
     if (action == "push_apart") {
         requireRole(r.primary, s, action, "primary");
         // slide main away along y, across the shared face, until it is clear of primary
@@ -111,8 +102,9 @@ std::vector<Waypoint> actionWaypoints(const TabletopScene& s, const std::string&
         const Primitive& sec = s.objects[r.secondary].solid;
         double gap = std::abs(sec.centre[0] - main.centre[0]) - halfExtent(main, 0) - halfExtent(sec, 0);
         if (gap <= 0.01 || sec.centre[0] < main.centre[0] || std::abs(sec.centre[1] - main.centre[1]) > 0.02)
-            CV_Error(cv::Error::StsBadArg, "scriptAction: push_together needs secondary on main's +x side, in line, "
-                                           "more than 1 cm away");
+            CV_Error(cv::Error::StsBadArg,
+                     "scriptAction: push_together needs secondary on main's +x side, in line, "
+                     "more than 1 cm away");
         return pushWaypoints(hand, main, cv::Vec3d(1, 0, 0), gap);
     }
     if (action == "put_on_top") {
@@ -129,11 +121,9 @@ std::vector<Waypoint> actionWaypoints(const TabletopScene& s, const std::string&
 }  // namespace
 
 ActionSequence scriptAction(const TabletopScene& scene, const std::string& action, const sec::RoleBinding& roles,
-                            const cv::Vec2d& target, int framesPerPhase)
-{
+                            const cv::Vec2d& target, int framesPerPhase) {
     CV_CheckGE(framesPerPhase, 2, "scriptAction: framesPerPhase");
-    if (scene.hand() < 0)
-        CV_Error(cv::Error::StsBadArg, "scriptAction: the scene has no hand");
+    if (scene.hand() < 0) CV_Error(cv::Error::StsBadArg, "scriptAction: the scene has no hand");
     std::vector<Waypoint> w = actionWaypoints(scene, action, roles, target);
     ActionSequence seq;
     seq.action = action;
@@ -155,8 +145,7 @@ namespace {
 
 /** A small scene for one action type: main and the role objects placed so the script fits, plus clutter
 away from the hand's path. */
-ActionSequence randomSequenceOf(const std::string& action, cv::RNG& rng, int framesPerPhase)
-{
+ActionSequence randomSequenceOf(const std::string& action, cv::RNG& rng, int framesPerPhase) {
     TabletopScene s = makeTabletopScene("two_boxes");
     SceneObject handObject = s.objects[s.hand()];
     s.objects.resize(1);  // the table; the hand goes last (below)
@@ -166,7 +155,8 @@ ActionSequence randomSequenceOf(const std::string& action, cv::RNG& rng, int fra
         o.solid.shape = SHAPE_BOX;
         o.solid.size = cv::Vec3d(rng.uniform(0.03, 0.045), rng.uniform(0.03, 0.045), h);
         o.solid.centre = cv::Vec3d(xy[0], xy[1], onZ + h);
-        o.solid.colour = cv::Vec3b((uchar)rng.uniform(30, 230), (uchar)rng.uniform(30, 230), (uchar)rng.uniform(30, 230));
+        o.solid.colour =
+            cv::Vec3b((uchar)rng.uniform(30, 230), (uchar)rng.uniform(30, 230), (uchar)rng.uniform(30, 230));
         s.objects.push_back(o);
         return (int)s.objects.size() - 1;
     };
@@ -209,8 +199,7 @@ ActionSequence randomSequenceOf(const std::string& action, cv::RNG& rng, int fra
 
 }  // namespace
 
-ActionSequence randomActionSequence(uint64 seed, int actionIndex, int framesPerPhase)
-{
+ActionSequence randomActionSequence(uint64 seed, int actionIndex, int framesPerPhase) {
     std::vector<std::string> actions = scriptedActions();
     CV_CheckLT(actionIndex, (int)actions.size(), "randomActionSequence: actionIndex");
     cv::RNG rng(seed * 0x9E3779B97F4A7C15ULL + 3);

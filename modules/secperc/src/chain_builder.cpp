@@ -5,28 +5,21 @@
 namespace cv {
 namespace secperc {
 
-SecBuilder::SecBuilder(int window) : window_(window)
-{
-    CV_CheckGE(window, 1, "SecBuilder: window");
-}
+SecBuilder::SecBuilder(int window) : window_(window) { CV_CheckGE(window, 1, "SecBuilder: window"); }
 
-int SecBuilder::addObject(const std::string& name)
-{
+int SecBuilder::addObject(const std::string& name) {
     names_.push_back(name);
-    for (auto& f : recent_)
-        f.second.addObject(sec::REL_ABSENT);
-    for (auto& k : keyframes_)
-        k.second.addObject(sec::REL_ABSENT);
+    for (auto& f : recent_) f.second.addObject(sec::REL_ABSENT);
+    for (auto& k : keyframes_) k.second.addObject(sec::REL_ABSENT);
     return (int)names_.size() - 1;
 }
 
-void SecBuilder::beginFrame(int frame)
-{
+void SecBuilder::beginFrame(int frame) {
     if (!recent_.empty() && frame <= recent_.back().first)
-        CV_Error(cv::Error::StsBadArg, "SecBuilder::beginFrame: frame " + std::to_string(frame) +
-                                           " does not follow " + std::to_string(recent_.back().first));
-    sec::SemanticEventMatrix sem = recent_.empty() ? sec::SemanticEventMatrix((int)names_.size(), sec::REL_ABSENT)
-                                                   : recent_.back().second;
+        CV_Error(cv::Error::StsBadArg, "SecBuilder::beginFrame: frame " + std::to_string(frame) + " does not follow " +
+                                           std::to_string(recent_.back().first));
+    sec::SemanticEventMatrix sem =
+        recent_.empty() ? sec::SemanticEventMatrix((int)names_.size(), sec::REL_ABSENT) : recent_.back().second;
     recent_.push_back({frame, sem});
     while ((int)recent_.size() > window_) {
         finalise(recent_.front());
@@ -34,47 +27,34 @@ void SecBuilder::beginFrame(int frame)
     }
 }
 
-void SecBuilder::set(int i, int j, sec::Relation r, int since)
-{
-    if (recent_.empty())
-        CV_Error(cv::Error::StsBadArg, "SecBuilder::set: call beginFrame first");
+void SecBuilder::set(int i, int j, sec::Relation r, int since) {
+    if (recent_.empty()) CV_Error(cv::Error::StsBadArg, "SecBuilder::set: call beginFrame first");
     for (auto& f : recent_)
-        if (f.first >= since)
-            f.second.set(i, j, r);
+        if (f.first >= since) f.second.set(i, j, r);
 }
 
-const sec::SemanticEventMatrix& SecBuilder::current() const
-{
-    if (recent_.empty())
-        CV_Error(cv::Error::StsBadArg, "SecBuilder::current: no frame yet");
+const sec::SemanticEventMatrix& SecBuilder::current() const {
+    if (recent_.empty()) CV_Error(cv::Error::StsBadArg, "SecBuilder::current: no frame yet");
     return recent_.back().second;
 }
 
-void SecBuilder::finalise(const std::pair<int, sec::SemanticEventMatrix>& frame)
-{
-    if (keyframes_.empty() || keyframes_.back().second != frame.second)
-        keyframes_.push_back(frame);
+void SecBuilder::finalise(const std::pair<int, sec::SemanticEventMatrix>& frame) {
+    if (keyframes_.empty() || keyframes_.back().second != frame.second) keyframes_.push_back(frame);
 }
 
-sec::SemanticEventChain SecBuilder::chain() const
-{
+sec::SemanticEventChain SecBuilder::chain() const {
     SecBuilder copy = *this;
-    for (const auto& f : copy.recent_)
-        copy.finalise(f);
+    for (const auto& f : copy.recent_) copy.finalise(f);
     sec::SemanticEventChain c(names_);
-    for (const auto& k : copy.keyframes_)
-        c.append(k.second, k.first);
+    for (const auto& k : copy.keyframes_) c.append(k.second, k.first);
     return c;
 }
 
-std::vector<int> SecBuilder::keyframes() const
-{
+std::vector<int> SecBuilder::keyframes() const {
     SecBuilder copy = *this;
-    for (const auto& f : copy.recent_)
-        copy.finalise(f);
+    for (const auto& f : copy.recent_) copy.finalise(f);
     std::vector<int> k;
-    for (const auto& f : copy.keyframes_)
-        k.push_back(f.first);
+    for (const auto& f : copy.keyframes_) k.push_back(f.first);
     return k;
 }
 

@@ -5,8 +5,7 @@
 namespace cv {
 namespace secperc {
 
-void ObjectMatcher::add(const cv::Mat& estimated, const cv::Mat& truth)
-{
+void ObjectMatcher::add(const cv::Mat& estimated, const cv::Mat& truth) {
     CV_CheckType(estimated.type(), estimated.type() == CV_32SC1, "ObjectMatcher::add: estimated");
     CV_CheckType(truth.type(), truth.type() == CV_32SC1, "ObjectMatcher::add: truth");
     if (estimated.size() != truth.size())
@@ -14,13 +13,11 @@ void ObjectMatcher::add(const cv::Mat& estimated, const cv::Mat& truth)
     for (int v = 0; v < truth.rows; ++v)
         for (int u = 0; u < truth.cols; ++u) {
             int e = estimated.at<int>(v, u), t = truth.at<int>(v, u);
-            if (e > 0 && t > 0)
-                ++overlap_[{e - 1, t - 1}];
+            if (e > 0 && t > 0) ++overlap_[{e - 1, t - 1}];
         }
 }
 
-std::vector<int> ObjectMatcher::assignment(int estimatedCount) const
-{
+std::vector<int> ObjectMatcher::assignment(int estimatedCount) const {
     std::vector<int> best(estimatedCount, -1);
     std::vector<long> score(estimatedCount, 0);
     for (const auto& o : overlap_)
@@ -34,27 +31,23 @@ std::vector<int> ObjectMatcher::assignment(int estimatedCount) const
 namespace {
 
 /** The estimated SEM in true ids: pairs without a perceived object are A. */
-sec::SemanticEventMatrix mapped(const sec::SemanticEventMatrix& est, const std::vector<int>& trueIdOf, int n)
-{
+sec::SemanticEventMatrix mapped(const sec::SemanticEventMatrix& est, const std::vector<int>& trueIdOf, int n) {
     std::vector<int> estOf(n, -1);
     for (int e = 0; e < (int)trueIdOf.size() && e < est.size(); ++e)
-        if (trueIdOf[e] >= 0 && estOf[trueIdOf[e]] < 0)
-            estOf[trueIdOf[e]] = e;
+        if (trueIdOf[e] >= 0 && estOf[trueIdOf[e]] < 0) estOf[trueIdOf[e]] = e;
     sec::SemanticEventMatrix m(n, sec::REL_ABSENT);
     for (int i = 0; i < n; ++i)
         for (int j = i + 1; j < n; ++j)
-            if (estOf[i] >= 0 && estOf[j] >= 0)
-                m.set(i, j, est.at(estOf[i], estOf[j]));
+            if (estOf[i] >= 0 && estOf[j] >= 0) m.set(i, j, est.at(estOf[i], estOf[j]));
     return m;
 }
 
 }  // namespace
 
 ChainScore compareChains(const sec::SemanticEventChain& truthChain, const std::vector<int>& truthKeyframes,
-                         const std::vector<sec::SemanticEventMatrix>& truth, const sec::SemanticEventChain& estimatedChain,
-                         const std::vector<int>& estimatedKeyframes, const std::vector<sec::SemanticEventMatrix>& estimated,
-                         const std::vector<int>& trueIdOf)
-{
+                         const std::vector<sec::SemanticEventMatrix>& truth,
+                         const sec::SemanticEventChain& estimatedChain, const std::vector<int>& estimatedKeyframes,
+                         const std::vector<sec::SemanticEventMatrix>& estimated, const std::vector<int>& trueIdOf) {
     if (truth.size() != estimated.size())
         CV_Error(cv::Error::StsBadArg, "compareChains: truth has " + std::to_string(truth.size()) +
                                            " frames, estimated " + std::to_string(estimated.size()));

@@ -6,38 +6,31 @@
 namespace cv {
 namespace secperc {
 
-bool DirectionCone::contains(const cv::Vec3d& d) const
-{
+bool DirectionCone::contains(const cv::Vec3d& d) const {
     double n = cv::norm(d);
     return n > 0 && std::acos(std::max(-1.0, std::min(1.0, axis.dot(d) / n))) <= halfAngle;
 }
 
-bool DirectionSet::isFree(const cv::Vec3d& d) const
-{
+bool DirectionSet::isFree(const cv::Vec3d& d) const {
     for (const DirectionCone& c : forbidden)
-        if (c.contains(d))
-            return false;
+        if (c.contains(d)) return false;
     return true;
 }
 
-void DirectionSet::addSupport(const cv::Vec3d& down)
-{
+void DirectionSet::addSupport(const cv::Vec3d& down) {
     DirectionCone c;
     c.axis = cv::normalize(down);
     c.halfAngle = CV_PI / 2;
     forbidden.push_back(c);
 }
 
-void DirectionSet::merge(const DirectionSet& other)
-{
+void DirectionSet::merge(const DirectionSet& other) {
     forbidden.insert(forbidden.end(), other.forbidden.begin(), other.forbidden.end());
 }
 
-cv::Vec3d DirectionSet::largestFreeCone(double* halfAngle, int samples) const
-{
+cv::Vec3d DirectionSet::largestFreeCone(double* halfAngle, int samples) const {
     if (forbidden.empty()) {
-        if (halfAngle)
-            *halfAngle = CV_PI;
+        if (halfAngle) *halfAngle = CV_PI;
         return cv::Vec3d(0, 0, 1);
     }
     // clearance of a direction: its angular distance to the nearest forbidden cone
@@ -52,22 +45,18 @@ cv::Vec3d DirectionSet::largestFreeCone(double* halfAngle, int samples) const
             centre = d;
         }
     }
-    if (halfAngle)
-        *halfAngle = best;
+    if (halfAngle) *halfAngle = best;
     return centre;
 }
 
-double DirectionSet::freeSolidAngle(int samples) const
-{
+double DirectionSet::freeSolidAngle(int samples) const {
     int free = 0;
     std::vector<cv::Vec3d> dirs = sphereDirections(samples);
-    for (const cv::Vec3d& d : dirs)
-        free += isFree(d);
+    for (const cv::Vec3d& d : dirs) free += isFree(d);
     return 4 * CV_PI * free / dirs.size();
 }
 
-std::vector<cv::Vec3d> sphereDirections(int n)
-{
+std::vector<cv::Vec3d> sphereDirections(int n) {
     CV_CheckGT(n, 0, "sphereDirections: n");
     std::vector<cv::Vec3d> out(n);
     const double golden = CV_PI * (3.0 - std::sqrt(5.0));
@@ -81,8 +70,7 @@ std::vector<cv::Vec3d> sphereDirections(int n)
 namespace {
 
 /** Voxel grid: the centroid of the points in every occupied cell. */
-std::vector<cv::Vec3f> voxelise(const std::vector<cv::Vec3f>& pts, double size)
-{
+std::vector<cv::Vec3f> voxelise(const std::vector<cv::Vec3f>& pts, double size) {
     struct Cell {
         cv::Vec3d sum = cv::Vec3d(0, 0, 0);
         int n = 0;
@@ -90,14 +78,11 @@ std::vector<cv::Vec3f> voxelise(const std::vector<cv::Vec3f>& pts, double size)
     std::unordered_map<long long, Cell> cells;
     std::vector<long long> order;
     for (const cv::Vec3f& p : pts) {
-        if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-            continue;
+        if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) continue;
         long long key = 0;
-        for (int k = 0; k < 3; ++k)
-            key = key * 2000003LL + (long long)std::floor(p[k] / size) + 1000000LL;
+        for (int k = 0; k < 3; ++k) key = key * 2000003LL + (long long)std::floor(p[k] / size) + 1000000LL;
         Cell& c = cells[key];
-        if (c.n == 0)
-            order.push_back(key);
+        if (c.n == 0) order.push_back(key);
         c.sum += cv::Vec3d(p);
         ++c.n;
     }
@@ -107,8 +92,7 @@ std::vector<cv::Vec3f> voxelise(const std::vector<cv::Vec3f>& pts, double size)
     return out;
 }
 
-std::vector<cv::Vec3f> voxeliseAtMost(const std::vector<cv::Vec3f>& pts, double size, int maxVoxels)
-{
+std::vector<cv::Vec3f> voxeliseAtMost(const std::vector<cv::Vec3f>& pts, double size, int maxVoxels) {
     std::vector<cv::Vec3f> v = voxelise(pts, size);
     while ((int)v.size() > maxVoxels) {
         size *= 1.3;
@@ -117,14 +101,12 @@ std::vector<cv::Vec3f> voxeliseAtMost(const std::vector<cv::Vec3f>& pts, double 
     return v;
 }
 
-double angleBetween(const cv::Vec3d& a, const cv::Vec3d& b)
-{
+double angleBetween(const cv::Vec3d& a, const cv::Vec3d& b) {
     return std::acos(std::max(-1.0, std::min(1.0, a.dot(b))));
 }
 
 /** Thesis: the first local maximum of the histogram of all voxel-pair distances. */
-double firstHistogramMaximum(const std::vector<cv::Vec3f>& va, const std::vector<cv::Vec3f>& vb, int bins)
-{
+double firstHistogramMaximum(const std::vector<cv::Vec3f>& va, const std::vector<cv::Vec3f>& vb, int bins) {
     double lo = std::numeric_limits<double>::infinity(), hi = 0;
     std::vector<double> d;
     d.reserve(va.size() * vb.size());
@@ -136,18 +118,15 @@ double firstHistogramMaximum(const std::vector<cv::Vec3f>& va, const std::vector
         }
     double width = std::max(hi - lo, 1e-9) / bins;
     std::vector<int> h(bins, 0);
-    for (double x : d)
-        ++h[std::min(bins - 1, (int)((x - lo) / width))];
+    for (double x : d) ++h[std::min(bins - 1, (int)((x - lo) / width))];
     for (int i = 0; i < bins; ++i) {
         bool left = i == 0 || h[i] >= h[i - 1], right = i == bins - 1 || h[i] >= h[i + 1];
-        if (h[i] > 0 && left && right)
-            return lo + (i + 0.5) * width;
+        if (h[i] > 0 && left && right) return lo + (i + 0.5) * width;
     }
     return hi;
 }
 
-DirectionSet reasonThesis(const std::vector<cv::Vec3f>& a, const std::vector<cv::Vec3f>& b, const ReasoningParams& p)
-{
+DirectionSet reasonThesis(const std::vector<cv::Vec3f>& a, const std::vector<cv::Vec3f>& b, const ReasoningParams& p) {
     std::vector<cv::Vec3f> va = voxelise(a, p.voxel), vb = voxelise(b, p.voxel);
     double cut = firstHistogramMaximum(va, vb, p.histogramBins);
     std::vector<cv::Vec3f> normals = detail::estimateNormals(va, p.normalNeighbours, cv::Vec3f(p.viewpoint));
@@ -156,17 +135,14 @@ DirectionSet reasonThesis(const std::vector<cv::Vec3f>& a, const std::vector<cv:
     int closestIndex = 0;
     for (size_t i = 0; i < va.size(); ++i) {
         double m = std::numeric_limits<double>::infinity();
-        for (const cv::Vec3f& q : vb)
-            m = std::min(m, (double)cv::norm(va[i] - q));
+        for (const cv::Vec3f& q : vb) m = std::min(m, (double)cv::norm(va[i] - q));
         if (m < closest) {
             closest = m;
             closestIndex = (int)i;
         }
-        if (m < cut && cv::norm(normals[i]) > 0)
-            selected.push_back(normals[i]);
+        if (m < cut && cv::norm(normals[i]) > 0) selected.push_back(normals[i]);
     }
-    if (selected.empty())
-        selected.push_back(normals[closestIndex]);
+    if (selected.empty()) selected.push_back(normals[closestIndex]);
     int k = std::min<int>(p.k, (int)selected.size());
     cv::Mat samples((int)selected.size(), 3, CV_32F, selected.data()), labels, centres;
     cv::RNG saved = cv::theRNG();
@@ -177,8 +153,7 @@ DirectionSet reasonThesis(const std::vector<cv::Vec3f>& a, const std::vector<cv:
     DirectionSet set;
     for (int c = 0; c < centres.rows; ++c) {
         cv::Vec3d axis(centres.at<float>(c, 0), centres.at<float>(c, 1), centres.at<float>(c, 2));
-        if (cv::norm(axis) < 1e-9)
-            continue;
+        if (cv::norm(axis) < 1e-9) continue;
         DirectionCone cone;
         cone.axis = cv::normalize(axis);
         cone.halfAngle = CV_PI / 2;  // a half-sphere around every cluster centre
@@ -188,8 +163,7 @@ DirectionSet reasonThesis(const std::vector<cv::Vec3f>& a, const std::vector<cv:
 }
 
 /** Spherical k-means of unit vectors, farthest-point start from a seeded first centre. */
-std::vector<DirectionCone> sphericalKMeans(const std::vector<cv::Vec3d>& u, int k, uint64 seed, double margin)
-{
+std::vector<DirectionCone> sphericalKMeans(const std::vector<cv::Vec3d>& u, int k, uint64 seed, double margin) {
     cv::RNG rng(seed);
     std::vector<cv::Vec3d> centres{u[rng.uniform(0, (int)u.size())]};
     while ((int)centres.size() < k) {
@@ -197,15 +171,13 @@ std::vector<DirectionCone> sphericalKMeans(const std::vector<cv::Vec3d>& u, int 
         int pick = 0;
         for (int i = 0; i < (int)u.size(); ++i) {
             double nearest = 4;
-            for (const cv::Vec3d& c : centres)
-                nearest = std::min(nearest, 1 - u[i].dot(c));
+            for (const cv::Vec3d& c : centres) nearest = std::min(nearest, 1 - u[i].dot(c));
             if (nearest > far) {
                 far = nearest;
                 pick = i;
             }
         }
-        if (far < 1e-6)
-            break;  // fewer distinct directions than k
+        if (far < 1e-6) break;  // fewer distinct directions than k
         centres.push_back(u[pick]);
     }
     std::vector<int> label(u.size(), 0);
@@ -214,66 +186,53 @@ std::vector<DirectionCone> sphericalKMeans(const std::vector<cv::Vec3d>& u, int 
         for (size_t i = 0; i < u.size(); ++i) {
             int best = 0;
             for (int c = 1; c < (int)centres.size(); ++c)
-                if (u[i].dot(centres[c]) > u[i].dot(centres[best]))
-                    best = c;
+                if (u[i].dot(centres[c]) > u[i].dot(centres[best])) best = c;
             label[i] = best;
             sums[best] += u[i];
         }
         for (size_t c = 0; c < centres.size(); ++c)
-            if (cv::norm(sums[c]) > 1e-12)
-                centres[c] = cv::normalize(sums[c]);
+            if (cv::norm(sums[c]) > 1e-12) centres[c] = cv::normalize(sums[c]);
     }
     std::vector<DirectionCone> cones(centres.size());
-    for (size_t c = 0; c < centres.size(); ++c)
-        cones[c].axis = centres[c];
+    for (size_t c = 0; c < centres.size(); ++c) cones[c].axis = centres[c];
     for (size_t i = 0; i < u.size(); ++i)
         cones[label[i]].halfAngle = std::max(cones[label[i]].halfAngle, angleBetween(u[i], centres[label[i]]));
-    for (DirectionCone& c : cones)
-        c.halfAngle = std::min(CV_PI, c.halfAngle + margin);
+    for (DirectionCone& c : cones) c.halfAngle = std::min(CV_PI, c.halfAngle + margin);
     return cones;
 }
 
 /** The seen surface plus copies pushed behind it along the viewing rays (the object's unseen volume). */
-std::vector<cv::Vec3f> withHiddenVolume(const std::vector<cv::Vec3f>& pts, const ReasoningParams& p)
-{
+std::vector<cv::Vec3f> withHiddenVolume(const std::vector<cv::Vec3f>& pts, const ReasoningParams& p) {
     std::vector<cv::Vec3f> out = pts;
-    if (p.hiddenDepth <= 0)
-        return out;
+    if (p.hiddenDepth <= 0) return out;
     cv::Vec3f eye(p.viewpoint);
     for (const cv::Vec3f& q : pts) {
         cv::Vec3f ray = q - eye;
         float n = (float)cv::norm(ray);
-        if (n < 1e-6f)
-            continue;
-        for (int step = 1; step <= 2; ++step)
-            out.push_back(q + ray * float(p.hiddenDepth * step / 2 / n));
+        if (n < 1e-6f) continue;
+        for (int step = 1; step <= 2; ++step) out.push_back(q + ray * float(p.hiddenDepth * step / 2 / n));
     }
     return out;
 }
 
-DirectionSet reasonImproved(const std::vector<cv::Vec3f>& a, const std::vector<cv::Vec3f>& b, const ReasoningParams& p)
-{
+DirectionSet reasonImproved(const std::vector<cv::Vec3f>& a, const std::vector<cv::Vec3f>& b,
+                            const ReasoningParams& p) {
     std::vector<cv::Vec3f> va = voxeliseAtMost(withHiddenVolume(a, p), p.voxel, p.maxVoxels);
     std::vector<cv::Vec3f> vb = voxeliseAtMost(withHiddenVolume(b, p), p.voxel, p.maxVoxels);
     detail::NearestNeighbours tree(vb);
     double closest = std::numeric_limits<double>::infinity();
-    for (const cv::Vec3f& q : va)
-        closest = std::min(closest, tree.nearest(q));
+    for (const cv::Vec3f& q : va) closest = std::min(closest, tree.nearest(q));
     DirectionSet set;
-    if (closest > p.reach)
-        return set;  // B cannot be reached
+    if (closest > p.reach) return set;  // B cannot be reached
     std::vector<cv::Vec3d> u;
     cv::Vec3d contact(0, 0, 0);
     for (const cv::Vec3f& q : va)
         for (const cv::Vec3f& r : vb) {
             cv::Vec3d d = cv::Vec3d(r - q);
             double len = cv::norm(d);
-            if (len > p.reach || len < 1e-9)
-                continue;
-            if (len <= closest + 2 * p.voxel)
-                contact += d / len;
-            if (len >= p.voxel)
-                u.push_back(d / len);
+            if (len > p.reach || len < 1e-9) continue;
+            if (len <= closest + 2 * p.voxel) contact += d / len;
+            if (len >= p.voxel) u.push_back(d / len);
         }
     if (!u.empty())
         set.forbidden = sphericalKMeans(u, std::min<int>(p.k, (int)u.size()), p.seed, p.marginDeg * CV_PI / 180);
@@ -286,20 +245,17 @@ DirectionSet reasonImproved(const std::vector<cv::Vec3f>& a, const std::vector<c
     return set;
 }
 
-void checkPoints(const std::vector<cv::Vec3f>& pts, const char* name)
-{
+void checkPoints(const std::vector<cv::Vec3f>& pts, const char* name) {
     for (const cv::Vec3f& p : pts)
-        if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))
-            return;
-    CV_Error(cv::Error::StsBadArg, std::string("reasonDirections: ") + name +
-                                       (pts.empty() ? " is empty" : " has no finite point"));
+        if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])) return;
+    CV_Error(cv::Error::StsBadArg,
+             std::string("reasonDirections: ") + name + (pts.empty() ? " is empty" : " has no finite point"));
 }
 
 }  // namespace
 
 DirectionSet reasonDirections(const std::vector<cv::Vec3f>& a, const std::vector<cv::Vec3f>& b,
-                              const ReasoningParams& params)
-{
+                              const ReasoningParams& params) {
     checkPoints(a, "a");
     checkPoints(b, "b");
     CV_CheckGT(params.voxel, 0.0, "reasonDirections: params.voxel");

@@ -12,8 +12,7 @@ namespace secperc {
 namespace detail {
 
 /** Organized (or 1 x N) PointXYZRGB cloud from points + colour (colour may be empty: black). */
-inline pcl::PointCloud<pcl::PointXYZRGB>::Ptr toPcl(const cv::Mat& points, const cv::Mat& colour)
-{
+inline pcl::PointCloud<pcl::PointXYZRGB>::Ptr toPcl(const cv::Mat& points, const cv::Mat& colour) {
     pcl::PointCloud<pcl::PointXYZRGB>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZRGB>);
     cloud->width = points.cols;
     cloud->height = points.rows;
@@ -40,8 +39,7 @@ inline cv::Vec3b colourOf(const pcl::PointXYZ&) { return cv::Vec3b(0, 0, 0); }
 
 /** Points and colour from a PCL cloud (organized keeps its rows; unorganized gives 1 x N). */
 template <typename PointT>
-void fromPcl(const pcl::PointCloud<PointT>& cloud, cv::Mat& points, cv::Mat& colour)
-{
+void fromPcl(const pcl::PointCloud<PointT>& cloud, cv::Mat& points, cv::Mat& colour) {
     int rows = cloud.height > 1 ? (int)cloud.height : 1;
     int cols = cloud.height > 1 ? (int)cloud.width : (int)cloud.size();
     points.create(rows, cols, CV_32FC3);

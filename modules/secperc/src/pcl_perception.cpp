@@ -15,37 +15,31 @@ namespace detail {
 
 namespace {
 
-pcl::PointCloud<pcl::PointXYZ>::Ptr toXyz(const std::vector<cv::Vec3f>& points)
-{
+pcl::PointCloud<pcl::PointXYZ>::Ptr toXyz(const std::vector<cv::Vec3f>& points) {
     pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
     cloud->resize(points.size());
-    for (size_t i = 0; i < points.size(); ++i)
-        (*cloud)[i] = pcl::PointXYZ(points[i][0], points[i][1], points[i][2]);
+    for (size_t i = 0; i < points.size(); ++i) (*cloud)[i] = pcl::PointXYZ(points[i][0], points[i][1], points[i][2]);
     return cloud;
 }
 
 /** Union-find over supervoxel labels. */
 struct Components {
     std::map<uint32_t, uint32_t> parent;
-    uint32_t find(uint32_t a)
-    {
-        while (parent[a] != a)
-            a = parent[a] = parent[parent[a]];
+    uint32_t find(uint32_t a) {
+        while (parent[a] != a) a = parent[a] = parent[parent[a]];
         return a;
     }
     void join(uint32_t a, uint32_t b) { parent[find(a)] = find(b); }
 };
 
-cv::Vec2f chroma(const pcl::PointXYZRGBA& c)
-{
+cv::Vec2f chroma(const pcl::PointXYZRGBA& c) {
     float sum = float(c.r) + float(c.g) + float(c.b) + 1e-3f;
     return cv::Vec2f(c.r / sum, c.g / sum);
 }
 
 }  // namespace
 
-cv::Vec4d ransacPlane(const std::vector<cv::Vec3f>& points, double threshold, int iterations, int& inliers)
-{
+cv::Vec4d ransacPlane(const std::vector<cv::Vec3f>& points, double threshold, int iterations, int& inliers) {
     pcl::SACSegmentation<pcl::PointXYZ> sac;
     sac.setOptimizeCoefficients(true);
     sac.setModelType(pcl::SACMODEL_PLANE);
@@ -57,8 +51,7 @@ cv::Vec4d ransacPlane(const std::vector<cv::Vec3f>& points, double threshold, in
     pcl::ModelCoefficients model;
     sac.segment(indices, model);
     inliers = (int)indices.indices.size();
-    if (model.values.size() != 4)
-        return cv::Vec4d(0, 0, 0, 0);
+    if (model.values.size() != 4) return cv::Vec4d(0, 0, 0, 0);
     cv::Vec4d c(model.values[0], model.values[1], model.values[2], model.values[3]);
     double n = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
     c *= (c[3] < 0 ? -1.0 : 1.0) / n;  // the origin (camera) on the positive side: d > 0
@@ -66,8 +59,7 @@ cv::Vec4d ransacPlane(const std::vector<cv::Vec3f>& points, double threshold, in
 }
 
 std::vector<int> lccpLabels(const std::vector<cv::Vec3f>& points, const std::vector<cv::Vec3b>& colours,
-                            const SegmentationParams& p)
-{
+                            const SegmentationParams& p) {
     typedef pcl::PointXYZRGBA PointT;
     pcl::PointCloud<PointT>::Ptr cloud(new pcl::PointCloud<PointT>);
     cloud->resize(points.size());
@@ -90,8 +82,7 @@ std::vector<int> lccpLabels(const std::vector<cv::Vec3f>& points, const std::vec
     std::map<uint32_t, pcl::Supervoxel<PointT>::Ptr> clusters;
     super.extract(clusters);
     std::vector<int> labels(points.size(), 0);
-    if (clusters.empty())
-        return labels;
+    if (clusters.empty()) return labels;
     std::multimap<uint32_t, uint32_t> adjacency;
     super.getSupervoxelAdjacency(adjacency);
 
@@ -108,16 +99,12 @@ std::vector<int> lccpLabels(const std::vector<cv::Vec3f>& points, const std::vec
 
     // split LCCP segments where neighbouring supervoxels differ in chromaticity (coplanar touching objects)
     Components comp;
-    for (const auto& c : clusters)
-        comp.parent[c.first] = c.first;
+    for (const auto& c : clusters) comp.parent[c.first] = c.first;
     for (const auto& edge : adjacency) {
-        if (edge.first >= edge.second || segmentOf[edge.first] != segmentOf[edge.second])
-            continue;
-        bool similar = p.chromaSplit <= 0 ||
-                       cv::norm(chroma(clusters[edge.first]->centroid_) - chroma(clusters[edge.second]->centroid_)) <=
-                           p.chromaSplit;
-        if (similar)
-            comp.join(edge.first, edge.second);
+        if (edge.first >= edge.second || segmentOf[edge.first] != segmentOf[edge.second]) continue;
+        bool similar = p.chromaSplit <= 0 || cv::norm(chroma(clusters[edge.first]->centroid_) -
+                                                      chroma(clusters[edge.second]->centroid_)) <= p.chromaSplit;
+        if (similar) comp.join(edge.first, edge.second);
     }
     pcl::PointCloud<pcl::PointXYZL>::Ptr svLabels = super.getLabeledCloud();
     for (size_t i = 0; i < svLabels->size() && i < labels.size(); ++i) {
@@ -131,26 +118,22 @@ struct NearestNeighbours::Impl {
     pcl::KdTreeFLANN<pcl::PointXYZ> tree;
 };
 
-NearestNeighbours::NearestNeighbours(const std::vector<cv::Vec3f>& points) : impl_(new Impl)
-{
+NearestNeighbours::NearestNeighbours(const std::vector<cv::Vec3f>& points) : impl_(new Impl) {
     CV_Assert(!points.empty());
     impl_->tree.setInputCloud(toXyz(points));
 }
 
 NearestNeighbours::~NearestNeighbours() = default;
 
-double NearestNeighbours::nearest(const cv::Vec3f& q, int* index) const
-{
+double NearestNeighbours::nearest(const cv::Vec3f& q, int* index) const {
     std::vector<int> idx(1);
     std::vector<float> d2(1);
     impl_->tree.nearestKSearch(pcl::PointXYZ(q[0], q[1], q[2]), 1, idx, d2);
-    if (index)
-        *index = idx[0];
+    if (index) *index = idx[0];
     return std::sqrt((double)d2[0]);
 }
 
-std::vector<int> NearestNeighbours::knn(const cv::Vec3f& q, int k) const
-{
+std::vector<int> NearestNeighbours::knn(const cv::Vec3f& q, int k) const {
     std::vector<int> idx(k);
     std::vector<float> d2(k);
     int found = impl_->tree.nearestKSearch(pcl::PointXYZ(q[0], q[1], q[2]), k, idx, d2);
@@ -158,8 +141,7 @@ std::vector<int> NearestNeighbours::knn(const cv::Vec3f& q, int k) const
     return idx;
 }
 
-std::vector<cv::Vec3f> estimateNormals(const std::vector<cv::Vec3f>& points, int k, const cv::Vec3f& viewpoint)
-{
+std::vector<cv::Vec3f> estimateNormals(const std::vector<cv::Vec3f>& points, int k, const cv::Vec3f& viewpoint) {
     pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
     ne.setInputCloud(toXyz(points));
     pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);

@@ -8,8 +8,7 @@ namespace secperc {
 
 namespace {
 
-cv::Vec3f chromaOf(const cv::Vec3d& bgr)
-{
+cv::Vec3f chromaOf(const cv::Vec3d& bgr) {
     double s = bgr[0] + bgr[1] + bgr[2] + 1e-6;
     return cv::Vec3f(float(bgr[0] / s), float(bgr[1] / s), float(bgr[2] / s));
 }
@@ -26,12 +25,10 @@ struct Segment {
 };
 
 /** Moves the points of every hand segment into the first one; returns its index or -1. */
-int mergeHand(std::vector<Segment>& segs, const std::vector<bool>& isHand)
-{
+int mergeHand(std::vector<Segment>& segs, const std::vector<bool>& isHand) {
     int first = -1;
     for (int i = 0; i < (int)segs.size(); ++i) {
-        if (!isHand[i])
-            continue;
+        if (!isHand[i]) continue;
         if (first < 0) {
             first = i;
             continue;
@@ -47,27 +44,22 @@ int mergeHand(std::vector<Segment>& segs, const std::vector<bool>& isHand)
     return first;
 }
 
-double elapsedMs(int64 since)
-{
-    return (cv::getTickCount() - since) * 1000.0 / cv::getTickFrequency();
-}
+double elapsedMs(int64 since) { return (cv::getTickCount() - since) * 1000.0 / cv::getTickFrequency(); }
 
 }  // namespace
 
 SecPerception::SecPerception(const PerceptionParams& params)
-    : params_(params), tracker_(params.tracker),
-      builder_(std::max(params.touching.minDuration, params.tracker.confirmFrames))
-{
+    : params_(params),
+      tracker_(params.tracker),
+      builder_(std::max(params.touching.minDuration, params.tracker.confirmFrames)) {
     builder_.addObject("table");
 }
 
-sec::Scene SecPerception::scene(bool withHand) const
-{
+sec::Scene SecPerception::scene(bool withHand) const {
     return detail::sceneWithout(builder_.current(), builder_.names(), supports(), withHand ? -1 : hand_);
 }
 
-FrameResult SecPerception::process(const RgbdFrame& frame)
-{
+FrameResult SecPerception::process(const RgbdFrame& frame) {
     int64 start = cv::getTickCount();
     checkOrganizedFrame(frame, "SecPerception::process: frame");
     if (frame.colour.empty())
@@ -97,8 +89,7 @@ FrameResult SecPerception::process(const RgbdFrame& frame)
     for (int v = 0; v < frame.points.rows; ++v)
         for (int u = 0; u < frame.points.cols; ++u) {
             int l = result.segments.at<int>(v, u);
-            if (l <= 0)
-                continue;
+            if (l <= 0) continue;
             Segment& s = segs[l - 1];
             const cv::Vec3f& p = frame.points.at<cv::Vec3f>(v, u);
             s.points.push_back(p);
@@ -117,8 +108,7 @@ FrameResult SecPerception::process(const RgbdFrame& frame)
     for (int i = 0; i < (int)segs.size(); ++i) {
         Segment& s = segs[i];
         cv::Vec3d sum(0, 0, 0);
-        for (const cv::Vec3f& p : s.points)
-            sum += cv::Vec3d(p);
+        for (const cv::Vec3f& p : s.points) sum += cv::Vec3d(p);
         s.observation.centroid = cv::Vec3f(sum * (1.0 / s.points.size()));
         s.observation.chroma = chromaOf(s.colourSum);
         s.observation.pixels = (int)s.points.size();
@@ -134,22 +124,19 @@ FrameResult SecPerception::process(const RgbdFrame& frame)
     std::vector<int> objectOfSeg(segs.size(), -1);
     if (handSeg >= 0) {
         for (size_t i = 0; i < segs.size(); ++i)
-            if (isHand[i])
-                objectOfSeg[i] = -2;  // set to the hand's id below
+            if (isHand[i]) objectOfSeg[i] = -2;  // set to the hand's id below
         if (hand_ < 0) {
             hand_ = builder_.addObject("hand");
             handBorn_ = frame_;
         }
         for (int& o : objectOfSeg)
-            if (o == -2)
-                o = hand_;
+            if (o == -2) o = hand_;
         handMissed_ = 0;
     } else {
         ++handMissed_;
     }
     for (size_t k = 0; k < trackIds.size(); ++k) {
-        if (trackIds[k] < 0)
-            continue;
+        if (trackIds[k] < 0) continue;
         if (!objectOfTrack_.count(trackIds[k]))
             objectOfTrack_[trackIds[k]] = builder_.addObject("object_" + std::to_string(trackIds[k] + 1));
         objectOfSeg[observedSeg[k]] = objectOfTrack_[trackIds[k]];
@@ -161,26 +148,19 @@ FrameResult SecPerception::process(const RgbdFrame& frame)
     const int n = (int)builder_.names().size();
     std::vector<int> segOfObject(n, -1);
     for (int i = 0; i < (int)segs.size(); ++i)
-        if (objectOfSeg[i] >= 0 && !isHand[i])
-            segOfObject[objectOfSeg[i]] = i;
-    if (handSeg >= 0)
-        segOfObject[hand_] = handSeg;
+        if (objectOfSeg[i] >= 0 && !isHand[i]) segOfObject[objectOfSeg[i]] = i;
+    if (handSeg >= 0) segOfObject[hand_] = handSeg;
     auto present = [&](int id) {
-        if (id == 0)
-            return true;
-        if (id == hand_)
-            return handMissed_ <= params_.tracker.lostFrames;
+        if (id == 0) return true;
+        if (id == hand_) return handMissed_ <= params_.tracker.lostFrames;
         for (const auto& m : objectOfTrack_)
-            if (m.second == id)
-                return tracker_.present(m.first);
+            if (m.second == id) return tracker_.present(m.first);
         return false;
     };
     // the frame an object was first seen: its first relations are dated there, not at its confirmation
     std::vector<int> bornAt(n, 0);
-    for (const auto& m : objectOfTrack_)
-        bornAt[m.second] = std::max(0, tracker_.firstFrame(m.first));
-    if (hand_ >= 0)
-        bornAt[hand_] = handBorn_;
+    for (const auto& m : objectOfTrack_) bornAt[m.second] = std::max(0, tracker_.firstFrame(m.first));
+    if (hand_ >= 0) bornAt[hand_] = handBorn_;
     auto buildTree = [&](Segment& s) {
         if (!s.tree) {
             s.tree.reset(new detail::NearestNeighbours(s.points));
@@ -191,8 +171,7 @@ FrameResult SecPerception::process(const RgbdFrame& frame)
         for (int j = i + 1; j < n; ++j) {
             auto key = std::make_pair(i, j);
             auto it = filters_.find(key);
-            if (it == filters_.end())
-                it = filters_.emplace(key, RelationFilter(params_.touching)).first;
+            if (it == filters_.end()) it = filters_.emplace(key, RelationFilter(params_.touching)).first;
             RelationFilter& f = it->second;
             bool wasAbsent = f.relation() == sec::REL_ABSENT;
             if (!present(i) || !present(j)) {
@@ -217,8 +196,7 @@ FrameResult SecPerception::process(const RgbdFrame& frame)
                 continue;  // present but not seen this frame (occluded, lost for a moment): keep the relation
             }
             if (f.changed())
-                builder_.set(i, j, f.relation(),
-                             wasAbsent ? std::max(bornAt[i], bornAt[j]) : f.changeStart());
+                builder_.set(i, j, f.relation(), wasAbsent ? std::max(bornAt[i], bornAt[j]) : f.changeStart());
         }
     result.sem = builder_.current();
     result.objects = cv::Mat::zeros(frame.points.size(), CV_32SC1);
@@ -226,8 +204,7 @@ FrameResult SecPerception::process(const RgbdFrame& frame)
     for (int v = 0; v < frame.points.rows; ++v)
         for (int u = 0; u < frame.points.cols; ++u) {
             int l = result.segments.at<int>(v, u);
-            if (l > 0 && objectOfSeg[l - 1] >= 0)
-                result.objects.at<int>(v, u) = objectOfSeg[l - 1] + 1;
+            if (l > 0 && objectOfSeg[l - 1] >= 0) result.objects.at<int>(v, u) = objectOfSeg[l - 1] + 1;
         }
     result.timing.relations = elapsedMs(t);
     result.timing.total = elapsedMs(start);

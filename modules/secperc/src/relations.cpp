@@ -8,8 +8,7 @@ namespace secperc {
 
 namespace detail {
 
-Bounds::Bounds(const std::vector<cv::Vec3f>& pts) : lo(pts[0]), hi(pts[0])
-{
+Bounds::Bounds(const std::vector<cv::Vec3f>& pts) : lo(pts[0]), hi(pts[0]) {
     for (const cv::Vec3f& p : pts)
         for (int k = 0; k < 3; ++k) {
             lo[k] = std::min(lo[k], p[k]);
@@ -17,8 +16,7 @@ Bounds::Bounds(const std::vector<cv::Vec3f>& pts) : lo(pts[0]), hi(pts[0])
         }
 }
 
-float Bounds::distance(const cv::Vec3f& p) const
-{
+float Bounds::distance(const cv::Vec3f& p) const {
     float s = 0;
     for (int k = 0; k < 3; ++k) {
         float e = std::max(std::max(lo[k] - p[k], p[k] - hi[k]), 0.f);
@@ -27,8 +25,7 @@ float Bounds::distance(const cv::Vec3f& p) const
     return std::sqrt(s);
 }
 
-float Bounds::gap(const Bounds& o) const
-{
+float Bounds::gap(const Bounds& o) const {
     float s = 0;
     for (int k = 0; k < 3; ++k) {
         float e = std::max(std::max(lo[k] - o.hi[k], o.lo[k] - hi[k]), 0.f);
@@ -37,14 +34,11 @@ float Bounds::gap(const Bounds& o) const
     return std::sqrt(s);
 }
 
-double closestDistance(const std::vector<cv::Vec3f>& a, const NearestNeighbours& treeB,
-                       const std::vector<cv::Vec3f>& b, const Bounds& boxB, double margin, int maxQuery,
-                       double* depth)
-{
+double closestDistance(const std::vector<cv::Vec3f>& a, const NearestNeighbours& treeB, const std::vector<cv::Vec3f>& b,
+                       const Bounds& boxB, double margin, int maxQuery, double* depth) {
     std::vector<int> near;
     for (int i = 0; i < (int)a.size(); ++i)
-        if (boxB.distance(a[i]) <= margin)
-            near.push_back(i);
+        if (boxB.distance(a[i]) <= margin) near.push_back(i);
     double best = std::numeric_limits<double>::infinity();
     int bestA = -1, bestB = -1;
     size_t step = near.size() > (size_t)maxQuery ? (near.size() + maxQuery - 1) / maxQuery : 1;
@@ -57,27 +51,21 @@ double closestDistance(const std::vector<cv::Vec3f>& a, const NearestNeighbours&
             bestB = j;
         }
     }
-    if (bestA < 0)
-        return std::numeric_limits<double>::infinity();
-    if (depth)
-        *depth = 0.5 * (a[bestA][2] + b[bestB][2]);
+    if (bestA < 0) return std::numeric_limits<double>::infinity();
+    if (depth) *depth = 0.5 * (a[bestA][2] + b[bestB][2]);
     return best;
 }
 
 }  // namespace detail
 
-double touchingThreshold(double z, const TouchingParams& params)
-{
+double touchingThreshold(double z, const TouchingParams& params) {
     return std::max(params.minGap, sensorBand(z, params.sigmas));
 }
 
 double segmentDistance(const std::vector<cv::Vec3f>& a, const std::vector<cv::Vec3f>& b, double* depth,
-                       int maxQueryPoints)
-{
-    if (a.empty())
-        CV_Error(cv::Error::StsBadArg, "segmentDistance: a is empty");
-    if (b.empty())
-        CV_Error(cv::Error::StsBadArg, "segmentDistance: b is empty");
+                       int maxQueryPoints) {
+    if (a.empty()) CV_Error(cv::Error::StsBadArg, "segmentDistance: a is empty");
+    if (b.empty()) CV_Error(cv::Error::StsBadArg, "segmentDistance: b is empty");
     CV_CheckGT(maxQueryPoints, 0, "segmentDistance: maxQueryPoints");
     const std::vector<cv::Vec3f>& small = a.size() <= b.size() ? a : b;
     const std::vector<cv::Vec3f>& large = a.size() <= b.size() ? b : a;
@@ -86,39 +74,32 @@ double segmentDistance(const std::vector<cv::Vec3f>& a, const std::vector<cv::Ve
     // the margin grows until a point of the smaller set is near enough to query
     for (double margin = 0.05;; margin *= 4) {
         double d = detail::closestDistance(small, tree, large, box, margin, maxQueryPoints, depth);
-        if (std::isfinite(d) && d <= margin)
-            return d;
-        if (margin > 100)
-            return d;
+        if (std::isfinite(d) && d <= margin) return d;
+        if (margin > 100) return d;
     }
 }
 
 RelationFilter::RelationFilter(const TouchingParams& params, sec::Relation initial)
-    : params_(params), stable_(initial), candidate_(initial)
-{
+    : params_(params), stable_(initial), candidate_(initial) {
     CV_CheckGE(params.minDuration, 1, "RelationFilter: params.minDuration");
     CV_CheckGE(params.releaseFactor, 1.0, "RelationFilter: params.releaseFactor");
 }
 
-sec::Relation RelationFilter::observe(int frame, double distance, double depth)
-{
+sec::Relation RelationFilter::observe(int frame, double distance, double depth) {
     double on = touchingThreshold(depth, params_);
     double limit = stable_ == sec::REL_TOUCHING ? on * params_.releaseFactor : on;
     return feed(frame, distance <= limit ? sec::REL_TOUCHING : sec::REL_NOT_TOUCHING);
 }
 
-sec::Relation RelationFilter::absent(int frame)
-{
+sec::Relation RelationFilter::absent(int frame) {
     changed_ = stable_ != sec::REL_ABSENT;
-    if (changed_)
-        runStart_ = frame;
+    if (changed_) runStart_ = frame;
     stable_ = candidate_ = sec::REL_ABSENT;
     runLength_ = 0;
     return stable_;
 }
 
-sec::Relation RelationFilter::feed(int frame, sec::Relation raw)
-{
+sec::Relation RelationFilter::feed(int frame, sec::Relation raw) {
     changed_ = false;
     if (stable_ == sec::REL_ABSENT) {
         // an object that just appeared: its first relations are taken as they are

@@ -4,8 +4,7 @@
 namespace cv {
 namespace secperc {
 
-RenderView RenderView::lookAt(const cv::Vec3d& eye, const cv::Vec3d& target, const PinholeCamera& camera)
-{
+RenderView RenderView::lookAt(const cv::Vec3d& eye, const cv::Vec3d& target, const PinholeCamera& camera) {
     cv::Vec3d z = cv::normalize(target - eye), up(0, 0, 1);
     cv::Vec3d x = z.cross(up);
     if (cv::norm(x) < 1e-9)  // looking straight down or up: any x perpendicular to z
@@ -19,26 +18,20 @@ RenderView RenderView::lookAt(const cv::Vec3d& eye, const cv::Vec3d& target, con
     return v;
 }
 
-cv::Vec3d RenderView::toCamera(const cv::Vec3d& world) const
-{
-    return rotation.t() * (world - position);
-}
+cv::Vec3d RenderView::toCamera(const cv::Vec3d& world) const { return rotation.t() * (world - position); }
 
 namespace {
 
 /** A procedural texture fixed to the object: a 2 cm checker of +-8 % brightness in its local frame. */
-double checker(const Primitive& p, const cv::Vec3d& world)
-{
+double checker(const Primitive& p, const cv::Vec3d& world) {
     cv::Vec3d q = p.rotation.t() * (world - p.centre);
     long cell = (long)std::floor(q[0] / 0.02) + (long)std::floor(q[1] / 0.02) + (long)std::floor(q[2] / 0.02);
     return (cell & 1) ? 1.08 : 0.92;
 }
 
 /** Depth after the sensor model: axial noise, disparity quantisation, range; 0 = dropout. */
-double sensorDepth(double z, double cosIncidence, const DepthNoise& noise, cv::RNG& rng)
-{
-    if (!noise.enabled)
-        return z;
+double sensorDepth(double z, double cosIncidence, const DepthNoise& noise, cv::RNG& rng) {
+    if (!noise.enabled) return z;
     if (cosIncidence < std::cos(noise.grazingDeg * CV_PI / 180.0) || rng.uniform(0.0, 1.0) < noise.dropoutRate)
         return 0;
     double sigma = noise.sigma0 + noise.sigma2 * (z - 0.4) * (z - 0.4);
@@ -52,12 +45,9 @@ class RenderRows : public cv::ParallelLoopBody {
 public:
     RenderRows(const std::vector<Primitive>& prims, const RenderView& view, const DepthNoise& noise, uint64 seed,
                RenderedFrame& out)
-        : prims_(prims), view_(view), noise_(noise), seed_(seed), out_(out), light_(cv::normalize(view.light))
-    {
-    }
+        : prims_(prims), view_(view), noise_(noise), seed_(seed), out_(out), light_(cv::normalize(view.light)) {}
 
-    void operator()(const cv::Range& rows) const override
-    {
+    void operator()(const cv::Range& rows) const override {
         const PinholeCamera& cam = view_.camera;
         for (int v = rows.start; v < rows.end; ++v) {
             cv::RNG rng(seed_ * 0x9E3779B97F4A7C15ULL + (uint64)v * 7919 + 1);  // per row: thread-independent
@@ -69,14 +59,12 @@ public:
     }
 
 private:
-    void shade(int u, int v, const cv::Vec3d& rayCam, const cv::Vec3d& ray, cv::RNG& rng) const
-    {
+    void shade(int u, int v, const cv::Vec3d& rayCam, const cv::Vec3d& ray, cv::RNG& rng) const {
         double best = -1;
         int index = -1;
         cv::Vec3d normal;
         for (size_t i = 0; i < prims_.size(); ++i) {
-            if (!prims_[i].visible)
-                continue;
+            if (!prims_[i].visible) continue;
             cv::Vec3d n;
             double t = prims_[i].intersect(view_.position, ray, 1e-6, n);
             if (t > 0 && (best < 0 || t < best)) {
@@ -116,11 +104,9 @@ private:
 }  // namespace
 
 RenderedFrame renderFrame(const std::vector<Primitive>& primitives, const RenderView& view, const DepthNoise& noise,
-                          uint64 seed)
-{
+                          uint64 seed) {
     view.camera.validate("renderFrame: view.camera");
-    if (primitives.empty())
-        CV_Error(cv::Error::StsBadArg, "renderFrame: primitives is empty");
+    if (primitives.empty()) CV_Error(cv::Error::StsBadArg, "renderFrame: primitives is empty");
     RenderedFrame out;
     out.depth.create(view.camera.height, view.camera.width, CV_16UC1);
     out.colour.create(view.camera.height, view.camera.width, CV_8UC3);
@@ -129,8 +115,7 @@ RenderedFrame renderFrame(const std::vector<Primitive>& primitives, const Render
     return out;
 }
 
-std::vector<std::vector<cv::Vec3f>> worldPointsByLabel(const RenderedFrame& frame, const RenderView& view, int labels)
-{
+std::vector<std::vector<cv::Vec3f>> worldPointsByLabel(const RenderedFrame& frame, const RenderView& view, int labels) {
     CV_CheckGE(labels, 0, "worldPointsByLabel: labels");
     cv::Mat pts = depthToPoints(frame.depth, view.camera);
     std::vector<std::vector<cv::Vec3f>> out(labels);

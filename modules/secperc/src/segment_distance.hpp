@@ -21,9 +21,8 @@ struct Bounds {
 
 /** Smallest distance from the points of @p a to the set in @p treeB (bounds @p boxB): the points of a
     within @p margin of boxB are queried (every k-th if more than maxQuery). @p depth: z of the closest pair. */
-double closestDistance(const std::vector<cv::Vec3f>& a, const NearestNeighbours& treeB,
-                       const std::vector<cv::Vec3f>& b, const Bounds& boxB, double margin, int maxQuery,
-                       double* depth);
+double closestDistance(const std::vector<cv::Vec3f>& a, const NearestNeighbours& treeB, const std::vector<cv::Vec3f>& b,
+                       const Bounds& boxB, double margin, int maxQuery, double* depth);
 
 }  // namespace detail
 }  // namespace secperc

@@ -10,8 +10,7 @@ void checkOrganizedPoints(const cv::Mat& points, const std::string& what);
 }
 
 cv::Mat segmentObjects(const cv::Mat& points, const cv::Mat& colour, const cv::Mat& exclude,
-                       const SegmentationParams& params)
-{
+                       const SegmentationParams& params) {
     detail::checkOrganizedPoints(points, "segmentObjects: points");
     if (!colour.empty() && (colour.type() != CV_8UC3 || colour.size() != points.size()))
         CV_Error(cv::Error::StsBadArg, "segmentObjects: colour must be CV_8UC3 of the size of points");
@@ -26,33 +25,27 @@ cv::Mat segmentObjects(const cv::Mat& points, const cv::Mat& colour, const cv::M
     for (int v = 0; v < points.rows; ++v)
         for (int u = 0; u < points.cols; ++u) {
             const cv::Vec3f& p = points.at<cv::Vec3f>(v, u);
-            if (!std::isfinite(p[2]) || (!exclude.empty() && exclude.at<uchar>(v, u)))
-                continue;
+            if (!std::isfinite(p[2]) || (!exclude.empty() && exclude.at<uchar>(v, u))) continue;
             pts.push_back(p);
             cols.push_back(colour.empty() ? cv::Vec3b(128, 128, 128) : colour.at<cv::Vec3b>(v, u));
             pixel.push_back(v * points.cols + u);
         }
     cv::Mat labels = cv::Mat::zeros(points.size(), CV_32SC1);
-    if (pts.empty())
-        return labels;
+    if (pts.empty()) return labels;
     SegmentationParams p = params;
-    if (colour.empty())
-        p.chromaSplit = 0;
+    if (colour.empty()) p.chromaSplit = 0;
     std::vector<int> raw = detail::lccpLabels(pts, cols, p);
 
     // sizes, then labels 1..K by decreasing size; segments below minPoints become 0
     std::map<int, int> size;
     for (int l : raw)
-        if (l > 0)
-            ++size[l];
+        if (l > 0) ++size[l];
     std::vector<std::pair<int, int>> order;
     for (const auto& s : size)
-        if (s.second >= params.minPoints)
-            order.push_back({-s.second, s.first});
+        if (s.second >= params.minPoints) order.push_back({-s.second, s.first});
     std::sort(order.begin(), order.end());
     std::map<int, int> compact;
-    for (size_t k = 0; k < order.size(); ++k)
-        compact[order[k].second] = (int)k + 1;
+    for (size_t k = 0; k < order.size(); ++k) compact[order[k].second] = (int)k + 1;
     int* out = labels.ptr<int>();
     for (size_t i = 0; i < raw.size(); ++i) {
         auto it = compact.find(raw[i]);

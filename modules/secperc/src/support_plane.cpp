@@ -4,8 +4,7 @@
 namespace cv {
 namespace secperc {
 
-double sensorBand(double z, double sigmas)
-{
+double sensorBand(double z, double sigmas) {
     double sigma = 0.0012 + 0.0019 * (z - 0.4) * (z - 0.4);
     double disparityStep = z * z * 0.125 / (0.075 * 580.0);
     return sigmas * sigma + disparityStep;
@@ -14,10 +13,8 @@ double sensorBand(double z, double sigmas)
 namespace detail {
 
 /** Checks an organized CV_32FC3 cloud with at least one finite point; names @p what. */
-void checkOrganizedPoints(const cv::Mat& points, const std::string& what)
-{
-    if (points.empty())
-        CV_Error(cv::Error::StsBadArg, what + " is empty");
+void checkOrganizedPoints(const cv::Mat& points, const std::string& what) {
+    if (points.empty()) CV_Error(cv::Error::StsBadArg, what + " is empty");
     if (points.type() != CV_32FC3)
         CV_Error(cv::Error::StsBadArg, what + " must be CV_32FC3, got " + cv::typeToString(points.type()));
     if (points.rows < 2)
@@ -31,8 +28,7 @@ void checkOrganizedPoints(const cv::Mat& points, const std::string& what)
 
 }  // namespace detail
 
-SupportPlane fitSupportPlane(const cv::Mat& points, const SupportPlaneParams& params)
-{
+SupportPlane fitSupportPlane(const cv::Mat& points, const SupportPlaneParams& params) {
     detail::checkOrganizedPoints(points, "fitSupportPlane: points");
     CV_CheckGE(params.subsample, 1, "fitSupportPlane: params.subsample");
     std::vector<cv::Vec3f> sample;
@@ -40,14 +36,11 @@ SupportPlane fitSupportPlane(const cv::Mat& points, const SupportPlaneParams& pa
     for (int v = 0; v < points.rows; ++v)
         for (int u = 0; u < points.cols; ++u) {
             const cv::Vec3f& p = points.at<cv::Vec3f>(v, u);
-            if (!std::isfinite(p[2]))
-                continue;
+            if (!std::isfinite(p[2])) continue;
             ++valid;
-            if (v % params.subsample == 0 && u % params.subsample == 0)
-                sample.push_back(p);
+            if (v % params.subsample == 0 && u % params.subsample == 0) sample.push_back(p);
         }
-    if (sample.size() < 3)
-        CV_Error(cv::Error::StsBadArg, "fitSupportPlane: points has fewer than 3 valid samples");
+    if (sample.size() < 3) CV_Error(cv::Error::StsBadArg, "fitSupportPlane: points has fewer than 3 valid samples");
     int ransacInliers = 0;
     SupportPlane plane;
     plane.coefficients = detail::ransacPlane(sample, params.ransacThreshold, params.maxIterations, ransacInliers);

@@ -5,15 +5,13 @@
 namespace cv {
 namespace secperc {
 
-ObjectTracker::ObjectTracker(const TrackerParams& params) : params_(params)
-{
+ObjectTracker::ObjectTracker(const TrackerParams& params) : params_(params) {
     CV_CheckGT(params.gate, 0.0, "ObjectTracker: params.gate");
     CV_CheckGE(params.confirmFrames, 1, "ObjectTracker: params.confirmFrames");
     CV_CheckGE(params.lostFrames, 0, "ObjectTracker: params.lostFrames");
 }
 
-std::vector<int> ObjectTracker::update(const std::vector<SegmentObservation>& segments)
-{
+std::vector<int> ObjectTracker::update(const std::vector<SegmentObservation>& segments) {
     // all (track, segment) pairs inside the gate, cheapest first
     struct Candidate {
         double cost;
@@ -25,8 +23,7 @@ std::vector<int> ObjectTracker::update(const std::vector<SegmentObservation>& se
         for (int s = 0; s < (int)segments.size(); ++s) {
             double motion = cv::norm(tracks_[t].last.centroid - segments[s].centroid);
             double gate = params_.gate * (1 + std::min(tracks_[t].missed, 3));  // lost tracks search wider
-            if (motion > gate)
-                continue;
+            if (motion > gate) continue;
             double cost = motion + params_.chromaWeight * cv::norm(tracks_[t].last.chroma - segments[s].chroma);
             candidates.push_back({cost, t, s});
         }
@@ -34,8 +31,7 @@ std::vector<int> ObjectTracker::update(const std::vector<SegmentObservation>& se
     std::vector<int> trackOf(segments.size(), -1);
     std::vector<bool> used(tracks_.size(), false);
     for (const Candidate& c : candidates) {
-        if (used[c.track] || trackOf[c.segment] >= 0)
-            continue;
+        if (used[c.track] || trackOf[c.segment] >= 0) continue;
         used[c.track] = true;
         trackOf[c.segment] = c.track;
     }
@@ -57,38 +53,31 @@ std::vector<int> ObjectTracker::update(const std::vector<SegmentObservation>& se
         tr.last = segments[s];
         tr.missed = 0;
         ++tr.run;
-        if (tr.id < 0 && tr.run >= params_.confirmFrames)
-            tr.id = confirmed_++;
+        if (tr.id < 0 && tr.run >= params_.confirmFrames) tr.id = confirmed_++;
         ids[s] = tr.id;
     }
-    tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
-                                 [](const Track& t) { return t.id < 0 && t.missed > 0; }),
-                  tracks_.end());
+    tracks_.erase(
+        std::remove_if(tracks_.begin(), tracks_.end(), [](const Track& t) { return t.id < 0 && t.missed > 0; }),
+        tracks_.end());
     ++frame_;
     return ids;
 }
 
-bool ObjectTracker::present(int id) const
-{
+bool ObjectTracker::present(int id) const {
     for (const Track& t : tracks_)
-        if (t.id == id)
-            return t.missed <= params_.lostFrames;
+        if (t.id == id) return t.missed <= params_.lostFrames;
     return false;
 }
 
-int ObjectTracker::firstFrame(int id) const
-{
+int ObjectTracker::firstFrame(int id) const {
     for (const Track& t : tracks_)
-        if (t.id == id)
-            return t.born;
+        if (t.id == id) return t.born;
     return -1;
 }
 
-bool ObjectTracker::seen(int id) const
-{
+bool ObjectTracker::seen(int id) const {
     for (const Track& t : tracks_)
-        if (t.id == id)
-            return t.missed == 0;
+        if (t.id == id) return t.missed == 0;
     return false;
 }
 

@@ -11,8 +11,7 @@ using namespace cv::secperc;
 /** The scene of a frame without the hand, as cv::sec sees it. */
 cv::sec::Scene withoutHand(const TabletopScene& s) { return s.toSecScene(false); }
 
-TEST(Secperc_ActionScript, push_gives_hand_main_N_T_N)
-{
+TEST(Secperc_ActionScript, push_gives_hand_main_N_T_N) {
     TabletopScene s = makeTabletopScene("two_boxes");
     cv::sec::RoleBinding r;
     s.objects.erase(s.objects.begin() + s.find("green_cube"));  // the hand comes down on main's -x side
@@ -23,8 +22,7 @@ TEST(Secperc_ActionScript, push_gives_hand_main_N_T_N)
     EXPECT_EQ(shortForm[0], "blue_cube - hand: N T N");
 }
 
-TEST(Secperc_ActionScript, pick_and_place_lifts_main_off_the_table)
-{
+TEST(Secperc_ActionScript, pick_and_place_lifts_main_off_the_table) {
     TabletopScene s = makeTabletopScene("two_boxes");
     cv::sec::RoleBinding r;
     r.main = s.find("green_cube");
@@ -37,8 +35,7 @@ TEST(Secperc_ActionScript, pick_and_place_lifts_main_off_the_table)
     EXPECT_EQ(shortForm[1], "green_cube - hand: N T T T N");
 }
 
-TEST(Secperc_ActionScript, every_scripted_action_ends_as_the_ontology_predicts)
-{
+TEST(Secperc_ActionScript, every_scripted_action_ends_as_the_ontology_predicts) {
     cv::sec::Ontology ontology = cv::sec::Ontology::load(cvtest::findDataFile("sec/ontology.yml"));
     for (int a = 0; a < (int)scriptedActions().size(); ++a)
         for (uint64 seed = 1; seed <= 3; ++seed) {
@@ -52,8 +49,7 @@ TEST(Secperc_ActionScript, every_scripted_action_ends_as_the_ontology_predicts)
             bool touchedMain = false;
             for (const cv::sec::SemanticEventMatrix& m : seq.relations)
                 for (int j = 0; j < m.size(); ++j) {
-                    if (j == hand || m.at(hand, j) != cv::sec::REL_TOUCHING)
-                        continue;
+                    if (j == hand || m.at(hand, j) != cv::sec::REL_TOUCHING) continue;
                     EXPECT_EQ(j, seq.roles.main);
                     touchedMain = true;
                 }
@@ -61,8 +57,7 @@ TEST(Secperc_ActionScript, every_scripted_action_ends_as_the_ontology_predicts)
         }
 }
 
-TEST(Secperc_ActionScript, rejects_unknown_actions_and_missing_roles)
-{
+TEST(Secperc_ActionScript, rejects_unknown_actions_and_missing_roles) {
     TabletopScene s = makeTabletopScene("two_boxes");
     cv::sec::RoleBinding r;
     r.main = 1;
@@ -73,8 +68,7 @@ TEST(Secperc_ActionScript, rejects_unknown_actions_and_missing_roles)
     EXPECT_NE(secpercErrorOf([&] { makeTabletopScene("kitchen"); }).find("kitchen"), std::string::npos);
 }
 
-TEST(Secperc_Tabletop, absent_objects_survive_the_scene_file)
-{
+TEST(Secperc_Tabletop, absent_objects_survive_the_scene_file) {
     TabletopScene s = makeTabletopScene("stacked");
     s.objects[s.find("box_b")].solid.visible = false;  // not (yet) in the scene
     cv::sec::Scene scene = s.toSecScene();
@@ -86,11 +80,11 @@ TEST(Secperc_Tabletop, absent_objects_survive_the_scene_file)
     std::remove(file.c_str());
 }
 
-TEST(Secperc_Tabletop, scene_copies_have_the_relations_of_the_sec_files)
-{
+TEST(Secperc_Tabletop, scene_copies_have_the_relations_of_the_sec_files) {
     for (int k = 1; k <= 3; ++k) {
         SCOPED_TRACE(k);
-        cv::sec::Scene expected = cv::sec::readScene(cvtest::findDataFile("sec/affordance_scene" + std::to_string(k) + ".yml"));
+        cv::sec::Scene expected =
+            cv::sec::readScene(cvtest::findDataFile("sec/affordance_scene" + std::to_string(k) + ".yml"));
         cv::sec::Scene made = makeTabletopScene("scene" + std::to_string(k)).toSecScene();
         ASSERT_EQ(made.size(), expected.size());
         for (int i = 0; i < expected.size(); ++i)

@@ -7,8 +7,7 @@ namespace {
 
 using namespace cv::secperc;
 
-RgbdFrame smallFrame()
-{
+RgbdFrame smallFrame() {
     RgbdFrame f;
     f.points.create(4, 5, CV_32FC3);
     f.colour.create(4, 5, CV_8UC3);
@@ -24,8 +23,7 @@ RgbdFrame smallFrame()
     return f;
 }
 
-void expectSameCloud(const RgbdFrame& a, const RgbdFrame& b)
-{
+void expectSameCloud(const RgbdFrame& a, const RgbdFrame& b) {
     ASSERT_EQ(a.points.size(), b.points.size());
     for (int v = 0; v < a.points.rows; ++v)
         for (int u = 0; u < a.points.cols; ++u) {
@@ -39,8 +37,7 @@ void expectSameCloud(const RgbdFrame& a, const RgbdFrame& b)
         }
 }
 
-TEST(Secperc_FrameIO, pcd_and_ply_round_trips_keep_the_organization)
-{
+TEST(Secperc_FrameIO, pcd_and_ply_round_trips_keep_the_organization) {
     RgbdFrame f = smallFrame();
     std::string pcd = cv::tempfile(".pcd"), ply = cv::tempfile(".ply");
     writePcd(pcd, f);
@@ -52,8 +49,7 @@ TEST(Secperc_FrameIO, pcd_and_ply_round_trips_keep_the_organization)
     std::remove(ply.c_str());
 }
 
-TEST(Secperc_FrameIO, maniac_layout_round_trip_and_listing)
-{
+TEST(Secperc_FrameIO, maniac_layout_round_trip_and_listing) {
     std::string dir = secpercTempDir("maniac");
     RgbdFrame f = smallFrame();
     writeManiacFrame(dir, 0, f);
@@ -75,8 +71,7 @@ TEST(Secperc_FrameIO, maniac_layout_round_trip_and_listing)
     cv::utils::fs::remove_all(empty);
 }
 
-TEST(Secperc_FrameIO, depth_png_with_colour_and_intrinsics)
-{
+TEST(Secperc_FrameIO, depth_png_with_colour_and_intrinsics) {
     std::string dir = secpercTempDir("depthframe");
     PinholeCamera cam;
     cam.width = 64;
@@ -107,8 +102,7 @@ TEST(Secperc_FrameIO, depth_png_with_colour_and_intrinsics)
     cv::utils::fs::remove_all(dir);
 }
 
-TEST(Secperc_FrameIO, bad_clouds_are_named)
-{
+TEST(Secperc_FrameIO, bad_clouds_are_named) {
     EXPECT_NE(secpercErrorOf([] { readPcd("/nonexistent/x.pcd"); }).find("/nonexistent/x.pcd"), std::string::npos);
     std::string bad = cv::tempfile(".pcd");
     {

@@ -8,13 +8,11 @@ namespace {
 using namespace cv::secperc;
 
 /** World-frame points of every object of a rendered view (from the renderer's labels). */
-std::vector<std::vector<cv::Vec3f>> objectPoints(const TabletopScene& s, const RenderView& view, uint64 seed)
-{
+std::vector<std::vector<cv::Vec3f>> objectPoints(const TabletopScene& s, const RenderView& view, uint64 seed) {
     return worldPointsByLabel(renderFrame(s.primitives(), view, DepthNoise(), seed), view, (int)s.objects.size());
 }
 
-TEST(Secperc_DirectionSet, support_forbids_the_lower_half_sphere)
-{
+TEST(Secperc_DirectionSet, support_forbids_the_lower_half_sphere) {
     DirectionSet s;
     EXPECT_TRUE(s.isFree(cv::Vec3d(0, 0, -1)));
     EXPECT_NEAR(s.freeSolidAngle(), 4 * CV_PI, 1e-9);
@@ -28,8 +26,7 @@ TEST(Secperc_DirectionSet, support_forbids_the_lower_half_sphere)
     EXPECT_NEAR(half, CV_PI / 2, 0.02);
 }
 
-TEST(Secperc_GeometricReasoning, fig_3_8_two_boxes_thesis_mode)
-{
+TEST(Secperc_GeometricReasoning, fig_3_8_two_boxes_thesis_mode) {
     TabletopScene s = makeTabletopScene("two_boxes");  // green at x = -0.05, blue at x = +0.05, 4 cm gap
     RenderView view = RenderView::lookAt(cv::Vec3d(0, -0.8, 0.6), cv::Vec3d(0, 0, 0.03));
     std::vector<std::vector<cv::Vec3f>> pts = objectPoints(s, view, 3);
@@ -39,14 +36,12 @@ TEST(Secperc_GeometricReasoning, fig_3_8_two_boxes_thesis_mode)
     DirectionSet set = reasonDirections(pts[s.find("green_cube")], pts[s.find("blue_cube")], p);
     ASSERT_FALSE(set.forbidden.empty());
     EXPECT_LE((int)set.forbidden.size(), 8);
-    for (const DirectionCone& c : set.forbidden)
-        EXPECT_NEAR(c.halfAngle, CV_PI / 2, 1e-12);  // half-spheres
-    EXPECT_FALSE(set.isFree(cv::Vec3d(1, 0, 0)));  // towards the blue cube
-    EXPECT_LE(set.largestFreeCone()[0], 0.0);       // the approach direction does not point at it
+    for (const DirectionCone& c : set.forbidden) EXPECT_NEAR(c.halfAngle, CV_PI / 2, 1e-12);  // half-spheres
+    EXPECT_FALSE(set.isFree(cv::Vec3d(1, 0, 0)));                                             // towards the blue cube
+    EXPECT_LE(set.largestFreeCone()[0], 0.0);  // the approach direction does not point at it
 }
 
-TEST(Secperc_GeometricReasoning, improved_mode_calls_no_colliding_direction_free)
-{
+TEST(Secperc_GeometricReasoning, improved_mode_calls_no_colliding_direction_free) {
     std::vector<cv::Vec3d> dirs = sphereDirections(1500);
     for (const char* name : {"two_boxes", "side_by_side", "stacked"}) {
         SCOPED_TRACE(name);
@@ -72,13 +67,13 @@ TEST(Secperc_GeometricReasoning, improved_mode_calls_no_colliding_direction_free
     }
 }
 
-TEST(Secperc_GeometricReasoning, swept_ground_truth_of_two_separated_cubes)
-{
+TEST(Secperc_GeometricReasoning, swept_ground_truth_of_two_separated_cubes) {
     TabletopScene s = makeTabletopScene("two_boxes");
     const Primitive& green = s.objects[s.find("green_cube")].solid;
     const Primitive& blue = s.objects[s.find("blue_cube")].solid;
-    std::vector<bool> f = sweptFreeDirections(green, blue, {cv::Vec3d(1, 0, 0), cv::Vec3d(-1, 0, 0), cv::Vec3d(0, 0, 1),
-                                                            cv::Vec3d(1, 0, 0.2), cv::Vec3d(1, 0, 2)}, 0.3);
+    std::vector<bool> f = sweptFreeDirections(
+        green, blue,
+        {cv::Vec3d(1, 0, 0), cv::Vec3d(-1, 0, 0), cv::Vec3d(0, 0, 1), cv::Vec3d(1, 0, 0.2), cv::Vec3d(1, 0, 2)}, 0.3);
     EXPECT_FALSE(f[0]);  // straight into the blue cube
     EXPECT_TRUE(f[1]);
     EXPECT_TRUE(f[2]);
@@ -86,8 +81,7 @@ TEST(Secperc_GeometricReasoning, swept_ground_truth_of_two_separated_cubes)
     EXPECT_TRUE(f[4]);   // 63 degrees up the bottom edge passes over it (56.3 degrees needed)
 }
 
-TEST(Secperc_GeometricReasoning, rejects_bad_input)
-{
+TEST(Secperc_GeometricReasoning, rejects_bad_input) {
     std::vector<cv::Vec3f> one{cv::Vec3f(0, 0, 1)};
     float nan = std::numeric_limits<float>::quiet_NaN();
     EXPECT_NE(secpercErrorOf([&] { reasonDirections({}, one); }).find("a is empty"), std::string::npos);

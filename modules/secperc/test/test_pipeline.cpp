@@ -7,8 +7,7 @@ namespace {
 using namespace cv::secperc;
 
 /** Runs SecPerception over a rendered sequence; returns the chain's short form with the true names. */
-std::vector<std::string> perceive(const ActionSequence& seq, SecPerception& perception, ObjectMatcher& matcher)
-{
+std::vector<std::string> perceive(const ActionSequence& seq, SecPerception& perception, ObjectMatcher& matcher) {
     RenderView view = RenderView::lookAt(cv::Vec3d(0.05, -0.85, 0.75), cv::Vec3d(0, 0.02, 0.05));
     for (size_t f = 0; f < seq.frames.size(); ++f) {
         RenderedFrame r = renderFrame(seq.frames[f].primitives(), view, DepthNoise(), 11 + f);
@@ -21,8 +20,7 @@ std::vector<std::string> perceive(const ActionSequence& seq, SecPerception& perc
     return perception.chain().shortForm();
 }
 
-TEST(Secperc_Pipeline, rendered_actions_give_the_true_sec)
-{
+TEST(Secperc_Pipeline, rendered_actions_give_the_true_sec) {
     for (int action : {0, 1}) {  // push, pick_and_place
         ActionSequence seq = randomActionSequence(21, action, 3);
         SCOPED_TRACE(seq.action);
@@ -30,7 +28,8 @@ TEST(Secperc_Pipeline, rendered_actions_give_the_true_sec)
         ObjectMatcher matcher;
         perceive(seq, perception, matcher);
         std::vector<int> trueIdOf = matcher.assignment((int)perception.objectNames().size());
-        std::vector<cv::sec::SemanticEventMatrix> none(seq.frames.size(), cv::sec::SemanticEventMatrix(seq.relations[0].size()));
+        std::vector<cv::sec::SemanticEventMatrix> none(seq.frames.size(),
+                                                       cv::sec::SemanticEventMatrix(seq.relations[0].size()));
         ChainScore s = compareChains(seq.chain(), seq.keyframes(), seq.relations, perception.chain(),
                                      perception.keyframes(), none, trueIdOf);
         EXPECT_TRUE(s.equal) << s.estimatedKeyframes << " keyframes perceived, " << s.trueKeyframes << " true";
@@ -40,8 +39,7 @@ TEST(Secperc_Pipeline, rendered_actions_give_the_true_sec)
     }
 }
 
-TEST(Secperc_Pipeline, rejects_bad_frames)
-{
+TEST(Secperc_Pipeline, rejects_bad_frames) {
     SecPerception p;
     RgbdFrame empty;
     EXPECT_NE(secpercErrorOf([&] { p.process(empty); }).find("frame.points is empty"), std::string::npos);

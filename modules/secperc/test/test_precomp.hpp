@@ -14,8 +14,7 @@
 namespace opencv_test {
 
 /** Runs @p f and returns the cv::Exception message it throws ("" if it does not throw). */
-inline std::string secpercErrorOf(const std::function<void()>& f)
-{
+inline std::string secpercErrorOf(const std::function<void()>& f) {
     try {
         f();
     } catch (const cv::Exception& e) {
@@ -25,8 +24,7 @@ inline std::string secpercErrorOf(const std::function<void()>& f)
 }
 
 /** A fresh empty folder under the temp dir. */
-inline std::string secpercTempDir(const std::string& tag)
-{
+inline std::string secpercTempDir(const std::string& tag) {
     std::string dir = cv::tempfile(tag.c_str());
     cv::utils::fs::createDirectories(dir);
     return dir;

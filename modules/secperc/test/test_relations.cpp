@@ -10,8 +10,7 @@ using cv::sec::REL_ABSENT;
 using cv::sec::REL_NOT_TOUCHING;
 using cv::sec::REL_TOUCHING;
 
-TEST(Secperc_Relations, threshold_grows_with_depth)
-{
+TEST(Secperc_Relations, threshold_grows_with_depth) {
     TouchingParams p;
     EXPECT_DOUBLE_EQ(touchingThreshold(0.5, p), p.minGap);
     EXPECT_GT(touchingThreshold(2.0, p), touchingThreshold(1.0, p));
@@ -19,8 +18,7 @@ TEST(Secperc_Relations, threshold_grows_with_depth)
     EXPECT_NEAR(touchingThreshold(2.0, p), 0.0182 + 0.0115, 0.0005);
 }
 
-TEST(Secperc_Relations, filter_ignores_single_frame_noise_and_dates_real_changes)
-{
+TEST(Secperc_Relations, filter_ignores_single_frame_noise_and_dates_real_changes) {
     TouchingParams p;
     p.minDuration = 3;
     RelationFilter f(p);
@@ -34,17 +32,14 @@ TEST(Secperc_Relations, filter_ignores_single_frame_noise_and_dates_real_changes
     EXPECT_TRUE(f.changed());
     EXPECT_EQ(f.changeStart(), 3);  // the keyframe is where the contact began
     // hysteresis: slightly above the threshold stays touching
-    for (int k = 6; k < 12; ++k)
-        EXPECT_EQ(f.observe(k, 1.3 * on, z), REL_TOUCHING);
-    for (int k = 12; k < 14; ++k)
-        EXPECT_EQ(f.observe(k, 2.0 * on, z), REL_TOUCHING);
+    for (int k = 6; k < 12; ++k) EXPECT_EQ(f.observe(k, 1.3 * on, z), REL_TOUCHING);
+    for (int k = 12; k < 14; ++k) EXPECT_EQ(f.observe(k, 2.0 * on, z), REL_TOUCHING);
     EXPECT_EQ(f.observe(14, 2.0 * on, z), REL_NOT_TOUCHING);
     EXPECT_EQ(f.changeStart(), 12);
     EXPECT_EQ(f.absent(15), REL_ABSENT);
 }
 
-TEST(Secperc_Relations, segment_distance_of_two_point_grids)
-{
+TEST(Secperc_Relations, segment_distance_of_two_point_grids) {
     std::vector<cv::Vec3f> a, b;
     for (int i = 0; i < 30; ++i)
         for (int j = 0; j < 30; ++j) {
@@ -57,17 +52,14 @@ TEST(Secperc_Relations, segment_distance_of_two_point_grids)
     EXPECT_NE(secpercErrorOf([&] { segmentDistance({}, b); }).find("a is empty"), std::string::npos);
 }
 
-TEST(Secperc_SecBuilder, keyframes_redated_within_the_window)
-{
+TEST(Secperc_SecBuilder, keyframes_redated_within_the_window) {
     SecBuilder b(3);
     b.addObject("table");
     int box = b.addObject("box");
     for (int f = 0; f < 10; ++f) {
         b.beginFrame(f);
-        if (f == 0)
-            b.set(0, box, REL_TOUCHING, 0);
-        if (f == 6)
-            b.set(0, box, REL_NOT_TOUCHING, 4);  // accepted at 6, began at 4
+        if (f == 0) b.set(0, box, REL_TOUCHING, 0);
+        if (f == 6) b.set(0, box, REL_NOT_TOUCHING, 4);  // accepted at 6, began at 4
     }
     EXPECT_EQ(b.keyframes(), std::vector<int>({0, 4}));
     int hand = b.addObject("hand");  // appears later: absent before
@@ -80,8 +72,7 @@ TEST(Secperc_SecBuilder, keyframes_redated_within_the_window)
     EXPECT_NE(secpercErrorOf([&] { b.beginFrame(10); }).find("does not follow"), std::string::npos);
 }
 
-TEST(Secperc_Tracker, persistent_ids_confirmation_and_absence)
-{
+TEST(Secperc_Tracker, persistent_ids_confirmation_and_absence) {
     TrackerParams p;
     p.confirmFrames = 2;
     p.lostFrames = 2;
@@ -99,20 +90,18 @@ TEST(Secperc_Tracker, persistent_ids_confirmation_and_absence)
     EXPECT_TRUE(t.present(0));  // missed once: still present
     t.update({obs(0.03f, 0.2f)});
     t.update({obs(0.04f, 0.2f)});
-    EXPECT_FALSE(t.present(0));  // lost for 3 frames: absent
+    EXPECT_FALSE(t.present(0));                                                           // lost for 3 frames: absent
     EXPECT_EQ(t.update({obs(0.32f, 0.5f), obs(0.05f, 0.2f)}), std::vector<int>({0, 1}));  // re-found with its id
     EXPECT_EQ(t.objects(), 2);
 }
 
-TEST(Secperc_Recognition, scripted_ground_truth_chains_are_recognised)
-{
+TEST(Secperc_Recognition, scripted_ground_truth_chains_are_recognised) {
     cv::sec::Ontology ontology = cv::sec::Ontology::load(cvtest::findDataFile("sec/ontology.yml"));
     for (int a = 0; a < (int)scriptedActions().size(); ++a) {
         ActionSequence seq = randomActionSequence(7, a, 2);
         SCOPED_TRACE(seq.action);
         std::vector<std::string> names;
-        for (const SceneObject& o : seq.frames[0].objects)
-            names.push_back(o.name);
+        for (const SceneObject& o : seq.frames[0].objects) names.push_back(o.name);
         std::vector<Recognition> r =
             recogniseAction(seq.chain(), names, {0}, seq.frames[0].hand(), ontology, scriptedActions());
         ASSERT_FALSE(r.empty());
@@ -121,9 +110,9 @@ TEST(Secperc_Recognition, scripted_ground_truth_chains_are_recognised)
         EXPECT_DOUBLE_EQ(r[0].similarity, 1.0);
     }
     ActionSequence seq = randomActionSequence(7, 0, 2);
-    EXPECT_NE(secpercErrorOf([&] { recogniseAction(seq.chain(), {"x"}, {0}, 1, ontology, scriptedActions()); })
-                  .find("names"),
-              std::string::npos);
+    EXPECT_NE(
+        secpercErrorOf([&] { recogniseAction(seq.chain(), {"x"}, {0}, 1, ontology, scriptedActions()); }).find("names"),
+        std::string::npos);
 }
 
 }  // namespace

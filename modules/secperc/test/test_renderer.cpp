@@ -7,16 +7,13 @@ namespace {
 using namespace cv::secperc;
 
 /** The scene's primitives with everything but the table (label 1) hidden. */
-std::vector<Primitive> tableOnly()
-{
+std::vector<Primitive> tableOnly() {
     std::vector<Primitive> prims = makeTabletopScene("two_boxes").primitives();
-    for (size_t i = 1; i < prims.size(); ++i)
-        prims[i].visible = false;
+    for (size_t i = 1; i < prims.size(); ++i) prims[i].visible = false;
     return prims;
 }
 
-TEST(Secperc_Primitive, signed_distance_and_ray_hits_match_closed_forms)
-{
+TEST(Secperc_Primitive, signed_distance_and_ray_hits_match_closed_forms) {
     Primitive box;
     box.size = cv::Vec3d(0.1, 0.2, 0.3);
     box.centre = cv::Vec3d(1, 0, 0);
@@ -45,16 +42,14 @@ TEST(Secperc_Primitive, signed_distance_and_ray_hits_match_closed_forms)
     EXPECT_NEAR(primitiveDistance(box, sphere, 4000), cv::norm(cv::Vec3d(0.9, 0, -1.7)) - 0.5, 2e-3);
 }
 
-TEST(Secperc_Primitive, distance_of_touching_and_separated_solids)
-{
+TEST(Secperc_Primitive, distance_of_touching_and_separated_solids) {
     TabletopScene s = makeTabletopScene("side_by_side");
     EXPECT_LT(primitiveDistance(s.objects[1].solid, s.objects[2].solid), 1e-6);
     TabletopScene g = makeTabletopScene("two_boxes");
     EXPECT_NEAR(primitiveDistance(g.objects[1].solid, g.objects[2].solid), 0.04, 2e-3);
 }
 
-TEST(Secperc_Renderer, depth_of_an_oblique_table_plane_is_exact_without_noise)
-{
+TEST(Secperc_Renderer, depth_of_an_oblique_table_plane_is_exact_without_noise) {
     RenderView view = RenderView::lookAt(cv::Vec3d(0.1, -0.7, 0.8), cv::Vec3d(0, 0, 0));
     DepthNoise exact;
     exact.enabled = false;
@@ -64,8 +59,7 @@ TEST(Secperc_Renderer, depth_of_an_oblique_table_plane_is_exact_without_noise)
     int checked = 0;
     for (int v = 0; v < c.height; v += 7)
         for (int u = 0; u < c.width; u += 7) {
-            if (f.labels.at<int>(v, u) != 1)
-                continue;
+            if (f.labels.at<int>(v, u) != 1) continue;
             cv::Vec3d rayCam = cv::normalize(cv::Vec3d((u - c.cx) / c.fx, (v - c.cy) / c.fy, 1));
             cv::Vec3d ray = view.rotation * rayCam;
             double t = -view.position[2] / ray[2];  // plane z = 0
@@ -78,8 +72,7 @@ TEST(Secperc_Renderer, depth_of_an_oblique_table_plane_is_exact_without_noise)
     EXPECT_GT(checked, 2000);
 }
 
-TEST(Secperc_Renderer, top_face_of_a_box_seen_from_above)
-{
+TEST(Secperc_Renderer, top_face_of_a_box_seen_from_above) {
     TabletopScene s = makeTabletopScene("stacked");  // box_b top at 0.08 + 0.06 = 0.14
     RenderView view = RenderView::lookAt(cv::Vec3d(0, 0, 1.0), cv::Vec3d(0, 0, 0));
     DepthNoise exact;
@@ -93,8 +86,7 @@ TEST(Secperc_Renderer, top_face_of_a_box_seen_from_above)
     EXPECT_NEAR(f.depth.at<ushort>(240, u), 920.0, 0.5);
 }
 
-TEST(Secperc_Renderer, noise_follows_the_kinect_model)
-{
+TEST(Secperc_Renderer, noise_follows_the_kinect_model) {
     RenderView view = RenderView::lookAt(cv::Vec3d(0, 0, 1.0), cv::Vec3d(0, 0, 0));
     std::vector<Primitive> prims = tableOnly();
     RenderedFrame f = renderFrame(prims, view, DepthNoise(), 7);
@@ -115,8 +107,7 @@ TEST(Secperc_Renderer, noise_follows_the_kinect_model)
     EXPECT_EQ(cv::countNonZero(renderFrame(prims, far, DepthNoise(), 1).depth), 0);  // beyond 3.5 m
 }
 
-TEST(Secperc_Renderer, grazing_angles_drop_out)
-{
+TEST(Secperc_Renderer, grazing_angles_drop_out) {
     RenderView view = RenderView::lookAt(cv::Vec3d(0, -1.2, 0.08), cv::Vec3d(0, 0.3, 0));
     std::vector<Primitive> prims = tableOnly();
     RenderedFrame f = renderFrame(prims, view, DepthNoise(), 3);
@@ -128,16 +119,14 @@ TEST(Secperc_Renderer, grazing_angles_drop_out)
     EXPECT_LT(cv::countNonZero(both), 0.8 * tablePixels);  // the far part of the table is beyond 78 degrees
 }
 
-TEST(Secperc_Renderer, rejects_bad_input)
-{
+TEST(Secperc_Renderer, rejects_bad_input) {
     RenderView view;
     view.camera.fx = -1;
     EXPECT_NE(secpercErrorOf([&] { renderFrame(tableOnly(), view); }).find("fx"), std::string::npos);
     EXPECT_NE(secpercErrorOf([&] { renderFrame({}, RenderView()); }).find("primitives"), std::string::npos);
 }
 
-TEST(Secperc_Camera, depth_back_projection_and_intrinsics_file)
-{
+TEST(Secperc_Camera, depth_back_projection_and_intrinsics_file) {
     PinholeCamera c;
     cv::Mat depth(c.height, c.width, CV_16UC1, cv::Scalar(2000));
     depth.at<ushort>(0, 0) = 0;
@@ -152,7 +141,8 @@ TEST(Secperc_Camera, depth_back_projection_and_intrinsics_file)
     writeCamera(file, c);
     EXPECT_DOUBLE_EQ(readCamera(file).fx, 570.5);
     EXPECT_NE(secpercErrorOf([&] { depthToPoints(cv::Mat(10, 10, CV_16UC1), c); }).find("640x480"), std::string::npos);
-    EXPECT_NE(secpercErrorOf([&] { readCamera("/nonexistent/cam.yml"); }).find("/nonexistent/cam.yml"), std::string::npos);
+    EXPECT_NE(secpercErrorOf([&] { readCamera("/nonexistent/cam.yml"); }).find("/nonexistent/cam.yml"),
+              std::string::npos);
     {
         std::ofstream out(file);
         out << "%YAML:1.0\n---\nwidth: 640\nheight: 480\nfx: 500\nfy: 500\ncx: 900\ncy: 200\n";

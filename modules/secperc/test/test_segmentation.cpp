@@ -13,8 +13,7 @@ struct Rendered {
     cv::Mat points;
 };
 
-Rendered renderScene(const std::string& name, uint64 seed = 5)
-{
+Rendered renderScene(const std::string& name, uint64 seed = 5) {
     Rendered r;
     r.scene = makeTabletopScene(name);
     r.view = RenderView::lookAt(cv::Vec3d(0.05, -0.85, 0.75), cv::Vec3d(0, 0.02, 0.05));
@@ -24,8 +23,7 @@ Rendered renderScene(const std::string& name, uint64 seed = 5)
 }
 
 /** Best IoU of the true object @p label (1 + id) with any segment. */
-double bestIoU(const cv::Mat& segments, const cv::Mat& truth, int label)
-{
+double bestIoU(const cv::Mat& segments, const cv::Mat& truth, int label) {
     double maxLabel = 0;
     cv::minMaxLoc(segments, nullptr, &maxLabel);
     cv::Mat t = truth == label;
@@ -39,8 +37,7 @@ double bestIoU(const cv::Mat& segments, const cv::Mat& truth, int label)
     return best;
 }
 
-TEST(Secperc_SupportPlane, finds_the_rendered_table)
-{
+TEST(Secperc_SupportPlane, finds_the_rendered_table) {
     Rendered r = renderScene("scene1");
     SupportPlane plane = fitSupportPlane(r.points);
     // world up in the camera frame, and the camera height above the table top
@@ -54,20 +51,19 @@ TEST(Secperc_SupportPlane, finds_the_rendered_table)
     EXPECT_GT(cv::countNonZero(both), 0.95 * plane.inliers);
 }
 
-TEST(Secperc_SupportPlane, rejects_bad_clouds)
-{
+TEST(Secperc_SupportPlane, rejects_bad_clouds) {
     cv::Mat nan(48, 64, CV_32FC3, cv::Scalar::all(std::numeric_limits<float>::quiet_NaN()));
     EXPECT_NE(secpercErrorOf([&] { fitSupportPlane(nan); }).find("no valid"), std::string::npos);
     EXPECT_NE(secpercErrorOf([&] { fitSupportPlane(cv::Mat()); }).find("empty"), std::string::npos);
-    EXPECT_NE(secpercErrorOf([&] { fitSupportPlane(cv::Mat(1, 100, CV_32FC3, cv::Scalar(0, 0, 1))); }).find("unorganized"),
-              std::string::npos);
+    EXPECT_NE(
+        secpercErrorOf([&] { fitSupportPlane(cv::Mat(1, 100, CV_32FC3, cv::Scalar(0, 0, 1))); }).find("unorganized"),
+        std::string::npos);
     EXPECT_NE(secpercErrorOf([&] { fitSupportPlane(cv::Mat(10, 10, CV_32FC1)); }).find("CV_32FC3"), std::string::npos);
 }
 
 class Secperc_Segmentation : public testing::TestWithParam<std::string> {};
 
-TEST_P(Secperc_Segmentation, separates_the_two_boxes)
-{
+TEST_P(Secperc_Segmentation, separates_the_two_boxes) {
     Rendered r = renderScene(GetParam());
     SupportPlane plane = fitSupportPlane(r.points);
     cv::Mat labels = segmentObjects(r.points, r.frame.colour, plane.mask);
@@ -78,8 +74,7 @@ TEST_P(Secperc_Segmentation, separates_the_two_boxes)
 
 INSTANTIATE_TEST_CASE_P(Scenes, Secperc_Segmentation, testing::Values("stacked", "side_by_side"));
 
-TEST(Secperc_Segmentation, rejects_bad_input)
-{
+TEST(Secperc_Segmentation, rejects_bad_input) {
     cv::Mat pts(48, 64, CV_32FC3, cv::Scalar(0, 0, 1));
     EXPECT_NE(secpercErrorOf([&] { segmentObjects(pts, cv::Mat(10, 10, CV_8UC3), cv::Mat()); }).find("colour"),
               std::string::npos);

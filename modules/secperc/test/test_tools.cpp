@@ -11,16 +11,14 @@ struct ToolRun {
     std::string out, err;
 };
 
-std::string slurpFile(const std::string& path)
-{
+std::string slurpFile(const std::string& path) {
     std::ifstream in(path);
     std::ostringstream ss;
     ss << in.rdbuf();
     return ss.str();
 }
 
-ToolRun runTool(const std::string& tool, const std::string& args)
-{
+ToolRun runTool(const std::string& tool, const std::string& args) {
     static int counter = 0;
     std::string base = cv::tempfile("secperc_tool") + std::to_string(counter++);
     std::string cmd = "\"" + tool + "\" " + args + " >" + base + ".out 2>" + base + ".err";
@@ -35,27 +33,26 @@ int lines(const std::string& s) { return (int)std::count(s.begin(), s.end(), '\n
 
 #if defined(SECPERC_TOOL_PATH) && defined(SECPERC_SIM_TOOL_PATH) && defined(SEC_TOOL_PATH)
 
-TEST(Secperc_Tools, bad_input_exits_2_with_one_line)
-{
-    for (const std::string& args : {std::string(""), std::string("--scene nope --out /tmp/x"),
-                                    std::string("--scene stacked"), std::string("--random 99 --out /tmp/x"),
-                                    std::string("--scene stacked --action push --out /tmp/x")}) {
+TEST(Secperc_Tools, bad_input_exits_2_with_one_line) {
+    for (const std::string& args :
+         {std::string(""), std::string("--scene nope --out /tmp/x"), std::string("--scene stacked"),
+          std::string("--random 99 --out /tmp/x"), std::string("--scene stacked --action push --out /tmp/x")}) {
         ToolRun r = runTool(SECPERC_SIM_TOOL_PATH, args);
         EXPECT_EQ(r.code, 2) << args;
-        if (!args.empty())
-            EXPECT_EQ(lines(r.err), 1) << args;
+        if (!args.empty()) EXPECT_EQ(lines(r.err), 1) << args;
     }
-    for (const std::string& args : {std::string(""), std::string("juggle"), std::string("sec --sequence /nonexistent --out /tmp/x.yml"),
-                                    std::string("segment --depth /nonexistent.png"), std::string("reason --depth")}) {
+    for (const std::string& args :
+         {std::string(""), std::string("juggle"), std::string("sec --sequence /nonexistent --out /tmp/x.yml"),
+          std::string("segment --depth /nonexistent.png"), std::string("reason --depth")}) {
         ToolRun r = runTool(SECPERC_TOOL_PATH, args);
         EXPECT_EQ(r.code, 2) << args;
         EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
     }
-    EXPECT_NE(runTool(SECPERC_TOOL_PATH, "segment --depth /nonexistent.png").err.find("/nonexistent.png"), std::string::npos);
+    EXPECT_NE(runTool(SECPERC_TOOL_PATH, "segment --depth /nonexistent.png").err.find("/nonexistent.png"),
+              std::string::npos);
 }
 
-TEST(Secperc_Tools, sim_segment_reason_and_no_overwrite)
-{
+TEST(Secperc_Tools, sim_segment_reason_and_no_overwrite) {
     std::string dir = secpercTempDir("secperc_sim_scene");
     ASSERT_EQ(runTool(SECPERC_SIM_TOOL_PATH, "--scene two_boxes --out " + dir).code, 0);
     std::string v0 = dir + "/view_0/";
@@ -66,8 +63,8 @@ TEST(Secperc_Tools, sim_segment_reason_and_no_overwrite)
     EXPECT_EQ(again.code, 2);
     EXPECT_NE(again.err.find("not empty"), std::string::npos);
     EXPECT_EQ(slurpFile(dir + "/ground_truth.yml"), before);  // nothing overwritten
-    std::string frame = "--depth " + v0 + "00000_depth.png --colour " + v0 + "00000_colour.png --intrinsics " + v0 +
-                        "intrinsics.yml";
+    std::string frame =
+        "--depth " + v0 + "00000_depth.png --colour " + v0 + "00000_colour.png --intrinsics " + v0 + "intrinsics.yml";
     ToolRun seg = runTool(SECPERC_TOOL_PATH, "segment " + frame + " --json --overlay " + dir + "/overlay.png");
     EXPECT_EQ(seg.code, 0) << seg.err;
     EXPECT_NE(seg.out.find("\"segments\""), std::string::npos);
@@ -79,8 +76,7 @@ TEST(Secperc_Tools, sim_segment_reason_and_no_overwrite)
     cv::utils::fs::remove_all(dir);
 }
 
-TEST(Secperc_Tools, perceived_sequence_feeds_sec_show_and_sec_plan)
-{
+TEST(Secperc_Tools, perceived_sequence_feeds_sec_show_and_sec_plan) {
     std::string dir = secpercTempDir("secperc_sim_seq");
     ASSERT_EQ(runTool(SECPERC_SIM_TOOL_PATH, "--action put_on_top --seed 4 --frames-per-phase 3 --out " + dir).code, 0);
     std::string scene = dir + "/perceived.yml";
@@ -92,7 +88,7 @@ TEST(Secperc_Tools, perceived_sequence_feeds_sec_show_and_sec_plan)
     EXPECT_NE(show.out.find("table"), std::string::npos);
     // the perceived end scene: main stands on the secondary; taking it down again is a plan
     ToolRun plan = runTool(SEC_TOOL_PATH, "plan --scene " + scene + " --goal \"take_down object_1 table\" --ontology " +
-                                      cvtest::findDataFile("sec/ontology.yml"));
+                                              cvtest::findDataFile("sec/ontology.yml"));
     EXPECT_NE(plan.code, 2) << plan.err;
     EXPECT_EQ(runTool(SECPERC_TOOL_PATH, "sec --sequence " + dir + "/view_0 --out " + scene).code, 2);  // exists
     ToolRun rec = runTool(SECPERC_TOOL_PATH, "recognise --sequence " + dir + "/view_0 --json");

@@ -26,21 +26,17 @@ struct Sequence {
     cv::sec::RoleBinding roles;
 };
 
-Sequence makeSequence(const Args& args)
-{
+Sequence makeSequence(const Args& args) {
     int sources = args.has("--scene") + args.has("--random") + args.has("--action");
-    if (sources != 1)
-        throw BadInput{"give exactly one of --scene, --random, --action"};
+    if (sources != 1) throw BadInput{"give exactly one of --scene, --random, --action"};
     uint64 seed = (uint64)args.integer("--seed", 1);
     Sequence s;
     if (args.has("--action")) {
         std::vector<std::string> actions = scriptedActions();
         auto it = std::find(actions.begin(), actions.end(), args.str("--action"));
-        if (it == actions.end())
-            throw BadInput{"unknown --action '" + args.str("--action") + "'"};
+        if (it == actions.end()) throw BadInput{"unknown --action '" + args.str("--action") + "'"};
         int fpp = args.integer("--frames-per-phase", 4);
-        if (fpp < 2)
-            throw BadInput{"--frames-per-phase must be >= 2"};
+        if (fpp < 2) throw BadInput{"--frames-per-phase must be >= 2"};
         ActionSequence a = randomActionSequence(seed, (int)(it - actions.begin()), fpp);
         s.frames = a.frames;
         s.relations = a.relations;
@@ -57,8 +53,7 @@ Sequence makeSequence(const Args& args)
         scene = makeTabletopScene(args.str("--scene"));
     } else {
         int n = args.integer("--random", 0);
-        if (n < 1 || n > 12)
-            throw BadInput{"--random must be 1..12 objects"};
+        if (n < 1 || n > 12) throw BadInput{"--random must be 1..12 objects"};
         scene = randomTabletopScene(n, seed);
     }
     s.frames = {scene};
@@ -67,48 +62,57 @@ Sequence makeSequence(const Args& args)
     return s;
 }
 
-void writeGroundTruth(const std::string& file, const Sequence& s, const std::vector<RenderView>& views)
-{
+void writeGroundTruth(const std::string& file, const Sequence& s, const std::vector<RenderView>& views) {
     cv::FileStorage fs(file, cv::FileStorage::WRITE);
     const TabletopScene& first = s.frames.front();
-    fs << "objects" << "[";
+    fs << "objects"
+       << "[";
     for (const SceneObject& o : first.objects) {
-        fs << "{" << "name" << o.name << "shape" << (int)o.solid.shape << "size" << cv::Mat(o.solid.size)
-           << "support" << (int)o.support << "hand" << (int)o.hand << "}";
+        fs << "{"
+           << "name" << o.name << "shape" << (int)o.solid.shape << "size" << cv::Mat(o.solid.size) << "support"
+           << (int)o.support << "hand" << (int)o.hand << "}";
     }
-    fs << "]" << "views" << "[";
+    fs << "]"
+       << "views"
+       << "[";
     for (const RenderView& v : views)
-        fs << "{" << "rotation" << cv::Mat(v.rotation) << "position" << cv::Mat(v.position) << "}";
-    fs << "]" << "frames" << "[";
+        fs << "{"
+           << "rotation" << cv::Mat(v.rotation) << "position" << cv::Mat(v.position) << "}";
+    fs << "]"
+       << "frames"
+       << "[";
     for (size_t f = 0; f < s.frames.size(); ++f) {
         cv::Mat centres((int)first.objects.size(), 3, CV_64F), visible((int)first.objects.size(), 1, CV_32S);
         for (size_t i = 0; i < first.objects.size(); ++i) {
-            for (int k = 0; k < 3; ++k)
-                centres.at<double>((int)i, k) = s.frames[f].objects[i].solid.centre[k];
+            for (int k = 0; k < 3; ++k) centres.at<double>((int)i, k) = s.frames[f].objects[i].solid.centre[k];
             visible.at<int>((int)i) = s.frames[f].objects[i].solid.visible;
         }
-        fs << "{" << "index" << (int)f << "centres" << centres << "visible" << visible << "sem" << "[";
-        for (const std::string& row : s.relations[f].rows())
-            fs << row;
-        fs << "]" << "}";
+        fs << "{"
+           << "index" << (int)f << "centres" << centres << "visible" << visible << "sem"
+           << "[";
+        for (const std::string& row : s.relations[f].rows()) fs << row;
+        fs << "]"
+           << "}";
     }
-    fs << "]" << "keyframes" << "[";
-    for (int k : s.keyframes)
-        fs << k;
+    fs << "]"
+       << "keyframes"
+       << "[";
+    for (int k : s.keyframes) fs << k;
     fs << "]";
     if (!s.action.empty())
-        fs << "action" << s.action << "roles" << "{" << "main" << s.roles.main << "primary" << s.roles.primary
-           << "secondary" << s.roles.secondary << "}";
+        fs << "action" << s.action << "roles"
+           << "{"
+           << "main" << s.roles.main << "primary" << s.roles.primary << "secondary" << s.roles.secondary << "}";
 }
 
-int run(int argc, char** argv)
-{
+int run(int argc, char** argv) {
     if (argc == 1) {
         std::cerr << kUsage;
         return 2;
     }
-    const Args args = Args::fromNames(argc, argv, {"--scene", "--random", "--action", "--seed", "--views", "--frames-per-phase", "--out"},
-                    {"--force", "--no-noise"});
+    const Args args = Args::fromNames(
+        argc, argv, {"--scene", "--random", "--action", "--seed", "--views", "--frames-per-phase", "--out"},
+        {"--force", "--no-noise"});
     if (args.helpRequested()) {
         std::cout << kUsage;
         return 0;
@@ -146,7 +150,6 @@ int run(int argc, char** argv)
 
 }  // namespace
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
     return rv::cli::runMain("secperc_sim", [&] { return run(argc, argv); });
 }

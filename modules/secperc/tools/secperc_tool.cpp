@@ -25,24 +25,19 @@ const char* kUsage =
     "common: --force (overwrite an existing output file). DIR: a secperc_sim view folder (NNNNN_depth.png,\n"
     "NNNNN_colour.png, intrinsics.yml) or a MANIAC folder (NNNNN_pc.pcd). Exit: 0 ok, 1 no result, 2 bad input.\n";
 
-RgbdFrame readSingleFrame(const Args& a)
-{
-    if (a.has("--pcd"))
-        return readPcd(a.str("--pcd"));
+RgbdFrame readSingleFrame(const Args& a) {
+    if (a.has("--pcd")) return readPcd(a.str("--pcd"));
     return readDepthFrame(a.required("--depth"), a.str("--colour"), a.str("--intrinsics"));
 }
 
 /** Feeds every frame of a sequence folder (secperc_sim or MANIAC layout) to @p perception. */
-void runSequence(const Args& a, SecPerception& perception)
-{
+void runSequence(const Args& a, SecPerception& perception) {
     std::string dir = a.required("--sequence");
-    if (!cv::utils::fs::isDirectory(dir))
-        throw BadInput{"sequence folder not found: " + dir};
+    if (!cv::utils::fs::isDirectory(dir)) throw BadInput{"sequence folder not found: " + dir};
     std::vector<cv::String> pcds;
     cv::utils::fs::glob(dir, "*_pc.pcd", pcds, false, false);
     if (!pcds.empty()) {
-        for (int i : listManiacFrames(dir))
-            perception.process(readManiacFrame(dir, i));
+        for (int i : listManiacFrames(dir)) perception.process(readManiacFrame(dir, i));
         return;
     }
     std::string intrinsics = a.str("--intrinsics", dir + "/intrinsics.yml");
@@ -52,24 +47,18 @@ void runSequence(const Args& a, SecPerception& perception)
     }
 }
 
-void writeVec(rv::JsonWriter& j, const cv::Vec3d& v)
-{
-    j.beginArray().value(v[0]).value(v[1]).value(v[2]).endArray();
-}
+void writeVec(rv::JsonWriter& j, const cv::Vec3d& v) { j.beginArray().value(v[0]).value(v[1]).value(v[2]).endArray(); }
 
-std::string vec(const cv::Vec3d& v)
-{
+std::string vec(const cv::Vec3d& v) {
     char buf[96];
     std::snprintf(buf, sizeof(buf), "[%.4f, %.4f, %.4f]", v[0], v[1], v[2]);
     return buf;
 }
 
-int segment(const Args& a)
-{
+int segment(const Args& a) {
     RgbdFrame frame = readSingleFrame(a);
     checkOrganizedFrame(frame, "input frame");
-    if (a.has("--overlay"))
-        refuseExistingFile(a.str("--overlay"), a.flag("--force"));
+    if (a.has("--overlay")) refuseExistingFile(a.str("--overlay"), a.flag("--force"));
     SupportPlane plane = fitSupportPlane(frame.points);
     cv::Mat labels = segmentObjects(frame.points, frame.colour, plane.mask);
     double maxLabel = 0;
@@ -87,25 +76,23 @@ int segment(const Args& a)
                         vec(cv::Vec3d(c[0], c[1], c[2])).c_str());
     }
     js.endArray().endObject();
-    if (a.flag("--json"))
-        std::printf("%s\n", js.str().c_str());
+    if (a.flag("--json")) std::printf("%s\n", js.str().c_str());
     if (a.has("--overlay")) {
         cv::Mat vis = frame.colour.clone();
         for (int l = 1; l <= (int)maxLabel; ++l) {
             cv::RNG rng(l * 7919);
-            cv::Mat colour(vis.size(), CV_8UC3, cv::Scalar(rng.uniform(60, 255), rng.uniform(60, 255), rng.uniform(60, 255)));
+            cv::Mat colour(vis.size(), CV_8UC3,
+                           cv::Scalar(rng.uniform(60, 255), rng.uniform(60, 255), rng.uniform(60, 255)));
             cv::Mat blended;
             cv::addWeighted(vis, 0.4, colour, 0.6, 0, blended);
             blended.copyTo(vis, labels == l);
         }
-        if (!cv::imwrite(a.str("--overlay"), vis))
-            throw BadInput{"cannot write " + a.str("--overlay")};
+        if (!cv::imwrite(a.str("--overlay"), vis)) throw BadInput{"cannot write " + a.str("--overlay")};
     }
     return maxLabel > 0 ? 0 : 1;
 }
 
-int sec(const Args& a)
-{
+int sec(const Args& a) {
     std::string out = a.required("--out");
     refuseExistingFile(out, a.flag("--force"));
     SecPerception perception;
@@ -118,19 +105,16 @@ int sec(const Args& a)
     std::string text = cv::sec::formatScene(scene);
     std::ostringstream extra;
     extra << "chain_objects:\n";
-    for (const std::string& n : perception.objectNames())
-        extra << "   - " << n << "\n";
+    for (const std::string& n : perception.objectNames()) extra << "   - " << n << "\n";
     extra << "chain:\n";
     for (int k = 0; k < chain.length(); ++k) {
         extra << "   - { frame: " << keys[k] << ", sem: [";
         std::vector<std::string> rows = chain.sem(k).rows();
-        for (size_t r = 0; r < rows.size(); ++r)
-            extra << (r ? ", " : " ") << "\"" << rows[r] << "\"";
+        for (size_t r = 0; r < rows.size(); ++r) extra << (r ? ", " : " ") << "\"" << rows[r] << "\"";
         extra << " ] }\n";
     }
     std::ofstream f(out);
-    if (!f)
-        throw BadInput{"cannot write " + out};
+    if (!f) throw BadInput{"cannot write " + out};
     f << text << extra.str();
     f.close();
     if (a.flag("--json")) {
@@ -142,15 +126,13 @@ int sec(const Args& a)
         j.endArray().key("out").value(out).endObject();
         std::printf("%s\n", j.str().c_str());
     } else {
-        for (const std::string& line : chain.shortForm())
-            std::printf("%s\n", line.c_str());
+        for (const std::string& line : chain.shortForm()) std::printf("%s\n", line.c_str());
         std::printf("%d keyframes, scene written to %s\n", chain.length(), out.c_str());
     }
     return 0;
 }
 
-int recognise(const Args& a)
-{
+int recognise(const Args& a) {
     cv::sec::Ontology ontology =
         cv::sec::Ontology::load(a.str("--ontology", std::string(SECPERC_DEFAULT_DATA_DIR) + "/sec/ontology.yml"));
     SecPerception perception;
@@ -169,17 +151,24 @@ int recognise(const Args& a)
     auto name = [&](int id) { return id < 0 ? std::string() : names[id]; };
     if (a.flag("--json"))
         std::printf("%s\n", rv::JsonWriter()
-                                 .beginObject()
-                                 .key("status").value("ok")
-                                 .key("action").value(r[0].action)
-                                 .key("main").value(name(r[0].roles.main))
-                                 .key("primary").value(name(r[0].roles.primary))
-                                 .key("secondary").value(name(r[0].roles.secondary))
-                                 .key("similarity").value(r[0].similarity, 3)
-                                 .key("afforded").value(r[0].afforded)
-                                 .endObject()
-                                 .str()
-                                 .c_str());
+                                .beginObject()
+                                .key("status")
+                                .value("ok")
+                                .key("action")
+                                .value(r[0].action)
+                                .key("main")
+                                .value(name(r[0].roles.main))
+                                .key("primary")
+                                .value(name(r[0].roles.primary))
+                                .key("secondary")
+                                .value(name(r[0].roles.secondary))
+                                .key("similarity")
+                                .value(r[0].similarity, 3)
+                                .key("afforded")
+                                .value(r[0].afforded)
+                                .endObject()
+                                .str()
+                                .c_str());
     else
         std::printf("%s main=%s primary=%s secondary=%s similarity=%.3f\n", r[0].action.c_str(),
                     name(r[0].roles.main).c_str(), name(r[0].roles.primary).c_str(), name(r[0].roles.secondary).c_str(),
@@ -187,22 +176,18 @@ int recognise(const Args& a)
     return 0;
 }
 
-std::vector<cv::Vec3f> pointsOf(const RgbdFrame& frame, const cv::Mat& objects, int id)
-{
+std::vector<cv::Vec3f> pointsOf(const RgbdFrame& frame, const cv::Mat& objects, int id) {
     std::vector<cv::Vec3f> pts;
     for (int v = 0; v < objects.rows; ++v)
         for (int u = 0; u < objects.cols; ++u)
-            if (objects.at<int>(v, u) == id + 1)
-                pts.push_back(frame.points.at<cv::Vec3f>(v, u));
+            if (objects.at<int>(v, u) == id + 1) pts.push_back(frame.points.at<cv::Vec3f>(v, u));
     return pts;
 }
 
-int reason(const Args& a)
-{
+int reason(const Args& a) {
     RgbdFrame frame = readSingleFrame(a);
     std::string mode = a.str("--mode", "improved");
-    if (mode != "thesis" && mode != "improved")
-        throw BadInput{"--mode must be thesis or improved, got '" + mode + "'"};
+    if (mode != "thesis" && mode != "improved") throw BadInput{"--mode must be thesis or improved, got '" + mode + "'"};
     PerceptionParams pp;
     pp.tracker.confirmFrames = 1;  // a single frame: every segment is an object
     SecPerception perception(pp);
@@ -211,9 +196,9 @@ int reason(const Args& a)
     auto idOf = [&](const std::string& key) {
         std::string n = a.required("--" + key);
         for (size_t i = 0; i < names.size(); ++i)
-            if (names[i] == n)
-                return (int)i;
-        throw BadInput{"--" + key + " '" + n + "' is not a perceived object (run secperc segment; names: table, hand, object_1, ...)"};
+            if (names[i] == n) return (int)i;
+        throw BadInput{"--" + key + " '" + n +
+                       "' is not a perceived object (run secperc segment; names: table, hand, object_1, ...)"};
     };
     int ia = idOf("a"), ib = idOf("b");
     ReasoningParams rp;
@@ -236,17 +221,16 @@ int reason(const Args& a)
         std::printf("%s\n", j.str().c_str());
     } else {
         for (const DirectionCone& c : set.forbidden)
-            std::printf("forbidden cone: axis %s, half-angle %.1f deg\n", vec(c.axis).c_str(), c.halfAngle * 180 / CV_PI);
+            std::printf("forbidden cone: axis %s, half-angle %.1f deg\n", vec(c.axis).c_str(),
+                        c.halfAngle * 180 / CV_PI);
         std::printf("largest free cone: axis %s (camera frame), half-angle %.1f deg; free solid angle %.2f sr\n",
                     vec(centre).c_str(), half * 180 / CV_PI, set.freeSolidAngle());
     }
     return half > 0 ? 0 : 1;
 }
 
-int run(int argc, char** argv)
-{
-    if (argc < 2)
-        throw BadInput{"missing subcommand (segment, sec, recognise, reason); run 'secperc --help'"};
+int run(int argc, char** argv) {
+    if (argc < 2) throw BadInput{"missing subcommand (segment, sec, recognise, reason); run 'secperc --help'"};
     std::string cmd = argv[1];
     if (cmd == "--help" || cmd == "-h") {
         std::cout << kUsage;
@@ -254,17 +238,20 @@ int run(int argc, char** argv)
     }
     // each subcommand declares its own options: any other is refused (rv::cli)
     const std::vector<std::string> switches{"--json", "--force"};
-    if (cmd == "segment") return segment(Args::fromNames(argc, argv, {"--depth", "--colour", "--intrinsics", "--pcd", "--overlay"}, switches, 2));
+    if (cmd == "segment")
+        return segment(
+            Args::fromNames(argc, argv, {"--depth", "--colour", "--intrinsics", "--pcd", "--overlay"}, switches, 2));
     if (cmd == "sec") return sec(Args::fromNames(argc, argv, {"--sequence", "--intrinsics", "--out"}, switches, 2));
-    if (cmd == "recognise") return recognise(Args::fromNames(argc, argv, {"--sequence", "--intrinsics", "--ontology"}, switches, 2));
+    if (cmd == "recognise")
+        return recognise(Args::fromNames(argc, argv, {"--sequence", "--intrinsics", "--ontology"}, switches, 2));
     if (cmd == "reason")
-        return reason(Args::fromNames(argc, argv, {"--depth", "--colour", "--intrinsics", "--pcd", "--a", "--b", "--mode"}, switches, 2));
+        return reason(Args::fromNames(
+            argc, argv, {"--depth", "--colour", "--intrinsics", "--pcd", "--a", "--b", "--mode"}, switches, 2));
     throw BadInput{"unknown subcommand '" + cmd + "' (segment, sec, recognise, reason)"};
 }
 
 }  // namespace
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
     return rv::cli::runMain("secperc", [&] { return run(argc, argv); });
 }

@@ -48,9 +48,7 @@ double norm(cv::InputArray src1, cv::InputArray src2, int normType) {
     return cv::norm(asDoubleRow(a), asDoubleRow(b), normType);
 }
 
-double norm(cv::InputArray src, int normType) {
-    return cv::norm(asDoubleRow(src.getMat()), normType);
-}
+double norm(cv::InputArray src, int normType) { return cv::norm(asDoubleRow(src.getMat()), normType); }
 
 void parseCustomOptions(int argc, char** argv) {
     const std::string key = "--test_data_path=";

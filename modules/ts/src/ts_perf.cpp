@@ -32,10 +32,14 @@ void PrintTo(const MatType& t, std::ostream* os) { *os << cv::typeToString((int)
 void TestBase::Init(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
         std::string v;
-        if (readOption(argv[i], "--perf_min_samples", v)) g_opt.minSamples = (unsigned)std::max(1, std::stoi(v));
-        else if (readOption(argv[i], "--perf_force_samples", v)) g_opt.forceSamples = (unsigned)std::max(1, std::stoi(v));
-        else if (readOption(argv[i], "--perf_time_limit", v)) g_opt.timeLimit = std::stod(v);
-        else if (readOption(argv[i], "--perf_threads", v)) g_opt.threads = std::stoi(v);
+        if (readOption(argv[i], "--perf_min_samples", v))
+            g_opt.minSamples = (unsigned)std::max(1, std::stoi(v));
+        else if (readOption(argv[i], "--perf_force_samples", v))
+            g_opt.forceSamples = (unsigned)std::max(1, std::stoi(v));
+        else if (readOption(argv[i], "--perf_time_limit", v))
+            g_opt.timeLimit = std::stod(v);
+        else if (readOption(argv[i], "--perf_threads", v))
+            g_opt.threads = std::stoi(v);
     }
 }
 

@@ -14,26 +14,26 @@ namespace apps {
 
 /** @brief Closed-loop simulation settings of FlyPi (used by `flypi --simulate` and the bench only). */
 struct FlyPiSimConfig {
-    int imageSize = 480;            //!< rendered omni image (pixels, square)
-    int supersample = 2;            //!< renderer samples per pixel and axis (1 aliases: the VO+EKF then diverges)
-    double cameraRate = 30;         //!< Hz
-    double imuRate = 200;           //!< Hz
-    std::string imuPreset = "good"; //!< noise of the simulated IMU: ideal, good, cheap
-    double settleSeconds = 2.0;     //!< on the floor, motors idle, before the take-off (the EKF's static start)
-    double visionHeight = 0.3;      //!< m: the camera is used once the estimate is this far above the floor
-    double speed = 0.5;             //!< cruise speed (m/s) when the mission gives none
-    double timeoutSeconds = 30;     //!< extra time after the mission's end before the run is called failed
+    int imageSize = 480;                //!< rendered omni image (pixels, square)
+    int supersample = 2;                //!< renderer samples per pixel and axis (1 aliases: the VO+EKF then diverges)
+    double cameraRate = 30;             //!< Hz
+    double imuRate = 200;               //!< Hz
+    std::string imuPreset = "good";     //!< noise of the simulated IMU: ideal, good, cheap
+    double settleSeconds = 2.0;         //!< on the floor, motors idle, before the take-off (the EKF's static start)
+    double visionHeight = 0.3;          //!< m: the camera is used once the estimate is this far above the floor
+    double speed = 0.5;                 //!< cruise speed (m/s) when the mission gives none
+    double timeoutSeconds = 30;         //!< extra time after the mission's end before the run is called failed
     cv::omnisim::QuadrotorParams quad;  //!< the simulated airframe
-    WorldBounds bounds;             //!< where waypoints may lie (the office room)
+    WorldBounds bounds;                 //!< where waypoints may lie (the office room)
 };
 
 /** @brief Everything FlyPi reads from its YAML file (see data/apps/flypi/flypi.yaml for every key). */
 struct FlyPiConfig {
-    std::string calibrationFile;   //!< OCamCalib calib_results.txt ("" = the sequence's, or the simulator's camera)
-    cv::omnivio::OmniVoOptions vo; //!< VO and EKF (useImu, noise densities in vo.ekf.noise, camera-to-body rig)
-    ImuPrefilterOptions epf;       //!< the causal EPF on the IMU
+    std::string calibrationFile;      //!< OCamCalib calib_results.txt ("" = the sequence's, or the simulator's camera)
+    cv::omnivio::OmniVoOptions vo;    //!< VO and EKF (useImu, noise densities in vo.ekf.noise, camera-to-body rig)
+    ImuPrefilterOptions epf;          //!< the causal EPF on the IMU
     FlyPiControllerGains controller;  //!< PID gains and limits
-    FlyPiSimConfig sim;            //!< closed-loop simulation
+    FlyPiSimConfig sim;               //!< closed-loop simulation
 };
 
 /** @brief The defaults: omni_sim's camera rig (Flight::cameraToBody), the 'good' IMU densities, IMU fusion on. */

@@ -9,14 +9,14 @@ namespace apps {
 
 /** @brief Gains and limits of FlyPiController (per world axis x, y, z). */
 struct FlyPiControllerGains {
-    cv::Vec3d kp = cv::Vec3d(3.0, 3.0, 4.0);    //!< 1/s^2: acceleration per metre of position error
-    cv::Vec3d kd = cv::Vec3d(2.8, 2.8, 3.2);    //!< 1/s: acceleration per m/s of velocity error
-    cv::Vec3d ki = cv::Vec3d(0.4, 0.4, 0.8);    //!< 1/s^3: acceleration per metre-second of integrated error
-    double maxIntegral = 0.5;                   //!< m s: the integral of the error is clamped to +-this per axis
-    double maxTiltDeg = 30;                     //!< largest commanded tilt of the thrust axis (degrees)
-    double maxUpAcc = 5.0;                      //!< m/s^2: largest commanded upward acceleration
-    double maxDownAcc = 4.0;                    //!< m/s^2: largest commanded downward acceleration (< g)
-    double gravity = 9.81;                      //!< m/s^2
+    cv::Vec3d kp = cv::Vec3d(3.0, 3.0, 4.0);  //!< 1/s^2: acceleration per metre of position error
+    cv::Vec3d kd = cv::Vec3d(2.8, 2.8, 3.2);  //!< 1/s: acceleration per m/s of velocity error
+    cv::Vec3d ki = cv::Vec3d(0.4, 0.4, 0.8);  //!< 1/s^3: acceleration per metre-second of integrated error
+    double maxIntegral = 0.5;                 //!< m s: the integral of the error is clamped to +-this per axis
+    double maxTiltDeg = 30;                   //!< largest commanded tilt of the thrust axis (degrees)
+    double maxUpAcc = 5.0;                    //!< m/s^2: largest commanded upward acceleration
+    double maxDownAcc = 4.0;                  //!< m/s^2: largest commanded downward acceleration (< g)
+    double gravity = 9.81;                    //!< m/s^2
     /** @brief Throws StsBadArg naming the first bad field (negative or non-finite gains, limits out of range). */
     void validate() const;
 };
@@ -31,11 +31,11 @@ struct ControlReference {
 
 /** @brief Controller output: the commanded acceleration and the thrust + attitude that realise it. */
 struct ControlOutput {
-    cv::Vec3d acceleration;           //!< commanded world acceleration after the limits (m/s^2, without gravity)
-    double thrust = 0;                //!< mass-normalised collective thrust along body z (m/s^2)
+    cv::Vec3d acceleration;  //!< commanded world acceleration after the limits (m/s^2, without gravity)
+    double thrust = 0;       //!< mass-normalised collective thrust along body z (m/s^2)
     cv::Matx33d attitude = cv::Matx33d::eye();  //!< commanded body-to-world rotation (body z on the thrust)
-    bool saturated = false;           //!< a limit (tilt or vertical) was active
-    cv::Vec3d integral;               //!< the integrated position error (m s) after this update
+    bool saturated = false;                     //!< a limit (tilt or vertical) was active
+    cv::Vec3d integral;                         //!< the integrated position error (m s) after this update
 };
 
 /** @brief PID position controller with yaw for a quadrotor (FlyPi, thesis 2.1.2): a = a_ref + kp (p_ref - p)

@@ -22,7 +22,8 @@ public:
     /** @brief start: where the flight starts (e.g. on the floor below the first waypoint) with its yaw (rad);
     speed (m/s, > 0) is used when the mission gives none. Throws StsBadArg for a mission without waypoints or
     non-finite input. */
-    MissionPath(const Mission& mission, const cv::Vec3d& start, double startYaw, double speed, double minLegSeconds = 1.0);
+    MissionPath(const Mission& mission, const cv::Vec3d& start, double startYaw, double speed,
+                double minLegSeconds = 1.0);
 
     /** @brief Reference at time t (s from the start; before 0 the start, after duration() the last waypoint). */
     ControlReference at(double t) const;

@@ -23,17 +23,17 @@ struct FlyPiTiming {
 
 /** @brief The pipeline's answer to one frame. */
 struct FlyPiFrameResult {
-    double t = 0;                        //!< frame time (s)
-    bool valid = false;                  //!< the poses hold an estimate (finite); false e.g. before the IMU start
+    double t = 0;                          //!< frame time (s)
+    bool valid = false;                    //!< the poses hold an estimate (finite); false e.g. before the IMU start
     cv::omnieval::StampedPose cameraPose;  //!< camera-to-world (metres with the IMU fused)
     cv::omnieval::StampedPose bodyPose;    //!< body (IMU) to world
-    cv::Vec3d velocity;                  //!< body velocity in the world (m/s; EKF with the IMU, else differenced)
-    cv::Matx66d covariance;              //!< camera rotation (rad) then position (m), as OmniVisualOdometry gives it
+    cv::Vec3d velocity;                    //!< body velocity in the world (m/s; EKF with the IMU, else differenced)
+    cv::Matx66d covariance;                //!< camera rotation (rad) then position (m), as OmniVisualOdometry gives it
     cv::omnivio::VoState voState = cv::omnivio::VoState::INITIALIZING;  //!< tracking state after this frame
-    bool fusingImu = false;              //!< the EKF fuses the IMU (false before the static start or after abandon)
-    int tracks = 0;                      //!< live feature tracks
-    FlyPiTiming timing;                  //!< stage timing
-    std::string events;                  //!< the VO's events of this frame ("" if none)
+    bool fusingImu = false;  //!< the EKF fuses the IMU (false before the static start or after abandon)
+    int tracks = 0;          //!< live feature tracks
+    FlyPiTiming timing;      //!< stage timing
+    std::string events;      //!< the VO's events of this frame ("" if none)
 };
 
 /** @brief FlyPi's estimator of thesis Fig. 2.7, ROS-free and without file I/O (the ROS node and the file-mode

@@ -21,10 +21,12 @@ uint32_t floatFieldOffset(const sensor_msgs::PointCloud2& msg, const char* name)
     for (const sensor_msgs::PointField& f : msg.fields) {
         if (f.name != name) continue;
         if (f.datatype != sensor_msgs::PointField::FLOAT32)
-            CV_Error(cv::Error::StsBadArg, cv::format("point cloud message: field %s has datatype %d, not FLOAT32", name, f.datatype));
+            CV_Error(cv::Error::StsBadArg,
+                     cv::format("point cloud message: field %s has datatype %d, not FLOAT32", name, f.datatype));
         if (f.offset + sizeof(float) > msg.point_step)
-            CV_Error(cv::Error::StsBadArg, cv::format("point cloud message: field %s at offset %u does not fit point_step %u",
-                                                      name, f.offset, msg.point_step));
+            CV_Error(cv::Error::StsBadArg,
+                     cv::format("point cloud message: field %s at offset %u does not fit point_step %u", name, f.offset,
+                                msg.point_step));
         return f.offset;
     }
     CV_Error(cv::Error::StsBadArg, cv::format("point cloud message: no field %s", name));
@@ -59,9 +61,10 @@ std::vector<cv::Point3f> fromPointCloud2Msg(const sensor_msgs::PointCloud2& msg)
     if (msg.is_bigendian) CV_Error(cv::Error::StsBadArg, "point cloud message: big-endian data is not supported");
     const uint32_t ox = floatFieldOffset(msg, "x"), oy = floatFieldOffset(msg, "y"), oz = floatFieldOffset(msg, "z");
     if ((uint64_t)msg.row_step * msg.height != msg.data.size() || (uint64_t)msg.point_step * msg.width > msg.row_step)
-        CV_Error(cv::Error::StsBadArg, cv::format("point cloud message: %zu data bytes do not match %u rows of %u bytes "
-                                                  "(%u points of %u bytes)", msg.data.size(), msg.height, msg.row_step,
-                                                  msg.width, msg.point_step));
+        CV_Error(cv::Error::StsBadArg,
+                 cv::format("point cloud message: %zu data bytes do not match %u rows of %u bytes "
+                            "(%u points of %u bytes)",
+                            msg.data.size(), msg.height, msg.row_step, msg.width, msg.point_step));
     std::vector<cv::Point3f> points;
     points.reserve((size_t)msg.width * msg.height);
     for (uint32_t r = 0; r < msg.height; ++r)

@@ -18,7 +18,8 @@ geometry_msgs::Vector3 toVector3(const cv::Vec3d& v) {
 cv::Vec3d finiteVector(const geometry_msgs::Vector3& m, const char* field) {
     const cv::Vec3d v(m.x, m.y, m.z);
     if (!(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2])))
-        CV_Error(cv::Error::StsBadArg, cv::format("imu message: %s (%g, %g, %g) is not finite", field, v[0], v[1], v[2]));
+        CV_Error(cv::Error::StsBadArg,
+                 cv::format("imu message: %s (%g, %g, %g) is not finite", field, v[0], v[1], v[2]));
     return v;
 }
 

@@ -11,7 +11,8 @@ using cv::omnieval::StampedPose;
 namespace {
 void requireFinite(const StampedPose& p, const char* what) {
     const cv::Quatd& q = p.orientation;
-    bool ok = std::isfinite(p.t) && std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
+    bool ok =
+        std::isfinite(p.t) && std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
     for (int i = 0; i < 3; ++i) ok = ok && std::isfinite(p.position[i]);
     if (!ok) CV_Error(cv::Error::StsBadArg, cv::format("%s: pose at t=%g is not finite", what, p.t));
 }
@@ -19,7 +20,8 @@ void requireFinite(const StampedPose& p, const char* what) {
 
 RosCovariance toRosCovariance(const cv::Matx66d& cov, const cv::Matx33d& R) {
     for (int i = 0; i < 36; ++i)
-        if (!std::isfinite(cov.val[i])) CV_Error(cv::Error::StsBadArg, cv::format("covariance entry %d is %g", i, cov.val[i]));
+        if (!std::isfinite(cov.val[i]))
+            CV_Error(cv::Error::StsBadArg, cv::format("covariance entry %d is %g", i, cov.val[i]));
     // ours: [rotation (body) | position]; ROS: [position | rotation], both in the parent frame.
     cv::Matx66d T = cv::Matx66d::zeros();  // ros = T * ours
     for (int i = 0; i < 3; ++i)
@@ -47,7 +49,8 @@ geometry_msgs::Pose toPoseMsg(const StampedPose& pose) {
     return m;
 }
 
-geometry_msgs::PoseWithCovarianceStamped toPoseWithCovarianceMsg(const StampedPose& pose, const RosCovariance& covariance,
+geometry_msgs::PoseWithCovarianceStamped toPoseWithCovarianceMsg(const StampedPose& pose,
+                                                                 const RosCovariance& covariance,
                                                                  const std::string& frameId) {
     requireFinite(pose, "pose message");
     geometry_msgs::PoseWithCovarianceStamped m;

@@ -18,7 +18,8 @@ double jointVelocity(const sensor_msgs::JointState& msg, const char* joint) {
             CV_Error(cv::Error::StsBadArg, cv::format("joint_state message: %zu names but %zu velocities",
                                                       msg.name.size(), msg.velocity.size()));
         if (!std::isfinite(msg.velocity[i]))
-            CV_Error(cv::Error::StsBadArg, cv::format("joint_state message: velocity of %s is %g", joint, msg.velocity[i]));
+            CV_Error(cv::Error::StsBadArg,
+                     cv::format("joint_state message: velocity of %s is %g", joint, msg.velocity[i]));
         return msg.velocity[i];
     }
     CV_Error(cv::Error::StsBadArg, cv::format("joint_state message: no joint named %s", joint));

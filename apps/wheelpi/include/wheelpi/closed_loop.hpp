@@ -10,18 +10,18 @@ namespace apps {
 
 /** @brief Outcome of a closed-loop WheelPi run. */
 struct ClosedLoopResult {
-    bool finished = false;          //!< the route follower reached the last waypoint within maxDuration
-    double duration = 0;            //!< simulated seconds
-    double pathLength = 0;          //!< true path length (m)
-    double crossTrackRms = 0;       //!< true body position against the commanded route, RMS over frames (m)
-    double crossTrackMax = 0;       //!< ... maximum (m)
-    double goalError = 0;           //!< true final position against the last waypoint (m)
-    double estimateFinalError = 0;  //!< estimated against true final body position (m)
-    double renderSeconds = 0;       //!< wall time of the renderer
-    int wheelUpdates = 0;           //!< wheel samples fused into the EKF (WheelPiPipeline::wheelUpdates)
-    int wheelRejected = 0;          //!< ... of which the chi-square gate rejected
-    cv::omnieval::Trajectory estimate;  //!< estimated camera poses of the frames (world frame), valid ones only
-    cv::omnieval::Trajectory truth;     //!< true camera poses of all frames
+    bool finished = false;                //!< the route follower reached the last waypoint within maxDuration
+    double duration = 0;                  //!< simulated seconds
+    double pathLength = 0;                //!< true path length (m)
+    double crossTrackRms = 0;             //!< true body position against the commanded route, RMS over frames (m)
+    double crossTrackMax = 0;             //!< ... maximum (m)
+    double goalError = 0;                 //!< true final position against the last waypoint (m)
+    double estimateFinalError = 0;        //!< estimated against true final body position (m)
+    double renderSeconds = 0;             //!< wall time of the renderer
+    int wheelUpdates = 0;                 //!< wheel samples fused into the EKF (WheelPiPipeline::wheelUpdates)
+    int wheelRejected = 0;                //!< ... of which the chi-square gate rejected
+    cv::omnieval::Trajectory estimate;    //!< estimated camera poses of the frames (world frame), valid ones only
+    cv::omnieval::Trajectory truth;       //!< true camera poses of all frames
     std::vector<WheelPiEstimate> frames;  //!< per-frame estimates (world frame)
 };
 

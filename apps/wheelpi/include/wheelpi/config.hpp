@@ -12,14 +12,14 @@ namespace apps {
 
 /** @brief The closed-loop simulation of wheelpi --simulate (what the simulator renders and how the robot is driven). */
 struct WheelPiSimulation {
-    std::string scene = "urban_canyon";   //!< urban_canyon or indoor (omnisim scenes with a ground)
-    int seed = 0;                          //!< scene textures, sensor noise
-    std::string imuPreset = "good";        //!< IMU noise of the simulated IMU (ideal, good, cheap)
-    int imageSize = 320;                   //!< omni image side (pixels)
-    int supersample = 1;                   //!< renderer samples per pixel and axis
-    double cameraRate = 15;                //!< frames per second
-    double controlRate = 50;               //!< controller updates per second
-    double maxDuration = 600;              //!< simulated seconds before the mission counts as failed
+    std::string scene = "urban_canyon";          //!< urban_canyon or indoor (omnisim scenes with a ground)
+    int seed = 0;                                //!< scene textures, sensor noise
+    std::string imuPreset = "good";              //!< IMU noise of the simulated IMU (ideal, good, cheap)
+    int imageSize = 320;                         //!< omni image side (pixels)
+    int supersample = 1;                         //!< renderer samples per pixel and axis
+    double cameraRate = 15;                      //!< frames per second
+    double controlRate = 50;                     //!< controller updates per second
+    double maxDuration = 600;                    //!< simulated seconds before the mission counts as failed
     cv::omnisim::GroundVehicleOptions vehicle;   //!< the robot's dynamics and skid
     cv::omnisim::WheelEncoderOptions encoder;    //!< encoder rate, resolution, slip, noise
     cv::omnisim::RouteFollowerOptions follower;  //!< pure pursuit (cruiseSpeed from the mission's speed if given)
@@ -27,9 +27,9 @@ struct WheelPiSimulation {
 
 /** @brief Everything a WheelPi config file sets. */
 struct WheelPiConfig {
-    WheelPiOptions estimator;          //!< sensors, VO, wheel fusion
-    std::string imuNoise = "good";     //!< EKF IMU noise preset (a sequence's imu0/sensor.yaml takes precedence)
-    WheelPiSimulation simulation;      //!< --simulate only
+    WheelPiOptions estimator;       //!< sensors, VO, wheel fusion
+    std::string imuNoise = "good";  //!< EKF IMU noise preset (a sequence's imu0/sensor.yaml takes precedence)
+    WheelPiSimulation simulation;   //!< --simulate only
 };
 
 /** @brief Reads a WheelPi YAML config (every key optional; data/apps/wheelpi/wheelpi.yaml lists them all):

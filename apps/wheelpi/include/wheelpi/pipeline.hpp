@@ -14,11 +14,11 @@ namespace apps {
 
 /** @brief Which sensors the WheelPi estimator uses (the rows of the WheelPi table). */
 enum class WheelPiSensors {
-    WHEELS,  //!< dead reckoning from the wheel encoders alone (omnivio::WheelOdometry)
+    WHEELS,      //!< dead reckoning from the wheel encoders alone (omnivio::WheelOdometry)
     WHEELS_IMU,  //!< the error-state EKF with the IMU and the wheel measurements, no vision
-    VO,      //!< omni visual odometry alone: poses in the VO's own (unknown) scale
-    VO_IMU,  //!< visual odometry fused with the IMU in the error-state EKF (metric)
-    ALL      //!< VO + IMU + the wheels' body-velocity, non-holonomic and planar constraints in the same EKF
+    VO,          //!< omni visual odometry alone: poses in the VO's own (unknown) scale
+    VO_IMU,      //!< visual odometry fused with the IMU in the error-state EKF (metric)
+    ALL          //!< VO + IMU + the wheels' body-velocity, non-holonomic and planar constraints in the same EKF
 };
 
 /** @brief Parses "wheels", "wheels+imu", "vo", "vo+imu" or "all"; throws StsBadArg naming the value otherwise. */
@@ -37,9 +37,9 @@ cv::omnivio::OmniVoOptions groundVoOptions();
 
 /** @brief Options of WheelPiPipeline; validate() names the first bad field. */
 struct WheelPiOptions {
-    WheelPiSensors sensors = WheelPiSensors::ALL;  //!< sensor combination
+    WheelPiSensors sensors = WheelPiSensors::ALL;       //!< sensor combination
     cv::omnivio::OmniVoOptions vo = groundVoOptions();  //!< visual odometry and EKF (vo.useImu is set from sensors)
-    cv::omnivio::WheelFusionOptions wheels;        //!< wheel geometry and measurement noise
+    cv::omnivio::WheelFusionOptions wheels;             //!< wheel geometry and measurement noise
     double maxWheelGap = 0.2;  //!< seconds; a longer pause between wheel samples is counted (wheelGaps())
 
     /** @brief Throws StsBadArg naming the first bad field (and the nested options' own checks). */
@@ -48,22 +48,22 @@ struct WheelPiOptions {
 
 /** @brief Per-frame wall time of the pipeline stages (milliseconds). */
 struct WheelPiTiming {
-    double voMs = 0;       //!< OmniVisualOdometry::feedImage (features, flow, motion, EKF update)
-    double wheelsMs = 0;   //!< wheel fusion since the previous frame (EKF updates or dead reckoning)
-    double totalMs = 0;    //!< feedImage() plus the wheel work since the previous frame
+    double voMs = 0;      //!< OmniVisualOdometry::feedImage (features, flow, motion, EKF update)
+    double wheelsMs = 0;  //!< wheel fusion since the previous frame (EKF updates or dead reckoning)
+    double totalMs = 0;   //!< feedImage() plus the wheel work since the previous frame
 };
 
 /** @brief What the pipeline estimates after a frame. */
 struct WheelPiEstimate {
-    double t = 0;                       //!< frame time (s)
-    bool valid = false;                 //!< pose holds an estimate
-    cv::omnieval::StampedPose camera;   //!< camera-to-odometry-frame pose (metres; VO units for WheelPiSensors::VO)
-    cv::omnieval::StampedPose body;     //!< body (IMU, axle centre) pose in the odometry frame
-    cv::Vec3d velocity;                 //!< body velocity in the odometry frame (m/s; 0 if unknown)
-    cv::Matx66d covariance;             //!< camera rotation (rad^2, camera frame) then position; zero if unknown
-    std::string state;                  //!< "initializing", "tracking", "lost", "dead-reckoning", "no-wheels"
-    std::string events;                 //!< the VO's events of the frame and the pipeline's notes
-    WheelPiTiming timing;               //!< stage timing
+    double t = 0;                      //!< frame time (s)
+    bool valid = false;                //!< pose holds an estimate
+    cv::omnieval::StampedPose camera;  //!< camera-to-odometry-frame pose (metres; VO units for WheelPiSensors::VO)
+    cv::omnieval::StampedPose body;    //!< body (IMU, axle centre) pose in the odometry frame
+    cv::Vec3d velocity;                //!< body velocity in the odometry frame (m/s; 0 if unknown)
+    cv::Matx66d covariance;            //!< camera rotation (rad^2, camera frame) then position; zero if unknown
+    std::string state;                 //!< "initializing", "tracking", "lost", "dead-reckoning", "no-wheels"
+    std::string events;                //!< the VO's events of the frame and the pipeline's notes
+    WheelPiTiming timing;              //!< stage timing
 };
 
 /** @brief The WheelPi estimator (thesis 2.2.1's wheeled robot with the omni camera and IMU, issue #13): ROS-free,
@@ -80,7 +80,8 @@ dead reckoning. bodyPoseNow() is the freshest estimate for a controller between 
 class WheelPiPipeline {
 public:
     /** @brief The camera is copied; mask optional (the camera's valid area otherwise). Validates the options. */
-    WheelPiPipeline(const cv::omnicam::CameraModel& camera, const WheelPiOptions& options, const cv::Mat& mask = cv::Mat());
+    WheelPiPipeline(const cv::omnicam::CameraModel& camera, const WheelPiOptions& options,
+                    const cv::Mat& mask = cv::Mat());
     ~WheelPiPipeline();
 
     /** @brief An IMU sample; ignored unless the sensors include the IMU. Times must increase (StsBadArg). */

@@ -14,12 +14,12 @@ namespace apps {
 /** @brief One sensor reading of the simulated robot, in time order. */
 struct SimulatedReading {
     enum Kind { IMU, WHEELS, FRAME };
-    Kind kind = IMU;                          //!< which members hold the data
-    double t = 0;                             //!< time (s)
-    cv::omnidata::ImuSample imu;              //!< IMU
-    cv::omnidata::WheelSample wheels;         //!< WHEELS
-    cv::Mat image;                            //!< FRAME: rendered from the true camera pose
-    cv::omnieval::StampedPose cameraTruth;    //!< FRAME: the true camera-to-world pose
+    Kind kind = IMU;                        //!< which members hold the data
+    double t = 0;                           //!< time (s)
+    cv::omnidata::ImuSample imu;            //!< IMU
+    cv::omnidata::WheelSample wheels;       //!< WHEELS
+    cv::Mat image;                          //!< FRAME: rendered from the true camera pose
+    cv::omnieval::StampedPose cameraTruth;  //!< FRAME: the true camera-to-world pose
 };
 
 /** @brief The simulated WheelPi robot: a GroundVehicle in an omnisim scene with the omni camera (rendered from

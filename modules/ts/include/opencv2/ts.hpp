@@ -55,14 +55,14 @@ using std::vector;
 #define EXPECT_MAT_NEAR(m1, m2, eps) EXPECT_LE(cvtest::norm(m1, m2, cv::NORM_INF), (double)(eps))
 #define ASSERT_MAT_NEAR(m1, m2, eps) ASSERT_LE(cvtest::norm(m1, m2, cv::NORM_INF), (double)(eps))
 
-#define CV_TEST_MAIN(resourcesdir, ...)                         \
-    int main(int argc, char** argv) {                           \
-        ::testing::InitGoogleTest(&argc, argv);                 \
-        ::cvtest::parseCustomOptions(argc, argv);               \
-        __VA_ARGS__;                                            \
+#define CV_TEST_MAIN(resourcesdir, ...)                                    \
+    int main(int argc, char** argv) {                                      \
+        ::testing::InitGoogleTest(&argc, argv);                            \
+        ::cvtest::parseCustomOptions(argc, argv);                          \
+        __VA_ARGS__;                                                       \
         ::testing::AddGlobalTestEnvironment(new ::testing::Environment()); \
-        ::cvtest::testSetUp();                                  \
-        return RUN_ALL_TESTS();                                 \
+        ::cvtest::testSetUp();                                             \
+        return RUN_ALL_TESTS();                                            \
     }
 
 #endif

@@ -39,8 +39,8 @@ class OdometryCsv {
 public:
     OdometryCsv();
     /** @brief One row: body pose, world velocity, 1-sigma of the position (metres; 0 if unknown), validity, state. */
-    void add(const cv::omnieval::StampedPose& pose, const cv::Vec3d& velocity, const cv::Vec3d& positionSigma, bool valid,
-             const std::string& state);
+    void add(const cv::omnieval::StampedPose& pose, const cv::Vec3d& velocity, const cv::Vec3d& positionSigma,
+             bool valid, const std::string& state);
     const CsvTable& table() const { return table_; }
 
 private:

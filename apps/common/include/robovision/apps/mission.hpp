@@ -22,10 +22,10 @@ struct WorldBounds {
 
 /** @brief One goal of a mission. */
 struct Waypoint {
-    cv::Vec3d position;        //!< goal position in the world (metres)
-    double yawDeg = 0;         //!< goal heading (degrees, about world z, 0 = along x)
-    double hoverSeconds = 0;   //!< time to stay at the goal once reached
-    double tolerance = 0.1;    //!< the goal counts as reached within this distance (metres)
+    cv::Vec3d position;       //!< goal position in the world (metres)
+    double yawDeg = 0;        //!< goal heading (degrees, about world z, 0 = along x)
+    double hoverSeconds = 0;  //!< time to stay at the goal once reached
+    double tolerance = 0.1;   //!< the goal counts as reached within this distance (metres)
 };
 
 /** @brief A mission: waypoints flown (or driven) in order. */

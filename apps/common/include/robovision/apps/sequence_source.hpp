@@ -14,10 +14,10 @@ namespace apps {
 /** @brief One item of a recorded run, in time order. */
 struct SourceEvent {
     enum Kind { IMU, FRAME };
-    Kind kind = IMU;                    //!< which member holds the data
-    cv::omnidata::ImuSample imu;        //!< the sample (kind IMU)
-    size_t frameIndex = 0;              //!< index into sequence().frames (kind FRAME)
-    double t = 0;                       //!< timestamp (s)
+    Kind kind = IMU;              //!< which member holds the data
+    cv::omnidata::ImuSample imu;  //!< the sample (kind IMU)
+    size_t frameIndex = 0;        //!< index into sequence().frames (kind FRAME)
+    double t = 0;                 //!< timestamp (s)
 };
 
 /** @brief Replays a sequence folder (omnidata::OmniSequence in the Multi-FoV layout, omni_sim's output, with

@@ -12,8 +12,8 @@ namespace ros_bridge {
 /** @brief sensor_msgs/Imu of a sample: angular_velocity = gyro (rad/s), linear_acceleration = specific force
 (m/s^2), stamp = sample.t. The message carries no orientation: orientation_covariance[0] = -1 (the ROS
 convention for "not provided"); the other covariances are diagonal with the given variances (0 = unknown). */
-sensor_msgs::Imu toImuMsg(const cv::omnidata::ImuSample& sample, const std::string& frameId,
-                          double gyroVariance = 0, double accVariance = 0);
+sensor_msgs::Imu toImuMsg(const cv::omnidata::ImuSample& sample, const std::string& frameId, double gyroVariance = 0,
+                          double accVariance = 0);
 
 /** @brief The sample of a message (t = header.stamp in seconds). Throws StsBadArg naming the field for a
 non-finite angular velocity or acceleration. */

@@ -32,8 +32,8 @@ public:
 
     /** @brief One estimate at the stamp of its frame: the body-to-odom pose, its covariance in the ROS order
     (toRosCovariance), and the camera-to-body transform (sent once, as static TF). */
-    void publishPose(const ros::Time& stamp, const cv::omnieval::StampedPose& bodyToOdom, const RosCovariance& covariance,
-                     const cv::omnieval::StampedPose& cameraToBody);
+    void publishPose(const ros::Time& stamp, const cv::omnieval::StampedPose& bodyToOdom,
+                     const RosCovariance& covariance, const cv::omnieval::StampedPose& cameraToBody);
     /** @brief The map in the odom frame. */
     void publishCloud(const std::vector<cv::Point3f>& points, const ros::Time& stamp);
     /** @brief Whether anyone listens to the map (converting it is then worth it). */

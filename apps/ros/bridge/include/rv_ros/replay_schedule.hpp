@@ -15,9 +15,9 @@ namespace ros_bridge {
 /** @brief One message to publish: which stream and the index of the item in it. */
 struct ReplayEvent {
     enum Stream { IMAGE, IMU, WHEELS };
-    double t = 0;          //!< sequence time (s)
+    double t = 0;  //!< sequence time (s)
     Stream stream = IMAGE;
-    size_t index = 0;      //!< frame index (OmniSequence::frames), IMU sample or wheel sample index
+    size_t index = 0;  //!< frame index (OmniSequence::frames), IMU sample or wheel sample index
 };
 
 /** @brief Merges the frames that have an image, the IMU samples and the wheel samples into one list sorted by

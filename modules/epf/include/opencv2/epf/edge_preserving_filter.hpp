@@ -30,9 +30,9 @@ enum EpfMode {
 
 /** Shape of the subwindow (thesis 2.2.2: rectangular, disc-shaped and Gaussian-shaped were tried). */
 enum EpfWindowShape {
-    EPF_WINDOW_RECT = 0,      //!< all elements of the k x l (x ...) box, equal weight
-    EPF_WINDOW_DISC = 1,      //!< elements inside the ellipsoid inscribed in the box, equal weight
-    EPF_WINDOW_GAUSSIAN = 2   //!< the box, weighted by a Gaussian with sigma = size / 4 per axis
+    EPF_WINDOW_RECT = 0,     //!< all elements of the k x l (x ...) box, equal weight
+    EPF_WINDOW_DISC = 1,     //!< elements inside the ellipsoid inscribed in the box, equal weight
+    EPF_WINDOW_GAUSSIAN = 2  //!< the box, weighted by a Gaussian with sigma = size / 4 per axis
 };
 
 /** All parameters of the filter. Defaults follow the thesis where it gives one. */
@@ -135,7 +135,7 @@ public:
 
 /** Creates the filter; parameters are validated here and again against each input in apply(). */
 CV_EXPORTS_W Ptr<EdgePreservingFilter> createEdgePreservingFilter(
-        const EdgePreservingParams& params = EdgePreservingParams());
+    const EdgePreservingParams& params = EdgePreservingParams());
 
 //! @}
 

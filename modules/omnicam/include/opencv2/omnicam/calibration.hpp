@@ -13,13 +13,13 @@ namespace omnicam {
 
 /** @brief Result of calibratePolynomialCamera(). */
 struct CV_EXPORTS PolynomialCalibration {
-    Ptr<PolynomialCamera> camera;  //!< calibrated model (inverse polynomial fitted to 0.04 px)
-    std::vector<Matx33d> R;        //!< target-to-camera rotation of every view
-    std::vector<Vec3d> t;          //!< target-to-camera translation of every view
-    double rmsPx = 0;              //!< RMS reprojection error over all corners (pixels)
-    double maxPx = 0;              //!< largest reprojection error (pixels)
-    int views = 0;                 //!< views used
-    std::vector<double> viewRmsPx; //!< RMS reprojection error of every view (pixels)
+    Ptr<PolynomialCamera> camera;   //!< calibrated model (inverse polynomial fitted to 0.04 px)
+    std::vector<Matx33d> R;         //!< target-to-camera rotation of every view
+    std::vector<Vec3d> t;           //!< target-to-camera translation of every view
+    double rmsPx = 0;               //!< RMS reprojection error over all corners (pixels)
+    double maxPx = 0;               //!< largest reprojection error (pixels)
+    int views = 0;                  //!< views used
+    std::vector<double> viewRmsPx;  //!< RMS reprojection error of every view (pixels)
 };
 
 /** @brief Calibrates Scaramuzza's polynomial model (thesis Eq. 2.11) from views of a planar target, the way
@@ -38,8 +38,8 @@ angles between measured and predicted rays.
 For a view whose corner ordering was mirrored, R and t refer to the target with y negated.
 Throws StsBadArg for fewer than 2 views, views with fewer than 6 points, size mismatches or non-planar
 object points. */
-CV_EXPORTS PolynomialCalibration calibratePolynomialCamera(const std::vector<std::vector<Point3f> >& objectPoints,
-                                                           const std::vector<std::vector<Point2f> >& imagePoints,
+CV_EXPORTS PolynomialCalibration calibratePolynomialCamera(const std::vector<std::vector<Point3f>>& objectPoints,
+                                                           const std::vector<std::vector<Point2f>>& imagePoints,
                                                            Size imageSize, Point2d centerGuess, int degree = 4,
                                                            Vec2d validRadius = Vec2d(0, 0), bool fixCenter = false);
 

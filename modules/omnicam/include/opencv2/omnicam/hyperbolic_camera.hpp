@@ -17,13 +17,13 @@ with its origin at the mirror focus F1 (the single viewpoint) and z up; the came
 second focus F2 = (0, 0, -2 eps), looking up with focal length f (pixels) and principal point (cx, cy).
 */
 struct CV_EXPORTS HyperbolicMirrorParams {
-    double a = 0.02;              //!< semi-major axis a of Eq. 2.12 (metres)
-    double b = 0.02;              //!< semi-minor axis b of Eq. 2.12 (metres)
-    double focal = 600.0;         //!< camera focal length (pixels)
-    Point2d center{239.5, 239.5}; //!< principal point (u, v)
-    Size size{480, 480};          //!< image size (thesis: 480 x 480)
-    double rimRadius = 0.03;      //!< radius of the mirror rim (metres): rays beyond are not reflected
-    double selfRadius = 40.0;     //!< image radius (pixels) of the central self-reflection (camera body)
+    double a = 0.02;               //!< semi-major axis a of Eq. 2.12 (metres)
+    double b = 0.02;               //!< semi-minor axis b of Eq. 2.12 (metres)
+    double focal = 600.0;          //!< camera focal length (pixels)
+    Point2d center{239.5, 239.5};  //!< principal point (u, v)
+    Size size{480, 480};           //!< image size (thesis: 480 x 480)
+    double rimRadius = 0.03;       //!< radius of the mirror rim (metres): rays beyond are not reflected
+    double selfRadius = 40.0;      //!< image radius (pixels) of the central self-reflection (camera body)
 
     /** @brief The mirror used throughout this module: 480x480, horizon on radius ~220 px (see README). */
     static HyperbolicMirrorParams standard();

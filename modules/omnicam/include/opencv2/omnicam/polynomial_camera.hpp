@@ -32,8 +32,8 @@ public:
     @param size image size.
     @param validRadius valid image annulus [min, max] radius in pixels around the centre (mirror rim and
            central self-reflection); max <= 0 means the largest circle inside the image. */
-    PolynomialCamera(const std::vector<double>& pol, const std::vector<double>& invpol, Point2d center,
-                     Vec3d affine, Size size, Vec2d validRadius = Vec2d(0, 0));
+    PolynomialCamera(const std::vector<double>& pol, const std::vector<double>& invpol, Point2d center, Vec3d affine,
+                     Size size, Vec2d validRadius = Vec2d(0, 0));
 
     bool project(const Vec3d& point, Point2d& pixel, Matx23d* jacobian = nullptr) const override;
     bool unproject(const Point2d& pixel, Vec3d& bearing, Matx32d* jacobian = nullptr) const override;
@@ -66,11 +66,11 @@ public:
     /** @brief Writes an OCamCalib calib_results.txt that readOCamCalib() and OCamCalib read. */
     void writeOCamCalib(const std::string& path) const;
 
-    const std::vector<double>& polynomial() const { return pol_; }         //!< a0..an
+    const std::vector<double>& polynomial() const { return pol_; }            //!< a0..an
     const std::vector<double>& inversePolynomial() const { return invpol_; }  //!< b0..bm
-    Point2d center() const { return center_; }                             //!< (u, v) in pixels
-    Vec3d affine() const { return affine_; }                               //!< (c, d, e)
-    Vec2d validRadius() const { return validRadius_; }                     //!< [min, max] in pixels
+    Point2d center() const { return center_; }                                //!< (u, v) in pixels
+    Vec3d affine() const { return affine_; }                                  //!< (c, d, e)
+    Vec2d validRadius() const { return validRadius_; }                        //!< [min, max] in pixels
 
 private:
     std::vector<double> pol_, invpol_;

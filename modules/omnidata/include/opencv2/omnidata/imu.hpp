@@ -18,12 +18,12 @@ White noise densities sigma_g [rad/s/sqrt(Hz)], sigma_a [m/s^2/sqrt(Hz)] and bia
 sigma_bg [rad/s^2/sqrt(Hz)], sigma_ba [m/s^3/sqrt(Hz)]. At rate f a sample gets noise sigma sqrt(f) and the
 bias moves by sigma_b / sqrt(f) per sample. */
 struct CV_EXPORTS ImuNoise {
-    double gyroNoise = 0;      //!< sigma_g
-    double gyroBiasWalk = 0;   //!< sigma_bg
-    double accNoise = 0;       //!< sigma_a
-    double accBiasWalk = 0;    //!< sigma_ba
-    Vec3d gyroBias0;           //!< initial gyro bias (rad/s)
-    Vec3d accBias0;            //!< initial accelerometer bias (m/s^2)
+    double gyroNoise = 0;     //!< sigma_g
+    double gyroBiasWalk = 0;  //!< sigma_bg
+    double accNoise = 0;      //!< sigma_a
+    double accBiasWalk = 0;   //!< sigma_ba
+    Vec3d gyroBias0;          //!< initial gyro bias (rad/s)
+    Vec3d accBias0;           //!< initial accelerometer bias (m/s^2)
 
     /** @brief Presets: "ideal" (no noise, no bias), "good" (the ADIS16448 values of the EuRoC data set:
     1.6968e-4, 1.9393e-5, 2.0e-3, 3.0e-3, zero initial bias), "cheap" (a consumer MEMS unit such as an
@@ -34,9 +34,9 @@ struct CV_EXPORTS ImuNoise {
 
 /** @brief One IMU sample in the body frame. */
 struct CV_EXPORTS ImuSample {
-    double t = 0;   //!< timestamp (s), in the IMU clock
-    Vec3d gyro;     //!< angular rate (rad/s)
-    Vec3d acc;      //!< specific force (m/s^2): R^T (a - g), g = (0, 0, -9.81)
+    double t = 0;  //!< timestamp (s), in the IMU clock
+    Vec3d gyro;    //!< angular rate (rad/s)
+    Vec3d acc;     //!< specific force (m/s^2): R^T (a - g), g = (0, 0, -9.81)
 };
 
 /** @brief Writes the EuRoC imu0/data.csv layout: "#timestamp [ns],w_RS_S_x [rad s^-1],...,a_RS_S_z [m s^-2]". */

@@ -19,12 +19,12 @@ The EuRoC layout (imu0/sensor.yaml, cam0/sensor.yaml): `sensor_type`, `T_BS` (4 
 In the IMU-centred rigs of omni_sim the IMU is the body (T_BS = identity) and cam0's T_BS is the camera-to-IMU
 transform the EKF needs (ImuEkfOptions::R_BC, t_BC). */
 struct CV_EXPORTS SensorYaml {
-    std::string sensorType;        //!< "imu" or "camera"
-    Matx33d R_BS = Matx33d::eye(); //!< sensor-to-body rotation
-    Vec3d t_BS;                    //!< sensor position in the body frame (m)
-    double rateHz = 0;             //!< sample or frame rate (Hz, > 0)
-    ImuNoise noise;                //!< IMU only: the four densities (initial biases stay zero)
-    Size resolution;               //!< camera only: image size (0 x 0 if not given)
+    std::string sensorType;         //!< "imu" or "camera"
+    Matx33d R_BS = Matx33d::eye();  //!< sensor-to-body rotation
+    Vec3d t_BS;                     //!< sensor position in the body frame (m)
+    double rateHz = 0;              //!< sample or frame rate (Hz, > 0)
+    ImuNoise noise;                 //!< IMU only: the four densities (initial biases stay zero)
+    Size resolution;                //!< camera only: image size (0 x 0 if not given)
 };
 
 /** @brief Reads a sensor.yaml (with or without the `%YAML:1.0` line OpenCV itself writes). Throws StsBadArg for a

@@ -13,12 +13,12 @@ namespace omnidata {
 
 /** @brief One frame of a sequence in the Multi-FoV layout. */
 struct CV_EXPORTS SequenceFrame {
-    int id = 0;              //!< frame id (img%04d_0.png; from 1 in the Multi-FoV layout)
-    double t = 0;            //!< timestamp (s)
-    std::string image;       //!< image path, absolute or relative to the sequence folder ("" if not rendered)
-    std::string depth;       //!< depth map path (data/depth/img%04d_0.depth), "" if there is none
-    bool hasPose = false;    //!< whether info/groundtruth.txt has this id
-    omnieval::StampedPose pose;        //!< camera-to-world ground truth (if hasPose)
+    int id = 0;                  //!< frame id (img%04d_0.png; from 1 in the Multi-FoV layout)
+    double t = 0;                //!< timestamp (s)
+    std::string image;           //!< image path, absolute or relative to the sequence folder ("" if not rendered)
+    std::string depth;           //!< depth map path (data/depth/img%04d_0.depth), "" if there is none
+    bool hasPose = false;        //!< whether info/groundtruth.txt has this id
+    omnieval::StampedPose pose;  //!< camera-to-world ground truth (if hasPose)
 };
 
 /** @brief A sequence folder in the Multi-FoV layout (Zhang et al., ICRA 2016), ours or a real download, as
@@ -48,15 +48,15 @@ public:
     malformed files (wrong column count, non-numbers, duplicate ids, decreasing timestamps). */
     static OmniSequence open(const std::string& folder);
 
-    std::string folder;                  //!< sequence root
-    std::vector<SequenceFrame> frames;   //!< frames in file order (images.txt, else groundtruth ids)
-    Ptr<omnicam::PolynomialCamera> camera;        //!< info/intrinsics.txt, empty if absent
-    Mat mask;                            //!< info/mask.png, empty if absent
-    std::string imuCsv;                  //!< path of imu0/data.csv, "" if absent
-    std::string wheelCsv;                //!< path of wheels0/data.csv (readWheelCsv), "" if absent
-    std::string imuYaml;                 //!< path of imu0/sensor.yaml, "" if absent
-    std::string cameraYaml;              //!< path of cam0/sensor.yaml, "" if absent
-    std::string calibrationFile;         //!< the file camera was read from ("" if none)
+    std::string folder;                     //!< sequence root
+    std::vector<SequenceFrame> frames;      //!< frames in file order (images.txt, else groundtruth ids)
+    Ptr<omnicam::PolynomialCamera> camera;  //!< info/intrinsics.txt, empty if absent
+    Mat mask;                               //!< info/mask.png, empty if absent
+    std::string imuCsv;                     //!< path of imu0/data.csv, "" if absent
+    std::string wheelCsv;                   //!< path of wheels0/data.csv (readWheelCsv), "" if absent
+    std::string imuYaml;                    //!< path of imu0/sensor.yaml, "" if absent
+    std::string cameraYaml;                 //!< path of cam0/sensor.yaml, "" if absent
+    std::string calibrationFile;            //!< the file camera was read from ("" if none)
     /** What the reader accepted that is not the Multi-FoV layout ("" for a folder in it): frame ids from 0 or
     an info/intrinsics.txt in the OCamCalib layout, as omni_sim wrote them before issue #16. Tools print it. */
     std::string layoutNote;
@@ -77,7 +77,8 @@ public:
     explicit SequenceWriter(const std::string& folder);
     /** @brief Adds a frame (ids from 1 in the Multi-FoV layout; throws StsBadArg for id < 0). image may be empty
     (ground truth only); depth (CV_32F ray distances) optional. */
-    void addFrame(int id, double t, const omnieval::StampedPose& cameraToWorld, const Mat& image = Mat(), const Mat& depth = Mat());
+    void addFrame(int id, double t, const omnieval::StampedPose& cameraToWorld, const Mat& image = Mat(),
+                  const Mat& depth = Mat());
     /** @brief Writes info/images.txt (if images were added), info/groundtruth.txt and stamped_groundtruth.txt. */
     void finish();
     /** @brief Path below the sequence folder. */

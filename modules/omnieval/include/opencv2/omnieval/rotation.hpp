@@ -21,7 +21,6 @@ inline Vec3d logSO3(const Matx33d& R) {
     return v * (theta / s);
 }
 
-
 //! @}
 
 }  // namespace omnieval

@@ -15,8 +15,8 @@ namespace omnieval {
 
 /** @brief A timestamped pose, body (or camera) to world. */
 struct CV_EXPORTS StampedPose {
-    double t = 0;                         //!< timestamp (seconds)
-    Vec3d position;                       //!< translation, world frame (metres)
+    double t = 0;                           //!< timestamp (seconds)
+    Vec3d position;                         //!< translation, world frame (metres)
     Quatd orientation = Quatd(1, 0, 0, 0);  //!< unit quaternion, body to world
 
     /** @brief Rotation matrix of orientation. */

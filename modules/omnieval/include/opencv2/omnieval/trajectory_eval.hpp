@@ -25,9 +25,9 @@ CV_EXPORTS std::string alignmentName(Alignment alignment);
 
 /** @brief A similarity x -> scale R x + t. */
 struct CV_EXPORTS Similarity {
-    double scale = 1;                 //!< scale factor
-    Matx33d R = Matx33d::eye();       //!< rotation
-    Vec3d t;                          //!< translation
+    double scale = 1;            //!< scale factor
+    Matx33d R = Matx33d::eye();  //!< rotation
+    Vec3d t;                     //!< translation
     /** @brief Applies the transform to a point. */
     Vec3d apply(const Vec3d& x) const { return scale * (R * x) + t; }
 };
@@ -35,8 +35,7 @@ struct CV_EXPORTS Similarity {
 /** @brief Least-squares alignment gt ~ S(est) of corresponding points (Umeyama's closed form for SIM3 and
 SE3; closed-form yaw for POSYAW; identity for NONE). Throws StsBadArg for different sizes or fewer than
 3 points (2 for POSYAW, 0 for NONE). */
-CV_EXPORTS Similarity alignPositions(const std::vector<Vec3d>& est, const std::vector<Vec3d>& gt,
-                                     Alignment alignment);
+CV_EXPORTS Similarity alignPositions(const std::vector<Vec3d>& est, const std::vector<Vec3d>& gt, Alignment alignment);
 
 /** @brief Relative error over sub-trajectories of one length (rpg_trajectory_evaluation style). */
 struct CV_EXPORTS RelativeError {
@@ -90,8 +89,8 @@ CV_EXPORTS std::vector<Point2d> errorOverDistance(const TrajectoryErrors& errors
 
 /** @brief Plot of errorOverDistance() for every estimate (one curve each, labels as in plotTrajectories; StsBadArg
 for no results, a label count that differs, or a size below 400x300). */
-CV_EXPORTS Mat plotErrorOverDistance(const std::vector<TrajectoryErrors>& results, const std::vector<std::string>& labels,
-                                     Size size = Size(900, 450));
+CV_EXPORTS Mat plotErrorOverDistance(const std::vector<TrajectoryErrors>& results,
+                                     const std::vector<std::string>& labels, Size size = Size(900, 450));
 
 //! @}
 

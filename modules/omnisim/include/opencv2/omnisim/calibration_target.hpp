@@ -13,12 +13,12 @@ namespace omnisim {
 
 /** @brief Options of calibrateFromRenderedTarget(). */
 struct CV_EXPORTS TargetCalibrationOptions {
-    int views = 16;              //!< rendered views (camera turned around and tilted in front of the board)
-    double squareSize = 0.06;    //!< checkerboard square (metres)
-    Size corners = Size(6, 4);   //!< inner corners (a white ring of squares surrounds the board)
-    int degree = 4;              //!< polynomial degree
-    int minViews = 6;            //!< fewer detected views is an error
-    int refinements = 2;         //!< rounds of corner refinement in locally rectified views, then recalibration
+    int views = 16;             //!< rendered views (camera turned around and tilted in front of the board)
+    double squareSize = 0.06;   //!< checkerboard square (metres)
+    Size corners = Size(6, 4);  //!< inner corners (a white ring of squares surrounds the board)
+    int degree = 4;             //!< polynomial degree
+    int minViews = 6;           //!< fewer detected views is an error
+    int refinements = 2;        //!< rounds of corner refinement in locally rectified views, then recalibration
 };
 
 /** @brief Calibrates the polynomial model the way a real OCamCalib calibration would, on images: a
@@ -29,8 +29,8 @@ Then, refinements times, every corner is refined with cornerSubPix in a small pe
 around its ray with the current model (where the board's lines are straight again) and the model is
 recalibrated. Views whose RMS exceeds max(0.5 px, 3 x the median) are dropped once (false detections).
 Throws StsBadArg for bad options and StsError if fewer than minViews boards are detected. */
-CV_EXPORTS omnicam::PolynomialCalibration calibrateFromRenderedTarget(const omnicam::HyperbolicCamera& mirror,
-                                                             const TargetCalibrationOptions& options = TargetCalibrationOptions());
+CV_EXPORTS omnicam::PolynomialCalibration calibrateFromRenderedTarget(
+    const omnicam::HyperbolicCamera& mirror, const TargetCalibrationOptions& options = TargetCalibrationOptions());
 
 //! @}
 

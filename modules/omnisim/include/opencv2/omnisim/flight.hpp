@@ -24,12 +24,12 @@ CV_EXPORTS std::string sceneName(SceneType scene);
 
 /** @brief Kinematic state of the body (IMU) frame at one instant; world frame z up, gravity -9.81 z. */
 struct CV_EXPORTS FlightState {
-    double t = 0;            //!< time (s)
-    Vec3d position;          //!< body position in the world
-    Matx33d R;               //!< body-to-world rotation
-    Vec3d velocity;          //!< world velocity
-    Vec3d acceleration;      //!< world acceleration (without gravity)
-    Vec3d omegaBody;         //!< angular rate in the body frame (rad/s)
+    double t = 0;        //!< time (s)
+    Vec3d position;      //!< body position in the world
+    Matx33d R;           //!< body-to-world rotation
+    Vec3d velocity;      //!< world velocity
+    Vec3d acceleration;  //!< world acceleration (without gravity)
+    Vec3d omegaBody;     //!< angular rate in the body frame (rad/s)
 };
 
 /** @brief Smooth quadrotor flight of a scene.

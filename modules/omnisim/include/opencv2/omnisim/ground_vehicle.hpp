@@ -23,7 +23,7 @@ struct CV_EXPORTS GroundVehicleOptions {
     /** @brief Lateral skid in turns (s, >= 0): the body slides sideways (to the outside of the turn) at
     lateralSlip * v * omega m/s, i.e. proportionally to the lateral acceleration. Wheels do not see it. */
     double lateralSlip = 0;
-    double step = 1e-3;            //!< integration step (s, in (0, 0.01])
+    double step = 1e-3;  //!< integration step (s, in (0, 0.01])
 
     /** @brief Throws StsBadArg naming the field and its value if an option is out of range. */
     void validate() const;

@@ -18,8 +18,9 @@ namespace omnisim {
 @param noise noise model.
 @param seed random seed of the noise.
 @param timeOffset added to every IMU timestamp (the IMU clock runs ahead by this many seconds). */
-CV_EXPORTS std::vector<omnidata::ImuSample> synthesizeImu(const Flight& flight, double rate, const omnidata::ImuNoise& noise,
-                                                uint64 seed = 1, double timeOffset = 0);
+CV_EXPORTS std::vector<omnidata::ImuSample> synthesizeImu(const Flight& flight, double rate,
+                                                          const omnidata::ImuNoise& noise, uint64 seed = 1,
+                                                          double timeOffset = 0);
 
 /** @brief Samples the IMU of a ground vehicle over its driven history, from time 0 to vehicle.time(). */
 CV_EXPORTS std::vector<omnidata::ImuSample> synthesizeImu(const GroundVehicle& vehicle, double rate,

@@ -29,7 +29,7 @@ struct CV_EXPORTS QuadrotorParams {
 
 /** @brief What the flight controller commands: collective thrust along body z and a body attitude. */
 struct CV_EXPORTS QuadrotorCommand {
-    double thrust = 9.81;           //!< mass-normalised collective thrust (m/s^2), clamped to [0, maxThrust]
+    double thrust = 9.81;               //!< mass-normalised collective thrust (m/s^2), clamped to [0, maxThrust]
     Matx33d attitude = Matx33d::eye();  //!< commanded body-to-world rotation (tilt clamped to maxTiltDeg)
 };
 

@@ -13,11 +13,11 @@ namespace omnisim {
 
 /** @brief Image formation options of OmniRenderer. */
 struct CV_EXPORTS RenderOptions {
-    int supersample = 2;        //!< samples per pixel and axis (2 = 2x2)
-    double blurSigma = 0.5;     //!< Gaussian blur (pixels): lens softness
-    double vignetting = 0.25;   //!< brightness loss at the rim: 1 - v (r / r_rim)^2
-    double noiseSigma = 2.0;    //!< Gaussian sensor noise (grey levels of 255)
-    double maxDistance = 250;   //!< boxes farther than this are skipped (outdoor haze hides them)
+    int supersample = 2;       //!< samples per pixel and axis (2 = 2x2)
+    double blurSigma = 0.5;    //!< Gaussian blur (pixels): lens softness
+    double vignetting = 0.25;  //!< brightness loss at the rim: 1 - v (r / r_rim)^2
+    double noiseSigma = 2.0;   //!< Gaussian sensor noise (grey levels of 255)
+    double maxDistance = 250;  //!< boxes farther than this are skipped (outdoor haze hides them)
 };
 
 /** @brief CPU ray caster rendering a SyntheticScene through the exact hyperbolic mirror (thesis Eq. 2.12).
@@ -37,8 +37,8 @@ public:
     @param image output CV_8U image.
     @param depth if not null, receives CV_32F ray distances from F1 of the pixel centres (0 where invalid).
     @param noiseSeed seed of the sensor noise. */
-    void render(const SyntheticScene& scene, const omnieval::StampedPose& cameraToWorld, Mat& image, Mat* depth = nullptr,
-                uint64 noiseSeed = 0) const;
+    void render(const SyntheticScene& scene, const omnieval::StampedPose& cameraToWorld, Mat& image,
+                Mat* depth = nullptr, uint64 noiseSeed = 0) const;
 
     /** @brief Valid-pixel mask (255 inside the mirror annulus, one pixel eroded at both borders). */
     const Mat& mask() const { return mask_; }

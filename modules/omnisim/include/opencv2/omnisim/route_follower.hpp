@@ -12,11 +12,11 @@ namespace omnisim {
 
 /** @brief Options of RouteFollower; validate() names the first bad field. */
 struct CV_EXPORTS RouteFollowerOptions {
-    double lookahead = 1.0;        //!< pure-pursuit look-ahead distance along the route (m, > 0)
-    double cruiseSpeed = 1.5;      //!< speed on straight parts (m/s, > 0)
+    double lookahead = 1.0;               //!< pure-pursuit look-ahead distance along the route (m, > 0)
+    double cruiseSpeed = 1.5;             //!< speed on straight parts (m/s, > 0)
     double maxLateralAcceleration = 0.8;  //!< v^2 * curvature is kept below this (m/s^2, > 0)
-    double deceleration = 0.4;     //!< planned deceleration towards the goal (m/s^2, > 0)
-    double goalTolerance = 0.05;   //!< the route is finished within this distance of the goal (m, > 0)
+    double deceleration = 0.4;            //!< planned deceleration towards the goal (m/s^2, > 0)
+    double goalTolerance = 0.05;          //!< the route is finished within this distance of the goal (m, > 0)
 
     /** @brief Throws StsBadArg naming the field and its value if an option is out of range. */
     void validate() const;

@@ -23,13 +23,13 @@ enum class Texture {
 
 /** @brief An axis-aligned textured box; inside = true makes it a room seen from within. */
 struct CV_EXPORTS SceneBox {
-    Vec3d lo, hi;                       //!< corners (metres), lo < hi on every axis
-    Texture texture = Texture::NOISE;   //!< texture of all faces
-    float brightness = 0.5f;            //!< mean brightness in [0, 1]
-    float contrast = 0.4f;              //!< texture contrast
-    unsigned seed = 0;                    //!< texture seed
-    bool inside = false;                //!< room: rays start inside and hit the far walls
-    double checkerSize = 0.05;          //!< square size of Texture::CHECKER (metres), squares start at lo
+    Vec3d lo, hi;                      //!< corners (metres), lo < hi on every axis
+    Texture texture = Texture::NOISE;  //!< texture of all faces
+    float brightness = 0.5f;           //!< mean brightness in [0, 1]
+    float contrast = 0.4f;             //!< texture contrast
+    unsigned seed = 0;                 //!< texture seed
+    bool inside = false;               //!< room: rays start inside and hit the far walls
+    double checkerSize = 0.05;         //!< square size of Texture::CHECKER (metres), squares start at lo
 
     /** @brief A box with the given corners and texture (checkerSize keeps its default). */
     static SceneBox make(const Vec3d& lo, const Vec3d& hi, Texture texture, float brightness, float contrast,

@@ -19,8 +19,8 @@ struct CV_EXPORTS WheelEncoderOptions {
     /** @brief Longitudinal slip (fraction, in [0, 0.5]): the wheels turn this much faster than their contacts
     move over the ground (traction slip), so the encoders over-read the distance by 1 + slip. */
     double longitudinalSlip = 0;
-    double speedNoise = 0.005;      //!< white noise on each reported speed of a turning wheel (m/s, >= 0): timing
-                                    //!< jitter of the counts (a wheel at rest reads 0)
+    double speedNoise = 0.005;  //!< white noise on each reported speed of a turning wheel (m/s, >= 0): timing
+                                //!< jitter of the counts (a wheel at rest reads 0)
 
     /** @brief Throws StsBadArg naming the field and its value if an option is out of range. */
     void validate() const;
@@ -49,9 +49,8 @@ private:
 };
 
 /** @brief All encoder samples of a driven vehicle (WheelEncoder over the whole history). */
-CV_EXPORTS std::vector<omnidata::WheelSample> synthesizeWheels(const GroundVehicle& vehicle,
-                                                               const WheelEncoderOptions& options = WheelEncoderOptions(),
-                                                               uint64 seed = 1);
+CV_EXPORTS std::vector<omnidata::WheelSample> synthesizeWheels(
+    const GroundVehicle& vehicle, const WheelEncoderOptions& options = WheelEncoderOptions(), uint64 seed = 1);
 
 //! @}
 

@@ -42,14 +42,12 @@ struct CV_EXPORTS Affordance {
 layer 1 the roles' relations (primary touches main, secondary does not, same support for actions with
 main support), layer 2 every Fig. 3.9 subgraph around main and, where relevant, around secondary.
 Extra role objects the action does not use are ignored. CV_Error(StsBadArg) if an id is out of range. */
-CV_EXPORTS Affordance evaluateAffordance(const Scene& scene, const ActionDefinition& action,
-                                         const RoleBinding& roles);
+CV_EXPORTS Affordance evaluateAffordance(const Scene& scene, const ActionDefinition& action, const RoleBinding& roles);
 /** Same with precomputed objectLevels(). */
-CV_EXPORTS Affordance evaluateAffordance(const Scene& scene, const ActionDefinition& action,
-                                         const RoleBinding& roles, const std::vector<int>& levels);
+CV_EXPORTS Affordance evaluateAffordance(const Scene& scene, const ActionDefinition& action, const RoleBinding& roles,
+                                         const std::vector<int>& levels);
 /** evaluateAffordance() for every action of the ontology, in ontology order. */
-CV_EXPORTS std::vector<Affordance> affordAll(const Scene& scene, const Ontology& ontology,
-                                             const RoleBinding& roles);
+CV_EXPORTS std::vector<Affordance> affordAll(const Scene& scene, const Ontology& ontology, const RoleBinding& roles);
 
 //! @}
 

@@ -27,7 +27,7 @@ struct CV_EXPORTS ActionEffect {
         DETACH_ALL = 1,     //!< main is lifted: all its T relations become N
         DETACH_PRIMARY = 2  //!< main is pushed away from primary (which must be beside it)
     };
-    Detach detach = DETACH_NONE;  //!< which relations of main end
+    Detach detach = DETACH_NONE;   //!< which relations of main end
     bool attachSecondary = false;  //!< main ends touching secondary (main joins secondary)
     bool createPiece = false;      //!< a new object "<main>_piece" appears touching main and its supports
     bool loadToSecondary = false;  //!< the load (lowest-id absent object) appears touching secondary (pour)
@@ -35,22 +35,22 @@ struct CV_EXPORTS ActionEffect {
 
 /** One action of the ontology. */
 struct CV_EXPORTS ActionDefinition {
-    std::string name;            //!< snake_case thesis name: "pick_and_place", "cut", ...
-    int number = 0;              //!< row of Table 3.1/3.3 (27-30 for the additions), 0 if none
-    int type = 0;                //!< manipulation type of Table 3.1: 1 hand-only, 2 separation, 3 release
-    std::string goal;            //!< goal category of Table 3.1: "r", "d", "t", "b", "c", "h", "d/r"
-    std::string category;        //!< Table 3.2: "with_main_support", "without_main_support", "load_container"
-    bool needsPrimary = false;   //!< role primary (3.2.1): initially touches main
-    bool needsSecondary = false; //!< role secondary (3.2.1): initially does not touch main
-    StructureSet preMain = 0;    //!< Table 3.3, left: allowed structures around main
+    std::string name;                //!< snake_case thesis name: "pick_and_place", "cut", ...
+    int number = 0;                  //!< row of Table 3.1/3.3 (27-30 for the additions), 0 if none
+    int type = 0;                    //!< manipulation type of Table 3.1: 1 hand-only, 2 separation, 3 release
+    std::string goal;                //!< goal category of Table 3.1: "r", "d", "t", "b", "c", "h", "d/r"
+    std::string category;            //!< Table 3.2: "with_main_support", "without_main_support", "load_container"
+    bool needsPrimary = false;       //!< role primary (3.2.1): initially touches main
+    bool needsSecondary = false;     //!< role secondary (3.2.1): initially does not touch main
+    StructureSet preMain = 0;        //!< Table 3.3, left: allowed structures around main
     bool secondaryRelevant = false;  //!< false where Table 3.3 has "n" for the secondary columns
     StructureSet preSecondary = 0;   //!< Table 3.3, right: allowed structures around secondary
-    StructureSet postMain = 0;   //!< Table 3.4: possible structures of main after the action
+    StructureSet postMain = 0;       //!< Table 3.4: possible structures of main after the action
     bool changesStructure = false;   //!< 3.2.6 flag "changes the SEC structure": expands the plan tree
     bool needsHighLevel = false;     //!< "n" of Table 3.8: needs object knowledge, undecidable on SEC level
-    bool sameSupport = false;    //!< with main support (Table 3.2): secondary must stand on main's support
-    int priority = 100;          //!< tie-break between actions giving the same step (lower first)
-    ActionEffect effect;         //!< relation changes used by the simulator
+    bool sameSupport = false;        //!< with main support (Table 3.2): secondary must stand on main's support
+    int priority = 100;              //!< tie-break between actions giving the same step (lower first)
+    ActionEffect effect;             //!< relation changes used by the simulator
 };
 
 /** The action ontology, read from YAML so users can add actions without recompiling. */

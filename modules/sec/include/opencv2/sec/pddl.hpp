@@ -19,8 +19,8 @@ and (support ?x); the Fig. 3.9 structures become quantified preconditions. Struc
 whose effect only detaches / attaches main are exported as operators; the goal action becomes an operator
 that sets (goal-reached). Actions that create objects (cut) or move a load (pour) are exported only as
 the goal operator (their effect is not modelled; see README). */
-CV_EXPORTS void writePddl(const Scene& scene, const Ontology& ontology, const Goal& goal,
-                          std::string& domain, std::string& problem);
+CV_EXPORTS void writePddl(const Scene& scene, const Ontology& ontology, const Goal& goal, std::string& domain,
+                          std::string& problem);
 
 //! @}
 

@@ -40,8 +40,8 @@ struct CV_EXPORTS_W_SIMPLE PlannerOptions {
        reads `int x = 1;` as a property named "x = 1". */
     /** maxLength 5, best plan only, 200000 nodes, 256 MiB. */
     CV_WRAP PlannerOptions() : maxLength(5), listAll(false), maxNodes(200000), maxMemoryBytes(size_t(256) << 20) {}
-    CV_PROP_RW int maxLength;     //!< maximum number of actions in a plan, the goal action included
-    CV_PROP_RW bool listAll;      //!< list all loop-free solutions up to maxLength, not only the best
+    CV_PROP_RW int maxLength;  //!< maximum number of actions in a plan, the goal action included
+    CV_PROP_RW bool listAll;   //!< list all loop-free solutions up to maxLength, not only the best
     /** Budget of tree nodes kept in memory (one SEM each): no node is expanded once the tree holds this
         many, which bounds memory and time on huge trees (PlanResult::budgetExhausted tells). */
     CV_PROP_RW size_t maxNodes;
@@ -99,7 +99,7 @@ and stored node counts) are those of the plain algorithm (test_plan_reference.cp
 CV_Error(StsBadArg) if the goal's ids or action are out of range, maxLength < 1, maxNodes < 1, or the scene
 has more than kMaxPlannerObjects objects. */
 CV_EXPORTS_W PlanResult planSec(const Scene& scene, const Ontology& ontology, const Goal& goal,
-                              const PlannerOptions& options = PlannerOptions());
+                                const PlannerOptions& options = PlannerOptions());
 
 /** Replays @p plan from @p scene: the scene after each step (size = plan.steps.size()). */
 CV_EXPORTS_W std::vector<Scene> predictScenes(const Scene& scene, const Ontology& ontology, const Plan& plan);

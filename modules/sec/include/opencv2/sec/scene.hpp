@@ -31,8 +31,8 @@ struct CV_EXPORTS_W_SIMPLE Object {
        reads `int x = 1;` as a property named "x = 1". */
     /** An unnamed object with id -1. */
     CV_WRAP Object() : id(-1) {}
-    CV_PROP_RW int id;                          //!< index in the scene, printed on the SEM diagonal
-    CV_PROP_RW std::string name;                //!< unique name, e.g. "red_apple"
+    CV_PROP_RW int id;                               //!< index in the scene, printed on the SEM diagonal
+    CV_PROP_RW std::string name;                     //!< unique name, e.g. "red_apple"
     CV_PROP_RW std::vector<std::string> properties;  //!< words for the symbolic layer: "container", "liquid", ...
     /** True if the object carries the property word. */
     CV_WRAP bool hasProperty(const std::string& word) const;
@@ -78,9 +78,9 @@ struct CV_EXPORTS_W_SIMPLE Scene {
        reads `int x = 1;` as a property named "x = 1". */
     /** An empty scene (no objects). */
     CV_WRAP Scene() : touchingList(false) {}
-    CV_PROP_RW std::vector<Object> objects;   //!< objects in id order
-    CV_PROP_RW std::vector<int> supports;     //!< ids of supporting objects (table, ...), sorted
-    CV_PROP_RW SemanticEventMatrix sem;       //!< current relations
+    CV_PROP_RW std::vector<Object> objects;  //!< objects in id order
+    CV_PROP_RW std::vector<int> supports;    //!< ids of supporting objects (table, ...), sorted
+    CV_PROP_RW SemanticEventMatrix sem;      //!< current relations
     /** How the file gave the relations: true for the `touching` pair list, false for `sem` rows.
         writeScene() writes the same form back. */
     CV_PROP_RW bool touchingList;

@@ -17,8 +17,8 @@ struct CV_EXPORTS_W_SIMPLE PlanStep {
        reads `int x = 1;` as a property named "x = 1". */
     /** Step by action index and roles (-1: none). */
     CV_WRAP PlanStep(int action_ = -1, const RoleBinding& roles_ = RoleBinding()) : action(action_), roles(roles_) {}
-    CV_PROP_RW int action;          //!< index in Ontology::actions()
-    CV_PROP_RW RoleBinding roles;   //!< main / primary / secondary ids
+    CV_PROP_RW int action;         //!< index in Ontology::actions()
+    CV_PROP_RW RoleBinding roles;  //!< main / primary / secondary ids
 };
 
 /** The scene after executing @p action with @p roles (no precondition check; see evaluateAffordance()).

@@ -16,10 +16,10 @@ struct CV_EXPORTS SymbolicRule {
         "<via> <role object> <object with the property>" (the lowest id such object).
         IS: the role object itself must have the property; if not, the goal cannot be planned. */
     enum Kind { ON = 0, IS = 1 };
-    std::string action;        //!< action the rule constrains
-    std::string role;          //!< "main" or "secondary"
-    Kind kind = IS;            //!< ON or IS
-    std::string property;      //!< property word, e.g. "cutting_surface"
+    std::string action;                  //!< action the rule constrains
+    std::string role;                    //!< "main" or "secondary"
+    Kind kind = IS;                      //!< ON or IS
+    std::string property;                //!< property word, e.g. "cutting_surface"
     std::string via = "pick_and_place";  //!< action used to satisfy an ON rule
 };
 
@@ -34,8 +34,8 @@ public:
     const std::vector<SymbolicRule>& rules() const { return rules_; }
     /** Expands a user goal into SEC-level goals (the last one is the user goal). Returns false and sets
         @p failure if an IS rule fails or no object has the property an ON rule asks for. */
-    bool expand(const Scene& scene, const Ontology& ontology, const Goal& goal,
-                std::vector<Goal>& goals, std::string& failure) const;
+    bool expand(const Scene& scene, const Ontology& ontology, const Goal& goal, std::vector<Goal>& goals,
+                std::string& failure) const;
 
 private:
     std::vector<SymbolicRule> rules_;

@@ -14,9 +14,9 @@ namespace secperc {
 
 /** A scripted action: the scene in every frame and what a perfect observer would perceive. */
 struct CV_EXPORTS ActionSequence {
-    std::string action;                    //!< ontology name: "push", "pick_and_place", ...
-    sec::RoleBinding roles;                //!< main / primary / secondary as object ids
-    std::vector<TabletopScene> frames;     //!< the scene at every frame (same objects, moving poses)
+    std::string action;                               //!< ontology name: "push", "pick_and_place", ...
+    sec::RoleBinding roles;                           //!< main / primary / secondary as object ids
+    std::vector<TabletopScene> frames;                //!< the scene at every frame (same objects, moving poses)
     std::vector<sec::SemanticEventMatrix> relations;  //!< ground-truth SEM per frame (hand included)
     /** The ground-truth SEC: relations() at the first frame and wherever the SEM changes. */
     sec::SemanticEventChain chain() const;

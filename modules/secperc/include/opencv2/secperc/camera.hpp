@@ -15,12 +15,12 @@ namespace secperc {
 
 Camera frame: x right, y down, z along the optical axis (the convention of PCL's organized clouds). */
 struct CV_EXPORTS PinholeCamera {
-    int width = 640;     //!< image width in pixels
-    int height = 480;    //!< image height in pixels
-    double fx = 525.0;   //!< focal length x in pixels
-    double fy = 525.0;   //!< focal length y in pixels
-    double cx = 319.5;   //!< principal point x in pixels
-    double cy = 239.5;   //!< principal point y in pixels
+    int width = 640;    //!< image width in pixels
+    int height = 480;   //!< image height in pixels
+    double fx = 525.0;  //!< focal length x in pixels
+    double fy = 525.0;  //!< focal length y in pixels
+    double cx = 319.5;  //!< principal point x in pixels
+    double cy = 239.5;  //!< principal point y in pixels
 
     /** The Kinect / Xtion 640x480 default (fx = fy = 525, centre 319.5, 239.5). */
     static PinholeCamera kinect() { return PinholeCamera(); }

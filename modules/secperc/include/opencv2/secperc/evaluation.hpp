@@ -27,13 +27,13 @@ private:
 
 /** How a perceived chain compares with the true one. */
 struct CV_EXPORTS ChainScore {
-    bool equal = false;        //!< same keyframe count and every SEM equal after mapping the objects
-    int trueKeyframes = 0;     //!< keyframes of the truth
-    int estimatedKeyframes = 0;//!< keyframes perceived
-    double meanKeyframeOffset = 0; //!< mean |frame difference| of corresponding keyframes (when counts agree)
-    long truePositives = 0;    //!< frame-pairs touching in both (per frame, over all true object pairs)
-    long falsePositives = 0;   //!< perceived touching, truly not
-    long falseNegatives = 0;   //!< truly touching, perceived not
+    bool equal = false;             //!< same keyframe count and every SEM equal after mapping the objects
+    int trueKeyframes = 0;          //!< keyframes of the truth
+    int estimatedKeyframes = 0;     //!< keyframes perceived
+    double meanKeyframeOffset = 0;  //!< mean |frame difference| of corresponding keyframes (when counts agree)
+    long truePositives = 0;         //!< frame-pairs touching in both (per frame, over all true object pairs)
+    long falsePositives = 0;        //!< perceived touching, truly not
+    long falseNegatives = 0;        //!< truly touching, perceived not
 };
 
 /** Compares per-frame relations (@p truth[f], @p estimated[f]: SEMs after frame f, estimated ones

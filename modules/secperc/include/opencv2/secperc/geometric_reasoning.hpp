@@ -27,26 +27,26 @@ enum ReasoningMode {
 
 /** Parameters of reasonDirections(). */
 struct CV_EXPORTS ReasoningParams {
-    ReasoningMode mode = REASON_IMPROVED;  //!< algorithm
-    double voxel = 0.006;        //!< voxel grid size for both objects, metres
-    int k = 8;                   //!< clusters (thesis: k ~ 8)
-    int histogramBins = 24;      //!< THESIS: bins of the distance histogram
-    int normalNeighbours = 10;   //!< THESIS: neighbours for a normal
-    double reach = 0.3;          //!< IMPROVED: A moving this far must not touch B (the gripper's travel)
-    double marginDeg = 14.0;     //!< IMPROVED: cone widening for unseen surface, degrees
-    double contactDistance = 0.012;  //!< IMPROVED: closer than this the pair is touching
-    int maxVoxels = 400;         //!< IMPROVED: voxels per object at most (the grid is coarsened)
-    uint64 seed = 1;             //!< IMPROVED: spherical k-means seed
-    double hiddenDepth = 0.03;   //!< IMPROVED: objects are taken to be solid this far behind their seen
-                                 //!< surface along the viewing ray (single views miss the back); 0 = off
+    ReasoningMode mode = REASON_IMPROVED;      //!< algorithm
+    double voxel = 0.006;                      //!< voxel grid size for both objects, metres
+    int k = 8;                                 //!< clusters (thesis: k ~ 8)
+    int histogramBins = 24;                    //!< THESIS: bins of the distance histogram
+    int normalNeighbours = 10;                 //!< THESIS: neighbours for a normal
+    double reach = 0.3;                        //!< IMPROVED: A moving this far must not touch B (the gripper's travel)
+    double marginDeg = 14.0;                   //!< IMPROVED: cone widening for unseen surface, degrees
+    double contactDistance = 0.012;            //!< IMPROVED: closer than this the pair is touching
+    int maxVoxels = 400;                       //!< IMPROVED: voxels per object at most (the grid is coarsened)
+    uint64 seed = 1;                           //!< IMPROVED: spherical k-means seed
+    double hiddenDepth = 0.03;                 //!< IMPROVED: objects are taken to be solid this far behind their seen
+                                               //!< surface along the viewing ray (single views miss the back); 0 = off
     cv::Vec3d viewpoint = cv::Vec3d(0, 0, 0);  //!< the camera centre in the points' frame: THESIS flips
                                                //!< normals towards it, IMPROVED extends along its rays
 };
 
 /** A cone of directions: all unit d with angle(d, axis) <= halfAngle. */
 struct CV_EXPORTS DirectionCone {
-    cv::Vec3d axis;          //!< unit axis
-    double halfAngle = 0;    //!< radians
+    cv::Vec3d axis;        //!< unit axis
+    double halfAngle = 0;  //!< radians
     /** True if @p d (any length) lies inside. */
     bool contains(const cv::Vec3d& d) const;
 };

@@ -18,31 +18,31 @@ namespace secperc {
 
 /** Parameters of every step of SecPerception. */
 struct CV_EXPORTS PerceptionParams {
-    SupportPlaneParams plane;          //!< support plane
-    SegmentationParams segmentation;   //!< supervoxels + LCCP
-    TrackerParams tracker;             //!< persistent ids
-    TouchingParams touching;           //!< touching threshold, hysteresis, minimum duration
-    double maxHeight = 0.6;            //!< points higher above the support are not objects (background)
+    SupportPlaneParams plane;                        //!< support plane
+    SegmentationParams segmentation;                 //!< supervoxels + LCCP
+    TrackerParams tracker;                           //!< persistent ids
+    TouchingParams touching;                         //!< touching threshold, hysteresis, minimum duration
+    double maxHeight = 0.6;                          //!< points higher above the support are not objects (background)
     cv::Vec3b handColour = cv::Vec3b(90, 120, 230);  //!< BGR of the hand / gripper (secperc_sim's default)
-    double handChroma = 0.035;         //!< a segment whose mean chromaticity is this close is the hand;
-                                       //!< <= 0: no hand detection
+    double handChroma = 0.035;                       //!< a segment whose mean chromaticity is this close is the hand;
+                                                     //!< <= 0: no hand detection
 };
 
 /** Wall-clock milliseconds of the steps of one frame. */
 struct CV_EXPORTS StepTiming {
-    double plane = 0;          //!< fitSupportPlane()
-    double segmentation = 0;   //!< segmentObjects()
-    double tracking = 0;       //!< segment statistics + ObjectTracker
-    double relations = 0;      //!< distances, filters, SEM
-    double total = 0;          //!< the whole process() call
+    double plane = 0;         //!< fitSupportPlane()
+    double segmentation = 0;  //!< segmentObjects()
+    double tracking = 0;      //!< segment statistics + ObjectTracker
+    double relations = 0;     //!< distances, filters, SEM
+    double total = 0;         //!< the whole process() call
 };
 
 /** What process() returns for one frame. */
 struct CV_EXPORTS FrameResult {
-    cv::Mat segments;               //!< CV_32SC1 LCCP segment labels of this frame (0 = none)
-    cv::Mat objects;                //!< CV_32SC1 1 + object id per pixel (1 = the support), 0 = none
-    sec::SemanticEventMatrix sem;   //!< accepted relations after this frame (may still be re-dated)
-    StepTiming timing;              //!< per-step wall-clock time
+    cv::Mat segments;              //!< CV_32SC1 LCCP segment labels of this frame (0 = none)
+    cv::Mat objects;               //!< CV_32SC1 1 + object id per pixel (1 = the support), 0 = none
+    sec::SemanticEventMatrix sem;  //!< accepted relations after this frame (may still be re-dated)
+    StepTiming timing;             //!< per-step wall-clock time
 };
 
 /** RGB-D frames in, a Semantic Event Chain out (thesis 3.2.2 on real sensor data).

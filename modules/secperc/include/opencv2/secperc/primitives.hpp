@@ -21,12 +21,12 @@ enum PrimitiveShape {
 
 /** A rigid solid primitive placed in the world (world: z up, the table top at z = 0 in the scenes). */
 struct CV_EXPORTS Primitive {
-    PrimitiveShape shape = SHAPE_BOX;     //!< which solid
+    PrimitiveShape shape = SHAPE_BOX;              //!< which solid
     cv::Vec3d size = cv::Vec3d(0.05, 0.05, 0.05);  //!< see PrimitiveShape
     cv::Matx33d rotation = cv::Matx33d::eye();     //!< local to world rotation
     cv::Vec3d centre = cv::Vec3d(0, 0, 0);         //!< world position of the local origin
     cv::Vec3b colour = cv::Vec3b(128, 128, 128);   //!< BGR base colour
-    bool visible = true;                  //!< false: not in the scene (absent, e.g. before it appears)
+    bool visible = true;                           //!< false: not in the scene (absent, e.g. before it appears)
 
     /** Smallest ray parameter t > tMin with origin + t * dir on the surface, or a negative number if the
         ray misses; @p normal receives the outward world normal at the hit. @p dir must be unit length. */

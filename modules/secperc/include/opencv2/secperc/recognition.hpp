@@ -13,11 +13,11 @@ namespace secperc {
 
 /** One recognised action with its object roles. */
 struct CV_EXPORTS Recognition {
-    std::string action;       //!< ontology name
-    sec::RoleBinding roles;   //!< main / primary / secondary ids in the chain's objects
-    double similarity = 0;    //!< fraction of object pairs (hand excluded) whose final relation the action's
-                              //!< simulated effect predicts
-    bool afforded = false;    //!< cv::sec::evaluateAffordance() allows it on the first keyframe's scene
+    std::string action;      //!< ontology name
+    sec::RoleBinding roles;  //!< main / primary / secondary ids in the chain's objects
+    double similarity = 0;   //!< fraction of object pairs (hand excluded) whose final relation the action's
+                             //!< simulated effect predicts
+    bool afforded = false;   //!< cv::sec::evaluateAffordance() allows it on the first keyframe's scene
 };
 
 /** Matches @p chain (objects @p names, supports @p supports, the hand @p hand) against the ontology.

@@ -15,11 +15,11 @@ namespace secperc {
 
 /** Parameters of the touching decision. */
 struct CV_EXPORTS TouchingParams {
-    double sigmas = 3.0;          //!< threshold = max(minGap, sensorBand(z, sigmas)) at the contact depth z
-    double minGap = 0.006;        //!< smallest threshold, metres (voxel-level gaps of segmented surfaces)
-    double releaseFactor = 1.6;   //!< hysteresis: a T pair turns N only beyond releaseFactor * threshold
-    int minDuration = 2;          //!< frames a new relation must persist before it is accepted
-    int maxQueryPoints = 600;     //!< segmentDistance() queries at most this many points of the smaller set
+    double sigmas = 3.0;         //!< threshold = max(minGap, sensorBand(z, sigmas)) at the contact depth z
+    double minGap = 0.006;       //!< smallest threshold, metres (voxel-level gaps of segmented surfaces)
+    double releaseFactor = 1.6;  //!< hysteresis: a T pair turns N only beyond releaseFactor * threshold
+    int minDuration = 2;         //!< frames a new relation must persist before it is accepted
+    int maxQueryPoints = 600;    //!< segmentDistance() queries at most this many points of the smaller set
 };
 
 /** The touching threshold at contact depth @p z (metres). */

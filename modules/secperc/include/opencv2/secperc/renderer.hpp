@@ -14,24 +14,24 @@ namespace secperc {
 /** Depth noise of a Kinect-class structured-light sensor (defaults: Kinect v1 figures, Nguyen et al. 2012
 axial sigma and Khoshelham & Elberink 2012 disparity step). enabled = false renders exact depth. */
 struct CV_EXPORTS DepthNoise {
-    bool enabled = true;          //!< false: exact depth, no dropouts
-    double sigma0 = 0.0012;       //!< axial sigma(z) = sigma0 + sigma2 * (z - 0.4)^2, metres
-    double sigma2 = 0.0019;       //!< see sigma0
+    bool enabled = true;                   //!< false: exact depth, no dropouts
+    double sigma0 = 0.0012;                //!< axial sigma(z) = sigma0 + sigma2 * (z - 0.4)^2, metres
+    double sigma2 = 0.0019;                //!< see sigma0
     double baselineFocal = 0.075 * 580.0;  //!< b * f in metre-pixels: disparity d = bf / z
-    double disparityStep = 0.125; //!< disparity quantisation in pixels (1/8 px)
-    double minRange = 0.5;        //!< no depth closer than this, metres
-    double maxRange = 3.5;        //!< no depth beyond this, metres
-    double grazingDeg = 78.0;     //!< dropout where the angle between ray and normal exceeds this
-    double dropoutRate = 0.002;   //!< extra random dropouts per pixel
-    double colourSigma = 3.0;     //!< colour noise, grey levels
+    double disparityStep = 0.125;          //!< disparity quantisation in pixels (1/8 px)
+    double minRange = 0.5;                 //!< no depth closer than this, metres
+    double maxRange = 3.5;                 //!< no depth beyond this, metres
+    double grazingDeg = 78.0;              //!< dropout where the angle between ray and normal exceeds this
+    double dropoutRate = 0.002;            //!< extra random dropouts per pixel
+    double colourSigma = 3.0;              //!< colour noise, grey levels
 };
 
 /** Camera pose and light for a rendering. */
 struct CV_EXPORTS RenderView {
-    PinholeCamera camera;                            //!< intrinsics
-    cv::Matx33d rotation = cv::Matx33d::eye();       //!< camera-to-world rotation
-    cv::Vec3d position = cv::Vec3d(0, 0, 0);         //!< camera centre in the world
-    cv::Vec3d light = cv::Vec3d(0.3, -0.4, 1.0);     //!< direction towards the light (world)
+    PinholeCamera camera;                         //!< intrinsics
+    cv::Matx33d rotation = cv::Matx33d::eye();    //!< camera-to-world rotation
+    cv::Vec3d position = cv::Vec3d(0, 0, 0);      //!< camera centre in the world
+    cv::Vec3d light = cv::Vec3d(0.3, -0.4, 1.0);  //!< direction towards the light (world)
 
     /** A camera at @p eye looking at @p target with world z up on the image top. */
     static RenderView lookAt(const cv::Vec3d& eye, const cv::Vec3d& target,

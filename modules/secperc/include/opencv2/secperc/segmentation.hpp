@@ -12,20 +12,20 @@ namespace secperc {
 
 /** Parameters of segmentObjects(); the defaults and why they were chosen are in the module README. */
 struct CV_EXPORTS SegmentationParams {
-    float voxelResolution = 0.008f;   //!< supervoxel voxel size, metres (>= the depth noise at 1.2 m)
-    float seedResolution = 0.03f;     //!< supervoxel seed spacing, metres (smaller than the smallest object)
-    float colourImportance = 0.5f;    //!< supervoxel colour weight
-    float spatialImportance = 1.0f;   //!< supervoxel spatial weight
-    float normalImportance = 4.0f;    //!< supervoxel normal weight
+    float voxelResolution = 0.008f;      //!< supervoxel voxel size, metres (>= the depth noise at 1.2 m)
+    float seedResolution = 0.03f;        //!< supervoxel seed spacing, metres (smaller than the smallest object)
+    float colourImportance = 0.5f;       //!< supervoxel colour weight
+    float spatialImportance = 1.0f;      //!< supervoxel spatial weight
+    float normalImportance = 4.0f;       //!< supervoxel normal weight
     float concavityToleranceDeg = 10.f;  //!< LCCP: connections more concave than this cut segments
-    float smoothnessThreshold = 0.1f; //!< LCCP smoothness check
-    bool sanityCheck = false;         //!< LCCP sanity criterion (off: with the chromaticity split it over-segments)
-    int kFactor = 0;                  //!< LCCP k-factor (0: plain convexity; 1 merged the hand into objects)
-    int minSupervoxelSize = 0;        //!< LCCP: supervoxels smaller than this are merged into neighbours
-    float chromaSplit = 0.06f;        //!< adjacent supervoxels of one LCCP segment whose chromaticity
-                                      //!< (r, g) / (r + g + b) differs by more are split apart (coplanar
-                                      //!< touching objects); <= 0 disables
-    int minPoints = 120;              //!< final segments with fewer pixels get label 0
+    float smoothnessThreshold = 0.1f;    //!< LCCP smoothness check
+    bool sanityCheck = false;            //!< LCCP sanity criterion (off: with the chromaticity split it over-segments)
+    int kFactor = 0;                     //!< LCCP k-factor (0: plain convexity; 1 merged the hand into objects)
+    int minSupervoxelSize = 0;           //!< LCCP: supervoxels smaller than this are merged into neighbours
+    float chromaSplit = 0.06f;           //!< adjacent supervoxels of one LCCP segment whose chromaticity
+                                         //!< (r, g) / (r + g + b) differs by more are split apart (coplanar
+                                         //!< touching objects); <= 0 disables
+    int minPoints = 120;                 //!< final segments with fewer pixels get label 0
 };
 
 /** Segments the object points of an organized cloud.

@@ -12,11 +12,11 @@ namespace secperc {
 
 /** Parameters of fitSupportPlane(). */
 struct CV_EXPORTS SupportPlaneParams {
-    double ransacThreshold = 0.01;  //!< RANSAC inlier distance in metres (on the subsampled cloud)
-    int maxIterations = 300;        //!< RANSAC iterations
-    int subsample = 4;              //!< RANSAC runs on every subsample-th pixel in x and y (speed)
-    double inlierSigmas = 3.0;      //!< per-pixel inlier band: inlierSigmas * sensor sigma(z) + disparity step
-    double minInlierFraction = 0.1; //!< of the valid points; fewer: CV_Error (no support in view)
+    double ransacThreshold = 0.01;   //!< RANSAC inlier distance in metres (on the subsampled cloud)
+    int maxIterations = 300;         //!< RANSAC iterations
+    int subsample = 4;               //!< RANSAC runs on every subsample-th pixel in x and y (speed)
+    double inlierSigmas = 3.0;       //!< per-pixel inlier band: inlierSigmas * sensor sigma(z) + disparity step
+    double minInlierFraction = 0.1;  //!< of the valid points; fewer: CV_Error (no support in view)
 };
 
 /** A support plane and the pixels on it. */
@@ -27,8 +27,7 @@ struct CV_EXPORTS SupportPlane {
     int inliers = 0;         //!< number of pixels in mask
 
     /** Signed height of a camera-frame point above the plane (positive on the camera's side). */
-    double heightOf(const cv::Vec3f& p) const
-    {
+    double heightOf(const cv::Vec3f& p) const {
         return coefficients[0] * p[0] + coefficients[1] * p[1] + coefficients[2] * p[2] + coefficients[3];
     }
 };

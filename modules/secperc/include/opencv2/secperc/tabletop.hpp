@@ -13,10 +13,10 @@ namespace secperc {
 
 /** One object of a synthetic scene. */
 struct CV_EXPORTS SceneObject {
-    std::string name;     //!< unique name (the cv::sec object name)
-    Primitive solid;      //!< its shape and pose
-    bool support = false; //!< a support (the table), always below the others
-    bool hand = false;    //!< the gripper capsule
+    std::string name;      //!< unique name (the cv::sec object name)
+    Primitive solid;       //!< its shape and pose
+    bool support = false;  //!< a support (the table), always below the others
+    bool hand = false;     //!< the gripper capsule
 };
 
 /** A synthetic tabletop scene: the table top is the plane z = 0, world z up. */

@@ -13,17 +13,17 @@ namespace secperc {
 
 /** What the tracker knows of one segment of a frame. */
 struct CV_EXPORTS SegmentObservation {
-    cv::Vec3f centroid;    //!< mean point, metres
-    cv::Vec3f chroma;      //!< mean (b, g, r) / (b + g + r)
-    int pixels = 0;        //!< size
+    cv::Vec3f centroid;  //!< mean point, metres
+    cv::Vec3f chroma;    //!< mean (b, g, r) / (b + g + r)
+    int pixels = 0;      //!< size
 };
 
 /** Parameters of ObjectTracker. */
 struct CV_EXPORTS TrackerParams {
-    double gate = 0.07;          //!< largest centroid motion between frames, metres
-    double chromaWeight = 0.5;   //!< metres per unit of chromaticity difference in the matching cost
-    int confirmFrames = 2;       //!< a new track becomes an object after this many frames in a row
-    int lostFrames = 5;          //!< a confirmed object unseen for more frames is absent
+    double gate = 0.07;         //!< largest centroid motion between frames, metres
+    double chromaWeight = 0.5;  //!< metres per unit of chromaticity difference in the matching cost
+    int confirmFrames = 2;      //!< a new track becomes an object after this many frames in a row
+    int lostFrames = 5;         //!< a confirmed object unseen for more frames is absent
 };
 
 /** Greedy nearest-neighbour tracker with gating: persistent ids, confirmation of new tracks, absence after

@@ -31,6 +31,7 @@ class MatType {
 public:
     MatType(int val = 0) : val_(val) {}
     operator int() const { return val_; }
+
 private:
     int val_;
 };
@@ -51,6 +52,7 @@ public:
     Declare& out(InputOutputArray a1, InputOutputArray a2, WarmUpType wtype = WARMUP_WRITE);
     Declare& time(double timeLimitSec);
     Declare& iterations(unsigned int n);
+
 private:
     void warmup(InputOutputArray a, WarmUpType wtype);
     TestBase* test_;
@@ -103,31 +105,33 @@ using namespace perf;
 #define sz1080p cv::Size(1920, 1080)
 
 #define PERF_TEST(fixture, name) TEST_F(fixture, name)
-#define PERF_TEST_P(fixture, name, params)                                  \
-    class fixture##_##name : public fixture {                               \
-    public:                                                                 \
-        fixture##_##name() {}                                               \
-    protected:                                                              \
-        virtual void PerfTestBody();                                        \
-    };                                                                      \
-    TEST_P(fixture##_##name, name) { PerfTestBody(); }                       \
-    INSTANTIATE_TEST_CASE_P(/*none*/, fixture##_##name, params);           \
+#define PERF_TEST_P(fixture, name, params)                       \
+    class fixture##_##name : public fixture {                    \
+    public:                                                      \
+        fixture##_##name() {}                                    \
+                                                                 \
+    protected:                                                   \
+        virtual void PerfTestBody();                             \
+    };                                                           \
+    TEST_P(fixture##_##name, name) { PerfTestBody(); }           \
+    INSTANTIATE_TEST_CASE_P(/*none*/, fixture##_##name, params); \
     void fixture##_##name::PerfTestBody()
 
 #define TEST_CYCLE_N(n) for (declare.iterations(n), startTimer(); next();)
 #define TEST_CYCLE() for (startTimer(); next();)
 #define TEST_CYCLE_MULTIRUN(runsNum) \
-    for (startTimer(); next();) for (int r_ = 0; r_ < (int)(runsNum); ++r_)
+    for (startTimer(); next();)      \
+        for (int r_ = 0; r_ < (int)(runsNum); ++r_)
 #define SANITY_CHECK_NOTHING() (void)0
 
-#define CV_PERF_TEST_MAIN(modulename, ...)                  \
-    int main(int argc, char** argv) {                       \
-        ::testing::InitGoogleTest(&argc, argv);             \
-        ::perf::TestBase::Init(argc, argv);                 \
-        ::cvtest::parseCustomOptions(argc, argv);           \
-        __VA_ARGS__;                                        \
-        ::cvtest::testSetUp();                              \
-        return RUN_ALL_TESTS();                             \
+#define CV_PERF_TEST_MAIN(modulename, ...)        \
+    int main(int argc, char** argv) {             \
+        ::testing::InitGoogleTest(&argc, argv);   \
+        ::perf::TestBase::Init(argc, argv);       \
+        ::cvtest::parseCustomOptions(argc, argv); \
+        __VA_ARGS__;                              \
+        ::cvtest::testSetUp();                    \
+        return RUN_ALL_TESTS();                   \
     }
 
 #endif

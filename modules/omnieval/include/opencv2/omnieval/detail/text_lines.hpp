@@ -46,8 +46,8 @@ inline double parseNumber(const std::string& token, const std::string& path, int
     const double x = std::strtod(token.c_str(), &end);
     while (end && (*end == ' ' || *end == '\r')) ++end;
     if (end == token.c_str() || *end != '\0' || !std::isfinite(x))
-        CV_Error_(Error::StsParseError, ("%s:%d: column %d '%s' is not a finite number", path.c_str(), lineNo, column,
-                                         token.c_str()));
+        CV_Error_(Error::StsParseError,
+                  ("%s:%d: column %d '%s' is not a finite number", path.c_str(), lineNo, column, token.c_str()));
     return x;
 }
 
