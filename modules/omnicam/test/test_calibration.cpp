@@ -61,7 +61,7 @@ TEST(Omnicam_Calibration, exact_correspondences_recover_the_mirror) {
     const Vec2d range(mirror.params().selfRadius + 1, mirror.rimImageRadius() - 1);
     const PolynomialCalibration c = calibratePolynomialCamera(obj, img, Size(480, 480), Point2d(240, 240), 4, range);
     EXPECT_LT(c.rmsPx, 0.02);
-    EXPECT_LT(norm(c.camera->center() - mirror.params().center), 0.02);
+    EXPECT_LT(cv::norm(c.camera->center() - mirror.params().center), 0.02);
     double worst, mean;
     compareWithMirror(*c.camera, mirror, worst, mean);
     EXPECT_LT(worst, 0.06);  // measured 0.034 px: the degree-4 model's own limit (fitToModel: 0.027 px)

@@ -40,10 +40,10 @@ TEST(Omnicam_CameraModel, round_trip_over_whole_valid_image) {
                 if (!cam->isValidPixel(px)) continue;
                 Vec3d b;
                 ASSERT_TRUE(cam->unproject(px, b)) << cam->name();
-                EXPECT_NEAR(norm(b), 1.0, 1e-12);
+                EXPECT_NEAR(cv::norm(b), 1.0, 1e-12);
                 Point2d back;
                 ASSERT_TRUE(cam->project(b * 3.7, back)) << cam->name() << " at " << px;
-                worst = std::max(worst, norm(back - px));
+                worst = std::max(worst, cv::norm(back - px));
                 ++tested;
             }
         EXPECT_GT(tested, s.area() / 9 / 3) << cam->name();
@@ -78,11 +78,11 @@ TEST(Omnicam_CameraModel, jacobians_match_numeric_differentiation) {
             cam->project(P, p0, &Jp);
             for (int k = 0; k < 3; ++k) {
                 Vec3d d(0, 0, 0);
-                d[k] = h * norm(P);
+                d[k] = h * cv::norm(P);
                 Point2d pp, pm;
                 cam->project(P + d, pp);
                 cam->project(P - d, pm);
-                const Point2d numeric = (pp - pm) / (2 * h * norm(P));
+                const Point2d numeric = (pp - pm) / (2 * h * cv::norm(P));
                 EXPECT_NEAR(Jp(0, k), numeric.x, 1e-4 * (1 + std::abs(numeric.x))) << cam->name();
                 EXPECT_NEAR(Jp(1, k), numeric.y, 1e-4 * (1 + std::abs(numeric.y))) << cam->name();
             }
@@ -112,7 +112,7 @@ TEST(Omnicam_CameraModel, omni_models_see_rays_beyond_ninety_degrees) {
     const Vec3d ray120(std::sin(CV_PI * 2 / 3), 0, std::cos(CV_PI * 2 / 3));
     ASSERT_TRUE(mei.project(ray120, px));
     ASSERT_TRUE(mei.unproject(px, back));
-    EXPECT_LT(norm(back - ray120), 1e-9);
+    EXPECT_LT(cv::norm(back - ray120), 1e-9);
 }
 
 TEST(Omnicam_CameraModel, hyperbolic_pixels_reflect_on_the_mirror_surface) {
@@ -127,19 +127,19 @@ TEST(Omnicam_CameraModel, hyperbolic_pixels_reflect_on_the_mirror_surface) {
         // On the hyperboloid of Eq. 2.12 (centre at -eps), and reflecting the ray from F2 to F1:
         const double rr = M[0] * M[0] + M[1] * M[1];
         EXPECT_NEAR((M[2] + eps) * (M[2] + eps) / (p.a * p.a) - rr / (p.b * p.b), 1.0, 1e-9);
-        const Vec3d toF2 = (Vec3d(0, 0, -2 * eps) - M) / norm(Vec3d(0, 0, -2 * eps) - M);
+        const Vec3d toF2 = (Vec3d(0, 0, -2 * eps) - M) / cv::norm(Vec3d(0, 0, -2 * eps) - M);
         const Vec3d normal = Vec3d(-2 * M[0] / (p.b * p.b), -2 * M[1] / (p.b * p.b), 2 * (M[2] + eps) / (p.a * p.a));
-        const Vec3d nrm = normal / norm(normal);
+        const Vec3d nrm = normal / cv::norm(normal);
         // Law of reflection: the incoming ray -e leaves towards F2, so reflecting toF2 gives -e.
         const Vec3d reflected = toF2 - 2 * toF2.dot(nrm) * nrm;
-        EXPECT_LT(norm(reflected + e), 1e-9);
+        EXPECT_LT(cv::norm(reflected + e), 1e-9);
         // T_H then T_H^-1 with a pose: back to the same pixel.
         const Matx33d R = Matx33d(0, -1, 0, 1, 0, 0, 0, 0, 1);
         Vec3d world;
         ASSERT_TRUE(mirror.imageToWorld(px, 2.0, Vec3d(1, 2, 3), R, world));
         Point2d back;
         ASSERT_TRUE(mirror.worldToImage(world, Vec3d(1, 2, 3), R, back));
-        EXPECT_LT(norm(back - px), 1e-8);
+        EXPECT_LT(cv::norm(back - px), 1e-8);
     }
 }
 
@@ -157,7 +157,7 @@ TEST(Omnicam_CameraModel, thesis_angular_resolution_example) {
     Point2d p1, p2;
     ASSERT_TRUE(mirror.project(Vec3d(2 * std::cos(half), 2 * std::sin(half), 0), p1));
     ASSERT_TRUE(mirror.project(Vec3d(2 * std::cos(half), -2 * std::sin(half), 0), p2));
-    EXPECT_NEAR(norm(p1 - p2), 5.0, 0.1);
+    EXPECT_NEAR(cv::norm(p1 - p2), 5.0, 0.1);
 }
 
 TEST(Omnicam_CameraModel, unified_agrees_with_omnidir) {
@@ -169,7 +169,7 @@ TEST(Omnicam_CameraModel, unified_agrees_with_omnidir) {
     std::vector<Vec3d> points;
     while (points.size() < 100) {
         Vec3d p(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-0.3, 1.0));
-        if (norm(p) > 0.2 && p[2] / norm(p) > -0.6) points.push_back(p * 4);
+        if (cv::norm(p) > 0.2 && p[2] / cv::norm(p) > -0.6) points.push_back(p * 4);
     }
     Mat projected;
     cv::omnidir::projectPoints(Mat(points).reshape(3, 1), projected, Vec3d(0, 0, 0), Vec3d(0, 0, 0), K,
@@ -177,26 +177,26 @@ TEST(Omnicam_CameraModel, unified_agrees_with_omnidir) {
     for (size_t i = 0; i < points.size(); ++i) {
         Point2d ours;
         ASSERT_TRUE(again.project(points[i], ours));
-        EXPECT_LT(norm(ours - Point2d(projected.at<Vec2d>(0, (int)i))), 1e-6);
+        EXPECT_LT(cv::norm(ours - Point2d(projected.at<Vec2d>(0, (int)i))), 1e-6);
     }
     // omnidir::undistortPoints returns x/z, y/z: right below 90 degrees, flipped beyond.
     const Vec3d rays[2] = {Vec3d(0.5, 0.2, 0.8), Vec3d(0.8, 0.3, -0.3)};
     for (const Vec3d& ray : rays) {
-        const Vec3d unit = ray / norm(ray);
+        const Vec3d unit = ray / cv::norm(ray);
         Point2d px;
         ASSERT_TRUE(mei.project(unit, px));
         Mat undist;
         cv::omnidir::undistortPoints(Mat(1, 1, CV_64FC2, Scalar(px.x, px.y)), undist, K, D, xi, Mat::eye(3, 3, CV_64F));
         const Vec2d xy = undist.at<Vec2d>(0);
         Vec3d lifted(xy[0], xy[1], 1.0);
-        lifted /= norm(lifted);
+        lifted /= cv::norm(lifted);
         Vec3d ours;
         ASSERT_TRUE(mei.unproject(px, ours));
-        EXPECT_LT(norm(ours - unit), 1e-7);
+        EXPECT_LT(cv::norm(ours - unit), 1e-7);
         if (unit[2] > 0)
-            EXPECT_LT(norm(lifted - unit), 1e-5);
+            EXPECT_LT(cv::norm(lifted - unit), 1e-5);
         else
-            EXPECT_LT(norm(lifted + unit), 1e-5);  // the flip documented in DESIGN.md
+            EXPECT_LT(cv::norm(lifted + unit), 1e-5);  // the flip documented in DESIGN.md
     }
 }
 
@@ -211,8 +211,8 @@ TEST(Omnicam_PolynomialCamera, inverse_degree_eight_keeps_error_small) {
     PolynomialCamera plain({-100.0, 0.0, 0.002}, {}, Point2d(240, 240), Vec3d(1, 0, 0), Size(480, 480));
     Vec3d b;
     plain.unproject(Point2d(240 + 30, 240 - 40), b);
-    const Vec3d expected = Vec3d(30, -40, -100 + 0.002 * 2500) / norm(Vec3d(30, -40, -100 + 0.002 * 2500));
-    EXPECT_LT(norm(b - expected), 1e-12);
+    const Vec3d expected = Vec3d(30, -40, -100 + 0.002 * 2500) / cv::norm(Vec3d(30, -40, -100 + 0.002 * 2500));
+    EXPECT_LT(cv::norm(b - expected), 1e-12);
     EXPECT_THROW(cam.fitInversePolynomial(0), cv::Exception);
     EXPECT_THROW(PolynomialCamera({0.0, 1.0}, {}, Point2d(1, 1), Vec3d(1, 0, 0), Size(4, 4)), cv::Exception);
     EXPECT_THROW(PolynomialCamera({-1.0, 1.0}, {}, Point2d(1, 1), Vec3d(0, 1, 0), Size(4, 4)), cv::Exception);
@@ -235,7 +235,7 @@ TEST(Omnicam_PolynomialCamera, fit_to_the_exact_mirror_reprojects_its_rays) {
                 if (!mirror.unproject(px, b)) continue;
                 Point2d q;
                 fitted.project(b, q);
-                worst = std::max(worst, norm(q - px));
+                worst = std::max(worst, cv::norm(q - px));
             }
         return worst;
     };

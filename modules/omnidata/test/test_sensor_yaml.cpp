@@ -42,8 +42,8 @@ TEST(Omnidata_SensorYaml, reads_the_euroc_imu_file) {
     std::remove(path.c_str());
     EXPECT_EQ("imu", s.sensorType);
     EXPECT_EQ(200.0, s.rateHz);
-    EXPECT_LT(norm(s.R_BS - Matx33d::eye(), NORM_INF), 1e-15);
-    EXPECT_EQ(0.0, norm(s.t_BS));
+    EXPECT_LT(cv::norm(s.R_BS - Matx33d::eye(), NORM_INF), 1e-15);
+    EXPECT_EQ(0.0, cv::norm(s.t_BS));
     // The densities are the ones our "good" preset copies from the same data set.
     const ImuNoise good = ImuNoise::preset("good");
     EXPECT_DOUBLE_EQ(good.gyroNoise, s.noise.gyroNoise);
@@ -67,8 +67,8 @@ TEST(Omnidata_SensorYaml, camera_round_trip) {
     EXPECT_EQ("camera", back.sensorType);
     EXPECT_EQ(30.0, back.rateHz);
     EXPECT_EQ(Size(480, 480), back.resolution);
-    EXPECT_LT(norm(back.R_BS - cam.R_BS, NORM_INF), 1e-11);
-    EXPECT_LT(norm(back.t_BS - cam.t_BS), 1e-12);
+    EXPECT_LT(cv::norm(back.R_BS - cam.R_BS, NORM_INF), 1e-11);
+    EXPECT_LT(cv::norm(back.t_BS - cam.t_BS), 1e-12);
     EXPECT_EQ(0.0, back.noise.gyroNoise);  // cameras carry no IMU densities
 }
 

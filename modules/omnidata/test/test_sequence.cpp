@@ -43,13 +43,13 @@ TEST(Omnidata_Sequence, writer_and_reader_agree) {
         const SequenceFrame& f = seq.frames[k];
         ASSERT_TRUE(f.hasPose);
         EXPECT_NEAR(f.t, poses[f.id].t, 1e-6);
-        EXPECT_LT(norm(f.pose.position - poses[f.id].position), 1e-9);
+        EXPECT_LT(cv::norm(f.pose.position - poses[f.id].position), 1e-9);
         EXPECT_EQ(seq.image(k).at<uchar>(3, 3), 10 * f.id);
     }
     EXPECT_TRUE(fs::exists(w.path("data/depth/img0000_0.depth")));
     const Trajectory stamped = readTrajectory(w.path("stamped_groundtruth.txt"));
     ASSERT_EQ(stamped.size(), 4u);
-    EXPECT_LT(norm(stamped[3].position - poses[4].position), 1e-9);
+    EXPECT_LT(cv::norm(stamped[3].position - poses[4].position), 1e-9);
     EXPECT_THROW(seq.image(10), cv::Exception);
     fs::remove_all(dir);
 }
@@ -72,7 +72,7 @@ TEST(Omnidata_Sequence, bundled_rendered_sequence_matches_its_flight) {
         const SequenceFrame& f = seq.frames[i];
         EXPECT_NEAR(f.t, i / 30.0, 1e-6);
         const FlightState st = flight.state(f.t);
-        EXPECT_LT(norm(f.pose.position - (st.position + st.R * t_BC)), 1e-7);  // 12 digits in the file
+        EXPECT_LT(cv::norm(f.pose.position - (st.position + st.R * t_BC)), 1e-7);  // 12 digits in the file
         const Mat img = seq.image(i);
         ASSERT_EQ(img.size(), Size(240, 240));
         Scalar mean, stddev;
@@ -87,8 +87,8 @@ TEST(Omnidata_Sequence, bundled_rendered_sequence_matches_its_flight) {
     const SensorYaml imuYaml = readSensorYaml(seq.imuYaml), cam = readSensorYaml(seq.cameraYaml);
     EXPECT_EQ(200.0, imuYaml.rateHz);
     EXPECT_DOUBLE_EQ(ImuNoise::preset("good").accNoise, imuYaml.noise.accNoise);
-    EXPECT_LT(norm(cam.R_BS - R_BC, NORM_INF), 1e-12);
-    EXPECT_LT(norm(cam.t_BS - t_BC), 1e-12);
+    EXPECT_LT(cv::norm(cam.R_BS - R_BC, NORM_INF), 1e-12);
+    EXPECT_LT(cv::norm(cam.t_BS - t_BC), 1e-12);
     EXPECT_EQ(Size(240, 240), cam.resolution);
 }
 

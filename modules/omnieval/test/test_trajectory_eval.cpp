@@ -46,22 +46,22 @@ TEST(Omnieval_TrajectoryEval, umeyama_recovers_known_similarity) {
         }
         const Similarity S = alignPositions(x, y, Alignment::SIM3);
         EXPECT_NEAR(S.scale, s, 1e-9);
-        EXPECT_MAT_NEAR(Mat(S.R), Mat(R), 1e-9);
-        EXPECT_LT(norm(S.t - t), 1e-8);
+        EXPECT_LE(cvtest::norm(Mat(S.R), Mat(R), cv::NORM_INF), 1e-9);
+        EXPECT_LT(cv::norm(S.t - t), 1e-8);
         // Rigid data: se3 gives the same rotation, scale 1.
         std::vector<Vec3d> yr;
         for (const Vec3d& p : x) yr.push_back(R * p + t);
         const Similarity E = alignPositions(x, yr, Alignment::SE3);
         EXPECT_DOUBLE_EQ(E.scale, 1.0);
-        EXPECT_MAT_NEAR(Mat(E.R), Mat(R), 1e-9);
+        EXPECT_LE(cvtest::norm(Mat(E.R), Mat(R), cv::NORM_INF), 1e-9);
         // Yaw-only data: posyaw finds the yaw.
         const double yaw = rng.uniform(-3.0, 3.0);
         const Matx33d Rz(std::cos(yaw), -std::sin(yaw), 0, std::sin(yaw), std::cos(yaw), 0, 0, 0, 1);
         std::vector<Vec3d> yz;
         for (const Vec3d& p : x) yz.push_back(Rz * p + t);
         const Similarity P = alignPositions(x, yz, Alignment::POSYAW);
-        EXPECT_MAT_NEAR(Mat(P.R), Mat(Rz), 1e-9);
-        EXPECT_LT(norm(P.t - t), 1e-8);
+        EXPECT_LE(cvtest::norm(Mat(P.R), Mat(Rz), cv::NORM_INF), 1e-9);
+        EXPECT_LT(cv::norm(P.t - t), 1e-8);
     }
     // A reflection is not a rotation: Umeyama must still return det(R) = +1.
     std::vector<Vec3d> x = {Vec3d(1, 0, 0), Vec3d(0, 1, 0), Vec3d(0, 0, 1), Vec3d(1, 1, 1)}, y;
@@ -160,8 +160,8 @@ TEST(Omnieval_TrajectoryEval, file_round_trip) {
     ASSERT_EQ(back.size(), gt.size());
     for (size_t i = 0; i < gt.size(); ++i) {
         EXPECT_NEAR(back[i].t, gt[i].t, 1e-6);
-        EXPECT_LT(norm(back[i].position - gt[i].position), 1e-9);
-        EXPECT_MAT_NEAR(Mat(back[i].rotation()), Mat(gt[i].rotation()), 1e-9);
+        EXPECT_LT(cv::norm(back[i].position - gt[i].position), 1e-9);
+        EXPECT_LE(cvtest::norm(Mat(back[i].rotation()), Mat(gt[i].rotation()), cv::NORM_INF), 1e-9);
     }
     std::remove(path.c_str());
 }

@@ -10,7 +10,7 @@ namespace {
 // Log map written out (cv::Rodrigues returns zero for rotations below 1e-5 rad).
 Vec3d logSO3(const Matx33d& R) {
     const Vec3d v(0.5 * (R(2, 1) - R(1, 2)), 0.5 * (R(0, 2) - R(2, 0)), 0.5 * (R(1, 0) - R(0, 1)));
-    const double s = norm(v), theta = std::atan2(s, 0.5 * (trace(R) - 1));
+    const double s = cv::norm(v), theta = std::atan2(s, 0.5 * (trace(R) - 1));
     return s < 1e-15 ? v : v * (theta / s);
 }
 
@@ -30,13 +30,13 @@ TEST(Omnisim_Flight, lengths_durations_and_endpoints_of_the_three_scenes) {
     EXPECT_NEAR(pathLength(office.sample(30)), 19.4, 0.02);
     for (const Flight* f : {&urban, &indoor, &office}) {
         const FlightState a = f->state(0), b = f->state(f->duration());
-        EXPECT_LT(norm(a.velocity), 1e-12);  // starts and ends at rest
-        EXPECT_LT(norm(b.velocity), 1e-12);
-        EXPECT_LT(norm(a.acceleration), 1e-9);
+        EXPECT_LT(cv::norm(a.velocity), 1e-12);  // starts and ends at rest
+        EXPECT_LT(cv::norm(b.velocity), 1e-12);
+        EXPECT_LT(cv::norm(a.acceleration), 1e-9);
     }
     // Office figure-of-eight and indoor circles land where they started (thesis Fig. 2.21).
-    EXPECT_LT(norm(office.state(0).position - office.state(office.duration()).position), 1e-9);
-    EXPECT_LT(norm(indoor.state(0).position - indoor.state(indoor.duration()).position), 1e-9);
+    EXPECT_LT(cv::norm(office.state(0).position - office.state(office.duration()).position), 1e-9);
+    EXPECT_LT(cv::norm(indoor.state(0).position - indoor.state(indoor.duration()).position), 1e-9);
     EXPECT_THROW(urban.state(-1), cv::Exception);
     EXPECT_THROW(urban.state(1000), cv::Exception);
     EXPECT_THROW(parseScene("moon"), cv::Exception);
@@ -48,10 +48,10 @@ TEST(Omnisim_Flight, derivatives_are_consistent_and_continuous) {
     const double h = 1e-5;
     for (double t : {0.5, 2.9999, 3.0, 3.0001, 10.0, 20.0, 35.4, 38.0}) {
         const FlightState s = f.state(t), p = f.state(t + h), m = f.state(t - h);
-        EXPECT_LT(norm((p.position - m.position) / (2 * h) - s.velocity), 1e-6) << t;
-        EXPECT_LT(norm((p.velocity - m.velocity) / (2 * h) - s.acceleration), 1e-4) << t;
+        EXPECT_LT(cv::norm((p.position - m.position) / (2 * h) - s.velocity), 1e-6) << t;
+        EXPECT_LT(cv::norm((p.velocity - m.velocity) / (2 * h) - s.acceleration), 1e-4) << t;
         // Acceleration (hence attitude) is continuous: no jump across the end of the speed ramp.
-        EXPECT_LT(norm(p.acceleration - m.acceleration), 1e-3) << t;
+        EXPECT_LT(cv::norm(p.acceleration - m.acceleration), 1e-3) << t;
         // omega integrates the attitude: R(t + h) ~ R(t) exp(omega h).
         const Matx33d predicted = s.R * expSO3(s.omegaBody * h);
         EXPECT_LT(cv::norm(predicted - p.R, NORM_INF), 1e-9) << t;
@@ -59,10 +59,10 @@ TEST(Omnisim_Flight, derivatives_are_consistent_and_continuous) {
     // Quadrotor-like: thrust axis along a + g, heading along the path.
     const FlightState s = f.state(15.0);
     Vec3d thrust = s.acceleration + Vec3d(0, 0, 9.81);
-    thrust /= norm(thrust);
-    EXPECT_LT(norm(Vec3d(s.R(0, 2), s.R(1, 2), s.R(2, 2)) - thrust), 1e-12);
+    thrust /= cv::norm(thrust);
+    EXPECT_LT(cv::norm(Vec3d(s.R(0, 2), s.R(1, 2), s.R(2, 2)) - thrust), 1e-12);
     const Vec3d xb(s.R(0, 0), s.R(1, 0), 0), v(s.velocity[0], s.velocity[1], 0);
-    EXPECT_GT(xb.dot(v) / (norm(xb) * norm(v)), 0.999);
+    EXPECT_GT(xb.dot(v) / (cv::norm(xb) * cv::norm(v)), 0.999);
 }
 
 // Strapdown integration (reference implementation for the test): attitude by the midpoint rate, velocity
@@ -94,9 +94,9 @@ TEST(Omnisim_Imu, ideal_imu_integrates_back_to_the_trajectory) {
         integrate(imu, f.state(0), p, v, R, tEnd);
         const FlightState truth = f.state(tEnd);
         // Dead reckoning over 20 s drifts only by the integration error of 200 Hz samples.
-        EXPECT_LT(norm(p - truth.position), 0.01) << sceneName(scene);  // measured 2.1 mm (indoor)
-        EXPECT_LT(norm(v - truth.velocity), 0.002) << sceneName(scene);
-        EXPECT_LT(norm(logSO3(R.t() * truth.R)), 1e-3) << sceneName(scene);
+        EXPECT_LT(cv::norm(p - truth.position), 0.01) << sceneName(scene);  // measured 2.1 mm (indoor)
+        EXPECT_LT(cv::norm(v - truth.velocity), 0.002) << sceneName(scene);
+        EXPECT_LT(cv::norm(logSO3(R.t() * truth.R)), 1e-3) << sceneName(scene);
     }
 }
 
@@ -142,8 +142,8 @@ TEST(Omnisim_Imu, csv_round_trip_and_bad_files) {
     ASSERT_EQ(back.size(), imu.size());
     for (size_t i = 0; i < imu.size(); ++i) {
         EXPECT_NEAR(back[i].t, imu[i].t, 1e-9);
-        EXPECT_LT(norm(back[i].gyro - imu[i].gyro), 1e-9);
-        EXPECT_LT(norm(back[i].acc - imu[i].acc), 1e-9);
+        EXPECT_LT(cv::norm(back[i].gyro - imu[i].gyro), 1e-9);
+        EXPECT_LT(cv::norm(back[i].acc - imu[i].acc), 1e-9);
     }
     std::remove(path.c_str());
     EXPECT_THROW(readImuCsv("/nonexistent/imu.csv"), cv::Exception);

@@ -48,8 +48,8 @@ TEST(Omnisim_Renderer, small_cube_appears_where_the_model_projects_it) {
         Point2d expected, viaFit;
         ASSERT_TRUE(camera.project(c, expected));
         ASSERT_TRUE(fitted.project(c, viaFit));
-        EXPECT_LT(norm(centroid - expected), 0.3) << c;
-        EXPECT_LT(norm(centroid - viaFit), 0.5) << c;  // the fitted polynomial sees the same pixel
+        EXPECT_LT(cv::norm(centroid - expected), 0.3) << c;
+        EXPECT_LT(cv::norm(centroid - viaFit), 0.5) << c;  // the fitted polynomial sees the same pixel
     }
 }
 

@@ -1,3 +1,4 @@
+#include "opencv2/ts.hpp"
 #include "opencv2/ts/ts_perf.hpp"
 
 #include <benchmark/benchmark.h>

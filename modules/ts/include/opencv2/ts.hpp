@@ -5,8 +5,11 @@
 //   CV_TEST_MAIN("")
 // so that the same files compile against OpenCV's own opencv_ts inside an OpenCV tree.
 // Provided here: the opencv_test namespace with cv and gtest names, CV_TEST_MAIN, cvtest::findDataFile,
-// cvtest::TS::ptr()->get_data_path(), cvtest::norm, EXPECT_MAT_NEAR / ASSERT_MAT_NEAR, theRNG seeding.
+// cvtest::TS::ptr()->get_data_path(), cvtest::norm, theRNG seeding.
 // Test data are looked up in $OPENCV_TEST_DATA_PATH, defaulting to the repository's data/ folder.
+// As strict as the real one where it matters: unqualified norm, add, ... inside opencv_test do not compile
+// (the same guard symbols), EXPECT_MAT_NEAR is not defined (the real ts.hpp has it only in cuda_test.hpp) and
+// opencv2/ts/ts_perf.hpp must come after opencv2/ts.hpp, so a test that builds here builds in OpenCV's tree.
 #ifndef OPENCV_TS_COMPAT_HPP
 #define OPENCV_TS_COMPAT_HPP
 
@@ -50,10 +53,23 @@ using std::make_tuple;
 using std::string;
 using std::tuple;
 using std::vector;
-}  // namespace opencv_test
 
-#define EXPECT_MAT_NEAR(m1, m2, eps) EXPECT_LE(cvtest::norm(m1, m2, cv::NORM_INF), (double)(eps))
-#define ASSERT_MAT_NEAR(m1, m2, eps) ASSERT_LE(cvtest::norm(m1, m2, cv::NORM_INF), (double)(eps))
+// OpenCV's real ts.hpp hides these cv:: names inside opencv_test (they collide with cvtest:: ones), so a test
+// must write cv::norm or cvtest::norm; the same guards here make the standalone build refuse what it refuses.
+#define CVTEST_GUARD_SYMBOL(name)                                      \
+    class required_namespace_specificatin_here_for_symbol_##name {}; \
+    using name = required_namespace_specificatin_here_for_symbol_##name;
+CVTEST_GUARD_SYMBOL(norm)
+CVTEST_GUARD_SYMBOL(add)
+CVTEST_GUARD_SYMBOL(multiply)
+CVTEST_GUARD_SYMBOL(divide)
+CVTEST_GUARD_SYMBOL(transpose)
+CVTEST_GUARD_SYMBOL(copyMakeBorder)
+CVTEST_GUARD_SYMBOL(filter2D)
+CVTEST_GUARD_SYMBOL(compare)
+CVTEST_GUARD_SYMBOL(minMaxIdx)
+CVTEST_GUARD_SYMBOL(threshold)
+}  // namespace opencv_test
 
 #define CV_TEST_MAIN(resourcesdir, ...)                                    \
     int main(int argc, char** argv) {                                      \

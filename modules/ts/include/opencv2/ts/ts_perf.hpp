@@ -18,7 +18,11 @@
 #ifndef OPENCV_TS_PERF_COMPAT_HPP
 #define OPENCV_TS_PERF_COMPAT_HPP
 
-#include "opencv2/ts.hpp"
+// OpenCV's real ts_perf.hpp needs opencv2/ts.hpp first ("perf has not been declared" otherwise): refuse the
+// other order here too, so perf_precomp.hpp files are written the way both accept.
+#ifndef OPENCV_TS_COMPAT_HPP
+#error "include opencv2/ts.hpp before opencv2/ts/ts_perf.hpp (OpenCV's own ts_perf.hpp needs it)"
+#endif
 #include <chrono>
 #include <vector>
 
