@@ -8,6 +8,9 @@
 #      and the pytest suite of python/test/test_<m>.py against the built cv2 (the same suite the standalone
 #      robovision package runs in CTest).
 # Exits non-zero if any step or test fails; prints the time of each phase.
+# With --ts-syntax BUILD_DIR only step 1 runs, then every test and perf source of our modules is compiled
+# (syntax only) against the real opencv_ts headers with BUILD_DIR's compile commands
+# (scripts/real_ts_syntax_check.py): a minute or two instead of the hour a cold OpenCV build takes, so CI runs it.
 #   OPENCV_TREE_CACHE (default ~/.cache/robovision/opencv-src)   OPENCV_TREE_BUILD (default build-ocvtree/)
 #   JOBS (default nproc)   OPENCV_TREE_MODULES (default: all of ours, e.g. "epf sec")
 set -euo pipefail
@@ -187,8 +190,18 @@ run_tests() {
   return $status
 }
 
+ts_syntax_main() {
+  local build=${1:-}
+  [ -n "$build" ] && [ -f "$build/compile_commands.json" ] \
+      || { echo "check_opencv_tree: --ts-syntax needs a build folder with compile_commands.json" >&2; exit 2; }
+  timed "fetching OpenCV's source (deb-src, apt-get source)" fetch_opencv_source
+  timed "syntax check against the real opencv_ts" "$PY" "$ROOT/scripts/real_ts_syntax_check.py" "$build" \
+      "$(opencv_source_dir)" "$JOBS" || fail "a test does not compile against OpenCV's real opencv_ts"
+}
+
 main() {
   local mods src
+  if [ "${1:-}" = "--ts-syntax" ]; then ts_syntax_main "${2:-}"; return; fi
   mods="$(our_modules)"
   [ -n "$mods" ] || fail "no module under $ROOT/modules has an ocv_define_module branch"
   say "modules: $mods"
