@@ -8,6 +8,7 @@ namespace detail {
 
 void FeatureWindow::reset(int maxFeatures, int windowLength, bool keepAnchors) {
     capacity_ = maxFeatures;
+    windowLength_ = windowLength;
     keepAnchors_ = keepAnchors;
     frames.clear();
     frames.reserve(windowLength + 1);

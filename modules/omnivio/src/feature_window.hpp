@@ -16,6 +16,8 @@ class FeatureWindow {
 public:
     /** maxFeatures bounds the live features (the tracker's maximum plus the replenished ones). */
     void reset(int maxFeatures, int windowLength, bool keepAnchors = false);
+    /** Empties the window, keeping the sizes of the last reset (a VO restart). */
+    void clear() { reset(capacity_, windowLength_, keepAnchors_); }
 
     std::vector<WindowFrame> frames;
     std::vector<WindowFeature> features;
@@ -52,7 +54,15 @@ private:
     std::vector<WindowFeature> next_;
     std::vector<double> angles_;
     int capacity_ = 0;
+    int windowLength_ = 0;
     bool keepAnchors_ = false;
+};
+
+/** One frame as the tracker delivered it: its time, the live tracks and their bearings (zero: no valid bearing). */
+struct TrackedFrame {
+    double t;
+    const std::vector<TrackedFeature>& tracked;
+    const std::vector<Vec3d>& bearings;
 };
 
 template <typename Dying>

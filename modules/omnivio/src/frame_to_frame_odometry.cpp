@@ -35,6 +35,7 @@ void FrameToFrameOdometry::start(const std::vector<TrackedFeature>& tracked, con
     R_ = R;
     c_ = c;
     unit_ = unit;
+    started_ = true;
 }
 
 bool FrameToFrameOdometry::track(const std::vector<TrackedFeature>& tracked, const std::vector<Vec3d>& bearings,

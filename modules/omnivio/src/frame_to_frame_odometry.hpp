@@ -23,7 +23,10 @@ public:
     /** Pose of a new frame; false if the RANSAC failed or no scale could be propagated. */
     bool track(const std::vector<TrackedFeature>& tracked, const std::vector<Vec3d>& bearings, Matx33d& R, Vec3d& c,
                int& inliers, std::vector<int64>& outlierIds);
-    bool started() const { return !keyframe_.empty(); }
+    /** start() was called since the last stop(). */
+    bool started() const { return started_; }
+    /** The VO lost its segment: the next frame starts over. */
+    void stop() { started_ = false; }
 
 private:
     struct KeyObservation {
@@ -37,6 +40,7 @@ private:
     std::vector<double> ratios_, angles_;
     Matx33d R_ = Matx33d::eye();
     Vec3d c_;
+    bool started_ = false;
     double unit_ = 1, keyframeParallax_ = 0.03, threshold_ = 0.004;
     int iterations_ = 200, minInliers_ = 30;
 };

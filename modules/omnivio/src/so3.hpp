@@ -16,6 +16,8 @@ namespace detail {
 
 using omnieval::logSO3;  // cv::Matx33d -> rotation vector
 
+inline double deg2rad(double degrees) { return degrees * CV_PI / 180.0; }
+
 /** Hat operator: skew(w) v = w x v. */
 inline Eigen::Matrix3d skew(const Eigen::Vector3d& w) {
     Eigen::Matrix3d S;

@@ -1,0 +1,166 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+#include "precomp.hpp"
+#include "vision_imu_fusion.hpp"
+#include "frame_report.hpp"
+
+namespace cv {
+namespace omnivio {
+namespace detail {
+
+namespace {
+
+ImuEkfOptions gatedEkfOptions(ImuEkfOptions o) {
+    if (o.chi2Gate == 0) o.chi2Gate = 22.46;  // 99.9 % for 6 degrees of freedom
+    return o;
+}
+
+}  // namespace
+
+VisionImuFusion::VisionImuFusion(const OmniVoOptions& options)
+    : options_(options), fusing_(options.useImu), ekf_(gatedEkfOptions(options.ekf)),
+      restartPolicy_(options.maxFusionRestarts, options.fusionRestartWindow) {}
+
+void VisionImuFusion::propagate(const ImuSample& sample) {
+    const int gaps = ekf_.imuGaps();
+    ekf_.propagate(sample);
+    pendingImuGap_ = pendingImuGap_ || ekf_.imuGaps() > gaps;
+}
+
+void VisionImuFusion::propagateTo(double t, VoFrameResult& result) {
+    if (!isPropagating()) return;
+    const int gaps = ekf_.imuGaps();
+    if (t > ekf_.state().t) ekf_.propagateTo(t);
+    if (ekf_.imuGaps() > gaps || pendingImuGap_) setEvent(result, VoEventType::IMU_GAP, "imu gap");
+    pendingImuGap_ = false;
+}
+
+void VisionImuFusion::noteReferenceFrame() {
+    if (fusing_) referenceCamera_ = ekf_.cameraPose();
+}
+
+void VisionImuFusion::startSegment(double baseline) {
+    pathSinceVisionFrame_ = 0;
+    framesSinceVisionFrame_ = 0;
+    lastSegmentPosition_ = Vec3d();
+    const double metric = cv::norm(ekf_.cameraPose().position - referenceCamera_.position);
+    ekf_.setVisionFrame(metric > 0.01 ? baseline / metric : 0.0);
+    segmentScale_ = ekf_.state().scale;
+    visionKeyR_ = Matx33d::eye();  // the segment frame is the current camera
+    visionKeyC_ = Vec3d();
+    relativeStarted_ = false;
+}
+
+bool VisionImuFusion::rotationSinceLastFrame(Matx33d& R_prevCur) const {
+    if (!isPropagating() || !haveLastRotation_) return false;
+    R_prevCur = lastCameraRotation_.t() * ekf_.cameraPose().rotation();
+    return true;
+}
+
+FusionOutcome VisionImuFusion::fuseVisionPose(double t, const Matx33d& R, const Vec3d& c,
+                                              const Matx66d& windowCovariance, bool keyframe, VoFrameResult& result) {
+    Matx66d cov = visionCovariance(windowCovariance * options_.visionCovarianceScale);
+    addDriftAllowance(c, cov);
+    const Quatd q = Quatd::createFromRotMat(visionKeyR_.t() * R);
+    const bool accepted = ekf_.updateVisionPose(toVisionFrame(c), q, cov);
+    const double lambda = ekf_.state().scale;
+    if (!(lambda > segmentScale_ / 3 && lambda < segmentScale_ * 3) || !std::isfinite(cv::norm(ekf_.state().p))) {
+        // The scale ran away from its initial value (the VO broke or the fusion diverged): restart.
+        addEvent(result, VoEventType::SCALE_RESTART, format("scale %.3g left [%.3g, %.3g]: restarting", lambda,
+                                                            segmentScale_ / 3, segmentScale_ * 3));
+        return restart(t, result);
+    }
+    if (accepted) {
+        gatedInARow_ = 0;
+        moveVisionKeyframe(R, c, keyframe);
+        return FusionOutcome::FUSED;
+    }
+    addEvent(result, VoEventType::VO_UPDATE_GATED, "vo update gated");
+    if (++gatedInARow_ < options_.maxGatedUpdates) return FusionOutcome::GATED;
+    // VO and EKF disagree for too long: start a new VO segment (and vision frame) from here.
+    addEvent(result, VoEventType::FUSION_INCONSISTENT, "vo and imu inconsistent: restarting");
+    return restart(t, result);
+}
+
+/** The window covariance (rotation in the camera frame, position in segment coordinates) in the vision frame. */
+Matx66d VisionImuFusion::visionCovariance(const Matx66d& windowCovariance) const {
+    Matx66d J = Matx66d::eye();
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) J(3 + i, 3 + j) = visionKeyR_(j, i);
+    return J * windowCovariance * J.t();
+}
+
+/** The VO drifts: visionDriftRate of the path and visionRotationDrift per sqrt(frame) since the vision frame. */
+void VisionImuFusion::addDriftAllowance(const Vec3d& c, Matx66d& covariance) {
+    pathSinceVisionFrame_ += cv::norm(c - lastSegmentPosition_);
+    lastSegmentPosition_ = c;
+    ++framesSinceVisionFrame_;
+    const double rotDrift = options_.visionRotationDrift * options_.visionRotationDrift * framesSinceVisionFrame_;
+    const double posDrift = std::pow(options_.visionDriftRate * pathSinceVisionFrame_, 2);
+    for (int i = 0; i < 3; ++i) {
+        covariance(i, i) += rotDrift;
+        covariance(3 + i, 3 + i) += posDrift;
+    }
+}
+
+/** With relativeVisionUpdates, a frame the window keeps fixed becomes the EKF's vision frame (a clone), once the
+    segment's scale is known to relativeUpdateScaleSigma. */
+void VisionImuFusion::moveVisionKeyframe(const Matx33d& R, const Vec3d& c, bool keyframe) {
+    if (!options_.relativeVisionUpdates || !keyframe) return;
+    if (!relativeStarted_ && !(std::sqrt(ekf_.covariance()(15, 15)) < options_.relativeUpdateScaleSigma)) return;
+    relativeStarted_ = true;
+    ekf_.setVisionKeyframe();
+    visionKeyR_ = R;
+    visionKeyC_ = c;
+    pathSinceVisionFrame_ = 0;  // the drift allowance counts from the reference
+    framesSinceVisionFrame_ = 0;
+}
+
+/** Counts a fusion restart; too many in fusionRestartWindow seconds end the fusion (see maxFusionRestarts). */
+FusionOutcome VisionImuFusion::restart(double t, VoFrameResult& result) {
+    gatedInARow_ = 0;
+    if (!restartPolicy_.noteRestart(t)) return FusionOutcome::RESTART;
+    addEvent(result, VoEventType::FUSION_ABANDONED,
+             format("imu fusion abandoned after %d restarts in %.1f s: vision only from here",
+                    restartPolicy_.restarts(), restartPolicy_.burstSeconds(t)));
+    fusing_ = false;
+    return FusionOutcome::ABANDONED;
+}
+
+StampedPose VisionImuFusion::outputPose(double t, const Matx33d& R, const Vec3d& c) const {
+    const StampedPose V = ekf_.visionFrame();
+    const double lambda = ekf_.state().scale;
+    return StampedPose::fromRotation(t, V.position + V.rotation() * (toVisionFrame(c) * (1.0 / lambda)),
+                                     V.rotation() * (visionKeyR_.t() * R));
+}
+
+Vec3d VisionImuFusion::outputPoint(const Vec3d& X) const {
+    const StampedPose V = ekf_.visionFrame();
+    return V.position + V.rotation() * (toVisionFrame(X) * (1.0 / ekf_.state().scale));
+}
+
+Matx66d VisionImuFusion::cameraCovariance() const {
+    // Body attitude error (body frame) -> camera frame; the position error of the body stands for the camera's.
+    const Matx<double, 16, 16> P = ekf_.covariance();
+    const Matx33d& R_BC = options_.ekf.R_BC;
+    Matx66d J = Matx66d::zeros(), Pb;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+            Pb(i, j) = P(6 + i, 6 + j);
+            Pb(i, 3 + j) = P(6 + i, j);
+            Pb(3 + i, j) = P(i, 6 + j);
+            Pb(3 + i, 3 + j) = P(i, j);
+            J(i, j) = R_BC(j, i);
+            J(3 + i, 3 + j) = i == j ? 1 : 0;
+        }
+    return J * Pb * J.t();
+}
+
+void VisionImuFusion::endFrame() {
+    if (!isPropagating()) return;
+    lastCameraRotation_ = ekf_.cameraPose().rotation();
+    haveLastRotation_ = true;
+}
+
+}  // namespace detail
+}  // namespace omnivio
+}  // namespace cv

@@ -1,0 +1,106 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// The vision-IMU fusion policy of OmniVisualOdometry (issue #16): the EKF, its vision frame moved onto the VO's
+// keyframes (relative updates), the drift allowance, and the restarts when VO and IMU disagree.
+#ifndef OPENCV_OMNIVIO_VISION_IMU_FUSION_HPP
+#define OPENCV_OMNIVIO_VISION_IMU_FUSION_HPP
+
+#include "opencv2/omnivio/visual_odometry.hpp"
+#include "fusion_restart_policy.hpp"
+
+namespace cv {
+namespace omnivio {
+namespace detail {
+
+/** What fusing one VO pose did. */
+enum class FusionOutcome {
+    FUSED,      //!< the EKF took the pose
+    GATED,      //!< the gate rejected it (fewer than maxGatedUpdates times in a row)
+    RESTART,    //!< the scale ran away or the gate rejected too many in a row: the VO segment must restart
+    ABANDONED   //!< ... and that restart was one too many: the fusion ended, vision only from here
+};
+
+/** Owns the error-state EKF of OmniVisualOdometry and decides how the VO's poses enter it. Each VO segment
+(initialisation to loss) gets a vision frame; with relativeVisionUpdates each frame the window keeps becomes a
+stochastic clone (the EKF's new vision frame) once the segment's scale is known well enough, and later poses are
+fused relative to it. Fusing stops for good after maxFusionRestarts restarts within fusionRestartWindow seconds. */
+class VisionImuFusion {
+public:
+    /** options must outlive the part (the facade's own immutable copy). */
+    explicit VisionImuFusion(const OmniVoOptions& options);
+
+    /** The IMU is fused: options.useImu until the fusion is abandoned. */
+    bool isFusing() const { return fusing_; }
+    /** Fusing, but the EKF still waits for its static initialisation: no vision yet. */
+    bool isWaitingForImu() const { return fusing_ && !ekf_.isInitialized(); }
+    /** Fusing with an initialised EKF (it has a pose, even without vision). */
+    bool isPropagating() const { return fusing_ && ekf_.isInitialized(); }
+    /** The output pose is the EKF's (fusing and the current VO segment has a vision frame). */
+    bool outputsEkfPose() const { return fusing_ && ekf_.hasVisionFrame(); }
+
+    const ImuEkf& ekf() const { return ekf_; }
+    /** For the static initialisation and for other sensors' updates (OmniVisualOdometry::updateEkf). */
+    ImuEkf& ekf() { return ekf_; }
+
+    /** Propagates an IMU sample; a gap it shows is reported with the next frame. */
+    void propagate(const ImuSample& sample);
+    /** Propagates to the frame time t and reports an IMU gap since the last frame. */
+    void propagateTo(double t, VoFrameResult& result);
+
+    /** The camera pose the EKF has now, at a VO reference frame: the metric baseline for the segment's scale. */
+    void noteReferenceFrame();
+    /** A VO segment starts at the current frame (baseline: the VO's reference-to-current distance): a new vision
+        frame with the scale from the EKF's metric displacement since the reference frame. */
+    void startSegment(double baseline);
+
+    /** The camera rotation the gyro measured since the last frame, for the VO's prediction (the EKF's absolute
+        attitude is not needed, so an EKF error cannot leak into the VO's initial guess); false if none. */
+    bool rotationSinceLastFrame(Matx33d& R_prevCur) const;
+
+    /** Fuses the VO pose (R, c) of the segment with its window covariance. keyframe: the window keeps this frame. */
+    FusionOutcome fuseVisionPose(double t, const Matx33d& R, const Vec3d& c, const Matx66d& windowCovariance,
+                                 bool keyframe, VoFrameResult& result);
+
+    /** A segment pose in the output (world) frame through the EKF's vision frame and scale. */
+    StampedPose outputPose(double t, const Matx33d& R, const Vec3d& c) const;
+    /** A segment point in the output frame. */
+    Vec3d outputPoint(const Vec3d& X) const;
+    /** The EKF's camera pose covariance (rotation in the camera frame, position in the world). */
+    Matx66d cameraCovariance() const;
+    /** The EKF's visual scale (1 without a vision frame). */
+    double scale() const { return ekf_.hasVisionFrame() ? ekf_.state().scale : 1.0; }
+    /** Remembers the EKF's attitude at the end of a frame (for rotationSinceLastFrame). */
+    void endFrame();
+
+private:
+    Vec3d toVisionFrame(const Vec3d& X) const { return visionKeyR_.t() * (X - visionKeyC_); }
+    Matx66d visionCovariance(const Matx66d& windowCovariance) const;
+    void addDriftAllowance(const Vec3d& c, Matx66d& covariance);
+    void moveVisionKeyframe(const Matx33d& R, const Vec3d& c, bool keyframe);
+    FusionOutcome restart(double t, VoFrameResult& result);
+
+    const OmniVoOptions& options_;
+    bool fusing_;
+    ImuEkf ekf_;
+    bool pendingImuGap_ = false;  // an IMU gap seen by propagate(), reported with the next frame
+    StampedPose referenceCamera_; // the EKF's camera pose at the VO's reference frame
+    // The EKF's vision frame in the VO segment's coordinates: the segment start, or with relativeVisionUpdates the
+    // last keyframe the EKF cloned.
+    Matx33d visionKeyR_ = Matx33d::eye();
+    Vec3d visionKeyC_;
+    bool relativeStarted_ = false;  // the segment's VO poses go to the EKF relative to keyframes
+    double segmentScale_ = 1;       // EKF scale at the segment start
+    // The drift allowance counts the VO's path and frames since the vision frame.
+    double pathSinceVisionFrame_ = 0;
+    int framesSinceVisionFrame_ = 0;
+    Vec3d lastSegmentPosition_;
+    int gatedInARow_ = 0;
+    bool haveLastRotation_ = false;
+    Matx33d lastCameraRotation_;
+    FusionRestartPolicy restartPolicy_;
+};
+
+}  // namespace detail
+}  // namespace omnivio
+}  // namespace cv
+
+#endif
