@@ -1,0 +1,89 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// The VO's vision-IMU fusion policy (src/vision_imu_fusion.hpp): gating, restarts and giving up.
+#include "test_precomp.hpp"
+#include "../src/precomp.hpp"
+#include "../src/vision_imu_fusion.hpp"
+#include "../src/vo_initializer.hpp"
+
+namespace opencv_test {
+namespace {
+
+/** A fusion whose EKF was initialised at rest (1 s of an ideal IMU, gravity along z) by the initialiser. */
+struct RestingFusion {
+    OmniVoOptions options;
+    std::unique_ptr<cv::omnivio::detail::VisionImuFusion> fusion;
+    double t = 0;
+
+    explicit RestingFusion(int maxGated, int maxRestarts) {
+        options.useImu = true;
+        options.maxGatedUpdates = maxGated;
+        options.maxFusionRestarts = maxRestarts;
+        fusion.reset(new cv::omnivio::detail::VisionImuFusion(options));
+        cv::omnivio::detail::VoInitializer initializer(options, 0.005);
+        for (; !fusion->ekf().isInitialized(); t += 0.005) initializer.feedImu(sample(t), fusion->ekf());
+    }
+    static ImuSample sample(double t) {
+        ImuSample s;
+        s.t = t;
+        s.acc = cv::Vec3d(0, 0, 9.81);
+        return s;
+    }
+    /** The robot stays at rest for dt seconds. */
+    void rest(double dt) {
+        for (const double end = t + dt; t < end; t += 0.005) fusion->propagate(sample(t));
+    }
+};
+
+TEST(Omnivio_VisionImuFusion, vision_waits_for_the_static_initialisation) {
+    OmniVoOptions o;
+    o.useImu = true;
+    cv::omnivio::detail::VisionImuFusion fusion(o);
+    EXPECT_TRUE(fusion.isWaitingForImu());
+    EXPECT_FALSE(fusion.outputsEkfPose());
+    const RestingFusion rested(15, 3);
+    EXPECT_FALSE(rested.fusion->isWaitingForImu());
+    EXPECT_TRUE(rested.fusion->isPropagating());
+    o.useImu = false;
+    EXPECT_FALSE(cv::omnivio::detail::VisionImuFusion(o).isFusing());
+}
+
+TEST(Omnivio_VisionImuFusion, gated_updates_restart_the_segment_and_too_many_restarts_end_the_fusion) {
+    RestingFusion r(3, 2);
+    cv::omnivio::detail::VisionImuFusion& fusion = *r.fusion;
+    fusion.noteReferenceFrame();
+    r.rest(0.5);
+    fusion.startSegment(1.0);
+    ASSERT_TRUE(fusion.outputsEkfPose());
+    // The VO says the camera turned by 90 degrees with a milliradian of uncertainty; the gyro saw no rotation.
+    cv::Matx33d turned;
+    cv::Rodrigues(cv::Vec3d(0, 0, CV_PI / 2), turned);
+    const cv::Matx66d tight = cv::Matx66d::eye() * 1e-6;
+    std::vector<cv::omnivio::detail::FusionOutcome> outcomes;
+    for (int i = 0; i < 6; ++i) {
+        r.rest(0.1);
+        VoFrameResult result;
+        outcomes.push_back(fusion.fuseVisionPose(r.t, turned, cv::Vec3d(), tight, true, result));
+        if (outcomes.back() == cv::omnivio::detail::FusionOutcome::RESTART) fusion.startSegment(1.0);
+    }
+    using O = cv::omnivio::detail::FusionOutcome;
+    const std::vector<O> expected = {O::GATED, O::GATED, O::RESTART, O::GATED, O::GATED, O::ABANDONED};
+    EXPECT_EQ(expected, outcomes);
+    EXPECT_FALSE(fusion.isFusing());
+    EXPECT_FALSE(fusion.outputsEkfPose());
+}
+
+TEST(Omnivio_VisionImuFusion, consistent_pose_is_fused) {
+    RestingFusion r(3, 2);
+    r.fusion->noteReferenceFrame();
+    r.rest(0.5);
+    r.fusion->startSegment(1.0);
+    r.rest(0.1);
+    VoFrameResult result;
+    // At rest the camera stays where the segment started, with the VO's usual centimetre uncertainty.
+    EXPECT_EQ(cv::omnivio::detail::FusionOutcome::FUSED,
+              r.fusion->fuseVisionPose(r.t, cv::Matx33d::eye(), cv::Vec3d(), cv::Matx66d::eye() * 1e-4, true, result));
+    EXPECT_TRUE(result.events.empty());
+}
+
+}  // namespace
+}  // namespace opencv_test
