@@ -95,7 +95,7 @@ struct OmniVisualOdometry::Impl {
     Impl(const CameraModel& cam, const OmniVoOptions& o, const Mat& mask)
         : camera(cam.clone()), options(o), tracker(o.tracker, mask), tracking(*camera, options),
           initializer(options, tracking.radiansPerPixel()), fusion(options), cloud(o.maxCloudPoints) {
-        const int capacity = 2 * o.tracker.maxFeatures + 64;
+        const int capacity = detail::WindowTracking::featureCapacity(options);
         bearings.reserve(capacity);
         outlierIds.reserve(capacity);
         result.backfill.reserve(1);

@@ -9,8 +9,7 @@ namespace detail {
 
 WindowTracking::WindowTracking(const CameraModel& camera, const OmniVoOptions& options)
     : options_(options), estimator_(camera, options.window) {
-    // The live features: the tracker's maximum plus those replenished in the frame.
-    window_.reset(2 * options.tracker.maxFeatures + 64, options.window.windowLength, options.keepAnchors);
+    window_.reset(featureCapacity(options), options.window.windowLength, options.keepAnchors);
 }
 
 /** A keyframe stays (the oldest frame leaves a full window); any other newest frame is replaced. */

@@ -20,6 +20,9 @@ public:
     /** options must outlive the part. */
     WindowTracking(const CameraModel& camera, const OmniVoOptions& options);
 
+    /** The most live features a frame can have: the tracker's maximum plus those replenished in the frame. */
+    static int featureCapacity(const OmniVoOptions& options) { return 2 * options.tracker.maxFeatures + 64; }
+
     FeatureWindow& window() { return window_; }
     /** The estimator's pixel-to-ray-angle factor at the image centre. */
     double radiansPerPixel() const { return estimator_.radiansPerPixel(); }
