@@ -59,7 +59,7 @@ const Clip& clipOf(const std::string& kind) {
     return it->second;
 }
 
-typedef perf::TestBaseWithParam<std::string> TrackerFrames;
+typedef perf::TestBaseWithParam<std::string> Omnivio_TrackerFrames;
 
 /** Tracking along the clip, forth and back (0, 1, ..., 15, 14, ..., 1, 0, 1, ...) so motion stays smooth
 except at the two turns; all tracks stay inside the frames, so calls without re-detection dominate. */
@@ -110,11 +110,11 @@ struct TrackingRun {
     }
 };
 
-typedef perf::TestBaseWithParam<tuple<std::string, int, int, int>> TrackerClipMode;
+typedef perf::TestBaseWithParam<tuple<std::string, int, int, int>> Omnivio_TrackerClipMode;
 
 // (clip, predictionLevels, backwardLevels, refineHalfWindow): the defaults (-1, -1, 10), the cheap modes and the
 // affine refinement off.
-PERF_TEST_P(TrackerClipMode, track, testing::Combine(testing::Values("texture", "rendered"), testing::Values(-1, 0),
+PERF_TEST_P(Omnivio_TrackerClipMode, track, testing::Combine(testing::Values("texture", "rendered"), testing::Values(-1, 0),
                                                       testing::Values(-1, 0), testing::Values(10, 0))) {
     FeatureTrackerOptions o;
     o.predictionLevels = get<1>(GetParam());
@@ -127,7 +127,7 @@ PERF_TEST_P(TrackerClipMode, track, testing::Combine(testing::Values("texture", 
 }
 
 // Detection only (after reset): pyramid + FAST + buckets + distance checks.
-PERF_TEST_P(TrackerFrames, detectAfterReset, testing::Values("texture", "rendered")) {
+PERF_TEST_P(Omnivio_TrackerFrames, detect_after_reset, testing::Values("texture", "rendered")) {
     const Clip& clip = clipOf(GetParam());
     FeatureTracker tracker(FeatureTrackerOptions(), clip.mask);
     int calls = 0, detected = 0;
@@ -148,7 +148,7 @@ PERF_TEST_P(TrackerFrames, detectAfterReset, testing::Values("texture", "rendere
 }
 
 // Replenishing: half of the tracks removed (as if rejected by the geometry), the next frame refills them.
-PERF_TEST_P(TrackerFrames, replenishHalf, testing::Values("texture", "rendered")) {
+PERF_TEST_P(Omnivio_TrackerFrames, replenish_half, testing::Values("texture", "rendered")) {
     const Clip& clip = clipOf(GetParam());
     FeatureTracker tracker(FeatureTrackerOptions(), clip.mask);
     tracker.track(clip.frames[0]);

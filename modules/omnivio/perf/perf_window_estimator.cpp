@@ -3,7 +3,7 @@
 // 160 features seen in all of them, 0.5 px noise, the current pose started 2 cm and 0.3 degrees off. Observations
 // come from the exact mirror, the estimator uses the polynomial model fitted to it (as omni_sim's calibration and
 // the odometry do; its projection is a large part of the solve). Run e.g.
-//   opencv_perf_omnivio --gtest_filter='*WindowSolve*' --perf_threads=1
+//   opencv_perf_omnivio --gtest_filter='*Omnivio_WindowSolve*' --perf_threads=1
 #include "perf_precomp.hpp"
 #include "opencv2/omnivio/window_estimator.hpp"
 #include "../test/window_scene.hpp"
@@ -40,9 +40,9 @@ struct SolveWindow {
     }
 };
 
-typedef perf::TestBaseWithParam<std::string> WindowSolve;
+typedef perf::TestBaseWithParam<std::string> Omnivio_WindowSolve;
 
-PERF_TEST_P(WindowSolve, solve, testing::Values("inverse", "forward")) {
+PERF_TEST_P(Omnivio_WindowSolve, solve, testing::Values("inverse", "forward")) {
     const SolveWindow start(10, 160);
     WindowEstimatorOptions o;
     o.method = parseMotionMethod(GetParam());

@@ -163,7 +163,7 @@ void trackRotation(const FeatureTrackerOptions& o, const Mat& mask, const Mat& f
         const auto it = before.find(f.id);
         if (it == before.end()) continue;
         const Point2d p0(it->second.pixel), p1(f.pixel), expected = rotatePoint(p0, theta, centre);
-        errors.push_back(norm(p1 - expected));
+        errors.push_back(cv::norm(p1 - expected));
         const double a0 = std::atan2(p0.y - centre.y, p0.x - centre.x);
         const double measured = wrapAngle(std::atan2(p1.y - centre.y, p1.x - centre.x) - a0);
         const double truth = wrapAngle(std::atan2(expected.y - centre.y, expected.x - centre.x) - a0);
@@ -198,7 +198,7 @@ void expectTracksFollowShift(const FeatureTrackerOptions& options) {
             ++survivors;
             EXPECT_EQ(it->second.age + 1, f.age) << "id " << f.id;
             const Point2d expected = Point2d(it->second.pixel) + step;
-            const double err = norm(Point2d(f.pixel) - expected);
+            const double err = cv::norm(Point2d(f.pixel) - expected);
             EXPECT_LT(err, 0.05) << "id " << f.id << " frame " << k << " at " << f.pixel;
         }
         EXPECT_GE(survivors, int(0.95 * previous.size())) << "frame " << k;
@@ -209,30 +209,30 @@ void expectTracksFollowShift(const FeatureTrackerOptions& options) {
     }
 }
 
-TEST(Omnivio_FeatureTracker, subpixelShiftMovesEveryTrackByTheShift) {
+TEST(Omnivio_FeatureTracker, subpixel_shift_moves_every_track_by_the_shift) {
     expectTracksFollowShift(FeatureTrackerOptions());
 }
 
-TEST(Omnivio_FeatureTracker, subpixelShiftWithoutTheAffineRefinement) {
+TEST(Omnivio_FeatureTracker, subpixel_shift_without_the_affine_refinement) {
     FeatureTrackerOptions o;
     o.refineHalfWindow = 0;
     expectTracksFollowShift(o);
 }
 
-TEST(Omnivio_FeatureTracker, subpixelShiftWithTheFullBackwardCheck) {
+TEST(Omnivio_FeatureTracker, subpixel_shift_with_the_full_backward_check) {
     FeatureTrackerOptions o;
     o.backwardLevels = -1;
     expectTracksFollowShift(o);
 }
 
-TEST(Omnivio_FeatureTracker, subpixelShiftWithTheFullSearches) {
+TEST(Omnivio_FeatureTracker, subpixel_shift_with_the_full_searches) {
     FeatureTrackerOptions o;
     o.predictionLevels = -1;
     o.backwardLevels = -1;
     expectTracksFollowShift(o);
 }
 
-TEST(Omnivio_FeatureTracker, predictionFallsBackToTheFullSearchAfterAJerk) {
+TEST(Omnivio_FeatureTracker, prediction_falls_back_to_the_full_search_after_a_jerk) {
     // Smooth motion of 0.5 px per frame, then a jump of 12 px (e.g. dropped frames): the prediction (0.5 px,
     // searched at full resolution only) misses, the full pyramid search of the second pass finds it.
     const Mat base = makeTexture(Size(320, 320), 12);
@@ -250,13 +250,13 @@ TEST(Omnivio_FeatureTracker, predictionFallsBackToTheFullSearchAfterAJerk) {
     for (const TrackedFeature& f : after) {
         const auto it = m.find(f.id);
         if (it == m.end()) continue;
-        EXPECT_LT(norm(Point2d(f.pixel) - Point2d(it->second.pixel) - Point2d(12, 0)), 0.1) << "id " << f.id;
+        EXPECT_LT(cv::norm(Point2d(f.pixel) - Point2d(it->second.pixel) - Point2d(12, 0)), 0.1) << "id " << f.id;
         ++followed;
     }
     EXPECT_GE(followed, int(0.8 * before.size()));  // some leave the image on the right
 }
 
-TEST(Omnivio_FeatureTracker, detectionsCoverTheBucketsInsideTheErodedMask) {
+TEST(Omnivio_FeatureTracker, detections_cover_the_buckets_inside_the_eroded_mask) {
     const Size size(480, 480);
     const Mat mask = annulusMask(size, 60, 230);
     // Strong texture on the left, weak (but detectable) on the right: without buckets the strongest corners
@@ -278,7 +278,7 @@ TEST(Omnivio_FeatureTracker, detectionsCoverTheBucketsInsideTheErodedMask) {
     // minDistance between all new corners.
     for (size_t i = 0; i < f.size(); ++i)
         for (size_t j = i + 1; j < f.size(); ++j)
-            EXPECT_GE(norm(f[i].pixel - f[j].pixel), o.minDistance) << f[i].pixel << " " << f[j].pixel;
+            EXPECT_GE(cv::norm(f[i].pixel - f[j].pixel), o.minDistance) << f[i].pixel << " " << f[j].pixel;
 
     // The bucket grid spans the eroded annulus: centre +- (230 - margin).
     const Rect area = boundingRect(tracker.erodedMask());
@@ -308,7 +308,7 @@ TEST(Omnivio_FeatureTracker, detectionsCoverTheBucketsInsideTheErodedMask) {
     EXPECT_GE(right, int(0.35 * f.size()));
 }
 
-TEST(Omnivio_FeatureTracker, weakBucketsRetryWithHalfTheThreshold) {
+TEST(Omnivio_FeatureTracker, weak_buckets_retry_with_half_the_threshold) {
     // The right half is so flat that FAST at the threshold finds (almost) nothing there, at half of it plenty.
     const Size size(320, 320);
     Mat image = makeTexture(size, 14, 1.0);
@@ -327,7 +327,7 @@ TEST(Omnivio_FeatureTracker, weakBucketsRetryWithHalfTheThreshold) {
     EXPECT_GE(inRight, 20);  // right-half buckets retried; without the retry at most full.size()
 }
 
-TEST(Omnivio_FeatureTracker, replenishesAfterMostTracksAreRemoved) {
+TEST(Omnivio_FeatureTracker, replenishes_after_most_tracks_are_removed) {
     const Mat base = makeTexture(Size(320, 320), 4);
     FeatureTracker tracker;
     const FeatureTrackerOptions& o = tracker.options();
@@ -354,7 +354,7 @@ TEST(Omnivio_FeatureTracker, replenishesAfterMostTracksAreRemoved) {
         if (f.age == 1) EXPECT_GT(f.id, maxId(first));
 }
 
-TEST(Omnivio_FeatureTracker, noReplenishWhileTracksAreEnough) {
+TEST(Omnivio_FeatureTracker, no_replenish_while_tracks_are_enough) {
     const Mat base = makeTexture(Size(320, 320), 5);
     FeatureTracker tracker;
     const std::vector<TrackedFeature> first = tracker.track(base);
@@ -378,7 +378,7 @@ Mat zoomAboutCentre(const Mat& in, double scale) {
 double closestPair(const std::vector<TrackedFeature>& f) {
     double best = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < f.size(); ++i)
-        for (size_t j = i + 1; j < f.size(); ++j) best = std::min(best, double(norm(f[i].pixel - f[j].pixel)));
+        for (size_t j = i + 1; j < f.size(); ++j) best = std::min(best, double(cv::norm(f[i].pixel - f[j].pixel)));
     return best;
 }
 
@@ -400,7 +400,7 @@ std::pair<double, int> convergeTracks(int crowdDistance, std::vector<TrackedFeat
     return std::make_pair(closest, dropped);
 }
 
-TEST(Omnivio_FeatureTracker, convergingTracksAreThinnedToTheCrowdDistance) {
+TEST(Omnivio_FeatureTracker, converging_tracks_are_thinned_to_the_crowd_distance) {
     const FeatureTrackerOptions defaults;
     ASSERT_GT(defaults.crowdDistance, 0);
     // Without the check the zoom brings tracks closer than crowdDistance (so the check below can fail).
@@ -415,7 +415,7 @@ TEST(Omnivio_FeatureTracker, convergingTracksAreThinnedToTheCrowdDistance) {
     for (size_t i = 1; i < last.size(); ++i) EXPECT_LT(last[i - 1].id, last[i].id);
 }
 
-TEST(Omnivio_FeatureTracker, unrelatedFrameOrFastFlipLosesTheTracks) {
+TEST(Omnivio_FeatureTracker, unrelated_frame_or_fast_flip_loses_the_tracks) {
     const Size size(320, 320);
     const Mat a = makeTexture(size, 6);
     Mat flipped;
@@ -452,7 +452,7 @@ TEST(Omnivio_FeatureTracker, unrelatedFrameOrFastFlipLosesTheTracks) {
     }
 }
 
-TEST(Omnivio_FeatureTracker, blankFramesLoseEverythingAndTrackingRecovers) {
+TEST(Omnivio_FeatureTracker, blank_frames_lose_everything_and_tracking_recovers) {
     const Size size(240, 240);
     const Mat textured = makeTexture(size, 8);
     const Mat blanks[] = {Mat(size, CV_8U, Scalar(0)), Mat(size, CV_8U, Scalar(128))};
@@ -477,7 +477,7 @@ TEST(Omnivio_FeatureTracker, blankFramesLoseEverythingAndTrackingRecovers) {
     }
 }
 
-TEST(Omnivio_FeatureTracker, resetKeepsIdsIncreasing) {
+TEST(Omnivio_FeatureTracker, reset_keeps_ids_increasing) {
     const Mat base = makeTexture(Size(240, 240), 9);
     FeatureTracker tracker;
     const std::vector<TrackedFeature> first = tracker.track(base);
@@ -492,7 +492,7 @@ TEST(Omnivio_FeatureTracker, resetKeepsIdsIncreasing) {
     }
 }
 
-TEST(Omnivio_FeatureTracker, colourInputTracksLikeGrey) {
+TEST(Omnivio_FeatureTracker, colour_input_tracks_like_grey) {
     const Mat grey = makeTexture(Size(240, 240), 10);
     Mat colour;
     cvtColor(grey, colour, COLOR_GRAY2BGR);
@@ -503,7 +503,7 @@ TEST(Omnivio_FeatureTracker, colourInputTracksLikeGrey) {
     for (size_t i = 0; i < fa.size(); ++i) EXPECT_EQ(fa[i].pixel, fb[i].pixel);
 }
 
-TEST(Omnivio_FeatureTracker, tracksFollowTheRenderedIndoorFlight) {
+TEST(Omnivio_FeatureTracker, tracks_follow_the_rendered_indoor_flight) {
     // Ground truth from the renderer: a track's ray distance in frame k gives its 3-D point, which the exact
     // mirror model projects into frame k + 1 (30 Hz). Corners often sit on depth edges, where the depth of
     // the rounded pixel belongs to the wrong surface, so the check is on the bulk of the tracks (85 % pass when
@@ -531,7 +531,7 @@ TEST(Omnivio_FeatureTracker, tracksFollowTheRenderedIndoorFlight) {
             Point2d expected;
             if (!camera.project(st.R.t() * (it->second - st.position), expected)) continue;
             ++checked;
-            close += norm(Point2d(tf.pixel) - expected) < 0.5;
+            close += cv::norm(Point2d(tf.pixel) - expected) < 0.5;
         }
         world.clear();
         for (const TrackedFeature& tf : f) {
@@ -544,7 +544,7 @@ TEST(Omnivio_FeatureTracker, tracksFollowTheRenderedIndoorFlight) {
     EXPECT_GE(close, int(0.7 * checked)) << close << " of " << checked << " within 0.5 px of the projection";
 }
 
-TEST(Omnivio_FeatureTracker, affineRefinementFollowsARotatedTexture) {
+TEST(Omnivio_FeatureTracker, affine_refinement_follows_a_rotated_texture) {
     // Analytic case: a 3 degree rotation of a band-limited texture. The translation-only flow is biased by the
     // rotation inside its window; the affine refinement against the first frame's template is not.
     const Mat base = makeTexture(Size(320, 320), 21);
@@ -561,7 +561,7 @@ TEST(Omnivio_FeatureTracker, affineRefinementFollowsARotatedTexture) {
     EXPECT_GT(errPlain, 2 * errRefined);  // the case is hard enough for the plain flow to show its bias
 }
 
-TEST(Omnivio_FeatureTracker, affineRefinementRemovesTheRotationBiasOnTheOmniImage) {
+TEST(Omnivio_FeatureTracker, affine_refinement_removes_the_rotation_bias_on_the_omni_image) {
     // A rendered indoor frame (480 px, exact mirror), slightly blurred so that it is close to band-limited, rotated
     // by 1.2 degrees about the image centre with Fourier shears: the tracks' azimuth change must be 1.2 degrees.
     // When written: plain flow -0.83 %, refined -0.05 % (median position errors 0.073 / 0.028 px).
@@ -583,7 +583,7 @@ TEST(Omnivio_FeatureTracker, affineRefinementRemovesTheRotationBiasOnTheOmniImag
     EXPECT_GT(std::fabs(biasPlain), 0.004);  // the bias the refinement is there for
 }
 
-TEST(Omnivio_FeatureTracker, refinedTracksDoNotDriftOnTheRenderedFlight) {
+TEST(Omnivio_FeatureTracker, refined_tracks_do_not_drift_on_the_rendered_flight) {
     // Ground truth: the first frame's corners back-projected with the rendered depth (corners whose 2x2 depth
     // neighbourhood varies by > 1 % sit on a depth edge and are skipped), projected with the true pose of frame
     // 10 (30 Hz) through the exact mirror. Chained flow accumulates its per-frame error; the refinement against
@@ -625,7 +625,7 @@ TEST(Omnivio_FeatureTracker, refinedTracksDoNotDriftOnTheRenderedFlight) {
             if (it == world.end() ||
                 !camera.project(poses[steps].rotation().t() * (it->second - poses[steps].position), expected))
                 continue;
-            errors.push_back(norm(Point2d(f.pixel) - expected));
+            errors.push_back(cv::norm(Point2d(f.pixel) - expected));
         }
         EXPECT_GE(errors.size(), size_t(40));
         return errors.empty() ? 1e9 : median(errors);
@@ -637,7 +637,7 @@ TEST(Omnivio_FeatureTracker, refinedTracksDoNotDriftOnTheRenderedFlight) {
     EXPECT_GT(chained, 2 * refined);
 }
 
-TEST(Omnivio_FeatureTracker, rejectsBadImages) {
+TEST(Omnivio_FeatureTracker, rejects_bad_images) {
     const Mat good = makeTexture(Size(120, 120), 11);
     FeatureTracker tracker;
     expectErrorCode([&] { tracker.track(Mat()); }, Error::StsBadArg, "empty image");
@@ -650,7 +650,7 @@ TEST(Omnivio_FeatureTracker, rejectsBadImages) {
     expectErrorCode([&] { masked.track(good); }, Error::StsBadSize, "image size != mask size");
 }
 
-TEST(Omnivio_FeatureTracker, rejectsBadMasks) {
+TEST(Omnivio_FeatureTracker, rejects_bad_masks) {
     const FeatureTrackerOptions o;
     expectErrorCode([&] { FeatureTracker t(o, Mat(100, 100, CV_32FC1, Scalar(1))); }, Error::StsBadArg, "CV_32F mask");
     expectErrorCode([&] { FeatureTracker t(o, Mat(100, 100, CV_8UC3, Scalar::all(255))); }, Error::StsBadArg, "3-channel mask");
@@ -663,7 +663,7 @@ TEST(Omnivio_FeatureTracker, rejectsBadMasks) {
     EXPECT_FALSE(small.track(makeTexture(Size(100, 100), 13)).empty());  // the rejected frame fixed no size
 }
 
-TEST(Omnivio_FeatureTracker, rejectsBadOptions) {
+TEST(Omnivio_FeatureTracker, rejects_bad_options) {
     typedef void (*Spoil)(FeatureTrackerOptions&);
     const std::pair<const char*, Spoil> cases[] = {
         {"maxFeatures", [](FeatureTrackerOptions& o) { o.maxFeatures = 0; }},

@@ -35,7 +35,7 @@ ImuEkfState trueState(const Flight& flight, double t) {
     return s;
 }
 
-TEST(Omnivio_ImuEkf, constantRateRotationIsIntegratedExactly) {
+TEST(Omnivio_ImuEkf, constant_rate_rotation_is_integrated_exactly) {
     // Hovering body spinning about a fixed tilted axis: R(t) = Exp(w t), specific force R^T (0, 0, g).
     const Vec3d w(0.3, -0.2, 0.5);
     ImuEkf ekf;
@@ -53,11 +53,11 @@ TEST(Omnivio_ImuEkf, constantRateRotationIsIntegratedExactly) {
     EXPECT_DOUBLE_EQ(s.t, duration);
     EXPECT_LT(rotationAngle(s.q.toRotMat3x3(), rotationFromVector(w * duration)), 1e-9);
     // The trapezoidal world acceleration of exact rotations and exact specific forces is exactly zero.
-    EXPECT_LT(norm(s.p), 1e-9);
-    EXPECT_LT(norm(s.v), 1e-9);
+    EXPECT_LT(cv::norm(s.p), 1e-9);
+    EXPECT_LT(cv::norm(s.v), 1e-9);
 }
 
-TEST(Omnivio_ImuEkf, constantAccelerationWithBiasesFollowsTheParabola) {
+TEST(Omnivio_ImuEkf, constant_acceleration_with_biases_follows_the_parabola) {
     // Level body (yaw 0.7 rad), constant world acceleration a, known biases in the state and the samples.
     const Vec3d a(1.0, -0.5, 0.2), bg(0.01, -0.02, 0.03), ba(0.1, 0.05, -0.08), p0(1, 2, 3), v0(0.5, 0, -0.1);
     const Matx33d R = rotationFromVector(Vec3d(0, 0, 0.7));
@@ -78,12 +78,12 @@ TEST(Omnivio_ImuEkf, constantAccelerationWithBiasesFollowsTheParabola) {
         ekf.propagate(s);
     }
     const ImuEkfState s = ekf.state();
-    EXPECT_LT(norm(s.p - (p0 + v0 * duration + 0.5 * duration * duration * a)), 1e-9);
-    EXPECT_LT(norm(s.v - (v0 + duration * a)), 1e-9);
+    EXPECT_LT(cv::norm(s.p - (p0 + v0 * duration + 0.5 * duration * duration * a)), 1e-9);
+    EXPECT_LT(cv::norm(s.v - (v0 + duration * a)), 1e-9);
     EXPECT_LT(rotationAngle(s.q.toRotMat3x3(), R), 1e-12);
 }
 
-TEST(Omnivio_ImuEkf, idealImuOnTheOfficeFlightAndGrowingCovariance) {
+TEST(Omnivio_ImuEkf, ideal_imu_on_the_office_flight_and_growing_covariance) {
     const Flight flight(SceneType::OFFICE_EIGHT);
     const std::vector<ImuSample> imu = synthesizeImu(flight, 200, ImuNoise::preset("ideal"));
     ImuEkf ekf;  // "good" densities for Q: the covariance has to grow without updates
@@ -100,12 +100,12 @@ TEST(Omnivio_ImuEkf, idealImuOnTheOfficeFlightAndGrowingCovariance) {
     }
     const FlightState truth = flight.state(10);
     EXPECT_NEAR(ekf.state().t, 10.0, 1e-9);
-    EXPECT_LT(norm(ekf.state().p - truth.position), 2e-3);  // measured 1e-4 m: trapezoidal rule, 200 Hz
-    EXPECT_LT(norm(ekf.state().v - truth.velocity), 0.01);
+    EXPECT_LT(cv::norm(ekf.state().p - truth.position), 2e-3);  // measured 1e-4 m: trapezoidal rule, 200 Hz
+    EXPECT_LT(cv::norm(ekf.state().v - truth.velocity), 0.01);
     EXPECT_LT(rotationAngle(ekf.state().q.toRotMat3x3(), truth.R), 1e-3);
     EXPECT_EQ(ekf.imuGaps(), 0);
-    std::cout << "ideal IMU, 10 s: position error " << norm(ekf.state().p - truth.position) << " m, velocity error "
-              << norm(ekf.state().v - truth.velocity) << " m/s, covariance trace " << lastTrace << std::endl;
+    std::cout << "ideal IMU, 10 s: position error " << cv::norm(ekf.state().p - truth.position) << " m, velocity error "
+              << cv::norm(ekf.state().v - truth.velocity) << " m/s, covariance trace " << lastTrace << std::endl;
 }
 
 // Simulated scale-free VO of the office flight: the true camera poses in the vision frame V (the camera at
@@ -193,19 +193,19 @@ FusionRun runOfficeFusion(const std::string& preset, double duration, double chi
     return run;
 }
 
-TEST(Omnivio_ImuEkf, fusionWithScaledVoRecoversTheMetricScale) {
+TEST(Omnivio_ImuEkf, fusion_with_scaled_vo_recovers_the_metric_scale) {
     const Flight flight(SceneType::OFFICE_EIGHT);
     const FusionRun run = runOfficeFusion("good", flight.duration());
     EXPECT_NEAR(run.final.scale, kScale, 0.01 * kScale);
-    EXPECT_LT(norm(run.final.p - run.truePosition), 0.05);
+    EXPECT_LT(cv::norm(run.final.p - run.truePosition), 0.05);
     // A consistent filter has E[NIS] = 6 for 6-DoF measurements.
     EXPECT_GT(run.meanNis, 6 * 0.7);
     EXPECT_LT(run.meanNis, 6 * 1.3);
-    std::cout << "scale " << run.final.scale << " final position error " << norm(run.final.p - run.truePosition)
+    std::cout << "scale " << run.final.scale << " final position error " << cv::norm(run.final.p - run.truePosition)
               << " m, mean NIS " << run.meanNis << " over " << run.updates << " updates" << std::endl;
 }
 
-TEST(Omnivio_ImuEkf, fusionScaleOverSeveralSeeds) {
+TEST(Omnivio_ImuEkf, fusion_scale_over_several_seeds) {
     // The same flight with other IMU and VO noise draws: the scale error stays small for every seed, and
     // half of them are within 1 % (the filter starts from scale 1, 170 % off).
     const Flight flight(SceneType::OFFICE_EIGHT);
@@ -214,16 +214,16 @@ TEST(Omnivio_ImuEkf, fusionScaleOverSeveralSeeds) {
         const FusionRun run = runOfficeFusion("good", flight.duration(), 0, nullptr, -1, 1, seed);
         errors.push_back(std::abs(run.final.scale / kScale - 1));
         EXPECT_LT(errors.back(), 0.03) << "seed " << seed;
-        EXPECT_LT(norm(run.final.p - run.truePosition), 0.05) << "seed " << seed;
+        EXPECT_LT(cv::norm(run.final.p - run.truePosition), 0.05) << "seed " << seed;
         EXPECT_LT(run.meanNis, 6 * 1.3) << "seed " << seed;
         std::cout << "seed " << seed << ": scale " << run.final.scale << " final position error "
-                  << norm(run.final.p - run.truePosition) << " m, mean NIS " << run.meanNis << std::endl;
+                  << cv::norm(run.final.p - run.truePosition) << " m, mean NIS " << run.meanNis << std::endl;
     }
     std::sort(errors.begin(), errors.end());
     EXPECT_LT(errors[errors.size() / 2], 0.01);  // median
 }
 
-TEST(Omnivio_ImuEkf, fusionWithACheapImuEstimatesTheBiases) {
+TEST(Omnivio_ImuEkf, fusion_with_a_cheap_imu_estimates_the_biases) {
     const Flight flight(SceneType::OFFICE_EIGHT);
     const FusionRun run = runOfficeFusion("cheap", flight.duration());
     const ImuNoise cheap = ImuNoise::preset("cheap");
@@ -235,12 +235,12 @@ TEST(Omnivio_ImuEkf, fusionWithACheapImuEstimatesTheBiases) {
     }
     // No scale assertion here: with this accelerometer noise the scale estimate comes out 10-45 % low (seeds
     // 1-7), an open problem of this filter (an EKF used as a parameter estimator is biased); see the report.
-    EXPECT_LT(norm(run.final.p - run.truePosition), 0.1);
+    EXPECT_LT(cv::norm(run.final.p - run.truePosition), 0.1);
     std::cout << "cheap: bg " << run.final.bg << " ba " << run.final.ba << " scale " << run.final.scale
-              << " final position error " << norm(run.final.p - run.truePosition) << " m" << std::endl;
+              << " final position error " << cv::norm(run.final.p - run.truePosition) << " m" << std::endl;
 }
 
-TEST(Omnivio_ImuEkf, voRestartWithANewFrameAndScale) {
+TEST(Omnivio_ImuEkf, vo_restart_with_a_new_frame_and_scale) {
     const Flight flight(SceneType::OFFICE_EIGHT);
     const FusionRun run = runOfficeFusion("good", flight.duration(), 0, nullptr, 19.0, 0.8);
     // The first pose of the new VO run is the camera relative to itself: it says nothing about the world
@@ -249,28 +249,28 @@ TEST(Omnivio_ImuEkf, voRestartWithANewFrameAndScale) {
     ASSERT_GT(run.positionVarianceAtRestart, 0);
     EXPECT_NEAR(run.positionVarianceAfterRestart, run.positionVarianceAtRestart, 1e-3 * run.positionVarianceAtRestart);
     EXPECT_NEAR(run.final.scale, 0.8, 0.05 * 0.8);  // from the old scale 0.37, 54 % off
-    EXPECT_LT(norm(run.final.p - run.truePosition), 0.05);
+    EXPECT_LT(cv::norm(run.final.p - run.truePosition), 0.05);
     std::cout << "restart: scale " << run.final.scale << " final position error "
-              << norm(run.final.p - run.truePosition) << " m, position variance " << run.positionVarianceAtRestart
+              << cv::norm(run.final.p - run.truePosition) << " m, position variance " << run.positionVarianceAtRestart
               << " -> " << run.positionVarianceAfterRestart << std::endl;
 }
 
 // A vision keyframe is a change of coordinates: the state, its covariance and the answer to a measurement are
 // those of the frame before, given the same pose expressed in the new frame.
-TEST(Omnivio_ImuEkf, visionKeyframeIsAChangeOfCoordinates) {
+TEST(Omnivio_ImuEkf, vision_keyframe_is_a_change_of_coordinates) {
     ImuEkf a;
     runOfficeFusion("good", 8, 0, &a);
     ImuEkf b = a;
     const StampedPose cam = a.cameraPose();
     b.setVisionKeyframe();
     const ImuEkfState sa = a.state(), sb = b.state();
-    EXPECT_LT(norm(sa.p - sb.p), 1e-12);
-    EXPECT_LT(norm(sa.v - sb.v), 1e-12);
+    EXPECT_LT(cv::norm(sa.p - sb.p), 1e-12);
+    EXPECT_LT(cv::norm(sa.v - sb.v), 1e-12);
     EXPECT_LT(rotationAngle(sa.q.toRotMat3x3(), sb.q.toRotMat3x3()), 1e-12);
     EXPECT_EQ(sa.scale, sb.scale);
     const Matx<double, 16, 16> Pa = a.covariance(), Pb = b.covariance();
-    EXPECT_LT(norm(Pa - Pb, NORM_INF), 1e-9 * norm(Pa, NORM_INF));
-    EXPECT_LT(norm(b.visionFrame().position - cam.position), 1e-12);
+    EXPECT_LT(cv::norm(Pa - Pb, NORM_INF), 1e-9 * cv::norm(Pa, NORM_INF));
+    EXPECT_LT(cv::norm(b.visionFrame().position - cam.position), 1e-12);
     EXPECT_LT(rotationAngle(b.visionFrame().rotation(), cam.rotation()), 1e-12);
 
     // The clone is the camera pose itself: a VO pose of the new frame at once carries no information (zero
@@ -279,14 +279,14 @@ TEST(Omnivio_ImuEkf, visionKeyframeIsAChangeOfCoordinates) {
     const Vec3d offset(0.01, -0.02, 0.005);
     ASSERT_TRUE(b.updateVisionPose(offset, Quatd(1, 0, 0, 0), cov));
     EXPECT_NEAR(b.lastNis(), offset.dot(offset) / 1e-4, 1e-6 * b.lastNis());
-    EXPECT_LT(norm(b.state().p - sb.p), 1e-9);
+    EXPECT_LT(cv::norm(b.state().p - sb.p), 1e-9);
     EXPECT_LT(std::abs(b.state().scale - sb.scale), 1e-12);
 }
 
 // The VO as relative updates: each pose is measured against the last keyframe, with white noise on that
 // relative pose, so the VO's own trajectory (the keyframe poses chained) drifts like a random walk. The filter
 // clones every keyframe and stays consistent: the metric scale, a position error within its covariance, NIS.
-TEST(Omnivio_ImuEkf, relativeUpdatesAgainstClonedKeyframesFollowADriftingVo) {
+TEST(Omnivio_ImuEkf, relative_updates_against_cloned_keyframes_follow_a_drifting_vo) {
     const Flight flight(SceneType::OFFICE_EIGHT);
     const ImuNoise noise = ImuNoise::preset("good");
     const std::vector<ImuSample> imu = synthesizeImu(flight, 200, noise, 11);
@@ -345,8 +345,8 @@ TEST(Omnivio_ImuEkf, relativeUpdatesAgainstClonedKeyframesFollowADriftingVo) {
     const FlightState end = flight.state(ekf.state().t);
     const FlightState start = flight.state(0);
     const Vec3d trueVo = (start.R * o.R_BC).t() * (key.position + key.R * o.t_BC - start.position - start.R * o.t_BC);
-    chainedDrift = norm(voP - trueVo);
-    const double error = norm(ekf.state().p - end.position);
+    chainedDrift = cv::norm(voP - trueVo);
+    const double error = cv::norm(ekf.state().p - end.position);
     const double sigma = std::sqrt(trace(positionCovariance(ekf)));
     const double meanNis = nisSum / nisCount;
     EXPECT_GT(chainedDrift, 0.02);  // the chained VO has drifted (metres); the filter knows its position drifts too
@@ -359,7 +359,7 @@ TEST(Omnivio_ImuEkf, relativeUpdatesAgainstClonedKeyframesFollowADriftingVo) {
               << " m (sigma " << sigma << "), scale " << ekf.state().scale << ", mean NIS " << meanNis << std::endl;
 }
 
-TEST(Omnivio_ImuEkf, voPositionsNearTheOriginOfTheVisionFrameAreNotFused) {
+TEST(Omnivio_ImuEkf, vo_positions_near_the_origin_of_the_vision_frame_are_not_fused) {
     ImuEkf ekf;  // minVisionBaseline 50: positions count from 50 sigmas = 0.5 vision units on
     ekf.initialize(ImuEkfState());
     ImuSample s;
@@ -371,7 +371,7 @@ TEST(Omnivio_ImuEkf, voPositionsNearTheOriginOfTheVisionFrameAreNotFused) {
     const ImuEkfState before = ekf.state();
     EXPECT_TRUE(ekf.updateVisionPose(Vec3d(0.3, 0, 0), Quatd(1, 0, 0, 0), cov));
     EXPECT_EQ(ekf.state().scale, before.scale);
-    EXPECT_EQ(norm(ekf.state().p - before.p), 0.0);
+    EXPECT_EQ(cv::norm(ekf.state().p - before.p), 0.0);
     EXPECT_TRUE(ekf.updateVisionPose(Vec3d(0.6, 0, 0), Quatd(1, 0, 0, 0), cov));
     EXPECT_GT(ekf.state().p[0], 0.01);  // now fused: the body moves towards the VO position
     // And from then on for this vision frame, also close to its origin again.
@@ -380,7 +380,7 @@ TEST(Omnivio_ImuEkf, voPositionsNearTheOriginOfTheVisionFrameAreNotFused) {
     EXPECT_LT(ekf.state().p[0], x);
 }
 
-TEST(Omnivio_ImuEkf, chiSquareGateRejectsAGrossOutlier) {
+TEST(Omnivio_ImuEkf, chi_square_gate_rejects_a_gross_outlier) {
     ImuEkf ekf;
     const FusionRun run = runOfficeFusion("good", 8, 22.46, &ekf);
     EXPECT_LE(run.rejected, 3);  // 99.9 % gate: about one in a thousand consistent updates
@@ -395,7 +395,7 @@ TEST(Omnivio_ImuEkf, chiSquareGateRejectsAGrossOutlier) {
     EXPECT_FALSE(ekf.updateVisionPose(p_VC, Quatd::createFromRotMat(R_VW * cam.rotation()), cov));
     EXPECT_EQ(ekf.rejectedUpdates(), before + 1);
     EXPECT_GT(ekf.lastNis(), 22.46);
-    EXPECT_EQ(norm(ekf.state().p - s0.p), 0.0);  // a rejected update leaves the state alone
+    EXPECT_EQ(cv::norm(ekf.state().p - s0.p), 0.0);  // a rejected update leaves the state alone
     // The same pose without the offset passes.
     const Vec3d p_good = s0.scale * (R_VW * (cam.position - V.position));
     EXPECT_TRUE(ekf.updateVisionPose(p_good, Quatd::createFromRotMat(R_VW * cam.rotation()), cov));
@@ -403,7 +403,7 @@ TEST(Omnivio_ImuEkf, chiSquareGateRejectsAGrossOutlier) {
     (void)o;
 }
 
-TEST(Omnivio_ImuEkf, genericUpdateIsTheKalmanFormula) {
+TEST(Omnivio_ImuEkf, generic_update_is_the_kalman_formula) {
     // Position prior N(p0, I), measurement z = p + n with n ~ N(0, I): posterior mean (p0 + z) / 2, variance 1/2.
     ImuEkfOptions o;
     o.initialPositionSigma = 1;
@@ -416,14 +416,14 @@ TEST(Omnivio_ImuEkf, genericUpdateIsTheKalmanFormula) {
     H(Rect(0, 0, 3, 3)) = Mat::eye(3, 3, CV_64F) * 1.0;
     const Vec3d r = z - s.p;
     EXPECT_TRUE(ekf.update(Mat(r), H, Mat::eye(3, 3, CV_64F)));
-    EXPECT_LT(norm(ekf.state().p - 0.5 * (s.p + z)), 1e-12);
+    EXPECT_LT(cv::norm(ekf.state().p - 0.5 * (s.p + z)), 1e-12);
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(ekf.covariance()(i, i), 0.5, 1e-12);
     EXPECT_NEAR(ekf.lastNis(), r.dot(r) / 2, 1e-12);  // S = P + R = 2 I
     // Velocity is uncorrelated with position here and stays put.
-    EXPECT_EQ(norm(ekf.state().v), 0.0);
+    EXPECT_EQ(cv::norm(ekf.state().v), 0.0);
 }
 
-TEST(Omnivio_ImuEkf, genericUpdateInVisionModeIsTheKalmanFormulaOnThePublicState) {
+TEST(Omnivio_ImuEkf, generic_update_in_vision_mode_is_the_kalman_formula_on_the_public_state) {
     // With a vision frame the filter keeps position and velocity in vision units; update() and covariance()
     // still use the world error state, so the public covariance must follow P - P H^T S^-1 H P exactly.
     ImuEkf ekf;
@@ -445,13 +445,13 @@ TEST(Omnivio_ImuEkf, genericUpdateInVisionModeIsTheKalmanFormulaOnThePublicState
     EXPECT_LT(cvtest::norm(Mat(ekf.covariance()), expectedP, NORM_INF), 1e-6 * cvtest::norm(P0m, NORM_INF));
     const Vec3d dv = ekf.state().v - s0.v, dp = ekf.state().p - s0.p;
     for (int i = 0; i < 3; ++i) {
-        EXPECT_NEAR(dp[i], dx.at<double>(i), 1e-3 * norm(dx)) << i;
-        EXPECT_NEAR(dv[i], dx.at<double>(3 + i), 1e-3 * norm(dx)) << i;
+        EXPECT_NEAR(dp[i], dx.at<double>(i), 1e-3 * cv::norm(dx)) << i;
+        EXPECT_NEAR(dv[i], dx.at<double>(3 + i), 1e-3 * cv::norm(dx)) << i;
     }
-    EXPECT_NEAR(std::log(ekf.state().scale / s0.scale), dx.at<double>(15), 1e-3 * norm(dx));
+    EXPECT_NEAR(std::log(ekf.state().scale / s0.scale), dx.at<double>(15), 1e-3 * cv::norm(dx));
 }
 
-TEST(Omnivio_ImuEkf, initialisationAtRestFindsRollPitchAndGyroBias) {
+TEST(Omnivio_ImuEkf, initialisation_at_rest_finds_roll_pitch_and_gyro_bias) {
     const Matx33d R = rotationFromVector(Vec3d(0, 0.1, 0)) * rotationFromVector(Vec3d(-0.2, 0, 0));  // pitch 0.1, roll -0.2
     const Vec3d bias(0.01, -0.02, 0.005);
     std::vector<ImuSample> samples;
@@ -469,7 +469,7 @@ TEST(Omnivio_ImuEkf, initialisationAtRestFindsRollPitchAndGyroBias) {
     const ImuEkfState s = ekf.state();
     EXPECT_EQ(s.t, samples.back().t);
     EXPECT_LT(rotationAngle(s.q.toRotMat3x3(), R), 3e-3);  // noise 0.03 / 9.81 / sqrt(400)-ish, plus margin
-    EXPECT_LT(norm(s.bg - bias), 3e-3);
+    EXPECT_LT(cv::norm(s.bg - bias), 3e-3);
     // Yaw 0 means the x axis of the body projects onto the world x axis.
     const Vec3d xAxis = s.q.toRotMat3x3() * Vec3d(1, 0, 0);
     EXPECT_NEAR(std::atan2(xAxis[1], xAxis[0]), 0.0, 1e-12);
@@ -484,7 +484,7 @@ TEST(Omnivio_ImuEkf, initialisationAtRestFindsRollPitchAndGyroBias) {
     expectThrowNaming([&] { ekf.initializeAtRest(std::vector<ImuSample>()); }, "samples is empty");
 }
 
-TEST(Omnivio_ImuEkf, imuGapsAreIntegratedAndCounted) {
+TEST(Omnivio_ImuEkf, imu_gaps_are_integrated_and_counted) {
     ImuEkf ekf;
     ekf.initialize(ImuEkfState());
     ImuSample s;
@@ -495,10 +495,10 @@ TEST(Omnivio_ImuEkf, imuGapsAreIntegratedAndCounted) {
     }
     EXPECT_EQ(ekf.imuGaps(), 1);
     EXPECT_DOUBLE_EQ(ekf.state().t, 0.305);
-    EXPECT_LT(norm(ekf.state().p), 1e-12);  // still hovering
+    EXPECT_LT(cv::norm(ekf.state().p), 1e-12);  // still hovering
 }
 
-TEST(Omnivio_ImuEkf, badInputThrowsNamingTheParameter) {
+TEST(Omnivio_ImuEkf, bad_input_throws_naming_the_parameter) {
     using Mutator = std::function<void(ImuEkfOptions&)>;
     const std::vector<std::pair<std::string, Mutator>> badOptions = {
         {"noise.gyroNoise", [](ImuEkfOptions& o) { o.noise.gyroNoise = -1; }},

@@ -29,7 +29,7 @@ Matx33d cameraToBodyRotation() {
     return R_BC;
 }
 
-TEST(Omnivio_TimeOffset, findsKnownOffsetsOnTheFlights) {
+TEST(Omnivio_TimeOffset, finds_known_offsets_on_the_flights) {
     for (SceneType scene : {SceneType::OFFICE_EIGHT, SceneType::INDOOR}) {
         const Flight flight(scene);
         const Trajectory poses = cameraPoses(flight, 20);
@@ -48,7 +48,7 @@ TEST(Omnivio_TimeOffset, findsKnownOffsetsOnTheFlights) {
 // White rotation noise of 1 mrad on every pose (a VO's is smaller and correlated): over 20 s of the smooth
 // figure-of-eight the offset shows only through the changes of the rate, so the estimate scatters by milliseconds
 // (measured over these 10 seeds: RMS 2.5 ms, worst 5.3 ms).
-TEST(Omnivio_TimeOffset, noisyPosesAsFromAVisualOdometry) {
+TEST(Omnivio_TimeOffset, noisy_poses_as_from_a_visual_odometry) {
     const Flight flight(SceneType::OFFICE_EIGHT);
     const std::vector<ImuSample> imu = synthesizeImu(flight, 200, ImuNoise::preset("good"), 5, 0.025);
     double sumSq = 0;
@@ -62,7 +62,7 @@ TEST(Omnivio_TimeOffset, noisyPosesAsFromAVisualOdometry) {
     std::cout << "1 mrad pose noise, 10 seeds: offset error RMS " << rms * 1e3 << " ms" << std::endl;
 }
 
-TEST(Omnivio_TimeOffset, aWrongCameraRotationIsSeenInTheResidual) {
+TEST(Omnivio_TimeOffset, a_wrong_camera_rotation_is_seen_in_the_residual) {
     const Flight flight(SceneType::OFFICE_EIGHT);
     const Trajectory poses = cameraPoses(flight, 20);
     const std::vector<ImuSample> imu = synthesizeImu(flight, 200, ImuNoise::preset("ideal"), 5, 0.01);
@@ -73,7 +73,7 @@ TEST(Omnivio_TimeOffset, aWrongCameraRotationIsSeenInTheResidual) {
     EXPECT_GT(wrong.residualRms, 5 * right.residualRms);
 }
 
-TEST(Omnivio_TimeOffset, badInputThrowsNamingTheParameter) {
+TEST(Omnivio_TimeOffset, bad_input_throws_naming_the_parameter) {
     const Flight flight(SceneType::OFFICE_EIGHT);
     const Trajectory poses = cameraPoses(flight, 5);
     const std::vector<ImuSample> imu = synthesizeImu(flight, 200, ImuNoise::preset("good"), 5);

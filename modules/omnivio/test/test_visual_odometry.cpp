@@ -80,7 +80,7 @@ const RenderedFlight& officeFlight() {
     return f;
 }
 
-TEST(Omnivio_VisualOdometry, indoorVisionOnlyFollowsTheFlight) {
+TEST(Omnivio_VisualOdometry, indoor_vision_only_follows_the_flight) {
     const RenderedFlight& f = indoorFlight();
     for (MotionMethod method : {MotionMethod::INVERSE, MotionMethod::FORWARD}) {
         OmniVoOptions o = smallImageOptions();
@@ -106,7 +106,7 @@ TEST(Omnivio_VisualOdometry, indoorVisionOnlyFollowsTheFlight) {
     }
 }
 
-TEST(Omnivio_VisualOdometry, frameToFrameBaselineRuns) {
+TEST(Omnivio_VisualOdometry, frame_to_frame_baseline_runs) {
     const RenderedFlight& f = indoorFlight();
     OmniVoOptions o = smallImageOptions();
     o.method = VoMethod::FRAME_TO_FRAME;
@@ -120,7 +120,7 @@ TEST(Omnivio_VisualOdometry, frameToFrameBaselineRuns) {
     std::cout << "frame-to-frame: ATE " << e.ate_rmse_m << " m over " << e.path_length_m << " m" << std::endl;
 }
 
-TEST(Omnivio_VisualOdometry, imuFusionGivesMetricScale) {
+TEST(Omnivio_VisualOdometry, imu_fusion_gives_metric_scale) {
     const RenderedFlight& f = officeFlight();
     for (bool relative : {true, false}) {  // VO poses relative to cloned keyframes, or absolute in the segment
         OmniVoOptions o = smallImageOptions(true);
@@ -152,7 +152,7 @@ TEST(Omnivio_VisualOdometry, imuFusionGivesMetricScale) {
 
 // The amortised window refinement would move keyframes the EKF has cloned: with the IMU it is not run, and the
 // trajectory is the one without it, bit for bit.
-TEST(Omnivio_VisualOdometry, windowRefinementIsNotRunWithTheImu) {
+TEST(Omnivio_VisualOdometry, window_refinement_is_not_run_with_the_imu) {
     const RenderedFlight& f = officeFlight();
     OmniVoOptions o = smallImageOptions(true);
     ASSERT_EQ(o.refineKeyframeInterval, 1);
@@ -167,7 +167,7 @@ TEST(Omnivio_VisualOdometry, windowRefinementIsNotRunWithTheImu) {
     }
 }
 
-TEST(Omnivio_VisualOdometry, abandonsTheFusionOfAnImuTheFilterIsWrongAbout) {
+TEST(Omnivio_VisualOdometry, abandons_the_fusion_of_an_imu_the_filter_is_wrong_about) {
     // The good IMU with an accelerometer bias of 0.5 m/s^2 per axis that the EKF does not expect (5 sigma).
     RenderedFlight f = officeFlight();  // shallow copy of the images
     f.imu.clear();
@@ -194,7 +194,7 @@ TEST(Omnivio_VisualOdometry, abandonsTheFusionOfAnImuTheFilterIsWrongAbout) {
     EXPECT_LT(e.ate_rmse_m, 0.5 * e.path_length_m);
 }
 
-TEST(Omnivio_VisualOdometry, survivesDarkFramesFlipsAndDroppedFrames) {
+TEST(Omnivio_VisualOdometry, survives_dark_frames_flips_and_dropped_frames) {
     const RenderedFlight& f = indoorFlight();
     OmniVisualOdometry vo(f.camera, smallImageOptions(), f.mask);
     std::vector<VoFrameResult> results;
@@ -221,7 +221,7 @@ TEST(Omnivio_VisualOdometry, survivesDarkFramesFlipsAndDroppedFrames) {
     EXPECT_GT(est.size(), 150u);
 }
 
-TEST(Omnivio_VisualOdometry, imuGapAndMemoryBounds) {
+TEST(Omnivio_VisualOdometry, imu_gap_and_memory_bounds) {
     const RenderedFlight& f = officeFlight();
     OmniVoOptions o = smallImageOptions(true);
     o.maxCloudPoints = 10;
@@ -240,7 +240,7 @@ TEST(Omnivio_VisualOdometry, imuGapAndMemoryBounds) {
     EXPECT_GT(vo.cloud().added(), 10);
 }
 
-TEST(Omnivio_VisualOdometry, rejectsBadInput) {
+TEST(Omnivio_VisualOdometry, rejects_bad_input) {
     const HyperbolicCamera camera(HyperbolicMirrorParams::standardForSize(320));
     auto bad = [&](void (*edit)(OmniVoOptions&)) {
         OmniVoOptions o = smallImageOptions();
@@ -284,7 +284,7 @@ TEST(Omnivio_VisualOdometry, rejectsBadInput) {
     EXPECT_THROW(vo.feedImu(2.0, Vec3d(std::nan(""), 0, 0), Vec3d(0, 0, 9.81)), cv::Exception);
 }
 
-TEST(Omnivio_VisualOdometry, reportsAnImuThatIsNotAtRest) {
+TEST(Omnivio_VisualOdometry, reports_an_imu_that_is_not_at_rest) {
     const RenderedFlight& f = indoorFlight();
     OmniVisualOdometry vo(f.camera, smallImageOptions(true), f.mask);
     for (int i = 0; i < 40; ++i) vo.feedImu(0.005 * i, Vec3d(), Vec3d(0, 0, 15.0));  // 50 % off gravity
@@ -295,7 +295,7 @@ TEST(Omnivio_VisualOdometry, reportsAnImuThatIsNotAtRest) {
     EXPECT_FALSE(vo.ekf().isInitialized());
 }
 
-TEST(Omnivio_PointCloud, ringBufferAndPlyRoundTrip) {
+TEST(Omnivio_PointCloud, ring_buffer_and_ply_round_trip) {
     PointCloudBuffer cloud(3);
     for (int i = 0; i < 5; ++i) cloud.add(Point3f((float)i, 2.f * i, -1.f));
     cloud.add(Point3f(std::nanf(""), 0, 0));
@@ -331,7 +331,7 @@ TEST(Omnivio_PointCloud, ringBufferAndPlyRoundTrip) {
     EXPECT_THROW(cloud.writePly("/nonexistent/dir/cloud.ply"), cv::Exception);
 }
 
-TEST(Omnivio_VisualOdometry, fusionRestartPolicyCountsBursts) {
+TEST(Omnivio_VisualOdometry, fusion_restart_policy_counts_bursts) {
     cv::omnivio::detail::FusionRestartPolicy p(3, 10.0);
     EXPECT_FALSE(p.noteRestart(0.0));
     EXPECT_FALSE(p.noteRestart(4.0));

@@ -7,7 +7,7 @@
 namespace opencv_test {
 namespace {
 
-TEST(Omnivio_WheelOdometry, constantSpeedsDriveTheAnalyticCircle) {
+TEST(Omnivio_WheelOdometry, constant_speeds_drive_the_analytic_circle) {
     WheelFusionOptions o;  // track 0.30 m
     WheelOdometry odo(o);
     const double left = 0.9, right = 1.1, v = 1.0, w = (right - left) / o.trackWidth, radius = v / w;
@@ -21,7 +21,7 @@ TEST(Omnivio_WheelOdometry, constantSpeedsDriveTheAnalyticCircle) {
     EXPECT_NEAR(odo.rates()[1], w, 1e-12);
 }
 
-TEST(Omnivio_WheelOdometry, straightLineFromAResetPoseAndBadInput) {
+TEST(Omnivio_WheelOdometry, straight_line_from_a_reset_pose_and_bad_input) {
     WheelOdometry odo;
     odo.reset(1.0, Vec3d(2, 3, CV_PI / 2));
     for (int i = 1; i <= 50; ++i) odo.feed(WheelSample{1.0 + i * 0.02, 0.5, 0.5});
@@ -53,7 +53,7 @@ ImuEkfState perturbed(const ImuEkfState& s, int k, double eps) {
     return p;
 }
 
-TEST(Omnivio_WheelOdometry, measurementJacobianMatchesNumericalDifferences) {
+TEST(Omnivio_WheelOdometry, measurement_jacobian_matches_numerical_differences) {
     ImuEkfState s;
     s.p = Vec3d(1, 2, 0.05);
     s.v = Vec3d(0.8, -0.3, 0.1);
@@ -108,7 +108,7 @@ double drive(bool wheels, double slip, const char* imuPreset, double& distance) 
     return cv::norm(ekf.state().p - truth);
 }
 
-TEST(Omnivio_WheelOdometry, wheelsBoundTheImuDriftAndSlipStaysBounded) {
+TEST(Omnivio_WheelOdometry, wheels_bound_the_imu_drift_and_slip_stays_bounded) {
     double distance = 0;
     const double imuOnly = drive(false, 0, "good", distance);
     const double fused = drive(true, 0, "good", distance);

@@ -74,7 +74,7 @@ void expectJacobiansMatchNumeric(const Cost& cost) {
     }
 }
 
-TEST(Omnivio_WindowEstimator, reprojectionJacobiansMatchNumeric) {
+TEST(Omnivio_WindowEstimator, reprojection_jacobians_match_numeric) {
     HyperbolicCamera camera;
     cv::omnivio::detail::ReprojectionResidual cost(camera);
     cost.setBearing(normalize(Vec3d(0.7, 0.2, -0.3)));
@@ -82,7 +82,7 @@ TEST(Omnivio_WindowEstimator, reprojectionJacobiansMatchNumeric) {
     expectJacobiansMatchNumeric<cv::omnivio::detail::ReprojectionResidual, 2>(cost);
 }
 
-TEST(Omnivio_WindowEstimator, bearingJacobiansMatchNumeric) {
+TEST(Omnivio_WindowEstimator, bearing_jacobians_match_numeric) {
     cv::omnivio::detail::BearingResidual cost;
     cost.setBearing(normalize(Vec3d(0.7, 0.2, -0.3)));
     cost.set(normalize(Vec3d(0.5, 0.5, -0.2)), 0.004);
@@ -117,7 +117,7 @@ void expectDepthOnlyMatchesFull(Full& full, DepthOnly& depthOnly, int rows) {
     EXPECT_GE(evaluated, 3);
 }
 
-TEST(Omnivio_WindowEstimator, depthOnlyResidualsMatchTheFullOnesForFixedPoses) {
+TEST(Omnivio_WindowEstimator, depth_only_residuals_match_the_full_ones_for_fixed_poses) {
     HyperbolicCamera camera;
     cv::omnivio::detail::ReprojectionResidual pixel(camera);
     cv::omnivio::detail::DepthReprojectionResidual pixelDepth(camera);
@@ -185,7 +185,7 @@ void expectFixedPoseBlockMatchesSingleBlocks(Fixed& fixed, std::vector<std::uniq
     }
 }
 
-TEST(Omnivio_WindowEstimator, fixedPoseBlockHasTheCostAndGradientOfSingleHuberBlocks) {
+TEST(Omnivio_WindowEstimator, fixed_pose_block_has_the_cost_and_gradient_of_single_huber_blocks) {
     HyperbolicCamera camera;
     cv::omnivio::detail::FixedPoseReprojectionResidual pixels(kMaxWindow, camera);
     std::vector<std::unique_ptr<cv::omnivio::detail::DepthReprojectionResidual>> pixelSingles;
@@ -224,7 +224,7 @@ TEST(Omnivio_WindowEstimator, fixedPoseBlockHasTheCostAndGradientOfSingleHuberBl
     });
 }
 
-TEST(Omnivio_WindowEstimator, recoversMotionAndDepthsWithoutNoise) {
+TEST(Omnivio_WindowEstimator, recovers_motion_and_depths_without_noise) {
     for (MotionMethod method : {MotionMethod::INVERSE, MotionMethod::FORWARD}) {
         WindowScene s(5, 80, 0.0, 7);
         const WindowFrame truth = s.frames.back();
@@ -242,8 +242,8 @@ TEST(Omnivio_WindowEstimator, recoversMotionAndDepthsWithoutNoise) {
         ASSERT_TRUE(sol.success) << motionMethodName(method);
         EXPECT_EQ(80, sol.features);
         EXPECT_EQ(0, sol.outliers);
-        EXPECT_LT(norm(s.frames.back().c - truth.c), 1e-6);
-        EXPECT_LT(norm(cv::omnivio::detail::logSO3(truth.R.t() * s.frames.back().R)), 1e-6);
+        EXPECT_LT(cv::norm(s.frames.back().c - truth.c), 1e-6);
+        EXPECT_LT(cv::norm(cv::omnivio::detail::logSO3(truth.R.t() * s.frames.back().R)), 1e-6);
         for (size_t j = 0; j < s.features.size(); ++j)
             EXPECT_NEAR(trueRho[j], s.features[j].inverseDepth, 1e-6 + 1e-4 * trueRho[j]);
         EXPECT_LT(sol.finalRmsPx, 1e-4);
@@ -251,7 +251,7 @@ TEST(Omnivio_WindowEstimator, recoversMotionAndDepthsWithoutNoise) {
     }
 }
 
-TEST(Omnivio_WindowEstimator, refinesAllWindowPosesButTheGauge) {
+TEST(Omnivio_WindowEstimator, refines_all_window_poses_but_the_gauge) {
     WindowScene s(6, 80, 0.0, 17);
     const std::vector<WindowFrame> truth = s.frames;
     for (int i = 2; i < 6; ++i) {
@@ -267,8 +267,8 @@ TEST(Omnivio_WindowEstimator, refinesAllWindowPosesButTheGauge) {
     const WindowSolution sol = est.solve(s.frames, s.features);
     ASSERT_TRUE(sol.success);
     for (int i = 0; i < 6; ++i) {
-        EXPECT_LT(norm(s.frames[i].c - truth[i].c), 1e-6) << i;
-        EXPECT_LT(norm(cv::omnivio::detail::logSO3(truth[i].R.t() * s.frames[i].R)), 1e-6) << i;
+        EXPECT_LT(cv::norm(s.frames[i].c - truth[i].c), 1e-6) << i;
+        EXPECT_LT(cv::norm(cv::omnivio::detail::logSO3(truth[i].R.t() * s.frames[i].R)), 1e-6) << i;
     }
     EXPECT_LT(sol.finalRmsPx, 1e-4);
 }
@@ -283,7 +283,7 @@ void moveOldestFrameOut(WindowScene& s) {
     s.frames.erase(s.frames.begin());
 }
 
-TEST(Omnivio_WindowEstimator, anchorOutsideTheWindowIsTheSameProblem) {
+TEST(Omnivio_WindowEstimator, anchor_outside_the_window_is_the_same_problem) {
     // The anchor frame is fixed either way, so keeping its pose in the feature instead of the window must give
     // the same solution (same residuals, same order), for both formulations.
     for (MotionMethod method : {MotionMethod::INVERSE, MotionMethod::FORWARD}) {
@@ -298,8 +298,8 @@ TEST(Omnivio_WindowEstimator, anchorOutsideTheWindowIsTheSameProblem) {
         const WindowSolution sa = a.solve(inside.frames, inside.features), sb = b.solve(outside.frames, outside.features);
         ASSERT_TRUE(sa.success && sb.success) << motionMethodName(method);
         EXPECT_EQ(sa.residuals, sb.residuals);
-        EXPECT_LT(norm(inside.frames.back().c - outside.frames.back().c), 1e-9);
-        EXPECT_LT(norm(cv::omnivio::detail::logSO3(inside.frames.back().R.t() * outside.frames.back().R)), 1e-9);
+        EXPECT_LT(cv::norm(inside.frames.back().c - outside.frames.back().c), 1e-9);
+        EXPECT_LT(cv::norm(cv::omnivio::detail::logSO3(inside.frames.back().R.t() * outside.frames.back().R)), 1e-9);
         for (size_t j = 0; j < inside.features.size(); ++j)
             EXPECT_NEAR(inside.features[j].inverseDepth, outside.features[j].inverseDepth, 1e-9) << j;
         for (int r = 0; r < 6; ++r)
@@ -308,7 +308,7 @@ TEST(Omnivio_WindowEstimator, anchorOutsideTheWindowIsTheSameProblem) {
     }
 }
 
-TEST(Omnivio_WindowEstimator, refineIsTheSolveWithWindowPosesFree) {
+TEST(Omnivio_WindowEstimator, refine_is_the_solve_with_window_poses_free) {
     // The amortised refinement (OmniVoOptions::refineKeyframeInterval) calls refine() on some frames: that must be
     // exactly the refineWindowPoses solve, and the plain solve() must keep the earlier poses.
     WindowScene a(6, 60, 0.3, 31);
@@ -323,18 +323,18 @@ TEST(Omnivio_WindowEstimator, refineIsTheSolveWithWindowPosesFree) {
     EXPECT_EQ(sa.residuals, sb.residuals);
     EXPECT_EQ(sa.iterations, sb.iterations);
     for (int i = 0; i < 6; ++i) {
-        EXPECT_EQ(0.0, norm(a.frames[i].c - b.frames[i].c)) << i;
+        EXPECT_EQ(0.0, cv::norm(a.frames[i].c - b.frames[i].c)) << i;
         EXPECT_EQ(0.0, cv::norm(a.frames[i].R - b.frames[i].R, NORM_INF)) << i;
     }
     for (size_t j = 0; j < a.features.size(); ++j) EXPECT_EQ(a.features[j].inverseDepth, b.features[j].inverseDepth);
     for (int r = 0; r < 6; ++r)
         for (int q = 0; q < 6; ++q) EXPECT_EQ(sa.covariance(r, q), sb.covariance(r, q));
     ASSERT_TRUE(plain.solve(c.frames, c.features).success);
-    for (int i = 0; i < 5; ++i) EXPECT_EQ(0.0, norm(c.frames[i].c - start[i].c)) << "solve() moved frame " << i;
-    EXPECT_GT(norm(b.frames[3].c - c.frames[3].c), 1e-3);  // refine() did move it (towards the truth)
+    for (int i = 0; i < 5; ++i) EXPECT_EQ(0.0, cv::norm(c.frames[i].c - start[i].c)) << "solve() moved frame " << i;
+    EXPECT_GT(cv::norm(b.frames[3].c - c.frames[3].c), 1e-3);  // refine() did move it (towards the truth)
 }
 
-TEST(Omnivio_WindowEstimator, refineIterationsCapOnlyTheRefinement) {
+TEST(Omnivio_WindowEstimator, refine_iterations_cap_only_the_refinement) {
     WindowScene s(6, 60, 0.3, 37);
     for (int i = 2; i < 6; ++i) s.frames[i].c += Vec3d(0.02 * i, -0.01, 0.015);
     WindowScene t = s;
@@ -368,7 +368,7 @@ double worstRayError(const WindowScene& s, const std::vector<Vec3d>& trueRays) {
     return worst;
 }
 
-TEST(Omnivio_WindowEstimator, measuredAnchorRayReturnsToTheAnchorPixel) {
+TEST(Omnivio_WindowEstimator, measured_anchor_ray_returns_to_the_anchor_pixel) {
     // Every pixel (the anchor's too) is exact and the poses are the truth: the anchor-ray step must put each ray
     // back through its anchor pixel and the depth back to the truth, where the exact-ray N + 6 problem keeps them.
     for (MotionMethod method : {MotionMethod::INVERSE, MotionMethod::FORWARD}) {
@@ -376,7 +376,7 @@ TEST(Omnivio_WindowEstimator, measuredAnchorRayReturnsToTheAnchorPixel) {
         WindowScene exact = sceneWithWrongAnchorRays(41, trueRays), measured = exact, onRefine = exact;
         const std::vector<WindowFrame> truth = exact.frames;
         std::vector<double> trueRho;
-        for (size_t j = 0; j < exact.points.size(); ++j) trueRho.push_back(1.0 / norm(exact.points[j] - exact.features[j].anchorFrame.c));
+        for (size_t j = 0; j < exact.points.size(); ++j) trueRho.push_back(1.0 / cv::norm(exact.points[j] - exact.features[j].anchorFrame.c));
         const double before = worstRayError(exact, trueRays);
         ASSERT_GT(before, 0.005);
         WindowEstimatorOptions o;
@@ -409,7 +409,7 @@ TEST(Omnivio_WindowEstimator, measuredAnchorRayReturnsToTheAnchorPixel) {
     }
 }
 
-TEST(Omnivio_FeatureWindow, keptAnchorKeepsThePointWhenTheOldestFrameLeaves) {
+TEST(Omnivio_FeatureWindow, kept_anchor_keeps_the_point_when_the_oldest_frame_leaves) {
     WindowScene s(5, 12, 0.2, 29);
     for (bool keep : {true, false}) {
         cv::omnivio::detail::FeatureWindow w;
@@ -430,14 +430,14 @@ TEST(Omnivio_FeatureWindow, keptAnchorKeepsThePointWhenTheOldestFrameLeaves) {
                 // the first observation and its frame's pose stay, the point does not move at all
                 EXPECT_EQ(WindowFeature::kAnchorOutside, f.obs[0].frame);
                 EXPECT_EQ(5, f.count);
-                EXPECT_EQ(0.0, norm(f.anchorFrame.c - s.frames[0].c));
-                EXPECT_EQ(0.0, norm(w.point(f) - before[was]));
+                EXPECT_EQ(0.0, cv::norm(f.anchorFrame.c - s.frames[0].c));
+                EXPECT_EQ(0.0, cv::norm(w.point(f) - before[was]));
                 for (int k = 1; k < f.count; ++k) EXPECT_EQ(k - 1, f.obs[k].frame);
             } else {
                 // re-anchored on the next ray: the point moves by the noise of that observation only
                 EXPECT_EQ(0, f.obs[0].frame);
                 EXPECT_EQ(4, f.count);
-                EXPECT_LT(norm(w.point(f) - before[was]), 0.05 * norm(before[was] - s.frames[1].c));
+                EXPECT_LT(cv::norm(w.point(f) - before[was]), 0.05 * cv::norm(before[was] - s.frames[1].c));
             }
         }
         if (!keep) continue;
@@ -452,7 +452,7 @@ TEST(Omnivio_FeatureWindow, keptAnchorKeepsThePointWhenTheOldestFrameLeaves) {
     }
 }
 
-TEST(Omnivio_WindowEstimator, covarianceMatchesTheErrorsOfNoisyTrials) {
+TEST(Omnivio_WindowEstimator, covariance_matches_the_errors_of_noisy_trials) {
     // Normalised estimation error squared averaged over trials ~ 6 (the pose's dimension) if the covariance is right.
     // The anchor rays are treated as exact (the N + 6 parameterisation has no residual for them), so the test
     // puts the noise on the other observations only.
@@ -478,7 +478,7 @@ TEST(Omnivio_WindowEstimator, covarianceMatchesTheErrorsOfNoisyTrials) {
     EXPECT_LT(nees, 8.5);
 }
 
-TEST(Omnivio_WindowEstimator, marksGrossOutliers) {
+TEST(Omnivio_WindowEstimator, marks_gross_outliers) {
     WindowScene s(5, 60, 0.2, 3);
     s.features[5].obs[4].pixel += Point2f(25, -20);
     s.features[9].obs[4].pixel += Point2f(-30, 10);
@@ -490,7 +490,7 @@ TEST(Omnivio_WindowEstimator, marksGrossOutliers) {
     EXPECT_EQ(2, sol.outliers);
 }
 
-TEST(Omnivio_WindowEstimator, poseOnlyKeepsDepths) {
+TEST(Omnivio_WindowEstimator, pose_only_keeps_depths) {
     WindowScene s(4, 50, 0.0, 11);
     const WindowFrame truth = s.frames.back();
     s.frames.back().c += Vec3d(0.04, 0, 0);
@@ -498,17 +498,17 @@ TEST(Omnivio_WindowEstimator, poseOnlyKeepsDepths) {
     for (const WindowFeature& f : s.features) rho.push_back(f.inverseDepth);
     WindowEstimator est(s.camera);
     ASSERT_TRUE(est.solvePose(s.frames, s.features).success);
-    EXPECT_LT(norm(s.frames.back().c - truth.c), 1e-6);
+    EXPECT_LT(cv::norm(s.frames.back().c - truth.c), 1e-6);
     for (size_t j = 0; j < rho.size(); ++j) EXPECT_EQ(rho[j], s.features[j].inverseDepth);
 }
 
-TEST(Omnivio_WindowEstimator, tooFewFeaturesIsNoSuccess) {
+TEST(Omnivio_WindowEstimator, too_few_features_is_no_success) {
     WindowScene s(3, 4, 0.0, 5);
     WindowEstimator est(s.camera);
     EXPECT_FALSE(est.solve(s.frames, s.features).success);
 }
 
-TEST(Omnivio_WindowEstimator, rejectsBadInput) {
+TEST(Omnivio_WindowEstimator, rejects_bad_input) {
     HyperbolicCamera camera;
     auto bad = [&](void (*edit)(WindowEstimatorOptions&)) {
         WindowEstimatorOptions o;
@@ -575,7 +575,7 @@ std::vector<Vec3d> randomBearings(RNG& rng, int n) {
     return b;
 }
 
-TEST(Omnivio_TwoViewGeometry, relativePoseWithOutliers) {
+TEST(Omnivio_TwoViewGeometry, relative_pose_with_outliers) {
     RNG rng(42);
     const Matx33d R_12 = rotationFromVector(Vec3d(0.05, -0.1, 0.4));
     const Vec3d t_12 = normalize(Vec3d(0.3, -0.2, 0.05));
@@ -587,8 +587,8 @@ TEST(Omnivio_TwoViewGeometry, relativePoseWithOutliers) {
     for (int i = 0; i < 40; ++i) b2[i] = randomBearings(rng, 1)[0];  // 20 % outliers
     RelativePose rp;
     ASSERT_TRUE(estimateRelativePose(b1, b2, 0.002, 200, rp));
-    EXPECT_LT(norm(cv::omnivio::detail::logSO3(R_12.t() * rp.R_12)), 1e-6);
-    EXPECT_LT(norm(rp.t_12 - t_12), 1e-6);
+    EXPECT_LT(cv::norm(cv::omnivio::detail::logSO3(R_12.t() * rp.R_12)), 1e-6);
+    EXPECT_LT(cv::norm(rp.t_12 - t_12), 1e-6);
     EXPECT_GE(rp.inlierCount, 158);
     EXPECT_LE(rp.inlierCount, 162);  // an outlier may happen to be consistent
     for (int i = 40; i < 200; ++i) EXPECT_EQ(1, rp.inliers[i]) << i;
@@ -604,7 +604,7 @@ TEST(Omnivio_TwoViewGeometry, relativePoseWithOutliers) {
     EXPECT_FALSE(triangulateMidpoint(Vec3d(1, 0, 0), Vec3d(1, 0, 0), Matx33d::eye(), Vec3d(0, 1, 0) * 1e-9, depth, parallax));
 }
 
-TEST(Omnivio_TwoViewGeometry, refinementLaterGivesTheSamePose) {
+TEST(Omnivio_TwoViewGeometry, refinement_later_gives_the_same_pose) {
     RNG rng(7);
     const Matx33d R_12 = rotationFromVector(Vec3d(-0.1, 0.05, 0.3));
     const Vec3d t_12 = normalize(Vec3d(-0.2, 0.4, 0.1));
@@ -613,7 +613,7 @@ TEST(Omnivio_TwoViewGeometry, refinementLaterGivesTheSamePose) {
         const Vec3d X = rng.uniform(2.0, 10.0) * b1[i];
         // Noisy rays (about 0.5 mrad): the RANSAC model is then measurably off, the refinement is not a no-op.
         b2.push_back(normalize(R_12.t() * (X - t_12) + Vec3d(rng.gaussian(1), rng.gaussian(1), rng.gaussian(1)) *
-                               (5e-4 * norm(X - t_12))));
+                               (5e-4 * cv::norm(X - t_12))));
     }
     for (int i = 0; i < 20; ++i) b2[i] = randomBearings(rng, 1)[0];
     RelativePose direct, ransacOnly;
@@ -623,19 +623,19 @@ TEST(Omnivio_TwoViewGeometry, refinementLaterGivesTheSamePose) {
     ASSERT_TRUE(refineRelativePose(b1, b2, 0.003, later));
     // Started from the unit translation (the direct path starts from the RANSAC's own vector), the
     // Levenberg-Marquardt iterations stop at their tolerance a little elsewhere: within 1e-6, far below the noise.
-    EXPECT_LT(norm(cv::omnivio::detail::logSO3(direct.R_12.t() * later.R_12)), 1e-6);
-    EXPECT_LT(norm(direct.t_12 - later.t_12), 1e-6);
+    EXPECT_LT(cv::norm(cv::omnivio::detail::logSO3(direct.R_12.t() * later.R_12)), 1e-6);
+    EXPECT_LT(cv::norm(direct.t_12 - later.t_12), 1e-6);
     EXPECT_EQ(direct.inlierCount, later.inlierCount);
     EXPECT_EQ(direct.inliers, later.inliers);
     // Both are close to the truth; the unrefined model is further off than the refined one.
-    const double refinedError = norm(cv::omnivio::detail::logSO3(R_12.t() * direct.R_12));
-    const double ransacError = norm(cv::omnivio::detail::logSO3(R_12.t() * ransacOnly.R_12));
+    const double refinedError = cv::norm(cv::omnivio::detail::logSO3(R_12.t() * direct.R_12));
+    const double ransacError = cv::norm(cv::omnivio::detail::logSO3(R_12.t() * ransacOnly.R_12));
     EXPECT_LT(refinedError, 1e-3);
     EXPECT_LT(ransacError, 1e-2);
     EXPECT_NE(ransacError, refinedError);
 }
 
-TEST(Omnivio_TwoViewGeometry, rotationOnlyResidualSeparatesRotationFromTranslation) {
+TEST(Omnivio_TwoViewGeometry, rotation_only_residual_separates_rotation_from_translation) {
     RNG rng(11);
     const Matx33d R_12 = rotationFromVector(Vec3d(0.2, -0.1, 0.6));
     std::vector<Vec3d> b1 = randomBearings(rng, 200), rotated, moved;
@@ -650,7 +650,7 @@ TEST(Omnivio_TwoViewGeometry, rotationOnlyResidualSeparatesRotationFromTranslati
     for (int i = 0; i < 50; ++i) rotated[i] = moved[i] = randomBearings(rng, 1)[0];  // 25 % outliers
     Matx33d R;
     EXPECT_LT(rotationOnlyResidual(b1, rotated, &R), 1e-7);  // exact despite the outliers (acos resolves 1.5e-8)
-    EXPECT_LT(norm(cv::omnivio::detail::logSO3(R_12.t() * R)), 1e-9);
+    EXPECT_LT(cv::norm(cv::omnivio::detail::logSO3(R_12.t() * R)), 1e-9);
     // With the translation, the best rotation leaves a good part of the true parallax (its median over the
     // inliers, computed here from the points) unexplained.
     std::vector<double> inlierParallax(parallax.begin() + 50, parallax.end());
@@ -660,7 +660,7 @@ TEST(Omnivio_TwoViewGeometry, rotationOnlyResidualSeparatesRotationFromTranslati
     EXPECT_LT(residual, 2.0 * inlierParallax[75]);
 }
 
-TEST(Omnivio_TwoViewGeometry, rejectsBadInput) {
+TEST(Omnivio_TwoViewGeometry, rejects_bad_input) {
     RNG rng(1);
     std::vector<Vec3d> b = randomBearings(rng, 10), few = randomBearings(rng, 5);
     RelativePose rp;
