@@ -30,7 +30,8 @@ double threadCpuMs() {
 }  // namespace
 
 static int run(int argc, char** argv) {
-    const rv::cli::Args args = rv::cli::Args::fromNames(argc, argv, {"--sequence", "--frames", "--method"}, {"--hand-on-anchors", "--n6"});
+    const rv::cli::Args args =
+        rv::cli::Args::fromNames(argc, argv, {"--sequence", "--frames", "--method"}, {"--hand-on-anchors", "--n6"});
     const std::string folder = args.required("--sequence");
     const std::string method = args.choice("--method", {"inverse", "forward"}, "inverse");
     const long frames = args.integer("--frames", -1, 1, 100000000L);  // -1 (absent): all
@@ -59,8 +60,8 @@ static int run(int argc, char** argv) {
     for (double v : ms) sum += v;
     std::sort(ms.begin(), ms.end());
     const size_t p99 = std::min(ms.size() - 1, (size_t)(0.99 * (double)ms.size()));
-    std::printf("| %s | %s | %zu | %.2f | %.2f | %.2f |\n", folder.c_str(), method.c_str(), n, sum / (double)n,
-                ms[p99], ms.back());
+    std::printf("| %s | %s | %zu | %.2f | %.2f | %.2f |\n", folder.c_str(), method.c_str(), n, sum / (double)n, ms[p99],
+                ms.back());
     return 0;
 }
 

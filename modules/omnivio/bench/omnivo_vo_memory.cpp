@@ -49,7 +49,8 @@ static int run(int argc, char** argv) {
     if (!seq.camera) throw rv::cli::BadInput{"the sequence has no calibration"};
     std::vector<Mat> images;  // decoded once, so only the VO's memory changes
     for (size_t i = 0; i < seq.frames.size(); ++i) images.push_back(seq.image(i));
-    const std::vector<ImuSample> samples = imu && !seq.imuCsv.empty() ? readImuCsv(seq.imuCsv) : std::vector<ImuSample>();
+    const std::vector<ImuSample> samples =
+        imu && !seq.imuCsv.empty() ? readImuCsv(seq.imuCsv) : std::vector<ImuSample>();
     OmniVoOptions o;
     o.useImu = imu && !samples.empty();
     Flight::cameraToBody(o.ekf.R_BC, o.ekf.t_BC);

@@ -96,16 +96,18 @@ struct TrackingRun {
         lost[3] += st.lostMask;
     }
     void report() const {
-        std::printf("[ tracker  ] %s, predictionLevels %d, backwardLevels %d: %d corners detected; per call: %.1f "
-                    "tracks kept, flow stage %.3f ms (mean over %d calls, %d with re-detection)\n", kind.c_str(),
-                    options.predictionLevels, options.backwardLevels, detected, double(tracked) / calls,
-                    flowMs / calls, calls, redetections);
+        std::printf(
+            "[ tracker  ] %s, predictionLevels %d, backwardLevels %d: %d corners detected; per call: %.1f "
+            "tracks kept, flow stage %.3f ms (mean over %d calls, %d with re-detection)\n",
+            kind.c_str(), options.predictionLevels, options.backwardLevels, detected, double(tracked) / calls,
+            flowMs / calls, calls, redetections);
         std::printf("[ tracker  ]   lost per call: flow %.2f, forward-backward %.2f, patch %.2f, mask %.2f\n",
                     double(lost[0]) / calls, double(lost[1]) / calls, double(lost[2]) / calls, double(lost[3]) / calls);
-        std::printf("[ tracker  ]   refineHalfWindow %d: refinement %.3f ms per call (part of the flow stage), %.1f "
-                    "tracks refined, %.2f re-anchored, %.2f iterations per refined track\n", options.refineHalfWindow,
-                    refineMs / calls, double(refined) / calls, double(reanchored) / calls,
-                    double(iterations) / std::max(refined, 1L));
+        std::printf(
+            "[ tracker  ]   refineHalfWindow %d: refinement %.3f ms per call (part of the flow stage), %.1f "
+            "tracks refined, %.2f re-anchored, %.2f iterations per refined track\n",
+            options.refineHalfWindow, refineMs / calls, double(refined) / calls, double(reanchored) / calls,
+            double(iterations) / std::max(refined, 1L));
         EXPECT_GT(tracked, 0);
     }
 };
@@ -114,8 +116,9 @@ typedef perf::TestBaseWithParam<tuple<std::string, int, int, int>> Omnivio_Track
 
 // (clip, predictionLevels, backwardLevels, refineHalfWindow): the defaults (-1, -1, 10), the cheap modes and the
 // affine refinement off.
-PERF_TEST_P(Omnivio_TrackerClipMode, track, testing::Combine(testing::Values("texture", "rendered"), testing::Values(-1, 0),
-                                                      testing::Values(-1, 0), testing::Values(10, 0))) {
+PERF_TEST_P(Omnivio_TrackerClipMode, track,
+            testing::Combine(testing::Values("texture", "rendered"), testing::Values(-1, 0), testing::Values(-1, 0),
+                             testing::Values(10, 0))) {
     FeatureTrackerOptions o;
     o.predictionLevels = get<1>(GetParam());
     o.backwardLevels = get<2>(GetParam());
@@ -140,9 +143,10 @@ PERF_TEST_P(Omnivio_TrackerFrames, detect_after_reset, testing::Values("texture"
         pyramidMs += tracker.lastStats().flowMs;  // no tracks: the flow stage is the pyramid build alone
         detected += tracker.lastStats().detected;
     }
-    std::printf("[ tracker  ] %s: per detection call: %.1f corners, detection %.3f ms, pyramid %.3f ms "
-                "(mean over %d calls)\n", GetParam().c_str(), double(detected) / calls, detectMs / calls,
-                pyramidMs / calls, calls);
+    std::printf(
+        "[ tracker  ] %s: per detection call: %.1f corners, detection %.3f ms, pyramid %.3f ms "
+        "(mean over %d calls)\n",
+        GetParam().c_str(), double(detected) / calls, detectMs / calls, pyramidMs / calls, calls);
     EXPECT_GT(detected, 0);
     SANITY_CHECK_NOTHING();
 }

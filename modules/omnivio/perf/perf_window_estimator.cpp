@@ -59,9 +59,11 @@ PERF_TEST_P(Omnivio_WindowSolve, solve, testing::Values("inverse", "forward")) {
         ++calls;
         iterations += sol.iterations;
     }
-    std::printf("[ window   ] %s: %d features, %d observations, %.1f iterations per solve, rms %.3f -> %.3f px, "
-                "%d outliers\n", GetParam().c_str(), sol.features, sol.residuals, double(iterations) / calls,
-                sol.initialRmsPx, sol.finalRmsPx, sol.outliers);
+    std::printf(
+        "[ window   ] %s: %d features, %d observations, %.1f iterations per solve, rms %.3f -> %.3f px, "
+        "%d outliers\n",
+        GetParam().c_str(), sol.features, sol.residuals, double(iterations) / calls, sol.initialRmsPx, sol.finalRmsPx,
+        sol.outliers);
     EXPECT_TRUE(sol.success);
     EXPECT_GE(sol.features, 150);  // a feature whose start does not project is left out
     // 0.5 px noise per axis in every observation, the anchor's included (the anchor ray is not re-estimated).

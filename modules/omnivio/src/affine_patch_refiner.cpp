@@ -69,8 +69,7 @@ void AffinePatchRefiner::configure(const Params& params, int maxSlots) {
     offsetU_.clear();
     offsetV_.clear();
     for (int v = -h; v <= h; ++v)
-        for (int u = -h; u <= h; ++u)
-            offsetU_.push_back(float(u)), offsetV_.push_back(float(v));
+        for (int u = -h; u <= h; ++u) offsetU_.push_back(float(u)), offsetV_.push_back(float(v));
     used_ = int(offsetU_.size());
     pixels_ = (used_ + LANES - 1) / LANES * LANES;
     offsetU_.resize(size_t(pixels_), 0.f);
@@ -117,9 +116,9 @@ bool AffinePatchRefiner::anchor(int slot, const Mat& image, const Mat& validMask
         const int u = int(offsetU_[k]), v = int(offsetV_[k]), x = cx + u, y = cy + v;
         // A pixel counts if it and its four neighbours (used by the gradient) are valid: the mirror border
         // does not move with the scene and would pull the warp towards zero motion.
-        if (!validMask.empty() && !(validMask.at<uchar>(y, x) && validMask.at<uchar>(y, x - 1) &&
-                                    validMask.at<uchar>(y, x + 1) && validMask.at<uchar>(y - 1, x) &&
-                                    validMask.at<uchar>(y + 1, x)))
+        if (!validMask.empty() &&
+            !(validMask.at<uchar>(y, x) && validMask.at<uchar>(y, x - 1) && validMask.at<uchar>(y, x + 1) &&
+              validMask.at<uchar>(y - 1, x) && validMask.at<uchar>(y + 1, x)))
             continue;
         ++valid;
         const uchar* row = image.ptr<uchar>(y);
@@ -272,7 +271,8 @@ AffinePatchRefiner::Outcome AffinePatchRefiner::refine(int slot, const Mat& imag
         absSum += w[k] * std::fabs(residual_[k]);
         count += w[k];
     }
-    const Point2f refined(s.a[0] * s.offset.x + s.a[1] * s.offset.y + tx, s.a[2] * s.offset.x + s.a[3] * s.offset.y + ty);
+    const Point2f refined(s.a[0] * s.offset.x + s.a[1] * s.offset.y + tx,
+                          s.a[2] * s.offset.x + s.a[3] * s.offset.y + ty);
     const Point2f moved = refined - pixel;
     if (!(absSum <= params_.maxError * count) || !(moved.dot(moved) <= params_.maxShift * params_.maxShift)) {
         s = saved;

@@ -58,7 +58,7 @@ private:
     bool sampleResiduals(const Mat& image, const Slot& s, float tx, float ty, const float* t);
 
     Params params_;
-    int used_ = 0, pixels_ = 0;  // template pixels, and that rounded up to a multiple of the SIMD lanes
+    int used_ = 0, pixels_ = 0;             // template pixels, and that rounded up to a multiple of the SIMD lanes
     std::vector<float> offsetU_, offsetV_;  // template pixel offsets from the anchor pixel
     std::vector<Slot> slots_;
     std::vector<int> free_;

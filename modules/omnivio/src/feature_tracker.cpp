@@ -12,9 +12,7 @@ namespace omnivio {
 
 namespace {
 
-double millisecondsSince(int64 start) {
-    return 1000.0 * double(getTickCount() - start) / getTickFrequency();
-}
+double millisecondsSince(int64 start) { return 1000.0 * double(getTickCount() - start) / getTickFrequency(); }
 
 bool insideMask(const Mat& mask, const Point2f& p) {
     if (!(p.x >= 0 && p.y >= 0)) return false;  // also rejects NaN
@@ -97,7 +95,8 @@ void FeatureTracker::setMask(const Mat& mask) {
     const Rect area = boundingRect(eroded);
     if (area.empty())
         CV_Error_(Error::StsBadArg, ("FeatureTracker: no valid mask pixel is left after eroding the %dx%d mask by "
-                                     "borderMargin = %d px", mask.cols, mask.rows, m));
+                                     "borderMargin = %d px",
+                                     mask.cols, mask.rows, m));
     size_ = mask.size();  // only now: a rejected mask or first frame leaves the tracker unconfigured
     eroded_ = eroded;
     validMask_ = mask != 0;
@@ -115,8 +114,8 @@ void FeatureTracker::setMask(const Mat& mask) {
     bucketQuota_ = (options_.maxFeatures + std::max(valid, 1) - 1) / std::max(valid, 1);
 
     distanceCell_ = std::max(options_.minDistance, 1);
-    distanceGridSize_ = Size((size_.width + distanceCell_ - 1) / distanceCell_,
-                             (size_.height + distanceCell_ - 1) / distanceCell_);
+    distanceGridSize_ =
+        Size((size_.width + distanceCell_ - 1) / distanceCell_, (size_.height + distanceCell_ - 1) / distanceCell_);
     cellHead_.assign(size_t(distanceGridSize_.area()), -1);
 }
 
@@ -199,11 +198,20 @@ void FeatureTracker::trackIntoCurrent() {
     for (int i = 0; i < n; ++i) {
         if (verdict_[i] != TRACK_OK && refiner_) refiner_->release(slot_[i]);
         switch (verdict_[i]) {
-        case LOST_FLOW: ++stats_.lostFlow; continue;
-        case LOST_FORWARD_BACKWARD: ++stats_.lostForwardBackward; continue;
-        case LOST_PATCH: ++stats_.lostPatchError; continue;
-        case LOST_MASK: ++stats_.lostMask; continue;
-        default: break;
+            case LOST_FLOW:
+                ++stats_.lostFlow;
+                continue;
+            case LOST_FORWARD_BACKWARD:
+                ++stats_.lostForwardBackward;
+                continue;
+            case LOST_PATCH:
+                ++stats_.lostPatchError;
+                continue;
+            case LOST_MASK:
+                ++stats_.lostMask;
+                continue;
+            default:
+                break;
         }
         const Point2f old = features_[i].pixel;
         features_[kept] = features_[i];
@@ -215,7 +223,7 @@ void FeatureTracker::trackIntoCurrent() {
         ++kept;
     }
     for (int i = kept; i < n; ++i) slot_[i] = -1;  // moved or released above
-    features_.resize(kept);  // order (increasing id) is kept
+    features_.resize(kept);                        // order (increasing id) is kept
     velocity_.resize(kept);
     slot_.resize(kept);
     stats_.tracked = kept;
@@ -230,8 +238,8 @@ void FeatureTracker::flowPass(bool predicted) {
         nextPoints_[j] = prevPoints_[j] + velocity_[passIndex_[j]];  // initial guess, used if predicted
     }
     const TermCriteria criteria(TermCriteria::COUNT | TermCriteria::EPS, options_.lkMaxIterations, options_.lkEpsilon);
-    const int forwardLevels = predicted ? std::min(options_.predictionLevels, options_.pyramidLevels)
-                                        : options_.pyramidLevels;
+    const int forwardLevels =
+        predicted ? std::min(options_.predictionLevels, options_.pyramidLevels) : options_.pyramidLevels;
     calcOpticalFlowPyrLK(prevPyramid_, currPyramid_, prevPoints_, nextPoints_, status_, flowError_, options_.lkWindow,
                          forwardLevels, criteria, predicted ? OPTFLOW_USE_INITIAL_FLOW : 0);
     if (options_.backwardLevels < 0) {

@@ -47,8 +47,10 @@ bool FrameToFrameOdometry::track(const std::vector<TrackedFeature>& tracked, con
     matchKey_.clear();
     matchCur_.clear();
     for (size_t a = 0, b = 0; a < keyframe_.size() && b < tracked.size();) {  // both sorted by id
-        if (keyframe_[a].id < tracked[b].id) ++a;
-        else if (keyframe_[a].id > tracked[b].id) ++b;
+        if (keyframe_[a].id < tracked[b].id)
+            ++a;
+        else if (keyframe_[a].id > tracked[b].id)
+            ++b;
         else {
             if (bearings[b] != Vec3d()) {
                 b1_.push_back(keyframe_[a].bearing);
@@ -77,7 +79,8 @@ bool FrameToFrameOdometry::track(const std::vector<TrackedFeature>& tracked, con
         const double known = keyframe_[matchKey_[i]].distance;
         anyKnown = anyKnown || known > 0;
         double d = 0, parallax = 0;
-        if (known > 0 && triangulateMidpoint(b1_[i], b2_[i], rp.R_12, rp.t_12, d, parallax) && parallax > 0.2 * keyframeParallax_)
+        if (known > 0 && triangulateMidpoint(b1_[i], b2_[i], rp.R_12, rp.t_12, d, parallax) &&
+            parallax > 0.2 * keyframeParallax_)
             ratios_.push_back(known / d);
     }
     double scale = unit_;
@@ -96,7 +99,8 @@ bool FrameToFrameOdometry::track(const std::vector<TrackedFeature>& tracked, con
         while (m < matchCur_.size() && matchCur_[m] < (int)i) ++m;
         if (m < matchCur_.size() && matchCur_[m] == (int)i && rp.inliers[m]) {
             double d = 0, parallax = 0;
-            if (triangulateMidpoint(b1_[m], b2_[m], rp.R_12, rp.t_12, d, parallax) && parallax > 0.2 * keyframeParallax_)
+            if (triangulateMidpoint(b1_[m], b2_[m], rp.R_12, rp.t_12, d, parallax) &&
+                parallax > 0.2 * keyframeParallax_)
                 distance = scale * norm(d * b1_[m] - rp.t_12);  // from the new keyframe's centre
         }
         nextKeyframe_.push_back({tracked[i].id, bearings[i], distance});

@@ -22,7 +22,7 @@ public:
         ++restarts_;
         return maxRestarts_ != 0 && restarts_ >= maxRestarts_;
     }
-    int restarts() const { return restarts_; }                        //!< in the current burst
+    int restarts() const { return restarts_; }                       //!< in the current burst
     double burstSeconds(double t) const { return t - burstStart_; }  //!< since the burst's first restart
 
 private:

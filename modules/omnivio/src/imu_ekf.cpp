@@ -20,8 +20,18 @@ using Eigen::Vector3d;
 using Eigen::VectorXd;
 
 // Error-state blocks (the header documents this order); the vision frame clone follows the core state.
-enum : int { kP = 0, kV = 3, kTheta = 6, kBg = 9, kBa = 12, kScale = 15, kCore = 16, kVTheta = 16, kVP = 19,
-             kWithVision = 22 };
+enum : int {
+    kP = 0,
+    kV = 3,
+    kTheta = 6,
+    kBg = 9,
+    kBa = 12,
+    kScale = 15,
+    kCore = 16,
+    kVTheta = 16,
+    kVP = 19,
+    kWithVision = 22
+};
 
 using detail::expSO3;
 using detail::logSO3;
@@ -46,13 +56,14 @@ bool finiteQuat(const Quatd& q) {
 Quaterniond unitQuaternion(const Quatd& q, const char* what) {
     const double n = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
     if (!finiteQuat(q) || !(n > 1e-9))
-        CV_Error_(Error::StsBadArg, ("%s must be a finite non-zero quaternion, got (%g, %g, %g, %g)", what, q.w, q.x,
-                                     q.y, q.z));
+        CV_Error_(Error::StsBadArg,
+                  ("%s must be a finite non-zero quaternion, got (%g, %g, %g, %g)", what, q.w, q.x, q.y, q.z));
     return Quaterniond(q.w / n, q.x / n, q.y / n, q.z / n);
 }
 
 void requireFinite3(const Vec3d& v, const char* what) {
-    if (!detail::isFinite(v)) CV_Error_(Error::StsBadArg, ("%s must be finite, got (%g, %g, %g)", what, v[0], v[1], v[2]));
+    if (!detail::isFinite(v))
+        CV_Error_(Error::StsBadArg, ("%s must be finite, got (%g, %g, %g)", what, v[0], v[1], v[2]));
 }
 
 /** Throws naming `what` unless M is finite, symmetric and positive definite. */
@@ -84,8 +95,8 @@ void ImuEkfOptions::validate() const {
     requireOption(std::isfinite(noise.gyroBiasWalk) && noise.gyroBiasWalk >= 0, "noise.gyroBiasWalk",
                   noise.gyroBiasWalk, ">= 0");
     requireOption(std::isfinite(noise.accNoise) && noise.accNoise >= 0, "noise.accNoise", noise.accNoise, ">= 0");
-    requireOption(std::isfinite(noise.accBiasWalk) && noise.accBiasWalk >= 0, "noise.accBiasWalk",
-                  noise.accBiasWalk, ">= 0");
+    requireOption(std::isfinite(noise.accBiasWalk) && noise.accBiasWalk >= 0, "noise.accBiasWalk", noise.accBiasWalk,
+                  ">= 0");
     const Matrix3d R = toEigen(R_BC);
     const double orthoError = R.allFinite() ? (R.transpose() * R - Matrix3d::Identity()).cwiseAbs().maxCoeff() : 1e9;
     requireOption(orthoError < 1e-6, "R_BC", orthoError, "a rotation matrix (R^T R = I); orthogonality error");
@@ -150,7 +161,8 @@ struct ImuEkf::Impl {
     void requireInitialized(const char* caller) const {
         if (!initialized)
             CV_Error_(Error::StsError, ("ImuEkf::%s: the filter is not initialised (call initialize() or "
-                                        "initializeAtRest() first)", caller));
+                                        "initializeAtRest() first)",
+                                        caller));
     }
 
     /** Vision units per metre of the current frame (1 while V is the world). */
@@ -208,7 +220,7 @@ struct ImuEkf::Impl {
         MatrixXd F = MatrixXd::Identity(n, n);
         const Matrix3d Jr = rightJacobian(dTheta);
         const Matrix3d dAdTheta = -0.5 * toV * (R0 * skew(ab0) + R1 * skew(ab1) * dR.transpose());  // d aV / d dtheta
-        const Matrix3d dAdBg = 0.5 * toV * R1 * skew(ab1) * Jr * dt;                                 // via R1
+        const Matrix3d dAdBg = 0.5 * toV * R1 * skew(ab1) * Jr * dt;                                // via R1
         const Matrix3d dAdBa = -0.5 * toV * (R0 + R1);
         F.block<3, 3>(kP, kV) = Matrix3d::Identity() * dt;
         F.block<3, 3>(kP, kTheta) = 0.5 * dt * dt * dAdTheta;
@@ -313,8 +325,7 @@ struct ImuEkf::Impl {
     bool applyUpdate(const VectorXd& r, const MatrixXd& H, const MatrixXd& Rm) {
         const MatrixXd PHt = P * H.transpose();
         const Eigen::LDLT<MatrixXd> ldlt(H * PHt + Rm);
-        if (ldlt.info() != Eigen::Success)
-            CV_Error(Error::StsError, "ImuEkf: innovation covariance is not invertible");
+        if (ldlt.info() != Eigen::Success) CV_Error(Error::StsError, "ImuEkf: innovation covariance is not invertible");
         lastNis = r.dot(ldlt.solve(r));
         if (o.chi2Gate > 0 && !(lastNis <= o.chi2Gate)) {
             ++rejected;
@@ -432,7 +443,8 @@ void ImuEkf::propagate(const ImuSample& s) {
         CV_Error_(Error::StsBadArg, ("ImuEkf::propagate: sample at t = %g is not finite", s.t));
     if (s.t < m.t || (m.hasImu && !(s.t > m.last.t)))
         CV_Error_(Error::StsBadArg, ("ImuEkf::propagate: sample time %.9f does not increase (filter time %.9f, last "
-                                     "sample %.9f)", s.t, m.t, m.hasImu ? m.last.t : m.t));
+                                     "sample %.9f)",
+                                     s.t, m.t, m.hasImu ? m.last.t : m.t));
     const Vector3d w1 = toEigen(s.gyro), a1 = toEigen(s.acc);
     Vector3d w0 = w1, a0 = a1;  // first sample: held back to the filter time
     if (m.hasImu) {
@@ -453,8 +465,8 @@ void ImuEkf::propagateTo(double t) {
     m.requireInitialized("propagateTo");
     if (!m.hasImu) CV_Error(Error::StsError, "ImuEkf::propagateTo: no IMU sample yet (call propagate() first)");
     if (!std::isfinite(t) || t < m.t)
-        CV_Error_(Error::StsBadArg, ("ImuEkf::propagateTo: t = %.9f must be finite and >= the filter time %.9f", t,
-                                     m.t));
+        CV_Error_(Error::StsBadArg,
+                  ("ImuEkf::propagateTo: t = %.9f must be finite and >= the filter time %.9f", t, m.t));
     const Vector3d w = toEigen(m.last.gyro), a = toEigen(m.last.acc);
     m.step(t - m.t, w, a, w, a);
     m.t = t;
@@ -464,8 +476,8 @@ void ImuEkf::setVisionFrame(double initialScale) {
     Impl& m = *impl_;
     m.requireInitialized("setVisionFrame");
     if (!(std::isfinite(initialScale) && initialScale >= 0))
-        CV_Error_(Error::StsBadArg, ("ImuEkf::setVisionFrame: initialScale must be >= 0 (0 = keep), got %g",
-                                     initialScale));
+        CV_Error_(Error::StsBadArg,
+                  ("ImuEkf::setVisionFrame: initialScale must be >= 0 (0 = keep), got %g", initialScale));
     m.anchorVisionFrame(initialScale > 0 ? initialScale : m.lam, true);
     m.visionMoved = false;
     m.R_V0V.setIdentity();
@@ -503,8 +515,8 @@ bool ImuEkf::updateVisionPose(const Vec3d& p_VC, const Quatd& q_VC, const Matx66
     const double lambda = m.frameScale();
     const Matrix3d R = m.q.toRotationMatrix(), R_VW = m.q_WV.toRotationMatrix().transpose();
     const Vector3d lever = lambda * R_VW * R * m.t_BC;
-    const Vector3d hp = m.s + lever;             // predicted camera position in V
-    const Matrix3d R_VC = R_VW * R * m.R_BC;     // predicted camera rotation in V
+    const Vector3d hp = m.s + lever;          // predicted camera position in V
+    const Matrix3d R_VC = R_VW * R * m.R_BC;  // predicted camera rotation in V
 
     VectorXd r(6);
     r.head<3>() = logSO3(R_VC.transpose() * Rmeas);  // camera-frame rotation residual
@@ -523,8 +535,7 @@ bool ImuEkf::updateVisionPose(const Vec3d& p_VC, const Quatd& q_VC, const Matx66
     const double positionSigma = std::sqrt(Rm.bottomRightCorner<3, 3>().trace() / 3);
     const Vector3d fromSegmentStart = m.p_V0V + m.R_V0V * toEigen(p_VC);
     if (!m.visionMoved && fromSegmentStart.norm() >= m.o.minVisionBaseline * positionSigma) m.visionMoved = true;
-    if (!m.visionMoved)
-        return m.applyUpdate(r.head<3>(), H.topRows(3), Rm.topLeftCorner<3, 3>());
+    if (!m.visionMoved) return m.applyUpdate(r.head<3>(), H.topRows(3), Rm.topLeftCorner<3, 3>());
     return m.applyUpdate(r, H, Rm);
 }
 
@@ -538,11 +549,11 @@ bool ImuEkf::update(const Mat& residual, const Mat& H, const Mat& R) {
     if (r.cols() != 1)
         CV_Error_(Error::StsBadArg, ("ImuEkf::update: residual must be m x 1, got %d x %d", rows, (int)r.cols()));
     if (h.rows() != rows || h.cols() != kCore)
-        CV_Error_(Error::StsBadArg, ("ImuEkf::update: H must be %d x %d, got %d x %d", rows, (int)kCore,
-                                     (int)h.rows(), (int)h.cols()));
+        CV_Error_(Error::StsBadArg,
+                  ("ImuEkf::update: H must be %d x %d, got %d x %d", rows, (int)kCore, (int)h.rows(), (int)h.cols()));
     if (n.rows() != rows || n.cols() != rows)
-        CV_Error_(Error::StsBadArg, ("ImuEkf::update: R must be %d x %d, got %d x %d", rows, rows, (int)n.rows(),
-                                     (int)n.cols()));
+        CV_Error_(Error::StsBadArg,
+                  ("ImuEkf::update: R must be %d x %d, got %d x %d", rows, rows, (int)n.rows(), (int)n.cols()));
     if (!r.allFinite()) CV_Error(Error::StsBadArg, "ImuEkf::update: residual must be finite");
     if (!h.allFinite()) CV_Error(Error::StsBadArg, "ImuEkf::update: H must be finite");
     requireCovariance(n, "ImuEkf::update: R");

@@ -21,7 +21,9 @@ public:
         if (!ok) CV_Error_(Error::StsBadArg, ("%s.%s must be %s, got %g", options_, field, rule, value));
     }
     /** Throws unless value is finite and > 0. */
-    void positive(const char* field, double value) const { (*this)(value > 0 && std::isfinite(value), field, value, "> 0"); }
+    void positive(const char* field, double value) const {
+        (*this)(value > 0 && std::isfinite(value), field, value, "> 0");
+    }
 
 private:
     const char* options_;

@@ -15,7 +15,8 @@ void OutputTrajectory::startSegment(double t, const WindowFrame& ref, double bas
     // Continue from the last tracked pose with the last velocity: the reference camera is put where that
     // motion predicts it, and the unit baseline gets the length the speed covers in the initialisation.
     Vec3d velocity;
-    if (posedFrames_ >= 2) velocity = (last_.position - previous_.position) * (1.0 / std::max(1e-6, last_.t - previous_.t));
+    if (posedFrames_ >= 2)
+        velocity = (last_.position - previous_.position) * (1.0 / std::max(1e-6, last_.t - previous_.t));
     const double speed = posedFrames_ >= 2 ? cv::norm(velocity) : 1.0;
     segment_.s = std::max(1e-6, speed * (t - ref.t)) / baseline;
     segment_.R = last_.rotation() * ref.R.t();

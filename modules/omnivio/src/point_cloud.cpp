@@ -24,9 +24,7 @@ void PointCloudBuffer::add(const Point3f& p) {
     ++added_;
 }
 
-void PointCloudBuffer::clear() {
-    next_ = count_ = 0;
-}
+void PointCloudBuffer::clear() { next_ = count_ = 0; }
 
 std::vector<Point3f> PointCloudBuffer::points() const {
     std::vector<Point3f> out;
@@ -68,20 +66,24 @@ std::vector<Point3f> readPly(const std::string& path) {
         std::istringstream ss(line);
         std::string key;
         ss >> key;
-        if (key == "format") ss >> format;
+        if (key == "format")
+            ss >> format;
         else if (key == "element") {
             std::string name;
             long n = -1;
             ss >> name >> n;
-            if (name == "vertex") vertices = n;
-            else if (vertices < 0) fail("elements before 'vertex' are not supported");
+            if (name == "vertex")
+                vertices = n;
+            else if (vertices < 0)
+                fail("elements before 'vertex' are not supported");
         } else if (key == "property" && vertices >= 0 && properties >= 0) {
             std::string type, name;
             ss >> type >> name;
             if (properties < 3) xyzFirst = xyzFirst && type == "float" && name == names[properties];
             allFloat = allFloat && type == "float";
             ++properties;
-        } else if (key == "end_header") break;
+        } else if (key == "end_header")
+            break;
     }
     if (line != "end_header") fail("no end_header");
     if (vertices < 0) fail("no 'element vertex'");

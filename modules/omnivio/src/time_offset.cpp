@@ -9,12 +9,11 @@ namespace omnivio {
 
 namespace {
 
-const double kGridStep = 5e-4;      // s
-const double kMaxInterval = 0.25;   // s: longer camera intervals (drops, a lost VO) are not compared
-const double kSpan = 0.1;           // s: the rates are compared over spans of about this many seconds
+const double kGridStep = 5e-4;     // s
+const double kMaxInterval = 0.25;  // s: longer camera intervals (drops, a lost VO) are not compared
+const double kSpan = 0.1;          // s: the rates are compared over spans of about this many seconds
 const int kMinIntervals = 10;
-const double kMinRateRms = 0.05;    // rad/s
-
+const double kMinRateRms = 0.05;  // rad/s
 
 /** The gyro's running integral: the mean rate over any time span in O(log n), exact for piecewise-linear rates. */
 class GyroIntegral {
@@ -29,8 +28,8 @@ public:
 
 private:
     Vec3d at(double t) const {  // integral from the first sample to t (begin() <= t <= end())
-        const auto next = std::upper_bound(imu_.begin(), imu_.end(), t,
-                                           [](double x, const ImuSample& s) { return x < s.t; });
+        const auto next =
+            std::upper_bound(imu_.begin(), imu_.end(), t, [](double x, const ImuSample& s) { return x < s.t; });
         if (next == imu_.end()) return sum_.back();
         const size_t i = (size_t)(next - imu_.begin()) - 1;
         const double dt = t - imu_[i].t, span = imu_[i + 1].t - imu_[i].t;
@@ -120,7 +119,8 @@ ImuTimeOffset estimateImuTimeOffset(const Trajectory& cameraPoses, const std::ve
     result.rotationRateRms = intervals.empty() ? 0 : std::sqrt(rateSq / intervals.size());
     if (!(result.rotationRateRms >= kMinRateRms))
         CV_Error_(Error::StsBadArg, ("estimateImuTimeOffset: cameraPoses barely rotate (RMS rate %g rad/s < %g): the "
-                                     "offset is not observable", result.rotationRateRms, kMinRateRms));
+                                     "offset is not observable",
+                                     result.rotationRateRms, kMinRateRms));
     const GyroIntegral gyro(imu);
     const int steps = (int)std::ceil(maxOffset / kGridStep);
     std::vector<double> costs(2 * steps + 1);
@@ -129,8 +129,8 @@ ImuTimeOffset estimateImuTimeOffset(const Trajectory& cameraPoses, const std::ve
         const double c = cost(intervals, gyro, k * kGridStep);
         if (c < 0)
             CV_Error_(Error::StsBadArg, ("estimateImuTimeOffset: imu covers fewer than %d camera intervals at the "
-                                         "offset %g s (the IMU must span the poses +- maxOffset)", kMinIntervals,
-                                         k * kGridStep));
+                                         "offset %g s (the IMU must span the poses +- maxOffset)",
+                                         kMinIntervals, k * kGridStep));
         costs[k + steps] = c;
         if (best < 0 || c < costs[best]) best = k + steps;
     }

@@ -18,8 +18,7 @@ void checkBearings(const std::vector<Vec3d>& b, const char* name, const char* ca
     for (size_t i = 0; i < b.size(); ++i) {
         const double n = norm(b[i]);
         if (!std::isfinite(n) || std::abs(n - 1) > 1e-6)
-            CV_Error_(Error::StsBadArg, ("%s: %s[%zu] is not a finite unit vector (norm %g)", caller,
-                                         name, i, n));
+            CV_Error_(Error::StsBadArg, ("%s: %s[%zu] is not a finite unit vector (norm %g)", caller, name, i, n));
     }
 }
 
@@ -33,11 +32,11 @@ opengv::bearingVectors_t toOpengv(const std::vector<Vec3d>& b) {
 
 namespace {
 
-void checkCorrespondences(const std::vector<Vec3d>& bearings1, const std::vector<Vec3d>& bearings2,
-                          double thresholdRad, const char* caller) {
+void checkCorrespondences(const std::vector<Vec3d>& bearings1, const std::vector<Vec3d>& bearings2, double thresholdRad,
+                          const char* caller) {
     if (bearings1.size() != bearings2.size())
-        CV_Error_(Error::StsBadArg, ("%s: bearings1 has %zu entries, bearings2 %zu", caller, bearings1.size(),
-                                     bearings2.size()));
+        CV_Error_(Error::StsBadArg,
+                  ("%s: bearings1 has %zu entries, bearings2 %zu", caller, bearings1.size(), bearings2.size()));
     if (bearings1.size() < 8)
         CV_Error_(Error::StsBadArg, ("%s: needs >= 8 correspondences, got %zu", caller, bearings1.size()));
     if (!(thresholdRad > 0 && thresholdRad < CV_PI / 2))
@@ -51,8 +50,8 @@ using SacProblem = opengv::sac_problems::relative_pose::CentralRelativePoseSacPr
 /** Refines the model T on the given inliers (if there are >= 8), re-classifies all correspondences and writes
     the result. */
 bool refineAndClassify(opengv::relative_pose::CentralRelativeAdapter& adapter, SacProblem& problem,
-                       opengv::transformation_t T, const std::vector<int>& inliersIn, double threshold,
-                       size_t count, RelativePose& result) {
+                       opengv::transformation_t T, const std::vector<int>& inliersIn, double threshold, size_t count,
+                       RelativePose& result) {
     if ((int)inliersIn.size() >= 8) {
         adapter.sett12(T.col(3));
         adapter.setR12(T.block<3, 3>(0, 0));
@@ -72,8 +71,8 @@ bool refineAndClassify(opengv::relative_pose::CentralRelativeAdapter& adapter, S
 
 }  // namespace
 
-bool estimateRelativePose(const std::vector<Vec3d>& bearings1, const std::vector<Vec3d>& bearings2,
-                          double thresholdRad, int maxIterations, RelativePose& result, bool refine) {
+bool estimateRelativePose(const std::vector<Vec3d>& bearings1, const std::vector<Vec3d>& bearings2, double thresholdRad,
+                          int maxIterations, RelativePose& result, bool refine) {
     checkCorrespondences(bearings1, bearings2, thresholdRad, "estimateRelativePose");
     if (maxIterations < 1)
         CV_Error_(Error::StsBadArg, ("estimateRelativePose: maxIterations must be >= 1, got %d", maxIterations));
@@ -95,8 +94,8 @@ bool estimateRelativePose(const std::vector<Vec3d>& bearings1, const std::vector
                              ransac.threshold_, bearings1.size(), result);
 }
 
-bool refineRelativePose(const std::vector<Vec3d>& bearings1, const std::vector<Vec3d>& bearings2,
-                        double thresholdRad, RelativePose& result) {
+bool refineRelativePose(const std::vector<Vec3d>& bearings1, const std::vector<Vec3d>& bearings2, double thresholdRad,
+                        RelativePose& result) {
     checkCorrespondences(bearings1, bearings2, thresholdRad, "refineRelativePose");
     if (result.inliers.size() != bearings1.size())
         CV_Error_(Error::StsBadArg, ("refineRelativePose: result.inliers has %zu flags for %zu correspondences",
@@ -147,8 +146,8 @@ double median(std::vector<double> v) {
 double rotationOnlyResidual(const std::vector<Vec3d>& bearings1, const std::vector<Vec3d>& bearings2,
                             Matx33d* rotation) {
     if (bearings1.size() != bearings2.size())
-        CV_Error_(Error::StsBadArg, ("rotationOnlyResidual: bearings1 has %zu entries, bearings2 %zu",
-                                     bearings1.size(), bearings2.size()));
+        CV_Error_(Error::StsBadArg, ("rotationOnlyResidual: bearings1 has %zu entries, bearings2 %zu", bearings1.size(),
+                                     bearings2.size()));
     if (bearings1.size() < 3)
         CV_Error_(Error::StsBadArg, ("rotationOnlyResidual: needs >= 3 pairs, got %zu", bearings1.size()));
     checkBearings(bearings1, "bearings1", "rotationOnlyResidual");

@@ -17,7 +17,9 @@ ImuEkfOptions gatedEkfOptions(ImuEkfOptions o) {
 }  // namespace
 
 VisionImuFusion::VisionImuFusion(const OmniVoOptions& options)
-    : options_(options), fusing_(options.useImu), ekf_(gatedEkfOptions(options.ekf)),
+    : options_(options),
+      fusing_(options.useImu),
+      ekf_(gatedEkfOptions(options.ekf)),
       restartPolicy_(options.maxFusionRestarts, options.fusionRestartWindow) {}
 
 void VisionImuFusion::propagate(const ImuSample& sample) {
@@ -65,8 +67,8 @@ FusionOutcome VisionImuFusion::fuseVisionPose(double t, const Matx33d& R, const 
     const double lambda = ekf_.state().scale;
     if (!(lambda > segmentScale_ / 3 && lambda < segmentScale_ * 3) || !std::isfinite(cv::norm(ekf_.state().p))) {
         // The scale ran away from its initial value (the VO broke or the fusion diverged): restart.
-        addEvent(result, VoEventType::SCALE_RESTART, format("scale %.3g left [%.3g, %.3g]: restarting", lambda,
-                                                            segmentScale_ / 3, segmentScale_ * 3));
+        addEvent(result, VoEventType::SCALE_RESTART,
+                 format("scale %.3g left [%.3g, %.3g]: restarting", lambda, segmentScale_ / 3, segmentScale_ * 3));
         return restart(t, result);
     }
     if (accepted) {

@@ -13,10 +13,10 @@ namespace detail {
 
 /** What fusing one VO pose did. */
 enum class FusionOutcome {
-    FUSED,      //!< the EKF took the pose
-    GATED,      //!< the gate rejected it (fewer than maxGatedUpdates times in a row)
-    RESTART,    //!< the scale ran away or the gate rejected too many in a row: the VO segment must restart
-    ABANDONED   //!< ... and that restart was one too many: the fusion ended, vision only from here
+    FUSED,     //!< the EKF took the pose
+    GATED,     //!< the gate rejected it (fewer than maxGatedUpdates times in a row)
+    RESTART,   //!< the scale ran away or the gate rejected too many in a row: the VO segment must restart
+    ABANDONED  //!< ... and that restart was one too many: the fusion ended, vision only from here
 };
 
 /** Owns the error-state EKF of OmniVisualOdometry and decides how the VO's poses enter it. Each VO segment
@@ -81,8 +81,8 @@ private:
     const OmniVoOptions& options_;
     bool fusing_;
     ImuEkf ekf_;
-    bool pendingImuGap_ = false;  // an IMU gap seen by propagate(), reported with the next frame
-    StampedPose referenceCamera_; // the EKF's camera pose at the VO's reference frame
+    bool pendingImuGap_ = false;   // an IMU gap seen by propagate(), reported with the next frame
+    StampedPose referenceCamera_;  // the EKF's camera pose at the VO's reference frame
     // The EKF's vision frame in the VO segment's coordinates: the segment start, or with relativeVisionUpdates the
     // last keyframe the EKF cloned.
     Matx33d visionKeyR_ = Matx33d::eye();

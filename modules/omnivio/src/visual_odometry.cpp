@@ -17,9 +17,12 @@ namespace omnivio {
 
 std::string voStateName(VoState state) {
     switch (state) {
-        case VoState::INITIALIZING: return "initializing";
-        case VoState::TRACKING: return "tracking";
-        case VoState::LOST: return "lost";
+        case VoState::INITIALIZING:
+            return "initializing";
+        case VoState::TRACKING:
+            return "tracking";
+        case VoState::LOST:
+            return "lost";
     }
     return "unknown";
 }
@@ -69,19 +72,20 @@ void checkImuSample(double t, double lastImuTime, const Vec3d& gyro, const Vec3d
     if (!std::isfinite(t) || !std::isfinite(cv::norm(gyro)) || !std::isfinite(cv::norm(acc)))
         CV_Error(Error::StsBadArg, "OmniVisualOdometry::feedImu: t, gyro and acc must be finite");
     if (!(t > lastImuTime))
-        CV_Error_(Error::StsBadArg, ("OmniVisualOdometry::feedImu: t=%.9f does not increase (previous %.9f)", t,
-                                     lastImuTime));
+        CV_Error_(Error::StsBadArg,
+                  ("OmniVisualOdometry::feedImu: t=%.9f does not increase (previous %.9f)", t, lastImuTime));
 }
 
 void checkImage(double t, double lastImageTime, const Mat& image, const Size& cameraSize) {
     if (!std::isfinite(t)) CV_Error(Error::StsBadArg, "OmniVisualOdometry::feedImage: t is not finite");
     if (!(t > lastImageTime))
-        CV_Error_(Error::StsBadArg, ("OmniVisualOdometry::feedImage: t=%.9f does not increase (previous %.9f)", t,
-                                     lastImageTime));
+        CV_Error_(Error::StsBadArg,
+                  ("OmniVisualOdometry::feedImage: t=%.9f does not increase (previous %.9f)", t, lastImageTime));
     if (image.empty()) CV_Error(Error::StsBadArg, "OmniVisualOdometry::feedImage: image is empty");
     if (image.type() != CV_8UC1 && image.type() != CV_8UC3)
         CV_Error_(Error::StsUnsupportedFormat, ("OmniVisualOdometry::feedImage: image type must be CV_8UC1 or "
-                                                "CV_8UC3, got %s", typeToString(image.type()).c_str()));
+                                                "CV_8UC3, got %s",
+                                                typeToString(image.type()).c_str()));
     if (image.size() != cameraSize)
         CV_Error_(Error::StsBadSize, ("OmniVisualOdometry::feedImage: image is %dx%d, the camera %dx%d", image.cols,
                                       image.rows, cameraSize.width, cameraSize.height));
@@ -93,8 +97,13 @@ void checkImage(double t, double lastImageTime, const Mat& image, const Size& ca
     initialisation, window tracking or the baseline, then fusion and output. Each part owns its state. */
 struct OmniVisualOdometry::Impl {
     Impl(const CameraModel& cam, const OmniVoOptions& o, const Mat& mask)
-        : camera(cam.clone()), options(o), tracker(o.tracker, mask), tracking(*camera, options),
-          initializer(options, tracking.radiansPerPixel()), fusion(options), cloud(o.maxCloudPoints) {
+        : camera(cam.clone()),
+          options(o),
+          tracker(o.tracker, mask),
+          tracking(*camera, options),
+          initializer(options, tracking.radiansPerPixel()),
+          fusion(options),
+          cloud(o.maxCloudPoints) {
         const int capacity = detail::WindowTracking::featureCapacity(options);
         bearings.reserve(capacity);
         outlierIds.reserve(capacity);
@@ -140,9 +149,12 @@ struct OmniVisualOdometry::Impl {
         const detail::TrackedFrame frame{t, trackFeatures(image), bearings};
         VoPose pose;
         bool posed = false;
-        if (options.method == VoMethod::FRAME_TO_FRAME) posed = frameToFrame(frame, pose);
-        else if (state == VoState::TRACKING) posed = trackWindow(frame, pose);
-        else posed = initialize(frame, pose);
+        if (options.method == VoMethod::FRAME_TO_FRAME)
+            posed = frameToFrame(frame, pose);
+        else if (state == VoState::TRACKING)
+            posed = trackWindow(frame, pose);
+        else
+            posed = initialize(frame, pose);
         finishFrame(t, start, posed, pose);
         return result;
     }
@@ -233,7 +245,8 @@ struct OmniVisualOdometry::Impl {
         result.outliers = sol.outliers;
         result.rmsPx = sol.finalRmsPx;
         if (!sol.success || result.inWindow < options.minTracks) {
-            detail::setEvent(result, VoEventType::LOST, format("lost: %d features in the motion problem", result.inWindow));
+            detail::setEvent(result, VoEventType::LOST,
+                             format("lost: %d features in the motion problem", result.inWindow));
             loseSegment(false);
             initializer.restartFrom(frame, tracking.window(), fusion);  // this frame becomes the new reference
             result.timing.depthMs = bookkeepingMs + detail::msSince(tick);
@@ -306,8 +319,10 @@ struct OmniVisualOdometry::Impl {
         result.state = lostThisFrame ? VoState::LOST : state;
         lostThisFrame = false;
         result.tracks = (int)tracker.features().size();
-        if (posed) reportPose(t, pose);
-        else if (fusion.isPropagating()) reportEkfPose(t);
+        if (posed)
+            reportPose(t, pose);
+        else if (fusion.isPropagating())
+            reportEkfPose(t);
         result.scale = fusion.isFusing() ? fusion.scale() : output.scale();
         fusion.endFrame();
         result.timing.fusionMs = fusion.isFusing() ? detail::msSince(tick) : 0.0;
@@ -318,8 +333,10 @@ struct OmniVisualOdometry::Impl {
     void reportPose(double t, const VoPose& pose) {
         const bool useWindow = options.method == VoMethod::WINDOW;
         if (useWindow && fusion.outputsEkfPose()) fuse(t, pose);
-        if (fusion.outputsEkfPose()) result.pose = fusion.ekf().cameraPose();
-        else result.pose = useWindow ? outputPose(t, pose.R, pose.c) : StampedPose::fromRotation(t, pose.c, pose.R);
+        if (fusion.outputsEkfPose())
+            result.pose = fusion.ekf().cameraPose();
+        else
+            result.pose = useWindow ? outputPose(t, pose.R, pose.c) : StampedPose::fromRotation(t, pose.c, pose.R);
         result.pose.t = t;
         result.covariance = fusion.isFusing() ? fusion.cameraCovariance() : output.covariance(pose.covariance);
         result.poseValid = true;
@@ -347,9 +364,7 @@ struct OmniVisualOdometry::Impl {
         return fusion.isFusing() ? fusion.outputPose(t, R, c) : output.pose(t, R, c);
     }
 
-    Vec3d outputPoint(const Vec3d& X) const {
-        return fusion.isFusing() ? fusion.outputPoint(X) : output.point(X);
-    }
+    Vec3d outputPoint(const Vec3d& X) const { return fusion.isFusing() ? fusion.outputPoint(X) : output.point(X); }
 
     // --- other sensors ---------------------------------------------------------------------------------------
     void feedImu(double t, const Vec3d& gyro, const Vec3d& acc) {
@@ -360,8 +375,10 @@ struct OmniVisualOdometry::Impl {
         s.t = t;
         s.gyro = gyro;
         s.acc = acc;
-        if (fusion.ekf().isInitialized()) fusion.propagate(s);
-        else initializer.feedImu(s, fusion.ekf());
+        if (fusion.ekf().isInitialized())
+            fusion.propagate(s);
+        else
+            initializer.feedImu(s, fusion.ekf());
     }
 
     bool updateEkf(const Mat& residual, const Mat& H, const Mat& R) {

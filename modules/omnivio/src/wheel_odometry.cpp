@@ -11,7 +11,8 @@ namespace omnivio {
 namespace {
 void requireFiniteSample(const WheelSample& s, const char* caller) {
     if (!std::isfinite(s.t) || !std::isfinite(s.left) || !std::isfinite(s.right))
-        CV_Error_(Error::StsBadArg, ("%s: wheel sample t=%g left=%g right=%g must be finite", caller, s.t, s.left, s.right));
+        CV_Error_(Error::StsBadArg,
+                  ("%s: wheel sample t=%g left=%g right=%g must be finite", caller, s.t, s.left, s.right));
 }
 }  // namespace
 
@@ -66,9 +67,10 @@ bool fuseWheelSpeeds(ImuEkf& ekf, const WheelSample& sample, const WheelFusionOp
 WheelOdometry::WheelOdometry(const WheelFusionOptions& options) : options_(options) { options_.validate(); }
 
 void WheelOdometry::reset(double t, const Vec3d& planarPose) {
-    if (!std::isfinite(t) || !std::isfinite(planarPose[0]) || !std::isfinite(planarPose[1]) || !std::isfinite(planarPose[2]))
-        CV_Error_(Error::StsBadArg, ("WheelOdometry::reset: t=%g and pose (%g, %g, %g) must be finite", t, planarPose[0],
-                                     planarPose[1], planarPose[2]));
+    if (!std::isfinite(t) || !std::isfinite(planarPose[0]) || !std::isfinite(planarPose[1]) ||
+        !std::isfinite(planarPose[2]))
+        CV_Error_(Error::StsBadArg, ("WheelOdometry::reset: t=%g and pose (%g, %g, %g) must be finite", t,
+                                     planarPose[0], planarPose[1], planarPose[2]));
     t_ = t;
     pose_ = planarPose;
     rates_ = Vec2d();

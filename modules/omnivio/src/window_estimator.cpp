@@ -17,9 +17,7 @@ MotionMethod parseMotionMethod(const std::string& name) {
     CV_Error_(Error::StsBadArg, ("method must be inverse or forward, got '%s'", name.c_str()));
 }
 
-std::string motionMethodName(MotionMethod method) {
-    return method == MotionMethod::INVERSE ? "inverse" : "forward";
-}
+std::string motionMethodName(MotionMethod method) { return method == MotionMethod::INVERSE ? "inverse" : "forward"; }
 
 void WindowEstimatorOptions::validate() const {
     const detail::OptionCheck check("WindowEstimatorOptions");
@@ -32,8 +30,9 @@ void WindowEstimatorOptions::validate() const {
     check.positive("pixelSigma", pixelSigma);
     check.positive("huberPx", huberPx);
     check.positive("outlierPx", outlierPx);
-    check(anchorRay == AnchorRay::EXACT || anchorRay == AnchorRay::MEASURED_ON_REFINE || anchorRay == AnchorRay::MEASURED,
-          "anchorRay", (int)anchorRay, "EXACT, MEASURED_ON_REFINE or MEASURED");
+    check(
+        anchorRay == AnchorRay::EXACT || anchorRay == AnchorRay::MEASURED_ON_REFINE || anchorRay == AnchorRay::MEASURED,
+        "anchorRay", (int)anchorRay, "EXACT, MEASURED_ON_REFINE or MEASURED");
     check(refineIterations >= 0 && refineIterations <= 100, "refineIterations", refineIterations, "in [0, 100]");
     check(pointIterations >= 1 && pointIterations <= 20, "pointIterations", pointIterations, "in [1, 20]");
     check(maxIterations >= 1 && maxIterations <= 100, "maxIterations", maxIterations, "in [1, 100]");
@@ -48,15 +47,15 @@ struct WindowEstimator::Impl {
     std::vector<std::unique_ptr<detail::BearingResidual>> bearing;
     std::vector<std::unique_ptr<detail::FixedPoseReprojectionResidual>> fixedReprojection;
     std::vector<std::unique_ptr<detail::FixedPoseBearingResidual>> fixedBearing;
-    std::vector<double> poses;   // 7 per frame
-    std::vector<double> anchors; // 7 per feature: the pose of an anchor frame that has left the window
+    std::vector<double> poses;    // 7 per frame
+    std::vector<double> anchors;  // 7 per feature: the pose of an anchor frame that has left the window
     double* anchorPose(const WindowFeature& f, size_t j) {
         if (f.obs[0].frame != WindowFeature::kAnchorOutside) return &poses[7 * f.obs[0].frame];
         detail::packPose(f.anchorFrame.R, f.anchorFrame.c, &anchors[7 * j]);
         return &anchors[7 * j];
     }
-    std::vector<double> rho;     // one per feature (a copy the solver may change)
-    std::vector<int> used;       // feature indices in the problem
+    std::vector<double> rho;  // one per feature (a copy the solver may change)
+    std::vector<int> used;    // feature indices in the problem
     /** The cost functions of a feature in the problem: its fixed-pose block (or nullptr) and its observations
         with a free pose, poseCount entries of the pose pool from poseBegin (observation numbers in poseObs). */
     struct FeatureCosts {
@@ -76,8 +75,8 @@ struct WindowEstimator::Impl {
     std::vector<FeatureCosts> costs;  // per entry of used
     Evaluated evaluated[kMaxWindow];
     int evaluatedCount = 0;
-    Eigen::MatrixXd information; // of the free poses, depths eliminated
-    Eigen::VectorXd coupling;    // pose-depth block of one feature
+    Eigen::MatrixXd information;  // of the free poses, depths eliminated
+    Eigen::VectorXd coupling;     // pose-depth block of one feature
 
     /** Cost function k of the pool (anchor pose, observing pose, inverse depth), set up for observation `obs` of
         feature f (sigma in px or rad). */
@@ -99,8 +98,9 @@ struct WindowEstimator::Impl {
     ceres::CostFunction* fixedPoseCost(MotionMethod method, size_t k, const WindowFeature& f, const double* anchor,
                                        int firstFree, double sigma, double huber) {
         if (method == MotionMethod::INVERSE)
-            return fillFixedPose(pooled(fixedReprojection, k), f, anchor, firstFree, huber,
-                                 [&](detail::DepthReprojectionResidual& t, int obs) { t.set(f.obs[obs].pixel, sigma); });
+            return fillFixedPose(
+                pooled(fixedReprojection, k), f, anchor, firstFree, huber,
+                [&](detail::DepthReprojectionResidual& t, int obs) { t.set(f.obs[obs].pixel, sigma); });
         return fillFixedPose(pooled(fixedBearing, k), f, anchor, firstFree, huber,
                              [&](detail::DepthBearingResidual& t, int obs) { t.set(f.obs[obs].bearing, sigma); });
     }
@@ -158,18 +158,28 @@ struct WindowEstimator::Impl {
         return *pool[k];
     }
     template <class Cost>
-    Cost* makeCost() { return makeCostFor<Cost>(std::integral_constant<bool, Cost::kRows == 2>()); }
+    Cost* makeCost() {
+        return makeCostFor<Cost>(std::integral_constant<bool, Cost::kRows == 2>());
+    }
     template <class Cost>
-    Cost* makeCostFor(std::true_type) { return makePixelCost((Cost*)nullptr); }  // pixel residuals need the camera
+    Cost* makeCostFor(std::true_type) {
+        return makePixelCost((Cost*)nullptr);
+    }  // pixel residuals need the camera
     template <class Cost>
-    Cost* makeCostFor(std::false_type) { return makeBearingCost((Cost*)nullptr); }
+    Cost* makeCostFor(std::false_type) {
+        return makeBearingCost((Cost*)nullptr);
+    }
     template <class Cost>
-    Cost* makePixelCost(Cost*) { return new Cost(camera); }
+    Cost* makePixelCost(Cost*) {
+        return new Cost(camera);
+    }
     detail::FixedPoseReprojectionResidual* makePixelCost(detail::FixedPoseReprojectionResidual*) {
         return new detail::FixedPoseReprojectionResidual(kMaxWindow, camera);
     }
     template <class Cost>
-    Cost* makeBearingCost(Cost*) { return new Cost(); }
+    Cost* makeBearingCost(Cost*) {
+        return new Cost();
+    }
     detail::FixedPoseBearingResidual* makeBearingCost(detail::FixedPoseBearingResidual*) {
         return new detail::FixedPoseBearingResidual(kMaxWindow);
     }
@@ -234,8 +244,8 @@ void checkWindow(const std::vector<WindowFrame>& frames, const std::vector<Windo
             if ((f.obs[k].frame < 0 && !(k == 0 && f.obs[0].frame == WindowFeature::kAnchorOutside)) ||
                 f.obs[k].frame >= (int)frames.size() || (k > 0 && f.obs[k].frame <= f.obs[k - 1].frame))
                 CV_Error_(Error::StsBadArg, ("WindowEstimator: feature %lld observation %d has frame index %d "
-                                             "(must increase and be < %zu)", (long long)f.id, k, f.obs[k].frame,
-                                             frames.size()));
+                                             "(must increase and be < %zu)",
+                                             (long long)f.id, k, f.obs[k].frame, frames.size()));
     }
 }
 
@@ -336,9 +346,10 @@ double WindowEstimator::Impl::observationError(const WindowEstimator& est, const
 
 // Adds the residuals of every usable feature whose prediction projects; returns their initial sum of squared
 // pixel errors and sets sol.features and sol.residuals.
-double WindowEstimator::Impl::addFeatures(const WindowEstimator& est, ceres::Problem& problem, ceres::LossFunction* loss,
-                                          const std::vector<WindowFrame>& frames, std::vector<WindowFeature>& features,
-                                          const RunSetup& s, WindowSolution& sol) {
+double WindowEstimator::Impl::addFeatures(const WindowEstimator& est, ceres::Problem& problem,
+                                          ceres::LossFunction* loss, const std::vector<WindowFrame>& frames,
+                                          std::vector<WindowFeature>& features, const RunSetup& s,
+                                          WindowSolution& sol) {
     size_t poseIndex = 0, fixedIndex = 0;  // cost functions used from each pool
     int depthObservations = 0;             // observations in the fixed-pose blocks
     double sumSq0 = 0;
@@ -429,8 +440,8 @@ ceres::Solver::Summary WindowEstimator::Impl::solveProblem(ceres::Problem& probl
 // Outlier test and RMS at the solution, and the Gauss-Newton information of the inliers over the free poses
 // with the depths eliminated (Schur complement) into `information`. Returns the inlier observations.
 int WindowEstimator::Impl::addInformation(const WindowEstimator& est, const std::vector<WindowFrame>& frames,
-                                          std::vector<WindowFeature>& features, const RunSetup& s,
-                                          WindowSolution& sol, double& sumSq) {
+                                          std::vector<WindowFeature>& features, const RunSetup& s, WindowSolution& sol,
+                                          double& sumSq) {
     const int nFree = s.last - s.firstFree + 1;
     Eigen::MatrixXd& H = information;
     H.setZero(6 * nFree, 6 * nFree);
@@ -467,8 +478,10 @@ int WindowEstimator::Impl::addInformation(const WindowEstimator& est, const std:
             for (int a = 0; a < s.rows; ++a) {
                 hjj += ev.Jrho[a] * ev.Jrho[a];
                 Eigen::Matrix<double, 6, 1> ja = Eigen::Matrix<double, 6, 1>::Zero(), jo = ja;
-                if (ev.anchorFree) ja = Eigen::Map<const Eigen::Matrix<double, 1, 7>>(ev.Janchor + 7 * a).leftCols<6>().transpose();
-                if (ev.obsFree) jo = Eigen::Map<const Eigen::Matrix<double, 1, 7>>(ev.Jobs + 7 * a).leftCols<6>().transpose();
+                if (ev.anchorFree)
+                    ja = Eigen::Map<const Eigen::Matrix<double, 1, 7>>(ev.Janchor + 7 * a).leftCols<6>().transpose();
+                if (ev.obsFree)
+                    jo = Eigen::Map<const Eigen::Matrix<double, 1, 7>>(ev.Jobs + 7 * a).leftCols<6>().transpose();
                 if (ev.anchorFree) {
                     H.block<6, 6>(6 * anchorFree, 6 * anchorFree) += ja * ja.transpose();
                     hpj.segment<6>(6 * anchorFree) += ja * ev.Jrho[a];
@@ -541,8 +554,9 @@ WindowSolution WindowEstimator::run(std::vector<WindowFrame>& frames, std::vecto
 
     double sumSq = 0;
     const int inlierObs = m.addInformation(*this, frames, features, s, sol, sumSq);
-    const bool pointStep = freeDepths && (options_.anchorRay == AnchorRay::MEASURED ||
-                                          (options_.anchorRay == AnchorRay::MEASURED_ON_REFINE && s.firstFree < s.last));
+    const bool pointStep =
+        freeDepths && (options_.anchorRay == AnchorRay::MEASURED ||
+                       (options_.anchorRay == AnchorRay::MEASURED_ON_REFINE && s.firstFree < s.last));
     if (pointStep)
         for (int j : m.used)
             if (!features[j].outlier && features[j].obs[0].frame == WindowFeature::kAnchorOutside)

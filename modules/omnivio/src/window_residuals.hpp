@@ -121,7 +121,8 @@ public:
         if (!camera_.project(Vec3d(p.x(), p.y(), p.z()), uv, dr ? &Jp : nullptr)) return false;
         r[0] = (uv.x - pixel_.x) * inv_;
         r[1] = (uv.y - pixel_.y) * inv_;
-        if (dr) *dr << Jp(0, 0) * inv_, Jp(0, 1) * inv_, Jp(0, 2) * inv_, Jp(1, 0) * inv_, Jp(1, 1) * inv_, Jp(1, 2) * inv_;
+        if (dr)
+            *dr << Jp(0, 0) * inv_, Jp(0, 1) * inv_, Jp(0, 2) * inv_, Jp(1, 0) * inv_, Jp(1, 1) * inv_, Jp(1, 2) * inv_;
         return true;
     }
 

@@ -45,8 +45,8 @@ WindowFrame WindowTracking::predict(double t, const Matx33d* gyroRotation) const
 
 WindowSolution WindowTracking::solve(bool mayRefine) {
     // The amortised bundle adjustment: after every k-th new keyframe this frame's solve frees the window poses.
-    const bool refineNow = mayRefine && options_.refineKeyframeInterval > 0 &&
-                           keyframesSinceRefine_ >= options_.refineKeyframeInterval;
+    const bool refineNow =
+        mayRefine && options_.refineKeyframeInterval > 0 && keyframesSinceRefine_ >= options_.refineKeyframeInterval;
     if (refineNow) keyframesSinceRefine_ = 0;
     return refineNow ? estimator_.refine(window_.frames, window_.features)
                      : estimator_.solve(window_.frames, window_.features);

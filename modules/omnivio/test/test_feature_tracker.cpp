@@ -203,8 +203,9 @@ void expectTracksFollowShift(const FeatureTrackerOptions& options) {
         }
         EXPECT_GE(survivors, int(0.95 * previous.size())) << "frame " << k;
         EXPECT_EQ(survivors, tracker.lastStats().tracked);
-        EXPECT_EQ(int(previous.size()) - survivors, tracker.lastStats().lostFlow +
-                  tracker.lastStats().lostForwardBackward + tracker.lastStats().lostPatchError + tracker.lastStats().lostMask);
+        EXPECT_EQ(int(previous.size()) - survivors,
+                  tracker.lastStats().lostFlow + tracker.lastStats().lostForwardBackward +
+                      tracker.lastStats().lostPatchError + tracker.lastStats().lostMask);
         previous = now;
     }
 }
@@ -537,7 +538,8 @@ TEST(Omnivio_FeatureTracker, tracks_follow_the_rendered_indoor_flight) {
         for (const TrackedFeature& tf : f) {
             Vec3d ray;
             const float d = depth.at<float>(cvRound(tf.pixel.y), cvRound(tf.pixel.x));
-            if (d > 0 && camera.unproject(Point2d(tf.pixel), ray)) world[tf.id] = st.position + st.R * (ray * double(d));
+            if (d > 0 && camera.unproject(Point2d(tf.pixel), ray))
+                world[tf.id] = st.position + st.R * (ray * double(d));
         }
     }
     EXPECT_GT(checked, 4 * 40);
@@ -615,7 +617,9 @@ TEST(Omnivio_FeatureTracker, refined_tracks_do_not_drift_on_the_rendered_flight)
                 }
             Vec3d ray;
             if (lo > 0 && hi - lo <= 0.01 * lo && camera.unproject(Point2d(f.pixel), ray))
-                world[f.id] = poses[0].position + poses[0].rotation() * (ray * double(depth.at<float>(cvRound(f.pixel.y), cvRound(f.pixel.x))));
+                world[f.id] =
+                    poses[0].position +
+                    poses[0].rotation() * (ray * double(depth.at<float>(cvRound(f.pixel.y), cvRound(f.pixel.x))));
         }
         for (int k = 1; k < steps; ++k) tracker.track(frames[k]);
         std::vector<double> errors;
@@ -641,8 +645,10 @@ TEST(Omnivio_FeatureTracker, rejects_bad_images) {
     const Mat good = makeTexture(Size(120, 120), 11);
     FeatureTracker tracker;
     expectErrorCode([&] { tracker.track(Mat()); }, Error::StsBadArg, "empty image");
-    expectErrorCode([&] { tracker.track(Mat(120, 120, CV_32FC1, Scalar(0.5))); }, Error::StsUnsupportedFormat, "CV_32FC1");
-    expectErrorCode([&] { tracker.track(Mat(120, 120, CV_16UC1, Scalar(5))); }, Error::StsUnsupportedFormat, "CV_16UC1");
+    expectErrorCode([&] { tracker.track(Mat(120, 120, CV_32FC1, Scalar(0.5))); }, Error::StsUnsupportedFormat,
+                    "CV_32FC1");
+    expectErrorCode([&] { tracker.track(Mat(120, 120, CV_16UC1, Scalar(5))); }, Error::StsUnsupportedFormat,
+                    "CV_16UC1");
     expectErrorCode([&] { tracker.track(Mat(120, 120, CV_8UC4, Scalar(5))); }, Error::StsUnsupportedFormat, "CV_8UC4");
     tracker.track(good);
     expectErrorCode([&] { tracker.track(Mat(121, 120, CV_8UC1, Scalar(5))); }, Error::StsBadSize, "size change");
@@ -653,7 +659,8 @@ TEST(Omnivio_FeatureTracker, rejects_bad_images) {
 TEST(Omnivio_FeatureTracker, rejects_bad_masks) {
     const FeatureTrackerOptions o;
     expectErrorCode([&] { FeatureTracker t(o, Mat(100, 100, CV_32FC1, Scalar(1))); }, Error::StsBadArg, "CV_32F mask");
-    expectErrorCode([&] { FeatureTracker t(o, Mat(100, 100, CV_8UC3, Scalar::all(255))); }, Error::StsBadArg, "3-channel mask");
+    expectErrorCode([&] { FeatureTracker t(o, Mat(100, 100, CV_8UC3, Scalar::all(255))); }, Error::StsBadArg,
+                    "3-channel mask");
     expectErrorCode([&] { FeatureTracker t(o, Mat(100, 100, CV_8UC1, Scalar(0))); }, Error::StsBadArg, "all-zero mask");
     expectErrorCode([&] { FeatureTracker t(o, Mat(15, 15, CV_8UC1, Scalar(255))); }, Error::StsBadArg,
                     "mask smaller than twice the margin");
@@ -700,11 +707,13 @@ TEST(Omnivio_FeatureTracker, rejects_bad_options) {
         {"refineMaxDeformation", [](FeatureTrackerOptions& o) { o.refineMaxDeformation = 0; }},
         {"refineMaxDeformation", [](FeatureTrackerOptions& o) { o.refineMaxDeformation = std::nan(""); }},
         {"refineDeformationPrior", [](FeatureTrackerOptions& o) { o.refineDeformationPrior = -0.1; }},
-        {"refineDeformationPrior", [](FeatureTrackerOptions& o) { o.refineDeformationPrior = std::numeric_limits<double>::infinity(); }},
+        {"refineDeformationPrior",
+         [](FeatureTrackerOptions& o) { o.refineDeformationPrior = std::numeric_limits<double>::infinity(); }},
         {"refineMaxError", [](FeatureTrackerOptions& o) { o.refineMaxError = 0; }},
         {"refineMaxError", [](FeatureTrackerOptions& o) { o.refineMaxError = std::nan(""); }},
         {"refineMaxShift", [](FeatureTrackerOptions& o) { o.refineMaxShift = -1; }},
-        {"refineMaxShift", [](FeatureTrackerOptions& o) { o.refineMaxShift = std::numeric_limits<double>::infinity(); }},
+        {"refineMaxShift",
+         [](FeatureTrackerOptions& o) { o.refineMaxShift = std::numeric_limits<double>::infinity(); }},
     };
     EXPECT_NO_THROW(FeatureTrackerOptions().validate());
     for (const auto& c : cases) {

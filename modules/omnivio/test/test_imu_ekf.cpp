@@ -132,8 +132,8 @@ Matx66d voCovariance(double scale) {
     return cov;
 }
 
-FusionRun runOfficeFusion(const std::string& preset, double duration, double chi2Gate = 0,
-                          ImuEkf* out = nullptr, double restartTime = -1, double restartScale = 1, uint64 seed = 7) {
+FusionRun runOfficeFusion(const std::string& preset, double duration, double chi2Gate = 0, ImuEkf* out = nullptr,
+                          double restartTime = -1, double restartScale = 1, uint64 seed = 7) {
     const Flight flight(SceneType::OFFICE_EIGHT);
     const ImuNoise noise = ImuNoise::preset(preset);
     const std::vector<ImuSample> imu = synthesizeImu(flight, 200, noise, seed);
@@ -366,7 +366,7 @@ TEST(Omnivio_ImuEkf, vo_positions_near_the_origin_of_the_vision_frame_are_not_fu
     s.acc = Vec3d(0, 0, 9.81);
     ekf.propagate(s);
     ekf.setVisionFrame();
-    ekf.propagateTo(2.0);  // hovering, but with the initial velocity sigma the body may have moved
+    ekf.propagateTo(2.0);                 // hovering, but with the initial velocity sigma the body may have moved
     Matx66d cov = Matx66d::eye() * 1e-4;  // position sigma 0.01
     const ImuEkfState before = ekf.state();
     EXPECT_TRUE(ekf.updateVisionPose(Vec3d(0.3, 0, 0), Quatd(1, 0, 0, 0), cov));
@@ -452,7 +452,8 @@ TEST(Omnivio_ImuEkf, generic_update_in_vision_mode_is_the_kalman_formula_on_the_
 }
 
 TEST(Omnivio_ImuEkf, initialisation_at_rest_finds_roll_pitch_and_gyro_bias) {
-    const Matx33d R = rotationFromVector(Vec3d(0, 0.1, 0)) * rotationFromVector(Vec3d(-0.2, 0, 0));  // pitch 0.1, roll -0.2
+    const Matx33d R =
+        rotationFromVector(Vec3d(0, 0.1, 0)) * rotationFromVector(Vec3d(-0.2, 0, 0));  // pitch 0.1, roll -0.2
     const Vec3d bias(0.01, -0.02, 0.005);
     std::vector<ImuSample> samples;
     RNG rng(3);

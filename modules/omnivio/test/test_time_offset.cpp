@@ -17,7 +17,8 @@ Trajectory cameraPoses(const Flight& flight, double duration, double rotSigma = 
     for (int i = 0; i / 30.0 <= duration; ++i) {
         const FlightState st = flight.state(i / 30.0);
         const Vec3d noise(rng.gaussian(rotSigma), rng.gaussian(rotSigma), rng.gaussian(rotSigma));
-        poses.push_back(StampedPose::fromRotation(st.t, st.position + st.R * t_BC, st.R * R_BC * rotationFromVector(noise)));
+        poses.push_back(
+            StampedPose::fromRotation(st.t, st.position + st.R * t_BC, st.R * R_BC * rotationFromVector(noise)));
     }
     return poses;
 }
@@ -53,7 +54,8 @@ TEST(Omnivio_TimeOffset, noisy_poses_as_from_a_visual_odometry) {
     const std::vector<ImuSample> imu = synthesizeImu(flight, 200, ImuNoise::preset("good"), 5, 0.025);
     double sumSq = 0;
     for (uint64 seed = 1; seed <= 10; ++seed) {
-        const ImuTimeOffset e = estimateImuTimeOffset(cameraPoses(flight, 20, 1e-3, seed), imu, cameraToBodyRotation(), 0.1);
+        const ImuTimeOffset e =
+            estimateImuTimeOffset(cameraPoses(flight, 20, 1e-3, seed), imu, cameraToBodyRotation(), 0.1);
         EXPECT_NEAR(e.offset, 0.025, 6e-3) << seed;
         sumSq += (e.offset - 0.025) * (e.offset - 0.025);
     }
@@ -82,7 +84,7 @@ TEST(Omnivio_TimeOffset, bad_input_throws_naming_the_parameter) {
     expectThrowNaming([&] { estimateImuTimeOffset(poses, imu, R, std::nan("")); }, "maxOffset");
     expectThrowNaming([&] { estimateImuTimeOffset(poses, imu, R * 2.0, 0.1); }, "R_BC");
     expectThrowNaming([&] { estimateImuTimeOffset(Trajectory(poses.begin(), poses.begin() + 5), imu, R, 0.1); },
-                 "cameraPoses");
+                      "cameraPoses");
     Trajectory unordered = poses;
     std::swap(unordered[3], unordered[4]);
     expectThrowNaming([&] { estimateImuTimeOffset(unordered, imu, R, 0.1); }, "cameraPoses");

@@ -200,8 +200,8 @@ TEST(Omnivio_VisualOdometry, survives_dark_frames_flips_and_dropped_frames) {
     std::vector<VoFrameResult> results;
     auto edit = [](int i, const Mat& img) -> Mat {
         if (i == 100 || i == 101) return Mat::zeros(img.size(), img.type());  // dark
-        if (i == 102) return Mat(img.size(), img.type(), Scalar(200));       // blank
-        if (i >= 150 && i < 152) {                                          // fast flip: 180 degrees
+        if (i == 102) return Mat(img.size(), img.type(), Scalar(200));        // blank
+        if (i >= 150 && i < 152) {                                            // fast flip: 180 degrees
             Mat r;
             flip(img, r, -1);
             return r;
@@ -216,8 +216,8 @@ TEST(Omnivio_VisualOdometry, survives_dark_frames_flips_and_dropped_frames) {
         if (r.frame > 160 && r.state == VoState::TRACKING) ++recovered;
     }
     EXPECT_EQ(3, dark);
-    EXPECT_GE(lost, 1);          // the flip loses the tracks
-    EXPECT_GT(recovered, 50);    // and the odometry starts again
+    EXPECT_GE(lost, 1);        // the flip loses the tracks
+    EXPECT_GT(recovered, 50);  // and the odometry starts again
     EXPECT_GT(est.size(), 150u);
 }
 
@@ -228,8 +228,9 @@ TEST(Omnivio_VisualOdometry, imu_gap_and_memory_bounds) {
     OmniVisualOdometry vo(f.camera, o, f.mask);
     // An IMU gap of 0.3 s from t = 5 s.
     RenderedFlight copy = f;
-    copy.imu.erase(std::remove_if(copy.imu.begin(), copy.imu.end(), [](const ImuSample& s) { return s.t > 5.0 && s.t < 5.3; }),
-                   copy.imu.end());
+    copy.imu.erase(
+        std::remove_if(copy.imu.begin(), copy.imu.end(), [](const ImuSample& s) { return s.t > 5.0 && s.t < 5.3; }),
+        copy.imu.end());
     std::vector<VoFrameResult> results;
     run(vo, copy, &results);
     int gaps = 0;
@@ -267,7 +268,10 @@ TEST(Omnivio_VisualOdometry, rejects_bad_input) {
     bad([](OmniVoOptions& o) { o.method = (VoMethod)9; });
     bad([](OmniVoOptions& o) { o.window.windowLength = 1; });
     bad([](OmniVoOptions& o) { o.tracker.maxFeatures = 0; });
-    bad([](OmniVoOptions& o) { o.useImu = true; o.ekf.gravity = -1; });
+    bad([](OmniVoOptions& o) {
+        o.useImu = true;
+        o.ekf.gravity = -1;
+    });
     EXPECT_THROW(OmniVisualOdometry(camera, smallImageOptions(), Mat::zeros(100, 100, CV_8U)), cv::Exception);
 
     OmniVisualOdometry vo(camera, smallImageOptions(true));
@@ -314,14 +318,17 @@ TEST(Omnivio_PointCloud, ring_buffer_and_ply_round_trip) {
     std::remove(path.c_str());
 
     const std::string ascii = cv::tempfile(".ply");
-    std::ofstream(ascii) << "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\n"
-                            "property uchar red\nend_header\n1 2 3 255\n4 5 6 0\n";
+    std::ofstream(ascii)
+        << "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\n"
+           "property uchar red\nend_header\n1 2 3 255\n4 5 6 0\n";
     const std::vector<Point3f> a = readPly(ascii);
     ASSERT_EQ(2u, a.size());
     EXPECT_EQ(Point3f(4, 5, 6), a[1]);
-    std::ofstream(ascii) << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nend_header\n1 2 3\n";
+    std::ofstream(ascii) << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty "
+                            "float z\nend_header\n1 2 3\n";
     EXPECT_THROW(readPly(ascii), cv::Exception);  // fewer vertices than declared
-    std::ofstream(ascii) << "ply\nformat ascii 1.0\nelement vertex 1\nproperty double x\nproperty float y\nproperty float z\nend_header\n1 2 3\n";
+    std::ofstream(ascii) << "ply\nformat ascii 1.0\nelement vertex 1\nproperty double x\nproperty float y\nproperty "
+                            "float z\nend_header\n1 2 3\n";
     EXPECT_THROW(readPly(ascii), cv::Exception);
     std::ofstream(ascii) << "not a ply\n";
     EXPECT_THROW(readPly(ascii), cv::Exception);

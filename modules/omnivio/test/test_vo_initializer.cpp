@@ -23,7 +23,8 @@ struct InitializerRig {
         cv::RNG rng(7);
         for (int i = 0; i < 120; ++i) {
             const double azimuth = rng.uniform(0.0, 2 * CV_PI), distance = rng.uniform(2.0, 5.0);
-            points.push_back(cv::Vec3d(distance * std::cos(azimuth), distance * std::sin(azimuth), rng.uniform(-1.0, 1.0)));
+            points.push_back(
+                cv::Vec3d(distance * std::cos(azimuth), distance * std::sin(azimuth), rng.uniform(-1.0, 1.0)));
         }
         window.reset(256, options.window.windowLength);
     }

@@ -43,8 +43,10 @@ TEST(Omnivio_WheelOdometry, straight_line_from_a_reset_pose_and_bad_input) {
 
 ImuEkfState perturbed(const ImuEkfState& s, int k, double eps) {
     ImuEkfState p = s;
-    if (k < 3) p.p[k] += eps;
-    else if (k < 6) p.v[k - 3] += eps;
+    if (k < 3)
+        p.p[k] += eps;
+    else if (k < 6)
+        p.v[k - 3] += eps;
     else if (k < 9) {
         Vec3d d;
         d[k - 6] = eps;
@@ -69,7 +71,8 @@ TEST(Omnivio_WheelOdometry, measurement_jacobian_matches_numerical_differences) 
         Mat r1, H1, R1;
         wheelVelocityMeasurement(perturbed(s, k, eps), w, o, r1, H1, R1);
         const Mat numeric = (r0 - r1) / eps;  // residual = z - h: dh = -d(residual)
-        for (int i = 0; i < 4; ++i) EXPECT_NEAR(numeric.at<double>(i), H.at<double>(i, k), 1e-5) << "row " << i << " col " << k;
+        for (int i = 0; i < 4; ++i)
+            EXPECT_NEAR(numeric.at<double>(i), H.at<double>(i, k), 1e-5) << "row " << i << " col " << k;
     }
     EXPECT_NEAR(r0.at<double>(0), 0.8 - (s.q.toRotMat3x3().t() * s.v)[0], 1e-12);
     EXPECT_NEAR(r0.at<double>(3), -0.05, 1e-12);
@@ -102,7 +105,8 @@ double drive(bool wheels, double slip, const char* imuPreset, double& distance) 
     size_t wi = 0;
     for (size_t i = 200; i < imu.size(); ++i) {
         ekf.propagate(imu[i]);
-        for (; wheels && wi < w.size() && w[wi].t <= imu[i].t + 1e-9; ++wi) fuseWheelSpeeds(ekf, w[wi], WheelFusionOptions());
+        for (; wheels && wi < w.size() && w[wi].t <= imu[i].t + 1e-9; ++wi)
+            fuseWheelSpeeds(ekf, w[wi], WheelFusionOptions());
     }
     const Vec3d truth = car.state().position - Vec3d(0, 0, car.options().bodyHeight);
     return cv::norm(ekf.state().p - truth);

@@ -149,7 +149,7 @@ void expectFixedPoseBlockMatchesSingleBlocks(Fixed& fixed, std::vector<std::uniq
     std::vector<std::array<double, 7>> poses(4);
     for (int i = 0; i < 4; ++i)
         cv::omnivio::detail::packPose(rotationFromVector(Vec3d(0.1 * i, -0.2, 0.3 + 0.05 * i)),
-                                     Vec3d(0.5 + 0.3 * i, -0.3, 0.2 * i), poses[i].data());
+                                      Vec3d(0.5 + 0.3 * i, -0.3, 0.2 * i), poses[i].data());
     const Vec3d bearing = normalize(Vec3d(0.7, 0.2, -0.3));
     for (double rho : {0.2, 0.21}) {  // near the depth the measurements were made for (see the caller)
         double rhoFixed = rho, rhoSingle = rho;
@@ -199,7 +199,7 @@ TEST(Omnivio_WindowEstimator, fixed_pose_block_has_the_cost_and_gradient_of_sing
         measured.push_back(Point2f());
         for (int k = 1; k < 4; ++k) {
             cv::omnivio::detail::packPose(rotationFromVector(Vec3d(0.1 * k, -0.2, 0.3 + 0.05 * k)),
-                                         Vec3d(0.5 + 0.3 * k, -0.3, 0.2 * k), obs);
+                                          Vec3d(0.5 + 0.3 * k, -0.3, 0.2 * k), obs);
             cv::omnivio::detail::ScaledPoint sp;
             sp.compute(anchor, obs, rho, Eigen::Vector3d(bearing[0], bearing[1], bearing[2]));
             Point2d uv;
@@ -208,8 +208,9 @@ TEST(Omnivio_WindowEstimator, fixed_pose_block_has_the_cost_and_gradient_of_sing
             measured.push_back(Point2f(float(uv.x + offset), float(uv.y - 0.5 * offset)));
         }
     }
-    expectFixedPoseBlockMatchesSingleBlocks(pixels, pixelSingles, [&](cv::omnivio::detail::DepthReprojectionResidual& t,
-                                                                      int k) { t.set(measured[k], 0.5); });
+    expectFixedPoseBlockMatchesSingleBlocks(
+        pixels, pixelSingles,
+        [&](cv::omnivio::detail::DepthReprojectionResidual& t, int k) { t.set(measured[k], 0.5); });
     cv::omnivio::detail::FixedPoseBearingResidual rays(kMaxWindow);
     std::vector<std::unique_ptr<cv::omnivio::detail::DepthBearingResidual>> raySingles;
     for (int k = 0; k < 3; ++k) raySingles.emplace_back(new cv::omnivio::detail::DepthBearingResidual());
@@ -219,9 +220,8 @@ TEST(Omnivio_WindowEstimator, fixed_pose_block_has_the_cost_and_gradient_of_sing
         camera.unproject(p, b);
         rays3.push_back(b);
     }
-    expectFixedPoseBlockMatchesSingleBlocks(rays, raySingles, [&](cv::omnivio::detail::DepthBearingResidual& t, int k) {
-        t.set(rays3[k], 0.004);
-    });
+    expectFixedPoseBlockMatchesSingleBlocks(
+        rays, raySingles, [&](cv::omnivio::detail::DepthBearingResidual& t, int k) { t.set(rays3[k], 0.004); });
 }
 
 TEST(Omnivio_WindowEstimator, recovers_motion_and_depths_without_noise) {
@@ -295,7 +295,8 @@ TEST(Omnivio_WindowEstimator, anchor_outside_the_window_is_the_same_problem) {
         WindowEstimatorOptions o;
         o.method = method;
         WindowEstimator a(inside.camera, o), b(outside.camera, o);
-        const WindowSolution sa = a.solve(inside.frames, inside.features), sb = b.solve(outside.frames, outside.features);
+        const WindowSolution sa = a.solve(inside.frames, inside.features),
+                             sb = b.solve(outside.frames, outside.features);
         ASSERT_TRUE(sa.success && sb.success) << motionMethodName(method);
         EXPECT_EQ(sa.residuals, sb.residuals);
         EXPECT_LT(cv::norm(inside.frames.back().c - outside.frames.back().c), 1e-9);
@@ -303,8 +304,10 @@ TEST(Omnivio_WindowEstimator, anchor_outside_the_window_is_the_same_problem) {
         for (size_t j = 0; j < inside.features.size(); ++j)
             EXPECT_NEAR(inside.features[j].inverseDepth, outside.features[j].inverseDepth, 1e-9) << j;
         for (int r = 0; r < 6; ++r)
-            for (int c = 0; c < 6; ++c) EXPECT_NEAR(sa.covariance(r, c), sb.covariance(r, c), 1e-9 + 1e-6 * std::abs(sa.covariance(r, c)));
-        EXPECT_NEAR(a.pixelError(inside.frames, inside.features[0], 2), b.pixelError(outside.frames, outside.features[0], 2), 1e-9);
+            for (int c = 0; c < 6; ++c)
+                EXPECT_NEAR(sa.covariance(r, c), sb.covariance(r, c), 1e-9 + 1e-6 * std::abs(sa.covariance(r, c)));
+        EXPECT_NEAR(a.pixelError(inside.frames, inside.features[0], 2),
+                    b.pixelError(outside.frames, outside.features[0], 2), 1e-9);
     }
 }
 
@@ -356,7 +359,8 @@ WindowScene sceneWithWrongAnchorRays(uint64 seed, std::vector<Vec3d>& trueRays) 
     trueRays.clear();
     for (WindowFeature& f : s.features) {
         trueRays.push_back(f.obs[0].bearing);
-        f.obs[0].bearing = normalize(f.obs[0].bearing + Vec3d(rng.gaussian(0.006), rng.gaussian(0.006), rng.gaussian(0.006)));
+        f.obs[0].bearing =
+            normalize(f.obs[0].bearing + Vec3d(rng.gaussian(0.006), rng.gaussian(0.006), rng.gaussian(0.006)));
     }
     return s;
 }
@@ -376,7 +380,8 @@ TEST(Omnivio_WindowEstimator, measured_anchor_ray_returns_to_the_anchor_pixel) {
         WindowScene exact = sceneWithWrongAnchorRays(41, trueRays), measured = exact, onRefine = exact;
         const std::vector<WindowFrame> truth = exact.frames;
         std::vector<double> trueRho;
-        for (size_t j = 0; j < exact.points.size(); ++j) trueRho.push_back(1.0 / cv::norm(exact.points[j] - exact.features[j].anchorFrame.c));
+        for (size_t j = 0; j < exact.points.size(); ++j)
+            trueRho.push_back(1.0 / cv::norm(exact.points[j] - exact.features[j].anchorFrame.c));
         const double before = worstRayError(exact, trueRays);
         ASSERT_GT(before, 0.005);
         WindowEstimatorOptions o;
@@ -395,7 +400,8 @@ TEST(Omnivio_WindowEstimator, measured_anchor_ray_returns_to_the_anchor_pixel) {
             ASSERT_TRUE(withRefine.solve(onRefine.frames, onRefine.features).success);
         }
         EXPECT_EQ(before, worstRayError(exact, trueRays)) << motionMethodName(method);
-        EXPECT_EQ(before, worstRayError(onRefine, trueRays)) << "solve() must not move the rays with MEASURED_ON_REFINE";
+        EXPECT_EQ(before, worstRayError(onRefine, trueRays))
+            << "solve() must not move the rays with MEASURED_ON_REFINE";
         EXPECT_LT(worstRayError(measured, trueRays), 1e-6) << motionMethodName(method);
         for (size_t j = 0; j < measured.features.size(); ++j)
             EXPECT_NEAR(trueRho[j], measured.features[j].inverseDepth, 1e-5 * trueRho[j]) << j;
@@ -405,7 +411,8 @@ TEST(Omnivio_WindowEstimator, measured_anchor_ray_returns_to_the_anchor_pixel) {
         }
         // (slower: the refinement frees the window poses too, which the wrong rays pull away from the truth first)
         EXPECT_LT(worstRayError(onRefine, trueRays), 1e-5) << motionMethodName(method);
-        for (size_t j = 0; j < onRefine.features.size(); ++j) EXPECT_EQ(onRefine.features[j].obs[0].pixel, exact.features[j].obs[0].pixel);
+        for (size_t j = 0; j < onRefine.features.size(); ++j)
+            EXPECT_EQ(onRefine.features[j].obs[0].pixel, exact.features[j].obs[0].pixel);
     }
 }
 
@@ -470,8 +477,12 @@ TEST(Omnivio_WindowEstimator, covariance_matches_the_errors_of_noisy_trials) {
         const WindowSolution sol = est.solve(s.frames, s.features);
         ASSERT_TRUE(sol.success);
         Vec6d e;
-        const Vec3d dtheta = cv::omnivio::detail::logSO3(truth.R.t() * s.frames.back().R), dc = s.frames.back().c - truth.c;
-        for (int i = 0; i < 3; ++i) { e[i] = dtheta[i]; e[3 + i] = dc[i]; }
+        const Vec3d dtheta = cv::omnivio::detail::logSO3(truth.R.t() * s.frames.back().R),
+                    dc = s.frames.back().c - truth.c;
+        for (int i = 0; i < 3; ++i) {
+            e[i] = dtheta[i];
+            e[3 + i] = dc[i];
+        }
         nees += (e.t() * sol.covariance.inv(DECOMP_CHOLESKY) * e)(0) / trials;
     }
     EXPECT_GT(nees, 4.0);
@@ -601,7 +612,8 @@ TEST(Omnivio_TwoViewGeometry, relative_pose_with_outliers) {
     EXPECT_NEAR(std::acos(normalize(X).dot(normalize(X - t_12))), parallax, 1e-9);
     // A point behind camera 2 and parallel rays are refused.
     EXPECT_FALSE(triangulateMidpoint(b1[100], -b2[100], R_12, t_12, depth, parallax));
-    EXPECT_FALSE(triangulateMidpoint(Vec3d(1, 0, 0), Vec3d(1, 0, 0), Matx33d::eye(), Vec3d(0, 1, 0) * 1e-9, depth, parallax));
+    EXPECT_FALSE(
+        triangulateMidpoint(Vec3d(1, 0, 0), Vec3d(1, 0, 0), Matx33d::eye(), Vec3d(0, 1, 0) * 1e-9, depth, parallax));
 }
 
 TEST(Omnivio_TwoViewGeometry, refinement_later_gives_the_same_pose) {
@@ -612,8 +624,8 @@ TEST(Omnivio_TwoViewGeometry, refinement_later_gives_the_same_pose) {
     for (size_t i = 0; i < b1.size(); ++i) {
         const Vec3d X = rng.uniform(2.0, 10.0) * b1[i];
         // Noisy rays (about 0.5 mrad): the RANSAC model is then measurably off, the refinement is not a no-op.
-        b2.push_back(normalize(R_12.t() * (X - t_12) + Vec3d(rng.gaussian(1), rng.gaussian(1), rng.gaussian(1)) *
-                               (5e-4 * cv::norm(X - t_12))));
+        b2.push_back(normalize(R_12.t() * (X - t_12) +
+                               Vec3d(rng.gaussian(1), rng.gaussian(1), rng.gaussian(1)) * (5e-4 * cv::norm(X - t_12))));
     }
     for (int i = 0; i < 20; ++i) b2[i] = randomBearings(rng, 1)[0];
     RelativePose direct, ransacOnly;
@@ -681,7 +693,8 @@ TEST(Omnivio_TwoViewGeometry, rejects_bad_input) {
     EXPECT_THROW(refineRelativePose(b, b, 0.01, rp), cv::Exception);  // one flag per correspondence
     EXPECT_THROW(rotationOnlyResidual(b, few), cv::Exception);
     EXPECT_THROW(rotationOnlyResidual(std::vector<Vec3d>(b.begin(), b.begin() + 2),
-                                      std::vector<Vec3d>(b.begin(), b.begin() + 2)), cv::Exception);
+                                      std::vector<Vec3d>(b.begin(), b.begin() + 2)),
+                 cv::Exception);
     EXPECT_THROW(rotationOnlyResidual(nonUnit, b), cv::Exception);
 }
 

@@ -17,15 +17,16 @@ namespace omnivo_scene {
     the valid image in some frame are drawn again. Features get the exact inverse depth; `points` (if given)
     receives the 3-D points. */
 inline std::vector<cv::omnivio::WindowFeature> observedPoints(const cv::omnicam::CameraModel& camera,
-                                                             const std::vector<cv::omnivio::WindowFrame>& frames,
-                                                             int nPoints, double pixelNoise, cv::RNG& rng,
-                                                             bool noisyAnchor = true,
-                                                             std::vector<cv::Vec3d>* points = nullptr) {
+                                                              const std::vector<cv::omnivio::WindowFrame>& frames,
+                                                              int nPoints, double pixelNoise, cv::RNG& rng,
+                                                              bool noisyAnchor = true,
+                                                              std::vector<cv::Vec3d>* points = nullptr) {
     std::vector<cv::omnivio::WindowFeature> features;
     const int nFrames = (int)frames.size();
     while ((int)features.size() < nPoints) {
         const double az = rng.uniform(0.0, 2 * CV_PI), el = rng.uniform(-0.5, 0.3), d = rng.uniform(2.0, 12.0);
-        const cv::Vec3d X = frames[0].c + d * cv::Vec3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+        const cv::Vec3d X =
+            frames[0].c + d * cv::Vec3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
         cv::omnivio::WindowFeature f;
         f.id = (int64)features.size();
         bool ok = true;

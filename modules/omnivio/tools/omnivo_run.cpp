@@ -31,7 +31,8 @@ namespace {
 
 const char* kUsage =
     "usage: omnivo_run --sequence DIR [--imu] [--method inverse|forward|frame-to-frame] [--out DIR] [--eval]\n"
-    "                  [--align sim3|se3|posyaw|none] [--window L] [--features N] [--keyframe-parallax DEG] [--frames N]\n"
+    "                  [--align sim3|se3|posyaw|none] [--window L] [--features N] [--keyframe-parallax DEG] [--frames "
+    "N]\n"
     "                  [--imu-noise ideal|good|cheap|FILE] [--camera-imu FILE] [--hand-on-anchors]\n"
     "                  [--absolute-vision-updates] [--imu-time-offset S|auto] [--refine-keyframes K]\n"
     "                  [--anchor-ray exact|measured-on-refine|measured] [--quiet] [--force]\n"
@@ -42,7 +43,8 @@ const char* kUsage =
     "  --hand-on-anchors  a feature whose first frame leaves the window is re-anchored on its next observation\n"
     "                (OmniVoOptions::keepAnchors = false; the default keeps the first frame as its anchor)\n"
     "  --absolute-vision-updates  with --imu, every VO pose enters the EKF absolute in its segment with a drift\n"
-    "                allowance (OmniVoOptions::relativeVisionUpdates = false; the default: relative to cloned keyframes)\n"
+    "                allowance (OmniVoOptions::relativeVisionUpdates = false; the default: relative to cloned "
+    "keyframes)\n"
     "  --imu-time-offset  with --imu, seconds the IMU clock runs ahead of the camera's (subtracted from the IMU\n"
     "                stamps), or 'auto': estimated from the gyro and a vision-only pass over the first 20 s\n"
     "                (estimateImuTimeOffset, searched within +-0.1 s)\n"
@@ -53,8 +55,7 @@ const char* kUsage =
 
 struct Options {
     std::string sequence, out = "omnivo_out", method = "inverse", align;
-    bool imu = false, eval = false, quiet = false, force = false, handOnAnchors = false,
-         absoluteVisionUpdates = false;
+    bool imu = false, eval = false, quiet = false, force = false, handOnAnchors = false, absoluteVisionUpdates = false;
     long window = -1, features = -1, frames = -1;
     double keyframeParallax = -1;
     std::string imuNoise, cameraImu;
@@ -90,7 +91,8 @@ Options parse(const rv::cli::Args& a) {
             char* end = nullptr;
             const double s = std::strtod(o.imuTimeOffset.c_str(), &end);
             if (end == o.imuTimeOffset.c_str() || *end != '\0' || !(std::abs(s) <= 1))
-                throw BadInput{"--imu-time-offset must be 'auto' or seconds within [-1, 1], got '" + o.imuTimeOffset + "'"};
+                throw BadInput{"--imu-time-offset must be 'auto' or seconds within [-1, 1], got '" + o.imuTimeOffset +
+                               "'"};
         }
     }
     if (o.align.empty()) o.align = o.imu ? "se3" : "sim3";
@@ -100,8 +102,10 @@ Options parse(const rv::cli::Args& a) {
 
 OmniVoOptions voOptions(const Options& o) {
     OmniVoOptions v;
-    if (o.method == "frame-to-frame") v.method = VoMethod::FRAME_TO_FRAME;
-    else v.window.method = parseMotionMethod(o.method);
+    if (o.method == "frame-to-frame")
+        v.method = VoMethod::FRAME_TO_FRAME;
+    else
+        v.window.method = parseMotionMethod(o.method);
     if (o.window > 0) {
         v.window.windowLength = (int)o.window;
         v.window.minObservations = std::min(v.window.minObservations, v.window.windowLength);
@@ -174,9 +178,10 @@ double correctImuClock(const Options& o, const OmniSequence& seq, const OmniVoOp
     if (o.imuTimeOffset == "auto") {
         const Trajectory poses = visionOnlyPoses(seq, v, 20.0);
         const ImuTimeOffset e = estimateImuTimeOffset(poses, imu, v.ekf.R_BC, 0.1);
-        std::fprintf(stderr, "omnivo_run: IMU time offset %.2f ms (from %d intervals of %zu vision-only poses; rate "
-                     "residual %.3f rad/s, camera rate RMS %.3f rad/s)\n", 1e3 * e.offset, e.intervals, poses.size(),
-                     e.residualRms, e.rotationRateRms);
+        std::fprintf(stderr,
+                     "omnivo_run: IMU time offset %.2f ms (from %d intervals of %zu vision-only poses; rate "
+                     "residual %.3f rad/s, camera rate RMS %.3f rad/s)\n",
+                     1e3 * e.offset, e.intervals, poses.size(), e.residualRms, e.rotationRateRms);
         offset = e.offset;
     } else {
         offset = std::strtod(o.imuTimeOffset.c_str(), nullptr);
@@ -196,7 +201,7 @@ int run(const Options& o) {
     std::vector<ImuSample> imu = o.imu ? readImuCsv(seq.imuCsv) : std::vector<ImuSample>();
     OmniVoOptions vopt = voOptions(o);
     setRig(o, seq, vopt);  // before the output folder: a bad rig file creates nothing
-    setNumThreads(1);  // the odometry is single-threaded by design (one core of the target)
+    setNumThreads(1);      // the odometry is single-threaded by design (one core of the target)
     const double imuOffset = correctImuClock(o, seq, vopt, imu);  // likewise: an offset it cannot estimate
     rv::cli::prepareOutputDir("--out", o.out, o.force, {o.sequence});
 
@@ -204,7 +209,8 @@ int run(const Options& o) {
     const size_t n = o.frames > 0 ? std::min(seq.frames.size(), (size_t)o.frames) : seq.frames.size();
     Trajectory estimate;
     std::ofstream timing(utils::fs::join(o.out, "timing.csv"));
-    timing << "frame,t,state,tracks,in_window,outliers,rms_px,scale,features_ms,flow_ms,motion_ms,depth_ms,fusion_ms,total_ms,event\n";
+    timing << "frame,t,state,tracks,in_window,outliers,rms_px,scale,features_ms,flow_ms,motion_ms,depth_ms,fusion_ms,"
+              "total_ms,event\n";
     std::vector<double> totals;
     size_t imuNext = 0, tracked = 0, lost = 0;
     for (size_t i = 0; i < n; ++i) {
@@ -220,8 +226,9 @@ int run(const Options& o) {
         lost += r.state == VoState::LOST;
         totals.push_back(r.timing.totalMs);
         timing << format("%lld,%.6f,%s,%d,%d,%d,%.3f,%.6g,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,", (long long)r.frame, t,
-                         voStateName(r.state).c_str(), r.tracks, r.inWindow, r.outliers, r.rmsPx, r.scale, r.timing.featuresMs,
-                         r.timing.flowMs, r.timing.motionMs, r.timing.depthMs, r.timing.fusionMs, r.timing.totalMs)
+                         voStateName(r.state).c_str(), r.tracks, r.inWindow, r.outliers, r.rmsPx, r.scale,
+                         r.timing.featuresMs, r.timing.flowMs, r.timing.motionMs, r.timing.depthMs, r.timing.fusionMs,
+                         r.timing.totalMs)
                << r.eventText() << "\n";
         if (!o.quiet && (i % 50 == 0 || i + 1 == n))
             std::fprintf(stderr, "\romnivo_run: frame %zu/%zu  %-12s tracks %3d  %.2f ms   ", i + 1, n,
@@ -240,16 +247,17 @@ int run(const Options& o) {
         std::cerr << "omnivo_run: the odometry never initialised: no trajectory written\n";
         return rv::cli::kNoResult;
     }
-    writeTrajectory(trajPath, estimate, format("omnivo_run --method %s%s%s", o.method.c_str(), o.imu ? " --imu" : "",
-                                               o.imuTimeOffset.empty() ? "" : format(" (IMU clock corrected by %.6f s)",
-                                                                                     imuOffset).c_str()));
+    writeTrajectory(
+        trajPath, estimate,
+        format("omnivo_run --method %s%s%s", o.method.c_str(), o.imu ? " --imu" : "",
+               o.imuTimeOffset.empty() ? "" : format(" (IMU clock corrected by %.6f s)", imuOffset).c_str()));
     if (o.eval) {
         const TrajectoryErrors e = evaluateTrajectory(seq.groundTruth(), estimate, parseAlignment(o.align));
         std::ofstream(utils::fs::join(o.out, "eval.json")) << toJson(e, 2) << "\n";
         imwrite(utils::fs::join(o.out, "trajectory.png"), plotTrajectories({e}, {o.method + (o.imu ? "+imu" : "")}));
         std::printf("eval (%s): ATE %.4f m, final displacement %.4f m (%.3f %% of %.2f m), scale error %+.4f\n",
-                    o.align.c_str(), e.ate_rmse_m, e.final_displacement_m, 100 * e.final_displacement_m / e.path_length_m,
-                    e.path_length_m, e.scale_error);
+                    o.align.c_str(), e.ate_rmse_m, e.final_displacement_m,
+                    100 * e.final_displacement_m / e.path_length_m, e.path_length_m, e.scale_error);
     }
     return rv::cli::kOk;
 }

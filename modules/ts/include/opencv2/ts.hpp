@@ -56,7 +56,7 @@ using std::vector;
 
 // OpenCV's real ts.hpp hides these cv:: names inside opencv_test (they collide with cvtest:: ones), so a test
 // must write cv::norm or cvtest::norm; the same guards here make the standalone build refuse what it refuses.
-#define CVTEST_GUARD_SYMBOL(name)                                      \
+#define CVTEST_GUARD_SYMBOL(name)                                    \
     class required_namespace_specificatin_here_for_symbol_##name {}; \
     using name = required_namespace_specificatin_here_for_symbol_##name;
 CVTEST_GUARD_SYMBOL(norm)

@@ -30,8 +30,8 @@ struct CV_EXPORTS FeatureTrackerOptions {
     happened and the translation lost its constraints. Dropping the crowded ones frees the budget for new corners
     spread over the buckets. */
     int crowdDistance = 8;
-    Size lkWindow = Size(21, 21); //!< Lucas-Kanade window (each side >= 3)
-    int pyramidLevels = 3;        //!< pyramid levels above full resolution (OpenCV's maxLevel), in [0, 8]
+    Size lkWindow = Size(21, 21);  //!< Lucas-Kanade window (each side >= 3)
+    int pyramidLevels = 3;         //!< pyramid levels above full resolution (OpenCV's maxLevel), in [0, 8]
     /** Backward flow of the forward-backward check. -1: full check, the same pyramid as the forward flow and
     started at the forward result. 0..8 (default 0): cheaper check, started at the track's origin and searching
     only that many levels above full resolution; it lets more wrong matches through after big jumps (the
@@ -43,15 +43,15 @@ struct CV_EXPORTS FeatureTrackerOptions {
     resolution; tracks that fail any check are searched again over the whole pyramid. Cheaper for smooth
     motion. */
     int predictionLevels = 0;
-    int lkMaxIterations = 20;     //!< Lucas-Kanade iterations per level (> 0)
-    double lkEpsilon = 0.01;      //!< Lucas-Kanade stop when the update is below this (pixels, > 0)
+    int lkMaxIterations = 20;              //!< Lucas-Kanade iterations per level (> 0)
+    double lkEpsilon = 0.01;               //!< Lucas-Kanade stop when the update is below this (pixels, > 0)
     double maxForwardBackwardError = 0.5;  //!< pixels; tracks whose backward flow misses their start are dropped (> 0)
     /** Mean absolute grey difference (per pixel, 0..255) between the Lucas-Kanade windows of the previous and
     the current frame above which a track is dropped (> 0; a large value such as 256 disables the check).
     Wrong but forward-backward consistent matches after a big jump have 20 or more on random texture,
     correct ones about the noise level (< 3 on the tests' textures). */
     double maxPatchError = 12;
-    int borderMargin = 8;         //!< pixels kept from the mask border: the mask is eroded once by this (>= 0)
+    int borderMargin = 8;  //!< pixels kept from the mask border: the mask is eroded once by this (>= 0)
     /** Affine refinement of every track at full resolution against a reference template (inverse-compositional
     Lucas-Kanade with an affine warp and a brightness offset, Baker & Matthews 2004), started from the pyramidal
     flow. The template is the (2 h + 1)^2 patch around the track in its anchor frame (the frame it was detected
@@ -83,9 +83,9 @@ struct CV_EXPORTS FeatureTrackerOptions {
 
 /** @brief One live track. */
 struct CV_EXPORTS TrackedFeature {
-    int64 id = -1;     //!< unique and increasing over the tracker's life; never reused (not even after reset())
-    Point2f pixel;     //!< position in the current frame (u, v) = (column, row)
-    int age = 0;       //!< number of frames the feature was observed in (1 = detected in this frame)
+    int64 id = -1;  //!< unique and increasing over the tracker's life; never reused (not even after reset())
+    Point2f pixel;  //!< position in the current frame (u, v) = (column, row)
+    int age = 0;    //!< number of frames the feature was observed in (1 = detected in this frame)
 };
 
 /** @brief What happened to the tracks in the last call of FeatureTracker::track(). */
@@ -187,12 +187,12 @@ private:
     void insertIntoDistanceGrid(const Point2f& p);
 
     FeatureTrackerOptions options_;
-    Size size_;                      // image size, fixed by the mask or the first frame
+    Size size_;  // image size, fixed by the mask or the first frame
     Mat userMask_, eroded_;
-    Mat validMask_;                  // mask != 0 (pixels the refinement templates may use)
-    Rect area_;                      // bounding box of eroded_
-    std::vector<uchar> bucketValid_; // bucket has eroded-mask pixels
-    int bucketQuota_ = 0;            // ceil(maxFeatures / valid buckets)
+    Mat validMask_;                   // mask != 0 (pixels the refinement templates may use)
+    Rect area_;                       // bounding box of eroded_
+    std::vector<uchar> bucketValid_;  // bucket has eroded-mask pixels
+    int bucketQuota_ = 0;             // ceil(maxFeatures / valid buckets)
     std::vector<int> bucketCount_;
 
     Mat gray_;       // the current grey frame during track(): the caller's image or converted_
@@ -200,9 +200,9 @@ private:
     std::vector<Mat> prevPyramid_, currPyramid_;
     bool hasPrevious_ = false;
     std::vector<TrackedFeature> features_;
-    std::vector<Point2f> velocity_;  // last flow of each feature (zero when new), parallel to features_
+    std::vector<Point2f> velocity_;            // last flow of each feature (zero when new), parallel to features_
     Ptr<detail::AffinePatchRefiner> refiner_;  // empty when refineHalfWindow == 0
-    std::vector<int> slot_;          // refiner slot of each feature (-1: none), parallel to features_
+    std::vector<int> slot_;                    // refiner slot of each feature (-1: none), parallel to features_
     int64 nextId_ = 0;
     TrackerFrameStats stats_;
 

@@ -14,20 +14,21 @@ namespace omnivio {
 
 /** @brief Options of ImuEkf. All sigmas are standard deviations; validate() names the first bad field. */
 struct CV_EXPORTS ImuEkfOptions {
-    omnidata::ImuNoise noise = omnidata::ImuNoise::preset("good");  //!< IMU noise densities used for the process noise Q
-    Matx33d R_BC = Matx33d::eye();  //!< camera-to-body rotation (omni_sim: Flight::cameraToBody)
-    Vec3d t_BC;                     //!< camera position in the body (IMU) frame (metres)
-    double gravity = 9.81;          //!< magnitude of gravity (m/s^2); world z points up
-    double scaleRandomWalk = 1e-3;  //!< random walk of log(lambda) per sqrt(s): the monocular scale may drift
-    double initialScaleSigma = 1.0;       //!< relative sigma of lambda (sigma of log(lambda)) when V is (re)set
-    double initialPositionSigma = 0.0;    //!< sigma of the initial position (m); 0: the start defines the origin
-    double initialVelocitySigma = 0.05;   //!< sigma of the initial velocity (m/s)
-    double initialAttitudeSigma = 0.02;   //!< sigma of the initial roll and pitch (rad)
-    double initialYawSigma = 0.0;         //!< sigma of the initial yaw (rad); 0: the start defines the heading
-    double initialGyroBiasSigma = 0.01;   //!< sigma of the initial gyro bias (rad/s)
-    double initialAccBiasSigma = 0.1;     //!< sigma of the initial accelerometer bias (m/s^2)
-    double chi2Gate = 0.0;  //!< 0: off; else updates whose NIS exceeds it are rejected (22.46: 99.9 % for 6 dof)
-    double maxImuGap = 0.1; //!< IMU steps longer than this (s) are integrated but counted by ImuEkf::imuGaps()
+    omnidata::ImuNoise noise =
+        omnidata::ImuNoise::preset("good");  //!< IMU noise densities used for the process noise Q
+    Matx33d R_BC = Matx33d::eye();           //!< camera-to-body rotation (omni_sim: Flight::cameraToBody)
+    Vec3d t_BC;                              //!< camera position in the body (IMU) frame (metres)
+    double gravity = 9.81;                   //!< magnitude of gravity (m/s^2); world z points up
+    double scaleRandomWalk = 1e-3;           //!< random walk of log(lambda) per sqrt(s): the monocular scale may drift
+    double initialScaleSigma = 1.0;          //!< relative sigma of lambda (sigma of log(lambda)) when V is (re)set
+    double initialPositionSigma = 0.0;       //!< sigma of the initial position (m); 0: the start defines the origin
+    double initialVelocitySigma = 0.05;      //!< sigma of the initial velocity (m/s)
+    double initialAttitudeSigma = 0.02;      //!< sigma of the initial roll and pitch (rad)
+    double initialYawSigma = 0.0;            //!< sigma of the initial yaw (rad); 0: the start defines the heading
+    double initialGyroBiasSigma = 0.01;      //!< sigma of the initial gyro bias (rad/s)
+    double initialAccBiasSigma = 0.1;        //!< sigma of the initial accelerometer bias (m/s^2)
+    double chi2Gate = 0.0;   //!< 0: off; else updates whose NIS exceeds it are rejected (22.46: 99.9 % for 6 dof)
+    double maxImuGap = 0.1;  //!< IMU steps longer than this (s) are integrated but counted by ImuEkf::imuGaps()
     //! VO positions are fused once the camera is this many position sigmas (of the VO covariance) away from
     //! the origin of the vision frame; before, only VO rotations (no scale information near the origin)
     double minVisionBaseline = 50;
@@ -38,13 +39,13 @@ struct CV_EXPORTS ImuEkfOptions {
 
 /** @brief Nominal state of ImuEkf (body = IMU frame, world z up). */
 struct CV_EXPORTS ImuEkfState {
-    double t = 0;                    //!< filter time (s, IMU clock)
-    Vec3d p;                         //!< body position in the world (m)
-    Vec3d v;                         //!< body velocity in the world (m/s)
-    Quatd q = Quatd(1, 0, 0, 0);     //!< body-to-world rotation
-    Vec3d bg;                        //!< gyro bias (rad/s)
-    Vec3d ba;                        //!< accelerometer bias (m/s^2)
-    double scale = 1;                //!< visual scale lambda: vision units per metre (> 0)
+    double t = 0;                 //!< filter time (s, IMU clock)
+    Vec3d p;                      //!< body position in the world (m)
+    Vec3d v;                      //!< body velocity in the world (m/s)
+    Quatd q = Quatd(1, 0, 0, 0);  //!< body-to-world rotation
+    Vec3d bg;                     //!< gyro bias (rad/s)
+    Vec3d ba;                     //!< accelerometer bias (m/s^2)
+    double scale = 1;             //!< visual scale lambda: vision units per metre (> 0)
 };
 
 /** @brief Error-state EKF fusing an IMU with 6-DoF visual odometry of unknown scale (thesis 2.2.3, Fig. 2.7 d;

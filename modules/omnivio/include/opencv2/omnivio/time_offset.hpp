@@ -35,8 +35,9 @@ frames, a lost VO) are not used.
 non-finite value, a maxOffset that is not positive, R_BC that is not a rotation, fewer than 10 intervals
 overlapping the IMU at every candidate offset, or a camera that barely rotates (RMS rate below 0.05 rad/s: the
 offset is not observable). */
-CV_EXPORTS ImuTimeOffset estimateImuTimeOffset(const omnieval::Trajectory& cameraPoses, const std::vector<omnidata::ImuSample>& imu,
-                                               const Matx33d& R_BC, double maxOffset = 0.1);
+CV_EXPORTS ImuTimeOffset estimateImuTimeOffset(const omnieval::Trajectory& cameraPoses,
+                                               const std::vector<omnidata::ImuSample>& imu, const Matx33d& R_BC,
+                                               double maxOffset = 0.1);
 
 //! @}
 

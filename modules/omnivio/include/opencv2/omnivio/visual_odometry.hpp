@@ -55,15 +55,15 @@ enum class VoMethod {
 
 /** @brief Options of OmniVisualOdometry (validated by the constructor). */
 struct CV_EXPORTS OmniVoOptions {
-    FeatureTrackerOptions tracker;   //!< FAST + pyramidal Lucas-Kanade on the raw omni image
-    WindowEstimatorOptions window;   //!< the N + 6 problem (method INVERSE or FORWARD, window length L)
+    FeatureTrackerOptions tracker;       //!< FAST + pyramidal Lucas-Kanade on the raw omni image
+    WindowEstimatorOptions window;       //!< the N + 6 problem (method INVERSE or FORWARD, window length L)
     VoMethod method = VoMethod::WINDOW;  //!< WINDOW (thesis) or FRAME_TO_FRAME (baseline)
 
-    double keyframeParallaxDeg = 2.0;  //!< a frame stays in the window when the median rotation-compensated
-                                       //!< parallax to the newest kept frame exceeds this; else the next frame
-                                       //!< replaces it (every frame still gets its pose)
-    double keyframeFeatureRatio = 0.6; //!< ... or when fewer than this fraction of the live tracks are in the
-                                       //!< motion problem (new features need a kept frame to gather observations)
+    double keyframeParallaxDeg = 2.0;   //!< a frame stays in the window when the median rotation-compensated
+                                        //!< parallax to the newest kept frame exceeds this; else the next frame
+                                        //!< replaces it (every frame still gets its pose)
+    double keyframeFeatureRatio = 0.6;  //!< ... or when fewer than this fraction of the live tracks are in the
+                                        //!< motion problem (new features need a kept frame to gather observations)
     /** @brief true: a feature whose first frame leaves the window keeps that frame's (fixed) pose as its anchor, so
     its point stays where that frame put it while the track lives (a local map). false: it is handed on to its next
     observation's ray, which passes each frame's rotation error on to the next and drifts more (the urban canyon
@@ -78,17 +78,17 @@ struct CV_EXPORTS OmniVoOptions {
     doc/experiments.md). Must be in [0, 1000]. */
     int refineKeyframeInterval = 1;
     double triangulationParallaxDeg = 0.5;  //!< a feature gets its first depth once its rays differ this much
-    double initParallaxDeg = 2.0;      //!< initialisation waits for this median parallax to the reference frame
-    int initMinInliers = 40;           //!< relative-pose RANSAC inliers needed to initialise
-    double ransacThresholdPx = 1.0;    //!< RANSAC inlier threshold (pixels, converted to an angle)
-    int ransacIterations = 200;        //!< RANSAC iterations
-    int minTracks = 20;                //!< fewer features in the motion problem: the frame is LOST
-    double maxFrameGap = 0.5;          //!< seconds; a longer gap between frames restarts the initialisation
-    double darkFrameLevel = 10;        //!< frames with mean or standard deviation (grey levels) below are skipped
+    double initParallaxDeg = 2.0;           //!< initialisation waits for this median parallax to the reference frame
+    int initMinInliers = 40;                //!< relative-pose RANSAC inliers needed to initialise
+    double ransacThresholdPx = 1.0;         //!< RANSAC inlier threshold (pixels, converted to an angle)
+    int ransacIterations = 200;             //!< RANSAC iterations
+    int minTracks = 20;                     //!< fewer features in the motion problem: the frame is LOST
+    double maxFrameGap = 0.5;               //!< seconds; a longer gap between frames restarts the initialisation
+    double darkFrameLevel = 10;             //!< frames with mean or standard deviation (grey levels) below are skipped
 
-    bool useImu = false;               //!< fuse the IMU (feedImu) with the error-state EKF: metric poses
-    ImuEkfOptions ekf;                 //!< EKF noise, camera-to-body transform; the VO sets ekf.chi2Gate to
-                                       //!< 22.46 (99.9 % for 6 dof) if it is 0
+    bool useImu = false;  //!< fuse the IMU (feedImu) with the error-state EKF: metric poses
+    ImuEkfOptions ekf;    //!< EKF noise, camera-to-body transform; the VO sets ekf.chi2Gate to
+                          //!< 22.46 (99.9 % for 6 dof) if it is 0
     /** @brief true: each VO pose enters the EKF relative to the last keyframe (the newest frame kept fixed in
     the window), whose pose the EKF clones (ImuEkf::setVisionKeyframe): the VO's drift builds up in the filter
     as the sum of keyframe-to-keyframe errors. false: each VO pose is absolute in its segment (the camera at the
@@ -97,10 +97,10 @@ struct CV_EXPORTS OmniVoOptions {
     //! ... from the moment the EKF knows the segment's scale to this relative sigma (before, the poses are taken
     //! absolute in the segment: a relative pose of a few centimetres linearised at a scale far off diverges)
     double relativeUpdateScaleSigma = 0.05;
-    double visionDriftRate = 0.01;     //!< VO poses drift: the EKF adds (rate * path length since the reference
-                                       //!< (keyframe or segment start))^2 to the position variance
-    double visionRotationDrift = 3e-3; //!< ... and (this * sqrt(frames since the reference))^2 rad^2 to the rotation's
-    int maxGatedUpdates = 15;          //!< this many VO updates in a row rejected by the EKF gate restart the VO
+    double visionDriftRate = 0.01;      //!< VO poses drift: the EKF adds (rate * path length since the reference
+                                        //!< (keyframe or segment start))^2 to the position variance
+    double visionRotationDrift = 3e-3;  //!< ... and (this * sqrt(frames since the reference))^2 rad^2 to the rotation's
+    int maxGatedUpdates = 15;           //!< this many VO updates in a row rejected by the EKF gate restart the VO
     /** Fusion restarts (scale runaway or maxGatedUpdates gated VO updates) within fusionRestartWindow seconds
     after which the IMU is no longer fused and the run goes on vision-only (poses in the VO's own scale,
     continued from the last pose; OmniVisualOdometry::isFusingImu() then returns false and the frame's event
@@ -115,8 +115,8 @@ struct CV_EXPORTS OmniVoOptions {
     double visionCovarianceScale = 1;  //!< the window covariance is conditional on the fixed earlier poses and
                                        //!< ignores the anchor-ray noise; the EKF gets it times this factor
 
-    int maxCloudPoints = 200000;       //!< capacity of the point cloud (a ring: the oldest points are replaced)
-    double cloudParallaxDeg = 3.0;     //!< a feature enters the cloud when it dies with at least this parallax
+    int maxCloudPoints = 200000;    //!< capacity of the point cloud (a ring: the oldest points are replaced)
+    double cloudParallaxDeg = 3.0;  //!< a feature enters the cloud when it dies with at least this parallax
     /** @brief Throws StsBadArg naming the first bad field (also validates the nested options). */
     void validate() const;
 };
@@ -133,19 +133,19 @@ struct CV_EXPORTS VoFrameTiming {
 
 /** @brief What feedImage() did with a frame. */
 struct CV_EXPORTS VoFrameResult {
-    int64 frame = -1;                //!< running frame number (0 = first frame fed)
-    double t = 0;                    //!< timestamp
+    int64 frame = -1;                       //!< running frame number (0 = first frame fed)
+    double t = 0;                           //!< timestamp
     VoState state = VoState::INITIALIZING;  //!< state after this frame
-    bool poseValid = false;          //!< pose holds an estimate for this frame
-    omnieval::StampedPose pose;                //!< camera-to-world (VO units without IMU, metres with IMU)
-    Matx66d covariance;              //!< rotation (camera frame, rad) then position; VO units or metres
-    int tracks = 0;                  //!< live feature tracks
-    int inWindow = 0;                //!< features in the motion problem
-    int outliers = 0;                //!< features removed as outliers in this frame
-    double rmsPx = 0;                //!< reprojection RMS after the solve
-    double scale = 1;                //!< VO units per output unit: the EKF's lambda with the IMU, else the segment's
-    VoFrameTiming timing;            //!< stage timing
-    std::vector<VoEvent> events;     //!< what happened besides the pose update, in order (usually none)
+    bool poseValid = false;                 //!< pose holds an estimate for this frame
+    omnieval::StampedPose pose;             //!< camera-to-world (VO units without IMU, metres with IMU)
+    Matx66d covariance;                     //!< rotation (camera frame, rad) then position; VO units or metres
+    int tracks = 0;                         //!< live feature tracks
+    int inWindow = 0;                       //!< features in the motion problem
+    int outliers = 0;                       //!< features removed as outliers in this frame
+    double rmsPx = 0;                       //!< reprojection RMS after the solve
+    double scale = 1;             //!< VO units per output unit: the EKF's lambda with the IMU, else the segment's
+    VoFrameTiming timing;         //!< stage timing
+    std::vector<VoEvent> events;  //!< what happened besides the pose update, in order (usually none)
     /** @brief Whether events holds an event of this type. */
     bool hasEvent(VoEventType type) const;
     /** @brief The events' messages joined by "; " ("" without events), as omnivo_run's timing.csv shows them. */

@@ -15,13 +15,13 @@ namespace omnivio {
 /** @brief Options of the wheel-odometry fusion (fuseWheelSpeeds, wheelVelocityMeasurement) and of the
 dead-reckoning baseline (WheelOdometry). validate() names the first bad field. */
 struct CV_EXPORTS WheelFusionOptions {
-    double trackWidth = 0.30;       //!< distance between the wheel contacts (m, > 0)
-    double forwardSigma = 0.02;     //!< sigma of the forward speed from the wheels (m/s, > 0) ...
-    double forwardSlipSigma = 0.05; //!< ... plus this fraction of the speed (unmodelled slip, >= 0)
-    double lateralSigma = 0.05;     //!< sigma of the zero lateral body velocity (m/s, > 0): the non-holonomic constraint
-    double verticalSigma = 0.02;    //!< sigma of the zero vertical body velocity (m/s, > 0)
-    bool planar = true;             //!< also hold the body at the height it started at (flat ground)
-    double heightSigma = 0.02;      //!< sigma of that height (m, > 0)
+    double trackWidth = 0.30;        //!< distance between the wheel contacts (m, > 0)
+    double forwardSigma = 0.02;      //!< sigma of the forward speed from the wheels (m/s, > 0) ...
+    double forwardSlipSigma = 0.05;  //!< ... plus this fraction of the speed (unmodelled slip, >= 0)
+    double lateralSigma = 0.05;   //!< sigma of the zero lateral body velocity (m/s, > 0): the non-holonomic constraint
+    double verticalSigma = 0.02;  //!< sigma of the zero vertical body velocity (m/s, > 0)
+    bool planar = true;           //!< also hold the body at the height it started at (flat ground)
+    double heightSigma = 0.02;    //!< sigma of that height (m, > 0)
 
     /** @brief Throws StsBadArg naming the field and its value if an option is out of range. */
     void validate() const;

@@ -44,12 +44,12 @@ enum class AnchorRay {
 /** @brief Options of WindowEstimator. */
 struct CV_EXPORTS WindowEstimatorOptions {
     MotionMethod method = MotionMethod::INVERSE;  //!< formulation
-    int windowLength = 10;       //!< L: frames in the window including the current one, [2, kMaxWindow]
-    int minObservations = 3;     //!< a feature enters the motion problem after this many frames (thesis: 3)
-    double pixelSigma = 0.5;     //!< feature noise (px) used for weights and the covariance
-    double huberPx = 1.5;        //!< Huber loss threshold (px; the forward method converts it to radians)
-    double outlierPx = 3.0;      //!< observations with a larger error after the solve are marked outliers
-    int maxIterations = 6;       //!< Levenberg-Marquardt iterations per frame
+    int windowLength = 10;    //!< L: frames in the window including the current one, [2, kMaxWindow]
+    int minObservations = 3;  //!< a feature enters the motion problem after this many frames (thesis: 3)
+    double pixelSigma = 0.5;  //!< feature noise (px) used for weights and the covariance
+    double huberPx = 1.5;     //!< Huber loss threshold (px; the forward method converts it to radians)
+    double outlierPx = 3.0;   //!< observations with a larger error after the solve are marked outliers
+    int maxIterations = 6;    //!< Levenberg-Marquardt iterations per frame
     /** @brief false: the thesis' N + 6 problem, only the current pose and the depths are free. true: all poses of
     the window but the two oldest (which fix the gauge, scale included) are refined too, a sliding-window bundle
     adjustment with one depth per feature; it drifts less for a few times the cost. */
@@ -58,7 +58,7 @@ struct CV_EXPORTS WindowEstimatorOptions {
     AnchorRay). MEASURED_ON_REFINE with OmniVoOptions::refineKeyframeInterval = 1 brings the urban canyon's final
     displacement under 1 % (modules/omnivio/README.md, Results). */
     AnchorRay anchorRay = AnchorRay::MEASURED_ON_REFINE;
-    int pointIterations = 2;     //!< Gauss-Newton steps of the point refinement (AnchorRay::MEASURED*), [1, 20]
+    int pointIterations = 2;  //!< Gauss-Newton steps of the point refinement (AnchorRay::MEASURED*), [1, 20]
     /** @brief Levenberg-Marquardt iterations of the solves that free the window poses (refine(), or solve() with
     refineWindowPoses); 0 = maxIterations. Those solves start from poses the N + 6 solves already fitted, so one
     or two steps get most of the gain; the cap bounds their cost (the 99th percentile per frame). Default 1: the
@@ -73,26 +73,26 @@ static const int kMaxWindow = 16;
 
 /** @brief A frame of the window: camera-to-world pose. */
 struct CV_EXPORTS WindowFrame {
-    double t = 0;                    //!< timestamp (s)
-    Matx33d R = Matx33d::eye();      //!< camera-to-world rotation
-    Vec3d c;                         //!< camera centre in the world
+    double t = 0;                //!< timestamp (s)
+    Matx33d R = Matx33d::eye();  //!< camera-to-world rotation
+    Vec3d c;                     //!< camera centre in the world
 };
 
 /** @brief One observation of a feature in a window frame. */
 struct CV_EXPORTS WindowObservation {
-    int frame = 0;       //!< index into the frames given to WindowEstimator::solve
-    Point2f pixel;       //!< measured pixel
-    Vec3d bearing;       //!< its unit bearing (camera frame)
+    int frame = 0;  //!< index into the frames given to WindowEstimator::solve
+    Point2f pixel;  //!< measured pixel
+    Vec3d bearing;  //!< its unit bearing (camera frame)
 };
 
 /** @brief A feature of the window: anchored in its first observation with an inverse depth (1 / distance from
 the anchor camera centre along the anchor bearing). Fixed capacity, so the window never allocates per feature. */
 struct CV_EXPORTS WindowFeature {
-    int64 id = -1;                              //!< tracker id
-    double inverseDepth = 0;                    //!< rho > 0; 0 = not triangulated yet
-    int count = 0;                              //!< valid entries of obs; obs[0] is the anchor
-    WindowObservation obs[kMaxWindow];          //!< observations in increasing frame order
-    bool outlier = false;                       //!< set by solve() when the feature fails the outlier test
+    int64 id = -1;                      //!< tracker id
+    double inverseDepth = 0;            //!< rho > 0; 0 = not triangulated yet
+    int count = 0;                      //!< valid entries of obs; obs[0] is the anchor
+    WindowObservation obs[kMaxWindow];  //!< observations in increasing frame order
+    bool outlier = false;               //!< set by solve() when the feature fails the outlier test
     /** @brief Pose of the anchor frame once it has left the window (then obs[0].frame == kAnchorOutside): the
     feature keeps its first observation and the (fixed) pose it was made in, so its point stays tied to that
     old frame instead of being handed on from frame to frame. */
@@ -108,14 +108,14 @@ inline const WindowFrame& anchorFrameOf(const std::vector<WindowFrame>& frames, 
 
 /** @brief Result of one solve. */
 struct CV_EXPORTS WindowSolution {
-    bool success = false;        //!< enough constraints and the solver made a usable step
-    int features = 0;            //!< features in the problem
-    int residuals = 0;           //!< observations in the problem
-    int outliers = 0;            //!< features marked as outliers
-    int iterations = 0;          //!< solver iterations
-    double initialRmsPx = 0;     //!< reprojection RMS before (pixels; also for the forward method)
-    double finalRmsPx = 0;       //!< reprojection RMS after
-    Matx66d covariance;          //!< covariance of the current pose: (rotation tangent [rad], centre) x 2
+    bool success = false;     //!< enough constraints and the solver made a usable step
+    int features = 0;         //!< features in the problem
+    int residuals = 0;        //!< observations in the problem
+    int outliers = 0;         //!< features marked as outliers
+    int iterations = 0;       //!< solver iterations
+    double initialRmsPx = 0;  //!< reprojection RMS before (pixels; also for the forward method)
+    double finalRmsPx = 0;    //!< reprojection RMS after
+    Matx66d covariance;       //!< covariance of the current pose: (rotation tangent [rad], centre) x 2
 };
 
 /** @brief Joint estimation of the current camera motion and the feature depths over a window of L frames (the
@@ -132,7 +132,8 @@ depths eliminated, J weighted by 1 / pixelSigma.
 class CV_EXPORTS WindowEstimator {
 public:
     /** @brief The camera must outlive the estimator; options are validated. */
-    WindowEstimator(const omnicam::CameraModel& camera, const WindowEstimatorOptions& options = WindowEstimatorOptions());
+    WindowEstimator(const omnicam::CameraModel& camera,
+                    const WindowEstimatorOptions& options = WindowEstimatorOptions());
     ~WindowEstimator();
 
     /** @brief Optimises frames.back() and the inverse depths of the usable features in place.
