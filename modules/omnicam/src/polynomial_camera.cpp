@@ -184,7 +184,8 @@ std::vector<double> readDataLine(std::ifstream& in, const std::string& path, int
 std::vector<double> readCountedCoefficients(std::ifstream& in, const std::string& path, int& lineNo,
                                             const char* what) {
     std::vector<double> v = readDataLine(in, path, lineNo, what);
-    if (v.empty() || v[0] != std::floor(v[0]) || v[0] < 1 || (size_t)v[0] != v.size() - 1)
+    // compared as doubles: casting a huge count to size_t first is undefined (found by fuzz_omnicam_ocamcalib)
+    if (v.empty() || v[0] != std::floor(v[0]) || v[0] < 1 || v[0] != (double)(v.size() - 1))
         CV_Error_(Error::StsParseError, ("%s:%d: %s: first entry must be the count of the %d coefficients that "
                                          "follow, got %s", path.c_str(), lineNo, what, (int)v.size() - 1,
                                          v.empty() ? "nothing" : format("%g", v[0]).c_str()));
