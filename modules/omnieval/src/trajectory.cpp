@@ -1,6 +1,7 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // rpg_trajectory_evaluation trajectory files ("t tx ty tz qx qy qz qw") and timestamp association.
 #include "precomp.hpp"
+#include <charconv>
 #include <iomanip>
 
 namespace cv {
@@ -19,6 +20,17 @@ StampedPose StampedPose::fromRotation(double t, const Vec3d& position, const Mat
     p.orientation = Quatd::createFromRotMat(Rn).normalize();
     return p;
 }
+
+namespace {
+
+/** The shortest decimal text that reads back to exactly @p v (std::to_chars, C++17). */
+std::string shortest(double v) {
+    char buf[32];
+    const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
+}
+
+}  // namespace
 
 Trajectory readTrajectory(const std::string& path) {
     Trajectory traj;
@@ -53,12 +65,14 @@ void writeTrajectory(const std::string& path, const Trajectory& traj, const std:
     std::istringstream hs(header);
     std::string h;
     while (std::getline(hs, h)) out << "# " << h << "\n";
-    out << "# timestamp tx ty tz qx qy qz qw\n" << std::setprecision(12);
+    out << "# timestamp tx ty tz qx qy qz qw\n";
+    // Shortest text that reads back to the same double: fixed 6 decimals wrote poses less than 1 us apart with
+    // equal timestamps, a file readTrajectory() then refused (found by fuzz/fuzz_omnieval_trajectory.cpp).
     for (const StampedPose& p : traj) {
         const Quatd& q = p.orientation;
-        out << std::fixed << std::setprecision(6) << p.t << std::defaultfloat << std::setprecision(12) << ' '
-            << p.position[0] << ' ' << p.position[1] << ' ' << p.position[2] << ' ' << q.x << ' ' << q.y << ' '
-            << q.z << ' ' << q.w << "\n";
+        out << shortest(p.t) << ' ' << shortest(p.position[0]) << ' ' << shortest(p.position[1]) << ' '
+            << shortest(p.position[2]) << ' ' << shortest(q.x) << ' ' << shortest(q.y) << ' ' << shortest(q.z) << ' '
+            << shortest(q.w) << "\n";
     }
     if (!out) CV_Error_(Error::StsError, ("writeTrajectory: write to '%s' failed", path.c_str()));
 }

@@ -34,7 +34,8 @@ and entry for a wrong column count, a non-number, a zero quaternion or timestamp
 increase; an empty file is an error. Quaternions are normalised. */
 CV_EXPORTS Trajectory readTrajectory(const std::string& path);
 
-/** @brief Writes the same format (full precision); an optional header is written as '#' comment lines. */
+/** @brief Writes the same format, each number as the shortest text that reads back to the same double (so
+readTrajectory() gives back exactly these poses); an optional header is written as '#' comment lines. */
 CV_EXPORTS void writeTrajectory(const std::string& path, const Trajectory& trajectory,
                                 const std::string& header = std::string());
 
