@@ -33,8 +33,9 @@ std::vector<TextRow> readRows(const std::string& path, size_t numbers, bool with
                                              (int)tokens.size()));
         TextRow row{lineNo, {}, withTail ? tokens.back() : std::string()};
         for (size_t i = 0; i < numbers; ++i) row.numbers.push_back(detail::parseNumber(tokens[i], path, lineNo, (int)i + 1));
-        if (row.numbers[0] != std::floor(row.numbers[0]) || row.numbers[0] < 0)
-            CV_Error_(Error::StsParseError, ("%s:%d: id '%s' is not a non-negative integer", path.c_str(), lineNo,
+        // the upper bound before the ids are cast to int (a larger one was undefined; found by fuzz_omnidata_multifov)
+        if (row.numbers[0] != std::floor(row.numbers[0]) || row.numbers[0] < 0 || row.numbers[0] > 99999999)
+            CV_Error_(Error::StsParseError, ("%s:%d: id '%s' is not an integer from 0 to 99999999", path.c_str(), lineNo,
                                              tokens[0].c_str()));
         rows.push_back(row);
     });
