@@ -211,7 +211,9 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
         for (int l = 0; l < lanes; ++l) test(src, dst, j + l);
     };
     // the quick exit of surelyInlier for two vectors at once, with its neighbours' offsets in registers
-    const ptrdiff_t* quick = offs.data() + offs.size() / 2 - (need - 1);
+    // (only used when enabled: without neighbours offs.data() may be null, and null + offset is undefined;
+    // found by fuzz/fuzz_epf_filter.cpp)
+    const ptrdiff_t* quick = enabled ? offs.data() + offs.size() / 2 - (need - 1) : nullptr;
     std::vector<int> margin(radius);  // the line-end exception of outlierSide looks twice as far
     for (int& m : margin) m *= 2;
     forEachRow(out.ext, out.cn, in.ext, in.cn, margin, [&](size_t o, size_t i) {

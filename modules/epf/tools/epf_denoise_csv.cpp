@@ -11,6 +11,7 @@
 // Blank lines are skipped. Values are written with 8 significant digits. Ragged rows, empty fields and non-numbers (also NaN/Inf) are rejected with
 // file:line. The output never replaces the input, and an existing output needs --force.
 // Exit codes: 0 written, 2 bad command line or bad input (one line on stderr).
+#include "signal_csv.hpp"
 #include "tool_cli.hpp"
 
 #include <opencv2/epf/edge_preserving_filter.hpp>
@@ -26,84 +27,6 @@ namespace {
 const char* kUsage =
     "usage: epf_denoise_csv --in FILE.csv --out FILE.csv [--d 9] [--threshold 20] [--mode default|thesis] "
     "[--header] [--keep-columns K] [--force]";
-
-/** The parsed file: optional header line and rows x channels values. */
-struct CsvSignal {
-    std::string header;
-    int channels = 0;
-    std::vector<double> values;      // row-major, rows() x channels
-    std::vector<std::string> text;   // the same fields as written in the file (kept columns are copied)
-    size_t rows() const { return channels ? values.size() / size_t(channels) : 0; }
-};
-
-std::string trimmed(const std::string& s) {
-    const size_t a = s.find_first_not_of(" \t\r");
-    if (a == std::string::npos) return "";
-    const size_t b = s.find_last_not_of(" \t\r");
-    return s.substr(a, b - a + 1);
-}
-
-std::vector<std::string> splitFields(const std::string& line) {
-    std::vector<std::string> fields;
-    std::stringstream ss(line);
-    std::string f;
-    while (std::getline(ss, f, ',')) fields.push_back(trimmed(f));
-    if (!line.empty() && line.back() == ',') fields.push_back("");  // "1,2," has an empty third field
-    return fields;
-}
-
-double parseField(const std::string& field, const std::string& where, size_t column) {
-    const std::string at = where + ": column " + std::to_string(column + 1);
-    if (field.empty()) throw BadInput{at + ": empty value"};
-    char* end = nullptr;
-    const double v = std::strtod(field.c_str(), &end);
-    if (*end != '\0') throw BadInput{at + ": '" + field + "' is not a number"};
-    if (!std::isfinite(v)) throw BadInput{at + ": '" + field + "' is not finite"};
-    return v;
-}
-
-/** The one CSV reader of this sample: header (optional), then rows of equally many numbers. */
-CsvSignal readCsv(const std::string& path, bool hasHeader) {
-    std::ifstream in(path);
-    if (!in) throw BadInput{"cannot open --in file '" + path + "'"};
-    CsvSignal csv;
-    std::string line;
-    size_t lineNo = 0;
-    bool headerPending = hasHeader;
-    while (std::getline(in, line)) {
-        ++lineNo;
-        if (!line.empty() && line.back() == '\r') line.pop_back();
-        if (trimmed(line).empty()) continue;
-        if (headerPending) {
-            csv.header = line;
-            headerPending = false;
-            continue;
-        }
-        const std::string where = path + ":" + std::to_string(lineNo);
-        const std::vector<std::string> fields = splitFields(line);
-        if (csv.channels == 0) csv.channels = int(fields.size());
-        if (int(fields.size()) != csv.channels)
-            throw BadInput{where + ": " + std::to_string(fields.size()) + " values, expected " +
-                           std::to_string(csv.channels) + " like the first data row (ragged row)"};
-        for (size_t c = 0; c < fields.size(); ++c) csv.values.push_back(parseField(fields[c], where, c));
-        csv.text.insert(csv.text.end(), fields.begin(), fields.end());
-    }
-    if (in.bad()) throw BadInput{"error reading --in file '" + path + "'"};
-    if (csv.rows() == 0) throw BadInput{path + ": no data rows"};
-    if (csv.channels > CV_CN_MAX)
-        throw BadInput{path + ": " + std::to_string(csv.channels) + " columns, at most " + std::to_string(CV_CN_MAX)};
-    return csv;
-}
-
-/** Columns [first, channels) of the file as one 1 x rows signal with that many channels. */
-cv::Mat channelsFrom(const CsvSignal& csv, int first) {
-    const int cn = csv.channels - first;
-    cv::Mat signal(1, int(csv.rows()), CV_MAKETYPE(CV_64F, cn));
-    double* s = signal.ptr<double>();
-    for (size_t r = 0; r < csv.rows(); ++r)
-        for (int c = 0; c < cn; ++c) s[r * size_t(cn) + size_t(c)] = csv.values[r * size_t(csv.channels) + size_t(first + c)];
-    return signal;
-}
 
 /** Writes the kept columns [0, first) from the input and the filtered ones after them. */
 void writeCsv(const std::string& path, const CsvSignal& csv, int first, const cv::Mat& filtered) {
