@@ -1,5 +1,7 @@
 // `sec`: command-line front end of cv::sec (issue 3). Subcommands show / afford / plan / pddl / draw / table38.
 // Exit codes: 0 success, 1 ran but no plan, 2 bad input (one line on stderr).
+#include "sec_tool.hpp"
+
 #include "robovision/cli.hpp"
 #include "robovision/json_writer.hpp"
 #include "scene_drawing.hpp"
@@ -423,7 +425,7 @@ int cmdTable38(const Args& a)
 
 }  // namespace
 
-int main(int argc, char** argv)
+int runSecTool(int argc, char** argv)
 {
     if (argc >= 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
         std::cout << kUsage;

@@ -1,0 +1,85 @@
+// The `sec` tool's command line, run in-process (runSecTool, modules/sec/tools/sec_tool.hpp). The input is one
+// argument per line (argv[0] = "sec" is added), optionally followed by a line "=====" and the text of a file:
+//   @DATA/<name>  becomes <repository>/data/sec/<name> (the bundled scenes, ontology, rules, table);
+//   @FILE         becomes the path of a scratch file holding the text after "=====".
+// Whatever follows --out is replaced by a path in the scratch folder (the fuzzer never writes elsewhere).
+// Every command line must end with an exit code 0, 1 or 2 (the tool's contract), never a crash or another
+// exception. `table38 --table @FILE` is not run: that subcommand still reads its table with cv::FileStorage,
+// which hangs on some malformed text (OpenCV 4.6; fuzz/README.md, "Known gaps").
+#include "fuzz_util.hpp"
+
+#include "sec_tool.hpp"
+
+#include <cctype>
+#include <iostream>
+
+namespace {
+
+/** Where --out values point: a sub-folder of the scratch folder, one name per distinct value. */
+std::string outPath(const std::string& value)
+{
+    std::string name = "out_";
+    for (char c : value.substr(0, 32))
+        name += std::isalnum((unsigned char)c) || c == '.' ? c : '_';
+    ::mkdir((rvfuzz::scratchDir() + "/out").c_str(), 0700);
+    return rvfuzz::scratchDir() + "/out/" + name;
+}
+
+std::vector<std::string> commandLine(const std::vector<std::string>& parts)
+{
+    std::vector<std::string> args{"sec"};
+    const std::string data = std::string(RV_FUZZ_DATA_DIR) + "/sec/";
+    const std::string file = parts.size() > 1 ? rvfuzz::writeScratchFile("input.yml", parts[1]) : std::string();
+    size_t begin = 0;
+    const std::string& text = parts[0];
+    while (begin < text.size() && args.size() < 64) {
+        const size_t end = std::min(text.find('\n', begin), text.size());
+        std::string arg = text.substr(begin, end - begin);
+        begin = end + 1;
+        if (arg.compare(0, 6, "@DATA/") == 0)
+            arg = data + arg.substr(6);
+        else if (arg == "@FILE" && !file.empty())
+            arg = file;
+        if (args.back() == "--out")
+            arg = outPath(arg);
+        args.push_back(arg);
+    }
+    return args;
+}
+
+bool readsFuzzedTable(const std::vector<std::string>& args)
+{
+    for (size_t i = 1; i + 1 < args.size(); ++i)
+        if (args[i] == "--table" && args[i + 1].find(rvfuzz::scratchDir()) == 0)
+            return true;
+    return false;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
+{
+    static const bool quiet = [] {
+        setenv("SEC_DATA_DIR", (std::string(RV_FUZZ_DATA_DIR) + "/sec").c_str(), 1);
+        std::cout.rdbuf(nullptr);  // the tool's tables and JSON: only the exit code matters here
+        std::cerr.rdbuf(nullptr);  // its one-line errors (sanitizer reports do not go through std::cerr)
+        return true;
+    }();
+    (void)quiet;
+    std::vector<std::string> args = commandLine(rvfuzz::splitSections(rvfuzz::asText(data, size), "====="));
+    if (readsFuzzedTable(args))
+        return 0;
+    std::vector<char*> argv;
+    for (std::string& a : args)
+        argv.push_back(&a[0]);
+    argv.push_back(nullptr);
+    int code = -1;
+    try {
+        code = runSecTool((int)args.size(), argv.data());
+    } catch (const std::exception& e) {
+        rvfuzz::fail("sec tool let an exception out of runMain", e.what());
+    }
+    if (code < 0 || code > 2)
+        rvfuzz::fail("sec tool exit code outside 0, 1, 2", cv::format("%d", code));
+    return 0;
+}
