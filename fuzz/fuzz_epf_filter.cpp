@@ -125,31 +125,40 @@ void boundReferenceWork(std::vector<int>& shape, int cn, EdgePreservingParams& p
         p.windowSize[0] -= 2;
 }
 
-void compareWithReference(const cv::Mat& src, const EdgePreservingParams& p)
+/** |filter - reference| (max norm) with the threshold scaled by @p tauScale. */
+double differenceFromReference(const cv::Mat& src, EdgePreservingParams p, double tauScale)
 {
-    if (std::getenv("RVFUZZ_VERBOSE"))  // what a slow or failing case is
-        std::fprintf(stderr, "epf case: type %s dims %d (%d x %d) mode %d d %d kernel %d shape %d\n",
-                     cv::typeToString(src.type()).c_str(), src.dims, src.size[0], src.size[1], p.mode, p.windowSize[0],
-                     p.smoothingKernel, p.windowShape);
+    p.threshold *= tauScale;
     cv::Mat ours;
     cv::epf::edgePreservingFilter(src, ours, p);
-    if (std::getenv("RVFUZZ_VERBOSE"))
-        std::fprintf(stderr, "epf case: filtered at %.3f s\n", (double)cv::getTickCount() / cv::getTickFrequency());
     if (ours.type() != src.type() || ours.size != src.size)
         rvfuzz::fail("epf output type or size differs from the input", cv::typeToString(src.type()));
     const cv::Mat ref = p.mode == cv::epf::EPF_MODE_THESIS ? opencv_test::epf_reference::thesis(src, p)
                                                            : opencv_test::epf_reference::defaultMode(src, p);
-    if (std::getenv("RVFUZZ_VERBOSE"))
-        std::fprintf(stderr, "epf case: reference at %.3f s\n", (double)cv::getTickCount() / cv::getTickFrequency());
+    return cv::norm(ours, ref, cv::NORM_INF);
+}
+
+/** The filter agrees with the reference within the tests' tolerance. A case on a decision edge of the
+filter (its float arithmetic and the reference's double arithmetic put a hard threshold, e.g. an impulse
+test, a hair apart) passes if the two agree with the threshold moved by 1e-6 either way; the fuzz README
+says how often that happened. */
+void compareWithReference(const cv::Mat& src, const EdgePreservingParams& p)
+{
     const double tolerance = src.depth() == CV_32F || src.depth() == CV_64F ? 1e-4 : 1.0;
-    const double diff = cv::norm(ours, ref, cv::NORM_INF);
-    if (!(diff <= tolerance))
-        rvfuzz::fail("epf differs from the reference implementation",
-                     cv::format("type %s dims %d mode %d d %d tau %g kernel %d sigma %g border %d shape %d impulse %g "
-                                "trust %d norm %d specks %d: |ours - reference| = %g",
-                                cv::typeToString(src.type()).c_str(), src.dims, p.mode, p.windowSize[0], p.threshold,
-                                p.smoothingKernel, p.smoothingSigma, p.borderType, p.windowShape, p.impulseFactor,
-                                p.trustExponent, p.distanceNorm, (int)p.keepSpecks, diff));
+    const double diff = differenceFromReference(src, p, 1.0);
+    if (diff <= tolerance)
+        return;
+    const double below = differenceFromReference(src, p, 1 - 1e-6), above = differenceFromReference(src, p, 1 + 1e-6);
+    if (std::getenv("RVFUZZ_VERBOSE"))
+        std::fprintf(stderr, "epf case off the reference by %g; with tau x (1 -+ 1e-6): %g, %g\n", diff, below, above);
+    if (below <= tolerance || above <= tolerance)
+        return;
+    rvfuzz::fail("epf differs from the reference implementation",
+                 cv::format("type %s dims %d mode %d d %d tau %g kernel %d sigma %g border %d shape %d impulse %g "
+                            "trust %d norm %d specks %d: |ours - reference| = %g (%g, %g with tau x (1 -+ 1e-6))",
+                            cv::typeToString(src.type()).c_str(), src.dims, p.mode, p.windowSize[0], p.threshold,
+                            p.smoothingKernel, p.smoothingSigma, p.borderType, p.windowShape, p.impulseFactor,
+                            p.trustExponent, p.distanceNorm, (int)p.keepSpecks, diff, below, above));
 }
 
 }  // namespace

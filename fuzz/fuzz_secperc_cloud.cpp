@@ -13,6 +13,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     const std::string path = rvfuzz::writeScratchFile(ply ? "cloud.ply" : "cloud.pcd", rvfuzz::asText(data + 1, size - 1));
     return rvfuzz::expectOnlyCvErrors([&] {
         const cv::secperc::RgbdFrame frame = ply ? cv::secperc::readPly(path) : cv::secperc::readPcd(path);
+        if (std::getenv("RVFUZZ_VERBOSE"))  // a seed that really reads (not refused)
+            std::fprintf(stderr, "cloud read: %d x %d\n", frame.points.cols, frame.points.rows);
         if (frame.points.type() != CV_32FC3 || frame.colour.type() != CV_8UC3 || frame.colour.size() != frame.points.size())
             rvfuzz::fail("cloud: points / colour of the wrong type or size", ply ? "PLY" : "PCD");
         if (frame.points.rows > 1)

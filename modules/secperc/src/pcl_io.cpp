@@ -2,7 +2,12 @@
 #include "pcl_convert.hpp"
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
+#include <cmath>
+#include <cstdint>
 #include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
 #include <sys/stat.h>
 
 namespace cv {
@@ -42,6 +47,108 @@ bool looksLike(const std::string& filename, const std::string& format)
     return false;
 }
 
+[[noreturn]] void badPcd(const std::string& filename, const std::string& what)
+{
+    CV_Error(cv::Error::StsBadArg, "PCD file " + filename + ": " + what);
+}
+
+/** A positive integer entry of the header, at most @p limit. */
+size_t headerCount(const std::string& filename, const std::string& key, const std::string& token, size_t limit)
+{
+    char* end = nullptr;
+    const double v = std::strtod(token.c_str(), &end);
+    if (token.empty() || *end != '\0' || !(v >= 1) || v > (double)limit || v != std::floor(v))
+        badPcd(filename, key + " '" + token + "' is not an integer from 1 to " + std::to_string(limit));
+    return (size_t)v;
+}
+
+/** PCL 1.13's PCDReader dereferences missing header entries and trusts the sizes it reads (a fuzzed header
+    crashed it; fuzz/fuzz_secperc_cloud.cpp), so the header is checked here first: FIELDS, SIZE, TYPE and COUNT
+    agree, WIDTH x HEIGHT = POINTS, a known DATA kind, and binary data as long as the header says. */
+void checkPcdHeader(const std::string& filename)
+{
+    std::ifstream in(filename, std::ios::binary);
+    std::map<std::string, std::vector<std::string>> entries;
+    std::string line;
+    for (int lineNo = 0; !entries.count("DATA"); ++lineNo) {
+        if (lineNo >= 64 || !std::getline(in, line))
+            badPcd(filename, "no DATA line in the first 64 header lines");
+        std::istringstream ss(line);
+        std::string key, token;
+        if (!(ss >> key) || key[0] == '#')
+            continue;
+        static const std::set<std::string> keys{"VERSION", "FIELDS", "SIZE", "TYPE", "COUNT", "WIDTH", "HEIGHT",
+                                                "VIEWPOINT", "POINTS", "DATA"};
+        if (!keys.count(key))
+            badPcd(filename, "unknown header entry '" + key + "'");
+        if (entries.count(key))
+            badPcd(filename, "header entry " + key + " given twice");
+        std::vector<std::string>& tokens = entries[key];
+        while (ss >> token)
+            tokens.push_back(token);
+    }
+    for (const char* key : {"FIELDS", "SIZE", "TYPE", "WIDTH", "HEIGHT"})
+        if (!entries.count(key) || entries[key].empty())
+            badPcd(filename, std::string("header entry ") + key + " is missing");
+    const size_t fields = entries["FIELDS"].size();
+    std::vector<std::string> counts = entries.count("COUNT") ? entries["COUNT"] : std::vector<std::string>(fields, "1");
+    if (fields > 256 || entries["SIZE"].size() != fields || entries["TYPE"].size() != fields || counts.size() != fields)
+        badPcd(filename, "FIELDS, SIZE, TYPE and COUNT differ in length");
+    size_t pointBytes = 0;
+    for (size_t f = 0; f < fields; ++f) {
+        const std::string& size = entries["SIZE"][f];
+        const std::string& type = entries["TYPE"][f];
+        const bool sizeOk = size == "1" || size == "2" || size == "4" || size == "8";
+        const bool typeOk = type == "I" || type == "U" || (type == "F" && (size == "4" || size == "8"));
+        if (!sizeOk || !typeOk)
+            badPcd(filename, "field " + entries["FIELDS"][f] + " has SIZE " + size + " and TYPE " + type);
+        pointBytes += std::stoul(size) * headerCount(filename, "COUNT", counts[f], 4096);
+    }
+    const size_t width = headerCount(filename, "WIDTH", entries["WIDTH"][0], 100000000);
+    const size_t height = headerCount(filename, "HEIGHT", entries["HEIGHT"][0], 100000000);
+    const size_t points = width * height;
+    if (points > 100000000)
+        badPcd(filename, "WIDTH x HEIGHT is more than 10^8 points");
+    if (entries.count("POINTS") && (entries["POINTS"].size() != 1 ||
+                                    headerCount(filename, "POINTS", entries["POINTS"][0], 100000000) != points))
+        badPcd(filename, "POINTS differs from WIDTH x HEIGHT");
+    const std::vector<std::string>& data = entries["DATA"];
+    if (data.size() != 1 || (data[0] != "ascii" && data[0] != "binary" && data[0] != "binary_compressed"))
+        badPcd(filename, "DATA must be ascii, binary or binary_compressed");
+    const std::streamoff header = in.tellg();
+    in.seekg(0, std::ios::end);
+    const size_t body = (size_t)(in.tellg() - header);
+    if (data[0] == "binary" && body < points * pointBytes)
+        badPcd(filename, "binary data shorter than WIDTH x HEIGHT points");
+    if (data[0] == "binary_compressed") {
+        uint32_t sizes[2] = {0, 0};  // compressed, uncompressed
+        in.seekg(header);
+        if (body < 8 || !in.read((char*)sizes, 8) || sizes[0] > body - 8 || sizes[1] != points * pointBytes)
+            badPcd(filename, "binary_compressed sizes do not match the file and the header");
+    }
+}
+
+/** pcl::fromPCLPointCloud2 trusts the blob's sizes; a PLY file PCL read into an empty data buffer with 12 points
+    made it read past the buffer (fuzz/fuzz_secperc_cloud.cpp). So: x, y, z fields inside a point, points inside
+    a row, rows inside the data. */
+void checkBlob(const pcl::PCLPointCloud2& blob, const std::string& filename, const char* format)
+{
+    auto bad = [&](const std::string& what) {
+        CV_Error(cv::Error::StsBadArg, std::string(format) + " file " + filename + ": " + what);
+    };
+    int xyz = 0;
+    for (const pcl::PCLPointField& f : blob.fields) {
+        if ((uint64_t)f.offset + (uint64_t)pcl::getFieldSize(f.datatype) * std::max<uint32_t>(f.count, 1) > blob.point_step)
+            bad("field " + f.name + " lies outside the point");
+        xyz += f.name == "x" || f.name == "y" || f.name == "z";
+    }
+    if (xyz != 3)
+        bad("the points need one x, y and z field each");
+    if ((uint64_t)blob.point_step * blob.width > blob.row_step ||
+        (uint64_t)blob.row_step * blob.height > (uint64_t)blob.data.size())
+        bad("the point data is shorter than its width x height points");
+}
+
 template <typename Reader>
 RgbdFrame readWith(Reader& reader, const std::string& filename, const char* format)
 {
@@ -49,6 +156,8 @@ RgbdFrame readWith(Reader& reader, const std::string& filename, const char* form
         CV_Error(cv::Error::StsBadArg, std::string(format) + " file not found: " + filename);
     if (!looksLike(filename, format))
         CV_Error(cv::Error::StsBadArg, std::string(format) + " file has no " + format + " header: " + filename);
+    if (std::string(format) == "PCD")
+        checkPcdHeader(filename);
     pcl::PCLPointCloud2 blob;
     Eigen::Vector4f origin;
     Eigen::Quaternionf orientation;
@@ -61,6 +170,7 @@ RgbdFrame readWith(Reader& reader, const std::string& filename, const char* form
     }
     if (rc < 0 || blob.width * blob.height == 0)
         CV_Error(cv::Error::StsBadArg, std::string(format) + " file unreadable or empty: " + filename);
+    checkBlob(blob, filename, format);
     RgbdFrame frame;
     if (hasColourFields(blob)) {
         pcl::PointCloud<pcl::PointXYZRGB> cloud;
