@@ -124,5 +124,29 @@ TEST(Omnidata_SensorYaml, rejectsMalformedFilesNamingFileAndKey) {
     }
 }
 
+// readSensorYaml reads its subset itself: OpenCV 4.6's YAML parser hangs or terminates the program on some of
+// these (fuzz/fuzz_omnidata_sensor_yaml.cpp; fuzz/regressions/omnidata_sensor_yaml/).
+TEST(Omnidata_SensorYaml, malformed_yaml_is_a_parse_error_naming_the_line) {
+    const std::pair<std::string, std::string> cases[] = {
+        {" x: 0\n- a-\n \n", "line 1"},                       // indentation without a block
+        {std::string("sensor_type: imu\n\0\xff", 19), "control character"},
+        {"T_BS:\n  data:\n    cols: 4\n", "line 2"},         // nested blocks
+        {"rate_hz: 1\nrate_hz: 2\n", "line 2"},                // duplicate key
+        {"T_BS: [1, 2\n", "unclosed '['"},
+        {std::string(kEurocImu) + "resolution: [1e300, 480]\n", "resolution"},  // would not fit an int
+    };
+    for (const auto& c : cases) {
+        const std::string path = writeText(c.first);
+        try {
+            readSensorYaml(path);
+            ADD_FAILURE() << "accepted " << c.first;
+        } catch (const cv::Exception& e) {
+            EXPECT_NE(e.err.find(path), std::string::npos) << e.err;
+            EXPECT_NE(e.err.find(c.second), std::string::npos) << e.err;
+        }
+        std::remove(path.c_str());
+    }
+}
+
 }  // namespace
 }  // namespace opencv_test

@@ -166,6 +166,24 @@ TEST(Omnieval_TrajectoryEval, fileRoundTrip) {
     std::remove(path.c_str());
 }
 
+// Found by fuzz/fuzz_omnieval_trajectory.cpp: timestamps were written with 6 decimals, so poses less than 1 us
+// apart came back with equal times and readTrajectory refused the file it had just been given.
+TEST(Omnieval_Trajectory, write_back_is_exact_for_poses_under_a_microsecond_apart) {
+    Trajectory traj(3);
+    traj[0].t = 0.0000001, traj[1].t = 0.0000002, traj[2].t = 1403636579.7635555;
+    traj[1].position = Vec3d(0.1, 1e-300, -123456.789012345678);
+    traj[2].orientation = Quatd(0.5, 0.5, 0.5, 0.5);
+    const std::string path = cv::tempfile("_traj_close.txt");
+    writeTrajectory(path, traj);
+    const Trajectory back = readTrajectory(path);
+    std::remove(path.c_str());
+    ASSERT_EQ(back.size(), traj.size());
+    for (size_t i = 0; i < traj.size(); ++i) {
+        EXPECT_EQ(back[i].t, traj[i].t);
+        EXPECT_EQ(back[i].position, traj[i].position);
+    }
+}
+
 TEST(Omnieval_TrajectoryEval, badInputGivesClearErrors) {
     EXPECT_THROW(readTrajectory("/nonexistent/traj.txt"), cv::Exception);
     EXPECT_THROW(readTrajectory("/"), cv::Exception);  // a folder
