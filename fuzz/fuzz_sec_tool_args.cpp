@@ -79,6 +79,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     } catch (const std::exception& e) {
         rvfuzz::fail("sec tool let an exception out of runMain", e.what());
     }
+    if (std::getenv("RVFUZZ_VERBOSE"))  // which seeds really run (0) rather than stop at bad input (2)
+        std::fprintf(stderr, "sec %s ...: exit %d\n", args.size() > 1 ? args[1].c_str() : "", code);
     if (code < 0 || code > 2)
         rvfuzz::fail("sec tool exit code outside 0, 1, 2", cv::format("%d", code));
     return 0;
