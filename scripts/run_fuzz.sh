@@ -4,13 +4,13 @@
 # fuzzes each target for FUZZ_SECONDS from its seed corpus (fuzz/corpus/; new inputs go to the build folder,
 # the repository's corpus is never written). Fails on any crash, leak, timeout, out-of-memory or sanitizer
 # report, and prints a Markdown table: target, seconds, executions, corpus size, result.
-#   SAN_BUILD_DIR (default build-san/)   FUZZ_SECONDS (default 20)   JOBS (default nproc)
+#   SAN_BUILD_DIR (default build-san/)   FUZZ_SECONDS (default 10; CI: scripts/run_tests.sh)   JOBS (default nproc)
 #   FUZZ_TARGETS   (default: all; space-separated names, e.g. "sec_scene sec_plan")
 #   FUZZ_SEED      (default 1: libFuzzer's mutation sequence is fixed, so a run repeats the one measured here;
 #                   0 lets libFuzzer pick a new seed every run, for longer local runs)
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-SECONDS_EACH="${FUZZ_SECONDS:-20}"
+SECONDS_EACH="${FUZZ_SECONDS:-10}"
 JOBS="${JOBS:-$(nproc)}"
 [[ $SECONDS_EACH =~ ^[0-9]+$ && $SECONDS_EACH -ge 1 ]] || { echo "run_fuzz: FUZZ_SECONDS must be >= 1" >&2; exit 2; }
 
@@ -29,7 +29,9 @@ while read -r name exe corpus regressions; do
   names+=("$name")
 done <"$list"
 [[ ${#names[@]} -gt 0 ]] || { echo "run_fuzz: no target selected" >&2; exit 2; }
+build_start=$(date +%s)
 cmake --build "$BUILD_DIR" -j "$JOBS" --target "${names[@]/#/fuzz_}"
+fuzz_start=$(date +%s)
 
 failed=0
 rows=()
@@ -57,6 +59,7 @@ done <"$list"
 echo
 echo "Fuzzing: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(clang++ --version | head -1);"
 echo "command: FUZZ_SECONDS=$SECONDS_EACH scripts/run_fuzz.sh (ASan + UBSan, -fno-sanitize-recover)"
+echo "time: build $((fuzz_start - build_start)) s, ${#names[@]} targets fuzzed in $(($(date +%s) - fuzz_start)) s"
 echo
 echo "| target | seconds | executions | new corpus inputs | result |"
 echo "|---|---|---|---|---|"

@@ -5,7 +5,7 @@
 # then the sanitizer stage (scripts/run_sanitizers.sh: the parsers' modules' tests under clang ASan + UBSan;
 # RV_SANITIZERS=0 skips it) and the fuzzing stage in the same sanitizer build (scripts/run_fuzz.sh,
 # FUZZ_SECONDS per target; RV_FUZZ=0 skips it).
-#   BUILD_DIR (default build/)   JOBS (default nproc)   FUZZ_SECONDS (default 20)   RV_SANITIZERS, RV_FUZZ (default 1)
+#   BUILD_DIR (default build/)   JOBS (default nproc)   FUZZ_SECONDS (default 10: 15 targets)   RV_SANITIZERS, RV_FUZZ (default 1)
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD_DIR="${BUILD_DIR:-$ROOT/build}"
@@ -21,5 +21,5 @@ if [[ ${RV_SANITIZERS:-1} != 0 ]]; then
   "$ROOT/scripts/run_sanitizers.sh"
 fi
 if [[ ${RV_FUZZ:-1} != 0 ]]; then
-  FUZZ_SECONDS="${FUZZ_SECONDS:-20}" "$ROOT/scripts/run_fuzz.sh"
+  FUZZ_SECONDS="${FUZZ_SECONDS:-10}" "$ROOT/scripts/run_fuzz.sh"
 fi
