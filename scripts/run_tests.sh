@@ -5,7 +5,7 @@
 # then the sanitizer stage (scripts/run_sanitizers.sh: the parsers' modules' tests under clang ASan + UBSan;
 # RV_SANITIZERS=0 skips it) and the fuzzing stage in the same sanitizer build (scripts/run_fuzz.sh,
 # FUZZ_SECONDS per target; RV_FUZZ=0 skips it).
-#   BUILD_DIR (default build/)   JOBS (default nproc)   FUZZ_SECONDS (default 10: 15 targets)   RV_SANITIZERS, RV_FUZZ (default 1)
+#   BUILD_DIR (default build/)   JOBS (default nproc)   FUZZ_SECONDS (default 10: 14 targets)   RV_SANITIZERS, RV_FUZZ (default 1)
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD_DIR="${BUILD_DIR:-$ROOT/build}"
