@@ -90,21 +90,23 @@ EdgePreservingParams decodeRawParams(rvfuzz::ByteReader& in)
 }
 
 /** The reference's work for a case: for every value, every window covering it and each window's elements
-(window volume squared), plus the smoothing taps. */
+(window volume squared), the smoothing taps, and in the default mode with impulses the 3^n neighbours of each
+neighbour. */
 size_t referenceWork(const std::vector<int>& shape, int cn, const EdgePreservingParams& p)
 {
-    size_t total = (size_t)cn, window = 1, kernel = 1;
+    size_t total = (size_t)cn, window = 1, kernel = 1, neighbours = 1;
     for (int n : shape)
         if (n > 1)
-            total *= (size_t)n, window *= (size_t)p.windowSize[0], kernel *= (size_t)p.smoothingKernel;
-    return total * (window * window + kernel);
+            total *= (size_t)n, window *= (size_t)p.windowSize[0], kernel *= (size_t)p.smoothingKernel, neighbours *= 3;
+    const bool impulses = p.mode == cv::epf::EPF_MODE_DEFAULT && p.impulseFactor > 0;
+    return total * (window * window + kernel + (impulses ? neighbours * neighbours : 0));
 }
 
 /** Shrinks the window, the smoothing kernel and then the largest axis until the reference's work is at most
-4000 (about 0.1 s per case under the sanitizers; the plain reference runs about 40000 per second there). */
+60000 (about 0.2 s per case under the sanitizers: the plain reference does about 0.3 million a second there). */
 void boundReferenceWork(std::vector<int>& shape, int cn, EdgePreservingParams& p)
 {
-    while (referenceWork(shape, cn, p) > 4000) {
+    while (referenceWork(shape, cn, p) > 60000) {
         if (p.smoothingKernel > 1 && p.smoothingKernel >= p.windowSize[0])
             p.smoothingKernel -= 2;
         else if (p.windowSize[0] > 3)
@@ -133,8 +135,11 @@ double differenceFromReference(const cv::Mat& src, EdgePreservingParams p, doubl
     cv::epf::edgePreservingFilter(src, ours, p);
     if (ours.type() != src.type() || ours.size != src.size)
         rvfuzz::fail("epf output type or size differs from the input", cv::typeToString(src.type()));
+    const int64 start = cv::getTickCount();
     const cv::Mat ref = p.mode == cv::epf::EPF_MODE_THESIS ? opencv_test::epf_reference::thesis(src, p)
                                                            : opencv_test::epf_reference::defaultMode(src, p);
+    if (std::getenv("RVFUZZ_VERBOSE"))
+        std::fprintf(stderr, "epf case: reference %.3f s\n", (double)(cv::getTickCount() - start) / cv::getTickFrequency());
     return cv::norm(ours, ref, cv::NORM_INF);
 }
 
@@ -173,6 +178,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     if (raw) {
         const EdgePreservingParams p = decodeRawParams(in);
         const cv::Mat src = decodeData(in, shape, CV_MAKETYPE(depth, cn));
+        if (std::getenv("RVFUZZ_VERBOSE"))
+            std::fprintf(stderr, "epf raw case: type %s dims %d total %d mode %d windows %d (first %d) tau %g kernel %d "
+                         "sigma %g border %d shape %d impulse %g trust %d norm %d\n", cv::typeToString(src.type()).c_str(),
+                         src.dims, (int)src.total(), p.mode, (int)p.windowSize.size(), p.windowSize.empty() ? 0 : p.windowSize[0],
+                         p.threshold, p.smoothingKernel, p.smoothingSigma, p.borderType, p.windowShape, p.impulseFactor,
+                         p.trustExponent, p.distanceNorm);
         return rvfuzz::expectOnlyCvErrors([&] {
             cv::Mat dst;
             cv::epf::edgePreservingFilter(src, dst, p);
@@ -180,6 +191,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     }
     EdgePreservingParams p = decodeValidParams(in, depth, cn);
     boundReferenceWork(shape, cn, p);
+    if (std::getenv("RVFUZZ_VERBOSE"))
+        std::fprintf(stderr, "epf case: depth %d cn %d dims %d mode %d d %d kernel %d shape %d work %d\n", depth, cn,
+                     (int)shape.size(), p.mode, p.windowSize[0],
+                     p.smoothingKernel, p.windowShape, (int)referenceWork(shape, cn, p));
     try {
         compareWithReference(decodeData(in, shape, CV_MAKETYPE(depth, cn)), p);
     } catch (const cv::Exception& e) {

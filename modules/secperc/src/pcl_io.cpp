@@ -128,6 +128,73 @@ void checkPcdHeader(const std::string& filename)
     }
 }
 
+/** PCL 1.13's PLYReader asserts (aborts) on some headers it does not expect, e.g. colour properties on a vertex
+    element without x, y, z (fuzz/fuzz_secperc_cloud.cpp), so the header is checked here first: "ply", a known
+    format, elements with counts, properties with known types, and a vertex element that starts with x, y, z. */
+void checkPlyHeader(const std::string& filename)
+{
+    auto bad = [&](int lineNo, const std::string& what) {
+        CV_Error(cv::Error::StsBadArg, "PLY file " + filename + ":" + std::to_string(lineNo) + ": " + what);
+    };
+    static const std::set<std::string> types{"char", "uchar", "short", "ushort", "int", "uint", "float", "double",
+                                             "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"};
+    std::ifstream in(filename, std::ios::binary);
+    std::string line, element;
+    std::vector<std::string> vertexProperties;
+    bool format = false, vertex = false;
+    for (int lineNo = 1;; ++lineNo) {
+        if (lineNo > 256 || !std::getline(in, line))
+            bad(lineNo, "no end_header in the first 256 lines");
+        if (!line.empty() && line.back() == '\r')
+            line.pop_back();
+        std::istringstream ss(line);
+        std::vector<std::string> t;
+        for (std::string token; ss >> token;)
+            t.push_back(token);
+        if (lineNo == 1) {
+            if (t.size() != 1 || t[0] != "ply")
+                bad(lineNo, "the first line must be 'ply'");
+        } else if (t.empty() || t[0] == "comment" || t[0] == "obj_info") {
+        } else if (t[0] == "format") {
+            if (format || t.size() != 3 || t[2] != "1.0" ||
+                (t[1] != "ascii" && t[1] != "binary_little_endian" && t[1] != "binary_big_endian"))
+                bad(lineNo, "format must be ascii, binary_little_endian or binary_big_endian 1.0, once");
+            format = true;
+        } else if (t[0] == "element") {
+            if (t.size() != 3)
+                bad(lineNo, "element needs a name and a count");
+            char* end = nullptr;
+            const double count = std::strtod(t[2].c_str(), &end);
+            if (*end != '\0' || !(count >= 0) || count > 1e8 || count != std::floor(count))
+                bad(lineNo, "element count '" + t[2] + "' is not an integer from 0 to 10^8");
+            element = t[1];
+            if (element == "vertex") {
+                if (vertex)
+                    bad(lineNo, "a second vertex element");
+                vertex = true;
+            }
+        } else if (t[0] == "property") {
+            const bool list = t.size() == 5 && t[1] == "list" && types.count(t[2]) && types.count(t[3]);
+            if (element.empty() || !(list || (t.size() == 3 && types.count(t[1]))))
+                bad(lineNo, "property must be 'property TYPE NAME' or 'property list TYPE TYPE NAME' inside an element");
+            if (element == "vertex") {
+                if (list)
+                    bad(lineNo, "vertex properties must be scalars");
+                vertexProperties.push_back(t.back());
+            }
+        } else if (t[0] == "end_header") {
+            break;
+        } else {
+            bad(lineNo, "unknown header line '" + t[0] + "'");
+        }
+    }
+    if (!format || !vertex || vertexProperties.size() < 3 || vertexProperties[0] != "x" || vertexProperties[1] != "y" ||
+        vertexProperties[2] != "z")
+        bad(0, "needs a format line and a vertex element whose first properties are x, y, z");
+    if (std::set<std::string>(vertexProperties.begin(), vertexProperties.end()).size() != vertexProperties.size())
+        bad(0, "a vertex property is declared twice");
+}
+
 /** pcl::fromPCLPointCloud2 trusts the blob's sizes; a PLY file PCL read into an empty data buffer with 12 points
     made it read past the buffer (fuzz/fuzz_secperc_cloud.cpp). So: x, y, z fields inside a point, points inside
     a row, rows inside the data. */
@@ -158,6 +225,8 @@ RgbdFrame readWith(Reader& reader, const std::string& filename, const char* form
         CV_Error(cv::Error::StsBadArg, std::string(format) + " file has no " + format + " header: " + filename);
     if (std::string(format) == "PCD")
         checkPcdHeader(filename);
+    else
+        checkPlyHeader(filename);
     pcl::PCLPointCloud2 blob;
     Eigen::Vector4f origin;
     Eigen::Quaternionf orientation;
