@@ -14,6 +14,19 @@ std::string writeText(const std::string& text) {
     return path;
 }
 
+/** readSensorYaml refuses @p text with a cv::Exception naming the file and @p what. */
+void expectParseErrorNaming(const std::string& text, const std::string& what) {
+    const std::string path = writeText(text);
+    try {
+        readSensorYaml(path);
+        ADD_FAILURE() << "accepted a file with a bad " << what << ":\n" << text;
+    } catch (const cv::Exception& e) {
+        EXPECT_NE(e.err.find(path), std::string::npos) << e.err;
+        EXPECT_NE(e.err.find(what), std::string::npos) << e.err;
+    }
+    std::remove(path.c_str());
+}
+
 // imu0/sensor.yaml as published with the EuRoC MAV data set (no %YAML line, comments, multi-line data).
 const char* kEurocImu = R"(# General sensor definitions.
 sensor_type: imu
@@ -112,15 +125,7 @@ TEST(Omnidata_SensorYaml, rejectsMalformedFilesNamingFileAndKey) {
         {"T_BS: [unclosed\n", "file"},
     };
     for (const auto& c : cases) {
-        const std::string path = writeText(c.first);
-        try {
-            readSensorYaml(path);
-            ADD_FAILURE() << "accepted a file with a bad " << c.second;
-        } catch (const cv::Exception& e) {
-            EXPECT_NE(e.err.find(path), std::string::npos) << e.err;
-            EXPECT_NE(e.err.find(c.second), std::string::npos) << e.err;
-        }
-        std::remove(path.c_str());
+        expectParseErrorNaming(c.first, c.second);
     }
 }
 
@@ -136,15 +141,7 @@ TEST(Omnidata_SensorYaml, malformed_yaml_is_a_parse_error_naming_the_line) {
         {std::string(kEurocImu) + "resolution: [1e300, 480]\n", "resolution"},  // would not fit an int
     };
     for (const auto& c : cases) {
-        const std::string path = writeText(c.first);
-        try {
-            readSensorYaml(path);
-            ADD_FAILURE() << "accepted " << c.first;
-        } catch (const cv::Exception& e) {
-            EXPECT_NE(e.err.find(path), std::string::npos) << e.err;
-            EXPECT_NE(e.err.find(c.second), std::string::npos) << e.err;
-        }
-        std::remove(path.c_str());
+        expectParseErrorNaming(c.first, c.second);
     }
 }
 
