@@ -14,6 +14,19 @@ std::string writeText(const std::string& text) {
     return path;
 }
 
+/** readSensorYaml refuses @p text with a cv::Exception naming the file and @p what. */
+void expectParseErrorNaming(const std::string& text, const std::string& what) {
+    const std::string path = writeText(text);
+    try {
+        readSensorYaml(path);
+        ADD_FAILURE() << "accepted a file with a bad " << what << ":\n" << text;
+    } catch (const cv::Exception& e) {
+        EXPECT_NE(e.err.find(path), std::string::npos) << e.err;
+        EXPECT_NE(e.err.find(what), std::string::npos) << e.err;
+    }
+    std::remove(path.c_str());
+}
+
 // imu0/sensor.yaml as published with the EuRoC MAV data set (no %YAML line, comments, multi-line data).
 const char* kEurocImu = R"(# General sensor definitions.
 sensor_type: imu
@@ -112,15 +125,23 @@ TEST(Omnidata_SensorYaml, rejects_malformed_files_naming_file_and_key) {
         {"T_BS: [unclosed\n", "file"},
     };
     for (const auto& c : cases) {
-        const std::string path = writeText(c.first);
-        try {
-            readSensorYaml(path);
-            ADD_FAILURE() << "accepted a file with a bad " << c.second;
-        } catch (const cv::Exception& e) {
-            EXPECT_NE(e.err.find(path), std::string::npos) << e.err;
-            EXPECT_NE(e.err.find(c.second), std::string::npos) << e.err;
-        }
-        std::remove(path.c_str());
+        expectParseErrorNaming(c.first, c.second);
+    }
+}
+
+// readSensorYaml reads its subset itself: OpenCV 4.6's YAML parser hangs or terminates the program on some of
+// these (fuzz/fuzz_omnidata_sensor_yaml.cpp; fuzz/regressions/omnidata_sensor_yaml/).
+TEST(Omnidata_SensorYaml, malformed_yaml_is_a_parse_error_naming_the_line) {
+    const std::pair<std::string, std::string> cases[] = {
+        {" x: 0\n- a-\n \n", "line 1"},  // indentation without a block
+        {std::string("sensor_type: imu\n\0\xff", 19), "control character"},
+        {"T_BS:\n  data:\n    cols: 4\n", "line 2"},  // nested blocks
+        {"rate_hz: 1\nrate_hz: 2\n", "line 2"},       // duplicate key
+        {"T_BS: [1, 2\n", "unclosed '['"},
+        {std::string(kEurocImu) + "resolution: [1e300, 480]\n", "resolution"},  // would not fit an int
+    };
+    for (const auto& c : cases) {
+        expectParseErrorNaming(c.first, c.second);
     }
 }
 
