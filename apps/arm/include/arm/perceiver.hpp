@@ -1,0 +1,80 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// ScenePerceiver: one RGB-D frame -> cv::secperc perception -> the named cv::sec scene the planner needs.
+#ifndef RV_ARM_PERCEIVER_HPP
+#define RV_ARM_PERCEIVER_HPP
+
+#include <opencv2/sec/scene.hpp>
+#include <opencv2/secperc/frame_io.hpp>
+#include <opencv2/secperc/pipeline.hpp>
+#include <opencv2/secperc/renderer.hpp>
+
+#include <string>
+#include <vector>
+
+namespace rv {
+namespace arm {
+
+/** @brief An object the arm can recognise: its name, its colour (BGR) and its property words. This is the
+arm's object knowledge (a recognition database), not the world's state: no pose, no relation. */
+struct ObjectModel {
+    std::string name;                     //!< cv::sec name
+    cv::Vec3b colour;                     //!< BGR surface colour
+    std::vector<std::string> properties;  //!< symbolic-layer words
+};
+
+/** @brief What the arm knows about one perceived object (world frame, metres). */
+struct PerceivedObject {
+    bool seen = false;                //!< a segment of this object's colour was found
+    std::vector<cv::Vec3f> points;    //!< its measured points
+    cv::Vec3d centroid;               //!< mean of the points
+    cv::Vec3d top;                    //!< mean of the points within 1 cm of its highest point
+    double radius = 0;                //!< footprint radius around centroid (x, y) seen from above
+    int pixels = 0;                   //!< image pixels of its segments
+};
+
+/** @brief One perceived frame: the named scene, the objects' geometry and the overlay labels. */
+struct Perception {
+    cv::sec::Scene scene;                  //!< names of the request in order, A for objects not seen
+    std::vector<PerceivedObject> objects;  //!< per scene object
+    cv::Mat labels;                        //!< CV_32S: 1 + scene object id per pixel, 0 = none (hand, unknown)
+    cv::sec::SemanticEventMatrix raw;      //!< the pipeline's own SEM (its ids, hand included)
+    int unmatchedSegments = 0;             //!< perceived objects whose colour matched no requested model
+    double milliseconds = 0;               //!< wall time of perceive()
+};
+
+/** @brief Runs cv::secperc::SecPerception on a single frame of a static scene (tracker confirmation and touching
+duration set to one frame, a fresh pipeline per call, so nothing is carried between frames) and names the segments
+by colour: a segment is the model of nearest chromaticity (b, g, r) / (b + g + r) within `chromaTolerance`;
+several segments of one model are one object (an over-segmentation), its relations the union of theirs. */
+class ScenePerceiver {
+public:
+    /** @brief Perceiver for @p models (the first one must be the support, "table"); CV_Error(StsBadArg) if empty,
+    if names repeat or if two models' chromaticities are closer than @p chromaTolerance. */
+    ScenePerceiver(const std::vector<ObjectModel>& models, const cv::secperc::PerceptionParams& params,
+                   double chromaTolerance = 0.05);
+    /** @brief Perceives @p frame taken from @p view (its pose is the calibrated camera pose). The scene holds the
+    objects @p names in that order (names must be models; the first must be the support); CV_Error(StsBadArg)
+    on a bad frame or an unknown name. */
+    Perception perceive(const cv::secperc::RgbdFrame& frame, const cv::secperc::RenderView& view,
+                        const std::vector<std::string>& names) const;
+    /** @brief The models. */
+    const std::vector<ObjectModel>& models() const { return models_; }
+    /** @brief Index of model @p name, -1 if none. */
+    int model(const std::string& name) const;
+
+private:
+    std::vector<ObjectModel> models_;
+    cv::secperc::PerceptionParams params_;
+    double chromaTolerance_;
+};
+
+/** @brief The chromaticity (b, g, r) / (b + g + r) of a BGR colour. */
+cv::Vec3d chromaticity(const cv::Vec3d& bgr);
+
+/** @brief The RGB-D frame of a rendering (points in the camera frame from the depth image). */
+cv::secperc::RgbdFrame frameOf(const cv::secperc::RenderedFrame& rendered, const cv::secperc::PinholeCamera& camera);
+
+}  // namespace arm
+}  // namespace rv
+
+#endif

@@ -1,0 +1,187 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// ScenePerceiver: SecPerception on one frame, segments named by colour (see perceiver.hpp).
+#include "arm/perceiver.hpp"
+
+#include <opencv2/secperc/camera.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace rv {
+namespace arm {
+
+cv::Vec3d chromaticity(const cv::Vec3d& bgr)
+{
+    const double sum = bgr[0] + bgr[1] + bgr[2];
+    return sum > 1e-9 ? bgr / sum : cv::Vec3d(1.0 / 3, 1.0 / 3, 1.0 / 3);
+}
+
+cv::secperc::RgbdFrame frameOf(const cv::secperc::RenderedFrame& rendered, const cv::secperc::PinholeCamera& camera)
+{
+    cv::secperc::RgbdFrame f;
+    f.points = cv::secperc::depthToPoints(rendered.depth, camera);
+    f.colour = rendered.colour;
+    return f;
+}
+
+ScenePerceiver::ScenePerceiver(const std::vector<ObjectModel>& models, const cv::secperc::PerceptionParams& params,
+                               double chromaTolerance)
+    : models_(models), params_(params), chromaTolerance_(chromaTolerance)
+{
+    if (models_.empty())
+        CV_Error(cv::Error::StsBadArg, "ScenePerceiver: models is empty (the support comes first)");
+    CV_CheckGT(chromaTolerance, 0.0, "ScenePerceiver: chromaTolerance");
+    // one static frame per call: an object is confirmed and its relations accepted in that frame
+    params_.tracker.confirmFrames = 1;
+    params_.touching.minDuration = 1;
+    std::set<std::string> names;
+    for (size_t i = 0; i < models_.size(); ++i) {
+        if (!names.insert(models_[i].name).second)
+            CV_Error(cv::Error::StsBadArg, "ScenePerceiver: models: '" + models_[i].name + "' is given twice");
+        for (size_t j = 1; j < i; ++j)
+            if (i > 0 && cv::norm(chromaticity(models_[i].colour) - chromaticity(models_[j].colour)) < chromaTolerance_)
+                CV_Error(cv::Error::StsBadArg, "ScenePerceiver: models '" + models_[i].name + "' and '" + models_[j].name +
+                                                   "' have colours too alike to tell apart");
+    }
+}
+
+int ScenePerceiver::model(const std::string& name) const
+{
+    for (size_t i = 0; i < models_.size(); ++i)
+        if (models_[i].name == name)
+            return (int)i;
+    return -1;
+}
+
+namespace {
+
+/** Mean BGR colour of the pixels of every pipeline object (index = pipeline id). */
+std::vector<cv::Vec3d> meanColours(const cv::Mat& objects, const cv::Mat& colour, int count, std::vector<int>& pixels)
+{
+    std::vector<cv::Vec3d> sum(count, cv::Vec3d(0, 0, 0));
+    pixels.assign(count, 0);
+    for (int v = 0; v < objects.rows; ++v)
+        for (int u = 0; u < objects.cols; ++u) {
+            const int id = objects.at<int>(v, u) - 1;
+            if (id < 0 || id >= count)
+                continue;
+            const cv::Vec3b c = colour.at<cv::Vec3b>(v, u);
+            sum[id] += cv::Vec3d(c[0], c[1], c[2]);
+            ++pixels[id];
+        }
+    for (int i = 0; i < count; ++i)
+        if (pixels[i] > 0)
+            sum[i] /= pixels[i];
+    return sum;
+}
+
+void describeGeometry(PerceivedObject& o)
+{
+    if (o.points.empty())
+        return;
+    cv::Vec3d sum(0, 0, 0);
+    double zMax = -1e9;
+    for (const cv::Vec3f& p : o.points) {
+        sum += cv::Vec3d(p);
+        zMax = std::max(zMax, (double)p[2]);
+    }
+    o.centroid = sum / (double)o.points.size();
+    cv::Vec3d top(0, 0, 0);
+    int n = 0;
+    for (const cv::Vec3f& p : o.points) {
+        o.radius = std::max(o.radius, std::hypot(p[0] - o.centroid[0], p[1] - o.centroid[1]));
+        if (p[2] > zMax - 0.01) {
+            top += cv::Vec3d(p);
+            ++n;
+        }
+    }
+    o.top = top / std::max(1, n);
+}
+
+}  // namespace
+
+Perception ScenePerceiver::perceive(const cv::secperc::RgbdFrame& frame, const cv::secperc::RenderView& view,
+                                    const std::vector<std::string>& names) const
+{
+    const int64 start = cv::getTickCount();
+    if (names.empty() || model(names[0]) != 0)
+        CV_Error(cv::Error::StsBadArg, "ScenePerceiver::perceive: names must start with the support '" + models_[0].name + "'");
+    std::vector<int> modelOf;  // scene object -> model
+    for (const std::string& n : names) {
+        const int m = model(n);
+        if (m < 0)
+            CV_Error(cv::Error::StsBadArg, "ScenePerceiver::perceive: names: '" + n + "' is no known object");
+        modelOf.push_back(m);
+    }
+    cv::secperc::SecPerception pipeline(params_);
+    const cv::secperc::FrameResult fr = pipeline.process(frame);
+    Perception out;
+    out.raw = fr.sem;
+    const int count = fr.sem.size();
+    std::vector<int> pixels;
+    const std::vector<cv::Vec3d> colours = meanColours(fr.objects, frame.colour, count, pixels);
+
+    // pipeline id -> scene object (-1: the hand or no requested model of that colour)
+    std::vector<int> sceneOf(count, -1);
+    sceneOf[0] = 0;
+    for (int id = 1; id < count; ++id) {
+        if (id == pipeline.hand() || pixels[id] == 0)
+            continue;
+        double best = chromaTolerance_;
+        for (size_t s = 1; s < names.size(); ++s) {
+            const double d = cv::norm(chromaticity(colours[id]) - chromaticity(models_[modelOf[s]].colour));
+            if (d < best) {
+                best = d;
+                sceneOf[id] = (int)s;
+            }
+        }
+        out.unmatchedSegments += sceneOf[id] < 0;
+    }
+
+    const int n = (int)names.size();
+    out.objects.assign(n, PerceivedObject());
+    out.labels = cv::Mat::zeros(fr.objects.size(), CV_32SC1);
+    for (int v = 0; v < fr.objects.rows; ++v)
+        for (int u = 0; u < fr.objects.cols; ++u) {
+            const int id = fr.objects.at<int>(v, u) - 1;
+            if (id < 0 || id >= count || sceneOf[id] < 0)
+                continue;
+            const int s = sceneOf[id];
+            out.labels.at<int>(v, u) = s + 1;
+            const cv::Vec3f& p = frame.points.at<cv::Vec3f>(v, u);
+            if (std::isfinite(p[2]))
+                out.objects[s].points.push_back(cv::Vec3f(view.rotation * cv::Vec3d(p) + view.position));
+            ++out.objects[s].pixels;
+        }
+    for (PerceivedObject& o : out.objects) {
+        o.seen = !o.points.empty();
+        describeGeometry(o);
+    }
+
+    out.scene.sem = cv::sec::SemanticEventMatrix(n, cv::sec::REL_NOT_TOUCHING);
+    for (int s = 0; s < n; ++s) {
+        cv::sec::Object o;
+        o.id = s;
+        o.name = names[s];
+        o.properties = models_[modelOf[s]].properties;
+        out.scene.objects.push_back(o);
+    }
+    out.scene.supports = {0};
+    out.objects[0].seen = true;
+    for (int a = 0; a < count; ++a)
+        for (int b = a + 1; b < count; ++b)
+            if (sceneOf[a] >= 0 && sceneOf[b] >= 0 && sceneOf[a] != sceneOf[b] && fr.sem.at(a, b) == cv::sec::REL_TOUCHING)
+                out.scene.sem.set(sceneOf[a], sceneOf[b], cv::sec::REL_TOUCHING);
+    for (int s = 1; s < n; ++s)
+        if (!out.objects[s].seen)
+            for (int t = 0; t < n; ++t)
+                if (t != s)
+                    out.scene.sem.set(s, t, cv::sec::REL_ABSENT);
+    out.scene.touchingList = false;
+    out.milliseconds = (cv::getTickCount() - start) * 1000.0 / cv::getTickFrequency();
+    return out;
+}
+
+}  // namespace arm
+}  // namespace rv

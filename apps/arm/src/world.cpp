@@ -1,0 +1,551 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// ArmWorld: primitives with physical checks on the tabletop scene (see world.hpp).
+#include "arm/world.hpp"
+
+#include <opencv2/secperc/primitives.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace rv {
+namespace arm {
+
+using cv::secperc::Primitive;
+using cv::secperc::SceneObject;
+
+namespace {
+
+cv::Vec3d unit(const cv::Vec3d& v, const char* what)
+{
+    const double n = cv::norm(v);
+    if (!(n > 1e-9) || !std::isfinite(n))
+        CV_Error(cv::Error::StsBadArg, std::string("ArmWorld: ") + what + " must be a non-zero finite direction");
+    return v / n;
+}
+
+std::string point(const cv::Vec3d& p)
+{
+    std::ostringstream s;
+    s.precision(3);
+    s << "(" << p[0] << ", " << p[1] << ", " << p[2] << ")";
+    return s.str();
+}
+
+/** Rotation whose local z axis is @p d (unit). */
+cv::Matx33d frameAlong(const cv::Vec3d& d)
+{
+    const cv::Vec3d helper = std::abs(d[2]) < 0.9 ? cv::Vec3d(0, 0, 1) : cv::Vec3d(1, 0, 0);
+    const cv::Vec3d u = cv::normalize(helper.cross(d));
+    const cv::Vec3d v = d.cross(u);
+    return cv::Matx33d(u[0], v[0], d[0], u[1], v[1], d[1], u[2], v[2], d[2]);
+}
+
+/** True if a point (x, y) lies inside the solid's outline seen from above. */
+bool coversXY(const Primitive& p, const cv::Vec2d& xy)
+{
+    const cv::Vec3d local = p.rotation.t() * (cv::Vec3d(xy[0], xy[1], p.centre[2]) - p.centre);
+    if (p.shape == cv::secperc::SHAPE_BOX)
+        return std::abs(local[0]) <= p.size[0] && std::abs(local[1]) <= p.size[1];
+    return std::hypot(local[0], local[1]) <= p.size[0];
+}
+
+/** Deepest penetration of @p a's surface into @p b (0 if none), from surface samples. */
+double penetration(const Primitive& a, const Primitive& b, int samples)
+{
+    double deepest = 0;
+    for (const cv::Vec3d& s : a.surfaceSamples(samples))
+        deepest = std::max(deepest, -b.signedDistance(s));
+    return deepest;
+}
+
+void translate(Primitive& p, const cv::Vec3d& by) { p.centre += by; }
+
+}  // namespace
+
+PrimitiveResult PrimitiveResult::failure(const std::string& why, bool collided)
+{
+    PrimitiveResult r;
+    r.ok = false;
+    r.collision = collided;
+    r.reason = why;
+    return r;
+}
+
+double extentAlong(const Primitive& p, const cv::Vec3d& d)
+{
+    const cv::Vec3d l = p.rotation.t() * d;
+    switch (p.shape) {
+    case cv::secperc::SHAPE_BOX:
+        return std::abs(l[0]) * p.size[0] + std::abs(l[1]) * p.size[1] + std::abs(l[2]) * p.size[2];
+    case cv::secperc::SHAPE_CYLINDER:
+        return p.size[0] * std::hypot(l[0], l[1]) + p.size[2] * std::abs(l[2]);
+    case cv::secperc::SHAPE_SPHERE:
+        return p.size[0];
+    default:
+        return p.size[0] + p.size[2] * std::abs(l[2]);
+    }
+}
+
+double footprintRadius(const Primitive& p)
+{
+    return p.shape == cv::secperc::SHAPE_BOX ? std::hypot(p.size[0], p.size[1]) : p.size[0];
+}
+
+ArmWorld::ArmWorld(const cv::secperc::TabletopScene& scene, const ArmWorldParams& params,
+                   const std::map<std::string, std::vector<std::string>>& properties,
+                   const std::map<std::string, cv::Vec3b>& pieceColours)
+    : scene_(scene), params_(params), properties_(properties), pieceColours_(pieceColours)
+{
+    if (scene_.objects.empty() || !scene_.objects[0].support)
+        CV_Error(cv::Error::StsBadArg, "ArmWorld: scene: the first object must be the support (table)");
+    hand_ = scene_.hand();
+    if (hand_ < 0)
+        CV_Error(cv::Error::StsBadArg, "ArmWorld: scene: no hand (gripper) object");
+    CV_CheckGT(params_.gripperRadius, 0.0, "ArmWorld: params.gripperRadius");
+    CV_CheckGT(params_.approachReach, 0.0, "ArmWorld: params.approachReach");
+    CV_CheckGT(params_.graspTolerance, 0.0, "ArmWorld: params.graspTolerance");
+    CV_CheckGE(params_.sweepSamples, 50, "ArmWorld: params.sweepSamples");
+    parkedGripper_ = scene_.objects[hand_].solid;
+}
+
+int ArmWorld::require(const std::string& name) const
+{
+    const int i = scene_.find(name);
+    if (i < 0)
+        CV_Error(cv::Error::StsBadArg, "ArmWorld: unknown object '" + name + "'");
+    return i;
+}
+
+cv::sec::Scene ArmWorld::trueSecScene() const
+{
+    cv::sec::Scene s = scene_.toSecScene(false, params_.contact);
+    for (cv::sec::Object& o : s.objects) {
+        auto it = properties_.find(o.name);
+        if (it != properties_.end())
+            o.properties = it->second;
+    }
+    return s;
+}
+
+int ArmWorld::objectNear(const cv::Vec3d& at, double* distance) const
+{
+    int best = -1;
+    double bestDistance = 1e9;
+    for (int i = 0; i < (int)scene_.objects.size(); ++i) {
+        const SceneObject& o = scene_.objects[i];
+        if (o.support || o.hand || !o.solid.visible || i == held_)
+            continue;
+        const double d = std::max(0.0, o.solid.signedDistance(at));
+        if (d < bestDistance) {
+            bestDistance = d;
+            best = i;
+        }
+    }
+    if (distance)
+        *distance = best < 0 ? -1 : bestDistance;
+    return best;
+}
+
+bool ArmWorld::sweepCollides(const Primitive& mover, const cv::Vec3d& direction, double reach,
+                             const std::vector<int>& ignore, std::string* with) const
+{
+    // The solid is moved in steps smaller than any solid here (5 mm) and must not enter another one at any
+    // step (1 mm tolerance): sliding along a touching face is free, moving into a neighbour is not.
+    const cv::Vec3d d = unit(direction, "direction");
+    const int steps = std::max(1, (int)std::ceil(reach / 0.005));
+    const std::vector<cv::Vec3d> samples = mover.surfaceSamples(params_.sweepSamples);
+    for (int i = 0; i < (int)scene_.objects.size(); ++i) {
+        const SceneObject& o = scene_.objects[i];
+        if (o.hand || !o.solid.visible || std::find(ignore.begin(), ignore.end(), i) != ignore.end())
+            continue;
+        const std::vector<cv::Vec3d> theirs = o.solid.surfaceSamples(params_.sweepSamples);
+        bool hit = false;
+        for (int k = 0; k <= steps && !hit; ++k) {
+            const cv::Vec3d by = d * (reach * k / steps);
+            Primitive moved = mover;
+            moved.centre += by;
+            for (size_t j = 0; j < samples.size() && !hit; ++j)
+                hit = o.solid.signedDistance(samples[j] + by) < -0.001;
+            for (size_t j = 0; j < theirs.size() && !hit; ++j)
+                hit = moved.signedDistance(theirs[j]) < -0.001;
+        }
+        if (hit) {
+            if (with)
+                *with = o.name;
+            return true;
+        }
+    }
+    return false;
+}
+
+Primitive ArmWorld::gripperAt(int object, const cv::Vec3d& approach) const
+{
+    Primitive g = parkedGripper_;
+    g.shape = cv::secperc::SHAPE_CAPSULE;
+    g.size = cv::Vec3d(params_.gripperRadius, 0, params_.gripperHalfLength);
+    g.rotation = frameAlong(approach);
+    const Primitive& target = scene_.objects[object].solid;
+    g.centre = target.centre + approach * (extentAlong(target, approach) + params_.gripperRadius +
+                                           params_.gripperHalfLength + 0.001);
+    return g;
+}
+
+std::vector<int> ArmWorld::supportsOf(int object) const
+{
+    std::vector<int> below;
+    const Primitive& p = scene_.objects[object].solid;
+    for (int i = 0; i < (int)scene_.objects.size(); ++i) {
+        const Primitive& q = scene_.objects[i].solid;
+        if (i == object || scene_.objects[i].hand || !q.visible)
+            continue;
+        if (std::abs(q.zRange()[1] - p.zRange()[0]) < params_.contact &&
+            cv::secperc::primitiveDistance(p, q, params_.sweepSamples) < params_.contact)
+            below.push_back(i);
+    }
+    return below;
+}
+
+PrimitiveResult ArmWorld::grasp(const cv::Vec3d& at, const cv::Vec3d& approach)
+{
+    const cv::Vec3d d = unit(approach, "approach");
+    if (held_ >= 0)
+        return PrimitiveResult::failure("grasp: the gripper already holds " + scene_.objects[held_].name);
+    double distance = 0;
+    const int object = objectNear(at, &distance);
+    if (object < 0 || distance > params_.graspTolerance)
+        return PrimitiveResult::failure("grasp: no object at " + point(at));
+    const Primitive g = gripperAt(object, d);
+    std::string with;
+    if (sweepCollides(g, d, params_.approachReach, {object}, &with))
+        return PrimitiveResult::failure("grasp " + scene_.objects[object].name + ": the gripper's approach " +
+                                            point(d) + " collides with " + with, true);
+    scene_.objects[hand_].solid = g;
+    PrimitiveResult r;
+    r.object = object;
+    if (slipNext_) {  // the fingers close on nothing: the arm is not told (it sees it in the next frame)
+        slipNext_ = false;
+        slipped_ = true;
+        return r;
+    }
+    held_ = object;
+    heldApproach_ = d;
+    return r;
+}
+
+PrimitiveResult ArmWorld::lift(const cv::Vec3d& direction)
+{
+    const cv::Vec3d d = unit(direction, "direction");
+    if (held_ < 0)
+        return slipped_ ? PrimitiveResult() : PrimitiveResult::failure("lift: the gripper holds nothing");
+    std::vector<int> ignore{held_};
+    if (d[2] > -0.1)
+        for (int s : supportsOf(held_))
+            ignore.push_back(s);
+    std::string with;
+    Primitive& object = scene_.objects[held_].solid;
+    const Primitive& gripper = scene_.objects[hand_].solid;
+    if (sweepCollides(object, d, params_.approachReach, ignore, &with) ||
+        sweepCollides(gripper, d, params_.approachReach, ignore, &with)) {
+        const std::string name = scene_.objects[held_].name;
+        held_ = -1;
+        park();
+        return PrimitiveResult::failure("lift " + name + " along " + point(d) + ": collides with " + with, true);
+    }
+    translate(object, d * params_.approachReach);
+    translate(scene_.objects[hand_].solid, d * params_.approachReach);
+    PrimitiveResult r;
+    r.object = held_;
+    return r;
+}
+
+PrimitiveResult ArmWorld::move(const cv::Vec3d& target)
+{
+    if (held_ < 0)
+        return slipped_ ? PrimitiveResult() : PrimitiveResult::failure("move: the gripper holds nothing");
+    double top = 0;
+    for (int i = 0; i < (int)scene_.objects.size(); ++i)
+        if (i != held_ && i != hand_ && scene_.objects[i].solid.visible)
+            top = std::max(top, scene_.objects[i].solid.zRange()[1]);
+    Primitive& object = scene_.objects[held_].solid;
+    const double clearance = top + 0.05 - object.zRange()[0];
+    const cv::Vec3d by(target[0] - object.centre[0], target[1] - object.centre[1], std::max(0.0, clearance));
+    translate(object, by);
+    translate(scene_.objects[hand_].solid, by);
+    PrimitiveResult r;
+    r.object = held_;
+    return r;
+}
+
+cv::Vec2d ArmWorld::freeSpotOnTop(int support, int object) const
+{
+    // the point of the support's outline farthest from the objects already resting on it
+    const Primitive& base = scene_.objects[support].solid;
+    const double r = footprintRadius(base);
+    cv::Vec2d best(base.centre[0], base.centre[1]);
+    double bestClearance = -1e9;
+    for (double x = -r; x <= r; x += 0.005)
+        for (double y = -r; y <= r; y += 0.005) {
+            const cv::Vec2d c(base.centre[0] + x, base.centre[1] + y);
+            if (!coversXY(base, c))
+                continue;
+            double clearance = 1e9;
+            for (int i = 0; i < (int)scene_.objects.size(); ++i) {
+                const Primitive& o = scene_.objects[i].solid;
+                if (i == support || i == object || scene_.objects[i].hand || !o.visible ||
+                    std::abs(o.zRange()[0] - base.zRange()[1]) > params_.contact)
+                    continue;
+                clearance = std::min(clearance, std::hypot(o.centre[0] - c[0], o.centre[1] - c[1]) - footprintRadius(o));
+            }
+            clearance = std::min(clearance, 1.0) - 1e-3 * std::hypot(x, y);  // ties: nearer the centre
+            if (clearance > bestClearance) {
+                bestClearance = clearance;
+                best = c;
+            }
+        }
+    return best;
+}
+
+double ArmWorld::restHeight(int object, const cv::Vec2d& xy, int* below) const
+{
+    double top = -1e9;
+    *below = -1;
+    for (int i = 0; i < (int)scene_.objects.size(); ++i) {
+        const SceneObject& o = scene_.objects[i];
+        if (i == object || o.hand || !o.solid.visible || !coversXY(o.solid, xy))
+            continue;
+        if (o.solid.zRange()[1] > top) {
+            top = o.solid.zRange()[1];
+            *below = i;
+        }
+    }
+    return top;
+}
+
+void ArmWorld::settle(int object, const cv::Vec2d& xy)
+{
+    Primitive& p = scene_.objects[object].solid;
+    int below = -1;
+    const double top = restHeight(object, xy, &below);
+    if (below < 0)
+        CV_Error(cv::Error::StsBadArg, "ArmWorld: " + scene_.objects[object].name + " would fall off the table at " +
+                                           point(cv::Vec3d(xy[0], xy[1], 0)));
+    p.centre = cv::Vec3d(xy[0], xy[1], p.centre[2] + top - p.zRange()[0]);
+}
+
+PrimitiveResult ArmWorld::place(const cv::Vec3d& target)
+{
+    if (held_ < 0)
+        return slipped_ ? releaseSlip() : PrimitiveResult::failure("place: the gripper holds nothing");
+    const int object = held_;
+    int below = -1;
+    const cv::Vec2d xy(target[0], target[1]);
+    restHeight(object, xy, &below);
+    if (below < 0)
+        return PrimitiveResult::failure("place " + scene_.objects[object].name + ": nothing to rest on at " + point(target));
+    const Primitive before = scene_.objects[object].solid;
+    settle(object, xy);
+    for (int i = 0; i < (int)scene_.objects.size(); ++i) {
+        const SceneObject& o = scene_.objects[i];
+        if (i == object || o.hand || !o.solid.visible)
+            continue;
+        if (penetration(scene_.objects[object].solid, o.solid, params_.sweepSamples) > 0.002 ||
+            penetration(o.solid, scene_.objects[object].solid, params_.sweepSamples) > 0.002) {
+            scene_.objects[object].solid = before;  // still held above the spot
+            return PrimitiveResult::failure("place " + scene_.objects[object].name + " at " + point(target) +
+                                                ": no room, it would run into " + o.name, true);
+        }
+    }
+    held_ = -1;
+    park();
+    PrimitiveResult r;
+    r.object = below;
+    return r;
+}
+
+PrimitiveResult ArmWorld::releaseSlip()
+{
+    slipped_ = false;
+    park();
+    return PrimitiveResult();
+}
+
+PrimitiveResult ArmWorld::push(const cv::Vec3d& at, const cv::Vec3d& direction)
+{
+    const cv::Vec3d d = unit(cv::Vec3d(direction[0], direction[1], 0), "push direction (horizontal part)");
+    if (held_ >= 0)
+        return PrimitiveResult::failure("push: the gripper holds " + scene_.objects[held_].name);
+    double distance = 0;
+    const int object = objectNear(at, &distance);
+    if (object < 0 || distance > params_.graspTolerance)
+        return PrimitiveResult::failure("push: no object at " + point(at));
+    std::vector<int> ignore = supportsOf(object);
+    ignore.push_back(object);
+    const Primitive g = gripperAt(object, -d);
+    std::string with;
+    if (sweepCollides(g, -d, params_.approachReach, ignore, &with))
+        return PrimitiveResult::failure("push " + scene_.objects[object].name + ": the gripper's approach from " +
+                                            point(-d) + " collides with " + with, true);
+    scene_.objects[hand_].solid = g;
+    const std::string name = scene_.objects[object].name;
+    double travelled = 0;
+    for (int iteration = 0; iteration < 60; ++iteration) {
+        double gap = 1e9;
+        int nearest = -1;
+        for (int i = 0; i < (int)scene_.objects.size(); ++i) {
+            const SceneObject& o = scene_.objects[i];
+            if (o.hand || !o.solid.visible || std::find(ignore.begin(), ignore.end(), i) != ignore.end())
+                continue;
+            const double gi = cv::secperc::primitiveDistance(scene_.objects[object].solid, o.solid, params_.sweepSamples);
+            if (gi < gap) {
+                gap = gi;
+                nearest = i;
+            }
+        }
+        if (nearest >= 0 && gap < params_.pushStop) {
+            park();
+            PrimitiveResult r;
+            r.object = nearest;
+            return r;
+        }
+        // conservative advancement: never farther than the (sampled) gap, so convex solids do not interpenetrate
+        const double step = std::min(0.8 * (gap - 0.5 * params_.pushStop), params_.maxPush - travelled);
+        if (step <= 1e-5)
+            break;
+        translate(scene_.objects[object].solid, d * step);
+        translate(scene_.objects[hand_].solid, d * step);
+        travelled += step;
+    }
+    park();
+    return PrimitiveResult::failure("push " + name + ": touched nothing within " + std::to_string(params_.maxPush) + " m");
+}
+
+PrimitiveResult ArmWorld::pour(const cv::Vec3d& vesselAt, const cv::Vec3d& containerAt, const cv::Vec3d& approach)
+{
+    PrimitiveResult g = grasp(vesselAt, approach);
+    if (!g.ok)
+        return g;
+    const Primitive home = scene_.objects[g.object].solid;
+    PrimitiveResult l = lift(approach);
+    if (!l.ok)
+        return l;
+    double distance = 0;
+    const int container = objectNear(containerAt, &distance);
+    if (held_ >= 0 && (container < 0 || distance > params_.graspTolerance)) {
+        scene_.objects[held_].solid = home;
+        held_ = -1;
+        park();
+        return PrimitiveResult::failure("pour: no container at " + point(containerAt));
+    }
+    if (held_ >= 0) {
+        move(containerAt);
+        int load = -1;
+        for (int i = 0; i < (int)scene_.objects.size() && load < 0; ++i)
+            if (!scene_.objects[i].solid.visible && !scene_.objects[i].hand)
+                load = i;
+        scene_.objects[held_].solid = home;  // poured, then back where it stood
+        held_ = -1;
+        if (load >= 0) {
+            scene_.objects[load].solid.visible = true;
+            settle(load, freeSpotOnTop(container, load));
+        }
+    }
+    slipped_ = false;
+    park();
+    PrimitiveResult r;
+    r.object = container;
+    return r;
+}
+
+PrimitiveResult ArmWorld::cut(const cv::Vec3d& objectAt, const cv::Vec3d& toolAt, const cv::Vec3d& approach)
+{
+    PrimitiveResult g = grasp(toolAt, approach);
+    if (!g.ok)
+        return g;
+    const Primitive home = scene_.objects[g.object].solid;
+    const int tool = g.object;
+    PrimitiveResult l = lift(approach);
+    if (!l.ok)
+        return l;
+    if (held_ < 0) {  // the tool slipped: nothing is cut
+        slipped_ = false;
+        park();
+        return PrimitiveResult();
+    }
+    double distance = 0;
+    const int object = objectNear(objectAt, &distance);
+    if (object < 0 || distance > params_.graspTolerance) {
+        scene_.objects[tool].solid = home;
+        held_ = -1;
+        park();
+        return PrimitiveResult::failure("cut: no object at " + point(objectAt));
+    }
+    if (scene_.objects[object].solid.shape != cv::secperc::SHAPE_BOX) {
+        scene_.objects[tool].solid = home;
+        held_ = -1;
+        park();
+        return PrimitiveResult::failure("cut " + scene_.objects[object].name + ": only box-shaped objects can be cut");
+    }
+    SceneObject piece = scene_.objects[object];
+    Primitive& whole = scene_.objects[object].solid;
+    const int axis = whole.size[0] >= whole.size[1] ? 0 : 1;
+    const cv::Vec3d along(whole.rotation(0, axis), whole.rotation(1, axis), whole.rotation(2, axis));
+    whole.size[axis] *= 0.5;
+    piece.solid.size = whole.size;
+    whole.centre -= along * whole.size[axis];
+    piece.solid.centre = whole.centre + along * (2 * whole.size[axis]);
+    piece.name = scene_.objects[object].name + "_piece";
+    auto colour = pieceColours_.find(scene_.objects[object].name);
+    if (colour != pieceColours_.end())
+        piece.solid.colour = colour->second;
+    auto props = properties_.find(scene_.objects[object].name);
+    if (props != properties_.end())
+        properties_[piece.name] = props->second;
+    scene_.objects[tool].solid = home;  // the knife goes back into its holder
+    held_ = -1;
+    scene_.objects.insert(scene_.objects.begin() + hand_, piece);  // the hand stays last
+    ++hand_;
+    park();
+    PrimitiveResult r;
+    r.object = hand_ - 1;
+    return r;
+}
+
+void ArmWorld::park()
+{
+    scene_.objects[hand_].solid = parkedGripper_;
+}
+
+void ArmWorld::dropHeld()
+{
+    if (held_ < 0)
+        return;
+    const int object = held_;
+    held_ = -1;
+    const cv::Vec3d c = scene_.objects[object].solid.centre;
+    settle(object, cv::Vec2d(c[0], c[1]));
+    park();
+}
+
+void ArmWorld::displace(int object, const cv::Vec2d& xy)
+{
+    CV_CheckGE(object, 1, "ArmWorld::displace: object");
+    CV_CheckLT(object, hand_, "ArmWorld::displace: object");
+    if (held_ == object)
+        dropHeld();
+    settle(object, xy);
+}
+
+void ArmWorld::remove(int object)
+{
+    CV_CheckGE(object, 1, "ArmWorld::remove: object");
+    CV_CheckLT(object, hand_, "ArmWorld::remove: object");
+    if (held_ == object) {
+        held_ = -1;
+        park();
+    }
+    scene_.objects[object].solid.visible = false;
+}
+
+}  // namespace arm
+}  // namespace rv
