@@ -189,7 +189,14 @@ StepCommands planPrimitives(const cv::sec::PlanStep& step, const cv::sec::Scene&
     const cv::sec::ActionEffect& e = def.effect;
     const std::string mainName = seen.scene.name(main);
     StepCommands out;
-    if (e.createPiece || e.loadToSecondary || (e.detach == cv::sec::ActionEffect::DETACH_ALL && e.attachSecondary)) {
+    // separating main from the primary while it keeps its support (push apart): the arm lifts it to a free
+    // place on the same support (pushing from the primary's side is impossible while they touch)
+    const bool separate = e.detach == cv::sec::ActionEffect::DETACH_PRIMARY && !e.attachSecondary;
+    if (separate && seen.scene.sem.at(main, 0) != cv::sec::REL_TOUCHING)
+        return failed(def.name + " " + mainName + ": it does not stand on the table");
+    const int destination = separate ? 0 : secondary;
+    if (separate || e.createPiece || e.loadToSecondary ||
+        (e.detach == cv::sec::ActionEffect::DETACH_ALL && e.attachSecondary)) {
         // the object the gripper takes: the tool for a cut, main otherwise
         const int taken = e.createPiece ? secondary : main;
         if (taken < 0)
@@ -198,7 +205,7 @@ StepCommands planPrimitives(const cv::sec::PlanStep& step, const cv::sec::Scene&
         out.approach = approachDirection(taken, seen, viewpoint, params, &out.freeHalfAngleDeg, &out.reasoningMs, &why);
         if (cv::norm(out.approach) == 0)
             return failed(def.name + ": " + why);
-        const std::string other = seen.scene.name(secondary);
+        const std::string other = seen.scene.name(destination);
         if (e.createPiece) {
             out.commands.push_back(command(PrimitiveCommand::CUT, seen.objects[main].centroid, seen.objects[secondary].centroid,
                                            out.approach, mainName, other));
@@ -207,7 +214,7 @@ StepCommands planPrimitives(const cv::sec::PlanStep& step, const cv::sec::Scene&
                                            seen.objects[secondary].centroid, out.approach, mainName, other));
         } else {
             cv::Vec3d spot;
-            if (!placeSpot(main, secondary, seen, params, spot, why))
+            if (!placeSpot(main, destination, seen, params, spot, why))
                 return failed(def.name + " " + mainName + ": " + why);
             const cv::Vec3d at = seen.objects[main].centroid;
             out.commands.push_back(command(PrimitiveCommand::GRASP, at, at, out.approach, mainName, ""));

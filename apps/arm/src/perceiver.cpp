@@ -17,6 +17,13 @@ cv::Vec3d chromaticity(const cv::Vec3d& bgr)
     return sum > 1e-9 ? bgr / sum : cv::Vec3d(1.0 / 3, 1.0 / 3, 1.0 / 3);
 }
 
+cv::secperc::PerceptionParams armPerceptionParams()
+{
+    cv::secperc::PerceptionParams p;
+    p.touching.minGap = 0.02;
+    return p;
+}
+
 cv::secperc::RgbdFrame frameOf(const cv::secperc::RenderedFrame& rendered, const cv::secperc::PinholeCamera& camera)
 {
     cv::secperc::RgbdFrame f;
@@ -102,7 +109,7 @@ void describeGeometry(PerceivedObject& o)
 }  // namespace
 
 Perception ScenePerceiver::perceive(const cv::secperc::RgbdFrame& frame, const cv::secperc::RenderView& view,
-                                    const std::vector<std::string>& names) const
+                                    const std::vector<std::string>& names, const cv::sec::Scene* expected) const
 {
     const int64 start = cv::getTickCount();
     if (names.empty() || model(names[0]) != 0)
@@ -173,11 +180,19 @@ Perception ScenePerceiver::perceive(const cv::secperc::RgbdFrame& frame, const c
         for (int b = a + 1; b < count; ++b)
             if (sceneOf[a] >= 0 && sceneOf[b] >= 0 && sceneOf[a] != sceneOf[b] && fr.sem.at(a, b) == cv::sec::REL_TOUCHING)
                 out.scene.sem.set(sceneOf[a], sceneOf[b], cv::sec::REL_TOUCHING);
-    for (int s = 1; s < n; ++s)
-        if (!out.objects[s].seen)
-            for (int t = 0; t < n; ++t)
-                if (t != s)
-                    out.scene.sem.set(s, t, cv::sec::REL_ABSENT);
+    if (expected && expected->size() != n)
+        CV_Error(cv::Error::StsBadArg, "ScenePerceiver::perceive: expected has " + std::to_string(expected->size()) +
+                                           " objects, names " + std::to_string(n));
+    for (int s = 1; s < n; ++s) {
+        if (out.objects[s].seen)
+            continue;
+        const bool occluded = expected && !expected->isAbsent(s);
+        out.occluded += occluded;
+        for (int t = 0; t < n; ++t)
+            if (t != s)
+                out.scene.sem.set(s, t, occluded && (t == 0 || out.objects[t].seen || !expected->isAbsent(t))
+                                            ? expected->sem.at(s, t) : cv::sec::REL_ABSENT);
+    }
     out.scene.touchingList = false;
     out.milliseconds = (cv::getTickCount() - start) * 1000.0 / cv::getTickFrequency();
     return out;

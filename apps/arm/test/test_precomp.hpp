@@ -3,6 +3,9 @@
 #define ARM_TEST_PRECOMP_HPP
 
 #include "apps_test_util.hpp"
+#include "arm/executor.hpp"
+#include "arm/perceiver.hpp"
+#include "arm/simulation.hpp"
 #include "arm/task.hpp"
 #include "arm/world.hpp"
 

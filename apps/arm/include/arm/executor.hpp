@@ -34,10 +34,20 @@ std::string formatCommand(const PrimitiveCommand& c);
 /** @brief Name of a primitive kind ("grasp", ...). */
 std::string primitiveName(PrimitiveCommand::Kind kind);
 
+/** @brief cv::secperc::ReasoningParams as the arm uses them (see ExecutorParams::reasoningParams). */
+inline cv::secperc::ReasoningParams armReasoningParams()
+{
+    cv::secperc::ReasoningParams p;
+    p.hiddenDepth = 0.01;
+    return p;
+}
+
 /** @brief How plan steps become primitives. */
 struct ExecutorParams {
     bool reasoning = true;               //!< approach = centre of the largest free cone (3.2.3); false: naive
-    cv::secperc::ReasoningParams reasoningParams;  //!< improved mode, the secperc defaults
+    /** Improved mode with the secperc defaults but hiddenDepth 1 cm (secperc's 3 cm makes a thin tool hanging
+        in its holder, scenario 4's knife, solid into the holder: every direction came out forbidden). */
+    cv::secperc::ReasoningParams reasoningParams = armReasoningParams();
     double neighbourRadius = 0.12;       //!< objects whose points come this close to main enter the reasoning
     cv::Vec3d robotBase = cv::Vec3d(0, 0.6, 0);  //!< naive approach: from the robot's side, ...
     double naiveElevationDeg = 30;       //!< ... this far above horizontal
@@ -60,8 +70,8 @@ struct StepCommands {
 /** @brief The primitives for @p step of @p ontology, from what @p seen perceived (names of the step's role
 objects are looked up in seen.scene). The kind follows the action's effect: lifting actions (detach all, attach
 secondary) grasp, lift along the approach, move and place on the secondary (a free spot on its top; on the table
-the free spot nearest main); joining actions push main towards the secondary; separating ones push it away from
-the primary; pour and cut (load, piece) are the POUR / CUT macro primitives. @p viewpoint: the camera centre. */
+the free spot nearest main); joining actions push main towards the secondary; separating ones (push apart) lift
+main to a free place on the table; pour and cut (load, piece) are the POUR / CUT macro primitives. @p viewpoint: the camera centre. */
 StepCommands planPrimitives(const cv::sec::PlanStep& step, const cv::sec::Scene& scene, const cv::sec::Ontology& ontology,
                             const Perception& seen, const cv::Vec3d& viewpoint, const ExecutorParams& params);
 

@@ -1,0 +1,153 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// ArmLoop: the closed loop of thesis Fig. 3.11 without a simulator inside: frames in, primitive commands out.
+//   perceive -> cv::sec scene -> (symbolic layer) -> plan -> first step -> primitives (approach from the
+//   geometric reasoning) -> [the caller executes] -> perceive -> monitor: as predicted / replan / give up.
+#ifndef RV_ARM_LOOP_HPP
+#define RV_ARM_LOOP_HPP
+
+#include "arm/executor.hpp"
+#include "arm/perceiver.hpp"
+#include "arm/task.hpp"
+
+#include <opencv2/sec/monitor.hpp>
+#include <opencv2/sec/symbolic.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace rv {
+namespace arm {
+
+/** @brief Parameters of the loop. */
+struct LoopParams {
+    cv::secperc::PerceptionParams perception = armPerceptionParams();  //!< the perception pipeline
+    double chromaTolerance = 0.05;      //!< colour matching of segments to object models
+    ExecutorParams executor;            //!< step -> primitives (reasoning on/off)
+    cv::sec::PlannerOptions planner;    //!< the SEC planner
+    int maxFailures = 3;                //!< steps in a row that do not end as predicted before giving up
+    int maxSteps = 15;                  //!< executed steps at most
+    int relooks = 2;                    //!< extra frames taken before an unexpected observation is believed
+};
+
+/** @brief One executed (or attempted) step. */
+struct CycleRecord {
+    int step = 0;                           //!< 1-based count of executed steps
+    std::string action;                     //!< formatStep() of the step
+    std::vector<std::string> commands;      //!< formatCommand() of its primitives
+    std::vector<std::string> results;       //!< "ok" or the failure reason, per executed primitive
+    bool collision = false;                 //!< a primitive ran into an object
+    std::string noCommands;                 //!< why the step had no primitives (empty otherwise)
+    std::vector<std::string> predicted;     //!< SEM rows the ontology predicts after the step
+    std::vector<std::string> perceived;     //!< SEM rows perceived after the step (the last look)
+    std::vector<std::string> names;         //!< object names of those rows
+    std::string status;                     //!< "as_predicted", "replanned", "failed", "done"
+    int looks = 0;                          //!< frames taken to observe the step
+    double perceptionMs = 0;                //!< perception of those frames
+    double monitorMs = 0;                   //!< monitor compare + replanning
+    double executorMs = 0;                  //!< primitives of the next step, reasoning included
+    double reasoningMs = 0;                 //!< of which geometric reasoning
+    double approachHalfAngleDeg = 0;        //!< largest free cone of the approach (reasoning on)
+    std::vector<std::string> faults;        //!< faults that fired during this step
+};
+
+/** @brief A plan (the first one or a replan) as planned. */
+struct PlanRecord {
+    int afterStep = 0;                      //!< 0: the initial plan; k: replanned after step k
+    cv::sec::Scene scene;                   //!< the scene it was planned from
+    cv::sec::Plan plan;                     //!< the plan (empty: none)
+    std::string why;                        //!< "initial" or why it was replanned
+};
+
+/** @brief The closed loop as a state machine a ROS node or the simulation can drive:
+@code
+    ArmLoop loop(ontology, rules, models, "pick_and_place cutting_board plate", false, params);
+    while (loop.state() == ArmLoop::NEED_FRAME || loop.state() == ArmLoop::EXECUTE) {
+        if (loop.state() == ArmLoop::NEED_FRAME) loop.feed(nextFrame(), cameraPose);
+        else loop.executed(execute(loop.commands()));   // the robot runs the primitives
+    }
+    // DONE, or FAILED with reason()
+@endcode */
+class ArmLoop {
+public:
+    /** @brief What the loop waits for. */
+    enum State { NEED_FRAME = 0, EXECUTE = 1, DONE = 2, FAILED = 3 };
+
+    /** @brief Loop for @p goal ("<action> <main> [<secondary>]", names of @p models) on the SEC level, or through
+    the symbolic layer @p rules when @p symbolic. CV_Error(StsBadArg) naming the word for an unknown action or
+    object, and for bad models (see ScenePerceiver). The references must outlive the loop. */
+    ArmLoop(const cv::sec::Ontology& ontology, const cv::sec::SymbolicRules& rules, const std::vector<ObjectModel>& models,
+            const std::string& goal, bool symbolic, const LoopParams& params = LoopParams());
+
+    /** @brief The current state. */
+    State state() const { return state_; }
+    /** @brief Gives the next frame (state NEED_FRAME) and its calibrated camera pose; CV_Error(StsBadArg) on a bad
+    frame. A frame the perception cannot use (no support plane in heavy noise) counts as a look without result. */
+    void feed(const cv::secperc::RgbdFrame& frame, const cv::secperc::RenderView& view);
+    /** @brief The primitives of the current step (state EXECUTE). */
+    const StepCommands& commands() const { return commands_; }
+    /** @brief Reports the executed primitives (state EXECUTE): their results in order (a failed one ends the step). */
+    void executed(const std::vector<PrimitiveResult>& results);
+
+    /** @brief Notes a fault that fired during the current step (kept in its CycleRecord). */
+    void noteFault(const std::string& what);
+
+    /** @brief Why the loop FAILED ("ask the human: ..."); empty otherwise. */
+    const std::string& reason() const { return reason_; }
+    /** @brief Executed steps so far. */
+    const std::vector<CycleRecord>& cycles() const { return cycles_; }
+    /** @brief The initial plan and every replan. */
+    const std::vector<PlanRecord>& plans() const { return plans_; }
+    /** @brief The last perception. */
+    const Perception& lastPerception() const { return seen_; }
+    /** @brief The scene the monitor believes now. */
+    const cv::sec::Scene& believed() const { return monitor_->scene(); }
+    /** @brief The SEC-level goals (one, or the symbolic layer's expansion). */
+    const std::vector<cv::sec::Goal>& goals() const { return goals_; }
+    /** @brief Milliseconds of the initial perception + planning. */
+    double startMs() const { return startMs_; }
+    /** @brief The ontology. */
+    const cv::sec::Ontology& ontology() const { return ontology_; }
+
+private:
+    void start(const cv::sec::Scene& scene);
+    void observe();
+    void prepareStep();
+    void fail(const std::string& why);
+    void dropUnseenNewObjects();
+
+    const cv::sec::Ontology& ontology_;
+    const cv::sec::SymbolicRules& rules_;
+    ScenePerceiver perceiver_;
+    std::string goalText_;
+    bool symbolic_;
+    LoopParams params_;
+    std::vector<cv::sec::Goal> goals_;
+    std::unique_ptr<cv::sec::ExecutionMonitor> monitor_;
+    State state_ = NEED_FRAME;
+    bool started_ = false;
+    bool lastExecutionFailed_ = false;
+    bool lookFailed_ = false;
+    std::string lastLookError_, lastFailure_, lastCause_;
+    std::vector<std::string> initialNames_;
+    int failures_ = 0;
+    int pendingLooks_ = 0;
+    double pendingPerceptionMs_ = 0;
+    double startMs_ = 0;
+    cv::Vec3d viewpoint_;
+    Perception seen_;
+    StepCommands commands_;
+    CycleRecord current_;
+    std::string reason_;
+    std::vector<CycleRecord> cycles_;
+    std::vector<PlanRecord> plans_;
+};
+
+/** @brief The arm's object models of @p task: every object but the hand (hidden ones too: the arm knows the sauce
+it is asked to pour), and a `<name>_piece` model for every object with a piece colour. */
+std::vector<ObjectModel> objectModels(const ArmTask& task);
+
+}  // namespace arm
+}  // namespace rv
+
+#endif

@@ -1,0 +1,283 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// ArmLoop: perceive -> plan -> primitives -> observe -> monitor (thesis Fig. 3.11); see loop.hpp.
+#include "arm/loop.hpp"
+
+#include <opencv2/sec/planner.hpp>
+
+namespace rv {
+namespace arm {
+
+namespace {
+
+double msSince(int64 start) { return (cv::getTickCount() - start) * 1000.0 / cv::getTickFrequency(); }
+
+bool isPieceOfAnother(const std::string& name, const std::vector<ObjectModel>& models)
+{
+    const std::string suffix = "_piece";
+    if (name.size() <= suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+        return false;
+    const std::string whole = name.substr(0, name.size() - suffix.size());
+    for (const ObjectModel& m : models)
+        if (m.name == whole) return true;
+    return false;
+}
+
+/** "red_apple-table: T (predicted N), ..." for the pairs where @p seen differs from @p predicted. */
+std::string differences(const cv::sec::Scene& predicted, const cv::sec::SemanticEventMatrix& seen)
+{
+    std::string out;
+    for (int i = 0; i < seen.size(); ++i)
+        for (int j = i + 1; j < seen.size(); ++j)
+            if (seen.at(i, j) != predicted.sem.at(i, j))
+                out += (out.empty() ? "" : ", ") + predicted.name(i) + "-" + predicted.name(j) + ": " +
+                       cv::sec::relationLetter(seen.at(i, j)) + " (predicted " +
+                       cv::sec::relationLetter(predicted.sem.at(i, j)) + ")";
+    return out;
+}
+
+/** Goal objects the scene holds as absent, "knife is not seen". */
+std::string unseenGoalObjects(const cv::sec::Scene& scene, const std::vector<cv::sec::Goal>& goals, const cv::sec::Goal* user)
+{
+    std::vector<cv::sec::Goal> all = goals;
+    if (user) all.push_back(*user);
+    std::string out;
+    for (const cv::sec::Goal& g : all)
+        for (int id : {g.roles.main, g.roles.primary, g.roles.secondary})
+            if (id > 0 && id < scene.size() && scene.isAbsent(id) && out.find(scene.name(id)) == std::string::npos)
+                out += (out.empty() ? "" : ", ") + scene.name(id) + " is not seen";
+    return out;
+}
+
+}  // namespace
+
+std::vector<ObjectModel> objectModels(const ArmTask& task)
+{
+    std::vector<ObjectModel> models;
+    for (const cv::secperc::SceneObject& o : task.scene.objects) {
+        if (o.hand) continue;
+        auto p = task.properties.find(o.name);
+        const std::vector<std::string> props = p == task.properties.end() ? std::vector<std::string>() : p->second;
+        models.push_back({o.name, o.solid.colour, props});
+    }
+    for (const auto& piece : task.pieceColours) {
+        auto p = task.properties.find(piece.first);
+        models.push_back({piece.first + "_piece", piece.second,
+                          p == task.properties.end() ? std::vector<std::string>() : p->second});
+    }
+    return models;
+}
+
+ArmLoop::ArmLoop(const cv::sec::Ontology& ontology, const cv::sec::SymbolicRules& rules,
+                 const std::vector<ObjectModel>& models, const std::string& goal, bool symbolic, const LoopParams& params)
+    : ontology_(ontology), rules_(rules), perceiver_(models, params.perception, params.chromaTolerance), goalText_(goal),
+      symbolic_(symbolic), params_(params)
+{
+    CV_CheckGE(params_.maxFailures, 1, "ArmLoop: params.maxFailures");
+    CV_CheckGE(params_.maxSteps, 1, "ArmLoop: params.maxSteps");
+    CV_CheckGE(params_.relooks, 0, "ArmLoop: params.relooks");
+    // the goal's words must name an action and known objects before anything runs
+    cv::sec::Scene names;
+    for (const ObjectModel& m : models)
+        if (!isPieceOfAnother(m.name, models)) {
+            cv::sec::Object o;
+            o.id = names.size();
+            o.name = m.name;
+            names.objects.push_back(o);
+            initialNames_.push_back(m.name);
+        }
+    names.supports = {0};
+    names.sem = cv::sec::SemanticEventMatrix(names.size());
+    cv::sec::parseGoal(goal, names, ontology_);
+}
+
+void ArmLoop::dropUnseenNewObjects()
+{
+    // a piece the step should have created but that is not seen: observe the scene as it was before the step
+    // (the monitor accepts either size), so a repeated cut does not predict a second, phantom piece
+    const int before = monitor_->scene().size();
+    if (seen_.scene.size() <= before)
+        return;
+    for (int i = before; i < seen_.scene.size(); ++i)
+        if (seen_.objects[i].seen)
+            return;
+    seen_.scene.objects.resize(before);
+    seen_.objects.resize(before);
+    cv::sec::SemanticEventMatrix sem(before);
+    for (int i = 0; i < before; ++i)
+        for (int j = i + 1; j < before; ++j) sem.set(i, j, seen_.scene.sem.at(i, j));
+    seen_.scene.sem = sem;
+}
+
+void ArmLoop::fail(const std::string& why)
+{
+    reason_ = why;
+    state_ = FAILED;
+}
+
+void ArmLoop::noteFault(const std::string& what) { current_.faults.push_back(what); }
+
+void ArmLoop::feed(const cv::secperc::RgbdFrame& frame, const cv::secperc::RenderView& view)
+{
+    CV_Assert(state_ == NEED_FRAME);
+    cv::secperc::checkOrganizedFrame(frame, "ArmLoop::feed: frame");
+    viewpoint_ = view.position;
+    cv::sec::Scene predicted;
+    if (started_) {
+        const cv::sec::PlanStep& step = monitor_->nextStep();
+        predicted = cv::sec::simulateAction(monitor_->scene(), ontology_.actions()[step.action], step.roles);
+    }
+    std::vector<std::string> names = initialNames_;
+    if (started_) {
+        names.clear();
+        for (const cv::sec::Object& o : predicted.objects) names.push_back(o.name);
+    }
+    ++pendingLooks_;
+    const int64 t = cv::getTickCount();
+    try {
+        seen_ = perceiver_.perceive(frame, view, names, started_ ? &predicted : nullptr);
+        if (started_) dropUnseenNewObjects();
+        lookFailed_ = false;
+    } catch (const cv::Exception& e) {
+        lookFailed_ = true;  // e.g. no support plane in a frame of heavy noise
+        lastLookError_ = e.err;
+    }
+    pendingPerceptionMs_ += msSince(t);
+    if (!started_) {
+        if (!lookFailed_)
+            start(seen_.scene);
+        else if (pendingLooks_ > params_.relooks)
+            fail("no usable frame: " + lastLookError_);
+        return;
+    }
+    observe();
+}
+
+void ArmLoop::start(const cv::sec::Scene& scene)
+{
+    const int64 t = cv::getTickCount();
+    started_ = true;
+    std::string why;
+    const cv::sec::Goal user = cv::sec::parseGoal(goalText_, scene, ontology_);
+    if (symbolic_) {
+        if (!rules_.expand(scene, ontology_, user, goals_, why)) {
+            fail("ask the human: the symbolic layer cannot expand '" + goalText_ + "': " + why);
+            return;
+        }
+    } else {
+        goals_ = {user};
+    }
+    monitor_.reset(new cv::sec::ExecutionMonitor(ontology_, goals_, params_.planner));
+    const bool planned = monitor_->start(scene);
+    plans_.push_back({0, scene, monitor_->plan(), "initial"});
+    startMs_ = pendingPerceptionMs_ + msSince(t);
+    pendingLooks_ = 0;
+    pendingPerceptionMs_ = 0;
+    if (!planned) {
+        const std::string unseen = unseenGoalObjects(scene, goals_, &user);
+        fail("ask the human: no plan for '" + goalText_ + "' from the perceived scene" + (unseen.empty() ? "" : ": " + unseen));
+        return;
+    }
+    prepareStep();
+}
+
+void ArmLoop::prepareStep()
+{
+    current_ = CycleRecord();
+    current_.step = (int)cycles_.size() + 1;
+    if (current_.step > params_.maxSteps) {
+        fail("ask the human: the goal is not reached after " + std::to_string(params_.maxSteps) + " steps");
+        return;
+    }
+    const cv::sec::PlanStep& step = monitor_->nextStep();
+    current_.action = cv::sec::formatStep(step, monitor_->scene(), ontology_);
+    const int64 t = cv::getTickCount();
+    commands_ = planPrimitives(step, monitor_->scene(), ontology_, seen_, viewpoint_, params_.executor);
+    current_.executorMs = msSince(t);
+    current_.reasoningMs = commands_.reasoningMs;
+    current_.approachHalfAngleDeg = commands_.freeHalfAngleDeg;
+    for (const PrimitiveCommand& c : commands_.commands) current_.commands.push_back(formatCommand(c));
+    if (!commands_.ok) {  // nothing to execute: look again (the next perception may differ), counted as a failure
+        current_.noCommands = commands_.reason;
+        lastExecutionFailed_ = true;
+        lastFailure_ = commands_.reason;
+        state_ = NEED_FRAME;
+        return;
+    }
+    state_ = EXECUTE;
+}
+
+void ArmLoop::executed(const std::vector<PrimitiveResult>& results)
+{
+    CV_Assert(state_ == EXECUTE);
+    lastExecutionFailed_ = false;
+    for (const PrimitiveResult& r : results) {
+        current_.results.push_back(r.ok ? "ok" : r.reason);
+        current_.collision |= r.collision;
+        if (!r.ok && !lastExecutionFailed_) {
+            lastExecutionFailed_ = true;
+            lastFailure_ = r.reason;
+        }
+    }
+    state_ = NEED_FRAME;
+}
+
+void ArmLoop::observe()
+{
+    const cv::sec::PlanStep step = monitor_->nextStep();
+    const cv::sec::Scene predicted = cv::sec::simulateAction(monitor_->scene(), ontology_.actions()[step.action], step.roles);
+    const bool unexpected = lookFailed_ || seen_.scene.sem != predicted.sem;
+    const cv::sec::Scene& compared = seen_.scene.size() == predicted.size() ? predicted : monitor_->scene();
+    // an unexpected observation after a step that reported no failure is looked at again before it is believed
+    if (unexpected && !lastExecutionFailed_ && pendingLooks_ <= params_.relooks)
+        return;
+    if (lookFailed_) {
+        fail("no usable frame after step " + std::to_string(current_.step) + ": " + lastLookError_);
+        return;
+    }
+    current_.predicted = predicted.sem.rows();
+    current_.perceived = seen_.scene.sem.rows();
+    for (const cv::sec::Object& o : predicted.objects) current_.names.push_back(o.name);
+    current_.looks = pendingLooks_;
+    current_.perceptionMs = pendingPerceptionMs_;
+    pendingLooks_ = 0;
+    pendingPerceptionMs_ = 0;
+    const std::string diff = differences(compared, seen_.scene.sem);
+    const int64 t = cv::getTickCount();
+    const cv::sec::ExecutionMonitor::Status status = monitor_->observe(seen_.scene.sem);
+    current_.monitorMs = msSince(t);
+    const int done = (int)cycles_.size() + 1;
+    switch (status) {
+    case cv::sec::ExecutionMonitor::DONE: current_.status = "done"; break;
+    case cv::sec::ExecutionMonitor::STEP_OK: current_.status = "as_predicted"; break;
+    case cv::sec::ExecutionMonitor::REPLANNED: current_.status = "replanned"; break;
+    default: current_.status = "failed"; break;
+    }
+    cycles_.push_back(current_);
+    if (status == cv::sec::ExecutionMonitor::STEP_OK) failures_ = 0;
+    if (status == cv::sec::ExecutionMonitor::REPLANNED || status == cv::sec::ExecutionMonitor::FAILED) {
+        ++failures_;
+        const std::string why = (lastExecutionFailed_ ? "step failed: " + lastFailure_ + "; " : std::string()) +
+                                "observed " + (diff.empty() ? "no change" : diff);
+        plans_.push_back({done, monitor_->scene(), monitor_->plan(), why});
+        lastCause_ = current_.action + ": " + why;
+    }
+    lastExecutionFailed_ = false;
+    if (status == cv::sec::ExecutionMonitor::DONE) {
+        state_ = DONE;
+        return;
+    }
+    if (status == cv::sec::ExecutionMonitor::FAILED) {
+        const std::string unseen = unseenGoalObjects(monitor_->scene(), goals_, nullptr);
+        fail("ask the human: no plan from the scene observed after step " + std::to_string(done) + " (" + lastCause_ + ")" +
+             (unseen.empty() ? "" : ": " + unseen));
+        return;
+    }
+    if (failures_ >= params_.maxFailures) {
+        fail("ask the human: " + std::to_string(failures_) + " steps in a row did not end as predicted (last: " + lastCause_ + ")");
+        return;
+    }
+    prepareStep();
+}
+
+}  // namespace arm
+}  // namespace rv
