@@ -154,7 +154,8 @@ std::string formatCommand(const PrimitiveCommand& c)
 }
 
 cv::Vec3d approachDirection(int object, const Perception& seen, const cv::Vec3d& viewpoint, const ExecutorParams& params,
-                            double* halfAngleDeg, double* ms, std::string* why)
+                            double* halfAngleDeg, double* ms, std::string* why,
+                            const std::vector<cv::secperc::DirectionCone>& learned)
 {
     const int64 start = cv::getTickCount();
     const PerceivedObject& main = seen.objects[object];
@@ -166,7 +167,9 @@ cv::Vec3d approachDirection(int object, const Perception& seen, const cv::Vec3d&
         const double e = params.naiveElevationDeg * CV_PI / 180;
         d = cv::normalize(side) * std::cos(e) + cv::Vec3d(0, 0, std::sin(e));
     } else {
-        d = forbiddenDirections(object, -1, true, seen, viewpoint, params).largestFreeCone(&half);
+        cv::secperc::DirectionSet set = forbiddenDirections(object, -1, true, seen, viewpoint, params);
+        set.forbidden.insert(set.forbidden.end(), learned.begin(), learned.end());
+        d = set.largestFreeCone(&half);
         if (half <= 0 && why)
             *why = "no free approach direction for " + seen.scene.name(object);
     }
@@ -176,7 +179,8 @@ cv::Vec3d approachDirection(int object, const Perception& seen, const cv::Vec3d&
 }
 
 StepCommands planPrimitives(const cv::sec::PlanStep& step, const cv::sec::Scene& scene, const cv::sec::Ontology& ontology,
-                            const Perception& seen, const cv::Vec3d& viewpoint, const ExecutorParams& params)
+                            const Perception& seen, const cv::Vec3d& viewpoint, const ExecutorParams& params,
+                            const std::map<std::string, std::vector<cv::secperc::DirectionCone>>& learned)
 {
     const cv::sec::ActionDefinition& def = ontology.actions()[step.action];
     auto seenId = [&](int id) { return id < 0 ? -1 : seen.scene.find(scene.name(id)); };
@@ -202,7 +206,9 @@ StepCommands planPrimitives(const cv::sec::PlanStep& step, const cv::sec::Scene&
         if (taken < 0)
             return failed(def.name + ": no tool given");
         std::string why;
-        out.approach = approachDirection(taken, seen, viewpoint, params, &out.freeHalfAngleDeg, &out.reasoningMs, &why);
+        const auto known = learned.find(seen.scene.name(taken));
+        out.approach = approachDirection(taken, seen, viewpoint, params, &out.freeHalfAngleDeg, &out.reasoningMs, &why,
+                                         known == learned.end() ? std::vector<cv::secperc::DirectionCone>() : known->second);
         if (cv::norm(out.approach) == 0)
             return failed(def.name + ": " + why);
         const std::string other = seen.scene.name(destination);

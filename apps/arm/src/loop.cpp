@@ -166,6 +166,15 @@ void ArmLoop::start(const cv::sec::Scene& scene)
     } else {
         goals_ = {user};
     }
+    // a goal object that is not seen (a missing tool): the planner would treat it as a hidden load (pour makes the
+    // lowest absent object appear), so the arm asks for it instead of planning around it
+    const std::string unseen = unseenGoalObjects(scene, goals_, &user);
+    if (!unseen.empty()) {
+        plans_.push_back({0, scene, cv::sec::Plan(), "not planned: " + unseen});
+        startMs_ = pendingPerceptionMs_ + msSince(t);
+        fail("ask the human: " + unseen + " (needed for '" + goalText_ + "')");
+        return;
+    }
     monitor_.reset(new cv::sec::ExecutionMonitor(ontology_, goals_, params_.planner));
     const bool planned = monitor_->start(scene);
     plans_.push_back({0, scene, monitor_->plan(), "initial"});
@@ -173,8 +182,7 @@ void ArmLoop::start(const cv::sec::Scene& scene)
     pendingLooks_ = 0;
     pendingPerceptionMs_ = 0;
     if (!planned) {
-        const std::string unseen = unseenGoalObjects(scene, goals_, &user);
-        fail("ask the human: no plan for '" + goalText_ + "' from the perceived scene" + (unseen.empty() ? "" : ": " + unseen));
+        fail("ask the human: no plan for '" + goalText_ + "' from the perceived scene");
         return;
     }
     prepareStep();
@@ -191,7 +199,7 @@ void ArmLoop::prepareStep()
     const cv::sec::PlanStep& step = monitor_->nextStep();
     current_.action = cv::sec::formatStep(step, monitor_->scene(), ontology_);
     const int64 t = cv::getTickCount();
-    commands_ = planPrimitives(step, monitor_->scene(), ontology_, seen_, viewpoint_, params_.executor);
+    commands_ = planPrimitives(step, monitor_->scene(), ontology_, seen_, viewpoint_, params_.executor, learned_);
     current_.executorMs = msSince(t);
     current_.reasoningMs = commands_.reasoningMs;
     current_.approachHalfAngleDeg = commands_.freeHalfAngleDeg;
@@ -213,6 +221,15 @@ void ArmLoop::executed(const std::vector<PrimitiveResult>& results)
     for (const PrimitiveResult& r : results) {
         current_.results.push_back(r.ok ? "ok" : r.reason);
         current_.collision |= r.collision;
+        if (r.collision && !commands_.commands.empty() && cv::norm(commands_.approach) > 0) {
+            // the arm felt the collision: that approach is forbidden for this object from now on
+            const PrimitiveCommand& first = commands_.commands.front();
+            const std::string taken = first.kind == PrimitiveCommand::CUT ? first.other : first.object;
+            cv::secperc::DirectionCone cone;
+            cone.axis = cv::normalize(commands_.approach);
+            cone.halfAngle = params_.learnedConeDeg * CV_PI / 180;
+            learned_[taken].push_back(cone);
+        }
         if (!r.ok && !lastExecutionFailed_) {
             lastExecutionFailed_ = true;
             lastFailure_ = r.reason;

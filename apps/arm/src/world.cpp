@@ -345,16 +345,18 @@ PrimitiveResult ArmWorld::place(const cv::Vec3d& target)
         return PrimitiveResult::failure("place " + scene_.objects[object].name + ": nothing to rest on at " + point(target));
     const Primitive before = scene_.objects[object].solid;
     settle(object, xy);
-    for (int i = 0; i < (int)scene_.objects.size(); ++i) {
+    std::string into;
+    for (int i = 0; i < (int)scene_.objects.size() && into.empty(); ++i) {
         const SceneObject& o = scene_.objects[i];
-        if (i == object || o.hand || !o.solid.visible)
-            continue;
-        if (penetration(scene_.objects[object].solid, o.solid, params_.sweepSamples) > 0.002 ||
-            penetration(o.solid, scene_.objects[object].solid, params_.sweepSamples) > 0.002) {
-            scene_.objects[object].solid = before;  // still held above the spot
-            return PrimitiveResult::failure("place " + scene_.objects[object].name + " at " + point(target) +
-                                                ": no room, it would run into " + o.name, true);
-        }
+        if (i != object && !o.hand && o.solid.visible &&
+            (penetration(scene_.objects[object].solid, o.solid, params_.sweepSamples) > 0.002 ||
+             penetration(o.solid, scene_.objects[object].solid, params_.sweepSamples) > 0.002))
+            into = o.name;
+    }
+    if (!into.empty()) {
+        scene_.objects[object].solid = before;  // still held above the spot
+        return PrimitiveResult::failure("place " + scene_.objects[object].name + " at " + point(target) +
+                                            ": no room, it would run into " + into, true);
     }
     held_ = -1;
     park();
@@ -516,6 +518,40 @@ void ArmWorld::park()
     scene_.objects[hand_].solid = parkedGripper_;
 }
 
+bool ArmWorld::penetratesAny(int object) const
+{
+    for (int i = 0; i < (int)scene_.objects.size(); ++i) {
+        const SceneObject& o = scene_.objects[i];
+        if (i == object || o.hand || !o.solid.visible)
+            continue;
+        if (penetration(scene_.objects[object].solid, o.solid, params_.sweepSamples) > 0.002 ||
+            penetration(o.solid, scene_.objects[object].solid, params_.sweepSamples) > 0.002)
+            return true;
+    }
+    return false;
+}
+
+void ArmWorld::settleFree(int object, const cv::Vec2d& xy)
+{
+    // a falling or shoved object that would end inside another one slides off it: the nearest free resting
+    // place on rings of 1 cm around xy
+    for (int ring = 0; ring <= 20; ++ring) {
+        const int count = ring == 0 ? 1 : 8 * ring;
+        for (int k = 0; k < count; ++k) {
+            const double a = 2 * CV_PI * k / count;
+            const cv::Vec2d c = xy + 0.01 * ring * cv::Vec2d(std::cos(a), std::sin(a));
+            int below = -1;
+            restHeight(object, c, &below);
+            if (below < 0)
+                continue;
+            settle(object, c);
+            if (!penetratesAny(object))
+                return;
+        }
+    }
+    settle(object, xy);
+}
+
 void ArmWorld::dropHeld()
 {
     if (held_ < 0)
@@ -523,7 +559,7 @@ void ArmWorld::dropHeld()
     const int object = held_;
     held_ = -1;
     const cv::Vec3d c = scene_.objects[object].solid.centre;
-    settle(object, cv::Vec2d(c[0], c[1]));
+    settleFree(object, cv::Vec2d(c[0], c[1]));
     park();
 }
 
@@ -533,7 +569,7 @@ void ArmWorld::displace(int object, const cv::Vec2d& xy)
     CV_CheckLT(object, hand_, "ArmWorld::displace: object");
     if (held_ == object)
         dropHeld();
-    settle(object, xy);
+    settleFree(object, xy);
 }
 
 void ArmWorld::remove(int object)

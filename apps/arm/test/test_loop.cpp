@@ -58,3 +58,97 @@ TEST(Arm_Loop, scenarios_reach_the_goal_with_the_thesis_plans)
 
 }  // namespace
 }  // namespace opencv_test
+
+namespace opencv_test {
+namespace {
+
+FaultPlan faultFile(const std::string& name)
+{
+    return FaultPlan::load(std::string(RV_ARM_DATA_DIR) + "/" + name, scenarioTask(2, RV_ARM_DATA_DIR));
+}
+
+TEST(Arm_Loop, a_dropped_object_is_picked_up_again_after_a_replan)
+{
+    Fixture f;
+    const SimulationResult r = f.run(2, faultFile("faults_drop.yml"));
+    EXPECT_TRUE(r.goalReached) << describe(r);
+    ASSERT_GE(r.plans.size(), 2u);
+    EXPECT_EQ(2, r.plans[1].afterStep);
+    ASSERT_GE(r.cycles.size(), 2u);
+    EXPECT_EQ("replanned", r.cycles[1].status);
+    EXPECT_EQ(1u, r.cycles[1].faults.size());
+}
+
+TEST(Arm_Loop, a_slipping_grasp_is_seen_and_repeated)
+{
+    Fixture f;
+    const SimulationResult r = f.run(2, faultFile("faults_slip.yml"));
+    EXPECT_TRUE(r.goalReached) << describe(r);
+    ASSERT_GE(r.cycles.size(), 4u);
+    EXPECT_EQ("replanned", r.cycles[0].status);
+    EXPECT_EQ(r.cycles[0].action, r.cycles[1].action);  // the same pick and place again
+}
+
+TEST(Arm_Loop, a_missing_tool_stops_with_a_reason)
+{
+    Fixture f;
+    const FaultPlan missing = FaultPlan::load(std::string(RV_ARM_DATA_DIR) + "/faults_missing_knife.yml",
+                                              scenarioTask(4, RV_ARM_DATA_DIR));
+    const SimulationResult r = f.run(4, missing);
+    EXPECT_EQ(ArmLoop::FAILED, r.state);
+    EXPECT_PRED2(contains, r.reason, "knife is not seen");
+    EXPECT_TRUE(r.cycles.empty());
+}
+
+TEST(Arm_Loop, repeated_collisions_stop_the_loop)
+{
+    // the naive approach from the robot's side grasps the knife through its holder, every time
+    Fixture f;
+    LoopParams params;
+    params.executor.reasoning = false;
+    params.maxFailures = 2;
+    ArmTask task = scenarioTask(4, RV_ARM_DATA_DIR);
+    task.symbolic = false;
+    task.goal = "cut cucumber knife";
+    SimulationOptions options;
+    options.keyframes = false;
+    const SimulationResult r = runSimulation(task, f.ontology, f.rules, params, FaultPlan(), options);
+    EXPECT_EQ(ArmLoop::FAILED, r.state) << describe(r);
+    EXPECT_GE(r.collisions, 1);
+    EXPECT_PRED2(contains, r.reason, "ask the human");
+    EXPECT_LE((int)r.cycles.size(), 2 + 1);
+}
+
+TEST(Arm_Loop, unknown_goal_words_are_rejected_before_anything_runs)
+{
+    Fixture f;
+    const ArmTask task = scenarioTask(2, RV_ARM_DATA_DIR);
+    EXPECT_PRED2(contains, errorOf([&] { ArmLoop(f.ontology, f.rules, objectModels(task), "pick_and_place spoon plate", false); }),
+                 "spoon");
+    EXPECT_PRED2(contains, errorOf([&] { ArmLoop(f.ontology, f.rules, objectModels(task), "fly cutting_board plate", false); }),
+                 "fly");
+}
+
+TEST(Arm_Faults, bad_fault_files_are_rejected_naming_the_key)
+{
+    const ArmTask task = scenarioTask(2, RV_ARM_DATA_DIR);
+    auto error = [&](const std::string& entries) {
+        return errorOf([&] { FaultPlan::load(writeTempFile(".yml", "%YAML:1.0\n---\nfaults:\n" + entries), task); });
+    };
+    EXPECT_EQ("", error("  - { kind: drop, step: 2 }\n  - { kind: displace, step: 1, object: plate, x: 0.1, y: 0.1 }\n"));
+    EXPECT_PRED2(contains, error("  - { kind: explode, step: 2 }\n"), "faults[0].kind': 'explode'");
+    EXPECT_PRED2(contains, error("  - { kind: drop, step: 0 }\n"), "faults[0].step'");
+    EXPECT_PRED2(contains, error("  - { kind: missing, object: knife }\n"), "'knife' is not an object");
+    EXPECT_PRED2(contains, error("  - { kind: displace, step: 1, object: plate, x: 0.1 }\n"), "faults[0].y'");
+    EXPECT_PRED2(contains, error("  - { kind: displace, step: 1, object: plate, x: 3, y: 0 }\n"), "faults[0].x'");
+    EXPECT_PRED2(contains, error("  - { kind: slip, step: 1, object: plate }\n"), "faults[0].object'");
+    EXPECT_PRED2(contains, errorOf([&] { FaultPlan::load(writeTempFile(".yml", "%YAML:1.0\n---\nfault: []\n"), task); }),
+                 "'faults'");
+    const FaultPlan r = FaultPlan::random(5, 3);
+    ASSERT_EQ(1u, r.faults.size());
+    EXPECT_NE(Fault::MISSING, r.faults[0].kind);
+    EXPECT_LE(r.faults[0].step, 3);
+}
+
+}  // namespace
+}  // namespace opencv_test

@@ -10,6 +10,7 @@
 #include <opencv2/sec/simulator.hpp>
 #include <opencv2/secperc/geometric_reasoning.hpp>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -71,15 +72,18 @@ struct StepCommands {
 objects are looked up in seen.scene). The kind follows the action's effect: lifting actions (detach all, attach
 secondary) grasp, lift along the approach, move and place on the secondary (a free spot on its top; on the table
 the free spot nearest main); joining actions push main towards the secondary; separating ones (push apart) lift
-main to a free place on the table; pour and cut (load, piece) are the POUR / CUT macro primitives. @p viewpoint: the camera centre. */
+main to a free place on the table; pour and cut (load, piece) are the POUR / CUT macro primitives. @p viewpoint: the camera centre. @p learned: per object name, approach cones that collided
+before (the arm felt the collision): they are forbidden as well. */
 StepCommands planPrimitives(const cv::sec::PlanStep& step, const cv::sec::Scene& scene, const cv::sec::Ontology& ontology,
-                            const Perception& seen, const cv::Vec3d& viewpoint, const ExecutorParams& params);
+                            const Perception& seen, const cv::Vec3d& viewpoint, const ExecutorParams& params,
+                            const std::map<std::string, std::vector<cv::secperc::DirectionCone>>& learned = {});
 
 /** @brief The approach direction for grasping scene object @p object of @p seen: the centre of the largest
 free cone of its forbidden directions against its neighbours and the support (params.reasoning), or the naive
 direction from the robot's side. Zero vector if nothing is free (reason in @p why). */
 cv::Vec3d approachDirection(int object, const Perception& seen, const cv::Vec3d& viewpoint, const ExecutorParams& params,
-                            double* halfAngleDeg, double* ms, std::string* why);
+                            double* halfAngleDeg, double* ms, std::string* why,
+                            const std::vector<cv::secperc::DirectionCone>& learned = {});
 
 /** @brief Runs one command in the simulated world. */
 PrimitiveResult executeCommand(ArmWorld& world, const PrimitiveCommand& command);

@@ -28,6 +28,7 @@ struct LoopParams {
     int maxFailures = 3;                //!< steps in a row that do not end as predicted before giving up
     int maxSteps = 15;                  //!< executed steps at most
     int relooks = 2;                    //!< extra frames taken before an unexpected observation is believed
+    double learnedConeDeg = 30;         //!< an approach that collided is forbidden for that object within this angle
 };
 
 /** @brief One executed (or attempted) step. */
@@ -101,7 +102,11 @@ public:
     /** @brief The last perception. */
     const Perception& lastPerception() const { return seen_; }
     /** @brief The scene the monitor believes now. */
-    const cv::sec::Scene& believed() const { return monitor_->scene(); }
+    const cv::sec::Scene& believed() const
+    {
+        CV_Assert(monitor_);
+        return monitor_->scene();
+    }
     /** @brief The SEC-level goals (one, or the symbolic layer's expansion). */
     const std::vector<cv::sec::Goal>& goals() const { return goals_; }
     /** @brief Milliseconds of the initial perception + planning. */
@@ -130,6 +135,7 @@ private:
     bool lookFailed_ = false;
     std::string lastLookError_, lastFailure_, lastCause_;
     std::vector<std::string> initialNames_;
+    std::map<std::string, std::vector<cv::secperc::DirectionCone>> learned_;
     int failures_ = 0;
     int pendingLooks_ = 0;
     double pendingPerceptionMs_ = 0;

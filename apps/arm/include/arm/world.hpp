@@ -93,7 +93,8 @@ public:
                        const std::vector<int>& ignore, std::string* with = nullptr) const;
 
     // Faults (issue #14): what goes wrong in the world, injected by the loop's FaultPlan.
-    /** @brief The held object falls: it drops straight down onto what is below it and the gripper is empty. */
+    /** @brief The held object falls: it drops straight down onto what is below it (sliding off an object it would
+    end inside, to the nearest free place) and the gripper is empty. */
     void dropHeld();
     /** @brief Someone else moves object @p object to (x, y) on the table (it rests on what is below there). */
     void displace(int object, const cv::Vec2d& xy);
@@ -113,6 +114,8 @@ private:
     double restHeight(int object, const cv::Vec2d& xy, int* below) const;
     cv::Vec2d freeSpotOnTop(int support, int object) const;
     void settle(int object, const cv::Vec2d& xy);
+    void settleFree(int object, const cv::Vec2d& xy);
+    bool penetratesAny(int object) const;
     std::vector<int> supportsOf(int object) const;
     PrimitiveResult releaseSlip();
 
