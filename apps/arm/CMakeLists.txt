@@ -15,6 +15,12 @@ add_executable(arm src/arm_main.cpp)
 target_link_libraries(arm PRIVATE rv_arm)
 install(TARGETS arm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
+if(BUILD_BENCH)
+  add_executable(arm_bench ${PROJECT_SOURCE_DIR}/bench/arm_bench.cpp)
+  target_link_libraries(arm_bench PRIVATE rv_arm)
+  target_include_directories(arm_bench PRIVATE ${PROJECT_SOURCE_DIR}/modules/secperc/bench)
+endif()
+
 if(BUILD_TESTS)
   add_subdirectory(test)
 endif()

@@ -134,7 +134,12 @@ void ArmLoop::feed(const cv::secperc::RgbdFrame& frame, const cv::secperc::Rende
     ++pendingLooks_;
     const int64 t = cv::getTickCount();
     try {
-        seen_ = perceiver_.perceive(frame, view, names, started_ ? &predicted : nullptr);
+        // only objects that existed before the step can be occluded; a piece the step should create must be seen
+        cv::sec::Scene expected = predicted;
+        for (int i = started_ ? monitor_->scene().size() : 0; i < expected.size(); ++i)
+            for (int j = 0; j < expected.size(); ++j)
+                if (j != i) expected.sem.set(i, j, cv::sec::REL_ABSENT);
+        seen_ = perceiver_.perceive(frame, view, names, started_ ? &expected : nullptr);
         if (started_) dropUnseenNewObjects();
         lookFailed_ = false;
     } catch (const cv::Exception& e) {

@@ -33,12 +33,13 @@ cv::secperc::RgbdFrame frameOf(const cv::secperc::RenderedFrame& rendered, const
 }
 
 ScenePerceiver::ScenePerceiver(const std::vector<ObjectModel>& models, const cv::secperc::PerceptionParams& params,
-                               double chromaTolerance)
-    : models_(models), params_(params), chromaTolerance_(chromaTolerance)
+                               double chromaTolerance, int minPixels)
+    : models_(models), params_(params), chromaTolerance_(chromaTolerance), minPixels_(minPixels)
 {
     if (models_.empty())
         CV_Error(cv::Error::StsBadArg, "ScenePerceiver: models is empty (the support comes first)");
     CV_CheckGT(chromaTolerance, 0.0, "ScenePerceiver: chromaTolerance");
+    CV_CheckGE(minPixels, 1, "ScenePerceiver: minPixels");
     // one static frame per call: an object is confirmed and its relations accepted in that frame
     params_.tracker.confirmFrames = 1;
     params_.touching.minDuration = 1;
@@ -133,8 +134,8 @@ Perception ScenePerceiver::perceive(const cv::secperc::RgbdFrame& frame, const c
     std::vector<int> sceneOf(count, -1);
     sceneOf[0] = 0;
     for (int id = 1; id < count; ++id) {
-        if (id == pipeline.hand() || pixels[id] == 0)
-            continue;
+        if (id == pipeline.hand() || pixels[id] < minPixels_)
+            continue;  // the hand, or a sliver at an object's border whose mixed colour could match a model
         double best = chromaTolerance_;
         for (size_t s = 1; s < names.size(); ++s) {
             const double d = cv::norm(chromaticity(colours[id]) - chromaticity(models_[modelOf[s]].colour));

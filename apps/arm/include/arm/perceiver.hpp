@@ -45,14 +45,16 @@ struct Perception {
 
 /** @brief Runs cv::secperc::SecPerception on a single frame of a static scene (tracker confirmation and touching
 duration set to one frame, a fresh pipeline per call, so nothing is carried between frames) and names the segments
-by colour: a segment is the model of nearest chromaticity (b, g, r) / (b + g + r) within `chromaTolerance`;
+by colour: a segment (of at least minPixels pixels) is the model of nearest chromaticity (b, g, r) / (b + g + r) within `chromaTolerance`;
 several segments of one model are one object (an over-segmentation), its relations the union of theirs. */
 class ScenePerceiver {
 public:
     /** @brief Perceiver for @p models (the first one must be the support, "table"); CV_Error(StsBadArg) if empty,
-    if names repeat or if two models' chromaticities are closer than @p chromaTolerance. */
+    if names repeat or if two models' chromaticities are closer than @p chromaTolerance. Segments smaller than
+    @p minPixels are not matched (slivers at object borders have mixed colours: one of 150 pixels between the
+    cucumber and the board matched the cucumber piece's colour in a tuning run). */
     ScenePerceiver(const std::vector<ObjectModel>& models, const cv::secperc::PerceptionParams& params,
-                   double chromaTolerance = 0.05);
+                   double chromaTolerance = 0.05, int minPixels = 200);
     /** @brief Perceives @p frame taken from @p view (its pose is the calibrated camera pose). The scene holds the
     objects @p names in that order (names must be models; the first must be the support); CV_Error(StsBadArg)
     on a bad frame or an unknown name. */
@@ -67,6 +69,7 @@ private:
     std::vector<ObjectModel> models_;
     cv::secperc::PerceptionParams params_;
     double chromaTolerance_;
+    int minPixels_;
 };
 
 /** @brief SecPerception's parameters as the arm uses them: the touching threshold is at least 20 mm. Tuned on the four

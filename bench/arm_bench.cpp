@@ -1,0 +1,164 @@
+// This file is part of the RoboVision project (OpenCV-contrib-style modules).
+// arm_bench: the goal table of issue #14 for the arm app (apps/arm/README.md).
+//   arm_bench [--runs N] [--seed S] [--scenarios 1,2,3,4] [--failures]
+// Per scenario and run r = S .. S+N-1: random placement r, front view r mod 10, noise seed r; three variants:
+// no fault with the geometric reasoning, one random fault (drop / displace / slip / noise) with it, no fault
+// without it (naive approach from the robot's side). Prints Markdown tables with the command and the machine.
+#include "arm/report.hpp"
+#include "arm/simulation.hpp"
+#include "bench_machine.hpp"
+#include "robovision/cli.hpp"
+
+#include <opencv2/core/utility.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <thread>
+
+using namespace rv::arm;
+
+namespace {
+
+struct Tally {
+    int runs = 0, reached = 0, thesisPlan = 0, collisionRuns = 0, collisions = 0;
+    std::vector<double> cycleMs, perceptionMs, monitorMs, reasoningMs;
+    std::map<std::string, std::pair<int, int>> byFault;  // kind -> (reached, runs)
+    std::vector<std::string> failures;
+
+    void add(const SimulationResult& r, bool asThesis)
+    {
+        ++runs;
+        reached += r.goalReached;
+        thesisPlan += asThesis;
+        collisions += r.collisions;
+        collisionRuns += r.collisions > 0;
+        for (double t : cycleTimes(r)) cycleMs.push_back(t);
+        for (const CycleRecord& c : r.cycles) {
+            perceptionMs.push_back(c.perceptionMs);
+            monitorMs.push_back(c.monitorMs);
+            reasoningMs.push_back(c.reasoningMs);
+        }
+    }
+};
+
+double median(std::vector<double> v)
+{
+    if (v.empty()) return 0;
+    std::sort(v.begin(), v.end());
+    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+double maximum(const std::vector<double>& v) { return v.empty() ? 0 : *std::max_element(v.begin(), v.end()); }
+
+std::string percent(int a, int b) { return b == 0 ? "-" : cv::format("%.1f %% (%d/%d)", 100.0 * a / b, a, b); }
+
+std::string failureLine(int scenario, uint64 seed, const char* variant, const SimulationResult& r)
+{
+    std::string why = r.state == ArmLoop::DONE ? "done, but the true scene differs from the believed one" : r.reason;
+    if (why.size() > 220) why = why.substr(0, 217) + "...";
+    return cv::format("| %d | %llu | %s | %s |", scenario, (unsigned long long)seed, variant, why.c_str());
+}
+
+int run(int argc, char** argv)
+{
+    const rv::cli::Args a(argc, argv,
+                          {{"--runs", true, "runs per scenario (default 40)"},
+                           {"--seed", true, "first seed (default 100; the loop was tuned on seeds 0-9)"},
+                           {"--scenarios", true, "comma-separated list (default 1,2,3,4)"},
+                           {"--failures", false, "also list every failed run with its reason"}});
+    if (a.helpRequested()) {
+        std::cout << a.helpText("arm_bench");
+        return 0;
+    }
+    const int runs = (int)a.integer("--runs", 40, 1, 10000);
+    const uint64 first = (uint64)a.integer("--seed", 100, 0, 1000000000L);
+    const std::vector<long> scenarios = a.integerList("--scenarios", {1, 2, 3, 4}, 1, 4);
+    const cv::sec::Ontology ontology = cv::sec::Ontology::load(std::string(RV_SEC_DATA_DIR) + "/ontology.yml");
+    const cv::sec::SymbolicRules rules = cv::sec::SymbolicRules::load(std::string(RV_SEC_DATA_DIR) + "/rules.yml");
+
+    std::vector<std::string> failures;
+    std::vector<std::string> rows, timeRows;
+    for (long n : scenarios) {
+        const ArmTask base = scenarioTask((int)n, RV_ARM_DATA_DIR);
+        Tally clean, faulty, naive;
+        for (uint64 seed = first; seed < first + (uint64)runs; ++seed) {
+            const ArmTask task = randomPlacement(base, seed);
+            SimulationOptions sim;
+            sim.view = (int)(seed % 10);
+            sim.seed = seed;
+            sim.keyframes = false;
+            LoopParams params;
+            // the plan the thesis gives: planned on the true initial scene (independent of the perception)
+            const cv::sec::Scene truth = ArmWorld(task.scene, ArmWorldParams(), task.properties).trueSecScene();
+            const cv::sec::Goal goal = cv::sec::parseGoal(task.goal, truth, ontology);
+            std::vector<cv::sec::Goal> goals{goal};
+            std::string why;
+            if (task.symbolic) rules.expand(truth, ontology, goal, goals, why);
+            const cv::sec::PlanResult thesis = cv::sec::planSequence(truth, ontology, goals);
+            const std::vector<std::string> thesisSteps = cv::sec::formatPlan(truth, ontology, thesis.plans.at(0));
+            auto asThesis = [&](const SimulationResult& r) {
+                return !r.plans.empty() && cv::sec::formatPlan(r.plans[0].scene, ontology, r.plans[0].plan) == thesisSteps;
+            };
+
+            const SimulationResult c = runSimulation(task, ontology, rules, params, FaultPlan(), sim);
+            clean.add(c, asThesis(c));
+            if (!c.goalReached) failures.push_back(failureLine((int)n, seed, "no fault", c));
+
+            const FaultPlan fault = FaultPlan::random(seed, (int)thesis.plans[0].steps.size());
+            const SimulationResult f = runSimulation(task, ontology, rules, params, fault, sim);
+            faulty.add(f, asThesis(f));
+            auto& k = faulty.byFault[faultName(fault.faults[0].kind)];
+            k.first += f.goalReached;
+            ++k.second;
+            if (!f.goalReached)
+                failures.push_back(failureLine((int)n, seed, ("fault " + describeFault(fault.faults[0])).c_str(), f));
+
+            params.executor.reasoning = false;
+            const SimulationResult w = runSimulation(task, ontology, rules, params, FaultPlan(), sim);
+            naive.add(w, asThesis(w));
+            if (!w.goalReached) failures.push_back(failureLine((int)n, seed, "no reasoning", w));
+            std::fprintf(stderr, "scenario %ld seed %llu: %d %d %d\n", n, (unsigned long long)seed, c.goalReached,
+                         f.goalReached, w.goalReached);
+        }
+        std::string kinds;
+        for (const auto& k : faulty.byFault)
+            kinds += (kinds.empty() ? "" : ", ") + k.first + " " + std::to_string(k.second.first) + "/" + std::to_string(k.second.second);
+        rows.push_back(cv::format("| %ld | %d | %s | %s | %s | %s | %d (%d runs) | %s | %d (%d runs) |", n, clean.runs,
+                                  percent(clean.reached, clean.runs).c_str(), percent(clean.thesisPlan, clean.runs).c_str(),
+                                  percent(faulty.reached, faulty.runs).c_str(), kinds.c_str(),
+                                  clean.collisions + faulty.collisions, clean.collisionRuns + faulty.collisionRuns,
+                                  percent(naive.reached, naive.runs).c_str(), naive.collisions, naive.collisionRuns));
+        timeRows.push_back(cv::format("| %ld | %zu | %.1f | %.1f | %.1f | %.1f | %.2f | %.1f | %.1f |", n, clean.cycleMs.size(),
+                                      median(clean.cycleMs), maximum(clean.cycleMs), median(clean.perceptionMs),
+                                      maximum(clean.perceptionMs), median(clean.monitorMs), median(clean.reasoningMs),
+                                      maximum(clean.reasoningMs)));
+    }
+    std::cout << "Machine: nproc " << std::thread::hardware_concurrency() << ", CPU " << cpuModel() << ", OpenCV " << CV_VERSION
+              << ", cv::getNumThreads() " << cv::getNumThreads() << "\n";
+    std::cout << "Command: " << a.commandLine() << "\n\n";
+    std::cout << "Seeds " << first << "-" << first + runs - 1 << " (placement seed, view seed mod 10, noise seed); "
+              << "the loop's parameters were tuned on seeds 0-9.\n\n";
+    std::cout << "| scenario | runs | goal reached, no fault | initial plan = thesis plan | goal reached, one fault | "
+                 "by fault (reached/runs) | collisions with reasoning (all runs) | goal reached, no reasoning | "
+                 "collisions, no reasoning |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (const std::string& r : rows) std::cout << r << "\n";
+    std::cout << "\nPer cycle (runs without fault, reasoning on; cycle = perception of all looks + monitor/replanning, "
+                 "the first cycle also the first perception and plan), milliseconds:\n\n"
+                 "| scenario | cycles | cycle median | cycle max | perception median | perception max | monitor median | "
+                 "reasoning median | reasoning max |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (const std::string& r : timeRows) std::cout << r << "\n";
+    if (a.flag("--failures") && !failures.empty()) {
+        std::cout << "\n| scenario | seed | variant | why the goal was not reached |\n|---|---|---|---|\n";
+        for (const std::string& f : failures) std::cout << f << "\n";
+    }
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    return rv::cli::runMain("arm_bench", [&] { return run(argc, argv); });
+}
