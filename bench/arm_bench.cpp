@@ -83,6 +83,7 @@ int run(int argc, char** argv)
     for (long n : scenarios) {
         const ArmTask base = scenarioTask((int)n, RV_ARM_DATA_DIR);
         Tally clean, faulty, naive;
+        std::map<std::string, int> notFired;
         for (uint64 seed = first; seed < first + (uint64)runs; ++seed) {
             const ArmTask task = randomPlacement(base, seed);
             SimulationOptions sim;
@@ -108,11 +109,15 @@ int run(int argc, char** argv)
 
             const FaultPlan fault = FaultPlan::random(seed, (int)thesis.plans[0].steps.size());
             const SimulationResult f = runSimulation(task, ontology, rules, params, fault, sim);
-            faulty.add(f, asThesis(f));
-            auto& k = faulty.byFault[faultName(fault.faults[0].kind)];
-            k.first += f.goalReached;
-            ++k.second;
-            if (!f.goalReached)
+            if (f.faultsFired == 0) {
+                ++notFired[faultName(fault.faults[0].kind)];  // a drop in a pour / cut macro: nothing is carried
+            } else {
+                faulty.add(f, asThesis(f));
+                auto& k = faulty.byFault[faultName(fault.faults[0].kind)];
+                k.first += f.goalReached;
+                ++k.second;
+            }
+            if (f.faultsFired > 0 && !f.goalReached)
                 failures.push_back(failureLine((int)n, seed, ("fault " + describeFault(fault.faults[0])).c_str(), f));
 
             params.executor.reasoning = false;
@@ -125,6 +130,8 @@ int run(int argc, char** argv)
         std::string kinds;
         for (const auto& k : faulty.byFault)
             kinds += (kinds.empty() ? "" : ", ") + k.first + " " + std::to_string(k.second.first) + "/" + std::to_string(k.second.second);
+        for (const auto& k : notFired)
+            kinds += (kinds.empty() ? "" : ", ") + k.first + " did not fire " + std::to_string(k.second);
         rows.push_back(cv::format("| %ld | %d | %s | %s | %s | %s | %d (%d runs) | %s | %d (%d runs) |", n, clean.runs,
                                   percent(clean.reached, clean.runs).c_str(), percent(clean.thesisPlan, clean.runs).c_str(),
                                   percent(faulty.reached, faulty.runs).c_str(), kinds.c_str(),
@@ -140,7 +147,7 @@ int run(int argc, char** argv)
     std::cout << "Command: " << a.commandLine() << "\n\n";
     std::cout << "Seeds " << first << "-" << first + runs - 1 << " (placement seed, view seed mod 10, noise seed); "
               << "the loop's parameters were tuned on seeds 0-9.\n\n";
-    std::cout << "| scenario | runs | goal reached, no fault | initial plan = thesis plan | goal reached, one fault | "
+    std::cout << "| scenario | runs | goal reached, no fault | initial plan = thesis plan | goal reached, one fault (runs where it fired) | "
                  "by fault (reached/runs) | collisions with reasoning (all runs) | goal reached, no reasoning | "
                  "collisions, no reasoning |\n|---|---|---|---|---|---|---|---|---|\n";
     for (const std::string& r : rows) std::cout << r << "\n";

@@ -51,7 +51,7 @@ std::string describeFault(const Fault& f)
     switch (f.kind) {
     case Fault::DROP: s << ": the object carried in step " << f.step << " falls half way"; break;
     case Fault::DISPLACE:
-        s << ": someone moves " << f.object << " after step " << f.step;
+        s << ": someone moves " << (f.object.empty() ? std::string("an object") : f.object) << " after step " << f.step;
         if (f.hasPlace) s << " to (" << f.place[0] << ", " << f.place[1] << ")";
         break;
     case Fault::SLIP: s << ": the grasp of step " << f.step << " slips"; break;

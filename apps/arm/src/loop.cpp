@@ -136,9 +136,11 @@ void ArmLoop::feed(const cv::secperc::RgbdFrame& frame, const cv::secperc::Rende
     try {
         // only objects that existed before the step can be occluded; a piece the step should create must be seen
         cv::sec::Scene expected = predicted;
-        for (int i = started_ ? monitor_->scene().size() : 0; i < expected.size(); ++i)
-            for (int j = 0; j < expected.size(); ++j)
-                if (j != i) expected.sem.set(i, j, cv::sec::REL_ABSENT);
+        // (and so must a load the step should make appear)
+        for (int i = 1; started_ && i < expected.size(); ++i)
+            if (i >= monitor_->scene().size() || monitor_->scene().isAbsent(i))
+                for (int j = 0; j < expected.size(); ++j)
+                    if (j != i) expected.sem.set(i, j, cv::sec::REL_ABSENT);
         seen_ = perceiver_.perceive(frame, view, names, started_ ? &expected : nullptr);
         if (started_) dropUnseenNewObjects();
         lookFailed_ = false;
@@ -174,6 +176,10 @@ void ArmLoop::start(const cv::sec::Scene& scene)
     // a goal object that is not seen (a missing tool): the planner would treat it as a hidden load (pour makes the
     // lowest absent object appear), so the arm asks for it instead of planning around it
     const std::string unseen = unseenGoalObjects(scene, goals_, &user);
+    if (!unseen.empty() && pendingLooks_ <= params_.relooks) {
+        started_ = false;  // look again: a noisy frame may have hidden it
+        return;
+    }
     if (!unseen.empty()) {
         plans_.push_back({0, scene, cv::sec::Plan(), "not planned: " + unseen});
         startMs_ = pendingPerceptionMs_ + msSince(t);

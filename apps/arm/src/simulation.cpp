@@ -52,6 +52,7 @@ public:
             if (f.kind == Fault::MISSING) {
                 world_.remove(world_.require(f.object));
                 result_.events.push_back("fault " + describeFault(f));
+                ++result_.faultsFired;
             }
     }
 
@@ -90,6 +91,8 @@ private:
                 noise = heavyNoise();
                 noiseFired_[executed_] = true;
                 event("fault " + describeFault(f));
+                ++result_.faultsFired;
+                if (!loop_.plans().empty()) loop_.noteFault(describeFault(f));
             }
         const cv::secperc::RenderedFrame r =
             cv::secperc::renderFrame(world_.scene().primitives(), view_, noise, options_.seed * 7919 + result_.frames);
@@ -156,6 +159,7 @@ private:
 
     void fired(const Fault& f)
     {
+        ++result_.faultsFired;
         loop_.noteFault(describeFault(f));
         event("fault " + describeFault(f));
     }

@@ -531,10 +531,22 @@ bool ArmWorld::penetratesAny(int object) const
     return false;
 }
 
+bool ArmWorld::clearOfOthers(int object, int below) const
+{
+    for (int i = 0; i < (int)scene_.objects.size(); ++i) {
+        const SceneObject& o = scene_.objects[i];
+        if (i == object || i == below || o.hand || o.support || !o.solid.visible)
+            continue;
+        if (cv::secperc::primitiveDistance(scene_.objects[object].solid, o.solid, params_.sweepSamples) < params_.settleGap)
+            return false;
+    }
+    return true;
+}
+
 void ArmWorld::settleFree(int object, const cv::Vec2d& xy)
 {
-    // a falling or shoved object that would end inside another one slides off it: the nearest free resting
-    // place on rings of 1 cm around xy
+    // a falling or shoved object that would end inside or right beside another one rolls on: the nearest resting
+    // place on rings of 1 cm around xy that keeps settleGap from every object but the one below
     for (int ring = 0; ring <= 20; ++ring) {
         const int count = ring == 0 ? 1 : 8 * ring;
         for (int k = 0; k < count; ++k) {
@@ -545,7 +557,7 @@ void ArmWorld::settleFree(int object, const cv::Vec2d& xy)
             if (below < 0)
                 continue;
             settle(object, c);
-            if (!penetratesAny(object))
+            if (!penetratesAny(object) && clearOfOthers(object, below))
                 return;
         }
     }

@@ -41,6 +41,8 @@ struct SimulationResult {
     bool goalReached = false;                //!< DONE and the true relations are the believed ones
     int collisions = 0;                      //!< executed primitives that ran into an object
     int frames = 0;                          //!< frames rendered and perceived
+    int faultsFired = 0;                     //!< faults that happened (a drop needs a carried object: none in
+                                             //!< the pour and cut macros)
     double startMs = 0;                      //!< first perception + planning
     std::vector<std::string> events;         //!< the event log, one line per event
     std::vector<Keyframe> keyframes;         //!< see SimulationOptions::keyframes

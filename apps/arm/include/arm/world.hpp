@@ -24,6 +24,9 @@ struct ArmWorldParams {
     double pushStop = 0.002;          //!< a pushed object stops when it is this close to another object
     double maxPush = 0.5;             //!< longest push, metres
     int sweepSamples = 300;           //!< surface samples per solid in the swept collision test
+    double settleGap = 0.03;          //!< a dropped / shoved object comes to rest this far from others (it rolls
+                                      //!< on): the world keeps objects touching or >= 3 cm apart, as the world
+                                      //!< files do, which the perception's 2 cm touching threshold resolves
 };
 
 /** @brief What a primitive did: ok, or the reason it failed (the world is unchanged by a failed check). */
@@ -93,8 +96,8 @@ public:
                        const std::vector<int>& ignore, std::string* with = nullptr) const;
 
     // Faults (issue #14): what goes wrong in the world, injected by the loop's FaultPlan.
-    /** @brief The held object falls: it drops straight down onto what is below it (sliding off an object it would
-    end inside, to the nearest free place) and the gripper is empty. */
+    /** @brief The held object falls: it drops straight down onto what is below it (rolling on to the nearest place
+    settleGap from the other objects) and the gripper is empty. */
     void dropHeld();
     /** @brief Someone else moves object @p object to (x, y) on the table (it rests on what is below there). */
     void displace(int object, const cv::Vec2d& xy);
@@ -116,6 +119,7 @@ private:
     void settle(int object, const cv::Vec2d& xy);
     void settleFree(int object, const cv::Vec2d& xy);
     bool penetratesAny(int object) const;
+    bool clearOfOthers(int object, int below) const;
     std::vector<int> supportsOf(int object) const;
     PrimitiveResult releaseSlip();
 
