@@ -141,7 +141,9 @@ private:
             }
             const PrimitiveResult r = executeCommand(world_, c);
             results.push_back(r);
-            event("step " + std::to_string(step) + ": " + formatCommand(c) + ": " + (r.ok ? "ok" : r.reason));
+            const std::string touched = c.kind == PrimitiveCommand::PUSH && r.ok && r.object >= 0
+                                            ? " (stopped touching " + world_.scene().objects[r.object].name + ")" : "";
+            event("step " + std::to_string(step) + ": " + formatCommand(c) + ": " + (r.ok ? "ok" : r.reason) + touched);
             if (!r.ok) break;
         }
         for (Fault f : faults_.at(Fault::DISPLACE, step)) {
