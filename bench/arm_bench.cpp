@@ -54,6 +54,20 @@ double maximum(const std::vector<double>& v) { return v.empty() ? 0 : *std::max_
 
 std::string percent(int a, int b) { return b == 0 ? "-" : cv::format("%.1f %% (%d/%d)", 100.0 * a / b, a, b); }
 
+/** A run; an exception (a defect: it should not happen) is reported as a failed run with its message. */
+SimulationResult runOnce(const ArmTask& task, const cv::sec::Ontology& ontology, const cv::sec::SymbolicRules& rules,
+                         const LoopParams& params, const FaultPlan& faults, const SimulationOptions& sim)
+{
+    try {
+        return runSimulation(task, ontology, rules, params, faults, sim);
+    } catch (const cv::Exception& e) {
+        SimulationResult r;
+        r.reason = "exception: " + e.err;
+        r.faultsFired = (int)faults.faults.size();  // counted as a failed run, not as a fault that did not fire
+        return r;
+    }
+}
+
 std::string failureLine(int scenario, uint64 seed, const char* variant, const SimulationResult& r)
 {
     std::string why = r.state == ArmLoop::DONE ? "done, but the true scene differs from the believed one" : r.reason;
@@ -103,12 +117,12 @@ int run(int argc, char** argv)
                 return !r.plans.empty() && cv::sec::formatPlan(r.plans[0].scene, ontology, r.plans[0].plan) == thesisSteps;
             };
 
-            const SimulationResult c = runSimulation(task, ontology, rules, params, FaultPlan(), sim);
+            const SimulationResult c = runOnce(task, ontology, rules, params, FaultPlan(), sim);
             clean.add(c, asThesis(c));
             if (!c.goalReached) failures.push_back(failureLine((int)n, seed, "no fault", c));
 
             const FaultPlan fault = FaultPlan::random(seed, (int)thesis.plans[0].steps.size());
-            const SimulationResult f = runSimulation(task, ontology, rules, params, fault, sim);
+            const SimulationResult f = runOnce(task, ontology, rules, params, fault, sim);
             if (f.faultsFired == 0) {
                 ++notFired[faultName(fault.faults[0].kind)];  // a drop in a pour / cut macro: nothing is carried
             } else {
@@ -121,7 +135,7 @@ int run(int argc, char** argv)
                 failures.push_back(failureLine((int)n, seed, ("fault " + describeFault(fault.faults[0])).c_str(), f));
 
             params.executor.reasoning = false;
-            const SimulationResult w = runSimulation(task, ontology, rules, params, FaultPlan(), sim);
+            const SimulationResult w = runOnce(task, ontology, rules, params, FaultPlan(), sim);
             naive.add(w, asThesis(w));
             if (!w.goalReached) failures.push_back(failureLine((int)n, seed, "no reasoning", w));
             std::fprintf(stderr, "scenario %ld seed %llu: %d %d %d\n", n, (unsigned long long)seed, c.goalReached,

@@ -114,14 +114,7 @@ bool placeSpot(int object, int support, const Perception& seen, const ExecutorPa
 PrimitiveCommand command(PrimitiveCommand::Kind kind, const cv::Vec3d& at, const cv::Vec3d& target,
                          const cv::Vec3d& direction, const std::string& object, const std::string& other)
 {
-    PrimitiveCommand c;
-    c.kind = kind;
-    c.at = at;
-    c.target = target;
-    c.direction = direction;
-    c.object = object;
-    c.other = other;
-    return c;
+    return PrimitiveCommand{kind, at, target, direction, object, other};
 }
 
 StepCommands failed(const std::string& why)

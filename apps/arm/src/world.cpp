@@ -147,6 +147,13 @@ int ArmWorld::objectNear(const cv::Vec3d& at, double* distance) const
     return best;
 }
 
+int ArmWorld::objectWithin(const cv::Vec3d& at) const
+{
+    double distance = 0;
+    const int object = objectNear(at, &distance);
+    return object >= 0 && distance <= params_.graspTolerance ? object : -1;
+}
+
 bool ArmWorld::sweepCollides(const Primitive& mover, const cv::Vec3d& direction, double reach,
                              const std::vector<int>& ignore, std::string* with) const
 {
@@ -211,9 +218,8 @@ PrimitiveResult ArmWorld::grasp(const cv::Vec3d& at, const cv::Vec3d& approach)
     const cv::Vec3d d = unit(approach, "approach");
     if (held_ >= 0)
         return PrimitiveResult::failure("grasp: the gripper already holds " + scene_.objects[held_].name);
-    double distance = 0;
-    const int object = objectNear(at, &distance);
-    if (object < 0 || distance > params_.graspTolerance)
+    const int object = objectWithin(at);
+    if (object < 0)
         return PrimitiveResult::failure("grasp: no object at " + point(at));
     const Primitive g = gripperAt(object, d);
     std::string with;
@@ -377,9 +383,8 @@ PrimitiveResult ArmWorld::push(const cv::Vec3d& at, const cv::Vec3d& direction)
     const cv::Vec3d d = unit(cv::Vec3d(direction[0], direction[1], 0), "push direction (horizontal part)");
     if (held_ >= 0)
         return PrimitiveResult::failure("push: the gripper holds " + scene_.objects[held_].name);
-    double distance = 0;
-    const int object = objectNear(at, &distance);
-    if (object < 0 || distance > params_.graspTolerance)
+    const int object = objectWithin(at);
+    if (object < 0)
         return PrimitiveResult::failure("push: no object at " + point(at));
     std::vector<int> ignore = supportsOf(object);
     ignore.push_back(object);
@@ -431,9 +436,8 @@ PrimitiveResult ArmWorld::pour(const cv::Vec3d& vesselAt, const cv::Vec3d& conta
     PrimitiveResult l = lift(approach);
     if (!l.ok)
         return l;
-    double distance = 0;
-    const int container = objectNear(containerAt, &distance);
-    if (held_ >= 0 && (container < 0 || distance > params_.graspTolerance)) {
+    const int container = objectWithin(containerAt);
+    if (held_ >= 0 && container < 0) {
         scene_.objects[held_].solid = home;
         held_ = -1;
         park();
@@ -474,9 +478,8 @@ PrimitiveResult ArmWorld::cut(const cv::Vec3d& objectAt, const cv::Vec3d& toolAt
         park();
         return PrimitiveResult();
     }
-    double distance = 0;
-    const int object = objectNear(objectAt, &distance);
-    if (object < 0 || distance > params_.graspTolerance) {
+    const int object = objectWithin(objectAt);
+    if (object < 0) {
         scene_.objects[tool].solid = home;
         held_ = -1;
         park();
@@ -496,7 +499,9 @@ PrimitiveResult ArmWorld::cut(const cv::Vec3d& objectAt, const cv::Vec3d& toolAt
     piece.solid.size = whole.size;
     whole.centre -= along * whole.size[axis];
     piece.solid.centre = whole.centre + along * (2 * whole.size[axis]);
-    piece.name = scene_.objects[object].name + "_piece";
+    piece.name = scene_.objects[object].name + "_piece";  // cv::sec's names: _piece, then _piece_2, ...
+    for (int k = 2; scene_.find(piece.name) >= 0; ++k)
+        piece.name = scene_.objects[object].name + "_piece_" + std::to_string(k);
     auto colour = pieceColours_.find(scene_.objects[object].name);
     if (colour != pieceColours_.end())
         piece.solid.colour = colour->second;

@@ -109,6 +109,8 @@ public:
     /** @brief The object whose surface is nearest @p at among visible non-support, non-hand objects and its
     distance in @p distance (-1 if none). */
     int objectNear(const cv::Vec3d& at, double* distance = nullptr) const;
+    /** @brief objectNear() if its surface is within graspTolerance of @p at, else -1 (what a primitive acts on). */
+    int objectWithin(const cv::Vec3d& at) const;
     /** @brief Index of object @p name; CV_Error(StsBadArg) naming it if unknown. */
     int require(const std::string& name) const;
 
