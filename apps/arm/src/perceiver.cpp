@@ -115,13 +115,8 @@ Perception ScenePerceiver::perceive(const cv::secperc::RgbdFrame& frame, const c
     const int64 start = cv::getTickCount();
     if (names.empty() || model(names[0]) != 0)
         CV_Error(cv::Error::StsBadArg, "ScenePerceiver::perceive: names must start with the support '" + models_[0].name + "'");
-    std::vector<int> modelOf;  // scene object -> model
-    for (const std::string& n : names) {
-        const int m = model(n);
-        if (m < 0)
-            CV_Error(cv::Error::StsBadArg, "ScenePerceiver::perceive: names: '" + n + "' is no known object");
-        modelOf.push_back(m);
-    }
+    std::vector<int> modelOf;  // scene object -> model, -1: no model (never matched, so never seen)
+    for (const std::string& n : names) modelOf.push_back(model(n));
     cv::secperc::SecPerception pipeline(params_);
     const cv::secperc::FrameResult fr = pipeline.process(frame);
     Perception out;
@@ -138,6 +133,7 @@ Perception ScenePerceiver::perceive(const cv::secperc::RgbdFrame& frame, const c
             continue;  // the hand, or a sliver at an object's border whose mixed colour could match a model
         double best = chromaTolerance_;
         for (size_t s = 1; s < names.size(); ++s) {
+            if (modelOf[s] < 0) continue;
             const double d = cv::norm(chromaticity(colours[id]) - chromaticity(models_[modelOf[s]].colour));
             if (d < best) {
                 best = d;
@@ -172,7 +168,7 @@ Perception ScenePerceiver::perceive(const cv::secperc::RgbdFrame& frame, const c
         cv::sec::Object o;
         o.id = s;
         o.name = names[s];
-        o.properties = models_[modelOf[s]].properties;
+        if (modelOf[s] >= 0) o.properties = models_[modelOf[s]].properties;
         out.scene.objects.push_back(o);
     }
     out.scene.supports = {0};

@@ -56,8 +56,11 @@ public:
     ScenePerceiver(const std::vector<ObjectModel>& models, const cv::secperc::PerceptionParams& params,
                    double chromaTolerance = 0.05, int minPixels = 200);
     /** @brief Perceives @p frame taken from @p view (its pose is the calibrated camera pose). The scene holds the
-    objects @p names in that order (names must be models; the first must be the support); CV_Error(StsBadArg)
-    on a bad frame or an unknown name. */
+    objects @p names in that order (the first must be the support model; a name without a model, e.g. the second
+    piece `cucumber_piece_2` of a repeated cut, is never seen); CV_Error(StsBadArg) on a bad frame. An object not
+    seen in this frame is A, unless @p expected (a scene with the same names, e.g. the monitor's prediction) has it
+    present: then it is taken as occluded and keeps its expected relations, as SecPerception keeps the relations of
+    a present object it does not see in a frame (a board on a plate hides the plate). */
     Perception perceive(const cv::secperc::RgbdFrame& frame, const cv::secperc::RenderView& view,
                         const std::vector<std::string>& names, const cv::sec::Scene* expected = nullptr) const;
     /** @brief The models. */
