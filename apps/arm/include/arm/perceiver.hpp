@@ -38,8 +38,8 @@ struct Perception {
     std::vector<PerceivedObject> objects;  //!< per scene object
     cv::Mat labels;                        //!< CV_32S: 1 + scene object id per pixel, 0 = none (hand, unknown)
     cv::sec::SemanticEventMatrix raw;      //!< the pipeline's own SEM (its ids, hand included)
-    int unmatchedSegments = 0;
-    int occluded = 0;                      //!< objects not seen that kept their expected relations             //!< perceived objects whose colour matched no requested model
+    int unmatchedSegments = 0;             //!< perceived objects whose colour matched no requested model
+    int occluded = 0;                      //!< objects not seen that kept their expected relations
     double milliseconds = 0;               //!< wall time of perceive()
 };
 
