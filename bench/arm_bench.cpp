@@ -27,8 +27,7 @@ struct Tally {
     std::map<std::string, std::pair<int, int>> byFault;  // kind -> (reached, runs)
     std::vector<std::string> failures;
 
-    void add(const SimulationResult& r, bool asThesis)
-    {
+    void add(const SimulationResult& r, bool asThesis) {
         ++runs;
         reached += r.goalReached;
         thesisPlan += asThesis;
@@ -43,8 +42,7 @@ struct Tally {
     }
 };
 
-double median(std::vector<double> v)
-{
+double median(std::vector<double> v) {
     if (v.empty()) return 0;
     std::sort(v.begin(), v.end());
     return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
@@ -56,8 +54,7 @@ std::string percent(int a, int b) { return b == 0 ? "-" : cv::format("%.1f %% (%
 
 /** A run; an exception (a defect: it should not happen) is reported as a failed run with its message. */
 SimulationResult runOnce(const ArmTask& task, const cv::sec::Ontology& ontology, const cv::sec::SymbolicRules& rules,
-                         const LoopParams& params, const FaultPlan& faults, const SimulationOptions& sim)
-{
+                         const LoopParams& params, const FaultPlan& faults, const SimulationOptions& sim) {
     try {
         return runSimulation(task, ontology, rules, params, faults, sim);
     } catch (const cv::Exception& e) {
@@ -68,15 +65,13 @@ SimulationResult runOnce(const ArmTask& task, const cv::sec::Ontology& ontology,
     }
 }
 
-std::string failureLine(int scenario, uint64 seed, const char* variant, const SimulationResult& r)
-{
+std::string failureLine(int scenario, uint64 seed, const char* variant, const SimulationResult& r) {
     std::string why = r.state == ArmLoop::DONE ? "done, but the true scene differs from the believed one" : r.reason;
     if (why.size() > 220) why = why.substr(0, 217) + "...";
     return cv::format("| %d | %llu | %s | %s |", scenario, (unsigned long long)seed, variant, why.c_str());
 }
 
-int run(int argc, char** argv)
-{
+int run(int argc, char** argv) {
     const rv::cli::Args a(argc, argv,
                           {{"--runs", true, "runs per scenario (default 40)"},
                            {"--seed", true, "first seed (default 100; the loop was tuned on seeds 0-9)"},
@@ -114,7 +109,8 @@ int run(int argc, char** argv)
             const cv::sec::PlanResult thesis = cv::sec::planSequence(truth, ontology, goals);
             const std::vector<std::string> thesisSteps = cv::sec::formatPlan(truth, ontology, thesis.plans.at(0));
             auto asThesis = [&](const SimulationResult& r) {
-                return !r.plans.empty() && cv::sec::formatPlan(r.plans[0].scene, ontology, r.plans[0].plan) == thesisSteps;
+                return !r.plans.empty() &&
+                       cv::sec::formatPlan(r.plans[0].scene, ontology, r.plans[0].plan) == thesisSteps;
             };
 
             const SimulationResult c = runOnce(task, ontology, rules, params, FaultPlan(), sim);
@@ -143,32 +139,36 @@ int run(int argc, char** argv)
         }
         std::string kinds;
         for (const auto& k : faulty.byFault)
-            kinds += (kinds.empty() ? "" : ", ") + k.first + " " + std::to_string(k.second.first) + "/" + std::to_string(k.second.second);
+            kinds += (kinds.empty() ? "" : ", ") + k.first + " " + std::to_string(k.second.first) + "/" +
+                     std::to_string(k.second.second);
         for (const auto& k : notFired)
             kinds += (kinds.empty() ? "" : ", ") + k.first + " did not fire " + std::to_string(k.second);
         rows.push_back(cv::format("| %ld | %d | %s | %s | %s | %s | %d (%d runs) | %s | %d (%d runs) |", n, clean.runs,
-                                  percent(clean.reached, clean.runs).c_str(), percent(clean.thesisPlan, clean.runs).c_str(),
+                                  percent(clean.reached, clean.runs).c_str(),
+                                  percent(clean.thesisPlan, clean.runs).c_str(),
                                   percent(faulty.reached, faulty.runs).c_str(), kinds.c_str(),
                                   clean.collisions + faulty.collisions, clean.collisionRuns + faulty.collisionRuns,
                                   percent(naive.reached, naive.runs).c_str(), naive.collisions, naive.collisionRuns));
-        timeRows.push_back(cv::format("| %ld | %zu | %.1f | %.1f | %.1f | %.1f | %.2f | %.1f | %.1f |", n, clean.cycleMs.size(),
-                                      median(clean.cycleMs), maximum(clean.cycleMs), median(clean.perceptionMs),
-                                      maximum(clean.perceptionMs), median(clean.monitorMs), median(clean.reasoningMs),
-                                      maximum(clean.reasoningMs)));
+        timeRows.push_back(cv::format("| %ld | %zu | %.1f | %.1f | %.1f | %.1f | %.2f | %.1f | %.1f |", n,
+                                      clean.cycleMs.size(), median(clean.cycleMs), maximum(clean.cycleMs),
+                                      median(clean.perceptionMs), maximum(clean.perceptionMs), median(clean.monitorMs),
+                                      median(clean.reasoningMs), maximum(clean.reasoningMs)));
     }
-    std::cout << "Machine: nproc " << std::thread::hardware_concurrency() << ", CPU " << cpuModel() << ", OpenCV " << CV_VERSION
-              << ", cv::getNumThreads() " << cv::getNumThreads() << "\n";
+    std::cout << "Machine: nproc " << std::thread::hardware_concurrency() << ", CPU " << cpuModel() << ", OpenCV "
+              << CV_VERSION << ", cv::getNumThreads() " << cv::getNumThreads() << "\n";
     std::cout << "Command: " << a.commandLine() << "\n\n";
     std::cout << "Seeds " << first << "-" << first + runs - 1 << " (placement seed, view seed mod 10, noise seed); "
               << "the loop's parameters were tuned on seeds 0-9.\n\n";
-    std::cout << "| scenario | runs | goal reached, no fault | initial plan = thesis plan | goal reached, one fault (runs where it fired) | "
+    std::cout << "| scenario | runs | goal reached, no fault | initial plan = thesis plan | goal reached, one fault "
+                 "(runs where it fired) | "
                  "by fault (reached/runs) | collisions with reasoning (all runs) | goal reached, no reasoning | "
                  "collisions, no reasoning |\n|---|---|---|---|---|---|---|---|---|\n";
     for (const std::string& r : rows) std::cout << r << "\n";
-    std::cout << "\nPer cycle (runs without fault, reasoning on; cycle = perception of all looks + monitor/replanning, "
-                 "the first cycle also the first perception and plan), milliseconds:\n\n"
-                 "| scenario | cycles | cycle median | cycle max | perception median | perception max | monitor median | "
-                 "reasoning median | reasoning max |\n|---|---|---|---|---|---|---|---|---|\n";
+    std::cout
+        << "\nPer cycle (runs without fault, reasoning on; cycle = perception of all looks + monitor/replanning, "
+           "the first cycle also the first perception and plan), milliseconds:\n\n"
+           "| scenario | cycles | cycle median | cycle max | perception median | perception max | monitor median | "
+           "reasoning median | reasoning max |\n|---|---|---|---|---|---|---|---|---|\n";
     for (const std::string& r : timeRows) std::cout << r << "\n";
     if (a.flag("--failures") && !failures.empty()) {
         std::cout << "\n| scenario | seed | variant | why the goal was not reached |\n|---|---|---|---|\n";
@@ -179,7 +179,6 @@ int run(int argc, char** argv)
 
 }  // namespace
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
     return rv::cli::runMain("arm_bench", [&] { return run(argc, argv); });
 }

@@ -23,8 +23,7 @@ const char* kUsage =
     "Runs the closed loop perceive -> SEC -> plan -> execute -> monitor -> replan on the simulated tabletop.\n"
     "Exit codes: 0 goal reached, 1 stopped (the reason, 'ask the human: ...', on stderr), 2 bad input.";
 
-std::vector<rv::cli::Option> options()
-{
+std::vector<rv::cli::Option> options() {
     return {
         {"--simulate", false, "run in the simulated world (the only mode without ROS)"},
         {"--scenario", true, "thesis 3.3.3 scenario 1..4 (data/apps/arm/scenarioN.yml)"},
@@ -45,8 +44,7 @@ std::vector<rv::cli::Option> options()
     };
 }
 
-ArmTask readTask(const rv::cli::Args& a)
-{
+ArmTask readTask(const rv::cli::Args& a) {
     if (a.has("--scenario") == a.has("--scene")) throw BadInput{"give exactly one of --scenario N and --scene FILE"};
     ArmTask task = a.has("--scenario") ? scenarioTask((int)a.integer("--scenario", 1, 1, 4), RV_ARM_DATA_DIR)
                                        : loadArmTask(rv::cli::requireFile("--scene", a.str("--scene")).string());
@@ -58,8 +56,7 @@ ArmTask readTask(const rv::cli::Args& a)
 }
 
 void writeOutputs(const rv::apps::OutputFolder& out, const SimulationResult& run, const ArmTask& task,
-                  const cv::sec::Ontology& ontology, const std::string& command)
-{
+                  const cv::sec::Ontology& ontology, const std::string& command) {
     out.writeText("plans.json", plansJson(run, ontology));
     out.writeText("steps.json", stepsJson(run));
     out.writeText("summary.json", summaryJson(run, task.goal, command));
@@ -69,8 +66,7 @@ void writeOutputs(const rv::apps::OutputFolder& out, const SimulationResult& run
         out.writeImage(cv::format("keyframe_%02d.png", k.afterStep), drawKeyframe(k));
 }
 
-int run(int argc, char** argv)
-{
+int run(int argc, char** argv) {
     const rv::cli::Args a(argc, argv, options(), kUsage);
     if (a.helpRequested()) {
         std::cout << a.helpText(kProgram);
@@ -80,10 +76,13 @@ int run(int argc, char** argv)
     const ArmTask task = readTask(a);
     const std::string ontologyFile = a.str("--ontology", std::string(RV_SEC_DATA_DIR) + "/ontology.yml");
     const std::string rulesFile = a.str("--rules", std::string(RV_SEC_DATA_DIR) + "/rules.yml");
-    const cv::sec::Ontology ontology = cv::sec::Ontology::load(rv::cli::requireFile("--ontology", ontologyFile).string());
-    const cv::sec::SymbolicRules rules = cv::sec::SymbolicRules::load(rv::cli::requireFile("--rules", rulesFile).string());
-    const FaultPlan faults = a.has("--faults") ? FaultPlan::load(rv::cli::requireFile("--faults", a.str("--faults")).string(), task)
-                                               : FaultPlan();
+    const cv::sec::Ontology ontology =
+        cv::sec::Ontology::load(rv::cli::requireFile("--ontology", ontologyFile).string());
+    const cv::sec::SymbolicRules rules =
+        cv::sec::SymbolicRules::load(rv::cli::requireFile("--rules", rulesFile).string());
+    const FaultPlan faults = a.has("--faults")
+                                 ? FaultPlan::load(rv::cli::requireFile("--faults", a.str("--faults")).string(), task)
+                                 : FaultPlan();
     LoopParams params;
     params.executor.reasoning = !a.flag("--no-reasoning");
     SimulationOptions sim;
@@ -100,9 +99,11 @@ int run(int argc, char** argv)
     if (!a.flag("--quiet")) {
         std::cout << task.name << ": " << task.goal << "\n";
         for (const CycleRecord& c : result.cycles)
-            std::cout << "  step " << c.step << ": " << c.action << " -> " << c.status << (c.collision ? " (collision)" : "") << "\n";
-        std::cout << (result.goalReached ? "goal reached" : "goal not reached") << ", " << result.plans.size() - (result.plans.empty() ? 0 : 1)
-                  << " replans, " << result.collisions << " collisions, outputs in " << out.folder() << "\n";
+            std::cout << "  step " << c.step << ": " << c.action << " -> " << c.status
+                      << (c.collision ? " (collision)" : "") << "\n";
+        std::cout << (result.goalReached ? "goal reached" : "goal not reached") << ", "
+                  << result.plans.size() - (result.plans.empty() ? 0 : 1) << " replans, " << result.collisions
+                  << " collisions, outputs in " << out.folder() << "\n";
     }
     if (result.state != ArmLoop::DONE) {
         std::cerr << kProgram << ": stopped: " << result.reason << "\n";
@@ -117,7 +118,6 @@ int run(int argc, char** argv)
 
 }  // namespace
 
-int main(int argc, char** argv)
-{
+int main(int argc, char** argv) {
     return rv::cli::runMain(kProgram, [&] { return run(argc, argv); });
 }

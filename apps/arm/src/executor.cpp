@@ -11,8 +11,7 @@ namespace arm {
 
 namespace {
 
-std::string vec(const cv::Vec3d& v)
-{
+std::string vec(const cv::Vec3d& v) {
     std::ostringstream s;
     s.setf(std::ios::fixed);
     s.precision(3);
@@ -21,8 +20,7 @@ std::string vec(const cv::Vec3d& v)
 }
 
 /** Gap between the axis-aligned boxes around two point sets (0 if they overlap). */
-double boxGap(const std::vector<cv::Vec3f>& a, const std::vector<cv::Vec3f>& b)
-{
+double boxGap(const std::vector<cv::Vec3f>& a, const std::vector<cv::Vec3f>& b) {
     cv::Vec3f loA(1e9f, 1e9f, 1e9f), hiA(-1e9f, -1e9f, -1e9f), loB = loA, hiB = hiA;
     for (const cv::Vec3f& p : a)
         for (int k = 0; k < 3; ++k) loA[k] = std::min(loA[k], p[k]), hiA[k] = std::max(hiA[k], p[k]);
@@ -39,18 +37,15 @@ double boxGap(const std::vector<cv::Vec3f>& a, const std::vector<cv::Vec3f>& b)
 /** Forbidden directions of scene object @p object against its perceived neighbours (3.2.3), without
     @p exclude; the support's "down" half-sphere when @p withSupport. */
 cv::secperc::DirectionSet forbiddenDirections(int object, int exclude, bool withSupport, const Perception& seen,
-                                              const cv::Vec3d& viewpoint, const ExecutorParams& params)
-{
+                                              const cv::Vec3d& viewpoint, const ExecutorParams& params) {
     cv::secperc::DirectionSet set;
-    if (withSupport)
-        set.addSupport(cv::Vec3d(0, 0, -1));
+    if (withSupport) set.addSupport(cv::Vec3d(0, 0, -1));
     cv::secperc::ReasoningParams rp = params.reasoningParams;
     rp.viewpoint = viewpoint;
     const PerceivedObject& main = seen.objects[object];
     for (int s = 1; s < (int)seen.objects.size(); ++s) {
         const PerceivedObject& o = seen.objects[s];
-        if (s == object || s == exclude || !o.seen || boxGap(main.points, o.points) > params.neighbourRadius)
-            continue;
+        if (s == object || s == exclude || !o.seen || boxGap(main.points, o.points) > params.neighbourRadius) continue;
         set.merge(cv::secperc::reasonDirections(main.points, o.points, rp));
     }
     return set;
@@ -61,22 +56,19 @@ double elapsedMs(int64 start) { return (cv::getTickCount() - start) * 1000.0 / c
 cv::Vec2d xy(const cv::Vec3d& v) { return cv::Vec2d(v[0], v[1]); }
 
 /** Is a footprint of radius @p r at @p c clear of every seen object but @p a and @p b? */
-bool clearAt(const cv::Vec2d& c, double r, double margin, int a, int b, const Perception& seen)
-{
+bool clearAt(const cv::Vec2d& c, double r, double margin, int a, int b, const Perception& seen) {
     for (int s = 1; s < (int)seen.objects.size(); ++s) {
         const PerceivedObject& o = seen.objects[s];
-        if (s == a || s == b || !o.seen)
-            continue;
-        if (cv::norm(c - xy(o.centroid)) < r + o.radius + margin)
-            return false;
+        if (s == a || s == b || !o.seen) continue;
+        if (cv::norm(c - xy(o.centroid)) < r + o.radius + margin) return false;
     }
     return true;
 }
 
 /** Where to put @p object down on @p support: on the table the free spot nearest the object, on another
     object the point of its top nearest the top's centre that keeps clear of the other objects. */
-bool placeSpot(int object, int support, const Perception& seen, const ExecutorParams& p, cv::Vec3d& spot, std::string& why)
-{
+bool placeSpot(int object, int support, const Perception& seen, const ExecutorParams& p, cv::Vec3d& spot,
+               std::string& why) {
     const PerceivedObject& main = seen.objects[object];
     const double r = main.radius + 0.01;  // the unseen back of the object
     bool found = false;
@@ -97,8 +89,7 @@ bool placeSpot(int object, int support, const Perception& seen, const ExecutorPa
     }
     const PerceivedObject& under = seen.objects[support];
     for (const cv::Vec3f& q : under.points) {
-        if (q[2] < under.top[2] - 0.01)
-            continue;
+        if (q[2] < under.top[2] - 0.01) continue;
         const cv::Vec2d c(q[0], q[1]);
         const double cost = cv::norm(c - xy(under.top));
         if (cost < best && clearAt(c, r, 0.005, object, support, seen)) {
@@ -112,13 +103,11 @@ bool placeSpot(int object, int support, const Perception& seen, const ExecutorPa
 }
 
 PrimitiveCommand command(PrimitiveCommand::Kind kind, const cv::Vec3d& at, const cv::Vec3d& target,
-                         const cv::Vec3d& direction, const std::string& object, const std::string& other)
-{
+                         const cv::Vec3d& direction, const std::string& object, const std::string& other) {
     return PrimitiveCommand{kind, at, target, direction, object, other};
 }
 
-StepCommands failed(const std::string& why)
-{
+StepCommands failed(const std::string& why) {
     StepCommands s;
     s.reason = why;
     return s;
@@ -126,30 +115,34 @@ StepCommands failed(const std::string& why)
 
 }  // namespace
 
-std::string primitiveName(PrimitiveCommand::Kind kind)
-{
+std::string primitiveName(PrimitiveCommand::Kind kind) {
     static const char* names[] = {"grasp", "lift", "move", "place", "push", "pour", "cut"};
     return names[(int)kind];
 }
 
-std::string formatCommand(const PrimitiveCommand& c)
-{
+std::string formatCommand(const PrimitiveCommand& c) {
     std::string s = primitiveName(c.kind) + " " + c.object;
     switch (c.kind) {
-    case PrimitiveCommand::GRASP: return s + " at " + vec(c.at) + " approach " + vec(c.direction);
-    case PrimitiveCommand::LIFT: return s + " along " + vec(c.direction);
-    case PrimitiveCommand::MOVE: return s + " to above " + c.other + " " + vec(c.target);
-    case PrimitiveCommand::PLACE: return s + " on " + c.other + " at " + vec(c.target);
-    case PrimitiveCommand::PUSH: return s + " at " + vec(c.at) + " towards " + c.other + " along " + vec(c.direction);
-    case PrimitiveCommand::POUR: return s + " at " + vec(c.at) + " into " + c.other + " approach " + vec(c.direction);
-    default: return s + " at " + vec(c.at) + " with " + c.other + " approach " + vec(c.direction);
+        case PrimitiveCommand::GRASP:
+            return s + " at " + vec(c.at) + " approach " + vec(c.direction);
+        case PrimitiveCommand::LIFT:
+            return s + " along " + vec(c.direction);
+        case PrimitiveCommand::MOVE:
+            return s + " to above " + c.other + " " + vec(c.target);
+        case PrimitiveCommand::PLACE:
+            return s + " on " + c.other + " at " + vec(c.target);
+        case PrimitiveCommand::PUSH:
+            return s + " at " + vec(c.at) + " towards " + c.other + " along " + vec(c.direction);
+        case PrimitiveCommand::POUR:
+            return s + " at " + vec(c.at) + " into " + c.other + " approach " + vec(c.direction);
+        default:
+            return s + " at " + vec(c.at) + " with " + c.other + " approach " + vec(c.direction);
     }
 }
 
-cv::Vec3d approachDirection(int object, const Perception& seen, const cv::Vec3d& viewpoint, const ExecutorParams& params,
-                            double* halfAngleDeg, double* ms, std::string* why,
-                            const std::vector<cv::secperc::DirectionCone>& learned)
-{
+cv::Vec3d approachDirection(int object, const Perception& seen, const cv::Vec3d& viewpoint,
+                            const ExecutorParams& params, double* halfAngleDeg, double* ms, std::string* why,
+                            const std::vector<cv::secperc::DirectionCone>& learned) {
     const int64 start = cv::getTickCount();
     const PerceivedObject& main = seen.objects[object];
     cv::Vec3d d;
@@ -163,24 +156,23 @@ cv::Vec3d approachDirection(int object, const Perception& seen, const cv::Vec3d&
         cv::secperc::DirectionSet set = forbiddenDirections(object, -1, true, seen, viewpoint, params);
         set.forbidden.insert(set.forbidden.end(), learned.begin(), learned.end());
         d = set.largestFreeCone(&half);
-        if (half <= 0 && why)
-            *why = "no free approach direction for " + seen.scene.name(object);
+        if (half <= 0 && why) *why = "no free approach direction for " + seen.scene.name(object);
     }
     if (halfAngleDeg) *halfAngleDeg = half * 180 / CV_PI;
     if (ms) *ms = elapsedMs(start);
     return d;
 }
 
-StepCommands planPrimitives(const cv::sec::PlanStep& step, const cv::sec::Scene& scene, const cv::sec::Ontology& ontology,
-                            const Perception& seen, const cv::Vec3d& viewpoint, const ExecutorParams& params,
-                            const std::map<std::string, std::vector<cv::secperc::DirectionCone>>& learned)
-{
+StepCommands planPrimitives(const cv::sec::PlanStep& step, const cv::sec::Scene& scene,
+                            const cv::sec::Ontology& ontology, const Perception& seen, const cv::Vec3d& viewpoint,
+                            const ExecutorParams& params,
+                            const std::map<std::string, std::vector<cv::secperc::DirectionCone>>& learned) {
     const cv::sec::ActionDefinition& def = ontology.actions()[step.action];
     auto seenId = [&](int id) { return id < 0 ? -1 : seen.scene.find(scene.name(id)); };
-    const int main = seenId(step.roles.main), secondary = seenId(step.roles.secondary), primary = seenId(step.roles.primary);
+    const int main = seenId(step.roles.main), secondary = seenId(step.roles.secondary),
+              primary = seenId(step.roles.primary);
     for (int id : {main, secondary, primary})
-        if (id > 0 && !seen.objects[id].seen)
-            return failed(def.name + ": " + seen.scene.name(id) + " is not seen");
+        if (id > 0 && !seen.objects[id].seen) return failed(def.name + ": " + seen.scene.name(id) + " is not seen");
     if (main <= 0 || (def.needsSecondary && secondary < 0))
         return failed(def.name + ": a role object is missing from the perceived scene");
     const cv::sec::ActionEffect& e = def.effect;
@@ -196,18 +188,17 @@ StepCommands planPrimitives(const cv::sec::PlanStep& step, const cv::sec::Scene&
         (e.detach == cv::sec::ActionEffect::DETACH_ALL && e.attachSecondary)) {
         // the object the gripper takes: the tool for a cut, main otherwise
         const int taken = e.createPiece ? secondary : main;
-        if (taken < 0)
-            return failed(def.name + ": no tool given");
+        if (taken < 0) return failed(def.name + ": no tool given");
         std::string why;
         const auto known = learned.find(seen.scene.name(taken));
-        out.approach = approachDirection(taken, seen, viewpoint, params, &out.freeHalfAngleDeg, &out.reasoningMs, &why,
-                                         known == learned.end() ? std::vector<cv::secperc::DirectionCone>() : known->second);
-        if (cv::norm(out.approach) == 0)
-            return failed(def.name + ": " + why);
+        out.approach =
+            approachDirection(taken, seen, viewpoint, params, &out.freeHalfAngleDeg, &out.reasoningMs, &why,
+                              known == learned.end() ? std::vector<cv::secperc::DirectionCone>() : known->second);
+        if (cv::norm(out.approach) == 0) return failed(def.name + ": " + why);
         const std::string other = seen.scene.name(destination);
         if (e.createPiece) {
-            out.commands.push_back(command(PrimitiveCommand::CUT, seen.objects[main].centroid, seen.objects[secondary].centroid,
-                                           out.approach, mainName, other));
+            out.commands.push_back(command(PrimitiveCommand::CUT, seen.objects[main].centroid,
+                                           seen.objects[secondary].centroid, out.approach, mainName, other));
         } else if (e.loadToSecondary) {
             out.commands.push_back(command(PrimitiveCommand::POUR, seen.objects[main].centroid,
                                            seen.objects[secondary].centroid, out.approach, mainName, other));
@@ -233,8 +224,7 @@ StepCommands planPrimitives(const cv::sec::PlanStep& step, const cv::sec::Scene&
             const int64 start = cv::getTickCount();
             const bool free = forbiddenDirections(main, secondary, false, seen, viewpoint, params).isFree(-dir);
             out.reasoningMs = elapsedMs(start);
-            if (!free)
-                return failed(def.name + " " + mainName + ": the gripper's way in from behind is blocked");
+            if (!free) return failed(def.name + " " + mainName + ": the gripper's way in from behind is blocked");
         }
         out.commands.push_back(command(PrimitiveCommand::PUSH, seen.objects[main].centroid,
                                        seen.objects[secondary].centroid, dir, mainName, seen.scene.name(secondary)));
@@ -245,16 +235,22 @@ StepCommands planPrimitives(const cv::sec::PlanStep& step, const cv::sec::Scene&
     return out;
 }
 
-PrimitiveResult executeCommand(ArmWorld& world, const PrimitiveCommand& c)
-{
+PrimitiveResult executeCommand(ArmWorld& world, const PrimitiveCommand& c) {
     switch (c.kind) {
-    case PrimitiveCommand::GRASP: return world.grasp(c.at, c.direction);
-    case PrimitiveCommand::LIFT: return world.lift(c.direction);
-    case PrimitiveCommand::MOVE: return world.move(c.target);
-    case PrimitiveCommand::PLACE: return world.place(c.target);
-    case PrimitiveCommand::PUSH: return world.push(c.at, c.direction);
-    case PrimitiveCommand::POUR: return world.pour(c.at, c.target, c.direction);
-    default: return world.cut(c.at, c.target, c.direction);
+        case PrimitiveCommand::GRASP:
+            return world.grasp(c.at, c.direction);
+        case PrimitiveCommand::LIFT:
+            return world.lift(c.direction);
+        case PrimitiveCommand::MOVE:
+            return world.move(c.target);
+        case PrimitiveCommand::PLACE:
+            return world.place(c.target);
+        case PrimitiveCommand::PUSH:
+            return world.push(c.at, c.direction);
+        case PrimitiveCommand::POUR:
+            return world.pour(c.at, c.target, c.direction);
+        default:
+            return world.cut(c.at, c.target, c.direction);
     }
 }
 

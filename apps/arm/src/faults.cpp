@@ -13,8 +13,7 @@ namespace {
 
 const char* kKinds[] = {"drop", "displace", "slip", "missing", "noise"};
 
-Fault readFault(const rv::apps::ConfigReader& entry, const ArmTask& task)
-{
+Fault readFault(const rv::apps::ConfigReader& entry, const ArmTask& task) {
     Fault f;
     const std::string kind = entry.text("kind");
     int k = 0;
@@ -27,7 +26,8 @@ Fault readFault(const rv::apps::ConfigReader& entry, const ArmTask& task)
     if (needsObject) {
         f.object = entry.text("object");
         const int i = task.scene.find(f.object);
-        if (i <= 0 || task.scene.objects[i].hand) entry.fail("object", "'" + f.object + "' is not an object of the world");
+        if (i <= 0 || task.scene.objects[i].hand)
+            entry.fail("object", "'" + f.object + "' is not an object of the world");
     } else if (entry.has("object")) {
         entry.fail("object", "only displace and missing take an object");
     }
@@ -44,25 +44,32 @@ Fault readFault(const rv::apps::ConfigReader& entry, const ArmTask& task)
 
 std::string faultName(Fault::Kind kind) { return kKinds[(int)kind]; }
 
-std::string describeFault(const Fault& f)
-{
+std::string describeFault(const Fault& f) {
     std::ostringstream s;
     s << faultName(f.kind);
     switch (f.kind) {
-    case Fault::DROP: s << ": the object carried in step " << f.step << " falls half way"; break;
-    case Fault::DISPLACE:
-        s << ": someone moves " << (f.object.empty() ? std::string("an object") : f.object) << " after step " << f.step;
-        if (f.hasPlace) s << " to (" << f.place[0] << ", " << f.place[1] << ")";
-        break;
-    case Fault::SLIP: s << ": the grasp of step " << f.step << " slips"; break;
-    case Fault::MISSING: s << ": " << f.object << " is taken away before the start"; break;
-    default: s << ": heavy sensor noise in the first frame after step " << f.step; break;
+        case Fault::DROP:
+            s << ": the object carried in step " << f.step << " falls half way";
+            break;
+        case Fault::DISPLACE:
+            s << ": someone moves " << (f.object.empty() ? std::string("an object") : f.object) << " after step "
+              << f.step;
+            if (f.hasPlace) s << " to (" << f.place[0] << ", " << f.place[1] << ")";
+            break;
+        case Fault::SLIP:
+            s << ": the grasp of step " << f.step << " slips";
+            break;
+        case Fault::MISSING:
+            s << ": " << f.object << " is taken away before the start";
+            break;
+        default:
+            s << ": heavy sensor noise in the first frame after step " << f.step;
+            break;
     }
     return s.str();
 }
 
-FaultPlan FaultPlan::load(const std::string& file, const ArmTask& task)
-{
+FaultPlan FaultPlan::load(const std::string& file, const ArmTask& task) {
     const rv::apps::ConfigReader cfg = rv::apps::ConfigReader::open(file);
     const cv::FileNode list = cfg.node()["faults"];
     if (!list.isSeq()) cfg.fail("faults", "expected a list of faults");
@@ -71,8 +78,7 @@ FaultPlan FaultPlan::load(const std::string& file, const ArmTask& task)
     return plan;
 }
 
-FaultPlan FaultPlan::random(uint64 seed, int steps)
-{
+FaultPlan FaultPlan::random(uint64 seed, int steps) {
     CV_CheckGE(steps, 1, "FaultPlan::random: steps");
     cv::RNG rng(seed * 0x2545F4914F6CDD1DULL + 3);
     const Fault::Kind kinds[] = {Fault::DROP, Fault::DISPLACE, Fault::SLIP, Fault::NOISE};
@@ -84,16 +90,14 @@ FaultPlan FaultPlan::random(uint64 seed, int steps)
     return plan;
 }
 
-std::vector<Fault> FaultPlan::at(Fault::Kind kind, int step) const
-{
+std::vector<Fault> FaultPlan::at(Fault::Kind kind, int step) const {
     std::vector<Fault> out;
     for (const Fault& f : faults)
         if (f.kind == kind && f.step == step) out.push_back(f);
     return out;
 }
 
-cv::secperc::DepthNoise heavyNoise()
-{
+cv::secperc::DepthNoise heavyNoise() {
     cv::secperc::DepthNoise n;
     n.sigma0 *= 12;
     n.sigma2 *= 12;

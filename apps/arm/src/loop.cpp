@@ -11,8 +11,7 @@ namespace {
 
 double msSince(int64 start) { return (cv::getTickCount() - start) * 1000.0 / cv::getTickFrequency(); }
 
-bool isPieceOfAnother(const std::string& name, const std::vector<ObjectModel>& models)
-{
+bool isPieceOfAnother(const std::string& name, const std::vector<ObjectModel>& models) {
     const std::string suffix = "_piece";
     if (name.size() <= suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
         return false;
@@ -23,8 +22,7 @@ bool isPieceOfAnother(const std::string& name, const std::vector<ObjectModel>& m
 }
 
 /** "red_apple-table: T (predicted N), ..." for the pairs where @p seen differs from @p predicted. */
-std::string differences(const cv::sec::Scene& predicted, const cv::sec::SemanticEventMatrix& seen)
-{
+std::string differences(const cv::sec::Scene& predicted, const cv::sec::SemanticEventMatrix& seen) {
     std::string out;
     for (int i = 0; i < seen.size(); ++i)
         for (int j = i + 1; j < seen.size(); ++j)
@@ -36,8 +34,8 @@ std::string differences(const cv::sec::Scene& predicted, const cv::sec::Semantic
 }
 
 /** Goal objects the scene holds as absent, "knife is not seen". */
-std::string unseenGoalObjects(const cv::sec::Scene& scene, const std::vector<cv::sec::Goal>& goals, const cv::sec::Goal* user)
-{
+std::string unseenGoalObjects(const cv::sec::Scene& scene, const std::vector<cv::sec::Goal>& goals,
+                              const cv::sec::Goal* user) {
     std::vector<cv::sec::Goal> all = goals;
     if (user) all.push_back(*user);
     std::string out;
@@ -50,8 +48,7 @@ std::string unseenGoalObjects(const cv::sec::Scene& scene, const std::vector<cv:
 
 }  // namespace
 
-std::vector<ObjectModel> objectModels(const ArmTask& task)
-{
+std::vector<ObjectModel> objectModels(const ArmTask& task) {
     std::vector<ObjectModel> models;
     for (const cv::secperc::SceneObject& o : task.scene.objects) {
         if (o.hand) continue;
@@ -68,10 +65,14 @@ std::vector<ObjectModel> objectModels(const ArmTask& task)
 }
 
 ArmLoop::ArmLoop(const cv::sec::Ontology& ontology, const cv::sec::SymbolicRules& rules,
-                 const std::vector<ObjectModel>& models, const std::string& goal, bool symbolic, const LoopParams& params)
-    : ontology_(ontology), rules_(rules), perceiver_(models, params.perception, params.chromaTolerance), goalText_(goal),
-      symbolic_(symbolic), params_(params)
-{
+                 const std::vector<ObjectModel>& models, const std::string& goal, bool symbolic,
+                 const LoopParams& params)
+    : ontology_(ontology),
+      rules_(rules),
+      perceiver_(models, params.perception, params.chromaTolerance),
+      goalText_(goal),
+      symbolic_(symbolic),
+      params_(params) {
     CV_CheckGE(params_.maxFailures, 1, "ArmLoop: params.maxFailures");
     CV_CheckGE(params_.maxSteps, 1, "ArmLoop: params.maxSteps");
     CV_CheckGE(params_.relooks, 0, "ArmLoop: params.relooks");
@@ -90,16 +91,13 @@ ArmLoop::ArmLoop(const cv::sec::Ontology& ontology, const cv::sec::SymbolicRules
     cv::sec::parseGoal(goal, names, ontology_);
 }
 
-void ArmLoop::dropUnseenNewObjects()
-{
+void ArmLoop::dropUnseenNewObjects() {
     // a piece the step should have created but that is not seen: observe the scene as it was before the step
     // (the monitor accepts either size), so a repeated cut does not predict a second, phantom piece
     const int before = monitor_->scene().size();
-    if (seen_.scene.size() <= before)
-        return;
+    if (seen_.scene.size() <= before) return;
     for (int i = before; i < seen_.scene.size(); ++i)
-        if (seen_.objects[i].seen)
-            return;
+        if (seen_.objects[i].seen) return;
     seen_.scene.objects.resize(before);
     seen_.objects.resize(before);
     cv::sec::SemanticEventMatrix sem(before);
@@ -108,16 +106,14 @@ void ArmLoop::dropUnseenNewObjects()
     seen_.scene.sem = sem;
 }
 
-void ArmLoop::fail(const std::string& why)
-{
+void ArmLoop::fail(const std::string& why) {
     reason_ = why;
     state_ = FAILED;
 }
 
 void ArmLoop::noteFault(const std::string& what) { current_.faults.push_back(what); }
 
-void ArmLoop::feed(const cv::secperc::RgbdFrame& frame, const cv::secperc::RenderView& view)
-{
+void ArmLoop::feed(const cv::secperc::RgbdFrame& frame, const cv::secperc::RenderView& view) {
     CV_Assert(state_ == NEED_FRAME);
     cv::secperc::checkOrganizedFrame(frame, "ArmLoop::feed: frame");
     viewpoint_ = view.position;
@@ -159,8 +155,7 @@ void ArmLoop::feed(const cv::secperc::RgbdFrame& frame, const cv::secperc::Rende
     observe();
 }
 
-void ArmLoop::start(const cv::sec::Scene& scene)
-{
+void ArmLoop::start(const cv::sec::Scene& scene) {
     const int64 t = cv::getTickCount();
     started_ = true;
     std::string why;
@@ -199,8 +194,7 @@ void ArmLoop::start(const cv::sec::Scene& scene)
     prepareStep();
 }
 
-void ArmLoop::prepareStep()
-{
+void ArmLoop::prepareStep() {
     current_ = CycleRecord();
     current_.step = (int)cycles_.size() + 1;
     if (current_.step > params_.maxSteps) {
@@ -225,8 +219,7 @@ void ArmLoop::prepareStep()
     state_ = EXECUTE;
 }
 
-void ArmLoop::executed(const std::vector<PrimitiveResult>& results)
-{
+void ArmLoop::executed(const std::vector<PrimitiveResult>& results) {
     CV_Assert(state_ == EXECUTE);
     lastExecutionFailed_ = false;
     for (const PrimitiveResult& r : results) {
@@ -249,15 +242,14 @@ void ArmLoop::executed(const std::vector<PrimitiveResult>& results)
     state_ = NEED_FRAME;
 }
 
-void ArmLoop::observe()
-{
+void ArmLoop::observe() {
     const cv::sec::PlanStep step = monitor_->nextStep();
-    const cv::sec::Scene predicted = cv::sec::simulateAction(monitor_->scene(), ontology_.actions()[step.action], step.roles);
+    const cv::sec::Scene predicted =
+        cv::sec::simulateAction(monitor_->scene(), ontology_.actions()[step.action], step.roles);
     const bool unexpected = lookFailed_ || seen_.scene.sem != predicted.sem;
     const cv::sec::Scene& compared = seen_.scene.size() == predicted.size() ? predicted : monitor_->scene();
     // an unexpected observation after a step that reported no failure is looked at again before it is believed
-    if (unexpected && !lastExecutionFailed_ && pendingLooks_ <= params_.relooks)
-        return;
+    if (unexpected && !lastExecutionFailed_ && pendingLooks_ <= params_.relooks) return;
     if (lookFailed_) {
         fail("no usable frame after step " + std::to_string(current_.step) + ": " + lastLookError_);
         return;
@@ -275,10 +267,18 @@ void ArmLoop::observe()
     current_.monitorMs = msSince(t);
     const int done = (int)cycles_.size() + 1;
     switch (status) {
-    case cv::sec::ExecutionMonitor::DONE: current_.status = "done"; break;
-    case cv::sec::ExecutionMonitor::STEP_OK: current_.status = "as_predicted"; break;
-    case cv::sec::ExecutionMonitor::REPLANNED: current_.status = "replanned"; break;
-    default: current_.status = "failed"; break;
+        case cv::sec::ExecutionMonitor::DONE:
+            current_.status = "done";
+            break;
+        case cv::sec::ExecutionMonitor::STEP_OK:
+            current_.status = "as_predicted";
+            break;
+        case cv::sec::ExecutionMonitor::REPLANNED:
+            current_.status = "replanned";
+            break;
+        default:
+            current_.status = "failed";
+            break;
     }
     cycles_.push_back(current_);
     if (status == cv::sec::ExecutionMonitor::STEP_OK) failures_ = 0;
@@ -296,12 +296,13 @@ void ArmLoop::observe()
     }
     if (status == cv::sec::ExecutionMonitor::FAILED) {
         const std::string unseen = unseenGoalObjects(monitor_->scene(), goals_, nullptr);
-        fail("ask the human: no plan from the scene observed after step " + std::to_string(done) + " (" + lastCause_ + ")" +
-             (unseen.empty() ? "" : ": " + unseen));
+        fail("ask the human: no plan from the scene observed after step " + std::to_string(done) + " (" + lastCause_ +
+             ")" + (unseen.empty() ? "" : ": " + unseen));
         return;
     }
     if (failures_ >= params_.maxFailures) {
-        fail("ask the human: " + std::to_string(failures_) + " steps in a row did not end as predicted (last: " + lastCause_ + ")");
+        fail("ask the human: " + std::to_string(failures_) +
+             " steps in a row did not end as predicted (last: " + lastCause_ + ")");
         return;
     }
     prepareStep();

@@ -11,21 +11,18 @@
 namespace rv {
 namespace arm {
 
-cv::Vec3d chromaticity(const cv::Vec3d& bgr)
-{
+cv::Vec3d chromaticity(const cv::Vec3d& bgr) {
     const double sum = bgr[0] + bgr[1] + bgr[2];
     return sum > 1e-9 ? bgr / sum : cv::Vec3d(1.0 / 3, 1.0 / 3, 1.0 / 3);
 }
 
-cv::secperc::PerceptionParams armPerceptionParams()
-{
+cv::secperc::PerceptionParams armPerceptionParams() {
     cv::secperc::PerceptionParams p;
     p.touching.minGap = 0.02;
     return p;
 }
 
-cv::secperc::RgbdFrame frameOf(const cv::secperc::RenderedFrame& rendered, const cv::secperc::PinholeCamera& camera)
-{
+cv::secperc::RgbdFrame frameOf(const cv::secperc::RenderedFrame& rendered, const cv::secperc::PinholeCamera& camera) {
     cv::secperc::RgbdFrame f;
     f.points = cv::secperc::depthToPoints(rendered.depth, camera);
     f.colour = rendered.colour;
@@ -34,10 +31,8 @@ cv::secperc::RgbdFrame frameOf(const cv::secperc::RenderedFrame& rendered, const
 
 ScenePerceiver::ScenePerceiver(const std::vector<ObjectModel>& models, const cv::secperc::PerceptionParams& params,
                                double chromaTolerance, int minPixels)
-    : models_(models), params_(params), chromaTolerance_(chromaTolerance), minPixels_(minPixels)
-{
-    if (models_.empty())
-        CV_Error(cv::Error::StsBadArg, "ScenePerceiver: models is empty (the support comes first)");
+    : models_(models), params_(params), chromaTolerance_(chromaTolerance), minPixels_(minPixels) {
+    if (models_.empty()) CV_Error(cv::Error::StsBadArg, "ScenePerceiver: models is empty (the support comes first)");
     CV_CheckGT(chromaTolerance, 0.0, "ScenePerceiver: chromaTolerance");
     CV_CheckGE(minPixels, 1, "ScenePerceiver: minPixels");
     // one static frame per call: an object is confirmed and its relations accepted in that frame
@@ -49,45 +44,38 @@ ScenePerceiver::ScenePerceiver(const std::vector<ObjectModel>& models, const cv:
             CV_Error(cv::Error::StsBadArg, "ScenePerceiver: models: '" + models_[i].name + "' is given twice");
         for (size_t j = 1; j < i; ++j)
             if (i > 0 && cv::norm(chromaticity(models_[i].colour) - chromaticity(models_[j].colour)) < chromaTolerance_)
-                CV_Error(cv::Error::StsBadArg, "ScenePerceiver: models '" + models_[i].name + "' and '" + models_[j].name +
-                                                   "' have colours too alike to tell apart");
+                CV_Error(cv::Error::StsBadArg, "ScenePerceiver: models '" + models_[i].name + "' and '" +
+                                                   models_[j].name + "' have colours too alike to tell apart");
     }
 }
 
-int ScenePerceiver::model(const std::string& name) const
-{
+int ScenePerceiver::model(const std::string& name) const {
     for (size_t i = 0; i < models_.size(); ++i)
-        if (models_[i].name == name)
-            return (int)i;
+        if (models_[i].name == name) return (int)i;
     return -1;
 }
 
 namespace {
 
 /** Mean BGR colour of the pixels of every pipeline object (index = pipeline id). */
-std::vector<cv::Vec3d> meanColours(const cv::Mat& objects, const cv::Mat& colour, int count, std::vector<int>& pixels)
-{
+std::vector<cv::Vec3d> meanColours(const cv::Mat& objects, const cv::Mat& colour, int count, std::vector<int>& pixels) {
     std::vector<cv::Vec3d> sum(count, cv::Vec3d(0, 0, 0));
     pixels.assign(count, 0);
     for (int v = 0; v < objects.rows; ++v)
         for (int u = 0; u < objects.cols; ++u) {
             const int id = objects.at<int>(v, u) - 1;
-            if (id < 0 || id >= count)
-                continue;
+            if (id < 0 || id >= count) continue;
             const cv::Vec3b c = colour.at<cv::Vec3b>(v, u);
             sum[id] += cv::Vec3d(c[0], c[1], c[2]);
             ++pixels[id];
         }
     for (int i = 0; i < count; ++i)
-        if (pixels[i] > 0)
-            sum[i] /= pixels[i];
+        if (pixels[i] > 0) sum[i] /= pixels[i];
     return sum;
 }
 
-void describeGeometry(PerceivedObject& o)
-{
-    if (o.points.empty())
-        return;
+void describeGeometry(PerceivedObject& o) {
+    if (o.points.empty()) return;
     cv::Vec3d sum(0, 0, 0);
     double zMax = -1e9;
     for (const cv::Vec3f& p : o.points) {
@@ -110,11 +98,11 @@ void describeGeometry(PerceivedObject& o)
 }  // namespace
 
 Perception ScenePerceiver::perceive(const cv::secperc::RgbdFrame& frame, const cv::secperc::RenderView& view,
-                                    const std::vector<std::string>& names, const cv::sec::Scene* expected) const
-{
+                                    const std::vector<std::string>& names, const cv::sec::Scene* expected) const {
     const int64 start = cv::getTickCount();
     if (names.empty() || model(names[0]) != 0)
-        CV_Error(cv::Error::StsBadArg, "ScenePerceiver::perceive: names must start with the support '" + models_[0].name + "'");
+        CV_Error(cv::Error::StsBadArg,
+                 "ScenePerceiver::perceive: names must start with the support '" + models_[0].name + "'");
     std::vector<int> modelOf;  // scene object -> model, -1: no model (never matched, so never seen)
     for (const std::string& n : names) modelOf.push_back(model(n));
     cv::secperc::SecPerception pipeline(params_);
@@ -149,8 +137,7 @@ Perception ScenePerceiver::perceive(const cv::secperc::RgbdFrame& frame, const c
     for (int v = 0; v < fr.objects.rows; ++v)
         for (int u = 0; u < fr.objects.cols; ++u) {
             const int id = fr.objects.at<int>(v, u) - 1;
-            if (id < 0 || id >= count || sceneOf[id] < 0)
-                continue;
+            if (id < 0 || id >= count || sceneOf[id] < 0) continue;
             const int s = sceneOf[id];
             out.labels.at<int>(v, u) = s + 1;
             const cv::Vec3f& p = frame.points.at<cv::Vec3f>(v, u);
@@ -175,20 +162,22 @@ Perception ScenePerceiver::perceive(const cv::secperc::RgbdFrame& frame, const c
     out.objects[0].seen = true;
     for (int a = 0; a < count; ++a)
         for (int b = a + 1; b < count; ++b)
-            if (sceneOf[a] >= 0 && sceneOf[b] >= 0 && sceneOf[a] != sceneOf[b] && fr.sem.at(a, b) == cv::sec::REL_TOUCHING)
+            if (sceneOf[a] >= 0 && sceneOf[b] >= 0 && sceneOf[a] != sceneOf[b] &&
+                fr.sem.at(a, b) == cv::sec::REL_TOUCHING)
                 out.scene.sem.set(sceneOf[a], sceneOf[b], cv::sec::REL_TOUCHING);
     if (expected && expected->size() != n)
         CV_Error(cv::Error::StsBadArg, "ScenePerceiver::perceive: expected has " + std::to_string(expected->size()) +
                                            " objects, names " + std::to_string(n));
     for (int s = 1; s < n; ++s) {
-        if (out.objects[s].seen)
-            continue;
+        if (out.objects[s].seen) continue;
         const bool occluded = expected && !expected->isAbsent(s);
         out.occluded += occluded;
         for (int t = 0; t < n; ++t)
             if (t != s)
-                out.scene.sem.set(s, t, occluded && (t == 0 || out.objects[t].seen || !expected->isAbsent(t))
-                                            ? expected->sem.at(s, t) : cv::sec::REL_ABSENT);
+                out.scene.sem.set(s, t,
+                                  occluded && (t == 0 || out.objects[t].seen || !expected->isAbsent(t))
+                                      ? expected->sem.at(s, t)
+                                      : cv::sec::REL_ABSENT);
     }
     out.scene.touchingList = false;
     out.milliseconds = (cv::getTickCount() - start) * 1000.0 / cv::getTickFrequency();

@@ -16,16 +16,15 @@ namespace arm {
 
 namespace {
 
-void writeStrings(rv::JsonWriter& j, const std::string& key, const std::vector<std::string>& values)
-{
+void writeStrings(rv::JsonWriter& j, const std::string& key, const std::vector<std::string>& values) {
     j.key(key).beginArray();
     for (const std::string& v : values) j.value(v);
     j.endArray();
 }
 
 /** One plan's steps with the role names of the scene each step starts in. */
-void writePlanSteps(rv::JsonWriter& j, const cv::sec::Scene& scene, const cv::sec::Ontology& ontology, const cv::sec::Plan& plan)
-{
+void writePlanSteps(rv::JsonWriter& j, const cv::sec::Scene& scene, const cv::sec::Ontology& ontology,
+                    const cv::sec::Plan& plan) {
     const std::vector<cv::sec::Scene> after = cv::sec::predictScenes(scene, ontology, plan);
     j.key("steps").beginArray();
     for (size_t k = 0; k < plan.steps.size(); ++k) {
@@ -40,8 +39,7 @@ void writePlanSteps(rv::JsonWriter& j, const cv::sec::Scene& scene, const cv::se
     j.endArray();
 }
 
-double median(std::vector<double> v)
-{
+double median(std::vector<double> v) {
     if (v.empty()) return 0;
     std::sort(v.begin(), v.end());
     return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
@@ -49,8 +47,7 @@ double median(std::vector<double> v)
 
 }  // namespace
 
-std::string plansJson(const SimulationResult& run, const cv::sec::Ontology& ontology)
-{
+std::string plansJson(const SimulationResult& run, const cv::sec::Ontology& ontology) {
     rv::JsonWriter j;
     const bool found = !run.plans.empty() && !run.plans[0].plan.steps.empty();
     j.beginObject().key("status").value(found ? "ok" : "no_plan").key("plans").beginArray();
@@ -63,8 +60,7 @@ std::string plansJson(const SimulationResult& run, const cv::sec::Ontology& onto
     return j.str() + "\n";
 }
 
-std::string stepsJson(const SimulationResult& run)
-{
+std::string stepsJson(const SimulationResult& run) {
     rv::JsonWriter j;
     j.beginObject().key("steps").beginArray();
     for (const CycleRecord& c : run.cycles) {
@@ -85,24 +81,29 @@ std::string stepsJson(const SimulationResult& run)
     return j.str() + "\n";
 }
 
-std::vector<double> cycleTimes(const SimulationResult& run)
-{
+std::vector<double> cycleTimes(const SimulationResult& run) {
     std::vector<double> t;
     for (size_t i = 0; i < run.cycles.size(); ++i)
         t.push_back(run.cycles[i].perceptionMs + run.cycles[i].monitorMs + (i == 0 ? run.startMs : 0.0));
     return t;
 }
 
-std::string summaryJson(const SimulationResult& run, const std::string& goal, const std::string& command)
-{
+std::string summaryJson(const SimulationResult& run, const std::string& goal, const std::string& command) {
     const std::vector<double> t = cycleTimes(run);
     rv::JsonWriter j;
     j.beginObject().key("command").value(command).key("goal").value(goal);
     j.key("status").value(run.state == ArmLoop::DONE ? "done" : "stopped").key("reason").value(run.reason);
-    j.key("goal_reached").value(run.goalReached).key("steps").value(run.cycles.size()).key("replans")
+    j.key("goal_reached")
+        .value(run.goalReached)
+        .key("steps")
+        .value(run.cycles.size())
+        .key("replans")
         .value(run.plans.empty() ? 0 : run.plans.size() - 1);
     j.key("collisions").value(run.collisions).key("frames").value(run.frames);
-    j.key("cycle_ms_median").value(median(t), 2).key("cycle_ms_max").value(t.empty() ? 0.0 : *std::max_element(t.begin(), t.end()), 2);
+    j.key("cycle_ms_median")
+        .value(median(t), 2)
+        .key("cycle_ms_max")
+        .value(t.empty() ? 0.0 : *std::max_element(t.begin(), t.end()), 2);
     j.key("first_perception_and_plan_ms").value(run.startMs, 2);
     writeStrings(j, "true_final_sem", run.truth.sem.rows());
     std::vector<std::string> names;
@@ -112,8 +113,7 @@ std::string summaryJson(const SimulationResult& run, const std::string& goal, co
     return j.str() + "\n";
 }
 
-std::string eventLog(const SimulationResult& run)
-{
+std::string eventLog(const SimulationResult& run) {
     std::string s;
     for (const std::string& e : run.events) s += e + "\n";
     return s;
@@ -129,8 +129,7 @@ struct Column {
     std::vector<std::string> rows;
 };
 
-cv::sec::Relation relationIn(const Column& c, const std::string& a, const std::string& b)
-{
+cv::sec::Relation relationIn(const Column& c, const std::string& a, const std::string& b) {
     const auto ia = std::find(c.names.begin(), c.names.end(), a), ib = std::find(c.names.begin(), c.names.end(), b);
     if (ia == c.names.end() || ib == c.names.end() || c.rows.empty()) return cv::sec::REL_ABSENT;
     const int i = (int)(ia - c.names.begin()), j = (int)(ib - c.names.begin());
@@ -150,8 +149,7 @@ cv::sec::Relation relationIn(const Column& c, const std::string& a, const std::s
 
 }  // namespace
 
-cv::Mat drawTimeline(const SimulationResult& run)
-{
+cv::Mat drawTimeline(const SimulationResult& run) {
     std::vector<Column> columns;
     if (!run.plans.empty()) {
         Column start;
@@ -178,38 +176,44 @@ cv::Mat drawTimeline(const SimulationResult& run)
         }
     const int cellW = 70, cellH = 22, left = 300, top = 40;
     const int legend = 24 * ((int)run.cycles.size() + 2);
-    cv::Mat img(top + cellH * (int)pairs.size() + 20 + legend, left + cellW * std::max<int>(1, (int)columns.size()) + 20, CV_8UC3,
-                cv::Scalar(255, 255, 255));
+    cv::Mat img(top + cellH * (int)pairs.size() + 20 + legend,
+                left + cellW * std::max<int>(1, (int)columns.size()) + 20, CV_8UC3, cv::Scalar(255, 255, 255));
     const int font = cv::FONT_HERSHEY_SIMPLEX;
     for (size_t k = 0; k < columns.size(); ++k)
-        cv::putText(img, k == 0 ? std::string("start") : "step " + std::to_string(k), cv::Point(left + cellW * (int)k + 4, top - 12),
-                    font, 0.45, kInk, 1, cv::LINE_AA);
+        cv::putText(img, k == 0 ? std::string("start") : "step " + std::to_string(k),
+                    cv::Point(left + cellW * (int)k + 4, top - 12), font, 0.45, kInk, 1, cv::LINE_AA);
     for (size_t p = 0; p < pairs.size(); ++p) {
         const int y = top + cellH * (int)p;
-        cv::putText(img, pairs[p].first + " - " + pairs[p].second, cv::Point(8, y + 16), font, 0.45, kInk, 1, cv::LINE_AA);
+        cv::putText(img, pairs[p].first + " - " + pairs[p].second, cv::Point(8, y + 16), font, 0.45, kInk, 1,
+                    cv::LINE_AA);
         for (size_t k = 0; k < columns.size(); ++k) {
             const cv::sec::Relation r = relationIn(columns[k], pairs[p].first, pairs[p].second);
             const cv::Rect cell(left + cellW * (int)k, y, cellW - 2, cellH - 2);
-            cv::rectangle(img, cell, r == cv::sec::REL_TOUCHING ? kTouching : r == cv::sec::REL_NOT_TOUCHING ? kNotTouching : kAbsent,
+            cv::rectangle(img, cell,
+                          r == cv::sec::REL_TOUCHING       ? kTouching
+                          : r == cv::sec::REL_NOT_TOUCHING ? kNotTouching
+                                                           : kAbsent,
                           cv::FILLED);
-            cv::putText(img, std::string(1, cv::sec::relationLetter(r)), cv::Point(cell.x + cellW / 2 - 5, y + 15), font, 0.45,
-                        cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+            cv::putText(img, std::string(1, cv::sec::relationLetter(r)), cv::Point(cell.x + cellW / 2 - 5, y + 15),
+                        font, 0.45, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
         }
     }
     int y = top + cellH * (int)pairs.size() + 30;
     for (const CycleRecord& c : run.cycles) {
         const cv::Scalar ink = c.status == "replanned" || c.status == "failed" ? cv::Scalar(30, 30, 200) : kInk;
-        cv::putText(img, std::to_string(c.step) + ": " + c.action + " (" + c.status + (c.collision ? ", collision" : "") + ")",
-                    cv::Point(8, y), font, 0.45, ink, 1, cv::LINE_AA);
+        cv::putText(
+            img, std::to_string(c.step) + ": " + c.action + " (" + c.status + (c.collision ? ", collision" : "") + ")",
+            cv::Point(8, y), font, 0.45, ink, 1, cv::LINE_AA);
         y += 24;
     }
-    cv::putText(img, run.state == ArmLoop::DONE ? (run.goalReached ? "goal reached" : "done, but the world differs") : "stopped: " + run.reason,
+    cv::putText(img,
+                run.state == ArmLoop::DONE ? (run.goalReached ? "goal reached" : "done, but the world differs")
+                                           : "stopped: " + run.reason,
                 cv::Point(8, y), font, 0.45, kInk, 1, cv::LINE_AA);
     return img;
 }
 
-cv::Mat drawKeyframe(const Keyframe& frame)
-{
+cv::Mat drawKeyframe(const Keyframe& frame) {
     CV_CheckTypeEQ(frame.colour.type(), CV_8UC3, "drawKeyframe: frame.colour");
     CV_CheckTypeEQ(frame.labels.type(), CV_32SC1, "drawKeyframe: frame.labels");
     cv::Mat out = frame.colour.clone();
@@ -230,8 +234,10 @@ cv::Mat drawKeyframe(const Keyframe& frame)
     for (int l = 2; l <= n; ++l)
         if (count[l] > 0) {
             const cv::Point at((int)(centre[l].x / count[l]) - 30, (int)(centre[l].y / count[l]));
-            cv::putText(out, frame.names[l - 1], at, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
-            cv::putText(out, frame.names[l - 1], at, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+            cv::putText(out, frame.names[l - 1], at, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 3,
+                        cv::LINE_AA);
+            cv::putText(out, frame.names[l - 1], at, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(255, 255, 255), 1,
+                        cv::LINE_AA);
         }
     cv::putText(out, frame.afterStep == 0 ? std::string("start") : "after step " + std::to_string(frame.afterStep),
                 cv::Point(10, 24), cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(255, 255, 255), 2, cv::LINE_AA);

@@ -10,8 +10,7 @@ namespace arm {
 namespace {
 
 /** A random place on the table at least 4 cm from every other object (for a DISPLACE fault without one). */
-cv::Vec2d randomFreePlace(const ArmWorld& world, int object, cv::RNG& rng)
-{
+cv::Vec2d randomFreePlace(const ArmWorld& world, int object, cv::RNG& rng) {
     const cv::secperc::TabletopScene& s = world.scene();
     const double r = footprintRadius(s.objects[object].solid);
     for (int attempt = 0; attempt < 500; ++attempt) {
@@ -29,8 +28,7 @@ cv::Vec2d randomFreePlace(const ArmWorld& world, int object, cv::RNG& rng)
 }
 
 /** A visible object that is neither the support nor the hand, at random. */
-int randomObject(const ArmWorld& world, cv::RNG& rng)
-{
+int randomObject(const ArmWorld& world, cv::RNG& rng) {
     std::vector<int> candidates;
     for (int i = 1; i < (int)world.scene().objects.size(); ++i)
         if (!world.scene().objects[i].hand && world.scene().objects[i].solid.visible) candidates.push_back(i);
@@ -42,9 +40,10 @@ public:
     Simulation(const ArmTask& task, const cv::sec::Ontology& ontology, const cv::sec::SymbolicRules& rules,
                const LoopParams& params, const FaultPlan& faults, const SimulationOptions& options)
         : world_(task.scene, ArmWorldParams(), task.properties, task.pieceColours),
-          loop_(ontology, rules, objectModels(task), task.goal, task.symbolic, params), faults_(faults),
-          options_(options), rng_(options.seed * 6364136223846793005ULL + 1)
-    {
+          loop_(ontology, rules, objectModels(task), task.goal, task.symbolic, params),
+          faults_(faults),
+          options_(options),
+          rng_(options.seed * 6364136223846793005ULL + 1) {
         CV_CheckGE(options.view, 0, "runSimulation: options.view");
         CV_CheckLT(options.view, 10, "runSimulation: options.view");
         view_ = cv::secperc::frontView(options.view);
@@ -56,8 +55,7 @@ public:
             }
     }
 
-    SimulationResult run()
-    {
+    SimulationResult run() {
         while (loop_.state() == ArmLoop::NEED_FRAME || loop_.state() == ArmLoop::EXECUTE) {
             if (loop_.state() == ArmLoop::NEED_FRAME)
                 look();
@@ -76,14 +74,15 @@ public:
         }
         for (const CycleRecord& c : result_.cycles) result_.collisions += c.collision;
         result_.events.push_back(loop_.state() == ArmLoop::DONE
-                                     ? std::string("done: ") + (result_.goalReached ? "goal reached" : "the true scene differs from the believed one")
+                                     ? std::string("done: ") + (result_.goalReached
+                                                                    ? "goal reached"
+                                                                    : "the true scene differs from the believed one")
                                      : "stopped: " + loop_.reason());
         return std::move(result_);
     }
 
 private:
-    void look()
-    {
+    void look() {
         cv::secperc::DepthNoise noise;
         noise.enabled = options_.noise;
         for (const Fault& f : faults_.at(Fault::NOISE, executed_))
@@ -102,26 +101,26 @@ private:
         loop_.feed(frameOf(r, view_.camera), view_);
         const Perception& p = loop_.lastPerception();
         if (starting || loop_.cycles().size() != before) {
-            std::string line = "frame " + std::to_string(result_.frames) + ": perceived " + std::to_string(p.milliseconds) + " ms";
+            std::string line =
+                "frame " + std::to_string(result_.frames) + ": perceived " + std::to_string(p.milliseconds) + " ms";
             if (!loop_.cycles().empty() && !starting)
                 line += ", step " + std::to_string(loop_.cycles().back().step) + " " + loop_.cycles().back().status;
             event(line);
             if (!loop_.plans().empty() && (starting || loop_.plans().back().afterStep == (int)loop_.cycles().size()))
-                event("plan (" + loop_.plans().back().why + "): " + std::to_string(loop_.plans().back().plan.steps.size()) + " steps");
+                event("plan (" + loop_.plans().back().why +
+                      "): " + std::to_string(loop_.plans().back().plan.steps.size()) + " steps");
             if (options_.keyframes && !p.labels.empty())
                 result_.keyframes.push_back({(int)loop_.cycles().size(), r.colour, p.labels, namesOf(p.scene)});
         }
     }
 
-    static std::vector<std::string> namesOf(const cv::sec::Scene& s)
-    {
+    static std::vector<std::string> namesOf(const cv::sec::Scene& s) {
         std::vector<std::string> n;
         for (const cv::sec::Object& o : s.objects) n.push_back(o.name);
         return n;
     }
 
-    void execute()
-    {
+    void execute() {
         ++executed_;
         const int step = executed_;
         for (const Fault& f : faults_.at(Fault::SLIP, step)) {
@@ -142,7 +141,8 @@ private:
             const PrimitiveResult r = executeCommand(world_, c);
             results.push_back(r);
             const std::string touched = c.kind == PrimitiveCommand::PUSH && r.ok && r.object >= 0
-                                            ? " (stopped touching " + world_.scene().objects[r.object].name + ")" : "";
+                                            ? " (stopped touching " + world_.scene().objects[r.object].name + ")"
+                                            : "";
             event("step " + std::to_string(step) + ": " + formatCommand(c) + ": " + (r.ok ? "ok" : r.reason) + touched);
             if (!r.ok) break;
         }
@@ -159,8 +159,7 @@ private:
         loop_.executed(results);
     }
 
-    void fired(const Fault& f)
-    {
+    void fired(const Fault& f) {
         ++result_.faultsFired;
         loop_.noteFault(describeFault(f));
         event("fault " + describeFault(f));
@@ -181,9 +180,9 @@ private:
 
 }  // namespace
 
-SimulationResult runSimulation(const ArmTask& task, const cv::sec::Ontology& ontology, const cv::sec::SymbolicRules& rules,
-                               const LoopParams& params, const FaultPlan& faults, const SimulationOptions& options)
-{
+SimulationResult runSimulation(const ArmTask& task, const cv::sec::Ontology& ontology,
+                               const cv::sec::SymbolicRules& rules, const LoopParams& params, const FaultPlan& faults,
+                               const SimulationOptions& options) {
     return Simulation(task, ontology, rules, params, faults, options).run();
 }
 

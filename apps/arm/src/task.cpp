@@ -21,8 +21,7 @@ namespace {
 
 const double kTableHalfX = 0.6, kTableHalfY = 0.4;
 
-cv::secperc::PrimitiveShape shapeOf(const ConfigReader& entry)
-{
+cv::secperc::PrimitiveShape shapeOf(const ConfigReader& entry) {
     const std::string s = entry.text("shape");
     if (s == "box") return cv::secperc::SHAPE_BOX;
     if (s == "cylinder") return cv::secperc::SHAPE_CYLINDER;
@@ -30,16 +29,14 @@ cv::secperc::PrimitiveShape shapeOf(const ConfigReader& entry)
     entry.fail("shape", "'" + s + "' is not box, cylinder or sphere");
 }
 
-bool isWord(const std::string& s)
-{
+bool isWord(const std::string& s) {
     if (s.empty()) return false;
     for (unsigned char c : s)
         if (!(std::isalnum(c) || c == '_')) return false;
     return true;
 }
 
-std::vector<std::string> wordsOf(const ConfigReader& entry, const std::string& key)
-{
+std::vector<std::string> wordsOf(const ConfigReader& entry, const std::string& key) {
     std::vector<std::string> words;
     if (!entry.has(key)) return words;
     const cv::FileNode list = entry.node()[key];
@@ -51,23 +48,20 @@ std::vector<std::string> wordsOf(const ConfigReader& entry, const std::string& k
     return words;
 }
 
-cv::Vec3b colourOf(const ConfigReader& entry, const std::string& key)
-{
+cv::Vec3b colourOf(const ConfigReader& entry, const std::string& key) {
     const cv::Vec3d c = entry.vec3(key, 0, 255);
     return cv::Vec3b((uchar)std::lround(c[0]), (uchar)std::lround(c[1]), (uchar)std::lround(c[2]));
 }
 
 /** Solids of the same world that interpenetrate (more than 1 mm). */
-bool overlaps(const Primitive& a, const Primitive& b)
-{
+bool overlaps(const Primitive& a, const Primitive& b) {
     for (const cv::Vec3d& s : a.surfaceSamples(400))
         if (b.signedDistance(s) < -0.001) return true;
     return false;
 }
 
 /** One entry of `objects`: the solid with its centre at height 0 (resolveHeights() stacks it). */
-SceneObject readObject(const ConfigReader& entry, const cv::secperc::TabletopScene& scene)
-{
+SceneObject readObject(const ConfigReader& entry, const cv::secperc::TabletopScene& scene) {
     SceneObject o;
     o.name = entry.text("name");
     if (!isWord(o.name)) entry.fail("name", "'" + o.name + "' is not a single word");
@@ -82,15 +76,14 @@ SceneObject readObject(const ConfigReader& entry, const cv::secperc::TabletopSce
     o.solid.size = box ? size : sphere ? cv::Vec3d(size[0], 0, 0) : cv::Vec3d(size[0], 0, size[2]);
     o.solid.colour = colourOf(entry, "colour");
     o.solid.visible = !entry.flagOr("hidden", false);
-    o.solid.centre = cv::Vec3d(entry.realOr("x", 0, -kTableHalfX, kTableHalfX),
-                               entry.realOr("y", 0, -kTableHalfY, kTableHalfY), 0);
+    o.solid.centre =
+        cv::Vec3d(entry.realOr("x", 0, -kTableHalfX, kTableHalfX), entry.realOr("y", 0, -kTableHalfY, kTableHalfY), 0);
     return o;
 }
 
 /** Stands every object on the top of its `on` object (any object of the file; chains are followed) or at its
     `bottom` height, then rejects solids that interpenetrate. */
-void resolveHeights(const ConfigReader& cfg, const std::vector<std::string>& on, cv::secperc::TabletopScene& scene)
-{
+void resolveHeights(const ConfigReader& cfg, const std::vector<std::string>& on, cv::secperc::TabletopScene& scene) {
     const int n = (int)scene.objects.size();
     std::vector<int> state(n, 0);  // 0 open, 1 in progress, 2 done
     state[0] = 2;
@@ -118,13 +111,12 @@ void resolveHeights(const ConfigReader& cfg, const std::vector<std::string>& on,
         for (int j = 0; j < i; ++j) {
             const Primitive &a = scene.objects[i].solid, &b = scene.objects[j].solid;
             if (a.visible && b.visible && (overlaps(a, b) || overlaps(b, a)))
-                cfg.element("objects", i - 1).fail("x", "object '" + scene.objects[i].name + "' overlaps '" +
-                                                            scene.objects[j].name + "'");
+                cfg.element("objects", i - 1)
+                    .fail("x", "object '" + scene.objects[i].name + "' overlaps '" + scene.objects[j].name + "'");
         }
 }
 
-SceneObject tableObject()
-{
+SceneObject tableObject() {
     SceneObject t;
     t.name = "table";
     t.support = true;
@@ -135,8 +127,7 @@ SceneObject tableObject()
     return t;
 }
 
-SceneObject handObject()
-{
+SceneObject handObject() {
     // as the secperc scenes park it: high at the side, outside the objects' area
     SceneObject h;
     h.name = "hand";
@@ -150,8 +141,7 @@ SceneObject handObject()
 
 }  // namespace
 
-ArmTask loadArmTask(const std::string& file)
-{
+ArmTask loadArmTask(const std::string& file) {
     const ConfigReader cfg = ConfigReader::open(file);
     ArmTask task;
     task.name = cfg.textOr("name", "world");
@@ -176,8 +166,7 @@ ArmTask loadArmTask(const std::string& file)
     return task;
 }
 
-ArmTask scenarioTask(int n, const std::string& dataDir)
-{
+ArmTask scenarioTask(int n, const std::string& dataDir) {
     if (n < 1 || n > 4)
         CV_Error(cv::Error::StsBadArg, "scenarioTask: scenario " + std::to_string(n) + " is not one of 1..4");
     return loadArmTask(dataDir + "/scenario" + std::to_string(n) + ".yml");
@@ -186,8 +175,7 @@ ArmTask scenarioTask(int n, const std::string& dataDir)
 namespace {
 
 /** Group of every object: objects connected through contacts above the table share a group. */
-std::vector<int> contactGroups(const cv::secperc::TabletopScene& scene)
-{
+std::vector<int> contactGroups(const cv::secperc::TabletopScene& scene) {
     const int n = (int)scene.objects.size();
     std::vector<int> group(n);
     for (int i = 0; i < n; ++i) group[i] = i;
@@ -202,8 +190,7 @@ std::vector<int> contactGroups(const cv::secperc::TabletopScene& scene)
     return group;
 }
 
-bool groupsApart(const cv::secperc::TabletopScene& scene, const std::vector<int>& group)
-{
+bool groupsApart(const cv::secperc::TabletopScene& scene, const std::vector<int>& group) {
     for (size_t i = 1; i < scene.objects.size(); ++i)
         for (size_t j = i + 1; j < scene.objects.size(); ++j) {
             const SceneObject &a = scene.objects[i], &b = scene.objects[j];
@@ -215,8 +202,7 @@ bool groupsApart(const cv::secperc::TabletopScene& scene, const std::vector<int>
 
 }  // namespace
 
-ArmTask randomPlacement(const ArmTask& task, uint64 seed, double shift)
-{
+ArmTask randomPlacement(const ArmTask& task, uint64 seed, double shift) {
     CV_CheckGE(shift, 0.0, "randomPlacement: shift");
     const std::vector<int> group = contactGroups(task.scene);
     cv::RNG rng(seed * 0x9E3779B97F4A7C15ULL + 7);
@@ -232,7 +218,8 @@ ArmTask randomPlacement(const ArmTask& task, uint64 seed, double shift)
         bool onTable = true;
         for (const SceneObject& o : t.scene.objects)
             if (!o.hand && !o.support)
-                onTable &= std::abs(o.solid.centre[0]) < kTableHalfX - 0.05 && std::abs(o.solid.centre[1]) < kTableHalfY - 0.05;
+                onTable &= std::abs(o.solid.centre[0]) < kTableHalfX - 0.05 &&
+                           std::abs(o.solid.centre[1]) < kTableHalfY - 0.05;
         if (onTable && groupsApart(t.scene, group)) return t;
     }
     return task;  // no placement found: the file's own (the caller's scene is valid)

@@ -16,16 +16,14 @@ using cv::secperc::SceneObject;
 
 namespace {
 
-cv::Vec3d unit(const cv::Vec3d& v, const char* what)
-{
+cv::Vec3d unit(const cv::Vec3d& v, const char* what) {
     const double n = cv::norm(v);
     if (!(n > 1e-9) || !std::isfinite(n))
         CV_Error(cv::Error::StsBadArg, std::string("ArmWorld: ") + what + " must be a non-zero finite direction");
     return v / n;
 }
 
-std::string point(const cv::Vec3d& p)
-{
+std::string point(const cv::Vec3d& p) {
     std::ostringstream s;
     s.precision(3);
     s << "(" << p[0] << ", " << p[1] << ", " << p[2] << ")";
@@ -33,8 +31,7 @@ std::string point(const cv::Vec3d& p)
 }
 
 /** Rotation whose local z axis is @p d (unit). */
-cv::Matx33d frameAlong(const cv::Vec3d& d)
-{
+cv::Matx33d frameAlong(const cv::Vec3d& d) {
     const cv::Vec3d helper = std::abs(d[2]) < 0.9 ? cv::Vec3d(0, 0, 1) : cv::Vec3d(1, 0, 0);
     const cv::Vec3d u = cv::normalize(helper.cross(d));
     const cv::Vec3d v = d.cross(u);
@@ -42,20 +39,16 @@ cv::Matx33d frameAlong(const cv::Vec3d& d)
 }
 
 /** True if a point (x, y) lies inside the solid's outline seen from above. */
-bool coversXY(const Primitive& p, const cv::Vec2d& xy)
-{
+bool coversXY(const Primitive& p, const cv::Vec2d& xy) {
     const cv::Vec3d local = p.rotation.t() * (cv::Vec3d(xy[0], xy[1], p.centre[2]) - p.centre);
-    if (p.shape == cv::secperc::SHAPE_BOX)
-        return std::abs(local[0]) <= p.size[0] && std::abs(local[1]) <= p.size[1];
+    if (p.shape == cv::secperc::SHAPE_BOX) return std::abs(local[0]) <= p.size[0] && std::abs(local[1]) <= p.size[1];
     return std::hypot(local[0], local[1]) <= p.size[0];
 }
 
 /** Deepest penetration of @p a's surface into @p b (0 if none), from surface samples. */
-double penetration(const Primitive& a, const Primitive& b, int samples)
-{
+double penetration(const Primitive& a, const Primitive& b, int samples) {
     double deepest = 0;
-    for (const cv::Vec3d& s : a.surfaceSamples(samples))
-        deepest = std::max(deepest, -b.signedDistance(s));
+    for (const cv::Vec3d& s : a.surfaceSamples(samples)) deepest = std::max(deepest, -b.signedDistance(s));
     return deepest;
 }
 
@@ -63,8 +56,7 @@ void translate(Primitive& p, const cv::Vec3d& by) { p.centre += by; }
 
 }  // namespace
 
-PrimitiveResult PrimitiveResult::failure(const std::string& why, bool collided)
-{
+PrimitiveResult PrimitiveResult::failure(const std::string& why, bool collided) {
     PrimitiveResult r;
     r.ok = false;
     r.collision = collided;
@@ -72,36 +64,32 @@ PrimitiveResult PrimitiveResult::failure(const std::string& why, bool collided)
     return r;
 }
 
-double extentAlong(const Primitive& p, const cv::Vec3d& d)
-{
+double extentAlong(const Primitive& p, const cv::Vec3d& d) {
     const cv::Vec3d l = p.rotation.t() * d;
     switch (p.shape) {
-    case cv::secperc::SHAPE_BOX:
-        return std::abs(l[0]) * p.size[0] + std::abs(l[1]) * p.size[1] + std::abs(l[2]) * p.size[2];
-    case cv::secperc::SHAPE_CYLINDER:
-        return p.size[0] * std::hypot(l[0], l[1]) + p.size[2] * std::abs(l[2]);
-    case cv::secperc::SHAPE_SPHERE:
-        return p.size[0];
-    default:
-        return p.size[0] + p.size[2] * std::abs(l[2]);
+        case cv::secperc::SHAPE_BOX:
+            return std::abs(l[0]) * p.size[0] + std::abs(l[1]) * p.size[1] + std::abs(l[2]) * p.size[2];
+        case cv::secperc::SHAPE_CYLINDER:
+            return p.size[0] * std::hypot(l[0], l[1]) + p.size[2] * std::abs(l[2]);
+        case cv::secperc::SHAPE_SPHERE:
+            return p.size[0];
+        default:
+            return p.size[0] + p.size[2] * std::abs(l[2]);
     }
 }
 
-double footprintRadius(const Primitive& p)
-{
+double footprintRadius(const Primitive& p) {
     return p.shape == cv::secperc::SHAPE_BOX ? std::hypot(p.size[0], p.size[1]) : p.size[0];
 }
 
 ArmWorld::ArmWorld(const cv::secperc::TabletopScene& scene, const ArmWorldParams& params,
                    const std::map<std::string, std::vector<std::string>>& properties,
                    const std::map<std::string, cv::Vec3b>& pieceColours)
-    : scene_(scene), params_(params), properties_(properties), pieceColours_(pieceColours)
-{
+    : scene_(scene), params_(params), properties_(properties), pieceColours_(pieceColours) {
     if (scene_.objects.empty() || !scene_.objects[0].support)
         CV_Error(cv::Error::StsBadArg, "ArmWorld: scene: the first object must be the support (table)");
     hand_ = scene_.hand();
-    if (hand_ < 0)
-        CV_Error(cv::Error::StsBadArg, "ArmWorld: scene: no hand (gripper) object");
+    if (hand_ < 0) CV_Error(cv::Error::StsBadArg, "ArmWorld: scene: no hand (gripper) object");
     CV_CheckGT(params_.gripperRadius, 0.0, "ArmWorld: params.gripperRadius");
     CV_CheckGT(params_.approachReach, 0.0, "ArmWorld: params.approachReach");
     CV_CheckGT(params_.graspTolerance, 0.0, "ArmWorld: params.graspTolerance");
@@ -109,54 +97,45 @@ ArmWorld::ArmWorld(const cv::secperc::TabletopScene& scene, const ArmWorldParams
     parkedGripper_ = scene_.objects[hand_].solid;
 }
 
-int ArmWorld::require(const std::string& name) const
-{
+int ArmWorld::require(const std::string& name) const {
     const int i = scene_.find(name);
-    if (i < 0)
-        CV_Error(cv::Error::StsBadArg, "ArmWorld: unknown object '" + name + "'");
+    if (i < 0) CV_Error(cv::Error::StsBadArg, "ArmWorld: unknown object '" + name + "'");
     return i;
 }
 
-cv::sec::Scene ArmWorld::trueSecScene() const
-{
+cv::sec::Scene ArmWorld::trueSecScene() const {
     cv::sec::Scene s = scene_.toSecScene(false, params_.contact);
     for (cv::sec::Object& o : s.objects) {
         auto it = properties_.find(o.name);
-        if (it != properties_.end())
-            o.properties = it->second;
+        if (it != properties_.end()) o.properties = it->second;
     }
     return s;
 }
 
-int ArmWorld::objectNear(const cv::Vec3d& at, double* distance) const
-{
+int ArmWorld::objectNear(const cv::Vec3d& at, double* distance) const {
     int best = -1;
     double bestDistance = 1e9;
     for (int i = 0; i < (int)scene_.objects.size(); ++i) {
         const SceneObject& o = scene_.objects[i];
-        if (o.support || o.hand || !o.solid.visible || i == held_)
-            continue;
+        if (o.support || o.hand || !o.solid.visible || i == held_) continue;
         const double d = std::max(0.0, o.solid.signedDistance(at));
         if (d < bestDistance) {
             bestDistance = d;
             best = i;
         }
     }
-    if (distance)
-        *distance = best < 0 ? -1 : bestDistance;
+    if (distance) *distance = best < 0 ? -1 : bestDistance;
     return best;
 }
 
-int ArmWorld::objectWithin(const cv::Vec3d& at) const
-{
+int ArmWorld::objectWithin(const cv::Vec3d& at) const {
     double distance = 0;
     const int object = objectNear(at, &distance);
     return object >= 0 && distance <= params_.graspTolerance ? object : -1;
 }
 
 bool ArmWorld::sweepCollides(const Primitive& mover, const cv::Vec3d& direction, double reach,
-                             const std::vector<int>& ignore, std::string* with) const
-{
+                             const std::vector<int>& ignore, std::string* with) const {
     // The solid is moved in steps smaller than any solid here (5 mm) and must not enter another one at any
     // step (1 mm tolerance): sliding along a touching face is free, moving into a neighbour is not.
     const cv::Vec3d d = unit(direction, "direction");
@@ -164,48 +143,41 @@ bool ArmWorld::sweepCollides(const Primitive& mover, const cv::Vec3d& direction,
     const std::vector<cv::Vec3d> samples = mover.surfaceSamples(params_.sweepSamples);
     for (int i = 0; i < (int)scene_.objects.size(); ++i) {
         const SceneObject& o = scene_.objects[i];
-        if (o.hand || !o.solid.visible || std::find(ignore.begin(), ignore.end(), i) != ignore.end())
-            continue;
+        if (o.hand || !o.solid.visible || std::find(ignore.begin(), ignore.end(), i) != ignore.end()) continue;
         const std::vector<cv::Vec3d> theirs = o.solid.surfaceSamples(params_.sweepSamples);
         bool hit = false;
         for (int k = 0; k <= steps && !hit; ++k) {
             const cv::Vec3d by = d * (reach * k / steps);
             Primitive moved = mover;
             moved.centre += by;
-            for (size_t j = 0; j < samples.size() && !hit; ++j)
-                hit = o.solid.signedDistance(samples[j] + by) < -0.001;
-            for (size_t j = 0; j < theirs.size() && !hit; ++j)
-                hit = moved.signedDistance(theirs[j]) < -0.001;
+            for (size_t j = 0; j < samples.size() && !hit; ++j) hit = o.solid.signedDistance(samples[j] + by) < -0.001;
+            for (size_t j = 0; j < theirs.size() && !hit; ++j) hit = moved.signedDistance(theirs[j]) < -0.001;
         }
         if (hit) {
-            if (with)
-                *with = o.name;
+            if (with) *with = o.name;
             return true;
         }
     }
     return false;
 }
 
-Primitive ArmWorld::gripperAt(int object, const cv::Vec3d& approach) const
-{
+Primitive ArmWorld::gripperAt(int object, const cv::Vec3d& approach) const {
     Primitive g = parkedGripper_;
     g.shape = cv::secperc::SHAPE_CAPSULE;
     g.size = cv::Vec3d(params_.gripperRadius, 0, params_.gripperHalfLength);
     g.rotation = frameAlong(approach);
     const Primitive& target = scene_.objects[object].solid;
-    g.centre = target.centre + approach * (extentAlong(target, approach) + params_.gripperRadius +
-                                           params_.gripperHalfLength + 0.001);
+    g.centre = target.centre +
+               approach * (extentAlong(target, approach) + params_.gripperRadius + params_.gripperHalfLength + 0.001);
     return g;
 }
 
-std::vector<int> ArmWorld::supportsOf(int object) const
-{
+std::vector<int> ArmWorld::supportsOf(int object) const {
     std::vector<int> below;
     const Primitive& p = scene_.objects[object].solid;
     for (int i = 0; i < (int)scene_.objects.size(); ++i) {
         const Primitive& q = scene_.objects[i].solid;
-        if (i == object || scene_.objects[i].hand || !q.visible)
-            continue;
+        if (i == object || scene_.objects[i].hand || !q.visible) continue;
         if (std::abs(q.zRange()[1] - p.zRange()[0]) < params_.contact &&
             cv::secperc::primitiveDistance(p, q, params_.sweepSamples) < params_.contact)
             below.push_back(i);
@@ -213,19 +185,17 @@ std::vector<int> ArmWorld::supportsOf(int object) const
     return below;
 }
 
-PrimitiveResult ArmWorld::grasp(const cv::Vec3d& at, const cv::Vec3d& approach)
-{
+PrimitiveResult ArmWorld::grasp(const cv::Vec3d& at, const cv::Vec3d& approach) {
     const cv::Vec3d d = unit(approach, "approach");
-    if (held_ >= 0)
-        return PrimitiveResult::failure("grasp: the gripper already holds " + scene_.objects[held_].name);
+    if (held_ >= 0) return PrimitiveResult::failure("grasp: the gripper already holds " + scene_.objects[held_].name);
     const int object = objectWithin(at);
-    if (object < 0)
-        return PrimitiveResult::failure("grasp: no object at " + point(at));
+    if (object < 0) return PrimitiveResult::failure("grasp: no object at " + point(at));
     const Primitive g = gripperAt(object, d);
     std::string with;
     if (sweepCollides(g, d, params_.approachReach, {object}, &with))
-        return PrimitiveResult::failure("grasp " + scene_.objects[object].name + ": the gripper's approach " +
-                                            point(d) + " collides with " + with, true);
+        return PrimitiveResult::failure(
+            "grasp " + scene_.objects[object].name + ": the gripper's approach " + point(d) + " collides with " + with,
+            true);
     scene_.objects[hand_].solid = g;
     PrimitiveResult r;
     r.object = object;
@@ -239,15 +209,12 @@ PrimitiveResult ArmWorld::grasp(const cv::Vec3d& at, const cv::Vec3d& approach)
     return r;
 }
 
-PrimitiveResult ArmWorld::lift(const cv::Vec3d& direction)
-{
+PrimitiveResult ArmWorld::lift(const cv::Vec3d& direction) {
     const cv::Vec3d d = unit(direction, "direction");
-    if (held_ < 0)
-        return slipped_ ? PrimitiveResult() : PrimitiveResult::failure("lift: the gripper holds nothing");
+    if (held_ < 0) return slipped_ ? PrimitiveResult() : PrimitiveResult::failure("lift: the gripper holds nothing");
     std::vector<int> ignore{held_};
     if (d[2] > -0.1)
-        for (int s : supportsOf(held_))
-            ignore.push_back(s);
+        for (int s : supportsOf(held_)) ignore.push_back(s);
     std::string with;
     Primitive& object = scene_.objects[held_].solid;
     const Primitive& gripper = scene_.objects[hand_].solid;
@@ -265,10 +232,8 @@ PrimitiveResult ArmWorld::lift(const cv::Vec3d& direction)
     return r;
 }
 
-PrimitiveResult ArmWorld::move(const cv::Vec3d& target)
-{
-    if (held_ < 0)
-        return slipped_ ? PrimitiveResult() : PrimitiveResult::failure("move: the gripper holds nothing");
+PrimitiveResult ArmWorld::move(const cv::Vec3d& target) {
+    if (held_ < 0) return slipped_ ? PrimitiveResult() : PrimitiveResult::failure("move: the gripper holds nothing");
     double top = 0;
     for (int i = 0; i < (int)scene_.objects.size(); ++i)
         if (i != held_ && i != hand_ && scene_.objects[i].solid.visible)
@@ -283,8 +248,7 @@ PrimitiveResult ArmWorld::move(const cv::Vec3d& target)
     return r;
 }
 
-cv::Vec2d ArmWorld::freeSpotOnTop(int support, int object) const
-{
+cv::Vec2d ArmWorld::freeSpotOnTop(int support, int object) const {
     // the point of the support's outline farthest from the objects already resting on it
     const Primitive& base = scene_.objects[support].solid;
     const double r = footprintRadius(base);
@@ -293,15 +257,15 @@ cv::Vec2d ArmWorld::freeSpotOnTop(int support, int object) const
     for (double x = -r; x <= r; x += 0.005)
         for (double y = -r; y <= r; y += 0.005) {
             const cv::Vec2d c(base.centre[0] + x, base.centre[1] + y);
-            if (!coversXY(base, c))
-                continue;
+            if (!coversXY(base, c)) continue;
             double clearance = 1e9;
             for (int i = 0; i < (int)scene_.objects.size(); ++i) {
                 const Primitive& o = scene_.objects[i].solid;
                 if (i == support || i == object || scene_.objects[i].hand || !o.visible ||
                     std::abs(o.zRange()[0] - base.zRange()[1]) > params_.contact)
                     continue;
-                clearance = std::min(clearance, std::hypot(o.centre[0] - c[0], o.centre[1] - c[1]) - footprintRadius(o));
+                clearance =
+                    std::min(clearance, std::hypot(o.centre[0] - c[0], o.centre[1] - c[1]) - footprintRadius(o));
             }
             clearance = std::min(clearance, 1.0) - 1e-3 * std::hypot(x, y);  // ties: nearer the centre
             if (clearance > bestClearance) {
@@ -312,14 +276,12 @@ cv::Vec2d ArmWorld::freeSpotOnTop(int support, int object) const
     return best;
 }
 
-double ArmWorld::restHeight(int object, const cv::Vec2d& xy, int* below) const
-{
+double ArmWorld::restHeight(int object, const cv::Vec2d& xy, int* below) const {
     double top = -1e9;
     *below = -1;
     for (int i = 0; i < (int)scene_.objects.size(); ++i) {
         const SceneObject& o = scene_.objects[i];
-        if (i == object || o.hand || !o.solid.visible || !coversXY(o.solid, xy))
-            continue;
+        if (i == object || o.hand || !o.solid.visible || !coversXY(o.solid, xy)) continue;
         if (o.solid.zRange()[1] > top) {
             top = o.solid.zRange()[1];
             *below = i;
@@ -328,8 +290,7 @@ double ArmWorld::restHeight(int object, const cv::Vec2d& xy, int* below) const
     return top;
 }
 
-void ArmWorld::settle(int object, const cv::Vec2d& xy)
-{
+void ArmWorld::settle(int object, const cv::Vec2d& xy) {
     Primitive& p = scene_.objects[object].solid;
     int below = -1;
     const double top = restHeight(object, xy, &below);
@@ -339,16 +300,15 @@ void ArmWorld::settle(int object, const cv::Vec2d& xy)
     p.centre = cv::Vec3d(xy[0], xy[1], p.centre[2] + top - p.zRange()[0]);
 }
 
-PrimitiveResult ArmWorld::place(const cv::Vec3d& target)
-{
-    if (held_ < 0)
-        return slipped_ ? releaseSlip() : PrimitiveResult::failure("place: the gripper holds nothing");
+PrimitiveResult ArmWorld::place(const cv::Vec3d& target) {
+    if (held_ < 0) return slipped_ ? releaseSlip() : PrimitiveResult::failure("place: the gripper holds nothing");
     const int object = held_;
     int below = -1;
     const cv::Vec2d xy(target[0], target[1]);
     restHeight(object, xy, &below);
     if (below < 0)
-        return PrimitiveResult::failure("place " + scene_.objects[object].name + ": nothing to rest on at " + point(target));
+        return PrimitiveResult::failure("place " + scene_.objects[object].name + ": nothing to rest on at " +
+                                        point(target));
     const Primitive before = scene_.objects[object].solid;
     settle(object, xy);
     std::string into;
@@ -361,8 +321,9 @@ PrimitiveResult ArmWorld::place(const cv::Vec3d& target)
     }
     if (!into.empty()) {
         scene_.objects[object].solid = before;  // still held above the spot
-        return PrimitiveResult::failure("place " + scene_.objects[object].name + " at " + point(target) +
-                                            ": no room, it would run into " + into, true);
+        return PrimitiveResult::failure(
+            "place " + scene_.objects[object].name + " at " + point(target) + ": no room, it would run into " + into,
+            true);
     }
     held_ = -1;
     park();
@@ -371,28 +332,25 @@ PrimitiveResult ArmWorld::place(const cv::Vec3d& target)
     return r;
 }
 
-PrimitiveResult ArmWorld::releaseSlip()
-{
+PrimitiveResult ArmWorld::releaseSlip() {
     slipped_ = false;
     park();
     return PrimitiveResult();
 }
 
-PrimitiveResult ArmWorld::push(const cv::Vec3d& at, const cv::Vec3d& direction)
-{
+PrimitiveResult ArmWorld::push(const cv::Vec3d& at, const cv::Vec3d& direction) {
     const cv::Vec3d d = unit(cv::Vec3d(direction[0], direction[1], 0), "push direction (horizontal part)");
-    if (held_ >= 0)
-        return PrimitiveResult::failure("push: the gripper holds " + scene_.objects[held_].name);
+    if (held_ >= 0) return PrimitiveResult::failure("push: the gripper holds " + scene_.objects[held_].name);
     const int object = objectWithin(at);
-    if (object < 0)
-        return PrimitiveResult::failure("push: no object at " + point(at));
+    if (object < 0) return PrimitiveResult::failure("push: no object at " + point(at));
     std::vector<int> ignore = supportsOf(object);
     ignore.push_back(object);
     const Primitive g = gripperAt(object, -d);
     std::string with;
     if (sweepCollides(g, -d, params_.approachReach, ignore, &with))
         return PrimitiveResult::failure("push " + scene_.objects[object].name + ": the gripper's approach from " +
-                                            point(-d) + " collides with " + with, true);
+                                            point(-d) + " collides with " + with,
+                                        true);
     scene_.objects[hand_].solid = g;
     const std::string name = scene_.objects[object].name;
     double travelled = 0;
@@ -401,9 +359,9 @@ PrimitiveResult ArmWorld::push(const cv::Vec3d& at, const cv::Vec3d& direction)
         int nearest = -1;
         for (int i = 0; i < (int)scene_.objects.size(); ++i) {
             const SceneObject& o = scene_.objects[i];
-            if (o.hand || !o.solid.visible || std::find(ignore.begin(), ignore.end(), i) != ignore.end())
-                continue;
-            const double gi = cv::secperc::primitiveDistance(scene_.objects[object].solid, o.solid, params_.sweepSamples);
+            if (o.hand || !o.solid.visible || std::find(ignore.begin(), ignore.end(), i) != ignore.end()) continue;
+            const double gi =
+                cv::secperc::primitiveDistance(scene_.objects[object].solid, o.solid, params_.sweepSamples);
             if (gi < gap) {
                 gap = gi;
                 nearest = i;
@@ -417,25 +375,22 @@ PrimitiveResult ArmWorld::push(const cv::Vec3d& at, const cv::Vec3d& direction)
         }
         // conservative advancement: never farther than the (sampled) gap, so convex solids do not interpenetrate
         const double step = std::min(0.8 * (gap - 0.5 * params_.pushStop), params_.maxPush - travelled);
-        if (step <= 1e-5)
-            break;
+        if (step <= 1e-5) break;
         translate(scene_.objects[object].solid, d * step);
         translate(scene_.objects[hand_].solid, d * step);
         travelled += step;
     }
     park();
-    return PrimitiveResult::failure("push " + name + ": touched nothing within " + std::to_string(params_.maxPush) + " m");
+    return PrimitiveResult::failure("push " + name + ": touched nothing within " + std::to_string(params_.maxPush) +
+                                    " m");
 }
 
-PrimitiveResult ArmWorld::pour(const cv::Vec3d& vesselAt, const cv::Vec3d& containerAt, const cv::Vec3d& approach)
-{
+PrimitiveResult ArmWorld::pour(const cv::Vec3d& vesselAt, const cv::Vec3d& containerAt, const cv::Vec3d& approach) {
     PrimitiveResult g = grasp(vesselAt, approach);
-    if (!g.ok)
-        return g;
+    if (!g.ok) return g;
     const Primitive home = scene_.objects[g.object].solid;
     PrimitiveResult l = lift(approach);
-    if (!l.ok)
-        return l;
+    if (!l.ok) return l;
     const int container = objectWithin(containerAt);
     if (held_ >= 0 && container < 0) {
         scene_.objects[held_].solid = home;
@@ -447,8 +402,7 @@ PrimitiveResult ArmWorld::pour(const cv::Vec3d& vesselAt, const cv::Vec3d& conta
         move(containerAt);
         int load = -1;
         for (int i = 0; i < (int)scene_.objects.size() && load < 0; ++i)
-            if (!scene_.objects[i].solid.visible && !scene_.objects[i].hand)
-                load = i;
+            if (!scene_.objects[i].solid.visible && !scene_.objects[i].hand) load = i;
         scene_.objects[held_].solid = home;  // poured, then back where it stood
         held_ = -1;
         if (load >= 0) {
@@ -463,16 +417,13 @@ PrimitiveResult ArmWorld::pour(const cv::Vec3d& vesselAt, const cv::Vec3d& conta
     return r;
 }
 
-PrimitiveResult ArmWorld::cut(const cv::Vec3d& objectAt, const cv::Vec3d& toolAt, const cv::Vec3d& approach)
-{
+PrimitiveResult ArmWorld::cut(const cv::Vec3d& objectAt, const cv::Vec3d& toolAt, const cv::Vec3d& approach) {
     PrimitiveResult g = grasp(toolAt, approach);
-    if (!g.ok)
-        return g;
+    if (!g.ok) return g;
     const Primitive home = scene_.objects[g.object].solid;
     const int tool = g.object;
     PrimitiveResult l = lift(approach);
-    if (!l.ok)
-        return l;
+    if (!l.ok) return l;
     if (held_ < 0) {  // the tool slipped: nothing is cut
         slipped_ = false;
         park();
@@ -503,11 +454,9 @@ PrimitiveResult ArmWorld::cut(const cv::Vec3d& objectAt, const cv::Vec3d& toolAt
     for (int k = 2; scene_.find(piece.name) >= 0; ++k)
         piece.name = scene_.objects[object].name + "_piece_" + std::to_string(k);
     auto colour = pieceColours_.find(scene_.objects[object].name);
-    if (colour != pieceColours_.end())
-        piece.solid.colour = colour->second;
+    if (colour != pieceColours_.end()) piece.solid.colour = colour->second;
     auto props = properties_.find(scene_.objects[object].name);
-    if (props != properties_.end())
-        properties_[piece.name] = props->second;
+    if (props != properties_.end()) properties_[piece.name] = props->second;
     scene_.objects[tool].solid = home;  // the knife goes back into its holder
     held_ = -1;
     scene_.objects.insert(scene_.objects.begin() + hand_, piece);  // the hand stays last
@@ -518,17 +467,12 @@ PrimitiveResult ArmWorld::cut(const cv::Vec3d& objectAt, const cv::Vec3d& toolAt
     return r;
 }
 
-void ArmWorld::park()
-{
-    scene_.objects[hand_].solid = parkedGripper_;
-}
+void ArmWorld::park() { scene_.objects[hand_].solid = parkedGripper_; }
 
-bool ArmWorld::penetratesAny(int object) const
-{
+bool ArmWorld::penetratesAny(int object) const {
     for (int i = 0; i < (int)scene_.objects.size(); ++i) {
         const SceneObject& o = scene_.objects[i];
-        if (i == object || o.hand || !o.solid.visible)
-            continue;
+        if (i == object || o.hand || !o.solid.visible) continue;
         if (penetration(scene_.objects[object].solid, o.solid, params_.sweepSamples) > 0.002 ||
             penetration(o.solid, scene_.objects[object].solid, params_.sweepSamples) > 0.002)
             return true;
@@ -536,20 +480,18 @@ bool ArmWorld::penetratesAny(int object) const
     return false;
 }
 
-bool ArmWorld::clearOfOthers(int object, int below) const
-{
+bool ArmWorld::clearOfOthers(int object, int below) const {
     for (int i = 0; i < (int)scene_.objects.size(); ++i) {
         const SceneObject& o = scene_.objects[i];
-        if (i == object || i == below || o.hand || o.support || !o.solid.visible)
-            continue;
-        if (cv::secperc::primitiveDistance(scene_.objects[object].solid, o.solid, params_.sweepSamples) < params_.settleGap)
+        if (i == object || i == below || o.hand || o.support || !o.solid.visible) continue;
+        if (cv::secperc::primitiveDistance(scene_.objects[object].solid, o.solid, params_.sweepSamples) <
+            params_.settleGap)
             return false;
     }
     return true;
 }
 
-void ArmWorld::settleFree(int object, const cv::Vec2d& xy)
-{
+void ArmWorld::settleFree(int object, const cv::Vec2d& xy) {
     // a falling or shoved object that would end inside or right beside another one rolls on: the nearest resting
     // place on rings of 1 cm around xy that keeps settleGap from every object but the one below
     for (int ring = 0; ring <= 20; ++ring) {
@@ -559,20 +501,16 @@ void ArmWorld::settleFree(int object, const cv::Vec2d& xy)
             const cv::Vec2d c = xy + 0.01 * ring * cv::Vec2d(std::cos(a), std::sin(a));
             int below = -1;
             restHeight(object, c, &below);
-            if (below < 0)
-                continue;
+            if (below < 0) continue;
             settle(object, c);
-            if (!penetratesAny(object) && clearOfOthers(object, below))
-                return;
+            if (!penetratesAny(object) && clearOfOthers(object, below)) return;
         }
     }
     settle(object, xy);
 }
 
-void ArmWorld::dropHeld()
-{
-    if (held_ < 0)
-        return;
+void ArmWorld::dropHeld() {
+    if (held_ < 0) return;
     const int object = held_;
     held_ = -1;
     const cv::Vec3d c = scene_.objects[object].solid.centre;
@@ -580,17 +518,14 @@ void ArmWorld::dropHeld()
     park();
 }
 
-void ArmWorld::displace(int object, const cv::Vec2d& xy)
-{
+void ArmWorld::displace(int object, const cv::Vec2d& xy) {
     CV_CheckGE(object, 1, "ArmWorld::displace: object");
     CV_CheckLT(object, hand_, "ArmWorld::displace: object");
-    if (held_ == object)
-        dropHeld();
+    if (held_ == object) dropHeld();
     settleFree(object, xy);
 }
 
-void ArmWorld::remove(int object)
-{
+void ArmWorld::remove(int object) {
     CV_CheckGE(object, 1, "ArmWorld::remove: object");
     CV_CheckLT(object, hand_, "ArmWorld::remove: object");
     if (held_ == object) {

@@ -10,8 +10,7 @@ struct Fixture {
     cv::sec::Ontology ontology = cv::sec::Ontology::load(std::string(RV_SEC_DATA_DIR) + "/ontology.yml");
     cv::sec::SymbolicRules rules = cv::sec::SymbolicRules::load(std::string(RV_SEC_DATA_DIR) + "/rules.yml");
 
-    SimulationResult run(int scenario, const FaultPlan& faults = FaultPlan(), bool reasoning = true, int view = 0)
-    {
+    SimulationResult run(int scenario, const FaultPlan& faults = FaultPlan(), bool reasoning = true, int view = 0) {
         LoopParams params;
         params.executor.reasoning = reasoning;
         SimulationOptions options;
@@ -21,17 +20,16 @@ struct Fixture {
     }
 };
 
-std::string describe(const SimulationResult& r)
-{
+std::string describe(const SimulationResult& r) {
     std::string s = r.reason + "\n";
     for (const std::string& e : r.events) s += "  " + e + "\n";
     return s;
 }
 
 /** The thesis' plan of a scenario: planned on the data/sec scene (3.3.3), independent of perception. */
-std::vector<std::string> thesisPlan(const Fixture& f, int scenario)
-{
-    const char* files[] = {"scenario1_push.yml", "scenario2_pick_and_place.yml", "scenario3_pour.yml", "scenario4_cut.yml"};
+std::vector<std::string> thesisPlan(const Fixture& f, int scenario) {
+    const char* files[] = {"scenario1_push.yml", "scenario2_pick_and_place.yml", "scenario3_pour.yml",
+                           "scenario4_cut.yml"};
     const cv::sec::Scene s = cv::sec::readScene(std::string(RV_SEC_DATA_DIR) + "/" + files[scenario - 1]);
     const ArmTask task = scenarioTask(scenario, RV_ARM_DATA_DIR);
     const cv::sec::Goal goal = cv::sec::parseGoal(task.goal, s, f.ontology);
@@ -41,8 +39,7 @@ std::vector<std::string> thesisPlan(const Fixture& f, int scenario)
     return cv::sec::formatPlan(s, f.ontology, cv::sec::planSequence(s, f.ontology, goals).plans.at(0));
 }
 
-TEST(Arm_Loop, scenarios_reach_the_goal_with_the_thesis_plans)
-{
+TEST(Arm_Loop, scenarios_reach_the_goal_with_the_thesis_plans) {
     Fixture f;
     for (int n = 1; n <= 4; ++n) {
         SCOPED_TRACE(n);
@@ -62,13 +59,11 @@ TEST(Arm_Loop, scenarios_reach_the_goal_with_the_thesis_plans)
 namespace opencv_test {
 namespace {
 
-FaultPlan faultFile(const std::string& name)
-{
+FaultPlan faultFile(const std::string& name) {
     return FaultPlan::load(std::string(RV_ARM_DATA_DIR) + "/" + name, scenarioTask(2, RV_ARM_DATA_DIR));
 }
 
-TEST(Arm_Loop, a_dropped_object_is_picked_up_again_after_a_replan)
-{
+TEST(Arm_Loop, a_dropped_object_is_picked_up_again_after_a_replan) {
     Fixture f;
     const SimulationResult r = f.run(2, faultFile("faults_drop.yml"));
     EXPECT_TRUE(r.goalReached) << describe(r);
@@ -79,8 +74,7 @@ TEST(Arm_Loop, a_dropped_object_is_picked_up_again_after_a_replan)
     EXPECT_EQ(1u, r.cycles[1].faults.size());
 }
 
-TEST(Arm_Loop, a_slipping_grasp_is_seen_and_repeated)
-{
+TEST(Arm_Loop, a_slipping_grasp_is_seen_and_repeated) {
     Fixture f;
     const SimulationResult r = f.run(2, faultFile("faults_slip.yml"));
     EXPECT_TRUE(r.goalReached) << describe(r);
@@ -89,19 +83,17 @@ TEST(Arm_Loop, a_slipping_grasp_is_seen_and_repeated)
     EXPECT_EQ(r.cycles[0].action, r.cycles[1].action);  // the same pick and place again
 }
 
-TEST(Arm_Loop, a_missing_tool_stops_with_a_reason)
-{
+TEST(Arm_Loop, a_missing_tool_stops_with_a_reason) {
     Fixture f;
-    const FaultPlan missing = FaultPlan::load(std::string(RV_ARM_DATA_DIR) + "/faults_missing_knife.yml",
-                                              scenarioTask(4, RV_ARM_DATA_DIR));
+    const FaultPlan missing =
+        FaultPlan::load(std::string(RV_ARM_DATA_DIR) + "/faults_missing_knife.yml", scenarioTask(4, RV_ARM_DATA_DIR));
     const SimulationResult r = f.run(4, missing);
     EXPECT_EQ(ArmLoop::FAILED, r.state);
     EXPECT_PRED2(contains, r.reason, "knife is not seen");
     EXPECT_TRUE(r.cycles.empty());
 }
 
-TEST(Arm_Loop, repeated_collisions_stop_the_loop)
-{
+TEST(Arm_Loop, repeated_collisions_stop_the_loop) {
     // the naive approach from the robot's side grasps the knife through its holder, every time
     Fixture f;
     LoopParams params;
@@ -119,30 +111,33 @@ TEST(Arm_Loop, repeated_collisions_stop_the_loop)
     EXPECT_LE((int)r.cycles.size(), 2 + 1);
 }
 
-TEST(Arm_Loop, unknown_goal_words_are_rejected_before_anything_runs)
-{
+TEST(Arm_Loop, unknown_goal_words_are_rejected_before_anything_runs) {
     Fixture f;
     const ArmTask task = scenarioTask(2, RV_ARM_DATA_DIR);
-    EXPECT_PRED2(contains, errorOf([&] { ArmLoop(f.ontology, f.rules, objectModels(task), "pick_and_place spoon plate", false); }),
+    EXPECT_PRED2(contains, errorOf([&] {
+                     ArmLoop(f.ontology, f.rules, objectModels(task), "pick_and_place spoon plate", false);
+                 }),
                  "spoon");
-    EXPECT_PRED2(contains, errorOf([&] { ArmLoop(f.ontology, f.rules, objectModels(task), "fly cutting_board plate", false); }),
+    EXPECT_PRED2(contains,
+                 errorOf([&] { ArmLoop(f.ontology, f.rules, objectModels(task), "fly cutting_board plate", false); }),
                  "fly");
 }
 
-TEST(Arm_Faults, bad_fault_files_are_rejected_naming_the_key)
-{
+TEST(Arm_Faults, bad_fault_files_are_rejected_naming_the_key) {
     const ArmTask task = scenarioTask(2, RV_ARM_DATA_DIR);
     auto error = [&](const std::string& entries) {
         return errorOf([&] { FaultPlan::load(writeTempFile(".yml", "%YAML:1.0\n---\nfaults:\n" + entries), task); });
     };
-    EXPECT_EQ("", error("  - { kind: drop, step: 2 }\n  - { kind: displace, step: 1, object: plate, x: 0.1, y: 0.1 }\n"));
+    EXPECT_EQ("",
+              error("  - { kind: drop, step: 2 }\n  - { kind: displace, step: 1, object: plate, x: 0.1, y: 0.1 }\n"));
     EXPECT_PRED2(contains, error("  - { kind: explode, step: 2 }\n"), "faults[0].kind': 'explode'");
     EXPECT_PRED2(contains, error("  - { kind: drop, step: 0 }\n"), "faults[0].step'");
     EXPECT_PRED2(contains, error("  - { kind: missing, object: knife }\n"), "'knife' is not an object");
     EXPECT_PRED2(contains, error("  - { kind: displace, step: 1, object: plate, x: 0.1 }\n"), "faults[0].y'");
     EXPECT_PRED2(contains, error("  - { kind: displace, step: 1, object: plate, x: 3, y: 0 }\n"), "faults[0].x'");
     EXPECT_PRED2(contains, error("  - { kind: slip, step: 1, object: plate }\n"), "faults[0].object'");
-    EXPECT_PRED2(contains, errorOf([&] { FaultPlan::load(writeTempFile(".yml", "%YAML:1.0\n---\nfault: []\n"), task); }),
+    EXPECT_PRED2(contains,
+                 errorOf([&] { FaultPlan::load(writeTempFile(".yml", "%YAML:1.0\n---\nfault: []\n"), task); }),
                  "'faults'");
     const FaultPlan r = FaultPlan::random(5, 3);
     ASSERT_EQ(1u, r.faults.size());

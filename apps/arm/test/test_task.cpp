@@ -5,10 +5,10 @@
 namespace opencv_test {
 namespace {
 
-const char* kSecScenes[] = {"scenario1_push.yml", "scenario2_pick_and_place.yml", "scenario3_pour.yml", "scenario4_cut.yml"};
+const char* kSecScenes[] = {"scenario1_push.yml", "scenario2_pick_and_place.yml", "scenario3_pour.yml",
+                            "scenario4_cut.yml"};
 
-TEST(Arm_Task, scenario_worlds_have_the_thesis_scenes)
-{
+TEST(Arm_Task, scenario_worlds_have_the_thesis_scenes) {
     for (int n = 1; n <= 4; ++n) {
         SCOPED_TRACE(n);
         const ArmTask task = scenarioTask(n, RV_ARM_DATA_DIR);
@@ -25,8 +25,7 @@ TEST(Arm_Task, scenario_worlds_have_the_thesis_scenes)
     EXPECT_TRUE(scenarioTask(4, RV_ARM_DATA_DIR).symbolic);
 }
 
-TEST(Arm_Task, random_placements_keep_the_relations_and_move_the_objects)
-{
+TEST(Arm_Task, random_placements_keep_the_relations_and_move_the_objects) {
     const ArmTask task = scenarioTask(2, RV_ARM_DATA_DIR);
     const cv::sec::Scene base = ArmWorld(task.scene).trueSecScene();
     int moved = 0;
@@ -36,35 +35,53 @@ TEST(Arm_Task, random_placements_keep_the_relations_and_move_the_objects)
         moved += cv::norm(t.scene.objects[3].solid.centre - task.scene.objects[3].solid.centre) > 1e-3;
         // the apples move with the board they lie on
         EXPECT_LT(cv::norm((t.scene.objects[1].solid.centre - t.scene.objects[3].solid.centre) -
-                           (task.scene.objects[1].solid.centre - task.scene.objects[3].solid.centre)), 1e-9);
+                           (task.scene.objects[1].solid.centre - task.scene.objects[3].solid.centre)),
+                  1e-9);
     }
     EXPECT_GE(moved, 3);
     const ArmTask again = randomPlacement(task, 2);
     EXPECT_EQ(again.scene.objects[4].solid.centre, randomPlacement(task, 2).scene.objects[4].solid.centre);
 }
 
-std::string loadError(const std::string& objects)
-{
+std::string loadError(const std::string& objects) {
     const std::string file = writeTempFile(".yml", "%YAML:1.0\n---\nobjects:\n" + objects);
     return errorOf([&] { loadArmTask(file); });
 }
 
-TEST(Arm_Task, bad_world_files_are_rejected_naming_the_key)
-{
+TEST(Arm_Task, bad_world_files_are_rejected_naming_the_key) {
     const std::string ok = "  - { name: a, shape: box, size: [0.02, 0.02, 0.02], x: 0, y: 0, colour: [1, 2, 3] }\n";
     EXPECT_EQ("", loadError(ok));
-    EXPECT_PRED2(contains, loadError("  - { name: a, shape: cone, size: [0.02, 0.02, 0.02], colour: [1, 2, 3] }\n"), "objects[0].shape': 'cone' is not box");
-    EXPECT_PRED2(contains, loadError(ok + "  - { name: a, shape: box, size: [0.02, 0.02, 0.02], x: 0.2, colour: [1, 2, 3] }\n"), "objects[1].name': 'a' is given twice");
-    EXPECT_PRED2(contains, loadError(ok + "  - { name: b, shape: box, size: [0.02, 0.02, 0.02], x: 0.01, colour: [1, 2, 3] }\n"), "'b' overlaps 'a'");
-    EXPECT_PRED2(contains, loadError("  - { name: a, shape: box, size: [0.02, 0.02, 0.02], on: shelf, colour: [1, 2, 3] }\n"), "objects[0].on': 'shelf' is not another object");
-    EXPECT_PRED2(contains, loadError("  - { name: table, shape: box, size: [0.02, 0.02, 0.02], colour: [1, 2, 3] }\n"), "reserved");
-    EXPECT_PRED2(contains, loadError("  - { name: a, shape: box, size: [0.02, 0, 0.02], colour: [1, 2, 3] }\n"), "objects[0].size");
-    EXPECT_PRED2(contains, loadError("  - { name: a, shape: box, size: [0.02, 0.02, 0.02], x: 3, colour: [1, 2, 3] }\n"), "objects[0].x");
-    EXPECT_PRED2(contains, loadError("  - { name: a, shape: box, size: [0.02, 0.02, 0.02], colour: [1, 2, 300] }\n"), "objects[0].colour");
-    EXPECT_PRED2(contains, loadError("  - { name: a, shape: box, size: [0.02, 0.02, 0.02], on: b, colour: [1, 2, 3] }\n"
-                          "  - { name: b, shape: box, size: [0.02, 0.02, 0.02], on: a, x: 0.2, colour: [1, 2, 3] }\n"), "cycle");
-    EXPECT_PRED2(contains, loadError("  - { name: a, shape: box, size: [0.02, 0.02, 0.02], colour: [1, 2, 3], properties: [two words] }\n"), "objects[0].properties");
-    EXPECT_PRED2(contains, errorOf([] { loadArmTask(writeTempFile(".yml", "%YAML:1.0\n---\nobjects: []\n")); }), "'objects'");
+    EXPECT_PRED2(contains, loadError("  - { name: a, shape: cone, size: [0.02, 0.02, 0.02], colour: [1, 2, 3] }\n"),
+                 "objects[0].shape': 'cone' is not box");
+    EXPECT_PRED2(contains,
+                 loadError(ok + "  - { name: a, shape: box, size: [0.02, 0.02, 0.02], x: 0.2, colour: [1, 2, 3] }\n"),
+                 "objects[1].name': 'a' is given twice");
+    EXPECT_PRED2(contains,
+                 loadError(ok + "  - { name: b, shape: box, size: [0.02, 0.02, 0.02], x: 0.01, colour: [1, 2, 3] }\n"),
+                 "'b' overlaps 'a'");
+    EXPECT_PRED2(contains,
+                 loadError("  - { name: a, shape: box, size: [0.02, 0.02, 0.02], on: shelf, colour: [1, 2, 3] }\n"),
+                 "objects[0].on': 'shelf' is not another object");
+    EXPECT_PRED2(contains, loadError("  - { name: table, shape: box, size: [0.02, 0.02, 0.02], colour: [1, 2, 3] }\n"),
+                 "reserved");
+    EXPECT_PRED2(contains, loadError("  - { name: a, shape: box, size: [0.02, 0, 0.02], colour: [1, 2, 3] }\n"),
+                 "objects[0].size");
+    EXPECT_PRED2(contains,
+                 loadError("  - { name: a, shape: box, size: [0.02, 0.02, 0.02], x: 3, colour: [1, 2, 3] }\n"),
+                 "objects[0].x");
+    EXPECT_PRED2(contains, loadError("  - { name: a, shape: box, size: [0.02, 0.02, 0.02], colour: [1, 2, 300] }\n"),
+                 "objects[0].colour");
+    EXPECT_PRED2(contains,
+                 loadError("  - { name: a, shape: box, size: [0.02, 0.02, 0.02], on: b, colour: [1, 2, 3] }\n"
+                           "  - { name: b, shape: box, size: [0.02, 0.02, 0.02], on: a, x: 0.2, colour: [1, 2, 3] }\n"),
+                 "cycle");
+    EXPECT_PRED2(
+        contains,
+        loadError(
+            "  - { name: a, shape: box, size: [0.02, 0.02, 0.02], colour: [1, 2, 3], properties: [two words] }\n"),
+        "objects[0].properties");
+    EXPECT_PRED2(contains, errorOf([] { loadArmTask(writeTempFile(".yml", "%YAML:1.0\n---\nobjects: []\n")); }),
+                 "'objects'");
     EXPECT_PRED2(contains, errorOf([] { loadArmTask("/nonexistent/world.yml"); }), "not found");
     EXPECT_PRED2(contains, errorOf([] { scenarioTask(5, RV_ARM_DATA_DIR); }), "scenario 5");
 }

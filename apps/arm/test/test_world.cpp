@@ -8,29 +8,26 @@ namespace {
 using cv::secperc::primitiveDistance;
 
 /** A world from the `objects` list of a world file (the table and the hand are added). */
-ArmWorld worldOf(const std::string& objects)
-{
+ArmWorld worldOf(const std::string& objects) {
     const ArmTask t = loadArmTask(writeTempFile(".yml", "%YAML:1.0\n---\nobjects:\n" + objects));
     return ArmWorld(t.scene, ArmWorldParams(), t.properties, t.pieceColours);
 }
 
-const cv::secperc::Primitive& solid(const ArmWorld& w, const std::string& name)
-{
+const cv::secperc::Primitive& solid(const ArmWorld& w, const std::string& name) {
     return w.scene().objects[w.require(name)].solid;
 }
 
-cv::sec::Relation relation(const ArmWorld& w, const std::string& a, const std::string& b)
-{
+cv::sec::Relation relation(const ArmWorld& w, const std::string& a, const std::string& b) {
     const cv::sec::Scene s = w.trueSecScene();
     return s.sem.at(s.find(a), s.find(b));
 }
 
 const cv::Vec3d up(0, 0, 1);
 
-TEST(Arm_World, placed_object_rests_on_the_top_of_its_support)
-{
-    ArmWorld w = worldOf("  - { name: ball, shape: sphere, size: [0.03, 0, 0], x: -0.15, colour: [40, 40, 200] }\n"
-                         "  - { name: box, shape: box, size: [0.05, 0.05, 0.03], x: 0.1, colour: [40, 200, 220] }\n");
+TEST(Arm_World, placed_object_rests_on_the_top_of_its_support) {
+    ArmWorld w = worldOf(
+        "  - { name: ball, shape: sphere, size: [0.03, 0, 0], x: -0.15, colour: [40, 40, 200] }\n"
+        "  - { name: box, shape: box, size: [0.05, 0.05, 0.03], x: 0.1, colour: [40, 200, 220] }\n");
     const cv::Vec3d ball = solid(w, "ball").centre, box = solid(w, "box").centre;
     ASSERT_TRUE(w.grasp(ball + cv::Vec3d(0, 0, 0.03), up).ok);
     ASSERT_TRUE(w.lift(up).ok);
@@ -47,10 +44,10 @@ TEST(Arm_World, placed_object_rests_on_the_top_of_its_support)
     EXPECT_EQ(cv::sec::REL_NOT_TOUCHING, relation(w, "ball", "table"));
 }
 
-TEST(Arm_World, pushed_object_moves_until_it_touches_the_target)
-{
-    ArmWorld w = worldOf("  - { name: ball, shape: sphere, size: [0.03, 0, 0], x: -0.15, colour: [40, 40, 200] }\n"
-                         "  - { name: box, shape: box, size: [0.03, 0.03, 0.05], x: 0.05, colour: [40, 200, 220] }\n");
+TEST(Arm_World, pushed_object_moves_until_it_touches_the_target) {
+    ArmWorld w = worldOf(
+        "  - { name: ball, shape: sphere, size: [0.03, 0, 0], x: -0.15, colour: [40, 40, 200] }\n"
+        "  - { name: box, shape: box, size: [0.03, 0.03, 0.05], x: 0.05, colour: [40, 200, 220] }\n");
     const cv::Vec3d start = solid(w, "ball").centre;
     const PrimitiveResult r = w.push(start, cv::Vec3d(1, 0, 0));
     ASSERT_TRUE(r.ok) << r.reason;
@@ -64,22 +61,22 @@ TEST(Arm_World, pushed_object_moves_until_it_touches_the_target)
     EXPECT_EQ(cv::sec::REL_TOUCHING, relation(w, "ball", "table"));
 }
 
-TEST(Arm_World, push_stops_at_an_object_in_the_way)
-{
-    ArmWorld w = worldOf("  - { name: ball, shape: sphere, size: [0.03, 0, 0], x: -0.2, colour: [40, 40, 200] }\n"
-                         "  - { name: block, shape: box, size: [0.02, 0.02, 0.02], x: -0.08, colour: [50, 170, 60] }\n"
-                         "  - { name: box, shape: box, size: [0.03, 0.03, 0.05], x: 0.05, colour: [40, 200, 220] }\n");
+TEST(Arm_World, push_stops_at_an_object_in_the_way) {
+    ArmWorld w = worldOf(
+        "  - { name: ball, shape: sphere, size: [0.03, 0, 0], x: -0.2, colour: [40, 40, 200] }\n"
+        "  - { name: block, shape: box, size: [0.02, 0.02, 0.02], x: -0.08, colour: [50, 170, 60] }\n"
+        "  - { name: box, shape: box, size: [0.03, 0.03, 0.05], x: 0.05, colour: [40, 200, 220] }\n");
     const PrimitiveResult r = w.push(solid(w, "ball").centre, cv::Vec3d(1, 0, 0));
     ASSERT_TRUE(r.ok) << r.reason;
     EXPECT_EQ(w.require("block"), r.object);
     EXPECT_NEAR(-0.08 - 0.02 - 0.03, solid(w, "ball").centre[0], 0.003);
 }
 
-TEST(Arm_World, grasp_along_a_forbidden_direction_collides_and_changes_nothing)
-{
+TEST(Arm_World, grasp_along_a_forbidden_direction_collides_and_changes_nothing) {
     // two touching boxes side by side along x (the Fig. 3.8 situation)
-    ArmWorld w = worldOf("  - { name: a, shape: box, size: [0.03, 0.03, 0.03], x: -0.03, colour: [60, 170, 60] }\n"
-                         "  - { name: b, shape: box, size: [0.03, 0.03, 0.03], x: 0.03, colour: [190, 90, 50] }\n");
+    ArmWorld w = worldOf(
+        "  - { name: a, shape: box, size: [0.03, 0.03, 0.03], x: -0.03, colour: [60, 170, 60] }\n"
+        "  - { name: b, shape: box, size: [0.03, 0.03, 0.03], x: 0.03, colour: [190, 90, 50] }\n");
     const cv::Vec3d a = solid(w, "a").centre;
     PrimitiveResult r = w.grasp(a, cv::Vec3d(1, 0, 0));  // the gripper would sit inside b
     EXPECT_FALSE(r.ok);
@@ -98,10 +95,10 @@ TEST(Arm_World, grasp_along_a_forbidden_direction_collides_and_changes_nothing)
     EXPECT_TRUE(w.lift(up).ok);
 }
 
-TEST(Arm_World, lifting_an_object_that_carries_another_collides)
-{
-    ArmWorld w = worldOf("  - { name: board, shape: box, size: [0.1, 0.07, 0.015], colour: [40, 100, 160] }\n"
-                         "  - { name: apple, shape: sphere, size: [0.03, 0, 0], x: 0.05, on: board, colour: [40, 40, 200] }\n");
+TEST(Arm_World, lifting_an_object_that_carries_another_collides) {
+    ArmWorld w = worldOf(
+        "  - { name: board, shape: box, size: [0.1, 0.07, 0.015], colour: [40, 100, 160] }\n"
+        "  - { name: apple, shape: sphere, size: [0.03, 0, 0], x: 0.05, on: board, colour: [40, 40, 200] }\n");
     ASSERT_TRUE(w.grasp(solid(w, "board").centre, cv::Vec3d(-0.7, 0, 0.7)).ok);
     const PrimitiveResult r = w.lift(up);
     EXPECT_TRUE(r.collision);
@@ -109,10 +106,10 @@ TEST(Arm_World, lifting_an_object_that_carries_another_collides)
     EXPECT_EQ(cv::sec::REL_TOUCHING, relation(w, "apple", "board"));
 }
 
-TEST(Arm_World, a_slipping_grasp_leaves_the_object_where_it_was)
-{
-    ArmWorld w = worldOf("  - { name: ball, shape: sphere, size: [0.03, 0, 0], x: -0.15, colour: [40, 40, 200] }\n"
-                         "  - { name: box, shape: box, size: [0.05, 0.05, 0.03], x: 0.1, colour: [40, 200, 220] }\n");
+TEST(Arm_World, a_slipping_grasp_leaves_the_object_where_it_was) {
+    ArmWorld w = worldOf(
+        "  - { name: ball, shape: sphere, size: [0.03, 0, 0], x: -0.15, colour: [40, 40, 200] }\n"
+        "  - { name: box, shape: box, size: [0.05, 0.05, 0.03], x: 0.1, colour: [40, 200, 220] }\n");
     const cv::Vec3d ball = solid(w, "ball").centre;
     w.slipNextGrasp();
     EXPECT_TRUE(w.grasp(ball, up).ok);  // the arm is not told
@@ -123,10 +120,10 @@ TEST(Arm_World, a_slipping_grasp_leaves_the_object_where_it_was)
     EXPECT_FALSE(w.lift(up).ok);  // a later primitive on an empty gripper is an error again
 }
 
-TEST(Arm_World, a_dropped_object_falls_onto_what_is_below)
-{
-    ArmWorld w = worldOf("  - { name: ball, shape: sphere, size: [0.03, 0, 0], x: -0.15, colour: [40, 40, 200] }\n"
-                         "  - { name: box, shape: box, size: [0.05, 0.05, 0.03], x: 0.15, colour: [40, 200, 220] }\n");
+TEST(Arm_World, a_dropped_object_falls_onto_what_is_below) {
+    ArmWorld w = worldOf(
+        "  - { name: ball, shape: sphere, size: [0.03, 0, 0], x: -0.15, colour: [40, 40, 200] }\n"
+        "  - { name: box, shape: box, size: [0.05, 0.05, 0.03], x: 0.15, colour: [40, 200, 220] }\n");
     ASSERT_TRUE(w.grasp(solid(w, "ball").centre, up).ok);
     ASSERT_TRUE(w.lift(up).ok);
     ASSERT_TRUE(w.move(cv::Vec3d(0, 0.05, 0)).ok);  // half way
@@ -137,12 +134,12 @@ TEST(Arm_World, a_dropped_object_falls_onto_what_is_below)
     EXPECT_EQ(cv::sec::REL_TOUCHING, relation(w, "ball", "table"));
 }
 
-TEST(Arm_World, cutting_creates_a_touching_piece_on_the_same_support)
-{
-    ArmWorld w = worldOf("  - { name: cucumber, shape: box, size: [0.06, 0.02, 0.02], on: board, colour: [60, 140, 30], "
-                         "piece_colour: [90, 230, 160], properties: [food] }\n"
-                         "  - { name: board, shape: box, size: [0.1, 0.08, 0.015], colour: [40, 100, 160] }\n"
-                         "  - { name: knife, shape: box, size: [0.004, 0.012, 0.06], x: 0.25, colour: [40, 200, 230] }\n");
+TEST(Arm_World, cutting_creates_a_touching_piece_on_the_same_support) {
+    ArmWorld w = worldOf(
+        "  - { name: cucumber, shape: box, size: [0.06, 0.02, 0.02], on: board, colour: [60, 140, 30], "
+        "piece_colour: [90, 230, 160], properties: [food] }\n"
+        "  - { name: board, shape: box, size: [0.1, 0.08, 0.015], colour: [40, 100, 160] }\n"
+        "  - { name: knife, shape: box, size: [0.004, 0.012, 0.06], x: 0.25, colour: [40, 200, 230] }\n");
     const cv::Vec3d knife = solid(w, "knife").centre;
     const PrimitiveResult r = w.cut(solid(w, "cucumber").centre, knife, up);
     ASSERT_TRUE(r.ok) << r.reason;
@@ -164,11 +161,11 @@ TEST(Arm_World, cutting_creates_a_touching_piece_on_the_same_support)
     EXPECT_TRUE(s.objects[s.find("cucumber_piece")].hasProperty("food"));
 }
 
-TEST(Arm_World, pouring_makes_the_hidden_load_appear_on_the_container)
-{
-    ArmWorld w = worldOf("  - { name: bowl, shape: cylinder, size: [0.06, 0, 0.03], colour: [190, 90, 160] }\n"
-                         "  - { name: bottle, shape: cylinder, size: [0.03, 0, 0.08], x: -0.2, colour: [160, 160, 40] }\n"
-                         "  - { name: sauce, shape: cylinder, size: [0.035, 0, 0.01], hidden: true, colour: [20, 90, 140] }\n");
+TEST(Arm_World, pouring_makes_the_hidden_load_appear_on_the_container) {
+    ArmWorld w = worldOf(
+        "  - { name: bowl, shape: cylinder, size: [0.06, 0, 0.03], colour: [190, 90, 160] }\n"
+        "  - { name: bottle, shape: cylinder, size: [0.03, 0, 0.08], x: -0.2, colour: [160, 160, 40] }\n"
+        "  - { name: sauce, shape: cylinder, size: [0.035, 0, 0.01], hidden: true, colour: [20, 90, 140] }\n");
     EXPECT_EQ(cv::sec::REL_ABSENT, relation(w, "sauce", "bowl"));
     const cv::Vec3d bottle = solid(w, "bottle").centre;
     const PrimitiveResult r = w.pour(bottle, solid(w, "bowl").centre, up);
@@ -180,8 +177,7 @@ TEST(Arm_World, pouring_makes_the_hidden_load_appear_on_the_container)
     EXPECT_EQ(bottle, solid(w, "bottle").centre);
 }
 
-TEST(Arm_World, bad_commands_fail_with_a_reason_or_throw)
-{
+TEST(Arm_World, bad_commands_fail_with_a_reason_or_throw) {
     ArmWorld w = worldOf("  - { name: ball, shape: sphere, size: [0.03, 0, 0], x: -0.15, colour: [40, 40, 200] }\n");
     PrimitiveResult r = w.grasp(cv::Vec3d(0.3, 0.3, 0.03), up);
     EXPECT_FALSE(r.ok);

@@ -22,12 +22,12 @@ geometry_msgs/PoseStamped target plus a grasp command). */
 struct PrimitiveCommand {
     /** @brief The primitives of thesis 3.1 / 3.4.3 (move(object, T) is LIFT + MOVE + PLACE). */
     enum Kind { GRASP = 0, LIFT = 1, MOVE = 2, PLACE = 3, PUSH = 4, POUR = 5, CUT = 6 };
-    Kind kind = GRASP;              //!< which primitive
-    cv::Vec3d at;                   //!< GRASP / PUSH / POUR / CUT: the object's perceived position
-    cv::Vec3d target;               //!< MOVE / PLACE: destination; POUR: the container; CUT: the tool
-    cv::Vec3d direction;            //!< GRASP / LIFT / POUR / CUT: approach direction; PUSH: push direction
-    std::string object;             //!< name of the object acted on (for the log)
-    std::string other;              //!< destination / container / tool name (for the log)
+    Kind kind = GRASP;    //!< which primitive
+    cv::Vec3d at;         //!< GRASP / PUSH / POUR / CUT: the object's perceived position
+    cv::Vec3d target;     //!< MOVE / PLACE: destination; POUR: the container; CUT: the tool
+    cv::Vec3d direction;  //!< GRASP / LIFT / POUR / CUT: approach direction; PUSH: push direction
+    std::string object;   //!< name of the object acted on (for the log)
+    std::string other;    //!< destination / container / tool name (for the log)
 };
 
 /** @brief "grasp red_apple at (x, y, z) from (dx, dy, dz)" etc. */
@@ -36,8 +36,7 @@ std::string formatCommand(const PrimitiveCommand& c);
 std::string primitiveName(PrimitiveCommand::Kind kind);
 
 /** @brief cv::secperc::ReasoningParams as the arm uses them (see ExecutorParams::reasoningParams). */
-inline cv::secperc::ReasoningParams armReasoningParams()
-{
+inline cv::secperc::ReasoningParams armReasoningParams() {
     cv::secperc::ReasoningParams p;
     p.hiddenDepth = 0.01;
     return p;
@@ -45,17 +44,17 @@ inline cv::secperc::ReasoningParams armReasoningParams()
 
 /** @brief How plan steps become primitives. */
 struct ExecutorParams {
-    bool reasoning = true;               //!< approach = centre of the largest free cone (3.2.3); false: naive
+    bool reasoning = true;  //!< approach = centre of the largest free cone (3.2.3); false: naive
     /** Improved mode with the secperc defaults but hiddenDepth 1 cm (secperc's 3 cm makes a thin tool hanging
         in its holder, scenario 4's knife, solid into the holder: every direction came out forbidden). */
     cv::secperc::ReasoningParams reasoningParams = armReasoningParams();
-    double neighbourRadius = 0.12;       //!< objects whose points come this close to main enter the reasoning
-    cv::Vec3d robotBase = cv::Vec3d(0, 0.6, 0);  //!< naive approach: from the robot's side, ...
-    double naiveElevationDeg = 30;       //!< ... this far above horizontal
-    double clearance = 0.03;             //!< free space kept around a placed object, metres
-    cv::Vec2d tableMin = cv::Vec2d(-0.35, -0.2);   //!< where objects may be put down on the table (x, y) ...
-    cv::Vec2d tableMax = cv::Vec2d(0.35, 0.25);    //!< ... (inside every front view)
-    double grid = 0.01;                  //!< spacing of the candidate places, metres
+    double neighbourRadius = 0.12;                //!< objects whose points come this close to main enter the reasoning
+    cv::Vec3d robotBase = cv::Vec3d(0, 0.6, 0);   //!< naive approach: from the robot's side, ...
+    double naiveElevationDeg = 30;                //!< ... this far above horizontal
+    double clearance = 0.03;                      //!< free space kept around a placed object, metres
+    cv::Vec2d tableMin = cv::Vec2d(-0.35, -0.2);  //!< where objects may be put down on the table (x, y) ...
+    cv::Vec2d tableMax = cv::Vec2d(0.35, 0.25);   //!< ... (inside every front view)
+    double grid = 0.01;                           //!< spacing of the candidate places, metres
 };
 
 /** @brief The primitives of one step, or why there are none. */
@@ -74,15 +73,16 @@ secondary) grasp, lift along the approach, move and place on the secondary (a fr
 the free spot nearest main); joining actions push main towards the secondary; separating ones (push apart) lift
 main to a free place on the table; pour and cut (load, piece) are the POUR / CUT macro primitives. @p viewpoint: the camera centre. @p learned: per object name, approach cones that collided
 before (the arm felt the collision): they are forbidden as well. */
-StepCommands planPrimitives(const cv::sec::PlanStep& step, const cv::sec::Scene& scene, const cv::sec::Ontology& ontology,
-                            const Perception& seen, const cv::Vec3d& viewpoint, const ExecutorParams& params,
+StepCommands planPrimitives(const cv::sec::PlanStep& step, const cv::sec::Scene& scene,
+                            const cv::sec::Ontology& ontology, const Perception& seen, const cv::Vec3d& viewpoint,
+                            const ExecutorParams& params,
                             const std::map<std::string, std::vector<cv::secperc::DirectionCone>>& learned = {});
 
 /** @brief The approach direction for grasping scene object @p object of @p seen: the centre of the largest
 free cone of its forbidden directions against its neighbours and the support (params.reasoning), or the naive
 direction from the robot's side. Zero vector if nothing is free (reason in @p why). */
-cv::Vec3d approachDirection(int object, const Perception& seen, const cv::Vec3d& viewpoint, const ExecutorParams& params,
-                            double* halfAngleDeg, double* ms, std::string* why,
+cv::Vec3d approachDirection(int object, const Perception& seen, const cv::Vec3d& viewpoint,
+                            const ExecutorParams& params, double* halfAngleDeg, double* ms, std::string* why,
                             const std::vector<cv::secperc::DirectionCone>& learned = {});
 
 /** @brief Runs one command in the simulated world. */

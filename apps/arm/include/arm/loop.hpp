@@ -22,42 +22,42 @@ namespace arm {
 /** @brief Parameters of the loop. */
 struct LoopParams {
     cv::secperc::PerceptionParams perception = armPerceptionParams();  //!< the perception pipeline
-    double chromaTolerance = 0.05;      //!< colour matching of segments to object models
-    ExecutorParams executor;            //!< step -> primitives (reasoning on/off)
-    cv::sec::PlannerOptions planner;    //!< the SEC planner
-    int maxFailures = 3;                //!< steps in a row that do not end as predicted before giving up
-    int maxSteps = 15;                  //!< executed steps at most
-    int relooks = 2;                    //!< extra frames taken before an unexpected observation is believed
-    double learnedConeDeg = 30;         //!< an approach that collided is forbidden for that object within this angle
+    double chromaTolerance = 0.05;                                     //!< colour matching of segments to object models
+    ExecutorParams executor;                                           //!< step -> primitives (reasoning on/off)
+    cv::sec::PlannerOptions planner;                                   //!< the SEC planner
+    int maxFailures = 3;         //!< steps in a row that do not end as predicted before giving up
+    int maxSteps = 15;           //!< executed steps at most
+    int relooks = 2;             //!< extra frames taken before an unexpected observation is believed
+    double learnedConeDeg = 30;  //!< an approach that collided is forbidden for that object within this angle
 };
 
 /** @brief One executed (or attempted) step. */
 struct CycleRecord {
-    int step = 0;                           //!< 1-based count of executed steps
-    std::string action;                     //!< formatStep() of the step
-    std::vector<std::string> commands;      //!< formatCommand() of its primitives
-    std::vector<std::string> results;       //!< "ok" or the failure reason, per executed primitive
-    bool collision = false;                 //!< a primitive ran into an object
-    std::string noCommands;                 //!< why the step had no primitives (empty otherwise)
-    std::vector<std::string> predicted;     //!< SEM rows the ontology predicts after the step
-    std::vector<std::string> perceived;     //!< SEM rows perceived after the step (the last look)
-    std::vector<std::string> names;         //!< object names of those rows
-    std::string status;                     //!< "as_predicted", "replanned", "failed", "done"
-    int looks = 0;                          //!< frames taken to observe the step
-    double perceptionMs = 0;                //!< perception of those frames
-    double monitorMs = 0;                   //!< monitor compare + replanning
-    double executorMs = 0;                  //!< primitives of the next step, reasoning included
-    double reasoningMs = 0;                 //!< of which geometric reasoning
-    double approachHalfAngleDeg = 0;        //!< largest free cone of the approach (reasoning on)
-    std::vector<std::string> faults;        //!< faults that fired during this step
+    int step = 0;                        //!< 1-based count of executed steps
+    std::string action;                  //!< formatStep() of the step
+    std::vector<std::string> commands;   //!< formatCommand() of its primitives
+    std::vector<std::string> results;    //!< "ok" or the failure reason, per executed primitive
+    bool collision = false;              //!< a primitive ran into an object
+    std::string noCommands;              //!< why the step had no primitives (empty otherwise)
+    std::vector<std::string> predicted;  //!< SEM rows the ontology predicts after the step
+    std::vector<std::string> perceived;  //!< SEM rows perceived after the step (the last look)
+    std::vector<std::string> names;      //!< object names of those rows
+    std::string status;                  //!< "as_predicted", "replanned", "failed", "done"
+    int looks = 0;                       //!< frames taken to observe the step
+    double perceptionMs = 0;             //!< perception of those frames
+    double monitorMs = 0;                //!< monitor compare + replanning
+    double executorMs = 0;               //!< primitives of the next step, reasoning included
+    double reasoningMs = 0;              //!< of which geometric reasoning
+    double approachHalfAngleDeg = 0;     //!< largest free cone of the approach (reasoning on)
+    std::vector<std::string> faults;     //!< faults that fired during this step
 };
 
 /** @brief A plan (the first one or a replan) as planned. */
 struct PlanRecord {
-    int afterStep = 0;                      //!< 0: the initial plan; k: replanned after step k
-    cv::sec::Scene scene;                   //!< the scene it was planned from
-    cv::sec::Plan plan;                     //!< the plan (empty: none)
-    std::string why;                        //!< "initial" or why it was replanned
+    int afterStep = 0;     //!< 0: the initial plan; k: replanned after step k
+    cv::sec::Scene scene;  //!< the scene it was planned from
+    cv::sec::Plan plan;    //!< the plan (empty: none)
+    std::string why;       //!< "initial" or why it was replanned
 };
 
 /** @brief The closed loop as a state machine a ROS node or the simulation can drive:
@@ -77,8 +77,9 @@ public:
     /** @brief Loop for @p goal ("<action> <main> [<secondary>]", names of @p models) on the SEC level, or through
     the symbolic layer @p rules when @p symbolic. CV_Error(StsBadArg) naming the word for an unknown action or
     object, and for bad models (see ScenePerceiver). The references must outlive the loop. */
-    ArmLoop(const cv::sec::Ontology& ontology, const cv::sec::SymbolicRules& rules, const std::vector<ObjectModel>& models,
-            const std::string& goal, bool symbolic, const LoopParams& params = LoopParams());
+    ArmLoop(const cv::sec::Ontology& ontology, const cv::sec::SymbolicRules& rules,
+            const std::vector<ObjectModel>& models, const std::string& goal, bool symbolic,
+            const LoopParams& params = LoopParams());
 
     /** @brief The current state. */
     State state() const { return state_; }
@@ -102,8 +103,7 @@ public:
     /** @brief The last perception. */
     const Perception& lastPerception() const { return seen_; }
     /** @brief The scene the monitor believes now. */
-    const cv::sec::Scene& believed() const
-    {
+    const cv::sec::Scene& believed() const {
         CV_Assert(monitor_);
         return monitor_->scene();
     }

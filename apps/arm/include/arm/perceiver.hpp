@@ -24,12 +24,12 @@ struct ObjectModel {
 
 /** @brief What the arm knows about one perceived object (world frame, metres). */
 struct PerceivedObject {
-    bool seen = false;                //!< a segment of this object's colour was found
-    std::vector<cv::Vec3f> points;    //!< its measured points
-    cv::Vec3d centroid;               //!< mean of the points
-    cv::Vec3d top;                    //!< mean of the points within 1 cm of its highest point
-    double radius = 0;                //!< footprint radius around centroid (x, y) seen from above
-    int pixels = 0;                   //!< image pixels of its segments
+    bool seen = false;              //!< a segment of this object's colour was found
+    std::vector<cv::Vec3f> points;  //!< its measured points
+    cv::Vec3d centroid;             //!< mean of the points
+    cv::Vec3d top;                  //!< mean of the points within 1 cm of its highest point
+    double radius = 0;              //!< footprint radius around centroid (x, y) seen from above
+    int pixels = 0;                 //!< image pixels of its segments
 };
 
 /** @brief One perceived frame: the named scene, the objects' geometry and the overlay labels. */

@@ -16,18 +16,18 @@ namespace arm {
 
 /** @brief How the world is observed. */
 struct SimulationOptions {
-    int view = 0;             //!< secperc::frontView index (0..9), the calibrated camera
-    uint64 seed = 0;          //!< sensor noise (one noise draw per frame) and random fault places
-    bool noise = true;        //!< Kinect noise model on (secperc::DepthNoise defaults)
-    bool keyframes = true;    //!< keep the colour image and labels of the first frame and after every step
+    int view = 0;           //!< secperc::frontView index (0..9), the calibrated camera
+    uint64 seed = 0;        //!< sensor noise (one noise draw per frame) and random fault places
+    bool noise = true;      //!< Kinect noise model on (secperc::DepthNoise defaults)
+    bool keyframes = true;  //!< keep the colour image and labels of the first frame and after every step
 };
 
 /** @brief A kept frame: the colour image and the perceived object of every pixel. */
 struct Keyframe {
-    int afterStep = 0;                 //!< 0: the first frame
-    cv::Mat colour;                    //!< CV_8UC3
-    cv::Mat labels;                    //!< CV_32S, 1 + index into names
-    std::vector<std::string> names;    //!< scene object names
+    int afterStep = 0;               //!< 0: the first frame
+    cv::Mat colour;                  //!< CV_8UC3
+    cv::Mat labels;                  //!< CV_32S, 1 + index into names
+    std::vector<std::string> names;  //!< scene object names
 };
 
 /** @brief What a run did. */
@@ -50,8 +50,9 @@ struct SimulationResult {
 
 /** @brief Runs @p task to the end (DONE or FAILED) with @p faults; CV_Error(StsBadArg) for a bad goal or a
 view outside 0..9. */
-SimulationResult runSimulation(const ArmTask& task, const cv::sec::Ontology& ontology, const cv::sec::SymbolicRules& rules,
-                               const LoopParams& params, const FaultPlan& faults, const SimulationOptions& options);
+SimulationResult runSimulation(const ArmTask& task, const cv::sec::Ontology& ontology,
+                               const cv::sec::SymbolicRules& rules, const LoopParams& params, const FaultPlan& faults,
+                               const SimulationOptions& options);
 
 }  // namespace arm
 }  // namespace rv

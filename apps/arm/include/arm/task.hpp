@@ -15,12 +15,12 @@ namespace arm {
 /** @brief What the arm is given: the world (true scene), the object models it may recognise (names, colours,
 properties) and the goal. The arm's loop reads only `models()` and `goal` (never the poses). */
 struct ArmTask {
-    std::string name;                      //!< e.g. "scenario2"
-    cv::secperc::TabletopScene scene;      //!< table first, hand last, hidden objects invisible
+    std::string name;                                            //!< e.g. "scenario2"
+    cv::secperc::TabletopScene scene;                            //!< table first, hand last, hidden objects invisible
     std::map<std::string, std::vector<std::string>> properties;  //!< object name -> property words
-    std::map<std::string, cv::Vec3b> pieceColours;  //!< cuttable object -> colour of its cut piece
-    std::string goal;                      //!< "<action> <main> [<secondary>]" (may be empty in a file)
-    bool symbolic = false;                 //!< plan through the symbolic layer (data/sec/rules.yml)
+    std::map<std::string, cv::Vec3b> pieceColours;               //!< cuttable object -> colour of its cut piece
+    std::string goal;       //!< "<action> <main> [<secondary>]" (may be empty in a file)
+    bool symbolic = false;  //!< plan through the symbolic layer (data/sec/rules.yml)
 };
 
 /** @brief Reads a world file (YAML, see data/apps/arm/README in apps/arm/README.md):

@@ -31,10 +31,10 @@ struct ArmWorldParams {
 
 /** @brief What a primitive did: ok, or the reason it failed (the world is unchanged by a failed check). */
 struct PrimitiveResult {
-    bool ok = true;           //!< the primitive was executed
-    bool collision = false;   //!< it failed because the approach / motion ran into an object
-    std::string reason;       //!< why it failed (empty when ok)
-    int object = -1;          //!< the object the primitive acted on (grasped, placed, pushed, created)
+    bool ok = true;          //!< the primitive was executed
+    bool collision = false;  //!< it failed because the approach / motion ran into an object
+    std::string reason;      //!< why it failed (empty when ok)
+    int object = -1;         //!< the object the primitive acted on (grasped, placed, pushed, created)
 
     /** @brief A failed result with @p why. */
     static PrimitiveResult failure(const std::string& why, bool collided = false);
