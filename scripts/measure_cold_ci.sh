@@ -21,6 +21,11 @@ make_base() {
   cp /etc/apt/sources.list.d/debian.sources "$BASE/etc/apt/sources.list.d/"
   cp /etc/apt/apt.conf.d/99artifact-registry /etc/apt/apt.conf.d/99farm-no-dep11 "$BASE/etc/apt/apt.conf.d/" 2>/dev/null || true
 }
+# Every log line with the wall-clock time it was printed at, so the phases' times can be read off the log.
+stamp_lines() {
+  local line
+  while IFS= read -r line; do printf '%(%H:%M:%S)T %s\n' -1 "$line"; done
+}
 unmount_run() {
   for m in dev/pts dev proc sys; do umount -l "$RUN/$m" 2>/dev/null || true; done
 }
@@ -40,8 +45,8 @@ echo "measure_cold_ci: $COMMIT in $RUN, log $LOG"
 start=$(date +%s)
 set +e
 chroot "$RUN" /usr/bin/env -i HOME=/root PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin \
-  LANG=C.UTF-8 CI=true bash -c 'cd /ci/robovision && bash .ci/run' >"$LOG" 2>&1
-rc=$?
+  LANG=C.UTF-8 CI=true bash -c 'cd /ci/robovision && bash .ci/run' 2>&1 | stamp_lines >"$LOG"
+rc=${PIPESTATUS[0]}
 set -e
 end=$(date +%s)
 printf 'measure_cold_ci: .ci/run exit %d, wall %d min %02d s (%s, %d cores, load average at the end: %s)\n' \
