@@ -7,7 +7,7 @@ PACKAGES=(
   libopencv-dev libopencv-contrib-dev opencv-doc
   libeigen3-dev libceres-dev libopengv-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev clang-format
   pybind11-dev python3-dev python3-numpy python3-pytest python3-opencv
   libpcl-dev
   # ROS 1 (Debian 12's packages) for the nodes of apps/ros (-DWITH_ROS=ON): the C++ client, the messages,

@@ -13,6 +13,7 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD_DIR="${BUILD_DIR:-$ROOT/build}"
 JOBS="${JOBS:-$(nproc)}"
 "$ROOT/scripts/install_deps.sh"
+"$ROOT/scripts/check_format.sh"  # the house style (.clang-format), before spending time on a build
 export CCACHE_DIR="${CCACHE_DIR:-$HOME/.ccache}"
 # Paths below the checkout hash as relative ones, so a fresh clone in another folder (CI) hits the cache too.
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$ROOT}"
