@@ -213,9 +213,13 @@ PolynomialCamera PolynomialCamera::readOCamCalib(const std::string& path) {
     const std::vector<double> center = readFixed(in, path, lineNo, "centre (row column)", 2);
     const std::vector<double> affine = readFixed(in, path, lineNo, "affine (c d e)", 3);
     const std::vector<double> size = readFixed(in, path, lineNo, "image size (height width)", 2);
-    if (size[0] < 1 || size[1] < 1 || size[0] != std::floor(size[0]) || size[1] != std::floor(size[1]))
-        CV_Error_(Error::StsParseError, ("%s:%d: image size (height width): expected positive integers, got %g %g",
-                                         path.c_str(), lineNo, size[0], size[1]));
+    // bounded before the int cast (a fuzzed 4e15 was undefined behaviour); no camera has a side of a million pixels
+    const double maxSide = 1 << 20;
+    if (!(size[0] >= 1 && size[1] >= 1 && size[0] <= maxSide && size[1] <= maxSide) || size[0] != std::floor(size[0]) ||
+        size[1] != std::floor(size[1]))
+        CV_Error_(Error::StsParseError,
+                  ("%s:%d: image size (height width): expected positive integers up to %g, got %g %g", path.c_str(),
+                   lineNo, maxSide, size[0], size[1]));
     try {
         return PolynomialCamera(pol, invpol, Point2d(center[1], center[0]), Vec3d(affine[0], affine[1], affine[2]),
                                 Size((int)size[1], (int)size[0]));

@@ -283,6 +283,7 @@ TEST(Omnicam_PolynomialCamera, bad_ocam_calib_files_give_clear_errors) {
                          "3 -120 0 0.003\n3 1 2 3\n240 240\n1 0 0\n",             // image size missing
                          "3 -120 0 0.003\n3 1 2 3\n240 x240\n1 0 0\n480 480\n",   // not a number
                          "3 -120 0 0.003\n3 1 2 3\n240 240\n1 0 0\n480.5 480\n",  // fractional size
+                         "3 -120 0 0.003\n3 1 2 3\n240 240\n1 0 0\n4e15 480\n",   // beyond int (fuzz finding)
                          "3 -120 0 0.003\n3 1 2 3\n240 240\n0 1 0\n480 480\n"};   // singular affine
     for (const char* text : bad) {
         const std::string path = writeTemp("_bad_calib.txt", text);
