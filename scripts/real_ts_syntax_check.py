@@ -23,6 +23,8 @@ def test_commands(build, opencv_source, stub_dir):
         if not re.search(r'/modules/(?!ts/)[^/]+/(test|perf)/[^/]+\.cpp$', source):
             continue
         args, command, skip = shlex.split(entry['command']), [], False
+        if ours not in args:
+            continue  # not a file that includes our ts (nothing to compare)
         for a in args:
             if skip:
                 skip = False
@@ -36,8 +38,6 @@ def test_commands(build, opencv_source, stub_dir):
                 command.append(a)
         if command and 'ccache' in os.path.basename(command[0]):
             command = command[1:]
-        if ours not in args:
-            continue  # not a file that includes our ts (nothing to compare)
         yield source, command[:1] + ['-fsyntax-only'] + command[1:], entry['directory']
 
 def compile_one(job):
@@ -50,7 +50,9 @@ def main():
     if len(sys.argv) not in (3, 4):
         fail_usage('usage: real_ts_syntax_check.py BUILD_DIR OPENCV_SOURCE_DIR [JOBS]')
     build, opencv_source = sys.argv[1], sys.argv[2]
-    jobs = int(sys.argv[3]) if len(sys.argv) == 4 and sys.argv[3].isdigit() else os.cpu_count()
+    if len(sys.argv) == 4 and not (sys.argv[3].isdigit() and int(sys.argv[3]) >= 1):
+        fail_usage('JOBS must be a positive integer, got ' + repr(sys.argv[3]))
+    jobs = int(sys.argv[3]) if len(sys.argv) == 4 else os.cpu_count()
     if not os.path.isfile(os.path.join(build, 'compile_commands.json')):
         fail_usage(build + '/compile_commands.json not found (configure with CMAKE_EXPORT_COMPILE_COMMANDS=ON)')
     if not os.path.isfile(os.path.join(opencv_source, 'modules', 'ts', 'include', 'opencv2', 'ts.hpp')):
@@ -58,7 +60,7 @@ def main():
     with tempfile.TemporaryDirectory() as stub_dir:
         open(os.path.join(stub_dir, 'cvconfig.h'), 'w').close()
         work = list(test_commands(build, opencv_source, stub_dir))
-        with ThreadPoolExecutor(max(1, jobs)) as pool:
+        with ThreadPoolExecutor(jobs) as pool:
             results = list(pool.map(compile_one, work))
     failed = [r for r in results if r[1] != 0]
     for source, _, errors in failed:
