@@ -35,7 +35,7 @@ function(rv_define_module name)
   if(BUILD_TESTS AND test_srcs)
     add_executable(opencv_test_${name} ${test_srcs})
     target_link_libraries(opencv_test_${name} PRIVATE ${the_module} opencv_ts ${RV_TEST_DEPS})
-    target_include_directories(opencv_test_${name} PRIVATE ${dir}/test ${dir}/src)
+    target_include_directories(opencv_test_${name} PRIVATE ${dir}/test ${dir}/src ${PROJECT_SOURCE_DIR}/common/include)
     # gtest_discover_tests cannot take a label list; the module label comes from the directory (below).
     gtest_discover_tests(opencv_test_${name} DISCOVERY_MODE PRE_TEST
         PROPERTIES ENVIRONMENT "OPENCV_TEST_DATA_PATH=${RV_TEST_DATA_DIR}" LABELS accuracy)
@@ -44,7 +44,7 @@ function(rv_define_module name)
   if(BUILD_PERF_TESTS AND perf_srcs)
     add_executable(opencv_perf_${name} ${perf_srcs})
     target_link_libraries(opencv_perf_${name} PRIVATE ${the_module} opencv_ts ${RV_TEST_DEPS})
-    target_include_directories(opencv_perf_${name} PRIVATE ${dir}/perf ${dir}/src)
+    target_include_directories(opencv_perf_${name} PRIVATE ${dir}/perf ${dir}/src ${PROJECT_SOURCE_DIR}/common/include)
     # Smoke run in CTest (one sample each): proves the perf tests run; timing is for people, not CI.
     add_test(NAME opencv_perf_${name}_smoke COMMAND opencv_perf_${name} --perf_force_samples=1)
     set_tests_properties(opencv_perf_${name}_smoke PROPERTIES LABELS "perf;${name}"

@@ -14,6 +14,8 @@ if(COMMAND ocv_define_module)
       target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_LIST_DIR}/src)
     endif()
   endforeach()
+  include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/RvOcvTree.cmake)
+  rv_ocv_test_support(epf)
   return()
 endif()
 

@@ -9,6 +9,8 @@ if(COMMAND ocv_define_module)
   ocv_module_include_directories()
   ocv_create_module()
   ocv_add_accuracy_tests(DEPENDS_ON opencv_calib3d)
+  include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/RvOcvTree.cmake)
+  rv_ocv_test_support(omnieval)
   return()
 endif()
 

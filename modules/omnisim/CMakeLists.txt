@@ -5,6 +5,8 @@ if(COMMAND ocv_define_module)
   set(the_description "Synthetic omnidirectional sequences: flights, scenes, renderer, IMU synthesis")
   ocv_define_module(omnisim opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_omnicam
                     opencv_omnieval opencv_omnidata WRAP python)
+  include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/RvOcvTree.cmake)
+  rv_ocv_test_support(omnisim)
   return()
 endif()
 

@@ -17,6 +17,8 @@ if(COMMAND ocv_define_module)
   ocv_target_link_libraries(opencv_omnivio PRIVATE Eigen3::Eigen Ceres::ceres opengv)
   ocv_add_accuracy_tests(DEPENDS_ON opencv_omnisim opencv_imgcodecs)
   ocv_add_perf_tests(DEPENDS_ON opencv_omnisim)
+  include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/RvOcvTree.cmake)
+  rv_ocv_test_support(omnivio)
   return()
 endif()
 

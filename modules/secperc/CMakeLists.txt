@@ -11,6 +11,8 @@ if(COMMAND ocv_define_module)
   set(the_description "SEC perception: RGB-D segmentation, touching relations, SECs, geometric reasoning")
   ocv_define_module(secperc opencv_sec opencv_imgproc opencv_imgcodecs opencv_calib3d)
   ocv_target_link_libraries(${the_module} PRIVATE ${PCL_LIBRARIES})
+  include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/RvOcvTree.cmake)
+  rv_ocv_test_support(secperc)
   return()
 endif()
 

@@ -114,19 +114,21 @@ TEST(Arm_Loop, repeated_collisions_stop_the_loop) {
 TEST(Arm_Loop, unknown_goal_words_are_rejected_before_anything_runs) {
     Fixture f;
     const ArmTask task = scenarioTask(2, RV_ARM_DATA_DIR);
-    EXPECT_PRED2(contains, errorOf([&] {
+    EXPECT_PRED2(contains, cvErrorMessage([&] {
                      ArmLoop(f.ontology, f.rules, objectModels(task), "pick_and_place spoon plate", false);
                  }),
                  "spoon");
-    EXPECT_PRED2(contains,
-                 errorOf([&] { ArmLoop(f.ontology, f.rules, objectModels(task), "fly cutting_board plate", false); }),
+    EXPECT_PRED2(contains, cvErrorMessage([&] {
+                     ArmLoop(f.ontology, f.rules, objectModels(task), "fly cutting_board plate", false);
+                 }),
                  "fly");
 }
 
 TEST(Arm_Faults, bad_fault_files_are_rejected_naming_the_key) {
     const ArmTask task = scenarioTask(2, RV_ARM_DATA_DIR);
     auto error = [&](const std::string& entries) {
-        return errorOf([&] { FaultPlan::load(writeTempFile(".yml", "%YAML:1.0\n---\nfaults:\n" + entries), task); });
+        return cvErrorMessage(
+            [&] { FaultPlan::load(writeTempFile(".yml", "%YAML:1.0\n---\nfaults:\n" + entries), task); });
     };
     EXPECT_EQ("",
               error("  - { kind: drop, step: 2 }\n  - { kind: displace, step: 1, object: plate, x: 0.1, y: 0.1 }\n"));
@@ -137,7 +139,7 @@ TEST(Arm_Faults, bad_fault_files_are_rejected_naming_the_key) {
     EXPECT_PRED2(contains, error("  - { kind: displace, step: 1, object: plate, x: 3, y: 0 }\n"), "faults[0].x'");
     EXPECT_PRED2(contains, error("  - { kind: slip, step: 1, object: plate }\n"), "faults[0].object'");
     EXPECT_PRED2(contains,
-                 errorOf([&] { FaultPlan::load(writeTempFile(".yml", "%YAML:1.0\n---\nfault: []\n"), task); }),
+                 cvErrorMessage([&] { FaultPlan::load(writeTempFile(".yml", "%YAML:1.0\n---\nfault: []\n"), task); }),
                  "'faults'");
     const FaultPlan r = FaultPlan::random(5, 3);
     ASSERT_EQ(1u, r.faults.size());

@@ -45,7 +45,7 @@ TEST(Arm_Task, random_placements_keep_the_relations_and_move_the_objects) {
 
 std::string loadError(const std::string& objects) {
     const std::string file = writeTempFile(".yml", "%YAML:1.0\n---\nobjects:\n" + objects);
-    return errorOf([&] { loadArmTask(file); });
+    return cvErrorMessage([&] { loadArmTask(file); });
 }
 
 TEST(Arm_Task, bad_world_files_are_rejected_naming_the_key) {
@@ -80,10 +80,10 @@ TEST(Arm_Task, bad_world_files_are_rejected_naming_the_key) {
         loadError(
             "  - { name: a, shape: box, size: [0.02, 0.02, 0.02], colour: [1, 2, 3], properties: [two words] }\n"),
         "objects[0].properties");
-    EXPECT_PRED2(contains, errorOf([] { loadArmTask(writeTempFile(".yml", "%YAML:1.0\n---\nobjects: []\n")); }),
+    EXPECT_PRED2(contains, cvErrorMessage([] { loadArmTask(writeTempFile(".yml", "%YAML:1.0\n---\nobjects: []\n")); }),
                  "'objects'");
-    EXPECT_PRED2(contains, errorOf([] { loadArmTask("/nonexistent/world.yml"); }), "not found");
-    EXPECT_PRED2(contains, errorOf([] { scenarioTask(5, RV_ARM_DATA_DIR); }), "scenario 5");
+    EXPECT_PRED2(contains, cvErrorMessage([] { loadArmTask("/nonexistent/world.yml"); }), "not found");
+    EXPECT_PRED2(contains, cvErrorMessage([] { scenarioTask(5, RV_ARM_DATA_DIR); }), "scenario 5");
 }
 
 }  // namespace

@@ -183,8 +183,8 @@ TEST(Arm_World, bad_commands_fail_with_a_reason_or_throw) {
     EXPECT_FALSE(r.ok);
     EXPECT_PRED2(contains, r.reason, "no object at");
     EXPECT_FALSE(w.place(cv::Vec3d(0, 0, 0)).ok);
-    EXPECT_PRED2(contains, errorOf([&] { w.grasp(solid(w, "ball").centre, cv::Vec3d(0, 0, 0)); }), "approach");
-    EXPECT_PRED2(contains, errorOf([&] { w.require("cup"); }), "unknown object 'cup'");
+    EXPECT_PRED2(contains, cvErrorMessage([&] { w.grasp(solid(w, "ball").centre, cv::Vec3d(0, 0, 0)); }), "approach");
+    EXPECT_PRED2(contains, cvErrorMessage([&] { w.require("cup"); }), "unknown object 'cup'");
     ASSERT_TRUE(w.grasp(solid(w, "ball").centre, up).ok);
     ASSERT_TRUE(w.lift(up).ok);
     r = w.place(cv::Vec3d(2.0, 0, 0));  // off the table

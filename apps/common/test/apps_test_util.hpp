@@ -4,6 +4,7 @@
 #define RV_APPS_TEST_UTIL_HPP
 
 #include "opencv2/ts.hpp"
+#include "robovision/test/cv_error.hpp"
 #include <fstream>
 #include <string>
 
@@ -16,16 +17,8 @@ inline std::string writeTempFile(const std::string& suffix, const std::string& t
     return path;
 }
 
-/** The message of the cv::Exception that f throws ("" if it throws none). */
-template <class F>
-std::string errorOf(F f) {
-    try {
-        f();
-    } catch (const cv::Exception& e) {
-        return e.err;
-    }
-    return "";
-}
+using rv::test::cvErrorMessage;
+using rv::test::throwsCvErrorNaming;
 
 }  // namespace opencv_test
 

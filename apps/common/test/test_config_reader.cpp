@@ -42,8 +42,8 @@ TEST(AppsCommon_ConfigReader, fallbacks_only_when_absent) {
     EXPECT_EQ(c.textOr("absent", "x"), "x");
     EXPECT_EQ(c.vec3Or("absent", cv::Vec3d(4, 5, 6), 0, 10), cv::Vec3d(4, 5, 6));
     // present but bad: still an error
-    EXPECT_NE(errorOf([&] { c.realOr("kp", 1.0, 0, 1); }), "");
-    EXPECT_NE(errorOf([&] { c.realOr("bad", 1.0, 0, 1); }), "");
+    EXPECT_NE(cvErrorMessage([&] { c.realOr("kp", 1.0, 0, 1); }), "");
+    EXPECT_NE(cvErrorMessage([&] { c.realOr("bad", 1.0, 0, 1); }), "");
 }
 
 TEST(AppsCommon_ConfigReader, resolves_paths_next_to_the_file) {
@@ -57,33 +57,34 @@ TEST(AppsCommon_ConfigReader, errors_name_file_key_and_value) {
     const std::string file = writeTempFile("_cfg.yaml", kConfig);
     const ConfigReader cfg = ConfigReader::open(file);
     const ConfigReader c = cfg.section("controller");
-    std::string m = errorOf([&] { cfg.real("missing_key", 0, 1); });
+    std::string m = cvErrorMessage([&] { cfg.real("missing_key", 0, 1); });
     EXPECT_NE(m.find(file), std::string::npos) << m;
     EXPECT_NE(m.find("'missing_key': missing"), std::string::npos) << m;
-    m = errorOf([&] { c.real("kp", 0, 1); });
+    m = cvErrorMessage([&] { c.real("kp", 0, 1); });
     EXPECT_NE(m.find("'controller.kp': 2.5 is outside [0, 1]"), std::string::npos) << m;
-    m = errorOf([&] { c.real("word", 0, 1); });
+    m = cvErrorMessage([&] { c.real("word", 0, 1); });
     EXPECT_NE(m.find("expected a number, got 'fast'"), std::string::npos) << m;
-    m = errorOf([&] { c.real("bad", 0, 1); });
+    m = cvErrorMessage([&] { c.real("bad", 0, 1); });
     EXPECT_NE(m.find("'controller.bad'"), std::string::npos) << m;
-    m = errorOf([&] { c.vec3("short", 0, 5); });
+    m = cvErrorMessage([&] { c.vec3("short", 0, 5); });
     EXPECT_NE(m.find("a list of 2"), std::string::npos) << m;
-    m = errorOf([&] { c.vec3("gains", 0, 2.5); });
+    m = cvErrorMessage([&] { c.vec3("gains", 0, 2.5); });
     EXPECT_NE(m.find("'controller.gains[2]': 3 is outside"), std::string::npos) << m;
-    m = errorOf([&] { c.integer("kp", 0, 10); });
+    m = cvErrorMessage([&] { c.integer("kp", 0, 10); });
     EXPECT_NE(m.find("expected an integer"), std::string::npos) << m;
-    m = errorOf([&] { c.flagOr("word", false); });
+    m = cvErrorMessage([&] { c.flagOr("word", false); });
     EXPECT_NE(m.find("expected true or false"), std::string::npos) << m;
-    m = errorOf([&] { cfg.section("name"); });
+    m = cvErrorMessage([&] { cfg.section("name"); });
     EXPECT_NE(m.find("expected a map"), std::string::npos) << m;
-    EXPECT_NE(errorOf([&] { cfg.section("nothing"); }).find("'nothing': missing"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { cfg.section("nothing"); }).find("'nothing': missing"), std::string::npos);
 }
 
 TEST(AppsCommon_ConfigReader, bad_files) {
-    EXPECT_NE(errorOf([] { ConfigReader::open("/nonexistent/flypi.yaml"); }).find("not found"), std::string::npos);
-    EXPECT_NE(errorOf([] { ConfigReader::open(""); }), "");
+    EXPECT_NE(cvErrorMessage([] { ConfigReader::open("/nonexistent/flypi.yaml"); }).find("not found"),
+              std::string::npos);
+    EXPECT_NE(cvErrorMessage([] { ConfigReader::open(""); }), "");
     const std::string broken = writeTempFile("_broken.yaml", "%YAML:1.0\n---\nkey: [1, 2\nother: {\n");
-    const std::string m = errorOf([&] { ConfigReader::open(broken); });
+    const std::string m = cvErrorMessage([&] { ConfigReader::open(broken); });
     EXPECT_NE(m.find(broken), std::string::npos) << m;
     EXPECT_EQ(m.find('\n'), std::string::npos) << m;  // one line
 }

@@ -38,7 +38,7 @@ TEST(AppsCommon_Mission, rejects_bad_missions) {
     const WorldBounds b = room();
     auto error = [&](const std::string& text) {
         const std::string file = writeTempFile("_mission.yaml", text);
-        return errorOf([&] { loadMission(file, b); });
+        return cvErrorMessage([&] { loadMission(file, b); });
     };
     std::string m = error("%YAML:1.0\n---\nname: none\n");
     EXPECT_NE(m.find("'waypoints': missing"), std::string::npos) << m;
@@ -66,8 +66,9 @@ TEST(AppsCommon_Mission, bounds_read_and_checked) {
     EXPECT_FALSE(b.contains(cv::Vec3d(1.01, 0, 1)));
     EXPECT_FALSE(b.contains(cv::Vec3d(0, 0, std::numeric_limits<double>::quiet_NaN())));
     const std::string bad = writeTempFile("_b.yaml", "%YAML:1.0\n---\nbounds:\n  min: [-1, 2, 0]\n  max: [1, 2, 3]\n");
-    EXPECT_NE(errorOf([&] { WorldBounds::read(ConfigReader::open(bad).section("bounds")); }).find("must exceed min"),
-              std::string::npos);
+    EXPECT_NE(
+        cvErrorMessage([&] { WorldBounds::read(ConfigReader::open(bad).section("bounds")); }).find("must exceed min"),
+        std::string::npos);
 }
 
 }  // namespace

@@ -78,7 +78,7 @@ TEST(AppsCommon_SequenceSource, reports_imu_ending_early_and_gaps) {
 TEST(AppsCommon_SequenceSource, bad_sequences) {
     EXPECT_THROW(SequenceSource("/nonexistent/sequence", false), cv::Exception);
     const std::string noImu = makeSequence(0, false, false);
-    EXPECT_NE(errorOf([&] { SequenceSource(noImu, true); }).find("no imu0/data.csv"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { SequenceSource(noImu, true); }).find("no imu0/data.csv"), std::string::npos);
     EXPECT_NO_THROW(SequenceSource(noImu, false));
     const std::string emptyFolder = cv::tempfile("_empty");
     std::filesystem::create_directories(emptyFolder);

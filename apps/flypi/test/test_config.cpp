@@ -21,7 +21,7 @@ TEST(FlyPi_Config, bundled_file_loads) {
 TEST(FlyPi_Config, bad_values_name_file_and_key) {
     auto error = [](const std::string& body) {
         const std::string file = writeTempFile("_flypi.yaml", "%YAML:1.0\n---\n" + body);
-        std::string m = errorOf([&] { loadFlyPiConfig(file); });
+        std::string m = cvErrorMessage([&] { loadFlyPiConfig(file); });
         return m.find(file) == std::string::npos ? "file not named: " + m : m;
     };
     std::string m = error("controller:\n   kp: [1.0, 2.0]\n");
@@ -42,7 +42,7 @@ TEST(FlyPi_Config, bad_values_name_file_and_key) {
     EXPECT_NE(m.find("'sim.bounds.max': missing"), std::string::npos) << m;
     m = error("vo: 3\n");
     EXPECT_NE(m.find("'vo': expected a map"), std::string::npos) << m;
-    EXPECT_NE(errorOf([] { loadFlyPiConfig("/nonexistent/flypi.yaml"); }).find("not found"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([] { loadFlyPiConfig("/nonexistent/flypi.yaml"); }).find("not found"), std::string::npos);
 }
 
 TEST(FlyPi_Config, bundled_missions_are_inside_the_room) {

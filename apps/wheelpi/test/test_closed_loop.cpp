@@ -36,12 +36,12 @@ TEST(WheelPi_ClosedLoop, reaches_the_goal_on_the_estimated_pose) {
 }
 
 TEST(WheelPi_ClosedLoop, rejects_vision_only_and_bad_routes) {
-    EXPECT_NE(errorOf([] { runClosedLoop(shortIndoor(WheelPiSensors::VO), kRoute); }).find("unknown scale"),
+    EXPECT_NE(cvErrorMessage([] { runClosedLoop(shortIndoor(WheelPiSensors::VO), kRoute); }).find("unknown scale"),
               std::string::npos);
-    EXPECT_NE(errorOf([] { runClosedLoop(shortIndoor(WheelPiSensors::WHEELS), {cv::Vec2d(0, 0)}); }), "");
+    EXPECT_NE(cvErrorMessage([] { runClosedLoop(shortIndoor(WheelPiSensors::WHEELS), {cv::Vec2d(0, 0)}); }), "");
     WheelPiConfig c = shortIndoor(WheelPiSensors::WHEELS);
     c.simulation.cameraRate = 0;
-    EXPECT_NE(errorOf([&] { runClosedLoop(c, kRoute); }).find("camera_rate_hz"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { runClosedLoop(c, kRoute); }).find("camera_rate_hz"), std::string::npos);
 }
 
 }  // namespace

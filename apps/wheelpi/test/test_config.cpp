@@ -26,19 +26,19 @@ TEST(WheelPi_Config, bundled_file_holds_the_defaults) {
 
 TEST(WheelPi_Config, bad_values_name_file_and_key) {
     const std::string track = wheelpiData("test/bad_track.yaml");
-    const std::string e1 = errorOf([&] { loadWheelPiConfig(track); });
+    const std::string e1 = cvErrorMessage([&] { loadWheelPiConfig(track); });
     EXPECT_NE(e1.find("wheels.track_width"), std::string::npos) << e1;
     EXPECT_NE(e1.find("bad_track.yaml"), std::string::npos) << e1;
-    const std::string e2 = errorOf([&] { loadWheelPiConfig(wheelpiData("test/bad_sensors.yaml")); });
+    const std::string e2 = cvErrorMessage([&] { loadWheelPiConfig(wheelpiData("test/bad_sensors.yaml")); });
     EXPECT_NE(e2.find("'sensors'"), std::string::npos) << e2;
     EXPECT_NE(e2.find("lidar"), std::string::npos) << e2;
-    EXPECT_NE(errorOf([&] { loadWheelPiConfig("/nonexistent/wheelpi.yaml"); }), "");
+    EXPECT_NE(cvErrorMessage([&] { loadWheelPiConfig("/nonexistent/wheelpi.yaml"); }), "");
 }
 
 TEST(WheelPi_Config, sensor_names) {
     for (const char* name : {"wheels", "wheels+imu", "vo", "vo+imu", "all"})
         EXPECT_EQ(wheelPiSensorsName(parseWheelPiSensors(name)), name);
-    EXPECT_NE(errorOf([] { parseWheelPiSensors("gps"); }).find("'gps'"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([] { parseWheelPiSensors("gps"); }).find("'gps'"), std::string::npos);
 }
 
 }  // namespace

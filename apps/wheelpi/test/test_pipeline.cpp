@@ -41,21 +41,21 @@ TEST(WheelPi_Pipeline, wheels_only_follows_a_simulated_drive) {
 TEST(WheelPi_Pipeline, bad_input_is_rejected) {
     WheelPiPipeline p(smallCamera(), wheelsOnly());
     p.feedWheels(1.0, 0.5, 0.5);
-    EXPECT_NE(errorOf([&] { p.feedWheels(0.5, 0.5, 0.5); }).find("does not increase"), std::string::npos);
-    EXPECT_NE(errorOf([&] { p.feedWheels(2.0, std::nan(""), 0.5); }).find("finite"), std::string::npos);
-    EXPECT_NE(errorOf([&] { p.feedWheels(2.0, 0.5, HUGE_VAL); }).find("finite"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { p.feedWheels(0.5, 0.5, 0.5); }).find("does not increase"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { p.feedWheels(2.0, std::nan(""), 0.5); }).find("finite"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { p.feedWheels(2.0, 0.5, HUGE_VAL); }).find("finite"), std::string::npos);
     p.feedWheels(3.0, 0.5, 0.5);  // a pause of 2 s: counted
     EXPECT_EQ(p.wheelGaps(), 1);
     cv::omnidata::ImuSample s;
     s.t = 1;
     p.feedImu(s);
-    EXPECT_NE(errorOf([&] { p.feedImu(s); }).find("does not increase"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { p.feedImu(s); }).find("does not increase"), std::string::npos);
     WheelPiOptions bad = wheelsOnly();
     bad.maxWheelGap = 0;
-    EXPECT_NE(errorOf([&] { WheelPiPipeline q(smallCamera(), bad); }).find("maxWheelGap"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { WheelPiPipeline q(smallCamera(), bad); }).find("maxWheelGap"), std::string::npos);
     bad = wheelsOnly();
     bad.wheels.trackWidth = -1;
-    EXPECT_NE(errorOf([&] { WheelPiPipeline q(smallCamera(), bad); }).find("trackWidth"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { WheelPiPipeline q(smallCamera(), bad); }).find("trackWidth"), std::string::npos);
 }
 
 }  // namespace

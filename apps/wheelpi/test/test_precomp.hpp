@@ -2,7 +2,7 @@
 #ifndef RV_WHEELPI_TEST_PRECOMP_HPP
 #define RV_WHEELPI_TEST_PRECOMP_HPP
 
-#include "../../common/test/test_precomp.hpp"  // the apps' test helpers (errorOf, writeTempFile)
+#include "../../common/test/test_precomp.hpp"  // the apps' test helpers (cvErrorMessage, writeTempFile)
 #include "wheelpi/closed_loop.hpp"
 #include "wheelpi/config.hpp"
 #include "wheelpi/pipeline.hpp"

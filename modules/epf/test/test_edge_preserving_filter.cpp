@@ -314,17 +314,6 @@ TEST(Epf_Layout, in_place_roi_vector_and_algorithm) {
     EXPECT_NEAR(wd[37], 10.0, 1e-6);
 }
 
-/** Expects a cv::Exception whose message names `what`. */
-template <typename F>
-void expectErrorNaming(F&& f, const std::string& what) {
-    try {
-        f();
-        ADD_FAILURE() << "no exception; expected one naming '" << what << "'";
-    } catch (const cv::Exception& e) {
-        EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
-    }
-}
-
 TEST(Epf_BadInput, every_case_names_the_parameter) {
     const Mat img = structuredRandom({20, 20}, CV_8UC3, 1);
     Mat out;
@@ -335,57 +324,71 @@ TEST(Epf_BadInput, every_case_names_the_parameter) {
             cv::epf::edgePreservingFilter(src, out, p);
         };
     };
-    expectErrorNaming([&] { cv::epf::edgePreservingFilter(Mat(), out, 9, 20); }, "src is empty");
-    expectErrorNaming([&] { cv::epf::edgePreservingFilter(Mat(10, 10, CV_8SC1, Scalar(1)), out, 3, 20); }, "src depth");
-    expectErrorNaming([&] { cv::epf::edgePreservingFilter(Mat(10, 10, CV_32SC1, Scalar(1)), out, 3, 20); },
-                      "src depth");
-    expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 0, 20); }, "windowSize");
-    expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, -3, 20); }, "windowSize");
-    expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 4, 20); }, "must be odd");
-    expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 21, 20); }, "exceeds the data size");
-    expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 9, -5); },
-                      "threshold");  // -1 is EPF_THRESHOLD_AUTO
-    expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 9, -1e-9); }, "threshold");
-    expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 9, std::nan("")); }, "threshold");
-    expectErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 9, INFINITY); }, "threshold");
-    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.windowSize = {}; }), "windowSize is empty");
-    expectErrorNaming(withParams(img,
-                                 [](EdgePreservingParams& p) {
-                                     p.windowSize = {3, 3, 3, 3};
-                                 }),
-                      "windowSize has 4");
-    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.mode = 7; }), "mode=7");
-    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.borderType = BORDER_CONSTANT; }), "borderType");
-    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.windowShape = 9; }), "windowShape");
-    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.distanceNorm = NORM_HAMMING; }), "distanceNorm");
-    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.distanceNorm = NORM_L1; }), "distanceNorm");
-    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.smoothingKernel = 4; }), "smoothingKernel");
-    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.impulseFactor = -1; }), "impulseFactor");
-    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.impulseFactor = std::nan(""); }),
-                      "impulseFactor");
-    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.trustExponent = 0; }), "trustExponent");
-    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.trustExponent = 9; }), "trustExponent");
-    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.smoothingKernel = 0; }), "smoothingKernel");
-    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.smoothingSigma = 0; }), "smoothingSigma");
-    expectErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.smoothingSigma = std::nan(""); }),
-                      "smoothingSigma");
+    EXPECT_TRUE(throwsCvErrorNaming([&] { cv::epf::edgePreservingFilter(Mat(), out, 9, 20); }, "src is empty"));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { cv::epf::edgePreservingFilter(Mat(10, 10, CV_8SC1, Scalar(1)), out, 3, 20); },
+                                    "src depth"));
+    EXPECT_TRUE(throwsCvErrorNaming(
+        [&] { cv::epf::edgePreservingFilter(Mat(10, 10, CV_32SC1, Scalar(1)), out, 3, 20); }, "src depth"));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 0, 20); }, "windowSize"));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, -3, 20); }, "windowSize"));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 4, 20); }, "must be odd"));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 21, 20); }, "exceeds the data size"));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 9, -5); },
+                                    "threshold"));  // -1 is EPF_THRESHOLD_AUTO
+    EXPECT_TRUE(throwsCvErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 9, -1e-9); }, "threshold"));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 9, std::nan("")); }, "threshold"));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 9, INFINITY); }, "threshold"));
+    EXPECT_TRUE(throwsCvErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.windowSize = {}; }),
+                                    "windowSize is empty"));
+    EXPECT_TRUE(throwsCvErrorNaming(withParams(img,
+                                               [](EdgePreservingParams& p) {
+                                                   p.windowSize = {3, 3, 3, 3};
+                                               }),
+                                    "windowSize has 4"));
+    EXPECT_TRUE(throwsCvErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.mode = 7; }), "mode=7"));
+    EXPECT_TRUE(throwsCvErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.borderType = BORDER_CONSTANT; }),
+                                    "borderType"));
+    EXPECT_TRUE(
+        throwsCvErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.windowShape = 9; }), "windowShape"));
+    EXPECT_TRUE(throwsCvErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.distanceNorm = NORM_HAMMING; }),
+                                    "distanceNorm"));
+    EXPECT_TRUE(throwsCvErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.distanceNorm = NORM_L1; }),
+                                    "distanceNorm"));
+    EXPECT_TRUE(throwsCvErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.smoothingKernel = 4; }),
+                                    "smoothingKernel"));
+    EXPECT_TRUE(
+        throwsCvErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.impulseFactor = -1; }), "impulseFactor"));
+    EXPECT_TRUE(throwsCvErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.impulseFactor = std::nan(""); }),
+                                    "impulseFactor"));
+    EXPECT_TRUE(
+        throwsCvErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.trustExponent = 0; }), "trustExponent"));
+    EXPECT_TRUE(
+        throwsCvErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.trustExponent = 9; }), "trustExponent"));
+    EXPECT_TRUE(throwsCvErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.smoothingKernel = 0; }),
+                                    "smoothingKernel"));
+    EXPECT_TRUE(
+        throwsCvErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.smoothingSigma = 0; }), "smoothingSigma"));
+    EXPECT_TRUE(throwsCvErrorNaming(withParams(img, [](EdgePreservingParams& p) { p.smoothingSigma = std::nan(""); }),
+                                    "smoothingSigma"));
 
     for (float bad : {std::nanf(""), INFINITY, -INFINITY}) {
         Mat f(8, 8, CV_32FC1, Scalar(1));
         f.at<float>(3, 4) = bad;
-        expectErrorNaming([&] { cv::epf::edgePreservingFilter(f, out, 3, 0.5); }, "src contains NaN or Inf");
+        EXPECT_TRUE(
+            throwsCvErrorNaming([&] { cv::epf::edgePreservingFilter(f, out, 3, 0.5); }, "src contains NaN or Inf"));
         Mat d;
         f.convertTo(d, CV_64F);
-        expectErrorNaming([&] { cv::epf::edgePreservingFilter(d, out, 3, 0.5); }, "src contains NaN or Inf");
+        EXPECT_TRUE(
+            throwsCvErrorNaming([&] { cv::epf::edgePreservingFilter(d, out, 3, 0.5); }, "src contains NaN or Inf"));
     }
-    expectErrorNaming([&] { cv::epf::edgePreservingFilter1D(img, out, 3, 20); }, "1-D signal");
-    expectErrorNaming(
+    EXPECT_TRUE(throwsCvErrorNaming([&] { cv::epf::edgePreservingFilter1D(img, out, 3, 20); }, "1-D signal"));
+    EXPECT_TRUE(throwsCvErrorNaming(
         [&] {
             EdgePreservingParams p;
             p.threshold = -2;
             cv::epf::createEdgePreservingFilter(p);
         },
-        "threshold");
+        "threshold"));
 
     // a failed call leaves the output untouched
     Mat keep(5, 5, CV_8UC1, Scalar(42));

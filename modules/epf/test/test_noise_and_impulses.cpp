@@ -262,28 +262,20 @@ TEST(Epf_NoiseEstimate, constant_and_tiny_data) {
 }
 
 TEST(Epf_NoiseEstimate, bad_input_names_the_problem) {
-    auto expectError = [](const std::function<void()>& f, const std::string& what) {
-        try {
-            f();
-            ADD_FAILURE() << "no exception; expected one naming '" << what << "'";
-        } catch (const cv::Exception& e) {
-            EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
-        }
-    };
-    expectError([] { cv::epf::estimateNoiseSigma(Mat()); }, "src is empty");
-    expectError([] { cv::epf::estimateThreshold(Mat(10, 10, CV_32SC1, Scalar(1))); }, "src depth");
+    EXPECT_TRUE(throwsCvErrorNaming([] { cv::epf::estimateNoiseSigma(Mat()); }, "src is empty"));
+    EXPECT_TRUE(throwsCvErrorNaming([] { cv::epf::estimateThreshold(Mat(10, 10, CV_32SC1, Scalar(1))); }, "src depth"));
     Mat f(10, 10, CV_32FC1, Scalar(1));
     f.at<float>(2, 3) = std::nanf("");
-    expectError([&] { cv::epf::estimateNoiseSigma(f); }, "NaN");
-    expectError(
+    EXPECT_TRUE(throwsCvErrorNaming([&] { cv::epf::estimateNoiseSigma(f); }, "NaN"));
+    EXPECT_TRUE(throwsCvErrorNaming(
         [&] {
             Mat out;
             cv::epf::edgePreservingFilter(f, out, 3, cv::epf::EPF_THRESHOLD_AUTO);
         },
-        "NaN");
+        "NaN"));
     Mat img(10, 10, CV_8UC1, Scalar(3)), out;
-    expectError([&] { cv::epf::edgePreservingFilter(img, out, 3, std::nan("")); }, "threshold");
-    expectError([&] { cv::epf::edgePreservingFilter(img, out, 3, -2); }, "EPF_THRESHOLD_AUTO");
+    EXPECT_TRUE(throwsCvErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 3, std::nan("")); }, "threshold"));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, 3, -2); }, "EPF_THRESHOLD_AUTO"));
 }
 
 // ---- thesis Table 2.2 cells through the 4-argument API ----

@@ -3,6 +3,7 @@
 
 #include "opencv2/ts.hpp"
 #include "opencv2/epf.hpp"
+#include "robovision/test/cv_error.hpp"
 
 #include <sstream>
 
@@ -30,5 +31,9 @@ struct SkipThrower {
 }  // namespace opencv_test
 #define GTEST_SKIP() return ::opencv_test::SkipThrower() = ::opencv_test::SkipMessage()
 #endif
+
+namespace opencv_test {
+using rv::test::throwsCvErrorNaming;
+}  // namespace opencv_test
 
 #endif

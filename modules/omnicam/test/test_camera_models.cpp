@@ -287,12 +287,8 @@ TEST(Omnicam_PolynomialCamera, bad_ocam_calib_files_give_clear_errors) {
                          "3 -120 0 0.003\n3 1 2 3\n240 240\n0 1 0\n480 480\n"};   // singular affine
     for (const char* text : bad) {
         const std::string path = writeTemp("_bad_calib.txt", text);
-        try {
-            PolynomialCamera::readOCamCalib(path);
-            ADD_FAILURE() << "accepted: " << text;
-        } catch (const cv::Exception& e) {
-            EXPECT_NE(e.err.find(path), std::string::npos) << e.err;  // the message names the file
-        }
+        EXPECT_TRUE(throwsCvErrorNaming([&] { PolynomialCamera::readOCamCalib(path); }, path))
+            << text;  // names the file
         std::remove(path.c_str());
     }
 }

@@ -17,13 +17,8 @@ std::string writeText(const std::string& text) {
 /** readSensorYaml refuses @p text with a cv::Exception naming the file and @p what. */
 void expectParseErrorNaming(const std::string& text, const std::string& what) {
     const std::string path = writeText(text);
-    try {
-        readSensorYaml(path);
-        ADD_FAILURE() << "accepted a file with a bad " << what << ":\n" << text;
-    } catch (const cv::Exception& e) {
-        EXPECT_NE(e.err.find(path), std::string::npos) << e.err;
-        EXPECT_NE(e.err.find(what), std::string::npos) << e.err;
-    }
+    EXPECT_TRUE(throwsCvErrorNaming([&] { readSensorYaml(path); }, path)) << text;
+    EXPECT_TRUE(throwsCvErrorNaming([&] { readSensorYaml(path); }, what)) << text;
     std::remove(path.c_str());
 }
 

@@ -95,12 +95,7 @@ TEST(Omnidata_Sequence, bundled_rendered_sequence_matches_its_flight) {
 void expectOpenFails(const std::string& dir, const std::string& file, const std::string& text,
                      const std::string& needle) {
     std::ofstream(fs::join(dir, file)) << text;
-    try {
-        OmniSequence::open(dir);
-        ADD_FAILURE() << "accepted " << file << ": " << text;
-    } catch (const cv::Exception& e) {
-        EXPECT_NE(e.err.find(needle), std::string::npos) << e.err;
-    }
+    EXPECT_TRUE(throwsCvErrorNaming([&] { OmniSequence::open(dir); }, needle)) << file << ": " << text;
 }
 
 TEST(Omnidata_Sequence, malformed_folders_give_clear_errors) {
@@ -204,18 +199,8 @@ TEST(Omnidata_Sequence, writer_writes_the_real_layout) {
     PolynomialCamera six({-100.0, 0.0, 0.002, 0, 0, 1e-12}, {}, Point2d(5, 4), Vec3d(1, 0, 0), Size(10, 8));
     PolynomialCamera skewed({-100.0, 0.0, 0.002}, {}, Point2d(5, 4), Vec3d(1, 0.01, 0), Size(10, 8));
     const std::string other = w.path("other.txt");
-    try {
-        writeMultiFovIntrinsics(other, six);
-        ADD_FAILURE();
-    } catch (const cv::Exception& e) {
-        EXPECT_NE(e.err.find("5 polynomial"), std::string::npos) << e.err;
-    }
-    try {
-        writeMultiFovIntrinsics(other, skewed);
-        ADD_FAILURE();
-    } catch (const cv::Exception& e) {
-        EXPECT_NE(e.err.find("affine"), std::string::npos) << e.err;
-    }
+    EXPECT_TRUE(throwsCvErrorNaming([&] { writeMultiFovIntrinsics(other, six); }, "5 polynomial"));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { writeMultiFovIntrinsics(other, skewed); }, "affine"));
     EXPECT_THROW(w.addFrame(-1, 0, poses[0]), cv::Exception);
     fs::remove_all(dir);
 }
@@ -259,19 +244,9 @@ TEST(Omnidata_Sequence, malformed_multi_fov_files_give_clear_errors) {
     writeFile(dir, "info/intrinsics.txt", "10 8\n-100 0 0.002 0 0\n4.5 3.5\n");
     writeFile(dir, "data/depth/img0001_0.depth", "1 2 3\n4 5\n");
     const OmniSequence seq = OmniSequence::open(dir);
-    try {
-        seq.depth(0);
-        ADD_FAILURE();
-    } catch (const cv::Exception& e) {
-        EXPECT_NE(e.err.find("img0001_0.depth:2"), std::string::npos) << e.err;
-    }
+    EXPECT_TRUE(throwsCvErrorNaming([&] { seq.depth(0); }, "img0001_0.depth:2"));
     writeFile(dir, "data/depth/img0001_0.depth", "1 2 3\n4 5 6\n");
-    try {
-        seq.depth(0);
-        ADD_FAILURE();
-    } catch (const cv::Exception& e) {
-        EXPECT_NE(e.err.find("10 x 8"), std::string::npos) << e.err;
-    }
+    EXPECT_TRUE(throwsCvErrorNaming([&] { seq.depth(0); }, "10 x 8"));
     fs::remove_all(dir);
 }
 

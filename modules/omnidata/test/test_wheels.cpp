@@ -17,12 +17,7 @@ std::string writeText(const std::string& text) {
 /** Writes text to a temporary file and expects readWheelCsv to fail with a message holding fragment. */
 void expectReadFails(const std::string& text, const std::string& fragment) {
     const std::string path = writeText(text);
-    try {
-        readWheelCsv(path);
-        ADD_FAILURE() << "no error for:\n" << text;
-    } catch (const cv::Exception& e) {
-        EXPECT_NE(e.err.find(fragment), std::string::npos) << e.err;
-    }
+    EXPECT_TRUE(throwsCvErrorNaming([&] { readWheelCsv(path); }, fragment)) << text;
 }
 
 TEST(Omnidata_Wheels, writer_and_reader_agree) {

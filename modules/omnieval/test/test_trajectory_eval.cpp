@@ -197,12 +197,7 @@ TEST(Omnieval_TrajectoryEval, bad_input_gives_clear_errors) {
                          "# only a comment\n\n"};                   // no poses
     for (const char* text : bad) {
         const std::string path = writeTemp(text);
-        try {
-            readTrajectory(path);
-            ADD_FAILURE() << "accepted: " << text;
-        } catch (const cv::Exception& e) {
-            EXPECT_NE(e.err.find(path), std::string::npos) << e.err;
-        }
+        EXPECT_TRUE(throwsCvErrorNaming([&] { readTrajectory(path); }, path)) << text;
         std::remove(path.c_str());
     }
     EXPECT_THROW(parseAlignment("sim4"), cv::Exception);

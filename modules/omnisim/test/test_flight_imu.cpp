@@ -151,12 +151,7 @@ TEST(Omnisim_Imu, csv_round_trip_and_bad_files) {
     for (const char* text : {"1000,1,2,3,4,5\n", "1000,1,2,3,4,5,6\n900,1,2,3,4,5,6\n", "1000,1,2,x,4,5,6\n", "#\n"}) {
         const std::string bad = cv::tempfile("_bad_imu.csv");
         std::ofstream(bad) << text;
-        try {
-            readImuCsv(bad);
-            ADD_FAILURE() << "accepted: " << text;
-        } catch (const cv::Exception& e) {
-            EXPECT_NE(e.err.find(bad), std::string::npos) << e.err;
-        }
+        EXPECT_TRUE(throwsCvErrorNaming([&] { readImuCsv(bad); }, bad)) << text;
         std::remove(bad.c_str());
     }
 }

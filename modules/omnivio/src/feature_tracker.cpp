@@ -60,7 +60,8 @@ FeatureTracker::FeatureTracker(const FeatureTrackerOptions& options, const Mat& 
     options_.validate();
     if (!mask.empty()) {
         if (mask.type() != CV_8UC1)
-            CV_Error_(Error::StsBadArg, ("FeatureTracker: mask must be CV_8UC1, got type %d", mask.type()));
+            CV_Error_(Error::StsBadArg,
+                      ("FeatureTracker: mask must be CV_8UC1, got %s", typeToString(mask.type()).c_str()));
         setMask(mask);
     }
     features_.reserve(options_.maxFeatures);
@@ -139,8 +140,8 @@ int FeatureTracker::bucketOf(const Point2f& pixel) const {
 void FeatureTracker::convertInput(const Mat& image) {
     if (image.empty()) CV_Error(Error::StsBadArg, "FeatureTracker::track: image is empty");
     if (image.type() != CV_8UC1 && image.type() != CV_8UC3)
-        CV_Error_(Error::StsUnsupportedFormat,
-                  ("FeatureTracker::track: image must be CV_8UC1 or CV_8UC3, got type %d", image.type()));
+        CV_Error_(Error::StsUnsupportedFormat, ("FeatureTracker::track: image must be CV_8UC1 or CV_8UC3, got %s",
+                                                typeToString(image.type()).c_str()));
     if (size_.empty()) {
         setMask(Mat(image.size(), CV_8UC1, Scalar(255)));
     } else if (image.size() != size_) {

@@ -86,16 +86,6 @@ int64 maxId(const std::vector<TrackedFeature>& features) {
     return m;
 }
 
-template <typename Fn>
-void expectErrorCode(Fn&& fn, int code, const std::string& what) {
-    try {
-        fn();
-        ADD_FAILURE() << what << ": no exception";
-    } catch (const cv::Exception& e) {
-        EXPECT_EQ(code, e.code) << what << ": " << e.what();
-    }
-}
-
 /** Shear along x by the Fourier shift theorem: the content at (x, y) moves to (x + k (y - cy), y), exactly for
 band-limited rows (periodic borders). */
 void shearRows(Mat& f, double k, double cy) {
@@ -644,29 +634,34 @@ TEST(Omnivio_FeatureTracker, refined_tracks_do_not_drift_on_the_rendered_flight)
 TEST(Omnivio_FeatureTracker, rejects_bad_images) {
     const Mat good = makeTexture(Size(120, 120), 11);
     FeatureTracker tracker;
-    expectErrorCode([&] { tracker.track(Mat()); }, Error::StsBadArg, "empty image");
-    expectErrorCode([&] { tracker.track(Mat(120, 120, CV_32FC1, Scalar(0.5))); }, Error::StsUnsupportedFormat,
-                    "CV_32FC1");
-    expectErrorCode([&] { tracker.track(Mat(120, 120, CV_16UC1, Scalar(5))); }, Error::StsUnsupportedFormat,
-                    "CV_16UC1");
-    expectErrorCode([&] { tracker.track(Mat(120, 120, CV_8UC4, Scalar(5))); }, Error::StsUnsupportedFormat, "CV_8UC4");
+    EXPECT_TRUE(throwsCvErrorNaming([&] { tracker.track(Mat()); }, "image is empty", Error::StsBadArg));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { tracker.track(Mat(120, 120, CV_32FC1, Scalar(0.5))); }, "CV_32FC1",
+                                    Error::StsUnsupportedFormat));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { tracker.track(Mat(120, 120, CV_16UC1, Scalar(5))); }, "CV_16UC1",
+                                    Error::StsUnsupportedFormat));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { tracker.track(Mat(120, 120, CV_8UC4, Scalar(5))); }, "CV_8UC4",
+                                    Error::StsUnsupportedFormat));
     tracker.track(good);
-    expectErrorCode([&] { tracker.track(Mat(121, 120, CV_8UC1, Scalar(5))); }, Error::StsBadSize, "size change");
+    EXPECT_TRUE(throwsCvErrorNaming([&] { tracker.track(Mat(121, 120, CV_8UC1, Scalar(5))); },
+                                    "image is 120x121, expected 120x120", Error::StsBadSize));
     FeatureTracker masked(FeatureTrackerOptions(), annulusMask(Size(100, 100), 10, 45));
-    expectErrorCode([&] { masked.track(good); }, Error::StsBadSize, "image size != mask size");
+    EXPECT_TRUE(
+        throwsCvErrorNaming([&] { masked.track(good); }, "image is 120x120, expected 100x100", Error::StsBadSize));
 }
 
 TEST(Omnivio_FeatureTracker, rejects_bad_masks) {
     const FeatureTrackerOptions o;
-    expectErrorCode([&] { FeatureTracker t(o, Mat(100, 100, CV_32FC1, Scalar(1))); }, Error::StsBadArg, "CV_32F mask");
-    expectErrorCode([&] { FeatureTracker t(o, Mat(100, 100, CV_8UC3, Scalar::all(255))); }, Error::StsBadArg,
-                    "3-channel mask");
-    expectErrorCode([&] { FeatureTracker t(o, Mat(100, 100, CV_8UC1, Scalar(0))); }, Error::StsBadArg, "all-zero mask");
-    expectErrorCode([&] { FeatureTracker t(o, Mat(15, 15, CV_8UC1, Scalar(255))); }, Error::StsBadArg,
-                    "mask smaller than twice the margin");
+    EXPECT_TRUE(throwsCvErrorNaming([&] { FeatureTracker t(o, Mat(100, 100, CV_32FC1, Scalar(1))); },
+                                    "mask must be CV_8UC1, got CV_32FC1", Error::StsBadArg));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { FeatureTracker t(o, Mat(100, 100, CV_8UC3, Scalar::all(255))); },
+                                    "mask must be CV_8UC1, got CV_8UC3", Error::StsBadArg));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { FeatureTracker t(o, Mat(100, 100, CV_8UC1, Scalar(0))); },
+                                    "no valid mask pixel is left after eroding the 100x100 mask", Error::StsBadArg));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { FeatureTracker t(o, Mat(15, 15, CV_8UC1, Scalar(255))); },
+                                    "eroding the 15x15 mask by borderMargin = 8 px", Error::StsBadArg));
     FeatureTracker small;
-    expectErrorCode([&] { small.track(Mat(15, 15, CV_8UC1, Scalar(9))); }, Error::StsBadArg,
-                    "image smaller than twice the margin");
+    EXPECT_TRUE(throwsCvErrorNaming([&] { small.track(Mat(15, 15, CV_8UC1, Scalar(9))); },
+                                    "eroding the 15x15 mask by borderMargin = 8 px", Error::StsBadArg));
     EXPECT_FALSE(small.track(makeTexture(Size(100, 100), 13)).empty());  // the rejected frame fixed no size
 }
 
@@ -719,13 +714,7 @@ TEST(Omnivio_FeatureTracker, rejects_bad_options) {
     for (const auto& c : cases) {
         FeatureTrackerOptions o;
         c.second(o);
-        try {
-            FeatureTracker t(o);
-            ADD_FAILURE() << c.first << ": accepted";
-        } catch (const cv::Exception& e) {
-            EXPECT_EQ(Error::StsBadArg, e.code) << c.first;
-            EXPECT_NE(std::string::npos, e.err.find(c.first)) << "message does not name " << c.first << ": " << e.err;
-        }
+        EXPECT_TRUE(throwsCvErrorNaming([&] { FeatureTracker t(o); }, c.first, Error::StsBadArg));
     }
 }
 

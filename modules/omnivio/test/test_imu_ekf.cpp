@@ -475,14 +475,14 @@ TEST(Omnivio_ImuEkf, initialisation_at_rest_finds_roll_pitch_and_gyro_bias) {
     const Vec3d xAxis = s.q.toRotMat3x3() * Vec3d(1, 0, 0);
     EXPECT_NEAR(std::atan2(xAxis[1], xAxis[0]), 0.0, 1e-12);
     // The last sample is the start of the next step: a sample at the same time is refused.
-    expectThrowNaming([&] { ekf.propagate(samples.back()); }, "does not increase");
+    EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.propagate(samples.back()); }, "does not increase"));
 
     std::vector<ImuSample> falling = samples, spinning = samples;
     for (ImuSample& f : falling) f.acc *= 0.5;
     for (size_t i = 0; i < spinning.size(); ++i) spinning[i].gyro[2] += (i % 2 ? 0.5 : -0.5);
-    expectThrowNaming([&] { ekf.initializeAtRest(falling); }, "not at rest");
-    expectThrowNaming([&] { ekf.initializeAtRest(spinning); }, "not at rest");
-    expectThrowNaming([&] { ekf.initializeAtRest(std::vector<ImuSample>()); }, "samples is empty");
+    EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.initializeAtRest(falling); }, "not at rest"));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.initializeAtRest(spinning); }, "not at rest"));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.initializeAtRest(std::vector<ImuSample>()); }, "samples is empty"));
 }
 
 TEST(Omnivio_ImuEkf, imu_gaps_are_integrated_and_counted) {
@@ -525,8 +525,8 @@ TEST(Omnivio_ImuEkf, bad_input_throws_naming_the_parameter) {
     for (const auto& bad : badOptions) {
         ImuEkfOptions o;
         bad.second(o);
-        expectThrowNaming([&] { o.validate(); }, "ImuEkfOptions." + bad.first);
-        expectThrowNaming([&] { ImuEkf ekf(o); }, bad.first);
+        EXPECT_TRUE(throwsCvErrorNaming([&] { o.validate(); }, "ImuEkfOptions." + bad.first));
+        EXPECT_TRUE(throwsCvErrorNaming([&] { ImuEkf ekf(o); }, bad.first));
     }
     ASSERT_NO_THROW(ImuEkfOptions().validate());
 
@@ -535,65 +535,73 @@ TEST(Omnivio_ImuEkf, bad_input_throws_naming_the_parameter) {
     EXPECT_FALSE(ekf.isInitialized());
     ImuSample s;
     s.acc = Vec3d(0, 0, 9.81);
-    expectThrowNaming([&] { ekf.propagate(s); }, "not initialised");
-    expectThrowNaming([&] { ekf.setVisionFrame(); }, "not initialised");
-    expectThrowNaming([&] { ekf.updateVisionPose(Vec3d(), Quatd(1, 0, 0, 0), Matx66d::eye()); }, "not initialised");
-    expectThrowNaming([&] { ekf.update(Mat::zeros(1, 1, CV_64F), Mat::zeros(1, 16, CV_64F), Mat::eye(1, 1, CV_64F)); },
-                      "not initialised");
+    EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.propagate(s); }, "not initialised"));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.setVisionFrame(); }, "not initialised"));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.updateVisionPose(Vec3d(), Quatd(1, 0, 0, 0), Matx66d::eye()); },
+                                    "not initialised"));
+    EXPECT_TRUE(throwsCvErrorNaming(
+        [&] { ekf.update(Mat::zeros(1, 1, CV_64F), Mat::zeros(1, 16, CV_64F), Mat::eye(1, 1, CV_64F)); },
+        "not initialised"));
 
     // Bad states.
     ImuEkfState bad;
     bad.scale = 0;
-    expectThrowNaming([&] { ekf.initialize(bad); }, "state.scale");
+    EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.initialize(bad); }, "state.scale"));
     bad = ImuEkfState();
     bad.q = Quatd(0, 0, 0, 0);
-    expectThrowNaming([&] { ekf.initialize(bad); }, "state.q");
+    EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.initialize(bad); }, "state.q"));
     bad = ImuEkfState();
     bad.v = Vec3d(NAN, 0, 0);
-    expectThrowNaming([&] { ekf.initialize(bad); }, "state.v");
+    EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.initialize(bad); }, "state.v"));
 
     // Time order and samples.
     ekf.initialize(ImuEkfState());
-    expectThrowNaming([&] { ekf.propagateTo(0.1); }, "no IMU sample");
+    EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.propagateTo(0.1); }, "no IMU sample"));
     s.t = 0.01;
     ekf.propagate(s);
-    expectThrowNaming([&] { ekf.propagate(s); }, "does not increase");
+    EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.propagate(s); }, "does not increase"));
     s.t = 0.005;
-    expectThrowNaming([&] { ekf.propagate(s); }, "does not increase");
+    EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.propagate(s); }, "does not increase"));
     s.t = 0.02;
     s.gyro = Vec3d(NAN, 0, 0);
-    expectThrowNaming([&] { ekf.propagate(s); }, "not finite");
-    expectThrowNaming([&] { ekf.propagateTo(0.0); }, "t = ");
+    EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.propagate(s); }, "not finite"));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.propagateTo(0.0); }, "t = "));
     EXPECT_DOUBLE_EQ(ekf.state().t, 0.01);  // nothing changed
 
     // Vision updates.
-    expectThrowNaming([&] { ekf.updateVisionPose(Vec3d(), Quatd(1, 0, 0, 0), Matx66d::eye()); }, "setVisionFrame");
-    expectThrowNaming([&] { ekf.setVisionKeyframe(); }, "setVisionFrame");
-    expectThrowNaming([&] { ekf.setVisionFrame(-1); }, "initialScale");
+    EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.updateVisionPose(Vec3d(), Quatd(1, 0, 0, 0), Matx66d::eye()); },
+                                    "setVisionFrame"));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.setVisionKeyframe(); }, "setVisionFrame"));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.setVisionFrame(-1); }, "initialScale"));
     ekf.setVisionFrame();
-    expectThrowNaming([&] { ekf.updateVisionPose(Vec3d(NAN, 0, 0), Quatd(1, 0, 0, 0), Matx66d::eye()); }, "p_VC");
-    expectThrowNaming([&] { ekf.updateVisionPose(Vec3d(), Quatd(0, 0, 0, 0), Matx66d::eye()); }, "q_VC");
-    expectThrowNaming([&] { ekf.updateVisionPose(Vec3d(), Quatd(NAN, 0, 0, 0), Matx66d::eye()); }, "q_VC");
+    EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.updateVisionPose(Vec3d(NAN, 0, 0), Quatd(1, 0, 0, 0), Matx66d::eye()); },
+                                    "p_VC"));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.updateVisionPose(Vec3d(), Quatd(0, 0, 0, 0), Matx66d::eye()); }, "q_VC"));
+    EXPECT_TRUE(
+        throwsCvErrorNaming([&] { ekf.updateVisionPose(Vec3d(), Quatd(NAN, 0, 0, 0), Matx66d::eye()); }, "q_VC"));
     Matx66d notPd = Matx66d::eye();
     notPd(2, 2) = -1;
-    expectThrowNaming([&] { ekf.updateVisionPose(Vec3d(), Quatd(1, 0, 0, 0), notPd); }, "positive definite");
+    EXPECT_TRUE(
+        throwsCvErrorNaming([&] { ekf.updateVisionPose(Vec3d(), Quatd(1, 0, 0, 0), notPd); }, "positive definite"));
     Matx66d asym = Matx66d::eye();
     asym(0, 1) = 0.5;
-    expectThrowNaming([&] { ekf.updateVisionPose(Vec3d(), Quatd(1, 0, 0, 0), asym); }, "symmetric");
+    EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.updateVisionPose(Vec3d(), Quatd(1, 0, 0, 0), asym); }, "symmetric"));
     Matx66d nanCov = Matx66d::eye();
     nanCov(4, 4) = NAN;
-    expectThrowNaming([&] { ekf.updateVisionPose(Vec3d(), Quatd(1, 0, 0, 0), nanCov); }, "covariance");
+    EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.updateVisionPose(Vec3d(), Quatd(1, 0, 0, 0), nanCov); }, "covariance"));
 
     // Generic update shapes and values.
     const Mat r1 = Mat::zeros(1, 1, CV_64F), H1 = Mat::zeros(1, 16, CV_64F), R1 = Mat::eye(1, 1, CV_64F);
-    expectThrowNaming([&] { ekf.update(Mat(), H1, R1); }, "residual");
-    expectThrowNaming([&] { ekf.update(Mat::zeros(1, 2, CV_64F), H1, R1); }, "residual must be m x 1");
-    expectThrowNaming([&] { ekf.update(r1, Mat::zeros(1, 15, CV_64F), R1); }, "H must be 1 x 16");
-    expectThrowNaming([&] { ekf.update(r1, H1, Mat::eye(2, 2, CV_64F)); }, "R must be 1 x 1");
-    expectThrowNaming([&] { ekf.update(r1, H1, -R1); }, "positive definite");
-    expectThrowNaming([&] { ekf.update(Mat(1, 1, CV_64F, Scalar(NAN)), H1, R1); }, "residual must be finite");
-    expectThrowNaming([&] { ekf.update(r1, Mat(1, 16, CV_64F, Scalar(INFINITY)), R1); }, "H must be finite");
-    expectThrowNaming([&] { ekf.update(r1, Mat::zeros(1, 16, CV_8U), R1); }, "H must be");
+    EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.update(Mat(), H1, R1); }, "residual"));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.update(Mat::zeros(1, 2, CV_64F), H1, R1); }, "residual must be m x 1"));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.update(r1, Mat::zeros(1, 15, CV_64F), R1); }, "H must be 1 x 16"));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.update(r1, H1, Mat::eye(2, 2, CV_64F)); }, "R must be 1 x 1"));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.update(r1, H1, -R1); }, "positive definite"));
+    EXPECT_TRUE(
+        throwsCvErrorNaming([&] { ekf.update(Mat(1, 1, CV_64F, Scalar(NAN)), H1, R1); }, "residual must be finite"));
+    EXPECT_TRUE(
+        throwsCvErrorNaming([&] { ekf.update(r1, Mat(1, 16, CV_64F, Scalar(INFINITY)), R1); }, "H must be finite"));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.update(r1, Mat::zeros(1, 16, CV_8U), R1); }, "H must be"));
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "opencv2/omnivio.hpp"
 #include "opencv2/omnisim.hpp"  // the tests render and fly what the estimator sees
 #include <opencv2/calib3d.hpp>
+#include "robovision/test/cv_error.hpp"
 #include <functional>
 #include <string>
 
@@ -23,15 +24,7 @@ inline cv::Matx33d rotationFromVector(const cv::Vec3d& w) {
     return R;
 }
 
-/** Expects fn to throw a cv::Exception whose message contains needle (the parameter it names). */
-inline void expectThrowNaming(const std::function<void()>& fn, const std::string& needle) {
-    try {
-        fn();
-        ADD_FAILURE() << "no exception, expected one naming '" << needle << "'";
-    } catch (const cv::Exception& e) {
-        EXPECT_NE(e.err.find(needle), std::string::npos) << e.err;
-    }
-}
+using rv::test::throwsCvErrorNaming;
 }  // namespace opencv_test
 
 #endif

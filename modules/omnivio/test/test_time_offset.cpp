@@ -80,29 +80,29 @@ TEST(Omnivio_TimeOffset, bad_input_throws_naming_the_parameter) {
     const Trajectory poses = cameraPoses(flight, 5);
     const std::vector<ImuSample> imu = synthesizeImu(flight, 200, ImuNoise::preset("good"), 5);
     const Matx33d R = cameraToBodyRotation();
-    expectThrowNaming([&] { estimateImuTimeOffset(poses, imu, R, 0); }, "maxOffset");
-    expectThrowNaming([&] { estimateImuTimeOffset(poses, imu, R, std::nan("")); }, "maxOffset");
-    expectThrowNaming([&] { estimateImuTimeOffset(poses, imu, R * 2.0, 0.1); }, "R_BC");
-    expectThrowNaming([&] { estimateImuTimeOffset(Trajectory(poses.begin(), poses.begin() + 5), imu, R, 0.1); },
-                      "cameraPoses");
+    EXPECT_TRUE(throwsCvErrorNaming([&] { estimateImuTimeOffset(poses, imu, R, 0); }, "maxOffset"));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { estimateImuTimeOffset(poses, imu, R, std::nan("")); }, "maxOffset"));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { estimateImuTimeOffset(poses, imu, R * 2.0, 0.1); }, "R_BC"));
+    EXPECT_TRUE(throwsCvErrorNaming(
+        [&] { estimateImuTimeOffset(Trajectory(poses.begin(), poses.begin() + 5), imu, R, 0.1); }, "cameraPoses"));
     Trajectory unordered = poses;
     std::swap(unordered[3], unordered[4]);
-    expectThrowNaming([&] { estimateImuTimeOffset(unordered, imu, R, 0.1); }, "cameraPoses");
+    EXPECT_TRUE(throwsCvErrorNaming([&] { estimateImuTimeOffset(unordered, imu, R, 0.1); }, "cameraPoses"));
     Trajectory nan = poses;
     nan[2].position[0] = std::nan("");
-    expectThrowNaming([&] { estimateImuTimeOffset(nan, imu, R, 0.1); }, "cameraPoses[2]");
-    expectThrowNaming([&] { estimateImuTimeOffset(poses, std::vector<ImuSample>(), R, 0.1); }, "imu");
+    EXPECT_TRUE(throwsCvErrorNaming([&] { estimateImuTimeOffset(nan, imu, R, 0.1); }, "cameraPoses[2]"));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { estimateImuTimeOffset(poses, std::vector<ImuSample>(), R, 0.1); }, "imu"));
     std::vector<ImuSample> badImu = imu;
     badImu[7].t = badImu[6].t;
-    expectThrowNaming([&] { estimateImuTimeOffset(poses, badImu, R, 0.1); }, "imu");
+    EXPECT_TRUE(throwsCvErrorNaming([&] { estimateImuTimeOffset(poses, badImu, R, 0.1); }, "imu"));
     // The IMU far from the poses in time: nothing to compare.
     std::vector<ImuSample> late = imu;
     for (ImuSample& s : late) s.t += 100;
-    expectThrowNaming([&] { estimateImuTimeOffset(poses, late, R, 0.1); }, "imu covers");
+    EXPECT_TRUE(throwsCvErrorNaming([&] { estimateImuTimeOffset(poses, late, R, 0.1); }, "imu covers"));
     // A camera that does not rotate.
     Trajectory still = poses;
     for (StampedPose& p : still) p.orientation = Quatd(1, 0, 0, 0);
-    expectThrowNaming([&] { estimateImuTimeOffset(still, imu, R, 0.1); }, "barely rotate");
+    EXPECT_TRUE(throwsCvErrorNaming([&] { estimateImuTimeOffset(still, imu, R, 0.1); }, "barely rotate"));
 }
 
 }  // namespace

@@ -538,12 +538,7 @@ TEST(Omnivio_WindowEstimator, rejects_bad_input) {
     auto badNamed = [&](const char* field, void (*edit)(WindowEstimatorOptions&)) {
         WindowEstimatorOptions o;
         edit(o);
-        try {
-            WindowEstimator e(camera, o);
-            ADD_FAILURE() << field << " accepted";
-        } catch (const cv::Exception& e) {
-            EXPECT_NE(std::string::npos, e.msg.find(field)) << e.msg;
-        }
+        EXPECT_TRUE(throwsCvErrorNaming([&] { WindowEstimator e(camera, o); }, field));
     };
     badNamed("anchorRay", [](WindowEstimatorOptions& o) { o.anchorRay = (AnchorRay)3; });
     badNamed("pointIterations", [](WindowEstimatorOptions& o) { o.pointIterations = 0; });
@@ -553,12 +548,7 @@ TEST(Omnivio_WindowEstimator, rejects_bad_input) {
     for (int interval : {-1, 1001}) {
         OmniVoOptions vo;
         vo.refineKeyframeInterval = interval;
-        try {
-            vo.validate();
-            ADD_FAILURE() << "refineKeyframeInterval " << interval << " accepted";
-        } catch (const cv::Exception& e) {
-            EXPECT_NE(std::string::npos, e.msg.find("refineKeyframeInterval")) << e.msg;
-        }
+        EXPECT_TRUE(throwsCvErrorNaming([&] { vo.validate(); }, "refineKeyframeInterval")) << interval;
     }
     OmniVoOptions vo;
     vo.refineKeyframeInterval = 1;

@@ -174,7 +174,7 @@ TEST(Sec_Ontology, user_actions_without_recompiling_and_rejections) {
         {"nothing: 1\n", "'actions'"},
     };
     for (const Bad& b : bad) {
-        std::string msg = errorOf([&] { Ontology::parse(b.text, "user.yml"); });
+        std::string msg = cvErrorMessage([&] { Ontology::parse(b.text, "user.yml"); });
         EXPECT_NE(std::string::npos, msg.find("user.yml")) << msg;
         EXPECT_NE(std::string::npos, msg.find(b.word)) << msg;
     }

@@ -45,10 +45,10 @@ TEST(Sec_EnrichedSEC, equation_3_2_mirrors_vectors) {
 
 TEST(Sec_EnrichedSEC, rejects_non_unit_and_too_many_vectors) {
     EnrichedSemanticEventMatrix k(2, 2);
-    std::string msg = errorOf([&] { k.set(0, 1, REL_TOUCHING, {cv::Vec3d(0, 0, 2)}); });
+    std::string msg = cvErrorMessage([&] { k.set(0, 1, REL_TOUCHING, {cv::Vec3d(0, 0, 2)}); });
     EXPECT_NE(std::string::npos, msg.find("unit"));
     std::vector<cv::Vec3d> three(3, cv::Vec3d(1, 0, 0));
-    msg = errorOf([&] { k.set(0, 1, REL_TOUCHING, three); });
+    msg = cvErrorMessage([&] { k.set(0, 1, REL_TOUCHING, three); });
     EXPECT_NE(std::string::npos, msg.find("k = 2"));
     EXPECT_THROW(k.set(0, 0, REL_TOUCHING), cv::Exception);
 }

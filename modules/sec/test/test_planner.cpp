@@ -78,10 +78,10 @@ TEST(Sec_Planner, symbolic_is_rule_refuses) {
     EXPECT_FALSE(rules.expand(s, o, parseGoal("cut cucumber holder", s, o), goals, why));
     EXPECT_NE(std::string::npos, why.find("tool")) << why;
     std::string msg =
-        errorOf([] { SymbolicRules::parse("rules:\n  - { action: cut, role: hand, is: tool }\n", "r.yml"); });
+        cvErrorMessage([] { SymbolicRules::parse("rules:\n  - { action: cut, role: hand, is: tool }\n", "r.yml"); });
     EXPECT_NE(std::string::npos, msg.find("r.yml"));
     EXPECT_NE(std::string::npos, msg.find("'hand'"));
-    msg = errorOf([] { SymbolicRules::parse("rules:\n  - { action: cut, role: main }\n", "r.yml"); });
+    msg = cvErrorMessage([] { SymbolicRules::parse("rules:\n  - { action: cut, role: main }\n", "r.yml"); });
     EXPECT_NE(std::string::npos, msg.find("entry 0"));
 }
 
@@ -275,11 +275,12 @@ TEST(Sec_Planner, best_first_matches_enumeration_on_random_towers) {
 TEST(Sec_Planner, goal_parsing_rejects_bad_input) {
     Ontology o = loadTestOntology();
     Scene s = loadTestScene("scenario2_pick_and_place.yml");
-    EXPECT_NE(std::string::npos, errorOf([&] { parseGoal("fly red_apple", s, o); }).find("'fly'"));
-    EXPECT_NE(std::string::npos, errorOf([&] { parseGoal("pick_and_place pear plate", s, o); }).find("'pear'"));
-    EXPECT_NE(std::string::npos, errorOf([&] { parseGoal("pick_and_place red_apple", s, o); }).find("secondary"));
-    EXPECT_NE(std::string::npos, errorOf([&] { parseGoal("push red_apple plate", s, o); }).find("'plate'"));
-    EXPECT_NE(std::string::npos, errorOf([&] { parseGoal("push", s, o); }).find("expected"));
+    EXPECT_NE(std::string::npos, cvErrorMessage([&] { parseGoal("fly red_apple", s, o); }).find("'fly'"));
+    EXPECT_NE(std::string::npos, cvErrorMessage([&] { parseGoal("pick_and_place pear plate", s, o); }).find("'pear'"));
+    EXPECT_NE(std::string::npos,
+              cvErrorMessage([&] { parseGoal("pick_and_place red_apple", s, o); }).find("secondary"));
+    EXPECT_NE(std::string::npos, cvErrorMessage([&] { parseGoal("push red_apple plate", s, o); }).find("'plate'"));
+    EXPECT_NE(std::string::npos, cvErrorMessage([&] { parseGoal("push", s, o); }).find("expected"));
 }
 
 TEST(Sec_Pddl, exports_domain_and_problem) {
@@ -337,7 +338,7 @@ TEST(Sec_Planner, budget_and_size_limits) {
     EXPECT_FALSE(r.found());
     EXPECT_EQ(0u, r.expandedNodes);
     Scene big = makeClutteredScene(kMaxPlannerObjects + 1, 1);
-    std::string msg = errorOf([&] { planSec(big, o, parseGoal("pick_and_place board plate", big, o)); });
+    std::string msg = cvErrorMessage([&] { planSec(big, o, parseGoal("pick_and_place board plate", big, o)); });
     EXPECT_NE(std::string::npos, msg.find("at most")) << msg;
     EXPECT_THROW(makeClutteredScene(3, 1), cv::Exception);
 }

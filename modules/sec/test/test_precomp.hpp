@@ -3,21 +3,15 @@
 
 #include "opencv2/ts.hpp"
 #include "opencv2/sec.hpp"
+#include "robovision/test/cv_error.hpp"
 
 #include <functional>
 #include <string>
 
 namespace opencv_test {
 
-/** Runs @p f and returns the cv::Exception message it throws ("" if it does not throw). */
-inline std::string errorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const cv::Exception& e) {
-        return e.err;
-    }
-    return "";
-}
+using rv::test::cvErrorMessage;
+using rv::test::throwsCvErrorNaming;
 
 inline cv::sec::Ontology loadTestOntology() {
     return cv::sec::Ontology::load(cvtest::findDataFile("sec/ontology.yml"));

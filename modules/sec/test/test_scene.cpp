@@ -70,7 +70,7 @@ void PrintTo(const BadScene& b, std::ostream* os) { *os << b.mustMention.back();
 class Sec_SceneRejects : public testing::TestWithParam<BadScene> {};
 
 TEST_P(Sec_SceneRejects, message_names_file_key_and_entry) {
-    std::string msg = errorOf([&] { parseScene(GetParam().text, "bad_scene.yml"); });
+    std::string msg = cvErrorMessage([&] { parseScene(GetParam().text, "bad_scene.yml"); });
     ASSERT_FALSE(msg.empty()) << "accepted: " << GetParam().text;
     for (const char* word : GetParam().mustMention)
         EXPECT_NE(std::string::npos, msg.find(word)) << msg << " lacks " << word;
@@ -105,7 +105,7 @@ INSTANTIATE_TEST_CASE_P(
         BadScene{"objects: [t, x\n", {"bad_scene.yml", "YAML"}}));
 
 TEST(Sec_Scene, missing_file_is_named) {
-    std::string msg = errorOf([] { readScene("/nonexistent/scene.yml"); });
+    std::string msg = cvErrorMessage([] { readScene("/nonexistent/scene.yml"); });
     EXPECT_NE(std::string::npos, msg.find("/nonexistent/scene.yml"));
 }
 
@@ -114,14 +114,15 @@ TEST(Sec_Scene, missing_file_is_named) {
 TEST(Sec_Scene, binary_bytes_are_rejected_with_their_line) {
     const std::string good = "objects: [table, cup]\nsupports: [table]\ntouching: [\"table cup\"]\n";
     EXPECT_NO_THROW(parseScene(good, "good"));
-    EXPECT_NE(std::string::npos, errorOf([&] {
+    EXPECT_NE(std::string::npos, cvErrorMessage([&] {
                                      parseScene(good + "# \xff\n", "s.yml");
                                  }).find("s.yml: line 4: byte 0xFF is not YAML text"));
-    EXPECT_NE(std::string::npos, errorOf([&] {
+    EXPECT_NE(std::string::npos, cvErrorMessage([&] {
                                      parseScene(std::string("objects:\n  - a\0b\n", 17), "s.yml");
                                  }).find("s.yml: line 2: byte 0x00"));
-    EXPECT_NE(std::string::npos, errorOf([&] { Ontology::parse("actions: []\n\x01", "o.yml"); }).find("o.yml: line 2"));
-    EXPECT_NE(std::string::npos, errorOf([&] { SymbolicRules::parse("rules: [\xc3]", "r.yml"); }).find("0xC3"));
+    EXPECT_NE(std::string::npos,
+              cvErrorMessage([&] { Ontology::parse("actions: []\n\x01", "o.yml"); }).find("o.yml: line 2"));
+    EXPECT_NE(std::string::npos, cvErrorMessage([&] { SymbolicRules::parse("rules: [\xc3]", "r.yml"); }).find("0xC3"));
     EXPECT_NO_THROW(
         parseScene("objects: [table, \"gr\xc3\xbcn\"]\nsupports: [table]\ntouching: []\n", "utf8"));  // UTF-8 names
 }

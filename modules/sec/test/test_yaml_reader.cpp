@@ -12,8 +12,9 @@ const std::string kScene = "objects: [table, cup, box]\nsupports: [table]\ntouch
 
 /** Every sec reader on @p text: each must throw, and the message must name the source. */
 std::vector<std::string> errorsOfAllReaders(const std::string& text) {
-    return {errorOf([&] { parseScene(text, "in.yml"); }), errorOf([&] { Ontology::parse(text, "in.yml"); }),
-            errorOf([&] { SymbolicRules::parse(text, "in.yml"); })};
+    return {cvErrorMessage([&] { parseScene(text, "in.yml"); }),
+            cvErrorMessage([&] { Ontology::parse(text, "in.yml"); }),
+            cvErrorMessage([&] { SymbolicRules::parse(text, "in.yml"); })};
 }
 
 TEST(Sec_Yaml, inputs_that_hang_opencv46_are_errors_with_their_line) {
@@ -56,7 +57,8 @@ TEST(Sec_Yaml, deep_nesting_is_rejected_not_recursed) {
             EXPECT_NE(std::string::npos, msg.find(depthError)) << msg.substr(0, 200);
     // 64 levels are still read (the files use 4)
     const std::string ok = "objects: " + std::string(63, '[') + std::string(63, ']') + "\n";
-    EXPECT_NE(std::string::npos, errorOf([&] { parseScene(ok, "ok.yml"); }).find("entry 0 (line 1): expected a name"));
+    EXPECT_NE(std::string::npos,
+              cvErrorMessage([&] { parseScene(ok, "ok.yml"); }).find("entry 0 (line 1): expected a name"));
 }
 
 TEST(Sec_Yaml, header_and_line_end_variants_read_the_same) {
@@ -73,7 +75,7 @@ TEST(Sec_Yaml, header_and_line_end_variants_read_the_same) {
         "touching:\n  -  table cup\n  - [cup, box]\n";
     EXPECT_EQ(expected, formatScene(parseScene(block, "block")));
     const std::string multiLineFlow = "objects: [ table,\n   cup , # comment\n box ]\nsupports: {\n}\n";
-    EXPECT_NE(std::string::npos, errorOf([&] { parseScene(multiLineFlow, "f.yml"); }).find("'supports'"));
+    EXPECT_NE(std::string::npos, cvErrorMessage([&] { parseScene(multiLineFlow, "f.yml"); }).find("'supports'"));
 }
 
 TEST(Sec_Yaml, reads_back_what_cv_file_storage_writes) {
@@ -185,7 +187,7 @@ TEST(Sec_Yaml, syntax_errors_name_source_line_and_key) {
         {"objects: [a]\n- b\n", {"s.yml: line 2", "sequence entry where a key was expected"}},
     };
     for (const Bad& b : bad) {
-        const std::string msg = errorOf([&] { parseScene(b.text, "s.yml"); });
+        const std::string msg = cvErrorMessage([&] { parseScene(b.text, "s.yml"); });
         for (const std::string& part : b.parts) EXPECT_NE(std::string::npos, msg.find(part)) << b.text << " -> " << msg;
     }
 }
@@ -193,19 +195,19 @@ TEST(Sec_Yaml, syntax_errors_name_source_line_and_key) {
 TEST(Sec_Yaml, scene_names_and_properties_are_single_words) {
     // cv::FileStorage writes a scene back; a word with blanks or a leading quote would not read back the same.
     const std::string head = "objects: [t, x]\nsupports: [t]\ntouching: [\"t x\"]\n";
-    EXPECT_NE(std::string::npos, errorOf([&] {
+    EXPECT_NE(std::string::npos, cvErrorMessage([&] {
                                      parseScene(head + "properties: {x: [ok, \"a b\"]}\n", "s.yml");
                                  }).find("s.yml: key 'properties/x' entry 1: 'a b' is not a single word"));
-    EXPECT_NE(std::string::npos, errorOf([&] {
+    EXPECT_NE(std::string::npos, cvErrorMessage([&] {
                                      parseScene(head + "properties: {x: [\"'q'\"]}\n", "s.yml");
                                  }).find("'properties/x' entry 0"));
-    EXPECT_NE(std::string::npos, errorOf([] {
+    EXPECT_NE(std::string::npos, cvErrorMessage([] {
                                      parseScene("objects: [t, \"'x'\"]\nsupports: [t]\ntouching: []\n", "s.yml");
                                  }).find("key 'objects' entry 1: ''x'' is not a single word"));
 }
 
 TEST(Sec_Yaml, numbers_are_not_names_and_quoted_numbers_are_not_integers) {
-    EXPECT_NE(std::string::npos, errorOf([] {
+    EXPECT_NE(std::string::npos, cvErrorMessage([] {
                                      parseScene("objects: [t, 1]\nsupports: [t]\ntouching: []\n", "s.yml");
                                  }).find("key 'objects' entry 1 (line 1): expected a name"));
     EXPECT_NO_THROW(parseScene("objects: [t, \"1\"]\nsupports: [t]\ntouching: []\n", "s.yml"));
@@ -216,7 +218,7 @@ TEST(Sec_Yaml, numbers_are_not_names_and_quoted_numbers_are_not_integers) {
         std::string text = action;
         text.replace(text.find("NUMBER"), 6, number);
         EXPECT_NE(std::string::npos,
-                  errorOf([&] { Ontology::parse(text, "o.yml"); }).find("field 'number': expected an integer"))
+                  cvErrorMessage([&] { Ontology::parse(text, "o.yml"); }).find("field 'number': expected an integer"))
             << number;
     }
 }

@@ -61,11 +61,11 @@ TEST(Secperc_ActionScript, rejects_unknown_actions_and_missing_roles) {
     TabletopScene s = makeTabletopScene("two_boxes");
     cv::sec::RoleBinding r;
     r.main = 1;
-    EXPECT_NE(secpercErrorOf([&] { scriptAction(s, "juggle", r); }).find("juggle"), std::string::npos);
-    EXPECT_NE(secpercErrorOf([&] { scriptAction(s, "put_on_top", r); }).find("secondary"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { scriptAction(s, "juggle", r); }).find("juggle"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { scriptAction(s, "put_on_top", r); }).find("secondary"), std::string::npos);
     r.main = 0;
-    EXPECT_NE(secpercErrorOf([&] { scriptAction(s, "push", r); }).find("support"), std::string::npos);
-    EXPECT_NE(secpercErrorOf([&] { makeTabletopScene("kitchen"); }).find("kitchen"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { scriptAction(s, "push", r); }).find("support"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { makeTabletopScene("kitchen"); }).find("kitchen"), std::string::npos);
 }
 
 TEST(Secperc_Tabletop, absent_objects_survive_the_scene_file) {

@@ -63,10 +63,10 @@ TEST(Secperc_FrameIO, maniac_layout_round_trip_and_listing) {
         std::ofstream out(dir + "/00003_left-labels.dat");
         out << "1 2 3\n4 5 6\n";
     }
-    EXPECT_NE(secpercErrorOf([&] { readManiacFrame(dir, 3); }).find("00003_left-labels.dat"), std::string::npos);
-    EXPECT_NE(secpercErrorOf([&] { readManiacFrame(dir, 7); }).find("00007_pc.pcd"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { readManiacFrame(dir, 3); }).find("00003_left-labels.dat"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { readManiacFrame(dir, 7); }).find("00007_pc.pcd"), std::string::npos);
     std::string empty = secpercTempDir("maniac_empty");
-    EXPECT_NE(secpercErrorOf([&] { listManiacFrames(empty); }).find("not a MANIAC sequence"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { listManiacFrames(empty); }).find("not a MANIAC sequence"), std::string::npos);
     cv::utils::fs::remove_all(dir);
     cv::utils::fs::remove_all(empty);
 }
@@ -87,36 +87,36 @@ TEST(Secperc_FrameIO, depth_png_with_colour_and_intrinsics) {
     EXPECT_FLOAT_EQ(f.points.at<cv::Vec3f>(0, 0)[0], float((0 - 31.5) / 50 * 1.5));
     EXPECT_EQ(f.colour.at<cv::Vec3b>(5, 5), cv::Vec3b(1, 2, 3));
     // bad inputs: missing file, 8-bit depth, size mismatch, camera of another size
-    EXPECT_NE(secpercErrorOf([&] { readDepthFrame(dir + "/nope.png", "", dir + "/intrinsics.yml"); }).find("nope.png"),
+    EXPECT_NE(cvErrorMessage([&] { readDepthFrame(dir + "/nope.png", "", dir + "/intrinsics.yml"); }).find("nope.png"),
               std::string::npos);
     cv::imwrite(dir + "/depth8.png", cv::Mat(48, 64, CV_8UC1, cv::Scalar(9)));
-    EXPECT_NE(secpercErrorOf([&] { readDepthFrame(dir + "/depth8.png", "", dir + "/intrinsics.yml"); }).find("16-bit"),
+    EXPECT_NE(cvErrorMessage([&] { readDepthFrame(dir + "/depth8.png", "", dir + "/intrinsics.yml"); }).find("16-bit"),
               std::string::npos);
     cv::imwrite(dir + "/colour_small.png", cv::Mat(40, 64, CV_8UC3, cv::Scalar(0)));
-    EXPECT_NE(secpercErrorOf([&] {
+    EXPECT_NE(cvErrorMessage([&] {
                   readDepthFrame(dir + "/depth.png", dir + "/colour_small.png", dir + "/intrinsics.yml");
               }).find("differ in size"),
               std::string::npos);
-    EXPECT_NE(secpercErrorOf([&] { readDepthFrame(dir + "/depth.png", dir + "/colour.png"); }).find("640x480"),
+    EXPECT_NE(cvErrorMessage([&] { readDepthFrame(dir + "/depth.png", dir + "/colour.png"); }).find("640x480"),
               std::string::npos);
     cv::utils::fs::remove_all(dir);
 }
 
 TEST(Secperc_FrameIO, bad_clouds_are_named) {
-    EXPECT_NE(secpercErrorOf([] { readPcd("/nonexistent/x.pcd"); }).find("/nonexistent/x.pcd"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([] { readPcd("/nonexistent/x.pcd"); }).find("/nonexistent/x.pcd"), std::string::npos);
     std::string bad = cv::tempfile(".pcd");
     {
         std::ofstream out(bad);
         out << "this is not a point cloud\n";
     }
-    EXPECT_NE(secpercErrorOf([&] { readPcd(bad); }).find(bad), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { readPcd(bad); }).find(bad), std::string::npos);
     std::remove(bad.c_str());
     RgbdFrame line;
     line.points = cv::Mat(1, 10, CV_32FC3, cv::Scalar(0, 0, 1));
-    EXPECT_NE(secpercErrorOf([&] { checkOrganizedFrame(line, "input"); }).find("unorganized"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { checkOrganizedFrame(line, "input"); }).find("unorganized"), std::string::npos);
     RgbdFrame mismatch = smallFrame();
     mismatch.colour = cv::Mat(3, 5, CV_8UC3);
-    EXPECT_NE(secpercErrorOf([&] { checkOrganizedFrame(mismatch, "input"); }).find("input.colour"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { checkOrganizedFrame(mismatch, "input"); }).find("input.colour"), std::string::npos);
 }
 
 }  // namespace

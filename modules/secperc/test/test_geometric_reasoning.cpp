@@ -84,12 +84,12 @@ TEST(Secperc_GeometricReasoning, swept_ground_truth_of_two_separated_cubes) {
 TEST(Secperc_GeometricReasoning, rejects_bad_input) {
     std::vector<cv::Vec3f> one{cv::Vec3f(0, 0, 1)};
     float nan = std::numeric_limits<float>::quiet_NaN();
-    EXPECT_NE(secpercErrorOf([&] { reasonDirections({}, one); }).find("a is empty"), std::string::npos);
-    EXPECT_NE(secpercErrorOf([&] { reasonDirections(one, {cv::Vec3f(nan, nan, nan)}); }).find("b has no finite"),
+    EXPECT_NE(cvErrorMessage([&] { reasonDirections({}, one); }).find("a is empty"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { reasonDirections(one, {cv::Vec3f(nan, nan, nan)}); }).find("b has no finite"),
               std::string::npos);
     ReasoningParams p;
     p.voxel = 0;
-    EXPECT_NE(secpercErrorOf([&] { reasonDirections(one, one, p); }).find("params.voxel"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { reasonDirections(one, one, p); }).find("params.voxel"), std::string::npos);
 }
 
 }  // namespace

@@ -42,18 +42,18 @@ TEST(Secperc_Pipeline, rendered_actions_give_the_true_sec) {
 TEST(Secperc_Pipeline, rejects_bad_frames) {
     SecPerception p;
     RgbdFrame empty;
-    EXPECT_NE(secpercErrorOf([&] { p.process(empty); }).find("frame.points is empty"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { p.process(empty); }).find("frame.points is empty"), std::string::npos);
     RgbdFrame line;
     line.points = cv::Mat(1, 50, CV_32FC3, cv::Scalar(0, 0, 1));
     line.colour = cv::Mat(1, 50, CV_8UC3);
-    EXPECT_NE(secpercErrorOf([&] { p.process(line); }).find("unorganized"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { p.process(line); }).find("unorganized"), std::string::npos);
     RgbdFrame nan;
     nan.points = cv::Mat(48, 64, CV_32FC3, cv::Scalar::all(std::numeric_limits<float>::quiet_NaN()));
     nan.colour = cv::Mat(48, 64, CV_8UC3, cv::Scalar(0));
-    EXPECT_NE(secpercErrorOf([&] { p.process(nan); }).find("no valid"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { p.process(nan); }).find("no valid"), std::string::npos);
     RgbdFrame sizes = nan;
     sizes.colour = cv::Mat(40, 64, CV_8UC3);
-    EXPECT_NE(secpercErrorOf([&] { p.process(sizes); }).find("frame.colour"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { p.process(sizes); }).find("frame.colour"), std::string::npos);
 }
 
 }  // namespace

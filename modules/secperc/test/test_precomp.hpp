@@ -3,6 +3,7 @@
 
 #include "opencv2/ts.hpp"
 #include "opencv2/secperc.hpp"
+#include "robovision/test/cv_error.hpp"
 
 #include <opencv2/core/utils/filesystem.hpp>
 #include <algorithm>
@@ -13,15 +14,8 @@
 
 namespace opencv_test {
 
-/** Runs @p f and returns the cv::Exception message it throws ("" if it does not throw). */
-inline std::string secpercErrorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const cv::Exception& e) {
-        return e.err;
-    }
-    return "";
-}
+using rv::test::cvErrorMessage;
+using rv::test::throwsCvErrorNaming;
 
 /** A fresh empty folder under the temp dir. */
 inline std::string secpercTempDir(const std::string& tag) {

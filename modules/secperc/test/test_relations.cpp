@@ -49,7 +49,7 @@ TEST(Secperc_Relations, segment_distance_of_two_point_grids) {
     double depth = 0;
     EXPECT_NEAR(segmentDistance(a, b, &depth), 0.042, 1e-6);
     EXPECT_NEAR(depth, 1.0, 1e-6);
-    EXPECT_NE(secpercErrorOf([&] { segmentDistance({}, b); }).find("a is empty"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { segmentDistance({}, b); }).find("a is empty"), std::string::npos);
 }
 
 TEST(Secperc_SecBuilder, keyframes_redated_within_the_window) {
@@ -69,7 +69,7 @@ TEST(Secperc_SecBuilder, keyframes_redated_within_the_window) {
     ASSERT_EQ(c.length(), 3);
     EXPECT_EQ(c.sem(0).at(box, hand), REL_ABSENT);
     EXPECT_EQ(c.keyframe(2), 10);
-    EXPECT_NE(secpercErrorOf([&] { b.beginFrame(10); }).find("does not follow"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { b.beginFrame(10); }).find("does not follow"), std::string::npos);
 }
 
 TEST(Secperc_Tracker, persistent_ids_confirmation_and_absence) {
@@ -111,7 +111,7 @@ TEST(Secperc_Recognition, scripted_ground_truth_chains_are_recognised) {
     }
     ActionSequence seq = randomActionSequence(7, 0, 2);
     EXPECT_NE(
-        secpercErrorOf([&] { recogniseAction(seq.chain(), {"x"}, {0}, 1, ontology, scriptedActions()); }).find("names"),
+        cvErrorMessage([&] { recogniseAction(seq.chain(), {"x"}, {0}, 1, ontology, scriptedActions()); }).find("names"),
         std::string::npos);
 }
 

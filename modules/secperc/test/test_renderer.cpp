@@ -122,8 +122,8 @@ TEST(Secperc_Renderer, grazing_angles_drop_out) {
 TEST(Secperc_Renderer, rejects_bad_input) {
     RenderView view;
     view.camera.fx = -1;
-    EXPECT_NE(secpercErrorOf([&] { renderFrame(tableOnly(), view); }).find("fx"), std::string::npos);
-    EXPECT_NE(secpercErrorOf([&] { renderFrame({}, RenderView()); }).find("primitives"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { renderFrame(tableOnly(), view); }).find("fx"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { renderFrame({}, RenderView()); }).find("primitives"), std::string::npos);
 }
 
 TEST(Secperc_Camera, depth_back_projection_and_intrinsics_file) {
@@ -140,19 +140,19 @@ TEST(Secperc_Camera, depth_back_projection_and_intrinsics_file) {
     c.fx = 570.5;
     writeCamera(file, c);
     EXPECT_DOUBLE_EQ(readCamera(file).fx, 570.5);
-    EXPECT_NE(secpercErrorOf([&] { depthToPoints(cv::Mat(10, 10, CV_16UC1), c); }).find("640x480"), std::string::npos);
-    EXPECT_NE(secpercErrorOf([&] { readCamera("/nonexistent/cam.yml"); }).find("/nonexistent/cam.yml"),
+    EXPECT_NE(cvErrorMessage([&] { depthToPoints(cv::Mat(10, 10, CV_16UC1), c); }).find("640x480"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { readCamera("/nonexistent/cam.yml"); }).find("/nonexistent/cam.yml"),
               std::string::npos);
     {
         std::ofstream out(file);
         out << "%YAML:1.0\n---\nwidth: 640\nheight: 480\nfx: 500\nfy: 500\ncx: 900\ncy: 200\n";
     }
-    EXPECT_NE(secpercErrorOf([&] { readCamera(file); }).find("principal point"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { readCamera(file); }).find("principal point"), std::string::npos);
     {
         std::ofstream out(file);
         out << "%YAML:1.0\n---\nwidth: 640\nheight: 480\nfx: 500\ncx: 300\ncy: 200\n";
     }
-    EXPECT_NE(secpercErrorOf([&] { readCamera(file); }).find("'fy'"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { readCamera(file); }).find("'fy'"), std::string::npos);
     std::remove(file.c_str());
 }
 

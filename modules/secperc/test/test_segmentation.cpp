@@ -53,12 +53,12 @@ TEST(Secperc_SupportPlane, finds_the_rendered_table) {
 
 TEST(Secperc_SupportPlane, rejects_bad_clouds) {
     cv::Mat nan(48, 64, CV_32FC3, cv::Scalar::all(std::numeric_limits<float>::quiet_NaN()));
-    EXPECT_NE(secpercErrorOf([&] { fitSupportPlane(nan); }).find("no valid"), std::string::npos);
-    EXPECT_NE(secpercErrorOf([&] { fitSupportPlane(cv::Mat()); }).find("empty"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { fitSupportPlane(nan); }).find("no valid"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { fitSupportPlane(cv::Mat()); }).find("empty"), std::string::npos);
     EXPECT_NE(
-        secpercErrorOf([&] { fitSupportPlane(cv::Mat(1, 100, CV_32FC3, cv::Scalar(0, 0, 1))); }).find("unorganized"),
+        cvErrorMessage([&] { fitSupportPlane(cv::Mat(1, 100, CV_32FC3, cv::Scalar(0, 0, 1))); }).find("unorganized"),
         std::string::npos);
-    EXPECT_NE(secpercErrorOf([&] { fitSupportPlane(cv::Mat(10, 10, CV_32FC1)); }).find("CV_32FC3"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { fitSupportPlane(cv::Mat(10, 10, CV_32FC1)); }).find("CV_32FC3"), std::string::npos);
 }
 
 class Secperc_Segmentation : public testing::TestWithParam<std::string> {};
@@ -76,12 +76,12 @@ INSTANTIATE_TEST_CASE_P(Scenes, Secperc_Segmentation, testing::Values("stacked",
 
 TEST(Secperc_Segmentation, rejects_bad_input) {
     cv::Mat pts(48, 64, CV_32FC3, cv::Scalar(0, 0, 1));
-    EXPECT_NE(secpercErrorOf([&] { segmentObjects(pts, cv::Mat(10, 10, CV_8UC3), cv::Mat()); }).find("colour"),
+    EXPECT_NE(cvErrorMessage([&] { segmentObjects(pts, cv::Mat(10, 10, CV_8UC3), cv::Mat()); }).find("colour"),
               std::string::npos);
-    EXPECT_NE(secpercErrorOf([&] { segmentObjects(pts, cv::Mat(), cv::Mat(48, 64, CV_32F)); }).find("exclude"),
+    EXPECT_NE(cvErrorMessage([&] { segmentObjects(pts, cv::Mat(), cv::Mat(48, 64, CV_32F)); }).find("exclude"),
               std::string::npos);
     cv::Mat nan(48, 64, CV_32FC3, cv::Scalar::all(std::numeric_limits<float>::quiet_NaN()));
-    EXPECT_NE(secpercErrorOf([&] { segmentObjects(nan, cv::Mat(), cv::Mat()); }).find("no valid"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { segmentObjects(nan, cv::Mat(), cv::Mat()); }).find("no valid"), std::string::npos);
 }
 
 }  // namespace
