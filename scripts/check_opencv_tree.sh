@@ -107,14 +107,21 @@ our_modules() {
   if [ -n "${OPENCV_TREE_MODULES:-}" ]; then echo "$OPENCV_TREE_MODULES"; return; fi
   local d
   for d in "$ROOT"/modules/*/; do
-    if grep -q 'ocv_define_module *(' "$d/CMakeLists.txt" 2>/dev/null; then basename "$d"; fi
+    if grep -Eq 'ocv_(define|add)_module *\(' "$d/CMakeLists.txt" 2>/dev/null; then basename "$d"; fi
   done | tr '\n' ' '
 }
 
-# The opencv_<x> modules named in a module's ocv_define_module(...) call (the call may span lines).
+# The opencv_<x> modules a module's in-tree branch names: its ocv_define_module / ocv_add_module call and the
+# DEPENDS_ON lists of its tests (the block from `if(COMMAND ocv_define_module)` to its first return/else/endif).
 declared_deps() {
-  awk '/ocv_define_module *\(/ { on = 1 } on { print } on && /\)/ { exit }' "$ROOT/modules/$1/CMakeLists.txt" \
-      | sed 's/ocv_define_module *( *[a-z0-9_]*//' | { grep -o 'opencv_[a-z0-9_]*' || true; } | sed 's/^opencv_//' | sort -u
+  awk '/if *\( *COMMAND +ocv_define_module *\)/ && !on { on = 1; depth = 0; next }
+       !on { next }
+       /^[[:space:]]*if *\(/ { depth++ }
+       /^[[:space:]]*endif *\(/ { if (depth-- == 0) exit }
+       depth == 0 && /^[[:space:]]*(return|else) *\(/ { exit }
+       { print }' \
+      "$ROOT/modules/$1/CMakeLists.txt" | sed 's/#.*//' | { grep -o 'opencv_[a-z0-9_]*' || true; } \
+      | grep -v -e '^opencv_test_' -e '^opencv_perf_' -e "^opencv_$1\$" | sed 's/^opencv_//' | sort -u
 }
 
 configure_opencv() {
