@@ -67,43 +67,32 @@ void addOmnicam(py::module_& m) {
              [](const omnicam::CameraModel& c) { return py::make_tuple(c.imageSize().width, c.imageSize().height); })
         .def("name", &omnicam::CameraModel::name)
         .def("validMask", [](const omnicam::CameraModel& c) { return arrayFromMat(c.validMask()); })
+        // The C++ array forms (projectPoints / unprojectPoints), as OpenCV's own bindings expose them: the same
+        // (N, 2|3) float64 and (N, 1) uint8 arrays from cv2.omnicam and robovision.omnicam.
         .def(
             "project",
-            [](const omnicam::CameraModel& c,
-               const py::array_t<double, py::array::c_style | py::array::forcecast>& points) {
-                const std::vector<const double*> rows = rowsOf(points, 3, "points");
-                py::array_t<double> pixels = matrix((ssize_t)rows.size(), 2);
-                py::array_t<bool> valid((ssize_t)rows.size());
-                for (size_t i = 0; i < rows.size(); ++i) {
-                    Point2d px(NAN, NAN);
-                    *valid.mutable_data((ssize_t)i) = c.project(Vec3d(rows[i][0], rows[i][1], rows[i][2]), px);
-                    *pixels.mutable_data((ssize_t)i, 0) = px.x;
-                    *pixels.mutable_data((ssize_t)i, 1) = px.y;
-                }
-                return py::make_tuple(pixels, valid);
+            [](const omnicam::CameraModel& c, const py::array& points) {
+                py::array keep;
+                Mat pixels, valid;
+                c.projectPoints(matFromArray(points, "points", keep), pixels, valid);
+                return py::make_tuple(arrayFromMat(pixels), arrayFromMat(valid));
             },
-            py::arg("points"), "(N, 3) camera-frame points -> ((N, 2) pixels (u, v), (N,) bool: inside the model)")
+            py::arg("points"), "(N, 3) camera-frame points -> ((N, 2) pixels (u, v), (N, 1) uint8: 1 inside the model)")
         .def(
             "unproject",
-            [](const omnicam::CameraModel& c,
-               const py::array_t<double, py::array::c_style | py::array::forcecast>& pixels) {
-                const std::vector<const double*> rows = rowsOf(pixels, 2, "pixels");
-                py::array_t<double> bearings = matrix((ssize_t)rows.size(), 3);
-                py::array_t<bool> valid((ssize_t)rows.size());
-                for (size_t i = 0; i < rows.size(); ++i) {
-                    Vec3d b(NAN, NAN, NAN);
-                    *valid.mutable_data((ssize_t)i) = c.unproject(Point2d(rows[i][0], rows[i][1]), b);
-                    for (int k = 0; k < 3; ++k) *bearings.mutable_data((ssize_t)i, k) = b[k];
-                }
-                return py::make_tuple(bearings, valid);
+            [](const omnicam::CameraModel& c, const py::array& pixels) {
+                py::array keep;
+                Mat bearings, valid;
+                c.unprojectPoints(matFromArray(pixels, "pixels", keep), bearings, valid);
+                return py::make_tuple(arrayFromMat(bearings), arrayFromMat(valid));
             },
-            py::arg("pixels"), "(N, 2) pixels -> ((N, 3) unit bearings, (N,) bool: inside the calibrated area)");
+            py::arg("pixels"), "(N, 2) pixels -> ((N, 3) unit bearings, (N, 1) uint8: 1 inside the calibrated area)");
     py::class_<omnicam::PolynomialCamera, omnicam::CameraModel, std::shared_ptr<omnicam::PolynomialCamera>>(
         m, "PolynomialCamera", "Scaramuzza's polynomial (OCamCalib) model (cv::omnicam::PolynomialCamera).")
         .def_static(
             "readOCamCalib",
             [](const std::string& path) {
-                return std::make_shared<omnicam::PolynomialCamera>(omnicam::PolynomialCamera::readOCamCalib(path));
+                return std::shared_ptr<omnicam::PolynomialCamera>(omnicam::PolynomialCamera::loadOCamCalib(path));
             },
             py::arg("path"), "Reads an OCamCalib calib_results.txt.");
 }

@@ -1,4 +1,5 @@
-"""The omni modules from Python: a camera round trip, trajectory files and metrics on known answers, the VO on
+"""The omni modules from the standalone package (the camera models, in both packages, are in test_omnicam.py):
+trajectory files and metrics on known answers, the VO on
 a rendered sequence (the one the omnivio tool tests render, when present), bad input."""
 import math
 import os
@@ -16,36 +17,6 @@ def data_path(relative):
     root = os.environ.get("OPENCV_TEST_DATA_PATH",
                           os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "data"))
     return os.path.join(root, relative)
-
-
-def camera():
-    return omnicam.PolynomialCamera.readOCamCalib(data_path("omnivo/calib_results_standard_mirror.txt"))
-
-
-def test_project_unproject_round_trip():
-    cam = camera()
-    w, h = cam.imageSize()
-    assert w > 0 and h > 0
-    # pixels on a ring inside the mirror annulus
-    angles = np.linspace(0, 2 * math.pi, 12, endpoint=False)
-    r = 0.35 * min(w, h)
-    pixels = np.stack([w / 2 + r * np.cos(angles), h / 2 + r * np.sin(angles)], axis=1)
-    bearings, ok = cam.unproject(pixels)
-    assert ok.all()
-    np.testing.assert_allclose(np.linalg.norm(bearings, axis=1), 1.0, atol=1e-9)
-    back, ok2 = cam.project(bearings * 3.0)  # any depth along the ray
-    assert ok2.all()
-    # OCamCalib projects through a fitted inverse polynomial: here within 0.011 px of the forward one
-    np.testing.assert_allclose(back, pixels, atol=0.02)
-    mask = cam.validMask()
-    assert mask.shape == (h, w) and mask.dtype == np.uint8
-
-
-def test_point_arrays_must_have_the_right_shape():
-    with pytest.raises(error, match="points must be an \\(N, 3\\) array"):
-        camera().project(np.zeros((4, 2)))
-    with pytest.raises(error):
-        omnicam.PolynomialCamera.readOCamCalib(data_path("omnivo/no_such_file.txt"))
 
 
 def straight_line(n=50, offset=(0.0, 0.0, 0.0)):

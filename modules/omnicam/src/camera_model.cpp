@@ -23,6 +23,51 @@ Mat CameraModel::validMask() const {
     return mask;
 }
 
+namespace {
+
+/** An (N, k) array as N x k CV_64F: N x k one-channel or N x 1 (1 x N) k-channel input, CV_32F or CV_64F; an
+ *  empty input is N = 0. Throws StsBadArg naming the argument otherwise. */
+Mat pointRows(InputArray input, int k, const char* name) {
+    Mat m = input.getMat();
+    if (m.empty()) return Mat(0, k, CV_64F);
+    if (m.dims == 2 && m.channels() == k && (m.cols == 1 || m.rows == 1)) m = m.reshape(1, (int)m.total());
+    if (m.dims != 2 || m.channels() != 1 || m.cols != k || (m.depth() != CV_32F && m.depth() != CV_64F))
+        CV_Error_(Error::StsBadArg, ("%s must be an (N, %d) array of CV_32F or CV_64F, got %s of %d x %d", name, k,
+                                     typeToString(m.type()).c_str(), m.rows, m.cols));
+    Mat rows;
+    m.convertTo(rows, CV_64F);
+    return rows;
+}
+
+}  // namespace
+
+void CameraModel::projectPoints(InputArray points, OutputArray pixels, OutputArray valid) const {
+    const Mat p = pointRows(points, 3, "points");
+    Mat px(p.rows, 2, CV_64F), ok(p.rows, 1, CV_8U);
+    for (int i = 0; i < p.rows; ++i) {
+        const double* r = p.ptr<double>(i);
+        Point2d uv;
+        ok.at<uchar>(i) = project(Vec3d(r[0], r[1], r[2]), uv) ? 1 : 0;
+        px.at<double>(i, 0) = uv.x;
+        px.at<double>(i, 1) = uv.y;
+    }
+    px.copyTo(pixels);
+    ok.copyTo(valid);
+}
+
+void CameraModel::unprojectPoints(InputArray pixels, OutputArray bearings, OutputArray valid) const {
+    const Mat px = pointRows(pixels, 2, "pixels");
+    Mat b(px.rows, 3, CV_64F), ok(px.rows, 1, CV_8U);
+    for (int i = 0; i < px.rows; ++i) {
+        const double* r = px.ptr<double>(i);
+        Vec3d bearing;
+        ok.at<uchar>(i) = unproject(Point2d(r[0], r[1]), bearing) ? 1 : 0;
+        for (int k = 0; k < 3; ++k) b.at<double>(i, k) = bearing[k];
+    }
+    b.copyTo(bearings);
+    ok.copyTo(valid);
+}
+
 double angleBetweenPixels(const CameraModel& camera, const Point2d& a, const Point2d& b) {
     Vec3d ra, rb;
     if (!camera.unproject(a, ra))

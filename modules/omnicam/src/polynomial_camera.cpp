@@ -202,6 +202,10 @@ std::vector<double> readFixed(std::ifstream& in, const std::string& path, int& l
 
 }  // namespace
 
+Ptr<PolynomialCamera> PolynomialCamera::loadOCamCalib(const std::string& path) {
+    return makePtr<PolynomialCamera>(readOCamCalib(path));
+}
+
 PolynomialCamera PolynomialCamera::readOCamCalib(const std::string& path) {
     if (cv::utils::fs::isDirectory(path))  // an ifstream would open a folder and read nothing
         CV_Error_(Error::StsBadArg, ("readOCamCalib: '%s' is a folder, not a file", path.c_str()));

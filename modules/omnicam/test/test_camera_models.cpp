@@ -293,6 +293,58 @@ TEST(Omnicam_PolynomialCamera, bad_ocam_calib_files_give_clear_errors) {
     }
 }
 
+TEST(Omnicam_CameraModel, array_forms_equal_the_point_calls) {
+    for (const Ptr<CameraModel>& cam : allModels()) {
+        const Size s = cam->imageSize();
+        // pixels on a grid over the whole image, corners included (some have no ray)
+        Mat pixels(0, 2, CV_64F);
+        for (int y = 0; y < s.height; y += 37)
+            for (int x = 0; x < s.width; x += 41) pixels.push_back(Mat(Matx12d(x, y)));
+        Mat bearings, valid;
+        cam->unprojectPoints(pixels, bearings, valid);
+        ASSERT_EQ(pixels.rows, bearings.rows);
+        ASSERT_EQ(CV_8UC1, valid.type());
+        for (int i = 0; i < pixels.rows; ++i) {
+            Vec3d b;
+            const bool ok = cam->unproject(Point2d(pixels.at<double>(i, 0), pixels.at<double>(i, 1)), b);
+            EXPECT_EQ(ok ? 1 : 0, valid.at<uchar>(i)) << cam->name() << " pixel " << i;
+            if (ok) EXPECT_EQ(0.0, cv::norm(Vec3d(bearings.ptr<double>(i)) - b)) << cam->name();
+        }
+        // project the valid bearings back, as N x 1 three-channel points, then as N x 3 CV_32F ones
+        Mat points(0, 1, CV_64FC3), expected(0, 2, CV_64F);
+        for (int i = 0; i < pixels.rows; ++i) {
+            if (!valid.at<uchar>(i)) continue;
+            const Vec3d point = Vec3d(bearings.ptr<double>(i)) * 2.0;
+            points.push_back(point);
+            Point2d px;
+            ASSERT_TRUE(cam->project(point, px)) << cam->name();
+            expected.push_back(Mat(Matx12d(px.x, px.y)));
+        }
+        Mat projected, projectedValid;
+        cam->projectPoints(points, projected, projectedValid);
+        ASSERT_EQ(expected.rows, projected.rows);
+        EXPECT_EQ(0.0, cv::norm(projected, expected, NORM_INF)) << cam->name();
+        EXPECT_EQ(projected.rows, countNonZero(projectedValid)) << cam->name();
+        Mat asFloat;
+        points.reshape(1).convertTo(asFloat, CV_32F);
+        cam->projectPoints(asFloat, projected, projectedValid);
+        EXPECT_LT(cv::norm(projected, expected, NORM_INF), 1e-3) << cam->name();  // float rounding of the points
+    }
+}
+
+TEST(Omnicam_CameraModel, array_forms_reject_other_shapes) {
+    const Ptr<CameraModel> cam = allModels()[0];
+    Mat out, valid;
+    EXPECT_TRUE(
+        throwsCvErrorNaming([&] { cam->projectPoints(Mat(4, 2, CV_64F), out, valid); }, "points must be an (N, 3)"));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { cam->projectPoints(Mat(4, 3, CV_32S), out, valid); }, "CV_32SC1"));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { cam->unprojectPoints(Mat(4, 1, CV_64FC3), out, valid); },
+                                    "pixels must be an (N, 2)"));
+    cam->projectPoints(Mat(), out, valid);  // no points: empty outputs
+    EXPECT_EQ(0, out.rows);
+    EXPECT_EQ(0, valid.rows);
+}
+
 TEST(Omnicam_CameraModel, bad_parameters_are_rejected) {
     HyperbolicMirrorParams p = HyperbolicMirrorParams::standard();
     p.a = -1;

@@ -17,7 +17,7 @@ Pixels are (u, v) = (column, row) with the centre of the top-left pixel at (0, 0
 vectors; omnidirectional models return rays more than 90 degrees off the optical axis correctly (never
 x/z-normalised points). Jacobians are analytic.
 */
-class CV_EXPORTS CameraModel {
+class CV_EXPORTS_W CameraModel {
 public:
     virtual ~CameraModel();
 
@@ -36,11 +36,26 @@ public:
     @return false if the pixel has no ray in this model. */
     virtual bool unproject(const Point2d& pixel, Vec3d& bearing, Matx32d* jacobian = nullptr) const = 0;
 
+    /** @brief project() on N points at once: the array form that Python (`cv2.omnicam`, `robovision.omnicam`:
+    `pixels, valid = camera.project(points)`) and bulk callers use.
+    @param points N x 3 one-channel or N x 1 three-channel array of camera-frame points, CV_32F or CV_64F.
+    @param pixels output N x 2 CV_64F pixels (u, v); meaningful only where valid is 1.
+    @param valid output N x 1 CV_8U: 1 where the point has an image in the model, else 0.
+    Throws StsBadArg naming `points` for any other shape or depth. */
+    CV_WRAP_AS(project) void projectPoints(InputArray points, OutputArray pixels, OutputArray valid) const;
+
+    /** @brief unproject() on N pixels at once (Python: `bearings, valid = camera.unproject(pixels)`).
+    @param pixels N x 2 one-channel or N x 1 two-channel array of pixels (u, v), CV_32F or CV_64F.
+    @param bearings output N x 3 CV_64F unit bearings; meaningful only where valid is 1.
+    @param valid output N x 1 CV_8U: 1 where the pixel has a ray, else 0.
+    Throws StsBadArg naming `pixels` for any other shape or depth. */
+    CV_WRAP_AS(unproject) void unprojectPoints(InputArray pixels, OutputArray bearings, OutputArray valid) const;
+
     /** @brief Image size the model is calibrated for. */
-    virtual Size imageSize() const = 0;
+    CV_WRAP virtual Size imageSize() const = 0;
 
     /** @brief Short model name, e.g. "polynomial". */
-    virtual std::string name() const = 0;
+    CV_WRAP virtual std::string name() const = 0;
 
     /** @brief Deep copy. */
     virtual Ptr<CameraModel> clone() const = 0;
@@ -49,7 +64,7 @@ public:
     virtual bool isValidPixel(const Point2d& pixel) const;
 
     /** @brief 8-bit mask (255 = valid) of the pixels with a ray, computed with isValidPixel(). */
-    Mat validMask() const;
+    CV_WRAP Mat validMask() const;
 };
 
 /** @brief Angle in radians between the rays of two pixels (e.g. for the angular resolution of thesis

@@ -22,7 +22,7 @@ Camera frame: x along image columns, y along rows, z = x cross y. For a catadiop
 mirror (a0 < 0), z is the real camera's optical axis pointing up to the mirror: the image centre sees the
 camera (z < 0) and the rim sees the horizon and above, more than 90 degrees off the axis.
 */
-class CV_EXPORTS PolynomialCamera : public CameraModel {
+class CV_EXPORTS_W PolynomialCamera : public CameraModel {
 public:
     /** @brief Builds the model.
     @param pol forward polynomial a0..an (OCamCalib "ss"), at least 2 coefficients, a0 != 0.
@@ -62,6 +62,10 @@ public:
     cv::omnidata::readMultiFovIntrinsics.) Throws with the
     file, line and entry on a malformed file. */
     static PolynomialCamera readOCamCalib(const std::string& path);
+
+    /** @brief readOCamCalib() returning a shared model: the form Python calls as
+    `PolynomialCamera.readOCamCalib(path)` (`cv2.omnicam.PolynomialCamera_readOCamCalib` in OpenCV's bindings). */
+    CV_WRAP_AS(readOCamCalib) static Ptr<PolynomialCamera> loadOCamCalib(const std::string& path);
 
     /** @brief Writes an OCamCalib calib_results.txt that readOCamCalib() and OCamCalib read. */
     void writeOCamCalib(const std::string& path) const;
