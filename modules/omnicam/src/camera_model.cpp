@@ -39,33 +39,36 @@ Mat pointRows(InputArray input, int k, const char* name) {
     return rows;
 }
 
-}  // namespace
-
-void CameraModel::projectPoints(InputArray points, OutputArray pixels, OutputArray valid) const {
-    const Mat p = pointRows(points, 3, "points");
-    Mat px(p.rows, 2, CV_64F), ok(p.rows, 1, CV_8U);
-    for (int i = 0; i < p.rows; ++i) {
-        const double* r = p.ptr<double>(i);
-        Point2d uv;
-        ok.at<uchar>(i) = project(Vec3d(r[0], r[1], r[2]), uv) ? 1 : 0;
-        px.at<double>(i, 0) = uv.x;
-        px.at<double>(i, 1) = uv.y;
-    }
-    px.copyTo(pixels);
+/** Applies fn(const double* inRow, double* outRow) -> bool to every row of an (N, kIn) input, giving the N x kOut
+ *  CV_64F output and the N x 1 CV_8U validity: the one loop behind both array forms. */
+template <int kIn, int kOut, typename Fn>
+void mapRows(InputArray input, const char* name, OutputArray output, OutputArray valid, Fn fn) {
+    const Mat in = pointRows(input, kIn, name);
+    Mat out(in.rows, kOut, CV_64F), ok(in.rows, 1, CV_8U);
+    for (int i = 0; i < in.rows; ++i) ok.at<uchar>(i) = fn(in.ptr<double>(i), out.ptr<double>(i)) ? 1 : 0;
+    out.copyTo(output);
     ok.copyTo(valid);
 }
 
+}  // namespace
+
+void CameraModel::projectPoints(InputArray points, OutputArray pixels, OutputArray valid) const {
+    mapRows<3, 2>(points, "points", pixels, valid, [this](const double* p, double* px) {
+        Point2d uv;
+        const bool ok = project(Vec3d(p[0], p[1], p[2]), uv);
+        px[0] = uv.x;
+        px[1] = uv.y;
+        return ok;
+    });
+}
+
 void CameraModel::unprojectPoints(InputArray pixels, OutputArray bearings, OutputArray valid) const {
-    const Mat px = pointRows(pixels, 2, "pixels");
-    Mat b(px.rows, 3, CV_64F), ok(px.rows, 1, CV_8U);
-    for (int i = 0; i < px.rows; ++i) {
-        const double* r = px.ptr<double>(i);
+    mapRows<2, 3>(pixels, "pixels", bearings, valid, [this](const double* px, double* b) {
         Vec3d bearing;
-        ok.at<uchar>(i) = unproject(Point2d(r[0], r[1]), bearing) ? 1 : 0;
-        for (int k = 0; k < 3; ++k) b.at<double>(i, k) = bearing[k];
-    }
-    b.copyTo(bearings);
-    ok.copyTo(valid);
+        const bool ok = unproject(Point2d(px[0], px[1]), bearing);
+        std::copy(bearing.val, bearing.val + 3, b);
+        return ok;
+    });
 }
 
 double angleBetweenPixels(const CameraModel& camera, const Point2d& a, const Point2d& b) {
