@@ -3,6 +3,7 @@
 if(COMMAND ocv_define_module)
   # Inside an OpenCV source tree (OPENCV_EXTRA_MODULES_PATH=<repo>/modules/omnicam). ocv_define_module()
   # spelled out so the tests can name the module they need beyond the library's (cv::omnidir in ccalib).
+  set(CMAKE_CXX_STANDARD 17)  # this module's targets only; the tree stays C++11 (see modules/epf/CMakeLists.txt)
   set(the_description "Omnidirectional camera models (polynomial/OCamCalib, hyperbolic, unified, pinhole) and calibration")
   ocv_add_module(omnicam opencv_core opencv_imgproc opencv_calib3d WRAP python)
   ocv_glob_module_sources()

@@ -4,6 +4,7 @@
 if(COMMAND ocv_define_module)
   # Inside an OpenCV source tree (OPENCV_EXTRA_MODULES_PATH=<repo>/modules/omnidata). The tests fly
   # omnisim's flights to write sequences (ocv_add_accuracy_tests DEPENDS_ON).
+  set(CMAKE_CXX_STANDARD 17)  # this module's targets only; the tree stays C++11 (see modules/epf/CMakeLists.txt)
   set(the_description "IMU data, EuRoC sensor files and the Multi-FoV sequence layout")
   ocv_add_module(omnidata opencv_core opencv_imgproc opencv_imgcodecs opencv_omnicam opencv_omnieval WRAP python)
   ocv_glob_module_sources()

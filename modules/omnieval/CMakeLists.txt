@@ -3,6 +3,7 @@
 if(COMMAND ocv_define_module)
   # Inside an OpenCV source tree (OPENCV_EXTRA_MODULES_PATH=<repo>/modules/omnieval). ocv_define_module()
   # spelled out: the tests build rotations with cv::Rodrigues (ocv_add_accuracy_tests DEPENDS_ON calib3d).
+  set(CMAKE_CXX_STANDARD 17)  # this module's targets only; the tree stays C++11 (see modules/epf/CMakeLists.txt)
   set(the_description "Trajectory files (rpg layout), alignment, ATE / RPE / scale / final displacement, plots")
   ocv_add_module(omnieval opencv_core opencv_imgproc WRAP python)
   ocv_glob_module_sources()

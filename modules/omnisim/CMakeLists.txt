@@ -2,6 +2,7 @@
 # IMU synthesis, rendered calibration targets (thesis 2.3.6; issue #4). The estimator does not depend on it.
 if(COMMAND ocv_define_module)
   # Inside an OpenCV source tree (OPENCV_EXTRA_MODULES_PATH=<repo>/modules/omnisim).
+  set(CMAKE_CXX_STANDARD 17)  # this module's targets only; the tree stays C++11 (see modules/epf/CMakeLists.txt)
   set(the_description "Synthetic omnidirectional sequences: flights, scenes, renderer, IMU synthesis")
   ocv_define_module(omnisim opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_omnicam
                     opencv_omnieval opencv_omnidata WRAP python)

@@ -5,6 +5,7 @@
 if(COMMAND ocv_define_module)
   # Inside an OpenCV source tree (OPENCV_EXTRA_MODULES_PATH=<repo>/modules/omnivio). ocv_define_module()
   # spelled out: the tests and perf tests render with omnisim (ocv_add_*_tests DEPENDS_ON).
+  set(CMAKE_CXX_STANDARD 17)  # this module's targets only; the tree stays C++11 (see modules/epf/CMakeLists.txt)
   set(the_description "Omnidirectional visual odometry with IMU fusion")
   ocv_add_module(omnivio opencv_core opencv_imgproc opencv_calib3d opencv_video opencv_features2d
                  opencv_omnicam opencv_omnieval opencv_omnidata WRAP python)
