@@ -8,6 +8,8 @@
 #include "flypi/simulation.hpp"
 #include "robovision/cli.hpp"
 #include <opencv2/core/utility.hpp>
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -42,18 +44,27 @@ double number(const std::string& option, const std::string& text) {
     return v;
 }
 
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double worst(const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); }
+
 void row(const char* label, const SimReport& r) {
-    std::printf("| %s | %s | %.3f | %.3f | %.3f | %.3f | %ld / %ld | %.2f / %.2f | %.2f / %.2f | %.3f |\n", label,
-                r.completed ? "yes" : ("no: " + r.failure).c_str(), r.trackingRms, r.trackingMax, r.estimateRms,
-                r.landingError, r.dropped, r.frames, r.perFrameCpuMsMean, r.perFrameCpuMsP99, r.perFrameMsMean,
-                r.perFrameMsP99, r.controllerMsMean);
+    std::printf("| %s | %s | %.3f | %.3f | %.3f | %.3f | %.2f | %ld / %ld | %.2f / %.2f | %.2f / %.2f | %.3f |\n",
+                label, r.completed ? "yes" : ("no: " + r.failure).c_str(), r.trackingRms, r.trackingMax, r.estimateRms,
+                r.landingError, r.heldSeconds, r.dropped, r.frames, r.perFrameCpuMsMean, r.perFrameCpuMsP99,
+                r.perFrameMsMean, r.perFrameMsP99, r.controllerMsMean);
     std::fflush(stdout);
 }
 
 const char* kHeader =
-    "| run | completed | tracking RMS [m] | tracking max [m] | estimate RMS [m] | landing error [m] | dropped / frames "
-    "| estimator+controller CPU mean / p99 [ms] | wall mean / p99 [ms] | controller wall [ms] |\n"
-    "|---|---|---|---|---|---|---|---|---|---|\n";
+    "| run | completed | tracking RMS [m] | tracking max [m] | estimate RMS [m] | landing error [m] "
+    "| hold for the estimator [s] | dropped / frames | estimator+controller CPU mean / p99 [ms] "
+    "| wall mean / p99 [ms] | controller wall [ms] |\n"
+    "|---|---|---|---|---|---|---|---|---|---|---|\n";
 
 }  // namespace
 
@@ -94,13 +105,23 @@ int main(int argc, char** argv) {
             cfg.sim.supersample, cfg.sim.cameraRate, cfg.sim.imuRate, cfg.sim.imuPreset.c_str(),
             cfg.epf.enabled ? "on" : "off", cfg.epf.delaySamples);
         std::printf("%s", kHeader);
+        std::vector<double> trackingRms, landing;  // over the report seeds (all but the tuning seed 0)
         for (uint64 seed : seeds) {
             SimRunOptions o;
             o.seed = seed;
             ClosedLoopSimulation sim(cfg, mission, o);
             const SimReport r = sim.run();
             row(cv::format("seed %llu%s", (unsigned long long)seed, seed == 0 ? " (tuning)" : "").c_str(), r);
+            if (seed != 0) {
+                trackingRms.push_back(r.completed ? r.trackingRms : HUGE_VAL);  // a failed run is the worst case
+                landing.push_back(r.completed ? r.landingError : HUGE_VAL);
+            }
         }
+        if (!trackingRms.empty())
+            std::printf(
+                "\nreport seeds (%zu): tracking RMS median %.3f m, worst %.3f m; landing error median %.3f m, "
+                "worst %.3f m\n",
+                trackingRms.size(), median(trackingRms), worst(trackingRms), median(landing), worst(landing));
         if (!budgets.empty()) {
             std::printf(
                 "\n--budget-ms (real-time mode) on seed %llu: a frame that would wait longer than the budget for "

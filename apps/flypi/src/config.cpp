@@ -33,6 +33,7 @@ void readVo(const ConfigReader& c, cv::omnivio::OmniVoOptions& vo) {
     vo.initParallaxDeg = c.realOr("init_parallax_deg", vo.initParallaxDeg, 0.1, 30.0);
     vo.imuInitSeconds = c.realOr("imu_init_seconds", vo.imuInitSeconds, 0.005, 10.0);
     vo.maxFrameGap = c.realOr("max_frame_gap", vo.maxFrameGap, 0.01, 10.0);
+    vo.ekf.initialScaleSigma = c.realOr("initial_scale_sigma", vo.ekf.initialScaleSigma, 1e-3, 10.0);
     if (c.has("t_body_camera")) vo.ekf.t_BC = c.vec3("t_body_camera", -10.0, 10.0);
 }
 
@@ -70,6 +71,8 @@ void readSim(const ConfigReader& c, FlyPiSimConfig& s) {
     s.visionHeight = c.realOr("vision_height", s.visionHeight, 0.0, 2.0);
     s.speed = c.realOr("speed", s.speed, 0.05, 5.0);
     s.timeoutSeconds = c.realOr("timeout_seconds", s.timeoutSeconds, 1.0, 600.0);
+    s.readyScaleSigma = c.realOr("ready_scale_sigma", s.readyScaleSigma, 0.0, 1.0);
+    s.readyTimeoutSeconds = c.realOr("ready_timeout_seconds", s.readyTimeoutSeconds, 0.0, 600.0);
     cv::omnisim::QuadrotorParams& q = s.quad;
     q.attitudeTimeConstant = c.realOr("attitude_time_constant", q.attitudeTimeConstant, 1e-3, 2.0);
     q.drag = c.realOr("drag", q.drag, 0.0, 10.0);
@@ -84,6 +87,10 @@ FlyPiConfig defaultFlyPiConfig() {
     FlyPiConfig cfg;
     cfg.vo.useImu = true;
     cv::omnisim::Flight::cameraToBody(cfg.vo.ekf.R_BC, cfg.vo.ekf.t_BC);
+    // The segment's first scale is the EKF's metric displacement since the VO's reference frame (after the static
+    // start and a take-off of about a metre: a few per cent off); the omnivio default 1.0 (unknown) let the first
+    // VO updates swing it and leave a 0.1 m offset in the estimate (seed 0).
+    cfg.vo.ekf.initialScaleSigma = 0.2;
     // The office room of omni_sim's office_eight scene (walls at x +-5.7 m, y +-4.1 m, ceiling 3 m), 0.5-0.7 m inside.
     cfg.sim.bounds.lo = cv::Vec3d(-5.0, -3.5, 0.0);
     cfg.sim.bounds.hi = cv::Vec3d(5.0, 3.5, 2.5);

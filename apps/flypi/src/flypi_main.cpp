@@ -122,6 +122,7 @@ void writeSimJson(const OutputFolder& out, const SimReport& r, const Mission& m,
     w.key("landing_error_m").value(r.landingError, 4);
     w.key("frames").value((long long)r.frames).key("processed").value((long long)r.processed);
     w.key("dropped").value((long long)r.dropped).key("vo_init_frame").value(r.voInitFrame);
+    w.key("ready_time_s").value(r.readyTime, 3).key("held_seconds").value(r.heldSeconds, 3);
     w.key("estimator_ms_mean").value(r.estimatorMsMean, 3).key("estimator_ms_p99").value(r.estimatorMsP99, 3);
     w.key("controller_ms_mean").value(r.controllerMsMean, 4);
     w.key("per_frame_ms_mean").value(r.perFrameMsMean, 3).key("per_frame_ms_p99").value(r.perFrameMsP99, 3);
@@ -170,10 +171,14 @@ int runSimulation(const rv::cli::Args& a, const std::string& cmd) {
     const bool quiet = a.flag("--quiet");
     const SimReport r = sim.run([&](const SimFrameRecord& f) {
         const FlyPiTiming& t = f.estimate.timing;
-        const std::string note = f.processed ? f.phase + " " + cv::omnivio::voStateName(f.estimate.voState) +
-                                                   " tracks " + std::to_string(f.estimate.tracks) +
-                                                   (f.estimate.events.empty() ? "" : "; " + f.estimate.events)
-                                             : "dropped";
+        const std::string note =
+            f.processed ? f.phase + " " + cv::omnivio::voStateName(f.estimate.voState) + " tracks " +
+                              std::to_string(f.estimate.tracks) +
+                              (f.estimate.hasVisionFrame
+                                   ? cv::format(" scale %.4g sigma %.3g", f.estimate.scale, f.estimate.scaleSigma)
+                                   : std::string()) +
+                              (f.estimate.events.empty() ? "" : "; " + f.estimate.events)
+                        : "dropped";
         timing.add(f.frame, f.t,
                    {t.imuFilterMs, t.imuFuseMs, t.voMs, f.controllerMs, t.totalMs + f.controllerMs,
                     t.cpuMs + f.controllerCpuMs},

@@ -55,6 +55,11 @@ struct FlyPiPipeline::Impl {
             r.bodyPose.position = s.p;
             r.bodyPose.orientation = s.q;
             r.velocity = s.v;
+            r.hasVisionFrame = vo.ekf().hasVisionFrame();
+            if (r.hasVisionFrame) {
+                r.scale = s.scale;
+                r.scaleSigma = std::sqrt(vo.ekf().covariance()(15, 15));  // public error state: log(lambda)
+            }
             return;
         }
         const cv::Matx33d R_WC = r.cameraPose.rotation(), R_BC = config.vo.ekf.R_BC;

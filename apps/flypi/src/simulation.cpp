@@ -58,6 +58,25 @@ cv::omnicam::PolynomialCamera estimatorCamera(const cv::omnicam::HyperbolicCamer
     return c;
 }
 
+/** Path time at which the mission holds for the estimator: the end of the first hover after the take-off (-1: the
+mission has none, or the hold is off). */
+double readyHoldTime(const Mission& m, const MissionPath& path, const FlyPiSimConfig& sc) {
+    if (sc.readyScaleSigma <= 0) return -1;
+    for (size_t i = 1; i < m.waypoints.size(); ++i)
+        if (m.waypoints[i].hoverSeconds > 0) {
+            double arrive, leave;
+            path.waypointWindow(i, arrive, leave);
+            return leave;
+        }
+    return -1;
+}
+
+/** Ready to fly the mission: the VO tracks, its poses are fused and the EKF knows their scale well enough. */
+bool estimatorReady(const FlyPiFrameResult& r, double readyScaleSigma) {
+    return r.valid && r.fusingImu && r.hasVisionFrame && r.voState == cv::omnivio::VoState::TRACKING &&
+           r.scaleSigma <= readyScaleSigma;
+}
+
 void validate(const SimRunOptions& o) {
     if (!(o.budgetMs >= 0) || !std::isfinite(o.budgetMs))
         CV_Error_(cv::Error::StsBadArg, ("SimRunOptions::budgetMs must be >= 0, got %g", o.budgetMs));
@@ -135,6 +154,11 @@ SimReport ClosedLoopSimulation::Impl::run(const std::function<void(const SimFram
     command.thrust = 0;  // motors idle on the floor
     double pendingAt = HUGE_VAL, busyUntil = 0, lastControl = -1;
     double pathStart = -1;  // simulated time at which the commanded path starts
+    // The path clock stops at holdAt until the estimator is ready (a real drone cannot see the truth either: it
+    // waits in a hover, the VO initialised by the take-off, until its EKF knows the visual scale).
+    const double holdAt = readyHoldTime(mission, path, sc);
+    bool ready = holdAt < 0;
+    double held = 0;  // seconds the path clock stood still
     bool motorsOff = false, visionStarted = false;
     cv::Vec3d lastEstimate = start;
     long imuIndex = 0, frameIndex = 0;
@@ -143,8 +167,10 @@ SimReport ClosedLoopSimulation::Impl::run(const std::function<void(const SimFram
     WorldBounds outerBounds = sc.bounds;
     outerBounds.lo -= cv::Vec3d(0.5, 0.5, 0.5);
     outerBounds.hi += cv::Vec3d(0.5, 0.5, 0.5);
-    const double hardEnd = options.maxSeconds > 0 ? options.maxSeconds
-                                                  : sc.settleSeconds + path.duration() + endPadding + sc.timeoutSeconds;
+    const double hardEnd = options.maxSeconds > 0
+                               ? options.maxSeconds
+                               : sc.settleSeconds + path.duration() + endPadding + sc.timeoutSeconds +
+                                     (holdAt >= 0 ? sc.readyTimeoutSeconds : 0.0);
     for (;;) {
         const double tImu = imuIndex / sc.imuRate, tFrame = frameIndex / sc.cameraRate;
         const double next = std::min(std::min(tImu, tFrame), pendingAt);
@@ -178,7 +204,17 @@ SimReport ClosedLoopSimulation::Impl::run(const std::function<void(const SimFram
         rec.frame = frameIndex - 1;
         rec.t = now;
         rec.truth = StampedPose::fromRotation(now, st.position, st.R);
-        const double tau = pathStart >= 0 ? now - pathStart : 0.0;
+        if (pathStart >= 0 && !ready && now - pathStart - held > holdAt) {
+            held = now - pathStart - holdAt;
+            if (held > sc.readyTimeoutSeconds) {
+                ready = true;
+                rep.warnings.push_back(
+                    cv::format("t = %.2f s: the estimator was not ready after a hold of %.1f s: "
+                               "the mission goes on",
+                               now, held));
+            }
+        }
+        const double tau = pathStart >= 0 ? now - pathStart - held : 0.0;
         const ControlReference ref = path.at(tau);
         rec.commanded = pathStart >= 0 ? ref.position : start;
         rec.phase = pathStart < 0 ? "settle" : (motorsOff ? "landed" : "flight");
@@ -197,6 +233,8 @@ SimReport ClosedLoopSimulation::Impl::run(const std::function<void(const SimFram
             rec.processed = true;
             rec.estimate = r;
             if (r.voState == cv::omnivio::VoState::TRACKING && rep.voInitFrame < 0) rep.voInitFrame = (int)rec.frame;
+            if (!ready && pathStart >= 0 && estimatorReady(r, sc.readyScaleSigma)) ready = true;
+            if (ready && rep.readyTime < 0 && pathStart >= 0) rep.readyTime = now;
             const int64 tick = cv::getTickCount();
             const double cpu0 = threadCpuMs();
             const cv::Vec3d pEst = start + r.bodyPose.position;  // the EKF's origin is the body at its static start
@@ -208,7 +246,7 @@ SimReport ClosedLoopSimulation::Impl::run(const std::function<void(const SimFram
             }
             cv::omnisim::QuadrotorCommand next = command;
             if (pathStart >= 0 && !motorsOff) {
-                const double sinceEnd = now - pathStart - path.duration();
+                const double sinceEnd = tau - path.duration();
                 const bool landingGoal = mission.waypoints.back().position[2] <= qp.groundHeight + 0.05;
                 if (sinceEnd > 0 && (sinceEnd > endPadding || (landingGoal && pEst[2] < qp.groundHeight + 0.03))) {
                     motorsOff = true;
@@ -216,7 +254,7 @@ SimReport ClosedLoopSimulation::Impl::run(const std::function<void(const SimFram
                     next.attitude = cv::Matx33d::eye();
                 } else if (r.valid) {
                     const double dt = lastControl >= 0 ? std::min(now - lastControl, 1.0) : 1.0 / sc.cameraRate;
-                    const ControlOutput u = controller.update(path.at(now - pathStart), pEst, r.velocity, dt);
+                    const ControlOutput u = controller.update(ref, pEst, r.velocity, dt);
                     next.thrust = u.thrust;
                     next.attitude = u.attitude;
                     lastControl = now;
@@ -263,7 +301,7 @@ SimReport ClosedLoopSimulation::Impl::run(const std::function<void(const SimFram
             }
         }
         if (onFrame) onFrame(rec);
-        if (motorsOff && quad.onGround() && now - pathStart > path.duration() + 0.3) {
+        if (motorsOff && quad.onGround() && tau > path.duration() + 0.3) {
             rep.completed = true;
             break;
         }
@@ -272,7 +310,8 @@ SimReport ClosedLoopSimulation::Impl::run(const std::function<void(const SimFram
                 cv::format("t = %.2f s: the estimator is not fusing the IMU (%s)", now, rec.estimate.events.c_str()));
     }
     const cv::omnisim::FlightState& end = quad.state();
-    rep.flightSeconds = pathStart >= 0 ? std::min(now - pathStart, path.duration()) : 0;
+    rep.flightSeconds = pathStart >= 0 ? std::min(now - pathStart, path.duration() + held) : 0;
+    rep.heldSeconds = held;
     rep.trackingRms = rms(trackErr);
     rep.trackingMax = trackErr.empty() ? 0 : *std::max_element(trackErr.begin(), trackErr.end());
     rep.estimateRms = rms(estErr);

@@ -42,6 +42,51 @@ TEST(FlyPi_ClosedLoop, short_take_off_reaches_the_first_waypoint) {
     EXPECT_LT(r.trackingMax, 0.3);
 }
 
+/** A climb to a hover at 0.4 m, then 0.2 m sideways; the hold waits for a scale sigma no EKF reaches. */
+SimReport runWithHold(double readyScaleSigma, std::vector<SimFrameRecord>& frames) {
+    FlyPiConfig cfg = defaultFlyPiConfig();
+    cfg.sim.imageSize = 160;
+    cfg.vo.tracker.maxFeatures = 80;
+    cfg.sim.readyScaleSigma = readyScaleSigma;
+    cfg.sim.readyTimeoutSeconds = 1.0;
+    Mission m;
+    m.speed = 0.6;
+    Waypoint w;
+    m.waypoints.push_back(w);  // the start on the floor
+    w.position = cv::Vec3d(0, 0, 0.4);
+    w.hoverSeconds = 0.2;
+    m.waypoints.push_back(w);
+    w.position = cv::Vec3d(0.2, 0, 0.4);
+    m.waypoints.push_back(w);
+    SimRunOptions o;
+    o.maxSeconds = 6.0;  // settle 2 s, 1 s to the start point, climb, hover 0.2 s, hold 1 s, most of the last leg
+    ClosedLoopSimulation sim(cfg, m, o);
+    return sim.run([&](const SimFrameRecord& f) { frames.push_back(f); });
+}
+
+TEST(FlyPi_ClosedLoop, mission_holds_at_the_first_hover_until_the_estimator_is_ready) {
+    std::vector<SimFrameRecord> held, free;
+    const SimReport h = runWithHold(1e-9, held);  // never ready: the hold ends by its timeout
+    const SimReport f = runWithHold(0.0, free);   // no hold
+    EXPECT_TRUE(h.completed) << h.failure;
+    EXPECT_NEAR(h.heldSeconds, 1.0, 1.5 / 30);  // to a frame
+    EXPECT_EQ(f.heldSeconds, 0.0);
+    ASSERT_FALSE(h.warnings.empty());
+    EXPECT_NE(h.warnings[0].find("not ready after a hold"), std::string::npos) << h.warnings[0];
+    ASSERT_EQ(held.size(), free.size());
+    // Same path until the hover ends; during the hold the command stays at the hover waypoint; after it the path
+    // goes on one hold later.
+    int holding = 0;
+    for (size_t i = 0; i < held.size(); ++i) {
+        const cv::Vec3d& c = held[i].commanded;
+        if (cv::norm(c - cv::Vec3d(0, 0, 0.4)) < 1e-9 && cv::norm(free[i].commanded - c) > 0.01) ++holding;
+        if (cv::norm(free[i].commanded - cv::Vec3d(0.2, 0, 0.4)) < 1e-9) {
+            EXPECT_LT(c[0], 0.2 - 1e-3) << "t " << held[i].t << ": the held path must be behind";
+        }
+    }
+    EXPECT_GE(holding, 15);  // most of the 30 frames of the hold (the free path leaves slowly)
+}
+
 TEST(FlyPi_Pipeline, bad_input) {
     const FlyPiConfig cfg = defaultFlyPiConfig();
     const cv::omnicam::HyperbolicCamera cam(cv::omnicam::HyperbolicMirrorParams::standardForSize(96));

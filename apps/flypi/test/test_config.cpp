@@ -16,6 +16,9 @@ TEST(FlyPi_Config, bundled_file_loads) {
     EXPECT_EQ(c.sim.bounds.lo, d.sim.bounds.lo);
     EXPECT_EQ(c.vo.ekf.t_BC, d.vo.ekf.t_BC);  // omni_sim's rig
     EXPECT_TRUE(c.calibrationFile.empty());
+    EXPECT_EQ(c.vo.ekf.initialScaleSigma, d.vo.ekf.initialScaleSigma);  // the file lists the defaults
+    EXPECT_EQ(c.sim.readyScaleSigma, d.sim.readyScaleSigma);
+    EXPECT_EQ(c.sim.readyTimeoutSeconds, d.sim.readyTimeoutSeconds);
 }
 
 TEST(FlyPi_Config, bad_values_name_file_and_key) {
@@ -40,6 +43,12 @@ TEST(FlyPi_Config, bad_values_name_file_and_key) {
     EXPECT_NE(m.find("'sim.image_size'"), std::string::npos) << m;
     m = error("sim:\n   bounds:\n      min: [0, 0, 0]\n");
     EXPECT_NE(m.find("'sim.bounds.max': missing"), std::string::npos) << m;
+    m = error("vo:\n   initial_scale_sigma: 0\n");
+    EXPECT_NE(m.find("'vo.initial_scale_sigma': 0 is outside"), std::string::npos) << m;
+    m = error("sim:\n   ready_scale_sigma: 2\n");
+    EXPECT_NE(m.find("'sim.ready_scale_sigma': 2 is outside"), std::string::npos) << m;
+    m = error("sim:\n   ready_timeout_seconds: -1\n");
+    EXPECT_NE(m.find("'sim.ready_timeout_seconds'"), std::string::npos) << m;
     m = error("vo: 3\n");
     EXPECT_NE(m.find("'vo': expected a map"), std::string::npos) << m;
     EXPECT_NE(errorOf([] { loadFlyPiConfig("/nonexistent/flypi.yaml"); }).find("not found"), std::string::npos);

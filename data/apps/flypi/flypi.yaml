@@ -19,6 +19,9 @@ vo:
    keyframe_parallax_deg: 2.0
    init_parallax_deg: 2.0
    imu_init_seconds: 0.05
+   # relative sigma of the visual scale when a VO segment starts; its value comes from the EKF's metric
+   # displacement since the VO's reference frame (tuned on seed 0: 1.0 let the first VO updates swing it)
+   initial_scale_sigma: 0.2
 # causal EPF on the IMU streams (thesis chapter 4); window and history in samples;
 # delay_samples 0 = latency-free (output at the newest sample), 2 = centred 5-sample window (10 ms at 200 Hz)
 epf:
@@ -48,6 +51,10 @@ sim:
    vision_height: 0.3
    speed: 0.5
    timeout_seconds: 30
+   # the mission holds at its first hover waypoint until the EKF knows the visual scale to this relative sigma
+   # (0: no hold), at most ready_timeout_seconds
+   ready_scale_sigma: 0.02
+   ready_timeout_seconds: 10
    attitude_time_constant: 0.08
    drag: 0.3
    wind: [0.0, 0.0, 0.0]

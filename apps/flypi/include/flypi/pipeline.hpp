@@ -30,10 +30,13 @@ struct FlyPiFrameResult {
     cv::Vec3d velocity;                    //!< body velocity in the world (m/s; EKF with the IMU, else differenced)
     cv::Matx66d covariance;                //!< camera rotation (rad) then position (m), as OmniVisualOdometry gives it
     cv::omnivio::VoState voState = cv::omnivio::VoState::INITIALIZING;  //!< tracking state after this frame
-    bool fusingImu = false;  //!< the EKF fuses the IMU (false before the static start or after abandon)
-    int tracks = 0;          //!< live feature tracks
-    FlyPiTiming timing;      //!< stage timing
-    std::string events;      //!< the VO's events of this frame ("" if none)
+    bool fusingImu = false;       //!< the EKF fuses the IMU (false before the static start or after abandon)
+    bool hasVisionFrame = false;  //!< the EKF fuses the VO (it has a vision frame): scale and scaleSigma are set
+    double scale = 1;             //!< the EKF's visual scale (VO units per metre; 1 without a vision frame)
+    double scaleSigma = 0;        //!< its relative sigma (sigma of log(scale); 0 without a vision frame)
+    int tracks = 0;               //!< live feature tracks
+    FlyPiTiming timing;           //!< stage timing
+    std::string events;           //!< the VO's events of this frame ("" if none)
 };
 
 /** @brief FlyPi's estimator of thesis Fig. 2.7, ROS-free and without file I/O (the ROS node and the file-mode

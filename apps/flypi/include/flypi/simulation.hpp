@@ -49,9 +49,11 @@ struct SimReport {
     double estimatorMsMean = 0, estimatorMsP99 = 0;  //!< FlyPiTiming::totalMs over processed frames
     double controllerMsMean = 0;                     //!< controller update
     double perFrameMsMean = 0, perFrameMsP99 = 0;    //!< estimator + controller, wall clock
-    double perFrameCpuMsMean = 0, perFrameCpuMsP99 = 0;   //!< estimator + controller, thread CPU time (one core)
-    double imuFilterLatencyMs = 0;                        //!< the EPF's added latency
-    int voInitFrame = -1;                                 //!< first frame the VO tracked (-1: never)
+    double perFrameCpuMsMean = 0, perFrameCpuMsP99 = 0;  //!< estimator + controller, thread CPU time (one core)
+    double imuFilterLatencyMs = 0;                       //!< the EPF's added latency
+    int voInitFrame = -1;                                //!< first frame the VO tracked (-1: never)
+    double readyTime = -1;   //!< simulated time the estimator was ready for the mission (see sim.readyScaleSigma)
+    double heldSeconds = 0;  //!< how long the mission held at its first hover for the estimator
     cv::omnieval::Trajectory truth, estimate, commanded;  //!< body positions per frame (world)
     std::vector<std::string> warnings;                    //!< e.g. IMU fusion abandoned
 };
