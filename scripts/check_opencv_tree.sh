@@ -128,7 +128,7 @@ configure_opencv() {
   local src=$1 mods=$2 m d extra="" list="ts,python3,python_bindings_generator"
   for m in $mods; do
     extra="$extra;$ROOT/modules/$m"
-    list="$list,$m"
+    case ",$list," in *",$m,"*) ;; *) list="$list,$m" ;; esac
     for d in $(declared_deps "$m"); do
       case ",$list," in *",$d,"*) continue ;; esac
       list="$list,$d"
@@ -167,8 +167,15 @@ configure_opencv() {
 
 # --- 3. build and test ----------------------------------------------------------------------------------------
 build_opencv() {
-  local mods=$1 targets="opencv_python3" m
-  for m in $mods; do targets="$targets opencv_$m opencv_test_$m opencv_perf_$m"; done
+  local mods=$1 targets="opencv_python3" m t known
+  known="$(cmake --build "$BUILD" --target help 2>/dev/null)"
+  for m in $mods; do
+    targets="$targets opencv_$m"
+    # not every module has perf tests (omnidata, omnieval, omnisim: accuracy tests only)
+    for t in opencv_test_$m opencv_perf_$m; do
+      if grep -qw -- "$t" <<<"$known"; then targets="$targets $t"; fi
+    done
+  done
   # shellcheck disable=SC2086
   nice -n 10 cmake --build "$BUILD" -j "$JOBS" --target $targets >"$BUILD/rv_build.log" 2>&1 \
       || { grep -E "error|Error" "$BUILD/rv_build.log" | head -n 40 >&2; fail "build failed (log: $BUILD/rv_build.log)"; }
@@ -181,12 +188,13 @@ run_tests() {
     say "opencv_test_$m"
     "$bin/opencv_test_$m" >"$BUILD/rv_test_$m.log" 2>&1 || { grep -E "FAILED|Failure|error" "$BUILD/rv_test_$m.log" | head -n 30 >&2; status=1; }
     grep -E "^\[  (PASSED|FAILED|SKIPPED) |tests ran" "$BUILD/rv_test_$m.log" | sed 's/^/  /'
+    [ -f "$ROOT/python/test/test_$m.py" ] && pytests+=("$ROOT/python/test/test_$m.py")
+    [ -x "$bin/opencv_perf_$m" ] || { say "$m has no perf tests"; continue; }
     # short perf run: OpenCV's sanity mode, as its own CTest entry opencv_sanity_<m> runs it
     say "opencv_perf_$m (--perf_min_samples=1 --perf_force_samples=1 --perf_verify_sanity)"
     "$bin/opencv_perf_$m" --perf_min_samples=1 --perf_force_samples=1 --perf_verify_sanity \
         >"$BUILD/rv_perf_$m.log" 2>&1 || { grep -E "FAILED|Failure|error" "$BUILD/rv_perf_$m.log" | head -n 30 >&2; status=1; }
     grep -E "^\[  (PASSED|FAILED|SKIPPED) |tests ran" "$BUILD/rv_perf_$m.log" | sed 's/^/  /'
-    [ -f "$ROOT/python/test/test_$m.py" ] && pytests+=("$ROOT/python/test/test_$m.py")
   done
   # the same pytest suite as the standalone package's, against OpenCV's own cv2 bindings
   if [ ${#pytests[@]} -gt 0 ]; then
