@@ -36,6 +36,8 @@ std::vector<rv::cli::Option> options() {
         {"--faults", true, "fault file (YAML, see apps/arm/README.md)"},
         {"--no-reasoning", false, "approach from the robot's side instead of the geometric reasoning"},
         {"--no-noise", false, "exact depth (no sensor noise)"},
+        {"--frame-timeout", true,
+         "seconds without an RGB-D frame before the arm stops (default 2; a disconnect fault)"},
         {"--ontology", true, "action ontology (default data/sec/ontology.yml)"},
         {"--rules", true, "symbolic rules (default data/sec/rules.yml)"},
         {"--out", true, "output folder (created; must be empty unless --force)"},
@@ -85,6 +87,7 @@ int run(int argc, char** argv) {
                                  : FaultPlan();
     LoopParams params;
     params.executor.reasoning = !a.flag("--no-reasoning");
+    params.frameTimeout = a.real("--frame-timeout", params.frameTimeout, 0.1, 3600);
     SimulationOptions sim;
     sim.view = (int)a.integer("--view", 0, 0, 9);
     sim.seed = (uint64)a.integer("--seed", 0, 0, 1000000000L);

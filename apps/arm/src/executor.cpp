@@ -142,7 +142,8 @@ std::string formatCommand(const PrimitiveCommand& c) {
 
 cv::Vec3d approachDirection(int object, const Perception& seen, const cv::Vec3d& viewpoint,
                             const ExecutorParams& params, double* halfAngleDeg, double* ms, std::string* why,
-                            const std::vector<cv::secperc::DirectionCone>& learned) {
+                            const std::vector<cv::secperc::DirectionCone>& learned,
+                            std::vector<cv::secperc::DirectionCone>* forbidden) {
     const int64 start = cv::getTickCount();
     const PerceivedObject& main = seen.objects[object];
     cv::Vec3d d;
@@ -156,6 +157,7 @@ cv::Vec3d approachDirection(int object, const Perception& seen, const cv::Vec3d&
         cv::secperc::DirectionSet set = forbiddenDirections(object, -1, true, seen, viewpoint, params);
         set.forbidden.insert(set.forbidden.end(), learned.begin(), learned.end());
         d = set.largestFreeCone(&half);
+        if (forbidden) *forbidden = set.forbidden;
         if (half <= 0 && why) *why = "no free approach direction for " + seen.scene.name(object);
     }
     if (halfAngleDeg) *halfAngleDeg = half * 180 / CV_PI;
@@ -191,9 +193,11 @@ StepCommands planPrimitives(const cv::sec::PlanStep& step, const cv::sec::Scene&
         if (taken < 0) return failed(def.name + ": no tool given");
         std::string why;
         const auto known = learned.find(seen.scene.name(taken));
-        out.approach =
-            approachDirection(taken, seen, viewpoint, params, &out.freeHalfAngleDeg, &out.reasoningMs, &why,
-                              known == learned.end() ? std::vector<cv::secperc::DirectionCone>() : known->second);
+        out.approach = approachDirection(
+            taken, seen, viewpoint, params, &out.freeHalfAngleDeg, &out.reasoningMs, &why,
+            known == learned.end() ? std::vector<cv::secperc::DirectionCone>() : known->second, &out.forbidden);
+        out.approachObject = seen.scene.name(taken);
+        out.approachAt = seen.objects[taken].centroid;
         if (cv::norm(out.approach) == 0) return failed(def.name + ": " + why);
         const std::string other = seen.scene.name(destination);
         if (e.createPiece) {

@@ -11,17 +11,18 @@ namespace arm {
 
 namespace {
 
-const char* kKinds[] = {"drop", "displace", "slip", "missing", "noise"};
+const char* kKinds[] = {"drop", "displace", "slip", "missing", "noise", "disconnect"};
+const int kKindCount = 6;
 
 Fault readFault(const rv::apps::ConfigReader& entry, const ArmTask& task) {
     Fault f;
     const std::string kind = entry.text("kind");
     int k = 0;
-    while (k < 5 && kind != kKinds[k]) ++k;
-    if (k == 5) entry.fail("kind", "'" + kind + "' is not drop, displace, slip, missing or noise");
+    while (k < kKindCount && kind != kKinds[k]) ++k;
+    if (k == kKindCount) entry.fail("kind", "'" + kind + "' is not drop, displace, slip, missing, noise or disconnect");
     f.kind = (Fault::Kind)k;
     const bool needsObject = f.kind == Fault::DISPLACE || f.kind == Fault::MISSING;
-    const int first = f.kind == Fault::NOISE ? 0 : 1;
+    const int first = f.kind == Fault::NOISE || f.kind == Fault::DISCONNECT ? 0 : 1;
     f.step = f.kind == Fault::MISSING ? 0 : entry.integer("step", first, 50);
     if (needsObject) {
         f.object = entry.text("object");
@@ -62,8 +63,11 @@ std::string describeFault(const Fault& f) {
         case Fault::MISSING:
             s << ": " << f.object << " is taken away before the start";
             break;
-        default:
+        case Fault::NOISE:
             s << ": heavy sensor noise in the first frame after step " << f.step;
+            break;
+        default:
+            s << ": no RGB-D frame arrives after step " << f.step;
             break;
     }
     return s.str();

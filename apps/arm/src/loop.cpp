@@ -2,6 +2,8 @@
 // ArmLoop: perceive -> plan -> primitives -> observe -> monitor (thesis Fig. 3.11); see loop.hpp.
 #include "arm/loop.hpp"
 
+#include <cmath>
+
 #include <opencv2/sec/planner.hpp>
 
 namespace rv {
@@ -112,6 +114,18 @@ void ArmLoop::fail(const std::string& why) {
 }
 
 void ArmLoop::noteFault(const std::string& what) { current_.faults.push_back(what); }
+
+void ArmLoop::sensorLost(double seconds) {
+    CV_Assert(state_ == NEED_FRAME || state_ == EXECUTE);
+    if (!(std::isfinite(seconds) && seconds >= 0))
+        CV_Error(cv::Error::StsBadArg, cv::format("ArmLoop::sensorLost: seconds = %g is not a duration", seconds));
+    if (started_ && !current_.results.empty()) {  // a step ran but was never observed: keep it in the record
+        current_.status = "stopped";
+        cycles_.push_back(current_);
+    }
+    commands_ = StepCommands();
+    fail(cv::format("no RGB-D frame for %.1f s", seconds));
+}
 
 void ArmLoop::feed(const cv::secperc::RgbdFrame& frame, const cv::secperc::RenderView& view) {
     CV_Assert(state_ == NEED_FRAME);

@@ -48,10 +48,14 @@ double median(std::vector<double> v) {
 }  // namespace
 
 std::string plansJson(const SimulationResult& run, const cv::sec::Ontology& ontology) {
+    return plansJson(run.plans, ontology);
+}
+
+std::string plansJson(const std::vector<PlanRecord>& plans, const cv::sec::Ontology& ontology) {
     rv::JsonWriter j;
-    const bool found = !run.plans.empty() && !run.plans[0].plan.steps.empty();
+    const bool found = !plans.empty() && !plans[0].plan.steps.empty();
     j.beginObject().key("status").value(found ? "ok" : "no_plan").key("plans").beginArray();
-    for (const PlanRecord& p : run.plans) {
+    for (const PlanRecord& p : plans) {
         j.beginObject().key("after_step").value(p.afterStep).key("why").value(p.why);
         writePlanSteps(j, p.scene, ontology, p.plan);
         j.key("actions").value(p.plan.steps.size()).key("relation_changes").value(p.plan.relationChanges).endObject();

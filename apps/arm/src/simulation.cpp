@@ -43,6 +43,7 @@ public:
           loop_(ontology, rules, objectModels(task), task.goal, task.symbolic, params),
           faults_(faults),
           options_(options),
+          frameTimeout_(params.frameTimeout),
           rng_(options.seed * 6364136223846793005ULL + 1) {
         CV_CheckGE(options.view, 0, "runSimulation: options.view");
         CV_CheckLT(options.view, 10, "runSimulation: options.view");
@@ -83,6 +84,7 @@ public:
 
 private:
     void look() {
+        if (disconnected()) return;
         cv::secperc::DepthNoise noise;
         noise.enabled = options_.noise;
         for (const Fault& f : faults_.at(Fault::NOISE, executed_))
@@ -112,6 +114,18 @@ private:
             if (options_.keyframes && !p.labels.empty())
                 result_.keyframes.push_back({(int)loop_.cycles().size(), r.colour, p.labels, namesOf(p.scene)});
         }
+    }
+
+    /** A DISCONNECT fault from this step on: no frame comes, the loop waits frameTimeout and stops (simulated
+    time: nothing sleeps). */
+    bool disconnected() {
+        for (const Fault& f : faults_.faults)
+            if (f.kind == Fault::DISCONNECT && f.step <= executed_) {
+                fired(f);
+                loop_.sensorLost(frameTimeout_);
+                return true;
+            }
+        return false;
     }
 
     static std::vector<std::string> namesOf(const cv::sec::Scene& s) {
@@ -171,6 +185,7 @@ private:
     ArmLoop loop_;
     FaultPlan faults_;
     SimulationOptions options_;
+    double frameTimeout_;
     cv::RNG rng_;
     cv::secperc::RenderView view_;
     SimulationResult result_;

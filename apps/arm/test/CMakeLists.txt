@@ -29,6 +29,9 @@ apps_tool_test(arm unknown_option 2 $<TARGET_FILE:arm> --simulate --scenario 2 -
 apps_tool_test(arm non_empty_out 2 $<TARGET_FILE:arm> --simulate --scenario 2 --out ${CMAKE_CURRENT_SOURCE_DIR})
 apps_tool_test(arm impossible_goal 1 $<TARGET_FILE:arm> --simulate --scenario 4 --faults ${data}/faults_missing_knife.yml
                --out ${out}/missing --force --quiet)
+# A sensor disconnected after step 1: the defined stop (exit 1, the reason on one stderr line).
+apps_tool_test(arm disconnect 1 $<TARGET_FILE:arm> --simulate --scenario 2 --faults ${data}/faults_disconnect.yml
+               --out ${out}/disconnect --force --quiet)
 unset(RV_LINES)
 apps_tool_test(arm scenario2 0 $<TARGET_FILE:arm> --simulate --scenario 2 --out ${out}/scenario2 --force --quiet)
 apps_tool_test(arm scenario2_drop 0 $<TARGET_FILE:arm> --simulate --scenario 2 --faults ${data}/faults_drop.yml

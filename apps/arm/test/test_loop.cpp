@@ -93,6 +93,42 @@ TEST(Arm_Loop, a_missing_tool_stops_with_a_reason) {
     EXPECT_TRUE(r.cycles.empty());
 }
 
+TEST(Arm_Loop, a_disconnected_sensor_stops_with_the_reason_and_no_commands) {
+    Fixture f;
+    const SimulationResult r = f.run(2, faultFile("faults_disconnect.yml"));
+    EXPECT_EQ(ArmLoop::FAILED, r.state);
+    EXPECT_EQ("no RGB-D frame for 2.0 s", r.reason);
+    ASSERT_EQ(1u, r.cycles.size()) << describe(r);  // step 1 ran, its frame never came
+    EXPECT_EQ("stopped", r.cycles[0].status);
+    EXPECT_FALSE(r.cycles[0].results.empty());
+    EXPECT_FALSE(r.goalReached);
+
+    // before the first frame: nothing was planned or commanded
+    FaultPlan before;
+    Fault lost;
+    lost.kind = Fault::DISCONNECT;
+    lost.step = 0;
+    before.faults.push_back(lost);
+    const SimulationResult r0 = f.run(2, before);
+    EXPECT_EQ(ArmLoop::FAILED, r0.state);
+    EXPECT_EQ("no RGB-D frame for 2.0 s", r0.reason);
+    EXPECT_TRUE(r0.plans.empty());
+    EXPECT_EQ(0, r0.frames);
+}
+
+TEST(Arm_Loop, sensor_lost_clears_the_commands_and_rejects_a_bad_duration) {
+    Fixture f;
+    const ArmTask task = scenarioTask(2, RV_ARM_DATA_DIR);
+    ArmLoop loop(f.ontology, f.rules, objectModels(task), task.goal, false);
+    EXPECT_THROW(loop.sensorLost(-1), cv::Exception);
+    EXPECT_THROW(loop.sensorLost(std::nan("")), cv::Exception);
+    EXPECT_EQ(ArmLoop::NEED_FRAME, loop.state());
+    loop.sensorLost(3.0);
+    EXPECT_EQ(ArmLoop::FAILED, loop.state());
+    EXPECT_EQ("no RGB-D frame for 3.0 s", loop.reason());
+    EXPECT_TRUE(loop.commands().commands.empty());
+}
+
 TEST(Arm_Loop, repeated_collisions_stop_the_loop) {
     // the naive approach from the robot's side grasps the knife through its holder, every time
     Fixture f;
@@ -136,6 +172,8 @@ TEST(Arm_Faults, bad_fault_files_are_rejected_naming_the_key) {
     EXPECT_PRED2(contains, error("  - { kind: displace, step: 1, object: plate, x: 0.1 }\n"), "faults[0].y'");
     EXPECT_PRED2(contains, error("  - { kind: displace, step: 1, object: plate, x: 3, y: 0 }\n"), "faults[0].x'");
     EXPECT_PRED2(contains, error("  - { kind: slip, step: 1, object: plate }\n"), "faults[0].object'");
+    EXPECT_EQ("", error("  - { kind: disconnect, step: 0 }\n"));
+    EXPECT_PRED2(contains, error("  - { kind: disconnect, step: -1 }\n"), "faults[0].step'");
     EXPECT_PRED2(contains,
                  errorOf([&] { FaultPlan::load(writeTempFile(".yml", "%YAML:1.0\n---\nfault: []\n"), task); }),
                  "'faults'");

@@ -59,12 +59,15 @@ struct ExecutorParams {
 
 /** @brief The primitives of one step, or why there are none. */
 struct StepCommands {
-    bool ok = false;                          //!< commands were found
-    std::string reason;                       //!< why not (unseen object, no free approach, no room, ...)
-    std::vector<PrimitiveCommand> commands;   //!< in execution order
-    cv::Vec3d approach = cv::Vec3d(0, 0, 0);  //!< the approach direction used
-    double freeHalfAngleDeg = 0;              //!< half-angle of the largest free cone (reasoning on)
-    double reasoningMs = 0;                   //!< wall time of the geometric reasoning
+    bool ok = false;                            //!< commands were found
+    std::string reason;                         //!< why not (unseen object, no free approach, no room, ...)
+    std::vector<PrimitiveCommand> commands;     //!< in execution order
+    cv::Vec3d approach = cv::Vec3d(0, 0, 0);    //!< the approach direction used
+    double freeHalfAngleDeg = 0;                //!< half-angle of the largest free cone (reasoning on)
+    double reasoningMs = 0;                     //!< wall time of the geometric reasoning
+    std::string approachObject;                 //!< the object the approach is for (the tool of a cut; "" if none)
+    cv::Vec3d approachAt = cv::Vec3d(0, 0, 0);  //!< its perceived centroid (where the cones below start)
+    std::vector<cv::secperc::DirectionCone> forbidden;  //!< its forbidden directions (reasoning on; learned included)
 };
 
 /** @brief The primitives for @p step of @p ontology, from what @p seen perceived (names of the step's role
@@ -80,10 +83,12 @@ StepCommands planPrimitives(const cv::sec::PlanStep& step, const cv::sec::Scene&
 
 /** @brief The approach direction for grasping scene object @p object of @p seen: the centre of the largest
 free cone of its forbidden directions against its neighbours and the support (params.reasoning), or the naive
-direction from the robot's side. Zero vector if nothing is free (reason in @p why). */
+direction from the robot's side. Zero vector if nothing is free (reason in @p why). @p forbidden (if given)
+receives the forbidden cones it avoided (empty without reasoning). */
 cv::Vec3d approachDirection(int object, const Perception& seen, const cv::Vec3d& viewpoint,
                             const ExecutorParams& params, double* halfAngleDeg, double* ms, std::string* why,
-                            const std::vector<cv::secperc::DirectionCone>& learned = {});
+                            const std::vector<cv::secperc::DirectionCone>& learned = {},
+                            std::vector<cv::secperc::DirectionCone>* forbidden = nullptr);
 
 /** @brief Runs one command in the simulated world. */
 PrimitiveResult executeCommand(ArmWorld& world, const PrimitiveCommand& command);

@@ -17,11 +17,12 @@ namespace arm {
 struct Fault {
     /** @brief What goes wrong. */
     enum Kind {
-        DROP = 0,      //!< the object carried in step `step` falls half way
-        DISPLACE = 1,  //!< after step `step` someone moves `object` to (x, y) (or a random free place)
-        SLIP = 2,      //!< the grasp of step `step` slips: the object stays
-        MISSING = 3,   //!< `object` is taken away before the start (e.g. the knife)
-        NOISE = 4      //!< the first frame after step `step` (0: the first frame) has heavy sensor noise
+        DROP = 0,       //!< the object carried in step `step` falls half way
+        DISPLACE = 1,   //!< after step `step` someone moves `object` to (x, y) (or a random free place)
+        SLIP = 2,       //!< the grasp of step `step` slips: the object stays
+        MISSING = 3,    //!< `object` is taken away before the start (e.g. the knife)
+        NOISE = 4,      //!< the first frame after step `step` (0: the first frame) has heavy sensor noise
+        DISCONNECT = 5  //!< the sensor is disconnected after step `step` (0: before the first frame): no frame comes
     };
     Kind kind = DROP;       //!< which fault
     int step = 1;           //!< when (see Kind)
@@ -30,7 +31,7 @@ struct Fault {
     cv::Vec2d place;        //!< DISPLACE: where to
 };
 
-/** @brief "drop", "displace", "slip", "missing", "noise". */
+/** @brief "drop", "displace", "slip", "missing", "noise", "disconnect". */
 std::string faultName(Fault::Kind kind);
 /** @brief One line describing @p f ("slip at step 2", "displace red_apple after step 1 to (0.2, -0.1)"). */
 std::string describeFault(const Fault& f);
@@ -47,9 +48,10 @@ struct FaultPlan {
           - { kind: slip, step: 1 }
           - { kind: missing, object: knife }
           - { kind: noise, step: 0 }
+          - { kind: disconnect, step: 1 }
     @endcode
     Rejected (StsBadArg naming file, key and value): an unknown kind, a step outside [0, 50] (drop, displace,
-    slip need >= 1), an object that is not in @p task, x/y off the table, only one of x and y, a missing list. */
+    slip need >= 1; noise and disconnect take 0), an object that is not in @p task, x/y off the table, only one of x and y, a missing list. */
     static FaultPlan load(const std::string& file, const ArmTask& task);
     /** @brief One random fault of the four recoverable kinds (drop, displace, slip, noise) at a step in
     [1, @p steps] (noise: [0, steps - 1]), drawn from @p seed. */

@@ -29,6 +29,7 @@ struct LoopParams {
     int maxSteps = 15;           //!< executed steps at most
     int relooks = 2;             //!< extra frames taken before an unexpected observation is believed
     double learnedConeDeg = 30;  //!< an approach that collided is forbidden for that object within this angle
+    double frameTimeout = 2.0;   //!< seconds without an RGB-D frame while one is needed: the sensor is lost, stop
 };
 
 /** @brief One executed (or attempted) step. */
@@ -42,7 +43,7 @@ struct CycleRecord {
     std::vector<std::string> predicted;  //!< SEM rows the ontology predicts after the step
     std::vector<std::string> perceived;  //!< SEM rows perceived after the step (the last look)
     std::vector<std::string> names;      //!< object names of those rows
-    std::string status;                  //!< "as_predicted", "replanned", "failed", "done"
+    std::string status;                  //!< "as_predicted", "replanned", "failed", "done", "stopped" (no frame came)
     int looks = 0;                       //!< frames taken to observe the step
     double perceptionMs = 0;             //!< perception of those frames
     double monitorMs = 0;                //!< monitor compare + replanning
@@ -90,6 +91,11 @@ public:
     const StepCommands& commands() const { return commands_; }
     /** @brief Reports the executed primitives (state EXECUTE): their results in order (a failed one ends the step). */
     void executed(const std::vector<PrimitiveResult>& results);
+
+    /** @brief The sensor delivered no frame for @p seconds while the loop needed one (state NEED_FRAME or
+    EXECUTE): the defined stop of a disconnected sensor, FAILED with reason "no RGB-D frame for <seconds> s"
+    and no further commands. CV_Error(StsBadArg) for a negative or non-finite @p seconds. */
+    void sensorLost(double seconds);
 
     /** @brief Notes a fault that fired during the current step (kept in its CycleRecord). */
     void noteFault(const std::string& what);

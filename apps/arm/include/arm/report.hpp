@@ -14,6 +14,8 @@ namespace arm {
 /** @brief The initial plan and every replan: {"status", "plans": [{"after_step", "why", "steps": [{"action", "main",
 ["primary",] "secondary"}], "actions", "relation_changes"}]}; the steps as `sec plan --json` writes them. */
 std::string plansJson(const SimulationResult& run, const cv::sec::Ontology& ontology);
+/** @brief The same JSON for the plans of a running loop (ArmLoop::plans(); what arm_node publishes). */
+std::string plansJson(const std::vector<PlanRecord>& plans, const cv::sec::Ontology& ontology);
 /** @brief Per executed step: action, commands, results, collision, status, looks, object names, predicted and perceived
 SEM rows, faults, timings (ms). */
 std::string stepsJson(const SimulationResult& run);
