@@ -23,7 +23,7 @@ namespace {
 
 struct Tally {
     int runs = 0, reached = 0, thesisPlan = 0, collisionRuns = 0, collisions = 0;
-    std::vector<double> cycleMs, perceptionMs, monitorMs, reasoningMs;
+    std::vector<double> cycleMs, frameCycleMs, perceptionMs, monitorMs, reasoningMs;
     std::map<std::string, std::pair<int, int>> byFault;  // kind -> (reached, runs)
     std::vector<std::string> failures;
 
@@ -34,6 +34,7 @@ struct Tally {
         collisions += r.collisions;
         collisionRuns += r.collisions > 0;
         for (double t : cycleTimes(r)) cycleMs.push_back(t);
+        frameCycleMs.insert(frameCycleMs.end(), r.frameCycleMs.begin(), r.frameCycleMs.end());
         for (const CycleRecord& c : r.cycles) {
             perceptionMs.push_back(c.perceptionMs);
             monitorMs.push_back(c.monitorMs);
@@ -149,10 +150,12 @@ int run(int argc, char** argv) {
                                   percent(faulty.reached, faulty.runs).c_str(), kinds.c_str(),
                                   clean.collisions + faulty.collisions, clean.collisionRuns + faulty.collisionRuns,
                                   percent(naive.reached, naive.runs).c_str(), naive.collisions, naive.collisionRuns));
-        timeRows.push_back(cv::format("| %ld | %zu | %.1f | %.1f | %.1f | %.1f | %.2f | %.1f | %.1f |", n,
-                                      clean.cycleMs.size(), median(clean.cycleMs), maximum(clean.cycleMs),
-                                      median(clean.perceptionMs), maximum(clean.perceptionMs), median(clean.monitorMs),
-                                      median(clean.reasoningMs), maximum(clean.reasoningMs)));
+        timeRows.push_back(
+            cv::format("| %ld | %zu | %.1f | %.1f | %zu | %.1f | %.1f | %.1f | %.1f | %.2f | %.1f | %.1f |", n,
+                       clean.cycleMs.size(), median(clean.cycleMs), maximum(clean.cycleMs), clean.frameCycleMs.size(),
+                       median(clean.frameCycleMs), maximum(clean.frameCycleMs), median(clean.perceptionMs),
+                       maximum(clean.perceptionMs), median(clean.monitorMs), median(clean.reasoningMs),
+                       maximum(clean.reasoningMs)));
     }
     std::cout << "Machine: nproc " << std::thread::hardware_concurrency() << ", CPU " << cpuModel() << ", OpenCV "
               << CV_VERSION << ", cv::getNumThreads() " << cv::getNumThreads() << "\n";
@@ -166,9 +169,12 @@ int run(int argc, char** argv) {
     for (const std::string& r : rows) std::cout << r << "\n";
     std::cout
         << "\nPer cycle (runs without fault, reasoning on; cycle = perception of all looks + monitor/replanning, "
-           "the first cycle also the first perception and plan), milliseconds:\n\n"
-           "| scenario | cycles | cycle median | cycle max | perception median | perception max | monitor median | "
-           "reasoning median | reasoning max |\n|---|---|---|---|---|---|---|---|---|\n";
+           "the first cycle also the first perception and plan; frame cycle = one iteration of Fig. 3.11: the "
+           "perception of one frame + the first plan or the monitor's comparison / replanning, without the next "
+           "step's primitives and reasoning), milliseconds:\n\n"
+           "| scenario | step cycles | step cycle median | step cycle max | frame cycles | frame cycle median | frame "
+           "cycle max | perception median | perception max | monitor median | reasoning median | reasoning max "
+           "|\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const std::string& r : timeRows) std::cout << r << "\n";
     if (a.flag("--failures") && !failures.empty()) {
         std::cout << "\n| scenario | seed | variant | why the goal was not reached |\n|---|---|---|---|\n";

@@ -13,6 +13,7 @@ PACKAGES=(
   # ROS 1 (Debian 12's packages) for the nodes of apps/ros (-DWITH_ROS=ON): the C++ client, the messages,
   # tf2, the master for the tests and roslaunch for the launch files
   catkin libroscpp-dev libstd-msgs-dev libsensor-msgs-dev libgeometry-msgs-dev libnav-msgs-dev libtf2-ros-dev
+  libvisualization-msgs-dev
   python3-rosmaster python3-roslaunch
 )
 missing=()

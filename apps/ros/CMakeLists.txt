@@ -63,6 +63,26 @@ else()
   message(STATUS "apps/ros: wheelpi_node skipped (apps/wheelpi is not built)")
 endif()
 
+# The arm (apps/arm, built with secperc, i.e. PCL): the arm part of the bridge (RGB-D frames, the arm's JSON
+# commands and results, markers) and the two nodes arm_node (wraps rv::arm::ArmLoop) and arm_sim_node (the world).
+if(TARGET rv_arm)
+  find_package(visualization_msgs QUIET)
+  if(NOT visualization_msgs_FOUND)
+    message(FATAL_ERROR "WITH_ROS=ON with apps/arm needs visualization_msgs: install libvisualization-msgs-dev "
+                        "(scripts/install_deps.sh) or configure with -DWITH_ROS=OFF.")
+  endif()
+  file(GLOB arm_bridge_srcs CONFIGURE_DEPENDS bridge/arm/src/*.cpp)
+  add_library(rv_ros_arm_bridge STATIC ${arm_bridge_srcs})
+  target_include_directories(rv_ros_arm_bridge PUBLIC bridge/arm/include)
+  target_include_directories(rv_ros_arm_bridge SYSTEM PUBLIC ${visualization_msgs_INCLUDE_DIRS})
+  target_link_libraries(rv_ros_arm_bridge PUBLIC rv_ros_bridge rv_arm opencv_imgproc)
+  target_compile_options(rv_ros_arm_bridge PRIVATE -Wall -Wextra)
+  rv_ros_node(arm_node rv_ros_arm_bridge)
+  rv_ros_node(arm_sim_node rv_ros_arm_bridge)
+else()
+  message(STATUS "apps/ros: arm_node and arm_sim_node skipped (apps/arm is not built)")
+endif()
+
 if(BUILD_TESTS)
   add_subdirectory(test)
 endif()

@@ -128,6 +128,13 @@ void ArmLoop::sensorLost(double seconds) {
 }
 
 void ArmLoop::feed(const cv::secperc::RgbdFrame& frame, const cv::secperc::RenderView& view) {
+    const int64 t = cv::getTickCount();
+    executorMsInFeed_ = 0;
+    feedFrame(frame, view);
+    frameCycleMs_.push_back(msSince(t) - executorMsInFeed_);
+}
+
+void ArmLoop::feedFrame(const cv::secperc::RgbdFrame& frame, const cv::secperc::RenderView& view) {
     CV_Assert(state_ == NEED_FRAME);
     cv::secperc::checkOrganizedFrame(frame, "ArmLoop::feed: frame");
     viewpoint_ = view.position;
@@ -220,6 +227,7 @@ void ArmLoop::prepareStep() {
     const int64 t = cv::getTickCount();
     commands_ = planPrimitives(step, monitor_->scene(), ontology_, seen_, viewpoint_, params_.executor, learned_);
     current_.executorMs = msSince(t);
+    executorMsInFeed_ += current_.executorMs;
     current_.reasoningMs = commands_.reasoningMs;
     current_.approachHalfAngleDeg = commands_.freeHalfAngleDeg;
     for (const PrimitiveCommand& c : commands_.commands) current_.commands.push_back(formatCommand(c));

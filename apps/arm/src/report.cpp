@@ -64,6 +64,31 @@ std::string plansJson(const std::vector<PlanRecord>& plans, const cv::sec::Ontol
     return j.str() + "\n";
 }
 
+namespace {
+void writeKeyframe(cv::FileStorage& fs, int afterStep, const std::string& action, const std::string& status,
+                   const std::vector<std::string>& names, const std::vector<std::string>& rows) {
+    fs << "{"
+       << "after_step" << afterStep << "action" << action << "status" << status;
+    fs << "objects" << names << "sem" << rows << "}";
+}
+}  // namespace
+
+std::string eventChainYaml(const std::vector<PlanRecord>& plans, const std::vector<CycleRecord>& cycles) {
+    cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
+    fs << "keyframes"
+       << "[";
+    if (!plans.empty()) {
+        const cv::sec::Scene& first = plans.front().scene;
+        std::vector<std::string> names;
+        for (const cv::sec::Object& o : first.objects) names.push_back(o.name);
+        writeKeyframe(fs, 0, "", "initial", names, first.sem.rows());
+    }
+    for (const CycleRecord& c : cycles)
+        if (!c.perceived.empty()) writeKeyframe(fs, c.step, c.action, c.status, c.names, c.perceived);
+    fs << "]";
+    return fs.releaseAndGetString();
+}
+
 std::string stepsJson(const SimulationResult& run) {
     rv::JsonWriter j;
     j.beginObject().key("steps").beginArray();

@@ -68,6 +68,7 @@ public:
         result_.cycles = loop_.cycles();
         result_.plans = loop_.plans();
         result_.startMs = loop_.startMs();
+        result_.frameCycleMs = loop_.frameCycleMs();
         result_.truth = world_.trueSecScene();
         if (!loop_.plans().empty() && loop_.state() == ArmLoop::DONE) {
             result_.believed = loop_.believed();

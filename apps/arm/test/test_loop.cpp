@@ -101,6 +101,9 @@ TEST(Arm_Loop, a_disconnected_sensor_stops_with_the_reason_and_no_commands) {
     ASSERT_EQ(1u, r.cycles.size()) << describe(r);  // step 1 ran, its frame never came
     EXPECT_EQ("stopped", r.cycles[0].status);
     EXPECT_FALSE(r.cycles[0].results.empty());
+    ASSERT_EQ(1, r.frames);  // the first one; one loop iteration per frame
+    ASSERT_EQ(1u, r.frameCycleMs.size());
+    EXPECT_GT(r.frameCycleMs[0], 0.0);
     EXPECT_FALSE(r.goalReached);
 
     // before the first frame: nothing was planned or commanded

@@ -113,3 +113,32 @@ if(TARGET omni_sim)
                     "RV_ROS_USE_IMU_YAML=1")
   endif()
 endif()
+
+# The arm (apps/arm): the arm part of the bridge, the nodes' bad input, the launch file, and end to end:
+# arm_sim_node + arm_node perform scenario 2 through topics; a sensor disconnected after step 1 stops the node.
+if(TARGET rv_ros_arm_bridge)
+  add_executable(test_rv_ros_arm_bridge test_main.cpp test_arm_bridge.cpp)
+  target_link_libraries(test_rv_ros_arm_bridge PRIVATE rv_ros_arm_bridge opencv_ts)
+  gtest_discover_tests(test_rv_ros_arm_bridge DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "ros;accuracy")
+
+  rv_ros_test(ros_arm_node_no_world "" ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:arm_node>" -DEXPECTED=2 -DSTDERR_LINES=1 -P ${expect})
+  rv_ros_test(ros_arm_node_bad_input "" ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:arm_node>|_scenario:=2|_input:=laser"
+              -DEXPECTED=2 -DSTDERR_LINES=1 -P ${expect})
+  rv_ros_test(ros_arm_node_bad_timeout "" ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:arm_node>|_scenario:=2|_frame_timeout:=-1"
+              -DEXPECTED=2 -DSTDERR_LINES=1 -P ${expect})
+  rv_ros_test(ros_arm_sim_node_bad_view "" ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:arm_sim_node>|_scenario:=2|_view:=12"
+              -DEXPECTED=2 -DSTDERR_LINES=1 -P ${expect})
+  rv_ros_test(ros_arm_sim_node_bad_scene "" ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:arm_sim_node>|_scene:=${CMAKE_CURRENT_BINARY_DIR}/none.yml"
+              -DEXPECTED=2 -DSTDERR_LINES=1 -P ${expect})
+  rv_ros_launch_test(arm arm.launch /arm/arm_node "ROS_NAMESPACE=\"/arm\" ${RV_ROS_PACKAGE_DIR}/bin/arm_node" scenario:=2)
+  rv_ros_launch_test(arm_sim arm.launch /arm/arm_sim_node "ROS_NAMESPACE=\"/arm\" ${RV_ROS_PACKAGE_DIR}/bin/arm_sim_node"
+                     scenario:=2)
+
+  add_executable(test_rv_ros_arm test_arm_node.cpp)
+  target_link_libraries(test_rv_ros_arm PRIVATE rv_ros_test_support rv_ros_arm_bridge opencv_ts)
+  add_dependencies(test_rv_ros_arm arm_node arm_sim_node)
+  rv_ros_test(ros_arm_node_e2e "" $<TARGET_FILE:test_rv_ros_arm>)
+  set_tests_properties(ros_arm_node_e2e PROPERTIES
+      ENVIRONMENT "RV_ROS_ARM_NODE=$<TARGET_FILE:arm_node>;RV_ROS_ARM_SIM_NODE=$<TARGET_FILE:arm_sim_node>;RV_SEC_DATA=${PROJECT_SOURCE_DIR}/data/sec"
+      RESOURCE_LOCK ros_cpu)
+endif()

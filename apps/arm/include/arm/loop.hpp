@@ -102,6 +102,8 @@ public:
 
     /** @brief Why the loop FAILED ("ask the human: ..."); empty otherwise. */
     const std::string& reason() const { return reason_; }
+    /** @brief The step being executed or observed (its number, action and commands; results once executed). */
+    const CycleRecord& current() const { return current_; }
     /** @brief Executed steps so far. */
     const std::vector<CycleRecord>& cycles() const { return cycles_; }
     /** @brief The initial plan and every replan. */
@@ -115,12 +117,17 @@ public:
     }
     /** @brief The SEC-level goals (one, or the symbolic layer's expansion). */
     const std::vector<cv::sec::Goal>& goals() const { return goals_; }
+    /** @brief Per fed frame, one iteration of Fig. 3.11: the wall time of feed() without the primitives of the next
+    step (executor and geometric reasoning, CycleRecord::executorMs): the perception of that frame plus the first
+    plan, or the monitor's comparison and replanning (ms). */
+    const std::vector<double>& frameCycleMs() const { return frameCycleMs_; }
     /** @brief Milliseconds of the initial perception + planning. */
     double startMs() const { return startMs_; }
     /** @brief The ontology. */
     const cv::sec::Ontology& ontology() const { return ontology_; }
 
 private:
+    void feedFrame(const cv::secperc::RgbdFrame& frame, const cv::secperc::RenderView& view);
     void start(const cv::sec::Scene& scene);
     void observe();
     void prepareStep();
@@ -146,6 +153,8 @@ private:
     int pendingLooks_ = 0;
     double pendingPerceptionMs_ = 0;
     double startMs_ = 0;
+    double executorMsInFeed_ = 0;
+    std::vector<double> frameCycleMs_;
     cv::Vec3d viewpoint_;
     Perception seen_;
     StepCommands commands_;

@@ -16,6 +16,10 @@ namespace arm {
 std::string plansJson(const SimulationResult& run, const cv::sec::Ontology& ontology);
 /** @brief The same JSON for the plans of a running loop (ArmLoop::plans(); what arm_node publishes). */
 std::string plansJson(const std::vector<PlanRecord>& plans, const cv::sec::Ontology& ontology);
+/** @brief The SEC the loop believes so far as YAML text: `keyframes`, one per SEM (the initial scene, then the one
+perceived after every observed step), each `{after_step, action, status, objects: [names], sem: [rows]}` with the
+SEM rows as the thesis prints them ("0 N T T"). What arm_node publishes on `sec`. */
+std::string eventChainYaml(const std::vector<PlanRecord>& plans, const std::vector<CycleRecord>& cycles);
 /** @brief Per executed step: action, commands, results, collision, status, looks, object names, predicted and perceived
 SEM rows, faults, timings (ms). */
 std::string stepsJson(const SimulationResult& run);

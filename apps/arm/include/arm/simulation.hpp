@@ -44,6 +44,7 @@ struct SimulationResult {
     int faultsFired = 0;                     //!< faults that happened (a drop needs a carried object: none in
                                              //!< the pour and cut macros)
     double startMs = 0;                      //!< first perception + planning
+    std::vector<double> frameCycleMs;        //!< ArmLoop::frameCycleMs(): per frame perception + plan / monitor
     std::vector<std::string> events;         //!< the event log, one line per event
     std::vector<Keyframe> keyframes;         //!< see SimulationOptions::keyframes
 };

@@ -8,7 +8,23 @@ namespace rv {
 namespace ros_bridge {
 
 namespace {
-sensor_msgs::PointField floatField(const char* name, uint32_t offset) {
+uint32_t datatypeSize(uint8_t datatype) {
+    switch (datatype) {
+        case sensor_msgs::PointField::INT8:
+        case sensor_msgs::PointField::UINT8:
+            return 1;
+        case sensor_msgs::PointField::INT16:
+        case sensor_msgs::PointField::UINT16:
+            return 2;
+        case sensor_msgs::PointField::FLOAT64:
+            return 8;
+        default:
+            return 4;
+    }
+}
+}  // namespace
+
+sensor_msgs::PointField floatPointField(const char* name, uint32_t offset) {
     sensor_msgs::PointField f;
     f.name = name;
     f.offset = offset;
@@ -17,28 +33,42 @@ sensor_msgs::PointField floatField(const char* name, uint32_t offset) {
     return f;
 }
 
-uint32_t floatFieldOffset(const sensor_msgs::PointCloud2& msg, const char* name) {
+const sensor_msgs::PointField* findPointField(const sensor_msgs::PointCloud2& msg, const char* name) {
     for (const sensor_msgs::PointField& f : msg.fields) {
         if (f.name != name) continue;
-        if (f.datatype != sensor_msgs::PointField::FLOAT32)
-            CV_Error(cv::Error::StsBadArg,
-                     cv::format("point cloud message: field %s has datatype %d, not FLOAT32", name, f.datatype));
-        if (f.offset + sizeof(float) > msg.point_step)
+        if ((uint64_t)f.offset + datatypeSize(f.datatype) > msg.point_step)
             CV_Error(cv::Error::StsBadArg,
                      cv::format("point cloud message: field %s at offset %u does not fit point_step %u", name, f.offset,
                                 msg.point_step));
-        return f.offset;
+        return &f;
     }
-    CV_Error(cv::Error::StsBadArg, cv::format("point cloud message: no field %s", name));
+    return nullptr;
 }
-}  // namespace
+
+uint32_t floatFieldOffset(const sensor_msgs::PointCloud2& msg, const char* name) {
+    const sensor_msgs::PointField* f = findPointField(msg, name);
+    if (!f) CV_Error(cv::Error::StsBadArg, cv::format("point cloud message: no field %s", name));
+    if (f->datatype != sensor_msgs::PointField::FLOAT32)
+        CV_Error(cv::Error::StsBadArg,
+                 cv::format("point cloud message: field %s has datatype %d, not FLOAT32", name, f->datatype));
+    return f->offset;
+}
+
+void checkPointCloudLayout(const sensor_msgs::PointCloud2& msg) {
+    if (msg.is_bigendian) CV_Error(cv::Error::StsBadArg, "point cloud message: big-endian data is not supported");
+    if ((uint64_t)msg.row_step * msg.height != msg.data.size() || (uint64_t)msg.point_step * msg.width > msg.row_step)
+        CV_Error(cv::Error::StsBadArg,
+                 cv::format("point cloud message: %zu data bytes do not match %u rows of %u bytes "
+                            "(%u points of %u bytes)",
+                            msg.data.size(), msg.height, msg.row_step, msg.width, msg.point_step));
+}
 
 sensor_msgs::PointCloud2 toPointCloud2Msg(const std::vector<cv::Point3f>& points, const ros::Time& stamp,
                                           const std::string& frameId) {
     sensor_msgs::PointCloud2 msg;
     msg.header.stamp = stamp;
     msg.header.frame_id = frameId;
-    msg.fields = {floatField("x", 0), floatField("y", 4), floatField("z", 8)};
+    msg.fields = {floatPointField("x", 0), floatPointField("y", 4), floatPointField("z", 8)};
     msg.point_step = 3 * sizeof(float);
     msg.is_bigendian = false;
     msg.is_dense = true;
@@ -60,11 +90,7 @@ sensor_msgs::PointCloud2 toPointCloud2Msg(const std::vector<cv::Point3f>& points
 std::vector<cv::Point3f> fromPointCloud2Msg(const sensor_msgs::PointCloud2& msg) {
     if (msg.is_bigendian) CV_Error(cv::Error::StsBadArg, "point cloud message: big-endian data is not supported");
     const uint32_t ox = floatFieldOffset(msg, "x"), oy = floatFieldOffset(msg, "y"), oz = floatFieldOffset(msg, "z");
-    if ((uint64_t)msg.row_step * msg.height != msg.data.size() || (uint64_t)msg.point_step * msg.width > msg.row_step)
-        CV_Error(cv::Error::StsBadArg,
-                 cv::format("point cloud message: %zu data bytes do not match %u rows of %u bytes "
-                            "(%u points of %u bytes)",
-                            msg.data.size(), msg.height, msg.row_step, msg.width, msg.point_step));
+    checkPointCloudLayout(msg);
     std::vector<cv::Point3f> points;
     points.reserve((size_t)msg.width * msg.height);
     for (uint32_t r = 0; r < msg.height; ++r)

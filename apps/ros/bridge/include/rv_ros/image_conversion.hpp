@@ -18,6 +18,17 @@ the field and value for: an encoding other than "mono8", a zero or oversized wid
 the width, or a data size that is not step * height. Nodes log it as a warning and drop the frame. */
 cv::Mat fromImageMsg(const sensor_msgs::Image& msg);
 
+/** @brief A sensor_msgs/Image of @p image with @p encoding, which must be the encoding of its type ("mono8"
+CV_8UC1, "bgr8" CV_8UC3, "16UC1" CV_16UC1, "32FC1" CV_32FC1); rows packed, little-endian. Throws StsBadArg for an
+empty image and StsUnsupportedFormat for a type that is not the encoding's (or an encoding not in that list). */
+sensor_msgs::Image toImageMsgAs(const cv::Mat& image, const std::string& encoding, const ros::Time& stamp,
+                                const std::string& frameId);
+
+/** @brief The pixels of @p msg as a cv::Mat of @p type (a copy), checking the geometry only (the caller checks the
+encoding): StsBadArg naming the field and value for a zero or oversized width/height, a step smaller than a row,
+a data size that is not step * height, or big-endian multi-byte pixels. */
+cv::Mat imagePixels(const sensor_msgs::Image& msg, int type);
+
 }  // namespace ros_bridge
 }  // namespace rv
 
