@@ -2,6 +2,7 @@
 // Unit tests of the arm part of the bridge (no ROS master needed): RGB-D frames <-> PointCloud2 / images /
 // CameraInfo, RgbdSync, the arm's JSON commands and results, command targets, markers, the camera transform.
 #include "rv_ros/arm_messages.hpp"
+#include "rv_ros/cloud_conversion.hpp"
 #include "rv_ros/image_conversion.hpp"
 #include "rv_ros/rgbd_conversion.hpp"
 #include "rv_ros/rgbd_sync.hpp"
