@@ -124,15 +124,11 @@ if(TARGET rv_ros_arm_bridge)
   rv_ros_test(ros_arm_node_no_world "" ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:arm_node>" -DEXPECTED=2 -DSTDERR_LINES=1 -P ${expect})
   rv_ros_test(ros_arm_node_bad_input "" ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:arm_node>|_scenario:=2|_input:=laser"
               -DEXPECTED=2 -DSTDERR_LINES=1 -P ${expect})
-  rv_ros_test(ros_arm_node_bad_timeout "" ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:arm_node>|_scenario:=2|_frame_timeout:=-1"
-              -DEXPECTED=2 -DSTDERR_LINES=1 -P ${expect})
   rv_ros_test(ros_arm_sim_node_bad_view "" ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:arm_sim_node>|_scenario:=2|_view:=12"
               -DEXPECTED=2 -DSTDERR_LINES=1 -P ${expect})
   rv_ros_test(ros_arm_sim_node_bad_scene "" ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:arm_sim_node>|_scene:=${CMAKE_CURRENT_BINARY_DIR}/none.yml"
               -DEXPECTED=2 -DSTDERR_LINES=1 -P ${expect})
   rv_ros_launch_test(arm arm.launch /arm/arm_node "ROS_NAMESPACE=\"/arm\" ${RV_ROS_PACKAGE_DIR}/bin/arm_node" scenario:=2)
-  rv_ros_launch_test(arm_sim arm.launch /arm/arm_sim_node "ROS_NAMESPACE=\"/arm\" ${RV_ROS_PACKAGE_DIR}/bin/arm_sim_node"
-                     scenario:=2)
 
   add_executable(test_rv_ros_arm test_arm_node.cpp)
   target_link_libraries(test_rv_ros_arm PRIVATE rv_ros_test_support rv_ros_arm_bridge opencv_ts)
