@@ -138,6 +138,11 @@ void ArmLoop::feedFrame(const cv::secperc::RgbdFrame& frame, const cv::secperc::
     CV_Assert(state_ == NEED_FRAME);
     cv::secperc::checkOrganizedFrame(frame, "ArmLoop::feed: frame");
     viewpoint_ = view.position;
+    if (retryStep_) {
+        retryStep_ = false;
+        lookBeforeStep(frame, view);
+        return;
+    }
     cv::sec::Scene predicted;
     if (started_) {
         const cv::sec::PlanStep& step = monitor_->nextStep();
@@ -174,6 +179,20 @@ void ArmLoop::feedFrame(const cv::secperc::RgbdFrame& frame, const cv::secperc::
         return;
     }
     observe();
+}
+
+void ArmLoop::lookBeforeStep(const cv::secperc::RgbdFrame& frame, const cv::secperc::RenderView& view) {
+    const cv::sec::Scene& now = monitor_->scene();  // nothing was executed: the believed scene is expected
+    std::vector<std::string> names;
+    for (const cv::sec::Object& o : now.objects) names.push_back(o.name);
+    const int64 t = cv::getTickCount();
+    try {
+        seen_ = perceiver_.perceive(frame, view, names, &now);
+    } catch (const cv::Exception& e) {  // an unusable frame: the primitives are planned from the previous one
+        lastLookError_ = e.err;
+    }
+    pendingPerceptionMs_ += msSince(t);
+    prepareStep();
 }
 
 void ArmLoop::start(const cv::sec::Scene& scene) {
@@ -231,7 +250,16 @@ void ArmLoop::prepareStep() {
     current_.reasoningMs = commands_.reasoningMs;
     current_.approachHalfAngleDeg = commands_.freeHalfAngleDeg;
     for (const PrimitiveCommand& c : commands_.commands) current_.commands.push_back(formatCommand(c));
-    if (!commands_.ok) {  // nothing to execute: look again (the next perception may differ), counted as a failure
+    if (!commands_.ok && stepRetries_ < params_.relooks) {
+        // nothing to execute from this frame (the noise of one frame can close every approach cone of a thin tool
+        // in its holder): a fresh look at the unchanged scene first, as an unexpected observation is looked at again
+        ++stepRetries_;
+        retryStep_ = true;
+        state_ = NEED_FRAME;
+        return;
+    }
+    stepRetries_ = 0;
+    if (!commands_.ok) {  // still nothing to execute: look again after counting it as a failed step
         current_.noCommands = commands_.reason;
         lastExecutionFailed_ = true;
         lastFailure_ = commands_.reason;

@@ -27,7 +27,8 @@ struct LoopParams {
     cv::sec::PlannerOptions planner;                                   //!< the SEC planner
     int maxFailures = 3;         //!< steps in a row that do not end as predicted before giving up
     int maxSteps = 15;           //!< executed steps at most
-    int relooks = 2;             //!< extra frames taken before an unexpected observation is believed
+    int relooks = 2;             //!< extra frames taken before an unexpected observation is believed, and before
+                                 //!< a step for which a frame gave no primitives (no free approach) counts as failed
     double learnedConeDeg = 30;  //!< an approach that collided is forbidden for that object within this angle
     double frameTimeout = 2.0;   //!< seconds without an RGB-D frame while one is needed: the sensor is lost, stop
 };
@@ -128,6 +129,7 @@ public:
 
 private:
     void feedFrame(const cv::secperc::RgbdFrame& frame, const cv::secperc::RenderView& view);
+    void lookBeforeStep(const cv::secperc::RgbdFrame& frame, const cv::secperc::RenderView& view);
     void start(const cv::sec::Scene& scene);
     void observe();
     void prepareStep();
@@ -151,6 +153,8 @@ private:
     std::map<std::string, std::vector<cv::secperc::DirectionCone>> learned_;
     int failures_ = 0;
     int pendingLooks_ = 0;
+    int stepRetries_ = 0;     // fresh looks taken because a frame gave no primitives for the next step
+    bool retryStep_ = false;  // the next frame is such a look
     double pendingPerceptionMs_ = 0;
     double startMs_ = 0;
     double executorMsInFeed_ = 0;
