@@ -119,7 +119,9 @@ endif()
 if(TARGET rv_ros_arm_bridge)
   add_executable(test_rv_ros_arm_bridge test_main.cpp test_arm_bridge.cpp)
   target_link_libraries(test_rv_ros_arm_bridge PRIVATE rv_ros_arm_bridge opencv_ts)
-  gtest_discover_tests(test_rv_ros_arm_bridge DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "ros;accuracy")
+  # one entry for the 11 cases (0.01 s of work): per-case entries cost a process start each, about 1.2 s at load 10
+  add_test(NAME ros_arm_bridge_unit COMMAND test_rv_ros_arm_bridge)
+  set_tests_properties(ros_arm_bridge_unit PROPERTIES LABELS "ros;accuracy")
 
   rv_ros_test(ros_arm_node_no_world "" ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:arm_node>" -DEXPECTED=2 -DSTDERR_LINES=1 -P ${expect})
   rv_ros_test(ros_arm_node_bad_input "" ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:arm_node>|_scenario:=2|_input:=laser"
