@@ -132,6 +132,25 @@ TEST(Arm_Loop, sensor_lost_clears_the_commands_and_rejects_a_bad_duration) {
     EXPECT_TRUE(loop.commands().commands.empty());
 }
 
+TEST(Arm_Loop, a_step_without_primitives_takes_fresh_looks_before_it_counts_as_failed) {
+    // secperc's 3 cm hidden depth makes the knife in its holder solid into the holder in most frames: then no
+    // approach is free and the cut has no primitives (seeded: the same frames every run)
+    Fixture f;
+    LoopParams params;
+    params.executor.reasoningParams.hiddenDepth = 0.03;
+    SimulationOptions options;
+    options.keyframes = false;
+    const SimulationResult r =
+        runSimulation(scenarioTask(4, RV_ARM_DATA_DIR), f.ontology, f.rules, params, FaultPlan(), options);
+    int withoutPrimitives = 0, executed = 0;
+    for (const CycleRecord& c : r.cycles) (c.noCommands.empty() ? executed : withoutPrimitives)++;
+    ASSERT_GE(withoutPrimitives, 1) << describe(r);
+    // frames: the first; one observing each executed step; for a step counted without primitives `relooks` fresh
+    // looks after the frame that gave none, then the look that observes it (counted as failed, no change). Without
+    // the fresh looks it would be one frame per such step.
+    EXPECT_LE(1 + executed + withoutPrimitives * (params.relooks + 1), r.frames) << describe(r);
+}
+
 TEST(Arm_Loop, repeated_collisions_stop_the_loop) {
     // the naive approach from the robot's side grasps the knife through its holder, every time
     Fixture f;
