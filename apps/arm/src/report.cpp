@@ -48,16 +48,45 @@ double median(std::vector<double> v) {
 }  // namespace
 
 std::string plansJson(const SimulationResult& run, const cv::sec::Ontology& ontology) {
+    return plansJson(run.plans, ontology);
+}
+
+std::string plansJson(const std::vector<PlanRecord>& plans, const cv::sec::Ontology& ontology) {
     rv::JsonWriter j;
-    const bool found = !run.plans.empty() && !run.plans[0].plan.steps.empty();
+    const bool found = !plans.empty() && !plans[0].plan.steps.empty();
     j.beginObject().key("status").value(found ? "ok" : "no_plan").key("plans").beginArray();
-    for (const PlanRecord& p : run.plans) {
+    for (const PlanRecord& p : plans) {
         j.beginObject().key("after_step").value(p.afterStep).key("why").value(p.why);
         writePlanSteps(j, p.scene, ontology, p.plan);
         j.key("actions").value(p.plan.steps.size()).key("relation_changes").value(p.plan.relationChanges).endObject();
     }
     j.endArray().endObject();
     return j.str() + "\n";
+}
+
+namespace {
+void writeKeyframe(cv::FileStorage& fs, int afterStep, const std::string& action, const std::string& status,
+                   const std::vector<std::string>& names, const std::vector<std::string>& rows) {
+    fs << "{"
+       << "after_step" << afterStep << "action" << action << "status" << status;
+    fs << "objects" << names << "sem" << rows << "}";
+}
+}  // namespace
+
+std::string eventChainYaml(const std::vector<PlanRecord>& plans, const std::vector<CycleRecord>& cycles) {
+    cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
+    fs << "keyframes"
+       << "[";
+    if (!plans.empty()) {
+        const cv::sec::Scene& first = plans.front().scene;
+        std::vector<std::string> names;
+        for (const cv::sec::Object& o : first.objects) names.push_back(o.name);
+        writeKeyframe(fs, 0, "", "initial", names, first.sem.rows());
+    }
+    for (const CycleRecord& c : cycles)
+        if (!c.perceived.empty()) writeKeyframe(fs, c.step, c.action, c.status, c.names, c.perceived);
+    fs << "]";
+    return fs.releaseAndGetString();
 }
 
 std::string stepsJson(const SimulationResult& run) {

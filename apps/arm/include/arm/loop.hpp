@@ -27,8 +27,10 @@ struct LoopParams {
     cv::sec::PlannerOptions planner;                                   //!< the SEC planner
     int maxFailures = 3;         //!< steps in a row that do not end as predicted before giving up
     int maxSteps = 15;           //!< executed steps at most
-    int relooks = 2;             //!< extra frames taken before an unexpected observation is believed
+    int relooks = 2;             //!< extra frames taken before an unexpected observation is believed, and before
+                                 //!< a step for which a frame gave no primitives (no free approach) counts as failed
     double learnedConeDeg = 30;  //!< an approach that collided is forbidden for that object within this angle
+    double frameTimeout = 2.0;   //!< seconds without an RGB-D frame while one is needed: the sensor is lost, stop
 };
 
 /** @brief One executed (or attempted) step. */
@@ -42,7 +44,7 @@ struct CycleRecord {
     std::vector<std::string> predicted;  //!< SEM rows the ontology predicts after the step
     std::vector<std::string> perceived;  //!< SEM rows perceived after the step (the last look)
     std::vector<std::string> names;      //!< object names of those rows
-    std::string status;                  //!< "as_predicted", "replanned", "failed", "done"
+    std::string status;                  //!< "as_predicted", "replanned", "failed", "done", "stopped" (no frame came)
     int looks = 0;                       //!< frames taken to observe the step
     double perceptionMs = 0;             //!< perception of those frames
     double monitorMs = 0;                //!< monitor compare + replanning
@@ -91,11 +93,18 @@ public:
     /** @brief Reports the executed primitives (state EXECUTE): their results in order (a failed one ends the step). */
     void executed(const std::vector<PrimitiveResult>& results);
 
+    /** @brief The sensor delivered no frame for @p seconds while the loop needed one (state NEED_FRAME or
+    EXECUTE): the defined stop of a disconnected sensor, FAILED with reason "no RGB-D frame for <seconds> s"
+    and no further commands. CV_Error(StsBadArg) for a negative or non-finite @p seconds. */
+    void sensorLost(double seconds);
+
     /** @brief Notes a fault that fired during the current step (kept in its CycleRecord). */
     void noteFault(const std::string& what);
 
     /** @brief Why the loop FAILED ("ask the human: ..."); empty otherwise. */
     const std::string& reason() const { return reason_; }
+    /** @brief The step being executed or observed (its number, action and commands; results once executed). */
+    const CycleRecord& current() const { return current_; }
     /** @brief Executed steps so far. */
     const std::vector<CycleRecord>& cycles() const { return cycles_; }
     /** @brief The initial plan and every replan. */
@@ -109,12 +118,18 @@ public:
     }
     /** @brief The SEC-level goals (one, or the symbolic layer's expansion). */
     const std::vector<cv::sec::Goal>& goals() const { return goals_; }
+    /** @brief Per fed frame, one iteration of Fig. 3.11: the wall time of feed() without the primitives of the next
+    step (executor and geometric reasoning, CycleRecord::executorMs): the perception of that frame plus the first
+    plan, or the monitor's comparison and replanning (ms). */
+    const std::vector<double>& frameCycleMs() const { return frameCycleMs_; }
     /** @brief Milliseconds of the initial perception + planning. */
     double startMs() const { return startMs_; }
     /** @brief The ontology. */
     const cv::sec::Ontology& ontology() const { return ontology_; }
 
 private:
+    void feedFrame(const cv::secperc::RgbdFrame& frame, const cv::secperc::RenderView& view);
+    void lookBeforeStep(const cv::secperc::RgbdFrame& frame, const cv::secperc::RenderView& view);
     void start(const cv::sec::Scene& scene);
     void observe();
     void prepareStep();
@@ -138,8 +153,12 @@ private:
     std::map<std::string, std::vector<cv::secperc::DirectionCone>> learned_;
     int failures_ = 0;
     int pendingLooks_ = 0;
+    int stepRetries_ = 0;     // fresh looks taken because a frame gave no primitives for the next step
+    bool retryStep_ = false;  // the next frame is such a look
     double pendingPerceptionMs_ = 0;
     double startMs_ = 0;
+    double executorMsInFeed_ = 0;
+    std::vector<double> frameCycleMs_;
     cv::Vec3d viewpoint_;
     Perception seen_;
     StepCommands commands_;
