@@ -20,8 +20,13 @@ struct Segment {
     SegmentObservation observation;
     float minHeight = std::numeric_limits<float>::infinity();
     float minHeightDepth = 0;
-    std::unique_ptr<detail::NearestNeighbours> tree;
     std::unique_ptr<detail::Bounds> bounds;
+};
+
+/** Two seen objects whose closest pair is needed this frame. */
+struct PairQuery {
+    int segA, segB;
+    detail::ClosestPair closest;
 };
 
 /** Moves the points of every hand segment into the first one; returns its index or -1. */
@@ -42,6 +47,24 @@ int mergeHand(std::vector<Segment>& segs, const std::vector<bool>& isHand) {
         segs[i].points.clear();
     }
     return first;
+}
+
+/** Largest distance at which a pair with these bounds can be touching: the release threshold at the near or
+    far end of their common depth range (the threshold is convex in depth, so its maximum is at an end). */
+double touchingReach(const detail::Bounds& a, const detail::Bounds& b, const TouchingParams& p) {
+    double zlo = std::min(a.lo[2], b.lo[2]), zhi = std::max(a.hi[2], b.hi[2]);
+    return p.releaseFactor * std::max(touchingThreshold(zlo, p), touchingThreshold(zhi, p));
+}
+
+/** Closest pairs of all queries, in parallel (each query only reads its two segments). */
+void closestPairs(std::vector<PairQuery>& queries, const std::vector<Segment>& segs, const TouchingParams& p) {
+    cv::parallel_for_(cv::Range(0, (int)queries.size()), [&](const cv::Range& r) {
+        for (int q = r.start; q < r.end; ++q) {
+            const Segment &a = segs[queries[q].segA], &b = segs[queries[q].segB];
+            queries[q].closest =
+                detail::closestWithin(a.points, *a.bounds, b.points, *b.bounds, touchingReach(*a.bounds, *b.bounds, p));
+        }
+    });
 }
 
 double elapsedMs(int64 since) { return (cv::getTickCount() - since) * 1000.0 / cv::getTickFrequency(); }
@@ -68,13 +91,8 @@ FrameResult SecPerception::process(const RgbdFrame& frame) {
 
     int64 t = cv::getTickCount();
     SupportPlane plane = fitSupportPlane(frame.points, params_.plane);
-    cv::Mat exclude = plane.mask.clone();
-    for (int v = 0; v < exclude.rows; ++v)
-        for (int u = 0; u < exclude.cols; ++u) {
-            float h = plane.height.at<float>(v, u);
-            if (!(h > 0) || h > params_.maxHeight)
-                exclude.at<uchar>(v, u) = 255;  // below the support or far above it: not an object
-        }
+    // below the support (or invalid) or far above it: not an object (NaN compares false)
+    cv::Mat exclude = plane.mask | ~(plane.height > 0) | (plane.height > params_.maxHeight);
     result.timing.plane = elapsedMs(t);
 
     t = cv::getTickCount();
@@ -86,20 +104,25 @@ FrameResult SecPerception::process(const RgbdFrame& frame) {
     double labelMax = 0;
     cv::minMaxLoc(result.segments, nullptr, &labelMax);
     std::vector<Segment> segs((size_t)labelMax);
-    for (int v = 0; v < frame.points.rows; ++v)
+    for (int v = 0; v < frame.points.rows; ++v) {
+        const int* labels = result.segments.ptr<int>(v);
+        const cv::Vec3f* points = frame.points.ptr<cv::Vec3f>(v);
+        const cv::Vec3b* colours = frame.colour.ptr<cv::Vec3b>(v);
+        const float* heights = plane.height.ptr<float>(v);
         for (int u = 0; u < frame.points.cols; ++u) {
-            int l = result.segments.at<int>(v, u);
+            int l = labels[u];
             if (l <= 0) continue;
             Segment& s = segs[l - 1];
-            const cv::Vec3f& p = frame.points.at<cv::Vec3f>(v, u);
+            const cv::Vec3f& p = points[u];
             s.points.push_back(p);
-            s.colourSum += cv::Vec3d(frame.colour.at<cv::Vec3b>(v, u));
-            float h = plane.height.at<float>(v, u) - (float)sensorBand(p[2], params_.plane.inlierSigmas);
+            s.colourSum += cv::Vec3d(colours[u]);
+            float h = heights[u] - (float)sensorBand(p[2], params_.plane.inlierSigmas);
             if (h < s.minHeight) {
                 s.minHeight = h;
                 s.minHeightDepth = p[2];
             }
         }
+    }
     // every segment of the hand's chromaticity is the hand (LCCP may cut it at the shading terminator)
     cv::Vec3f handChroma = chromaOf(cv::Vec3d(params_.handColour));
     std::vector<bool> isHand(segs.size(), false);
@@ -161,12 +184,18 @@ FrameResult SecPerception::process(const RgbdFrame& frame) {
     std::vector<int> bornAt(n, 0);
     for (const auto& m : objectOfTrack_) bornAt[m.second] = std::max(0, tracker_.firstFrame(m.first));
     if (hand_ >= 0) bornAt[hand_] = handBorn_;
-    auto buildTree = [&](Segment& s) {
-        if (!s.tree) {
-            s.tree.reset(new detail::NearestNeighbours(s.points));
-            s.bounds.reset(new detail::Bounds(s.points));
-        }
-    };
+    // closest pairs of the object pairs seen this frame, computed in parallel, then fed to the filters in order
+    std::vector<PairQuery> queries;
+    std::vector<int> queryOf(n * n, -1);
+    for (int i = 1; i < n; ++i)
+        for (int j = i + 1; j < n; ++j)
+            if (segOfObject[i] >= 0 && segOfObject[j] >= 0 && present(i) && present(j)) {
+                for (int s : {segOfObject[i], segOfObject[j]})
+                    if (!segs[s].bounds) segs[s].bounds.reset(new detail::Bounds(segs[s].points));
+                queryOf[i * n + j] = (int)queries.size();
+                queries.push_back({segOfObject[i], segOfObject[j], detail::ClosestPair()});
+            }
+    closestPairs(queries, segs, params_.touching);
     for (int i = 0; i < n; ++i)
         for (int j = i + 1; j < n; ++j) {
             auto key = std::make_pair(i, j);
@@ -179,19 +208,10 @@ FrameResult SecPerception::process(const RgbdFrame& frame) {
             } else if (i == 0 && segOfObject[j] >= 0) {
                 const Segment& s = segs[segOfObject[j]];
                 f.observe(frame_, std::max(0.f, s.minHeight), s.minHeightDepth);
-            } else if (segOfObject[i] >= 0 && segOfObject[j] >= 0) {
-                Segment& a = segs[segOfObject[i]];
-                Segment& b = segs[segOfObject[j]];
-                Segment& small = a.points.size() <= b.points.size() ? a : b;
-                Segment& large = a.points.size() <= b.points.size() ? b : a;
-                buildTree(large);
-                double limit = 2 * params_.touching.releaseFactor * touchingThreshold(3.5, params_.touching);
-                double depth = small.observation.centroid[2];
-                double d = large.bounds->gap(detail::Bounds(small.points)) > limit
-                               ? std::numeric_limits<double>::infinity()
-                               : detail::closestDistance(small.points, *large.tree, large.points, *large.bounds, limit,
-                                                         params_.touching.maxQueryPoints, &depth);
-                f.observe(frame_, d, depth);
+            } else if (queryOf[i * n + j] >= 0) {
+                const detail::ClosestPair& c = queries[queryOf[i * n + j]].closest;
+                // farther than the reach: not touching at any depth of the pair, the depth does not matter
+                f.observe(frame_, c.distance, std::isfinite(c.distance) ? c.depth : 1.0);
             } else {
                 continue;  // present but not seen this frame (occluded, lost for a moment): keep the relation
             }
@@ -201,11 +221,10 @@ FrameResult SecPerception::process(const RgbdFrame& frame) {
     result.sem = builder_.current();
     result.objects = cv::Mat::zeros(frame.points.size(), CV_32SC1);
     result.objects.setTo(1, plane.mask);
-    for (int v = 0; v < frame.points.rows; ++v)
-        for (int u = 0; u < frame.points.cols; ++u) {
-            int l = result.segments.at<int>(v, u);
-            if (l > 0 && objectOfSeg[l - 1] >= 0) result.objects.at<int>(v, u) = objectOfSeg[l - 1] + 1;
-        }
+    const int* segLabels = result.segments.ptr<int>();
+    int* objects = result.objects.ptr<int>();
+    for (size_t i = 0; i < frame.points.total(); ++i)
+        if (segLabels[i] > 0 && objectOfSeg[segLabels[i] - 1] >= 0) objects[i] = objectOfSeg[segLabels[i] - 1] + 1;
     result.timing.relations = elapsedMs(t);
     result.timing.total = elapsedMs(start);
     ++frame_;

@@ -1,9 +1,9 @@
-// Closest distance of a point set to another held in a k-d tree (shared by segmentDistance() and the
-// per-frame pipeline, which builds each segment's tree once per frame).
+// Closest pair of two point sets, exact up to a margin, on a uniform cell grid (shared by segmentDistance()
+// and the per-frame pipeline, which only needs distances up to the touching release threshold).
 #ifndef OPENCV_SECPERC_SEGMENT_DISTANCE_HPP
 #define OPENCV_SECPERC_SEGMENT_DISTANCE_HPP
 
-#include "pcl_backend.hpp"
+#include "precomp.hpp"
 
 namespace cv {
 namespace secperc {
@@ -19,10 +19,17 @@ struct Bounds {
     float gap(const Bounds& o) const;
 };
 
-/** Smallest distance from the points of @p a to the set in @p treeB (bounds @p boxB): the points of a
-    within @p margin of boxB are queried (every k-th if more than maxQuery). @p depth: z of the closest pair. */
-double closestDistance(const std::vector<cv::Vec3f>& a, const NearestNeighbours& treeB, const std::vector<cv::Vec3f>& b,
-                       const Bounds& boxB, double margin, int maxQuery, double* depth);
+/** The closest pair found by closestWithin(). */
+struct ClosestPair {
+    double distance = std::numeric_limits<double>::infinity();  //!< infinity: farther apart than the margin
+    double depth = 0;                                           //!< mean z of the two points of the pair
+};
+
+/** The exact closest pair of @p a (bounds @p boxA) and @p b (bounds @p boxB) if it is at most @p margin
+    apart, else distance = infinity. Only the points within margin of the other set's box are looked at; they
+    are bucketed in cells of at least margin, so each query visits its 27 neighbouring cells. */
+ClosestPair closestWithin(const std::vector<cv::Vec3f>& a, const Bounds& boxA, const std::vector<cv::Vec3f>& b,
+                          const Bounds& boxB, double margin);
 
 }  // namespace detail
 }  // namespace secperc

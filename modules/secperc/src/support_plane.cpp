@@ -1,5 +1,6 @@
 // The support plane of an organized cloud: RANSAC on a subsample, then a per-pixel depth band.
 #include "pcl_backend.hpp"
+#include <atomic>
 
 namespace cv {
 namespace secperc {
@@ -20,10 +21,13 @@ void checkOrganizedPoints(const cv::Mat& points, const std::string& what) {
     if (points.rows < 2)
         CV_Error(cv::Error::StsBadArg, what + " is unorganized (" + std::to_string(points.cols) + "x" +
                                            std::to_string(points.rows) + "); an organized cloud is needed");
-    cv::Mat z;
-    cv::extractChannel(points, z, 2);
-    if (cv::countNonZero(z == z) == 0)  // NaN != NaN
-        CV_Error(cv::Error::StsBadArg, what + " has no valid (non-NaN) point");
+    // one scan that stops at the first valid point (usually in the first rows), not a full-frame copy
+    for (int v = 0; v < points.rows; ++v) {
+        const cv::Vec3f* p = points.ptr<cv::Vec3f>(v);
+        for (int u = 0; u < points.cols; ++u)
+            if (std::isfinite(p[u][2])) return;
+    }
+    CV_Error(cv::Error::StsBadArg, what + " has no valid (non-NaN) point");
 }
 
 }  // namespace detail
@@ -32,35 +36,39 @@ SupportPlane fitSupportPlane(const cv::Mat& points, const SupportPlaneParams& pa
     detail::checkOrganizedPoints(points, "fitSupportPlane: points");
     CV_CheckGE(params.subsample, 1, "fitSupportPlane: params.subsample");
     std::vector<cv::Vec3f> sample;
-    int valid = 0;
-    for (int v = 0; v < points.rows; ++v)
-        for (int u = 0; u < points.cols; ++u) {
-            const cv::Vec3f& p = points.at<cv::Vec3f>(v, u);
-            if (!std::isfinite(p[2])) continue;
-            ++valid;
-            if (v % params.subsample == 0 && u % params.subsample == 0) sample.push_back(p);
-        }
+    for (int v = 0; v < points.rows; v += params.subsample) {
+        const cv::Vec3f* p = points.ptr<cv::Vec3f>(v);
+        for (int u = 0; u < points.cols; u += params.subsample)
+            if (std::isfinite(p[u][2])) sample.push_back(p[u]);
+    }
     if (sample.size() < 3) CV_Error(cv::Error::StsBadArg, "fitSupportPlane: points has fewer than 3 valid samples");
     int ransacInliers = 0;
     SupportPlane plane;
     plane.coefficients = detail::ransacPlane(sample, params.ransacThreshold, params.maxIterations, ransacInliers);
     plane.mask = cv::Mat::zeros(points.size(), CV_8UC1);
     plane.height.create(points.size(), CV_32FC1);
+    std::atomic<int> valid(0), inliers(0);
     cv::parallel_for_(cv::Range(0, points.rows), [&](const cv::Range& rows) {
+        int rangeValid = 0, rangeInliers = 0;
         for (int v = rows.start; v < rows.end; ++v) {
             const cv::Vec3f* p = points.ptr<cv::Vec3f>(v);
             float* h = plane.height.ptr<float>(v);
             uchar* m = plane.mask.ptr<uchar>(v);
             for (int u = 0; u < points.cols; ++u) {
-                h[u] = std::isfinite(p[u][2]) ? (float)plane.heightOf(p[u]) : std::numeric_limits<float>::quiet_NaN();
-                m[u] = std::isfinite(h[u]) && std::abs(h[u]) <= sensorBand(p[u][2], params.inlierSigmas) ? 255 : 0;
+                bool finite = std::isfinite(p[u][2]);
+                h[u] = finite ? (float)plane.heightOf(p[u]) : std::numeric_limits<float>::quiet_NaN();
+                m[u] = finite && std::abs(h[u]) <= sensorBand(p[u][2], params.inlierSigmas) ? 255 : 0;
+                rangeValid += finite;
+                rangeInliers += m[u] != 0;
             }
         }
+        valid += rangeValid;
+        inliers += rangeInliers;
     });
-    plane.inliers = cv::countNonZero(plane.mask);
+    plane.inliers = inliers;
     if (plane.inliers < params.minInlierFraction * valid)
         CV_Error(cv::Error::StsBadArg, "fitSupportPlane: no support plane in points (" + std::to_string(plane.inliers) +
-                                           " of " + std::to_string(valid) + " valid points on the best plane)");
+                                           " of " + std::to_string(valid.load()) + " valid points on the best plane)");
     return plane;
 }
 

@@ -52,6 +52,34 @@ TEST(Secperc_Relations, segment_distance_of_two_point_grids) {
     EXPECT_NE(secpercErrorOf([&] { segmentDistance({}, b); }).find("a is empty"), std::string::npos);
 }
 
+/** Plain reference: the smallest distance over all point pairs. */
+double bruteForceDistance(const std::vector<cv::Vec3f>& a, const std::vector<cv::Vec3f>& b) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const cv::Vec3f& p : a)
+        for (const cv::Vec3f& q : b) best = std::min(best, (double)cv::norm(p - q));
+    return best;
+}
+
+TEST(Secperc_Relations, segment_distance_equals_the_brute_force_minimum) {
+    cv::RNG rng(12);
+    for (int trial = 0; trial < 40; ++trial) {
+        SCOPED_TRACE(trial);
+        // two noisy blobs of random size, from overlapping to 1 m apart, some of them elongated
+        std::vector<cv::Vec3f> a, b;
+        cv::Vec3f offset(rng.uniform(-0.5f, 0.5f), rng.uniform(-0.1f, 0.1f), rng.uniform(0.f, 0.6f));
+        float stretch = trial % 4 == 0 ? 0.4f : 0.03f;
+        for (int i = 0; i < rng.uniform(1, 400); ++i)
+            a.push_back(
+                cv::Vec3f(rng.uniform(-stretch, stretch), rng.uniform(-0.03f, 0.03f), 1.f + rng.uniform(0.f, 0.05f)));
+        for (int i = 0; i < rng.uniform(1, 400); ++i)
+            b.push_back(offset + cv::Vec3f(rng.uniform(-0.03f, 0.03f), rng.uniform(-stretch, stretch), 1.f));
+        double depth = 0;
+        EXPECT_NEAR(segmentDistance(a, b, &depth), bruteForceDistance(a, b), 1e-6);
+        EXPECT_GE(depth, 1.0 - 1e-6);
+        EXPECT_LE(depth, 1.65 + 1e-6);
+    }
+}
+
 TEST(Secperc_SecBuilder, keyframes_redated_within_the_window) {
     SecBuilder b(3);
     b.addObject("table");

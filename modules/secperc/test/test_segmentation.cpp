@@ -72,6 +72,30 @@ TEST_P(Secperc_Segmentation, separates_the_two_boxes) {
     EXPECT_GE(bestIoU(labels, r.frame.labels, r.scene.hand() + 1), 0.8);
 }
 
+TEST_P(Secperc_Segmentation, subsampled_supervoxels_find_the_objects_of_all_pixels) {
+    Rendered r = renderScene(GetParam(), 7);
+    SupportPlane plane = fitSupportPlane(r.points);
+    SegmentationParams all, half;
+    all.subsample = 1;
+    half.subsample = 2;
+    cv::Mat full = segmentObjects(r.points, r.frame.colour, plane.mask, all);
+    cv::Mat sub = segmentObjects(r.points, r.frame.colour, plane.mask, half);
+    for (const char* name : {"box_a", "box_b"}) {
+        SCOPED_TRACE(name);
+        int label = r.scene.find(name) + 1;
+        double iouFull = bestIoU(full, r.frame.labels, label), iouSub = bestIoU(sub, r.frame.labels, label);
+        EXPECT_GE(iouSub, 0.8);
+        EXPECT_GE(iouSub, iouFull - 0.05);  // not worse than all pixels (it may be better: less noisy normals)
+    }
+    // every object pixel of the full-resolution result is labelled in the subsampled one, and vice versa
+    EXPECT_NEAR(cv::countNonZero(sub), cv::countNonZero(full), 0.03 * cv::countNonZero(full));
+    SegmentationParams bad;
+    bad.subsample = 0;
+    EXPECT_NE(
+        secpercErrorOf([&] { segmentObjects(r.points, r.frame.colour, plane.mask, bad); }).find("params.subsample"),
+        std::string::npos);
+}
+
 INSTANTIATE_TEST_CASE_P(Scenes, Secperc_Segmentation, testing::Values("stacked", "side_by_side"));
 
 TEST(Secperc_Segmentation, rejects_bad_input) {

@@ -19,16 +19,16 @@ struct CV_EXPORTS TouchingParams {
     double minGap = 0.006;       //!< smallest threshold, metres (voxel-level gaps of segmented surfaces)
     double releaseFactor = 1.6;  //!< hysteresis: a T pair turns N only beyond releaseFactor * threshold
     int minDuration = 2;         //!< frames a new relation must persist before it is accepted
-    int maxQueryPoints = 600;    //!< segmentDistance() queries at most this many points of the smaller set
+    int maxQueryPoints = 600;    //!< unused since distances became exact (kept for source compatibility)
 };
 
 /** The touching threshold at contact depth @p z (metres). */
 CV_EXPORTS double touchingThreshold(double z, const TouchingParams& params = TouchingParams());
 
-/** Smallest distance between two point sets by nearest-neighbour queries on a k-d tree of the larger one
-(a subsample of at most maxQueryPoints points of the smaller one is queried, plus its points nearest to the
-other set's bounding box). @p depth receives the camera depth of the closest pair. CV_Error(StsBadArg)
-naming the argument if a set is empty. */
+/** Exact smallest distance between two point sets (a cell grid over the points near the other set's
+bounding box; the search margin grows until it holds the closest pair). @p depth receives the mean camera
+depth of the closest pair. @p maxQueryPoints is checked (> 0) but no longer used: the distance is exact.
+CV_Error(StsBadArg) naming the argument if a set is empty. */
 CV_EXPORTS double segmentDistance(const std::vector<cv::Vec3f>& a, const std::vector<cv::Vec3f>& b,
                                   double* depth = nullptr, int maxQueryPoints = 600);
 

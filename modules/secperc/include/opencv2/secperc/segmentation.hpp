@@ -26,6 +26,11 @@ struct CV_EXPORTS SegmentationParams {
                                          //!< (r, g) / (r + g + b) differs by more are split apart (coplanar
                                          //!< touching objects); <= 0 disables
     int minPoints = 120;                 //!< final segments with fewer pixels get label 0
+    int subsample = 1;                   //!< supervoxels + LCCP on every subsample-th pixel in x and y, the other
+                                         //!< pixels take the label of the nearest of their 4 sampled corners in
+                                         //!< 3-D (within one voxel); 1 = all pixels. 2 is about 30 % faster (2 px
+                                         //!< at 1.5 m is 5 mm, below the 8 mm voxel) but changes LCCP's cut between
+                                         //!< stacked objects, so it is not the default (see the module README)
 };
 
 /** Segments the object points of an organized cloud.
@@ -33,7 +38,8 @@ struct CV_EXPORTS SegmentationParams {
 @param colour CV_8UC3 of the same size (may be empty: chromaticity split off)
 @param exclude CV_8UC1 of the same size, non-zero = not an object (the support plane; may be empty)
 @return CV_32SC1 labels 1..K in decreasing segment size, 0 = none (NaN, excluded, too small)
-CV_Error(StsBadArg) naming the parameter on bad types or sizes, an unorganized or all-NaN cloud. */
+CV_Error(StsBadArg) naming the parameter on bad types or sizes, an unorganized or all-NaN cloud, or
+params.subsample < 1. */
 CV_EXPORTS cv::Mat segmentObjects(const cv::Mat& points, const cv::Mat& colour, const cv::Mat& exclude,
                                   const SegmentationParams& params = SegmentationParams());
 
