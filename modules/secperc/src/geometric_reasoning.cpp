@@ -76,6 +76,7 @@ std::vector<cv::Vec3f> voxelise(const std::vector<cv::Vec3f>& pts, double size) 
         int n = 0;
     };
     std::unordered_map<long long, Cell> cells;
+    cells.reserve(pts.size());  // no rehashing while filling
     std::vector<long long> order;
     for (const cv::Vec3f& p : pts) {
         if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) continue;
@@ -99,10 +100,6 @@ std::vector<cv::Vec3f> voxeliseAtMost(const std::vector<cv::Vec3f>& pts, double 
         v = voxelise(pts, size);
     }
     return v;
-}
-
-double angleBetween(const cv::Vec3d& a, const cv::Vec3d& b) {
-    return std::acos(std::max(-1.0, std::min(1.0, a.dot(b))));
 }
 
 /** Thesis: the first local maximum of the histogram of all voxel-pair distances. */
@@ -162,42 +159,60 @@ DirectionSet reasonThesis(const std::vector<cv::Vec3f>& a, const std::vector<cv:
     return set;
 }
 
-/** Spherical k-means of unit vectors, farthest-point start from a seeded first centre. */
-std::vector<DirectionCone> sphericalKMeans(const std::vector<cv::Vec3d>& u, int k, uint64 seed, double margin) {
+/** Spherical k-means of the unit vectors @p u: centres from a strided sample of at most kMeansSample of them
+    (farthest-point start from a seeded first centre, 12 Lloyd iterations), then every vector of @p u is given
+    to its nearest centre and each cone is widened to hold all its members plus @p margin, so the cones cover
+    every direction of @p u however the sample fell. */
+std::vector<DirectionCone> sphericalKMeans(const std::vector<cv::Vec3f>& u, int k, uint64 seed, double margin) {
+    const int kMeansSample = 2048;
+    const size_t stride = (u.size() + kMeansSample - 1) / kMeansSample;
+    std::vector<cv::Vec3f> sample;
+    for (size_t i = 0; i < u.size(); i += stride) sample.push_back(u[i]);
     cv::RNG rng(seed);
-    std::vector<cv::Vec3d> centres{u[rng.uniform(0, (int)u.size())]};
+    std::vector<cv::Vec3f> centres{sample[rng.uniform(0, (int)sample.size())]};
+    std::vector<float> nearest(sample.size(), 4.f);  // 1 - cos to the nearest centre so far
     while ((int)centres.size() < k) {
-        double far = -1;
+        float far = -1;
         int pick = 0;
-        for (int i = 0; i < (int)u.size(); ++i) {
-            double nearest = 4;
-            for (const cv::Vec3d& c : centres) nearest = std::min(nearest, 1 - u[i].dot(c));
-            if (nearest > far) {
-                far = nearest;
+        for (int i = 0; i < (int)sample.size(); ++i) {
+            nearest[i] = std::min(nearest[i], 1 - sample[i].dot(centres.back()));
+            if (nearest[i] > far) {
+                far = nearest[i];
                 pick = i;
             }
         }
-        if (far < 1e-6) break;  // fewer distinct directions than k
-        centres.push_back(u[pick]);
+        if (far < 1e-6f) break;  // fewer distinct directions than k
+        centres.push_back(sample[pick]);
     }
-    std::vector<int> label(u.size(), 0);
+    auto nearestCentre = [&](const cv::Vec3f& d) {
+        int best = 0;
+        for (int c = 1; c < (int)centres.size(); ++c)
+            if (d.dot(centres[c]) > d.dot(centres[best])) best = c;
+        return best;
+    };
     for (int iter = 0; iter < 12; ++iter) {
         std::vector<cv::Vec3d> sums(centres.size(), cv::Vec3d(0, 0, 0));
-        for (size_t i = 0; i < u.size(); ++i) {
-            int best = 0;
-            for (int c = 1; c < (int)centres.size(); ++c)
-                if (u[i].dot(centres[c]) > u[i].dot(centres[best])) best = c;
-            label[i] = best;
-            sums[best] += u[i];
-        }
+        for (const cv::Vec3f& d : sample) sums[nearestCentre(d)] += cv::Vec3d(d);
         for (size_t c = 0; c < centres.size(); ++c)
-            if (cv::norm(sums[c]) > 1e-12) centres[c] = cv::normalize(sums[c]);
+            if (cv::norm(sums[c]) > 1e-12) centres[c] = cv::Vec3f(cv::normalize(sums[c]));
     }
+    // the widest member of every cluster over all of u, in parallel
+    std::vector<float> minCos(centres.size(), 1.f);
+    cv::Mutex lock;
+    cv::parallel_for_(cv::Range(0, (int)u.size()), [&](const cv::Range& r) {
+        std::vector<float> local(centres.size(), 1.f);
+        for (int i = r.start; i < r.end; ++i) {
+            int c = nearestCentre(u[i]);
+            local[c] = std::min(local[c], u[i].dot(centres[c]));
+        }
+        cv::AutoLock guard(lock);
+        for (size_t c = 0; c < local.size(); ++c) minCos[c] = std::min(minCos[c], local[c]);
+    });
     std::vector<DirectionCone> cones(centres.size());
-    for (size_t c = 0; c < centres.size(); ++c) cones[c].axis = centres[c];
-    for (size_t i = 0; i < u.size(); ++i)
-        cones[label[i]].halfAngle = std::max(cones[label[i]].halfAngle, angleBetween(u[i], centres[label[i]]));
-    for (DirectionCone& c : cones) c.halfAngle = std::min(CV_PI, c.halfAngle + margin);
+    for (size_t c = 0; c < centres.size(); ++c) {
+        cones[c].axis = cv::normalize(cv::Vec3d(centres[c]));
+        cones[c].halfAngle = std::min(CV_PI, std::acos(std::max(-1.0, std::min(1.0, (double)minCos[c]))) + margin);
+    }
     return cones;
 }
 
@@ -219,20 +234,29 @@ DirectionSet reasonImproved(const std::vector<cv::Vec3f>& a, const std::vector<c
                             const ReasoningParams& p) {
     std::vector<cv::Vec3f> va = voxeliseAtMost(withHiddenVolume(a, p), p.voxel, p.maxVoxels);
     std::vector<cv::Vec3f> vb = voxeliseAtMost(withHiddenVolume(b, p), p.voxel, p.maxVoxels);
-    detail::NearestNeighbours tree(vb);
-    double closest = std::numeric_limits<double>::infinity();
-    for (const cv::Vec3f& q : va) closest = std::min(closest, tree.nearest(q));
+    // all voxel pairs twice (closest, then directions): brute force on <= maxVoxels^2 pairs, vectorisable
+    float closest2 = std::numeric_limits<float>::infinity();
+    for (const cv::Vec3f& q : va)
+        for (const cv::Vec3f& r : vb) {
+            cv::Vec3f d = r - q;
+            closest2 = std::min(closest2, d.dot(d));
+        }
+    const double closest = std::sqrt((double)closest2);
     DirectionSet set;
     if (closest > p.reach) return set;  // B cannot be reached
-    std::vector<cv::Vec3d> u;
+    const float reach2 = float(p.reach * p.reach), voxel2 = float(p.voxel * p.voxel);
+    const float contact2 = float((closest + 2 * p.voxel) * (closest + 2 * p.voxel));
+    std::vector<cv::Vec3f> u;
+    u.reserve(va.size() * vb.size());
     cv::Vec3d contact(0, 0, 0);
     for (const cv::Vec3f& q : va)
         for (const cv::Vec3f& r : vb) {
-            cv::Vec3d d = cv::Vec3d(r - q);
-            double len = cv::norm(d);
-            if (len > p.reach || len < 1e-9) continue;
-            if (len <= closest + 2 * p.voxel) contact += d / len;
-            if (len >= p.voxel) u.push_back(d / len);
+            cv::Vec3f d = r - q;
+            float len2 = d.dot(d);
+            if (len2 > reach2 || len2 < 1e-18f) continue;
+            cv::Vec3f unit = d * (1.f / std::sqrt(len2));
+            if (len2 <= contact2) contact += cv::Vec3d(unit);
+            if (len2 >= voxel2) u.push_back(unit);
         }
     if (!u.empty())
         set.forbidden = sphericalKMeans(u, std::min<int>(p.k, (int)u.size()), p.seed, p.marginDeg * CV_PI / 180);
