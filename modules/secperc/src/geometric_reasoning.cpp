@@ -159,12 +159,12 @@ DirectionSet reasonThesis(const std::vector<cv::Vec3f>& a, const std::vector<cv:
     return set;
 }
 
-/** Spherical k-means of the unit vectors @p u: centres from a strided sample of at most kMeansSample of them
+/** Spherical k-means of the unit vectors @p u: centres from a strided sample of at most kMeansSample (8192) of them
     (farthest-point start from a seeded first centre, 12 Lloyd iterations), then every vector of @p u is given
     to its nearest centre and each cone is widened to hold all its members plus @p margin, so the cones cover
     every direction of @p u however the sample fell. */
 std::vector<DirectionCone> sphericalKMeans(const std::vector<cv::Vec3f>& u, int k, uint64 seed, double margin) {
-    const int kMeansSample = 2048;
+    const int kMeansSample = 8192;
     const size_t stride = (u.size() + kMeansSample - 1) / kMeansSample;
     std::vector<cv::Vec3f> sample;
     for (size_t i = 0; i < u.size(); i += stride) sample.push_back(u[i]);
@@ -186,8 +186,14 @@ std::vector<DirectionCone> sphericalKMeans(const std::vector<cv::Vec3f>& u, int 
     }
     auto nearestCentre = [&](const cv::Vec3f& d) {
         int best = 0;
-        for (int c = 1; c < (int)centres.size(); ++c)
-            if (d.dot(centres[c]) > d.dot(centres[best])) best = c;
+        float bestCos = d.dot(centres[0]);
+        for (int c = 1; c < (int)centres.size(); ++c) {
+            float cosine = d.dot(centres[c]);
+            if (cosine > bestCos) {
+                bestCos = cosine;
+                best = c;
+            }
+        }
         return best;
     };
     for (int iter = 0; iter < 12; ++iter) {
