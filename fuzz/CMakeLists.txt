@@ -52,7 +52,7 @@ rv_add_fuzzer(omnidata_multifov SOURCE fuzz_omnidata_multifov.cpp CORPUS omnidat
 rv_add_fuzzer(epf_signal_csv SOURCE fuzz_epf_signal_csv.cpp CORPUS epf_signal_csv LIBS opencv_epf robovision_common
               INCLUDES ${PROJECT_SOURCE_DIR}/modules/epf/tools)
 rv_add_fuzzer(epf_filter SOURCE fuzz_epf_filter.cpp CORPUS epf_filter LIBS opencv_epf opencv_ts
-              INCLUDES ${PROJECT_SOURCE_DIR}/modules/epf/test)
+              INCLUDES ${PROJECT_SOURCE_DIR}/modules/epf/test ${PROJECT_SOURCE_DIR}/common/include)
 rv_add_fuzzer(secperc_cloud SOURCE fuzz_secperc_cloud.cpp CORPUS secperc_cloud LIBS opencv_secperc)
 rv_add_fuzzer(sec_tool_args SOURCE fuzz_sec_tool_args.cpp CORPUS sec_tool_args LIBS sec_tool_lib)
 
