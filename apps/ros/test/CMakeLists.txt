@@ -118,7 +118,7 @@ endif()
 # arm_sim_node + arm_node perform scenario 2 through topics; a sensor disconnected after step 1 stops the node.
 if(TARGET rv_ros_arm_bridge)
   add_executable(test_rv_ros_arm_bridge test_main.cpp test_arm_bridge.cpp)
-  target_link_libraries(test_rv_ros_arm_bridge PRIVATE rv_ros_arm_bridge opencv_ts)
+  target_link_libraries(test_rv_ros_arm_bridge PRIVATE rv_ros_arm_bridge opencv_ts robovision_common)
   # one entry for the 11 cases (0.01 s of work): per-case entries cost a process start each, about 1.2 s at load 10
   add_test(NAME ros_arm_bridge_unit COMMAND test_rv_ros_arm_bridge)
   set_tests_properties(ros_arm_bridge_unit PROPERTIES LABELS "ros;accuracy")

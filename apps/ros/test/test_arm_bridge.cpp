@@ -8,6 +8,7 @@
 #include "rv_ros/rgbd_sync.hpp"
 
 #include "opencv2/ts.hpp"
+#include "robovision/test/cv_error.hpp"
 #include <opencv2/core/quaternion.hpp>
 #include <opencv2/secperc/tabletop.hpp>
 #include <sensor_msgs/image_encodings.h>
@@ -21,6 +22,7 @@ namespace {
 using namespace rv::ros_bridge;
 using rv::arm::PrimitiveCommand;
 using rv::arm::PrimitiveResult;
+using rv::test::cvErrorMessage;
 
 const float kNaNf = std::nanf("");
 
@@ -295,17 +297,8 @@ TEST(RosBridge_ArmCommands, commands_and_results_round_trip_through_json) {
     EXPECT_EQ(r.results[1].reason, rb.results[1].reason);
 }
 
-std::string errorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const cv::Exception& e) {
-        return e.err;
-    }
-    return "";
-}
-
 TEST(RosBridge_ArmCommands, bad_json_is_rejected_naming_the_key) {
-    auto commands = [](const std::string& json) { return errorOf([&] { commandsFromJson(json); }); };
+    auto commands = [](const std::string& json) { return cvErrorMessage([&] { commandsFromJson(json); }); };
     EXPECT_EQ("", commands(commandsToJson(sampleBatch())));
     EXPECT_NE("", commands(""));
     EXPECT_NE("", commands("{\"step\": "));
@@ -322,7 +315,7 @@ TEST(RosBridge_ArmCommands, bad_json_is_rejected_naming_the_key) {
     EXPECT_PRED_FORMAT2(testing::IsSubstring, "commands[0].direction",
                         commands(head + "\"primitive\": \"grasp\", " + rest + "}]}"));
 
-    auto results = [](const std::string& json) { return errorOf([&] { resultsFromJson(json); }); };
+    auto results = [](const std::string& json) { return cvErrorMessage([&] { resultsFromJson(json); }); };
     const std::string ok = "{\"step\": 1, \"stamp_sec\": 5, \"stamp_nsec\": 0, \"results\": [";
     EXPECT_EQ("", results(ok + "{\"ok\": true, \"collision\": false, \"reason\": \"\"}]}"));
     EXPECT_PRED_FORMAT2(testing::IsSubstring, "results[0].reason",

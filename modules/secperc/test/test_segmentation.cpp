@@ -92,7 +92,7 @@ TEST_P(Secperc_Segmentation, subsampled_supervoxels_find_the_objects_of_all_pixe
     SegmentationParams bad;
     bad.subsample = 0;
     EXPECT_NE(
-        secpercErrorOf([&] { segmentObjects(r.points, r.frame.colour, plane.mask, bad); }).find("params.subsample"),
+        cvErrorMessage([&] { segmentObjects(r.points, r.frame.colour, plane.mask, bad); }).find("params.subsample"),
         std::string::npos);
 }
 
