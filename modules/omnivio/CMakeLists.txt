@@ -20,6 +20,9 @@ if(COMMAND ocv_define_module)
   ocv_add_perf_tests(DEPENDS_ON opencv_omnisim)
   include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/RvOcvTree.cmake)
   rv_ocv_test_support(omnivio)
+  if(TARGET opencv_test_omnivio)  # the tests check src/'s Ceres residuals and Eigen helpers directly
+    ocv_target_link_libraries(opencv_test_omnivio PRIVATE Eigen3::Eigen Ceres::ceres)
+  endif()
   return()
 endif()
 

@@ -17,7 +17,7 @@ PERF_TEST_P(Omnisim_ImageSide, render_indoor_frame, testing::Values(160)) {
     const OmniRenderer renderer{HyperbolicCamera(p)};
     const SyntheticScene scene = SyntheticScene::create(SceneType::INDOOR, 0);
     const FlightState st = Flight(SceneType::INDOOR).state(10.0);
-    Mat image;
+    Mat image(p.size, CV_8UC1);  // declared outputs must be allocated (OpenCV's perf framework refuses empty ones)
     declare.out(image);
     TEST_CYCLE() renderer.render(scene, StampedPose::fromRotation(10.0, st.position, st.R), image);
     SANITY_CHECK_NOTHING();

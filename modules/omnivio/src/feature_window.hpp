@@ -12,7 +12,8 @@ namespace detail {
 
 /** Frames of the window (the last one is the current frame) and the features seen in them, sorted by tracker id.
     Both live in buffers reserved once, so a long run does not allocate. */
-class FeatureWindow {
+// CV_EXPORTS: the unit tests of the parts link it, and OpenCV's own build hides every symbol not exported.
+class CV_EXPORTS FeatureWindow {
 public:
     /** maxFeatures bounds the live features (the tracker's maximum plus the replenished ones). */
     void reset(int maxFeatures, int windowLength, bool keepAnchors = false);

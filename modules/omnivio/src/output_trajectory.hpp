@@ -13,7 +13,8 @@ namespace detail {
 /** Without the IMU, each VO segment (initialisation to loss) has its own coordinates and unit; this part maps
 them into one output trajectory: the first segment is the output frame, and a later one starts where the last
 output poses' motion predicts. It also keeps those last poses (the baseline continues from them). */
-class OutputTrajectory {
+// CV_EXPORTS: the unit tests of the parts link it, and OpenCV's own build hides every symbol not exported.
+class CV_EXPORTS OutputTrajectory {
 public:
     /** A vision-only segment starts (segment frame = the current camera, the reference frame ref at distance
         baseline, initialised at time t). */

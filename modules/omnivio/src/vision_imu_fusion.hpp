@@ -23,7 +23,8 @@ enum class FusionOutcome {
 (initialisation to loss) gets a vision frame; with relativeVisionUpdates each frame the window keeps becomes a
 stochastic clone (the EKF's new vision frame) once the segment's scale is known well enough, and later poses are
 fused relative to it. Fusing stops for good after maxFusionRestarts restarts within fusionRestartWindow seconds. */
-class VisionImuFusion {
+// CV_EXPORTS: the unit tests of the parts link it, and OpenCV's own build hides every symbol not exported.
+class CV_EXPORTS VisionImuFusion {
 public:
     /** options must outlive the part (the facade's own immutable copy). */
     explicit VisionImuFusion(const OmniVoOptions& options);

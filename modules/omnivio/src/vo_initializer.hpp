@@ -17,7 +17,8 @@ while the robot moves). Vision: the first frame of a segment is the reference; e
 second one until the 5-point model between the two has initParallaxDeg of median parallax and enough inliers;
 then the window holds the two posed frames (segment frame = the current camera, unit baseline) and the
 triangulated inliers. */
-class VoInitializer {
+// CV_EXPORTS: the unit tests of the parts link it, and OpenCV's own build hides every symbol not exported.
+class CV_EXPORTS VoInitializer {
 public:
     /** options must outlive the part; radiansPerPixel converts ransacThresholdPx to a ray angle. */
     VoInitializer(const OmniVoOptions& options, double radiansPerPixel);

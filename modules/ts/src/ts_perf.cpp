@@ -133,6 +133,9 @@ Declare& Declare::iterations(unsigned int n) {
 }
 
 void Declare::warmup(InputOutputArray a, WarmUpType wtype) {
+    // as OpenCV's TestBase::declareArray: an empty declared array is a mistake of the perf test (no size to report)
+    if (a.empty() && a.kind() != _InputArray::NONE)
+        ADD_FAILURE() << "  Uninitialized input/output parameters are not allowed for performance tests";
     if (a.empty() || !a.isMat()) return;
     Mat m = a.getMat();
     if (wtype == WARMUP_RNG) {
