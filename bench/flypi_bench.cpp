@@ -52,6 +52,9 @@ double median(std::vector<double> v) {
 
 double worst(const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); }
 
+/** The seeds the FlyPi settings were chosen on (apps/flypi/README.md); every other seed is a report seed. */
+bool isTuningSeed(uint64 seed) { return seed == 0 || seed == 100; }
+
 void row(const char* label, const SimReport& r) {
     std::printf("| %s | %s | %.3f | %.3f | %.3f | %.3f | %.2f | %ld / %ld | %.2f / %.2f | %.2f / %.2f | %.3f |\n",
                 label, r.completed ? "yes" : ("no: " + r.failure).c_str(), r.trackingRms, r.trackingMax, r.estimateRms,
@@ -74,7 +77,7 @@ int main(int argc, char** argv) {
             argc, argv,
             {{"--mission", true, "mission (default data/apps/flypi/office_eight.yaml)"},
              {"--config", true, "FlyPi YAML (default: built-in defaults)"},
-             {"--seeds", true, "comma-separated seeds (default 0,1,2,3,4,5; 0 is the tuning seed)"},
+             {"--seeds", true, "comma-separated seeds (default 0,1,2,3,4,5; 0 and 100 are the tuning seeds)"},
              {"--budget-seed", true, "seed of the --budget-ms table (default 0)"},
              {"--budgets", true, "budget_ms:cpu_slowdown list (default 33:1,33:4,33:8; empty: none)"}},
             "[--mission FILE] [--config FILE] [--seeds LIST] [--budget-seed S] [--budgets LIST]");
@@ -105,14 +108,14 @@ int main(int argc, char** argv) {
             cfg.sim.supersample, cfg.sim.cameraRate, cfg.sim.imuRate, cfg.sim.imuPreset.c_str(),
             cfg.epf.enabled ? "on" : "off", cfg.epf.delaySamples);
         std::printf("%s", kHeader);
-        std::vector<double> trackingRms, landing;  // over the report seeds (all but the tuning seed 0)
+        std::vector<double> trackingRms, landing;  // over the report seeds (all but the tuning seeds)
         for (uint64 seed : seeds) {
             SimRunOptions o;
             o.seed = seed;
             ClosedLoopSimulation sim(cfg, mission, o);
             const SimReport r = sim.run();
-            row(cv::format("seed %llu%s", (unsigned long long)seed, seed == 0 ? " (tuning)" : "").c_str(), r);
-            if (seed != 0) {
+            row(cv::format("seed %llu%s", (unsigned long long)seed, isTuningSeed(seed) ? " (tuning)" : "").c_str(), r);
+            if (!isTuningSeed(seed)) {
                 trackingRms.push_back(r.completed ? r.trackingRms : HUGE_VAL);  // a failed run is the worst case
                 landing.push_back(r.completed ? r.landingError : HUGE_VAL);
             }
