@@ -14,13 +14,14 @@ if(COMMAND ocv_define_module)
   ocv_target_link_libraries(${the_module} PRIVATE ${PCL_LIBRARIES})
   include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/RvOcvTree.cmake)
   rv_ocv_test_support(secperc)
-  return()
+else()
+  rv_define_module(secperc DEPS opencv_sec opencv_imgproc opencv_imgcodecs opencv_calib3d
+      PRIVATE_DEPS ${PCL_LIBRARIES})
 endif()
 
-rv_define_module(secperc DEPS opencv_sec opencv_imgproc opencv_imgcodecs opencv_calib3d
-    PRIVATE_DEPS ${PCL_LIBRARIES})
+# The tools, in both builds: the tool tests (test_tools.cpp) run the built programs.
 add_subdirectory(tools)
-if(BUILD_TESTS AND TARGET opencv_test_secperc)
+if(TARGET opencv_test_secperc)
   # The tool tests run the built programs (SECPERC_<TOOL>_PATH).
   foreach(tool secperc secperc_sim sec)
     if(TARGET ${tool})
@@ -29,6 +30,9 @@ if(BUILD_TESTS AND TARGET opencv_test_secperc)
       add_dependencies(opencv_test_secperc ${tool})
     endif()
   endforeach()
+endif()
+if(COMMAND ocv_define_module)
+  return()
 endif()
 if(BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
