@@ -5,6 +5,6 @@ target_include_directories(robovision_common INTERFACE ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(robovision_common INTERFACE opencv_core)
 if(BUILD_TESTS)
   add_executable(test_robovision_common test/test_cli.cpp test/test_json_writer.cpp)
-  target_link_libraries(test_robovision_common PRIVATE robovision_common GTest::gtest_main)
+  target_link_libraries(test_robovision_common PRIVATE robovision_common opencv_imgcodecs GTest::gtest_main)
   gtest_discover_tests(test_robovision_common PROPERTIES LABELS common)
 endif()

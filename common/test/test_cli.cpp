@@ -1,5 +1,6 @@
 // Tests of rv::cli against hand-written command lines and folders.
 #include "robovision/cli.hpp"
+#include "robovision/image_output.hpp"
 
 #include <gtest/gtest.h>
 
@@ -154,9 +155,53 @@ TEST(Common_Cli, atomic_write_replaces_whole_files) {
     std::ifstream f(d / "a.txt");
     std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
     EXPECT_EQ(text, "second");
-    EXPECT_FALSE(fs::exists(d / "a.txt.tmp"));
+    EXPECT_FALSE(fs::exists(rv::cli::partialPathFor(d / "a.txt")));
     EXPECT_THROW(rv::cli::writeFileAtomic(d / "no_such_dir" / "a.txt", "x"), std::runtime_error);
     fs::remove_all(d);
+}
+
+TEST(Common_Cli, atomic_write_keeps_the_old_file_when_the_writer_fails) {
+    const fs::path d = freshDir("atomic_fail");
+    fs::create_directories(d);
+    rv::cli::writeFileAtomic(d / "a.csv", "old");
+    EXPECT_THROW(rv::cli::writeViaAtomic(d / "a.csv",
+                                         [](const std::string& tmp) {
+                                             std::ofstream(tmp) << "half a fi";
+                                             throw std::runtime_error("disk full");
+                                         }),
+                 std::runtime_error);
+    std::ifstream f(d / "a.csv");
+    EXPECT_EQ(std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>()), "old");
+    EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator()), 1);  // no temporary file left
+    EXPECT_EQ(rv::cli::partialPathFor("out/x.png").string(), "out/x.part.png");        // the format stays readable
+    fs::remove_all(d);
+}
+
+TEST(Common_Cli, atomic_images_decode_and_bad_images_are_refused) {
+    const fs::path d = freshDir("atomic_image");
+    fs::create_directories(d);
+    const cv::Mat image(8, 12, CV_16UC1, cv::Scalar(4000));
+    rv::cli::writeImageAtomic(d / "depth.png", image);
+    const cv::Mat back = cv::imread((d / "depth.png").string(), cv::IMREAD_UNCHANGED);
+    ASSERT_EQ(back.type(), CV_16UC1);
+    EXPECT_EQ(cv::norm(back, image, cv::NORM_INF), 0);
+    EXPECT_THROW(rv::cli::writeImageAtomic(d / "empty.png", cv::Mat()), std::runtime_error);
+    EXPECT_THROW(rv::cli::writeImageAtomic(d / "image.nosuchformat", image), std::runtime_error);
+    EXPECT_FALSE(fs::exists(d / "empty.png"));
+    EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator()), 1);  // depth.png only
+    fs::remove_all(d);
+}
+
+TEST(Common_Cli, a_stop_signal_is_recorded_once_then_default) {
+    rv::cli::stopSignal = 0;
+    rv::cli::stopOnSignals();
+    EXPECT_FALSE(rv::cli::stopRequested());
+    std::raise(SIGTERM);  // the handler records it instead of ending the test program
+    EXPECT_TRUE(rv::cli::stopRequested());
+    EXPECT_EQ(rv::cli::stopSignal, SIGTERM);
+    rv::cli::stopSignal = 0;
+    std::signal(SIGTERM, SIG_DFL);
+    std::signal(SIGINT, SIG_DFL);
 }
 
 TEST(Common_Cli, run_main_maps_errors_to_exit_codes) {

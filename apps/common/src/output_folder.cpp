@@ -32,14 +32,7 @@ void OutputFolder::writeImage(const std::string& name, const cv::Mat& image) con
 }
 
 void OutputFolder::writeVia(const std::string& name, const std::function<void(const std::string&)>& write) const {
-    const fs::path final = path(name), tmp = final.string() + ".tmp";
-    write(tmp.string());
-    std::error_code ec;
-    fs::rename(tmp, final, ec);
-    if (ec) {
-        fs::remove(tmp, ec);
-        throw std::runtime_error("cannot rename " + tmp.string() + " to " + final.string());
-    }
+    rv::cli::writeViaAtomic(path(name), write);
 }
 
 void OutputFolder::writeTrajectory(const std::string& name, const cv::omnieval::Trajectory& trajectory,

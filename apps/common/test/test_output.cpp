@@ -32,7 +32,7 @@ TEST(AppsCommon_OutputFolder, folder_rules) {
     EXPECT_TRUE(fs::is_directory(dir));
     out.writeText("a.txt", "hello\n");
     EXPECT_EQ(readAll(out.path("a.txt")), "hello\n");
-    EXPECT_FALSE(fs::exists(out.path("a.txt.tmp")));
+    EXPECT_FALSE(fs::exists(rv::cli::partialPathFor(out.path("a.txt"))));
     EXPECT_THROW(OutputFolder("--out", dir, false), rv::cli::BadInput);  // not empty
     EXPECT_NO_THROW(OutputFolder("--out", dir, true));
     EXPECT_EQ(readAll(out.path("a.txt")), "hello\n");  // --force does not wipe the folder

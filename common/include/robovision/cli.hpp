@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include <cerrno>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -27,7 +28,8 @@ namespace cli {
 
 namespace fs = std::filesystem;
 
-enum ExitCode { kOk = 0, kNoResult = 1, kBadInput = 2 };
+/** 130 = 128 + SIGINT, the shell's code for a run stopped by Ctrl-C: see stopOnSignals(). */
+enum ExitCode { kOk = 0, kNoResult = 1, kBadInput = 2, kInterrupted = 130 };
 
 /** Bad input (command line, file contents, paths): runMain() prints the message on one line and exits 2. */
 struct BadInput {
@@ -258,24 +260,71 @@ inline void prepareOutputDir(const std::string& option, const std::string& dir, 
     if (!fs::create_directories(dir, ec)) throw BadInput{"option " + option + ": cannot create '" + dir + "'"};
 }
 
-/** Writes text to a temporary file next to `path` and renames it over `path`: readers never see half a file,
-and an interrupted run leaves the old file (or none), not a truncated one. Throws std::runtime_error. */
-inline void writeFileAtomic(const fs::path& path, const std::string& text) {
-    const fs::path tmp = path.string() + ".tmp";
-    {
-        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-        if (!f) throw std::runtime_error("cannot write " + tmp.string());
-        f << text;
-        f.flush();
-        if (!f) throw std::runtime_error("cannot write " + tmp.string());
-    }
+/** Name of the temporary file of an atomic write of `path`: same folder (so the rename is atomic), same extension
+(writers that pick the format from it, like cv::imwrite, still do), ".part" before the extension. */
+inline fs::path partialPathFor(const fs::path& path) {
+    fs::path tmp = path;
+    tmp.replace_filename(path.stem().string() + ".part" + path.extension().string());
+    return tmp;
+}
+
+/** Atomic write through any writer: write(tmp) writes the file under partialPathFor(path), which is then renamed
+over `path`. Readers never see half a file, and an interrupted or failed run leaves the old file (or none), not a
+truncated one; the temporary file is removed on failure. Throws std::runtime_error (or what write throws). */
+inline void writeViaAtomic(const fs::path& path, const std::function<void(const std::string&)>& write) {
+    const fs::path tmp = partialPathFor(path);
     std::error_code ec;
+    try {
+        write(tmp.string());
+    } catch (...) {
+        fs::remove(tmp, ec);
+        throw;
+    }
     fs::rename(tmp, path, ec);
     if (ec) {
         fs::remove(tmp, ec);
         throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string());
     }
 }
+
+/** Writes text atomically (writeViaAtomic). Throws std::runtime_error naming the file if the disk refuses. */
+inline void writeFileAtomic(const fs::path& path, const std::string& text) {
+    writeViaAtomic(path, [&](const std::string& tmp) {
+        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+        f << text;
+        f.flush();
+        if (!f) throw std::runtime_error("cannot write " + path.string());
+    });
+}
+
+/** writeFileAtomic for a file the user named with `option`: a failure is bad input naming the option (exit 2). */
+inline void writeOptionFile(const std::string& option, const fs::path& path, const std::string& text) {
+    try {
+        writeFileAtomic(path, text);
+    } catch (const std::runtime_error&) {
+        throw BadInput{"cannot write " + option + " '" + path.string() + "'"};
+    }
+}
+
+/** Set by the handler stopOnSignals() installs: the number of the signal that asked the run to stop, else 0. */
+inline volatile std::sig_atomic_t stopSignal = 0;
+
+/** The handler: records the signal and restores the default action, so a second Ctrl-C ends the program at once. */
+inline void recordStopSignal(int signal) {
+    stopSignal = signal;
+    std::signal(signal, SIG_DFL);
+}
+
+/** Long runs (a folder of images, a sequence of frames) call this first and stopRequested() between items: SIGINT
+(Ctrl-C) and SIGTERM then stop the run after the current item, the program writes what is done so far (atomically,
+so nothing is half-written) and exits with kInterrupted. */
+inline void stopOnSignals() {
+    std::signal(SIGINT, recordStopSignal);
+    std::signal(SIGTERM, recordStopSignal);
+}
+
+/** True once SIGINT or SIGTERM arrived after stopOnSignals(). */
+inline bool stopRequested() { return stopSignal != 0; }
 
 /** First line of an OpenCV error (its message without the file/function decoration). */
 inline std::string oneLine(const cv::Exception& e) {

@@ -25,4 +25,13 @@ if(BUILD_TESTS)
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/test_tools.cmake)
     set_tests_properties(epf_tool_denoise_${tool} PROPERTIES LABELS "tools;epf" TIMEOUT 60)
   endforeach()
+  # Ctrl-C in the middle of a folder of 200 photos: exit 130, only whole PNG files, the CSV of those done.
+  set(_stop ${CMAKE_CURRENT_BINARY_DIR}/tool_test_stop)
+  add_test(NAME epf_tool_denoise_folder_interrupt
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/test_stop_signal.sh
+                   --copies 200 ${RV_TEST_DATA_DIR}/epf/images/fruits.jpg ${_stop}/in
+                   --watch ${_stop}/out --expect ${_stop}/psnr.csv --
+                   $<TARGET_FILE:epf_denoise_folder> --in ${_stop}/in --out ${_stop}/out --add-noise
+                   --csv ${_stop}/psnr.csv)
+  set_tests_properties(epf_tool_denoise_folder_interrupt PROPERTIES LABELS "tools;epf" TIMEOUT 90)
 endif()

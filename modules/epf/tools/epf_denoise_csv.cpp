@@ -30,8 +30,7 @@ const char* kUsage =
 
 /** Writes the kept columns [0, first) from the input and the filtered ones after them. */
 void writeCsv(const std::string& path, const CsvSignal& csv, int first, const cv::Mat& filtered) {
-    std::ofstream out(path);
-    if (!out) throw BadInput{"cannot write --out file '" + path + "'"};
+    std::ostringstream out;
     out << std::setprecision(8);  // 8 significant digits: more than the filter's float-level accuracy
     if (!csv.header.empty()) out << csv.header << "\n";
     const double* v = filtered.ptr<double>();
@@ -46,7 +45,7 @@ void writeCsv(const std::string& path, const CsvSignal& csv, int first, const cv
         }
         out << "\n";
     }
-    if (!out) throw BadInput{"error writing --out file '" + path + "'"};
+    rv::cli::writeOptionFile("--out", path, out.str());  // atomic: an interrupted run leaves no half file
 }
 
 int parseMode(const Args& args) {

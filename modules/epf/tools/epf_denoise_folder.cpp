@@ -18,9 +18,12 @@
 // --csv FILE writes those PSNRs as CSV (needs --clean or --add-noise).
 // Safety: --out must not be or lie inside --in or --clean, and must be empty unless --force; --csv must not
 // be inside --in / --clean and is not replaced unless --force.
+// Every file is written atomically (a temporary name, then a rename): Ctrl-C or SIGTERM stops the run after
+// the current image, with only whole files in --out and the CSV of the images done, and exits 130.
 // Exit codes: 0 at least one image written, 1 no image written, 2 bad command line (one line on stderr).
 #include "epf_noise_protocol.hpp"
 #include "tool_cli.hpp"
+#include "robovision/image_output.hpp"
 
 #include <opencv2/epf.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -29,6 +32,7 @@
 #include <fstream>
 #include <iomanip>
 #include <set>
+#include <sstream>
 
 using namespace epf_tool;
 
@@ -184,10 +188,21 @@ struct PsnrRow {
 };
 
 void writePsnrCsv(const fs::path& path, const std::vector<PsnrRow>& rows) {
-    std::ofstream out(path);
-    if (!out) throw BadInput{"cannot write --csv file '" + path.string() + "'"};
+    std::ostringstream out;
     out << "file,psnr_input_db,psnr_filtered_db\n" << std::fixed << std::setprecision(3);
     for (const PsnrRow& r : rows) out << r.file << "," << r.input << "," << r.output << "\n";
+    rv::cli::writeFileAtomic(path, out.str());
+}
+
+/** Writes one output image atomically; false (and why on stderr) if it cannot. */
+bool writeOutput(const fs::path& path, const cv::Mat& image, const std::string& progress) {
+    try {
+        rv::cli::writeImageAtomic(path, image);
+        return true;
+    } catch (const std::runtime_error& e) {
+        std::cerr << progress << e.what() << "\n";
+        return false;
+    }
 }
 
 int run(int argc, char** argv) {
@@ -204,7 +219,8 @@ int run(int argc, char** argv) {
     std::set<std::string> used;
     std::vector<PsnrRow> psnrRows;
     int written = 0, skipped = 0;
-    for (size_t i = 0; i < files.size(); ++i) {
+    rv::cli::stopOnSignals();  // Ctrl-C: finish the current image, write the CSV of those done, exit 130
+    for (size_t i = 0; i < files.size() && !rv::cli::stopRequested(); ++i) {
         const std::string name = files[i].filename().string();
         const std::string progress = "[" + std::to_string(i + 1) + "/" + std::to_string(files.size()) + "] ";
         std::string why;
@@ -235,10 +251,9 @@ int run(int argc, char** argv) {
         if (s.addNoise) {
             const std::string noisyName = outName.stem().string() + "_noisy";
             used.insert(noisyName);  // a later input of that stem gets <file name>.png instead
-            cv::imwrite((s.out / (noisyName + ".png")).string(), input);
+            writeOutput(s.out / (noisyName + ".png"), input, progress);
         }
-        if (!cv::imwrite((s.out / outName).string(), result)) {
-            std::cerr << progress << name << ": cannot write " << (s.out / outName).string() << "\n";
+        if (!writeOutput(s.out / outName, result, progress)) {
             ++skipped;
             continue;
         }
@@ -260,6 +275,11 @@ int run(int argc, char** argv) {
     if (!s.csv.empty()) writePsnrCsv(s.csv, psnrRows);
     std::cout << "epf_denoise_folder: " << written << " written, " << skipped << " skipped, into " << s.out.string()
               << "\n";
+    if (rv::cli::stopRequested()) {
+        std::cerr << "epf_denoise_folder: interrupted after " << written + skipped << " of " << files.size()
+                  << " files (the CSV lists those done)\n";
+        return rv::cli::kInterrupted;
+    }
     if (written == 0) {
         std::cerr << "epf_denoise_folder: no image written (" << files.size() << " files in " << s.in.string() << ")\n";
         return 1;

@@ -4,7 +4,7 @@
 //             [--max-dt S] [--json] [--plot OUT.png] [--plot-distance OUT.png] [--force]
 // Exit codes (rv::cli): 0 success, 1 no poses matched in time, 2 bad input.
 #include "opencv2/omnieval.hpp"
-#include "robovision/cli.hpp"
+#include "robovision/image_output.hpp"
 #include <opencv2/core/utils/filesystem.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <iostream>
@@ -111,10 +111,9 @@ int run(int argc, char** argv) {
     } else {
         for (size_t i = 0; i < results.size(); ++i) printTable(o.labels[i], results[i]);
     }
-    if (!o.plot.empty() && !imwrite(o.plot, plotTrajectories(results, o.labels)))
-        throw BadInput{"cannot write --plot '" + o.plot + "'"};
-    if (!o.plotDistance.empty() && !imwrite(o.plotDistance, plotErrorOverDistance(results, o.labels)))
-        throw BadInput{"cannot write --plot-distance '" + o.plotDistance + "'"};
+    if (!o.plot.empty()) rv::cli::writeOptionImage("--plot", o.plot, plotTrajectories(results, o.labels));
+    if (!o.plotDistance.empty())
+        rv::cli::writeOptionImage("--plot-distance", o.plotDistance, plotErrorOverDistance(results, o.labels));
     return rv::cli::kOk;
 }
 

@@ -2,7 +2,7 @@
 // Exit codes: 0 success, 1 ran but no plan, 2 bad input (one line on stderr).
 #include "sec_tool.hpp"
 
-#include "robovision/cli.hpp"
+#include "robovision/image_output.hpp"
 #include "robovision/json_writer.hpp"
 #include "scene_drawing.hpp"
 #include <opencv2/imgcodecs.hpp>
@@ -259,9 +259,7 @@ int cmdPddl(const Args& a) {
     for (const auto& file :
          {std::make_pair(out + "/domain.pddl", domain), std::make_pair(out + "/problem.pddl", problem)}) {
         if (file.first == scenePath) throw BadInput{"refusing to overwrite the input '" + scenePath + "'"};
-        std::ofstream f(file.first);
-        f << file.second;
-        if (!f) throw BadInput{"cannot write '" + file.first + "'"};
+        rv::cli::writeOptionFile("--out", file.first, file.second);
     }
     std::cout << "wrote " << out << "/domain.pddl and " << out << "/problem.pddl\n";
     return 0;
@@ -308,7 +306,7 @@ int cmdDraw(const Args& a) {
                     after[i], -1, std::to_string(i + 1) + ". " + formatStep(plan.steps[i], scene, ontology), panel));
         }
     }
-    if (!cv::imwrite(out, sectool::concatPanels(panels))) throw BadInput{"cannot write --out '" + out + "'"};
+    rv::cli::writeOptionImage("--out", out, sectool::concatPanels(panels));
     std::cout << "wrote " << out << " (" << panels.size() << " panel" << (panels.size() > 1 ? "s" : "") << ")\n";
     if (a.has("--goal") && !r.found()) {
         std::cerr << "sec: no plan: " << why << "\n";

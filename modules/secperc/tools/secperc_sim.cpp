@@ -1,6 +1,7 @@
 // secperc_sim: synthetic RGB-D tabletop scenes and scripted action sequences with ground truth.
 // Folder layout: see modules/secperc/README.md ("secperc_sim output").
 #include "tool_common.hpp"
+#include "robovision/image_output.hpp"
 #include <opencv2/secperc.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <cstdio>
@@ -137,9 +138,9 @@ int run(int argc, char** argv) {
             cv::Mat labels16;
             r.labels.convertTo(labels16, CV_16U);
             std::string base = dir + "/" + frameName((int)f);
-            if (!cv::imwrite(base + "_depth.png", r.depth) || !cv::imwrite(base + "_colour.png", r.colour) ||
-                !cv::imwrite(base + "_labels.png", labels16))
-                throw BadInput{"cannot write into " + dir};
+            rv::cli::writeOptionImage("--out", base + "_depth.png", r.depth);
+            rv::cli::writeOptionImage("--out", base + "_colour.png", r.colour);
+            rv::cli::writeOptionImage("--out", base + "_labels.png", labels16);
         }
     }
     writeGroundTruth(out + "/ground_truth.yml", seq, vs);

@@ -1,5 +1,6 @@
 // secperc: perception on the shell. segment / sec / recognise / reason, each with --json.
 #include "tool_common.hpp"
+#include "robovision/image_output.hpp"
 #include "robovision/json_writer.hpp"
 #include <opencv2/secperc.hpp>
 #include <opencv2/sec/ontology.hpp>
@@ -31,20 +32,31 @@ RgbdFrame readSingleFrame(const Args& a) {
 }
 
 /** Feeds every frame of a sequence folder (secperc_sim or MANIAC layout) to @p perception. */
-void runSequence(const Args& a, SecPerception& perception) {
+/** Frames of a sequence run: how many there are and how many were processed before a stop signal. */
+struct SequenceRun {
+    size_t frames = 0, processed = 0;
+    bool interrupted() const { return processed < frames; }
+};
+
+/** Feeds the frames of --sequence (MANIAC layout or secperc_sim's) in order; stops early after SIGINT/SIGTERM. */
+SequenceRun runSequence(const Args& a, SecPerception& perception) {
     std::string dir = a.required("--sequence");
     if (!cv::utils::fs::isDirectory(dir)) throw BadInput{"sequence folder not found: " + dir};
     std::vector<cv::String> pcds;
     cv::utils::fs::glob(dir, "*_pc.pcd", pcds, false, false);
-    if (!pcds.empty()) {
-        for (int i : listManiacFrames(dir)) perception.process(readManiacFrame(dir, i));
-        return;
+    const bool maniac = !pcds.empty();
+    const std::vector<int> ids = maniac ? listManiacFrames(dir) : listSimFrames(dir);
+    const std::string intrinsics = maniac ? "" : a.str("--intrinsics", dir + "/intrinsics.yml");
+    SequenceRun run;
+    run.frames = ids.size();
+    for (int i : ids) {
+        if (rv::cli::stopRequested()) break;
+        const std::string base = dir + "/" + frameName(i);
+        perception.process(maniac ? readManiacFrame(dir, i)
+                                  : readDepthFrame(base + "_depth.png", base + "_colour.png", intrinsics));
+        ++run.processed;
     }
-    std::string intrinsics = a.str("--intrinsics", dir + "/intrinsics.yml");
-    for (int i : listSimFrames(dir)) {
-        std::string base = dir + "/" + frameName(i);
-        perception.process(readDepthFrame(base + "_depth.png", base + "_colour.png", intrinsics));
-    }
+    return run;
 }
 
 void writeVec(rv::JsonWriter& j, const cv::Vec3d& v) { j.beginArray().value(v[0]).value(v[1]).value(v[2]).endArray(); }
@@ -87,7 +99,7 @@ int segment(const Args& a) {
             cv::addWeighted(vis, 0.4, colour, 0.6, 0, blended);
             blended.copyTo(vis, labels == l);
         }
-        if (!cv::imwrite(a.str("--overlay"), vis)) throw BadInput{"cannot write " + a.str("--overlay")};
+        rv::cli::writeOptionImage("--overlay", a.str("--overlay"), vis);
     }
     return maxLabel > 0 ? 0 : 1;
 }
@@ -96,7 +108,8 @@ int sec(const Args& a) {
     std::string out = a.required("--out");
     refuseExistingFile(out, a.flag("--force"));
     SecPerception perception;
-    runSequence(a, perception);
+    rv::cli::stopOnSignals();  // Ctrl-C: the chain of the frames done so far is written, exit 130
+    const SequenceRun run = runSequence(a, perception);
     cv::sec::Scene scene = perception.scene(false);
     scene.validate("perceived scene");
     cv::sec::SemanticEventChain chain = perception.chain();
@@ -113,10 +126,7 @@ int sec(const Args& a) {
         for (size_t r = 0; r < rows.size(); ++r) extra << (r ? ", " : " ") << "\"" << rows[r] << "\"";
         extra << " ] }\n";
     }
-    std::ofstream f(out);
-    if (!f) throw BadInput{"cannot write " + out};
-    f << text << extra.str();
-    f.close();
+    rv::cli::writeOptionFile("--out", out, text + extra.str());
     if (a.flag("--json")) {
         rv::JsonWriter j;
         j.beginObject().key("objects").value(perception.objectNames().size()).key("keyframes").beginArray();
@@ -128,6 +138,11 @@ int sec(const Args& a) {
     } else {
         for (const std::string& line : chain.shortForm()) std::printf("%s\n", line.c_str());
         std::printf("%d keyframes, scene written to %s\n", chain.length(), out.c_str());
+    }
+    if (run.interrupted()) {
+        std::fprintf(stderr, "secperc_tool: interrupted after %zu of %zu frames (the chain of those is written)\n",
+                     run.processed, run.frames);
+        return rv::cli::kInterrupted;
     }
     return 0;
 }
