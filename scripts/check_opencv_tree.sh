@@ -11,12 +11,18 @@
 # With --ts-syntax BUILD_DIR only step 1 runs, then every test and perf source of our modules is compiled
 # (syntax only) against the real opencv_ts headers with BUILD_DIR's compile commands
 # (scripts/real_ts_syntax_check.py): a minute or two instead of the hour a cold OpenCV build takes, so CI runs it.
-#   OPENCV_TREE_CACHE (default ~/.cache/robovision/opencv-src)   OPENCV_TREE_BUILD (default build-ocvtree/)
+#   OPENCV_TREE_CACHE (default ~/.cache/robovision/opencv-src)
+#   OPENCV_TREE_BUILD (default ~/.cache/robovision/opencv-tree-build: outside the checkout, see below)
 #   JOBS (default nproc)   OPENCV_TREE_MODULES (default: all of ours, e.g. "epf sec")
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 CACHE="${OPENCV_TREE_CACHE:-$HOME/.cache/robovision/opencv-src}"
-BUILD="${OPENCV_TREE_BUILD:-$ROOT/build-ocvtree}"
+# Every path of the build must be the same from one checkout to the next, or ccache misses all of it (a build
+# folder inside a fresh clone at a new path compiled all 662 sources again): so the build folder has a fixed
+# default outside the checkout, and OpenCV reaches our modules through a link next to it that is pointed at
+# this checkout on every run (the whole checkout, so "<module>/../../cmake" still resolves inside it).
+BUILD="${OPENCV_TREE_BUILD:-$HOME/.cache/robovision/opencv-tree-build}"
+CHECKOUT_LINK="$BUILD.checkout"
 JOBS="${JOBS:-$(nproc)}"
 PY=/usr/bin/python3   # Debian's python: NumPy and pytest are there, a pyenv python on PATH has neither
 SUDO=""
@@ -127,7 +133,7 @@ declared_deps() {
 configure_opencv() {
   local src=$1 mods=$2 m d extra="" list="ts,python3,python_bindings_generator"
   for m in $mods; do
-    extra="$extra;$ROOT/modules/$m"
+    extra="$extra;$CHECKOUT_LINK/modules/$m"
     case ",$list," in *",$m,"*) ;; *) list="$list,$m" ;; esac
     for d in $(declared_deps "$m"); do
       case ",$list," in *",$d,"*) continue ;; esac
@@ -145,6 +151,7 @@ configure_opencv() {
   # empty (each dispatched SSE4/AVX/AVX2/AVX-512 copy of a core/imgproc kernel is one more file to compile,
   # and none of our modules uses OpenCV's dispatcher); tests only for our modules.
   mkdir -p "$BUILD"
+  ln -sfn "$ROOT" "$CHECKOUT_LINK"
   cmake -S "$src" -B "$BUILD" -G "Unix Makefiles" \
       -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \

@@ -16,4 +16,11 @@ if(BUILD_TESTS)
   omni_tool_test(omnisim trajectory_only 0 $<TARGET_FILE:omni_sim> --scene office_eight --out ${out}/office --trajectory-only --force)
   omni_tool_test(omnisim render_tiny 0 $<TARGET_FILE:omni_sim> --scene urban_canyon --out ${out}/urban --frames 3 --size 96
                  --supersample 1 --drop-rate 0.3 --time-offset 0.01 --force)
+  # Ctrl-C during a 400-frame rendering: exit 130 and a complete shorter sequence (index, summary, whole PNGs).
+  add_test(NAME omnisim_tool_interrupt
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/test_stop_signal.sh --watch ${out}/stopped
+                   --expect ${out}/stopped/info/images.txt --expect ${out}/stopped/summary.json --
+                   $<TARGET_FILE:omni_sim> --scene office_eight --out ${out}/stopped --frames 400 --size 192
+                   --supersample 1)
+  set_tests_properties(omnisim_tool_interrupt PROPERTIES LABELS "tools;omnisim;omni" TIMEOUT 120)
 endif()

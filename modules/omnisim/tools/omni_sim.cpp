@@ -9,12 +9,13 @@
 // Exit codes: 0 success, 1 target calibration found too few boards, 2 bad input.
 #include "opencv2/omnidata.hpp"
 #include "opencv2/omnisim.hpp"
-#include "robovision/cli.hpp"
+#include "robovision/image_output.hpp"
 #include <opencv2/core/utils/filesystem.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <chrono>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 using namespace cv;
 using namespace cv::omnicam;
@@ -205,13 +206,16 @@ int run(const Options& o) {
         ro.supersample = (int)o.supersample;
         renderer = makePtr<OmniRenderer>(camera, ro);
         scene = SyntheticScene::create(o.scene, (uint64)o.seed);
-        imwrite(writer.path("info/mask.png"), renderer->mask());
+        rv::cli::writeImageAtomic(writer.path("info/mask.png"), renderer->mask());
     }
     RNG dropRng((uint64)o.seed * 7 + 3);
     int written = 0, dropped = 0;
     double lastTime = 0;
     const auto start = std::chrono::steady_clock::now();
-    for (long i = 0; i < frames; ++i) {
+    // Ctrl-C: the frames rendered so far become a complete, shorter sequence (index, IMU, ground truth), exit 130
+    rv::cli::stopOnSignals();
+    long simulated = 0;
+    for (long i = 0; i < frames && (i == 0 || !rv::cli::stopRequested()); ++i, ++simulated) {  // >= 1 frame
         const double t = i / o.cameraRate;
         lastTime = t;
         if (i > 0 && o.dropRate > 0 && dropRng.uniform(0.0, 1.0) < o.dropRate) {
@@ -241,12 +245,12 @@ int run(const Options& o) {
     if (motion.ground) writeWheels(writer, o, *motion.ground, lastTime);
 
     Trajectory body;
-    for (long i = 0; i < frames; ++i) {
+    for (long i = 0; i < simulated; ++i) {
         const FlightState st = motion.state(i / o.cameraRate);
         body.push_back(StampedPose::fromRotation(st.t, st.position, st.R));
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::ofstream js(writer.path("summary.json"));
+    std::ostringstream js;
     js << "{\n  \"scene\": \"" << o.sceneArg << "\",\n  \"seed\": " << o.seed << ",\n  \"frames\": " << written
        << ",\n  \"dropped_frames\": " << dropped << ",\n  \"rendered\": " << (renderer ? "true" : "false")
        << ",\n  \"image_size\": [" << o.size << ", " << o.size << "],\n  \"camera_rate_hz\": " << o.cameraRate
@@ -256,9 +260,14 @@ int run(const Options& o) {
        << ",\n  \"flight_duration_s\": " << motion.duration() << ",\n  \"vehicle\": \"" << o.vehicle
        << "\",\n  \"wheel_slip\": " << o.slip << ",\n  \"calibration\": \"" << o.calibration
        << "\",\n  \"calibration_rms_px\": " << calibRms << ",\n  \"wall_time_s\": " << seconds << "\n}\n";
-    if (!js) throw UsageError{"cannot write summary.json"};
+    rv::cli::writeFileAtomic(writer.path("summary.json"), js.str());
     std::printf("omni_sim: wrote %d frames (%d dropped) of %s to %s\n", written, dropped, o.sceneArg.c_str(),
                 o.out.c_str());
+    if (simulated < frames) {
+        std::fprintf(stderr, "omni_sim: interrupted after %ld of %ld frames (a complete shorter sequence is written)\n",
+                     simulated, frames);
+        return rv::cli::kInterrupted;
+    }
     return rv::cli::kOk;
 }
 

@@ -12,12 +12,13 @@
 #include "opencv2/omnieval.hpp"
 #include "opencv2/omnisim/flight.hpp"  // omni_sim's camera rig, the fallback without cam0/sensor.yaml
 #include "opencv2/omnivio.hpp"
-#include "robovision/cli.hpp"
+#include "robovision/image_output.hpp"
 #include <opencv2/core/utils/filesystem.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <algorithm>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 using namespace cv;
 using namespace cv::omnicam;
@@ -208,12 +209,13 @@ int run(const Options& o) {
     OmniVisualOdometry vo(*seq.camera, vopt, seq.mask);
     const size_t n = o.frames > 0 ? std::min(seq.frames.size(), (size_t)o.frames) : seq.frames.size();
     Trajectory estimate;
-    std::ofstream timing(utils::fs::join(o.out, "timing.csv"));
+    std::ostringstream timing;  // written with the other results at the end, atomically
     timing << "frame,t,state,tracks,in_window,outliers,rms_px,scale,features_ms,flow_ms,motion_ms,depth_ms,fusion_ms,"
               "total_ms,event\n";
     std::vector<double> totals;
-    size_t imuNext = 0, tracked = 0, lost = 0;
-    for (size_t i = 0; i < n; ++i) {
+    size_t imuNext = 0, tracked = 0, lost = 0, done = 0;
+    rv::cli::stopOnSignals();  // Ctrl-C: the results of the frames done so far are written, exit 130
+    for (size_t i = 0; i < n && !rv::cli::stopRequested(); ++i, ++done) {
         const double t = seq.frames[i].t;
         for (; imuNext < imu.size() && imu[imuNext].t <= t; ++imuNext)
             vo.feedImu(imu[imuNext].t, imu[imuNext].gyro, imu[imuNext].acc);
@@ -236,28 +238,35 @@ int run(const Options& o) {
     }
     if (!o.quiet) std::fprintf(stderr, "\n");
     const std::string trajPath = utils::fs::join(o.out, "stamped_traj_estimate.txt");
-    vo.cloud().writePly(utils::fs::join(o.out, "cloud.ply"));
+    rv::cli::writeFileAtomic(utils::fs::join(o.out, "timing.csv"), timing.str());
+    rv::cli::writeViaAtomic(utils::fs::join(o.out, "cloud.ply"),
+                            [&](const std::string& tmp) { vo.cloud().writePly(tmp); });
     double mean = 0;
     for (double x : totals) mean += x / totals.size();
-    std::printf("frames %zu, tracking %zu, lost %zu, poses %zu, cloud %d points\n", n, tracked, lost, estimate.size(),
-                vo.cloud().size());
+    std::printf("frames %zu, tracking %zu, lost %zu, poses %zu, cloud %d points\n", done, tracked, lost,
+                estimate.size(), vo.cloud().size());
     std::printf("time per frame: mean %.2f ms, p99 %.2f ms, max %.2f ms\n", mean, percentile(totals, 99),
                 percentile(totals, 100));
     if (estimate.empty()) {
         std::cerr << "omnivo_run: the odometry never initialised: no trajectory written\n";
         return rv::cli::kNoResult;
     }
-    writeTrajectory(
-        trajPath, estimate,
+    const std::string header =
         format("omnivo_run --method %s%s%s", o.method.c_str(), o.imu ? " --imu" : "",
-               o.imuTimeOffset.empty() ? "" : format(" (IMU clock corrected by %.6f s)", imuOffset).c_str()));
+               o.imuTimeOffset.empty() ? "" : format(" (IMU clock corrected by %.6f s)", imuOffset).c_str());
+    rv::cli::writeViaAtomic(trajPath, [&](const std::string& tmp) { writeTrajectory(tmp, estimate, header); });
     if (o.eval) {
         const TrajectoryErrors e = evaluateTrajectory(seq.groundTruth(), estimate, parseAlignment(o.align));
-        std::ofstream(utils::fs::join(o.out, "eval.json")) << toJson(e, 2) << "\n";
-        imwrite(utils::fs::join(o.out, "trajectory.png"), plotTrajectories({e}, {o.method + (o.imu ? "+imu" : "")}));
+        rv::cli::writeFileAtomic(utils::fs::join(o.out, "eval.json"), toJson(e, 2) + "\n");
+        rv::cli::writeImageAtomic(utils::fs::join(o.out, "trajectory.png"),
+                                  plotTrajectories({e}, {o.method + (o.imu ? "+imu" : "")}));
         std::printf("eval (%s): ATE %.4f m, final displacement %.4f m (%.3f %% of %.2f m), scale error %+.4f\n",
                     o.align.c_str(), e.ate_rmse_m, e.final_displacement_m,
                     100 * e.final_displacement_m / e.path_length_m, e.path_length_m, e.scale_error);
+    }
+    if (done < n) {
+        std::fprintf(stderr, "omnivo_run: interrupted after %zu of %zu frames (their results are written)\n", done, n);
+        return rv::cli::kInterrupted;
     }
     return rv::cli::kOk;
 }

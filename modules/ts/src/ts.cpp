@@ -58,6 +58,20 @@ void parseCustomOptions(int argc, char** argv) {
     }
 }
 
-void testSetUp() { cv::theRNG().state = 0x12345678; }
+#if defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define RV_THREAD_SANITIZER 1
+#endif
+#endif
+#if defined(__SANITIZE_THREAD__)
+#define RV_THREAD_SANITIZER 1
+#endif
+
+void testSetUp() {
+    cv::theRNG().state = 0x12345678;
+#ifdef RV_THREAD_SANITIZER
+    useInstrumentedParallelBackend();
+#endif
+}
 
 }  // namespace cvtest

@@ -40,6 +40,9 @@ double norm(cv::InputArray src, int normType);
 
 /** Initialises the test system: seeds cv::theRNG() and reads data path options. Used by CV_TEST_MAIN. */
 void testSetUp();
+/** Runs cv::parallel_for_ on std::thread workers instead of TBB, so ThreadSanitizer sees their synchronisation;
+testSetUp() calls it in a ThreadSanitizer build (at least two workers, so the parallel paths are exercised). */
+void useInstrumentedParallelBackend();
 void parseCustomOptions(int argc, char** argv);
 
 }  // namespace cvtest
