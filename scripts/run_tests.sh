@@ -7,7 +7,7 @@
 # under clang ASan + UBSan; RV_SANITIZERS=0 skips it) and the fuzzing stage in the same sanitizer build
 # (scripts/run_fuzz.sh, FUZZ_SECONDS per target; RV_FUZZ=0 skips it).
 #   BUILD_DIR (default build/)   JOBS (default nproc)   FUZZ_SECONDS (default 10: 14 targets)
-#   RV_REAL_TS, RV_SANITIZERS, RV_FUZZ (default 1)
+#   RV_REAL_TS, RV_SANITIZERS, RV_FUZZ, RV_TSAN (default 1)
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD_DIR="${BUILD_DIR:-$ROOT/build}"
@@ -28,4 +28,7 @@ if [[ ${RV_SANITIZERS:-1} != 0 ]]; then
 fi
 if [[ ${RV_FUZZ:-1} != 0 ]]; then
   FUZZ_SECONDS="${FUZZ_SECONDS:-10}" "$ROOT/scripts/run_fuzz.sh"
+fi
+if [[ ${RV_TSAN:-1} != 0 ]]; then
+  "$ROOT/scripts/run_tsan.sh"
 fi

@@ -6,6 +6,8 @@
 # failure or race report (halt_on_error). Suppressions, third-party code only: scripts/tsan.supp.
 #   TSAN_BUILD_DIR (default build-tsan/)   JOBS (default nproc)
 #   TSAN_MODULES (default "epf omnicam omnisim secperc")
+#   TSAN_TESTS (ctest -R regex; default: the tests that run parallel loops on several slabs, views or clusters;
+#               "all" runs every accuracy test of those modules, about 10 min of TSan time on two cores)
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 JOBS="${JOBS:-$(nproc)}"
@@ -27,8 +29,12 @@ for m in $modules; do targets+=("opencv_test_$m"); done
 cmake --build "$BUILD" -j "$JOBS" --target "${targets[@]}"
 built=$(date +%s)
 labels="^($(echo "$modules" | tr ' ' '|'))\$"
+# The multi-threaded tests: epf's thread-count and many-slab cases, every projection/rendering test of omnicam
+# and omnisim, secperc's pipeline, segmentation and renderer, and the backend's own test.
+tests="${TSAN_TESTS:-Epf_Threads|Epf_Reference\.large_image_many_slabs|Epf_Reference\.four_dims|Omnicam_|Omnisim_Renderer|Omnisim_CalibrationTarget|Secperc_Pipeline|Secperc_Segmentation|Secperc_Renderer|Ts_ThreadParallelBackend}"
+ctest_args=(--test-dir "$BUILD" -j "$JOBS" --output-on-failure --timeout 1200 -E "_tool_|CpuVariant|Tools")
+[[ $tests == all ]] && ctest_args+=(-L "$labels|^common\$") || ctest_args+=(-R "$tests")
 status=0
-ctest --test-dir "$BUILD" -j "$JOBS" --output-on-failure --timeout 1200 -L "$labels" -E "_tool_|cpu_variant|Tools" || status=$?
-ctest --test-dir "$BUILD" --output-on-failure -R "^Ts_ThreadParallelBackend" || status=$?
+ctest "${ctest_args[@]}" || status=$?
 echo "run_tsan: modules $modules; build $((built - start)) s, tests $(($(date +%s) - built)) s (ThreadSanitizer, clang $(clang++ --version | head -1 | grep -o '[0-9][0-9.]*' | head -1))"
 exit $status
