@@ -27,6 +27,7 @@
 //   --report-images a,.. reporting set (default: the 7 other opencv-doc photos of table 1)
 //   --fast-peers        without the slow peers NLM and DCT (for tuning runs)
 //   --slow-peers        only NLM and DCT next to the epf rows (the two runs together give the whole table)
+//   --epf-only          only the epf rows (tuning runs of our filter; "best on" is then meaningless)
 //   --grey-report-images a,.. reporting set of the grey model (default: those 7 + aero3,stuff,smarties)
 // Peer grids of the model tables: median k in {3,5}; bilateral d in {5,9} x sigma_colour in {20,40,80,160} x
 // sigma_space in {2,5}; non-local means (fastNlMeansDenoising[Colored], template 7, search 21) h in
@@ -481,6 +482,10 @@ void printModels(const Options& o, const std::string& dir, uint64_t seed) {
                                               p.name.rfind("epf", 0) != 0;
                                    }),
                     peers.end());
+    if (o.flag("--epf-only"))
+        peers.erase(std::remove_if(peers.begin(), peers.end(),
+                                   [](const Peer& p) { return p.name != "noisy" && p.name.rfind("epf", 0) != 0; }),
+                    peers.end());
     std::vector<std::string> header = {"noise model"};
     for (const Peer& p : peers) header.push_back(p.name);
     header.insert(header.end(), {"auto - default [dB]", "epf default best on"});
@@ -534,7 +539,7 @@ int run(int argc, char** argv) {
                     {"--data", "--images", "--seed", "--default-d", "--default-t", "--thesis-d", "--thesis-t",
                      "--smooth-k", "--smooth-sigma", "--grid-d", "--grid-t", "--out", "--models", "--tune-images",
                      "--report-images", "--grey-report-images"},
-                    {"--grid", "--no-table2", "--quick", "--fast-peers", "--slow-peers"});
+                    {"--grid", "--no-table2", "--quick", "--fast-peers", "--slow-peers", "--epf-only"});
     const char* env = std::getenv("EPF_BENCH_DATA");
     const std::string dir = o.str("--data", env ? env : "/usr/share/doc/opencv-doc/examples/data");
     std::vector<std::string> names = kIssueImages;

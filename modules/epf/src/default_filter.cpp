@@ -605,10 +605,10 @@ void defaultSlab(const Mat& src, Mat& dst, const FilterPlan& plan, const BorderM
         // their neighbours cleaned: it removes impulses that the first pass left without any close
         // neighbour (dense impulses) and, in 1-D where it needs three, clusters of three next to clean edges
         Block<WT> once = makeBlock(wb.p, slabShape(plan, slab, margins(xMargin, 1, ir, 2)), plan.cn);
-        removeImpulses(raw, once, ir, plan.impulseThreshold, 2, plan.keepSpecks);
+        removeImpulses(raw, once, ir, plan.impulseThreshold, plan.firstPassNeeds, plan.keepSpecks);
         removeImpulses(once, x, ir, plan.impulseThreshold, plan.secondPassNeeds, plan.keepSpecks);
     } else
-        removeImpulses(raw, x, ir, plan.impulseThreshold, 2, plan.keepSpecks);
+        removeImpulses(raw, x, ir, plan.impulseThreshold, plan.firstPassNeeds, plan.keepSpecks);
 
     const double wsum = windowWeightSum(plan);
     const int rLast = plan.windowRadius.back();

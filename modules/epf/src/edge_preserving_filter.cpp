@@ -26,7 +26,8 @@ void run(InputArray _src, OutputArray _dst, const EdgePreservingParams& params, 
     detail::checkSource(src);
     EdgePreservingParams resolved = params;
     if (params.threshold == EPF_THRESHOLD_AUTO) resolved.threshold = estimateThreshold(src);
-    const detail::FilterPlan plan = detail::makeFilterPlan(src, resolved);
+    detail::FilterPlan plan = detail::makeFilterPlan(src, resolved);
+    detail::adaptToImpulseDensity(plan, src);
     _dst.create(src.dims, src.size.p, src.type());
     Mat dst = _dst.getMat();
     if (overlaps(src, dst)) src = src.clone();  // in-place: every output reads a neighbourhood of inputs

@@ -36,6 +36,8 @@ struct FilterPlan {
     std::vector<int> impulseRadius;  //!< radius of the outlier neighbourhood per axis (default mode)
     int impulsePasses = 2;           //!< the second pass, on the first one's result, removes impulses that had
                                      //!< impulse neighbours (dense impulses, clusters)
+    int firstPassNeeds = 2;          //!< close neighbours the first pass needs: 2, or 3 where impulses are
+                                     //!< common (adaptToImpulseDensity; then the second pass needs 3 too)
     int secondPassNeeds = 1;         //!< close neighbours the second pass needs: 1 (what the first pass left
                                      //!< isolated; 2 would shorten every line end by one more element), 3 for
                                      //!< 1-D signals (clusters of three next to clean edges)
@@ -53,6 +55,15 @@ struct FilterPlan {
 
 /** Validates params against src and resolves them. Throws cv::Exception naming the bad parameter. */
 FilterPlan makeFilterPlan(const Mat& src, const EdgePreservingParams& params);
+
+/** Default mode: share of the values of src (sampled at up to 4096 positions) that the first impulse
+    pass takes for impulses (impulse_density.cpp); 0 without an impulse stage or neighbours. */
+double impulseShare(const Mat& src, const FilterPlan& plan);
+
+/** Default mode, images and volumes: both impulse passes need three close neighbours when impulses are common in src
+    (impulseShare above 2 %): clusters of impulses then pass the two-neighbour test. Data with few or no
+    impulses keep the plan unchanged, so one-element lines and their ends survive there. */
+void adaptToImpulseDensity(FilterPlan& plan, const Mat& src);
 
 /** Validates params that do not depend on the data (used by createEdgePreservingFilter). */
 void checkParams(const EdgePreservingParams& params);

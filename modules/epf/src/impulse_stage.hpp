@@ -129,17 +129,29 @@ inline int closeOnSide(const WT* s, const std::vector<ptrdiff_t>& offs, WT t, in
     end of a one-element-wide line is no outlier: a value with exactly one close neighbour, which itself
     has exactly two close neighbours on the same side (the value and the next element of the line). A pair
     of impulses is an outlier (each has only the other), and so is an impulse next to a bright or dark
-    region (its close neighbour there has more than two). Reads up to twice the neighbourhood radius. */
+    region (its close neighbour there has more than two). With need = 3 (common impulses), a value whose
+    two close neighbours lie opposite each other is inside a one-element line and no outlier; a cluster of
+    three impulses is bent in most cases (24 of the 28 neighbour pairs are not opposite). Line ends are
+    not kept then: at 20 % impulses one in seven would pass that test, and lines lose one element per end
+    and pass instead.
+    Reads up to twice the neighbourhood radius. */
 template <typename WT>
 inline int outlierSide(const WT* s, const std::vector<ptrdiff_t>& offs, WT t, int need, bool lineEnds) {
     const WT up = s[0] - t, down = s[0] + t;
     int above = 0, below = 0;
     for (ptrdiff_t off : offs) above += s[off] >= up, below += s[off] <= down;
     const int side = above < need ? 1 : below < need ? -1 : 0;
-    if (side == 0 || !lineEnds || need != 2 || (side > 0 ? above : below) != 1) return side;
+    const int close = side > 0 ? above : below;
+    if (side == 0 || !lineEnds || need < 2 || close < 1 || close > need - 1 || close > 2) return side;
+    auto isClose = [&](ptrdiff_t off) { return side > 0 ? s[off] >= up : s[off] <= down; };
+    ptrdiff_t first = 0;
     for (ptrdiff_t off : offs)
-        if (side > 0 ? s[off] >= up : s[off] <= down) return closeOnSide(s + off, offs, t, side) == 2 ? 0 : side;
-    return side;
+        if (isClose(off)) {
+            first = off;
+            break;
+        }
+    if (close == 1) return need == 2 && closeOnSide(s + first, offs, t, side) == 2 ? 0 : side;
+    return isClose(-first) ? 0 : side;  // two close neighbours opposite each other: inside a line
 }
 
 /** Channel k of the element starting at e is an impulse: an outlier in its channel. With keepSpecks (off by

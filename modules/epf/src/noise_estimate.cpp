@@ -17,8 +17,11 @@ const double kMadToSigma = 1.0 / 0.6744897501960817;  // sigma of a normal distr
 // tau^2 / 4, at the noise variance (alpha 2); colour images (opponent basis, whose colour-difference
 // channels are smoother than luminance) a third more
 const double kThresholdPerSigma = 2.3, kThresholdPerSigmaGrey = 2.0;
-const double kSpreadFloor = 0.02;  // tau >= this fraction of the data's 10-90 % spread
-const int kMargin = 2;             // the neighbourhood of every element of the 3^n support
+// tau >= this fraction of the data's 10-90 % spread (spreadOf), so that impulses on otherwise noise-free
+// data are removed without replacing texture: 0.04 chosen on the tuning photos with impulses only
+// (per-element 5 % and 20 %, random-valued 10 %); 0.02 left these 0.3-1.7 dB below the best tau
+const double kSpreadFloor = 0.04;
+const int kMargin = 2;  // the neighbourhood of every element of the 3^n support
 
 /** Where the samples are taken: the axes of the Mat with at least 2 * kMargin + 1 elements carry the second
     difference ("active"), the other axes are only iterated. */
@@ -154,6 +157,16 @@ double sigmaOf(const std::vector<double>& absResponse, const std::vector<double>
     return std::max(sigma, 0.0);
 }
 
+/** 10-90 % quantile range of the values at the half of the positions that stand out least: impulses,
+    which would widen it to the full range of the data at high density, are left out. */
+double spreadOf(const std::vector<double>& value, const std::vector<double>& standOut) {
+    const double limit = quantile(standOut, 0.5);
+    std::vector<double> kept;
+    for (size_t i = 0; i < value.size(); ++i)
+        if (standOut[i] <= limit) kept.push_back(value[i]);
+    return quantile(kept, 0.9) - quantile(kept, 0.1);
+}
+
 struct NoiseStats {
     std::vector<double> sigma, spread;  // per channel
 };
@@ -188,7 +201,7 @@ NoiseStats noiseStats(InputArray _src) {
     const double responseNorm = std::pow(6.0, 0.5 * g.activeAxes);
     for (int c = 0; c < cn; ++c) {
         st.sigma[c] = sigmaOf(s.absResponse[c], s.standOut[c], responseNorm);
-        st.spread[c] = quantile(s.value[c], 0.9) - quantile(s.value[c], 0.1);
+        st.spread[c] = spreadOf(s.value[c], s.standOut[c]);
     }
     return st;
 }

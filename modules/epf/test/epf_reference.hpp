@@ -280,7 +280,7 @@ inline Field removeImpulses(const Field& raw, int ir, const std::vector<int>& si
     };
     // +1 / -1: an outlier above / below its neighbours at threshold t, 0 none; in images and volumes, for
     // need = 2, a line end (exactly one close neighbour, which has exactly two close neighbours on the same
-    // side) is none
+    // side) is none; for need = 3 a value whose two close neighbours are opposite each other is none
     auto sideOf = [&](const std::vector<int>& q, int c, double t) {
         std::vector<double> nb = neighbours(q, c);
         std::sort(nb.begin(), nb.end());
@@ -289,13 +289,19 @@ inline Field removeImpulses(const Field& raw, int ir, const std::vector<int>& si
         const double v = raw.at(q)[c];
         if (!(t > 0) || k < need) return 0;
         const int side = v - nb[k - need] > t ? 1 : nb[need - 1] - v > t ? -1 : 0;
-        if (side == 0 || n < 2 || need != 2 || closeOnSide(q, c, t, side) != 1) return side;
+        const int close = side == 0 ? 0 : closeOnSide(q, c, t, side);
+        if (side == 0 || n < 2 || need < 2 || close < 1 || close >= (int)need || close > 2) return side;
         int result = side;
+        std::vector<std::vector<int>> closeOffsets;
         forBox(rlo, rhi, [&](const std::vector<int>& o) {
             if (std::all_of(o.begin(), o.end(), [](int x) { return x == 0; })) return;
             const double m = raw.at(add(q, o))[c];
-            if ((side > 0 ? m >= v - t : m <= v + t) && closeOnSide(add(q, o), c, t, side) == 2) result = 0;
+            if (!(side > 0 ? m >= v - t : m <= v + t)) return;
+            closeOffsets.push_back(o);
+            if (close == 1 && need == 2 && closeOnSide(add(q, o), c, t, side) == 2) result = 0;  // a line end
         });
+        // need 3: two close neighbours opposite each other, inside a one-element line
+        if (close == 2 && add(closeOffsets[0], closeOffsets[1]) == std::vector<int>(n, 0)) result = 0;
         return result;
     };
     forBox(lo, hi, [&](const std::vector<int>& p) {
@@ -326,22 +332,58 @@ inline Field removeImpulses(const Field& raw, int ir, const std::vector<int>& si
     return x;
 }
 
+/** Close neighbours both impulse passes over images and volumes need: 3 when impulses are common, i.e. when more than 2 % of the
+    values (counted on every element whose whole neighbourhood lies inside the data) have fewer than two
+    neighbours within impulseTau on one side, else 2 (the first pass; the second then needs its usual
+    count). */
+inline int impulsePassNeeds(const Mat& src, const Setup& s, int ir, double impulseTau) {
+    const int n = s.dims();
+    if (!(impulseTau > 0) || n < 2) return 2;  // images and volumes only
+    const Field f = padded(src, s, 0);
+    std::vector<int> lo(n), hi(n), rlo(n), rhi(n);
+    int neighbours = 1;
+    for (int a = 0; a < n; ++a) {
+        const int r = std::min(ir, std::max(0, s.size[a] - 1));
+        lo[a] = r, hi[a] = s.size[a] - r, rlo[a] = -r, rhi[a] = r + 1;
+        neighbours *= 2 * r + 1;
+        if (hi[a] <= lo[a]) return 2;
+    }
+    if (neighbours - 1 < 4) return 2;
+    double values = 0, outliers = 0;
+    forBox(lo, hi, [&](const std::vector<int>& p) {
+        for (int c = 0; c < s.cn; ++c) {
+            const double v = f.at(p)[c];
+            int above = 0, below = 0;
+            forBox(rlo, rhi, [&](const std::vector<int>& o) {
+                if (std::all_of(o.begin(), o.end(), [](int x) { return x == 0; })) return;
+                const double m = f.at(add(p, o))[c];
+                above += m >= v - impulseTau, below += m <= v + impulseTau;
+            });
+            values += 1, outliers += above < 2 || below < 2;
+        }
+    });
+    return outliers / values > 0.02 ? 3 : 2;
+}
+
 /** Default mode, straight from its definition. */
 inline Mat defaultMode(const Mat& src, const cv::epf::EdgePreservingParams& params) {
     const Setup s(src, params);
     const int n = s.dims(), cn = s.cn, sr = params.smoothingKernel / 2;
     const int maxWr = maxWindowRadius(s);
-    const int ir = n == 1 ? 3 : 1, passes = 2, secondNeeds = n == 1 ? 3 : 1;
+    const int ir = n == 1 ? 3 : 1, passes = 2;
     const double tau = params.threshold, impulseTau = params.impulseFactor * params.threshold;
+    const int firstNeeds = impulsePassNeeds(src, s, ir, impulseTau);
+    const int secondNeeds = firstNeeds == 3 ? 3 : n == 1 ? 3 : 1;
     const int halo = passes * 2 * ir + sr + 2 * maxWr;  // each pass looks up to 2 ir far (line ends)
     const Field raw = padded(src, s, halo);
 
     // 1. impulses: two passes, the second on the first one's result; two close neighbours needed, in the
     //    second pass one (images, volumes: what the first pass left isolated) or three (1-D signals: the
-    //    first removes single impulses and pairs, so the second sees clean edges)
+    //    first removes single impulses and pairs, so the second sees clean edges); three in both passes
+    //    where impulses are common
     const bool ks = params.keepSpecks;
-    const Field x =
-        removeImpulses(removeImpulses(raw, ir, s.size, impulseTau, 2, ks), ir, s.size, impulseTau, secondNeeds, ks);
+    const Field x = removeImpulses(removeImpulses(raw, ir, s.size, impulseTau, firstNeeds, ks), ir, s.size, impulseTau,
+                                   secondNeeds, ks);
     // 2. pre-smoothing
     const Field psi = smooth(x, s);
     // 3. basis: the orthonormal opponent-colour matrix for three channels, the identity otherwise

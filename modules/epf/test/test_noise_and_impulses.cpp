@@ -148,6 +148,60 @@ TEST(Epf_Impulses, kernels_match_reference_for_every_impulse_kind) {
     }
 }
 
+TEST(Epf_Impulses, dense_impulses_match_reference) {
+    // 20 % of the values: impulses are common, so both passes need three close neighbours
+    // (impulse_density.cpp); the crop is small enough (35 x 27 interior elements) for the filter to count
+    // the share on every element, as the reference does
+    const Mat clean = testCard()(Rect(0, 0, 37, 29)).clone();
+    int seed = 11;
+    for (Kind kind : {Kind::perElement, Kind::randomValued}) {
+        const Mat noisy = corrupt(clean, 0, kind, 0.2, seed++);
+        EdgePreservingParams p;
+        p.windowSize = {5};
+        p.threshold = 15;
+        Mat ours;
+        cv::epf::edgePreservingFilter(noisy, ours, p);
+        EXPECT_MAT_NEAR(ours, epf_reference::defaultMode(noisy, p), 1.0) << "kind " << (int)kind;
+        Mat grey;
+        cvtColor(noisy, grey, COLOR_BGR2GRAY);
+        cv::epf::edgePreservingFilter(grey, ours, p);
+        EXPECT_MAT_NEAR(ours, epf_reference::defaultMode(grey, p), 1.0) << "grey, kind " << (int)kind;
+    }
+}
+
+TEST(Epf_Impulses, dense_impulses_removed_better_than_by_the_median) {
+    // per-element salt-and-pepper on 20 % of the values: clusters of two or three impulses of one kind are
+    // common, and with two close neighbours needed they survived as "structure" (on the bench photos 17.4
+    // dB before the density rule, README); the best median removes them
+    const Mat clean = testCard();
+    const Mat noisy = corrupt(clean, 0, Kind::perElement, 0.2, 78);
+    Mat out;
+    cv::epf::edgePreservingFilter(noisy, out, 5, 15);
+    const double ours = psnr8(clean, out), median = bestMedian(clean, noisy);
+    std::cout << "per-element 20 %: epf " << ours << " median " << median << "\n";
+    EXPECT_GT(ours, median);  // measured: 23.40 against 21.27
+}
+
+TEST(Epf_Impulses, one_pixel_line_survives_common_impulses) {
+    // 10 % salt-and-pepper away from a one-pixel line (impulses common: both passes need three close
+    // neighbours); the line's interior has two close neighbours opposite each other and is kept, its ends
+    // are not (one element per end and pass)
+    Mat src(41, 41, CV_8UC1, Scalar(100));
+    RNG rng(5);
+    for (int y = 0; y < src.rows; ++y)
+        for (int x = 0; x < src.cols; ++x)
+            if (std::abs(x - 20) > 2 && rng.uniform(0.0, 1.0) < 0.1) src.at<uchar>(y, x) = rng.uniform(0, 2) ? 255 : 0;
+    for (int y = 8; y <= 32; ++y) src.at<uchar>(y, 20) = 200;
+    Mat out;
+    cv::epf::edgePreservingFilter(src, out, 5, 10);
+    for (int y = 11; y <= 29; ++y) EXPECT_GT(out.at<uchar>(y, 20), 150) << "line element " << y;
+    int impulsesLeft = 0;
+    for (int y = 0; y < out.rows; ++y)
+        for (int x = 0; x < out.cols; ++x)
+            impulsesLeft += std::abs(x - 20) > 2 && std::abs(out.at<uchar>(y, x) - 100) > 50;
+    EXPECT_LE(impulsesLeft, 3);
+}
+
 struct ImpulseCase {
     const char* name;
     double sigma;
@@ -161,10 +215,13 @@ struct ImpulseCase {
 
 TEST(Epf_Impulses, beats_the_median_on_every_impulse_kind) {
     const ImpulseCase cases[] = {
-        {"whole-pixel 4 % + sigma 5", 5, Kind::wholePixel, 0.04, false, 5, 20, 30.65},  // median 23.10
-        {"per-element 5 %", 0, Kind::perElement, 0.05, false, 5, 10, 31.29},            // median 23.04
-        {"random-valued 10 %", 0, Kind::randomValued, 0.10, false, 5, 5, 28.84},        // median 22.59
-        {"grey sigma 10 + 5 %", 10, Kind::perElement, 0.05, true, 5, 20, 30.71},        // median 23.52
+        // measured with the rule for common impulses (impulse_density.cpp: three close neighbours, line ends
+        // not kept); before it 30.65, 31.29, 28.84, 30.71: the card's one-pixel gaps between its stripes lose
+        // their ends, which costs more here than on photos (README)
+        {"whole-pixel 4 % + sigma 5", 5, Kind::wholePixel, 0.04, false, 5, 20, 29.74},  // median 23.10
+        {"per-element 5 %", 0, Kind::perElement, 0.05, false, 5, 10, 30.96},            // median 23.04
+        {"random-valued 10 %", 0, Kind::randomValued, 0.10, false, 5, 5, 26.94},        // median 22.59
+        {"grey sigma 10 + 5 %", 10, Kind::perElement, 0.05, true, 5, 20, 30.85},        // median 23.52
     };
     Mat card = testCard();
     for (const ImpulseCase& c : cases) {
@@ -247,7 +304,8 @@ TEST(Epf_NoiseEstimate, ignores_impulses_and_edges) {
     EXPECT_NEAR(cv::epf::estimateNoiseSigma(edge)[0], 1.0, 0.1);
     // one channel: tau = 2 sigma
     const double s = cv::epf::estimateNoiseSigma(edge)[0];
-    EXPECT_NEAR(cv::epf::estimateThreshold(edge), std::max(2.0 * s, 0.02 * 101.6), 0.05);  // spread: 100 + noise
+    // floor: 0.04 of the 10-90 % spread of the positions that stand out least (100 + noise)
+    EXPECT_NEAR(cv::epf::estimateThreshold(edge), std::max(2.0 * s, 0.04 * 101.6), 0.1);
 }
 
 TEST(Epf_NoiseEstimate, constant_and_tiny_data) {

@@ -37,9 +37,10 @@ CV_EXPORTS std::vector<double> estimateNoiseSigma(InputArray src);
 
 \f$\tau = \max(\alpha \sqrt{\textstyle\sum_k \hat\sigma_k^2},\ \epsilon\, s)\f$ with \f$\hat\sigma_k\f$ from
 estimateNoiseSigma, \f$\alpha\f$ = 2 for one channel, 2.3 for more (tuned on the bundled photos, see the README: the filter admits noise
-of total variance \f$\tau^2/4\f$) and the floor \f$\epsilon s\f$, \f$\epsilon = 0.02\f$ of the data's spread
-s (Euclidean norm over channels of the 10-90 % quantile range), so that impulses on otherwise noise-free
-data are still removed.
+of total variance \f$\tau^2/4\f$) and the floor \f$\epsilon s\f$, \f$\epsilon = 0.04\f$ of the data's spread
+s (Euclidean norm over channels of the 10-90 % quantile range of the values at the half of the sampled
+positions that stand out least, so that impulses do not widen it), so that impulses on otherwise
+noise-free data are still removed (tuned on the bundled photos with impulse noise only).
 */
 CV_EXPORTS double estimateThreshold(InputArray src);
 
