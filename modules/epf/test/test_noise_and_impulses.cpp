@@ -131,42 +131,34 @@ TEST(Epf_Structures, isolated_one_pixel_speck_removed_unless_keep_specks) {
     EXPECT_GT(out.at<Vec3b>(10, 10)[0], 200);
 }
 
-TEST(Epf_Impulses, kernels_match_reference_for_every_impulse_kind) {
+/** The filter against the plain reference on a 37 x 29 crop of the test card with the given noise, in
+    colour and grey (d 5, threshold tau). */
+void expectImpulsesMatchReference(double sigma, Kind kind, double fraction, uint64 seed, double tau) {
     const Mat clean = testCard()(Rect(0, 0, 37, 29)).clone();
+    const Mat noisy = corrupt(clean, sigma, kind, fraction, seed);
+    EdgePreservingParams p;
+    p.windowSize = {5};
+    p.threshold = tau;
+    Mat ours, grey;
+    cv::epf::edgePreservingFilter(noisy, ours, p);
+    EXPECT_MAT_NEAR(ours, epf_reference::defaultMode(noisy, p), 1.0) << "kind " << (int)kind;
+    cvtColor(noisy, grey, COLOR_BGR2GRAY);
+    cv::epf::edgePreservingFilter(grey, ours, p);
+    EXPECT_MAT_NEAR(ours, epf_reference::defaultMode(grey, p), 1.0) << "grey, kind " << (int)kind;
+}
+
+TEST(Epf_Impulses, kernels_match_reference_for_every_impulse_kind) {
     int seed = 1;
-    for (Kind kind : {Kind::wholePixel, Kind::perElement, Kind::randomValued}) {
-        const Mat noisy = corrupt(clean, 5, kind, 0.1, seed++);
-        EdgePreservingParams p;
-        p.windowSize = {5};
-        Mat ours;
-        cv::epf::edgePreservingFilter(noisy, ours, p);
-        EXPECT_MAT_NEAR(ours, epf_reference::defaultMode(noisy, p), 1.0) << "kind " << (int)kind;
-        Mat grey;
-        cvtColor(noisy, grey, COLOR_BGR2GRAY);
-        cv::epf::edgePreservingFilter(grey, ours, p);
-        EXPECT_MAT_NEAR(ours, epf_reference::defaultMode(grey, p), 1.0) << "grey, kind " << (int)kind;
-    }
+    for (Kind kind : {Kind::wholePixel, Kind::perElement, Kind::randomValued})
+        expectImpulsesMatchReference(5, kind, 0.1, seed++, 20);
 }
 
 TEST(Epf_Impulses, dense_impulses_match_reference) {
     // 20 % of the values: impulses are common, so both passes need three close neighbours
     // (impulse_density.cpp); the crop is small enough (35 x 27 interior elements) for the filter to count
     // the share on every element, as the reference does
-    const Mat clean = testCard()(Rect(0, 0, 37, 29)).clone();
     int seed = 11;
-    for (Kind kind : {Kind::perElement, Kind::randomValued}) {
-        const Mat noisy = corrupt(clean, 0, kind, 0.2, seed++);
-        EdgePreservingParams p;
-        p.windowSize = {5};
-        p.threshold = 15;
-        Mat ours;
-        cv::epf::edgePreservingFilter(noisy, ours, p);
-        EXPECT_MAT_NEAR(ours, epf_reference::defaultMode(noisy, p), 1.0) << "kind " << (int)kind;
-        Mat grey;
-        cvtColor(noisy, grey, COLOR_BGR2GRAY);
-        cv::epf::edgePreservingFilter(grey, ours, p);
-        EXPECT_MAT_NEAR(ours, epf_reference::defaultMode(grey, p), 1.0) << "grey, kind " << (int)kind;
-    }
+    for (Kind kind : {Kind::perElement, Kind::randomValued}) expectImpulsesMatchReference(0, kind, 0.2, seed++, 15);
 }
 
 TEST(Epf_Impulses, dense_impulses_removed_better_than_by_the_median) {
