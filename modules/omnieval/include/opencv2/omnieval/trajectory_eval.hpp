@@ -23,11 +23,14 @@ CV_EXPORTS Alignment parseAlignment(const std::string& name);
 /** @brief The name parseAlignment() reads. */
 CV_EXPORTS std::string alignmentName(Alignment alignment);
 
-/** @brief A similarity x -> scale R x + t. */
-struct CV_EXPORTS Similarity {
-    double scale = 1;            //!< scale factor
-    Matx33d R = Matx33d::eye();  //!< rotation
-    Vec3d t;                     //!< translation
+/** @brief A similarity x -> scale R x + t. (Wrapped for Python: the fields are initialised in the constructor,
+since OpenCV's binding generator cannot read default member initialisers of CV_PROP_RW fields.) */
+struct CV_EXPORTS_W_SIMPLE Similarity {
+    /** @brief The identity. */
+    CV_WRAP Similarity() : scale(1), R(Matx33d::eye()) {}
+    CV_PROP_RW double scale;  //!< scale factor
+    CV_PROP_RW Matx33d R;     //!< rotation
+    CV_PROP_RW Vec3d t;       //!< translation
     /** @brief Applies the transform to a point. */
     Vec3d apply(const Vec3d& x) const { return scale * (R * x) + t; }
 };
@@ -38,30 +41,37 @@ SE3; closed-form yaw for POSYAW; identity for NONE). Throws StsBadArg for differ
 CV_EXPORTS Similarity alignPositions(const std::vector<Vec3d>& est, const std::vector<Vec3d>& gt, Alignment alignment);
 
 /** @brief Relative error over sub-trajectories of one length (rpg_trajectory_evaluation style). */
-struct CV_EXPORTS RelativeError {
-    double fraction = 0;        //!< sub-trajectory length as a fraction of the path length
-    double length_m = 0;        //!< sub-trajectory length (metres)
-    int pairs = 0;              //!< number of sub-trajectories
-    double trans_rmse_m = 0;    //!< RMSE of the relative translation error (metres)
-    double trans_mean_m = 0;    //!< mean relative translation error (metres)
-    double trans_mean_pct = 0;  //!< mean relative translation error in percent of length_m
-    double rot_rmse_deg = 0;    //!< RMSE of the relative rotation error (degrees)
+struct CV_EXPORTS_W_SIMPLE RelativeError {
+    /** @brief All zero. */
+    CV_WRAP RelativeError()
+        : fraction(0), length_m(0), pairs(0), trans_rmse_m(0), trans_mean_m(0), trans_mean_pct(0), rot_rmse_deg(0) {}
+    CV_PROP_RW double fraction;        //!< sub-trajectory length as a fraction of the path length
+    CV_PROP_RW double length_m;        //!< sub-trajectory length (metres)
+    CV_PROP_RW int pairs;              //!< number of sub-trajectories
+    CV_PROP_RW double trans_rmse_m;    //!< RMSE of the relative translation error (metres)
+    CV_PROP_RW double trans_mean_m;    //!< mean relative translation error (metres)
+    CV_PROP_RW double trans_mean_pct;  //!< mean relative translation error in percent of length_m
+    CV_PROP_RW double rot_rmse_deg;    //!< RMSE of the relative rotation error (degrees)
 };
 
-/** @brief All errors of one estimate against ground truth. */
-struct CV_EXPORTS TrajectoryErrors {
-    Alignment alignment = Alignment::SIM3;  //!< alignment used
-    Similarity transform;                   //!< estimate-to-ground-truth alignment
-    int matched = 0;                        //!< associated poses
-    double ate_rmse_m = 0;                  //!< absolute translation error, RMSE (metres)
-    double ate_rot_rmse_deg = 0;            //!< absolute rotation error, RMSE (degrees)
-    double final_displacement_m = 0;        //!< thesis "final displacement" (see evaluateTrajectory)
-    double path_length_m = 0;               //!< ground-truth path length over the matched poses
-    double scale_error = 0;                 //!< 1/s - 1 with s the sim3 scale: +0.02 = estimate 2 % too large
-    std::vector<RelativeError> rpe;         //!< relative errors for 10, 20, 30, 40, 50 % of the path
-    std::vector<double> times;              //!< matched timestamps
-    std::vector<Vec3d> gtPositions;         //!< matched ground-truth positions
-    std::vector<Vec3d> estAligned;          //!< matched estimated positions after alignment
+/** @brief All errors of one estimate against ground truth. The positions are read from Python with
+matchedPositions() (the binding generator has no std::vector<Vec3d>). */
+struct CV_EXPORTS_W_SIMPLE TrajectoryErrors {
+    /** @brief No poses, all errors zero. */
+    CV_WRAP TrajectoryErrors()
+        : matched(0), ate_rmse_m(0), ate_rot_rmse_deg(0), final_displacement_m(0), path_length_m(0), scale_error(0) {}
+    Alignment alignment = Alignment::SIM3;      //!< alignment used
+    CV_PROP_RW Similarity transform;            //!< estimate-to-ground-truth alignment
+    CV_PROP_RW int matched;                     //!< associated poses
+    CV_PROP_RW double ate_rmse_m;               //!< absolute translation error, RMSE (metres)
+    CV_PROP_RW double ate_rot_rmse_deg;         //!< absolute rotation error, RMSE (degrees)
+    CV_PROP_RW double final_displacement_m;     //!< thesis "final displacement" (see evaluateTrajectory)
+    CV_PROP_RW double path_length_m;            //!< ground-truth path length over the matched poses
+    CV_PROP_RW double scale_error;              //!< 1/s - 1 with s the sim3 scale: +0.02 = estimate 2 % too large
+    CV_PROP_RW std::vector<RelativeError> rpe;  //!< relative errors for 10, 20, 30, 40, 50 % of the path
+    CV_PROP_RW std::vector<double> times;       //!< matched timestamps
+    std::vector<Vec3d> gtPositions;             //!< matched ground-truth positions
+    std::vector<Vec3d> estAligned;              //!< matched estimated positions after alignment
 };
 
 /** @brief Evaluates an estimate against ground truth.
@@ -76,12 +86,12 @@ CV_EXPORTS TrajectoryErrors evaluateTrajectory(const Trajectory& gt, const Traje
 
 /** @brief JSON object with the keys ate_rmse_m, final_displacement_m, path_length_m, scale_error, rpe (and
 align, matched_poses, ate_rot_rmse_deg, alignment_scale, final_displacement_pct). */
-CV_EXPORTS std::string toJson(const TrajectoryErrors& errors, int indent = 0);
+CV_EXPORTS_W std::string toJson(const TrajectoryErrors& errors, int indent = 0);
 
 /** @brief Plot like thesis Fig. 2.17-2.19: x-y trajectories of ground truth and every estimate (left) and the
 x, y, z errors of every estimate over time (right). Labels name the estimates (same size as results). */
-CV_EXPORTS Mat plotTrajectories(const std::vector<TrajectoryErrors>& results, const std::vector<std::string>& labels,
-                                Size size = Size(1200, 600));
+CV_EXPORTS_W Mat plotTrajectories(const std::vector<TrajectoryErrors>& results, const std::vector<std::string>& labels,
+                                  Size size = Size(1200, 600));
 
 /** @brief The position error of each matched pose after alignment, |estAligned - gtPositions|, against the distance
 travelled along the ground truth up to that pose: (metres, metres), one point per matched pose. */
@@ -89,8 +99,8 @@ CV_EXPORTS std::vector<Point2d> errorOverDistance(const TrajectoryErrors& errors
 
 /** @brief Plot of errorOverDistance() for every estimate (one curve each, labels as in plotTrajectories; StsBadArg
 for no results, a label count that differs, or a size below 400x300). */
-CV_EXPORTS Mat plotErrorOverDistance(const std::vector<TrajectoryErrors>& results,
-                                     const std::vector<std::string>& labels, Size size = Size(900, 450));
+CV_EXPORTS_W Mat plotErrorOverDistance(const std::vector<TrajectoryErrors>& results,
+                                       const std::vector<std::string>& labels, Size size = Size(900, 450));
 
 //! @}
 
