@@ -107,7 +107,8 @@ TEST(Omnieval_TrajectoryArray, file_and_path_length_match_the_native_forms) {
     Mat back;
     readTrajectoryArray(path, back);
     std::remove(path.c_str());
-    EXPECT_EQ(cvtest::norm(back, m, NORM_INF), 0);  // the writer's shortest round-trip text
+    // the writer's shortest round-trip text: exact but for the reader's renormalisation of the quaternions
+    EXPECT_LE(cvtest::norm(back, m, NORM_INF), 1e-15);
     // 59 equal chords of a helix of radius 2 rising 0.03 per 0.1 rad: sqrt((2 * 2 sin 0.05)^2 + 0.03^2) each
     EXPECT_NEAR(pathLengthArray(m), pathLength(trajectoryFromMat(m)), 1e-12);
     EXPECT_NEAR(pathLengthArray(m), 59 * std::sqrt(std::pow(4 * std::sin(0.05), 2) + 0.03 * 0.03), 1e-9);
