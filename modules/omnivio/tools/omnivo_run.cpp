@@ -219,9 +219,7 @@ int run(const Options& o) {
             vo.feedImu(imu[imuNext].t, imu[imuNext].gyro, imu[imuNext].acc);
         const Mat image = seq.image(i);
         const VoFrameResult& r = vo.feedImage(t, image);
-        for (const StampedPose& p : r.backfill)
-            if (estimate.empty() || p.t > estimate.back().t) estimate.push_back(p);
-        if (r.poseValid && (estimate.empty() || r.pose.t > estimate.back().t)) estimate.push_back(r.pose);
+        appendFramePoses(r, estimate);
         tracked += r.state == VoState::TRACKING;
         lost += r.state == VoState::LOST;
         totals.push_back(r.timing.totalMs);

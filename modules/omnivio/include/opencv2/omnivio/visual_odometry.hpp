@@ -155,6 +155,50 @@ struct CV_EXPORTS VoFrameResult {
     std::vector<omnieval::StampedPose> backfill;
 };
 
+/** @brief The commonly set options of OmniVisualOdometry as plain fields, for OpenCV's binding generator
+(cv2.omnivio.VoParams) and the robovision package: toOptions() turns them into OmniVoOptions, every other option
+at its default. The constructor copies the defaults of OmniVoOptions. */
+struct CV_EXPORTS_W_SIMPLE VoParams {
+    /** @brief The defaults of OmniVoOptions. */
+    CV_WRAP VoParams();
+    CV_PROP_RW String method;                 //!< "inverse" or "forward" (the window problem), or "frame-to-frame"
+    CV_PROP_RW int windowLength;              //!< window frames L, [2, kMaxWindow] (WindowEstimatorOptions)
+    CV_PROP_RW int maxFeatures;               //!< target number of live tracks (FeatureTrackerOptions)
+    CV_PROP_RW double keyframeParallaxDeg;    //!< OmniVoOptions::keyframeParallaxDeg
+    CV_PROP_RW double initParallaxDeg;        //!< OmniVoOptions::initParallaxDeg
+    CV_PROP_RW int refineKeyframeInterval;    //!< OmniVoOptions::refineKeyframeInterval
+    CV_PROP_RW bool keepAnchors;              //!< OmniVoOptions::keepAnchors
+    CV_PROP_RW int minTracks;                 //!< OmniVoOptions::minTracks
+    CV_PROP_RW double maxFrameGap;            //!< OmniVoOptions::maxFrameGap (seconds)
+    CV_PROP_RW bool useImu;                   //!< fuse the IMU samples given to feedImu (OmniVoOptions::useImu)
+    CV_PROP_RW String imuNoise;               //!< the EKF's IMU noise: an omnidata::ImuNoise preset name
+    CV_PROP_RW Matx33d cameraToImuRotation;   //!< camera-to-IMU rotation (ImuEkfOptions::R_BC)
+    CV_PROP_RW Vec3d cameraToImuTranslation;  //!< camera position in the IMU frame, metres (ImuEkfOptions::t_BC)
+    /** @brief The options: these fields over the defaults, with WindowEstimatorOptions::minObservations at most
+    windowLength. Throws StsBadArg naming the field for an unknown method or preset and for values
+    OmniVoOptions::validate() rejects. */
+    OmniVoOptions toOptions() const;
+};
+
+/** @brief What feedImage() did with a frame, as plain fields for the bindings (VoFrameResult in array form). */
+struct CV_EXPORTS_W_SIMPLE VoFrameState {
+    /** @brief An empty state (frame -1). */
+    CV_WRAP VoFrameState();
+    /** @brief The fields of a VoFrameResult. */
+    explicit VoFrameState(const VoFrameResult& result);
+    CV_PROP_RW int frame;                   //!< running frame number (0 = first frame fed)
+    CV_PROP_RW double t;                    //!< timestamp
+    CV_PROP_RW String state;                //!< "initializing", "tracking" or "lost" (voStateName)
+    CV_PROP_RW bool poseValid;              //!< pose holds an estimate for this frame
+    CV_PROP_RW Mat pose;                    //!< 1 x 8 CV_64F "t x y z qx qy qz qw" if poseValid, else empty
+    CV_PROP_RW Mat backfill;                //!< K x 8 CV_64F: VoFrameResult::backfill (empty on most frames)
+    CV_PROP_RW int tracks;                  //!< live feature tracks
+    CV_PROP_RW int inWindow;                //!< features in the motion problem
+    CV_PROP_RW double scale;                //!< VoFrameResult::scale
+    CV_PROP_RW double totalMs;              //!< wall time of the feedImage() call (milliseconds)
+    CV_PROP_RW std::vector<String> events;  //!< the messages of VoFrameResult::events, in order
+};
+
 /** @brief Visual odometry on raw omnidirectional images with optional IMU fusion (thesis 2.2.3, Fig. 2.7).
 
 Pipeline per frame: FAST corners bucketed over the valid mirror area and tracked with pyramidal Lucas-Kanade and a
@@ -172,12 +216,26 @@ Usage, in the style of a VIO facade:
     vo.cloud().writePly("cloud.ply");
 @endcode
 */
-class CV_EXPORTS OmniVisualOdometry {
+class CV_EXPORTS_W OmniVisualOdometry {
 public:
     /** @brief The camera is copied. mask: optional CV_8UC1 valid-pixel mask of the camera's image size. */
     OmniVisualOdometry(const omnicam::CameraModel& camera, const OmniVoOptions& options = OmniVoOptions(),
                        const Mat& mask = Mat());
     ~OmniVisualOdometry();
+
+    /** @brief The factory of the bindings: an odometry on a copy of @p camera (StsNullPtr if empty) with
+    params.toOptions() and the optional CV_8UC1 mask. */
+    CV_WRAP static Ptr<OmniVisualOdometry> create(const Ptr<omnicam::CameraModel>& camera,
+                                                  const VoParams& params = VoParams(), InputArray mask = noArray());
+
+    /** @brief feedImage() returning its result as a VoFrameState (the bindings' feedImage). */
+    CV_WRAP_AS(feedImage) VoFrameState feedImageState(double t, InputArray image);
+
+    /** @brief cloud() as an (N, 3) CV_32F array of world points (the bindings' cloud). */
+    CV_WRAP_AS(cloud) void cloudPoints(OutputArray points) const;
+
+    /** @brief voStateName(state()) (the bindings' state). */
+    CV_WRAP_AS(state) String stateName() const;
 
     /** @brief Processes a frame. Timestamps must increase (StsBadArg otherwise); the image must be CV_8UC1/CV_8UC3
     of the camera's size (StsBadSize / StsUnsupportedFormat). Dark or blank frames are skipped and reported. */
@@ -185,7 +243,7 @@ public:
 
     /** @brief Adds an IMU sample (body frame; gyro rad/s, specific force m/s^2). Ignored unless useImu. Times must
     increase (StsBadArg); non-finite values are rejected (StsBadArg). */
-    void feedImu(double t, const Vec3d& gyro, const Vec3d& acc);
+    CV_WRAP void feedImu(double t, const Vec3d& gyro, const Vec3d& acc);
 
     /** @brief Fuses another sensor's measurement (e.g. wheelVelocityMeasurement) into the EKF at its current time,
     the last IMU sample fed; the caller linearises it at ekf().state(). See ImuEkf::update for the arguments.
