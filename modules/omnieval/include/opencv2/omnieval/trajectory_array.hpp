@@ -42,8 +42,8 @@ Similarity alignPositionsArray(InputArray est, InputArray gt, const String& alig
 
 /** @brief evaluateTrajectory() of two (N, 8) arrays, alignment by name ("sim3", "se3", "posyaw", "none"). */
 CV_EXPORTS_AS(evaluateTrajectory)
-TrajectoryErrors
-    evaluateTrajectoryArray(InputArray gt, InputArray est, const String& alignment = "sim3", double maxDt = 0.02);
+TrajectoryErrors evaluateTrajectoryArray(InputArray gt, InputArray est, const String& alignment = "sim3",
+                                         double maxDt = 0.02);
 
 /** @brief The matched positions of an evaluation as (M, 3) CV_64F arrays: ground truth and the aligned estimate
 (TrajectoryErrors::gtPositions, TrajectoryErrors::estAligned). */
