@@ -1,5 +1,5 @@
-# The robovision Python package (pybind11): robovision.epf and robovision.sec with the names of the in-tree
-# cv2.epf / cv2.sec bindings, for Debian's python3-opencv users who do not rebuild OpenCV.
+# The robovision Python package (pybind11): robovision.epf, .sec, .omnicam, .omnieval and .omnivio with the names
+# of the in-tree cv2 bindings, for Debian's python3-opencv users who do not rebuild OpenCV.
 # Debian's own interpreter by default: a pyenv python on PATH has neither NumPy nor pytest.
 set(RV_PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter the package is built and tested for")
 if(NOT TARGET opencv_epf OR NOT TARGET opencv_sec OR NOT TARGET opencv_omnivio)
@@ -38,11 +38,6 @@ install(TARGETS robovision_python LIBRARY DESTINATION ${RV_PYTHON_INSTALL_DIR})
 if(BUILD_TESTS)
   add_test(NAME python_robovision
       COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test)
-  # the VO test reads the indoor flight the omnivio tool tests render (fixture vo_sequence)
-  set(rv_vo_sequence ${PROJECT_BINARY_DIR}/modules/omnivio/tools/tooltest/vo_indoor)
   set_tests_properties(python_robovision PROPERTIES LABELS "python"
-      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;OPENCV_TEST_DATA_PATH=${RV_TEST_DATA_DIR};ROBOVISION_VO_SEQUENCE=${rv_vo_sequence}")
-  if(TARGET omni_sim AND TARGET omnivo_run)
-    set_tests_properties(python_robovision PROPERTIES FIXTURES_REQUIRED vo_sequence)
-  endif()
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;OPENCV_TEST_DATA_PATH=${RV_TEST_DATA_DIR}")
 endif()

@@ -11,7 +11,7 @@ namespace python {
 void addEpf(pybind11::module_& parent);
 /** Adds robovision.sec (cv::sec). */
 void addSec(pybind11::module_& parent);
-/** Adds robovision.omnicam, robovision.omnieval and robovision.omnivio (the omni modules, NumPy-style names). */
+/** Adds robovision.omnicam, robovision.omnieval and robovision.omnivio (the names of cv2.omnicam / .omnieval / .omnivio). */
 void addOmni(pybind11::module_& parent);
 
 }  // namespace python

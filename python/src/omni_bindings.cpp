@@ -1,7 +1,7 @@
-// robovision.omnicam, robovision.omnieval, robovision.omnivio: the omni modules for NumPy users. The omni headers
-// carry no CV_WRAP (they are not built inside an OpenCV tree yet), so these names follow the C++ API with NumPy
-// arrays for point lists and trajectories: an (N, 3) array of points, an (N, 8) array t x y z qx qy qz qw (the rpg
-// trajectory columns) for a trajectory.
+// robovision.omnicam, robovision.omnieval, robovision.omnivio: the omni modules for NumPy users, with the names
+// and the C++ forms OpenCV's generator wraps into cv2.omnicam / cv2.omnieval / cv2.omnivio (the CV_WRAP and
+// CV_EXPORTS_AS markers of the headers): trajectories are (N, 8) arrays t x y z qx qy qz qw (the rpg trajectory
+// columns), points (N, 3) arrays. Values come back as cv2 gives them: an empty Mat as None, a Vec3d as a tuple.
 #include "bindings.hpp"
 #include "numpy_mat.hpp"
 
@@ -18,46 +18,26 @@ namespace python {
 
 namespace {
 
-/** Rows of an (N, k) float64 array, checked: StsBadArg naming the argument otherwise. */
-std::vector<const double*> rowsOf(const py::array_t<double, py::array::c_style | py::array::forcecast>& a, ssize_t k,
-                                  const char* name) {
-    if (a.ndim() != 2 || a.shape(1) != k)
-        CV_Error_(Error::StsBadArg, ("%s must be an (N, %d) array, got %d dimensions", name, (int)k, (int)a.ndim()));
-    std::vector<const double*> rows;
-    for (ssize_t i = 0; i < a.shape(0); ++i) rows.push_back(a.data(i, 0));
-    return rows;
-}
+/** An InputArray argument: the Mat over the array's memory (no copy while the array lives in keep). */
+struct ArrayArg {
+    py::array keep;
+    Mat mat;
+    ArrayArg(const py::array& array, const char* name) : mat(matFromArray(array, name, keep)) {}
+};
 
-py::array_t<double> matrix(ssize_t rows, ssize_t cols) { return py::array_t<double>({rows, cols}); }
+/** What cv2 returns for a Mat: an array, or None for an empty Mat. */
+py::object arrayOrNone(const Mat& m) { return m.empty() ? py::object(py::none()) : py::object(arrayFromMat(m)); }
 
-omnieval::Trajectory trajectoryFromArray(const py::array_t<double, py::array::c_style | py::array::forcecast>& a,
-                                         const char* name) {
-    omnieval::Trajectory t;
-    for (const double* r : rowsOf(a, 8, name)) {
-        omnieval::StampedPose p;
-        p.t = r[0];
-        p.position = Vec3d(r[1], r[2], r[3]);
-        p.orientation = Quatd(r[7], r[4], r[5], r[6]);  // stored x y z w, Quatd takes w first
-        t.push_back(p);
-    }
-    return t;
-}
+py::tuple tupleOf(const Vec3d& v) { return py::make_tuple(v[0], v[1], v[2]); }
 
-py::array_t<double> arrayFromTrajectory(const omnieval::Trajectory& t) {
-    py::array_t<double> a = matrix((ssize_t)t.size(), 8);
-    for (size_t i = 0; i < t.size(); ++i) {
-        const Quatd& q = t[i].orientation;
-        const double row[8] = {t[i].t, t[i].position[0], t[i].position[1], t[i].position[2], q.x, q.y, q.z, q.w};
-        std::copy(row, row + 8, a.mutable_data((ssize_t)i, 0));
-    }
-    return a;
-}
+Vec3d vec3Of(const std::array<double, 3>& v) { return Vec3d(v[0], v[1], v[2]); }
 
-py::array_t<double> arrayFromPoints(const std::vector<Vec3d>& pts) {
-    py::array_t<double> a = matrix((ssize_t)pts.size(), 3);
-    for (size_t i = 0; i < pts.size(); ++i)
-        for (int k = 0; k < 3; ++k) *a.mutable_data((ssize_t)i, k) = pts[i][k];
-    return a;
+Matx33d matx33Of(const py::array& a, const char* name) {
+    const ArrayArg m(a, name);
+    if (m.mat.total() * m.mat.channels() != 9) CV_Error_(Error::StsBadArg, ("%s must be a 3 x 3 array", name));
+    Mat d;
+    m.mat.reshape(1, 3).convertTo(d, CV_64F);
+    return Matx33d(d);
 }
 
 void addOmnicam(py::module_& m) {
@@ -97,116 +77,196 @@ void addOmnicam(py::module_& m) {
             py::arg("path"), "Reads an OCamCalib calib_results.txt.");
 }
 
+void addOmnievalTypes(py::module_& m) {
+    using omnieval::RelativeError;
+    using omnieval::Similarity;
+    using omnieval::TrajectoryErrors;
+    py::class_<Similarity>(m, "Similarity", "x -> scale R x + t (cv::omnieval::Similarity).")
+        .def(py::init<>())
+        .def_readwrite("scale", &Similarity::scale)
+        .def_property(
+            "R", [](const Similarity& s) { return arrayFromMat(Mat(s.R)); },
+            [](Similarity& s, const py::array& R) { s.R = matx33Of(R, "R"); })
+        .def_property(
+            "t", [](const Similarity& s) { return tupleOf(s.t); },
+            [](Similarity& s, const std::array<double, 3>& t) { s.t = vec3Of(t); });
+    py::class_<RelativeError>(m, "RelativeError", "Relative error over one sub-trajectory length.")
+        .def(py::init<>())
+        .def_readwrite("fraction", &RelativeError::fraction)
+        .def_readwrite("length_m", &RelativeError::length_m)
+        .def_readwrite("pairs", &RelativeError::pairs)
+        .def_readwrite("trans_rmse_m", &RelativeError::trans_rmse_m)
+        .def_readwrite("trans_mean_m", &RelativeError::trans_mean_m)
+        .def_readwrite("trans_mean_pct", &RelativeError::trans_mean_pct)
+        .def_readwrite("rot_rmse_deg", &RelativeError::rot_rmse_deg);
+    py::class_<TrajectoryErrors>(m, "TrajectoryErrors", "Errors of one estimate (cv::omnieval::TrajectoryErrors).")
+        .def(py::init<>())
+        .def_readwrite("transform", &TrajectoryErrors::transform)
+        .def_readwrite("matched", &TrajectoryErrors::matched)
+        .def_readwrite("ate_rmse_m", &TrajectoryErrors::ate_rmse_m)
+        .def_readwrite("ate_rot_rmse_deg", &TrajectoryErrors::ate_rot_rmse_deg)
+        .def_readwrite("final_displacement_m", &TrajectoryErrors::final_displacement_m)
+        .def_readwrite("path_length_m", &TrajectoryErrors::path_length_m)
+        .def_readwrite("scale_error", &TrajectoryErrors::scale_error)
+        .def_property(
+            "rpe", [](const TrajectoryErrors& e) { return py::tuple(py::cast(e.rpe)); },
+            [](TrajectoryErrors& e, const std::vector<RelativeError>& rpe) { e.rpe = rpe; })
+        .def_property(
+            "times", [](const TrajectoryErrors& e) { return arrayOrNone(Mat(e.times, true)); },
+            [](TrajectoryErrors& e, const std::vector<double>& times) { e.times = times; });
+}
+
 void addOmnieval(py::module_& m) {
+    addOmnievalTypes(m);
     m.def(
-        "readTrajectory", [](const std::string& path) { return arrayFromTrajectory(omnieval::readTrajectory(path)); },
+        "readTrajectory",
+        [](const std::string& path) {
+            Mat t;
+            omnieval::readTrajectoryArray(path, t);
+            return arrayFromMat(t);
+        },
         py::arg("path"), "rpg trajectory file -> (N, 8) array t x y z qx qy qz qw");
     m.def(
         "writeTrajectory",
-        [](const std::string& path, const py::array_t<double, py::array::c_style | py::array::forcecast>& trajectory,
-           const std::string& comment) {
-            omnieval::writeTrajectory(path, trajectoryFromArray(trajectory, "trajectory"), comment);
+        [](const std::string& path, const py::array& trajectory, const std::string& header) {
+            omnieval::writeTrajectoryArray(path, ArrayArg(trajectory, "trajectory").mat, header);
         },
-        py::arg("path"), py::arg("trajectory"), py::arg("comment") = "");
-    py::class_<omnieval::TrajectoryErrors>(m, "TrajectoryErrors",
-                                           "Errors of one estimate (cv::omnieval::TrajectoryErrors).")
-        .def_readonly("matched", &omnieval::TrajectoryErrors::matched)
-        .def_readonly("ate_rmse_m", &omnieval::TrajectoryErrors::ate_rmse_m)
-        .def_readonly("ate_rot_rmse_deg", &omnieval::TrajectoryErrors::ate_rot_rmse_deg)
-        .def_readonly("final_displacement_m", &omnieval::TrajectoryErrors::final_displacement_m)
-        .def_readonly("path_length_m", &omnieval::TrajectoryErrors::path_length_m)
-        .def_readonly("scale_error", &omnieval::TrajectoryErrors::scale_error)
-        .def_property_readonly("gt_positions",
-                               [](const omnieval::TrajectoryErrors& e) { return arrayFromPoints(e.gtPositions); })
-        .def_property_readonly("est_aligned",
-                               [](const omnieval::TrajectoryErrors& e) { return arrayFromPoints(e.estAligned); })
-        .def("toJson", [](const omnieval::TrajectoryErrors& e) { return omnieval::toJson(e); });
+        py::arg("path"), py::arg("trajectory"), py::arg("header") = "");
+    m.def(
+        "pathLength", [](const py::array& t) { return omnieval::pathLengthArray(ArrayArg(t, "trajectory").mat); },
+        py::arg("trajectory"));
+    m.def(
+        "alignPositions",
+        [](const py::array& est, const py::array& gt, const std::string& alignment) {
+            return omnieval::alignPositionsArray(ArrayArg(est, "est").mat, ArrayArg(gt, "gt").mat, alignment);
+        },
+        py::arg("est"), py::arg("gt"), py::arg("alignment") = "sim3",
+        "Least-squares gt ~ S(est) of (N, 3) positions; alignment sim3|se3|posyaw|none");
     m.def(
         "evaluateTrajectory",
-        [](const py::array_t<double, py::array::c_style | py::array::forcecast>& gt,
-           const py::array_t<double, py::array::c_style | py::array::forcecast>& est, const std::string& align,
-           double maxDt) {
-            return omnieval::evaluateTrajectory(trajectoryFromArray(gt, "gt"), trajectoryFromArray(est, "est"),
-                                                omnieval::parseAlignment(align), maxDt);
+        [](const py::array& gt, const py::array& est, const std::string& alignment, double maxDt) {
+            return omnieval::evaluateTrajectoryArray(ArrayArg(gt, "gt").mat, ArrayArg(est, "est").mat, alignment,
+                                                     maxDt);
         },
-        py::arg("gt"), py::arg("est"), py::arg("align") = "sim3", py::arg("maxDt") = 0.02,
-        "ATE, final displacement, scale error, RPE of est against gt ((N, 8) arrays); align sim3|se3|posyaw|none");
+        py::arg("gt"), py::arg("est"), py::arg("alignment") = "sim3", py::arg("maxDt") = 0.02,
+        "ATE, final displacement, scale error, RPE of est against gt ((N, 8) arrays); alignment "
+        "sim3|se3|posyaw|none");
+    m.def(
+        "matchedPositions",
+        [](const omnieval::TrajectoryErrors& e) {
+            Mat gt, est;
+            omnieval::matchedPositions(e, gt, est);
+            return py::make_tuple(arrayOrNone(gt), arrayOrNone(est));
+        },
+        py::arg("errors"), "-> ((M, 3) ground-truth positions, (M, 3) aligned estimated positions)");
+    m.def("toJson", &omnieval::toJson, py::arg("errors"), py::arg("indent") = 0);
     m.def(
         "plotTrajectories",
-        [](const std::vector<omnieval::TrajectoryErrors>& r, const std::vector<std::string>& labels) {
-            return arrayFromMat(omnieval::plotTrajectories(r, labels));
+        [](const std::vector<omnieval::TrajectoryErrors>& r, const std::vector<std::string>& labels,
+           const std::array<int, 2>& size) {
+            return arrayFromMat(omnieval::plotTrajectories(r, labels, Size(size[0], size[1])));
         },
-        py::arg("results"), py::arg("labels"), "Top view and x, y, z errors over time as a BGR image");
+        py::arg("results"), py::arg("labels"), py::arg("size") = std::array<int, 2>{1200, 600},
+        "Top view and x, y, z errors over time as a BGR image");
     m.def(
         "plotErrorOverDistance",
-        [](const std::vector<omnieval::TrajectoryErrors>& r, const std::vector<std::string>& labels) {
-            return arrayFromMat(omnieval::plotErrorOverDistance(r, labels));
+        [](const std::vector<omnieval::TrajectoryErrors>& r, const std::vector<std::string>& labels,
+           const std::array<int, 2>& size) {
+            return arrayFromMat(omnieval::plotErrorOverDistance(r, labels, Size(size[0], size[1])));
         },
-        py::arg("results"), py::arg("labels"), "Position error over the distance travelled as a BGR image");
+        py::arg("results"), py::arg("labels"), py::arg("size") = std::array<int, 2>{900, 450},
+        "Position error over the distance travelled as a BGR image");
 }
 
-py::dict frameResult(const omnivio::VoFrameResult& r) {
-    py::dict d;
-    d["frame"] = r.frame;
-    d["t"] = r.t;
-    d["state"] = omnivio::voStateName(r.state);
-    d["poseValid"] = r.poseValid;
-    d["pose"] = arrayFromTrajectory({r.pose});
-    d["backfill"] = arrayFromTrajectory(r.backfill);  // earlier frames estimated only now (after initialisation)
-    d["tracks"] = r.tracks;
-    d["scale"] = r.scale;
-    d["totalMs"] = r.timing.totalMs;
-    py::list events;
-    for (const omnivio::VoEvent& e : r.events) events.append(e.message);
-    d["events"] = events;
-    return d;
+void addOmnivioTypes(py::module_& m) {
+    using omnivio::VoFrameState;
+    using omnivio::VoParams;
+    py::class_<VoParams>(m, "VoParams", "The commonly set VO options (cv::omnivio::VoParams).")
+        .def(py::init<>())
+        .def_readwrite("method", &VoParams::method)
+        .def_readwrite("windowLength", &VoParams::windowLength)
+        .def_readwrite("maxFeatures", &VoParams::maxFeatures)
+        .def_readwrite("keyframeParallaxDeg", &VoParams::keyframeParallaxDeg)
+        .def_readwrite("initParallaxDeg", &VoParams::initParallaxDeg)
+        .def_readwrite("refineKeyframeInterval", &VoParams::refineKeyframeInterval)
+        .def_readwrite("keepAnchors", &VoParams::keepAnchors)
+        .def_readwrite("minTracks", &VoParams::minTracks)
+        .def_readwrite("maxFrameGap", &VoParams::maxFrameGap)
+        .def_readwrite("useImu", &VoParams::useImu)
+        .def_readwrite("imuNoise", &VoParams::imuNoise)
+        .def_property(
+            "cameraToImuRotation", [](const VoParams& p) { return arrayFromMat(Mat(p.cameraToImuRotation)); },
+            [](VoParams& p, const py::array& R) { p.cameraToImuRotation = matx33Of(R, "cameraToImuRotation"); })
+        .def_property(
+            "cameraToImuTranslation", [](const VoParams& p) { return tupleOf(p.cameraToImuTranslation); },
+            [](VoParams& p, const std::array<double, 3>& t) { p.cameraToImuTranslation = vec3Of(t); });
+    py::class_<VoFrameState>(m, "VoFrameState", "What feedImage did with a frame (cv::omnivio::VoFrameState).")
+        .def(py::init<>())
+        .def_readwrite("frame", &VoFrameState::frame)
+        .def_readwrite("t", &VoFrameState::t)
+        .def_readwrite("state", &VoFrameState::state)
+        .def_readwrite("poseValid", &VoFrameState::poseValid)
+        .def_property_readonly("pose", [](const VoFrameState& s) { return arrayOrNone(s.pose); })
+        .def_property_readonly("backfill", [](const VoFrameState& s) { return arrayOrNone(s.backfill); })
+        .def_readwrite("tracks", &VoFrameState::tracks)
+        .def_readwrite("inWindow", &VoFrameState::inWindow)
+        .def_readwrite("scale", &VoFrameState::scale)
+        .def_readwrite("totalMs", &VoFrameState::totalMs)
+        .def_property_readonly("events", [](const VoFrameState& s) { return py::tuple(py::cast(s.events)); });
 }
 
 void addOmnivio(py::module_& m) {
-    py::class_<omnivio::OmniVisualOdometry>(
+    using omnivio::OmniVisualOdometry;
+    addOmnivioTypes(m);
+    py::class_<OmniVisualOdometry, std::shared_ptr<OmniVisualOdometry>>(
         m, "OmniVisualOdometry", "Visual(-inertial) odometry on raw omni images (cv::omnivio::OmniVisualOdometry).")
-        .def(py::init([](const omnicam::CameraModel& camera, const std::string& method, bool useImu,
-                         const py::object& mask) {
-                 omnivio::OmniVoOptions o;
-                 o.window.method = omnivio::parseMotionMethod(method);
-                 o.useImu = useImu;
-                 Mat m;
-                 py::array keep;
-                 if (!mask.is_none()) m = matFromArray(mask.cast<py::array>(), "mask", keep).clone();
-                 return new omnivio::OmniVisualOdometry(camera, o, m);
-             }),
-             py::arg("camera"), py::arg("method") = "inverse", py::arg("useImu") = false, py::arg("mask") = py::none())
+        .def_static(
+            "create",
+            [](const std::shared_ptr<omnicam::CameraModel>& camera, const omnivio::VoParams& params,
+               const py::object& mask) {
+                Mat maskMat;
+                py::array keep;
+                if (!mask.is_none()) maskMat = matFromArray(mask.cast<py::array>(), "mask", keep);
+                return std::shared_ptr<OmniVisualOdometry>(
+                    OmniVisualOdometry::create(Ptr<omnicam::CameraModel>(camera), params, maskMat));
+            },
+            py::arg("camera"), py::arg("params") = omnivio::VoParams(), py::arg("mask") = py::none())
         .def(
             "feedImu",
-            [](omnivio::OmniVisualOdometry& vo, double t, const std::array<double, 3>& gyro,
-               const std::array<double, 3>& acc) {
-                vo.feedImu(t, Vec3d(gyro[0], gyro[1], gyro[2]), Vec3d(acc[0], acc[1], acc[2]));
+            [](OmniVisualOdometry& vo, double t, const std::array<double, 3>& gyro, const std::array<double, 3>& acc) {
+                vo.feedImu(t, vec3Of(gyro), vec3Of(acc));
             },
             py::arg("t"), py::arg("gyro"), py::arg("acc"))
         .def(
             "feedImage",
-            [](omnivio::OmniVisualOdometry& vo, double t, const py::array& image) {
-                py::array keep;
-                const Mat img = matFromArray(image, "image", keep);
-                const omnivio::VoFrameResult* r = nullptr;
-                {
-                    py::gil_scoped_release unlocked;
-                    r = &vo.feedImage(t, img);
-                }
-                return frameResult(*r);
+            [](OmniVisualOdometry& vo, double t, const py::array& image) {
+                const ArrayArg img(image, "image");
+                py::gil_scoped_release unlocked;
+                return vo.feedImageState(t, img.mat);
             },
-            py::arg("t"), py::arg("image"),
-            "One frame -> dict: frame, t, state, poseValid, pose ((1, 8) t x y z qx qy qz qw), backfill ((K, 8): "
-            "earlier "
-            "frames estimated only now), tracks, scale, totalMs, events")
+            py::arg("t"), py::arg("image"), "One frame -> VoFrameState")
         .def(
             "cloud",
-            [](const omnivio::OmniVisualOdometry& vo) {
-                std::vector<Vec3d> pts;
-                for (const Point3f& p : vo.cloud().points()) pts.push_back(Vec3d(p.x, p.y, p.z));
-                return arrayFromPoints(pts);
+            [](const OmniVisualOdometry& vo) {
+                Mat points;
+                vo.cloudPoints(points);
+                return arrayOrNone(points);
             },
-            "The triangulated points, (N, 3), world frame");
+            "The triangulated points, (N, 3) float32, world frame (None before any)")
+        .def("state", &OmniVisualOdometry::stateName);
+    m.def(
+        "runVisualOdometry",
+        [](const std::string& sequence, const omnivio::VoParams& params, int maxFrames) {
+            Mat trajectory;
+            std::vector<omnivio::VoFrameState> states;
+            {
+                py::gil_scoped_release unlocked;
+                omnivio::runVisualOdometry(sequence, trajectory, states, params, maxFrames);
+            }
+            return py::make_tuple(arrayOrNone(trajectory), py::tuple(py::cast(states)));
+        },
+        py::arg("sequence"), py::arg("params") = omnivio::VoParams(), py::arg("maxFrames") = -1,
+        "The VO over a Multi-FoV sequence folder -> ((N, 8) estimate or None, one VoFrameState per frame)");
 }
 
 }  // namespace
