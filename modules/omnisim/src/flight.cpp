@@ -132,7 +132,19 @@ Matx33d Flight::attitude(double t) const {
     Vec3d y = z.cross(heading);
     y /= norm(y);
     const Vec3d x = y.cross(z);
-    return Matx33d(x[0], y[0], z[0], x[1], y[1], z[1], x[2], y[2], z[2]);
+    double turn = 0;  // the added yaw turns, about the body z axis
+    for (const Vec3d& w : yawTurns_) turn += w[2] * smoothstep(std::min(1.0, std::max(0.0, (t - w[0]) / w[1])));
+    const double ct = std::cos(turn), st = std::sin(turn);
+    return Matx33d(x[0], y[0], z[0], x[1], y[1], z[1], x[2], y[2], z[2]) * Matx33d(ct, -st, 0, st, ct, 0, 0, 0, 1);
+}
+
+void Flight::addYawTurn(double start, double duration, double angle) {
+    if (!std::isfinite(angle)) CV_Error(Error::StsBadArg, "Flight::addYawTurn: angle must be finite");
+    if (!(duration > 0 && std::isfinite(duration)))
+        CV_Error_(Error::StsBadArg, ("Flight::addYawTurn: duration must be > 0, got %g", duration));
+    if (!(start >= 0 && start <= duration_))
+        CV_Error_(Error::StsBadArg, ("Flight::addYawTurn: start=%g outside [0, %g]", start, duration_));
+    yawTurns_.push_back(Vec3d(start, duration, angle));
 }
 
 FlightState Flight::state(double t) const {

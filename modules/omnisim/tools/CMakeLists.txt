@@ -17,3 +17,29 @@ if(BUILD_TESTS)
   omni_tool_test(omnisim render_tiny 0 $<TARGET_FILE:omni_sim> --scene urban_canyon --out ${out}/urban --frames 3 --size 96
                  --supersample 1 --drop-rate 0.3 --time-offset 0.01 --force)
 endif()
+
+# omni_degrade: degraded copies of a sequence (issue #17); bad input exits 2 with one line, a run on a tiny render.
+omni_add_tool(omni_degrade opencv_omnisim opencv_imgcodecs)
+if(BUILD_TESTS)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/tooltest)
+  set(RV_LINES 1)
+  omni_tool_test(omnisim degrade_no_case 2 $<TARGET_FILE:omni_degrade> --in ${out}/degrade_in --out ${out}/d)
+  omni_tool_test(omnisim degrade_bad_case 2 $<TARGET_FILE:omni_degrade> --in ${out}/degrade_in --out ${out}/d --case fog)
+  omni_tool_test(omnisim degrade_timestamps_refused 2 $<TARGET_FILE:omni_degrade> --in ${out}/degrade_in --out ${out}/d
+                 --case duplicate-timestamps)
+  omni_tool_test(omnisim degrade_bad_rate 2 $<TARGET_FILE:omni_degrade> --in ${out}/degrade_in --out ${out}/d
+                 --case black --rate 2)
+  omni_tool_test(omnisim degrade_missing_input 2 $<TARGET_FILE:omni_degrade> --in ${out}/does_not_exist --out ${out}/d
+                 --case black)
+  unset(RV_LINES)
+  omni_tool_test(omnisim degrade_render 0 $<TARGET_FILE:omni_sim> --scene indoor --out ${out}/degrade_in --frames 12
+                 --size 96 --supersample 1 --force)
+  set_tests_properties(omnisim_tool_degrade_render PROPERTIES FIXTURES_SETUP degrade_sequence)
+  omni_tool_test(omnisim degrade_dropped 0 $<TARGET_FILE:omni_degrade> --in ${out}/degrade_in --out ${out}/degrade_out
+                 --case dropped --start 0.05 --rate 0.5 --force)
+  omni_tool_test(omnisim degrade_imu_gap 0 $<TARGET_FILE:omni_degrade> --in ${out}/degrade_in --out ${out}/degrade_gap
+                 --case imu-gap --start 0.1 --duration 0.1 --force)
+  set_tests_properties(omnisim_tool_degrade_no_case omnisim_tool_degrade_bad_case omnisim_tool_degrade_timestamps_refused
+                       omnisim_tool_degrade_bad_rate omnisim_tool_degrade_dropped omnisim_tool_degrade_imu_gap
+                       PROPERTIES FIXTURES_REQUIRED degrade_sequence)
+endif()

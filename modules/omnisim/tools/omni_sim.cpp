@@ -4,6 +4,7 @@
 //            [--imu-preset ideal|good|cheap] [--time-offset S] [--drop-rate P] [--size PX] [--supersample K]
 //            [--depth] [--threads N] [--calibration fit|target] [--force]
 //            [--vehicle flight|ground] [--camera-rate HZ] [--slip P] [--lateral-slip S] [--speed M/S]
+//            [--yaw-turn-at S [--yaw-turn-deg D] [--yaw-turn-duration S]]
 // --vehicle ground (scenes urban_canyon: the 200 m street loop, indoor: the 3 m circle twice) drives a
 // differential-drive robot along the scene's ground route and also writes wheels0/data.csv (wheel rim speeds).
 // Exit codes: 0 success, 1 target calibration found too few boards, 2 bad input.
@@ -30,11 +31,14 @@ const char* kUsage =
     "                [--imu-preset ideal|good|cheap] [--time-offset S] [--drop-rate P] [--size PX]\n"
     "                [--supersample K] [--depth] [--threads N] [--calibration fit|target] [--force]\n"
     "                [--vehicle flight|ground] [--camera-rate HZ] [--slip P] [--lateral-slip S] [--speed M/S]\n"
+    "                [--yaw-turn-at S [--yaw-turn-deg D] [--yaw-turn-duration S]]\n"
     "  --vehicle ground  a wheeled robot on the scene's ground route (urban_canyon, indoor); writes wheels0/data.csv\n"
     "  --camera-rate     frames per second (default 30)\n"
     "  --slip            ground vehicle: longitudinal wheel slip, fraction in [0, 0.5] (encoders over-read by 1 + P)\n"
     "  --lateral-slip    ground vehicle: sideways skid in turns, seconds (skid speed = S * v * yaw rate)\n"
-    "  --speed           ground vehicle: cruise speed in m/s (default 1.5)";
+    "  --speed           ground vehicle: cruise speed in m/s (default 1.5)\n"
+    "  --yaw-turn-at     flight: a sudden yaw turn about the body z axis from S seconds (Flight::addYawTurn),\n"
+    "                    by --yaw-turn-deg (default 90) within --yaw-turn-duration seconds (default 0.5)";
 
 const double kImuRate = 200.0;
 
@@ -43,6 +47,7 @@ struct Options {
     std::string sceneArg, out, imuPreset = "good", calibration = "fit";
     long frames = -1, seed = 0, size = 480, supersample = 2, threads = 2;
     double timeOffset = 0, dropRate = 0, cameraRate = 30, slip = 0, lateralSlip = 0, speed = 1.5;
+    double yawTurnAt = -1, yawTurnDeg = 90, yawTurnDuration = 0.5;
     std::string vehicle = "flight";
     bool trajectoryOnly = false, depth = false, force = false;
 };
@@ -68,6 +73,9 @@ Options parse(const rv::cli::Args& a) {
     o.slip = a.real("--slip", 0, 0, 0.5);
     o.lateralSlip = a.real("--lateral-slip", 0, 0, 1);
     o.speed = a.real("--speed", o.speed, 1e-6, 3);
+    o.yawTurnAt = a.real("--yaw-turn-at", -1, 0, 1e6);
+    o.yawTurnDeg = a.real("--yaw-turn-deg", o.yawTurnDeg, -3600, 3600);
+    o.yawTurnDuration = a.real("--yaw-turn-duration", o.yawTurnDuration, 1e-3, 100);
     try {
         o.scene = parseScene(o.sceneArg);
         ImuNoise::preset(o.imuPreset);
@@ -76,6 +84,7 @@ Options parse(const rv::cli::Args& a) {
     }
     if (o.vehicle == "ground" && o.scene == SceneType::OFFICE_EIGHT)
         throw UsageError{"--vehicle ground needs --scene urban_canyon or indoor"};
+    if (o.yawTurnAt >= 0 && o.vehicle != "flight") throw UsageError{"--yaw-turn-at needs --vehicle flight"};
     return o;
 }
 
@@ -142,6 +151,12 @@ Motion makeMotion(const Options& o) {
     Motion m;
     if (o.vehicle == "flight") {
         m.flight = makePtr<Flight>(o.scene);
+        if (o.yawTurnAt >= 0) {
+            if (o.yawTurnAt > m.flight->duration())
+                throw UsageError{format("--yaw-turn-at %g is after the end of the flight (%g s)", o.yawTurnAt,
+                                        m.flight->duration())};
+            m.flight->addYawTurn(o.yawTurnAt, o.yawTurnDuration, o.yawTurnDeg * CV_PI / 180);
+        }
         return m;
     }
     GroundVehicleOptions vehicle;
@@ -266,12 +281,12 @@ int run(const Options& o) {
 
 int main(int argc, char** argv) {
     return rv::cli::runMain("omni_sim", [&] {
-        const rv::cli::Args args =
-            rv::cli::Args::fromNames(argc, argv,
-                                     {"--scene", "--out", "--frames", "--seed", "--imu-preset", "--time-offset",
-                                      "--drop-rate", "--size", "--supersample", "--threads", "--calibration",
-                                      "--vehicle", "--camera-rate", "--slip", "--lateral-slip", "--speed"},
-                                     {"--trajectory-only", "--depth", "--force"});
+        const rv::cli::Args args = rv::cli::Args::fromNames(
+            argc, argv,
+            {"--scene", "--out", "--frames", "--seed", "--imu-preset", "--time-offset", "--drop-rate", "--size",
+             "--supersample", "--threads", "--calibration", "--vehicle", "--camera-rate", "--slip", "--lateral-slip",
+             "--speed", "--yaw-turn-at", "--yaw-turn-deg", "--yaw-turn-duration"},
+            {"--trajectory-only", "--depth", "--force"});
         if (args.helpRequested()) {
             std::cout << kUsage << "\n";
             return int(rv::cli::kOk);

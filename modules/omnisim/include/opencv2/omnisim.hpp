@@ -28,5 +28,6 @@ on this module; only its tests and tools use it.
 #include "opencv2/omnisim/imu_synthesizer.hpp"
 #include "opencv2/omnisim/quadrotor.hpp"
 #include "opencv2/omnisim/calibration_target.hpp"
+#include "opencv2/omnisim/sequence_degradation.hpp"
 
 #endif

@@ -58,6 +58,12 @@ public:
     /** @brief Body poses sampled at rate Hz from 0 to the duration. */
     omnieval::Trajectory sample(double rate) const;
 
+    /** @brief Adds a sudden yaw turn (issue #17's degraded case): from `start` the body turns by `angle` radians
+    about its own z axis (the thrust axis, so the path and the thrust stay as they were) within `duration`
+    seconds, with a quintic smoothstep (peak rate 1.875 angle / duration). The IMU synthesised from the flight
+    sees it. Turns add up; throws StsBadArg for a non-finite angle, duration <= 0 or a start outside the flight. */
+    void addYawTurn(double start, double duration, double angle);
+
     /** @brief Camera-to-body transform used by omni_sim (camera 8 cm above the IMU, axes aligned). */
     static void cameraToBody(Matx33d& R_BC, Vec3d& t_BC);
 
@@ -70,6 +76,7 @@ private:
     SceneType scene_;
     Axis axes_[3];
     double duration_ = 1, ramp_ = 1;
+    std::vector<Vec3d> yawTurns_;  // (start, duration, angle)
     Vec3d curve(double s, int derivative) const;
     void timeWarp(double t, double& s, double& ds, double& dds) const;
     Matx33d attitude(double t) const;
