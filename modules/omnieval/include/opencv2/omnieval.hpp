@@ -15,6 +15,7 @@ not depend on the camera, data, simulator or estimator modules.
 
 #include "opencv2/omnieval/trajectory.hpp"
 #include "opencv2/omnieval/trajectory_eval.hpp"
+#include "opencv2/omnieval/segment_eval.hpp"
 #include "opencv2/omnieval/rotation.hpp"
 
 #endif
