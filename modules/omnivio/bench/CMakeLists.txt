@@ -3,6 +3,15 @@
 if(TARGET opencv_omnisim)
   add_executable(omnivo_vo_memory omnivo_vo_memory.cpp)
   target_link_libraries(omnivo_vo_memory PRIVATE opencv_omnivio opencv_omnisim robovision_common)
+  # issue #17: degraded sensor data over many seeds (renders its flights; minutes, not in CTest but its bad input)
+  add_executable(omnivo_degraded_bench omnivo_degraded_bench.cpp)
+  target_link_libraries(omnivo_degraded_bench PRIVATE opencv_omnivio opencv_omnisim robovision_common)
+  if(BUILD_TESTS)
+    add_test(NAME omnivio_bench_degraded_bad_seeds
+             COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:omnivo_degraded_bench>|--seeds|5-2" -DEXPECTED=2
+                     -DSTDERR_LINES=1 -P ${PROJECT_SOURCE_DIR}/modules/omnieval/tools/expect_exit.cmake)
+    set_tests_properties(omnivio_bench_degraded_bad_seeds PROPERTIES LABELS "bench;omnivio;omni")
+  endif()
 endif()
 add_executable(omnivo_vo_cpu omnivo_vo_cpu.cpp)
 target_link_libraries(omnivo_vo_cpu PRIVATE opencv_omnivio robovision_common)

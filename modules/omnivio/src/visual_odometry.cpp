@@ -27,6 +27,24 @@ std::string voStateName(VoState state) {
     return "unknown";
 }
 
+std::string voTrackingStatusName(VoTrackingStatus status) {
+    switch (status) {
+        case VoTrackingStatus::INITIALIZING:
+            return "initializing";
+        case VoTrackingStatus::TRACKING:
+            return "tracking";
+        case VoTrackingStatus::LOST:
+            return "lost";
+        case VoTrackingStatus::IMU_BRIDGING:
+            return "imu-bridging";
+        case VoTrackingStatus::REINITIALIZING:
+            return "reinitialising";
+        case VoTrackingStatus::REJECTED:
+            return "rejected";
+    }
+    return "unknown";
+}
+
 void OmniVoOptions::validate() const {
     const detail::OptionCheck check("OmniVoOptions");
     tracker.validate();
@@ -56,6 +74,10 @@ void OmniVoOptions::validate() const {
     check(maxFusionRestarts >= 0, "maxFusionRestarts", maxFusionRestarts, ">= 0");
     check.positive("fusionRestartWindow", fusionRestartWindow);
     check(maxCloudPoints >= 1, "maxCloudPoints", maxCloudPoints, ">= 1");
+    check.positive("imuMaxGyro", imuMaxGyro);
+    check.positive("imuMaxAcc", imuMaxAcc);
+    check(imuGyroRange >= 0, "imuGyroRange", imuGyroRange, ">= 0 (0: unknown)");
+    check(imuAccRange >= 0, "imuAccRange", imuAccRange, ">= 0 (0: unknown)");
     if (useImu) ekf.validate();
 }
 
@@ -68,19 +90,19 @@ struct VoPose {
     Matx66d covariance;
 };
 
-void checkImuSample(double t, double lastImuTime, const Vec3d& gyro, const Vec3d& acc) {
+void checkImuSample(double t, const Vec3d& gyro, const Vec3d& acc) {
     if (!std::isfinite(t) || !std::isfinite(cv::norm(gyro)) || !std::isfinite(cv::norm(acc)))
         CV_Error(Error::StsBadArg, "OmniVisualOdometry::feedImu: t, gyro and acc must be finite");
-    if (!(t > lastImuTime))
-        CV_Error_(Error::StsBadArg,
-                  ("OmniVisualOdometry::feedImu: t=%.9f does not increase (previous %.9f)", t, lastImuTime));
 }
 
-void checkImage(double t, double lastImageTime, const Mat& image, const Size& cameraSize) {
+bool atRange(const Vec3d& v, double range) {
+    return range > 0 && (std::abs(v[0]) >= range || std::abs(v[1]) >= range || std::abs(v[2]) >= range);
+}
+
+/** Throws for input no frame can come with (a non-finite time, a wrong image); a time going back is not an error
+    of the caller but of the sensor, and is rejected per frame (OmniVisualOdometry::Impl::reject). */
+void checkImage(double t, const Mat& image, const Size& cameraSize) {
     if (!std::isfinite(t)) CV_Error(Error::StsBadArg, "OmniVisualOdometry::feedImage: t is not finite");
-    if (!(t > lastImageTime))
-        CV_Error_(Error::StsBadArg,
-                  ("OmniVisualOdometry::feedImage: t=%.9f does not increase (previous %.9f)", t, lastImageTime));
     if (image.empty()) CV_Error(Error::StsBadArg, "OmniVisualOdometry::feedImage: image is empty");
     if (image.type() != CV_8UC1 && image.type() != CV_8UC3)
         CV_Error_(Error::StsUnsupportedFormat, ("OmniVisualOdometry::feedImage: image type must be CV_8UC1 or "
@@ -103,7 +125,9 @@ struct OmniVisualOdometry::Impl {
           tracking(*camera, options),
           initializer(options, tracking.radiansPerPixel()),
           fusion(options),
-          cloud(o.maxCloudPoints) {
+          cloud(o.maxCloudPoints),
+          validMask(mask),
+          validPixels(std::max(1, countNonZero(mask))) {
         const int capacity = detail::WindowTracking::featureCapacity(options);
         bearings.reserve(capacity);
         outlierIds.reserve(capacity);
@@ -130,21 +154,35 @@ struct OmniVisualOdometry::Impl {
     double lastImuTime = -std::numeric_limits<double>::infinity();
     std::vector<Vec3d> bearings;  // of the tracker's features in this frame
     std::vector<int64> outlierIds;
+    const Mat validMask;  // the mirror area, for the over-exposure test
+    const int validPixels;
+    Mat grey, saturated;  // buffers of the image tests
+    int segment = -1;     // the current VO segment (VoFrameResult::segment)
+    double lastTrackedTime = -std::numeric_limits<double>::infinity();  // the last frame with a usable image
+    // IMU samples since the last frame: dropped (time not increasing, spike) and at the full scale.
+    int imuOutOfOrder = 0, imuSpikes = 0, imuSaturated = 0;
 
     // --- the frame ---------------------------------------------------------------------------------------
     const VoFrameResult& feed(double t, const Mat& image) {
         const int64 start = getTickCount();
-        checkImage(t, lastImageTime, image, camera->imageSize());
-        const double gap = beginFrame(t);
+        checkImage(t, image, camera->imageSize());
+        if (!(t > lastImageTime)) return reject(t);
+        beginFrame(t);
         fusion.propagateTo(t, result);
-        if (isDark(image)) {
-            detail::setEvent(result, VoEventType::DARK_FRAME_SKIPPED, "dark frame skipped");
-            finishFrame(t, start, false, VoPose());
+        const char* unusable = unusableImage(image);
+        if (unusable) {
+            detail::setEvent(result, VoEventType::DARK_FRAME_SKIPPED, format("%s frame skipped", unusable));
+            finishFrame(t, start, false, VoPose(), true);
             return result;
         }
+        // The gap counts from the last usable image: after a blackout the old tracks are stale.
+        const double gap = t - lastTrackedTime;
+        lastTrackedTime = t;
         if (gap > options.maxFrameGap && state != VoState::INITIALIZING) {
             detail::setEvent(result, VoEventType::FRAME_GAP, format("frame gap %.3f s: restarting", gap));
             loseSegment(true);
+        } else if (gap > options.maxFrameGap && std::isfinite(gap)) {
+            tracker.reset();  // initialising: the reference frame's tracks are stale, the initialiser starts over
         }
         const detail::TrackedFrame frame{t, trackFeatures(image), bearings};
         VoPose pose;
@@ -159,20 +197,45 @@ struct OmniVisualOdometry::Impl {
         return result;
     }
 
-    /** Starts this frame's result; returns the time since the last frame. */
-    double beginFrame(double t) {
+    /** Starts this frame's result. */
+    void beginFrame(double t) {
         result = VoFrameResult();
         result.frame = frameCount++;
         result.t = t;
-        const double gap = t - lastImageTime;
+        result.segment = segment;
         lastImageTime = t;
-        return gap;
     }
 
-    bool isDark(const Mat& image) const {
+    /** A frame whose time does not increase: reported, nothing else changes (the IMU counts stay for the next). */
+    const VoFrameResult& reject(double t) {
+        const double previous = lastImageTime;
+        result = VoFrameResult();
+        result.frame = frameCount++;
+        result.t = t;
+        result.state = state;
+        result.status = VoTrackingStatus::REJECTED;
+        result.segment = segment;
+        result.tracks = (int)tracker.features().size();
+        detail::setEvent(result, VoEventType::FRAME_REJECTED,
+                         format("timestamp %.6f does not increase (previous %.6f): frame rejected", t, previous));
+        return result;
+    }
+
+    /** "dark", "blank" or "over-exposed" for an image that cannot be tracked, else nullptr. Over-exposed: more
+        than half of the mirror area saturated (>= 250). */
+    const char* unusableImage(const Mat& image) {
         Scalar mean, stddev;
         meanStdDev(image, mean, stddev);
-        return mean[0] < options.darkFrameLevel || stddev[0] < options.darkFrameLevel;
+        if (mean[0] < options.darkFrameLevel) return "dark";
+        if (stddev[0] < options.darkFrameLevel) return "blank";
+        const Mat* g = &image;
+        if (image.channels() == 3) {
+            cvtColor(image, grey, COLOR_BGR2GRAY);
+            g = &grey;
+        }
+        compare(*g, 250, saturated, CMP_GE);
+        bitwise_and(saturated, validMask, saturated);
+        return countNonZero(saturated) * 2 > validPixels ? "over-exposed" : nullptr;
     }
 
     /** Tracks the features and lifts them to bearings through the calibrated model (zero: no bearing). */
@@ -225,6 +288,7 @@ struct OmniVisualOdometry::Impl {
         } else {
             output.startSegment(t, ref, baseline);
         }
+        result.segment = ++segment;
         tracking.startSegment();
         result.backfill.assign(1, outputPose(ref.t, ref.R, ref.c));
     }
@@ -311,18 +375,21 @@ struct OmniVisualOdometry::Impl {
         output.lastStep(R, c, unit);
         baseline.start(frame.tracked, frame.bearings, R, c, std::max(unit, 1e-6));
         state = VoState::INITIALIZING;
+        result.segment = ++segment;
     }
 
     // --- fusion and output -----------------------------------------------------------------------------------
-    void finishFrame(double t, int64 start, bool posed, const VoPose& pose) {
+    void finishFrame(double t, int64 start, bool posed, const VoPose& pose, bool unusable = false) {
         const int64 tick = getTickCount();
         result.state = lostThisFrame ? VoState::LOST : state;
-        lostThisFrame = false;
         result.tracks = (int)tracker.features().size();
         if (posed)
             reportPose(t, pose);
         else if (fusion.isPropagating())
             reportEkfPose(t);
+        result.status = frameStatus(posed, unusable);
+        lostThisFrame = false;
+        reportImuSamples();
         result.scale = fusion.isFusing() ? fusion.scale() : output.scale();
         fusion.endFrame();
         result.timing.fusionMs = fusion.isFusing() ? detail::msSince(tick) : 0.0;
@@ -341,6 +408,26 @@ struct OmniVisualOdometry::Impl {
         result.covariance = fusion.isFusing() ? fusion.cameraCovariance() : output.covariance(pose.covariance);
         result.poseValid = true;
         output.record(result.pose);
+    }
+
+    VoTrackingStatus frameStatus(bool posed, bool unusable) const {
+        if (lostThisFrame) return VoTrackingStatus::LOST;
+        if (posed) return VoTrackingStatus::TRACKING;
+        if (unusable && result.poseValid) return VoTrackingStatus::IMU_BRIDGING;
+        if (segment < 0) return VoTrackingStatus::INITIALIZING;
+        return unusable ? VoTrackingStatus::LOST : VoTrackingStatus::REINITIALIZING;
+    }
+
+    /** The IMU samples dropped or saturated since the last frame, as events of this one. */
+    void reportImuSamples() {
+        if (imuOutOfOrder + imuSpikes > 0)
+            detail::addEvent(result, VoEventType::IMU_SAMPLE_REJECTED,
+                             format("imu samples rejected: %d with a time not increasing, %d beyond the limits "
+                                    "(spikes)",
+                                    imuOutOfOrder, imuSpikes));
+        if (imuSaturated > 0)
+            detail::addEvent(result, VoEventType::IMU_SATURATED, format("imu saturated: %d samples", imuSaturated));
+        imuOutOfOrder = imuSpikes = imuSaturated = 0;
     }
 
     /** Without a VO pose the EKF's prediction is the frame's pose. */
@@ -369,8 +456,18 @@ struct OmniVisualOdometry::Impl {
     // --- other sensors ---------------------------------------------------------------------------------------
     void feedImu(double t, const Vec3d& gyro, const Vec3d& acc) {
         if (!fusion.isFusing()) return;
-        checkImuSample(t, lastImuTime, gyro, acc);
+        checkImuSample(t, gyro, acc);
+        // Not after the last sample, or before the frame time the EKF was already propagated to (late).
+        if (!(t > lastImuTime) || (fusion.ekf().isInitialized() && t < fusion.ekf().state().t)) {
+            ++imuOutOfOrder;
+            return;
+        }
         lastImuTime = t;
+        if (cv::norm(gyro) > options.imuMaxGyro || cv::norm(acc) > options.imuMaxAcc) {
+            ++imuSpikes;  // the EKF integrates the previous sample over the hole
+            return;
+        }
+        if (atRange(gyro, options.imuGyroRange) || atRange(acc, options.imuAccRange)) ++imuSaturated;
         ImuSample s;
         s.t = t;
         s.gyro = gyro;

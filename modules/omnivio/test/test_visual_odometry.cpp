@@ -3,72 +3,12 @@
 // dark frames, a flip, dropped frames and IMU gaps; bounded memory; bad input; the point cloud and its PLY file.
 #include "test_precomp.hpp"
 #include "../src/fusion_restart_policy.hpp"
+#include "rendered_flight.hpp"
 #include <opencv2/core/utils/filesystem.hpp>
 #include <fstream>
 
 namespace opencv_test {
 namespace {
-
-/** A short rendered flight: frames at 30 Hz, the camera pose of each, and the 200 Hz IMU. */
-struct RenderedFlight {
-    HyperbolicCamera camera;
-    Mat mask;
-    std::vector<Mat> images;
-    Trajectory truth;
-    std::vector<ImuSample> imu;
-
-    RenderedFlight(SceneType sceneType, int frames, int size, const std::string& imuPreset = "good")
-        : camera(HyperbolicMirrorParams::standardForSize(size)) {
-        RenderOptions ro;
-        ro.supersample = 1;
-        const OmniRenderer renderer(camera, ro);
-        mask = renderer.mask();
-        const SyntheticScene scene = SyntheticScene::create(sceneType, 0);
-        const Flight flight(sceneType);
-        Matx33d R_BC;
-        Vec3d t_BC;
-        Flight::cameraToBody(R_BC, t_BC);
-        images.resize(frames);
-        truth.resize(frames);
-        parallel_for_(cv::Range(0, frames), [&](const cv::Range& r) {
-            for (int i = r.start; i < r.end; ++i) {
-                const FlightState st = flight.state(i / 30.0);
-                truth[i] = StampedPose::fromRotation(st.t, st.position + st.R * t_BC, st.R * R_BC);
-                renderer.render(scene, truth[i], images[i], nullptr, (uint64)i + 1);
-            }
-        });
-        for (const ImuSample& s : synthesizeImu(flight, 200, ImuNoise::preset(imuPreset), 3))
-            if (s.t <= truth.back().t + 1e-9) imu.push_back(s);
-    }
-};
-
-OmniVoOptions smallImageOptions(bool imu = false) {
-    OmniVoOptions o;
-    o.tracker.maxFeatures = 120;
-    o.tracker.minDistance = 8;
-    o.tracker.lkWindow = Size(15, 15);
-    o.tracker.borderMargin = 5;
-    o.useImu = imu;
-    Flight::cameraToBody(o.ekf.R_BC, o.ekf.t_BC);
-    return o;
-}
-
-/** Runs the VO over the flight (optionally modifying frames) and collects the estimated trajectory. */
-Trajectory run(OmniVisualOdometry& vo, const RenderedFlight& f, std::vector<VoFrameResult>* results = nullptr,
-               const std::function<Mat(int, const Mat&)>& edit = nullptr, const std::vector<int>& skip = {}) {
-    Trajectory est;
-    size_t k = 0;
-    for (int i = 0; i < (int)f.images.size(); ++i) {
-        for (; k < f.imu.size() && f.imu[k].t <= f.truth[i].t; ++k) vo.feedImu(f.imu[k].t, f.imu[k].gyro, f.imu[k].acc);
-        if (std::find(skip.begin(), skip.end(), i) != skip.end()) continue;
-        const VoFrameResult& r = vo.feedImage(f.truth[i].t, edit ? edit(i, f.images[i]) : f.images[i]);
-        for (const StampedPose& p : r.backfill)
-            if (est.empty() || p.t > est.back().t) est.push_back(p);
-        if (r.poseValid && (est.empty() || r.pose.t > est.back().t)) est.push_back(r.pose);
-        if (results) results->push_back(r);
-    }
-    return est;
-}
 
 const RenderedFlight& indoorFlight() {
     static const RenderedFlight f(SceneType::INDOOR, 240, 320);  // 8 s, 7.0 m
@@ -265,6 +205,10 @@ TEST(Omnivio_VisualOdometry, rejects_bad_input) {
     bad([](OmniVoOptions& o) { o.cloudParallaxDeg = 0; });
     bad([](OmniVoOptions& o) { o.visionCovarianceScale = 0; });
     bad([](OmniVoOptions& o) { o.relativeUpdateScaleSigma = 0; });
+    bad([](OmniVoOptions& o) { o.imuMaxGyro = 0; });
+    bad([](OmniVoOptions& o) { o.imuMaxAcc = std::nan(""); });
+    bad([](OmniVoOptions& o) { o.imuGyroRange = -1; });
+    bad([](OmniVoOptions& o) { o.imuAccRange = -1; });
     bad([](OmniVoOptions& o) { o.method = (VoMethod)9; });
     bad([](OmniVoOptions& o) { o.window.windowLength = 1; });
     bad([](OmniVoOptions& o) { o.tracker.maxFeatures = 0; });
@@ -281,10 +225,11 @@ TEST(Omnivio_VisualOdometry, rejects_bad_input) {
     EXPECT_THROW(vo.feedImage(0.0, Mat::zeros(img.size(), CV_32F)), cv::Exception);
     EXPECT_THROW(vo.feedImage(std::nan(""), img), cv::Exception);
     EXPECT_NO_THROW(vo.feedImage(1.0, img));
-    EXPECT_THROW(vo.feedImage(1.0, img), cv::Exception);  // time does not increase
-    EXPECT_THROW(vo.feedImage(0.5, img), cv::Exception);
+    // A time that does not increase is the sensor's fault, not the caller's: rejected per frame (issue #17).
+    EXPECT_EQ(VoTrackingStatus::REJECTED, vo.feedImage(1.0, img).status);
+    EXPECT_TRUE(vo.feedImage(0.5, img).hasEvent(VoEventType::FRAME_REJECTED));
     EXPECT_NO_THROW(vo.feedImu(1.0, Vec3d(), Vec3d(0, 0, 9.81)));
-    EXPECT_THROW(vo.feedImu(1.0, Vec3d(), Vec3d(0, 0, 9.81)), cv::Exception);
+    EXPECT_NO_THROW(vo.feedImu(1.0, Vec3d(), Vec3d(0, 0, 9.81)));  // dropped and reported with the next frame
     EXPECT_THROW(vo.feedImu(2.0, Vec3d(std::nan(""), 0, 0), Vec3d(0, 0, 9.81)), cv::Exception);
 }
 

@@ -36,6 +36,15 @@ if(BUILD_TESTS AND TARGET omni_sim)
                    --refine-keyframes 0 --anchor-ray exact --eval --force --quiet)
   omni_tool_test(omnivio run_eval_imu_absolute 0 $<TARGET_FILE:omnivo_run> --sequence ${out}/vo_indoor
                    --out ${out}/vo_run_imu_absolute --imu --absolute-vision-updates --eval --force --quiet)
+  # Degraded data (issue #17): a 0.7 s blackout without the IMU (a new segment, segments.json), repeated stamps with it.
+  omni_tool_test(omnivio run_degrade_lens_covered 0 $<TARGET_FILE:omnivo_run> --sequence ${out}/vo_indoor
+                   --out ${out}/vo_run_covered --degrade lens-covered --degrade-start 1.2 --degrade-duration 0.7 --eval
+                   --force --quiet)
+  omni_tool_test(omnivio run_degrade_duplicates_imu 0 $<TARGET_FILE:omnivo_run> --sequence ${out}/vo_indoor
+                   --out ${out}/vo_run_duplicates --imu --degrade duplicate-timestamps --degrade-start 1 --eval --force
+                   --quiet)
+  set_tests_properties(omnivio_tool_run_degrade_lens_covered omnivio_tool_run_degrade_duplicates_imu
+                       PROPERTIES FIXTURES_REQUIRED vo_sequence)
   set_tests_properties(omnivio_tool_run_eval omnivio_tool_run_eval_imu omnivio_tool_run_eval_hand_on
                        omnivio_tool_run_eval_imu_absolute omnivio_tool_run_eval_imu_time_offset omnivio_tool_run_eval_n6
                        PROPERTIES FIXTURES_REQUIRED vo_sequence)
@@ -49,6 +58,8 @@ if(BUILD_TESTS AND TARGET omni_sim)
                    --camera-imu ${data}/sensor_bad_rotation.yaml --out ${out}/vo)
   omni_tool_test(omnivio run_bad_refine_keyframes 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/office_eight_tiny
                    --refine-keyframes -2 --out ${out}/vo)
+  omni_tool_test(omnivio run_bad_degrade 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/office_eight_tiny
+                   --degrade fog --out ${out}/vo)
   omni_tool_test(omnivio run_bad_anchor_ray 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/office_eight_tiny
                    --anchor-ray fixed --out ${out}/vo)
   omni_tool_test(omnivio run_time_offset_without_imu 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/office_eight_tiny

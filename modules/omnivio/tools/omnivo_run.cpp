@@ -4,15 +4,19 @@
 //              [--align sim3|se3|posyaw|none] [--window L] [--features N] [--frames N] [--hand-on-anchors]
 //              [--absolute-vision-updates] [--imu-time-offset S|auto] [--refine-keyframes K]
 //              [--anchor-ray exact|measured-on-refine|measured]
+//              [--degrade CASE [--degrade-seed K] [--degrade-start S] [--degrade-duration S] [--degrade-rate P]]
 //              [--quiet] [--force]
-// Writes stamped_traj_estimate.txt (rpg format), timing.csv (stages of thesis Table 2.6), cloud.ply and, with
-// --eval, eval.json and trajectory.png against the sequence's ground truth.
+// Writes stamped_traj_estimate.txt (rpg format), timing.csv (stages of thesis Table 2.6), status.csv (what was
+// done with each frame), segments.txt (the VO segment of each pose), cloud.ply and, with --eval, eval.json,
+// segments.json and trajectory.png against the sequence's ground truth.
 // Exit codes: 0 success, 1 the odometry never initialised (no estimate), 2 bad input.
 #include "opencv2/omnidata.hpp"
 #include "opencv2/omnieval.hpp"
-#include "opencv2/omnisim/flight.hpp"  // omni_sim's camera rig, the fallback without cam0/sensor.yaml
+#include "opencv2/omnisim/flight.hpp"                // omni_sim's camera rig, the fallback without cam0/sensor.yaml
+#include "opencv2/omnisim/sequence_degradation.hpp"  // --degrade: the sensor failures of issue #17
 #include "opencv2/omnivio.hpp"
 #include "robovision/cli.hpp"
+#include "robovision/json_writer.hpp"
 #include <opencv2/core/utils/filesystem.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <algorithm>
@@ -24,7 +28,9 @@ using namespace cv::omnicam;
 using namespace cv::omnieval;
 using namespace cv::omnidata;
 using namespace cv::omnivio;
+using cv::omnisim::DegradationOptions;
 using cv::omnisim::Flight;
+using cv::omnisim::SequenceDegradation;
 using rv::cli::BadInput;
 
 namespace {
@@ -36,6 +42,8 @@ const char* kUsage =
     "                  [--imu-noise ideal|good|cheap|FILE] [--camera-imu FILE] [--hand-on-anchors]\n"
     "                  [--absolute-vision-updates] [--imu-time-offset S|auto] [--refine-keyframes K]\n"
     "                  [--anchor-ray exact|measured-on-refine|measured] [--quiet] [--force]\n"
+    "                  [--degrade CASE [--degrade-seed K] [--degrade-start S] [--degrade-duration S]\n"
+    "                   [--degrade-rate P]]\n"
     "  --imu-noise   IMU noise densities for the EKF: a preset or a EuRoC sensor.yaml (default: the sequence's\n"
     "                imu0/sensor.yaml, else the 'good' preset)\n"
     "  --camera-imu  EuRoC sensor.yaml whose T_BS is the camera-to-IMU transform (default: the sequence's\n"
@@ -51,7 +59,11 @@ const char* kUsage =
     "  --refine-keyframes  vision only: free the window poses on the frame after every K-th new keyframe\n"
     "                (OmniVoOptions::refineKeyframeInterval, default 1; 0: the thesis' N + 6 problem on every frame)\n"
     "  --anchor-ray  the anchor ray of a feature whose first frame left the window: exact, or a measurement after\n"
-    "                the refinement solves (measured-on-refine, default) or after every solve (measured)";
+    "                the refinement solves (measured-on-refine, default) or after every solve (measured)\n"
+    "  --degrade     degrade the sensor data while running (cv::omnisim::SequenceDegradation): black, blank,\n"
+    "                overexposed, lens-covered, dropped, duplicate-timestamps, nonmonotonic-timestamps, imu-gap,\n"
+    "                imu-spikes, imu-saturation, clock-jump; in the window [start, start + duration) seconds of\n"
+    "                the sequence clock (default 3, 2), per frame or IMU sample with probability P (default 0.2)";
 
 struct Options {
     std::string sequence, out = "omnivo_out", method = "inverse", align;
@@ -62,6 +74,7 @@ struct Options {
     std::string imuTimeOffset;  // empty, a number of seconds or "auto"
     long refineKeyframes = -1;
     std::string anchorRay;
+    DegradationOptions degrade;
 };
 
 Options parse(const rv::cli::Args& a) {
@@ -85,6 +98,15 @@ Options parse(const rv::cli::Args& a) {
     o.anchorRay = a.choice("--anchor-ray", {"exact", "measured-on-refine", "measured"}, "");
     o.quiet = a.flag("--quiet");
     o.force = a.flag("--force");
+    try {
+        o.degrade.kind = cv::omnisim::parseDegradationCase(a.str("--degrade", "none"));
+    } catch (const cv::Exception& e) {
+        throw BadInput{"--degrade: " + e.err};
+    }
+    o.degrade.seed = (uint64)a.integer("--degrade-seed", 0, 0, 1000000000L);
+    o.degrade.start = a.real("--degrade-start", o.degrade.start, 0, 1e9);
+    o.degrade.duration = a.real("--degrade-duration", o.degrade.duration, 1e-6, 1e9);
+    o.degrade.rate = a.real("--degrade-rate", o.degrade.rate, 1e-9, 1);
     if (!o.imuTimeOffset.empty()) {
         if (!o.imu) throw BadInput{"--imu-time-offset needs --imu"};
         if (o.imuTimeOffset != "auto") {
@@ -159,6 +181,40 @@ double percentile(std::vector<double> v, double p) {
     return v[std::min(v.size() - 1, (size_t)std::ceil(p / 100.0 * v.size()) - (p > 0 ? 1 : 0))];
 }
 
+/** A CSV field: quoted when it holds a comma or a quote (the event messages have commas). */
+std::string csvField(const std::string& s) {
+    if (s.find_first_of(",\"") == std::string::npos) return s;
+    std::string q = "\"";
+    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+}
+
+/** segments.json: each VO segment aligned on its own (--align), and a line per segment on stdout. */
+void writeSegmentEval(const Options& o, const Trajectory& gt, const Trajectory& estimate,
+                      const std::vector<SegmentLabel>& labels) {
+    const std::vector<SegmentErrors> segs = evaluateSegments(gt, estimate, labels, parseAlignment(o.align));
+    rv::JsonWriter js;
+    js.beginObject().key("align").value(o.align).key("segments").beginArray();
+    for (const SegmentErrors& s : segs) {
+        js.beginObject().key("segment").value(s.segment).key("start_s").value(s.start, 6).key("end_s");
+        js.value(s.end, 6).key("poses").value(s.poses).key("evaluated").value(s.evaluated);
+        if (s.evaluated) {
+            js.key("ate_rmse_m").value(s.errors.ate_rmse_m, 6).key("final_displacement_m");
+            js.value(s.errors.final_displacement_m, 6).key("path_length_m").value(s.errors.path_length_m, 6);
+            js.key("scale_error").value(s.errors.scale_error, 6);
+        }
+        js.endObject();
+        if (s.evaluated)
+            std::printf("segment %d (%.2f-%.2f s, %d poses): ATE %.4f m over %.2f m\n", s.segment, s.start, s.end,
+                        s.poses, s.errors.ate_rmse_m, s.errors.path_length_m);
+        else
+            std::printf("segment %d (%.2f-%.2f s, %d poses): too short to evaluate\n", s.segment, s.start, s.end,
+                        s.poses);
+    }
+    js.endArray().endObject();
+    rv::cli::writeFileAtomic(utils::fs::join(o.out, "segments.json"), js.str() + "\n");
+}
+
 /** Camera poses of a vision-only pass over the first `seconds` of the sequence (for the time-offset estimate). */
 Trajectory visionOnlyPoses(const OmniSequence& seq, OmniVoOptions v, double seconds) {
     v.useImu = false;
@@ -207,21 +263,40 @@ int run(const Options& o) {
 
     OmniVisualOdometry vo(*seq.camera, vopt, seq.mask);
     const size_t n = o.frames > 0 ? std::min(seq.frames.size(), (size_t)o.frames) : seq.frames.size();
+    const SequenceDegradation degradation(o.degrade);
+    std::vector<double> originalTimes;
+    for (const SequenceFrame& f : seq.frames) originalTimes.push_back(f.t);
+    const std::vector<double> frameTimes = degradation.frameTimes(originalTimes);
+    if (o.imu) imu = degradation.imu(imu);
     Trajectory estimate;
+    std::vector<SegmentLabel> segments;  // of each pose of the estimate
     std::ofstream timing(utils::fs::join(o.out, "timing.csv"));
     timing << "frame,t,state,tracks,in_window,outliers,rms_px,scale,features_ms,flow_ms,motion_ms,depth_ms,fusion_ms,"
               "total_ms,event\n";
+    std::ofstream status(utils::fs::join(o.out, "status.csv"));
+    status << "frame,t,status,segment,pose_valid,events\n";
     std::vector<double> totals;
     size_t imuNext = 0, tracked = 0, lost = 0;
     for (size_t i = 0; i < n; ++i) {
-        const double t = seq.frames[i].t;
+        if (!degradation.keepFrame((int)i, originalTimes[i])) continue;
+        const double t = frameTimes[i];
         for (; imuNext < imu.size() && imu[imuNext].t <= t; ++imuNext)
             vo.feedImu(imu[imuNext].t, imu[imuNext].gyro, imu[imuNext].acc);
-        const Mat image = seq.image(i);
+        Mat image = seq.image(i);
+        degradation.degradeImage((int)i, originalTimes[i], image);
         const VoFrameResult& r = vo.feedImage(t, image);
         for (const StampedPose& p : r.backfill)
-            if (estimate.empty() || p.t > estimate.back().t) estimate.push_back(p);
-        if (r.poseValid && (estimate.empty() || r.pose.t > estimate.back().t)) estimate.push_back(r.pose);
+            if (estimate.empty() || p.t > estimate.back().t) {
+                estimate.push_back(p);
+                segments.push_back(SegmentLabel{p.t, r.segment});
+            }
+        if (r.poseValid && (estimate.empty() || r.pose.t > estimate.back().t)) {
+            estimate.push_back(r.pose);
+            segments.push_back(SegmentLabel{r.pose.t, r.segment});
+        }
+        status << format("%lld,%.6f,%s,%d,%d,", (long long)r.frame, t, voTrackingStatusName(r.status).c_str(),
+                         r.segment, r.poseValid ? 1 : 0)
+               << csvField(r.eventText()) << "\n";
         tracked += r.state == VoState::TRACKING;
         lost += r.state == VoState::LOST;
         totals.push_back(r.timing.totalMs);
@@ -229,7 +304,7 @@ int run(const Options& o) {
                          voStateName(r.state).c_str(), r.tracks, r.inWindow, r.outliers, r.rmsPx, r.scale,
                          r.timing.featuresMs, r.timing.flowMs, r.timing.motionMs, r.timing.depthMs, r.timing.fusionMs,
                          r.timing.totalMs)
-               << r.eventText() << "\n";
+               << csvField(r.eventText()) << "\n";
         if (!o.quiet && (i % 50 == 0 || i + 1 == n))
             std::fprintf(stderr, "\romnivo_run: frame %zu/%zu  %-12s tracks %3d  %.2f ms   ", i + 1, n,
                          voStateName(r.state).c_str(), r.tracks, r.timing.totalMs);
@@ -247,6 +322,7 @@ int run(const Options& o) {
         std::cerr << "omnivo_run: the odometry never initialised: no trajectory written\n";
         return rv::cli::kNoResult;
     }
+    writeSegmentLabels(utils::fs::join(o.out, "segments.txt"), segments);
     writeTrajectory(
         trajPath, estimate,
         format("omnivo_run --method %s%s%s", o.method.c_str(), o.imu ? " --imu" : "",
@@ -258,6 +334,7 @@ int run(const Options& o) {
         std::printf("eval (%s): ATE %.4f m, final displacement %.4f m (%.3f %% of %.2f m), scale error %+.4f\n",
                     o.align.c_str(), e.ate_rmse_m, e.final_displacement_m,
                     100 * e.final_displacement_m / e.path_length_m, e.path_length_m, e.scale_error);
+        writeSegmentEval(o, seq.groundTruth(), estimate, segments);
     }
     return rv::cli::kOk;
 }
@@ -269,7 +346,8 @@ int main(int argc, char** argv) {
         const rv::cli::Args args = rv::cli::Args::fromNames(
             argc, argv,
             {"--sequence", "--imu-noise", "--camera-imu", "--method", "--out", "--align", "--window", "--features",
-             "--frames", "--keyframe-parallax", "--imu-time-offset", "--refine-keyframes", "--anchor-ray"},
+             "--frames", "--keyframe-parallax", "--imu-time-offset", "--refine-keyframes", "--anchor-ray", "--degrade",
+             "--degrade-seed", "--degrade-start", "--degrade-duration", "--degrade-rate"},
             {"--imu", "--eval", "--hand-on-anchors", "--absolute-vision-updates", "--quiet", "--force"});
         if (args.helpRequested()) {
             std::cout << kUsage << "\n";

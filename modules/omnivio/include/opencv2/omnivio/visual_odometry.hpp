@@ -37,8 +37,26 @@ enum class VoEventType {
     SCALE_RESTART,        //!< the fused scale left its allowed range: a new VO segment starts
     VO_UPDATE_GATED,      //!< the EKF's chi-square gate rejected this frame's VO pose
     FUSION_INCONSISTENT,  //!< maxGatedUpdates VO poses in a row were gated: a new VO segment starts
-    FUSION_ABANDONED      //!< maxFusionRestarts restarts within fusionRestartWindow: vision only from here
+    FUSION_ABANDONED,     //!< maxFusionRestarts restarts within fusionRestartWindow: vision only from here
+    FRAME_REJECTED,       //!< the frame's timestamp did not increase (repeated or going back): frame ignored
+    IMU_SAMPLE_REJECTED,  //!< IMU samples since the last frame were dropped: time not increasing, or a rate or
+                          //!< specific force beyond imuMaxGyro / imuMaxAcc (a spike); the message has the counts
+    IMU_SATURATED         //!< IMU samples since the last frame were at imuGyroRange / imuAccRange (clipped)
 };
+
+/** @brief What the odometry did with a frame, for users and logs (VoFrameResult::status; omnivo_run's status.csv).
+Finer than VoState: it says where the pose comes from. */
+enum class VoTrackingStatus {
+    INITIALIZING,    //!< the first VO segment is not initialised yet: no pose (with the IMU: waiting for it)
+    TRACKING,        //!< the VO posed this frame (fused with the IMU when it is used)
+    LOST,            //!< the tracks were lost in this frame, or (without the IMU) no usable image: no VO pose
+    IMU_BRIDGING,    //!< no usable image (dark, blank, over-exposed): the pose is the EKF's IMU propagation
+    REINITIALIZING,  //!< after a loss, a new VO segment is initialising; with the IMU the pose is the EKF's
+    REJECTED         //!< the frame's timestamp did not increase: nothing was done with it, no pose
+};
+
+/** @brief "initializing", "tracking", "lost", "imu-bridging", "reinitialising" or "rejected". */
+CV_EXPORTS std::string voTrackingStatusName(VoTrackingStatus status);
 
 /** @brief One event of a frame: its type and a message with the numbers (e.g. "lost: 12 features in the motion
 problem"). */
@@ -117,6 +135,14 @@ struct CV_EXPORTS OmniVoOptions {
 
     int maxCloudPoints = 200000;    //!< capacity of the point cloud (a ring: the oldest points are replaced)
     double cloudParallaxDeg = 3.0;  //!< a feature enters the cloud when it dies with at least this parallax
+    /** @brief IMU samples whose rate norm exceeds this (rad/s) are dropped as spikes (IMU_SAMPLE_REJECTED): 35
+    rad/s is beyond the 2000 deg/s full scale of common MEMS gyros. The EKF integrates over the hole. > 0. */
+    double imuMaxGyro = 35;
+    double imuMaxAcc = 160;  //!< ... and whose specific force norm exceeds this (m/s^2; 16 g full scale). > 0
+    /** @brief The IMU's per-axis full scale (rad/s), 0 = unknown: samples at it are reported (IMU_SATURATED; the
+    EKF still integrates them, so the VO updates must correct what the clipping hid). >= 0. */
+    double imuGyroRange = 0;
+    double imuAccRange = 0;  //!< the same for the accelerometer (m/s^2), 0 = unknown
     /** @brief Throws StsBadArg naming the first bad field (also validates the nested options). */
     void validate() const;
 };
@@ -153,6 +179,10 @@ struct CV_EXPORTS VoFrameResult {
     /** @brief Poses of earlier frames estimated only now (the frames between the reference frame and the frame
     that completed the initialisation), to be inserted in a trajectory. Empty on most frames. */
     std::vector<omnieval::StampedPose> backfill;
+    VoTrackingStatus status = VoTrackingStatus::INITIALIZING;  //!< what was done with the frame (see the enum)
+    /** @brief The VO segment of this frame's pose and backfill: 0 for the first initialisation, + 1 at every
+    re-initialisation; -1 before the first. Without the IMU each segment has its own scale. */
+    int segment = -1;
 };
 
 /** @brief Visual odometry on raw omnidirectional images with optional IMU fusion (thesis 2.2.3, Fig. 2.7).
@@ -179,12 +209,15 @@ public:
                        const Mat& mask = Mat());
     ~OmniVisualOdometry();
 
-    /** @brief Processes a frame. Timestamps must increase (StsBadArg otherwise); the image must be CV_8UC1/CV_8UC3
-    of the camera's size (StsBadSize / StsUnsupportedFormat). Dark or blank frames are skipped and reported. */
+    /** @brief Processes a frame. A timestamp that does not increase is rejected without an exception: the result
+    has status REJECTED and a FRAME_REJECTED event, and the odometry's state is unchanged. A non-finite t is
+    StsBadArg; the image must be CV_8UC1/CV_8UC3 of the camera's size (StsBadSize / StsUnsupportedFormat). Dark,
+    blank or over-exposed frames are skipped and reported (with the IMU the EKF bridges them). */
     const VoFrameResult& feedImage(double t, const Mat& image);
 
-    /** @brief Adds an IMU sample (body frame; gyro rad/s, specific force m/s^2). Ignored unless useImu. Times must
-    increase (StsBadArg); non-finite values are rejected (StsBadArg). */
+    /** @brief Adds an IMU sample (body frame; gyro rad/s, specific force m/s^2). Ignored unless useImu. A sample
+    whose time does not increase, or beyond imuMaxGyro / imuMaxAcc, is dropped and reported with the next frame
+    (IMU_SAMPLE_REJECTED); non-finite values are StsBadArg. */
     void feedImu(double t, const Vec3d& gyro, const Vec3d& acc);
 
     /** @brief Fuses another sensor's measurement (e.g. wheelVelocityMeasurement) into the EKF at its current time,
