@@ -17,8 +17,9 @@ std::vector<SegmentLabel> readSegmentLabels(const std::string& path) {
         if (v.size() != 2)
             CV_Error_(Error::StsParseError,
                       ("%s:%d: expected 2 columns 't segment', got %d", path.c_str(), lineNo, (int)v.size()));
-        if (!(v[1] >= 0 && v[1] == std::floor(v[1]) && v[1] < 1e9))
-            CV_Error_(Error::StsParseError, ("%s:%d: segment '%g' is not an integer >= 0", path.c_str(), lineNo, v[1]));
+        if (!(v[1] >= -1 && v[1] == std::floor(v[1]) && v[1] < 1e9))
+            CV_Error_(Error::StsParseError,
+                      ("%s:%d: segment '%g' is not an integer >= -1", path.c_str(), lineNo, v[1]));
         if (!labels.empty() && !(v[0] > labels.back().t))
             CV_Error_(Error::StsParseError, ("%s:%d: timestamp %.9f does not increase (previous %.9f)", path.c_str(),
                                              lineNo, v[0], labels.back().t));

@@ -58,7 +58,7 @@ TEST(Omnieval_SegmentEval, short_segments_are_counted_not_evaluated) {
 }
 
 TEST(Omnieval_SegmentEval, label_file_round_trip_and_bad_input) {
-    const std::vector<SegmentLabel> labels{{0.1, 0}, {0.2, 0}, {1.0 / 3.0, 2}};
+    const std::vector<SegmentLabel> labels{{0.05, -1}, {0.1, 0}, {0.2, 0}, {1.0 / 3.0, 2}};
     const std::string path = cv::tempfile("_segments.txt");
     writeSegmentLabels(path, labels);
     const std::vector<SegmentLabel> back = readSegmentLabels(path);
@@ -72,7 +72,7 @@ TEST(Omnieval_SegmentEval, label_file_round_trip_and_bad_input) {
         EXPECT_TRUE(throwsCvErrorNaming([&] { readSegmentLabels(path); }, expected)) << text;
     };
     badFile("0.1 0\n0.1 1\n", "does not increase");
-    badFile("0.1 -1\n", "not an integer");
+    badFile("0.1 -2\n", "not an integer");
     badFile("0.1 1.5\n", "not an integer");
     badFile("0.1\n", "expected 2 columns");
     badFile("0.1 x\n", "not a finite number");

@@ -121,7 +121,7 @@ bool SequenceDegradation::keepFrame(int index, double t) const {
 }
 
 bool SequenceDegradation::degradeImage(int index, double t, Mat& image) const {
-    if (image.depth() != CV_8U || (image.channels() != 1 && image.channels() != 3))
+    if (image.empty() || image.depth() != CV_8U || (image.channels() != 1 && image.channels() != 3))
         CV_Error_(Error::StsBadArg, ("SequenceDegradation::degradeImage: image must be CV_8UC1 or CV_8UC3, got %s",
                                      image.empty() ? "an empty image" : typeToString(image.type()).c_str()));
     if (!inWindow(t)) return false;

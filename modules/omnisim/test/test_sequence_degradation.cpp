@@ -17,7 +17,7 @@ std::vector<ImuSample> imuStream(int n) {
     for (int i = 0; i < n; ++i) {
         s[i].t = i / 200.0;
         s[i].gyro = Vec3d(0.5, -2.0, 0.1);
-        s[i].acc = Vec3d(1, -20, 9.81);
+        s[i].acc = Vec3d(1, -25, 9.81);
     }
     return s;
 }
@@ -136,8 +136,8 @@ TEST(Omnisim_SequenceDegradation, imu_cases) {
         const std::vector<ImuSample> sat = SequenceDegradation(options(DegradationCase::IMU_SATURATION)).imu(clean);
         for (size_t i = 0; i < clean.size(); ++i) {
             const bool in = clean[i].t >= 1 && clean[i].t < 3;
-            EXPECT_EQ(in ? Vec3d(0.5, -1.0, 0.1) : clean[i].gyro, sat[i].gyro) << i;
-            EXPECT_EQ(in ? Vec3d(1, -12, 9.81) : clean[i].acc, sat[i].acc) << i;
+            EXPECT_EQ(in ? Vec3d(0.2, -0.2, 0.1) : clean[i].gyro, sat[i].gyro) << i;
+            EXPECT_EQ(in ? Vec3d(1, -20, 9.81) : clean[i].acc, sat[i].acc) << i;
         }
     }
     {

@@ -5,6 +5,8 @@
 // the runs finishing with finite poses, the runs tracking at the end, after a 2 s blackout with the IMU the runs
 // recovered within 1 s of the camera's return, and without the IMU the number of VO segments.
 //   omnivo_degraded_bench [--seeds A-B] [--frames N] [--size PX] [--threads N] [--margin M]
+// Seed 0 is the tuning seed (the scene of the unit tests, test_degraded_data.cpp, where the 0.15 m margin and the
+// 5 s start of the window were chosen); the report seeds are 1-20 (the default).
 #include "opencv2/omnieval.hpp"
 #include "opencv2/omnisim.hpp"
 #include "opencv2/omnivio.hpp"
@@ -24,7 +26,7 @@ using namespace cv::omnivio;
 namespace {
 
 const double kRate = 30;        // camera Hz
-const double kBlackout = 3.0;   // the degradation window starts here (s) ...
+const double kBlackout = 5.0;   // the degradation window starts here (s; the fused velocity settles before) ...
 const double kWindow = 2.0;     // ... and lasts this long
 const double kRecoverBy = 1.0;  // recovered within this after the camera's return (s)
 
@@ -84,8 +86,8 @@ struct RunOutcome {
 };
 
 bool finitePose(const StampedPose& p) {
-    return std::isfinite(cv::norm(p.position)) && std::isfinite(p.qw) && std::isfinite(p.qx) && std::isfinite(p.qy) &&
-           std::isfinite(p.qz);
+    return std::isfinite(cv::norm(p.position)) &&
+           std::isfinite(p.orientation.w + p.orientation.x + p.orientation.y + p.orientation.z);
 }
 
 /** Position error at time t after an se3 alignment on the estimate before the blackout (-1: no pose then). */
@@ -198,10 +200,10 @@ static int run(int argc, char** argv) {
     char tail = 0;
     if (std::sscanf(seedRange.c_str(), "%d-%d%c", &first, &last, &tail) != 2 || first < 0 || last < first)
         throw rv::cli::BadInput{"--seeds must be A-B with 0 <= A <= B, got '" + seedRange + "'"};
-    const int frames = (int)args.integer("--frames", 240, (long)((kBlackout + kWindow + kRecoverBy) * kRate) + 2, 3000);
+    const int frames = (int)args.integer("--frames", 300, (long)((kBlackout + kWindow + kRecoverBy) * kRate) + 2, 3000);
     const int size = (int)args.integer("--size", 320, 128, 1024);
     const int threads = (int)args.integer("--threads", 2, 1, 64);
-    const double margin = args.real("--margin", 0.10, 0, 10);
+    const double margin = args.real("--margin", 0.15, 0, 10);
     const std::vector<Row> table = rows();
     const int seeds = last - first + 1;
     std::vector<std::vector<RunOutcome>> outcomes(table.size(), std::vector<RunOutcome>(seeds));

@@ -9,7 +9,7 @@ namespace opencv_test {
 namespace {
 
 const RenderedFlight& office() {
-    static const RenderedFlight f(SceneType::OFFICE_EIGHT, 240, 320);  // 8 s
+    static const RenderedFlight f(SceneType::OFFICE_EIGHT, 300, 320);  // 10 s
     return f;
 }
 
@@ -72,8 +72,8 @@ DegradationOptions degradation(DegradationCase kind, double start = 3, double du
 }
 
 bool isFinite(const StampedPose& p) {
-    return std::isfinite(cv::norm(p.position)) && std::isfinite(p.qw) && std::isfinite(p.qx) && std::isfinite(p.qy) &&
-           std::isfinite(p.qz);
+    return std::isfinite(cv::norm(p.position)) &&
+           std::isfinite(p.orientation.w + p.orientation.x + p.orientation.y + p.orientation.z);
 }
 
 /** No NaN or Inf in any pose, backfill or covariance the odometry gave out. */
@@ -131,14 +131,15 @@ TEST(Omnivio_DegradedData, blank_frames_are_skipped) { checkSkippedFrames(Degrad
 
 TEST(Omnivio_DegradedData, overexposed_frames_are_skipped) { checkSkippedFrames(DegradationCase::OVEREXPOSED_FRAMES); }
 
+// The blackout starts at 5 s: the fused velocity of these small images needs the first seconds to settle.
 TEST(Omnivio_DegradedData, lens_covered_for_2s_is_bridged_by_the_imu_then_reattached) {
     const RenderedFlight& f = office();
-    const DegradedRun run = runDegraded(f, degradation(DegradationCase::LENS_COVERED, 3, 2), true);
+    const DegradedRun run = runDegraded(f, degradation(DegradationCase::LENS_COVERED, 5, 2), true);
     expectFinite(run);
     double lastCovariance = 0;
     int bridged = 0, firstBack = -1;
     for (const VoFrameResult& r : run.results) {
-        const bool covered = r.t >= 3 && r.t < 5;
+        const bool covered = r.t >= 5 && r.t < 7;
         if (covered) {
             EXPECT_EQ(VoTrackingStatus::IMU_BRIDGING, r.status) << r.frame;
             ASSERT_TRUE(r.poseValid) << r.frame;
@@ -146,7 +147,7 @@ TEST(Omnivio_DegradedData, lens_covered_for_2s_is_bridged_by_the_imu_then_reatta
             const double trace = r.covariance(3, 3) + r.covariance(4, 4) + r.covariance(5, 5);
             if (bridged++ > 0) EXPECT_GT(trace, lastCovariance) << r.frame;
             lastCovariance = trace;
-        } else if (r.t >= 5 && firstBack < 0) {
+        } else if (r.t >= 7 && firstBack < 0) {
             firstBack = (int)r.frame;
             EXPECT_TRUE(r.hasEvent(VoEventType::FRAME_GAP)) << r.eventText();  // the stale tracks are dropped
             EXPECT_EQ(VoTrackingStatus::LOST, r.status);
@@ -170,8 +171,12 @@ TEST(Omnivio_DegradedData, lens_covered_for_2s_is_bridged_by_the_imu_then_reatta
     EXPECT_GT(trackedAfter, 60);
     // The new segment continues the IMU-propagated pose: 1 s after the camera's return the error is within 2x the
     // pre-blackout error + 0.15 m (the bench's "recovered"; measured here: see the log).
-    const double before = errorAt(f, run.estimate, 3.0, 2.9667), after = errorAt(f, run.estimate, 3.0, 6.0);
-    std::cout << "lens covered 3-5 s: error " << before << " m before, " << after << " m at 6 s" << std::endl;
+    const double before = errorAt(f, run.estimate, 5.0, f.truth[149].t);
+    for (int i : {90, 120, 149, 165, 180, 195, 210, 225, 240, 270, 299})
+        std::cout << "t " << f.truth[i].t << " error " << errorAt(f, run.estimate, 5.0, f.truth[i].t) << std::endl;
+    const double after = errorAt(f, run.estimate, 5.0, f.truth[240].t);
+    std::cout << "lens covered 5-7 s: error " << before << " m before, " << after << " m at 8 s" << std::endl;
+    ASSERT_TRUE(std::isfinite(before) && std::isfinite(after));
     EXPECT_LT(after, 2 * before + 0.15);
 }
 
@@ -198,7 +203,7 @@ TEST(Omnivio_DegradedData, dropped_frames) {
     for (bool imu : {true, false}) {
         const DegradedRun run = runDegraded(office(), degradation(DegradationCase::DROPPED_FRAMES, 3, 2, 0.3), imu);
         expectFinite(run);
-        EXPECT_LT(run.delivered, 240 - 10) << imu;
+        EXPECT_LT(run.delivered, 300 - 10) << imu;
         EXPECT_GT(run.countStatus(VoTrackingStatus::TRACKING), run.delivered * 3 / 4) << imu;
         EXPECT_TRUE(run.tracksAtTheEnd()) << imu;
     }
@@ -261,13 +266,13 @@ TEST(Omnivio_DegradedData, imu_spikes_are_rejected) {
 TEST(Omnivio_DegradedData, imu_saturation_is_reported) {
     OmniVoOptions o = smallImageOptions(true);
     const DegradationOptions d = degradation(DegradationCase::IMU_SATURATION, 3, 2);
-    o.imuGyroRange = d.gyroRange;
+    o.imuGyroRange = d.gyroRange;  // 0.2 rad/s: the flight's rates stay below before 3 s, reach 0.31 in 3-5 s
     o.imuAccRange = d.accRange;
     const DegradedRun run = runDegraded(office(), d, true, o);
     expectFinite(run);
     EXPECT_GE(run.countEvent(VoEventType::IMU_SATURATED), 1);
     for (const VoFrameResult& r : run.results)
-        if (r.hasEvent(VoEventType::IMU_SATURATED)) EXPECT_GE(r.t, 3.0) << r.frame;  // the window only
+        if (r.hasEvent(VoEventType::IMU_SATURATED)) EXPECT_GE(r.t, 3.0) << r.frame;  // not before the window
     EXPECT_TRUE(run.tracksAtTheEnd());
 }
 

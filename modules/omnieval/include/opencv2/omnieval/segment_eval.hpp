@@ -15,11 +15,11 @@ a new segment with its own frame and scale (cv::omnivio::VoFrameResult::segment)
 alignment mixes them; each segment is evaluated on its own. */
 struct CV_EXPORTS SegmentLabel {
     double t = 0;     //!< the pose's timestamp
-    int segment = 0;  //!< its segment id (>= 0)
+    int segment = 0;  //!< its segment id (>= 0; -1: before the first segment, e.g. IMU-only poses)
 };
 
 /** @brief Reads "t segment" lines ('#' comments; omnivo_run's segments.txt); timestamps must increase and ids be
-integers >= 0. Throws StsParseError naming file, line and entry. */
+integers >= -1. Throws StsParseError naming file, line and entry. */
 CV_EXPORTS std::vector<SegmentLabel> readSegmentLabels(const std::string& path);
 /** @brief Writes the same layout. */
 CV_EXPORTS void writeSegmentLabels(const std::string& path, const std::vector<SegmentLabel>& labels);

@@ -48,9 +48,11 @@ struct CV_EXPORTS DegradationOptions {
     double rate = 0.2;                             //!< probability per frame or IMU sample, in (0, 1]
     double spikeGyro = 50;                         //!< rad/s added in a random direction (IMU_SPIKES)
     double spikeAcc = 300;                         //!< m/s^2 added in a random direction (IMU_SPIKES)
-    double gyroRange = 1.0;                        //!< rad/s per axis (IMU_SATURATION), > 0
-    double accRange = 12.0;                        //!< m/s^2 per axis (IMU_SATURATION), > 0
-    double clockJump = 0.1;                        //!< seconds the IMU stamps jump forward (CLOCK_JUMP), > 0
+    /** @brief rad/s per axis (IMU_SATURATION), > 0. Small by default: the office flight's rates stay below 0.32
+    rad/s in its first 5 s, so that this clips (a unit configured for a range far too small). */
+    double gyroRange = 0.2;
+    double accRange = 20;    //!< m/s^2 per axis (IMU_SATURATION), > 0 (about 2 g)
+    double clockJump = 0.1;  //!< seconds the IMU stamps jump forward (CLOCK_JUMP), > 0
     /** @brief Throws StsBadArg naming the first bad field. */
     void validate() const;
 };
