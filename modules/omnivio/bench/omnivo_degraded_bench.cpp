@@ -11,6 +11,7 @@
 #include "opencv2/omnisim.hpp"
 #include "opencv2/omnivio.hpp"
 #include "robovision/cli.hpp"
+#include "../test/rendered_flight.hpp"  // the flights and small-image options of the unit tests
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -22,6 +23,7 @@ using namespace cv::omnieval;
 using namespace cv::omnidata;
 using namespace cv::omnisim;
 using namespace cv::omnivio;
+using namespace cv::omnivio::test_support;
 
 namespace {
 
@@ -30,49 +32,21 @@ const double kBlackout = 5.0;   // the degradation window starts here (s; the fu
 const double kWindow = 2.0;     // ... and lasts this long
 const double kRecoverBy = 1.0;  // recovered within this after the camera's return (s)
 
-struct Flown {
-    HyperbolicCamera camera;
-    Mat mask;
-    std::vector<Mat> images;
-    Trajectory truth;
-    std::vector<ImuSample> imu;
-};
-
 /** The first `frames` of the office flight (optionally with a fast yaw) for a seed: scene, image noise, IMU. */
-Flown render(uint64 seed, int frames, int size, bool fastYaw) {
-    Flown f{HyperbolicCamera(HyperbolicMirrorParams::standardForSize(size)), Mat(), {}, {}, {}};
-    RenderOptions ro;
-    ro.supersample = 1;
-    const OmniRenderer renderer(f.camera, ro);
-    f.mask = renderer.mask();
-    const SyntheticScene scene = SyntheticScene::create(SceneType::OFFICE_EIGHT, seed);
+RenderedFlight render(uint64 seed, int frames, int size, bool fastYaw) {
     Flight flight(SceneType::OFFICE_EIGHT);
     if (fastYaw) flight.addYawTurn(kBlackout, 0.5, CV_PI / 2);  // 90 degrees in 0.5 s: peak 5.9 rad/s
-    Matx33d R_BC;
-    Vec3d t_BC;
-    Flight::cameraToBody(R_BC, t_BC);
-    f.images.resize(frames);
-    f.truth.resize(frames);
-    for (int i = 0; i < frames; ++i) {
-        const FlightState st = flight.state(i / kRate);
-        f.truth[i] = StampedPose::fromRotation(st.t, st.position + st.R * t_BC, st.R * R_BC);
-        renderer.render(scene, f.truth[i], f.images[i], nullptr, seed * 100003 + (uint64)i);
-    }
-    for (const ImuSample& s : synthesizeImu(flight, 200, ImuNoise::preset("good"), seed + 1))
-        if (s.t <= f.truth.back().t + 1e-9) f.imu.push_back(s);
-    return f;
+    RenderSeeds seeds;
+    seeds.scene = seed;
+    seeds.imageBase = seed * 100003;
+    seeds.imu = seed + 1;
+    return RenderedFlight(SceneType::OFFICE_EIGHT, frames, size, "good", &flight, seeds);
 }
 
-/** The options of the tests' small images (modules/omnivio/test/rendered_flight.hpp). */
+/** The options of the tests' small images, and the IMU's full scale, which its user knows. */
 OmniVoOptions voOptions(bool imu, const DegradationOptions& d) {
-    OmniVoOptions o;
-    o.tracker.maxFeatures = 120;
-    o.tracker.minDistance = 8;
-    o.tracker.lkWindow = Size(15, 15);
-    o.tracker.borderMargin = 5;
-    o.useImu = imu;
-    Flight::cameraToBody(o.ekf.R_BC, o.ekf.t_BC);
-    if (d.kind == DegradationCase::IMU_SATURATION) {  // the IMU's full scale is known to its user
+    OmniVoOptions o = smallImageOptions(imu);
+    if (d.kind == DegradationCase::IMU_SATURATION) {
         o.imuGyroRange = d.gyroRange;
         o.imuAccRange = d.accRange;
     }
@@ -91,7 +65,7 @@ bool finitePose(const StampedPose& p) {
 }
 
 /** Position error at time t after an se3 alignment on the estimate before the blackout (-1: no pose then). */
-double errorAt(const Flown& f, const Trajectory& est, double t) {
+double errorAt(const RenderedFlight& f, const Trajectory& est, double t) {
     Trajectory head;
     for (const StampedPose& p : est)
         if (p.t < kBlackout) head.push_back(p);
@@ -103,7 +77,7 @@ double errorAt(const Flown& f, const Trajectory& est, double t) {
     return -1;
 }
 
-RunOutcome runCase(const Flown& f, const DegradationOptions& d, bool imu, double margin) {
+RunOutcome runCase(const RenderedFlight& f, const DegradationOptions& d, bool imu, double margin) {
     RunOutcome out;
     try {
         OmniVisualOdometry vo(f.camera, voOptions(imu, d), f.mask);
@@ -215,7 +189,7 @@ static int run(int argc, char** argv) {
         [&](const Range& range) {
             for (int s = range.start; s < range.end; ++s) {
                 const uint64 seed = (uint64)(first + s);
-                const Flown plain = render(seed, frames, size, false), yaw = render(seed, frames, size, true);
+                const RenderedFlight plain = render(seed, frames, size, false), yaw = render(seed, frames, size, true);
                 for (size_t r = 0; r < table.size(); ++r) {
                     DegradationOptions d;
                     d.kind = table[r].kind;

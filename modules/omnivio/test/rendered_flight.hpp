@@ -1,13 +1,32 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // Short rendered flights for the end-to-end tests of OmniVisualOdometry (clean and degraded data), the options
-// for their small images and the loop that feeds a flight to the odometry.
+// for their small images and the loop that feeds a flight to the odometry. Also used by
+// bench/omnivo_degraded_bench.cpp (no test framework here).
 #ifndef OPENCV_OMNIVIO_TEST_RENDERED_FLIGHT_HPP
 #define OPENCV_OMNIVIO_TEST_RENDERED_FLIGHT_HPP
 
-#include "test_precomp.hpp"
+#include "opencv2/omnisim.hpp"
+#include "opencv2/omnivio.hpp"
+#include <algorithm>
+#include <functional>
+#include <string>
+#include <vector>
 
-namespace opencv_test {
-namespace {
+namespace cv {
+namespace omnivio {
+namespace test_support {
+using namespace cv::omnicam;
+using namespace cv::omnieval;
+using namespace cv::omnidata;
+using namespace cv::omnisim;
+
+/** The random seeds of a rendered flight: the scene's layout and textures, the image noise of frame i
+    (imageBase + i), the IMU noise. */
+struct RenderSeeds {
+    uint64 scene = 0;
+    uint64 imageBase = 1;
+    uint64 imu = 3;
+};
 
 /** A short rendered flight: frames at 30 Hz, the camera pose of each, and the 200 Hz IMU. */
 struct RenderedFlight {
@@ -19,13 +38,13 @@ struct RenderedFlight {
 
     /** frames at 30 Hz from t = 0; flight: the scene's (e.g. with Flight::addYawTurn), else its default. */
     RenderedFlight(SceneType sceneType, int frames, int size, const std::string& imuPreset = "good",
-                   const Flight* flightOverride = nullptr)
+                   const Flight* flightOverride = nullptr, const RenderSeeds& seeds = RenderSeeds())
         : camera(HyperbolicMirrorParams::standardForSize(size)) {
         RenderOptions ro;
         ro.supersample = 1;
         const OmniRenderer renderer(camera, ro);
         mask = renderer.mask();
-        const SyntheticScene scene = SyntheticScene::create(sceneType, 0);
+        const SyntheticScene scene = SyntheticScene::create(sceneType, seeds.scene);
         const Flight flight = flightOverride ? *flightOverride : Flight(sceneType);
         Matx33d R_BC;
         Vec3d t_BC;
@@ -36,10 +55,10 @@ struct RenderedFlight {
             for (int i = r.start; i < r.end; ++i) {
                 const FlightState st = flight.state(i / 30.0);
                 truth[i] = StampedPose::fromRotation(st.t, st.position + st.R * t_BC, st.R * R_BC);
-                renderer.render(scene, truth[i], images[i], nullptr, (uint64)i + 1);
+                renderer.render(scene, truth[i], images[i], nullptr, seeds.imageBase + (uint64)i);
             }
         });
-        for (const ImuSample& s : synthesizeImu(flight, 200, ImuNoise::preset(imuPreset), 3))
+        for (const ImuSample& s : synthesizeImu(flight, 200, ImuNoise::preset(imuPreset), seeds.imu))
             if (s.t <= truth.back().t + 1e-9) imu.push_back(s);
     }
 };
@@ -72,7 +91,8 @@ inline Trajectory run(OmniVisualOdometry& vo, const RenderedFlight& f, std::vect
     return est;
 }
 
-}  // namespace
-}  // namespace opencv_test
+}  // namespace test_support
+}  // namespace omnivio
+}  // namespace cv
 
 #endif

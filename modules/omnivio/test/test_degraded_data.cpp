@@ -7,6 +7,7 @@
 
 namespace opencv_test {
 namespace {
+using namespace cv::omnivio::test_support;
 
 const RenderedFlight& office() {
     static const RenderedFlight f(SceneType::OFFICE_EIGHT, 300, 320);  // 10 s

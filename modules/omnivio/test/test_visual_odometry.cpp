@@ -9,6 +9,7 @@
 
 namespace opencv_test {
 namespace {
+using namespace cv::omnivio::test_support;
 
 const RenderedFlight& indoorFlight() {
     static const RenderedFlight f(SceneType::INDOOR, 240, 320);  // 8 s, 7.0 m
