@@ -80,5 +80,7 @@ def test_visual_odometry_on_a_rendered_flight():
     assert len(poses) >= 55
     assert e.ate_rmse_m < 0.01 * e.path_length_m
     assert vo.cloud().shape[1] == 3
-    with pytest.raises(error):
-        vo.feedImage(0.0, img)  # timestamps must increase
+    # a timestamp that does not increase is rejected per frame, not raised (issue #17)
+    r = vo.feedImage(0.0, img)
+    assert not r["poseValid"]
+    assert any("frame rejected" in m for m in r["events"])
