@@ -205,6 +205,8 @@ void addOmnivioTypes(py::module_& m) {
         .def_readwrite("frame", &VoFrameState::frame)
         .def_readwrite("t", &VoFrameState::t)
         .def_readwrite("state", &VoFrameState::state)
+        .def_readwrite("status", &VoFrameState::status)
+        .def_readwrite("segment", &VoFrameState::segment)
         .def_readwrite("poseValid", &VoFrameState::poseValid)
         .def_property_readonly("pose", [](const VoFrameState& s) { return arrayOrNone(s.pose); })
         .def_property_readonly("backfill", [](const VoFrameState& s) { return arrayOrNone(s.backfill); })

@@ -104,5 +104,8 @@ def test_bad_input_raises_with_the_cpp_message():
         vo.feedImage(0.0, np.zeros((10, 10), np.uint8))  # not the camera's size
     image = cv2.imread(frames()[0][1], cv2.IMREAD_GRAYSCALE)
     vo.feedImage(1.0, image)
-    with pytest.raises(error, match="does not increase"):
-        vo.feedImage(0.5, image)
+    # a timestamp that does not increase is rejected per frame, not raised (issue #17)
+    r = vo.feedImage(0.5, image)
+    assert not r.poseValid
+    assert r.status == "rejected"
+    assert any("frame rejected" in m for m in r.events)
