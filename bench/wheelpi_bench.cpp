@@ -1,17 +1,20 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // wheelpi_bench: the WheelPi sensor-combination table (issue #13). For every seed the simulated robot drives the
 // scene's ground route (the 200 m urban loop by default) on its TRUE pose, and the same camera / IMU / encoder
-// data go to five estimators: wheels, wheels+imu, vo, vo+imu, all; a second drive with wheel slip feeds the three
-// that use the wheels.
+// data go to the estimators: wheels, wheels+imu, vo, vo+imu, all, and wheels+imu / all with the online wheel
+// calibration; the wheel estimators also run with 5 % longitudinal slip and with a miscalibrated left wheel
+// radius and track width. The wheel faults are applied to the encoder readings of the one rendered drive.
 // Prints a Markdown table (final drift = end-point error after aligning the first pose, as omnieval defines the
 // final displacement; vo is aligned with sim3, the others se3) plus the command and the machine.
-//   wheelpi_bench [--seeds 0,1,2,3] [--slip 0.05] [--scene urban_canyon|indoor] [--size 320] [--rate 15]
-//                 [--speed 1.5] [--imu good]
+//   wheelpi_bench [--seeds 0,1,2,3] [--tuning-seeds 0] [--slip 0.05] [--radius-error 0.03] [--track-error -0.02]
+//                 [--no-vo-baselines] [--scene urban_canyon|indoor] [--size 320] [--rate 15] [--speed 1.5] [--imu good]
 #include "wheelpi/closed_loop.hpp"
 #include "robovision/cli.hpp"
 #include "opencv2/omnieval/trajectory_eval.hpp"
 #include <opencv2/core/utility.hpp>
+#include <algorithm>
 #include <chrono>
+#include <map>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -44,9 +47,28 @@ std::vector<int> parseSeeds(const std::string& text) {
     return seeds;
 }
 
-WheelPiOptions estimator(WheelPiSensors s, const std::string& imu) {
-    WheelPiOptions o;
-    o.sensors = s;
+/** One estimator of a drive: the sensors, the online wheel calibration on or off. */
+struct Row {
+    WheelPiSensors sensors;
+    bool calibrate;
+};
+
+/** A wheel fault every estimator of a drive sees: encoders times (left, right) scale, configured track width
+times trackScale. */
+struct WheelFault {
+    std::string name;
+    Vec2d encoderScale;
+    double trackScale;
+    std::vector<Row> rows;
+};
+
+std::string rowName(const Row& r) { return wheelPiSensorsName(r.sensors) + (r.calibrate ? " +calib" : ""); }
+
+WheelPiOptions estimator(const WheelPiOptions& base, const Row& row, const WheelFault& fault, const std::string& imu) {
+    WheelPiOptions o = base;
+    o.sensors = row.sensors;
+    o.calibration.enabled = row.calibrate;
+    o.wheels.trackWidth *= fault.trackScale;
     o.vo.ekf.noise = omnidata::ImuNoise::preset(imu);
     omnisim::Flight::cameraToBody(o.vo.ekf.R_BC, o.vo.ekf.t_BC);
     return o;
@@ -58,37 +80,92 @@ double meanMs(const ClosedLoopResult& r) {
     return r.frames.empty() ? 0 : s / r.frames.size();
 }
 
-void printRow(int seed, double slip, WheelPiSensors s, const ClosedLoopResult& r) {
-    const std::string name = wheelPiSensorsName(s);
+/** Prints the row; returns the final drift in % of the path (NaN without an estimate). */
+double printRow(int seed, const WheelFault& fault, const Row& row, const ClosedLoopResult& r) {
+    const std::string name = rowName(row);
     if (r.estimate.size() < 3) {
-        std::printf("| %d | %.0f %% | %s | %.1f | no estimate | | | | %.2f |\n", seed, 100 * slip, name.c_str(),
+        std::printf("| %d | %s | %s | %.1f | no estimate | | | | %.2f | |\n", seed, fault.name.c_str(), name.c_str(),
                     r.pathLength, meanMs(r));
-        return;
+        return std::nan("");
     }
-    const auto align = s == WheelPiSensors::VO ? omnieval::Alignment::SIM3 : omnieval::Alignment::SE3;
+    const auto align = row.sensors == WheelPiSensors::VO ? omnieval::Alignment::SIM3 : omnieval::Alignment::SE3;
     const omnieval::TrajectoryErrors e = omnieval::evaluateTrajectory(r.truth, r.estimate, align);
-    std::printf("| %d | %.0f %% | %s | %.1f | %.3f | %.3f | %.3f | %zu/%zu | %.2f |\n", seed, 100 * slip, name.c_str(),
-                e.path_length_m, e.final_displacement_m, 100 * e.final_displacement_m / e.path_length_m, e.ate_rmse_m,
-                r.estimate.size(), r.frames.size(), meanMs(r));
+    char calib[96] = "-";
+    if (r.calibrated)
+        std::snprintf(calib, sizeof(calib), "%.4f / %.4f / %.4f", r.wheelCalibration.leftScale,
+                      r.wheelCalibration.rightScale, r.wheelCalibration.trackWidth);
+    const double drift = 100 * e.final_displacement_m / e.path_length_m;
+    std::printf("| %d | %s | %s | %.1f | %.3f | %.3f | %.3f | %zu/%zu | %.2f | %s |\n", seed, fault.name.c_str(),
+                name.c_str(), e.path_length_m, e.final_displacement_m, drift, e.ate_rmse_m, r.estimate.size(),
+                r.frames.size(), meanMs(r), calib);
     std::fflush(stdout);
+    return drift;
+}
+
+std::string percent(double x) {
+    char b[32];
+    std::snprintf(b, sizeof(b), "%+.0f %%", 100 * x);
+    return b;
+}
+
+std::vector<WheelFault> wheelFaults(double slip, double radiusError, double trackError, bool voBaselines) {
+    const Row wheels{WheelPiSensors::WHEELS, false}, wi{WheelPiSensors::WHEELS_IMU, false},
+        wiCal{WheelPiSensors::WHEELS_IMU, true}, all{WheelPiSensors::ALL, false}, allCal{WheelPiSensors::ALL, true};
+    std::vector<WheelFault> faults;
+    WheelFault exact{"none", Vec2d(1, 1), 1, {wheels, wi, wiCal}};
+    if (voBaselines) {
+        exact.rows.push_back({WheelPiSensors::VO, false});
+        exact.rows.push_back({WheelPiSensors::VO_IMU, false});
+    }
+    exact.rows.push_back(all);
+    exact.rows.push_back(allCal);
+    faults.push_back(exact);
+    if (slip > 0)
+        faults.push_back({"slip " + percent(slip), Vec2d(1 + slip, 1 + slip), 1, {wheels, wi, wiCal, all, allCal}});
+    if (radiusError != 0 || trackError != 0)
+        faults.push_back({"left r " + percent(radiusError) + ", track " + percent(trackError),
+                          Vec2d(1 + radiusError, 1),
+                          1 + trackError,
+                          {wheels, wiCal, all, allCal}});
+    return faults;
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 int body(int argc, char** argv) {
-    const rv::cli::Args args(argc, argv,
-                             {{"--seeds", true, "comma-separated seeds (default 0,1,2,3; 0 is the tuning seed)"},
-                              {"--slip", true, "longitudinal wheel slip of the second drive (default 0.05; 0: none)"},
-                              {"--scene", true, "urban_canyon (200 m loop, default) or indoor (3 m circle twice)"},
-                              {"--size", true, "image side in pixels (default 320)"},
-                              {"--rate", true, "camera frames per second (default 15)"},
-                              {"--speed", true, "cruise speed m/s (default 1.5)"},
-                              {"--imu", true, "IMU preset ideal|good|cheap (default good)"}});
+    const rv::cli::Args args(
+        argc, argv,
+        {{"--seeds", true, "comma-separated seeds (default 0,1,2,3)"},
+         {"--tuning-seeds", true, "seeds the settings were tuned on, left out of the summary (default 0)"},
+         {"--slip", true, "longitudinal wheel slip of the slip rows (default 0.05; 0: none)"},
+         {"--radius-error", true, "left wheel radius error of the miscalibrated rows (default 0.03)"},
+         {"--track-error", true, "track width error of the miscalibrated rows (default -0.02; both 0: none)"},
+         {"--no-vo-baselines", false, "skip the vo and vo+imu rows (they do not use the wheels)"},
+         {"--config", true,
+          "WheelPi YAML whose wheels / calibration / vo sections the estimators use (default: "
+          "the built-in defaults)"},
+         {"--scene", true, "urban_canyon (200 m loop, default) or indoor (3 m circle twice)"},
+         {"--size", true, "image side in pixels (default 320)"},
+         {"--rate", true, "camera frames per second (default 15)"},
+         {"--speed", true, "cruise speed m/s (default 1.5)"},
+         {"--imu", true, "IMU preset ideal|good|cheap (default good)"}});
     if (args.helpRequested()) {
         std::cout << args.helpText("wheelpi_bench");
         return rv::cli::kOk;
     }
     const std::vector<int> seeds = parseSeeds(args.str("--seeds", "0,1,2,3"));
+    const std::vector<int> tuning = parseSeeds(args.str("--tuning-seeds", "0"));
     const double slip = args.real("--slip", 0.05, 0, 0.5);
+    const std::vector<WheelFault> faults =
+        wheelFaults(slip, args.real("--radius-error", 0.03, -0.3, 0.3), args.real("--track-error", -0.02, -0.3, 0.3),
+                    !args.flag("--no-vo-baselines"));
     const std::string imu = args.choice("--imu", {"ideal", "good", "cheap"}, "good");
+    const WheelPiOptions base =
+        args.has("--config") ? loadWheelPiConfig(args.str("--config")).estimator : WheelPiOptions();
     WheelPiSimulation sim;
     sim.scene = args.choice("--scene", {"urban_canyon", "indoor"}, "urban_canyon");
     sim.imageSize = (int)args.integer("--size", 320, 64, 1024);
@@ -100,31 +177,44 @@ int body(int argc, char** argv) {
     setNumThreads(1);  // one core per estimator, as on the robot; the renderer runs single-threaded too
     const std::vector<Vec2d> route = omnisim::groundRoute(omnisim::parseScene(sim.scene));
     std::printf(
-        "| seed | slip | sensors | path m | final drift m | final drift %% | ATE m | poses/frames | ms/frame |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|\n");
+        "| seed | wheel fault | sensors | path m | final drift m | final drift %% | ATE m | poses/frames | "
+        "ms/frame | calibration L / R / track m |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
     const auto start = std::chrono::steady_clock::now();
     double renderS = 0;
+    std::map<std::string, std::vector<double>> reportDrift;  // fault | sensors -> drift % of the report seeds
+    std::vector<std::string> keys;
     for (int seed : seeds) {
         sim.seed = seed;
-        sim.encoder.longitudinalSlip = 0;
-        const std::vector<WheelPiSensors> all = {WheelPiSensors::WHEELS, WheelPiSensors::WHEELS_IMU, WheelPiSensors::VO,
-                                                 WheelPiSensors::VO_IMU, WheelPiSensors::ALL};
-        std::vector<WheelPiOptions> est;
-        for (WheelPiSensors s : all) est.push_back(estimator(s, imu));
-        const std::vector<ClosedLoopResult> r = runSimulatedDrive(sim, est, route, -1);
-        for (size_t k = 0; k < all.size(); ++k) printRow(seed, 0, all[k], r[k]);
+        std::vector<WheelPiOptions> est;  // every fault and estimator on ONE rendered drive
+        std::vector<Vec2d> scales;
+        for (const WheelFault& f : faults)
+            for (const Row& row : f.rows) {
+                est.push_back(estimator(base, row, f, imu));
+                scales.push_back(f.encoderScale);
+            }
+        const std::vector<ClosedLoopResult> r = runSimulatedDrive(sim, est, route, -1, scales);
         renderS += r.front().renderSeconds;
-        if (slip <= 0) continue;
-        sim.encoder.longitudinalSlip = slip;
-        const std::vector<WheelPiSensors> slipped = {WheelPiSensors::WHEELS, WheelPiSensors::WHEELS_IMU,
-                                                     WheelPiSensors::ALL};
-        est.clear();
-        for (WheelPiSensors s : slipped) est.push_back(estimator(s, imu));
-        const std::vector<ClosedLoopResult> rs = runSimulatedDrive(sim, est, route, -1);
-        for (size_t k = 0; k < slipped.size(); ++k) printRow(seed, slip, slipped[k], rs[k]);
-        renderS += rs.front().renderSeconds;
+        size_t k = 0;
+        const bool report = std::find(tuning.begin(), tuning.end(), seed) == tuning.end();
+        for (const WheelFault& f : faults)
+            for (const Row& row : f.rows) {
+                const double drift = printRow(seed, f, row, r[k++]);
+                const std::string key = f.name + " | " + rowName(row);
+                if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
+                if (report) reportDrift[key].push_back(std::isfinite(drift) ? drift : HUGE_VAL);
+            }
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("\nFinal drift %% over the report seeds (all seeds but the tuning seeds; inf: no estimate):\n\n");
+    std::printf("| wheel fault | sensors | seeds | median %% | worst %% | <= 0.5 %% |\n|---|---|---|---|---|---|\n");
+    for (const std::string& key : keys) {
+        const std::vector<double>& d = reportDrift[key];
+        if (d.empty()) continue;
+        const long met = std::count_if(d.begin(), d.end(), [](double x) { return x <= 0.5; });
+        std::printf("| %s | %zu | %.3f | %.3f | %ld of %zu |\n", key.c_str(), d.size(), median(d),
+                    *std::max_element(d.begin(), d.end()), met, d.size());
+    }
     std::printf(
         "\nCommand: `%s` (scene %s, %dx%d px, supersampling %d, %.0f Hz camera, 200 Hz IMU '%s', %.0f Hz "
         "encoders, %.1f m/s cruise)\n",

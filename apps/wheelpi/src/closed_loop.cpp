@@ -23,8 +23,15 @@ double yawOf(const Matx33d& R) { return std::atan2(R(1, 0), R(0, 0)); }
 
 std::vector<ClosedLoopResult> runSimulatedDrive(const WheelPiSimulation& simulation,
                                                 const std::vector<WheelPiOptions>& estimators,
-                                                const std::vector<Vec2d>& waypoints, int steering) {
+                                                const std::vector<Vec2d>& waypoints, int steering,
+                                                const std::vector<Vec2d>& encoderScales) {
     if (estimators.empty()) CV_Error(Error::StsBadArg, "runSimulatedDrive: no estimators");
+    if (!encoderScales.empty() && encoderScales.size() != estimators.size())
+        CV_Error_(Error::StsBadArg, ("runSimulatedDrive: %zu encoder scales for %zu estimators", encoderScales.size(),
+                                     estimators.size()));
+    for (const Vec2d& k : encoderScales)
+        if (!(k[0] > 0 && k[1] > 0 && std::isfinite(k[0]) && std::isfinite(k[1])))
+            CV_Error_(Error::StsBadArg, ("runSimulatedDrive: encoder scale (%g, %g) must be > 0", k[0], k[1]));
     if (steering < -1 || steering >= (int)estimators.size())
         CV_Error_(Error::StsBadArg, ("runSimulatedDrive: steering %d is not -1 or an estimator index", steering));
     if (steering >= 0 && estimators[steering].sensors == WheelPiSensors::VO)
@@ -45,7 +52,14 @@ std::vector<ClosedLoopResult> runSimulatedDrive(const WheelPiSimulation& simulat
     auto consume = [&](const std::vector<SimulatedReading>& readings) {
         for (const SimulatedReading& r : readings) {
             for (size_t k = 0; k < pipelines.size(); ++k) {
-                const WheelPiEstimate* e = feedReading(*pipelines[k], r);
+                const bool fault = r.kind == SimulatedReading::WHEELS && !encoderScales.empty();
+                SimulatedReading faulty;  // this estimator's wheel fault (only wheel readings are copied)
+                if (fault) {
+                    faulty = r;
+                    faulty.wheels.left *= encoderScales[k][0];
+                    faulty.wheels.right *= encoderScales[k][1];
+                }
+                const WheelPiEstimate* e = feedReading(*pipelines[k], fault ? faulty : r);
                 if (!e) continue;
                 WheelPiEstimate w = *e;
                 w.camera = odometryToWorld(e->camera, waypoints[0], yaw0, height);
@@ -94,6 +108,7 @@ std::vector<ClosedLoopResult> runSimulatedDrive(const WheelPiSimulation& simulat
         r.renderSeconds = sim.renderSeconds();
         r.wheelUpdates = pipelines[k]->wheelUpdates();
         r.wheelRejected = pipelines[k]->wheelRejected();
+        r.calibrated = pipelines[k]->wheelCalibration(r.wheelCalibration);
     }
     return results;
 }

@@ -37,6 +37,16 @@ void readWheels(const ConfigReader& w, cv::omnivio::WheelFusionOptions& o) {
     o.heightSigma = w.realOr("height_sigma", o.heightSigma, 1e-6, 10);
 }
 
+void readCalibration(const ConfigReader& c, cv::omnivio::WheelCalibrationOptions& o) {
+    o.enabled = c.flagOr("enabled", o.enabled);
+    o.scaleSigma = c.realOr("scale_sigma", o.scaleSigma, 1e-6, 1);
+    o.trackWidthSigma = c.realOr("track_width_sigma", o.trackWidthSigma, 1e-6, 1);
+    o.scaleRandomWalk = c.realOr("scale_random_walk", o.scaleRandomWalk, 0, 1);
+    o.trackWidthRandomWalk = c.realOr("track_width_random_walk", o.trackWidthRandomWalk, 0, 1);
+    o.useYawRate = c.flagOr("use_yaw_rate", o.useYawRate);
+    o.yawRateSigma = c.realOr("yaw_rate_sigma", o.yawRateSigma, 1e-6, 10);
+}
+
 void readVo(const ConfigReader& v, cv::omnivio::OmniVoOptions& o) {
     const std::string method = oneOf(v, "method", "inverse", {"inverse", "forward", "frame-to-frame"});
     if (method == "frame-to-frame")
@@ -83,6 +93,7 @@ WheelPiConfig loadWheelPiConfig(const std::string& file) {
     c.estimator.maxWheelGap = cfg.realOr("max_wheel_gap_s", c.estimator.maxWheelGap, 1e-3, 10);
     ConfigReader section = cfg;
     if (sectionIf(cfg, "wheels", section)) readWheels(section, c.estimator.wheels);
+    if (sectionIf(cfg, "calibration", section)) readCalibration(section, c.estimator.calibration);
     if (sectionIf(cfg, "vo", section)) readVo(section, c.estimator.vo);
     if (sectionIf(cfg, "simulation", section)) readSimulation(section, c.simulation);
     c.estimator.vo.ekf.noise = cv::omnidata::ImuNoise::preset(c.imuNoise);

@@ -54,6 +54,7 @@ cv::omnivio::OmniVoOptions groundVoOptions() {
 void WheelPiOptions::validate() const {
     vo.validate();
     wheels.validate();
+    calibration.validate();
     if (!(maxWheelGap > 0) || !std::isfinite(maxWheelGap))
         CV_Error_(Error::StsBadArg, ("WheelPiOptions: maxWheelGap must be > 0 s, got %g", maxWheelGap));
 }
@@ -66,12 +67,18 @@ struct WheelPiPipeline::Impl {
     WheelOdometry deadReckoning;
     WheelPiEstimate estimate;
     double lastWheelT = -HUGE_VAL, lastImuT = -HUGE_VAL, wheelMs = 0;
+    Vec3d gyroSum;  // IMU gyro readings since the last wheel sample (the wheels' interval), for the yaw-rate row
+    int gyroCount = 0;
+    bool calibrated = false;  // the fusion EKF carries the wheel calibration states
     int gaps = 0, updates = 0, rejected = 0;
 
     Impl(const omnicam::CameraModel& camera, const WheelPiOptions& o, const Mat& mask)
         : options(o), deadReckoning(o.wheels) {
         options.vo.useImu = o.sensors == WheelPiSensors::VO_IMU || o.sensors == WheelPiSensors::ALL;
         options.validate();
+        calibrated = options.calibration.enabled &&
+                     (o.sensors == WheelPiSensors::WHEELS_IMU || o.sensors == WheelPiSensors::ALL);
+        if (calibrated) options.calibration.addStatesTo(options.vo.ekf, options.wheels.trackWidth);
         if (o.sensors == WheelPiSensors::WHEELS_IMU)
             ekf.reset(new ImuEkf(options.vo.ekf));
         else if (o.sensors != WheelPiSensors::WHEELS)
@@ -85,6 +92,8 @@ struct WheelPiPipeline::Impl {
     }
 
     void feedImu(const omnidata::ImuSample& s) {
+        gyroSum += s.gyro;
+        ++gyroCount;
         if (vo) vo->feedImu(s.t, s.gyro, s.acc);  // ignored by the VO unless it fuses the IMU
         if (!ekf) return;
         if (ekf->isInitialized()) {
@@ -110,16 +119,24 @@ struct WheelPiPipeline::Impl {
                       ("WheelPiPipeline::feedWheels: t=%.9f does not increase (previous %.9f)", t, lastWheelT));
         const int64 tick = getTickCount();
         if (t - lastWheelT > options.maxWheelGap && std::isfinite(lastWheelT)) ++gaps;
+        const double interval = std::isfinite(lastWheelT) && gyroCount > 0 ? t - lastWheelT : 0;
         lastWheelT = t;
         const omnidata::WheelSample s{t, left, right};
         deadReckoning.feed(s);
         const ImuEkf* fused = fusionEkf();
         if (fused && (ekf || options.sensors == WheelPiSensors::ALL)) {
             Mat residual, H, R;
-            wheelVelocityMeasurement(fused->state(), s, options.wheels, residual, H, R);
+            if (calibrated)
+                calibratedWheelMeasurement(
+                    fused->state(), WheelCalibration::fromEkf(*fused), s, gyroSum * (1.0 / std::max(gyroCount, 1)),
+                    interval, options.vo.ekf.noise.gyroNoise, options.wheels, options.calibration, residual, H, R);
+            else
+                wheelVelocityMeasurement(fused->state(), s, options.wheels, residual, H, R);
             ++updates;
             if (!(ekf ? ekf->update(residual, H, R) : vo->updateEkf(residual, H, R))) ++rejected;
         }
+        gyroSum = Vec3d();
+        gyroCount = 0;
         wheelMs += msSince(tick);
     }
 
@@ -200,6 +217,12 @@ void WheelPiPipeline::feedWheels(double t, double left, double right) { impl_->f
 const WheelPiEstimate& WheelPiPipeline::feedImage(double t, const Mat& image) { return impl_->feedImage(t, image); }
 const WheelPiEstimate& WheelPiPipeline::last() const { return impl_->estimate; }
 StampedPose WheelPiPipeline::bodyPoseNow(bool& valid) const { return impl_->bodyPoseNow(valid); }
+bool WheelPiPipeline::wheelCalibration(WheelCalibration& calibration) const {
+    const ImuEkf* fused = impl_->fusionEkf();
+    if (!impl_->calibrated || !fused) return false;
+    calibration = WheelCalibration::fromEkf(*fused);
+    return true;
+}
 int WheelPiPipeline::wheelGaps() const { return impl_->gaps; }
 int WheelPiPipeline::wheelUpdates() const { return impl_->updates; }
 int WheelPiPipeline::wheelRejected() const { return impl_->rejected; }

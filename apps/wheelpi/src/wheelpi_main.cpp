@@ -31,6 +31,8 @@ struct Run {
     std::vector<WheelPiEstimate> frames;
     std::vector<std::string> warnings;
     int wheelUpdates = 0, wheelRejected = 0, wheelGaps = 0;
+    bool calibrated = false;  // the EKF estimated the wheel calibration: its final value
+    cv::omnivio::WheelCalibration calibration;
 };
 
 std::vector<rv::cli::Option> options() {
@@ -155,6 +157,7 @@ void processSequence(SequenceJob& job, const WheelPiConfig& config, long maxFram
     run.wheelUpdates = pipeline.wheelUpdates();
     run.wheelRejected = pipeline.wheelRejected();
     run.wheelGaps = pipeline.wheelGaps();
+    run.calibrated = pipeline.wheelCalibration(run.calibration);
     if (run.wheelGaps > 0)
         warn(run,
              format("the wheel stream has %d gaps longer than %.3f s", run.wheelGaps, config.estimator.maxWheelGap),
@@ -205,6 +208,11 @@ void writeOutputs(const OutputFolder& out, const Run& run, const WheelPiConfig& 
         .value((double)run.wheelUpdates)
         .key("wheel_updates_rejected")
         .value((double)run.wheelRejected);
+    if (run.calibrated) {
+        w.key("wheel_calibration").beginObject().key("left_scale").value(run.calibration.leftScale);
+        w.key("right_scale").value(run.calibration.rightScale).key("track_width_m").value(run.calibration.trackWidth);
+        w.endObject();
+    }
     w.key("warnings").beginArray();
     for (const std::string& s : run.warnings) w.value(s);
     w.endArray();
@@ -275,6 +283,8 @@ int body(int argc, char** argv) {
         run.frames = loop.frames;
         run.wheelUpdates = loop.wheelUpdates;
         run.wheelRejected = loop.wheelRejected;
+        run.calibrated = loop.calibrated;
+        run.calibration = loop.wheelCalibration;
         if (!loop.finished)
             warn(run, format("the mission was not finished in %.0f s", config.simulation.maxDuration), quiet);
         writeOutputs(out, run, config, &loop);

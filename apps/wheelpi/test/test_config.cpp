@@ -17,6 +17,14 @@ TEST(WheelPi_Config, bundled_file_holds_the_defaults) {
     EXPECT_DOUBLE_EQ(c.estimator.vo.ekf.initialGyroBiasSigma, d.estimator.vo.ekf.initialGyroBiasSigma);
     EXPECT_DOUBLE_EQ(c.estimator.vo.visionCovarianceScale, d.estimator.vo.visionCovarianceScale);
     EXPECT_DOUBLE_EQ(c.estimator.vo.visionRotationDrift, d.estimator.vo.visionRotationDrift);
+    const cv::omnivio::WheelCalibrationOptions &cc = c.estimator.calibration, &dc = d.estimator.calibration;
+    EXPECT_EQ(cc.enabled, dc.enabled);
+    EXPECT_DOUBLE_EQ(cc.scaleSigma, dc.scaleSigma);
+    EXPECT_DOUBLE_EQ(cc.trackWidthSigma, dc.trackWidthSigma);
+    EXPECT_DOUBLE_EQ(cc.scaleRandomWalk, dc.scaleRandomWalk);
+    EXPECT_DOUBLE_EQ(cc.trackWidthRandomWalk, dc.trackWidthRandomWalk);
+    EXPECT_EQ(cc.useYawRate, dc.useYawRate);
+    EXPECT_DOUBLE_EQ(cc.yawRateSigma, dc.yawRateSigma);
     EXPECT_EQ(c.simulation.scene, "urban_canyon");
     EXPECT_EQ(c.simulation.imageSize, d.simulation.imageSize);
     EXPECT_DOUBLE_EQ(c.simulation.cameraRate, d.simulation.cameraRate);

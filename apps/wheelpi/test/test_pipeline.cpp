@@ -38,6 +38,34 @@ TEST(WheelPi_Pipeline, wheels_only_follows_a_simulated_drive) {
     EXPECT_EQ(p.wheelGaps(), 0);
 }
 
+TEST(WheelPi_Pipeline, imu_and_wheels_calibrate_a_wrong_left_radius_online) {
+    using namespace cv::omnisim;
+    const GroundVehicle car = driveRoute(
+        {cv::Vec2d(0, 0), cv::Vec2d(10, 0), cv::Vec2d(10, 8), cv::Vec2d(20, 8), cv::Vec2d(20, -4), cv::Vec2d(2, -4)});
+    const std::vector<cv::omnidata::ImuSample> imu = synthesizeImu(car, 200, cv::omnidata::ImuNoise::preset("good"), 2);
+    std::vector<cv::omnidata::WheelSample> wheels = synthesizeWheels(car, WheelEncoderOptions(), 3);
+    WheelPiOptions o;
+    o.sensors = WheelPiSensors::WHEELS_IMU;
+    o.vo = groundVoOptions();
+    WheelPiPipeline p(smallCamera(), o);
+    cv::omnivio::WheelCalibration c;
+    EXPECT_FALSE(p.wheelCalibration(c));  // the EKF is not initialised yet
+    size_t wi = 0;
+    for (const cv::omnidata::ImuSample& s : imu) {
+        p.feedImu(s);
+        for (; wi < wheels.size() && wheels[wi].t <= s.t + 1e-9; ++wi)
+            p.feedWheels(wheels[wi].t, 1.03 * wheels[wi].left, wheels[wi].right);  // left radius 3 % too large
+    }
+    ASSERT_TRUE(p.wheelCalibration(c));
+    // Without vision the common scale is only weakly held (the accelerometer), but the gyro sees the left/right
+    // ratio in every turn: right / left scale = 1.03.
+    EXPECT_NEAR(c.rightScale / c.leftScale, 1.03, 0.005);
+    EXPECT_GT(p.wheelUpdates(), 1000);
+    WheelPiOptions off = o;
+    off.calibration.enabled = false;
+    EXPECT_FALSE(WheelPiPipeline(smallCamera(), off).wheelCalibration(c));
+}
+
 TEST(WheelPi_Pipeline, bad_input_is_rejected) {
     WheelPiPipeline p(smallCamera(), wheelsOnly());
     p.feedWheels(1.0, 0.5, 0.5);
@@ -56,6 +84,9 @@ TEST(WheelPi_Pipeline, bad_input_is_rejected) {
     bad = wheelsOnly();
     bad.wheels.trackWidth = -1;
     EXPECT_NE(cvErrorMessage([&] { WheelPiPipeline q(smallCamera(), bad); }).find("trackWidth"), std::string::npos);
+    bad = wheelsOnly();
+    bad.calibration.yawRateSigma = -1;
+    EXPECT_NE(cvErrorMessage([&] { WheelPiPipeline q(smallCamera(), bad); }).find("yawRateSigma"), std::string::npos);
 }
 
 }  // namespace

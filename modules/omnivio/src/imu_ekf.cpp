@@ -121,6 +121,19 @@ void ImuEkfOptions::validate() const {
     requireOption(std::isfinite(maxImuGap) && maxImuGap > 0, "maxImuGap", maxImuGap, "> 0");
     requireOption(std::isfinite(minVisionBaseline) && minVisionBaseline >= 0, "minVisionBaseline", minVisionBaseline,
                   ">= 0");
+    const double n = (double)parameterInitial.size();
+    requireOption(parameterSigma.size() == parameterInitial.size(), "parameterSigma", (double)parameterSigma.size(),
+                  "as long as parameterInitial; its size");
+    requireOption(parameterRandomWalk.size() == parameterInitial.size(), "parameterRandomWalk",
+                  (double)parameterRandomWalk.size(), "as long as parameterInitial; its size");
+    for (size_t i = 0; i < parameterInitial.size(); ++i) {
+        requireOption(std::isfinite(parameterInitial[i]), "parameterInitial[i]", parameterInitial[i], "finite");
+        requireOption(std::isfinite(parameterSigma[i]) && parameterSigma[i] >= 0, "parameterSigma[i]",
+                      parameterSigma[i], ">= 0");
+        requireOption(std::isfinite(parameterRandomWalk[i]) && parameterRandomWalk[i] >= 0, "parameterRandomWalk[i]",
+                      parameterRandomWalk[i], ">= 0");
+    }
+    requireOption(n <= 64, "parameterInitial", n, "at most 64 entries; its size");
 }
 
 struct ImuEkf::Impl {
@@ -150,7 +163,9 @@ struct ImuEkf::Impl {
     Quaterniond q_WV = Quaterniond::Identity();
     Vector3d p_WV = Vector3d::Zero();
 
-    MatrixXd P;  // kCore x kCore, or kWithVision x kWithVision once the vision frame is cloned
+    MatrixXd P;  // kCore x kCore, or kWithVision x kWithVision once the vision frame is cloned; + the parameters
+    // Parameter states (ImuEkfOptions::parameterInitial), the last rows and columns of P.
+    VectorXd par;
 
     bool hasImu = false;
     ImuSample last;
@@ -250,6 +265,8 @@ struct ImuEkf::Impl {
         Q.block<3, 3>(kBg, kBg) = Matrix3d::Identity() * (o.noise.gyroBiasWalk * o.noise.gyroBiasWalk * dt);
         Q.block<3, 3>(kBa, kBa) = Matrix3d::Identity() * (o.noise.accBiasWalk * o.noise.accBiasWalk * dt);
         Q(kScale, kScale) = o.scaleRandomWalk * o.scaleRandomWalk * lam * lam * dt;  // walk of log(lambda)
+        for (int i = 0; i < (int)par.size(); ++i)
+            Q(n - par.size() + i, n - par.size() + i) = std::pow(o.parameterRandomWalk[i], 2) * dt;
         P = F * P * F.transpose() + Q;
 
         s += u * dt + 0.5 * aV * dt * dt;
@@ -271,6 +288,7 @@ struct ImuEkf::Impl {
             q_WV = (q_WV * Quaterniond(expSO3(dx.segment<3>(kVTheta)))).normalized();
             p_WV += dx.segment<3>(kVP);
         }
+        par += dx.tail(par.size());
     }
 
     /** Moves the vision frame V onto the current camera pose estimate, as a stochastic clone:
@@ -280,6 +298,10 @@ struct ImuEkf::Impl {
         body. With newScale false the scale and all its correlations are kept (the same VO run goes on from a
         keyframe). */
     void anchorVisionFrame(double lambda, bool newScale) {
+        // The parameter states do not move with the frame: set aside, kept with their correlations below.
+        const int nPar = (int)par.size();
+        const MatrixXd parRows = P.bottomRows(nPar);
+        P.conservativeResize(P.rows() - nPar, P.cols() - nPar);
         const int nOld = (int)P.rows();
         const MatrixXd Jw = worldJacobian();  // old dp, dv
         const Vector3d p = worldPosition(), v = worldVelocity();
@@ -311,6 +333,16 @@ struct ImuEkf::Impl {
         if (newScale) Paug(nOld, nOld) = std::pow(o.initialScaleSigma * lambda, 2);
         P = M * Paug * M.transpose();
         P = 0.5 * (P + P.transpose());
+        if (nPar > 0) {  // the clone is a function of the old core state: cross terms M P_core,par
+            MatrixXd withPar = MatrixXd::Zero(kWithVision + nPar, kWithVision + nPar);
+            MatrixXd crossAug = MatrixXd::Zero(nOld + 1, nPar);
+            crossAug.topRows(nOld) = parRows.leftCols(nOld).transpose();
+            withPar.topLeftCorner(kWithVision, kWithVision) = P;
+            withPar.topRightCorner(kWithVision, nPar) = M * crossAug;
+            withPar.bottomLeftCorner(nPar, kWithVision) = withPar.topRightCorner(kWithVision, nPar).transpose();
+            withPar.bottomRightCorner(nPar, nPar) = parRows.rightCols(nPar);
+            P = withPar;
+        }
 
         s = sn;
         u = un;
@@ -393,6 +425,12 @@ void ImuEkf::initialize(const ImuEkfState& s) {
     m.P.block<3, 3>(kBg, kBg) = Matrix3d::Identity() * (o.initialGyroBiasSigma * o.initialGyroBiasSigma);
     m.P.block<3, 3>(kBa, kBa) = Matrix3d::Identity() * (o.initialAccBiasSigma * o.initialAccBiasSigma);
     m.P(kScale, kScale) = std::pow(o.initialScaleSigma * s.scale, 2);  // sigma of log(lambda), times lambda
+    const int nPar = (int)o.parameterInitial.size();
+    m.par = Eigen::Map<const VectorXd>(o.parameterInitial.data(), nPar);
+    m.P.conservativeResize(kCore + nPar, kCore + nPar);
+    m.P.rightCols(nPar).setZero();
+    m.P.bottomRows(nPar).setZero();
+    for (int i = 0; i < nPar; ++i) m.P(kCore + i, kCore + i) = o.parameterSigma[i] * o.parameterSigma[i];
     m.initialized = true;
 }
 
@@ -548,9 +586,11 @@ bool ImuEkf::update(const Mat& residual, const Mat& H, const Mat& R) {
     const int rows = (int)r.rows();
     if (r.cols() != 1)
         CV_Error_(Error::StsBadArg, ("ImuEkf::update: residual must be m x 1, got %d x %d", rows, (int)r.cols()));
-    if (h.rows() != rows || h.cols() != kCore)
+    const int nPar = (int)m.par.size();
+    if (h.rows() != rows || (h.cols() != kCore && h.cols() != kCore + nPar))
         CV_Error_(Error::StsBadArg,
-                  ("ImuEkf::update: H must be %d x %d, got %d x %d", rows, (int)kCore, (int)h.rows(), (int)h.cols()));
+                  ("ImuEkf::update: H must be %d x %d (or x %d with the parameter states), got %d x %d", rows,
+                   (int)kCore, (int)kCore + nPar, (int)h.rows(), (int)h.cols()));
     if (n.rows() != rows || n.cols() != rows)
         CV_Error_(Error::StsBadArg,
                   ("ImuEkf::update: R must be %d x %d, got %d x %d", rows, rows, (int)n.rows(), (int)n.cols()));
@@ -558,7 +598,9 @@ bool ImuEkf::update(const Mat& residual, const Mat& H, const Mat& R) {
     if (!h.allFinite()) CV_Error(Error::StsBadArg, "ImuEkf::update: H must be finite");
     requireCovariance(n, "ImuEkf::update: R");
     // H is on the public error state (world dp, dv); the chain rule maps it onto the internal one.
-    return m.applyUpdate(r.col(0), h * m.publicJacobian(), n);
+    MatrixXd internalH = h.leftCols(kCore) * m.publicJacobian();
+    if (h.cols() > kCore) internalH.rightCols(nPar) += h.rightCols(nPar);
+    return m.applyUpdate(r.col(0), internalH, n);
 }
 
 ImuEkfState ImuEkf::state() const {
@@ -581,6 +623,23 @@ Matx<double, 16, 16> ImuEkf::covariance() const {
     const MatrixXd P = J * impl_->P * J.transpose();
     for (int r = 0; r < kCore; ++r)
         for (int c = 0; c < kCore; ++c) out(r, c) = 0.5 * (P(r, c) + P(c, r));
+    return out;
+}
+
+int ImuEkf::parameterCount() const { return (int)impl_->par.size(); }
+
+Mat ImuEkf::parameters() const {
+    Mat out((int)impl_->par.size(), 1, CV_64F);
+    for (int i = 0; i < out.rows; ++i) out.at<double>(i) = impl_->par(i);
+    return out;
+}
+
+Mat ImuEkf::parameterCovariance() const {
+    const int n = (int)impl_->par.size();
+    Mat out(n, n, CV_64F);
+    const MatrixXd block = impl_->P.bottomRightCorner(n, n);
+    for (int r = 0; r < n; ++r)
+        for (int c = 0; c < n; ++c) out.at<double>(r, c) = block(r, c);
     return out;
 }
 

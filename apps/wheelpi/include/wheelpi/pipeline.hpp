@@ -5,6 +5,7 @@
 #include "opencv2/omnicam/camera_model.hpp"
 #include "opencv2/omnidata/imu.hpp"
 #include "opencv2/omnivio/visual_odometry.hpp"
+#include "opencv2/omnivio/wheel_calibration.hpp"
 #include "opencv2/omnivio/wheel_odometry.hpp"
 #include <memory>
 #include <string>
@@ -40,6 +41,8 @@ struct WheelPiOptions {
     WheelPiSensors sensors = WheelPiSensors::ALL;       //!< sensor combination
     cv::omnivio::OmniVoOptions vo = groundVoOptions();  //!< visual odometry and EKF (vo.useImu is set from sensors)
     cv::omnivio::WheelFusionOptions wheels;             //!< wheel geometry and measurement noise
+    //! online wheel calibration (per-wheel scales, track width) in the EKF of wheels+imu and all
+    cv::omnivio::WheelCalibrationOptions calibration;
     double maxWheelGap = 0.2;  //!< seconds; a longer pause between wheel samples is counted (wheelGaps())
 
     /** @brief Throws StsBadArg naming the first bad field (and the nested options' own checks). */
@@ -75,8 +78,11 @@ encoder rad/s times the wheel radius, mean over the counting interval that ends 
 feedImage() (grey omni frame), which returns the estimate at the frame time. With WheelPiSensors::ALL each
 wheel sample is one EKF update at the filter's time (the last IMU sample): forward speed
 (left + right) / 2, zero lateral and vertical body velocity, and the planar constraint (see
-omnivio::wheelVelocityMeasurement). Wheel samples before the EKF's static initialisation only feed the
-dead reckoning. bodyPoseNow() is the freshest estimate for a controller between frames. */
+omnivio::wheelVelocityMeasurement); with the online calibration (WheelPiOptions::calibration, on by default for
+wheels+imu and all) the EKF also estimates both wheels' speed scales and the track width, and each wheel sample
+adds the yaw-rate row against the mean gyro reading of its interval (omnivio::calibratedWheelMeasurement). The
+heading itself is always the gyro's (the wheels' yaw rate only corrects the gyro bias and the calibration).
+Wheel samples before the EKF's static initialisation only feed the dead reckoning. bodyPoseNow() is the freshest estimate for a controller between frames. */
 class WheelPiPipeline {
 public:
     /** @brief The camera is copied; mask optional (the camera's valid area otherwise). Validates the options. */
@@ -101,6 +107,9 @@ public:
     /** @brief Wheel samples fused into the EKF, and rejected by its gate. */
     int wheelUpdates() const;
     int wheelRejected() const;
+    /** @brief The wheel calibration the EKF estimates now; false (calibration untouched) without one (sensors
+    wheels, vo, vo+imu, calibration off, or the EKF not initialised yet). */
+    bool wheelCalibration(cv::omnivio::WheelCalibration& calibration) const;
     /** @brief The visual odometry (its EKF, cloud); null for WheelPiSensors::WHEELS and WHEELS_IMU. */
     const cv::omnivio::OmniVisualOdometry* visualOdometry() const;
     /** @brief The options. */

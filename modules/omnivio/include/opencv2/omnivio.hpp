@@ -24,5 +24,6 @@ the simulator cv::omnisim.
 #include "opencv2/omnivio/point_cloud.hpp"
 #include "opencv2/omnivio/visual_odometry.hpp"
 #include "opencv2/omnivio/wheel_odometry.hpp"
+#include "opencv2/omnivio/wheel_calibration.hpp"
 
 #endif

@@ -5,6 +5,7 @@
 #include "opencv2/omnidata/imu.hpp"
 #include "opencv2/omnieval/trajectory.hpp"
 #include <memory>
+#include <vector>
 
 namespace cv {
 namespace omnivio {
@@ -32,6 +33,11 @@ struct CV_EXPORTS ImuEkfOptions {
     //! VO positions are fused once the camera is this many position sigmas (of the VO covariance) away from
     //! the origin of the vision frame; before, only VO rotations (no scale information near the origin)
     double minVisionBaseline = 50;
+    //! Extra parameter states appended to the error state (e.g. the wheel calibration, WheelCalibrationOptions):
+    //! their initial values; empty: none. Each is a constant with a random walk, additive error p = p_est + dp.
+    std::vector<double> parameterInitial;
+    std::vector<double> parameterSigma;       //!< prior sigma of each parameter (>= 0; same size as parameterInitial)
+    std::vector<double> parameterRandomWalk;  //!< random walk of each parameter per sqrt(s) (>= 0; same size)
 
     /** @brief Throws StsBadArg naming the field and its value if an option is out of range. */
     void validate() const;
@@ -77,6 +83,11 @@ R_VC = R_VW R_WB R_BC. Its 6x6 covariance is ordered rotation then position; the
 frame (right) perturbation: R_VC,measured = R_VC,true Exp(n), as with a Ceres right-multiplying manifold.
 Positions are fused once the VO has moved ImuEkfOptions::minVisionBaseline position sigmas from the origin
 of V (before, only rotations): near the origin they carry no scale information.
+
+**Parameter states** (ImuEkfOptions::parameterInitial, e.g. the wheel calibration of WheelCalibrationOptions):
+constants with a random walk appended after the public 16, with additive errors; they start uncorrelated with
+their prior sigmas at initialisation, only update() with the wider H corrects them, and a vision frame move keeps
+them and their correlations.
 */
 class CV_EXPORTS ImuEkf {
 public:
@@ -138,7 +149,8 @@ public:
 
     /** @brief Generic EKF update for other sensors (e.g. wheel odometry).
     @param residual m x 1 (CV_64F) measurement minus prediction.
-    @param H m x 16 Jacobian of the measurement with respect to the error state (class description order).
+    @param H m x 16 Jacobian of the measurement with respect to the error state (class description order), or
+    m x (16 + parameterCount()): the last columns on the parameter states (ImuEkfOptions::parameterInitial).
     @param R m x m measurement covariance, symmetric positive definite.
     @return false if gated. */
     bool update(const Mat& residual, const Mat& H, const Mat& R);
@@ -147,6 +159,12 @@ public:
     ImuEkfState state() const;
     /** @brief 16x16 covariance of the error state (class description order). */
     Matx<double, 16, 16> covariance() const;
+    /** @brief Number of parameter states (ImuEkfOptions::parameterInitial; 0 before initialisation). */
+    int parameterCount() const;
+    /** @brief Current parameter estimates, parameterCount() x 1 CV_64F (empty if none). */
+    Mat parameters() const;
+    /** @brief Covariance of the parameter states, parameterCount() square CV_64F (empty if none). */
+    Mat parameterCovariance() const;
     /** @brief Body (IMU) pose in the world at the filter time. */
     omnieval::StampedPose bodyPose() const;
     /** @brief Camera pose in the world at the filter time (body pose composed with R_BC, t_BC). */
