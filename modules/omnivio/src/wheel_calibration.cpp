@@ -77,13 +77,18 @@ void calibratedWheelMeasurement(const ImuEkfState& state, const WheelCalibration
     H.at<double>(0, ImuEkf::kErrorDim + kLeft) = -0.5 * sample.left;
     H.at<double>(0, ImuEkf::kErrorDim + kRight) = -0.5 * sample.right;
     if (!yawRow) return;
-    const double wheelYawRate = (corrected.right - corrected.left) / c.trackWidth;
-    residual.at<double>(m0) = gyroMean[2] - state.bg[2] - wheelYawRate;
-    H.at<double>(m0, kGyroBiasZ) = 1;
-    H.at<double>(m0, ImuEkf::kErrorDim + kLeft) = -sample.left / c.trackWidth;
-    H.at<double>(m0, ImuEkf::kErrorDim + kRight) = sample.right / c.trackWidth;
-    H.at<double>(m0, ImuEkf::kErrorDim + kTrack) = -wheelYawRate / c.trackWidth;
-    R.at<double>(m0, m0) = options.yawRateSigma * options.yawRateSigma + gyroNoise * gyroNoise / interval;
+    // The yaw-rate row as a wheel-speed difference predicted from the gyro: 0 = k_r r - k_l l - b (gyro_z - b_g,z).
+    // Written this way the track width's Jacobian holds the (precise) gyro rate; with the noisy wheels' yaw rate
+    // in it, as in gyro_z = b_g,z + (k_r r - k_l l) / b, the encoder noise biases b upwards (errors in variables:
+    // measured +9 % in the convergence test).
+    const double gyroRate = gyroMean[2] - state.bg[2];
+    residual.at<double>(m0) = c.trackWidth * gyroRate - (corrected.right - corrected.left);
+    H.at<double>(m0, kGyroBiasZ) = c.trackWidth;
+    H.at<double>(m0, ImuEkf::kErrorDim + kLeft) = -sample.left;
+    H.at<double>(m0, ImuEkf::kErrorDim + kRight) = sample.right;
+    H.at<double>(m0, ImuEkf::kErrorDim + kTrack) = -gyroRate;
+    R.at<double>(m0, m0) =
+        c.trackWidth * c.trackWidth * (options.yawRateSigma * options.yawRateSigma + gyroNoise * gyroNoise / interval);
 }
 
 }  // namespace omnivio

@@ -91,8 +91,8 @@ TEST(Omnivio_WheelCalibration, measurement_jacobian_matches_numerical_difference
         for (int i = 0; i < 5; ++i)
             EXPECT_NEAR(numeric.at<double>(i), H.at<double>(i, k), 1e-5) << "row " << i << " col " << k;
     }
-    EXPECT_NEAR(r0.at<double>(4), 0.9 - 0.002 - (1.02 * 1.1 - 0.97 * 0.8) / 0.31, 1e-12);
-    EXPECT_NEAR(R.at<double>(4, 4), 0.02 * 0.02 + 1e-6 / 0.02, 1e-15);
+    EXPECT_NEAR(r0.at<double>(4), 0.31 * (0.9 - 0.002) - (1.02 * 1.1 - 0.97 * 0.8), 1e-12);
+    EXPECT_NEAR(R.at<double>(4, 4), 0.31 * 0.31 * (0.02 * 0.02 + 1e-6 / 0.02), 1e-15);
     // No interval: no yaw-rate row.
     calibratedWheelMeasurement(s, c, WheelSample{1.0, 0.8, 1.1}, Vec3d(), 0, 1e-3, WheelFusionOptions(),
                                WheelCalibrationOptions(), r0, H, R);
@@ -138,10 +138,11 @@ CalibrationRun calibrate(bool useYawRate) {
         ++gyroCount;
         for (; wi < wheels.size() && wheels[wi].t <= imu[i].t + 1e-9; ++wi) {
             Mat r, H, R;
-            const double interval = lastWheel >= 0 ? wheels[wi].t - lastWheel : 0;
+            // Wheel samples of the rest phase come in a burst after the initialisation: no gyro, no yaw-rate row.
+            const double interval = lastWheel >= 0 && gyroCount > 0 ? wheels[wi].t - lastWheel : 0;
             calibratedWheelMeasurement(ekf.state(), WheelCalibration::fromEkf(ekf), wheels[wi],
-                                       gyroSum * (1.0 / gyroCount), interval, eo.noise.gyroNoise, WheelFusionOptions(),
-                                       co, r, H, R);
+                                       gyroSum * (1.0 / std::max(gyroCount, 1)), interval, eo.noise.gyroNoise,
+                                       WheelFusionOptions(), co, r, H, R);
             ekf.update(r, H, R);
             lastWheel = wheels[wi].t;
             gyroSum = Vec3d();

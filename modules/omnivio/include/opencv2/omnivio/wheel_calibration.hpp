@@ -45,11 +45,13 @@ struct CV_EXPORTS WheelCalibrationOptions {
 /** @brief The wheel measurement with the calibration states: wheelVelocityMeasurement's rows on the corrected rim
 speeds (leftScale l, rightScale r), plus (useYawRate, interval > 0) the yaw-rate row
 
-  gyro_z = b_g,z + (rightScale r - leftScale l) / trackWidth,
+  0 = rightScale r - leftScale l - trackWidth (gyro_z - b_g,z),
 
-the mean body-z gyro reading over the wheel sample's interval against the wheels' yaw rate (the body z axis
-is the axle's vertical; the IMU heading itself stays the gyro's: this row corrects the gyro bias and the
-calibration, not the attitude). R of that row: yawRateSigma^2 + gyroNoise^2 / interval.
+the wheels' speed difference against the one the mean body-z gyro reading over the wheel sample's interval
+predicts (the body z axis is the axle's vertical; the IMU heading itself stays the gyro's: this row corrects the
+gyro bias and the calibration, not the attitude). Written as a speed difference so that the track width's
+Jacobian holds the precise gyro rate, not the noisy wheel yaw rate (which biases the track width upwards).
+R of that row: trackWidth^2 (yawRateSigma^2 + gyroNoise^2 / interval).
 H has 16 + 3 columns: the EKF's public error state, then the three calibration states (left, right, track).
 @param state, calibration the EKF state and its calibration states (WheelCalibration::fromEkf).
 @param sample the reported rim speeds.
