@@ -45,6 +45,7 @@ void readCalibration(const ConfigReader& c, cv::omnivio::WheelCalibrationOptions
     o.trackWidthRandomWalk = c.realOr("track_width_random_walk", o.trackWidthRandomWalk, 0, 1);
     o.useYawRate = c.flagOr("use_yaw_rate", o.useYawRate);
     o.yawRateSigma = c.realOr("yaw_rate_sigma", o.yawRateSigma, 1e-6, 10);
+    o.yawRateInterval = c.realOr("yaw_rate_interval_s", o.yawRateInterval, 1e-3, 60);
 }
 
 void readVo(const ConfigReader& v, cv::omnivio::OmniVoOptions& o) {

@@ -67,8 +67,10 @@ struct WheelPiPipeline::Impl {
     WheelOdometry deadReckoning;
     WheelPiEstimate estimate;
     double lastWheelT = -HUGE_VAL, lastImuT = -HUGE_VAL, wheelMs = 0;
-    Vec3d gyroSum;  // IMU gyro readings since the last wheel sample (the wheels' interval), for the yaw-rate row
+    // The yaw-rate row's interval: IMU gyro readings and wheel distances since it started (at a wheel sample).
+    Vec3d gyroSum;
     int gyroCount = 0;
+    double leftDistance = 0, rightDistance = 0, yawInterval = 0;
     bool calibrated = false;  // the fusion EKF carries the wheel calibration states
     int gaps = 0, updates = 0, rejected = 0;
 
@@ -119,7 +121,7 @@ struct WheelPiPipeline::Impl {
                       ("WheelPiPipeline::feedWheels: t=%.9f does not increase (previous %.9f)", t, lastWheelT));
         const int64 tick = getTickCount();
         if (t - lastWheelT > options.maxWheelGap && std::isfinite(lastWheelT)) ++gaps;
-        const double interval = std::isfinite(lastWheelT) && gyroCount > 0 ? t - lastWheelT : 0;
+        const double dt = std::isfinite(lastWheelT) ? t - lastWheelT : 0;
         lastWheelT = t;
         const omnidata::WheelSample s{t, left, right};
         deadReckoning.feed(s);
@@ -127,17 +129,43 @@ struct WheelPiPipeline::Impl {
         if (fused && (ekf || options.sensors == WheelPiSensors::ALL)) {
             Mat residual, H, R;
             if (calibrated)
-                calibratedWheelMeasurement(
-                    fused->state(), WheelCalibration::fromEkf(*fused), s, gyroSum * (1.0 / std::max(gyroCount, 1)),
-                    interval, options.vo.ekf.noise.gyroNoise, options.wheels, options.calibration, residual, H, R);
+                calibratedWheelMeasurement(fused->state(), WheelCalibration::fromEkf(*fused), s, options.wheels,
+                                           residual, H, R);
             else
                 wheelVelocityMeasurement(fused->state(), s, options.wheels, residual, H, R);
             ++updates;
-            if (!(ekf ? ekf->update(residual, H, R) : vo->updateEkf(residual, H, R))) ++rejected;
+            if (!updateFusion(residual, H, R)) ++rejected;
+            if (calibrated && options.calibration.useYawRate) fuseYawRate(*fused, s, dt);
+        } else {
+            resetYawInterval();  // the interval starts once the EKF runs
         }
+        wheelMs += msSince(tick);
+    }
+
+    bool updateFusion(const Mat& residual, const Mat& H, const Mat& R) {
+        return ekf ? ekf->update(residual, H, R) : vo->updateEkf(residual, H, R);
+    }
+
+    void resetYawInterval() {
         gyroSum = Vec3d();
         gyroCount = 0;
-        wheelMs += msSince(tick);
+        leftDistance = rightDistance = yawInterval = 0;
+    }
+
+    /** Adds the sample (held over dt) to the yaw-rate interval; at its end, the yaw-rate row of the interval. */
+    void fuseYawRate(const ImuEkf& fused, const omnidata::WheelSample& s, double dt) {
+        leftDistance += s.left * dt;
+        rightDistance += s.right * dt;
+        yawInterval += dt;
+        if (yawInterval < options.calibration.yawRateInterval) return;
+        if (gyroCount > 0) {
+            Mat residual, H, R;
+            const omnidata::WheelSample mean{s.t, leftDistance / yawInterval, rightDistance / yawInterval};
+            wheelYawRateMeasurement(fused.state(), WheelCalibration::fromEkf(fused), mean, gyroSum * (1.0 / gyroCount),
+                                    yawInterval, options.vo.ekf.noise.gyroNoise, options.calibration, residual, H, R);
+            updateFusion(residual, H, R);
+        }
+        resetYawInterval();
     }
 
     const WheelPiEstimate& feedImage(double t, const Mat& image) {

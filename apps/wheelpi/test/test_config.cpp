@@ -25,6 +25,7 @@ TEST(WheelPi_Config, bundled_file_holds_the_defaults) {
     EXPECT_DOUBLE_EQ(cc.trackWidthRandomWalk, dc.trackWidthRandomWalk);
     EXPECT_EQ(cc.useYawRate, dc.useYawRate);
     EXPECT_DOUBLE_EQ(cc.yawRateSigma, dc.yawRateSigma);
+    EXPECT_DOUBLE_EQ(cc.yawRateInterval, dc.yawRateInterval);
     EXPECT_EQ(c.simulation.scene, "urban_canyon");
     EXPECT_EQ(c.simulation.imageSize, d.simulation.imageSize);
     EXPECT_DOUBLE_EQ(c.simulation.cameraRate, d.simulation.cameraRate);

@@ -47,6 +47,7 @@ TEST(WheelPi_Pipeline, imu_and_wheels_calibrate_a_wrong_left_radius_online) {
     WheelPiOptions o;
     o.sensors = WheelPiSensors::WHEELS_IMU;
     o.vo = groundVoOptions();
+    o.calibration.enabled = true;
     WheelPiPipeline p(smallCamera(), o);
     cv::omnivio::WheelCalibration c;
     EXPECT_FALSE(p.wheelCalibration(c));  // the EKF is not initialised yet
@@ -57,9 +58,11 @@ TEST(WheelPi_Pipeline, imu_and_wheels_calibrate_a_wrong_left_radius_online) {
             p.feedWheels(wheels[wi].t, 1.03 * wheels[wi].left, wheels[wi].right);  // left radius 3 % too large
     }
     ASSERT_TRUE(p.wheelCalibration(c));
-    // Without vision the common scale is only weakly held (the accelerometer), but the gyro sees the left/right
-    // ratio in every turn: right / left scale = 1.03.
-    EXPECT_NEAR(c.rightScale / c.leftScale, 1.03, 0.005);
+    // Measured on this 52 m drive: 0.968, 0.997, 0.297 m (truth 1/1.03 = 0.971, 1, 0.30 m); the per-sample
+    // yaw-rate row instead pulled all three towards zero (0.82, 0.84, 0.25 m).
+    EXPECT_NEAR(c.leftScale, 1 / 1.03, 0.01);
+    EXPECT_NEAR(c.rightScale, 1.0, 0.01);
+    EXPECT_NEAR(c.trackWidth, 0.30, 0.01);
     EXPECT_GT(p.wheelUpdates(), 1000);
     WheelPiOptions off = o;
     off.calibration.enabled = false;

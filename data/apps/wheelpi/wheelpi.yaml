@@ -21,15 +21,17 @@ wheels:
   height_sigma: 0.02
 # Online wheel calibration (wheels+imu and all): per-wheel speed scales and the track width as EKF states.
 # Prior sigmas (scale: relative; track width: relative to wheels.track_width), random walks per sqrt(s)
-# (track width in m), and the yaw-rate row (wheels' (r - l) / track against the gyro, sigma rad/s).
+# (track width in m), and the yaw-rate row (wheels' (r - l) / track against the gyro over an interval of
+# yaw_rate_interval_s, sigma rad/s).
 calibration:
-  enabled: true
+  enabled: false
   scale_sigma: 0.05
   track_width_sigma: 0.03
   scale_random_walk: 0.0001
   track_width_random_walk: 0
   use_yaw_rate: true
   yaw_rate_sigma: 0.02
+  yaw_rate_interval_s: 0.5
 # method: inverse | forward | frame-to-frame. The robot starts at rest: the IMU initialisation averages
 # imu_init_s seconds and trusts its gyro bias to initial_gyro_bias_sigma rad/s; VO poses enter the EKF with
 # vision_covariance_scale times their covariance plus the drift allowances (groundVoOptions()).

@@ -34,6 +34,7 @@ void WheelCalibrationOptions::validate() const {
     check(trackWidthRandomWalk >= 0 && std::isfinite(trackWidthRandomWalk), "trackWidthRandomWalk",
           trackWidthRandomWalk, ">= 0");
     check.positive("yawRateSigma", yawRateSigma);
+    check.positive("yawRateInterval", yawRateInterval);
 }
 
 void WheelCalibrationOptions::addStatesTo(ImuEkfOptions& ekf, double trackWidth) const {
@@ -47,48 +48,49 @@ void WheelCalibrationOptions::addStatesTo(ImuEkfOptions& ekf, double trackWidth)
     ekf.parameterRandomWalk = {scaleRandomWalk, scaleRandomWalk, trackWidthRandomWalk};
 }
 
-void calibratedWheelMeasurement(const ImuEkfState& state, const WheelCalibration& c, const WheelSample& sample,
-                                const Vec3d& gyroMean, double interval, double gyroNoise,
-                                const WheelFusionOptions& fusion, const WheelCalibrationOptions& options, Mat& residual,
-                                Mat& H, Mat& R) {
+namespace {
+void requireCalibration(const WheelCalibration& c, const char* caller) {
     if (!std::isfinite(c.leftScale) || !std::isfinite(c.rightScale) || !(c.trackWidth > 0) ||
         !std::isfinite(c.trackWidth))
-        CV_Error_(Error::StsBadArg, ("calibratedWheelMeasurement: calibration (%g, %g, track %g) must be finite with a "
-                                     "positive track width",
-                                     c.leftScale, c.rightScale, c.trackWidth));
-    if (!std::isfinite(interval) || interval < 0 || !std::isfinite(gyroNoise) || gyroNoise < 0 ||
-        !(std::isfinite(gyroMean[0]) && std::isfinite(gyroMean[1]) && std::isfinite(gyroMean[2])))
-        CV_Error_(Error::StsBadArg,
-                  ("calibratedWheelMeasurement: interval %g and gyroNoise %g must be finite and >= 0, "
-                   "gyroMean (%g, %g, %g) finite",
-                   interval, gyroNoise, gyroMean[0], gyroMean[1], gyroMean[2]));
+        CV_Error_(Error::StsBadArg, ("%s: calibration (%g, %g, track %g) must be finite with a positive track width",
+                                     caller, c.leftScale, c.rightScale, c.trackWidth));
+}
+}  // namespace
+
+void calibratedWheelMeasurement(const ImuEkfState& state, const WheelCalibration& c, const WheelSample& sample,
+                                const WheelFusionOptions& fusion, Mat& residual, Mat& H, Mat& R) {
+    requireCalibration(c, "calibratedWheelMeasurement");
     const WheelSample corrected{sample.t, c.leftScale * sample.left, c.rightScale * sample.right};
-    Mat r0, H0, R0;
-    wheelVelocityMeasurement(state, corrected, fusion, r0, H0, R0);  // also rejects a non-finite sample
-    const bool yawRow = options.useYawRate && interval > 0;
-    const int m0 = r0.rows, m = m0 + (yawRow ? 1 : 0), n = ImuEkf::kErrorDim + kCalibration;
-    residual = Mat::zeros(m, 1, CV_64F);
-    H = Mat::zeros(m, n, CV_64F);
-    R = Mat::zeros(m, m, CV_64F);
-    r0.copyTo(residual.rowRange(0, m0));
-    H0.copyTo(H(Rect(0, 0, ImuEkf::kErrorDim, m0)));
-    R0.copyTo(R(Rect(0, 0, m0, m0)));
+    Mat H0;
+    wheelVelocityMeasurement(state, corrected, fusion, residual, H0, R);  // also rejects a non-finite sample
+    H = Mat::zeros(H0.rows, ImuEkf::kErrorDim + kCalibration, CV_64F);
+    H0.copyTo(H(Rect(0, 0, ImuEkf::kErrorDim, H0.rows)));
     // Row 0 is z - h with z = (leftScale l + rightScale r) / 2: the scales enter the measured side, so dh/dk = -dz/dk.
     H.at<double>(0, ImuEkf::kErrorDim + kLeft) = -0.5 * sample.left;
     H.at<double>(0, ImuEkf::kErrorDim + kRight) = -0.5 * sample.right;
-    if (!yawRow) return;
-    // The yaw-rate row as a wheel-speed difference predicted from the gyro: 0 = k_r r - k_l l - b (gyro_z - b_g,z).
-    // Written this way the track width's Jacobian holds the (precise) gyro rate; with the noisy wheels' yaw rate
-    // in it, as in gyro_z = b_g,z + (k_r r - k_l l) / b, the encoder noise biases b upwards (errors in variables:
-    // measured +9 % in the convergence test).
+}
+
+void wheelYawRateMeasurement(const ImuEkfState& state, const WheelCalibration& c, const WheelSample& mean,
+                             const Vec3d& gyroMean, double interval, double gyroNoise,
+                             const WheelCalibrationOptions& options, Mat& residual, Mat& H, Mat& R) {
+    requireCalibration(c, "wheelYawRateMeasurement");
+    if (!(interval > 0) || !std::isfinite(interval) || !std::isfinite(gyroNoise) || gyroNoise < 0 ||
+        !(std::isfinite(gyroMean[0]) && std::isfinite(gyroMean[1]) && std::isfinite(gyroMean[2])) ||
+        !std::isfinite(mean.left) || !std::isfinite(mean.right))
+        CV_Error_(Error::StsBadArg,
+                  ("wheelYawRateMeasurement: interval %g must be > 0, gyroNoise %g >= 0, gyroMean "
+                   "(%g, %g, %g) and the speeds (%g, %g) finite",
+                   interval, gyroNoise, gyroMean[0], gyroMean[1], gyroMean[2], mean.left, mean.right));
+    // 0 = k_r r - k_l l - b (gyro_z - b_g,z): the track width's Jacobian holds the precise gyro rate.
     const double gyroRate = gyroMean[2] - state.bg[2];
-    residual.at<double>(m0) = c.trackWidth * gyroRate - (corrected.right - corrected.left);
-    H.at<double>(m0, kGyroBiasZ) = c.trackWidth;
-    H.at<double>(m0, ImuEkf::kErrorDim + kLeft) = -sample.left;
-    H.at<double>(m0, ImuEkf::kErrorDim + kRight) = sample.right;
-    H.at<double>(m0, ImuEkf::kErrorDim + kTrack) = -gyroRate;
-    R.at<double>(m0, m0) =
-        c.trackWidth * c.trackWidth * (options.yawRateSigma * options.yawRateSigma + gyroNoise * gyroNoise / interval);
+    residual = (Mat_<double>(1, 1) << c.trackWidth * gyroRate - (c.rightScale * mean.right - c.leftScale * mean.left));
+    H = Mat::zeros(1, ImuEkf::kErrorDim + kCalibration, CV_64F);
+    H.at<double>(0, kGyroBiasZ) = c.trackWidth;
+    H.at<double>(0, ImuEkf::kErrorDim + kLeft) = -mean.left;
+    H.at<double>(0, ImuEkf::kErrorDim + kRight) = mean.right;
+    H.at<double>(0, ImuEkf::kErrorDim + kTrack) = -gyroRate;
+    R = (Mat_<double>(1, 1) << c.trackWidth * c.trackWidth *
+                                   (options.yawRateSigma * options.yawRateSigma + gyroNoise * gyroNoise / interval));
 }
 
 }  // namespace omnivio

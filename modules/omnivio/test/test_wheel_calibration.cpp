@@ -59,15 +59,29 @@ TEST(Omnivio_WheelCalibration, parameter_states_start_from_the_prior_and_survive
     EXPECT_NEAR(a.parameters().at<double>(0) + a.state().v[0], 3.3, 0.05);
 }
 
-/** The residual of the calibrated measurement as a function of bg_z and the three calibration states. */
+const WheelSample kSample{1.0, 0.8, 1.1};
+const Vec3d kGyro(0.01, -0.02, 0.9);
+
+/** Both calibrated rows stacked: the four velocity / height rows, then the yaw-rate row. */
+void bothRows(const ImuEkfState& s, const WheelCalibration& c, Mat& r, Mat& H, Mat& R) {
+    Mat r1, H1, R1, r2, H2, R2;
+    calibratedWheelMeasurement(s, c, kSample, WheelFusionOptions(), r1, H1, R1);
+    wheelYawRateMeasurement(s, c, kSample, kGyro, 0.5, 1e-3, WheelCalibrationOptions(), r2, H2, R2);
+    cv::vconcat(r1, r2, r);
+    cv::vconcat(H1, H2, H);
+    R = Mat::zeros(5, 5, CV_64F);
+    R1.copyTo(R(Rect(0, 0, 4, 4)));
+    R.at<double>(4, 4) = R2.at<double>(0, 0);
+}
+
+/** The residuals as a function of bg_z and the three calibration states. */
 Mat residualAt(ImuEkfState s, WheelCalibration c, int k, double eps) {
     if (k == 11) s.bg[2] += eps;
     if (k == 16) c.leftScale += eps;
     if (k == 17) c.rightScale += eps;
     if (k == 18) c.trackWidth += eps;
     Mat r, H, R;
-    calibratedWheelMeasurement(s, c, WheelSample{1.0, 0.8, 1.1}, Vec3d(0.01, -0.02, 0.9), 0.02, 1e-3,
-                               WheelFusionOptions(), WheelCalibrationOptions(), r, H, R);
+    bothRows(s, c, r, H, R);
     return r;
 }
 
@@ -81,8 +95,7 @@ TEST(Omnivio_WheelCalibration, measurement_jacobian_matches_numerical_difference
     c.rightScale = 1.02;
     c.trackWidth = 0.31;
     Mat r0, H, R;
-    calibratedWheelMeasurement(s, c, WheelSample{1.0, 0.8, 1.1}, Vec3d(0.01, -0.02, 0.9), 0.02, 1e-3,
-                               WheelFusionOptions(), WheelCalibrationOptions(), r0, H, R);
+    bothRows(s, c, r0, H, R);
     ASSERT_EQ(H.rows, 5);  // velocity (3), height, yaw rate
     ASSERT_EQ(H.cols, ImuEkf::kErrorDim + 3);
     const double eps = 1e-7;
@@ -91,12 +104,9 @@ TEST(Omnivio_WheelCalibration, measurement_jacobian_matches_numerical_difference
         for (int i = 0; i < 5; ++i)
             EXPECT_NEAR(numeric.at<double>(i), H.at<double>(i, k), 1e-5) << "row " << i << " col " << k;
     }
+    EXPECT_NEAR(r0.at<double>(0), 0.5 * (0.97 * 0.8 + 1.02 * 1.1) - (s.q.toRotMat3x3().t() * s.v)[0], 1e-12);
     EXPECT_NEAR(r0.at<double>(4), 0.31 * (0.9 - 0.002) - (1.02 * 1.1 - 0.97 * 0.8), 1e-12);
-    EXPECT_NEAR(R.at<double>(4, 4), 0.31 * 0.31 * (0.02 * 0.02 + 1e-6 / 0.02), 1e-15);
-    // No interval: no yaw-rate row.
-    calibratedWheelMeasurement(s, c, WheelSample{1.0, 0.8, 1.1}, Vec3d(), 0, 1e-3, WheelFusionOptions(),
-                               WheelCalibrationOptions(), r0, H, R);
-    EXPECT_EQ(H.rows, 4);
+    EXPECT_NEAR(R.at<double>(4, 4), 0.31 * 0.31 * (0.02 * 0.02 + 1e-6 / 0.5), 1e-15);
 }
 
 struct CalibrationRun {
@@ -123,30 +133,39 @@ CalibrationRun calibrate(bool useYawRate) {
     ImuEkfOptions eo;
     eo.initialGyroBiasSigma = 1e-3;
     WheelCalibrationOptions co;
-    co.useYawRate = useYawRate;
     co.addStatesTo(eo, 0.98 * car.options().trackWidth);
     ImuEkf ekf(eo);
     ekf.initializeAtRest(std::vector<ImuSample>(imu.begin(), imu.begin() + 200));
     cv::RNG rng(11);
     size_t wi = 0;
-    Vec3d gyroSum;
+    Vec3d gyroSum;  // the yaw-rate interval (co.yawRateInterval) as WheelPiPipeline keeps it
     int gyroCount = 0;
-    double lastWheel = -1;
+    double lastWheel = -1, leftDistance = 0, rightDistance = 0, interval = 0;
     for (size_t i = 200; i < imu.size(); ++i) {
         ekf.propagate(imu[i]);
         gyroSum += imu[i].gyro;
         ++gyroCount;
         for (; wi < wheels.size() && wheels[wi].t <= imu[i].t + 1e-9; ++wi) {
+            const WheelSample& w = wheels[wi];
             Mat r, H, R;
-            // Wheel samples of the rest phase come in a burst after the initialisation: no gyro, no yaw-rate row.
-            const double interval = lastWheel >= 0 && gyroCount > 0 ? wheels[wi].t - lastWheel : 0;
-            calibratedWheelMeasurement(ekf.state(), WheelCalibration::fromEkf(ekf), wheels[wi],
-                                       gyroSum * (1.0 / std::max(gyroCount, 1)), interval, eo.noise.gyroNoise,
-                                       WheelFusionOptions(), co, r, H, R);
+            calibratedWheelMeasurement(ekf.state(), WheelCalibration::fromEkf(ekf), w, WheelFusionOptions(), r, H, R);
             ekf.update(r, H, R);
-            lastWheel = wheels[wi].t;
+            // The rest phase's samples come in a burst after the initialisation: they start the first interval.
+            const double dt = lastWheel >= 0 && w.t > imu[200].t ? w.t - lastWheel : 0;
+            lastWheel = w.t;
+            leftDistance += w.left * dt;
+            rightDistance += w.right * dt;
+            interval += dt;
+            if (interval < co.yawRateInterval) continue;
+            if (useYawRate) {
+                const WheelSample mean{w.t, leftDistance / interval, rightDistance / interval};
+                wheelYawRateMeasurement(ekf.state(), WheelCalibration::fromEkf(ekf), mean, gyroSum * (1.0 / gyroCount),
+                                        interval, eo.noise.gyroNoise, co, r, H, R);
+                ekf.update(r, H, R);
+            }
             gyroSum = Vec3d();
             gyroCount = 0;
+            leftDistance = rightDistance = interval = 0;
         }
         if (i % 13 == 0) {  // about 15 Hz
             const Vec3d v = car.state(imu[i].t).velocity;
@@ -202,26 +221,24 @@ TEST(Omnivio_WheelCalibration, bad_input_is_rejected) {
     const WheelSample w{1.0, 1.0, 1.0};
     WheelCalibration c;
     Mat res;
+    EXPECT_TRUE(throwsCvErrorNaming([&] { wheelYawRateMeasurement(s, c, w, Vec3d(), 0, 1e-3, o, res, H, R); },
+                                    "interval", cv::Error::StsBadArg));
     EXPECT_TRUE(throwsCvErrorNaming(
-        [&] { calibratedWheelMeasurement(s, c, w, Vec3d(), -0.02, 1e-3, WheelFusionOptions(), o, res, H, R); },
-        "interval", cv::Error::StsBadArg));
-    EXPECT_TRUE(throwsCvErrorNaming(
-        [&] {
-            calibratedWheelMeasurement(s, c, w, Vec3d(0, 0, std::nan("")), 0.02, 1e-3, WheelFusionOptions(), o, res, H,
-                                       R);
-        },
-        "gyroMean", cv::Error::StsBadArg));
+        [&] { wheelYawRateMeasurement(s, c, w, Vec3d(0, 0, std::nan("")), 0.5, 1e-3, o, res, H, R); }, "gyroMean",
+        cv::Error::StsBadArg));
     c.trackWidth = 0;
-    EXPECT_TRUE(throwsCvErrorNaming(
-        [&] { calibratedWheelMeasurement(s, c, w, Vec3d(), 0.02, 1e-3, WheelFusionOptions(), o, res, H, R); },
-        "track width", cv::Error::StsBadArg));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { calibratedWheelMeasurement(s, c, w, WheelFusionOptions(), res, H, R); },
+                                    "track width", cv::Error::StsBadArg));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { wheelYawRateMeasurement(s, c, w, Vec3d(), 0.5, 1e-3, o, res, H, R); },
+                                    "track width", cv::Error::StsBadArg));
     c = WheelCalibration();
     EXPECT_TRUE(throwsCvErrorNaming(
         [&] {
-            calibratedWheelMeasurement(s, c, WheelSample{1.0, std::nan(""), 1.0}, Vec3d(), 0.02, 1e-3,
-                                       WheelFusionOptions(), o, res, H, R);
+            calibratedWheelMeasurement(s, c, WheelSample{1.0, std::nan(""), 1.0}, WheelFusionOptions(), res, H, R);
         },
         "finite", cv::Error::StsBadArg));
+    o.yawRateInterval = 0;
+    EXPECT_TRUE(throwsCvErrorNaming([&] { o.validate(); }, "yawRateInterval", cv::Error::StsBadArg));
 }
 
 }  // namespace

@@ -41,8 +41,13 @@ struct WheelPiOptions {
     WheelPiSensors sensors = WheelPiSensors::ALL;       //!< sensor combination
     cv::omnivio::OmniVoOptions vo = groundVoOptions();  //!< visual odometry and EKF (vo.useImu is set from sensors)
     cv::omnivio::WheelFusionOptions wheels;             //!< wheel geometry and measurement noise
-    //! online wheel calibration (per-wheel scales, track width) in the EKF of wheels+imu and all
-    cv::omnivio::WheelCalibrationOptions calibration;
+    //! online wheel calibration (per-wheel scales, track width) in the EKF of wheels+imu and all; off by default
+    //! (its fixed form was not yet measured on the 200 m loop, see the README)
+    cv::omnivio::WheelCalibrationOptions calibration = [] {
+        cv::omnivio::WheelCalibrationOptions c;
+        c.enabled = false;
+        return c;
+    }();
     double maxWheelGap = 0.2;  //!< seconds; a longer pause between wheel samples is counted (wheelGaps())
 
     /** @brief Throws StsBadArg naming the first bad field (and the nested options' own checks). */
@@ -78,9 +83,10 @@ encoder rad/s times the wheel radius, mean over the counting interval that ends 
 feedImage() (grey omni frame), which returns the estimate at the frame time. With WheelPiSensors::ALL each
 wheel sample is one EKF update at the filter's time (the last IMU sample): forward speed
 (left + right) / 2, zero lateral and vertical body velocity, and the planar constraint (see
-omnivio::wheelVelocityMeasurement); with the online calibration (WheelPiOptions::calibration, on by default for
-wheels+imu and all) the EKF also estimates both wheels' speed scales and the track width, and each wheel sample
-adds the yaw-rate row against the mean gyro reading of its interval (omnivio::calibratedWheelMeasurement). The
+omnivio::wheelVelocityMeasurement); with the online calibration (WheelPiOptions::calibration.enabled, for
+wheels+imu and all) the EKF also estimates both wheels' speed scales and the track width, and every
+calibration.yawRateInterval seconds a yaw-rate row compares the mean wheel speeds with the mean gyro reading
+(omnivio::calibratedWheelMeasurement, omnivio::wheelYawRateMeasurement). The
 heading itself is always the gyro's (the wheels' yaw rate only corrects the gyro bias and the calibration).
 Wheel samples before the EKF's static initialisation only feed the dead reckoning. bodyPoseNow() is the freshest estimate for a controller between frames. */
 class WheelPiPipeline {
