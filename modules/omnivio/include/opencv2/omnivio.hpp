@@ -25,5 +25,6 @@ the simulator cv::omnisim.
 #include "opencv2/omnivio/visual_odometry.hpp"
 #include "opencv2/omnivio/sequence_odometry.hpp"
 #include "opencv2/omnivio/wheel_odometry.hpp"
+#include "opencv2/omnivio/wheel_calibration.hpp"
 
 #endif
