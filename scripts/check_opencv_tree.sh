@@ -13,7 +13,9 @@
 # (scripts/real_ts_syntax_check.py): a minute or two instead of the hour a cold OpenCV build takes, so CI runs it.
 #   OPENCV_TREE_CACHE (default ~/.cache/robovision/opencv-src)
 #   OPENCV_TREE_BUILD (default ~/.cache/robovision/opencv-tree-build: outside the checkout, see below)
-#   JOBS (default nproc)   OPENCV_TREE_MODULES (default: all of ours, e.g. "epf sec")
+#   JOBS (default nproc)   OPENCV_TREE_MODULES (default: all of ours, e.g. "epf sec"; the modules of ours they
+#   depend on are built too. Another module list gives another opencv2/opencv_modules.hpp, which core/base.hpp
+#   includes, so it misses ccache for every OpenCV source: a cold build again)
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 CACHE="${OPENCV_TREE_CACHE:-$HOME/.cache/robovision/opencv-src}"
@@ -131,11 +133,20 @@ declared_deps() {
 }
 
 configure_opencv() {
-  local src=$1 mods=$2 m d extra="" list="ts,python3,python_bindings_generator"
-  for m in $mods; do
+  local src=$1 mods=$2 m d extra="" list="ts,python3,python_bindings_generator" visited=" " i=0
+  # Our modules to build: the requested ones and, transitively, the modules of ours they depend on (e.g.
+  # OPENCV_TREE_MODULES=omnivio needs omnidata, omnisim, omnicam, omnieval in the path too, not only listed).
+  local -a queue
+  read -r -a queue <<<"$mods"
+  while [ "$i" -lt "${#queue[@]}" ]; do
+    m=${queue[$i]}
+    i=$((i + 1))
+    case "$visited" in *" $m "*) continue ;; esac
+    visited="$visited$m "
     extra="$extra;$CHECKOUT_LINK/modules/$m"
     case ",$list," in *",$m,"*) ;; *) list="$list,$m" ;; esac
     for d in $(declared_deps "$m"); do
+      if [ -f "$ROOT/modules/$d/CMakeLists.txt" ]; then queue+=("$d"); continue; fi
       case ",$list," in *",$d,"*) continue ;; esac
       list="$list,$d"
       # a contrib dependency (ximgproc, ccalib, ...) is added as an extra module folder of its own
