@@ -191,7 +191,7 @@ void writePsnrCsv(const fs::path& path, const std::vector<PsnrRow>& rows) {
     std::ostringstream out;
     out << "file,psnr_input_db,psnr_filtered_db\n" << std::fixed << std::setprecision(3);
     for (const PsnrRow& r : rows) out << r.file << "," << r.input << "," << r.output << "\n";
-    rv::cli::writeFileAtomic(path, out.str());
+    rv::cli::writeOptionFile("--csv", path, out.str());  // a failure is bad input naming --csv, as before
 }
 
 /** Writes one output image atomically; false (and why on stderr) if it cannot. */

@@ -38,7 +38,8 @@ public:
     int getNumThreads() const override { return threads_; }
     int setNumThreads(int threads) override {
         const int previous = threads_;
-        threads_ = threads > 0 ? threads : std::max(1, cv::getNumberOfCPUs());
+        // OpenCV's meaning: 0 runs sequentially, a negative count restores the default
+        threads_ = threads == 0 ? 1 : threads > 0 ? threads : std::max(2, cv::getNumberOfCPUs());
         return previous;
     }
     const char* getName() const override { return "robovision-std-thread"; }

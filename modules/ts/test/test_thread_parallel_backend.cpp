@@ -38,6 +38,22 @@ TEST(Ts_ThreadParallelBackend, every_range_runs_once_on_several_threads) {
     cv::setNumThreads(-1);
 }
 
+TEST(Ts_ThreadParallelBackend, zero_threads_run_on_the_calling_thread) {
+    cvtest::useInstrumentedParallelBackend();
+    cv::setNumThreads(0);  // OpenCV's meaning: sequential
+    std::set<std::thread::id> threads;
+    std::mutex mutex;
+    cv::parallel_for_(
+        cv::Range(0, 64),
+        [&](const cv::Range&) {
+            std::lock_guard<std::mutex> lock(mutex);
+            threads.insert(std::this_thread::get_id());
+        },
+        64);
+    EXPECT_EQ(threads, std::set<std::thread::id>{std::this_thread::get_id()});
+    cv::setNumThreads(-1);
+}
+
 }  // namespace
 }  // namespace opencv_test
 
