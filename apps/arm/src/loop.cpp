@@ -115,16 +115,28 @@ void ArmLoop::fail(const std::string& why) {
 
 void ArmLoop::noteFault(const std::string& what) { current_.faults.push_back(what); }
 
-void ArmLoop::sensorLost(double seconds) {
-    CV_Assert(state_ == NEED_FRAME || state_ == EXECUTE);
+void ArmLoop::stopUnobserved(const char* caller, double seconds, bool keepStep, const std::string& why) {
     if (!(std::isfinite(seconds) && seconds >= 0))
-        CV_Error(cv::Error::StsBadArg, cv::format("ArmLoop::sensorLost: seconds = %g is not a duration", seconds));
-    if (started_ && !current_.results.empty()) {  // a step ran but was never observed: keep it in the record
+        CV_Error(cv::Error::StsBadArg, cv::format("ArmLoop::%s: seconds = %g is not a duration", caller, seconds));
+    if (keepStep) {  // a step was commanded but its outcome never observed: keep it in the record
         current_.status = "stopped";
         cycles_.push_back(current_);
     }
     commands_ = StepCommands();
-    fail(cv::format("no RGB-D frame for %.1f s", seconds));
+    fail(why);
+}
+
+void ArmLoop::sensorLost(double seconds) {
+    CV_Assert(state_ == NEED_FRAME || state_ == EXECUTE);
+    stopUnobserved("sensorLost", seconds, started_ && !current_.results.empty(),
+                   cv::format("no RGB-D frame for %.1f s", seconds));
+}
+
+void ArmLoop::executionTimedOut(double seconds) {
+    CV_Assert(state_ == EXECUTE);
+    stopUnobserved("executionTimedOut", seconds, true,
+                   cv::format("no execution result for %.1f s after the commands of step %d (%s)", seconds,
+                              current_.step, current_.action.c_str()));
 }
 
 void ArmLoop::feed(const cv::secperc::RgbdFrame& frame, const cv::secperc::RenderView& view) {

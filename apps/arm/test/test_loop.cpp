@@ -132,6 +132,31 @@ TEST(Arm_Loop, sensor_lost_clears_the_commands_and_rejects_a_bad_duration) {
     EXPECT_TRUE(loop.commands().commands.empty());
 }
 
+TEST(Arm_Loop, execution_timeout_stops_with_the_step_and_rejects_a_bad_duration) {
+    Fixture f;
+    const ArmTask task = scenarioTask(2, RV_ARM_DATA_DIR);
+    ArmLoop loop(f.ontology, f.rules, objectModels(task), task.goal, false);
+    EXPECT_THROW(loop.executionTimedOut(1.0), cv::Exception);  // nothing was commanded yet
+    const cv::secperc::RenderView view = cv::secperc::frontView(0);
+    const cv::secperc::RenderedFrame r =
+        cv::secperc::renderFrame(task.scene.primitives(), view, cv::secperc::DepthNoise(), 7);
+    loop.feed(frameOf(r, view.camera), view);
+    ASSERT_EQ(ArmLoop::EXECUTE, loop.state()) << loop.reason();
+    ASSERT_FALSE(loop.commands().commands.empty());
+    EXPECT_THROW(loop.executionTimedOut(-0.5), cv::Exception);
+    EXPECT_THROW(loop.executionTimedOut(std::numeric_limits<double>::infinity()), cv::Exception);
+    EXPECT_EQ(ArmLoop::EXECUTE, loop.state());
+    loop.executionTimedOut(1.5);
+    EXPECT_EQ(ArmLoop::FAILED, loop.state());
+    EXPECT_EQ("no execution result for 1.5 s after the commands of step 1 (pick_and_place red_apple table)",
+              loop.reason());
+    EXPECT_TRUE(loop.commands().commands.empty());
+    ASSERT_EQ(1u, loop.cycles().size());  // the commanded step is kept, its outcome unknown
+    EXPECT_EQ("stopped", loop.cycles()[0].status);
+    EXPECT_TRUE(loop.cycles()[0].results.empty());
+    EXPECT_FALSE(loop.cycles()[0].commands.empty());
+}
+
 TEST(Arm_Loop, a_step_without_primitives_takes_fresh_looks_before_it_counts_as_failed) {
     // secperc's 3 cm hidden depth makes the knife in its holder solid into the holder in most frames: then no
     // approach is free and the cut has no primitives (seeded: the same frames every run)

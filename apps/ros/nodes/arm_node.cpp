@@ -1,7 +1,8 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // arm_node: the arm's closed loop (rv::arm::ArmLoop, issue #14) as a ROS 1 node; a front end only.
 //   arm_node (_scenario:=1..4 | _scene:=world.yml) [_input:=cloud|images] [_world_frame:=table]
-//            [_symbolic:=false] [_frame_timeout:=2.0] [_ontology:=...] [_rules:=...] [_threads:=2]
+//            [_symbolic:=false] [_frame_timeout:=2.0] [_execution_timeout:=30.0] [_ontology:=...] [_rules:=...]
+//            [_threads:=2]
 // Subscribes goal (std_msgs/String "<action> <main> [<secondary>]"), the RGB-D stream (camera/depth_registered/
 // points, or camera/depth_registered/image + camera/rgb/image_raw + camera/rgb/camera_info synchronised by stamp)
 // with the camera pose from TF (world_frame <- the frame's frame_id), execution_results (std_msgs/String JSON);
@@ -45,6 +46,7 @@ public:
           worldFrame_(params_.string("world_frame", "table")),
           tfListener_(tf_) {
         loopParams_.frameTimeout = params_.real("frame_timeout", loopParams_.frameTimeout, 0.1, 3600);
+        executionTimeout_ = params_.real("execution_timeout", kDefaultExecutionTimeout, 0.1, 3600);
         cv::setNumThreads(params_.integer("threads", 2, 1, 64));
         const std::string input = params_.string("input", "cloud");
         if (input == "cloud") {
@@ -253,6 +255,7 @@ private:
             }
         }
         publishText(commands_, commandsToJson(batch));
+        commandsSent_ = ros::WallTime::now();
         ++batchesOut_;
         publishStatus("executing step " + std::to_string(step_) + ": " + batch.action);
     }
@@ -262,12 +265,20 @@ private:
         publishStatus("stopped: " + loop_->reason());
     }
 
-    // The disconnected sensor: no frame for ~frame_timeout while the loop runs is a defined stop.
+    // The defined stops while a goal is worked on: the disconnected sensor (no frame for ~frame_timeout while one
+    // is needed) and the robot that does not answer (no execution results for ~execution_timeout after a command
+    // batch; no frame is needed meanwhile, so the frame timeout does not run then).
     void onWatchdog(const ros::WallTimerEvent&) {
         if (!running()) return;
-        const ros::WallTime since = std::max(lastFrame_, waitingSince_);
-        if ((ros::WallTime::now() - since).toSec() < loopParams_.frameTimeout) return;
-        loop_->sensorLost(loopParams_.frameTimeout);
+        const ros::WallTime now = ros::WallTime::now();
+        if (loop_->state() == ArmLoop::EXECUTE) {
+            if ((now - commandsSent_).toSec() < executionTimeout_) return;
+            loop_->executionTimedOut(executionTimeout_);
+        } else {
+            if ((now - std::max(lastFrame_, waitingSince_)).toSec() < loopParams_.frameTimeout) return;
+            loop_->sensorLost(loopParams_.frameTimeout);
+        }
+        publishText(sec_, rv::arm::eventChainYaml(loop_->plans(), loop_->cycles()));
         stop();
     }
 
@@ -291,6 +302,8 @@ private:
     bool symbolic_;
     std::string worldFrame_;
     rv::arm::LoopParams loopParams_;
+    static constexpr double kDefaultExecutionTimeout = 30.0;  // s: a real arm's slowest step takes a few seconds
+    double executionTimeout_ = kDefaultExecutionTimeout;
     tf2_ros::Buffer tf_;
     tf2_ros::TransformListener tfListener_;
     std::unique_ptr<ArmLoop> loop_;
@@ -299,7 +312,7 @@ private:
     std::vector<ros::Subscriber> subs_;
     ros::Publisher status_, plan_, sem_, sec_, commands_, target_, cloud_, poses_, markers_;
     ros::WallTimer watchdog_;
-    ros::WallTime lastFrame_, waitingSince_;
+    ros::WallTime lastFrame_, waitingSince_, commandsSent_;
     ros::Time notBefore_;
     size_t publishedPlans_ = 0;
     int step_ = 0;

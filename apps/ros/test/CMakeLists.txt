@@ -115,7 +115,9 @@ if(TARGET omni_sim)
 endif()
 
 # The arm (apps/arm): the arm part of the bridge, the nodes' bad input, the launch file, and end to end:
-# arm_sim_node + arm_node perform scenario 2 through topics; a sensor disconnected after step 1 stops the node.
+# arm_sim_node + arm_node perform scenario 2 through topics; a sensor disconnected after step 1 stops the node; a
+# fault of a fault file fires in the simulator and the node replans to the goal; a robot that does not answer
+# stops the node after the execution timeout.
 if(TARGET rv_ros_arm_bridge)
   add_executable(test_rv_ros_arm_bridge test_main.cpp test_arm_bridge.cpp)
   target_link_libraries(test_rv_ros_arm_bridge PRIVATE rv_ros_arm_bridge opencv_ts robovision_common)
@@ -130,6 +132,10 @@ if(TARGET rv_ros_arm_bridge)
               -DEXPECTED=2 -DSTDERR_LINES=1 -P ${expect})
   rv_ros_test(ros_arm_sim_node_bad_scene "" ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:arm_sim_node>|_scene:=${CMAKE_CURRENT_BINARY_DIR}/none.yml"
               -DEXPECTED=2 -DSTDERR_LINES=1 -P ${expect})
+  rv_ros_test(ros_arm_node_bad_execution_timeout "" ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:arm_node>|_scenario:=2|_execution_timeout:=0"
+              -DEXPECTED=2 -DSTDERR_LINES=1 -P ${expect})
+  rv_ros_test(ros_arm_sim_node_bad_faults "" ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:arm_sim_node>|_scenario:=2|_faults:=${PROJECT_SOURCE_DIR}/data/apps/arm/scenario2.yml"
+              -DEXPECTED=2 -DSTDERR_LINES=1 -P ${expect})
   rv_ros_launch_test(arm arm.launch /arm/arm_node "ROS_NAMESPACE=\"/arm\" ${RV_ROS_PACKAGE_DIR}/bin/arm_node" scenario:=2)
 
   add_executable(test_rv_ros_arm test_arm_node.cpp)
@@ -137,6 +143,6 @@ if(TARGET rv_ros_arm_bridge)
   add_dependencies(test_rv_ros_arm arm_node arm_sim_node)
   rv_ros_test(ros_arm_node_e2e "" $<TARGET_FILE:test_rv_ros_arm>)
   set_tests_properties(ros_arm_node_e2e PROPERTIES
-      ENVIRONMENT "RV_ROS_ARM_NODE=$<TARGET_FILE:arm_node>;RV_ROS_ARM_SIM_NODE=$<TARGET_FILE:arm_sim_node>;RV_SEC_DATA=${PROJECT_SOURCE_DIR}/data/sec"
+      ENVIRONMENT "RV_ROS_ARM_NODE=$<TARGET_FILE:arm_node>;RV_ROS_ARM_SIM_NODE=$<TARGET_FILE:arm_sim_node>;RV_SEC_DATA=${PROJECT_SOURCE_DIR}/data/sec;RV_ARM_DATA=${PROJECT_SOURCE_DIR}/data/apps/arm"
       RESOURCE_LOCK ros_cpu)
 endif()

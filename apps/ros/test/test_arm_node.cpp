@@ -1,8 +1,9 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // End-to-end tests of arm_node + arm_sim_node under CTest with the ros_fixture.sh master: scenario 2 of thesis
 // 3.3.3 performed through topics (checked against the simulator's true scene and the thesis plan, planned here
-// by cv::sec on data/sec/scenario2_pick_and_place.yml, independently of the nodes), and the disconnected sensor.
-//   env: RV_ROS_ARM_NODE, RV_ROS_ARM_SIM_NODE (binaries), RV_SEC_DATA (data/sec)
+// by cv::sec on data/sec/scenario2_pick_and_place.yml, independently of the nodes), the disconnected sensor, a
+// dropped object (fault file) recovered by a replan, and the execution timeout.
+//   env: RV_ROS_ARM_NODE, RV_ROS_ARM_SIM_NODE (binaries), RV_SEC_DATA (data/sec), RV_ARM_DATA (data/apps/arm)
 #include "ros_test_support.hpp"
 
 #include "rv_ros/arm_messages.hpp"
@@ -49,10 +50,10 @@ struct ArmRun {
     std::vector<ros::Subscriber> subs;
     ros::Publisher goal;
     std::unique_ptr<ChildProcess> sim, arm;
-    std::string armLog;
+    std::string armLog, simLog;
 
     ArmRun(const std::string& ns, const std::vector<std::string>& simArgs, const std::vector<std::string>& armArgs)
-        : nh(ns), armLog(ns.substr(1) + "_arm_node.log") {
+        : nh(ns), armLog(ns.substr(1) + "_arm_node.log"), simLog(ns.substr(1) + "_arm_sim_node.log") {
         subs.push_back(nh.subscribe("status", 100, &StringRecorder::callback, &status));
         subs.push_back(nh.subscribe("plan", 100, &StringRecorder::callback, &plan));
         subs.push_back(nh.subscribe("true_scene", 100, &StringRecorder::callback, &truth));
@@ -67,7 +68,7 @@ struct ArmRun {
         s.insert(s.end(), simArgs.begin(), simArgs.end());
         std::vector<std::string> a = {requiredEnv("RV_ROS_ARM_NODE"), "__ns:=" + ns, "_scenario:=2"};
         a.insert(a.end(), armArgs.begin(), armArgs.end());
-        sim.reset(new ChildProcess(s, ns.substr(1) + "_arm_sim_node.log"));
+        sim.reset(new ChildProcess(s, simLog));
         arm.reset(new ChildProcess(a, armLog));
     }
 
@@ -113,6 +114,26 @@ std::vector<std::string> initialPlanSteps(const std::string& json) {
     return out;
 }
 
+/** Every relation of the thesis' final scene holds, by name, in the simulator's true scene @p trueSceneYaml. */
+void expectThesisEnd(const ThesisPlan& thesis, const std::string& trueSceneYaml) {
+    const cv::sec::Scene truth = cv::sec::parseScene(trueSceneYaml, "true_scene");
+    for (int i = 0; i < thesis.end.size(); ++i)
+        for (int j = i + 1; j < thesis.end.size(); ++j) {
+            const int ti = truth.require(thesis.end.name(i), "true scene"),
+                      tj = truth.require(thesis.end.name(j), "true scene");
+            EXPECT_EQ(thesis.end.sem.at(i, j), truth.sem.at(ti, tj))
+                << thesis.end.name(i) << " - " << thesis.end.name(j);
+        }
+}
+
+/** The "after_step" of every plan in arm_node's plan JSON (0: the initial plan). */
+std::vector<int> planAfterSteps(const std::string& json) {
+    cv::FileStorage fs(json, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_JSON);
+    std::vector<int> out;
+    for (const cv::FileNode& p : fs["plans"]) out.push_back((int)p["after_step"]);
+    return out;
+}
+
 TEST(Ros_ArmNode, scenario2_is_performed_end_to_end_through_topics) {
     ros::AsyncSpinner spinner(2);
     spinner.start();
@@ -140,16 +161,9 @@ TEST(Ros_ArmNode, scenario2_is_performed_end_to_end_through_topics) {
         EXPECT_EQ(4u, b.commands.size());  // grasp, lift, move, place
     }
 
-    // the goal holds in the simulator's true scene: every relation of the thesis' final scene, by name
+    // the goal holds in the simulator's true scene
     ASSERT_GE(run.truth.size(), 4u);  // the start and after each of the three steps
-    const cv::sec::Scene truth = cv::sec::parseScene(lastText(run.truth), "true_scene");
-    for (int i = 0; i < thesis.end.size(); ++i)
-        for (int j = i + 1; j < thesis.end.size(); ++j) {
-            const int ti = truth.require(thesis.end.name(i), "true scene"),
-                      tj = truth.require(thesis.end.name(j), "true scene");
-            EXPECT_EQ(thesis.end.sem.at(i, j), truth.sem.at(ti, tj))
-                << thesis.end.name(i) << " - " << thesis.end.name(j);
-        }
+    expectThesisEnd(thesis, lastText(run.truth));
 
     // the other outputs: labelled cloud, object poses, markers, the SEC
     ASSERT_GE(run.labelled.size(), 1u);
@@ -185,6 +199,50 @@ TEST(Ros_ArmNode, a_disconnected_sensor_stops_the_node_with_a_reason_and_no_more
     EXPECT_EQ(0, run.arm->terminate());
     EXPECT_EQ(0, run.sim->terminate());
     EXPECT_PRED_FORMAT2(testing::IsSubstring, "dropped a bad depth message", readText(run.armLog));
+}
+
+TEST(Ros_ArmSimNode, a_dropped_object_of_the_fault_file_is_picked_up_again_after_a_replan) {
+    ros::AsyncSpinner spinner(2);
+    spinner.start();
+    const std::string goal = "pick_and_place cutting_board plate";
+    // the same fault file as `arm --simulate --faults`: the object carried in step 2 falls half way
+    ArmRun run("/arm_drop", {"_rate:=5", "_faults:=" + requiredEnv("RV_ARM_DATA") + "/faults_drop.yml"}, {});
+    const double seconds = run.perform(goal, 120);
+    std::cout << "scenario 2 with a drop in step 2: " << seconds << " s from the goal to '" << lastText(run.status)
+              << "'" << std::endl;
+    ASSERT_EQ("done", lastText(run.status)) << readText(run.armLog);
+    const std::vector<int> plans = planAfterSteps(lastText(run.plan));
+    ASSERT_GE(plans.size(), 2u) << lastText(run.plan);  // the initial plan and the replan after the drop
+    EXPECT_EQ(0, plans[0]);
+    EXPECT_EQ(2, plans[1]);
+    // step 2's batch was cut short by the drop; at least one more batch carried the object again
+    const auto batches = run.commands.entries();
+    ASSERT_GE(batches.size(), 4u);
+    EXPECT_EQ(rv::ros_bridge::commandsFromJson(batches[1].msg.data).action,
+              rv::ros_bridge::commandsFromJson(batches[2].msg.data).action);
+    expectThesisEnd(ThesisPlan(goal), lastText(run.truth));
+    EXPECT_EQ(0, run.arm->terminate());
+    EXPECT_EQ(0, run.sim->terminate());
+    EXPECT_PRED_FORMAT2(testing::IsSubstring, "fault drop", readText(run.simLog));  // flushed at exit
+}
+
+TEST(Ros_ArmNode, a_robot_that_does_not_answer_stops_the_node_after_the_execution_timeout) {
+    ros::AsyncSpinner spinner(2);
+    spinner.start();
+    // the simulator listens elsewhere: the commands reach no robot, no execution result comes (frames still do)
+    ArmRun run("/arm_mute", {"_rate:=5", "commands:=commands_to_nobody"}, {"_execution_timeout:=1.0"});
+    const double seconds = run.perform("pick_and_place cutting_board plate", 60);
+    const std::string stopped =
+        "stopped: no execution result for 1.0 s after the commands of step 1 (pick_and_place red_apple table)";
+    std::cout << "no execution result: '" << lastText(run.status) << "' after " << seconds << " s" << std::endl;
+    EXPECT_EQ(stopped, lastText(run.status)) << readText(run.armLog);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // nothing more comes after the stop
+    EXPECT_EQ(1u, run.commands.size());
+    EXPECT_EQ(stopped, lastText(run.status));
+    cv::FileStorage sec(lastText(run.sec), cv::FileStorage::READ | cv::FileStorage::MEMORY);
+    EXPECT_EQ(1u, sec["keyframes"].size());  // the start only: step 1 was never observed
+    EXPECT_EQ(0, run.arm->terminate());
+    EXPECT_EQ(0, run.sim->terminate());
 }
 
 }  // namespace

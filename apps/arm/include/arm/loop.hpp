@@ -97,6 +97,11 @@ public:
     EXECUTE): the defined stop of a disconnected sensor, FAILED with reason "no RGB-D frame for <seconds> s"
     and no further commands. CV_Error(StsBadArg) for a negative or non-finite @p seconds. */
     void sensorLost(double seconds);
+    /** @brief The robot reported no result for @p seconds after the commands of the current step were sent (state
+    EXECUTE): a defined stop like sensorLost, FAILED with reason "no execution result for <seconds> s after the
+    commands of step <k> (<action>)"; the step is kept in cycles() with status "stopped". CV_Error(StsBadArg) for
+    a negative or non-finite @p seconds. */
+    void executionTimedOut(double seconds);
 
     /** @brief Notes a fault that fired during the current step (kept in its CycleRecord). */
     void noteFault(const std::string& what);
@@ -134,6 +139,7 @@ private:
     void observe();
     void prepareStep();
     void fail(const std::string& why);
+    void stopUnobserved(const char* caller, double seconds, bool keepStep, const std::string& why);
     void dropUnseenNewObjects();
 
     const cv::sec::Ontology& ontology_;

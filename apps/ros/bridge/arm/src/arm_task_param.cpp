@@ -24,5 +24,15 @@ rv::arm::ArmTask readArmTaskParam(const NodeParams& params) {
     return task;
 }
 
+rv::arm::FaultPlan readFaultPlanParam(const NodeParams& params, const rv::arm::ArmTask& task) {
+    const std::string file = params.string("faults", "");
+    if (file.empty()) return rv::arm::FaultPlan();
+    try {
+        return rv::arm::FaultPlan::load(rv::cli::requireFile("~faults", file).string(), task);
+    } catch (const cv::Exception& e) {
+        throw rv::cli::BadInput{"parameter ~faults: " + rv::cli::oneLine(e)};
+    }
+}
+
 }  // namespace ros_bridge
 }  // namespace rv
