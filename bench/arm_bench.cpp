@@ -1,9 +1,11 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // arm_bench: the goal table of issue #14 for the arm app (apps/arm/README.md).
-//   arm_bench [--runs N] [--seed S] [--scenarios 1,2,3,4] [--failures]
+//   arm_bench [--runs N] [--seed S] [--scenarios 1,2,3,4] [--failures] [--faults-only] [--events]
 // Per scenario and run r = S .. S+N-1: random placement r, front view r mod 10, noise seed r; three variants:
 // no fault with the geometric reasoning, one random fault (drop / displace / slip / noise) with it, no fault
 // without it (naive approach from the robot's side). Prints Markdown tables with the command and the machine.
+// --faults-only runs the fault variant alone (for tuning; the other columns stay empty), --events prints the
+// event log of every run that did not reach the goal to stderr.
 #include "arm/report.hpp"
 #include "arm/simulation.hpp"
 #include "bench_machine.hpp"
@@ -73,11 +75,15 @@ std::string failureLine(int scenario, uint64 seed, const char* variant, const Si
 }
 
 int run(int argc, char** argv) {
+    std::vector<std::string> failures;
+    std::vector<std::string> rows, timeRows;
     const rv::cli::Args a(argc, argv,
                           {{"--runs", true, "runs per scenario (default 40)"},
                            {"--seed", true, "first seed (default 100; the loop was tuned on seeds 0-9)"},
                            {"--scenarios", true, "comma-separated list (default 1,2,3,4)"},
-                           {"--failures", false, "also list every failed run with its reason"}});
+                           {"--failures", false, "also list every failed run with its reason"},
+                           {"--faults-only", false, "run only the one-fault variant (tuning)"},
+                           {"--events", false, "print the event log of every failed run to stderr"}});
     if (a.helpRequested()) {
         std::cout << a.helpText("arm_bench");
         return 0;
@@ -85,11 +91,16 @@ int run(int argc, char** argv) {
     const int runs = (int)a.integer("--runs", 40, 1, 10000);
     const uint64 first = (uint64)a.integer("--seed", 100, 0, 1000000000L);
     const std::vector<long> scenarios = a.integerList("--scenarios", {1, 2, 3, 4}, 1, 4);
+    const bool faultsOnly = a.flag("--faults-only"), events = a.flag("--events");
+    auto failed = [&](const std::string& line, const SimulationResult& r) {
+        failures.push_back(line);
+        if (!events) return;
+        std::cerr << line << "\n";
+        for (const std::string& e : r.events) std::cerr << "    " << e << "\n";
+    };
     const cv::sec::Ontology ontology = cv::sec::Ontology::load(std::string(RV_SEC_DATA_DIR) + "/ontology.yml");
     const cv::sec::SymbolicRules rules = cv::sec::SymbolicRules::load(std::string(RV_SEC_DATA_DIR) + "/rules.yml");
 
-    std::vector<std::string> failures;
-    std::vector<std::string> rows, timeRows;
     for (long n : scenarios) {
         const ArmTask base = scenarioTask((int)n, RV_ARM_DATA_DIR);
         Tally clean, faulty, naive;
@@ -114,9 +125,12 @@ int run(int argc, char** argv) {
                        cv::sec::formatPlan(r.plans[0].scene, ontology, r.plans[0].plan) == thesisSteps;
             };
 
-            const SimulationResult c = runOnce(task, ontology, rules, params, FaultPlan(), sim);
-            clean.add(c, asThesis(c));
-            if (!c.goalReached) failures.push_back(failureLine((int)n, seed, "no fault", c));
+            SimulationResult c, w;
+            if (!faultsOnly) {
+                c = runOnce(task, ontology, rules, params, FaultPlan(), sim);
+                clean.add(c, asThesis(c));
+                if (!c.goalReached) failed(failureLine((int)n, seed, "no fault", c), c);
+            }
 
             const FaultPlan fault = FaultPlan::random(seed, (int)thesis.plans[0].steps.size());
             const SimulationResult f = runOnce(task, ontology, rules, params, fault, sim);
@@ -129,12 +143,14 @@ int run(int argc, char** argv) {
                 ++k.second;
             }
             if (f.faultsFired > 0 && !f.goalReached)
-                failures.push_back(failureLine((int)n, seed, ("fault " + describeFault(fault.faults[0])).c_str(), f));
+                failed(failureLine((int)n, seed, ("fault " + describeFault(fault.faults[0])).c_str(), f), f);
 
-            params.executor.reasoning = false;
-            const SimulationResult w = runOnce(task, ontology, rules, params, FaultPlan(), sim);
-            naive.add(w, asThesis(w));
-            if (!w.goalReached) failures.push_back(failureLine((int)n, seed, "no reasoning", w));
+            if (!faultsOnly) {
+                params.executor.reasoning = false;
+                w = runOnce(task, ontology, rules, params, FaultPlan(), sim);
+                naive.add(w, asThesis(w));
+                if (!w.goalReached) failed(failureLine((int)n, seed, "no reasoning", w), w);
+            }
             std::fprintf(stderr, "scenario %ld seed %llu: %d %d %d\n", n, (unsigned long long)seed, c.goalReached,
                          f.goalReached, w.goalReached);
         }

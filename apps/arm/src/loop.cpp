@@ -48,6 +48,15 @@ std::string unseenGoalObjects(const cv::sec::Scene& scene, const std::vector<cv:
     return out;
 }
 
+/** Does @p seen show an object that @p predicted makes appear and @p before does not have (a cut's piece, a poured
+load)? Such an object exists only if the step happened, whatever else changed afterwards. */
+bool createdObjectSeen(const cv::sec::Scene& before, const cv::sec::Scene& predicted, const cv::sec::Scene& seen) {
+    if (seen.size() != predicted.size()) return false;
+    for (int i = 1; i < predicted.size(); ++i)
+        if ((i >= before.size() || before.isAbsent(i)) && !predicted.isAbsent(i) && !seen.isAbsent(i)) return true;
+    return false;
+}
+
 }  // namespace
 
 std::vector<ObjectModel> objectModels(const ArmTask& task) {
@@ -325,7 +334,19 @@ void ArmLoop::observe() {
     pendingPerceptionMs_ = 0;
     const std::string diff = differences(compared, seen_.scene.sem);
     const int64 t = cv::getTickCount();
-    const cv::sec::ExecutionMonitor::Status status = monitor_->observe(seen_.scene.sem);
+    // a step whose created object is seen happened: its goal action is done even if something was moved
+    // afterwards (someone took the cut cucumber off the board); the remaining goals are planned from what is seen
+    const bool happened =
+        unexpected && !lastExecutionFailed_ && createdObjectSeen(monitor_->scene(), predicted, seen_.scene);
+    cv::sec::ExecutionMonitor::Status status = monitor_->observe(happened ? predicted.sem : seen_.scene.sem);
+    if (happened) {
+        cv::sec::Scene observed = predicted;
+        observed.sem = seen_.scene.sem;
+        const bool planned = monitor_->start(observed);
+        status = !planned                         ? cv::sec::ExecutionMonitor::FAILED
+                 : monitor_->plan().steps.empty() ? cv::sec::ExecutionMonitor::DONE
+                                                  : cv::sec::ExecutionMonitor::REPLANNED;
+    }
     current_.monitorMs = msSince(t);
     const int done = (int)cycles_.size() + 1;
     switch (status) {
@@ -342,12 +363,14 @@ void ArmLoop::observe() {
             current_.status = "failed";
             break;
     }
+    current_.changedAfterwards = happened;
     cycles_.push_back(current_);
-    if (status == cv::sec::ExecutionMonitor::STEP_OK) failures_ = 0;
+    if (status == cv::sec::ExecutionMonitor::STEP_OK || happened) failures_ = 0;
     if (status == cv::sec::ExecutionMonitor::REPLANNED || status == cv::sec::ExecutionMonitor::FAILED) {
-        ++failures_;
+        failures_ += !happened;
         const std::string why = (lastExecutionFailed_ ? "step failed: " + lastFailure_ + "; " : std::string()) +
-                                "observed " + (diff.empty() ? "no change" : diff);
+                                (happened ? "it happened (its new object is seen), then " : "") + "observed " +
+                                (diff.empty() ? "no change" : diff);
         plans_.push_back({done, monitor_->scene(), monitor_->plan(), why});
         lastCause_ = current_.action + ": " + why;
     }

@@ -97,6 +97,7 @@ std::string stepsJson(const SimulationResult& run) {
         writeStrings(j, "commands", c.commands);
         writeStrings(j, "results", c.results);
         j.key("no_commands").value(c.noCommands).key("collision").value(c.collision).key("status").value(c.status);
+        j.key("changed_afterwards").value(c.changedAfterwards);
         j.key("looks").value(c.looks);
         writeStrings(j, "objects", c.names);
         writeStrings(j, "predicted_sem", c.predicted);

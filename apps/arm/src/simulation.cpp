@@ -72,7 +72,8 @@ private:
             std::string line =
                 "frame " + std::to_string(result_.frames) + ": perceived " + std::to_string(p.milliseconds) + " ms";
             if (!loop_.cycles().empty() && !starting)
-                line += ", step " + std::to_string(loop_.cycles().back().step) + " " + loop_.cycles().back().status;
+                line += ", step " + std::to_string(loop_.cycles().back().step) + " " + loop_.cycles().back().status +
+                        (loop_.cycles().back().changedAfterwards ? " (it happened, then something changed)" : "");
             event(line);
             if (!loop_.plans().empty() && (starting || loop_.plans().back().afterStep == (int)loop_.cycles().size()))
                 event("plan (" + loop_.plans().back().why +

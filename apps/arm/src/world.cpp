@@ -491,9 +491,60 @@ bool ArmWorld::clearOfOthers(int object, int below) const {
     return true;
 }
 
-void ArmWorld::settleFree(int object, const cv::Vec2d& xy) {
+std::vector<int> ArmWorld::carriedBy(int object) const {
+    // what rests on a carrier (its top under the object's bottom) or hangs on it (touching it, resting on nothing)
+    std::vector<int> carried, carriers{object};
+    while (!carriers.empty()) {
+        const int carrier = carriers.back();
+        carriers.pop_back();
+        for (int i = 1; i < (int)scene_.objects.size(); ++i) {
+            const SceneObject& o = scene_.objects[i];
+            if (i == object || o.hand || o.support || !o.solid.visible ||
+                std::find(carried.begin(), carried.end(), i) != carried.end())
+                continue;
+            const std::vector<int> below = supportsOf(i);
+            const bool rests = std::find(below.begin(), below.end(), carrier) != below.end();
+            const bool hangs = below.empty() && cv::secperc::primitiveDistance(o.solid, scene_.objects[carrier].solid,
+                                                                               params_.sweepSamples) < params_.contact;
+            if (rests || hangs) {
+                carried.push_back(i);
+                carriers.push_back(i);
+            }
+        }
+    }
+    return carried;
+}
+
+bool ArmWorld::carriedFits(int object, const std::vector<int>& carried, const std::vector<cv::Vec3d>& offsets) {
+    // the carried objects at their places on @p object, clear of everything outside the group
+    for (size_t k = 0; k < carried.size(); ++k) {
+        scene_.objects[carried[k]].solid.centre = scene_.objects[object].solid.centre + offsets[k];
+        scene_.objects[carried[k]].solid.visible = true;
+    }
+    for (int c : carried)
+        for (int i = 1; i < (int)scene_.objects.size(); ++i) {
+            const SceneObject& o = scene_.objects[i];
+            if (i == object || o.hand || o.support || !o.solid.visible ||
+                std::find(carried.begin(), carried.end(), i) != carried.end())
+                continue;
+            if (cv::secperc::primitiveDistance(scene_.objects[c].solid, o.solid, params_.sweepSamples) <
+                params_.settleGap) {
+                for (int h : carried) scene_.objects[h].solid.visible = false;
+                return false;
+            }
+        }
+    return true;
+}
+
+void ArmWorld::settleFree(int object, const cv::Vec2d& xy, const std::vector<int>& carried) {
     // a falling or shoved object that would end inside or right beside another one rolls on: the nearest resting
-    // place on rings of 1 cm around xy that keeps settleGap from every object but the one below
+    // place on rings of 1 cm around xy that keeps settleGap from every object but the one below; what it carries
+    // keeps its offset and is hidden while the object itself is checked
+    std::vector<cv::Vec3d> offsets;
+    for (int c : carried) {
+        offsets.push_back(scene_.objects[c].solid.centre - scene_.objects[object].solid.centre);
+        scene_.objects[c].solid.visible = false;
+    }
     for (int ring = 0; ring <= 20; ++ring) {
         const int count = ring == 0 ? 1 : 8 * ring;
         for (int k = 0; k < count; ++k) {
@@ -503,10 +554,12 @@ void ArmWorld::settleFree(int object, const cv::Vec2d& xy) {
             restHeight(object, c, &below);
             if (below < 0) continue;
             settle(object, c);
-            if (!penetratesAny(object) && clearOfOthers(object, below)) return;
+            if (!penetratesAny(object) && clearOfOthers(object, below) && carriedFits(object, carried, offsets)) return;
         }
     }
     settle(object, xy);
+    carriedFits(object, carried, offsets);
+    for (int c : carried) scene_.objects[c].solid.visible = true;
 }
 
 void ArmWorld::dropHeld() {
@@ -522,7 +575,7 @@ void ArmWorld::displace(int object, const cv::Vec2d& xy) {
     CV_CheckGE(object, 1, "ArmWorld::displace: object");
     CV_CheckLT(object, hand_, "ArmWorld::displace: object");
     if (held_ == object) dropHeld();
-    settleFree(object, xy);
+    settleFree(object, xy, carriedBy(object));
 }
 
 void ArmWorld::remove(int object) {

@@ -134,6 +134,33 @@ TEST(Arm_World, a_dropped_object_falls_onto_what_is_below) {
     EXPECT_EQ(cv::sec::REL_TOUCHING, relation(w, "ball", "table"));
 }
 
+TEST(Arm_World, a_displaced_object_takes_what_rests_or_hangs_on_it_along) {
+    // a board with an apple on it (and a ball beside it on the table), a holder with a knife hanging on its side
+    ArmWorld w = worldOf(
+        "  - { name: apple, shape: sphere, size: [0.03, 0, 0], x: 0.0, y: 0.0, on: board, colour: [40, 40, 200] }\n"
+        "  - { name: board, shape: box, size: [0.08, 0.06, 0.02], x: 0.0, y: 0.0, colour: [40, 100, 160] }\n"
+        "  - { name: ball, shape: sphere, size: [0.03, 0, 0], x: 0.11, y: 0.0, colour: [200, 40, 40] }\n"
+        "  - { name: holder, shape: box, size: [0.03, 0.03, 0.05], x: 0.22, y: 0.12, colour: [120, 60, 40] }\n"
+        "  - { name: knife, shape: box, size: [0.012, 0.004, 0.06], x: 0.22, y: 0.086, bottom: 0.05, "
+        "colour: [40, 200, 230] }\n");
+    const cv::Vec3d apple = solid(w, "apple").centre, ball = solid(w, "ball").centre;
+    w.displace(w.require("board"), cv::Vec2d(-0.2, -0.1));
+    // the board rests on the table at the new place, the apple on it at the same place on the board
+    EXPECT_NEAR(-0.2, solid(w, "board").centre[0], 1e-9);
+    EXPECT_NEAR(-0.1, solid(w, "board").centre[1], 1e-9);
+    EXPECT_NEAR(0.0, solid(w, "board").zRange()[0], 1e-9);
+    EXPECT_LT(cv::norm(solid(w, "apple").centre - (apple + cv::Vec3d(-0.2, -0.1, 0))), 1e-9);
+    EXPECT_EQ(cv::sec::REL_TOUCHING, relation(w, "apple", "board"));
+    EXPECT_LT(cv::norm(solid(w, "ball").centre - ball), 1e-12);  // beside it, on the table: stays
+    EXPECT_EQ(cv::sec::REL_NOT_TOUCHING, relation(w, "ball", "board"));
+
+    const cv::Vec3d knife = solid(w, "knife").centre;
+    w.displace(w.require("holder"), cv::Vec2d(0.3, -0.2));
+    EXPECT_LT(cv::norm(solid(w, "knife").centre - (knife + cv::Vec3d(0.08, -0.32, 0))), 1e-9);
+    EXPECT_EQ(cv::sec::REL_TOUCHING, relation(w, "knife", "holder"));
+    EXPECT_EQ(cv::sec::REL_NOT_TOUCHING, relation(w, "knife", "table"));
+}
+
 TEST(Arm_World, cutting_creates_a_touching_piece_on_the_same_support) {
     ArmWorld w = worldOf(
         "  - { name: cucumber, shape: box, size: [0.06, 0.02, 0.02], on: board, colour: [60, 140, 30], "

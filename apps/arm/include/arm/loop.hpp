@@ -45,6 +45,8 @@ struct CycleRecord {
     std::vector<std::string> perceived;  //!< SEM rows perceived after the step (the last look)
     std::vector<std::string> names;      //!< object names of those rows
     std::string status;                  //!< "as_predicted", "replanned", "failed", "done", "stopped" (no frame came)
+    bool changedAfterwards = false;      //!< the step happened (the object it creates is seen) but other relations
+                                         //!< differ from the prediction: accepted, the rest planned from them
     int looks = 0;                       //!< frames taken to observe the step
     double perceptionMs = 0;             //!< perception of those frames
     double monitorMs = 0;                //!< monitor compare + replanning

@@ -99,7 +99,9 @@ public:
     /** @brief The held object falls: it drops straight down onto what is below it (rolling on to the nearest place
     settleGap from the other objects) and the gripper is empty. */
     void dropHeld();
-    /** @brief Someone else moves object @p object to (x, y) on the table (it rests on what is below there). */
+    /** @brief Someone else moves object @p object to (x, y) on the table (it rests on what is below there, rolling
+    on like a dropped object if that spot is taken); what it carries (objects resting on it, or hanging on it like
+    the knife in its holder, transitively) moves along and keeps its place on it. */
     void displace(int object, const cv::Vec2d& xy);
     /** @brief The next grasp slips: the gripper closes but the object stays where it was. */
     void slipNextGrasp() { slipNext_ = true; }
@@ -119,7 +121,9 @@ private:
     double restHeight(int object, const cv::Vec2d& xy, int* below) const;
     cv::Vec2d freeSpotOnTop(int support, int object) const;
     void settle(int object, const cv::Vec2d& xy);
-    void settleFree(int object, const cv::Vec2d& xy);
+    void settleFree(int object, const cv::Vec2d& xy, const std::vector<int>& carried = std::vector<int>());
+    bool carriedFits(int object, const std::vector<int>& carried, const std::vector<cv::Vec3d>& offsets);
+    std::vector<int> carriedBy(int object) const;
     bool penetratesAny(int object) const;
     bool clearOfOthers(int object, int below) const;
     std::vector<int> supportsOf(int object) const;
