@@ -25,7 +25,8 @@ namespace {
 
 struct Tally {
     int runs = 0, reached = 0, thesisPlan = 0, collisionRuns = 0, collisions = 0;
-    std::vector<double> cycleMs, frameCycleMs, perceptionMs, monitorMs, reasoningMs;
+    std::vector<double> cycleMs, frameCycleMs, frameCpuMs, perceptionMs, monitorMs, reasoningMs;
+    std::vector<cv::secperc::StepTiming> framePerception;
     std::map<std::string, std::pair<int, int>> byFault;  // kind -> (reached, runs)
     std::vector<std::string> failures;
 
@@ -37,6 +38,8 @@ struct Tally {
         collisionRuns += r.collisions > 0;
         for (double t : cycleTimes(r)) cycleMs.push_back(t);
         frameCycleMs.insert(frameCycleMs.end(), r.frameCycleMs.begin(), r.frameCycleMs.end());
+        frameCpuMs.insert(frameCpuMs.end(), r.frameCpuMs.begin(), r.frameCpuMs.end());
+        framePerception.insert(framePerception.end(), r.framePerception.begin(), r.framePerception.end());
         for (const CycleRecord& c : r.cycles) {
             perceptionMs.push_back(c.perceptionMs);
             monitorMs.push_back(c.monitorMs);
@@ -52,6 +55,15 @@ double median(std::vector<double> v) {
 }
 
 double maximum(const std::vector<double>& v) { return v.empty() ? 0 : *std::max_element(v.begin(), v.end()); }
+
+/** "wall / CPU ms: plane, segmentation, tracking, relations" of the frame cycle @p i of @p t. */
+std::string frameBreakdown(const Tally& t, size_t i) {
+    const cv::secperc::StepTiming& p = t.framePerception[i];
+    return cv::format("%.1f / %.1f (%.1f, %.1f, %.1f, %.1f)", t.frameCycleMs[i], t.frameCpuMs[i], p.plane,
+                      p.segmentation, p.tracking, p.relations);
+}
+
+size_t argmax(const std::vector<double>& v) { return std::max_element(v.begin(), v.end()) - v.begin(); }
 
 std::string percent(int a, int b) { return b == 0 ? "-" : cv::format("%.1f %% (%d/%d)", 100.0 * a / b, a, b); }
 
@@ -76,7 +88,7 @@ std::string failureLine(int scenario, uint64 seed, const char* variant, const Si
 
 int run(int argc, char** argv) {
     std::vector<std::string> failures;
-    std::vector<std::string> rows, timeRows;
+    std::vector<std::string> rows, timeRows, worstRows;
     const rv::cli::Args a(argc, argv,
                           {{"--runs", true, "runs per scenario (default 40)"},
                            {"--seed", true, "first seed (default 100; the loop was tuned on seeds 0-9)"},
@@ -172,6 +184,11 @@ int run(int argc, char** argv) {
                        median(clean.frameCycleMs), maximum(clean.frameCycleMs), median(clean.perceptionMs),
                        maximum(clean.perceptionMs), median(clean.monitorMs), median(clean.reasoningMs),
                        maximum(clean.reasoningMs)));
+        if (!clean.frameCycleMs.empty())
+            worstRows.push_back(cv::format("| %ld | %.1f | %.1f | %.1f | %s | %s |", n, median(clean.frameCpuMs),
+                                           maximum(clean.frameCpuMs), median(clean.frameCycleMs),
+                                           frameBreakdown(clean, argmax(clean.frameCycleMs)).c_str(),
+                                           frameBreakdown(clean, argmax(clean.frameCpuMs)).c_str()));
     }
     std::cout << "Machine: nproc " << std::thread::hardware_concurrency() << ", CPU " << cpuModel() << ", OpenCV "
               << CV_VERSION << ", cv::getNumThreads() " << cv::getNumThreads() << "\n";
@@ -192,6 +209,12 @@ int run(int argc, char** argv) {
            "cycle max | perception median | perception max | monitor median | reasoning median | reasoning max "
            "|\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const std::string& r : timeRows) std::cout << r << "\n";
+    std::cout << "\nFrame cycles, wall and process CPU time (all threads; it does not grow with the load of other "
+                 "processes), ms; the slowest frame by wall and by CPU time with its perception steps (wall ms: "
+                 "support plane, supervoxels + LCCP, segment statistics + tracking, relations):\n\n"
+                 "| scenario | CPU median | CPU max | wall median | slowest by wall: wall / CPU (plane, segmentation, "
+                 "tracking, relations) | slowest by CPU: the same |\n|---|---|---|---|---|---|\n";
+    for (const std::string& r : worstRows) std::cout << r << "\n";
     if (a.flag("--failures") && !failures.empty()) {
         std::cout << "\n| scenario | seed | variant | why the goal was not reached |\n|---|---|---|---|\n";
         for (const std::string& f : failures) std::cout << f << "\n";

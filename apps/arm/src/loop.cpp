@@ -3,6 +3,7 @@
 #include "arm/loop.hpp"
 
 #include <cmath>
+#include <ctime>
 
 #include <opencv2/sec/planner.hpp>
 
@@ -12,6 +13,8 @@ namespace arm {
 namespace {
 
 double msSince(int64 start) { return (cv::getTickCount() - start) * 1000.0 / cv::getTickFrequency(); }
+
+double cpuMs() { return 1000.0 * (double)std::clock() / CLOCKS_PER_SEC; }
 
 bool isPieceOfAnother(const std::string& name, const std::vector<ObjectModel>& models) {
     const std::string suffix = "_piece";
@@ -150,9 +153,13 @@ void ArmLoop::executionTimedOut(double seconds) {
 
 void ArmLoop::feed(const cv::secperc::RgbdFrame& frame, const cv::secperc::RenderView& view) {
     const int64 t = cv::getTickCount();
-    executorMsInFeed_ = 0;
+    const double cpu = cpuMs();
+    executorMsInFeed_ = executorCpuMsInFeed_ = 0;
+    lastTiming_ = cv::secperc::StepTiming();
     feedFrame(frame, view);
     frameCycleMs_.push_back(msSince(t) - executorMsInFeed_);
+    frameCpuMs_.push_back(cpuMs() - cpu - executorCpuMsInFeed_);
+    framePerception_.push_back(lastTiming_);
 }
 
 void ArmLoop::feedFrame(const cv::secperc::RgbdFrame& frame, const cv::secperc::RenderView& view) {
@@ -185,6 +192,7 @@ void ArmLoop::feedFrame(const cv::secperc::RgbdFrame& frame, const cv::secperc::
                 for (int j = 0; j < expected.size(); ++j)
                     if (j != i) expected.sem.set(i, j, cv::sec::REL_ABSENT);
         seen_ = perceiver_.perceive(frame, view, names, started_ ? &expected : nullptr);
+        lastTiming_ = seen_.timing;
         if (started_) dropUnseenNewObjects();
         lookFailed_ = false;
     } catch (const cv::Exception& e) {
@@ -209,6 +217,7 @@ void ArmLoop::lookBeforeStep(const cv::secperc::RgbdFrame& frame, const cv::secp
     const int64 t = cv::getTickCount();
     try {
         seen_ = perceiver_.perceive(frame, view, names, &now);
+        lastTiming_ = seen_.timing;
     } catch (const cv::Exception& e) {  // an unusable frame: the primitives are planned from the previous one
         lastLookError_ = e.err;
     }
@@ -265,9 +274,11 @@ void ArmLoop::prepareStep() {
     const cv::sec::PlanStep& step = monitor_->nextStep();
     current_.action = cv::sec::formatStep(step, monitor_->scene(), ontology_);
     const int64 t = cv::getTickCount();
+    const double cpu = cpuMs();
     commands_ = planPrimitives(step, monitor_->scene(), ontology_, seen_, viewpoint_, params_.executor, learned_);
     current_.executorMs = msSince(t);
     executorMsInFeed_ += current_.executorMs;
+    executorCpuMsInFeed_ += cpuMs() - cpu;
     current_.reasoningMs = commands_.reasoningMs;
     current_.approachHalfAngleDeg = commands_.freeHalfAngleDeg;
     for (const PrimitiveCommand& c : commands_.commands) current_.commands.push_back(formatCommand(c));

@@ -109,6 +109,7 @@ Perception ScenePerceiver::perceive(const cv::secperc::RgbdFrame& frame, const c
     const cv::secperc::FrameResult fr = pipeline.process(frame);
     Perception out;
     out.raw = fr.sem;
+    out.timing = fr.timing;
     const int count = fr.sem.size();
     std::vector<int> pixels;
     const std::vector<cv::Vec3d> colours = meanColours(fr.objects, frame.colour, count, pixels);

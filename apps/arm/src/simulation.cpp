@@ -38,6 +38,8 @@ public:
         result_.plans = loop_.plans();
         result_.startMs = loop_.startMs();
         result_.frameCycleMs = loop_.frameCycleMs();
+        result_.frameCpuMs = loop_.frameCpuMs();
+        result_.framePerception = loop_.framePerception();
         result_.truth = world_.trueSecScene();
         if (!loop_.plans().empty() && loop_.state() == ArmLoop::DONE) {
             result_.believed = loop_.believed();

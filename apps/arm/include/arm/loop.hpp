@@ -129,6 +129,11 @@ public:
     step (executor and geometric reasoning, CycleRecord::executorMs): the perception of that frame plus the first
     plan, or the monitor's comparison and replanning (ms). */
     const std::vector<double>& frameCycleMs() const { return frameCycleMs_; }
+    /** @brief Per fed frame, the process CPU time of the same work (all threads, ms): unlike the wall time it does
+    not grow when other processes share the cores. */
+    const std::vector<double>& frameCpuMs() const { return frameCpuMs_; }
+    /** @brief Per fed frame, the perception pipeline's step times of that frame (zeros if it was unusable). */
+    const std::vector<cv::secperc::StepTiming>& framePerception() const { return framePerception_; }
     /** @brief Milliseconds of the initial perception + planning. */
     double startMs() const { return startMs_; }
     /** @brief The ontology. */
@@ -166,7 +171,10 @@ private:
     double pendingPerceptionMs_ = 0;
     double startMs_ = 0;
     double executorMsInFeed_ = 0;
-    std::vector<double> frameCycleMs_;
+    std::vector<double> frameCycleMs_, frameCpuMs_;
+    std::vector<cv::secperc::StepTiming> framePerception_;
+    cv::secperc::StepTiming lastTiming_;
+    double executorCpuMsInFeed_ = 0;
     cv::Vec3d viewpoint_;
     Perception seen_;
     StepCommands commands_;

@@ -41,6 +41,7 @@ struct Perception {
     int unmatchedSegments = 0;             //!< perceived objects whose colour matched no requested model
     int occluded = 0;                      //!< objects not seen that kept their expected relations
     double milliseconds = 0;               //!< wall time of perceive()
+    cv::secperc::StepTiming timing;        //!< wall time of the pipeline's steps (plane, segmentation, ...)
 };
 
 /** @brief Runs cv::secperc::SecPerception on a single frame of a static scene (tracker confirmation and touching

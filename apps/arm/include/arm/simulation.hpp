@@ -45,8 +45,10 @@ struct SimulationResult {
                                              //!< the pour and cut macros)
     double startMs = 0;                      //!< first perception + planning
     std::vector<double> frameCycleMs;        //!< ArmLoop::frameCycleMs(): per frame perception + plan / monitor
-    std::vector<std::string> events;         //!< the event log, one line per event
-    std::vector<Keyframe> keyframes;         //!< see SimulationOptions::keyframes
+    std::vector<double> frameCpuMs;          //!< ArmLoop::frameCpuMs(): the same as process CPU time
+    std::vector<cv::secperc::StepTiming> framePerception;  //!< ArmLoop::framePerception(): its pipeline steps
+    std::vector<std::string> events;                       //!< the event log, one line per event
+    std::vector<Keyframe> keyframes;                       //!< see SimulationOptions::keyframes
 };
 
 /** @brief Runs @p task to the end (DONE or FAILED) with @p faults; CV_Error(StsBadArg) for a bad goal or a
