@@ -163,8 +163,9 @@ int run(int argc, char** argv) {
                 naive.add(w, asThesis(w));
                 if (!w.goalReached) failed(failureLine((int)n, seed, "no reasoning", w), w);
             }
-            std::fprintf(stderr, "scenario %ld seed %llu: %d %d %d\n", n, (unsigned long long)seed, c.goalReached,
-                         f.goalReached, w.goalReached);
+            std::fprintf(stderr, "scenario %ld seed %llu: reached %d %d %d, collisions %d %d %d\n", n,
+                         (unsigned long long)seed, c.goalReached, f.goalReached, w.goalReached, c.collisions,
+                         f.collisions, w.collisions);
         }
         std::string kinds;
         for (const auto& k : faulty.byFault)
