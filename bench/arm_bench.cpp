@@ -1,9 +1,11 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // arm_bench: the goal table of issue #14 for the arm app (apps/arm/README.md).
-//   arm_bench [--runs N] [--seed S] [--scenarios 1,2,3,4] [--failures]
+//   arm_bench [--runs N] [--seed S] [--scenarios 1,2,3,4] [--failures] [--faults-only] [--events]
 // Per scenario and run r = S .. S+N-1: random placement r, front view r mod 10, noise seed r; three variants:
 // no fault with the geometric reasoning, one random fault (drop / displace / slip / noise) with it, no fault
 // without it (naive approach from the robot's side). Prints Markdown tables with the command and the machine.
+// --faults-only runs the fault variant alone (for tuning; the other columns stay empty), --events prints the
+// event log of every run that did not reach the goal to stderr.
 #include "arm/report.hpp"
 #include "arm/simulation.hpp"
 #include "bench_machine.hpp"
@@ -23,7 +25,8 @@ namespace {
 
 struct Tally {
     int runs = 0, reached = 0, thesisPlan = 0, collisionRuns = 0, collisions = 0;
-    std::vector<double> cycleMs, frameCycleMs, perceptionMs, monitorMs, reasoningMs;
+    std::vector<double> cycleMs, frameCycleMs, frameCpuMs, perceptionMs, monitorMs, reasoningMs;
+    std::vector<cv::secperc::StepTiming> framePerception;
     std::map<std::string, std::pair<int, int>> byFault;  // kind -> (reached, runs)
     std::vector<std::string> failures;
 
@@ -35,6 +38,8 @@ struct Tally {
         collisionRuns += r.collisions > 0;
         for (double t : cycleTimes(r)) cycleMs.push_back(t);
         frameCycleMs.insert(frameCycleMs.end(), r.frameCycleMs.begin(), r.frameCycleMs.end());
+        frameCpuMs.insert(frameCpuMs.end(), r.frameCpuMs.begin(), r.frameCpuMs.end());
+        framePerception.insert(framePerception.end(), r.framePerception.begin(), r.framePerception.end());
         for (const CycleRecord& c : r.cycles) {
             perceptionMs.push_back(c.perceptionMs);
             monitorMs.push_back(c.monitorMs);
@@ -50,6 +55,15 @@ double median(std::vector<double> v) {
 }
 
 double maximum(const std::vector<double>& v) { return v.empty() ? 0 : *std::max_element(v.begin(), v.end()); }
+
+/** "wall / CPU ms: plane, segmentation, tracking, relations" of the frame cycle @p i of @p t. */
+std::string frameBreakdown(const Tally& t, size_t i) {
+    const cv::secperc::StepTiming& p = t.framePerception[i];
+    return cv::format("%.1f / %.1f (%.1f, %.1f, %.1f, %.1f)", t.frameCycleMs[i], t.frameCpuMs[i], p.plane,
+                      p.segmentation, p.tracking, p.relations);
+}
+
+size_t argmax(const std::vector<double>& v) { return std::max_element(v.begin(), v.end()) - v.begin(); }
 
 std::string percent(int a, int b) { return b == 0 ? "-" : cv::format("%.1f %% (%d/%d)", 100.0 * a / b, a, b); }
 
@@ -73,11 +87,15 @@ std::string failureLine(int scenario, uint64 seed, const char* variant, const Si
 }
 
 int run(int argc, char** argv) {
+    std::vector<std::string> failures;
+    std::vector<std::string> rows, timeRows, worstRows;
     const rv::cli::Args a(argc, argv,
                           {{"--runs", true, "runs per scenario (default 40)"},
                            {"--seed", true, "first seed (default 100; the loop was tuned on seeds 0-9)"},
                            {"--scenarios", true, "comma-separated list (default 1,2,3,4)"},
-                           {"--failures", false, "also list every failed run with its reason"}});
+                           {"--failures", false, "also list every failed run with its reason"},
+                           {"--faults-only", false, "run only the one-fault variant (tuning)"},
+                           {"--events", false, "print the event log of every failed run to stderr"}});
     if (a.helpRequested()) {
         std::cout << a.helpText("arm_bench");
         return 0;
@@ -85,11 +103,16 @@ int run(int argc, char** argv) {
     const int runs = (int)a.integer("--runs", 40, 1, 10000);
     const uint64 first = (uint64)a.integer("--seed", 100, 0, 1000000000L);
     const std::vector<long> scenarios = a.integerList("--scenarios", {1, 2, 3, 4}, 1, 4);
+    const bool faultsOnly = a.flag("--faults-only"), events = a.flag("--events");
+    auto failed = [&](const std::string& line, const SimulationResult& r) {
+        failures.push_back(line);
+        if (!events) return;
+        std::cerr << line << "\n";
+        for (const std::string& e : r.events) std::cerr << "    " << e << "\n";
+    };
     const cv::sec::Ontology ontology = cv::sec::Ontology::load(std::string(RV_SEC_DATA_DIR) + "/ontology.yml");
     const cv::sec::SymbolicRules rules = cv::sec::SymbolicRules::load(std::string(RV_SEC_DATA_DIR) + "/rules.yml");
 
-    std::vector<std::string> failures;
-    std::vector<std::string> rows, timeRows;
     for (long n : scenarios) {
         const ArmTask base = scenarioTask((int)n, RV_ARM_DATA_DIR);
         Tally clean, faulty, naive;
@@ -114,9 +137,12 @@ int run(int argc, char** argv) {
                        cv::sec::formatPlan(r.plans[0].scene, ontology, r.plans[0].plan) == thesisSteps;
             };
 
-            const SimulationResult c = runOnce(task, ontology, rules, params, FaultPlan(), sim);
-            clean.add(c, asThesis(c));
-            if (!c.goalReached) failures.push_back(failureLine((int)n, seed, "no fault", c));
+            SimulationResult c, w;
+            if (!faultsOnly) {
+                c = runOnce(task, ontology, rules, params, FaultPlan(), sim);
+                clean.add(c, asThesis(c));
+                if (!c.goalReached) failed(failureLine((int)n, seed, "no fault", c), c);
+            }
 
             const FaultPlan fault = FaultPlan::random(seed, (int)thesis.plans[0].steps.size());
             const SimulationResult f = runOnce(task, ontology, rules, params, fault, sim);
@@ -129,14 +155,17 @@ int run(int argc, char** argv) {
                 ++k.second;
             }
             if (f.faultsFired > 0 && !f.goalReached)
-                failures.push_back(failureLine((int)n, seed, ("fault " + describeFault(fault.faults[0])).c_str(), f));
+                failed(failureLine((int)n, seed, ("fault " + describeFault(fault.faults[0])).c_str(), f), f);
 
-            params.executor.reasoning = false;
-            const SimulationResult w = runOnce(task, ontology, rules, params, FaultPlan(), sim);
-            naive.add(w, asThesis(w));
-            if (!w.goalReached) failures.push_back(failureLine((int)n, seed, "no reasoning", w));
-            std::fprintf(stderr, "scenario %ld seed %llu: %d %d %d\n", n, (unsigned long long)seed, c.goalReached,
-                         f.goalReached, w.goalReached);
+            if (!faultsOnly) {
+                params.executor.reasoning = false;
+                w = runOnce(task, ontology, rules, params, FaultPlan(), sim);
+                naive.add(w, asThesis(w));
+                if (!w.goalReached) failed(failureLine((int)n, seed, "no reasoning", w), w);
+            }
+            std::fprintf(stderr, "scenario %ld seed %llu: reached %d %d %d, collisions %d %d %d\n", n,
+                         (unsigned long long)seed, c.goalReached, f.goalReached, w.goalReached, c.collisions,
+                         f.collisions, w.collisions);
         }
         std::string kinds;
         for (const auto& k : faulty.byFault)
@@ -156,6 +185,11 @@ int run(int argc, char** argv) {
                        median(clean.frameCycleMs), maximum(clean.frameCycleMs), median(clean.perceptionMs),
                        maximum(clean.perceptionMs), median(clean.monitorMs), median(clean.reasoningMs),
                        maximum(clean.reasoningMs)));
+        if (!clean.frameCycleMs.empty())
+            worstRows.push_back(cv::format("| %ld | %.1f | %.1f | %.1f | %s | %s |", n, median(clean.frameCpuMs),
+                                           maximum(clean.frameCpuMs), median(clean.frameCycleMs),
+                                           frameBreakdown(clean, argmax(clean.frameCycleMs)).c_str(),
+                                           frameBreakdown(clean, argmax(clean.frameCpuMs)).c_str()));
     }
     std::cout << "Machine: nproc " << std::thread::hardware_concurrency() << ", CPU " << cpuModel() << ", OpenCV "
               << CV_VERSION << ", cv::getNumThreads() " << cv::getNumThreads() << "\n";
@@ -176,6 +210,12 @@ int run(int argc, char** argv) {
            "cycle max | perception median | perception max | monitor median | reasoning median | reasoning max "
            "|\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const std::string& r : timeRows) std::cout << r << "\n";
+    std::cout << "\nFrame cycles, wall and process CPU time (all threads; it does not grow with the load of other "
+                 "processes), ms; the slowest frame by wall and by CPU time with its perception steps (wall ms: "
+                 "support plane, supervoxels + LCCP, segment statistics + tracking, relations):\n\n"
+                 "| scenario | CPU median | CPU max | wall median | slowest by wall: wall / CPU (plane, segmentation, "
+                 "tracking, relations) | slowest by CPU: the same |\n|---|---|---|---|---|---|\n";
+    for (const std::string& r : worstRows) std::cout << r << "\n";
     if (a.flag("--failures") && !failures.empty()) {
         std::cout << "\n| scenario | seed | variant | why the goal was not reached |\n|---|---|---|---|\n";
         for (const std::string& f : failures) std::cout << f << "\n";

@@ -3,6 +3,7 @@
 #include "arm/loop.hpp"
 
 #include <cmath>
+#include <ctime>
 
 #include <opencv2/sec/planner.hpp>
 
@@ -12,6 +13,8 @@ namespace arm {
 namespace {
 
 double msSince(int64 start) { return (cv::getTickCount() - start) * 1000.0 / cv::getTickFrequency(); }
+
+double cpuMs() { return 1000.0 * (double)std::clock() / CLOCKS_PER_SEC; }
 
 bool isPieceOfAnother(const std::string& name, const std::vector<ObjectModel>& models) {
     const std::string suffix = "_piece";
@@ -46,6 +49,15 @@ std::string unseenGoalObjects(const cv::sec::Scene& scene, const std::vector<cv:
             if (id > 0 && id < scene.size() && scene.isAbsent(id) && out.find(scene.name(id)) == std::string::npos)
                 out += (out.empty() ? "" : ", ") + scene.name(id) + " is not seen";
     return out;
+}
+
+/** Does @p seen show an object that @p predicted makes appear and @p before does not have (a cut's piece, a poured
+load)? Such an object exists only if the step happened, whatever else changed afterwards. */
+bool createdObjectSeen(const cv::sec::Scene& before, const cv::sec::Scene& predicted, const cv::sec::Scene& seen) {
+    if (seen.size() != predicted.size()) return false;
+    for (int i = 1; i < predicted.size(); ++i)
+        if ((i >= before.size() || before.isAbsent(i)) && !predicted.isAbsent(i) && !seen.isAbsent(i)) return true;
+    return false;
 }
 
 }  // namespace
@@ -115,23 +127,39 @@ void ArmLoop::fail(const std::string& why) {
 
 void ArmLoop::noteFault(const std::string& what) { current_.faults.push_back(what); }
 
-void ArmLoop::sensorLost(double seconds) {
-    CV_Assert(state_ == NEED_FRAME || state_ == EXECUTE);
+void ArmLoop::stopUnobserved(const char* caller, double seconds, bool keepStep, const std::string& why) {
     if (!(std::isfinite(seconds) && seconds >= 0))
-        CV_Error(cv::Error::StsBadArg, cv::format("ArmLoop::sensorLost: seconds = %g is not a duration", seconds));
-    if (started_ && !current_.results.empty()) {  // a step ran but was never observed: keep it in the record
+        CV_Error(cv::Error::StsBadArg, cv::format("ArmLoop::%s: seconds = %g is not a duration", caller, seconds));
+    if (keepStep) {  // a step was commanded but its outcome never observed: keep it in the record
         current_.status = "stopped";
         cycles_.push_back(current_);
     }
     commands_ = StepCommands();
-    fail(cv::format("no RGB-D frame for %.1f s", seconds));
+    fail(why);
+}
+
+void ArmLoop::sensorLost(double seconds) {
+    CV_Assert(state_ == NEED_FRAME || state_ == EXECUTE);
+    stopUnobserved("sensorLost", seconds, started_ && !current_.results.empty(),
+                   cv::format("no RGB-D frame for %.1f s", seconds));
+}
+
+void ArmLoop::executionTimedOut(double seconds) {
+    CV_Assert(state_ == EXECUTE);
+    stopUnobserved("executionTimedOut", seconds, true,
+                   cv::format("no execution result for %.1f s after the commands of step %d (%s)", seconds,
+                              current_.step, current_.action.c_str()));
 }
 
 void ArmLoop::feed(const cv::secperc::RgbdFrame& frame, const cv::secperc::RenderView& view) {
     const int64 t = cv::getTickCount();
-    executorMsInFeed_ = 0;
+    const double cpu = cpuMs();
+    executorMsInFeed_ = executorCpuMsInFeed_ = 0;
+    lastTiming_ = cv::secperc::StepTiming();
     feedFrame(frame, view);
     frameCycleMs_.push_back(msSince(t) - executorMsInFeed_);
+    frameCpuMs_.push_back(cpuMs() - cpu - executorCpuMsInFeed_);
+    framePerception_.push_back(lastTiming_);
 }
 
 void ArmLoop::feedFrame(const cv::secperc::RgbdFrame& frame, const cv::secperc::RenderView& view) {
@@ -164,6 +192,7 @@ void ArmLoop::feedFrame(const cv::secperc::RgbdFrame& frame, const cv::secperc::
                 for (int j = 0; j < expected.size(); ++j)
                     if (j != i) expected.sem.set(i, j, cv::sec::REL_ABSENT);
         seen_ = perceiver_.perceive(frame, view, names, started_ ? &expected : nullptr);
+        lastTiming_ = seen_.timing;
         if (started_) dropUnseenNewObjects();
         lookFailed_ = false;
     } catch (const cv::Exception& e) {
@@ -188,6 +217,7 @@ void ArmLoop::lookBeforeStep(const cv::secperc::RgbdFrame& frame, const cv::secp
     const int64 t = cv::getTickCount();
     try {
         seen_ = perceiver_.perceive(frame, view, names, &now);
+        lastTiming_ = seen_.timing;
     } catch (const cv::Exception& e) {  // an unusable frame: the primitives are planned from the previous one
         lastLookError_ = e.err;
     }
@@ -244,9 +274,11 @@ void ArmLoop::prepareStep() {
     const cv::sec::PlanStep& step = monitor_->nextStep();
     current_.action = cv::sec::formatStep(step, monitor_->scene(), ontology_);
     const int64 t = cv::getTickCount();
+    const double cpu = cpuMs();
     commands_ = planPrimitives(step, monitor_->scene(), ontology_, seen_, viewpoint_, params_.executor, learned_);
     current_.executorMs = msSince(t);
     executorMsInFeed_ += current_.executorMs;
+    executorCpuMsInFeed_ += cpuMs() - cpu;
     current_.reasoningMs = commands_.reasoningMs;
     current_.approachHalfAngleDeg = commands_.freeHalfAngleDeg;
     for (const PrimitiveCommand& c : commands_.commands) current_.commands.push_back(formatCommand(c));
@@ -313,7 +345,19 @@ void ArmLoop::observe() {
     pendingPerceptionMs_ = 0;
     const std::string diff = differences(compared, seen_.scene.sem);
     const int64 t = cv::getTickCount();
-    const cv::sec::ExecutionMonitor::Status status = monitor_->observe(seen_.scene.sem);
+    // a step whose created object is seen happened: its goal action is done even if something was moved
+    // afterwards (someone took the cut cucumber off the board); the remaining goals are planned from what is seen
+    const bool happened =
+        unexpected && !lastExecutionFailed_ && createdObjectSeen(monitor_->scene(), predicted, seen_.scene);
+    cv::sec::ExecutionMonitor::Status status = monitor_->observe(happened ? predicted.sem : seen_.scene.sem);
+    if (happened) {
+        cv::sec::Scene observed = predicted;
+        observed.sem = seen_.scene.sem;
+        const bool planned = monitor_->start(observed);
+        status = !planned                         ? cv::sec::ExecutionMonitor::FAILED
+                 : monitor_->plan().steps.empty() ? cv::sec::ExecutionMonitor::DONE
+                                                  : cv::sec::ExecutionMonitor::REPLANNED;
+    }
     current_.monitorMs = msSince(t);
     const int done = (int)cycles_.size() + 1;
     switch (status) {
@@ -330,12 +374,14 @@ void ArmLoop::observe() {
             current_.status = "failed";
             break;
     }
+    current_.changedAfterwards = happened;
     cycles_.push_back(current_);
-    if (status == cv::sec::ExecutionMonitor::STEP_OK) failures_ = 0;
+    if (status == cv::sec::ExecutionMonitor::STEP_OK || happened) failures_ = 0;
     if (status == cv::sec::ExecutionMonitor::REPLANNED || status == cv::sec::ExecutionMonitor::FAILED) {
-        ++failures_;
+        failures_ += !happened;
         const std::string why = (lastExecutionFailed_ ? "step failed: " + lastFailure_ + "; " : std::string()) +
-                                "observed " + (diff.empty() ? "no change" : diff);
+                                (happened ? "it happened (its new object is seen), then " : "") + "observed " +
+                                (diff.empty() ? "no change" : diff);
         plans_.push_back({done, monitor_->scene(), monitor_->plan(), why});
         lastCause_ = current_.action + ": " + why;
     }

@@ -45,6 +45,8 @@ struct CycleRecord {
     std::vector<std::string> perceived;  //!< SEM rows perceived after the step (the last look)
     std::vector<std::string> names;      //!< object names of those rows
     std::string status;                  //!< "as_predicted", "replanned", "failed", "done", "stopped" (no frame came)
+    bool changedAfterwards = false;      //!< the step happened (the object it creates is seen) but other relations
+                                         //!< differ from the prediction: accepted, the rest planned from them
     int looks = 0;                       //!< frames taken to observe the step
     double perceptionMs = 0;             //!< perception of those frames
     double monitorMs = 0;                //!< monitor compare + replanning
@@ -97,6 +99,11 @@ public:
     EXECUTE): the defined stop of a disconnected sensor, FAILED with reason "no RGB-D frame for <seconds> s"
     and no further commands. CV_Error(StsBadArg) for a negative or non-finite @p seconds. */
     void sensorLost(double seconds);
+    /** @brief The robot reported no result for @p seconds after the commands of the current step were sent (state
+    EXECUTE): a defined stop like sensorLost, FAILED with reason "no execution result for <seconds> s after the
+    commands of step <k> (<action>)"; the step is kept in cycles() with status "stopped". CV_Error(StsBadArg) for
+    a negative or non-finite @p seconds. */
+    void executionTimedOut(double seconds);
 
     /** @brief Notes a fault that fired during the current step (kept in its CycleRecord). */
     void noteFault(const std::string& what);
@@ -122,6 +129,11 @@ public:
     step (executor and geometric reasoning, CycleRecord::executorMs): the perception of that frame plus the first
     plan, or the monitor's comparison and replanning (ms). */
     const std::vector<double>& frameCycleMs() const { return frameCycleMs_; }
+    /** @brief Per fed frame, the process CPU time of the same work (all threads, ms): unlike the wall time it does
+    not grow when other processes share the cores. */
+    const std::vector<double>& frameCpuMs() const { return frameCpuMs_; }
+    /** @brief Per fed frame, the perception pipeline's step times of that frame (zeros if it was unusable). */
+    const std::vector<cv::secperc::StepTiming>& framePerception() const { return framePerception_; }
     /** @brief Milliseconds of the initial perception + planning. */
     double startMs() const { return startMs_; }
     /** @brief The ontology. */
@@ -134,6 +146,7 @@ private:
     void observe();
     void prepareStep();
     void fail(const std::string& why);
+    void stopUnobserved(const char* caller, double seconds, bool keepStep, const std::string& why);
     void dropUnseenNewObjects();
 
     const cv::sec::Ontology& ontology_;
@@ -158,7 +171,10 @@ private:
     double pendingPerceptionMs_ = 0;
     double startMs_ = 0;
     double executorMsInFeed_ = 0;
-    std::vector<double> frameCycleMs_;
+    std::vector<double> frameCycleMs_, frameCpuMs_;
+    std::vector<cv::secperc::StepTiming> framePerception_;
+    cv::secperc::StepTiming lastTiming_;
+    double executorCpuMsInFeed_ = 0;
     cv::Vec3d viewpoint_;
     Perception seen_;
     StepCommands commands_;
