@@ -94,9 +94,16 @@ double millisecondsSince(int64 start) { return (double)(getTickCount() - start) 
 }  // namespace
 
 static int run(int argc, char** argv) {
-    std::vector<std::string> keys = rv::soak::SoakRun::optionNames();
-    for (const char* k : {"--size", "--api", "--images", "--seed"}) keys.push_back(k);
-    const rv::cli::Args args = rv::cli::Args::fromNames(argc, argv, keys, {});
+    std::vector<rv::cli::Option> options = rv::soak::SoakRun::options();
+    options.push_back({"--size", true, "frame size WxH (default 640x480)"});
+    options.push_back({"--api", true, "alternate (default), both, function or object"});
+    options.push_back({"--images", true, "folder of the photos the video is made of (default: the bundled ones)"});
+    options.push_back({"--seed", true, "seed of the per-frame noise (default 1)"});
+    const rv::cli::Args args(argc, argv, options, "[options]");
+    if (args.helpRequested()) {
+        std::printf("%s", args.helpText("epf_soak").c_str());
+        return rv::cli::kOk;
+    }
     const rv::soak::SoakRun soak = rv::soak::SoakRun::fromArgs(args);
     const Size size = parseSize(args.str("--size", "640x480"));
     const std::string api = args.choice("--api", {"alternate", "both", "function", "object"}, "alternate");

@@ -65,8 +65,14 @@ struct SoakRun {
         r.warmupFraction = args.real("--warmup", r.warmupFraction, 0, 0.9);
         return r;
     }
-    static std::vector<std::string> optionNames() {
-        return {"--frames", "--every", "--threads", "--out", "--bound-mib", "--warmup"};
+    /** The declared options above, with their --help lines. */
+    static std::vector<rv::cli::Option> options() {
+        return {{"--frames", true, "frames to run (default 100000)"},
+                {"--every", true, "frames per memory sample (default 1000, at most frames / 10)"},
+                {"--threads", true, "cv::setNumThreads (default 1)"},
+                {"--out", true, "also write the report as JSON to this file (atomic write)"},
+                {"--bound-mib", true, "flat: growth after the warm-up below max(this, 1 % of the RSS); default 2"},
+                {"--warmup", true, "fraction of the run before the baseline sample (default 0.1)"}};
     }
 };
 
@@ -81,7 +87,7 @@ struct MemorySample {
 /** Whether the resident set stayed flat after the warm-up: growth = highest RSS from the baseline sample on minus
     the baseline, flat if below the bound; slope = least-squares RSS growth per frame over the same samples. */
 struct MemoryVerdict {
-    long baselineFrame = 0;
+    long baselineFrame = 0;  // -1: fewer than two samples after the warm-up, not judged
     double baselineMiB = 0, lastMiB = 0, growthMiB = 0, boundMiB = 0, bytesPerFrame = 0;
     bool flat = false;
 };
@@ -127,7 +133,8 @@ public:
         std::vector<const MemorySample*> after;
         for (const MemorySample& s : samples_)
             if (s.frame >= warmupFraction * frames) after.push_back(&s);
-        if (after.size() < 2) throw rv::cli::BadInput{"fewer than two memory samples after the warm-up: lower --every"};
+        v.baselineFrame = -1;
+        if (after.size() < 2) return v;  // not judged (a run stopped early): not flat
         v.baselineFrame = after.front()->frame;
         v.baselineMiB = after.front()->rssMiB;
         v.lastMiB = after.back()->rssMiB;
@@ -159,6 +166,10 @@ public:
     }
     /** The verdict's line. */
     static void printVerdict(const MemoryVerdict& v) {
+        if (v.baselineFrame < 0) {
+            std::printf("Memory: not judged, fewer than two samples after the warm-up.\n");
+            return;
+        }
         std::printf(
             "Memory: %s. RSS %.1f MiB at frame %ld (end of the warm-up), %.1f MiB at the end; highest growth "
             "after the warm-up %.2f MiB (bound %.2f MiB); least-squares slope %.1f bytes/frame.\n",
