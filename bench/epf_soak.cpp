@@ -94,16 +94,15 @@ double millisecondsSince(int64 start) { return (double)(getTickCount() - start) 
 }  // namespace
 
 static int run(int argc, char** argv) {
-    std::vector<rv::cli::Option> options = rv::soak::SoakRun::options();
-    options.push_back({"--size", true, "frame size WxH (default 640x480)"});
-    options.push_back({"--api", true, "alternate (default), both, function or object"});
-    options.push_back({"--images", true, "folder of the photos the video is made of (default: the bundled ones)"});
-    options.push_back({"--seed", true, "seed of the per-frame noise (default 1)"});
-    const rv::cli::Args args(argc, argv, options, "[options]");
-    if (args.helpRequested()) {
-        std::printf("%s", args.helpText("epf_soak").c_str());
-        return rv::cli::kOk;
-    }
+    const rv::cli::Args args(
+        argc, argv,
+        rv::soak::SoakRun::options(
+            {{"--size", true, "frame size WxH (default 640x480)"},
+             {"--api", true, "alternate (default), both, function or object"},
+             {"--images", true, "folder of the photos the video is made of (default: the bundled ones)"},
+             {"--seed", true, "seed of the per-frame noise (default 1)"}}),
+        "[options]");
+    if (rv::soak::SoakRun::printedHelp(args, "epf_soak")) return rv::cli::kOk;
     const rv::soak::SoakRun soak = rv::soak::SoakRun::fromArgs(args);
     const Size size = parseSize(args.str("--size", "640x480"));
     const std::string api = args.choice("--api", {"alternate", "both", "function", "object"}, "alternate");

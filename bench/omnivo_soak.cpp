@@ -94,15 +94,13 @@ struct RunCounts {
 }  // namespace
 
 static int run(int argc, char** argv) {
-    std::vector<rv::cli::Option> options = rv::soak::SoakRun::options();
-    options.push_back({"--size", true, "image size in pixels (default 192)"});
-    options.push_back({"--seed", true, "seed of the scene, the image noise and the IMU noise (default 1)"});
-    options.push_back({"--no-imu", false, "vision only"});
-    const rv::cli::Args args(argc, argv, options, "[options]");
-    if (args.helpRequested()) {
-        std::printf("%s", args.helpText("omnivo_soak").c_str());
-        return rv::cli::kOk;
-    }
+    const rv::cli::Args args(argc, argv,
+                             rv::soak::SoakRun::options(
+                                 {{"--size", true, "image size in pixels (default 192)"},
+                                  {"--seed", true, "seed of the scene, the image noise and the IMU noise (default 1)"},
+                                  {"--no-imu", false, "vision only"}}),
+                             "[options]");
+    if (rv::soak::SoakRun::printedHelp(args, "omnivo_soak")) return rv::cli::kOk;
     const rv::soak::SoakRun soak = rv::soak::SoakRun::fromArgs(args);
     const int size = (int)args.integer("--size", 192, 128, 1024);
     const uint64 seed = (uint64)args.integer("--seed", 1, 0, 1000000000L);

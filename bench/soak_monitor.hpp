@@ -65,14 +65,22 @@ struct SoakRun {
         r.warmupFraction = args.real("--warmup", r.warmupFraction, 0, 0.9);
         return r;
     }
-    /** The declared options above, with their --help lines. */
-    static std::vector<rv::cli::Option> options() {
-        return {{"--frames", true, "frames to run (default 100000)"},
-                {"--every", true, "frames per memory sample (default 1000, at most frames / 10)"},
-                {"--threads", true, "cv::setNumThreads (default 1)"},
-                {"--out", true, "also write the report as JSON to this file (atomic write)"},
-                {"--bound-mib", true, "flat: growth after the warm-up below max(this, 1 % of the RSS); default 2"},
-                {"--warmup", true, "fraction of the run before the baseline sample (default 0.1)"}};
+    /** The declared options above with their --help lines, then the program's own. */
+    static std::vector<rv::cli::Option> options(const std::vector<rv::cli::Option>& programOptions) {
+        std::vector<rv::cli::Option> all = {
+            {"--frames", true, "frames to run (default 100000)"},
+            {"--every", true, "frames per memory sample (default 1000, at most frames / 10)"},
+            {"--threads", true, "cv::setNumThreads (default 1)"},
+            {"--out", true, "also write the report as JSON to this file (atomic write)"},
+            {"--bound-mib", true, "flat: growth after the warm-up below max(this, 1 % of the RSS); default 2"},
+            {"--warmup", true, "fraction of the run before the baseline sample (default 0.1)"}};
+        all.insert(all.end(), programOptions.begin(), programOptions.end());
+        return all;
+    }
+    /** True (after printing the help text) if --help was given: the program then exits 0. */
+    static bool printedHelp(const rv::cli::Args& args, const char* program) {
+        if (args.helpRequested()) std::printf("%s", args.helpText(program).c_str());
+        return args.helpRequested();
     }
 };
 
