@@ -1,10 +1,14 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // traj_eval: evaluates estimated trajectories against ground truth (rpg-style files).
 //   traj_eval --gt FILE --est FILE [--est FILE ...] [--label NAME ...] [--align sim3|se3|posyaw|none]
-//             [--max-dt S] [--json] [--plot OUT.png] [--plot-distance OUT.png] [--force]
+//             [--max-dt S] [--json] [--plot OUT.png] [--plot-distance OUT.png] [--force] [--segments FILE]
+// --segments FILE (omnivo_run's segments.txt, "t segment" per pose of the one --est): each VO segment is also
+// evaluated on its own (cv::omnieval::evaluateSegments); --json then prints that evaluation (the layout of
+// omnivo_run's segments.json) instead of the whole trajectory's.
 // Exit codes (rv::cli): 0 success, 1 no poses matched in time, 2 bad input.
 #include "opencv2/omnieval.hpp"
 #include "robovision/image_output.hpp"
+#include "segment_report.hpp"
 #include <opencv2/core/utils/filesystem.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <iostream>
@@ -16,7 +20,7 @@ using rv::cli::BadInput;
 namespace {
 
 struct Options {
-    std::string gt, plot, plotDistance;
+    std::string gt, plot, plotDistance, segments;
     std::vector<std::string> est, labels;
     Alignment align = Alignment::SIM3;
     double maxDt = 0.02;
@@ -32,7 +36,8 @@ const std::vector<rv::cli::Option> kOptions = {
     {"--json", false, "print the metrics as JSON"},
     {"--plot", true, "write a top-view plot with the x, y, z errors over time (.png)"},
     {"--plot-distance", true, "write the position error over the distance travelled (.png)"},
-    {"--force", false, "replace an existing --plot file"}};
+    {"--force", false, "replace an existing --plot file"},
+    {"--segments", true, "segment of each pose of the one --est (omnivo_run's segments.txt): per-segment errors"}};
 
 Options parse(const rv::cli::Args& a) {
     Options o;
@@ -51,8 +56,11 @@ Options parse(const rv::cli::Args& a) {
     o.plot = a.str("--plot");
     o.plotDistance = a.str("--plot-distance");
     o.force = a.flag("--force");
+    o.segments = a.str("--segments");
+    if (a.has("--segments") && o.segments.empty()) throw BadInput{"option --segments: empty value"};
     if (o.est.empty()) throw BadInput{"option --est is required (try --help)"};
     if (!o.labels.empty() && o.labels.size() != o.est.size()) throw BadInput{"give one --label per --est"};
+    if (!o.segments.empty() && o.est.size() != 1) throw BadInput{"--segments needs exactly one --est"};
     if (o.labels.empty())
         for (const std::string& e : o.est) o.labels.push_back(e.substr(e.find_last_of('/') + 1));
     for (const std::string* plot : {&o.plot, &o.plotDistance}) {
@@ -79,6 +87,16 @@ void printTable(const std::string& label, const TrajectoryErrors& e) {
                     100 * r.fraction, r.length_m, r.pairs, r.trans_rmse_m, r.trans_mean_pct, r.rot_rmse_deg);
 }
 
+/** Each segment of the one --est on its own; a labels file that does not fit the estimate is bad input. */
+std::vector<SegmentErrors> evaluateSegmentsOf(const Options& o, const Trajectory& gt) {
+    const std::vector<SegmentLabel> labels = readSegmentLabels(o.segments);
+    try {
+        return evaluateSegments(gt, readTrajectory(o.est[0]), labels, o.align, o.maxDt);
+    } catch (const cv::Exception& e) {
+        throw BadInput{"--segments '" + o.segments + "' does not fit '" + o.est[0] + "': " + e.err};
+    }
+}
+
 int run(int argc, char** argv) {
     const rv::cli::Args args(argc, argv, kOptions, "--gt FILE --est FILE [--est FILE ...] [options]");
     if (args.helpRequested()) {
@@ -99,7 +117,11 @@ int run(int argc, char** argv) {
         }
         results.push_back(evaluateTrajectory(gt, est, o.align, o.maxDt));
     }
-    if (o.json) {
+    std::vector<SegmentErrors> segments;
+    if (!o.segments.empty()) segments = evaluateSegmentsOf(o, gt);
+    if (o.json && !o.segments.empty()) {
+        std::cout << rv::omnitools::segmentErrorsJson(alignmentName(o.align), segments) << "\n";
+    } else if (o.json) {
         if (results.size() == 1) {
             std::cout << toJson(results[0]) << "\n";
         } else {
@@ -110,6 +132,7 @@ int run(int argc, char** argv) {
         }
     } else {
         for (size_t i = 0; i < results.size(); ++i) printTable(o.labels[i], results[i]);
+        for (const SegmentErrors& s : segments) std::printf("  %s\n", rv::omnitools::segmentSummary(s).c_str());
     }
     if (!o.plot.empty()) rv::cli::writeOptionImage("--plot", o.plot, plotTrajectories(results, o.labels));
     if (!o.plotDistance.empty())

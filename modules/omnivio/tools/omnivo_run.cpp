@@ -16,7 +16,7 @@
 #include "opencv2/omnisim/sequence_degradation.hpp"  // --degrade: the sensor failures of issue #17
 #include "opencv2/omnivio.hpp"
 #include "robovision/image_output.hpp"
-#include "robovision/json_writer.hpp"
+#include "../../omnieval/tools/segment_report.hpp"  // segments.json, as traj_eval --segments writes it
 #include <opencv2/core/utils/filesystem.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <algorithm>
@@ -194,26 +194,9 @@ std::string csvField(const std::string& s) {
 void writeSegmentEval(const Options& o, const Trajectory& gt, const Trajectory& estimate,
                       const std::vector<SegmentLabel>& labels) {
     const std::vector<SegmentErrors> segs = evaluateSegments(gt, estimate, labels, parseAlignment(o.align));
-    rv::JsonWriter js;
-    js.beginObject().key("align").value(o.align).key("segments").beginArray();
-    for (const SegmentErrors& s : segs) {
-        js.beginObject().key("segment").value(s.segment).key("start_s").value(s.start, 6).key("end_s");
-        js.value(s.end, 6).key("poses").value(s.poses).key("evaluated").value(s.evaluated);
-        if (s.evaluated) {
-            js.key("ate_rmse_m").value(s.errors.ate_rmse_m, 6).key("final_displacement_m");
-            js.value(s.errors.final_displacement_m, 6).key("path_length_m").value(s.errors.path_length_m, 6);
-            js.key("scale_error").value(s.errors.scale_error, 6);
-        }
-        js.endObject();
-        if (s.evaluated)
-            std::printf("segment %d (%.2f-%.2f s, %d poses): ATE %.4f m over %.2f m\n", s.segment, s.start, s.end,
-                        s.poses, s.errors.ate_rmse_m, s.errors.path_length_m);
-        else
-            std::printf("segment %d (%.2f-%.2f s, %d poses): too short to evaluate\n", s.segment, s.start, s.end,
-                        s.poses);
-    }
-    js.endArray().endObject();
-    rv::cli::writeFileAtomic(utils::fs::join(o.out, "segments.json"), js.str() + "\n");
+    for (const SegmentErrors& s : segs) std::printf("%s\n", rv::omnitools::segmentSummary(s).c_str());
+    rv::cli::writeFileAtomic(utils::fs::join(o.out, "segments.json"),
+                             rv::omnitools::segmentErrorsJson(o.align, segs) + "\n");
 }
 
 /** Camera poses of a vision-only pass over the first `seconds` of the sequence (for the time-offset estimate). */
