@@ -34,6 +34,8 @@ if(BUILD_TESTS)
   omni_tool_test(omnisim degrade_bad_case 2 $<TARGET_FILE:omni_degrade> --in ${out}/degrade_in --out ${out}/d --case fog)
   omni_tool_test(omnisim degrade_timestamps_refused 2 $<TARGET_FILE:omni_degrade> --in ${out}/degrade_in --out ${out}/d
                  --case duplicate-timestamps)
+  omni_tool_test(omnisim degrade_backward_timestamps_refused 2 $<TARGET_FILE:omni_degrade> --in ${out}/degrade_in
+                 --out ${out}/d --case nonmonotonic-timestamps)
   omni_tool_test(omnisim degrade_bad_rate 2 $<TARGET_FILE:omni_degrade> --in ${out}/degrade_in --out ${out}/d
                  --case black --rate 2)
   omni_tool_test(omnisim degrade_missing_input 2 $<TARGET_FILE:omni_degrade> --in ${out}/does_not_exist --out ${out}/d
@@ -47,6 +49,7 @@ if(BUILD_TESTS)
   omni_tool_test(omnisim degrade_imu_gap 0 $<TARGET_FILE:omni_degrade> --in ${out}/degrade_in --out ${out}/degrade_gap
                  --case imu-gap --start 0.1 --duration 0.1 --force)
   set_tests_properties(omnisim_tool_degrade_no_case omnisim_tool_degrade_bad_case omnisim_tool_degrade_timestamps_refused
+                       omnisim_tool_degrade_backward_timestamps_refused
                        omnisim_tool_degrade_bad_rate omnisim_tool_degrade_dropped omnisim_tool_degrade_imu_gap
                        PROPERTIES FIXTURES_REQUIRED degrade_sequence)
 endif()

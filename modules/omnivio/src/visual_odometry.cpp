@@ -275,15 +275,27 @@ struct OmniVisualOdometry::Impl {
         state = VoState::TRACKING;
         detail::addEvent(result, VoEventType::INITIALIZED, "initialized");
         result.inWindow = triangulated;
-        pose = newestWindowPose(Matx66d::eye() * 1e-4);
+        pose = newestWindowPose(bootstrapCovariance(triangulated));
         return true;
+    }
+
+    /** The covariance of the bootstrap's pose relative to its reference (unit baseline), which with the IMU is
+        the new segment's first measurement: a direction from `inliers` rays of RANSAC-threshold noise over at
+        least initParallaxDeg of parallax, sigma = threshold / (parallax sqrt(inliers)) per axis; the rotation
+        0.01 rad. */
+    Matx66d bootstrapCovariance(int inliers) const {
+        const double threshold = options.ransacThresholdPx * tracking.radiansPerPixel();
+        const double sigma = threshold / (detail::deg2rad(options.initParallaxDeg) * std::sqrt((double)inliers));
+        Matx66d covariance = Matx66d::eye() * 1e-4;
+        for (int i = 3; i < 6; ++i) covariance(i, i) = sigma * sigma;
+        return covariance;
     }
 
     /** The new segment's output frame: the EKF's vision frame (IMU) or a similarity continuing the last motion. */
     void startSegment(double t, const WindowFrame& ref) {
         const double baseline = cv::norm(ref.c);  // 1 by construction
         if (fusion.isFusing()) {
-            fusion.startSegment(baseline);
+            fusion.startSegment(ref);
             output.startFusedSegment();
         } else {
             output.startSegment(t, ref, baseline);

@@ -43,8 +43,12 @@ if(BUILD_TESTS AND TARGET omni_sim)
   omni_tool_test(omnivio run_degrade_duplicates_imu 0 $<TARGET_FILE:omnivo_run> --sequence ${out}/vo_indoor
                    --out ${out}/vo_run_duplicates --imu --degrade duplicate-timestamps --degrade-start 1 --eval --force
                    --quiet)
+  # The timestamps going back (omni_degrade cannot store them: the Multi-FoV reader rejects them) while running.
+  omni_tool_test(omnivio run_degrade_backward_timestamps 0 $<TARGET_FILE:omnivo_run> --sequence ${out}/vo_indoor
+                   --out ${out}/vo_run_backward --degrade nonmonotonic-timestamps --degrade-start 1 --eval --force
+                   --quiet)
   set_tests_properties(omnivio_tool_run_degrade_lens_covered omnivio_tool_run_degrade_duplicates_imu
-                       PROPERTIES FIXTURES_REQUIRED vo_sequence)
+                       omnivio_tool_run_degrade_backward_timestamps PROPERTIES FIXTURES_REQUIRED vo_sequence)
   set_tests_properties(omnivio_tool_run_eval omnivio_tool_run_eval_imu omnivio_tool_run_eval_hand_on
                        omnivio_tool_run_eval_imu_absolute omnivio_tool_run_eval_imu_time_offset omnivio_tool_run_eval_n6
                        PROPERTIES FIXTURES_REQUIRED vo_sequence)
