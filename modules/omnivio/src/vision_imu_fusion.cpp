@@ -38,13 +38,14 @@ void VisionImuFusion::propagateTo(double t, VoFrameResult& result) {
 
 void VisionImuFusion::noteReferenceFrame() {
     if (fusing_) referenceCamera_ = ekf_.cameraPose();
-    // A re-initialisation (the EKF had a vision frame: it propagated through a loss, a blackout, a restart): the
-    // next segment's vision frame is the EKF's camera here (a clone with its covariance), so that the
-    // bootstrap's baseline from this frame is the segment's first relative measurement (startSegment). The
-    // first segment keeps its frame at the bootstrap's current camera: after the static start the EKF's
-    // velocity is known, and its scale is better found over the motion that follows (a first segment anchored
-    // here diverged on some seeds of the degraded-data bench: scale swings within 0.4 s of the bootstrap).
-    referenceCloned_ = isPropagating() && ekf_.hasVisionFrame();
+    // A re-initialisation after the EKF bridged a frame gap on the IMU alone (a blackout): the next segment's
+    // vision frame is the EKF's camera here (a clone with its covariance), so that the bootstrap's baseline from
+    // this frame is the segment's first relative measurement of the propagated motion (startSegment). Other
+    // segments keep their frame at the bootstrap's current camera: the first, because after the static start
+    // the EKF's velocity is known (anchored here it diverged on some seeds of the degraded-data bench), and
+    // those after a fusion restart, because then the EKF's own state is suspect: anchored here, a 5-sigma
+    // accelerometer bias was fused to the end with a threefold scale error instead of being given up.
+    referenceCloned_ = isPropagating() && ekf_.hasVisionFrame() && bridgedGap_;
     if (referenceCloned_) ekf_.setVisionFrame();
 }
 
@@ -69,6 +70,7 @@ void VisionImuFusion::startSegment(const WindowFrame& reference) {
     }
     lastSegmentPosition_ = visionKeyC_;  // the drift allowance counts the path from the vision frame
     referenceCloned_ = false;
+    bridgedGap_ = false;
     segmentScale_ = ekf_.state().scale;
 }
 

@@ -181,8 +181,10 @@ struct OmniVisualOdometry::Impl {
         if (gap > options.maxFrameGap && state != VoState::INITIALIZING) {
             detail::setEvent(result, VoEventType::FRAME_GAP, format("frame gap %.3f s: restarting", gap));
             loseSegment(true);
+            fusion.noteFrameGap();
         } else if (gap > options.maxFrameGap && std::isfinite(gap)) {
             tracker.reset();  // initialising: the reference frame's tracks are stale, the initialiser starts over
+            fusion.noteFrameGap();
         }
         const detail::TrackedFrame frame{t, trackFeatures(image), bearings};
         VoPose pose;

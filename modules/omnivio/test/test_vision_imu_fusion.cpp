@@ -101,6 +101,7 @@ TEST(Omnivio_VisionImuFusion, first_pose_of_a_segment_measures_the_displacement_
     start.v = cv::Vec3d(0.5, 0.3, 0);  // the camera moves at 0.5 m/s along x; the EKF is 0.3 m/s off in y
     fusion.ekf().initialize(start);
     fusion.ekf().setVisionFrame();  // a segment before the blackout
+    fusion.noteFrameGap();
     fusion.noteReferenceFrame();
     for (double t = 0.005; t < 0.4 + 1e-9; t += 0.005) fusion.propagate(RestingFusion::sample(t));
     // The reference camera one unit behind the current one (the segment frame), no rotation between them.
