@@ -352,20 +352,6 @@ struct ImuEkf::Impl {
         hasVision = true;
     }
 
-    /** Changes the vision unit by the factor k: s, u, lambda (and the keyframe offset) are in V units, so they
-        and their errors scale by k (P' = D P D, D = k on their rows); the clone and the rest stay. Exact. */
-    void rescaleVision(double k) {
-        s *= k;
-        u *= k;
-        lam *= k;
-        p_V0V *= k;
-        VectorXd d = VectorXd::Ones(P.rows());
-        d.segment<3>(kP).setConstant(k);
-        d.segment<3>(kV).setConstant(k);
-        d(kScale) = k;
-        P = d.asDiagonal() * P * d.asDiagonal();
-    }
-
     /** EKF update with residual r (measurement minus prediction), Jacobian H (m x P.cols()) and noise Rm:
         Joseph form, chi-square gate on the normalised innovation squared. */
     bool applyUpdate(const VectorXd& r, const MatrixXd& H, const MatrixXd& Rm) {
@@ -534,16 +520,6 @@ void ImuEkf::setVisionFrame(double initialScale) {
     m.visionMoved = false;
     m.R_V0V.setIdentity();
     m.p_V0V.setZero();
-}
-
-void ImuEkf::setVisionScale(double scale) {
-    Impl& m = *impl_;
-    m.requireInitialized("setVisionScale");
-    if (!m.hasVision)
-        CV_Error(Error::StsError, "ImuEkf::setVisionScale: no vision frame (call setVisionFrame() first)");
-    if (!(std::isfinite(scale) && scale > 0))
-        CV_Error_(Error::StsBadArg, ("ImuEkf::setVisionScale: scale must be finite and > 0, got %g", scale));
-    m.rescaleVision(scale / m.lam);
 }
 
 void ImuEkf::setVisionKeyframe() {

@@ -38,40 +38,18 @@ void VisionImuFusion::propagateTo(double t, VoFrameResult& result) {
 
 void VisionImuFusion::noteReferenceFrame() {
     if (fusing_) referenceCamera_ = ekf_.cameraPose();
-    // A re-initialisation after the EKF bridged a frame gap on the IMU alone (a blackout): the next segment's
-    // vision frame is the EKF's camera here (a clone with its covariance), so that the bootstrap's baseline from
-    // this frame is the segment's first relative measurement of the propagated motion (startSegment). Other
-    // segments keep their frame at the bootstrap's current camera: the first, because after the static start
-    // the EKF's velocity is known (anchored here it diverged on some seeds of the degraded-data bench), and
-    // those after a fusion restart, because then the EKF's own state is suspect: anchored here, a 5-sigma
-    // accelerometer bias was fused to the end with a threefold scale error instead of being given up.
-    referenceCloned_ = isPropagating() && ekf_.hasVisionFrame() && bridgedGap_;
-    if (referenceCloned_) ekf_.setVisionFrame();
 }
 
-void VisionImuFusion::startSegment(const WindowFrame& reference) {
+void VisionImuFusion::startSegment(double baseline) {
     pathSinceVisionFrame_ = 0;
     framesSinceVisionFrame_ = 0;
-    relativeStarted_ = false;
+    lastSegmentPosition_ = Vec3d();
     const double metric = cv::norm(ekf_.cameraPose().position - referenceCamera_.position);
-    const double scale = metric > 0.01 ? cv::norm(reference.c) / metric : 0.0;
-    if (referenceCloned_) {
-        // V is the reference camera: the current pose (the segment origin) measures the displacement since it,
-        // in direction (the velocity the IMU propagated, e.g. through a blackout) and, with the IMU's
-        // accelerations, in scale. Waiting instead for the VO to move away from the current frame left the
-        // propagated velocity uncorrected for the first half second of a segment.
-        if (scale > 0) ekf_.setVisionScale(scale);
-        visionKeyR_ = reference.R;
-        visionKeyC_ = reference.c;
-    } else {
-        ekf_.setVisionFrame(scale);
-        visionKeyR_ = Matx33d::eye();  // the segment frame is the current camera
-        visionKeyC_ = Vec3d();
-    }
-    lastSegmentPosition_ = visionKeyC_;  // the drift allowance counts the path from the vision frame
-    referenceCloned_ = false;
-    bridgedGap_ = false;
+    ekf_.setVisionFrame(metric > 0.01 ? baseline / metric : 0.0);
     segmentScale_ = ekf_.state().scale;
+    visionKeyR_ = Matx33d::eye();  // the segment frame is the current camera
+    visionKeyC_ = Vec3d();
+    relativeStarted_ = false;
 }
 
 bool VisionImuFusion::rotationSinceLastFrame(Matx33d& R_prevCur) const {

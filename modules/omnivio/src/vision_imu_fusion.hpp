@@ -47,17 +47,11 @@ public:
     /** Propagates to the frame time t and reports an IMU gap since the last frame. */
     void propagateTo(double t, VoFrameResult& result);
 
-    /** The VO segment ended at a frame gap (no usable image for maxFrameGap: the EKF bridged it on the IMU). */
-    void noteFrameGap() { bridgedGap_ = fusing_; }
-    /** The current frame is a VO reference frame (the first of an initialisation): the EKF's camera pose here
-        gives the segment's metric baseline (its scale) and, in a re-initialisation after a frame gap, becomes
-        the next segment's vision frame (a clone). */
+    /** The camera pose the EKF has now, at a VO reference frame: the metric baseline for the segment's scale. */
     void noteReferenceFrame();
-    /** A VO segment starts at the current frame, its coordinates the current camera's; reference: the pose of
-        the reference frame in them (unit baseline). Its scale is the VO baseline over the EKF's metric
-        displacement since then; its vision frame the EKF's clone at the reference frame in a re-initialisation
-        after a frame gap (see noteReferenceFrame), else the current camera. */
-    void startSegment(const WindowFrame& reference);
+    /** A VO segment starts at the current frame (baseline: the VO's reference-to-current distance): a new vision
+        frame with the scale from the EKF's metric displacement since the reference frame. */
+    void startSegment(double baseline);
 
     /** The camera rotation the gyro measured since the last frame, for the VO's prediction (the EKF's absolute
         attitude is not needed, so an EKF error cannot leak into the VO's initial guess); false if none. */
@@ -88,10 +82,8 @@ private:
     const OmniVoOptions& options_;
     bool fusing_;
     ImuEkf ekf_;
-    bool pendingImuGap_ = false;    // an IMU gap seen by propagate(), reported with the next frame
-    StampedPose referenceCamera_;   // the EKF's camera pose at the VO's reference frame
-    bool referenceCloned_ = false;  // ... where the EKF's vision frame was set
-    bool bridgedGap_ = false;       // the segment being initialised follows a frame gap
+    bool pendingImuGap_ = false;   // an IMU gap seen by propagate(), reported with the next frame
+    StampedPose referenceCamera_;  // the EKF's camera pose at the VO's reference frame
     // The EKF's vision frame in the VO segment's coordinates: the segment start, or with relativeVisionUpdates the
     // last keyframe the EKF cloned.
     Matx33d visionKeyR_ = Matx33d::eye();

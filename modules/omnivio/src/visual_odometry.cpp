@@ -181,10 +181,8 @@ struct OmniVisualOdometry::Impl {
         if (gap > options.maxFrameGap && state != VoState::INITIALIZING) {
             detail::setEvent(result, VoEventType::FRAME_GAP, format("frame gap %.3f s: restarting", gap));
             loseSegment(true);
-            fusion.noteFrameGap();
         } else if (gap > options.maxFrameGap && std::isfinite(gap)) {
             tracker.reset();  // initialising: the reference frame's tracks are stale, the initialiser starts over
-            fusion.noteFrameGap();
         }
         const detail::TrackedFrame frame{t, trackFeatures(image), bearings};
         VoPose pose;
@@ -277,27 +275,15 @@ struct OmniVisualOdometry::Impl {
         state = VoState::TRACKING;
         detail::addEvent(result, VoEventType::INITIALIZED, "initialized");
         result.inWindow = triangulated;
-        pose = newestWindowPose(bootstrapCovariance(triangulated));
+        pose = newestWindowPose(Matx66d::eye() * 1e-4);
         return true;
-    }
-
-    /** The covariance of the bootstrap's pose relative to its reference (unit baseline), which with the IMU is
-        the new segment's first measurement: a direction from `inliers` rays of RANSAC-threshold noise over at
-        least initParallaxDeg of parallax, sigma = threshold / (parallax sqrt(inliers)) per axis; the rotation
-        0.01 rad. */
-    Matx66d bootstrapCovariance(int inliers) const {
-        const double threshold = options.ransacThresholdPx * tracking.radiansPerPixel();
-        const double sigma = threshold / (detail::deg2rad(options.initParallaxDeg) * std::sqrt((double)inliers));
-        Matx66d covariance = Matx66d::eye() * 1e-4;
-        for (int i = 3; i < 6; ++i) covariance(i, i) = sigma * sigma;
-        return covariance;
     }
 
     /** The new segment's output frame: the EKF's vision frame (IMU) or a similarity continuing the last motion. */
     void startSegment(double t, const WindowFrame& ref) {
         const double baseline = cv::norm(ref.c);  // 1 by construction
         if (fusion.isFusing()) {
-            fusion.startSegment(ref);
+            fusion.startSegment(baseline);
             output.startFusedSegment();
         } else {
             output.startSegment(t, ref, baseline);

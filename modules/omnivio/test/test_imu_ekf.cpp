@@ -283,33 +283,6 @@ TEST(Omnivio_ImuEkf, vision_keyframe_is_a_change_of_coordinates) {
     EXPECT_LT(std::abs(b.state().scale - sb.scale), 1e-12);
 }
 
-// A new size of the vision unit is a change of variables too: the world state, the public covariance (whose
-// scale entry is relative) and a VO position given in the new units answer as before, only lambda changes.
-TEST(Omnivio_ImuEkf, vision_scale_change_is_a_change_of_units) {
-    ImuEkf a;
-    runOfficeFusion("good", 8, 0, &a);
-    ImuEkf b = a;
-    const double k = 2.5;
-    b.setVisionScale(k * a.state().scale);
-    const ImuEkfState sa = a.state(), sb = b.state();
-    EXPECT_LT(cv::norm(sa.p - sb.p), 1e-12);
-    EXPECT_LT(cv::norm(sa.v - sb.v), 1e-12);
-    EXPECT_NEAR(sb.scale, k * sa.scale, 1e-12 * sb.scale);
-    const Matx<double, 16, 16> Pa = a.covariance(), Pb = b.covariance();
-    EXPECT_LT(cv::norm(Pa - Pb, NORM_INF), 1e-9 * cv::norm(Pa, NORM_INF));
-    EXPECT_LT(cv::norm(b.visionFrame().position - a.visionFrame().position), 1e-12);
-    // The same camera pose measured in both units: the same NIS and the same world correction.
-    const StampedPose V = a.visionFrame(), cam = a.cameraPose();
-    const Vec3d p_VC = V.rotation().t() * (cam.position + Vec3d(0.02, -0.01, 0.01) - V.position);
-    const Quatd q_VC = Quatd::createFromRotMat(V.rotation().t() * cam.rotation());
-    Matx66d covA = Matx66d::eye() * 1e-4, covB = covA;
-    for (int i = 3; i < 6; ++i) covA(i, i) *= sa.scale * sa.scale, covB(i, i) *= sb.scale * sb.scale;
-    const bool acceptedA = a.updateVisionPose(p_VC * sa.scale, q_VC, covA);
-    EXPECT_EQ(acceptedA, b.updateVisionPose(p_VC * sb.scale, q_VC, covB));
-    EXPECT_NEAR(a.lastNis(), b.lastNis(), 1e-6 * a.lastNis());
-    EXPECT_LT(cv::norm(a.state().p - b.state().p), 1e-9);
-}
-
 // The VO as relative updates: each pose is measured against the last keyframe, with white noise on that
 // relative pose, so the VO's own trajectory (the keyframe poses chained) drifts like a random walk. The filter
 // clones every keyframe and stays consistent: the metric scale, a position error within its covariance, NIS.
@@ -600,10 +573,7 @@ TEST(Omnivio_ImuEkf, bad_input_throws_naming_the_parameter) {
                                     "setVisionFrame"));
     EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.setVisionKeyframe(); }, "setVisionFrame"));
     EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.setVisionFrame(-1); }, "initialScale"));
-    EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.setVisionScale(2); }, "setVisionFrame"));
     ekf.setVisionFrame();
-    EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.setVisionScale(0); }, "scale must be finite and > 0"));
-    EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.setVisionScale(NAN); }, "scale must be finite and > 0"));
     EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.updateVisionPose(Vec3d(NAN, 0, 0), Quatd(1, 0, 0, 0), Matx66d::eye()); },
                                     "p_VC"));
     EXPECT_TRUE(throwsCvErrorNaming([&] { ekf.updateVisionPose(Vec3d(), Quatd(0, 0, 0, 0), Matx66d::eye()); }, "q_VC"));

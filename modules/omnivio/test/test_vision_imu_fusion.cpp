@@ -34,9 +34,6 @@ struct RestingFusion {
     }
 };
 
-/** The reference frame of a segment started at rest: where the current camera is (no baseline). */
-cv::omnivio::WindowFrame atReference() { return cv::omnivio::WindowFrame(); }
-
 TEST(Omnivio_VisionImuFusion, vision_waits_for_the_static_initialisation) {
     OmniVoOptions o;
     o.useImu = true;
@@ -55,7 +52,7 @@ TEST(Omnivio_VisionImuFusion, gated_updates_restart_the_segment_and_too_many_res
     cv::omnivio::detail::VisionImuFusion& fusion = *r.fusion;
     fusion.noteReferenceFrame();
     r.rest(0.5);
-    fusion.startSegment(atReference());
+    fusion.startSegment(1.0);
     ASSERT_TRUE(fusion.outputsEkfPose());
     // The VO says the camera turned by 90 degrees with a milliradian of uncertainty; the gyro saw no rotation.
     cv::Matx33d turned;
@@ -66,7 +63,7 @@ TEST(Omnivio_VisionImuFusion, gated_updates_restart_the_segment_and_too_many_res
         r.rest(0.1);
         VoFrameResult result;
         outcomes.push_back(fusion.fuseVisionPose(r.t, turned, cv::Vec3d(), tight, true, result));
-        if (outcomes.back() == cv::omnivio::detail::FusionOutcome::RESTART) fusion.startSegment(atReference());
+        if (outcomes.back() == cv::omnivio::detail::FusionOutcome::RESTART) fusion.startSegment(1.0);
     }
     using O = cv::omnivio::detail::FusionOutcome;
     const std::vector<O> expected = {O::GATED, O::GATED, O::RESTART, O::GATED, O::GATED, O::ABANDONED};
@@ -79,45 +76,13 @@ TEST(Omnivio_VisionImuFusion, consistent_pose_is_fused) {
     RestingFusion r(3, 2);
     r.fusion->noteReferenceFrame();
     r.rest(0.5);
-    r.fusion->startSegment(atReference());
+    r.fusion->startSegment(1.0);
     r.rest(0.1);
     VoFrameResult result;
     // At rest the camera stays where the segment started, with the VO's usual centimetre uncertainty.
     EXPECT_EQ(cv::omnivio::detail::FusionOutcome::FUSED,
               r.fusion->fuseVisionPose(r.t, cv::Matx33d::eye(), cv::Vec3d(), cv::Matx66d::eye() * 1e-4, true, result));
     EXPECT_TRUE(result.events.empty());
-}
-
-// After a blackout the IMU-propagated velocity is off. The segment's vision frame is the EKF's clone at the
-// reference frame, so the first VO pose (the bootstrap's unit baseline, along the true motion) corrects the
-// velocity at once; a vision frame at the current camera would give a first pose at its origin, which only
-// fixes the rotation, and the EKF would keep the wrong velocity until the VO had moved well away from there.
-TEST(Omnivio_VisionImuFusion, first_pose_of_a_segment_measures_the_displacement_since_its_reference_frame) {
-    OmniVoOptions o;
-    o.useImu = true;
-    o.ekf.initialVelocitySigma = 0.3;
-    cv::omnivio::detail::VisionImuFusion fusion(o);
-    ImuEkfState start;
-    start.v = cv::Vec3d(0.5, 0.3, 0);  // the camera moves at 0.5 m/s along x; the EKF is 0.3 m/s off in y
-    fusion.ekf().initialize(start);
-    fusion.ekf().setVisionFrame();  // a segment before the blackout
-    fusion.noteFrameGap();
-    fusion.noteReferenceFrame();
-    for (double t = 0.005; t < 0.4 + 1e-9; t += 0.005) fusion.propagate(RestingFusion::sample(t));
-    // The reference camera one unit behind the current one (the segment frame), no rotation between them.
-    cv::omnivio::WindowFrame reference;
-    reference.c = cv::Vec3d(-1, 0, 0);
-    fusion.startSegment(reference);
-    EXPECT_NEAR(fusion.scale(), 1 / std::hypot(0.2, 0.12), 1e-6);  // the unit over the EKF's displacement
-    VoFrameResult result;
-    ASSERT_EQ(cv::omnivio::detail::FusionOutcome::FUSED,
-              fusion.fuseVisionPose(0.4, cv::Matx33d::eye(), cv::Vec3d(), cv::Matx66d::eye() * 1e-4, true, result));
-    const cv::Vec3d v = fusion.ekf().state().v;
-    EXPECT_LT(std::abs(v[1]), 0.05) << v;  // was 0.3
-    EXPECT_GT(v[0], 0.3) << v;
-    // The segment origin in the output frame is where the EKF now puts the camera (within the VO's noise).
-    const cv::omnieval::StampedPose now = fusion.outputPose(0.4, cv::Matx33d::eye(), cv::Vec3d());
-    EXPECT_LT(cv::norm(now.position - fusion.ekf().cameraPose().position), 0.01);
 }
 
 }  // namespace

@@ -128,14 +128,6 @@ public:
     initialScaleSigma without cross terms. */
     void setVisionFrame(double initialScale = 0);
 
-    /** @brief Gives the current vision frame's unit a new size: `scale` vision units per metre. The state kept in V
-    units (body position and velocity), the scale and their covariance change with it exactly (a change of
-    variables: the relative scale uncertainty stays); the pose of V does not move. For a VO whose unit is fixed
-    after setVisionFrame() was called, e.g. a two-view bootstrap's baseline between the frame V was set at and a
-    later one (OmniVisualOdometry: the EKF's displacement between the two gives the initial scale). Throws
-    StsError before setVisionFrame(), StsBadArg for a scale that is not finite and > 0. */
-    void setVisionScale(double scale);
-
     /** @brief Moves the vision frame V onto the current camera pose estimate as a stochastic clone, keeping the
     scale and its correlations (the same VO run goes on). Call it after the update of a VO keyframe and give the
     next VO poses relative to that keyframe: the VO's drift then enters as the sum of its keyframe-to-keyframe
