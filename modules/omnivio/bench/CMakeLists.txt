@@ -10,7 +10,11 @@ if(TARGET opencv_omnisim)
     add_test(NAME omnivio_bench_degraded_bad_seeds
              COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:omnivo_degraded_bench>|--seeds|5-2" -DEXPECTED=2
                      -DSTDERR_LINES=1 -P ${PROJECT_SOURCE_DIR}/modules/omnieval/tools/expect_exit.cmake)
-    set_tests_properties(omnivio_bench_degraded_bad_seeds PROPERTIES LABELS "bench;omnivio;omni")
+    add_test(NAME omnivio_bench_degraded_bad_cases
+             COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:omnivo_degraded_bench>|--cases|lens-covered,fog" -DEXPECTED=2
+                     -DSTDERR_LINES=1 -P ${PROJECT_SOURCE_DIR}/modules/omnieval/tools/expect_exit.cmake)
+    set_tests_properties(omnivio_bench_degraded_bad_seeds omnivio_bench_degraded_bad_cases
+                         PROPERTIES LABELS "bench;omnivio;omni")
   endif()
 endif()
 add_executable(omnivo_vo_cpu omnivo_vo_cpu.cpp)
