@@ -90,6 +90,8 @@ ArmLoop::ArmLoop(const cv::sec::Ontology& ontology, const cv::sec::SymbolicRules
     CV_CheckGE(params_.maxFailures, 1, "ArmLoop: params.maxFailures");
     CV_CheckGE(params_.maxSteps, 1, "ArmLoop: params.maxSteps");
     CV_CheckGE(params_.relooks, 0, "ArmLoop: params.relooks");
+    CV_CheckGE(params_.executor.minFreeHalfAngleDeg, 0.0, "ArmLoop: params.executor.minFreeHalfAngleDeg");
+    CV_CheckLT(params_.executor.minFreeHalfAngleDeg, 90.0, "ArmLoop: params.executor.minFreeHalfAngleDeg");
     // the goal's words must name an action and known objects before anything runs
     cv::sec::Scene names;
     for (const ObjectModel& m : models)
@@ -280,17 +282,24 @@ void ArmLoop::prepareStep() {
     executorMsInFeed_ += current_.executorMs;
     executorCpuMsInFeed_ += cpuMs() - cpu;
     current_.reasoningMs = commands_.reasoningMs;
-    current_.approachHalfAngleDeg = commands_.freeHalfAngleDeg;
-    for (const PrimitiveCommand& c : commands_.commands) current_.commands.push_back(formatCommand(c));
-    if (!commands_.ok && stepRetries_ < params_.relooks) {
-        // nothing to execute from this frame (the noise of one frame can close every approach cone of a thin tool
-        // in its holder): a fresh look at the unchanged scene first, as an unexpected observation is looked at again
+    // a cone barely open in this frame may be shut by the next frame's noise: look again before trusting it
+    const bool narrow = commands_.ok && !commands_.approachObject.empty() && params_.executor.reasoning &&
+                        commands_.freeHalfAngleDeg < params_.executor.minFreeHalfAngleDeg;
+    if (narrow && (!widest_.ok || commands_.freeHalfAngleDeg > widest_.freeHalfAngleDeg)) widest_ = commands_;
+    if ((!commands_.ok || narrow) && stepRetries_ < params_.relooks) {
+        // nothing (or nothing safe) to execute from this frame (the noise of one frame can close every approach
+        // cone of a thin tool in its holder): a fresh look at the unchanged scene first, as an unexpected
+        // observation is looked at again
         ++stepRetries_;
         retryStep_ = true;
         state_ = NEED_FRAME;
         return;
     }
     stepRetries_ = 0;
+    if (widest_.ok && (!commands_.ok || commands_.freeHalfAngleDeg < widest_.freeHalfAngleDeg)) commands_ = widest_;
+    widest_ = StepCommands();
+    current_.approachHalfAngleDeg = commands_.freeHalfAngleDeg;
+    for (const PrimitiveCommand& c : commands_.commands) current_.commands.push_back(formatCommand(c));
     if (!commands_.ok) {  // still nothing to execute: look again after counting it as a failed step
         current_.noCommands = commands_.reason;
         lastExecutionFailed_ = true;

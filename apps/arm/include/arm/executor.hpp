@@ -55,6 +55,10 @@ struct ExecutorParams {
     cv::Vec2d tableMin = cv::Vec2d(-0.35, -0.2);  //!< where objects may be put down on the table (x, y) ...
     cv::Vec2d tableMax = cv::Vec2d(0.35, 0.25);   //!< ... (inside every front view)
     double grid = 0.01;                           //!< spacing of the candidate places, metres
+    /** An approach cone narrower than this (half-angle, degrees) is not trusted from one frame: the loop takes
+        its fresh looks first and then uses the widest cone seen (scenario 4 seed 138: a 0.8 degree cone for the
+        knife in its holder collided; the next look gave 6.3 degrees and went free). */
+    double minFreeHalfAngleDeg = 3;
 };
 
 /** @brief The primitives of one step, or why there are none. */

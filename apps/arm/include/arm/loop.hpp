@@ -168,6 +168,7 @@ private:
     int pendingLooks_ = 0;
     int stepRetries_ = 0;     // fresh looks taken because a frame gave no primitives for the next step
     bool retryStep_ = false;  // the next frame is such a look
+    StepCommands widest_;     // the widest-cone primitives of the looks at the unchanged scene before a step
     double pendingPerceptionMs_ = 0;
     double startMs_ = 0;
     double executorMsInFeed_ = 0;
