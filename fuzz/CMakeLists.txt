@@ -55,6 +55,11 @@ rv_add_fuzzer(epf_filter SOURCE fuzz_epf_filter.cpp CORPUS epf_filter LIBS openc
               INCLUDES ${PROJECT_SOURCE_DIR}/modules/epf/test ${PROJECT_SOURCE_DIR}/common/include)
 rv_add_fuzzer(secperc_cloud SOURCE fuzz_secperc_cloud.cpp CORPUS secperc_cloud LIBS opencv_secperc)
 rv_add_fuzzer(sec_tool_args SOURCE fuzz_sec_tool_args.cpp CORPUS sec_tool_args LIBS sec_tool_lib)
+rv_add_fuzzer(sec_table SOURCE fuzz_sec_table.cpp CORPUS sec_table LIBS sec_tool_lib)
+rv_add_fuzzer(secperc_intrinsics SOURCE fuzz_secperc_intrinsics.cpp CORPUS secperc_intrinsics LIBS opencv_secperc)
+rv_add_fuzzer(secperc_maniac_labels SOURCE fuzz_secperc_maniac_labels.cpp CORPUS secperc_maniac_labels
+              LIBS opencv_secperc)
+rv_add_fuzzer(omnivio_ply SOURCE fuzz_omnivio_ply.cpp CORPUS omnivio_ply LIBS opencv_omnivio)
 
 if(BUILD_FUZZERS)
   get_property(targets GLOBAL PROPERTY RV_FUZZ_TARGETS)

@@ -4,8 +4,7 @@
 //   @FILE         becomes the path of a scratch file holding the text after "=====".
 // Whatever follows --out is replaced by a path in the scratch folder (the fuzzer never writes elsewhere).
 // Every command line must end with an exit code 0, 1 or 2 (the tool's contract), never a crash or another
-// exception. `table38 --table @FILE` is not run: that subcommand still reads its table with cv::FileStorage,
-// which hangs on some malformed text (OpenCV 4.6; fuzz/README.md, "Known gaps").
+// exception. The table file of `table38 --table` has its own target (fuzz_sec_table.cpp).
 #include "fuzz_util.hpp"
 
 #include "sec_tool.hpp"
@@ -43,12 +42,6 @@ std::vector<std::string> commandLine(const std::vector<std::string>& parts) {
     return args;
 }
 
-bool readsFuzzedTable(const std::vector<std::string>& args) {
-    for (size_t i = 1; i + 1 < args.size(); ++i)
-        if (args[i] == "--table" && args[i + 1].find(rvfuzz::scratchDir()) == 0) return true;
-    return false;
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -60,7 +53,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     }();
     (void)quiet;
     std::vector<std::string> args = commandLine(rvfuzz::splitSections(rvfuzz::asText(data, size), "====="));
-    if (readsFuzzedTable(args)) return 0;
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(&a[0]);
     argv.push_back(nullptr);

@@ -133,6 +133,9 @@ void checkParams(const EdgePreservingParams& params) {
     if (params.smoothingKernel < 1 || params.smoothingKernel % 2 == 0)
         CV_Error_(Error::StsBadArg,
                   ("smoothingKernel=%d must be odd and >= 1 (1 = no pre-smoothing)", params.smoothingKernel));
+    if (params.smoothingKernel > kMaxSmoothingKernel)
+        CV_Error_(Error::StsBadArg, ("smoothingKernel=%d exceeds the limit kMaxSmoothingKernel=%d",
+                                     params.smoothingKernel, kMaxSmoothingKernel));
     if (params.smoothingKernel > 1 && !(std::isfinite(params.smoothingSigma) && params.smoothingSigma > 0))
         CV_Error_(Error::StsBadArg, ("smoothingSigma=%g must be finite and > 0", params.smoothingSigma));
     if (!supportedBorder(params.borderType))
@@ -152,6 +155,10 @@ void checkParams(const EdgePreservingParams& params) {
 
 void checkSource(const Mat& src) {
     if (src.empty()) CV_Error(Error::StsBadArg, "src is empty");
+    const int64 elements = (int64)src.total() * src.channels();
+    if (elements > kMaxFilterElements)
+        CV_Error_(Error::StsBadArg, ("src has %lld elements x channels, more than the limit kMaxFilterElements=%lld",
+                                     (long long)elements, (long long)kMaxFilterElements));
     const int depth = src.depth();
     if (depth != CV_8U && depth != CV_16U && depth != CV_16S && depth != CV_32F && depth != CV_64F)
         CV_Error_(Error::StsUnsupportedFormat,
@@ -200,6 +207,11 @@ FilterPlan makeFilterPlan(const Mat& src, const EdgePreservingParams& params) {
         const int ir = n == 1 ? 3 : 1;
         p.impulseRadius.push_back(std::min(ir, std::max(0, p.size[a] - 1)));
     }
+    int64 windowElements = 1;
+    for (int a = 0; a < n; ++a) windowElements = std::min(windowElements * ws[a], kMaxWindowElements + 1);
+    if (windowElements > kMaxWindowElements)
+        CV_Error_(Error::StsBadArg, ("windowSize %s: the window has more than kMaxWindowElements=%lld elements",
+                                     str(params.windowSize).c_str(), (long long)kMaxWindowElements));
     p.impulsePasses = 2;
     p.secondPassNeeds = n == 1 ? 3 : 1;
     p.smoothTaps = params.smoothingKernel > 1 ? gaussianTaps(params.smoothingKernel, params.smoothingSigma)

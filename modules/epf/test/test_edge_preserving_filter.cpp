@@ -396,5 +396,25 @@ TEST(Epf_BadInput, every_case_names_the_parameter) {
     EXPECT_EQ(0.0, cvtest::norm(keep, Mat(5, 5, CV_8UC1, Scalar(42)), NORM_INF));
 }
 
+TEST(Epf_Limits, sizes_past_their_limit_are_refused_naming_it) {
+    Mat out;
+    // a header over one byte: the limit is checked before the data is touched (2 GiB is no unit test)
+    uchar byte = 0;
+    const Mat huge(65536, 32768, CV_8UC1, &byte);  // 2^31 elements, kMaxFilterElements + 1
+    EXPECT_TRUE(throwsCvErrorNaming([&] { cv::epf::edgePreservingFilter(huge, out, 3, 20); }, "kMaxFilterElements"));
+    EXPECT_TRUE(out.empty());
+    EdgePreservingParams p;
+    p.smoothingKernel = kMaxSmoothingKernel + 2;
+    const Mat img(40, 40, CV_8UC1, Scalar(7));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, p); }, "kMaxSmoothingKernel"));
+    EXPECT_TRUE(throwsCvErrorNaming([&] { cv::epf::createEdgePreservingFilter(p); }, "kMaxSmoothingKernel"));
+    // 103^3 = 1092727 window elements > 2^20 (each fits the 103^3 volume)
+    const int sizes[] = {103, 103, 103};
+    const Mat volume(3, sizes, CV_8UC1, Scalar(1));
+    EXPECT_TRUE(
+        throwsCvErrorNaming([&] { cv::epf::edgePreservingFilter(volume, out, 103, 20); }, "kMaxWindowElements"));
+    EXPECT_NO_THROW(cv::epf::edgePreservingFilter(img, out, 39, 20));  // inside the limits: unchanged
+}
+
 }  // namespace
 }  // namespace opencv_test

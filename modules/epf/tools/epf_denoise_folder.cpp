@@ -7,7 +7,9 @@
 // colour, with or without alpha) is filtered and written as --out/<name>.png (<file name>.png when two
 // inputs share a name) with the channel count and depth of the input: grey stays grey, 16-bit stays
 // 16-bit, and an alpha channel (grey + alpha, BGRA) is copied unchanged while the colour is filtered.
-// Files that are not readable images are reported on stderr and skipped. The threshold is in data units
+// Files that are not readable images, and images of more than kMaxImagePixels (64 Mpx; OpenCV's decoder
+// itself stops at 2^30 pixels), are reported on stderr and skipped before any working buffer is allocated
+// (issue #17). The threshold is in data units
 // (0..255 for 8-bit, 0..65535 for 16-bit images); "auto" estimates it from each image
 // (cv::epf::EPF_THRESHOLD_AUTO).
 // --add-noise corrupts each 8-bit image first with the thesis 2.3.3 protocol (Gaussian sigma 5 on every
@@ -107,8 +109,12 @@ std::vector<fs::path> listFiles(const fs::path& dir) {
     return files;
 }
 
+/** Largest image the tool filters (width x height): its working buffers (noisy copy, colour split, filter
+    output, PSNR) take several times the image, so a larger one is skipped with a message. */
+const long long kMaxImagePixels = 1LL << 26;
+
 /** 8- or 16-bit image as stored (1 to 4 channels, alpha included), or an empty Mat if the file is no such
-    image. */
+    image or has more than kMaxImagePixels pixels. */
 cv::Mat readImage(const fs::path& p, std::string& why) {
     cv::Mat img;
     try {
@@ -121,6 +127,10 @@ cv::Mat readImage(const fs::path& p, std::string& why) {
         why = "not a readable image";
     else if (img.depth() != CV_8U && img.depth() != CV_16U)
         why = "depth " + std::to_string(img.depth()) + " is not 8- or 16-bit (PNG output)", img.release();
+    else if ((long long)img.cols * img.rows > kMaxImagePixels)
+        why = std::to_string(img.cols) + "x" + std::to_string(img.rows) + " is more than the limit of " +
+              std::to_string(kMaxImagePixels) + " pixels (kMaxImagePixels, 64 Mpx)",
+        img.release();
     return img;
 }
 

@@ -15,6 +15,14 @@ OmniRenderer::OmniRenderer(const HyperbolicCamera& camera, const RenderOptions& 
                                      o.blurSigma, o.vignetting, o.noiseSigma, o.maxDistance));
     const Size size = camera.imageSize();
     const int ss = o.supersample;
+    if (size.width <= 0 || size.height <= 0 || (int64)size.width * size.height > kMaxRenderPixels)
+        CV_Error_(Error::StsBadArg, ("OmniRenderer: image size %dx%d outside (0, kMaxRenderPixels=%lld pixels]",
+                                     size.width, size.height, (long long)kMaxRenderPixels));
+    if ((int64)size.width * size.height * ss * ss > kMaxRenderRays)
+        CV_Error_(Error::StsBadArg, ("OmniRenderer: %dx%d pixels x supersample %d^2 = %lld rays, more than the limit "
+                                     "kMaxRenderRays=%lld (lower the supersampling)",
+                                     size.width, size.height, ss, (long long)size.width * size.height * ss * ss,
+                                     (long long)kMaxRenderRays));
     rays_.assign((size_t)size.area() * ss * ss, Vec3f(0, 0, 0));
     const Point2d c = camera.params().center;
     const double rim = camera.rimImageRadius();

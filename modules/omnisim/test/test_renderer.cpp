@@ -143,5 +143,24 @@ TEST(Omnisim_Renderer, image_formation_mask_and_depth) {
     EXPECT_THROW(empty.addBox(inverted), cv::Exception);
 }
 
+TEST(Omnisim_Renderer, image_and_ray_table_past_their_limit_are_refused_naming_it) {
+    // checked before the ray table is allocated: these would take 1.5 GiB and 3 GiB
+    RenderOptions two;
+    two.supersample = 2;
+    EXPECT_TRUE(throwsCvErrorNaming(
+        [&] { OmniRenderer r(omnicam::HyperbolicCamera(omnicam::HyperbolicMirrorParams::standardForSize(4097)), two); },
+        "kMaxRenderPixels"));
+    RenderOptions four;
+    four.supersample = 4;
+    EXPECT_TRUE(throwsCvErrorNaming(
+        [&] {
+            OmniRenderer r(omnicam::HyperbolicCamera(omnicam::HyperbolicMirrorParams::standardForSize(4096)), four);
+        },
+        "kMaxRenderRays"));
+    RenderOptions one;
+    one.supersample = 1;
+    EXPECT_NO_THROW(OmniRenderer(omnicam::HyperbolicCamera(omnicam::HyperbolicMirrorParams::standardForSize(64)), one));
+}
+
 }  // namespace
 }  // namespace opencv_test

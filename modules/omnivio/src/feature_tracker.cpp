@@ -24,16 +24,19 @@ bool insideMask(const Mat& mask, const Point2f& p) {
 
 void FeatureTrackerOptions::validate() const {
     const detail::OptionCheck requireOption("FeatureTrackerOptions");
-    requireOption(maxFeatures > 0, "maxFeatures", maxFeatures, "> 0");
-    requireOption(gridCols > 0, "gridCols", gridCols, "> 0");
-    requireOption(gridRows > 0, "gridRows", gridRows, "> 0");
+    requireOption(maxFeatures > 0 && maxFeatures <= kMaxFeatures, "maxFeatures", maxFeatures,
+                  "in [1, kMaxFeatures=65536]");
+    requireOption(gridCols > 0 && gridCols <= kMaxGridCells, "gridCols", gridCols, "in [1, kMaxGridCells=256]");
+    requireOption(gridRows > 0 && gridRows <= kMaxGridCells, "gridRows", gridRows, "in [1, kMaxGridCells=256]");
     requireOption(fastThreshold >= 1 && fastThreshold <= 255, "fastThreshold", fastThreshold, "in [1, 255]");
     requireOption(minDistance >= 0, "minDistance", minDistance, ">= 0");
     requireOption(replenishRatio > 0 && replenishRatio <= 1, "replenishRatio", replenishRatio, "in (0, 1]");
     requireOption(crowdDistance >= 0 && crowdDistance <= minDistance, "crowdDistance", crowdDistance,
                   "in [0, minDistance]");
-    requireOption(lkWindow.width >= 3, "lkWindow.width", lkWindow.width, ">= 3");
-    requireOption(lkWindow.height >= 3, "lkWindow.height", lkWindow.height, ">= 3");
+    requireOption(lkWindow.width >= 3 && lkWindow.width <= kMaxLkWindow, "lkWindow.width", lkWindow.width,
+                  "in [3, kMaxLkWindow=255]");
+    requireOption(lkWindow.height >= 3 && lkWindow.height <= kMaxLkWindow, "lkWindow.height", lkWindow.height,
+                  "in [3, kMaxLkWindow=255]");
     requireOption(pyramidLevels >= 0 && pyramidLevels <= 8, "pyramidLevels", pyramidLevels, "in [0, 8]");
     requireOption(backwardLevels >= -1 && backwardLevels <= 8, "backwardLevels", backwardLevels, "in [-1, 8]");
     requireOption(predictionLevels >= -1 && predictionLevels <= 8, "predictionLevels", predictionLevels, "in [-1, 8]");

@@ -9,7 +9,9 @@ namespace cv {
 namespace omnivio {
 
 PointCloudBuffer::PointCloudBuffer(int capacity) {
-    if (capacity < 1) CV_Error_(Error::StsBadArg, ("PointCloudBuffer: capacity must be >= 1, got %d", capacity));
+    if (capacity < 1 || capacity > kMaxCloudPoints)
+        CV_Error_(Error::StsBadArg,
+                  ("PointCloudBuffer: capacity must be in [1, kMaxCloudPoints=%d], got %d", kMaxCloudPoints, capacity));
     points_.resize((size_t)capacity);
 }
 
@@ -47,58 +49,91 @@ void PointCloudBuffer::writePly(const std::string& path) const {
     if (!out) CV_Error_(Error::StsError, ("PointCloudBuffer::writePly: writing '%s' failed", path.c_str()));
 }
 
-std::vector<Point3f> readPly(const std::string& path) {
-    omnieval::detail::rejectFolder(path, "readPly");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) CV_Error_(Error::StsBadArg, ("readPly: cannot open '%s'", path.c_str()));
-    std::string line, format;
+namespace {
+
+/** What readPly needs of a PLY header: the format, the vertex count and the vertex properties. */
+struct PlyHeader {
+    std::string format;
     long vertices = -1;
-    int properties = 0, lineNo = 0;
+    int properties = 0;  // of the vertex element only
     bool xyzFirst = true, allFloat = true;
+};
+
+/** Reads the header up to `end_header`; @p fail reports a malformed line. Properties are counted for the
+    vertex element only (a `face` element's properties after it are not vertex columns). */
+template <class Fail>
+PlyHeader readPlyHeader(std::istream& in, int& lineNo, const Fail& fail) {
+    PlyHeader h;
+    std::string line;
+    bool inVertex = false, ended = false;
     const char* names[3] = {"x", "y", "z"};
-    auto fail = [&](const char* what) {
-        CV_Error_(Error::StsParseError, ("readPly: %s:%d: %s", path.c_str(), lineNo, what));
-    };
-    while (std::getline(in, line)) {
+    while (!ended && std::getline(in, line)) {
         ++lineNo;
         if (!line.empty() && line.back() == '\r') line.pop_back();
         if (lineNo == 1 && line != "ply") fail("not a PLY file (first line must be 'ply')");
         std::istringstream ss(line);
         std::string key;
         ss >> key;
-        if (key == "format")
-            ss >> format;
-        else if (key == "element") {
-            std::string name;
+        if (key == "format") {
+            ss >> h.format;
+        } else if (key == "element") {
+            std::string name, extra;
             long n = -1;
-            ss >> name >> n;
-            if (name == "vertex")
-                vertices = n;
-            else if (vertices < 0)
+            if (!(ss >> name >> n) || n < 0 || (ss >> extra)) fail("'element' must be a name and a count >= 0");
+            inVertex = name == "vertex";
+            if (inVertex && h.vertices >= 0) fail("a second 'element vertex'");
+            if (inVertex)
+                h.vertices = n;
+            else if (h.vertices < 0)
                 fail("elements before 'vertex' are not supported");
-        } else if (key == "property" && vertices >= 0 && properties >= 0) {
+        } else if (key == "property" && inVertex) {
             std::string type, name;
             ss >> type >> name;
-            if (properties < 3) xyzFirst = xyzFirst && type == "float" && name == names[properties];
-            allFloat = allFloat && type == "float";
-            ++properties;
-        } else if (key == "end_header")
-            break;
+            if (h.properties < 3) h.xyzFirst = h.xyzFirst && type == "float" && name == names[h.properties];
+            h.allFloat = h.allFloat && type == "float";
+            ++h.properties;
+        } else if (key == "end_header") {
+            ended = true;
+        }
     }
-    if (line != "end_header") fail("no end_header");
-    if (vertices < 0) fail("no 'element vertex'");
-    if (!xyzFirst || properties < 3) fail("the first vertex properties must be float x, y, z");
-    std::vector<Point3f> pts((size_t)vertices);
-    if (format == "ascii") {
-        for (long i = 0; i < vertices; ++i) {
+    if (!ended) fail("no end_header");
+    return h;
+}
+
+}  // namespace
+
+std::vector<Point3f> readPly(const std::string& path) {
+    omnieval::detail::rejectFolder(path, "readPly");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) CV_Error_(Error::StsBadArg, ("readPly: cannot open '%s'", path.c_str()));
+    in.seekg(0, std::ios::end);
+    const long long fileBytes = (long long)in.tellg();
+    in.seekg(0);
+    int lineNo = 0;
+    auto fail = [&](const char* what) {
+        CV_Error_(Error::StsParseError, ("readPly: %s:%d: %s", path.c_str(), lineNo, what));
+    };
+    const PlyHeader h = readPlyHeader(in, lineNo, fail);
+    if (h.vertices < 0) fail("no 'element vertex'");
+    if (!h.xyzFirst || h.properties < 3) fail("the first vertex properties must be float x, y, z");
+    // The count is checked against the bytes left before allocating: a header saying 10^15 vertices on a
+    // small file is an error, not an out-of-memory (an ascii vertex takes at least 6 bytes, "0 0 0\n", the
+    // last one 5 without its newline; a binary one 4 per property).
+    const long long left = fileBytes - (long long)in.tellg();
+    const long long fits = h.format == "ascii" ? (left + 1) / 6 : left / (4LL * h.properties);
+    if (h.vertices > fits) fail("the file is too short for the declared vertex count");
+    std::vector<Point3f> pts((size_t)h.vertices);
+    std::string line;
+    if (h.format == "ascii") {
+        for (long i = 0; i < h.vertices; ++i) {
             if (!std::getline(in, line)) fail("fewer vertices than declared");
             std::istringstream ss(line);
             if (!(ss >> pts[i].x >> pts[i].y >> pts[i].z)) fail("vertex line is not three numbers");
         }
-    } else if (format == "binary_little_endian") {
-        if (!allFloat) fail("binary vertices must have float properties only");
-        std::vector<float> row((size_t)properties);  // only float properties supported in binary files
-        for (long i = 0; i < vertices; ++i) {
+    } else if (h.format == "binary_little_endian") {
+        if (!h.allFloat) fail("binary vertices must have float properties only");
+        std::vector<float> row((size_t)h.properties);  // only float properties supported in binary files
+        for (long i = 0; i < h.vertices; ++i) {
             if (!in.read(reinterpret_cast<char*>(row.data()), (std::streamsize)(row.size() * sizeof(float))))
                 fail("file ends before the declared vertices");
             pts[i] = Point3f(row[0], row[1], row[2]);

@@ -73,7 +73,8 @@ void OmniVoOptions::validate() const {
     check(maxGatedUpdates >= 1, "maxGatedUpdates", maxGatedUpdates, ">= 1");
     check(maxFusionRestarts >= 0, "maxFusionRestarts", maxFusionRestarts, ">= 0");
     check.positive("fusionRestartWindow", fusionRestartWindow);
-    check(maxCloudPoints >= 1, "maxCloudPoints", maxCloudPoints, ">= 1");
+    check(maxCloudPoints >= 1 && maxCloudPoints <= kMaxCloudPoints, "maxCloudPoints", maxCloudPoints,
+          "in [1, kMaxCloudPoints=16777216]");
     check.positive("imuMaxGyro", imuMaxGyro);
     check.positive("imuMaxAcc", imuMaxAcc);
     check(imuGyroRange >= 0, "imuGyroRange", imuGyroRange, ">= 0 (0: unknown)");

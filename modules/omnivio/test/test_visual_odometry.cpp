@@ -284,6 +284,62 @@ TEST(Omnivio_PointCloud, ring_buffer_and_ply_round_trip) {
     EXPECT_THROW(cloud.writePly("/nonexistent/dir/cloud.ply"), cv::Exception);
 }
 
+TEST(Omnivio_PointCloud, ply_vertex_count_is_checked_against_the_file_before_allocating) {
+    const std::string path = cv::tempfile(".ply");
+    const std::string xyz = "property float x\nproperty float y\nproperty float z\n";
+    // fuzz/regressions/omnivio_ply/: 10^15 vertices on a 100-byte file allocated 12 PB (std::bad_alloc)
+    std::ofstream(path) << "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000000000\n"
+                        << xyz << "end_header\n";
+    std::string msg = cvErrorMessage([&] { readPly(path); });
+    EXPECT_NE(std::string::npos, msg.find("too short for the declared vertex count")) << msg;
+    std::ofstream(path) << "ply\nformat ascii 1.0\nelement vertex 4\n" << xyz << "end_header\n1 2 3\n";
+    EXPECT_NE(std::string::npos, cvErrorMessage([&] { readPly(path); }).find("too short")) << msg;
+    // the last ascii vertex may lack its newline (5 bytes)
+    std::ofstream(path) << "ply\nformat ascii 1.0\nelement vertex 2\n" << xyz << "end_header\n1 2 3\n4 5 6";
+    EXPECT_EQ(Point3f(4, 5, 6), readPly(path).at(1));
+    // a face element's properties after the vertices are not vertex columns (they were counted as such)
+    std::ofstream(path, std::ios::binary)
+        << "ply\nformat binary_little_endian 1.0\nelement vertex 1\n"
+        << xyz << "element face 0\nproperty list uchar int vertex_indices\nend_header\n"
+        << std::string("\0\0\x80\x3f\0\0\0\x40\0\0\x40\x40", 12);  // 1 2 3 as little-endian floats
+    const std::vector<Point3f> one = readPly(path);
+    ASSERT_EQ(1u, one.size());
+    EXPECT_EQ(Point3f(1, 2, 3), one[0]);
+    for (const char* bad : {"element vertex -1\n", "element vertex 2 3\n", "element vertex two\n"}) {
+        std::ofstream(path) << "ply\nformat ascii 1.0\n" << bad << xyz << "end_header\n1 2 3\n1 2 3\n";
+        EXPECT_NE(std::string::npos, cvErrorMessage([&] { readPly(path); }).find("a count >= 0")) << bad;
+    }
+    std::remove(path.c_str());
+}
+
+TEST(Omnivio_Limits, sizes_past_their_limit_are_refused_naming_it) {
+    EXPECT_TRUE(
+        throwsCvErrorNaming([] { PointCloudBuffer b(kMaxCloudPoints + 1); }, "kMaxCloudPoints", cv::Error::StsBadArg));
+    OmniVoOptions vo;
+    vo.maxCloudPoints = kMaxCloudPoints + 1;
+    EXPECT_TRUE(throwsCvErrorNaming([&] { vo.validate(); }, "maxCloudPoints", cv::Error::StsBadArg));
+    vo = OmniVoOptions();
+    vo.window.windowLength = kMaxWindow + 1;
+    EXPECT_TRUE(throwsCvErrorNaming([&] { vo.validate(); }, "windowLength", cv::Error::StsBadArg));
+    const std::vector<std::pair<std::string, std::function<void(FeatureTrackerOptions&)>>> cases{
+        {"kMaxFeatures", [](FeatureTrackerOptions& o) { o.maxFeatures = kMaxFeatures + 1; }},
+        {"kMaxGridCells", [](FeatureTrackerOptions& o) { o.gridCols = kMaxGridCells + 1; }},
+        {"kMaxGridCells", [](FeatureTrackerOptions& o) { o.gridRows = kMaxGridCells + 1; }},
+        {"kMaxLkWindow", [](FeatureTrackerOptions& o) { o.lkWindow.width = kMaxLkWindow + 2; }},
+        {"kMaxLkWindow", [](FeatureTrackerOptions& o) { o.lkWindow.height = kMaxLkWindow + 2; }},
+    };
+    for (const auto& c : cases) {
+        FeatureTrackerOptions o;
+        c.second(o);
+        EXPECT_TRUE(throwsCvErrorNaming([&] { o.validate(); }, c.first, cv::Error::StsBadArg)) << c.first;
+    }
+    FeatureTrackerOptions atLimits;
+    atLimits.maxFeatures = kMaxFeatures;
+    atLimits.gridCols = atLimits.gridRows = kMaxGridCells;
+    atLimits.lkWindow = Size(kMaxLkWindow, kMaxLkWindow);
+    EXPECT_NO_THROW(atLimits.validate());
+}
+
 TEST(Omnivio_VisualOdometry, fusion_restart_policy_counts_bursts) {
     cv::omnivio::detail::FusionRestartPolicy p(3, 10.0);
     EXPECT_FALSE(p.noteRestart(0.0));

@@ -578,9 +578,11 @@ void checkGoal(const Scene& scene, const Ontology& ontology, const Goal& goal) {
 
 PlanResult planSec(const Scene& scene, const Ontology& ontology, const Goal& goal, const PlannerOptions& options) {
     checkGoal(scene, ontology, goal);
-    if (options.maxLength < 1)
-        CV_Error(cv::Error::StsBadArg, cv::format("planSec: maxLength must be >= 1, got %d", options.maxLength));
+    if (options.maxLength < 1 || options.maxLength > kMaxPlanLength)
+        CV_Error(cv::Error::StsBadArg, cv::format("planSec: maxLength must be in [1, kMaxPlanLength=%d], got %d",
+                                                  kMaxPlanLength, options.maxLength));
     if (options.maxNodes < 1) CV_Error(cv::Error::StsBadArg, "planSec: maxNodes must be >= 1");
+    if (options.maxMemoryBytes < 1) CV_Error(cv::Error::StsBadArg, "planSec: maxMemoryBytes must be >= 1");
     if (scene.size() > kMaxPlannerObjects)
         CV_Error(cv::Error::StsBadArg, cv::format("planSec: the scene has %d objects, the planner handles at most %d",
                                                   scene.size(), kMaxPlannerObjects));

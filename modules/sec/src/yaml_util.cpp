@@ -2,6 +2,7 @@
 // read a list of words, so every parser reports errors the same way (file, key, entry).
 #include "precomp.hpp"
 #include <fstream>
+#include <sys/stat.h>
 
 namespace cv {
 namespace sec {
@@ -49,6 +50,14 @@ YamlNode openYaml(const std::string& yamlText, const std::string& source) {
 }
 
 std::string readTextFile(const std::string& filename, const std::string& what) {
+    // a regular file of at most YamlLimits::maxBytes: a path to /dev/zero or a FIFO must not read forever
+    struct stat st;
+    if (::stat(filename.c_str(), &st) != 0 || !S_ISREG(st.st_mode))
+        CV_Error(cv::Error::StsBadArg, what + " file '" + filename + "' cannot be read (not a regular file)");
+    if ((size_t)st.st_size > YamlLimits::maxBytes)
+        CV_Error(cv::Error::StsBadArg,
+                 cv::format("%s file '%s': %lld bytes, more than the %zu a YAML file may have", what.c_str(),
+                            filename.c_str(), (long long)st.st_size, YamlLimits::maxBytes));
     std::ifstream in(filename, std::ios::binary);
     if (!in) CV_Error(cv::Error::StsBadArg, what + " file '" + filename + "' cannot be read");
     std::ostringstream ss;

@@ -343,6 +343,30 @@ TEST(Sec_Planner, budget_and_size_limits) {
     EXPECT_THROW(makeClutteredScene(3, 1), cv::Exception);
 }
 
+TEST(Sec_Planner, plan_length_and_memory_budget_are_range_checked_naming_the_limit) {
+    Ontology o = loadTestOntology();
+    Scene s = loadTestScene("scenario2_pick_and_place.yml");
+    const Goal goal = parseGoal("pick_and_place cutting_board plate", s, o);
+    PlannerOptions opt;
+    opt.maxLength = kMaxPlanLength;  // the limit itself is accepted and finds the 3-step plan
+    PlanResult r = planSec(s, o, goal, opt);
+    ASSERT_TRUE(r.found());
+    EXPECT_EQ(3u, r.plans.front().steps.size());
+    opt.maxLength = kMaxPlanLength + 1;
+    std::string msg = cvErrorMessage([&] { planSec(s, o, goal, opt); });
+    EXPECT_NE(std::string::npos, msg.find("kMaxPlanLength=64")) << msg;
+    EXPECT_NE(std::string::npos, msg.find("got 65")) << msg;
+    opt.maxLength = 5;
+    opt.maxMemoryBytes = 0;
+    msg = cvErrorMessage([&] { planSec(s, o, goal, opt); });
+    EXPECT_NE(std::string::npos, msg.find("maxMemoryBytes")) << msg;
+    // The defaults are the documented budget.
+    const PlannerOptions defaults;
+    EXPECT_EQ(200000u, defaults.maxNodes);
+    EXPECT_EQ(size_t(256) << 20, defaults.maxMemoryBytes);
+    EXPECT_EQ(5, defaults.maxLength);
+}
+
 TEST(Sec_Planner, plans_beyond_the_old_100_object_limit) {
     // 150 objects (the planner refused more than 100 before issue #14): four objects in two towers on the
     // board, so the plan lifts each top object, then its base, then the board (lower ids first, 3.3.3).

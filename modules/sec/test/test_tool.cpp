@@ -82,6 +82,7 @@ TEST(Sec_Tool, bad_input_exits_2_with_one_line) {
         "plan --scene SCENE --goal \"pick_and_place pear plate\"",
         "plan --scene SCENE --goal \"pick_and_place cutting_board plate\" --max-length x",
         "plan --scene SCENE --goal \"pick_and_place cutting_board plate\" --max-length 0",
+        "plan --scene SCENE --goal \"pick_and_place cutting_board plate\" --max-length 65",  // kMaxPlanLength
         "afford --scene SCENE",
         "afford --scene SCENE --main red_apple --wobble",
         "show --scene SCENE --main pear",
@@ -105,6 +106,52 @@ TEST(Sec_Tool, bad_input_exits_2_with_one_line) {
     EXPECT_NE(std::string::npos, r.err.find(bad));
     EXPECT_NE(std::string::npos, r.err.find("'sem'"));
     std::remove(bad.c_str());
+}
+
+TEST(Sec_Tool, table38_reads_the_bundled_table) {
+    // Read with the sec YAML reader since issue #17 (before: cv::FileStorage); the numbers are those the
+    // cv::FileStorage version printed for the bundled table (README "Table 3.8").
+    ToolRun r = runTool("table38");
+    ASSERT_EQ(0, r.code) << r.err;
+    EXPECT_EQ(0u, r.out.find("| row | thesis action | ours (action) | apple/red_pedestal/box | cup/box/red_pedestal |"))
+        << r.out;
+    EXPECT_NE(std::string::npos,
+              r.out.find("\n| 17 | take down | take_down | y | y (thesis -) | y (thesis -) | - | y | y (thesis -) |\n"))
+        << r.out;
+    EXPECT_NE(std::string::npos, r.out.find("\n160 of 180 cells agree; differing cells:\n")) << r.out;
+}
+
+TEST(Sec_Tool, table38_bad_table_exits_2_naming_file_and_line) {
+    // the table names its scenes relative to its own folder: a private folder with a copy of one scene
+    const std::string folder = cv::tempfile("sec_table");
+    ASSERT_EQ(0, mkdir(folder.c_str(), 0700));
+    const std::string table = folder + "/table.yml", scene = folder + "/scene1.yml";
+    std::ofstream(scene) << slurp(cvtest::findDataFile("sec/affordance_scene1.yml"));
+    const std::string scenario =
+        "scenarios:\n  - { scene: scene1.yml, main: apple, primary: red_pedestal, secondary: box }\n";
+    const std::vector<std::pair<std::string, std::string>> cases{
+        {scenario + "rows:\n  - { row: 1, thesis: punch, action: punch, cells: \"y y\" }\n", "wrong number of cells"},
+        {scenario + "rows:\n  - { row: one, thesis: punch, action: punch, cells: y }\n", "line 4: 'row'"},
+        {scenario + "rows:\n  - { row: 1, action: punch, cells: y }\n", "line 4: 'thesis'"},
+        {scenario, "'rows' missing or not a list"},
+        {" x: 0\n- a-\n \n", "line 2: not valid YAML"},  // hangs OpenCV 4.6's cv::FileStorage
+        {std::string("rows: [\0]\n", 10), "byte 0x00"},
+    };
+    for (const auto& c : cases) {
+        std::ofstream(table, std::ios::binary) << c.first;
+        ToolRun r = runTool("table38 --table " + table);
+        EXPECT_EQ(2, r.code) << c.first;
+        EXPECT_EQ(1, lineCount(r.err)) << r.err;
+        EXPECT_NE(std::string::npos, r.err.find(table)) << r.err;
+        EXPECT_NE(std::string::npos, r.err.find(c.second)) << c.second << ": " << r.err;
+    }
+    std::ofstream(table) << scenario << "rows:\n  - { row: 1, thesis: punch, action: punch, cells: y }\n";
+    ToolRun ok = runTool("table38 --table " + table);
+    EXPECT_EQ(0, ok.code) << ok.err;
+    EXPECT_NE(std::string::npos, ok.out.find("\n| 1 | punch | punch | y |\n")) << ok.out;
+    std::remove(table.c_str());
+    std::remove(scene.c_str());
+    rmdir(folder.c_str());
 }
 
 TEST(Sec_Tool, afford_and_show_json) {

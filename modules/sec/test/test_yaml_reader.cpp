@@ -223,5 +223,14 @@ TEST(Sec_Yaml, numbers_are_not_names_and_quoted_numbers_are_not_integers) {
     }
 }
 
+TEST(Sec_Yaml, a_path_that_is_not_a_regular_file_is_refused_not_read) {
+    // /dev/zero never ends: it was read until memory ran out (a table may name any scene path)
+    for (const char* path : {"/dev/zero", "/tmp"}) {
+        const std::string msg = cvErrorMessage([&] { readScene(path); });
+        EXPECT_NE(std::string::npos, msg.find(std::string("'") + path + "' cannot be read (not a regular file)"))
+            << msg;
+    }
+}
+
 }  // namespace
 }  // namespace opencv_test

@@ -7,6 +7,7 @@
 #include "scene_drawing.hpp"
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/sec.hpp>
+#include <opencv2/sec/yaml_reader.hpp>
 
 #include <dirent.h>
 #include <sys/stat.h>
@@ -194,7 +195,7 @@ void writePlanText(const Scene& scene, const Ontology& ontology, const PlanResul
 PlanResult planFromArgs(const Args& a, const Scene& scene, const Ontology& ontology, std::string& why) {
     Goal goal = parseGoal(a.required("--goal"), scene, ontology);
     PlannerOptions options;
-    options.maxLength = (int)a.integer("--max-length", options.maxLength, 1);
+    options.maxLength = (int)a.integer("--max-length", options.maxLength, 1, kMaxPlanLength);
     options.maxNodes = (size_t)(int)a.integer("--max-nodes", (int)options.maxNodes, 1);
     options.listAll = a.flag("--all");
     if (a.flag("--symbolic") && a.has("--rules"))
@@ -315,11 +316,34 @@ int cmdDraw(const Args& a) {
     return 0;
 }
 
+using cv::sec::detail::YamlNode;
+
+/** Field @p key of entry @p entry of the table (a scalar; an integer if @p integer): BadInput naming the
+    table, the entry's line and the key otherwise. */
+std::string tableField(const YamlNode& entry, const std::string& key, const std::string& table, bool integer = false) {
+    const YamlNode& v = entry[key];
+    if (v.kind != YamlNode::SCALAR || (integer && !v.isInt()))
+        throw BadInput{table + ": line " + std::to_string(entry.line) + ": '" + key + "' missing or not " +
+                       (integer ? "an integer" : "a scalar")};
+    return v.text;
+}
+
+/** The entries of the top-level list @p key of the table, each a map. */
+const std::vector<YamlNode>& tableList(const YamlNode& root, const std::string& key, const std::string& table) {
+    const YamlNode& list = root[key];
+    if (!list.isSeq()) throw BadInput{table + ": '" + key + "' missing or not a list"};
+    for (const YamlNode& entry : list.items)
+        if (!entry.isMap())
+            throw BadInput{table + ": line " + std::to_string(entry.line) + ": entry of '" + key + "' is not a map"};
+    return list.items;
+}
+
+// The table is read with the sec YAML reader, not cv::FileStorage: OpenCV 4.6's parser hangs on some
+// malformed text (issue #17, fuzz/regressions/sec_*; the fuzz target fuzz_sec_table reads this file).
 int cmdTable38(const Args& a) {
     std::string tablePath = a.str("--table", dataDir() + "/table_3_8.yml");
     Ontology ontology = loadOntology(a);
-    cv::FileStorage fs(tablePath, cv::FileStorage::READ);
-    if (!fs.isOpened()) throw BadInput{"table file '" + tablePath + "' cannot be read"};
+    const YamlNode root = cv::sec::detail::openYaml(cv::sec::detail::readTextFile(tablePath, "table"), tablePath);
     std::string dir = tablePath.substr(0, tablePath.find_last_of('/') + 1);
     struct Column {
         Scene scene;
@@ -327,17 +351,19 @@ int cmdTable38(const Args& a) {
         std::string title;
     };
     std::vector<Column> columns;
-    cv::FileNode sc = fs["scenarios"];
-    for (cv::FileNodeIterator it = sc.begin(); it != sc.end(); ++it) {
+    for (const YamlNode& entry : tableList(root, "scenarios", tablePath)) {
         Column c;
-        c.scene = readScene(dir + (std::string)(*it)["scene"]);
-        c.roles.main = c.scene.require((std::string)(*it)["main"], tablePath + " main");
-        c.roles.primary = c.scene.require((std::string)(*it)["primary"], tablePath + " primary");
-        c.roles.secondary = c.scene.require((std::string)(*it)["secondary"], tablePath + " secondary");
-        c.title =
-            (std::string)(*it)["main"] + "/" + (std::string)(*it)["primary"] + "/" + (std::string)(*it)["secondary"];
+        c.scene = readScene(dir + tableField(entry, "scene", tablePath));
+        const std::string main = tableField(entry, "main", tablePath),
+                          primary = tableField(entry, "primary", tablePath),
+                          secondary = tableField(entry, "secondary", tablePath);
+        c.roles.main = c.scene.require(main, tablePath + " main");
+        c.roles.primary = c.scene.require(primary, tablePath + " primary");
+        c.roles.secondary = c.scene.require(secondary, tablePath + " secondary");
+        c.title = main + "/" + primary + "/" + secondary;
         columns.push_back(c);
     }
+    const std::vector<YamlNode>& rows = tableList(root, "rows", tablePath);
     std::cout << "| row | thesis action | ours (action) |";
     for (const Column& c : columns) std::cout << " " << c.title << " |";
     std::cout << "\n|---|---|---|";
@@ -345,14 +371,14 @@ int cmdTable38(const Args& a) {
     std::cout << "\n";
     std::vector<std::string> diffs;
     int cells = 0, same = 0;
-    cv::FileNode rows = fs["rows"];
-    for (cv::FileNodeIterator it = rows.begin(); it != rows.end(); ++it) {
-        std::string action = (std::string)(*it)["action"];
+    for (const YamlNode& entry : rows) {
+        const std::string row = tableField(entry, "row", tablePath, true);
+        std::string action = tableField(entry, "action", tablePath);
         const ActionDefinition& def = ontology.get(action);
-        std::vector<std::string> thesis = splitCells((std::string)(*it)["cells"]);
+        std::vector<std::string> thesis = splitCells(tableField(entry, "cells", tablePath));
         if (thesis.size() != columns.size())
-            throw BadInput{tablePath + ": row " + std::to_string((int)(*it)["row"]) + " has the wrong number of cells"};
-        std::cout << "| " << (int)(*it)["row"] << " | " << (std::string)(*it)["thesis"] << " | " << action << " |";
+            throw BadInput{tablePath + ": row " + row + " has the wrong number of cells"};
+        std::cout << "| " << row << " | " << tableField(entry, "thesis", tablePath) << " | " << action << " |";
         for (size_t c = 0; c < columns.size(); ++c) {
             Affordance af = evaluateAffordance(columns[c].scene, def, columns[c].roles);
             char ours = cell(af.status);
@@ -361,8 +387,8 @@ int cmdTable38(const Args& a) {
             same += agree;
             std::cout << " " << ours << (agree ? "" : std::string(" (thesis ") + thesis[c] + ")") << " |";
             if (!agree)
-                diffs.push_back("row " + std::to_string((int)(*it)["row"]) + " " + action + ", " + columns[c].title +
-                                ": ours " + ours + ", thesis " + thesis[c] + " - " + af.reason);
+                diffs.push_back("row " + row + " " + action + ", " + columns[c].title + ": ours " + ours + ", thesis " +
+                                thesis[c] + " - " + af.reason);
         }
         std::cout << "\n";
     }

@@ -1,5 +1,8 @@
 // Pinhole intrinsics, their YAML file and depth -> organized cloud.
 #include "precomp.hpp"
+#include <opencv2/sec/yaml_reader.hpp>
+
+#include <cstdlib>
 
 namespace cv {
 namespace secperc {
@@ -8,6 +11,11 @@ void PinholeCamera::validate(const std::string& source) const {
     if (width <= 0 || height <= 0)
         CV_Error(cv::Error::StsBadArg, source + ": image size must be positive, got width=" + std::to_string(width) +
                                            " height=" + std::to_string(height));
+    if (width > kMaxSide || height > kMaxSide || int64(width) * height > kMaxPixels)
+        CV_Error(cv::Error::StsBadArg,
+                 source + ": image size width=" + std::to_string(width) + " height=" + std::to_string(height) +
+                     " past the limit (each side <= " + std::to_string(kMaxSide) + ", width x height <= " +
+                     std::to_string(kMaxPixels) + " pixels, PinholeCamera::kMaxSide/kMaxPixels)");
     if (!(fx > 0) || !(fy > 0) || !std::isfinite(fx) || !std::isfinite(fy))
         CV_Error(cv::Error::StsBadArg, source + ": focal lengths must be positive and finite, got fx=" +
                                            std::to_string(fx) + " fy=" + std::to_string(fy));
@@ -20,42 +28,80 @@ cv::Matx33d PinholeCamera::matrix() const { return cv::Matx33d(fx, 0, cx, 0, fy,
 
 namespace {
 
-double requireNumber(const cv::FileNode& node, const std::string& file, const std::string& key) {
-    if (node.empty() || (!node.isReal() && !node.isInt()))
-        CV_Error(cv::Error::StsBadArg, file + ": key '" + key + "' missing or not a number");
-    return (double)node;
+using cv::sec::detail::YamlNode;
+
+std::string where(const std::string& file, const YamlNode& node, const std::string& key) {
+    return file + ": key '" + key + "'" + (node.line > 0 ? " (line " + std::to_string(node.line) + ")" : "");
+}
+
+/** A plain number scalar (what cv::FileNode::isReal / isInt accept), finite. */
+double requireNumber(const YamlNode& node, const std::string& file, const std::string& key) {
+    const char* text = node.text.c_str();
+    char* end = nullptr;
+    const double v = node.kind == YamlNode::SCALAR && node.plain && !node.text.empty() ? std::strtod(text, &end) : 0;
+    if (!end || *end != '\0' || !std::isfinite(v))
+        CV_Error(cv::Error::StsBadArg, where(file, node, key) + " missing or not a number");
+    return v;
+}
+
+/** An image side: an integer in [1, kMaxSide] (checked before the cast, a double past int range is UB). */
+int requireSide(const YamlNode& node, const std::string& file, const std::string& key) {
+    const double v = requireNumber(node, file, key);
+    if (v != std::floor(v) || v < 1 || v > PinholeCamera::kMaxSide)
+        CV_Error(cv::Error::StsBadArg, where(file, node, key) + " must be an integer in [1, " +
+                                           std::to_string(PinholeCamera::kMaxSide) + "], got " + node.text);
+    return (int)v;
+}
+
+/** The 3x3 `camera_matrix` (rows, cols, data) as OpenCV's calibration writes it. */
+cv::Matx33d requireMatrix(const YamlNode& node, const std::string& file) {
+    if (!node.isMap() || requireNumber(node["rows"], file, "camera_matrix.rows") != 3 ||
+        requireNumber(node["cols"], file, "camera_matrix.cols") != 3 || !node["data"].isSeq() ||
+        node["data"].size() != 9)
+        CV_Error(cv::Error::StsBadArg, where(file, node, "camera_matrix") + " must be 3x3 (rows: 3, cols: 3, 9 data)");
+    cv::Matx33d k;
+    for (int i = 0; i < 9; ++i) k.val[i] = requireNumber(node["data"].items[i], file, "camera_matrix.data");
+    return k;
+}
+
+/** The YAML text with OpenCV's `!!opencv-matrix` tag removed where it ends a key line (the sec reader rejects
+    tags; that one only says the map is a matrix). */
+std::string withoutMatrixTag(std::string text) {
+    const std::string tag = " !!opencv-matrix";
+    for (size_t at = text.find(tag); at != std::string::npos; at = text.find(tag, at)) {
+        const size_t after = at + tag.size();
+        const bool endsLine = after == text.size() || text[after] == '\n' || text[after] == '\r';
+        if (at > 0 && text[at - 1] == ':' && endsLine)
+            text.erase(at, tag.size());
+        else
+            at = after;
+    }
+    return text;
 }
 
 }  // namespace
 
 PinholeCamera readCamera(const std::string& filename) {
     if (filename.empty()) return PinholeCamera::kinect();
-    cv::FileStorage fs;
-    try {
-        fs.open(filename, cv::FileStorage::READ);
-    } catch (const cv::Exception&) {
-        CV_Error(cv::Error::StsBadArg, filename + ": intrinsics file is not valid YAML");
-    }
-    if (!fs.isOpened()) CV_Error(cv::Error::StsBadArg, filename + ": cannot open intrinsics file");
+    const YamlNode root =
+        cv::sec::detail::openYaml(withoutMatrixTag(cv::sec::detail::readTextFile(filename, "intrinsics")), filename);
+    if (!root.isMap()) CV_Error(cv::Error::StsBadArg, filename + ": intrinsics file is not a YAML map");
     PinholeCamera c;
-    if (!fs["camera_matrix"].empty()) {
-        cv::Mat k;
-        fs["camera_matrix"] >> k;
-        if (k.rows != 3 || k.cols != 3) CV_Error(cv::Error::StsBadArg, filename + ": key 'camera_matrix' must be 3x3");
-        k.convertTo(k, CV_64F);
-        c.fx = k.at<double>(0, 0);
-        c.fy = k.at<double>(1, 1);
-        c.cx = k.at<double>(0, 2);
-        c.cy = k.at<double>(1, 2);
-        c.width = (int)requireNumber(fs["image_width"], filename, "image_width");
-        c.height = (int)requireNumber(fs["image_height"], filename, "image_height");
+    if (!root["camera_matrix"].isNone()) {
+        const cv::Matx33d k = requireMatrix(root["camera_matrix"], filename);
+        c.fx = k(0, 0);
+        c.fy = k(1, 1);
+        c.cx = k(0, 2);
+        c.cy = k(1, 2);
+        c.width = requireSide(root["image_width"], filename, "image_width");
+        c.height = requireSide(root["image_height"], filename, "image_height");
     } else {
-        c.width = (int)requireNumber(fs["width"], filename, "width");
-        c.height = (int)requireNumber(fs["height"], filename, "height");
-        c.fx = requireNumber(fs["fx"], filename, "fx");
-        c.fy = requireNumber(fs["fy"], filename, "fy");
-        c.cx = requireNumber(fs["cx"], filename, "cx");
-        c.cy = requireNumber(fs["cy"], filename, "cy");
+        c.width = requireSide(root["width"], filename, "width");
+        c.height = requireSide(root["height"], filename, "height");
+        c.fx = requireNumber(root["fx"], filename, "fx");
+        c.fy = requireNumber(root["fy"], filename, "fy");
+        c.cx = requireNumber(root["cx"], filename, "cx");
+        c.cy = requireNumber(root["cy"], filename, "cy");
     }
     c.validate(filename);
     return c;

@@ -50,6 +50,16 @@ TEST(Secperc_Tools, bad_input_exits_2_with_one_line) {
     }
     EXPECT_NE(runTool(SECPERC_TOOL_PATH, "segment --depth /nonexistent.png").err.find("/nonexistent.png"),
               std::string::npos);
+    // limits (issue #17): past them, one line naming the option and its range, nothing rendered
+    for (const std::string& args : {std::string("--action push --frames-per-phase 101 --out /tmp/x"),
+                                    std::string("--action push --frames-per-phase 1 --out /tmp/x"),
+                                    std::string("--scene stacked --views 11 --out /tmp/x")}) {
+        ToolRun r = runTool(SECPERC_SIM_TOOL_PATH, args);
+        EXPECT_EQ(r.code, 2) << args;
+        EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
+        EXPECT_NE(r.err.find(args.find("views") != std::string::npos ? "[1, 10]" : "[2, 100]"), std::string::npos)
+            << r.err;
+    }
 }
 
 TEST(Secperc_Tools, sim_segment_reason_and_no_overwrite) {

@@ -17,7 +17,11 @@ const char* kUsage =
     "                   [--frames-per-phase F] [--no-noise] --out DIR [--force]\n"
     "  --scene: side_by_side, stacked, two_boxes, scene1, scene2, scene3 (one frame);\n"
     "  --random N: random clutter of N objects (one frame); --action: push, pick_and_place, put_on_top,\n"
-    "  take_down, push_apart, push_together (a random scene prepared for it); --views K: front views 0..K-1.\n";
+    "  take_down, push_apart, push_together (a random scene prepared for it); --views K: front views 0..K-1\n"
+    "  (1..10); --frames-per-phase F: 2..100.\n";
+
+/** Largest --frames-per-phase: the sequence's frames are all kept in memory and rendered. */
+const long kMaxFramesPerPhase = 100;
 
 struct Sequence {
     std::vector<TabletopScene> frames;
@@ -36,8 +40,8 @@ Sequence makeSequence(const Args& args) {
         std::vector<std::string> actions = scriptedActions();
         auto it = std::find(actions.begin(), actions.end(), args.str("--action"));
         if (it == actions.end()) throw BadInput{"unknown --action '" + args.str("--action") + "'"};
-        int fpp = args.integer("--frames-per-phase", 4);
-        if (fpp < 2) throw BadInput{"--frames-per-phase must be >= 2"};
+        // at most kMaxFramesPerPhase: every frame of the sequence is kept and rendered (issue #17 limits)
+        const int fpp = (int)args.integer("--frames-per-phase", 4, 2, kMaxFramesPerPhase);
         ActionSequence a = randomActionSequence(seed, (int)(it - actions.begin()), fpp);
         s.frames = a.frames;
         s.relations = a.relations;

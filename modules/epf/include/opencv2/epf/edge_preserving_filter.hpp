@@ -2,6 +2,7 @@
 #define OPENCV_EPF_EDGE_PRESERVING_FILTER_HPP
 
 #include <opencv2/core.hpp>
+#include <climits>
 #include <vector>
 
 namespace cv {
@@ -55,7 +56,8 @@ struct CV_EXPORTS_W_SIMPLE EdgePreservingParams {
     CV_PROP_RW int mode;
     /** Subwindow size per dimension of the data (outermost first, e.g. {rows, cols} for an image, {n} for
         a 1-D signal of n samples stored as 1 x n or n x 1), or one value used for every dimension.
-        Sizes must be odd (centred windows), at least 1, and not larger than the data along that axis. */
+        Sizes must be odd (centred windows), at least 1, and not larger than the data along that axis;
+        their product at most kMaxWindowElements. */
     CV_PROP_RW std::vector<int> windowSize;
     /** Threshold \f$\tau\f$ between noise and a colour edge, in the units of the data (e.g. 0..255 for
         CV_8U), applied to Euclidean distances over all channels of an element. EPF_MODE_DEFAULT reads it
@@ -64,7 +66,7 @@ struct CV_EXPORTS_W_SIMPLE EdgePreservingParams {
         EPF_THRESHOLD_AUTO (-1): then \f$\tau\f$ = estimateThreshold(src), from a robust noise estimate. */
     CV_PROP_RW double threshold;
     /** Gaussian pre-smoothing of the data the window statistics are computed on (thesis 2.2.2, step b):
-        kernel size (odd, 1 = off) and sigma. Thesis heuristic: 5 and 0.3. */
+        kernel size (odd, 1 = off, at most kMaxSmoothingKernel) and sigma. Thesis heuristic: 5 and 0.3. */
     CV_PROP_RW int smoothingKernel;
     CV_PROP_RW double smoothingSigma;
     /** Border handling: BORDER_REFLECT_101 (default, thesis Fig. 2.5 mirrored borders), BORDER_REFLECT,
@@ -93,6 +95,16 @@ struct CV_EXPORTS_W_SIMPLE EdgePreservingParams {
         structures of two or more elements are kept either way. No effect on one-channel data. */
     CV_PROP_RW bool keepSpecks;
 };
+
+/** Limits of the filter (issue #17), checked before anything is allocated; past one the call raises
+cv::Exception (StsBadArg) naming the limit and the value. Largest input: elements x channels of src (the
+kernels index the data with int). */
+const int64 kMaxFilterElements = INT_MAX;
+/** Largest subwindow: the product of the window sizes over the axes (its offsets are listed once; each
+element visits them all, so 2^20 is already about 10^6 operations per element). */
+const int64 kMaxWindowElements = int64(1) << 20;
+/** Largest EdgePreservingParams::smoothingKernel (its taps are allocated; the thesis uses 5). */
+const int kMaxSmoothingKernel = 1025;
 
 /** @brief Edge-preserving filter with the signature of cv::ximgproc::edgePreservingFilter.
 

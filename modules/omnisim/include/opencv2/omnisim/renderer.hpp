@@ -20,6 +20,13 @@ struct CV_EXPORTS RenderOptions {
     double maxDistance = 250;  //!< boxes farther than this are skipped (outdoor haze hides them)
 };
 
+/** @brief Largest image OmniRenderer renders (pixels, width x height: 4096 x 4096): every buffer is allocated
+from the camera's image size, so a larger one is refused, not allocated (issue #17). */
+const int64 kMaxRenderPixels = int64(4096) * 4096;
+/** @brief Largest ray table (pixels x supersample^2 samples, 12 bytes each: 768 MiB), allocated once by the
+constructor; e.g. a 4096 x 4096 image renders with supersample <= 2. */
+const int64 kMaxRenderRays = int64(1) << 26;
+
 /** @brief CPU ray caster rendering a SyntheticScene through the exact hyperbolic mirror (thesis Eq. 2.12).
 
 The rays of all sub-pixel samples are computed once with omnicam::HyperbolicCamera::unproject (T_H); each frame
@@ -28,7 +35,8 @@ rim (outside) black and the central self-reflection (camera body) dark; mask() m
 */
 class CV_EXPORTS OmniRenderer {
 public:
-    /** @brief Throws StsBadArg for supersample outside [1, 4] or negative blur, vignetting or noise. */
+    /** @brief Throws StsBadArg for supersample outside [1, 4], negative blur, vignetting or noise, or an
+    image past kMaxRenderPixels / a ray table past kMaxRenderRays (naming the limit). */
     OmniRenderer(const omnicam::HyperbolicCamera& camera, const RenderOptions& options = RenderOptions());
 
     /** @brief Renders one frame.

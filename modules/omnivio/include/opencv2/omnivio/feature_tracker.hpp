@@ -15,13 +15,19 @@ class AffinePatchRefiner;
 //! @addtogroup omnivio
 //! @{
 
+/** @brief Limits of FeatureTrackerOptions (issue #17): past one, validate() throws StsBadArg naming the field
+and the limit (the tracker allocates per feature and per grid cell, OpenCV's flow per window pixel). */
+static const int kMaxFeatures = 65536;  //!< largest maxFeatures
+static const int kMaxGridCells = 256;   //!< largest gridCols and gridRows (each)
+static const int kMaxLkWindow = 255;    //!< largest side of lkWindow
+
 /** @brief Options of FeatureTracker (thesis 2.2.3 "Feature Set": FAST corners, pyramidal Lucas-Kanade flow). */
 struct CV_EXPORTS FeatureTrackerOptions {
-    int maxFeatures = 160;        //!< target number of live tracks (> 0)
-    int gridCols = 8;             //!< bucket columns over the bounding box of the valid (eroded) mask (> 0)
-    int gridRows = 8;             //!< bucket rows over the bounding box of the valid (eroded) mask (> 0)
-    int fastThreshold = 12;       //!< FAST-9 threshold in [1, 255]; empty buckets retry once with half of it
-    int minDistance = 12;         //!< pixels; new corners at least this far from live tracks and each other (>= 0)
+    int maxFeatures = 160;   //!< target number of live tracks, [1, kMaxFeatures]
+    int gridCols = 8;        //!< bucket columns over the bounding box of the valid (eroded) mask, [1, kMaxGridCells]
+    int gridRows = 8;        //!< bucket rows over the bounding box of the valid (eroded) mask, [1, kMaxGridCells]
+    int fastThreshold = 12;  //!< FAST-9 threshold in [1, 255]; empty buckets retry once with half of it
+    int minDistance = 12;    //!< pixels; new corners at least this far from live tracks and each other (>= 0)
     double replenishRatio = 0.7;  //!< detect again when live tracks < replenishRatio * maxFeatures; in (0, 1]
     /** Pixels, in [0, minDistance]; after the flow, a track closer than this to an older (longer) track is dropped,
     0 disables. Why: tracks of points near the focus of expansion or contraction, or far away, hardly move, never
@@ -30,7 +36,7 @@ struct CV_EXPORTS FeatureTrackerOptions {
     happened and the translation lost its constraints. Dropping the crowded ones frees the budget for new corners
     spread over the buckets. */
     int crowdDistance = 8;
-    Size lkWindow = Size(21, 21);  //!< Lucas-Kanade window (each side >= 3)
+    Size lkWindow = Size(21, 21);  //!< Lucas-Kanade window (each side in [3, kMaxLkWindow])
     int pyramidLevels = 3;         //!< pyramid levels above full resolution (OpenCV's maxLevel), in [0, 8]
     /** Backward flow of the forward-backward check. -1: full check, the same pyramid as the forward flow and
     started at the forward result. 0..8 (default 0): cheaper check, started at the track's origin and searching

@@ -12,11 +12,15 @@ namespace omnivio {
 //! @addtogroup omnivio
 //! @{
 
+/** @brief Largest PointCloudBuffer capacity (and OmniVoOptions::maxCloudPoints): 2^24 points, 192 MiB,
+allocated by the constructor (issue #17: a larger capacity is refused, not allocated). */
+static const int kMaxCloudPoints = 1 << 24;
+
 /** @brief Fixed-capacity point cloud: once full, each new point replaces the oldest, so a long run keeps its
 memory flat. Storage is allocated once by the constructor. */
 class CV_EXPORTS PointCloudBuffer {
 public:
-    /** @brief capacity >= 1 (StsBadArg otherwise). */
+    /** @brief capacity in [1, kMaxCloudPoints] (StsBadArg naming the limit otherwise). */
     explicit PointCloudBuffer(int capacity = 200000);
 
     /** @brief Adds a point (non-finite points are ignored and counted by rejected()). */

@@ -133,7 +133,8 @@ struct CV_EXPORTS OmniVoOptions {
     double visionCovarianceScale = 1;  //!< the window covariance is conditional on the fixed earlier poses and
                                        //!< ignores the anchor-ray noise; the EKF gets it times this factor
 
-    int maxCloudPoints = 200000;    //!< capacity of the point cloud (a ring: the oldest points are replaced)
+    int maxCloudPoints =
+        200000;  //!< capacity of the point cloud (a ring: the oldest points are replaced), [1, kMaxCloudPoints]
     double cloudParallaxDeg = 3.0;  //!< a feature enters the cloud when it dies with at least this parallax
     /** @brief IMU samples whose rate norm exceeds this (rad/s) are dropped as spikes (IMU_SAMPLE_REJECTED): 35
     rad/s is beyond the 2000 deg/s full scale of common MEMS gyros. The EKF integrates over the hole. > 0. */

@@ -27,6 +27,10 @@ peak RSS; larger scenes are refused rather than left to run away (modules/sec/RE
 scaling"). */
 const int kMaxPlannerObjects = 500;
 
+/** Largest PlannerOptions::maxLength planSec() accepts (issue #17: the depth of the plan tree, and so the
+recursion depth of the listAll enumeration, is range-checked; the thesis plans have at most 5 actions). */
+const int kMaxPlanLength = 64;
+
 /** Parses "<action> <main> [<secondary>]" (names as in the scene / ontology). CV_Error(StsBadArg) naming
 the goal text and the offending word on an unknown action or object, a missing main or secondary, or
 extra words. */
@@ -40,13 +44,16 @@ struct CV_EXPORTS_W_SIMPLE PlannerOptions {
        reads `int x = 1;` as a property named "x = 1". */
     /** maxLength 5, best plan only, 200000 nodes, 256 MiB. */
     CV_WRAP PlannerOptions() : maxLength(5), listAll(false), maxNodes(200000), maxMemoryBytes(size_t(256) << 20) {}
-    CV_PROP_RW int maxLength;  //!< maximum number of actions in a plan, the goal action included
+    CV_PROP_RW int maxLength;  //!< maximum number of actions in a plan, the goal action included, [1, kMaxPlanLength]
     CV_PROP_RW bool listAll;   //!< list all loop-free solutions up to maxLength, not only the best
     /** Budget of tree nodes kept in memory (one SEM each): no node is expanded once the tree holds this
-        many, which bounds memory and time on huge trees (PlanResult::budgetExhausted tells). */
+        many, which bounds memory and time on huge trees (PlanResult::budgetExhausted tells; the search then
+        returns the plans found so far, an empty result if none). Default 200000 (the `sec` tool's
+        --max-nodes); >= 1. */
     CV_PROP_RW size_t maxNodes;
     /** Budget of bytes of the stored tree (per node: its bookkeeping and relation changes): no node is
-        expanded once the tree holds this much; together with maxNodes it bounds the memory. */
+        expanded once the tree holds this much; together with maxNodes it bounds the memory. Default 256 MiB;
+        >= 1. */
     CV_PROP_RW size_t maxMemoryBytes;
 };
 
@@ -96,8 +103,8 @@ they change (not as n x n matrices), effects shared by actions with the same Act
 once per binding, and levels are updated incrementally where that is exact. The answers (plans, expanded
 and stored node counts) are those of the plain algorithm (test_plan_reference.cpp).
 
-CV_Error(StsBadArg) if the goal's ids or action are out of range, maxLength < 1, maxNodes < 1, or the scene
-has more than kMaxPlannerObjects objects. */
+CV_Error(StsBadArg) if the goal's ids or action are out of range, maxLength outside [1, kMaxPlanLength],
+maxNodes < 1, maxMemoryBytes < 1, or the scene has more than kMaxPlannerObjects objects. */
 CV_EXPORTS_W PlanResult planSec(const Scene& scene, const Ontology& ontology, const Goal& goal,
                                 const PlannerOptions& options = PlannerOptions());
 

@@ -24,16 +24,24 @@ struct CV_EXPORTS PinholeCamera {
 
     /** The Kinect / Xtion 640x480 default (fx = fy = 525, centre 319.5, 239.5). */
     static PinholeCamera kinect() { return PinholeCamera(); }
-    /** CV_Error(StsBadArg) naming @p source and the field if a size or focal length is not positive
-        or the principal point lies outside the image. */
+    /** Largest image side (pixels) a camera may have: every image of the module (render, depth -> cloud)
+        is allocated from these intrinsics, so a file saying 10^9 x 10^9 is refused, not allocated. */
+    static constexpr int kMaxSide = 16384;
+    /** Largest image (pixels, width x height) a camera may have: 64 Mpx. */
+    static constexpr int64 kMaxPixels = int64(1) << 26;
+    /** CV_Error(StsBadArg) naming @p source and the field if a size or focal length is not positive,
+        a side exceeds kMaxSide or the image kMaxPixels, or the principal point lies outside the image. */
     void validate(const std::string& source = "camera") const;
     /** 3x3 camera matrix K. */
     cv::Matx33d matrix() const;
 };
 
 /** Reads intrinsics from YAML: keys `width`, `height`, `fx`, `fy`, `cx`, `cy` (or a 3x3 `camera_matrix`
-with `image_width` / `image_height`, as OpenCV's calibration writes it). CV_Error(StsBadArg) naming the file
-and key on a missing or bad entry; an empty @p filename gives PinholeCamera::kinect(). */
+with `rows`, `cols`, `data` and `image_width` / `image_height`, as OpenCV's calibration writes it, the
+`!!opencv-matrix` tag included). Read with the sec YAML reader (cv::sec::detail::parseYaml), not
+cv::FileStorage, whose OpenCV 4.6 parser hangs on some malformed text. CV_Error(StsBadArg) naming the file
+and key (and line) on malformed YAML or a missing or bad entry, sizes not integers or past
+PinholeCamera::kMaxSide / kMaxPixels; an empty @p filename gives PinholeCamera::kinect(). */
 CV_EXPORTS PinholeCamera readCamera(const std::string& filename);
 /** Writes the intrinsics in the `width height fx fy cx cy` form readCamera() reads. */
 CV_EXPORTS void writeCamera(const std::string& filename, const PinholeCamera& camera);

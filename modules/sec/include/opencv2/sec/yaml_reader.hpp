@@ -1,7 +1,10 @@
 // The YAML subset of the sec files, read without cv::FileStorage (issue #17: OpenCV 4.6's parser hangs on
-// small malformed text). One tree type for the scene, ontology and rules readers.
+// small malformed text). One tree type for the scene, ontology and rules readers, the `sec table38` table and
+// secperc's intrinsics file (exported for those two; not a general YAML API, hence namespace detail).
 #ifndef OPENCV_SEC_YAML_READER_HPP
 #define OPENCV_SEC_YAML_READER_HPP
+
+#include <opencv2/core.hpp>
 
 #include <string>
 #include <vector>
@@ -20,7 +23,7 @@ struct YamlLimits {
 /** One node of a parsed YAML document: a scalar, a sequence, a map (entries in file order) or none (an
     empty value, or a key that is not there). Scalars keep whether they were written plain, because a plain
     `12` is a number and a quoted `"12"` a string, as in cv::FileNode. */
-struct YamlNode {
+struct CV_EXPORTS YamlNode {
     enum Kind { NONE, SCALAR, SEQ, MAP };
     Kind kind = NONE;
     int line = 0;                 ///< 1-based line where the node starts (0: not in the file)
@@ -48,7 +51,13 @@ struct YamlNode {
     lines (`%YAML:1.0` as cv::FileStorage writes it) and `---` / `...` markers. Anchors, aliases, tags,
     block scalars (`|`, `>`), complex keys and a second document are rejected. Any error is
     CV_Error(StsBadArg) "<source>: line <n>: not valid YAML: <what>" plus the key path where it happened. */
-YamlNode parseYaml(const std::string& text, const std::string& source);
+CV_EXPORTS YamlNode parseYaml(const std::string& text, const std::string& source);
+
+/** Parses untrusted YAML text (parseYaml) after checking it is UTF-8 text without control characters; any
+    error is StsBadArg naming @p source and the line. */
+CV_EXPORTS YamlNode openYaml(const std::string& yamlText, const std::string& source);
+/** Reads a whole text file; CV_Error(StsBadArg) naming @p what and the file if it cannot be read. */
+CV_EXPORTS std::string readTextFile(const std::string& filename, const std::string& what);
 
 }  // namespace detail
 }  // namespace sec
