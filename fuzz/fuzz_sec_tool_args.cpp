@@ -5,12 +5,9 @@
 // Whatever follows --out is replaced by a path in the scratch folder (the fuzzer never writes elsewhere).
 // Every command line must end with an exit code 0, 1 or 2 (the tool's contract), never a crash or another
 // exception. The table file of `table38 --table` has its own target (fuzz_sec_table.cpp).
-#include "fuzz_util.hpp"
-
-#include "sec_tool.hpp"
+#include "sec_tool_run.hpp"
 
 #include <cctype>
-#include <iostream>
 
 namespace {
 
@@ -45,23 +42,8 @@ std::vector<std::string> commandLine(const std::vector<std::string>& parts) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-    static const bool quiet = [] {
-        setenv("SEC_DATA_DIR", (std::string(RV_FUZZ_DATA_DIR) + "/sec").c_str(), 1);
-        std::cout.rdbuf(nullptr);  // the tool's tables and JSON: only the exit code matters here
-        std::cerr.rdbuf(nullptr);  // its one-line errors (sanitizer reports do not go through std::cerr)
-        return true;
-    }();
-    (void)quiet;
-    std::vector<std::string> args = commandLine(rvfuzz::splitSections(rvfuzz::asText(data, size), "====="));
-    std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(&a[0]);
-    argv.push_back(nullptr);
-    int code = -1;
-    try {
-        code = runSecTool((int)args.size(), argv.data());
-    } catch (const std::exception& e) {
-        rvfuzz::fail("sec tool let an exception out of runMain", e.what());
-    }
+    const std::vector<std::string> args = commandLine(rvfuzz::splitSections(rvfuzz::asText(data, size), "====="));
+    const int code = rvfuzz::runSecToolOnce(args);
     if (std::getenv("RVFUZZ_VERBOSE"))  // which seeds really run (0) rather than stop at bad input (2)
         std::fprintf(stderr, "sec %s ...: exit %d\n", args.size() > 1 ? args[1].c_str() : "", code);
     if (code < 0 || code > 2) rvfuzz::fail("sec tool exit code outside 0, 1, 2", cv::format("%d", code));
