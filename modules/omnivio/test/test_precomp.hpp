@@ -24,6 +24,7 @@ inline cv::Matx33d rotationFromVector(const cv::Vec3d& w) {
     return R;
 }
 
+using rv::test::cvErrorMessage;
 using rv::test::throwsCvErrorNaming;
 }  // namespace opencv_test
 
