@@ -404,7 +404,7 @@ TEST(Epf_Limits, sizes_past_their_limit_are_refused_naming_it) {
     EXPECT_TRUE(throwsCvErrorNaming([&] { cv::epf::edgePreservingFilter(huge, out, 3, 20); }, "kMaxFilterElements"));
     EXPECT_TRUE(out.empty());
     EdgePreservingParams p;
-    p.smoothingKernel = kMaxSmoothingKernel + 2;
+    p.smoothingKernel = cv::epf::kMaxSmoothingKernel + 2;
     const Mat img(40, 40, CV_8UC1, Scalar(7));
     EXPECT_TRUE(throwsCvErrorNaming([&] { cv::epf::edgePreservingFilter(img, out, p); }, "kMaxSmoothingKernel"));
     EXPECT_TRUE(throwsCvErrorNaming([&] { cv::epf::createEdgePreservingFilter(p); }, "kMaxSmoothingKernel"));
