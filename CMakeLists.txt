@@ -61,6 +61,9 @@ if(BUILD_TESTS OR BUILD_PERF_TESTS)
   find_package(GTest REQUIRED)
   find_package(benchmark REQUIRED)
   include(GoogleTest)
+  # Seconds each test program may take to list its tests when CTest starts (gtest_discover_tests, PRE_TEST).
+  # CMake's 5 s is too short for a sanitizer build on a busy 2-core machine (ASan start-up, PCL and GDAL loaded).
+  set(RV_GTEST_DISCOVERY_TIMEOUT 60 CACHE STRING "gtest_discover_tests DISCOVERY_TIMEOUT (seconds)")
 endif()
 
 # Test data: OPENCV_TEST_DATA_PATH at run time, this folder otherwise.

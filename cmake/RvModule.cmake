@@ -37,7 +37,7 @@ function(rv_define_module name)
     target_link_libraries(opencv_test_${name} PRIVATE ${the_module} opencv_ts ${RV_TEST_DEPS})
     target_include_directories(opencv_test_${name} PRIVATE ${dir}/test ${dir}/src ${PROJECT_SOURCE_DIR}/common/include)
     # gtest_discover_tests cannot take a label list; the module label comes from the directory (below).
-    gtest_discover_tests(opencv_test_${name} DISCOVERY_MODE PRE_TEST
+    gtest_discover_tests(opencv_test_${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT ${RV_GTEST_DISCOVERY_TIMEOUT}
         PROPERTIES ENVIRONMENT "OPENCV_TEST_DATA_PATH=${RV_TEST_DATA_DIR}" LABELS accuracy)
   endif()
   file(GLOB perf_srcs CONFIGURE_DEPENDS "${dir}/perf/*.cpp")

@@ -14,7 +14,7 @@ if(BUILD_TESTS)
   target_link_libraries(test_rv_apps_common PRIVATE rv_apps_common opencv_ts)
   # gtest_discover_tests takes one label; "apps" comes from the directory property (as in RvModule.cmake).
   set_property(DIRECTORY APPEND PROPERTY LABELS apps)
-  gtest_discover_tests(test_rv_apps_common DISCOVERY_MODE PRE_TEST
+  gtest_discover_tests(test_rv_apps_common DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT ${RV_GTEST_DISCOVERY_TIMEOUT}
       PROPERTIES LABELS accuracy ENVIRONMENT "OPENCV_TEST_DATA_PATH=${RV_TEST_DATA_DIR}")
 endif()
 

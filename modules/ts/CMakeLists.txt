@@ -7,5 +7,5 @@ target_compile_definitions(opencv_ts PRIVATE RV_TEST_DATA_DIR="${RV_TEST_DATA_DI
 if(BUILD_TESTS)
   add_executable(opencv_test_ts test/test_thread_parallel_backend.cpp)
   target_link_libraries(opencv_test_ts PRIVATE opencv_ts)
-  gtest_discover_tests(opencv_test_ts PROPERTIES LABELS "common;accuracy")
+  gtest_discover_tests(opencv_test_ts DISCOVERY_TIMEOUT ${RV_GTEST_DISCOVERY_TIMEOUT} PROPERTIES LABELS "common;accuracy")
 endif()

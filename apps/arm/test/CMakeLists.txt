@@ -3,7 +3,7 @@ add_executable(test_arm test_main.cpp test_world.cpp test_task.cpp test_perceive
 target_link_libraries(test_arm PRIVATE rv_arm opencv_ts)
 target_include_directories(test_arm PRIVATE ${RV_APPS_COMMON_DIR}/test)
 set_property(DIRECTORY APPEND PROPERTY LABELS apps arm)
-gtest_discover_tests(test_arm DISCOVERY_MODE PRE_TEST
+gtest_discover_tests(test_arm DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT ${RV_GTEST_DISCOVERY_TIMEOUT}
     PROPERTIES LABELS accuracy ENVIRONMENT "OPENCV_TEST_DATA_PATH=${RV_TEST_DATA_DIR}")
 
 # Tool tests: exit codes (bad input: one stderr line), scenario 2 end to end, a fault run, an impossible goal.

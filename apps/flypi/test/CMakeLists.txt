@@ -7,7 +7,7 @@ target_include_directories(test_flypi PRIVATE ${RV_APPS_COMMON_DIR}/test)
 target_compile_definitions(test_flypi PRIVATE RV_FLYPI_DATA_DIR="${PROJECT_SOURCE_DIR}/data/apps/flypi")
 # gtest_discover_tests takes one label; "apps" and "flypi" come from the directory property (as in RvModule.cmake).
 set_property(DIRECTORY APPEND PROPERTY LABELS apps flypi)
-gtest_discover_tests(test_flypi DISCOVERY_MODE PRE_TEST
+gtest_discover_tests(test_flypi DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT ${RV_GTEST_DISCOVERY_TIMEOUT}
     PROPERTIES LABELS accuracy ENVIRONMENT "OPENCV_TEST_DATA_PATH=${RV_TEST_DATA_DIR}")
 
 # Tool tests: exit codes (bad input: one stderr line), a sequence run and a short closed-loop run.

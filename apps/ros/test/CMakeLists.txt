@@ -7,7 +7,7 @@ set_property(DIRECTORY APPEND PROPERTY LABELS ros)
 
 add_executable(test_rv_ros_bridge test_main.cpp test_bridge.cpp test_sensor_sync.cpp)
 target_link_libraries(test_rv_ros_bridge PRIVATE rv_ros_bridge opencv_ts)
-gtest_discover_tests(test_rv_ros_bridge DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "ros;accuracy")
+gtest_discover_tests(test_rv_ros_bridge DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT ${RV_GTEST_DISCOVERY_TIMEOUT} PROPERTIES LABELS "ros;accuracy")
 
 add_library(rv_ros_test_support STATIC ros_test_support.cpp)
 target_include_directories(rv_ros_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

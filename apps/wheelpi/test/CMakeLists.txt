@@ -3,7 +3,7 @@
 set_property(DIRECTORY APPEND PROPERTY LABELS apps wheelpi)  # every test here (gtest's PROPERTIES takes one label)
 add_executable(test_wheelpi test_main.cpp test_pipeline.cpp test_config.cpp test_closed_loop.cpp)
 target_link_libraries(test_wheelpi PRIVATE rv_wheelpi opencv_ts)
-gtest_discover_tests(test_wheelpi DISCOVERY_MODE PRE_TEST
+gtest_discover_tests(test_wheelpi DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT ${RV_GTEST_DISCOVERY_TIMEOUT}
     PROPERTIES LABELS accuracy ENVIRONMENT "OPENCV_TEST_DATA_PATH=${RV_TEST_DATA_DIR}")
 
 set(data ${PROJECT_SOURCE_DIR}/data/apps/wheelpi)
