@@ -1,5 +1,6 @@
 // Scripted manipulation actions: piecewise-linear hand and object motions, ground-truth SEMs per frame.
 #include "precomp.hpp"
+#include "random_draws.hpp"
 
 namespace cv {
 namespace secperc {
@@ -153,14 +154,14 @@ ActionSequence randomSequenceOf(const std::string& action, cv::RNG& rng, int fra
         SceneObject o;
         o.name = name;
         o.solid.shape = SHAPE_BOX;
-        o.solid.size = cv::Vec3d(rng.uniform(0.03, 0.045), rng.uniform(0.03, 0.045), h);
+        const cv::Vec2d footprint = detail::uniformXY(rng, 0.03, 0.045, 0.03, 0.045);
+        o.solid.size = cv::Vec3d(footprint[0], footprint[1], h);
         o.solid.centre = cv::Vec3d(xy[0], xy[1], onZ + h);
-        o.solid.colour =
-            cv::Vec3b((uchar)rng.uniform(30, 230), (uchar)rng.uniform(30, 230), (uchar)rng.uniform(30, 230));
+        o.solid.colour = detail::randomColour(rng);
         s.objects.push_back(o);
         return (int)s.objects.size() - 1;
     };
-    cv::Vec2d m(rng.uniform(-0.15, 0.0), rng.uniform(-0.08, 0.05));
+    cv::Vec2d m = detail::uniformXY(rng, -0.15, 0.0, -0.08, 0.05);
     sec::RoleBinding roles;
     roles.main = addBox("main", m, 0, rng.uniform(0.03, 0.05));
     const Primitive& main = s.objects[roles.main].solid;
@@ -190,9 +191,10 @@ ActionSequence randomSequenceOf(const std::string& action, cv::RNG& rng, int fra
     }
     // clutter behind the scene, away from every path
     int clutter = rng.uniform(0, 3);
-    for (int i = 0; i < clutter; ++i)
-        addBox("clutter_" + std::to_string(i + 1), cv::Vec2d(-0.25 + 0.2 * i + rng.uniform(-0.03, 0.03), 0.32), 0,
-               rng.uniform(0.03, 0.06));
+    for (int i = 0; i < clutter; ++i) {
+        const double h = rng.uniform(0.03, 0.06);  // before the position: see random_draws.hpp
+        addBox("clutter_" + std::to_string(i + 1), cv::Vec2d(-0.25 + 0.2 * i + rng.uniform(-0.03, 0.03), 0.32), 0, h);
+    }
     s.objects.push_back(handObject);
     return scriptAction(s, action, roles, target, framesPerPhase);
 }

@@ -1,4 +1,5 @@
 // Synthetic tabletop scenes: the named scenes (Fig. 3.8, 3.13 copies), random clutter and the views.
+#include "random_draws.hpp"
 #include "scene_view.hpp"
 
 namespace cv {
@@ -148,10 +149,6 @@ TabletopScene sceneTwoBoxes() {
 /** Radius of the solid's footprint (a circle containing it seen from above). */
 double footprint(const Primitive& p) { return p.shape == SHAPE_BOX ? std::hypot(p.size[0], p.size[1]) : p.size[0]; }
 
-cv::Vec3b randomColour(cv::RNG& rng) {
-    return cv::Vec3b((uchar)rng.uniform(30, 230), (uchar)rng.uniform(30, 230), (uchar)rng.uniform(30, 230));
-}
-
 /** True if a footprint of radius r at xy keeps @p clearance from every object standing on the table. */
 bool placeIsFree(const TabletopScene& s, const cv::Vec2d& xy, double r, double clearance, int ignore = -1) {
     for (int i = 0; i < (int)s.objects.size(); ++i) {
@@ -190,9 +187,13 @@ TabletopScene randomTabletopScene(int objects, uint64 seed) {
         int kind = rng.uniform(0, 3);
         PrimitiveShape shape = kind == 0 ? SHAPE_BOX : kind == 1 ? SHAPE_CYLINDER : SHAPE_SPHERE;
         double s = rng.uniform(0.03, 0.05);
-        cv::Vec3d size = shape == SHAPE_BOX        ? cv::Vec3d(s, rng.uniform(0.03, 0.05), rng.uniform(0.025, 0.05))
-                         : shape == SHAPE_CYLINDER ? cv::Vec3d(s, 0, rng.uniform(0.025, 0.06))
-                                                   : cv::Vec3d(s, 0, 0);
+        cv::Vec3d size(s, 0, 0);
+        if (shape == SHAPE_BOX) {
+            size[2] = rng.uniform(0.025, 0.05);  // the height first: see random_draws.hpp
+            size[1] = rng.uniform(0.03, 0.05);
+        } else if (shape == SHAPE_CYLINDER) {
+            size[2] = rng.uniform(0.025, 0.06);
+        }
         std::string name = "object_" + std::to_string(placed + 1);
         double mode = rng.uniform(0.0, 1.0);
         int base = 1 + (placed > 0 ? rng.uniform(0, placed) : 0);
@@ -209,7 +210,7 @@ TabletopScene randomTabletopScene(int objects, uint64 seed) {
             probe.shape = shape;
             probe.size = size;
             if (onTop || under.zRange()[1] > 0.15 || !placeIsFree(b.scene, xy, footprint(probe), 0.03, base)) continue;
-            b.add(name, shape, size, xy, under.zRange()[1], randomColour(rng));
+            b.add(name, shape, size, xy, under.zRange()[1], detail::randomColour(rng));
         } else if (placed > 0 && mode < 0.4 && shape == SHAPE_BOX && b.scene.objects[base].solid.shape == SHAPE_BOX &&
                    b.scene.objects[base].solid.zRange()[0] < 1e-9) {
             // side by side with a box on the table, touching along x
@@ -218,14 +219,14 @@ TabletopScene randomTabletopScene(int objects, uint64 seed) {
             Primitive probe;
             probe.size = size;
             if (!placeIsFree(b.scene, xy, footprint(probe), 0.04, base) || std::abs(xy[0]) > 0.4) continue;
-            b.add(name, shape, size, xy, 0, randomColour(rng));
+            b.add(name, shape, size, xy, 0, detail::randomColour(rng));
         } else {
-            cv::Vec2d xy(rng.uniform(-0.35, 0.35), rng.uniform(-0.2, 0.25));
+            cv::Vec2d xy = detail::uniformXY(rng, -0.35, 0.35, -0.2, 0.25);
             Primitive probe;
             probe.shape = shape;
             probe.size = size;
             if (!placeIsFree(b.scene, xy, footprint(probe), 0.04)) continue;
-            b.add(name, shape, size, xy, 0, randomColour(rng));
+            b.add(name, shape, size, xy, 0, detail::randomColour(rng));
         }
         ++placed;
     }

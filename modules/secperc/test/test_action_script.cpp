@@ -57,6 +57,29 @@ TEST(Secperc_ActionScript, every_scripted_action_ends_as_the_ontology_predicts) 
         }
 }
 
+// A seed gives the same scene with every compiler (src/random_draws.hpp: the order of a constructor's
+// arguments is unspecified, and the clang sanitizer build drew put_on_top's seed 4 as another scene, which
+// Secperc_Tools then recognised as pick_and_place). Independent expectations: the generator's first draws
+// replayed in the documented order, and main's size as the GCC Release build's secperc_sim wrote it.
+TEST(Secperc_ActionScript, random_scene_is_the_same_with_every_compiler) {
+    const uint64 seed = 4;
+    cv::RNG rng(seed * 0x9E3779B97F4A7C15ULL + 3);
+    const double y = rng.uniform(-0.08, 0.05), x = rng.uniform(-0.15, 0.0);     // main's place, y first
+    const double h = rng.uniform(0.03, 0.05);                                   // its height
+    const double sy = rng.uniform(0.03, 0.045), sx = rng.uniform(0.03, 0.045);  // its footprint, y first
+    const ActionSequence a = randomActionSequence(seed, 2, 3);
+    ASSERT_EQ(a.action, "put_on_top");
+    const Primitive& main = a.frames[0].objects[a.roles.main].solid;
+    EXPECT_DOUBLE_EQ(main.centre[0], x);
+    EXPECT_DOUBLE_EQ(main.centre[1], y);
+    EXPECT_DOUBLE_EQ(main.size[0], sx);
+    EXPECT_DOUBLE_EQ(main.size[1], sy);
+    EXPECT_DOUBLE_EQ(main.size[2], h);
+    EXPECT_NEAR(main.size[0], 3.5032594263752652e-02, 1e-15);
+    EXPECT_NEAR(main.size[1], 3.3087399349177912e-02, 1e-15);
+    EXPECT_NEAR(main.size[2], 4.4666856711062727e-02, 1e-15);
+}
+
 TEST(Secperc_ActionScript, rejects_unknown_actions_and_missing_roles) {
     TabletopScene s = makeTabletopScene("two_boxes");
     cv::sec::RoleBinding r;

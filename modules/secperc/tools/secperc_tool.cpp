@@ -93,8 +93,9 @@ int segment(const Args& a) {
         cv::Mat vis = frame.colour.clone();
         for (int l = 1; l <= (int)maxLabel; ++l) {
             cv::RNG rng(l * 7919);
-            cv::Mat colour(vis.size(), CV_8UC3,
-                           cv::Scalar(rng.uniform(60, 255), rng.uniform(60, 255), rng.uniform(60, 255)));
+            cv::Scalar c;  // the last channel drawn first on every compiler (see src/random_draws.hpp)
+            for (int i = 2; i >= 0; --i) c[i] = rng.uniform(60, 255);
+            cv::Mat colour(vis.size(), CV_8UC3, c);
             cv::Mat blended;
             cv::addWeighted(vis, 0.4, colour, 0.6, 0, blended);
             blended.copyTo(vis, labels == l);
