@@ -2,6 +2,7 @@
 // IMU synthesis from a body motion: white noise + bias random walk (Kalibr / EuRoC noise model).
 #include "precomp.hpp"
 #include "opencv2/omnisim/imu_synthesizer.hpp"
+#include "random_draws.hpp"
 
 namespace cv {
 namespace omnisim {
@@ -20,9 +21,7 @@ ImuSynthesizer::ImuSynthesizer(double rate, const ImuNoise& noise, uint64 seed, 
     if (!std::isfinite(timeOffset)) CV_Error(Error::StsBadArg, "ImuSynthesizer: timeOffset must be finite");
 }
 
-Vec3d ImuSynthesizer::gauss3(double sigma) {
-    return Vec3d(rng_.gaussian(sigma), rng_.gaussian(sigma), rng_.gaussian(sigma));
-}
+Vec3d ImuSynthesizer::gauss3(double sigma) { return detail::gaussianVec3(rng_, sigma); }
 
 ImuSample ImuSynthesizer::sample(const FlightState& st) {
     ImuSample s;

@@ -2,6 +2,7 @@
 // Closed-loop quadrotor dynamics: thrust along body z, first-order attitude response, drag, wind, floor.
 #include "precomp.hpp"
 #include "opencv2/omnisim/quadrotor.hpp"
+#include "random_draws.hpp"
 
 namespace cv {
 namespace omnisim {
@@ -101,7 +102,7 @@ void QuadrotorModel::subStep(const QuadrotorCommand& c, double dt) {
 
     if (params_.gustSigma > 0) {  // Ornstein-Uhlenbeck gusts, stationary sigma gustSigma
         const double T = params_.gustTimeConstant, k = params_.gustSigma * std::sqrt(2 * dt / T);
-        gust_ += -gust_ * (dt / T) + Vec3d(rng_.gaussian(k), rng_.gaussian(k), rng_.gaussian(k));
+        gust_ += -gust_ * (dt / T) + detail::gaussianVec3(rng_, k);
     }
     const Vec3d thrustAxis(s.R(0, 2), s.R(1, 2), s.R(2, 2));
     Vec3d a = thrustAxis * c.thrust - Vec3d(0, 0, kGravity) - params_.drag * (s.velocity - air());

@@ -3,6 +3,7 @@
 #include "precomp.hpp"
 #include "opencv2/omnisim/sequence_degradation.hpp"
 #include "option_check.hpp"
+#include "random_draws.hpp"
 
 namespace cv {
 namespace omnisim {
@@ -38,7 +39,7 @@ void checkIncreasing(const std::vector<double>& times, const char* what) {
 }
 
 Vec3d randomDirection(RNG& rng) {
-    Vec3d d(rng.gaussian(1.0), rng.gaussian(1.0), rng.gaussian(1.0));
+    const Vec3d d = detail::gaussianVec3(rng, 1.0);
     const double n = cv::norm(d);
     return n > 0 ? d * (1.0 / n) : Vec3d(1, 0, 0);
 }

@@ -1,6 +1,7 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // Procedural textured box scenes of omni_sim: urban canyon, indoor room, office figure-of-eight.
 #include "precomp.hpp"
+#include "random_draws.hpp"
 #include <limits>
 
 namespace cv {
@@ -259,7 +260,8 @@ void buildUrbanCanyon(SyntheticScene& s, RNG& rng) {
             const Texture t = rng.uniform(0, 3) == 0 ? Texture::BRICKS : Texture::FACADE;
             const Vec3d lo(x, side > 0 ? front : -front - depth, 0),
                 hi(x + width, side > 0 ? front + depth : -front, height);
-            s.addBox(box(lo, hi, t, (float)rng.uniform(0.35, 0.65), 0.45f, rng.next()));
+            const unsigned seed = rng.next();  // before the brightness: see random_draws.hpp
+            s.addBox(box(lo, hi, t, (float)rng.uniform(0.35, 0.65), 0.45f, seed));
             x += width + (rng.uniform(0, 5) == 0 ? rng.uniform(8.0, 12.0) : rng.uniform(0.0, 1.5));  // side streets
         }
     }
@@ -293,7 +295,8 @@ void addFurniture(SyntheticScene& s, RNG& rng, Vec3d lo, Vec3d hi, int count) {
             b = Vec3d(x + d, y + w, lo[2] + h);
         }
         const Texture t = rng.uniform(0, 2) ? Texture::WOOD : Texture::NOISE;
-        s.addBox(box(a, b, t, (float)rng.uniform(0.25, 0.75), 0.5f, rng.next()));
+        const unsigned seed = rng.next();  // before the brightness: see random_draws.hpp
+        s.addBox(box(a, b, t, (float)rng.uniform(0.25, 0.75), 0.5f, seed));
     }
 }
 

@@ -20,6 +20,23 @@ Matx33d expSO3(const Vec3d& w) {
     return R;
 }
 
+// A seed gives the same IMU noise with every compiler (src/random_draws.hpp: the three components of a noise
+// vector were the arguments of one constructor, drawn in the opposite order by clang). Independent expectation:
+// the generator's draws replayed in the documented order, z first.
+TEST(Omnisim_ImuSynthesizer, noise_of_a_seed_is_the_same_with_every_compiler) {
+    ImuNoise noise;
+    noise.gyroNoise = 0.01;
+    const double rate = 100;
+    ImuSynthesizer imu(rate, noise, 7);
+    const Vec3d gyro = imu.sample(FlightState()).gyro;
+    RNG rng(7);
+    const double z = rng.gaussian(0.01 * std::sqrt(rate)), y = rng.gaussian(0.01 * std::sqrt(rate)),
+                 x = rng.gaussian(0.01 * std::sqrt(rate));
+    EXPECT_DOUBLE_EQ(gyro[0], x);
+    EXPECT_DOUBLE_EQ(gyro[1], y);
+    EXPECT_DOUBLE_EQ(gyro[2], z);
+}
+
 TEST(Omnisim_Flight, lengths_durations_and_endpoints_of_the_three_scenes) {
     const Flight urban(SceneType::URBAN_CANYON), indoor(SceneType::INDOOR), office(SceneType::OFFICE_EIGHT);
     EXPECT_NEAR(urban.pathLength(), 400.0, 0.01);
