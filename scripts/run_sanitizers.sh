@@ -1,11 +1,20 @@
 #!/usr/bin/env bash
-# Sanitizer stage (issue #17): the accuracy tests of every module, built with clang, AddressSanitizer and
-# UndefinedBehaviorSanitizer (-fno-sanitize-recover, leak detection on) in the build the fuzz stage uses too
+# Sanitizer stage (issue #17): the whole test suite of every module and app, built with clang, AddressSanitizer
+# and UndefinedBehaviorSanitizer (-fno-sanitize-recover, leak detection on) in the build the fuzz stage uses too
 # (scripts/sanitizer_build.sh: configured identically, built once). Fails on any test failure or sanitizer report.
+# By default it builds the whole sanitizer tree (libraries, tools, apps, tests, the fuzz programs the next
+# stage runs; no perf tests, bench programs, samples, Python or ROS) and runs every CTest entry of it: the
+# GoogleTest cases, the tool runs (exit codes, bad input, interrupted runs, smoke runs of the apps) and the fuzz
+# regression replays, except
+#   - label goals: the odometry goals on full-resolution rendered flights (test/goals), an accuracy-figure guard
+#     that runs the same code as the smaller tests; about 8 min in the Release build, several times that here;
+#   - label install: builds a user project against a fresh install (packaging, not our code's behaviour);
+#   - *_cpu_variant_isolation: reads the library's symbol table, which the sanitizers' instrumentation changes.
+# Third-party reports are suppressed (scripts/asan.supp, lsan.supp, ubsan.supp; each entry with its reason).
 #   SAN_BUILD_DIR (default build-san/)   JOBS (default nproc)
-#   SAN_MODULES (default "common epf sec omnicam omnieval omnidata": the modules whose accuracy tests run; "all"
-#                builds and runs every module's, about three times the build)
-#   SAN_EXCLUDE (ctest -E regex, default: none)
+#   SAN_MODULES (default "all": the whole tree, as above; or a list of modules / apps, e.g. "epf sec flypi",
+#                whose GoogleTest cases alone are built and run: a quicker local check, no tool runs)
+#   SAN_EXCLUDE (ctest -E regex, added to the exclusions above; default: none)
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 JOBS="${JOBS:-$(nproc)}"
@@ -13,28 +22,38 @@ JOBS="${JOBS:-$(nproc)}"
 # shellcheck source=scripts/sanitizer_build.sh
 source "$ROOT/scripts/sanitizer_build.sh"
 configure_sanitizer_build
-modules="${SAN_MODULES:-common epf sec omnicam omnieval omnidata}"
+modules="${SAN_MODULES:-all}"
+exclude="cpu_variant_isolation${SAN_EXCLUDE:+|$SAN_EXCLUDE}"
 start=$(date +%s)
 if [[ $modules == all ]]; then
   cmake --build "$SAN_BUILD_DIR" -j "$JOBS"
-  labels="accuracy"
+  selection=()
+  skipped_labels="goals|install"
 else
   targets=()
   for m in $modules; do
     case $m in
-      common) targets+=(test_robovision_common) ;;
+      common) targets+=(test_robovision_common opencv_test_ts) ;;
       sec) targets+=(opencv_test_sec sec) ;;  # Sec_Tool runs the sec tool
+      flypi | wheelpi | arm) targets+=("test_$m") ;;
       *) targets+=("opencv_test_$m") ;;
     esac
   done
   cmake --build "$SAN_BUILD_DIR" -j "$JOBS" --target "${targets[@]}"
-  labels="^($(echo "$modules" | tr ' ' '|'))\$"
+  # the GoogleTest cases of those modules (the tool runs of CTest need programs this selection does not build)
+  selection=(-L "^($(echo "$modules" | tr ' ' '|'))\$" -L accuracy)
+  skipped_labels=""
+  exclude="_tool_|$exclude"
 fi
 built=$(date +%s)
-# the gtest cases of those modules (the tool runs of CTest need tools this stage does not build)
-ctest_args=(--test-dir "$SAN_BUILD_DIR" -j "$JOBS" --output-on-failure --timeout 1200 -L "$labels" -E "_tool_|cpu_variant")
-[[ -n ${SAN_EXCLUDE:-} ]] && ctest_args+=(-E "_tool_|cpu_variant|$SAN_EXCLUDE")
 status=0
-ctest "${ctest_args[@]}" || status=$?
+ctest_run() { ctest --test-dir "$SAN_BUILD_DIR" -j "$JOBS" --output-on-failure --timeout 1200 -E "$exclude" "$@"; }
+# PCL (secperc, and the arm app that perceives through it) is built by Debian as C++14, our code as C++17: there
+# Eigen's EIGEN_MAKE_ALIGNED_OPERATOR_NEW is empty, so the copy of a PCL template instantiated in our program
+# (shared_ptr<pcl::PointCloud>'s deleter) frees with operator delete what PCL's own class operator new took with
+# malloc. Both are glibc's malloc/free here, so it is harmless, but ASan reports it (alloc-dealloc-mismatch) and
+# clang 14 cannot suppress that by stack: those two labels alone run with the check off; everything else keeps it.
+ctest_run "${selection[@]}" -LE "^(${skipped_labels:+$skipped_labels|}secperc|arm)\$" || status=$?
+ASAN_OPTIONS="$ASAN_OPTIONS:alloc_dealloc_mismatch=0" ctest_run "${selection[@]}" -L "^(secperc|arm)\$" || status=$?
 echo "run_sanitizers: modules $modules; build $((built - start)) s, tests $(($(date +%s) - built)) s (ASan + UBSan, clang $(clang++ --version | head -1 | grep -o '[0-9][0-9.]*' | head -1))"
 exit $status
