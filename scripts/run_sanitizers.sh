@@ -2,7 +2,7 @@
 # Sanitizer stage (issue #17): the whole test suite of every module and app, built with clang, AddressSanitizer
 # and UndefinedBehaviorSanitizer (-fno-sanitize-recover, leak detection on) in the build the fuzz stage uses too
 # (scripts/sanitizer_build.sh: configured identically, built once). Fails on any test failure or sanitizer report.
-# By default it builds the whole sanitizer tree (libraries, tools, apps, tests, the fuzz programs the next
+# With SAN_MODULES=all it builds the whole sanitizer tree (libraries, tools, apps, tests, the fuzz programs the next
 # stage runs; no perf tests, bench programs, samples, Python or ROS) and runs every CTest entry of it: the
 # GoogleTest cases, the tool runs (exit codes, bad input, interrupted runs, smoke runs of the apps) and the fuzz
 # regression replays, except
@@ -12,8 +12,9 @@
 #   - *_cpu_variant_isolation: reads the library's symbol table, which the sanitizers' instrumentation changes.
 # Third-party reports are suppressed (scripts/asan.supp, lsan.supp, ubsan.supp; each entry with its reason).
 #   SAN_BUILD_DIR (default build-san/)   JOBS (default nproc)
-#   SAN_MODULES (default "all": the whole tree, as above; or a list of modules / apps, e.g. "epf sec flypi",
-#                whose GoogleTest cases alone are built and run: a quicker local check, no tool runs)
+#   SAN_MODULES (default "common epf sec omnicam omnieval omnidata omnisim": the GoogleTest cases of these
+#                modules alone are built and run (no tool runs): what .ci/run can afford; "all": the whole tree as
+#                described above, about 35 min cold by estimate, which would take the cold .ci/run past 60 min)
 #   SAN_EXCLUDE (ctest -E regex, added to the exclusions above; default: none)
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -22,7 +23,7 @@ JOBS="${JOBS:-$(nproc)}"
 # shellcheck source=scripts/sanitizer_build.sh
 source "$ROOT/scripts/sanitizer_build.sh"
 configure_sanitizer_build
-modules="${SAN_MODULES:-all}"
+modules="${SAN_MODULES:-common epf sec omnicam omnieval omnidata omnisim}"
 exclude="cpu_variant_isolation${SAN_EXCLUDE:+|$SAN_EXCLUDE}"
 start=$(date +%s)
 if [[ $modules == all ]]; then

@@ -3,10 +3,10 @@
 # runs the whole test suite (accuracy tests, perf smoke runs, bench/sample smoke runs, install test, Python
 # tests, the odometry goals on rendered flights, the apps, the ROS 1 node tests under a private rosmaster),
 # then every test source compiled against OpenCV's real opencv_ts headers (check_opencv_tree.sh --ts-syntax;
-# RV_REAL_TS=0 skips it), then the sanitizer stage (scripts/run_sanitizers.sh: every module's and app's tests
-# and tool runs under clang ASan + UBSan, the goal runs excluded; RV_SANITIZERS=0 skips it) and the fuzzing stage
+# RV_REAL_TS=0 skips it), then the sanitizer stage (scripts/run_sanitizers.sh: the tests of seven modules under
+# clang ASan + UBSan, SAN_MODULES=all for everything; RV_SANITIZERS=0 skips it) and the fuzzing stage
 # in the same sanitizer build (scripts/run_fuzz.sh, FUZZ_SECONDS per target; RV_FUZZ=0 skips it).
-#   BUILD_DIR (default build/)   JOBS (default nproc)   FUZZ_SECONDS (default 10: 14 targets)
+#   BUILD_DIR (default build/)   JOBS (default nproc)   FUZZ_SECONDS (default 10: 18 targets)
 #   RV_REAL_TS, RV_SANITIZERS, RV_FUZZ, RV_TSAN (default 1)
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

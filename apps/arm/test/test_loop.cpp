@@ -176,6 +176,30 @@ TEST(Arm_Loop, a_step_without_primitives_takes_fresh_looks_before_it_counts_as_f
     EXPECT_LE(1 + executed + withoutPrimitives * (params.relooks + 1), r.frames) << describe(r);
 }
 
+TEST(Arm_Loop, a_narrow_approach_cone_is_looked_at_again_before_it_is_trusted) {
+    // scenario 4, placement / view / noise seed 138 (an arm_bench run): the first look at the knife in its holder
+    // leaves a 0.8 degree free cone, whose centre lifts the knife into the holder; the next looks give a wider one
+    Fixture f;
+    SimulationOptions options;
+    options.view = 138 % 10;
+    options.seed = 138;
+    options.keyframes = false;
+    const ArmTask task = randomPlacement(scenarioTask(4, RV_ARM_DATA_DIR), 138);
+    LoopParams trusting;
+    trusting.executor.minFreeHalfAngleDeg = 0;  // every free cone executed as seen
+    const SimulationResult before = runSimulation(task, f.ontology, f.rules, trusting, FaultPlan(), options);
+    ASSERT_GE(before.collisions, 1) << describe(before);  // the case the rule is for still happens without it
+    const SimulationResult r = runSimulation(task, f.ontology, f.rules, LoopParams(), FaultPlan(), options);
+    EXPECT_TRUE(r.goalReached) << describe(r);
+    EXPECT_EQ(0, r.collisions) << describe(r);
+    LoopParams bad;
+    bad.executor.minFreeHalfAngleDeg = 90;
+    EXPECT_PRED2(contains, cvErrorMessage([&] {
+                     ArmLoop(f.ontology, f.rules, objectModels(task), task.goal, task.symbolic, bad);
+                 }),
+                 "minFreeHalfAngleDeg");
+}
+
 TEST(Arm_Loop, repeated_collisions_stop_the_loop) {
     // the naive approach from the robot's side grasps the knife through its holder, every time
     Fixture f;
