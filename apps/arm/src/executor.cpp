@@ -35,7 +35,7 @@ double boxGap(const std::vector<cv::Vec3f>& a, const std::vector<cv::Vec3f>& b) 
 }
 
 /** Forbidden directions of scene object @p object against its perceived neighbours (3.2.3), without
-    @p exclude; the support's "down" half-sphere when @p withSupport. */
+    @p exclude, and against the unmatched segments near it; the support's "down" half-sphere when @p withSupport. */
 cv::secperc::DirectionSet forbiddenDirections(int object, int exclude, bool withSupport, const Perception& seen,
                                               const cv::Vec3d& viewpoint, const ExecutorParams& params) {
     cv::secperc::DirectionSet set;
@@ -43,11 +43,23 @@ cv::secperc::DirectionSet forbiddenDirections(int object, int exclude, bool with
     cv::secperc::ReasoningParams rp = params.reasoningParams;
     rp.viewpoint = viewpoint;
     const PerceivedObject& main = seen.objects[object];
+    auto addObstacle = [&](const std::vector<cv::Vec3f>& points) {
+        if (!points.empty() && boxGap(main.points, points) <= params.neighbourRadius)
+            set.merge(cv::secperc::reasonDirections(main.points, points, rp));
+    };
+    const std::vector<PerceivedObject> none;
+    const std::vector<PerceivedObject>& unmatched = params.unmatchedAreObstacles ? seen.unmatched : none;
     for (int s = 1; s < (int)seen.objects.size(); ++s) {
-        const PerceivedObject& o = seen.objects[s];
-        if (s == object || s == exclude || !o.seen || boxGap(main.points, o.points) > params.neighbourRadius) continue;
-        set.merge(cv::secperc::reasonDirections(main.points, o.points, rp));
+        if (s == object || s == exclude || !seen.objects[s].seen) continue;
+        // an object with the parts its colour model missed: one contact, one touching face
+        std::vector<cv::Vec3f> points = seen.objects[s].points;
+        for (const PerceivedObject& part : unmatched)
+            if (part.partOf == s) points.insert(points.end(), part.points.begin(), part.points.end());
+        addObstacle(points);
     }
+    for (const PerceivedObject& o : unmatched)  // something of no known colour is still in the way
+        if (o.partOf < 0 || (o.partOf != object && o.partOf != exclude && !seen.objects[o.partOf].seen))
+            addObstacle(o.points);
     return set;
 }
 

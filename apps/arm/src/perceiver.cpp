@@ -97,6 +97,22 @@ void describeGeometry(PerceivedObject& o) {
 
 }  // namespace
 
+int ScenePerceiver::touchingOfNearestColour(int id, const std::vector<int>& sceneOf, const std::vector<int>& modelOf,
+                                            const std::vector<cv::Vec3d>& colours,
+                                            const cv::sec::SemanticEventMatrix& sem) const {
+    int part = -1;
+    double best = 1e9;
+    for (int other = 1; other < (int)sceneOf.size(); ++other) {
+        if (sceneOf[other] <= 0 || sem.at(id, other) != cv::sec::REL_TOUCHING) continue;
+        const double d = cv::norm(chromaticity(colours[id]) - chromaticity(models_[modelOf[sceneOf[other]]].colour));
+        if (d < best) {
+            best = d;
+            part = sceneOf[other];
+        }
+    }
+    return part;
+}
+
 Perception ScenePerceiver::perceive(const cv::secperc::RgbdFrame& frame, const cv::secperc::RenderView& view,
                                     const std::vector<std::string>& names, const cv::sec::Scene* expected) const {
     const int64 start = cv::getTickCount();
@@ -135,21 +151,31 @@ Perception ScenePerceiver::perceive(const cv::secperc::RgbdFrame& frame, const c
     const int n = (int)names.size();
     out.objects.assign(n, PerceivedObject());
     out.labels = cv::Mat::zeros(fr.objects.size(), CV_32SC1);
+    std::vector<int> unmatchedOf(count, -1);  // pipeline id -> entry of out.unmatched
+    for (int id = 1; id < count; ++id)
+        if (sceneOf[id] < 0 && id != pipeline.hand() && pixels[id] >= minPixels_) {
+            unmatchedOf[id] = (int)out.unmatched.size();
+            out.unmatched.emplace_back();
+        }
     for (int v = 0; v < fr.objects.rows; ++v)
         for (int u = 0; u < fr.objects.cols; ++u) {
             const int id = fr.objects.at<int>(v, u) - 1;
-            if (id < 0 || id >= count || sceneOf[id] < 0) continue;
+            if (id < 0 || id >= count || (sceneOf[id] < 0 && unmatchedOf[id] < 0)) continue;
             const int s = sceneOf[id];
-            out.labels.at<int>(v, u) = s + 1;
+            if (s >= 0) out.labels.at<int>(v, u) = s + 1;
+            PerceivedObject& o = s >= 0 ? out.objects[s] : out.unmatched[unmatchedOf[id]];
             const cv::Vec3f& p = frame.points.at<cv::Vec3f>(v, u);
-            if (std::isfinite(p[2]))
-                out.objects[s].points.push_back(cv::Vec3f(view.rotation * cv::Vec3d(p) + view.position));
-            ++out.objects[s].pixels;
+            if (std::isfinite(p[2])) o.points.push_back(cv::Vec3f(view.rotation * cv::Vec3d(p) + view.position));
+            ++o.pixels;
         }
-    for (PerceivedObject& o : out.objects) {
-        o.seen = !o.points.empty();
-        describeGeometry(o);
-    }
+    for (int id = 1; id < count; ++id)
+        if (unmatchedOf[id] >= 0)
+            out.unmatched[unmatchedOf[id]].partOf = touchingOfNearestColour(id, sceneOf, modelOf, colours, fr.sem);
+    for (std::vector<PerceivedObject>* list : {&out.objects, &out.unmatched})
+        for (PerceivedObject& o : *list) {
+            o.seen = !o.points.empty();
+            describeGeometry(o);
+        }
 
     out.scene.sem = cv::sec::SemanticEventMatrix(n, cv::sec::REL_NOT_TOUCHING);
     for (int s = 0; s < n; ++s) {

@@ -200,6 +200,25 @@ TEST(Arm_Loop, a_narrow_approach_cone_is_looked_at_again_before_it_is_trusted) {
                  "minFreeHalfAngleDeg");
 }
 
+TEST(Arm_Loop, a_segment_of_no_known_colour_is_an_obstacle_for_the_approach) {
+    // scenario 4, placement / view / noise seed 317 (an arm_bench run on unseen seeds): in one look the shaded top
+    // of the holder is a segment of no model's colour, the holder seems to end 5 cm up, and the centre of the
+    // largest free cone lifts the knife into the holder's top
+    Fixture f;
+    SimulationOptions options;
+    options.view = 317 % 10;
+    options.seed = 317;
+    options.keyframes = false;
+    const ArmTask task = randomPlacement(scenarioTask(4, RV_ARM_DATA_DIR), 317);
+    LoopParams namedOnly;
+    namedOnly.executor.unmatchedAreObstacles = false;
+    const SimulationResult before = runSimulation(task, f.ontology, f.rules, namedOnly, FaultPlan(), options);
+    ASSERT_GE(before.collisions, 1) << describe(before);  // the case still happens without the rule
+    const SimulationResult r = runSimulation(task, f.ontology, f.rules, LoopParams(), FaultPlan(), options);
+    EXPECT_EQ(0, r.collisions) << describe(r);
+    EXPECT_TRUE(r.goalReached) << describe(r);
+}
+
 TEST(Arm_Loop, repeated_collisions_stop_the_loop) {
     // the naive approach from the robot's side grasps the knife through its holder, every time
     Fixture f;

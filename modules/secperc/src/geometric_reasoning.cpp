@@ -236,6 +236,48 @@ std::vector<cv::Vec3f> withHiddenVolume(const std::vector<cv::Vec3f>& pts, const
     return out;
 }
 
+/** @p q-quantile (0..1) of @p values (reordered). */
+float quantile(std::vector<float>& values, double q) {
+    const size_t k = std::min(values.size() - 1, (size_t)(q * (values.size() - 1) + 0.5));
+    std::nth_element(values.begin(), values.begin() + k, values.end());
+    return values[k];
+}
+
+/** Contact normal of a touching pair from its near voxels (A's within the contact distance of B and B's of A):
+    the direction of least penetration, the d in which A's near voxels extend least past B's (90 % / 10 %
+    quantiles of the projections, robust to single noisy voxels), i.e. the normal of the touching face, pointing
+    from A into B. The mean of the near pairs' unit vectors, used before, leans towards where the overlap
+    happens to lie: a knife touching the front face of its holder got an axis pointing mostly down, and a lift
+    with a small component into the face came out free. */
+cv::Vec3d leastPenetrationDirection(const std::vector<cv::Vec3f>& nearA, const std::vector<cv::Vec3f>& nearB) {
+    std::vector<float> pa(nearA.size()), pb(nearB.size());
+    double best = std::numeric_limits<double>::infinity();
+    cv::Vec3d normal(0, 0, 1);
+    auto consider = [&](const cv::Vec3d& d) {
+        const cv::Vec3f df(d);
+        for (size_t i = 0; i < nearA.size(); ++i) pa[i] = nearA[i].dot(df);
+        for (size_t i = 0; i < nearB.size(); ++i) pb[i] = nearB[i].dot(df);
+        const double depth = quantile(pa, 0.9) - quantile(pb, 0.1);
+        if (depth < best) {
+            best = depth;
+            normal = d;
+        }
+    };
+    for (const cv::Vec3d& d : sphereDirections(1000)) consider(d);  // about 6.4 degrees apart
+    // then around the best in finer tangent steps (3 and 1 degrees)
+    for (double stepDeg : {3.0, 1.0}) {
+        const cv::Vec3d centre = normal;
+        const cv::Vec3d u =
+            cv::normalize(centre.cross(std::abs(centre[2]) < 0.9 ? cv::Vec3d(0, 0, 1) : cv::Vec3d(1, 0, 0)));
+        const cv::Vec3d v = centre.cross(u);
+        const double step = std::tan(stepDeg * CV_PI / 180);
+        for (int i = -2; i <= 2; ++i)
+            for (int j = -2; j <= 2; ++j)
+                if (i != 0 || j != 0) consider(cv::normalize(centre + u * (i * step) + v * (j * step)));
+    }
+    return normal;
+}
+
 DirectionSet reasonImproved(const std::vector<cv::Vec3f>& a, const std::vector<cv::Vec3f>& b,
                             const ReasoningParams& p) {
     std::vector<cv::Vec3f> va = voxeliseAtMost(withHiddenVolume(a, p), p.voxel, p.maxVoxels);
@@ -254,21 +296,25 @@ DirectionSet reasonImproved(const std::vector<cv::Vec3f>& a, const std::vector<c
     const float contact2 = float((closest + 2 * p.voxel) * (closest + 2 * p.voxel));
     std::vector<cv::Vec3f> u;
     u.reserve(va.size() * vb.size());
-    cv::Vec3d contact(0, 0, 0);
-    for (const cv::Vec3f& q : va)
-        for (const cv::Vec3f& r : vb) {
-            cv::Vec3f d = r - q;
+    std::vector<uchar> nearA(va.size(), 0), nearB(vb.size(), 0);
+    for (size_t i = 0; i < va.size(); ++i)
+        for (size_t j = 0; j < vb.size(); ++j) {
+            cv::Vec3f d = vb[j] - va[i];
             float len2 = d.dot(d);
-            if (len2 > reach2 || len2 < 1e-18f) continue;
-            cv::Vec3f unit = d * (1.f / std::sqrt(len2));
-            if (len2 <= contact2) contact += cv::Vec3d(unit);
-            if (len2 >= voxel2) u.push_back(unit);
+            if (len2 > reach2) continue;
+            if (len2 <= contact2) nearA[i] = nearB[j] = 1;
+            if (len2 >= voxel2) u.push_back(d * (1.f / std::sqrt(len2)));
         }
     if (!u.empty())
         set.forbidden = sphericalKMeans(u, std::min<int>(p.k, (int)u.size()), p.seed, p.marginDeg * CV_PI / 180);
-    if (closest <= p.contactDistance && cv::norm(contact) > 1e-9) {
+    if (closest <= p.contactDistance) {
+        std::vector<cv::Vec3f> touchingA, touchingB;
+        for (size_t i = 0; i < va.size(); ++i)
+            if (nearA[i]) touchingA.push_back(va[i]);
+        for (size_t j = 0; j < vb.size(); ++j)
+            if (nearB[j]) touchingB.push_back(vb[j]);
         DirectionCone half;
-        half.axis = cv::normalize(contact);
+        half.axis = leastPenetrationDirection(touchingA, touchingB);
         half.halfAngle = std::min(CV_PI, CV_PI / 2 + p.marginDeg * CV_PI / 180);  // touching: all towards B
         set.forbidden.push_back(half);
     }

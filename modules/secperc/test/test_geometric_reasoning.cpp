@@ -81,6 +81,39 @@ TEST(Secperc_GeometricReasoning, swept_ground_truth_of_two_separated_cubes) {
     EXPECT_TRUE(f[4]);   // 63 degrees up the bottom edge passes over it (56.3 degrees needed)
 }
 
+/** Surface samples of @p p as float points. */
+std::vector<cv::Vec3f> samplesOf(const Primitive& p, int count) {
+    std::vector<cv::Vec3f> out;
+    for (const cv::Vec3d& q : p.surfaceSamples(count)) out.push_back(cv::Vec3f(q));
+    return out;
+}
+
+TEST(Secperc_GeometricReasoning, touching_pair_forbids_the_half_sphere_into_the_touching_face) {
+    // a knife (12 cm tall, from z = 5 cm) hanging in front of its holder (10 cm tall), touching the holder's
+    // y = 0 face: the knife's upper half sticks out above the holder, so the touching voxels lie low on the knife
+    Primitive knife, holder;
+    knife.size = cv::Vec3d(0.012, 0.004, 0.06);
+    knife.centre = cv::Vec3d(0, -0.004, 0.11);
+    holder.size = cv::Vec3d(0.03, 0.03, 0.05);
+    holder.centre = cv::Vec3d(0, 0.03, 0.05);
+    ReasoningParams params;
+    params.hiddenDepth = 0;  // complete surfaces
+    const DirectionSet set = reasonDirections(samplesOf(knife, 3000), samplesOf(holder, 3000), params);
+    int halfSpheres = 0;
+    for (const DirectionCone& c : set.forbidden) {
+        if (c.halfAngle < CV_PI / 2) continue;
+        if (c.axis.dot(cv::Vec3d(0, 0, -1)) > 0.5) continue;  // the holder's top is below the upper half: "down"
+        ++halfSpheres;
+        // the touching face's normal, within the 6 mm voxels' tilt
+        EXPECT_GT(c.axis.dot(cv::Vec3d(0, 1, 0)), std::cos(5 * CV_PI / 180)) << c.axis;
+    }
+    EXPECT_EQ(1, halfSpheres);
+    // a lift that leans into the face by 6 degrees collides (the face is 10 cm high); leaning away 30 degrees is free
+    EXPECT_FALSE(set.isFree(cv::Vec3d(0, std::sin(6 * CV_PI / 180), std::cos(6 * CV_PI / 180))));
+    EXPECT_FALSE(set.isFree(cv::Vec3d(0.3, 0.1, 1)));
+    EXPECT_TRUE(set.isFree(cv::Vec3d(0, -std::sin(30 * CV_PI / 180), std::cos(30 * CV_PI / 180))));
+}
+
 TEST(Secperc_GeometricReasoning, rejects_bad_input) {
     std::vector<cv::Vec3f> one{cv::Vec3f(0, 0, 1)};
     float nan = std::numeric_limits<float>::quiet_NaN();

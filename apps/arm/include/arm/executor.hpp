@@ -48,7 +48,13 @@ struct ExecutorParams {
     /** Improved mode with the secperc defaults but hiddenDepth 1 cm (secperc's 3 cm makes a thin tool hanging
         in its holder, scenario 4's knife, solid into the holder: every direction came out forbidden). */
     cv::secperc::ReasoningParams reasoningParams = armReasoningParams();
-    double neighbourRadius = 0.12;                //!< objects whose points come this close to main enter the reasoning
+    double neighbourRadius = 0.12;  //!< objects whose points come this close to main enter the reasoning
+    /** Segments of no known colour (Perception::unmatched) enter the reasoning too: one that touches a named object
+        as a part of it (its points joined to the object's, so the pair has one contact and one touching face),
+        the others as obstacles of their own. false: only the named objects' points, as before (scenario 4 seed
+        317: the shaded top of the holder matched no colour, the holder seemed to end 5 cm up and the knife was
+        lifted into its top). */
+    bool unmatchedAreObstacles = true;
     cv::Vec3d robotBase = cv::Vec3d(0, 0.6, 0);   //!< naive approach: from the robot's side, ...
     double naiveElevationDeg = 30;                //!< ... this far above horizontal
     double clearance = 0.03;                      //!< free space kept around a placed object, metres

@@ -30,18 +30,25 @@ struct PerceivedObject {
     cv::Vec3d top;                  //!< mean of the points within 1 cm of its highest point
     double radius = 0;              //!< footprint radius around centroid (x, y) seen from above
     int pixels = 0;                 //!< image pixels of its segments
+    /** Unmatched segments only: the scene object it touches (pipeline SEM) whose model colour is nearest to its
+        own, taken as a part of that object the colour model missed (a shaded face); -1 if it touches none. */
+    int partOf = -1;
 };
 
 /** @brief One perceived frame: the named scene, the objects' geometry and the overlay labels. */
 struct Perception {
     cv::sec::Scene scene;                  //!< names of the request in order, A for objects not seen
     std::vector<PerceivedObject> objects;  //!< per scene object
-    cv::Mat labels;                        //!< CV_32S: 1 + scene object id per pixel, 0 = none (hand, unknown)
-    cv::sec::SemanticEventMatrix raw;      //!< the pipeline's own SEM (its ids, hand included)
-    int unmatchedSegments = 0;             //!< perceived objects whose colour matched no requested model
-    int occluded = 0;                      //!< objects not seen that kept their expected relations
-    double milliseconds = 0;               //!< wall time of perceive()
-    cv::secperc::StepTiming timing;        //!< wall time of the pipeline's steps (plane, segmentation, ...)
+    /** Segments of at least minPixels pixels whose colour matched no requested model, one entry each (with
+        PerceivedObject::partOf): something is there, so the arm treats them as obstacles (scenario 4 seed 317:
+        the shaded top of the holder was one, the knife was lifted into it). */
+    std::vector<PerceivedObject> unmatched;
+    cv::Mat labels;                    //!< CV_32S: 1 + scene object id per pixel, 0 = none (hand, unknown)
+    cv::sec::SemanticEventMatrix raw;  //!< the pipeline's own SEM (its ids, hand included)
+    int unmatchedSegments = 0;         //!< perceived objects whose colour matched no requested model
+    int occluded = 0;                  //!< objects not seen that kept their expected relations
+    double milliseconds = 0;           //!< wall time of perceive()
+    cv::secperc::StepTiming timing;    //!< wall time of the pipeline's steps (plane, segmentation, ...)
 };
 
 /** @brief Runs cv::secperc::SecPerception on a single frame of a static scene (tracker confirmation and touching
@@ -70,6 +77,10 @@ public:
     int model(const std::string& name) const;
 
 private:
+    /** The scene object of nearest model colour among those pipeline segment @p id touches in @p sem; -1 if none. */
+    int touchingOfNearestColour(int id, const std::vector<int>& sceneOf, const std::vector<int>& modelOf,
+                                const std::vector<cv::Vec3d>& colours, const cv::sec::SemanticEventMatrix& sem) const;
+
     std::vector<ObjectModel> models_;
     cv::secperc::PerceptionParams params_;
     double chromaTolerance_;

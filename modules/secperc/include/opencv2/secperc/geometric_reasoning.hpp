@@ -20,8 +20,9 @@ enum ReasoningMode {
     /** Default: the forbidden directions are those of the vectors b - a between voxels of A and B closer
         than `reach` (the directions in which A's points would run into B's, i.e. the swept-collision set),
         found with a k-d tree, clustered by spherical k-means with a fixed seed, each cluster a cone wide
-        enough for all its members plus `marginDeg`; a touching pair also forbids the half-sphere around its
-        contact direction; addSupport() forbids "down". No normals: no wrong-side normals from single views. */
+        enough for all its members plus `marginDeg`; a touching pair also forbids the half-sphere (plus `marginDeg`)
+        around its contact normal, the direction in which the touching voxels of A penetrate those of B least (the
+        touching face's normal); addSupport() forbids "down". No normals: no wrong-side normals from single views. */
     REASON_IMPROVED = 1
 };
 
