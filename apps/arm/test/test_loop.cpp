@@ -176,22 +176,52 @@ TEST(Arm_Loop, a_step_without_primitives_takes_fresh_looks_before_it_counts_as_f
     EXPECT_LE(1 + executed + withoutPrimitives * (params.relooks + 1), r.frames) << describe(r);
 }
 
+/** The free half-angle of the first cut step of @p r (-1 if none ran). */
+double cutHalfAngle(const SimulationResult& r) {
+    for (const CycleRecord& c : r.cycles)
+        if (c.action.rfind("cut", 0) == 0 && c.noCommands.empty()) return c.approachHalfAngleDeg;
+    return -1;
+}
+
+/** Frames of @p r perceived before its first cut ran: the number of the frame that observed it (the event log
+    logs that frame only) less the looks that observation took. */
+int framesBeforeTheCut(const SimulationResult& r) {
+    int looks = 0;
+    for (const CycleRecord& c : r.cycles)
+        if (c.action.rfind("cut", 0) == 0 && c.noCommands.empty()) {
+            looks = c.looks;
+            break;
+        }
+    bool cut = false;
+    for (const std::string& e : r.events) {
+        cut = cut || e.find(": cut ") != std::string::npos;
+        if (cut && e.rfind("frame ", 0) == 0) return std::atoi(e.c_str() + 6) - looks;
+    }
+    return -1;
+}
+
 TEST(Arm_Loop, a_narrow_approach_cone_is_looked_at_again_before_it_is_trusted) {
-    // scenario 4, placement / view / noise seed 138 (an arm_bench run): the first look at the knife in its holder
-    // leaves a 0.8 degree free cone, whose centre lifts the knife into the holder; the next looks give a wider one
+    // scenario 4 seed 138 (an arm_bench run) had a first look at the knife in its holder with a 0.8 degree free
+    // cone whose centre lifted the knife into the holder. Since the touching half-sphere is centred on the
+    // touching face's normal (secperc) that case no longer occurs, so the rule is checked on the file's scenario
+    // 4 with a threshold above the cone the first look gives: the loop takes its fresh looks of the unchanged
+    // scene (the frames are seeded by their count: the same first look) and executes the widest cone seen
     Fixture f;
     SimulationOptions options;
-    options.view = 138 % 10;
-    options.seed = 138;
     options.keyframes = false;
-    const ArmTask task = randomPlacement(scenarioTask(4, RV_ARM_DATA_DIR), 138);
+    const ArmTask task = scenarioTask(4, RV_ARM_DATA_DIR);
     LoopParams trusting;
     trusting.executor.minFreeHalfAngleDeg = 0;  // every free cone executed as seen
-    const SimulationResult before = runSimulation(task, f.ontology, f.rules, trusting, FaultPlan(), options);
-    ASSERT_GE(before.collisions, 1) << describe(before);  // the case the rule is for still happens without it
-    const SimulationResult r = runSimulation(task, f.ontology, f.rules, LoopParams(), FaultPlan(), options);
+    const SimulationResult first = runSimulation(task, f.ontology, f.rules, trusting, FaultPlan(), options);
+    const double firstCone = cutHalfAngle(first);
+    ASSERT_GT(firstCone, 0) << describe(first);
+    LoopParams wary;
+    wary.executor.minFreeHalfAngleDeg = std::min(89.0, firstCone + 1);
+    const SimulationResult r = runSimulation(task, f.ontology, f.rules, wary, FaultPlan(), options);
     EXPECT_TRUE(r.goalReached) << describe(r);
     EXPECT_EQ(0, r.collisions) << describe(r);
+    EXPECT_GT(framesBeforeTheCut(r), framesBeforeTheCut(first)) << describe(r);  // fresh looks were taken
+    EXPECT_GE(cutHalfAngle(r), firstCone) << describe(r);                        // the widest cone of the looks
     LoopParams bad;
     bad.executor.minFreeHalfAngleDeg = 90;
     EXPECT_PRED2(contains, cvErrorMessage([&] {
