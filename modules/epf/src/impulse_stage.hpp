@@ -34,19 +34,37 @@ std::vector<ptrdiff_t> neighbourOffsets(const Block<WT>& in, const std::vector<i
     return offs;
 }
 
-/** Median of 8 values (the 2-D neighbourhood) by Batcher's sorting network: 19 branch-free
-    compare-exchanges instead of nth_element, which matters on noise-like data where many values are
-    judged outliers. */
+/** Batcher's sorting network for 8 values: 19 branch-free compare-exchanges, for scalars and for vectors
+    (lo / hi: the minimum and maximum of two). */
+template <typename T, typename Lo, typename Hi>
+CV_ALWAYS_INLINE void sort8(T* v, Lo lo, Hi hi) {
+    // written out, not looped over a table: with constant indices the values stay in registers
+    auto cx = [&](int i, int j) {
+        const T a = v[i], b = v[j];
+        v[i] = lo(a, b);
+        v[j] = hi(a, b);
+    };
+    cx(0, 1), cx(2, 3), cx(4, 5), cx(6, 7), cx(0, 2), cx(1, 3), cx(4, 6), cx(5, 7), cx(1, 2), cx(5, 6);
+    cx(0, 4), cx(1, 5), cx(2, 6), cx(3, 7), cx(2, 4), cx(3, 5), cx(1, 2), cx(3, 4), cx(5, 6);
+}
+
+/** Median of 8 values (the 2-D neighbourhood) by the sorting network instead of nth_element, which
+    matters on noise-like data where many values are judged outliers. */
 template <typename WT>
 WT medianOf8(WT* v) {
-    static const int pairs[19][2] = {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3}, {4, 6}, {5, 7}, {1, 2}, {5, 6},
-                                     {0, 4}, {1, 5}, {2, 6}, {3, 7}, {2, 4}, {3, 5}, {1, 2}, {3, 4}, {5, 6}};
-    for (const auto& p : pairs) {
-        const WT a = v[p[0]], b = v[p[1]];
-        v[p[0]] = std::min(a, b);
-        v[p[1]] = std::max(a, b);
-    }
+    sort8(
+        v, [](WT a, WT b) { return std::min(a, b); }, [](WT a, WT b) { return std::max(a, b); });
     return (WT)((v[3] + v[4]) / 2);
+}
+
+/** The 8 neighbours of `lanes` consecutive values at s, sorted lane by lane by the network of medianOf8:
+    sorted[3], sorted[4] give the same median, and the ranks give every threshold test (sideOfSorted). */
+template <typename WT>
+CV_ALWAYS_INLINE void sortNeighbours8(const WT* s, const ptrdiff_t* offs, typename SimdOf<WT>::V* sorted) {
+    typedef typename SimdOf<WT>::V V;
+    for (int k = 0; k < 8; ++k) sorted[k] = v_load(s + offs[k]);
+    sort8(
+        sorted, [](const V& a, const V& b) { return v_min(a, b); }, [](const V& a, const V& b) { return v_max(a, b); });
 }
 
 template <typename WT>
@@ -154,6 +172,44 @@ inline int outlierSide(const WT* s, const std::vector<ptrdiff_t>& offs, WT t, in
     return isClose(-first) ? 0 : side;  // two close neighbours opposite each other: inside a line
 }
 
+/** outlierSide of `lanes` consecutive values x at s of an image at once, from their 8 neighbours sorted
+    (sortNeighbours8; offs[k] and offs[7 - k] opposite each other, as neighbourOffsets orders them): per
+    lane +1, -1 or 0 as a WT, the same results. Fewer than `need` neighbours reach x - t exactly when the
+    need-th largest does not, so each threshold costs two comparisons. Only the line-end test of a value with
+    one close neighbour (need 2), which reads that neighbour's own neighbours, goes to outlierSide, lane by
+    lane; the rest costs the same whatever the data, so noise-like input, where most values are outliers,
+    does not fall back to one value at a time. */
+template <typename WT>
+CV_ALWAYS_INLINE typename SimdOf<WT>::V sideOfSorted(const WT* s, const typename SimdOf<WT>::V& x,
+                                                     const typename SimdOf<WT>::V* sorted,
+                                                     const std::vector<ptrdiff_t>& offs, WT t, int need,
+                                                     bool lineEnds) {
+    typedef SimdOf<WT> S;
+    typedef typename S::V V;
+    const V up = x - S::all(t), down = x + S::all(t), one = S::all(1), zero = S::all(0);
+    const V high = sorted[8 - need] < up, low = (sorted[need - 1] > down) & ~high;
+    const V side = (high & one) - (low & one);
+    if (!lineEnds || need < 2) return side;
+    if (need == 2) {  // exactly one close neighbour: maybe the end of a line, ask outlierSide
+        const int lanes = v_signmask((high & (sorted[7] >= up)) | (low & (sorted[0] <= down)));
+        if (lanes == 0) return side;
+        WT sides[V::nlanes];
+        v_store(sides, side);
+        for (int l = 0; l < (int)V::nlanes; ++l)
+            if (lanes >> l & 1) sides[l] = (WT)outlierSide(s + l, offs, t, need, lineEnds);
+        return v_load(sides);
+    }
+    // exactly two close neighbours, opposite each other: inside a one-element line
+    // (branch-free: on noise-like data whether a vector has such a lane is a coin toss)
+    const V two = (high & (sorted[6] >= up) & (sorted[5] < up)) | (low & (sorted[1] <= down) & (sorted[2] > down));
+    V opposite = zero;
+    for (int k = 0; k < 4; ++k) {
+        const V a = v_load(s + offs[k]), b = v_load(s + offs[7 - k]);
+        opposite = opposite | v_select(high, (a >= up) & (b >= up), (a <= down) & (b <= down));
+    }
+    return v_select(two & opposite, zero, side);
+}
+
 /** Channel k of the element starting at e is an impulse: an outlier in its channel. With keepSpecks (off by
     default), not when every channel of the element stands out to the same side: that keeps isolated bright
     or dark specks of the scene, but also whole-pixel impulses (dead and hot pixels, white and black specks),
@@ -209,15 +265,70 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
         const int side = siblings ? outlierSide(src + v, offs, tStrong, need, lineEnds) : 0;
         if (side != 0 && (flagged.empty() || flagged.back().first != v - k)) flagged.push_back({v - k, side});
     };
+    // Images (8 neighbours) without keepSpecks test and replace whole vectors (sidesOf8, neighbourMedian8):
+    // bounded work per value on any data, noise included; the rest goes value by value (test).
+    const bool eight = offs.size() == 8;
+    const bool vectorised = eight && lineEnds && !(keepSpecks && cn > 1);
+    // With `vectorised`, every vector that is tested keeps its neighbours' median and its side at the
+    // sibling threshold for the sibling test of its row (rowMedian, rowSibling; rowReady per vector), and the
+    // sibling test computes them for the vectors that the quick exit skipped.
+    const size_t vectors = run / (size_t)lanes;
+    std::vector<WT> rowBuffers(vectorised ? 2 * run : 0);
+    std::vector<int> rowReadyFlags(vectorised ? vectors : 0);  // int, not uchar: a char store may alias anything
+    WT* const rowMedian = rowBuffers.data();
+    WT* const rowSibling = rowMedian + (vectorised ? run : 0);
+    int* const rowReady = rowReadyFlags.data();
+    typedef typename S::V V;
+    const V half = S::all((WT)0.5), zero = S::all(0);
+    auto testSorted = [&](const WT* src, size_t j, V* sorted, const V& x) {  // returns the median
+        sortNeighbours8(src + j, offs.data(), sorted);
+        const V median = (sorted[3] + sorted[4]) * half;
+        if (siblings) {
+            v_store(rowMedian + j, median);
+            v_store(rowSibling + j, sideOfSorted(src + j, x, sorted, offs, tSibling, need, lineEnds));
+            rowReady[j / (size_t)lanes] = 1;
+        }
+        return median;
+    };
+    auto siblingOf = [&](const WT* src, WT* dst, size_t u, int side) {
+        const size_t base = u - u % (size_t)lanes;
+        if (!vectorised || base + lanes > run) {
+            if (outlierSide(src + u, offs, tSibling, need, lineEnds) == side) replace(src + u, dst + u);
+            return;
+        }
+        if (!rowReady[base / (size_t)lanes]) {
+            V sorted[8];
+            testSorted(src, base, sorted, v_load(src + base));
+        }
+        if ((int)rowSibling[u] == side) dst[u] = rowMedian[u];
+    };
     auto testSiblings = [&](const WT* src, WT* dst) {
         for (const std::pair<size_t, int>& f : flagged)
-            for (int c = 0; c < cn; ++c)
-                if (outlierSide(src + f.first + c, offs, tSibling, need, lineEnds) == f.second)
-                    replace(src + f.first + c, dst + f.first + c);
+            for (int c = 0; c < cn; ++c) siblingOf(src, dst, f.first + c, f.second);
         flagged.clear();
+        std::fill(rowReady, rowReady + rowReadyFlags.size(), 0);
     };
-    const bool eight = offs.size() == 8;  // every 2-D image: the unrolled test
+    auto testVector8 = [&](const WT* src, WT* dst, size_t j) {
+        V sorted[8];
+        const V x = v_load(src + j), median = testSorted(src, j, sorted, x);
+        const V impulse = sideOfSorted(src + j, x, sorted, offs, t, need, lineEnds) != zero;
+        if (!v_check_any(impulse)) return;
+        v_store(dst + j, v_select(impulse, median, x));
+        if (!siblings) return;
+        const V strong = sideOfSorted(src + j, x, sorted, offs, tStrong, need, lineEnds);
+        const int flags = v_signmask(impulse & (strong != zero));
+        if (flags == 0) return;
+        WT strongSide[V::nlanes];
+        v_store(strongSide, strong);
+        int k = (int)(j % (size_t)cn);  // channel of lane l (one division per vector, not per lane)
+        for (int l = 0; l < lanes; ++l, k = k + 1 == cn ? 0 : k + 1) {
+            const size_t e = j + l - k;
+            if (flags >> l & 1 && (flagged.empty() || flagged.back().first != e))
+                flagged.push_back({e, (int)strongSide[l]});
+        }
+    };
     auto testVector = [&](const WT* src, WT* dst, size_t j) {
+        if (vectorised) return testVector8(src, dst, j);
         if (!(eight ? anyOutlier<8>(src + j, offs, vt, need) : anyOutlier<0>(src + j, offs, vt, need))) return;
         for (int l = 0; l < lanes; ++l) test(src, dst, j + l);
     };
