@@ -65,6 +65,13 @@ double impulseShare(const Mat& src, const FilterPlan& plan);
     impulses keep the plan unchanged, so one-element lines and their ends survive there. */
 void adaptToImpulseDensity(FilterPlan& plan, const Mat& src);
 
+/** Values the impulse stage settled one at a time rather than by whole vectors (images: row tails, the
+    line-end test of a value with one close neighbour, keepSpecks), summed over every call in the process
+    (impulse_density.cpp). Read by the test that noise-like input stays on the vector path. */
+unsigned long long scalarImpulseTests();
+/** Adds n to scalarImpulseTests (once per call of the impulse stage, not per value). */
+void countScalarImpulseTests(size_t n);
+
 /** Validates params that do not depend on the data (used by createEdgePreservingFilter). */
 void checkParams(const EdgePreservingParams& params);
 

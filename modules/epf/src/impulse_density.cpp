@@ -6,6 +6,8 @@
 // few or no impulses (Gaussian noise, the thesis protocol, noise-free line drawings) keep two.
 #include "filter_plan.hpp"
 
+#include <atomic>
+
 namespace cv {
 namespace epf {
 namespace detail {
@@ -85,7 +87,13 @@ double outlierShare(const Mat& m, const FilterPlan& p, const Neighbourhood& nb) 
     return (double)outliers / (double)(count * (size_t)cn);
 }
 
+std::atomic<unsigned long long> scalarTests{0};
+
 }  // namespace
+
+unsigned long long scalarImpulseTests() { return scalarTests.load(); }
+
+void countScalarImpulseTests(size_t n) { scalarTests += n; }
 
 double impulseShare(const Mat& src, const FilterPlan& plan) {
     const Neighbourhood nb(src, plan);

@@ -10,6 +10,7 @@
 #define OPENCV_EPF_IMPULSE_STAGE_HPP
 
 #include "block.hpp"
+#include "filter_plan.hpp"
 
 namespace cv {
 namespace epf {
@@ -177,13 +178,13 @@ inline int outlierSide(const WT* s, const std::vector<ptrdiff_t>& offs, WT t, in
     lane +1, -1 or 0 as a WT, the same results. Fewer than `need` neighbours reach x - t exactly when the
     need-th largest does not, so each threshold costs two comparisons. Only the line-end test of a value with
     one close neighbour (need 2), which reads that neighbour's own neighbours, goes to outlierSide, lane by
-    lane; the rest costs the same whatever the data, so noise-like input, where most values are outliers,
+    lane (counted in oneByOne); the rest costs the same whatever the data, so noise-like input, where most values are outliers,
     does not fall back to one value at a time. */
 template <typename WT>
 CV_ALWAYS_INLINE typename SimdOf<WT>::V sideOfSorted(const WT* s, const typename SimdOf<WT>::V& x,
                                                      const typename SimdOf<WT>::V* sorted,
-                                                     const std::vector<ptrdiff_t>& offs, WT t, int need,
-                                                     bool lineEnds) {
+                                                     const std::vector<ptrdiff_t>& offs, WT t, int need, bool lineEnds,
+                                                     size_t& oneByOne) {
     typedef SimdOf<WT> S;
     typedef typename S::V V;
     const V up = x - S::all(t), down = x + S::all(t), one = S::all(1), zero = S::all(0);
@@ -196,7 +197,7 @@ CV_ALWAYS_INLINE typename SimdOf<WT>::V sideOfSorted(const WT* s, const typename
         WT sides[V::nlanes];
         v_store(sides, side);
         for (int l = 0; l < (int)V::nlanes; ++l)
-            if (lanes >> l & 1) sides[l] = (WT)outlierSide(s + l, offs, t, need, lineEnds);
+            if (lanes >> l & 1) sides[l] = (WT)outlierSide(s + l, offs, t, need, lineEnds), ++oneByOne;
         return v_load(sides);
     }
     // exactly two close neighbours, opposite each other: inside a one-element line
@@ -258,7 +259,9 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
     const bool siblings = cn > 1 && !keepSpecks;
     const WT tSibling = t / 2, tStrong = t * (WT)1.5;
     std::vector<std::pair<size_t, int>> flagged;         // element, side of its strong impulse
+    size_t scalarTests = 0;                              // values settled one at a time (countScalarImpulseTests)
     auto test = [&](const WT* src, WT* dst, size_t v) {  // value v of a row (rows start at an element)
+        ++scalarTests;
         const int k = (int)(v % (size_t)cn);
         if (!isImpulse(src + v - k, k, cn, offs, t, need, keepSpecks, lineEnds)) return;
         replace(src + v, dst + v);
@@ -269,6 +272,7 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
     // bounded work per value on any data, noise included; the rest goes value by value (test).
     const bool eight = offs.size() == 8;
     const bool vectorised = eight && lineEnds && !(keepSpecks && cn > 1);
+    const bool sparse = need < 3;  // few impulses (adaptToImpulseDensity): most tested vectors hold none
     // With `vectorised`, every vector that is tested keeps its neighbours' median and its side at the
     // sibling threshold for the sibling test of its row (rowMedian, rowSibling; rowReady per vector), and the
     // sibling test computes them for the vectors that the quick exit skipped.
@@ -285,7 +289,7 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
         const V median = (sorted[3] + sorted[4]) * half;
         if (siblings) {
             v_store(rowMedian + j, median);
-            v_store(rowSibling + j, sideOfSorted(src + j, x, sorted, offs, tSibling, need, lineEnds));
+            v_store(rowSibling + j, sideOfSorted(src + j, x, sorted, offs, tSibling, need, lineEnds, scalarTests));
             rowReady[j / (size_t)lanes] = 1;
         }
         return median;
@@ -293,6 +297,7 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
     auto siblingOf = [&](const WT* src, WT* dst, size_t u, int side) {
         const size_t base = u - u % (size_t)lanes;
         if (!vectorised || base + lanes > run) {
+            ++scalarTests;
             if (outlierSide(src + u, offs, tSibling, need, lineEnds) == side) replace(src + u, dst + u);
             return;
         }
@@ -309,13 +314,15 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
         std::fill(rowReady, rowReady + rowReadyFlags.size(), 0);
     };
     auto testVector8 = [&](const WT* src, WT* dst, size_t j) {
+        // the counting test first: on photos most vectors that miss the quick exit hold no outlier at all
+        if (sparse && !anyOutlier<8>(src + j, offs, vt, need)) return;
         V sorted[8];
         const V x = v_load(src + j), median = testSorted(src, j, sorted, x);
-        const V impulse = sideOfSorted(src + j, x, sorted, offs, t, need, lineEnds) != zero;
+        const V impulse = sideOfSorted(src + j, x, sorted, offs, t, need, lineEnds, scalarTests) != zero;
         if (!v_check_any(impulse)) return;
         v_store(dst + j, v_select(impulse, median, x));
         if (!siblings) return;
-        const V strong = sideOfSorted(src + j, x, sorted, offs, tStrong, need, lineEnds);
+        const V strong = sideOfSorted(src + j, x, sorted, offs, tStrong, need, lineEnds, scalarTests);
         const int flags = v_signmask(impulse & (strong != zero));
         if (flags == 0) return;
         WT strongSide[V::nlanes];
@@ -365,6 +372,7 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
         }
         testSiblings(src, dst);
     });
+    if (scalarTests > 0) countScalarImpulseTests(scalarTests);
 }
 
 }  // namespace EPF_CPU_NS

@@ -5,6 +5,7 @@
 // against the plain reference (epf_reference.hpp).
 #include "test_precomp.hpp"
 #include "epf_reference.hpp"
+#include "filter_plan.hpp"
 
 #include <opencv2/imgproc.hpp>
 
@@ -160,6 +161,49 @@ TEST(Epf_Impulses, dense_impulses_match_reference) {
     int seed = 11;
     for (Kind kind : {Kind::perElement, Kind::randomValued}) expectImpulsesMatchReference(0, kind, 0.2, seed++, 15);
 }
+
+TEST(Epf_Impulses, uniform_noise_matches_reference) {
+    // noise-like data, the impulse stage's worst case: most values are outliers, on both sides, with one,
+    // two or no close neighbours, and most elements take the whole-pixel (sibling) test; the vector path
+    // of images must give what the plain reference gives, for every depth it runs in (float and double)
+    int seed = 21;
+    for (int type : {CV_8UC3, CV_8UC1, CV_16UC3, CV_32FC3, CV_64FC1, CV_32FC4}) {
+        const int depth = CV_MAT_DEPTH(type);
+        const double range = depth == CV_8U ? 256 : depth == CV_16U ? 4000 : 1;
+        Mat noise(29, 37, type);
+        cv::RNG(seed++).fill(noise, cv::RNG::UNIFORM, 0, range);
+        for (double tauShare : {10 / 256.0, 20 / 256.0, 60 / 256.0}) {
+            EdgePreservingParams p;
+            p.windowSize = {5};
+            p.threshold = tauShare * range;
+            Mat ours;
+            cv::epf::edgePreservingFilter(noise, ours, p);
+            const double tolerance = depth == CV_32F || depth == CV_64F ? 1e-4 : 1.0;
+            EXPECT_LE(cvtest::norm(ours, epf_reference::defaultMode(noise, p), NORM_INF), tolerance)
+                << "type " << type << ", tau " << p.threshold;
+        }
+    }
+}
+
+#ifdef RV_HAVE_CPU_VARIANT_AVX2
+// (only in the standalone build: inside an OpenCV tree the internal counter is not exported)
+TEST(Epf_Impulses, uniform_noise_stays_on_the_vector_path) {
+    // bounded work on noise-like input without a timing assertion: the impulse stage settles values of
+    // images by whole vectors; only row tails and the line-end test of a value with one close neighbour go
+    // one value at a time. Before the vector path every value of a vector holding an outlier did, i.e.
+    // nearly all of them (measured with the vector path switched off: 1.10 tests per value and pass in colour,
+    // where the whole-pixel test adds some, 0.83 in grey; with it 0.002 and 0.005)
+    for (int type : {CV_8UC3, CV_8UC1}) {
+        Mat noise(480, 640, type), out;
+        cv::RNG(7).fill(noise, cv::RNG::UNIFORM, 0, 256);
+        const unsigned long long before = cv::epf::detail::scalarImpulseTests();
+        cv::epf::edgePreservingFilter(noise, out, 9, 20);
+        const double perValueAndPass =
+            double(cv::epf::detail::scalarImpulseTests() - before) / (2.0 * (double)noise.total() * noise.channels());
+        EXPECT_LT(perValueAndPass, 0.05) << "type " << type;
+    }
+}
+#endif
 
 TEST(Epf_Impulses, dense_impulses_removed_better_than_by_the_median) {
     // per-element salt-and-pepper on 20 % of the values: clusters of two or three impulses of one kind are
