@@ -1,6 +1,9 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // Smooth quadrotor flights of the omni_sim scenes (issue #4; office figure-of-eight after thesis Fig. 2.21).
 #include "precomp.hpp"
+#include "smoothstep.hpp"
+#include "speed_heading_path.hpp"
+#include "urban_loop_route.hpp"
 
 namespace cv {
 namespace omnisim {
@@ -8,18 +11,19 @@ namespace omnisim {
 namespace {
 const double kGravity = 9.81;
 const double kTwoPi = 2 * CV_PI;
-
-// Quintic smoothstep S(x) = 10x^3 - 15x^4 + 6x^5 (C^2 at both ends), its derivative and its integral.
-double smoothstep(double x) { return x * x * x * (10 - 15 * x + 6 * x * x); }
-double smoothstepSlope(double x) { return 30 * x * x * (1 - x) * (1 - x); }
-double smoothstepIntegral(double x) { return x * x * x * x * (2.5 - 3 * x + x * x); }
+using detail::smoothstep;
+using detail::smoothstepIntegral;
+using detail::smoothstepSlope;
 }  // namespace
 
 SceneType parseScene(const std::string& name) {
     if (name == "urban_canyon") return SceneType::URBAN_CANYON;
     if (name == "indoor") return SceneType::INDOOR;
     if (name == "office_eight") return SceneType::OFFICE_EIGHT;
-    CV_Error_(Error::StsBadArg, ("scene must be urban_canyon, indoor or office_eight, got '%s'", name.c_str()));
+    if (name == "urban_loop") return SceneType::URBAN_LOOP;
+    if (name == "fast_yaw") return SceneType::FAST_YAW;
+    CV_Error_(Error::StsBadArg,
+              ("scene must be urban_canyon, indoor, office_eight, urban_loop or fast_yaw, got '%s'", name.c_str()));
 }
 
 std::string sceneName(SceneType scene) {
@@ -28,6 +32,10 @@ std::string sceneName(SceneType scene) {
             return "urban_canyon";
         case SceneType::INDOOR:
             return "indoor";
+        case SceneType::URBAN_LOOP:
+            return "urban_loop";
+        case SceneType::FAST_YAW:
+            return "fast_yaw";
         default:
             return "office_eight";
     }
@@ -69,7 +77,12 @@ Flight::Flight(SceneType scene) : scene_(scene) {
             duration_ = 30;
             ramp_ = 2;
             break;
+        case SceneType::URBAN_LOOP:
+            route_ = std::make_shared<const detail::SpeedHeadingPath>(detail::urbanLoopRoute());
+            duration_ = route_->duration();
+            break;
         case SceneType::OFFICE_EIGHT:
+        case SceneType::FAST_YAW:
             // Figure-of-eight (Gerono lemniscate) crossing at the start, 1.0 m height; 19.4 m in 38.4 s.
             axes_[0].waves = {Vec3d(1.0, kTwoPi, 0)};
             axes_[1].waves = {Vec3d(0.5, 2 * kTwoPi, 0)};
@@ -77,8 +90,17 @@ Flight::Flight(SceneType scene) : scene_(scene) {
             duration_ = 38.4;
             ramp_ = 3;
             scaleToLength(19.4);
+            if (scene == SceneType::FAST_YAW) addFastYawTurns();
             break;
     }
+}
+
+void Flight::addFastYawTurns() {
+    // Peak rate of a turn 1.875 angle / duration (smoothstep): 160 deg/s on top of the path's own yaw rate
+    // (up to about 25 deg/s), so the body rate reaches about 180 deg/s; the turns add up to zero.
+    const double peak = 160.0;
+    const double starts[] = {5, 10, 17, 25, 31}, angles[] = {180, -270, 360, -180, -90};
+    for (int i = 0; i < 5; ++i) addYawTurn(starts[i], 1.875 * std::abs(angles[i]) / peak, angles[i] * CV_PI / 180);
 }
 
 void Flight::scaleToLength(double length) {
@@ -95,6 +117,7 @@ void Flight::scaleToLength(double length) {
 }
 
 double Flight::pathLength() const {
+    if (route_) return route_->length();
     const int n = 200000;
     double length = 0;
     for (int i = 0; i < n; ++i) length += norm(curve((i + 0.5) / n, 1)) / n;  // midpoint rule on |c'|
@@ -120,13 +143,27 @@ void Flight::timeWarp(double t, double& s, double& ds, double& dds) const {
     }
 }
 
-Matx33d Flight::attitude(double t) const {
+void Flight::motion(double t, Vec3d& position, Vec3d& velocity, Vec3d& acceleration, Vec3d& tangent) const {
+    if (route_) {
+        position = route_->position(t);
+        velocity = route_->velocity(t);
+        acceleration = route_->acceleration(t);
+        tangent = route_->headingVector(t);  // defined at rest too (the stop)
+        return;
+    }
     double s, ds, dds;
     timeWarp(t, s, ds, dds);
-    const Vec3d acc = curve(s, 2) * ds * ds + curve(s, 1) * dds;
+    position = curve(s, 0);
+    velocity = curve(s, 1) * ds;
+    acceleration = curve(s, 2) * ds * ds + curve(s, 1) * dds;
+    tangent = curve(s, 1);
+}
+
+Matx33d Flight::attitude(double t) const {
+    Vec3d position, velocity, acc, tangent;
+    motion(t, position, velocity, acc, tangent);
     Vec3d z = acc + Vec3d(0, 0, kGravity);
     z /= norm(z);
-    const Vec3d tangent = curve(s, 1);
     Vec3d heading(tangent[0], tangent[1], 0);
     heading /= norm(heading);
     Vec3d y = z.cross(heading);
@@ -153,11 +190,8 @@ FlightState Flight::state(double t) const {
     t = std::min(t, duration_);
     FlightState st;
     st.t = t;
-    double s, ds, dds;
-    timeWarp(t, s, ds, dds);
-    st.position = curve(s, 0);
-    st.velocity = curve(s, 1) * ds;
-    st.acceleration = curve(s, 2) * ds * ds + curve(s, 1) * dds;
+    Vec3d tangent;
+    motion(t, st.position, st.velocity, st.acceleration, tangent);
     st.R = attitude(t);
     // omega = vee(log(R(t-h)^T R(t+h))) / 2h, one-sided at the ends.
     const double h = 1e-4, t0 = std::max(0.0, t - h), t1 = std::min(duration_, t + h);
@@ -176,6 +210,8 @@ Trajectory Flight::sample(double rate) const {
     }
     return traj;
 }
+
+double Flight::urbanLoopBlockSize() { return detail::kUrbanBlock; }
 
 void Flight::cameraToBody(Matx33d& R_BC, Vec3d& t_BC) {
     R_BC = Matx33d::eye();

@@ -2,6 +2,7 @@
 // Procedural textured box scenes of omni_sim: urban canyon, indoor room, office figure-of-eight.
 #include "precomp.hpp"
 #include "random_draws.hpp"
+#include "urban_loop_route.hpp"
 #include <limits>
 
 namespace cv {
@@ -270,6 +271,39 @@ void buildUrbanCanyon(SyntheticScene& s, RNG& rng) {
     s.addBox(box(Vec3d(470, -40, 0), Vec3d(490, 40, 30), Texture::FACADE, 0.5f, 0.45f, rng.next()));
 }
 
+// One city block between the street centrelines [x0, x0 + B] x [y0, y0 + B]: 2 x 2 buildings of random size set
+// back 6.5-8 m from each centreline (streets of 13-16 m), facades or bricks, 8-35 m high, narrow gaps between.
+void addCityBlock(SyntheticScene& s, RNG& rng, double x0, double y0) {
+    const double B = detail::kUrbanBlock;
+    const double lo[2] = {x0 + rng.uniform(6.5, 8.0), y0 + rng.uniform(6.5, 8.0)};
+    const double hi[2] = {x0 + B - rng.uniform(6.5, 8.0), y0 + B - rng.uniform(6.5, 8.0)};
+    const double split[2] = {rng.uniform(0.35, 0.65), rng.uniform(0.35, 0.65)};
+    for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j) {
+            const double gap = rng.uniform(0.0, 1.5);
+            const double ax = i ? lo[0] + split[0] * (hi[0] - lo[0]) + gap : lo[0];
+            const double bx = i ? hi[0] : lo[0] + split[0] * (hi[0] - lo[0]);
+            const double ay = j ? lo[1] + split[1] * (hi[1] - lo[1]) + gap : lo[1];
+            const double by = j ? hi[1] : lo[1] + split[1] * (hi[1] - lo[1]);
+            const double height = rng.uniform(8.0, 35.0);
+            const Texture t = rng.uniform(0, 3) == 0 ? Texture::BRICKS : Texture::FACADE;
+            const unsigned seed = rng.next();  // before the brightness: see random_draws.hpp
+            s.addBox(box(Vec3d(ax, ay, 0), Vec3d(bx, by, height), t, (float)rng.uniform(0.35, 0.65), 0.45f, seed));
+        }
+}
+
+// The urban_loop street grid: asphalt, sky, and the blocks of the loop's 4 x 4 grid with one ring of blocks
+// around it, so every street of the loop runs between buildings.
+void buildStreetGrid(SyntheticScene& s, RNG& rng) {
+    s.hasSky = true;
+    const double B = detail::kUrbanBlock;
+    const int n = detail::kUrbanGridBlocks;
+    s.addBox(
+        box(Vec3d(-600, -600, -1), Vec3d(n * B + 600, n * B + 600, 0), Texture::ASPHALT, 0.35f, 0.35f, rng.next()));
+    for (int i = -1; i <= n; ++i)
+        for (int j = -1; j <= n; ++j) addCityBlock(s, rng, i * B, j * B);
+}
+
 void buildRoom(SyntheticScene& s, RNG& rng, Vec3d lo, Vec3d hi) {
     // Walls, floor and ceiling: the room box seen from inside (walls textured with noise, floor with planks).
     s.addBox(box(lo, hi, Texture::NOISE, 0.55f, 0.45f, rng.next(), true));
@@ -307,6 +341,8 @@ SyntheticScene SyntheticScene::create(SceneType type, uint64 seed) {
     RNG rng(0x9E3779B97F4A7C15ULL ^ (seed * 1000003ULL + (uint64)type));
     if (type == SceneType::URBAN_CANYON) {
         buildUrbanCanyon(s, rng);
+    } else if (type == SceneType::URBAN_LOOP) {
+        buildStreetGrid(s, rng);
     } else if (type == SceneType::INDOOR) {
         // Circle centre (-1.5, 0), radius 1.5: a table in the middle, furniture along the walls.
         const Vec3d lo(-6, -4.5, 0), hi(3, 4.5, 3);
@@ -314,7 +350,7 @@ SyntheticScene SyntheticScene::create(SceneType type, uint64 seed) {
         s.addBox(box(Vec3d(-2.0, -0.5, 0), Vec3d(-1.0, 0.5, 0.75), Texture::WOOD, 0.45f, 0.5f, rng.next()));
         addFurniture(s, rng, lo, hi, 8);
     } else {
-        // Figure-of-eight crossing at the origin, lobes along x; a pillar in each lobe.
+        // Figure-of-eight crossing at the origin, lobes along x; a pillar in each lobe (office_eight, fast_yaw).
         const Trajectory path = Flight(SceneType::OFFICE_EIGHT).sample(10);
         double xmax = 0, ymax = 0;
         for (const StampedPose& p : path) {

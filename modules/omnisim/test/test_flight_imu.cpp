@@ -173,5 +173,104 @@ TEST(Omnisim_Imu, csv_round_trip_and_bad_files) {
     }
 }
 
+// issue #19: the urban loop through the street grid.
+TEST(Omnisim_UrbanLoop, is_a_closed_kilometre_on_the_street_centrelines_with_a_stop) {
+    const Flight f(SceneType::URBAN_LOOP);
+    EXPECT_EQ(parseScene("urban_loop"), SceneType::URBAN_LOOP);
+    EXPECT_EQ(sceneName(SceneType::URBAN_LOOP), "urban_loop");
+    const double B = Flight::urbanLoopBlockSize();
+    EXPECT_GT(f.pathLength(), 950.0);
+    EXPECT_LT(f.pathLength(), 1050.0);
+    const FlightState a = f.state(0), b = f.state(f.duration());
+    EXPECT_LT(cv::norm(a.velocity), 1e-12);
+    EXPECT_LT(cv::norm(b.velocity), 1e-12);
+    EXPECT_LT(cv::norm(b.position - a.position), 3.0);  // closed within a few metres
+    // Sampled at 100 Hz: the chord length matches, the path stays within 4 m of a street centreline (the turns
+    // cut the corners by a few metres), the speed takes the turn and cruise values, the yaw turns by 90 degrees.
+    const double dt = 0.01;
+    double chord = 0, maxSpeed = 0, stopStart = -1, longestStop = 0, maxOffCentre = 0;
+    Vec3d last = a.position;
+    for (double t = 0; t <= f.duration(); t += dt) {
+        const FlightState s = f.state(t);
+        chord += cv::norm(s.position - last);
+        last = s.position;
+        const double speed = cv::norm(s.velocity);
+        maxSpeed = std::max(maxSpeed, speed);
+        const double offX = std::abs(s.position[0] - B * std::round(s.position[0] / B));
+        const double offY = std::abs(s.position[1] - B * std::round(s.position[1] / B));
+        maxOffCentre = std::max(maxOffCentre, std::min(offX, offY));
+        EXPECT_NEAR(s.position[2], 3.5, 1e-9);
+        if (t > 5 && t < f.duration() - 5) {  // a stop in the middle of the flight, not the rest at the ends
+            if (speed < 1e-9 && stopStart < 0) stopStart = t;
+            if (speed >= 1e-9 && stopStart >= 0) {
+                longestStop = std::max(longestStop, t - stopStart);
+                stopStart = -1;
+            }
+        }
+    }
+    EXPECT_NEAR(chord, f.pathLength(), 0.05);
+    EXPECT_LT(maxOffCentre, 4.0);
+    EXPECT_NEAR(maxSpeed, 10.0, 1e-6);
+    EXPECT_NEAR(longestStop, 4.0, 2 * dt);
+    // Heading: starts along +x and ends along -y after 4 left and one right turn.
+    EXPECT_NEAR(a.R(0, 0), 1.0, 1e-9);
+    EXPECT_NEAR(b.R(1, 0), -1.0, 1e-9);
+}
+
+TEST(Omnisim_FastYaw, reaches_180_degrees_per_second_on_the_office_path) {
+    const Flight f(SceneType::FAST_YAW), office(SceneType::OFFICE_EIGHT);
+    EXPECT_EQ(parseScene(sceneName(SceneType::FAST_YAW)), SceneType::FAST_YAW);
+    EXPECT_DOUBLE_EQ(f.duration(), office.duration());
+    double peak = 0;
+    for (double t = 0; t <= f.duration(); t += 0.005) {
+        const FlightState s = f.state(t);
+        EXPECT_LT(cv::norm(s.position - office.state(t).position), 1e-12);  // the path is the office's
+        peak = std::max(peak, std::abs(s.omegaBody[2]));
+    }
+    EXPECT_NEAR(peak * 180 / CV_PI, 180.0, 10.0);
+    EXPECT_THROW(parseScene("fast-yaw"), cv::Exception);
+}
+
+TEST(Omnisim_Imu, ideal_imu_integrates_back_to_the_new_flights) {
+    // The stop and the turns of the loop and the fast yaw turns: C^2 motion, so 200 Hz dead reckoning stays close.
+    for (SceneType scene : {SceneType::URBAN_LOOP, SceneType::FAST_YAW}) {
+        const Flight f(scene);
+        const std::vector<ImuSample> imu = synthesizeImu(f, 200, ImuNoise::preset("ideal"));
+        Vec3d p, v;
+        Matx33d R;
+        const double tEnd = 20.0, tStart = scene == SceneType::URBAN_LOOP ? 30.0 : 0.0;
+        std::vector<ImuSample> window;
+        for (const ImuSample& s : imu)
+            if (s.t >= tStart - 1e-9) window.push_back(s);
+        integrate(window, f.state(tStart), p, v, R, tStart + tEnd);
+        const FlightState truth = f.state(tStart + tEnd);
+        EXPECT_LT(cv::norm(p - truth.position), 0.01) << sceneName(scene);
+        EXPECT_LT(cv::norm(v - truth.velocity), 0.002) << sceneName(scene);
+        EXPECT_LT(cv::norm(logSO3(R.t() * truth.R)), 1e-3) << sceneName(scene);
+    }
+}
+
+TEST(Omnisim_UrbanLoop, flies_in_the_streets_clear_of_every_building) {
+    const Flight f(SceneType::URBAN_LOOP);
+    for (uint64 seed : {0, 7}) {
+        const SyntheticScene scene = SyntheticScene::create(SceneType::URBAN_LOOP, seed);
+        EXPECT_TRUE(scene.hasSky);
+        double nearest = 1e9;
+        for (double t = 0; t <= f.duration(); t += 0.5) {
+            const Vec3d p = f.state(t).position;
+            for (const SceneBox& b : scene.boxes()) {
+                if (b.hi[2] <= 0) continue;  // the ground
+                double d2 = 0;
+                for (int k = 0; k < 2; ++k) {
+                    const double d = std::max(0.0, std::max(b.lo[k] - p[k], p[k] - b.hi[k]));
+                    d2 += d * d;
+                }
+                nearest = std::min(nearest, std::sqrt(d2));
+            }
+        }
+        EXPECT_GT(nearest, 2.0) << seed;
+    }
+}
+
 }  // namespace
 }  // namespace opencv_test

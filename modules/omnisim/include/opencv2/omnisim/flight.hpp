@@ -3,9 +3,13 @@
 #define OPENCV_OMNISIM_FLIGHT_HPP
 
 #include "opencv2/omnieval/trajectory.hpp"
+#include <memory>
 
 namespace cv {
 namespace omnisim {
+namespace detail {
+class SpeedHeadingPath;
+}
 
 //! @addtogroup omnisim
 //! @{
@@ -14,10 +18,13 @@ namespace omnisim {
 enum class SceneType {
     URBAN_CANYON,  //!< street canyon of textured buildings, 400 m flight along the street
     INDOOR,        //!< furnished room, circle of 3 m diameter flown three times (28.3 m)
-    OFFICE_EIGHT   //!< office with obstacles, figure-of-eight of 19.4 m in 38.4 s, landing at the start
+    OFFICE_EIGHT,  //!< office with obstacles, figure-of-eight of 19.4 m in 38.4 s, landing at the start
+    URBAN_LOOP,    //!< street grid, closed loop of about 1 km with 90 degree turns, speed changes and a stop (#19)
+    FAST_YAW       //!< office figure-of-eight with fast yaw turns (up to 180 deg/s, issue #19)
 };
 
-/** @brief Parses "urban_canyon", "indoor" or "office_eight"; throws StsBadArg naming the value otherwise. */
+/** @brief Parses "urban_canyon", "indoor", "office_eight", "urban_loop" or "fast_yaw"; throws StsBadArg naming the
+value otherwise. */
 CV_EXPORTS SceneType parseScene(const std::string& name);
 /** @brief The name parseScene() reads. */
 CV_EXPORTS std::string sceneName(SceneType scene);
@@ -33,6 +40,13 @@ struct CV_EXPORTS FlightState {
 };
 
 /** @brief Smooth quadrotor flight of a scene.
+
+URBAN_LOOP is built differently: a route through the street grid (urbanLoopBlockSize() between streets) flown at
+3.5 m as phases in which the speed and the heading each change by a quintic smoothstep (so speed and heading are
+C^2 and the position C^3): 2 s at rest, the legs of 4, 2, 2, 2, 2 and 4 blocks with 90 degree turns (4 left,
+one right) flown at 4 m/s over 4 s, cruise speeds of 8-10 m/s, a stop of 4 s in the fifth leg, and 2 s at
+rest on the start point. FAST_YAW is the office figure-of-eight with five yaw turns (addYawTurn) that bring the
+body rate to about 180 deg/s.
 
 The path is a sum of sinusoids c(sigma), sigma in [0, 1], flown with a speed profile that rises and falls
 with quintic smoothsteps (position C^3, so acceleration and angular rate are continuous; the flight starts
@@ -66,6 +80,9 @@ public:
 
     /** @brief Camera-to-body transform used by omni_sim (camera 8 cm above the IMU, axes aligned). */
     static void cameraToBody(Matx33d& R_BC, Vec3d& t_BC);
+    /** @brief Distance between neighbouring streets of the URBAN_LOOP grid (metres; streets along x and y at
+    multiples of it, the loop between (0, 0) and 4 blocks). */
+    static double urbanLoopBlockSize();
 
 private:
     struct Axis {
@@ -76,11 +93,14 @@ private:
     SceneType scene_;
     Axis axes_[3];
     double duration_ = 1, ramp_ = 1;
-    std::vector<Vec3d> yawTurns_;  // (start, duration, angle)
+    std::vector<Vec3d> yawTurns_;                            // (start, duration, angle)
+    std::shared_ptr<const detail::SpeedHeadingPath> route_;  // URBAN_LOOP; the sinusoids otherwise
     Vec3d curve(double s, int derivative) const;
+    void motion(double t, Vec3d& position, Vec3d& velocity, Vec3d& acceleration, Vec3d& tangent) const;
     void timeWarp(double t, double& s, double& ds, double& dds) const;
     Matx33d attitude(double t) const;
     void scaleToLength(double length);
+    void addFastYawTurns();
 };
 
 //! @}

@@ -47,7 +47,10 @@ class CV_EXPORTS SyntheticScene {
 public:
     /** @brief The scene of a flight: urban_canyon (street canyon of facades and brick buildings over asphalt,
     closed at both ends, sky), indoor (furnished room around the 3 m circle), office_eight (office with a
-    pillar in each lobe of the figure-of-eight, desks and shelves). seed changes textures and layout. */
+    pillar in each lobe of the figure-of-eight, desks and shelves; fast_yaw flies in the same office), urban_loop
+    (a grid of city blocks, Flight::urbanLoopBlockSize() between street centrelines, each block four facade or
+    brick buildings of 8-35 m set back 6.5-8 m from the centrelines, asphalt, sky). seed changes textures and
+    layout. */
     static SyntheticScene create(SceneType scene, uint64 seed = 0);
 
     /** @brief Adds a box; throws StsBadArg if lo >= hi on an axis or the brightness is outside [0, 1]. */
