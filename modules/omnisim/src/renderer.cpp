@@ -2,11 +2,28 @@
 // CPU ray caster through the exact hyperbolic mirror (thesis Eq. 2.12-2.13): supersampling, blur,
 // vignetting, sensor noise, 8-bit output, rim and self-reflection masked.
 #include "precomp.hpp"
+#include "option_check.hpp"
 
 namespace cv {
 namespace omnisim {
 
+const int kMaxExposureSamples = 64;
+
+void SensorModel::validate() const {
+    const detail::OptionCheck check("SensorModel");
+    check(exposureTime >= 0, "exposureTime", exposureTime, ">= 0");
+    check(exposureSamples >= 1 && exposureSamples <= kMaxExposureSamples, "exposureSamples", exposureSamples,
+          "in [1, 64]");
+    check.positive("electronsPerLevel", electronsPerLevel);
+    check(readNoise >= 0, "readNoise", readNoise, ">= 0");
+    check(targetLevel > 0 && targetLevel < 255, "targetLevel", targetLevel, "in (0, 255)");
+    check(exposureLag >= 0, "exposureLag", exposureLag, ">= 0");
+    check.positive("minGain", minGain);
+    check(maxGain >= minGain, "maxGain", maxGain, ">= minGain");
+}
+
 OmniRenderer::OmniRenderer(const HyperbolicCamera& camera, const RenderOptions& o) : camera_(camera), options_(o) {
+    o.sensor.validate();
     if (o.supersample < 1 || o.supersample > 4)
         CV_Error_(Error::StsBadArg, ("OmniRenderer: supersample must be in [1, 4], got %d", o.supersample));
     if (!(o.blurSigma >= 0) || !(o.vignetting >= 0 && o.vignetting < 1) || !(o.noiseSigma >= 0) || !(o.maxDistance > 0))
@@ -45,15 +62,25 @@ OmniRenderer::OmniRenderer(const HyperbolicCamera& camera, const RenderOptions& 
         }
 }
 
-void OmniRenderer::render(const SyntheticScene& scene, const StampedPose& pose, Mat& image, Mat* depth,
-                          uint64 noiseSeed) const {
+// Mean radiance in [0, 1] of every pixel over its sub-pixel rays; sub-pixel sample j of pixel (x, y) sees pose
+// (j + x + y) mod K (the diagonal shift keeps neighbouring pixels from seeing the same instants), so one pose is
+// the legacy renderer sample for sample.
+void OmniRenderer::traceRadiance(const SyntheticScene& scene, const std::vector<StampedPose>& poses, Mat& radiance,
+                                 Mat* depth) const {
     const Size size = camera_.imageSize();
-    const int ss = options_.supersample, n = ss * ss;
-    const Matx33d R = pose.rotation();
-    const Vec3d origin = pose.position;
-    const BoxCandidates near = scene.boxesNear(origin, options_.maxDistance);
-    if (near.index.empty() && !scene.hasSky) CV_Error(Error::StsBadArg, "OmniRenderer::render: the scene has no boxes");
-    Mat radiance(size, CV_32F, Scalar(0));
+    const int ss = options_.supersample, n = ss * ss, K = (int)poses.size(), samples = std::max(n, K);
+    std::vector<Matx33d> R(K);
+    std::vector<Vec3d> origin(K);
+    std::vector<BoxCandidates> near(K);
+    for (int k = 0; k < K; ++k) {
+        R[k] = poses[k].rotation();
+        origin[k] = poses[k].position;
+        near[k] = scene.boxesNear(origin[k], options_.maxDistance);
+        if (near[k].index.empty() && !scene.hasSky)
+            CV_Error(Error::StsBadArg, "OmniRenderer::render: the scene has no boxes");
+    }
+    radiance.create(size, CV_32F);
+    radiance.setTo(Scalar(0));
     if (depth) depth->create(size, CV_32F);
     parallel_for_(Range(0, size.height), [&](const Range& rows) {
         for (int y = rows.start; y < rows.end; ++y) {
@@ -64,12 +91,13 @@ void OmniRenderer::render(const SyntheticScene& scene, const StampedPose& pose, 
                 float sum = 0;
                 int valid = 0;
                 double centreDistance = 0;
-                for (int k = 0; k < n; ++k) {
+                for (int j = 0; j < samples; ++j) {
+                    const int k = j % n, p = (j + x + y) % K;
                     if (r[k][2] == 0 && r[k][0] == 0 && r[k][1] == 0) continue;
-                    const Vec3d dir = R * Vec3d(r[k]);
+                    const Vec3d dir = R[p] * Vec3d(r[k]);
                     double dist;
-                    sum += scene.trace(origin, dir, near, dist);
-                    if (valid == 0 || k == n / 2) centreDistance = dist;
+                    sum += scene.trace(origin[p], dir, near[p], dist);
+                    if (valid == 0 || j == n / 2) centreDistance = dist;
                     ++valid;
                 }
                 out[x] = valid ? sum / valid : 0.0f;
@@ -78,15 +106,61 @@ void OmniRenderer::render(const SyntheticScene& scene, const StampedPose& pose, 
         }
     });
     if (options_.blurSigma > 0) GaussianBlur(radiance, radiance, Size(), options_.blurSigma);
+}
+
+void OmniRenderer::finishImage(Mat& image, Mat* depth) const {
+    image.setTo(Scalar(0), mask_ == 0);
+    image.setTo(Scalar(18), self_);  // the camera body seen in the mirror's centre
+    if (depth) depth->setTo(Scalar(0), mask_ == 0);
+}
+
+void OmniRenderer::render(const SyntheticScene& scene, const StampedPose& pose, Mat& image, Mat* depth,
+                          uint64 noiseSeed) const {
+    if (options_.sensor.enabled) {
+        renderExposure(scene, {pose}, 1.0, image, nullptr, noiseSeed);
+        if (depth) {
+            Mat unused;
+            traceRadiance(scene, {pose}, unused, depth);
+            depth->setTo(Scalar(0), mask_ == 0);
+        }
+        return;
+    }
+    const Size size = camera_.imageSize();
+    Mat radiance;
+    traceRadiance(scene, {pose}, radiance, depth);
     multiply(radiance, vignette_, radiance, 255.0);
     Mat noise(size, CV_32F);
     RNG rng(noiseSeed * 2654435761ULL + 12345);
     rng.fill(noise, RNG::NORMAL, 0.0, options_.noiseSigma);
     radiance += noise;
     radiance.convertTo(image, CV_8U);  // saturating 8-bit conversion
-    image.setTo(Scalar(0), mask_ == 0);
-    image.setTo(Scalar(18), self_);  // the camera body seen in the mirror's centre
-    if (depth) depth->setTo(Scalar(0), mask_ == 0);
+    finishImage(image, depth);
+}
+
+void OmniRenderer::renderExposure(const SyntheticScene& scene, const std::vector<StampedPose>& exposure, double gain,
+                                  Mat& image, double* meanLevel, uint64 noiseSeed) const {
+    if (exposure.empty() || (int)exposure.size() > kMaxExposureSamples)
+        CV_Error_(Error::StsBadArg, ("OmniRenderer::renderExposure: exposure must hold 1-%d poses, got %d",
+                                     kMaxExposureSamples, (int)exposure.size()));
+    if (!(gain > 0 && std::isfinite(gain)))
+        CV_Error_(Error::StsBadArg, ("OmniRenderer::renderExposure: gain must be > 0, got %g", gain));
+    const SensorModel& m = options_.sensor;
+    Mat level;
+    traceRadiance(scene, exposure, level, nullptr);
+    multiply(level, vignette_, level, 255.0 * gain);  // mean level (grey levels) before the noise
+    if (meanLevel) *meanLevel = mean(level, mask_)[0];
+    const Size size = camera_.imageSize();
+    // Shot noise sqrt(e) n1 and read noise r n2 in electrons, back to grey levels.
+    Mat shot, read(size, CV_32F), electrons = level * m.electronsPerLevel;
+    RNG rng(noiseSeed * 2654435761ULL + 777);
+    electrons = cv::max(electrons, 0.0);
+    sqrt(electrons, shot);
+    Mat n1(size, CV_32F);
+    rng.fill(n1, RNG::NORMAL, 0.0, 1.0);
+    rng.fill(read, RNG::NORMAL, 0.0, m.readNoise);
+    level += (shot.mul(n1) + read) * (1.0 / m.electronsPerLevel);
+    level.convertTo(image, CV_8U);  // rounding, saturating at the full well (255)
+    finishImage(image, nullptr);
 }
 
 }  // namespace omnisim

@@ -1,10 +1,12 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // omni_sim: renders a synthetic omnidirectional sequence with ground truth and IMU (Multi-FoV layout).
-//   omni_sim --scene urban_canyon|indoor|office_eight --out DIR [--frames N] [--seed K] [--trajectory-only]
+//   omni_sim --scene urban_canyon|indoor|office_eight|urban_loop|fast_yaw --out DIR [--frames N] [--seed K] [--trajectory-only]
 //            [--imu-preset ideal|good|cheap] [--time-offset S] [--drop-rate P] [--size PX] [--supersample K]
 //            [--depth] [--threads N] [--calibration fit|target] [--force]
 //            [--vehicle flight|ground] [--camera-rate HZ] [--slip P] [--lateral-slip S] [--speed M/S]
-//            [--yaw-turn-at S [--yaw-turn-deg D] [--yaw-turn-duration S]]
+//            [--yaw-turn-at S [--yaw-turn-deg D] [--yaw-turn-duration S]] [--ideal] [--exposure-time S]
+// urban_loop and fast_yaw render with the physical sensor model (motion blur, shot + read noise, auto-exposure,
+// vignetting; SensorModel); --ideal switches every effect off (no blur, noise, auto-exposure or vignetting).
 // --vehicle ground (scenes urban_canyon: the 200 m street loop, indoor: the 3 m circle twice) drives a
 // differential-drive robot along the scene's ground route and also writes wheels0/data.csv (wheel rim speeds).
 // Exit codes: 0 success, 1 target calibration found too few boards, 2 bad input.
@@ -13,6 +15,7 @@
 #include "robovision/image_output.hpp"
 #include <opencv2/core/utils/filesystem.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <iostream>
@@ -28,11 +31,12 @@ using UsageError = rv::cli::BadInput;
 namespace {
 
 const char* kUsage =
-    "usage: omni_sim --scene urban_canyon|indoor|office_eight --out DIR [--frames N] [--seed K] [--trajectory-only]\n"
+    "usage: omni_sim --scene urban_canyon|indoor|office_eight|urban_loop|fast_yaw --out DIR [--frames N] [--seed K]\n"
+    "                [--trajectory-only]"
     "                [--imu-preset ideal|good|cheap] [--time-offset S] [--drop-rate P] [--size PX]\n"
     "                [--supersample K] [--depth] [--threads N] [--calibration fit|target] [--force]\n"
     "                [--vehicle flight|ground] [--camera-rate HZ] [--slip P] [--lateral-slip S] [--speed M/S]\n"
-    "                [--yaw-turn-at S [--yaw-turn-deg D] [--yaw-turn-duration S]]\n"
+    "                [--yaw-turn-at S [--yaw-turn-deg D] [--yaw-turn-duration S]] [--ideal] [--exposure-time S]\n"
     "  --vehicle ground  a wheeled robot on the scene's ground route (urban_canyon, indoor); writes wheels0/data.csv\n"
     "  --camera-rate     frames per second (default 30)\n"
     "  --slip            ground vehicle: longitudinal wheel slip, fraction in [0, 0.5] (encoders over-read by 1 + P)\n"
@@ -50,7 +54,11 @@ struct Options {
     double timeOffset = 0, dropRate = 0, cameraRate = 30, slip = 0, lateralSlip = 0, speed = 1.5;
     double yawTurnAt = -1, yawTurnDeg = 90, yawTurnDuration = 0.5;
     std::string vehicle = "flight";
-    bool trajectoryOnly = false, depth = false, force = false;
+    bool trajectoryOnly = false, depth = false, force = false, ideal = false;
+    double exposureTime = SensorModel().exposureTime;
+    /** The physical sensor model renders the issue #19 flights; the older ones keep their legacy images. */
+    bool sensorModel() const { return !ideal && (scene == SceneType::URBAN_LOOP || scene == SceneType::FAST_YAW); }
+    std::string imageFormation() const { return ideal ? "ideal" : (sensorModel() ? "sensor_model" : "legacy"); }
 };
 
 Options parse(const rv::cli::Args& a) {
@@ -77,14 +85,18 @@ Options parse(const rv::cli::Args& a) {
     o.yawTurnAt = a.real("--yaw-turn-at", -1, 0, 1e6);
     o.yawTurnDeg = a.real("--yaw-turn-deg", o.yawTurnDeg, -3600, 3600);
     o.yawTurnDuration = a.real("--yaw-turn-duration", o.yawTurnDuration, 1e-3, 100);
+    o.ideal = a.flag("--ideal");
+    o.exposureTime = a.real("--exposure-time", o.exposureTime, 0, 0.1);
     try {
         o.scene = parseScene(o.sceneArg);
         ImuNoise::preset(o.imuPreset);
     } catch (const cv::Exception& e) {
         throw UsageError{e.err};
     }
-    if (o.vehicle == "ground" && o.scene == SceneType::OFFICE_EIGHT)
+    if (o.vehicle == "ground" && o.scene != SceneType::URBAN_CANYON && o.scene != SceneType::INDOOR)
         throw UsageError{"--vehicle ground needs --scene urban_canyon or indoor"};
+    if (a.has("--exposure-time") && !o.sensorModel())
+        throw UsageError{"--exposure-time needs --scene urban_loop or fast_yaw without --ideal"};
     if (o.yawTurnAt >= 0 && o.vehicle != "flight") throw UsageError{"--yaw-turn-at needs --vehicle flight"};
     return o;
 }
@@ -147,6 +159,17 @@ struct Motion {
                       : synthesizeImu(*ground, kImuRate, noise, seed, offset);
     }
 };
+
+/** Camera poses across the exposure centred on t (clamped to the motion), for the motion blur. */
+std::vector<StampedPose> exposurePoses(const Motion& motion, double t, const SensorModel& sensor) {
+    std::vector<StampedPose> poses;
+    const int K = sensor.exposureSamples;
+    for (int k = 0; k < K; ++k) {
+        const double tk = t + ((k + 0.5) / K - 0.5) * sensor.exposureTime;
+        poses.push_back(cameraPose(motion.state(std::min(motion.duration(), std::max(0.0, tk)))));
+    }
+    return poses;
+}
 
 Motion makeMotion(const Options& o) {
     Motion m;
@@ -219,10 +242,15 @@ int run(const Options& o) {
     if (!o.trajectoryOnly) {
         RenderOptions ro;
         ro.supersample = (int)o.supersample;
+        if (o.ideal) ro.vignetting = ro.noiseSigma = 0;
+        ro.sensor.enabled = o.sensorModel();
+        ro.sensor.exposureTime = o.exposureTime;
         renderer = makePtr<OmniRenderer>(camera, ro);
         scene = SyntheticScene::create(o.scene, (uint64)o.seed);
         rv::cli::writeImageAtomic(writer.path("info/mask.png"), renderer->mask());
     }
+    AutoExposure exposure(renderer ? renderer->options().sensor : SensorModel());
+    std::vector<double> gains;
     RNG dropRng((uint64)o.seed * 7 + 3);
     int written = 0, dropped = 0;
     double lastTime = 0;
@@ -239,7 +267,18 @@ int run(const Options& o) {
         }
         const StampedPose pose = cameraPose(motion.state(t));
         Mat image, depth;
-        if (renderer) renderer->render(scene, pose, image, o.depth ? &depth : nullptr, (uint64)(o.seed * 100003 + i));
+        const uint64 noiseSeed = (uint64)(o.seed * 100003 + i);
+        if (renderer && o.sensorModel()) {
+            double level = 0;
+            renderer->renderExposure(scene, exposurePoses(motion, t, renderer->options().sensor), exposure.gain(),
+                                     image, &level, noiseSeed);
+            Mat unused;
+            if (o.depth) renderer->render(scene, pose, unused, &depth, noiseSeed);  // depth of the mid-exposure pose
+            gains.push_back(exposure.gain());
+            if (renderer->options().sensor.autoExposure) exposure.update(level, 1.0 / o.cameraRate);
+        } else if (renderer) {
+            renderer->render(scene, pose, image, o.depth ? &depth : nullptr, noiseSeed);
+        }
         writer.addFrame((int)i + 1, t, pose, image, depth);  // Multi-FoV ids start at 1
         ++written;
         if (renderer && (i % 50 == 0 || i + 1 == frames)) {
@@ -274,7 +313,11 @@ int run(const Options& o) {
        << ",\n  \"path_length_m\": " << pathLength(body) << ",\n  \"flight_path_length_m\": " << motion.pathLength()
        << ",\n  \"flight_duration_s\": " << motion.duration() << ",\n  \"vehicle\": \"" << o.vehicle
        << "\",\n  \"wheel_slip\": " << o.slip << ",\n  \"calibration\": \"" << o.calibration
-       << "\",\n  \"calibration_rms_px\": " << calibRms << ",\n  \"wall_time_s\": " << seconds << "\n}\n";
+       << "\",\n  \"image_formation\": \"" << o.imageFormation()
+       << "\",\n  \"exposure_time_s\": " << (o.sensorModel() ? o.exposureTime : 0)
+       << ",\n  \"exposure_gain_min\": " << (gains.empty() ? 1 : *std::min_element(gains.begin(), gains.end()))
+       << ",\n  \"exposure_gain_max\": " << (gains.empty() ? 1 : *std::max_element(gains.begin(), gains.end()))
+       << ",\n  \"calibration_rms_px\": " << calibRms << ",\n  \"wall_time_s\": " << seconds << "\n}\n";
     rv::cli::writeFileAtomic(writer.path("summary.json"), js.str());
     std::printf("omni_sim: wrote %d frames (%d dropped) of %s to %s\n", written, dropped, o.sceneArg.c_str(),
                 o.out.c_str());
@@ -290,12 +333,28 @@ int run(const Options& o) {
 
 int main(int argc, char** argv) {
     return rv::cli::runMain("omni_sim", [&] {
-        const rv::cli::Args args = rv::cli::Args::fromNames(
-            argc, argv,
-            {"--scene", "--out", "--frames", "--seed", "--imu-preset", "--time-offset", "--drop-rate", "--size",
-             "--supersample", "--threads", "--calibration", "--vehicle", "--camera-rate", "--slip", "--lateral-slip",
-             "--speed", "--yaw-turn-at", "--yaw-turn-deg", "--yaw-turn-duration"},
-            {"--trajectory-only", "--depth", "--force"});
+        const rv::cli::Args args = rv::cli::Args::fromNames(argc, argv,
+                                                            {"--scene",
+                                                             "--out",
+                                                             "--frames",
+                                                             "--seed",
+                                                             "--imu-preset",
+                                                             "--time-offset",
+                                                             "--drop-rate",
+                                                             "--size",
+                                                             "--supersample",
+                                                             "--threads",
+                                                             "--calibration",
+                                                             "--vehicle",
+                                                             "--camera-rate",
+                                                             "--slip",
+                                                             "--lateral-slip",
+                                                             "--speed",
+                                                             "--yaw-turn-at",
+                                                             "--yaw-turn-deg",
+                                                             "--yaw-turn-duration",
+                                                             "--exposure-time"},
+                                                            {"--trajectory-only", "--depth", "--force", "--ideal"});
         if (args.helpRequested()) {
             std::cout << kUsage << "\n";
             return int(rv::cli::kOk);

@@ -24,6 +24,7 @@ on this module; only its tests and tools use it.
 #include "opencv2/omnisim/wheel_encoder.hpp"
 #include "opencv2/omnisim/synthetic_scene.hpp"
 #include "opencv2/omnisim/renderer.hpp"
+#include "opencv2/omnisim/auto_exposure.hpp"
 #include "opencv2/omnisim/imu_synthesis.hpp"
 #include "opencv2/omnisim/imu_synthesizer.hpp"
 #include "opencv2/omnisim/quadrotor.hpp"
