@@ -12,7 +12,18 @@ if(BUILD_TESTS)
   omni_tool_test(omnisim bad_calibration 2 $<TARGET_FILE:omni_sim> --scene indoor --out ${out}/x --calibration magic)
   omni_tool_test(omnisim too_many_frames 2 $<TARGET_FILE:omni_sim> --scene indoor --out ${out}/x --frames 100000)
   omni_tool_test(omnisim non_empty_out 2 $<TARGET_FILE:omni_sim> --scene indoor --out ${CMAKE_CURRENT_SOURCE_DIR} --trajectory-only)
+  # issue #19: the exposure time needs the sensor model (urban_loop, fast_yaw without --ideal), in [0, 0.1] s
+  omni_tool_test(omnisim exposure_time_legacy_scene 2 $<TARGET_FILE:omni_sim> --scene indoor --out ${out}/x
+                 --exposure-time 0.01)
+  omni_tool_test(omnisim exposure_time_ideal 2 $<TARGET_FILE:omni_sim> --scene fast_yaw --out ${out}/x --ideal
+                 --exposure-time 0.01)
+  omni_tool_test(omnisim exposure_time_range 2 $<TARGET_FILE:omni_sim> --scene urban_loop --out ${out}/x
+                 --exposure-time 0.5)
   unset(RV_LINES)
+  omni_tool_test(omnisim render_urban_loop 0 $<TARGET_FILE:omni_sim> --scene urban_loop --out ${out}/loop --frames 3
+                 --size 96 --supersample 1 --exposure-time 0.02 --force)
+  omni_tool_test(omnisim render_fast_yaw_ideal 0 $<TARGET_FILE:omni_sim> --scene fast_yaw --out ${out}/fast_yaw
+                 --frames 3 --size 96 --supersample 1 --ideal --force)
   omni_tool_test(omnisim trajectory_only 0 $<TARGET_FILE:omni_sim> --scene office_eight --out ${out}/office --trajectory-only --force)
   omni_tool_test(omnisim render_tiny 0 $<TARGET_FILE:omni_sim> --scene urban_canyon --out ${out}/urban --frames 3 --size 96
                  --supersample 1 --drop-rate 0.3 --time-offset 0.01 --force)
