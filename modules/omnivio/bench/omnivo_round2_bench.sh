@@ -4,7 +4,8 @@
 # that no setting was tuned on. Prints the #19 goal table (median and worst seed) and the per-seed rows.
 #   usage: omnivo_round2_bench.sh BUILD_DIR [--work DIR] [--seeds "101 102 ..."] [--flights "urban_loop fast_yaw"]
 #          [--size PX] [--ideal]
-#   BUILD_DIR  the CMake build folder (omni_sim and omnivo_run are found below it)
+#   BUILD_DIR  the CMake build folder (omni_sim and omnivo_run are found below it; omnivo_vo_cpu too if built,
+#              for the thread CPU time per frame of the vision-only runs, which stays meaningful on a loaded machine)
 #   --work     sequences and results (default /tmp/omnivo_round2_bench); a sequence is rendered once and reused
 #   --seeds    omni_sim seeds (default 101-110: disjoint from the tuning seed 0 and the check seeds 1-3)
 #   --size     image size (default 480, as the urban canyon's bench)
@@ -35,6 +36,7 @@ for s in $seeds; do [[ $s =~ ^[0-9]+$ ]] || die "--seeds must hold numbers, got 
 for f in $flights; do [[ $f == urban_loop || $f == fast_yaw ]] || die "--flights: urban_loop or fast_yaw, got '$f'"; done
 tool() { local t; t=$(find "$build" -type f -name "$1" -perm -u+x | head -1); [[ -n $t ]] || die "no $1 below $build"; echo "$t"; }
 sim=$(tool omni_sim); run=$(tool omnivo_run)
+cpu=$(find "$build" -type f -name omnivo_vo_cpu -perm -u+x | head -1)
 mkdir -p "$work"
 tag=${ideal:+_ideal}
 
@@ -49,7 +51,7 @@ render() {  # render FLIGHT SEED -> folder
   echo "$dir"
 }
 
-rows=()     # per seed: flight mode seed fd% ate% losses mean_ms
+rows=()     # per seed: flight mode seed fd% ate% losses wall_ms cpu_ms
 runone() {  # runone FLIGHT SEED MODE ALIGN ARGS...
   local f=$1 seed=$2 mode=$3 align=$4; shift 4
   local seq out
@@ -57,7 +59,7 @@ runone() {  # runone FLIGHT SEED MODE ALIGN ARGS...
   out=$work/out_${f}_s${seed}_${size}${tag}_$mode
   "$run" --sequence "$seq" --out "$out" --eval --align "$align" --quiet --force "$@" >"$out.log" 2>&1 || true
   if [[ ! -f $out/eval.json ]]; then
-    rows+=("$f $mode $seed fail fail fail fail")
+    rows+=("$f $mode $seed fail fail fail fail fail")
     return
   fi
   local e=$out/eval.json path
@@ -66,7 +68,12 @@ runone() {  # runone FLIGHT SEED MODE ALIGN ARGS...
   local losses mean
   losses=$(awk -F, 'NR>1 { lost = ($3 == "LOST" || $3 == "lost"); if (lost && !prev) n++; prev = lost } END { print n + 0 }' "$out/timing.csv")
   mean=$(awk -F, 'NR>1 { n++; s += $14 } END { printf "%.2f", s / n }' "$out/timing.csv")
-  rows+=("$f $mode $seed $(json "$e" final_displacement_pct) $(awk -v a="$(json "$e" ate_rmse_m)" -v p="$path" 'BEGIN{printf "%.4f", 100*a/p}') $losses $mean")
+  local cpums="-"  # thread CPU ms per frame (omnivo_vo_cpu: vision only, inverse; its table row's 4th column)
+  if [[ -n $cpu && $mode == vision ]]; then
+    cpums=$("$cpu" --sequence "$seq" --method inverse 2>/dev/null | awk -F'|' '/^\|/ { gsub(/ /, "", $5); v = $5 } END { print v }')
+    [[ -n $cpums ]] || cpums="-"
+  fi
+  rows+=("$f $mode $seed $(json "$e" final_displacement_pct) $(awk -v a="$(json "$e" ate_rmse_m)" -v p="$path" 'BEGIN{printf "%.4f", 100*a/p}') $losses $mean $cpums")
 }
 
 for f in $flights; do
@@ -79,9 +86,9 @@ done
 # median and worst (largest) of column C over the rows of FLIGHT MODE; "fail" counts as worst
 stat() {
   printf '%s\n' "${rows[@]}" | awk -v f="$1" -v m="$2" -v c="$3" '
-    $1 == f && $2 == m { if ($c == "fail") { fail++; continue } v[++n] = $c }
+    $1 == f && $2 == m { if ($c == "fail") { fail++; continue } if ($c == "-") continue; v[++n] = $c }
     END {
-      if (n == 0) { print "all failed"; exit }
+      if (n == 0) { print (fail ? "all failed" : "-"); exit }
       asort(v); med = (n % 2) ? v[(n + 1) / 2] : 0.5 * (v[n / 2] + v[n / 2 + 1])
       printf "%.3f / %.3f%s", med, v[n], fail ? sprintf(" (%d failed)", fail) : "" }'
 }
@@ -93,19 +100,19 @@ echo "Machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -
      "one core per run (omnivo_run sets cv::setNumThreads(1)); shared with other jobs (load $(cut -d' ' -f1-3 /proc/loadavg))."
 echo "Command: $0 $build --work $work --seeds \"$seeds\" --flights \"$flights\" --size $size $ideal"
 echo
-echo "| flight | mode | final displ. % path (median / worst) | ATE % path (median / worst) | tracking losses (median / worst) | ms/frame mean (median / worst seed) |"
-echo "|---|---|---|---|---|---|"
+echo "| flight | mode | final displ. % path (median / worst) | ATE % path (median / worst) | tracking losses (median / worst) | wall ms/frame mean (median / worst seed) | thread CPU ms/frame mean (median / worst seed) |"
+echo "|---|---|---|---|---|---|---|"
 for f in $flights; do
   for m in vision imu; do
-    echo "| $f | $m | $(stat "$f" "$m" 4) | $(stat "$f" "$m" 5) | $(stat "$f" "$m" 6) | $(stat "$f" "$m" 7) |"
+    echo "| $f | $m | $(stat "$f" "$m" 4) | $(stat "$f" "$m" 5) | $(stat "$f" "$m" 6) | $(stat "$f" "$m" 7) | $(stat "$f" "$m" 8) |"
   done
 done
 echo
 echo "Per seed:"
 echo
-echo "| flight | mode | seed | final displ. % | ATE % | losses | ms/frame mean |"
-echo "|---|---|---|---|---|---|---|"
-printf '%s\n' "${rows[@]}" | awk '{ printf "| %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6, $7 }'
+echo "| flight | mode | seed | final displ. % | ATE % | losses | wall ms/frame mean | thread CPU ms/frame mean |"
+echo "|---|---|---|---|---|---|---|---|"
+printf '%s\n' "${rows[@]}" | awk '{ printf "| %s | %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6, $7, $8 }'
 echo
 echo "Render (omni_sim wall seconds per sequence, both threads):"
 for f in $flights; do
