@@ -73,7 +73,7 @@ runone() {  # runone FLIGHT SEED MODE ALIGN ARGS...
     cpums=$("$cpu" --sequence "$seq" --method inverse 2>/dev/null | awk -F'|' '/^\|/ { gsub(/ /, "", $5); v = $5 } END { print v }')
     [[ -n $cpums ]] || cpums="-"
   fi
-  rows+=("$f $mode $seed $(json "$e" final_displacement_pct) $(awk -v a="$(json "$e" ate_rmse_m)" -v p="$path" 'BEGIN{printf "%.4f", 100*a/p}') $losses $mean $cpums")
+  rows+=("$f $mode $seed $(awk -v d="$(json "$e" final_displacement_pct)" 'BEGIN{printf "%.4f", d}') $(awk -v a="$(json "$e" ate_rmse_m)" -v p="$path" 'BEGIN{printf "%.4f", 100*a/p}') $losses $mean $cpums")
 }
 
 for f in $flights; do
@@ -86,7 +86,7 @@ done
 # median and worst (largest) of column C over the rows of FLIGHT MODE; "fail" counts as worst
 stat() {
   printf '%s\n' "${rows[@]}" | awk -v f="$1" -v m="$2" -v c="$3" '
-    $1 == f && $2 == m { if ($c == "fail") { fail++; continue } if ($c == "-") continue; v[++n] = $c }
+    $1 == f && $2 == m { if ($c == "fail") { fail++; next } if ($c == "-") next; v[++n] = $c }
     END {
       if (n == 0) { print (fail ? "all failed" : "-"); exit }
       asort(v); med = (n % 2) ? v[(n + 1) / 2] : 0.5 * (v[n / 2] + v[n / 2 + 1])
@@ -94,7 +94,7 @@ stat() {
 }
 
 nseeds=$(wc -w <<<"$seeds")
-echo "### Issue #19 baseline on the new flights (${size}x${size}, ${ideal:-sensor model on}, $nseeds seeds: $seeds)"
+echo "### Issue #19 baseline on the new flights (${size}x${size}, ${ideal:-sensor model on}, seeds ($nseeds): $seeds)"
 echo
 echo "Machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(uname -sr);" \
      "one core per run (omnivo_run sets cv::setNumThreads(1)); shared with other jobs (load $(cut -d' ' -f1-3 /proc/loadavg))."
