@@ -10,6 +10,7 @@
 #   --seeds    omni_sim seeds (default 101-110: disjoint from the tuning seed 0 and the check seeds 1-3)
 #   --size     image size (default 480, as the urban canyon's bench)
 #   --ideal    render with omni_sim --ideal (no sensor effects), results in separate folders
+# A run whose eval.json (and CPU row, *.cpu) is newer than its sequence's summary.json is reused, not repeated.
 # Exit codes: 0 tables printed, 2 bad arguments or a tool missing.
 set -euo pipefail
 
@@ -57,7 +58,9 @@ runone() {  # runone FLIGHT SEED MODE ALIGN ARGS...
   local seq out
   seq=$(render "$f" "$seed")
   out=$work/out_${f}_s${seed}_${size}${tag}_$mode
-  "$run" --sequence "$seq" --out "$out" --eval --align "$align" --quiet --force "$@" >"$out.log" 2>&1 || true
+  if [[ ! $out/eval.json -nt $seq/summary.json ]]; then
+    "$run" --sequence "$seq" --out "$out" --eval --align "$align" --quiet --force "$@" >"$out.log" 2>&1 || true
+  fi
   if [[ ! -f $out/eval.json ]]; then
     rows+=("$f $mode $seed fail fail fail fail fail")
     return
@@ -70,7 +73,8 @@ runone() {  # runone FLIGHT SEED MODE ALIGN ARGS...
   mean=$(awk -F, 'NR>1 { n++; s += $14 } END { printf "%.2f", s / n }' "$out/timing.csv")
   local cpums="-"  # thread CPU ms per frame (omnivo_vo_cpu: vision only, inverse; its table row's 4th column)
   if [[ -n $cpu && $mode == vision ]]; then
-    cpums=$("$cpu" --sequence "$seq" --method inverse 2>/dev/null | awk -F'|' '/^\|/ { gsub(/ /, "", $5); v = $5 } END { print v }')
+    [[ $out.cpu -nt $seq/summary.json ]] || "$cpu" --sequence "$seq" --method inverse >"$out.cpu" 2>/dev/null || true
+    cpums=$(awk -F'|' '/^\|/ { gsub(/ /, "", $5); v = $5 } END { print v }' "$out.cpu")
     [[ -n $cpums ]] || cpums="-"
   fi
   rows+=("$f $mode $seed $(awk -v d="$(json "$e" final_displacement_pct)" 'BEGIN{printf "%.4f", d}') $(awk -v a="$(json "$e" ate_rmse_m)" -v p="$path" 'BEGIN{printf "%.4f", 100*a/p}') $losses $mean $cpums")
