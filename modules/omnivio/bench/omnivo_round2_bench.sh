@@ -93,8 +93,9 @@ stat() {
     $1 == f && $2 == m { if ($c == "fail") { fail++; next } if ($c == "-") next; v[++n] = $c }
     END {
       if (n == 0) { print (fail ? "all failed" : "-"); exit }
-      asort(v); med = (n % 2) ? v[(n + 1) / 2] : 0.5 * (v[n / 2] + v[n / 2 + 1])
-      printf "%.3f / %.3f%s", med, v[n], fail ? sprintf(" (%d failed)", fail) : "" }'
+      for (i = 2; i <= n; i++) { x = v[i]; for (j = i - 1; j >= 1 && v[j] > x; j--) v[j + 1] = v[j]; v[j + 1] = x }
+      med = (n % 2) ? v[(n + 1) / 2] : 0.5 * (v[n / 2] + v[n / 2 + 1])
+      printf "%.3g / %.3g%s", med, v[n], fail ? sprintf(" (%d failed)", fail) : "" }'
 }
 
 nseeds=$(wc -w <<<"$seeds")
