@@ -1,6 +1,6 @@
 // Perception benchmark on generated action sequences: SEC equality, action recognition, touching F1,
 // spurious keyframes and the per-step timing of SecPerception on 640x480 frames. Prints Markdown.
-//   secperc_bench_actions [--sequences N] [--seed S] [--frames-per-phase F] [--threads T]
+//   secperc_bench_actions [--sequences N] [--seed S] [--frames-per-phase F] [--threads T] [--action NAME]
 #include "robovision/cli.hpp"
 #include "bench_machine.hpp"
 #include <opencv2/secperc.hpp>
@@ -8,6 +8,7 @@
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <cstdio>
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -32,7 +33,7 @@ static int run(int argc, char** argv) {
     int sequences = 60, framesPerPhase = 4, threads = 2, verbose = 0;
     unsigned long long seed = 1000;
     const rv::cli::Args args = rv::cli::Args::fromNames(
-        argc, argv, {"--sequences", "--seed", "--frames-per-phase", "--threads", "--verbose"}, {});
+        argc, argv, {"--sequences", "--seed", "--frames-per-phase", "--threads", "--verbose", "--action"}, {});
     sequences = (int)args.integer("--sequences", sequences, 1, 100000);
     seed = (uint64_t)args.integer("--seed", (long)seed, 0, 1000000000L);
     framesPerPhase = (int)args.integer("--frames-per-phase", framesPerPhase, 1, 100);
@@ -41,12 +42,19 @@ static int run(int argc, char** argv) {
     cv::setNumThreads(threads);
     cv::sec::Ontology ontology = cv::sec::Ontology::load(std::string(SECPERC_DEFAULT_DATA_DIR) + "/sec/ontology.yml");
     std::vector<std::string> actions = scriptedActions();
+    // --action NAME: every sequence of that type (for inspecting one action; the table uses all types)
+    int only = -1;
+    if (args.has("--action")) {
+        auto it = std::find(actions.begin(), actions.end(), args.str("--action"));
+        if (it == actions.end()) throw rv::cli::BadInput{"unknown --action '" + args.str("--action") + "'"};
+        only = (int)(it - actions.begin());
+    }
     std::map<std::string, Tally> tally;
     StepTiming sum;
     long frames = 0;
     RenderView view = RenderView::lookAt(cv::Vec3d(0.05, -0.85, 0.75), cv::Vec3d(0, 0.02, 0.05));
     for (int s = 0; s < sequences; ++s) {
-        ActionSequence seq = randomActionSequence(seed + s, s % (int)actions.size(), framesPerPhase);
+        ActionSequence seq = randomActionSequence(seed + s, only >= 0 ? only : s % (int)actions.size(), framesPerPhase);
         SecPerception perception;
         ObjectMatcher matcher;
         std::vector<cv::sec::SemanticEventMatrix> estimated;

@@ -1,6 +1,7 @@
 // SecPerception: support plane -> LCCP segments -> tracks -> filtered touching relations -> SEC.
 #include "scene_view.hpp"
 #include "segment_distance.hpp"
+#include "opencv2/secperc/hand_model.hpp"
 #include <opencv2/core/utility.hpp>
 
 namespace cv {
@@ -56,13 +57,31 @@ double touchingReach(const detail::Bounds& a, const detail::Bounds& b, const Tou
     return p.releaseFactor * std::max(touchingThreshold(zlo, p), touchingThreshold(zhi, p));
 }
 
-/** Closest pairs of all queries, in parallel (each query only reads its two segments). */
-void closestPairs(std::vector<PairQuery>& queries, const std::vector<Segment>& segs, const TouchingParams& p) {
+/** Closest point of @p points to the surface of the hand's capsule (its depth is that point's). */
+detail::ClosestPair closestToCapsule(const std::vector<cv::Vec3f>& points, const Capsule& hand) {
+    detail::ClosestPair c;
+    for (const cv::Vec3f& p : points) {
+        const double d = std::max(0.0, hand.distance(cv::Vec3d(p)));
+        if (d < c.distance) {
+            c.distance = d;
+            c.depth = p[2];
+        }
+    }
+    return c;
+}
+
+/** Closest pairs of all queries, in parallel (each query only reads its two segments). Pairs with the hand
+    segment @p handSeg are measured to the fitted @p hand capsule when there is one. */
+void closestPairs(std::vector<PairQuery>& queries, const std::vector<Segment>& segs, const TouchingParams& p,
+                  int handSeg, const Capsule* hand) {
     cv::parallel_for_(cv::Range(0, (int)queries.size()), [&](const cv::Range& r) {
         for (int q = r.start; q < r.end; ++q) {
             const Segment &a = segs[queries[q].segA], &b = segs[queries[q].segB];
-            queries[q].closest =
-                detail::closestWithin(a.points, *a.bounds, b.points, *b.bounds, touchingReach(*a.bounds, *b.bounds, p));
+            if (hand && (queries[q].segA == handSeg || queries[q].segB == handSeg))
+                queries[q].closest = closestToCapsule(queries[q].segA == handSeg ? b.points : a.points, *hand);
+            else
+                queries[q].closest = detail::closestWithin(a.points, *a.bounds, b.points, *b.bounds,
+                                                           touchingReach(*a.bounds, *b.bounds, p));
         }
     });
 }
@@ -195,7 +214,12 @@ FrameResult SecPerception::process(const RgbdFrame& frame) {
                 queryOf[i * n + j] = (int)queries.size();
                 queries.push_back({segOfObject[i], segOfObject[j], detail::ClosestPair()});
             }
-    closestPairs(queries, segs, params_.touching);
+    // the hand's contacts are measured to its whole capsule: the camera may see only its front (issue #12,
+    // push_apart: the gripper pushes main away from the camera, its contact side is hidden)
+    Capsule handCapsule;
+    const bool haveCapsule = handSeg >= 0 && params_.handRadius > 0 && segs[handSeg].points.size() >= 10;
+    if (haveCapsule) handCapsule = fitCapsule(segs[handSeg].points, params_.handRadius);
+    closestPairs(queries, segs, params_.touching, handSeg, haveCapsule ? &handCapsule : nullptr);
     for (int i = 0; i < n; ++i)
         for (int j = i + 1; j < n; ++j) {
             auto key = std::make_pair(i, j);

@@ -39,6 +39,33 @@ TEST(Secperc_Pipeline, rendered_actions_give_the_true_sec) {
     }
 }
 
+/** True if some keyframe of @p perception's chain has the hand touching an object matched to @p trueId. */
+bool handTouches(const SecPerception& perception, const std::vector<int>& trueIdOf, int trueId) {
+    cv::sec::SemanticEventChain c = perception.chain();
+    for (int k = 0; k < c.length(); ++k)
+        for (int e = 0; e < c.sem(k).size(); ++e)
+            if (e != perception.hand() && trueIdOf[e] == trueId &&
+                c.sem(k).at(perception.hand(), e) == cv::sec::REL_TOUCHING)
+                return true;
+    return false;
+}
+
+TEST(Secperc_Pipeline, hand_pushing_away_from_the_camera_touches_main) {
+    // push_apart: the gripper pushes main away from the camera, so its contact side is hidden and the seen
+    // surfaces are up to a gripper radius (2 cm) apart; the fitted capsule holds the hidden side
+    for (uint64 seed : {1, 2, 3}) {
+        ActionSequence seq = randomActionSequence(seed, 4, 3);
+        ASSERT_EQ(seq.action, "push_apart");
+        SCOPED_TRACE(seed);
+        SecPerception perception;
+        ObjectMatcher matcher;
+        perceive(seq, perception, matcher);
+        ASSERT_GE(perception.hand(), 0);
+        std::vector<int> trueIdOf = matcher.assignment((int)perception.objectNames().size());
+        EXPECT_TRUE(handTouches(perception, trueIdOf, seq.roles.main));
+    }
+}
+
 TEST(Secperc_Pipeline, rejects_bad_frames) {
     SecPerception p;
     RgbdFrame empty;

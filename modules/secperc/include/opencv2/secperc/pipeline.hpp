@@ -26,6 +26,9 @@ struct CV_EXPORTS PerceptionParams {
     cv::Vec3b handColour = cv::Vec3b(90, 120, 230);  //!< BGR of the hand / gripper (secperc_sim's default)
     double handChroma = 0.035;                       //!< a segment whose mean chromaticity is this close is the hand;
                                                      //!< <= 0: no hand detection
+    double handRadius = 0.02;  //!< the hand is a capsule of this radius (secperc_sim's gripper): its touching is
+                               //!< measured to the capsule fitted to its points (fitCapsule), which also holds
+                               //!< the side the camera does not see; <= 0: to the seen points only
 };
 
 /** Wall-clock milliseconds of the steps of one frame. */
