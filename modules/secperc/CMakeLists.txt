@@ -23,7 +23,7 @@ endif()
 add_subdirectory(tools)
 if(TARGET opencv_test_secperc)
   # The tool tests run the built programs (SECPERC_<TOOL>_PATH).
-  foreach(tool secperc secperc_sim sec)
+  foreach(tool secperc secperc_sim secperc_eval sec)
     if(TARGET ${tool})
       string(TOUPPER ${tool} T)
       target_compile_definitions(opencv_test_secperc PRIVATE ${T}_TOOL_PATH="$<TARGET_FILE:${tool}>")

@@ -89,11 +89,7 @@ static int run(int argc, char** argv) {
         // per-frame estimates are re-dated by the chain builder; score frames on the final chain instead
         cv::sec::SemanticEventChain est = perception.chain();
         std::vector<int> estKeys = perception.keyframes();
-        std::vector<cv::sec::SemanticEventMatrix> final(seq.frames.size());
-        for (size_t f = 0, k = 0; f < seq.frames.size(); ++f) {
-            while (k + 1 < estKeys.size() && estKeys[k + 1] <= (int)f) ++k;
-            final[f] = est.sem((int)k);
-        }
+        std::vector<cv::sec::SemanticEventMatrix> final = chainFrames(est, estKeys, (int)seq.frames.size());
         std::vector<int> trueIdOf = matcher.assignment((int)perception.objectNames().size());
         if (verbose)
             for (size_t e = 0; e < trueIdOf.size(); ++e)

@@ -1,5 +1,6 @@
 // Pinhole intrinsics, their YAML file and depth -> organized cloud.
 #include "precomp.hpp"
+#include "opencv_yaml_text.hpp"
 #include <opencv2/sec/yaml_reader.hpp>
 
 #include <cstdlib>
@@ -64,27 +65,12 @@ cv::Matx33d requireMatrix(const YamlNode& node, const std::string& file) {
     return k;
 }
 
-/** The YAML text with OpenCV's `!!opencv-matrix` tag removed where it ends a key line (the sec reader rejects
-    tags; that one only says the map is a matrix). */
-std::string withoutMatrixTag(std::string text) {
-    const std::string tag = " !!opencv-matrix";
-    for (size_t at = text.find(tag); at != std::string::npos; at = text.find(tag, at)) {
-        const size_t after = at + tag.size();
-        const bool endsLine = after == text.size() || text[after] == '\n' || text[after] == '\r';
-        if (at > 0 && text[at - 1] == ':' && endsLine)
-            text.erase(at, tag.size());
-        else
-            at = after;
-    }
-    return text;
-}
-
 }  // namespace
 
 PinholeCamera readCamera(const std::string& filename) {
     if (filename.empty()) return PinholeCamera::kinect();
-    const YamlNode root =
-        cv::sec::detail::openYaml(withoutMatrixTag(cv::sec::detail::readTextFile(filename, "intrinsics")), filename);
+    const YamlNode root = cv::sec::detail::openYaml(
+        detail::withoutMatrixTag(cv::sec::detail::readTextFile(filename, "intrinsics")), filename);
     if (!root.isMap()) CV_Error(cv::Error::StsBadArg, filename + ": intrinsics file is not a YAML map");
     PinholeCamera c;
     if (!root["camera_matrix"].isNone()) {

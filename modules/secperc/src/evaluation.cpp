@@ -85,5 +85,58 @@ ChainScore compareChains(const sec::SemanticEventChain& truthChain, const std::v
     return s;
 }
 
+std::vector<sec::SemanticEventMatrix> chainFrames(const sec::SemanticEventChain& chain,
+                                                  const std::vector<int>& keyframes, int frames) {
+    if (chain.length() == 0) CV_Error(cv::Error::StsBadArg, "chainFrames: chain is empty");
+    if ((int)keyframes.size() != chain.length())
+        CV_Error(cv::Error::StsBadArg, "chainFrames: keyframes has " + std::to_string(keyframes.size()) +
+                                           " entries for a chain of " + std::to_string(chain.length()));
+    CV_CheckGE(frames, 0, "chainFrames: frames");
+    std::vector<sec::SemanticEventMatrix> out((size_t)frames);
+    for (int f = 0, k = 0; f < frames; ++f) {
+        while (k + 1 < chain.length() && keyframes[k + 1] <= f) ++k;
+        out[f] = chain.sem(k);
+    }
+    return out;
+}
+
+void SegmentationScore::add(const cv::Mat& estimated, const cv::Mat& truth, double minShare) {
+    CV_CheckType(estimated.type(), estimated.type() == CV_32SC1, "SegmentationScore::add: estimated");
+    CV_CheckType(truth.type(), truth.type() == CV_32SC1, "SegmentationScore::add: truth");
+    if (estimated.size() != truth.size())
+        CV_Error(cv::Error::StsBadArg, "SegmentationScore::add: estimated and truth differ in size");
+    if (!(minShare > 0 && minShare <= 0.5))
+        CV_Error(cv::Error::StsBadArg,
+                 cv::format("SegmentationScore::add: minShare must be in (0, 0.5], got %g", minShare));
+    std::map<std::pair<int, int>, long> overlap;
+    std::map<int, long> estSize, trueSize;
+    for (int v = 0; v < truth.rows; ++v) {
+        const int* e = estimated.ptr<int>(v);
+        const int* t = truth.ptr<int>(v);
+        for (int u = 0; u < truth.cols; ++u) {
+            if (e[u] > 0) ++estSize[e[u]];
+            if (t[u] > 0) ++trueSize[t[u]];
+            if (e[u] > 0 && t[u] > 0) ++overlap[{e[u], t[u]}];
+        }
+    }
+    std::map<int, double> bestIoU;
+    std::map<int, int> splitsOf, objectsIn;  // per true object: large pieces; per segment: large true parts
+    for (const auto& o : overlap) {
+        const int e = o.first.first, t = o.first.second;
+        const long inter = o.second;
+        double& best = bestIoU[t];
+        best = std::max(best, double(inter) / double(estSize[e] + trueSize[t] - inter));
+        if (inter >= minShare * trueSize[t]) {
+            ++splitsOf[t];
+            ++objectsIn[e];
+        }
+    }
+    trueObjects += (long)trueSize.size();
+    segments += (long)estSize.size();
+    for (const auto& b : bestIoU) iouSum += b.second;
+    for (const auto& s : splitsOf) overSegmented += s.second >= 2;
+    for (const auto& s : objectsIn) underSegmented += s.second >= 2;
+}
+
 }  // namespace secperc
 }  // namespace cv

@@ -1,5 +1,7 @@
 // The tools: exit codes 0 / 1 / 2, one-line errors, no overwriting, perception -> `sec show` / `sec plan`.
 #include "test_precomp.hpp"
+#include <opencv2/imgcodecs.hpp>
+#include <cstdio>
 #include <cstdlib>
 #include <sys/wait.h>
 
@@ -31,7 +33,8 @@ ToolRun runTool(const std::string& tool, const std::string& args) {
 
 int lines(const std::string& s) { return (int)std::count(s.begin(), s.end(), '\n'); }
 
-#if defined(SECPERC_TOOL_PATH) && defined(SECPERC_SIM_TOOL_PATH) && defined(SEC_TOOL_PATH)
+#if defined(SECPERC_TOOL_PATH) && defined(SECPERC_SIM_TOOL_PATH) && defined(SEC_TOOL_PATH) && \
+    defined(SECPERC_EVAL_TOOL_PATH)
 
 TEST(Secperc_Tools, bad_input_exits_2_with_one_line) {
     for (const std::string& args :
@@ -104,6 +107,55 @@ TEST(Secperc_Tools, perceived_sequence_feeds_sec_show_and_sec_plan) {
     ToolRun rec = runTool(SECPERC_TOOL_PATH, "recognise --sequence " + dir + "/view_0 --json");
     EXPECT_EQ(rec.code, 0) << rec.err;
     EXPECT_NE(rec.out.find("\"put_on_top\""), std::string::npos) << rec.out;
+    cv::utils::fs::remove_all(dir);
+}
+
+TEST(Secperc_Tools, eval_scores_a_perceived_sequence_and_rejects_bad_folders) {
+    const std::string dir = secpercTempDir("secperc_eval_tool"), gt = dir + "/gt", est = dir + "/est";
+    ASSERT_EQ(runTool(SECPERC_SIM_TOOL_PATH, "--action push --seed 3 --frames-per-phase 2 --out " + gt).code, 0);
+    ToolRun s =
+        runTool(SECPERC_TOOL_PATH, "sec --sequence " + gt + "/view_0 --out " + est + "/scene.yml --labels " + est);
+    ASSERT_EQ(s.code, 0) << s.err;
+    ASSERT_FALSE(slurpFile(est + "/00000_objects.png").empty());
+    ToolRun e = runTool(SECPERC_EVAL_TOOL_PATH, "--gt " + gt + " --est " + est + " --json");
+    ASSERT_EQ(e.code, 0) << e.err;
+    for (const char* key : {"\"sec_equal\": ", "\"touching\": {\"tp\": ", "\"recognition\": {\"correct\": ",
+                            "\"segmentation\": {\"mean_iou\": ", "\"over_segmented\": "})
+        EXPECT_NE(e.out.find(key), std::string::npos) << key << " in " << e.out;
+    // a rendered push of a well separated box: perceived as the truth, the box segmented well
+    EXPECT_NE(e.out.find("\"sec_equal\": true"), std::string::npos) << e.out;
+    const size_t iou = e.out.find("\"mean_iou\": ");
+    ASSERT_NE(iou, std::string::npos);
+    EXPECT_GT(std::atof(e.out.c_str() + iou + 12), 0.7) << e.out;
+    // --labels into a non-empty folder or into the input: refused, nothing written
+    EXPECT_EQ(
+        runTool(SECPERC_TOOL_PATH, "sec --sequence " + gt + "/view_0 --out " + dir + "/x.yml --labels " + est).code, 2);
+    EXPECT_EQ(runTool(SECPERC_TOOL_PATH,
+                      "sec --sequence " + gt + "/view_0 --out " + dir + "/y.yml --labels " + gt + "/view_0 --force")
+                  .code,
+              2);
+    // bad input: one line, exit 2, the file or folder named
+    const std::string missing = est + "/00003_objects.png";
+    ASSERT_EQ(std::rename(missing.c_str(), (dir + "/moved.png").c_str()), 0);
+    for (const std::string& args :
+         {"--gt " + gt + " --est " + est, "--gt " + est + " --est " + est, "--gt " + gt + " --est " + dir + "/nothing",
+          "--gt " + gt, "--gt " + gt + " --est " + est + " --view 12"}) {
+        ToolRun r = runTool(SECPERC_EVAL_TOOL_PATH, args);
+        EXPECT_EQ(r.code, 2) << args;
+        EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
+    }
+    EXPECT_NE(runTool(SECPERC_EVAL_TOOL_PATH, "--gt " + gt + " --est " + est).err.find("00003_objects.png"),
+              std::string::npos);
+    // a label image of another size
+    cv::imwrite(missing, cv::Mat(10, 10, CV_16U, cv::Scalar(1)));
+    ToolRun size = runTool(SECPERC_EVAL_TOOL_PATH, "--gt " + gt + " --est " + est);
+    EXPECT_EQ(size.code, 2);
+    EXPECT_NE(size.err.find("10x10"), std::string::npos) << size.err;
+    // a broken ground truth file
+    std::ofstream(gt + "/ground_truth.yml") << "objects: [ unclosed\n";
+    ToolRun broken = runTool(SECPERC_EVAL_TOOL_PATH, "--gt " + gt + " --est " + est);
+    EXPECT_EQ(broken.code, 2);
+    EXPECT_NE(broken.err.find("ground_truth.yml"), std::string::npos) << broken.err;
     cv::utils::fs::remove_all(dir);
 }
 

@@ -9,7 +9,8 @@ else()
 endif()
 add_executable(secperc_sim secperc_sim.cpp tool_common.cpp)
 add_executable(secperc secperc_tool.cpp tool_common.cpp)
-foreach(t secperc_sim secperc)
+add_executable(secperc_eval secperc_eval.cpp tool_common.cpp)
+foreach(t secperc_sim secperc secperc_eval)
   if(COMMAND ocv_define_module)
     # OpenCV's module targets carry no usage requirements: include folders explicitly, the shared program
     # helpers (rv::cli, rv::JsonWriter) found relative to the module

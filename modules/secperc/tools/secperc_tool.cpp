@@ -19,7 +19,7 @@ namespace {
 
 const char* kUsage =
     "usage: secperc segment   (--depth PNG [--colour PNG] [--intrinsics YML] | --pcd FILE) [--overlay PNG] [--json]\n"
-    "       secperc sec       --sequence DIR [--intrinsics YML] --out SCENE.yml [--json]\n"
+    "       secperc sec       --sequence DIR [--intrinsics YML] --out SCENE.yml [--labels DIR] [--json]\n"
     "       secperc recognise --sequence DIR [--intrinsics YML] [--ontology FILE] [--json]\n"
     "       secperc reason    --depth PNG --colour PNG [--intrinsics YML] --a NAME --b NAME\n"
     "                         [--mode thesis|improved] [--json]\n"
@@ -38,8 +38,10 @@ struct SequenceRun {
     bool interrupted() const { return processed < frames; }
 };
 
-/** Feeds the frames of --sequence (MANIAC layout or secperc_sim's) in order; stops early after SIGINT/SIGTERM. */
-SequenceRun runSequence(const Args& a, SecPerception& perception) {
+/** Feeds the frames of --sequence (MANIAC layout or secperc_sim's) in order; stops early after SIGINT/SIGTERM.
+    With @p labelsDir, every frame's objects (16-bit PNG, 1 + perceived id, 0 = none) go there as
+    NNNNN_objects.png, the input of secperc_eval. */
+SequenceRun runSequence(const Args& a, SecPerception& perception, const std::string& labelsDir = "") {
     std::string dir = a.required("--sequence");
     if (!cv::utils::fs::isDirectory(dir)) throw BadInput{"sequence folder not found: " + dir};
     std::vector<cv::String> pcds;
@@ -52,8 +54,13 @@ SequenceRun runSequence(const Args& a, SecPerception& perception) {
     for (int i : ids) {
         if (rv::cli::stopRequested()) break;
         const std::string base = dir + "/" + frameName(i);
-        perception.process(maniac ? readManiacFrame(dir, i)
-                                  : readDepthFrame(base + "_depth.png", base + "_colour.png", intrinsics));
+        FrameResult r = perception.process(
+            maniac ? readManiacFrame(dir, i) : readDepthFrame(base + "_depth.png", base + "_colour.png", intrinsics));
+        if (!labelsDir.empty()) {
+            cv::Mat objects16;
+            r.objects.convertTo(objects16, CV_16U);  // ids stay far below 65535 (one per confirmed track)
+            rv::cli::writeOptionImage("--labels", labelsDir + "/" + frameName(i) + "_objects.png", objects16);
+        }
         ++run.processed;
     }
     return run;
@@ -108,26 +115,19 @@ int segment(const Args& a) {
 int sec(const Args& a) {
     std::string out = a.required("--out");
     refuseExistingFile(out, a.flag("--force"));
+    // --labels may be the folder of --out: it is checked (empty) before the scene file is written there
+    const std::string labels = a.str("--labels");
+    if (!labels.empty()) rv::cli::prepareOutputDir("--labels", labels, a.flag("--force"), {a.str("--sequence")});
     SecPerception perception;
     rv::cli::stopOnSignals();  // Ctrl-C: the chain of the frames done so far is written, exit 130
-    const SequenceRun run = runSequence(a, perception);
+    const SequenceRun run = runSequence(a, perception, labels);
     cv::sec::Scene scene = perception.scene(false);
     scene.validate("perceived scene");
     cv::sec::SemanticEventChain chain = perception.chain();
     std::vector<int> keys = perception.keyframes();
     // the scene of the last frame (what `sec plan` plans from), then the chain as extra keys readScene skips
-    std::string text = cv::sec::formatScene(scene);
-    std::ostringstream extra;
-    extra << "chain_objects:\n";
-    for (const std::string& n : perception.objectNames()) extra << "   - " << n << "\n";
-    extra << "chain:\n";
-    for (int k = 0; k < chain.length(); ++k) {
-        extra << "   - { frame: " << keys[k] << ", sem: [";
-        std::vector<std::string> rows = chain.sem(k).rows();
-        for (size_t r = 0; r < rows.size(); ++r) extra << (r ? ", " : " ") << "\"" << rows[r] << "\"";
-        extra << " ] }\n";
-    }
-    rv::cli::writeOptionFile("--out", out, text + extra.str());
+    std::string text = cv::sec::formatScene(scene) + formatPerceivedChain(perception.objectNames(), chain, keys);
+    rv::cli::writeOptionFile("--out", out, text);
     if (a.flag("--json")) {
         rv::JsonWriter j;
         j.beginObject().key("objects").value(perception.objectNames().size()).key("keyframes").beginArray();
@@ -257,7 +257,8 @@ int run(int argc, char** argv) {
     if (cmd == "segment")
         return segment(
             Args::fromNames(argc, argv, {"--depth", "--colour", "--intrinsics", "--pcd", "--overlay"}, switches, 2));
-    if (cmd == "sec") return sec(Args::fromNames(argc, argv, {"--sequence", "--intrinsics", "--out"}, switches, 2));
+    if (cmd == "sec")
+        return sec(Args::fromNames(argc, argv, {"--sequence", "--intrinsics", "--out", "--labels"}, switches, 2));
     if (cmd == "recognise")
         return recognise(Args::fromNames(argc, argv, {"--sequence", "--intrinsics", "--ontology"}, switches, 2));
     if (cmd == "reason")

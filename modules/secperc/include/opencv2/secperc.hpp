@@ -34,6 +34,7 @@ actions gives the ground truth the module is tested and benchmarked on (tool `se
 #include "opencv2/secperc/pipeline.hpp"
 #include "opencv2/secperc/recognition.hpp"
 #include "opencv2/secperc/evaluation.hpp"
+#include "opencv2/secperc/sequence_files.hpp"
 #include "opencv2/secperc/geometric_reasoning.hpp"
 
 #endif

@@ -46,6 +46,26 @@ CV_EXPORTS ChainScore compareChains(const sec::SemanticEventChain& truthChain, c
                                     const std::vector<sec::SemanticEventMatrix>& estimated,
                                     const std::vector<int>& trueIdOf);
 
+/** The per-frame SEMs a chain stands for: frame f holds the SEM of the last keyframe at or before f (the
+SEM of the first keyframe before it). CV_Error(StsBadArg) if the chain is empty or the keyframe count differs. */
+CV_EXPORTS std::vector<sec::SemanticEventMatrix> chainFrames(const sec::SemanticEventChain& chain,
+                                                             const std::vector<int>& keyframes, int frames);
+
+/** Segmentation quality summed over frames (add() one frame at a time). */
+struct CV_EXPORTS SegmentationScore {
+    long trueObjects = 0;     //!< (frame, true object) instances with at least one pixel
+    double iouSum = 0;        //!< sum over them of the best IoU with any estimated segment
+    long overSegmented = 0;   //!< instances split: at least two segments each hold >= minShare of its pixels
+    long underSegmented = 0;  //!< (frame, segment) instances holding >= minShare of two or more true objects
+    long segments = 0;        //!< (frame, estimated segment) instances
+    /** Mean best IoU, 0 if there is no true object. */
+    double meanIoU() const { return trueObjects ? iouSum / trueObjects : 0.0; }
+    /** Adds frame @p estimated (CV_32S, 0 = none) against @p truth (CV_32S, 0 = background); labels are
+        any positive integers. CV_Error(StsBadArg) naming the argument on a wrong type or size or a
+        @p minShare outside (0, 0.5]. */
+    void add(const cv::Mat& estimated, const cv::Mat& truth, double minShare = 0.1);
+};
+
 //! @}
 
 }  // namespace secperc
