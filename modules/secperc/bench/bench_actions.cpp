@@ -23,6 +23,7 @@ struct Tally {
     long tp = 0, fp = 0, fn = 0;
     double offset = 0;
     int offsetCount = 0;
+    SegmentationScore segmentation;
 };
 
 double f1(long tp, long fp, long fn) { return tp ? 2.0 * tp / (2.0 * tp + fp + fn) : (fp + fn ? 0.0 : 1.0); }
@@ -78,6 +79,7 @@ static int run(int argc, char** argv) {
                 }
             }
             matcher.add(res.objects, r.labels);
+            tally[seq.action].segmentation.add(res.objects, r.labels);
             estimated.push_back(res.sem);
             sum.plane += res.timing.plane;
             sum.segmentation += res.timing.segmentation;
@@ -140,6 +142,24 @@ static int run(int argc, char** argv) {
     std::printf("| **all** | %d | %.1f %% | %.1f %% | %.3f | %.1f %% | %.2f |\n\n", all.sequences,
                 100.0 * all.equal / all.sequences, 100.0 * all.recognised / all.sequences, f1(all.tp, all.fp, all.fn),
                 100.0 * all.noSpurious / all.sequences, all.offsetCount ? all.offset / all.offsetCount : 0.0);
+    std::printf(
+        "| action | (frame, object) instances | mean best IoU | over-segmented objects | under-segmented segments "
+        "|\n|---|---|---|---|---|\n");
+    SegmentationScore allSeg;
+    for (const std::string& a : actions) {
+        const SegmentationScore& g = tally[a].segmentation;
+        if (!g.trueObjects) continue;
+        std::printf("| %s | %ld | %.3f | %.1f %% | %.1f %% |\n", a.c_str(), g.trueObjects, g.meanIoU(),
+                    100.0 * g.overSegmented / g.trueObjects, 100.0 * g.underSegmented / std::max(1L, g.segments));
+        allSeg.trueObjects += g.trueObjects;
+        allSeg.iouSum += g.iouSum;
+        allSeg.overSegmented += g.overSegmented;
+        allSeg.underSegmented += g.underSegmented;
+        allSeg.segments += g.segments;
+    }
+    std::printf("| **all** | %ld | %.3f | %.1f %% | %.1f %% |\n\n", allSeg.trueObjects, allSeg.meanIoU(),
+                100.0 * allSeg.overSegmented / std::max(1L, allSeg.trueObjects),
+                100.0 * allSeg.underSegmented / std::max(1L, allSeg.segments));
     std::printf("| step (640x480, %d threads) | mean ms / frame |\n|---|---|\n", threads);
     std::printf("| support plane (RANSAC + depth band) | %.1f |\n", sum.plane / frames);
     std::printf("| segmentation (supervoxels + LCCP) | %.1f |\n", sum.segmentation / frames);
@@ -147,9 +167,10 @@ static int run(int argc, char** argv) {
     std::printf("| touching relations + SEM | %.1f |\n", sum.relations / frames);
     std::printf("| **total per frame** | %.1f |\n\n", sum.total / frames);
     std::printf(
-        "%ld frames. Command: `secperc_bench_actions --sequences %d --seed %llu --frames-per-phase %d --threads %d`; "
+        "%ld frames. Command: `secperc_bench_actions --sequences %d --seed %llu --frames-per-phase %d --threads %d%s`; "
         "machine: %d cores (cv::getNumberOfCPUs), %s, OpenCV %s.\n",
-        frames, sequences, seed, framesPerPhase, threads, cv::getNumberOfCPUs(), cpuModel().c_str(), CV_VERSION);
+        frames, sequences, seed, framesPerPhase, threads, only >= 0 ? (" --action " + actions[only]).c_str() : "",
+        cv::getNumberOfCPUs(), cpuModel().c_str(), CV_VERSION);
     return 0;
 }
 

@@ -2,6 +2,7 @@
 #include "scene_view.hpp"
 #include "segment_distance.hpp"
 #include "opencv2/secperc/hand_model.hpp"
+#include "opencv2/secperc/object_split.hpp"
 #include <opencv2/core/utility.hpp>
 
 namespace cv {
@@ -116,6 +117,9 @@ FrameResult SecPerception::process(const RgbdFrame& frame) {
 
     t = cv::getTickCount();
     result.segments = segmentObjects(frame.points, frame.colour, exclude, params_.segmentation);
+    // objects do not merge: LCCP joins flush stacked boxes once one is placed on the other
+    if (params_.splitMerged && previousObjects_.size() == result.segments.size())
+        splitMergedObjects(result.segments, frame.colour, previousObjects_, objectChroma_, params_.split);
     result.timing.segmentation = elapsedMs(t);
 
     // segment statistics; the hand is the segment of the hand's chromaticity
@@ -149,6 +153,11 @@ FrameResult SecPerception::process(const RgbdFrame& frame) {
     std::vector<int> observedSeg;
     for (int i = 0; i < (int)segs.size(); ++i) {
         Segment& s = segs[i];
+        // a split piece can be small or empty (splitMergedObjects): not an object
+        if ((int)s.points.size() < std::max(1, params_.segmentation.minPoints)) {
+            s.points.clear();
+            continue;
+        }
         cv::Vec3d sum(0, 0, 0);
         for (const cv::Vec3f& p : s.points) sum += cv::Vec3d(p);
         s.observation.centroid = cv::Vec3f(sum * (1.0 / s.points.size()));
@@ -182,6 +191,7 @@ FrameResult SecPerception::process(const RgbdFrame& frame) {
         if (!objectOfTrack_.count(trackIds[k]))
             objectOfTrack_[trackIds[k]] = builder_.addObject("object_" + std::to_string(trackIds[k] + 1));
         objectOfSeg[observedSeg[k]] = objectOfTrack_[trackIds[k]];
+        objectChroma_[objectOfTrack_[trackIds[k]]] = segs[observedSeg[k]].observation.chroma;
     }
     result.timing.tracking = elapsedMs(t);
 
@@ -249,6 +259,7 @@ FrameResult SecPerception::process(const RgbdFrame& frame) {
     int* objects = result.objects.ptr<int>();
     for (size_t i = 0; i < frame.points.total(); ++i)
         if (segLabels[i] > 0 && objectOfSeg[segLabels[i] - 1] >= 0) objects[i] = objectOfSeg[segLabels[i] - 1] + 1;
+    previousObjects_ = result.objects.clone();
     result.timing.relations = elapsedMs(t);
     result.timing.total = elapsedMs(start);
     ++frame_;

@@ -4,6 +4,7 @@
 
 #include "opencv2/secperc/chain_builder.hpp"
 #include "opencv2/secperc/frame_io.hpp"
+#include "opencv2/secperc/object_split.hpp"
 #include "opencv2/secperc/relations.hpp"
 #include "opencv2/secperc/segmentation.hpp"
 #include "opencv2/secperc/support_plane.hpp"
@@ -21,6 +22,8 @@ struct CV_EXPORTS PerceptionParams {
     SupportPlaneParams plane;                        //!< support plane
     SegmentationParams segmentation;                 //!< supervoxels + LCCP
     TrackerParams tracker;                           //!< persistent ids
+    bool splitMerged = true;                         //!< split segments holding two objects of the last frame
+    ObjectSplitParams split;                         //!< how (splitMergedObjects)
     TouchingParams touching;                         //!< touching threshold, hysteresis, minimum duration
     double maxHeight = 0.6;                          //!< points higher above the support are not objects (background)
     cv::Vec3b handColour = cv::Vec3b(90, 120, 230);  //!< BGR of the hand / gripper (secperc_sim's default)
@@ -80,6 +83,8 @@ private:
     SecBuilder builder_;
     std::map<std::pair<int, int>, RelationFilter> filters_;
     std::map<int, int> objectOfTrack_;
+    cv::Mat previousObjects_;                // FrameResult::objects of the last frame
+    std::map<int, cv::Vec3f> objectChroma_;  // last seen chromaticity of every tracked object
     int hand_ = -1, handMissed_ = 0, handBorn_ = 0, frame_ = 0;
 };
 
