@@ -34,46 +34,6 @@ namespace {
 
 const double kRate = 30;  // camera Hz
 
-bool finitePose(const StampedPose& p) {
-    return std::isfinite(p.t) && std::isfinite(cv::norm(p.position)) &&
-           std::isfinite(p.orientation.w + p.orientation.x + p.orientation.y + p.orientation.z);
-}
-
-/** The name of an event type (for the counts). */
-const char* eventName(VoEventType type) {
-    switch (type) {
-        case VoEventType::DARK_FRAME_SKIPPED:
-            return "dark-frame-skipped";
-        case VoEventType::FRAME_GAP:
-            return "frame-gap";
-        case VoEventType::WAITING_FOR_IMU:
-            return "waiting-for-imu";
-        case VoEventType::IMU_NOT_AT_REST:
-            return "imu-not-at-rest";
-        case VoEventType::INITIALIZED:
-            return "initialized";
-        case VoEventType::LOST:
-            return "lost";
-        case VoEventType::IMU_GAP:
-            return "imu-gap";
-        case VoEventType::SCALE_RESTART:
-            return "scale-restart";
-        case VoEventType::VO_UPDATE_GATED:
-            return "vo-update-gated";
-        case VoEventType::FUSION_INCONSISTENT:
-            return "fusion-inconsistent";
-        case VoEventType::FUSION_ABANDONED:
-            return "fusion-abandoned";
-        case VoEventType::FRAME_REJECTED:
-            return "frame-rejected";
-        case VoEventType::IMU_SAMPLE_REJECTED:
-            return "imu-sample-rejected";
-        case VoEventType::IMU_SATURATED:
-            return "imu-saturated";
-    }
-    return "unknown";
-}
-
 /** How far the flight's end is from its start: position (m), attitude (rad), speed (m/s). */
 Vec3d loopClosure(const Flight& flight) {
     const FlightState a = flight.state(0), b = flight.state(flight.duration());
@@ -149,7 +109,7 @@ static int run(int argc, char** argv) {
         const VoFrameResult& r = vo.feedImage(t, loop.images[(size_t)i]);
         voMs += r.timing.totalMs;
         ++counts.statuses[(size_t)r.status];
-        for (const VoEvent& e : r.events) ++counts.events[eventName(e.type)];
+        for (const VoEvent& e : r.events) ++counts.events[voEventTypeName(e.type)];
         counts.segments = std::max(counts.segments, r.segment + 1);
         for (const StampedPose& p : r.backfill) counts.nonFinite += !finitePose(p);
         if (r.poseValid) {

@@ -71,11 +71,6 @@ struct RunOutcome {
     }
 };
 
-bool finitePose(const StampedPose& p) {
-    return std::isfinite(cv::norm(p.position)) &&
-           std::isfinite(p.orientation.w + p.orientation.x + p.orientation.y + p.orientation.z);
-}
-
 /** The se3 alignment of the estimate's poses before the blackout on the truth (false: too few poses). */
 bool alignHead(const RenderedFlight& f, const Trajectory& est, Similarity& S) {
     Trajectory head;

@@ -45,6 +45,40 @@ std::string voTrackingStatusName(VoTrackingStatus status) {
     return "unknown";
 }
 
+std::string voEventTypeName(VoEventType type) {
+    switch (type) {
+        case VoEventType::DARK_FRAME_SKIPPED:
+            return "dark-frame-skipped";
+        case VoEventType::FRAME_GAP:
+            return "frame-gap";
+        case VoEventType::WAITING_FOR_IMU:
+            return "waiting-for-imu";
+        case VoEventType::IMU_NOT_AT_REST:
+            return "imu-not-at-rest";
+        case VoEventType::INITIALIZED:
+            return "initialized";
+        case VoEventType::LOST:
+            return "lost";
+        case VoEventType::IMU_GAP:
+            return "imu-gap";
+        case VoEventType::SCALE_RESTART:
+            return "scale-restart";
+        case VoEventType::VO_UPDATE_GATED:
+            return "vo-update-gated";
+        case VoEventType::FUSION_INCONSISTENT:
+            return "fusion-inconsistent";
+        case VoEventType::FUSION_ABANDONED:
+            return "fusion-abandoned";
+        case VoEventType::FRAME_REJECTED:
+            return "frame-rejected";
+        case VoEventType::IMU_SAMPLE_REJECTED:
+            return "imu-sample-rejected";
+        case VoEventType::IMU_SATURATED:
+            return "imu-saturated";
+    }
+    return "unknown";
+}
+
 void OmniVoOptions::validate() const {
     const detail::OptionCheck check("OmniVoOptions");
     tracker.validate();

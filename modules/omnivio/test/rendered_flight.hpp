@@ -8,6 +8,7 @@
 #include "opencv2/omnisim.hpp"
 #include "opencv2/omnivio.hpp"
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -62,6 +63,12 @@ struct RenderedFlight {
             if (s.t <= truth.back().t + 1e-9) imu.push_back(s);
     }
 };
+
+/** True if the pose's time, position and orientation are all finite (the degraded-data goal: no NaN or Inf). */
+inline bool finitePose(const StampedPose& p) {
+    return std::isfinite(p.t) && std::isfinite(cv::norm(p.position)) &&
+           std::isfinite(p.orientation.w + p.orientation.x + p.orientation.y + p.orientation.z);
+}
 
 inline OmniVoOptions smallImageOptions(bool imu = false) {
     OmniVoOptions o;

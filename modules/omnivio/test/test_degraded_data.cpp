@@ -72,19 +72,14 @@ DegradationOptions degradation(DegradationCase kind, double start = 3, double du
     return d;
 }
 
-bool isFinite(const StampedPose& p) {
-    return std::isfinite(cv::norm(p.position)) &&
-           std::isfinite(p.orientation.w + p.orientation.x + p.orientation.y + p.orientation.z);
-}
-
 /** No NaN or Inf in any pose, backfill or covariance the odometry gave out. */
 void expectFinite(const DegradedRun& run) {
     for (const VoFrameResult& r : run.results) {
         if (r.poseValid) {
-            EXPECT_TRUE(isFinite(r.pose)) << "frame " << r.frame;
+            EXPECT_TRUE(finitePose(r.pose)) << "frame " << r.frame;
             EXPECT_TRUE(std::isfinite(cv::norm(Mat(r.covariance)))) << "frame " << r.frame;
         }
-        for (const StampedPose& p : r.backfill) EXPECT_TRUE(isFinite(p)) << "backfill of frame " << r.frame;
+        for (const StampedPose& p : r.backfill) EXPECT_TRUE(finitePose(p)) << "backfill of frame " << r.frame;
         EXPECT_TRUE(std::isfinite(r.scale)) << "frame " << r.frame;
     }
 }

@@ -358,5 +358,28 @@ TEST(Omnivio_VisualOdometry, fusion_restart_policy_counts_bursts) {
     for (int i = 0; i < 10; ++i) EXPECT_FALSE(never.noteRestart(0.1 * i));  // 0: never give up
 }
 
+TEST(Omnivio_VisualOdometry, event_type_names_are_the_documented_ones) {
+    using cv::omnivio::VoEventType;
+    const std::vector<std::pair<VoEventType, std::string>> expected = {
+        {VoEventType::DARK_FRAME_SKIPPED, "dark-frame-skipped"},
+        {VoEventType::FRAME_GAP, "frame-gap"},
+        {VoEventType::WAITING_FOR_IMU, "waiting-for-imu"},
+        {VoEventType::IMU_NOT_AT_REST, "imu-not-at-rest"},
+        {VoEventType::INITIALIZED, "initialized"},
+        {VoEventType::LOST, "lost"},
+        {VoEventType::IMU_GAP, "imu-gap"},
+        {VoEventType::SCALE_RESTART, "scale-restart"},
+        {VoEventType::VO_UPDATE_GATED, "vo-update-gated"},
+        {VoEventType::FUSION_INCONSISTENT, "fusion-inconsistent"},
+        {VoEventType::FUSION_ABANDONED, "fusion-abandoned"},
+        {VoEventType::FRAME_REJECTED, "frame-rejected"},
+        {VoEventType::IMU_SAMPLE_REJECTED, "imu-sample-rejected"},
+        {VoEventType::IMU_SATURATED, "imu-saturated"}};
+    for (const auto& e : expected) EXPECT_EQ(e.second, cv::omnivio::voEventTypeName(e.first)) << e.second;
+    // every enumerator is listed (the last one is IMU_SATURATED), and a value outside the enumeration is named so
+    EXPECT_EQ((size_t)VoEventType::IMU_SATURATED + 1, expected.size());
+    EXPECT_EQ("unknown", cv::omnivio::voEventTypeName((VoEventType)((int)VoEventType::IMU_SATURATED + 1)));
+}
+
 }  // namespace
 }  // namespace opencv_test

@@ -190,6 +190,13 @@ std::string csvField(const std::string& s) {
     return q + "\"";
 }
 
+/** The frame's event types (voEventTypeName) joined by ';', for status.csv. */
+std::string eventTypes(const VoFrameResult& r) {
+    std::string names;
+    for (const VoEvent& e : r.events) names += (names.empty() ? "" : ";") + voEventTypeName(e.type);
+    return names;
+}
+
 /** segments.json: each VO segment aligned on its own (--align), and a line per segment on stdout. */
 void writeSegmentEval(const Options& o, const Trajectory& gt, const Trajectory& estimate,
                       const std::vector<SegmentLabel>& labels) {
@@ -257,7 +264,7 @@ int run(const Options& o) {
     std::ostringstream timing, status;   // written with the other results at the end, atomically
     timing << "frame,t,state,tracks,in_window,outliers,rms_px,scale,features_ms,flow_ms,motion_ms,depth_ms,fusion_ms,"
               "total_ms,event\n";
-    status << "frame,t,status,segment,pose_valid,events\n";
+    status << "frame,t,status,segment,pose_valid,event_types,events\n";
     std::vector<double> totals;
     size_t imuNext = 0, tracked = 0, lost = 0, done = 0;
     rv::cli::stopOnSignals();  // Ctrl-C: the results of the frames done so far are written, exit 130
@@ -273,8 +280,8 @@ int run(const Options& o) {
         appendFramePoses(r, estimate);
         for (size_t k = posesBefore; k < estimate.size(); ++k)
             segments.push_back(SegmentLabel{estimate[k].t, r.segment});
-        status << format("%lld,%.6f,%s,%d,%d,", (long long)r.frame, t, voTrackingStatusName(r.status).c_str(),
-                         r.segment, r.poseValid ? 1 : 0)
+        status << format("%lld,%.6f,%s,%d,%d,%s,", (long long)r.frame, t, voTrackingStatusName(r.status).c_str(),
+                         r.segment, r.poseValid ? 1 : 0, eventTypes(r).c_str())
                << csvField(r.eventText()) << "\n";
         tracked += r.state == VoState::TRACKING;
         lost += r.state == VoState::LOST;

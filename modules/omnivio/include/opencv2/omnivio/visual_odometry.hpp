@@ -44,6 +44,12 @@ enum class VoEventType {
     IMU_SATURATED         //!< IMU samples since the last frame were at imuGyroRange / imuAccRange (clipped)
 };
 
+/** @brief The event type's name for logs and counts, the enumerator in lower case with '-': "dark-frame-skipped",
+"frame-gap", "waiting-for-imu", "imu-not-at-rest", "initialized", "lost", "imu-gap", "scale-restart",
+"vo-update-gated", "fusion-inconsistent", "fusion-abandoned", "frame-rejected", "imu-sample-rejected" or
+"imu-saturated" ("unknown" for a value outside the enumeration). */
+CV_EXPORTS std::string voEventTypeName(VoEventType type);
+
 /** @brief What the odometry did with a frame, for users and logs (VoFrameResult::status; omnivo_run's status.csv).
 Finer than VoState: it says where the pose comes from. */
 enum class VoTrackingStatus {
@@ -127,7 +133,7 @@ struct CV_EXPORTS OmniVoOptions {
     cannot see) makes every restart dead-reckon with a wrong velocity, and the output drifts without bound.
     0: never give up. */
     int maxFusionRestarts = 3;
-    double fusionRestartWindow = 10;   //!< seconds (> 0), see maxFusionRestarts
+    double fusionRestartWindow = 10;  //!< seconds (> 0), see maxFusionRestarts
     double imuInitSeconds = 0.05;      //!< IMU samples at rest averaged for the static initialisation (short:
                                        //!< a quadrotor that starts moving tilts before the accelerometer shows it)
     double visionCovarianceScale = 1;  //!< the window covariance is conditional on the fixed earlier poses and
