@@ -20,11 +20,13 @@ VisionImuFusion::VisionImuFusion(const OmniVoOptions& options)
     : options_(options),
       fusing_(options.useImu),
       ekf_(gatedEkfOptions(options.ekf)),
-      restartPolicy_(options.maxFusionRestarts, options.fusionRestartWindow) {}
+      restartPolicy_(options.maxFusionRestarts, options.fusionRestartWindow),
+      checkpoint_(options.restartCheckpointSeconds) {}
 
 void VisionImuFusion::propagate(const ImuSample& sample) {
     const int gaps = ekf_.imuGaps();
     ekf_.propagate(sample);
+    checkpoint_.propagate(sample);
     pendingImuGap_ = pendingImuGap_ || ekf_.imuGaps() > gaps;
 }
 
@@ -32,6 +34,7 @@ void VisionImuFusion::propagateTo(double t, VoFrameResult& result) {
     if (!isPropagating()) return;
     const int gaps = ekf_.imuGaps();
     if (t > ekf_.state().t) ekf_.propagateTo(t);
+    checkpoint_.propagateTo(t);
     if (ekf_.imuGaps() > gaps || pendingImuGap_) setEvent(result, VoEventType::IMU_GAP, "imu gap");
     pendingImuGap_ = false;
 }
@@ -47,7 +50,8 @@ void VisionImuFusion::startSegment(double baseline) {
     const double metric = cv::norm(ekf_.cameraPose().position - referenceCamera_.position);
     ekf_.setVisionFrame(metric > 0.01 ? baseline / metric : 0.0);
     segmentScale_ = ekf_.state().scale;
-    visionKeyR_ = Matx33d::eye();  // the segment frame is the current camera
+    if (useCheckpoint() && !checkpoint_.valid()) checkpoint_.reset(ekf_);  // the first segment
+    visionKeyR_ = Matx33d::eye();                                          // the segment frame is the current camera
     visionKeyC_ = Vec3d();
     relativeStarted_ = false;
 }
@@ -74,6 +78,7 @@ FusionOutcome VisionImuFusion::fuseVisionPose(double t, const Matx33d& R, const 
     if (accepted) {
         gatedInARow_ = 0;
         moveVisionKeyframe(R, c, keyframe);
+        if (useCheckpoint()) checkpoint_.noteHealthy(ekf_);
         return FusionOutcome::FUSED;
     }
     addEvent(result, VoEventType::VO_UPDATE_GATED, "vo update gated");
@@ -120,12 +125,29 @@ void VisionImuFusion::moveVisionKeyframe(const Matx33d& R, const Vec3d& c, bool 
 /** Counts a fusion restart; too many in fusionRestartWindow seconds end the fusion (see maxFusionRestarts). */
 FusionOutcome VisionImuFusion::restart(double t, VoFrameResult& result) {
     gatedInARow_ = 0;
-    if (!restartPolicy_.noteRestart(t)) return FusionOutcome::RESTART;
+    if (!restartPolicy_.noteRestart(t)) {
+        fallBackToCheckpoint(result);
+        return FusionOutcome::RESTART;
+    }
     addEvent(result, VoEventType::FUSION_ABANDONED,
              format("imu fusion abandoned after %d restarts in %.1f s: vision only from here",
                     restartPolicy_.restarts(), restartPolicy_.burstSeconds(t)));
     fusing_ = false;
     return FusionOutcome::ABANDONED;
+}
+
+/** The next segment starts from the IMU-only checkpoint, not from the state the failing segment left; the
+    restart's event (the last one) says so. */
+void VisionImuFusion::fallBackToCheckpoint(VoFrameResult& result) {
+    if (!useCheckpoint() || !checkpoint_.valid()) return;
+    const ImuEkf& fallback = checkpoint_.older();
+    const double dv = cv::norm(ekf_.state().v - fallback.state().v);
+    const double dp = cv::norm(ekf_.state().p - fallback.state().p);
+    ekf_ = fallback;
+    checkpoint_.reset(ekf_);
+    if (!result.events.empty())
+        result.events.back().message +=
+            format(" from the IMU-only checkpoint (velocity %.3f m/s, position %.3f m away)", dv, dp);
 }
 
 StampedPose VisionImuFusion::outputPose(double t, const Matx33d& R, const Vec3d& c) const {

@@ -6,6 +6,7 @@
 
 #include "opencv2/omnivio/visual_odometry.hpp"
 #include "fusion_restart_policy.hpp"
+#include "imu_checkpoint.hpp"
 
 namespace cv {
 namespace omnivio {
@@ -22,7 +23,8 @@ enum class FusionOutcome {
 /** Owns the error-state EKF of OmniVisualOdometry and decides how the VO's poses enter it. Each VO segment
 (initialisation to loss) gets a vision frame; with relativeVisionUpdates each frame the window keeps becomes a
 stochastic clone (the EKF's new vision frame) once the segment's scale is known well enough, and later poses are
-fused relative to it. Fusing stops for good after maxFusionRestarts restarts within fusionRestartWindow seconds. */
+fused relative to it. A restart falls back to an IMU-only checkpoint of the EKF (restartCheckpointSeconds). Fusing
+stops for good after maxFusionRestarts restarts within fusionRestartWindow seconds. */
 // CV_EXPORTS: the unit tests of the parts link it, and OpenCV's own build hides every symbol not exported.
 class CV_EXPORTS VisionImuFusion {
 public:
@@ -78,6 +80,8 @@ private:
     void addDriftAllowance(const Vec3d& c, Matx66d& covariance);
     void moveVisionKeyframe(const Matx33d& R, const Vec3d& c, bool keyframe);
     FusionOutcome restart(double t, VoFrameResult& result);
+    void fallBackToCheckpoint(VoFrameResult& result);
+    bool useCheckpoint() const { return options_.restartCheckpointSeconds > 0; }
 
     const OmniVoOptions& options_;
     bool fusing_;
@@ -98,6 +102,7 @@ private:
     bool haveLastRotation_ = false;
     Matx33d lastCameraRotation_;
     FusionRestartPolicy restartPolicy_;
+    ImuCheckpoint checkpoint_;  // what a restart falls back to (OmniVoOptions::restartCheckpointSeconds)
 };
 
 }  // namespace detail

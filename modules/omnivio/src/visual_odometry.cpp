@@ -107,6 +107,7 @@ void OmniVoOptions::validate() const {
     check(maxGatedUpdates >= 1, "maxGatedUpdates", maxGatedUpdates, ">= 1");
     check(maxFusionRestarts >= 0, "maxFusionRestarts", maxFusionRestarts, ">= 0");
     check.positive("fusionRestartWindow", fusionRestartWindow);
+    check(restartCheckpointSeconds >= 0, "restartCheckpointSeconds", restartCheckpointSeconds, ">= 0 (0: off)");
     check(maxCloudPoints >= 1 && maxCloudPoints <= kMaxCloudPoints, "maxCloudPoints", maxCloudPoints,
           "in [1, kMaxCloudPoints=16777216]");
     check.positive("imuMaxGyro", imuMaxGyro);

@@ -14,8 +14,9 @@ struct RestingFusion {
     std::unique_ptr<cv::omnivio::detail::VisionImuFusion> fusion;
     double t = 0;
 
-    explicit RestingFusion(int maxGated, int maxRestarts) {
+    explicit RestingFusion(int maxGated, int maxRestarts, double checkpointSeconds = 0.5) {
         options.useImu = true;
+        options.restartCheckpointSeconds = checkpointSeconds;
         options.maxGatedUpdates = maxGated;
         options.maxFusionRestarts = maxRestarts;
         fusion.reset(new cv::omnivio::detail::VisionImuFusion(options));
@@ -83,6 +84,59 @@ TEST(Omnivio_VisionImuFusion, consistent_pose_is_fused) {
     EXPECT_EQ(cv::omnivio::detail::FusionOutcome::FUSED,
               r.fusion->fuseVisionPose(r.t, cv::Matx33d::eye(), cv::Vec3d(), cv::Matx66d::eye() * 1e-4, true, result));
     EXPECT_TRUE(result.events.empty());
+}
+
+/** At rest: a segment fused for 1.2 s, then an update drags the EKF's velocity by 3 sigmas along x (what a
+    breaking VO segment does before the checks fire), then gated VO poses restart the segment. Returns the EKF's
+    speed after the restart; dragged: the speed just after the drag. */
+double speedAfterRestart(double checkpointSeconds, double& dragged) {
+    RestingFusion r(3, 5, checkpointSeconds);
+    cv::omnivio::detail::VisionImuFusion& fusion = *r.fusion;
+    fusion.noteReferenceFrame();
+    r.rest(0.5);
+    fusion.startSegment(1.0);
+    using O = cv::omnivio::detail::FusionOutcome;
+    for (int i = 0; i < 12; ++i) {
+        r.rest(0.1);
+        VoFrameResult result;
+        EXPECT_EQ(O::FUSED,
+                  fusion.fuseVisionPose(r.t, cv::Matx33d::eye(), cv::Vec3d(), cv::Matx66d::eye() * 1e-4, true, result));
+    }
+    const double sigma = std::sqrt(fusion.ekf().covariance()(3, 3));
+    cv::Mat H = cv::Mat::zeros(1, cv::omnivio::ImuEkf::kErrorDim, CV_64F);
+    H.at<double>(0, 3) = 1;  // the x velocity error
+    EXPECT_TRUE(
+        fusion.ekf().update(cv::Mat(1, 1, CV_64F, cv::Scalar(3 * sigma)), H, cv::Mat(1, 1, CV_64F, cv::Scalar(1e-12))));
+    dragged = cv::norm(fusion.ekf().state().v);
+    cv::Matx33d turned;
+    cv::Rodrigues(cv::Vec3d(0, 0, CV_PI / 2), turned);
+    std::vector<O> outcomes;
+    for (int i = 0; i < 3; ++i) {
+        r.rest(0.1);
+        VoFrameResult result;
+        outcomes.push_back(fusion.fuseVisionPose(r.t, turned, cv::Vec3d(), cv::Matx66d::eye() * 1e-6, true, result));
+    }
+    EXPECT_EQ(std::vector<O>({O::GATED, O::GATED, O::RESTART}), outcomes);
+    return cv::norm(fusion.ekf().state().v);
+}
+
+TEST(Omnivio_VisionImuFusion, restart_falls_back_to_the_imu_only_checkpoint) {
+    double dragged = 0;
+    // The IMU says the robot is at rest: the checkpoint, taken before the drag and propagated IMU-only, is.
+    const double withCheckpoint = speedAfterRestart(0.5, dragged);
+    EXPECT_GT(dragged, 0.01);
+    EXPECT_LT(withCheckpoint, 0.05 * dragged);
+    // Without it the next segment would start from the dragged velocity (the restarts cascaded from there).
+    const double without = speedAfterRestart(0.0, dragged);
+    EXPECT_GT(without, 0.9 * dragged);
+}
+
+TEST(Omnivio_VisionImuFusion, restart_checkpoint_period_is_checked) {
+    OmniVoOptions o;
+    o.restartCheckpointSeconds = -0.1;
+    EXPECT_TRUE(throwsCvErrorNaming([&] { o.validate(); }, "restartCheckpointSeconds", cv::Error::StsBadArg));
+    o.restartCheckpointSeconds = 0;  // off
+    EXPECT_NO_THROW(o.validate());
 }
 
 }  // namespace

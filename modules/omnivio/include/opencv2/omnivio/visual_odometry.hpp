@@ -134,6 +134,14 @@ struct CV_EXPORTS OmniVoOptions {
     0: never give up. */
     int maxFusionRestarts = 3;
     double fusionRestartWindow = 10;  //!< seconds (> 0), see maxFusionRestarts
+    /** A fusion restart starts the next VO segment from an IMU-only copy of the EKF taken 1-2 times this many
+    seconds of accepted VO updates before (propagated with the IMU since, never updated by the VO), not from the
+    EKF as the failing segment left it: a VO segment that breaks drags the EKF's velocity and scale with it for
+    a few frames before the runaway check or the gate fires, and restarting from that state made the next
+    segments' scales as wrong, so the restarts cascaded into abandoning a good IMU. 0: restart from the EKF's
+    current state (the behaviour before 17 Dec). Updates given through updateEkf() since the copy are lost by a
+    restart. */
+    double restartCheckpointSeconds = 0.5;
     double imuInitSeconds = 0.05;      //!< IMU samples at rest averaged for the static initialisation (short:
                                        //!< a quadrotor that starts moving tilts before the accelerometer shows it)
     double visionCovarianceScale = 1;  //!< the window covariance is conditional on the fixed earlier poses and
