@@ -259,7 +259,7 @@ FrameResult SecPerception::process(const RgbdFrame& frame) {
     int* objects = result.objects.ptr<int>();
     for (size_t i = 0; i < frame.points.total(); ++i)
         if (segLabels[i] > 0 && objectOfSeg[segLabels[i] - 1] >= 0) objects[i] = objectOfSeg[segLabels[i] - 1] + 1;
-    previousObjects_ = result.objects.clone();
+    result.objects.copyTo(previousObjects_);  // reuses the buffer from frame to frame
     result.timing.relations = elapsedMs(t);
     result.timing.total = elapsedMs(start);
     ++frame_;
