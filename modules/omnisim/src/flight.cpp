@@ -96,9 +96,9 @@ Flight::Flight(SceneType scene) : scene_(scene) {
 }
 
 void Flight::addFastYawTurns() {
-    // Peak rate of a turn 1.875 angle / duration (smoothstep): 160 deg/s on top of the path's own yaw rate
-    // (up to about 25 deg/s), so the body rate reaches about 180 deg/s; the turns add up to zero.
-    const double peak = 160.0;
+    // Peak rate of a turn 1.875 angle / duration (smoothstep): 168 deg/s on top of the path's own yaw rate
+    // where the turn peaks, so the body rate reaches 180 deg/s (measured); the turns add up to zero.
+    const double peak = 168.0;
     const double starts[] = {5, 10, 17, 25, 31}, angles[] = {180, -270, 360, -180, -90};
     for (int i = 0; i < 5; ++i) addYawTurn(starts[i], 1.875 * std::abs(angles[i]) / peak, angles[i] * CV_PI / 180);
 }

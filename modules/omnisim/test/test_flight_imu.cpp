@@ -227,7 +227,8 @@ TEST(Omnisim_FastYaw, reaches_180_degrees_per_second_on_the_office_path) {
         EXPECT_LT(cv::norm(s.position - office.state(t).position), 1e-12);  // the path is the office's
         peak = std::max(peak, std::abs(s.omegaBody[2]));
     }
-    EXPECT_NEAR(peak * 180 / CV_PI, 180.0, 10.0);
+    EXPECT_GE(peak * 180 / CV_PI, 180.0);  // the "up to 180 deg/s", reached
+    EXPECT_LE(peak * 180 / CV_PI, 190.0);
     EXPECT_THROW(parseScene("fast-yaw"), cv::Exception);
 }
 

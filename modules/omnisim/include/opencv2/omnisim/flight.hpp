@@ -20,7 +20,7 @@ enum class SceneType {
     INDOOR,        //!< furnished room, circle of 3 m diameter flown three times (28.3 m)
     OFFICE_EIGHT,  //!< office with obstacles, figure-of-eight of 19.4 m in 38.4 s, landing at the start
     URBAN_LOOP,    //!< street grid, closed loop of about 1 km with 90 degree turns, speed changes and a stop (#19)
-    FAST_YAW       //!< office figure-of-eight with fast yaw turns (body rate peaking at 172.6 deg/s, issue #19)
+    FAST_YAW       //!< office figure-of-eight with fast yaw turns (body rate peaking at 180.3 deg/s, issue #19)
 };
 
 /** @brief Parses "urban_canyon", "indoor", "office_eight", "urban_loop" or "fast_yaw"; throws StsBadArg naming the
@@ -46,7 +46,7 @@ URBAN_LOOP is built differently: a route through the street grid (urbanLoopBlock
 C^2 and the position C^3): 2 s at rest, the legs of 4, 2, 2, 2, 2 and 4 blocks with 90 degree turns (4 left,
 one right) flown at 4 m/s over 4 s, cruise speeds of 8-10 m/s, a stop of 4 s in the fifth leg, and 2 s at
 rest on the start point. FAST_YAW is the office figure-of-eight with five yaw turns (addYawTurn) that bring the
-body rate to 172.6 deg/s at its peak (measured; issue #19 asks for up to 180).
+body rate to 180.3 deg/s at its peak (measured; issue #19 asks for up to 180).
 
 The path is a sum of sinusoids c(sigma), sigma in [0, 1], flown with a speed profile that rises and falls
 with quintic smoothsteps (position C^3, so acceleration and angular rate are continuous; the flight starts
