@@ -29,6 +29,8 @@
 //   --slow-peers        only NLM and DCT next to the epf rows (the two runs together give the whole table)
 //   --epf-only          only the epf rows (tuning runs of our filter; "best on" is then meaningless)
 //   --grey-report-images a,.. reporting set of the grey model (default: those 7 + aero3,stuff,smarties)
+//   --auto-diag         with --models: per image the true and estimated sigma, the automatic and the best tau
+//                       (grid 5..160 at d = --diag-d, default 5) and both PSNRs, tuning and reporting images
 // Peer grids of the model tables: median k in {3,5}; bilateral d in {5,9} x sigma_colour in {20,40,80,160} x
 // sigma_space in {2,5}; non-local means (fastNlMeansDenoising[Colored], template 7, search 21) h in
 // {5,10,20,30}; DCT denoising (xphoto::dctDenoising, 8x8 patches: 16x16 takes 3x longer) sigma in
@@ -534,12 +536,59 @@ void printModels(const Options& o, const std::string& dir, uint64_t seed) {
            "epf rows excluded).\n\n";
 }
 
+/** Why the automatic threshold misses (--auto-diag): per model and image, the true and the estimated
+    noise sigma (root mean square over channels), the automatic tau and the best tau of the epf grid at
+    d = --diag-d (5), with both PSNRs. */
+void printAutoDiagnosis(const Options& o, const std::string& dir, uint64_t seed) {
+    const int d = o.integer("--diag-d", 5);
+    const std::vector<double> taus = {5, 10, 15, 20, 30, 40, 60, 80, 120, 160};
+    const std::vector<std::string> tuneNames =
+        nameList(o, "--tune-images", {"apple", "building", "butterfly", "fruits", "home"});
+    const std::vector<std::string> reportNames = nameList(
+        o, "--grey-report-images",
+        {"baboon", "orange", "messi5", "board", "aero1", "leuvenA", "squirrel_cls", "aero3", "stuff", "smarties"});
+    const std::vector<Image> tune = loadImages(dir, tuneNames), report = loadImages(dir, reportNames);
+    Table table({"model", "set", "image", "true sigma", "estimated sigma", "auto tau", "best tau", "PSNR auto",
+                 "PSNR best", "auto - best [dB]"});
+    for (const std::string& key : nameList(o, "--models", {})) {
+        const auto it = std::find_if(kModels.begin(), kModels.end(), [&](const NoiseModel& m) { return m.key == key; });
+        if (it == kModels.end()) throw UsageError{"option --models: unknown model '" + key + "'"};
+        const uint64_t modelSeed = seed + 100000ull * uint64_t(it - kModels.begin() + 1);
+        for (int set = 0; set < 2; ++set) {
+            std::vector<Image> images = set == 0 ? tune : report;
+            if (!it->grey) images.resize(std::min<size_t>(images.size(), set == 0 ? 5 : 7));
+            if (it->grey) images = greyVersions(images);
+            const std::vector<cv::Mat> noisy = corruptAll(*it, images, modelSeed + (set == 0 ? 0 : 500));
+            for (size_t i = 0; i < images.size(); ++i) {
+                const std::vector<double> s = cv::epf::estimateNoiseSigma(noisy[i]);
+                double ss = 0;
+                for (double v : s) ss += v * v;
+                cv::Mat out;
+                cv::epf::edgePreservingFilter(noisy[i], out, d, cv::epf::EPF_THRESHOLD_AUTO);
+                const double pAuto = epf_protocol::psnr(images[i].clean, out);
+                double bestTau = 0, pBest = -1e9;
+                for (double t : taus) {
+                    cv::epf::edgePreservingFilter(noisy[i], out, d, t);
+                    const double p = epf_protocol::psnr(images[i].clean, out);
+                    if (p > pBest) pBest = p, bestTau = t;
+                }
+                table.add({key, set == 0 ? "tune" : "report", images[i].name, fmt(it->sigma, 1),
+                           fmt(std::sqrt(ss / double(s.size())), 2), fmt(cv::epf::estimateThreshold(noisy[i]), 1),
+                           fmt(bestTau, 0), fmt(pAuto, 2), fmt(pBest, 2), fmt(pAuto - pBest, 2)});
+            }
+        }
+    }
+    std::cout << "### Automatic threshold per image, d " << d << " (best tau of the grid 5..160)\n\n";
+    table.print(std::cout);
+    std::cout << "\n";
+}
+
 int run(int argc, char** argv) {
     const Options o(argc, argv,
                     {"--data", "--images", "--seed", "--default-d", "--default-t", "--thesis-d", "--thesis-t",
                      "--smooth-k", "--smooth-sigma", "--grid-d", "--grid-t", "--out", "--models", "--tune-images",
-                     "--report-images", "--grey-report-images"},
-                    {"--grid", "--no-table2", "--quick", "--fast-peers", "--slow-peers", "--epf-only"});
+                     "--report-images", "--grey-report-images", "--diag-d"},
+                    {"--grid", "--no-table2", "--quick", "--fast-peers", "--slow-peers", "--epf-only", "--auto-diag"});
     const char* env = std::getenv("EPF_BENCH_DATA");
     const std::string dir = o.str("--data", env ? env : "/usr/share/doc/opencv-doc/examples/data");
     std::vector<std::string> names = kIssueImages;
@@ -550,6 +599,11 @@ int run(int argc, char** argv) {
     }
     if (o.flag("--quick")) names.resize(1);
     const uint64_t seed = uint64_t(o.integer("--seed", 20231));
+    if (o.flag("--auto-diag")) {
+        printPreamble(std::cout, o);
+        printAutoDiagnosis(o, dir, seed);
+        return 0;
+    }
     if (o.has("--models")) {
         printPreamble(std::cout, o);
         std::cout << "Images from " << dir << ", seed " << seed << ".\n\n";

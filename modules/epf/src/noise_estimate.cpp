@@ -22,6 +22,9 @@ const double kThresholdPerSigma = 2.3, kThresholdPerSigmaGrey = 2.0;
 // (per-element 5 % and 20 %, random-valued 10 %); 0.02 left these 0.3-1.7 dB below the best tau
 const double kSpreadFloor = 0.04;
 const int kMargin = 2;  // the neighbourhood of every element of the 3^n support
+const int kCloseNeighbours = 3;
+const double kMinSharedTextureFactor =
+    0.5;  // sharedTextureFactor removes at most half of the estimate  // an element counts as standing out unless this many neighbours come close
 
 /** Where the samples are taken: the axes of the Mat with at least 2 * kMargin + 1 elements carry the second
     difference ("active"), the other axes are only iterated. */
@@ -78,36 +81,38 @@ struct SampleGrid {
     }
 };
 
-/** How far an element stands out of its neighbours: max(x - second largest, second smallest - x). */
-template <typename T>
-double standOut(const uchar* e, int c, const std::vector<ptrdiff_t>& neighbours) {
-    double hi1 = -DBL_MAX, hi2 = -DBL_MAX, lo1 = DBL_MAX, lo2 = DBL_MAX;
-    for (ptrdiff_t off : neighbours) {
-        const double v = (double)reinterpret_cast<const T*>(e + off)[c];
-        if (v > hi1)
-            hi2 = hi1, hi1 = v;
-        else if (v > hi2)
-            hi2 = v;
-        if (v < lo1)
-            lo2 = lo1, lo1 = v;
-        else if (v < lo2)
-            lo2 = v;
-    }
-    if (neighbours.size() < 2) hi2 = hi1, lo2 = lo1;
-    const double x = (double)reinterpret_cast<const T*>(e)[c];
-    return std::max(x - hi2, lo2 - x);
+/** Inserts v into the k largest values seen so far (top[0] the largest). */
+inline void keepLargest(double* top, int k, double v) {
+    for (int r = 0; r < k; ++r)
+        if (v > top[r]) std::swap(v, top[r]);
 }
 
-/** Per channel: |h| and the largest standOut over the support of each sampled position, and the values. */
+/** How far an element stands out of its neighbours: max(x - rank-th largest, rank-th smallest - x), rank 3
+    (the close neighbours the impulse stage asks for where impulses are common: a pair of impulses of one
+    kind, frequent at 20 % impulses, stands out as well) or 2 for 1-D signals, which have two neighbours. */
+template <typename T>
+double standOut(const uchar* e, int c, const std::vector<ptrdiff_t>& neighbours) {
+    const int rank = std::min<int>(kCloseNeighbours, (int)neighbours.size());
+    double hi[kCloseNeighbours], lo[kCloseNeighbours];  // largest values and negated smallest values
+    std::fill(hi, hi + kCloseNeighbours, -DBL_MAX), std::fill(lo, lo + kCloseNeighbours, -DBL_MAX);
+    for (ptrdiff_t off : neighbours) {
+        const double v = (double)reinterpret_cast<const T*>(e + off)[c];
+        keepLargest(hi, rank, v), keepLargest(lo, rank, -v);
+    }
+    const double x = (double)reinterpret_cast<const T*>(e)[c];
+    return std::max(x - hi[rank - 1], -lo[rank - 1] - x);
+}
+
+/** Per channel: h and the largest standOut over the support of each sampled position, and the values. */
 struct Samples {
-    std::vector<std::vector<double>> absResponse, standOut, value;
+    std::vector<std::vector<double>> response, standOut, value;
 };
 
 template <typename T>
 Samples takeSamples(const Mat& m, const SampleGrid& g) {
     const int cn = m.channels();
     Samples s;
-    s.absResponse.resize(cn), s.standOut.resize(cn), s.value.resize(cn);
+    s.response.resize(cn), s.standOut.resize(cn), s.value.resize(cn);
     const size_t count = std::min(g.positions, (size_t)kMaxSamples);
     // golden-ratio sequence: evenly spread positions without aliasing against row lengths
     const double phi = 0.6180339887498949;
@@ -121,7 +126,7 @@ Samples takeSamples(const Mat& m, const SampleGrid& g) {
                 h += g.weight[k] * (double)reinterpret_cast<const T*>(e)[c];
                 worst = std::max(worst, standOut<T>(e, c, g.neighbours));
             }
-            s.absResponse[c].push_back(std::abs(h));
+            s.response[c].push_back(h);
             s.standOut[c].push_back(worst);
             s.value[c].push_back((double)reinterpret_cast<const T*>(centre)[c]);
         }
@@ -136,17 +141,20 @@ double quantile(std::vector<double> v, double q) {
     return v[k];
 }
 
+/** Fewer positions than this (of `count`) do not make an estimate. */
+size_t minSamples(size_t count) { return std::max<size_t>(16, count / 20); }
+
 /** Rounds of "median |h| over the positions whose support stands out less than kExcludeFactor sigma". */
-double sigmaOf(const std::vector<double>& absResponse, const std::vector<double>& standOut, double responseNorm) {
-    const size_t minCount = std::max<size_t>(16, absResponse.size() / 20);
+double sigmaOf(const std::vector<double>& response, const std::vector<double>& standOut, double responseNorm) {
+    const size_t minCount = minSamples(response.size());
     // the first round keeps the half of the positions that stand out least, so that dense impulses cannot
     // inflate the first estimate; the rounds then settle at the fixed point sigma = MAD(h | standOut <= 4 sigma)
     double limit = std::max(0.0, quantile(standOut, 0.5)), sigma = -1;
     std::vector<double> kept;
     for (int round = 0; round < 30; ++round) {
         kept.clear();
-        for (size_t i = 0; i < absResponse.size(); ++i)
-            if (standOut[i] <= limit) kept.push_back(absResponse[i]);
+        for (size_t i = 0; i < response.size(); ++i)
+            if (standOut[i] <= limit) kept.push_back(std::abs(response[i]));
         if (kept.size() < minCount) break;  // keep the previous round's estimate
         const double next = quantile(kept, 0.5) * kMadToSigma / responseNorm;
         const bool settled = sigma >= 0 && std::abs(next - sigma) <= 1e-3 * sigma;
@@ -155,6 +163,35 @@ double sigmaOf(const std::vector<double>& absResponse, const std::vector<double>
         limit = kExcludeFactor * sigma;
     }
     return std::max(sigma, 0.0);
+}
+
+/** Three channels: the factor (0.5 to 1) that takes out of the per-channel estimates what the channels
+    share. Texture is mostly common to the channels (luminance), noise independent per channel: the two
+    colour-difference channels of the opponent basis (rows (1,0,-1)/sqrt 2, (1,-2,1)/sqrt 6) keep all the
+    noise but little texture, and for noise independent across channels with any variances s_0, s_1, s_2
+    their variances c_1 = (s_0 + s_2)/2 and c_2 = (s_0 + 4 s_1 + s_2)/6 give the total s_0 + s_1 + s_2 =
+    1.5 (c_1 + c_2) exactly. The responses h are linear, so those of the colour differences are combinations
+    of the channels' h, taken where no channel's support stands out. The factor is at least 0.5, so that
+    noise correlated across channels (which the colour differences do not see) is not estimated away, and 1
+    for channels that are equal at every sampled position (a grey image stored as colour). */
+double sharedTextureFactor(const Samples& s, const std::vector<double>& sigma, double responseNorm) {
+    const size_t count = s.response[0].size();
+    bool equalChannels = true;
+    std::vector<double> d1, d2;
+    for (size_t i = 0; i < count; ++i) {
+        equalChannels = equalChannels && s.value[0][i] == s.value[1][i] && s.value[1][i] == s.value[2][i];
+        bool clean = true;
+        for (int c = 0; c < 3; ++c) clean = clean && s.standOut[c][i] <= kExcludeFactor * sigma[c];
+        if (!clean) continue;
+        const double h0 = s.response[0][i], h1 = s.response[1][i], h2 = s.response[2][i];
+        d1.push_back(std::abs(h0 - h2) / std::sqrt(2.0));
+        d2.push_back(std::abs(h0 - 2 * h1 + h2) / std::sqrt(6.0));
+    }
+    const double total = sigma[0] * sigma[0] + sigma[1] * sigma[1] + sigma[2] * sigma[2];
+    if (equalChannels || d1.size() < minSamples(count) || total <= 0) return 1.0;
+    const double c1 = quantile(d1, 0.5) * kMadToSigma / responseNorm,
+                 c2 = quantile(d2, 0.5) * kMadToSigma / responseNorm;
+    return std::min(1.0, std::max(kMinSharedTextureFactor, std::sqrt(1.5 * (c1 * c1 + c2 * c2) / total)));
 }
 
 /** 10-90 % quantile range of the values at the half of the positions that stand out least: impulses,
@@ -200,8 +237,12 @@ NoiseStats noiseStats(InputArray _src) {
     }
     const double responseNorm = std::pow(6.0, 0.5 * g.activeAxes);
     for (int c = 0; c < cn; ++c) {
-        st.sigma[c] = sigmaOf(s.absResponse[c], s.standOut[c], responseNorm);
+        st.sigma[c] = sigmaOf(s.response[c], s.standOut[c], responseNorm);
         st.spread[c] = spreadOf(s.value[c], s.standOut[c]);
+    }
+    if (cn == 3) {
+        const double k = sharedTextureFactor(s, st.sigma, responseNorm);
+        for (double& v : st.sigma) v *= k;
     }
     return st;
 }
