@@ -22,12 +22,18 @@ const double kThresholdPerSigma = 2.3, kThresholdPerSigmaGrey = 2.0;
 // (per-element 5 % and 20 %, random-valued 10 %); 0.02 left these 0.3-1.7 dB below the best tau
 const double kSpreadFloor = 0.04;
 const int kMargin = 2;  // the neighbourhood of every element of the 3^n support
+// an element stands out unless this many of its neighbours come close (impulse pairs stand out as well)
 const int kCloseNeighbours = 3;
-const double kMinSharedTextureFactor =
-    0.5;  // sharedTextureFactor removes at most half of the estimate  // an element counts as standing out unless this many neighbours come close
+// the first round keeps this share of the positions, those that stand out least: at 20 % impulses only
+// 0.8^9 = 13 % of the 3 x 3 supports are free of impulses, so half would let impulses set the start
+const double kFirstRoundShare = 0.1;
+const double kMinSharedTextureFactor = 0.5;  // sharedTextureFactor removes at most half of the estimate
+// the second difference runs over at most this many (the innermost) axes: a 3 x 3 x 3 support is free of
+// impulses at 20 % impulses in 0.8^27 = 0.2 % of the positions only, a 3 x 3 one in 13 %
+const int kMaxActiveAxes = 2;
 
-/** Where the samples are taken: the axes of the Mat with at least 2 * kMargin + 1 elements carry the second
-    difference ("active"), the other axes are only iterated. */
+/** Where the samples are taken: the (at most kMaxActiveAxes innermost) axes of the Mat with at least
+    2 * kMargin + 1 elements carry the second difference ("active"), the other axes are only iterated. */
 struct SampleGrid {
     std::vector<int> lo, extent;                 // per Mat axis: first index and count of sample positions
     std::vector<size_t> step;                    // bytes per index along each Mat axis
@@ -38,13 +44,14 @@ struct SampleGrid {
 
     explicit SampleGrid(const Mat& m) {
         std::vector<int> active;
-        for (int a = 0; a < m.dims; ++a) {
-            step.push_back(m.step[a]);
-            const bool act = m.size[a] >= 2 * kMargin + 1;
-            lo.push_back(act ? kMargin : 0);
-            extent.push_back(act ? m.size[a] - 2 * kMargin : m.size[a]);
-            if (act) active.push_back(a);
+        lo.assign(m.dims, 0), extent.assign(m.dims, 0);
+        for (int a = m.dims - 1; a >= 0; --a) {
+            const bool act = m.size[a] >= 2 * kMargin + 1 && (int)active.size() < kMaxActiveAxes;
+            lo[a] = act ? kMargin : 0;
+            extent[a] = act ? m.size[a] - 2 * kMargin : m.size[a];
+            if (act) active.insert(active.begin(), a);
         }
+        for (int a = 0; a < m.dims; ++a) step.push_back(m.step[a]);
         activeAxes = (int)active.size();
         positions = 1;
         for (int e : extent) positions *= (size_t)e;
@@ -149,7 +156,7 @@ double sigmaOf(const std::vector<double>& response, const std::vector<double>& s
     const size_t minCount = minSamples(response.size());
     // the first round keeps the half of the positions that stand out least, so that dense impulses cannot
     // inflate the first estimate; the rounds then settle at the fixed point sigma = MAD(h | standOut <= 4 sigma)
-    double limit = std::max(0.0, quantile(standOut, 0.5)), sigma = -1;
+    double limit = std::max(0.0, quantile(standOut, kFirstRoundShare)), sigma = -1;
     std::vector<double> kept;
     for (int round = 0; round < 30; ++round) {
         kept.clear();

@@ -328,7 +328,7 @@ TEST(Epf_NoiseEstimate, known_sigma_over_depths_and_dimensions) {
 
 TEST(Epf_NoiseEstimate, ignores_impulses_and_edges) {
     // salt-and-pepper on every channel: the estimate stays close to the Gaussian part (measured at 5 %:
-    // 4.20, 7.91; at 20 % the estimate is 5.4 and 12.1, 36-51 % high: dense impulses form clusters that pass)
+    // 4.20, 7.66; 20 % and other depths and dimensions in the test above)
     const Mat withImpulses = noisyRamp({150, 150}, CV_8U, {4, 8}, 60, 0.3, 9, 0.05, 0, 255);
     const std::vector<double> est = cv::epf::estimateNoiseSigma(withImpulses);
     std::cout << "sigma 4 / 8 with 5 % impulses: " << est[0] << " " << est[1] << "\n";
@@ -342,6 +342,84 @@ TEST(Epf_NoiseEstimate, ignores_impulses_and_edges) {
     const double s = cv::epf::estimateNoiseSigma(edge)[0];
     // floor: 0.04 of the 10-90 % spread of the positions that stand out least (100 + noise)
     EXPECT_NEAR(cv::epf::estimateThreshold(edge), std::max(2.0 * s, 0.04 * 101.6), 0.1);
+}
+
+TEST(Epf_NoiseEstimate, known_sigma_with_impulses_over_depths_and_dimensions) {
+    // salt-and-pepper to the ends of each depth's range on 5 % and 20 % of the values; the pairs and
+    // clusters of dense impulses must not count as noise (before issue #18's fix: 36-51 % high at 20 %,
+    // and 4-10x the true sigma on textured photos); volumes take the second difference over their two
+    // innermost axes
+    struct DepthCase {
+        int depth;
+        double base, slope, unit, lo, hi;
+    };
+    const DepthCase depths[] = {{CV_8U, 100, 0.2, 1, 0, 255},
+                                {CV_16U, 20000, 5, 20, 0, 65535},
+                                {CV_16S, -3000, 5, 20, -32768, 32767},
+                                {CV_32F, 0.2, 0.001, 0.01, -1, 1},
+                                {CV_64F, -5, 0.001, 0.01, -6, -4}};
+    const std::vector<std::vector<int>> shapes = {{1, 20000}, {20000, 1}, {160, 170}, {26, 27, 28}};
+    uint64 seed = 40;
+    for (double fraction : {0.05, 0.20})
+        for (const DepthCase& dc : depths)
+            for (const std::vector<int>& shape : shapes) {
+                const std::vector<double> sigma = {4 * dc.unit, 8 * dc.unit};
+                const Mat src = noisyRamp(shape, dc.depth, sigma, dc.base, dc.slope, seed++, fraction, dc.lo, dc.hi);
+                const std::vector<double> est = cv::epf::estimateNoiseSigma(src);
+                ASSERT_EQ(est.size(), sigma.size());
+                for (size_t c = 0; c < sigma.size(); ++c)  // measured: 0.88-1.11 of the true sigma
+                    EXPECT_NEAR(est[c], sigma[c], 0.15 * sigma[c])
+                        << "impulses " << fraction << " depth " << dc.depth << " dims " << src.dims << " rows "
+                        << src.size[0] << " channel " << c;
+            }
+}
+
+/** 8UC3, 200 x 200: a fine texture common to the three channels (luminance, amplitude `amp`) on a mid-grey
+    plus independent Gaussian noise of standard deviation sigma on every value. */
+Mat sharedTexture(double amp, double sigma, uint64 seed) {
+    RNG rng(seed);
+    Mat img(200, 200, CV_8UC3);
+    for (int y = 0; y < img.rows; ++y)
+        for (int x = 0; x < img.cols; ++x) {
+            const double t = 120 + amp * std::sin(x * 2.1) * std::sin(y * 1.7);
+            for (int c = 0; c < 3; ++c) img.at<Vec3b>(y, x)[c] = saturate_cast<uchar>(t + 10 * c + rng.gaussian(sigma));
+        }
+    return img;
+}
+
+TEST(Epf_NoiseEstimate, texture_shared_by_the_channels_is_not_noise) {
+    const Mat img = sharedTexture(8, 5, 71);
+    Mat channel0;
+    extractChannel(img, channel0, 0);
+    const double alone = cv::epf::estimateNoiseSigma(channel0)[0];
+    EXPECT_GT(alone, 6.5) << "one channel alone cannot tell the texture from noise";  // measured 6.92
+    for (double s : cv::epf::estimateNoiseSigma(img)) EXPECT_NEAR(s, 5.0, 0.5);       // measured 5.19 (channel 0)
+    std::cout << "alone " << alone << " est " << cv::epf::estimateNoiseSigma(img)[0] << "\n";
+    // a grey image stored as colour (equal channels, equal noise): the colour differences are zero, the
+    // estimate is the grey one
+    Mat grey, asColour;
+    cvtColor(img, grey, COLOR_BGR2GRAY);
+    cvtColor(grey, asColour, COLOR_GRAY2BGR);
+    const double g = cv::epf::estimateNoiseSigma(grey)[0];
+    for (double s : cv::epf::estimateNoiseSigma(asColour)) EXPECT_DOUBLE_EQ(s, g);
+}
+
+TEST(Epf_AutoThreshold, picks_the_tau_of_the_known_noise_and_filters_with_it) {
+    const Mat clean = testCard();
+    const Mat noisy = corrupt(clean, 8, Kind::perElement, 0.0, 77);
+    const double tau = cv::epf::estimateThreshold(noisy);
+    EXPECT_NEAR(tau, 2.3 * std::sqrt(3.0) * 8, 0.1 * 2.3 * std::sqrt(3.0) * 8);  // colour: 2.3 sqrt(3 sigma^2)
+    Mat autoOut, fixedOut;
+    cv::epf::edgePreservingFilter(noisy, autoOut, 5, cv::epf::EPF_THRESHOLD_AUTO);
+    cv::epf::edgePreservingFilter(noisy, fixedOut, 5, tau);
+    EXPECT_EQ(0.0, cv::norm(autoOut, fixedOut, NORM_INF)) << "EPF_THRESHOLD_AUTO is the filter at estimateThreshold";
+    double best = 0;
+    for (double t : {10, 15, 20, 30, 40, 60, 80}) {
+        cv::epf::edgePreservingFilter(noisy, fixedOut, 5, t);
+        best = std::max(best, psnr8(clean, fixedOut));
+    }
+    std::cout << "tau " << tau << " auto " << psnr8(clean, autoOut) << " best " << best << "\n";
+    EXPECT_GT(psnr8(clean, autoOut), best - 0.3) << "within 0.3 dB of the best tau of the grid";  // 39.88 / 39.86
 }
 
 TEST(Epf_NoiseEstimate, constant_and_tiny_data) {
