@@ -17,14 +17,19 @@ enum EpfThreshold { EPF_THRESHOLD_AUTO = -1 };
 /** @brief Robust estimate of the standard deviation of additive white noise, per channel.
 
 For every channel, at up to 4096 positions spread evenly over the data: the separable second difference
-\f$h = (1,-2,1)^{\otimes n}\f$ over the 3^n neighbourhood (Immerkaer's mask for images, n the number of axes
-with at least 5 elements; 1-D signals, images and volumes alike), whose response to white noise of
-standard deviation \f$\sigma\f$ has standard deviation \f$6^{n/2}\sigma\f$ and to a locally linear signal is 0.
-Impulses and edges are excluded: a position counts only if no element of its neighbourhood lies more than
-\f$4\hat\sigma\f$ above the second-largest (or below the second-smallest) of its own 3^n - 1 neighbours, with
-\f$\hat\sigma\f$ the estimate of the previous round (all positions in the first round; at most 10 rounds,
-until the estimate settles). The estimate is \f$\mathrm{median}|h| / (0.6745 \cdot 6^{n/2})\f$ over the
-counted positions (median absolute deviation, robust to the remaining edges).
+\f$h = (1,-2,1)^{\otimes n}\f$ over the 3^n neighbourhood (Immerkaer's mask for images; n the number of axes
+with at least 5 elements, at most the two innermost ones, so volumes are sampled slice by slice), whose
+response to white noise of standard deviation \f$\sigma\f$ has standard deviation \f$6^{n/2}\sigma\f$ and to a
+locally linear signal is 0. Impulses and edges are excluded: a position counts only if no element of its
+neighbourhood lies more than \f$4\hat\sigma\f$ above the third-largest (or below the third-smallest; second
+for 1-D signals) of its own 3^n - 1 neighbours, with \f$\hat\sigma\f$ the estimate of the previous round (the
+10 % of the positions that stand out least in the first round; at most 30 rounds, until the estimate
+settles). The estimate is \f$\mathrm{median}|h| / (0.6745 \cdot 6^{n/2})\f$ over the counted positions (median
+absolute deviation, robust to the remaining edges). For three channels the estimates are then scaled by
+\f$k = \sqrt{1.5 (c_1 + c_2) / \sum_k \hat\sigma_k^2}\f$, \f$0.5 \le k \le 1\f$, with \f$c_1, c_2\f$ the same estimate
+(squared) of the two colour-difference channels (rows (1,0,-1)/sqrt 2 and (1,-2,1)/sqrt 6): for noise
+independent across channels they give the total noise exactly, without the texture the channels share
+(k = 1 for channels equal everywhere, e.g. a grey image stored as colour).
 
 @param src data of any dimension and depth the filter accepts (CV_8U, CV_16U, CV_16S, CV_32F, CV_64F), any
 number of channels; finite values.
