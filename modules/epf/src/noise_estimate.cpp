@@ -88,15 +88,18 @@ struct SampleGrid {
     }
 };
 
-/** Inserts v into the k largest values seen so far (top[0] the largest). */
-inline void keepLargest(double* top, int k, double v) {
-    for (int r = 0; r < k; ++r)
-        if (v > top[r]) std::swap(v, top[r]);
+/** Inserts v into the kCloseNeighbours largest values seen so far (top[0] the largest), without branches. */
+inline void keepLargest(double* top, double v) {
+    for (int r = 0; r < kCloseNeighbours; ++r) {
+        const double t = top[r];
+        top[r] = std::max(t, v);
+        v = std::min(t, v);
+    }
 }
 
-/** How far an element stands out of its neighbours: max(x - rank-th largest, rank-th smallest - x), rank 3
-    (the close neighbours the impulse stage asks for where impulses are common: a pair of impulses of one
-    kind, frequent at 20 % impulses, stands out as well) or 2 for 1-D signals, which have two neighbours. */
+/** How far an element stands out of its neighbours: max(x - rank-th largest, rank-th smallest - x), rank
+    kCloseNeighbours (a pair of impulses of one kind, frequent at 20 % impulses, stands out as well) or 2
+    for 1-D signals, which have two neighbours. */
 template <typename T>
 double standOut(const uchar* e, int c, const std::vector<ptrdiff_t>& neighbours) {
     const int rank = std::min<int>(kCloseNeighbours, (int)neighbours.size());
@@ -104,7 +107,7 @@ double standOut(const uchar* e, int c, const std::vector<ptrdiff_t>& neighbours)
     std::fill(hi, hi + kCloseNeighbours, -DBL_MAX), std::fill(lo, lo + kCloseNeighbours, -DBL_MAX);
     for (ptrdiff_t off : neighbours) {
         const double v = (double)reinterpret_cast<const T*>(e + off)[c];
-        keepLargest(hi, rank, v), keepLargest(lo, rank, -v);
+        keepLargest(hi, v), keepLargest(lo, -v);
     }
     const double x = (double)reinterpret_cast<const T*>(e)[c];
     return std::max(x - hi[rank - 1], -lo[rank - 1] - x);
