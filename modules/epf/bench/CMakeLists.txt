@@ -31,10 +31,12 @@ if(BUILD_TESTS)
   set(smoke_dir ${CMAKE_CURRENT_BINARY_DIR}/smoke)
   add_test(NAME epf_bench_quality_2d_quick COMMAND epf_quality_2d --quick --no-table2
       --data ${RV_TEST_DATA_DIR}/epf/images --images fruits --out ${smoke_dir}/q2d)
+  add_test(NAME epf_bench_quality_2d_auto_diag COMMAND epf_quality_2d --auto-diag --models elem20
+      --data ${RV_TEST_DATA_DIR}/epf/images --tune-images fruits --grey-report-images apple)
   add_test(NAME epf_bench_quality_1d_quick COMMAND epf_quality_1d --quick)
   add_test(NAME epf_bench_speed_quick COMMAND epf_speed --quick)
   add_test(NAME epf_bench_plot_1d COMMAND epf_plot_1d --out ${smoke_dir}/plot_1d.png)
   add_test(NAME epf_bench_goal_speed_quick COMMAND epf_goal_speed --quick)
-  set_tests_properties(epf_bench_quality_2d_quick epf_bench_quality_1d_quick epf_bench_speed_quick
+  set_tests_properties(epf_bench_quality_2d_quick epf_bench_quality_2d_auto_diag epf_bench_quality_1d_quick epf_bench_speed_quick
       epf_bench_plot_1d epf_bench_goal_speed_quick PROPERTIES LABELS "bench;epf" TIMEOUT 60)
 endif()

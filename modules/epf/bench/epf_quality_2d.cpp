@@ -416,6 +416,16 @@ std::vector<std::string> nameList(const Options& o, const std::string& key, cons
     return names;
 }
 
+/** The models named by --models ("all": every model, in table order). */
+std::vector<std::string> modelKeys(const Options& o) {
+    std::vector<std::string> keys = nameList(o, "--models", {});
+    if (keys.size() == 1 && keys[0] == "all") {
+        keys.clear();
+        for (const NoiseModel& m : kModels) keys.push_back(m.key);
+    }
+    return keys;
+}
+
 std::vector<Image> greyVersions(std::vector<Image> images) {
     for (Image& im : images) cv::cvtColor(im.clean, im.clean, cv::COLOR_BGR2GRAY);
     return images;
@@ -467,11 +477,7 @@ void printModels(const Options& o, const std::string& dir, uint64_t seed) {
     if (quick) tuneNames.resize(1), reportNames.resize(1), greyNames.resize(1);
     const std::vector<Image> tuneColour = loadImages(dir, tuneNames), reportColour = loadImages(dir, reportNames);
     const std::vector<Image> tuneGrey = greyVersions(tuneColour), reportGrey = greyVersions(loadImages(dir, greyNames));
-    std::vector<std::string> keys = nameList(o, "--models", {});
-    if (keys.size() == 1 && keys[0] == "all") {
-        keys.clear();
-        for (const NoiseModel& m : kModels) keys.push_back(m.key);
-    }
+    const std::vector<std::string> keys = modelKeys(o);
     std::vector<Peer> peers = modelPeers(quick);
     if (o.flag("--fast-peers"))  // tuning runs of our filter: without the slow peers (NLM, DCT)
         peers.erase(std::remove_if(peers.begin(), peers.end(),
@@ -540,7 +546,9 @@ void printModels(const Options& o, const std::string& dir, uint64_t seed) {
     noise sigma (root mean square over channels), the automatic tau and the best tau of the epf grid at
     d = --diag-d (5), with both PSNRs. */
 void printAutoDiagnosis(const Options& o, const std::string& dir, uint64_t seed) {
+    if (!o.has("--models")) throw UsageError{"option --auto-diag needs --models (e.g. --models whole4,elem20)"};
     const int d = o.integer("--diag-d", 5);
+    if (d < 1 || d % 2 == 0) throw UsageError{"option --diag-d=" + std::to_string(d) + " must be odd and >= 1"};
     const std::vector<double> taus = {5, 10, 15, 20, 30, 40, 60, 80, 120, 160};
     const std::vector<std::string> tuneNames =
         nameList(o, "--tune-images", {"apple", "building", "butterfly", "fruits", "home"});
@@ -550,7 +558,7 @@ void printAutoDiagnosis(const Options& o, const std::string& dir, uint64_t seed)
     const std::vector<Image> tune = loadImages(dir, tuneNames), report = loadImages(dir, reportNames);
     Table table({"model", "set", "image", "true sigma", "estimated sigma", "auto tau", "best tau", "PSNR auto",
                  "PSNR best", "auto - best [dB]"});
-    for (const std::string& key : nameList(o, "--models", {})) {
+    for (const std::string& key : modelKeys(o)) {
         const auto it = std::find_if(kModels.begin(), kModels.end(), [&](const NoiseModel& m) { return m.key == key; });
         if (it == kModels.end()) throw UsageError{"option --models: unknown model '" + key + "'"};
         const uint64_t modelSeed = seed + 100000ull * uint64_t(it - kModels.begin() + 1);
