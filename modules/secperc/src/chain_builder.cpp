@@ -14,6 +14,27 @@ int SecBuilder::addObject(const std::string& name) {
     return (int)names_.size() - 1;
 }
 
+namespace {
+
+void inheritIn(sec::SemanticEventMatrix& m, int child, int parent) {
+    for (int o = 0; o < m.size(); ++o)
+        if (o != child && o != parent) m.set(child, o, m.at(parent, o));
+    // the support (object 0) is always present: parent's relation to it says whether parent was
+    m.set(child, parent, m.at(parent, 0) == sec::REL_ABSENT ? sec::REL_ABSENT : sec::REL_TOUCHING);
+}
+
+}  // namespace
+
+void SecBuilder::inheritObject(int child, int parent) {
+    const int n = (int)names_.size();
+    if (child < 0 || child >= n || parent <= 0 || parent >= n || child == parent)
+        CV_Error(cv::Error::StsBadArg, cv::format("SecBuilder::inheritObject: child %d / parent %d of %d objects "
+                                                  "(parent not the support, both distinct)",
+                                                  child, parent, n));
+    for (auto& f : recent_) inheritIn(f.second, child, parent);
+    for (auto& k : keyframes_) inheritIn(k.second, child, parent);
+}
+
 void SecBuilder::beginFrame(int frame) {
     if (!recent_.empty() && frame <= recent_.back().first)
         CV_Error(cv::Error::StsBadArg, "SecBuilder::beginFrame: frame " + std::to_string(frame) + " does not follow " +

@@ -4,6 +4,7 @@
 #include "opencv2/secperc/hand_model.hpp"
 #include "opencv2/secperc/object_split.hpp"
 #include <opencv2/core/utility.hpp>
+#include <numeric>
 
 namespace cv {
 namespace secperc {
@@ -71,6 +72,48 @@ detail::ClosestPair closestToCapsule(const std::vector<cv::Vec3f>& points, const
     return c;
 }
 
+/** Joins the segments the hand cuts apart: two non-hand segments of chromaticity closer than @p maxChroma
+    that both come within @p border of the hand's capsule and are closer to each other than its diameter (plus
+    the border) are one surface seen on both sides of the gripper (push_apart: the gripper in front of main).
+    The joined segment's points go to the first one, its labels in @p labels too. */
+void joinAcrossHand(std::vector<Segment>& segs, const std::vector<bool>& isHand, const Capsule& hand, double maxChroma,
+                    double border, cv::Mat& labels) {
+    std::vector<int> bordering;
+    for (int i = 0; i < (int)segs.size(); ++i)
+        if (!isHand[i] && !segs[i].points.empty() && closestToCapsule(segs[i].points, hand).distance <= border)
+            bordering.push_back(i);
+    if (bordering.size() < 2) return;
+    std::vector<int> joinedTo(segs.size());
+    std::iota(joinedTo.begin(), joinedTo.end(), 0);
+    const double reach = 2 * hand.radius + border;
+    bool joined = false;
+    for (size_t x = 0; x < bordering.size(); ++x)
+        for (size_t y = x + 1; y < bordering.size(); ++y) {
+            const int i = bordering[x], j = bordering[y];
+            if (joinedTo[j] != j || joinedTo[i] != i) continue;  // one join per segment and frame
+            Segment &a = segs[i], &b = segs[j];
+            if (cv::norm(a.observation.chroma - b.observation.chroma) > maxChroma) continue;
+            const detail::Bounds boxA(a.points), boxB(b.points);
+            if (!std::isfinite(detail::closestWithin(a.points, boxA, b.points, boxB, reach).distance)) continue;
+            a.points.insert(a.points.end(), b.points.begin(), b.points.end());
+            a.colourSum += b.colourSum;
+            a.observation.chroma = chromaOf(a.colourSum);
+            if (b.minHeight < a.minHeight) {
+                a.minHeight = b.minHeight;
+                a.minHeightDepth = b.minHeightDepth;
+            }
+            b.points.clear();
+            joinedTo[j] = i;
+            joined = true;
+        }
+    if (!joined) return;
+    for (int v = 0; v < labels.rows; ++v) {
+        int* l = labels.ptr<int>(v);
+        for (int u = 0; u < labels.cols; ++u)
+            if (l[u] > 0) l[u] = joinedTo[l[u] - 1] + 1;
+    }
+}
+
 /** Closest pairs of all queries, in parallel (each query only reads its two segments). Pairs with the hand
     segment @p handSeg are measured to the fitted @p hand capsule when there is one. */
 void closestPairs(std::vector<PairQuery>& queries, const std::vector<Segment>& segs, const TouchingParams& p,
@@ -87,6 +130,29 @@ void closestPairs(std::vector<PairQuery>& queries, const std::vector<Segment>& s
     });
 }
 
+/** Per segment label l (index l - 1): the object (0-based id) that held at least @p share of its pixels in
+    @p previousObjects (1 + id per pixel), or -1; counted only for the labels with @p wanted[l - 1]. */
+std::vector<int> previousOwners(const cv::Mat& segments, const cv::Mat& previousObjects,
+                                const std::vector<bool>& wanted, int objects, double share) {
+    std::vector<int> owner(wanted.size(), -1);
+    if (previousObjects.size() != segments.size() || std::find(wanted.begin(), wanted.end(), true) == wanted.end())
+        return owner;
+    std::vector<long> counts(wanted.size() * (objects + 1), 0), size(wanted.size(), 0);
+    for (int v = 0; v < segments.rows; ++v) {
+        const int* s = segments.ptr<int>(v);
+        const int* o = previousObjects.ptr<int>(v);
+        for (int u = 0; u < segments.cols; ++u)
+            if (s[u] > 0 && wanted[s[u] - 1]) {
+                ++size[s[u] - 1];
+                if (o[u] > 0 && o[u] <= objects) ++counts[(s[u] - 1) * (objects + 1) + o[u] - 1];
+            }
+    }
+    for (size_t l = 0; l < wanted.size(); ++l)
+        for (int id = 0; wanted[l] && id < objects; ++id)
+            if (counts[l * (objects + 1) + id] >= share * size[l] && size[l] > 0) owner[l] = id;
+    return owner;
+}
+
 double elapsedMs(int64 since) { return (cv::getTickCount() - since) * 1000.0 / cv::getTickFrequency(); }
 
 }  // namespace
@@ -96,6 +162,18 @@ SecPerception::SecPerception(const PerceptionParams& params)
       tracker_(params.tracker),
       builder_(std::max(params.touching.minDuration, params.tracker.confirmFrames)) {
     builder_.addObject("table");
+}
+
+void SecPerception::inherit(int child, int parent) {
+    builder_.inheritObject(child, parent);
+    const int n = (int)builder_.names().size();
+    auto key = [](int i, int j) { return std::make_pair(std::min(i, j), std::max(i, j)); };
+    for (int o = 0; o < n; ++o) {
+        if (o == child || o == parent) continue;
+        auto it = filters_.find(key(o, parent));
+        if (it != filters_.end()) filters_[key(o, child)] = it->second;
+    }
+    filters_[key(parent, child)] = RelationFilter(params_.touching, sec::REL_TOUCHING);
 }
 
 sec::Scene SecPerception::scene(bool withHand) const {
@@ -149,8 +227,6 @@ FrameResult SecPerception::process(const RgbdFrame& frame) {
     // every segment of the hand's chromaticity is the hand (LCCP may cut it at the shading terminator)
     cv::Vec3f handChroma = chromaOf(cv::Vec3d(params_.handColour));
     std::vector<bool> isHand(segs.size(), false);
-    std::vector<SegmentObservation> observations;
-    std::vector<int> observedSeg;
     for (int i = 0; i < (int)segs.size(); ++i) {
         Segment& s = segs[i];
         // a split piece can be small or empty (splitMergedObjects): not an object
@@ -158,18 +234,31 @@ FrameResult SecPerception::process(const RgbdFrame& frame) {
             s.points.clear();
             continue;
         }
+        s.observation.chroma = chromaOf(s.colourSum);
+        isHand[i] = params_.handChroma > 0 && cv::norm(s.observation.chroma - handChroma) < params_.handChroma;
+    }
+    int handSeg = mergeHand(segs, isHand);
+    // the hand's contacts are measured to its whole capsule: the camera may see only its front (issue #12,
+    // push_apart: the gripper pushes main away from the camera, its contact side is hidden)
+    Capsule handCapsule;
+    const bool haveCapsule = handSeg >= 0 && params_.handRadius > 0 && segs[handSeg].points.size() >= 10;
+    if (haveCapsule) {
+        handCapsule = fitCapsule(segs[handSeg].points, params_.handRadius);
+        if (params_.joinChroma > 0)
+            joinAcrossHand(segs, isHand, handCapsule, params_.joinChroma, params_.joinBorder, result.segments);
+    }
+    std::vector<SegmentObservation> observations;
+    std::vector<int> observedSeg;
+    for (int i = 0; i < (int)segs.size(); ++i) {
+        Segment& s = segs[i];
+        if (s.points.empty() || isHand[i]) continue;
         cv::Vec3d sum(0, 0, 0);
         for (const cv::Vec3f& p : s.points) sum += cv::Vec3d(p);
         s.observation.centroid = cv::Vec3f(sum * (1.0 / s.points.size()));
-        s.observation.chroma = chromaOf(s.colourSum);
         s.observation.pixels = (int)s.points.size();
-        isHand[i] = params_.handChroma > 0 && cv::norm(s.observation.chroma - handChroma) < params_.handChroma;
-        if (!isHand[i]) {
-            observations.push_back(s.observation);
-            observedSeg.push_back(i);
-        }
+        observations.push_back(s.observation);
+        observedSeg.push_back(i);
     }
-    int handSeg = mergeHand(segs, isHand);
     std::vector<int> trackIds = tracker_.update(observations);
     // object id of every segment of this frame (-1: unconfirmed)
     std::vector<int> objectOfSeg(segs.size(), -1);
@@ -186,10 +275,35 @@ FrameResult SecPerception::process(const RgbdFrame& frame) {
     } else {
         ++handMissed_;
     }
+    // a new track on pixels that were one object, which is still seen elsewhere, separated from it (push_apart:
+    // main and primary were one segment until the hand moved main): it inherits that object's relations
+    const std::vector<int>& keys = tracker_.lastKeys();
+    const int known = (int)builder_.names().size();
+    std::vector<bool> seenObject(known, false), wanted(segs.size(), false);
     for (size_t k = 0; k < trackIds.size(); ++k) {
-        if (trackIds[k] < 0) continue;
-        if (!objectOfTrack_.count(trackIds[k]))
+        const bool isObject = trackIds[k] >= 0 && objectOfTrack_.count(trackIds[k]);
+        if (isObject) seenObject[objectOfTrack_[trackIds[k]]] = true;
+        wanted[observedSeg[k]] = !isObject && !parentOfTrack_.count(keys[k]);
+    }
+    const std::vector<int> owner = previousOwners(result.segments, previousObjects_, wanted, known, params_.splitShare);
+    std::map<int, int> parentOfTrack;
+    for (size_t k = 0; k < trackIds.size(); ++k) {
+        if (trackIds[k] >= 0 && objectOfTrack_.count(trackIds[k])) continue;
+        auto it = parentOfTrack_.find(keys[k]);
+        int parent = it != parentOfTrack_.end() ? it->second : owner[observedSeg[k]];
+        if (parent <= 0 || parent == hand_ || !seenObject[parent]) parent = -1;
+        parentOfTrack[keys[k]] = parent;
+    }
+    parentOfTrack_.clear();
+    for (size_t k = 0; k < trackIds.size(); ++k) {
+        if (trackIds[k] < 0) {
+            parentOfTrack_[keys[k]] = parentOfTrack[keys[k]];
+            continue;
+        }
+        if (!objectOfTrack_.count(trackIds[k])) {
             objectOfTrack_[trackIds[k]] = builder_.addObject("object_" + std::to_string(trackIds[k] + 1));
+            if (parentOfTrack[keys[k]] > 0) inherit(objectOfTrack_[trackIds[k]], parentOfTrack[keys[k]]);
+        }
         objectOfSeg[observedSeg[k]] = objectOfTrack_[trackIds[k]];
         objectChroma_[objectOfTrack_[trackIds[k]]] = segs[observedSeg[k]].observation.chroma;
     }
@@ -224,11 +338,6 @@ FrameResult SecPerception::process(const RgbdFrame& frame) {
                 queryOf[i * n + j] = (int)queries.size();
                 queries.push_back({segOfObject[i], segOfObject[j], detail::ClosestPair()});
             }
-    // the hand's contacts are measured to its whole capsule: the camera may see only its front (issue #12,
-    // push_apart: the gripper pushes main away from the camera, its contact side is hidden)
-    Capsule handCapsule;
-    const bool haveCapsule = handSeg >= 0 && params_.handRadius > 0 && segs[handSeg].points.size() >= 10;
-    if (haveCapsule) handCapsule = fitCapsule(segs[handSeg].points, params_.handRadius);
     closestPairs(queries, segs, params_.touching, handSeg, haveCapsule ? &handCapsule : nullptr);
     for (int i = 0; i < n; ++i)
         for (int j = i + 1; j < n; ++j) {

@@ -42,12 +42,14 @@ std::vector<int> ObjectTracker::update(const std::vector<SegmentObservation>& se
         }
     // forget unconfirmed tracks that vanished (noise), so they cannot capture later segments
     std::vector<int> ids(segments.size(), -1);
+    keys_.assign(segments.size(), -1);
     for (int s = 0; s < (int)segments.size(); ++s) {
         int t = trackOf[s];
         if (t < 0) {
             tracks_.push_back(Track());
             t = (int)tracks_.size() - 1;
             tracks_[t].born = frame_;
+            tracks_[t].key = nextKey_++;
         }
         Track& tr = tracks_[t];
         tr.last = segments[s];
@@ -55,6 +57,7 @@ std::vector<int> ObjectTracker::update(const std::vector<SegmentObservation>& se
         ++tr.run;
         if (tr.id < 0 && tr.run >= params_.confirmFrames) tr.id = confirmed_++;
         ids[s] = tr.id;
+        keys_[s] = tr.key;
     }
     tracks_.erase(
         std::remove_if(tracks_.begin(), tracks_.end(), [](const Track& t) { return t.id < 0 && t.missed > 0; }),

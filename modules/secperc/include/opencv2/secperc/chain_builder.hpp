@@ -20,6 +20,9 @@ public:
     explicit SecBuilder(int window = 2);
     /** Adds an object, absent (A) in every frame so far; returns its id. */
     int addObject(const std::string& name);
+    /** Object @p child was part of object @p parent until now (a segment that separated from it): in every kept
+        frame, child gets parent's relations to the other objects and touches parent where parent was present. */
+    void inheritObject(int child, int parent);
     /** Starts frame @p frame (increasing) with the relations of the previous frame. */
     void beginFrame(int frame);
     /** Sets relation (i, j) from frame @p since (clamped to the editable window) to the current frame. */

@@ -29,6 +29,12 @@ struct CV_EXPORTS PerceptionParams {
     cv::Vec3b handColour = cv::Vec3b(90, 120, 230);  //!< BGR of the hand / gripper (secperc_sim's default)
     double handChroma = 0.035;                       //!< a segment whose mean chromaticity is this close is the hand;
                                                      //!< <= 0: no hand detection
+    double joinChroma = 0.02;  //!< two segments of chromaticity this close that both border the hand's capsule and
+                               //!< are closer than its diameter are one object cut by the gripper; <= 0: never
+    double joinBorder = 0.01;  //!< "border the capsule": a point within this distance of its surface, metres
+    double splitShare = 0.5;   //!< a new segment of which at least this share was one object of the last frame,
+                               //!< while that object is still seen, separated from it and inherits its relations
+                               //!< (touching it until then); > 1: never
     double handRadius = 0.02;  //!< the hand is a capsule of this radius (secperc_sim's gripper): its touching is
                                //!< measured to the capsule fitted to its points (fitCapsule), which also holds
                                //!< the side the camera does not see; <= 0: to the seen points only
@@ -78,6 +84,7 @@ public:
     int frames() const { return frame_; }
 
 private:
+    void inherit(int child, int parent);
     PerceptionParams params_;
     ObjectTracker tracker_;
     SecBuilder builder_;
@@ -85,6 +92,7 @@ private:
     std::map<int, int> objectOfTrack_;
     cv::Mat previousObjects_;                // FrameResult::objects of the last frame
     std::map<int, cv::Vec3f> objectChroma_;  // last seen chromaticity of every tracked object
+    std::map<int, int> parentOfTrack_;       // unconfirmed track key -> the object it separated from, or -1
     int hand_ = -1, handMissed_ = 0, handBorn_ = 0, frame_ = 0;
 };
 

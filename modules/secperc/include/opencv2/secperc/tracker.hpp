@@ -43,15 +43,19 @@ public:
     bool seen(int id) const;
     /** Frame (0-based count of update() calls) in which object @p id's track began, -1 if unknown. */
     int firstFrame(int id) const;
+    /** Per segment of the last update(): a key of its track, unique over the tracker's life and kept while the
+        track lives (also before confirmation, when its id is -1). */
+    const std::vector<int>& lastKeys() const { return keys_; }
 
 private:
     struct Track {
         SegmentObservation last;
-        int id = -1, run = 0, missed = 0, born = 0;
+        int id = -1, run = 0, missed = 0, born = 0, key = 0;
     };
     TrackerParams params_;
     std::vector<Track> tracks_;
-    int confirmed_ = 0;
+    std::vector<int> keys_;
+    int confirmed_ = 0, nextKey_ = 0;
     int frame_ = 0;
 };
 
