@@ -285,13 +285,17 @@ FrameResult SecPerception::process(const RgbdFrame& frame) {
         if (isObject) seenObject[objectOfTrack_[trackIds[k]]] = true;
         wanted[observedSeg[k]] = !isObject && !parentOfTrack_.count(keys[k]);
     }
+    // while a present object is unseen, a new segment may be that object coming back (push_together: main and
+    // secondary were one segment while touching), not a part of another one
+    bool objectMissing = false;
+    for (const auto& m : objectOfTrack_) objectMissing |= tracker_.present(m.first) && !tracker_.seen(m.first);
     const std::vector<int> owner = previousOwners(result.segments, previousObjects_, wanted, known, params_.splitShare);
     std::map<int, int> parentOfTrack;
     for (size_t k = 0; k < trackIds.size(); ++k) {
         if (trackIds[k] >= 0 && objectOfTrack_.count(trackIds[k])) continue;
         auto it = parentOfTrack_.find(keys[k]);
         int parent = it != parentOfTrack_.end() ? it->second : owner[observedSeg[k]];
-        if (parent <= 0 || parent == hand_ || !seenObject[parent]) parent = -1;
+        if (parent <= 0 || parent == hand_ || !seenObject[parent] || objectMissing) parent = -1;
         parentOfTrack[keys[k]] = parent;
     }
     parentOfTrack_.clear();
