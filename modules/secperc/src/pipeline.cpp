@@ -130,26 +130,33 @@ void closestPairs(std::vector<PairQuery>& queries, const std::vector<Segment>& s
     });
 }
 
-/** Per segment label l (index l - 1): the object (0-based id) that held at least @p share of its pixels in
-    @p previousObjects (1 + id per pixel), or -1; counted only for the labels with @p wanted[l - 1]. */
+/** Per segment label l (index l - 1): the object (0-based id) that held at least @p share of those of its pixels
+    that were an object other than the support (0) and the hand in @p previousObjects (1 + id per pixel), and at
+    least a tenth of all its pixels; -1 if none. The hand's pixels do not count: it moved in front of them.
+    Counted only for the labels with @p wanted[l - 1]. */
 std::vector<int> previousOwners(const cv::Mat& segments, const cv::Mat& previousObjects,
-                                const std::vector<bool>& wanted, int objects, double share) {
+                                const std::vector<bool>& wanted, int objects, int hand, double share) {
     std::vector<int> owner(wanted.size(), -1);
     if (previousObjects.size() != segments.size() || std::find(wanted.begin(), wanted.end(), true) == wanted.end())
         return owner;
-    std::vector<long> counts(wanted.size() * (objects + 1), 0), size(wanted.size(), 0);
+    std::vector<long> counts(wanted.size() * objects, 0), size(wanted.size(), 0), ofObjects(wanted.size(), 0);
     for (int v = 0; v < segments.rows; ++v) {
         const int* s = segments.ptr<int>(v);
         const int* o = previousObjects.ptr<int>(v);
-        for (int u = 0; u < segments.cols; ++u)
-            if (s[u] > 0 && wanted[s[u] - 1]) {
-                ++size[s[u] - 1];
-                if (o[u] > 0 && o[u] <= objects) ++counts[(s[u] - 1) * (objects + 1) + o[u] - 1];
-            }
+        for (int u = 0; u < segments.cols; ++u) {
+            const int l = s[u] - 1, id = o[u] - 1;
+            if (l < 0 || !wanted[l]) continue;
+            ++size[l];
+            if (id <= 0 || id == hand || id >= objects) continue;
+            ++counts[l * objects + id];
+            ++ofObjects[l];
+        }
     }
     for (size_t l = 0; l < wanted.size(); ++l)
-        for (int id = 0; wanted[l] && id < objects; ++id)
-            if (counts[l * (objects + 1) + id] >= share * size[l] && size[l] > 0) owner[l] = id;
+        for (int id = 1; wanted[l] && id < objects; ++id) {
+            const long c = counts[l * objects + id];
+            if (c > 0 && c >= share * ofObjects[l] && 10 * c >= size[l]) owner[l] = id;
+        }
     return owner;
 }
 
@@ -289,7 +296,8 @@ FrameResult SecPerception::process(const RgbdFrame& frame) {
     // secondary were one segment while touching), not a part of another one
     bool objectMissing = false;
     for (const auto& m : objectOfTrack_) objectMissing |= tracker_.present(m.first) && !tracker_.seen(m.first);
-    const std::vector<int> owner = previousOwners(result.segments, previousObjects_, wanted, known, params_.splitShare);
+    const std::vector<int> owner =
+        previousOwners(result.segments, previousObjects_, wanted, known, hand_, params_.splitShare);
     std::map<int, int> parentOfTrack;
     for (size_t k = 0; k < trackIds.size(); ++k) {
         if (trackIds[k] >= 0 && objectOfTrack_.count(trackIds[k])) continue;

@@ -66,6 +66,47 @@ TEST(Secperc_Pipeline, hand_pushing_away_from_the_camera_touches_main) {
     }
 }
 
+/** Relation of the perceived objects matched to true objects @p a and @p b in the first keyframe (the first
+    perceived object of each, as compareChains maps them); A if one has no perceived object. */
+cv::sec::Relation firstRelation(const SecPerception& perception, const std::vector<int>& trueIdOf, int a, int b) {
+    auto perceived = [&](int t) { return int(std::find(trueIdOf.begin(), trueIdOf.end(), t) - trueIdOf.begin()); };
+    const int pa = perceived(a), pb = perceived(b);
+    if (pa >= (int)trueIdOf.size() || pb >= (int)trueIdOf.size()) return cv::sec::REL_ABSENT;
+    return perception.chain().sem(0).at(pa, pb);
+}
+
+TEST(Secperc_Pipeline, part_separating_from_a_seen_object_inherits_its_relations) {
+    // push_apart seed 1 (a tuning seed): main and primary (purple and magenta: one chromaticity) are one
+    // segment until the gripper moves main; then main separates from it, cut in two by the gripper in front
+    ActionSequence seq = randomActionSequence(1, 4, 3);
+    ASSERT_EQ(seq.action, "push_apart");
+    for (bool inherit : {false, true}) {
+        SCOPED_TRACE(inherit);
+        PerceptionParams params;
+        if (!inherit) params.splitShare = 2;  // never: main is a new object, absent before it separates
+        SecPerception perception(params);
+        ObjectMatcher matcher;
+        perceive(seq, perception, matcher);
+        std::vector<int> trueIdOf = matcher.assignment((int)perception.objectNames().size());
+        const cv::sec::Relation mainTable = firstRelation(perception, trueIdOf, seq.roles.main, 0);
+        const cv::sec::Relation mainPrimary = firstRelation(perception, trueIdOf, seq.roles.main, seq.roles.primary);
+        std::vector<cv::sec::SemanticEventMatrix> none(seq.frames.size(),
+                                                       cv::sec::SemanticEventMatrix(seq.relations[0].size()));
+        ChainScore s = compareChains(seq.chain(), seq.keyframes(), seq.relations, perception.chain(),
+                                     perception.keyframes(), none, trueIdOf);
+        EXPECT_FALSE(s.equal) << "the known extra keyframe is gone: assert equality here";
+        if (inherit) {
+            EXPECT_EQ(mainTable, cv::sec::REL_TOUCHING);
+            EXPECT_EQ(mainPrimary, cv::sec::REL_TOUCHING);
+            // not asserted: SEC equality (the hand touched the joined segment, so the perceived hand - primary
+            // touches while main and primary were one segment: one extra keyframe here)
+            EXPECT_TRUE(handTouches(perception, trueIdOf, seq.roles.main));
+        } else {
+            EXPECT_EQ(mainTable, cv::sec::REL_ABSENT);  // the cause this test guards against
+        }
+    }
+}
+
 TEST(Secperc_Pipeline, rejects_bad_frames) {
     SecPerception p;
     RgbdFrame empty;

@@ -100,6 +100,66 @@ TEST(Secperc_SecBuilder, keyframes_redated_within_the_window) {
     EXPECT_NE(cvErrorMessage([&] { b.beginFrame(10); }).find("does not follow"), std::string::npos);
 }
 
+TEST(Secperc_SecBuilder, inherited_object_copies_the_parents_history) {
+    // a box appears at frame 2, the hand touches it at 5; at 8 a part of it separates (push_apart): the part
+    // had the box's relations all along and touched it from the box's first frame
+    SecBuilder b(2);
+    b.addObject("table");
+    const int hand = b.addObject("hand");
+    b.beginFrame(0);
+    b.set(0, hand, REL_NOT_TOUCHING, 0);
+    b.beginFrame(1);
+    const int box = b.addObject("box");
+    for (int f = 2; f < 8; ++f) {
+        b.beginFrame(f);
+        if (f == 2) {
+            b.set(0, box, REL_TOUCHING, 2);
+            b.set(box, hand, REL_NOT_TOUCHING, 2);
+        }
+        if (f == 5) b.set(box, hand, REL_TOUCHING, 5);
+    }
+    const int part = b.addObject("part");
+    b.inheritObject(part, box);
+    b.beginFrame(8);
+    b.set(box, hand, REL_NOT_TOUCHING, 8);  // the hand kept the part, not the rest
+    b.set(box, part, REL_NOT_TOUCHING, 8);
+    cv::sec::SemanticEventChain c = b.chain();
+    ASSERT_EQ(b.keyframes(), std::vector<int>({0, 2, 5, 8}));
+    EXPECT_EQ(c.sem(0).at(part, 0), REL_ABSENT);  // before the box existed
+    EXPECT_EQ(c.sem(0).at(part, box), REL_ABSENT);
+    EXPECT_EQ(c.sem(1).at(part, 0), REL_TOUCHING);
+    EXPECT_EQ(c.sem(1).at(part, box), REL_TOUCHING);
+    EXPECT_EQ(c.sem(1).at(part, hand), REL_NOT_TOUCHING);
+    EXPECT_EQ(c.sem(2).at(part, hand), REL_TOUCHING);
+    EXPECT_EQ(c.sem(3).at(part, hand), REL_TOUCHING);
+    EXPECT_EQ(c.sem(3).at(part, box), REL_NOT_TOUCHING);
+    EXPECT_NE(cvErrorMessage([&] { b.inheritObject(part, 0); }).find("parent 0"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { b.inheritObject(box, box); }).find("child 2 / parent 2"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { b.inheritObject(9, box); }).find("child 9"), std::string::npos);
+}
+
+TEST(Secperc_Tracker, track_keys_are_unique_and_kept_before_confirmation) {
+    TrackerParams p;
+    p.confirmFrames = 3;
+    ObjectTracker t(p);
+    SegmentObservation a, b;
+    a.centroid = cv::Vec3f(0, 0, 1);
+    b.centroid = cv::Vec3f(0.3f, 0, 1);
+    a.chroma = b.chroma = cv::Vec3f(0.3f, 0.3f, 0.4f);
+    EXPECT_EQ(t.update({a, b}), std::vector<int>({-1, -1}));
+    const std::vector<int> first = t.lastKeys();
+    ASSERT_EQ(first.size(), 2u);
+    EXPECT_NE(first[0], first[1]);
+    t.update({b, a});  // still unconfirmed: the keys follow the tracks, not the order
+    EXPECT_EQ(t.lastKeys(), std::vector<int>({first[1], first[0]}));
+    t.update({a});
+    EXPECT_EQ(t.lastKeys(), std::vector<int>({first[0]}));
+    b.centroid = cv::Vec3f(0.6f, 0, 1);  // b's track was forgotten (unconfirmed, missed): a new key
+    t.update({a, b});
+    EXPECT_NE(t.lastKeys()[1], first[0]);
+    EXPECT_NE(t.lastKeys()[1], first[1]);
+}
+
 TEST(Secperc_Tracker, persistent_ids_confirmation_and_absence) {
     TrackerParams p;
     p.confirmFrames = 2;
