@@ -8,24 +8,44 @@ namespace secperc {
 
 namespace {
 
-/** Per segment label: the objects of the last frame it covers enough of, if they can be told apart. */
+int largestLabel(const cv::Mat& labels, const char* name) {
+    double hi = 0;
+    cv::minMaxLoc(labels, nullptr, &hi);
+    if (hi > kMaxSplitLabel)
+        CV_Error(cv::Error::StsBadArg,
+                 cv::format("splitMergedObjects: %s holds label %.0f, above the limit %d", name, hi, kMaxSplitLabel));
+    return std::max(0, (int)hi);
+}
+
+/** Per segment label: the objects of the last frame it covers enough of, if they can be told apart. Counts are
+    dense: per segment label and per object of @p objectChroma (its slot, in id order). */
 std::map<int, std::vector<int>> mergedSegments(const cv::Mat& segments, const cv::Mat& previousObjects,
                                                const std::map<int, cv::Vec3f>& objectChroma,
                                                const ObjectSplitParams& p) {
-    std::map<int, long> size;
-    std::map<std::pair<int, int>, long> covered;
+    const int segMax = largestLabel(segments, "segments"), prevMax = largestLabel(previousObjects, "previousObjects");
+    std::vector<int> slotOf(prevMax + 1, -1), idOfSlot;
+    for (const auto& o : objectChroma)
+        if (o.first >= 0 && o.first + 1 <= prevMax) {
+            slotOf[o.first + 1] = (int)idOfSlot.size();
+            idOfSlot.push_back(o.first);
+        }
+    const size_t slots = idOfSlot.size();
+    std::vector<long> size(segMax + 1, 0), covered((segMax + 1) * slots, 0);
     for (int v = 0; v < segments.rows; ++v) {
         const int* s = segments.ptr<int>(v);
         const int* o = previousObjects.ptr<int>(v);
         for (int u = 0; u < segments.cols; ++u) {
             if (s[u] <= 0) continue;
             ++size[s[u]];
-            if (objectChroma.count(o[u] - 1)) ++covered[{s[u], o[u] - 1}];
+            if (o[u] > 0 && slotOf[o[u]] >= 0) ++covered[s[u] * slots + slotOf[o[u]]];
         }
     }
     std::map<int, std::vector<int>> merged;
-    for (const auto& c : covered)
-        if (c.second >= p.minShare * size[c.first.first]) merged[c.first.first].push_back(c.first.second);
+    for (int l = 1; l <= segMax; ++l)
+        for (size_t k = 0; k < slots; ++k) {
+            const long c = covered[l * slots + k];
+            if (c > 0 && c >= p.minShare * size[l]) merged[l].push_back(idOfSlot[k]);
+        }
     for (auto it = merged.begin(); it != merged.end();) {
         bool distinct = it->second.size() >= 2;
         for (size_t i = 0; distinct && i < it->second.size(); ++i)
