@@ -5,7 +5,7 @@
 // no fault with the geometric reasoning, one random fault (drop / displace / slip / noise) with it, no fault
 // without it (naive approach from the robot's side). Prints Markdown tables with the command and the machine.
 // --faults-only runs the fault variant alone (for tuning; the other columns stay empty), --events prints the
-// event log of every run that did not reach the goal to stderr.
+// event log of every run that did not reach the goal (and of every fault run that collided) to stderr.
 #include "arm/report.hpp"
 #include "arm/simulation.hpp"
 #include "bench_machine.hpp"
@@ -89,13 +89,14 @@ std::string failureLine(int scenario, uint64 seed, const char* variant, const Si
 int run(int argc, char** argv) {
     std::vector<std::string> failures;
     std::vector<std::string> rows, timeRows, worstRows;
-    const rv::cli::Args a(argc, argv,
-                          {{"--runs", true, "runs per scenario (default 40)"},
-                           {"--seed", true, "first seed (default 100; the loop was tuned on seeds 0-9)"},
-                           {"--scenarios", true, "comma-separated list (default 1,2,3,4)"},
-                           {"--failures", false, "also list every failed run with its reason"},
-                           {"--faults-only", false, "run only the one-fault variant (tuning)"},
-                           {"--events", false, "print the event log of every failed run to stderr"}});
+    const rv::cli::Args a(
+        argc, argv,
+        {{"--runs", true, "runs per scenario (default 40)"},
+         {"--seed", true, "first seed (default 100; the loop was tuned on seeds 0-9)"},
+         {"--scenarios", true, "comma-separated list (default 1,2,3,4)"},
+         {"--failures", false, "also list every failed run with its reason"},
+         {"--faults-only", false, "run only the one-fault variant (tuning)"},
+         {"--events", false, "print the event log of every failed or colliding fault run to stderr"}});
     if (a.helpRequested()) {
         std::cout << a.helpText("arm_bench");
         return 0;
@@ -104,11 +105,14 @@ int run(int argc, char** argv) {
     const uint64 first = (uint64)a.integer("--seed", 100, 0, 1000000000L);
     const std::vector<long> scenarios = a.integerList("--scenarios", {1, 2, 3, 4}, 1, 4);
     const bool faultsOnly = a.flag("--faults-only"), events = a.flag("--events");
-    auto failed = [&](const std::string& line, const SimulationResult& r) {
-        failures.push_back(line);
+    auto showEvents = [&](const std::string& line, const SimulationResult& r) {
         if (!events) return;
         std::cerr << line << "\n";
         for (const std::string& e : r.events) std::cerr << "    " << e << "\n";
+    };
+    auto failed = [&](const std::string& line, const SimulationResult& r) {
+        failures.push_back(line);
+        showEvents(line, r);
     };
     const cv::sec::Ontology ontology = cv::sec::Ontology::load(std::string(RV_SEC_DATA_DIR) + "/ontology.yml");
     const cv::sec::SymbolicRules rules = cv::sec::SymbolicRules::load(std::string(RV_SEC_DATA_DIR) + "/rules.yml");
@@ -154,8 +158,10 @@ int run(int argc, char** argv) {
                 k.first += f.goalReached;
                 ++k.second;
             }
-            if (f.faultsFired > 0 && !f.goalReached)
-                failed(failureLine((int)n, seed, ("fault " + describeFault(fault.faults[0])).c_str(), f), f);
+            const std::string faultLine =
+                failureLine((int)n, seed, ("fault " + describeFault(fault.faults[0])).c_str(), f);
+            if (f.faultsFired > 0 && !f.goalReached) failed(faultLine, f);
+            if (f.goalReached && f.collisions > 0) showEvents(faultLine + " (reached, collided)", f);
 
             if (!faultsOnly) {
                 params.executor.reasoning = false;

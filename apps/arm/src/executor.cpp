@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
+#include <unordered_map>
 
 namespace rv {
 namespace arm {
@@ -34,33 +36,143 @@ double boxGap(const std::vector<cv::Vec3f>& a, const std::vector<cv::Vec3f>& b) 
     return std::sqrt(g2);
 }
 
-/** Forbidden directions of scene object @p object against its perceived neighbours (3.2.3), without
-    @p exclude, and against the unmatched segments near it; the support's "down" half-sphere when @p withSupport. */
-cv::secperc::DirectionSet forbiddenDirections(int object, int exclude, bool withSupport, const Perception& seen,
-                                              const cv::Vec3d& viewpoint, const ExecutorParams& params) {
-    cv::secperc::DirectionSet set;
-    if (withSupport) set.addSupport(cv::Vec3d(0, 0, -1));
-    cv::secperc::ReasoningParams rp = params.reasoningParams;
-    rp.viewpoint = viewpoint;
+/** The perceived point sets near scene object @p object that the reasoning and the sweep test it against: every
+    seen object but @p object and @p exclude (with the unmatched segments that are part of it: one contact, one
+    touching face) and every other unmatched segment, each within neighbourRadius. */
+std::vector<std::vector<cv::Vec3f>> obstacleSets(int object, int exclude, const Perception& seen,
+                                                 const ExecutorParams& params) {
+    std::vector<std::vector<cv::Vec3f>> sets;
     const PerceivedObject& main = seen.objects[object];
-    auto addObstacle = [&](const std::vector<cv::Vec3f>& points) {
-        if (!points.empty() && boxGap(main.points, points) <= params.neighbourRadius)
-            set.merge(cv::secperc::reasonDirections(main.points, points, rp));
+    auto add = [&](std::vector<cv::Vec3f>&& points) {
+        if (!points.empty() && boxGap(main.points, points) <= params.neighbourRadius) sets.push_back(points);
     };
     const std::vector<PerceivedObject> none;
     const std::vector<PerceivedObject>& unmatched = params.unmatchedAreObstacles ? seen.unmatched : none;
     for (int s = 1; s < (int)seen.objects.size(); ++s) {
         if (s == object || s == exclude || !seen.objects[s].seen) continue;
-        // an object with the parts its colour model missed: one contact, one touching face
         std::vector<cv::Vec3f> points = seen.objects[s].points;
         for (const PerceivedObject& part : unmatched)
             if (part.partOf == s) points.insert(points.end(), part.points.begin(), part.points.end());
-        addObstacle(points);
+        add(std::move(points));
     }
     for (const PerceivedObject& o : unmatched)  // something of no known colour is still in the way
         if (o.partOf < 0 || (o.partOf != object && o.partOf != exclude && !seen.objects[o.partOf].seen))
-            addObstacle(o.points);
+            add(std::vector<cv::Vec3f>(o.points));
+    return sets;
+}
+
+/** The cone into the face of @p obstacle that @p main touches (ExecutorParams::faceContacts); false if the
+    obstacle's touching points are too few or do not lie on a plane. */
+bool faceContactCone(const PerceivedObject& main, const std::vector<cv::Vec3f>& obstacle, const cv::Vec3d& viewpoint,
+                     const ExecutorParams& p, cv::secperc::DirectionCone& cone) {
+    const double reach = p.reasoningParams.contactDistance;
+    const int strideA = std::max(1, (int)main.points.size() / 800);
+    cv::Vec3f lo(1e9f, 1e9f, 1e9f), hi(-1e9f, -1e9f, -1e9f);
+    for (const cv::Vec3f& a : main.points)
+        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], a[k]), hi[k] = std::max(hi[k], a[k]);
+    std::vector<cv::Vec3d> touching;
+    for (const cv::Vec3f& q : obstacle) {
+        bool near = true;
+        for (int k = 0; k < 3; ++k) near &= q[k] > lo[k] - reach && q[k] < hi[k] + reach;
+        if (!near) continue;
+        for (size_t i = 0; i < main.points.size(); i += strideA)
+            if (cv::norm(main.points[i] - q) < reach) {
+                touching.emplace_back(q);
+                break;
+            }
+    }
+    if ((int)touching.size() < p.faceMinPoints) return false;
+    // the face's normal: the mean of the local normals (least principal axis of the obstacle's points within
+    // faceRadius) at the touching points, each turned away from the camera (into the seen surface); a face only if
+    // they agree
+    cv::Vec3d sum(0, 0, 0);
+    int planar = 0;
+    std::vector<cv::Vec3d> patch;
+    for (const cv::Vec3d& t : touching) {
+        patch.clear();
+        for (const cv::Vec3f& q : obstacle)
+            if (cv::norm(cv::Vec3d(q) - t) < p.faceRadius) patch.emplace_back(q);
+        if (patch.size() < 6) continue;
+        cv::PCA pca(cv::Mat((int)patch.size(), 3, CV_64F, patch.data()), cv::noArray(), cv::PCA::DATA_AS_ROW);
+        const double middle = std::sqrt(pca.eigenvalues.at<double>(1)),
+                     least = std::sqrt(pca.eigenvalues.at<double>(2));
+        if (middle <= 0 || least > p.facePlanarity * middle) continue;  // an edge or a corner: no normal
+        cv::Vec3d n(pca.eigenvectors.at<double>(2, 0), pca.eigenvectors.at<double>(2, 1),
+                    pca.eigenvectors.at<double>(2, 2));
+        // the seen surface faces the camera: its outward normal points to the viewpoint, the inward one away
+        if ((viewpoint - t).dot(n) > 0) n = -n;
+        sum += n;
+        ++planar;
+    }
+    if (planar < p.faceMinPoints || cv::norm(sum) < p.faceAgreement * planar) return false;
+    const cv::Vec3d normal = sum;
+    cone.axis = cv::normalize(normal);
+    cone.halfAngle = p.faceConeDeg * CV_PI / 180;
+    return true;
+}
+
+/** Forbidden directions of @p main against @p obstacles (3.2.3) and their touching faces; the support's "down"
+    half-sphere when @p withSupport. */
+cv::secperc::DirectionSet forbiddenDirections(const PerceivedObject& main,
+                                              const std::vector<std::vector<cv::Vec3f>>& obstacles, bool withSupport,
+                                              const cv::Vec3d& viewpoint, const ExecutorParams& params) {
+    cv::secperc::DirectionSet set;
+    if (withSupport) set.addSupport(cv::Vec3d(0, 0, -1));
+    cv::secperc::ReasoningParams rp = params.reasoningParams;
+    rp.viewpoint = viewpoint;
+    for (const std::vector<cv::Vec3f>& points : obstacles) {
+        set.merge(cv::secperc::reasonDirections(main.points, points, rp));
+        cv::secperc::DirectionCone face;
+        if (params.faceContacts && faceContactCone(main, points, viewpoint, params, face))
+            set.forbidden.push_back(face);
+    }
     return set;
+}
+
+/** Does moving @p main along @p d run into @p obstacles (sweptHits over every set)? */
+bool sweepCollides(const PerceivedObject& main, const std::vector<std::vector<cv::Vec3f>>& obstacles,
+                   const cv::Vec3d& d, const ExecutorParams& p) {
+    int hits = 0;
+    for (const std::vector<cv::Vec3f>& points : obstacles)
+        hits += sweptHits(main.points, main.centroid, points, d, p.sweepReach, p.sweepRadius, p.gripperRadius);
+    return hits > p.sweepHits;
+}
+
+/** Angle (radians) from @p d to the nearest forbidden cone of @p set (negative inside one). */
+double clearance(const cv::secperc::DirectionSet& set, const cv::Vec3d& d) {
+    double c = CV_PI;
+    for (const cv::secperc::DirectionCone& cone : set.forbidden)
+        c = std::min(c, std::acos(std::max(-1.0, std::min(1.0, d.dot(cone.axis)))) - cone.halfAngle);
+    return c;
+}
+
+/** The free direction of largest clearance whose sweep does not collide, starting with the cone centre @p centre;
+    zero if none of the sweepCandidates best ones is free. */
+cv::Vec3d sweptFreeApproach(const PerceivedObject& main, const std::vector<std::vector<cv::Vec3f>>& obstacles,
+                            const cv::secperc::DirectionSet& set, const cv::Vec3d& centre, double* half,
+                            const ExecutorParams& p) {
+    if (!sweepCollides(main, obstacles, centre, p)) return centre;
+    std::vector<std::pair<double, cv::Vec3d>> free;
+    for (const cv::Vec3d& d : cv::secperc::sphereDirections(2000)) {
+        const double c = clearance(set, d);
+        if (c > 0) free.emplace_back(c, d);
+    }
+    std::sort(
+        free.begin(), free.end(),
+        [](const std::pair<double, cv::Vec3d>& a, const std::pair<double, cv::Vec3d>& b) { return a.first > b.first; });
+    for (size_t i = 0; i < free.size() && (int)i < p.sweepCandidates; ++i)
+        if (!sweepCollides(main, obstacles, free[i].second, p)) {
+            *half = free[i].first;
+            return free[i].second;
+        }
+    *half = 0;
+    return cv::Vec3d(0, 0, 0);
+}
+
+/** @p d turned by @p deg degrees about the vertical. */
+cv::Vec3d turned(const cv::Vec3d& d, double deg) {
+    const double a = deg * CV_PI / 180, c = std::cos(a), s = std::sin(a);
+    return cv::Vec3d(c * d[0] - s * d[1], s * d[0] + c * d[1], d[2]);
 }
 
 double elapsedMs(int64 start) { return (cv::getTickCount() - start) * 1000.0 / cv::getTickFrequency(); }
@@ -166,11 +278,16 @@ cv::Vec3d approachDirection(int object, const Perception& seen, const cv::Vec3d&
         const double e = params.naiveElevationDeg * CV_PI / 180;
         d = cv::normalize(side) * std::cos(e) + cv::Vec3d(0, 0, std::sin(e));
     } else {
-        cv::secperc::DirectionSet set = forbiddenDirections(object, -1, true, seen, viewpoint, params);
+        const std::vector<std::vector<cv::Vec3f>> obstacles = obstacleSets(object, -1, seen, params);
+        cv::secperc::DirectionSet set = forbiddenDirections(main, obstacles, true, viewpoint, params);
         set.forbidden.insert(set.forbidden.end(), learned.begin(), learned.end());
         d = set.largestFreeCone(&half);
         if (forbidden) *forbidden = set.forbidden;
         if (half <= 0 && why) *why = "no free approach direction for " + seen.scene.name(object);
+        if (half > 0 && params.sweptCheck) {
+            d = sweptFreeApproach(main, obstacles, set, d, &half, params);
+            if (half <= 0 && why) *why = "no approach direction of " + seen.scene.name(object) + " sweeps free";
+        }
     }
     if (halfAngleDeg) *halfAngleDeg = half * 180 / CV_PI;
     if (ms) *ms = elapsedMs(start);
@@ -230,18 +347,37 @@ StepCommands planPrimitives(const cv::sec::PlanStep& step, const cv::sec::Scene&
         }
     } else if (e.attachSecondary && e.detach == cv::sec::ActionEffect::DETACH_NONE) {
         // join by pushing main towards the secondary; the gripper comes from behind
-        cv::Vec3d dir = seen.objects[secondary].centroid - seen.objects[main].centroid;
-        dir[2] = 0;
-        if (cv::norm(dir) < 1e-6)
+        cv::Vec3d aim = seen.objects[secondary].centroid - seen.objects[main].centroid;
+        aim[2] = 0;
+        if (cv::norm(aim) < 1e-6)
             return failed(def.name + ": " + mainName + " and " + seen.scene.name(secondary) + " are at the same place");
-        dir = cv::normalize(dir);
-        out.approach = -dir;
+        aim = cv::normalize(aim);
+        cv::Vec3d dir = aim;
         if (params.reasoning) {
+            // the centroid direction, else the nearest turned one, whose way in is free and whose path meets the
+            // secondary first; none with a free path: the first with a free way in (the monitor sees the rest)
             const int64 start = cv::getTickCount();
-            const bool free = forbiddenDirections(main, secondary, false, seen, viewpoint, params).isFree(-dir);
+            const cv::secperc::DirectionSet set = forbiddenDirections(
+                seen.objects[main], obstacleSets(main, secondary, seen, params), false, viewpoint, params);
+            bool found = false, wayIn = false;
+            for (double turn = 0; turn <= params.pushTurnDeg + 1e-9 && !found; turn += 5)
+                for (double sign : {1.0, -1.0}) {
+                    const cv::Vec3d d = turned(aim, sign * turn);
+                    if (!set.isFree(-d)) continue;
+                    if (!wayIn) dir = d;
+                    wayIn = true;
+                    int first = -1;
+                    pushPathGap(seen, main, d, params.pushPathWiden, &first);
+                    if (first == secondary) {
+                        dir = d;
+                        found = true;
+                        break;
+                    }
+                }
             out.reasoningMs = elapsedMs(start);
-            if (!free) return failed(def.name + " " + mainName + ": the gripper's way in from behind is blocked");
+            if (!wayIn) return failed(def.name + " " + mainName + ": the gripper's way in from behind is blocked");
         }
+        out.approach = -dir;
         out.commands.push_back(command(PrimitiveCommand::PUSH, seen.objects[main].centroid,
                                        seen.objects[secondary].centroid, dir, mainName, seen.scene.name(secondary)));
     } else {
@@ -249,6 +385,84 @@ StepCommands planPrimitives(const cv::sec::PlanStep& step, const cv::sec::Scene&
     }
     out.ok = true;
     return out;
+}
+
+double pushPathGap(const Perception& seen, int object, const cv::Vec3d& direction, double widen, int* first) {
+    CV_CheckGT((int)seen.objects.size(), object, "pushPathGap: object");
+    CV_CheckGT(object, 0, "pushPathGap: object");
+    cv::Vec2d d(direction[0], direction[1]);
+    CV_CheckGT(cv::norm(d), 1e-9, "pushPathGap: direction (horizontal part)");
+    d /= cv::norm(d);
+    const PerceivedObject& main = seen.objects[object];
+    CV_CheckGE(widen, 0.0, "pushPathGap: widen");
+    const double r = main.radius + widen;
+    double best = std::numeric_limits<double>::infinity();
+    *first = -1;
+    auto scan = [&](const std::vector<cv::Vec3f>& points, int id) {
+        for (const cv::Vec3f& q : points) {
+            const cv::Vec2d rel(q[0] - main.centroid[0], q[1] - main.centroid[1]);
+            const double along = rel.dot(d), perp = std::abs(rel[0] * d[1] - rel[1] * d[0]);
+            if (along <= 0 || perp >= r) continue;
+            const double gap = std::max(0.0, along - std::sqrt(r * r - perp * perp));
+            if (gap < best) best = gap, *first = id;
+        }
+    };
+    for (int s = 1; s < (int)seen.objects.size(); ++s)
+        if (s != object && seen.objects[s].seen) scan(seen.objects[s].points, s);
+    for (const PerceivedObject& o : seen.unmatched)
+        if (o.partOf != object) scan(o.points, o.partOf >= 0 ? o.partOf : -2);
+    return best;
+}
+
+int sweptHits(const std::vector<cv::Vec3f>& moving, const cv::Vec3d& centroid, const std::vector<cv::Vec3f>& obstacle,
+              const cv::Vec3d& d, double reach, double radius, double gripperRadius) {
+    CV_CheckGT(radius, 0.0, "sweptHits: radius");
+    CV_CheckGT(reach, 0.0, "sweptHits: reach");
+    CV_CheckLT(std::abs(cv::norm(d) - 1), 1e-6, "sweptHits: d must be a unit vector");
+    // coordinates across (u, v) and along d; moving points binned across on a radius grid
+    const cv::Vec3d helper = std::abs(d[2]) < 0.9 ? cv::Vec3d(0, 0, 1) : cv::Vec3d(1, 0, 0);
+    const cv::Vec3d u = cv::normalize(d.cross(helper)), v = d.cross(u);
+    struct Across {
+        double u, v, along;
+    };
+    std::unordered_map<uint64, std::vector<Across>> cells;
+    auto key = [](int64 a, int64 b) { return ((uint64)a << 32) ^ (uint64)(uint32_t)b; };
+    auto cell = [&](double x) { return (int64)std::floor(x / radius); };
+    double front = -1e9;
+    for (const cv::Vec3f& p : moving) {
+        const cv::Vec3d r = cv::Vec3d(p) - centroid;
+        const Across a{r.dot(u), r.dot(v), r.dot(d)};
+        front = std::max(front, a.along);
+        cells[key(cell(a.u), cell(a.v))].push_back(a);
+    }
+    int hits = 0;
+    for (const cv::Vec3f& q : obstacle) {
+        const cv::Vec3d r = cv::Vec3d(q) - centroid;
+        const double qu = r.dot(u), qv = r.dot(v), qa = r.dot(d);
+        // the gripper capsule sits ahead of the object and leads the motion
+        if (qa > front && qa <= front + reach + 2 * gripperRadius &&
+            qu * qu + qv * qv < gripperRadius * gripperRadius) {
+            ++hits;
+            continue;
+        }
+        bool hit = false;
+        const int64 cu = cell(qu), cv_ = cell(qv);
+        for (int64 du = -1; du <= 1 && !hit; ++du)
+            for (int64 dv = -1; dv <= 1 && !hit; ++dv) {
+                const auto near = cells.find(key(cu + du, cv_ + dv));
+                if (near == cells.end()) continue;
+                for (const Across& p : near->second) {
+                    const double ahead = qa - p.along;
+                    if (ahead > radius && ahead <= reach &&
+                        (qu - p.u) * (qu - p.u) + (qv - p.v) * (qv - p.v) < radius * radius) {
+                        hit = true;
+                        break;
+                    }
+                }
+            }
+        hits += hit;
+    }
+    return hits;
 }
 
 PrimitiveResult executeCommand(ArmWorld& world, const PrimitiveCommand& c) {

@@ -2,6 +2,7 @@
 // ArmLoop: perceive -> plan -> primitives -> observe -> monitor (thesis Fig. 3.11); see loop.hpp.
 #include "arm/loop.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 
@@ -158,15 +159,31 @@ void ArmLoop::feed(const cv::secperc::RgbdFrame& frame, const cv::secperc::Rende
     const double cpu = cpuMs();
     executorMsInFeed_ = executorCpuMsInFeed_ = 0;
     lastTiming_ = cv::secperc::StepTiming();
-    feedFrame(frame, view);
+    setAside_.clear();
+    CV_Assert(state_ == NEED_FRAME);
+    cv::secperc::checkOrganizedFrame(frame, "ArmLoop::feed: frame");
+    if (!setAsideIfDegraded(frame)) feedFrame(frame, view);
     frameCycleMs_.push_back(msSince(t) - executorMsInFeed_);
     frameCpuMs_.push_back(cpuMs() - cpu - executorCpuMsInFeed_);
     framePerception_.push_back(lastTiming_);
 }
 
+bool ArmLoop::setAsideIfDegraded(const cv::secperc::RgbdFrame& frame) {
+    // a degraded frame may hide objects or invent relations: neither plan nor judge a step from it, look again
+    // (bounded: after degradedLooks such frames in a row the next one is used)
+    const double speckle = dropoutSpeckle(frame);
+    if (speckle <= params_.degradedSpeckle || degradedInRow_ >= params_.degradedLooks) {
+        degradedInRow_ = 0;
+        return false;
+    }
+    ++degradedInRow_;
+    ++degradedPending_;
+    setAside_ = cv::format("degraded (%.1f %% isolated depth dropouts), set aside, looking again (%d of at most %d)",
+                           100 * speckle, degradedInRow_, params_.degradedLooks);
+    return true;
+}
+
 void ArmLoop::feedFrame(const cv::secperc::RgbdFrame& frame, const cv::secperc::RenderView& view) {
-    CV_Assert(state_ == NEED_FRAME);
-    cv::secperc::checkOrganizedFrame(frame, "ArmLoop::feed: frame");
     viewpoint_ = view.position;
     if (retryStep_) {
         retryStep_ = false;
@@ -258,6 +275,7 @@ void ArmLoop::start(const cv::sec::Scene& scene) {
     plans_.push_back({0, scene, monitor_->plan(), "initial"});
     startMs_ = pendingPerceptionMs_ + msSince(t);
     pendingLooks_ = 0;
+    degradedPending_ = 0;
     pendingPerceptionMs_ = 0;
     if (!planned) {
         fail("ask the human: no plan for '" + goalText_ + "' from the perceived scene");
@@ -333,10 +351,38 @@ void ArmLoop::executed(const std::vector<PrimitiveResult>& results) {
     state_ = NEED_FRAME;
 }
 
+bool ArmLoop::acceptFeltContact(const cv::sec::Scene& predicted) {
+    // the evidence for a contact the camera cannot see: the arm felt it (the push stopped on resistance before its
+    // full travel: its result is ok) and nothing but the target lies on the perceived path ahead, within
+    // feltContactGap; without both the contact is not believed
+    if (params_.feltContactGap <= 0 || lastExecutionFailed_ || commands_.commands.size() != 1 ||
+        current_.results.size() != 1 || current_.results[0] != "ok")
+        return false;
+    const PrimitiveCommand& push = commands_.commands.front();
+    if (push.kind != PrimitiveCommand::PUSH) return false;
+    const int main = seen_.scene.find(push.object), target = seen_.scene.find(push.other);
+    if (main <= 0 || target <= 0 || main >= predicted.size() || target >= predicted.size() ||
+        !seen_.objects[main].seen || !seen_.objects[target].seen ||
+        predicted.sem.at(main, target) != cv::sec::REL_TOUCHING ||
+        seen_.scene.sem.at(main, target) != cv::sec::REL_NOT_TOUCHING)
+        return false;
+    for (int i = 0; i < predicted.size(); ++i)  // any other difference: the contact may have been with something else
+        for (int j = i + 1; j < predicted.size(); ++j)
+            if ((i != std::min(main, target) || j != std::max(main, target)) &&
+                seen_.scene.sem.at(i, j) != predicted.sem.at(i, j))
+                return false;
+    int first = -1;
+    const double gap = pushPathGap(seen_, main, push.direction, params_.executor.pushPathWiden, &first);
+    if (first != target || gap > params_.feltContactGap) return false;
+    seen_.scene.sem.set(main, target, cv::sec::REL_TOUCHING);
+    return true;
+}
+
 void ArmLoop::observe() {
     const cv::sec::PlanStep step = monitor_->nextStep();
     const cv::sec::Scene predicted =
         cv::sec::simulateAction(monitor_->scene(), ontology_.actions()[step.action], step.roles);
+    if (!lookFailed_ && seen_.scene.sem != predicted.sem) current_.contactFelt = acceptFeltContact(predicted);
     const bool unexpected = lookFailed_ || seen_.scene.sem != predicted.sem;
     const cv::sec::Scene& compared = seen_.scene.size() == predicted.size() ? predicted : monitor_->scene();
     // an unexpected observation after a step that reported no failure is looked at again before it is believed
@@ -349,6 +395,8 @@ void ArmLoop::observe() {
     current_.perceived = seen_.scene.sem.rows();
     for (const cv::sec::Object& o : predicted.objects) current_.names.push_back(o.name);
     current_.looks = pendingLooks_;
+    current_.degradedFrames = degradedPending_;
+    degradedPending_ = 0;
     current_.perceptionMs = pendingPerceptionMs_;
     pendingLooks_ = 0;
     pendingPerceptionMs_ = 0;

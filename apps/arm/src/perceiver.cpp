@@ -16,6 +16,18 @@ cv::Vec3d chromaticity(const cv::Vec3d& bgr) {
     return sum > 1e-9 ? bgr / sum : cv::Vec3d(1.0 / 3, 1.0 / 3, 1.0 / 3);
 }
 
+double dropoutSpeckle(const cv::secperc::RgbdFrame& frame) {
+    cv::secperc::checkOrganizedFrame(frame, "dropoutSpeckle: frame");
+    const cv::Mat& pts = frame.points;
+    if (pts.rows < 3 || pts.cols < 3) return 0;
+    auto valid = [&](int v, int u) { return std::isfinite(pts.at<cv::Vec3f>(v, u)[2]); };
+    long isolated = 0;
+    for (int v = 1; v + 1 < pts.rows; ++v)
+        for (int u = 1; u + 1 < pts.cols; ++u)
+            isolated += !valid(v, u) && valid(v - 1, u) && valid(v + 1, u) && valid(v, u - 1) && valid(v, u + 1);
+    return (double)isolated / ((double)(pts.rows - 2) * (pts.cols - 2));
+}
+
 cv::secperc::PerceptionParams armPerceptionParams() {
     cv::secperc::PerceptionParams p;
     p.touching.minGap = 0.02;

@@ -98,7 +98,8 @@ std::string stepsJson(const SimulationResult& run) {
         writeStrings(j, "results", c.results);
         j.key("no_commands").value(c.noCommands).key("collision").value(c.collision).key("status").value(c.status);
         j.key("changed_afterwards").value(c.changedAfterwards);
-        j.key("looks").value(c.looks);
+        j.key("looks").value(c.looks).key("degraded_frames").value(c.degradedFrames);
+        j.key("contact_felt").value(c.contactFelt);
         writeStrings(j, "objects", c.names);
         writeStrings(j, "predicted_sem", c.predicted);
         writeStrings(j, "perceived_sem", c.perceived);

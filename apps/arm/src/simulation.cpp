@@ -70,12 +70,18 @@ private:
         const bool starting = loop_.plans().empty();
         loop_.feed(frameOf(r, view_.camera), view_);
         const Perception& p = loop_.lastPerception();
+        if (!loop_.setAside().empty()) {
+            event("frame " + std::to_string(result_.frames) + ": " + loop_.setAside());
+            return;
+        }
         if (starting || loop_.cycles().size() != before) {
             std::string line =
                 "frame " + std::to_string(result_.frames) + ": perceived " + std::to_string(p.milliseconds) + " ms";
             if (!loop_.cycles().empty() && !starting)
                 line += ", step " + std::to_string(loop_.cycles().back().step) + " " + loop_.cycles().back().status +
-                        (loop_.cycles().back().changedAfterwards ? " (it happened, then something changed)" : "");
+                        (loop_.cycles().back().changedAfterwards ? " (it happened, then something changed)" : "") +
+                        (loop_.cycles().back().contactFelt ? " (the hidden contact accepted: felt, nothing else ahead)"
+                                                           : "");
             event(line);
             if (!loop_.plans().empty() && (starting || loop_.plans().back().afterStep == (int)loop_.cycles().size()))
                 event("plan (" + loop_.plans().back().why +

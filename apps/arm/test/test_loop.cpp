@@ -249,6 +249,92 @@ TEST(Arm_Loop, a_segment_of_no_known_colour_is_an_obstacle_for_the_approach) {
     EXPECT_TRUE(r.goalReached) << describe(r);
 }
 
+/** The bench's run of @p scenario with seed @p seed (placement, view seed mod 10, noise) and @p faults. */
+SimulationResult benchRun(const Fixture& f, int scenario, uint64 seed, const FaultPlan& faults,
+                          const LoopParams& params) {
+    SimulationOptions options;
+    options.view = (int)(seed % 10);
+    options.seed = seed;
+    options.keyframes = false;
+    const ArmTask task = randomPlacement(scenarioTask(scenario, RV_ARM_DATA_DIR), seed);
+    return runSimulation(task, f.ontology, f.rules, params, faults, options);
+}
+
+bool anyEventHas(const SimulationResult& r, const std::string& part) {
+    for (const std::string& e : r.events)
+        if (contains(e, part)) return true;
+    return false;
+}
+
+TEST(Arm_Loop, a_degraded_frame_is_set_aside_before_the_arm_acts) {
+    // scenario 2 seed 427 (an arm_bench run on unseen seeds) with heavy noise in the first frame: that frame shows
+    // neither apple, and planned from it the arm grasps the board at once and hits the red apple
+    Fixture f;
+    FaultPlan noisy;
+    noisy.faults.resize(1);
+    noisy.faults[0].kind = Fault::NOISE;
+    noisy.faults[0].step = 0;
+    LoopParams trusting;
+    trusting.degradedLooks = 0;  // every frame used as it comes
+    const SimulationResult before = benchRun(f, 2, 427, noisy, trusting);
+    ASSERT_GE(before.collisions, 1) << describe(before);  // the case still happens without the rule
+    const SimulationResult r = benchRun(f, 2, 427, noisy, LoopParams());
+    EXPECT_EQ(0, r.collisions) << describe(r);
+    EXPECT_TRUE(r.goalReached) << describe(r);
+    EXPECT_TRUE(anyEventHas(r, "frame 1: degraded")) << describe(r);
+    ASSERT_FALSE(r.plans.empty());
+    EXPECT_EQ(thesisPlan(f, 2), cv::sec::formatPlan(r.plans[0].scene, f.ontology, r.plans[0].plan));
+}
+
+TEST(Arm_Loop, a_hidden_push_contact_is_accepted_when_felt_and_nothing_else_is_ahead) {
+    // scenario 1 seed 435: the pedestal is moved after the push; the renewed push touches it (the world says so)
+    // but the contact is hidden from the fixed camera, and the monitor saw N three times and asked the human. With
+    // the push aimed at the pedestal's centroid, as then (the turned push happens to make this contact visible)
+    Fixture f;
+    const FaultPlan displaced = FaultPlan::random(435, 1);
+    ASSERT_EQ(Fault::DISPLACE, displaced.faults.at(0).kind);
+    LoopParams straight;
+    straight.executor.pushTurnDeg = 0;
+    LoopParams seenOnly = straight;
+    seenOnly.feltContactGap = 0;
+    const SimulationResult before = benchRun(f, 1, 435, displaced, seenOnly);
+    ASSERT_FALSE(before.goalReached) << describe(before);
+    const SimulationResult r = benchRun(f, 1, 435, displaced, straight);
+    EXPECT_TRUE(r.goalReached) << describe(r);
+    bool felt = false;
+    for (const CycleRecord& c : r.cycles) felt |= c.contactFelt;
+    EXPECT_TRUE(felt) << describe(r);
+}
+
+TEST(Arm_Loop, a_push_turns_to_a_free_way_in_that_meets_the_target_first) {
+    // scenario 1 seed 413: the green apple is put behind the red one after the push, the way in from behind the red
+    // apple towards the pedestal's centroid is blocked in every look, and the loop asked the human
+    Fixture f;
+    const FaultPlan displaced = FaultPlan::random(413, 1);
+    LoopParams straight;
+    straight.executor.pushTurnDeg = 0;
+    const SimulationResult before = benchRun(f, 1, 413, displaced, straight);
+    EXPECT_FALSE(before.goalReached) << describe(before);
+    const SimulationResult r = benchRun(f, 1, 413, displaced, LoopParams());
+    EXPECT_TRUE(r.goalReached) << describe(r);
+}
+
+TEST(Arm_Loop, a_tool_flush_against_a_face_is_not_lifted_into_it) {
+    // scenario 4 seed 403 with a drop in step 1 (an arm_bench run on unseen seeds): the knife hangs flush against
+    // its holder's front face; secperc's contact normal came out sideways and the knife was lifted along
+    // (0.73, 0.42, 0.54), half a centimetre into the face hidden behind it. The face's own normal forbids that.
+    Fixture f;
+    const FaultPlan drop = FaultPlan::random(403, 3);
+    ASSERT_EQ(Fault::DROP, drop.faults.at(0).kind);
+    LoopParams oneNormal;
+    oneNormal.executor.faceContacts = false;
+    const SimulationResult before = benchRun(f, 4, 403, drop, oneNormal);
+    ASSERT_GE(before.collisions, 1) << describe(before);  // the case still happens without the rule
+    const SimulationResult r = benchRun(f, 4, 403, drop, LoopParams());
+    EXPECT_EQ(0, r.collisions) << describe(r);
+    EXPECT_TRUE(r.goalReached) << describe(r);
+}
+
 TEST(Arm_Loop, repeated_collisions_stop_the_loop) {
     // the naive approach from the robot's side grasps the knife through its holder, every time
     Fixture f;

@@ -2,6 +2,8 @@
 // ScenePerceiver: rendered scenario worlds are perceived as the true scene; bad input is rejected.
 #include "test_precomp.hpp"
 
+#include <limits>
+
 namespace opencv_test {
 namespace {
 
@@ -40,6 +42,31 @@ TEST(Arm_Perceiver, rendered_scenario_worlds_are_perceived_as_the_true_scene) {
                     EXPECT_LT(cv::norm(p.objects[i].centroid - c), 0.05) << truth.name(i);
                 }
         }
+}
+
+TEST(Arm_Perceiver, isolated_depth_dropouts_mark_a_degraded_frame) {
+    // analytic: a 12 x 12 frame, every pixel valid; then 4 lone dropouts and one 3 x 3 hole (a region, not speckle)
+    cv::secperc::RgbdFrame f;
+    f.points = cv::Mat(12, 12, CV_32FC3, cv::Scalar(0.1, 0.2, 1.0));
+    f.colour = cv::Mat(12, 12, CV_8UC3, cv::Scalar(100, 100, 100));
+    EXPECT_EQ(0.0, dropoutSpeckle(f));
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    for (const cv::Point& p : {cv::Point(2, 2), cv::Point(5, 2), cv::Point(2, 8), cv::Point(9, 9)})
+        f.points.at<cv::Vec3f>(p) = cv::Vec3f(nan, nan, nan);
+    f.points(cv::Rect(6, 5, 3, 3)).setTo(cv::Scalar(nan, nan, nan));
+    EXPECT_NEAR(4.0 / 100, dropoutSpeckle(f), 1e-12);  // 10 x 10 inner pixels, the hole does not count
+    // rendered scenario 2: normal Kinect noise against the heavy noise of a NOISE fault
+    const ArmTask task = scenarioTask(2, RV_ARM_DATA_DIR);
+    const cv::secperc::RenderView v = cv::secperc::frontView(3);
+    const double normal = dropoutSpeckle(
+        frameOf(cv::secperc::renderFrame(task.scene.primitives(), v, cv::secperc::DepthNoise(), 5), v.camera));
+    const double heavy =
+        dropoutSpeckle(frameOf(cv::secperc::renderFrame(task.scene.primitives(), v, heavyNoise(), 5), v.camera));
+    const double threshold = LoopParams().degradedSpeckle;
+    EXPECT_LT(normal, threshold / 4);
+    EXPECT_GT(heavy, threshold * 2);
+    cv::secperc::RgbdFrame bad;
+    EXPECT_THROW(dropoutSpeckle(bad), cv::Exception);
 }
 
 }  // namespace

@@ -65,6 +65,36 @@ struct ExecutorParams {
         its fresh looks first and then uses the widest cone seen (scenario 4 seed 138: a 0.8 degree cone for the
         knife in its holder collided; the next look gave 6.3 degrees and went free). */
     double minFreeHalfAngleDeg = 3;
+    /** The chosen approach is swept (the carried object's perceived points and the gripper capsule moved along it
+        over sweepReach) against the perceived points of every object in the reasoning; if more than sweepHits
+        obstacle points are run into, the next free direction (by its clearance from the forbidden cones) that
+        sweeps free is taken, and none: no approach (the loop looks again, then asks). Guards against one wrong
+        contact normal of a thin tool flush against a face (scenario 4 seed 403). false: the cone centre as is. */
+    bool sweptCheck = true;
+    /** Every neighbour whose points within reasoningParams.contactDistance of the object's lie on a face also
+        forbids the directions into that face: a cone of faceConeDeg around the face's inward normal (the mean of
+        the local normals at those points, turned away from the camera: the seen surface faces it), a second contact normal beside secperc's
+        least-penetration one. Less than 90 degrees, so sliding along the face stays free. Scenario 4 seeds 403 and
+        415: secperc's normal of the knife flush against its holder came out sideways and the knife was lifted
+        0.5 cm into the holder's face, hidden behind the knife, where no perceived point could show it. */
+    bool faceContacts = true;
+    double faceConeDeg = 88;
+    int faceMinPoints = 20;       //!< touching points of the neighbour with a local plane needed for a face
+    double faceRadius = 0.025;    //!< the neighbour's points within this of a touching point give its local normal
+    double facePlanarity = 0.35;  //!< least / middle principal spread (standard deviations) of a local plane at most
+    double faceAgreement = 0.8;   //!< length of the mean of those local normals for a face
+    double sweepReach = 0.15;     //!< the world's approach / retreat travel, metres
+    double sweepRadius = 0.002;   //!< an obstacle point this close to a moving point's path is run into, metres
+    double gripperRadius = 0.02;  //!< the gripper capsule ahead of the object along the approach, metres
+    int sweepHits = 5;            //!< obstacle points run into before the sweep counts as a collision (noise)
+    int sweepCandidates = 60;     //!< free directions tried (largest clearance first) when the centre collides
+    /** A joining push is aimed at the target's centroid, or turned by up to this angle (5 degree steps) to the
+        first direction whose way in from behind is free and whose perceived path meets the target first. */
+    double pushTurnDeg = 40;
+    /** The push path's footprint is the perceived radius plus this (metres): the unseen back of the pushed object
+        and the touching threshold (scenario 1 seed 407: with the bare radius a contact with the green apple beside
+        the path was missed). */
+    double pushPathWiden = 0.02;
 };
 
 /** @brief The primitives of one step, or why there are none. */
@@ -99,6 +129,18 @@ cv::Vec3d approachDirection(int object, const Perception& seen, const cv::Vec3d&
                             const ExecutorParams& params, double* halfAngleDeg, double* ms, std::string* why,
                             const std::vector<cv::secperc::DirectionCone>& learned = {},
                             std::vector<cv::secperc::DirectionCone>* forbidden = nullptr);
+
+/** @brief Distance the perceived object @p object of @p seen travels along the horizontal part of @p direction
+before its footprint (a disc of its perceived radius plus @p widen around its centroid) meets a perceived point of another
+object; that object in @p first (an unmatched segment counts as the object it is part of, -2 if none; -1 and
+infinity if nothing lies ahead). 0 if something already overlaps the footprint ahead. */
+double pushPathGap(const Perception& seen, int object, const cv::Vec3d& direction, double widen, int* first);
+
+/** @brief Obstacle points of @p obstacle that @p moving (points around @p centroid) runs into when it moves by up
+to @p reach along unit @p d: points within @p radius of a moving point's path (beyond the point itself) or within
+@p gripperRadius of the gripper's axis ahead of the object. */
+int sweptHits(const std::vector<cv::Vec3f>& moving, const cv::Vec3d& centroid, const std::vector<cv::Vec3f>& obstacle,
+              const cv::Vec3d& d, double reach, double radius, double gripperRadius);
 
 /** @brief Runs one command in the simulated world. */
 PrimitiveResult executeCommand(ArmWorld& world, const PrimitiveCommand& command);

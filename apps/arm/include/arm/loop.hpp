@@ -31,6 +31,16 @@ struct LoopParams {
                                  //!< a step for which a frame gave no primitives (no free approach) counts as failed
     double learnedConeDeg = 30;  //!< an approach that collided is forbidden for that object within this angle
     double frameTimeout = 2.0;   //!< seconds without an RGB-D frame while one is needed: the sensor is lost, stop
+    /** A frame whose isolated depth dropouts (dropoutSpeckle()) exceed this fraction is degraded: the arm does not
+        plan or judge a step from it but takes the next frame (scenario 2 seed 427: a heavy-noise first frame showed
+        neither apple, the board was grasped at once and hit the red apple). Normal frames: about 0.002. */
+    double degradedSpeckle = 0.02;
+    int degradedLooks = 3;  //!< degraded frames in a row set aside at most; the next one is used whatever it shows
+    /** A joining push whose contact is not seen is accepted as touching when the arm felt the contact (the push
+        primitive stopped on resistance before its full travel) and, in the frame after it, the first perceived
+        object on the pushed object's path along the push direction is the target, within this distance (metres):
+        the contact face hidden behind the pushed object (scenario 1 seed 435). 0: never accepted. */
+    double feltContactGap = 0.05;
 };
 
 /** @brief One executed (or attempted) step. */
@@ -48,6 +58,8 @@ struct CycleRecord {
     bool changedAfterwards = false;      //!< the step happened (the object it creates is seen) but other relations
                                          //!< differ from the prediction: accepted, the rest planned from them
     int looks = 0;                       //!< frames taken to observe the step
+    int degradedFrames = 0;              //!< degraded frames set aside (not perceived) before those looks
+    bool contactFelt = false;            //!< a hidden push contact accepted from the felt stop and the geometry
     double perceptionMs = 0;             //!< perception of those frames
     double monitorMs = 0;                //!< monitor compare + replanning
     double executorMs = 0;               //!< primitives of the next step, reasoning included
@@ -116,6 +128,8 @@ public:
     const std::vector<CycleRecord>& cycles() const { return cycles_; }
     /** @brief The initial plan and every replan. */
     const std::vector<PlanRecord>& plans() const { return plans_; }
+    /** @brief Why the last fed frame was set aside as degraded ("" if it was used). */
+    const std::string& setAside() const { return setAside_; }
     /** @brief The last perception. */
     const Perception& lastPerception() const { return seen_; }
     /** @brief The scene the monitor believes now. */
@@ -148,6 +162,8 @@ private:
     void fail(const std::string& why);
     void stopUnobserved(const char* caller, double seconds, bool keepStep, const std::string& why);
     void dropUnseenNewObjects();
+    bool setAsideIfDegraded(const cv::secperc::RgbdFrame& frame);
+    bool acceptFeltContact(const cv::sec::Scene& predicted);
 
     const cv::sec::Ontology& ontology_;
     const cv::sec::SymbolicRules& rules_;
@@ -166,6 +182,9 @@ private:
     std::map<std::string, std::vector<cv::secperc::DirectionCone>> learned_;
     int failures_ = 0;
     int pendingLooks_ = 0;
+    int degradedInRow_ = 0;    // degraded frames set aside in a row
+    int degradedPending_ = 0;  // of them, since the step's looks began
+    std::string setAside_;
     int stepRetries_ = 0;     // fresh looks taken because a frame gave no primitives for the next step
     bool retryStep_ = false;  // the next frame is such a look
     StepCommands widest_;     // the widest-cone primitives of the looks at the unchanged scene before a step

@@ -94,6 +94,12 @@ table); secperc's 6 mm misses contacts of spheres lying on boards. In the arm's 
 are at least 3 cm apart: the world files keep 4 cm, the arm puts objects down with 3 cm clearance. */
 cv::secperc::PerceptionParams armPerceptionParams();
 
+/** @brief The fraction of @p frame's pixels whose depth is missing (non-finite z) while their four neighbours have
+one: isolated dropouts (speckle), the mark of a degraded frame. Missing regions (grazing surfaces, out of range)
+do not count, only pixels that drop out alone; a normal Kinect-noise frame has about 0.2 %, the heavy-noise fault
+(25 % random dropouts) about 8 %. Border pixels are not counted. CV_Error(StsBadArg) on a bad frame. */
+double dropoutSpeckle(const cv::secperc::RgbdFrame& frame);
+
 /** @brief The chromaticity (b, g, r) / (b + g + r) of a BGR colour. */
 cv::Vec3d chromaticity(const cv::Vec3d& bgr);
 
