@@ -374,6 +374,7 @@ bool ArmLoop::acceptFeltContact(const cv::sec::Scene& predicted) {
     int first = -1;
     const double gap = pushPathGap(seen_, main, push.direction, params_.executor.pushPathWiden, &first);
     if (first != target || gap > params_.feltContactGap) return false;
+    current_.feltGap = gap;
     seen_.scene.sem.set(main, target, cv::sec::REL_TOUCHING);
     return true;
 }

@@ -80,8 +80,10 @@ private:
             if (!loop_.cycles().empty() && !starting)
                 line += ", step " + std::to_string(loop_.cycles().back().step) + " " + loop_.cycles().back().status +
                         (loop_.cycles().back().changedAfterwards ? " (it happened, then something changed)" : "") +
-                        (loop_.cycles().back().contactFelt ? " (the hidden contact accepted: felt, nothing else ahead)"
-                                                           : "");
+                        (loop_.cycles().back().contactFelt
+                             ? cv::format(" (the hidden contact accepted: felt, the target %.1f mm ahead)",
+                                          1000 * loop_.cycles().back().feltGap)
+                             : std::string());
             event(line);
             if (!loop_.plans().empty() && (starting || loop_.plans().back().afterStep == (int)loop_.cycles().size()))
                 event("plan (" + loop_.plans().back().why +

@@ -73,12 +73,14 @@ struct ExecutorParams {
     bool sweptCheck = true;
     /** Every neighbour whose points within reasoningParams.contactDistance of the object's lie on a face also
         forbids the directions into that face: a cone of faceConeDeg around the face's inward normal (the mean of
-        the local normals at those points, turned away from the camera: the seen surface faces it), a second contact normal beside secperc's
-        least-penetration one. Less than 90 degrees, so sliding along the face stays free. Scenario 4 seeds 403 and
-        415: secperc's normal of the knife flush against its holder came out sideways and the knife was lifted
-        0.5 cm into the holder's face, hidden behind the knife, where no perceived point could show it. */
+        the local normals at those points, turned away from the camera: the seen surface faces it), a second
+        contact normal beside secperc's least-penetration one. 95 degrees: motion into the face is forbidden with
+        5 degrees to spare for the error of a normal from noisy points (the knife is pulled off the face rather
+        than slid along it). Scenario 4 seed 403: secperc's normal of the knife flush against its holder came out
+        sideways and the knife was lifted 0.5 cm into the holder's face, hidden behind the knife, where no
+        perceived point (and so no swept check) could show it. */
     bool faceContacts = true;
-    double faceConeDeg = 88;
+    double faceConeDeg = 95;
     int faceMinPoints = 20;       //!< touching points of the neighbour with a local plane needed for a face
     double faceRadius = 0.025;    //!< the neighbour's points within this of a touching point give its local normal
     double facePlanarity = 0.35;  //!< least / middle principal spread (standard deviations) of a local plane at most

@@ -40,7 +40,7 @@ struct LoopParams {
         primitive stopped on resistance before its full travel) and, in the frame after it, the first perceived
         object on the pushed object's path along the push direction is the target, within this distance (metres):
         the contact face hidden behind the pushed object (scenario 1 seed 435). 0: never accepted. */
-    double feltContactGap = 0.05;
+    double feltContactGap = 0.02;
 };
 
 /** @brief One executed (or attempted) step. */
@@ -60,6 +60,7 @@ struct CycleRecord {
     int looks = 0;                       //!< frames taken to observe the step
     int degradedFrames = 0;              //!< degraded frames set aside (not perceived) before those looks
     bool contactFelt = false;            //!< a hidden push contact accepted from the felt stop and the geometry
+    double feltGap = 0;                  //!< then: the perceived gap along the push to the target, metres
     double perceptionMs = 0;             //!< perception of those frames
     double monitorMs = 0;                //!< monitor compare + replanning
     double executorMs = 0;               //!< primitives of the next step, reasoning included
