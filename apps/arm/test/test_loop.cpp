@@ -242,6 +242,8 @@ TEST(Arm_Loop, a_segment_of_no_known_colour_is_an_obstacle_for_the_approach) {
     const ArmTask task = randomPlacement(scenarioTask(4, RV_ARM_DATA_DIR), 317);
     LoopParams namedOnly;
     namedOnly.executor.unmatchedAreObstacles = false;
+    namedOnly.executor.faceContacts = false;  // the face cones guard this case too: the rule alone, as it was added
+    namedOnly.executor.sweptCheck = false;
     const SimulationResult before = runSimulation(task, f.ontology, f.rules, namedOnly, FaultPlan(), options);
     ASSERT_GE(before.collisions, 1) << describe(before);  // the case still happens without the rule
     const SimulationResult r = runSimulation(task, f.ontology, f.rules, LoopParams(), FaultPlan(), options);
