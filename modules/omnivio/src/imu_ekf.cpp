@@ -7,6 +7,7 @@
 #include "option_check.hpp"
 #include "so3.hpp"
 #include <Eigen/Dense>
+#include <deque>
 
 namespace cv {
 namespace omnivio {
@@ -32,6 +33,14 @@ enum : int {
     kVP = 19,
     kWithVision = 22
 };
+
+// The vision pose at t + t_d is extrapolated to first order from the filter time: fine for offsets of a frame
+// interval or two, not for seconds.
+constexpr double kMaxTimeOffset = 0.2;
+constexpr double kMaxExtrapolation = 0.25;  // from the filter time to a camera frame's time (s)
+// Span of the gyro samples a straight line is fitted to for the angular rate and acceleration at the filter time
+// (a noise-averaging span shorter than the motion's time scale; 0.1 s at 200 Hz: 20 samples).
+constexpr double kRateHistory = 0.2;
 
 using detail::expSO3;
 using detail::logSO3;
@@ -134,6 +143,12 @@ void ImuEkfOptions::validate() const {
                       parameterRandomWalk[i], ">= 0");
     }
     requireOption(n <= 64, "parameterInitial", n, "at most 64 entries; its size");
+    requireOption(std::isfinite(initialTimeOffset) && std::abs(initialTimeOffset) <= kMaxTimeOffset,
+                  "initialTimeOffset", initialTimeOffset, "within [-0.2, 0.2] s");
+    requireOption(std::isfinite(timeOffsetSigma) && timeOffsetSigma > 0 && timeOffsetSigma <= kMaxTimeOffset,
+                  "timeOffsetSigma", timeOffsetSigma, "in (0, 0.2] s");
+    requireOption(std::isfinite(timeOffsetRandomWalk) && timeOffsetRandomWalk >= 0, "timeOffsetRandomWalk",
+                  timeOffsetRandomWalk, ">= 0");
 }
 
 struct ImuEkf::Impl {
@@ -164,11 +179,16 @@ struct ImuEkf::Impl {
     Vector3d p_WV = Vector3d::Zero();
 
     MatrixXd P;  // kCore x kCore, or kWithVision x kWithVision once the vision frame is cloned; + the parameters
-    // Parameter states (ImuEkfOptions::parameterInitial), the last rows and columns of P.
-    VectorXd par;
+    // Extra states after the core, the last rows and columns of P: the time offset t_d (first, with
+    // estimateTimeOffset), then the parameter states of ImuEkfOptions::parameterInitial. parWalk: their random walks.
+    VectorXd par, parWalk;
+    int timeOffsetSlot = -1;  // index of t_d in par, -1 when it is not estimated
 
     bool hasImu = false;
     ImuSample last;
+    // The gyro samples of the last kRateHistory seconds: the angular rate and acceleration at the filter time
+    // for the extrapolation to the camera's time (a rate held over 30 ms biased t_d by 3-4 ms in the tests).
+    std::deque<ImuSample> recent;
 
     int rejected = 0, gaps = 0;
     double lastNis = -1;
@@ -178,6 +198,77 @@ struct ImuEkf::Impl {
             CV_Error_(Error::StsError, ("ImuEkf::%s: the filter is not initialised (call initialize() or "
                                         "initializeAtRest() first)",
                                         caller));
+    }
+
+    /** Throws unless cameraTime is NaN (the filter time) or a stamp whose IMU-clock time cameraTime + t_d is
+        within kMaxExtrapolation of the filter time. */
+    void requireCameraTime(const char* caller, double cameraTime) const {
+        if (std::isnan(cameraTime)) return;
+        const double span = cameraTime + timeOffset() - t;
+        if (!(std::abs(span) <= kMaxExtrapolation))
+            CV_Error_(Error::StsBadArg, ("ImuEkf::%s: cameraTime %.9f + time offset %.6f is %.6f s from the filter "
+                                         "time %.9f (at most %g s: propagate closer to the frame first)",
+                                         caller, cameraTime, timeOffset(), span, t, kMaxExtrapolation));
+    }
+
+    /** The user's parameter states (ImuEkfOptions::parameterInitial): the tail of par. */
+    int userParameterCount() const { return (int)par.size() - (timeOffsetSlot >= 0 ? 1 : 0); }
+    double timeOffset() const { return timeOffsetSlot >= 0 ? par(timeOffsetSlot) : o.initialTimeOffset; }
+    /** Column of t_d in P, -1 when it is not estimated. */
+    int timeOffsetColumn() const { return timeOffsetSlot >= 0 ? (int)P.rows() - (int)par.size() + timeOffsetSlot : -1; }
+
+    /** The body's motion from the filter time t over dt to the IMU-clock time of a camera frame stamped
+        cameraTime (the filter time when not finite), cameraTime + t_d: rotation dR = Exp(omega dt + alpha dt^2 / 2)
+        with the rate omega = gyro - b_g and its derivative alpha at the filter time (gyroLine()), the world
+        acceleration aW of the last sample, and phi, the attitude error of R_WB dR (right perturbation) as a
+        function of the error state (cols columns; t_d enters through dt, b_g through omega). */
+    struct CameraTimeMotion {
+        double dt = 0;
+        Matrix3d dR;
+        Vector3d omega, aW;
+        MatrixXd phi;
+    };
+    CameraTimeMotion cameraTimeMotion(int cols, double cameraTime) const {
+        CameraTimeMotion m;
+        const double td = (std::isfinite(cameraTime) ? cameraTime : t) + timeOffset() - t;
+        m.dt = td;
+        Vector3d alpha = Vector3d::Zero();
+        m.omega = Vector3d::Zero();
+        if (hasImu) gyroLine(m.omega, alpha);
+        m.omega -= bg;
+        m.aW = hasImu ? Vector3d(q * (toEigen(last.acc) - ba) + g) : Vector3d::Zero();
+        const Vector3d turn = m.omega * td + 0.5 * td * td * alpha;  // rotation vector over t_d
+        const Matrix3d Jr = rightJacobian(turn);
+        m.dR = expSO3(turn);
+        m.phi = MatrixXd::Zero(3, cols);
+        m.phi.middleCols<3>(kTheta) = m.dR.transpose();
+        m.phi.middleCols<3>(kBg) = -td * Jr;
+        if (timeOffsetColumn() >= 0) m.phi.col(timeOffsetColumn()) = Jr * (m.omega + td * alpha);
+        return m;
+    }
+
+    /** Gyro rate w (bias included) and its derivative a at the filter time: a least-squares line through the
+        recent samples (the last one alone, a = 0, with fewer than 3). */
+    void gyroLine(Vector3d& w, Vector3d& a) const {
+        const int n = (int)recent.size();
+        if (n < 3) {
+            w = toEigen(last.gyro);
+            a.setZero();
+            return;
+        }
+        double st = 0, stt = 0;
+        Vector3d sw = Vector3d::Zero(), stw = Vector3d::Zero();
+        for (const ImuSample& s : recent) {
+            const double dt = s.t - t;  // relative to the filter time: the line's value at 0 is the rate now
+            const Vector3d rate = toEigen(s.gyro);
+            st += dt;
+            stt += dt * dt;
+            sw += rate;
+            stw += dt * rate;
+        }
+        const double det = n * stt - st * st;
+        a = (n * stw - st * sw) / det;
+        w = (sw - a * st) / n;
     }
 
     /** Vision units per metre of the current frame (1 while V is the world). */
@@ -266,7 +357,7 @@ struct ImuEkf::Impl {
         Q.block<3, 3>(kBa, kBa) = Matrix3d::Identity() * (o.noise.accBiasWalk * o.noise.accBiasWalk * dt);
         Q(kScale, kScale) = o.scaleRandomWalk * o.scaleRandomWalk * lam * lam * dt;  // walk of log(lambda)
         for (int i = 0; i < (int)par.size(); ++i)
-            Q(n - par.size() + i, n - par.size() + i) = std::pow(o.parameterRandomWalk[i], 2) * dt;
+            Q(n - par.size() + i, n - par.size() + i) = parWalk(i) * parWalk(i) * dt;
         P = F * P * F.transpose() + Q;
 
         s += u * dt + 0.5 * aV * dt * dt;
@@ -291,35 +382,33 @@ struct ImuEkf::Impl {
         par += dx.tail(par.size());
     }
 
-    /** Moves the vision frame V onto the current camera pose estimate, as a stochastic clone:
-        R_WV' = R_WB R_BC, p_WV' = p_WB + R_WB t_BC, and the body in V' units s' = lambda' R_V'W (p_WB - p_WV'),
+    /** Moves the vision frame V onto the current camera pose estimate at the camera's time t + t_d, as a
+        stochastic clone: R_WV' = R_WB(t + t_d) R_BC, p_WV' = p_WB(t + t_d) + R_WB(t + t_d) t_BC (extrapolated as in
+        cameraTimeMotion()), and the body at the filter time in V' units s' = lambda' R_V'W (p_WB - p_WV'),
         u' = lambda' R_V'W v_WB. The new error state is a linear function M of the old one (and, for a new VO run,
         of the error of its own independent scale l'): P' = M P M^T keeps the clone fully correlated with the
-        body. With newScale false the scale and all its correlations are kept (the same VO run goes on from a
-        keyframe). */
-    void anchorVisionFrame(double lambda, bool newScale) {
-        // The parameter states do not move with the frame: set aside, kept with their correlations below.
-        const int nPar = (int)par.size();
-        const MatrixXd parRows = P.bottomRows(nPar);
-        P.conservativeResize(P.rows() - nPar, P.cols() - nPar);
-        const int nOld = (int)P.rows();
+        body and with t_d. With newScale false the scale and all its correlations are kept (the same VO run goes
+        on from a keyframe). The extra states (t_d, parameters) do not move with the frame. */
+    void anchorVisionFrame(double lambda, bool newScale, double cameraTime) {
+        const int n = (int)P.rows(), nExtra = (int)par.size(), nOldCore = n - nExtra;
         const MatrixXd Jw = worldJacobian();  // old dp, dv
         const Vector3d p = worldPosition(), v = worldVelocity();
-        const Matrix3d R = q.toRotationMatrix();
-        const Matrix3d R_WVn = R * R_BC, R_VWn = R_WVn.transpose();
-        const Vector3d p_WVn = p + R * t_BC;
+        const CameraTimeMotion motion = cameraTimeMotion(n + 1, cameraTime);
+        const double td = motion.dt;
+        const Matrix3d R1 = q.toRotationMatrix() * motion.dR;  // body attitude at the camera's time
+        const Matrix3d R_WVn = R1 * R_BC, R_VWn = R_WVn.transpose();
+        const Vector3d p_WVn = p + v * td + 0.5 * td * td * motion.aW + R1 * t_BC;
         const Vector3d sn = lambda * R_VWn * (p - p_WVn), un = lambda * R_VWn * v;
 
         // Columns: the old error state, then dl' (the new run's scale; folded into dl when the scale is kept).
-        const int scaleColumn = newScale ? nOld : (int)kScale;
-        MatrixXd thetaOld = MatrixXd::Zero(3, nOld + 1);
-        thetaOld.middleCols(kTheta, 3).setIdentity();
-        const MatrixXd dTheta_V = R_BC.transpose() * thetaOld;
-        MatrixXd dp = MatrixXd::Zero(3, nOld + 1), dv = MatrixXd::Zero(3, nOld + 1);
-        dp.leftCols(nOld) = Jw.topRows(3);
-        dv.leftCols(nOld) = Jw.bottomRows(3);
-        const MatrixXd dp_V = dp - R * skew(t_BC) * thetaOld;
-        MatrixXd M = MatrixXd::Zero(kWithVision, nOld + 1);
+        const int scaleColumn = newScale ? n : (int)kScale;
+        const MatrixXd dTheta_V = R_BC.transpose() * motion.phi;
+        MatrixXd dp = MatrixXd::Zero(3, n + 1), dv = MatrixXd::Zero(3, n + 1);
+        dp.leftCols(n) = Jw.topRows(3);
+        dv.leftCols(n) = Jw.bottomRows(3);
+        MatrixXd dp_V = dp + td * dv - R1 * skew(t_BC) * motion.phi;
+        if (timeOffsetColumn() >= 0) dp_V.col(timeOffsetColumn()) += v + td * motion.aW;
+        MatrixXd M = MatrixXd::Zero(kWithVision + nExtra, n + 1);
         M.middleRows(kP, 3) = lambda * R_VWn * (dp - dp_V) + skew(sn) * dTheta_V;
         M.block<3, 1>(kP, scaleColumn) += sn / lambda;
         M.middleRows(kV, 3) = lambda * R_VWn * dv + skew(un) * dTheta_V;
@@ -328,21 +417,12 @@ struct ImuEkf::Impl {
         M(kScale, scaleColumn) = 1;
         M.middleRows(kVTheta, 3) = dTheta_V;
         M.middleRows(kVP, 3) = dp_V;
-        MatrixXd Paug = MatrixXd::Zero(nOld + 1, nOld + 1);
-        Paug.topLeftCorner(nOld, nOld) = P;
-        if (newScale) Paug(nOld, nOld) = std::pow(o.initialScaleSigma * lambda, 2);
+        M.block(kWithVision, nOldCore, nExtra, nExtra).setIdentity();
+        MatrixXd Paug = MatrixXd::Zero(n + 1, n + 1);
+        Paug.topLeftCorner(n, n) = P;
+        if (newScale) Paug(n, n) = std::pow(o.initialScaleSigma * lambda, 2);
         P = M * Paug * M.transpose();
         P = 0.5 * (P + P.transpose());
-        if (nPar > 0) {  // the clone is a function of the old core state: cross terms M P_core,par
-            MatrixXd withPar = MatrixXd::Zero(kWithVision + nPar, kWithVision + nPar);
-            MatrixXd crossAug = MatrixXd::Zero(nOld + 1, nPar);
-            crossAug.topRows(nOld) = parRows.leftCols(nOld).transpose();
-            withPar.topLeftCorner(kWithVision, kWithVision) = P;
-            withPar.topRightCorner(kWithVision, nPar) = M * crossAug;
-            withPar.bottomLeftCorner(nPar, kWithVision) = withPar.topRightCorner(kWithVision, nPar).transpose();
-            withPar.bottomRightCorner(nPar, nPar) = parRows.rightCols(nPar);
-            P = withPar;
-        }
 
         s = sn;
         u = un;
@@ -409,6 +489,7 @@ void ImuEkf::initialize(const ImuEkfState& s) {
     m.lam = s.scale;
     m.hasVision = false;
     m.hasImu = false;
+    m.recent.clear();
     m.rejected = m.gaps = 0;
     m.lastNis = -1;
 
@@ -425,12 +506,24 @@ void ImuEkf::initialize(const ImuEkfState& s) {
     m.P.block<3, 3>(kBg, kBg) = Matrix3d::Identity() * (o.initialGyroBiasSigma * o.initialGyroBiasSigma);
     m.P.block<3, 3>(kBa, kBa) = Matrix3d::Identity() * (o.initialAccBiasSigma * o.initialAccBiasSigma);
     m.P(kScale, kScale) = std::pow(o.initialScaleSigma * s.scale, 2);  // sigma of log(lambda), times lambda
-    const int nPar = (int)o.parameterInitial.size();
-    m.par = Eigen::Map<const VectorXd>(o.parameterInitial.data(), nPar);
-    m.P.conservativeResize(kCore + nPar, kCore + nPar);
-    m.P.rightCols(nPar).setZero();
-    m.P.bottomRows(nPar).setZero();
-    for (int i = 0; i < nPar; ++i) m.P(kCore + i, kCore + i) = o.parameterSigma[i] * o.parameterSigma[i];
+    // The extra states: t_d (if estimated), then the user's parameters, each with its prior and random walk.
+    std::vector<double> initial, sigma, walk;
+    m.timeOffsetSlot = o.estimateTimeOffset ? 0 : -1;
+    if (o.estimateTimeOffset) {
+        initial.push_back(o.initialTimeOffset);
+        sigma.push_back(o.timeOffsetSigma);
+        walk.push_back(o.timeOffsetRandomWalk);
+    }
+    initial.insert(initial.end(), o.parameterInitial.begin(), o.parameterInitial.end());
+    sigma.insert(sigma.end(), o.parameterSigma.begin(), o.parameterSigma.end());
+    walk.insert(walk.end(), o.parameterRandomWalk.begin(), o.parameterRandomWalk.end());
+    const int nExtra = (int)initial.size();
+    m.par = Eigen::Map<const VectorXd>(initial.data(), nExtra);
+    m.parWalk = Eigen::Map<const VectorXd>(walk.data(), nExtra);
+    m.P.conservativeResize(kCore + nExtra, kCore + nExtra);
+    m.P.rightCols(nExtra).setZero();
+    m.P.bottomRows(nExtra).setZero();
+    for (int i = 0; i < nExtra; ++i) m.P(kCore + i, kCore + i) = sigma[i] * sigma[i];
     m.initialized = true;
 }
 
@@ -495,6 +588,8 @@ void ImuEkf::propagate(const ImuSample& s) {
     m.step(s.t - m.t, w0, a0, w1, a1);
     m.t = s.t;  // exact, without the rounding of the sum
     m.last = s;
+    m.recent.push_back(s);
+    while (m.recent.size() > 2 && s.t - m.recent.front().t > kRateHistory) m.recent.pop_front();
     m.hasImu = true;
 }
 
@@ -510,38 +605,41 @@ void ImuEkf::propagateTo(double t) {
     m.t = t;
 }
 
-void ImuEkf::setVisionFrame(double initialScale) {
+void ImuEkf::setVisionFrame(double initialScale, double cameraTime) {
     Impl& m = *impl_;
     m.requireInitialized("setVisionFrame");
     if (!(std::isfinite(initialScale) && initialScale >= 0))
         CV_Error_(Error::StsBadArg,
                   ("ImuEkf::setVisionFrame: initialScale must be >= 0 (0 = keep), got %g", initialScale));
-    m.anchorVisionFrame(initialScale > 0 ? initialScale : m.lam, true);
+    m.requireCameraTime("setVisionFrame", cameraTime);
+    m.anchorVisionFrame(initialScale > 0 ? initialScale : m.lam, true, cameraTime);
     m.visionMoved = false;
     m.R_V0V.setIdentity();
     m.p_V0V.setZero();
 }
 
-void ImuEkf::setVisionKeyframe() {
+void ImuEkf::setVisionKeyframe(double cameraTime) {
     Impl& m = *impl_;
     m.requireInitialized("setVisionKeyframe");
     if (!m.hasVision)
         CV_Error(Error::StsError, "ImuEkf::setVisionKeyframe: no vision frame (call setVisionFrame() first)");
+    m.requireCameraTime("setVisionKeyframe", cameraTime);
     // Where the new frame sits in the segment's first one, for the minVisionBaseline test (an estimate is enough).
     const double lambda = m.frameScale();
     const Matrix3d R = m.q.toRotationMatrix(), R_VW = m.q_WV.toRotationMatrix().transpose();
     m.p_V0V += m.R_V0V * (m.s + lambda * R_VW * R * m.t_BC);
     m.R_V0V = m.R_V0V * (R_VW * R * m.R_BC);
-    m.anchorVisionFrame(m.lam, false);
+    m.anchorVisionFrame(m.lam, false, cameraTime);
 }
 
 bool ImuEkf::hasVisionFrame() const { return impl_->hasVision; }
 
-bool ImuEkf::updateVisionPose(const Vec3d& p_VC, const Quatd& q_VC, const Matx66d& covariance) {
+bool ImuEkf::updateVisionPose(const Vec3d& p_VC, const Quatd& q_VC, const Matx66d& covariance, double cameraTime) {
     Impl& m = *impl_;
     m.requireInitialized("updateVisionPose");
     if (!m.hasVision)
         CV_Error(Error::StsError, "ImuEkf::updateVisionPose: no vision frame (call setVisionFrame() first)");
+    m.requireCameraTime("updateVisionPose", cameraTime);
     requireFinite3(p_VC, "ImuEkf::updateVisionPose: p_VC");
     const Matrix3d Rmeas = unitQuaternion(q_VC, "ImuEkf::updateVisionPose: q_VC").toRotationMatrix();
     MatrixXd Rm(6, 6);
@@ -549,23 +647,31 @@ bool ImuEkf::updateVisionPose(const Vec3d& p_VC, const Quatd& q_VC, const Matx66
         for (int c = 0; c < 6; ++c) Rm(r, c) = covariance(r, c);
     requireCovariance(Rm, "ImuEkf::updateVisionPose: covariance");
 
-    // p_VC = s + lambda R_VW R_WB t_BC (linear in s), R_VC = R_VW R_WB R_BC.
-    const double lambda = m.frameScale();
-    const Matrix3d R = m.q.toRotationMatrix(), R_VW = m.q_WV.toRotationMatrix().transpose();
-    const Vector3d lever = lambda * R_VW * R * m.t_BC;
-    const Vector3d hp = m.s + lever;          // predicted camera position in V
-    const Matrix3d R_VC = R_VW * R * m.R_BC;  // predicted camera rotation in V
+    // The camera at its time t + t_d (t_d = 0 unless set or estimated): the body moved by u t_d + aV t_d^2 / 2
+    // and turned by dR, so p_VC = s + u t_d + aV t_d^2 / 2 + lambda R_VW R_WB dR t_BC (linear in s and u),
+    // R_VC = R_VW R_WB dR R_BC.
+    const int n = (int)m.P.cols();
+    const Impl::CameraTimeMotion motion = m.cameraTimeMotion(n, cameraTime);
+    const double lambda = m.frameScale(), td = motion.dt;
+    const Matrix3d R1 = m.q.toRotationMatrix() * motion.dR, R_VW = m.q_WV.toRotationMatrix().transpose();
+    const Vector3d lever = lambda * R_VW * R1 * m.t_BC;
+    const Vector3d aV = lambda * R_VW * motion.aW;
+    const Vector3d drift = 0.5 * td * td * aV;           // the acceleration's part of the motion over t_d
+    const Vector3d hp = m.s + m.u * td + drift + lever;  // predicted camera position in V
+    const Matrix3d R_VC = R_VW * R1 * m.R_BC;            // predicted camera rotation in V
 
     VectorXd r(6);
     r.head<3>() = logSO3(R_VC.transpose() * Rmeas);  // camera-frame rotation residual
     r.tail<3>() = toEigen(p_VC) - hp;
-    MatrixXd H = MatrixXd::Zero(6, m.P.cols());
-    H.block<3, 3>(0, kTheta) = m.R_BC.transpose();
+    MatrixXd H = MatrixXd::Zero(6, n);
+    H.topRows(3) = m.R_BC.transpose() * motion.phi;  // attitude, gyro bias and t_d through R_WB dR
     H.block<3, 3>(0, kVTheta) = -R_VC.transpose();
+    H.bottomRows(3) = -lambda * R_VW * R1 * skew(m.t_BC) * motion.phi;  // the lever arm turns with R_WB dR
     H.block<3, 3>(3, kP).setIdentity();
-    H.block<3, 3>(3, kTheta) = -lambda * R_VW * R * skew(m.t_BC);
-    H.block<3, 1>(3, kScale) = lever / lambda;
-    H.block<3, 3>(3, kVTheta) = skew(lever);
+    H.block<3, 3>(3, kV) = td * Matrix3d::Identity();
+    H.block<3, 1>(3, kScale) = (lever + drift) / lambda;
+    H.block<3, 3>(3, kVTheta) = skew(lever + drift);
+    if (m.timeOffsetColumn() >= 0) H.block<3, 1>(3, m.timeOffsetColumn()) += m.u + td * aV;
     // Near the origin of V the VO position carries no scale information, and an EKF fed with it from a
     // far-off scale locks onto a wrong one (the accelerometer bias absorbs the difference). Until the VO has
     // moved minVisionBaseline position sigmas, only the rotation is fused; the velocity the IMU built up by then
@@ -586,7 +692,7 @@ bool ImuEkf::update(const Mat& residual, const Mat& H, const Mat& R) {
     const int rows = (int)r.rows();
     if (r.cols() != 1)
         CV_Error_(Error::StsBadArg, ("ImuEkf::update: residual must be m x 1, got %d x %d", rows, (int)r.cols()));
-    const int nPar = (int)m.par.size();
+    const int nPar = m.userParameterCount();
     if (h.rows() != rows || (h.cols() != kCore && h.cols() != kCore + nPar))
         CV_Error_(Error::StsBadArg,
                   ("ImuEkf::update: H must be %d x %d (or x %d with the parameter states), got %d x %d", rows,
@@ -626,16 +732,24 @@ Matx<double, 16, 16> ImuEkf::covariance() const {
     return out;
 }
 
-int ImuEkf::parameterCount() const { return (int)impl_->par.size(); }
+int ImuEkf::parameterCount() const { return impl_->userParameterCount(); }
 
 Mat ImuEkf::parameters() const {
-    Mat out((int)impl_->par.size(), 1, CV_64F);
-    for (int i = 0; i < out.rows; ++i) out.at<double>(i) = impl_->par(i);
+    const int n = impl_->userParameterCount();
+    Mat out(n, 1, CV_64F);
+    for (int i = 0; i < n; ++i) out.at<double>(i) = impl_->par(impl_->par.size() - n + i);
     return out;
 }
 
+double ImuEkf::timeOffset() const { return impl_->timeOffset(); }
+
+double ImuEkf::timeOffsetSigma() const {
+    const int c = impl_->initialized ? impl_->timeOffsetColumn() : -1;
+    return c >= 0 ? std::sqrt(std::max(0.0, impl_->P(c, c))) : 0.0;
+}
+
 Mat ImuEkf::parameterCovariance() const {
-    const int n = (int)impl_->par.size();
+    const int n = impl_->userParameterCount();
     Mat out(n, n, CV_64F);
     const MatrixXd block = impl_->P.bottomRightCorner(n, n);
     for (int r = 0; r < n; ++r)

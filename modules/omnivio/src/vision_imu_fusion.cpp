@@ -9,6 +9,9 @@ namespace detail {
 
 namespace {
 
+// The EKF extrapolates its pose to a frame's time at most 0.25 s (ImuEkf::updateVisionPose); a little less here.
+constexpr double kMaxCameraTimeSpan = 0.2;
+
 ImuEkfOptions gatedEkfOptions(ImuEkfOptions o) {
     if (o.chi2Gate == 0) o.chi2Gate = 22.46;  // 99.9 % for 6 degrees of freedom
     return o;
@@ -31,6 +34,7 @@ void VisionImuFusion::propagate(const ImuSample& sample) {
 }
 
 void VisionImuFusion::propagateTo(double t, VoFrameResult& result) {
+    frameTime_ = t;
     if (!isPropagating()) return;
     const int gaps = ekf_.imuGaps();
     if (t > ekf_.state().t) ekf_.propagateTo(t);
@@ -48,7 +52,7 @@ void VisionImuFusion::startSegment(double baseline) {
     framesSinceVisionFrame_ = 0;
     lastSegmentPosition_ = Vec3d();
     const double metric = cv::norm(ekf_.cameraPose().position - referenceCamera_.position);
-    ekf_.setVisionFrame(metric > 0.01 ? baseline / metric : 0.0);
+    ekf_.setVisionFrame(metric > 0.01 ? baseline / metric : 0.0, cameraTime());
     segmentScale_ = ekf_.state().scale;
     if (useCheckpoint() && !checkpoint_.valid()) checkpoint_.reset(ekf_);  // the first segment
     visionKeyR_ = Matx33d::eye();                                          // the segment frame is the current camera
@@ -67,7 +71,7 @@ FusionOutcome VisionImuFusion::fuseVisionPose(double t, const Matx33d& R, const 
     Matx66d cov = visionCovariance(windowCovariance * options_.visionCovarianceScale);
     addDriftAllowance(c, cov);
     const Quatd q = Quatd::createFromRotMat(visionKeyR_.t() * R);
-    const bool accepted = ekf_.updateVisionPose(toVisionFrame(c), q, cov);
+    const bool accepted = ekf_.updateVisionPose(toVisionFrame(c), q, cov, cameraTime());
     const double lambda = ekf_.state().scale;
     if (!(lambda > segmentScale_ / 3 && lambda < segmentScale_ * 3) || !std::isfinite(cv::norm(ekf_.state().p))) {
         // The scale ran away from its initial value (the VO broke or the fusion diverged): restart.
@@ -86,6 +90,14 @@ FusionOutcome VisionImuFusion::fuseVisionPose(double t, const Matx33d& R, const 
     // VO and EKF disagree for too long: start a new VO segment (and vision frame) from here.
     addEvent(result, VoEventType::FUSION_INCONSISTENT, "vo and imu inconsistent: restarting");
     return restart(t, result);
+}
+
+/** The frame's stamp for the EKF's vision calls (ImuEkf::updateVisionPose: the camera at the stamp plus the time
+    offset), or NaN (the filter time) when that is further from the filter time than the EKF extrapolates (an IMU
+    clock jump). */
+double VisionImuFusion::cameraTime() const {
+    const double span = frameTime_ + ekf_.timeOffset() - ekf_.state().t;
+    return std::abs(span) <= kMaxCameraTimeSpan ? frameTime_ : std::numeric_limits<double>::quiet_NaN();
 }
 
 /** The window covariance (rotation in the camera frame, position in segment coordinates) in the vision frame. */
@@ -115,7 +127,7 @@ void VisionImuFusion::moveVisionKeyframe(const Matx33d& R, const Vec3d& c, bool 
     if (!options_.relativeVisionUpdates || !keyframe) return;
     if (!relativeStarted_ && !(std::sqrt(ekf_.covariance()(15, 15)) < options_.relativeUpdateScaleSigma)) return;
     relativeStarted_ = true;
-    ekf_.setVisionKeyframe();
+    ekf_.setVisionKeyframe(cameraTime());
     visionKeyR_ = R;
     visionKeyC_ = c;
     pathSinceVisionFrame_ = 0;  // the drift allowance counts from the reference

@@ -76,6 +76,7 @@ public:
 
 private:
     Vec3d toVisionFrame(const Vec3d& X) const { return visionKeyR_.t() * (X - visionKeyC_); }
+    double cameraTime() const;
     Matx66d visionCovariance(const Matx66d& windowCovariance) const;
     void addDriftAllowance(const Vec3d& c, Matx66d& covariance);
     void moveVisionKeyframe(const Matx33d& R, const Vec3d& c, bool keyframe);
@@ -87,6 +88,7 @@ private:
     bool fusing_;
     ImuEkf ekf_;
     bool pendingImuGap_ = false;   // an IMU gap seen by propagate(), reported with the next frame
+    double frameTime_ = 0;         // the stamp of the frame being fused (propagateTo())
     StampedPose referenceCamera_;  // the EKF's camera pose at the VO's reference frame
     // The EKF's vision frame in the VO segment's coordinates: the segment start, or with relativeVisionUpdates the
     // last keyframe the EKF cloned.

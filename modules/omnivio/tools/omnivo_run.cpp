@@ -2,13 +2,14 @@
 // omnivo_run: visual odometry (optionally fused with the IMU) on a sequence in the Multi-FoV layout.
 //   omnivo_run --sequence DIR [--imu] [--method inverse|forward|frame-to-frame] [--out DIR] [--eval]
 //              [--align sim3|se3|posyaw|none] [--window L] [--features N] [--frames N] [--hand-on-anchors]
-//              [--absolute-vision-updates] [--imu-time-offset S|auto] [--refine-keyframes K]
+//              [--absolute-vision-updates] [--imu-time-offset S|auto] [--online-time-offset] [--refine-keyframes K]
 //              [--anchor-ray exact|measured-on-refine|measured]
 //              [--degrade CASE [--degrade-seed K] [--degrade-start S] [--degrade-duration S] [--degrade-rate P]]
 //              [--quiet] [--force]
 // Writes stamped_traj_estimate.txt (rpg format), timing.csv (stages of thesis Table 2.6), status.csv (what was
 // done with each frame), segments.txt (the VO segment of each pose), cloud.ply and, with --eval, eval.json,
-// segments.json and trajectory.png against the sequence's ground truth.
+// segments.json and trajectory.png against the sequence's ground truth; with --imu fusion.json (the EKF's final
+// camera-IMU time offset and scale).
 // Exit codes: 0 success, 1 the odometry never initialised (no estimate), 2 bad input.
 #include "opencv2/omnidata.hpp"
 #include "opencv2/omnieval.hpp"
@@ -16,6 +17,7 @@
 #include "opencv2/omnisim/sequence_degradation.hpp"  // --degrade: the sensor failures of issue #17
 #include "opencv2/omnivio.hpp"
 #include "robovision/image_output.hpp"
+#include "robovision/json_writer.hpp"
 #include "../../omnieval/tools/segment_report.hpp"  // segments.json, as traj_eval --segments writes it
 #include <opencv2/core/utils/filesystem.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -41,8 +43,8 @@ const char* kUsage =
     "                  [--align sim3|se3|posyaw|none] [--window L] [--features N] [--keyframe-parallax DEG] [--frames "
     "N]\n"
     "                  [--imu-noise ideal|good|cheap|FILE] [--camera-imu FILE] [--hand-on-anchors]\n"
-    "                  [--absolute-vision-updates] [--imu-time-offset S|auto] [--refine-keyframes K]\n"
-    "                  [--anchor-ray exact|measured-on-refine|measured] [--quiet] [--force]\n"
+    "                  [--absolute-vision-updates] [--imu-time-offset S|auto] [--online-time-offset]\n"
+    "                  [--refine-keyframes K] [--anchor-ray exact|measured-on-refine|measured] [--quiet] [--force]\n"
     "                  [--degrade CASE [--degrade-seed K] [--degrade-start S] [--degrade-duration S]\n"
     "                   [--degrade-rate P]]\n"
     "  --imu-noise   IMU noise densities for the EKF: a preset or a EuRoC sensor.yaml (default: the sequence's\n"
@@ -57,6 +59,8 @@ const char* kUsage =
     "  --imu-time-offset  with --imu, seconds the IMU clock runs ahead of the camera's (subtracted from the IMU\n"
     "                stamps), or 'auto': estimated from the gyro and a vision-only pass over the first 20 s\n"
     "                (estimateImuTimeOffset, searched within +-0.1 s)\n"
+    "  --online-time-offset  with --imu, the EKF estimates the (remaining) offset as a state\n"
+    "                (ImuEkfOptions::estimateTimeOffset); the IMU is fed up to each frame's stamp plus the estimate\n"
     "  --refine-keyframes  vision only: free the window poses on the frame after every K-th new keyframe\n"
     "                (OmniVoOptions::refineKeyframeInterval, default 1; 0: the thesis' N + 6 problem on every frame)\n"
     "  --anchor-ray  the anchor ray of a feature whose first frame left the window: exact, or a measurement after\n"
@@ -69,6 +73,7 @@ const char* kUsage =
 struct Options {
     std::string sequence, out = "omnivo_out", method = "inverse", align;
     bool imu = false, eval = false, quiet = false, force = false, handOnAnchors = false, absoluteVisionUpdates = false;
+    bool onlineTimeOffset = false;
     long window = -1, features = -1, frames = -1;
     double keyframeParallax = -1;
     std::string imuNoise, cameraImu;
@@ -95,6 +100,8 @@ Options parse(const rv::cli::Args& a) {
     o.handOnAnchors = a.flag("--hand-on-anchors");
     o.absoluteVisionUpdates = a.flag("--absolute-vision-updates");
     o.imuTimeOffset = a.str("--imu-time-offset");
+    o.onlineTimeOffset = a.flag("--online-time-offset");
+    if (o.onlineTimeOffset && !o.imu) throw BadInput{"--online-time-offset needs --imu"};
     o.refineKeyframes = a.integer("--refine-keyframes", -1, 0, 1000);
     o.anchorRay = a.choice("--anchor-ray", {"exact", "measured-on-refine", "measured"}, "");
     o.quiet = a.flag("--quiet");
@@ -137,6 +144,7 @@ OmniVoOptions voOptions(const Options& o) {
     if (o.keyframeParallax > 0) v.keyframeParallaxDeg = o.keyframeParallax;
     if (o.handOnAnchors) v.keepAnchors = false;
     if (o.absoluteVisionUpdates) v.relativeVisionUpdates = false;
+    if (o.onlineTimeOffset) v.ekf.estimateTimeOffset = true;
     if (o.refineKeyframes >= 0) v.refineKeyframeInterval = (int)o.refineKeyframes;
     if (o.anchorRay == "exact") v.window.anchorRay = AnchorRay::EXACT;
     if (o.anchorRay == "measured-on-refine") v.window.anchorRay = AnchorRay::MEASURED_ON_REFINE;
@@ -237,6 +245,27 @@ double correctImuClock(const Options& o, const OmniSequence& seq, const OmniVoOp
     return offset;
 }
 
+/** fusion.json and a stdout line: the EKF's camera-IMU time offset (the --imu-time-offset correction plus the
+    online state) and scale at the end. */
+void writeFusionSummary(const Options& o, const ImuEkf& ekf, double clockCorrection) {
+    const double total = clockCorrection + ekf.timeOffset();
+    std::printf("imu time offset: %.3f ms (%s%s, sigma %.3f ms), scale %.6g\n", 1e3 * total,
+                o.onlineTimeOffset ? "EKF state" : "fixed",
+                o.imuTimeOffset.empty() ? "" : format(" + clock correction %.3f ms", 1e3 * clockCorrection).c_str(),
+                1e3 * ekf.timeOffsetSigma(), ekf.hasVisionFrame() ? ekf.state().scale : 1.0);
+    rv::JsonWriter js;
+    js.beginObject();
+    js.key("online_time_offset").value(o.onlineTimeOffset);
+    js.key("time_offset_s").value(total, 9);
+    js.key("time_offset_state_s").value(ekf.timeOffset(), 9);
+    js.key("time_offset_sigma_s").value(ekf.timeOffsetSigma(), 9);
+    js.key("clock_correction_s").value(clockCorrection, 9);
+    js.key("ekf_initialized").value(ekf.isInitialized());
+    js.key("scale").value(ekf.hasVisionFrame() ? ekf.state().scale : 1.0);
+    js.endObject();
+    rv::cli::writeFileAtomic(utils::fs::join(o.out, "fusion.json"), js.str() + "\n");
+}
+
 int run(const Options& o) {
     const OmniSequence seq = OmniSequence::open(o.sequence);
     if (!seq.camera) throw BadInput{"sequence '" + o.sequence + "' has no info/intrinsics.txt (the calibration)"};
@@ -271,7 +300,10 @@ int run(const Options& o) {
     for (size_t i = 0; i < n && !rv::cli::stopRequested(); ++i, ++done) {
         if (!degradation.keepFrame((int)i, originalTimes[i])) continue;
         const double t = frameTimes[i];
-        for (; imuNext < imu.size() && imu[imuNext].t <= t; ++imuNext)
+        // The frame shows the IMU-clock time t + offset: with a positive offset the IMU up to there first, so
+        // the EKF does not extrapolate its pose to the frame (ImuEkf::updateVisionPose).
+        const double imuUntil = t + std::max(0.0, vo.ekf().timeOffset());
+        for (; imuNext < imu.size() && imu[imuNext].t <= imuUntil; ++imuNext)
             vo.feedImu(imu[imuNext].t, imu[imuNext].gyro, imu[imuNext].acc);
         Mat image = seq.image(i);
         degradation.degradeImage((int)i, originalTimes[i], image);
@@ -307,6 +339,7 @@ int run(const Options& o) {
                 estimate.size(), vo.cloud().size());
     std::printf("time per frame: mean %.2f ms, p99 %.2f ms, max %.2f ms\n", mean, percentile(totals, 99),
                 percentile(totals, 100));
+    if (o.imu) writeFusionSummary(o, vo.ekf(), imuOffset);
     if (estimate.empty()) {
         std::cerr << "omnivo_run: the odometry never initialised: no trajectory written\n";
         return rv::cli::kNoResult;
@@ -343,7 +376,8 @@ int main(int argc, char** argv) {
             {"--sequence", "--imu-noise", "--camera-imu", "--method", "--out", "--align", "--window", "--features",
              "--frames", "--keyframe-parallax", "--imu-time-offset", "--refine-keyframes", "--anchor-ray", "--degrade",
              "--degrade-seed", "--degrade-start", "--degrade-duration", "--degrade-rate"},
-            {"--imu", "--eval", "--hand-on-anchors", "--absolute-vision-updates", "--quiet", "--force"});
+            {"--imu", "--eval", "--hand-on-anchors", "--absolute-vision-updates", "--online-time-offset", "--quiet",
+             "--force"});
         if (args.helpRequested()) {
             std::cout << kUsage << "\n";
             return int(rv::cli::kOk);

@@ -4,6 +4,7 @@
 
 #include "opencv2/omnidata/imu.hpp"
 #include "opencv2/omnieval/trajectory.hpp"
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -38,6 +39,14 @@ struct CV_EXPORTS ImuEkfOptions {
     std::vector<double> parameterInitial;
     std::vector<double> parameterSigma;       //!< prior sigma of each parameter (>= 0; same size as parameterInitial)
     std::vector<double> parameterRandomWalk;  //!< random walk of each parameter per sqrt(s) (>= 0; same size)
+    /** @brief Estimate the camera-IMU time offset t_d online, as a state of the filter (Li and Mourikis 2014,
+    OpenVINS' calib_dt_CAMtoIMU). Convention of estimateImuTimeOffset(): IMU time = camera time + t_d, so a
+    camera frame given at the filter time t (its camera stamp, on the IMU's clock) shows the pose at t + t_d.
+    false: t_d stays at initialTimeOffset. */
+    bool estimateTimeOffset = false;
+    double initialTimeOffset = 0;     //!< t_d at initialisation (s, |t_d| <= 0.2: the pose is extrapolated)
+    double timeOffsetSigma = 0.03;    //!< prior sigma of t_d (s, in (0, 0.2]) when estimateTimeOffset
+    double timeOffsetRandomWalk = 0;  //!< random walk of t_d per sqrt(s) (>= 0; 0: a constant)
 
     /** @brief Throws StsBadArg naming the field and its value if an option is out of range. */
     void validate() const;
@@ -84,6 +93,18 @@ frame (right) perturbation: R_VC,measured = R_VC,true Exp(n), as with a Ceres ri
 Positions are fused once the VO has moved ImuEkfOptions::minVisionBaseline position sigmas from the origin
 of V (before, only rotations): near the origin they carry no scale information.
 
+**Time offset** (ImuEkfOptions::estimateTimeOffset): the vision measurement at the filter time t is the camera
+pose at t + t_d, extrapolated from the state with the body's angular rate omega = gyro - b_g (the last sample)
+and acceleration a_W: R_WB(t + t_d) = R_WB Exp(omega t_d), p_WB(t + t_d) = p_WB + v_WB t_d + a_W t_d^2 / 2.
+Its Jacobian with respect to the error of t_d is the camera's angular rate (rotation rows: R_BC^T omega) and
+linear velocity (position rows: lambda R_VW (v_WB + a_W t_d + R_WB(t + t_d) (omega x t_BC))), as in Li and
+Mourikis, "Online temporal calibration for camera-IMU systems" (IJRR 2014). The vision frame V is anchored at the
+camera pose at t + t_d the same way (setVisionFrame(), setVisionKeyframe()), so relative updates see the offset
+through the difference of the camera's motion since the keyframe. t_d is an internal state after the core (and
+the vision frame clone) and before the parameter states; update(), covariance() and the parameter accessors do
+not see it (timeOffset(), timeOffsetSigma()). The body and camera poses of bodyPose() and cameraPose() are at
+the filter time (the IMU's clock), not extrapolated.
+
 **Parameter states** (ImuEkfOptions::parameterInitial, e.g. the wheel calibration of WheelCalibrationOptions):
 constants with a random walk appended after the public 16, with additive errors; they start uncorrelated with
 their prior sigmas at initialisation, only update() with the wider H corrects them, and a vision frame move keeps
@@ -125,16 +146,16 @@ public:
 
     /** @brief Sets the vision frame V to the current camera pose estimate (call when the VO starts or
     restarts); the scale keeps its value (or takes initialScale if > 0) and its covariance is reset to
-    initialScaleSigma without cross terms. */
-    void setVisionFrame(double initialScale = 0);
+    initialScaleSigma without cross terms. V is the camera at cameraTime + timeOffset() (see updateVisionPose()). */
+    void setVisionFrame(double initialScale = 0, double cameraTime = std::numeric_limits<double>::quiet_NaN());
 
     /** @brief Moves the vision frame V onto the current camera pose estimate as a stochastic clone, keeping the
     scale and its correlations (the same VO run goes on). Call it after the update of a VO keyframe and give the
     next VO poses relative to that keyframe: the VO's drift then enters as the sum of its keyframe-to-keyframe
     errors, as it builds up, instead of as noise on absolute poses (relative updates, cf. Mourikis' stochastic
     cloning). The minVisionBaseline test keeps counting from the setVisionFrame() origin. Throws StsError before
-    setVisionFrame(). */
-    void setVisionKeyframe();
+    setVisionFrame(). cameraTime: as for updateVisionPose(). */
+    void setVisionKeyframe(double cameraTime = std::numeric_limits<double>::quiet_NaN());
 
     /** @brief True once setVisionFrame() was called. */
     bool hasVisionFrame() const;
@@ -144,8 +165,13 @@ public:
     @param q_VC camera-to-V rotation (normalised here; must not be zero).
     @param covariance 6x6 covariance, rotation (rad^2) then position (vision units^2), symmetric positive
     definite.
+    @param cameraTime the frame's camera stamp: the pose is that of the camera at cameraTime + timeOffset() on the
+    filter's (IMU) clock, extrapolated from the filter time (at most 0.25 s away; otherwise StsBadArg). NaN
+    (default): the filter time is the frame's stamp. Feeding the IMU up to the stamp plus timeOffset() before the
+    update keeps the extrapolation short (a rate extrapolated 30 ms ahead biased t_d by 1-3 ms in the tests).
     @return false if the chi-square gate rejected it (counted by rejectedUpdates()). */
-    bool updateVisionPose(const Vec3d& p_VC, const Quatd& q_VC, const Matx66d& covariance);
+    bool updateVisionPose(const Vec3d& p_VC, const Quatd& q_VC, const Matx66d& covariance,
+                          double cameraTime = std::numeric_limits<double>::quiet_NaN());
 
     /** @brief Generic EKF update for other sensors (e.g. wheel odometry).
     @param residual m x 1 (CV_64F) measurement minus prediction.
@@ -165,6 +191,11 @@ public:
     Mat parameters() const;
     /** @brief Covariance of the parameter states, parameterCount() square CV_64F (empty if none). */
     Mat parameterCovariance() const;
+    /** @brief The camera-IMU time offset t_d (s; IMU time = camera time + t_d): the estimate with
+    ImuEkfOptions::estimateTimeOffset, else ImuEkfOptions::initialTimeOffset. */
+    double timeOffset() const;
+    /** @brief Sigma of the time offset estimate (s); 0 when it is not estimated or before initialisation. */
+    double timeOffsetSigma() const;
     /** @brief Body (IMU) pose in the world at the filter time. */
     omnieval::StampedPose bodyPose() const;
     /** @brief Camera pose in the world at the filter time (body pose composed with R_BC, t_BC). */
