@@ -32,6 +32,8 @@ if(BUILD_TESTS AND TARGET omni_sim)
                    --hand-on-anchors --eval --force --quiet)
   omni_tool_test(omnivio run_eval_imu_time_offset 0 $<TARGET_FILE:omnivo_run> --sequence ${out}/vo_indoor
                    --out ${out}/vo_run_imu_offset --imu --imu-time-offset auto --eval --force --quiet)
+  omni_tool_test(omnivio run_eval_imu_online_time_offset 0 $<TARGET_FILE:omnivo_run> --sequence ${out}/vo_indoor
+                   --out ${out}/vo_run_imu_online_offset --imu --online-time-offset --eval --force --quiet)
   omni_tool_test(omnivio run_eval_n6 0 $<TARGET_FILE:omnivo_run> --sequence ${out}/vo_indoor --out ${out}/vo_run_n6
                    --refine-keyframes 0 --anchor-ray exact --eval --force --quiet)
   omni_tool_test(omnivio run_eval_imu_absolute 0 $<TARGET_FILE:omnivo_run> --sequence ${out}/vo_indoor
@@ -51,7 +53,7 @@ if(BUILD_TESTS AND TARGET omni_sim)
                        omnivio_tool_run_degrade_backward_timestamps PROPERTIES FIXTURES_REQUIRED vo_sequence)
   set_tests_properties(omnivio_tool_run_eval omnivio_tool_run_eval_imu omnivio_tool_run_eval_hand_on
                        omnivio_tool_run_eval_imu_absolute omnivio_tool_run_eval_imu_time_offset omnivio_tool_run_eval_n6
-                       PROPERTIES FIXTURES_REQUIRED vo_sequence)
+                       omnivio_tool_run_eval_imu_online_time_offset PROPERTIES FIXTURES_REQUIRED vo_sequence)
   set(RV_LINES 1)
   omni_tool_test(omnivio run_imu_missing 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/vo_no_imu --imu --out ${out}/vo)
   omni_tool_test(omnivio run_bad_imu_noise 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/office_eight_tiny --imu
@@ -70,6 +72,8 @@ if(BUILD_TESTS AND TARGET omni_sim)
                    --imu-time-offset 0.01 --out ${out}/vo)
   omni_tool_test(omnivio run_bad_time_offset 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/office_eight_tiny --imu
                    --imu-time-offset 3 --out ${out}/vo)
+  omni_tool_test(omnivio run_online_time_offset_without_imu 2 $<TARGET_FILE:omnivo_run>
+                   --sequence ${data}/office_eight_tiny --online-time-offset --out ${out}/vo)
   omni_tool_test(omnivio run_bad_time_offset_text 2 $<TARGET_FILE:omnivo_run> --sequence ${data}/office_eight_tiny --imu
                    --imu-time-offset 0.01s --out ${out}/vo)
   # 12 frames: too few vision-only poses to estimate the offset from.

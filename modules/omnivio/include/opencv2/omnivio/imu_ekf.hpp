@@ -93,17 +93,19 @@ frame (right) perturbation: R_VC,measured = R_VC,true Exp(n), as with a Ceres ri
 Positions are fused once the VO has moved ImuEkfOptions::minVisionBaseline position sigmas from the origin
 of V (before, only rotations): near the origin they carry no scale information.
 
-**Time offset** (ImuEkfOptions::estimateTimeOffset): the vision measurement at the filter time t is the camera
-pose at t + t_d, extrapolated from the state with the body's angular rate omega = gyro - b_g (the last sample)
-and acceleration a_W: R_WB(t + t_d) = R_WB Exp(omega t_d), p_WB(t + t_d) = p_WB + v_WB t_d + a_W t_d^2 / 2.
-Its Jacobian with respect to the error of t_d is the camera's angular rate (rotation rows: R_BC^T omega) and
-linear velocity (position rows: lambda R_VW (v_WB + a_W t_d + R_WB(t + t_d) (omega x t_BC))), as in Li and
-Mourikis, "Online temporal calibration for camera-IMU systems" (IJRR 2014). The vision frame V is anchored at the
-camera pose at t + t_d the same way (setVisionFrame(), setVisionKeyframe()), so relative updates see the offset
-through the difference of the camera's motion since the keyframe. t_d is an internal state after the core (and
-the vision frame clone) and before the parameter states; update(), covariance() and the parameter accessors do
-not see it (timeOffset(), timeOffsetSigma()). The body and camera poses of bodyPose() and cameraPose() are at
-the filter time (the IMU's clock), not extrapolated.
+**Time offset** (ImuEkfOptions::estimateTimeOffset): a vision measurement of a frame stamped t_c (camera clock)
+is the camera pose at t_c + t_d on the filter's (IMU) clock, extrapolated from the filter time t over
+dt = t_c + t_d - t with the body's angular rate omega = gyro - b_g and its derivative (a line through the gyro
+samples of the last 0.1 s) and the acceleration a_W of the last sample: R_WB dR, dR = Exp(omega dt +
+omega' dt^2 / 2), p_WB + v_WB dt + a_W dt^2 / 2. Its Jacobian with respect to the error of t_d is the camera's
+angular rate (rotation rows: R_BC^T omega) and linear velocity (position rows: lambda R_VW (v_WB + a_W dt +
+R_WB dR (omega x t_BC))), as in Li and Mourikis, "Online temporal calibration for camera-IMU systems" (IJRR
+2014) and OpenVINS. The vision frame V is anchored the same way (setVisionFrame(), setVisionKeyframe()), so
+relative updates see the offset through the camera's motion since the keyframe. Feed the IMU up to t_c + t_d
+before the update when t_d > 0 (omnivo_run does): the extrapolation is then a few milliseconds, not t_d. t_d is
+an internal state after the core (and the vision frame clone) and before the parameter states; update(),
+covariance() and the parameter accessors do not see it (timeOffset(), timeOffsetSigma()). bodyPose() and
+cameraPose() are at the filter time, not extrapolated.
 
 **Parameter states** (ImuEkfOptions::parameterInitial, e.g. the wheel calibration of WheelCalibrationOptions):
 constants with a random walk appended after the public 16, with additive errors; they start uncorrelated with
