@@ -150,6 +150,33 @@ void VisionImuFusion::fallBackToCheckpoint(VoFrameResult& result) {
             format(" from the IMU-only checkpoint (velocity %.3f m/s, position %.3f m away)", dv, dp);
 }
 
+bool VisionImuFusion::updateCameraPose(const Matx33d& R_WC, const Vec3d& c_W, const Matx66d& covariance) {
+    if (!isPropagating()) return false;
+    const StampedPose before = ekf_.cameraPose();
+    // Camera rotation R_WB Exp(dtheta) R_BC = R_WC Exp(R_BC^T dtheta); centre p + R_WB Exp(dtheta) t_BC.
+    Vec3d rotationResidual;
+    Rodrigues(before.rotation().t() * R_WC, rotationResidual);
+    const Matx33d R_BCt = options_.ekf.R_BC.t();
+    const Matx33d R_WB = ekf_.state().q.toRotMat3x3();
+    const Vec3d& t = options_.ekf.t_BC;
+    const Matx33d centreOnAttitude = R_WB * Matx33d(0, t[2], -t[1], -t[2], 0, t[0], t[1], -t[0], 0);  // -R [t]x
+    const Vec3d centreResidual = c_W - before.position;
+    Mat residual(6, 1, CV_64F), H = Mat::zeros(6, ImuEkf::kErrorDim, CV_64F);
+    for (int i = 0; i < 3; ++i) {
+        residual.at<double>(i) = rotationResidual[i];
+        residual.at<double>(3 + i) = centreResidual[i];
+        H.at<double>(3 + i, i) = 1;
+        for (int j = 0; j < 3; ++j) {
+            H.at<double>(i, 6 + j) = R_BCt(i, j);
+            H.at<double>(3 + i, 6 + j) = centreOnAttitude(i, j);
+        }
+    }
+    if (!ekf_.update(residual, H, Mat(covariance))) return false;
+    referenceCamera_.position += ekf_.cameraPose().position - before.position;
+    if (useCheckpoint()) checkpoint_.reset(ekf_);
+    return true;
+}
+
 StampedPose VisionImuFusion::outputPose(double t, const Matx33d& R, const Vec3d& c) const {
     const StampedPose V = ekf_.visionFrame();
     const double lambda = ekf_.state().scale;

@@ -63,6 +63,13 @@ public:
     FusionOutcome fuseVisionPose(double t, const Matx33d& R, const Vec3d& c, const Matx66d& windowCovariance,
                                  bool keyframe, VoFrameResult& result);
 
+    /** An absolute camera pose in the world (the relocalisation against the map before a blackout): an EKF update
+        with covariance (rotation in the camera frame, right perturbation, then the centre; the map's frame is the
+        EKF's estimate when the map was taken, so the update removes the drift accrued since). The reference
+        camera of the coming segment moves with the correction (its metric baseline stays the IMU's), and the
+        restart checkpoint restarts from the corrected state. False if the EKF's gate rejected it. */
+    bool updateCameraPose(const Matx33d& R_WC, const Vec3d& c_W, const Matx66d& covariance);
+
     /** A segment pose in the output (world) frame through the EKF's vision frame and scale. */
     StampedPose outputPose(double t, const Matx33d& R, const Vec3d& c) const;
     /** A segment point in the output frame. */

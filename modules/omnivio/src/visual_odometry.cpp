@@ -7,6 +7,7 @@
 #include "frame_to_frame_odometry.hpp"
 #include "option_check.hpp"
 #include "output_trajectory.hpp"
+#include "relocalizer.hpp"
 #include "so3.hpp"
 #include "vision_imu_fusion.hpp"
 #include "vo_initializer.hpp"
@@ -75,6 +76,8 @@ std::string voEventTypeName(VoEventType type) {
             return "imu-sample-rejected";
         case VoEventType::IMU_SATURATED:
             return "imu-saturated";
+        case VoEventType::RELOCALIZED:
+            return "relocalized";
     }
     return "unknown";
 }
@@ -108,6 +111,8 @@ void OmniVoOptions::validate() const {
     check(maxFusionRestarts >= 0, "maxFusionRestarts", maxFusionRestarts, ">= 0");
     check.positive("fusionRestartWindow", fusionRestartWindow);
     check(restartCheckpointSeconds >= 0, "restartCheckpointSeconds", restartCheckpointSeconds, ">= 0 (0: off)");
+    check(relocalizationSeconds >= 0, "relocalizationSeconds", relocalizationSeconds, ">= 0 (0: off)");
+    check(relocalizationMinInliers >= 6, "relocalizationMinInliers", relocalizationMinInliers, ">= 6");
     check(maxCloudPoints >= 1 && maxCloudPoints <= kMaxCloudPoints, "maxCloudPoints", maxCloudPoints,
           "in [1, kMaxCloudPoints=16777216]");
     check.positive("imuMaxGyro", imuMaxGyro);
@@ -161,6 +166,8 @@ struct OmniVisualOdometry::Impl {
           tracking(*camera, options),
           initializer(options, tracking.radiansPerPixel()),
           fusion(options),
+          relocalizer(*camera, 3 * o.ransacThresholdPx * tracking.radiansPerPixel(), 2 * tracking.radiansPerPixel(),
+                      o.relocalizationMinInliers, o.ransacIterations),
           cloud(o.maxCloudPoints),
           validMask(mask),
           validPixels(std::max(1, countNonZero(mask))) {
@@ -178,6 +185,7 @@ struct OmniVisualOdometry::Impl {
     detail::WindowTracking tracking;
     detail::VoInitializer initializer;
     detail::VisionImuFusion fusion;
+    detail::Relocalizer relocalizer;  // after a frame gap while fusing (OmniVoOptions::relocalizationSeconds)
     detail::OutputTrajectory output;
     detail::FrameToFrameOdometry baseline;
     PointCloudBuffer cloud;
@@ -197,6 +205,11 @@ struct OmniVisualOdometry::Impl {
     double lastTrackedTime = -std::numeric_limits<double>::infinity();  // the last frame with a usable image
     // IMU samples since the last frame: dropped (time not increasing, spike) and at the full scale.
     int imuOutOfOrder = 0, imuSpikes = 0, imuSaturated = 0;
+    // The relocalisation: the last tracked image, the map taken from it at a gap, the end of the attempts.
+    Mat lastTrackedImage;
+    std::vector<Point2f> mapPixels;
+    std::vector<Vec3d> mapPoints;
+    double relocalizeUntil = -std::numeric_limits<double>::infinity();
 
     // --- the frame ---------------------------------------------------------------------------------------
     const VoFrameResult& feed(double t, const Mat& image) {
@@ -216,11 +229,14 @@ struct OmniVisualOdometry::Impl {
         lastTrackedTime = t;
         if (gap > options.maxFrameGap && state != VoState::INITIALIZING) {
             detail::setEvent(result, VoEventType::FRAME_GAP, format("frame gap %.3f s: restarting", gap));
+            rememberMap(t, t - gap);
             loseSegment(true);
         } else if (gap > options.maxFrameGap && std::isfinite(gap)) {
             tracker.reset();  // initialising: the reference frame's tracks are stale, the initialiser starts over
         }
         const detail::TrackedFrame frame{t, trackFeatures(image), bearings};
+        if (state == VoState::INITIALIZING) relocalize(t, image);  // before the new segment takes the EKF's frame
+        keepForRelocalization(image);
         VoPose pose;
         bool posed = false;
         if (options.method == VoMethod::FRAME_TO_FRAME)
@@ -296,6 +312,47 @@ struct OmniVisualOdometry::Impl {
         baseline.stop();
     }
 
+    // --- relocalisation after a frame gap (OmniVoOptions::relocalizationSeconds) ----------------------------
+    bool relocalizing() const { return options.relocalizationSeconds > 0 && fusion.isFusing(); }
+
+    void keepForRelocalization(const Mat& image) {
+        if (relocalizing() && options.method == VoMethod::WINDOW) image.copyTo(lastTrackedImage);
+    }
+
+    /** At a gap (time t, the last tracked image at mapTime): the window's well-triangulated features that the
+        tracker still had in that image, in the EKF's world. */
+    void rememberMap(double t, double mapTime) {
+        if (!relocalizing() || !fusion.outputsEkfPose() || lastTrackedImage.empty()) return;
+        const std::vector<WindowFeature>& features = tracking.window().features;  // sorted by id
+        mapPixels.clear();
+        mapPoints.clear();
+        for (const TrackedFeature& tf : tracker.features()) {
+            const auto f = std::lower_bound(features.begin(), features.end(), tf.id,
+                                            [](const WindowFeature& w, int64 id) { return w.id < id; });
+            Vec3d X;
+            if (f == features.end() || f->id != tf.id || !tracking.cloudPoint(*f, X)) continue;
+            mapPixels.push_back(tf.pixel);
+            mapPoints.push_back(fusion.outputPoint(X));
+        }
+        relocalizer.remember(mapTime, lastTrackedImage, mapPixels, mapPoints);
+        relocalizeUntil = t + options.relocalizationSeconds;
+    }
+
+    /** While the new segment initialises: the frame against the map, an absolute pose update of the EKF. */
+    void relocalize(double t, const Mat& image) {
+        if (!relocalizer.hasMap()) return;
+        if (t > relocalizeUntil || !fusion.isPropagating()) return relocalizer.forget();
+        detail::Relocalization found;
+        if (!relocalizer.relocalize(image, fusion.ekf().cameraPose(), found)) return;
+        const Vec3d before = fusion.ekf().cameraPose().position;
+        if (!fusion.updateCameraPose(found.pose.R_WC, found.pose.c_W, found.pose.covariance)) return;
+        detail::addEvent(result, VoEventType::RELOCALIZED,
+                         format("relocalized against the map of t=%.3f: %d inliers of %d matches (%d predicted), "
+                                "position corrected by %.3f m",
+                                relocalizer.mapTime(), found.pose.inlierCount, found.matched, found.predicted,
+                                cv::norm(fusion.ekf().cameraPose().position - before)));
+    }
+
     // --- initialisation ------------------------------------------------------------------------------------
     bool initialize(const detail::TrackedFrame& frame, VoPose& pose) {
         if (fusion.isWaitingForImu()) {
@@ -326,6 +383,7 @@ struct OmniVisualOdometry::Impl {
         }
         result.segment = ++segment;
         tracking.startSegment();
+        relocalizer.forget();  // the new segment has its frame
         result.backfill.assign(1, outputPose(ref.t, ref.R, ref.c));
     }
 

@@ -165,7 +165,15 @@ TEST(Omnivio_DegradedData, lens_covered_for_2s_is_bridged_by_the_imu_then_reatta
     }
     EXPECT_GE(reinitialising, 1);
     EXPECT_GT(trackedAfter, 60);
-    // The new segment continues the IMU-propagated pose: 1 s after the camera's return the error is within 2x the
+    // The returned frames were matched against the map of the last frame before the blackout (relocalizationSeconds),
+    // while the new segment initialised, within the next second.
+    EXPECT_GE(run.countEvent(VoEventType::RELOCALIZED), 1);
+    for (const VoFrameResult& r : run.results)
+        if (r.hasEvent(VoEventType::RELOCALIZED)) {
+            EXPECT_GE(r.t, 7.0) << r.eventText();
+            EXPECT_LE(r.t, 8.0) << r.eventText();
+        }
+    // The new segment continues the relocalised pose: 1 s after the camera's return the error is within 2x the
     // pre-blackout error + 0.15 m (the bench's "recovered"; measured here: see the log).
     const double before = errorAt(f, run.estimate, 5.0, f.truth[149].t);
     for (int i : {90, 120, 149, 165, 180, 195, 210, 225, 240, 270, 299})

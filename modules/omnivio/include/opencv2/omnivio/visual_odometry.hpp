@@ -41,13 +41,14 @@ enum class VoEventType {
     FRAME_REJECTED,       //!< the frame's timestamp did not increase (repeated or going back): frame ignored
     IMU_SAMPLE_REJECTED,  //!< IMU samples since the last frame were dropped: time not increasing, or a rate or
                           //!< specific force beyond imuMaxGyro / imuMaxAcc (a spike); the message has the counts
-    IMU_SATURATED         //!< IMU samples since the last frame were at imuGyroRange / imuAccRange (clipped)
+    IMU_SATURATED,        //!< IMU samples since the last frame were at imuGyroRange / imuAccRange (clipped)
+    RELOCALIZED           //!< after a frame gap the frame was matched against the map before it: EKF pose update
 };
 
 /** @brief The event type's name for logs and counts, the enumerator in lower case with '-': "dark-frame-skipped",
 "frame-gap", "waiting-for-imu", "imu-not-at-rest", "initialized", "lost", "imu-gap", "scale-restart",
-"vo-update-gated", "fusion-inconsistent", "fusion-abandoned", "frame-rejected", "imu-sample-rejected" or
-"imu-saturated" ("unknown" for a value outside the enumeration). */
+"vo-update-gated", "fusion-inconsistent", "fusion-abandoned", "frame-rejected", "imu-sample-rejected",
+"imu-saturated" or "relocalized" ("unknown" for a value outside the enumeration). */
 CV_EXPORTS std::string voEventTypeName(VoEventType type);
 
 /** @brief What the odometry did with a frame, for users and logs (VoFrameResult::status; omnivo_run's status.csv).
@@ -142,6 +143,14 @@ struct CV_EXPORTS OmniVoOptions {
     current state (the behaviour before 17 Dec). Updates given through updateEkf() since the copy are lost by a
     restart. */
     double restartCheckpointSeconds = 0.5;
+    /** After a frame gap (a blackout) while fusing, the frames of the next relocalizationSeconds until a new VO
+    segment initialises are matched (Lucas-Kanade from the last image before the gap, started at the EKF's
+    prediction) against the window's triangulated points of that image, and a P3P RANSAC pose on them is an
+    absolute camera pose update of the EKF: the drift of the IMU-only propagation becomes observable and the new
+    segment starts from the corrected state. 0: off (the behaviour before 17 Dec). Costs one copy of each tracked
+    image while fusing. */
+    double relocalizationSeconds = 1.0;
+    int relocalizationMinInliers = 8;  //!< RANSAC inliers (and at least half of the matches) a relocalisation needs
     double imuInitSeconds = 0.05;      //!< IMU samples at rest averaged for the static initialisation (short:
                                        //!< a quadrotor that starts moving tilts before the accelerometer shows it)
     double visionCovarianceScale = 1;  //!< the window covariance is conditional on the fixed earlier poses and
