@@ -139,5 +139,45 @@ TEST(Omnivio_VisionImuFusion, restart_checkpoint_period_is_checked) {
     EXPECT_NO_THROW(o.validate());
 }
 
+// The relocalisation's update (issue #17): the camera pose through a camera-to-body rotation and lever arm.
+TEST(Omnivio_VisionImuFusion, camera_pose_update_moves_the_ekf_onto_a_confident_measurement) {
+    OmniVoOptions o;
+    o.useImu = true;
+    o.ekf.R_BC = rotationFromVector(cv::Vec3d(1.2, -0.4, 0.3));
+    o.ekf.t_BC = cv::Vec3d(0.05, -0.02, 0.1);
+    o.ekf.initialPositionSigma = 0.1;  // the start does not fix the position and the heading here
+    o.ekf.initialYawSigma = 0.1;
+    cv::omnivio::detail::VisionImuFusion fusion(o);
+    cv::omnivio::detail::VoInitializer initializer(o, 0.005);
+    double t = 0;
+    for (; !fusion.ekf().isInitialized(); t += 0.005) initializer.feedImu(RestingFusion::sample(t), fusion.ekf());
+    for (const double end = t + 0.5; t < end; t += 0.005) fusion.propagate(RestingFusion::sample(t));
+    const StampedPose before = fusion.ekf().cameraPose();
+    const cv::Vec3d c = before.position + cv::Vec3d(0.02, -0.01, 0.015);
+    const cv::Matx33d R = before.rotation() * rotationFromVector(cv::Vec3d(0.01, -0.005, 0.008));
+    ASSERT_TRUE(fusion.updateCameraPose(R, c, cv::Matx66d::eye() * 1e-10));
+    const StampedPose after = fusion.ekf().cameraPose();
+    EXPECT_LT(cv::norm(after.position - c), 1e-4);
+    cv::Vec3d w;
+    cv::Rodrigues(after.rotation().t() * R, w);
+    EXPECT_LT(cv::norm(w), 1e-4);
+    // A measurement far outside the covariance is gated and changes nothing.
+    const cv::Vec3d far = after.position + cv::Vec3d(5, 0, 0);
+    EXPECT_FALSE(fusion.updateCameraPose(R, far, cv::Matx66d::eye() * 1e-6));
+    EXPECT_LT(cv::norm(fusion.ekf().cameraPose().position - after.position), 1e-12);
+}
+
+TEST(Omnivio_VisionImuFusion, relocalization_options_are_checked_naming_them) {
+    OmniVoOptions o;
+    o.relocalizationSeconds = -1;
+    EXPECT_TRUE(throwsCvErrorNaming([&] { o.validate(); }, "relocalizationSeconds", cv::Error::StsBadArg));
+    o.relocalizationSeconds = std::nan("");
+    EXPECT_TRUE(throwsCvErrorNaming([&] { o.validate(); }, "relocalizationSeconds", cv::Error::StsBadArg));
+    o.relocalizationSeconds = 0;  // off
+    EXPECT_NO_THROW(o.validate());
+    o.relocalizationMinInliers = 5;
+    EXPECT_TRUE(throwsCvErrorNaming([&] { o.validate(); }, "relocalizationMinInliers", cv::Error::StsBadArg));
+}
+
 }  // namespace
 }  // namespace opencv_test
