@@ -87,18 +87,26 @@ bool faceContactCone(const PerceivedObject& main, const std::vector<cv::Vec3f>& 
     // they agree
     cv::Vec3d sum(0, 0, 0);
     int planar = 0;
-    std::vector<cv::Vec3d> patch;
     for (const cv::Vec3d& t : touching) {
-        patch.clear();
-        for (const cv::Vec3f& q : obstacle)
-            if (cv::norm(cv::Vec3d(q) - t) < p.faceRadius) patch.emplace_back(q);
-        if (patch.size() < 6) continue;
-        cv::PCA pca(cv::Mat((int)patch.size(), 3, CV_64F, patch.data()), cv::noArray(), cv::PCA::DATA_AS_ROW);
-        const double middle = std::sqrt(pca.eigenvalues.at<double>(1)),
-                     least = std::sqrt(pca.eigenvalues.at<double>(2));
+        // the patch's scatter accumulated in place (no point list, no cv::PCA allocation per touching point)
+        cv::Vec3d first(0, 0, 0);
+        cv::Matx33d second = cv::Matx33d::zeros();
+        int count = 0;
+        for (const cv::Vec3f& q : obstacle) {
+            const cv::Vec3d r = cv::Vec3d(q) - t;  // relative to t: no cancellation in the scatter
+            if (cv::norm(r) >= p.faceRadius) continue;
+            first += r;
+            second += r * r.t();
+            ++count;
+        }
+        if (count < 6) continue;
+        const cv::Vec3d mean = first * (1.0 / count);
+        cv::Matx33d covariance = second * (1.0 / count) - mean * mean.t(), vectors;
+        cv::Vec3d values;
+        cv::eigen(covariance, values, vectors);  // descending, eigenvectors as rows
+        const double middle = std::sqrt(std::max(0.0, values[1])), least = std::sqrt(std::max(0.0, values[2]));
         if (middle <= 0 || least > p.facePlanarity * middle) continue;  // an edge or a corner: no normal
-        cv::Vec3d n(pca.eigenvectors.at<double>(2, 0), pca.eigenvectors.at<double>(2, 1),
-                    pca.eigenvectors.at<double>(2, 2));
+        cv::Vec3d n(vectors(2, 0), vectors(2, 1), vectors(2, 2));
         // the seen surface faces the camera: its outward normal points to the viewpoint, the inward one away
         if ((viewpoint - t).dot(n) > 0) n = -n;
         sum += n;
