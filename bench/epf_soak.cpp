@@ -57,9 +57,13 @@ public:
         rng.fill(noise_, RNG::NORMAL, 0, sigma);
         add(clean, noise_, noisy, noArray(), CV_8U);
         const int impulses = (int)(0.002 * size_.area());
-        for (int k = 0; k < impulses; ++k)
-            noisy.at<Vec3b>(rng.uniform(0, size_.height), rng.uniform(0, size_.width)) =
-                rng.uniform(0, 2) ? Vec3b(255, 255, 255) : Vec3b(0, 0, 0);
+        for (int k = 0; k < impulses; ++k) {
+            // One draw per statement: the order of a call's arguments is unspecified (GCC's order kept).
+            const Vec3b value = rng.uniform(0, 2) ? Vec3b(255, 255, 255) : Vec3b(0, 0, 0);
+            const int x = rng.uniform(0, size_.width);
+            const int y = rng.uniform(0, size_.height);
+            noisy.at<Vec3b>(y, x) = value;
+        }
     }
 
 private:

@@ -1,6 +1,7 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // Faults made to happen in the world (see fault_injector.hpp).
 #include "arm/fault_injector.hpp"
+#include "robovision/random_draws.hpp"
 
 namespace rv {
 namespace arm {
@@ -12,7 +13,7 @@ cv::Vec2d randomFreePlace(const ArmWorld& world, int object, cv::RNG& rng) {
     const cv::secperc::TabletopScene& s = world.scene();
     const double r = footprintRadius(s.objects[object].solid);
     for (int attempt = 0; attempt < 500; ++attempt) {
-        const cv::Vec2d c(rng.uniform(-0.3, 0.3), rng.uniform(-0.15, 0.2));
+        const cv::Vec2d c = rv::uniformVec(rng, cv::Vec2d(-0.3, -0.15), cv::Vec2d(0.3, 0.2));
         bool free = true;
         for (int i = 1; i < (int)s.objects.size() && free; ++i) {
             const cv::secperc::SceneObject& o = s.objects[i];

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <functional>
+#include "robovision/random_draws.hpp"
 
 namespace rv {
 namespace arm {
@@ -212,7 +213,7 @@ ArmTask randomPlacement(const ArmTask& task, uint64 seed, double shift) {
         for (size_t i = 1; i < t.scene.objects.size(); ++i) {
             if (t.scene.objects[i].hand) continue;
             if (!offset.count(group[i]))
-                offset[group[i]] = cv::Vec3d(rng.uniform(-shift, shift), rng.uniform(-shift, shift), 0);
+                offset[group[i]] = rv::uniformVec(rng, cv::Vec3d(-shift, -shift, 0), cv::Vec3d(shift, shift, 0));
             t.scene.objects[i].solid.centre += offset[group[i]];
         }
         bool onTable = true;

@@ -3,6 +3,7 @@
 #include "test_precomp.hpp"
 #include "robovision/cli.hpp"
 #include <opencv2/imgcodecs.hpp>
+#include "robovision/random_draws.hpp"
 
 namespace opencv_test {
 namespace {
@@ -20,7 +21,7 @@ cv::omnieval::Trajectory line(double noise) {
     for (int i = 0; i < 50; ++i) {
         cv::omnieval::StampedPose p;
         p.t = 0.1 * i;
-        p.position = cv::Vec3d(0.1 * i, std::sin(0.2 * i), 1) + cv::Vec3d(rng.gaussian(noise), rng.gaussian(noise), 0);
+        p.position = cv::Vec3d(0.1 * i, std::sin(0.2 * i), 1) + rv::gaussianVec(rng, cv::Vec3d(noise, noise, 0));
         t.push_back(p);
     }
     return t;

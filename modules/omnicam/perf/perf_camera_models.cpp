@@ -1,6 +1,7 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // Speed of project/unproject of the omni models (10^4 points per cycle); rendering is in omnisim.
 #include "perf_precomp.hpp"
+#include "robovision/random_draws.hpp"
 
 namespace opencv_test {
 namespace {
@@ -21,7 +22,8 @@ PERF_TEST_P(Omnicam_CameraName, unproject_project, testing::Values("hyperbolic",
     std::vector<Point2d> pixels;
     RNG rng(1);
     while (pixels.size() < 10000) {
-        const Point2d p(rng.uniform(0.0, 479.0), rng.uniform(0.0, 479.0));
+        const Vec2d xy = rv::uniformVec(rng, Vec2d(0, 0), Vec2d(479, 479));
+        const Point2d p(xy[0], xy[1]);
         if (cam->isValidPixel(p)) pixels.push_back(p);
     }
     double checksum = 0;

@@ -5,6 +5,7 @@
 #include <opencv2/ccalib/omnidir.hpp>
 #include <cstdio>
 #include <fstream>
+#include "robovision/random_draws.hpp"
 
 namespace opencv_test {
 namespace {
@@ -58,7 +59,8 @@ TEST(Omnicam_CameraModel, jacobians_match_numeric_differentiation) {
         RNG rng(7);
         int tested = 0;
         while (tested < 200) {
-            const Point2d px(rng.uniform(0.0, (double)s.width - 1), rng.uniform(0.0, (double)s.height - 1));
+            const Vec2d xy = rv::uniformVec(rng, Vec2d(0, 0), Vec2d(s.width - 1, s.height - 1));
+            const Point2d px(xy[0], xy[1]);
             if (!cam->isValidPixel(px)) continue;
             ++tested;
             Vec3d b;
@@ -168,7 +170,7 @@ TEST(Omnicam_CameraModel, unified_agrees_with_omnidir) {
     RNG rng(3);
     std::vector<Vec3d> points;
     while (points.size() < 100) {
-        Vec3d p(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-0.3, 1.0));
+        Vec3d p = rv::uniformVec(rng, Vec3d(-1.0, -1.0, -0.3), Vec3d(1.0, 1.0, 1.0));
         if (cv::norm(p) > 0.2 && p[2] / cv::norm(p) > -0.6) points.push_back(p * 4);
     }
     Mat projected;

@@ -3,12 +3,13 @@
 #include "test_precomp.hpp"
 #include <cstdio>
 #include <fstream>
+#include "robovision/random_draws.hpp"
 
 namespace opencv_test {
 namespace {
 
 Matx33d randomRotation(RNG& rng) {
-    Vec3d r(rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0));
+    Vec3d r = rv::uniformVec3(rng, -2.0, 2.0);
     Matx33d R;
     Rodrigues(r, R);
     return R;
@@ -39,9 +40,9 @@ TEST(Omnieval_TrajectoryEval, umeyama_recovers_known_similarity) {
         std::vector<Vec3d> x, y;
         const Matx33d R = randomRotation(rng);
         const double s = rng.uniform(0.2, 5.0);
-        const Vec3d t(rng.uniform(-10.0, 10.0), rng.uniform(-10.0, 10.0), rng.uniform(-10.0, 10.0));
+        const Vec3d t = rv::uniformVec3(rng, -10.0, 10.0);
         for (int i = 0; i < 50; ++i) {
-            x.push_back(Vec3d(rng.uniform(-5.0, 5.0), rng.uniform(-5.0, 5.0), rng.uniform(-5.0, 5.0)));
+            x.push_back(rv::uniformVec3(rng, -5.0, 5.0));
             y.push_back(s * (R * x.back()) + t);
         }
         const Similarity S = alignPositions(x, y, Alignment::SIM3);

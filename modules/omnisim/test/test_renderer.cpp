@@ -1,6 +1,7 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // Rendered frames against the camera model: scene points appear where the model projects them.
 #include "test_precomp.hpp"
+#include "robovision/random_draws.hpp"
 
 namespace opencv_test {
 namespace {
@@ -79,7 +80,7 @@ TEST(Omnisim_Renderer, texture_of_scene_surface_points_appears_at_their_projecti
     while (n < 300) {
         // A point on one of the four walls (outward normal as seen from inside: towards the centre).
         const int wall = rng.uniform(0, 4), axis = wall / 2;
-        Vec3d p(rng.uniform(lo[0], hi[0]), rng.uniform(lo[1], hi[1]), rng.uniform(lo[2], hi[2]));
+        Vec3d p = rv::uniformVec(rng, Vec3d(lo), Vec3d(hi));
         p[axis] = wall % 2 ? hi[axis] : lo[axis];
         Point2d px;
         if (!camera.worldToImage(p, pose.position, pose.rotation(), px)) continue;

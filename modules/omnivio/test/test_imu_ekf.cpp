@@ -4,6 +4,7 @@
 #include "test_precomp.hpp"
 #include "opencv2/omnivio/imu_ekf.hpp"
 #include <functional>
+#include "robovision/random_draws.hpp"
 
 namespace opencv_test {
 namespace {
@@ -170,8 +171,8 @@ FusionRun runOfficeFusion(const std::string& preset, double duration, double chi
             }
             const Matx33d R_WC = st.R * o.R_BC;
             const Vec3d p_WC = st.position + st.R * o.t_BC;
-            const Vec3d pNoise(rng.gaussian(kPosSigma), rng.gaussian(kPosSigma), rng.gaussian(kPosSigma));
-            const Vec3d rNoise(rng.gaussian(kRotSigma), rng.gaussian(kRotSigma), rng.gaussian(kRotSigma));
+            const cv::Vec3d pNoise = rv::gaussianVec3(rng, kPosSigma);
+            const cv::Vec3d rNoise = rv::gaussianVec3(rng, kRotSigma);
             const Vec3d p_VC = scale * (R_WV.t() * (p_WC - p_WV)) + (scale / kScale) * pNoise;
             const Matx33d R_VC = R_WV.t() * R_WC * rotationFromVector(rNoise);
             if (ekf.updateVisionPose(p_VC, Quatd::createFromRotMat(R_VC), voCovariance(scale))) ++run.updates;
@@ -319,8 +320,8 @@ TEST(Omnivio_ImuEkf, relative_updates_against_cloned_keyframes_follow_a_drifting
             const FlightState st = flight.state(tf);
             const Matx33d R_KC = (key.R * o.R_BC).t() * (st.R * o.R_BC);
             const Vec3d p_KC = (key.R * o.R_BC).t() * (st.position + st.R * o.t_BC - key.position - key.R * o.t_BC);
-            const Vec3d pNoise(rng.gaussian(posSigma), rng.gaussian(posSigma), rng.gaussian(posSigma));
-            const Vec3d rNoise(rng.gaussian(rotSigma), rng.gaussian(rotSigma), rng.gaussian(rotSigma));
+            const cv::Vec3d pNoise = rv::gaussianVec3(rng, posSigma);
+            const cv::Vec3d rNoise = rv::gaussianVec3(rng, rotSigma);
             const Matx33d measR = R_KC * rotationFromVector(rNoise);
             const Vec3d measP = kScale * p_KC + pNoise;
             ASSERT_TRUE(ekf.updateVisionPose(measP, Quatd::createFromRotMat(measR), cov));
@@ -460,8 +461,8 @@ TEST(Omnivio_ImuEkf, initialisation_at_rest_finds_roll_pitch_and_gyro_bias) {
     for (int i = 0; i < 400; ++i) {
         ImuSample s;
         s.t = 0.005 * i;
-        s.gyro = bias + Vec3d(rng.gaussian(0.01), rng.gaussian(0.01), rng.gaussian(0.01));
-        s.acc = R.t() * Vec3d(0, 0, 9.81) + Vec3d(rng.gaussian(0.03), rng.gaussian(0.03), rng.gaussian(0.03));
+        s.gyro = bias + rv::gaussianVec3(rng, 0.01);
+        s.acc = R.t() * Vec3d(0, 0, 9.81) + rv::gaussianVec3(rng, 0.03);
         samples.push_back(s);
     }
     ImuEkf ekf;

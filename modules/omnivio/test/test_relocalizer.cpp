@@ -4,6 +4,7 @@
 #include "test_precomp.hpp"
 #include "../src/precomp.hpp"
 #include "../src/relocalizer.hpp"
+#include "robovision/random_draws.hpp"
 
 namespace opencv_test {
 namespace {
@@ -28,11 +29,11 @@ struct AbsoluteCase {
     AbsoluteCase(int count, int outliers, double noiseRad) {
         cv::RNG rng(11);
         for (int i = 0; i < count; ++i) {
-            const cv::Vec3d direction = cv::normalize(cv::Vec3d(rng.gaussian(1), rng.gaussian(1), rng.gaussian(1)));
+            const cv::Vec3d direction = cv::normalize(rv::gaussianVec3(rng, 1));
             points.push_back(c + direction * rng.uniform(1.5, 6.0));
             cv::Vec3d b = R.t() * (points.back() - c);
-            b = cv::normalize(b) + cv::Vec3d(rng.gaussian(noiseRad), rng.gaussian(noiseRad), rng.gaussian(noiseRad));
-            if (i >= count - outliers) b = cv::Vec3d(rng.gaussian(1), rng.gaussian(1), rng.gaussian(1));
+            b = cv::normalize(b) + rv::gaussianVec3(rng, noiseRad);
+            if (i >= count - outliers) b = rv::gaussianVec3(rng, 1);
             bearings.push_back(cv::normalize(b));
         }
     }

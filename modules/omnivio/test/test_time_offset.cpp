@@ -3,6 +3,7 @@
 // bad input.
 #include "test_precomp.hpp"
 #include "opencv2/omnivio/time_offset.hpp"
+#include "robovision/random_draws.hpp"
 
 namespace opencv_test {
 namespace {
@@ -16,7 +17,7 @@ Trajectory cameraPoses(const Flight& flight, double duration, double rotSigma = 
     Trajectory poses;
     for (int i = 0; i / 30.0 <= duration; ++i) {
         const FlightState st = flight.state(i / 30.0);
-        const Vec3d noise(rng.gaussian(rotSigma), rng.gaussian(rotSigma), rng.gaussian(rotSigma));
+        const cv::Vec3d noise = rv::gaussianVec3(rng, rotSigma);
         poses.push_back(
             StampedPose::fromRotation(st.t, st.position + st.R * t_BC, st.R * R_BC * rotationFromVector(noise)));
     }

@@ -8,6 +8,7 @@
 #include "window_scene.hpp"
 #include "opencv2/omnivio/two_view_geometry.hpp"
 #include "opencv2/omnivio/window_estimator.hpp"
+#include "robovision/random_draws.hpp"
 
 namespace opencv_test {
 namespace {
@@ -359,8 +360,7 @@ WindowScene sceneWithWrongAnchorRays(uint64 seed, std::vector<Vec3d>& trueRays) 
     trueRays.clear();
     for (WindowFeature& f : s.features) {
         trueRays.push_back(f.obs[0].bearing);
-        f.obs[0].bearing =
-            normalize(f.obs[0].bearing + Vec3d(rng.gaussian(0.006), rng.gaussian(0.006), rng.gaussian(0.006)));
+        f.obs[0].bearing = normalize(f.obs[0].bearing + rv::gaussianVec3(rng, 0.006));
     }
     return s;
 }
@@ -572,7 +572,7 @@ TEST(Omnivio_WindowEstimator, rejects_bad_input) {
 
 std::vector<Vec3d> randomBearings(RNG& rng, int n) {
     std::vector<Vec3d> b;
-    for (int i = 0; i < n; ++i) b.push_back(normalize(Vec3d(rng.gaussian(1), rng.gaussian(1), rng.gaussian(0.4))));
+    for (int i = 0; i < n; ++i) b.push_back(normalize(rv::gaussianVec(rng, Vec3d(1, 1, 0.4))));
     return b;
 }
 
@@ -614,8 +614,7 @@ TEST(Omnivio_TwoViewGeometry, refinement_later_gives_the_same_pose) {
     for (size_t i = 0; i < b1.size(); ++i) {
         const Vec3d X = rng.uniform(2.0, 10.0) * b1[i];
         // Noisy rays (about 0.5 mrad): the RANSAC model is then measurably off, the refinement is not a no-op.
-        b2.push_back(normalize(R_12.t() * (X - t_12) +
-                               Vec3d(rng.gaussian(1), rng.gaussian(1), rng.gaussian(1)) * (5e-4 * cv::norm(X - t_12))));
+        b2.push_back(normalize(R_12.t() * (X - t_12) + rv::gaussianVec3(rng, 1) * (5e-4 * cv::norm(X - t_12))));
     }
     for (int i = 0; i < 20; ++i) b2[i] = randomBearings(rng, 1)[0];
     RelativePose direct, ransacOnly;

@@ -1,5 +1,6 @@
 // The hand's capsule fitted to its seen half, against the analytic capsule; the hidden contact it recovers.
 #include "test_precomp.hpp"
+#include "robovision/random_draws.hpp"
 
 namespace opencv_test {
 namespace {
@@ -17,7 +18,7 @@ std::vector<cv::Vec3f> seenCapsule(const cv::Vec3d& c, const cv::Vec3d& axis, do
             const double a = k * CV_PI / 90;
             const cv::Vec3d n = std::cos(a) * u + std::sin(a) * v, p = c + t * axis + r * n;
             if (n.dot(p) >= 0) continue;  // faces away from the camera
-            cv::Vec3d jitter(rng.uniform(-noise, noise), rng.uniform(-noise, noise), rng.uniform(-noise, noise));
+            cv::Vec3d jitter = rv::uniformVec3(rng, -noise, noise);
             pts.push_back(cv::Vec3f(p + jitter));
         }
     return pts;

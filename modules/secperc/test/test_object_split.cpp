@@ -1,6 +1,7 @@
 // Splitting a segment that holds two objects of the last frame, on constructed images.
 #include "test_precomp.hpp"
 #include <set>
+#include "robovision/random_draws.hpp"
 
 namespace opencv_test {
 namespace {
@@ -100,7 +101,8 @@ TEST(Secperc_ObjectSplit, dense_counts_split_the_segments_a_plain_count_finds) {
         rng.fill(colour, cv::RNG::UNIFORM, 20, 240);
         std::map<int, cv::Vec3f> chroma;
         for (int id = 0; id < 6; ++id)
-            if (rng.uniform(0, 4)) chroma[id] = cv::Vec3f(rng.uniform(0.1f, 0.5f), rng.uniform(0.1f, 0.5f), 0.2f);
+            if (rng.uniform(0, 4))
+                chroma[id] = rv::uniformVec(rng, cv::Vec3f(0.1f, 0.1f, 0.2f), cv::Vec3f(0.5f, 0.5f, 0.2f));
         const ObjectSplitParams params;
         const std::set<int> expected = referenceMerged(segments, previous, chroma, params);
         splitSegments += expected.size();

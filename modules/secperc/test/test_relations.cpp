@@ -1,6 +1,7 @@
 // Touching relations on constructed distances, the SEC builder, the tracker and recognition.
 #include "test_precomp.hpp"
 #include <opencv2/sec/ontology.hpp>
+#include "robovision/random_draws.hpp"
 
 namespace opencv_test {
 namespace {
@@ -66,13 +67,13 @@ TEST(Secperc_Relations, segment_distance_equals_the_brute_force_minimum) {
         SCOPED_TRACE(trial);
         // two noisy blobs of random size, from overlapping to 1 m apart, some of them elongated
         std::vector<cv::Vec3f> a, b;
-        cv::Vec3f offset(rng.uniform(-0.5f, 0.5f), rng.uniform(-0.1f, 0.1f), rng.uniform(0.f, 0.6f));
+        cv::Vec3f offset = rv::uniformVec(rng, cv::Vec3f(-0.5f, -0.1f, 0.f), cv::Vec3f(0.5f, 0.1f, 0.6f));
         float stretch = trial % 4 == 0 ? 0.4f : 0.03f;
         for (int i = 0; i < rng.uniform(1, 400); ++i)
-            a.push_back(
-                cv::Vec3f(rng.uniform(-stretch, stretch), rng.uniform(-0.03f, 0.03f), 1.f + rng.uniform(0.f, 0.05f)));
+            a.push_back(rv::uniformVec(rng, cv::Vec3f(-stretch, -0.03f, 0.f), cv::Vec3f(stretch, 0.03f, 0.05f)) +
+                        cv::Vec3f(0, 0, 1));
         for (int i = 0; i < rng.uniform(1, 400); ++i)
-            b.push_back(offset + cv::Vec3f(rng.uniform(-0.03f, 0.03f), rng.uniform(-stretch, stretch), 1.f));
+            b.push_back(offset + rv::uniformVec(rng, cv::Vec3f(-0.03f, -stretch, 1.f), cv::Vec3f(0.03f, stretch, 1.f)));
         double depth = 0;
         EXPECT_NEAR(segmentDistance(a, b, &depth), bruteForceDistance(a, b), 1e-6);
         EXPECT_GE(depth, 1.0 - 1e-6);
