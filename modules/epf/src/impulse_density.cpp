@@ -19,6 +19,15 @@ const int kMaxSamples = 1 << 12;  // positions sampled: the share to about 0.2 %
 // protocol (impulses on 1.3 % of the values; measured share 1.1-1.7 % at its tau) and the sparsest
 // impulse model (whole-pixel impulses on 4 % of the pixels: 2.4-4.3 %).
 const double kDenseShare = 0.02;
+const int kAhead = 8;  // samples fetched ahead (outlierShare)
+
+inline void prefetch(const uchar* p) {
+#if defined(__GNUC__)
+    __builtin_prefetch(p);
+#else
+    (void)p;
+#endif
+}
 
 /** Byte offsets of the impulse neighbourhood of an element and the interior the samples are taken from. */
 struct Neighbourhood {
@@ -69,10 +78,23 @@ double outlierShare(const Mat& m, const FilterPlan& p, const Neighbourhood& nb) 
     const double t = p.impulseThreshold;
     const size_t count = std::min(nb.positions, (size_t)kMaxSamples);
     const double phi = 0.6180339887498949;  // golden-ratio sequence, as in the noise estimate
+    auto sample = [&](size_t i) {
+        // a - floor(a) is fmod(a, 1) exactly for a >= 0 (both are exact), without the library call
+        const double a = 0.5 + i * phi;
+        const size_t idx = count == nb.positions ? i : (size_t)((a - std::floor(a)) * (double)nb.positions);
+        return nb.element(m, p, std::min(idx, nb.positions - 1));
+    };
+    // The samples jump across the data, so nearly every one waits for memory: the neighbourhoods of the
+    // samples kAhead places on are fetched while this one is counted (the count does not change).
+    const uchar* next[kAhead];
+    for (size_t i = 0; i < (size_t)kAhead && i < count; ++i) next[i] = sample(i);
     size_t outliers = 0;
     for (size_t i = 0; i < count; ++i) {
-        const size_t idx = count == nb.positions ? i : (size_t)(std::fmod(0.5 + i * phi, 1.0) * (double)nb.positions);
-        const uchar* e = nb.element(m, p, std::min(idx, nb.positions - 1));
+        const uchar* e = next[i % kAhead];
+        if (i + kAhead < count) {
+            const uchar* ahead = next[i % kAhead] = sample(i + kAhead);
+            for (ptrdiff_t off : nb.offsets) prefetch(ahead + off);
+        }
         for (int c = 0; c < cn; ++c) {
             const double x = (double)reinterpret_cast<const T*>(e)[c];
             int above = 0, below = 0;

@@ -91,11 +91,17 @@ inline bool surelyInlier(const WT* s, const V& up, const V& down, const std::vec
     return true;
 }
 
-/** surelyInlier for need = 2 with the two neighbours' offsets given: both within [x - t, x + t]. */
-template <typename V, typename WT>
-inline bool surelyInlier2(const WT* s, const V& x, const V& vt, ptrdiff_t n0, ptrdiff_t n1) {
-    const V up = x - vt, down = x + vt, a = v_load(s + n0), b = v_load(s + n1);
-    return v_check_all(((a >= up) & (a <= down)) & ((b >= up) & (b <= down)));
+/** surelyInlier for NEED known at compile time, with the neighbours' offsets given (the same neighbours):
+    all within [x - t, x + t]. */
+template <int NEED, typename V, typename WT>
+CV_ALWAYS_INLINE bool surelyInlierAt(const WT* s, const V& x, const V& vt, const ptrdiff_t* n) {
+    const V up = x - vt, down = x + vt;
+    V inside = (v_load(s + n[0]) >= up) & (v_load(s + n[0]) <= down);
+    for (int k = 1; k < NEED; ++k) {
+        const V a = v_load(s + n[k]);
+        inside = inside & ((a >= up) & (a <= down));
+    }
+    return v_check_all(inside);
 }
 
 /** Outlier test of `lanes` consecutive values at s: true if in any lane fewer than `need` neighbours
@@ -343,6 +349,24 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
     // (only used when enabled: without neighbours offs.data() may be null, and null + offset is undefined;
     // found by fuzz/fuzz_epf_filter.cpp)
     const ptrdiff_t* quick = enabled ? offs.data() + offs.size() / 2 - (need - 1) : nullptr;
+    // Copies a row two vectors at a time and tests the vectors that miss the quick exit; returns where it
+    // stopped. The quick exit inline for every `need` (the second pass over images needs one close
+    // neighbour: there almost every vector leaves here, without a call per vector).
+    auto quickPairs = [&](auto needConstant, const WT* src, WT* dst) {
+        constexpr int NEED = decltype(needConstant)::value;
+        ptrdiff_t n[NEED];
+        for (int k = 0; k < NEED; ++k) n[k] = quick[k];
+        size_t j = 0;
+        for (; j + 2 * lanes <= run; j += 2 * lanes) {
+            const typename S::V a = v_load(src + j), b = v_load(src + j + lanes);
+            v_store(dst + j, a);  // copied while they are in registers anyway
+            v_store(dst + j + lanes, b);
+            if (surelyInlierAt<NEED>(src + j, a, vt, n) && surelyInlierAt<NEED>(src + j + lanes, b, vt, n)) continue;
+            testVector(src, dst, j);
+            testVector(src, dst, j + lanes);
+        }
+        return j;
+    };
     std::vector<int> margin(radius);  // the line-end exception of outlierSide looks twice as far
     for (int& m : margin) m *= 2;
     forEachRow(out.ext, out.cn, in.ext, in.cn, margin, [&](size_t o, size_t i) {
@@ -352,16 +376,9 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
             std::copy(src, src + run, dst);
             return;
         }
-        size_t j = 0;
-        if (need == 2)
-            for (const ptrdiff_t n0 = quick[0], n1 = quick[1]; j + 2 * lanes <= run; j += 2 * lanes) {
-                const typename S::V a = v_load(src + j), b = v_load(src + j + lanes);
-                v_store(dst + j, a);  // copied while they are in registers anyway
-                v_store(dst + j + lanes, b);
-                if (surelyInlier2(src + j, a, vt, n0, n1) && surelyInlier2(src + j + lanes, b, vt, n0, n1)) continue;
-                testVector(src, dst, j);
-                testVector(src, dst, j + lanes);
-            }
+        size_t j = need == 1   ? quickPairs(std::integral_constant<int, 1>(), src, dst)
+                   : need == 2 ? quickPairs(std::integral_constant<int, 2>(), src, dst)
+                               : quickPairs(std::integral_constant<int, 3>(), src, dst);
         for (; j + lanes <= run; j += lanes) {
             v_store(dst + j, v_load(src + j));  // copied while it is in registers anyway
             testVector(src, dst, j);
