@@ -288,6 +288,7 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
     WT* const rowMedian = rowBuffers.data();
     WT* const rowSibling = rowMedian + (vectorised ? run : 0);
     int* const rowReady = rowReadyFlags.data();
+    bool anyReady = false;  // some rowReady set in this row (most rows of a photo have none: no clearing)
     typedef typename S::V V;
     const V half = S::all((WT)0.5), zero = S::all(0);
     auto testSorted = [&](const WT* src, size_t j, V* sorted, const V& x) {  // returns the median
@@ -297,6 +298,7 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
             v_store(rowMedian + j, median);
             v_store(rowSibling + j, sideOfSorted(src + j, x, sorted, offs, tSibling, need, lineEnds, scalarTests));
             rowReady[j / (size_t)lanes] = 1;
+            anyReady = true;
         }
         return median;
     };
@@ -317,7 +319,8 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
         for (const std::pair<size_t, int>& f : flagged)
             for (int c = 0; c < cn; ++c) siblingOf(src, dst, f.first + c, f.second);
         flagged.clear();
-        std::fill(rowReady, rowReady + rowReadyFlags.size(), 0);
+        if (anyReady) std::fill(rowReady, rowReady + rowReadyFlags.size(), 0);
+        anyReady = false;
     };
     auto testVector8 = [&](const WT* src, WT* dst, size_t j) {
         // the counting test first: on photos most vectors that miss the quick exit hold no outlier at all
