@@ -12,7 +12,7 @@
 #   - *_cpu_variant_isolation: reads the library's symbol table, which the sanitizers' instrumentation changes.
 # Third-party reports are suppressed (scripts/asan.supp, lsan.supp, ubsan.supp; each entry with its reason).
 #   SAN_BUILD_DIR (default build-san/)   JOBS (default nproc)
-#   SAN_MODULES (default "common epf sec omnicam omnieval omnidata omnisim": the GoogleTest cases of these
+#   SAN_MODULES (default "common epf sec omnicam omnieval omnidata omnisim omnivio": the GoogleTest cases of these
 #                modules alone are built and run (no tool runs): what .ci/run can afford; "all": the whole tree as
 #                described above, about 35 min cold by estimate, which would take the cold .ci/run past 60 min)
 #   SAN_EXCLUDE (ctest -E regex, added to the exclusions above; default: none)
@@ -23,7 +23,7 @@ JOBS="${JOBS:-$(nproc)}"
 # shellcheck source=scripts/sanitizer_build.sh
 source "$ROOT/scripts/sanitizer_build.sh"
 configure_sanitizer_build
-modules="${SAN_MODULES:-common epf sec omnicam omnieval omnidata omnisim}"
+modules="${SAN_MODULES:-common epf sec omnicam omnieval omnidata omnisim omnivio}"
 exclude="cpu_variant_isolation${SAN_EXCLUDE:+|$SAN_EXCLUDE}"
 start=$(date +%s)
 if [[ $modules == all ]]; then
