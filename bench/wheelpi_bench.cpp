@@ -102,6 +102,30 @@ double printRow(int seed, const WheelFault& fault, const Row& row, const ClosedL
     return drift;
 }
 
+/** Heading error (mrad, estimate minus truth, the yaw of the world-frame rotation error) of the valid frames. */
+std::vector<double> headingErrors(const ClosedLoopResult& r) {
+    std::vector<double> err;
+    for (size_t i = 0; i < r.frames.size() && i < r.truth.size(); ++i) {
+        if (!r.frames[i].valid) continue;
+        const Matx33d E = r.frames[i].camera.rotation() * r.truth[i].rotation().t();
+        err.push_back(1e3 * std::atan2(E(1, 0), E(0, 0)));
+    }
+    return err;
+}
+
+/** The heading row: the error at a quarter, half, three quarters and the end of the drive, and its largest size. */
+std::string headingRow(int seed, const WheelFault& fault, const Row& row, const ClosedLoopResult& r) {
+    const std::vector<double> e = headingErrors(r);
+    if (e.empty()) return "";
+    double worst = 0;
+    for (double x : e) worst = std::max(worst, std::abs(x));
+    const size_t n = e.size() - 1;
+    char line[256];
+    std::snprintf(line, sizeof(line), "| %d | %s | %s | %.1f | %.1f | %.1f | %.1f | %.1f |\n", seed, fault.name.c_str(),
+                  rowName(row).c_str(), e[n / 4], e[n / 2], e[3 * n / 4], e[n], worst);
+    return line;
+}
+
 std::string percent(double x) {
     char b[32];
     std::snprintf(b, sizeof(b), "%+.0f %%", 100 * x);
@@ -184,6 +208,7 @@ int body(int argc, char** argv) {
     double renderS = 0;
     std::map<std::string, std::vector<double>> reportDrift;  // fault | sensors -> drift % of the report seeds
     std::vector<std::string> keys;
+    std::vector<std::string> headingRows;  // printed after the drift table
     for (int seed : seeds) {
         sim.seed = seed;
         std::vector<WheelPiOptions> est;  // every fault and estimator on ONE rendered drive
@@ -199,6 +224,7 @@ int body(int argc, char** argv) {
         const bool report = std::find(tuning.begin(), tuning.end(), seed) == tuning.end();
         for (const WheelFault& f : faults)
             for (const Row& row : f.rows) {
+                headingRows.push_back(headingRow(seed, f, row, r[k]));
                 const double drift = printRow(seed, f, row, r[k++]);
                 const std::string key = f.name + " | " + rowName(row);
                 if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
@@ -206,6 +232,10 @@ int body(int argc, char** argv) {
             }
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("\nHeading error (mrad, estimate - truth) at 1/4, 1/2, 3/4 and the end of the valid frames:\n\n");
+    std::printf(
+        "| seed | wheel fault | sensors | 1/4 | 1/2 | 3/4 | end | max abs |\n|---|---|---|---|---|---|---|---|\n");
+    for (const std::string& line : headingRows) std::printf("%s", line.c_str());
     std::printf("\nFinal drift %% over the report seeds (all seeds but the tuning seeds; inf: no estimate):\n\n");
     std::printf("| wheel fault | sensors | seeds | median %% | worst %% | <= 0.5 %% |\n|---|---|---|---|---|---|\n");
     for (const std::string& key : keys) {

@@ -48,7 +48,7 @@ void readCalibration(const ConfigReader& c, cv::omnivio::WheelCalibrationOptions
     o.yawRateInterval = c.realOr("yaw_rate_interval_s", o.yawRateInterval, 1e-3, 60);
 }
 
-void readVo(const ConfigReader& v, cv::omnivio::OmniVoOptions& o) {
+void readVo(const ConfigReader& v, cv::omnivio::OmniVoOptions& o, bool& gyroBiasFromRest) {
     const std::string method = oneOf(v, "method", "inverse", {"inverse", "forward", "frame-to-frame"});
     if (method == "frame-to-frame")
         o.method = cv::omnivio::VoMethod::FRAME_TO_FRAME;
@@ -59,6 +59,8 @@ void readVo(const ConfigReader& v, cv::omnivio::OmniVoOptions& o) {
     o.window.minObservations = std::min(o.window.minObservations, o.window.windowLength);
     o.imuInitSeconds = v.realOr("imu_init_s", o.imuInitSeconds, 0.005, 10);
     o.ekf.initialGyroBiasSigma = v.realOr("initial_gyro_bias_sigma", o.ekf.initialGyroBiasSigma, 1e-6, 1);
+    // A sigma given without gyro_bias_from_rest is meant to be used.
+    gyroBiasFromRest = v.flagOr("gyro_bias_from_rest", gyroBiasFromRest && !v.has("initial_gyro_bias_sigma"));
     o.visionCovarianceScale = v.realOr("vision_covariance_scale", o.visionCovarianceScale, 1e-3, 1e6);
     o.visionRotationDrift = v.realOr("vision_rotation_drift", o.visionRotationDrift, 0, 1);
     o.visionDriftRate = v.realOr("vision_drift_rate", o.visionDriftRate, 0, 1);
@@ -95,7 +97,7 @@ WheelPiConfig loadWheelPiConfig(const std::string& file) {
     ConfigReader section = cfg;
     if (sectionIf(cfg, "wheels", section)) readWheels(section, c.estimator.wheels);
     if (sectionIf(cfg, "calibration", section)) readCalibration(section, c.estimator.calibration);
-    if (sectionIf(cfg, "vo", section)) readVo(section, c.estimator.vo);
+    if (sectionIf(cfg, "vo", section)) readVo(section, c.estimator.vo, c.estimator.gyroBiasFromRest);
     if (sectionIf(cfg, "simulation", section)) readSimulation(section, c.simulation);
     c.estimator.vo.ekf.noise = cv::omnidata::ImuNoise::preset(c.imuNoise);
     cv::omnisim::Flight::cameraToBody(c.estimator.vo.ekf.R_BC, c.estimator.vo.ekf.t_BC);  // omni_sim's rig by default

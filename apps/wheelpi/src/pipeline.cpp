@@ -51,6 +51,16 @@ cv::omnivio::OmniVoOptions groundVoOptions() {
     return o;
 }
 
+double restGyroBiasSigma(const omnidata::ImuNoise& noise, double seconds) {
+    if (!(seconds > 0) || !std::isfinite(seconds) || !(noise.gyroNoise >= 0) || !std::isfinite(noise.gyroNoise) ||
+        !(noise.gyroBiasWalk >= 0) || !std::isfinite(noise.gyroBiasWalk))
+        CV_Error_(Error::StsBadArg, ("restGyroBiasSigma: seconds %g must be > 0 and the gyro densities (%g, %g) >= 0",
+                                     seconds, noise.gyroNoise, noise.gyroBiasWalk));
+    const double white = noise.gyroNoise * noise.gyroNoise / seconds;
+    const double walk = noise.gyroBiasWalk * noise.gyroBiasWalk * seconds;
+    return std::max(1e-6, std::sqrt(white + walk));
+}
+
 void WheelPiOptions::validate() const {
     vo.validate();
     wheels.validate();
@@ -78,6 +88,8 @@ struct WheelPiPipeline::Impl {
         : options(o), deadReckoning(o.wheels) {
         options.vo.useImu = o.sensors == WheelPiSensors::VO_IMU || o.sensors == WheelPiSensors::ALL;
         options.validate();
+        if (options.gyroBiasFromRest)
+            options.vo.ekf.initialGyroBiasSigma = restGyroBiasSigma(options.vo.ekf.noise, options.vo.imuInitSeconds);
         calibrated = options.calibration.enabled &&
                      (o.sensors == WheelPiSensors::WHEELS_IMU || o.sensors == WheelPiSensors::ALL);
         if (calibrated) options.calibration.addStatesTo(options.vo.ekf, options.wheels.trackWidth);

@@ -15,6 +15,7 @@ TEST(WheelPi_Config, bundled_file_holds_the_defaults) {
     EXPECT_EQ(c.estimator.vo.window.windowLength, d.estimator.vo.window.windowLength);
     EXPECT_DOUBLE_EQ(c.estimator.vo.imuInitSeconds, d.estimator.vo.imuInitSeconds);
     EXPECT_DOUBLE_EQ(c.estimator.vo.ekf.initialGyroBiasSigma, d.estimator.vo.ekf.initialGyroBiasSigma);
+    EXPECT_EQ(c.estimator.gyroBiasFromRest, d.estimator.gyroBiasFromRest);
     EXPECT_DOUBLE_EQ(c.estimator.vo.visionCovarianceScale, d.estimator.vo.visionCovarianceScale);
     EXPECT_DOUBLE_EQ(c.estimator.vo.visionRotationDrift, d.estimator.vo.visionRotationDrift);
     const cv::omnivio::WheelCalibrationOptions &cc = c.estimator.calibration, &dc = d.estimator.calibration;
@@ -42,6 +43,13 @@ TEST(WheelPi_Config, bad_values_name_file_and_key) {
     EXPECT_NE(e2.find("'sensors'"), std::string::npos) << e2;
     EXPECT_NE(e2.find("lidar"), std::string::npos) << e2;
     EXPECT_NE(cvErrorMessage([&] { loadWheelPiConfig("/nonexistent/wheelpi.yaml"); }), "");
+}
+
+TEST(WheelPi_Config, a_gyro_bias_sigma_given_alone_is_used) {
+    const WheelPiConfig c = loadWheelPiConfig(wheelpiData("test/gyro_bias_sigma.yaml"));
+    EXPECT_FALSE(c.estimator.gyroBiasFromRest);
+    EXPECT_DOUBLE_EQ(c.estimator.vo.ekf.initialGyroBiasSigma, 0.002);
+    EXPECT_TRUE(WheelPiConfig().estimator.gyroBiasFromRest);
 }
 
 TEST(WheelPi_Config, sensor_names) {

@@ -33,7 +33,9 @@ calibration:
   yaw_rate_sigma: 0.02
   yaw_rate_interval_s: 0.5
 # method: inverse | forward | frame-to-frame. The robot starts at rest: the IMU initialisation averages
-# imu_init_s seconds and trusts its gyro bias to initial_gyro_bias_sigma rad/s; VO poses enter the EKF with
+# imu_init_s seconds and trusts its gyro bias to the sigma of that window's mean (gyro_bias_from_rest: true,
+# from the IMU noise) or, with gyro_bias_from_rest: false, to initial_gyro_bias_sigma rad/s (a file that gives
+# initial_gyro_bias_sigma without gyro_bias_from_rest means that sigma); VO poses enter the EKF with
 # vision_covariance_scale times their covariance plus the drift allowances (groundVoOptions()).
 vo:
   method: inverse
@@ -41,6 +43,7 @@ vo:
   window: 10
   imu_init_s: 0.9
   initial_gyro_bias_sigma: 0.001
+  gyro_bias_from_rest: true
   vision_covariance_scale: 10
   vision_rotation_drift: 0.003
   vision_drift_rate: 0.01

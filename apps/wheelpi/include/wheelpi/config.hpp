@@ -40,12 +40,14 @@ struct WheelPiConfig {
     wheels: { track_width: 0.30, forward_sigma: 0.02, forward_slip_sigma: 0.05, lateral_sigma: 0.05,
               vertical_sigma: 0.02, planar: true, height_sigma: 0.02 }
     vo: { method: inverse, max_features: 160, window: 10, imu_init_s: 0.9, initial_gyro_bias_sigma: 0.001,
-          vision_covariance_scale: 10, vision_rotation_drift: 0.003, vision_drift_rate: 0.01 }
+          gyro_bias_from_rest: true, vision_covariance_scale: 10, vision_rotation_drift: 0.003, vision_drift_rate: 0.01 }
     simulation: { scene: urban_canyon, seed: 0, imu_preset: good, image_size: 320, supersample: 1,
                   camera_rate_hz: 15, control_rate_hz: 50, max_duration_s: 600, slip: 0.0, lateral_slip: 0.0,
                   cruise_speed: 1.5, lookahead: 1.0, wheel_rate_hz: 50, ticks_per_revolution: 1024,
                   wheel_radius: 0.05, wheel_speed_noise: 0.005 }
 @endcode
+vo.initial_gyro_bias_sigma is used only with gyro_bias_from_rest: false (WheelPiOptions::gyroBiasFromRest); a file
+that gives the sigma but not gyro_bias_from_rest means that sigma (gyro_bias_from_rest then defaults to false).
 Throws StsBadArg naming file, key and value for a bad value (ConfigReader), then validates the options. */
 WheelPiConfig loadWheelPiConfig(const std::string& file);
 

@@ -33,7 +33,10 @@ averages 0.9 s (vo.imuInitSeconds; the quadrotor default 0.05 s) and the gyro bi
 window covariance (vo.visionCovarianceScale; tuned on the 200 m loop, seed 0: final drift of all three sensors
 0.90 m with 10, 1.56 m with 1, 1.65 m with 100). Why the bias sigma: with the wheels the heading is only held by
 the gyro (and VO); a bias sigma of 0.01 rad/s let the lateral constraint steer the yaw after the accelerometer
-noise, and IMU + wheels ended 34 m off on a drive of the 200 m loop (IMU noise seed 5) instead of 0.42 m. */
+noise, and IMU + wheels ended 34 m off on a drive of the 200 m loop (IMU noise seed 5) instead of 0.42 m.
+WheelPiOptions::gyroBiasFromRest (on by default) replaces the 1e-3 by the window mean's own sigma
+(restGyroBiasSigma(), 1.8e-4 rad/s for the 'good' IMU over 0.9 s): with 1e-3 the U-turns still pulled the bias
+and the heading away (README, "Heading drift"). */
 cv::omnivio::OmniVoOptions groundVoOptions();
 
 /** @brief Options of WheelPiPipeline; validate() names the first bad field. */
@@ -49,10 +52,20 @@ struct WheelPiOptions {
         return c;
     }();
     double maxWheelGap = 0.2;  //!< seconds; a longer pause between wheel samples is counted (wheelGaps())
+    //! the EKF trusts the gyro bias of its static initialisation to restGyroBiasSigma(vo.ekf.noise,
+    //! vo.imuInitSeconds), the sigma of the window's mean, instead of vo.ekf.initialGyroBiasSigma (see the README:
+    //! a looser prior lets the turns pull the bias and the heading away)
+    bool gyroBiasFromRest = true;
 
     /** @brief Throws StsBadArg naming the first bad field (and the nested options' own checks). */
     void validate() const;
 };
+
+/** @brief Sigma (rad/s) of the gyro bias that a static initialisation over `seconds` at rest finds: the mean of
+white gyro noise of density noise.gyroNoise over the window, plus the bias walk during it,
+sqrt(gyroNoise^2 / seconds + gyroBiasWalk^2 seconds); at least 1e-6. Throws StsBadArg for seconds <= 0 or
+negative or non-finite densities. */
+double restGyroBiasSigma(const cv::omnidata::ImuNoise& noise, double seconds);
 
 /** @brief Per-frame wall time of the pipeline stages (milliseconds). */
 struct WheelPiTiming {
