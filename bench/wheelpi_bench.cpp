@@ -7,7 +7,7 @@
 // Prints a Markdown table (final drift = end-point error after aligning the first pose, as omnieval defines the
 // final displacement; vo is aligned with sim3, the others se3) plus the command and the machine.
 //   wheelpi_bench [--seeds 0,1,2,3] [--tuning-seeds 0] [--slip 0.05] [--radius-error 0.03] [--track-error -0.02]
-//                 [--no-vo-baselines] [--scene urban_canyon|indoor] [--size 320] [--rate 15] [--speed 1.5] [--imu good]
+//                 [--no-vo-baselines] [--no-calibration-rows] [--scene urban_canyon|indoor] [--size 320] [--rate 15] [--speed 1.5] [--imu good]
 #include "wheelpi/closed_loop.hpp"
 #include "robovision/cli.hpp"
 #include "opencv2/omnieval/trajectory_eval.hpp"
@@ -132,7 +132,8 @@ std::string percent(double x) {
     return b;
 }
 
-std::vector<WheelFault> wheelFaults(double slip, double radiusError, double trackError, bool voBaselines) {
+std::vector<WheelFault> wheelFaults(double slip, double radiusError, double trackError, bool voBaselines,
+                                    bool calibrationRows) {
     const Row wheels{WheelPiSensors::WHEELS, false}, wi{WheelPiSensors::WHEELS_IMU, false},
         wiCal{WheelPiSensors::WHEELS_IMU, true}, all{WheelPiSensors::ALL, false}, allCal{WheelPiSensors::ALL, true};
     std::vector<WheelFault> faults;
@@ -151,6 +152,10 @@ std::vector<WheelFault> wheelFaults(double slip, double radiusError, double trac
                           Vec2d(1 + radiusError, 1),
                           1 + trackError,
                           {wheels, wiCal, all, allCal}});
+    if (!calibrationRows)
+        for (WheelFault& f : faults)
+            f.rows.erase(std::remove_if(f.rows.begin(), f.rows.end(), [](const Row& r) { return r.calibrate; }),
+                         f.rows.end());
     return faults;
 }
 
@@ -169,6 +174,7 @@ int body(int argc, char** argv) {
          {"--radius-error", true, "left wheel radius error of the miscalibrated rows (default 0.03)"},
          {"--track-error", true, "track width error of the miscalibrated rows (default -0.02; both 0: none)"},
          {"--no-vo-baselines", false, "skip the vo and vo+imu rows (they do not use the wheels)"},
+         {"--no-calibration-rows", false, "skip the rows with the online wheel calibration (off by default)"},
          {"--config", true,
           "WheelPi YAML whose wheels / calibration / vo sections the estimators use (default: "
           "the built-in defaults)"},
@@ -186,7 +192,7 @@ int body(int argc, char** argv) {
     const double slip = args.real("--slip", 0.05, 0, 0.5);
     const std::vector<WheelFault> faults =
         wheelFaults(slip, args.real("--radius-error", 0.03, -0.3, 0.3), args.real("--track-error", -0.02, -0.3, 0.3),
-                    !args.flag("--no-vo-baselines"));
+                    !args.flag("--no-vo-baselines"), !args.flag("--no-calibration-rows"));
     const std::string imu = args.choice("--imu", {"ideal", "good", "cheap"}, "good");
     const WheelPiOptions base =
         args.has("--config") ? loadWheelPiConfig(args.str("--config")).estimator : WheelPiOptions();
