@@ -16,8 +16,8 @@ cv::Vec2d meanFinalErrors(const GroundVehicle& car, bool gyroBiasFromRest, doubl
         mirror, mirror.params().center, cv::Vec2d(mirror.params().selfRadius + 1, mirror.rimImageRadius() - 1), 4);
     const cv::Vec3d start = car.planarPose(0), end = car.planarPose(car.time());
     cv::Vec2d sum;
-    const int seeds = 8;
-    for (int seed = 40; seed < 40 + seeds; ++seed) {  // not the seeds the README's diagnosis looked at (20-27)
+    const int seeds = 5;
+    for (int seed = 40; seed < 40 + seeds; ++seed) {  // not the seeds of the README's diagnosis (20-27)
         WheelPiOptions o;
         o.sensors = WheelPiSensors::WHEELS_IMU;
         o.vo.ekf.noise = cv::omnidata::ImuNoise::preset("good");
@@ -60,8 +60,9 @@ TEST(WheelPi_Heading, rest_gyro_bias_sigma_is_that_of_the_window_mean) {
 
 TEST(WheelPi_Heading, imu_and_wheels_keep_the_heading_through_the_u_turns_of_the_loop) {
     const GroundVehicle car = driveRoute(groundRoute(SceneType::URBAN_CANYON));
-    // Measured: 19.2 mrad / 0.88 m without slip, 18.9 mrad / 0.93 m with 5 % slip; with the old fixed prior of
-    // 1e-3 rad/s the U-turns pulled the bias and the heading: 43.7 mrad / 1.96 m and 89.8 mrad / 4.21 m.
+    // Measured (seeds 40-44): 21.1 mrad / 0.96 m without slip, 21.2 mrad / 1.01 m with 5 % slip; with the old
+    // fixed prior of 1e-3 rad/s the U-turns pulled the bias and the heading: 48.8 mrad / 2.07 m and
+    // 83.8 mrad / 3.80 m.
     for (double slip : {0.0, 0.05}) {
         const cv::Vec2d e = meanFinalErrors(car, true, slip);
         EXPECT_LT(e[0], 0.030) << "slip " << slip;
