@@ -7,7 +7,7 @@
 // Prints a Markdown table (final drift = end-point error after aligning the first pose, as omnieval defines the
 // final displacement; vo is aligned with sim3, the others se3) plus the command and the machine.
 //   wheelpi_bench [--seeds 0,1,2,3] [--tuning-seeds 0] [--slip 0.05] [--radius-error 0.03] [--track-error -0.02]
-//                 [--no-vo-baselines] [--scene urban_canyon|indoor] [--size 320] [--rate 15] [--speed 1.5] [--imu good]
+//                 [--no-vo-baselines] [--no-calibration-rows] [--scene urban_canyon|indoor] [--size 320] [--rate 15] [--speed 1.5] [--imu good]
 #include "wheelpi/closed_loop.hpp"
 #include "robovision/cli.hpp"
 #include "opencv2/omnieval/trajectory_eval.hpp"
@@ -102,13 +102,38 @@ double printRow(int seed, const WheelFault& fault, const Row& row, const ClosedL
     return drift;
 }
 
+/** Heading error (mrad, estimate minus truth, the yaw of the world-frame rotation error) of the valid frames. */
+std::vector<double> headingErrors(const ClosedLoopResult& r) {
+    std::vector<double> err;
+    for (size_t i = 0; i < r.frames.size() && i < r.truth.size(); ++i) {
+        if (!r.frames[i].valid) continue;
+        const Matx33d E = r.frames[i].camera.rotation() * r.truth[i].rotation().t();
+        err.push_back(1e3 * std::atan2(E(1, 0), E(0, 0)));
+    }
+    return err;
+}
+
+/** The heading row: the error at a quarter, half, three quarters and the end of the drive, and its largest size. */
+std::string headingRow(int seed, const WheelFault& fault, const Row& row, const ClosedLoopResult& r) {
+    const std::vector<double> e = headingErrors(r);
+    if (e.empty()) return "";
+    double worst = 0;
+    for (double x : e) worst = std::max(worst, std::abs(x));
+    const size_t n = e.size() - 1;
+    char line[256];
+    std::snprintf(line, sizeof(line), "| %d | %s | %s | %.1f | %.1f | %.1f | %.1f | %.1f |\n", seed, fault.name.c_str(),
+                  rowName(row).c_str(), e[n / 4], e[n / 2], e[3 * n / 4], e[n], worst);
+    return line;
+}
+
 std::string percent(double x) {
     char b[32];
     std::snprintf(b, sizeof(b), "%+.0f %%", 100 * x);
     return b;
 }
 
-std::vector<WheelFault> wheelFaults(double slip, double radiusError, double trackError, bool voBaselines) {
+std::vector<WheelFault> wheelFaults(double slip, double radiusError, double trackError, bool voBaselines,
+                                    bool calibrationRows) {
     const Row wheels{WheelPiSensors::WHEELS, false}, wi{WheelPiSensors::WHEELS_IMU, false},
         wiCal{WheelPiSensors::WHEELS_IMU, true}, all{WheelPiSensors::ALL, false}, allCal{WheelPiSensors::ALL, true};
     std::vector<WheelFault> faults;
@@ -127,6 +152,10 @@ std::vector<WheelFault> wheelFaults(double slip, double radiusError, double trac
                           Vec2d(1 + radiusError, 1),
                           1 + trackError,
                           {wheels, wiCal, all, allCal}});
+    if (!calibrationRows)
+        for (WheelFault& f : faults)
+            f.rows.erase(std::remove_if(f.rows.begin(), f.rows.end(), [](const Row& r) { return r.calibrate; }),
+                         f.rows.end());
     return faults;
 }
 
@@ -145,6 +174,7 @@ int body(int argc, char** argv) {
          {"--radius-error", true, "left wheel radius error of the miscalibrated rows (default 0.03)"},
          {"--track-error", true, "track width error of the miscalibrated rows (default -0.02; both 0: none)"},
          {"--no-vo-baselines", false, "skip the vo and vo+imu rows (they do not use the wheels)"},
+         {"--no-calibration-rows", false, "skip the rows with the online wheel calibration (off by default)"},
          {"--config", true,
           "WheelPi YAML whose wheels / calibration / vo sections the estimators use (default: "
           "the built-in defaults)"},
@@ -162,7 +192,7 @@ int body(int argc, char** argv) {
     const double slip = args.real("--slip", 0.05, 0, 0.5);
     const std::vector<WheelFault> faults =
         wheelFaults(slip, args.real("--radius-error", 0.03, -0.3, 0.3), args.real("--track-error", -0.02, -0.3, 0.3),
-                    !args.flag("--no-vo-baselines"));
+                    !args.flag("--no-vo-baselines"), !args.flag("--no-calibration-rows"));
     const std::string imu = args.choice("--imu", {"ideal", "good", "cheap"}, "good");
     const WheelPiOptions base =
         args.has("--config") ? loadWheelPiConfig(args.str("--config")).estimator : WheelPiOptions();
@@ -184,6 +214,7 @@ int body(int argc, char** argv) {
     double renderS = 0;
     std::map<std::string, std::vector<double>> reportDrift;  // fault | sensors -> drift % of the report seeds
     std::vector<std::string> keys;
+    std::vector<std::string> headingRows;  // printed after the drift table
     for (int seed : seeds) {
         sim.seed = seed;
         std::vector<WheelPiOptions> est;  // every fault and estimator on ONE rendered drive
@@ -199,6 +230,7 @@ int body(int argc, char** argv) {
         const bool report = std::find(tuning.begin(), tuning.end(), seed) == tuning.end();
         for (const WheelFault& f : faults)
             for (const Row& row : f.rows) {
+                headingRows.push_back(headingRow(seed, f, row, r[k]));
                 const double drift = printRow(seed, f, row, r[k++]);
                 const std::string key = f.name + " | " + rowName(row);
                 if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
@@ -206,6 +238,10 @@ int body(int argc, char** argv) {
             }
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("\nHeading error (mrad, estimate - truth) at 1/4, 1/2, 3/4 and the end of the valid frames:\n\n");
+    std::printf(
+        "| seed | wheel fault | sensors | 1/4 | 1/2 | 3/4 | end | max abs |\n|---|---|---|---|---|---|---|---|\n");
+    for (const std::string& line : headingRows) std::printf("%s", line.c_str());
     std::printf("\nFinal drift %% over the report seeds (all seeds but the tuning seeds; inf: no estimate):\n\n");
     std::printf("| wheel fault | sensors | seeds | median %% | worst %% | <= 0.5 %% |\n|---|---|---|---|---|---|\n");
     for (const std::string& key : keys) {
