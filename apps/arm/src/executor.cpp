@@ -2,6 +2,8 @@
 // Plan step -> primitives from the perceived geometry (see executor.hpp).
 #include "arm/executor.hpp"
 
+#include <opencv2/imgproc.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -36,13 +38,25 @@ double boxGap(const std::vector<cv::Vec3f>& a, const std::vector<cv::Vec3f>& b) 
     return std::sqrt(g2);
 }
 
+/** Scene object @p object of @p seen with the points of the unmatched segments that are part of it
+    (ExecutorParams::unmatchedAreObstacles): the object the reasoning moves, as its obstacles are joined with their
+    parts. Scenario 4 seed 415: the knife's lower half and the holder's face behind it were one segment of no
+    model's colour, taken as part of the knife; without it the knife seemed 12 mm from its holder, no contact. */
+PerceivedObject withParts(int object, const Perception& seen, const ExecutorParams& params) {
+    PerceivedObject whole = seen.objects[object];
+    if (!params.unmatchedAreObstacles) return whole;
+    for (const PerceivedObject& part : seen.unmatched)
+        if (part.partOf == object) whole.points.insert(whole.points.end(), part.points.begin(), part.points.end());
+    return whole;
+}
+
 /** The perceived point sets near scene object @p object that the reasoning and the sweep test it against: every
     seen object but @p object and @p exclude (with the unmatched segments that are part of it: one contact, one
     touching face) and every other unmatched segment, each within neighbourRadius. */
 std::vector<std::vector<cv::Vec3f>> obstacleSets(int object, int exclude, const Perception& seen,
                                                  const ExecutorParams& params) {
     std::vector<std::vector<cv::Vec3f>> sets;
-    const PerceivedObject& main = seen.objects[object];
+    const PerceivedObject main = withParts(object, seen, params);
     auto add = [&](std::vector<cv::Vec3f>&& points) {
         if (!points.empty() && boxGap(main.points, points) <= params.neighbourRadius) sets.push_back(points);
     };
@@ -61,26 +75,36 @@ std::vector<std::vector<cv::Vec3f>> obstacleSets(int object, int exclude, const 
     return sets;
 }
 
+/** The points of @p of within @p reach of a point of @p to (every stride-th point of @p to is looked at, at most
+    about 800: the touching points of a contact). */
+std::vector<cv::Vec3d> pointsNear(const std::vector<cv::Vec3f>& of, const std::vector<cv::Vec3f>& to, double reach) {
+    std::vector<cv::Vec3d> near;
+    if (to.empty()) return near;
+    const int stride = std::max(1, (int)to.size() / 800);
+    cv::Vec3f lo(1e9f, 1e9f, 1e9f), hi(-1e9f, -1e9f, -1e9f);
+    for (const cv::Vec3f& a : to)
+        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], a[k]), hi[k] = std::max(hi[k], a[k]);
+    const double reach2 = reach * reach;
+    for (const cv::Vec3f& q : of) {
+        bool inside = true;
+        for (int k = 0; k < 3; ++k) inside &= q[k] > lo[k] - reach && q[k] < hi[k] + reach;
+        if (!inside) continue;
+        for (size_t i = 0; i < to.size(); i += stride) {
+            const cv::Vec3f r = to[i] - q;
+            if ((double)r.dot(r) < reach2) {
+                near.emplace_back(q);
+                break;
+            }
+        }
+    }
+    return near;
+}
+
 /** The cone into the face of @p obstacle that @p main touches (ExecutorParams::faceContacts); false if the
     obstacle's touching points are too few or do not lie on a plane. */
 bool faceContactCone(const PerceivedObject& main, const std::vector<cv::Vec3f>& obstacle, const cv::Vec3d& viewpoint,
                      const ExecutorParams& p, cv::secperc::DirectionCone& cone) {
-    const double reach = p.reasoningParams.contactDistance;
-    const int strideA = std::max(1, (int)main.points.size() / 800);
-    cv::Vec3f lo(1e9f, 1e9f, 1e9f), hi(-1e9f, -1e9f, -1e9f);
-    for (const cv::Vec3f& a : main.points)
-        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], a[k]), hi[k] = std::max(hi[k], a[k]);
-    std::vector<cv::Vec3d> touching;
-    for (const cv::Vec3f& q : obstacle) {
-        bool near = true;
-        for (int k = 0; k < 3; ++k) near &= q[k] > lo[k] - reach && q[k] < hi[k] + reach;
-        if (!near) continue;
-        for (size_t i = 0; i < main.points.size(); i += strideA)
-            if (cv::norm(main.points[i] - q) < reach) {
-                touching.emplace_back(q);
-                break;
-            }
-    }
+    const std::vector<cv::Vec3d> touching = pointsNear(obstacle, main.points, p.reasoningParams.contactDistance);
     if ((int)touching.size() < p.faceMinPoints) return false;
     // the face's normal: the mean of the local normals (least principal axis of the obstacle's points within
     // faceRadius) at the touching points, each turned away from the camera (into the seen surface); a face only if
@@ -119,6 +143,36 @@ bool faceContactCone(const PerceivedObject& main, const std::vector<cv::Vec3f>& 
     return true;
 }
 
+/** The cone towards @p obstacle's inside that @p main touches from the side (ExecutorParams::solidContacts): the
+    obstacle is taken as a solid, the box around its perceived points (footprint cv::minAreaRect, up to its highest
+    point), so the volume hidden behind its seen surfaces counts as occupied; main's touching points (those within
+    contactDistance of the obstacle's points) below its top make a side contact, and the horizontal direction
+    from their centroid to the footprint's centre is the way into the solid. False if fewer than solidMinPoints
+    of main's points touch, if they lie on the obstacle's top (main rests on it: the support's "down" covers it) or
+    over the footprint's centre. */
+bool solidContactCone(const PerceivedObject& main, const std::vector<cv::Vec3f>& obstacle, const ExecutorParams& p,
+                      cv::secperc::DirectionCone& cone) {
+    const std::vector<cv::Vec3d> touching = pointsNear(main.points, obstacle, p.reasoningParams.contactDistance);
+    if ((int)touching.size() < p.solidMinPoints) return false;
+    std::vector<cv::Point2f> footprint;
+    footprint.reserve(obstacle.size());
+    float top = -1e9f;
+    for (const cv::Vec3f& q : obstacle) {
+        footprint.emplace_back(q[0], q[1]);
+        top = std::max(top, q[2]);
+    }
+    cv::Vec3d contact(0, 0, 0);
+    for (const cv::Vec3d& t : touching) contact += t;
+    contact *= 1.0 / (double)touching.size();
+    if (contact[2] > top - p.solidTopMargin) return false;
+    const cv::Point2f centre = cv::minAreaRect(footprint).center;
+    const cv::Vec3d inward(centre.x - contact[0], centre.y - contact[1], 0);
+    if (cv::norm(inward) < 1e-3) return false;
+    cone.axis = cv::normalize(inward);
+    cone.halfAngle = p.faceConeDeg * CV_PI / 180;
+    return true;
+}
+
 /** Forbidden directions of @p main against @p obstacles (3.2.3) and their touching faces; the support's "down"
     half-sphere when @p withSupport. */
 cv::secperc::DirectionSet forbiddenDirections(const PerceivedObject& main,
@@ -133,6 +187,8 @@ cv::secperc::DirectionSet forbiddenDirections(const PerceivedObject& main,
         cv::secperc::DirectionCone face;
         if (params.faceContacts && faceContactCone(main, points, viewpoint, params, face))
             set.forbidden.push_back(face);
+        cv::secperc::DirectionCone solid;
+        if (params.solidContacts && solidContactCone(main, points, params, solid)) set.forbidden.push_back(solid);
     }
     return set;
 }
@@ -287,13 +343,14 @@ cv::Vec3d approachDirection(int object, const Perception& seen, const cv::Vec3d&
         d = cv::normalize(side) * std::cos(e) + cv::Vec3d(0, 0, std::sin(e));
     } else {
         const std::vector<std::vector<cv::Vec3f>> obstacles = obstacleSets(object, -1, seen, params);
-        cv::secperc::DirectionSet set = forbiddenDirections(main, obstacles, true, viewpoint, params);
+        const PerceivedObject whole = withParts(object, seen, params);
+        cv::secperc::DirectionSet set = forbiddenDirections(whole, obstacles, true, viewpoint, params);
         set.forbidden.insert(set.forbidden.end(), learned.begin(), learned.end());
         d = set.largestFreeCone(&half);
         if (forbidden) *forbidden = set.forbidden;
         if (half <= 0 && why) *why = "no free approach direction for " + seen.scene.name(object);
         if (half > 0 && params.sweptCheck) {
-            d = sweptFreeApproach(main, obstacles, set, d, &half, params);
+            d = sweptFreeApproach(whole, obstacles, set, d, &half, params);
             if (half <= 0 && why) *why = "no approach direction of " + seen.scene.name(object) + " sweeps free";
         }
     }
@@ -366,7 +423,7 @@ StepCommands planPrimitives(const cv::sec::PlanStep& step, const cv::sec::Scene&
             // secondary first; none with a free path: the first with a free way in (the monitor sees the rest)
             const int64 start = cv::getTickCount();
             const cv::secperc::DirectionSet set = forbiddenDirections(
-                seen.objects[main], obstacleSets(main, secondary, seen, params), false, viewpoint, params);
+                withParts(main, seen, params), obstacleSets(main, secondary, seen, params), false, viewpoint, params);
             bool found = false, wayIn = false;
             for (double turn = 0; turn <= params.pushTurnDeg + 1e-9 && !found; turn += 5)
                 for (double sign : {1.0, -1.0}) {

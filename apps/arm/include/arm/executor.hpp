@@ -85,6 +85,16 @@ struct ExecutorParams {
     double faceRadius = 0.025;    //!< the neighbour's points within this of a touching point give its local normal
     double facePlanarity = 0.35;  //!< least / middle principal spread (standard deviations) of a local plane at most
     double faceAgreement = 0.8;   //!< length of the mean of those local normals for a face
+    /** Every neighbour that at least solidMinPoints of the object's points touch (within
+        reasoningParams.contactDistance) from the side (their centroid more than solidTopMargin below the
+        neighbour's highest point) is taken as a solid, the box around its perceived points, the volume hidden
+        behind its seen surfaces occupied ("unknown = occupied"): the horizontal directions from the contact towards
+        the centre of its footprint are forbidden (a cone of faceConeDeg). Unlike the face cones it needs no seen
+        point of the touched face: scenario 4 seeds 415 and 517, the holder's face hidden behind the knife and too
+        little of it seen beside it for a face cone, the knife was lifted into the holder. false: not used. */
+    bool solidContacts = true;
+    int solidMinPoints = 10;
+    double solidTopMargin = 0.01;
     double sweepReach = 0.15;     //!< the world's approach / retreat travel, metres
     double sweepRadius = 0.002;   //!< an obstacle point this close to a moving point's path is run into, metres
     double gripperRadius = 0.02;  //!< the gripper capsule ahead of the object along the approach, metres
