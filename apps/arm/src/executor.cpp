@@ -39,12 +39,11 @@ double boxGap(const std::vector<cv::Vec3f>& a, const std::vector<cv::Vec3f>& b) 
 }
 
 /** Scene object @p object of @p seen with the points of the unmatched segments that are part of it
-    (ExecutorParams::unmatchedAreObstacles): the object the reasoning moves, as its obstacles are joined with their
-    parts. Scenario 4 seed 415: the knife's lower half and the holder's face behind it were one segment of no
-    model's colour, taken as part of the knife; without it the knife seemed 12 mm from its holder, no contact. */
+    (ExecutorParams::partsMoveAlong): the object the reasoning moves, as its obstacles are joined with their
+    parts. */
 PerceivedObject withParts(int object, const Perception& seen, const ExecutorParams& params) {
     PerceivedObject whole = seen.objects[object];
-    if (!params.unmatchedAreObstacles) return whole;
+    if (!params.unmatchedAreObstacles || !params.partsMoveAlong) return whole;
     for (const PerceivedObject& part : seen.unmatched)
         if (part.partOf == object) whole.points.insert(whole.points.end(), part.points.begin(), part.points.end());
     return whole;
@@ -332,6 +331,8 @@ cv::Vec3d approachDirection(int object, const Perception& seen, const cv::Vec3d&
                             const ExecutorParams& params, double* halfAngleDeg, double* ms, std::string* why,
                             const std::vector<cv::secperc::DirectionCone>& learned,
                             std::vector<cv::secperc::DirectionCone>* forbidden) {
+    CV_CheckGT(object, 0, "approachDirection: object");
+    CV_CheckLT(object, (int)seen.objects.size(), "approachDirection: object");
     const int64 start = cv::getTickCount();
     const PerceivedObject& main = seen.objects[object];
     cv::Vec3d d;

@@ -78,5 +78,73 @@ TEST(Arm_Executor, push_path_meets_the_first_object_ahead_of_the_footprint) {
     EXPECT_THROW(pushPathGap(p, 1, cv::Vec3d(1, 0, 0), -0.01, &first), cv::Exception);
 }
 
+/** Points of the rectangle @p origin + a @p e1 + b @p e2, a in [0, @p n1], b in [0, @p n2] metres, every 1.5 mm. */
+std::vector<cv::Vec3f> patch(const cv::Vec3d& origin, const cv::Vec3d& e1, double n1, const cv::Vec3d& e2, double n2) {
+    std::vector<cv::Vec3f> p;
+    for (double a = 0; a <= n1 + 1e-9; a += 0.0015)
+        for (double b = 0; b <= n2 + 1e-9; b += 0.0015) p.push_back(cv::Vec3f(origin + a * e1 + b * e2));
+    return p;
+}
+
+/** Is one of @p cones the solid contact's: faceConeDeg around +x (into the holder)? */
+bool hasConeIntoX(const std::vector<cv::secperc::DirectionCone>& cones, double halfAngleDeg) {
+    for (const cv::secperc::DirectionCone& c : cones)
+        if (c.axis[0] > 0.95 && std::abs(c.halfAngle * 180 / CV_PI - halfAngleDeg) < 1e-6) return true;
+    return false;
+}
+
+TEST(Arm_Executor, a_side_contact_forbids_the_way_into_the_touched_solid) {
+    // camera at -x. A holder box x in [0.008, 0.068], y in [-0.018, 0.042], z in [0, 0.10]: its top seen and its
+    // front face x = 0.008 only beside a knife (y outside [-0.004, 0.028]): the face behind the knife is hidden.
+    // The knife's front face x = 0, y in [0, 0.024]: its upper part (z 0.11-0.17) has its colour, the lower
+    // part (z 0.05-0.105) is a segment of no model's colour, part of the knife (as in scenario 4 seed 415).
+    const cv::Vec3d X(1, 0, 0), Y(0, 1, 0), Z(0, 0, 1);
+    PerceivedObject holder, knife, lower;
+    holder.points = patch(cv::Vec3d(0.008, -0.018, 0.10), X, 0.06, Y, 0.06);
+    for (double y0 : {-0.018, 0.028}) {
+        const std::vector<cv::Vec3f> side = patch(cv::Vec3d(0.008, y0, 0), Y, 0.014, Z, 0.10);
+        holder.points.insert(holder.points.end(), side.begin(), side.end());
+    }
+    knife.points = patch(cv::Vec3d(0, 0, 0.11), Y, 0.024, Z, 0.06);
+    lower.points = patch(cv::Vec3d(0, 0, 0.05), Y, 0.024, Z, 0.055);
+    for (PerceivedObject* o : {&holder, &knife, &lower}) {
+        o->seen = true;
+        o->centroid = centroidOf(o->points);
+    }
+    lower.partOf = 2;
+    Perception p;
+    p.objects = {PerceivedObject(), holder, knife};
+    p.objects[0].seen = true;
+    p.unmatched = {lower};
+    p.scene.objects.resize(3);
+    const cv::Vec3d camera(-1, 0.012, 0.6);
+    ExecutorParams params;
+    params.faceContacts = false;  // the solid's cone alone (secperc's own contact cone stays)
+    params.sweptCheck = false;
+    std::vector<cv::secperc::DirectionCone> forbidden;
+    double half = 0;
+    const cv::Vec3d d = approachDirection(2, p, camera, params, &half, nullptr, nullptr, {}, &forbidden);
+    EXPECT_TRUE(hasConeIntoX(forbidden, params.faceConeDeg));
+    ASSERT_GT(half, 0.0);
+    EXPECT_LT(d[0], -std::sin(5 * CV_PI / 180)) << d;  // away from the holder, not along or into it
+    // without the rule, or without the knife's lower part moving along (then nothing touches), no such cone
+    ExecutorParams off = params;
+    off.solidContacts = false;
+    approachDirection(2, p, camera, off, &half, nullptr, nullptr, {}, &forbidden);
+    EXPECT_FALSE(hasConeIntoX(forbidden, params.faceConeDeg));
+    off = params;
+    off.partsMoveAlong = false;
+    approachDirection(2, p, camera, off, &half, nullptr, nullptr, {}, &forbidden);
+    EXPECT_FALSE(hasConeIntoX(forbidden, params.faceConeDeg));
+    // resting on the holder's top (the contact over its footprint) is no side contact
+    p.objects[2].points = patch(cv::Vec3d(0.02, 0, 0.1015), X, 0.024, Y, 0.024);
+    p.objects[2].centroid = centroidOf(p.objects[2].points);
+    p.unmatched.clear();
+    approachDirection(2, p, camera, params, &half, nullptr, nullptr, {}, &forbidden);
+    EXPECT_FALSE(hasConeIntoX(forbidden, params.faceConeDeg));
+    EXPECT_THROW(approachDirection(0, p, camera, params, &half, nullptr, nullptr), cv::Exception);
+    EXPECT_THROW(approachDirection(3, p, camera, params, &half, nullptr, nullptr), cv::Exception);
+}
+
 }  // namespace
 }  // namespace opencv_test

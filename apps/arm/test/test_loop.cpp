@@ -278,6 +278,10 @@ TEST(Arm_Loop, a_degraded_frame_is_set_aside_before_the_arm_acts) {
     noisy.faults[0].step = 0;
     LoopParams trusting;
     trusting.degradedLooks = 0;  // every frame used as it comes
+    // the board's parts of no known colour moving with it and the side contacts of its solid turn its approach
+    // away from where the unseen apple happens to lie: the rule tested here alone, as it was added
+    trusting.executor.solidContacts = false;
+    trusting.executor.partsMoveAlong = false;
     const SimulationResult before = benchRun(f, 2, 427, noisy, trusting);
     ASSERT_GE(before.collisions, 1) << describe(before);  // the case still happens without the rule
     const SimulationResult r = benchRun(f, 2, 427, noisy, LoopParams());
@@ -330,9 +334,42 @@ TEST(Arm_Loop, a_tool_flush_against_a_face_is_not_lifted_into_it) {
     ASSERT_EQ(Fault::DROP, drop.faults.at(0).kind);
     LoopParams oneNormal;
     oneNormal.executor.faceContacts = false;
+    oneNormal.executor.solidContacts = false;  // the holder's solid forbids that way as well
     const SimulationResult before = benchRun(f, 4, 403, drop, oneNormal);
     ASSERT_GE(before.collisions, 1) << describe(before);  // the case still happens without the rule
     const SimulationResult r = benchRun(f, 4, 403, drop, LoopParams());
+    EXPECT_EQ(0, r.collisions) << describe(r);
+    EXPECT_TRUE(r.goalReached) << describe(r);
+}
+
+TEST(Arm_Loop, a_tool_is_not_lifted_into_the_hidden_face_of_the_solid_it_touches) {
+    // scenario 4 seed 517 without fault (an arm_bench run on never-run seeds): after the green apple was put down
+    // beside the holder, too little of the holder's face beside the knife was seen for a face cone, and the knife
+    // was lifted along (0.75, 0.50, 0.44) into the face hidden behind it. The holder taken as a solid (the box of
+    // its points) forbids the way towards its inside.
+    Fixture f;
+    LoopParams points;
+    points.executor.solidContacts = false;
+    const SimulationResult before = benchRun(f, 4, 517, FaultPlan(), points);
+    ASSERT_GE(before.collisions, 1) << describe(before);  // the case still happens without the rule
+    const SimulationResult r = benchRun(f, 4, 517, FaultPlan(), LoopParams());
+    EXPECT_EQ(0, r.collisions) << describe(r);
+    EXPECT_TRUE(r.goalReached) << describe(r);
+}
+
+TEST(Arm_Loop, a_tool_moves_with_its_parts_of_no_known_colour) {
+    // scenario 4 seed 415 with the noise fault after step 2 (an arm_bench tuning run): in one look the knife's lower
+    // half and the holder's face behind it were one segment of no model's colour, part of the knife; the knife's
+    // own points seemed 12 mm from the holder, nothing touched, and the widest cone of the looks lifted it along
+    // (0.09, 0.03, 1.00) into the holder. With its parts the knife touches the holder's solid.
+    Fixture f;
+    const FaultPlan noisy = FaultPlan::random(415, 3);
+    ASSERT_EQ(Fault::NOISE, noisy.faults.at(0).kind);
+    LoopParams alone;
+    alone.executor.partsMoveAlong = false;
+    const SimulationResult before = benchRun(f, 4, 415, noisy, alone);
+    ASSERT_GE(before.collisions, 1) << describe(before);  // the case still happens without the rule
+    const SimulationResult r = benchRun(f, 4, 415, noisy, LoopParams());
     EXPECT_EQ(0, r.collisions) << describe(r);
     EXPECT_TRUE(r.goalReached) << describe(r);
 }

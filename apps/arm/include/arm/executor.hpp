@@ -55,6 +55,11 @@ struct ExecutorParams {
         317: the shaded top of the holder matched no colour, the holder seemed to end 5 cm up and the knife was
         lifted into its top). */
     bool unmatchedAreObstacles = true;
+    /** With unmatchedAreObstacles: the unmatched segments that are part of the object the reasoning is for move
+        with it (their points joined to its own), as an obstacle's parts are joined to the obstacle. Scenario 4 seed
+        415: the knife's lower half and the holder's face behind it were one segment of no model's colour, part of
+        the knife; without it the knife seemed 12 mm from its holder, no contact, and was lifted into it. */
+    bool partsMoveAlong = true;
     cv::Vec3d robotBase = cv::Vec3d(0, 0.6, 0);   //!< naive approach: from the robot's side, ...
     double naiveElevationDeg = 30;                //!< ... this far above horizontal
     double clearance = 0.03;                      //!< free space kept around a placed object, metres
