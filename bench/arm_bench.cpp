@@ -23,20 +23,34 @@ using namespace rv::arm;
 
 namespace {
 
+/** Where step cycle @p i of @p r (cycleTimes) went: the first perception and plan (step 1), the perception of the
+    step's looks, the monitor. */
+std::string stepCycleParts(const SimulationResult& r, size_t i, uint64 seed) {
+    const CycleRecord& c = r.cycles[i];
+    return cv::format("seed %llu step %zu: %s%d looks %.1f + monitor %.2f", (unsigned long long)seed, i + 1,
+                      i == 0 ? cv::format("first perception(s) and plan %.1f + ", r.startMs).c_str() : "", c.looks,
+                      c.perceptionMs, c.monitorMs);
+}
+
 struct Tally {
     int runs = 0, reached = 0, thesisPlan = 0, collisionRuns = 0, collisions = 0;
     std::vector<double> cycleMs, frameCycleMs, frameCpuMs, perceptionMs, monitorMs, reasoningMs;
+    std::vector<std::string> cycleParts;  //!< per step cycle: where its time went (stepCycleParts)
     std::vector<cv::secperc::StepTiming> framePerception;
     std::map<std::string, std::pair<int, int>> byFault;  // kind -> (reached, runs)
     std::vector<std::string> failures;
 
-    void add(const SimulationResult& r, bool asThesis) {
+    void add(const SimulationResult& r, bool asThesis, uint64 seed) {
         ++runs;
         reached += r.goalReached;
         thesisPlan += asThesis;
         collisions += r.collisions;
         collisionRuns += r.collisions > 0;
-        for (double t : cycleTimes(r)) cycleMs.push_back(t);
+        const std::vector<double> steps = cycleTimes(r);
+        for (size_t i = 0; i < steps.size(); ++i) {
+            cycleMs.push_back(steps[i]);
+            cycleParts.push_back(stepCycleParts(r, i, seed));
+        }
         frameCycleMs.insert(frameCycleMs.end(), r.frameCycleMs.begin(), r.frameCycleMs.end());
         frameCpuMs.insert(frameCpuMs.end(), r.frameCpuMs.begin(), r.frameCpuMs.end());
         framePerception.insert(framePerception.end(), r.framePerception.begin(), r.framePerception.end());
@@ -88,7 +102,7 @@ std::string failureLine(int scenario, uint64 seed, const char* variant, const Si
 
 int run(int argc, char** argv) {
     std::vector<std::string> failures;
-    std::vector<std::string> rows, timeRows, worstRows;
+    std::vector<std::string> rows, timeRows, worstRows, slowestSteps;
     const rv::cli::Args a(
         argc, argv,
         {{"--runs", true, "runs per scenario (default 40)"},
@@ -144,7 +158,7 @@ int run(int argc, char** argv) {
             SimulationResult c, w;
             if (!faultsOnly) {
                 c = runOnce(task, ontology, rules, params, FaultPlan(), sim);
-                clean.add(c, asThesis(c));
+                clean.add(c, asThesis(c), seed);
                 if (!c.goalReached) failed(failureLine((int)n, seed, "no fault", c), c);
             }
 
@@ -153,7 +167,7 @@ int run(int argc, char** argv) {
             if (f.faultsFired == 0) {
                 ++notFired[faultName(fault.faults[0].kind)];  // a drop in a pour / cut macro: nothing is carried
             } else {
-                faulty.add(f, asThesis(f));
+                faulty.add(f, asThesis(f), seed);
                 auto& k = faulty.byFault[faultName(fault.faults[0].kind)];
                 k.first += f.goalReached;
                 ++k.second;
@@ -166,7 +180,7 @@ int run(int argc, char** argv) {
             if (!faultsOnly) {
                 params.executor.reasoning = false;
                 w = runOnce(task, ontology, rules, params, FaultPlan(), sim);
-                naive.add(w, asThesis(w));
+                naive.add(w, asThesis(w), seed);
                 if (!w.goalReached) failed(failureLine((int)n, seed, "no reasoning", w), w);
             }
             std::fprintf(stderr, "scenario %ld seed %llu: reached %d %d %d, collisions %d %d %d\n", n,
@@ -191,6 +205,10 @@ int run(int argc, char** argv) {
                        median(clean.frameCycleMs), maximum(clean.frameCycleMs), median(clean.perceptionMs),
                        maximum(clean.perceptionMs), median(clean.monitorMs), median(clean.reasoningMs),
                        maximum(clean.reasoningMs)));
+        if (!clean.cycleMs.empty()) {
+            const size_t i = argmax(clean.cycleMs);
+            slowestSteps.push_back(cv::format("| %ld | %.1f | %s |", n, clean.cycleMs[i], clean.cycleParts[i].c_str()));
+        }
         if (!clean.frameCycleMs.empty())
             worstRows.push_back(cv::format("| %ld | %.1f | %.1f | %.1f | %s | %s |", n, median(clean.frameCpuMs),
                                            maximum(clean.frameCpuMs), median(clean.frameCycleMs),
@@ -222,6 +240,10 @@ int run(int argc, char** argv) {
                  "| scenario | CPU median | CPU max | wall median | slowest by wall: wall / CPU (plane, segmentation, "
                  "tracking, relations) | slowest by CPU: the same |\n|---|---|---|---|---|---|\n";
     for (const std::string& r : worstRows) std::cout << r << "\n";
+    std::cout
+        << "\nThe slowest step cycle of each scenario (runs without fault), ms:\n\n| scenario | step cycle | where "
+           "it went |\n|---|---|---|\n";
+    for (const std::string& r : slowestSteps) std::cout << r << "\n";
     if (a.flag("--failures") && !failures.empty()) {
         std::cout << "\n| scenario | seed | variant | why the goal was not reached |\n|---|---|---|---|\n";
         for (const std::string& f : failures) std::cout << f << "\n";

@@ -176,9 +176,10 @@ Perception ScenePerceiver::perceive(const cv::secperc::RgbdFrame& frame, const c
             const int s = sceneOf[id];
             if (s >= 0) out.labels.at<int>(v, u) = s + 1;
             PerceivedObject& o = s >= 0 ? out.objects[s] : out.unmatched[unmatchedOf[id]];
+            ++o.pixels;
+            if (s == 0) continue;  // the support's points: most of the frame, used by no one (see PerceivedObject)
             const cv::Vec3f& p = frame.points.at<cv::Vec3f>(v, u);
             if (std::isfinite(p[2])) o.points.push_back(cv::Vec3f(view.rotation * cv::Vec3d(p) + view.position));
-            ++o.pixels;
         }
     for (int id = 1; id < count; ++id)
         if (unmatchedOf[id] >= 0)

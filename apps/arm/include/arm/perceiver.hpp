@@ -24,12 +24,15 @@ struct ObjectModel {
 
 /** @brief What the arm knows about one perceived object (world frame, metres). */
 struct PerceivedObject {
-    bool seen = false;              //!< a segment of this object's colour was found
-    std::vector<cv::Vec3f> points;  //!< its measured points
-    cv::Vec3d centroid;             //!< mean of the points
-    cv::Vec3d top;                  //!< mean of the points within 1 cm of its highest point
-    double radius = 0;              //!< footprint radius around centroid (x, y) seen from above
-    int pixels = 0;                 //!< image pixels of its segments
+    bool seen = false;  //!< a segment of this object's colour was found
+    /** Its measured points (world frame). Not collected for the support (objects[0], always seen): the table is
+        most of the frame and nothing uses its points (places on it come from the table's bounds); collecting them
+        took about a third of perceive() outside the pipeline. */
+    std::vector<cv::Vec3f> points;
+    cv::Vec3d centroid;  //!< mean of the points
+    cv::Vec3d top;       //!< mean of the points within 1 cm of its highest point
+    double radius = 0;   //!< footprint radius around centroid (x, y) seen from above
+    int pixels = 0;      //!< image pixels of its segments
     /** Unmatched segments only: the scene object it touches (pipeline SEM) whose model colour is nearest to its
         own, taken as a part of that object the colour model missed (a shaded face); -1 if it touches none. */
     int partOf = -1;
