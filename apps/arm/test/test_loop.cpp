@@ -325,21 +325,33 @@ TEST(Arm_Loop, a_push_turns_to_a_free_way_in_that_meets_the_target_first) {
     EXPECT_TRUE(r.goalReached) << describe(r);
 }
 
+/** A collision case from a bench run: with @p without (a rule off) the run collides, with the defaults it reaches
+    the goal without collision. */
+void expectTheRuleAvoidsTheCollision(const Fixture& f, int scenario, uint64 seed, const FaultPlan& faults,
+                                     const LoopParams& without) {
+    const SimulationResult before = benchRun(f, scenario, seed, faults, without);
+    ASSERT_GE(before.collisions, 1) << describe(before);  // the case still happens without the rule
+    const SimulationResult r = benchRun(f, scenario, seed, faults, LoopParams());
+    EXPECT_EQ(0, r.collisions) << describe(r);
+    EXPECT_TRUE(r.goalReached) << describe(r);
+}
+
+/** The same with the bench's one-fault variant of @p seed (scenario 4's three planned steps), of kind @p kind. */
+void expectTheRuleAvoidsTheCollision(const Fixture& f, uint64 seed, Fault::Kind kind, const LoopParams& without) {
+    const FaultPlan fault = FaultPlan::random(seed, 3);
+    ASSERT_EQ(kind, fault.faults.at(0).kind);
+    expectTheRuleAvoidsTheCollision(f, 4, seed, fault, without);
+}
+
 TEST(Arm_Loop, a_tool_flush_against_a_face_is_not_lifted_into_it) {
     // scenario 4 seed 403 with a drop in step 1 (an arm_bench run on unseen seeds): the knife hangs flush against
     // its holder's front face; secperc's contact normal came out sideways and the knife was lifted along
     // (0.73, 0.42, 0.54), half a centimetre into the face hidden behind it. The face's own normal forbids that.
     Fixture f;
-    const FaultPlan drop = FaultPlan::random(403, 3);
-    ASSERT_EQ(Fault::DROP, drop.faults.at(0).kind);
     LoopParams oneNormal;
     oneNormal.executor.faceContacts = false;
     oneNormal.executor.solidContacts = false;  // the holder's solid forbids that way as well
-    const SimulationResult before = benchRun(f, 4, 403, drop, oneNormal);
-    ASSERT_GE(before.collisions, 1) << describe(before);  // the case still happens without the rule
-    const SimulationResult r = benchRun(f, 4, 403, drop, LoopParams());
-    EXPECT_EQ(0, r.collisions) << describe(r);
-    EXPECT_TRUE(r.goalReached) << describe(r);
+    expectTheRuleAvoidsTheCollision(f, 403, Fault::DROP, oneNormal);
 }
 
 TEST(Arm_Loop, a_tool_is_not_lifted_into_the_hidden_face_of_the_solid_it_touches) {
@@ -350,11 +362,7 @@ TEST(Arm_Loop, a_tool_is_not_lifted_into_the_hidden_face_of_the_solid_it_touches
     Fixture f;
     LoopParams points;
     points.executor.solidContacts = false;
-    const SimulationResult before = benchRun(f, 4, 517, FaultPlan(), points);
-    ASSERT_GE(before.collisions, 1) << describe(before);  // the case still happens without the rule
-    const SimulationResult r = benchRun(f, 4, 517, FaultPlan(), LoopParams());
-    EXPECT_EQ(0, r.collisions) << describe(r);
-    EXPECT_TRUE(r.goalReached) << describe(r);
+    expectTheRuleAvoidsTheCollision(f, 4, 517, FaultPlan(), points);
 }
 
 TEST(Arm_Loop, a_tool_moves_with_its_parts_of_no_known_colour) {
@@ -363,15 +371,9 @@ TEST(Arm_Loop, a_tool_moves_with_its_parts_of_no_known_colour) {
     // own points seemed 12 mm from the holder, nothing touched, and the widest cone of the looks lifted it along
     // (0.09, 0.03, 1.00) into the holder. With its parts the knife touches the holder's solid.
     Fixture f;
-    const FaultPlan noisy = FaultPlan::random(415, 3);
-    ASSERT_EQ(Fault::NOISE, noisy.faults.at(0).kind);
     LoopParams alone;
     alone.executor.partsMoveAlong = false;
-    const SimulationResult before = benchRun(f, 4, 415, noisy, alone);
-    ASSERT_GE(before.collisions, 1) << describe(before);  // the case still happens without the rule
-    const SimulationResult r = benchRun(f, 4, 415, noisy, LoopParams());
-    EXPECT_EQ(0, r.collisions) << describe(r);
-    EXPECT_TRUE(r.goalReached) << describe(r);
+    expectTheRuleAvoidsTheCollision(f, 415, Fault::NOISE, alone);
 }
 
 TEST(Arm_Loop, repeated_collisions_stop_the_loop) {
