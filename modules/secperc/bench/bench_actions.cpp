@@ -93,9 +93,15 @@ static int run(int argc, char** argv) {
         std::vector<int> estKeys = perception.keyframes();
         std::vector<cv::sec::SemanticEventMatrix> final = chainFrames(est, estKeys, (int)seq.frames.size());
         std::vector<int> trueIdOf = matcher.assignment((int)perception.objectNames().size());
-        if (verbose)
+        if (verbose) {
             for (size_t e = 0; e < trueIdOf.size(); ++e)
                 std::fprintf(stderr, "  %s -> %d\n", perception.objectNames()[e].c_str(), trueIdOf[e]);
+            for (int k = 0; k < est.length(); ++k) {
+                std::string line;
+                for (const std::string& row : est.sem(k).rows()) line += row + " | ";
+                std::fprintf(stderr, "  keyframe %d: %s\n", estKeys[k], line.c_str());
+            }
+        }
         ChainScore score = compareChains(seq.chain(), seq.keyframes(), seq.relations, est, estKeys, final, trueIdOf);
         Tally& t = tally[seq.action];
         ++t.sequences;

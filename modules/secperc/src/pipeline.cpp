@@ -167,7 +167,8 @@ double elapsedMs(int64 since) { return (cv::getTickCount() - since) * 1000.0 / c
 SecPerception::SecPerception(const PerceptionParams& params)
     : params_(params),
       tracker_(params.tracker),
-      builder_(std::max(params.touching.minDuration, params.tracker.confirmFrames)) {
+      builder_(std::max(params.touching.minDuration, params.tracker.confirmFrames) + std::max(0, params.settleFrames)) {
+    CV_CheckGE(params.settleFrames, 0, "SecPerception: params.settleFrames");
     builder_.addObject("table");
 }
 
@@ -370,8 +371,11 @@ FrameResult SecPerception::process(const RgbdFrame& frame) {
             } else {
                 continue;  // present but not seen this frame (occluded, lost for a moment): keep the relation
             }
-            if (f.changed())
-                builder_.set(i, j, f.relation(), wasAbsent ? std::max(bornAt[i], bornAt[j]) : f.changeStart());
+            if (!f.changed()) continue;
+            const int born = std::max(bornAt[i], bornAt[j]);
+            // a change right after the pair appeared corrects its first, unsettled relation (the hand's are events)
+            const bool settling = i != hand_ && j != hand_ && f.changeStart() - born <= params_.settleFrames;
+            builder_.set(i, j, f.relation(), wasAbsent || settling ? born : f.changeStart());
         }
     result.sem = builder_.current();
     result.objects = cv::Mat::zeros(frame.points.size(), CV_32SC1);

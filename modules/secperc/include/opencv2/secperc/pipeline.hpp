@@ -38,6 +38,10 @@ struct CV_EXPORTS PerceptionParams {
     double handRadius = 0.02;  //!< the hand is a capsule of this radius (secperc_sim's gripper): its touching is
                                //!< measured to the capsule fitted to its points (fitCapsule), which also holds
                                //!< the side the camera does not see; <= 0: to the seen points only
+    int settleFrames = 2;      //!< a relation change of two objects (not the hand) whose run starts within this many
+                               //!< frames of the later one's first frame is dated to that first frame: an object's
+                               //!< first frames are not settled (take_down: main and its base are one segment for
+                               //!< a frame or two, touching the table, before the base splits off); 0: never
 };
 
 /** Wall-clock milliseconds of the steps of one frame. */
