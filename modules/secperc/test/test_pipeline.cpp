@@ -6,11 +6,13 @@ namespace {
 
 using namespace cv::secperc;
 
-/** Runs SecPerception over a rendered sequence; returns the chain's short form with the true names. */
-std::vector<std::string> perceive(const ActionSequence& seq, SecPerception& perception, ObjectMatcher& matcher) {
+/** Runs SecPerception over a rendered sequence (noise seed @p noiseSeed + frame); returns the chain's short form
+    with the true names. */
+std::vector<std::string> perceive(const ActionSequence& seq, SecPerception& perception, ObjectMatcher& matcher,
+                                  uint64 noiseSeed = 11) {
     RenderView view = RenderView::lookAt(cv::Vec3d(0.05, -0.85, 0.75), cv::Vec3d(0, 0.02, 0.05));
     for (size_t f = 0; f < seq.frames.size(); ++f) {
-        RenderedFrame r = renderFrame(seq.frames[f].primitives(), view, DepthNoise(), 11 + f);
+        RenderedFrame r = renderFrame(seq.frames[f].primitives(), view, DepthNoise(), noiseSeed + f);
         RgbdFrame frame;
         frame.points = depthToPoints(r.depth, view.camera);
         frame.colour = r.colour;
@@ -104,6 +106,40 @@ TEST(Secperc_Pipeline, part_separating_from_a_seen_object_inherits_its_relations
             EXPECT_EQ(mainTable, cv::sec::REL_ABSENT);  // the cause this test guards against
         }
     }
+}
+
+TEST(Secperc_Pipeline, a_change_right_after_objects_appear_corrects_their_first_relations) {
+    // take_down seed 1 (a tuning seed): main and its base are one segment touching the table in the first two
+    // frames, then the base splits off; main - table N from then on is its true relation since frame 0 (the
+    // noise of secperc_bench_actions --seed 1)
+    ActionSequence seq = randomActionSequence(1, 3, 4);
+    ASSERT_EQ(seq.action, "take_down");
+    for (int settle : {0, 2}) {
+        SCOPED_TRACE(settle);
+        PerceptionParams params;
+        params.settleFrames = settle;
+        SecPerception perception(params);
+        ObjectMatcher matcher;
+        perceive(seq, perception, matcher, 1000);
+        std::vector<int> trueIdOf = matcher.assignment((int)perception.objectNames().size());
+        std::vector<cv::sec::SemanticEventMatrix> none(seq.frames.size(),
+                                                       cv::sec::SemanticEventMatrix(seq.relations[0].size()));
+        ChainScore s = compareChains(seq.chain(), seq.keyframes(), seq.relations, perception.chain(),
+                                     perception.keyframes(), none, trueIdOf);
+        if (settle) {
+            EXPECT_TRUE(s.equal) << s.estimatedKeyframes << " keyframes perceived, " << s.trueKeyframes << " true";
+        } else {
+            // the cause this test guards against: main touching the table for the first two frames
+            EXPECT_EQ(firstRelation(perception, trueIdOf, seq.roles.main, 0), cv::sec::REL_TOUCHING);
+            EXPECT_GT(s.estimatedKeyframes, s.trueKeyframes);
+        }
+    }
+}
+
+TEST(Secperc_Pipeline, rejects_bad_params) {
+    PerceptionParams params;
+    params.settleFrames = -1;
+    EXPECT_NE(cvErrorMessage([&] { SecPerception p(params); }).find("settleFrames"), std::string::npos);
 }
 
 TEST(Secperc_Pipeline, rejects_bad_frames) {
