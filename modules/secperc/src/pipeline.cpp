@@ -340,6 +340,10 @@ FrameResult SecPerception::process(const RgbdFrame& frame) {
     std::vector<int> bornAt(n, 0);
     for (const auto& m : objectOfTrack_) bornAt[m.second] = std::max(0, tracker_.firstFrame(m.first));
     if (hand_ >= 0) bornAt[hand_] = handBorn_;
+    // nor are the sequence's first frames: an object first seen in them was there from the start (take_down: the
+    // base is first seen in frame 1, its top hidden under main in frame 0)
+    for (int& b : bornAt)
+        if (b <= params_.settleFrames) b = 0;
     // closest pairs of the object pairs seen this frame, computed in parallel, then fed to the filters in order
     std::vector<PairQuery> queries;
     std::vector<int> queryOf(n * n, -1);

@@ -136,6 +136,35 @@ TEST(Secperc_Pipeline, a_change_right_after_objects_appear_corrects_their_first_
     }
 }
 
+TEST(Secperc_Pipeline, an_object_first_seen_in_the_first_frames_was_there_from_the_start) {
+    // take_down seed 12 (a tuning seed, the noise of secperc_bench_actions --seed 12): the base is first seen in
+    // frame 1, so it was absent in frame 0 (one extra keyframe) before the sequence's first frames settled
+    ActionSequence seq = randomActionSequence(12, 3, 4);
+    ASSERT_EQ(seq.action, "take_down");
+    for (int settle : {0, 2}) {
+        SCOPED_TRACE(settle);
+        PerceptionParams params;
+        params.settleFrames = settle;
+        SecPerception perception(params);
+        ObjectMatcher matcher;
+        perceive(seq, perception, matcher, 12000);
+        std::vector<int> trueIdOf = matcher.assignment((int)perception.objectNames().size());
+        std::vector<cv::sec::SemanticEventMatrix> none(seq.frames.size(),
+                                                       cv::sec::SemanticEventMatrix(seq.relations[0].size()));
+        ChainScore s = compareChains(seq.chain(), seq.keyframes(), seq.relations, perception.chain(),
+                                     perception.keyframes(), none, trueIdOf);
+        const int base = seq.roles.main + 1;  // randomSequenceOf adds the base right after main
+        ASSERT_EQ(seq.frames[0].objects[base].name, "base");
+        const cv::sec::Relation baseTable = firstRelation(perception, trueIdOf, base, 0);
+        if (settle) {
+            EXPECT_EQ(baseTable, cv::sec::REL_TOUCHING);
+            EXPECT_TRUE(s.equal) << s.estimatedKeyframes << " keyframes perceived, " << s.trueKeyframes << " true";
+        } else {
+            EXPECT_EQ(baseTable, cv::sec::REL_ABSENT);  // the cause this test guards against
+        }
+    }
+}
+
 TEST(Secperc_Pipeline, rejects_bad_params) {
     PerceptionParams params;
     params.settleFrames = -1;

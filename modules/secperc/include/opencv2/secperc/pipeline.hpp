@@ -41,7 +41,8 @@ struct CV_EXPORTS PerceptionParams {
     int settleFrames = 2;      //!< a relation change of two objects (not the hand) whose run starts within this many
                                //!< frames of the later one's first frame is dated to that first frame: an object's
                                //!< first frames are not settled (take_down: main and its base are one segment for
-                               //!< a frame or two, touching the table, before the base splits off); 0: never
+                               //!< a frame or two, touching the table, before the base splits off); an object
+                               //!< first seen within this many frames of the first frame is dated to it; 0: never
 };
 
 /** Wall-clock milliseconds of the steps of one frame. */
