@@ -148,6 +148,8 @@ static int run(int argc, char** argv) {
     std::printf("| **all** | %d | %.1f %% | %.1f %% | %.3f | %.1f %% | %.2f |\n\n", all.sequences,
                 100.0 * all.equal / all.sequences, 100.0 * all.recognised / all.sequences, f1(all.tp, all.fp, all.fn),
                 100.0 * all.noSpurious / all.sequences, all.offsetCount ? all.offset / all.offsetCount : 0.0);
+    std::printf("Touching over all frames and true pairs: TP %ld, FP %ld, FN %ld, F1 %.5f.\n\n", all.tp, all.fp, all.fn,
+                f1(all.tp, all.fp, all.fn));
     std::printf(
         "| action | (frame, object) instances | mean best IoU | over-segmented objects | under-segmented segments "
         "|\n|---|---|---|---|---|\n");

@@ -108,29 +108,39 @@ TEST(Secperc_Pipeline, part_separating_from_a_seen_object_inherits_its_relations
     }
 }
 
+/** Perceives @p seq with params.settleFrames = @p settle (render noise seed @p noiseSeed + frame); returns the
+    chain's score against the truth and, in @p first, the first keyframe's relation of true objects @p a, @p b. */
+ChainScore perceiveSettling(const ActionSequence& seq, int settle, uint64 noiseSeed, int a, int b,
+                            cv::sec::Relation& first) {
+    PerceptionParams params;
+    params.settleFrames = settle;
+    SecPerception perception(params);
+    ObjectMatcher matcher;
+    perceive(seq, perception, matcher, noiseSeed);
+    std::vector<int> trueIdOf = matcher.assignment((int)perception.objectNames().size());
+    first = firstRelation(perception, trueIdOf, a, b);
+    std::vector<cv::sec::SemanticEventMatrix> none(seq.frames.size(),
+                                                   cv::sec::SemanticEventMatrix(seq.relations[0].size()));
+    return compareChains(seq.chain(), seq.keyframes(), seq.relations, perception.chain(), perception.keyframes(), none,
+                         trueIdOf);
+}
+
 TEST(Secperc_Pipeline, a_change_right_after_objects_appear_corrects_their_first_relations) {
-    // take_down seed 1 (a tuning seed): main and its base are one segment touching the table in the first two
-    // frames, then the base splits off; main - table N from then on is its true relation since frame 0 (the
-    // noise of secperc_bench_actions --seed 1)
+    // take_down seed 1 (a tuning seed, the noise of secperc_bench_actions --seed 1): main and its base are one
+    // segment touching the table in the first two frames, then the base splits off; main - table N from then
+    // on is its true relation since frame 0
     ActionSequence seq = randomActionSequence(1, 3, 4);
     ASSERT_EQ(seq.action, "take_down");
     for (int settle : {0, 2}) {
         SCOPED_TRACE(settle);
-        PerceptionParams params;
-        params.settleFrames = settle;
-        SecPerception perception(params);
-        ObjectMatcher matcher;
-        perceive(seq, perception, matcher, 1000);
-        std::vector<int> trueIdOf = matcher.assignment((int)perception.objectNames().size());
-        std::vector<cv::sec::SemanticEventMatrix> none(seq.frames.size(),
-                                                       cv::sec::SemanticEventMatrix(seq.relations[0].size()));
-        ChainScore s = compareChains(seq.chain(), seq.keyframes(), seq.relations, perception.chain(),
-                                     perception.keyframes(), none, trueIdOf);
+        cv::sec::Relation mainTable;
+        ChainScore s = perceiveSettling(seq, settle, 1000, seq.roles.main, 0, mainTable);
         if (settle) {
+            EXPECT_EQ(mainTable, cv::sec::REL_NOT_TOUCHING);
             EXPECT_TRUE(s.equal) << s.estimatedKeyframes << " keyframes perceived, " << s.trueKeyframes << " true";
         } else {
             // the cause this test guards against: main touching the table for the first two frames
-            EXPECT_EQ(firstRelation(perception, trueIdOf, seq.roles.main, 0), cv::sec::REL_TOUCHING);
+            EXPECT_EQ(mainTable, cv::sec::REL_TOUCHING);
             EXPECT_GT(s.estimatedKeyframes, s.trueKeyframes);
         }
     }
@@ -141,21 +151,12 @@ TEST(Secperc_Pipeline, an_object_first_seen_in_the_first_frames_was_there_from_t
     // frame 1, so it was absent in frame 0 (one extra keyframe) before the sequence's first frames settled
     ActionSequence seq = randomActionSequence(12, 3, 4);
     ASSERT_EQ(seq.action, "take_down");
+    const int base = seq.roles.main + 1;  // randomSequenceOf adds the base right after main
+    ASSERT_EQ(seq.frames[0].objects[base].name, "base");
     for (int settle : {0, 2}) {
         SCOPED_TRACE(settle);
-        PerceptionParams params;
-        params.settleFrames = settle;
-        SecPerception perception(params);
-        ObjectMatcher matcher;
-        perceive(seq, perception, matcher, 12000);
-        std::vector<int> trueIdOf = matcher.assignment((int)perception.objectNames().size());
-        std::vector<cv::sec::SemanticEventMatrix> none(seq.frames.size(),
-                                                       cv::sec::SemanticEventMatrix(seq.relations[0].size()));
-        ChainScore s = compareChains(seq.chain(), seq.keyframes(), seq.relations, perception.chain(),
-                                     perception.keyframes(), none, trueIdOf);
-        const int base = seq.roles.main + 1;  // randomSequenceOf adds the base right after main
-        ASSERT_EQ(seq.frames[0].objects[base].name, "base");
-        const cv::sec::Relation baseTable = firstRelation(perception, trueIdOf, base, 0);
+        cv::sec::Relation baseTable;
+        ChainScore s = perceiveSettling(seq, settle, 12000, base, 0, baseTable);
         if (settle) {
             EXPECT_EQ(baseTable, cv::sec::REL_TOUCHING);
             EXPECT_TRUE(s.equal) << s.estimatedKeyframes << " keyframes perceived, " << s.trueKeyframes << " true";
