@@ -93,9 +93,15 @@ static int run(int argc, char** argv) {
         std::vector<int> estKeys = perception.keyframes();
         std::vector<cv::sec::SemanticEventMatrix> final = chainFrames(est, estKeys, (int)seq.frames.size());
         std::vector<int> trueIdOf = matcher.assignment((int)perception.objectNames().size());
-        if (verbose)
+        if (verbose) {
             for (size_t e = 0; e < trueIdOf.size(); ++e)
                 std::fprintf(stderr, "  %s -> %d\n", perception.objectNames()[e].c_str(), trueIdOf[e]);
+            for (int k = 0; k < est.length(); ++k) {
+                std::string line;
+                for (const std::string& row : est.sem(k).rows()) line += row + " | ";
+                std::fprintf(stderr, "  keyframe %d: %s\n", estKeys[k], line.c_str());
+            }
+        }
         ChainScore score = compareChains(seq.chain(), seq.keyframes(), seq.relations, est, estKeys, final, trueIdOf);
         Tally& t = tally[seq.action];
         ++t.sequences;
@@ -142,6 +148,8 @@ static int run(int argc, char** argv) {
     std::printf("| **all** | %d | %.1f %% | %.1f %% | %.3f | %.1f %% | %.2f |\n\n", all.sequences,
                 100.0 * all.equal / all.sequences, 100.0 * all.recognised / all.sequences, f1(all.tp, all.fp, all.fn),
                 100.0 * all.noSpurious / all.sequences, all.offsetCount ? all.offset / all.offsetCount : 0.0);
+    std::printf("Touching over all frames and true pairs: TP %ld, FP %ld, FN %ld, F1 %.5f.\n\n", all.tp, all.fp, all.fn,
+                f1(all.tp, all.fp, all.fn));
     std::printf(
         "| action | (frame, object) instances | mean best IoU | over-segmented objects | under-segmented segments "
         "|\n|---|---|---|---|---|\n");

@@ -167,7 +167,8 @@ double elapsedMs(int64 since) { return (cv::getTickCount() - since) * 1000.0 / c
 SecPerception::SecPerception(const PerceptionParams& params)
     : params_(params),
       tracker_(params.tracker),
-      builder_(std::max(params.touching.minDuration, params.tracker.confirmFrames)) {
+      builder_(std::max(params.touching.minDuration, params.tracker.confirmFrames) + std::max(0, params.settleFrames)) {
+    CV_CheckGE(params.settleFrames, 0, "SecPerception: params.settleFrames");
     builder_.addObject("table");
 }
 
@@ -339,6 +340,10 @@ FrameResult SecPerception::process(const RgbdFrame& frame) {
     std::vector<int> bornAt(n, 0);
     for (const auto& m : objectOfTrack_) bornAt[m.second] = std::max(0, tracker_.firstFrame(m.first));
     if (hand_ >= 0) bornAt[hand_] = handBorn_;
+    // nor are the sequence's first frames: an object first seen in them was there from the start (take_down: the
+    // base is first seen in frame 1, its top hidden under main in frame 0)
+    for (int& b : bornAt)
+        if (b <= params_.settleFrames) b = 0;
     // closest pairs of the object pairs seen this frame, computed in parallel, then fed to the filters in order
     std::vector<PairQuery> queries;
     std::vector<int> queryOf(n * n, -1);
@@ -370,8 +375,11 @@ FrameResult SecPerception::process(const RgbdFrame& frame) {
             } else {
                 continue;  // present but not seen this frame (occluded, lost for a moment): keep the relation
             }
-            if (f.changed())
-                builder_.set(i, j, f.relation(), wasAbsent ? std::max(bornAt[i], bornAt[j]) : f.changeStart());
+            if (!f.changed()) continue;
+            const int born = std::max(bornAt[i], bornAt[j]);
+            // a change right after the pair appeared corrects its first, unsettled relation (the hand's are events)
+            const bool settling = i != hand_ && j != hand_ && f.changeStart() - born <= params_.settleFrames;
+            builder_.set(i, j, f.relation(), wasAbsent || settling ? born : f.changeStart());
         }
     result.sem = builder_.current();
     result.objects = cv::Mat::zeros(frame.points.size(), CV_32SC1);
