@@ -17,6 +17,19 @@ ImuEkfOptions gatedEkfOptions(ImuEkfOptions o) {
     return o;
 }
 
+/** The alignment's options with the EKF's IMU model and rig. */
+VisualInertialInitializerOptions alignerOptions(const OmniVoOptions& o) {
+    VisualInertialInitializerOptions a = o.viInit;
+    a.noise = o.ekf.noise;
+    a.R_BC = o.ekf.R_BC;
+    a.t_BC = o.ekf.t_BC;
+    a.gravity = o.ekf.gravity;
+    return a;
+}
+
+/** Keyframes of the alignment at least this far apart (s): the IMU must see some acceleration between them. */
+constexpr double kAlignmentKeyframeInterval = 0.1;
+
 }  // namespace
 
 VisionImuFusion::VisionImuFusion(const OmniVoOptions& options)
@@ -24,12 +37,15 @@ VisionImuFusion::VisionImuFusion(const OmniVoOptions& options)
       fusing_(options.useImu),
       ekf_(gatedEkfOptions(options.ekf)),
       restartPolicy_(options.maxFusionRestarts, options.fusionRestartWindow),
-      checkpoint_(options.restartCheckpointSeconds) {}
+      checkpoint_(options.restartCheckpointSeconds),
+      aligner_(alignerOptions(options), kAlignmentKeyframeInterval) {}
 
 void VisionImuFusion::propagate(const ImuSample& sample) {
     const int gaps = ekf_.imuGaps();
     ekf_.propagate(sample);
     checkpoint_.propagate(sample);
+    lastSample_ = sample;
+    if (aligning_) aligner_.addImu(sample);
     pendingImuGap_ = pendingImuGap_ || ekf_.imuGaps() > gaps;
 }
 
@@ -58,6 +74,9 @@ void VisionImuFusion::startSegment(double baseline) {
     visionKeyR_ = Matx33d::eye();                                          // the segment frame is the current camera
     visionKeyC_ = Vec3d();
     relativeStarted_ = false;
+    aligning_ = options_.visualInertialInit;
+    alignStart_ = frameTime_;
+    aligner_.clear();
 }
 
 bool VisionImuFusion::rotationSinceLastFrame(Matx33d& R_prevCur) const {
@@ -68,6 +87,7 @@ bool VisionImuFusion::rotationSinceLastFrame(Matx33d& R_prevCur) const {
 
 FusionOutcome VisionImuFusion::fuseVisionPose(double t, const Matx33d& R, const Vec3d& c,
                                               const Matx66d& windowCovariance, bool keyframe, VoFrameResult& result) {
+    if (aligning_ && waitForAlignment(R, c, result)) return FusionOutcome::PENDING;
     Matx66d cov = visionCovariance(windowCovariance * options_.visionCovarianceScale);
     addDriftAllowance(c, cov);
     const Quatd q = Quatd::createFromRotMat(visionKeyR_.t() * R);
@@ -90,6 +110,79 @@ FusionOutcome VisionImuFusion::fuseVisionPose(double t, const Matx33d& R, const 
     // VO and EKF disagree for too long: start a new VO segment (and vision frame) from here.
     addEvent(result, VoEventType::FUSION_INCONSISTENT, "vo and imu inconsistent: restarting");
     return restart(t, result);
+}
+
+/** OmniVoOptions::visualInertialInit: the pose joins the segment's alignment window; true while the segment still
+    waits (the pose is not fused). On success the EKF restarts from the aligned state at this pose; after
+    viInitSeconds the segment goes on with the provisional scale. */
+bool VisionImuFusion::waitForAlignment(const Matx33d& R, const Vec3d& c, VoFrameResult& result) {
+    ViKeyframe k;
+    k.t = frameTime_ + ekf_.timeOffset();  // the IMU's clock
+    k.R_VC = R;
+    k.p_VC = c;
+    if (aligner_.addKeyframe(k)) {
+        const ViAlignment a = aligner_.tryAlign();
+        if (a.status == ViAlignmentStatus::OK) {
+            addEvent(result, VoEventType::VI_ALIGNED,
+                     format("visual-inertial alignment over %.2f s (%d keyframes): scale %.4g (sigma %.2f %%, "
+                            "provisional %.4g), gravity sigma %.2f deg, acc bias %.3f m/s^2",
+                            aligner_.duration(), (int)aligner_.keyframes().size(), a.scale, 100 * a.scaleSigma,
+                            segmentScale_, a.gravitySigma * 180 / CV_PI, cv::norm(a.accBias)));
+            restartFromAlignment(a, R, c);
+            return true;
+        }
+    }
+    if (frameTime_ - alignStart_ <= options_.viInitSeconds) return true;
+    aligning_ = false;  // no alignment in time: the provisional scale from here
+    aligner_.clear();
+    return false;
+}
+
+/** The EKF restarts at the current frame (segment pose R, c) from the alignment: the vision frame's gravity
+    direction, the metric segment positions, the velocity, the biases and the scale with their sigmas. The
+    vision frame's origin and yaw in the world stay. */
+void VisionImuFusion::restartFromAlignment(const ViAlignment& a, const Matx33d& R, const Vec3d& c) {
+    const StampedPose V = ekf_.visionFrame();
+    // Level the vision frame: the smallest rotation taking its gravity direction onto the world's -z.
+    const Vec3d down = V.rotation() * (a.gravity * (1.0 / cv::norm(a.gravity)));
+    const Vec3d axis = down.cross(Vec3d(0, 0, -1));
+    const double angle = std::atan2(cv::norm(axis), -down[2]);
+    Matx33d level = Matx33d::eye();
+    if (cv::norm(axis) > 1e-12) Rodrigues(axis * (angle / cv::norm(axis)), level);
+    const Matx33d R_WV = level * V.rotation();
+    const Matx33d R_WB = R_WV * R * options_.ekf.R_BC.t();
+    ImuEkfState state;
+    state.t = ekf_.state().t;
+    state.p = V.position + R_WV * (c * (1.0 / a.scale)) - R_WB * options_.ekf.t_BC;
+    state.v = R_WV * a.velocities.back();
+    state.q = Quatd::createFromRotMat(R_WB);
+    state.bg = a.gyroBias;
+    state.ba = a.accBias;
+    state.scale = a.scale;
+    ImuEkfOptions o = ekf_.options();
+    o.initialScaleSigma = a.scaleSigma;
+    o.initialVelocitySigma = std::sqrt(std::max(1e-6, cv::trace(a.lastVelocityCovariance) / 3));
+    o.initialAttitudeSigma = std::max(1e-3, a.gravitySigma);
+    o.initialGyroBiasSigma = std::max(1e-4, cv::norm(a.gyroBiasSigma));
+    o.initialAccBiasSigma = std::max(1e-3, std::max(a.accBiasSigma[0], std::max(a.accBiasSigma[1], a.accBiasSigma[2])));
+    o.initialTimeOffset = ekf_.timeOffset();
+    ImuEkf aligned(o);
+    aligned.initialize(state);
+    ImuSample held = lastSample_;  // the next propagation starts from the last measurement, as the old filter's
+    held.t = state.t;
+    aligned.propagate(held);
+    aligned.setVisionFrame(a.scale);  // at the filter time: the frame's (no extrapolation without a rate history)
+    ekf_ = aligned;
+    visionKeyR_ = R;
+    visionKeyC_ = c;
+    relativeStarted_ = false;
+    pathSinceVisionFrame_ = 0;
+    framesSinceVisionFrame_ = 0;
+    lastSegmentPosition_ = c;
+    segmentScale_ = a.scale;
+    aligning_ = false;
+    aligner_.clear();
+    if (useCheckpoint()) checkpoint_.reset(ekf_);
 }
 
 /** The frame's stamp for the EKF's vision calls (ImuEkf::updateVisionPose: the camera at the stamp plus the time

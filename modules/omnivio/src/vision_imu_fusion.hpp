@@ -15,6 +15,7 @@ namespace detail {
 /** What fusing one VO pose did. */
 enum class FusionOutcome {
     FUSED,     //!< the EKF took the pose
+    PENDING,   //!< the segment waits for its visual-inertial alignment (OmniVoOptions::visualInertialInit)
     GATED,     //!< the gate rejected it (fewer than maxGatedUpdates times in a row)
     RESTART,   //!< the scale ran away or the gate rejected too many in a row: the VO segment must restart
     ABANDONED  //!< ... and that restart was one too many: the fusion ended, vision only from here
@@ -89,6 +90,8 @@ private:
     void moveVisionKeyframe(const Matx33d& R, const Vec3d& c, bool keyframe);
     FusionOutcome restart(double t, VoFrameResult& result);
     void fallBackToCheckpoint(VoFrameResult& result);
+    bool waitForAlignment(const Matx33d& R, const Vec3d& c, VoFrameResult& result);
+    void restartFromAlignment(const ViAlignment& a, const Matx33d& R, const Vec3d& c);
     bool useCheckpoint() const { return options_.restartCheckpointSeconds > 0; }
 
     const OmniVoOptions& options_;
@@ -112,6 +115,11 @@ private:
     Matx33d lastCameraRotation_;
     FusionRestartPolicy restartPolicy_;
     ImuCheckpoint checkpoint_;  // what a restart falls back to (OmniVoOptions::restartCheckpointSeconds)
+    // OmniVoOptions::visualInertialInit: the segment's keyframes and IMU while it waits for its alignment.
+    VisualInertialInitializer aligner_;
+    bool aligning_ = false;
+    ImuSample lastSample_;  // the last IMU sample propagated (the aligned EKF starts from it)
+    double alignStart_ = 0;
 };
 
 }  // namespace detail

@@ -78,6 +78,8 @@ std::string voEventTypeName(VoEventType type) {
             return "imu-saturated";
         case VoEventType::RELOCALIZED:
             return "relocalized";
+        case VoEventType::VI_ALIGNED:
+            return "vi-aligned";
     }
     return "unknown";
 }
@@ -119,7 +121,9 @@ void OmniVoOptions::validate() const {
     check.positive("imuMaxAcc", imuMaxAcc);
     check(imuGyroRange >= 0, "imuGyroRange", imuGyroRange, ">= 0 (0: unknown)");
     check(imuAccRange >= 0, "imuAccRange", imuAccRange, ">= 0 (0: unknown)");
+    check(viInitSeconds > 0 && std::isfinite(viInitSeconds), "viInitSeconds", viInitSeconds, "> 0");
     if (useImu) ekf.validate();
+    if (useImu && visualInertialInit) viInit.validate();
 }
 
 namespace {

@@ -3,6 +3,7 @@
 //   omnivo_run --sequence DIR [--imu] [--method inverse|forward|frame-to-frame] [--out DIR] [--eval]
 //              [--align sim3|se3|posyaw|none] [--window L] [--features N] [--frames N] [--hand-on-anchors]
 //              [--absolute-vision-updates] [--imu-time-offset S|auto] [--online-time-offset] [--refine-keyframes K]
+//              [--vi-init on|off]
 //              [--anchor-ray exact|measured-on-refine|measured]
 //              [--degrade CASE [--degrade-seed K] [--degrade-start S] [--degrade-duration S] [--degrade-rate P]]
 //              [--quiet] [--force]
@@ -44,6 +45,7 @@ const char* kUsage =
     "N]\n"
     "                  [--imu-noise ideal|good|cheap|FILE] [--camera-imu FILE] [--hand-on-anchors]\n"
     "                  [--absolute-vision-updates] [--imu-time-offset S|auto] [--online-time-offset]\n"
+    "                  [--vi-init on|off]\n"
     "                  [--refine-keyframes K] [--anchor-ray exact|measured-on-refine|measured] [--quiet] [--force]\n"
     "                  [--degrade CASE [--degrade-seed K] [--degrade-start S] [--degrade-duration S]\n"
     "                   [--degrade-rate P]]\n"
@@ -61,6 +63,8 @@ const char* kUsage =
     "                (estimateImuTimeOffset, searched within +-0.1 s)\n"
     "  --online-time-offset  with --imu, the EKF estimates the (remaining) offset as a state\n"
     "                (ImuEkfOptions::estimateTimeOffset); the IMU is fed up to each frame's stamp plus the estimate\n"
+    "  --vi-init     with --imu, each VO segment's scale, gravity, velocity and biases from a visual-inertial\n"
+    "                alignment of its first seconds (OmniVoOptions::visualInertialInit; default: that option's)\n"
     "  --refine-keyframes  vision only: free the window poses on the frame after every K-th new keyframe\n"
     "                (OmniVoOptions::refineKeyframeInterval, default 1; 0: the thesis' N + 6 problem on every frame)\n"
     "  --anchor-ray  the anchor ray of a feature whose first frame left the window: exact, or a measurement after\n"
@@ -74,6 +78,7 @@ struct Options {
     std::string sequence, out = "omnivo_out", method = "inverse", align;
     bool imu = false, eval = false, quiet = false, force = false, handOnAnchors = false, absoluteVisionUpdates = false;
     bool onlineTimeOffset = false;
+    std::string viInit;  // "on", "off" or "" (the OmniVoOptions default)
     long window = -1, features = -1, frames = -1;
     double keyframeParallax = -1;
     std::string imuNoise, cameraImu;
@@ -101,6 +106,8 @@ Options parse(const rv::cli::Args& a) {
     o.absoluteVisionUpdates = a.flag("--absolute-vision-updates");
     o.imuTimeOffset = a.str("--imu-time-offset");
     o.onlineTimeOffset = a.flag("--online-time-offset");
+    o.viInit = a.has("--vi-init") ? a.choice("--vi-init", {"on", "off"}, "on") : "";
+    if (!o.viInit.empty() && !o.imu) throw BadInput{"--vi-init needs --imu"};
     if (o.onlineTimeOffset && !o.imu) throw BadInput{"--online-time-offset needs --imu"};
     o.refineKeyframes = a.integer("--refine-keyframes", -1, 0, 1000);
     o.anchorRay = a.choice("--anchor-ray", {"exact", "measured-on-refine", "measured"}, "");
@@ -145,6 +152,7 @@ OmniVoOptions voOptions(const Options& o) {
     if (o.handOnAnchors) v.keepAnchors = false;
     if (o.absoluteVisionUpdates) v.relativeVisionUpdates = false;
     if (o.onlineTimeOffset) v.ekf.estimateTimeOffset = true;
+    if (!o.viInit.empty()) v.visualInertialInit = o.viInit == "on";
     if (o.refineKeyframes >= 0) v.refineKeyframeInterval = (int)o.refineKeyframes;
     if (o.anchorRay == "exact") v.window.anchorRay = AnchorRay::EXACT;
     if (o.anchorRay == "measured-on-refine") v.window.anchorRay = AnchorRay::MEASURED_ON_REFINE;
@@ -256,6 +264,7 @@ void writeFusionSummary(const Options& o, const ImuEkf& ekf, double clockCorrect
     rv::JsonWriter js;
     js.beginObject();
     js.key("online_time_offset").value(o.onlineTimeOffset);
+    js.key("vi_init").value(o.viInit.empty() ? std::string("default") : o.viInit);
     js.key("time_offset_s").value(total, 9);
     js.key("time_offset_state_s").value(ekf.timeOffset(), 9);
     js.key("time_offset_sigma_s").value(ekf.timeOffsetSigma(), 9);
@@ -375,7 +384,7 @@ int main(int argc, char** argv) {
             argc, argv,
             {"--sequence", "--imu-noise", "--camera-imu", "--method", "--out", "--align", "--window", "--features",
              "--frames", "--keyframe-parallax", "--imu-time-offset", "--refine-keyframes", "--anchor-ray", "--degrade",
-             "--degrade-seed", "--degrade-start", "--degrade-duration", "--degrade-rate"},
+             "--degrade-seed", "--degrade-start", "--degrade-duration", "--degrade-rate", "--vi-init"},
             {"--imu", "--eval", "--hand-on-anchors", "--absolute-vision-updates", "--online-time-offset", "--quiet",
              "--force"});
         if (args.helpRequested()) {

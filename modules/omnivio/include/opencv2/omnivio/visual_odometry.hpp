@@ -5,6 +5,7 @@
 #include "opencv2/omnicam/camera_model.hpp"
 #include "opencv2/omnivio/feature_tracker.hpp"
 #include "opencv2/omnivio/imu_ekf.hpp"
+#include "opencv2/omnivio/visual_inertial_initializer.hpp"
 #include "opencv2/omnivio/point_cloud.hpp"
 #include "opencv2/omnivio/window_estimator.hpp"
 #include <memory>
@@ -42,13 +43,14 @@ enum class VoEventType {
     IMU_SAMPLE_REJECTED,  //!< IMU samples since the last frame were dropped: time not increasing, or a rate or
                           //!< specific force beyond imuMaxGyro / imuMaxAcc (a spike); the message has the counts
     IMU_SATURATED,        //!< IMU samples since the last frame were at imuGyroRange / imuAccRange (clipped)
-    RELOCALIZED           //!< after a frame gap the frame was matched against the map before it: EKF pose update
+    RELOCALIZED,          //!< after a frame gap the frame was matched against the map before it: EKF pose update
+    VI_ALIGNED            //!< the visual-inertial alignment of the segment passed (OmniVoOptions::visualInertialInit)
 };
 
 /** @brief The event type's name for logs and counts, the enumerator in lower case with '-': "dark-frame-skipped",
 "frame-gap", "waiting-for-imu", "imu-not-at-rest", "initialized", "lost", "imu-gap", "scale-restart",
 "vo-update-gated", "fusion-inconsistent", "fusion-abandoned", "frame-rejected", "imu-sample-rejected",
-"imu-saturated" or "relocalized" ("unknown" for a value outside the enumeration). */
+"imu-saturated", "relocalized" or "vi-aligned" ("unknown" for a value outside the enumeration). */
 CV_EXPORTS std::string voEventTypeName(VoEventType type);
 
 /** @brief What the odometry did with a frame, for users and logs (VoFrameResult::status; omnivo_run's status.csv).
@@ -143,6 +145,18 @@ struct CV_EXPORTS OmniVoOptions {
     current state (the behaviour before 17 Dec). Updates given through updateEkf() since the copy are lost by a
     restart. */
     double restartCheckpointSeconds = 0.5;
+    /** @brief Issue #19: each VO segment's scale, gravity direction, velocity and IMU biases come from a
+    visual-inertial alignment (alignVisualInertial) of its keyframes of the first seconds with the IMU, not from
+    the IMU's displacement over the VO initialisation. Until the alignment passes its checks the segment's poses
+    are output through the provisional (displacement) scale and not fused; when it passes, the EKF restarts from
+    the aligned state with the alignment's covariance (the segment's positions so far are re-scaled, so the
+    output jumps once), and the frame's event is VI_ALIGNED. A segment still not aligned after viInitSeconds is
+    fused with the provisional scale as with false (the behaviour before 17 Dec). The restart resets the EKF's
+    parameter states (ImuEkfOptions::parameterInitial) to their priors. */
+    bool visualInertialInit = false;
+    double viInitSeconds = 6;  //!< seconds (> 0) a segment waits for its alignment, see visualInertialInit
+    //! the alignment's options; its noise, R_BC, t_BC and gravity are replaced by those of ekf
+    VisualInertialInitializerOptions viInit;
     /** After a frame gap (a blackout) while fusing, the frames of the next relocalizationSeconds until a new VO
     segment initialises are matched (Lucas-Kanade from the last image before the gap, started at the EKF's
     prediction) against the window's triangulated points of that image, and a P3P RANSAC pose on them is an
