@@ -14,8 +14,10 @@ struct RestingFusion {
     std::unique_ptr<cv::omnivio::detail::VisionImuFusion> fusion;
     double t = 0;
 
-    explicit RestingFusion(int maxGated, int maxRestarts, double checkpointSeconds = 0.5) {
+    explicit RestingFusion(int maxGated, int maxRestarts, double checkpointSeconds = 0.5, bool align = false) {
         options.useImu = true;
+        options.visualInertialInit = align;
+        options.viInitSeconds = 1;
         options.restartCheckpointSeconds = checkpointSeconds;
         options.maxGatedUpdates = maxGated;
         options.maxFusionRestarts = maxRestarts;
@@ -84,6 +86,28 @@ TEST(Omnivio_VisionImuFusion, consistent_pose_is_fused) {
     EXPECT_EQ(cv::omnivio::detail::FusionOutcome::FUSED,
               r.fusion->fuseVisionPose(r.t, cv::Matx33d::eye(), cv::Vec3d(), cv::Matx66d::eye() * 1e-4, true, result));
     EXPECT_TRUE(result.events.empty());
+}
+
+TEST(Omnivio_VisionImuFusion, segment_waits_for_its_alignment_then_fuses_with_the_provisional_scale) {
+    // At rest the alignment cannot see the scale (no baseline): the poses wait viInitSeconds (1 s), then fuse.
+    RestingFusion r(15, 3, 0.5, true);
+    r.fusion->noteReferenceFrame();
+    r.rest(0.5);
+    VoFrameResult start;
+    r.fusion->propagateTo(r.t, start);
+    r.fusion->startSegment(1.0);
+    using O = cv::omnivio::detail::FusionOutcome;
+    std::vector<O> outcomes;
+    for (int i = 0; i < 14; ++i) {
+        r.rest(0.1);
+        VoFrameResult result;
+        r.fusion->propagateTo(r.t, result);
+        outcomes.push_back(
+            r.fusion->fuseVisionPose(r.t, cv::Matx33d::eye(), cv::Vec3d(), cv::Matx66d::eye() * 1e-4, true, result));
+    }
+    for (int i = 0; i < 9; ++i) EXPECT_EQ(O::PENDING, outcomes[i]) << i;
+    for (int i = 11; i < 14; ++i) EXPECT_EQ(O::FUSED, outcomes[i]) << i;
+    EXPECT_TRUE(r.fusion->isFusing());
 }
 
 /** At rest: a segment fused for 1.2 s, then an update drags the EKF's velocity by 3 sigmas along x (what a

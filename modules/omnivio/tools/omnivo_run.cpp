@@ -45,7 +45,7 @@ const char* kUsage =
     "N]\n"
     "                  [--imu-noise ideal|good|cheap|FILE] [--camera-imu FILE] [--hand-on-anchors]\n"
     "                  [--absolute-vision-updates] [--imu-time-offset S|auto] [--online-time-offset]\n"
-    "                  [--vi-init on|off]\n"
+    "                  [--vi-init on|off] [--vi-init-max-scale-sigma X]\n"
     "                  [--refine-keyframes K] [--anchor-ray exact|measured-on-refine|measured] [--quiet] [--force]\n"
     "                  [--degrade CASE [--degrade-seed K] [--degrade-start S] [--degrade-duration S]\n"
     "                   [--degrade-rate P]]\n"
@@ -65,6 +65,8 @@ const char* kUsage =
     "                (ImuEkfOptions::estimateTimeOffset); the IMU is fed up to each frame's stamp plus the estimate\n"
     "  --vi-init     with --imu, each VO segment's scale, gravity, velocity and biases from a visual-inertial\n"
     "                alignment of its first seconds (OmniVoOptions::visualInertialInit; default: that option's)\n"
+    "  --vi-init-max-scale-sigma  the alignment is used once its scale's relative sigma is below X\n"
+    "                (OmniVoOptions::viInit.maxScaleSigma)\n"
     "  --refine-keyframes  vision only: free the window poses on the frame after every K-th new keyframe\n"
     "                (OmniVoOptions::refineKeyframeInterval, default 1; 0: the thesis' N + 6 problem on every frame)\n"
     "  --anchor-ray  the anchor ray of a feature whose first frame left the window: exact, or a measurement after\n"
@@ -78,7 +80,8 @@ struct Options {
     std::string sequence, out = "omnivo_out", method = "inverse", align;
     bool imu = false, eval = false, quiet = false, force = false, handOnAnchors = false, absoluteVisionUpdates = false;
     bool onlineTimeOffset = false;
-    std::string viInit;  // "on", "off" or "" (the OmniVoOptions default)
+    std::string viInit;              // "on", "off" or "" (the OmniVoOptions default)
+    double viInitMaxScaleSigma = 0;  // 0: the OmniVoOptions default
     long window = -1, features = -1, frames = -1;
     double keyframeParallax = -1;
     std::string imuNoise, cameraImu;
@@ -108,6 +111,7 @@ Options parse(const rv::cli::Args& a) {
     o.onlineTimeOffset = a.flag("--online-time-offset");
     o.viInit = a.has("--vi-init") ? a.choice("--vi-init", {"on", "off"}, "on") : "";
     if (!o.viInit.empty() && !o.imu) throw BadInput{"--vi-init needs --imu"};
+    o.viInitMaxScaleSigma = a.real("--vi-init-max-scale-sigma", 0, 1e-6, 10);
     if (o.onlineTimeOffset && !o.imu) throw BadInput{"--online-time-offset needs --imu"};
     o.refineKeyframes = a.integer("--refine-keyframes", -1, 0, 1000);
     o.anchorRay = a.choice("--anchor-ray", {"exact", "measured-on-refine", "measured"}, "");
@@ -153,6 +157,7 @@ OmniVoOptions voOptions(const Options& o) {
     if (o.absoluteVisionUpdates) v.relativeVisionUpdates = false;
     if (o.onlineTimeOffset) v.ekf.estimateTimeOffset = true;
     if (!o.viInit.empty()) v.visualInertialInit = o.viInit == "on";
+    if (o.viInitMaxScaleSigma > 0) v.viInit.maxScaleSigma = o.viInitMaxScaleSigma;
     if (o.refineKeyframes >= 0) v.refineKeyframeInterval = (int)o.refineKeyframes;
     if (o.anchorRay == "exact") v.window.anchorRay = AnchorRay::EXACT;
     if (o.anchorRay == "measured-on-refine") v.window.anchorRay = AnchorRay::MEASURED_ON_REFINE;
@@ -382,9 +387,10 @@ int main(int argc, char** argv) {
     return rv::cli::runMain("omnivo_run", [&] {
         const rv::cli::Args args = rv::cli::Args::fromNames(
             argc, argv,
-            {"--sequence", "--imu-noise", "--camera-imu", "--method", "--out", "--align", "--window", "--features",
-             "--frames", "--keyframe-parallax", "--imu-time-offset", "--refine-keyframes", "--anchor-ray", "--degrade",
-             "--degrade-seed", "--degrade-start", "--degrade-duration", "--degrade-rate", "--vi-init"},
+            {"--sequence",        "--imu-noise",        "--camera-imu",   "--method",  "--out",
+             "--align",           "--window",           "--features",     "--frames",  "--keyframe-parallax",
+             "--imu-time-offset", "--refine-keyframes", "--anchor-ray",   "--degrade", "--degrade-seed",
+             "--degrade-start",   "--degrade-duration", "--degrade-rate", "--vi-init", "--vi-init-max-scale-sigma"},
             {"--imu", "--eval", "--hand-on-anchors", "--absolute-vision-updates", "--online-time-offset", "--quiet",
              "--force"});
         if (args.helpRequested()) {
