@@ -375,11 +375,12 @@ TEST(Omnivio_VisualOdometry, event_type_names_are_the_documented_ones) {
         {VoEventType::FRAME_REJECTED, "frame-rejected"},
         {VoEventType::IMU_SAMPLE_REJECTED, "imu-sample-rejected"},
         {VoEventType::IMU_SATURATED, "imu-saturated"},
-        {VoEventType::RELOCALIZED, "relocalized"}};
+        {VoEventType::RELOCALIZED, "relocalized"},
+        {VoEventType::VI_ALIGNED, "vi-aligned"}};
     for (const auto& e : expected) EXPECT_EQ(e.second, cv::omnivio::voEventTypeName(e.first)) << e.second;
-    // every enumerator is listed (the last one is RELOCALIZED), and a value outside the enumeration is named so
-    EXPECT_EQ((size_t)VoEventType::RELOCALIZED + 1, expected.size());
-    EXPECT_EQ("unknown", cv::omnivio::voEventTypeName((VoEventType)((int)VoEventType::RELOCALIZED + 1)));
+    // every enumerator is listed (the last one is VI_ALIGNED), and a value outside the enumeration is named so
+    EXPECT_EQ((size_t)VoEventType::VI_ALIGNED + 1, expected.size());
+    EXPECT_EQ("unknown", cv::omnivio::voEventTypeName((VoEventType)((int)VoEventType::VI_ALIGNED + 1)));
 }
 
 }  // namespace
