@@ -14,7 +14,9 @@
 # Exit codes: 0 tables printed, 2 bad arguments or a tool missing.
 set -euo pipefail
 
-die() { echo "omnivo_round2_bench: $*" >&2; exit 2; }
+BENCH_NAME=omnivo_round2_bench
+# shellcheck source=modules/omnivio/bench/bench_args.sh
+source "$(dirname "${BASH_SOURCE[0]}")/bench_args.sh"
 [[ $# -ge 1 ]] || die "usage: omnivo_round2_bench.sh BUILD_DIR [--work DIR] [--seeds LIST] [--flights LIST] [--size PX] [--ideal]"
 build=$1; shift
 work=/tmp/omnivo_round2_bench
@@ -33,10 +35,10 @@ while [[ $# -gt 0 ]]; do
   esac
 done
 [[ $size =~ ^[0-9]+$ ]] || die "--size must be a number of pixels, got '$size'"
-for s in $seeds; do [[ $s =~ ^[0-9]+$ ]] || die "--seeds must hold numbers, got '$s'"; done
+# shellcheck disable=SC2086  # a list of seeds
+check_seeds $seeds
 for f in $flights; do [[ $f == urban_loop || $f == fast_yaw ]] || die "--flights: urban_loop or fast_yaw, got '$f'"; done
-tool() { local t; t=$(find "$build" -type f -name "$1" -perm -u+x | head -1); [[ -n $t ]] || die "no $1 below $build"; echo "$t"; }
-sim=$(tool omni_sim); run=$(tool omnivo_run)
+sim=$(tool "$build" omni_sim); run=$(tool "$build" omnivo_run)
 cpu=$(find "$build" -type f -name omnivo_vo_cpu -perm -u+x | head -1)
 mkdir -p "$work"
 tag=${ideal:+_ideal}

@@ -10,7 +10,9 @@
 # Exit codes: 0 table printed, 2 bad arguments or a tool missing.
 set -euo pipefail
 
-die() { echo "omnivo_time_offset_bench: $*" >&2; exit 2; }
+BENCH_NAME=omnivo_time_offset_bench
+# shellcheck source=modules/omnivio/bench/bench_args.sh
+source "$(dirname "${BASH_SOURCE[0]}")/bench_args.sh"
 [[ $# -ge 1 ]] || die "usage: omnivo_time_offset_bench.sh BUILD_DIR [--work DIR] [--seeds LIST] [--offsets LIST]"
 build=$1; shift
 work=/tmp/omnivo_time_offset_bench
@@ -24,10 +26,10 @@ while [[ $# -gt 0 ]]; do
     *) die "unknown argument '$1'" ;;
   esac
 done
-for s in $seeds; do [[ $s =~ ^[0-9]+$ ]] || die "--seeds must hold numbers, got '$s'"; done
+# shellcheck disable=SC2086  # a list of seeds
+check_seeds $seeds
 for x in $offsets; do [[ $x =~ ^-?[0-9]*\.?[0-9]+$ ]] || die "--offsets must hold seconds, got '$x'"; done
-tool() { local t; t=$(find "$build" -type f -name "$1" -perm -u+x | head -1); [[ -n $t ]] || die "no $1 below $build"; echo "$t"; }
-sim=$(tool omni_sim); run=$(tool omnivo_run)
+sim=$(tool "$build" omni_sim); run=$(tool "$build" omnivo_run)
 mkdir -p "$work"
 
 json() { grep -o "\"$2\": [-0-9.e+]*" "$1" | head -1 | awk '{print $2}'; }
