@@ -47,14 +47,8 @@ using detail::logSO3;
 using detail::rightJacobian;
 using detail::skew;
 
-Vector3d toEigen(const Vec3d& v) { return Vector3d(v[0], v[1], v[2]); }
-Vec3d toCv(const Vector3d& v) { return Vec3d(v.x(), v.y(), v.z()); }
-Matrix3d toEigen(const Matx33d& m) {
-    Matrix3d e;
-    for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) e(r, c) = m(r, c);
-    return e;
-}
+using detail::toCv;
+using detail::toEigen;
 Quatd toCv(const Quaterniond& q) { return Quatd(q.w(), q.x(), q.y(), q.z()); }
 
 bool finiteQuat(const Quatd& q) {

@@ -14,6 +14,16 @@ namespace cv {
 namespace omnivio {
 namespace detail {
 
+/** OpenCV <-> Eigen for the small fixed-size types the estimator's Eigen code exchanges with its cv:: API. */
+inline Eigen::Vector3d toEigen(const Vec3d& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
+inline Vec3d toCv(const Eigen::Vector3d& v) { return Vec3d(v.x(), v.y(), v.z()); }
+inline Eigen::Matrix3d toEigen(const Matx33d& m) {
+    Eigen::Matrix3d e;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) e(r, c) = m(r, c);
+    return e;
+}
+
 using omnieval::logSO3;  // cv::Matx33d -> rotation vector
 
 inline double deg2rad(double degrees) { return degrees * CV_PI / 180.0; }

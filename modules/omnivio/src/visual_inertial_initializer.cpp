@@ -18,13 +18,8 @@ using Eigen::VectorXd;
 
 namespace {
 
-Vector3d toEigen(const Vec3d& v) { return Vector3d(v[0], v[1], v[2]); }
-Vec3d toCv(const Vector3d& v) { return Vec3d(v.x(), v.y(), v.z()); }
-Matrix3d toEigen(const Matx33d& m) {
-    Matrix3d e;
-    cv2eigen(m, e);
-    return e;
-}
+using detail::toCv;
+using detail::toEigen;
 
 /** The IMU between two keyframes, in the body frame of the first: rotation dR, velocity beta and position alpha
     increments (bias-corrected, gravity-free), and the exact (linear) derivatives of alpha and beta in the
