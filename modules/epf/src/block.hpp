@@ -54,6 +54,15 @@ Block<WT> makeBlock(Buffer<WT>& buf, const std::vector<int>& ext, int cn) {
     return b;
 }
 
+/** Rows [from, to) of b along its outermost axis, as a block over the same memory. */
+template <typename WT>
+Block<WT> outerRows(const Block<WT>& b, int from, int to) {
+    Block<WT> r = b;
+    r.ext[0] = to - from;
+    r.data = b.data + (size_t)from * b.stride(0);
+    return r;
+}
+
 /** Shape of `ext` shrunk by `r` on each side of every axis. */
 inline std::vector<int> shrink(const std::vector<int>& ext, const std::vector<int>& r) {
     std::vector<int> out(ext);

@@ -591,33 +591,63 @@ void streamedSteps(const Block<WT>& x, const std::vector<int>& xMargin, Mat& dst
     gatherLastAxisAndCombine<CN, T>(s, r1, x, xMargin, dst, plan, slab);
 }
 
+/** Step 1 of a slab: both impulse passes, the second into x (margin xMargin), the first into wb.p. When the
+    worker's previous slab ended where this one starts and left its results (`carry`), the rows the two
+    slabs share (the halo: 2 margins of each block) are copied from there instead of computed again; every
+    value of the impulse stage depends only on the data within twice its radius per pass, so they are the same
+    bits, and the stage works on about the slab's own rows (28 of 50 and 46 rows of a 640 x 480 image). */
+template <typename T, typename WT>
+Block<WT> impulseSteps(const Mat& src, const FilterPlan& plan, const BorderMaps& bm, const Slab& slab,
+                       WorkBuffers<WT>& wb, const std::vector<int>& xMargin, bool keep) {
+    const std::vector<int>& ir = plan.impulseRadius;
+    Block<WT> raw = makeBlock(wb.raw, slabShape(plan, slab, margins(xMargin, 1, ir, 2 * plan.impulsePasses)), plan.cn);
+    const size_t onceKept = wb.p.size, xKept = wb.x.size;  // a buffer that grows loses its contents
+    Block<WT> x = makeBlock(wb.x, slabShape(plan, slab, xMargin), plan.cn);
+    if (plan.impulsePasses != 2) {
+        loadSlab<T>(src, plan, bm, slab, raw);
+        removeImpulses(raw, x, ir, plan.impulseThreshold, plan.firstPassNeeds, plan.keepSpecks);
+        wb.carriedUpTo = -1;
+        return x;
+    }
+    // the first pass (two close neighbours needed) removes single impulses and pairs; the second sees
+    // their neighbours cleaned: it removes impulses that the first pass left without any close
+    // neighbour (dense impulses) and, in 1-D where it needs three, clusters of three next to clean edges
+    Block<WT> once = makeBlock(wb.p, slabShape(plan, slab, margins(xMargin, 1, ir, 2)), plan.cn);
+    const bool carried = wb.carriedUpTo == slab.r0 && wb.p.size == onceKept && wb.x.size == xKept;
+    const int shareOnce = carried ? 2 * (xMargin[0] + 2 * ir[0]) : 0, shareX = carried ? 2 * xMargin[0] : 0;
+    if (carried) {  // the previous blocks' last rows are this slab's first ones
+        const size_t onceRow = once.stride(0), xRow = x.stride(0);
+        std::memmove(once.data, once.data + (size_t)wb.carriedRows * onceRow, (size_t)shareOnce * onceRow * sizeof(WT));
+        std::memmove(x.data, x.data + (size_t)wb.carriedRows * xRow, (size_t)shareX * xRow * sizeof(WT));
+    }
+    // raw rows [shareOnce, end) feed the first pass's new rows (in = out plus 2 radii per side)
+    Block<WT> rawNeeded = outerRows(raw, shareOnce, raw.ext[0]);
+    loadSlab<T>(src, plan, bm, Slab{slab.r0 + shareOnce, slab.r1}, rawNeeded);
+    Block<WT> onceNew = outerRows(once, shareOnce, once.ext[0]), xNew = outerRows(x, shareX, x.ext[0]);
+    removeImpulses(rawNeeded, onceNew, ir, plan.impulseThreshold, plan.firstPassNeeds, plan.keepSpecks);
+    removeImpulses(outerRows(once, shareX, once.ext[0]), xNew, ir, plan.impulseThreshold, plan.secondPassNeeds,
+                   plan.keepSpecks);
+    wb.carriedUpTo = keep ? slab.r1 : -1;
+    wb.carriedRows = slab.r1 - slab.r0;
+    return x;
+}
+
 template <int CN, typename T, typename WT>
 void defaultSlab(const Mat& src, Mat& dst, const FilterPlan& plan, const BorderMaps& bm, const Slab& slab,
                  WorkBuffers<WT>& wb) {
     const std::vector<int>& wr = plan.windowRadius;
     const std::vector<int> xMargin = margins(plan.smoothRadius, 1, wr, 2);
-    const std::vector<int>& ir = plan.impulseRadius;
-    Block<WT> raw = makeBlock(wb.raw, slabShape(plan, slab, margins(xMargin, 1, ir, 2 * plan.impulsePasses)), plan.cn);
-    loadSlab<T>(src, plan, bm, slab, raw);
-    Block<WT> x = makeBlock(wb.x, slabShape(plan, slab, xMargin), plan.cn);
-    if (plan.impulsePasses == 2) {
-        // the first pass (two close neighbours needed) removes single impulses and pairs; the second sees
-        // their neighbours cleaned: it removes impulses that the first pass left without any close
-        // neighbour (dense impulses) and, in 1-D where it needs three, clusters of three next to clean edges
-        Block<WT> once = makeBlock(wb.p, slabShape(plan, slab, margins(xMargin, 1, ir, 2)), plan.cn);
-        removeImpulses(raw, once, ir, plan.impulseThreshold, plan.firstPassNeeds, plan.keepSpecks);
-        removeImpulses(once, x, ir, plan.impulseThreshold, plan.secondPassNeeds, plan.keepSpecks);
-    } else
-        removeImpulses(raw, x, ir, plan.impulseThreshold, plan.firstPassNeeds, plan.keepSpecks);
-
     const double wsum = windowWeightSum(plan);
     const int rLast = plan.windowRadius.back();
     const bool fused = fusedLastAxisApplies<WT>(plan, momentChannels<WT>(plan.cn)) &&
                        fusedLastAxisApplies<WT>(plan, termChannels<WT>(plan.cn));
-    const std::vector<int> psiExt = shrink(x.ext, plan.smoothRadius);
-    if (fused && smoothingRunsAsRows<WT>(plan, x.ext) &&
-        outerRunsAsRows<WT>(plan, psiExt, momentChannels<WT>(plan.cn)) &&
-        outerRunsAsRows<WT>(plan, shrink(psiExt, wr), termChannels<WT>(plan.cn))) {
+    const std::vector<int> xExt = slabShape(plan, slab, xMargin), psiExt = shrink(xExt, plan.smoothRadius);
+    // the same for every slab of a call (row lengths only); only that path leaves the impulse results intact
+    const bool streamed = fused && smoothingRunsAsRows<WT>(plan, xExt) &&
+                          outerRunsAsRows<WT>(plan, psiExt, momentChannels<WT>(plan.cn)) &&
+                          outerRunsAsRows<WT>(plan, shrink(psiExt, wr), termChannels<WT>(plan.cn));
+    const Block<WT> x = impulseSteps<T>(src, plan, bm, slab, wb, xMargin, streamed);
+    if (streamed) {
         streamedSteps<CN, T>(x, xMargin, dst, plan, slab, wb.raw);  // raw is free now
         return;
     }
@@ -645,6 +675,7 @@ template <typename T, typename WT>
 void runDefault(const Mat& src, Mat& dst, const FilterPlan& plan, std::vector<Workspace>& pool) {
     const BorderMaps bm(
         plan, margins(plan.smoothRadius, 1, plan.windowRadius, 2, plan.impulseRadius, 2 * plan.impulsePasses));
+    for (Workspace& ws : pool) ws.get<WT>().carriedUpTo = -1;  // what earlier calls left is of other data
     runSlabs(plan, pool, [&](const Slab& slab, Workspace& ws) {
         WorkBuffers<WT>& wb = ws.get<WT>();
         switch (plan.cn) {

@@ -12,6 +12,15 @@
 #include "block.hpp"
 #include "filter_plan.hpp"
 
+// Inlines a lambda into its callers (GCC and clang; elsewhere the compiler decides): the per-vector
+// steps of the impulse stage have two call sites each, and as calls they pass their sorted neighbours
+// through memory, a third of the stage's instructions on noise-like data.
+#if defined(__GNUC__)
+#define EPF_LAMBDA_INLINE __attribute__((always_inline))
+#else
+#define EPF_LAMBDA_INLINE
+#endif
+
 namespace cv {
 namespace epf {
 namespace detail {
@@ -58,14 +67,36 @@ WT medianOf8(WT* v) {
     return (WT)((v[3] + v[4]) / 2);
 }
 
-/** The 8 neighbours of `lanes` consecutive values at s, sorted lane by lane by the network of medianOf8:
-    sorted[3], sorted[4] give the same median, and the ranks give every threshold test (sideOfSorted). */
+/** The 8 neighbours of `lanes` consecutive values of an image, sorted lane by lane (sortNeighbours8), and,
+    for the line test of the three-neighbour rule (sideOfSorted), the extremes of the four pairs of opposite
+    neighbours: some pair lies wholly at or above u exactly when bothAbove >= u, wholly at or below d exactly
+    when bothBelow <= d. One maximum and one minimum per pair instead of loading and testing the pairs again
+    for every threshold. */
 template <typename WT>
-CV_ALWAYS_INLINE void sortNeighbours8(const WT* s, const ptrdiff_t* offs, typename SimdOf<WT>::V* sorted) {
+struct Neighbours8 {
     typedef typename SimdOf<WT>::V V;
-    for (int k = 0; k < 8; ++k) sorted[k] = v_load(s + offs[k]);
+    V sorted[8];
+    V bothAbove;  //!< max over the opposite pairs (a, b) of min(a, b) (only with pairs)
+    V bothBelow;  //!< min over the opposite pairs (a, b) of max(a, b) (only with pairs)
+};
+
+/** The 8 neighbours of `lanes` consecutive values at s, sorted lane by lane by the network of medianOf8:
+    sorted[3], sorted[4] give the same median, and the ranks give every threshold test (sideOfSorted). With
+    `pairs`, also the extremes of the opposite pairs (offs[k] and offs[7 - k], as neighbourOffsets orders them). */
+template <typename WT>
+CV_ALWAYS_INLINE void sortNeighbours8(const WT* s, const ptrdiff_t* offs, Neighbours8<WT>& nb, bool pairs) {
+    typedef typename SimdOf<WT>::V V;
+    V* v = nb.sorted;
+    for (int k = 0; k < 8; ++k) v[k] = v_load(s + offs[k]);
+    if (pairs) {
+        V above = v_min(v[0], v[7]), below = v_max(v[0], v[7]);
+        for (int k = 1; k < 4; ++k)
+            above = v_max(above, v_min(v[k], v[7 - k])), below = v_min(below, v_max(v[k], v[7 - k]));
+        nb.bothAbove = above;
+        nb.bothBelow = below;
+    }
     sort8(
-        sorted, [](const V& a, const V& b) { return v_min(a, b); }, [](const V& a, const V& b) { return v_max(a, b); });
+        v, [](const V& a, const V& b) { return v_min(a, b); }, [](const V& a, const V& b) { return v_max(a, b); });
 }
 
 template <typename WT>
@@ -188,12 +219,12 @@ inline int outlierSide(const WT* s, const std::vector<ptrdiff_t>& offs, WT t, in
     does not fall back to one value at a time. */
 template <typename WT>
 CV_ALWAYS_INLINE typename SimdOf<WT>::V sideOfSorted(const WT* s, const typename SimdOf<WT>::V& x,
-                                                     const typename SimdOf<WT>::V* sorted,
-                                                     const std::vector<ptrdiff_t>& offs, WT t, int need, bool lineEnds,
-                                                     size_t& oneByOne) {
+                                                     const Neighbours8<WT>& nb, const std::vector<ptrdiff_t>& offs,
+                                                     WT t, int need, bool lineEnds, size_t& oneByOne) {
     typedef SimdOf<WT> S;
     typedef typename S::V V;
     const V up = x - S::all(t), down = x + S::all(t), one = S::all(1), zero = S::all(0);
+    const V* sorted = nb.sorted;
     const V high = sorted[8 - need] < up, low = (sorted[need - 1] > down) & ~high;
     const V side = (high & one) - (low & one);
     if (!lineEnds || need < 2) return side;
@@ -206,14 +237,10 @@ CV_ALWAYS_INLINE typename SimdOf<WT>::V sideOfSorted(const WT* s, const typename
             if (lanes >> l & 1) sides[l] = (WT)outlierSide(s + l, offs, t, need, lineEnds), ++oneByOne;
         return v_load(sides);
     }
-    // exactly two close neighbours, opposite each other: inside a one-element line
-    // (branch-free: on noise-like data whether a vector has such a lane is a coin toss)
+    // exactly two close neighbours, opposite each other: inside a one-element line (then they are the only
+    // opposite pair on that side); branch-free: on noise-like data whether a vector has such a lane is a coin toss
     const V two = (high & (sorted[6] >= up) & (sorted[5] < up)) | (low & (sorted[1] <= down) & (sorted[2] > down));
-    V opposite = zero;
-    for (int k = 0; k < 4; ++k) {
-        const V a = v_load(s + offs[k]), b = v_load(s + offs[7 - k]);
-        opposite = opposite | v_select(high, (a >= up) & (b >= up), (a <= down) & (b <= down));
-    }
+    const V opposite = v_select(high, nb.bothAbove >= up, nb.bothBelow <= down);
     return v_select(two & opposite, zero, side);
 }
 
@@ -236,12 +263,11 @@ inline bool isImpulse(const WT* e, int k, int cn, const std::vector<ptrdiff_t>& 
     and, without keepSpecks, within tau / 2 on the side of a strong impulse (beyond 1.5 tau) in another
     channel of its element.
     tau <= 0 disables the stage (every difference is then an edge). */
-template <typename WT>
-void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>& radius, double tau, int closeNeeded,
-                    bool keepSpecks) {
+template <int NEED, typename WT>
+void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vector<int>& radius,
+                           const std::vector<ptrdiff_t>& offs, double tau, bool keepSpecks) {
     typedef SimdOf<WT> S;
     const int lanes = (int)S::V::nlanes;
-    const std::vector<ptrdiff_t> offs = neighbourOffsets(in, radius);
     const size_t run = (size_t)out.ext.back() * (size_t)out.cn;
     const WT t = (WT)tau;
     const typename S::V vt = S::all(t);
@@ -253,9 +279,7 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
     };
     const int cn = in.cn;
     const bool lineEnds = in.dims() >= 2;
-    // one close neighbour is enough only where asked for (the second pass over images); otherwise at least
-    // two and at most half the neighbours
-    const int need = closeNeeded == 1 ? 1 : std::max(2, std::min(closeNeeded, (int)offs.size() / 2));
+    constexpr int need = NEED;  // close neighbours needed (see removeImpulses)
     // Elements of the row with a strong impulse (beyond 1.5 t) in some channel: their other channels are
     // tested again, once the row is written, at half the threshold and on the same side. An impulse that
     // hits a whole pixel (a dead or hot pixel, a white or black speck) moves every channel the same way, but
@@ -264,7 +288,19 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
     // texture peaks just beyond t.)
     const bool siblings = cn > 1 && !keepSpecks;
     const WT tSibling = t / 2, tStrong = t * (WT)1.5;
-    std::vector<std::pair<size_t, int>> flagged;         // element, side of its strong impulse
+    // element, side of its strong impulse; appended without a branch per lane (noise-like data flag about
+    // every other element, a coin toss for the branch predictor): at most one entry per element of a row
+    struct Flag {
+        size_t element;
+        int side;
+    };
+    std::vector<Flag> flaggedRow(siblings ? run / (size_t)cn + 1 : 1);
+    Flag* const flagged = flaggedRow.data();
+    size_t nFlagged = 0;
+    auto flag = [&](size_t e, int side, bool yes) {  // appends (e, side) if yes and e is not the last entry
+        flagged[nFlagged] = {e, side};               // written always, kept only when counted
+        nFlagged += yes && (nFlagged == 0 || flagged[nFlagged - 1].element != e);
+    };
     size_t scalarTests = 0;                              // values settled one at a time (countScalarImpulseTests)
     auto test = [&](const WT* src, WT* dst, size_t v) {  // value v of a row (rows start at an element)
         ++scalarTests;
@@ -272,7 +308,7 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
         if (!isImpulse(src + v - k, k, cn, offs, t, need, keepSpecks, lineEnds)) return;
         replace(src + v, dst + v);
         const int side = siblings ? outlierSide(src + v, offs, tStrong, need, lineEnds) : 0;
-        if (side != 0 && (flagged.empty() || flagged.back().first != v - k)) flagged.push_back({v - k, side});
+        if (side != 0) flag(v - k, side, true);
     };
     // Images (8 neighbours) without keepSpecks test and replace whole vectors (sidesOf8, neighbourMedian8):
     // bounded work per value on any data, noise included; the rest goes value by value (test).
@@ -291,12 +327,13 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
     bool anyReady = false;  // some rowReady set in this row (most rows of a photo have none: no clearing)
     typedef typename S::V V;
     const V half = S::all((WT)0.5), zero = S::all(0);
-    auto testSorted = [&](const WT* src, size_t j, V* sorted, const V& x) {  // returns the median
-        sortNeighbours8(src + j, offs.data(), sorted);
-        const V median = (sorted[3] + sorted[4]) * half;
+    const bool pairs = lineEnds && need == 3;  // see sideOfSorted
+    auto testSorted = [&](const WT* src, size_t j, Neighbours8<WT>& nb, const V& x) EPF_LAMBDA_INLINE {  // the median
+        sortNeighbours8(src + j, offs.data(), nb, pairs);
+        const V median = (nb.sorted[3] + nb.sorted[4]) * half;
         if (siblings) {
             v_store(rowMedian + j, median);
-            v_store(rowSibling + j, sideOfSorted(src + j, x, sorted, offs, tSibling, need, lineEnds, scalarTests));
+            v_store(rowSibling + j, sideOfSorted(src + j, x, nb, offs, tSibling, need, lineEnds, scalarTests));
             rowReady[j / (size_t)lanes] = 1;
             anyReady = true;
         }
@@ -310,38 +347,36 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
             return;
         }
         if (!rowReady[base / (size_t)lanes]) {
-            V sorted[8];
-            testSorted(src, base, sorted, v_load(src + base));
+            Neighbours8<WT> nb;
+            testSorted(src, base, nb, v_load(src + base));
         }
-        if ((int)rowSibling[u] == side) dst[u] = rowMedian[u];
+        const WT median = rowMedian[u], kept = dst[u];
+        dst[u] = rowSibling[u] == (WT)side ? median : kept;  // a select, not a branch (a coin toss on noise)
     };
     auto testSiblings = [&](const WT* src, WT* dst) {
-        for (const std::pair<size_t, int>& f : flagged)
-            for (int c = 0; c < cn; ++c) siblingOf(src, dst, f.first + c, f.second);
-        flagged.clear();
+        for (size_t i = 0; i < nFlagged; ++i)
+            for (int c = 0; c < cn; ++c) siblingOf(src, dst, flagged[i].element + c, flagged[i].side);
+        nFlagged = 0;
         if (anyReady) std::fill(rowReady, rowReady + rowReadyFlags.size(), 0);
         anyReady = false;
     };
     auto testVector8 = [&](const WT* src, WT* dst, size_t j) {
         // the counting test first: on photos most vectors that miss the quick exit hold no outlier at all
         if (sparse && !anyOutlier<8>(src + j, offs, vt, need)) return;
-        V sorted[8];
-        const V x = v_load(src + j), median = testSorted(src, j, sorted, x);
-        const V impulse = sideOfSorted(src + j, x, sorted, offs, t, need, lineEnds, scalarTests) != zero;
+        Neighbours8<WT> nb;
+        const V x = v_load(src + j), median = testSorted(src, j, nb, x);
+        const V impulse = sideOfSorted(src + j, x, nb, offs, t, need, lineEnds, scalarTests) != zero;
         if (!v_check_any(impulse)) return;
         v_store(dst + j, v_select(impulse, median, x));
         if (!siblings) return;
-        const V strong = sideOfSorted(src + j, x, sorted, offs, tStrong, need, lineEnds, scalarTests);
+        const V strong = sideOfSorted(src + j, x, nb, offs, tStrong, need, lineEnds, scalarTests);
         const int flags = v_signmask(impulse & (strong != zero));
         if (flags == 0) return;
         WT strongSide[V::nlanes];
         v_store(strongSide, strong);
         int k = (int)(j % (size_t)cn);  // channel of lane l (one division per vector, not per lane)
-        for (int l = 0; l < lanes; ++l, k = k + 1 == cn ? 0 : k + 1) {
-            const size_t e = j + l - k;
-            if (flags >> l & 1 && (flagged.empty() || flagged.back().first != e))
-                flagged.push_back({e, (int)strongSide[l]});
-        }
+        for (int l = 0; l < lanes; ++l, k = k + 1 == cn ? 0 : k + 1)
+            flag(j + l - k, (int)strongSide[l], flags >> l & 1);
     };
     auto testVector = [&](const WT* src, WT* dst, size_t j) {
         if (vectorised) return testVector8(src, dst, j);
@@ -355,8 +390,7 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
     // Copies a row two vectors at a time and tests the vectors that miss the quick exit; returns where it
     // stopped. The quick exit inline for every `need` (the second pass over images needs one close
     // neighbour: there almost every vector leaves here, without a call per vector).
-    auto quickPairs = [&](auto needConstant, const WT* src, WT* dst) {
-        constexpr int NEED = decltype(needConstant)::value;
+    auto quickPairs = [&](const WT* src, WT* dst) {
         ptrdiff_t n[NEED];
         for (int k = 0; k < NEED; ++k) n[k] = quick[k];
         size_t j = 0;
@@ -379,9 +413,7 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
             std::copy(src, src + run, dst);
             return;
         }
-        size_t j = need == 1   ? quickPairs(std::integral_constant<int, 1>(), src, dst)
-                   : need == 2 ? quickPairs(std::integral_constant<int, 2>(), src, dst)
-                               : quickPairs(std::integral_constant<int, 3>(), src, dst);
+        size_t j = quickPairs(src, dst);
         for (; j + lanes <= run; j += lanes) {
             v_store(dst + j, v_load(src + j));  // copied while it is in registers anyway
             testVector(src, dst, j);
@@ -393,6 +425,24 @@ void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>&
         testSiblings(src, dst);
     });
     if (scalarTests > 0) countScalarImpulseTests(scalarTests);
+}
+
+/** removeImpulses with the close-neighbour count known at compile time (1, 2 or 3): the ranks it reads
+    from the sorted neighbours are then fixed, so they stay in registers. */
+template <typename WT>
+void removeImpulses(const Block<WT>& in, Block<WT>& out, const std::vector<int>& radius, double tau, int closeNeeded,
+                    bool keepSpecks) {
+    const std::vector<ptrdiff_t> offs = neighbourOffsets(in, radius);
+    // one close neighbour is enough only where asked for (the second pass over images); otherwise at least
+    // two and at most half the neighbours (closeNeeded is 1, 2 or 3)
+    const int need = closeNeeded == 1 ? 1 : std::max(2, std::min(closeNeeded, (int)offs.size() / 2));
+    CV_Assert(need >= 1 && need <= 3);
+    if (need == 1)
+        removeImpulsesNeeding<1>(in, out, radius, offs, tau, keepSpecks);
+    else if (need == 2)
+        removeImpulsesNeeding<2>(in, out, radius, offs, tau, keepSpecks);
+    else
+        removeImpulsesNeeding<3>(in, out, radius, offs, tau, keepSpecks);
 }
 
 }  // namespace EPF_CPU_NS

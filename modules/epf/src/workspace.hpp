@@ -34,6 +34,10 @@ struct Buffer {
 template <typename WT>
 struct WorkBuffers {
     Buffer<WT> raw, x, p, q, f;  // f: the thesis mode's mean distances
+    // The default mode's impulse results of the worker's last slab, still in p (first pass) and x (second):
+    // that slab's output rows ended at carriedUpTo (-1: nothing kept) and it had carriedRows of them. The
+    // next slab starting there takes over the rows the two share (see impulseSteps in default_filter.cpp).
+    int carriedUpTo = -1, carriedRows = 0;
     size_t bytes() const { return raw.bytes() + x.bytes() + p.bytes() + q.bytes() + f.bytes(); }
 };
 
