@@ -12,6 +12,10 @@
 #include "block.hpp"
 #include "filter_plan.hpp"
 
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
+
 // Inlines a lambda into its callers (GCC and clang; elsewhere the compiler decides): the per-vector
 // steps of the impulse stage have two call sites each, and as calls they pass their sorted neighbours
 // through memory, a third of the stage's instructions on noise-like data.
@@ -25,6 +29,79 @@ namespace cv {
 namespace epf {
 namespace detail {
 inline namespace EPF_CPU_NS {
+
+/** Loads and broadcasts for a vector type V of the universal intrinsics or of WideFloats (the other
+    operations are overloads of the same names). */
+template <typename V>
+struct VectorOf {
+    typedef typename V::lane_type WT;
+    static V load(const WT* p) { return v_load(p); }
+    static V all(WT x) { return SimdOf<WT>::all(x); }
+};
+
+#if defined(__AVX2__)
+/** Eight floats in one AVX register, for the sorting-network path of the impulse stage in the AVX2 build
+    (OpenCV's 256-bit universal intrinsics are only there when OpenCV itself is built for AVX2). The same
+    operations as v_float32x4 lane by lane (min, max, ordered comparisons, masks), so the same bits. */
+struct WideFloats {
+    typedef float lane_type;
+    enum { nlanes = 8 };
+    __m256 val;
+};
+CV_ALWAYS_INLINE WideFloats v_min(const WideFloats& a, const WideFloats& b) { return {_mm256_min_ps(a.val, b.val)}; }
+CV_ALWAYS_INLINE WideFloats v_max(const WideFloats& a, const WideFloats& b) { return {_mm256_max_ps(a.val, b.val)}; }
+CV_ALWAYS_INLINE WideFloats operator+(const WideFloats& a, const WideFloats& b) {
+    return {_mm256_add_ps(a.val, b.val)};
+}
+CV_ALWAYS_INLINE WideFloats operator-(const WideFloats& a, const WideFloats& b) {
+    return {_mm256_sub_ps(a.val, b.val)};
+}
+CV_ALWAYS_INLINE WideFloats operator*(const WideFloats& a, const WideFloats& b) {
+    return {_mm256_mul_ps(a.val, b.val)};
+}
+CV_ALWAYS_INLINE WideFloats operator&(const WideFloats& a, const WideFloats& b) {
+    return {_mm256_and_ps(a.val, b.val)};
+}
+CV_ALWAYS_INLINE WideFloats operator|(const WideFloats& a, const WideFloats& b) { return {_mm256_or_ps(a.val, b.val)}; }
+CV_ALWAYS_INLINE WideFloats operator~(const WideFloats& a) {
+    return {_mm256_xor_ps(a.val, _mm256_castsi256_ps(_mm256_set1_epi32(-1)))};
+}
+CV_ALWAYS_INLINE WideFloats operator<(const WideFloats& a, const WideFloats& b) {
+    return {_mm256_cmp_ps(a.val, b.val, _CMP_LT_OQ)};
+}
+CV_ALWAYS_INLINE WideFloats operator<=(const WideFloats& a, const WideFloats& b) {
+    return {_mm256_cmp_ps(a.val, b.val, _CMP_LE_OQ)};
+}
+CV_ALWAYS_INLINE WideFloats operator>(const WideFloats& a, const WideFloats& b) { return b < a; }
+CV_ALWAYS_INLINE WideFloats operator>=(const WideFloats& a, const WideFloats& b) { return b <= a; }
+CV_ALWAYS_INLINE WideFloats operator!=(const WideFloats& a, const WideFloats& b) {
+    return {_mm256_cmp_ps(a.val, b.val, _CMP_NEQ_UQ)};
+}
+/** mask ? a : b per lane (mask lanes all ones or all zeros, as comparisons give them). */
+CV_ALWAYS_INLINE WideFloats v_select(const WideFloats& mask, const WideFloats& a, const WideFloats& b) {
+    return {_mm256_blendv_ps(b.val, a.val, mask.val)};
+}
+CV_ALWAYS_INLINE int v_signmask(const WideFloats& a) { return _mm256_movemask_ps(a.val); }
+CV_ALWAYS_INLINE bool v_check_any(const WideFloats& a) { return _mm256_movemask_ps(a.val) != 0; }
+CV_ALWAYS_INLINE void v_store(float* p, const WideFloats& a) { _mm256_storeu_ps(p, a.val); }
+template <>
+struct VectorOf<WideFloats> {
+    static WideFloats load(const float* p) { return {_mm256_loadu_ps(p)}; }
+    static WideFloats all(float x) { return {_mm256_set1_ps(x)}; }
+};
+#endif
+
+/** The vectors of the sorting-network path: eight floats in the AVX2 build, otherwise those of SimdOf. */
+template <typename WT>
+struct SortedSimdOf {
+    typedef typename SimdOf<WT>::V V;
+};
+#if defined(__AVX2__)
+template <>
+struct SortedSimdOf<float> {
+    typedef WideFloats V;
+};
+#endif
 
 /** Flat offsets of all neighbours of an element in `in` within `radius` (the element itself excluded). */
 template <typename WT>
@@ -72,9 +149,8 @@ WT medianOf8(WT* v) {
     neighbours: some pair lies wholly at or above u exactly when bothAbove >= u, wholly at or below d exactly
     when bothBelow <= d. One maximum and one minimum per pair instead of loading and testing the pairs again
     for every threshold. */
-template <typename WT>
+template <typename V>
 struct Neighbours8 {
-    typedef typename SimdOf<WT>::V V;
     V sorted[8];
     V bothAbove;  //!< max over the opposite pairs (a, b) of min(a, b) (only with pairs)
     V bothBelow;  //!< min over the opposite pairs (a, b) of max(a, b) (only with pairs)
@@ -83,17 +159,18 @@ struct Neighbours8 {
 /** The 8 neighbours of `lanes` consecutive values at s, sorted lane by lane by the network of medianOf8:
     sorted[3], sorted[4] give the same median, and the ranks give every threshold test (sideOfSorted). With
     `pairs`, also the extremes of the opposite pairs (offs[k] and offs[7 - k], as neighbourOffsets orders them). */
-template <typename WT>
-CV_ALWAYS_INLINE void sortNeighbours8(const WT* s, const ptrdiff_t* offs, Neighbours8<WT>& nb, bool pairs) {
-    typedef typename SimdOf<WT>::V V;
+template <typename V, typename WT>
+CV_ALWAYS_INLINE void sortNeighbours8(const WT* s, const ptrdiff_t* offs, Neighbours8<V>& nb, bool pairs) {
     V* v = nb.sorted;
-    for (int k = 0; k < 8; ++k) v[k] = v_load(s + offs[k]);
+    for (int k = 0; k < 8; ++k) v[k] = VectorOf<V>::load(s + offs[k]);
     if (pairs) {
         V above = v_min(v[0], v[7]), below = v_max(v[0], v[7]);
         for (int k = 1; k < 4; ++k)
             above = v_max(above, v_min(v[k], v[7 - k])), below = v_min(below, v_max(v[k], v[7 - k]));
         nb.bothAbove = above;
         nb.bothBelow = below;
+    } else {
+        nb.bothAbove = nb.bothBelow = v[0];  // unread (no line test), but defined
     }
     sort8(
         v, [](const V& a, const V& b) { return v_min(a, b); }, [](const V& a, const V& b) { return v_max(a, b); });
@@ -217,12 +294,10 @@ inline int outlierSide(const WT* s, const std::vector<ptrdiff_t>& offs, WT t, in
     one close neighbour (need 2), which reads that neighbour's own neighbours, goes to outlierSide, lane by
     lane (counted in oneByOne); the rest costs the same whatever the data, so noise-like input, where most values are outliers,
     does not fall back to one value at a time. */
-template <typename WT>
-CV_ALWAYS_INLINE typename SimdOf<WT>::V sideOfSorted(const WT* s, const typename SimdOf<WT>::V& x,
-                                                     const Neighbours8<WT>& nb, const std::vector<ptrdiff_t>& offs,
-                                                     WT t, int need, bool lineEnds, size_t& oneByOne) {
-    typedef SimdOf<WT> S;
-    typedef typename S::V V;
+template <typename V, typename WT>
+CV_ALWAYS_INLINE V sideOfSorted(const WT* s, const V& x, const Neighbours8<V>& nb, const std::vector<ptrdiff_t>& offs,
+                                WT t, int need, bool lineEnds, size_t& oneByOne) {
+    typedef VectorOf<V> S;
     const V up = x - S::all(t), down = x + S::all(t), one = S::all(1), zero = S::all(0);
     const V* sorted = nb.sorted;
     const V high = sorted[8 - need] < up, low = (sorted[need - 1] > down) & ~high;
@@ -235,7 +310,7 @@ CV_ALWAYS_INLINE typename SimdOf<WT>::V sideOfSorted(const WT* s, const typename
         v_store(sides, side);
         for (int l = 0; l < (int)V::nlanes; ++l)
             if (lanes >> l & 1) sides[l] = (WT)outlierSide(s + l, offs, t, need, lineEnds), ++oneByOne;
-        return v_load(sides);
+        return S::load(sides);
     }
     // exactly two close neighbours, opposite each other: inside a one-element line (then they are the only
     // opposite pair on that side); branch-free: on noise-like data whether a vector has such a lane is a coin toss
@@ -318,37 +393,38 @@ void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vecto
     // With `vectorised`, every vector that is tested keeps its neighbours' median and its side at the
     // sibling threshold for the sibling test of its row (rowMedian, rowSibling; rowReady per vector), and the
     // sibling test computes them for the vectors that the quick exit skipped.
-    const size_t vectors = run / (size_t)lanes;
+    typedef typename SortedSimdOf<WT>::V W;  // the vectors of that path: wlanes values
+    const int wlanes = (int)W::nlanes, step = vectorised ? wlanes : lanes;
+    const size_t vectors = run / (size_t)wlanes;
     std::vector<WT> rowBuffers(vectorised ? 2 * run : 0);
     std::vector<int> rowReadyFlags(vectorised ? vectors : 0);  // int, not uchar: a char store may alias anything
     WT* const rowMedian = rowBuffers.data();
     WT* const rowSibling = rowMedian + (vectorised ? run : 0);
     int* const rowReady = rowReadyFlags.data();
     bool anyReady = false;  // some rowReady set in this row (most rows of a photo have none: no clearing)
-    typedef typename S::V V;
-    const V half = S::all((WT)0.5), zero = S::all(0);
+    const W half = VectorOf<W>::all((WT)0.5), zero = VectorOf<W>::all(0);
     const bool pairs = lineEnds && need == 3;  // see sideOfSorted
-    auto testSorted = [&](const WT* src, size_t j, Neighbours8<WT>& nb, const V& x) EPF_LAMBDA_INLINE {  // the median
+    auto testSorted = [&](const WT* src, size_t j, Neighbours8<W>& nb, const W& x) EPF_LAMBDA_INLINE {  // the median
         sortNeighbours8(src + j, offs.data(), nb, pairs);
-        const V median = (nb.sorted[3] + nb.sorted[4]) * half;
+        const W median = (nb.sorted[3] + nb.sorted[4]) * half;
         if (siblings) {
             v_store(rowMedian + j, median);
             v_store(rowSibling + j, sideOfSorted(src + j, x, nb, offs, tSibling, need, lineEnds, scalarTests));
-            rowReady[j / (size_t)lanes] = 1;
+            rowReady[j / (size_t)wlanes] = 1;
             anyReady = true;
         }
         return median;
     };
-    auto siblingOf = [&](const WT* src, WT* dst, size_t u, int side) {
-        const size_t base = u - u % (size_t)lanes;
-        if (!vectorised || base + lanes > run) {
+    auto siblingOf = [&](const WT* src, WT* dst, size_t u, int side) EPF_LAMBDA_INLINE {
+        const size_t base = u - u % (size_t)wlanes;
+        if (!vectorised || base + wlanes > run) {
             ++scalarTests;
             if (outlierSide(src + u, offs, tSibling, need, lineEnds) == side) replace(src + u, dst + u);
             return;
         }
-        if (!rowReady[base / (size_t)lanes]) {
-            Neighbours8<WT> nb;
-            testSorted(src, base, nb, v_load(src + base));
+        if (!rowReady[base / (size_t)wlanes]) {
+            Neighbours8<W> nb;
+            testSorted(src, base, nb, VectorOf<W>::load(src + base));
         }
         const WT median = rowMedian[u], kept = dst[u];
         dst[u] = rowSibling[u] == (WT)side ? median : kept;  // a select, not a branch (a coin toss on noise)
@@ -362,20 +438,24 @@ void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vecto
     };
     auto testVector8 = [&](const WT* src, WT* dst, size_t j) {
         // the counting test first: on photos most vectors that miss the quick exit hold no outlier at all
-        if (sparse && !anyOutlier<8>(src + j, offs, vt, need)) return;
-        Neighbours8<WT> nb;
-        const V x = v_load(src + j), median = testSorted(src, j, nb, x);
-        const V impulse = sideOfSorted(src + j, x, nb, offs, t, need, lineEnds, scalarTests) != zero;
+        if (sparse) {
+            bool any = false;
+            for (int h = 0; h < wlanes; h += lanes) any = any || anyOutlier<8>(src + j + h, offs, vt, need);
+            if (!any) return;
+        }
+        Neighbours8<W> nb;
+        const W x = VectorOf<W>::load(src + j), median = testSorted(src, j, nb, x);
+        const W impulse = sideOfSorted(src + j, x, nb, offs, t, need, lineEnds, scalarTests) != zero;
         if (!v_check_any(impulse)) return;
         v_store(dst + j, v_select(impulse, median, x));
         if (!siblings) return;
-        const V strong = sideOfSorted(src + j, x, nb, offs, tStrong, need, lineEnds, scalarTests);
+        const W strong = sideOfSorted(src + j, x, nb, offs, tStrong, need, lineEnds, scalarTests);
         const int flags = v_signmask(impulse & (strong != zero));
         if (flags == 0) return;
-        WT strongSide[V::nlanes];
+        WT strongSide[W::nlanes];
         v_store(strongSide, strong);
         int k = (int)(j % (size_t)cn);  // channel of lane l (one division per vector, not per lane)
-        for (int l = 0; l < lanes; ++l, k = k + 1 == cn ? 0 : k + 1)
+        for (int l = 0; l < wlanes; ++l, k = k + 1 == cn ? 0 : k + 1)
             flag(j + l - k, (int)strongSide[l], flags >> l & 1);
     };
     auto testVector = [&](const WT* src, WT* dst, size_t j) {
@@ -399,8 +479,7 @@ void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vecto
             v_store(dst + j, a);  // copied while they are in registers anyway
             v_store(dst + j + lanes, b);
             if (surelyInlierAt<NEED>(src + j, a, vt, n) && surelyInlierAt<NEED>(src + j + lanes, b, vt, n)) continue;
-            testVector(src, dst, j);
-            testVector(src, dst, j + lanes);
+            for (int h = 0; h < 2 * lanes; h += step) testVector(src, dst, j + h);
         }
         return j;
     };
@@ -414,8 +493,8 @@ void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vecto
             return;
         }
         size_t j = quickPairs(src, dst);
-        for (; j + lanes <= run; j += lanes) {
-            v_store(dst + j, v_load(src + j));  // copied while it is in registers anyway
+        for (; j + step <= run; j += step) {
+            std::copy(src + j, src + j + step, dst + j);
             testVector(src, dst, j);
         }
         for (; j < run; ++j) {
