@@ -369,12 +369,13 @@ void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vecto
         size_t element;
         int side;
     };
-    std::vector<Flag> flaggedRow(siblings ? run / (size_t)cn + 1 : 1);
-    Flag* const flagged = flaggedRow.data();
+    // flagged[-1] is a sentinel no element equals, so that appending needs no test of an empty list
+    std::vector<Flag> flaggedRow(siblings ? run / (size_t)cn + 2 : 2, Flag{std::numeric_limits<size_t>::max(), 0});
+    Flag* const flagged = flaggedRow.data() + 1;
     size_t nFlagged = 0;
     auto flag = [&](size_t e, int side, bool yes) {  // appends (e, side) if yes and e is not the last entry
         flagged[nFlagged] = {e, side};               // written always, kept only when counted
-        nFlagged += yes && (nFlagged == 0 || flagged[nFlagged - 1].element != e);
+        nFlagged += (size_t)(yes & (flagged[(ptrdiff_t)nFlagged - 1].element != e));  // & not &&: no branch
     };
     size_t scalarTests = 0;                              // values settled one at a time (countScalarImpulseTests)
     auto test = [&](const WT* src, WT* dst, size_t v) {  // value v of a row (rows start at an element)
