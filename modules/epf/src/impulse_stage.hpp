@@ -431,8 +431,21 @@ void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vecto
         dst[u] = rowSibling[u] == (WT)side ? median : kept;  // a select, not a branch (a coin toss on noise)
     };
     auto testSiblings = [&](const WT* src, WT* dst) {
-        for (size_t i = 0; i < nFlagged; ++i)
-            for (int c = 0; c < cn; ++c) siblingOf(src, dst, flagged[i].element + c, flagged[i].side);
+        for (size_t i = 0; i < nFlagged; ++i) {
+            const size_t e = flagged[i].element, last = e + (size_t)cn - 1;
+            const size_t firstVector = e / (size_t)wlanes, lastVector = last / (size_t)wlanes;
+            const WT side = (WT)flagged[i].side;
+            // usual case on noise: the element's vectors were tested, no check per channel
+            if (vectorised && (lastVector + 1) * (size_t)wlanes <= run && rowReady[firstVector] &&
+                rowReady[lastVector]) {
+                for (size_t u = e; u <= last; ++u) {
+                    const WT median = rowMedian[u], kept = dst[u];
+                    dst[u] = rowSibling[u] == side ? median : kept;
+                }
+                continue;
+            }
+            for (int c = 0; c < cn; ++c) siblingOf(src, dst, e + c, flagged[i].side);
+        }
         nFlagged = 0;
         if (anyReady) std::fill(rowReady, rowReady + rowReadyFlags.size(), 0);
         anyReady = false;
