@@ -7,8 +7,16 @@
 // Prints a Markdown table (final drift = end-point error after aligning the first pose, as omnieval defines the
 // final displacement; vo is aligned with sim3, the others se3) plus the command and the machine.
 //   wheelpi_bench [--seeds 0,1,2,3] [--tuning-seeds 0] [--slip 0.05] [--radius-error 0.03] [--track-error -0.02]
-//                 [--no-vo-baselines] [--no-calibration-rows] [--scene urban_canyon|indoor] [--size 320] [--rate 15] [--speed 1.5] [--imu good]
+//                 [--no-vo-baselines] [--no-calibration-rows] [--standstill-rows] [--stop-every 0] [--stop-seconds 0]
+//                 [--scene urban_canyon|indoor] [--size 320] [--rate 15] [--speed 1.5] [--imu good]
+// --stop-every M --stop-seconds S: the robot stops for S seconds every M metres of the route (StopAndGoFollower);
+// --standstill-rows: wheels+imu and all also without the standstill updates ("-still"), on the same drive.
+// --image-free: no rendering; for each seed only the IMU and the encoders are simulated (seed + 1 / 31 seed + 7, as
+// the WheelPi heading tests) and wheels, wheels+imu and wheels+imu -still run; prints the median / worst table.
 #include "wheelpi/closed_loop.hpp"
+#include "wheelpi/stops.hpp"
+#include "opencv2/omnicam/hyperbolic_camera.hpp"
+#include "opencv2/omnisim.hpp"
 #include "robovision/cli.hpp"
 #include "opencv2/omnieval/trajectory_eval.hpp"
 #include <opencv2/core/utility.hpp>
@@ -47,10 +55,12 @@ std::vector<int> parseSeeds(const std::string& text) {
     return seeds;
 }
 
-/** One estimator of a drive: the sensors, the online wheel calibration on or off. */
+/** One estimator of a drive: the sensors, the online wheel calibration on or off, the standstill updates on or
+off. */
 struct Row {
     WheelPiSensors sensors;
     bool calibrate;
+    bool standstill = true;
 };
 
 /** A wheel fault every estimator of a drive sees: encoders times (left, right) scale, configured track width
@@ -62,12 +72,15 @@ struct WheelFault {
     std::vector<Row> rows;
 };
 
-std::string rowName(const Row& r) { return wheelPiSensorsName(r.sensors) + (r.calibrate ? " +calib" : ""); }
+std::string rowName(const Row& r) {
+    return wheelPiSensorsName(r.sensors) + (r.calibrate ? " +calib" : "") + (r.standstill ? "" : " -still");
+}
 
 WheelPiOptions estimator(const WheelPiOptions& base, const Row& row, const WheelFault& fault, const std::string& imu) {
     WheelPiOptions o = base;
     o.sensors = row.sensors;
     o.calibration.enabled = row.calibrate;
+    o.standstill.enabled = o.standstill.enabled && row.standstill;
     o.wheels.trackWidth *= fault.trackScale;
     o.vo.ekf.noise = omnidata::ImuNoise::preset(imu);
     omnisim::Flight::cameraToBody(o.vo.ekf.R_BC, o.vo.ekf.t_BC);
@@ -84,7 +97,7 @@ double meanMs(const ClosedLoopResult& r) {
 double printRow(int seed, const WheelFault& fault, const Row& row, const ClosedLoopResult& r) {
     const std::string name = rowName(row);
     if (r.estimate.size() < 3) {
-        std::printf("| %d | %s | %s | %.1f | no estimate | | | | %.2f | |\n", seed, fault.name.c_str(), name.c_str(),
+        std::printf("| %d | %s | %s | %.1f | no estimate | | | | %.2f | | |\n", seed, fault.name.c_str(), name.c_str(),
                     r.pathLength, meanMs(r));
         return std::nan("");
     }
@@ -95,9 +108,9 @@ double printRow(int seed, const WheelFault& fault, const Row& row, const ClosedL
         std::snprintf(calib, sizeof(calib), "%.4f / %.4f / %.4f", r.wheelCalibration.leftScale,
                       r.wheelCalibration.rightScale, r.wheelCalibration.trackWidth);
     const double drift = 100 * e.final_displacement_m / e.path_length_m;
-    std::printf("| %d | %s | %s | %.1f | %.3f | %.3f | %.3f | %zu/%zu | %.2f | %s |\n", seed, fault.name.c_str(),
-                name.c_str(), e.path_length_m, e.final_displacement_m, drift, e.ate_rmse_m, r.estimate.size(),
-                r.frames.size(), meanMs(r), calib);
+    std::printf("| %d | %s | %s | %.1f | %.3f | %.3f | %.3f | %zu/%zu | %.2f | %d / %d | %s |\n", seed,
+                fault.name.c_str(), name.c_str(), e.path_length_m, e.final_displacement_m, drift, e.ate_rmse_m,
+                r.estimate.size(), r.frames.size(), meanMs(r), r.stops, r.standstillUpdates, calib);
     std::fflush(stdout);
     return drift;
 }
@@ -133,7 +146,7 @@ std::string percent(double x) {
 }
 
 std::vector<WheelFault> wheelFaults(double slip, double radiusError, double trackError, bool voBaselines,
-                                    bool calibrationRows) {
+                                    bool calibrationRows, bool standstillRows) {
     const Row wheels{WheelPiSensors::WHEELS, false}, wi{WheelPiSensors::WHEELS_IMU, false},
         wiCal{WheelPiSensors::WHEELS_IMU, true}, all{WheelPiSensors::ALL, false}, allCal{WheelPiSensors::ALL, true};
     std::vector<WheelFault> faults;
@@ -152,6 +165,11 @@ std::vector<WheelFault> wheelFaults(double slip, double radiusError, double trac
                           Vec2d(1 + radiusError, 1),
                           1 + trackError,
                           {wheels, wiCal, all, allCal}});
+    if (standstillRows)
+        for (WheelFault& f : faults) {
+            const Row still[] = {{WheelPiSensors::WHEELS_IMU, false, false}, {WheelPiSensors::ALL, false, false}};
+            f.rows.insert(f.rows.end(), std::begin(still), std::end(still));
+        }
     if (!calibrationRows)
         for (WheelFault& f : faults)
             f.rows.erase(std::remove_if(f.rows.begin(), f.rows.end(), [](const Row& r) { return r.calibrate; }),
@@ -165,6 +183,62 @@ double median(std::vector<double> v) {
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+/** Final position error (m) and heading error (rad) of one image-free estimator on a driven vehicle: the IMU and
+encoder streams of the seed, the encoders times (1 + slip). */
+Vec2d imageFreeErrors(const omnisim::GroundVehicle& car, const WheelPiOptions& o, int seed, double slip) {
+    const omnicam::HyperbolicCamera mirror(omnicam::HyperbolicMirrorParams::standardForSize(96));
+    const omnicam::PolynomialCamera camera = omnicam::PolynomialCamera::fitToModel(
+        mirror, mirror.params().center, Vec2d(mirror.params().selfRadius + 1, mirror.rimImageRadius() - 1), 4);
+    WheelPiPipeline p(camera, o);  // no frames: the camera is never used
+    const std::vector<omnidata::ImuSample> imu = omnisim::synthesizeImu(car, 200, o.vo.ekf.noise, seed + 1);
+    const std::vector<omnidata::WheelSample> wheels =
+        omnisim::synthesizeWheels(car, omnisim::WheelEncoderOptions(), (uint64)seed * 31 + 7);
+    size_t wi = 0;
+    for (const omnidata::ImuSample& s : imu) {
+        p.feedImu(s);
+        for (; wi < wheels.size() && wheels[wi].t <= s.t + 1e-9; ++wi)
+            p.feedWheels(wheels[wi].t, (1 + slip) * wheels[wi].left, (1 + slip) * wheels[wi].right);
+    }
+    bool valid = false;
+    const omnieval::StampedPose b = p.bodyPoseNow(valid);
+    if (!valid) return Vec2d(HUGE_VAL, HUGE_VAL);
+    const Vec3d start = car.planarPose(0), end = car.planarPose(car.time());
+    const double c = std::cos(start[2]), sn = std::sin(start[2]), dx = end[0] - start[0], dy = end[1] - start[1];
+    const Matx33d R = b.rotation();
+    return Vec2d(std::hypot(b.position[0] - (c * dx + sn * dy), b.position[1] - (-sn * dx + c * dy)),
+                 std::remainder(std::atan2(R(1, 0), R(0, 0)) - (end[2] - start[2]), 2 * CV_PI));
+}
+
+/** --image-free: the summary table of the estimators without vision over many seeds. */
+void imageFreeTable(const std::vector<int>& seeds, const StopRoute& route, double slip, const WheelPiOptions& base,
+                    const std::string& imu) {
+    const omnisim::GroundVehicle car =
+        driveRouteWithStops(route, omnisim::GroundVehicleOptions(), omnisim::RouteFollowerOptions());
+    const Row rows[] = {{WheelPiSensors::WHEELS, false},
+                        {WheelPiSensors::WHEELS_IMU, false},
+                        {WheelPiSensors::WHEELS_IMU, false, false}};
+    std::printf("Image-free drives: path %.1f m, %.1f s, %zu seeds (%d-%d)\n\n", car.pathLength(), car.time(),
+                seeds.size(), seeds.front(), seeds.back());
+    std::printf("| wheel fault | sensors | median %% | worst %% | <= 0.5 %% | mean abs heading mrad |\n");
+    std::printf("|---|---|---|---|---|---|\n");
+    for (double k : slip > 0 ? std::vector<double>{0, slip} : std::vector<double>{0})
+        for (const Row& row : rows) {
+            const WheelFault fault{k > 0 ? "slip " + percent(k) : "none", Vec2d(1 + k, 1 + k), 1, {}};
+            const WheelPiOptions o = estimator(base, row, fault, imu);
+            std::vector<double> drift;
+            double heading = 0;
+            for (int seed : seeds) {
+                const Vec2d e = imageFreeErrors(car, o, seed, k);
+                drift.push_back(100 * e[0] / car.pathLength());
+                heading += std::abs(e[1]);
+            }
+            const long met = std::count_if(drift.begin(), drift.end(), [](double x) { return x <= 0.5; });
+            std::printf("| %s | %s | %.3f | %.3f | %ld of %zu | %.1f |\n", fault.name.c_str(), rowName(row).c_str(),
+                        median(drift), *std::max_element(drift.begin(), drift.end()), met, drift.size(),
+                        1e3 * heading / seeds.size());
+        }
+}
+
 int body(int argc, char** argv) {
     const rv::cli::Args args(
         argc, argv,
@@ -175,6 +249,10 @@ int body(int argc, char** argv) {
          {"--track-error", true, "track width error of the miscalibrated rows (default -0.02; both 0: none)"},
          {"--no-vo-baselines", false, "skip the vo and vo+imu rows (they do not use the wheels)"},
          {"--no-calibration-rows", false, "skip the rows with the online wheel calibration (off by default)"},
+         {"--standstill-rows", false, "add wheels+imu and all without the standstill updates (-still)"},
+         {"--stop-every", true, "the robot stops every this many metres of the route (default 0: no stops)"},
+         {"--stop-seconds", true, "... for this many seconds (default 0: no stops)"},
+         {"--image-free", false, "no images: wheels and wheels+imu over the seeds (median / worst table)"},
          {"--config", true,
           "WheelPi YAML whose wheels / calibration / vo sections the estimators use (default: "
           "the built-in defaults)"},
@@ -190,9 +268,9 @@ int body(int argc, char** argv) {
     const std::vector<int> seeds = parseSeeds(args.str("--seeds", "0,1,2,3"));
     const std::vector<int> tuning = parseSeeds(args.str("--tuning-seeds", "0"));
     const double slip = args.real("--slip", 0.05, 0, 0.5);
-    const std::vector<WheelFault> faults =
-        wheelFaults(slip, args.real("--radius-error", 0.03, -0.3, 0.3), args.real("--track-error", -0.02, -0.3, 0.3),
-                    !args.flag("--no-vo-baselines"), !args.flag("--no-calibration-rows"));
+    const std::vector<WheelFault> faults = wheelFaults(
+        slip, args.real("--radius-error", 0.03, -0.3, 0.3), args.real("--track-error", -0.02, -0.3, 0.3),
+        !args.flag("--no-vo-baselines"), !args.flag("--no-calibration-rows"), args.flag("--standstill-rows"));
     const std::string imu = args.choice("--imu", {"ideal", "good", "cheap"}, "good");
     const WheelPiOptions base =
         args.has("--config") ? loadWheelPiConfig(args.str("--config")).estimator : WheelPiOptions();
@@ -205,11 +283,17 @@ int body(int argc, char** argv) {
     std::string command = "wheelpi_bench";
     for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
     setNumThreads(1);  // one core per estimator, as on the robot; the renderer runs single-threaded too
-    const std::vector<Vec2d> route = omnisim::groundRoute(omnisim::parseScene(sim.scene));
+    const StopRoute route = addStops(omnisim::groundRoute(omnisim::parseScene(sim.scene)),
+                                     args.real("--stop-every", 0, 0, 1e4), args.real("--stop-seconds", 0, 0, 600));
+    if (args.flag("--image-free")) {
+        imageFreeTable(seeds, route, slip, base, imu);
+        std::printf("\nCommand: `%s` (IMU '%s', 50 Hz encoders, 1.5 m/s cruise)\n", command.c_str(), imu.c_str());
+        return rv::cli::kOk;
+    }
     std::printf(
         "| seed | wheel fault | sensors | path m | final drift m | final drift %% | ATE m | poses/frames | "
-        "ms/frame | calibration L / R / track m |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+        "ms/frame | stops / still updates | calibration L / R / track m |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
     const auto start = std::chrono::steady_clock::now();
     double renderS = 0;
     std::map<std::string, std::vector<double>> reportDrift;  // fault | sensors -> drift % of the report seeds
@@ -224,7 +308,7 @@ int body(int argc, char** argv) {
                 est.push_back(estimator(base, row, f, imu));
                 scales.push_back(f.encoderScale);
             }
-        const std::vector<ClosedLoopResult> r = runSimulatedDrive(sim, est, route, -1, scales);
+        const std::vector<ClosedLoopResult> r = runSimulatedDrive(sim, est, route.waypoints, -1, scales, route.holds);
         renderS += r.front().renderSeconds;
         size_t k = 0;
         const bool report = std::find(tuning.begin(), tuning.end(), seed) == tuning.end();

@@ -1,6 +1,7 @@
 # WheelPi (issue #13): the wheeled robot. rv_wheelpi (ROS-free library: pipeline, config, simulator, closed loop),
 # the wheelpi program, its tests (CTest labels apps, wheelpi) and bench/wheelpi_bench (the README's table).
-add_library(rv_wheelpi STATIC src/pipeline.cpp src/config.cpp src/simulator.cpp src/closed_loop.cpp)
+add_library(rv_wheelpi STATIC src/pipeline.cpp src/config.cpp src/simulator.cpp src/closed_loop.cpp
+            src/standstill.cpp src/stops.cpp)
 target_include_directories(rv_wheelpi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rv_wheelpi PUBLIC rv_apps_common opencv_omnivio opencv_omnisim opencv_omnidata opencv_omnicam
                       opencv_omnieval opencv_core)

@@ -1,6 +1,7 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // wheelpi --simulate: the route follower drives the simulated robot on the estimated pose.
 #include "wheelpi/closed_loop.hpp"
+#include "wheelpi/stops.hpp"
 #include <cmath>
 
 namespace rv {
@@ -24,7 +25,8 @@ double yawOf(const Matx33d& R) { return std::atan2(R(1, 0), R(0, 0)); }
 std::vector<ClosedLoopResult> runSimulatedDrive(const WheelPiSimulation& simulation,
                                                 const std::vector<WheelPiOptions>& estimators,
                                                 const std::vector<Vec2d>& waypoints, int steering,
-                                                const std::vector<Vec2d>& encoderScales) {
+                                                const std::vector<Vec2d>& encoderScales,
+                                                const std::vector<double>& holds) {
     if (estimators.empty()) CV_Error(Error::StsBadArg, "runSimulatedDrive: no estimators");
     if (!encoderScales.empty() && encoderScales.size() != estimators.size())
         CV_Error_(Error::StsBadArg, ("runSimulatedDrive: %zu encoder scales for %zu estimators", encoderScales.size(),
@@ -38,9 +40,11 @@ std::vector<ClosedLoopResult> runSimulatedDrive(const WheelPiSimulation& simulat
         CV_Error(Error::StsBadArg,
                  "closed loop: sensors 'vo' give poses of unknown scale; the controller needs "
                  "wheels, vo+imu or all");
-    RouteFollower follower(waypoints, simulation.follower);
-    const Vec2d d = follower.route()[1] - follower.route()[0];
-    const double yaw0 = std::atan2(d[1], d[0]);
+    if (!holds.empty() && holds.size() != waypoints.size())
+        CV_Error_(Error::StsBadArg, ("runSimulatedDrive: %zu holds for %zu waypoints", holds.size(), waypoints.size()));
+    StopAndGoFollower follower({waypoints, holds.empty() ? std::vector<double>(waypoints.size(), 0.0) : holds},
+                               simulation.follower);
+    const double yaw0 = follower.startYaw();
     WheelPiSimulator sim(simulation, waypoints[0], yaw0);
     std::vector<std::unique_ptr<WheelPiPipeline>> pipelines;
     for (const WheelPiOptions& o : estimators)
@@ -89,7 +93,8 @@ std::vector<ClosedLoopResult> runSimulatedDrive(const WheelPiSimulation& simulat
             const StampedPose body = worldBody((size_t)steering, valid);
             pose = Vec3d(body.position[0], body.position[1], yawOf(body.rotation()));
         }
-        consume(sim.drive(valid ? follower.command(Vec2d(pose[0], pose[1]), pose[2]) : GroundCommand(), dt));
+        const double now = sim.vehicle().time();
+        consume(sim.drive(valid ? follower.command(Vec2d(pose[0], pose[1]), pose[2], now) : GroundCommand(), dt));
     }
     consume(sim.drive(GroundCommand(), 2.0));  // come to rest
     const GroundVehicle& v = sim.vehicle();
@@ -108,13 +113,16 @@ std::vector<ClosedLoopResult> runSimulatedDrive(const WheelPiSimulation& simulat
         r.renderSeconds = sim.renderSeconds();
         r.wheelUpdates = pipelines[k]->wheelUpdates();
         r.wheelRejected = pipelines[k]->wheelRejected();
+        r.standstillUpdates = pipelines[k]->standstillUpdates();
+        r.stops = follower.stops();
         r.calibrated = pipelines[k]->wheelCalibration(r.wheelCalibration);
     }
     return results;
 }
 
-ClosedLoopResult runClosedLoop(const WheelPiConfig& config, const std::vector<Vec2d>& waypoints) {
-    return runSimulatedDrive(config.simulation, {config.estimator}, waypoints, 0).front();
+ClosedLoopResult runClosedLoop(const WheelPiConfig& config, const std::vector<Vec2d>& waypoints,
+                               const std::vector<double>& holds) {
+    return runSimulatedDrive(config.simulation, {config.estimator}, waypoints, 0, {}, holds).front();
 }
 
 }  // namespace apps

@@ -48,6 +48,15 @@ void readCalibration(const ConfigReader& c, cv::omnivio::WheelCalibrationOptions
     o.yawRateInterval = c.realOr("yaw_rate_interval_s", o.yawRateInterval, 1e-3, 60);
 }
 
+void readStandstill(const ConfigReader& c, StandstillOptions& o) {
+    o.enabled = c.flagOr("enabled", o.enabled);
+    o.wheelSpeed = c.realOr("wheel_speed", o.wheelSpeed, 0, 1);
+    o.window = c.realOr("window_s", o.window, 0.02, 60);
+    o.maxGyroScatter = c.realOr("max_gyro_scatter", o.maxGyroScatter, 1e-6, 10);
+    o.zeroRate = c.flagOr("zero_rate", o.zeroRate);
+    o.velocitySigma = c.realOr("velocity_sigma", o.velocitySigma, 0, 10);
+}
+
 void readVo(const ConfigReader& v, cv::omnivio::OmniVoOptions& o, bool& gyroBiasFromRest) {
     const std::string method = oneOf(v, "method", "inverse", {"inverse", "forward", "frame-to-frame"});
     if (method == "frame-to-frame")
@@ -97,6 +106,7 @@ WheelPiConfig loadWheelPiConfig(const std::string& file) {
     ConfigReader section = cfg;
     if (sectionIf(cfg, "wheels", section)) readWheels(section, c.estimator.wheels);
     if (sectionIf(cfg, "calibration", section)) readCalibration(section, c.estimator.calibration);
+    if (sectionIf(cfg, "standstill", section)) readStandstill(section, c.estimator.standstill);
     if (sectionIf(cfg, "vo", section)) readVo(section, c.estimator.vo, c.estimator.gyroBiasFromRest);
     if (sectionIf(cfg, "simulation", section)) readSimulation(section, c.simulation);
     c.estimator.vo.ekf.noise = cv::omnidata::ImuNoise::preset(c.imuNoise);

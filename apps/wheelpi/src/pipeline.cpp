@@ -65,6 +65,7 @@ void WheelPiOptions::validate() const {
     vo.validate();
     wheels.validate();
     calibration.validate();
+    standstill.validate();
     if (!(maxWheelGap > 0) || !std::isfinite(maxWheelGap))
         CV_Error_(Error::StsBadArg, ("WheelPiOptions: maxWheelGap must be > 0 s, got %g", maxWheelGap));
 }
@@ -75,6 +76,9 @@ struct WheelPiPipeline::Impl {
     std::unique_ptr<ImuEkf> ekf;             // WHEELS_IMU: the EKF without vision
     std::vector<omnidata::ImuSample> imuInit;
     WheelOdometry deadReckoning;
+    StandstillDetector standstill;
+    double fusionStart = HUGE_VAL;  // first wheel sample the fusion EKF was running at
+    int standstillUpdates = 0;
     WheelPiEstimate estimate;
     double lastWheelT = -HUGE_VAL, lastImuT = -HUGE_VAL, wheelMs = 0;
     // The yaw-rate row's interval: IMU gyro readings and wheel distances since it started (at a wheel sample).
@@ -85,7 +89,7 @@ struct WheelPiPipeline::Impl {
     int gaps = 0, updates = 0, rejected = 0;
 
     Impl(const omnicam::CameraModel& camera, const WheelPiOptions& o, const Mat& mask)
-        : options(o), deadReckoning(o.wheels) {
+        : options(o), deadReckoning(o.wheels), standstill(o.standstill) {
         options.vo.useImu = o.sensors == WheelPiSensors::VO_IMU || o.sensors == WheelPiSensors::ALL;
         options.validate();
         if (options.gyroBiasFromRest)
@@ -108,6 +112,7 @@ struct WheelPiPipeline::Impl {
     void feedImu(const omnidata::ImuSample& s) {
         gyroSum += s.gyro;
         ++gyroCount;
+        standstill.addImu(s);
         if (vo) vo->feedImu(s.t, s.gyro, s.acc);  // ignored by the VO unless it fuses the IMU
         if (!ekf) return;
         if (ekf->isInitialized()) {
@@ -148,10 +153,32 @@ struct WheelPiPipeline::Impl {
             ++updates;
             if (!updateFusion(residual, H, R)) ++rejected;
             if (calibrated && options.calibration.useYawRate) fuseYawRate(*fused, s, dt);
-        } else {
+        }
+        fuseStandstill(fused, s);
+        if (!fused || (!ekf && options.sensors != WheelPiSensors::ALL)) {
             resetYawInterval();  // the interval starts once the EKF runs
         }
         wheelMs += msSince(tick);
+    }
+
+    /** A still window that ends at this wheel sample: the zero-rate (and zero-velocity) rows, unless the window
+    began before the EKF ran (its initialisation already averaged those gyro samples). */
+    void fuseStandstill(const ImuEkf* fused, const omnidata::WheelSample& s) {
+        if (fused && !std::isfinite(fusionStart)) fusionStart = s.t;
+        Vec3d meanGyro;
+        double seconds = 0;
+        if (!standstill.addWheels(s, meanGyro, seconds) || !options.standstill.enabled) return;
+        if (!fused || (!ekf && options.sensors != WheelPiSensors::ALL) || s.t - seconds < fusionStart) return;
+        Mat residual, H, R;
+        if (options.standstill.zeroRate) {
+            zeroRateMeasurement(fused->state(), meanGyro, seconds, options.vo.ekf.noise.gyroNoise, residual, H, R);
+            updateFusion(residual, H, R);
+        }
+        if (options.standstill.velocitySigma > 0) {
+            zeroVelocityMeasurement(fused->state(), options.standstill.velocitySigma, residual, H, R);
+            updateFusion(residual, H, R);
+        }
+        ++standstillUpdates;
     }
 
     bool updateFusion(const Mat& residual, const Mat& H, const Mat& R) {
@@ -266,6 +293,7 @@ bool WheelPiPipeline::wheelCalibration(WheelCalibration& calibration) const {
 int WheelPiPipeline::wheelGaps() const { return impl_->gaps; }
 int WheelPiPipeline::wheelUpdates() const { return impl_->updates; }
 int WheelPiPipeline::wheelRejected() const { return impl_->rejected; }
+int WheelPiPipeline::standstillUpdates() const { return impl_->standstillUpdates; }
 const OmniVisualOdometry* WheelPiPipeline::visualOdometry() const { return impl_->vo.get(); }
 const WheelPiOptions& WheelPiPipeline::options() const { return impl_->options; }
 

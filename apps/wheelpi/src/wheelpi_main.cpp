@@ -5,6 +5,7 @@
 // Writes trajectory.txt (rpg, camera poses), odometry.csv (body), timing.csv and, with ground truth, eval.json and
 // trajectory.png. Exit codes: 0 success, 1 no estimate (or the mission was not finished), 2 bad input.
 #include "wheelpi/closed_loop.hpp"
+#include "wheelpi/stops.hpp"
 #include "robovision/apps/csv_table.hpp"
 #include "robovision/apps/mission.hpp"
 #include "robovision/apps/output_folder.hpp"
@@ -164,16 +165,19 @@ void processSequence(SequenceJob& job, const WheelPiConfig& config, long maxFram
              quiet);
 }
 
-/** The mission's waypoints (x, y); its speed, if given, becomes the cruise speed. */
-std::vector<Vec2d> missionRoute(const std::string& file, WheelPiConfig& config) {
+/** The mission's waypoints (x, y) and their hover times (stops); its speed, if given, becomes the cruise speed. */
+StopRoute missionRoute(const std::string& file, WheelPiConfig& config) {
     WorldBounds bounds;
     bounds.lo = Vec3d(-1e4, -1e4, 0);
     bounds.hi = Vec3d(1e4, 1e4, 0);  // a ground robot: z must be 0
     const Mission m = loadMission(file, bounds);
     if (m.speed > 0) config.simulation.follower.cruiseSpeed = m.speed;
-    std::vector<Vec2d> route;
-    for (const Waypoint& w : m.waypoints) route.push_back(Vec2d(w.position[0], w.position[1]));
-    if (route.size() < 2)
+    StopRoute route;
+    for (const Waypoint& w : m.waypoints) {
+        route.waypoints.push_back(Vec2d(w.position[0], w.position[1]));
+        route.holds.push_back(w.hoverSeconds);
+    }
+    if (route.waypoints.size() < 2)
         throw rv::cli::BadInput{"--mission: '" + file + "' needs at least 2 waypoints (start and goal)"};
     return route;
 }
@@ -225,6 +229,7 @@ void writeOutputs(const OutputFolder& out, const Run& run, const WheelPiConfig& 
             .value(loop->duration);
         w.key("path_length_m").value(loop->pathLength).key("cross_track_rms_m").value(loop->crossTrackRms);
         w.key("cross_track_max_m").value(loop->crossTrackMax).key("goal_error_m").value(loop->goalError);
+        w.key("stops").value((double)loop->stops).key("standstill_updates").value((double)loop->standstillUpdates);
         w.key("estimate_final_error_m").value(loop->estimateFinalError).key("render_s").value(loop->renderSeconds);
         w.endObject();
     }
@@ -259,7 +264,7 @@ int body(int argc, char** argv) {
     if (!simulate && args.has("--mission")) throw rv::cli::BadInput{"--mission is for --simulate"};
     const bool quiet = args.flag("--quiet");
     WheelPiConfig config = loadConfig(args);
-    std::vector<Vec2d> route;
+    StopRoute route;
     std::vector<std::string> inputs;
     if (simulate) {
         route = missionRoute(rv::cli::requireFile("--mission", args.str("--mission")).string(), config);
@@ -275,7 +280,7 @@ int body(int argc, char** argv) {
     setNumThreads(simulate ? 2 : 1);  // the estimator is single-threaded; the renderer may use two cores
     if (simulate) {
         const OutputFolder out("--out", outDir, args.flag("--force"), inputs);
-        const ClosedLoopResult loop = runClosedLoop(config, route);
+        const ClosedLoopResult loop = runClosedLoop(config, route.waypoints, route.holds);
         Run run;
         run.mode = "simulate";
         run.estimate = loop.estimate;

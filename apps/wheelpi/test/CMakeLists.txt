@@ -1,8 +1,9 @@
 # WheelPi tests: unit tests of the pipeline, config and closed loop (test_wheelpi), and tool tests of the program
 # (exit codes, malformed / short wheel files, a smoke run). Labels: apps, wheelpi.
 set_property(DIRECTORY APPEND PROPERTY LABELS apps wheelpi)  # every test here (gtest's PROPERTIES takes one label)
-add_executable(test_wheelpi test_main.cpp test_pipeline.cpp test_config.cpp test_closed_loop.cpp test_heading.cpp)
-target_link_libraries(test_wheelpi PRIVATE rv_wheelpi opencv_ts)
+add_executable(test_wheelpi test_main.cpp test_pipeline.cpp test_config.cpp test_closed_loop.cpp test_heading.cpp
+               test_standstill.cpp)
+target_link_libraries(test_wheelpi PRIVATE rv_wheelpi robovision_common opencv_ts)
 gtest_discover_tests(test_wheelpi DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT ${RV_GTEST_DISCOVERY_TIMEOUT}
     PROPERTIES LABELS accuracy ENVIRONMENT "OPENCV_TEST_DATA_PATH=${RV_TEST_DATA_DIR}")
 

@@ -42,6 +42,10 @@ TEST(WheelPi_ClosedLoop, rejects_vision_only_and_bad_routes) {
     WheelPiConfig c = shortIndoor(WheelPiSensors::WHEELS);
     c.simulation.cameraRate = 0;
     EXPECT_NE(cvErrorMessage([&] { runClosedLoop(c, kRoute); }).find("camera_rate_hz"), std::string::npos);
+    const std::vector<double> holds(kRoute.size() + 1, 1.0);  // one hold per waypoint, or none
+    EXPECT_NE(
+        cvErrorMessage([&] { runClosedLoop(shortIndoor(WheelPiSensors::WHEELS), kRoute, holds); }).find("holds for"),
+        std::string::npos);
 }
 
 }  // namespace

@@ -52,6 +52,22 @@ TEST(WheelPi_Config, a_gyro_bias_sigma_given_alone_is_used) {
     EXPECT_TRUE(WheelPiConfig().estimator.gyroBiasFromRest);
 }
 
+TEST(WheelPi_Config, standstill_section) {
+    const StandstillOptions b = loadWheelPiConfig(wheelpiData("wheelpi.yaml")).estimator.standstill, d;
+    EXPECT_EQ(b.enabled, d.enabled);
+    EXPECT_DOUBLE_EQ(b.wheelSpeed, d.wheelSpeed);
+    EXPECT_DOUBLE_EQ(b.window, d.window);
+    EXPECT_DOUBLE_EQ(b.maxGyroScatter, d.maxGyroScatter);
+    EXPECT_EQ(b.zeroRate, d.zeroRate);
+    EXPECT_DOUBLE_EQ(b.velocitySigma, d.velocitySigma);
+    const std::string f = writeTempFile(".yaml", "%YAML:1.0\n---\nstandstill:\n  enabled: false\n  window_s: 1.5\n");
+    const StandstillOptions c = loadWheelPiConfig(f).estimator.standstill;
+    EXPECT_FALSE(c.enabled);
+    EXPECT_DOUBLE_EQ(c.window, 1.5);
+    const std::string bad = writeTempFile(".yaml", "%YAML:1.0\n---\nstandstill:\n  velocity_sigma: -1\n");
+    EXPECT_NE(cvErrorMessage([&] { loadWheelPiConfig(bad); }).find("standstill.velocity_sigma"), std::string::npos);
+}
+
 TEST(WheelPi_Config, sensor_names) {
     for (const char* name : {"wheels", "wheels+imu", "vo", "vo+imu", "all"})
         EXPECT_EQ(wheelPiSensorsName(parseWheelPiSensors(name)), name);

@@ -22,6 +22,7 @@ cv::Vec2d meanFinalErrors(const GroundVehicle& car, bool gyroBiasFromRest, doubl
         o.sensors = WheelPiSensors::WHEELS_IMU;
         o.vo.ekf.noise = cv::omnidata::ImuNoise::preset("good");
         o.gyroBiasFromRest = gyroBiasFromRest;
+        o.standstill.enabled = false;  // the prior alone (the zero-rate rows of the final stop also pull the heading)
         WheelPiPipeline p(camera, o);
         const std::vector<cv::omnidata::ImuSample> imu = synthesizeImu(car, 200, o.vo.ekf.noise, seed + 1);
         const std::vector<cv::omnidata::WheelSample> wheels =

@@ -32,6 +32,16 @@ calibration:
   use_yaw_rate: true
   yaw_rate_sigma: 0.02
   yaw_rate_interval_s: 0.5
+# Standstill updates (wheels+imu and all): while both wheels read at most wheel_speed m/s and the gyro scatters
+# by at most max_gyro_scatter rad/s RMS, every window_s seconds of the stop give a zero-angular-rate row (the
+# mean gyro is its bias, zero_rate) and, with velocity_sigma > 0 (m/s), a zero-velocity row.
+standstill:
+  enabled: true
+  wheel_speed: 0.001
+  window_s: 0.5
+  max_gyro_scatter: 0.05
+  zero_rate: true
+  velocity_sigma: 0
 # method: inverse | forward | frame-to-frame. The robot starts at rest: the IMU initialisation averages
 # imu_init_s seconds and trusts its gyro bias to the sigma of that window's mean (gyro_bias_from_rest: true,
 # from the IMU noise) or, with gyro_bias_from_rest: false, to initial_gyro_bias_sigma rad/s (a file that gives

@@ -39,6 +39,8 @@ struct WheelPiConfig {
     max_wheel_gap_s: 0.2
     wheels: { track_width: 0.30, forward_sigma: 0.02, forward_slip_sigma: 0.05, lateral_sigma: 0.05,
               vertical_sigma: 0.02, planar: true, height_sigma: 0.02 }
+    standstill: { enabled: true, wheel_speed: 0.001, window_s: 0.5, max_gyro_scatter: 0.05, zero_rate: true,
+                  velocity_sigma: 0 }
     vo: { method: inverse, max_features: 160, window: 10, imu_init_s: 0.9, initial_gyro_bias_sigma: 0.001,
           gyro_bias_from_rest: true, vision_covariance_scale: 10, vision_rotation_drift: 0.003, vision_drift_rate: 0.01 }
     simulation: { scene: urban_canyon, seed: 0, imu_preset: good, image_size: 320, supersample: 1,

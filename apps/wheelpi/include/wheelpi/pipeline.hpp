@@ -7,6 +7,7 @@
 #include "opencv2/omnivio/visual_odometry.hpp"
 #include "opencv2/omnivio/wheel_calibration.hpp"
 #include "opencv2/omnivio/wheel_odometry.hpp"
+#include "wheelpi/standstill.hpp"
 #include <memory>
 #include <string>
 
@@ -56,6 +57,9 @@ struct WheelPiOptions {
     //! vo.imuInitSeconds), the sigma of the window's mean, instead of vo.ekf.initialGyroBiasSigma (see the README:
     //! a looser prior lets the turns pull the bias and the heading away)
     bool gyroBiasFromRest = true;
+    //! zero-angular-rate (and optionally zero-velocity) updates whenever the wheels and the IMU show a stop
+    //! (wheels+imu and all): every stop observes the gyro bias again (README, "Standstill updates")
+    StandstillOptions standstill;
 
     /** @brief Throws StsBadArg naming the first bad field (and the nested options' own checks). */
     void validate() const;
@@ -126,6 +130,8 @@ public:
     /** @brief Wheel samples fused into the EKF, and rejected by its gate. */
     int wheelUpdates() const;
     int wheelRejected() const;
+    /** @brief Standstill windows fused into the EKF (zero rate / zero velocity, WheelPiOptions::standstill). */
+    int standstillUpdates() const;
     /** @brief The wheel calibration the EKF estimates now; false (calibration untouched) without one (sensors
     wheels, vo, vo+imu, calibration off, or the EKF not initialised yet). */
     bool wheelCalibration(cv::omnivio::WheelCalibration& calibration) const;
