@@ -128,6 +128,23 @@ TEST(WheelPi_Stops, the_robot_stands_still_for_every_hold) {
     EXPECT_EQ(stretches, 2);
 }
 
+TEST(WheelPi_Stops, the_bundled_mission_with_stops_is_the_bench_route) {
+    WorldBounds ground;
+    ground.lo = cv::Vec3d(-1e4, -1e4, 0);
+    ground.hi = cv::Vec3d(1e4, 1e4, 0);
+    const Mission m = loadMission(wheelpiData("missions/urban_loop_stops.yaml"), ground);
+    const StopRoute r = addStops(groundRoute(SceneType::URBAN_CANYON), 50, 3);  // wheelpi_bench --stop-every 50
+    std::vector<cv::Vec3d> fromMission, fromBench;                              // x, y, hold of every stop
+    for (const Waypoint& w : m.waypoints)
+        if (w.hoverSeconds > 0) fromMission.push_back(cv::Vec3d(w.position[0], w.position[1], w.hoverSeconds));
+    for (size_t i = 0; i < r.waypoints.size(); ++i)
+        if (r.holds[i] > 0) fromBench.push_back(cv::Vec3d(r.waypoints[i][0], r.waypoints[i][1], r.holds[i]));
+    ASSERT_EQ(fromMission.size(), 3u);
+    ASSERT_EQ(fromBench.size(), 3u);
+    for (size_t i = 0; i < 3; ++i)  // 1 cm: the file has 4 decimals, addStops snaps to waypoints within 1 cm
+        EXPECT_LT(cv::norm(fromMission[i] - fromBench[i]), 0.01) << i;
+}
+
 /** Mean |final heading error| (rad) and final position error (m) of IMU + wheels on the 200 m loop with stops,
 IMU / encoder seeds 40-44, with or without the standstill updates. */
 cv::Vec2d loopWithStops(const GroundVehicle& car, bool standstill) {
