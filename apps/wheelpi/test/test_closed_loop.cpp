@@ -35,6 +35,21 @@ TEST(WheelPi_ClosedLoop, reaches_the_goal_on_the_estimated_pose) {
     }
 }
 
+TEST(WheelPi_ClosedLoop, stops_at_a_waypoint_with_a_hold_and_fuses_the_stop) {
+    const WheelPiConfig c = shortIndoor(WheelPiSensors::WHEELS_IMU);
+    const std::vector<cv::Vec2d> line = {cv::Vec2d(0, 0), cv::Vec2d(-1, 0), cv::Vec2d(-2, 0)};
+    const ClosedLoopResult through = runClosedLoop(c, line);
+    const ClosedLoopResult stopping = runClosedLoop(c, line, {0, 2.0, 0});  // a mission's hover of 2 s
+    EXPECT_TRUE(stopping.finished);
+    EXPECT_EQ(stopping.stops, 1);
+    EXPECT_EQ(through.stops, 0);
+    EXPECT_GT(stopping.duration, through.duration + 2.0);  // the hold, plus braking and starting again
+    EXPECT_LT(stopping.goalError, 0.2);
+    // Measured: one 0.5 s still window in the 2 s stop (the robot brakes and settles to below one encoder tick per
+    // sample in the first second or so), one in the 2 s at rest at the end.
+    EXPECT_GE(stopping.standstillUpdates, through.standstillUpdates + 1);
+}
+
 TEST(WheelPi_ClosedLoop, rejects_vision_only_and_bad_routes) {
     EXPECT_NE(cvErrorMessage([] { runClosedLoop(shortIndoor(WheelPiSensors::VO), kRoute); }).find("unknown scale"),
               std::string::npos);
