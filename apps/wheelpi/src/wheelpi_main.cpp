@@ -295,10 +295,10 @@ int body(int argc, char** argv) {
         writeOutputs(out, run, config, &loop);
         if (!quiet) printWarnings(run);
         std::printf(
-            "%s: closed loop %s, %.1f m in %.1f s, cross-track RMS %.3f m (max %.3f), goal error %.3f m, "
+            "%s: closed loop %s, %.1f m in %.1f s, %d stops, cross-track RMS %.3f m (max %.3f), goal error %.3f m, "
             "estimate final error %.3f m\n",
-            kProgram, loop.finished ? "finished" : "NOT finished", loop.pathLength, loop.duration, loop.crossTrackRms,
-            loop.crossTrackMax, loop.goalError, loop.estimateFinalError);
+            kProgram, loop.finished ? "finished" : "NOT finished", loop.pathLength, loop.duration, loop.stops,
+            loop.crossTrackRms, loop.crossTrackMax, loop.goalError, loop.estimateFinalError);
         return loop.finished && !run.estimate.empty() ? rv::cli::kOk : rv::cli::kNoResult;
     }
     const long maxFrames = args.integer("--frames", -1, 1, 10000000);

@@ -52,3 +52,8 @@ foreach(s wheels vo vo+imu all)
 endforeach()
 apps_tool_test(wheelpi simulate_smoke 0 ${wp} --simulate --mission ${data}/test/mission_short.yaml
                --config ${data}/test/indoor_short.yaml --out ${out}/sim --force --quiet)
+# A mission waypoint's hover is a stop of the closed loop.
+add_test(NAME wheelpi_tool_simulate_stop COMMAND wheelpi --simulate --mission ${data}/test/mission_stop.yaml
+         --config ${data}/test/indoor_short.yaml --sensors wheels+imu --out ${out}/stop --force --quiet)
+set_tests_properties(wheelpi_tool_simulate_stop PROPERTIES LABELS "apps;wheelpi"
+                     PASS_REGULAR_EXPRESSION "closed loop finished, [0-9.]+ m in [0-9.]+ s, 1 stops")

@@ -105,6 +105,8 @@ wheels+imu and all) the EKF also estimates both wheels' speed scales and the tra
 calibration.yawRateInterval seconds a yaw-rate row compares the mean wheel speeds with the mean gyro reading
 (omnivio::calibratedWheelMeasurement, omnivio::wheelYawRateMeasurement). The
 heading itself is always the gyro's (the wheels' yaw rate only corrects the gyro bias and the calibration).
+Whenever the wheels and the IMU show a stop (WheelPiOptions::standstill, StandstillDetector), every still window
+gives a zero-angular-rate row on the gyro bias (zeroRateMeasurement) in the EKF of wheels+imu and all.
 Wheel samples before the EKF's static initialisation only feed the dead reckoning. bodyPoseNow() is the freshest estimate for a controller between frames. */
 class WheelPiPipeline {
 public:
