@@ -16,6 +16,19 @@ if(TARGET opencv_omnisim)
     set_tests_properties(omnivio_bench_degraded_bad_seeds omnivio_bench_degraded_bad_cases
                          PROPERTIES LABELS "bench;omnivio;omni")
   endif()
+  # issue #19: NEES / NIS of the fused EKF over many seeds (renders its flights; minutes, not in CTest but its bad input)
+  add_executable(omnivo_consistency_bench omnivo_consistency_bench.cpp)
+  target_link_libraries(omnivo_consistency_bench PRIVATE opencv_omnivio opencv_omnisim robovision_common)
+  if(BUILD_TESTS)
+    add_test(NAME omnivio_bench_consistency_bad_seeds
+             COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:omnivo_consistency_bench>|--seeds|3-1" -DEXPECTED=2
+                     -DSTDERR_LINES=1 -P ${PROJECT_SOURCE_DIR}/modules/omnieval/tools/expect_exit.cmake)
+    add_test(NAME omnivio_bench_consistency_bad_flight
+             COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:omnivo_consistency_bench>|--flights|office_eight,moon" -DEXPECTED=2
+                     -DSTDERR_LINES=1 -P ${PROJECT_SOURCE_DIR}/modules/omnieval/tools/expect_exit.cmake)
+    set_tests_properties(omnivio_bench_consistency_bad_seeds omnivio_bench_consistency_bad_flight
+                         PROPERTIES LABELS "bench;omnivio;omni")
+  endif()
 endif()
 add_executable(omnivo_vo_cpu omnivo_vo_cpu.cpp)
 target_link_libraries(omnivo_vo_cpu PRIVATE opencv_omnivio robovision_common)

@@ -186,6 +186,7 @@ struct ImuEkf::Impl {
 
     int rejected = 0, gaps = 0;
     double lastNis = -1;
+    ImuEkfUpdate lastUpdate;  // the last update attempt (its index counts the attempts since initialisation)
 
     void requireInitialized(const char* caller) const {
         if (!initialized)
@@ -426,6 +427,16 @@ struct ImuEkf::Impl {
         hasVision = true;
     }
 
+    /** Records the update attempt just made (lastNis) and tells the observer. */
+    void noteUpdate(int dof, bool accepted) {
+        lastUpdate.index += 1;
+        lastUpdate.t = t;
+        lastUpdate.nis = lastNis;
+        lastUpdate.dof = dof;
+        lastUpdate.accepted = accepted;
+        if (o.updateObserver) o.updateObserver(lastUpdate);
+    }
+
     /** EKF update with residual r (measurement minus prediction), Jacobian H (m x P.cols()) and noise Rm:
         Joseph form, chi-square gate on the normalised innovation squared. */
     bool applyUpdate(const VectorXd& r, const MatrixXd& H, const MatrixXd& Rm) {
@@ -433,7 +444,9 @@ struct ImuEkf::Impl {
         const Eigen::LDLT<MatrixXd> ldlt(H * PHt + Rm);
         if (ldlt.info() != Eigen::Success) CV_Error(Error::StsError, "ImuEkf: innovation covariance is not invertible");
         lastNis = r.dot(ldlt.solve(r));
-        if (o.chi2Gate > 0 && !(lastNis <= o.chi2Gate)) {
+        const bool accepted = !(o.chi2Gate > 0 && !(lastNis <= o.chi2Gate));
+        noteUpdate((int)r.size(), accepted);
+        if (!accepted) {
             ++rejected;
             return false;
         }
@@ -486,6 +499,7 @@ void ImuEkf::initialize(const ImuEkfState& s) {
     m.recent.clear();
     m.rejected = m.gaps = 0;
     m.lastNis = -1;
+    m.lastUpdate = ImuEkfUpdate();
 
     const ImuEkfOptions& o = m.o;
     m.P = MatrixXd::Zero(kCore, kCore);
@@ -777,6 +791,7 @@ StampedPose ImuEkf::visionFrame() const {
 }
 
 double ImuEkf::lastNis() const { return impl_->lastNis; }
+const ImuEkfUpdate& ImuEkf::lastUpdate() const { return impl_->lastUpdate; }
 int ImuEkf::rejectedUpdates() const { return impl_->rejected; }
 int ImuEkf::imuGaps() const { return impl_->gaps; }
 const ImuEkfOptions& ImuEkf::options() const { return impl_->o; }

@@ -89,7 +89,8 @@ FusionOutcome VisionImuFusion::fuseVisionPose(double t, const Matx33d& R, const 
                                               const Matx66d& windowCovariance, bool keyframe, VoFrameResult& result) {
     if (aligning_ && waitForAlignment(R, c, result)) return FusionOutcome::PENDING;
     Matx66d cov = visionCovariance(windowCovariance * options_.visionCovarianceScale);
-    addDriftAllowance(c, cov);
+    addDriftAllowance(c, cov);  // the path and frames since the vision frame count skipped frames too
+    if (options_.fuseKeyframesOnly && !keyframe) return FusionOutcome::SKIPPED;
     const Quatd q = Quatd::createFromRotMat(visionKeyR_.t() * R);
     const bool accepted = ekf_.updateVisionPose(toVisionFrame(c), q, cov, cameraTime());
     const double lambda = ekf_.state().scale;

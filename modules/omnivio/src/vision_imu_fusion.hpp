@@ -15,6 +15,7 @@ namespace detail {
 /** What fusing one VO pose did. */
 enum class FusionOutcome {
     FUSED,     //!< the EKF took the pose
+    SKIPPED,   //!< not a keyframe with OmniVoOptions::fuseKeyframesOnly: the pose was not fused
     PENDING,   //!< the segment waits for its visual-inertial alignment (OmniVoOptions::visualInertialInit)
     GATED,     //!< the gate rejected it (fewer than maxGatedUpdates times in a row)
     RESTART,   //!< the scale ran away or the gate rejected too many in a row: the VO segment must restart

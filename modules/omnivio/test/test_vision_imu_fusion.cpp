@@ -14,8 +14,10 @@ struct RestingFusion {
     std::unique_ptr<cv::omnivio::detail::VisionImuFusion> fusion;
     double t = 0;
 
-    explicit RestingFusion(int maxGated, int maxRestarts, double checkpointSeconds = 0.5, bool align = false) {
+    explicit RestingFusion(int maxGated, int maxRestarts, double checkpointSeconds = 0.5, bool align = false,
+                           bool keyframesOnly = false) {
         options.useImu = true;
+        options.fuseKeyframesOnly = keyframesOnly;
         options.visualInertialInit = align;
         options.viInitSeconds = 1;
         options.restartCheckpointSeconds = checkpointSeconds;
@@ -86,6 +88,25 @@ TEST(Omnivio_VisionImuFusion, consistent_pose_is_fused) {
     EXPECT_EQ(cv::omnivio::detail::FusionOutcome::FUSED,
               r.fusion->fuseVisionPose(r.t, cv::Matx33d::eye(), cv::Vec3d(), cv::Matx66d::eye() * 1e-4, true, result));
     EXPECT_TRUE(result.events.empty());
+}
+
+TEST(Omnivio_VisionImuFusion, keyframes_only_skips_the_other_frames) {
+    // OmniVoOptions::fuseKeyframesOnly: a frame the window does not keep is not fused (the EKF sees no update),
+    // a keyframe is.
+    RestingFusion r(3, 2, 0.5, false, true);
+    r.fusion->noteReferenceFrame();
+    r.rest(0.5);
+    r.fusion->startSegment(1.0);
+    using O = cv::omnivio::detail::FusionOutcome;
+    const cv::Matx66d cov = cv::Matx66d::eye() * 1e-4;
+    for (bool keyframe : {false, true, false}) {
+        r.rest(0.1);
+        VoFrameResult result;
+        const int64 before = r.fusion->ekf().lastUpdate().index;
+        const O outcome = r.fusion->fuseVisionPose(r.t, cv::Matx33d::eye(), cv::Vec3d(), cov, keyframe, result);
+        EXPECT_EQ(keyframe ? O::FUSED : O::SKIPPED, outcome);
+        EXPECT_EQ(before + (keyframe ? 1 : 0), r.fusion->ekf().lastUpdate().index);
+    }
 }
 
 TEST(Omnivio_VisionImuFusion, segment_waits_for_its_alignment_then_fuses_with_the_provisional_scale) {

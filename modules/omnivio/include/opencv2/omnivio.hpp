@@ -20,6 +20,7 @@ the simulator cv::omnisim.
 #include "opencv2/omnivio/two_view_geometry.hpp"
 #include "opencv2/omnivio/window_estimator.hpp"
 #include "opencv2/omnivio/imu_ekf.hpp"
+#include "opencv2/omnivio/ekf_consistency.hpp"
 #include "opencv2/omnivio/visual_inertial_initializer.hpp"
 #include "opencv2/omnivio/time_offset.hpp"
 #include "opencv2/omnivio/point_cloud.hpp"

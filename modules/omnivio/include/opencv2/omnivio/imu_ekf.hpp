@@ -4,6 +4,7 @@
 
 #include "opencv2/omnidata/imu.hpp"
 #include "opencv2/omnieval/trajectory.hpp"
+#include <functional>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -13,6 +14,18 @@ namespace omnivio {
 
 //! @addtogroup omnivio
 //! @{
+
+/** @brief One update attempt of ImuEkf (ImuEkf::lastUpdate(), ImuEkfOptions::updateObserver): its normalised
+innovation squared r^T S^-1 r with S = H P H^T + R, the chi-square statistic of the gate. For a consistent filter
+it is chi2(dof) distributed and white over the updates: the mean NIS over many updates lies in
+omnieval::ChiSquareMean's interval of their summed dof (issue #19). */
+struct CV_EXPORTS ImuEkfUpdate {
+    int64 index = -1;  //!< running number of the update attempts since initialisation (0 = first); -1: none yet
+    double t = 0;      //!< filter time of the update (s)
+    double nis = -1;   //!< normalised innovation squared (before the gate decided)
+    int dof = 0;       //!< measurement dimension: 6 for a VO pose, 3 while only its rotation is fused, m for update()
+    bool accepted = false;  //!< false if the chi-square gate rejected it
+};
 
 /** @brief Options of ImuEkf. All sigmas are standard deviations; validate() names the first bad field. */
 struct CV_EXPORTS ImuEkfOptions {
@@ -47,6 +60,10 @@ struct CV_EXPORTS ImuEkfOptions {
     double initialTimeOffset = 0;     //!< t_d at initialisation (s, |t_d| <= 0.2: the pose is extrapolated)
     double timeOffsetSigma = 0.03;    //!< prior sigma of t_d (s, in (0, 0.2]) when estimateTimeOffset
     double timeOffsetRandomWalk = 0;  //!< random walk of t_d per sqrt(s) (>= 0; 0: a constant)
+    /** @brief Called after every update attempt (accepted or gated) with its NIS and dof, e.g. for a consistency
+    check (issue #19); empty (default): nothing is called. Copies of the filter (the VO's restart checkpoints) call
+    it too when they are updated. */
+    std::function<void(const ImuEkfUpdate&)> updateObserver;
 
     /** @brief Throws StsBadArg naming the field and its value if an option is out of range. */
     void validate() const;
@@ -207,6 +224,9 @@ public:
 
     /** @brief Normalised innovation squared of the last update attempt (accepted or not); -1 before any. */
     double lastNis() const;
+    /** @brief The last update attempt: NIS, dof, time, whether accepted, and its running index (index -1 before
+    any since initialisation; a new index or time tells a caller polling after each frame that an update ran). */
+    const ImuEkfUpdate& lastUpdate() const;
     /** @brief Number of updates rejected by the chi-square gate. */
     int rejectedUpdates() const;
     /** @brief Number of IMU steps longer than maxImuGap. */

@@ -124,6 +124,12 @@ struct CV_EXPORTS OmniVoOptions {
     //! ... from the moment the EKF knows the segment's scale to this relative sigma (before, the poses are taken
     //! absolute in the segment: a relative pose of a few centimetres linearised at a scale far off diverges)
     double relativeUpdateScaleSigma = 0.05;
+    /** @brief Issue #19 (filter consistency): fuse only the VO poses of the frames the window keeps (keyframes);
+    the other frames are output through the EKF's vision frame but not fused. Why: the VO poses of consecutive
+    frames against the same keyframe share its map points, so their errors are strongly correlated, and fused as
+    independent measurements they make the EKF overconfident (the NEES far above its chi-square interval while the
+    NIS is below it; omnivo_consistency_bench, README). false (default): every frame is fused. */
+    bool fuseKeyframesOnly = false;
     double visionDriftRate = 0.01;      //!< VO poses drift: the EKF adds (rate * path length since the reference
                                         //!< (keyframe or segment start))^2 to the position variance
     double visionRotationDrift = 3e-3;  //!< ... and (this * sqrt(frames since the reference))^2 rad^2 to the rotation's
