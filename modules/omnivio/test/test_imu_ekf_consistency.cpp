@@ -118,6 +118,8 @@ TEST(Omnivio_ImuEkfConsistency, two_seconds_without_fixes_stay_consistent) {
     const int runs = 25;
     const EkfRuns r = runFilters(runs, 1.0, 4.0, 6.0);
     EXPECT_GE(fractionWithin(r, 4.0, 6.0), 0.85);
+    std::printf("2 s without fixes: NEES in the interval at %.0f %% of the times in the gap\n",
+                100 * fractionWithin(r, 4.0, 6.0));
     for (size_t i = 0; i < r.times.size(); ++i)
         if (std::abs(r.times[i] - 5.9) < 1e-6)
             EXPECT_LT(r.neesPerTime[i].mean(), r.neesPerTime[i].interval().upper) << r.neesPerTime[i].mean();
