@@ -8,9 +8,11 @@
 // N runs) and the share of the frames inside it, and the mean NIS with its interval over all updates.
 //   omnivo_consistency_bench [--flights office_eight,fast_yaw] [--seeds A-B] [--frames N] [--size PX] [--threads N]
 //                            [--vision-cov-scale X] [--drift-rate X] [--rotation-drift X] [--timeline S]
-//                            [--keyframes-only] [--per-seed]
+//                            [--keyframes-only] [--time-offset S] [--online-time-offset] [--per-seed]
 // --vision-cov-scale, --drift-rate, --rotation-drift and --keyframes-only set OmniVoOptions::visionCovarianceScale,
 // visionDriftRate, visionRotationDrift and fuseKeyframesOnly (the defaults otherwise); --timeline S prints the run-averaged NEES and NIS per S seconds.
+// --time-offset S moves the IMU stamps by S (the IMU clock ahead of the camera's: omni_sim --time-offset), and
+// --online-time-offset estimates it in the EKF (ImuEkfOptions::estimateTimeOffset; its end value per seed).
 // Seeds: 21-25 tune (any setting chosen with this bench), 1-10 report (the README's tables).
 #include "opencv2/omnieval.hpp"
 #include "opencv2/omnisim.hpp"
@@ -44,6 +46,7 @@ struct RunRecord {
     std::vector<double> nisTime, nisValue;
     std::vector<int> nisDof;
     int gated = 0, updates = 0, restarts = 0;
+    double timeOffset = 0, timeOffsetSigma = 0;  // the EKF's t_d at the end
     bool abandoned = false, threw = false;
 };
 
@@ -62,6 +65,8 @@ struct BenchOptions {
     int frames = 0, size = 320;
     double covScale = -1, driftRate = -1, rotationDrift = -1;
     bool keyframesOnly = false;
+    double timeOffset = 0;          // the IMU clock runs ahead of the camera's by this (s; IMU = camera + t_d)
+    bool onlineTimeOffset = false;  // ImuEkfOptions::estimateTimeOffset
 };
 
 OmniVoOptions voOptions(const BenchOptions& b) {
@@ -70,6 +75,7 @@ OmniVoOptions voOptions(const BenchOptions& b) {
     if (b.driftRate >= 0) o.visionDriftRate = b.driftRate;
     if (b.rotationDrift >= 0) o.visionRotationDrift = b.rotationDrift;
     o.fuseKeyframesOnly = b.keyframesOnly;
+    o.ekf.estimateTimeOffset = b.onlineTimeOffset;
     return o;
 }
 
@@ -108,8 +114,10 @@ RunRecord runSeed(SceneType scene, uint64 seed, const BenchOptions& b) {
         OmniVisualOdometry vo(f.camera, o, f.mask);
         size_t k = 0;
         for (int i = 0; i < frames; ++i) {
-            for (; k < f.imu.size() && f.imu[k].t <= f.truth[i].t; ++k)
-                vo.feedImu(f.imu[k].t, f.imu[k].gyro, f.imu[k].acc);
+            // The IMU up to the frame's stamp plus a positive offset estimate, as omnivo_run feeds it.
+            const double ahead = std::max(0.0, vo.ekf().timeOffset());
+            for (; k < f.imu.size() && f.imu[k].t + b.timeOffset <= f.truth[i].t + ahead; ++k)
+                vo.feedImu(f.imu[k].t + b.timeOffset, f.imu[k].gyro, f.imu[k].acc);
             const VoFrameResult& r = vo.feedImage(f.truth[i].t, f.images[i]);
             rec.restarts += r.hasEvent(VoEventType::SCALE_RESTART) || r.hasEvent(VoEventType::FUSION_INCONSISTENT);
             rec.abandoned = rec.abandoned || r.hasEvent(VoEventType::FUSION_ABANDONED);
@@ -120,11 +128,14 @@ RunRecord runSeed(SceneType scene, uint64 seed, const BenchOptions& b) {
             rec.nees.emplace_back();
             rec.yawNees.push_back(0);
             if (!fused) continue;
-            const FlightState st = flight.state(ekf.state().t);
+            const FlightState st =
+                flight.state(std::min(flight.duration(), std::max(0.0, ekf.state().t - b.timeOffset)));
             rec.nees.back() = ekfNees(ekf.state(), ekf.covariance(), world.R * (st.position - world.origin),
                                       world.R * st.R, world.R * st.velocity);
             rec.yawNees.back() = headingNees(ekf, world.R * st.R);
         }
+        rec.timeOffset = vo.ekf().timeOffset();
+        rec.timeOffsetSigma = vo.ekf().timeOffsetSigma();
     } catch (const cv::Exception& e) {
         rec.threw = true;
         std::fprintf(stderr, "omnivo_consistency_bench: %s seed %d: %s\n", sceneName(scene).c_str(), (int)seed,
@@ -247,7 +258,7 @@ void printFlight(const std::string& name, const std::vector<RunRecord>& runs, do
     if (!perSeed) return;
     std::printf(
         "\n| seed | frames fused | mean NEES 9 dof | RMS position error (m) | mean NIS 6 dof | gated | restarts "
-        "|\n|---|---|---|---|---|---|---|\n");
+        "| EKF time offset ms (sigma) |\n|---|---|---|---|---|---|---|---|\n");
     for (int s = 0; s < N; ++s) {
         const RunRecord& r = runs[s];
         int n = 0;
@@ -258,9 +269,9 @@ void printFlight(const std::string& name, const std::vector<RunRecord>& runs, do
                 nees += r.nees[i].pose;
                 err2 += r.nees[i].positionError * r.nees[i].positionError;
             }
-        std::printf("| %d | %d | %.2f | %.3f | %.2f | %d | %d%s |\n", firstSeed + s, n, n ? nees / n : 0.0,
-                    n ? std::sqrt(err2 / n) : 0.0, r.nis6.mean(), r.gated, r.restarts,
-                    r.abandoned ? " (abandoned)" : "");
+        std::printf("| %d | %d | %.2f | %.3f | %.2f | %d | %d%s | %.2f (%.2f) |\n", firstSeed + s, n,
+                    n ? nees / n : 0.0, n ? std::sqrt(err2 / n) : 0.0, r.nis6.mean(), r.gated, r.restarts,
+                    r.abandoned ? " (abandoned)" : "", 1e3 * r.timeOffset, 1e3 * r.timeOffsetSigma);
     }
 }
 
@@ -292,8 +303,8 @@ static int run(int argc, char** argv) {
     const rv::cli::Args args =
         rv::cli::Args::fromNames(argc, argv,
                                  {"--flights", "--seeds", "--frames", "--size", "--threads", "--vision-cov-scale",
-                                  "--drift-rate", "--rotation-drift", "--timeline"},
-                                 {"--per-seed", "--keyframes-only"});
+                                  "--drift-rate", "--rotation-drift", "--timeline", "--time-offset"},
+                                 {"--per-seed", "--keyframes-only", "--online-time-offset"});
     const std::string seedRange = args.str("--seeds", "1-10");
     int first = 0, last = -1;
     char tail = 0;
@@ -307,6 +318,8 @@ static int run(int argc, char** argv) {
     b.driftRate = args.real("--drift-rate", -1, 0, 1);
     b.rotationDrift = args.real("--rotation-drift", -1, 0, 1);
     b.keyframesOnly = args.flag("--keyframes-only");
+    b.timeOffset = args.real("--time-offset", 0, -0.1, 0.1);
+    b.onlineTimeOffset = args.flag("--online-time-offset");
     const double timeline = args.real("--timeline", 0, 0.1, 1e4);
     const int threads = (int)args.integer("--threads", 2, 1, 64);
     const int seeds = last - first + 1;
