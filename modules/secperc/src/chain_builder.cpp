@@ -54,6 +54,43 @@ void SecBuilder::set(int i, int j, sec::Relation r, int since) {
         if (f.first >= since) f.second.set(i, j, r);
 }
 
+void SecBuilder::checkPair(int i, int j, const char* caller) const {
+    if (recent_.empty()) CV_Error(cv::Error::StsBadArg, std::string(caller) + ": call beginFrame first");
+    const int n = (int)names_.size();
+    if (i < 0 || i >= n || j < 0 || j >= n || i == j)
+        CV_Error(cv::Error::StsBadArg,
+                 cv::format("%s: i %d / j %d must be distinct ids of the %d objects", caller, i, j, n));
+}
+
+void SecBuilder::rewrite(int i, int j, sec::Relation r, int since) {
+    checkPair(i, j, "SecBuilder::rewrite");
+    // the finalised frames from since to the next keyframe share the keyframe before them: since becomes one
+    auto after = std::lower_bound(keyframes_.begin(), keyframes_.end(), since,
+                                  [](const std::pair<int, sec::SemanticEventMatrix>& k, int f) { return k.first < f; });
+    const bool finalised = since < recent_.front().first;
+    if (finalised && after != keyframes_.begin() && (after == keyframes_.end() || after->first != since))
+        after = keyframes_.insert(after, {since, std::prev(after)->second});
+    for (auto k = after; k != keyframes_.end(); ++k) k->second.set(i, j, r);
+    set(i, j, r, since);
+    // a keyframe equal to its predecessor marks no change
+    std::vector<std::pair<int, sec::SemanticEventMatrix>> kept;
+    for (const auto& k : keyframes_)
+        if (kept.empty() || kept.back().second != k.second) kept.push_back(k);
+    keyframes_.swap(kept);
+}
+
+int SecBuilder::runStart(int i, int j) const {
+    checkPair(i, j, "SecBuilder::runStart");
+    const sec::Relation r = recent_.back().second.at(i, j);
+    int start = recent_.back().first;
+    auto f = recent_.rbegin();
+    for (; f != recent_.rend() && f->second.at(i, j) == r; ++f) start = f->first;
+    // the whole window has it: the frames before it are those of the keyframes
+    for (auto k = keyframes_.rbegin(); f == recent_.rend() && k != keyframes_.rend() && k->second.at(i, j) == r; ++k)
+        start = k->first;
+    return start;
+}
+
 const sec::SemanticEventMatrix& SecBuilder::current() const {
     if (recent_.empty()) CV_Error(cv::Error::StsBadArg, "SecBuilder::current: no frame yet");
     return recent_.back().second;

@@ -182,6 +182,49 @@ void SecPerception::inherit(int child, int parent) {
         if (it != filters_.end()) filters_[key(o, child)] = it->second;
     }
     filters_[key(parent, child)] = RelationFilter(params_.touching, sec::REL_TOUCHING);
+    // the hand may have touched the joined segment: which of the two parts it touched is judged when both are seen
+    if (params_.rejudgeSeparated) rejudge_[{parent, child}] = params_.touching.minDuration + params_.settleFrames;
+}
+
+int SecPerception::touchedByHand() const {
+    int touched = -1;
+    for (const auto& f : filters_) {
+        if (f.second.relation() != sec::REL_TOUCHING || (f.first.first != hand_ && f.first.second != hand_)) continue;
+        const int other = f.first.first == hand_ ? f.first.second : f.first.first;
+        if (other == 0) continue;
+        if (touched >= 0) return -1;  // several: which one is not known
+        touched = other;
+    }
+    return touched;
+}
+
+void SecPerception::retractIfApart(int part, int other, const std::vector<cv::Vec2d>& handDistance) {
+    auto pair = std::make_pair(std::min(hand_, part), std::max(hand_, part));
+    auto f = filters_.find(pair);
+    auto g = filters_.find(std::make_pair(std::min(hand_, other), std::max(hand_, other)));
+    // both parts touch the hand (one of them through the joined segment's history)
+    if (f == filters_.end() || f->second.relation() != sec::REL_TOUCHING || g == filters_.end() ||
+        g->second.relation() != sec::REL_TOUCHING)
+        return;
+    const TouchingParams& p = params_.touching;
+    const cv::Vec2d mine = handDistance[part], theirs = handDistance[other];
+    const bool apart = mine[0] > touchingThreshold(mine[1], p);
+    const bool otherTouches = theirs[0] <= p.releaseFactor * touchingThreshold(theirs[1], p) && theirs[0] < mine[0];
+    if (!apart || !otherTouches) return;
+    builder_.rewrite(pair.first, pair.second, sec::REL_NOT_TOUCHING, builder_.runStart(pair.first, pair.second));
+    f->second = RelationFilter(p, sec::REL_NOT_TOUCHING);
+}
+
+void SecPerception::rejudgeHand(const std::vector<cv::Vec2d>& handDistance) {
+    for (auto it = rejudge_.begin(); it != rejudge_.end();) {
+        const int a = it->first.first, b = it->first.second;
+        if (handDistance[a][0] >= 0 && handDistance[b][0] >= 0) {  // frames that see both
+            retractIfApart(a, b, handDistance);
+            retractIfApart(b, a, handDistance);
+            --it->second;
+        }
+        it = it->second > 0 ? std::next(it) : rejudge_.erase(it);
+    }
 }
 
 sec::Scene SecPerception::scene(bool withHand) const {
@@ -299,11 +342,17 @@ FrameResult SecPerception::process(const RgbdFrame& frame) {
     for (const auto& m : objectOfTrack_) objectMissing |= tracker_.present(m.first) && !tracker_.seen(m.first);
     const std::vector<int> owner =
         previousOwners(result.segments, previousObjects_, wanted, known, hand_, params_.splitShare);
+    const int touched = haveCapsule ? touchedByHand() : -1;
     std::map<int, int> parentOfTrack;
     for (size_t k = 0; k < trackIds.size(); ++k) {
         if (trackIds[k] >= 0 && objectOfTrack_.count(trackIds[k])) continue;
         auto it = parentOfTrack_.find(keys[k]);
         int parent = it != parentOfTrack_.end() ? it->second : owner[observedSeg[k]];
+        // a new segment at the hand that was no object (main's sliver beside the gripper, too small the frame
+        // before) is a part of the one object the hand touches
+        if (params_.parentAtHand && it == parentOfTrack_.end() && parent < 0 && touched > 0 &&
+            closestToCapsule(segs[observedSeg[k]].points, handCapsule).distance <= params_.joinBorder)
+            parent = touched;
         if (parent <= 0 || parent == hand_ || !seenObject[parent] || objectMissing) parent = -1;
         parentOfTrack[keys[k]] = parent;
     }
@@ -381,6 +430,15 @@ FrameResult SecPerception::process(const RgbdFrame& frame) {
             const bool settling = i != hand_ && j != hand_ && f.changeStart() - born <= params_.settleFrames;
             builder_.set(i, j, f.relation(), wasAbsent || settling ? born : f.changeStart());
         }
+    // after the filters took this frame: a contact accepted in it is judged too
+    if (!rejudge_.empty() && hand_ >= 0) {
+        std::vector<cv::Vec2d> handDistance(n, cv::Vec2d(-1, 0));  // (distance, depth); -1: not measured
+        for (int o = 1; o < n; ++o) {
+            const int q = o == hand_ ? -1 : queryOf[std::min(o, hand_) * n + std::max(o, hand_)];
+            if (q >= 0) handDistance[o] = cv::Vec2d(queries[q].closest.distance, queries[q].closest.depth);
+        }
+        rejudgeHand(handDistance);
+    }
     result.sem = builder_.current();
     result.objects = cv::Mat::zeros(frame.points.size(), CV_32SC1);
     result.objects.setTo(1, plane.mask);

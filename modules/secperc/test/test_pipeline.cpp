@@ -108,6 +108,46 @@ TEST(Secperc_Pipeline, part_separating_from_a_seen_object_inherits_its_relations
     }
 }
 
+TEST(Secperc_Pipeline, after_a_separation_the_hand_touches_only_the_part_it_pushes) {
+    // push_apart seed 3 (a tuning seed, the noise of secperc_bench_actions --seed 3): main and primary are one
+    // segment when the gripper reaches main; main's slivers beside the gripper are under the minimum size, so
+    // the sliver that separates at frame 10 was no object the frame before; the gripper passes 1.1 cm from
+    // primary, inside the release threshold, so the joined segment's contact would stay with primary
+    ActionSequence seq = randomActionSequence(3, 4, 4);
+    ASSERT_EQ(seq.action, "push_apart");
+    struct Case {
+        bool parentAtHand, rejudge;
+    };
+    for (Case c : {Case{true, true}, Case{false, true}, Case{true, false}}) {
+        SCOPED_TRACE(cv::format("parentAtHand %d rejudgeSeparated %d", c.parentAtHand, c.rejudge));
+        PerceptionParams params;
+        params.parentAtHand = c.parentAtHand;
+        params.rejudgeSeparated = c.rejudge;
+        SecPerception perception(params);
+        ObjectMatcher matcher;
+        perceive(seq, perception, matcher, 3000);
+        std::vector<int> trueIdOf = matcher.assignment((int)perception.objectNames().size());
+        const cv::sec::Relation mainTable = firstRelation(perception, trueIdOf, seq.roles.main, 0);
+        std::vector<cv::sec::SemanticEventMatrix> none(seq.frames.size(),
+                                                       cv::sec::SemanticEventMatrix(seq.relations[0].size()));
+        ChainScore s = compareChains(seq.chain(), seq.keyframes(), seq.relations, perception.chain(),
+                                     perception.keyframes(), none, trueIdOf);
+        if (!c.parentAtHand) {
+            EXPECT_EQ(mainTable, cv::sec::REL_ABSENT);  // the cause: main a new object, absent before
+            continue;
+        }
+        EXPECT_EQ(mainTable, cv::sec::REL_TOUCHING);
+        EXPECT_TRUE(handTouches(perception, trueIdOf, seq.roles.main));
+        if (c.rejudge) {
+            EXPECT_FALSE(handTouches(perception, trueIdOf, seq.roles.primary));
+            EXPECT_TRUE(s.equal) << s.estimatedKeyframes << " keyframes perceived, " << s.trueKeyframes << " true";
+        } else {
+            EXPECT_TRUE(handTouches(perception, trueIdOf, seq.roles.primary));  // the cause
+            EXPECT_FALSE(s.equal);
+        }
+    }
+}
+
 /** Perceives @p seq with params.settleFrames = @p settle (render noise seed @p noiseSeed + frame); returns the
     chain's score against the truth and, in @p first, the first keyframe's relation of true objects @p a, @p b. */
 ChainScore perceiveSettling(const ActionSequence& seq, int settle, uint64 noiseSeed, int a, int b,

@@ -101,6 +101,45 @@ TEST(Secperc_SecBuilder, keyframes_redated_within_the_window) {
     EXPECT_NE(cvErrorMessage([&] { b.beginFrame(10); }).find("does not follow"), std::string::npos);
 }
 
+TEST(Secperc_SecBuilder, rewrite_reaches_finalised_keyframes_and_run_start_spans_them) {
+    // the box touches the table from 0; the hand touches it from 3 (a keyframe), which is found wrong at 9,
+    // long after the 2-frame window passed it: rewritten from 3, the keyframe at 3 marks no change any more
+    SecBuilder b(2);
+    b.addObject("table");
+    const int box = b.addObject("box"), hand = b.addObject("hand");
+    for (int f = 0; f < 10; ++f) {
+        b.beginFrame(f);
+        if (f == 0) {
+            b.set(0, box, REL_TOUCHING, 0);
+            b.set(0, hand, REL_NOT_TOUCHING, 0);
+            b.set(box, hand, REL_NOT_TOUCHING, 0);
+        }
+        if (f == 3) b.set(box, hand, REL_TOUCHING, 3);
+        if (f == 6) b.set(0, box, REL_NOT_TOUCHING, 6);
+    }
+    ASSERT_EQ(b.keyframes(), std::vector<int>({0, 3, 6}));
+    EXPECT_EQ(b.runStart(box, hand), 3);
+    EXPECT_EQ(b.runStart(hand, box), 3);
+    EXPECT_EQ(b.runStart(0, box), 6);
+    EXPECT_EQ(b.runStart(0, hand), 0);
+    b.rewrite(box, hand, REL_NOT_TOUCHING, b.runStart(box, hand));
+    EXPECT_EQ(b.keyframes(), std::vector<int>({0, 6}));
+    EXPECT_EQ(b.chain().sem(1).at(box, hand), REL_NOT_TOUCHING);
+    EXPECT_EQ(b.runStart(box, hand), 0);
+    // from a finalised frame that is no keyframe: it becomes one
+    b.rewrite(0, hand, REL_TOUCHING, 4);
+    EXPECT_EQ(b.keyframes(), std::vector<int>({0, 4, 6}));
+    EXPECT_EQ(b.chain().sem(1).at(0, hand), REL_TOUCHING);
+    EXPECT_EQ(b.chain().sem(1).at(0, box), REL_TOUCHING);
+    EXPECT_EQ(b.runStart(0, hand), 4);
+    EXPECT_NE(cvErrorMessage([&] { b.rewrite(box, box, REL_TOUCHING, 0); }).find("i 1 / j 1"), std::string::npos);
+    EXPECT_NE(cvErrorMessage([&] { b.runStart(0, 7); }).find("j 7"), std::string::npos);
+    SecBuilder empty;
+    empty.addObject("table");
+    empty.addObject("box");
+    EXPECT_NE(cvErrorMessage([&] { empty.runStart(0, 1); }).find("beginFrame"), std::string::npos);
+}
+
 TEST(Secperc_SecBuilder, inherited_object_copies_the_parents_history) {
     // a box appears at frame 2, the hand touches it at 5; at 8 a part of it separates (push_apart): the part
     // had the box's relations all along and touched it from the box's first frame

@@ -27,6 +27,15 @@ public:
     void beginFrame(int frame);
     /** Sets relation (i, j) from frame @p since (clamped to the editable window) to the current frame. */
     void set(int i, int j, sec::Relation r, int since);
+    /** Sets relation (i, j) from frame @p since to the current frame, finalised frames included (a keyframe is
+        added at @p since when needed; keyframes that become equal to their predecessor are dropped): for a
+        relation found to be wrong after the editable window has passed it. CV_Error(StsBadArg) naming i / j on
+        ids out of range, or before the first frame. */
+    void rewrite(int i, int j, sec::Relation r, int since);
+    /** First frame of the current run of relation (i, j): the earliest frame from which it has been the current
+        relation without a break (finalised keyframes included). CV_Error(StsBadArg) naming i / j on ids out of
+        range, or before the first frame. */
+    int runStart(int i, int j) const;
     /** Relations of the current frame. */
     const sec::SemanticEventMatrix& current() const;
     /** Object names in id order. */
@@ -38,6 +47,7 @@ public:
 
 private:
     void finalise(const std::pair<int, sec::SemanticEventMatrix>& frame);
+    void checkPair(int i, int j, const char* caller) const;
     int window_;
     std::vector<std::string> names_;
     std::deque<std::pair<int, sec::SemanticEventMatrix>> recent_;

@@ -29,20 +29,28 @@ struct CV_EXPORTS PerceptionParams {
     cv::Vec3b handColour = cv::Vec3b(90, 120, 230);  //!< BGR of the hand / gripper (secperc_sim's default)
     double handChroma = 0.035;                       //!< a segment whose mean chromaticity is this close is the hand;
                                                      //!< <= 0: no hand detection
-    double joinChroma = 0.02;  //!< two segments of chromaticity this close that both border the hand's capsule and
-                               //!< are closer than its diameter are one object cut by the gripper; <= 0: never
-    double joinBorder = 0.01;  //!< "border the capsule": a point within this distance of its surface, metres
-    double splitShare = 0.5;   //!< a new segment of which at least this share was one object of the last frame,
-                               //!< while that object is still seen, separated from it and inherits its relations
-                               //!< (touching it until then); > 1: never
-    double handRadius = 0.02;  //!< the hand is a capsule of this radius (secperc_sim's gripper): its touching is
-                               //!< measured to the capsule fitted to its points (fitCapsule), which also holds
-                               //!< the side the camera does not see; <= 0: to the seen points only
-    int settleFrames = 2;      //!< a relation change of two objects (not the hand) whose run starts within this many
-                               //!< frames of the later one's first frame is dated to that first frame: an object's
-                               //!< first frames are not settled (take_down: main and its base are one segment for
-                               //!< a frame or two, touching the table, before the base splits off); an object
-                               //!< first seen within this many frames of the first frame is dated to it; 0: never
+    double joinChroma = 0.02;      //!< two segments of chromaticity this close that both border the hand's capsule and
+                                   //!< are closer than its diameter are one object cut by the gripper; <= 0: never
+    double joinBorder = 0.01;      //!< "border the capsule": a point within this distance of its surface, metres
+    double splitShare = 0.5;       //!< a new segment of which at least this share was one object of the last frame,
+                                   //!< while that object is still seen, separated from it and inherits its relations
+                                   //!< (touching it until then); > 1: never
+    bool rejudgeSeparated = true;  //!< after an object separates from another, in the first minDuration + settleFrames
+                                   //!< frames that see both: while the hand touches both, the part beyond the onset
+                                   //!< threshold (no hysteresis) while the other part is closer and within the
+                                   //!< release threshold never touched it, back to the start of that contact (it
+                                   //!< was the joined segment's; push_apart: the gripper 1.1 cm beside primary)
+    bool parentAtHand = true;      //!< a new segment within joinBorder of the hand's capsule that separated from no
+                                   //!< object (splitShare) is a part of the one object the hand touches (push_apart:
+                                   //!< main's sliver beside the gripper, no object the frame before: under minPoints)
+    double handRadius = 0.02;      //!< the hand is a capsule of this radius (secperc_sim's gripper): its touching is
+                                   //!< measured to the capsule fitted to its points (fitCapsule), which also holds
+                                   //!< the side the camera does not see; <= 0: to the seen points only
+    int settleFrames = 2;  //!< a relation change of two objects (not the hand) whose run starts within this many
+                           //!< frames of the later one's first frame is dated to that first frame: an object's
+                           //!< first frames are not settled (take_down: main and its base are one segment for
+                           //!< a frame or two, touching the table, before the base splits off); an object
+                           //!< first seen within this many frames of the first frame is dated to it; 0: never
 };
 
 /** Wall-clock milliseconds of the steps of one frame. */
@@ -90,14 +98,19 @@ public:
 
 private:
     void inherit(int child, int parent);
+    int touchedByHand() const;
+    void rejudgeHand(const std::vector<cv::Vec2d>& handDistance);
+    void retractIfApart(int part, int other, const std::vector<cv::Vec2d>& handDistance);
     PerceptionParams params_;
     ObjectTracker tracker_;
     SecBuilder builder_;
     std::map<std::pair<int, int>, RelationFilter> filters_;
     std::map<int, int> objectOfTrack_;
-    cv::Mat previousObjects_;                // FrameResult::objects of the last frame
-    std::map<int, cv::Vec3f> objectChroma_;  // last seen chromaticity of every tracked object
-    std::map<int, int> parentOfTrack_;       // unconfirmed track key -> the object it separated from, or -1
+    cv::Mat previousObjects_;                     // FrameResult::objects of the last frame
+    std::map<int, cv::Vec3f> objectChroma_;       // last seen chromaticity of every tracked object
+    std::map<int, int> parentOfTrack_;            // unconfirmed track key -> the object it separated from, or -1
+    std::map<std::pair<int, int>, int> rejudge_;  // (parent, child) whose touching of the hand is judged again ->
+                                                  // frames seeing both left to judge it
     int hand_ = -1, handMissed_ = 0, handBorn_ = 0, frame_ = 0;
 };
 
