@@ -51,13 +51,17 @@ PerceivedObject withParts(int object, const Perception& seen, const ExecutorPara
 
 /** The perceived point sets near scene object @p object that the reasoning and the sweep test it against: every
     seen object but @p object and @p exclude (with the unmatched segments that are part of it: one contact, one
-    touching face) and every other unmatched segment, each within neighbourRadius. */
+    touching face) and every other unmatched segment, each within neighbourRadius; @p ids (if given) receives the
+    scene object of each set (-1: an unmatched segment of its own). */
 std::vector<std::vector<cv::Vec3f>> obstacleSets(int object, int exclude, const Perception& seen,
-                                                 const ExecutorParams& params) {
+                                                 const ExecutorParams& params, std::vector<int>* ids = nullptr) {
     std::vector<std::vector<cv::Vec3f>> sets;
     const PerceivedObject main = withParts(object, seen, params);
+    int id = -1;
     auto add = [&](std::vector<cv::Vec3f>&& points) {
-        if (!points.empty() && boxGap(main.points, points) <= params.neighbourRadius) sets.push_back(points);
+        if (points.empty() || boxGap(main.points, points) > params.neighbourRadius) return;
+        sets.push_back(points);
+        if (ids) ids->push_back(id);
     };
     const std::vector<PerceivedObject> none;
     const std::vector<PerceivedObject>& unmatched = params.unmatchedAreObstacles ? seen.unmatched : none;
@@ -66,8 +70,10 @@ std::vector<std::vector<cv::Vec3f>> obstacleSets(int object, int exclude, const 
         std::vector<cv::Vec3f> points = seen.objects[s].points;
         for (const PerceivedObject& part : unmatched)
             if (part.partOf == s) points.insert(points.end(), part.points.begin(), part.points.end());
+        id = s;
         add(std::move(points));
     }
+    id = -1;
     for (const PerceivedObject& o : unmatched)  // something of no known colour is still in the way
         if (o.partOf < 0 || (o.partOf != object && o.partOf != exclude && !seen.objects[o.partOf].seen))
             add(std::vector<cv::Vec3f>(o.points));
@@ -148,10 +154,14 @@ bool faceContactCone(const PerceivedObject& main, const std::vector<cv::Vec3f>& 
     contactDistance of the obstacle's points) below its top make a side contact, and the horizontal direction
     from their centroid to the footprint's centre is the way into the solid. False if fewer than solidMinPoints
     of main's points touch, if they lie on the obstacle's top (main rests on it: the support's "down" covers it) or
-    over the footprint's centre. */
-bool solidContactCone(const PerceivedObject& main, const std::vector<cv::Vec3f>& obstacle, const ExecutorParams& p,
-                      cv::secperc::DirectionCone& cone) {
-    const std::vector<cv::Vec3d> touching = pointsNear(main.points, obstacle, p.reasoningParams.contactDistance);
+    over the footprint's centre. @p believed: the scene the arm believes has main touching the obstacle; if the
+    points show too few touching points, the contact is hidden in this look (ExecutorParams::believedContacts): all
+    of main's points stand for the touching ones, wherever they lie (the obstacle's seen top may be too low). */
+bool solidContactCone(const PerceivedObject& main, const std::vector<cv::Vec3f>& obstacle, bool believed,
+                      const ExecutorParams& p, cv::secperc::DirectionCone& cone) {
+    std::vector<cv::Vec3d> touching = pointsNear(main.points, obstacle, p.reasoningParams.contactDistance);
+    const bool hidden = (int)touching.size() < p.solidMinPoints && believed && p.believedContacts;
+    if (hidden) touching.assign(main.points.begin(), main.points.end());
     if ((int)touching.size() < p.solidMinPoints) return false;
     std::vector<cv::Point2f> footprint;
     footprint.reserve(obstacle.size());
@@ -163,7 +173,7 @@ bool solidContactCone(const PerceivedObject& main, const std::vector<cv::Vec3f>&
     cv::Vec3d contact(0, 0, 0);
     for (const cv::Vec3d& t : touching) contact += t;
     contact *= 1.0 / (double)touching.size();
-    if (contact[2] > top - p.solidTopMargin) return false;
+    if (!hidden && contact[2] > top - p.solidTopMargin) return false;
     const cv::Point2f centre = cv::minAreaRect(footprint).center;
     const cv::Vec3d inward(centre.x - contact[0], centre.y - contact[1], 0);
     if (cv::norm(inward) < 1e-3) return false;
@@ -173,21 +183,24 @@ bool solidContactCone(const PerceivedObject& main, const std::vector<cv::Vec3f>&
 }
 
 /** Forbidden directions of @p main against @p obstacles (3.2.3) and their touching faces; the support's "down"
-    half-sphere when @p withSupport. */
+    half-sphere when @p withSupport. @p believed[i]: the believed scene has main touching obstacle i (may be empty). */
 cv::secperc::DirectionSet forbiddenDirections(const PerceivedObject& main,
                                               const std::vector<std::vector<cv::Vec3f>>& obstacles, bool withSupport,
-                                              const cv::Vec3d& viewpoint, const ExecutorParams& params) {
+                                              const cv::Vec3d& viewpoint, const ExecutorParams& params,
+                                              const std::vector<bool>& believed = {}) {
     cv::secperc::DirectionSet set;
     if (withSupport) set.addSupport(cv::Vec3d(0, 0, -1));
     cv::secperc::ReasoningParams rp = params.reasoningParams;
     rp.viewpoint = viewpoint;
-    for (const std::vector<cv::Vec3f>& points : obstacles) {
+    for (size_t i = 0; i < obstacles.size(); ++i) {
+        const std::vector<cv::Vec3f>& points = obstacles[i];
         set.merge(cv::secperc::reasonDirections(main.points, points, rp));
         cv::secperc::DirectionCone face;
         if (params.faceContacts && faceContactCone(main, points, viewpoint, params, face))
             set.forbidden.push_back(face);
         cv::secperc::DirectionCone solid;
-        if (params.solidContacts && solidContactCone(main, points, params, solid)) set.forbidden.push_back(solid);
+        if (params.solidContacts && solidContactCone(main, points, i < believed.size() && believed[i], params, solid))
+            set.forbidden.push_back(solid);
     }
     return set;
 }
@@ -294,6 +307,17 @@ PrimitiveCommand command(PrimitiveCommand::Kind kind, const cv::Vec3d& at, const
     return PrimitiveCommand{kind, at, target, direction, object, other};
 }
 
+/** The objects of @p seen that @p scene (the believed one) has touching object @p object of @p seen. */
+std::vector<int> believedTouching(int object, const cv::sec::Scene& scene, const Perception& seen) {
+    std::vector<int> out;
+    const int self = scene.find(seen.scene.name(object));
+    for (int s = 1; self > 0 && s < (int)seen.objects.size(); ++s) {
+        const int other = scene.find(seen.scene.name(s));
+        if (s != object && other > 0 && scene.sem.at(self, other) == cv::sec::REL_TOUCHING) out.push_back(s);
+    }
+    return out;
+}
+
 StepCommands failed(const std::string& why) {
     StepCommands s;
     s.reason = why;
@@ -330,7 +354,7 @@ std::string formatCommand(const PrimitiveCommand& c) {
 cv::Vec3d approachDirection(int object, const Perception& seen, const cv::Vec3d& viewpoint,
                             const ExecutorParams& params, double* halfAngleDeg, double* ms, std::string* why,
                             const std::vector<cv::secperc::DirectionCone>& learned,
-                            std::vector<cv::secperc::DirectionCone>* forbidden) {
+                            std::vector<cv::secperc::DirectionCone>* forbidden, const std::vector<int>& touching) {
     CV_CheckGT(object, 0, "approachDirection: object");
     CV_CheckLT(object, (int)seen.objects.size(), "approachDirection: object");
     const int64 start = cv::getTickCount();
@@ -343,9 +367,13 @@ cv::Vec3d approachDirection(int object, const Perception& seen, const cv::Vec3d&
         const double e = params.naiveElevationDeg * CV_PI / 180;
         d = cv::normalize(side) * std::cos(e) + cv::Vec3d(0, 0, std::sin(e));
     } else {
-        const std::vector<std::vector<cv::Vec3f>> obstacles = obstacleSets(object, -1, seen, params);
+        std::vector<int> ids;
+        const std::vector<std::vector<cv::Vec3f>> obstacles = obstacleSets(object, -1, seen, params, &ids);
+        std::vector<bool> believed(ids.size(), false);
+        for (size_t i = 0; i < ids.size(); ++i)
+            believed[i] = ids[i] > 0 && std::find(touching.begin(), touching.end(), ids[i]) != touching.end();
         const PerceivedObject whole = withParts(object, seen, params);
-        cv::secperc::DirectionSet set = forbiddenDirections(whole, obstacles, true, viewpoint, params);
+        cv::secperc::DirectionSet set = forbiddenDirections(whole, obstacles, true, viewpoint, params, believed);
         set.forbidden.insert(set.forbidden.end(), learned.begin(), learned.end());
         d = set.largestFreeCone(&half);
         if (forbidden) *forbidden = set.forbidden;
@@ -388,9 +416,10 @@ StepCommands planPrimitives(const cv::sec::PlanStep& step, const cv::sec::Scene&
         if (taken < 0) return failed(def.name + ": no tool given");
         std::string why;
         const auto known = learned.find(seen.scene.name(taken));
-        out.approach = approachDirection(
-            taken, seen, viewpoint, params, &out.freeHalfAngleDeg, &out.reasoningMs, &why,
-            known == learned.end() ? std::vector<cv::secperc::DirectionCone>() : known->second, &out.forbidden);
+        out.approach =
+            approachDirection(taken, seen, viewpoint, params, &out.freeHalfAngleDeg, &out.reasoningMs, &why,
+                              known == learned.end() ? std::vector<cv::secperc::DirectionCone>() : known->second,
+                              &out.forbidden, believedTouching(taken, scene, seen));
         out.approachObject = seen.scene.name(taken);
         out.approachAt = seen.objects[taken].centroid;
         if (cv::norm(out.approach) == 0) return failed(def.name + ": " + why);

@@ -84,7 +84,7 @@ ArmLoop::ArmLoop(const cv::sec::Ontology& ontology, const cv::sec::SymbolicRules
                  const LoopParams& params)
     : ontology_(ontology),
       rules_(rules),
-      perceiver_(models, params.perception, params.chromaTolerance),
+      perceiver_(models, params.perception, params.chromaTolerance, params.minSegmentPixels, params.pixelColours),
       goalText_(goal),
       symbolic_(symbolic),
       params_(params) {

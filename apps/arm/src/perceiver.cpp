@@ -42,8 +42,12 @@ cv::secperc::RgbdFrame frameOf(const cv::secperc::RenderedFrame& rendered, const
 }
 
 ScenePerceiver::ScenePerceiver(const std::vector<ObjectModel>& models, const cv::secperc::PerceptionParams& params,
-                               double chromaTolerance, int minPixels)
-    : models_(models), params_(params), chromaTolerance_(chromaTolerance), minPixels_(minPixels) {
+                               double chromaTolerance, int minPixels, bool pixelColours)
+    : models_(models),
+      params_(params),
+      chromaTolerance_(chromaTolerance),
+      minPixels_(minPixels),
+      pixelColours_(pixelColours) {
     if (models_.empty()) CV_Error(cv::Error::StsBadArg, "ScenePerceiver: models is empty (the support comes first)");
     CV_CheckGT(chromaTolerance, 0.0, "ScenePerceiver: chromaTolerance");
     CV_CheckGE(minPixels, 1, "ScenePerceiver: minPixels");
@@ -109,6 +113,43 @@ void describeGeometry(PerceivedObject& o) {
 
 }  // namespace
 
+int ScenePerceiver::nearestObject(const cv::Vec3d& colour, const std::vector<int>& modelOf) const {
+    const cv::Vec3d c = chromaticity(colour);
+    int nearest = -1;
+    double best = chromaTolerance_;
+    for (size_t s = 1; s < modelOf.size(); ++s) {
+        if (modelOf[s] < 0) continue;
+        const double d = cv::norm(c - chromaticity(models_[modelOf[s]].colour));
+        if (d < best) {
+            best = d;
+            nearest = (int)s;
+        }
+    }
+    return nearest;
+}
+
+void ScenePerceiver::nameByPixelMajority(const cv::Mat& objects, const cv::Mat& colour, const std::vector<int>& modelOf,
+                                         const std::vector<bool>& mixed, const std::vector<int>& pixels,
+                                         std::vector<int>& sceneOf) const {
+    // votes[id][s]: pixels of mixed segment id whose own colour is that of scene object s
+    std::vector<std::vector<int>> votes(mixed.size());
+    for (size_t id = 0; id < mixed.size(); ++id)
+        if (mixed[id]) votes[id].assign(modelOf.size(), 0);
+    for (int v = 0; v < objects.rows; ++v)
+        for (int u = 0; u < objects.cols; ++u) {
+            const int id = objects.at<int>(v, u) - 1;
+            if (id < 0 || id >= (int)mixed.size() || !mixed[id]) continue;
+            const cv::Vec3b c = colour.at<cv::Vec3b>(v, u);
+            const int s = nearestObject(cv::Vec3d(c[0], c[1], c[2]), modelOf);
+            if (s > 0) ++votes[id][s];
+        }
+    for (size_t id = 0; id < mixed.size(); ++id)
+        if (mixed[id]) {
+            const auto most = std::max_element(votes[id].begin(), votes[id].end());
+            if (*most > 0.5 * pixels[id]) sceneOf[id] = (int)(most - votes[id].begin());
+        }
+}
+
 int ScenePerceiver::touchingOfNearestColour(int id, const std::vector<int>& sceneOf, const std::vector<int>& modelOf,
                                             const std::vector<cv::Vec3d>& colours,
                                             const cv::sec::SemanticEventMatrix& sem) const {
@@ -145,20 +186,19 @@ Perception ScenePerceiver::perceive(const cv::secperc::RgbdFrame& frame, const c
     // pipeline id -> scene object (-1: the hand or no requested model of that colour)
     std::vector<int> sceneOf(count, -1);
     sceneOf[0] = 0;
+    std::vector<bool> mixed(count, false);  // matched by no mean colour: its pixels go by their own colours
     for (int id = 1; id < count; ++id) {
         if (id == pipeline.hand() || pixels[id] < minPixels_)
             continue;  // the hand, or a sliver at an object's border whose mixed colour could match a model
-        double best = chromaTolerance_;
-        for (size_t s = 1; s < names.size(); ++s) {
-            if (modelOf[s] < 0) continue;
-            const double d = cv::norm(chromaticity(colours[id]) - chromaticity(models_[modelOf[s]].colour));
-            if (d < best) {
-                best = d;
-                sceneOf[id] = (int)s;
-            }
-        }
-        out.unmatchedSegments += sceneOf[id] < 0;
+        sceneOf[id] = nearestObject(colours[id], modelOf);
+        mixed[id] = pixelColours_ && sceneOf[id] < 0;
     }
+    if (pixelColours_) nameByPixelMajority(fr.objects, frame.colour, modelOf, mixed, pixels, sceneOf);
+    for (int id = 1; id < count; ++id)
+        out.unmatchedSegments += id != pipeline.hand() && pixels[id] >= minPixels_ && sceneOf[id] < 0;
+    std::vector<bool> named(names.size(), false);  // objects some segment was named as
+    for (int id = 1; id < count; ++id)
+        if (sceneOf[id] > 0) named[sceneOf[id]] = true;
 
     const int n = (int)names.size();
     out.objects.assign(n, PerceivedObject());
@@ -173,7 +213,12 @@ Perception ScenePerceiver::perceive(const cv::secperc::RgbdFrame& frame, const c
         for (int u = 0; u < fr.objects.cols; ++u) {
             const int id = fr.objects.at<int>(v, u) - 1;
             if (id < 0 || id >= count || (sceneOf[id] < 0 && unmatchedOf[id] < 0)) continue;
-            const int s = sceneOf[id];
+            int s = sceneOf[id];
+            if (mixed[id]) {  // a pixel of a segment that holds several objects: the object of its own colour
+                const cv::Vec3b c = frame.colour.at<cv::Vec3b>(v, u);
+                const int own = nearestObject(cv::Vec3d(c[0], c[1], c[2]), modelOf);
+                if (own > 0 && named[own]) s = own;
+            }
             if (s >= 0) out.labels.at<int>(v, u) = s + 1;
             PerceivedObject& o = s >= 0 ? out.objects[s] : out.unmatched[unmatchedOf[id]];
             ++o.pixels;

@@ -244,6 +244,7 @@ TEST(Arm_Loop, a_segment_of_no_known_colour_is_an_obstacle_for_the_approach) {
     namedOnly.executor.unmatchedAreObstacles = false;
     namedOnly.executor.faceContacts = false;  // the face cones guard this case too: the rule alone, as it was added
     namedOnly.executor.sweptCheck = false;
+    namedOnly.pixelColours = false;  // so do the pixels' own colours (the top's pixels go to the holder)
     const SimulationResult before = runSimulation(task, f.ontology, f.rules, namedOnly, FaultPlan(), options);
     ASSERT_GE(before.collisions, 1) << describe(before);  // the case still happens without the rule
     const SimulationResult r = runSimulation(task, f.ontology, f.rules, LoopParams(), FaultPlan(), options);
@@ -282,6 +283,7 @@ TEST(Arm_Loop, a_degraded_frame_is_set_aside_before_the_arm_acts) {
     // away from where the unseen apple happens to lie: the rule tested here alone, as it was added
     trusting.executor.solidContacts = false;
     trusting.executor.partsMoveAlong = false;
+    trusting.pixelColours = false;
     const SimulationResult before = benchRun(f, 2, 427, noisy, trusting);
     ASSERT_GE(before.collisions, 1) << describe(before);  // the case still happens without the rule
     const SimulationResult r = benchRun(f, 2, 427, noisy, LoopParams());
@@ -351,6 +353,7 @@ TEST(Arm_Loop, a_tool_flush_against_a_face_is_not_lifted_into_it) {
     LoopParams oneNormal;
     oneNormal.executor.faceContacts = false;
     oneNormal.executor.solidContacts = false;  // the holder's solid forbids that way as well
+    oneNormal.pixelColours = false;            // and so does the holder's face split from the knife by colour
     expectTheRuleAvoidsTheCollision(f, 403, Fault::DROP, oneNormal);
 }
 
@@ -362,6 +365,7 @@ TEST(Arm_Loop, a_tool_is_not_lifted_into_the_hidden_face_of_the_solid_it_touches
     Fixture f;
     LoopParams points;
     points.executor.solidContacts = false;
+    points.pixelColours = false;  // the pixels' own colours avoid it as well
     expectTheRuleAvoidsTheCollision(f, 4, 517, FaultPlan(), points);
 }
 
@@ -373,7 +377,35 @@ TEST(Arm_Loop, a_tool_moves_with_its_parts_of_no_known_colour) {
     Fixture f;
     LoopParams alone;
     alone.executor.partsMoveAlong = false;
+    alone.pixelColours = false;  // the segment split by its pixels' colours avoids it as well
     expectTheRuleAvoidsTheCollision(f, 415, Fault::NOISE, alone);
+}
+
+TEST(Arm_Loop, a_tool_merged_with_its_holder_is_split_by_the_pixels_colours) {
+    // scenario 4 seed 605 without fault (an arm_bench run on never-run seeds, now tuning): at the cut, segments
+    // of no model's colour held about as many pixels of the holder's face as of the knife's lower half; joined to
+    // the knife as its parts they put the holder's face inside the knife, nothing was free in six looks, the arm
+    // asked the human. Their pixels split by their own colours, the knife is pulled away from its holder.
+    Fixture f;
+    LoopParams whole;
+    whole.pixelColours = false;
+    const SimulationResult before = benchRun(f, 4, 605, FaultPlan(), whole);
+    ASSERT_FALSE(before.goalReached) << describe(before);  // the case still happens without the rule
+    EXPECT_PRED2(contains, before.reason, "no free approach direction for knife");
+    const SimulationResult r = benchRun(f, 4, 605, FaultPlan(), LoopParams());
+    EXPECT_TRUE(r.goalReached) << describe(r);
+    EXPECT_EQ(0, r.collisions) << describe(r);
+}
+
+TEST(Arm_Loop, a_believed_contact_hidden_in_a_look_still_forbids_the_way_into_the_holder) {
+    // scenario 4 seed 635 with a drop in step 1 (an arm_bench tuning run): in the look before the cut the knife's
+    // lower half and the holder's top were segments too small to name, the knife's points seemed to float above
+    // the holder's, no contact, and the knife was lifted along (0.09, 0.03, 1.00) into the holder. The believed
+    // scene has the knife touching the holder: its side contact is kept.
+    Fixture f;
+    LoopParams seenOnly;
+    seenOnly.executor.believedContacts = false;
+    expectTheRuleAvoidsTheCollision(f, 635, Fault::DROP, seenOnly);
 }
 
 TEST(Arm_Loop, repeated_collisions_stop_the_loop) {

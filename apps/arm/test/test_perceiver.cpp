@@ -44,6 +44,41 @@ TEST(Arm_Perceiver, rendered_scenario_worlds_are_perceived_as_the_true_scene) {
         }
 }
 
+/** The first frame of the bench's scenario 4 run with seed @p seed (placement, view seed mod 10, noise seed as
+    runSimulation renders it), perceived with @p pixelColours, and the world's true scene in @p truth. */
+Perception firstBenchFrame(uint64 seed, bool pixelColours, cv::sec::Scene& truth) {
+    const ArmTask task = randomPlacement(scenarioTask(4, RV_ARM_DATA_DIR), seed);
+    const ArmWorld world(task.scene, ArmWorldParams(), task.properties);
+    const cv::secperc::RenderView v = cv::secperc::frontView((int)(seed % 10));
+    const cv::secperc::RenderedFrame r =
+        cv::secperc::renderFrame(world.scene().primitives(), v, cv::secperc::DepthNoise(), seed * 7919);
+    truth = world.trueSecScene();
+    const ScenePerceiver perceiver(modelsOf(task), armPerceptionParams(), LoopParams().chromaTolerance,
+                                   LoopParams().minSegmentPixels, pixelColours);
+    return perceiver.perceive(frameOf(r, v.camera), v, namesOf(truth));
+}
+
+TEST(Arm_Perceiver, a_segment_of_several_objects_goes_by_its_pixels_colours) {
+    // scenario 4 seeds 614 and 635 (arm_bench runs): the segmentation merged the holder (614: its lower half) with
+    // the knife's lower half in front of it; that segment's mean colour matched no model (0.077 and 0.209 from the
+    // holder's), so the holder seemed to float (614) or to be absent (635), and no plan was found. Most of its
+    // pixels have the holder's own colour: named by them, the frame is the true scene
+    for (uint64 seed : {614, 635}) {
+        SCOPED_TRACE(seed);
+        cv::sec::Scene truth;
+        const Perception whole = firstBenchFrame(seed, false, truth);
+        EXPECT_NE(truth.sem.rows(), whole.scene.sem.rows());  // the case still happens without the rule
+        const Perception split = firstBenchFrame(seed, true, truth);
+        EXPECT_EQ(truth.sem.rows(), split.scene.sem.rows());
+        const int holder = truth.find("holder"), knife = truth.find("knife");
+        ASSERT_GT(holder, 0);
+        ASSERT_GT(knife, 0);
+        EXPECT_GT(split.objects[holder].pixels, whole.objects[holder].pixels);
+        EXPECT_GE(split.objects[knife].pixels, whole.objects[knife].pixels);
+        EXPECT_LT(split.unmatchedSegments, whole.unmatchedSegments);
+    }
+}
+
 TEST(Arm_Perceiver, isolated_depth_dropouts_mark_a_degraded_frame) {
     // analytic: a 12 x 12 frame, every pixel valid; then 4 lone dropouts and one 3 x 3 hole (a region, not speckle)
     cv::secperc::RgbdFrame f;

@@ -98,6 +98,13 @@ struct ExecutorParams {
         point of the touched face: scenario 4 seeds 415 and 517, the holder's face hidden behind the knife and too
         little of it seen beside it for a face cone, the knife was lifted into the holder. false: not used. */
     bool solidContacts = true;
+    /** With solidContacts: a neighbour the believed scene has touching the object but whose contact the points of
+        this look do not show (fewer than solidMinPoints touching points: the contact region fell into segments too
+        small to name) is still taken as touched from the side, all of the object's points standing for the touching
+        ones. Scenario 4 seed 635 with a drop (tuning): in one look the knife's lower
+        half and the holder's top were slivers of fewer than 200 pixels, the knife seemed to float beside its
+        holder, and it was lifted along (0.09, 0.03, 1.00) into it. */
+    bool believedContacts = true;
     int solidMinPoints = 10;
     double solidTopMargin = 0.01;
     double sweepReach = 0.15;     //!< the world's approach / retreat travel, metres
@@ -141,11 +148,13 @@ StepCommands planPrimitives(const cv::sec::PlanStep& step, const cv::sec::Scene&
 /** @brief The approach direction for grasping scene object @p object of @p seen: the centre of the largest
 free cone of its forbidden directions against its neighbours and the support (params.reasoning), or the naive
 direction from the robot's side. Zero vector if nothing is free (reason in @p why). @p forbidden (if given)
-receives the forbidden cones it avoided (empty without reasoning). */
+receives the forbidden cones it avoided (empty without reasoning). @p touching: objects of @p seen that the believed
+scene has touching @p object (ExecutorParams::believedContacts). */
 cv::Vec3d approachDirection(int object, const Perception& seen, const cv::Vec3d& viewpoint,
                             const ExecutorParams& params, double* halfAngleDeg, double* ms, std::string* why,
                             const std::vector<cv::secperc::DirectionCone>& learned = {},
-                            std::vector<cv::secperc::DirectionCone>* forbidden = nullptr);
+                            std::vector<cv::secperc::DirectionCone>* forbidden = nullptr,
+                            const std::vector<int>& touching = {});
 
 /** @brief Distance the perceived object @p object of @p seen travels along the horizontal part of @p direction
 before its footprint (a disc of its perceived radius plus @p widen around its centroid) meets a perceived point of another

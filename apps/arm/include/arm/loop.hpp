@@ -41,6 +41,11 @@ struct LoopParams {
         object on the pushed object's path along the push direction is the target, within this distance (metres):
         the contact face hidden behind the pushed object (scenario 1 seed 435). 0: never accepted. */
     double feltContactGap = 0.02;
+    /** Segments smaller than this are not matched to models (ScenePerceiver's minPixels). */
+    int minSegmentPixels = 200;
+    /** Segments of no model's mean colour are named and split by their pixels' own colours (ScenePerceiver's
+        pixelColours; scenario 4 seeds 605, 614, 635: the holder merged with the knife's lower half). */
+    bool pixelColours = true;
 };
 
 /** @brief One executed (or attempted) step. */

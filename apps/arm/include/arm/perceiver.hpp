@@ -57,15 +57,22 @@ struct Perception {
 /** @brief Runs cv::secperc::SecPerception on a single frame of a static scene (tracker confirmation and touching
 duration set to one frame, a fresh pipeline per call, so nothing is carried between frames) and names the segments
 by colour: a segment (of at least minPixels pixels) is the model of nearest chromaticity (b, g, r) / (b + g + r) within `chromaTolerance`;
-several segments of one model are one object (an over-segmentation), its relations the union of theirs. */
+several segments of one model are one object (an over-segmentation), its relations the union of theirs. A segment
+whose mean colour matches no model may hold several objects (the segmentation merged the knife's lower half with
+the holder's face behind it): with `pixelColours` it is named by the model that the own colours of more than half of
+its pixels match (then its relations are that object's), and each of its pixels whose own colour matches an object
+named in the frame goes to that object's points; the rest stay an unmatched segment. */
 class ScenePerceiver {
 public:
     /** @brief Perceiver for @p models (the first one must be the support, "table"); CV_Error(StsBadArg) if empty,
     if names repeat or if two models' chromaticities are closer than @p chromaTolerance. Segments smaller than
     @p minPixels are not matched (slivers at object borders have mixed colours: one of 150 pixels between the
-    cucumber and the board matched the cucumber piece's colour in a tuning run). */
+    cucumber and the board matched the cucumber piece's colour in a tuning run). @p pixelColours: segments of no
+    model's mean colour are named and split by their pixels' own colours (class comment); false: they stay
+    unmatched as a whole (scenario 4 seeds 614 and 635: the holder, or its lower half, merged with the knife's lower
+    half was such a segment, the holder seemed not to stand on the table or not to exist, and nothing was planned). */
     ScenePerceiver(const std::vector<ObjectModel>& models, const cv::secperc::PerceptionParams& params,
-                   double chromaTolerance = 0.05, int minPixels = 200);
+                   double chromaTolerance = 0.05, int minPixels = 200, bool pixelColours = true);
     /** @brief Perceives @p frame taken from @p view (its pose is the calibrated camera pose). The scene holds the
     objects @p names in that order (the first must be the support model; a name without a model, e.g. the second
     piece `cucumber_piece_2` of a repeated cut, is never seen); CV_Error(StsBadArg) on a bad frame. An object not
@@ -80,6 +87,14 @@ public:
     int model(const std::string& name) const;
 
 private:
+    /** The scene object (> 0) whose model chromaticity is nearest to @p colour's, within chromaTolerance; -1 if
+        none. @p modelOf: scene object -> model (-1: none). */
+    int nearestObject(const cv::Vec3d& colour, const std::vector<int>& modelOf) const;
+    /** Names each @p mixed segment (matched by no mean colour) as the scene object the own colours of more than
+        half of its @p pixels match (in @p sceneOf; unchanged if none has that many). */
+    void nameByPixelMajority(const cv::Mat& objects, const cv::Mat& colour, const std::vector<int>& modelOf,
+                             const std::vector<bool>& mixed, const std::vector<int>& pixels,
+                             std::vector<int>& sceneOf) const;
     /** The scene object of nearest model colour among those pipeline segment @p id touches in @p sem; -1 if none. */
     int touchingOfNearestColour(int id, const std::vector<int>& sceneOf, const std::vector<int>& modelOf,
                                 const std::vector<cv::Vec3d>& colours, const cv::sec::SemanticEventMatrix& sem) const;
@@ -88,6 +103,7 @@ private:
     cv::secperc::PerceptionParams params_;
     double chromaTolerance_;
     int minPixels_;
+    bool pixelColours_;
 };
 
 /** @brief SecPerception's parameters as the arm uses them: the touching threshold is at least 20 mm. Tuned on the four
