@@ -136,6 +136,15 @@ TEST(Arm_Executor, a_side_contact_forbids_the_way_into_the_touched_solid) {
     off.partsMoveAlong = false;
     approachDirection(2, p, camera, off, &half, nullptr, nullptr, {}, &forbidden);
     EXPECT_FALSE(hasConeIntoX(forbidden, params.faceConeDeg));
+    // ... unless the believed scene has the knife touching the holder: the contact hidden in this look is kept
+    // (ExecutorParams::believedContacts, scenario 4 seed 635); an id the reasoning has no obstacle for changes nothing
+    approachDirection(2, p, camera, off, &half, nullptr, nullptr, {}, &forbidden, {1});
+    EXPECT_TRUE(hasConeIntoX(forbidden, params.faceConeDeg));
+    approachDirection(2, p, camera, off, &half, nullptr, nullptr, {}, &forbidden, {7});
+    EXPECT_FALSE(hasConeIntoX(forbidden, params.faceConeDeg));
+    off.believedContacts = false;
+    approachDirection(2, p, camera, off, &half, nullptr, nullptr, {}, &forbidden, {1});
+    EXPECT_FALSE(hasConeIntoX(forbidden, params.faceConeDeg));
     // resting on the holder's top (the contact over its footprint) is no side contact
     p.objects[2].points = patch(cv::Vec3d(0.02, 0, 0.1015), X, 0.024, Y, 0.024);
     p.objects[2].centroid = centroidOf(p.objects[2].points);
