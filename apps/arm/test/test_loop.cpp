@@ -377,7 +377,8 @@ TEST(Arm_Loop, a_tool_moves_with_its_parts_of_no_known_colour) {
     Fixture f;
     LoopParams alone;
     alone.executor.partsMoveAlong = false;
-    alone.pixelColours = false;  // the segment split by its pixels' colours avoids it as well
+    alone.pixelColours = false;               // the segment split by its pixels' colours avoids it as well
+    alone.executor.believedContacts = false;  // and so does the believed contact with the holder
     expectTheRuleAvoidsTheCollision(f, 415, Fault::NOISE, alone);
 }
 
