@@ -37,10 +37,23 @@ void run(InputArray _src, OutputArray _dst, const EdgePreservingParams& params, 
         filterDefaultForCpu(src, dst, plan, pool);
 }
 
-EdgePreservingParams paramsFor(int d, double threshold) {
+/** True if src has at most one axis longer than 1: a 1-D signal, as makeFilterPlan counts axes. */
+bool isSignal(const Mat& src) {
+    int longAxes = 0;
+    for (int k = 0; k < src.dims; ++k) longAxes += src.size[k] > 1;
+    return longAxes <= 1;
+}
+
+/** The plain API's parameters: the EdgePreservingParams defaults, and for 1-D signals the impulse factor
+    and trust exponent that suit sampled signals (Table 2.2 in the README); images keep the defaults. */
+EdgePreservingParams paramsFor(const Mat& src, int d, double threshold) {
     EdgePreservingParams p;
     p.windowSize.assign(1, d);
     p.threshold = threshold;
+    if (isSignal(src)) {
+        p.impulseFactor = kSignalImpulseFactor;
+        p.trustExponent = kSignalTrustExponent;
+    }
     return p;
 }
 
@@ -92,7 +105,7 @@ void edgePreservingFilter(InputArray src, OutputArray dst, const EdgePreservingP
 }
 
 void edgePreservingFilter(InputArray src, OutputArray dst, int d, double threshold) {
-    edgePreservingFilter(src, dst, paramsFor(d, threshold));
+    edgePreservingFilter(src, dst, paramsFor(src.getMat(), d, threshold));
 }
 
 void edgePreservingFilter1D(InputArray src, OutputArray dst, int d, double threshold) {
@@ -102,7 +115,7 @@ void edgePreservingFilter1D(InputArray src, OutputArray dst, int d, double thres
         CV_Error_(Error::StsBadArg,
                   ("src must be a 1-D signal (1 x n or n x 1, or a std::vector), got %d dims of %d x %d", s.dims,
                    s.rows, s.cols));
-    edgePreservingFilter(src, dst, paramsFor(d, threshold));
+    edgePreservingFilter(src, dst, paramsFor(s, d, threshold));
 }
 
 Ptr<EdgePreservingFilter> createEdgePreservingFilter(const EdgePreservingParams& params) {

@@ -9,6 +9,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <limits>
+
 namespace opencv_test {
 namespace {
 
@@ -497,10 +499,8 @@ TEST(Epf_Table22, four_argument_api_beats_the_median_in_its_cells) {
         int d;
         double tau;
     };
-    const Cell cells[] = {{kAlternating, false, 61, 2},
-                          {kSawtooth, false, 11, 2},
-                          {kSinusoid, false, 3, 2},
-                          {kAlternating, true, 31, 20}};
+    const Cell cells[] = {{kAlternating, false, 81, 2}, {kSawtooth, false, 81, 3}, {kSinusoid, false, 3, 2},
+                          {kAlternating, true, 31, 30}, {kSawtooth, true, 11, 30}, {kSinusoid, true, 21, 40}};
     for (const Cell& c : cells) {
         const Mat clean = thesisSignal(c.shape);
         double ours = 0, median[8] = {0};
@@ -520,6 +520,76 @@ TEST(Epf_Table22, four_argument_api_beats_the_median_in_its_cells) {
                   << "\n";
         EXPECT_LT(ours, bestMedian) << "signal " << c.shape << " gauss " << c.gauss << " d " << c.d << " tau " << c.tau;
     }
+}
+
+/** Mean RMSE over 10 noisy trials (seeds 900..909) of filter against the clean signal. */
+template <typename Filter>
+double meanRmse(const Mat& clean, bool gauss, Filter filter) {
+    double sum = 0;
+    for (int trial = 0; trial < 10; ++trial) {
+        const Mat noisy = thesisNoise(clean, gauss, true, 900 + trial);
+        Mat out;
+        filter(noisy, out);
+        sum += rmse(out, clean);
+    }
+    return sum / 10;
+}
+
+TEST(Epf_Table22, signal_defaults_beat_the_median_where_the_image_defaults_lose) {
+    // Sawtooth, Gaussian sigma 10 + 5 % s&p, at the (d, tau) bench/epf_quality_1d chose for the plain API
+    // on its tuning trials. With the image defaults (impulseFactor 3, trustExponent 1) the impulse threshold
+    // 3 tau = 90 lets most impulses through and the median wins (bench: 6.83 against 6.46).
+    const Mat clean = thesisSignal(kSawtooth);
+    const int d = 11;
+    const double tau = 30;
+    const double ours =
+        meanRmse(clean, true, [&](const Mat& in, Mat& out) { cv::epf::edgePreservingFilter(in, out, d, tau); });
+    EdgePreservingParams imageDefaults;
+    imageDefaults.windowSize = {d};
+    imageDefaults.threshold = tau;
+    const double before =
+        meanRmse(clean, true, [&](const Mat& in, Mat& out) { cv::epf::edgePreservingFilter(in, out, imageDefaults); });
+    double median = std::numeric_limits<double>::max();
+    for (int k : {3, 5, 7, 9, 11, 15, 21})
+        median = std::min(median, meanRmse(clean, true, [&](const Mat& in, Mat& out) { median1D(in, out, k); }));
+    std::cout << "sawtooth gauss+s&p: signal defaults " << ours << " image defaults " << before << " median " << median
+              << "\n";
+    EXPECT_LT(ours, 0.85 * median);  // bench: 4.66 against 6.46
+    EXPECT_GT(before, median);       // the image defaults lose this cell: the test tells the two apart
+}
+
+TEST(Epf_Table22, signal_defaults_apply_to_1d_input_only) {
+    RNG rng(5);
+    Mat signal(1, 300, CV_32F), image(40, 50, CV_8UC3), grey(40, 50, CV_8U);
+    rng.fill(signal, RNG::UNIFORM, 0, 100);
+    rng.fill(image, RNG::UNIFORM, 0, 256);
+    rng.fill(grey, RNG::UNIFORM, 0, 256);
+    EdgePreservingParams p;
+    p.windowSize = {9};
+    p.threshold = 20;
+    Mat plain, full;
+    for (const Mat& img : {image, grey}) {  // images: the EdgePreservingParams defaults
+        cv::epf::edgePreservingFilter(img, plain, 9, 20);
+        cv::epf::edgePreservingFilter(img, full, p);
+        EXPECT_EQ(0, cv::norm(plain, full, NORM_INF));
+    }
+    p.impulseFactor = cv::epf::kSignalImpulseFactor;
+    p.trustExponent = cv::epf::kSignalTrustExponent;
+    cv::epf::edgePreservingFilter(signal, full, p);
+    for (const Mat& s : {signal, Mat(signal.t())}) {  // both layouts, and the 1-D entry point
+        cv::epf::edgePreservingFilter(s, plain, 9, 20);
+        EXPECT_EQ(0, cv::norm(plain.reshape(1, 1), full, NORM_INF));
+        cv::epf::edgePreservingFilter1D(s, plain, 9, 20);
+        EXPECT_EQ(0, cv::norm(plain.reshape(1, 1), full, NORM_INF));
+    }
+    std::vector<float> v(signal.begin<float>(), signal.end<float>()), out;
+    cv::epf::edgePreservingFilter1D(v, out, 9, 20);
+    EXPECT_EQ(0, cv::norm(Mat(out).reshape(1, 1), full, NORM_INF));
+    EdgePreservingParams imageDefaults = p;
+    imageDefaults.impulseFactor = EdgePreservingParams().impulseFactor;
+    imageDefaults.trustExponent = EdgePreservingParams().trustExponent;
+    cv::epf::edgePreservingFilter(signal, plain, imageDefaults);
+    EXPECT_GT(cv::norm(plain, full, NORM_INF), 0);  // the signal defaults do change the result
 }
 
 }  // namespace

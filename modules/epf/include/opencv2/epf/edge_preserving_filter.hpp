@@ -106,6 +106,16 @@ const int64 kMaxWindowElements = int64(1) << 20;
 /** Largest EdgePreservingParams::smoothingKernel (its taps are allocated; the thesis uses 5). */
 const int kMaxSmoothingKernel = 1025;
 
+/** EdgePreservingParams::impulseFactor that edgePreservingFilter(src, dst, d, threshold) and
+edgePreservingFilter1D use for 1-D signals (at most one axis of src longer than 1): the threshold that
+smooths Gaussian noise (tau of 30-60 at sigma 10) would put 3 tau above the impulses of a signal of range
+100; 1.5 wins the Gaussian + salt-and-pepper cells of thesis Table 2.2 (README). */
+const double kSignalImpulseFactor = 1.5;
+/** EdgePreservingParams::trustExponent that the plain API uses for 1-D signals: sampled signals are often
+piecewise smooth, where the flattest windows should dominate (4 wins the Gaussian cells of the alternating
+line and the sawtooth in Table 2.2; 1 stays best on images). */
+const int kSignalTrustExponent = 4;
+
 /** @brief Edge-preserving filter with the signature of cv::ximgproc::edgePreservingFilter.
 
 @param src input of any dimension (see @ref epf), depth CV_8U, CV_16U, CV_16S, CV_32F or CV_64F, any
@@ -115,7 +125,9 @@ number of channels; may be a ROI; may be the same Mat as dst (in-place).
 @param threshold \f$\tau\f$ in data units, >= 0, or EPF_THRESHOLD_AUTO (estimated from src, see
 estimateThreshold).
 
-Uses EPF_MODE_DEFAULT and the other defaults of EdgePreservingParams. Float input must be finite:
+Uses EPF_MODE_DEFAULT and the other defaults of EdgePreservingParams, except for 1-D signals (src with at
+most one axis longer than 1, any number of channels): there impulseFactor is kSignalImpulseFactor and
+trustExponent kSignalTrustExponent. Float input must be finite:
 NaN or Inf raise cv::Exception (StsBadArg) naming `src`.
 */
 CV_EXPORTS_W void edgePreservingFilter(InputArray src, OutputArray dst, int d, double threshold);
@@ -123,7 +135,8 @@ CV_EXPORTS_W void edgePreservingFilter(InputArray src, OutputArray dst, int d, d
 /** @overload Full parameter set. */
 CV_EXPORTS_W void edgePreservingFilter(InputArray src, OutputArray dst, const EdgePreservingParams& params);
 
-/** @overload 1-D signal as std::vector<float> or std::vector<double> (or a 1 x n / n x 1 Mat). */
+/** @overload 1-D signal as std::vector<float> or std::vector<double> (or a 1 x n / n x 1 Mat), filtered
+with the 1-D defaults of the plain API (kSignalImpulseFactor, kSignalTrustExponent). */
 CV_EXPORTS_W void edgePreservingFilter1D(InputArray src, OutputArray dst, int d, double threshold);
 
 /** @brief The filter as a cv::Algorithm that keeps its work buffers between calls (video streams).
