@@ -1,48 +1,24 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // WheelPi's heading on the 200 m loop without images: the gyro bias prior of the static initialisation.
-#include "test_precomp.hpp"
-#include "opencv2/omnisim.hpp"
+#include "image_free_drive.hpp"
 
 namespace opencv_test {
 namespace {
 
 using namespace cv::omnisim;
 
-/** Mean over IMU / encoder seeds of the final heading error (rad) and position error (m) of IMU + wheels on the
-200 m urban loop (two U-turns of 3 m radius), the encoders over-reading by `slip`. */
+/** Mean final heading error (rad) and position error (m) of IMU + wheels on the 200 m urban loop (two U-turns of
+3 m radius), the encoders over-reading by `slip`; the gyro bias prior alone (the zero-rate rows of the final stop
+also pull the heading). */
 cv::Vec2d meanFinalErrors(const GroundVehicle& car, bool gyroBiasFromRest, double slip) {
-    const cv::omnicam::HyperbolicCamera mirror(cv::omnicam::HyperbolicMirrorParams::standardForSize(96));
-    const cv::omnicam::PolynomialCamera camera = cv::omnicam::PolynomialCamera::fitToModel(
-        mirror, mirror.params().center, cv::Vec2d(mirror.params().selfRadius + 1, mirror.rimImageRadius() - 1), 4);
-    const cv::Vec3d start = car.planarPose(0), end = car.planarPose(car.time());
-    cv::Vec2d sum;
-    const int seeds = 5;
-    for (int seed = 40; seed < 40 + seeds; ++seed) {  // not the seeds of the README's diagnosis (20-27)
-        WheelPiOptions o;
-        o.sensors = WheelPiSensors::WHEELS_IMU;
-        o.vo.ekf.noise = cv::omnidata::ImuNoise::preset("good");
-        o.gyroBiasFromRest = gyroBiasFromRest;
-        o.standstill.enabled = false;  // the prior alone (the zero-rate rows of the final stop also pull the heading)
-        WheelPiPipeline p(camera, o);
-        const std::vector<cv::omnidata::ImuSample> imu = synthesizeImu(car, 200, o.vo.ekf.noise, seed + 1);
-        const std::vector<cv::omnidata::WheelSample> wheels =
-            synthesizeWheels(car, WheelEncoderOptions(), seed * 31 + 7);
-        size_t wi = 0;
-        for (const cv::omnidata::ImuSample& s : imu) {
-            p.feedImu(s);
-            for (; wi < wheels.size() && wheels[wi].t <= s.t + 1e-9; ++wi)
-                p.feedWheels(wheels[wi].t, (1 + slip) * wheels[wi].left, (1 + slip) * wheels[wi].right);
-        }
-        bool valid = false;
-        const cv::omnieval::StampedPose b = p.bodyPoseNow(valid);
-        EXPECT_TRUE(valid);
-        const cv::Matx33d R = b.rotation();
-        sum[0] += std::abs(std::remainder(std::atan2(R(1, 0), R(0, 0)) - (end[2] - start[2]), 2 * CV_PI));
-        // The odometry frame is the start pose: rotate the truth's displacement into it.
-        const double c = std::cos(start[2]), sn = std::sin(start[2]), dx = end[0] - start[0], dy = end[1] - start[1];
-        sum[1] += std::hypot(b.position[0] - (c * dx + sn * dy), b.position[1] - (-sn * dx + c * dy));
-    }
-    return sum * (1.0 / seeds);
+    const ImageFreeDriveErrors e = driveImageFree(
+        car,
+        [&](WheelPiOptions& o) {
+            o.gyroBiasFromRest = gyroBiasFromRest;
+            o.standstill.enabled = false;
+        },
+        slip);
+    return cv::Vec2d(e.heading, e.position);
 }
 
 TEST(WheelPi_Heading, rest_gyro_bias_sigma_is_that_of_the_window_mean) {

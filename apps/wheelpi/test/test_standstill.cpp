@@ -1,6 +1,6 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 // WheelPi's standstill updates (zero angular rate at the stops) and the routes with stops.
-#include "test_precomp.hpp"
+#include "image_free_drive.hpp"
 #include "wheelpi/standstill.hpp"
 #include "wheelpi/stops.hpp"
 #include "opencv2/omnisim.hpp"
@@ -146,39 +146,14 @@ TEST(WheelPi_Stops, the_bundled_mission_with_stops_is_the_bench_route) {
 }
 
 /** Mean |final heading error| (rad) and final position error (m) of IMU + wheels on the 200 m loop with stops,
-IMU / encoder seeds 40-44, with or without the standstill updates. */
+with or without the standstill updates. */
 cv::Vec2d loopWithStops(const GroundVehicle& car, bool standstill) {
-    const cv::omnicam::HyperbolicCamera mirror(cv::omnicam::HyperbolicMirrorParams::standardForSize(96));
-    const cv::omnicam::PolynomialCamera camera = cv::omnicam::PolynomialCamera::fitToModel(
-        mirror, mirror.params().center, cv::Vec2d(mirror.params().selfRadius + 1, mirror.rimImageRadius() - 1), 4);
-    const cv::Vec3d start = car.planarPose(0), end = car.planarPose(car.time());
-    cv::Vec2d sum;
-    const int seeds = 5;
-    for (int seed = 40; seed < 40 + seeds; ++seed) {
-        WheelPiOptions o;
-        o.sensors = WheelPiSensors::WHEELS_IMU;
-        o.vo.ekf.noise = cv::omnidata::ImuNoise::preset("good");
-        o.standstill.enabled = standstill;
-        WheelPiPipeline p(camera, o);
-        const std::vector<cv::omnidata::ImuSample> imu = synthesizeImu(car, 200, o.vo.ekf.noise, seed + 1);
-        const std::vector<cv::omnidata::WheelSample> wheels =
-            synthesizeWheels(car, WheelEncoderOptions(), seed * 31 + 7);
-        size_t wi = 0;
-        for (const cv::omnidata::ImuSample& s : imu) {
-            p.feedImu(s);
-            for (; wi < wheels.size() && wheels[wi].t <= s.t + 1e-9; ++wi)
-                p.feedWheels(wheels[wi].t, wheels[wi].left, wheels[wi].right);
-        }
-        EXPECT_EQ(p.standstillUpdates() > 0, standstill);
-        bool valid = false;
-        const cv::omnieval::StampedPose b = p.bodyPoseNow(valid);
-        EXPECT_TRUE(valid);
-        const cv::Matx33d R = b.rotation();
-        sum[0] += std::abs(std::remainder(std::atan2(R(1, 0), R(0, 0)) - (end[2] - start[2]), 2 * CV_PI));
-        const double c = std::cos(start[2]), sn = std::sin(start[2]), dx = end[0] - start[0], dy = end[1] - start[1];
-        sum[1] += std::hypot(b.position[0] - (c * dx + sn * dy), b.position[1] - (-sn * dx + c * dy));
-    }
-    return sum * (1.0 / seeds);
+    const ImageFreeDriveErrors e = driveImageFree(car, [&](WheelPiOptions& o) { o.standstill.enabled = standstill; });
+    if (standstill)
+        EXPECT_GT(e.fewestStandstillUpdates, 0);  // every seed
+    else
+        EXPECT_EQ(e.mostStandstillUpdates, 0);
+    return cv::Vec2d(e.heading, e.position);
 }
 
 TEST(WheelPi_Standstill, stops_observe_the_gyro_bias_on_the_loop) {
