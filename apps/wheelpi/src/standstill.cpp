@@ -73,7 +73,7 @@ void zeroRateMeasurement(const omnivio::ImuEkfState& state, const Vec3d& meanGyr
     const double sigma = std::max(1e-7, gyroNoise / std::sqrt(seconds));
     residual = Mat(meanGyro - state.bg).clone();
     H = Mat::zeros(3, omnivio::ImuEkf::kErrorDim, CV_64F);
-    for (int i = 0; i < 3; ++i) H.at<double>(i, 9 + i) = 1;
+    for (int i = 0; i < 3; ++i) H.at<double>(i, omnivio::ImuEkf::kGyroBiasIndex + i) = 1;
     R = Mat::eye(3, 3, CV_64F) * (sigma * sigma);
 }
 
@@ -82,7 +82,7 @@ void zeroVelocityMeasurement(const omnivio::ImuEkfState& state, double sigma, Ma
         CV_Error_(Error::StsBadArg, ("zeroVelocityMeasurement: sigma must be > 0 m/s, got %g", sigma));
     residual = Mat(-state.v).clone();
     H = Mat::zeros(3, omnivio::ImuEkf::kErrorDim, CV_64F);
-    for (int i = 0; i < 3; ++i) H.at<double>(i, 3 + i) = 1;
+    for (int i = 0; i < 3; ++i) H.at<double>(i, omnivio::ImuEkf::kVelocityIndex + i) = 1;
     R = Mat::eye(3, 3, CV_64F) * (sigma * sigma);
 }
 

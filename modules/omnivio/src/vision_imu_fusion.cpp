@@ -271,10 +271,10 @@ bool VisionImuFusion::updateCameraPose(const Matx33d& R_WC, const Vec3d& c_W, co
     for (int i = 0; i < 3; ++i) {
         residual.at<double>(i) = rotationResidual[i];
         residual.at<double>(3 + i) = centreResidual[i];
-        H.at<double>(3 + i, i) = 1;
+        H.at<double>(3 + i, ImuEkf::kPositionIndex + i) = 1;
         for (int j = 0; j < 3; ++j) {
-            H.at<double>(i, 6 + j) = R_BCt(i, j);
-            H.at<double>(3 + i, 6 + j) = centreOnAttitude(i, j);
+            H.at<double>(i, ImuEkf::kAttitudeIndex + j) = R_BCt(i, j);
+            H.at<double>(3 + i, ImuEkf::kAttitudeIndex + j) = centreOnAttitude(i, j);
         }
     }
     if (!ekf_.update(residual, H, Mat(covariance))) return false;
@@ -302,10 +302,11 @@ Matx66d VisionImuFusion::cameraCovariance() const {
     Matx66d J = Matx66d::zeros(), Pb;
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) {
-            Pb(i, j) = P(6 + i, 6 + j);
-            Pb(i, 3 + j) = P(6 + i, j);
-            Pb(3 + i, j) = P(i, 6 + j);
-            Pb(3 + i, 3 + j) = P(i, j);
+            const int a = ImuEkf::kAttitudeIndex, p = ImuEkf::kPositionIndex;
+            Pb(i, j) = P(a + i, a + j);
+            Pb(i, 3 + j) = P(a + i, p + j);
+            Pb(3 + i, j) = P(p + i, a + j);
+            Pb(3 + i, 3 + j) = P(p + i, p + j);
             J(i, j) = R_BC(j, i);
             J(3 + i, 3 + j) = i == j ? 1 : 0;
         }

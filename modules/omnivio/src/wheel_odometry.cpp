@@ -42,8 +42,8 @@ void wheelVelocityMeasurement(const ImuEkfState& state, const WheelSample& sampl
     for (int i = 0; i < 3; ++i) {
         residual.at<double>(i) = z[i] - vBody[i];
         for (int j = 0; j < 3; ++j) {
-            H.at<double>(i, 3 + j) = Rt(i, j);
-            H.at<double>(i, 6 + j) = skewV(i, j);
+            H.at<double>(i, ImuEkf::kVelocityIndex + j) = Rt(i, j);
+            H.at<double>(i, ImuEkf::kAttitudeIndex + j) = skewV(i, j);
         }
     }
     const double sf = options.forwardSigma + options.forwardSlipSigma * std::abs(forward);
@@ -52,7 +52,7 @@ void wheelVelocityMeasurement(const ImuEkfState& state, const WheelSample& sampl
     R.at<double>(2, 2) = options.verticalSigma * options.verticalSigma;
     if (options.planar) {
         residual.at<double>(3) = -state.p[2];
-        H.at<double>(3, 2) = 1;
+        H.at<double>(3, ImuEkf::kPositionIndex + 2) = 1;
         R.at<double>(3, 3) = options.heightSigma * options.heightSigma;
     }
 }

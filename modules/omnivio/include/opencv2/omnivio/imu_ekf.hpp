@@ -133,6 +133,14 @@ class CV_EXPORTS ImuEkf {
 public:
     /** @brief Size of the error state (see the class description for the order). */
     static constexpr int kErrorDim = 16;
+    /** @brief First index of each block of the public error state (class description order), for building
+    update() Jacobians and reading covariance() blocks without literal offsets. */
+    static constexpr int kPositionIndex = 0;    //!< dp, 3 values
+    static constexpr int kVelocityIndex = 3;    //!< dv, 3 values
+    static constexpr int kAttitudeIndex = 6;    //!< dtheta (body frame), 3 values
+    static constexpr int kGyroBiasIndex = 9;    //!< dbg, 3 values
+    static constexpr int kAccelBiasIndex = 12;  //!< dba, 3 values
+    static constexpr int kLogScaleIndex = 15;   //!< dl = d lambda / lambda, 1 value
 
     /** @brief A filter with the given options (validated; throws StsBadArg naming a bad field). */
     explicit ImuEkf(const ImuEkfOptions& options = ImuEkfOptions());
