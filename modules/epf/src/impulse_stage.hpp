@@ -333,6 +333,32 @@ inline bool isImpulse(const WT* e, int k, int cn, const std::vector<ptrdiff_t>& 
     return false;
 }
 
+/** An element of a row with a strong impulse in some channel and that impulse's side. */
+struct FlaggedElement {
+    size_t element;
+    int side;
+};
+
+/** The flagged elements of a row, appended in row order without a branch per lane (noise-like data flag
+    about every other element, a coin toss for the branch predictor), at most one entry per element. The
+    count and the last element appended are plain members, so that a local copy keeps them in registers: as
+    variables of the caller, seen through the entries' stores (a size_t may alias them), every lane would
+    reload them, a store-to-load forwarding on the chain from one lane to the next. */
+struct FlagList {
+    FlaggedElement* entries;
+    size_t count = 0;
+    size_t last = std::numeric_limits<size_t>::max();  //!< no element equals it
+
+    /** Appends (e, side) if yes and e is not the last entry. */
+    CV_ALWAYS_INLINE void append(size_t e, int side, bool yes) {
+        entries[count] = {e, side};            // written always, kept only when counted
+        const bool added = yes & (last != e);  // & not &&: no branch
+        count += (size_t)added;
+        last = added ? e : last;
+    }
+    void clear() { count = 0, last = std::numeric_limits<size_t>::max(); }
+};
+
 /** out = in with outliers replaced; in = out plus twice `radius` per axis (see outlierSide). A value is kept when at least
     `closeNeeded` neighbours come within tau of it on each side (at most half the neighbours, at least two),
     and, without keepSpecks, within tau / 2 on the side of a strong impulse (beyond 1.5 tau) in another
@@ -363,20 +389,9 @@ void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vecto
     // texture peaks just beyond t.)
     const bool siblings = cn > 1 && !keepSpecks;
     const WT tSibling = t / 2, tStrong = t * (WT)1.5;
-    // element, side of its strong impulse; appended without a branch per lane (noise-like data flag about
-    // every other element, a coin toss for the branch predictor): at most one entry per element of a row
-    struct Flag {
-        size_t element;
-        int side;
-    };
-    // flagged[-1] is a sentinel no element equals, so that appending needs no test of an empty list
-    std::vector<Flag> flaggedRow(siblings ? run / (size_t)cn + 2 : 2, Flag{std::numeric_limits<size_t>::max(), 0});
-    Flag* const flagged = flaggedRow.data() + 1;
-    size_t nFlagged = 0;
-    auto flag = [&](size_t e, int side, bool yes) {  // appends (e, side) if yes and e is not the last entry
-        flagged[nFlagged] = {e, side};               // written always, kept only when counted
-        nFlagged += (size_t)(yes & (flagged[(ptrdiff_t)nFlagged - 1].element != e));  // & not &&: no branch
-    };
+    // elements with a strong impulse and its side, in row order (FlagList)
+    std::vector<FlaggedElement> flaggedRow(siblings ? run / (size_t)cn + 1 : 1);
+    FlagList flagged{flaggedRow.data()};
     size_t scalarTests = 0;                              // values settled one at a time (countScalarImpulseTests)
     auto test = [&](const WT* src, WT* dst, size_t v) {  // value v of a row (rows start at an element)
         ++scalarTests;
@@ -384,7 +399,7 @@ void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vecto
         if (!isImpulse(src + v - k, k, cn, offs, t, need, keepSpecks, lineEnds)) return;
         replace(src + v, dst + v);
         const int side = siblings ? outlierSide(src + v, offs, tStrong, need, lineEnds) : 0;
-        if (side != 0) flag(v - k, side, true);
+        if (side != 0) flagged.append(v - k, side, true);
     };
     // Images (8 neighbours) without keepSpecks test and replace whole vectors (sidesOf8, neighbourMedian8):
     // bounded work per value on any data, noise included; the rest goes value by value (test).
@@ -431,10 +446,10 @@ void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vecto
         dst[u] = rowSibling[u] == (WT)side ? median : kept;  // a select, not a branch (a coin toss on noise)
     };
     auto testSiblings = [&](const WT* src, WT* dst) {
-        for (size_t i = 0; i < nFlagged; ++i) {
-            const size_t e = flagged[i].element, last = e + (size_t)cn - 1;
+        for (size_t i = 0; i < flagged.count; ++i) {
+            const size_t e = flagged.entries[i].element, last = e + (size_t)cn - 1;
             const size_t firstVector = e / (size_t)wlanes, lastVector = last / (size_t)wlanes;
-            const WT side = (WT)flagged[i].side;
+            const WT side = (WT)flagged.entries[i].side;
             // usual case on noise: the element's vectors were tested, no check per channel
             if (vectorised && (lastVector + 1) * (size_t)wlanes <= run && rowReady[firstVector] &&
                 rowReady[lastVector]) {
@@ -444,9 +459,9 @@ void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vecto
                 }
                 continue;
             }
-            for (int c = 0; c < cn; ++c) siblingOf(src, dst, e + c, flagged[i].side);
+            for (int c = 0; c < cn; ++c) siblingOf(src, dst, e + c, flagged.entries[i].side);
         }
-        nFlagged = 0;
+        flagged.clear();
         if (anyReady) std::fill(rowReady, rowReady + rowReadyFlags.size(), 0);
         anyReady = false;
     };
@@ -469,8 +484,10 @@ void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vecto
         WT strongSide[W::nlanes];
         v_store(strongSide, strong);
         int k = (int)(j % (size_t)cn);  // channel of lane l (one division per vector, not per lane)
+        FlagList list = flagged;        // a local copy stays in registers (see FlagList)
         for (int l = 0; l < wlanes; ++l, k = k + 1 == cn ? 0 : k + 1)
-            flag(j + l - k, (int)strongSide[l], flags >> l & 1);
+            list.append(j + l - k, (int)strongSide[l], flags >> l & 1);
+        flagged = list;
     };
     auto testVector = [&](const WT* src, WT* dst, size_t j) {
         if (vectorised) return testVector8(src, dst, j);
