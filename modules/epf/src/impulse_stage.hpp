@@ -77,6 +77,9 @@ CV_ALWAYS_INLINE WideFloats operator>=(const WideFloats& a, const WideFloats& b)
 CV_ALWAYS_INLINE WideFloats operator!=(const WideFloats& a, const WideFloats& b) {
     return {_mm256_cmp_ps(a.val, b.val, _CMP_NEQ_UQ)};
 }
+CV_ALWAYS_INLINE WideFloats operator==(const WideFloats& a, const WideFloats& b) {
+    return {_mm256_cmp_ps(a.val, b.val, _CMP_EQ_OQ)};
+}
 /** mask ? a : b per lane (mask lanes all ones or all zeros, as comparisons give them). */
 CV_ALWAYS_INLINE WideFloats v_select(const WideFloats& mask, const WideFloats& a, const WideFloats& b) {
     return {_mm256_blendv_ps(b.val, a.val, mask.val)};
@@ -86,6 +89,7 @@ CV_ALWAYS_INLINE bool v_check_any(const WideFloats& a) { return _mm256_movemask_
 CV_ALWAYS_INLINE void v_store(float* p, const WideFloats& a) { _mm256_storeu_ps(p, a.val); }
 template <>
 struct VectorOf<WideFloats> {
+    typedef float WT;
     static WideFloats load(const float* p) { return {_mm256_loadu_ps(p)}; }
     static WideFloats all(float x) { return {_mm256_set1_ps(x)}; }
 };
@@ -333,6 +337,62 @@ inline bool isImpulse(const WT* e, int k, int cn, const std::vector<ptrdiff_t>& 
     return false;
 }
 
+/** The side of each element's first nonzero value (channel order), for every value of the element: out[e + c] =
+    the first s[e + k] != 0, or 0 (elements of cn values from 0 to n). */
+template <typename WT>
+void elementSides(const WT* s, WT* out, size_t n, int cn) {
+    for (size_t e = 0; e + (size_t)cn <= n; e += (size_t)cn) {
+        WT side = 0;
+        for (int c = cn - 1; c >= 0; --c) side = s[e + c] != 0 ? s[e + c] : side;
+        for (int c = 0; c < cn; ++c) out[e + c] = side;
+    }
+}
+
+/** The channel of each lane of a vector starting at a value of channel p, for p = 0..cn - 1: cn rows of
+    V::nlanes values (WT). */
+template <typename V, typename WT = typename VectorOf<V>::WT>
+std::vector<WT> channelsOfLanes(int cn) {
+    std::vector<WT> ch((size_t)cn * V::nlanes);
+    for (int p = 0; p < cn; ++p)
+        for (int l = 0; l < (int)V::nlanes; ++l) ch[(size_t)p * V::nlanes + l] = (WT)((p + l) % cn);
+    return ch;
+}
+
+/** elementSides a vector at a time: for a lane of channel k, channel c of its element lies c - k values
+    away, so every channel of every lane's element is a select among 2 cn - 1 shifted loads; s must be
+    readable cn - 1 values before 0 and after n. The same results, without a dependent select chain per
+    element (the scalar loop costs about 17 cycles per element). */
+template <int CN, typename V, typename WT>
+void elementSidesByVectors(const WT* s, WT* out, size_t n, const WT* laneChannels) {
+    constexpr int cn = CN;  // unrolled: with cn known the masks and shifted loads stay in registers
+    const int lanes = (int)V::nlanes;
+    const V zero = VectorOf<V>::all(0);
+    size_t j = 0;
+    for (int p = 0; j + lanes <= n; j += lanes, p = (int)((p + lanes) % cn)) {
+        const V ch = VectorOf<V>::load(laneChannels + (size_t)p * lanes);
+        V isChannel[cn];
+        for (int k = 0; k < cn; ++k) isChannel[k] = ch == VectorOf<V>::all((WT)k);
+        V side = zero;
+        for (int c = cn - 1; c >= 0; --c) {
+            V value = zero;  // channel c of each lane's element
+            for (int k = 0; k < cn; ++k) value = v_select(isChannel[k], VectorOf<V>::load(s + j + c - k), value);
+            side = v_select(value != zero, value, side);
+        }
+        v_store(out + j, side);
+    }
+    const size_t e = j - j % (size_t)cn;  // the tail, from the start of its first element
+    elementSides(s + e, out + e, n - e, cn);
+}
+
+/** elementSides, by vectors for 2, 3 and 4 channels (the cost of elementSidesByVectors grows as cn squared). */
+template <typename V, typename WT>
+void elementSidesOf(const WT* s, WT* out, size_t n, int cn, const WT* laneChannels) {
+    if (cn == 2) return elementSidesByVectors<2, V>(s, out, n, laneChannels);
+    if (cn == 3) return elementSidesByVectors<3, V>(s, out, n, laneChannels);
+    if (cn == 4) return elementSidesByVectors<4, V>(s, out, n, laneChannels);
+    elementSides(s, out, n, cn);
+}
+
 /** An element of a row with a strong impulse in some channel and that impulse's side. */
 struct FlaggedElement {
     size_t element;
@@ -389,9 +449,19 @@ void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vecto
     // texture peaks just beyond t.)
     const bool siblings = cn > 1 && !keepSpecks;
     const WT tSibling = t / 2, tStrong = t * (WT)1.5;
-    // elements with a strong impulse and its side, in row order (FlagList)
-    std::vector<FlaggedElement> flaggedRow(siblings ? run / (size_t)cn + 1 : 1);
+    // Where impulses are common (three close neighbours needed) on images, most vectors hold a strong
+    // impulse: each tested vector stores the side of its strong impulses (rowStrong, 0 elsewhere) and the
+    // rule runs over the whole row (siblingsOfRow), without a step per lane. Elsewhere they are rare: the
+    // flagged elements are listed (FlagList) and only they are visited.
+    const bool eight = offs.size() == 8;
+    const bool rowSiblings = siblings && need == 3 && eight && lineEnds;
+    std::vector<FlaggedElement> flaggedRow(siblings && !rowSiblings ? run / (size_t)cn + 1 : 1);
     FlagList flagged{flaggedRow.data()};
+    // rowStrong is padded by cn - 1 zeros on both sides: the vectors of elementSides read that far
+    std::vector<WT> rowSides(rowSiblings ? 2 * run + 2 * (size_t)cn : 0);
+    WT* const rowStrong = rowSides.data() + (rowSiblings ? cn - 1 : 0);  // per value: its strong impulse's side, or 0
+    WT* const rowElementSide = rowStrong + (rowSiblings ? run + (size_t)cn : 0);  // its element's (siblingsOfRow)
+    bool anyStrong = false;                                                       // some rowStrong set in this row
     size_t scalarTests = 0;                              // values settled one at a time (countScalarImpulseTests)
     auto test = [&](const WT* src, WT* dst, size_t v) {  // value v of a row (rows start at an element)
         ++scalarTests;
@@ -399,11 +469,14 @@ void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vecto
         if (!isImpulse(src + v - k, k, cn, offs, t, need, keepSpecks, lineEnds)) return;
         replace(src + v, dst + v);
         const int side = siblings ? outlierSide(src + v, offs, tStrong, need, lineEnds) : 0;
-        if (side != 0) flagged.append(v - k, side, true);
+        if (side == 0) return;
+        if (rowSiblings)
+            rowStrong[v] = (WT)side, anyStrong = true;
+        else
+            flagged.append(v - k, side, true);
     };
     // Images (8 neighbours) without keepSpecks test and replace whole vectors (sidesOf8, neighbourMedian8):
     // bounded work per value on any data, noise included; the rest goes value by value (test).
-    const bool eight = offs.size() == 8;
     const bool vectorised = eight && lineEnds && !(keepSpecks && cn > 1);
     const bool sparse = need < 3;  // few impulses (adaptToImpulseDensity): most tested vectors hold none
     // With `vectorised`, every vector that is tested keeps its neighbours' median and its side at the
@@ -419,6 +492,7 @@ void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vecto
     int* const rowReady = rowReadyFlags.data();
     bool anyReady = false;  // some rowReady set in this row (most rows of a photo have none: no clearing)
     const W half = VectorOf<W>::all((WT)0.5), zero = VectorOf<W>::all(0);
+    const std::vector<WT> laneChannels = rowSiblings ? channelsOfLanes<W>(cn) : std::vector<WT>();
     const bool pairs = lineEnds && need == 3;  // see sideOfSorted
     auto testSorted = [&](const WT* src, size_t j, Neighbours8<W>& nb, const W& x) EPF_LAMBDA_INLINE {  // the median
         sortNeighbours8(src + j, offs.data(), nb, pairs);
@@ -445,7 +519,28 @@ void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vecto
         const WT median = rowMedian[u], kept = dst[u];
         dst[u] = rowSibling[u] == (WT)side ? median : kept;  // a select, not a branch (a coin toss on noise)
     };
+    // rowSiblings: the side of each element's first strong channel for all its values, then the rule vector by
+    // vector (the same decisions as the list: the side of the element's first flagged channel, in row order)
+    auto siblingsOfRow = [&](const WT* src, WT* dst) {
+        elementSidesOf<W>(rowStrong, rowElementSide, run, cn, laneChannels.data());
+        for (size_t v = 0; v < vectors; ++v) {
+            const size_t j = v * (size_t)wlanes;
+            const W side = VectorOf<W>::load(rowElementSide + j), inElement = side != zero;
+            if (!rowReady[v]) {  // rare where impulses are common: the quick exit passed this vector
+                if (!v_check_any(inElement)) continue;
+                Neighbours8<W> nb;
+                testSorted(src, j, nb, VectorOf<W>::load(src + j));
+            }
+            const W hit = inElement & (VectorOf<W>::load(rowSibling + j) == side);
+            v_store(dst + j, v_select(hit, VectorOf<W>::load(rowMedian + j), VectorOf<W>::load(dst + j)));
+        }
+        for (size_t u = vectors * (size_t)wlanes; u < run; ++u)  // the row's tail
+            if (rowElementSide[u] != 0) siblingOf(src, dst, u, (int)rowElementSide[u]);
+        std::fill(rowStrong, rowStrong + run, (WT)0);
+    };
     auto testSiblings = [&](const WT* src, WT* dst) {
+        if (anyStrong) siblingsOfRow(src, dst);
+        anyStrong = false;
         for (size_t i = 0; i < flagged.count; ++i) {
             const size_t e = flagged.entries[i].element, last = e + (size_t)cn - 1;
             const size_t firstVector = e / (size_t)wlanes, lastVector = last / (size_t)wlanes;
@@ -465,7 +560,7 @@ void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vecto
         if (anyReady) std::fill(rowReady, rowReady + rowReadyFlags.size(), 0);
         anyReady = false;
     };
-    auto testVector8 = [&](const WT* src, WT* dst, size_t j) {
+    auto testVector8 = [&](const WT* src, WT* dst, size_t j) EPF_LAMBDA_INLINE {
         // the counting test first: on photos most vectors that miss the quick exit hold no outlier at all
         if (sparse) {
             bool any = false;
@@ -475,10 +570,17 @@ void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vecto
         Neighbours8<W> nb;
         const W x = VectorOf<W>::load(src + j), median = testSorted(src, j, nb, x);
         const W impulse = sideOfSorted(src + j, x, nb, offs, t, need, lineEnds, scalarTests) != zero;
-        if (!v_check_any(impulse)) return;
+        // where impulses are common, whether a vector holds one is a coin toss for the branch predictor
+        if (sparse && !v_check_any(impulse)) return;
         v_store(dst + j, v_select(impulse, median, x));
         if (!siblings) return;
         const W strong = sideOfSorted(src + j, x, nb, offs, tStrong, need, lineEnds, scalarTests);
+        if (rowSiblings) {
+            const W strongSides = v_select(impulse, strong, zero);
+            v_store(rowStrong + j, strongSides);
+            anyStrong = anyStrong | v_check_any(strongSides != zero);
+            return;
+        }
         const int flags = v_signmask(impulse & (strong != zero));
         if (flags == 0) return;
         WT strongSide[W::nlanes];

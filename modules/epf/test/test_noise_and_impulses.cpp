@@ -167,9 +167,11 @@ TEST(Epf_Impulses, dense_impulses_match_reference) {
 TEST(Epf_Impulses, uniform_noise_matches_reference) {
     // noise-like data, the impulse stage's worst case: most values are outliers, on both sides, with one,
     // two or no close neighbours, and most elements take the whole-pixel (sibling) test; the vector path
-    // of images must give what the plain reference gives, for every depth it runs in (float and double)
+    // of images must give what the plain reference gives, for every depth it runs in (float and double),
+    // and the element sides of that test by vectors (2, 3, 4 channels) and value by value (7, 12)
     int seed = 21;
-    for (int type : {CV_8UC3, CV_8UC1, CV_16UC3, CV_32FC3, CV_64FC1, CV_32FC4}) {
+    for (int type :
+         {CV_8UC3, CV_8UC1, CV_16UC3, CV_32FC3, CV_64FC1, CV_32FC4, CV_8UC2, CV_64FC3, CV_16UC(7), CV_8UC(12)}) {
         const int depth = CV_MAT_DEPTH(type);
         const double range = depth == CV_8U ? 256 : depth == CV_16U ? 4000 : 1;
         Mat noise(29, 37, type);
