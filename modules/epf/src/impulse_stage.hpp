@@ -367,8 +367,9 @@ void elementSidesByVectors(const WT* s, WT* out, size_t n, const WT* laneChannel
     constexpr int cn = CN;  // unrolled: with cn known the masks and shifted loads stay in registers
     const int lanes = (int)V::nlanes;
     const V zero = VectorOf<V>::all(0);
+    const int phaseStep = lanes % cn;  // the channel of lane 0 advances by this from vector to vector
     size_t j = 0;
-    for (int p = 0; j + lanes <= n; j += lanes, p = (int)((p + lanes) % cn)) {
+    for (int p = 0; j + lanes <= n; j += lanes, p = p + phaseStep >= cn ? p + phaseStep - cn : p + phaseStep) {
         const V ch = VectorOf<V>::load(laneChannels + (size_t)p * lanes);
         V isChannel[cn];
         for (int k = 0; k < cn; ++k) isChannel[k] = ch == VectorOf<V>::all((WT)k);
@@ -536,7 +537,7 @@ void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vecto
         }
         for (size_t u = vectors * (size_t)wlanes; u < run; ++u)  // the row's tail
             if (rowElementSide[u] != 0) siblingOf(src, dst, u, (int)rowElementSide[u]);
-        std::fill(rowStrong, rowStrong + run, (WT)0);
+        std::fill(rowStrong + vectors * (size_t)wlanes, rowStrong + run, (WT)0);  // the tail's, set by test
     };
     auto testSiblings = [&](const WT* src, WT* dst) {
         if (anyStrong) siblingsOfRow(src, dst);
@@ -557,7 +558,7 @@ void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vecto
             for (int c = 0; c < cn; ++c) siblingOf(src, dst, e + c, flagged.entries[i].side);
         }
         flagged.clear();
-        if (anyReady) std::fill(rowReady, rowReady + rowReadyFlags.size(), 0);
+        if (anyReady && !rowSiblings) std::fill(rowReady, rowReady + rowReadyFlags.size(), 0);
         anyReady = false;
     };
     auto testVector8 = [&](const WT* src, WT* dst, size_t j) EPF_LAMBDA_INLINE {
@@ -591,7 +592,7 @@ void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vecto
             list.append(j + l - k, (int)strongSide[l], flags >> l & 1);
         flagged = list;
     };
-    auto testVector = [&](const WT* src, WT* dst, size_t j) {
+    auto testVector = [&](const WT* src, WT* dst, size_t j) EPF_LAMBDA_INLINE {
         if (vectorised) return testVector8(src, dst, j);
         if (!(eight ? anyOutlier<8>(src + j, offs, vt, need) : anyOutlier<0>(src + j, offs, vt, need))) return;
         for (int l = 0; l < lanes; ++l) test(src, dst, j + l);
@@ -603,6 +604,11 @@ void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vecto
     // Copies a row two vectors at a time and tests the vectors that miss the quick exit; returns where it
     // stopped. The quick exit inline for every `need` (the second pass over images needs one close
     // neighbour: there almost every vector leaves here, without a call per vector).
+    // rowSiblings: the vectors the quick exit settles have no strong impulse and are not tested; the row's
+    // every vector is written (here or by testSorted), so rowStrong and rowReady need no clearing per row
+    auto untested = [&](size_t j, int n) EPF_LAMBDA_INLINE {
+        for (int h = 0; h < n; h += wlanes) v_store(rowStrong + j + h, zero), rowReady[(j + h) / (size_t)wlanes] = 0;
+    };
     auto quickPairs = [&](const WT* src, WT* dst) {
         ptrdiff_t n[NEED];
         for (int k = 0; k < NEED; ++k) n[k] = quick[k];
@@ -611,7 +617,10 @@ void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vecto
             const typename S::V a = v_load(src + j), b = v_load(src + j + lanes);
             v_store(dst + j, a);  // copied while they are in registers anyway
             v_store(dst + j + lanes, b);
-            if (surelyInlierAt<NEED>(src + j, a, vt, n) && surelyInlierAt<NEED>(src + j + lanes, b, vt, n)) continue;
+            if (surelyInlierAt<NEED>(src + j, a, vt, n) && surelyInlierAt<NEED>(src + j + lanes, b, vt, n)) {
+                if (rowSiblings) untested(j, 2 * lanes);
+                continue;
+            }
             for (int h = 0; h < 2 * lanes; h += step) testVector(src, dst, j + h);
         }
         return j;
