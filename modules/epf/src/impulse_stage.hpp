@@ -358,12 +358,13 @@ std::vector<WT> channelsOfLanes(int cn) {
     return ch;
 }
 
-/** elementSides a vector at a time: for a lane of channel k, channel c of its element lies c - k values
-    away, so every channel of every lane's element is a select among 2 cn - 1 shifted loads; s must be
-    readable cn - 1 values before 0 and after n. The same results, without a dependent select chain per
-    element (the scalar loop costs about 17 cycles per element). */
-template <int CN, typename V, typename WT>
-void elementSidesByVectors(const WT* s, WT* out, size_t n, const WT* laneChannels) {
+/** elementSides a vector at a time, handed to use(j, sides) for the vector of values j..j + V::nlanes - 1
+    instead of stored (out gets the sides of the tail only, from the start of its first element): for a lane
+    of channel k, channel c of its element lies c - k values away, so every channel of every lane's element
+    is a select among 2 cn - 1 shifted loads; s must be readable cn - 1 values before 0 and after n. The same
+    results, without a dependent select chain per element (the scalar loop costs about 17 cycles per element). */
+template <int CN, typename V, typename WT, typename Use>
+void elementSidesByVectors(const WT* s, WT* out, size_t n, const WT* laneChannels, Use& use) {
     constexpr int cn = CN;  // unrolled: with cn known the masks and shifted loads stay in registers
     const int lanes = (int)V::nlanes;
     const V zero = VectorOf<V>::all(0);
@@ -379,19 +380,21 @@ void elementSidesByVectors(const WT* s, WT* out, size_t n, const WT* laneChannel
             for (int k = 0; k < cn; ++k) value = v_select(isChannel[k], VectorOf<V>::load(s + j + c - k), value);
             side = v_select(value != zero, value, side);
         }
-        v_store(out + j, side);
+        use(j, side);
     }
     const size_t e = j - j % (size_t)cn;  // the tail, from the start of its first element
     elementSides(s + e, out + e, n - e, cn);
 }
 
-/** elementSides, by vectors for 2, 3 and 4 channels (the cost of elementSidesByVectors grows as cn squared). */
-template <typename V, typename WT>
-void elementSidesOf(const WT* s, WT* out, size_t n, int cn, const WT* laneChannels) {
-    if (cn == 2) return elementSidesByVectors<2, V>(s, out, n, laneChannels);
-    if (cn == 3) return elementSidesByVectors<3, V>(s, out, n, laneChannels);
-    if (cn == 4) return elementSidesByVectors<4, V>(s, out, n, laneChannels);
+/** elementSidesByVectors for any cn: by vectors for 2, 3 and 4 channels (the cost grows as cn squared),
+    otherwise by elementSides into out, then handed over vector by vector. */
+template <typename V, typename WT, typename Use>
+void elementSidesOf(const WT* s, WT* out, size_t n, int cn, const WT* laneChannels, Use& use) {
+    if (cn == 2) return elementSidesByVectors<2, V>(s, out, n, laneChannels, use);
+    if (cn == 3) return elementSidesByVectors<3, V>(s, out, n, laneChannels, use);
+    if (cn == 4) return elementSidesByVectors<4, V>(s, out, n, laneChannels, use);
     elementSides(s, out, n, cn);
+    for (size_t j = 0; j + V::nlanes <= n; j += V::nlanes) use(j, VectorOf<V>::load(out + j));
 }
 
 /** An element of a row with a strong impulse in some channel and that impulse's side. */
@@ -523,18 +526,17 @@ void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vecto
     // rowSiblings: the side of each element's first strong channel for all its values, then the rule vector by
     // vector (the same decisions as the list: the side of the element's first flagged channel, in row order)
     auto siblingsOfRow = [&](const WT* src, WT* dst) {
-        elementSidesOf<W>(rowStrong, rowElementSide, run, cn, laneChannels.data());
-        for (size_t v = 0; v < vectors; ++v) {
-            const size_t j = v * (size_t)wlanes;
-            const W side = VectorOf<W>::load(rowElementSide + j), inElement = side != zero;
-            if (!rowReady[v]) {  // rare where impulses are common: the quick exit passed this vector
-                if (!v_check_any(inElement)) continue;
+        auto replaceSiblings = [&](size_t j, const W& side) EPF_LAMBDA_INLINE {
+            const W inElement = side != zero;
+            if (!rowReady[j / (size_t)wlanes]) {  // rare where impulses are common: the quick exit passed it
+                if (!v_check_any(inElement)) return;
                 Neighbours8<W> nb;
                 testSorted(src, j, nb, VectorOf<W>::load(src + j));
             }
             const W hit = inElement & (VectorOf<W>::load(rowSibling + j) == side);
             v_store(dst + j, v_select(hit, VectorOf<W>::load(rowMedian + j), VectorOf<W>::load(dst + j)));
-        }
+        };
+        elementSidesOf<W>(rowStrong, rowElementSide, run, cn, laneChannels.data(), replaceSiblings);
         for (size_t u = vectors * (size_t)wlanes; u < run; ++u)  // the row's tail
             if (rowElementSide[u] != 0) siblingOf(src, dst, u, (int)rowElementSide[u]);
         std::fill(rowStrong + vectors * (size_t)wlanes, rowStrong + run, (WT)0);  // the tail's, set by test
