@@ -31,8 +31,11 @@ Mat randomData(const std::vector<int>& size, int type, uint64 seed) {
 
 double thresholdFor(int depth) { return depth == CV_8U ? 20 : depth == CV_32F || depth == CV_64F ? 0.1 : 300; }
 
-Mat runBuild(bool avx2, const Mat& src, const EdgePreservingParams& p) {
-    const cv::epf::detail::FilterPlan plan = cv::epf::detail::makeFilterPlan(src, p);
+/** One build's output; with `dense`, both impulse passes need three close neighbours, as where impulses are
+    common (adaptToImpulseDensity), so that the whole-row form of the whole-pixel rule runs in both builds. */
+Mat runBuild(bool avx2, const Mat& src, const EdgePreservingParams& p, bool dense) {
+    cv::epf::detail::FilterPlan plan = cv::epf::detail::makeFilterPlan(src, p);
+    if (dense && plan.dims() >= 2) plan.firstPassNeeds = plan.secondPassNeeds = 3;
     std::vector<cv::epf::detail::Workspace> pool;
     Mat dst(src.dims, src.size.p, src.type());
     if (avx2)
@@ -61,12 +64,15 @@ TEST(Epf_CpuVariant, avx2_build_bit_identical_to_baseline) {
                     p.windowShape = shape_kind;
                     p.threshold = thresholdFor(depth);
                     p.trustExponent = 1 + compared % 3;
-                    const Mat base = runBuild(false, src, p), fast = runBuild(true, src, p);
-                    const size_t bytes = base.total() * base.elemSize();
-                    ASSERT_TRUE(base.isContinuous() && fast.isContinuous());
-                    EXPECT_EQ(0, std::memcmp(base.data, fast.data, bytes))
-                        << "depth " << depth << " cn " << cn << " dims " << shape.size() << " window " << shape_kind;
-                    EXPECT_GT(cvtest::norm(base, src, NORM_INF), 0) << "the filter changed nothing";
+                    for (bool dense : {false, true}) {
+                        const Mat base = runBuild(false, src, p, dense), fast = runBuild(true, src, p, dense);
+                        const size_t bytes = base.total() * base.elemSize();
+                        ASSERT_TRUE(base.isContinuous() && fast.isContinuous());
+                        EXPECT_EQ(0, std::memcmp(base.data, fast.data, bytes))
+                            << "depth " << depth << " cn " << cn << " dims " << shape.size() << " window " << shape_kind
+                            << " dense " << dense;
+                        EXPECT_GT(cvtest::norm(base, src, NORM_INF), 0) << "the filter changed nothing";
+                    }
                     ++compared;
                 }
     EXPECT_EQ(5 * 4 * 3 * 3, compared);
