@@ -77,6 +77,9 @@ CV_ALWAYS_INLINE WideFloats operator>=(const WideFloats& a, const WideFloats& b)
 CV_ALWAYS_INLINE WideFloats operator!=(const WideFloats& a, const WideFloats& b) {
     return {_mm256_cmp_ps(a.val, b.val, _CMP_NEQ_UQ)};
 }
+CV_ALWAYS_INLINE WideFloats operator==(const WideFloats& a, const WideFloats& b) {
+    return {_mm256_cmp_ps(a.val, b.val, _CMP_EQ_OQ)};
+}
 /** mask ? a : b per lane (mask lanes all ones or all zeros, as comparisons give them). */
 CV_ALWAYS_INLINE WideFloats v_select(const WideFloats& mask, const WideFloats& a, const WideFloats& b) {
     return {_mm256_blendv_ps(b.val, a.val, mask.val)};
@@ -86,6 +89,7 @@ CV_ALWAYS_INLINE bool v_check_any(const WideFloats& a) { return _mm256_movemask_
 CV_ALWAYS_INLINE void v_store(float* p, const WideFloats& a) { _mm256_storeu_ps(p, a.val); }
 template <>
 struct VectorOf<WideFloats> {
+    typedef float WT;
     static WideFloats load(const float* p) { return {_mm256_loadu_ps(p)}; }
     static WideFloats all(float x) { return {_mm256_set1_ps(x)}; }
 };
@@ -333,6 +337,92 @@ inline bool isImpulse(const WT* e, int k, int cn, const std::vector<ptrdiff_t>& 
     return false;
 }
 
+/** The side of each element's first nonzero value (channel order), for every value of the element: out[e + c] =
+    the first s[e + k] != 0, or 0 (elements of cn values from 0 to n). */
+template <typename WT>
+void elementSides(const WT* s, WT* out, size_t n, int cn) {
+    for (size_t e = 0; e + (size_t)cn <= n; e += (size_t)cn) {
+        WT side = 0;
+        for (int c = cn - 1; c >= 0; --c) side = s[e + c] != 0 ? s[e + c] : side;
+        for (int c = 0; c < cn; ++c) out[e + c] = side;
+    }
+}
+
+/** The channel of each lane of a vector starting at a value of channel p, for p = 0..cn - 1: cn rows of
+    V::nlanes values (WT). */
+template <typename V, typename WT = typename VectorOf<V>::WT>
+std::vector<WT> channelsOfLanes(int cn) {
+    std::vector<WT> ch((size_t)cn * V::nlanes);
+    for (int p = 0; p < cn; ++p)
+        for (int l = 0; l < (int)V::nlanes; ++l) ch[(size_t)p * V::nlanes + l] = (WT)((p + l) % cn);
+    return ch;
+}
+
+/** elementSides a vector at a time, handed to use(j, sides) for the vector of values j..j + V::nlanes - 1
+    instead of stored (out gets the sides of the tail only, from the start of its first element): for a lane
+    of channel k, channel c of its element lies c - k values away, so every channel of every lane's element
+    is a select among 2 cn - 1 shifted loads; s must be readable cn - 1 values before 0 and after n. The same
+    results, without a dependent select chain per element (the scalar loop costs about 17 cycles per element). */
+template <int CN, typename V, typename WT, typename Use>
+void elementSidesByVectors(const WT* s, WT* out, size_t n, const WT* laneChannels, Use& use) {
+    constexpr int cn = CN;  // unrolled: with cn known the masks and shifted loads stay in registers
+    const int lanes = (int)V::nlanes;
+    const V zero = VectorOf<V>::all(0);
+    const int phaseStep = lanes % cn;  // the channel of lane 0 advances by this from vector to vector
+    size_t j = 0;
+    for (int p = 0; j + lanes <= n; j += lanes, p = p + phaseStep >= cn ? p + phaseStep - cn : p + phaseStep) {
+        const V ch = VectorOf<V>::load(laneChannels + (size_t)p * lanes);
+        V isChannel[cn];
+        for (int k = 0; k < cn; ++k) isChannel[k] = ch == VectorOf<V>::all((WT)k);
+        V side = zero;
+        for (int c = cn - 1; c >= 0; --c) {
+            V value = zero;  // channel c of each lane's element
+            for (int k = 0; k < cn; ++k) value = v_select(isChannel[k], VectorOf<V>::load(s + j + c - k), value);
+            side = v_select(value != zero, value, side);
+        }
+        use(j, side);
+    }
+    const size_t e = j - j % (size_t)cn;  // the tail, from the start of its first element
+    elementSides(s + e, out + e, n - e, cn);
+}
+
+/** elementSidesByVectors for any cn: by vectors for 2, 3 and 4 channels (the cost grows as cn squared),
+    otherwise by elementSides into out, then handed over vector by vector. */
+template <typename V, typename WT, typename Use>
+void elementSidesOf(const WT* s, WT* out, size_t n, int cn, const WT* laneChannels, Use& use) {
+    if (cn == 2) return elementSidesByVectors<2, V>(s, out, n, laneChannels, use);
+    if (cn == 3) return elementSidesByVectors<3, V>(s, out, n, laneChannels, use);
+    if (cn == 4) return elementSidesByVectors<4, V>(s, out, n, laneChannels, use);
+    elementSides(s, out, n, cn);
+    for (size_t j = 0; j + V::nlanes <= n; j += V::nlanes) use(j, VectorOf<V>::load(out + j));
+}
+
+/** An element of a row with a strong impulse in some channel and that impulse's side. */
+struct FlaggedElement {
+    size_t element;
+    int side;
+};
+
+/** The flagged elements of a row, appended in row order without a branch per lane (noise-like data flag
+    about every other element, a coin toss for the branch predictor), at most one entry per element. The
+    count and the last element appended are plain members, so that a local copy keeps them in registers: as
+    variables of the caller, seen through the entries' stores (a size_t may alias them), every lane would
+    reload them, a store-to-load forwarding on the chain from one lane to the next. */
+struct FlagList {
+    FlaggedElement* entries;
+    size_t count = 0;
+    size_t last = std::numeric_limits<size_t>::max();  //!< no element equals it
+
+    /** Appends (e, side) if yes and e is not the last entry. */
+    CV_ALWAYS_INLINE void append(size_t e, int side, bool yes) {
+        entries[count] = {e, side};            // written always, kept only when counted
+        const bool added = yes & (last != e);  // & not &&: no branch
+        count += (size_t)added;
+        last = added ? e : last;
+    }
+    void clear() { count = 0, last = std::numeric_limits<size_t>::max(); }
+};
+
 /** out = in with outliers replaced; in = out plus twice `radius` per axis (see outlierSide). A value is kept when at least
     `closeNeeded` neighbours come within tau of it on each side (at most half the neighbours, at least two),
     and, without keepSpecks, within tau / 2 on the side of a strong impulse (beyond 1.5 tau) in another
@@ -363,20 +453,19 @@ void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vecto
     // texture peaks just beyond t.)
     const bool siblings = cn > 1 && !keepSpecks;
     const WT tSibling = t / 2, tStrong = t * (WT)1.5;
-    // element, side of its strong impulse; appended without a branch per lane (noise-like data flag about
-    // every other element, a coin toss for the branch predictor): at most one entry per element of a row
-    struct Flag {
-        size_t element;
-        int side;
-    };
-    // flagged[-1] is a sentinel no element equals, so that appending needs no test of an empty list
-    std::vector<Flag> flaggedRow(siblings ? run / (size_t)cn + 2 : 2, Flag{std::numeric_limits<size_t>::max(), 0});
-    Flag* const flagged = flaggedRow.data() + 1;
-    size_t nFlagged = 0;
-    auto flag = [&](size_t e, int side, bool yes) {  // appends (e, side) if yes and e is not the last entry
-        flagged[nFlagged] = {e, side};               // written always, kept only when counted
-        nFlagged += (size_t)(yes & (flagged[(ptrdiff_t)nFlagged - 1].element != e));  // & not &&: no branch
-    };
+    // Where impulses are common (three close neighbours needed) on images, most vectors hold a strong
+    // impulse: each tested vector stores the side of its strong impulses (rowStrong, 0 elsewhere) and the
+    // rule runs over the whole row (siblingsOfRow), without a step per lane. Elsewhere they are rare: the
+    // flagged elements are listed (FlagList) and only they are visited.
+    const bool eight = offs.size() == 8;
+    const bool rowSiblings = siblings && need == 3 && eight && lineEnds;
+    std::vector<FlaggedElement> flaggedRow(siblings && !rowSiblings ? run / (size_t)cn + 1 : 1);
+    FlagList flagged{flaggedRow.data()};
+    // rowStrong is padded by cn - 1 zeros on both sides: the vectors of elementSides read that far
+    std::vector<WT> rowSides(rowSiblings ? 2 * run + 2 * (size_t)cn : 0);
+    WT* const rowStrong = rowSides.data() + (rowSiblings ? cn - 1 : 0);  // per value: its strong impulse's side, or 0
+    WT* const rowElementSide = rowStrong + (rowSiblings ? run + (size_t)cn : 0);  // its element's (siblingsOfRow)
+    bool anyStrong = false;                                                       // some rowStrong set in this row
     size_t scalarTests = 0;                              // values settled one at a time (countScalarImpulseTests)
     auto test = [&](const WT* src, WT* dst, size_t v) {  // value v of a row (rows start at an element)
         ++scalarTests;
@@ -384,11 +473,14 @@ void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vecto
         if (!isImpulse(src + v - k, k, cn, offs, t, need, keepSpecks, lineEnds)) return;
         replace(src + v, dst + v);
         const int side = siblings ? outlierSide(src + v, offs, tStrong, need, lineEnds) : 0;
-        if (side != 0) flag(v - k, side, true);
+        if (side == 0) return;
+        if (rowSiblings)
+            rowStrong[v] = (WT)side, anyStrong = true;
+        else
+            flagged.append(v - k, side, true);
     };
     // Images (8 neighbours) without keepSpecks test and replace whole vectors (sidesOf8, neighbourMedian8):
     // bounded work per value on any data, noise included; the rest goes value by value (test).
-    const bool eight = offs.size() == 8;
     const bool vectorised = eight && lineEnds && !(keepSpecks && cn > 1);
     const bool sparse = need < 3;  // few impulses (adaptToImpulseDensity): most tested vectors hold none
     // With `vectorised`, every vector that is tested keeps its neighbours' median and its side at the
@@ -404,6 +496,7 @@ void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vecto
     int* const rowReady = rowReadyFlags.data();
     bool anyReady = false;  // some rowReady set in this row (most rows of a photo have none: no clearing)
     const W half = VectorOf<W>::all((WT)0.5), zero = VectorOf<W>::all(0);
+    const std::vector<WT> laneChannels = rowSiblings ? channelsOfLanes<W>(cn) : std::vector<WT>();
     const bool pairs = lineEnds && need == 3;  // see sideOfSorted
     auto testSorted = [&](const WT* src, size_t j, Neighbours8<W>& nb, const W& x) EPF_LAMBDA_INLINE {  // the median
         sortNeighbours8(src + j, offs.data(), nb, pairs);
@@ -430,11 +523,31 @@ void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vecto
         const WT median = rowMedian[u], kept = dst[u];
         dst[u] = rowSibling[u] == (WT)side ? median : kept;  // a select, not a branch (a coin toss on noise)
     };
+    // rowSiblings: the side of each element's first strong channel for all its values, then the rule vector by
+    // vector (the same decisions as the list: the side of the element's first flagged channel, in row order)
+    auto siblingsOfRow = [&](const WT* src, WT* dst) {
+        auto replaceSiblings = [&](size_t j, const W& side) EPF_LAMBDA_INLINE {
+            const W inElement = side != zero;
+            if (!rowReady[j / (size_t)wlanes]) {  // rare where impulses are common: the quick exit passed it
+                if (!v_check_any(inElement)) return;
+                Neighbours8<W> nb;
+                testSorted(src, j, nb, VectorOf<W>::load(src + j));
+            }
+            const W hit = inElement & (VectorOf<W>::load(rowSibling + j) == side);
+            v_store(dst + j, v_select(hit, VectorOf<W>::load(rowMedian + j), VectorOf<W>::load(dst + j)));
+        };
+        elementSidesOf<W>(rowStrong, rowElementSide, run, cn, laneChannels.data(), replaceSiblings);
+        for (size_t u = vectors * (size_t)wlanes; u < run; ++u)  // the row's tail
+            if (rowElementSide[u] != 0) siblingOf(src, dst, u, (int)rowElementSide[u]);
+        std::fill(rowStrong + vectors * (size_t)wlanes, rowStrong + run, (WT)0);  // the tail's, set by test
+    };
     auto testSiblings = [&](const WT* src, WT* dst) {
-        for (size_t i = 0; i < nFlagged; ++i) {
-            const size_t e = flagged[i].element, last = e + (size_t)cn - 1;
+        if (anyStrong) siblingsOfRow(src, dst);
+        anyStrong = false;
+        for (size_t i = 0; i < flagged.count; ++i) {
+            const size_t e = flagged.entries[i].element, last = e + (size_t)cn - 1;
             const size_t firstVector = e / (size_t)wlanes, lastVector = last / (size_t)wlanes;
-            const WT side = (WT)flagged[i].side;
+            const WT side = (WT)flagged.entries[i].side;
             // usual case on noise: the element's vectors were tested, no check per channel
             if (vectorised && (lastVector + 1) * (size_t)wlanes <= run && rowReady[firstVector] &&
                 rowReady[lastVector]) {
@@ -444,13 +557,13 @@ void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vecto
                 }
                 continue;
             }
-            for (int c = 0; c < cn; ++c) siblingOf(src, dst, e + c, flagged[i].side);
+            for (int c = 0; c < cn; ++c) siblingOf(src, dst, e + c, flagged.entries[i].side);
         }
-        nFlagged = 0;
-        if (anyReady) std::fill(rowReady, rowReady + rowReadyFlags.size(), 0);
+        flagged.clear();
+        if (anyReady && !rowSiblings) std::fill(rowReady, rowReady + rowReadyFlags.size(), 0);
         anyReady = false;
     };
-    auto testVector8 = [&](const WT* src, WT* dst, size_t j) {
+    auto testVector8 = [&](const WT* src, WT* dst, size_t j) EPF_LAMBDA_INLINE {
         // the counting test first: on photos most vectors that miss the quick exit hold no outlier at all
         if (sparse) {
             bool any = false;
@@ -460,19 +573,28 @@ void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vecto
         Neighbours8<W> nb;
         const W x = VectorOf<W>::load(src + j), median = testSorted(src, j, nb, x);
         const W impulse = sideOfSorted(src + j, x, nb, offs, t, need, lineEnds, scalarTests) != zero;
-        if (!v_check_any(impulse)) return;
+        // where impulses are common, whether a vector holds one is a coin toss for the branch predictor
+        if (sparse && !v_check_any(impulse)) return;
         v_store(dst + j, v_select(impulse, median, x));
         if (!siblings) return;
         const W strong = sideOfSorted(src + j, x, nb, offs, tStrong, need, lineEnds, scalarTests);
+        if (rowSiblings) {
+            const W strongSides = v_select(impulse, strong, zero);
+            v_store(rowStrong + j, strongSides);
+            anyStrong = anyStrong | v_check_any(strongSides != zero);
+            return;
+        }
         const int flags = v_signmask(impulse & (strong != zero));
         if (flags == 0) return;
         WT strongSide[W::nlanes];
         v_store(strongSide, strong);
         int k = (int)(j % (size_t)cn);  // channel of lane l (one division per vector, not per lane)
+        FlagList list = flagged;        // a local copy stays in registers (see FlagList)
         for (int l = 0; l < wlanes; ++l, k = k + 1 == cn ? 0 : k + 1)
-            flag(j + l - k, (int)strongSide[l], flags >> l & 1);
+            list.append(j + l - k, (int)strongSide[l], flags >> l & 1);
+        flagged = list;
     };
-    auto testVector = [&](const WT* src, WT* dst, size_t j) {
+    auto testVector = [&](const WT* src, WT* dst, size_t j) EPF_LAMBDA_INLINE {
         if (vectorised) return testVector8(src, dst, j);
         if (!(eight ? anyOutlier<8>(src + j, offs, vt, need) : anyOutlier<0>(src + j, offs, vt, need))) return;
         for (int l = 0; l < lanes; ++l) test(src, dst, j + l);
@@ -484,6 +606,11 @@ void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vecto
     // Copies a row two vectors at a time and tests the vectors that miss the quick exit; returns where it
     // stopped. The quick exit inline for every `need` (the second pass over images needs one close
     // neighbour: there almost every vector leaves here, without a call per vector).
+    // rowSiblings: the vectors the quick exit settles have no strong impulse and are not tested; the row's
+    // every vector is written (here or by testSorted), so rowStrong and rowReady need no clearing per row
+    auto untested = [&](size_t j, int n) EPF_LAMBDA_INLINE {
+        for (int h = 0; h < n; h += wlanes) v_store(rowStrong + j + h, zero), rowReady[(j + h) / (size_t)wlanes] = 0;
+    };
     auto quickPairs = [&](const WT* src, WT* dst) {
         ptrdiff_t n[NEED];
         for (int k = 0; k < NEED; ++k) n[k] = quick[k];
@@ -492,7 +619,10 @@ void removeImpulsesNeeding(const Block<WT>& in, Block<WT>& out, const std::vecto
             const typename S::V a = v_load(src + j), b = v_load(src + j + lanes);
             v_store(dst + j, a);  // copied while they are in registers anyway
             v_store(dst + j + lanes, b);
-            if (surelyInlierAt<NEED>(src + j, a, vt, n) && surelyInlierAt<NEED>(src + j + lanes, b, vt, n)) continue;
+            if (surelyInlierAt<NEED>(src + j, a, vt, n) && surelyInlierAt<NEED>(src + j + lanes, b, vt, n)) {
+                if (rowSiblings) untested(j, 2 * lanes);
+                continue;
+            }
             for (int h = 0; h < 2 * lanes; h += step) testVector(src, dst, j + h);
         }
         return j;
