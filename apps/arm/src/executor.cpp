@@ -302,6 +302,43 @@ bool placeSpot(int object, int support, const Perception& seen, const ExecutorPa
     return found;
 }
 
+/** The carried object's bottom: its lowest perceived point, or the top of what the perceived scene has it touching
+    below its centroid (the table: z = 0) if that is lower (the underside of a sphere is not seen). */
+double carriedBottom(int object, const PerceivedObject& whole, const Perception& seen) {
+    double lowest = std::numeric_limits<double>::infinity(), support = -std::numeric_limits<double>::infinity();
+    for (const cv::Vec3f& p : whole.points) lowest = std::min(lowest, (double)p[2]);
+    const cv::Vec3d& c = seen.objects[object].centroid;
+    for (int s = 0; s < (int)seen.objects.size(); ++s) {
+        if (s == object || seen.scene.sem.at(object, s) != cv::sec::REL_TOUCHING) continue;
+        const double top = s == 0 ? 0.0 : seen.objects[s].top[2];
+        if ((s == 0 || seen.objects[s].seen) && top < c[2]) support = std::max(support, top);
+    }
+    return std::min(lowest, std::isfinite(support) ? support : lowest);
+}
+
+/** Distance of the point @p p from the segment @p a - @p b (x, y). */
+double segmentDistance(const cv::Vec2d& p, const cv::Vec2d& a, const cv::Vec2d& b) {
+    const cv::Vec2d ab = b - a;
+    const double len2 = ab.dot(ab);
+    const double t = len2 > 0 ? std::min(1.0, std::max(0.0, (p - a).dot(ab) / len2)) : 0.0;
+    return cv::norm(p - (a + t * ab));
+}
+
+/** The highest perceived point (table: z = 0) within @p reach (x, y) of the way @p from - @p to, the carried object
+    @p object and its parts left out. */
+double highestAlong(const Perception& seen, int object, const cv::Vec2d& from, const cv::Vec2d& to, double reach) {
+    double ceiling = 0;
+    auto scan = [&](const std::vector<cv::Vec3f>& points) {
+        for (const cv::Vec3f& q : points)
+            if (q[2] > ceiling && segmentDistance(cv::Vec2d(q[0], q[1]), from, to) < reach) ceiling = q[2];
+    };
+    for (int s = 1; s < (int)seen.objects.size(); ++s)
+        if (s != object && seen.objects[s].seen) scan(seen.objects[s].points);
+    for (const PerceivedObject& o : seen.unmatched)
+        if (o.partOf != object) scan(o.points);
+    return ceiling;
+}
+
 PrimitiveCommand command(PrimitiveCommand::Kind kind, const cv::Vec3d& at, const cv::Vec3d& target,
                          const cv::Vec3d& direction, const std::string& object, const std::string& other) {
     return PrimitiveCommand{kind, at, target, direction, object, other};
@@ -437,7 +474,7 @@ StepCommands planPrimitives(const cv::sec::PlanStep& step, const cv::sec::Scene&
             const cv::Vec3d at = seen.objects[main].centroid;
             out.commands.push_back(command(PrimitiveCommand::GRASP, at, at, out.approach, mainName, ""));
             out.commands.push_back(command(PrimitiveCommand::LIFT, at, at, out.approach, mainName, ""));
-            out.commands.push_back(command(PrimitiveCommand::MOVE, at, spot, out.approach, mainName, other));
+            out.commands.push_back(transportCommand(seen, main, out.approach, spot, other, params));
             out.commands.push_back(command(PrimitiveCommand::PLACE, at, spot, out.approach, mainName, other));
         }
     } else if (e.attachSecondary && e.detach == cv::sec::ActionEffect::DETACH_NONE) {
@@ -480,6 +517,32 @@ StepCommands planPrimitives(const cv::sec::PlanStep& step, const cv::sec::Scene&
     }
     out.ok = true;
     return out;
+}
+
+PrimitiveCommand transportCommand(const Perception& seen, int object, const cv::Vec3d& approach, const cv::Vec3d& spot,
+                                  const std::string& destination, const ExecutorParams& params) {
+    CV_CheckGT(object, 0, "transportCommand: object");
+    CV_CheckLT(object, (int)seen.objects.size(), "transportCommand: object");
+    CV_CheckLT(std::abs(cv::norm(approach) - 1), 1e-6, "transportCommand: approach must be a unit vector");
+    if (!std::isfinite(spot[0]) || !std::isfinite(spot[1]) || !std::isfinite(spot[2]))
+        CV_Error(cv::Error::StsBadArg, "transportCommand: spot must be finite");
+    const PerceivedObject& main = seen.objects[object];
+    if (main.points.empty()) CV_Error(cv::Error::StsBadArg, "transportCommand: object has no perceived points");
+    const PerceivedObject whole = withParts(object, seen, params);
+    const cv::Vec3d c = main.centroid, lifted = c + approach * params.sweepReach;
+    const double below = c[2] - carriedBottom(object, whole, seen);
+    // the gripper capsule ahead of the object along the approach: its lowest point and its horizontal reach
+    double ahead = 0;
+    for (const cv::Vec3f& p : whole.points) ahead = std::max(ahead, (cv::Vec3d(p) - c).dot(approach));
+    const double r = params.gripperRadius, h = params.gripperHalfLength;
+    const double gripperBelow = r + std::abs(approach[2]) * h - approach[2] * (ahead + r + h);
+    const double across = std::hypot(approach[0], approach[1]);
+    const double reach = std::max(main.radius + 0.01, across * (ahead + r + 2 * h) + r) + params.transportMargin;
+    const double ceiling = highestAlong(seen, object, xy(lifted), xy(spot), reach);
+    const double height = std::max(ceiling + params.transportMargin + std::max(below, gripperBelow), lifted[2]);
+    const cv::Vec3d end(spot[0], spot[1], spot[2] + params.transportMargin + below);
+    return command(PrimitiveCommand::MOVE, cv::Vec3d(lifted[0], lifted[1], height), end, approach,
+                   seen.scene.name(object), destination);
 }
 
 double pushPathGap(const Perception& seen, int object, const cv::Vec3d& direction, double widen, int* first) {
@@ -567,7 +630,7 @@ PrimitiveResult executeCommand(ArmWorld& world, const PrimitiveCommand& c) {
         case PrimitiveCommand::LIFT:
             return world.lift(c.direction);
         case PrimitiveCommand::MOVE:
-            return world.move(c.target);
+            return world.move(c.target, c.at[2]);
         case PrimitiveCommand::PLACE:
             return world.place(c.target);
         case PrimitiveCommand::PUSH:

@@ -88,9 +88,16 @@ std::vector<PrimitiveResult> FaultInjector::execute(int step, const std::vector<
     std::vector<PrimitiveResult> results;
     for (const PrimitiveCommand& c : commands) {
         if (c.kind == PrimitiveCommand::MOVE && world_.holding() >= 0 && !drops.empty()) {
-            // half way the object falls: the gripper feels it, so the step reports it
+            // half way along the transfer the object falls: the gripper feels it, so the step reports it (a
+            // collision on the way there comes first)
             const cv::Vec3d from = world_.scene().objects[world_.holding()].solid.centre;
-            world_.move(0.5 * (from + c.target));
+            const cv::Vec3d half = 0.5 * (from + c.target);
+            const PrimitiveResult r = world_.move(cv::Vec3d(half[0], half[1], c.at[2]), c.at[2]);
+            if (!r.ok) {
+                results.push_back(r);
+                if (executed) executed(c, r);
+                break;
+            }
             world_.dropHeld();
             fire(drops.front());
             results.push_back(PrimitiveResult::failure("the object fell from the gripper while it was carried"));

@@ -331,11 +331,15 @@ void ArmLoop::prepareStep() {
 void ArmLoop::executed(const std::vector<PrimitiveResult>& results) {
     CV_Assert(state_ == EXECUTE);
     lastExecutionFailed_ = false;
-    for (const PrimitiveResult& r : results) {
+    for (size_t i = 0; i < results.size(); ++i) {
+        const PrimitiveResult& r = results[i];
         current_.results.push_back(r.ok ? "ok" : r.reason);
         current_.collision |= r.collision;
-        if (r.collision && !commands_.commands.empty() && cv::norm(commands_.approach) > 0) {
-            // the arm felt the collision: that approach is forbidden for this object from now on
+        const bool transport = i < commands_.commands.size() && (commands_.commands[i].kind == PrimitiveCommand::MOVE ||
+                                                                 commands_.commands[i].kind == PrimitiveCommand::PLACE);
+        if (r.collision && !transport && !commands_.commands.empty() && cv::norm(commands_.approach) > 0) {
+            // the arm felt the collision on the approach: it is forbidden for this object from now on (a collision
+            // of the transport says nothing about the approach)
             const PrimitiveCommand& first = commands_.commands.front();
             const std::string taken = first.kind == PrimitiveCommand::CUT ? first.other : first.object;
             cv::secperc::DirectionCone cone;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace rv {
@@ -53,6 +54,22 @@ double penetration(const Primitive& a, const Primitive& b, int samples) {
 }
 
 void translate(Primitive& p, const cv::Vec3d& by) { p.centre += by; }
+
+/** Radius of a sphere around the solid's centre holding it: its farthest surface sample plus 1 cm for the
+    surface between the samples. */
+double boundingRadius(const Primitive& p, const std::vector<cv::Vec3d>& samples) {
+    double r = 0;
+    for (const cv::Vec3d& s : samples) r = std::max(r, cv::norm(s - p.centre));
+    return r + 0.01;
+}
+
+/** Distance of @p p from the segment @p a - @p b. */
+double segmentDistance(const cv::Vec3d& p, const cv::Vec3d& a, const cv::Vec3d& b) {
+    const cv::Vec3d ab = b - a;
+    const double len2 = ab.dot(ab);
+    const double t = len2 > 0 ? std::min(1.0, std::max(0.0, (p - a).dot(ab) / len2)) : 0.0;
+    return cv::norm(p - (a + t * ab));
+}
 
 }  // namespace
 
@@ -136,29 +153,41 @@ int ArmWorld::objectWithin(const cv::Vec3d& at) const {
 
 bool ArmWorld::sweepCollides(const Primitive& mover, const cv::Vec3d& direction, double reach,
                              const std::vector<int>& ignore, std::string* with) const {
+    return std::isfinite(firstHit(mover, direction, reach, ignore, with));
+}
+
+double ArmWorld::firstHit(const Primitive& mover, const cv::Vec3d& direction, double reach,
+                          const std::vector<int>& ignore, std::string* with) const {
     // The solid is moved in steps smaller than any solid here (5 mm) and must not enter another one at any
     // step (1 mm tolerance): sliding along a touching face is free, moving into a neighbour is not.
     const cv::Vec3d d = unit(direction, "direction");
     const int steps = std::max(1, (int)std::ceil(reach / 0.005));
     const std::vector<cv::Vec3d> samples = mover.surfaceSamples(params_.sweepSamples);
+    const double moverRadius = boundingRadius(mover, samples);
+    int first = steps + 1;
     for (int i = 0; i < (int)scene_.objects.size(); ++i) {
         const SceneObject& o = scene_.objects[i];
         if (o.hand || !o.solid.visible || std::find(ignore.begin(), ignore.end(), i) != ignore.end()) continue;
         const std::vector<cv::Vec3d> theirs = o.solid.surfaceSamples(params_.sweepSamples);
+        // broad phase: bounding spheres that never meet along the path cannot touch (a long transfer passes
+        // most objects far away)
+        if (segmentDistance(o.solid.centre, mover.centre, mover.centre + d * reach) >
+            moverRadius + boundingRadius(o.solid, theirs))
+            continue;
         bool hit = false;
-        for (int k = 0; k <= steps && !hit; ++k) {
+        for (int k = 0; k < first && !hit; ++k) {
             const cv::Vec3d by = d * (reach * k / steps);
             Primitive moved = mover;
             moved.centre += by;
             for (size_t j = 0; j < samples.size() && !hit; ++j) hit = o.solid.signedDistance(samples[j] + by) < -0.001;
             for (size_t j = 0; j < theirs.size() && !hit; ++j) hit = moved.signedDistance(theirs[j]) < -0.001;
-        }
-        if (hit) {
-            if (with) *with = o.name;
-            return true;
+            if (hit) {
+                first = k;
+                if (with) *with = o.name;
+            }
         }
     }
-    return false;
+    return first > steps ? std::numeric_limits<double>::infinity() : reach * first / steps;
 }
 
 Primitive ArmWorld::gripperAt(int object, const cv::Vec3d& approach) const {
@@ -232,17 +261,55 @@ PrimitiveResult ArmWorld::lift(const cv::Vec3d& direction) {
     return r;
 }
 
-PrimitiveResult ArmWorld::move(const cv::Vec3d& target) {
+PrimitiveResult ArmWorld::move(const cv::Vec3d& target, double height) {
+    if (!std::isfinite(target[0]) || !std::isfinite(target[1]) || !std::isfinite(target[2]))
+        CV_Error(cv::Error::StsBadArg, "ArmWorld::move: target must be finite");
+    if (!std::isfinite(height)) CV_Error(cv::Error::StsBadArg, "ArmWorld::move: height must be finite");
     if (held_ < 0) return slipped_ ? PrimitiveResult() : PrimitiveResult::failure("move: the gripper holds nothing");
-    double top = 0;
-    for (int i = 0; i < (int)scene_.objects.size(); ++i)
-        if (i != held_ && i != hand_ && scene_.objects[i].solid.visible)
-            top = std::max(top, scene_.objects[i].solid.zRange()[1]);
-    Primitive& object = scene_.objects[held_].solid;
-    const double clearance = top + 0.05 - object.zRange()[0];
-    const cv::Vec3d by(target[0] - object.centre[0], target[1] - object.centre[1], std::max(0.0, clearance));
-    translate(object, by);
-    translate(scene_.objects[hand_].solid, by);
+    const cv::Vec3d start = scene_.objects[held_].solid.centre;
+    const std::vector<cv::Vec3d> path{cv::Vec3d(start[0], start[1], height), cv::Vec3d(target[0], target[1], height),
+                                      target};
+    for (const cv::Vec3d& p : path)
+        if (!inWorkspace(p))
+            return PrimitiveResult::failure("move " + scene_.objects[held_].name +
+                                            ": the path leaves the workspace at " + point(p));
+    return carryThrough(path, "move");
+}
+
+bool ArmWorld::inWorkspace(const cv::Vec3d& p) const {
+    const Primitive& table = scene_.objects[0].solid;
+    const double top = table.zRange()[1];
+    return coversXY(table, cv::Vec2d(p[0], p[1])) && p[2] >= top && p[2] <= top + params_.workspaceHeight;
+}
+
+PrimitiveResult ArmWorld::carryThrough(const std::vector<cv::Vec3d>& waypoints, const std::string& what) {
+    // the held object's centre goes through the waypoints; what rests or hangs on it and the gripper move with it,
+    // each leg swept for all of them (none is an obstacle of another)
+    std::vector<int> movers = carriedBy(held_);
+    movers.push_back(held_);
+    movers.push_back(hand_);
+    const std::string name = scene_.objects[held_].name;
+    for (const cv::Vec3d& to : waypoints) {
+        const cv::Vec3d leg = to - scene_.objects[held_].solid.centre;
+        const double length = cv::norm(leg);
+        if (length < 1e-9) continue;
+        double hit = std::numeric_limits<double>::infinity();
+        std::string with;
+        for (int m : movers) {
+            std::string w;
+            const double h = firstHit(scene_.objects[m].solid, leg / length, length, movers, &w);
+            if (h < hit) hit = h, with = w;
+        }
+        const double travel = std::isfinite(hit) ? std::max(0.0, hit - 0.005) : length;  // the last free step
+        for (int m : movers) translate(scene_.objects[m].solid, leg * (travel / length));
+        if (std::isfinite(hit)) {
+            const cv::Vec3d stop = scene_.objects[held_].solid.centre;
+            dropHeld();
+            return PrimitiveResult::failure(what + " " + name + ": collides with " + with + " at " + point(stop) +
+                                                " on the way to " + point(to) + "; it fell there",
+                                            true);
+        }
+    }
     PrimitiveResult r;
     r.object = held_;
     return r;
@@ -311,6 +378,7 @@ PrimitiveResult ArmWorld::place(const cv::Vec3d& target) {
                                         point(target));
     const Primitive before = scene_.objects[object].solid;
     settle(object, xy);
+    const cv::Vec3d rest = scene_.objects[object].solid.centre;
     std::string into;
     for (int i = 0; i < (int)scene_.objects.size() && into.empty(); ++i) {
         const SceneObject& o = scene_.objects[i];
@@ -319,12 +387,15 @@ PrimitiveResult ArmWorld::place(const cv::Vec3d& target) {
              penetration(o.solid, scene_.objects[object].solid, params_.sweepSamples) > 0.002))
             into = o.name;
     }
-    if (!into.empty()) {
-        scene_.objects[object].solid = before;  // still held above the spot
+    scene_.objects[object].solid = before;
+    if (!into.empty())  // still held above the spot
         return PrimitiveResult::failure(
             "place " + scene_.objects[object].name + " at " + point(target) + ": no room, it would run into " + into,
             true);
-    }
+    // the way down onto the resting place (from above it if it is not there yet) is swept like a move
+    const PrimitiveResult down =
+        carryThrough({cv::Vec3d(rest[0], rest[1], std::max(rest[2], before.centre[2])), rest}, "place");
+    if (!down.ok) return down;
     held_ = -1;
     park();
     PrimitiveResult r;
@@ -399,7 +470,12 @@ PrimitiveResult ArmWorld::pour(const cv::Vec3d& vesselAt, const cv::Vec3d& conta
         return PrimitiveResult::failure("pour: no container at " + point(containerAt));
     }
     if (held_ >= 0) {
-        move(containerAt);
+        // over the container at the height the lift left it (swept); the way back is the same path reversed
+        const Primitive& vessel = scene_.objects[held_].solid;
+        const Primitive& into = scene_.objects[container].solid;
+        const cv::Vec3d over(into.centre[0], into.centre[1], vessel.centre[2]);
+        const PrimitiveResult m = carryThrough({over}, "pour");
+        if (!m.ok) return m;
         int load = -1;
         for (int i = 0; i < (int)scene_.objects.size() && load < 0; ++i)
             if (!scene_.objects[i].solid.visible && !scene_.objects[i].hand) load = i;
@@ -536,10 +612,11 @@ bool ArmWorld::carriedFits(int object, const std::vector<int>& carried, const st
     return true;
 }
 
-void ArmWorld::settleFree(int object, const cv::Vec2d& xy, const std::vector<int>& carried) {
+void ArmWorld::settleFree(int object, const cv::Vec2d& xy, const std::vector<int>& carried, double highest) {
     // a falling or shoved object that would end inside or right beside another one rolls on: the nearest resting
-    // place on rings of 1 cm around xy that keeps settleGap from every object but the one below; what it carries
-    // keeps its offset and is hidden while the object itself is checked
+    // place on rings of 1 cm around xy that keeps settleGap from every object but the one below, on a top no higher
+    // than @p highest (a falling object does not roll up onto a taller neighbour); what it carries keeps its offset
+    // and is hidden while the object itself is checked
     std::vector<cv::Vec3d> offsets;
     for (int c : carried) {
         offsets.push_back(scene_.objects[c].solid.centre - scene_.objects[object].solid.centre);
@@ -551,8 +628,7 @@ void ArmWorld::settleFree(int object, const cv::Vec2d& xy, const std::vector<int
             const double a = 2 * CV_PI * k / count;
             const cv::Vec2d c = xy + 0.01 * ring * cv::Vec2d(std::cos(a), std::sin(a));
             int below = -1;
-            restHeight(object, c, &below);
-            if (below < 0) continue;
+            if (restHeight(object, c, &below) > highest || below < 0) continue;
             settle(object, c);
             if (!penetratesAny(object) && clearOfOthers(object, below) && carriedFits(object, carried, offsets)) return;
         }
@@ -566,8 +642,8 @@ void ArmWorld::dropHeld() {
     if (held_ < 0) return;
     const int object = held_;
     held_ = -1;
-    const cv::Vec3d c = scene_.objects[object].solid.centre;
-    settleFree(object, cv::Vec2d(c[0], c[1]));
+    const Primitive& p = scene_.objects[object].solid;
+    settleFree(object, cv::Vec2d(p.centre[0], p.centre[1]), carriedBy(object), p.zRange()[0] + params_.contact);
     park();
 }
 

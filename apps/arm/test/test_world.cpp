@@ -32,7 +32,7 @@ TEST(Arm_World, placed_object_rests_on_the_top_of_its_support) {
     ASSERT_TRUE(w.grasp(ball + cv::Vec3d(0, 0, 0.03), up).ok);
     ASSERT_TRUE(w.lift(up).ok);
     EXPECT_GT(solid(w, "ball").zRange()[0], 0.1);
-    ASSERT_TRUE(w.move(box).ok);
+    ASSERT_TRUE(w.move(box + cv::Vec3d(0, 0, 0.15), 0.2).ok);
     const PrimitiveResult r = w.place(box + cv::Vec3d(0.01, -0.01, 0));
     ASSERT_TRUE(r.ok) << r.reason;
     EXPECT_EQ(w.require("box"), r.object);
@@ -114,7 +114,7 @@ TEST(Arm_World, a_slipping_grasp_leaves_the_object_where_it_was) {
     w.slipNextGrasp();
     EXPECT_TRUE(w.grasp(ball, up).ok);  // the arm is not told
     EXPECT_TRUE(w.lift(up).ok);
-    EXPECT_TRUE(w.move(solid(w, "box").centre).ok);
+    EXPECT_TRUE(w.move(solid(w, "box").centre, 0.2).ok);
     EXPECT_TRUE(w.place(solid(w, "box").centre).ok);
     EXPECT_EQ(ball, solid(w, "ball").centre);
     EXPECT_FALSE(w.lift(up).ok);  // a later primitive on an empty gripper is an error again
@@ -126,7 +126,7 @@ TEST(Arm_World, a_dropped_object_falls_onto_what_is_below) {
         "  - { name: box, shape: box, size: [0.05, 0.05, 0.03], x: 0.15, colour: [40, 200, 220] }\n");
     ASSERT_TRUE(w.grasp(solid(w, "ball").centre, up).ok);
     ASSERT_TRUE(w.lift(up).ok);
-    ASSERT_TRUE(w.move(cv::Vec3d(0, 0.05, 0)).ok);  // half way
+    ASSERT_TRUE(w.move(cv::Vec3d(0, 0.05, 0.15), 0.15).ok);  // half way
     w.dropHeld();
     EXPECT_EQ(-1, w.holding());
     EXPECT_NEAR(0.0, solid(w, "ball").zRange()[0], 1e-9);
@@ -217,6 +217,133 @@ TEST(Arm_World, bad_commands_fail_with_a_reason_or_throw) {
     r = w.place(cv::Vec3d(2.0, 0, 0));  // off the table
     EXPECT_FALSE(r.ok);
     EXPECT_EQ(w.require("ball"), w.holding());
+}
+
+/** What a perfect camera would give the arm: every object's whole surface as its points (the table's none, as the
+    perceiver leaves them out), the true relations. */
+Perception perfectPerception(const ArmWorld& w) {
+    Perception p;
+    p.scene = w.trueSecScene();
+    for (int i = 0; i < p.scene.size(); ++i) {
+        PerceivedObject o;
+        o.seen = true;
+        const cv::secperc::Primitive& s = w.scene().objects[i].solid;
+        if (i > 0)
+            for (const cv::Vec3d& q : s.surfaceSamples(3000)) o.points.push_back(cv::Vec3f(q));
+        o.centroid = s.centre;
+        o.top = cv::Vec3d(s.centre[0], s.centre[1], s.zRange()[1]);
+        o.radius = footprintRadius(s);
+        p.objects.push_back(o);
+    }
+    return p;
+}
+
+/** Grasps @p name from above and lifts it by approachReach; the MOVE to @p spot on the table planned from @p seen. */
+PrimitiveCommand graspFromAboveAndPlan(ArmWorld& w, const std::string& name, const cv::Vec3d& spot,
+                                       const Perception& seen) {
+    const cv::Vec3d c = solid(w, name).centre;
+    EXPECT_TRUE(w.grasp(c, up).ok);
+    EXPECT_TRUE(w.lift(up).ok);
+    return transportCommand(seen, w.require(name), up, spot, "table", ExecutorParams());
+}
+
+TEST(Arm_World, a_transfer_too_low_runs_into_a_tall_object_the_planned_one_clears_it) {
+    // a ball (r 3 cm) left of a tower 24 cm tall, to be put down right of it
+    const std::string objects =
+        "  - { name: ball, shape: sphere, size: [0.03, 0, 0], x: -0.2, colour: [40, 40, 200] }\n"
+        "  - { name: tower, shape: box, size: [0.03, 0.03, 0.12], x: 0.0, colour: [40, 200, 220] }\n";
+    ArmWorld w = worldOf(objects);
+    const cv::Vec3d spot(0.2, 0, 0);
+    const PrimitiveCommand move = graspFromAboveAndPlan(w, "ball", spot, perfectPerception(worldOf(objects)));
+    // lifted 15 cm, the ball's centre is at 0.18, its bottom at 0.15: at that height the transfer hits the tower
+    ArmWorld low = w;
+    PrimitiveResult r = low.move(move.target, 0.18);
+    EXPECT_FALSE(r.ok);
+    EXPECT_TRUE(r.collision);
+    EXPECT_PRED2(contains, r.reason, "collides with tower");
+    EXPECT_EQ(-1, low.holding());  // it fell where the arm stopped, before the tower, onto the table
+    EXPECT_NEAR(0.0, solid(low, "ball").zRange()[0], 1e-9);
+    EXPECT_EQ(cv::sec::REL_NOT_TOUCHING, relation(low, "ball", "tower"));
+    // 1 cm under the tower's top it still collides; the bottom 5 mm above it is free
+    EXPECT_TRUE(ArmWorld(w).move(move.target, 0.24 + 0.03 - 0.01).collision);
+    EXPECT_TRUE(ArmWorld(w).move(move.target, 0.24 + 0.03 + 0.005).ok);
+    // the plan: the tower's top + margin + the ball's extent below its centre; the descent ends with the bottom
+    // the margin above the table
+    const double margin = ExecutorParams().transportMargin;
+    EXPECT_NEAR(0.24 + margin + 0.03, move.at[2], 1e-3);
+    EXPECT_NEAR(margin + 0.03, move.target[2], 1e-3);
+    r = w.move(move.target, move.at[2]);
+    ASSERT_TRUE(r.ok) << r.reason;
+    EXPECT_NEAR(margin + 0.03, solid(w, "ball").centre[2], 1e-3);
+    r = w.place(spot);
+    ASSERT_TRUE(r.ok) << r.reason;
+    EXPECT_NEAR(0.2, solid(w, "ball").centre[0], 1e-9);
+    EXPECT_EQ(cv::sec::REL_TOUCHING, relation(w, "ball", "table"));
+}
+
+TEST(Arm_World, a_carried_tall_object_clears_a_box_by_its_own_extent_below_the_gripper) {
+    // a bottle 20 cm tall grasped at its top, carried over a box 30 cm tall: a height that keeps only the gripper
+    // (at the bottle's top) the margin above the box is below the lifted one, and the bottle hangs 20 cm below it
+    const std::string objects =
+        "  - { name: bottle, shape: cylinder, size: [0.03, 0, 0.1], x: -0.2, colour: [160, 160, 40] }\n"
+        "  - { name: box, shape: box, size: [0.05, 0.05, 0.15], x: 0.0, colour: [40, 200, 220] }\n";
+    ArmWorld w = worldOf(objects);
+    const cv::Vec3d spot(0.2, 0.05, 0);
+    const PrimitiveCommand move = graspFromAboveAndPlan(w, "bottle", spot, perfectPerception(worldOf(objects)));
+    const double margin = ExecutorParams().transportMargin;
+    EXPECT_NEAR(0.3 + margin + 0.1, move.at[2], 1e-3);  // the box's top + margin + the bottle's half height
+    EXPECT_NEAR(margin + 0.1, move.target[2], 1e-3);
+    // the gripper-only height (0.3 + margin - 0.1) is under the lifted centre (0.25): carried at 0.25 it collides
+    const PrimitiveResult r = ArmWorld(w).move(move.target, std::max(0.3 + margin - 0.1, 0.1 + 0.15));
+    EXPECT_TRUE(r.collision);
+    EXPECT_PRED2(contains, r.reason, "collides with box");
+    ASSERT_TRUE(w.move(move.target, move.at[2]).ok);
+    ASSERT_TRUE(w.place(spot).ok);
+    EXPECT_NEAR(0.0, solid(w, "bottle").zRange()[0], 1e-9);
+    EXPECT_EQ(cv::sec::REL_NOT_TOUCHING, relation(w, "bottle", "box"));
+}
+
+TEST(Arm_World, a_transfer_rises_only_for_what_lies_along_its_way) {
+    // the tower 30 cm beside the way: no higher than the lift left the ball
+    const std::string objects =
+        "  - { name: ball, shape: sphere, size: [0.03, 0, 0], x: -0.2, colour: [40, 40, 200] }\n"
+        "  - { name: tower, shape: box, size: [0.03, 0.03, 0.12], x: 0.0, y: 0.3, colour: [40, 200, 220] }\n";
+    ArmWorld w = worldOf(objects);
+    const PrimitiveCommand move =
+        graspFromAboveAndPlan(w, "ball", cv::Vec3d(0.2, 0, 0), perfectPerception(worldOf(objects)));
+    EXPECT_NEAR(0.03 + 0.15, move.at[2], 1e-9);
+    EXPECT_TRUE(w.move(move.target, move.at[2]).ok);
+}
+
+TEST(Arm_World, bad_transports_throw_or_are_refused) {
+    const std::string objects =
+        "  - { name: ball, shape: sphere, size: [0.03, 0, 0], x: -0.2, colour: [40, 40, 200] }\n";
+    ArmWorld w = worldOf(objects);
+    const Perception seen = perfectPerception(w);
+    ASSERT_TRUE(w.grasp(solid(w, "ball").centre, up).ok);
+    ASSERT_TRUE(w.lift(up).ok);
+    const cv::Vec3d ball = solid(w, "ball").centre;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_PRED2(contains, cvErrorMessage([&] { w.move(cv::Vec3d(0.1, nan, 0.1), 0.3); }), "target");
+    EXPECT_PRED2(contains, cvErrorMessage([&] { w.move(cv::Vec3d(0.1, 0, 0.1), nan); }), "height");
+    // out of the workspace: off the table, above the arm's reach, below the table top; nothing moves
+    for (const std::pair<cv::Vec3d, double>& bad :
+         {std::make_pair(cv::Vec3d(0.9, 0, 0.1), 0.3), std::make_pair(cv::Vec3d(0.1, 0, 0.1), 0.7),
+          std::make_pair(cv::Vec3d(0.1, 0, -0.05), 0.3)}) {
+        const PrimitiveResult r = w.move(bad.first, bad.second);
+        EXPECT_FALSE(r.ok);
+        EXPECT_FALSE(r.collision);
+        EXPECT_PRED2(contains, r.reason, "leaves the workspace");
+        EXPECT_EQ(ball, solid(w, "ball").centre);
+        EXPECT_EQ(w.require("ball"), w.holding());
+    }
+    const ExecutorParams p;
+    const cv::Vec3d spot(0.1, 0, 0);
+    EXPECT_PRED2(contains, cvErrorMessage([&] { transportCommand(seen, 0, up, spot, "table", p); }), "object");
+    EXPECT_PRED2(contains, cvErrorMessage([&] { transportCommand(seen, 2, up, spot, "table", p); }), "object");
+    EXPECT_PRED2(contains, cvErrorMessage([&] { transportCommand(seen, 1, 2 * up, spot, "table", p); }), "approach");
+    EXPECT_PRED2(contains, cvErrorMessage([&] { transportCommand(seen, 1, up, cv::Vec3d(nan, 0, 0), "table", p); }),
+                 "spot");
 }
 
 }  // namespace

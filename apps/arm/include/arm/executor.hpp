@@ -119,6 +119,12 @@ struct ExecutorParams {
         and the touching threshold (scenario 1 seed 407: with the bare radius a contact with the green apple beside
         the path was missed). */
     double pushPathWiden = 0.02;
+    /** The transport of a pick and place (transportCommand) keeps the lowest point of the carried object and gripper
+        this far above the highest perceived point along its way (metres), and its descent ends with the object's
+        bottom this far above the destination's top (place() lowers it the rest): perception error of the tops and of
+        the carried object's extent (its centroid, from the seen side, was 1-2 cm off the true centre). */
+    double transportMargin = 0.03;
+    double gripperHalfLength = 0.05;  //!< half length of the gripper capsule's axis (the world's), metres
 };
 
 /** @brief The primitives of one step, or why there are none. */
@@ -155,6 +161,18 @@ cv::Vec3d approachDirection(int object, const Perception& seen, const cv::Vec3d&
                             const std::vector<cv::secperc::DirectionCone>& learned = {},
                             std::vector<cv::secperc::DirectionCone>* forbidden = nullptr,
                             const std::vector<int>& touching = {});
+
+/** @brief The MOVE that carries object @p object of @p seen, grasped along the unit @p approach and lifted by
+params.sweepReach along it, to @p spot (on @p destination), planned from the perception only: `at` = (x, y) after
+the lift and the transfer height of the object's centroid, `target` = (x, y) of @p spot and the height where the
+descent ends (its bottom params.transportMargin above spot's z). The transfer height keeps the lowest point of the
+object and of the gripper (estimated from its points, what it rests on and the gripper capsule along @p approach)
+transportMargin above the highest point of every other perceived object (unmatched segments included) within the
+horizontal reach of object and gripper of the straight way from the lifted position to @p spot, and the table
+(z = 0); never below the lifted position. CV_Error(StsBadArg) for a bad object id, a non-unit @p approach or a
+non-finite @p spot. */
+PrimitiveCommand transportCommand(const Perception& seen, int object, const cv::Vec3d& approach, const cv::Vec3d& spot,
+                                  const std::string& destination, const ExecutorParams& params);
 
 /** @brief Distance the perceived object @p object of @p seen travels along the horizontal part of @p direction
 before its footprint (a disc of its perceived radius plus @p widen around its centroid) meets a perceived point of another

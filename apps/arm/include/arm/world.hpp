@@ -7,6 +7,7 @@
 #include <opencv2/sec/scene.hpp>
 #include <opencv2/secperc/tabletop.hpp>
 
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -27,6 +28,9 @@ struct ArmWorldParams {
     double settleGap = 0.03;          //!< a dropped / shoved object comes to rest this far from others (it rolls
                                       //!< on): the world keeps objects touching or >= 3 cm apart, as the world
                                       //!< files do, which the perception's 2 cm touching threshold resolves
+    /** A move keeps the held object's centre over the table and at most this high above its top (metres): the arm's
+        reach; a path beyond it is refused. */
+    double workspaceHeight = 0.6;
 };
 
 /** @brief What a primitive did: ok, or the reason it failed (the world is unchanged by a failed check). */
@@ -70,10 +74,17 @@ public:
     a collision if the object or the gripper would touch another object on the way (objects it rests on
     are ignored when @p direction does not point down). */
     PrimitiveResult lift(const cv::Vec3d& direction);
-    /** @brief Carries the held object through free space to above @p target (x, y; z ignored). */
-    PrimitiveResult move(const cv::Vec3d& target);
+    /** @brief Carries the held object (with the gripper and what rests or hangs on it) along the arm's path: its
+    centre straight up or down to @p height, horizontally to (x, y) of @p target, then straight to z of @p target.
+    Every leg is swept like grasp() and lift() (5 mm steps, > 1 mm penetration); where the motion first enters
+    another object the arm stops and lets go there (the object falls: dropHeld()) and the result is a collision.
+    A path leaving the workspace (ArmWorldParams::workspaceHeight, or off the table) fails without moving.
+    CV_Error(StsBadArg) naming @p target or @p height if they are not finite. */
+    PrimitiveResult move(const cv::Vec3d& target, double height);
     /** @brief Lowers the held object at (x, y) of @p target onto the highest surface under its footprint and
-    releases it: it rests on the top of what is below. Returns the object it rests on in `object`. */
+    releases it: it rests on the top of what is below. The way there (horizontally at its height to (x, y), then
+    down) is swept as in move(); a hit is a collision and the object falls there. Returns the object it rests on in
+    `object`. */
     PrimitiveResult place(const cv::Vec3d& target);
     /** @brief Pushes the object nearest @p at horizontally along @p direction until it touches another object
     (or maxPush); the gripper comes from behind (-direction), collision-checked like grasp(). */
@@ -94,6 +105,11 @@ public:
     1 mm (sliding along a touching face is free). The first such object's name in @p with. */
     bool sweepCollides(const cv::secperc::Primitive& mover, const cv::Vec3d& direction, double reach,
                        const std::vector<int>& ignore, std::string* with = nullptr) const;
+    /** @brief The travel along @p direction (up to @p reach) of the first 5 mm step at which @p mover enters a
+    visible object other than the ones in @p ignore (the sweepCollides() test; that object's name in @p with);
+    infinity if it never does. */
+    double firstHit(const cv::secperc::Primitive& mover, const cv::Vec3d& direction, double reach,
+                    const std::vector<int>& ignore, std::string* with = nullptr) const;
 
     // Faults (issue #14): what goes wrong in the world, injected by the loop's FaultPlan.
     /** @brief The held object falls: it drops straight down onto what is below it (rolling on to the nearest place
@@ -121,13 +137,16 @@ private:
     double restHeight(int object, const cv::Vec2d& xy, int* below) const;
     cv::Vec2d freeSpotOnTop(int support, int object) const;
     void settle(int object, const cv::Vec2d& xy);
-    void settleFree(int object, const cv::Vec2d& xy, const std::vector<int>& carried = std::vector<int>());
+    void settleFree(int object, const cv::Vec2d& xy, const std::vector<int>& carried = std::vector<int>(),
+                    double highest = std::numeric_limits<double>::infinity());
     bool carriedFits(int object, const std::vector<int>& carried, const std::vector<cv::Vec3d>& offsets);
     std::vector<int> carriedBy(int object) const;
     bool penetratesAny(int object) const;
     bool clearOfOthers(int object, int below) const;
     std::vector<int> supportsOf(int object) const;
     PrimitiveResult releaseSlip();
+    PrimitiveResult carryThrough(const std::vector<cv::Vec3d>& waypoints, const std::string& what);
+    bool inWorkspace(const cv::Vec3d& p) const;
 
     cv::secperc::TabletopScene scene_;
     ArmWorldParams params_;
