@@ -361,6 +361,89 @@ StepCommands failed(const std::string& why) {
     return s;
 }
 
+/** Does a push of @p main from @p from along @p d meet @p secondary first? With the footprint widened by
+    pushPathWiden (nothing else is touched before it) and with the bare one (it is touched at all: scenario 1 with the
+    red apple behind the green one, the widened footprint grazed the pedestal's corner, the apple passed it). */
+bool meetsFirst(const Perception& seen, int main, const cv::Vec2d& from, const cv::Vec3d& d, int secondary,
+                const ExecutorParams& p) {
+    int wide = -1, bare = -1;
+    pushPathGap(seen, main, from, d, p.pushPathWiden, &wide);
+    if (wide != secondary) return false;
+    pushPathGap(seen, main, from, d, 0, &bare);
+    return bare == secondary;
+}
+
+/** The least (x, y) distance of a perceived point of an object other than @p main and @p secondary (and their
+    parts) from the segment @p from - @p to. */
+double pathClearance(const Perception& seen, int main, int secondary, const cv::Vec2d& from, const cv::Vec2d& to) {
+    double least = std::numeric_limits<double>::infinity();
+    auto scan = [&](const std::vector<cv::Vec3f>& points) {
+        for (const cv::Vec3f& q : points) least = std::min(least, segmentDistance(cv::Vec2d(q[0], q[1]), from, to));
+    };
+    for (int s = 1; s < (int)seen.objects.size(); ++s)
+        if (s != main && s != secondary && seen.objects[s].seen) scan(seen.objects[s].points);
+    for (const PerceivedObject& o : seen.unmatched)
+        if (o.partOf != main && o.partOf != secondary) scan(o.points);
+    return least;
+}
+
+/** Where @p main (on the table) can be put down so that a push from there towards @p secondary's centroid meets
+    it first (ExecutorParams::relocatePush): of the free spots on the ring, the one whose push path keeps farthest
+    from every other object (a neighbour's unseen side may reach closer than its points: scenario 1, the green
+    apple beside the pedestal, seen from the front only, was run into from the spot nearest the red apple). The
+    spot in @p spot, the push direction in @p dir. */
+bool pushStart(int main, int secondary, const Perception& seen, const ExecutorParams& p, cv::Vec3d& spot,
+               cv::Vec3d& dir) {
+    const PerceivedObject &m = seen.objects[main], &t = seen.objects[secondary];
+    const double r = m.radius + 0.01;  // the unseen back, as for a place on the table
+    const double ring = t.radius + r + p.clearance;
+    const double behind = p.sweepReach + 2 * (p.gripperRadius + p.gripperHalfLength);  // the gripper's way in
+    double best = -1;
+    for (int k = 0; k < 72; ++k) {
+        const double a = k * CV_PI / 36;
+        const cv::Vec2d c = xy(t.centroid) + ring * cv::Vec2d(std::cos(a), std::sin(a));
+        if (c[0] < p.tableMin[0] || c[1] < p.tableMin[1] || c[0] > p.tableMax[0] || c[1] > p.tableMax[1] ||
+            !clearAt(c, r, p.clearance, main, secondary, seen))
+            continue;
+        const double clear = pathClearance(seen, main, secondary, c, xy(t.centroid));
+        const cv::Vec3d d = cv::normalize(cv::Vec3d(t.centroid[0] - c[0], t.centroid[1] - c[1], 0));
+        int back = -1;
+        if (clear <= best || !meetsFirst(seen, main, c, d, secondary, p) ||
+            pushPathGap(seen, main, c, -d, 0, &back) < behind)
+            continue;
+        best = clear;
+        spot = cv::Vec3d(c[0], c[1], 0);
+        dir = d;
+    }
+    return best >= 0;
+}
+
+/** A joining push none of whose paths meets @p secondary first, as a pick and place of @p main to the secondary's
+    free side (pushStart) and a push from there; not ok if there is no such spot or no free approach. */
+StepCommands relocatedPush(int main, int secondary, const Perception& seen, const cv::Vec3d& viewpoint,
+                           const ExecutorParams& params, const std::vector<cv::secperc::DirectionCone>& learned,
+                           const std::vector<int>& touching) {
+    StepCommands out;
+    cv::Vec3d spot, dir;
+    if (!pushStart(main, secondary, seen, params, spot, dir)) return failed("no free side to push from");
+    std::string why;
+    out.approach = approachDirection(main, seen, viewpoint, params, &out.freeHalfAngleDeg, &out.reasoningMs, &why,
+                                     learned, &out.forbidden, touching);
+    if (cv::norm(out.approach) == 0) return failed(why);
+    const std::string name = seen.scene.name(main), other = seen.scene.name(secondary);
+    out.approachObject = name;
+    const cv::Vec3d at = seen.objects[main].centroid;
+    out.approachAt = at;
+    out.commands.push_back(command(PrimitiveCommand::GRASP, at, at, out.approach, name, ""));
+    out.commands.push_back(command(PrimitiveCommand::LIFT, at, at, out.approach, name, ""));
+    out.commands.push_back(transportCommand(seen, main, out.approach, spot, "table", params));
+    out.commands.push_back(command(PrimitiveCommand::PLACE, at, spot, out.approach, name, "table"));
+    out.commands.push_back(command(PrimitiveCommand::PUSH, cv::Vec3d(spot[0], spot[1], at[2]),
+                                   seen.objects[secondary].centroid, dir, name, other));
+    out.ok = true;
+    return out;
+}
+
 }  // namespace
 
 std::string primitiveName(PrimitiveCommand::Kind kind) {
@@ -498,15 +581,22 @@ StepCommands planPrimitives(const cv::sec::PlanStep& step, const cv::sec::Scene&
                     if (!set.isFree(-d)) continue;
                     if (!wayIn) dir = d;
                     wayIn = true;
-                    int first = -1;
-                    pushPathGap(seen, main, d, params.pushPathWiden, &first);
-                    if (first == secondary) {
+                    if (meetsFirst(seen, main, xy(seen.objects[main].centroid), d, secondary, params)) {
                         dir = d;
                         found = true;
                         break;
                     }
                 }
             out.reasoningMs = elapsedMs(start);
+            if (!found && params.relocatePush && seen.scene.sem.at(main, 0) == cv::sec::REL_TOUCHING) {
+                const auto known = learned.find(mainName);
+                StepCommands moved =
+                    relocatedPush(main, secondary, seen, viewpoint, params,
+                                  known == learned.end() ? std::vector<cv::secperc::DirectionCone>() : known->second,
+                                  believedTouching(main, scene, seen));
+                moved.reasoningMs += out.reasoningMs;
+                if (moved.ok) return moved;
+            }
             if (!wayIn) return failed(def.name + " " + mainName + ": the gripper's way in from behind is blocked");
         }
         out.approach = -dir;
@@ -548,6 +638,14 @@ PrimitiveCommand transportCommand(const Perception& seen, int object, const cv::
 double pushPathGap(const Perception& seen, int object, const cv::Vec3d& direction, double widen, int* first) {
     CV_CheckGT((int)seen.objects.size(), object, "pushPathGap: object");
     CV_CheckGT(object, 0, "pushPathGap: object");
+    return pushPathGap(seen, object, xy(seen.objects[object].centroid), direction, widen, first);
+}
+
+double pushPathGap(const Perception& seen, int object, const cv::Vec2d& from, const cv::Vec3d& direction, double widen,
+                   int* first) {
+    CV_CheckGT((int)seen.objects.size(), object, "pushPathGap: object");
+    CV_CheckGT(object, 0, "pushPathGap: object");
+    if (!std::isfinite(from[0]) || !std::isfinite(from[1])) CV_Error(cv::Error::StsBadArg, "pushPathGap: from");
     cv::Vec2d d(direction[0], direction[1]);
     CV_CheckGT(cv::norm(d), 1e-9, "pushPathGap: direction (horizontal part)");
     d /= cv::norm(d);
@@ -558,7 +656,7 @@ double pushPathGap(const Perception& seen, int object, const cv::Vec3d& directio
     *first = -1;
     auto scan = [&](const std::vector<cv::Vec3f>& points, int id) {
         for (const cv::Vec3f& q : points) {
-            const cv::Vec2d rel(q[0] - main.centroid[0], q[1] - main.centroid[1]);
+            const cv::Vec2d rel(q[0] - from[0], q[1] - from[1]);
             const double along = rel.dot(d), perp = std::abs(rel[0] * d[1] - rel[1] * d[0]);
             if (along <= 0 || perp >= r) continue;
             const double gap = std::max(0.0, along - std::sqrt(r * r - perp * perp));

@@ -335,9 +335,10 @@ void ArmLoop::executed(const std::vector<PrimitiveResult>& results) {
         const PrimitiveResult& r = results[i];
         current_.results.push_back(r.ok ? "ok" : r.reason);
         current_.collision |= r.collision;
-        const bool transport = i < commands_.commands.size() && (commands_.commands[i].kind == PrimitiveCommand::MOVE ||
-                                                                 commands_.commands[i].kind == PrimitiveCommand::PLACE);
-        if (r.collision && !transport && !commands_.commands.empty() && cv::norm(commands_.approach) > 0) {
+        // the approach is that of the step's first command (and of the lift that retreats along it)
+        const bool onApproach =
+            i == 0 || (i < commands_.commands.size() && commands_.commands[i].kind == PrimitiveCommand::LIFT);
+        if (r.collision && onApproach && !commands_.commands.empty() && cv::norm(commands_.approach) > 0) {
             // the arm felt the collision on the approach: it is forbidden for this object from now on (a collision
             // of the transport says nothing about the approach)
             const PrimitiveCommand& first = commands_.commands.front();

@@ -327,6 +327,29 @@ TEST(Arm_Loop, a_push_turns_to_a_free_way_in_that_meets_the_target_first) {
     EXPECT_TRUE(r.goalReached) << describe(r);
 }
 
+TEST(Arm_Loop, a_push_blocked_on_every_path_becomes_a_pick_and_place_to_the_free_side) {
+    // scenario 1 with the red apple put straight behind the green one (x 0.30): every push path towards the
+    // pedestal, turned up to 40 degrees, meets the green apple first or misses the pedestal
+    Fixture f;
+    ArmTask task = scenarioTask(1, RV_ARM_DATA_DIR);
+    task.scene.objects[task.scene.find("red_apple")].solid.centre = cv::Vec3d(0.30, 0.02, 0.035);
+    SimulationOptions options;
+    options.keyframes = false;
+    LoopParams pushOnly;
+    pushOnly.executor.relocatePush = false;
+    const SimulationResult before = runSimulation(task, f.ontology, f.rules, pushOnly, FaultPlan(), options);
+    EXPECT_FALSE(before.goalReached) << describe(before);
+    const SimulationResult r = runSimulation(task, f.ontology, f.rules, LoopParams(), FaultPlan(), options);
+    EXPECT_TRUE(r.goalReached) << describe(r);
+    EXPECT_EQ(0, r.collisions) << describe(r);
+    ASSERT_FALSE(r.cycles.empty());
+    const std::vector<std::string>& c = r.cycles[0].commands;
+    ASSERT_EQ(5u, c.size()) << describe(r);
+    EXPECT_PRED2(contains, c[3], "place red_apple on table");
+    EXPECT_PRED2(contains, c[4], "push red_apple");
+    EXPECT_PRED2(contains, c[4], "towards yellow_pedestal");
+}
+
 /** A collision case from a bench run: with @p without (a rule off) the run collides, with the defaults it reaches
     the goal without collision. */
 void expectTheRuleAvoidsTheCollision(const Fixture& f, int scenario, uint64 seed, const FaultPlan& faults,

@@ -124,6 +124,13 @@ struct ExecutorParams {
         bottom this far above the destination's top (place() lowers it the rest): perception error of the tops and of
         the carried object's extent (its centroid, from the seen side, was 1-2 cm off the true centre). */
     double transportMargin = 0.03;
+    /** A joining push none of whose directions (pushTurnDeg) meets the secondary first becomes a pick and place to the
+        secondary's free side and a push from there: the spot nearest main, on a ring clearance beyond the touching
+        distance around the secondary's centroid, clear of the others, whose push path meets the secondary first and
+        whose way in from behind (sweepReach plus the gripper) is free (thesis 3.3: "pick and place and pushing
+        both may be used to place an object at a different position on top of a table"). false: the push with the
+        first free way in, as before. */
+    bool relocatePush = true;
     double gripperHalfLength = 0.05;  //!< half length of the gripper capsule's axis (the world's), metres
 };
 
@@ -179,6 +186,9 @@ before its footprint (a disc of its perceived radius plus @p widen around its ce
 object; that object in @p first (an unmatched segment counts as the object it is part of, -2 if none; -1 and
 infinity if nothing lies ahead). 0 if something already overlaps the footprint ahead. */
 double pushPathGap(const Perception& seen, int object, const cv::Vec3d& direction, double widen, int* first);
+/** @brief pushPathGap() as if object @p object of @p seen stood at (x, y) @p from (its own points left out). */
+double pushPathGap(const Perception& seen, int object, const cv::Vec2d& from, const cv::Vec3d& direction, double widen,
+                   int* first);
 
 /** @brief Obstacle points of @p obstacle that @p moving (points around @p centroid) runs into when it moves by up
 to @p reach along unit @p d: points within @p radius of a moving point's path (beyond the point itself) or within
