@@ -459,7 +459,7 @@ std::string formatCommand(const PrimitiveCommand& c) {
         case PrimitiveCommand::LIFT:
             return s + " along " + vec(c.direction);
         case PrimitiveCommand::MOVE:
-            return s + " to above " + c.other + " " + vec(c.target);
+            return s + " to above " + c.other + " " + vec(c.target) + " at height " + cv::format("%.3f", c.at[2]);
         case PrimitiveCommand::PLACE:
             return s + " on " + c.other + " at " + vec(c.target);
         case PrimitiveCommand::PUSH:

@@ -321,6 +321,7 @@ TEST(Arm_Loop, a_push_turns_to_a_free_way_in_that_meets_the_target_first) {
     const FaultPlan displaced = FaultPlan::random(413, 1);
     LoopParams straight;
     straight.executor.pushTurnDeg = 0;
+    straight.executor.relocatePush = false;  // with it, the blocked push is relocated to the free side and reached
     const SimulationResult before = benchRun(f, 1, 413, displaced, straight);
     EXPECT_FALSE(before.goalReached) << describe(before);
     const SimulationResult r = benchRun(f, 1, 413, displaced, LoopParams());

@@ -22,9 +22,13 @@ geometry_msgs/PoseStamped target plus a grasp command). */
 struct PrimitiveCommand {
     /** @brief The primitives of thesis 3.1 / 3.4.3 (move(object, T) is LIFT + MOVE + PLACE). */
     enum Kind { GRASP = 0, LIFT = 1, MOVE = 2, PLACE = 3, PUSH = 4, POUR = 5, CUT = 6 };
-    Kind kind = GRASP;    //!< which primitive
-    cv::Vec3d at;         //!< GRASP / PUSH / POUR / CUT: the object's perceived position
-    cv::Vec3d target;     //!< MOVE / PLACE: destination; POUR: the container; CUT: the tool
+    Kind kind = GRASP;  //!< which primitive
+    /** GRASP / PUSH / POUR / CUT: the object's perceived position; MOVE: (x, y) where the transfer starts and, as z,
+        the transfer height of the carried object's centre (transportCommand) */
+    cv::Vec3d at;
+    /** MOVE: (x, y) of the destination and, as z, the height of the object's centre where the descent ends; PLACE:
+        the destination (x, y, the top it goes on); POUR: the container; CUT: the tool */
+    cv::Vec3d target;
     cv::Vec3d direction;  //!< GRASP / LIFT / POUR / CUT: approach direction; PUSH: push direction
     std::string object;   //!< name of the object acted on (for the log)
     std::string other;    //!< destination / container / tool name (for the log)
