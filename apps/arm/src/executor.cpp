@@ -324,18 +324,25 @@ double segmentDistance(const cv::Vec2d& p, const cv::Vec2d& a, const cv::Vec2d& 
     return cv::norm(p - (a + t * ab));
 }
 
+/** Calls @p visit for every perceived point of the seen objects and unmatched segments other than @p a and @p b
+    and their parts (the table has no points). */
+template <class Visit>
+void forPointsOfOthers(const Perception& seen, int a, int b, Visit visit) {
+    for (int s = 1; s < (int)seen.objects.size(); ++s)
+        if (s != a && s != b && seen.objects[s].seen)
+            for (const cv::Vec3f& q : seen.objects[s].points) visit(q);
+    for (const PerceivedObject& o : seen.unmatched)
+        if (o.partOf != a && o.partOf != b)
+            for (const cv::Vec3f& q : o.points) visit(q);
+}
+
 /** The highest perceived point (table: z = 0) within @p reach (x, y) of the way @p from - @p to, the carried object
     @p object and its parts left out. */
 double highestAlong(const Perception& seen, int object, const cv::Vec2d& from, const cv::Vec2d& to, double reach) {
     double ceiling = 0;
-    auto scan = [&](const std::vector<cv::Vec3f>& points) {
-        for (const cv::Vec3f& q : points)
-            if (q[2] > ceiling && segmentDistance(cv::Vec2d(q[0], q[1]), from, to) < reach) ceiling = q[2];
-    };
-    for (int s = 1; s < (int)seen.objects.size(); ++s)
-        if (s != object && seen.objects[s].seen) scan(seen.objects[s].points);
-    for (const PerceivedObject& o : seen.unmatched)
-        if (o.partOf != object) scan(o.points);
+    forPointsOfOthers(seen, object, object, [&](const cv::Vec3f& q) {
+        if (q[2] > ceiling && segmentDistance(cv::Vec2d(q[0], q[1]), from, to) < reach) ceiling = q[2];
+    });
     return ceiling;
 }
 
@@ -377,13 +384,9 @@ bool meetsFirst(const Perception& seen, int main, const cv::Vec2d& from, const c
     parts) from the segment @p from - @p to. */
 double pathClearance(const Perception& seen, int main, int secondary, const cv::Vec2d& from, const cv::Vec2d& to) {
     double least = std::numeric_limits<double>::infinity();
-    auto scan = [&](const std::vector<cv::Vec3f>& points) {
-        for (const cv::Vec3f& q : points) least = std::min(least, segmentDistance(cv::Vec2d(q[0], q[1]), from, to));
-    };
-    for (int s = 1; s < (int)seen.objects.size(); ++s)
-        if (s != main && s != secondary && seen.objects[s].seen) scan(seen.objects[s].points);
-    for (const PerceivedObject& o : seen.unmatched)
-        if (o.partOf != main && o.partOf != secondary) scan(o.points);
+    forPointsOfOthers(seen, main, secondary, [&](const cv::Vec3f& q) {
+        least = std::min(least, segmentDistance(cv::Vec2d(q[0], q[1]), from, to));
+    });
     return least;
 }
 
