@@ -22,9 +22,13 @@ geometry_msgs/PoseStamped target plus a grasp command). */
 struct PrimitiveCommand {
     /** @brief The primitives of thesis 3.1 / 3.4.3 (move(object, T) is LIFT + MOVE + PLACE). */
     enum Kind { GRASP = 0, LIFT = 1, MOVE = 2, PLACE = 3, PUSH = 4, POUR = 5, CUT = 6 };
-    Kind kind = GRASP;    //!< which primitive
-    cv::Vec3d at;         //!< GRASP / PUSH / POUR / CUT: the object's perceived position
-    cv::Vec3d target;     //!< MOVE / PLACE: destination; POUR: the container; CUT: the tool
+    Kind kind = GRASP;  //!< which primitive
+    /** GRASP / PUSH / POUR / CUT: the object's perceived position; MOVE: (x, y) where the transfer starts and, as z,
+        the transfer height of the carried object's centre (transportCommand) */
+    cv::Vec3d at;
+    /** MOVE: (x, y) of the destination and, as z, the height of the object's centre where the descent ends; PLACE:
+        the destination (x, y, the top it goes on); POUR: the container; CUT: the tool */
+    cv::Vec3d target;
     cv::Vec3d direction;  //!< GRASP / LIFT / POUR / CUT: approach direction; PUSH: push direction
     std::string object;   //!< name of the object acted on (for the log)
     std::string other;    //!< destination / container / tool name (for the log)
@@ -119,6 +123,19 @@ struct ExecutorParams {
         and the touching threshold (scenario 1 seed 407: with the bare radius a contact with the green apple beside
         the path was missed). */
     double pushPathWiden = 0.02;
+    /** The transport of a pick and place (transportCommand) keeps the lowest point of the carried object and gripper
+        this far above the highest perceived point along its way (metres), and its descent ends with the object's
+        bottom this far above the destination's top (place() lowers it the rest): perception error of the tops and of
+        the carried object's extent (its centroid, from the seen side, was 1-2 cm off the true centre). */
+    double transportMargin = 0.03;
+    /** A joining push none of whose directions (pushTurnDeg) meets the secondary first becomes a pick and place to the
+        secondary's free side and a push from there: the spot nearest main, on a ring clearance beyond the touching
+        distance around the secondary's centroid, clear of the others, whose push path meets the secondary first and
+        whose way in from behind (sweepReach plus the gripper) is free (thesis 3.3: "pick and place and pushing
+        both may be used to place an object at a different position on top of a table"). false: the push with the
+        first free way in, as before. */
+    bool relocatePush = true;
+    double gripperHalfLength = 0.05;  //!< half length of the gripper capsule's axis (the world's), metres
 };
 
 /** @brief The primitives of one step, or why there are none. */
@@ -156,11 +173,26 @@ cv::Vec3d approachDirection(int object, const Perception& seen, const cv::Vec3d&
                             std::vector<cv::secperc::DirectionCone>* forbidden = nullptr,
                             const std::vector<int>& touching = {});
 
+/** @brief The MOVE that carries object @p object of @p seen, grasped along the unit @p approach and lifted by
+params.sweepReach along it, to @p spot (on @p destination), planned from the perception only: `at` = (x, y) after
+the lift and the transfer height of the object's centroid, `target` = (x, y) of @p spot and the height where the
+descent ends (its bottom params.transportMargin above spot's z). The transfer height keeps the lowest point of the
+object and of the gripper (estimated from its points, what it rests on and the gripper capsule along @p approach)
+transportMargin above the highest point of every other perceived object (unmatched segments included) within the
+horizontal reach of object and gripper of the straight way from the lifted position to @p spot, and the table
+(z = 0); never below the lifted position. CV_Error(StsBadArg) for a bad object id, a non-unit @p approach or a
+non-finite @p spot. */
+PrimitiveCommand transportCommand(const Perception& seen, int object, const cv::Vec3d& approach, const cv::Vec3d& spot,
+                                  const std::string& destination, const ExecutorParams& params);
+
 /** @brief Distance the perceived object @p object of @p seen travels along the horizontal part of @p direction
 before its footprint (a disc of its perceived radius plus @p widen around its centroid) meets a perceived point of another
 object; that object in @p first (an unmatched segment counts as the object it is part of, -2 if none; -1 and
 infinity if nothing lies ahead). 0 if something already overlaps the footprint ahead. */
 double pushPathGap(const Perception& seen, int object, const cv::Vec3d& direction, double widen, int* first);
+/** @brief pushPathGap() as if object @p object of @p seen stood at (x, y) @p from (its own points left out). */
+double pushPathGap(const Perception& seen, int object, const cv::Vec2d& from, const cv::Vec3d& direction, double widen,
+                   int* first);
 
 /** @brief Obstacle points of @p obstacle that @p moving (points around @p centroid) runs into when it moves by up
 to @p reach along unit @p d: points within @p radius of a moving point's path (beyond the point itself) or within
