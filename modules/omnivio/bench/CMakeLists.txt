@@ -34,9 +34,13 @@ add_executable(omnivo_vo_cpu omnivo_vo_cpu.cpp)
 target_link_libraries(omnivo_vo_cpu PRIVATE opencv_omnivio robovision_common)
 omnivio_bench_bad_input(omnivo_vo_cpu vo_cpu "missing|--sequence|${CMAKE_CURRENT_BINARY_DIR}/no_such_sequence"
                         "frames|--sequence|${RV_TEST_DATA_DIR}/omnivo/office_eight_tiny|--frames|0"
-                        "method|--sequence|${RV_TEST_DATA_DIR}/omnivo/office_eight_tiny|--method|sideways")
+                        "method|--sequence|${RV_TEST_DATA_DIR}/omnivo/office_eight_tiny|--method|sideways"
+                        "imu_missing|--sequence|${RV_TEST_DATA_DIR}/omnivo/vo_no_imu|--imu")
 if(BUILD_TESTS)
   # a smoke run on the bundled tiny sequence
   add_test(NAME omnivio_bench_vo_cpu_smoke COMMAND omnivo_vo_cpu --sequence ${RV_TEST_DATA_DIR}/omnivo/office_eight_tiny)
-  set_tests_properties(omnivio_bench_vo_cpu_smoke PROPERTIES LABELS "bench;omnivio;omni")
+  # the same with the sequence's IMU fed (its rig from cam0/sensor.yaml)
+  add_test(NAME omnivio_bench_vo_cpu_imu_smoke
+           COMMAND omnivo_vo_cpu --sequence ${RV_TEST_DATA_DIR}/omnivo/office_eight_tiny --imu)
+  set_tests_properties(omnivio_bench_vo_cpu_smoke omnivio_bench_vo_cpu_imu_smoke PROPERTIES LABELS "bench;omnivio;omni")
 endif()

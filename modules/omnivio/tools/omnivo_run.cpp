@@ -20,6 +20,7 @@
 #include "robovision/image_output.hpp"
 #include "robovision/json_writer.hpp"
 #include "../../omnieval/tools/segment_report.hpp"  // segments.json, as traj_eval --segments writes it
+#include "sequence_rig.hpp"                         // --imu-noise, --camera-imu and the sequence's sensor.yaml files
 #include <opencv2/core/utils/filesystem.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <algorithm>
@@ -169,29 +170,10 @@ OmniVoOptions voOptions(const Options& o) {
 /** The EKF's IMU noise and camera-to-IMU transform: command line, else the sequence's sensor.yaml files, else
 omni_sim's defaults (said on stderr, since a real rig needs its own). */
 void setRig(const Options& o, const OmniSequence& seq, OmniVoOptions& v) {
-    const bool preset = o.imuNoise == "ideal" || o.imuNoise == "good" || o.imuNoise == "cheap";
-    const std::string noiseFile = preset ? "" : (o.imuNoise.empty() ? seq.imuYaml : o.imuNoise);
-    Matx33d R_BI = Matx33d::eye();  // IMU-to-body: identity unless the IMU's sensor.yaml says otherwise
-    Vec3d t_BI;
-    if (preset) {
-        v.ekf.noise = ImuNoise::preset(o.imuNoise);
-    } else if (!noiseFile.empty()) {
-        const SensorYaml imu = readSensorYaml(noiseFile);
-        if (imu.sensorType != "imu")
-            throw BadInput{"--imu-noise: '" + noiseFile + "' has sensor_type " + imu.sensorType + ", expected imu"};
-        v.ekf.noise = imu.noise;
-        R_BI = imu.R_BS;
-        t_BI = imu.t_BS;
-    } else if (o.imu) {
+    const rv::omnitools::SequenceRig found = rv::omnitools::setSequenceRig(o.imuNoise, o.cameraImu, seq, v);
+    if (!found.noiseFound && o.imu)
         std::cerr << "omnivo_run: no imu0/sensor.yaml and no --imu-noise: using the 'good' IMU preset\n";
-    }
-    const std::string rigFile = o.cameraImu.empty() ? seq.cameraYaml : o.cameraImu;
-    if (!rigFile.empty()) {
-        const SensorYaml cam = readSensorYaml(rigFile);
-        // The EKF wants the camera in the IMU frame: T_IC = T_BI^-1 T_BC.
-        v.ekf.R_BC = R_BI.t() * cam.R_BS;
-        v.ekf.t_BC = R_BI.t() * (cam.t_BS - t_BI);
-    } else {
+    if (!found.transformFound) {
         if (o.imu) std::cerr << "omnivo_run: no cam0/sensor.yaml and no --camera-imu: using omni_sim's camera rig\n";
         Flight::cameraToBody(v.ekf.R_BC, v.ekf.t_BC);
     }
