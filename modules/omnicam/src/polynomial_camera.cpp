@@ -78,12 +78,16 @@ bool PolynomialCamera::project(const Vec3d& p, Point2d& pixel, Matx23d* J) const
     const double up = rho * nx, vp = rho * ny;
     pixel = Point2d(up + e * vp + center_.x, d * up + c * vp + center_.y);
     if (J) {
-        const double s = r2 + p[2] * p[2];
-        const Matx13d dTheta(-p[2] * p[0] / (r * s), -p[2] * p[1] / (r * s), r / s);
-        const double r3 = r2 * r;
-        const Matx23d dN(p[1] * p[1] / r3, -p[0] * p[1] / r3, 0, -p[0] * p[1] / r3, p[0] * p[0] / r3, 0);
-        const Matx23d dCentred = Matx21d(nx, ny) * (drho * dTheta) + rho * dN;
-        *J = Matx22d(1, e, d, c) * dCentred;
+        // J = A (n drho dTheta + rho dN) with A = [1 e; d c], n = (nx, ny), dTheta = d(theta)/dp and dN = d(n)/dp,
+        // written out (the solvers call this ~10^4 times a frame): the same products and sums in the same order
+        // as the Matx expression it replaced, so the values are bit-identical.
+        const double s = r2 + p[2] * p[2], rs = r * s, r3 = r2 * r;
+        const double t0 = drho * (-p[2] * p[0] / rs), t1 = drho * (-p[2] * p[1] / rs), t2 = drho * (r / s);
+        const double nxy = -p[0] * p[1] / r3;
+        const double c00 = nx * t0 + rho * (p[1] * p[1] / r3), c01 = nx * t1 + rho * nxy, c02 = nx * t2 + rho * 0.0;
+        const double c10 = ny * t0 + rho * nxy, c11 = ny * t1 + rho * (p[0] * p[0] / r3), c12 = ny * t2 + rho * 0.0;
+        *J = Matx23d(1 * c00 + e * c10, 1 * c01 + e * c11, 1 * c02 + e * c12, d * c00 + c * c10, d * c01 + c * c11,
+                     d * c02 + c * c12);
     }
     return rho >= validRadius_[0] && rho <= validRadius_[1];
 }
