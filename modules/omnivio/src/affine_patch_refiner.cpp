@@ -51,6 +51,13 @@ void dotsPadded(const float* a, size_t stride, const float* b, int n, double* ou
 #endif
 }
 
+// The two bytes at p (a pixel and its right neighbour) as one little-endian value.
+inline ushort pairAt(const uchar* p) {
+    ushort v;
+    std::memcpy(&v, p, 2);
+    return v;
+}
+
 // Minimum mean squared gradient (grey levels^2 per pixel^2, smallest eigenvalue of the translation block of the
 // Hessian over the valid pixels) for a template to be worth anchoring; flat patches give ill-conditioned warps.
 const double MIN_TEXTURE = 1.0;
@@ -194,12 +201,11 @@ bool AffinePatchRefiner::sampleResiduals(const Mat& image, const Slot& s, float 
         const v_int32x4 x0 = v_trunc(x), y0 = v_trunc(y);  // truncation = floor: inside the image, so >= 0
         const v_float32x4 fx = x - v_cvt_f32(x0), fy = y - v_cvt_f32(y0);
         v_store(index, y0 * vstep + x0);
-        ushort pair[8];  // top pairs (pixel, right neighbour) of the four samples, then the bottom pairs
-        for (int l = 0; l < 4; ++l) {
-            std::memcpy(pair + l, data + index[l], 2);
-            std::memcpy(pair + 4 + l, data + index[l] + step, 2);
-        }
-        const v_uint16x8 pairs = v_load(pair);
+        // Top pairs (pixel, right neighbour) of the four samples, then the bottom pairs, inserted into the vector
+        // one by one: written to a stack buffer and loaded as one vector they stall on the store forwarding.
+        const v_uint16x8 pairs(pairAt(data + index[0]), pairAt(data + index[1]), pairAt(data + index[2]),
+                               pairAt(data + index[3]), pairAt(data + index[0] + step), pairAt(data + index[1] + step),
+                               pairAt(data + index[2] + step), pairAt(data + index[3] + step));
         v_uint32x4 p00, p10, p01, p11;
         v_expand(pairs & lowByte, p00, p10);  // little endian: the low byte is the left pixel
         v_expand(pairs >> 8, p01, p11);
