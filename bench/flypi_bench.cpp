@@ -56,18 +56,22 @@ double worst(const std::vector<double>& v) { return *std::max_element(v.begin(),
 bool isTuningSeed(uint64 seed) { return seed == 0 || seed == 100; }
 
 void row(const char* label, const SimReport& r) {
-    std::printf("| %s | %s | %.3f | %.3f | %.3f | %.3f | %.2f | %ld / %ld | %.2f / %.2f | %.2f / %.2f | %.3f |\n",
-                label, r.completed ? "yes" : ("no: " + r.failure).c_str(), r.trackingRms, r.trackingMax, r.estimateRms,
-                r.landingError, r.heldSeconds, r.dropped, r.frames, r.perFrameCpuMsMean, r.perFrameCpuMsP99,
-                r.perFrameMsMean, r.perFrameMsP99, r.controllerMsMean);
+    std::printf(
+        "| %s | %s | %.3f | %.3f | %.3f | %.3f | %.2f | %ld / %ld | %.2f / %.2f | %.2f / %.2f | %.3f | %d / %d / %d / "
+        "%d "
+        "|\n",
+        label, r.completed ? "yes" : ("no: " + r.failure).c_str(), r.trackingRms, r.trackingMax, r.estimateRms,
+        r.landingError, r.heldSeconds, r.dropped, r.frames, r.perFrameCpuMsMean, r.perFrameCpuMsP99, r.perFrameMsMean,
+        r.perFrameMsP99, r.controllerMsMean, r.revisit.anchors, r.revisit.attempts, r.revisit.accepted,
+        r.revisit.rejected);
     std::fflush(stdout);
 }
 
 const char* kHeader =
     "| run | completed | tracking RMS [m] | tracking max [m] | estimate RMS [m] | landing error [m] "
     "| hold for the estimator [s] | dropped / frames | estimator+controller CPU mean / p99 [ms] "
-    "| wall mean / p99 [ms] | controller wall [ms] |\n"
-    "|---|---|---|---|---|---|---|---|---|---|---|\n";
+    "| wall mean / p99 [ms] | controller wall [ms] | revisit anchors / attempts / fused / rejected |\n"
+    "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
 
 }  // namespace
 

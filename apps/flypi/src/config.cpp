@@ -23,6 +23,23 @@ void readImu(const ConfigReader& c, FlyPiConfig& cfg) {
     n.accBiasWalk = c.realOr("acc_random_walk", n.accBiasWalk, 0.0, 10.0);
 }
 
+/** vo.revisit: the anchor maps relocalised against when the eight passes its crossing and start again. */
+void readRevisit(const ConfigReader& c, cv::omnivio::RevisitOptions& r) {
+    r.enabled = c.flagOr("enabled", r.enabled);
+    r.maxAnchors = c.integerOr("max_anchors", r.maxAnchors, 1, 1000);
+    r.anchorSpacing = c.realOr("anchor_spacing", r.anchorSpacing, 0.01, 100.0);
+    r.anchorMaxPositionSigma = c.realOr("anchor_max_position_sigma", r.anchorMaxPositionSigma, 1e-4, 10.0);
+    r.anchorMaxRotationSigma = c.realOr("anchor_max_rotation_sigma", r.anchorMaxRotationSigma, 1e-4, 1.0);
+    r.anchorWindowSeconds = c.realOr("anchor_window_seconds", r.anchorWindowSeconds, 0.01, 1e4);
+    r.nearDistance = c.realOr("near_distance", r.nearDistance, 0.01, 100.0);
+    r.nearAngleDeg = c.realOr("near_angle_deg", r.nearAngleDeg, 0.1, 180.0);
+    r.minAnchorAgeSeconds = c.realOr("min_anchor_age", r.minAnchorAgeSeconds, 0.0, 1e4);
+    r.attemptInterval = c.integerOr("attempt_interval", r.attemptInterval, 1, 1000);
+    r.minInliers = c.integerOr("min_inliers", r.minInliers, 6, 10000);
+    r.covarianceScale = c.realOr("covariance_scale", r.covarianceScale, 1e-3, 1e3);
+    r.chi2Gate = c.realOr("chi2_gate", r.chi2Gate, 0.1, 1e4);
+}
+
 void readVo(const ConfigReader& c, cv::omnivio::OmniVoOptions& vo) {
     vo.useImu = c.flagOr("use_imu", vo.useImu);
     vo.tracker.maxFeatures = c.integerOr("max_features", vo.tracker.maxFeatures, 10, 5000);
@@ -35,6 +52,7 @@ void readVo(const ConfigReader& c, cv::omnivio::OmniVoOptions& vo) {
     vo.maxFrameGap = c.realOr("max_frame_gap", vo.maxFrameGap, 0.01, 10.0);
     vo.ekf.initialScaleSigma = c.realOr("initial_scale_sigma", vo.ekf.initialScaleSigma, 1e-3, 10.0);
     if (c.has("t_body_camera")) vo.ekf.t_BC = c.vec3("t_body_camera", -10.0, 10.0);
+    if (c.has("revisit")) readRevisit(c.section("revisit"), vo.revisit);
 }
 
 void readEpf(const ConfigReader& c, ImuPrefilterOptions& e) {
@@ -91,6 +109,7 @@ FlyPiConfig defaultFlyPiConfig() {
     // start and a take-off of about a metre: a few per cent off); the omnivio default 1.0 (unknown) let the first
     // VO updates swing it and leave a 0.1 m offset in the estimate (seed 0).
     cfg.vo.ekf.initialScaleSigma = 0.2;
+    cfg.vo.revisit.enabled = true;  // off in omnivio; the eight revisits its crossing (issue #13)
     // The office room of omni_sim's office_eight scene (walls at x +-5.7 m, y +-4.1 m, ceiling 3 m), 0.5-0.7 m inside.
     cfg.sim.bounds.lo = cv::Vec3d(-5.0, -3.5, 0.0);
     cfg.sim.bounds.hi = cv::Vec3d(5.0, 3.5, 2.5);

@@ -137,6 +137,7 @@ const FlyPiFrameResult& FlyPiPipeline::feedImage(double t, const cv::Mat& image)
 const FlyPiFrameResult& FlyPiPipeline::predict(double t) { return impl_->predict(t); }
 const FlyPiFrameResult& FlyPiPipeline::lastResult() const { return impl_->result; }
 const cv::omnivio::PointCloudBuffer& FlyPiPipeline::cloud() const { return impl_->vo.cloud(); }
+cv::omnivio::RevisitStats FlyPiPipeline::revisitStats() const { return impl_->vo.revisitStats(); }
 const cv::omnidata::ImuSample& FlyPiPipeline::filteredImu() const { return impl_->prefilter.output(); }
 bool FlyPiPipeline::hasFilteredImu() const { return impl_->haveFiltered; }
 double FlyPiPipeline::imuFilterLatency(double imuRate) const { return impl_->prefilter.latencySeconds(imuRate); }

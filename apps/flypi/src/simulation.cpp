@@ -312,6 +312,7 @@ SimReport ClosedLoopSimulation::Impl::run(const std::function<void(const SimFram
     const cv::omnisim::FlightState& end = quad.state();
     rep.flightSeconds = pathStart >= 0 ? std::min(now - pathStart, path.duration() + held) : 0;
     rep.heldSeconds = held;
+    rep.revisit = pipeline.revisitStats();
     rep.trackingRms = rms(trackErr);
     rep.trackingMax = trackErr.empty() ? 0 : *std::max_element(trackErr.begin(), trackErr.end());
     rep.estimateRms = rms(estErr);

@@ -19,6 +19,10 @@ TEST(FlyPi_Config, bundled_file_loads) {
     EXPECT_EQ(c.vo.ekf.initialScaleSigma, d.vo.ekf.initialScaleSigma);  // the file lists the defaults
     EXPECT_EQ(c.sim.readyScaleSigma, d.sim.readyScaleSigma);
     EXPECT_EQ(c.sim.readyTimeoutSeconds, d.sim.readyTimeoutSeconds);
+    EXPECT_TRUE(c.vo.revisit.enabled);  // FlyPi turns omnivio's map reuse on
+    EXPECT_FALSE(cv::omnivio::OmniVoOptions().revisit.enabled);
+    EXPECT_EQ(c.vo.revisit.nearDistance, d.vo.revisit.nearDistance);
+    EXPECT_EQ(c.vo.revisit.chi2Gate, d.vo.revisit.chi2Gate);
 }
 
 TEST(FlyPi_Config, bad_values_name_file_and_key) {
@@ -49,6 +53,12 @@ TEST(FlyPi_Config, bad_values_name_file_and_key) {
     EXPECT_NE(m.find("'sim.ready_scale_sigma': 2 is outside"), std::string::npos) << m;
     m = error("sim:\n   ready_timeout_seconds: -1\n");
     EXPECT_NE(m.find("'sim.ready_timeout_seconds'"), std::string::npos) << m;
+    m = error("vo:\n   revisit:\n      near_distance: -1\n");
+    EXPECT_NE(m.find("'vo.revisit.near_distance': -1 is outside"), std::string::npos) << m;
+    m = error("vo:\n   revisit:\n      min_inliers: 3\n");
+    EXPECT_NE(m.find("'vo.revisit.min_inliers'"), std::string::npos) << m;
+    m = error("vo:\n   revisit:\n      enabled: perhaps\n");
+    EXPECT_NE(m.find("'vo.revisit.enabled'"), std::string::npos) << m;
     m = error("vo: 3\n");
     EXPECT_NE(m.find("'vo': expected a map"), std::string::npos) << m;
     EXPECT_NE(cvErrorMessage([] { loadFlyPiConfig("/nonexistent/flypi.yaml"); }).find("not found"), std::string::npos);

@@ -22,6 +22,22 @@ vo:
    # relative sigma of the visual scale when a VO segment starts; its value comes from the EKF's metric
    # displacement since the VO's reference frame (tuned on seed 0: 1.0 let the first VO updates swing it)
    initial_scale_sigma: 0.2
+   # map reuse on revisits (omnivio RevisitOptions, off in omnivio): anchor maps kept while the EKF's camera
+   # sigmas are small, matched again when the eight passes its crossing and start region later
+   revisit:
+      enabled: true
+      max_anchors: 12
+      anchor_spacing: 0.6
+      anchor_max_position_sigma: 0.05
+      anchor_max_rotation_sigma: 0.02
+      anchor_window_seconds: 4
+      near_distance: 0.5
+      near_angle_deg: 30
+      min_anchor_age: 5
+      attempt_interval: 3
+      min_inliers: 12
+      covariance_scale: 4
+      chi2_gate: 16.81
 # causal EPF on the IMU streams (thesis chapter 4); window and history in samples;
 # delay_samples 0 = latency-free (output at the newest sample), 2 = centred 5-sample window (10 ms at 200 Hz)
 epf:

@@ -8,6 +8,7 @@
 #include "option_check.hpp"
 #include "output_trajectory.hpp"
 #include "relocalizer.hpp"
+#include "revisit_anchors.hpp"
 #include "so3.hpp"
 #include "vision_imu_fusion.hpp"
 #include "vo_initializer.hpp"
@@ -115,6 +116,7 @@ void OmniVoOptions::validate() const {
     check(restartCheckpointSeconds >= 0, "restartCheckpointSeconds", restartCheckpointSeconds, ">= 0 (0: off)");
     check(relocalizationSeconds >= 0, "relocalizationSeconds", relocalizationSeconds, ">= 0 (0: off)");
     check(relocalizationMinInliers >= 6, "relocalizationMinInliers", relocalizationMinInliers, ">= 6");
+    if (revisit.enabled) revisit.validate();
     check(maxCloudPoints >= 1 && maxCloudPoints <= kMaxCloudPoints, "maxCloudPoints", maxCloudPoints,
           "in [1, kMaxCloudPoints=16777216]");
     check.positive("imuMaxGyro", imuMaxGyro);
@@ -172,6 +174,8 @@ struct OmniVisualOdometry::Impl {
           fusion(options),
           relocalizer(*camera, 3 * o.ransacThresholdPx * tracking.radiansPerPixel(), 2 * tracking.radiansPerPixel(),
                       o.relocalizationMinInliers, o.ransacIterations),
+          revisit(*camera, options.revisit, 3 * o.ransacThresholdPx * tracking.radiansPerPixel(),
+                  2 * tracking.radiansPerPixel(), o.ransacIterations),
           cloud(o.maxCloudPoints),
           validMask(mask),
           validPixels(std::max(1, countNonZero(mask))) {
@@ -190,6 +194,7 @@ struct OmniVisualOdometry::Impl {
     detail::VoInitializer initializer;
     detail::VisionImuFusion fusion;
     detail::Relocalizer relocalizer;  // after a frame gap while fusing (OmniVoOptions::relocalizationSeconds)
+    detail::RevisitAnchors revisit;   // anchor maps matched again on revisits (OmniVoOptions::revisit)
     detail::OutputTrajectory output;
     detail::FrameToFrameOdometry baseline;
     PointCloudBuffer cloud;
@@ -239,7 +244,8 @@ struct OmniVisualOdometry::Impl {
             tracker.reset();  // initialising: the reference frame's tracks are stale, the initialiser starts over
         }
         const detail::TrackedFrame frame{t, trackFeatures(image), bearings};
-        if (state == VoState::INITIALIZING) relocalize(t, image);  // before the new segment takes the EKF's frame
+        if (state == VoState::INITIALIZING) relocalize(t, image);    // before the new segment takes the EKF's frame
+        if (state == VoState::TRACKING) reviseAgainstAnchor(image);  // before this frame's VO pose is fused
         keepForRelocalization(image);
         VoPose pose;
         bool posed = false;
@@ -250,6 +256,7 @@ struct OmniVisualOdometry::Impl {
         else
             posed = initialize(frame, pose);
         finishFrame(t, start, posed, pose);
+        if (posed) storeAnchor(image);  // rare (RevisitOptions::maxAnchors): outside the frame's timing
         return result;
     }
 
@@ -327,6 +334,13 @@ struct OmniVisualOdometry::Impl {
         tracker still had in that image, in the EKF's world. */
     void rememberMap(double t, double mapTime) {
         if (!relocalizing() || !fusion.outputsEkfPose() || lastTrackedImage.empty()) return;
+        collectMap();
+        relocalizer.remember(mapTime, lastTrackedImage, mapPixels, mapPoints);
+        relocalizeUntil = t + options.relocalizationSeconds;
+    }
+
+    /** mapPixels, mapPoints: the tracker's pixels of the window's well-triangulated features, in the EKF's world. */
+    void collectMap() {
         const std::vector<WindowFeature>& features = tracking.window().features;  // sorted by id
         mapPixels.clear();
         mapPoints.clear();
@@ -338,8 +352,6 @@ struct OmniVisualOdometry::Impl {
             mapPixels.push_back(tf.pixel);
             mapPoints.push_back(fusion.outputPoint(X));
         }
-        relocalizer.remember(mapTime, lastTrackedImage, mapPixels, mapPoints);
-        relocalizeUntil = t + options.relocalizationSeconds;
     }
 
     /** While the new segment initialises: the frame against the map, an absolute pose update of the EKF. */
@@ -355,6 +367,43 @@ struct OmniVisualOdometry::Impl {
                                 "position corrected by %.3f m",
                                 relocalizer.mapTime(), found.pose.inlierCount, found.matched, found.predicted,
                                 cv::norm(fusion.ekf().cameraPose().position - before)));
+    }
+
+    // --- map reuse on revisits (OmniVoOptions::revisit) ---------------------------------------------------------
+    bool usesAnchors() const {
+        return options.revisit.enabled && options.method == VoMethod::WINDOW && fusion.outputsEkfPose();
+    }
+
+    /** A tracked, fused frame while the EKF is still certain: its map becomes an anchor. */
+    void storeAnchor(const Mat& image) {
+        if (!usesAnchors() || state != VoState::TRACKING) return;
+        const StampedPose camera = fusion.ekf().cameraPose();
+        const Matx66d covariance = fusion.cameraCovariance();
+        if (!revisit.wantsAnchor(camera, covariance)) return;
+        collectMap();
+        if (!revisit.addAnchor(image, camera, covariance, mapPixels, mapPoints)) return;
+        detail::addEvent(result, VoEventType::RELOCALIZED,
+                         format("revisit anchor %zu stored: %zu points, position sigma %.3f m, rotation sigma %.4f rad",
+                                revisit.size() - 1, mapPoints.size(),
+                                std::sqrt(covariance(3, 3) + covariance(4, 4) + covariance(5, 5)),
+                                std::sqrt(covariance(0, 0) + covariance(1, 1) + covariance(2, 2))));
+    }
+
+    /** Near an old anchor: the frame against its map, an absolute pose update of the EKF behind the NIS gate. */
+    void reviseAgainstAnchor(const Mat& image) {
+        if (!usesAnchors()) return;
+        const StampedPose predicted = fusion.ekf().cameraPose();
+        const int anchor = revisit.nearAnchor(predicted);
+        detail::RevisitMeasurement m;
+        if (anchor < 0 || !revisit.attemptDue(frameCount) || !revisit.relocalize(anchor, image, predicted, m)) return;
+        const double nis = detail::poseNis(predicted, fusion.cameraCovariance(), m.R_WC, m.c_W, m.covariance);
+        const bool fused = revisit.passesGate(nis) && fusion.updateCameraPose(m.R_WC, m.c_W, m.covariance);
+        revisit.count(nis, fused);
+        detail::addEvent(result, VoEventType::RELOCALIZED,
+                         format("revisit anchor %d %s: NIS %.1f, %d inliers of %d matches, position corrected by "
+                                "%.3f m",
+                                anchor, fused ? "fused" : "rejected", nis, m.inliers, m.matched,
+                                fused ? cv::norm(fusion.ekf().cameraPose().position - predicted.position) : 0.0));
     }
 
     // --- initialisation ------------------------------------------------------------------------------------
@@ -614,6 +663,7 @@ std::string VoFrameResult::eventText() const {
     return text;
 }
 bool OmniVisualOdometry::isFusingImu() const { return impl_->fusion.isFusing(); }
+RevisitStats OmniVisualOdometry::revisitStats() const { return impl_->revisit.stats(); }
 
 }  // namespace omnivio
 }  // namespace cv

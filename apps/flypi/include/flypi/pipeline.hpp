@@ -71,6 +71,8 @@ public:
     const FlyPiFrameResult& lastResult() const;
     /** @brief The triangulated map (world frame of the poses). */
     const cv::omnivio::PointCloudBuffer& cloud() const;
+    /** @brief What the VO's revisit anchors (vo.revisit) did so far: anchors, attempts, fused, rejected. */
+    cv::omnivio::RevisitStats revisitStats() const;
     /** @brief The last sample the EPF put out (valid once hasFilteredImu()). */
     const cv::omnidata::ImuSample& filteredImu() const;
     bool hasFilteredImu() const;

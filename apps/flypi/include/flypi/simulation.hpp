@@ -54,6 +54,7 @@ struct SimReport {
     int voInitFrame = -1;                                //!< first frame the VO tracked (-1: never)
     double readyTime = -1;   //!< simulated time the estimator was ready for the mission (see sim.readyScaleSigma)
     double heldSeconds = 0;  //!< how long the mission held at its first hover for the estimator
+    cv::omnivio::RevisitStats revisit;                    //!< the revisit anchors at the end of the run (vo.revisit)
     cv::omnieval::Trajectory truth, estimate, commanded;  //!< body positions per frame (world)
     std::vector<std::string> warnings;                    //!< e.g. IMU fusion abandoned
 };

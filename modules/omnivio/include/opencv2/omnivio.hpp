@@ -24,6 +24,7 @@ the simulator cv::omnisim.
 #include "opencv2/omnivio/visual_inertial_initializer.hpp"
 #include "opencv2/omnivio/time_offset.hpp"
 #include "opencv2/omnivio/point_cloud.hpp"
+#include "opencv2/omnivio/revisit_options.hpp"
 #include "opencv2/omnivio/visual_odometry.hpp"
 #include "opencv2/omnivio/sequence_odometry.hpp"
 #include "opencv2/omnivio/wheel_odometry.hpp"

@@ -7,6 +7,7 @@
 #include "opencv2/omnivio/imu_ekf.hpp"
 #include "opencv2/omnivio/visual_inertial_initializer.hpp"
 #include "opencv2/omnivio/point_cloud.hpp"
+#include "opencv2/omnivio/revisit_options.hpp"
 #include "opencv2/omnivio/window_estimator.hpp"
 #include <memory>
 
@@ -43,7 +44,8 @@ enum class VoEventType {
     IMU_SAMPLE_REJECTED,  //!< IMU samples since the last frame were dropped: time not increasing, or a rate or
                           //!< specific force beyond imuMaxGyro / imuMaxAcc (a spike); the message has the counts
     IMU_SATURATED,        //!< IMU samples since the last frame were at imuGyroRange / imuAccRange (clipped)
-    RELOCALIZED,          //!< after a frame gap the frame was matched against the map before it: EKF pose update
+    RELOCALIZED,          //!< after a frame gap the frame was matched against the map before it: EKF pose update;
+                          //!< also a revisit anchor stored, fused or rejected (OmniVoOptions::revisit)
     VI_ALIGNED            //!< the visual-inertial alignment of the segment passed (OmniVoOptions::visualInertialInit)
 };
 
@@ -171,6 +173,8 @@ struct CV_EXPORTS OmniVoOptions {
     image while fusing. */
     double relocalizationSeconds = 1.0;
     int relocalizationMinInliers = 8;  //!< RANSAC inliers (and at least half of the matches) a relocalisation needs
+    //! anchor keyframe maps relocalised against on revisits while fusing (issue #13); off by default
+    RevisitOptions revisit;
     double imuInitSeconds = 0.05;      //!< IMU samples at rest averaged for the static initialisation (short:
                                        //!< a quadrotor that starts moving tilts before the accelerometer shows it)
     double visionCovarianceScale = 1;  //!< the window covariance is conditional on the fixed earlier poses and
@@ -346,6 +350,8 @@ public:
     /** @brief Whether the IMU is being fused: options().useImu until the fusion is abandoned
     (OmniVoOptions::maxFusionRestarts), false from then on. */
     bool isFusingImu() const;
+    /** @brief What the revisit anchors (OmniVoOptions::revisit) did so far. */
+    RevisitStats revisitStats() const;
 
 private:
     struct Impl;
