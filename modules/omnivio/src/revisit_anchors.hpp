@@ -38,7 +38,7 @@ CV_EXPORTS double poseNis(const omnieval::StampedPose& predicted, const Matx66d&
     relocalisation against it (one Relocalizer per anchor: its map descriptors are computed once). */
 class CV_EXPORTS RevisitAnchors {
 public:
-    /** camera and options must outlive the part; thresholdRad, sigmaRad, iterations: the Relocalizer's. */
+    /** camera must outlive the part (options are copied); thresholdRad, sigmaRad, iterations: the Relocalizer's. */
     RevisitAnchors(const omnicam::CameraModel& camera, const RevisitOptions& options, double thresholdRad,
                    double sigmaRad, int iterations);
 
@@ -73,7 +73,7 @@ private:
     };
 
     const omnicam::CameraModel& camera_;
-    const RevisitOptions& options_;
+    const RevisitOptions options_;
     double thresholdRad_, sigmaRad_;
     int iterations_;
     std::vector<Anchor> anchors_;

@@ -147,10 +147,14 @@ TEST(Omnivio_RevisitAnchors, anchor_selection_follows_the_sigmas_the_spacing_and
     ASSERT_TRUE(anchors.addAnchor(c.anchorImage, other, small, c.pixels, c.points));
     other.position += cv::Vec3d(5, 0, 0);
     EXPECT_FALSE(anchors.wantsAnchor(other, small));  // maxAnchors reached
+    // Anchors are taken within 4 s of the first one only.
     o.maxAnchors = 3;
-    EXPECT_TRUE(anchors.wantsAnchor(other, small));
-    other.t += 4.1;  // beyond the 4 s window after the first anchor
-    EXPECT_FALSE(anchors.wantsAnchor(other, small));
+    RevisitAnchors early(c.scene.camera, o, 3 * radiansPerPixel(), 2 * radiansPerPixel(), 200);
+    ASSERT_TRUE(early.addAnchor(c.anchorImage, c.anchor, small, c.pixels, c.points));
+    other.t = c.anchor.t + 3.9;
+    EXPECT_TRUE(early.wantsAnchor(other, small));
+    other.t = c.anchor.t + 4.1;
+    EXPECT_FALSE(early.wantsAnchor(other, small));
     // Too few points for an anchor: nothing stored.
     const std::vector<cv::Point2f> few(c.pixels.begin(), c.pixels.begin() + 10);
     const std::vector<cv::Vec3d> fewPoints(c.points.begin(), c.points.begin() + 10);
@@ -209,7 +213,8 @@ TEST(Omnivio_RevisitAnchors, anchor_covariance_and_nis_on_analytic_cases) {
 TEST(Omnivio_RevisitAnchors, relocalisation_against_an_anchor_corrects_an_injected_heading_error) {
     const double headingError = 0.04;  // rad: what the 320 px VO drifted by on the eight (FlyPi seed 100)
     AnchorCase c(headingError);
-    RevisitAnchors anchors(c.scene.camera, revisitOptions(), 3 * radiansPerPixel(), 2 * radiansPerPixel(), 200);
+    const RevisitOptions o = revisitOptions();
+    RevisitAnchors anchors(c.scene.camera, o, 3 * radiansPerPixel(), 2 * radiansPerPixel(), 200);
     ASSERT_TRUE(anchors.addAnchor(c.anchorImage, c.anchor, diagonal(1e-6, 1e-4), c.pixels, c.points));
     ASSERT_EQ(0, anchors.nearAnchor(c.predicted));
     RevisitMeasurement m;
