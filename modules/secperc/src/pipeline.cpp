@@ -3,6 +3,7 @@
 #include "segment_distance.hpp"
 #include "opencv2/secperc/hand_model.hpp"
 #include "opencv2/secperc/object_split.hpp"
+#include "opencv2/secperc/occlusion_join.hpp"
 #include <opencv2/core/utility.hpp>
 #include <numeric>
 
@@ -72,6 +73,27 @@ detail::ClosestPair closestToCapsule(const std::vector<cv::Vec3f>& points, const
     return c;
 }
 
+/** Moves the points and statistics of segment @p b into @p a. */
+void absorb(Segment& a, Segment& b) {
+    a.points.insert(a.points.end(), b.points.begin(), b.points.end());
+    a.colourSum += b.colourSum;
+    a.observation.chroma = chromaOf(a.colourSum);
+    if (b.minHeight < a.minHeight) {
+        a.minHeight = b.minHeight;
+        a.minHeightDepth = b.minHeightDepth;
+    }
+    b.points.clear();
+}
+
+/** Gives every pixel of segment index i the label joinedTo[i] + 1. */
+void relabel(cv::Mat& labels, const std::vector<int>& joinedTo) {
+    for (int v = 0; v < labels.rows; ++v) {
+        int* l = labels.ptr<int>(v);
+        for (int u = 0; u < labels.cols; ++u)
+            if (l[u] > 0) l[u] = joinedTo[l[u] - 1] + 1;
+    }
+}
+
 /** Joins the segments the hand cuts apart: two non-hand segments of chromaticity closer than @p maxChroma
     that both come within @p border of the hand's capsule and are closer to each other than its diameter (plus
     the border) are one surface seen on both sides of the gripper (push_apart: the gripper in front of main).
@@ -95,23 +117,43 @@ void joinAcrossHand(std::vector<Segment>& segs, const std::vector<bool>& isHand,
             if (cv::norm(a.observation.chroma - b.observation.chroma) > maxChroma) continue;
             const detail::Bounds boxA(a.points), boxB(b.points);
             if (!std::isfinite(detail::closestWithin(a.points, boxA, b.points, boxB, reach).distance)) continue;
-            a.points.insert(a.points.end(), b.points.begin(), b.points.end());
-            a.colourSum += b.colourSum;
-            a.observation.chroma = chromaOf(a.colourSum);
-            if (b.minHeight < a.minHeight) {
-                a.minHeight = b.minHeight;
-                a.minHeightDepth = b.minHeightDepth;
-            }
-            b.points.clear();
+            absorb(a, b);
             joinedTo[j] = i;
             joined = true;
         }
-    if (!joined) return;
+    if (joined) relabel(labels, joinedTo);
+}
+
+/** Joins the segments seen on both sides of the hand, in front of them (occludedNeighbours on the hand's
+    pixels) when their chromaticity is closer than @p maxChroma: one object behind the gripper whose pieces need
+    not come near the capsule (push_apart: main's far piece 1 cm from it, the gripper covering the gap). */
+void joinOccluded(std::vector<Segment>& segs, const std::vector<bool>& isHand, const cv::Mat& points, double maxChroma,
+                  const OcclusionJoinParams& p, cv::Mat& labels) {
+    cv::Mat hand(labels.size(), CV_8UC1);
     for (int v = 0; v < labels.rows; ++v) {
-        int* l = labels.ptr<int>(v);
-        for (int u = 0; u < labels.cols; ++u)
-            if (l[u] > 0) l[u] = joinedTo[l[u] - 1] + 1;
+        const int* l = labels.ptr<int>(v);
+        uchar* h = hand.ptr<uchar>(v);
+        for (int u = 0; u < labels.cols; ++u) h[u] = l[u] > 0 && isHand[l[u] - 1];
     }
+    std::vector<int> root(segs.size());
+    std::iota(root.begin(), root.end(), 0);
+    auto rootOf = [&](int i) {
+        while (root[i] != i) i = root[i] = root[root[i]];
+        return i;
+    };
+    bool joined = false;
+    for (const auto& ab : occludedNeighbours(labels, points, hand, p)) {
+        const int i = rootOf(ab.first - 1), j = rootOf(ab.second - 1);
+        if (i == j || segs[i].points.empty() || segs[j].points.empty() ||
+            cv::norm(segs[i].observation.chroma - segs[j].observation.chroma) > maxChroma)
+            continue;
+        absorb(segs[std::min(i, j)], segs[std::max(i, j)]);
+        root[std::max(i, j)] = std::min(i, j);
+        joined = true;
+    }
+    if (!joined) return;
+    for (int i = 0; i < (int)root.size(); ++i) root[i] = rootOf(i);
+    relabel(labels, root);
 }
 
 /** Closest pairs of all queries, in parallel (each query only reads its two segments). Pairs with the hand
@@ -298,6 +340,8 @@ FrameResult SecPerception::process(const RgbdFrame& frame) {
         if (params_.joinChroma > 0)
             joinAcrossHand(segs, isHand, handCapsule, params_.joinChroma, params_.joinBorder, result.segments);
     }
+    if (handSeg >= 0 && params_.joinOccluded && params_.joinChroma > 0)
+        joinOccluded(segs, isHand, frame.points, params_.joinChroma, params_.occlusionJoin, result.segments);
     std::vector<SegmentObservation> observations;
     std::vector<int> observedSeg;
     for (int i = 0; i < (int)segs.size(); ++i) {
@@ -334,7 +378,9 @@ FrameResult SecPerception::process(const RgbdFrame& frame) {
     for (size_t k = 0; k < trackIds.size(); ++k) {
         const bool isObject = trackIds[k] >= 0 && objectOfTrack_.count(trackIds[k]);
         if (isObject) seenObject[objectOfTrack_[trackIds[k]]] = true;
-        wanted[observedSeg[k]] = !isObject && !parentOfTrack_.count(keys[k]);
+        auto it = parentOfTrack_.find(keys[k]);
+        wanted[observedSeg[k]] =
+            !isObject && (it == parentOfTrack_.end() || (params_.ownerUntilConfirmed && it->second < 0));
     }
     // while a present object is unseen, a new segment may be that object coming back (push_together: main and
     // secondary were one segment while touching), not a part of another one
@@ -347,7 +393,9 @@ FrameResult SecPerception::process(const RgbdFrame& frame) {
     for (size_t k = 0; k < trackIds.size(); ++k) {
         if (trackIds[k] >= 0 && objectOfTrack_.count(trackIds[k])) continue;
         auto it = parentOfTrack_.find(keys[k]);
-        int parent = it != parentOfTrack_.end() ? it->second : owner[observedSeg[k]];
+        // until its confirmation a track without a parent may still gain one: a piece joined to it this frame
+        // (push_apart: main's far piece, joined across the gripper to the sliver of the frame before)
+        int parent = it != parentOfTrack_.end() && !wanted[observedSeg[k]] ? it->second : owner[observedSeg[k]];
         // a new segment at the hand that was no object (main's sliver beside the gripper, too small the frame
         // before) is a part of the one object the hand touches
         if (params_.parentAtHand && it == parentOfTrack_.end() && parent < 0 && touched > 0 &&

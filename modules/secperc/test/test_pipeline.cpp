@@ -148,6 +148,58 @@ TEST(Secperc_Pipeline, after_a_separation_the_hand_touches_only_the_part_it_push
     }
 }
 
+/** Score of @p perception's chain of @p seq against the truth (objects matched by @p matcher). */
+ChainScore chainScore(const ActionSequence& seq, const SecPerception& perception, const ObjectMatcher& matcher) {
+    std::vector<int> trueIdOf = matcher.assignment((int)perception.objectNames().size());
+    std::vector<cv::sec::SemanticEventMatrix> none(seq.frames.size(),
+                                                   cv::sec::SemanticEventMatrix(seq.relations[0].size()));
+    return compareChains(seq.chain(), seq.keyframes(), seq.relations, perception.chain(), perception.keyframes(), none,
+                         trueIdOf);
+}
+
+TEST(Secperc_Pipeline, pieces_of_main_on_both_sides_of_the_gripper_are_one_object) {
+    // push_apart seed 6 (a tuning seed, the noise of secperc_bench_actions --seed 6): the gripper in front of main
+    // cuts it in two; the far piece lies 1 cm from the capsule, outside joinBorder, so only the occlusion (the
+    // gripper's pixels in front of both) joins it; apart, the evaluation reads main from the piece next to primary
+    ActionSequence seq = randomActionSequence(6, 4, 4);
+    ASSERT_EQ(seq.action, "push_apart");
+    for (bool occluded : {false, true}) {
+        SCOPED_TRACE(occluded);
+        PerceptionParams params;
+        params.joinOccluded = occluded;
+        SecPerception perception(params);
+        ObjectMatcher matcher;
+        perceive(seq, perception, matcher, 6000);
+        ChainScore s = chainScore(seq, perception, matcher);
+        EXPECT_EQ(s.equal, occluded) << s.estimatedKeyframes << " keyframes perceived, " << s.trueKeyframes << " true";
+    }
+}
+
+TEST(Secperc_Pipeline, a_new_track_may_separate_from_an_object_until_it_is_confirmed) {
+    // push_apart seed 4 (a tuning seed, noise --seed 4): main's sliver beside the gripper is a new segment in
+    // frame 8 with no parent (it was under the minimum size before, and the hand touches nothing yet); in frame 9
+    // main's far piece, until then one segment with primary, is joined to it across the gripper
+    ActionSequence seq = randomActionSequence(4, 4, 4);
+    ASSERT_EQ(seq.action, "push_apart");
+    for (bool untilConfirmed : {false, true}) {
+        SCOPED_TRACE(untilConfirmed);
+        PerceptionParams params;
+        params.ownerUntilConfirmed = untilConfirmed;
+        SecPerception perception(params);
+        ObjectMatcher matcher;
+        perceive(seq, perception, matcher, 4000);
+        std::vector<int> trueIdOf = matcher.assignment((int)perception.objectNames().size());
+        const cv::sec::Relation mainPrimary = firstRelation(perception, trueIdOf, seq.roles.main, seq.roles.primary);
+        ChainScore s = chainScore(seq, perception, matcher);
+        if (untilConfirmed) {
+            EXPECT_EQ(mainPrimary, cv::sec::REL_TOUCHING);
+            EXPECT_TRUE(s.equal) << s.estimatedKeyframes << " keyframes perceived, " << s.trueKeyframes << " true";
+        } else {
+            EXPECT_EQ(mainPrimary, cv::sec::REL_ABSENT);  // the cause: main a new object, absent before frame 8
+        }
+    }
+}
+
 /** Perceives @p seq with params.settleFrames = @p settle (render noise seed @p noiseSeed + frame); returns the
     chain's score against the truth and, in @p first, the first keyframe's relation of true objects @p a, @p b. */
 ChainScore perceiveSettling(const ActionSequence& seq, int settle, uint64 noiseSeed, int a, int b,

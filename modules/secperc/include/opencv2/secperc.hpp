@@ -32,6 +32,7 @@ actions gives the ground truth the module is tested and benchmarked on (tool `se
 #include "opencv2/secperc/chain_builder.hpp"
 #include "opencv2/secperc/hand_model.hpp"
 #include "opencv2/secperc/object_split.hpp"
+#include "opencv2/secperc/occlusion_join.hpp"
 #include "opencv2/secperc/pipeline.hpp"
 #include "opencv2/secperc/recognition.hpp"
 #include "opencv2/secperc/evaluation.hpp"

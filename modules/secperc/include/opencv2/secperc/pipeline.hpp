@@ -5,6 +5,7 @@
 #include "opencv2/secperc/chain_builder.hpp"
 #include "opencv2/secperc/frame_io.hpp"
 #include "opencv2/secperc/object_split.hpp"
+#include "opencv2/secperc/occlusion_join.hpp"
 #include "opencv2/secperc/relations.hpp"
 #include "opencv2/secperc/segmentation.hpp"
 #include "opencv2/secperc/support_plane.hpp"
@@ -29,9 +30,12 @@ struct CV_EXPORTS PerceptionParams {
     cv::Vec3b handColour = cv::Vec3b(90, 120, 230);  //!< BGR of the hand / gripper (secperc_sim's default)
     double handChroma = 0.035;                       //!< a segment whose mean chromaticity is this close is the hand;
                                                      //!< <= 0: no hand detection
-    double joinChroma = 0.02;      //!< two segments of chromaticity this close that both border the hand's capsule and
-                                   //!< are closer than its diameter are one object cut by the gripper; <= 0: never
-    double joinBorder = 0.01;      //!< "border the capsule": a point within this distance of its surface, metres
+    double joinChroma = 0.02;  //!< two segments of chromaticity this close that both border the hand's capsule and
+                               //!< are closer than its diameter are one object cut by the gripper; <= 0: never
+    double joinBorder = 0.01;  //!< "border the capsule": a point within this distance of its surface, metres
+    bool joinOccluded = true;  //!< two segments of chromaticity within joinChroma seen on both sides of the hand,
+                               //!< in front of them, are one object behind it (occludedNeighbours)
+    OcclusionJoinParams occlusionJoin;  //!< how (occludedNeighbours)
     double splitShare = 0.5;       //!< a new segment of which at least this share was one object of the last frame,
                                    //!< while that object is still seen, separated from it and inherits its relations
                                    //!< (touching it until then); > 1: never
@@ -43,9 +47,12 @@ struct CV_EXPORTS PerceptionParams {
     bool parentAtHand = true;      //!< a new segment within joinBorder of the hand's capsule that separated from no
                                    //!< object (splitShare) is a part of the one object the hand touches (push_apart:
                                    //!< main's sliver beside the gripper, no object the frame before: under minPoints)
-    double handRadius = 0.02;      //!< the hand is a capsule of this radius (secperc_sim's gripper): its touching is
-                                   //!< measured to the capsule fitted to its points (fitCapsule), which also holds
-                                   //!< the side the camera does not see; <= 0: to the seen points only
+    bool ownerUntilConfirmed = true;  //!< a new track that separated from no object in its first frame may still
+                                      //!< separate from one (splitShare) in the frames before its confirmation
+                                      //!< (push_apart: main's far piece joined across the gripper to its sliver)
+    double handRadius = 0.02;         //!< the hand is a capsule of this radius (secperc_sim's gripper): its touching is
+                                      //!< measured to the capsule fitted to its points (fitCapsule), which also holds
+                                      //!< the side the camera does not see; <= 0: to the seen points only
     int settleFrames = 2;  //!< a relation change of two objects (not the hand) whose run starts within this many
                            //!< frames of the later one's first frame is dated to that first frame: an object's
                            //!< first frames are not settled (take_down: main and its base are one segment for
