@@ -22,8 +22,19 @@ struct Segment {
     std::vector<cv::Vec3f> points;
     cv::Vec3d colourSum = cv::Vec3d(0, 0, 0);
     SegmentObservation observation;
-    float minHeight = std::numeric_limits<float>::infinity();
-    float minHeightDepth = 0;
+    std::vector<cv::Vec2f> lowest;  // (height above the support's band, depth) of its lowest points, ascending
+    int keepLowest = 1;             // how many: PerceptionParams::supportContactPoints
+    /** Takes the point (height, depth) @p hd among the lowest. */
+    void addLowest(const cv::Vec2f& hd) {
+        if ((int)lowest.size() >= keepLowest && hd[0] >= lowest.back()[0]) return;
+        lowest.insert(std::upper_bound(lowest.begin(), lowest.end(), hd,
+                                       [](const cv::Vec2f& x, const cv::Vec2f& y) { return x[0] < y[0]; }),
+                      hd);
+        if ((int)lowest.size() > keepLowest) lowest.pop_back();
+    }
+    /** Height and depth of the keepLowest-th lowest point: a few stray pixels (a sliver of the object below,
+        given to this one by the split) do not make an object touch the support. */
+    cv::Vec2f supportGap() const { return lowest.empty() ? cv::Vec2f(INFINITY, 0) : lowest.back(); }
     std::unique_ptr<detail::Bounds> bounds;
 };
 
@@ -44,10 +55,7 @@ int mergeHand(std::vector<Segment>& segs, const std::vector<bool>& isHand) {
         }
         Segment& h = segs[first];
         h.points.insert(h.points.end(), segs[i].points.begin(), segs[i].points.end());
-        if (segs[i].minHeight < h.minHeight) {
-            h.minHeight = segs[i].minHeight;
-            h.minHeightDepth = segs[i].minHeightDepth;
-        }
+        for (const cv::Vec2f& hd : segs[i].lowest) h.addLowest(hd);
         segs[i].points.clear();
     }
     return first;
@@ -78,10 +86,7 @@ void absorb(Segment& a, Segment& b) {
     a.points.insert(a.points.end(), b.points.begin(), b.points.end());
     a.colourSum += b.colourSum;
     a.observation.chroma = chromaOf(a.colourSum);
-    if (b.minHeight < a.minHeight) {
-        a.minHeight = b.minHeight;
-        a.minHeightDepth = b.minHeightDepth;
-    }
+    for (const cv::Vec2f& hd : b.lowest) a.addLowest(hd);
     b.points.clear();
 }
 
@@ -211,6 +216,7 @@ SecPerception::SecPerception(const PerceptionParams& params)
       tracker_(params.tracker),
       builder_(std::max(params.touching.minDuration, params.tracker.confirmFrames) + std::max(0, params.settleFrames)) {
     CV_CheckGE(params.settleFrames, 0, "SecPerception: params.settleFrames");
+    CV_CheckGE(params.supportContactPoints, 1, "SecPerception: params.supportContactPoints");
     builder_.addObject("table");
 }
 
@@ -298,6 +304,7 @@ FrameResult SecPerception::process(const RgbdFrame& frame) {
     double labelMax = 0;
     cv::minMaxLoc(result.segments, nullptr, &labelMax);
     std::vector<Segment> segs((size_t)labelMax);
+    for (Segment& s : segs) s.keepLowest = params_.supportContactPoints;
     for (int v = 0; v < frame.points.rows; ++v) {
         const int* labels = result.segments.ptr<int>(v);
         const cv::Vec3f* points = frame.points.ptr<cv::Vec3f>(v);
@@ -311,10 +318,7 @@ FrameResult SecPerception::process(const RgbdFrame& frame) {
             s.points.push_back(p);
             s.colourSum += cv::Vec3d(colours[u]);
             float h = heights[u] - (float)sensorBand(p[2], params_.plane.inlierSigmas);
-            if (h < s.minHeight) {
-                s.minHeight = h;
-                s.minHeightDepth = p[2];
-            }
+            s.addLowest(cv::Vec2f(h, p[2]));
         }
     }
     // every segment of the hand's chromaticity is the hand (LCCP may cut it at the shading terminator)
@@ -464,7 +468,8 @@ FrameResult SecPerception::process(const RgbdFrame& frame) {
                 f.absent(frame_);
             } else if (i == 0 && segOfObject[j] >= 0) {
                 const Segment& s = segs[segOfObject[j]];
-                f.observe(frame_, std::max(0.f, s.minHeight), s.minHeightDepth);
+                const cv::Vec2f gap = s.supportGap();
+                f.observe(frame_, std::max(0.f, gap[0]), gap[1]);
             } else if (queryOf[i * n + j] >= 0) {
                 const detail::ClosestPair& c = queries[queryOf[i * n + j]].closest;
                 // farther than the reach: not touching at any depth of the pair, the depth does not matter

@@ -200,6 +200,33 @@ TEST(Secperc_Pipeline, a_new_track_may_separate_from_an_object_until_it_is_confi
     }
 }
 
+TEST(Secperc_Pipeline, a_sliver_of_the_object_below_does_not_make_main_touch_the_table) {
+    // put_on_top seed 3 (a tuning seed, noise --seed 3): main (light green) placed flush on the secondary (olive)
+    // is one LCCP segment with it; the split gives main a strip of the secondary's side down to the table
+    ActionSequence seq = randomActionSequence(3, 2, 4);
+    ASSERT_EQ(seq.action, "put_on_top");
+    for (int points : {1, 10}) {
+        SCOPED_TRACE(points);
+        PerceptionParams params;
+        params.supportContactPoints = points;
+        SecPerception perception(params);
+        ObjectMatcher matcher;
+        perceive(seq, perception, matcher, 3000);
+        std::vector<int> trueIdOf = matcher.assignment((int)perception.objectNames().size());
+        const int main = int(std::find(trueIdOf.begin(), trueIdOf.end(), seq.roles.main) - trueIdOf.begin());
+        ASSERT_LT(main, (int)trueIdOf.size());
+        const cv::sec::SemanticEventChain chain = perception.chain();
+        const cv::sec::Relation lastMainTable = chain.sem(chain.length() - 1).at(main, 0);
+        ChainScore s = chainScore(seq, perception, matcher);
+        if (points == 1) {
+            EXPECT_EQ(lastMainTable, cv::sec::REL_TOUCHING);  // the cause: main on the secondary touches the table
+        } else {
+            EXPECT_EQ(lastMainTable, cv::sec::REL_NOT_TOUCHING);
+            EXPECT_TRUE(s.equal) << s.estimatedKeyframes << " keyframes perceived, " << s.trueKeyframes << " true";
+        }
+    }
+}
+
 /** Perceives @p seq with params.settleFrames = @p settle (render noise seed @p noiseSeed + frame); returns the
     chain's score against the truth and, in @p first, the first keyframe's relation of true objects @p a, @p b. */
 ChainScore perceiveSettling(const ActionSequence& seq, int settle, uint64 noiseSeed, int a, int b,
@@ -262,6 +289,9 @@ TEST(Secperc_Pipeline, rejects_bad_params) {
     PerceptionParams params;
     params.settleFrames = -1;
     EXPECT_NE(cvErrorMessage([&] { SecPerception p(params); }).find("settleFrames"), std::string::npos);
+    params = PerceptionParams();
+    params.supportContactPoints = 0;
+    EXPECT_NE(cvErrorMessage([&] { SecPerception p(params); }).find("supportContactPoints"), std::string::npos);
 }
 
 TEST(Secperc_Pipeline, rejects_bad_frames) {

@@ -50,6 +50,9 @@ struct CV_EXPORTS PerceptionParams {
     bool ownerUntilConfirmed = true;  //!< a new track that separated from no object in its first frame may still
                                       //!< separate from one (splitShare) in the frames before its confirmation
                                       //!< (push_apart: main's far piece joined across the gripper to its sliver)
+    int supportContactPoints = 10;    //!< an object's gap to the support is that of its this-many-th lowest point: a
+                                      //!< few stray pixels (a sliver of the object below, given to it by the split)
+                                      //!< do not make it touch the support (put_on_top: flush stacked boxes)
     double handRadius = 0.02;         //!< the hand is a capsule of this radius (secperc_sim's gripper): its touching is
                                       //!< measured to the capsule fitted to its points (fitCapsule), which also holds
                                       //!< the side the camera does not see; <= 0: to the seen points only
