@@ -1,6 +1,7 @@
 // Segments seen on both sides of an occluder in front of them, found on image rows and columns.
 #include "precomp.hpp"
 #include "opencv2/secperc/occlusion_join.hpp"
+#include <opencv2/imgproc.hpp>
 #include <map>
 
 namespace cv {
@@ -78,10 +79,12 @@ std::vector<std::pair<int, int>> occludedNeighbours(const cv::Mat& labels, const
     std::vector<cv::Vec2f> occ;
     const ptrdiff_t ls = (ptrdiff_t)labels.step1(), ps = (ptrdiff_t)points.step1() / 3,
                     os = (ptrdiff_t)occluder.step1();
-    for (int v = 0; v < labels.rows; ++v)
+    // a crossing passes an occluder pixel: only the rows and columns through the occluder's box can have one
+    const cv::Rect box = cv::boundingRect(occluder);
+    for (int v = box.y; v < box.y + box.height; ++v)
         scanLine({labels.ptr<int>(v), points.ptr<cv::Vec3f>(v), occluder.ptr<uchar>(v), 1, 1, 1, labels.cols}, params,
                  crossings, occ);
-    for (int u = 0; u < labels.cols; ++u)
+    for (int u = box.x; u < box.x + box.width; ++u)
         scanLine(
             {labels.ptr<int>(0) + u, points.ptr<cv::Vec3f>(0) + u, occluder.ptr<uchar>(0) + u, ls, ps, os, labels.rows},
             params, crossings, occ);
