@@ -109,7 +109,6 @@ FlyPiConfig defaultFlyPiConfig() {
     // start and a take-off of about a metre: a few per cent off); the omnivio default 1.0 (unknown) let the first
     // VO updates swing it and leave a 0.1 m offset in the estimate (seed 0).
     cfg.vo.ekf.initialScaleSigma = 0.2;
-    cfg.vo.revisit.enabled = true;  // off in omnivio; the eight revisits its crossing (issue #13)
     // The office room of omni_sim's office_eight scene (walls at x +-5.7 m, y +-4.1 m, ceiling 3 m), 0.5-0.7 m inside.
     cfg.sim.bounds.lo = cv::Vec3d(-5.0, -3.5, 0.0);
     cfg.sim.bounds.hi = cv::Vec3d(5.0, 3.5, 2.5);

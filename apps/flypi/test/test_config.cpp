@@ -19,7 +19,7 @@ TEST(FlyPi_Config, bundled_file_loads) {
     EXPECT_EQ(c.vo.ekf.initialScaleSigma, d.vo.ekf.initialScaleSigma);  // the file lists the defaults
     EXPECT_EQ(c.sim.readyScaleSigma, d.sim.readyScaleSigma);
     EXPECT_EQ(c.sim.readyTimeoutSeconds, d.sim.readyTimeoutSeconds);
-    EXPECT_TRUE(c.vo.revisit.enabled);  // FlyPi turns omnivio's map reuse on
+    EXPECT_FALSE(c.vo.revisit.enabled);  // map reuse is an option: it did not generalise (README)
     EXPECT_FALSE(cv::omnivio::OmniVoOptions().revisit.enabled);
     EXPECT_EQ(c.vo.revisit.nearDistance, d.vo.revisit.nearDistance);
     EXPECT_EQ(c.vo.revisit.chi2Gate, d.vo.revisit.chi2Gate);

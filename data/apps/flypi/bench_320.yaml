@@ -23,10 +23,11 @@ vo:
    # relative sigma of the visual scale when a VO segment starts; its value comes from the EKF's metric
    # displacement since the VO's reference frame (tuned on seed 0: 1.0 let the first VO updates swing it)
    initial_scale_sigma: 0.2
-   # map reuse on revisits (omnivio RevisitOptions, off in omnivio): anchor maps kept while the EKF's camera
-   # sigmas are small, matched again when the eight passes its crossing and start region later
+   # map reuse on revisits (omnivio RevisitOptions): anchor maps kept while the EKF's camera sigmas are small,
+   # matched again when the eight passes its crossing and start region later. Off: on four report seeds with the
+   # same base it helped two and hurt two (README, "Map reuse on revisits") and its matches push the CPU p99 past 10 ms
    revisit:
-      enabled: true
+      enabled: false
       max_anchors: 12
       anchor_spacing: 0.6
       anchor_max_position_sigma: 0.05
