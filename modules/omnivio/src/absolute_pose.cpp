@@ -1,6 +1,7 @@
 // This file is part of the RoboVision project (OpenCV-contrib-style modules).
 #include "precomp.hpp"
 #include "absolute_pose.hpp"
+#include "so3.hpp"
 
 #include <Eigen/Core>
 #include <opengv/absolute_pose/CentralAbsoluteAdapter.hpp>
@@ -39,8 +40,6 @@ void checkInput(const std::vector<Vec3d>& bearings, const std::vector<Vec3d>& po
     }
 }
 
-Matx33d skewOf(const Vec3d& w) { return Matx33d(0, -w[2], w[1], w[2], 0, -w[0], -w[1], w[0], 0); }
-
 /** The information of the inliers' bearings about the pose (rotation right perturbation, then the centre):
     J = P_f / |X_C| [ [X_C]x, -R^T ] with P_f the projector orthogonal to the bearing f. */
 Matx66d poseInformation(const AbsolutePose& pose, const std::vector<Vec3d>& points) {
@@ -52,7 +51,7 @@ Matx66d poseInformation(const AbsolutePose& pose, const std::vector<Vec3d>& poin
         if (!(depth > 1e-9)) continue;
         const Vec3d f = X_C * (1.0 / depth);
         const Matx33d P = (Matx33d::eye() - f * f.t()) * (1.0 / depth);
-        const Matx33d Jr = P * skewOf(X_C), Jc = P * (-1.0 * pose.R_WC.t());
+        const Matx33d Jr = P * skew(X_C), Jc = P * (-1.0 * pose.R_WC.t());
         Matx<double, 3, 6> J;
         for (int r = 0; r < 3; ++r)
             for (int c = 0; c < 3; ++c) {

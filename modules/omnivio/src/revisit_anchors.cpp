@@ -2,6 +2,7 @@
 #include "precomp.hpp"
 #include "revisit_anchors.hpp"
 #include "option_check.hpp"
+#include "so3.hpp"
 
 namespace cv {
 namespace omnivio {
@@ -35,8 +36,6 @@ double rotationAngle(const Matx33d& A, const Matx33d& B) {
     Rodrigues(A.t() * B, w);
     return cv::norm(w);
 }
-
-Matx33d skew(const Vec3d& v) { return Matx33d(0, -v[2], v[1], v[2], 0, -v[0], -v[1], v[0], 0); }
 
 double largestSigma(const Matx66d& P, int first) {
     return std::sqrt(std::max(P(first, first), std::max(P(first + 1, first + 1), P(first + 2, first + 2))));

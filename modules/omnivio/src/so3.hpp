@@ -35,6 +35,9 @@ inline Eigen::Matrix3d skew(const Eigen::Vector3d& w) {
     return S;
 }
 
+/** The same hat operator on cv::Matx, for the measurement Jacobians built on OpenCV types. */
+inline Matx33d skew(const Vec3d& w) { return Matx33d(0, -w[2], w[1], w[2], 0, -w[0], -w[1], w[0], 0); }
+
 /** Exp map of SO(3) as a rotation matrix (first order below 1e-12 rad). */
 inline Eigen::Matrix3d expSO3(const Eigen::Vector3d& w) {
     const double angle = w.norm();

@@ -4,6 +4,7 @@
 #include "precomp.hpp"
 #include "opencv2/omnivio/wheel_odometry.hpp"
 #include "option_check.hpp"
+#include "so3.hpp"
 
 namespace cv {
 namespace omnivio {
@@ -38,7 +39,7 @@ void wheelVelocityMeasurement(const ImuEkfState& state, const WheelSample& sampl
     R = Mat::zeros(m, m, CV_64F);
     const Vec3d z(forward, 0, 0);
     // d(R^T v)/d(dtheta) = [R^T v]_x for R = R_est Exp(dtheta).
-    const Matx33d skewV(0, -vBody[2], vBody[1], vBody[2], 0, -vBody[0], -vBody[1], vBody[0], 0);
+    const Matx33d skewV = detail::skew(vBody);
     for (int i = 0; i < 3; ++i) {
         residual.at<double>(i) = z[i] - vBody[i];
         for (int j = 0; j < 3; ++j) {
