@@ -89,8 +89,9 @@ struct FlyPiPipeline::Impl {
             const cv::Matx<double, 16, 16> P = vo.ekf().covariance();
             for (int i = 0; i < 3; ++i)
                 for (int j = 0; j < 3; ++j) {
-                    r.covariance(i, j) = P(6 + i, 6 + j);  // body attitude error stands for the camera's
-                    r.covariance(3 + i, 3 + j) = P(i, j);
+                    const int a = cv::omnivio::ImuEkf::kAttitudeIndex, p = cv::omnivio::ImuEkf::kPositionIndex;
+                    r.covariance(i, j) = P(a + i, a + j);  // body attitude error stands for the camera's
+                    r.covariance(3 + i, 3 + j) = P(p + i, p + j);
                 }
             r.valid = finite(r.bodyPose.position) && finite(r.velocity);
         }
